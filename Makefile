@@ -1,0 +1,74 @@
+# TSKMSTR build, run and test.  See README.md.
+#
+# Each component adds itself through a build.mk in its own folder
+# (c_ext/build.mk, grammar/build.mk, vision/build.mk, ...).  A build.mk may
+# append to:
+#   DEB_PACKAGES   Debian packages it needs (installed by `make deps`)
+#   ALL            files `make` must produce (libraries, generated code)
+#   BENCH          phony targets that `make bench` runs
+#   FUZZ           phony targets that `make fuzz` runs
+#   CLEAN          extra files or folders `make clean` removes
+# and should build into $(LIBDIR) (foreign libraries) or $(GENDIR)
+# (generated Prolog), with `| deps` as an order-only prerequisite.
+
+SHELL    := /bin/bash
+BUILD    := build
+LIBDIR   := $(BUILD)/lib
+GENDIR   := $(BUILD)/gen
+OBJDIR   := $(BUILD)/obj
+SWIPL    := swipl
+
+# Evaluated lazily: swipl may only exist once `deps` has run.
+SWI_BASE  = $(shell $(SWIPL) --dump-runtime-variables | \
+                sed -n 's/^PLBASE="\(.*\)";/\1/p')
+SWI_CXXFLAGS = -I$(SWI_BASE)/include
+CXX      ?= g++
+CXXFLAGS ?= -std=c++17 -O2 -Wall -Wextra -fPIC
+LDSHARED := -shared
+
+DEB_PACKAGES := swi-prolog-nox g++ make pkg-config
+ALL   :=
+BENCH :=
+FUZZ  :=
+CLEAN :=
+
+.PHONY: all deps test run bench fuzz clean
+all:
+
+include $(wildcard */build.mk)
+
+all: $(ALL)
+
+# Install whatever Debian packages are missing; do nothing when all are there.
+deps:
+	@missing=""; \
+	for p in $(sort $(DEB_PACKAGES)); do \
+	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | \
+	        grep -q 'install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	    echo "Installing:$$missing"; \
+	    if [ "$$(id -u)" -ne 0 ]; then \
+	        echo "Run as root (or install these packages) first." >&2; \
+	        exit 1; \
+	    fi; \
+	    export DEBIAN_FRONTEND=noninteractive; \
+	    apt-get update -q && \
+	    apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+
+$(LIBDIR) $(GENDIR) $(OBJDIR):
+	@mkdir -p $@
+
+test: deps all
+	@tests/run_all
+
+run: deps all
+	@$(SWIPL) prolog/tskmstr.pl $(ARGS)
+
+bench: deps all $(BENCH)
+
+fuzz: deps all $(FUZZ)
+
+clean:
+	rm -rf $(BUILD) tests/tmp $(CLEAN)
