@@ -1,14 +1,14 @@
 # TSKMSTR build, run and test.  See README.md.
 #
-# Each component adds itself through a build.mk in its own folder
-# (c_ext/build.mk, grammar/build.mk, vision/build.mk, ...).  A build.mk may
+# Each component adds itself through a NAME.mk in its own folder
+# (c_ext/kinematics.mk, grammar/grammar.mk, vision/vision.mk, ...).  It may
 # append to:
 #   DEB_PACKAGES   Debian packages it needs (installed by `make deps`)
 #   ALL            files `make` must produce (libraries, generated code)
 #   BENCH          phony targets that `make bench` runs
 #   FUZZ           phony targets that `make fuzz` runs
 #   CLEAN          extra files or folders `make clean` removes
-# and should build into $(LIBDIR) (foreign libraries) or $(GENDIR)
+# It should build into $(LIBDIR) (foreign libraries) or $(GENDIR)
 # (generated Prolog), with `| deps` as an order-only prerequisite.
 
 SHELL    := /bin/bash
@@ -35,7 +35,7 @@ CLEAN :=
 .PHONY: all deps test run bench fuzz clean
 all:
 
-include $(wildcard */build.mk)
+include $(sort $(wildcard */*.mk))
 
 all: $(ALL)
 
