@@ -1,0 +1,405 @@
+// TSKMSTR kinematics core; see kinematics.hpp and doc/kinematics.md.
+#include "kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tskmstr {
+namespace kin {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+inline double deg_of(double rad) { return rad / kDeg; }
+
+// Angle in degrees into (-180, 180].
+inline double wrap180(double deg)
+{
+    double w = std::remainder(deg, 360.0);  // [-180, 180]
+    return w <= -180.0 ? w + 360.0 : w;
+}
+
+inline Eigen::Matrix3d rot_z_sc(double s, double c)
+{
+    Eigen::Matrix3d r;
+    r << c, -s, 0,
+         s,  c, 0,
+         0,  0, 1;
+    return r;
+}
+
+}  // namespace
+
+void sincosd(double deg, double &s, double &c)
+{
+    double w = std::remainder(deg, 360.0);      // exact, in [-180, 180]
+    if (w == 0.0) {
+        s = 0.0; c = 1.0;
+    } else if (w == 90.0) {
+        s = 1.0; c = 0.0;
+    } else if (w == -90.0) {
+        s = -1.0; c = 0.0;
+    } else if (w == 180.0 || w == -180.0) {
+        s = 0.0; c = -1.0;
+    } else {
+        s = std::sin(w * kDeg);
+        c = std::cos(w * kDeg);
+    }
+}
+
+Ht ht_compose(const Ht &a, const Ht &b)
+{
+    Ht t;
+    t.R.noalias() = a.R * b.R;
+    t.p.noalias() = a.R * b.p;
+    t.p += a.p;
+    return t;
+}
+
+Ht ht_inverse(const Ht &t)
+{
+    Ht inv;
+    inv.R = t.R.transpose();
+    inv.p.noalias() = -(inv.R * t.p);  // (-p.n, -p.o, -p.a)
+    return inv;
+}
+
+Ht ht_trans(double x, double y, double z)
+{
+    Ht t;
+    t.p << x, y, z;
+    return t;
+}
+
+Ht ht_rot(char axis, double deg)
+{
+    double s, c;
+    sincosd(deg, s, c);
+    Ht t;
+    switch (axis) {
+    case 'x':
+        t.R << 1, 0, 0,
+               0, c, -s,
+               0, s, c;
+        break;
+    case 'y':
+        t.R << c, 0, s,
+               0, 1, 0,
+              -s, 0, c;
+        break;
+    default:
+        t.R = rot_z_sc(s, c);
+        break;
+    }
+    return t;
+}
+
+Ht ht_rot_axis(const Eigen::Vector3d &k, double deg)
+{
+    Ht t;
+    double n = k.norm();
+    if (n > 0.0)
+        t.R = Eigen::AngleAxisd(deg * kDeg, k / n).toRotationMatrix();
+    return t;
+}
+
+Ht ht_rpy(double roll, double pitch, double yaw)
+{
+    Ht t;
+    t.R = ht_rot('z', roll).R * ht_rot('y', pitch).R * ht_rot('x', yaw).R;
+    return t;
+}
+
+Ht ht_euler(double phi, double theta, double psi)
+{
+    Ht t;
+    t.R = ht_rot('z', phi).R * ht_rot('y', theta).R * ht_rot('z', psi).R;
+    return t;
+}
+
+Eigen::Vector3d ht_apply(const Ht &t, const Eigen::Vector3d &v)
+{
+    return t.R * v + t.p;
+}
+
+double ortho_error(const Eigen::Matrix3d &r)
+{
+    return (r.transpose() * r - Eigen::Matrix3d::Identity())
+        .cwiseAbs().maxCoeff();
+}
+
+bool is_rotation(const Eigen::Matrix3d &r)
+{
+    return ortho_error(r) <= kOrthoTol
+        && std::fabs(r.determinant() - 1.0) <= kOrthoTol;
+}
+
+void rpy_of(const Eigen::Matrix3d &r, double &roll, double &pitch,
+            double &yaw)
+{
+    // R = Rz(f) Ry(t) Rx(p): n = (cf ct, sf ct, -st), o_z = ct sp,
+    // a_z = ct cp.
+    double cp = std::hypot(r(0, 0), r(1, 0));
+    pitch = deg_of(std::atan2(-r(2, 0), cp));
+    if (cp < 1e-12) {
+        // Gimbal lock: with yaw 0, o = (-sf, cf, 0) for pitch +-90.
+        pitch = r(2, 0) < 0 ? 90.0 : -90.0;
+        yaw = 0.0;
+        roll = deg_of(std::atan2(-r(0, 1), r(1, 1)));
+    } else {
+        roll = deg_of(std::atan2(r(1, 0), r(0, 0)));
+        yaw = deg_of(std::atan2(r(2, 1), r(2, 2)));
+    }
+}
+
+void euler_of(const Eigen::Matrix3d &r, double &phi, double &theta,
+              double &psi)
+{
+    // R = Rz(f) Ry(t) Rz(p): a = (cf st, sf st, ct),
+    // third row = (-st cp, st sp, ct).
+    double st = std::hypot(r(0, 2), r(1, 2));
+    if (st < 1e-12) {
+        psi = 0.0;
+        if (r(2, 2) > 0) {
+            theta = 0.0;
+            phi = deg_of(std::atan2(r(1, 0), r(0, 0)));
+        } else {
+            theta = 180.0;
+            phi = deg_of(std::atan2(-r(1, 0), -r(0, 0)));
+        }
+    } else {
+        theta = deg_of(std::atan2(st, r(2, 2)));
+        phi = deg_of(std::atan2(r(1, 2), r(0, 2)));
+        psi = deg_of(std::atan2(r(2, 1), -r(2, 0)));
+    }
+}
+
+// ---------------------------------------------------------------- robots
+
+std::string Robot::set_joints(const std::array<DhJoint, kJoints> &joints)
+{
+    for (int i = 0; i < kJoints; i++) {
+        const DhJoint &jt = joints[i];
+        if (!std::isfinite(jt.theta_offset) || !std::isfinite(jt.d)
+            || !std::isfinite(jt.a) || !std::isfinite(jt.alpha)
+            || !std::isfinite(jt.lo) || !std::isfinite(jt.hi))
+            return "joint " + std::to_string(i + 1) + ": not finite";
+        if (jt.lo > jt.hi)
+            return "joint " + std::to_string(i + 1) + ": lower limit above upper";
+    }
+    j_ = joints;
+    for (DhJoint &jt : j_)
+        sincosd(jt.alpha, jt.salpha, jt.calpha);
+
+    // The closed form below is for the PUMA-like class: six revolute
+    // joints, alpha = 90 0 -90 90 -90 0, a4 = a5 = a6 = 0, d5 = 0 (a
+    // spherical wrist), a2 > 0 and a forearm of non-zero length.
+    static const double alphas[kJoints] = {90, 0, -90, 90, -90, 0};
+    closed_form_ = true;
+    for (int i = 0; i < kJoints; i++) {
+        if (j_[i].type != JointType::revolute
+            || std::fabs(wrap180(j_[i].alpha - alphas[i])) > 1e-9)
+            closed_form_ = false;
+    }
+    if (j_[3].a != 0 || j_[4].a != 0 || j_[5].a != 0 || j_[4].d != 0)
+        closed_form_ = false;
+    a1_ = j_[0].a;
+    d1_ = j_[0].d;
+    off_ = j_[1].d + j_[2].d;
+    a2_ = j_[1].a;
+    l3_ = std::hypot(j_[2].a, j_[3].d);
+    beta_ = std::atan2(j_[3].d, j_[2].a);
+    d6_ = j_[5].d;
+    if (!(a2_ > 0) || !(l3_ > 0))
+        closed_form_ = false;
+    return "";
+}
+
+Ht Robot::fk(const Joints &q) const
+{
+    // T = T A_i with A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha), done column by
+    // column: R Rz(theta) then Rx(alpha), p += R (a ct, a st, d).
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int i = 0; i < kJoints; i++) {
+        const DhJoint &jt = j_[i];
+        double theta = jt.theta_offset, d = jt.d;
+        if (jt.type == JointType::revolute)
+            theta += q[i];
+        else
+            d += q[i];
+        double st, ct;
+        sincosd(theta, st, ct);
+        Eigen::Vector3d c0 = ct * R.col(0) + st * R.col(1);
+        Eigen::Vector3d c1 = ct * R.col(1) - st * R.col(0);
+        p += jt.a * c0 + d * R.col(2);
+        Eigen::Vector3d c2 = R.col(2);
+        R.col(0) = c0;
+        R.col(1) = jt.calpha * c1 + jt.salpha * c2;
+        R.col(2) = jt.calpha * c2 - jt.salpha * c1;
+    }
+    Ht t;
+    t.R = R;
+    t.p = p;
+    return t;
+}
+
+IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
+                   int &count) const
+{
+    count = 0;
+    if (!closed_form_)
+        return IkStatus::no_closed_form;
+
+    const double scale = std::fabs(a1_) + std::fabs(d1_) + std::fabs(off_)
+                       + a2_ + l3_ + std::fabs(d6_);
+    const double tol = 1e-10 * scale;
+
+    // Wrist centre: the flange origin moved back along a by d6.
+    const Eigen::Vector3d pw = t6.p - d6_ * t6.R.col(2);
+    const double rho = std::hypot(pw.x(), pw.y());
+    if (rho < std::fabs(off_) - tol)
+        return IkStatus::out_of_reach;   // inside the shoulder cylinder
+
+    // Joint 1: pw_x s1 - pw_y c1 = off (the shoulder offset d2 + d3).
+    double th1[2];
+    int n1;
+    if (rho <= tol) {
+        // Wrist centre on the shoulder axis (possible when off = 0):
+        // theta1 is free; take the hint, and its opposite for left.
+        th1[0] = (hint[0] + j_[0].theta_offset) * kDeg;
+        th1[1] = th1[0] + kPi;
+        n1 = 2;
+    } else {
+        double phi = std::atan2(pw.y(), pw.x());
+        double s = std::clamp(off_ / rho, -1.0, 1.0);
+        double as = std::asin(s);
+        th1[0] = phi + as;
+        th1[1] = phi + kPi - as;
+        n1 = rho - std::fabs(off_) <= tol ? 1 : 2;
+    }
+
+    for (int i1 = 0; i1 < n1; i1++) {
+        const double s1 = std::sin(th1[i1]), c1 = std::cos(th1[i1]);
+        // Planar 2-link problem in the plane of joints 2 and 3: link a2,
+        // then the forearm of length l3 at angle beta to x3.
+        const double x = pw.x() * c1 + pw.y() * s1 - a1_;
+        const double y = pw.z() - d1_;
+        const double d = std::hypot(x, y);
+        const double sum = a2_ + l3_, dif = std::fabs(a2_ - l3_);
+        if (d > sum + tol || d < dif - tol)
+            continue;                     // out of reach for this shoulder
+        const double k2 = 2 * a2_ * l3_;
+        const double one_minus_k = std::max(0.0, (sum - d) * (sum + d) / k2);
+        const double one_plus_k = std::max(0.0, (d - dif) * (d + dif) / k2);
+        const double cpsi = (d * d - a2_ * a2_ - l3_ * l3_) / k2;
+        const double spsi_abs = std::sqrt(one_minus_k * one_plus_k);
+        const int n2 = spsi_abs * l3_ <= tol ? 1 : 2;
+        for (int i2 = 0; i2 < n2; i2++) {
+            // Elbow up: psi < 0 for the right arm, psi > 0 for the left.
+            const bool down = i2 == 1;
+            const double sign = (i1 == 0) == down ? 1.0 : -1.0;
+            const double spsi = sign * spsi_abs;
+            const double psi = std::atan2(spsi, cpsi);
+            const double th3 = psi - beta_;
+            const double th2 = std::atan2(y, x)
+                             - std::atan2(l3_ * spsi, a2_ + l3_ * cpsi);
+
+            // R03 = Rz(t1) Rx(90) Rz(t2 + t3) Rx(-90); wrist M = R03' R.
+            const double s23 = std::sin(th2 + th3), c23 = std::cos(th2 + th3);
+            Eigen::Matrix3d r03;
+            // Rz(t1) Rx(90) = [c1 0 s1; s1 0 -c1; 0 1 0]
+            // Rz(t23) Rx(-90) = [c23 0 -s23; s23 0 c23; 0 -1 0]
+            r03 << c1 * c23, -s1, -c1 * s23,
+                   s1 * c23,  c1, -s1 * s23,
+                   s23,       0,   c23;
+            const Eigen::Matrix3d m = r03.transpose() * t6.R;
+            // M = Rz(t4) Ry(-t5) Rz(t6): third column (-c4 s5, -s4 s5, c5).
+            const double s5_abs = std::hypot(m(0, 2), m(1, 2));
+            const double c5 = m(2, 2);
+            double th4, s4, c4;
+            int nw;
+            if (s5_abs < 1e-10) {
+                // Singular wrist: only t4 + t6 (or t6 - t4) is fixed; t4
+                // takes the hint.
+                th4 = (hint[3] + j_[3].theta_offset) * kDeg;
+                s4 = std::sin(th4);
+                c4 = std::cos(th4);
+                nw = 1;
+            } else {
+                c4 = -m(0, 2) / s5_abs;
+                s4 = -m(1, 2) / s5_abs;
+                th4 = std::atan2(s4, c4);
+                nw = 2;
+            }
+            const double th5 = std::atan2(s5_abs, c5);
+            // Rz(t6) = Ry(t5) Rz(-t4) M; only its first column is needed.
+            const double s5 = std::sin(th5), cc5 = std::cos(th5);
+            const double u0 = c4 * m(0, 0) + s4 * m(1, 0);   // Rz(-t4) M
+            const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
+            const double u2 = m(2, 0);
+            const double n0 = cc5 * u0 + s5 * u2;            // Ry(t5) .
+            const double th6 = std::atan2(u1, n0);
+            for (int iw = 0; iw < nw; iw++) {
+                IkSolution &sol = out[count];
+                double th[kJoints] = {th1[i1], th2, th3, th4, th5, th6};
+                if (iw == 1) {
+                    th[3] += kPi;
+                    th[4] = -th5;
+                    th[5] += kPi;
+                }
+                bool finite = true;
+                for (int j = 0; j < kJoints; j++) {
+                    sol.q[j] = wrap180(deg_of(th[j]) - j_[j].theta_offset);
+                    finite = finite && std::isfinite(sol.q[j]);
+                }
+                if (!finite)
+                    continue;
+                sol.config = (i1 == 1 ? kLeft : 0) | (down ? kDown : 0)
+                           | (iw == 1 ? kFlip : 0);
+                count++;
+            }
+        }
+    }
+    return count > 0 ? IkStatus::ok : IkStatus::out_of_reach;
+}
+
+int Robot::fit_limits(const Joints &q, const Joints &near, Joints &out,
+                      int *bad) const
+{
+    constexpr double eps = 1e-9;
+    int first = 0, n_bad = 0;
+    for (int i = 0; i < kJoints; i++) {
+        const DhJoint &jt = j_[i];
+        double v = q[i];
+        bool in = true;
+        if (jt.type == JointType::revolute) {
+            double kmin = std::ceil((jt.lo - eps - v) / 360.0);
+            double kmax = std::floor((jt.hi + eps - v) / 360.0);
+            if (kmin > kmax) {
+                in = false;
+            } else {
+                double k = std::round((near[i] - v) / 360.0);
+                v += 360.0 * std::clamp(k, kmin, kmax);
+            }
+        } else {
+            in = v >= jt.lo - eps && v <= jt.hi + eps;
+        }
+        if (!in) {
+            if (first == 0)
+                first = i + 1;
+            n_bad++;
+            if (!bad)
+                return first;
+        }
+        out[i] = std::clamp(v, jt.lo, jt.hi);
+    }
+    if (bad)
+        *bad = n_bad;
+    return first;
+}
+
+}  // namespace kin
+}  // namespace tskmstr

@@ -1,0 +1,120 @@
+// TSKMSTR kinematics core: homogeneous transforms (thesis appendix A),
+// forward kinematics from a standard DH table (A.4) and the closed-form
+// inverse kinematics of a 6R arm with a spherical wrist (PUMA-like).
+//
+// Ordinary C++17 over Eigen, usable without Prolog (see kinematics_bench.cpp).
+// Angles are degrees at this interface (the Prolog API's unit), radians
+// inside.  Nothing here throws; failures are return values.
+#ifndef TSKMSTR_KINEMATICS_HPP
+#define TSKMSTR_KINEMATICS_HPP
+
+#include <Eigen/Dense>
+#include <array>
+#include <string>
+
+namespace tskmstr {
+namespace kin {
+
+// An HT [n o a p; 0 0 0 1]: R holds the columns n, o, a.
+struct Ht {
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+};
+
+// sin and cos of an angle in degrees, exact at multiples of 90 degrees so
+// that Rot(z,90) has true zeros.
+void sincosd(double deg, double &s, double &c);
+
+Ht ht_compose(const Ht &a, const Ht &b);        // a.b
+Ht ht_inverse(const Ht &t);                     // A.3, R orthonormal
+Ht ht_trans(double x, double y, double z);
+Ht ht_rot(char axis, double deg);               // axis 'x', 'y' or 'z'
+Ht ht_rot_axis(const Eigen::Vector3d &k, double deg);  // Rot(k, theta)
+Ht ht_rpy(double roll, double pitch, double yaw);  // Rz(r).Ry(p).Rx(y)
+Ht ht_euler(double phi, double theta, double psi); // Rz(f).Ry(t).Rz(p)
+Eigen::Vector3d ht_apply(const Ht &t, const Eigen::Vector3d &v);
+
+// Largest |R'R - I| entry; an HT is accepted as a rotation when this is at
+// most kOrthoTol (printed cell files carry about six digits).
+double ortho_error(const Eigen::Matrix3d &r);
+constexpr double kOrthoTol = 1e-5;
+// Also det(R) must be +1 (within the same tolerance): no reflections.
+bool is_rotation(const Eigen::Matrix3d &r);
+
+// RPY angles (degrees) of R.  At pitch = +-90 (cos(pitch) below 1e-12)
+// yaw is set to 0 and roll carries the whole rotation about z.
+void rpy_of(const Eigen::Matrix3d &r, double &roll, double &pitch, double &yaw);
+// ZYZ Euler angles, theta in [0,180].  At theta = 0 or 180 psi is set to 0.
+void euler_of(const Eigen::Matrix3d &r, double &phi, double &theta,
+              double &psi);
+
+// ---------------------------------------------------------------- robots
+
+enum class JointType { revolute, prismatic };
+
+// One row of a standard DH table.  A revolute joint's variable q is added
+// to theta_offset; a prismatic joint's q is added to d.
+struct DhJoint {
+    JointType type = JointType::revolute;
+    double theta_offset = 0;   // degrees
+    double d = 0;              // length unit of the robot
+    double a = 0;
+    double alpha = 0;          // degrees
+    double lo = -180, hi = 180;  // limits of q (degrees or length unit)
+    // derived
+    double salpha = 0, calpha = 1;
+};
+
+constexpr int kJoints = 6;
+using Joints = std::array<double, kJoints>;
+
+// Configuration bits of one IK solution.
+constexpr unsigned kLeft = 1;  // else right: wrist centre ahead of shoulder
+constexpr unsigned kDown = 2;  // else up: elbow above shoulder-wrist line
+constexpr unsigned kFlip = 4;  // else noflip: sin(theta5) >= 0
+
+struct IkSolution {
+    unsigned config = 0;
+    Joints q{};           // joint variables, degrees, in (-180,180]
+};
+
+enum class IkStatus { ok, out_of_reach, no_closed_form };
+
+class Robot {
+public:
+    // Returns "" when the table is usable, else what is wrong.
+    std::string set_joints(const std::array<DhJoint, kJoints> &joints);
+
+    const DhJoint &joint(int i) const { return j_[i]; }
+    bool has_closed_form() const { return closed_form_; }
+
+    // T6 of the flange in the base frame: A1 A2 ... A6 (A.4).
+    Ht fk(const Joints &q) const;
+
+    // All closed-form solutions for T6, at most 8, ordered by config bits
+    // (right/up/noflip first).  Angles in (-180,180], no limits applied.
+    // hint supplies q1 and q4 where they are free (wrist centre on the
+    // shoulder axis, q5 = 0 or 180); pass zeros when there is no current
+    // joint vector.  Coinciding branches (stretched elbow, wrist centre on
+    // the shoulder cylinder, singular wrist) are returned once.
+    IkStatus ik(const Ht &t6, const Joints &hint, IkSolution out[8],
+                int &count) const;
+
+    // Bring q into the limits by 360-degree shifts of revolute joints,
+    // choosing per joint the in-limit value nearest near[i].  Returns the
+    // number (1-based) of the first joint that cannot be brought into its
+    // limits, 0 when all are in; *bad (if given) counts such joints.
+    int fit_limits(const Joints &q, const Joints &near, Joints &out,
+                   int *bad = nullptr) const;
+
+private:
+    std::array<DhJoint, kJoints> j_{};
+    bool closed_form_ = false;
+    // closed-form geometry (length unit of the robot)
+    double a1_ = 0, d1_ = 0, off_ = 0, a2_ = 0, l3_ = 0, beta_ = 0, d6_ = 0;
+};
+
+}  // namespace kin
+}  // namespace tskmstr
+
+#endif

@@ -1,0 +1,29 @@
+# Kinematics foreign library (issue 2): C++17 core + SWI-Prolog wrapper,
+# and its bench (a C++ program and a Prolog script).
+
+DEB_PACKAGES += libeigen3-dev
+
+KIN_CXXFLAGS := -I/usr/include/eigen3 -DEIGEN_NO_DEBUG
+KIN_CORE     := c_ext/kinematics.cpp c_ext/kinematics.hpp
+KIN_LIB      := $(LIBDIR)/kinematics4pl.so
+KIN_BENCH    := $(OBJDIR)/kinematics_bench
+
+ALL   += $(KIN_LIB)
+BENCH += bench-kinematics
+
+$(KIN_LIB): c_ext/kinematics4pl.cpp $(KIN_CORE) c_ext/kinematics.mk \
+            | deps $(LIBDIR)
+	$(CXX) $(CXXFLAGS) $(KIN_CXXFLAGS) $(SWI_CXXFLAGS) $(LDSHARED) \
+	    -o $@ c_ext/kinematics4pl.cpp c_ext/kinematics.cpp
+
+$(KIN_BENCH): c_ext/kinematics_bench.cpp $(KIN_CORE) c_ext/kinematics.mk \
+              | deps $(OBJDIR)
+	$(CXX) $(CXXFLAGS) $(KIN_CXXFLAGS) \
+	    -o $@ c_ext/kinematics_bench.cpp c_ext/kinematics.cpp
+
+.PHONY: bench-kinematics
+bench-kinematics: $(KIN_BENCH) $(KIN_LIB)
+	@echo "== kinematics: C++ core =="
+	@$(KIN_BENCH)
+	@echo "== kinematics: through Prolog =="
+	@$(SWIPL) tests/bench/bench_kinematics.pl

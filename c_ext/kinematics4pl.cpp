@@ -1,0 +1,605 @@
+// SWI-Prolog foreign wrapper of the kinematics core (kinematics.hpp).
+//
+// Written against SWI-Prolog.h: the HT predicates are called thousands of
+// times per query, so they read and build their terms directly (one
+// PL_unify_term per HT) and check every argument themselves; they are the
+// public predicates of module kinematics.  The robot predicates are private
+// (trailing _) behind Prolog wrappers in prolog/kinematics.pl.
+//
+// Nothing escapes: every predicate body runs inside guard(), which turns a
+// C++ exception into a Prolog resource or system error.
+#include <SWI-Prolog.h>
+#include <SWI-Stream.h>
+
+#include <cmath>
+#include <exception>
+#include <new>
+
+#include "kinematics.hpp"
+
+using namespace tskmstr::kin;
+
+namespace {
+
+functor_t F_ht4, F_v3, F_xyzrpy6, F_euler3, F_minus2, F_dh5, F_config3;
+functor_t F_solutions1, F_nearest2, F_out_of_joint_range2;
+atom_t A_x, A_y, A_z, A_revolute, A_prismatic;
+atom_t A_left, A_right, A_up, A_down, A_flip, A_noflip;
+atom_t A_all, A_limits, A_nearest, A_out_of_reach, A_no_closed_form;
+
+template <class F>
+foreign_t guard(F body)
+{
+    try {
+        return body();
+    } catch (const std::bad_alloc &) {
+        return PL_resource_error("memory");
+    } catch (const std::exception &e) {
+        term_t ex = PL_new_term_ref();
+        return PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2,
+                             PL_FUNCTOR_CHARS, "system_error", 1,
+                             PL_UTF8_CHARS, e.what(), PL_VARIABLE)
+            && PL_raise_exception(ex);
+    } catch (...) {
+        return PL_resource_error("unknown_cxx_exception");
+    }
+}
+
+// A finite number (integers and rationals are converted).
+bool get_num(term_t t, double &d)
+{
+    if (PL_get_float(t, &d)) {
+        if (std::isfinite(d))
+            return true;
+        return PL_domain_error("finite_number", t);
+    }
+    if (PL_is_variable(t))
+        return PL_instantiation_error(t);
+    return PL_type_error("number", t);
+}
+
+// v(X,Y,Z); `whole` is the term named in a type error.
+bool get_v3(term_t v, double out[3], term_t whole, const char *type)
+{
+    if (!PL_is_functor(v, F_v3)) {
+        if (PL_is_variable(v))
+            return PL_instantiation_error(v);
+        return PL_type_error(type, whole);
+    }
+    term_t x = PL_new_term_ref();
+    for (int i = 0; i < 3; i++) {
+        _PL_get_arg(i + 1, v, x);
+        if (!get_num(x, out[i]))
+            return false;
+    }
+    return true;
+}
+
+bool get_ht(term_t t, Ht &ht)
+{
+    if (!PL_is_functor(t, F_ht4)) {
+        if (PL_is_variable(t))
+            return PL_instantiation_error(t);
+        return PL_type_error("ht", t);
+    }
+    term_t v = PL_new_term_ref();
+    double c[3];
+    for (int i = 0; i < 4; i++) {
+        _PL_get_arg(i + 1, t, v);
+        if (!get_v3(v, c, t, "ht"))
+            return false;
+        if (i < 3)
+            ht.R.col(i) << c[0], c[1], c[2];
+        else
+            ht.p << c[0], c[1], c[2];
+    }
+    return true;
+}
+
+// An HT whose rotation part is orthonormal with det +1 (within kOrthoTol).
+bool get_rigid_ht(term_t t, Ht &ht)
+{
+    if (!get_ht(t, ht))
+        return false;
+    if (!is_rotation(ht.R))
+        return PL_domain_error("orthonormal_ht", t);
+    return true;
+}
+
+// x + 0.0 turns -0.0 into 0.0, so that results print and compare (==)
+// as the user expects.
+inline double nz(double x) { return x + 0.0; }
+
+bool unify_ht(term_t t, const Ht &h)
+{
+    const Eigen::Matrix3d r = h.R.unaryExpr(&nz);
+    const Eigen::Vector3d p = h.p.unaryExpr(&nz);
+    return PL_unify_term(t, PL_FUNCTOR, F_ht4,
+        PL_FUNCTOR, F_v3, PL_FLOAT, r(0, 0), PL_FLOAT, r(1, 0),
+                          PL_FLOAT, r(2, 0),
+        PL_FUNCTOR, F_v3, PL_FLOAT, r(0, 1), PL_FLOAT, r(1, 1),
+                          PL_FLOAT, r(2, 1),
+        PL_FUNCTOR, F_v3, PL_FLOAT, r(0, 2), PL_FLOAT, r(1, 2),
+                          PL_FLOAT, r(2, 2),
+        PL_FUNCTOR, F_v3, PL_FLOAT, p.x(), PL_FLOAT, p.y(),
+                          PL_FLOAT, p.z());
+}
+
+// A proper list of exactly kJoints numbers.
+bool get_joints(term_t list, Joints &q)
+{
+    term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
+    size_t len;
+    if (PL_skip_list(list, 0, &len) != PL_LIST) {
+        if (PL_is_variable(list))
+            return PL_instantiation_error(list);
+        return PL_type_error("list", list);
+    }
+    if (len != kJoints)
+        return PL_domain_error("joint_vector_of_length_6", list);
+    for (int i = 0; PL_get_list(tail, head, tail); i++) {
+        if (!get_num(head, q[i]))
+            return false;
+    }
+    return true;
+}
+
+bool put_joints(term_t l, const Joints &q)
+{
+    term_t h = PL_new_term_ref();
+    PL_put_nil(l);
+    for (int i = kJoints - 1; i >= 0; i--) {
+        if (!PL_put_float(h, nz(q[i])) || !PL_cons_list(l, h, l))
+            return false;
+    }
+    return true;
+}
+
+// ------------------------------------------------------------ HT predicates
+
+foreign_t pl_ht_compose(term_t a, term_t b, term_t ab)
+{
+    return guard([&] {
+        Ht ha, hb;
+        return get_ht(a, ha) && get_ht(b, hb)
+            && unify_ht(ab, ht_compose(ha, hb));
+    });
+}
+
+foreign_t pl_ht_compose_list(term_t list, term_t out)
+{
+    return guard([&] {
+        size_t len;
+        if (PL_skip_list(list, 0, &len) != PL_LIST) {
+            if (PL_is_variable(list))
+                return (foreign_t)PL_instantiation_error(list);
+            return (foreign_t)PL_type_error("list", list);
+        }
+        term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
+        Ht acc, h;
+        while (PL_get_list(tail, head, tail)) {
+            if (!get_ht(head, h))
+                return (foreign_t)FALSE;
+            acc = ht_compose(acc, h);
+        }
+        return (foreign_t)unify_ht(out, acc);
+    });
+}
+
+foreign_t pl_ht_inverse(term_t t, term_t inv)
+{
+    return guard([&] {
+        Ht h;
+        return get_rigid_ht(t, h) && unify_ht(inv, ht_inverse(h));
+    });
+}
+
+foreign_t pl_ht_trans(term_t x, term_t y, term_t z, term_t t)
+{
+    return guard([&] {
+        double v[3];
+        return get_num(x, v[0]) && get_num(y, v[1]) && get_num(z, v[2])
+            && unify_ht(t, ht_trans(v[0], v[1], v[2]));
+    });
+}
+
+foreign_t pl_ht_rot(term_t axis, term_t deg, term_t t)
+{
+    return guard([&] {
+        atom_t a;
+        double d;
+        if (!PL_get_atom(axis, &a)) {
+            if (PL_is_variable(axis))
+                return (foreign_t)PL_instantiation_error(axis);
+            return (foreign_t)PL_type_error("atom", axis);
+        }
+        char c = a == A_x ? 'x' : a == A_y ? 'y' : a == A_z ? 'z' : 0;
+        if (!c)
+            return (foreign_t)PL_domain_error("axis", axis);
+        return (foreign_t)(get_num(deg, d) && unify_ht(t, ht_rot(c, d)));
+    });
+}
+
+foreign_t pl_ht_rot_axis(term_t k, term_t deg, term_t t)
+{
+    return guard([&] {
+        double v[3], d;
+        if (!get_v3(k, v, k, "vector") || !get_num(deg, d))
+            return false;
+        Eigen::Vector3d kv(v[0], v[1], v[2]);
+        if (kv.norm() == 0.0)
+            return (bool)PL_domain_error("non_zero_vector", k);
+        return unify_ht(t, ht_rot_axis(kv, d));
+    });
+}
+
+foreign_t pl_ht_rpy(term_t r, term_t p, term_t y, term_t t)
+{
+    return guard([&] {
+        double a[3];
+        return get_num(r, a[0]) && get_num(p, a[1]) && get_num(y, a[2])
+            && unify_ht(t, ht_rpy(a[0], a[1], a[2]));
+    });
+}
+
+foreign_t pl_xyzrpy_ht(term_t xyzrpy, term_t t)
+{
+    return guard([&] {
+        if (!PL_is_functor(xyzrpy, F_xyzrpy6)) {
+            if (PL_is_variable(xyzrpy))
+                return (foreign_t)PL_instantiation_error(xyzrpy);
+            return (foreign_t)PL_type_error("xyzrpy", xyzrpy);
+        }
+        double v[6];
+        term_t a = PL_new_term_ref();
+        for (int i = 0; i < 6; i++) {
+            _PL_get_arg(i + 1, xyzrpy, a);
+            if (!get_num(a, v[i]))
+                return (foreign_t)FALSE;
+        }
+        Ht h = ht_rpy(v[3], v[4], v[5]);
+        h.p << v[0], v[1], v[2];
+        return (foreign_t)unify_ht(t, h);
+    });
+}
+
+foreign_t pl_ht_xyzrpy(term_t t, term_t xyzrpy)
+{
+    return guard([&] {
+        Ht h;
+        double r, p, y;
+        if (!get_rigid_ht(t, h))
+            return false;
+        rpy_of(h.R, r, p, y);
+        return (bool)PL_unify_term(xyzrpy, PL_FUNCTOR, F_xyzrpy6,
+            PL_FLOAT, nz(h.p.x()), PL_FLOAT, nz(h.p.y()),
+            PL_FLOAT, nz(h.p.z()),
+            PL_FLOAT, nz(r), PL_FLOAT, nz(p), PL_FLOAT, nz(y));
+    });
+}
+
+foreign_t pl_euler_ht(term_t euler, term_t t)
+{
+    return guard([&] {
+        if (!PL_is_functor(euler, F_euler3)) {
+            if (PL_is_variable(euler))
+                return (foreign_t)PL_instantiation_error(euler);
+            return (foreign_t)PL_type_error("euler", euler);
+        }
+        double v[3];
+        term_t a = PL_new_term_ref();
+        for (int i = 0; i < 3; i++) {
+            _PL_get_arg(i + 1, euler, a);
+            if (!get_num(a, v[i]))
+                return (foreign_t)FALSE;
+        }
+        return (foreign_t)unify_ht(t, ht_euler(v[0], v[1], v[2]));
+    });
+}
+
+foreign_t pl_ht_euler(term_t t, term_t euler)
+{
+    return guard([&] {
+        Ht h;
+        double f, th, p;
+        if (!get_rigid_ht(t, h))
+            return false;
+        euler_of(h.R, f, th, p);
+        return (bool)PL_unify_term(euler, PL_FUNCTOR, F_euler3,
+            PL_FLOAT, nz(f), PL_FLOAT, nz(th), PL_FLOAT, nz(p));
+    });
+}
+
+foreign_t pl_ht_apply(term_t t, term_t v, term_t out)
+{
+    return guard([&] {
+        Ht h;
+        double c[3];
+        if (!get_ht(t, h) || !get_v3(v, c, v, "vector"))
+            return false;
+        Eigen::Vector3d r = ht_apply(h, Eigen::Vector3d(c[0], c[1], c[2]));
+        return (bool)PL_unify_term(out, PL_FUNCTOR, F_v3,
+            PL_FLOAT, nz(r.x()), PL_FLOAT, nz(r.y()), PL_FLOAT, nz(r.z()));
+    });
+}
+
+foreign_t pl_ht_is_rigid(term_t t)
+{
+    return guard([&] {
+        Ht h;
+        return get_ht(t, h) && is_rotation(h.R);
+    });
+}
+
+// ------------------------------------------------------------ robot blobs
+
+int release_robot(atom_t a)
+{
+    Robot **r = static_cast<Robot **>(PL_blob_data(a, nullptr, nullptr));
+    delete *r;
+    return TRUE;
+}
+
+int write_robot(IOSTREAM *s, atom_t a, int)
+{
+    Robot **r = static_cast<Robot **>(PL_blob_data(a, nullptr, nullptr));
+    Sfprintf(s, "<kinematics_robot>(%p)", static_cast<void *>(*r));
+    return TRUE;
+}
+
+PL_blob_t robot_blob = {
+    PL_BLOB_MAGIC, PL_BLOB_UNIQUE, "kinematics_robot",
+    release_robot, nullptr, write_robot, nullptr, nullptr, nullptr,
+    0, {nullptr}, 0, 0, nullptr, 0
+};
+
+bool get_robot(term_t t, const Robot *&r)
+{
+    void *data;
+    PL_blob_t *type;
+    if (PL_get_blob(t, &data, nullptr, &type) && type == &robot_blob) {
+        r = *static_cast<Robot **>(data);
+        return true;
+    }
+    if (PL_is_variable(t))
+        return PL_instantiation_error(t);
+    return PL_type_error("kinematics_robot", t);
+}
+
+// robot_new_(+DhRows, +Limits, -Blob): DhRows is a list of six
+// dh(Type, ThetaOffset, D, A, Alpha), Limits a list of six Lo-Hi.
+foreign_t pl_robot_new(term_t dh, term_t limits, term_t blob)
+{
+    return guard([&] {
+        std::array<DhJoint, kJoints> js{};
+        size_t len;
+        if (PL_skip_list(dh, 0, &len) != PL_LIST || len != kJoints)
+            return (foreign_t)PL_type_error("dh_table", dh);
+        if (PL_skip_list(limits, 0, &len) != PL_LIST || len != kJoints)
+            return (foreign_t)PL_type_error("joint_limits", limits);
+        term_t tail = PL_copy_term_ref(dh), head = PL_new_term_ref();
+        term_t a = PL_new_term_ref();
+        for (int i = 0; PL_get_list(tail, head, tail); i++) {
+            atom_t type;
+            double v[4];
+            if (!PL_is_functor(head, F_dh5))
+                return (foreign_t)PL_type_error("dh", head);
+            _PL_get_arg(1, head, a);
+            if (!PL_get_atom(a, &type)
+                || (type != A_revolute && type != A_prismatic))
+                return (foreign_t)PL_domain_error("joint_type", a);
+            for (int k = 0; k < 4; k++) {
+                _PL_get_arg(k + 2, head, a);
+                if (!get_num(a, v[k]))
+                    return (foreign_t)FALSE;
+            }
+            js[i].type = type == A_revolute ? JointType::revolute
+                                            : JointType::prismatic;
+            js[i].theta_offset = v[0];
+            js[i].d = v[1];
+            js[i].a = v[2];
+            js[i].alpha = v[3];
+        }
+        tail = PL_copy_term_ref(limits);
+        for (int i = 0; PL_get_list(tail, head, tail); i++) {
+            if (!PL_is_functor(head, F_minus2))
+                return (foreign_t)PL_type_error("limit", head);
+            _PL_get_arg(1, head, a);
+            if (!get_num(a, js[i].lo))
+                return (foreign_t)FALSE;
+            _PL_get_arg(2, head, a);
+            if (!get_num(a, js[i].hi))
+                return (foreign_t)FALSE;
+        }
+        Robot *r = new Robot;
+        std::string err = r->set_joints(js);
+        if (!err.empty()) {
+            delete r;
+            return (foreign_t)PL_domain_error("dh_table", dh);
+        }
+        if (!PL_unify_blob(blob, &r, sizeof(r), &robot_blob)) {
+            // Not yet an atom, so not garbage-collected: ours to free.
+            delete r;
+            return (foreign_t)FALSE;
+        }
+        return (foreign_t)TRUE;
+    });
+}
+
+foreign_t pl_robot_closed_form(term_t blob)
+{
+    return guard([&] {
+        const Robot *r;
+        return get_robot(blob, r) && r->has_closed_form();
+    });
+}
+
+foreign_t pl_robot_fk(term_t blob, term_t joints, term_t t6)
+{
+    return guard([&] {
+        const Robot *r;
+        Joints q;
+        return get_robot(blob, r) && get_joints(joints, q)
+            && unify_ht(t6, r->fk(q));
+    });
+}
+
+atom_t config_atom(unsigned c, unsigned bit, atom_t set, atom_t clear)
+{
+    return (c & bit) ? set : clear;
+}
+
+bool put_config(term_t t, unsigned c)
+{
+    return PL_unify_term(t, PL_FUNCTOR, F_config3,
+        PL_ATOM, config_atom(c, kLeft, A_left, A_right),
+        PL_ATOM, config_atom(c, kDown, A_down, A_up),
+        PL_ATOM, config_atom(c, kFlip, A_flip, A_noflip));
+}
+
+// robot_ik_(+Blob, +T6, +Near, +Mode, -Result)
+//   Mode all:     solutions([Config-Joints, ...]) without limits, angles in
+//                 (-180, 180]
+//   Mode limits:  solutions(List), each brought into the limits by 360
+//                 shifts (nearest Near), those that cannot be dropped
+//   Mode nearest: nearest(Config, Joints), the in-limit solution nearest
+//                 Near (sum of squared joint differences)
+//   otherwise:    out_of_reach | no_closed_form |
+//                 out_of_joint_range(JointNo, Value): of the solutions the
+//                 one with fewest joints out of range (first in label order
+//                 on a tie), and its first such joint.
+foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
+                      term_t result)
+{
+    return guard([&] {
+        const Robot *r;
+        Ht h;
+        Joints hint;
+        atom_t m;
+        if (!get_robot(blob, r) || !get_rigid_ht(t6, h)
+            || !get_joints(near, hint))
+            return false;
+        if (!PL_get_atom(mode, &m)
+            || (m != A_all && m != A_limits && m != A_nearest))
+            return (bool)PL_domain_error("ik_mode", mode);
+
+        IkSolution sols[8];
+        int n;
+        IkStatus st = r->ik(h, hint, sols, n);
+        if (st == IkStatus::no_closed_form)
+            return (bool)PL_unify_atom(result, A_no_closed_form);
+        if (st == IkStatus::out_of_reach)
+            return (bool)PL_unify_atom(result, A_out_of_reach);
+
+        Joints fitted[8];
+        bool in[8];
+        int n_in = 0, worst_bad = kJoints + 1, worst_joint = 0;
+        double worst_value = 0;
+        for (int i = 0; i < n; i++) {
+            int bad;
+            int first = r->fit_limits(sols[i].q, hint, fitted[i], &bad);
+            in[i] = m == A_all || first == 0;
+            if (in[i]) {
+                n_in++;
+            } else if (bad < worst_bad) {
+                worst_bad = bad;
+                worst_joint = first;
+                worst_value = sols[i].q[first - 1];
+            }
+        }
+        if (n_in == 0)
+            return (bool)PL_unify_term(result,
+                PL_FUNCTOR, F_out_of_joint_range2,
+                PL_INT, worst_joint, PL_FLOAT, worst_value);
+
+        term_t js = PL_new_term_ref(), cfg = PL_new_term_ref();
+        if (m == A_nearest) {
+            int best = -1;
+            double best_d = 0;
+            for (int i = 0; i < n; i++) {
+                if (!in[i])
+                    continue;
+                double d = 0;
+                for (int j = 0; j < kJoints; j++)
+                    d += (fitted[i][j] - hint[j]) * (fitted[i][j] - hint[j]);
+                if (best < 0 || d < best_d) {
+                    best = i;
+                    best_d = d;
+                }
+            }
+            return put_config(cfg, sols[best].config)
+                && put_joints(js, fitted[best])
+                && PL_unify_term(result, PL_FUNCTOR, F_nearest2,
+                                 PL_TERM, cfg, PL_TERM, js);
+        }
+        term_t list = PL_new_term_ref(), pair = PL_new_term_ref();
+        PL_put_nil(list);
+        for (int i = n - 1; i >= 0; i--) {
+            if (!in[i])
+                continue;
+            const Joints &q = m == A_all ? sols[i].q : fitted[i];
+            PL_put_variable(cfg);
+            PL_put_variable(pair);
+            if (!put_config(cfg, sols[i].config) || !put_joints(js, q)
+                || !PL_unify_term(pair, PL_FUNCTOR, F_minus2,
+                                  PL_TERM, cfg, PL_TERM, js)
+                || !PL_cons_list(list, pair, list))
+                return false;
+        }
+        return (bool)PL_unify_term(result, PL_FUNCTOR, F_solutions1,
+                                   PL_TERM, list);
+    });
+}
+
+}  // namespace
+
+extern "C" install_t install_kinematics4pl()
+{
+    F_ht4 = PL_new_functor(PL_new_atom("ht"), 4);
+    F_v3 = PL_new_functor(PL_new_atom("v"), 3);
+    F_xyzrpy6 = PL_new_functor(PL_new_atom("xyzrpy"), 6);
+    F_euler3 = PL_new_functor(PL_new_atom("euler"), 3);
+    F_minus2 = PL_new_functor(PL_new_atom("-"), 2);
+    F_dh5 = PL_new_functor(PL_new_atom("dh"), 5);
+    F_config3 = PL_new_functor(PL_new_atom("config"), 3);
+    F_solutions1 = PL_new_functor(PL_new_atom("solutions"), 1);
+    F_nearest2 = PL_new_functor(PL_new_atom("nearest"), 2);
+    F_out_of_joint_range2 =
+        PL_new_functor(PL_new_atom("out_of_joint_range"), 2);
+    A_x = PL_new_atom("x");
+    A_y = PL_new_atom("y");
+    A_z = PL_new_atom("z");
+    A_revolute = PL_new_atom("revolute");
+    A_prismatic = PL_new_atom("prismatic");
+    A_left = PL_new_atom("left");
+    A_right = PL_new_atom("right");
+    A_up = PL_new_atom("up");
+    A_down = PL_new_atom("down");
+    A_flip = PL_new_atom("flip");
+    A_noflip = PL_new_atom("noflip");
+    A_all = PL_new_atom("all");
+    A_limits = PL_new_atom("limits");
+    A_nearest = PL_new_atom("nearest");
+    A_out_of_reach = PL_new_atom("out_of_reach");
+    A_no_closed_form = PL_new_atom("no_closed_form");
+
+    PL_register_foreign("ht_compose", 3, (pl_function_t)pl_ht_compose, 0);
+    PL_register_foreign("ht_compose_list", 2,
+                        (pl_function_t)pl_ht_compose_list, 0);
+    PL_register_foreign("ht_inverse", 2, (pl_function_t)pl_ht_inverse, 0);
+    PL_register_foreign("ht_trans", 4, (pl_function_t)pl_ht_trans, 0);
+    PL_register_foreign("ht_rot", 3, (pl_function_t)pl_ht_rot, 0);
+    PL_register_foreign("ht_rot_axis", 3, (pl_function_t)pl_ht_rot_axis, 0);
+    PL_register_foreign("ht_rpy", 4, (pl_function_t)pl_ht_rpy, 0);
+    PL_register_foreign("xyzrpy_ht", 2, (pl_function_t)pl_xyzrpy_ht, 0);
+    PL_register_foreign("ht_xyzrpy", 2, (pl_function_t)pl_ht_xyzrpy, 0);
+    PL_register_foreign("euler_ht", 2, (pl_function_t)pl_euler_ht, 0);
+    PL_register_foreign("ht_euler", 2, (pl_function_t)pl_ht_euler, 0);
+    PL_register_foreign("ht_apply", 3, (pl_function_t)pl_ht_apply, 0);
+    PL_register_foreign("ht_is_rigid", 1, (pl_function_t)pl_ht_is_rigid, 0);
+    PL_register_foreign("robot_new_", 3, (pl_function_t)pl_robot_new, 0);
+    PL_register_foreign("robot_closed_form_", 1,
+                        (pl_function_t)pl_robot_closed_form, 0);
+    PL_register_foreign("robot_fk_", 3, (pl_function_t)pl_robot_fk, 0);
+    PL_register_foreign("robot_ik_", 5, (pl_function_t)pl_robot_ik, 0);
+}
