@@ -291,12 +291,23 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
         const double sum = a2_ + l3_, dif = std::fabs(a2_ - l3_);
         if (d > sum + tol || d < dif - tol)
             continue;                     // out of reach for this shoulder
+        // cos(psi) = K by the cosine rule; sin(psi) from (1-K)(1+K) in
+        // factored form, which keeps its precision near the stretched and
+        // folded elbow.  Within tol of either the elbow is singular: psi
+        // is 0 or 180 and up/down coincide.
         const double k2 = 2 * a2_ * l3_;
-        const double one_minus_k = std::max(0.0, (sum - d) * (sum + d) / k2);
-        const double one_plus_k = std::max(0.0, (d - dif) * (d + dif) / k2);
-        const double cpsi = (d * d - a2_ * a2_ - l3_ * l3_) / k2;
-        const double spsi_abs = std::sqrt(one_minus_k * one_plus_k);
-        const int n2 = spsi_abs * l3_ <= tol ? 1 : 2;
+        double cpsi, spsi_abs;
+        int n2 = 2;
+        if (sum - d <= tol) {
+            cpsi = 1.0; spsi_abs = 0.0; n2 = 1;
+        } else if (d - dif <= tol) {
+            cpsi = -1.0; spsi_abs = 0.0; n2 = 1;
+        } else {
+            const double one_minus_k = (sum - d) * (sum + d) / k2;
+            const double one_plus_k = (d - dif) * (d + dif) / k2;
+            cpsi = (d * d - a2_ * a2_ - l3_ * l3_) / k2;
+            spsi_abs = std::sqrt(one_minus_k * one_plus_k);
+        }
         for (int i2 = 0; i2 < n2; i2++) {
             // Elbow up: psi < 0 for the right arm, psi > 0 for the left.
             const bool down = i2 == 1;

@@ -330,12 +330,19 @@ between_(Lo, Hi, X) :-
 %   dh([dh(Type,ThetaOffset,D,A,Alpha), ...]), limits([Lo-Hi, ...]),
 %   units([units(PerDegree,Sign), ...]), home(Joints), base(E), tool(Tool),
 %   gripper(width(Min,Max), units(U0,U1)) (when described),
-%   closed_form(Bool) and file(Path).
+%   closed_form(Bool) and file(Path).  Semidet when Property is bound
+%   (one property of each name).
 %   @error type_error(robot, Robot)
 
 robot_property(Robot, Property) :-
     robot_props_(Robot, Props),
-    member(Property, Props).
+    (   var(Property)
+    ->  member(Property, Props)
+    ;   functor(Property, Name, Arity),
+        functor(Generic, Name, Arity),
+        memberchk(Generic, Props),
+        Property = Generic
+    ).
 
 robot_blob_(Robot, Blob) :-
     (   compound(Robot),
