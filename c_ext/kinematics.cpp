@@ -12,13 +12,27 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-inline double deg_of(double rad) { return rad / kDeg; }
+constexpr double kRad = 180.0 / kPi;
+
+inline double deg_of(double rad) { return rad * kRad; }
 
 // Angle in degrees into (-180, 180].
 inline double wrap180(double deg)
 {
     double w = std::remainder(deg, 360.0);  // [-180, 180]
     return w <= -180.0 ? w + 360.0 : w;
+}
+
+// The same for an angle known to lie within (-540, 540]: no division.
+inline double wrap180_fast(double deg)
+{
+    if (deg > 180.0)
+        deg -= 360.0;
+    else if (deg <= -180.0)
+        deg += 360.0;
+    if (deg > 180.0 || deg <= -180.0)
+        return wrap180(deg);
+    return deg;
 }
 
 inline Eigen::Matrix3d rot_z_sc(double s, double c)
@@ -34,7 +48,8 @@ inline Eigen::Matrix3d rot_z_sc(double s, double c)
 
 void sincosd(double deg, double &s, double &c)
 {
-    double w = std::remainder(deg, 360.0);      // exact, in [-180, 180]
+    // remainder() is exact, and skipped in the common case.
+    double w = std::fabs(deg) <= 180.0 ? deg : std::remainder(deg, 360.0);
     if (w == 0.0) {
         s = 0.0; c = 1.0;
     } else if (w == 90.0) {
@@ -211,6 +226,8 @@ std::string Robot::set_joints(const std::array<DhJoint, kJoints> &joints)
     a2_ = j_[1].a;
     l3_ = std::hypot(j_[2].a, j_[3].d);
     beta_ = std::atan2(j_[3].d, j_[2].a);
+    cb_ = l3_ > 0 ? j_[2].a / l3_ : 1.0;
+    sb_ = l3_ > 0 ? j_[3].d / l3_ : 0.0;
     d6_ = j_[5].d;
     if (!(a2_ > 0) || !(l3_ > 0))
         closed_form_ = false;
@@ -249,6 +266,9 @@ Ht Robot::fk(const Joints &q) const
 IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
                    int &count) const
 {
+    // Mostly algebraic: sines and cosines are carried as vector components
+    // and atan2 is called once per joint angle reported (about 20 calls
+    // for 8 solutions), which keeps all 8 solutions near a microsecond.
     count = 0;
     if (!closed_form_)
         return IkStatus::no_closed_form;
@@ -259,43 +279,52 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
 
     // Wrist centre: the flange origin moved back along a by d6.
     const Eigen::Vector3d pw = t6.p - d6_ * t6.R.col(2);
-    const double rho = std::hypot(pw.x(), pw.y());
+    const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
     if (rho < std::fabs(off_) - tol)
         return IkStatus::out_of_reach;   // inside the shoulder cylinder
 
-    // Joint 1: pw_x s1 - pw_y c1 = off (the shoulder offset d2 + d3).
-    double th1[2];
+    // Joint 1: pw_x s1 - pw_y c1 = off (the shoulder offset d2 + d3), so
+    // theta1 = phi + asin(off/rho) (right) or phi + pi - asin(off/rho)
+    // (left), phi the azimuth of the wrist centre.
+    double c1s[2], s1s[2];
     int n1;
     if (rho <= tol) {
         // Wrist centre on the shoulder axis (possible when off = 0):
         // theta1 is free; take the hint, and its opposite for left.
-        th1[0] = (hint[0] + j_[0].theta_offset) * kDeg;
-        th1[1] = th1[0] + kPi;
+        const double th = (hint[0] + j_[0].theta_offset) * kDeg;
+        c1s[0] = std::cos(th);
+        s1s[0] = std::sin(th);
+        c1s[1] = -c1s[0];
+        s1s[1] = -s1s[0];
         n1 = 2;
     } else {
-        double phi = std::atan2(pw.y(), pw.x());
-        double s = std::clamp(off_ / rho, -1.0, 1.0);
-        double as = std::asin(s);
-        th1[0] = phi + as;
-        th1[1] = phi + kPi - as;
+        const double cphi = pw.x() / rho, sphi = pw.y() / rho;
+        const double sa = std::clamp(off_ / rho, -1.0, 1.0);
+        const double ca = std::sqrt(std::max(0.0, 1.0 - sa * sa));
+        c1s[0] = cphi * ca - sphi * sa;      // cos(phi + as)
+        s1s[0] = sphi * ca + cphi * sa;
+        c1s[1] = -cphi * ca - sphi * sa;     // cos(phi + pi - as)
+        s1s[1] = -sphi * ca + cphi * sa;
         n1 = rho - std::fabs(off_) <= tol ? 1 : 2;
     }
 
+    const double sum = a2_ + l3_, dif = std::fabs(a2_ - l3_);
+    const double k2 = 2 * a2_ * l3_;
     for (int i1 = 0; i1 < n1; i1++) {
-        const double s1 = std::sin(th1[i1]), c1 = std::cos(th1[i1]);
+        const double c1 = c1s[i1], s1 = s1s[i1];
+        const double th1 = std::atan2(s1, c1);
         // Planar 2-link problem in the plane of joints 2 and 3: link a2,
         // then the forearm of length l3 at angle beta to x3.
         const double x = pw.x() * c1 + pw.y() * s1 - a1_;
         const double y = pw.z() - d1_;
-        const double d = std::hypot(x, y);
-        const double sum = a2_ + l3_, dif = std::fabs(a2_ - l3_);
+        const double d2 = x * x + y * y;
+        const double d = std::sqrt(d2);
         if (d > sum + tol || d < dif - tol)
             continue;                     // out of reach for this shoulder
         // cos(psi) = K by the cosine rule; sin(psi) from (1-K)(1+K) in
         // factored form, which keeps its precision near the stretched and
         // folded elbow.  Within tol of either the elbow is singular: psi
         // is 0 or 180 and up/down coincide.
-        const double k2 = 2 * a2_ * l3_;
         double cpsi, spsi_abs;
         int n2 = 2;
         if (sum - d <= tol) {
@@ -305,34 +334,48 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
         } else {
             const double one_minus_k = (sum - d) * (sum + d) / k2;
             const double one_plus_k = (d - dif) * (d + dif) / k2;
-            cpsi = (d * d - a2_ * a2_ - l3_ * l3_) / k2;
+            cpsi = (d2 - a2_ * a2_ - l3_ * l3_) / k2;
             spsi_abs = std::sqrt(one_minus_k * one_plus_k);
         }
+        const double psi_abs = std::atan2(spsi_abs, cpsi);
         for (int i2 = 0; i2 < n2; i2++) {
             // Elbow up: psi < 0 for the right arm, psi > 0 for the left.
             const bool down = i2 == 1;
             const double sign = (i1 == 0) == down ? 1.0 : -1.0;
             const double spsi = sign * spsi_abs;
-            const double psi = std::atan2(spsi, cpsi);
-            const double th3 = psi - beta_;
-            const double th2 = std::atan2(y, x)
-                             - std::atan2(l3_ * spsi, a2_ + l3_ * cpsi);
+            const double th3 = sign * psi_abs - beta_;
+            // theta2 = atan2(y, x) - atan2(l3 spsi, a2 + l3 cpsi); the
+            // second vector has length d (cosine rule).
+            const double u = a2_ + l3_ * cpsi, v = l3_ * spsi;
+            double c2 = 1.0, s2 = 0.0;
+            if (d2 > tol * tol) {
+                const double inv = 1.0 / d2;
+                c2 = (x * u + y * v) * inv;
+                s2 = (y * u - x * v) * inv;
+            }
+            const double th2 = std::atan2(s2, c2);
+            // Forearm direction (angle theta2 + theta3 + beta), then
+            // rotate back by beta for theta2 + theta3.
+            const double inv_l3 = 1.0 / l3_;
+            const double cf = (x - a2_ * c2) * inv_l3;
+            const double sf = (y - a2_ * s2) * inv_l3;
+            const double c23 = cf * cb_ + sf * sb_;
+            const double s23 = sf * cb_ - cf * sb_;
 
             // R03 = Rz(t1) Rx(90) Rz(t2 + t3) Rx(-90); wrist M = R03' R.
-            const double s23 = std::sin(th2 + th3), c23 = std::cos(th2 + th3);
-            Eigen::Matrix3d r03;
             // Rz(t1) Rx(90) = [c1 0 s1; s1 0 -c1; 0 1 0]
             // Rz(t23) Rx(-90) = [c23 0 -s23; s23 0 c23; 0 -1 0]
+            Eigen::Matrix3d r03;
             r03 << c1 * c23, -s1, -c1 * s23,
                    s1 * c23,  c1, -s1 * s23,
                    s23,       0,   c23;
             const Eigen::Matrix3d m = r03.transpose() * t6.R;
             // M = Rz(t4) Ry(-t5) Rz(t6): third column (-c4 s5, -s4 s5, c5).
-            const double s5_abs = std::hypot(m(0, 2), m(1, 2));
+            const double s5 = std::sqrt(m(0, 2) * m(0, 2) + m(1, 2) * m(1, 2));
             const double c5 = m(2, 2);
-            double th4, s4, c4;
+            double s4, c4, th4;
             int nw;
-            if (s5_abs < 1e-10) {
+            if (s5 < 1e-10) {
                 // Singular wrist: only t4 + t6 (or t6 - t4) is fixed; t4
                 // takes the hint.
                 th4 = (hint[3] + j_[3].theta_offset) * kDeg;
@@ -340,36 +383,34 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
                 c4 = std::cos(th4);
                 nw = 1;
             } else {
-                c4 = -m(0, 2) / s5_abs;
-                s4 = -m(1, 2) / s5_abs;
+                const double inv = -1.0 / s5;
+                c4 = m(0, 2) * inv;
+                s4 = m(1, 2) * inv;
                 th4 = std::atan2(s4, c4);
                 nw = 2;
             }
-            const double th5 = std::atan2(s5_abs, c5);
+            const double n5 = std::sqrt(s5 * s5 + c5 * c5);
+            const double th5 = std::atan2(s5, c5);
             // Rz(t6) = Ry(t5) Rz(-t4) M; only its first column is needed.
-            const double s5 = std::sin(th5), cc5 = std::cos(th5);
             const double u0 = c4 * m(0, 0) + s4 * m(1, 0);   // Rz(-t4) M
             const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
-            const double u2 = m(2, 0);
-            const double n0 = cc5 * u0 + s5 * u2;            // Ry(t5) .
+            const double n0 = (c5 * u0 + s5 * m(2, 0)) / n5;  // Ry(t5) .
             const double th6 = std::atan2(u1, n0);
+            const double th[kJoints] = {th1, th2, th3, th4, th5, th6};
             for (int iw = 0; iw < nw; iw++) {
                 IkSolution &sol = out[count];
-                double th[kJoints] = {th1[i1], th2, th3, th4, th5, th6};
-                if (iw == 1) {
-                    th[3] += kPi;
-                    th[4] = -th5;
-                    th[5] += kPi;
-                }
                 bool finite = true;
                 for (int j = 0; j < kJoints; j++) {
-                    sol.q[j] = wrap180(deg_of(th[j]) - j_[j].theta_offset);
+                    double t = th[j];
+                    if (iw == 1 && j >= 3)
+                        t = j == 4 ? -t : t + kPi;
+                    sol.q[j] = wrap180_fast(deg_of(t) - j_[j].theta_offset);
                     finite = finite && std::isfinite(sol.q[j]);
                 }
                 if (!finite)
                     continue;
-                sol.config = (i1 == 1 ? kLeft : 0) | (down ? kDown : 0)
-                           | (iw == 1 ? kFlip : 0);
+                sol.config = (i1 == 1 ? kLeft : 0u) | (down ? kDown : 0u)
+                           | (iw == 1 ? kFlip : 0u);
                 count++;
             }
         }
@@ -387,13 +428,18 @@ int Robot::fit_limits(const Joints &q, const Joints &near, Joints &out,
         double v = q[i];
         bool in = true;
         if (jt.type == JointType::revolute) {
-            double kmin = std::ceil((jt.lo - eps - v) / 360.0);
-            double kmax = std::floor((jt.hi + eps - v) / 360.0);
-            if (kmin > kmax) {
-                in = false;
+            if (v >= jt.lo && v <= jt.hi && std::fabs(v - near[i]) <= 180.0) {
+                // In limits and already the representation nearest near
+                // (or tied with it): the common case, no shift.
             } else {
-                double k = std::round((near[i] - v) / 360.0);
-                v += 360.0 * std::clamp(k, kmin, kmax);
+                double kmin = std::ceil((jt.lo - eps - v) / 360.0);
+                double kmax = std::floor((jt.hi + eps - v) / 360.0);
+                if (kmin > kmax) {
+                    in = false;
+                } else {
+                    double k = std::round((near[i] - v) / 360.0);
+                    v += 360.0 * std::clamp(k, kmin, kmax);
+                }
             }
         } else {
             in = v >= jt.lo - eps && v <= jt.hi + eps;

@@ -112,6 +112,7 @@ private:
     bool closed_form_ = false;
     // closed-form geometry (length unit of the robot)
     double a1_ = 0, d1_ = 0, off_ = 0, a2_ = 0, l3_ = 0, beta_ = 0, d6_ = 0;
+    double cb_ = 1, sb_ = 0;  // cos and sin of beta
 };
 
 }  // namespace kin

@@ -24,6 +24,6 @@ $(KIN_BENCH): c_ext/kinematics_bench.cpp $(KIN_CORE) c_ext/kinematics.mk \
 .PHONY: bench-kinematics
 bench-kinematics: $(KIN_BENCH) $(KIN_LIB)
 	@echo "== kinematics: C++ core =="
-	@$(KIN_BENCH)
+	@$(KIN_BENCH) prolog/robots/excalibur.pl prolog/robots/puma560.pl
 	@echo "== kinematics: through Prolog =="
 	@$(SWIPL) tests/bench/bench_kinematics.pl
