@@ -58,21 +58,30 @@ bool get_num(term_t t, double &d)
     return PL_type_error("number", t);
 }
 
-// v(X,Y,Z); `whole` is the term named in a type error.
-bool get_v3(term_t v, double out[3], term_t whole, const char *type)
+// The numeric arguments of t, whose functor must be f; a type error names
+// `whole` as a `type`.
+bool get_num_args(term_t t, functor_t f, double *out, term_t whole,
+                  const char *type)
 {
-    if (!PL_is_functor(v, F_v3)) {
-        if (PL_is_variable(v))
-            return PL_instantiation_error(v);
+    if (!PL_is_functor(t, f)) {
+        if (PL_is_variable(t))
+            return PL_instantiation_error(t);
         return PL_type_error(type, whole);
     }
     term_t x = PL_new_term_ref();
-    for (int i = 0; i < 3; i++) {
-        _PL_get_arg(i + 1, v, x);
+    const size_t arity = PL_functor_arity(f);
+    for (size_t i = 0; i < arity; i++) {
+        _PL_get_arg(i + 1, t, x);
         if (!get_num(x, out[i]))
             return false;
     }
     return true;
+}
+
+// v(X,Y,Z)
+bool get_v3(term_t v, double out[3], term_t whole, const char *type)
+{
+    return get_num_args(v, F_v3, out, whole, type);
 }
 
 bool get_ht(term_t t, Ht &ht)
@@ -177,10 +186,12 @@ foreign_t pl_ht_compose_list(term_t list, term_t out)
         }
         term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
         Ht acc, h;
-        while (PL_get_list(tail, head, tail)) {
+        for (size_t i = 1; PL_get_list(tail, head, tail); i++) {
             if (!get_ht(head, h))
                 return (foreign_t)FALSE;
             acc = ht_compose(acc, h);
+            if (i % 4096 == 0 && PL_handle_signals() < 0)
+                return (foreign_t)FALSE;
         }
         return (foreign_t)unify_ht(out, acc);
     });
@@ -245,21 +256,12 @@ foreign_t pl_ht_rpy(term_t r, term_t p, term_t y, term_t t)
 foreign_t pl_xyzrpy_ht(term_t xyzrpy, term_t t)
 {
     return guard([&] {
-        if (!PL_is_functor(xyzrpy, F_xyzrpy6)) {
-            if (PL_is_variable(xyzrpy))
-                return (foreign_t)PL_instantiation_error(xyzrpy);
-            return (foreign_t)PL_type_error("xyzrpy", xyzrpy);
-        }
         double v[6];
-        term_t a = PL_new_term_ref();
-        for (int i = 0; i < 6; i++) {
-            _PL_get_arg(i + 1, xyzrpy, a);
-            if (!get_num(a, v[i]))
-                return (foreign_t)FALSE;
-        }
+        if (!get_num_args(xyzrpy, F_xyzrpy6, v, xyzrpy, "xyzrpy"))
+            return false;
         Ht h = ht_rpy(v[3], v[4], v[5]);
         h.p << v[0], v[1], v[2];
-        return (foreign_t)unify_ht(t, h);
+        return unify_ht(t, h);
     });
 }
 
@@ -281,19 +283,9 @@ foreign_t pl_ht_xyzrpy(term_t t, term_t xyzrpy)
 foreign_t pl_euler_ht(term_t euler, term_t t)
 {
     return guard([&] {
-        if (!PL_is_functor(euler, F_euler3)) {
-            if (PL_is_variable(euler))
-                return (foreign_t)PL_instantiation_error(euler);
-            return (foreign_t)PL_type_error("euler", euler);
-        }
         double v[3];
-        term_t a = PL_new_term_ref();
-        for (int i = 0; i < 3; i++) {
-            _PL_get_arg(i + 1, euler, a);
-            if (!get_num(a, v[i]))
-                return (foreign_t)FALSE;
-        }
-        return (foreign_t)unify_ht(t, ht_euler(v[0], v[1], v[2]));
+        return get_num_args(euler, F_euler3, v, euler, "euler")
+            && unify_ht(t, ht_euler(v[0], v[1], v[2]));
     });
 }
 

@@ -36,6 +36,7 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(readutil)).
 :- use_module(paths).
 :- use_foreign_library(tskmstr_foreign(kinematics4pl)).
 
@@ -170,21 +171,11 @@ v_distance_(V1, V2, _, _) :-
 robot_load(File, Robot) :-
     must_be(nonvar, File),
     absolute_file_name(File, Path, [access(read), file_type(prolog)]),
-    setup_call_cleanup(open(Path, read, In),
-                       read_facts_(In, Facts),
-                       close(In)),
+    read_file_to_terms(Path, Facts, []),
     catch(robot_from_facts_(Facts, Path, Robot),
           robot_file_(Problem),
           throw(error(tskmstr(robot_file(Path, Problem)),
                       context(robot_load/2, _)))).
-
-read_facts_(In, Facts) :-
-    read_term(In, T, []),
-    (   T == end_of_file
-    ->  Facts = []
-    ;   Facts = [T|Rest],
-        read_facts_(In, Rest)
-    ).
 
 robot_from_facts_(Facts, Path, robot(Blob, Props)) :-
     maplist(known_fact_, Facts),

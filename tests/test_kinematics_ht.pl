@@ -225,6 +225,16 @@ test(compose_short_column, error(type_error(ht, T))) :-
     ht_identity(I),
     ht_compose(I, T, _).
 
+test(compose_list_long) :-
+    % 10,000 turns of 0.036 degree about z: one full turn.
+    ht_rot(z, 0.036, R),
+    length(Rs, 10000),
+    maplist(=(R), Rs),
+    ht_compose_list(Rs, T),
+    ht_identity(I),
+    ht_distance(T, I, D),
+    D < 1e-9.
+
 test(compose_list_not_a_list, error(type_error(list, [a|b]))) :-
     ht_compose_list([a|b], _).
 

@@ -7,7 +7,7 @@
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(random)).
-:- use_module(library(aggregate)).
+:- use_module(library(readutil)).
 
 puma_(R) :-
     robot_load('prolog/robots/puma560.pl', R).
@@ -282,6 +282,10 @@ test(nearest_bad_current,
     robot_fk(R, H, T),
     robot_ik_nearest(R, T, [0, 0], _).
 
+test(ik_unbound_pose, error(instantiation_error)) :-
+    excalibur_(R),
+    robot_ik(R, _, _).
+
 test(ik_not_a_robot, error(type_error(robot, 42))) :-
     ht_identity(T),
     robot_ik(42, T, _).
@@ -289,7 +293,7 @@ test(ik_not_a_robot, error(type_error(robot, 42))) :-
 :- end_tests(kinematics_ik).
 
 narrow_q5_(File, R) :-
-    setup_call_cleanup(open(File, read, In), read_all_(In, Facts0), close(In)),
+    read_file_to_terms(File, Facts0, []),
     select(limit(5, _, _), Facts0, limit(5, 10, 30), Facts1),
     select(home(_), Facts1, home([0, 0, -90, 0, 20, 0]), Facts),
     tmp_file_stream(text, Tmp, Out),
@@ -297,10 +301,3 @@ narrow_q5_(File, R) :-
     close(Out),
     call_cleanup(robot_load(Tmp, R), delete_file(Tmp)).
 
-read_all_(In, Terms) :-
-    read_term(In, T, []),
-    (   T == end_of_file
-    ->  Terms = []
-    ;   Terms = [T|Rest],
-        read_all_(In, Rest)
-    ).

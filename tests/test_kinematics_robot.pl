@@ -27,17 +27,7 @@ robot_file_(Terms, File) :-
 
 % The facts of the Excalibur description, for variations of it.
 excalibur_facts_(Facts) :-
-    setup_call_cleanup(open('prolog/robots/excalibur.pl', read, In),
-                       read_all_(In, Facts),
-                       close(In)).
-
-read_all_(In, Terms) :-
-    read_term(In, T, []),
-    (   T == end_of_file
-    ->  Terms = []
-    ;   Terms = [T|Rest],
-        read_all_(In, Rest)
-    ).
+    read_file_to_terms('prolog/robots/excalibur.pl', Facts, []).
 
 % Load the Excalibur description with Old facts replaced by New ones.
 load_variant_(Old, New, R) :-
