@@ -1,0 +1,188 @@
+/*  Tests of prolog/links/link.pl: one line-based link over a pty and TCP.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(socket)).
+:- use_module(library(lists)).
+:- use_module('../prolog/links/link').
+
+%   A pty pair: Master is the serving side (as the simulator uses it),
+%   Host the client side opened through its spec.
+pty_pair(Master, Host) :-
+    link_create_pty(Master, Path, []),
+    atom_concat('pty:', Path, Spec),
+    link_open(Spec, Host, []).
+
+close_pair(Master, Host) :-
+    link_close(Host),
+    link_close(Master).
+
+raw_send(link(_, _, Out, _, _), Codes) :-
+    format(Out, "~s", [Codes]),
+    flush_output(Out).
+
+:- begin_tests(link_pty).
+
+test(round_trip_both_ways, [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+                             [A, B] == ["MANIP", "8832 -3384 1394"] ]) :-
+    link_send_line(H, "MANIP"),
+    link_read_line(M, A, [timeout(2)]),
+    link_send_line(M, '8832 -3384 1394'),
+    link_read_line(H, B, [timeout(2)]).
+
+test(cr_lf_and_lf_both_end_a_line,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       [A, B] == ["OK", "Ok"] ]) :-
+    raw_send(M, `OK\r\nOk\n`),
+    link_read_line(H, A, [timeout(2)]),
+    link_read_line(H, B, [timeout(2)]).
+
+test(two_lines_in_one_burst_are_two_reads,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       Ls == ["1", "1 DISK 1.677E+02 2.378E+01 -5.789E+01", "Ok"] ]) :-
+    raw_send(M, `1\r\n1 DISK 1.677E+02 2.378E+01 -5.789E+01\r\nOk\r\n`),
+    findall(L, ( between(1, 3, _), link_read_line(H, L, [timeout(2)]) ), Ls).
+
+test(timeout_reports_the_partial_line,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       error(tskmstr(link_timeout(_, "12 3")), _) ]) :-
+    raw_send(M, `12 3`),
+    link_read_line(H, _, [timeout(0.2)]).
+
+test(partial_line_survives_a_timeout,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       L == "12 34" ]) :-
+    raw_send(M, `12 3`),
+    catch(link_read_line(H, _, [timeout(0.1)]),
+          error(tskmstr(link_timeout(_, _)), _), true),
+    raw_send(M, `4\r\n`),
+    link_read_line(H, L, [timeout(2)]).
+
+test(deadline_is_overall_not_per_byte,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       error(tskmstr(link_timeout(_, _)), _) ]) :-
+    % a peer that dribbles one byte every 50 ms never completes a line
+    thread_create(( between(1, 20, _),
+                    catch(raw_send(M, `x`), _, true),
+                    sleep(0.05),
+                    fail
+                  ; true
+                  ), T, []),
+    call_cleanup(link_read_line(H, _, [timeout(0.3)]),
+                 thread_join(T, _)).
+
+test(noise_bytes_removed_and_reported,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       L-N == "OK"-[0, 4, 19, 200] ]) :-
+    % NUL, ^D (an EOF on a cooked tty), XOFF (freezes a cooked tty), 8-bit
+    raw_send(M, [0, 0'O, 4, 19, 0'K, 200, 0'\r, 0'\n]),
+    link_read_line(H, L, [timeout(2), noise(N)]).
+
+test(drain_returns_complete_lines_and_drops_the_partial,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       Ls-L == ["OK", "ALARM 10 COMMUNICATION"]-"MANIP" ]) :-
+    raw_send(M, `OK\r\nALARM 10 COMMUNICATION\r\nhalf a li`),
+    link_drain(H, Ls, [quiet(0.1)]),
+    link_send_line(H, "MANIP"),
+    link_read_line(M, L, [timeout(2)]).
+
+test(peer_gone_is_link_closed,
+     [ setup(pty_pair(M, H)), cleanup(link_close(H)),
+       error(tskmstr(link_closed(_)), _) ]) :-
+    link_close(M),
+    link_read_line(H, _, [timeout(2)]).
+
+test(write_to_gone_peer_is_io_error,
+     [ setup(pty_pair(M, H)), cleanup(link_close(H)),
+       error(io_error(write, _), _) ]) :-
+    link_close(M),
+    link_send_line(H, "MANIP").
+
+test(flush_input_discards_stale_bytes,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       L == "fresh" ]) :-
+    raw_send(M, `stale\r\nsta`),
+    sleep(0.05),
+    link_flush_input(H),
+    raw_send(M, `fresh\r\n`),
+    link_read_line(H, L, [timeout(2)]).
+
+test(reopen_after_close_sees_no_stale_bytes,
+     [ setup(link_create_pty(M, Path, [])), cleanup(link_close(M)),
+       L == "new" ]) :-
+    atom_concat('pty:', Path, Spec),
+    link_open(Spec, H1, []),
+    link_close(H1),
+    raw_send(M, `old\r\n`),
+    sleep(0.05),
+    link_open(Spec, H2, []),
+    raw_send(M, `new\r\n`),
+    call_cleanup(link_read_line(H2, L, [timeout(2)]), link_close(H2)).
+
+:- end_tests(link_pty).
+
+:- begin_tests(link_errors).
+
+test(malformed_spec, error(domain_error(link_spec, 'tcp:nohost'), _)) :-
+    link_open('tcp:nohost', _, []).
+
+test(relative_path_is_not_a_spec, error(domain_error(link_spec, ttyS0), _)) :-
+    link_open(ttyS0, _, []).
+
+test(missing_device, error(existence_error(serial_device, _), _)) :-
+    link_open('/dev/tskmstr-no-such-tty', _, []).
+
+test(unknown_baud, error(domain_error(baud_rate, 12345), _)) :-
+    link_open('/dev/null', _, [baud(12345)]).
+
+test(bad_parity, error(type_error(oneof([none, even, odd]), mark), _)) :-
+    link_open('/dev/null', _, [parity(mark)]).
+
+test(not_a_link, error(type_error(link, foo), _)) :-
+    link_send_line(foo, "x").
+
+test(unbound_link, error(instantiation_error, _)) :-
+    link_read_line(_, _, []).
+
+test(negative_timeout, [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+                         error(domain_error(nonneg_seconds, -1), _) ]) :-
+    link_read_line(H, _, [timeout(-1)]).
+
+:- end_tests(link_errors).
+
+:- begin_tests(link_tcp).
+
+%   A one-shot echo-upper server on a free loopback port.
+tcp_server(Port, Thread) :-
+    tcp_socket(S),
+    tcp_setopt(S, reuseaddr),
+    tcp_bind(S, localhost:Port),
+    tcp_listen(S, 1),
+    thread_create(serve_once(S), Thread, []).
+
+serve_once(S) :-
+    tcp_accept(S, C, _),
+    tcp_open_socket(C, Pair),
+    stream_pair(Pair, In, Out),
+    read_line_to_string(In, L),
+    string_upper(L, U),
+    format(Out, "~w\r\n", [U]),
+    flush_output(Out),
+    close(Pair),
+    tcp_close_socket(S).
+
+test(round_trip_over_tcp, [ setup(tcp_server(Port, T)),
+                            cleanup(thread_join(T, _)),
+                            L == "MANIP" ]) :-
+    format(atom(Spec), 'tcp:localhost:~w', [Port]),
+    link_open(Spec, H, []),
+    link_send_line(H, "manip"),
+    link_read_line(H, L, [timeout(2)]),
+    link_read_line_closed(H),
+    link_close(H).
+
+link_read_line_closed(H) :-
+    catch(( link_read_line(H, _, [timeout(2)]), fail ),
+          error(tskmstr(link_closed(_)), _),
+          true).
+
+:- end_tests(link_tcp).
