@@ -1,0 +1,569 @@
+/*  VISYS in Prolog: the binary vision system of thesis 4.2 and appendix B
+    over the C++ run-length library (vision4pl.cpp, visys_core.cpp).
+
+    Pixel coordinates: x to the right, y down, pixel centres at integers.
+    Camera coordinates: ((x - U0) * Sx, (y - V0) * Sy) with the
+    calibration calibration(Sx, Sy, U0, V0) (mm per pixel, pixel origin).
+    Angles: degrees from +x towards +y, in (-180, 180].  See doc/vision.md.
+*/
+:- module(vision,
+          [ vision_render/4,            % +Width, +Height, +Shapes, +File
+            vision_render/5,            % +Width, +Height, +Shapes, +File, +Opts
+            vision_render_image/5,      % +Width, +Height, +Shapes, -Img, +Opts
+            vision_image_read/2,        % +File, -Image
+            vision_image_write/2,       % +Image, +File
+            vision_image_close/1,       % +Image
+            vision_image_size/3,        % +Image, -Width, -Height
+            vision_grab/4,              % +Source, +Camera, +ExposureMs, -Img
+            vision_blobs/3,             % +Image, -Blobs, +Options
+            vision_identify/4,          % +Image, +Library, -Objects, +Options
+            vision_reference/3,         % +Image, -Refs, +Options
+            vision_teach/4,             % +Name, +Blobs, -Record, +Options
+            vision_library_load/2,      % +File, -Library
+            vision_library_save/2,      % +File, +Library
+            vision_library_put/3,       % +Record, +Library0, -Library
+            vision_library_delete/3,    % +Name, +Library0, -Library
+            vision_library_record/3     % ?Name, +Library, -Record
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module(library(readutil)).
+:- use_module('../prolog/paths').
+
+:- use_foreign_library(tskmstr_foreign(vision4pl)).
+
+:- multifile prolog:message//1.
+
+/** <module> The VISYS binary vision system
+
+Images are blobs (`<vision_image>`) with an explicit close.  Analysis
+options (all optional):
+
+    threshold(N)     grey >= N is 'on' (default 128); threshold(otsu)
+    invert(Bool)     dark objects on a light background (false)
+    clean(N)         shrink/grow iterations for noise removal (1)
+    calibration(calibration(Sx, Sy, U0, V0))   (calibration(1,1,0,0))
+    perimeter(W)     raw (appendix B counts, default) | corrected
+    min_area(A)      ignore blobs under A pixels (1)
+    symm(K, MinSeg)  SYMM parameters for the orientation listing
+                     (symm(1.0, 0.05), MinSeg in radians)
+*/
+
+                 /*******************************
+                 *            RENDER            *
+                 *******************************/
+
+%!  vision_render(+Width, +Height, +Shapes, +File) is det.
+%!  vision_render(+Width, +Height, +Shapes, +File, +Options) is det.
+%
+%   Write a binary frame of Width x Height pixels with Shapes drawn 'on'
+%   (255) on an 'off' (0) background to File (format from the extension:
+%   .pgm, .png, ...).  Shapes, in pixels, are drawn in list order:
+%
+%       circle(X, Y, R)
+%       rect(Cx, Cy, W, H, Deg)      W along the rect's x axis, turned Deg
+%                                    from +x towards +y
+%       polygon([X-Y, ...])
+%       hole(Shape)                  cut Shape out of what is drawn so far
+%
+%   Options: noise(P) flips each pixel with probability P (0.0),
+%   seed(S) for the noise (1), foreground(V) (255), background(V) (0).
+%
+%   @error type_error(vision_shape, S) or domain_error(vision_shape, S)
+%   @error tskmstr(unwritable_image(File)) if OpenCV cannot write File
+
+vision_render(Width, Height, Shapes, File) :-
+    vision_render(Width, Height, Shapes, File, []).
+
+vision_render(Width, Height, Shapes, File, Options) :-
+    must_be(atomic, File),
+    setup_call_cleanup(
+        vision_render_image(Width, Height, Shapes, Image, Options),
+        vision_image_write(Image, File),
+        vision_image_close(Image)).
+
+%!  vision_render_image(+Width, +Height, +Shapes, -Image, +Options) is det.
+%
+%   As vision_render/5, into an image blob (close it with
+%   vision_image_close/1).
+
+vision_render_image(Width, Height, Shapes, Image, Options) :-
+    must_be(positive_integer, Width),
+    must_be(positive_integer, Height),
+    must_be(list, Shapes),
+    maplist(must_be_shape_, Shapes),
+    option(noise(Noise), Options, 0.0),
+    must_be(between(0.0, 1.0), Noise),
+    option(seed(Seed), Options, 1),
+    must_be(nonneg, Seed),
+    option(foreground(Fg), Options, 255),
+    must_be(between(0, 255), Fg),
+    option(background(Bg), Options, 0),
+    must_be(between(0, 255), Bg),
+    Seed32 is Seed /\ 0x7fffffff,
+    vision_render_(Width, Height, Shapes, Fg, Bg, Noise, Seed32, Image).
+
+must_be_shape_(Shape) :-
+    (   var(Shape)
+    ->  instantiation_error(Shape)
+    ;   shape_(Shape)
+    ->  true
+    ;   type_error(vision_shape, Shape)
+    ).
+
+shape_(circle(X, Y, R)) :-
+    maplist(must_be(number), [X, Y, R]).
+shape_(rect(X, Y, W, H, D)) :-
+    maplist(must_be(number), [X, Y, W, H, D]).
+shape_(polygon(Points)) :-
+    must_be(list, Points),
+    maplist(point_, Points).
+shape_(hole(Shape)) :-
+    must_be_shape_(Shape).
+
+point_(X-Y) :-
+    !,
+    must_be(number, X),
+    must_be(number, Y).
+point_(P) :-
+    type_error(pair, P).
+
+                 /*******************************
+                 *            IMAGES            *
+                 *******************************/
+
+%!  vision_image_read(+File, -Image) is det.
+%
+%   @error existence_error(file, File)
+%   @error tskmstr(unreadable_image(File)) when OpenCV cannot decode it
+
+vision_image_read(File, Image) :-
+    must_be(atomic, File),
+    (   exists_file(File)
+    ->  true
+    ;   existence_error(file, File)
+    ),
+    (   vision_image_read_(File, Image)
+    ->  true
+    ;   throw(error(tskmstr(unreadable_image(File)), _))
+    ).
+
+%!  vision_image_write(+Image, +File) is det.
+%
+%   @error tskmstr(unwritable_image(File))
+
+vision_image_write(Image, File) :-
+    must_be(atomic, File),
+    (   vision_image_write_(Image, File)
+    ->  true
+    ;   throw(error(tskmstr(unwritable_image(File)), _))
+    ).
+
+%!  vision_image_close(+Image) is det.
+%
+%   Free the pixels now; using Image afterwards raises
+%   existence_error(vision_image, Image).  Closing twice is allowed.
+
+vision_image_close(Image) :-
+    vision_image_close_(Image).
+
+%!  vision_image_size(+Image, -Width, -Height) is det.
+
+vision_image_size(Image, Width, Height) :-
+    vision_image_size_(Image, Width, Height).
+
+%!  vision_grab(+Source, +Camera, +ExposureMs, -Image) is det.
+%
+%   Acquire a frame of camera number Camera (1, 2, ...) from Source:
+%
+%       file(File)       always File
+%       dir(Dir)         Dir/camN.pgm or Dir/camN.png, the frames the
+%                        simulated cell writes (N = Camera)
+%       device(Index0)   OpenCV VideoCapture device Index0 + Camera - 1,
+%                        exposure set to ExposureMs
+%
+%   @error tskmstr(camera_failed(Source, Camera)) when no frame comes
+
+vision_grab(Source, Camera, Exposure, Image) :-
+    must_be(positive_integer, Camera),
+    must_be(number, Exposure),
+    (   catch(grab_(Source, Camera, Exposure, Image), E,
+              grab_error_(E, Source, Camera))
+    ->  true
+    ;   throw(error(tskmstr(camera_failed(Source, Camera)), _))
+    ).
+
+grab_error_(error(type_error(T, V), C), _, _) :-
+    !,
+    throw(error(type_error(T, V), C)).
+grab_error_(_, Source, Camera) :-
+    throw(error(tskmstr(camera_failed(Source, Camera)), _)).
+
+grab_(Source, _, _, _) :-
+    var(Source),
+    !,
+    instantiation_error(Source).
+grab_(file(File), _, _, Image) :-
+    !,
+    vision_image_read(File, Image).
+grab_(dir(Dir), Camera, _, Image) :-
+    !,
+    member(Ext, [pgm, png]),
+    format(atom(File), '~w/cam~d.~w', [Dir, Camera, Ext]),
+    exists_file(File),
+    !,
+    vision_image_read(File, Image).
+grab_(device(Index0), Camera, Exposure, Image) :-
+    !,
+    must_be(nonneg, Index0),
+    Index is Index0 + Camera - 1,
+    vision_capture_(Index, Exposure, Image).
+grab_(Source, _, _, _) :-
+    domain_error(vision_source, Source).
+
+                 /*******************************
+                 *           ANALYSIS           *
+                 *******************************/
+
+%!  vision_blobs(+Image, -Blobs, +Options) is det.
+%
+%   Blobs is a list of dicts `blob{...}`, one per 8-connected object in
+%   scan order, with the keys
+%
+%       index, area, centroid ([X,Y], camera coordinates),
+%       pixel_centroid, holes (count), hole_list ([hole{area, centroid}]),
+%       perimeter, chain ([Nx,Ny,Nd] boundary counts), 'I1', 'I2', 'I3',
+%       'S1' (P^2/(4 pi A)), groover (P^2/A), density, bbox
+%       ([Xmin,Ymin,Xmax,Ymax] pixels), touches_border (true/false),
+%       orientations (orient{hole, prax, max, min, symm}: degrees or none),
+%       orientation (prax, degrees or none).
+%
+%   With option library(Library) each blob also has `name` (a record's
+%   name, 'UNKNOWN', or 'BORDER' for an object touching the edge, which
+%   identification refuses), `candidates` (every record that matched)
+%   and `orientation` by the record's method.
+%
+%   @error tskmstr(vision_failure(Message)) if OpenCV fails
+
+vision_blobs(Image, Blobs, Options) :-
+    must_be(list, Options),
+    options_params_(Options, Params),
+    (   option(library(Library), Options)
+    ->  library_records_(Library, Records),
+        Have = true
+    ;   Records = [],
+        Have = false
+    ),
+    vision_analyse_(Image, Params, Records, Have, Raw),
+    maplist(blob_dict_, Raw, Blobs).
+
+options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
+                                K, MinSeg)) :-
+    option(threshold(T0), Options, 128),
+    (   T0 == otsu
+    ->  T = -1
+    ;   must_be(between(0, 256), T0),
+        T = T0
+    ),
+    option(invert(Invert), Options, false),
+    must_be(boolean, Invert),
+    bool_int_(Invert, Inv),
+    option(clean(Clean), Options, 1),
+    must_be(nonneg, Clean),
+    option(calibration(Cal), Options, calibration(1, 1, 0, 0)),
+    calibration_(Cal, Sx, Sy, U0, V0),
+    option(perimeter(W), Options, raw),
+    must_be(oneof([raw, corrected]), W),
+    (   W == corrected
+    ->  Corr = 1
+    ;   Corr = 0
+    ),
+    option(min_area(MinA), Options, 1),
+    must_be(nonneg, MinA),
+    (   memberchk(symm(K, MinSeg), Options)
+    ->  true
+    ;   K = 1.0,
+        MinSeg = 0.05
+    ),
+    must_be_positive_(K),
+    must_be(number, MinSeg).
+
+must_be_positive_(X) :-
+    must_be(number, X),
+    (   X > 0
+    ->  true
+    ;   domain_error(positive_number, X)
+    ).
+
+bool_int_(true, 1).
+bool_int_(false, 0).
+
+calibration_(Cal, Sx, Sy, U0, V0) :-
+    (   Cal = calibration(Sx, Sy, U0, V0)
+    ->  must_be_positive_(Sx),
+        must_be_positive_(Sy),
+        must_be(number, U0),
+        must_be(number, V0)
+    ;   type_error(vision_calibration, Cal)
+    ).
+
+blob_dict_(Pairs0, Blob) :-
+    selectchk(hole_list-Holes0, Pairs0, hole_list-Holes, Pairs1),
+    maplist(hole_dict_, Holes0, Holes),
+    selectchk(orientations-methods(H, P, Mx, Mn, S), Pairs1,
+           orientations-orient{hole:H, prax:P, max:Mx, min:Mn, symm:S},
+           Pairs),
+    dict_pairs(Blob, blob, Pairs).
+
+hole_dict_(hole(A, X, Y), hole{area:A, centroid:[X, Y]}).
+
+%!  vision_identify(+Image, +Library, -Objects, +Options) is det.
+%
+%   The remote-mode answer for a frame: Objects is a list of
+%   object(N, Name, X, Y, AngleDeg) in scan order, camera coordinates.
+%   Name is a record's name, 'UNKNOWN' or 'BORDER'; AngleDeg is 0.0 when
+%   the record's method gives no direction (a disk) or the object is not
+%   identified.  Options as vision_blobs/3; min_area defaults to 20 here
+%   so that specks the cleaning left are not reported.
+
+vision_identify(Image, Library, Objects, Options0) :-
+    must_be(list, Options0),
+    merge_options([library(Library)], Options0, Options1),
+    (   option(min_area(_), Options1)
+    ->  Options = Options1
+    ;   Options = [min_area(20)|Options1]
+    ),
+    vision_blobs(Image, Blobs, Options),
+    maplist(blob_object_, Blobs, Objects).
+
+blob_object_(Blob, object(N, Name, X, Y, Angle)) :-
+    N = Blob.index,
+    [X, Y] = Blob.centroid,
+    (   Blob.touches_border == true
+    ->  Name = 'BORDER'
+    ;   Name = Blob.name
+    ),
+    (   number(Blob.orientation)
+    ->  Angle = Blob.orientation
+    ;   Angle = 0.0
+    ).
+
+%!  vision_reference(+Image, -Refs, +Options) is det.
+%
+%   OpenCV's own reading of the prepared frame, for cross-checks:
+%   ref(Area, Cx, Cy, Holes) per 8-connected component in label order
+%   (cv::connectedComponentsWithStats), Holes counted from the two-level
+%   hierarchy of cv::findContours.  Pixels.
+
+vision_reference(Image, Refs, Options) :-
+    must_be(list, Options),
+    options_params_(Options, Params),
+    vision_reference_(Image, Params, Refs).
+
+                 /*******************************
+                 *         SHAPE LIBRARY        *
+                 *******************************/
+
+%   A library is a list of records
+%
+%       shape(Name, [holes(N), area(Lo,Hi), perimeter(Lo,Hi), i1(Lo,Hi),
+%                    s1(Lo,Hi), density(Lo,Hi), method(Method)])
+%
+%   Method: hole | prax | max | min | symm(K, MinSegmentRad).
+
+library_records_(Library, Records) :-
+    must_be(list, Library),
+    maplist(record_rec_, Library, Records).
+
+record_rec_(Record, rec(Name, Holes, A0, A1, P0, P1, I0, I1, S0, S1, D0, D1,
+                        M, K, MinSeg)) :-
+    must_be_record_(Record),
+    Record = shape(Name, Props),
+    memberchk(holes(Holes), Props),
+    memberchk(area(A0, A1), Props),
+    memberchk(perimeter(P0, P1), Props),
+    memberchk(i1(I0, I1), Props),
+    memberchk(s1(S0, S1), Props),
+    memberchk(density(D0, D1), Props),
+    memberchk(method(Method), Props),
+    (   Method = symm(K, MinSeg)
+    ->  M = symm
+    ;   M = Method,
+        K = 1.0,
+        MinSeg = 0.0
+    ).
+
+must_be_record_(Record) :-
+    (   var(Record)
+    ->  instantiation_error(Record)
+    ;   Record = shape(Name, Props),
+        atom(Name),
+        is_list(Props),
+        memberchk(holes(H), Props), integer(H), H >= 0,
+        forall(member(F, [area, perimeter, i1, s1, density]),
+               ( T =.. [F, Lo, Hi], memberchk(T, Props),
+                 number(Lo), number(Hi) )),
+        memberchk(method(M), Props),
+        method_(M)
+    ->  true
+    ;   type_error(vision_shape_record, Record)
+    ).
+
+method_(hole).
+method_(prax).
+method_(max).
+method_(min).
+method_(symm(K, MinSeg)) :-
+    number(K), K > 0,
+    number(MinSeg).
+
+%!  vision_library_load(+File, -Library) is det.
+%
+%   Read a shape file: `shape(Name, Props).` terms, comments allowed.
+%
+%   @error existence_error(file, File)
+%   @error type_error(vision_shape_record, Term) for a bad record
+
+vision_library_load(File, Library) :-
+    must_be(atomic, File),
+    (   exists_file(File)
+    ->  true
+    ;   existence_error(file, File)
+    ),
+    setup_call_cleanup(
+        open(File, read, In),
+        read_records_(In, Library),
+        close(In)).
+
+read_records_(In, Records) :-
+    read_term(In, Term, []),
+    (   Term == end_of_file
+    ->  Records = []
+    ;   must_be_record_(Term),
+        Records = [Term|Rest],
+        read_records_(In, Rest)
+    ).
+
+%!  vision_library_save(+File, +Library) is det.
+
+vision_library_save(File, Library) :-
+    must_be(atomic, File),
+    must_be(list, Library),
+    maplist(must_be_record_, Library),
+    setup_call_cleanup(
+        open(File, write, Out),
+        ( format(Out, "% VISYS shape library (doc/vision.md)~n", []),
+          forall(member(R, Library),
+                 format(Out, "~q.~n", [R])) ),
+        close(Out)).
+
+%!  vision_library_put(+Record, +Library0, -Library) is det.
+%
+%   Library0 with Record added, or replacing the record of the same name.
+
+vision_library_put(Record, Library0, Library) :-
+    must_be_record_(Record),
+    must_be(list, Library0),
+    Record = shape(Name, _),
+    (   selectchk(shape(Name, _), Library0, Record, Library1)
+    ->  Library = Library1
+    ;   append(Library0, [Record], Library)
+    ).
+
+%!  vision_library_delete(+Name, +Library0, -Library) is det.
+%
+%   @error existence_error(vision_shape, Name)
+
+vision_library_delete(Name, Library0, Library) :-
+    must_be(atom, Name),
+    must_be(list, Library0),
+    (   selectchk(shape(Name, _), Library0, Library1)
+    ->  Library = Library1
+    ;   existence_error(vision_shape, Name)
+    ).
+
+%!  vision_library_record(?Name, +Library, -Record) is nondet.
+
+vision_library_record(Name, Library, Record) :-
+    must_be(list, Library),
+    Record = shape(Name, _),
+    member(Record, Library).
+
+                 /*******************************
+                 *            TEACH             *
+                 *******************************/
+
+%!  vision_teach(+Name, +Blobs, -Record, +Options) is det.
+%
+%   4.2.2 teach cycle: a record for Name from the blobs of N >= 2 shots
+%   of one object, each range the mean +- 2 standard deviations (sample
+%   deviation), but at least +- Margin * |mean| so that identical shots
+%   still leave room for the noise of the next frame.
+%
+%   Options: method(M) (prax), margin(Margin) (0.02).
+%
+%   @error domain_error(vision_teach_shots, Blobs) with fewer than 2
+%   @error tskmstr(teach_holes_differ(Counts)) if the shots disagree on
+%          the number of holes
+
+vision_teach(Name, Blobs, shape(Name, Props), Options) :-
+    must_be(atom, Name),
+    must_be(list, Blobs),
+    length(Blobs, N),
+    (   N >= 2
+    ->  true
+    ;   domain_error(vision_teach_shots, Blobs)
+    ),
+    option(method(Method), Options, prax),
+    (   method_(Method)
+    ->  true
+    ;   domain_error(vision_method, Method)
+    ),
+    option(margin(Margin), Options, 0.02),
+    must_be(nonneg, Margin),
+    maplist(get_dict(holes), Blobs, HoleCounts),
+    sort(HoleCounts, Distinct),
+    (   Distinct = [Holes]
+    ->  true
+    ;   throw(error(tskmstr(teach_holes_differ(HoleCounts)), _))
+    ),
+    foldl(teach_range_(Blobs, Margin),
+          [area-area, perimeter-perimeter, i1-'I1', s1-'S1',
+           density-density],
+          Ranges, []),
+    append([[holes(Holes)], Ranges, [method(Method)]], Props).
+
+teach_range_(Blobs, Margin, Field-Key, [Range|Rs], Rs) :-
+    maplist(get_dict(Key), Blobs, Values),
+    mean_sd_(Values, Mean, Sd),
+    Half is max(2*Sd, Margin*abs(Mean)),
+    Lo is Mean - Half,
+    Hi is Mean + Half,
+    Range =.. [Field, Lo, Hi].
+
+mean_sd_(Values, Mean, Sd) :-
+    length(Values, N),
+    sum_list(Values, Sum),
+    Mean is Sum / N,
+    foldl([V, S0, S]>>(S is S0 + (V-Mean)**2), Values, 0.0, SS),
+    Sd is sqrt(SS / max(1, N - 1)).
+
+                 /*******************************
+                 *           MESSAGES           *
+                 *******************************/
+
+prolog:message(error(tskmstr(E), _)) -->
+    vision_message_(E).
+
+vision_message_(unreadable_image(File)) -->
+    [ 'VISYS: cannot read an image from ~w'-[File] ].
+vision_message_(unwritable_image(File)) -->
+    [ 'VISYS: cannot write an image to ~w'-[File] ].
+vision_message_(camera_failed(Source, Camera)) -->
+    [ 'VISYS: camera ~w gave no frame (source ~q)'-[Camera, Source] ].
+vision_message_(vision_failure(Message)) -->
+    [ 'VISYS: the image library failed: ~w'-[Message] ].
+vision_message_(teach_holes_differ(Counts)) -->
+    [ 'VISYS: the shots disagree on the number of holes: ~w'-[Counts] ].

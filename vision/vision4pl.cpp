@@ -1,0 +1,556 @@
+// Thin SWI-Prolog wrapper over the VISYS core (visys_core.hpp).
+//
+// Every predicate catches cv::Exception and std::exception and turns them
+// into error(tskmstr(vision_failure(Message)), _).  Arguments are checked
+// by vision.pl before they get here; the checks below only guard the C++.
+// Images are blobs of type vision_image with an explicit close.
+#include "visys_core.hpp"
+
+#include <SWI-Stream.h>
+#include <SWI-Prolog.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
+#include <exception>
+#include <string>
+#include <vector>
+
+using namespace visys;
+
+namespace {
+
+// ---- errors ----------------------------------------------------------
+
+int raise_failure(const char *msg)
+{
+    term_t ex = PL_new_term_ref();
+    term_t what = PL_new_term_ref();
+    if (!PL_unify_term(what, PL_FUNCTOR_CHARS, "vision_failure", 1,
+                       PL_UTF8_CHARS, msg) ||
+        !PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2,
+                       PL_FUNCTOR_CHARS, "tskmstr", 1, PL_TERM, what,
+                       PL_VARIABLE))
+        return FALSE;
+    return PL_raise_exception(ex);
+}
+
+#define GUARD_BEGIN try {
+#define GUARD_END                                                   \
+    } catch (const cv::Exception &e) {                              \
+        return raise_failure(e.what());                             \
+    } catch (const std::bad_alloc &) {                              \
+        return PL_resource_error("memory");                         \
+    } catch (const std::exception &e) {                             \
+        return raise_failure(e.what());                             \
+    } catch (...) {                                                 \
+        return raise_failure("unknown C++ exception");              \
+    }
+
+// ---- the image blob --------------------------------------------------
+
+struct ImageRef {
+    cv::Mat *mat;
+};
+
+int release_image(atom_t a)
+{
+    ImageRef *ref = *static_cast<ImageRef **>(PL_blob_data(a, nullptr,
+                                                           nullptr));
+    delete ref->mat;            // no PL_* calls here
+    delete ref;
+    return TRUE;
+}
+
+int write_image(IOSTREAM *s, atom_t a, int flags)
+{
+    (void)flags;
+    ImageRef *ref = *static_cast<ImageRef **>(PL_blob_data(a, nullptr,
+                                                           nullptr));
+    if (ref->mat)
+        Sfprintf(s, "<vision_image>(%p,%dx%d)", (void *)ref,
+                 ref->mat->cols, ref->mat->rows);
+    else
+        Sfprintf(s, "<vision_image>(%p,closed)", (void *)ref);
+    return TRUE;
+}
+
+// The blob holds a copy of the ImageRef pointer; close frees the Mat at
+// once, the atom garbage collector frees the rest.
+PL_blob_t image_blob = {PL_BLOB_MAGIC, 0, "vision_image", release_image,
+                        nullptr, write_image, nullptr, nullptr, nullptr,
+                        0, {}, 0, 0, nullptr, 0};
+
+int unify_image(term_t t, cv::Mat &&m)
+{
+    ImageRef *ref = new ImageRef{new cv::Mat(std::move(m))};
+    if (PL_unify_blob(t, &ref, sizeof(ref), &image_blob))
+        return TRUE;
+    delete ref->mat;
+    delete ref;
+    return FALSE;
+}
+
+// The open image of t, or an error (type_error, existence_error).
+int get_image(term_t t, cv::Mat **m)
+{
+    void *data;
+    PL_blob_t *type;
+    if (!PL_get_blob(t, &data, nullptr, &type) || type != &image_blob)
+        return PL_type_error("vision_image", t);
+    ImageRef *ref = *static_cast<ImageRef **>(data);
+    if (!ref->mat)
+        return PL_existence_error("vision_image", t);
+    *m = ref->mat;
+    return TRUE;
+}
+
+// ---- term reading helpers -------------------------------------------
+
+int arg_double(term_t t, int i, double *d)
+{
+    term_t a = PL_new_term_ref();
+    return PL_get_arg(i, t, a) && PL_get_float_ex(a, d);
+}
+
+int arg_int(term_t t, int i, int *v)
+{
+    term_t a = PL_new_term_ref();
+    return PL_get_arg(i, t, a) && PL_get_integer_ex(a, v);
+}
+
+int get_num(term_t t, double *d) { return PL_get_float_ex(t, d); }
+
+// circle(X,Y,R) | rect(Cx,Cy,W,H,Deg) | polygon([X-Y,...]) | hole(Shape)
+int get_shape(term_t t, Shape &s, bool hole)
+{
+    atom_t name;
+    size_t arity;
+    if (!PL_get_name_arity(t, &name, &arity))
+        return PL_type_error("vision_shape", t);
+    const char *n = PL_atom_chars(name);
+    if (arity == 1 && std::string(n) == "hole") {
+        term_t a = PL_new_term_ref();
+        return PL_get_arg(1, t, a) && get_shape(a, s, true);
+    }
+    if (arity == 3 && std::string(n) == "circle") {
+        double x, y, r;
+        if (!arg_double(t, 1, &x) || !arg_double(t, 2, &y) ||
+            !arg_double(t, 3, &r))
+            return FALSE;
+        s = circle_shape(x, y, r, hole);
+        return TRUE;
+    }
+    if (arity == 5 && std::string(n) == "rect") {
+        double v[5];
+        for (int i = 0; i < 5; ++i)
+            if (!arg_double(t, i + 1, &v[i])) return FALSE;
+        s = rect_shape(v[0], v[1], v[2], v[3], v[4], hole);
+        return TRUE;
+    }
+    if (arity == 1 && std::string(n) == "polygon") {
+        term_t l = PL_new_term_ref(), h = PL_new_term_ref();
+        term_t a = PL_new_term_ref();
+        if (!PL_get_arg(1, t, l)) return FALSE;
+        l = PL_copy_term_ref(l);
+        std::vector<cv::Point2d> pts;
+        while (PL_get_list(l, h, l)) {
+            double x, y;
+            if (!PL_is_functor(h, PL_new_functor(PL_new_atom("-"), 2)))
+                return PL_type_error("pair", h);
+            if (!PL_get_arg(1, h, a) || !get_num(a, &x) ||
+                !PL_get_arg(2, h, a) || !get_num(a, &y))
+                return FALSE;
+            pts.emplace_back(x, y);
+        }
+        if (!PL_get_nil_ex(l)) return FALSE;
+        s = polygon_shape(pts, hole);
+        return TRUE;
+    }
+    return PL_domain_error("vision_shape", t);
+}
+
+Method method_of(const char *m)
+{
+    std::string s(m);
+    if (s == "hole") return Method::Hole;
+    if (s == "max") return Method::Max;
+    if (s == "min") return Method::Min;
+    if (s == "symm") return Method::Symm;
+    return Method::Prax;
+}
+
+// params(Threshold, Invert, Clean, Sx, Sy, U0, V0, Corrected, MinArea,
+//        K, MinSegment)
+int get_params(term_t t, PrepareOptions &prep, DescribeOptions &desc,
+               MethodParams &mp)
+{
+    int inv, corr;
+    if (!PL_is_functor(t, PL_new_functor(PL_new_atom("params"), 11)))
+        return PL_type_error("vision_params", t);
+    if (!arg_int(t, 1, &prep.threshold) || !arg_int(t, 2, &inv) ||
+        !arg_int(t, 3, &prep.clean) || !arg_double(t, 4, &desc.cal.sx) ||
+        !arg_double(t, 5, &desc.cal.sy) || !arg_double(t, 6, &desc.cal.u0) ||
+        !arg_double(t, 7, &desc.cal.v0) || !arg_int(t, 8, &corr) ||
+        !arg_double(t, 9, &desc.min_area) || !arg_double(t, 10, &mp.k) ||
+        !arg_double(t, 11, &mp.min_segment))
+        return FALSE;
+    prep.invert = inv != 0;
+    desc.weights = corr ? PerimeterWeights::Corrected : PerimeterWeights::Raw;
+    return TRUE;
+}
+
+// rec(Name, Holes, ALo, AHi, PLo, PHi, ILo, IHi, SLo, SHi, DLo, DHi,
+//     Method, K, MinSegment)
+int get_library(term_t l, std::vector<ShapeRecord> &lib,
+                std::vector<atom_t> &names)
+{
+    term_t h = PL_new_term_ref(), a = PL_new_term_ref();
+    l = PL_copy_term_ref(l);
+    while (PL_get_list(l, h, l)) {
+        ShapeRecord r;
+        atom_t name, meth;
+        Range *rs[5] = {&r.area, &r.perimeter, &r.i1, &r.s1, &r.density};
+        if (!PL_is_functor(h, PL_new_functor(PL_new_atom("rec"), 15)))
+            return PL_type_error("vision_record", h);
+        if (!PL_get_arg(1, h, a) || !PL_get_atom_ex(a, &name) ||
+            !arg_int(h, 2, &r.holes))
+            return FALSE;
+        for (int i = 0; i < 5; ++i)
+            if (!arg_double(h, 3 + 2 * i, &rs[i]->lo) ||
+                !arg_double(h, 4 + 2 * i, &rs[i]->hi))
+                return FALSE;
+        if (!PL_get_arg(13, h, a) || !PL_get_atom_ex(a, &meth) ||
+            !arg_double(h, 14, &r.params.k) ||
+            !arg_double(h, 15, &r.params.min_segment))
+            return FALSE;
+        r.name = PL_atom_chars(name);
+        r.method = method_of(PL_atom_chars(meth));
+        lib.push_back(r);
+        names.push_back(name);
+    }
+    return PL_get_nil_ex(l);
+}
+
+// ---- building the reply ----------------------------------------------
+
+double deg(double rad) { return rad * 180.0 / M_PI; }
+
+struct ListBuilder {
+    term_t tail, head;
+    explicit ListBuilder(term_t list)
+        : tail(PL_copy_term_ref(list)), head(PL_new_term_ref()) {}
+    int next() { return PL_unify_list(tail, head, tail); }
+    int close() { return PL_unify_nil(tail); }
+};
+
+int pair_float(ListBuilder &b, const char *key, double v)
+{
+    return b.next() && PL_unify_term(b.head, PL_FUNCTOR_CHARS, "-", 2,
+                                     PL_CHARS, key, PL_FLOAT, v);
+}
+
+int pair_int(ListBuilder &b, const char *key, long v)
+{
+    return b.next() && PL_unify_term(b.head, PL_FUNCTOR_CHARS, "-", 2,
+                                     PL_CHARS, key, PL_LONG, v);
+}
+
+int pair_atom(ListBuilder &b, const char *key, const char *v)
+{
+    return b.next() && PL_unify_term(b.head, PL_FUNCTOR_CHARS, "-", 2,
+                                     PL_CHARS, key, PL_CHARS, v);
+}
+
+int pair_term(ListBuilder &b, const char *key, term_t v)
+{
+    return b.next() && PL_unify_term(b.head, PL_FUNCTOR_CHARS, "-", 2,
+                                     PL_CHARS, key, PL_TERM, v);
+}
+
+int float_list(term_t t, std::initializer_list<double> vs)
+{
+    ListBuilder b(t);
+    for (double v : vs)
+        if (!b.next() || !PL_unify_float(b.head, v)) return FALSE;
+    return b.close();
+}
+
+// angle in degrees, or the atom none
+int put_angle(term_t t, bool ok, double rad)
+{
+    return ok ? PL_unify_float(t, deg(rad)) : PL_unify_atom_chars(t, "none");
+}
+
+int unify_blob_features(term_t t, const Features &f, const Identification &id,
+                        const MethodParams &mp, bool have_library,
+                        const std::vector<atom_t> &names)
+{
+    ListBuilder b(t);
+    term_t v = PL_new_term_ref();
+    if (!pair_int(b, "index", f.index) || !pair_float(b, "area", f.area))
+        return FALSE;
+    v = PL_new_term_ref();
+    if (!float_list(v, {f.x, f.y}) || !pair_term(b, "centroid", v))
+        return FALSE;
+    v = PL_new_term_ref();
+    if (!float_list(v, {f.cx, f.cy}) || !pair_term(b, "pixel_centroid", v))
+        return FALSE;
+    if (!pair_int(b, "holes", long(f.holes.size())))
+        return FALSE;
+    {
+        v = PL_new_term_ref();
+        ListBuilder hb(v);
+        for (const HoleInfo &h : f.holes) {
+            double hx = (h.cx - (f.cx - f.x / f.sx)) * f.sx;
+            double hy = (h.cy - (f.cy - f.y / f.sy)) * f.sy;
+            if (!hb.next() ||
+                !PL_unify_term(hb.head, PL_FUNCTOR_CHARS, "hole", 3,
+                               PL_FLOAT, h.area, PL_FLOAT, hx, PL_FLOAT, hy))
+                return FALSE;
+        }
+        if (!hb.close() || !pair_term(b, "hole_list", v)) return FALSE;
+    }
+    if (!pair_float(b, "perimeter", f.perimeter)) return FALSE;
+    v = PL_new_term_ref();
+    if (!float_list(v, {double(f.nx), double(f.ny), double(f.nd)}) ||
+        !pair_term(b, "chain", v))
+        return FALSE;
+    if (!pair_float(b, "I1", f.i1) || !pair_float(b, "I2", f.i2) ||
+        !pair_float(b, "I3", f.i3) || !pair_float(b, "S1", f.s1) ||
+        !pair_float(b, "groover", f.groover) ||
+        !pair_float(b, "density", f.density))
+        return FALSE;
+    v = PL_new_term_ref();
+    if (!float_list(v, {double(f.xmin), double(f.ymin), double(f.xmax),
+                        double(f.ymax)}) ||
+        !pair_term(b, "bbox", v))
+        return FALSE;
+    if (!pair_atom(b, "touches_border", f.touches_border ? "true" : "false"))
+        return FALSE;
+    Orientations o = orient_all(f, mp);
+    {
+        v = PL_new_term_ref();
+        term_t a[5];
+        for (auto &x : a) x = PL_new_term_ref();
+        if (!put_angle(a[0], o.hole_ok, o.hole) ||
+            !put_angle(a[1], o.prax_ok, o.prax) ||
+            !put_angle(a[2], o.max_ok, o.max) ||
+            !put_angle(a[3], o.min_ok, o.min) ||
+            !put_angle(a[4], o.symm_ok, o.symm) ||
+            !PL_unify_term(v, PL_FUNCTOR_CHARS, "methods", 5, PL_TERM, a[0],
+                           PL_TERM, a[1], PL_TERM, a[2], PL_TERM, a[3],
+                           PL_TERM, a[4]) ||
+            !pair_term(b, "orientations", v))
+            return FALSE;
+    }
+    if (have_library) {
+        v = PL_new_term_ref();
+        if (id.record >= 0) {
+            if (!PL_unify_atom(v, names[id.record])) return FALSE;
+        } else if (!PL_unify_atom_chars(v, "UNKNOWN")) {
+            return FALSE;
+        }
+        if (!pair_term(b, "name", v)) return FALSE;
+        v = PL_new_term_ref();
+        {
+            ListBuilder cb(v);
+            for (int c : id.candidates)
+                if (!cb.next() || !PL_unify_atom(cb.head, names[c]))
+                    return FALSE;
+            if (!cb.close() || !pair_term(b, "candidates", v)) return FALSE;
+        }
+        v = PL_new_term_ref();
+        if (!put_angle(v, id.angle_ok, id.angle) ||
+            !pair_term(b, "orientation", v))
+            return FALSE;
+    } else {
+        v = PL_new_term_ref();
+        if (!put_angle(v, o.prax_ok, o.prax) ||
+            !pair_term(b, "orientation", v))
+            return FALSE;
+    }
+    return b.close();
+}
+
+// ---- predicates -------------------------------------------------------
+
+// vision_render_(+W, +H, +Shapes, +Fg, +Bg, +Noise, +Seed, -Image)
+foreign_t pl_render(term_t tw, term_t th, term_t tshapes, term_t tfg,
+                    term_t tbg, term_t tnoise, term_t tseed, term_t timg)
+{
+    GUARD_BEGIN
+    int w, h, seed;
+    RenderOptions opt;
+    if (!PL_get_integer_ex(tw, &w) || !PL_get_integer_ex(th, &h) ||
+        !PL_get_integer_ex(tfg, &opt.foreground) ||
+        !PL_get_integer_ex(tbg, &opt.background) ||
+        !PL_get_float_ex(tnoise, &opt.noise) ||
+        !PL_get_integer_ex(tseed, &seed))
+        return FALSE;
+    opt.seed = uint32_t(seed);
+    std::vector<Shape> shapes;
+    term_t l = PL_copy_term_ref(tshapes), hd = PL_new_term_ref();
+    while (PL_get_list(l, hd, l)) {
+        Shape s;
+        if (!get_shape(hd, s, false)) return FALSE;
+        shapes.push_back(s);
+    }
+    if (!PL_get_nil_ex(l)) return FALSE;
+    return unify_image(timg, render(w, h, shapes, opt));
+    GUARD_END
+}
+
+// vision_image_read_(+File, -Image): fails when OpenCV cannot read it
+foreign_t pl_image_read(term_t tfile, term_t timg)
+{
+    GUARD_BEGIN
+    char *file;
+    if (!PL_get_file_name(tfile, &file, PL_FILE_OSPATH))
+        return FALSE;
+    cv::Mat m = cv::imread(file, cv::IMREAD_UNCHANGED);
+    if (m.empty()) return FALSE;
+    return unify_image(timg, std::move(m));
+    GUARD_END
+}
+
+// vision_image_write_(+Image, +File): fails when OpenCV cannot write it
+foreign_t pl_image_write(term_t timg, term_t tfile)
+{
+    GUARD_BEGIN
+    cv::Mat *m;
+    char *file;
+    if (!get_image(timg, &m) ||
+        !PL_get_file_name(tfile, &file, PL_FILE_OSPATH))
+        return FALSE;
+    return cv::imwrite(file, *m) ? TRUE : FALSE;
+    GUARD_END
+}
+
+foreign_t pl_image_close(term_t timg)
+{
+    void *data;
+    PL_blob_t *type;
+    if (!PL_get_blob(timg, &data, nullptr, &type) || type != &image_blob)
+        return PL_type_error("vision_image", timg);
+    ImageRef *ref = *static_cast<ImageRef **>(data);
+    delete ref->mat;
+    ref->mat = nullptr;
+    return TRUE;
+}
+
+foreign_t pl_image_size(term_t timg, term_t tw, term_t th)
+{
+    cv::Mat *m;
+    if (!get_image(timg, &m)) return FALSE;
+    return PL_unify_integer(tw, m->cols) && PL_unify_integer(th, m->rows);
+}
+
+// vision_capture_(+Device, +ExposureMs, -Image): fails when no frame
+foreign_t pl_capture(term_t tdev, term_t texp, term_t timg)
+{
+    GUARD_BEGIN
+    int dev;
+    double exposure;
+    if (!PL_get_integer_ex(tdev, &dev) || !PL_get_float_ex(texp, &exposure))
+        return FALSE;
+    cv::VideoCapture cap(dev);
+    if (!cap.isOpened()) return FALSE;
+    cap.set(cv::CAP_PROP_EXPOSURE, exposure);
+    cv::Mat frame;
+    bool ok = cap.read(frame);
+    cap.release();
+    if (!ok || frame.empty()) return FALSE;
+    return unify_image(timg, std::move(frame));
+    GUARD_END
+}
+
+// vision_analyse_(+Image, +Params, +Library, +HaveLibrary, -Blobs)
+foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
+                     term_t tblobs)
+{
+    GUARD_BEGIN
+    cv::Mat *m;
+    PrepareOptions prep;
+    DescribeOptions desc;
+    MethodParams mp;
+    std::vector<ShapeRecord> lib;
+    std::vector<atom_t> names;
+    int have;
+    if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp) ||
+        !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have))
+        return FALSE;
+    cv::Mat bin = prepare(*m, prep);
+    Labelling lab = label(bin, true);
+    if (PL_handle_signals() < 0) return FALSE;
+    std::vector<Features> fs = describe(bin, lab, desc);
+    ListBuilder out(tblobs);
+    for (const Features &f : fs) {
+        if ((f.index & 255) == 0 && PL_handle_signals() < 0) return FALSE;
+        Identification id = identify(f, lib);
+        if (!out.next() ||
+            !unify_blob_features(out.head, f, id, mp, have != 0, names))
+            return FALSE;
+    }
+    return out.close();
+    GUARD_END
+}
+
+// vision_reference_(+Image, +Params, -Objects): OpenCV's own view of the
+// prepared frame, for cross-checks: ref(Area, Cx, Cy, Holes) per
+// 8-connected component, holes from findContours' two-level hierarchy.
+foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
+{
+    GUARD_BEGIN
+    cv::Mat *m;
+    PrepareOptions prep;
+    DescribeOptions desc;
+    MethodParams mp;
+    if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp))
+        return FALSE;
+    cv::Mat bin = prepare(*m, prep);
+    cv::Mat labels, stats, cents;
+    int n = cv::connectedComponentsWithStats(bin, labels, stats, cents, 8,
+                                             CV_32S);
+    std::vector<int> holes(n, 0);
+    std::vector<std::vector<cv::Point>> contours;
+    std::vector<cv::Vec4i> hier;
+    cv::findContours(bin.clone(), contours, hier, cv::RETR_CCOMP,
+                     cv::CHAIN_APPROX_NONE);
+    for (size_t i = 0; i < contours.size(); ++i) {
+        if (hier[i][3] >= 0 || contours[i].empty()) continue;   // a hole
+        cv::Point p = contours[i][0];
+        int lbl = labels.at<int>(p.y, p.x);
+        for (int c = hier[i][2]; c >= 0; c = hier[c][0]) ++holes[lbl];
+    }
+    ListBuilder out(tobjs);
+    for (int i = 1; i < n; ++i)
+        if (!out.next() ||
+            !PL_unify_term(out.head, PL_FUNCTOR_CHARS, "ref", 4, PL_INT,
+                           stats.at<int>(i, cv::CC_STAT_AREA), PL_FLOAT,
+                           cents.at<double>(i, 0), PL_FLOAT,
+                           cents.at<double>(i, 1), PL_INT, holes[i]))
+            return FALSE;
+    return out.close();
+    GUARD_END
+}
+
+} // namespace
+
+extern "C" void install_vision4pl()
+{
+    PL_register_foreign("vision_render_", 8, (pl_function_t)pl_render, 0);
+    PL_register_foreign("vision_image_read_", 2, (pl_function_t)pl_image_read,
+                        0);
+    PL_register_foreign("vision_image_write_", 2,
+                        (pl_function_t)pl_image_write, 0);
+    PL_register_foreign("vision_image_close_", 1,
+                        (pl_function_t)pl_image_close, 0);
+    PL_register_foreign("vision_image_size_", 3, (pl_function_t)pl_image_size,
+                        0);
+    PL_register_foreign("vision_capture_", 3, (pl_function_t)pl_capture, 0);
+    PL_register_foreign("vision_analyse_", 5, (pl_function_t)pl_analyse, 0);
+    PL_register_foreign("vision_reference_", 3, (pl_function_t)pl_reference,
+                        0);
+}

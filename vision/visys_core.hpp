@@ -1,0 +1,185 @@
+// VISYS core: run-length binary vision after thesis 4.2 and appendix B.
+//
+// Ordinary C++ over OpenCV, no Prolog in here (vision4pl.cpp wraps it).
+// Image coordinates: x to the right, y down, pixel centres at integers.
+// Angles: radians inside, from +x towards +y (clockwise on the screen),
+// which is a right-handed frame whose z looks down into the scene.
+#ifndef VISYS_CORE_HPP
+#define VISYS_CORE_HPP
+
+#include <opencv2/core.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace visys {
+
+// ---- rendering (test frames and the simulated camera) ----------------
+
+struct Shape {
+    enum Kind { Circle, Polygon } kind = Circle;
+    double cx = 0, cy = 0, r = 0;            // circle
+    std::vector<cv::Point2d> pts;            // polygon
+    bool hole = false;                       // cut out (drawn as background)
+};
+
+Shape circle_shape(double cx, double cy, double r, bool hole = false);
+Shape rect_shape(double cx, double cy, double w, double h, double deg,
+                 bool hole = false);
+Shape polygon_shape(const std::vector<cv::Point2d> &pts, bool hole = false);
+
+struct RenderOptions {
+    int foreground = 255, background = 0;
+    double noise = 0.0;         // probability that a pixel flips
+    uint32_t seed = 1;
+};
+
+// Shapes are drawn in list order; a hole cuts out what was drawn before.
+cv::Mat render(int width, int height, const std::vector<Shape> &shapes,
+               const RenderOptions &opt = RenderOptions());
+
+// ---- image preparation -----------------------------------------------
+
+struct PrepareOptions {
+    int threshold = 128;        // grey >= threshold is 'on'; < 0: Otsu
+    bool invert = false;        // dark objects on a light background
+    int clean = 1;              // shrink/grow iterations; 0: none
+};
+
+// Binary 0/255 CV_8UC1 image, noise removed by shrinking and growing
+// (opening then closing) with a zero border, so objects also shrink from
+// the image edge.
+cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt);
+
+// ---- run-length coding and connectivity (Thanisch style, own) --------
+
+struct Run {
+    int y, x0, x1;              // pixels x0 .. x1-1 of row y
+};
+
+struct Moments {                 // raw sums about a reference point
+    double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0,
+           m30 = 0, m21 = 0, m12 = 0, m03 = 0;
+    void add_run(int y, int x0, int x1);
+};
+
+struct HoleInfo {
+    double area = 0, cx = 0, cy = 0;        // pixels
+    int start_x = 0, start_y = 0;           // topmost-leftmost hole pixel
+};
+
+struct Blob {
+    int first_run = -1;          // index of its first run in scan order
+    int refx = 0, refy = 0;      // moments are about this point
+    Moments m;
+    int xmin, xmax, ymin, ymax;
+    bool touches_border = false;
+    std::vector<HoleInfo> holes;
+};
+
+struct Labelling {
+    std::vector<Run> runs;          // foreground runs in scan order
+    std::vector<int> run_blob;      // blob index of each run
+    std::vector<Blob> blobs;        // in order of first appearance
+};
+
+// 8-connected objects, 4-connected holes.  with_holes=false skips the
+// background analysis (labelling plus moments only).
+Labelling label(const cv::Mat &binary, bool with_holes = true);
+
+// ---- descriptors (appendix B) ---------------------------------------
+
+struct Calibration {
+    double sx = 1.0, sy = 1.0;   // mm (or any unit) per pixel
+    double u0 = 0.0, v0 = 0.0;   // pixel position of the camera origin
+};
+
+enum class PerimeterWeights { Raw, Corrected };
+
+struct Orientations {           // radians; valid flags per method
+    bool hole_ok = false, prax_ok = false, max_ok = false,
+         min_ok = false, symm_ok = false;
+    double hole = 0, prax = 0, max = 0, min = 0, symm = 0;
+};
+
+struct Features {
+    int index = 0;               // 1-based, in scan order
+    double area = 0;             // calibrated units
+    double cx = 0, cy = 0;       // pixels
+    double x = 0, y = 0;         // calibrated, camera coordinates
+    double sx = 1, sy = 1;       // the calibration's scale
+    double mu20 = 0, mu02 = 0, mu11 = 0, mu30 = 0, mu21 = 0, mu12 = 0,
+           mu03 = 0;             // central moments, pixels
+    double i1 = 0, i2 = 0, i3 = 0;
+    int nx = 0, ny = 0, nd = 0;  // chain counts, outer + holes
+    double perimeter = 0;        // calibrated units
+    double s1 = 0, groover = 0, density = 0;
+    int xmin, ymin, xmax, ymax;
+    bool touches_border = false;
+    std::vector<HoleInfo> holes; // area in calibrated units, centre pixels
+    std::vector<cv::Point> outline;   // outer boundary, pixel centres
+};
+
+struct DescribeOptions {
+    Calibration cal;
+    PerimeterWeights weights = PerimeterWeights::Raw;
+    double min_area = 1;         // pixels; smaller blobs are ignored
+};
+
+std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
+                               const DescribeOptions &opt);
+
+// Boundary tracing (Moore neighbour, 8-connected); returns the chain
+// counts and appends the visited pixel centres to pts when given.
+void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
+                    int &nx, int &ny, int &nd, std::vector<cv::Point> *pts);
+
+// ---- orientation (4.2.3) --------------------------------------------
+
+enum class Method { Hole, Prax, Max, Min, Symm };
+
+struct MethodParams {
+    double k = 1.0;              // SYMM: R_eff = sqrt(k A / pi)
+    double min_segment = 0.05;   // SYMM: lower bound on tau_j (radians)
+};
+
+bool orient(const Features &f, Method m, const MethodParams &p,
+            double &angle);
+Orientations orient_all(const Features &f, const MethodParams &p);
+
+// ---- identification (4.2.2 object library) --------------------------
+
+struct Range { double lo = 0, hi = 0; };
+
+struct ShapeRecord {
+    std::string name;
+    int holes = 0;
+    Range area, perimeter, i1, s1, density;
+    Method method = Method::Prax;
+    MethodParams params;
+};
+
+struct Identification {
+    int record = -1;             // index into the library, -1: UNKNOWN
+    std::vector<int> candidates; // all records whose ranges all hold
+    bool refused_border = false;
+    bool angle_ok = false;
+    double angle = 0;            // radians, by the record's method
+};
+
+Identification identify(const Features &f,
+                        const std::vector<ShapeRecord> &library);
+
+// The whole pipeline on one frame.
+struct Result {
+    std::vector<Features> features;
+    std::vector<Identification> ids;
+};
+
+Result analyse(const cv::Mat &image, const PrepareOptions &prep,
+               const DescribeOptions &desc,
+               const std::vector<ShapeRecord> &library);
+
+} // namespace visys
+
+#endif
