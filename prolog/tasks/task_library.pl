@@ -1,0 +1,140 @@
+/*  The task library, a value (thesis 5.5).
+
+    Taught tasks are Horn clauses over command templates.  They are held
+    in a library value that the session threads from command to command;
+    nothing is asserted, so a teach session can work on a copy and a
+    failed consult leaves the old value untouched.
+*/
+:- module(task_library,
+          [ task_library_empty/1,      % -Library
+            task_library_add/3,        % +Task, +Library0, -Library
+            task_library_tasks/2,      % +Library, -Tasks
+            task_library_verb_tasks/3, % +Library, +Verb, -Tasks
+            task_library_verbs/2,      % +Library, -Verbs
+            task_library_has_verb/2,   % +Library, +Verb
+            task_head_verb/2,          % +Head, -Verb
+            must_be_task/1             % @Task
+          ]).
+:- use_module(library(assoc)).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+/** <module> The task library value
+
+A task is the term
+
+    task(Head, Body, VarNames)
+
+  - `Head` is a command template `com(v(Verb, Advs), IO, DO, TaskPlan)`
+    (doc/templates.md), possibly with variables where teaching
+    generalised a term;
+  - `Body` is a list of goals, each a command template or the cut `!`;
+  - `VarNames` is a list `Name = Var` naming the variables of the task
+    after the words they came from (for `list` and `save`).
+
+The library keeps, for each verb, its tasks in the order they were
+added: the interpreter tries them in that order (alternatives, 5.5.1).
+The value is `tasks(Verbs, ByVerb)`, Verbs the verbs in order of their
+first task, ByVerb an assoc from verb to its tasks.
+*/
+
+%!  task_library_empty(-Library) is det.
+
+task_library_empty(tasks([], Assoc)) :-
+    empty_assoc(Assoc).
+
+%!  task_library_add(+Task, +Library0, -Library) is det.
+%
+%   Library is Library0 with Task after the earlier tasks of its verb.
+%
+%   @error type_error(task, Task) when Task is not a task term.
+
+task_library_add(Task, tasks(Verbs0, By0), tasks(Verbs, By)) :-
+    must_be_task(Task),
+    Task = task(Head, _, _),
+    task_head_verb(Head, Verb),
+    (   get_assoc(Verb, By0, Tasks0)
+    ->  Verbs = Verbs0
+    ;   Tasks0 = [],
+        append(Verbs0, [Verb], Verbs)
+    ),
+    append(Tasks0, [Task], Tasks),
+    put_assoc(Verb, By0, Tasks, By).
+
+%!  task_library_tasks(+Library, -Tasks) is det.
+%
+%   All tasks, grouped by verb (verbs in order of first teaching), each
+%   verb's tasks in their order.
+
+task_library_tasks(tasks(Verbs, By), Tasks) :-
+    foldl(verb_tasks_(By), Verbs, Tasks, []).
+
+verb_tasks_(By, Verb, Tasks0, Tasks) :-
+    get_assoc(Verb, By, VerbTasks),
+    append(VerbTasks, Tasks, Tasks0).
+
+%!  task_library_verb_tasks(+Library, +Verb, -Tasks) is det.
+%
+%   Tasks is the list of tasks for Verb in order ([] when none).
+
+task_library_verb_tasks(tasks(_, By), Verb, Tasks) :-
+    must_be(atom, Verb),
+    (   get_assoc(Verb, By, Tasks0)
+    ->  Tasks = Tasks0
+    ;   Tasks = []
+    ).
+
+%!  task_library_verbs(+Library, -Verbs) is det.
+
+task_library_verbs(tasks(Verbs, _), Verbs).
+
+%!  task_library_has_verb(+Library, +Verb) is semidet.
+
+task_library_has_verb(tasks(_, By), Verb) :-
+    must_be(atom, Verb),
+    get_assoc(Verb, By, _).
+
+%!  task_head_verb(+Head, -Verb) is det.
+%
+%   @error type_error(command_template, Head) when Head is not a
+%   command template whose verb is an atom.
+
+task_head_verb(Head, Verb) :-
+    (   nonvar(Head),
+        Head = com(V, _, _, _),
+        nonvar(V),
+        V = v(Verb, _),
+        atom(Verb)
+    ->  true
+    ;   type_error(command_template, Head)
+    ).
+
+%!  must_be_task(@Task) is det.
+%
+%   @error type_error(task, Task) unless Task is
+%   task(Head, Body, VarNames) with a template head, a proper list of
+%   template-or-cut goals and a list of Name=Var.
+
+must_be_task(Task) :-
+    (   nonvar(Task),
+        Task = task(Head, Body, Names),
+        catch(task_head_verb(Head, _), error(type_error(_, _), _), fail),
+        is_list(Body),
+        maplist(body_goal_, Body),
+        is_list(Names),
+        maplist(var_name_, Names)
+    ->  true
+    ;   type_error(task, Task)
+    ).
+
+body_goal_(G) :-
+    nonvar(G),
+    (   G == !
+    ->  true
+    ;   catch(task_head_verb(G, _), error(type_error(_, _), _), fail)
+    ).
+
+var_name_(Name = Var) :-
+    atom(Name),
+    var(Var).
