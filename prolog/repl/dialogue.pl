@@ -1,0 +1,230 @@
+/*  The dialogue interface of a TSKMSTR session (thesis 5.1).
+
+    Everything the system says and every question it asks goes through a
+    dialogue value, which owns the session's input and output.  Stages
+    below the REPL never read the terminal: they are handed the dialogue
+    and ask through it, so a --batch script or a test drives every path.
+
+    Two channels, as the thesis's two windows, interleaved on one output
+    stream in the order they happen:
+
+        > move the disk up 10 inches.          the command channel: the
+        T6 = up.T6old.(disk.G)^                user's line, reports, Ok
+        Ok
+            * Syntax : ok                      the system-messages
+            * tool affixed                     channel: marked and
+              - <move command> MOVE 1 2 3 ...  indented; device I/O one
+                                               level deeper
+*/
+:- module(dialogue,
+          [ dialogue_open/2,           % +Options, -Dialogue
+            dialogue_read_command/3,   % +Dialogue, +Prompt, -Line
+            dialogue_ask_yn/3,         % +Dialogue, +Question, -Answer
+            dialogue_ask_line/3,       % +Dialogue, +Question, -Line
+            dialogue_say/3,            % +Dialogue, +Format, +Args
+            dialogue_note/3,           % +Dialogue, +Format, +Args
+            dialogue_io/3,             % +Dialogue, +Label, +Text
+            dialogue_message/3,        % +Dialogue, +Kind, +Term
+            dialogue_output/2,         % +Dialogue, -Stream
+            yes_no_answer/2            % +Text, -Answer
+          ]).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(readutil)).
+:- use_module(library(lists)).
+
+/** <module> The one dialogue interface of a session
+
+A dialogue is the term `dialogue(In, Out, Mode)`:
+
+  - `In`: the stream the session reads (user_input, a --batch file, a
+    string stream in tests);
+  - `Out`: the stream both channels are written to;
+  - `Mode`: `terminal` (the user types; prompts are shown, lines are not
+    echoed) or `batch` (lines come from a script: each line read is
+    echoed after its prompt, so the output reads like a transcript;
+    lines starting with `%` are comments and are skipped).
+*/
+
+%!  dialogue_open(+Options, -Dialogue) is det.
+%
+%   Options: in(Stream) (default user_input), out(Stream) (default
+%   user_output), mode(terminal|batch) (default: batch unless In is a
+%   tty).
+%
+%   @error type_error(stream, S) when a stream option is not a stream.
+
+dialogue_open(Options, dialogue(In, Out, Mode)) :-
+    must_be(list, Options),
+    option(in(In), Options, user_input),
+    option(out(Out), Options, user_output),
+    must_be(stream, In),
+    must_be(stream, Out),
+    (   option(mode(Mode), Options)
+    ->  must_be(oneof([terminal, batch]), Mode)
+    ;   stream_property(In, tty(true))
+    ->  Mode = terminal
+    ;   Mode = batch
+    ).
+
+%!  dialogue_output(+Dialogue, -Stream) is det.
+%
+%   The stream both channels are written to.
+
+dialogue_output(dialogue(_, Out, _), Out).
+
+%!  dialogue_read_command(+Dialogue, +Prompt, -Line) is det.
+%
+%   Read the next input line on the command channel after showing
+%   Prompt.  Line is a string without the newline, trimmed of
+%   surrounding blanks, or `end_of_file`.  In batch mode the line is
+%   echoed after the prompt and `%` comment lines are skipped.
+
+dialogue_read_command(D, Prompt, Line) :-
+    must_be(text, Prompt),
+    read_input_line_(D, Prompt, Line).
+
+%!  dialogue_ask_yn(+Dialogue, +Question, -Answer) is det.
+%
+%   Ask Question (text, on the system-messages channel) until the user
+%   answers y, yes, n or no in any case; Answer is `yes` or `no`.  Any
+%   other answer is told so and the question is asked again.  End of
+%   input answers `no` (and says so): a script that ends cannot say yes
+%   to anything.
+
+dialogue_ask_yn(D, Question, Answer) :-
+    must_be(text, Question),
+    format(string(Prompt), "    * ~w", [Question]),
+    read_input_line_(D, Prompt, Line),
+    (   Line == end_of_file
+    ->  dialogue_note(D, "end of input: taken as no", []),
+        Answer = no
+    ;   yes_no_answer(Line, Answer0)
+    ->  Answer = Answer0
+    ;   dialogue_note(D, "Please answer y or n.", []),
+        dialogue_ask_yn(D, Question, Answer)
+    ).
+
+%!  yes_no_answer(+Text, -Answer) is semidet.
+%
+%   Text is y, yes, n or no in any case, with blanks around it allowed.
+
+yes_no_answer(Text, Answer) :-
+    must_be(text, Text),
+    normalize_space(atom(Word0), Text),
+    downcase_atom(Word0, Word),
+    yes_no_(Word, Answer).
+
+yes_no_(y, yes).
+yes_no_(yes, yes).
+yes_no_(n, no).
+yes_no_(no, no).
+
+%!  dialogue_ask_line(+Dialogue, +Question, -Line) is det.
+%
+%   Ask Question on the system-messages channel and read one line of
+%   answer (a string, trimmed) or `end_of_file`.
+
+dialogue_ask_line(D, Question, Line) :-
+    must_be(text, Question),
+    format(string(Prompt), "    * ~w ", [Question]),
+    read_input_line_(D, Prompt, Line).
+
+%!  dialogue_say(+Dialogue, +Format, +Args) is det.
+%
+%   One line on the command channel (reports, task equations, Ok).
+
+dialogue_say(dialogue(_, Out, _), Format, Args) :-
+    format(Out, Format, Args),
+    nl(Out),
+    flush_output(Out).
+
+%!  dialogue_note(+Dialogue, +Format, +Args) is det.
+%
+%   One line on the system-messages channel, marked `*` and indented.
+
+dialogue_note(dialogue(_, Out, _), Format, Args) :-
+    format(string(Text), Format, Args),
+    split_string(Text, "\n", "", Lines),
+    forall(member(L, Lines), format(Out, "    * ~s~n", [L])),
+    flush_output(Out).
+
+%!  dialogue_io(+Dialogue, +Label, +Text) is det.
+%
+%   A line of device I/O on the system-messages channel, one level
+%   deeper than a note, as `<Label> Text` (thesis figure 5.2:
+%   `<move command> MOVE0 8552 ...`).
+
+dialogue_io(dialogue(_, Out, _), Label, Text) :-
+    format(Out, "      - <~w> ~w~n", [Label, Text]),
+    flush_output(Out).
+
+%!  dialogue_message(+Dialogue, +Kind, +Term) is det.
+%
+%   Render Term through prolog:message//1 (the words each module gives
+%   its errors) on the system-messages channel.  Kind is `error`,
+%   `warning` or `informational`; errors and warnings are prefixed so.
+
+dialogue_message(D, Kind, Term) :-
+    must_be(oneof([error, warning, informational]), Kind),
+    message_to_codes(Term, Kind, Text),
+    kind_prefix_(Kind, Prefix),
+    string_codes(S0, Text),
+    split_string(S0, "", "\n", [S]),
+    dialogue_note(D, "~w~s", [Prefix, S]).
+
+kind_prefix_(error, 'Error: ').
+kind_prefix_(warning, 'Warning: ').
+kind_prefix_(informational, '').
+
+message_to_codes(Term, _Kind, Codes) :-
+    '$messages':translate_message(Term, Lines, []),
+    !,
+    with_output_to(codes(Codes),
+                   print_message_lines(current_output, '', Lines)).
+message_to_codes(Term, _, Codes) :-
+    format(codes(Codes), "~q", [Term]).
+
+% Reading.  In a terminal the prompt goes through prompt/2 so that
+% editline shows it and keeps the cursor after it; elsewhere it is
+% written to the output and, in batch mode, followed by the echoed line.
+read_input_line_(dialogue(In, Out, Mode), Prompt, Line) :-
+    (   Mode == terminal
+    ->  read_terminal_line_(In, Out, Prompt, Line)
+    ;   read_batch_line_(In, Out, Prompt, Line)
+    ).
+
+read_terminal_line_(In, Out, Prompt, Line) :-
+    flush_output(Out),
+    prompt(Old, Prompt),
+    setup_call_cleanup(
+        true,
+        read_line_to_string(In, Line0),
+        prompt(_, Old)),
+    (   Line0 == end_of_file
+    ->  Line = end_of_file,
+        nl(Out)
+    ;   normalize_space(string(Line), Line0),
+        add_history_(In, Line)
+    ).
+
+add_history_(In, Line) :-
+    (   Line \== "",
+        current_predicate(editline:el_wrapped/1),
+        editline:el_wrapped(In)
+    ->  editline:el_add_history(In, Line)
+    ;   true
+    ).
+
+read_batch_line_(In, Out, Prompt, Line) :-
+    read_line_to_string(In, Line0),
+    (   Line0 == end_of_file
+    ->  Line = end_of_file
+    ;   normalize_space(string(Line1), Line0),
+        (   sub_string(Line1, 0, 1, _, "%")
+        ->  read_batch_line_(In, Out, Prompt, Line)
+        ;   Line = Line1,
+            format(Out, "~w~s~n", [Prompt, Line]),
+            flush_output(Out)
+        )
+    ).

@@ -1,0 +1,381 @@
+/*  The TSKMSTR session: the read-execute loop of thesis 5.1.
+
+    A line is either one of the keywords of 5.1 (world, log, list, save,
+    consult, end, exit, and help) or an English command.  An English
+    command is parsed into command templates, and each template in turn
+    is resolved to frames and run by the interpreter; the first that
+    does not succeed stops the rest.  Every outcome is reported, and the
+    session goes on: only `exit` and the end of input end it.
+
+    The session owns the dialogue (every question is asked through it)
+    and threads all state: the cell's state (world model, dialogue
+    stack), the task library and the log.  What it knows of the cell and
+    the language comes in a services term, so tests can run the loop on
+    stand-ins and the launcher wires the real components.
+*/
+:- module(session,
+          [ session_new/4,             % +Dialogue, +Services, +Options, -S
+            session_run/2,             % +Session0, -Session
+            session_line/4,            % +Line, +Session0, -Session, -Go
+            session_state/2,           % +Session, -State
+            session_library/2,         % +Session, -Library
+            session_log/2,             % +Session, -Log
+            services/2                 % -Services, +Parts
+          ]).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module(dialogue).
+:- use_module('../tasks/interpreter').
+:- use_module('../tasks/task_library').
+:- use_module('../tasks/task_file').
+
+/** <module> The session: keywords, English commands, outcomes
+
+Services, built with services/2 from a list of `Name(Closure)`:
+
+  - `parse(P)`: `call(P, Text, Templates)`, raising a syntax error;
+  - `resolve(R)`: `call(R, Dialogue, Template0, State0, State, Template)`,
+    frame resolution (5.5), may ask questions and consult vision;
+  - `primitives(Pr)`: `call(Pr, Dialogue, Op, ...)`, the primitives for
+    the interpreter, given the dialogue to report through;
+  - `describe(W)`: `call(W, Dialogue, State)`, the `world` keyword;
+  - `teach(T)`: `call(T, Session0, Verb, Template, Session)`: what
+    answering y to `Unknown Task` does (issue 9; until then a note
+    that teaching is not available);
+  - `shutdown(X)`: `call(X, State)` at exit.
+
+The session value is
+`session(Dialogue, Services, Library, State, Log, Options)`, Log a list
+of `entry(N, Text, Templates, Trace, Outcome)`, newest first.
+*/
+
+%!  services(-Services, +Parts) is det.
+%
+%   Services from a list of parse(P), resolve(R), primitives(Pr),
+%   describe(W), teach(T), shutdown(X), primitive_verbs(Verbs); all
+%   but parse and primitives have defaults.
+%
+%   @error existence_error(service, Name) when parse or primitives is
+%   missing.
+
+services(services(P, R, Pr, W, T, X, Vs), Parts) :-
+    must_be(list, Parts),
+    (   option(primitive_verbs(Vs), Parts)
+    ->  must_be(list(atom), Vs)
+    ;   task_file_primitive_verbs(Vs)
+    ),
+    required_(parse(P), Parts),
+    required_(primitives(Pr), Parts),
+    option(resolve(R), Parts, session:no_resolution_),
+    option(describe(W), Parts, session:no_world_),
+    option(teach(T), Parts, session:no_teach_),
+    option(shutdown(X), Parts, session:no_shutdown_).
+
+required_(Opt, Parts) :-
+    (   option(Opt, Parts)
+    ->  true
+    ;   functor(Opt, Name, _),
+        existence_error(service, Name)
+    ).
+
+no_resolution_(_, T, S, S, T).
+no_world_(D, _) :-
+    dialogue_note(D, "No world model is loaded.", []).
+no_teach_(S, _, _, S) :-
+    session_dialogue_(S, D),
+    dialogue_note(D, "Teach mode is not yet available in this version.", []).
+no_shutdown_(_).
+
+%!  session_new(+Dialogue, +Services, +Options, -Session) is det.
+%
+%   Options: state(State) (the cell's state, default `none`),
+%   library(Library) (default empty), tasks(File) (consulted at start),
+%   max_depth(N) for the interpreter.
+
+session_new(D, Services, Options, Session) :-
+    must_be(list, Options),
+    option(state(State), Options, none),
+    (   option(library(Lib0), Options)
+    ->  true
+    ;   task_library_empty(Lib0)
+    ),
+    Session0 = session(D, Services, Lib0, State, [], Options),
+    (   option(tasks(File), Options)
+    ->  consult_file_(File, Session0, Session)
+    ;   Session = Session0
+    ).
+
+%!  session_state(+Session, -State) is det.
+%!  session_library(+Session, -Library) is det.
+%!  session_log(+Session, -Log) is det.
+%
+%   Log is oldest first.
+
+session_state(session(_, _, _, State, _, _), State).
+session_library(session(_, _, Lib, _, _, _), Lib).
+session_log(session(_, _, _, _, Log, _), Entries) :-
+    reverse(Log, Entries).
+
+session_dialogue_(session(D, _, _, _, _, _), D).
+
+%!  session_run(+Session0, -Session) is det.
+%
+%   Read and execute lines until `exit` or the end of input, then shut
+%   the cell down.  An interrupt while reading or executing stops that
+%   command only.
+
+session_run(S0, S) :-
+    session_dialogue_(S0, D),
+    catch(dialogue_read_command(D, "> ", Line), interrupted,
+          Line = interrupted_),
+    (   Line == end_of_file
+    ->  dialogue_note(D, "end of input", []),
+        shutdown_(S0),
+        S = S0
+    ;   Line == interrupted_
+    ->  dialogue_note(D, "Interrupted", []),
+        session_run(S0, S)
+    ;   session_line(Line, S0, S1, Go),
+        (   Go == exit
+        ->  shutdown_(S1),
+            S = S1
+        ;   session_run(S1, S)
+        )
+    ).
+
+shutdown_(session(D, services(_, _, _, _, _, X, _), _, State, _, _)) :-
+    catch(call(X, State), E, dialogue_message(D, error, E)).
+
+%!  session_line(+Line, +Session0, -Session, -Go) is det.
+%
+%   Execute one input line; Go is `continue` or `exit`.
+
+session_line(Line, S0, S, Go) :-
+    must_be(string, Line),
+    session_dialogue_(S0, D),
+    split_string(Line, " \t", " \t", Words0),
+    exclude(==(""), Words0, Words),
+    (   Words == []
+    ->  S = S0,
+        Go = continue
+    ;   Words = [W0|Args],
+        string_lower(W0, W1),
+        atom_string(Keyword, W1),
+        keyword_(Keyword, Arity),
+        length(Args, N),
+        N =< Arity
+    ->  catch(keyword_run_(Keyword, Args, S0, S, Go), Ball,
+              ( keyword_failed_(D, Ball), S = S0, Go = continue ))
+    ;   catch(command_(Line, S0, S), interrupted,
+              ( dialogue_message(D, informational, interrupted), S = S0 )),
+        Go = continue
+    ).
+
+keyword_failed_(D, interrupted) :-
+    !,
+    dialogue_note(D, "Interrupted", []).
+keyword_failed_(D, E) :-
+    dialogue_message(D, error, E).
+
+% keyword_(Word, MaxArgs): a line is a keyword when its first word is
+% one and at most MaxArgs words follow (else it is English, such as
+% "list the tasks" would be if a verb `list` were taught).
+keyword_(world, 0).
+keyword_(log, 0).
+keyword_(list, 1).
+keyword_(save, 1).
+keyword_(consult, 1).
+keyword_(end, 0).
+keyword_(exit, 0).
+keyword_(help, 0).
+
+keyword_run_(exit, [], S, S, exit) :-
+    session_dialogue_(S, D),
+    dialogue_note(D, "Shutting down the cell.", []).
+keyword_run_(help, [], S, S, continue) :-
+    session_dialogue_(S, D),
+    forall(help_line_(L), dialogue_say(D, "~w", [L])).
+keyword_run_(end, [], S, S, continue) :-
+    session_dialogue_(S, D),
+    dialogue_note(D, "end: finishes a task explanation in teach mode; \c
+                      there is no teach session open.", []).
+keyword_run_(world, [], S, S, continue) :-
+    S = session(D, services(_, _, _, W, _, _, _), _, State, _, _),
+    call(W, D, State).
+keyword_run_(log, [], S, S, continue) :-
+    session_dialogue_(S, D),
+    session_log(S, Entries),
+    (   Entries == []
+    ->  dialogue_say(D, "The log is empty.", [])
+    ;   forall(member(E, Entries), log_entry_(D, E))
+    ).
+keyword_run_(list, Args, S, S, continue) :-
+    session_dialogue_(S, D),
+    (   Args = [File]
+    ->  list_file_(D, File)
+    ;   session_library(S, Lib),
+        task_library_tasks(Lib, Tasks),
+        (   Tasks == []
+        ->  dialogue_say(D, "No tasks have been taught.", [])
+        ;   with_output_to(string(Text), task_file_write_tasks(current_output, Tasks)),
+            split_string(Text, "\n", "", Lines0),
+            drop_last_empty_(Lines0, Lines),
+            forall(member(L, Lines), dialogue_say(D, "~s", [L]))
+        )
+    ).
+keyword_run_(save, Args, S, S, continue) :-
+    session_dialogue_(S, D),
+    file_argument_(D, Args, "Save the tasks to which file?", File),
+    (   File == none
+    ->  true
+    ;   session_library(S, Lib),
+        task_file_save(File, Lib),
+        task_library_tasks(Lib, Tasks),
+        length(Tasks, N),
+        dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File])
+    ).
+keyword_run_(consult, Args, S0, S, continue) :-
+    session_dialogue_(S0, D),
+    file_argument_(D, Args, "Consult which task file?", File),
+    (   File == none
+    ->  S = S0
+    ;   consult_file_(File, S0, S)
+    ).
+
+help_line_("Type an English command ending in a full stop, or a keyword:").
+help_line_("  world          the parts, features and affixments of the cell").
+help_line_("  log            the commands so far, their templates and the trace").
+help_line_("  list [FILE]    the taught tasks as Prolog clauses (or show FILE)").
+help_line_("  save [FILE]    save the taught tasks to FILE").
+help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
+help_line_("  end            finish a task explanation in teach mode").
+help_line_("  exit           leave TSKMSTR and shut the cell down").
+help_line_("  help           this list").
+
+drop_last_empty_(Lines0, Lines) :-
+    (   append(Lines, [""], Lines0)
+    ->  true
+    ;   Lines = Lines0
+    ).
+
+file_argument_(_, [File0], _, File) :-
+    !,
+    atom_string(File, File0).
+file_argument_(D, [], Question, File) :-
+    dialogue_ask_line(D, Question, Line),
+    (   ( Line == end_of_file ; Line == "" )
+    ->  dialogue_note(D, "no file given", []),
+        File = none
+    ;   atom_string(File, Line)
+    ).
+
+list_file_(D, File0) :-
+    atom_string(File, File0),
+    read_file_to_string(File, Text, []),
+    split_string(Text, "\n", "", Lines0),
+    drop_last_empty_(Lines0, Lines),
+    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
+
+consult_file_(File, S0, S) :-
+    S0 = session(D, Sv, Lib0, State, Log, Opts),
+    Sv = services(_, _, _, _, _, _, Verbs),
+    task_file_consult(File, Verbs, Lib0, Lib, N),
+    dialogue_note(D, "consulted ~w: ~d task clause(s)", [File, N]),
+    S = session(D, Sv, Lib, State, Log, Opts).
+
+log_entry_(D, entry(N, Text, Templates, Trace, Outcome)) :-
+    dialogue_say(D, "~d: ~s", [N, Text]),
+    forall(member(T, Templates), dialogue_say(D, "    template ~q", [T])),
+    forall(member(E, Trace), log_trace_(D, E)),
+    dialogue_say(D, "    outcome ~q", [Outcome]).
+
+log_trace_(D, call(Depth, T)) :-
+    Indent is 4 + 2 * Depth,
+    dialogue_say(D, "~t~*|task ~q", [Indent, T]).
+log_trace_(D, primitive(Depth, T)) :-
+    Indent is 4 + 2 * Depth,
+    dialogue_say(D, "~t~*|primitive ~q", [Indent, T]).
+
+% An English command: parse, then resolve and interpret each template
+% in order, stopping at the first that does not succeed.
+command_(Line, S0, S) :-
+    S0 = session(D, Sv, Lib, State0, Log0, Opts),
+    Sv = services(Parse, _, _, _, _, _, _),
+    dialogue_note(D, "Imperative Command: ~s", [Line]),
+    (   catch(call(Parse, Line, Templates), E, true)
+    ->  true
+    ;   E = error(tskmstr(no_meaning(Line)), _)
+    ),
+    length(Log0, N0),
+    N is N0 + 1,
+    (   nonvar(E)
+    ->  dialogue_message(D, error, E),
+        Entry = entry(N, Line, [], [], failed(E)),
+        S = session(D, Sv, Lib, State0, [Entry|Log0], Opts)
+    ;   dialogue_note(D, "Syntax : ok", []),
+        S1 = session(D, Sv, Lib, State0, Log0, Opts),
+        run_templates_(Templates, S1, S2, [], Trace, Outcome),
+        S2 = session(_, _, Lib2, State2, Log2, _),
+        Entry = entry(N, Line, Templates, Trace, Outcome),
+        S3 = session(D, Sv, Lib2, State2, [Entry|Log2], Opts),
+        outcome_(Outcome, S3, S)
+    ).
+
+run_templates_([], S, S, Trace, Trace, ok).
+run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
+    S0 = session(D, Sv, Lib, State0, Log, Opts),
+    Sv = services(_, Resolve, Prims, _, _, _, _),
+    (   catch(call(Resolve, D, T0, State0, State1, T), E, true)
+    ->  true
+    ;   E = error(tskmstr(unresolved(T0)), _)
+    ),
+    (   nonvar(E)
+    ->  S = S0,
+        Trace = Trace0,
+        Outcome = failed(E)
+    ;   interpreter_options_(Opts, IOpts),
+        interpreter_env(Lib, call(Prims, D), IOpts, Env),
+        interpret(T, Env, State1, State2, Outcome1, Trace1),
+        append(Trace0, Trace1, Trace2),
+        S1 = session(D, Sv, Lib, State2, Log, Opts),
+        (   Outcome1 == ok
+        ->  run_templates_(Ts, S1, S, Trace2, Trace, Outcome)
+        ;   S = S1,
+            Trace = Trace2,
+            Outcome = Outcome1
+        )
+    ).
+
+interpreter_options_(Opts, IOpts) :-
+    (   option(max_depth(M), Opts)
+    ->  IOpts = [max_depth(M)]
+    ;   IOpts = []
+    ).
+
+outcome_(ok, S, S) :-
+    session_dialogue_(S, D),
+    dialogue_say(D, "Ok", []).
+outcome_(failed(E), S, S) :-
+    session_dialogue_(S, D),
+    dialogue_message(D, error, E),
+    dialogue_say(D, "Failed", []).
+outcome_(unknown_task(Verb, T), S0, S) :-
+    session_dialogue_(S0, D),
+    format(string(Q), "Unknown Task: ~w Do you wish to enter Teach mode?(y/n)",
+           [Verb]),
+    dialogue_ask_yn(D, Q, Answer),
+    (   Answer == yes
+    ->  S0 = session(_, services(_, _, _, _, Teach, _, _), _, _, _, _),
+        call(Teach, S0, Verb, T, S)
+    ;   S = S0
+    ).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
+    [ 'No command could be understood in "~s"'-[Line] ].
+prolog:message(error(tskmstr(unresolved(T)), _)) -->
+    [ 'The frames of ~p could not be resolved'-[T] ].

@@ -1,0 +1,259 @@
+/*  The session loop and its dialogue (thesis 5.1) on stand-in
+    services: keywords, yes/no questions, unknown tasks, errors, EOF.
+    The real language and cell are exercised by test_repl_dialogue.pl.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(memfile)).
+:- use_module(library(readutil)).
+:- use_module(library(filesex)).
+:- use_module('../prolog/repl/dialogue').
+:- use_module('../prolog/repl/session').
+:- use_module('../prolog/tasks/task_library').
+:- use_module('../prolog/tasks/task_file').
+
+% Stand-in language: "VERB WORD." is com(v(VERB,[]),nil,f(WORD,[]),...);
+% anything else is a syntax error.
+parse(Text, [T]) :-
+    split_string(Text, " ", " .", Parts),
+    exclude(==(""), Parts, [V, X]),
+    !,
+    atom_string(Verb, V),
+    atom_string(Word, X),
+    T = com(v(Verb, []), nil, f(Word, []), tskpln([], [], [])).
+parse(Text, _) :-
+    throw(error(syntax_error(not_a_sentence), string(Text, 0))).
+
+% Stand-in primitives: `do X` records X; `fail X` raises.
+prims(_, form, com(v(V, _), _, _, _)) :-
+    memberchk(V, [do, fail]).
+prims(D, run, com(v(do, _), _, f(X, _), _), S0, [X|S0]) :-
+    dialogue_io(D, done, X).
+prims(_, run, com(v(fail, _), _, f(X, _), _), _, _) :-
+    throw(error(tskmstr(test_failure(X)), _)).
+
+shutdown(S) :-
+    nb_setval(test_shutdown, S).
+
+run_script(Script, Out, Session) :-
+    run_script(Script, [], Out, Session).
+run_script(Script, Opts, Out, Session) :-
+    nb_setval(test_shutdown, none),
+    services(Sv, [parse(parse), primitives(prims), shutdown(shutdown),
+                 primitive_verbs([do, fail])]),
+    new_memory_file(M),
+    setup_call_cleanup(
+        ( open_string(Script, In),
+          open_memory_file(M, write, OutS)
+        ),
+        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
+          session_new(D, Sv, [state([])|Opts], S0),
+          session_run(S0, Session)
+        ),
+        ( close(In), close(OutS) )),
+    memory_file_to_string(M, Out),
+    free_memory_file(M).
+
+has(Out, Sub) :-
+    sub_string(Out, _, _, _, Sub).
+
+:- begin_tests(repl_session).
+
+test(english_command_runs_and_says_ok, [S == [a]]) :-
+    run_script("do a.\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "> do a.")),
+    assertion(has(Out, "    * Syntax : ok")),
+    assertion(has(Out, "      - <done> a")),
+    assertion(has(Out, "\nOk\n")).
+
+test(system_messages_are_marked_and_indented) :-
+    run_script("do a.\n", Out, _),
+    split_string(Out, "\n", "", Lines),
+    forall(( member(L, Lines), sub_string(L, _, _, _, "Syntax") ),
+           sub_string(L, 0, _, _, "    * ")).
+
+test(eof_ends_session_and_shuts_down, [Sh == [b, a]]) :-
+    run_script("do a.\ndo b.\n", Out, _),
+    nb_getval(test_shutdown, Sh),
+    assertion(has(Out, "end of input")).
+
+test(exit_ends_session_before_later_lines, [S == [a]]) :-
+    run_script("do a.\nexit\ndo b.\n", Out, Session),
+    session_state(Session, S),
+    nb_getval(test_shutdown, Sh),
+    assertion(Sh == [a]),
+    assertion(\+ has(Out, "do b")).
+
+test(keywords_any_case, [S == [a]]) :-
+    run_script("do a.\nEXIT\ndo b.\n", _, Session),
+    session_state(Session, S).
+
+test(empty_and_blank_lines_are_ignored, [S == [a]]) :-
+    run_script("\n   \n\ndo a.\n\n", Out, Session),
+    session_state(Session, S),
+    assertion(\+ has(Out, "Error")).
+
+test(garbage_reports_and_session_continues, [S == [b]]) :-
+    run_script("$#@ garbage here !!\ndo b.\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "    * Error: ")).
+
+test(comment_lines_skipped_in_batch) :-
+    run_script("% a comment\ndo a.\n", Out, _),
+    assertion(\+ has(Out, "a comment")).
+
+test(unknown_task_asks_teach_and_no_continues, [S == [b]]) :-
+    run_script("grasp bolt.\nn\ndo b.\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out,
+        "* Unknown Task: grasp Do you wish to enter Teach mode?(y/n)n")).
+
+test(teach_not_available_yet) :-
+    run_script("grasp bolt.\ny\n", Out, _),
+    assertion(has(Out, "Teach mode is not yet available")).
+
+test(yes_no_asks_again_on_anything_else) :-
+    run_script("grasp bolt.\nmaybe\n\nYES\n", Out, _),
+    assertion(has(Out, "(y/n)maybe")),
+    assertion(has(Out, "Please answer y or n.")),
+    assertion(has(Out, "(y/n)YES")),
+    assertion(has(Out, "Teach mode is not yet available")).
+
+test(yes_no_eof_is_no) :-
+    run_script("grasp bolt.\n", Out, _),
+    assertion(has(Out, "end of input: taken as no")),
+    assertion(\+ has(Out, "Teach mode is not yet available")).
+
+test(yes_no_answers, [As == [yes, yes, yes, no, no, no]]) :-
+    maplist(yes_no_answer, ["y", "Yes", " YES ", "n", "No", "nO"], As).
+
+test(yes_no_rejects_other, [fail]) :-
+    yes_no_answer("yep", _).
+
+test(failure_stops_rest_of_compound, [S == [a]]) :-
+    % the stand-in parser gives one template per line, so use a task
+    % whose body fails in the middle.
+    task_library_empty(L0),
+    Do = [X]>>(X = com(v(do, []), nil, f(_, []), tskpln([], [], []))),
+    call(Do, A), A = com(_, _, f(a, _), _),
+    call(Do, C), C = com(_, _, f(c, _), _),
+    B = com(v(fail, []), nil, f(b, []), tskpln([], [], [])),
+    task_library_add(task(com(v(three, []), nil, f(x, []), tskpln([], [], [])),
+                          [A, B, C], []), L0, L),
+    run_script("three x.\n", [library(L)], Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "test_failure")),
+    assertion(has(Out, "\nFailed\n")).
+
+test(log_shows_history_templates_trace) :-
+    run_script("do a.\nlog\n", Out, _),
+    assertion(has(Out, "1: do a.")),
+    assertion(has(Out, "template com(v(do,[]),nil,f(a,[])")),
+    assertion(has(Out, "primitive com(v(do,[])")),
+    assertion(has(Out, "outcome ok")).
+
+test(help_lists_keywords) :-
+    run_script("help\n", Out, _),
+    forall(member(K, ["world", "log", "list", "save", "consult", "end",
+                      "exit", "help"]),
+           assertion(has(Out, K))).
+
+test(end_outside_teach_says_so) :-
+    run_script("end\n", Out, _),
+    assertion(has(Out, "no teach session open")).
+
+test(world_without_model) :-
+    run_script("world\n", Out, _),
+    assertion(has(Out, "No world model")).
+
+test(list_without_tasks) :-
+    run_script("list\n", Out, _),
+    assertion(has(Out, "No tasks have been taught.")).
+
+test(save_then_consult_round_trip,
+     [setup(tmp_file(tasks, F)), cleanup(delete_existing_(F))]) :-
+    task_library_empty(L0),
+    Head = com(v(grasp, []), nil, f(H, [loc(of, B, BL)]), tskpln([], [], [])),
+    Body = [com(v(do, []), nil, f(H, [loc(of, B, BL)]), tskpln([], [], []))],
+    task_library_add(task(Head, Body, ['HEAD'=H, 'BOLT'=B, 'BOLT_LOC'=BL]),
+                     L0, L),
+    format(string(Script), "save ~w\n", [F]),
+    run_script(Script, [library(L)], Out, _),
+    assertion(has(Out, "saved 1 task clause(s)")),
+    read_file_to_string(F, Text, []),
+    assertion(has(Text, "f(HEAD, [loc(of, BOLT, BOLT_LOC)])")),
+    task_file_consult(F, [do], L0, L1, N),
+    assertion(N == 1),
+    task_library_tasks(L1, [task(H1, B1, _)]),
+    assertion(H1-B1 =@= Head-Body).
+
+test(consult_keyword_asks_for_file_and_loads,
+     [setup(tmp_file(tasks, F)), cleanup(delete_existing_(F))]) :-
+    write_file_(F, "com(v(two,[]),nil,f(X,[]),tskpln([],[],[])) :-\n\c
+                    com(v(do,[]),nil,f(X,[]),tskpln([],[],[])).\n"),
+    format(string(Script), "consult\n~w\nlist\n", [F]),
+    run_script(Script, Out, Session),
+    session_library(Session, Lib),
+    task_library_verbs(Lib, Vs),
+    assertion(Vs == [two]),
+    assertion(has(Out, "consulted")),
+    assertion(has(Out, "com(v(two, []), nil, f(X, []), tskpln([], [], []))")),
+    assertion(has(Out, "    com(v(do, []), nil, f(X, []), tskpln([], [], [])).")).
+
+test(tasks_option_consults_at_start,
+     [setup(tmp_file(tasks, F)), cleanup(delete_existing_(F))]) :-
+    write_file_(F, "com(v(two,[]),nil,f(X,[]),tskpln([],[],[])) :-\n\c
+                    com(v(do,[]),nil,f(X,[]),tskpln([],[],[])), !.\n"),
+    run_script("two z.\n", [tasks(F)], _, Session),
+    session_state(Session, S),
+    assertion(S == [z]).
+
+test(hostile_file_refused_with_line_and_library_unchanged,
+     [setup(tmp_file(tasks, F)), cleanup(delete_existing_(F))]) :-
+    write_file_(F, "com(v(ok,[]),nil,nil,tskpln([],[],[])) :-\n\c
+                    com(v(do,[]),nil,nil,tskpln([],[],[])).\n\c
+                    :- shell('touch /tmp/pwned').\n"),
+    format(string(Script), "consult ~w\n", [F]),
+    run_script(Script, Out, Session),
+    session_library(Session, Lib),
+    task_library_verbs(Lib, Vs),
+    assertion(Vs == []),
+    assertion(has(Out, ":3: task file refused, nothing loaded: a directive")).
+
+test(file_refuses_arbitrary_goal, [error(tskmstr(bad_task_file(_, 1, R)))]) :-
+    tmp_file(tasks, F),
+    write_file_(F, "com(v(ok,[]),nil,nil,tskpln([],[],[])) :- halt.\n"),
+    task_library_empty(L0),
+    call_cleanup(task_file_consult(F, L0, _, _), delete_file(F)),
+    assertion(R = not_a_command(halt)).
+
+test(file_refuses_unknown_verb,
+     [error(tskmstr(bad_task_file(_, 1, unknown_verb(fly))))]) :-
+    tmp_file(tasks, F),
+    write_file_(F, "com(v(ok,[]),nil,nil,tskpln([],[],[])) :-\n\c
+                    com(v(fly,[]),nil,nil,tskpln([],[],[])).\n"),
+    task_library_empty(L0),
+    call_cleanup(task_file_consult(F, L0, _, _), delete_file(F)).
+
+test(file_refuses_syntax_error,
+     [error(tskmstr(bad_task_file(_, _, syntax_error(_))))]) :-
+    tmp_file(tasks, F),
+    write_file_(F, "com(v(ok,[]),nil,nil :- .\n"),
+    task_library_empty(L0),
+    call_cleanup(task_file_consult(F, L0, _, _), delete_file(F)).
+
+test(missing_file_reported_session_continues, [S == [a]]) :-
+    run_script("consult /nonexistent/tasks.pl\ndo a.\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "* Error: ")).
+
+:- end_tests(repl_session).
+
+write_file_(F, Text) :-
+    setup_call_cleanup(open(F, write, S), write(S, Text), close(S)).
+
+delete_existing_(F) :-
+    (   exists_file(F)
+    ->  delete_file(F)
+    ;   true
+    ).
