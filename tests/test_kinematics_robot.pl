@@ -130,7 +130,7 @@ test(excalibur_home_points_down) :-
     ht_near_(T6, v(-1, 0, 0), v(0, 1, 0), v(0, 0, -1), v(450, 0, 750)),
     robot_fk_tool(R, H, G),
     ht_xyzrpy(G, xyzrpy(X, Y, Z, _, _, _)),
-    abs(X - 450) < 1e-9, abs(Y) < 1e-9, abs(Z - 630) < 1e-9.
+    abs(X - 450) < 1e-9, abs(Y) < 1e-9, abs(Z - 650) < 1e-9.
 
 test(excalibur_reach_is_one_metre) :-
     % Arm stretched forward and level (q2 = -90: positive q2 tilts the
@@ -305,7 +305,7 @@ test(file_bad_unit, P == bad(length_unit(furlong))) :-
     bad_file_problem_([length_unit(mm)], [length_unit(furlong)], P).
 
 test(file_non_orthonormal_tool, P = bad(tool(_))) :-
-    bad_file_problem_([tool(xyzrpy(0, 0, 120, 0, 0, 0))],
+    bad_file_problem_([tool(xyzrpy(0, 0, 100, 0, 0, 0))],
                       [tool(ht(v(2, 0, 0), v(0, 1, 0), v(0, 0, 1),
                                v(0, 0, 120)))], P).
 

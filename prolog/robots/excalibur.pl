@@ -53,9 +53,9 @@ home([0, 0, -90, 0, -90, 0]).
 %   base (z up, x ahead of the robot at q1 = 0), so E is the identity.
 base(xyzrpy(0, 0, 0, 0, 0, 0)).
 
-%   TOOL: flange to the centre between the gripper fingertips, 120 mm
+%   TOOL: flange to the centre between the gripper fingertips, 100 mm
 %   along the flange's approach axis.
-tool(xyzrpy(0, 0, 120, 0, 0, 0)).
+tool(xyzrpy(0, 0, 100, 0, 0, 0)).
 
 %   Gripper: finger gap 0 to 80 mm, commanded as 0 to 100 controller units
 %   (OPEN size / CLOSE size, dimensionless in the thesis), linear.
