@@ -12,7 +12,8 @@ demo_(Cell) :-
 minimal_(Extra, Terms) :-
     append([ cell_format(1),
              units(mm, degrees),
-             robot(tskmstr(robots/excalibur), base(xyzrpy(0,0,0,0,0,0))),
+             robot(tskmstr(robots/excalibur)),
+             base(xyzrpy(0,0,0,0,0,0)),
              tool(xyzrpy(0,0,100,0,0,0)),
              table(z(0), area(0,0,100,100)),
              part_type(box, [height(10), silhouette([rect(0,0,10,10,0)]),
@@ -47,9 +48,18 @@ test(demo_cameras_are_512_by_128, Images == [image(512,128),
     findall(I, ( cell_camera(Cell, _, P), memberchk(image(W,H), P),
                  I = image(W,H) ), Images).
 
-test(demo_robot_file_exists_or_is_named, Spec == tskmstr(robots/excalibur)) :-
+test(demo_robot_is_excalibur_with_its_own_base,
+     [Spec, Base] == [tskmstr(robots/excalibur), default]) :-
     demo_(Cell),
-    cell_robot(Cell, Spec, _).
+    cell_robot(Cell, Spec, Base).
+
+test(base_override, Base == xyzrpy(0,0,0,0,0,0)) :-
+    minimal_([], Terms),
+    cell_from_terms(test, Terms, Cell),
+    cell_robot(Cell, _, Base).
+
+test(duplicate_tool, Reason = duplicate(tool(_))) :-
+    bad_([tool(xyzrpy(0,0,1,0,0,0)), tool(xyzrpy(0,0,2,0,0,0))], Reason).
 
 test(minimal_cell_loads) :-
     minimal_([], Terms),
@@ -65,9 +75,9 @@ test(rule_is_refused, Reason == rule) :-
 test(unknown_fact_is_refused, Reason == unknown_fact) :-
     bad_([colour(red)], Reason).
 
-test(missing_robot_is_named, Reason == missing(robot/2)) :-
+test(missing_robot_is_named, Reason == missing(robot/1)) :-
     minimal_([], Terms0),
-    exclude([T]>>(T = robot(_, _)), Terms0, Terms),
+    exclude([T]>>(T = robot(_)), Terms0, Terms),
     catch(cell_from_terms(test, Terms, _), E, true),
     E = error(tskmstr(bad_cell(test, _, Reason)), _).
 

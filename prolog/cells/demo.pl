@@ -15,10 +15,10 @@
 cell_format(1).
 units(mm, degrees).
 
-% The arm, its base transform E in the world, and the gripper frame TOOL
-% relative to the last link (the T6 frame of the robot description).
-robot(tskmstr(robots/excalibur), base(xyzrpy(0, 0, 0, 0, 0, 0))).
-tool(xyzrpy(0, 0, 100, 0, 0, 0)).
+% The arm.  Its base transform E (identity: the world frame is at the
+% robot base) and the gripper frame TOOL (120 mm past the flange) are the
+% robot description's; a cell may override them with base/1 and tool/1.
+robot(tskmstr(robots/excalibur)).
 % More frames on the gripper, relative to the gripper frame.
 tool_feature(palm, xyzrpy(0, 0, -40, 0, 0, 0)).
 

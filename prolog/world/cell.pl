@@ -89,8 +89,9 @@ cell_from_terms(Source, Terms, Cell) :-
     ->  true
     ;   bad_(Source, units(LU, AU), unsupported_units)
     ),
-    single_(Source, Terms, robot(_, _), robot(RSpec, base(E))),
-    single_(Source, Terms, tool(_), tool(Tool)),
+    single_(Source, Terms, robot(_), robot(RSpec)),
+    optional_(Source, Terms, base(_), base(E)),
+    optional_(Source, Terms, tool(_), tool(Tool)),
     single_(Source, Terms, table(_, _), table(z(Z), Area)),
     findall(F-X, member(tool_feature(F, X), Terms), ToolFeatures),
     findall(Id-P, member(camera(Id, P), Terms), Cameras),
@@ -114,7 +115,8 @@ cell_source(cell(S, _, _, _, _, _, _, _, _), S).
 
 %!  cell_robot(+Cell, -RobotSpec, -Base) is det.
 %   The robot description (a file spec, e.g. tskmstr(robots/excalibur))
-%   and the base transform E as xyzrpy(X,Y,Z,R,P,Yw).
+%   and the base transform E as xyzrpy(X,Y,Z,R,P,Yw), or `default` when
+%   the cell takes the robot description's base(E).
 cell_robot(cell(_, robot(Spec, E), _, _, _, _, _, _, _), Spec, E).
 
 %!  cell_robot_file(+Cell, -File) is det.
@@ -125,7 +127,8 @@ cell_robot_file(Cell, File) :-
     absolute_file_name(Spec, File, [file_type(prolog), access(read)]).
 
 %!  cell_tool(+Cell, -Tool) is det.
-%   The gripper frame TOOL relative to the T6 frame, as xyzrpy/6.
+%   The gripper frame TOOL relative to the T6 frame, as xyzrpy/6, or
+%   `default` when the cell takes the robot description's tool(TOOL).
 cell_tool(cell(_, _, Tool, _, _, _, _, _, _), Tool).
 
 %!  cell_tool_feature(+Cell, ?Name, -Xyzrpy) is nondet.
@@ -189,6 +192,18 @@ single_(Source, Terms, Pattern, Fact) :-
         bad_(Source, Second, duplicate(Second))
     ).
 
+% At most one fact like Pattern: Fact is it, or Fact's argument stays
+% `default` when there is none.
+optional_(Source, Terms, Pattern, Fact) :-
+    findall(Pattern, member(Pattern, Terms), Found),
+    (   Found = [Fact]
+    ->  true
+    ;   Found == []
+    ->  arg(1, Fact, default)
+    ;   Found = [_, Second|_],
+        bad_(Source, Second, duplicate(Second))
+    ).
+
 unique_keys_(Source, Kind, Pairs) :-
     pairs_keys(Pairs, Keys),
     msort(Keys, Sorted),
@@ -207,8 +222,8 @@ check_fact_(Source, Term) :-
     ;   \+ ground(Term)
     ->  bad_(Source, Term, not_ground)
     ;   \+ ( functor(Term, Name, Arity),
-              memberchk(Name/Arity, [cell_format/1, units/2, robot/2,
-                                     tool/1, tool_feature/2, (table)/2,
+              memberchk(Name/Arity, [cell_format/1, units/2, robot/1,
+                                     base/1, tool/1, tool_feature/2, (table)/2,
                                      camera/2, part_type/2, part/4,
                                      label/2]) )
     ->  bad_(Source, Term, unknown_fact)
@@ -220,7 +235,8 @@ check_fact_(Source, Term) :-
 
 valid_fact_(cell_format(F)) :- must_be(integer, F).
 valid_fact_(units(L, A)) :- must_be(atom, L), must_be(atom, A).
-valid_fact_(robot(Spec, base(E))) :- must_be(ground, Spec), xyzrpy_(E).
+valid_fact_(robot(Spec)) :- must_be(ground, Spec).
+valid_fact_(base(X)) :- xyzrpy_(X).
 valid_fact_(tool(X)) :- xyzrpy_(X).
 valid_fact_(tool_feature(N, X)) :- must_be(atom, N), xyzrpy_(X).
 valid_fact_(table(z(Z), area(X0, Y0, X1, Y1))) :-
