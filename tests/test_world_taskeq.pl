@@ -1,0 +1,434 @@
+/*  Task equations and moves (thesis 5.6.2) on the demo cell and the
+    block cell: the disk dialogue of figures 5.2 to 5.10, the blocks of
+    figure 5.18, a carried plate, vision insertion, and every failure
+    leaving the world model as it was.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../prolog/kinematics').
+:- use_module('../prolog/world/cell').
+:- use_module('../prolog/world/world').
+:- use_module('../prolog/world/taskeq').
+
+:- begin_tests(world_taskeq).
+
+demo_(W) :-
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_world(Cell, W).
+
+blocks_(W) :-
+    cell_load('tests/world/blocks_cell.pl', Cell),
+    cell_world(Cell, W).
+
+near_(A, B) :-
+    ht_distance(A, B, D),
+    D < 1.0e-6.
+
+xyz_(W, Node, X, Y, Z) :-
+    world_location(W, Node, HT),
+    HT = ht(_, _, _, v(X, Y, Z)).
+
+close_(A, B) :- abs(A - B) < 1.0e-6.
+
+gripper_(node(gripper, gripper)).
+
+% The disk as vision reports it in figure 5.3.
+seen_disk_(W) :-
+    demo_(W0),
+    world_insert_seen(W0, 2, object(1, 'DISK', 167.7, 23.78, -57.89),
+                      disk, W).
+
+% The arm really is where the world model says: E . FK(joints) . TOOL.
+arm_agrees_(W) :-
+    world_robot(W, Robot),
+    world_joints(W, J),
+    robot_fk(Robot, J, T6),
+    world_t6(W, T6w),
+    near_(T6, T6w).
+
+% Evaluate printed factors with the transforms they name, to check the
+% symbolic equation against the numeric T6.
+factors_ht_(W, Factors, HT) :-
+    maplist(factor_ht_(W), Factors, HTs),
+    ht_compose_list(HTs, HT).
+
+factor_ht_(W, inv(L), HT) :- !,
+    factor_ht_(W, L, HT0),
+    ht_inverse(HT0, HT).
+factor_ht_(W, 'T6old', HT) :- !, world_t6(W, HT).
+factor_ht_(_, at, HT) :- !, ht_identity(HT).
+factor_ht_(_, on, HT) :- !, ht_rot(x, 180, HT).
+factor_ht_(_, in, HT) :- !, ht_rot(x, 180, HT).
+factor_ht_(_, trans(X, Y, Z), HT) :- !, ht_trans(X, Y, Z, HT).
+factor_ht_(_, roll(D), HT) :- !, ht_rot(z, D, HT).
+factor_ht_(_, pitch(D), HT) :- !, ht_rot(y, D, HT).
+factor_ht_(_, yaw(D), HT) :- !, ht_rot(x, D, HT).
+factor_ht_(_, xyzrpy(A, B, C, D, E, F), HT) :- !,
+    xyzrpy_ht(xyzrpy(A, B, C, D, E, F), HT).
+factor_ht_(W, L, HT) :-
+    world_arc(W, arc(_, _, t(L, HT), _, _)),
+    !.
+
+equation_agrees_(W, Primitive) :-
+    task_equation(W, Primitive, taskeq(Factors, T6)),
+    factors_ht_(W, Factors, T6s),
+    near_(T6, T6s).
+
+eq_string_(W, Primitive, S) :-
+    task_equation(W, Primitive, taskeq(Factors, _)),
+    task_equation_string(Factors, S).
+
+% ----------------------------------------------------------------------
+% Vision insertion
+
+test(vision_puts_the_disk_at_17_inches) :-
+    seen_disk_(W),
+    world_location(W, node(disk, disk), HT),
+    xyzrpy_ht(xyzrpy(431.8, 0, 0, 57.89, 0, 180), Expected),
+    near_(HT, Expected).
+
+test(vision_links_through_a_world_feature, Labels == [w(disk)]) :-
+    seen_disk_(W),
+    world_path(W, node(world, world), node(disk, disk), Steps),
+    steps_factors(Steps, Labels),
+    world_arc_between(W, node(w(disk), world), node(disk, disk),
+                      arc(_, fixed, t(at, _), unfixed, _)).
+
+test(vision_adds_the_features, Fs == [grasp_point, top]) :-
+    seen_disk_(W),
+    world_part_features(W, disk, Fs),
+    world_location(W, node(grasp_point, disk), _).
+
+test(vision_image_centre_is_below_the_camera) :-
+    blocks_(W0),
+    world_insert_seen(W0, 1, object(1, block, 320, 80, 0), seen, W),
+    world_location(W, node(seen, seen), HT),
+    % camera 1 of the block cell: xyzrpy(500, 100, 1000, 10, 0, 180)
+    xyzrpy_ht(xyzrpy(500, 100, 0, 10, 0, 180), Expected),
+    near_(HT, Expected).
+
+test(vision_angle_turns_about_the_camera_z) :-
+    blocks_(W0),
+    world_insert_seen(W0, 1, object(1, block, 320, 80, 30), seen, W),
+    world_location(W, node(seen, seen), HT),
+    xyzrpy_ht(xyzrpy(500, 100, 1000, 10, 0, 180), Cam),
+    ht_trans(0, 0, 1000, Down),
+    ht_rot(z, 30, R),
+    ht_compose_list([Cam, Down, R], Expected),
+    near_(HT, Expected).
+
+test(vision_offset_along_camera_x) :-
+    blocks_(W0),
+    world_insert_seen(W0, 1, object(1, block, 420, 80, 0), seen, W),
+    xyz_(W, node(seen, seen), X, Y, Z),
+    % camera x is world x turned 10 degrees
+    close_(X, 500 + 100 * cos(10 * pi / 180)),
+    close_(Y, 100 + 100 * sin(10 * pi / 180)),
+    close_(Z, 0).
+
+test(vision_part_already_known, error(tskmstr(part_exists(block_a)), _)) :-
+    blocks_(W0),
+    world_insert_seen(W0, 1, object(1, block, 100, 50, 0), block_a, _).
+
+test(vision_unknown_type, error(tskmstr(unknown_part_type('GEAR')), _)) :-
+    blocks_(W0),
+    world_insert_seen(W0, 1, object(1, 'GEAR', 100, 50, 0), gear, _).
+
+test(vision_unknown_camera, error(tskmstr(unknown_camera(7)), _)) :-
+    blocks_(W0),
+    world_insert_seen(W0, 7, object(1, block, 100, 50, 0), b, _).
+
+% ----------------------------------------------------------------------
+% The disk dialogue, figures 5.2 to 5.10
+
+test(figure_5_2_equation,
+     S == "T6 = E^ . W.disk . disk.grasp_point . at^ . TOOL^") :-
+    seen_disk_(W),
+    eq_string_(W, move(node(gripper, gripper), to,
+                       node(grasp_point, disk)), S).
+
+test(gripper_to_grasp_point) :-
+    seen_disk_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, disk)), _, W),
+    world_location(W, G, LG),
+    world_location(W, node(grasp_point, disk), LP),
+    near_(LG, LP),
+    arm_agrees_(W),
+    world_arc_between(W, G, node(grasp_point, disk),
+                      arc(G, unfixed, t(at, _), unfixed, _)).
+
+disk_dialogue_(W1, W2, W3, W4, W5, W6, W7) :-
+    seen_disk_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, disk)), _, W1),
+    world_affix(W1, G, node(grasp_point, disk), W2),
+    world_move(W2, translate(node(disk, disk), v(0, 0, 254)), _, W3),
+    world_assign(W3, safe_place, xyzrpy(431.8, 200, 0, 0, 0, 0), W4),
+    world_move(W4, move(node(disk, disk), onto, node(safe_place, world)),
+               _, W5),
+    world_unfix(W5, G, node(grasp_point, disk), W6),
+    world_move(W6, translate(G, v(0, 0, 100)), _, W7).
+
+test(disk_up_10_inches) :-
+    disk_dialogue_(W1, _, W3, _, _, _, _),
+    xyz_(W1, node(disk, disk), X0, Y0, Z0),
+    xyz_(W3, node(disk, disk), X, Y, Z),
+    close_(X, X0), close_(Y, Y0), close_(Z, Z0 + 254),
+    xyz_(W3, node(gripper, gripper), _, _, GZ),
+    close_(GZ, 254 + 15),
+    arm_agrees_(W3),
+    % the disk has left the table: no world feature under it any more
+    \+ world_node(W3, node(w(disk), world)).
+
+test(disk_onto_safe_place) :-
+    disk_dialogue_(_, _, _, _, W5, _, _),
+    world_location(W5, node(disk, disk), D),
+    xyzrpy_ht(xyzrpy(431.8, 200, 0, 0, 0, 180), Expected),
+    near_(D, Expected),
+    arm_agrees_(W5).
+
+test(figure_5_5_equation,
+     S == "T6 = E^ . U.safe_place . on^ . disk.grasp_point . TOOL^") :-
+    disk_dialogue_(_, _, _, W4, _, _, _),
+    eq_string_(W4, move(node(disk, disk), onto, node(safe_place, world)),
+               S).
+
+test(figure_5_4_equation, S == "T6 = E^ . trans(0,0,254) . E . T6old") :-
+    disk_dialogue_(_, W2, _, _, _, _, _),
+    eq_string_(W2, translate(node(disk, disk), v(0, 0, 254)), S).
+
+test(gripper_away_leaves_disk_on_safe_place) :-
+    disk_dialogue_(_, _, _, _, W5, _, W7),
+    world_location(W5, node(disk, disk), D5),
+    world_location(W7, node(disk, disk), D7),
+    near_(D5, D7),
+    world_path(W7, node(world, world), node(disk, disk), Steps),
+    steps_factors(Steps, Labels),
+    Labels = [u(safe_place), inv(on)],
+    xyz_(W5, node(gripper, gripper), _, _, Z5),
+    xyz_(W7, node(gripper, gripper), _, _, Z7),
+    close_(Z7, Z5 + 100),
+    world_tool_assembly(W7, A),
+    \+ world_tool_path(A, node(disk, disk), _).
+
+test(released_part_stays_where_it_was, Labels == [w(disk)]) :-
+    disk_dialogue_(_, _, W3, _, _, _, _),
+    gripper_(G),
+    world_unfix(W3, G, node(grasp_point, disk), W4),
+    world_move(W4, translate(G, v(0, 0, 50)), _, W),
+    world_location(W3, node(disk, disk), D3),
+    world_location(W, node(disk, disk), D),
+    near_(D3, D),
+    world_path(W, node(world, world), node(disk, disk), Steps),
+    steps_factors(Steps, Labels).
+
+test(rolled_on_the_safe_place_and_left_there) :-
+    disk_dialogue_(_, _, _, _, W5, _, _),
+    gripper_(G),
+    world_move(W5, roll(node(disk, disk), 90), _, W6),
+    world_unfix(W6, G, node(grasp_point, disk), W7),
+    world_move(W7, translate(G, v(0, 0, 50)), _, W),
+    world_location(W6, node(disk, disk), D6),
+    world_location(W, node(disk, disk), D),
+    near_(D6, D).
+
+test(figure_5_6_roll_equation,
+     S == "T6 = T6old . TOOL . (disk.grasp_point)^ . roll(90) . disk.grasp_point . TOOL^") :-
+    disk_dialogue_(_, _, W3, _, _, _, _),
+    eq_string_(W3, roll(node(disk, disk), 90), S).
+
+test(roll_turns_the_disk_about_its_own_z) :-
+    disk_dialogue_(_, _, W3, _, _, _, _),
+    world_move(W3, roll(node(disk, disk), 90), _, W),
+    world_location(W3, node(disk, disk), D0),
+    ht_rot(z, 90, R),
+    ht_compose(D0, R, Expected),
+    world_location(W, node(disk, disk), D),
+    near_(D, Expected),
+    arm_agrees_(W).
+
+test(pitch_and_yaw_about_own_axes) :-
+    disk_dialogue_(_, _, W3, _, _, _, _),
+    world_move(W3, pitch(node(disk, disk), 12), _, W4),
+    world_move(W4, yaw(node(disk, disk), -20), _, W),
+    world_location(W3, node(disk, disk), D0),
+    ht_rot(y, 12, P), ht_rot(x, -20, Y),
+    ht_compose_list([D0, P, Y], Expected),
+    world_location(W, node(disk, disk), D),
+    near_(D, Expected).
+
+test(symbolic_equals_numeric) :-
+    disk_dialogue_(_, _, W, _, _, _, _),
+    Ps = [ roll(node(disk, disk), 90),
+           pitch(node(top, disk), 12),
+           yaw(node(gripper, gripper), -20),
+           translate(node(disk, disk), v(10, -20, 30)),
+           move(node(disk, disk), onto, node(top, t_section)),
+           move(node(top, disk), to, xyzrpy(400, 100, 300, 0, 0, 180))
+         ],
+    forall(member(P, Ps), equation_agrees_(W, P)).
+
+test(symbolic_equals_numeric_with_a_base_offset) :-
+    blocks_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, block_a)), _, W1),
+    world_affix(W1, G, node(grasp_point, block_a), W),
+    Ps = [ move(node(block_a, block_a), onto, node(hole1, plate)),
+           translate(node(block_a, block_a), v(0, 0, 50)),
+           roll(node(top, block_a), 45)
+         ],
+    forall(member(P, Ps), equation_agrees_(W, P)).
+
+test(move_to_an_xyzrpy) :-
+    seen_disk_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, xyzrpy(400, 100, 200, 0, 0, 180)), Move, W),
+    Move = move(Factors, _, _),
+    Factors = [inv('E'), xyzrpy(400, 100, 200, 0, 0, 180), inv(at),
+               inv('TOOL')],
+    world_location(W, G, L),
+    xyzrpy_ht(xyzrpy(400, 100, 200, 0, 0, 180), Expected),
+    near_(L, Expected),
+    arm_agrees_(W).
+
+test(move_robot_to_joint_position) :-
+    demo_(W0),
+    J = [10, -20, -80, 5, -70, 15],
+    world_move(W0, joints(J), move([position(J)], _, J1), W),
+    J1 == J,
+    arm_agrees_(W).
+
+% ----------------------------------------------------------------------
+% Figure 5.18 and carried assemblies
+
+test(moving_b_carries_a) :-
+    blocks_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, block_b)), _, W1),
+    world_affix(W1, G, node(grasp_point, block_b), W2),
+    world_move(W2, translate(node(block_b, block_b), v(0, 0, 100)), _, W),
+    xyz_(W0, node(block_a, block_a), AX, AY, AZ),
+    xyz_(W, node(block_a, block_a), AX1, AY1, AZ1),
+    close_(AX1, AX), close_(AY1, AY), close_(AZ1, AZ + 100),
+    xyz_(W0, node(block_b, block_b), _, _, BZ),
+    xyz_(W, node(block_b, block_b), _, _, BZ1),
+    close_(BZ1, BZ + 100).
+
+test(moving_a_leaves_b) :-
+    blocks_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, block_a)), _, W1),
+    world_affix(W1, G, node(grasp_point, block_a), W2),
+    world_move(W2, translate(node(block_a, block_a), v(0, 0, 100)), _, W),
+    world_location(W0, node(block_b, block_b), B0),
+    world_location(W, node(block_b, block_b), B),
+    near_(B0, B),
+    xyz_(W0, node(block_a, block_a), _, _, AZ),
+    xyz_(W, node(block_a, block_a), _, _, AZ1),
+    close_(AZ1, AZ + 100).
+
+test(restacking_makes_a_depend_on_its_new_support) :-
+    blocks_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, block_a)), _, W1),
+    world_affix(W1, G, node(grasp_point, block_a), W2),
+    world_move(W2, move(node(block_a, block_a), onto, node(hole1, plate)),
+               _, W3),
+    world_unfix(W3, G, node(grasp_point, block_a), W4),
+    world_move(W4, translate(G, v(0, 0, 50)), _, W5),
+    world_arc_between(W5, node(block_a, block_a), node(hole1, plate),
+                      arc(_, unfixed, t(on, _), fixed, _)),
+    % now carry the plate: block A goes with it
+    world_move(W5, move(G, to, node(grasp_point, plate)), _, W6),
+    world_affix(W6, G, node(grasp_point, plate), W7),
+    world_move(W7, translate(node(plate, plate), v(0, 0, 80)), _, W),
+    xyz_(W5, node(block_a, block_a), _, _, AZ),
+    xyz_(W, node(block_a, block_a), _, _, AZ1),
+    close_(AZ1, AZ + 80).
+
+test(plate_carried_with_its_holes) :-
+    blocks_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, plate)), _, W1),
+    world_affix(W1, G, node(grasp_point, plate), W2),
+    world_move(W2, translate(node(plate, plate), v(30, 40, 60)), _, W3),
+    world_move(W3, roll(node(plate, plate), 30), _, W),
+    world_locate(W0, node(plate, plate), node(hole1, plate), H0),
+    world_locate(W, node(plate, plate), node(hole1, plate), H),
+    near_(H0, H),
+    world_location(W0, node(hole1, plate), L0),
+    world_location(W, node(hole1, plate), L),
+    \+ near_(L0, L),
+    world_location(W, node(plate, plate), P),
+    ht_compose(P, H0, L1),
+    near_(L, L1).
+
+% ----------------------------------------------------------------------
+% Failures, each leaving the world model as it was
+
+unchanged_(W0, Goal, E) :-
+    findall(A, world_arc(W0, A), Before),
+    catch(Goal, E, true),
+    nonvar(E),
+    findall(A, world_arc(W0, A), After),
+    Before == After.
+
+test(unknown_frame, E = error(tskmstr(unknown_frame(node(hole9, plate))), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
+                                       node(hole9, plate)), _, _), E).
+
+test(unknown_moving_frame,
+     E = error(tskmstr(unknown_frame(node(grasp_point, disk))), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, roll(node(grasp_point, disk), 10), _, _),
+               E).
+
+test(target_not_connected, E = error(tskmstr(no_path(_, node(y, y))), _)) :-
+    demo_(W1),
+    ht_trans(0, 0, 1, T),
+    world_update_arcs(W1, [], [arc(node(x, x), fixed, t(xy, T), fixed,
+                                   node(y, y))], W0),
+    unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
+                                       node(y, y)), _, _), E).
+
+test(frame_not_carried,
+     E = error(tskmstr(not_carried(node(head, bolt1))), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, translate(node(head, bolt1), v(0, 0, 10)),
+                              _, _), E).
+
+test(target_carried, E = error(tskmstr(target_carried(node(palm, gripper))), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
+                                       node(palm, gripper)), _, _), E).
+
+test(out_of_reach, E = error(tskmstr(out_of_reach(_)), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
+                                       xyzrpy(3000, 0, 0, 0, 0, 180)), _, _),
+               E).
+
+test(out_of_joint_range, E = error(tskmstr(out_of_joint_range(6, _, _, _)), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, joints([0, 0, -90, 0, -90, 400]), _, _), E).
+
+test(clamped_part, E = error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
+    demo_(W1),
+    gripper_(G),
+    world_move(W1, move(G, onto, node(top, plate)), _, W2),
+    world_affix(W2, G, node(top, plate), W0),
+    unchanged_(W0, world_move(W0, translate(G, v(0, 0, 10)), _, _), E).
+
+test(unknown_conjunction, E = error(domain_error(conjunction, beside), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, move(node(gripper, gripper), beside,
+                                       node(head, bolt1)), _, _), E).
+
+test(unknown_primitive, E = error(domain_error(primitive, spin(_)), _)) :-
+    demo_(W0),
+    unchanged_(W0, world_move(W0, spin(node(gripper, gripper)), _, _), E).
+
+:- end_tests(world_taskeq).
