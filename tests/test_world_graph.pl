@@ -156,7 +156,7 @@ test(demo_bolt_head_on_the_pallet) :-
     cell_world(Cell, W),
     world_location(W, node(head, bolt1), H),
     ht_xyzrpy(H, xyzrpy(X, Y, Z, _, _, _)),
-    abs(X - 270) < 1.0e-9, abs(Y - 385) < 1.0e-9, abs(Z - 65) < 1.0e-9.
+    abs(X - 270) < 1.0e-9, abs(Y - 385) < 1.0e-9, abs(Z - 35) < 1.0e-9.
 
 test(tool_assembly_is_the_gripper_at_first, Carried == [gripper, palm]) :-
     cell_load(tskmstr(cells/demo), Cell),

@@ -365,6 +365,38 @@ test(plate_carried_with_its_holes) :-
     ht_compose(P, H0, L1),
     near_(L, L1).
 
+% Figures 5.14 and 5.15: grasp the head of bolt1, insert its shaft into
+% hole1, affix it there, let go and move away.
+test(insert_the_shaft_of_bolt1_into_hole1) :-
+    demo_(W0),
+    gripper_(G),
+    world_move(W0, move(G, onto, node(head, bolt1)), _, W1),
+    world_affix(W1, G, node(head, bolt1), W2),
+    world_move(W2, move(node(shaft, bolt1), into, node(hole1, plate)),
+               move(Factors, _, _), W3),
+    task_equation_string(Factors, S),
+    S == "T6 = E^ . W.plate . plate.hole1 . in^ . (bolt1.shaft)^ . bolt1.head . on^ . TOOL^",
+    world_affix(W3, node(shaft, bolt1), node(hole1, plate), W4),
+    world_unfix(W4, G, node(head, bolt1), W5),
+    world_move(W5, translate(G, v(0, 0, 100)), _, W),
+    xyz_(W, node(tip, bolt1), X, Y, Z),
+    xyz_(W, node(hole1, plate), X, Y, HZ),
+    close_(Z, 0), close_(HZ, 10),
+    world_path(W, node(world, world), node(bolt1, bolt1), Steps),
+    steps_factors(Steps, [w(plate), feat(plate, hole1), inv(in),
+                          inv(feat(bolt1, shaft))]).
+
+test(moving_while_bolt_is_fixed_to_the_clamped_plate,
+     error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
+    demo_(W0),
+    gripper_(G),
+    world_move(W0, move(G, onto, node(head, bolt1)), _, W1),
+    world_affix(W1, G, node(head, bolt1), W2),
+    world_move(W2, move(node(shaft, bolt1), into, node(hole1, plate)), _,
+               W3),
+    world_affix(W3, node(shaft, bolt1), node(hole1, plate), W4),
+    world_move(W4, translate(G, v(0, 0, 100)), _, _).
+
 % ----------------------------------------------------------------------
 % Failures, each leaving the world model as it was
 

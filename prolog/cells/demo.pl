@@ -46,12 +46,13 @@ part_type(disk,
                        top-xyzrpy(0, 0, -20, 0, 0, 180)
                      ])
           ]).
+% A bolt stands on its tip; its 10 mm shaft goes through a 10 mm plate.
 part_type(bolt,
-          [ height(50),
+          [ height(20),
             silhouette([polygon([9.24-0, 4.62-8, -4.62-8, -9.24-0,
                                  -4.62-(-8), 4.62-(-8)])]),
-            features([ head-xyzrpy(0, 0, -50, 0, 0, 180),
-                       shaft-xyzrpy(0, 0, -40, 0, 0, 0),
+            features([ head-xyzrpy(0, 0, -20, 0, 0, 180),
+                       shaft-xyzrpy(0, 0, -10, 0, 0, 0),
                        tip-xyzrpy(0, 0, 0, 0, 0, 0)
                      ])
           ]).
