@@ -1,0 +1,9 @@
+# World model and kinematic inference engine (issue 5): prolog/world/,
+# prolog/cells/.  Pure Prolog over the kinematics library; its bench times
+# location queries on generated assemblies of 100, 1,000 and 10,000 nodes.
+
+BENCH += bench-world
+
+.PHONY: bench-world
+bench-world: $(KIN_LIB)
+	@$(SWIPL) tests/bench/bench_world.pl
