@@ -749,8 +749,9 @@ world_assign(World0, Label, X, World) :-
 %       arc(node(w(Part),world), fixed, t(at, I), unfixed, node(Part,Part))
 %
 %   W = CAM . Trans(a, b, c) . Rot(z, Angle) where (a, b) is the report
-%   from the image centre and c the depth of the table along the
-%   camera's z; then the part's features are added.
+%   measured from the optical axis (the image centre, pixel
+%   ((W-1)/2, (H-1)/2)) and c the depth of the table along the camera's
+%   z; then the part's features are added.
 %
 %   @error tskmstr(unknown_camera(Camera)).
 %   @error tskmstr(unknown_part_type(Name)).
@@ -796,8 +797,8 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
     ->  throw(error(tskmstr(camera_parallel_to_table(Camera)), _))
     ;   true
     ),
-    A is X - IW * S / 2,
-    B is Y - IH * S / 2,
+    A is X - (IW - 1) * S / 2,
+    B is Y - (IH - 1) * S / 2,
     C is (TZ - Pz - A * Nz - B * Oz) / Az,
     ht_trans(A, B, C, Tr),
     ht_rot(z, Angle, Rz),
