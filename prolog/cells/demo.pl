@@ -15,10 +15,10 @@
 cell_format(1).
 units(mm, degrees).
 
-% The arm, its base transform E in the world, and the gripper frame TOOL
-% relative to the last link (the T6 frame of the robot description).
-robot(tskmstr(robots/excalibur), base(xyzrpy(0, 0, 0, 0, 0, 0))).
-tool(xyzrpy(0, 0, 100, 0, 0, 0)).
+% The arm.  Its base transform E (identity: the world frame is at the
+% robot base) and the gripper frame TOOL (120 mm past the flange) are the
+% robot description's; a cell may override them with base/1 and tool/1.
+robot(tskmstr(robots/excalibur)).
 % More frames on the gripper, relative to the gripper frame.
 tool_feature(palm, xyzrpy(0, 0, -40, 0, 0, 0)).
 
@@ -31,7 +31,7 @@ camera(1, [ pose(xyzrpy(520, 350, 1200, 0, 0, 180)),
             image(512, 128),
             scale(1.25)
           ]).
-camera(2, [ pose(xyzrpy(584.1, -56.22, 1200, 0, 0, 180)),
+camera(2, [ pose(xyzrpy(583.475, -55.595, 1200, 0, 0, 180)),
             image(512, 128),
             scale(1.25)
           ]).
@@ -46,12 +46,13 @@ part_type(disk,
                        top-xyzrpy(0, 0, -20, 0, 0, 180)
                      ])
           ]).
+% A bolt stands on its tip; its 10 mm shaft goes through a 10 mm plate.
 part_type(bolt,
-          [ height(50),
+          [ height(20),
             silhouette([polygon([9.24-0, 4.62-8, -4.62-8, -9.24-0,
                                  -4.62-(-8), 4.62-(-8)])]),
-            features([ head-xyzrpy(0, 0, -50, 0, 0, 180),
-                       shaft-xyzrpy(0, 0, -40, 0, 0, 0),
+            features([ head-xyzrpy(0, 0, -20, 0, 0, 180),
+                       shaft-xyzrpy(0, 0, -10, 0, 0, 0),
                        tip-xyzrpy(0, 0, 0, 0, 0, 0)
                      ])
           ]).
