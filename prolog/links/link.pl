@@ -210,7 +210,8 @@ read_line_until_(Link, Deadline, Line) :-
     (   append(Line, [0'\n|Rest], Pending)
     ->  nb_setarg(1, Buf, Rest)
     ;   remaining_(Deadline, Remaining),
-        (   Remaining =< 0
+        (   Remaining \== infinite,
+            Remaining =< 0
         ->  partial_string_(Pending, Partial),
             throw(error(tskmstr(link_timeout(Spec, Partial)),
                         context(link_read_line/3, _)))

@@ -1,0 +1,373 @@
+/*  The host side of the Excalibur controller protocol (thesis 4.1, 6.2.1).
+
+    Sends MOVETO / MANIP / OPEN / CLOSE over a link (doc/protocols.md),
+    checks every joint vector against the robot description before it
+    goes out, and keeps host and controller in step: a reply that is
+    late, garbled or noisy makes it resynchronise with the MANIP cycle
+    of 6.2.1 and decide from the controller's true state whether the
+    command was executed (then it is not sent again) or lost (then it is
+    sent once more).  An unsolicited ALARM is reported and recorded.
+*/
+:- module(robot_link,
+          [ robot_link_open/4,        % +Spec, +Robot, -R, +Options
+            robot_link_close/1,       % +R
+            robot_reconnect/1,        % +R
+            robot_moveto/3,           % +R, +Joints, +Gripper
+            robot_manip/3,            % +R, -Joints, -Gripper
+            robot_gripper_open/2,     % +R, +Size
+            robot_gripper_close/2,    % +R, +Size
+            robot_request/3,          % +R, +Request, -Reply
+            robot_events/2            % +R, -Events
+          ]).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(link).
+:- use_module(excalibur_protocol).
+:- use_module('../paths').
+
+/** <module> Robot controller link, host side
+
+A robot link is the term
+
+    robot_link(Spec, Robot, Options, box(Link, Events))
+
+Robot is a robot description of robot_load/2 (or `none` for the
+unit-level robot_request/3 only); box/2 is mutable: the current link
+(replaced by robot_reconnect/1) and the events not yet collected.
+
+Options of robot_link_open/4 (besides those of link_open/3):
+
+  - reply_timeout(+S): deadline of a MANIP reply (default 2)
+  - move_timeout(+S): deadline of the OK of a motion (default 60)
+  - resync_timeout(+S): deadline of the MANIP of a resync (default 5)
+  - quiet(+S): how long the line must be quiet when draining (0.2)
+  - retries(+N): how often a lost command or a failed resync is tried
+    again (default 2)
+  - transcript(+Stream): write every line sent (`> `) and received
+    (`< `) to Stream
+
+Events (robot_events/2): alarm(Code, Text), noise(Codes),
+resync(Why, Request), resent(Request), reply_lost(Request).
+
+Errors:
+
+  - tskmstr(robot_error(E)): the controller refused a command; E is
+    unknown_command, bad_arguments, joint_limit(J) or gripper_limit
+  - tskmstr(robot_link_down(Spec)): the controller went away
+  - tskmstr(robot_no_reply(Spec)): no MANIP answer even after resyncing
+  - tskmstr(robot_out_of_step(Request, State)): the command still has
+    not taken effect after the retries
+  - tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) from the kinematics
+    module, before anything is sent
+*/
+
+:- multifile prolog:error_message//1, prolog:message//1.
+
+%!  robot_link_open(+Spec, +Robot, -R, +Options) is det.
+%
+%   Open the link to a controller and check it answers MANIP.
+%
+%   @error tskmstr(robot_link_down(Spec)), tskmstr(robot_no_reply(Spec))
+robot_link_open(Spec, Robot, R, Options) :-
+    must_be(list, Options),
+    must_be(nonvar, Robot),
+    link_open(Spec, Link, Options),
+    link_spec(Link, Spec1),
+    R = robot_link(Spec1, Robot, Options, box(Link, [])),
+    catch(robot_request(R, manip, _), E,
+          ( link_close(Link),
+            throw(E)
+          )).
+
+%!  robot_link_close(+R) is det.
+robot_link_close(R) :-
+    must_be_robot_link_(R),
+    R = robot_link(_, _, _, Box),
+    arg(1, Box, Link),
+    link_close(Link).
+
+%!  robot_reconnect(+R) is det.
+%
+%   Close the link (whatever state it is in) and open it again with the
+%   same spec and options, then resynchronise with MANIP.
+robot_reconnect(R) :-
+    must_be_robot_link_(R),
+    R = robot_link(Spec, _, Options, Box),
+    arg(1, Box, Old),
+    catch(link_close(Old), _, true),
+    catch(link_open(Spec, Link, Options), _,
+          throw(error(tskmstr(robot_link_down(Spec)), _))),
+    nb_setarg(1, Box, Link),
+    robot_request(R, manip, _).
+
+%!  robot_events(+R, -Events) is det.
+%
+%   The events since the last call, oldest first; clears them.
+robot_events(R, Events) :-
+    must_be_robot_link_(R),
+    R = robot_link(_, _, _, Box),
+    arg(2, Box, Rev),
+    reverse(Rev, Events),
+    nb_setarg(2, Box, []).
+
+event_(R, Event) :-
+    R = robot_link(Spec, _, _, Box),
+    arg(2, Box, Es),
+    nb_setarg(2, Box, [Event|Es]),
+    print_message(warning, tskmstr(robot_event(Spec, Event))).
+
+%!  robot_moveto(+R, +Joints, +Gripper) is det.
+%
+%   Move to Joints (six angles in degrees, the robot description's
+%   convention) with the gripper set point Gripper (integer units).
+%   The joints are checked against the robot's limits first.
+%
+%   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
+robot_moveto(R, Joints, Gripper) :-
+    must_be_robot_link_(R),
+    must_be(list(number), Joints),
+    must_be(integer, Gripper),
+    R = robot_link(_, Robot, _, _),
+    kin_(robot_check_joints(Robot, Joints)),
+    kin_(robot_joints_units(Robot, Joints, Units)),
+    robot_request(R, moveto(Units, Gripper), ok).
+
+%!  robot_manip(+R, -Joints, -Gripper) is det.
+%
+%   The controller's joint angles (degrees) and gripper set point.
+robot_manip(R, Joints, Gripper) :-
+    must_be_robot_link_(R),
+    R = robot_link(_, Robot, _, _),
+    robot_request(R, manip, state(Units, Gripper)),
+    kin_(robot_units_joints(Robot, Units, Joints)).
+
+%!  robot_gripper_open(+R, +Size) is det.
+%!  robot_gripper_close(+R, +Size) is det.
+%
+%   OPEN Size / CLOSE Size: move the gripper to opening Size (units).
+robot_gripper_open(R, Size) :-
+    must_be(integer, Size),
+    robot_request(R, open(Size), ok).
+
+robot_gripper_close(R, Size) :-
+    must_be(integer, Size),
+    robot_request(R, close(Size), ok).
+
+kin_(Goal) :-
+    use_module(tskmstr(kinematics)),
+    call(kinematics:Goal).
+
+%!  robot_request(+R, +Request, -Reply) is det.
+%
+%   Send Request (moveto(Units, G), manip, open(N), close(N); see
+%   excalibur_protocol) and return its Reply (ok or state(Units, G)),
+%   keeping host and controller in step as described above.  No joint
+%   limit check: the caller speaks controller units.
+%
+%   @error tskmstr(robot_error(E)) when the controller refuses it
+robot_request(R, Request, Reply) :-
+    must_be_robot_link_(R),
+    request_line(Request, _),
+    R = robot_link(_, _, Options, _),
+    option(retries(Retries), Options, 2),
+    request_(R, Request, Retries, Reply).
+
+request_(R, Request, Retries, Reply) :-
+    send_(R, Request),
+    await_(R, Request, Outcome),
+    outcome_(Outcome, R, Request, Retries, Reply).
+
+outcome_(reply(error(Code, Text)), R, _, _, _) :-
+    !,
+    R = robot_link(Spec, _, _, _),
+    (   controller_error(E, Code, Text)
+    ->  throw(error(tskmstr(robot_error(E)), context(Spec, _)))
+    ;   throw(error(tskmstr(robot_error(code(Code, Text))),
+                    context(Spec, _)))
+    ).
+outcome_(reply(Reply), _, _, _, Reply).
+outcome_(out_of_step(Why), R, Request, Retries, Reply) :-
+    event_(R, resync(Why, Request)),
+    resync_(R, Retries, State),
+    (   Request == manip
+    ->  Reply = State
+    ;   executed_(State, Request)
+    ->  event_(R, reply_lost(Request)),
+        Reply = ok
+    ;   Retries > 0
+    ->  event_(R, resent(Request)),
+        Retries1 is Retries - 1,
+        request_(R, Request, Retries1, Reply)
+    ;   throw(error(tskmstr(robot_out_of_step(Request, State)), _))
+    ).
+
+%   The controller's state shows the command took effect.  The joints
+%   are exact on the simulator; a real controller may be off by a unit
+%   or two.
+executed_(state(Units, G), moveto(Target, G)) :-
+    maplist([A, B]>>(abs(A - B) =< 2), Units, Target).
+executed_(state(_, G), open(G)).
+executed_(state(_, G), close(G)).
+
+send_(R, Request) :-
+    R = robot_link(Spec, _, Options, box(Link, _)),
+    request_line(Request, Line),
+    transcript_(Options, '>', Line),
+    catch(link_send_line(Link, Line),
+          error(io_error(write, _), _),
+          throw(error(tskmstr(robot_link_down(Spec)), _))).
+
+%   await_(+R, +Request, -Outcome)
+%   Outcome is reply(Reply) for the reply the request expects, or
+%   out_of_step(Why): timeout, garbled(Line), noise(Codes),
+%   unexpected(Reply).  Alarms on the way are recorded.
+await_(R, Request, Outcome) :-
+    R = robot_link(_, _, Options, _),
+    (   Request == manip
+    ->  option(reply_timeout(T), Options, 2)
+    ;   option(move_timeout(T), Options, 60)
+    ),
+    get_time(Now),
+    Deadline is Now + T,
+    await_until_(R, Request, Deadline, Outcome).
+
+await_until_(R, Request, Deadline, Outcome) :-
+    get_time(Now),
+    Left is max(0, Deadline - Now),
+    read_reply_(R, Left, Got),
+    (   Got = reply(alarm(Code, Text))
+    ->  event_(R, alarm(Code, Text)),
+        await_until_(R, Request, Deadline, Outcome)
+    ;   Got = reply(Reply)
+    ->  (   expected_(Request, Reply)
+        ->  Outcome = reply(Reply)
+        ;   Outcome = out_of_step(unexpected(Reply))
+        )
+    ;   Outcome = out_of_step(Got)
+    ).
+
+expected_(manip, state(_, _)).
+expected_(_, error(_, _)).
+expected_(moveto(_, _), ok).
+expected_(open(_), ok).
+expected_(close(_), ok).
+
+%   read_reply_(+R, +Timeout, -Got)
+%   Got is reply(Reply), timeout, garbled(Line) or noise(Codes).
+read_reply_(R, Timeout, Got) :-
+    R = robot_link(Spec, _, Options, box(Link, _)),
+    catch(link_read_line(Link, Line, [timeout(Timeout), noise(Noise)]),
+          Error, true),
+    (   nonvar(Error)
+    ->  (   Error = error(tskmstr(link_timeout(_, _)), _)
+        ->  Got = timeout
+        ;   Error = error(tskmstr(link_closed(_)), _)
+        ->  throw(error(tskmstr(robot_link_down(Spec)), _))
+        ;   throw(Error)
+        )
+    ;   transcript_(Options, '<', Line),
+        (   Noise \== []
+        ->  event_(R, noise(Noise)),
+            Got = noise(Noise)
+        ;   reply_line(Reply, Line)
+        ->  Got = reply(Reply)
+        ;   Got = garbled(Line)
+        )
+    ).
+
+%   resync_(+R, +Retries, -State)
+%   Drain until quiet (recording alarms), ask MANIP, skip late replies
+%   and read the state.  Tried Retries + 1 times.
+resync_(R, Retries, State) :-
+    R = robot_link(Spec, _, Options, box(Link, _)),
+    option(quiet(Quiet), Options, 0.2),
+    option(resync_timeout(T), Options, 5),
+    catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
+          error(tskmstr(link_closed(_)), _),
+          throw(error(tskmstr(robot_link_down(Spec)), _))),
+    forall(member(L, Lines),
+           ( transcript_(Options, '<', L),
+             (   reply_line(alarm(C, Tx), L)
+             ->  event_(R, alarm(C, Tx))
+             ;   true
+             )
+           )),
+    send_(R, manip),
+    get_time(Now),
+    Deadline is Now + T,
+    resync_state_(R, Deadline, Got),
+    (   Got = state(_, _)
+    ->  State = Got
+    ;   Retries > 0
+    ->  Retries1 is Retries - 1,
+        resync_(R, Retries1, State)
+    ;   throw(error(tskmstr(robot_no_reply(Spec)), _))
+    ).
+
+resync_state_(R, Deadline, Got) :-
+    get_time(Now),
+    Left is max(0, Deadline - Now),
+    read_reply_(R, Left, Got0),
+    (   Got0 = reply(state(U, G))
+    ->  Got = state(U, G)
+    ;   Got0 = reply(alarm(C, T))
+    ->  event_(R, alarm(C, T)),
+        resync_state_(R, Deadline, Got)
+    ;   Got0 = reply(_)                 % a late OK or error: skip it
+    ->  resync_state_(R, Deadline, Got)
+    ;   Got = Got0
+    ).
+
+transcript_(Options, Dir, Line) :-
+    (   option(transcript(S), Options)
+    ->  format(S, "~w ~s~n", [Dir, Line])
+    ;   true
+    ).
+
+must_be_robot_link_(R) :-
+    (   var(R)
+    ->  instantiation_error(R)
+    ;   R = robot_link(_, _, _, box(_, _))
+    ->  true
+    ;   type_error(robot_link, R)
+    ).
+
+prolog:error_message(tskmstr(robot_error(E))) -->
+    [ 'The robot controller refused the command: ' ],
+    robot_error_(E).
+prolog:error_message(tskmstr(robot_link_down(Spec))) -->
+    [ 'The robot controller on ~w has gone away'-[Spec] ].
+prolog:error_message(tskmstr(robot_no_reply(Spec))) -->
+    [ 'The robot controller on ~w does not answer MANIP'-[Spec] ].
+prolog:error_message(tskmstr(robot_out_of_step(Request, State))) -->
+    [ 'The robot did not carry out ~p (it reports ~p)'-[Request, State] ].
+
+prolog:message(tskmstr(robot_event(Spec, Event))) -->
+    [ 'Robot link ~w: '-[Spec] ],
+    robot_event_(Event).
+
+robot_error_(joint_limit(J)) -->
+    !,
+    [ 'joint ~d is outside its limits'-[J] ].
+robot_error_(gripper_limit) -->
+    !,
+    [ 'gripper opening outside its range' ].
+robot_error_(E) -->
+    [ '~p'-[E] ].
+
+robot_event_(alarm(Code, Text)) -->
+    !,
+    [ 'controller alarm ~d ~s'-[Code, Text] ].
+robot_event_(resync(Why, Request)) -->
+    !,
+    [ 'resynchronising after ~p (request ~p)'-[Why, Request] ].
+robot_event_(reply_lost(Request)) -->
+    !,
+    [ 'the reply to ~p was lost; the command was carried out'-[Request] ].
+robot_event_(resent(Request)) -->
+    !,
+    [ '~p was lost; sent again'-[Request] ].
+robot_event_(E) -->
+    [ '~p'-[E] ].

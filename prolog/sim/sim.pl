@@ -1,0 +1,315 @@
+/*  The simulated Excalibur cell, as a process of its own.
+
+        swipl prolog/sim/sim.pl -- '[time_scale(0.1), tcp(0)]'
+
+    serves the controller protocol (doc/protocols.md) on a new pty (and
+    optionally on TCP), keeps the scene of the cell file, renders the
+    cameras' frames, and answers a control side channel (TCP on
+    loopback, one Prolog term per request) with its true state and
+    fault injection.  When ready it prints one term on standard output
+
+        sim_ready([robot_pty(Path), robot_tcp(Port), control(Port),
+                   frames(Dir)]).
+
+    and it ends when its standard input closes (its parent went away),
+    on the control request `stop`, or on the `exit` fault.  Start and
+    stop it from Prolog with sim_cell.pl (sim_start/2, sim_stop/1).
+
+    All the cell's state is one value threaded through cell_loop/2: the
+    threads that read the pty, TCP and control connections only pass
+    messages to the loop.
+*/
+:- module(sim_main, []).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(socket)).
+:- use_module(library(readutil)).
+:- use_module('../links/link').
+:- use_module('../links/excalibur_protocol').
+:- use_module(sim_controller).
+:- use_module(sim_config).
+:- use_module(sim_scene).
+
+:- initialization(main, main).
+
+main(Argv) :-
+    on_signal(hup, _, ignore),
+    on_signal(pipe, _, ignore),
+    argv_config_(Argv, Options),
+    catch(run_(Options), E,
+          ( print_message(error, E),
+            halt(2)
+          )).
+
+argv_config_([], []) :-
+    !.
+argv_config_([Text], Options) :-
+    catch(term_string(Options, Text), _, fail),
+    is_list(Options),
+    !.
+argv_config_(Argv, _) :-
+    format(user_error, "usage: swipl prolog/sim/sim.pl -- '[Option, ...]'~n\c
+                        (see prolog/sim/sim_cell.pl); got ~q~n", [Argv]),
+    halt(2).
+
+run_(Options) :-
+    sim_config(Options, Config),
+    controller_new(Config.controller, Controller),
+    sim_scene_new(Config, Scene),
+    message_queue_create(Queue),
+    link_create_pty(Pty, PtyPath, [baud(Config.baud)]),
+    thread_create(robot_reader_(Pty, Queue), _, [detached(true)]),
+    tcp_robot_server_(Config, Queue, TcpInfo),
+    control_server_(Queue, ControlPort),
+    thread_create(stdin_watch_(Queue), _, [detached(true)]),
+    frames_info_(Config, FramesInfo),
+    append([[robot_pty(PtyPath)], TcpInfo, [control(ControlPort)],
+            FramesInfo], Info),
+    State0 = sim{ controller: Controller,
+                  scene: Scene,
+                  config: Config,
+                  faults: Config.faults,
+                  client: Pty,
+                  requests: 0,
+                  executed: 0,
+                  log: []
+                },
+    sim_render_frames(State0.scene, Config),
+    format("~q.~n", [sim_ready(Info)]),
+    flush_output,
+    cell_loop(Queue, State0).
+
+frames_info_(Config, Info) :-
+    (   Config.frames == none
+    ->  Info = []
+    ;   Info = [frames(Config.frames)]
+    ).
+
+%   ----------------------------------------------------------------
+%   The loop that owns the state
+
+cell_loop(Queue, State0) :-
+    thread_get_message(Queue, Msg),
+    (   Msg == stop
+    ->  halt(0)
+    ;   Msg = control(stop, Reply)
+    ->  thread_send_message(Reply, answer(ok)),
+        sleep(0.1),
+        halt(0)
+    ;   catch(handle_(Msg, State0, State), E,
+              ( print_message(error, E),
+                State = State0
+              )),
+        cell_loop(Queue, State)
+    ).
+
+handle_(robot_line(Line, Link), State0, State) :-
+    robot_request_(Line, Link, State0, State).
+handle_(robot_client(Link), State0, State0.put(client, Link)).
+handle_(control(Request, Reply), State0, State) :-
+    control_(Request, Answer, State0, State),
+    thread_send_message(Reply, answer(Answer)).
+
+%   One request from the host.  Faults on requests act first; then
+%   the controller answers, the arm and gripper move (the loop sleeps
+%   the motion time scaled by time_scale), the scene follows, and the
+%   reply goes out through the faults on replies.
+robot_request_(Line, Link, State0, State) :-
+    N is State0.requests + 1,
+    State1 = State0.put(_{requests: N, client: Link}),
+    log_(State1, host(Line), State2),
+    (   take_fault_(lose_request, State2, State3)
+    ->  State = State3
+    ;   take_fault_(exit, State2, _)
+    ->  halt(3)
+    ;   controller_request(State2.controller, Line, Reply, Seconds, C),
+        motion_(Reply, Seconds, State2, C, State3),
+        send_reply_(Reply, Link, State3, State)
+    ).
+
+motion_(error(_, _), _, State, _, State) :-
+    !.
+motion_(state(_, _), _, State, _, State) :-
+    !.
+motion_(ok, Seconds, State0, C, State) :-
+    Delay is Seconds * State0.config.time_scale,
+    (   Delay > 0
+    ->  sleep(Delay)
+    ;   true
+    ),
+    controller_state(C, Units, G),
+    sim_scene_move(State0.scene, State0.config, Units, G, Scene),
+    (   Scene == State0.scene
+    ->  true
+    ;   sim_render_frames(Scene, State0.config)
+    ),
+    N is State0.executed + 1,
+    State = State0.put(_{controller: C, scene: Scene, executed: N}).
+
+send_reply_(Reply, Link, State0, State) :-
+    (   take_fault_(alarm, State0, State1)
+    ->  reply_line(alarm(11, "SERVO"), Alarm),
+        send_codes_(Link, State1, Alarm)
+    ;   State1 = State0
+    ),
+    (   take_fault_(stall(S), State1, State2)
+    ->  sleep(S)
+    ;   State2 = State1
+    ),
+    reply_line(Reply, Line),
+    (   take_fault_(drop_reply, State2, State3)
+    ->  log_(State3, dropped(Line), State)
+    ;   take_fault_(corrupt_reply, State2, State3)
+    ->  corrupt_(Line, Bad),
+        send_codes_(Link, State3, Bad),
+        log_(State3, controller(Bad), State)
+    ;   take_fault_(noise_reply, State2, State3)
+    ->  string_codes(Line, Cs),
+        append([0, 4, 19], Cs, Noisy),
+        send_codes_(Link, State3, Noisy),
+        log_(State3, controller(Line), State)
+    ;   take_fault_(partial_reply, State2, State3)
+    ->  sub_string(Line, 0, 1, _, Part),
+        send_raw_(Link, State3, Part),
+        log_(State3, controller(Part), State)
+    ;   send_codes_(Link, State2, Line),
+        log_(State2, controller(Line), State)
+    ).
+
+%   A corrupted reply keeps its length but is no reply any more.
+corrupt_(Line, Bad) :-
+    string_codes(Line, Cs),
+    maplist([C, D]>>(D is 0'# + (C mod 3)), Cs, Ds),
+    string_codes(Bad, Ds).
+
+send_codes_(Link, State, Text) :-
+    format(string(Wire), "~s\r\n", [Text]),
+    send_raw_(Link, State, Wire).
+
+send_raw_(Link, State, Text) :-
+    text_to_string(Text, S),
+    catch(send_raw2_(Link, State.config.wire_delay, S), E,
+          print_message(warning, E)).
+
+send_raw2_(link(_, _, Out, _, _), Delay, S) :-
+    (   Delay > 0
+    ->  forall(sub_atom(S, _, 1, _, C),
+               ( put_char(Out, C), flush_output(Out), sleep(Delay) ))
+    ;   format(Out, "~s", [S]),
+        flush_output(Out)
+    ).
+
+take_fault_(F, State0, State) :-
+    selectchk(F, State0.faults, Faults),
+    State = State0.put(faults, Faults).
+
+log_(State0, Entry, State) :-
+    (   State0.config.keep_log == true
+    ->  State = State0.put(log, [Entry|State0.log])
+    ;   State = State0
+    ).
+
+%   ----------------------------------------------------------------
+%   The control side channel
+
+control_(truth, Truth, State, State) :-
+    controller_state(State.controller, Units, G),
+    sim_scene_truth(State.scene, Parts, Held),
+    Truth = truth{ joints: Units, gripper: G, held: Held, parts: Parts,
+                   requests: State.requests, executed: State.executed }.
+control_(fault(F), ok, State0, State) :-
+    (   F == alarm_now
+    ->  reply_line(alarm(11, "SERVO"), Line),
+        send_codes_(State0.client, State0, Line),
+        State = State0
+    ;   F == disconnect
+    ->  catch(link_close(State0.client), _, true),
+        State = State0
+    ;   State = State0.put(faults, [F|State0.faults])
+    ).
+control_(log, Log, State, State) :-
+    reverse(State.log, Log).
+control_(clear_log, ok, State, State.put(log, [])).
+control_(frames, ok, State, State) :-
+    sim_render_frames(State.scene, State.config).
+
+%   ----------------------------------------------------------------
+%   Reader threads: they only forward
+
+robot_reader_(Link, Queue) :-
+    catch(link_read_line(Link, Line, [timeout(infinite)]), E, true),
+    (   var(E)
+    ->  thread_send_message(Queue, robot_line(Line, Link)),
+        robot_reader_(Link, Queue)
+    ;   true
+    ).
+
+tcp_robot_server_(Config, Queue, Info) :-
+    (   Config.tcp == none
+    ->  Info = []
+    ;   tcp_socket(S),
+        tcp_setopt(S, reuseaddr),
+        tcp_bind(S, localhost:Port),
+        tcp_listen(S, 1),
+        ignore(Port = Config.tcp),
+        thread_create(tcp_accept_loop_(S, Queue), _, [detached(true)]),
+        Info = [robot_tcp(Port)]
+    ).
+
+tcp_accept_loop_(S, Queue) :-
+    tcp_accept(S, Client, _),
+    tcp_open_socket(Client, Pair),
+    stream_pair(Pair, In, Out),
+    set_stream(In, encoding(octet)),
+    set_stream(Out, encoding(octet)),
+    Link = link(tcp_client, In, Out, buf([]), none),
+    thread_send_message(Queue, robot_client(Link)),
+    robot_reader_(Link, Queue),
+    catch(link_close(Link), _, true),
+    tcp_accept_loop_(S, Queue).
+
+control_server_(Queue, Port) :-
+    tcp_socket(S),
+    tcp_setopt(S, reuseaddr),
+    tcp_bind(S, localhost:Port),
+    tcp_listen(S, 5),
+    thread_create(control_accept_loop_(S, Queue), _, [detached(true)]).
+
+control_accept_loop_(S, Queue) :-
+    tcp_accept(S, Client, _),
+    tcp_open_socket(Client, Pair),
+    thread_create(control_session_(Pair, Queue), _, [detached(true)]),
+    control_accept_loop_(S, Queue).
+
+control_session_(Pair, Queue) :-
+    stream_pair(Pair, In, Out),
+    catch(control_requests_(In, Out, Queue), _, true),
+    catch(close(Pair), _, close(Pair, [force(true)])).
+
+control_requests_(In, Out, Queue) :-
+    read_term(In, Request, []),
+    (   Request == end_of_file
+    ->  true
+    ;   message_queue_create(Reply),
+        thread_send_message(Queue, control(Request, Reply)),
+        thread_get_message(Reply, answer(Answer)),
+        message_queue_destroy(Reply),
+        format(Out, "~q.~n", [Answer]),
+        flush_output(Out),
+        control_requests_(In, Out, Queue)
+    ).
+
+%   The parent holds our standard input: when it closes, we end.
+stdin_watch_(Queue) :-
+    set_stream(user_input, encoding(octet)),
+    catch(read_pending_input_until_eof_, _, true),
+    thread_send_message(Queue, stop).
+
+read_pending_input_until_eof_ :-
+    get_byte(user_input, B),
+    (   B == -1
+    ->  true
+    ;   read_pending_input_until_eof_
+    ).

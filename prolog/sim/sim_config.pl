@@ -1,0 +1,135 @@
+/*  The simulator's configuration: options in, one checked dict out.
+*/
+:- module(sim_config,
+          [ sim_config/2,             % +Options, -Config
+            sim_option_defaults/1     % -Defaults
+          ]).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(lists)).
+:- use_module('../paths').
+
+/** <module> Simulator options
+
+    robot(+Spec)          robot description (default
+                          tskmstr(robots/excalibur)); the controller's
+                          joint limits and home come from it
+    limits(+Pairs)        six Lo-Hi pairs in controller units, instead
+                          of the robot description's
+    home(+Units)          start joints in controller units
+    gripper(+G)           start gripper set point (default 0)
+    cell(+Spec)           cell file of the scene (default
+                          tskmstr(cells/demo)), or none
+    time_scale(+S)        motion time multiplier: 1 real time, 0 instant
+                          (default 1)
+    joint_speed(+D)       degrees a second (default 30)
+    gripper_speed(+U)     gripper units a second (default 50)
+    baud(+B)              line speed of the pty (default 9600)
+    wire_speed(+Bool)     send replies at B baud, 10 bits a character
+                          (default false)
+    tcp(+Port)            also serve the controller on TCP (0: any free
+                          port); default none
+    frames(+Dir)          render camera frames into Dir; default none
+    camera_noise(+P)      fraction of pixels flipped (default 0)
+    faults(+List)         faults armed from the start (see sim.pl)
+    keep_log(+Bool)       keep the byte log for the control request
+                          `log` (default true)
+*/
+
+%!  sim_option_defaults(-Defaults) is det.
+sim_option_defaults([ robot(tskmstr(robots/excalibur)),
+                      cell(tskmstr(cells/demo)),
+                      time_scale(1),
+                      joint_speed(30),
+                      gripper_speed(50),
+                      gripper(0),
+                      baud(9600),
+                      wire_speed(false),
+                      tcp(none),
+                      frames(none),
+                      camera_noise(0),
+                      faults([]),
+                      keep_log(true)
+                    ]).
+
+%!  sim_config(+Options, -Config) is det.
+%
+%   Config is a dict with the keys of the options (without the `robot`
+%   and `limits` keys) plus `controller`, the option list for
+%   controller_new/2, `robot`, the loaded robot description or none,
+%   and `wire_delay`, seconds a character.
+%
+%   @error type_error, domain_error for a malformed option
+sim_config(Options, Config) :-
+    must_be(list, Options),
+    sim_option_defaults(Defaults),
+    merge_options(Options, Defaults, All),
+    option(time_scale(TS), All),
+    must_be(nonneg_number_, TS),
+    option(joint_speed(JS), All),
+    option(gripper_speed(GS), All),
+    option(gripper(G), All),
+    option(baud(Baud), All),
+    must_be(positive_integer, Baud),
+    option(wire_speed(Wire), All),
+    must_be(boolean, Wire),
+    (   Wire == true
+    ->  WireDelay is 10 / Baud
+    ;   WireDelay = 0
+    ),
+    option(tcp(Tcp), All),
+    (   Tcp == none
+    ->  true
+    ;   must_be(between(0, 65535), Tcp)
+    ),
+    option(frames(Frames), All),
+    option(camera_noise(Noise), All),
+    must_be(nonneg_number_, Noise),
+    option(faults(Faults), All),
+    must_be(list, Faults),
+    option(keep_log(Log), All),
+    must_be(boolean, Log),
+    option(cell(Cell), All),
+    robot_limits_(All, Robot, Limits, Home),
+    ControllerOptions = [ limits(Limits), home(Home), gripper(G),
+                          joint_speed(JS), gripper_speed(GS) ],
+    Config = config{ controller: ControllerOptions,
+                     robot: Robot,
+                     cell: Cell,
+                     time_scale: TS,
+                     baud: Baud,
+                     wire_delay: WireDelay,
+                     tcp: Tcp,
+                     frames: Frames,
+                     camera_noise: Noise,
+                     faults: Faults,
+                     keep_log: Log
+                   }.
+
+:- multifile error:has_type/2.
+error:has_type(nonneg_number_, X) :-
+    number(X),
+    X >= 0.
+
+%   The joint limits and home of the controller: given in units, or
+%   those of the robot description converted by the kinematics module
+%   (one home for joint units: robot_joints_units/3).
+robot_limits_(Options, Robot, Limits, Home) :-
+    (   option(limits(Limits), Options)
+    ->  Robot = none,
+        option(home(Home), Options, [0, 0, 0, 0, 0, 0])
+    ;   option(robot(Spec), Options),
+        robot_description_(Spec, Robot, Limits, Home0),
+        option(home(Home), Options, Home0)
+    ).
+
+robot_description_(Spec, Robot, Limits, Home) :-
+    use_module(tskmstr(kinematics)),
+    kinematics:robot_load(Spec, Robot),
+    kinematics:robot_property(Robot, limits(Pairs)),
+    pairs_keys_values(Pairs, Los, His),
+    kinematics:robot_joints_units(Robot, Los, LoUnits),
+    kinematics:robot_joints_units(Robot, His, HiUnits),
+    pairs_keys_values(Limits, LoUnits, HiUnits),
+    kinematics:robot_property(Robot, home(HomeDeg)),
+    kinematics:robot_joints_units(Robot, HomeDeg, Home).

@@ -1,0 +1,109 @@
+/*  Tests of the simulated controller's state machine (no process, no
+    link): prolog/sim/sim_controller.pl and the protocol lines of
+    prolog/links/excalibur_protocol.pl.
+*/
+:- use_module(library(plunit)).
+:- use_module('../prolog/sim/sim_controller').
+:- use_module('../prolog/links/excalibur_protocol').
+
+limits([-13500-13500, -4500-13500, -13500-13500,
+        -18000-18000, -9000-9000, -18000-18000]).
+
+controller(C) :-
+    limits(L),
+    controller_new([limits(L), joint_speed(30), gripper_speed(50)], C).
+
+:- begin_tests(excalibur_protocol).
+
+test(moveto_line) :-
+    request_line(moveto([8552, -3338, 1318, 0, -3971, -15201], 0), L),
+    assertion(L == "MOVETO 8552 -3338 1318 0 -3971 -15201 0").
+
+test(movefo_parses_as_moveto, R == moveto([1, 2, 3, 4, 5, 6], 7)) :-
+    request_line(R, "MOVEFO 1 2 3 4 5 6 7").
+
+test(lower_case_and_extra_spaces, R == open(10)) :-
+    request_line(R, "  open   10 ").
+
+test(six_integers_are_not_a_moveto, fail) :-
+    request_line(_, "MOVETO 1 2 3 4 5 6").
+
+test(manip_reply_of_figure_5_4, R == state([8832, -3384, 1394, -9, -3927,
+                                           -14912], 0)) :-
+    reply_line(R, "8832 -3384 1394 -9 -3927 -14912 0").
+
+test(error_reply, R == error(3, "JOINT 2 LIMIT")) :-
+    reply_line(R, "ERROR 3 JOINT 2 LIMIT").
+
+test(alarm_reply, R == alarm(11, "SERVO")) :-
+    reply_line(R, "ALARM 11 SERVO").
+
+test(garbled_reply_fails, fail) :-
+    reply_line(_, "O#").
+
+test(reply_round_trip, R == state([1, -2, 3, -4, 5, -6], 7)) :-
+    reply_line(state([1, -2, 3, -4, 5, -6], 7), L),
+    reply_line(R, L).
+
+test(not_a_request, error(type_error(excalibur_request, moveto([1], 2)), _)) :-
+    request_line(moveto([1], 2), _).
+
+test(joint_limit_error_text, [E, T] == [joint_limit(2), "JOINT 2 LIMIT"]) :-
+    controller_error(E, 3, "JOINT 2 LIMIT"),
+    controller_error(joint_limit(2), 3, T).
+
+:- end_tests(excalibur_protocol).
+
+:- begin_tests(sim_controller).
+
+test(starts_at_home, [U, G] == [[0, 0, 0, 0, 0, 0], 0]) :-
+    controller(C),
+    controller_state(C, U, G).
+
+test(manip_reports_state, R == state([0, 0, 0, 0, 0, 0], 0)) :-
+    controller(C),
+    controller_request(C, "MANIP", R, _, _).
+
+test(moveto_moves, [R, U, G] == [ok, [100, 0, 0, 0, 0, 0], 30]) :-
+    controller(C0),
+    controller_request(C0, "MOVETO 100 0 0 0 0 0 30", R, _, C),
+    controller_state(C, U, G).
+
+test(motion_time_from_the_largest_joint_move, S =:= 3) :-
+    controller(C0),
+    % 90 degrees at 30 degrees a second; the gripper's 30 units take 0.6 s
+    controller_request(C0, "MOVETO 9000 100 0 0 0 0 30", ok, S, _).
+
+test(joint_limit_refused_and_nothing_moves,
+     [R, U] == [error(3, "JOINT 2 LIMIT"), [0, 0, 0, 0, 0, 0]]) :-
+    controller(C0),
+    controller_request(C0, "MOVETO 0 -4501 0 0 0 0 0", R, S, C),
+    assertion(S =:= 0),
+    controller_state(C, U, _).
+
+test(gripper_limit, R == error(4, "GRIPPER LIMIT")) :-
+    controller(C0),
+    controller_request(C0, "OPEN 101", R, _, _).
+
+test(open_and_close_set_the_set_point, G == 20) :-
+    controller(C0),
+    controller_request(C0, "OPEN 80", ok, _, C1),
+    controller_request(C1, "CLOSE 20", ok, _, C),
+    controller_state(C, _, G).
+
+test(unknown_command, R == error(1, "UNKNOWN COMMAND")) :-
+    controller(C),
+    controller_request(C, "JUMP 3", R, _, _).
+
+test(bad_arguments, R == error(2, "BAD ARGUMENTS")) :-
+    controller(C),
+    controller_request(C, "MOVETO 1 2 x", R, _, _).
+
+test(limits_required, error(existence_error(option, limits), _)) :-
+    controller_new([], _).
+
+test(home_outside_limits, error(domain_error(home_within_limits, _), _)) :-
+    limits(L),
+    controller_new([limits(L), home([0, 20000, 0, 0, 0, 0])], _).
+
+:- end_tests(sim_controller).
