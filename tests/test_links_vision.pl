@@ -1,0 +1,153 @@
+/*  The host side of the vision station protocol (thesis 4.2.2) against
+    a scripted station on a pty: the bytes of doc/protocols.md, the
+    errors, and resynchronisation.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module('../prolog/links/link').
+:- use_module('../prolog/links/vision_link').
+
+:- multifile user:message_hook/3.
+user:message_hook(tskmstr(vision_event(_, _)), warning, _).
+
+%   A scripted station: for each request line it reads, it sends the
+%   lines the script gives (a list of replies per request, in order).
+%   raw(Codes) sends bytes as they are; silent sends nothing.
+station(Script, Station) :-
+    link_create_pty(M, Path, []),
+    atom_concat('pty:', Path, Spec),
+    thread_create(serve_(M, Script), T, []),
+    Station = station(M, T, Spec).
+
+serve_(_, []) :-
+    !.
+serve_(M, [Expect-Replies|Script]) :-
+    catch(link_read_line(M, Line, [timeout(10)]), _, fail),
+    (   Line == Expect
+    ->  maplist(reply_(M), Replies),
+        serve_(M, Script)
+    ;   link_send_line(M, "Error unexpected request"),
+        serve_(M, [Expect-Replies|Script])
+    ).
+
+reply_(M, raw(Codes)) :-
+    !,
+    M = link(_, _, Out, _, _),
+    format(Out, "~s", [Codes]),
+    flush_output(Out).
+reply_(_, silent) :-
+    !.
+reply_(_, sleep(S)) :-
+    !,
+    sleep(S).
+reply_(M, Line) :-
+    link_send_line(M, Line).
+
+stop_station(station(M, T, _)) :-
+    catch(thread_signal(T, throw(stop)), _, true),
+    catch(thread_join(T, _), _, true),
+    link_close(M).
+
+opts([ack_timeout(0.5), picture_timeout(0.5), quiet(0.05)]).
+
+open_station(Script, S, V) :-
+    station(["0"-["Ok"]|Script], S),
+    S = station(_, _, Spec),
+    opts(O),
+    vision_link_open(Spec, V, O).
+
+close_station(S, V) :-
+    catch(vision_link_close(V), _, true),
+    stop_station(S).
+
+:- begin_tests(vision_link).
+
+test(picture_of_figure_5_3,
+     [ setup(open_station(["1"-[], "2 100"-["1", "1 DISK 1.677E+02 \c
+                                 2.378E+01 -5.789E+01", "Ok"]], S, V)),
+       cleanup(close_station(S, V)),
+       Os == [object(1, disk, 167.7, 23.78, -57.89)] ]) :-
+    vision_picture(V, 2, 100, Os).
+
+test(no_objects, [ setup(open_station(["1"-[], "1 100"-["0", "Ok"]], S, V)),
+                   cleanup(close_station(S, V)),
+                   Os == [] ]) :-
+    vision_picture(V, 1, 100, Os).
+
+test(names_with_spaces_and_plain_decimals,
+     [ setup(open_station(["1"-[], "2 100"-["2",
+                                            "1 T SECTION 310.2 42.78 -131.7",
+                                            "2 DISK 10 20 0", "Ok"]], S, V)),
+       cleanup(close_station(S, V)),
+       Os == [object(1, t_section, 310.2, 42.78, -131.7),
+              object(2, disk, 10.0, 20.0, 0.0)] ]) :-
+    vision_picture(V, 2, 100, Os).
+
+test(station_error, [ setup(open_station(["1"-[], "3 100"-["Error camera 3"]],
+                                         S, V)),
+                      cleanup(close_station(S, V)),
+                      error(tskmstr(vision_error("camera 3")), _) ]) :-
+    vision_picture(V, 3, 100, _).
+
+test(disengage, [ setup(open_station(["-1"-["Ok"]], S, V)),
+                  cleanup(close_station(S, V)) ]) :-
+    vision_disengage(V).
+
+test(garbled_count_resynchronises_and_asks_again,
+     [ setup(open_station(["1"-[], "2 100"-["#?"], "0"-["Ok"],
+                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]], S, V)),
+       cleanup(close_station(S, V)),
+       [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
+                    [resync(garbled("#?")), retried(picture)]] ]) :-
+    vision_picture(V, 2, 100, Os),
+    vision_events(V, Es).
+
+test(late_reply_is_drained_not_taken_for_the_next,
+     [ setup(open_station(["1"-[], "2 100"-[sleep(0.7), "1",
+                                            "1 DISK 9 9 9", "Ok"],
+                           "0"-["Ok"],
+                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]], S, V)),
+       cleanup(close_station(S, V)),
+       Os == [object(1, disk, 1.0, 2.0, 3.0)] ]) :-
+    vision_picture(V, 2, 100, Os).
+
+test(noise_is_reported, [ setup(open_station(["1"-[], "2 100"-[raw([0, 0'0,
+                                  0'\r, 0'\n])], "0"-["Ok"],
+                                  "1"-[], "2 100"-["0", "Ok"]], S, V)),
+                          cleanup(close_station(S, V)),
+                          Os-Noise == []-[0] ]) :-
+    vision_picture(V, 2, 100, Os),
+    vision_events(V, Es),
+    memberchk(noise(Noise), Es).
+
+test(no_station, [ setup(station([], S)), cleanup(stop_station(S)),
+                   error(tskmstr(vision_no_reply(_)), _) ]) :-
+    S = station(_, _, Spec),
+    opts(O),
+    vision_link_open(Spec, _, O).
+
+test(station_gone, [ setup(open_station([], S, V)),
+                     cleanup(catch(vision_link_close(V), _, true)),
+                     error(tskmstr(vision_link_down(_)), _) ]) :-
+    stop_station(S),
+    vision_picture(V, 2, 100, _).
+
+test(bad_camera_argument, [ setup(open_station([], S, V)),
+                            cleanup(close_station(S, V)),
+                            error(type_error(positive_integer, 0), _) ]) :-
+    vision_picture(V, 0, 100, _).
+
+:- end_tests(vision_link).
+
+:- begin_tests(vision_object_line).
+
+test(format_as_figure_5_3, L == "1 DISK 1.677E+02 2.378E+01 -5.789E+01") :-
+    vision_object_line(object(1, disk, 167.7, 23.78, -57.89), L).
+
+test(format_spaces, L == "2 T SECTION 3.102E+02 4.278E+01 -1.317E+02") :-
+    vision_object_line(object(2, t_section, 310.2, 42.78, -131.7), L).
+
+test(too_few_fields, fail) :-
+    vision_object_line(_, "1 DISK 2 3").
+
+:- end_tests(vision_object_line).
