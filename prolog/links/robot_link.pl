@@ -26,6 +26,7 @@
 :- use_module(link).
 :- use_module(excalibur_protocol).
 :- use_module('../paths').
+:- use_module('../kinematics').
 
 /** <module> Robot controller link, host side
 
@@ -130,8 +131,8 @@ robot_moveto(R, Joints, Gripper) :-
     must_be(list(number), Joints),
     must_be(integer, Gripper),
     R = robot_link(_, Robot, _, _),
-    kin_(robot_check_joints(Robot, Joints)),
-    kin_(robot_joints_units(Robot, Joints, Units)),
+    robot_check_joints(Robot, Joints),
+    robot_joints_units(Robot, Joints, Units),
     robot_request(R, moveto(Units, Gripper), ok).
 
 %!  robot_manip(+R, -Joints, -Gripper) is det.
@@ -141,7 +142,7 @@ robot_manip(R, Joints, Gripper) :-
     must_be_robot_link_(R),
     R = robot_link(_, Robot, _, _),
     robot_request(R, manip, state(Units, Gripper)),
-    kin_(robot_units_joints(Robot, Units, Joints)).
+    robot_units_joints(Robot, Units, Joints).
 
 %!  robot_gripper_open(+R, +Size) is det.
 %!  robot_gripper_close(+R, +Size) is det.
@@ -154,10 +155,6 @@ robot_gripper_open(R, Size) :-
 robot_gripper_close(R, Size) :-
     must_be(integer, Size),
     robot_request(R, close(Size), ok).
-
-kin_(Goal) :-
-    use_module(tskmstr(kinematics)),
-    call(kinematics:Goal).
 
 %!  robot_request(+R, +Request, -Reply) is det.
 %

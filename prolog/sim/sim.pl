@@ -76,6 +76,10 @@ run_(Options) :-
                   executed: 0,
                   log: []
                 },
+    (   Config.frames == none
+    ->  true
+    ;   make_directory_path(Config.frames)
+    ),
     sim_render_frames(State0.scene, Config),
     format("~q.~n", [sim_ready(Info)]),
     flush_output,

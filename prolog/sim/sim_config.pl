@@ -8,12 +8,15 @@
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module('../paths').
+:- use_module('../kinematics').
+:- use_module('../world/cell').
 
 /** <module> Simulator options
 
-    robot(+Spec)          robot description (default
-                          tskmstr(robots/excalibur)); the controller's
-                          joint limits and home come from it
+    robot(+Spec)          robot description; the controller's joint
+                          limits, home and gripper range come from it
+                          (default: the cell's robot, or
+                          tskmstr(robots/excalibur) without a cell)
     limits(+Pairs)        six Lo-Hi pairs in controller units, instead
                           of the robot description's
     home(+Units)          start joints in controller units
@@ -37,8 +40,7 @@
 */
 
 %!  sim_option_defaults(-Defaults) is det.
-sim_option_defaults([ robot(tskmstr(robots/excalibur)),
-                      cell(tskmstr(cells/demo)),
+sim_option_defaults([ cell(tskmstr(cells/demo)),
                       time_scale(1),
                       joint_speed(30),
                       gripper_speed(50),
@@ -57,7 +59,8 @@ sim_option_defaults([ robot(tskmstr(robots/excalibur)),
 %   Config is a dict with the keys of the options (without the `robot`
 %   and `limits` keys) plus `controller`, the option list for
 %   controller_new/2, `robot`, the loaded robot description or none,
-%   and `wire_delay`, seconds a character.
+%   `cell`, the loaded cell or none, and `wire_delay`, seconds a
+%   character.
 %
 %   @error type_error, domain_error for a malformed option
 sim_config(Options, Config) :-
@@ -89,10 +92,15 @@ sim_config(Options, Config) :-
     must_be(list, Faults),
     option(keep_log(Log), All),
     must_be(boolean, Log),
-    option(cell(Cell), All),
-    robot_limits_(All, Robot, Limits, Home),
+    option(cell(CellSpec), All),
+    (   CellSpec == none
+    ->  Cell = none
+    ;   cell_load(CellSpec, Cell)
+    ),
+    robot_limits_(All, Cell, Robot, Limits, Home, GMax),
     ControllerOptions = [ limits(Limits), home(Home), gripper(G),
-                          joint_speed(JS), gripper_speed(GS) ],
+                          gripper_max(GMax), joint_speed(JS),
+                          gripper_speed(GS) ],
     Config = config{ controller: ControllerOptions,
                      robot: Robot,
                      cell: Cell,
@@ -111,25 +119,46 @@ error:has_type(nonneg_number_, X) :-
     number(X),
     X >= 0.
 
-%   The joint limits and home of the controller: given in units, or
-%   those of the robot description converted by the kinematics module
-%   (one home for joint units: robot_joints_units/3).
-robot_limits_(Options, Robot, Limits, Home) :-
-    (   option(limits(Limits), Options)
-    ->  Robot = none,
-        option(home(Home), Options, [0, 0, 0, 0, 0, 0])
-    ;   option(robot(Spec), Options),
-        robot_description_(Spec, Robot, Limits, Home0),
-        option(home(Home), Options, Home0)
+%   The joint limits, home and gripper range of the controller: given
+%   in units, or those of the robot description converted by the
+%   kinematics module (one home for joint units: robot_joints_units/3).
+robot_limits_(Options, _, none, Limits, Home, 100) :-
+    option(limits(Limits), Options),
+    !,
+    option(home(Home), Options, [0, 0, 0, 0, 0, 0]).
+robot_limits_(Options, Cell, Robot, Limits, Home, GMax) :-
+    (   option(robot(Spec), Options)
+    ->  true
+    ;   Cell \== none
+    ->  cell_robot_file(Cell, Spec)
+    ;   Spec = tskmstr(robots/excalibur)
+    ),
+    robot_load(Spec, Robot),
+    robot_property(Robot, limits(Pairs)),
+    maplist(limit_units_(Robot), [1, 2, 3, 4, 5, 6], Pairs, Limits),
+    robot_property(Robot, home(HomeDeg)),
+    robot_joints_units(Robot, HomeDeg, Home0),
+    option(home(Home), Options, Home0),
+    (   robot_property(Robot, gripper(_, units(U0, U1)))
+    ->  GMax is max(U0, U1)
+    ;   GMax = 100
     ).
 
-robot_description_(Spec, Robot, Limits, Home) :-
-    use_module(tskmstr(kinematics)),
-    kinematics:robot_load(Spec, Robot),
-    kinematics:robot_property(Robot, limits(Pairs)),
-    pairs_keys_values(Pairs, Los, His),
-    kinematics:robot_joints_units(Robot, Los, LoUnits),
-    kinematics:robot_joints_units(Robot, His, HiUnits),
-    pairs_keys_values(Limits, LoUnits, HiUnits),
-    kinematics:robot_property(Robot, home(HomeDeg)),
-    kinematics:robot_joints_units(Robot, HomeDeg, Home).
+%   Lo-Hi of joint J in units (a negative unit sign swaps them).
+limit_units_(Robot, J, Lo-Hi, ULo-UHi) :-
+    length(Zeros, 6),
+    maplist(=(0), Zeros),
+    nth1_replace_(J, Zeros, Lo, LoJs),
+    nth1_replace_(J, Zeros, Hi, HiJs),
+    robot_joints_units(Robot, LoJs, LoUs),
+    robot_joints_units(Robot, HiJs, HiUs),
+    nth1(J, LoUs, A),
+    nth1(J, HiUs, B),
+    ULo is min(A, B),
+    UHi is max(A, B).
+
+nth1_replace_(J, List0, X, List) :-
+    J0 is J - 1,
+    length(Prefix, J0),
+    append(Prefix, [_|Rest], List0),
+    append(Prefix, [X|Rest], List).
