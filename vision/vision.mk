@@ -12,8 +12,8 @@ VISION_CV_LIBS   := -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc \
                     -lopencv_core
 VISION_BIN       := $(BUILD)/bin
 
-ALL   += $(LIBDIR)/vision4pl.so
-#BENCH += vision-bench
+ALL   += $(LIBDIR)/vision4pl.so $(VISION_BIN)/vision_bench
+BENCH += vision-bench
 
 $(OBJDIR)/visys_core.o: vision/visys_core.cpp vision/visys_core.hpp \
                         | deps $(OBJDIR)

@@ -230,11 +230,6 @@ void row_runs(const uchar *row, int width, int y, std::vector<Run> &runs)
     }
 }
 
-struct Gap {
-    int y, x0, x1;
-    int left_run;       // the 'on' run to its left, -1 at the edge
-};
-
 } // namespace
 
 void Moments::add_run(int y, int x0, int x1)
@@ -257,13 +252,22 @@ void Moments::add_run(int y, int x0, int x1)
 
 Labelling label(const cv::Mat &binary, bool with_holes)
 {
-    CV_Assert(binary.type() == CV_8UC1);
     Labelling lab;
+    label(binary, with_holes, lab);
+    return lab;
+}
+
+void label(const cv::Mat &binary, bool with_holes, Labelling &lab)
+{
+    CV_Assert(binary.type() == CV_8UC1);
     const int width = binary.cols, height = binary.rows;
     std::vector<Run> &runs = lab.runs;
-    std::vector<int> row_start(height + 1, 0);
-    std::vector<int> parent;
-    runs.reserve(1024);
+    std::vector<int> &row_start = lab.row_start;
+    std::vector<int> &parent = lab.parent;
+    runs.clear();
+    lab.blobs.clear();
+    row_start.assign(height + 1, 0);
+    parent.clear();
     int prev_b = 0, prev_e = 0;
     for (int y = 0; y < height; ++y) {
         int cur_b = int(runs.size());
@@ -313,14 +317,16 @@ Labelling label(const cv::Mat &binary, bool with_holes)
         if (r.y == 0 || r.y == height - 1 || r.x0 == 0 || r.x1 == width)
             bl.touches_border = true;
     }
-    if (!with_holes) return lab;
+    if (!with_holes) return;
 
     // Background runs (gaps), 4-connected.  A gap component that never
     // reaches the edge is a hole of the object left of its first gap.
-    std::vector<Gap> gaps;
-    std::vector<int> gparent;
-    std::vector<char> gborder;
-    gaps.reserve(nruns + height);
+    std::vector<Gap> &gaps = lab.gaps;
+    std::vector<int> &gparent = lab.gparent;
+    std::vector<char> &gborder = lab.gborder;
+    gaps.clear();
+    gparent.clear();
+    gborder.clear();
     int pb = 0, pe = 0;
     for (int y = 0; y < height; ++y) {
         int cb = int(gaps.size());
@@ -352,7 +358,8 @@ Labelling label(const cv::Mat &binary, bool with_holes)
         pe = ce;
     }
     const int ngaps = int(gaps.size());
-    std::vector<int> hole_of(ngaps, -1);   // root gap -> (blob, hole)
+    std::vector<int> &hole_of = lab.hole_of;   // root gap -> hole
+    hole_of.assign(ngaps, -1);
     std::vector<Moments> hm;
     std::vector<std::pair<int, int>> where;
     for (int g = 0; g < ngaps; ++g) {
@@ -377,7 +384,6 @@ Labelling label(const cv::Mat &binary, bool with_holes)
         hi.start_y = rg.y;
         lab.blobs[where[h].first].holes.push_back(hi);
     }
-    return lab;
 }
 
 // ---------------------------------------------------------------------
@@ -622,9 +628,9 @@ bool orient_symm(const Features &f, Scales s, const MethodParams &mp,
     bool in = false;
     auto close_segment = [&]() {
         const double len = std::hypot(vx, vy);
-        if (in && tau > mp.min_segment && len > 0) {                // 4.11
-            Vx += vx / len * tau;
-            Vy += vy / len * tau;
+        if (in && std::fabs(tau) > mp.min_segment && len > 0) {     // 4.11
+            Vx += vx / len * std::fabs(tau);
+            Vy += vy / len * std::fabs(tau);
         }
         tau = vx = vy = 0;
         in = false;
@@ -638,8 +644,11 @@ bool orient_symm(const Features &f, Scales s, const MethodParams &mp,
                 a = p[i] + (p[j] - p[i]) * ((reff - r[i]) / (r[j] - r[i]));
             else if (r[j] < reff && r[i] > r[j])
                 b = p[j] + (p[i] - p[j]) * ((reff - r[j]) / (r[i] - r[j]));
-            // 4.5-4.6, using the exact angle between the radii
-            const double dth = std::atan2(std::fabs(a.x * b.y - a.y * b.x),
+            // 4.5-4.6, but the signed angle between the radii: where the
+            // outline turns back (concave parts) its slices subtract, so
+            // tau_j is the angle between the segment's two intersection
+            // points however rough the perimeter is between them.
+            const double dth = std::atan2(a.x * b.y - a.y * b.x,
                                           a.x * b.x + a.y * b.y);
             const double mth = std::atan2(a.y + b.y, a.x + b.x);     // 4.8
             tau += dth;                                              // 4.7

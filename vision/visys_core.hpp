@@ -77,15 +77,27 @@ struct Blob {
     std::vector<HoleInfo> holes;
 };
 
+struct Gap {                    // a background run
+    int y, x0, x1;
+    int left_run;               // the 'on' run to its left, -1 at the edge
+};
+
 struct Labelling {
     std::vector<Run> runs;          // foreground runs in scan order
     std::vector<int> run_blob;      // blob index of each run
     std::vector<Blob> blobs;        // in order of first appearance
+    // scratch, kept so that a Labelling reused frame after frame does
+    // not allocate
+    std::vector<int> parent, row_start, gparent, hole_of;
+    std::vector<char> gborder;
+    std::vector<Gap> gaps;
 };
 
 // 8-connected objects, 4-connected holes.  with_holes=false skips the
-// background analysis (labelling plus moments only).
+// background analysis (labelling plus moments only).  The second form
+// reuses lab's storage.
 Labelling label(const cv::Mat &binary, bool with_holes = true);
+void label(const cv::Mat &binary, bool with_holes, Labelling &lab);
 
 // ---- descriptors (appendix B) ---------------------------------------
 
