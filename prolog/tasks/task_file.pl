@@ -28,6 +28,7 @@
 :- use_module(library(apply)).
 :- use_module(library(listing)).
 :- use_module(task_library).
+:- use_module(primitive_forms, [primitive_verb/1]).
 
 %!  task_file_save(+File, +Library) is det.
 %
@@ -100,8 +101,8 @@ task_file_consult(File, Known, Lib0, Lib, N) :-
 %
 %   The verbs of the primitives of table 5.5.
 
-task_file_primitive_verbs([move, affix, unfix, find, assign, roll, pitch, yaw,
-                  open, close]).
+task_file_primitive_verbs(Verbs) :-
+    findall(V, primitive_verb(V), Verbs).
 
 read_clauses_(In, File, Clauses) :-
     catch(read_term(In, T, [variable_names(Names), syntax_errors(error),

@@ -1,0 +1,326 @@
+/*  The forms of the primitives of table 5.5 (thesis 5.6.2): which
+    command templates are primitive, and the action each one asks for,
+    with its quantities converted to the units of the cell (millimetres
+    and degrees).
+
+        MOVE    --      frame   frame(s) / xyzrpy     move_to, move_pose
+        MOVE    frame   units   --                    move_by
+        MOVE    --      robot   position              move_joints
+        AFFIX   --      frame   frame                 affix
+        UNFIX   --      frame   frame                 unfix
+        FIND    --      frame   --                    find
+        ASSIGN  --      frame   xyzrpy                assign
+        ROLL    frame   units   --                    turn(z, ...)
+        PITCH   frame   units   --                    turn(y, ...)
+        YAW     frame   units   --                    turn(x, ...)
+        OPEN    gripper units   --                    gripper(open, ...)
+        CLOSE   gripper units   --                    gripper(close, ...)
+
+    Pure: no world model, no device.  The executor is primitives.pl.
+*/
+:- module(primitive_forms,
+          [ primitive_verb/1,          % ?Verb
+            primitive_action/2,        % +Template, -Action
+            length_mm/3,               % +Number, +Unit, -Mm
+            angle_degrees/3,           % +Number, +Unit, -Degrees
+            direction_vector/2,        % ?Word, ?v(X,Y,Z)
+            template_quantity/3        % +Frame, -Number, -Unit
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(frames, [unit_noun/2]).
+
+/** <module> Table 5.5: the primitive forms
+
+Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
+
+    move_to(Frame, Conj, Target)        Conj: at (to) | on (onto) | in (into)
+    move_pose(Frame, xyzrpy(X,Y,Z,R,P,W), Gripper)   mm, degrees; Gripper
+                                        an opening or `keep`
+    move_by(Frame, v(Dx,Dy,Dz))         mm, world coordinates
+    move_joints(Joints, Gripper)        joints in degrees (from hundredths)
+    affix(Frame, Target)
+    unfix(Frame, Target)
+    find(Frame)
+    assign(Label, xyzrpy(...))          Label an atom
+    turn(Axis, Frame, Degrees)          Axis z (roll) | y (pitch) | x (yaw)
+    gripper(open|close, Units)          Units an integer or `full`
+*/
+
+%!  primitive_verb(?Verb) is nondet.
+
+primitive_verb(move).
+primitive_verb(affix).
+primitive_verb(unfix).
+primitive_verb(find).
+primitive_verb(assign).
+primitive_verb(roll).
+primitive_verb(pitch).
+primitive_verb(yaw).
+primitive_verb(open).
+primitive_verb(close).
+
+%!  primitive_action(+Template, -Action) is semidet.
+%
+%   Template has the form of a primitive of table 5.5 and asks for
+%   Action.  Fails for any other template (a taught task, or a form no
+%   primitive has).
+%
+%   @error tskmstr(bad_quantity(What)) when the form is right but a
+%   number or unit is not usable (such as "move the disk up 5 degrees").
+
+primitive_action(T, Action) :-
+    nonvar(T),
+    T = com(v(Verb, Advs), IO, DO, Plan),
+    atom(Verb),
+    primitive_verb(Verb),
+    plan_lists_(Plan, Srcs, Paths, Goals),
+    action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action),
+    !.
+
+plan_lists_(tskpln(S0, P0, G0), S, P, G) :-
+    nil_list_(S0, S),
+    nil_list_(P0, P),
+    nil_list_(G0, G).
+plan_lists_(nil, [], [], []).
+
+nil_list_(nil, []) :- !.
+nil_list_(L, L) :- is_list(L).
+
+% action_(+Verb, +Advs, +IO, +DO, +Sources, +Paths, +Goals, -Action)
+action_(move, _, IO, DO, [], [], [Goal], Action) :-
+    none_(IO),
+    frame_(DO, Frame),
+    (   robot_(DO)
+    ->  goal_vector_(Goal, Vec),
+        joints_(Vec, Action)
+    ;   goal_frame_(Goal, Conj, Target)
+    ->  Action = move_to(Frame, Conj, Target)
+    ;   goal_vector_(Goal, Vec)
+    ->  pose_(Vec, Pose, Grip),
+        Action = move_pose(Frame, Pose, Grip)
+    ).
+action_(move, Advs, IO, DO, [], [], [], move_by(Frame, V)) :-
+    frame_(IO, Frame),
+    template_quantity(DO, N, Unit),
+    include(direction_word_, Advs, [Dir]),
+    must_length_(N, Unit, Mm),
+    direction_vector(Dir, v(X, Y, Z)),
+    Dx is X * Mm, Dy is Y * Mm, Dz is Z * Mm,
+    V = v(Dx, Dy, Dz).
+action_(affix, _, IO, DO, [], [], [Goal], affix(Frame, Target)) :-
+    none_(IO),
+    frame_(DO, Frame),
+    goal_frame_(Goal, _, Target).
+action_(unfix, _, IO, DO, Srcs, [], Goals, unfix(Frame, Target)) :-
+    none_(IO),
+    frame_(DO, Frame),
+    append(Srcs, Goals, [Item]),
+    item_frame_(Item, _, Target).
+action_(find, _, IO, DO, [], [], [], find(Frame)) :-
+    none_(IO),
+    frame_(DO, Frame).
+action_(assign, _, IO, DO, [], [], [Goal], assign(Label, Pose)) :-
+    none_(IO),
+    DO = f(Label, _),
+    atom(Label),
+    goal_vector_(Goal, Vec),
+    pose_(Vec, Pose, _).
+action_(Verb, Advs, IO, DO, [], [], [], turn(Axis, Frame, Deg)) :-
+    turn_axis_(Verb, Axis),
+    frame_(IO, Frame),
+    template_quantity(DO, N, Unit),
+    must_angle_(N, Unit, Deg0),
+    sense_(Advs, Deg0, Deg).
+action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
+    memberchk(Verb, [open, close]),
+    (   frame_(IO, F),
+        gripper_frame_(F)
+    ->  template_quantity(DO, N, Unit),
+        (   Unit == unit
+        ->  Units is round(N)
+        ;   throw(error(tskmstr(bad_quantity(gripper_units(N, Unit))), _))
+        )
+    ;   none_(IO),
+        frame_(DO, F),
+        gripper_frame_(F)
+    ->  Units = full
+    ).
+
+turn_axis_(roll, z).
+turn_axis_(pitch, y).
+turn_axis_(yaw, x).
+
+none_(X) :- X == nil.
+none_(X) :- X == [].
+
+frame_(F, F) :-
+    nonvar(F),
+    F = f(N, _),
+    atom(N),
+    \+ unit_noun(N, _).
+
+robot_(f(robot, _)).
+
+gripper_frame_(f(gripper, _)).
+
+% Clockwise seen looking along the axis is a negative angle (right-hand
+% rule); anticlockwise, counterclockwise or no word keep the sign.
+sense_(Advs, D0, D) :-
+    (   memberchk(clockwise, Advs)
+    ->  D is -D0
+    ;   D = D0
+    ).
+
+direction_word_(W) :-
+    direction_vector(W, _).
+
+%!  direction_vector(?Word, ?Unit) is nondet.
+%
+%   The world-coordinate direction of a direction adverb (thesis 5.6.2:
+%   relative moves are in work cell coordinates): up/down along world z,
+%   forward/backward along world x (away from / towards the robot),
+%   left/right along world y.
+
+direction_vector(up, v(0, 0, 1)).
+direction_vector(down, v(0, 0, -1)).
+direction_vector(forward, v(1, 0, 0)).
+direction_vector(forwards, v(1, 0, 0)).
+direction_vector(backward, v(-1, 0, 0)).
+direction_vector(backwards, v(-1, 0, 0)).
+direction_vector(back, v(-1, 0, 0)).
+direction_vector(left, v(0, 1, 0)).
+direction_vector(right, v(0, -1, 0)).
+
+%!  template_quantity(+Frame, -Number, -Unit) is semidet.
+%
+%   A quantity noun phrase, such as `10 inches`: f(inches, [adj2(10)]).
+%   Unit is inch, cm, mm, degree, radian or unit.
+
+template_quantity(F, N, Unit) :-
+    nonvar(F),
+    F = f(Noun, Adjs),
+    unit_noun(Noun, Unit),
+    is_list(Adjs),
+    member(A, Adjs),
+    number_adj_(A, N),
+    !.
+
+number_adj_(adj2(N), N) :- number(N).
+number_adj_(num(N), N) :- number(N).
+number_adj_(N, N) :- number(N).
+
+%!  length_mm(+Number, +Unit, -Mm) is semidet.
+%
+%   Fails when Unit is not a length unit.
+
+length_mm(N, inch, Mm) :- Mm is N * 25.4.
+length_mm(N, cm, Mm) :- Mm is N * 10.
+length_mm(N, mm, Mm) :- Mm is N * 1.
+
+must_length_(N, Unit, Mm) :-
+    (   length_mm(N, Unit, Mm)
+    ->  true
+    ;   throw(error(tskmstr(bad_quantity(length(N, Unit))), _))
+    ).
+
+%!  angle_degrees(+Number, +Unit, -Degrees) is semidet.
+
+angle_degrees(N, degree, N).
+angle_degrees(N, radian, D) :- D is N * 180 / pi.
+
+must_angle_(N, Unit, D) :-
+    (   angle_degrees(N, Unit, D)
+    ->  true
+    ;   throw(error(tskmstr(bad_quantity(angle(N, Unit))), _))
+    ).
+
+% A goal naming a frame: gl(Prep, Noun, Adjs), or plan(Prep, Noun, Adjs)
+% as thesis 5.4.3 writes it.
+goal_frame_(Goal, Conj, f(N, Adjs)) :-
+    item_frame_(Goal, Prep, f(N, Adjs)),
+    conj_(Prep, Conj).
+
+item_frame_(Item, Prep, f(N, Adjs)) :-
+    compound(Item),
+    compound_name_arguments(Item, Name, [Prep, N, Adjs]),
+    memberchk(Name, [gl, src, pth, plan]),
+    atom(N),
+    \+ unit_noun(N, _),
+    \+ vector_noun_(N).
+
+conj_(to, at).
+conj_(onto, on).
+conj_(into, in).
+conj_(on, on).
+conj_(in, in).
+conj_(at, at).
+
+vector_noun_(xyzrpy).
+vector_noun_(xyzrpyg).
+vector_noun_(position).
+
+% A goal naming a vector: gl1(Prep, dimN(...)), or a vector noun with the
+% vector among its adjectives.
+goal_vector_(Goal, Numbers) :-
+    compound(Goal),
+    (   Goal = gl1(_, Vec)
+    ->  true
+    ;   compound_name_arguments(Goal, _, [_, N, Adjs]),
+        vector_noun_(N),
+        member(Vec, Adjs),
+        compound(Vec),
+        compound_name_arity(Vec, Dim, _),
+        sub_atom(Dim, 0, _, _, dim)
+    ),
+    compound_name_arguments(Vec, _, Numbers),
+    maplist(number, Numbers).
+
+% xyzrpy in inches and degrees (5.6.2), six numbers or seven with the
+% gripper opening.
+pose_([X, Y, Z, R, P, W], xyzrpy(Xm, Ym, Zm, R, P, W), keep) :-
+    !,
+    inches_mm_([X, Y, Z], [Xm, Ym, Zm]).
+pose_([X, Y, Z, R, P, W, G], xyzrpy(Xm, Ym, Zm, R, P, W), Gi) :-
+    !,
+    inches_mm_([X, Y, Z], [Xm, Ym, Zm]),
+    Gi is round(G).
+pose_(Ns, _, _) :-
+    length(Ns, L),
+    throw(error(tskmstr(bad_quantity(pose_numbers(L))), _)).
+
+inches_mm_(Is, Ms) :-
+    maplist([I, M]>>(M is I * 25.4), Is, Ms).
+
+% The robot's joint position in hundredths of a degree: six numbers, or
+% seven with the gripper.
+joints_(Ns, move_joints(Joints, Grip)) :-
+    (   length(Ns, 7)
+    ->  append(J, [G], Ns),
+        Grip is round(G)
+    ;   length(Ns, 6)
+    ->  J = Ns,
+        Grip = keep
+    ;   length(Ns, L),
+        throw(error(tskmstr(bad_quantity(joint_numbers(L))), _))
+    ),
+    maplist([H, D]>>(D is H / 100), J, Joints).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(bad_quantity(Q)), _)) -->
+    quantity_(Q).
+
+quantity_(length(N, U)) -->
+    [ '~w ~w is not a distance (use inches, cm or mm)'-[N, U] ].
+quantity_(angle(N, U)) -->
+    [ '~w ~w is not an angle (use degrees or radians)'-[N, U] ].
+quantity_(gripper_units(N, U)) -->
+    [ 'the gripper opens and closes in units, not ~w ~w'-[N, U] ].
+quantity_(pose_numbers(L)) -->
+    [ 'an xyzrpy position has six numbers (or seven with the gripper), \c
+       not ~d'-[L] ].
+quantity_(joint_numbers(L)) -->
+    [ 'a robot position has six joint values (or seven with the \c
+       gripper), not ~d'-[L] ].
