@@ -152,6 +152,14 @@ test(log_shows_history_templates_trace) :-
     assertion(has(Out, "primitive com(v(do,[])")),
     assertion(has(Out, "outcome ok")).
 
+test(templates_option_shows_templates) :-
+    run_script("do a.\n", [templates(true)], Out, _),
+    assertion(has(Out, "    * template com(v(do,[]),nil,f(a,[]),tskpln([],[],[]))")).
+
+test(templates_not_shown_by_default) :-
+    run_script("do a.\n", Out, _),
+    assertion(\+ has(Out, "* template")).
+
 test(help_lists_keywords) :-
     run_script("help\n", Out, _),
     forall(member(K, ["world", "log", "list", "save", "consult", "end",

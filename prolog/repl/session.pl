@@ -93,7 +93,8 @@ no_shutdown_(_).
 %
 %   Options: state(State) (the cell's state, default `none`),
 %   library(Library) (default empty), tasks(File) (consulted at start),
-%   max_depth(N) for the interpreter.
+%   templates(Bool) (show each command's templates in the system
+%   messages), max_depth(N) for the interpreter.
 
 session_new(D, Services, Options, Session) :-
     must_be(list, Options),
@@ -316,6 +317,10 @@ command_(Line, S0, S) :-
         Entry = entry(N, Line, [], [], failed(E)),
         S = session(D, Sv, Lib, State0, [Entry|Log0], Opts)
     ;   dialogue_note(D, "Syntax : ok", []),
+        (   option(templates(true), Opts)
+        ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
+        ;   true
+        ),
         S1 = session(D, Sv, Lib, State0, Log0, Opts),
         run_templates_(Templates, S1, S2, [], Trace, Outcome),
         S2 = session(_, _, Lib2, State2, Log2, _),
