@@ -57,6 +57,16 @@ test(part_with_locatives,
      [F == f(box, [loc(of, box, [loc(on, top, [loc(of, pallet, [])])])])]) :-
     r(f(box, [loc(on, top, [loc(of, pallet, [])])]), F).
 
+test(resolution_is_idempotent) :-
+    forall(member(F0, [f(box, []),
+                       f(box, [loc(on, top, [loc(of, pallet, [])])]),
+                       f(top, [loc(of, box, [])]),
+                       f(bottom, [loc(of, box, [loc(on, top,
+                                                    [loc(of, pallet, [])])])])]),
+           ( r(F0, F1),
+             r(F1, F2),
+             assertion(F1 == F2) )).
+
 test(part_with_wrong_locatives,
      [error(tskmstr(frame_disagrees(_)))]) :-
     r(f(box, [loc(on, head, [loc(of, bolt, [])])]), _).

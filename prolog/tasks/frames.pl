@@ -93,8 +93,23 @@ frame_words(f(P, [loc(of, P, _)|_]), Words) :-
 frame_words(f(F, [loc(of, P, _)|_]), Words) :-
     !,
     format(string(Words), "the ~w of the ~w", [F, P]).
-frame_words(f(N, _), Words) :-
-    format(string(Words), "the ~w", [N]).
+frame_words(f(N, Adjs), Words) :-
+    locatives_(Adjs, Locs),
+    phrase(noun_words_(N, Locs), Codes),
+    string_codes(Words, Codes).
+
+noun_words_(N, Locs) -->
+    format_("the ~w", [N]),
+    locs_words_(Locs).
+
+locs_words_([]) --> [].
+locs_words_([loc(P, X, XLocs)|Ls]) -->
+    format_(" ~w ", [P]),
+    noun_words_(X, XLocs),
+    locs_words_(Ls).
+
+format_(Fmt, Args, Codes0, Codes) :-
+    format(codes(Codes0, Codes), Fmt, Args).
 
 %!  unit_noun(?Noun, ?Unit) is nondet.
 %
@@ -263,6 +278,9 @@ tests_(Cell, W, N, Locs, F, Fr0, Fr) :-
 
 % Tests 1 and 2: a part, alone or where the locatives say it is.
 part_tests_(_, _, N, [], f(N, [loc(of, N, [])]), Fr, Fr).
+part_tests_(Cell, W, N, [loc(of, N, Locs)], F, Fr0, Fr) :-
+    % already resolved: f(box, [loc(of, box, Description)])
+    part_tests_(Cell, W, N, Locs, F, Fr0, Fr).
 part_tests_(Cell, W, N, [loc(Prep, X, XLocs)], F, Fr0, Fr) :-
     Prep \== of,
     Cell = frame_cell(_, Query, _),

@@ -1,0 +1,358 @@
+/*  The task primitives of table 5.5 (thesis 5.6.2), executed on the
+    world model, the kinematics and the robot link.
+
+    The order inside every motion is what makes it safe:
+
+      1. the task equation is solved and the joint angles found
+         (world_move/4: IK nearest the present joints); an unknown frame,
+         an out-of-reach target or a joint out of range raises here and
+         nothing has been sent;
+      2. the symbolic equation is printed;
+      3. the joints are checked against the limits again and the motion
+         sent (robot_moveto/3 checks before it writes a byte);
+      4. only when the controller acknowledged it is the new world model
+         the state.  When the link fails after the command went out, the
+         controller is asked where the arm is (MANIP) and the state tells
+         the truth: moved, not moved, or somewhere else.
+*/
+:- module(primitives,
+          [ primitives_context/4,      % +Dialogue, +Devices, +Options, -Ctx
+            primitive/3,               % +Ctx, +Op, +Template
+            primitive/5,               % +Ctx, +Op, +Template, +S0, -S
+            cell_state/4,              % ?State, ?World, ?Frames, ?Gripper
+            primitive_frame_cell/2,    % +Ctx, -FrameCell
+            world_query/2,             % +World, +Query
+            consult_vision/4,          % +Dialogue, +Devices, +World0, -World
+            find_report/3              % +Words, +HT, -Lines
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module('../repl/dialogue').
+:- use_module('../world/world').
+:- use_module('../world/taskeq').
+:- use_module('../kinematics').
+:- use_module('../links/robot_link').
+:- use_module('../links/vision_link').
+:- use_module('../links/excalibur_protocol', [request_line/2]).
+:- use_module(primitive_forms).
+:- use_module(frames).
+
+/** <module> Executing the primitives
+
+The state the interpreter threads is
+
+    cell_state(World, Frames, Gripper)
+
+World the world model (world.pl), Frames the dialogue stack and
+confirmed readings (frames.pl), Gripper the gripper set point (units),
+which every MOVETO repeats.
+
+Devices is `devices(Robot, Vision, Cameras)`: Robot a robot link
+(robot_link.pl) or `none` (motions are then refused), Vision a vision
+link or `none`, Cameras the camera numbers to consult with their
+exposure, `[Camera-ExposureMs, ...]`.
+
+The context is `pctx(Dialogue, Devices, Options)`; the interpreter calls
+`primitive(Ctx, form, T)` and `primitive(Ctx, run, T, S0, S)`.
+*/
+
+%!  primitives_context(+Dialogue, +Devices, +Options, -Ctx) is det.
+
+primitives_context(D, Devices, Options, pctx(D, Devices, Options)) :-
+    must_be(list, Options),
+    (   Devices = devices(_, _, Cams),
+        is_list(Cams)
+    ->  true
+    ;   type_error(devices, Devices)
+    ).
+
+%!  cell_state(?State, ?World, ?Frames, ?Gripper) is det.
+
+cell_state(cell_state(W, Fr, G), W, Fr, G).
+
+%!  primitive(+Ctx, +Op, +Template) is semidet.
+%!  primitive(+Ctx, +Op, +Template, +S0, -S) is det.
+%
+%   Op `form`: Template has the form of a primitive.  Op `run`: execute
+%   it.  Errors are those of world_move/4, the links and frames.pl, and
+%   tskmstr(no_robot) when no controller is connected.
+
+primitive(_, form, T) :-
+    primitive_action(T, _).
+
+primitive(Ctx, run, T0, cell_state(W0, Fr0, G0), S) :-
+    primitive_frame_cell(Ctx, FC),
+    resolve_template(FC, T0, T, Fr0, Fr1, W0-W1),
+    primitive_action(T, Action),
+    run_(Action, Ctx, cell_state(W1, Fr1, G0), S).
+
+%!  primitive_frame_cell(+Ctx, -FrameCell) is det.
+%
+%   The frame_cell of frames.pl for this context: questions through the
+%   dialogue, the world queried by world_query/3, unknown nouns looked
+%   for by the vision station.
+
+primitive_frame_cell(pctx(D, Devices, _),
+                     frame_cell(D, primitives:world_query,
+                                primitives:consult_vision(D, Devices))).
+
+%!  world_query(+World, +Query) is semidet.
+%
+%   The questions frames.pl asks of the world model: part(P),
+%   feature(F, P), related(Part, Prep, node(F, P)).  The gripper and the
+%   world are parts; labels are features of the world.
+
+world_query(W, part(P)) :-
+    (   memberchk(P, [gripper, world])
+    ->  true
+    ;   world_part_type(W, P, _)
+    ).
+world_query(W, feature(F, P)) :-
+    (   atom(P)
+    ->  part_feature_(W, P, F)
+    ;   ( P = gripper ; P = world ; world_part_type(W, P, _) ),
+        part_feature_(W, P, F)
+    ).
+world_query(W, related(Part, Prep, node(F, P))) :-
+    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    memberchk(Prep-Label, [on-on, in-in, at-at, on-at]),
+    (   N1 = node(_, Part), N2 = node(F2, P)
+    ;   N2 = node(_, Part), N1 = node(F2, P)
+    ),
+    (   F == P
+    ->  true
+    ;   F2 == F
+    ),
+    !.
+
+part_feature_(W, world, F) :-
+    !,
+    world_node(W, node(F, world)),
+    atom(F),
+    F \== world.
+part_feature_(W, P, F) :-
+    catch(world_part_features(W, P, Fs), error(tskmstr(_), _), fail),
+    member(F, Fs).
+
+%!  consult_vision(+Dialogue, +Devices, +World0, -World) is det.
+%
+%   5.6.1: ask the vision station for a picture from each camera and add
+%   every part it reports that the world model does not have yet, named
+%   after its type (disk, then disk2 ...).  Objects the library does not
+%   know (UNKNOWN, BORDER) are reported and left out.  Without a station
+%   this says so and adds nothing.
+
+consult_vision(D, devices(_, V, Cams), W0, W) :-
+    (   V == none
+    ->  dialogue_message(D, informational, error(tskmstr(no_vision), _)),
+        W = W0
+    ;   foldl(camera_picture_(D, V), Cams, W0, W)
+    ).
+
+camera_picture_(D, V, Camera-Exposure, W0, W) :-
+    dialogue_io(D, 'capture image', 1),
+    format(string(CE), "~w ~w", [Camera, Exposure]),
+    format(atom(Label), "camera ~w : exposure ~w ms", [Camera, Exposure]),
+    dialogue_io(D, Label, CE),
+    vision_picture(V, Camera, Exposure, Objects),
+    length(Objects, N),
+    dialogue_io(D, 'number of objects', N),
+    (   Objects == []
+    ->  true
+    ;   dialogue_io(D, 'object list', ''),
+        forall(member(O, Objects),
+               ( vision_object_line(O, Line),
+                 dialogue_io(D, object, Line)
+               ))
+    ),
+    foldl(insert_seen_(D, Camera), Objects, W0, W).
+
+insert_seen_(D, Camera, Report, W0, W) :-
+    Report = object(_, Name, _, _, _),
+    downcase_atom(Name, Type),
+    (   world_object_type(W0, Type, _)
+    ->  fresh_part_name_(W0, Type, Part),
+        world_insert_seen(W0, Camera, Report, Part, W),
+        dialogue_note(D, "~w added to the world model", [Part])
+    ;   dialogue_note(D, "not a known part: ~w", [Name]),
+        W = W0
+    ).
+
+% A part already in the world model that is seen again is the same part
+% (its type name, or a numbered one), so a second consultation adds
+% nothing: only types with no part in the model yet are added.
+fresh_part_name_(W, Type, Part) :-
+    (   \+ world_query(W, part(Type))
+    ->  Part = Type
+    ;   between(2, inf, I),
+        atom_concat(Type, I, Part),
+        \+ world_query(W, part(Part))
+    ->  true
+    ).
+
+% run_(+Action, +Ctx, +S0, -S)
+run_(move_to(F, Conj, G), Ctx, S0, S) :-
+    conj_word_(Conj, Word),
+    frame_node(F, FN),
+    frame_node(G, GN),
+    motion_(move(FN, Word, GN), keep, Ctx, S0, S).
+run_(move_pose(F, Pose, Grip), Ctx, S0, S) :-
+    frame_node(F, FN),
+    motion_(move(FN, to, Pose), Grip, Ctx, S0, S).
+run_(move_by(F, V), Ctx, S0, S) :-
+    frame_node(F, FN),
+    motion_(translate(FN, V), keep, Ctx, S0, S).
+run_(turn(Axis, F, Deg), Ctx, S0, S) :-
+    frame_node(F, FN),
+    turn_name_(Axis, Name),
+    P =.. [Name, FN, Deg],
+    motion_(P, keep, Ctx, S0, S).
+run_(move_joints(Joints, Grip), Ctx, S0, S) :-
+    motion_(joints(Joints), Grip, Ctx, S0, S).
+run_(affix(F, G), pctx(D, _, _), cell_state(W0, Fr, Gr),
+     cell_state(W, Fr, Gr)) :-
+    frame_node(F, FN),
+    frame_node(G, GN),
+    world_affix(W0, FN, GN, W),
+    frame_words(F, FW),
+    frame_words(G, GW),
+    dialogue_note(D, "~s affixed to ~s", [GW, FW]).
+run_(unfix(F, G), pctx(D, _, _), cell_state(W0, Fr, Gr),
+     cell_state(W, Fr, Gr)) :-
+    frame_node(F, FN),
+    frame_node(G, GN),
+    world_unfix(W0, FN, GN, W),
+    frame_words(F, FW),
+    frame_words(G, GW),
+    dialogue_note(D, "~s unfixed from ~s", [GW, FW]).
+run_(find(F), pctx(D, _, _), S, S) :-
+    S = cell_state(W, _, _),
+    frame_node(F, FN),
+    world_location(W, FN, HT),
+    frame_words(F, Words),
+    find_report(Words, HT, Lines),
+    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
+run_(assign(Label, Pose), pctx(D, _, _), cell_state(W0, Fr, G),
+     cell_state(W, Fr, G)) :-
+    world_assign(W0, Label, Pose, W),
+    dialogue_note(D, "~w assigned", [Label]).
+run_(gripper(Verb, Units0), pctx(D, devices(R, _, _), _),
+     cell_state(W, Fr, _), cell_state(W, Fr, Units)) :-
+    must_have_robot_(R),
+    gripper_units_(Verb, Units0, Units),
+    (   Verb == open
+    ->  Request = open(Units)
+    ;   Request = close(Units)
+    ),
+    request_line(Request, Line),
+    format(atom(Label), "~w gripper ~w", [Verb, Units]),
+    dialogue_io(D, Label, Line),
+    (   Verb == open
+    ->  robot_gripper_open(R, Units)
+    ;   robot_gripper_close(R, Units)
+    ).
+
+conj_word_(at, to).
+conj_word_(on, onto).
+conj_word_(in, into).
+
+turn_name_(z, roll).
+turn_name_(y, pitch).
+turn_name_(x, yaw).
+
+gripper_units_(open, full, 100) :- !.
+gripper_units_(close, full, 0) :- !.
+gripper_units_(_, N, N).
+
+must_have_robot_(R) :-
+    (   R == none
+    ->  throw(error(tskmstr(no_robot), _))
+    ;   true
+    ).
+
+% One motion: equation and joints first (nothing sent if they fail),
+% then the equation printed, then the command, then the new state.
+motion_(Primitive, Grip0, pctx(D, devices(R, _, _), _),
+        cell_state(W0, Fr, G0), S) :-
+    must_have_robot_(R),
+    world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
+    world_robot(W0, Robot),
+    robot_check_joints(Robot, Joints),
+    task_equation_string(Factors, Eq),
+    dialogue_say(D, "~s", [Eq]),
+    (   Grip0 == keep
+    ->  G = G0
+    ;   G = Grip0
+    ),
+    robot_joints_units(Robot, Joints, Units),
+    request_line(moveto(Units, G), Line),
+    dialogue_io(D, 'move command', Line),
+    world_joints(W0, Joints0),
+    catch(robot_moveto(R, Joints, G), E,
+          after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G)),
+    S = cell_state(W1, Fr, G).
+
+% The link failed after the command may have gone out: believe the
+% controller.  Nothing was sent when the joints were refused.
+after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G) :-
+    (   E = error(tskmstr(out_of_joint_range(_, _, _, _)), _)
+    ->  throw(E)
+    ;   catch(robot_manip(R, Now, GNow), _, fail)
+    ->  (   joints_close_(Now, Joints), GNow =:= G
+        ->  throw(partial(E, cell_state(W1, Fr, G)))
+        ;   joints_close_(Now, Joints0), GNow =:= G0
+        ->  throw(E)
+        ;   world_isolate_tool(W0, Wi),
+            robot_fk(Robot, Now, T6r),
+            robot_ht_mm(Robot, T6r, T6),
+            world_set_t6(Wi, T6, Now, Ws),
+            throw(partial(E, cell_state(Ws, Fr, GNow)))
+        )
+    ;   throw(partial(error(tskmstr(robot_state_unknown(E)), _),
+                      cell_state(W0, Fr, G0)))
+    ).
+
+joints_close_(A, B) :-
+    maplist([X, Y]>>(abs(X - Y) =< 0.05), A, B).
+
+%!  find_report(+Words, +HT, -Lines) is det.
+%
+%   The report of figure 5.10 for the frame named Words at HT (world
+%   coordinates, mm): position in inches, orientation in degrees.
+
+find_report(Words, HT, [L1, L2, L3]) :-
+    ht_xyzrpy(HT, xyzrpy(X, Y, Z, R, P, W)),
+    maplist([Mm, In]>>(In is Mm / 25.4), [X, Y, Z], [Xi, Yi, Zi]),
+    maplist(clean_zero_, [Xi, Yi, Zi, R, P, W], [Xc, Yc, Zc, Rc, Pc, Wc]),
+    capitalise_(Words, Cap),
+    format(string(L1), "~s is at :", [Cap]),
+    format(string(L2), "X = ~2fin Y = ~2fin Z = ~2fin", [Xc, Yc, Zc]),
+    format(string(L3), "Roll = ~2f° Pitch = ~2f° Yaw = ~2f°", [Rc, Pc, Wc]).
+
+% -0.00 reads oddly in a report.
+clean_zero_(V, C) :-
+    (   abs(V) < 0.005
+    ->  C = 0.0
+    ;   C = V
+    ).
+
+capitalise_(Words, Cap) :-
+    (   sub_string(Words, 0, 1, After, First)
+    ->  string_upper(First, Up),
+        sub_string(Words, 1, After, 0, Rest),
+        string_concat(Up, Rest, Cap)
+    ;   Cap = Words
+    ).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(no_robot), _)) -->
+    [ 'No robot controller is connected' ].
+prolog:message(error(tskmstr(no_vision), _)) -->
+    [ 'No vision station is connected' ].
+prolog:message(error(tskmstr(robot_state_unknown(E)), _)) -->
+    [ 'The robot did not answer after a motion command; where it is \c
+       is not known.  The cause: ' ],
+    '$messages':translate_message(E).
