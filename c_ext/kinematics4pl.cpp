@@ -409,12 +409,15 @@ foreign_t pl_robot_new(term_t dh, term_t limits, term_t blob)
             delete r;
             return (foreign_t)PL_domain_error("dh_table", dh);
         }
-        if (!PL_unify_blob(blob, &r, sizeof(r), &robot_blob)) {
-            // Not yet an atom, so not garbage-collected: ours to free.
+        // Once the blob atom exists, atom garbage collection owns r (and
+        // release_robot deletes it), whether or not the unification below
+        // succeeds; before that, r is ours to free.
+        term_t b = PL_new_term_ref();
+        if (!PL_put_blob(b, &r, sizeof(r), &robot_blob)) {
             delete r;
             return (foreign_t)FALSE;
         }
-        return (foreign_t)TRUE;
+        return (foreign_t)PL_unify(blob, b);
     });
 }
 

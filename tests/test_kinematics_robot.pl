@@ -331,6 +331,28 @@ test(non_puma_geometry_has_no_closed_form) :-
     catch(robot_ik(R, T, _), error(tskmstr(E), _), true),
     E == no_closed_form(excalibur).
 
+test(robots_are_freed_by_atom_gc) :-
+    % Each robot's native part is a blob, collected with the atoms: 2000
+    % loads leave no 2000 atoms behind.
+    puma_(R),
+    garbage_collect_atoms,
+    statistics(atoms, Before),
+    forall(between(1, 2000, _), puma_(_)),
+    garbage_collect_atoms,
+    statistics(atoms, After),
+    After - Before < 100,
+    robot_fk(R, [0, 0, 0, 0, 0, 0], _).
+
+test(failed_blob_unification_keeps_robot_valid) :-
+    % The blob belongs to atom GC once created, even when it does not
+    % unify (a double free here would corrupt the heap).
+    puma_(R),
+    robot_property(R, dh(Rows)),
+    robot_property(R, limits(Limits)),
+    \+ kinematics:robot_new_(Rows, Limits, not_a_blob),
+    garbage_collect_atoms,
+    robot_fk(R, [0, 0, 0, 0, 0, 0], _).
+
 test(prismatic_joint_fk) :-
     % A prismatic joint adds its value to d.
     load_variant_([dh(6, revolute, 0.0, 100.0, 0.0, 0.0),
