@@ -202,7 +202,8 @@ std::string Robot::set_joints(const std::array<DhJoint, kJoints> &joints)
             || !std::isfinite(jt.lo) || !std::isfinite(jt.hi))
             return "joint " + std::to_string(i + 1) + ": not finite";
         if (jt.lo > jt.hi)
-            return "joint " + std::to_string(i + 1) + ": lower limit above upper";
+            return "joint " + std::to_string(i + 1)
+                 + ": lower limit above upper";
     }
     j_ = joints;
     for (DhJoint &jt : j_)

@@ -43,7 +43,8 @@ bool is_rotation(const Eigen::Matrix3d &r);
 
 // RPY angles (degrees) of R.  At pitch = +-90 (cos(pitch) below 1e-12)
 // yaw is set to 0 and roll carries the whole rotation about z.
-void rpy_of(const Eigen::Matrix3d &r, double &roll, double &pitch, double &yaw);
+void rpy_of(const Eigen::Matrix3d &r, double &roll, double &pitch,
+            double &yaw);
 // ZYZ Euler angles, theta in [0,180].  At theta = 0 or 180 psi is set to 0.
 void euler_of(const Eigen::Matrix3d &r, double &phi, double &theta,
               double &psi);

@@ -32,7 +32,8 @@ bool read_robot(const char *path, Robot &robot, std::string &name)
         double v[4];
         if (std::sscanf(line, "name(%63[a-z0-9_])", nm) == 1) {
             name = nm;
-        } else if (std::sscanf(line, "dh(%d , %31[a-z] , %lf , %lf , %lf , %lf )",
+        } else if (std::sscanf(line,
+                               "dh(%d , %31[a-z] , %lf , %lf , %lf , %lf )",
                                &j, type, &v[0], &v[1], &v[2], &v[3]) == 6
                    && j >= 1 && j <= kJoints) {
             DhJoint &jt = js[j - 1];
@@ -43,8 +44,8 @@ bool read_robot(const char *path, Robot &robot, std::string &name)
             jt.a = v[2];
             jt.alpha = v[3];
             seen_dh |= 1 << j;
-        } else if (std::sscanf(line, "limit(%d , %lf , %lf )", &j, &v[0], &v[1])
-                       == 3
+        } else if (std::sscanf(line, "limit(%d , %lf , %lf )",
+                               &j, &v[0], &v[1]) == 3
                    && j >= 1 && j <= kJoints) {
             js[j - 1].lo = v[0];
             js[j - 1].hi = v[1];

@@ -120,14 +120,16 @@ test(two_representations_nearest_wins, [Q6a, Q6b] == [-110, 250]) :-
     last(Ja, A), last(Jb, B),
     Q6a is round(A), Q6b is round(B).
 
-test(nearest_picks_closest_configuration, [C, J] == [config(right, up, flip), [0, 0, -90, 0, -90, 0]]) :-
+test(nearest_picks_closest_configuration,
+     [C, J] == [config(right, up, flip), [0, 0, -90, 0, -90, 0]]) :-
     excalibur_(R),
     robot_property(R, home(H)),
     robot_fk(R, H, T),
     robot_ik_nearest(R, T, [1, 1, -89, 1, -89, 1], C, J0),
     maplist([X, Y]>>(Y is round(X)), J0, J).
 
-test(nearest_other_wrist, [C, J] == [config(right, up, noflip), [0, 0, -90, 180, 90, 180]]) :-
+test(nearest_other_wrist,
+     [C, J] == [config(right, up, noflip), [0, 0, -90, 180, 90, 180]]) :-
     excalibur_(R),
     robot_property(R, home(H)),
     robot_fk(R, H, T),

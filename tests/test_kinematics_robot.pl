@@ -165,7 +165,8 @@ test(check_joints_first_offender,
     robot_check_joints(R, [0, -101, 170, 0, 0, 0]).
 
 test(out_of_joint_range_message, Msg ==
-     "Out of joint range: joint 3 would be at 170.00, its limits are -160 to 160") :-
+     "Out of joint range: joint 3 would be at 170.00, \
+its limits are -160 to 160") :-
     excalibur_(R),
     catch(robot_check_joints(R, [0, 0, 170, 0, 0, 0]), E, true),
     message_to_codes(E, Msg).
@@ -177,7 +178,8 @@ message_to_codes(E, Msg) :-
 
 message_to_codes_(E, Codes) :-
     phrase(prolog:message(E), Lines),
-    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)),
+    with_output_to(codes(Codes),
+                   print_message_lines(current_output, '', Lines)),
     !.
 
 % ---- controller units
