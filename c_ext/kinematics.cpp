@@ -13,6 +13,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 constexpr double kRad = 180.0 / kPi;
+// Below this |sin(theta5)| the wrist is singular (q4 takes the hint).  Any
+// non-zero value would do for the arithmetic, since theta6 is solved from
+// theta4 and theta5; the threshold is at rounding level so that a wrist
+// that is straight "up to rounding" keeps the current q4 instead of an
+// arbitrary one, while the pose error it causes stays below 1e-12 rad.
+constexpr double kWristSingular = 1e-12;
 
 inline double deg_of(double rad) { return rad * kRad; }
 
@@ -276,7 +282,10 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
 
     const double scale = std::fabs(a1_) + std::fabs(d1_) + std::fabs(off_)
                        + a2_ + l3_ + std::fabs(d6_);
-    const double tol = 1e-10 * scale;
+    // Branches closer than tol coincide: a few hundred times the rounding
+    // of a pose computed by fk(), and small enough that taking one for the
+    // other moves the flange by less than 1e-9 of the robot's size.
+    const double tol = 1e-13 * scale;
 
     // Wrist centre: the flange origin moved back along a by d6.
     const Eigen::Vector3d pw = t6.p - d6_ * t6.R.col(2);
@@ -376,7 +385,7 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
             const double c5 = m(2, 2);
             double s4, c4, th4;
             int nw;
-            if (s5 < 1e-10) {
+            if (s5 < kWristSingular) {
                 // Singular wrist: only t4 + t6 (or t6 - t4) is fixed; t4
                 // takes the hint.
                 th4 = (hint[3] + j_[3].theta_offset) * kDeg;

@@ -199,6 +199,27 @@ test(wrist_centre_on_shoulder_axis) :-
     robot_ik_nearest(R, T, [30, -29, 59, 11, 41, 21], J1),
     maplist([A, B]>>(abs(A - B) < 1e-6), Q, J1).
 
+test(near_singular_poses_stay_exact) :-
+    % Just off the singularities the solutions still reproduce the pose
+    % within 1e-9; where branches merge, the merged one does too.
+    excalibur_(R),
+    forall(( member(E5, [1e-3, 1e-6, 1e-9, 1e-11, 0]),
+             member(E3, [1e-3, 1e-5, 1e-7, 0]) ),
+           ( robot_fk(R, [10, 20, E3, 25, E5, 15], T),
+             robot_ik_all(R, T, Sols),
+             forall(member(_-J, Sols), fk_close_(R, T, J)) )).
+
+test(near_singular_wrist_keeps_its_q4) :-
+    % q5 = 1e-9 degree is not treated as singular: q4 = 25 comes back (to
+    % within what the pose determines, about 1e-16 / sin(q5) radians),
+    % not the 0 that a singular wrist would be given.
+    excalibur_(R),
+    forall(member(E5, [1e-3, 1e-6, 1e-9]),
+           ( Q = [10, 20, -30, 25, E5, 15],
+             robot_fk(R, Q, T),
+             robot_ik(R, T, Sols),
+             once(( member(_-J, Sols), maplist(angle_eq_(1e-2), Q, J) )) )).
+
 test(special_angles_clean) :-
     % Every joint at 0, 90, -90 or 180 (4096 vectors per robot): each
     % pose gives solutions, all finite, all reproducing the pose.
