@@ -445,14 +445,16 @@ robot_ik_all(Robot, T6, Solutions) :-
 %   @error as robot_ik/3, and the errors of a bad joint vector Current
 
 robot_ik_nearest(Robot, T6, Current, Joints) :-
-    robot_ik_nearest(Robot, T6, Current, _, Joints).
+    ik_nearest_(Robot, T6, Current, _, Joints, robot_ik_nearest/4).
 
 robot_ik_nearest(Robot, T6, Current, Config, Joints) :-
+    ik_nearest_(Robot, T6, Current, Config, Joints, robot_ik_nearest/5).
+
+ik_nearest_(Robot, T6, Current, Config, Joints, PI) :-
     robot_blob_(Robot, Blob),
     joints_check_(Current),
     robot_ik_(Blob, T6, Current, nearest, Result),
-    ik_result_(Result, Robot, T6, robot_ik_nearest/4,
-               nearest(Config, Joints)).
+    ik_result_(Result, Robot, T6, PI, nearest(Config, Joints)).
 
 ik_result_(Result, Robot, T6, PI, Expected) :-
     (   Result = Expected
