@@ -134,33 +134,37 @@ bool unify_ht(term_t t, const Ht &h)
                           PL_FLOAT, p.z());
 }
 
-// A proper list of exactly kJoints numbers.
+// A proper list of exactly kJoints numbers.  The errors are those of
+// must_be(list(number), L) plus domain_error(joint_vector_of_length_6, L),
+// so the Prolog wrappers need not check first.
 bool get_joints(term_t list, Joints &q)
 {
-    term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
     size_t len;
-    if (PL_skip_list(list, 0, &len) != PL_LIST) {
-        if (PL_is_variable(list))
-            return PL_instantiation_error(list);
-        return PL_type_error("list", list);
+    switch (PL_skip_list(list, 0, &len)) {
+    case PL_LIST:
+        break;
+    case PL_PARTIAL_LIST:
+        return PL_instantiation_error(list);
+    default: {
+        term_t ex = PL_new_term_ref();
+        return PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2,
+                             PL_FUNCTOR_CHARS, "type_error", 2,
+                             PL_FUNCTOR_CHARS, "list", 1,
+                             PL_CHARS, "number",
+                             PL_TERM, list, PL_VARIABLE)
+            && PL_raise_exception(ex);
+    }
+    }
+    term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
+    for (int i = 0; PL_get_list(tail, head, tail); i++) {
+        if (i >= kJoints || !get_num(head, q[i])) {
+            if (i >= kJoints)
+                break;
+            return false;
+        }
     }
     if (len != kJoints)
         return PL_domain_error("joint_vector_of_length_6", list);
-    for (int i = 0; PL_get_list(tail, head, tail); i++) {
-        if (!get_num(head, q[i]))
-            return false;
-    }
-    return true;
-}
-
-bool put_joints(term_t l, const Joints &q)
-{
-    term_t h = PL_new_term_ref();
-    PL_put_nil(l);
-    for (int i = kJoints - 1; i >= 0; i--) {
-        if (!PL_put_float(h, nz(q[i])) || !PL_cons_list(l, h, l))
-            return false;
-    }
     return true;
 }
 
@@ -444,14 +448,6 @@ atom_t config_atom(unsigned c, unsigned bit, atom_t set, atom_t clear)
     return (c & bit) ? set : clear;
 }
 
-bool put_config(term_t t, unsigned c)
-{
-    return PL_unify_term(t, PL_FUNCTOR, F_config3,
-        PL_ATOM, config_atom(c, kLeft, A_left, A_right),
-        PL_ATOM, config_atom(c, kDown, A_down, A_up),
-        PL_ATOM, config_atom(c, kFlip, A_flip, A_noflip));
-}
-
 // robot_ik_(+Blob, +T6, +Near, +Mode, -Result)
 //   Mode all:     solutions([Config-Joints, ...]) without limits, angles in
 //                 (-180, 180]
@@ -491,9 +487,10 @@ foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
         int n_in = 0, worst_bad = kJoints + 1, worst_joint = 0;
         double worst_value = 0;
         for (int i = 0; i < n; i++) {
-            int bad;
-            int first = r->fit_limits(sols[i].q, hint, fitted[i], &bad);
-            in[i] = m == A_all || first == 0;
+            int bad = 0, first = 0;
+            if (m != A_all)
+                first = r->fit_limits(sols[i].q, hint, fitted[i], &bad);
+            in[i] = first == 0;
             if (in[i]) {
                 n_in++;
             } else if (bad < worst_bad) {
@@ -507,7 +504,6 @@ foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
                 PL_FUNCTOR, F_out_of_joint_range2,
                 PL_INT, worst_joint, PL_FLOAT, worst_value);
 
-        term_t js = PL_new_term_ref(), cfg = PL_new_term_ref();
         if (m == A_nearest) {
             int best = -1;
             double best_d = 0;
@@ -522,27 +518,44 @@ foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
                     best_d = d;
                 }
             }
-            return put_config(cfg, sols[best].config)
-                && put_joints(js, fitted[best])
-                && PL_unify_term(result, PL_FUNCTOR, F_nearest2,
-                                 PL_TERM, cfg, PL_TERM, js);
+            const Joints &q = fitted[best];
+            const unsigned c = sols[best].config;
+            return (bool)PL_unify_term(result, PL_FUNCTOR, F_nearest2,
+                PL_FUNCTOR, F_config3,
+                    PL_ATOM, config_atom(c, kLeft, A_left, A_right),
+                    PL_ATOM, config_atom(c, kDown, A_down, A_up),
+                    PL_ATOM, config_atom(c, kFlip, A_flip, A_noflip),
+                PL_LIST, kJoints,
+                    PL_FLOAT, nz(q[0]), PL_FLOAT, nz(q[1]),
+                    PL_FLOAT, nz(q[2]), PL_FLOAT, nz(q[3]),
+                    PL_FLOAT, nz(q[4]), PL_FLOAT, nz(q[5]));
         }
-        term_t list = PL_new_term_ref(), pair = PL_new_term_ref();
-        PL_put_nil(list);
-        for (int i = n - 1; i >= 0; i--) {
+        // solutions([Config-Joints, ...]), one PL_unify_term per element.
+        term_t list = PL_new_term_ref(), tail = PL_new_term_ref();
+        term_t head = PL_new_term_ref();
+        if (!PL_unify_functor(result, F_solutions1))
+            return false;
+        _PL_get_arg(1, result, list);
+        if (!PL_put_term(tail, list))
+            return false;
+        for (int i = 0; i < n; i++) {
             if (!in[i])
                 continue;
             const Joints &q = m == A_all ? sols[i].q : fitted[i];
-            PL_put_variable(cfg);
-            PL_put_variable(pair);
-            if (!put_config(cfg, sols[i].config) || !put_joints(js, q)
-                || !PL_unify_term(pair, PL_FUNCTOR, F_minus2,
-                                  PL_TERM, cfg, PL_TERM, js)
-                || !PL_cons_list(list, pair, list))
+            const unsigned c = sols[i].config;
+            if (!PL_unify_list(tail, head, tail)
+                || !PL_unify_term(head, PL_FUNCTOR, F_minus2,
+                       PL_FUNCTOR, F_config3,
+                           PL_ATOM, config_atom(c, kLeft, A_left, A_right),
+                           PL_ATOM, config_atom(c, kDown, A_down, A_up),
+                           PL_ATOM, config_atom(c, kFlip, A_flip, A_noflip),
+                       PL_LIST, kJoints,
+                           PL_FLOAT, nz(q[0]), PL_FLOAT, nz(q[1]),
+                           PL_FLOAT, nz(q[2]), PL_FLOAT, nz(q[3]),
+                           PL_FLOAT, nz(q[4]), PL_FLOAT, nz(q[5])))
                 return false;
         }
-        return (bool)PL_unify_term(result, PL_FUNCTOR, F_solutions1,
-                                   PL_TERM, list);
+        return (bool)PL_unify_nil(tail);
     });
 }
 

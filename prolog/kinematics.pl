@@ -355,6 +355,8 @@ robot_prop_(Robot, Property) :-
     robot_props_(Robot, Props),
     memberchk(Property, Props).
 
+% The foreign predicates check joint vectors themselves, raising the same
+% errors.
 joints_check_(Joints) :-
     must_be(list(number), Joints),
     (   length(Joints, 6)
@@ -372,8 +374,7 @@ joints_check_(Joints) :-
 
 robot_fk(Robot, Joints, T6) :-
     robot_blob_(Robot, Blob),
-    joints_check_(Joints),
-    robot_fk_(Blob, Joints, T6).
+    robot_fk_(Blob, Joints, T6).      % checks Joints as joints_check_/1
 
 %!  robot_fk_tool(+Robot, +Joints, -G) is det.
 %
@@ -452,8 +453,7 @@ robot_ik_nearest(Robot, T6, Current, Config, Joints) :-
 
 ik_nearest_(Robot, T6, Current, Config, Joints, PI) :-
     robot_blob_(Robot, Blob),
-    joints_check_(Current),
-    robot_ik_(Blob, T6, Current, nearest, Result),
+    robot_ik_(Blob, T6, Current, nearest, Result),  % checks Current
     ik_result_(Result, Robot, T6, PI, nearest(Config, Joints)).
 
 ik_result_(Result, Robot, T6, PI, Expected) :-
