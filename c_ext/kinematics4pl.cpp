@@ -448,6 +448,19 @@ atom_t config_atom(unsigned c, unsigned bit, atom_t set, atom_t clear)
     return (c & bit) ? set : clear;
 }
 
+// F(config(Shoulder, Elbow, Wrist), [Q1, ..., Q6]) in one call.
+bool unify_config_joints(term_t t, functor_t f, unsigned c, const Joints &q)
+{
+    return PL_unify_term(t, PL_FUNCTOR, f,
+        PL_FUNCTOR, F_config3,
+            PL_ATOM, config_atom(c, kLeft, A_left, A_right),
+            PL_ATOM, config_atom(c, kDown, A_down, A_up),
+            PL_ATOM, config_atom(c, kFlip, A_flip, A_noflip),
+        PL_LIST, kJoints,
+            PL_FLOAT, nz(q[0]), PL_FLOAT, nz(q[1]), PL_FLOAT, nz(q[2]),
+            PL_FLOAT, nz(q[3]), PL_FLOAT, nz(q[4]), PL_FLOAT, nz(q[5]));
+}
+
 // robot_ik_(+Blob, +T6, +Near, +Mode, -Result)
 //   Mode all:     solutions([Config-Joints, ...]) without limits, angles in
 //                 (-180, 180]
@@ -518,17 +531,8 @@ foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
                     best_d = d;
                 }
             }
-            const Joints &q = fitted[best];
-            const unsigned c = sols[best].config;
-            return (bool)PL_unify_term(result, PL_FUNCTOR, F_nearest2,
-                PL_FUNCTOR, F_config3,
-                    PL_ATOM, config_atom(c, kLeft, A_left, A_right),
-                    PL_ATOM, config_atom(c, kDown, A_down, A_up),
-                    PL_ATOM, config_atom(c, kFlip, A_flip, A_noflip),
-                PL_LIST, kJoints,
-                    PL_FLOAT, nz(q[0]), PL_FLOAT, nz(q[1]),
-                    PL_FLOAT, nz(q[2]), PL_FLOAT, nz(q[3]),
-                    PL_FLOAT, nz(q[4]), PL_FLOAT, nz(q[5]));
+            return unify_config_joints(result, F_nearest2,
+                                       sols[best].config, fitted[best]);
         }
         // solutions([Config-Joints, ...]), one PL_unify_term per element.
         term_t list = PL_new_term_ref(), tail = PL_new_term_ref();
@@ -542,17 +546,8 @@ foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
             if (!in[i])
                 continue;
             const Joints &q = m == A_all ? sols[i].q : fitted[i];
-            const unsigned c = sols[i].config;
             if (!PL_unify_list(tail, head, tail)
-                || !PL_unify_term(head, PL_FUNCTOR, F_minus2,
-                       PL_FUNCTOR, F_config3,
-                           PL_ATOM, config_atom(c, kLeft, A_left, A_right),
-                           PL_ATOM, config_atom(c, kDown, A_down, A_up),
-                           PL_ATOM, config_atom(c, kFlip, A_flip, A_noflip),
-                       PL_LIST, kJoints,
-                           PL_FLOAT, nz(q[0]), PL_FLOAT, nz(q[1]),
-                           PL_FLOAT, nz(q[2]), PL_FLOAT, nz(q[3]),
-                           PL_FLOAT, nz(q[4]), PL_FLOAT, nz(q[5])))
+                || !unify_config_joints(head, F_minus2, sols[i].config, q))
                 return false;
         }
         return (bool)PL_unify_nil(tail);
