@@ -212,9 +212,14 @@ robot_from_facts_(Facts, Path, robot(Blob, Props)) :-
 known_fact_(F) :-
     (   var(F)
     ->  throw(robot_file_(bad(F)))
-    ;   memberchk(F, [name(_), length_unit(_), dh(_, _, _, _, _, _),
-                      limit(_, _, _), units(_, _, _), home(_), base(_),
-                      tool(_), gripper(_, _)])
+    ;   memberchk(F, [dh(J, _, _, _, _, _), limit(J, _, _), units(J, _, _)])
+    ->  (   integer(J),
+            between(1, 6, J)
+        ->  true
+        ;   throw(robot_file_(bad(F)))
+        )
+    ;   memberchk(F, [name(_), length_unit(_), home(_), base(_), tool(_),
+                      gripper(_, _)])
     ->  true
     ;   throw(robot_file_(unknown_fact(F)))
     ).

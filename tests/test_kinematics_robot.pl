@@ -311,6 +311,9 @@ test(file_non_orthonormal_tool, P = bad(tool(_))) :-
                       [tool(ht(v(2, 0, 0), v(0, 1, 0), v(0, 0, 1),
                                v(0, 0, 120)))], P).
 
+test(file_joint_seven, P == bad(limit(7, -10, 10))) :-
+    bad_file_problem_([], [limit(7, -10, 10)], P).
+
 test(file_bad_units_sign, P == bad(units(4, 100, 2))) :-
     bad_file_problem_([units(4, 100, 1)], [units(4, 100, 2)], P).
 
