@@ -257,22 +257,26 @@ pair_key_(N1, N2, K) :-
 %!  world_meta(+World, -Meta) is det.
 world_meta(world(_, _, Meta), Meta).
 
-% The index that makes a query linear: every node gets a number; Slots is
-% a compound whose argument I is n(Node, Adjacency) for node I, and
-% Adjacency lists a(J, Dir, Arc) for each arc to node J, Dir being fwd
-% when node I is the arc's Node1.  arg/3 reaches a node in constant time.
+% The index that makes a query linear: every node and every arc gets a
+% number; Slots is a compound whose argument I is n(Node, Adjacency) for
+% node I, Adjacency lists a(J, Dir, K) for arc number K to node J, Dir
+% being fwd when node I is the arc's Node1, and argument K of ArcsT is
+% the arc.  arg/3 reaches a node or an arc in constant time, and the
+% search walks only the small adjacency terms (the transforms are looked
+% at only along the path found).
 % The index is rebuilt by each update (O(N log N)); updates are few and
 % queries are many.
-make_world_(ArcSet, Meta, world(ArcSet, index(Ids, Slots), Meta)) :-
+make_world_(ArcSet, Meta, world(ArcSet, index(Ids, Slots, ArcsT), Meta)) :-
     assoc_to_values(ArcSet, Arcs),
+    ArcsT =.. [arcs|Arcs],
+    numbered_(Arcs, 1, KArcs),
     findall(N, ( member(arc(N1, _, _, _, N2), Arcs),
                  ( N = N1 ; N = N2 ) ), Ns0),
     sort([node(world, world)|Ns0], Nodes),
     numbered_(Nodes, 1, Numbered),
     list_to_assoc(Numbered, Ids),
-    findall(I-a(J, Dir, Arc),
-            ( member(Arc, Arcs),
-              Arc = arc(N1, _, _, _, N2),
+    findall(I-a(J, Dir, K),
+            ( member(arc(N1, _, _, _, N2)-K, KArcs),
               get_assoc(N1, Ids, I1),
               get_assoc(N2, Ids, I2),
               (   I = I1, J = I2, Dir = fwd
@@ -305,7 +309,7 @@ slots_([N|Ns], I, Grouped0, [n(N, Adj)|Slots]) :-
 
 %!  world_node(+World, ?Node) is nondet.
 %   Node is a node of World (semidet when Node is given).
-world_node(world(_, index(Ids, _), _), Node) :-
+world_node(world(_, index(Ids, _, _), _), Node) :-
     (   ground(Node)
     ->  get_assoc(Node, Ids, _)
     ;   gen_assoc(Node, Ids, _)
@@ -371,7 +375,7 @@ set_meta_(world(Set, Index, _), Meta, world(Set, Index, Meta)).
 %   @error tskmstr(no_path(From, To)) if no arcs connect them.
 
 world_path(World, From, To, Steps) :-
-    World = world(_, index(Ids, Slots), _),
+    World = world(_, index(Ids, Slots, ArcsT), _),
     node_id_(Ids, From, S),
     node_id_(Ids, To, T),
     (   S =:= T
@@ -380,7 +384,7 @@ world_path(World, From, To, Steps) :-
         functor(Marks, m, N),
         arg(S, Marks, start),
         bfs_([S|Q], Q, T, Slots, Marks)
-    ->  marks_path_(T, Marks, [], Steps)
+    ->  marks_path_(T, Marks, ArcsT, [], Steps)
     ;   throw(error(tskmstr(no_path(From, To)), _))
     ).
 
@@ -404,10 +408,10 @@ bfs_(Queue, Tail, T, Slots, Marks) :-
     ).
 
 expand_adj_([], _, _, _, Tail, Tail, false).
-expand_adj_([a(J, Dir, Arc)|Adj], I, T, Marks, Tail, Tail1, Found) :-
+expand_adj_([a(J, Dir, K)|Adj], I, T, Marks, Tail, Tail1, Found) :-
     arg(J, Marks, M),
     (   var(M)
-    ->  M = p(I, Dir, Arc),
+    ->  M = p(I, Dir, K),
         (   J =:= T
         ->  Found = true
         ;   Tail = [J|Tail0],
@@ -416,13 +420,14 @@ expand_adj_([a(J, Dir, Arc)|Adj], I, T, Marks, Tail, Tail1, Found) :-
     ;   expand_adj_(Adj, I, T, Marks, Tail, Tail1, Found)
     ).
 
-marks_path_(I, Marks, Steps0, Steps) :-
+marks_path_(I, Marks, ArcsT, Steps0, Steps) :-
     arg(I, Marks, M),
     (   M == start
     ->  Steps = Steps0
-    ;   M = p(Prev, Dir, Arc),
+    ;   M = p(Prev, Dir, K),
+        arg(K, ArcsT, Arc),
         Step =.. [Dir, Arc],
-        marks_path_(Prev, Marks, [Step|Steps0], Steps)
+        marks_path_(Prev, Marks, ArcsT, [Step|Steps0], Steps)
     ).
 
 %!  world_locate(+World, +From, +To, -HT) is det.
@@ -511,14 +516,14 @@ step_factor_(Step, F0, F) :-
 %          them: Node is fixed both ways to the world (a clamped part)
 %          and the arm cannot move it.
 
-world_tool_assembly(World, assembly(Ids, Marks, Members)) :-
-    World = world(_, index(Ids, Slots), _),
+world_tool_assembly(World, assembly(Ids, Marks, Members, ArcsT)) :-
+    World = world(_, index(Ids, Slots, ArcsT), _),
     Flange = node(t6, robot),
     node_id_(Ids, Flange, S),
     functor(Slots, _, N),
     functor(Marks, m, N),
     arg(S, Marks, start),
-    tool_bfs_([S|Q], Q, Slots, Marks),
+    tool_bfs_([S|Q], Q, Slots, ArcsT, Marks),
     findall(I, ( between(1, N, I), arg(I, Marks, M), nonvar(M) ), Members),
     get_assoc(node(world, world), Ids, WI),
     (   arg(WI, Marks, WM), nonvar(WM)
@@ -527,26 +532,26 @@ world_tool_assembly(World, assembly(Ids, Marks, Members)) :-
     ;   true
     ).
 
-tool_bfs_(Queue, Tail, Slots, Marks) :-
+tool_bfs_(Queue, Tail, Slots, ArcsT, Marks) :-
     (   Queue == Tail
     ->  Tail = []
     ;   Queue = [I|Queue1],
         arg(I, Slots, n(_, Adj)),
-        tool_expand_(Adj, I, Marks, Tail, Tail1),
-        tool_bfs_(Queue1, Tail1, Slots, Marks)
+        tool_expand_(Adj, I, ArcsT, Marks, Tail, Tail1),
+        tool_bfs_(Queue1, Tail1, Slots, ArcsT, Marks)
     ).
 
-tool_expand_([], _, _, Tail, Tail).
-tool_expand_([a(J, Dir, Arc)|Adj], I, Marks, Tail, Tail1) :-
+tool_expand_([], _, _, _, Tail, Tail).
+tool_expand_([a(J, Dir, K)|Adj], I, ArcsT, Marks, Tail, Tail1) :-
     arg(J, Marks, M),
     (   var(M),
-        Arc = arc(_, F1, t(Label, _), F2, _),
+        arg(K, ArcsT, arc(_, F1, t(Label, _), F2, _)),
         Label \== 'T6',
         near_flag_(Dir, F1, F2, fixed)
-    ->  M = p(I, Dir, Arc),
+    ->  M = p(I, Dir, K),
         Tail = [J|Tail0],
-        tool_expand_(Adj, I, Marks, Tail0, Tail1)
-    ;   tool_expand_(Adj, I, Marks, Tail, Tail1)
+        tool_expand_(Adj, I, ArcsT, Marks, Tail0, Tail1)
+    ;   tool_expand_(Adj, I, ArcsT, Marks, Tail, Tail1)
     ).
 
 near_flag_(fwd, F1, _, F1).
@@ -567,11 +572,11 @@ world_entry_(I, Marks, Slots, Node) :-
 %   Steps is the path inside the tool assembly from the last link to
 %   Node; fails when Node is not part of the assembly (not carried).
 
-world_tool_path(assembly(Ids, Marks, _), Node, Steps) :-
+world_tool_path(assembly(Ids, Marks, _, ArcsT), Node, Steps) :-
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M),
-    marks_path_(I, Marks, [], Steps).
+    marks_path_(I, Marks, ArcsT, [], Steps).
 
 %!  world_isolate_tool(+World0, -World) is det.
 %
@@ -592,13 +597,14 @@ world_isolate_tool(World0, World) :-
     world_tool_assembly(World0, Assembly),
     isolate_(World0, Assembly, World).
 
-isolate_(World0, assembly(_, Marks, Members), World) :-
-    World0 = world(_, index(_, Slots), _),
+isolate_(World0, assembly(_, Marks, Members, ArcsT), World) :-
+    World0 = world(_, index(_, Slots, _), _),
     findall(Arc,
             ( member(I, Members),
               arg(I, Slots, n(_, Adj)),
-              member(a(J, _, Arc), Adj),
+              member(a(J, _, K), Adj),
               arg(J, Marks, M), var(M),
+              arg(K, ArcsT, Arc),
               Arc \= arc(_, _, t('T6', _), _, _)
             ),
             Cut0),
@@ -619,7 +625,7 @@ isolate_(World0, assembly(_, Marks, Members), World) :-
     sort(Outside0, Outside),
     foldl(anchor_if_adrift_(World0), Outside, World1, World).
 
-in_assembly_(world(_, index(Ids, _), _), Marks, N) :-
+in_assembly_(world(_, index(Ids, _, _), _), Marks, N) :-
     get_assoc(N, Ids, I),
     arg(I, Marks, M),
     nonvar(M).
@@ -659,10 +665,12 @@ temporary_feature_(node(F, world)) :-
 
 % The one arc left at node N once the arcs Cut are gone, when there is
 % exactly one (the arc that holds it to the world).
-last_arc_after_(world(_, index(Ids, Slots), _), N, Cut, Arc) :-
+last_arc_after_(world(_, index(Ids, Slots, ArcsT), _), N, Cut, Arc) :-
     get_assoc(N, Ids, I),
     arg(I, Slots, n(_, Adj)),
-    findall(A, ( member(a(_, _, A), Adj), \+ memberchk(A, Cut) ), [Arc]).
+    findall(A, ( member(a(_, _, K), Adj),
+                 arg(K, ArcsT, A),
+                 \+ memberchk(A, Cut) ), [Arc]).
 
 % ----------------------------------------------------------------------
 % Affixment
@@ -695,7 +703,7 @@ world_unfix(World0, Holder, Held, World) :-
 set_near_flag_(World0, Holder, Held, Flag, World) :-
     must_be(ground, Holder),
     must_be(ground, Held),
-    World0 = world(_, index(Ids, _), _),
+    World0 = world(_, index(Ids, _, _), _),
     node_id_(Ids, Holder, _),
     node_id_(Ids, Held, _),
     (   Holder == Held

@@ -159,7 +159,7 @@ adjacency_(World, Adj) :-
 
 time_queries_(World, Targets, MeanMs) :-
     length(Targets, NT),
-    Rounds = 20,
+    Rounds is max(20, 500 // NT),
     garbage_collect,
     statistics(cputime, T0),
     forall(between(1, Rounds, _),
