@@ -116,4 +116,11 @@ test(nonground_fact, Reason == not_ground) :-
 test(missing_file, error(existence_error(source_sink, _), _)) :-
     cell_load('tests/no_such_cell.pl', _).
 
+test(demo_nouns_include_what_vision_finds) :-
+    demo_(Cell),
+    cell_nouns(Cell, Nouns),
+    forall(member(N, [disk, grasp_point, bolt1, head, shaft, hole1, plate,
+                      gripper, pallet, t_section, nut]),
+           memberchk(N, Nouns)).
+
 :- end_tests(world_cell).

@@ -235,7 +235,8 @@ test(rolled_on_the_safe_place_and_left_there) :-
     near_(D6, D).
 
 test(figure_5_6_roll_equation,
-     S == "T6 = T6old . TOOL . (disk.grasp_point)^ . roll(90) . disk.grasp_point . TOOL^") :-
+     S == "T6 = T6old . TOOL . (disk.grasp_point)^ . roll(90) . \c
+           disk.grasp_point . TOOL^") :-
     disk_dialogue_(_, _, W3, _, _, _, _),
     eq_string_(W3, roll(node(disk, disk), 90), S).
 
@@ -375,7 +376,8 @@ test(insert_the_shaft_of_bolt1_into_hole1) :-
     world_move(W2, move(node(shaft, bolt1), into, node(hole1, plate)),
                move(Factors, _, _), W3),
     task_equation_string(Factors, S),
-    S == "T6 = E^ . W.plate . plate.hole1 . in^ . (bolt1.shaft)^ . bolt1.head . on^ . TOOL^",
+    S == "T6 = E^ . W.plate . plate.hole1 . in^ . (bolt1.shaft)^ . \c
+          bolt1.head . on^ . TOOL^",
     world_affix(W3, node(shaft, bolt1), node(hole1, plate), W4),
     world_unfix(W4, G, node(head, bolt1), W5),
     world_move(W5, translate(G, v(0, 0, 100)), _, W),
@@ -407,7 +409,8 @@ unchanged_(W0, Goal, E) :-
     findall(A, world_arc(W0, A), After),
     Before == After.
 
-test(unknown_frame, E = error(tskmstr(unknown_frame(node(hole9, plate))), _)) :-
+test(unknown_frame,
+     E = error(tskmstr(unknown_frame(node(hole9, plate))), _)) :-
     demo_(W0),
     unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
                                        node(hole9, plate)), _, _), E).
@@ -432,7 +435,8 @@ test(frame_not_carried,
     unchanged_(W0, world_move(W0, translate(node(head, bolt1), v(0, 0, 10)),
                               _, _), E).
 
-test(target_carried, E = error(tskmstr(target_carried(node(palm, gripper))), _)) :-
+test(target_carried,
+     E = error(tskmstr(target_carried(node(palm, gripper))), _)) :-
     demo_(W0),
     unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
                                        node(palm, gripper)), _, _), E).
@@ -443,11 +447,13 @@ test(out_of_reach, E = error(tskmstr(out_of_reach(_)), _)) :-
                                        xyzrpy(3000, 0, 0, 0, 0, 180)), _, _),
                E).
 
-test(out_of_joint_range, E = error(tskmstr(out_of_joint_range(6, _, _, _)), _)) :-
+test(out_of_joint_range,
+     E = error(tskmstr(out_of_joint_range(6, _, _, _)), _)) :-
     demo_(W0),
     unchanged_(W0, world_move(W0, joints([0, 0, -90, 0, -90, 400]), _, _), E).
 
-test(clamped_part, E = error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
+test(clamped_part,
+     E = error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
     demo_(W1),
     gripper_(G),
     world_move(W1, move(G, onto, node(top, plate)), _, W2),

@@ -18,7 +18,8 @@
             cell_camera/3,          % +Cell, ?Id, -Props
             cell_part_type/3,       % +Cell, ?Type, -Props
             cell_part/5,            % +Cell, ?Name, ?Type, ?Placement, ?Status
-            cell_label/3            % +Cell, ?Label, -Xyzrpy
+            cell_label/3,           % +Cell, ?Label, -Xyzrpy
+            cell_nouns/2            % +Cell, -Nouns
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -166,6 +167,27 @@ cell_part(cell(_, _, _, _, _, _, _, Ps, _), Name, Type, Placement,
 %   A labelled world feature given in the cell (as if assigned).
 cell_label(cell(_, _, _, _, _, _, _, _, Ls), Label, X) :-
     key_member_(Label, X, Ls).
+
+%!  cell_nouns(+Cell, -Nouns) is det.
+%
+%   The nouns the cell gives the dictionary, a sorted list of atoms: the
+%   names of all parts (unknown ones too: the user names the disk before
+%   vision has found it), part types, their features, the gripper and its
+%   features, and the labels.
+
+cell_nouns(Cell, Nouns) :-
+    findall(N, cell_noun_(Cell, N), Ns),
+    sort(Ns, Nouns).
+
+cell_noun_(_, gripper).
+cell_noun_(Cell, N) :- cell_part(Cell, N, _, _, _).
+cell_noun_(Cell, N) :- cell_part_type(Cell, N, _).
+cell_noun_(Cell, N) :-
+    cell_part_type(Cell, _, Props),
+    option(features(Fs), Props),
+    member(N-_, Fs).
+cell_noun_(Cell, N) :- cell_tool_feature(Cell, N, _).
+cell_noun_(Cell, N) :- cell_label(Cell, N, _).
 
 % Deterministic when the key is given (keys are unique).
 key_member_(Key, Value, Pairs) :-

@@ -245,7 +245,8 @@ task_equation_string(Factors, String) :-
 %   Label^ for an inverse, a dotted label inverted in parentheses:
 %
 %       T6 = E^ . W.disk . disk.grasp_point . at^ . TOOL^
-%       T6 = T6old . TOOL . (disk.grasp_point)^ . roll(90) . disk.grasp_point . TOOL^
+%       T6 = T6old . TOOL . (disk.grasp_point)^ . roll(90)
+%            . disk.grasp_point . TOOL^
 %
 %   Labels: E, T6old, TOOL, Part.Feature, W.Part (world feature under a
 %   part), U.Label (assigned label), at, on, in, affix, xyzrpy(...),

@@ -754,7 +754,8 @@ world_assign(World0, Label, X, World) :-
 %   (case does not matter).  Part is linked to the world through the
 %   world feature node(w(Part), world) on the table beneath it (5.6.1):
 %
-%       arc(node(world,world), fixed, t(w(Part), W), fixed, node(w(Part),world))
+%       arc(node(world,world), fixed, t(w(Part), W), fixed,
+%           node(w(Part),world))
 %       arc(node(w(Part),world), fixed, t(at, I), unfixed, node(Part,Part))
 %
 %   W = CAM . Trans(a, b, c) . Rot(z, Angle) where (a, b) is the report
