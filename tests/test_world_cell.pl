@@ -123,4 +123,7 @@ test(demo_nouns_include_what_vision_finds) :-
                       gripper, pallet, t_section, nut]),
            memberchk(N, Nouns)).
 
+test(part_named_gripper, Reason == domain_error(part_name, gripper)) :-
+    bad_([part(gripper, box, table(0,0,0), known)], Reason).
+
 :- end_tests(world_cell).

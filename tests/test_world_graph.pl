@@ -233,6 +233,10 @@ test(reassign_replaces) :-
     p_(HT, v(X, _, _)),
     X =:= 4.
 
+test(assign_world_is_refused, error(domain_error(label, world), _)) :-
+    blocks_(W0),
+    world_assign(W0, world, xyzrpy(1, 2, 3, 0, 0, 0), _).
+
 test(snapshot_and_restore_leave_no_trace) :-
     blocks_(W0),
     world_snapshot(W0, Snap),

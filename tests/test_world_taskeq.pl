@@ -171,6 +171,43 @@ disk_dialogue_(W1, W2, W3, W4, W5, W6, W7) :-
     world_unfix(W5, G, node(grasp_point, disk), W6),
     world_move(W6, translate(G, v(0, 0, 100)), _, W7).
 
+% `find` after every step of the dialogue, the safe place at 17 in as in
+% figure 5.5: disk and gripper positions (x, y, z in mm).
+test(find_after_every_step) :-
+    seen_disk_(W0),
+    gripper_(G),
+    D = node(disk, disk),
+    Steps = [ move(move(G, to, node(grasp_point, disk))),
+              affix(G, node(grasp_point, disk)),
+              move(translate(D, v(0, 0, 254))),
+              assign(safe_place, xyzrpy(431.8, 0, 0, 0, 0, 0)),
+              move(move(D, onto, node(safe_place, world))),
+              unfix(G, node(grasp_point, disk)),
+              move(translate(G, v(0, 0, 100)))
+            ],
+    Expected = [ 431.8-0-0    / 431.8-0-15,
+                 431.8-0-0    / 431.8-0-15,
+                 431.8-0-254  / 431.8-0-269,
+                 431.8-0-254  / 431.8-0-269,
+                 431.8-0-0    / 431.8-0-15,
+                 431.8-0-0    / 431.8-0-15,
+                 431.8-0-0    / 431.8-0-115
+               ],
+    foldl(step_finds_(G, D), Steps, Expected, W0, _).
+
+step_finds_(G, D, Step, DX-DY-DZ / GX-GY-GZ, W0, W) :-
+    dialogue_step_(Step, W0, W),
+    xyz_(W, D, X, Y, Z),
+    close_(X, DX), close_(Y, DY), close_(Z, DZ),
+    xyz_(W, G, X1, Y1, Z1),
+    close_(X1, GX), close_(Y1, GY), close_(Z1, GZ),
+    arm_agrees_(W).
+
+dialogue_step_(move(P), W0, W) :- world_move(W0, P, _, W).
+dialogue_step_(affix(A, B), W0, W) :- world_affix(W0, A, B, W).
+dialogue_step_(unfix(A, B), W0, W) :- world_unfix(W0, A, B, W).
+dialogue_step_(assign(L, X), W0, W) :- world_assign(W0, L, X, W).
+
 test(disk_up_10_inches) :-
     disk_dialogue_(W1, _, W3, _, _, _, _),
     xyz_(W1, node(disk, disk), X0, Y0, Z0),

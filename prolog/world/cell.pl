@@ -286,13 +286,22 @@ valid_fact_(part_type(T, Props)) :-
     \+ memberchk(T, Names).
 valid_fact_(part(N, T, Placement, Status)) :-
     must_be(atom, N), must_be(atom, T),
-    N \== world,
+    (   memberchk(N, [world, robot, gripper])
+    ->  domain_error(part_name, N)
+    ;   true
+    ),
     placement_(Placement),
     (   memberchk(Status, [known, unknown, fixed])
     ->  true
     ;   domain_error(part_status, Status)
     ).
-valid_fact_(label(L, X)) :- must_be(atom, L), xyzrpy_(X).
+valid_fact_(label(L, X)) :-
+    must_be(atom, L),
+    (   L == world
+    ->  domain_error(label, L)
+    ;   true
+    ),
+    xyzrpy_(X).
 
 xyzrpy_(X) :-
     (   X = xyzrpy(A, B, C, D, E, F)

@@ -734,10 +734,15 @@ set_near_flag_(World0, Holder, Held, Flag, World) :-
 %   at Xyzrpy in world coordinates (the thesis's U.safe_place), replacing
 %   an earlier assignment of Label.
 %
-%   @error type_error(atom, Label), type_error(xyzrpy, X).
+%   @error type_error(atom, Label), type_error(xyzrpy, X),
+%          domain_error(label, world).
 
 world_assign(World0, Label, X, World) :-
     must_be(atom, Label),
+    (   Label == world
+    ->  domain_error(label, Label)
+    ;   true
+    ),
     (   X = xyzrpy(A, B, C, D, E, F),
         maplist(number, [A, B, C, D, E, F])
     ->  true
