@@ -103,11 +103,18 @@ test(arc_between_two_nodes_is_replaced, Labels == [b2]) :-
     world_arc_between(W, node(a,a), node(b,b), arc(_, _, t(L, _), _, _)),
     Labels = [L].
 
-test(bad_flag_is_refused, error(type_error(_, sticky), _)) :-
+test(bad_flag_is_refused, error(domain_error(affixment_flag, sticky), _)) :-
     meta_(M),
     tr_(0, 0, 0, T),
     world_from_arcs(M, [arc(node(world,world), sticky, t(a, T), fixed,
                             node(a,a))], _).
+
+test(arc_to_itself_is_refused,
+     error(domain_error(arc_between_two_frames, _), _)) :-
+    meta_(M),
+    tr_(0, 0, 0, T),
+    world_from_arcs(M, [arc(node(a,a), fixed, t(a, T), fixed, node(a,a))],
+                    _).
 
 % ----------------------------------------------------------------------
 % Cells

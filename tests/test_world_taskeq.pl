@@ -102,7 +102,7 @@ test(vision_adds_the_features, Fs == [grasp_point, top]) :-
 
 test(vision_image_centre_is_below_the_camera) :-
     blocks_(W0),
-    world_insert_seen(W0, 1, object(1, block, 319.375, 79.375, 0), seen, W),
+    world_insert_seen(W0, 1, object(1, block, 320, 80, 0), seen, W),
     world_location(W, node(seen, seen), HT),
     % camera 1 of the block cell: xyzrpy(500, 100, 1000, 10, 0, 180)
     xyzrpy_ht(xyzrpy(500, 100, 0, 10, 0, 180), Expected),
@@ -110,7 +110,7 @@ test(vision_image_centre_is_below_the_camera) :-
 
 test(vision_angle_turns_about_the_camera_z) :-
     blocks_(W0),
-    world_insert_seen(W0, 1, object(1, block, 319.375, 79.375, 30), seen, W),
+    world_insert_seen(W0, 1, object(1, block, 320, 80, 30), seen, W),
     world_location(W, node(seen, seen), HT),
     xyzrpy_ht(xyzrpy(500, 100, 1000, 10, 0, 180), Cam),
     ht_trans(0, 0, 1000, Down),
@@ -120,7 +120,7 @@ test(vision_angle_turns_about_the_camera_z) :-
 
 test(vision_offset_along_camera_x) :-
     blocks_(W0),
-    world_insert_seen(W0, 1, object(1, block, 419.375, 79.375, 0), seen, W),
+    world_insert_seen(W0, 1, object(1, block, 420, 80, 0), seen, W),
     xyz_(W, node(seen, seen), X, Y, Z),
     % camera x is world x turned 10 degrees
     close_(X, 500 + 100 * cos(10 * pi / 180)),

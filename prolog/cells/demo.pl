@@ -31,7 +31,7 @@ camera(1, [ pose(xyzrpy(520, 350, 1200, 0, 0, 180)),
             image(512, 128),
             scale(1.25)
           ]).
-camera(2, [ pose(xyzrpy(583.475, -55.595, 1200, 0, 0, 180)),
+camera(2, [ pose(xyzrpy(584.1, -56.22, 1200, 0, 0, 180)),
             image(512, 128),
             scale(1.25)
           ]).

@@ -226,6 +226,8 @@ type_feature_arcs_(P, Props, Arcs) :-
 %   @error type_error(arc, A) for a term that is not an arc/5.
 %   @error domain_error(affixment_flag, F) for a flag other than fixed
 %          or unfixed.
+%   @error domain_error(arc_between_two_frames, A) for an arc from a
+%          node to itself.
 
 world_from_arcs(Meta, Arcs, World) :-
     must_be(list, Arcs),
@@ -235,10 +237,21 @@ world_from_arcs(Meta, Arcs, World) :-
 
 check_arc_(Arc) :-
     (   Arc = arc(N1, F1, t(_, HT), F2, N2),
+        ground(N1-N2),
         N1 = node(_, _), N2 = node(_, _), HT = ht(_, _, _, _)
-    ->  must_be(oneof([fixed, unfixed]), F1),
-        must_be(oneof([fixed, unfixed]), F2)
+    ->  flag_(F1),
+        flag_(F2),
+        (   N1 == N2
+        ->  domain_error(arc_between_two_frames, Arc)
+        ;   true
+        )
     ;   type_error(arc, Arc)
+    ).
+
+flag_(F) :-
+    (   ( F == fixed ; F == unfixed )
+    ->  true
+    ;   domain_error(affixment_flag, F)
     ).
 
 put_arc_(Arc, S0, S) :-
@@ -764,9 +777,9 @@ world_assign(World0, Label, X, World) :-
 %       arc(node(w(Part),world), fixed, t(at, I), unfixed, node(Part,Part))
 %
 %   W = CAM . Trans(a, b, c) . Rot(z, Angle) where (a, b) is the report
-%   measured from the optical axis (the image centre, pixel
-%   ((W-1)/2, (H-1)/2)) and c the depth of the table along the camera's
-%   z; then the part's features are added.
+%   measured from the optical axis (which meets the image at pixel
+%   coordinates (W/2, H/2)) and c the depth of the table along the
+%   camera's z; then the part's features are added.
 %
 %   @error tskmstr(unknown_camera(Camera)).
 %   @error tskmstr(unknown_part_type(Name)).
@@ -813,8 +826,8 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
     ->  throw(error(tskmstr(camera_parallel_to_table(Camera)), _))
     ;   true
     ),
-    A is X - (IW - 1) * S / 2,
-    B is Y - (IH - 1) * S / 2,
+    A is X - IW * S / 2,
+    B is Y - IH * S / 2,
     C is (TZ - Pz - A * Nz - B * Oz) / Az,
     ht_trans(A, B, C, Tr),
     ht_rot(z, Angle, Rz),
