@@ -127,6 +127,33 @@ test(vision_offset_along_camera_x) :-
     close_(Y, 100 + 100 * sin(10 * pi / 180)),
     close_(Z, 0).
 
+% What camera 2 would report for the true disk of the simulated scene
+% (doc/world.md's camera model), put back through world_insert_seen/5,
+% is the true disk.
+test(vision_round_trip_from_the_scene) :-
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_scene_world(Cell, Scene),
+    world_location(Scene, node(disk, disk), True),
+    cell_camera(Cell, 2, Props),
+    memberchk(pose(CX), Props),
+    memberchk(image(IW, IH), Props),
+    memberchk(scale(S), Props),
+    xyzrpy_ht(CX, Cam),
+    ht_inverse(Cam, CamInv),
+    ht_compose(CamInv, True, InCam),
+    InCam = ht(v(Nx, Ny, _), _, _, v(A, B, _)),
+    U is A / S + IW / 2,
+    V is B / S + IH / 2,
+    X is U * S,
+    Y is V * S,
+    Angle is atan2(Ny, Nx) * 180 / pi,
+    cell_world(Cell, W0),
+    world_insert_seen(W0, 2, object(1, 'DISK', X, Y, Angle), disk, W),
+    world_location(W, node(disk, disk), Seen),
+    near_(Seen, True),
+    abs(X - 167.7) < 1.0e-6, abs(Y - 23.78) < 1.0e-6,
+    abs(Angle + 57.89) < 1.0e-6.
+
 test(vision_part_already_known, error(tskmstr(part_exists(block_a)), _)) :-
     blocks_(W0),
     world_insert_seen(W0, 1, object(1, block, 100, 50, 0), block_a, _).
