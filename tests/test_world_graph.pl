@@ -265,26 +265,4 @@ test(features_of_unknown_part, error(tskmstr(unknown_part(stray)), _)) :-
     blocks_(W),
     world_part_features(W, stray, _).
 
-test(query_part) :-
-    blocks_(W),
-    world_query(W, part(block_a)),
-    world_query(W, part(gripper)),
-    \+ world_query(W, part(stray)).
-
-test(query_features_in_order, Fs == [top-block_b, top-block_a, top-clamp]) :-
-    blocks_(W),
-    findall(F-P, ( world_query(W, feature(F, P)), F == top ), Fs).
-
-test(query_assigned_label_is_a_world_feature) :-
-    blocks_(W0),
-    world_assign(W0, safe_place, xyzrpy(1, 2, 3, 0, 0, 0), W),
-    world_query(W, feature(safe_place, world)),
-    \+ world_query(W0, feature(safe_place, world)).
-
-test(query_related) :-
-    blocks_(W),
-    world_query(W, related(block_a, on, node(top, block_b))),
-    \+ world_query(W, related(block_b, on, node(top, block_a))),
-    \+ world_query(W, related(block_a, in, node(top, block_b))).
-
 :- end_tests(world_graph).

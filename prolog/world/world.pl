@@ -33,7 +33,6 @@
             world_assign/4,         % +World0, +Label, +Xyzrpy, -World
             world_insert_seen/5,    % +World0, +Camera, +Report, +Part, -W
             world_parts/2,          % +World, -Parts
-            world_query/2,          % +World, ?Question
             world_part_type/3,      % +World, ?Part, ?Type
             world_part_features/3,  % +World, +Part, -Features
             world_object_type/3,    % +World, ?Type, -Props
@@ -839,50 +838,6 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
 %!  world_parts(+World, -Parts) is det.
 %   The parts the world model knows, as Part-Type pairs.
 world_parts(world(_, _, meta(_, _, Parts, _, _, _)), Parts).
-
-%!  world_query(+World, ?Question) is nondet.
-%
-%   The questions frame resolution (prolog/tasks/frames.pl) asks of the
-%   world model:
-%
-%     - part(P): P is a part the world knows, or the gripper (semidet
-%       when P is given);
-%     - feature(F, P): P has a feature F; the labelled world features
-%       (assign) are features of `world`.  Parts in the order the world
-%       learnt them, features in the object library's order;
-%     - related(Part, Prep, node(F, P)): a frame of Part rests Prep (on,
-%       in, at) node(F, P): a conjunction arc of that name joins them.
-
-world_query(World, part(P)) :-
-    (   atom(P)
-    ->  ( P == gripper ; world_part_type(World, P, _) ),
-        !
-    ;   ( P = gripper ; world_part_type(World, P, _) )
-    ).
-world_query(World, feature(F, P)) :-
-    (   ground(F-P)
-    ->  once(feature_(World, F, P))
-    ;   feature_(World, F, P)
-    ).
-world_query(World, related(Part, Prep, node(F, P))) :-
-    must_be(oneof([on, in, at]), Prep),
-    (   world_arc(World, arc(node(_, Part), _, t(Prep, _), _, node(F, P)))
-    ;   world_arc(World, arc(node(F, P), _, t(Prep, _), _, node(_, Part)))
-    ),
-    Part \== P,
-    !.
-
-feature_(World, F, P) :-
-    (   P = gripper
-    ;   world_parts(World, Parts),
-        member(P-_, Parts)
-    ;   P = world
-    ),
-    (   P == world
-    ->  world_arc(World, arc(node(world, world), _, t(u(F), _), _, _))
-    ;   world_part_features(World, P, Fs),
-        member(F, Fs)
-    ).
 
 %!  world_part_type(+World, ?Part, ?Type) is nondet.
 world_part_type(World, Part, Type) :-
