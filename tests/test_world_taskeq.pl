@@ -365,6 +365,19 @@ test(move_robot_to_joint_position) :-
     J1 == J,
     arm_agrees_(W).
 
+test(affix_and_unfix_name_the_part_not_the_grasp_point) :-
+    seen_disk_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, disk)), _, W1),
+    world_affix(W1, G, node(disk, disk), W2),
+    \+ world_arc_between(W2, G, node(disk, disk), _),
+    world_arc_between(W2, G, node(grasp_point, disk),
+                      arc(G, fixed, _, _, _)),
+    world_move(W2, translate(node(top, disk), v(0, 0, 50)), _, W3),
+    world_unfix(W3, G, node(disk, disk), W4),
+    world_arc_between(W4, G, node(grasp_point, disk),
+                      arc(G, unfixed, _, _, _)).
+
 % ----------------------------------------------------------------------
 % Figure 5.18 and carried assemblies
 

@@ -691,9 +691,12 @@ last_arc_after_(world(_, index(Ids, Slots, ArcsT), _), N, Cut, Arc) :-
 %
 %   `affix Holder to Held` (table 5.5): Held (and what is fixed to it)
 %   moves with Holder from now on.  When an arc joins the two frames, its
-%   flag at Holder's end becomes fixed (the thesis's Holder F Held);
-%   otherwise a new arc labelled `affix` is made holding their present
-%   relative location, fixed at Holder's end, unfixed at Held's.
+%   flag at Holder's end becomes fixed (the thesis's Holder F Held); so
+%   does the flag of a conjunction arc at Holder leading to another frame
+%   of Held's part (affixing the gripper to the disk when it went to the
+%   disk's grasp point).  Otherwise a new arc labelled `affix` is made
+%   holding their present relative location, fixed at Holder's end,
+%   unfixed at Held's.
 %
 %   @error tskmstr(unknown_frame(Node)), tskmstr(no_path(Holder, Held)).
 %   @error domain_error(distinct_frames, Holder) if they are the same.
@@ -704,7 +707,8 @@ world_affix(World0, Holder, Held, World) :-
 %!  world_unfix(+World0, +Holder, +Held, -World) is det.
 %
 %   `unfix Holder from Held`: the flag at Holder's end of the arc joining
-%   them becomes unfixed, so the next motion of Holder leaves Held behind.
+%   them (as for world_affix/4) becomes unfixed, so the next motion of
+%   Holder leaves Held behind.
 %
 %   @error tskmstr(unknown_frame(Node)).
 %   @error tskmstr(not_affixed(Holder, Held)) if no arc joins them.
@@ -722,7 +726,7 @@ set_near_flag_(World0, Holder, Held, Flag, World) :-
     ->  domain_error(distinct_frames, Holder)
     ;   true
     ),
-    (   world_arc_between(World0, Holder, Held, Arc0)
+    (   joining_arc_(World0, Holder, Held, Arc0)
     ->  Arc0 = arc(N1, F1, T, F2, N2),
         (   N1 == Holder
         ->  Arc = arc(N1, Flag, T, F2, N2)
@@ -735,6 +739,24 @@ set_near_flag_(World0, Holder, Held, Flag, World) :-
                           [arc(Holder, fixed, t(affix, HT), unfixed, Held)],
                           World)
     ;   throw(error(tskmstr(not_affixed(Holder, Held)), _))
+    ).
+
+% The arc whose Holder flag says whether Held goes with Holder: the arc
+% joining them, or the conjunction arc at Holder that leads to another
+% frame of Held's part (`affix the gripper to the disk` after the
+% gripper went to the disk's grasp_point).
+joining_arc_(World, Holder, Held, Arc) :-
+    (   world_arc_between(World, Holder, Held, Arc0)
+    ->  Arc = Arc0
+    ;   Held = node(_, Part),
+        catch(world_path(World, Holder, Held, [First|Rest]),
+              error(tskmstr(no_path(_, _)), _), fail),
+        First =.. [_, Arc],
+        Arc = arc(_, _, t(Label, _), _, _),
+        memberchk(Label, [at, on, in, affix]),
+        forall(member(Step, Rest),
+               ( Step =.. [_, arc(_, _, t(L, _), _, _)],
+                 L = feat(Part, _) ))
     ).
 
 % ----------------------------------------------------------------------
