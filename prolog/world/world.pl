@@ -225,6 +225,8 @@ type_feature_arcs_(P, Props, Arcs) :-
 %   @error type_error(arc, A) for a term that is not an arc/5.
 %   @error domain_error(affixment_flag, F) for a flag other than fixed
 %          or unfixed.
+%   @error domain_error(arc_between_two_frames, A) for an arc from a
+%          node to itself.
 
 world_from_arcs(Meta, Arcs, World) :-
     must_be(list, Arcs),
@@ -234,10 +236,21 @@ world_from_arcs(Meta, Arcs, World) :-
 
 check_arc_(Arc) :-
     (   Arc = arc(N1, F1, t(_, HT), F2, N2),
+        ground(N1-N2),
         N1 = node(_, _), N2 = node(_, _), HT = ht(_, _, _, _)
-    ->  must_be(oneof([fixed, unfixed]), F1),
-        must_be(oneof([fixed, unfixed]), F2)
+    ->  flag_(F1),
+        flag_(F2),
+        (   N1 == N2
+        ->  domain_error(arc_between_two_frames, Arc)
+        ;   true
+        )
     ;   type_error(arc, Arc)
+    ).
+
+flag_(F) :-
+    (   ( F == fixed ; F == unfixed )
+    ->  true
+    ;   domain_error(affixment_flag, F)
     ).
 
 put_arc_(Arc, S0, S) :-
@@ -256,22 +269,26 @@ pair_key_(N1, N2, K) :-
 %!  world_meta(+World, -Meta) is det.
 world_meta(world(_, _, Meta), Meta).
 
-% The index that makes a query linear: every node gets a number; Slots is
-% a compound whose argument I is n(Node, Adjacency) for node I, and
-% Adjacency lists a(J, Dir, Arc) for each arc to node J, Dir being fwd
-% when node I is the arc's Node1.  arg/3 reaches a node in constant time.
+% The index that makes a query linear: every node and every arc gets a
+% number; Slots is a compound whose argument I is n(Node, Adjacency) for
+% node I, Adjacency lists a(J, Dir, K) for arc number K to node J, Dir
+% being fwd when node I is the arc's Node1, and argument K of ArcsT is
+% the arc.  arg/3 reaches a node or an arc in constant time, and the
+% search walks only the small adjacency terms (the transforms are looked
+% at only along the path found).
 % The index is rebuilt by each update (O(N log N)); updates are few and
 % queries are many.
-make_world_(ArcSet, Meta, world(ArcSet, index(Ids, Slots), Meta)) :-
+make_world_(ArcSet, Meta, world(ArcSet, index(Ids, Slots, ArcsT), Meta)) :-
     assoc_to_values(ArcSet, Arcs),
+    ArcsT =.. [arcs|Arcs],
+    numbered_(Arcs, 1, KArcs),
     findall(N, ( member(arc(N1, _, _, _, N2), Arcs),
                  ( N = N1 ; N = N2 ) ), Ns0),
     sort([node(world, world)|Ns0], Nodes),
     numbered_(Nodes, 1, Numbered),
     list_to_assoc(Numbered, Ids),
-    findall(I-a(J, Dir, Arc),
-            ( member(Arc, Arcs),
-              Arc = arc(N1, _, _, _, N2),
+    findall(I-a(J, Dir, K),
+            ( member(arc(N1, _, _, _, N2)-K, KArcs),
               get_assoc(N1, Ids, I1),
               get_assoc(N2, Ids, I2),
               (   I = I1, J = I2, Dir = fwd
@@ -304,7 +321,7 @@ slots_([N|Ns], I, Grouped0, [n(N, Adj)|Slots]) :-
 
 %!  world_node(+World, ?Node) is nondet.
 %   Node is a node of World (semidet when Node is given).
-world_node(world(_, index(Ids, _), _), Node) :-
+world_node(world(_, index(Ids, _, _), _), Node) :-
     (   ground(Node)
     ->  get_assoc(Node, Ids, _)
     ;   gen_assoc(Node, Ids, _)
@@ -370,7 +387,7 @@ set_meta_(world(Set, Index, _), Meta, world(Set, Index, Meta)).
 %   @error tskmstr(no_path(From, To)) if no arcs connect them.
 
 world_path(World, From, To, Steps) :-
-    World = world(_, index(Ids, Slots), _),
+    World = world(_, index(Ids, Slots, ArcsT), _),
     node_id_(Ids, From, S),
     node_id_(Ids, To, T),
     (   S =:= T
@@ -379,7 +396,7 @@ world_path(World, From, To, Steps) :-
         functor(Marks, m, N),
         arg(S, Marks, start),
         bfs_([S|Q], Q, T, Slots, Marks)
-    ->  marks_path_(T, Marks, [], Steps)
+    ->  marks_path_(T, Marks, ArcsT, [], Steps)
     ;   throw(error(tskmstr(no_path(From, To)), _))
     ).
 
@@ -403,10 +420,10 @@ bfs_(Queue, Tail, T, Slots, Marks) :-
     ).
 
 expand_adj_([], _, _, _, Tail, Tail, false).
-expand_adj_([a(J, Dir, Arc)|Adj], I, T, Marks, Tail, Tail1, Found) :-
+expand_adj_([a(J, Dir, K)|Adj], I, T, Marks, Tail, Tail1, Found) :-
     arg(J, Marks, M),
     (   var(M)
-    ->  M = p(I, Dir, Arc),
+    ->  M = p(I, Dir, K),
         (   J =:= T
         ->  Found = true
         ;   Tail = [J|Tail0],
@@ -415,13 +432,14 @@ expand_adj_([a(J, Dir, Arc)|Adj], I, T, Marks, Tail, Tail1, Found) :-
     ;   expand_adj_(Adj, I, T, Marks, Tail, Tail1, Found)
     ).
 
-marks_path_(I, Marks, Steps0, Steps) :-
+marks_path_(I, Marks, ArcsT, Steps0, Steps) :-
     arg(I, Marks, M),
     (   M == start
     ->  Steps = Steps0
-    ;   M = p(Prev, Dir, Arc),
+    ;   M = p(Prev, Dir, K),
+        arg(K, ArcsT, Arc),
         Step =.. [Dir, Arc],
-        marks_path_(Prev, Marks, [Step|Steps0], Steps)
+        marks_path_(Prev, Marks, ArcsT, [Step|Steps0], Steps)
     ).
 
 %!  world_locate(+World, +From, +To, -HT) is det.
@@ -510,14 +528,14 @@ step_factor_(Step, F0, F) :-
 %          them: Node is fixed both ways to the world (a clamped part)
 %          and the arm cannot move it.
 
-world_tool_assembly(World, assembly(Ids, Marks, Members)) :-
-    World = world(_, index(Ids, Slots), _),
+world_tool_assembly(World, assembly(Ids, Marks, Members, ArcsT)) :-
+    World = world(_, index(Ids, Slots, ArcsT), _),
     Flange = node(t6, robot),
     node_id_(Ids, Flange, S),
     functor(Slots, _, N),
     functor(Marks, m, N),
     arg(S, Marks, start),
-    tool_bfs_([S|Q], Q, Slots, Marks),
+    tool_bfs_([S|Q], Q, Slots, ArcsT, Marks),
     findall(I, ( between(1, N, I), arg(I, Marks, M), nonvar(M) ), Members),
     get_assoc(node(world, world), Ids, WI),
     (   arg(WI, Marks, WM), nonvar(WM)
@@ -526,26 +544,26 @@ world_tool_assembly(World, assembly(Ids, Marks, Members)) :-
     ;   true
     ).
 
-tool_bfs_(Queue, Tail, Slots, Marks) :-
+tool_bfs_(Queue, Tail, Slots, ArcsT, Marks) :-
     (   Queue == Tail
     ->  Tail = []
     ;   Queue = [I|Queue1],
         arg(I, Slots, n(_, Adj)),
-        tool_expand_(Adj, I, Marks, Tail, Tail1),
-        tool_bfs_(Queue1, Tail1, Slots, Marks)
+        tool_expand_(Adj, I, ArcsT, Marks, Tail, Tail1),
+        tool_bfs_(Queue1, Tail1, Slots, ArcsT, Marks)
     ).
 
-tool_expand_([], _, _, Tail, Tail).
-tool_expand_([a(J, Dir, Arc)|Adj], I, Marks, Tail, Tail1) :-
+tool_expand_([], _, _, _, Tail, Tail).
+tool_expand_([a(J, Dir, K)|Adj], I, ArcsT, Marks, Tail, Tail1) :-
     arg(J, Marks, M),
     (   var(M),
-        Arc = arc(_, F1, t(Label, _), F2, _),
+        arg(K, ArcsT, arc(_, F1, t(Label, _), F2, _)),
         Label \== 'T6',
         near_flag_(Dir, F1, F2, fixed)
-    ->  M = p(I, Dir, Arc),
+    ->  M = p(I, Dir, K),
         Tail = [J|Tail0],
-        tool_expand_(Adj, I, Marks, Tail0, Tail1)
-    ;   tool_expand_(Adj, I, Marks, Tail, Tail1)
+        tool_expand_(Adj, I, ArcsT, Marks, Tail0, Tail1)
+    ;   tool_expand_(Adj, I, ArcsT, Marks, Tail, Tail1)
     ).
 
 near_flag_(fwd, F1, _, F1).
@@ -566,11 +584,11 @@ world_entry_(I, Marks, Slots, Node) :-
 %   Steps is the path inside the tool assembly from the last link to
 %   Node; fails when Node is not part of the assembly (not carried).
 
-world_tool_path(assembly(Ids, Marks, _), Node, Steps) :-
+world_tool_path(assembly(Ids, Marks, _, ArcsT), Node, Steps) :-
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M),
-    marks_path_(I, Marks, [], Steps).
+    marks_path_(I, Marks, ArcsT, [], Steps).
 
 %!  world_isolate_tool(+World0, -World) is det.
 %
@@ -591,13 +609,14 @@ world_isolate_tool(World0, World) :-
     world_tool_assembly(World0, Assembly),
     isolate_(World0, Assembly, World).
 
-isolate_(World0, assembly(_, Marks, Members), World) :-
-    World0 = world(_, index(_, Slots), _),
+isolate_(World0, assembly(_, Marks, Members, ArcsT), World) :-
+    World0 = world(_, index(_, Slots, _), _),
     findall(Arc,
             ( member(I, Members),
               arg(I, Slots, n(_, Adj)),
-              member(a(J, _, Arc), Adj),
+              member(a(J, _, K), Adj),
               arg(J, Marks, M), var(M),
+              arg(K, ArcsT, Arc),
               Arc \= arc(_, _, t('T6', _), _, _)
             ),
             Cut0),
@@ -618,7 +637,7 @@ isolate_(World0, assembly(_, Marks, Members), World) :-
     sort(Outside0, Outside),
     foldl(anchor_if_adrift_(World0), Outside, World1, World).
 
-in_assembly_(world(_, index(Ids, _), _), Marks, N) :-
+in_assembly_(world(_, index(Ids, _, _), _), Marks, N) :-
     get_assoc(N, Ids, I),
     arg(I, Marks, M),
     nonvar(M).
@@ -658,10 +677,12 @@ temporary_feature_(node(F, world)) :-
 
 % The one arc left at node N once the arcs Cut are gone, when there is
 % exactly one (the arc that holds it to the world).
-last_arc_after_(world(_, index(Ids, Slots), _), N, Cut, Arc) :-
+last_arc_after_(world(_, index(Ids, Slots, ArcsT), _), N, Cut, Arc) :-
     get_assoc(N, Ids, I),
     arg(I, Slots, n(_, Adj)),
-    findall(A, ( member(a(_, _, A), Adj), \+ memberchk(A, Cut) ), [Arc]).
+    findall(A, ( member(a(_, _, K), Adj),
+                 arg(K, ArcsT, A),
+                 \+ memberchk(A, Cut) ), [Arc]).
 
 % ----------------------------------------------------------------------
 % Affixment
@@ -670,9 +691,12 @@ last_arc_after_(world(_, index(Ids, Slots), _), N, Cut, Arc) :-
 %
 %   `affix Holder to Held` (table 5.5): Held (and what is fixed to it)
 %   moves with Holder from now on.  When an arc joins the two frames, its
-%   flag at Holder's end becomes fixed (the thesis's Holder F Held);
-%   otherwise a new arc labelled `affix` is made holding their present
-%   relative location, fixed at Holder's end, unfixed at Held's.
+%   flag at Holder's end becomes fixed (the thesis's Holder F Held); so
+%   does the flag of a conjunction arc at Holder leading to another frame
+%   of Held's part (affixing the gripper to the disk when it went to the
+%   disk's grasp point).  Otherwise a new arc labelled `affix` is made
+%   holding their present relative location, fixed at Holder's end,
+%   unfixed at Held's.
 %
 %   @error tskmstr(unknown_frame(Node)), tskmstr(no_path(Holder, Held)).
 %   @error domain_error(distinct_frames, Holder) if they are the same.
@@ -683,7 +707,8 @@ world_affix(World0, Holder, Held, World) :-
 %!  world_unfix(+World0, +Holder, +Held, -World) is det.
 %
 %   `unfix Holder from Held`: the flag at Holder's end of the arc joining
-%   them becomes unfixed, so the next motion of Holder leaves Held behind.
+%   them (as for world_affix/4) becomes unfixed, so the next motion of
+%   Holder leaves Held behind.
 %
 %   @error tskmstr(unknown_frame(Node)).
 %   @error tskmstr(not_affixed(Holder, Held)) if no arc joins them.
@@ -694,14 +719,14 @@ world_unfix(World0, Holder, Held, World) :-
 set_near_flag_(World0, Holder, Held, Flag, World) :-
     must_be(ground, Holder),
     must_be(ground, Held),
-    World0 = world(_, index(Ids, _), _),
+    World0 = world(_, index(Ids, _, _), _),
     node_id_(Ids, Holder, _),
     node_id_(Ids, Held, _),
     (   Holder == Held
     ->  domain_error(distinct_frames, Holder)
     ;   true
     ),
-    (   world_arc_between(World0, Holder, Held, Arc0)
+    (   joining_arc_(World0, Holder, Held, Arc0)
     ->  Arc0 = arc(N1, F1, T, F2, N2),
         (   N1 == Holder
         ->  Arc = arc(N1, Flag, T, F2, N2)
@@ -716,6 +741,24 @@ set_near_flag_(World0, Holder, Held, Flag, World) :-
     ;   throw(error(tskmstr(not_affixed(Holder, Held)), _))
     ).
 
+% The arc whose Holder flag says whether Held goes with Holder: the arc
+% joining them, or the conjunction arc at Holder that leads to another
+% frame of Held's part (`affix the gripper to the disk` after the
+% gripper went to the disk's grasp_point).
+joining_arc_(World, Holder, Held, Arc) :-
+    (   world_arc_between(World, Holder, Held, Arc0)
+    ->  Arc = Arc0
+    ;   Held = node(_, Part),
+        catch(world_path(World, Holder, Held, [First|Rest]),
+              error(tskmstr(no_path(_, _)), _), fail),
+        First =.. [_, Arc],
+        Arc = arc(_, _, t(Label, _), _, _),
+        memberchk(Label, [at, on, in, affix]),
+        forall(member(Step, Rest),
+               ( Step =.. [_, arc(_, _, t(L, _), _, _)],
+                 L = feat(Part, _) ))
+    ).
+
 % ----------------------------------------------------------------------
 % Labels and vision
 
@@ -725,10 +768,15 @@ set_near_flag_(World0, Holder, Held, Flag, World) :-
 %   at Xyzrpy in world coordinates (the thesis's U.safe_place), replacing
 %   an earlier assignment of Label.
 %
-%   @error type_error(atom, Label), type_error(xyzrpy, X).
+%   @error type_error(atom, Label), type_error(xyzrpy, X),
+%          domain_error(label, world).
 
 world_assign(World0, Label, X, World) :-
     must_be(atom, Label),
+    (   Label == world
+    ->  domain_error(label, Label)
+    ;   true
+    ),
     (   X = xyzrpy(A, B, C, D, E, F),
         maplist(number, [A, B, C, D, E, F])
     ->  true
@@ -745,13 +793,14 @@ world_assign(World0, Label, X, World) :-
 %   (case does not matter).  Part is linked to the world through the
 %   world feature node(w(Part), world) on the table beneath it (5.6.1):
 %
-%       arc(node(world,world), fixed, t(w(Part), W), fixed, node(w(Part),world))
+%       arc(node(world,world), fixed, t(w(Part), W), fixed,
+%           node(w(Part),world))
 %       arc(node(w(Part),world), fixed, t(at, I), unfixed, node(Part,Part))
 %
 %   W = CAM . Trans(a, b, c) . Rot(z, Angle) where (a, b) is the report
-%   measured from the optical axis (the image centre, pixel
-%   ((W-1)/2, (H-1)/2)) and c the depth of the table along the camera's
-%   z; then the part's features are added.
+%   measured from the optical axis (which meets the image at pixel
+%   coordinates (W/2, H/2)) and c the depth of the table along the
+%   camera's z; then the part's features are added.
 %
 %   @error tskmstr(unknown_camera(Camera)).
 %   @error tskmstr(unknown_part_type(Name)).
@@ -784,8 +833,9 @@ world_insert_seen(World0, Camera, Report, Part, World) :-
     type_feature_arcs_(Part, TProps, FeatureArcs),
     append(SupportArcs, FeatureArcs, Arcs),
     world_update_arcs(World0, [], Arcs, World1),
-    set_meta_(World1, meta(Robot, Joints, [Part-Type|Parts], Types,
-                           Cameras, TZ), World).
+    append(Parts, [Part-Type], Parts1),
+    set_meta_(World1, meta(Robot, Joints, Parts1, Types, Cameras, TZ),
+              World).
 
 camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
     option(pose(PoseX), CProps),
@@ -797,8 +847,8 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
     ->  throw(error(tskmstr(camera_parallel_to_table(Camera)), _))
     ;   true
     ),
-    A is X - (IW - 1) * S / 2,
-    B is Y - (IH - 1) * S / 2,
+    A is X - IW * S / 2,
+    B is Y - IH * S / 2,
     C is (TZ - Pz - A * Nz - B * Oz) / Az,
     ht_trans(A, B, C, Tr),
     ht_rot(z, Angle, Rz),
