@@ -1,10 +1,23 @@
-# c_ext/serial.mk: the termios / pty foreign helper of the links (issue 6).
-# socat and ser2net are used by the link tests (pty pairs, serial over TCP).
+# c_ext/serial.mk: the links (issue 6): the termios / pty foreign helper,
+# the simulated cell's command-line driver and the link bench.
+# socat and ser2net: the link tests serve a pty over TCP with ser2net;
+# socat makes pty pairs by hand (doc/protocols.md).
 
 DEB_PACKAGES += socat ser2net
 SERIAL_LIB := $(LIBDIR)/serial4pl.so
 ALL += $(SERIAL_LIB)
+BENCH += bench-links
+
+.PHONY: sim bench-links
 
 $(SERIAL_LIB): c_ext/serial4pl.c | deps $(LIBDIR)
 	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
 	    -o $@ $< -lutil
+
+# The simulated cell with a prompt for controller commands (until the
+# REPL connects to the simulated cell itself): make sim ARGS=--wire-speed
+sim: deps all
+	@$(SWIPL) prolog/sim/sim_driver.pl -- $(ARGS)
+
+bench-links: deps all
+	@$(SWIPL) tests/bench/bench_links.pl

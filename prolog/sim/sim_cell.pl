@@ -108,7 +108,7 @@ sim_robot_tcp_spec(sim(_, _, Info), Spec) :-
 
 %!  sim_frames_dir(+Sim, -Dir) is semidet.
 %
-%   The folder where camera N's current frame is cameraN.pgm.
+%   The folder where camera N's current frame is camN.pgm.
 sim_frames_dir(sim(_, _, Info), Dir) :-
     memberchk(frames(Dir), Info).
 
