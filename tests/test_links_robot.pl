@@ -44,27 +44,51 @@ executed(Sim, N) :-
     sim_truth(Sim, T),
     N = T.executed.
 
+%   One simulator and link shared by the tests of a unit (starting one
+%   costs more than most tests); each test takes it with its events
+%   cleared and counts executed motions from where it found them.
+start_shared :-
+    start(Sim, R),
+    nb_setval(links_shared, s(Sim, R)).
+
+stop_shared :-
+    nb_getval(links_shared, s(Sim, R)),
+    stop(Sim, R),
+    nb_setval(links_shared, none).
+
+shared(Sim, R, N0) :-
+    nb_getval(links_shared, s(Sim, R)),
+    robot_events(R, _),
+    executed(Sim, N0).
+
+%   A target that differs from wherever the shared arm is.
+fresh_target(Sim, moveto([J1, 1000, -2000, 0, 900, -3000], 40)) :-
+    sim_truth(Sim, T),
+    T.joints = [J0|_],
+    J1 is (J0 + 100) mod 4500.
+
 target(moveto([4500, 1000, -2000, 0, 900, -3000], 40)).
 
-:- begin_tests(robot_round_trips).
+:- begin_tests(robot_round_trips, [ setup(start_shared),
+                                     cleanup(stop_shared) ]).
 
-test(moveto_over_pty, [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-                        [Reply, J, G] == [ok, [4500, 1000, -2000, 0, 900,
+test(moveto_over_pty, [ [Reply, J, G] == [ok, [4500, 1000, -2000, 0, 900,
                                                 -3000], 40] ]) :-
+    shared(Sim, R, _),
     target(M),
     robot_request(R, M, Reply),
     sim_truth(Sim, T),
     J = T.joints,
     G = T.gripper.
 
-test(manip_over_pty, [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-                       S == state([4500, 1000, -2000, 0, 900, -3000], 40) ]) :-
+test(manip_over_pty, [ S == state([4500, 1000, -2000, 0, 900, -3000], 40) ]) :-
+    shared(_, R, _),
     target(M),
     robot_request(R, M, ok),
     robot_request(R, manip, S).
 
-test(open_and_close_over_pty, [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-                                Gs == [80, 25] ]) :-
+test(open_and_close_over_pty, [ Gs == [80, 25] ]) :-
+    shared(Sim, R, _),
     robot_request(R, open(80), ok),
     sim_truth(Sim, T1),
     robot_request(R, close(25), ok),
@@ -140,98 +164,112 @@ wait_listening(Port, N) :-
     ;   throw(error(tskmstr(ser2net_not_listening(Port)), _))
     ).
 
-:- begin_tests(robot_faults).
+:- begin_tests(robot_faults, [ setup(start_shared),
+                                cleanup(stop_shared) ]).
 
 % Each fault: the command succeeds, the controller executed it exactly
 % once, and the event list says what happened.
 
 test(dropped_reply_is_not_resent,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, Es] == [1, [resync(timeout, M), reply_lost(M)]] ]) :-
-    target(M),
+     [ [N, Es] == [1, [resync(timeout, M), reply_lost(M)]] ]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
     sim_fault(Sim, drop_reply),
     robot_request(R, M, ok),
-    executed(Sim, N),
+    executed(Sim, N1),
+    N is N1 - N0,
     robot_events(R, Es).
 
-test(corrupted_reply_resynchronises,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, Why] == [1, garbled] ]) :-
-    target(M),
+test(corrupted_reply_resynchronises, [N, Why] == [1, garbled]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
     sim_fault(Sim, corrupt_reply),
     robot_request(R, M, ok),
-    executed(Sim, N),
+    executed(Sim, N1),
+    N is N1 - N0,
     robot_events(R, [resync(W, M)|_]),
     functor(W, Why, _).
 
-test(noise_in_a_reply_is_reported,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, Noise] == [1, [0, 4, 19]] ]) :-
-    target(M),
+test(noise_in_a_reply_is_reported, [N, Noise] == [1, [0, 4, 19]]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
     sim_fault(Sim, noise_reply),
     robot_request(R, M, ok),
-    executed(Sim, N),
+    executed(Sim, N1),
+    N is N1 - N0,
     robot_events(R, Es),
     memberchk(noise(Noise), Es).
 
-test(partial_reply_times_out_and_resynchronises,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, S] == [1, state([4500, 1000, -2000, 0, 900, -3000], 40)] ]) :-
-    target(M),
+test(partial_reply_times_out_and_resynchronises, [N, S] == [1, S1]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
+    M = moveto(U, G),
+    S1 = state(U, G),
     sim_fault(Sim, partial_reply),
     robot_request(R, M, ok),
-    executed(Sim, N),
+    executed(Sim, N1),
+    N is N1 - N0,
     % the half line left no trace: the next reply is read cleanly
     robot_request(R, manip, S).
 
 test(lost_request_is_sent_again_once,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, Es] == [1, [resync(timeout, M), resent(M)]] ]) :-
-    target(M),
+     [ [N, Es] == [1, [resync(timeout, M), resent(M)]] ]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
     sim_fault(Sim, lose_request),
     robot_request(R, M, ok),
-    executed(Sim, N),
+    executed(Sim, N1),
+    N is N1 - N0,
     robot_events(R, Es).
 
-test(lost_gripper_command_is_sent_again,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, G] == [1, 60] ]) :-
+test(lost_gripper_command_is_sent_again, [N, G] == [1, 61]) :-
+    shared(Sim, R, N0),
     sim_fault(Sim, lose_request),
-    robot_request(R, open(60), ok),
+    robot_request(R, open(61), ok),
     sim_truth(Sim, T),
-    N = T.executed,
+    N is T.executed - N0,
     G = T.gripper.
 
 test(unsolicited_alarm_during_a_command,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, Es] == [1, [alarm(11, "SERVO")]] ]) :-
-    target(M),
+     [ [N, Es] == [1, [alarm(11, "SERVO")]] ]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
     sim_fault(Sim, alarm),
     robot_request(R, M, ok),
-    executed(Sim, N),
+    executed(Sim, N1),
+    N is N1 - N0,
     robot_events(R, Es).
 
 test(unsolicited_alarm_between_commands,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [S, Es] == [state([0, 0, 0, 0, 0, 0], 0), [alarm(11, "SERVO")]] ]) :-
+     [ [S, Es] == [state(U, G), [alarm(11, "SERVO")]] ]) :-
+    shared(Sim, R, _),
+    sim_truth(Sim, T),
+    U = T.joints,
+    G = T.gripper,
     sim_fault(Sim, alarm_now),
     sleep(0.05),
     robot_request(R, manip, S),
     robot_events(R, Es).
 
-test(stalled_reply_arrives_late_and_is_skipped,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [N, S] == [1, state([4500, 1000, -2000, 0, 900, -3000], 40)] ]) :-
-    target(M),
+test(stalled_reply_arrives_late_and_is_skipped, [N, S] == [1, S1]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
+    M = moveto(U, G),
+    S1 = state(U, G),
     sim_fault(Sim, stall(0.5)),
     robot_request(R, M, ok),
-    executed(Sim, N),
+    executed(Sim, N1),
+    N is N1 - N0,
     robot_request(R, manip, S).
 
 test(controller_that_never_answers,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
+     [ setup(start(Sim, R0)), cleanup(( catch(robot_link_close(R), _, true), stop(Sim, R0) )),
        error(tskmstr(robot_no_reply(_)), _) ]) :-
-    sim_fault(Sim, stall(3)),
+    robot_link_close(R0),
+    sim_robot_spec(Sim, Spec),
+    link_options(LO),
+    robot_link_open(Spec, none, R, [retries(0)|LO]),
+    sim_fault(Sim, stall(1.5)),
     robot_request(R, manip, _).
 
 test(controller_that_exits, [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
@@ -258,28 +296,30 @@ test(reconnect_after_the_link_went_away,
 
 :- end_tests(robot_faults).
 
-:- begin_tests(robot_errors).
+:- begin_tests(robot_errors, [ setup(start_shared),
+                                cleanup(stop_shared) ]).
 
 test(joint_limit_answered_by_the_controller,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       error(tskmstr(robot_error(joint_limit(2))), _) ]) :-
+     [ error(tskmstr(robot_error(joint_limit(2))), _) ]) :-
+    shared(_, R, _),
     robot_request(R, moveto([0, -4600, 0, 0, 0, 0], 0), _).
 
-test(refused_move_moves_nothing,
-     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-       [J, N] == [[0, 0, 0, 0, 0, 0], 0] ]) :-
+test(refused_move_moves_nothing, [ [J, N] == [J0, N0] ]) :-
+    shared(Sim, R, N0),
+    sim_truth(Sim, T0),
+    J0 = T0.joints,
     catch(robot_request(R, moveto([0, 0, 0, 0, 9100, 0], 0), _),
           error(tskmstr(robot_error(joint_limit(5))), _), true),
     sim_truth(Sim, T),
     J = T.joints,
     N = T.executed.
 
-test(gripper_limit, [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-                      error(tskmstr(robot_error(gripper_limit)), _) ]) :-
+test(gripper_limit, [ error(tskmstr(robot_error(gripper_limit)), _) ]) :-
+    shared(_, R, _),
     robot_request(R, close(-1), _).
 
-test(not_a_request, [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
-                      error(type_error(excalibur_request, jump), _) ]) :-
+test(not_a_request, [ error(type_error(excalibur_request, jump), _) ]) :-
+    shared(_, R, _),
     robot_request(R, jump, _).
 
 test(no_controller_on_the_line,
