@@ -10,6 +10,7 @@
           [ vision_render/4,            % +Width, +Height, +Shapes, +File
             vision_render/5,            % +Width, +Height, +Shapes, +File, +Opts
             vision_render_image/5,      % +Width, +Height, +Shapes, -Img, +Opts
+            vision_silhouette_shapes/4, % +Silhouette, +Place, +Scale, -Shapes
             vision_image_read/2,        % +File, -Image
             vision_image_write/2,       % +Image, +File
             vision_image_close/1,       % +Image
@@ -122,6 +123,46 @@ shape_(polygon(Points)) :-
     maplist(point_, Points).
 shape_(hole(Shape)) :-
     must_be_shape_(Shape).
+
+%!  vision_silhouette_shapes(+Silhouette, +Place, +Scale, -Shapes) is det.
+%
+%   The pixel shapes for vision_render/4 of a part silhouette (shapes in
+%   mm in the part frame, as in the cell's part types) placed at
+%   Place = place(X, Y, Deg): the part origin at camera coordinates
+%   (X, Y) mm, measured from the image corner (doc/world.md), its x axis
+%   at Deg from camera x towards camera y, with Scale mm per pixel.
+%   Pixel centres are at integers, so the corner is at (-0.5, -0.5):
+%   a point at camera (X, Y) is drawn at (X/Scale - 0.5, Y/Scale - 0.5).
+
+vision_silhouette_shapes(Silhouette, Place, Scale, Shapes) :-
+    must_be(list, Silhouette),
+    maplist(must_be_shape_, Silhouette),
+    (   Place = place(X, Y, Deg)
+    ->  maplist(must_be(number), [X, Y, Deg])
+    ;   type_error(place, Place)
+    ),
+    must_be_positive_(Scale),
+    maplist([S0, S1]>>place_shape_(S0, place(X, Y, Deg), Scale, S1),
+            Silhouette, Shapes).
+
+place_shape_(hole(Shape0), P, S, hole(Shape)) :-
+    place_shape_(Shape0, P, S, Shape).
+place_shape_(circle(X0, Y0, R0), P, S, circle(X, Y, R)) :-
+    place_point_(P, S, X0-Y0, X-Y),
+    R is R0 / S.
+place_shape_(rect(X0, Y0, W0, H0, D0), P, S, rect(X, Y, W, H, D)) :-
+    P = place(_, _, Deg),
+    place_point_(P, S, X0-Y0, X-Y),
+    W is W0 / S,
+    H is H0 / S,
+    D is D0 + Deg.
+place_shape_(polygon(Ps0), P, S, polygon(Ps)) :-
+    maplist(place_point_(P, S), Ps0, Ps).
+
+place_point_(place(X, Y, Deg), S, X0-Y0, U-V) :-
+    A is Deg * pi / 180,
+    U is (X + X0*cos(A) - Y0*sin(A)) / S - 0.5,
+    V is (Y + X0*sin(A) + Y0*cos(A)) / S - 0.5.
 
 point_(X-Y) :-
     !,
@@ -241,9 +282,11 @@ grab_(Source, _, _, _) :-
 %       orientation (prax, degrees or none).
 %
 %   With option library(Library) each blob also has `name` (a record's
-%   name, 'UNKNOWN', or 'BORDER' for an object touching the edge, which
-%   identification refuses), `candidates` (every record that matched)
-%   and `orientation` by the record's method.
+%   name or 'UNKNOWN'; an object touching the edge is always 'UNKNOWN':
+%   identification refuses it), `candidates` (every record that matched;
+%   more than one is an ambiguity, resolved by the closest normalised
+%   distance) and `orientation` by the record's method, less the record's
+%   offset(Deg).
 %
 %   @error tskmstr(vision_failure(Message)) if OpenCV fails
 
@@ -257,7 +300,31 @@ vision_blobs(Image, Blobs, Options) :-
         Have = false
     ),
     vision_analyse_(Image, Params, Records, Have, Raw),
-    maplist(blob_dict_, Raw, Blobs).
+    maplist(blob_dict_, Raw, Blobs0),
+    (   Have == true
+    ->  maplist(apply_offset_(Library), Blobs0, Blobs)
+    ;   Blobs = Blobs0
+    ).
+
+% The record's offset(Deg) turns the method's direction into the part's
+% x axis (e.g. -90 for a T section whose stem is along its -y).
+apply_offset_(Library, Blob0, Blob) :-
+    (   number(Blob0.orientation),
+        memberchk(shape(Blob0.name, Props), Library),
+        memberchk(offset(Offset), Props)
+    ->  A is Blob0.orientation - Offset,
+        angle_norm_(A, Angle),
+        Blob = Blob0.put(orientation, Angle)
+    ;   Blob = Blob0
+    ).
+
+%   Degrees in (-180, 180].
+angle_norm_(A0, A) :-
+    A1 is A0 - 360*floor(A0/360),
+    (   A1 > 180
+    ->  A is A1 - 360
+    ;   A = A1
+    ).
 
 options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
                                 K, MinSeg)) :-
@@ -323,7 +390,7 @@ hole_dict_(hole(A, X, Y), hole{area:A, centroid:[X, Y]}).
 %
 %   The remote-mode answer for a frame: Objects is a list of
 %   object(N, Name, X, Y, AngleDeg) in scan order, camera coordinates.
-%   Name is a record's name, 'UNKNOWN' or 'BORDER'; AngleDeg is 0.0 when
+%   Name is a record's name or 'UNKNOWN'; AngleDeg is 0.0 when
 %   the record's method gives no direction (a disk) or the object is not
 %   identified.  Options as vision_blobs/3; min_area defaults to 20 here
 %   so that specks the cleaning left are not reported.
@@ -341,10 +408,7 @@ vision_identify(Image, Library, Objects, Options0) :-
 blob_object_(Blob, object(N, Name, X, Y, Angle)) :-
     N = Blob.index,
     [X, Y] = Blob.centroid,
-    (   Blob.touches_border == true
-    ->  Name = 'BORDER'
-    ;   Name = Blob.name
-    ),
+    Name = Blob.name,
     (   number(Blob.orientation)
     ->  Angle = Blob.orientation
     ;   Angle = 0.0
@@ -369,7 +433,8 @@ vision_reference(Image, Refs, Options) :-
 %   A library is a list of records
 %
 %       shape(Name, [holes(N), area(Lo,Hi), perimeter(Lo,Hi), i1(Lo,Hi),
-%                    s1(Lo,Hi), density(Lo,Hi), method(Method)])
+%                    s1(Lo,Hi), density(Lo,Hi), method(Method)
+%                    [, offset(Deg)]])
 %
 %   Method: hole | prax | max | min | symm(K, MinSegmentRad).
 
@@ -406,7 +471,11 @@ must_be_record_(Record) :-
                ( T =.. [F, Lo, Hi], memberchk(T, Props),
                  number(Lo), number(Hi) )),
         memberchk(method(M), Props),
-        method_(M)
+        method_(M),
+        (   memberchk(offset(O), Props)
+        ->  number(O)
+        ;   true
+        )
     ->  true
     ;   type_error(vision_shape_record, Record)
     ).

@@ -1,0 +1,271 @@
+/*  VISYS descriptors (appendix B) and the run-length connectivity
+    analysis, cross-checked against OpenCV's connectedComponentsWithStats
+    and findContours.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(random)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../vision/vision').
+
+:- begin_tests(vision_features).
+
+blobs_(W, H, Shapes, Options, Blobs) :-
+    setup_call_cleanup(vision_render_image(W, H, Shapes, I, []),
+                       vision_blobs(I, Blobs, Options),
+                       vision_image_close(I)).
+
+% Mine and OpenCV's, as sorted lists of Area-Holes-round(Cx*1000)-...
+both_(Shapes, Options, Mine, Theirs) :-
+    setup_call_cleanup(
+        vision_render_image(320, 200, Shapes, I, []),
+        ( vision_blobs(I, Blobs, Options),
+          vision_reference(I, Refs, Options) ),
+        vision_image_close(I)),
+    maplist(mine_key_, Blobs, M0),
+    msort(M0, Mine),
+    maplist(ref_key_, Refs, T0),
+    msort(T0, Theirs).
+
+mine_key_(B, A-Hs-X-Y) :-
+    A is round(B.area),
+    Hs = B.holes,
+    [X0, Y0] = B.pixel_centroid,
+    X is round(X0*1000),
+    Y is round(Y0*1000).
+
+ref_key_(ref(A, X0, Y0, Hs), A-Hs-X-Y) :-
+    X is round(X0*1000),
+    Y is round(Y0*1000).
+
+random_shape_(S) :-
+    random_member(K, [circle, rect, poly, hole_circle, hole_rect]),
+    random_between(0, 320, X),
+    random_between(0, 200, Y),
+    random_between(2, 40, R),
+    random_between(0, 179, D),
+    (   K == circle
+    ->  S = circle(X, Y, R)
+    ;   K == rect
+    ->  R2 is R / 2, S = rect(X, Y, R, R2, D)
+    ;   K == poly
+    ->  X1 is X + R, Y1 is Y + R // 2, X2 is X - R // 3, Y2 is Y + R,
+        S = polygon([X-Y, X1-Y1, X2-Y2])
+    ;   K == hole_circle
+    ->  R3 is R / 2, S = hole(circle(X, Y, R3))
+    ;   R3 is R / 2, S = hole(rect(X, Y, R, R3, D))
+    ).
+
+random_scene_(Seed, Shapes) :-
+    set_random(seed(Seed)),
+    length(Shapes, 60),
+    maplist(random_shape_, Shapes).
+
+test(random_scenes_agree_with_opencv, [forall(between(1, 12, Seed))]) :-
+    random_scene_(Seed, Shapes),
+    both_(Shapes, [clean(0)], Mine, Theirs),
+    assertion(Mine == Theirs).
+
+test(noisy_scene_after_cleaning_agrees_with_opencv) :-
+    random_scene_(99, Shapes),
+    setup_call_cleanup(
+        vision_render_image(320, 200, Shapes, I, [noise(0.02), seed(3)]),
+        ( vision_blobs(I, Blobs, [clean(1)]),
+          vision_reference(I, Refs, [clean(1)]) ),
+        vision_image_close(I)),
+    maplist(mine_key_, Blobs, M0), msort(M0, Mine),
+    maplist(ref_key_, Refs, T0), msort(T0, Theirs),
+    assertion(Mine == Theirs).
+
+% A ring inside the hole of a ring: each has one hole; the hole of the
+% outer ring is not counted again for the inner one.
+test(holes_inside_holes_counted_per_object, [Holes == [1, 1]]) :-
+    blobs_(200, 200, [circle(100, 100, 90), hole(circle(100, 100, 70)),
+                      circle(100, 100, 50), hole(circle(100, 100, 30))],
+           [clean(0)], Blobs),
+    maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
+
+test(three_levels_of_nesting, [Holes == [1, 2, 0, 0]]) :-
+    blobs_(200, 200, [rect(100, 100, 180, 180, 0), hole(rect(100, 100, 160, 160, 0)),
+                      rect(100, 100, 140, 140, 0),
+                      hole(rect(65, 100, 50, 50, 0)), hole(rect(135, 100, 50, 50, 0)),
+                      circle(65, 100, 10), circle(135, 100, 10)],
+           [clean(0)], Blobs),
+    maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
+
+% 8-connected objects, 4-connected holes: two squares touching at a corner
+% are one object, and the background pixels meeting diagonally inside a
+% diamond do not leak out.
+test(diagonal_touch_is_one_object, [N == 1]) :-
+    blobs_(40, 40, [rect(10, 10, 10, 10, 0), rect(20, 20, 10, 10, 0)],
+           [clean(0)], Blobs),
+    length(Blobs, N).
+
+test(hole_area_and_centroid, [HA-HC == 100.0-[40.5, 30.5]]) :-
+    blobs_(100, 60, [rect(50.5, 30.5, 60, 40, 0),
+                     hole(rect(40.5, 30.5, 10, 10, 0))], [clean(0)], [B]),
+    [hole{area:HA, centroid:HC}] = B.hole_list.
+
+test(border_object_flagged, [Flags == [true, false]]) :-
+    blobs_(100, 60, [circle(0, 30, 10), circle(60, 30, 10)], [], Blobs),
+    maplist([B, F]>>get_dict(touches_border, B, F), Blobs, Flags).
+
+test(empty_frame_has_no_blobs, [Blobs == []]) :-
+    blobs_(512, 128, [], [], Blobs).
+
+test(all_white_frame_is_one_border_blob, [[A, T, H] == [65536.0, true, 0]]) :-
+    blobs_(512, 128, [rect(255.5, 63.5, 512, 128, 0)], [], [B]),
+    A = B.area, T = B.touches_border, H = B.holes.
+
+test(specks_without_cleaning_many_blobs_no_crash) :-
+    setup_call_cleanup(
+        vision_render_image(512, 128, [], I, [noise(0.3), seed(5)]),
+        ( vision_blobs(I, Raw, [clean(0)]),
+          vision_blobs(I, Clean, [clean(1)]) ),
+        vision_image_close(I)),
+    length(Raw, NR),
+    length(Clean, NC),
+    assertion(NR > 1000),
+    assertion(NC < NR).
+
+test(isolated_specks_removed_by_shrink_grow, [N == 1]) :-
+    setup_call_cleanup(
+        vision_render_image(200, 100, [circle(100, 50, 20)], I,
+                            [noise(0.002), seed(11)]),
+        vision_blobs(I, Blobs, [clean(1)]),
+        vision_image_close(I)),
+    length(Blobs, N).
+
+% Shrinking works from the image edge too: a speck on the edge vanishes,
+% an object touching the edge keeps touching it.
+test(shrink_from_image_edge, [[N, T] == [1, true]]) :-
+    blobs_(100, 60, [rect(0.5, 10, 2, 2, 0), rect(10, 40, 20, 20, 0)],
+           [clean(1)], Blobs),
+    length(Blobs, N),
+    Blobs = [B], T = B.touches_border.
+
+% Synthetic objects every 5 degrees.  Each boundary pixel is in or out
+% as a whole, so the area is right within half the boundary ring (P/2;
+% in practice far less) and the centroid within half a pixel (an
+% axis-aligned edge snaps to the grid all at once; at other angles the
+% errors average out, within a tenth of a pixel).
+test(rotated_rect_area_and_centroid, [forall(between(0, 71, I))]) :-
+    D is I * 5,
+    blobs_(200, 120, [rect(100.3, 60.2, 80, 40, D)], [clean(0)], [B]),
+    assertion(abs(B.area - 3200) =< 240/2),
+    [X, Y] = B.pixel_centroid,
+    (   D mod 90 =:= 0
+    ->  Tol = 0.5
+    ;   Tol = 0.1
+    ),
+    assertion(abs(X - 100.3) =< Tol),
+    assertion(abs(Y - 60.2) =< Tol).
+
+test(rotated_disk_with_hole_every_5_degrees, [forall(between(0, 71, I))]) :-
+    D is I * 5,
+    A is D * pi / 180,
+    HX is 100.3 + 20*cos(A),
+    HY is 60.2 + 20*sin(A),
+    blobs_(200, 120, [circle(100.3, 60.2, 40), hole(circle(HX, HY, 6))],
+           [clean(0)], [B]),
+    assertion(B.holes == 1),
+    Exact is pi*(40*40 - 6*6),
+    assertion(abs(B.area - Exact) =< 2*pi*(40+6)/2),
+    [hole{area:HA, centroid:[X, Y]}] = B.hole_list,
+    assertion(abs(HA - pi*36) =< 2*pi*6/2),
+    assertion(abs(X - HX) =< 0.5),
+    assertion(abs(Y - HY) =< 0.5).
+
+% I1 of a disk is 1/(2 pi); the density of a disk is 1, of a square
+% sqrt(3/pi).
+test(disk_invariant_and_density) :-
+    blobs_(200, 200, [circle(100, 100, 60)], [], [B]),
+    assertion(abs(B.'I1' - 1/(2*pi)) < 0.002),
+    assertion(abs(B.density - 1) < 0.01).
+
+test(square_density) :-
+    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [], [B]),
+    assertion(abs(B.density - sqrt(3/pi)) < 0.01).
+
+test(i1_invariant_under_rotation_and_scale) :-
+    blobs_(300, 300, [rect(150, 150, 120, 40, 0)], [], [B1]),
+    blobs_(300, 300, [rect(150, 150, 240, 80, 33)], [], [B2]),
+    assertion(abs(B1.'I1' - B2.'I1') < 0.005 * B1.'I1').
+
+% The raw chain counts of appendix B make a digital circle's S1 about
+% 1.1 (8-chain lengths are biased); the corrected weighting brings it
+% within 2% of 1.
+test(compactness_raw_biased_corrected_near_one) :-
+    blobs_(200, 200, [circle(100.2, 100.4, 50)], [], [Raw]),
+    blobs_(200, 200, [circle(100.2, 100.4, 50)], [perimeter(corrected)], [C]),
+    assertion(Raw.'S1' > 1.04),
+    assertion(abs(C.'S1' - 1) < 0.02),
+    assertion(abs(C.groover - 4*pi) < 0.02*4*pi).
+
+test(perimeter_of_square_from_chain_counts, [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
+    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [clean(0)], [B]),
+    P = B.perimeter,
+    Chain = B.chain.
+
+test(hole_boundary_counted_in_perimeter) :-
+    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [], [B1]),
+    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0),
+                      hole(rect(100.5, 100.5, 20, 20, 0))], [], [B2]),
+    % the trace joins the centres of the 'on' pixels around the hole,
+    % cutting each corner: 4 sides of 19 steps and 4 diagonals
+    assertion(abs(B2.perimeter - B1.perimeter - (4*19 + 4*sqrt(2))) < 1e-9).
+
+test(calibration_scales_and_moves, [[A, X, Y] == [50.0, 25.25, 10.0]]) :-
+    blobs_(100, 60, [rect(50.5, 20.5, 20, 20, 0)],
+           [calibration(calibration(0.5, 0.25, 0, -19.5))], [B]),
+    A = B.area,
+    [X, Y] = B.centroid.
+
+test(grey_threshold, [N == 1]) :-
+    setup_call_cleanup(
+        vision_render_image(100, 60, [circle(50, 30, 10)], I,
+                            [foreground(140), background(100)]),
+        vision_blobs(I, Blobs, [threshold(120)]),
+        vision_image_close(I)),
+    length(Blobs, N).
+
+test(invert_for_dark_objects, [N == 2]) :-
+    setup_call_cleanup(
+        vision_render_image(100, 60, [circle(25, 30, 10), circle(75, 30, 10)],
+                            I, [foreground(20), background(230)]),
+        vision_blobs(I, Blobs, [invert(true)]),
+        vision_image_close(I)),
+    length(Blobs, N).
+
+test(otsu_threshold, [N == 1]) :-
+    setup_call_cleanup(
+        vision_render_image(100, 60, [circle(50, 30, 10)], I,
+                            [foreground(90), background(60)]),
+        vision_blobs(I, Blobs, [threshold(otsu)]),
+        vision_image_close(I)),
+    length(Blobs, N).
+
+test(min_area_drops_small_blobs, [N == 1]) :-
+    blobs_(100, 60, [circle(20, 30, 2), circle(70, 30, 10)],
+           [clean(0), min_area(20)], Blobs),
+    length(Blobs, N).
+
+test(bad_threshold, [error(type_error(_, high))]) :-
+    blobs_(10, 10, [], [threshold(high)], _).
+
+test(bad_calibration, [error(domain_error(positive_number, 0))]) :-
+    blobs_(10, 10, [], [calibration(calibration(0, 1, 0, 0))], _).
+
+test(not_an_image, [error(type_error(vision_image, foo))]) :-
+    vision_blobs(foo, _, []).
+
+test(missing_file, [error(existence_error(file, '/no/such.pgm'))]) :-
+    vision_image_read('/no/such.pgm', _).
+
+test(unreadable_file, [error(tskmstr(unreadable_image(F)))]) :-
+    tmp_file(notimage, F),
+    setup_call_cleanup(
+        open(F, write, S), format(S, "not an image~n", []), close(S)),
+    call_cleanup(vision_image_read(F, _), delete_file(F)).
+
+:- end_tests(vision_features).
