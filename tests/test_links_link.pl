@@ -3,6 +3,8 @@
 :- use_module(library(plunit)).
 :- use_module(library(socket)).
 :- use_module(library(lists)).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
 :- use_module('../prolog/links/link').
 
 %   A pty pair: Master is the serving side (as the simulator uses it),
@@ -118,7 +120,76 @@ test(reopen_after_close_sees_no_stale_bytes,
     raw_send(M, `new\r\n`),
     call_cleanup(link_read_line(H2, L, [timeout(2)]), link_close(H2)).
 
+test(device_is_set_raw_at_the_baud_asked_for,
+     [ setup(link_create_pty(M, Path, [])), cleanup(link_close(M)) ]) :-
+    atom_concat('pty:', Path, Spec),
+    link_open(Spec, H, [baud(19200)]),
+    call_cleanup(stty_settings(Path, Words), link_close(H)),
+    assertion(memberchk("19200", Words)),
+    forall(member(Flag, ["-echo", "-icanon", "-icrnl", "-opost", "-ixon",
+                         "-isig", "cs8", "-parenb", "-cstopb", "clocal"]),
+           assertion(memberchk(Flag, Words))).
+
+% A Linux pty keeps cs8 and no parity whatever it is asked (its driver
+% has no character framing); the stop bits it does keep.
+test(two_stop_bits, [ setup(link_create_pty(M, Path, [])),
+                      cleanup(link_close(M)) ]) :-
+    atom_concat('pty:', Path, Spec),
+    link_open(Spec, H, [stop_bits(2)]),
+    call_cleanup(stty_settings(Path, Words), link_close(H)),
+    assertion(memberchk("cstopb", Words)).
+
 :- end_tests(link_pty).
+
+stty_settings(Path, Words) :-
+    process_create(path(stty), ['-F', Path, '-a'],
+                   [stdout(pipe(Out)), process(P)]),
+    read_string(Out, _, Text),
+    close(Out),
+    process_wait(P, _),
+    split_string(Text, " ;\n", " ;\n", Words0),
+    exclude(==(""), Words0, Words).
+
+:- begin_tests(link_socat).
+
+%   A pty pair made by socat, as a user may bridge two programs: both
+%   ends are ordinary tty devices to link_open/3.
+socat_pair(P, A, B) :-
+    tmp_file(pty_a, A),
+    tmp_file(pty_b, B),
+    format(atom(EA), 'pty,raw,echo=0,link=~w', [A]),
+    format(atom(EB), 'pty,raw,echo=0,link=~w', [B]),
+    process_create(path(socat), [EA, EB],
+                   [process(P), stderr(null)]),
+    wait_exists(A, 50),
+    wait_exists(B, 50).
+
+wait_exists(F, N) :-
+    (   access_file(F, exist)
+    ->  true
+    ;   N > 0
+    ->  sleep(0.05),
+        N1 is N - 1,
+        wait_exists(F, N1)
+    ;   throw(error(existence_error(file, F), _))
+    ).
+
+socat_stop(P) :-
+    catch(process_kill(P), _, true),
+    process_wait(P, _).
+
+test(round_trip_through_a_socat_pty_pair,
+     [ setup(socat_pair(P, A, B)), cleanup(socat_stop(P)),
+       L == "MANIP" ]) :-
+    atom_concat('pty:', A, SA),
+    atom_concat('pty:', B, SB),
+    link_open(SA, LA, []),
+    link_open(SB, LB, []),
+    link_send_line(LA, "MANIP"),
+    call_cleanup(link_read_line(LB, L, [timeout(2)]),
+                 ( link_close(LA), link_close(LB) )).
+
+:- end_tests(link_socat).
 
 :- begin_tests(link_errors).
 

@@ -189,10 +189,12 @@ sim_scene_truth(Scene, Parts, Held) :-
 %!  sim_scene_shapes(+Scene, +Camera, -Shapes) is det.
 %
 %   The silhouettes of all parts as camera Camera sees them, in pixels
-%   (the shapes of vision_render/4), lowest part first.  The image is
-%   orthographic on the table plane (doc/world.md, "Cameras and camera
-%   coordinates").  A hole cuts through what is drawn before it, so a
-%   part seen through another's hole is not drawn there.
+%   (the shapes of vision_render/4), lowest part first.  Each part is
+%   placed by vision_silhouette_shapes/4 at its origin's camera
+%   coordinates (doc/world.md: orthographic on the table plane, mm from
+%   the image corner) and the heading of its x axis in the image.  A
+%   hole cuts through what is drawn before it, so a part seen through
+%   another's hole is not drawn there.
 sim_scene_shapes(Scene, Camera, Shapes) :-
     memberchk(Camera-Props, Scene.cameras),
     option(pose(CX), Props),
@@ -204,41 +206,18 @@ sim_scene_shapes(Scene, Camera, Shapes) :-
                       Scene.parts, ByZ0),
     keysort(ByZ0, ByZ),
     pairs_values(ByZ, Parts),
-    foldl(part_shapes_(Scene, Cinv, W, H, S), Parts, Shapes, []).
+    Corner = corner(W, H, S),
+    foldl(part_shapes_(Scene, Cinv, Corner), Parts, Shapes, []).
 
-part_shapes_(Scene, Cinv, W, H, S, part(_, T, Pw), Shapes, Tail) :-
+part_shapes_(Scene, Cinv, corner(W, H, S), part(_, T, Pw), Shapes, Tail) :-
     memberchk(T-Props, Scene.types),
     option(silhouette(Sil), Props),
-    ht_compose(Cinv, Pw, ToCam),
-    Pix = pix(ToCam, W, H, S),
-    maplist(shape_pixels_(Pix), Sil, Mapped),
+    ht_compose(Cinv, Pw, ht(v(Nx, Ny, _), _, _, v(A, B, _))),
+    X is A + W * S / 2,
+    Y is B + H * S / 2,
+    Deg is atan2(Ny, Nx) * 180 / pi,
+    vision_silhouette_shapes(Sil, place(X, Y, Deg), S, Mapped),
     append(Mapped, Tail, Shapes).
-
-shape_pixels_(Pix, hole(Shape), hole(Mapped)) :-
-    !,
-    shape_pixels_(Pix, Shape, Mapped).
-shape_pixels_(Pix, circle(X, Y, R), circle(U, V, Rp)) :-
-    Pix = pix(_, _, _, S),
-    point_pixel_(Pix, X-Y, U-V),
-    Rp is R / S.
-shape_pixels_(Pix, rect(Cx, Cy, W, H, Deg), polygon(Pts)) :-
-    A is Deg * pi / 180,
-    findall(Px-Py,
-            ( member(Sx-Sy, [1-1, -1-1, -1-(-1), 1-(-1)]),
-              Dx is Sx * W / 2,
-              Dy is Sy * H / 2,
-              Px is Cx + Dx * cos(A) - Dy * sin(A),
-              Py is Cy + Dx * sin(A) + Dy * cos(A)
-            ),
-            Corners),
-    maplist(point_pixel_(Pix), Corners, Pts).
-shape_pixels_(Pix, polygon(Pts0), polygon(Pts)) :-
-    maplist(point_pixel_(Pix), Pts0, Pts).
-
-point_pixel_(pix(ToCam, W, H, S), X-Y, U-V) :-
-    ht_apply(ToCam, v(X, Y, 0), v(A, B, _)),
-    U is A / S + W / 2,
-    V is B / S + H / 2.
 
 %!  sim_render_frames(+Scene, +Config) is det.
 %
