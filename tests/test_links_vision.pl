@@ -4,6 +4,8 @@
 */
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(socket)).
+:- use_module(library(readutil)).
 :- use_module('../prolog/links/link').
 :- use_module('../prolog/links/vision_link').
 
@@ -138,6 +140,53 @@ test(bad_camera_argument, [ setup(open_station([], S, V)),
     vision_picture(V, 0, 100, _).
 
 :- end_tests(vision_link).
+
+:- begin_tests(vision_reconnect).
+
+%   A TCP station that answers "0" with "Ok" and hangs up after its
+%   first session's one request; the second session stays.
+tcp_station(Port, T) :-
+    tcp_socket(S),
+    tcp_setopt(S, reuseaddr),
+    tcp_bind(S, localhost:Port),
+    tcp_listen(S, 2),
+    thread_create(tcp_sessions_(S, 2), T, []).
+
+tcp_sessions_(S, 0) :-
+    !,
+    tcp_close_socket(S).
+tcp_sessions_(S, N) :-
+    tcp_accept(S, C, _),
+    tcp_open_socket(C, Pair),
+    stream_pair(Pair, In, Out),
+    (   N == 2
+    ->  Max = 1
+    ;   Max = 2
+    ),
+    catch(forall(between(1, Max, _),
+                 ( read_line_to_string(In, L),
+                   L \== end_of_file,
+                   format(Out, "Ok\r\n", []),
+                   flush_output(Out) )),
+          _, true),
+    close(Pair, [force(true)]),
+    N1 is N - 1,
+    tcp_sessions_(S, N1).
+
+test(reconnect_after_the_station_hung_up,
+     [ setup(tcp_station(Port, T)), cleanup(thread_join(T, _)),
+       Down == true ]) :-
+    format(atom(Spec), 'tcp:localhost:~w', [Port]),
+    opts(O),
+    vision_link_open(Spec, V, O),
+    catch(( vision_acknowledge(V), Down = false ),
+          error(tskmstr(vision_link_down(_)), _),
+          Down = true),
+    vision_reconnect(V),
+    vision_acknowledge(V),
+    vision_link_close(V).
+
+:- end_tests(vision_reconnect).
 
 :- begin_tests(vision_object_line).
 
