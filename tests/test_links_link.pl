@@ -18,9 +18,8 @@ close_pair(Master, Host) :-
     link_close(Host),
     link_close(Master).
 
-raw_send(link(_, _, Out, _, _), Codes) :-
-    format(Out, "~s", [Codes]),
-    flush_output(Out).
+raw_send(Link, Codes) :-
+    link_send_bytes(Link, Codes).
 
 :- begin_tests(link_pty).
 
@@ -138,6 +137,31 @@ test(two_stop_bits, [ setup(link_create_pty(M, Path, [])),
     link_open(Spec, H, [stop_bits(2)]),
     call_cleanup(stty_settings(Path, Words), link_close(H)),
     assertion(memberchk("cstopb", Words)).
+
+test(transcript_of_lines_sent_and_received,
+     [ setup(link_create_pty(M, Path, [])), cleanup(link_close(M)),
+       T == "> MANIP\n< 0 0 0 0 0 0 0\n" ]) :-
+    atom_concat('pty:', Path, Spec),
+    with_output_to(string(T),
+                   ( current_output(Out),
+                     link_open(Spec, H, [transcript(Out)]),
+                     link_send_line(H, "MANIP"),
+                     link_read_line(M, _, [timeout(2)]),
+                     link_send_line(M, "0 0 0 0 0 0 0"),
+                     link_read_line(H, _, [timeout(2)]),
+                     link_close(H) )).
+
+test(receive_reports_instead_of_raising,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       [G1, G2] == [timeout("OK"), line("OK", [7])] ]) :-
+    raw_send(M, `O\aK`),
+    link_receive(H, 0.1, G1),
+    raw_send(M, `\r\n`),
+    link_receive(H, 1, G2).
+
+test(bytes_must_be_bytes, [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+                            error(type_error(between(0, 255), 256), _) ]) :-
+    link_send_bytes(H, [256]).
 
 :- end_tests(link_pty).
 

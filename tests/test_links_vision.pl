@@ -34,9 +34,7 @@ serve_(M, [Expect-Replies|Script]) :-
 
 reply_(M, raw(Codes)) :-
     !,
-    M = link(_, _, Out, _, _),
-    format(Out, "~s", [Codes]),
-    flush_output(Out).
+    link_send_bytes(M, Codes).
 reply_(_, silent) :-
     !.
 reply_(_, sleep(S)) :-

@@ -23,8 +23,11 @@
 :- module(link,
           [ link_open/3,              % +Spec, -Link, +Options
             link_create_pty/3,        % -Link, -SlavePath, +Options
+            link_from_streams/5,      % +Spec, +In, +Out, -Link, +Options
             link_send_line/2,         % +Link, +Text
+            link_send_bytes/2,        % +Link, +Codes
             link_read_line/3,         % +Link, -Line, +Options
+            link_receive/3,           % +Link, +Timeout, -Got
             link_drain/3,             % +Link, -Lines, +Options
             link_flush_input/1,       % +Link
             link_spec/2,              % +Link, -Spec
@@ -42,12 +45,17 @@
 
 A link is the term
 
-    link(Spec, In, Out, Pending, Close)
+    link(Spec, In, Out, Pending, Close, Transcript)
 
 where Spec is what was opened, In and Out are octet streams, Pending is
 a mutable buf(Codes) holding bytes received but not yet returned as a
-line (a partial line survives a timeout this way), and Close says what
-else to release (none, or pty_slave(Fd)).  Treat it as opaque.
+line (a partial line survives a timeout this way), Close says what else
+to release (none, or pty_slave(Fd)), and Transcript is none or a stream
+that gets every line sent (`> Line`) and received (`< Line`).  Treat it
+as opaque.
+
+Every link_open/3, link_create_pty/3 and link_from_streams/5 takes the
+option transcript(+Stream).
 
 Lines on the wire end in CR LF; a reader accepts LF alone and ignores
 every CR.  Bytes other than printable ASCII, TAB, CR and LF are noise:
@@ -86,7 +94,14 @@ link_open(Spec0, Link, Options) :-
     spec_atom_(Spec0, Spec),
     spec_transport_(Spec, Transport),
     transport_open_(Transport, Spec, Options, In, Out, Close),
-    Link = link(Spec, In, Out, buf([]), Close).
+    transcript_option_(Options, Transcript),
+    Link = link(Spec, In, Out, buf([]), Close, Transcript).
+
+transcript_option_(Options, Transcript) :-
+    (   option(transcript(Transcript), Options)
+    ->  must_be(stream, Transcript)
+    ;   Transcript = none
+    ).
 
 spec_atom_(Spec0, Spec) :-
     (   string(Spec0)
@@ -154,12 +169,29 @@ link_create_pty(Link, SlavePath, Options) :-
     must_be(positive_integer, Baud),
     pty_open_(Baud, In, Out, SlavePath, SlaveFd),
     atom_concat('pty-master:', SlavePath, Spec),
-    Link = link(Spec, In, Out, buf([]), pty_slave(SlaveFd)).
+    transcript_option_(Options, Transcript),
+    Link = link(Spec, In, Out, buf([]), pty_slave(SlaveFd), Transcript).
+
+%!  link_from_streams(+Spec, +In, +Out, -Link, +Options) is det.
+%
+%   A link over streams opened elsewhere, e.g. a connection accepted by
+%   a TCP server (tcp_accept/3, tcp_open_socket/2).  They are set to
+%   octet encoding; link_close/1 closes them.  Spec (an atom) names the
+%   link in errors.
+link_from_streams(Spec, In, Out, Link, Options) :-
+    must_be(atom, Spec),
+    must_be(stream, In),
+    must_be(stream, Out),
+    must_be(list, Options),
+    set_stream(In, encoding(octet)),
+    set_stream(Out, encoding(octet)),
+    transcript_option_(Options, Transcript),
+    Link = link(Spec, In, Out, buf([]), none, Transcript).
 
 %!  link_spec(+Link, -Spec) is det.
 %
 %   The Spec the link was opened with (an atom).
-link_spec(link(Spec, _, _, _, _), Spec).
+link_spec(link(Spec, _, _, _, _, _), Spec).
 
 %!  link_send_line(+Link, +Text) is det.
 %
@@ -169,12 +201,35 @@ link_spec(link(Spec, _, _, _, _), Spec).
 link_send_line(Link, Text) :-
     must_be_link_(Link),
     must_be(text, Text),
-    Link = link(Spec, _, Out, _, _),
-    catch(( format(Out, "~w\r\n", [Text]),
+    Link = link(Spec, _, Out, _, _, Transcript),
+    text_to_string(Text, Line),
+    transcript_(Transcript, '>', Line),
+    catch(( format(Out, "~s\r\n", [Line]),
             flush_output(Out)
           ),
           error(io_error(write, _), _),
           throw(error(io_error(write, Spec), context(link_send_line/2, _)))).
+
+%!  link_send_bytes(+Link, +Codes) is det.
+%
+%   Send Codes (a list of bytes, 0..255) as they are, no CR LF: for a
+%   simulator that injects noise or half a line, and for tests.
+%
+%   @error io_error(write, Spec) when the peer has gone away
+link_send_bytes(Link, Codes) :-
+    must_be_link_(Link),
+    must_be(list(between(0, 255)), Codes),
+    Link = link(Spec, _, Out, _, _, _),
+    catch(( format(Out, "~s", [Codes]),
+            flush_output(Out)
+          ),
+          error(io_error(write, _), _),
+          throw(error(io_error(write, Spec), context(link_send_bytes/2, _)))).
+
+transcript_(none, _, _) :-
+    !.
+transcript_(Stream, Dir, Text) :-
+    format(Stream, "~w ~w~n", [Dir, Text]).
 
 %!  link_read_line(+Link, -Line, +Options) is det.
 %
@@ -188,14 +243,41 @@ link_send_line(Link, Text) :-
 %   @error tskmstr(link_timeout(Spec, Partial)) on the deadline
 %   @error tskmstr(link_closed(Spec)) when the peer went away
 link_read_line(Link, Line, Options) :-
-    must_be_link_(Link),
     must_be(list, Options),
     option(timeout(Timeout), Options, 5),
+    link_receive(Link, Timeout, Got),
+    (   Got = line(Line, Noise)
+    ->  option(noise(Noise), Options, _)
+    ;   Link = link(Spec, _, _, _, _, _),
+        (   Got = timeout(Partial)
+        ->  throw(error(tskmstr(link_timeout(Spec, Partial)),
+                        context(link_read_line/3, _)))
+        ;   throw(error(tskmstr(link_closed(Spec)),
+                        context(link_read_line/3, _)))
+        )
+    ).
+
+%!  link_receive(+Link, +Timeout, -Got) is det.
+%
+%   As link_read_line/3, reporting instead of raising: Got is
+%
+%     - line(Line, Noise): a complete line, and the noise bytes removed
+%       from it ([] for a clean line)
+%     - timeout(Partial): no complete line within Timeout seconds (or
+%       `infinite`); Partial stays pending for the next read
+%     - closed: the peer went away
+link_receive(Link, Timeout, Got) :-
+    must_be_link_(Link),
     deadline_(Timeout, Deadline),
-    read_line_until_(Link, Deadline, Raw),
-    raw_line_clean_(Raw, Clean, Noise),
-    option(noise(Noise), Options, _),
-    string_codes(Line, Clean).
+    read_line_until_(Link, Deadline, Got0),
+    (   Got0 = raw(Raw)
+    ->  raw_line_clean_(Raw, Clean, Noise),
+        string_codes(Line, Clean),
+        Link = link(_, _, _, _, _, Transcript),
+        transcript_(Transcript, '<', Line),
+        Got = line(Line, Noise)
+    ;   Got = Got0
+    ).
 
 deadline_(infinite, infinite) :-
     !.
@@ -204,24 +286,26 @@ deadline_(Timeout, Deadline) :-
     get_time(Now),
     Deadline is Now + Timeout.
 
-read_line_until_(Link, Deadline, Line) :-
-    Link = link(Spec, _, _, Buf, _),
+%   read_line_until_(+Link, +Deadline, -Got)
+%   Got is raw(Codes) for a line (without its LF), timeout(Partial) or
+%   closed.
+read_line_until_(Link, Deadline, Got) :-
+    Link = link(_, _, _, Buf, _, _),
     arg(1, Buf, Pending),
     (   append(Line, [0'\n|Rest], Pending)
-    ->  nb_setarg(1, Buf, Rest)
+    ->  nb_setarg(1, Buf, Rest),
+        Got = raw(Line)
     ;   remaining_(Deadline, Remaining),
         (   Remaining \== infinite,
             Remaining =< 0
         ->  partial_string_(Pending, Partial),
-            throw(error(tskmstr(link_timeout(Spec, Partial)),
-                        context(link_read_line/3, _)))
+            Got = timeout(Partial)
         ;   receive_(Link, Remaining, Codes),
             (   Codes == end_of_file
-            ->  throw(error(tskmstr(link_closed(Spec)),
-                            context(link_read_line/3, _)))
+            ->  Got = closed
             ;   append(Pending, Codes, Pending1),
                 nb_setarg(1, Buf, Pending1),
-                read_line_until_(Link, Deadline, Line)
+                read_line_until_(Link, Deadline, Got)
             )
         )
     ).
@@ -241,7 +325,7 @@ partial_string_(Codes, String) :-
 %   end_of_file when the peer is gone.  read_pending_codes/3 is only
 %   called on a non-empty buffer: on an empty one it returns nothing on
 %   a tty and may leave the stream locked.
-receive_(link(_, In, _, _, _), Timeout, Codes) :-
+receive_(link(_, In, _, _, _, _), Timeout, Codes) :-
     catch(receive_stream_(In, Timeout, Codes),
           error(io_error(read, _), _),
           Codes = end_of_file).
@@ -292,10 +376,11 @@ link_drain(Link, Lines, Options) :-
     get_time(Now),
     Deadline is Now + Max,
     drain_(Link, Quiet, Deadline),
-    Link = link(_, _, _, Buf, _),
+    Link = link(_, _, _, Buf, _, Transcript),
     arg(1, Buf, Pending),
     pending_lines_(Pending, Lines),
-    nb_setarg(1, Buf, []).
+    nb_setarg(1, Buf, []),
+    forall(member(L, Lines), transcript_(Transcript, '<', L)).
 
 drain_(Link, Quiet, Deadline) :-
     remaining_(Deadline, Remaining),
@@ -305,7 +390,7 @@ drain_(Link, Quiet, Deadline) :-
     ->  true
     ;   Codes == []
     ->  true
-    ;   Link = link(_, _, _, Buf, _),
+    ;   Link = link(_, _, _, Buf, _, _),
         arg(1, Buf, Pending),
         append(Pending, Codes, Pending1),
         nb_setarg(1, Buf, Pending1),
@@ -330,7 +415,7 @@ pending_lines_(Pending, Lines) :-
 %   kernel holds for a tty.
 link_flush_input(Link) :-
     must_be_link_(Link),
-    Link = link(_, In, _, Buf, _),
+    Link = link(_, In, _, Buf, _, _),
     nb_setarg(1, Buf, []),
     (   catch(serial_flush_input_(In), _, true)
     ->  true
@@ -346,7 +431,7 @@ link_flush_input(Link) :-
 %   slave of a link_create_pty/3 link.
 link_close(Link) :-
     must_be_link_(Link),
-    Link = link(_, In, Out, _, Close),
+    Link = link(_, In, Out, _, Close, _),
     close_quietly_(Out),
     close_quietly_(In),
     (   Close = pty_slave(Fd)
@@ -367,7 +452,7 @@ must_be_seconds_(T) :-
 must_be_link_(Link) :-
     (   var(Link)
     ->  instantiation_error(Link)
-    ;   Link = link(_, _, _, buf(_), _)
+    ;   Link = link(_, _, _, buf(_), _, _)
     ->  true
     ;   type_error(link, Link)
     ).

@@ -209,9 +209,8 @@ executed_(state(_, G), open(G)).
 executed_(state(_, G), close(G)).
 
 send_(R, Request) :-
-    R = robot_link(Spec, _, Options, box(Link, _)),
+    R = robot_link(Spec, _, _, box(Link, _)),
     request_line(Request, Line),
-    transcript_(Options, '>', Line),
     catch(link_send_line(Link, Line),
           error(io_error(write, _), _),
           throw(error(tskmstr(robot_link_down(Spec)), _))).
@@ -254,21 +253,18 @@ expected_(close(_), ok).
 %   read_reply_(+R, +Timeout, -Got)
 %   Got is reply(Reply), timeout, garbled(Line) or noise(Codes).
 read_reply_(R, Timeout, Got) :-
-    R = robot_link(Spec, _, Options, box(Link, _)),
-    catch(link_read_line(Link, Line, [timeout(Timeout), noise(Noise)]),
-          Error, true),
-    (   nonvar(Error)
-    ->  (   Error = error(tskmstr(link_timeout(_, _)), _)
-        ->  Got = timeout
-        ;   Error = error(tskmstr(link_closed(_)), _)
-        ->  throw(error(tskmstr(robot_link_down(Spec)), _))
-        ;   throw(Error)
-        )
-    ;   transcript_(Options, '<', Line),
-        (   Noise \== []
-        ->  event_(R, noise(Noise)),
-            Got = noise(Noise)
-        ;   reply_line(Reply, Line)
+    R = robot_link(Spec, _, _, box(Link, _)),
+    link_receive(Link, Timeout, Got0),
+    (   Got0 == closed
+    ->  throw(error(tskmstr(robot_link_down(Spec)), _))
+    ;   Got0 = timeout(_)
+    ->  Got = timeout
+    ;   Got0 = line(_, Noise),
+        Noise \== []
+    ->  event_(R, noise(Noise)),
+        Got = noise(Noise)
+    ;   Got0 = line(Line, []),
+        (   reply_line(Reply, Line)
         ->  Got = reply(Reply)
         ;   Got = garbled(Line)
         )
@@ -284,13 +280,10 @@ resync_(R, Retries, State) :-
     catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
           error(tskmstr(link_closed(_)), _),
           throw(error(tskmstr(robot_link_down(Spec)), _))),
-    forall(member(L, Lines),
-           ( transcript_(Options, '<', L),
-             (   reply_line(alarm(C, Tx), L)
-             ->  event_(R, alarm(C, Tx))
-             ;   true
-             )
-           )),
+    forall(( member(L, Lines),
+             reply_line(alarm(C, Tx), L)
+           ),
+           event_(R, alarm(C, Tx))),
     send_(R, manip),
     get_time(Now),
     Deadline is Now + T,
@@ -315,12 +308,6 @@ resync_state_(R, Deadline, Got) :-
     ;   Got0 = reply(_)                 % a late OK or error: skip it
     ->  resync_state_(R, Deadline, Got)
     ;   Got = Got0
-    ).
-
-transcript_(Options, Dir, Line) :-
-    (   option(transcript(S), Options)
-    ->  format(S, "~w ~s~n", [Dir, Line])
-    ;   true
     ).
 
 must_be_robot_link_(R) :-

@@ -268,22 +268,18 @@ sci_(X, S) :-
 
 %   read_(+V, +Timeout, -Got): line(String), timeout or noise(Codes)
 read_(V, Timeout, Got) :-
-    V = vision_link(Spec, Options, box(Link, _)),
-    catch(link_read_line(Link, Line, [timeout(Timeout), noise(Noise)]),
-          Error, true),
-    (   nonvar(Error)
-    ->  (   Error = error(tskmstr(link_timeout(_, _)), _)
-        ->  Got = timeout
-        ;   Error = error(tskmstr(link_closed(_)), _)
-        ->  throw(error(tskmstr(vision_link_down(Spec)), _))
-        ;   throw(Error)
-        )
-    ;   transcript_(Options, '<', Line),
-        (   Noise \== []
-        ->  event_(V, noise(Noise)),
-            Got = noise(Noise)
-        ;   Got = line(Line)
-        )
+    V = vision_link(Spec, _, box(Link, _)),
+    link_receive(Link, Timeout, Got0),
+    (   Got0 == closed
+    ->  throw(error(tskmstr(vision_link_down(Spec)), _))
+    ;   Got0 = timeout(_)
+    ->  Got = timeout
+    ;   Got0 = line(_, Noise),
+        Noise \== []
+    ->  event_(V, noise(Noise)),
+        Got = noise(Noise)
+    ;   Got0 = line(Line, []),
+        Got = line(Line)
     ).
 
 expect_ok_(V, T) :-
@@ -312,10 +308,9 @@ drain_(V) :-
     V = vision_link(Spec, Options, box(Link, _)),
     option(quiet(Quiet), Options, 0.2),
     ack_timeout_(V, T),
-    catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
+    catch(link_drain(Link, _, [quiet(Quiet), max_time(T)]),
           error(tskmstr(link_closed(_)), _),
-          throw(error(tskmstr(vision_link_down(Spec)), _))),
-    forall(member(L, Lines), transcript_(Options, '<', L)).
+          throw(error(tskmstr(vision_link_down(Spec)), _))).
 
 skip_to_ok_(V, Deadline) :-
     get_time(Now),
@@ -333,17 +328,10 @@ ack_timeout_(vision_link(_, Options, _), T) :-
     option(ack_timeout(T), Options, 5).
 
 send_(V, Line) :-
-    V = vision_link(Spec, Options, box(Link, _)),
-    transcript_(Options, '>', Line),
+    V = vision_link(Spec, _, box(Link, _)),
     catch(link_send_line(Link, Line),
           error(io_error(write, _), _),
           throw(error(tskmstr(vision_link_down(Spec)), _))).
-
-transcript_(Options, Dir, Line) :-
-    (   option(transcript(S), Options)
-    ->  format(S, "~w ~s~n", [Dir, Line])
-    ;   true
-    ).
 
 must_be_vision_link_(V) :-
     (   var(V)

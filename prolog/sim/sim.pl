@@ -194,15 +194,16 @@ send_codes_(Link, State, Text) :-
 
 send_raw_(Link, State, Text) :-
     text_to_string(Text, S),
-    catch(send_raw2_(Link, State.config.wire_delay, S), E,
+    string_codes(S, Codes),
+    catch(send_bytes_(Link, State.config.wire_delay, Codes), E,
           print_message(warning, E)).
 
-send_raw2_(link(_, _, Out, _, _), Delay, S) :-
+%   At wire speed, one character at a time, each after its 10 bits.
+send_bytes_(Link, Delay, Codes) :-
     (   Delay > 0
-    ->  forall(sub_atom(S, _, 1, _, C),
-               ( put_char(Out, C), flush_output(Out), sleep(Delay) ))
-    ;   format(Out, "~s", [S]),
-        flush_output(Out)
+    ->  forall(member(C, Codes),
+               ( sleep(Delay), link_send_bytes(Link, [C]) ))
+    ;   link_send_bytes(Link, Codes)
     ).
 
 take_fault_(F, State0, State) :-
@@ -266,9 +267,7 @@ tcp_accept_loop_(S, Queue) :-
     tcp_accept(S, Client, _),
     tcp_open_socket(Client, Pair),
     stream_pair(Pair, In, Out),
-    set_stream(In, encoding(octet)),
-    set_stream(Out, encoding(octet)),
-    Link = link(tcp_client, In, Out, buf([]), none),
+    link_from_streams(tcp_client, In, Out, Link, []),
     thread_send_message(Queue, robot_client(Link)),
     robot_reader_(Link, Queue),
     catch(link_close(Link), _, true),
