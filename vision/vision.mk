@@ -35,3 +35,20 @@ $(VISION_BIN)/vision_bench: vision/vision_bench.cpp vision/visys_core.hpp \
 .PHONY: vision-bench
 vision-bench: $(VISION_BIN)/vision_bench
 	@$(VISION_BIN)/vision_bench
+
+# Regenerate the demo shape library from the demo cell's silhouettes
+# (committed; run after a change to prolog/cells/demo.pl).
+VISYS := $(SWIPL) vision/visys.pl
+VISION_DEMO_TEACH := --library=vision/shapes/demo.shapes \
+                     --cell=prolog/cells/demo.pl --camera=2 --shots=60 --sigmas=4
+.PHONY: vision-demo-shapes
+vision-demo-shapes: $(LIBDIR)/vision4pl.so
+	rm -f vision/shapes/demo.shapes
+	$(VISYS) teach $(VISION_DEMO_TEACH) --type=disk --method=hole
+	$(VISYS) teach $(VISION_DEMO_TEACH) --type=bolt --method=prax
+	$(VISYS) teach $(VISION_DEMO_TEACH) --type=nut --method=prax
+	$(VISYS) teach $(VISION_DEMO_TEACH) --type=t_section --method=symm --k=3.0
+	$(VISYS) teach $(VISION_DEMO_TEACH) --type=plate --method=hole \
+	    --turn=-20:20
+	$(VISYS) teach $(VISION_DEMO_TEACH) --type=pallet --method=prax \
+	    --turn=-3:3

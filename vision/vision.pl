@@ -20,6 +20,7 @@
             vision_identify/4,          % +Image, +Library, -Objects, +Options
             vision_reference/3,         % +Image, -Refs, +Options
             vision_teach/4,             % +Name, +Blobs, -Record, +Options
+            vision_teach_silhouette/4,  % +Name, +Silhouette, -Record, +Opts
             vision_library_load/2,      % +File, -Library
             vision_library_save/2,      % +File, +Library
             vision_library_put/3,       % +Record, +Library0, -Library
@@ -31,6 +32,8 @@
 :- use_module(library(apply)).
 :- use_module(library(option)).
 :- use_module(library(readutil)).
+:- use_module(library(random)).
+:- use_module(library(pairs)).
 :- use_module('../prolog/paths').
 
 :- use_foreign_library(tskmstr_foreign(vision4pl)).
@@ -348,7 +351,7 @@ options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
     ;   Corr = 0
     ),
     option(min_area(MinA), Options, 1),
-    must_be(nonneg, MinA),
+    must_be(number, MinA),
     (   memberchk(symm(K, MinSeg), Options)
     ->  true
     ;   K = 1.0,
@@ -554,11 +557,16 @@ vision_library_delete(Name, Library0, Library) :-
     ).
 
 %!  vision_library_record(?Name, +Library, -Record) is nondet.
+%
+%   Semidet when Name is given.
 
 vision_library_record(Name, Library, Record) :-
     must_be(list, Library),
     Record = shape(Name, _),
-    member(Record, Library).
+    (   atom(Name)
+    ->  memberchk(Record, Library)
+    ;   member(Record, Library)
+    ).
 
                  /*******************************
                  *            TEACH             *
@@ -571,7 +579,14 @@ vision_library_record(Name, Library, Record) :-
 %   deviation), but at least +- Margin * |mean| so that identical shots
 %   still leave room for the noise of the next frame.
 %
-%   Options: method(M) (prax), margin(Margin) (0.02).
+%   Options: method(M) (prax), margin(Margin) (0.02), sigmas(K) (2, the
+%   thesis; 3 lets fewer good shots fall outside), angles(Degs): the
+%   true angle of the part's x axis in each shot; the record then gets
+%   offset(O), the mean of the method's angle less the true one, when
+%   that difference is consistent (mean resultant length at least 0.9;
+%   not so for a method that gives no direction or a direction modulo
+%   180 on the part).  The blobs must come from vision_blobs/3 with the
+%   method's symm(K, MinSeg) for SYMM.
 %
 %   @error domain_error(vision_teach_shots, Blobs) with fewer than 2
 %   @error tskmstr(teach_holes_differ(Counts)) if the shots disagree on
@@ -591,23 +606,156 @@ vision_teach(Name, Blobs, shape(Name, Props), Options) :-
     ;   domain_error(vision_method, Method)
     ),
     option(margin(Margin), Options, 0.02),
-    must_be(nonneg, Margin),
+    must_be(number, Margin),
+    option(sigmas(Sigmas), Options, 2),
+    must_be(number, Sigmas),
     maplist(get_dict(holes), Blobs, HoleCounts),
     sort(HoleCounts, Distinct),
     (   Distinct = [Holes]
     ->  true
     ;   throw(error(tskmstr(teach_holes_differ(HoleCounts)), _))
     ),
-    foldl(teach_range_(Blobs, Margin),
+    foldl(teach_range_(Blobs, Sigmas-Margin),
           [area-area, perimeter-perimeter, i1-'I1', s1-'S1',
            density-density],
           Ranges, []),
-    append([[holes(Holes)], Ranges, [method(Method)]], Props).
+    (   option(angles(Angles), Options),
+        must_be(list(number), Angles),
+        teach_offset_(Method, Blobs, Angles, Offset)
+    ->  OffsetProps = [offset(Offset)]
+    ;   OffsetProps = []
+    ),
+    append([[holes(Holes)], Ranges, [method(Method)], OffsetProps], Props).
 
-teach_range_(Blobs, Margin, Field-Key, [Range|Rs], Rs) :-
+% The circular mean of the method's angle less the true angle; fails
+% when the differences scatter.
+teach_offset_(Method, Blobs, Angles, Offset) :-
+    (   Method = symm(_, _)
+    ->  Key = symm
+    ;   Key = Method
+    ),
+    must_be(list, Angles),
+    (   length(Angles, N), length(Blobs, N)
+    ->  true
+    ;   domain_error(vision_teach_angles, Angles)
+    ),
+    foldl(offset_sum_(Key), Blobs, Angles, 0.0-0.0, Sx-Sy),
+    length(Blobs, N),
+    sqrt(Sx*Sx + Sy*Sy) >= 0.9 * N,
+    Offset is atan2(Sy, Sx) * 180 / pi.
+
+offset_sum_(Key, Blob, True, X0-Y0, X-Y) :-
+    get_dict(Key, Blob.orientations, A),
+    (   number(A)
+    ->  R is (A - True) * pi / 180,
+        X is X0 + cos(R),
+        Y is Y0 + sin(R)
+    ;   X = X0,
+        Y = Y0
+    ).
+
+%!  vision_teach_silhouette(+Name, +Silhouette, -Record, +Options) is det.
+%
+%   Teach Name from N renders of a part silhouette (mm, part frame, as in
+%   a cell's part types) at random placements with salt-and-pepper
+%   noise, as a camera of the cell would see it; shots that touch the
+%   image edge are skipped.  Options: shots(N) (12), noise(P) (0.005),
+%   seed(S) (1), scale(MmPerPixel) (1.25), image(W, H) (512 x 128),
+%   turn(Lo, Hi) the range of the random angles (0, 360),
+%   clean(I) (1), perimeter(W) (raw), and those of vision_teach/4
+%   (method, margin).  The record has the offset that makes the
+%   reported angle the part's x axis.
+
+vision_teach_silhouette(Name, Silhouette, Record, Options) :-
+    must_be(atom, Name),
+    option(shots(N), Options, 12),
+    must_be(positive_integer, N),
+    option(noise(Noise), Options, 0.005),
+    option(seed(Seed), Options, 1),
+    option(scale(Scale), Options, 1.25),
+    (   memberchk(image(W, H), Options)
+    ->  must_be(positive_integer, W),
+        must_be(positive_integer, H)
+    ;   W = 512,
+        H = 128
+    ),
+    option(clean(Clean), Options, 1),
+    option(perimeter(Weights), Options, raw),
+    option(method(Method), Options, prax),
+    (   Method = symm(K, MinSeg)
+    ->  SymmOpt = [symm(K, MinSeg)]
+    ;   SymmOpt = []
+    ),
+    BlobOpts = [ calibration(calibration(Scale, Scale, -0.5, -0.5)),
+                 clean(Clean), perimeter(Weights), min_area(20)
+               | SymmOpt ],
+    (   memberchk(turn(Lo, Hi), Options)
+    ->  must_be(number, Lo),
+        must_be(number, Hi)
+    ;   Lo = 0,
+        Hi = 360
+    ),
+    set_random(seed(Seed)),
+    MaxTries is 20 * N,
+    shots_(N, MaxTries, Silhouette, Scale, W, H, Lo-Hi, Noise, BlobOpts,
+           Blobs, Angles),
+    modal_holes_(Blobs, Angles, Blobs1, Angles1),
+    vision_teach(Name, Blobs1, Record, [angles(Angles1)|Options]).
+
+% Noise can fill a small hole or open a new one in a shot; teach from
+% the shots with the most common number of holes, as a user would
+% reject the odd picture.
+modal_holes_(Blobs, Angles, Blobs1, Angles1) :-
+    maplist(get_dict(holes), Blobs, Hs),
+    msort(Hs, Sorted),
+    clumped_pairs_(Sorted, Counts),
+    transpose_pairs(Counts, ByCount),
+    last(ByCount, _-Mode),
+    pairs_keys_values(Pairs, Blobs, Angles),
+    include(holes_are_(Mode), Pairs, Kept),
+    pairs_keys_values(Kept, Blobs1, Angles1).
+
+holes_are_(Mode, Blob-_) :-
+    get_dict(holes, Blob, Mode).
+
+clumped_pairs_(Sorted, Counts) :-
+    clumped(Sorted, Counts).
+
+shots_(0, _, _, _, _, _, _, _, _, [], []) :-
+    !.
+shots_(N, Tries, Silhouette, Scale, W, H, Lo-Hi, Noise, BlobOpts,
+       Blobs, Angles) :-
+    (   Tries =< 0
+    ->  domain_error(vision_silhouette_fits_image, Silhouette)
+    ;   true
+    ),
+    Tries1 is Tries - 1,
+    random(R1), random(R2), random(R3),
+    X is W * Scale * (0.3 + 0.4*R1),
+    Y is H * Scale * (0.4 + 0.2*R2),
+    Deg is Lo + (Hi - Lo) * R3,
+    random_between(1, 1000000, NoiseSeed),
+    vision_silhouette_shapes(Silhouette, place(X, Y, Deg), Scale, Shapes),
+    setup_call_cleanup(
+        vision_render_image(W, H, Shapes, Img,
+                            [noise(Noise), seed(NoiseSeed)]),
+        vision_blobs(Img, Found, BlobOpts),
+        vision_image_close(Img)),
+    (   Found = [Blob],
+        Blob.touches_border == false
+    ->  Blobs = [Blob|Blobs1],
+        Angles = [Deg|Angles1],
+        N1 is N - 1
+    ;   Blobs = Blobs1,
+        Angles = Angles1,
+        N1 = N
+    ),
+    shots_(N1, Tries1, Silhouette, Scale, W, H, Lo-Hi, Noise, BlobOpts,
+           Blobs1, Angles1).
+teach_range_(Blobs, Sigmas-Margin, Field-Key, [Range|Rs], Rs) :-
     maplist(get_dict(Key), Blobs, Values),
     mean_sd_(Values, Mean, Sd),
-    Half is max(2*Sd, Margin*abs(Mean)),
+    Half is max(Sigmas*Sd, Margin*abs(Mean)),
     Lo is Mean - Half,
     Hi is Mean + Half,
     Range =.. [Field, Lo, Hi].

@@ -1,0 +1,222 @@
+/*  VISYS identification (4.2.2 object library) and teaching: the demo
+    cell's part types taught from noisy renders of their silhouettes,
+    identified at unseen positions and rotations.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(random)).
+:- use_module('../vision/vision').
+:- use_module('../prolog/world/cell').
+
+:- begin_tests(vision_identify).
+
+cal_(calibration(1.25, 1.25, -0.5, -0.5)).
+
+silhouette_(Type, S) :-
+    cell_load(tskmstr(cells/demo), Cell),
+    once(cell_part_type(Cell, Type, Props)),
+    memberchk(silhouette(S), Props).
+
+demo_library_(Lib) :-
+    vision_library_load('vision/shapes/demo.shapes', Lib).
+
+% Angles and heights a type is placed at (the plate and the pallet only
+% fit the 160 mm high view when nearly along it).
+turn_(plate, -20, 20) :- !.
+turn_(pallet, -2, 2) :- !.
+turn_(_, 0, 360).
+
+y_range_(pallet, 78, 4) :- !.
+y_range_(_, 75, 10).
+
+frame_objects_(Shapes, Noise, Seed, Lib, Objects) :-
+    cal_(Cal),
+    setup_call_cleanup(
+        vision_render_image(512, 128, Shapes, I, [noise(Noise), seed(Seed)]),
+        vision_identify(I, Lib, Objects, [calibration(Cal)]),
+        vision_image_close(I)).
+
+% Name-AngleError for N unseen placements of Type.
+unseen_(Type, Lib, N, Seed, Results) :-
+    silhouette_(Type, S),
+    turn_(Type, Lo, Hi),
+    y_range_(Type, Y0, DY),
+    set_random(seed(Seed)),
+    findall(Name-Err,
+            ( between(1, N, K),
+              random(R1), random(R2), random(R3),
+              X is 200 + 240*R1, Y is Y0 + DY*R2, Deg is Lo + (Hi-Lo)*R3,
+              vision_silhouette_shapes(S, place(X, Y, Deg), 1.25, Shapes),
+              NoiseSeed is Seed*1000 + K,
+              frame_objects_(Shapes, 0.005, NoiseSeed, Lib, Objects),
+              Objects = [object(1, Name, _, _, A)],
+              E0 is A - Deg,
+              Err is E0 - 360*round(E0/360) ),
+            Results).
+
+all_named_(Type, Results) :-
+    forall(member(Name-_, Results), assertion(Name == Type)).
+
+test(demo_library_identifies_each_type,
+     [forall(member(T, [disk, bolt, nut, t_section, plate, pallet]))]) :-
+    demo_library_(Lib),
+    unseen_(T, Lib, 12, 42, Results),
+    length(Results, 12),
+    all_named_(T, Results).
+
+% HOLE (disk) and SYMM (T section) give the part's x axis through the
+% records' offsets, within a degree and a half on these noisy frames.
+test(demo_library_reports_part_angle,
+     [forall(member(T, [disk, t_section]))]) :-
+    demo_library_(Lib),
+    unseen_(T, Lib, 12, 7, Results),
+    forall(member(_-Err, Results), assertion(abs(Err) =< 1.5)).
+
+% Teach four types afresh from noisy renders, then identify unseen ones.
+test(teach_then_identify_four_types) :-
+    Types = [disk-hole, bolt-prax, nut-prax, t_section-symm(3.0, 0.05)],
+    findall(R, ( member(T-M, Types),
+                 silhouette_(T, S),
+                 vision_teach_silhouette(T, S, R,
+                                         [method(M), shots(24), seed(5),
+                                          sigmas(3)]) ),
+            Lib),
+    forall(member(T-_, Types),
+           ( unseen_(T, Lib, 10, 99, Results),
+             length(Results, 10),
+             all_named_(T, Results) )).
+
+test(four_parts_in_one_frame, [Names == [bolt, disk, nut, t_section]]) :-
+    demo_library_(Lib),
+    maplist([T-P, Sh]>>( silhouette_(T, S),
+                         vision_silhouette_shapes(S, P, 1.25, Sh) ),
+            [disk-place(120, 80, 30), bolt-place(300, 120, 10),
+             nut-place(320, 40, 75), t_section-place(500, 75, 200)],
+            Shapess),
+    append(Shapess, Shapes),
+    frame_objects_(Shapes, 0.0, 1, Lib, Objects),
+    assertion(maplist([object(I, _, _, _, _), I]>>true, Objects, [1, 2, 3, 4])),
+    maplist([object(_, N, _, _, _), N]>>true, Objects, Names0),
+    msort(Names0, Names).
+
+test(positions_in_camera_mm) :-
+    demo_library_(Lib),
+    silhouette_(t_section, S),
+    vision_silhouette_shapes(S, place(320, 80, 0), 1.25, Shapes),
+    frame_objects_(Shapes, 0.0, 1, Lib, [object(1, t_section, X, Y, _)]),
+    % the centroid is 17.8 mm along the part's y from its origin
+    assertion(abs(X - 320) < 0.7),
+    assertion(abs(Y - (80 + 17.78)) < 0.7).
+
+test(unknown_shape, [Names == ['UNKNOWN']]) :-
+    demo_library_(Lib),
+    frame_objects_([polygon([100-40, 160-40, 100-90])], 0.0, 1, Lib, Objs),
+    maplist([object(_, N, _, _, _), N]>>true, Objs, Names).
+
+test(border_object_refused, [[Name, Border] == ['UNKNOWN', true]]) :-
+    demo_library_(Lib),
+    silhouette_(disk, S),
+    vision_silhouette_shapes(S, place(20, 80, 0), 1.25, Shapes),
+    setup_call_cleanup(
+        vision_render_image(512, 128, Shapes, I, []),
+        vision_blobs(I, [B], [library(Lib),
+                              calibration(calibration(1.25, 1.25, -0.5, -0.5))]),
+        vision_image_close(I)),
+    Name = B.name,
+    Border = B.touches_border.
+
+% Two records whose ranges both hold: both are candidates, the closer
+% one (normalised distance) is the name.
+test(ambiguity_reported_closest_chosen, [[Name, Cands] == [wide, [narrow, wide]]]) :-
+    setup_call_cleanup(
+        vision_render_image(200, 100, [circle(100, 50, 20)], I, []),
+        ( vision_blobs(I, [B0], []),
+          A = B0.area, P = B0.perimeter, I1 = B0.'I1', S1 = B0.'S1',
+          D = B0.density,
+          Ranges = [ area(A, A), perimeter(P, P), i1(I1, I1), s1(S1, S1),
+                     density(D, D) ],
+          widen_(Ranges, 0.5, Wide),
+          shift_(Ranges, 0.4, 0.5, Narrow),
+          Lib = [ shape(narrow, [holes(0), method(prax)|Narrow]),
+                  shape(wide, [holes(0), method(prax)|Wide]) ],
+          vision_blobs(I, [B], [library(Lib)]) ),
+        vision_image_close(I)),
+    Name = B.name,
+    msort(B.candidates, Cands).
+
+widen_(Ranges, F, Wide) :-
+    maplist([R0, R]>>( R0 =.. [N, V, V], Lo is V*(1-F), Hi is V*(1+F),
+                       R =.. [N, Lo, Hi] ), Ranges, Wide).
+
+% a range of half-width F*V whose centre is Off*V above V
+shift_(Ranges, Off, F, Shifted) :-
+    maplist([R0, R]>>( R0 =.. [N, V, V], Lo is V*(1+Off-F),
+                       Hi is V*(1+Off+F), R =.. [N, Lo, Hi] ),
+            Ranges, Shifted).
+
+test(speck_frame_no_crash) :-
+    demo_library_(Lib),
+    frame_objects_([], 0.3, 3, Lib, Objects),
+    assertion(is_list(Objects)),
+    forall(member(O, Objects), assertion(O = object(_, 'UNKNOWN', _, _, _))).
+
+test(library_save_load_round_trip, [Lib == Lib1]) :-
+    demo_library_(Lib),
+    tmp_file(shapes, F),
+    vision_library_save(F, Lib),
+    vision_library_load(F, Lib1),
+    delete_file(F).
+
+test(library_put_replaces_by_name, [[N, Holes] == [6, 7]]) :-
+    demo_library_(Lib0),
+    Lib0 = [shape(Name, Props0)|_],
+    selectchk(holes(_), Props0, holes(7), Props),
+    vision_library_put(shape(Name, Props), Lib0, Lib),
+    length(Lib, N),
+    vision_library_record(Name, Lib, shape(_, P)),
+    memberchk(holes(Holes), P).
+
+test(library_delete) :-
+    demo_library_(Lib0),
+    vision_library_delete(nut, Lib0, Lib),
+    assertion(\+ vision_library_record(nut, Lib, _)).
+
+test(library_delete_missing, [error(existence_error(vision_shape, gear))]) :-
+    demo_library_(Lib0),
+    vision_library_delete(gear, Lib0, _).
+
+test(bad_record, [error(type_error(vision_shape_record, shape(x, [holes(1)])))]) :-
+    vision_library_put(shape(x, [holes(1)]), [], _).
+
+test(teach_needs_two_shots, [error(domain_error(vision_teach_shots, [_]))]) :-
+    setup_call_cleanup(
+        vision_render_image(200, 100, [circle(100, 50, 20)], I, []),
+        vision_blobs(I, Bs, []),
+        vision_image_close(I)),
+    vision_teach(disk, Bs, _, []).
+
+test(teach_holes_must_agree, [error(tskmstr(teach_holes_differ([0, 1])))]) :-
+    setup_call_cleanup(
+        vision_render_image(200, 100, [circle(50, 50, 20), circle(150, 50, 20),
+                                       hole(circle(150, 50, 5))], I, []),
+        vision_blobs(I, Bs, []),
+        vision_image_close(I)),
+    vision_teach(disk, Bs, _, []).
+
+% mean +- 2 sd, at least +- margin * mean
+test(teach_ranges_mean_two_sd) :-
+    Bs = [ blob{holes:0, area:10.0, perimeter:4.0, 'I1':0.2, 'S1':1.0,
+                density:0.9},
+           blob{holes:0, area:14.0, perimeter:4.0, 'I1':0.2, 'S1':1.0,
+                density:0.9} ],
+    vision_teach(t, Bs, shape(t, Props), [margin(0.01)]),
+    memberchk(area(ALo, AHi), Props),
+    Sd is sqrt(8),
+    assertion(abs(ALo - (12 - 2*Sd)) < 1e-9),
+    assertion(abs(AHi - (12 + 2*Sd)) < 1e-9),
+    memberchk(perimeter(PLo, PHi), Props),
+    assertion(abs(PLo - 3.96) < 1e-9),
+    assertion(abs(PHi - 4.04) < 1e-9).
+
+:- end_tests(vision_identify).
