@@ -26,6 +26,9 @@
 :- use_module(library(apply)).
 :- use_module(library(socket)).
 :- use_module(library(readutil)).
+:- use_module(library(process)).
+:- use_module(library(filesex)).
+:- use_module('../world/cell').
 :- use_module('../links/link').
 :- use_module('../links/excalibur_protocol').
 :- use_module(sim_controller).
@@ -65,8 +68,14 @@ run_(Options) :-
     control_server_(Queue, ControlPort),
     thread_create(stdin_watch_(Queue), _, [detached(true)]),
     frames_info_(Config, FramesInfo),
+    (   Config.frames == none
+    ->  true
+    ;   make_directory_path(Config.frames)
+    ),
+    sim_render_frames(Scene, Config),
+    station_start_(Config, StationInfo),
     append([[robot_pty(PtyPath)], TcpInfo, [control(ControlPort)],
-            FramesInfo], Info),
+            FramesInfo, StationInfo], Info),
     State0 = sim{ controller: Controller,
                   scene: Scene,
                   config: Config,
@@ -76,11 +85,6 @@ run_(Options) :-
                   executed: 0,
                   log: []
                 },
-    (   Config.frames == none
-    ->  true
-    ;   make_directory_path(Config.frames)
-    ),
-    sim_render_frames(State0.scene, Config),
     format("~q.~n", [sim_ready(Info)]),
     flush_output,
     cell_loop(Queue, State0).
@@ -214,6 +218,39 @@ log_(State0, Entry, State) :-
     (   State0.config.keep_log == true
     ->  State = State0.put(log, [Entry|State0.log])
     ;   State = State0
+    ).
+
+%   ----------------------------------------------------------------
+%   The vision station, a child of this process: `visys station` on a
+%   pty of its own, reading the frames this process renders.  It is
+%   killed when this process ends, so it never outlives the cell.
+
+station_start_(Config, Info) :-
+    (   Config.station == false
+    ->  Info = []
+    ;   Config.frames == none
+    ->  domain_error(station_needs_frames, Config.station)
+    ;   absolute_file_name(tskmstr_root(vision/visys), Visys,
+                           [file_type(prolog), access(read)]),
+        cell_source(Config.cell, CellFile),
+        format(atom(Source), '--source=dir:~w', [Config.frames]),
+        format(atom(Lib), '--library=~w', [Config.station_library]),
+        format(atom(CellOpt), '--cell=~w', [CellFile]),
+        process_create(path(swipl),
+                       [Visys, station, '--pty', Source, Lib, CellOpt],
+                       [stdout(pipe(Out)), process(Pid)]),
+        at_halt(catch(( process_kill(Pid), process_wait(Pid, _) ), _, true)),
+        call_cleanup(station_pty_(Out, Path), close(Out, [force(true)])),
+        Info = [vision_pty(Path)]
+    ).
+
+station_pty_(Out, Path) :-
+    wait_for_input([Out], Ready, 30),
+    (   Ready \== [],
+        read_line_to_string(Out, Line),
+        split_string(Line, " ", "", ["pty", P])
+    ->  atom_string(Path, P)
+    ;   throw(error(tskmstr(station_failed), _))
     ).
 
 %   ----------------------------------------------------------------

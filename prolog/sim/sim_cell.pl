@@ -7,6 +7,7 @@
             sim_robot_spec/2,         % +Sim, -LinkSpec
             sim_robot_tcp_spec/2,     % +Sim, -LinkSpec
             sim_frames_dir/2,         % +Sim, -Dir
+            sim_vision_spec/2,        % +Sim, -LinkSpec
             sim_truth/2,              % +Sim, -State
             sim_fault/2,              % +Sim, +Fault
             sim_log/2,                % +Sim, -Entries
@@ -111,6 +112,14 @@ sim_robot_tcp_spec(sim(_, _, Info), Spec) :-
 %   The folder where camera N's current frame is camN.pgm.
 sim_frames_dir(sim(_, _, Info), Dir) :-
     memberchk(frames(Dir), Info).
+
+%!  sim_vision_spec(+Sim, -Spec) is semidet.
+%
+%   `pty:/dev/pts/N` of the vision station the simulator started
+%   (station(true)).
+sim_vision_spec(sim(_, _, Info), Spec) :-
+    memberchk(vision_pty(Path), Info),
+    atom_concat('pty:', Path, Spec).
 
 %!  sim_truth(+Sim, -State) is det.
 %

@@ -33,6 +33,11 @@
     tcp(+Port)            also serve the controller on TCP (0: any free
                           port); default none
     frames(+Dir)          render camera frames into Dir; default none
+    station(+Bool)        also start the vision station (`visys
+                          station`) on a pty of its own, reading the
+                          frames (needs frames(Dir)); default false
+    station_library(+F)   the station's shape library (default
+                          vision/shapes/demo.shapes)
     camera_noise(+P)      fraction of pixels flipped (default 0)
     faults(+List)         faults armed from the start (see sim.pl)
     keep_log(+Bool)       keep the byte log for the control request
@@ -49,6 +54,9 @@ sim_option_defaults([ cell(tskmstr(cells/demo)),
                       wire_speed(false),
                       tcp(none),
                       frames(none),
+                      station(false),
+                      station_library(tskmstr_root(vision/shapes/
+                                                   'demo.shapes')),
                       camera_noise(0),
                       faults([]),
                       keep_log(true)
@@ -86,6 +94,13 @@ sim_config(Options, Config) :-
     ;   must_be(between(0, 65535), Tcp)
     ),
     option(frames(Frames), All),
+    option(station(Station), All),
+    must_be(boolean, Station),
+    option(station_library(LibSpec), All),
+    (   Station == true
+    ->  absolute_file_name(LibSpec, Library, [access(read)])
+    ;   Library = LibSpec
+    ),
     option(camera_noise(Noise), All),
     must_be(nonneg_number_, Noise),
     option(faults(Faults), All),
@@ -109,6 +124,8 @@ sim_config(Options, Config) :-
                      wire_delay: WireDelay,
                      tcp: Tcp,
                      frames: Frames,
+                     station: Station,
+                     station_library: Library,
                      camera_noise: Noise,
                      faults: Faults,
                      keep_log: Log

@@ -1,0 +1,88 @@
+/*  The whole simulated cell: the simulated controller and scene, and
+    the vision station (`visys station`) it starts, reading the frames
+    the scene renders.  What the station reports over the vision link is
+    where the simulator says the part is.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(filesex)).
+:- use_module('../prolog/kinematics').
+:- use_module('../prolog/links/robot_link').
+:- use_module('../prolog/links/vision_link').
+:- use_module('../prolog/sim/sim_cell').
+
+start(Sim, R, V, Robot, Dir) :-
+    tmp_file(simframes, Dir),
+    sim_start([time_scale(0), frames(Dir), station(true)], Sim),
+    sim_robot_spec(Sim, RSpec),
+    sim_vision_spec(Sim, VSpec),
+    robot_load(tskmstr(robots/excalibur), Robot),
+    robot_link_open(RSpec, Robot, R, []),
+    vision_link_open(VSpec, V, []).
+
+stop(Sim, R, V, Dir) :-
+    catch(vision_link_close(V), _, true),
+    catch(robot_link_close(R), _, true),
+    sim_stop(Sim),
+    catch(delete_directory_and_contents(Dir), _, true).
+
+gripper_to(R, Robot, G, Gripper) :-
+    robot_tool_t6(Robot, G, T6),
+    robot_manip(R, J0, _),
+    robot_ik_nearest(Robot, T6, J0, J),
+    robot_moveto(R, J, Gripper).
+
+%   Pick the disk at its grasp point and set it down at X, Y, heading A.
+move_disk(Sim, R, Robot, X, Y, A) :-
+    sim_truth(Sim, T),
+    memberchk(part(disk, _, DX), T.parts),
+    xyzrpy_ht(DX, D),
+    xyzrpy_ht(xyzrpy(0, 0, -15, 0, 0, 0), F),
+    ht_compose(D, F, G),
+    xyzrpy_ht(xyzrpy(0, 0, -100, 0, 0, 0), Up),
+    ht_compose(G, Up, Above),
+    robot_gripper_open(R, 60),
+    gripper_to(R, Robot, Above, 60),
+    gripper_to(R, Robot, G, 60),
+    robot_gripper_close(R, 20),
+    gripper_to(R, Robot, Above, 20),
+    xyzrpy_ht(xyzrpy(X, Y, 150, A, 0, 180), Carry),
+    gripper_to(R, Robot, Carry, 20),
+    robot_gripper_open(R, 60).
+
+%   Camera 2 of the demo cell (doc/world.md): X = x - 584.1 + 320,
+%   Y = -(y + 56.22) + 80; camera y is world -y, so a heading A in the
+%   world is -A in the image.
+camera2(X, Y, A, CX, CY, CA) :-
+    CX is X - 584.1 + 320,
+    CY is -(Y + 56.22) + 80,
+    CA is -A.
+
+:- begin_tests(sim_cell).
+
+test(station_acknowledges, [ setup(start(Sim, R, V, _, Dir)),
+                             cleanup(stop(Sim, R, V, Dir)) ]) :-
+    vision_acknowledge(V).
+
+test(station_reports_the_disk_where_the_simulator_put_it,
+     [ setup(start(Sim, R, V, Robot, Dir)),
+       cleanup(stop(Sim, R, V, Dir)) ]) :-
+    move_disk(Sim, R, Robot, 500, -60, 30),
+    sim_truth(Sim, T),
+    memberchk(part(disk, _, xyzrpy(X, Y, _, A, _, _)), T.parts),
+    vision_picture(V, 2, 100, Objects),
+    assertion(Objects = [object(1, disk, _, _, _)]),
+    Objects = [object(1, disk, OX, OY, OA)],
+    camera2(X, Y, A, CX, CY, CA),
+    % the disk's off-centre hole moves its centroid by 0.5 mm
+    assertion((abs(OX - CX) < 1.5, abs(OY - CY) < 1.5)),
+    assertion(abs(OA - CA) < 2).
+
+test(station_sees_no_disk_after_it_left_the_view,
+     [ setup(start(Sim, R, V, Robot, Dir)),
+       cleanup(stop(Sim, R, V, Dir)),
+       Objects == [] ]) :-
+    move_disk(Sim, R, Robot, 500, 150, 0),
+    vision_picture(V, 2, 100, Objects).
+
+:- end_tests(sim_cell).
