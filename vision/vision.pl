@@ -10,6 +10,7 @@
           [ vision_render/4,            % +Width, +Height, +Shapes, +File
             vision_render/5,            % +Width, +Height, +Shapes, +File, +Opts
             vision_render_image/5,      % +Width, +Height, +Shapes, -Img, +Opts
+            vision_silhouette_shapes/4, % +Silhouette, +Place, +Scale, -Shapes
             vision_image_read/2,        % +File, -Image
             vision_image_write/2,       % +Image, +File
             vision_image_close/1,       % +Image
@@ -19,6 +20,7 @@
             vision_identify/4,          % +Image, +Library, -Objects, +Options
             vision_reference/3,         % +Image, -Refs, +Options
             vision_teach/4,             % +Name, +Blobs, -Record, +Options
+            vision_teach_silhouette/4,  % +Name, +Silhouette, -Record, +Opts
             vision_library_load/2,      % +File, -Library
             vision_library_save/2,      % +File, +Library
             vision_library_put/3,       % +Record, +Library0, -Library
@@ -30,6 +32,8 @@
 :- use_module(library(apply)).
 :- use_module(library(option)).
 :- use_module(library(readutil)).
+:- use_module(library(random)).
+:- use_module(library(pairs)).
 :- use_module('../prolog/paths').
 
 :- use_foreign_library(tskmstr_foreign(vision4pl)).
@@ -122,6 +126,46 @@ shape_(polygon(Points)) :-
     maplist(point_, Points).
 shape_(hole(Shape)) :-
     must_be_shape_(Shape).
+
+%!  vision_silhouette_shapes(+Silhouette, +Place, +Scale, -Shapes) is det.
+%
+%   The pixel shapes for vision_render/4 of a part silhouette (shapes in
+%   mm in the part frame, as in the cell's part types) placed at
+%   Place = place(X, Y, Deg): the part origin at camera coordinates
+%   (X, Y) mm, measured from the image corner (doc/world.md), its x axis
+%   at Deg from camera x towards camera y, with Scale mm per pixel.
+%   Pixel centres are at integers, so the corner is at (-0.5, -0.5):
+%   a point at camera (X, Y) is drawn at (X/Scale - 0.5, Y/Scale - 0.5).
+
+vision_silhouette_shapes(Silhouette, Place, Scale, Shapes) :-
+    must_be(list, Silhouette),
+    maplist(must_be_shape_, Silhouette),
+    (   Place = place(X, Y, Deg)
+    ->  maplist(must_be(number), [X, Y, Deg])
+    ;   type_error(place, Place)
+    ),
+    must_be_positive_(Scale),
+    maplist([S0, S1]>>place_shape_(S0, place(X, Y, Deg), Scale, S1),
+            Silhouette, Shapes).
+
+place_shape_(hole(Shape0), P, S, hole(Shape)) :-
+    place_shape_(Shape0, P, S, Shape).
+place_shape_(circle(X0, Y0, R0), P, S, circle(X, Y, R)) :-
+    place_point_(P, S, X0-Y0, X-Y),
+    R is R0 / S.
+place_shape_(rect(X0, Y0, W0, H0, D0), P, S, rect(X, Y, W, H, D)) :-
+    P = place(_, _, Deg),
+    place_point_(P, S, X0-Y0, X-Y),
+    W is W0 / S,
+    H is H0 / S,
+    D is D0 + Deg.
+place_shape_(polygon(Ps0), P, S, polygon(Ps)) :-
+    maplist(place_point_(P, S), Ps0, Ps).
+
+place_point_(place(X, Y, Deg), S, X0-Y0, U-V) :-
+    A is Deg * pi / 180,
+    U is (X + X0*cos(A) - Y0*sin(A)) / S - 0.5,
+    V is (Y + X0*sin(A) + Y0*cos(A)) / S - 0.5.
 
 point_(X-Y) :-
     !,
@@ -241,9 +285,11 @@ grab_(Source, _, _, _) :-
 %       orientation (prax, degrees or none).
 %
 %   With option library(Library) each blob also has `name` (a record's
-%   name, 'UNKNOWN', or 'BORDER' for an object touching the edge, which
-%   identification refuses), `candidates` (every record that matched)
-%   and `orientation` by the record's method.
+%   name or 'UNKNOWN'; an object touching the edge is always 'UNKNOWN':
+%   identification refuses it), `candidates` (every record that matched;
+%   more than one is an ambiguity, resolved by the closest normalised
+%   distance) and `orientation` by the record's method, less the record's
+%   offset(Deg).
 %
 %   @error tskmstr(vision_failure(Message)) if OpenCV fails
 
@@ -257,7 +303,31 @@ vision_blobs(Image, Blobs, Options) :-
         Have = false
     ),
     vision_analyse_(Image, Params, Records, Have, Raw),
-    maplist(blob_dict_, Raw, Blobs).
+    maplist(blob_dict_, Raw, Blobs0),
+    (   Have == true
+    ->  maplist(apply_offset_(Library), Blobs0, Blobs)
+    ;   Blobs = Blobs0
+    ).
+
+% The record's offset(Deg) turns the method's direction into the part's
+% x axis (e.g. -90 for a T section whose stem is along its -y).
+apply_offset_(Library, Blob0, Blob) :-
+    (   number(Blob0.orientation),
+        memberchk(shape(Blob0.name, Props), Library),
+        memberchk(offset(Offset), Props)
+    ->  A is Blob0.orientation - Offset,
+        angle_norm_(A, Angle),
+        Blob = Blob0.put(orientation, Angle)
+    ;   Blob = Blob0
+    ).
+
+%   Degrees in (-180, 180].
+angle_norm_(A0, A) :-
+    A1 is A0 - 360*floor(A0/360),
+    (   A1 > 180
+    ->  A is A1 - 360
+    ;   A = A1
+    ).
 
 options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
                                 K, MinSeg)) :-
@@ -281,7 +351,7 @@ options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
     ;   Corr = 0
     ),
     option(min_area(MinA), Options, 1),
-    must_be(nonneg, MinA),
+    must_be(number, MinA),
     (   memberchk(symm(K, MinSeg), Options)
     ->  true
     ;   K = 1.0,
@@ -323,7 +393,7 @@ hole_dict_(hole(A, X, Y), hole{area:A, centroid:[X, Y]}).
 %
 %   The remote-mode answer for a frame: Objects is a list of
 %   object(N, Name, X, Y, AngleDeg) in scan order, camera coordinates.
-%   Name is a record's name, 'UNKNOWN' or 'BORDER'; AngleDeg is 0.0 when
+%   Name is a record's name or 'UNKNOWN'; AngleDeg is 0.0 when
 %   the record's method gives no direction (a disk) or the object is not
 %   identified.  Options as vision_blobs/3; min_area defaults to 20 here
 %   so that specks the cleaning left are not reported.
@@ -341,10 +411,7 @@ vision_identify(Image, Library, Objects, Options0) :-
 blob_object_(Blob, object(N, Name, X, Y, Angle)) :-
     N = Blob.index,
     [X, Y] = Blob.centroid,
-    (   Blob.touches_border == true
-    ->  Name = 'BORDER'
-    ;   Name = Blob.name
-    ),
+    Name = Blob.name,
     (   number(Blob.orientation)
     ->  Angle = Blob.orientation
     ;   Angle = 0.0
@@ -369,7 +436,8 @@ vision_reference(Image, Refs, Options) :-
 %   A library is a list of records
 %
 %       shape(Name, [holes(N), area(Lo,Hi), perimeter(Lo,Hi), i1(Lo,Hi),
-%                    s1(Lo,Hi), density(Lo,Hi), method(Method)])
+%                    s1(Lo,Hi), density(Lo,Hi), method(Method)
+%                    [, offset(Deg)]])
 %
 %   Method: hole | prax | max | min | symm(K, MinSegmentRad).
 
@@ -406,7 +474,11 @@ must_be_record_(Record) :-
                ( T =.. [F, Lo, Hi], memberchk(T, Props),
                  number(Lo), number(Hi) )),
         memberchk(method(M), Props),
-        method_(M)
+        method_(M),
+        (   memberchk(offset(O), Props)
+        ->  number(O)
+        ;   true
+        )
     ->  true
     ;   type_error(vision_shape_record, Record)
     ).
@@ -485,11 +557,16 @@ vision_library_delete(Name, Library0, Library) :-
     ).
 
 %!  vision_library_record(?Name, +Library, -Record) is nondet.
+%
+%   Semidet when Name is given.
 
 vision_library_record(Name, Library, Record) :-
     must_be(list, Library),
     Record = shape(Name, _),
-    member(Record, Library).
+    (   atom(Name)
+    ->  memberchk(Record, Library)
+    ;   member(Record, Library)
+    ).
 
                  /*******************************
                  *            TEACH             *
@@ -502,7 +579,14 @@ vision_library_record(Name, Library, Record) :-
 %   deviation), but at least +- Margin * |mean| so that identical shots
 %   still leave room for the noise of the next frame.
 %
-%   Options: method(M) (prax), margin(Margin) (0.02).
+%   Options: method(M) (prax), margin(Margin) (0.02), sigmas(K) (2, the
+%   thesis; 3 lets fewer good shots fall outside), angles(Degs): the
+%   true angle of the part's x axis in each shot; the record then gets
+%   offset(O), the mean of the method's angle less the true one, when
+%   that difference is consistent (mean resultant length at least 0.9;
+%   not so for a method that gives no direction or a direction modulo
+%   180 on the part).  The blobs must come from vision_blobs/3 with the
+%   method's symm(K, MinSeg) for SYMM.
 %
 %   @error domain_error(vision_teach_shots, Blobs) with fewer than 2
 %   @error tskmstr(teach_holes_differ(Counts)) if the shots disagree on
@@ -522,23 +606,156 @@ vision_teach(Name, Blobs, shape(Name, Props), Options) :-
     ;   domain_error(vision_method, Method)
     ),
     option(margin(Margin), Options, 0.02),
-    must_be(nonneg, Margin),
+    must_be(number, Margin),
+    option(sigmas(Sigmas), Options, 2),
+    must_be(number, Sigmas),
     maplist(get_dict(holes), Blobs, HoleCounts),
     sort(HoleCounts, Distinct),
     (   Distinct = [Holes]
     ->  true
     ;   throw(error(tskmstr(teach_holes_differ(HoleCounts)), _))
     ),
-    foldl(teach_range_(Blobs, Margin),
+    foldl(teach_range_(Blobs, Sigmas-Margin),
           [area-area, perimeter-perimeter, i1-'I1', s1-'S1',
            density-density],
           Ranges, []),
-    append([[holes(Holes)], Ranges, [method(Method)]], Props).
+    (   option(angles(Angles), Options),
+        must_be(list(number), Angles),
+        teach_offset_(Method, Blobs, Angles, Offset)
+    ->  OffsetProps = [offset(Offset)]
+    ;   OffsetProps = []
+    ),
+    append([[holes(Holes)], Ranges, [method(Method)], OffsetProps], Props).
 
-teach_range_(Blobs, Margin, Field-Key, [Range|Rs], Rs) :-
+% The circular mean of the method's angle less the true angle; fails
+% when the differences scatter.
+teach_offset_(Method, Blobs, Angles, Offset) :-
+    (   Method = symm(_, _)
+    ->  Key = symm
+    ;   Key = Method
+    ),
+    must_be(list, Angles),
+    (   length(Angles, N), length(Blobs, N)
+    ->  true
+    ;   domain_error(vision_teach_angles, Angles)
+    ),
+    foldl(offset_sum_(Key), Blobs, Angles, 0.0-0.0, Sx-Sy),
+    length(Blobs, N),
+    sqrt(Sx*Sx + Sy*Sy) >= 0.9 * N,
+    Offset is atan2(Sy, Sx) * 180 / pi.
+
+offset_sum_(Key, Blob, True, X0-Y0, X-Y) :-
+    get_dict(Key, Blob.orientations, A),
+    (   number(A)
+    ->  R is (A - True) * pi / 180,
+        X is X0 + cos(R),
+        Y is Y0 + sin(R)
+    ;   X = X0,
+        Y = Y0
+    ).
+
+%!  vision_teach_silhouette(+Name, +Silhouette, -Record, +Options) is det.
+%
+%   Teach Name from N renders of a part silhouette (mm, part frame, as in
+%   a cell's part types) at random placements with salt-and-pepper
+%   noise, as a camera of the cell would see it; shots that touch the
+%   image edge are skipped.  Options: shots(N) (12), noise(P) (0.005),
+%   seed(S) (1), scale(MmPerPixel) (1.25), image(W, H) (512 x 128),
+%   turn(Lo, Hi) the range of the random angles (0, 360),
+%   clean(I) (1), perimeter(W) (raw), and those of vision_teach/4
+%   (method, margin).  The record has the offset that makes the
+%   reported angle the part's x axis.
+
+vision_teach_silhouette(Name, Silhouette, Record, Options) :-
+    must_be(atom, Name),
+    option(shots(N), Options, 12),
+    must_be(positive_integer, N),
+    option(noise(Noise), Options, 0.005),
+    option(seed(Seed), Options, 1),
+    option(scale(Scale), Options, 1.25),
+    (   memberchk(image(W, H), Options)
+    ->  must_be(positive_integer, W),
+        must_be(positive_integer, H)
+    ;   W = 512,
+        H = 128
+    ),
+    option(clean(Clean), Options, 1),
+    option(perimeter(Weights), Options, raw),
+    option(method(Method), Options, prax),
+    (   Method = symm(K, MinSeg)
+    ->  SymmOpt = [symm(K, MinSeg)]
+    ;   SymmOpt = []
+    ),
+    BlobOpts = [ calibration(calibration(Scale, Scale, -0.5, -0.5)),
+                 clean(Clean), perimeter(Weights), min_area(20)
+               | SymmOpt ],
+    (   memberchk(turn(Lo, Hi), Options)
+    ->  must_be(number, Lo),
+        must_be(number, Hi)
+    ;   Lo = 0,
+        Hi = 360
+    ),
+    set_random(seed(Seed)),
+    MaxTries is 20 * N,
+    shots_(N, MaxTries, Silhouette, Scale, W, H, Lo-Hi, Noise, BlobOpts,
+           Blobs, Angles),
+    modal_holes_(Blobs, Angles, Blobs1, Angles1),
+    vision_teach(Name, Blobs1, Record, [angles(Angles1)|Options]).
+
+% Noise can fill a small hole or open a new one in a shot; teach from
+% the shots with the most common number of holes, as a user would
+% reject the odd picture.
+modal_holes_(Blobs, Angles, Blobs1, Angles1) :-
+    maplist(get_dict(holes), Blobs, Hs),
+    msort(Hs, Sorted),
+    clumped_pairs_(Sorted, Counts),
+    transpose_pairs(Counts, ByCount),
+    last(ByCount, _-Mode),
+    pairs_keys_values(Pairs, Blobs, Angles),
+    include(holes_are_(Mode), Pairs, Kept),
+    pairs_keys_values(Kept, Blobs1, Angles1).
+
+holes_are_(Mode, Blob-_) :-
+    get_dict(holes, Blob, Mode).
+
+clumped_pairs_(Sorted, Counts) :-
+    clumped(Sorted, Counts).
+
+shots_(0, _, _, _, _, _, _, _, _, [], []) :-
+    !.
+shots_(N, Tries, Silhouette, Scale, W, H, Lo-Hi, Noise, BlobOpts,
+       Blobs, Angles) :-
+    (   Tries =< 0
+    ->  domain_error(vision_silhouette_fits_image, Silhouette)
+    ;   true
+    ),
+    Tries1 is Tries - 1,
+    random(R1), random(R2), random(R3),
+    X is W * Scale * (0.3 + 0.4*R1),
+    Y is H * Scale * (0.4 + 0.2*R2),
+    Deg is Lo + (Hi - Lo) * R3,
+    random_between(1, 1000000, NoiseSeed),
+    vision_silhouette_shapes(Silhouette, place(X, Y, Deg), Scale, Shapes),
+    setup_call_cleanup(
+        vision_render_image(W, H, Shapes, Img,
+                            [noise(Noise), seed(NoiseSeed)]),
+        vision_blobs(Img, Found, BlobOpts),
+        vision_image_close(Img)),
+    (   Found = [Blob],
+        Blob.touches_border == false
+    ->  Blobs = [Blob|Blobs1],
+        Angles = [Deg|Angles1],
+        N1 is N - 1
+    ;   Blobs = Blobs1,
+        Angles = Angles1,
+        N1 = N
+    ),
+    shots_(N1, Tries1, Silhouette, Scale, W, H, Lo-Hi, Noise, BlobOpts,
+           Blobs1, Angles1).
+teach_range_(Blobs, Sigmas-Margin, Field-Key, [Range|Rs], Rs) :-
     maplist(get_dict(Key), Blobs, Values),
     mean_sd_(Values, Mean, Sd),
-    Half is max(2*Sd, Margin*abs(Mean)),
+    Half is max(Sigmas*Sd, Margin*abs(Mean)),
     Lo is Mean - Half,
     Hi is Mean + Half,
     Range =.. [Field, Lo, Hi].
