@@ -1,0 +1,542 @@
+/*  bnf2dcg: the TSKMSTR parser generator (thesis 5.3.4).
+
+    Reads a grammar in the BNF text format of grammar/tskmstr.bnf (described
+    in doc/language.md), checks it, and writes a Prolog module of DCG rules:
+    the parser.  Two forms:
+
+      factored (default)  alternatives of a rule that share a leading prefix
+                          are parsed once: the prefix is parsed, then a
+                          sub-rule name__K chooses among the rests (the
+                          thesis's s_com_verb_phr / s_com_verb_phr1 pattern);
+                          runs of terminals are matched by one unification
+                          (the thesis's `expect` look-ahead).
+      plain               one clause per alternative, for measuring what
+                          factoring buys.
+
+    Both build the same parse tree: alternative K of rule NAME gives
+    name_K(A1, ..., An), one argument per symbol (see doc/language.md).
+
+    Command line:
+        swipl grammar/bnf2dcg.pl -- [--plain] [--module M] IN.bnf OUT.pl
+    exits 1, printing FILE:LINE: message for each problem, when the grammar
+    has errors.
+*/
+:- module(bnf2dcg,
+          [ bnf_read_file/2,          % +File, -Grammar
+            bnf_parse/2,              % +Text, -Grammar
+            bnf_problems/3,           % +Grammar, +Options, -Problems
+            bnf_clauses/3,            % +Grammar, +Options, -Clauses
+            bnf_write_parser/3        % +InFile, +OutFile, +Options
+          ]).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(pairs)).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(ugraphs)).
+:- use_module(library(main)).
+:- use_module('../prolog/language/dictionary', [dictionary_class/1]).
+
+:- initialization(main, main).
+
+/** <module> BNF to DCG parser generator
+
+A Grammar is grammar(Rules), Rules a list of rule(Name, Line, Alts) in file
+order, the first rule being the start symbol.  An alternative is
+alt(Line, Symbols); a symbol is one of
+
+    nt(Name, Line)      a nonterminal, Name an atom such as 'COM-VERB-PHR'
+    t(Class, Line)      one word of the scanner's token class Class
+    dual(Class, Line)   an ambiguous (dual) word readable as Class
+    lit(Token, Line)    a punctuation token: comma, period, '<', ...
+*/
+
+%!  bnf_read_file(+File, -Grammar) is det.
+%
+%   Read and parse a BNF file.
+%   @error syntax_error(bnf(Line, What)) on text that is not BNF.
+bnf_read_file(File, Grammar) :-
+    must_be(atomic, File),
+    read_file_to_codes(File, Codes, []),
+    bnf_parse(Codes, Grammar).
+
+%!  bnf_parse(+Text, -Grammar) is det.
+%
+%   Parse BNF text (string, atom or codes).
+%   @error syntax_error(bnf(Line, What)) on text that is not BNF.
+bnf_parse(Text, grammar(Rules)) :-
+    text_codes_(Text, Codes),
+    phrase(bnf_tokens_(Toks, 1), Codes),
+    bnf_rules_(Toks, Rules).
+
+text_codes_(Text, Codes) :-
+    (   is_list(Text)
+    ->  Codes = Text
+    ;   must_be(text, Text),
+        atom_codes(Text, Codes)
+    ).
+
+% ---------------------------------------------------------------- lexing
+% Tokens: name(Atom, Line) for NAME, word(Atom, Line) for a terminal,
+% dualw(Atom, Line), lit(Token, Line), defines(Line), bar(Line).
+
+bnf_tokens_(Toks, L) --> [C], { C == 0'\n }, !, { L1 is L+1 },
+    bnf_tokens_(Toks, L1).
+bnf_tokens_(Toks, L) --> [C], { code_type(C, space) }, !, bnf_tokens_(Toks, L).
+bnf_tokens_(Toks, L) --> "#", !, skip_line_, bnf_tokens_(Toks, L).
+bnf_tokens_([defines(L)|Toks], L) --> "::=", !, bnf_tokens_(Toks, L).
+bnf_tokens_([bar(L)|Toks], L) --> "|", !, bnf_tokens_(Toks, L).
+bnf_tokens_([lit(T, L)|Toks], L) --> "\"", !,
+    (   string_without_(`"\n`, Cs), "\""
+    ->  { literal_token_(Cs, L, T) }
+    ;   { throw(error(syntax_error(bnf(L, unterminated_literal)), _)) }
+    ),
+    bnf_tokens_(Toks, L).
+bnf_tokens_([Tok|Toks], L) --> [C], { name_start_(C) }, !,
+    name_rest_(Cs),
+    { atom_codes(A, [C|Cs]), classify_name_(A, L, Tok) },
+    bnf_tokens_(Toks, L).
+bnf_tokens_(_, L) --> [C], !,
+    { char_code(Ch, C),
+      throw(error(syntax_error(bnf(L, unexpected_character(Ch))), _)) }.
+bnf_tokens_([], _) --> [].
+
+skip_line_ --> [C], { C \== 0'\n }, !, skip_line_.
+skip_line_ --> [].
+
+string_without_(Stop, [C|Cs]) --> [C], { \+ memberchk(C, Stop) }, !,
+    string_without_(Stop, Cs).
+string_without_(_, []) --> [].
+
+name_start_(C) :- code_type(C, alpha), C \== 0'_.
+name_rest_([C|Cs]) --> [C], { code_type(C, csym) ; C == 0'- ; C == 0': },
+    !, name_rest_(Cs).
+name_rest_([]) --> [].
+
+classify_name_(A, L, Tok) :-
+    (   sub_atom(A, 0, _, _, 'dual:')
+    ->  sub_atom(A, 5, _, 0, Class),
+        Tok = dualw(Class, L)
+    ;   upcase_atom(A, A)
+    ->  Tok = name(A, L)
+    ;   Tok = word(A, L)
+    ).
+
+literal_token_(Cs, L, T) :-
+    atom_codes(A, Cs),
+    (   punctuation_token_(A, T0)
+    ->  T = T0
+    ;   throw(error(syntax_error(bnf(L, unknown_literal(A))), _))
+    ).
+
+% The scanner's punctuation tokens (prolog/language/scanner.pl).
+punctuation_token_(',', comma).
+punctuation_token_('.', period).
+punctuation_token_(C, C) :- memberchk(C, ['<', '(', '{', '>', ')', '}']).
+
+% ---------------------------------------------------------------- rules
+
+bnf_rules_([], []).
+bnf_rules_([name(N, L), defines(_)|Toks0], [rule(N, L, Alts)|Rules]) :-
+    !,
+    rule_alts_(Toks0, L, Alts, Toks),
+    bnf_rules_(Toks, Rules).
+bnf_rules_([Tok|_], _) :-
+    tok_line_(Tok, L),
+    throw(error(syntax_error(bnf(L, expected_rule_head)), _)).
+
+rule_alts_(Toks0, L0, [alt(L, Syms)|Alts], Toks) :-
+    alt_symbols_(Toks0, Syms, Toks1),
+    (   Syms = [S|_]
+    ->  sym_line_(S, L)
+    ;   throw(error(syntax_error(bnf(L0, empty_alternative)), _))
+    ),
+    (   Toks1 = [bar(L1)|Toks2]
+    ->  rule_alts_(Toks2, L1, Alts, Toks)
+    ;   Alts = [],
+        Toks = Toks1
+    ).
+
+alt_symbols_([name(N, L), defines(_)|T], [], [name(N, L), defines(L)|T]) :- !.
+alt_symbols_([Tok|Toks0], [Sym|Syms], Toks) :-
+    tok_symbol_(Tok, Sym),
+    !,
+    alt_symbols_(Toks0, Syms, Toks).
+alt_symbols_(Toks, [], Toks).
+
+tok_symbol_(name(N, L), nt(N, L)).
+tok_symbol_(word(C, L), t(C, L)).
+tok_symbol_(dualw(C, L), dual(C, L)).
+tok_symbol_(lit(T, L), lit(T, L)).
+
+tok_line_(Tok, L) :- arg(_, Tok, L), integer(L), !.
+sym_line_(S, L) :- arg(2, S, L).
+
+% ---------------------------------------------------------------- checks
+
+%!  bnf_problems(+Grammar, +Options, -Problems) is det.
+%
+%   Problems is the list of problem(Line, What), sorted by line, where What
+%   is one of
+%     undefined(Name)        a nonterminal used but not defined
+%     unused(Name)           a rule not reachable from the start rule
+%     left_recursive(Name)   a rule that can reach itself leftmost
+%     never_matches(Name)    a rule that derives no finite token sequence
+%     duplicate_rule(Name)   a second definition of Name
+%     unknown_class(Class)   a terminal that is no token class
+%   Options: classes(List), the token classes (default: those of the
+%   dictionary plus comma, period and the brackets).
+bnf_problems(grammar(Rules), Options, Problems) :-
+    option(classes(Classes), Options, []),
+    (   Classes == []
+    ->  findall(C, dictionary_class(C), Known)
+    ;   Known = Classes
+    ),
+    duplicate_problems_(Rules, [], P1),
+    undefined_problems_(Rules, P2),
+    class_problems_(Rules, Known, P3),
+    unused_problems_(Rules, P4),
+    left_recursion_problems_(Rules, P5),
+    productive_problems_(Rules, P6),
+    append([P1, P2, P3, P4, P5, P6], Ps),
+    sort(Ps, Problems).
+
+duplicate_problems_([], _, []).
+duplicate_problems_([rule(N, L, _)|Rs], Seen, Ps) :-
+    (   memberchk(N, Seen)
+    ->  Ps = [problem(L, duplicate_rule(N))|Ps1]
+    ;   Ps = Ps1
+    ),
+    duplicate_problems_(Rs, [N|Seen], Ps1).
+
+defined_(Rules, N) :- memberchk(rule(N, _, _), Rules).
+
+rule_symbol_(Rules, N, Sym) :-
+    member(rule(N, _, Alts), Rules),
+    member(alt(_, Syms), Alts),
+    member(Sym, Syms).
+
+undefined_problems_(Rules, Ps) :-
+    findall(problem(L, undefined(M)),
+            ( rule_symbol_(Rules, _, nt(M, L)),
+              \+ defined_(Rules, M) ),
+            Ps).
+
+class_problems_(Rules, Known, Ps) :-
+    findall(problem(L, unknown_class(C)),
+            ( rule_symbol_(Rules, _, S),
+              ( S = t(C, L) ; S = dual(C, L) ),
+              \+ memberchk(C, Known) ),
+            Ps).
+
+rule_graph_(Rules, Leftmost, Graph) :-
+    findall(N, member(rule(N, _, _), Rules), Ns0),
+    sort(Ns0, Ns),
+    findall(N-M,
+            ( member(rule(N, _, Alts), Rules),
+              member(alt(_, Syms), Alts),
+              (   Leftmost == true
+              ->  Syms = [nt(M, _)|_]
+              ;   member(nt(M, _), Syms)
+              ),
+              defined_(Rules, M) ),
+            Edges0),
+    sort(Edges0, Edges),
+    vertices_edges_to_ugraph(Ns, Edges, Graph).
+
+unused_problems_([], []).
+unused_problems_(Rules, Ps) :-
+    Rules = [rule(Start, _, _)|_],
+    rule_graph_(Rules, false, G),
+    reachable(Start, G, Reach),
+    findall(problem(L, unused(N)),
+            ( member(rule(N, L, _), Rules),
+              \+ memberchk(N, Reach) ),
+            Ps).
+
+left_recursion_problems_(Rules, Ps) :-
+    rule_graph_(Rules, true, G),
+    transitive_closure(G, C),
+    findall(problem(L, left_recursive(N)),
+            ( member(rule(N, L, _), Rules),
+              neighbours(N, C, Ns),
+              memberchk(N, Ns) ),
+            Ps0),
+    sort(Ps0, Ps).
+
+% A rule is productive when one of its alternatives has only terminals and
+% productive nonterminals; the rest never match anything.
+productive_problems_(Rules, Ps) :-
+    productive_fix_(Rules, [], Prod),
+    findall(problem(L, never_matches(N)),
+            ( member(rule(N, L, _), Rules),
+              \+ memberchk(N, Prod) ),
+            Ps).
+
+productive_fix_(Rules, Prod0, Prod) :-
+    findall(N,
+            ( member(rule(N, _, Alts), Rules),
+              \+ memberchk(N, Prod0),
+              member(alt(_, Syms), Alts),
+              forall(member(nt(M, _), Syms), memberchk(M, Prod0)) ),
+            New0),
+    sort(New0, New),
+    (   New == []
+    ->  Prod = Prod0
+    ;   append(Prod0, New, Prod1),
+        productive_fix_(Rules, Prod1, Prod)
+    ).
+
+% ---------------------------------------------------------------- codegen
+
+%!  bnf_clauses(+Grammar, +Options, -Clauses) is det.
+%
+%   The DCG clauses of the parser, (Head --> Body) terms.  Options:
+%   factored(Bool) (default true).  Rule NAME becomes nonterminal
+%   s_name//1 (s_com_verb_phr//1), its argument the parse tree.
+bnf_clauses(grammar(Rules), Options, Clauses) :-
+    option(factored(Factored), Options, true),
+    must_be(boolean, Factored),
+    foldl(rule_clauses_(Factored), Rules, Clauses0, []),
+    contiguous_(Clauses0, Clauses).
+
+% Order the clauses by predicate (sub-rules are made depth first, so their
+% clauses interleave), keeping the order within each predicate.
+contiguous_(Clauses0, Clauses) :-
+    map_list_to_pairs(clause_key_, Clauses0, Keyed),
+    pairs_keys(Keyed, Keys0),
+    list_to_set(Keys0, Keys),
+    findall(C, ( member(K, Keys), member(K-C, Keyed) ), Clauses).
+
+clause_key_((Head --> _), Name/Arity) :-
+    functor(Head, Name, Arity).
+
+rule_clauses_(Factored, rule(Name, _, Alts), Cs0, Cs) :-
+    rule_pred_(Name, Pred),
+    rule_functor_base_(Name, Base),
+    numbered_alts_(Alts, 1, Numbered),
+    (   Factored == true
+    ->  factor_(Numbered, Pred, Base, [], Pred, 0, _, Cs0, Cs)
+    ;   foldl(plain_clause_(Pred, Base), Numbered, Cs0, Cs)
+    ).
+
+numbered_alts_([], _, []).
+numbered_alts_([alt(_, Syms)|As], K, [K-Syms|Ns]) :-
+    K1 is K+1,
+    numbered_alts_(As, K1, Ns).
+
+rule_pred_(Name, Pred) :-
+    rule_functor_base_(Name, Base),
+    atom_concat(s_, Base, Pred).
+
+rule_functor_base_(Name, Base) :-
+    downcase_atom(Name, Lower),
+    atomic_list_concat(Parts, '-', Lower),
+    atomic_list_concat(Parts, '_', Base).
+
+plain_clause_(Pred, Base, K-Syms, [(Head --> Body)|Cs], Cs) :-
+    symbols_body_(Syms, Vals, Body),
+    tree_(Base, K, Vals, Tree),
+    Head =.. [Pred, Tree].
+
+tree_(Base, K, Vals, Tree) :-
+    atom_concat(Base, K, F),
+    Tree =.. [F|Vals].
+
+% factor_(+Alts, +Pred, +Base, +Prefix, +Root, +N0, -N, -Cs0, ?Cs)
+% Alts are K-RestSymbols, all sharing the already parsed Prefix (tree
+% values).  Contiguous alternatives with the same first symbol are grouped
+% (order is kept, so the first parse is the plain parser's first parse for
+% a prefix-unambiguous grammar); a group of more than one alternative
+% parses its longest common prefix once, then calls a fresh sub-rule.
+factor_([], _, _, _, _, N, N, Cs, Cs).
+factor_([K-Syms|Alts0], Pred, Base, Prefix, Root, N0, N, Cs0, Cs) :-
+    same_first_(Syms, Alts0, Group, Alts1),
+    (   Group == []
+    ->  symbols_body_(Syms, Vals, Body),
+        append(Prefix, Vals, All),
+        tree_(Base, K, All, Tree),
+        append(Prefix, [Tree], Args),
+        Head =.. [Pred|Args],
+        Cs0 = [(Head --> Body)|Cs1],
+        N1 = N0
+    ;   Members = [K-Syms|Group],
+        common_prefix_(Members, Common),
+        length(Common, Len),
+        strip_prefix_(Members, Len, Rests),
+        N2 is N0+1,
+        format(atom(Sub), '~w__~d', [Root, N2]),
+        symbols_body_(Common, Vals, Body0),
+        append(Prefix, Vals, Prefix1),
+        append(Prefix, [Tree], Args),
+        Head =.. [Pred|Args],
+        append(Prefix1, [Tree], SubArgs),
+        SubCall =.. [Sub|SubArgs],
+        Cs0 = [(Head --> Body0, SubCall)|Cs2],
+        factor_(Rests, Sub, Base, Prefix1, Root, N2, N1, Cs2, Cs1)
+    ),
+    factor_(Alts1, Pred, Base, Prefix, Root, N1, N, Cs1, Cs).
+
+same_first_([], Alts, [], Alts) :- !.
+same_first_([S|_], Alts0, Group, Alts) :-
+    take_same_(Alts0, S, Group, Alts).
+
+take_same_([K-[S1|R]|As0], S, [K-[S1|R]|G], As) :-
+    same_symbol_(S, S1),
+    !,
+    take_same_(As0, S, G, As).
+take_same_(As, _, [], As).
+
+same_symbol_(S1, S2) :-
+    S1 =.. [F, A|_],
+    S2 =.. [F, A|_].
+
+common_prefix_([_-Syms|Members], Common) :-
+    foldl(lcp_, Members, Syms, Common).
+
+lcp_(_-Syms, Common0, Common) :-
+    lcp2_(Common0, Syms, Common).
+
+lcp2_([S|Ss], [T|Ts], [S|Cs]) :-
+    same_symbol_(S, T),
+    !,
+    lcp2_(Ss, Ts, Cs).
+lcp2_(_, _, []).
+
+strip_prefix_([], _, []).
+strip_prefix_([K-Syms|Ms], Len, [K-Rest|Rs]) :-
+    length(Pre, Len),
+    append(Pre, Rest, Syms),
+    strip_prefix_(Ms, Len, Rs).
+
+% symbols_body_(+Symbols, -TreeValues, -Body): consecutive terminals are
+% matched by one list (look-ahead), dual checks follow the list.
+symbols_body_([], [], []) :- !.
+symbols_body_([nt(N, _)|Ss], [V|Vs], Body) :-
+    !,
+    rule_pred_(N, P),
+    Call =.. [P, V],
+    symbols_body_(Ss, Vs, Body1),
+    conj_(Call, Body1, Body).
+symbols_body_(Ss0, Vs, Body) :-
+    terminal_run_(Ss0, Items, Checks, Vs0, Ss),
+    Items = [_|_],
+    append(Vs0, Vs1, Vs),
+    checks_goal_(Checks, Items, Tail),
+    symbols_body_(Ss, Vs1, Body1),
+    conj_(Tail, Body1, Body).
+
+terminal_run_([S|Ss0], [Item|Items], Checks, [V|Vs], Ss) :-
+    terminal_item_(S, Item, Check, V),
+    !,
+    (   Check == true
+    ->  Checks = Checks1
+    ;   Checks = [Check|Checks1]
+    ),
+    terminal_run_(Ss0, Items, Checks1, Vs, Ss).
+terminal_run_(Ss, [], [], [], Ss).
+
+terminal_item_(t(C, _), t(V, _), true, V) :- V =.. [C, _].
+terminal_item_(dual(C, _), t(dual(W, Cs), _), memberchk(C, Cs), V) :-
+    V =.. [C, W].
+terminal_item_(lit(T, _), t(T, _), true, T).
+
+checks_goal_([], Items, Items).
+checks_goal_([C|Cs], Items, (Items, {G})) :-
+    list_conj_([C|Cs], G).
+
+list_conj_([G], G) :- !.
+list_conj_([G|Gs], (G, C)) :- list_conj_(Gs, C).
+
+conj_(G, B, G) :- B == [], !.
+conj_(G, B, (G, B)).
+
+% ---------------------------------------------------------------- output
+
+%!  bnf_write_parser(+InFile, +OutFile, +Options) is det.
+%
+%   Read InFile, check it and write the parser module to OutFile.
+%   Options: factored(Bool), module(Name) (default tskmstr_parser).
+%   The module exports tokens_tree/2: tokens_tree(+Tokens, -Tree) is
+%   nondet, the parses of the start rule in order.
+%   @error tskmstr(grammar_errors(File, Problems)) when the grammar has
+%   problems (nothing is written).
+bnf_write_parser(In, Out, Options) :-
+    bnf_read_file(In, Grammar),
+    bnf_problems(Grammar, Options, Problems),
+    (   Problems == []
+    ->  true
+    ;   throw(error(tskmstr(grammar_errors(In, Problems)), _))
+    ),
+    option(module(Module), Options, tskmstr_parser),
+    bnf_clauses(Grammar, Options, Clauses),
+    Grammar = grammar([rule(Start, _, _)|_]),
+    rule_pred_(Start, StartPred),
+    StartCall =.. [StartPred, Tree],
+    setup_call_cleanup(
+        open(Out, write, S),
+        write_module_(S, Module, In, Options, StartCall, Tree, Clauses),
+        close(S)).
+
+write_module_(S, Module, In, Options, StartCall, Tree, Clauses) :-
+    option(factored(F), Options, true),
+    format(S, "/*  Generated by grammar/bnf2dcg.pl from ~w~n", [In]),
+    format(S, "    (factored: ~w).  Do not edit: run make.~n*/~n", [F]),
+    portray_clause(S, (:- module(Module, [tokens_tree/2]))),
+    portray_clause(S, (:- use_module(library(lists), [memberchk/2]))),
+    nl(S),
+    portray_clause(S, (tokens_tree(Tokens, Tree) :-
+                          phrase(StartCall, Tokens))),
+    nl(S),
+    forall(member(C, Clauses), portray_clause(S, C)).
+
+% ---------------------------------------------------------------- messages
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(grammar_errors(File, Problems)), _)) -->
+    problems_lines_(Problems, File).
+prolog:message(error(syntax_error(bnf(Line, What)), _)) -->
+    [ 'BNF line ~w: '-[Line] ], bnf_syntax_(What).
+
+problems_lines_([], _) --> [].
+problems_lines_([problem(L, What)|Ps], File) -->
+    [ '~w:~w: '-[File, L] ], problem_text_(What),
+    (   { Ps == [] }
+    ->  []
+    ;   [ nl ], problems_lines_(Ps, File)
+    ).
+
+problem_text_(undefined(N)) --> [ 'undefined nonterminal ~w'-[N] ].
+problem_text_(unused(N)) -->
+    [ 'unused nonterminal ~w (not reachable from the start rule)'-[N] ].
+problem_text_(left_recursive(N)) --> [ 'left recursion in ~w'-[N] ].
+problem_text_(never_matches(N)) -->
+    [ 'rule ~w can never match (no finite derivation)'-[N] ].
+problem_text_(duplicate_rule(N)) --> [ 'rule ~w is defined twice'-[N] ].
+problem_text_(unknown_class(C)) -->
+    [ 'unknown terminal class ~w (not a token class)'-[C] ].
+
+bnf_syntax_(unterminated_literal) --> [ 'unterminated "literal"' ].
+bnf_syntax_(unknown_literal(A)) --> [ 'unknown literal token "~w"'-[A] ].
+bnf_syntax_(unexpected_character(C)) --> [ 'unexpected character ~q'-[C] ].
+bnf_syntax_(expected_rule_head) --> [ 'expected NAME ::=' ].
+bnf_syntax_(empty_alternative) --> [ 'empty alternative' ].
+
+% ---------------------------------------------------------------- main
+
+main(Argv) :-
+    argv_options(Argv, Positional, Opts),
+    (   Positional = [In, Out]
+    ->  true
+    ;   format(user_error,
+               "usage: bnf2dcg [--plain] [--module=M] IN.bnf OUT.pl~n", []),
+        halt(2)
+    ),
+    (   option(plain(true), Opts)
+    ->  F = false
+    ;   F = true
+    ),
+    option(module(M), Opts, tskmstr_parser),
+    catch(bnf_write_parser(In, Out, [factored(F), module(M)]), E,
+          ( print_message(error, E), halt(1) )).

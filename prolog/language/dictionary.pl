@@ -1,0 +1,294 @@
+/*  The TSKMSTR dictionary: word classes of thesis table 5.3.
+
+    The dictionary is a value (not a database), threaded into the scanner:
+    the world model's part and feature names and a user's word file are
+    added with dictionary_add_words/4 and dictionary_load_file/4, without
+    editing this file.  A word with more than one class is a "dual" word
+    (5.3.4); the parser decides which class it takes.
+*/
+:- module(dictionary,
+          [ dictionary_class/1,            % ?Class
+            default_dictionary/1,          % -Dict
+            dictionary_add_words/4,        % +Class, +Words, +Dict0, -Dict
+            dictionary_load_file/4,        % +File, +Options, +Dict0, -Dict
+            dictionary_word_classes/3,     % +Dict, +Word, -Classes
+            dictionary_words/2,            % +Dict, -Words
+            dictionary_nearest_word/3      % +Dict, +Word, -Nearest
+          ]).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(pairs)).
+:- use_module(library(error)).
+:- use_module(library(readutil)).
+
+/** <module> Word classes for the scanner
+
+A dictionary is an SWI-Prolog dict with tag `lexicon`, mapping each word
+(a lower-case atom) to the ordered set of its classes.  Treat it as opaque:
+build it with default_dictionary/1 and extend it with
+dictionary_add_words/4 or dictionary_load_file/4.
+
+Word classes (table 5.3, plus `coord`, `auxverb` and `pronoun`):
+
+    verb adverb noun coord adjective source path goal locative article
+    subconj coordconj auxverb pronoun
+
+Numbers are class `real` (made by the scanner, not listed here).
+*/
+
+%!  dictionary_class(?Class) is nondet.
+%
+%   Class is a token class of a dictionary word, or `real`.
+dictionary_class(Class) :-
+    class_(Class).
+
+class_(verb).
+class_(adverb).
+class_(noun).
+class_(coord).
+class_(adjective).
+class_(real).
+class_(source).
+class_(path).
+class_(goal).
+class_(locative).
+class_(article).
+class_(subconj).
+class_(coordconj).
+class_(auxverb).
+class_(pronoun).
+
+% words_(Class, Words): the built-in vocabulary: every word of the
+% thesis's examples and the robot's vocabulary.
+words_(verb,
+       [ move, affix, unfix, find, assign, roll, pitch, yaw, open, close,
+         grasp, insert, place, put, clean, dry, release, rotate, turn,
+         start, assemble, pick, lift, lower, raise, push, pull, get, take,
+         hold, drop, mount, remove, fasten, attach, detach, screw, unscrew,
+         tighten, loosen, slide, align, locate, set, translate, shift,
+         paint, fill, empty, check, inspect, go, stop, wait, is, are, was,
+         were, be
+       ]).
+words_(auxverb,
+       [ is, are, was, were, be, been, being, has, have, had, does, do ]).
+words_(adverb,
+       [ completely, up, down, left, right, forward, forwards, backward,
+         backwards, clockwise, anticlockwise, counterclockwise, not,
+         slowly, quickly, carefully, gently, firmly, partially, fully,
+         partly, again, away, back, sideways, upward, upwards, downward,
+         downwards, outward, inward, straight, tightly, loosely
+       ]).
+words_(noun,
+       [ gripper, robot, disk, box, peg, hole, hole1, hole2, hole3, bolt,
+         bolt1, bolt2, bolt3, plate, head, shaft, grasp_point, safe_place,
+         handle, pallet, floor, window, closet, jug, pot, glazer, drier,
+         kiln, feeder, washer, top, bottom, side, truck, keys, key, ring,
+         pocket, engine, table, tool, camera, world, base, lid, cup, block,
+         part, target, site, door, conveyor, fixture, jaw, jaws, tray,
+         inches, inch, cm, mm, centimetres, centimeters, centimetre,
+         centimeter, millimetres, millimeters, millimetre, millimeter,
+         degrees, degree, radians, radian, units, unit
+       ]).
+words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
+words_(adjective,
+       [ open, closed, clean, dry, empty, full, blue, red, green, black,
+         white, yellow, square, round, large, small, big, little, long,
+         short, first, second, third, last, upper, left, right, loose,
+         tight, free
+       ]).
+words_(source, [ from ]).
+words_(path, [ via, through ]).
+words_(goal, [ to, into, onto ]).
+words_(locative, [ at, in, on, of ]).
+words_(article, [ the, a, an, my, your, this ]).
+words_(subconj, [ if, until, when ]).
+words_(coordconj, [ and ]).
+words_(pronoun, [ it, them ]).
+
+%!  default_dictionary(-Dict) is det.
+%
+%   The built-in dictionary.
+default_dictionary(Dict) :-
+    default_dictionary_(Dict).
+
+%!  dictionary_add_words(+Class, +Words, +Dict0, -Dict) is det.
+%
+%   Dict is Dict0 with each of Words (atoms or strings, folded to lower
+%   case) given the class Class as well.  This is how the world model's
+%   part and feature names become nouns:
+%
+%       dictionary_add_words(noun, [bracket, slot2], D0, D)
+%
+%   @error type_error(list, Words), domain_error(tskmstr_word_class, Class),
+%          domain_error(tskmstr_word, Word) for a word the scanner could
+%          never produce (it must be a letter followed by letters, digits
+%          or underscores).
+dictionary_add_words(Class, Words, Dict0, Dict) :-
+    must_be(atom, Class),
+    (   class_(Class), Class \== real
+    ->  true
+    ;   domain_error(tskmstr_word_class, Class)
+    ),
+    must_be(list, Words),
+    maplist(word_atom_, Words, Atoms),
+    add_class_words_(Class-Atoms, Dict0, Dict).
+
+word_atom_(W, A) :-
+    must_be(text, W),
+    atom_string(A0, W),
+    downcase_atom(A0, A),
+    atom_codes(A, Cs),
+    (   Cs = [C|Rest],
+        letter_(C),
+        maplist(word_code_, Rest)
+    ->  true
+    ;   domain_error(tskmstr_word, W)
+    ).
+
+letter_(C) :- between(0'a, 0'z, C).
+word_code_(C) :- ( letter_(C) ; between(0'0, 0'9, C) ; C == 0'_ ), !.
+
+add_class_words_(Class-Words, Dict0, Dict) :-
+    foldl(add_word_(Class), Words, Dict0, Dict).
+
+add_word_(Class, Word, Dict0, Dict) :-
+    (   get_dict(Word, Dict0, Classes0)
+    ->  ord_add_element_(Classes0, Class, Classes)
+    ;   Classes = [Class]
+    ),
+    put_dict(Word, Dict0, Classes, Dict).
+
+ord_add_element_(Set0, E, Set) :-
+    sort([E|Set0], Set).
+
+%!  dictionary_load_file(+File, +Options, +Dict0, -Dict) is det.
+%
+%   Add the words of a user's word file: Prolog terms, each
+%   `word(Class, Word).` or `words(Class, [Word, ...]).`; `%` comments.
+%   No options yet (pass []).
+%   @error existence_error(source_sink, File); syntax errors of read/2;
+%          domain_error(tskmstr_word_file_term, Term) for any other term;
+%          the errors of dictionary_add_words/4.
+dictionary_load_file(File, Options, Dict0, Dict) :-
+    must_be(list, Options),
+    must_be(atomic, File),
+    setup_call_cleanup(
+        open(File, read, In),
+        read_word_terms_(In, Terms),
+        close(In)),
+    foldl(word_term_, Terms, Dict0, Dict).
+
+read_word_terms_(In, Terms) :-
+    read_term(In, T, []),
+    (   T == end_of_file
+    ->  Terms = []
+    ;   Terms = [T|Ts],
+        read_word_terms_(In, Ts)
+    ).
+
+word_term_(T, D0, D) :-
+    (   T = word(Class, Word)
+    ->  dictionary_add_words(Class, [Word], D0, D)
+    ;   T = words(Class, Words)
+    ->  dictionary_add_words(Class, Words, D0, D)
+    ;   domain_error(tskmstr_word_file_term, T)
+    ).
+
+%!  dictionary_word_classes(+Dict, +Word, -Classes) is semidet.
+%
+%   Classes is the ordered set of classes of Word; fails for an unknown
+%   word.
+dictionary_word_classes(Dict, Word, Classes) :-
+    get_dict(Word, Dict, Classes).
+
+%!  dictionary_words(+Dict, -Words) is det.
+%
+%   Words is the ordered set of the words in Dict.
+dictionary_words(Dict, Words) :-
+    dict_keys(Dict, Words).
+
+%!  dictionary_nearest_word(+Dict, +Word, -Nearest) is semidet.
+%
+%   Nearest is the known word closest to Word by optimal string alignment
+%   distance (edits, and swaps of neighbours: 'gripepr' -> 'gripper'),
+%   when that distance is at most 1 for words of up to 4 letters and at
+%   most 2 otherwise.  Ties go to the alphabetically first word.
+dictionary_nearest_word(Dict, Word, Nearest) :-
+    must_be(atom, Word),
+    atom_codes(Word, Cs),
+    length(Cs, Len),
+    (   Len =< 4
+    ->  Max = 1
+    ;   Max = 2
+    ),
+    dict_keys(Dict, Words),
+    foldl(nearer_(Cs, Max), Words, none, Best),
+    Best = D-Nearest,
+    D =< Max.
+
+nearer_(Cs, Max, W, Best0, Best) :-
+    atom_codes(W, Ws),
+    length(Cs, L1),
+    length(Ws, L2),
+    (   abs(L1-L2) > Max
+    ->  Best = Best0
+    ;   osa_distance_(Cs, Ws, D),
+        (   Best0 = D0-_, D0 =< D
+        ->  Best = Best0
+        ;   Best = D-W
+        )
+    ).
+
+dict_keys(Dict, Keys) :-
+    dict_pairs(Dict, _, Pairs),
+    pairs_keys(Pairs, Keys).
+
+% osa_distance_(+As, +Bs, -D): optimal string alignment distance, row by
+% row; each row is a list, and the row before the previous one is kept for
+% the swap of two neighbours.
+osa_distance_(As, Bs, D) :-
+    length(Bs, N),
+    numlist(0, N, Row0),
+    osa_rows_(As, none, -1, Bs, Row0, 1, Row),
+    last(Row, D).
+
+osa_rows_([], _, _, _, Row, _, Row).
+osa_rows_([A|As], Prev2, PrevA, Bs, Prev, I, Row) :-
+    (   Prev2 == none
+    ->  P2 = none
+    ;   P2 = pending(Prev2)
+    ),
+    osa_row_(Bs, -1, A, PrevA, Prev, P2, I, Cur),
+    I1 is I+1,
+    osa_rows_(As, Prev, A, Bs, Cur, I1, Row).
+
+% osa_row_(+Bs, +PrevB, +A, +PrevA, +PrevWalk, +P2Walk, +Left, -Cells)
+% PrevWalk starts at Prev[j-1]; P2Walk is none, pending(Row) (j < 2) or
+% the row before the previous one from index j-2.
+osa_row_([], _, _, _, _, _, Left, [Left]).
+osa_row_([B|Bs], PrevB, A, PrevA, [Diag, Up|PrevRest], P2W, Left,
+         [Left|Cells]) :-
+    (   A == B
+    ->  Cost = 0
+    ;   Cost = 1
+    ),
+    V0 is min(min(Up+1, Left+1), Diag+Cost),
+    (   P2W = [P2|_], A == PrevB, B == PrevA
+    ->  V is min(V0, P2+1)
+    ;   V = V0
+    ),
+    (   P2W = pending(Row2)
+    ->  P2W1 = Row2
+    ;   P2W = [_|P2Rest]
+    ->  P2W1 = P2Rest
+    ;   P2W1 = P2W
+    ),
+    osa_row_(Bs, B, A, PrevA, [Up|PrevRest], P2W1, V, Cells).
+
+% The built-in dictionary, computed once when this file is compiled (the
+% predicates it uses are defined above).
+term_expansion(default_dictionary_, default_dictionary_(Dict)) :-
+    findall(Class-Words, words_(Class, Words), ClassWords),
+    foldl(add_class_words_, ClassWords, lexicon{}, Dict).
+
+default_dictionary_.

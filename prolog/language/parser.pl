@@ -1,0 +1,207 @@
+/*  Parsing a command line: scanner + the parser generated from
+    grammar/tskmstr.bnf, with syntax errors that name the column.
+*/
+:- module(language_parser,
+          [ parse_command/2,          % +Text, -Tree
+            parse_command/3,          % +Text, -Tree, +Options
+            tokens_parse/3            % +Tokens, -Tree, +Options
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(option)).
+:- use_module(library(apply)).
+:- use_module('../paths').
+:- use_module(scanner).
+:- use_module(dictionary).
+:- use_module(tskmstr_gen(tskmstr_parser), []).
+:- use_module(tskmstr_gen(tskmstr_parser_plain), []).
+
+/** <module> Command parser
+
+The parse tree is built by the generated parser: alternative K of rule
+NAME of grammar/tskmstr.bnf gives the term name_K(A1, ..., An) (lower case,
+`-` as `_`), one argument per symbol; a word terminal gives its token kind
+with the class the parser chose (`verb(open)` for the dual word open),
+punctuation gives its token (`comma`, `period`, `'<'`).  See
+doc/language.md.
+*/
+
+%!  parse_command(+Text, -Tree) is det.
+%
+%   As parse_command(Text, Tree, []).
+parse_command(Text, Tree) :-
+    parse_command(Text, Tree, []).
+
+%!  parse_command(+Text, -Tree, +Options) is det.
+%
+%   Scan and parse one command line.  The first parse is taken (5.3.4:
+%   the thesis's parser also gave only the first).  A missing final period
+%   is accepted.  Options:
+%     dictionary(Dict)   the dictionary (default: default_dictionary/1)
+%     parser(Which)      factored (default) or plain (unfactored)
+%
+%   @error syntax_error(unknown_word(Word, Column, Suggestion)),
+%          syntax_error(illegal_character(Char, Column)) from the scanner
+%   @error syntax_error(unexpected(Found, Column, Expected)) when the
+%          sentence is not in the grammar: Found is the word (or
+%          punctuation token, or `end_of_sentence`) at Column, the first
+%          token the parser could not consume, and Expected the ordered
+%          set of token classes it could have consumed there.
+parse_command(Text, Tree, Options) :-
+    must_be(list, Options),
+    (   option(dictionary(Dict), Options)
+    ->  true
+    ;   default_dictionary(Dict)
+    ),
+    tokenize(Text, Dict, Tokens0),
+    text_length_(Text, Len),
+    final_period_(Tokens0, Len, Tokens),
+    tokens_parse(Tokens, Tree, Options).
+
+text_length_(Text, Len) :-
+    (   is_list(Text)
+    ->  length(Text, Len)
+    ;   string_length(Text, Len)
+    ).
+
+% A missing final period is supplied, at the column after the text; it
+% is marked synthetic so that an error there reads "end of sentence".
+final_period_(Tokens0, Len, Tokens) :-
+    (   last(Tokens0, t(period, _))
+    ->  Tokens = Tokens0
+    ;   append(Tokens0, [t(period, end(Len))], Tokens)
+    ).
+
+%!  tokens_parse(+Tokens, -Tree, +Options) is det.
+%
+%   Parse a token list (from tokenize/3, with its final period).  Options
+%   and errors as parse_command/3 (only the syntax_error(unexpected(...))
+%   error).
+tokens_parse(Tokens, Tree, Options) :-
+    option(parser(Which), Options, factored),
+    (   parser_module_(Which, M)
+    ->  true
+    ;   domain_error(oneof([factored, plain]), Which)
+    ),
+    (   M:tokens_tree(Tokens, Tree0)
+    ->  Tree = Tree0
+    ;   syntax_error_(M, Tokens)
+    ).
+
+parser_module_(factored, tskmstr_parser).
+parser_module_(plain, tskmstr_parser_plain).
+
+% The error: the first token I such that Tokens[0..I] is not a prefix of
+% any sentence of the grammar; what could have stood there instead.
+syntax_error_(M, Tokens) :-
+    first_unviable_(Tokens, M, [], Prefix, Bad),
+    expected_(M, Prefix, Bad, Expected),
+    token_found_(Bad, Found, Col),
+    throw(error(syntax_error(unexpected(Found, Col, Expected)), _)).
+
+first_unviable_([T|Ts], M, Rev, Prefix, Bad) :-
+    reverse([T|Rev], Prefix1),
+    (   viable_prefix_(M, Prefix1)
+    ->  first_unviable_(Ts, M, [T|Rev], Prefix, Bad)
+    ;   reverse(Rev, Prefix),
+        Bad = T
+    ).
+
+% viable_prefix_(+M, +Prefix): some sentence starts with Prefix.  The list
+% handed to the parser ends in a variable that throws when the parser
+% tries to read it: reaching it means the whole prefix was consumed.
+viable_prefix_(M, Prefix) :-
+    append(Prefix, Tail, Tokens),
+    freeze(Tail, throw(reached_end_of_prefix_)),
+    catch(M:tokens_tree(Tokens, _), reached_end_of_prefix_, true),
+    !.
+
+expected_(M, Prefix, t(_, Col0), Expected) :-
+    column_(Col0, Col),
+    findall(Name,
+            ( probe_token_(Kind, Name),
+              append(Prefix, [t(Kind, Col)], P),
+              viable_prefix_(M, P) ),
+            Names),
+    sort(Names, Expected).
+
+% One token of each kind the grammar can ask for.
+probe_token_(Kind, Class) :-
+    dictionary_class(Class),
+    (   Class == real
+    ->  Kind = real(0)
+    ;   Kind =.. [Class, '$probe']
+    ).
+probe_token_(P, P) :-
+    member(P, [comma, period, '<', '(', '{', '>', ')', '}']).
+
+token_found_(t(Kind, Col0), Found, Col) :-
+    column_(Col0, Col),
+    (   Col0 = end(_)
+    ->  Found = end_of_sentence
+    ;   Kind = dual(W, _)
+    ->  Found = W
+    ;   compound(Kind)
+    ->  arg(1, Kind, Found)
+    ;   Found = Kind
+    ).
+
+column_(end(C), C) :- !.
+column_(C, C).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
+    [ 'Unknown word \'~w\' at column ~w'-[W, Col] ],
+    (   { Sugg == none }
+    ->  []
+    ;   [ '; did you mean \'~w\'?'-[Sugg] ]
+    ).
+prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
+    [ 'Illegal character ~q at column ~w'-[C, Col] ].
+prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
+    [ 'Syntax error at column ~w: '-[Col] ],
+    found_(Found),
+    (   { Expected == [] }
+    ->  []
+    ;   { expected_names_(Expected, Names) },
+        [ '; expected ' ], expected_list_(Names)
+    ).
+
+% The three opening brackets read as one expectation.
+expected_names_(Expected, Names) :-
+    (   memberchk('<', Expected)
+    ->  subtract(Expected, ['<', '(', '{'], Rest),
+        append(Rest, [vector], Names)
+    ;   Names = Expected
+    ).
+
+found_(end_of_sentence) --> !, [ 'the sentence ends too early' ].
+found_(F) --> { class_words_(F, W) }, !, [ 'unexpected ~w'-[W] ].
+found_(F) --> [ 'unexpected \'~w\''-[F] ].
+
+expected_list_([E]) --> !, class_name_(E).
+expected_list_([E1, E2]) --> !, class_name_(E1), [ ' or ' ], class_name_(E2).
+expected_list_([E|Es]) --> class_name_(E), [ ', ' ], expected_list_(Es).
+
+class_name_(C) --> { class_words_(C, W) }, !, [ '~w'-[W] ].
+class_name_(C) --> [ '"~w"'-[C] ].
+
+class_words_(verb, 'a verb').
+class_words_(adverb, 'an adverb').
+class_words_(noun, 'a noun').
+class_words_(coord, 'a coordinate space (xyzrpyg, position)').
+class_words_(adjective, 'an adjective').
+class_words_(real, 'a number').
+class_words_(source, '"from"').
+class_words_(path, 'a path preposition (via, through)').
+class_words_(goal, 'a goal preposition (to, into, onto)').
+class_words_(locative, 'a locative preposition (at, in, on, of)').
+class_words_(article, 'an article').
+class_words_(subconj, 'a subordinating conjunction (if, until)').
+class_words_(coordconj, '"and"').
+class_words_(auxverb, 'an auxiliary verb').
+class_words_(pronoun, 'a pronoun').
+class_words_(comma, '","').
+class_words_(period, '"."').
+class_words_(vector, 'a vector such as (1,2,3)').

@@ -1,0 +1,188 @@
+/*  The TSKMSTR scanner (thesis 5.3.4): a line of text to tokens that carry
+    their word class and column, e.g. t(verb(affix), 11).
+*/
+:- module(scanner,
+          [ tokenize/2,            % +Text, -Tokens
+            tokenize/3             % +Text, +Dict, -Tokens
+          ]).
+:- use_module(library(error)).
+:- use_module(dictionary).
+
+/** <module> Scanner
+
+A token is t(Kind, Column), Column the 0-based character offset of its
+first character in the line, and Kind one of
+
+    Class(Word)          a word of exactly one class, e.g. verb(move),
+                         noun(grasp_point); Word folded to lower case
+    dual(Word, Classes)  a word of several classes (ordered set), e.g.
+                         dual(open, [adjective, verb]); the parser chooses
+    real(Number)         a signed integer or real: 5, -20, -1.5, .5 (0.5)
+    comma  period        , and the final .
+    '<' '(' '{' '>' ')' '}'   vector brackets
+
+Words are a letter followed by letters, digits and underscores
+(grasp_point, bolt1).  A `.` followed by a digit starts a number; a `-` or
+`+` directly before a digit (or before `.digit`) is its sign.
+*/
+
+%!  tokenize(+Text, -Tokens) is det.
+%
+%   Tokens of Text (string, atom or code list), with the built-in
+%   dictionary.  As tokenize/3.
+tokenize(Text, Tokens) :-
+    default_dictionary(Dict),
+    tokenize(Text, Dict, Tokens).
+
+%!  tokenize(+Text, +Dict, -Tokens) is det.
+%
+%   Tokens of Text, classifying words with the dictionary Dict (see
+%   dictionary.pl).  A missing final period is not added here (the parser
+%   accepts a sentence without it).
+%
+%   @error syntax_error(unknown_word(Word, Column, Suggestion)) for a word
+%          that is not in Dict; Suggestion is the nearest known word or
+%          `none`.
+%   @error syntax_error(illegal_character(Char, Column)) for a character
+%          that starts no token.
+%   @error type_error(text, Text) when Text is not text.
+tokenize(Text, Dict, Tokens) :-
+    text_codes_(Text, Codes),
+    must_be(dict, Dict),
+    scan_(Codes, 0, Dict, Tokens).
+
+text_codes_(Text, Codes) :-
+    (   string(Text)
+    ->  string_codes(Text, Codes)
+    ;   atom(Text)
+    ->  atom_codes(Text, Codes)
+    ;   is_list(Text)
+    ->  (   catch(atom_codes(_, Text), _, fail)
+        ->  Codes = Text
+        ;   type_error(text, Text)
+        )
+    ;   type_error(text, Text)
+    ).
+
+scan_([], _, _, []).
+scan_([C|Cs], Col, Dict, Tokens) :-
+    scan_code_(C, Cs, Col, Dict, Tokens).
+
+scan_code_(C, Cs, Col, Dict, Tokens) :-
+    (   space_(C)
+    ->  Col1 is Col+1,
+        scan_(Cs, Col1, Dict, Tokens)
+    ;   word_start_(C)
+    ->  word_codes_(Cs, WCs, Rest, 1, Len),
+        atom_codes(A0, [C|WCs]),
+        downcase_atom(A0, Word),
+        Tokens = [t(Kind, Col)|Tokens1],
+        word_kind_(Dict, Word, Col, Kind),
+        Col1 is Col+Len,
+        scan_(Rest, Col1, Dict, Tokens1)
+    ;   number_start_(C, Cs)
+    ->  number_codes_(C, Cs, NCs, Rest, Len),
+        number_value_(NCs, N),
+        Tokens = [t(real(N), Col)|Tokens1],
+        Col1 is Col+Len,
+        scan_(Rest, Col1, Dict, Tokens1)
+    ;   punct_(C, Kind)
+    ->  Tokens = [t(Kind, Col)|Tokens1],
+        Col1 is Col+1,
+        scan_(Cs, Col1, Dict, Tokens1)
+    ;   char_code(Ch, C),
+        throw(error(syntax_error(illegal_character(Ch, Col)), _))
+    ).
+
+space_(0' ).
+space_(0'\t).
+space_(0'\n).
+space_(0'\r).
+
+word_start_(C) :- C >= 0'a, C =< 0'z, !.
+word_start_(C) :- C >= 0'A, C =< 0'Z.
+
+word_code_(C) :- C >= 0'a, C =< 0'z, !.
+word_code_(C) :- C >= 0'A, C =< 0'Z, !.
+word_code_(C) :- C >= 0'0, C =< 0'9, !.
+word_code_(0'_).
+
+word_codes_([C|Cs], [C|Ws], Rest, L0, L) :-
+    word_code_(C),
+    !,
+    L1 is L0+1,
+    word_codes_(Cs, Ws, Rest, L1, L).
+word_codes_(Rest, [], Rest, L, L).
+
+word_kind_(Dict, Word, Col, Kind) :-
+    (   get_dict(Word, Dict, Classes)
+    ->  (   Classes = [Class]
+        ->  Kind =.. [Class, Word]
+        ;   Kind = dual(Word, Classes)
+        )
+    ;   (   dictionary_nearest_word(Dict, Word, Near)
+        ->  Suggestion = Near
+        ;   Suggestion = none
+        ),
+        throw(error(syntax_error(unknown_word(Word, Col, Suggestion)), _))
+    ).
+
+digit_(C) :- C >= 0'0, C =< 0'9.
+
+number_start_(C, _) :- digit_(C), !.
+number_start_(0'., [D|_]) :- digit_(D), !.
+number_start_(S, [D|_]) :- sign_(S), digit_(D), !.
+number_start_(S, [0'., D|_]) :- sign_(S), digit_(D).
+
+sign_(0'-).
+sign_(0'+).
+
+% number_codes_(+C, +Cs, -NumberCodes, -Rest, -Length)
+number_codes_(C, Cs0, [C|Ns], Rest, Len) :-
+    (   sign_(C)
+    ->  Cs0 = [C1|Cs1],
+        Ns = [C1|Ns1],
+        (   C1 == 0'.
+        ->  digits_(Cs1, Ns1, Rest, 2, Len)
+        ;   int_frac_(Cs1, Ns1, Rest, 2, Len)
+        )
+    ;   C == 0'.
+    ->  digits_(Cs0, Ns, Rest, 1, Len)
+    ;   int_frac_(Cs0, Ns, Rest, 1, Len)
+    ).
+
+int_frac_(Cs0, Ns, Rest, L0, L) :-
+    digits_(Cs0, Ns0, Cs1, L0, L1),
+    (   Cs1 = [0'., D|Cs2], digit_(D)
+    ->  append_(Ns0, [0'., D|Ns2], Ns),
+        L2 is L1+2,
+        digits_(Cs2, Ns2, Rest, L2, L)
+    ;   Ns = Ns0,
+        Rest = Cs1,
+        L = L1
+    ).
+
+digits_([C|Cs], [C|Ds], Rest, L0, L) :-
+    digit_(C),
+    !,
+    L1 is L0+1,
+    digits_(Cs, Ds, Rest, L1, L).
+digits_(Rest, [], Rest, L, L).
+
+append_([], L, L).
+append_([H|T], L, [H|R]) :- append_(T, L, R).
+
+% .5 -> 0.5, -.5 -> -0.5, +5 -> 5: forms number_codes/2 reads.
+number_value_([0'+|Cs], N) :- !, number_value_(Cs, N).
+number_value_([0'-|Cs], N) :- !, number_value_(Cs, N0), N is -N0.
+number_value_([0'.|Cs], N) :- !, number_codes(N, [0'0, 0'.|Cs]).
+number_value_(Cs, N) :- number_codes(N, Cs).
+
+punct_(0',, comma).
+punct_(0'., period).
+punct_(0'<, '<').
+punct_(0'(, '(').
+punct_(0'{, '{').
+punct_(0'>, '>').
+punct_(0'), ')').
+punct_(0'}, '}').

@@ -1,0 +1,112 @@
+/*  The generated parser on the sentences of chapter 5, and its errors
+    (issue 3).
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module('../prolog/language/parser').
+:- use_module('../prolog/language/scanner').
+:- use_module(language/chapter5).
+
+:- begin_tests(language_parser).
+
+test(every_chapter5_sentence_parses, Failed == []) :-
+    findall(S, ( ch5_sentence(_, S),
+                 \+ catch(parse_command(S, _), _, fail) ),
+            Failed).
+
+test(plain_parser_parses_them_too, Failed == []) :-
+    findall(S, ( ch5_sentence(_, S),
+                 \+ catch(parse_command(S, _, [parser(plain)]), _, fail) ),
+            Failed).
+
+% Factoring must not change the language nor the trees: both parsers give
+% the same set of parse trees for every sentence.
+test(factored_and_plain_give_the_same_parses, Differ == []) :-
+    findall(S, ( ch5_sentence(_, S),
+                 tokenize(S, Ts),
+                 findall(T, tskmstr_parser:tokens_tree(Ts, T), F0),
+                 findall(T, tskmstr_parser_plain:tokens_tree(Ts, T), P0),
+                 msort(F0, F), msort(P0, P),
+                 F \== P ),
+            Differ).
+
+test(thesis_parse_of_the_peg,
+     T == commandstream2(
+              command1(mod4(modgroup3(adv_exp2(adverb1(adverb(completely))))),
+                       imp_pred3(com_verb_phr2(com_verb_exp2(verb1(verb(affix)))),
+                                 d_object2(noun_phrase2(article(the),
+                                     noun_group2(noun1(noun(peg)))))),
+                       mod4(modgroup2(prep_phrase4(goals3(onegoal1(goal(to),
+                           noun_phrase2(article(the),
+                               noun_group2(noun1(noun(hole)))))))))),
+              period)) :-
+    parse_command("Completely affix the peg to the hole.", T).
+
+test(dual_word_parsed_as_verb) :-
+    parse_command("open the gripper.", T),
+    once(sub_term(verb2(verb(open)), T)).
+
+test(dual_word_parsed_as_adjective) :-
+    parse_command("If the box is open, close it.", T),
+    once(sub_term(adj2(adjective(open)), T)).
+
+test(missing_final_period_is_accepted, T1 == T2) :-
+    parse_command("open the gripper", T1),
+    parse_command("open the gripper.", T2).
+
+test(conditional_with_not) :-
+    parse_command("If the box is not open, open the box.", T),
+    once(sub_term(adverb(not), T)),
+    once(sub_term(adjective(open), T)).
+
+test(long_compound_sentence_parses) :-
+    numlist(1, 20, Ns),
+    maplist([_, "move the disk up 5 inches"]>>true, Ns, Parts),
+    atomic_list_concat(Parts, ' and ', S),
+    parse_command(S, _).
+
+test(syntax_error_column_and_expectation,
+     error(syntax_error(unexpected(the, 9, Expected)), _)) :-
+    parse_command("move the the gripper.", _),
+    memberchk(noun, Expected).
+
+test(syntax_error_names_what_was_expected, Expected == ['<']) :-
+    catch(parse_command("move the disk to xyzrpyg.", _), E, true),
+    E = error(syntax_error(unexpected(period, 24, Expected0)), _),
+    subtract(Expected0, ['(', '{'], Expected).
+
+test(sentence_ending_too_early,
+     error(syntax_error(unexpected(end_of_sentence, 8, _)), _)) :-
+    parse_command("move the", _).
+
+test(empty_line_is_a_syntax_error,
+     error(syntax_error(unexpected(end_of_sentence, 0, Expected)), _)) :-
+    parse_command("", _),
+    memberchk(verb, Expected).
+
+test(unknown_word_comes_from_the_scanner,
+     error(syntax_error(unknown_word(gripepr, 9, gripper)), _)) :-
+    parse_command("move the gripepr.", _).
+
+test(syntax_error_message, Msg == Expected) :-
+    catch(parse_command("move the the gripper.", _), E, true),
+    message_string_(E, Msg),
+    Expected = "Syntax error at column 9: unexpected 'the'; expected \c
+an adjective, an adverb, a coordinate space (xyzrpyg, position), \c
+a noun, a pronoun, a number or a vector such as (1,2,3)".
+
+test(parse_errors_leave_no_state, T1 == T2) :-
+    parse_command("close the gripper.", T1),
+    catch(parse_command("close the the.", _), _, true),
+    parse_command("close the gripper.", T2).
+
+test(unknown_parser_option, error(domain_error(oneof([factored, plain]), lalr), _)) :-
+    parse_command("open the gripper.", _, [parser(lalr)]).
+
+:- end_tests(language_parser).
+
+message_string_(E, Msg) :-
+    once(phrase(prolog:message(E), Lines)),
+    with_output_to(string(Msg0),
+                   print_message_lines(current_output, '', Lines)),
+    split_string(Msg0, "", "\n", [Msg]).
