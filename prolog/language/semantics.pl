@@ -1,0 +1,641 @@
+/*  The semantic processor (thesis 5.4): parse tree to command templates.
+
+    The slot-filler of 5.4, done by one pure traversal of the parse tree
+    (6.1.2 recommends unification over the thesis's asserted register
+    stacks): each clause of a sentence is reduced to its verbs, adverbs,
+    indirect and direct objects, prepositional items and conditions, which
+    are then distributed into templates (5.4.2).  The forms are documented
+    in doc/templates.md.
+*/
+:- module(semantics,
+          [ sentence_templates/2,      % +Text, -Templates
+            sentence_templates/3,      % +Text, -Templates, +Options
+            tree_templates/4           % +Tree, +Context0, -Templates, -Context
+          ]).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(parser).
+
+/** <module> Semantic processor
+
+Templates (figure 5.17; doc/templates.md):
+
+    com(v(Verb, Advs), IO, DO, TaskPlan)
+    IO, DO    f(Object, Adjs) | nil
+    TaskPlan  tskpln(Srcs, Paths, Goals) | nil   (an empty list is nil)
+    Src       src(from, Object, Adjs) | src1(from, Vector)
+    Path      pth(Prep, Object, Adjs) | pth1(Prep, Vector)
+    Goal      gl(Prep, Object, Adjs)  | gl1(Prep, Vector)
+    Adj       loc(Prep, Object, Adjs) | adj1(Word) | adj2(Number)
+    Object    a word (atom) or a Vector
+    Vector    dim1(X) | dim2(X,Y) | dim3(X,Y,Z) | dim6(..6..) | dim7(..7..)
+    cond(SubConj, Checks, Templates)   a clause under 'if' / 'until' ...
+    Check     s(Subject, is | not, Adjs)
+
+A Context is the list of frames f(Object, Adjs) most recently named as
+objects (the referents of `it` and `them`); [] when there is none.
+*/
+
+%!  sentence_templates(+Text, -Templates) is det.
+%
+%   As sentence_templates(Text, Templates, []).
+sentence_templates(Text, Templates) :-
+    sentence_templates(Text, Templates, []).
+
+%!  sentence_templates(+Text, -Templates, +Options) is det.
+%
+%   Parse Text and give its command templates, in execution order.
+%   Options are those of parse_command/3 and context(Context0), the
+%   referents of pronouns from the previous command (default []).
+%   @error the errors of parse_command/3 and tree_templates/4.
+sentence_templates(Text, Templates, Options) :-
+    must_be(list, Options),
+    option(context(C0), Options, []),
+    parse_command(Text, Tree, Options),
+    tree_templates(Tree, C0, Templates, _).
+
+%!  tree_templates(+Tree, +Context0, -Templates, -Context) is det.
+%
+%   Templates of a parse tree (from parse_command/2,3).  Context0 holds
+%   the referents left by the previous command, Context those left by this
+%   one (the last group of objects it named).
+%   @error tskmstr(unresolved_pronoun(Word)) when `it`/`them` refers to
+%          nothing; tskmstr(unsupported(What)) for a legal construct with
+%          no meaning here (a condition with a transitive verb, a
+%          predicate nominative); tskmstr(unattached(What)) for a
+%          locative or adjective with no noun to modify.
+tree_templates(Tree, C0, Templates, C) :-
+    must_be(list, C0),
+    stream_templates_(Tree, C0, C, Templates, []).
+
+stream_templates_(commandstream1(Cmd, _, Rest), C0, C, Ts0, Ts) :-
+    command_templates_(Cmd, C0, C1, Ts0, Ts1),
+    stream_templates_(Rest, C1, C, Ts1, Ts).
+stream_templates_(commandstream2(Cmd, period), C0, C, Ts0, Ts) :-
+    command_templates_(Cmd, C0, C, Ts0, Ts).
+
+command_parts_(command1(M1, I, M2), some(M1), I, some(M2)).
+command_parts_(command2(M1, I), some(M1), I, none).
+command_parts_(command3(I, M2), none, I, some(M2)).
+command_parts_(command4(I), none, I, none).
+
+% One clause: collect, attach locatives, distribute (5.4.2).
+command_templates_(Cmd, C0, C, Ts0, Ts) :-
+    command_parts_(Cmd, Pre, Imp, Post),
+    opt_mod_items_(Pre, C0, C1, PreItems),
+    imp_pred_(Imp, C1, C2, Verbs, VerbAdjs, Elems, ImpAdvs),
+    opt_mod_items_(Post, C2, _, PostItems),
+    append([PreItems, Elems, PostItems], Seq0),
+    attach_locatives_(Seq0, Seq),
+    include(is_frame_(io), Seq, IOEs),
+    include(is_frame_(do), Seq, DOEs),
+    maplist(arg(2), IOEs, IOs0),
+    maplist(arg(2), DOEs, DOs0),
+    add_verb_adjs_(VerbAdjs, IOs0, DOs0, IOs, DOs),
+    items_advs_(PreItems, PreAdvs),
+    items_advs_(PostItems, PostAdvs),
+    append([PreAdvs, ImpAdvs, PostAdvs], Advs),
+    maplist(verb_advs_(Advs), Verbs, Vs),
+    seq_plans_(Seq, Plans),
+    distribute_(IOs, DOs, Plans, Vs, Coms),
+    conds_(PreItems, PostItems, Conds),
+    wrap_conds_(Conds, Coms, Wrapped),
+    append(Wrapped, Ts, Ts0),
+    clause_context_(IOs, DOs, C1, C).
+
+% The referents a clause leaves: its direct objects, else its indirect
+% objects; a measure (a frame with a number: 5 inches, 90 degrees) is
+% never a referent ('Move the box up 5 inches and move it ...': it = box).
+clause_context_(IOs, DOs, C0, C) :-
+    exclude(measure_frame_, DOs, DOs1),
+    exclude(measure_frame_, IOs, IOs1),
+    (   DOs1 \== []
+    ->  C = DOs1
+    ;   IOs1 \== []
+    ->  C = IOs1
+    ;   C = C0
+    ).
+
+measure_frame_(f(_, Adjs)) :-
+    memberchk(adj2(_), Adjs).
+
+is_frame_(Tag, frame(Tag, _)).
+
+verb_advs_(Advs, V, v(V, Advs)).
+
+% distribute_: every IO, every DO, every plan, then every verb: all
+% operations on one object are done before the next (5.4.2).
+distribute_(IOs, DOs, Plans, Vs, Coms) :-
+    or_nil_(IOs, IOs1),
+    or_nil_(DOs, DOs1),
+    findall(com(V, IO, DO, P),
+            ( member(IO, IOs1), member(DO, DOs1),
+              member(P, Plans), member(V, Vs) ),
+            Coms).
+
+or_nil_([], [nil]) :- !.
+or_nil_(L, L).
+
+wrap_conds_([], Coms, Coms).
+wrap_conds_([cond(S, Checks)|Cs], Coms, [cond(S, Checks, Inner)]) :-
+    wrap_conds_(Cs, Coms, Inner).
+
+conds_(Pre, Post, Conds) :-
+    append(Pre, Post, Items),
+    include(is_cond_, Items, Conds).
+
+is_cond_(cond(_, _)).
+
+items_advs_(Items, Advs) :-
+    convlist(item_adv_, Items, Advs).
+
+item_adv_(adv(A), A).
+
+% Adjectives of the verb phrase (VERB ADJ, or the ADJ after the direct
+% object) complement the direct objects, else the indirect objects.
+add_verb_adjs_([], IOs, DOs, IOs, DOs) :- !.
+add_verb_adjs_(Adjs, IOs, DOs0, IOs, DOs) :-
+    DOs0 \== [],
+    !,
+    maplist(frame_add_adjs_(Adjs), DOs0, DOs).
+add_verb_adjs_(Adjs, IOs0, [], IOs, []) :-
+    IOs0 \== [],
+    !,
+    maplist(frame_add_adjs_(Adjs), IOs0, IOs).
+add_verb_adjs_([A|_], _, _, _, _) :-
+    throw(error(tskmstr(unattached(A)), _)).
+
+frame_add_adjs_(More, f(O, A0), f(O, A)) :-
+    append(A0, More, A).
+
+% ---------------------------------------------------------------- verbs
+
+imp_pred_(imp_pred1(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
+    verb_phrase_(CVP, Vs, VAdjs),
+    objects_(IObj, io, C0, C1, IOs, Advs1),
+    objects_(DObj, do, C1, C, DOs, Advs2),
+    append(Advs1, Advs2, Advs),
+    append(IOs, DOs, Elems).
+imp_pred_(imp_pred2(CVP, DObj, Adj), C0, C, Vs, VAdjs, Elems, Advs) :-
+    verb_phrase_(CVP, Vs, VAdjs0),
+    objects_(DObj, do, C0, C, Elems, Advs),
+    adj_(Adj, A),
+    append(VAdjs0, [A], VAdjs).
+imp_pred_(imp_pred3(CVP, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
+    verb_phrase_(CVP, Vs, VAdjs),
+    objects_(DObj, do, C0, C, Elems, Advs).
+imp_pred_(imp_pred4(CVP), C, C, Vs, VAdjs, [], []) :-
+    verb_phrase_(CVP, Vs, VAdjs).
+
+verb_phrase_(com_verb_phr1(E, _, P), [V|Vs], Adjs) :-
+    verb_exp_(E, V, A0),
+    verb_phrase_(P, Vs, A1),
+    append(A0, A1, Adjs).
+verb_phrase_(com_verb_phr2(E), [V], Adjs) :-
+    verb_exp_(E, V, Adjs).
+
+verb_exp_(com_verb_exp1(Verb, Adj), V, [A]) :-
+    verb_(Verb, V),
+    adj_(Adj, A).
+verb_exp_(com_verb_exp2(Verb), V, []) :-
+    verb_(Verb, V).
+
+verb_(verb1(verb(V)), V).
+verb_(verb2(verb(V)), V).
+
+adj_(adj1(adjective(W)), adj1(W)).
+adj_(adj2(adjective(W)), adj1(W)).
+adj_(adj3(real(R)), adj2(R)).
+
+adverb_(adverb1(adverb(W)), W).
+adverb_(adverb2(adverb(W)), W).
+
+% ---------------------------------------------------------------- objects
+
+% objects_(+Tree, +Tag, +C0, -C, -Elems, -Advs): the frames of an I-OBJECT
+% or D-OBJECT as frame(Tag, F) elements; adverbs in their descriptive
+% phrases (particles: 'up 10 inches') go to the verb.
+objects_(Tree, Tag, C0, C, Elems, Advs) :-
+    object_nps_(Tree, NPs),
+    np_list_frames_(NPs, C0, Frames, Advs),
+    maplist(tag_frame_(Tag), Frames, Elems),
+    exclude(measure_frame_, Frames, Refs),
+    (   Refs == []
+    ->  C = C0
+    ;   C = Refs
+    ).
+
+tag_frame_(Tag, F, frame(Tag, F)).
+
+object_nps_(i_object1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(i_object2(NP), [NP]).
+object_nps_(d_object1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(d_object2(NP), [NP]).
+object_nps_(subject1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(subject2(NP), [NP]).
+
+np_list_frames_([], _, [], []).
+np_list_frames_([NP|NPs], C, Frames, Advs) :-
+    np_frames_(NP, C, Fs, A0),
+    np_list_frames_(NPs, C, Fs1, A1),
+    append(Fs, Fs1, Frames),
+    append(A0, A1, Advs).
+
+% np_frames_(+NP, +Context, -Frames, -Advs): one frame, or several for
+% `them`.
+np_frames_(noun_phrase1(_, DP, NG), C, Fs, Advs) :-
+    des_phrase_(DP, Adjs, Advs),
+    noun_group_(NG, C, Adjs, Fs).
+np_frames_(noun_phrase2(_, NG), C, Fs, []) :-
+    noun_group_(NG, C, [], Fs).
+np_frames_(noun_phrase3(DP, NG), C, Fs, Advs) :-
+    des_phrase_(DP, Adjs, Advs),
+    noun_group_(NG, C, Adjs, Fs).
+np_frames_(noun_phrase4(NG), C, Fs, []) :-
+    noun_group_(NG, C, [], Fs).
+
+% A single frame (the object of a preposition).
+np_frame_(NP, C, F, Advs) :-
+    np_frames_(NP, C, Fs, Advs),
+    (   Fs = [F]
+    ->  true
+    ;   throw(error(tskmstr(unsupported(plural_pronoun_object)), _))
+    ).
+
+noun_group_(noun_group1(N, Loc), C, Adjs, Fs) :-
+    location_(Loc, C, Locs),
+    append(Adjs, Locs, All),
+    noun_frames_(N, C, All, Fs).
+noun_group_(noun_group2(N), C, Adjs, Fs) :-
+    noun_frames_(N, C, Adjs, Fs).
+
+noun_frames_(noun1(noun(W)), _, Adjs, [f(W, Adjs)]).
+noun_frames_(noun2(noun(W)), _, Adjs, [f(W, Adjs)]).
+noun_frames_(noun3(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
+    vector_(V, Vec).
+noun_frames_(noun5(V), _, Adjs, [f(Vec, Adjs)]) :-
+    vector_(V, Vec).
+noun_frames_(noun4(pronoun(P)), C, Adjs, Fs) :-
+    pronoun_frames_(P, C, Fs0),
+    maplist(frame_add_adjs_(Adjs), Fs0, Fs).
+
+% 6.1.3: `it` is the last frame named as an object, `them` the last group.
+pronoun_frames_(P, C, Fs) :-
+    (   C == []
+    ->  throw(error(tskmstr(unresolved_pronoun(P)), _))
+    ;   P == it
+    ->  last(C, F),
+        Fs = [F]
+    ;   Fs = C
+    ).
+
+vector_(V, Vec) :-
+    V =.. [_|Args],
+    convlist([real(X), X]>>true, Args, Xs),
+    length(Xs, N),
+    format(atom(F), 'dim~d', [N]),
+    Vec =.. [F|Xs].
+
+des_phrase_(des_phrase1(E, _, P), Adjs, Advs) :-
+    des_exp_(E, Adjs0, Advs0),
+    des_phrase_(P, Adjs1, Advs1),
+    append(Adjs0, Adjs1, Adjs),
+    append(Advs0, Advs1, Advs).
+des_phrase_(des_phrase2(E, P), Adjs, Advs) :-
+    des_phrase_(des_phrase1(E, none, P), Adjs, Advs).
+des_phrase_(des_phrase3(E), Adjs, Advs) :-
+    des_exp_(E, Adjs, Advs).
+
+des_exp_(des_exp1(Adj), [A], []) :- adj_(Adj, A).
+des_exp_(des_exp2(Adv), [], [W]) :- adverb_(Adv, W).
+
+% location_(+Tree, +C, -Locs): conjoined locatives are siblings;
+% successive ones nest (5.4.2: on the floor in the closet ->
+% loc(on, floor, [loc(in, closet, [])])).
+location_(location1(One, _, Rest), C, [L|Ls]) :-
+    one_location_(One, C, L),
+    location_(Rest, C, Ls).
+location_(location2(One, Rest), C, [L]) :-
+    one_location_(One, C, L0),
+    location_(Rest, C, Ls),
+    nest_locs_(Ls, L0, L).
+location_(location3(One), C, [L]) :-
+    one_location_(One, C, L).
+
+one_location_(onelocation1(locative(P), NP), C, loc(P, O, Adjs)) :-
+    np_frame_(NP, C, f(O, Adjs), _).
+
+% nest_locs_(+Locs, +Host0, -Host): Locs go into the adjective list of the
+% most recent noun of Host: its last locative, recursively.
+nest_locs_(Locs, loc(P, O, A0), loc(P, O, A)) :-
+    nest_in_adjs_(Locs, A0, A).
+
+nest_in_adjs_(Locs, A0, A) :-
+    (   append(Front, [Last], A0),
+        Last = loc(_, _, _)
+    ->  nest_locs_(Locs, Last, Last1),
+        append(Front, [Last1], A)
+    ;   append(A0, Locs, A)
+    ).
+
+% ---------------------------------------------------------------- modifiers
+
+% Items of a MOD, in order: adv(A), prep(Kind, Item) (Kind src, pth or
+% gl), loc(Locs), conn, cond(SubConj, Checks).
+opt_mod_items_(none, C, C, []).
+opt_mod_items_(some(M), C0, C, Items) :-
+    mod_items_(M, C0, C, Items).
+
+mod_items_(mod1(G, _, M), C0, C, Items) :-
+    modgroup_items_(G, C0, C1, I0),
+    mod_items_(M, C1, C, I1),
+    append(I0, [conn|I1], Items).
+mod_items_(mod2(G, M), C0, C, Items) :-
+    modgroup_items_(G, C0, C1, I0),
+    mod_items_(M, C1, C, I1),
+    append(I0, I1, Items).
+mod_items_(mod3(G, comma), C0, C, Items) :-
+    modgroup_items_(G, C0, C, I0),
+    append(I0, [conn], Items).
+mod_items_(mod4(G), C0, C, Items) :-
+    modgroup_items_(G, C0, C, Items).
+
+modgroup_items_(modgroup1(PP, AE), C0, C, Items) :-
+    prep_items_(PP, C0, I0),
+    adv_exp_items_(AE, C0, C, I1),
+    append(I0, I1, Items).
+modgroup_items_(modgroup2(PP), C, C, Items) :-
+    prep_items_(PP, C, Items).
+modgroup_items_(modgroup3(AE), C0, C, Items) :-
+    adv_exp_items_(AE, C0, C, Items).
+
+adv_exp_items_(adv_exp1(subconj(S), Dep), C0, C, [cond(S, Checks)]) :-
+    dep_clause_(Dep, C0, C, Checks).
+adv_exp_items_(adv_exp2(Adv), C, C, [adv(W)]) :-
+    adverb_(Adv, W).
+
+prep_items_(prep_phrase1(S, P, G), C, Items) :-
+    source_items_(S, C, I0), path_items_(P, C, I1), goal_items_(G, C, I2),
+    append([I0, I1, I2], Items).
+prep_items_(prep_phrase2(S, G), C, Items) :-
+    source_items_(S, C, I0), goal_items_(G, C, I1),
+    append(I0, I1, Items).
+prep_items_(prep_phrase3(S), C, Items) :-
+    source_items_(S, C, Items).
+prep_items_(prep_phrase4(G), C, Items) :-
+    goal_items_(G, C, Items).
+prep_items_(prep_phrase5(L), C, [loc(Locs)]) :-
+    location_(L, C, Locs).
+prep_items_(prep_phrase6(P, G), C, Items) :-
+    path_items_(P, C, I0), goal_items_(G, C, I1),
+    append(I0, I1, Items).
+prep_items_(prep_phrase7(P), C, Items) :-
+    path_items_(P, C, Items).
+
+source_items_(source1(source(P), NP), C, [prep(src, Item)]) :-
+    plan_item_(src, P, NP, C, Item).
+
+path_items_(path1(One, _, Rest), C, [I, conn|Is]) :-
+    one_path_(One, C, I), path_items_(Rest, C, Is).
+path_items_(path2(One, Rest), C, [I|Is]) :-
+    one_path_(One, C, I), path_items_(Rest, C, Is).
+path_items_(path3(One), C, [I]) :-
+    one_path_(One, C, I).
+
+one_path_(onepath1(path(P), NP), C, prep(pth, Item)) :-
+    plan_item_(pth, P, NP, C, Item).
+
+goal_items_(goals1(One, _, Rest), C, [I, conn|Is]) :-
+    one_goal_(One, C, I), goal_items_(Rest, C, Is).
+goal_items_(goals2(One, Rest), C, [I|Is]) :-
+    one_goal_(One, C, I), goal_items_(Rest, C, Is).
+goal_items_(goals3(One), C, [I]) :-
+    one_goal_(One, C, I).
+
+one_goal_(onegoal1(goal(P), NP), C, prep(gl, Item)) :-
+    plan_item_(gl, P, NP, C, Item).
+
+% src(from, Object, Adjs), or src1(from, Vector) for a vector.
+plan_item_(Kind, P, NP, C, Item) :-
+    np_frame_(NP, C, f(O, Adjs), _),
+    (   vector_term_(O)
+    ->  (   Adjs == []
+        ->  atom_concat(Kind, '1', F),
+            Item =.. [F, P, O]
+        ;   throw(error(tskmstr(unsupported(vector_with_modifiers(O))), _))
+        )
+    ;   Item =.. [Kind, P, O, Adjs]
+    ).
+
+vector_term_(O) :-
+    compound(O),
+    functor(O, F, _),
+    memberchk(F, [dim1, dim2, dim3, dim6, dim7]).
+
+% ---------------------------------------------------------------- locatives
+
+% attach_locatives_(+Seq0, -Seq): each loc(Locs) item of a MOD goes into
+% the adjective list of the nearest noun before it in the clause (5.4.2:
+% "the preceding noun's adjective list"), or the first after it when
+% none precedes.
+attach_locatives_(Seq0, Seq) :-
+    attach_fwd_(Seq0, [], Seq).
+
+attach_fwd_([], Rev, Seq) :-
+    reverse(Rev, Seq).
+attach_fwd_([loc(Locs)|Es], Rev0, Seq) :-
+    !,
+    (   attach_first_(Rev0, Locs, Rev)
+    ->  attach_fwd_(Es, Rev, Seq)
+    ;   attach_first_(Es, Locs, Es1)
+    ->  attach_fwd_(Es1, Rev0, Seq)
+    ;   Locs = [L|_],
+        throw(error(tskmstr(unattached(L)), _))
+    ).
+attach_fwd_([E|Es], Rev, Seq) :-
+    attach_fwd_(Es, [E|Rev], Seq).
+
+attach_first_([E0|Es], Locs, [E|Es]) :-
+    host_attach_(E0, Locs, E),
+    !.
+attach_first_([E|Es0], Locs, [E|Es]) :-
+    attach_first_(Es0, Locs, Es).
+
+host_attach_(frame(T, f(O, A0)), Locs, frame(T, f(O, A))) :-
+    nest_in_adjs_(Locs, A0, A).
+host_attach_(prep(K, Item0), Locs, prep(K, Item)) :-
+    Item0 =.. [F, P, O, A0],
+    nest_in_adjs_(Locs, A0, A),
+    Item =.. [F, P, O, A].
+
+% ---------------------------------------------------------------- plans
+
+% seq_plans_(+Seq, -Plans): the task plans of a clause, in order.  A
+% conjunction after a goal closes the plan: 'to the glazer, to the drier
+% and to the kiln' is three plans; 'from the feeder through the washer to
+% the drier' is one.  No plan at all gives [nil].
+seq_plans_(Seq, Plans) :-
+    plans_(Seq, p([], [], []), false, Plans0),
+    (   Plans0 == []
+    ->  Plans = [nil]
+    ;   Plans = Plans0
+    ).
+
+plans_([], P, _, Plans) :-
+    close_plan_(P, Plans, []).
+plans_([E|Es], P0, ConnAfterGoal, Plans) :-
+    (   E = prep(Kind, Item)
+    ->  (   ConnAfterGoal == true
+        ->  close_plan_(P0, Plans, Plans1),
+            add_item_(Kind, Item, p([], [], []), P)
+        ;   Plans = Plans1,
+            add_item_(Kind, Item, P0, P)
+        ),
+        plans_(Es, P, false, Plans1)
+    ;   E == conn,
+        P0 = p(_, _, [_|_])
+    ->  plans_(Es, P0, true, Plans)
+    ;   plans_(Es, P0, ConnAfterGoal, Plans)
+    ).
+
+add_item_(src, I, p(S, P, G), p([I|S], P, G)).
+add_item_(pth, I, p(S, P, G), p(S, [I|P], G)).
+add_item_(gl, I, p(S, P, G), p(S, P, [I|G])).
+
+close_plan_(p([], [], []), Plans, Plans) :- !.
+close_plan_(p(S0, P0, G0), [tskpln(S, P, G)|Plans], Plans) :-
+    rev_nil_(S0, S),
+    rev_nil_(P0, P),
+    rev_nil_(G0, G).
+
+rev_nil_([], nil) :- !.
+rev_nil_(L0, L) :- reverse(L0, L).
+
+% ---------------------------------------------------------------- conditions
+
+% dep_clause_(+Tree, +C0, -C, -Checks): s(Subject, is|not, Adjs) for each
+% subject of each declarative clause; the subjects become the referents.
+dep_clause_(dep_clause1(D, _, Rest), C0, C, Checks) :-
+    dec_clause_(D, C0, C1, Ch0),
+    dep_clause_(Rest, C1, C, Ch1),
+    append(Ch0, Ch1, Checks).
+dep_clause_(dep_clause2(D), C0, C, Checks) :-
+    dec_clause_(D, C0, C, Checks).
+
+dec_clause_(dec_clause1(M, Subj, Pred), C0, C, Checks) :-
+    mod_items_(M, C0, C1, Items),
+    complements_(Items, Decl0, Comp0),
+    dec_clause_parts_(Subj, Pred, C1, C, Decl0, Comp0, Checks).
+dec_clause_(dec_clause2(Subj, Pred), C0, C, Checks) :-
+    dec_clause_parts_(Subj, Pred, C0, C, is, [], Checks).
+
+dec_clause_parts_(Subj, Pred, C0, C, Decl0, Comp0, Checks) :-
+    object_nps_(Subj, NPs),
+    np_list_frames_(NPs, C0, Frames, _),
+    predicate_(Pred, C0, Decl0, Decl, Comp1),
+    append(Comp0, Comp1, Comp),
+    maplist(check_(Decl, Comp), Frames, Checks),
+    C = Frames.
+
+check_(Decl, Comp, f(S, A0), s(S, Decl, A)) :-
+    append(A0, Comp, A).
+
+predicate_(predicate1(IP, M), C, D0, D, Comp) :-
+    int_pred_(IP, C, D0, D1, Comp0),
+    mod_items_(M, C, _, Items),
+    complements_(Items, D1, D, Comp1),
+    append(Comp0, Comp1, Comp).
+predicate_(predicate2(IP), C, D0, D, Comp) :-
+    int_pred_(IP, C, D0, D, Comp).
+predicate_(predicate3(TP, M), C, D0, D, Comp) :-
+    t_pred_(TP, Comp0),
+    mod_items_(M, C, _, Items),
+    complements_(Items, D0, D, Comp1),
+    append(Comp0, Comp1, Comp).
+predicate_(predicate4(TP), _, D, D, Comp) :-
+    t_pred_(TP, Comp).
+
+int_pred_(int_pred1(IVP, _), _, _, _, _) :-
+    int_verbs_(IVP),
+    throw(error(tskmstr(unsupported(predicate_nominative)), _)).
+int_pred_(int_pred2(IVP, DP), _, D0, D, Adjs) :-
+    int_verbs_(IVP),
+    des_phrase_(DP, Adjs, Advs),
+    foldl(decl_adverb_, Advs, D0, D).
+
+int_verbs_(int_verb_phr1(E, _, P)) :- int_verb_exp_(E), int_verbs_(P).
+int_verbs_(int_verb_phr2(E)) :- int_verb_exp_(E).
+
+int_verb_exp_(int_verb_exp1(_, Verb)) :- be_verb_(Verb).
+int_verb_exp_(int_verb_exp2(Verb)) :- be_verb_(Verb).
+
+be_verb_(Verb) :-
+    verb_(Verb, V),
+    (   memberchk(V, [is, are, was, were, be])
+    ->  true
+    ;   throw(error(tskmstr(unsupported(condition_verb(V))), _))
+    ).
+
+t_pred_(t_pred4(TVP), Adjs) :-
+    !,
+    t_verbs_(TVP, Adjs).
+t_pred_(_, _) :-
+    throw(error(tskmstr(unsupported(transitive_condition)), _)).
+
+t_verbs_(t_verb_phr1(E, _, P), Adjs) :-
+    t_verb_exp_(E, A0), t_verbs_(P, A1), append(A0, A1, Adjs).
+t_verbs_(t_verb_phr2(E), Adjs) :-
+    t_verb_exp_(E, Adjs).
+
+t_verb_exp_(t_verb_exp1(_, CVE), Adjs) :- t_com_verb_(CVE, Adjs).
+t_verb_exp_(t_verb_exp2(CVE), Adjs) :- t_com_verb_(CVE, Adjs).
+
+t_com_verb_(com_verb_exp1(Verb, Adj), [A]) :- be_verb_(Verb), adj_(Adj, A).
+t_com_verb_(com_verb_exp2(Verb), []) :- be_verb_(Verb).
+
+% complements_(+Items, ...): a MOD inside a condition may say 'not' and
+% give locatives; anything else has no meaning there.
+complements_(Items, D, Comp) :-
+    complements_(Items, is, D, Comp).
+
+complements_([], D, D, []).
+complements_([I|Is], D0, D, Comp) :-
+    (   I = adv(A)
+    ->  decl_adverb_(A, D0, D1),
+        Comp = Comp1
+    ;   I = loc(Locs)
+    ->  D1 = D0,
+        append(Locs, Comp1, Comp)
+    ;   I == conn
+    ->  D1 = D0,
+        Comp = Comp1
+    ;   throw(error(tskmstr(unsupported(in_condition(I))), _))
+    ),
+    complements_(Is, D1, D, Comp1).
+
+decl_adverb_(not, _, not) :- !.
+decl_adverb_(A, _, _) :-
+    throw(error(tskmstr(unsupported(in_condition(adv(A)))), _)).
+
+% ---------------------------------------------------------------- messages
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(unresolved_pronoun(P)), _)) -->
+    [ '\'~w\' does not refer to anything: name the object first'-[P] ].
+prolog:message(error(tskmstr(unattached(What)), _)) -->
+    [ 'No noun for ~q to modify'-[What] ].
+prolog:message(error(tskmstr(unsupported(What)), _)) -->
+    [ 'Meaning unclear: ' ], unsupported_(What).
+
+unsupported_(predicate_nominative) -->
+    !, [ 'a condition must describe its subject (is open, is on ...)' ].
+unsupported_(transitive_condition) -->
+    !, [ 'a condition cannot have an object' ].
+unsupported_(condition_verb(V)) -->
+    !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
+unsupported_(plural_pronoun_object) -->
+    !, [ '\'them\' names several objects where one is needed' ].
+unsupported_(What) --> [ '~q is not supported'-[What] ].

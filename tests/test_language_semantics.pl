@@ -1,0 +1,183 @@
+/*  The semantic processor: parse tree to command templates (issue 4).
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module('../prolog/language/semantics').
+:- use_module('../prolog/language/parser').
+:- use_module(language/chapter5).
+:- use_module(language/chapter5_templates).
+
+:- begin_tests(language_semantics).
+
+test(every_chapter5_sentence_has_its_expected_templates) :-
+    forall(ch5_sentence(_, S), ch5_templates(S, _)).
+
+test(chapter5_templates, [forall(ch5_templates(S, Expected)), T == Expected]) :-
+    sentence_templates(S, T).
+
+% The plain parser accepts the same sentences with the same set of parse
+% trees (tests/test_language_parser.pl), but searches in another order, so
+% its FIRST parse may differ: for 'roll, pitch, and yaw the disk 12
+% degrees.' it first finds three commands, 'roll', 'pitch' and 'yaw the
+% disk 12 degrees'.  The templates are defined on the factored parser's
+% first parse.
+test(plain_parser_first_parse_can_differ,
+     T == [com(v(roll, []), nil, nil, nil), com(v(pitch, []), nil, nil, nil),
+           com(v(yaw, []), f(disk, []), f(degrees, [adj2(12)]), nil)]) :-
+    sentence_templates("roll, pitch, and yaw the disk 12 degrees.", T,
+                       [parser(plain)]).
+
+% 5.4.3
+test(completely_affix_the_peg,
+     T == [com(v(affix, [completely]), nil, f(peg, []),
+               tskpln(nil, nil, [gl(to, hole, [])]))]) :-
+    sentence_templates("Completely affix the peg to the hole.", T).
+
+% 5.4.2: all operations on one object before the next.
+test(clean_and_dry,
+     T == [com(v(clean, []), nil, f(floor, []), nil),
+           com(v(dry, []), nil, f(floor, []), nil),
+           com(v(clean, []), nil, f(window, []), nil),
+           com(v(dry, []), nil, f(window, []), nil)]) :-
+    sentence_templates("Clean and dry the floor and the window.", T).
+
+test(particle_makes_indirect_and_direct_object,
+     T == [com(v(move, [up]), f(box, []), f(inches, [adj2(5)]), nil)]) :-
+    sentence_templates("Move the box 5 inches up.", T).
+
+test(successive_locatives_nest,
+     T == [com(v(find, []), nil,
+               f(box, [loc(on, floor, [loc(in, closet, [])])]), nil)]) :-
+    sentence_templates("find the box on the floor in the closet.", T).
+
+test(conjoined_locatives_are_siblings,
+     T == [com(v(find, []), nil,
+               f(box, [loc(on, floor, []), loc(in, closet, [])]), nil)]) :-
+    sentence_templates("find the box on the floor and in the closet.", T).
+
+test(adjectives_before_locatives,
+     T == [com(v(grasp, []), nil,
+               f(bolt, [adj1(blue), adj1(large), loc(on, plate, [])]), nil)]) :-
+    sentence_templates("grasp the blue, large bolt on the plate.", T).
+
+test(verbs_and_plans_distributed,
+     T == [com(v(lift, []), nil, f(jug, []), tskpln(nil, nil, [gl(to, kiln, [])])),
+           com(v(move, []), nil, f(jug, []), tskpln(nil, nil, [gl(to, kiln, [])])),
+           com(v(lift, []), nil, f(jug, []), tskpln(nil, nil, [gl(to, drier, [])])),
+           com(v(move, []), nil, f(jug, []), tskpln(nil, nil, [gl(to, drier, [])]))]) :-
+    sentence_templates("lift and move the jug to the kiln and to the drier.", T).
+
+test(path_without_source,
+     T == [com(v(move, []), nil, f(box, []),
+               tskpln(nil, [pth(via, door, [])], [gl(onto, pallet, [])]))]) :-
+    sentence_templates("move the box via the door onto the pallet.", T).
+
+% Vectors wherever a noun can stand.
+test(vector_goal,
+     T == [com(v(move, []), nil, f(handle, []),
+               tskpln(nil, nil, [gl1(to, dim7(17, 0, 0, 0, 180, 0, 0))]))]) :-
+    sentence_templates("move the handle to xyzrpyg(17,0,0,0,180,0,0).", T).
+
+test(vector_joint_position,
+     T == [com(v(move, []), nil, f(robot, []),
+               tskpln(nil, nil, [gl1(to, dim7(9000, 0, 0, 3000, 0, 0, 0))]))]) :-
+    sentence_templates("move the robot to position(9000,0,0,3000,0,0,0).", T).
+
+test(six_number_vector,
+     T == [com(v(assign, []), nil, f(safe_place, []),
+               tskpln(nil, nil, [gl1(to, dim6(17, 0, 0, 0, 0, 0))]))]) :-
+    sentence_templates("assign safe_place to xyzrpyg<17,0,0,0,0,0>.", T).
+
+test(vector_source_path_and_goal,
+     T == [com(v(move, []), nil, f(gripper, []),
+               tskpln([src1(from, dim3(0, 0, 10))], [pth1(via, dim2(5, -5))],
+                      [gl1(to, dim3(1.5, 2, 0.5))]))]) :-
+    sentence_templates("move the gripper from xyz(0,0,10) via (5,-5) to {1.5,2,.5}.", T).
+
+test(vector_direct_object_and_dim1,
+     T == [com(v(find, []), nil, f(dim1(5), []), nil)]) :-
+    sentence_templates("find (5).", T).
+
+test(vector_in_a_locative,
+     T == [com(v(grasp, []), nil, f(box, [loc(at, dim3(1, 2, 3), [])]), nil)]) :-
+    sentence_templates("grasp the box at xyz(1,2,3).", T).
+
+% Conditions: s(Subject, is|not, Adjs).
+test(condition_with_locative,
+     T == [cond(if, [s(box, is, [loc(on, pallet, [])])],
+                [com(v(grasp, []), nil, f(box, []), nil)])]) :-
+    sentence_templates("If the box is on the pallet, grasp the box.", T).
+
+test(condition_with_not,
+     T == [cond(if, [s(box, not, [adj1(open)])],
+                [com(v(open, []), nil, f(box, []), nil)])]) :-
+    sentence_templates("If the box is not open, open the box.", T).
+
+test(condition_with_not_and_locative,
+     T == [cond(until, [s(box, not, [loc(on, pallet, [])])],
+                [com(v(move, []), nil, f(box, []), nil)])]) :-
+    sentence_templates("Until the box is not on the pallet, move the box.", T).
+
+test(condition_on_several_subjects,
+     T == [cond(if, [s(box, is, [adj1(closed)]), s(jug, is, [adj1(closed)]),
+                     s(lid, is, [loc(on, jug, [])])],
+                [com(v(grasp, []), nil, f(box, []), nil)])]) :-
+    sentence_templates("If the box and the jug are closed and the lid is on the jug, grasp the box.", T).
+
+test(condition_with_transitive_verb_is_unsupported,
+     error(tskmstr(unsupported(condition_verb(grasp))), _)) :-
+    sentence_templates("If the robot grasp the box, open the gripper.", _).
+
+% Pronouns (6.1.3).
+test(pronoun_in_the_same_sentence,
+     T == [com(v(grasp, []), nil, f(box, []), nil),
+           com(v(place, []), nil, f(box, [loc(on, pallet, [])]), nil)]) :-
+    sentence_templates("Grasp the box and place it on the pallet.", T).
+
+test(pronoun_from_a_condition,
+     T == [cond(if, [s(box, is, [adj1(open)])],
+                [com(v(close, []), nil, f(box, []), nil)])]) :-
+    sentence_templates("If the box is open, close it.", T).
+
+test(pronoun_skips_measures,
+     T == [com(v(move, [up]), f(box, []), f(inches, [adj2(5)]), nil),
+           com(v(move, []), nil, f(box, []), tskpln(nil, nil, [gl(to, pallet, [])]))]) :-
+    sentence_templates("Move the box up 5 inches and move it to the pallet.", T).
+
+test(them_is_the_last_group,
+     T == [com(v(find, []), nil, f(jug, []), nil),
+           com(v(find, []), nil, f(pot, []), nil),
+           com(v(grasp, []), nil, f(jug, []), nil),
+           com(v(grasp, []), nil, f(pot, []), nil)]) :-
+    sentence_templates("find the jug and the pot and grasp them.", T).
+
+test(pronoun_from_the_previous_command,
+     [T-C == [com(v(open, []), nil, f(box, [loc(on, pallet, [])]), nil)]
+             -[f(box, [loc(on, pallet, [])])]]) :-
+    parse_command("grasp the box on the pallet.", T1),
+    tree_templates(T1, [], _, C1),
+    parse_command("open it.", T2),
+    tree_templates(T2, C1, T, C).
+
+test(pronoun_with_nothing_to_refer_to,
+     error(tskmstr(unresolved_pronoun(it)), _)) :-
+    sentence_templates("grasp it.", _).
+
+test(pronoun_error_message, Msg == "'it' does not refer to anything: name the object first") :-
+    catch(sentence_templates("grasp it.", _), E, true),
+    once(phrase(prolog:message(E), Lines)),
+    with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
+    split_string(Msg0, "", "\n", [Msg]).
+
+test(context_must_be_a_list, error(type_error(list, none), _)) :-
+    parse_command("open the gripper.", T),
+    tree_templates(T, none, _, _).
+
+test(long_compound_sentence, N == 20) :-
+    numlist(1, 20, Ns),
+    maplist([_, "move the disk up 5 inches"]>>true, Ns, Parts),
+    atomic_list_concat(Parts, ' and ', S),
+    sentence_templates(S, Ts),
+    length(Ts, N).
+
+:- end_tests(language_semantics).
