@@ -397,24 +397,29 @@ prep_items_(prep_phrase7(P), C, Items) :-
 source_items_(source1(source(P), NP), C, [prep(src, Item)]) :-
     plan_item_(src, P, NP, C, Item).
 
-path_items_(path1(One, _, Rest), C, [I, conn|Is]) :-
-    one_path_(One, C, I), path_items_(Rest, C, Is).
-path_items_(path2(One, Rest), C, [I|Is]) :-
-    one_path_(One, C, I), path_items_(Rest, C, Is).
-path_items_(path3(One), C, [I]) :-
-    one_path_(One, C, I).
+% PATH and GOALS are lists of one phrase each: X1(One, CONN, Rest) (a
+% conjunction between), X2(One, Rest) or X3(One).
+path_items_(T, C, Items) :-
+    prep_list_items_(T, C, Items).
 
-one_path_(onepath1(path(P), NP), C, prep(pth, Item)) :-
+goal_items_(T, C, Items) :-
+    prep_list_items_(T, C, Items).
+
+prep_list_items_(T, C, Items) :-
+    T =.. [_, One|Args],
+    one_prep_(One, C, I),
+    (   Args = [_, Rest]
+    ->  Items = [I, conn|Is],
+        prep_list_items_(Rest, C, Is)
+    ;   Args = [Rest]
+    ->  Items = [I|Is],
+        prep_list_items_(Rest, C, Is)
+    ;   Items = [I]
+    ).
+
+one_prep_(onepath1(path(P), NP), C, prep(pth, Item)) :-
     plan_item_(pth, P, NP, C, Item).
-
-goal_items_(goals1(One, _, Rest), C, [I, conn|Is]) :-
-    one_goal_(One, C, I), goal_items_(Rest, C, Is).
-goal_items_(goals2(One, Rest), C, [I|Is]) :-
-    one_goal_(One, C, I), goal_items_(Rest, C, Is).
-goal_items_(goals3(One), C, [I]) :-
-    one_goal_(One, C, I).
-
-one_goal_(onegoal1(goal(P), NP), C, prep(gl, Item)) :-
+one_prep_(onegoal1(goal(P), NP), C, prep(gl, Item)) :-
     plan_item_(gl, P, NP, C, Item).
 
 % src(from, Object, Adjs), or src1(from, Vector) for a vector.

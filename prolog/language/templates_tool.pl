@@ -1,0 +1,110 @@
+/*  `tskmstr --templates`: sentences in, command templates out (issue 4).
+
+        swipl prolog/language/templates_tool.pl < sentences.txt
+
+    The launcher prolog/tskmstr.pl calls templates_main/0 for --templates.
+*/
+:- module(templates_tool,
+          [ templates_main/0,
+            templates_tool/5,          % +In, +Out, +Err, +Options, -Errors
+            write_templates/2,         % +Out, +Templates
+            message_text/2             % +Message, -String
+          ]).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(readutil)).
+:- use_module(parser).
+:- use_module(semantics).
+
+:- initialization(templates_main, main).
+
+/** <module> The templates tool
+
+Reads one sentence per line; for each, writes its templates to Out one per
+line, each a Prolog term written with writeq/1 and a full stop (so the
+output can be read back with read/1), or writes the error to Err as
+`Line N: <message>` and goes on.  Blank lines are skipped.  Pronouns refer
+back across lines, as in a session: the referents of one command are the
+context of the next (a line that fails leaves the context as it was).
+*/
+
+%!  templates_main is det.
+%
+%   Run templates_tool/5 on standard input, output and error; halt with
+%   status 0 when every line gave templates, 1 otherwise.
+templates_main :-
+    templates_tool(user_input, user_output, user_error, [], Errors),
+    (   Errors =:= 0
+    ->  halt(0)
+    ;   halt(1)
+    ).
+
+%!  templates_tool(+In, +Out, +Err, +Options, -Errors) is det.
+%
+%   Process the lines of In; Errors is the number of lines that gave an
+%   error.  Options: those of parse_command/3 (dictionary(D),
+%   parser(P)).
+templates_tool(In, Out, Err, Options, Errors) :-
+    must_be(list, Options),
+    lines_(In, Out, Err, Options, 1, [], 0, Errors).
+
+lines_(In, Out, Err, Options, N, C0, E0, E) :-
+    read_line_to_string(In, Line),
+    (   Line == end_of_file
+    ->  E = E0
+    ;   split_string(Line, "", " \t\r", [""])
+    ->  N1 is N+1,
+        lines_(In, Out, Err, Options, N1, C0, E0, E)
+    ;   catch(line_templates_(Line, Options, C0, Ts, C1), Ex, true),
+        (   var(Ex)
+        ->  write_templates(Out, Ts),
+            C = C1,
+            E1 = E0
+        ;   message_text(Ex, Text),
+            format(Err, "Line ~d: ~s~n", [N, Text]),
+            C = C0,
+            E1 is E0+1
+        ),
+        flush_output(Out),
+        N1 is N+1,
+        lines_(In, Out, Err, Options, N1, C, E1, E)
+    ).
+
+line_templates_(Line, Options, C0, Ts, C) :-
+    parse_command(Line, Tree, Options),
+    tree_templates(Tree, C0, Ts, C).
+
+%!  write_templates(+Out, +Templates) is det.
+%
+%   Write each template on its own line, writeq/1 and a full stop.
+write_templates(Out, Templates) :-
+    must_be(list, Templates),
+    forall(member(T, Templates),
+           format(Out, "~q.~n", [T])).
+
+%!  message_text(+Message, -String) is det.
+%
+%   The text of Message as print_message/2 would show it (one string,
+%   lines joined by newlines), e.g. "Unknown word 'gripepr' at column 9;
+%   did you mean 'gripper'?".
+message_text(Message, Text) :-
+    message_to_codes_(Message, Codes),
+    string_codes(Text, Codes).
+
+message_to_codes_(Message, Codes) :-
+    (   catch(once(phrase(prolog:message(Message), Lines)), _, fail)
+    ->  true
+    ;   catch(once(phrase('$messages':translate_message(Message), Lines)),
+              _, fail)
+    ->  true
+    ;   Lines = ['~q'-[Message]]
+    ),
+    with_output_to(codes(Codes0),
+                   print_message_lines(current_output, '', Lines)),
+    strip_nl_(Codes0, Codes).
+
+strip_nl_(Codes0, Codes) :-
+    (   append(Codes, [0'\n], Codes0)
+    ->  true
+    ;   Codes = Codes0
+    ).
