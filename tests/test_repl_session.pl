@@ -13,14 +13,20 @@
 
 % Stand-in language: "VERB WORD." is com(v(VERB,[]),nil,f(WORD,[]),...);
 % anything else is a syntax error.
-parse(Text, [T]) :-
+% "do it." refers to the word of the previous command (the context).
+parse(Text, C0, [T], C) :-
     split_string(Text, " ", " .", Parts),
     exclude(==(""), Parts, [V, X]),
     !,
     atom_string(Verb, V),
-    atom_string(Word, X),
+    atom_string(Word0, X),
+    (   Word0 == it
+    ->  C0 = last(Word)
+    ;   Word = Word0
+    ),
+    C = last(Word),
     T = com(v(Verb, []), nil, f(Word, []), tskpln([], [], [])).
-parse(Text, _) :-
+parse(Text, _, _, _) :-
     throw(error(syntax_error(not_a_sentence), string(Text, 0))).
 
 % Stand-in primitives: `do X` records X; `fail X` raises.
@@ -71,6 +77,15 @@ test(system_messages_are_marked_and_indented) :-
     split_string(Out, "\n", "", Lines),
     forall(( member(L, Lines), sub_string(L, _, _, _, "Syntax") ),
            sub_string(L, 0, _, _, "    * ")).
+
+test(language_context_threads_from_command_to_command, [S == [a, a]]) :-
+    run_script("do a.\ndo it.\n", Out, Session),
+    session_state(Session, S),
+    assertion(\+ has(Out, "Error")).
+
+test(failed_parse_keeps_language_context, [S == [a, a]]) :-
+    run_script("do a.\n@@@\ndo it.\n", _, Session),
+    session_state(Session, S).
 
 test(eof_ends_session_and_shuts_down, [Sh == [b, a]]) :-
     run_script("do a.\ndo b.\n", Out, _),

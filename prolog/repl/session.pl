@@ -36,7 +36,9 @@
 
 Services, built with services/2 from a list of `Name(Closure)`:
 
-  - `parse(P)`: `call(P, Text, Templates)`, raising a syntax error;
+  - `parse(P)`: `call(P, Text, Context0, Templates, Context)`, raising
+    a syntax error; Context is the language's memory of what pronouns
+    refer to (`none` at the start);
   - `resolve(R)`: `call(R, Dialogue, Template0, State0, State, Template)`,
     frame resolution (5.5), may ask questions and consult vision;
   - `primitives(Pr)`: `call(Pr, Dialogue, Op, ...)`, the primitives for
@@ -48,7 +50,8 @@ Services, built with services/2 from a list of `Name(Closure)`:
   - `shutdown(X)`: `call(X, State)` at exit.
 
 The session value is
-`session(Dialogue, Services, Library, State, Log, Options)`, Log a list
+`session(Dialogue, Services, Library, State, Log, Options, LangCtx)`,
+LangCtx the language's context (what pronouns refer to), Log a list
 of `entry(N, Text, Templates, Trace, Outcome)`, newest first.
 */
 
@@ -103,7 +106,7 @@ session_new(D, Services, Options, Session) :-
     ->  true
     ;   task_library_empty(Lib0)
     ),
-    Session0 = session(D, Services, Lib0, State, [], Options),
+    Session0 = session(D, Services, Lib0, State, [], Options, none),
     (   option(tasks(File), Options)
     ->  consult_file_(File, Session0, Session)
     ;   Session = Session0
@@ -115,12 +118,12 @@ session_new(D, Services, Options, Session) :-
 %
 %   Log is oldest first.
 
-session_state(session(_, _, _, State, _, _), State).
-session_library(session(_, _, Lib, _, _, _), Lib).
-session_log(session(_, _, _, _, Log, _), Entries) :-
+session_state(session(_, _, _, State, _, _, _), State).
+session_library(session(_, _, Lib, _, _, _, _), Lib).
+session_log(session(_, _, _, _, Log, _, _), Entries) :-
     reverse(Log, Entries).
 
-session_dialogue_(session(D, _, _, _, _, _), D).
+session_dialogue_(session(D, _, _, _, _, _, _), D).
 
 %!  session_run(+Session0, -Session) is det.
 %
@@ -147,7 +150,7 @@ session_run(S0, S) :-
         )
     ).
 
-shutdown_(session(D, services(_, _, _, _, _, X, _), _, State, _, _)) :-
+shutdown_(session(D, services(_, _, _, _, _, X, _), _, State, _, _, _)) :-
     catch(call(X, State), E, dialogue_message(D, error, E)).
 
 %!  session_line(+Line, +Session0, -Session, -Go) is det.
@@ -204,7 +207,7 @@ keyword_run_(end, [], S, S, continue) :-
     dialogue_note(D, "end: finishes a task explanation in teach mode; \c
                       there is no teach session open.", []).
 keyword_run_(world, [], S, S, continue) :-
-    S = session(D, services(_, _, _, W, _, _, _), _, State, _, _),
+    S = session(D, services(_, _, _, W, _, _, _), _, State, _, _, _),
     call(W, D, State).
 keyword_run_(log, [], S, S, continue) :-
     session_dialogue_(S, D),
@@ -281,11 +284,11 @@ list_file_(D, File0) :-
     forall(member(L, Lines), dialogue_say(D, "~s", [L])).
 
 consult_file_(File, S0, S) :-
-    S0 = session(D, Sv, Lib0, State, Log, Opts),
+    S0 = session(D, Sv, Lib0, State, Log, Opts, LC),
     Sv = services(_, _, _, _, _, _, Verbs),
     task_file_consult(File, Verbs, Lib0, Lib, N),
     dialogue_note(D, "consulted ~w: ~d task clause(s)", [File, N]),
-    S = session(D, Sv, Lib, State, Log, Opts).
+    S = session(D, Sv, Lib, State, Log, Opts, LC).
 
 log_entry_(D, entry(N, Text, Templates, Trace, Outcome)) :-
     dialogue_say(D, "~d: ~s", [N, Text]),
@@ -303,10 +306,10 @@ log_trace_(D, primitive(Depth, T)) :-
 % An English command: parse, then resolve and interpret each template
 % in order, stopping at the first that does not succeed.
 command_(Line, S0, S) :-
-    S0 = session(D, Sv, Lib, State0, Log0, Opts),
+    S0 = session(D, Sv, Lib, State0, Log0, Opts, LC0),
     Sv = services(Parse, _, _, _, _, _, _),
     dialogue_note(D, "Imperative Command: ~s", [Line]),
-    (   catch(call(Parse, Line, Templates), E, true)
+    (   catch(call(Parse, Line, LC0, Templates, LC1), E, true)
     ->  true
     ;   E = error(tskmstr(no_meaning(Line)), _)
     ),
@@ -315,23 +318,23 @@ command_(Line, S0, S) :-
     (   nonvar(E)
     ->  dialogue_message(D, error, E),
         Entry = entry(N, Line, [], [], failed(E)),
-        S = session(D, Sv, Lib, State0, [Entry|Log0], Opts)
+        S = session(D, Sv, Lib, State0, [Entry|Log0], Opts, LC0)
     ;   dialogue_note(D, "Syntax : ok", []),
         (   option(templates(true), Opts)
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        S1 = session(D, Sv, Lib, State0, Log0, Opts),
+        S1 = session(D, Sv, Lib, State0, Log0, Opts, LC1),
         run_templates_(Templates, S1, S2, [], Trace, Outcome),
-        S2 = session(_, _, Lib2, State2, Log2, _),
+        S2 = session(_, _, Lib2, State2, Log2, _, _),
         Entry = entry(N, Line, Templates, Trace, Outcome),
-        S3 = session(D, Sv, Lib2, State2, [Entry|Log2], Opts),
+        S3 = session(D, Sv, Lib2, State2, [Entry|Log2], Opts, LC1),
         outcome_(Outcome, S3, S)
     ).
 
 run_templates_([], S, S, Trace, Trace, ok).
 run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
-    S0 = session(D, Sv, Lib, State0, Log, Opts),
+    S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
     Sv = services(_, Resolve, Prims, _, _, _, _),
     (   catch(call(Resolve, D, T0, State0, State1, T), E, true)
     ->  true
@@ -345,7 +348,7 @@ run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
         interpreter_env(Lib, call(Prims, D), IOpts, Env),
         interpret(T, Env, State1, State2, Outcome1, Trace1),
         append(Trace0, Trace1, Trace2),
-        S1 = session(D, Sv, Lib, State2, Log, Opts),
+        S1 = session(D, Sv, Lib, State2, Log, Opts, LC),
         (   Outcome1 == ok
         ->  run_templates_(Ts, S1, S, Trace2, Trace, Outcome)
         ;   S = S1,
@@ -373,7 +376,7 @@ outcome_(unknown_task(Verb, T), S0, S) :-
            [Verb]),
     dialogue_ask_yn(D, Q, Answer),
     (   Answer == yes
-    ->  S0 = session(_, services(_, _, _, _, Teach, _, _), _, _, _, _),
+    ->  S0 = session(_, services(_, _, _, _, Teach, _, _), _, _, _, _, _),
         call(Teach, S0, Verb, T, S)
     ;   S = S0
     ).
