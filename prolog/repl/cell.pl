@@ -1,0 +1,246 @@
+/*  The cell a session works on: the real components wired into the
+    session's services (session.pl).
+
+    cell_open/4 loads the cell file and builds the world model, starts
+    the simulated cell unless a controller link is given, opens the
+    robot and vision links, and brings the world model into step with
+    where the controller says the arm is.  cell_close/1 undoes all of it;
+    the services' shutdown calls it at exit.
+*/
+:- module(repl_cell,
+          [ cell_open/4,               % +Dialogue, +Options, -Services, -State
+            cell_open/5,               % +Dialogue, +Options, -Services, -State,
+                                       % -Handles
+            cell_close/1,              % +Handles
+            describe_world/2           % +Dialogue, +World
+          ]).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(filesex)).
+:- use_module('../paths').
+:- use_module(dialogue).
+:- use_module(session).
+:- use_module('../world/cell').
+:- use_module('../world/world').
+:- use_module('../kinematics').
+:- use_module('../links/robot_link').
+:- use_module('../links/vision_link').
+:- use_module('../sim/sim_cell').
+:- use_module('../tasks/primitives').
+:- use_module('../tasks/frames').
+:- use_module('../tasks/primitive_forms', [primitive_verb/1]).
+
+/** <module> Wiring the session to the cell
+
+Handles is `handles(Sim, Robot, Vision, TmpDir)`: the simulator
+(sim_cell.pl) or `none`, the robot link, the vision link or `none`, and
+the folder of the simulated camera frames or `none`.
+*/
+
+%!  cell_open(+Dialogue, +Options, -Services, -State) is det.
+%
+%   Options (those of the launcher): parse(Parser) (the language's
+%   parse service, see session.pl; required), cell(File), robot(Spec),
+%   vision(Spec); also time_scale(S) for the simulated arm (default
+%   0.1) and sim(Options) passed on to the simulator.
+%
+%   State is the interpreter's `cell_state(World, Frames, Gripper)`.
+%
+%   @error from cell_load/2, sim_start/2, robot_link_open/4,
+%   vision_link_open/3; whatever was started is stopped first.
+
+cell_open(D, Options, Services, State) :-
+    cell_open(D, Options, Services, State, _).
+
+%!  cell_open(+Dialogue, +Options, -Services, -State, -Handles) is det.
+%
+%   As cell_open/4, also giving the handles (for tests: the simulator's
+%   truth).
+
+cell_open(D, Options, Services, State, Handles) :-
+    must_be(list, Options),
+    (   option(parse(_), Options)
+    ->  true
+    ;   existence_error(option, parse)
+    ),
+    option(cell(CellFile), Options, tskmstr(cells/demo)),
+    cell_load(CellFile, Cell),
+    cell_world(Cell, W0),
+    world_robot(W0, Robot),
+    open_devices_(D, Options, CellFile, Robot, Handles),
+    catch(in_step_(D, Handles, Robot, W0, W, G), E,
+          ( cell_close(Handles), throw(E) )),
+    frames_empty(Fr0),
+    cell_state(State, W, Fr0, G),
+    devices_(Cell, Handles, Devices),
+    option(parse(Parser), Options),
+    findall(V, primitive_verb(V), Verbs),
+    services(Services,
+             [ parse(Parser),
+               resolve(repl_cell:resolve_(Devices)),
+               primitives(repl_cell:primitive_(Devices)),
+               describe(repl_cell:describe_),
+               shutdown(repl_cell:shutdown_(Handles)),
+               primitive_verbs(Verbs)
+             ]).
+
+open_devices_(D, Options, CellFile, Robot, Handles) :-
+    (   option(robot(Spec), Options)
+    ->  Sim = none,
+        Frames = none,
+        RSpec = Spec
+    ;   tmp_dir_(Frames),
+        option(time_scale(TS), Options, 0.1),
+        option(sim(SimOpts0), Options, []),
+        append(SimOpts0, [cell(CellFile), frames(Frames), time_scale(TS)],
+               SimOpts),
+        dialogue_note(D, "starting the simulated cell ...", []),
+        sim_start(SimOpts, Sim),
+        sim_robot_spec(Sim, RSpec)
+    ),
+    catch(robot_link_open(RSpec, Robot, R, []), E,
+          ( stop_sim_(Sim, Frames), throw(E) )),
+    dialogue_note(D, "robot controller on ~w", [RSpec]),
+    (   option(vision(VSpec), Options)
+    ->  catch(vision_link_open(VSpec, V, []), E2,
+              ( robot_link_close(R), stop_sim_(Sim, Frames), throw(E2) )),
+        dialogue_note(D, "vision station on ~w", [VSpec])
+    ;   V = none,
+        dialogue_note(D, "no vision station (--vision DEV): parts not in \c
+                          the world model cannot be found", [])
+    ),
+    Handles = handles(Sim, R, V, Frames).
+
+tmp_dir_(Dir) :-
+    tmp_file(tskmstr_frames, Dir),
+    make_directory(Dir).
+
+stop_sim_(Sim, Frames) :-
+    (   Sim == none
+    ->  true
+    ;   catch(sim_stop(Sim), _, true)
+    ),
+    (   Frames == none
+    ->  true
+    ;   catch(delete_directory_and_contents(Frames), _, true)
+    ).
+
+% The controller is the truth about the arm: start from its joints.
+in_step_(D, handles(_, R, _, _), Robot, W0, W, G) :-
+    robot_manip(R, Joints, G),
+    robot_fk(Robot, Joints, T6r),
+    robot_ht_mm(Robot, T6r, T6),
+    world_set_t6(W0, T6, Joints, W),
+    dialogue_note(D, "arm at the controller's joints, gripper ~w", [G]).
+
+devices_(Cell, handles(_, R, V, _), devices(R, V, Cams)) :-
+    findall(Id-100, cell_camera(Cell, Id, _), Cams).
+
+%!  cell_close(+Handles) is det.
+%
+%   Close the links and stop the simulator, ignoring what is already
+%   gone.
+
+cell_close(handles(Sim, R, V, Frames)) :-
+    (   V == none
+    ->  true
+    ;   catch(vision_disengage(V), _, true),
+        catch(vision_link_close(V), _, true)
+    ),
+    catch(robot_link_close(R), _, true),
+    stop_sim_(Sim, Frames).
+
+% Services.
+resolve_(Devices, D, T0, S0, S, T) :-
+    cell_state(S0, W0, Fr0, G),
+    primitives_context(D, Devices, [], Ctx),
+    primitive_frame_cell(Ctx, FC),
+    resolve_template(FC, T0, T, Fr0, Fr, W0-W),
+    cell_state(S, W, Fr, G).
+
+primitive_(Devices, D, form, T) :-
+    primitives_context(D, Devices, [], Ctx),
+    primitive(Ctx, form, T).
+primitive_(Devices, D, run, T, S0, S) :-
+    primitives_context(D, Devices, [], Ctx),
+    primitive(Ctx, run, T, S0, S).
+
+describe_(D, S) :-
+    cell_state(S, W, _, _),
+    describe_world(D, W).
+
+shutdown_(Handles, _State) :-
+    cell_close(Handles).
+
+%!  describe_world(+Dialogue, +World) is det.
+%
+%   The `world` keyword: the parts, features and affixments of the
+%   world model in words, on the command channel.
+
+describe_world(D, W) :-
+    world_parts(W, Parts0),
+    sort(Parts0, Parts),
+    length(Parts, N),
+    dialogue_say(D, "The world model knows ~d part(s):", [N]),
+    forall(member(P-Type, Parts), describe_part_(D, W, P, Type)),
+    findall(L, world_node(W, node(L, world)), Ls0),
+    exclude([L]>>(L == world ; L = w(_) ; \+ atom(L)), Ls0, Ls),
+    (   Ls == []
+    ->  true
+    ;   atomic_list_concat(Ls, ', ', LT),
+        dialogue_say(D, "Labels: ~w", [LT])
+    ),
+    world_part_features(W, gripper, GFs),
+    atomic_list_concat(GFs, ', ', GT),
+    dialogue_say(D, "The gripper (frames: ~w)", [GT]),
+    findall(Line, affixment_line_(W, Line), Lines),
+    (   Lines == []
+    ->  dialogue_say(D, "No affixments.", [])
+    ;   dialogue_say(D, "Affixments:", []),
+        forall(member(L1, Lines), dialogue_say(D, "  ~s", [L1]))
+    ).
+
+describe_part_(D, W, P, Type) :-
+    world_part_features(W, P, Fs),
+    atomic_list_concat(Fs, ', ', FT),
+    world_location(W, node(P, P), HT),
+    ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
+    maplist([Mm, In]>>(In is Mm / 25.4), [X, Y, Z], [Xi, Yi, Zi]),
+    dialogue_say(D, "  ~w, a ~w at X = ~2fin Y = ~2fin Z = ~2fin; \c
+                     features: ~w", [P, Type, Xi, Yi, Zi, FT]).
+
+% Arcs between two different parts (or a part and the gripper or the
+% world's labels), as words: "the grasp_point of the disk is held by
+% the gripper", "the disk rests on the top of the pallet".
+affixment_line_(W, Line) :-
+    world_arc(W, arc(N1, F1, t(Label, _), F2, N2)),
+    N1 = node(_, P1), N2 = node(_, P2),
+    P1 \== P2,
+    \+ memberchk(P1, [robot]), \+ memberchk(P2, [robot]),
+    node_words_(N1, W1),
+    node_words_(N2, W2),
+    relation_words_(Label, F1, F2, W1, W2, Line).
+
+node_words_(node(world, world), "the world") :- !.
+node_words_(node(w(P), world), Words) :- !,
+    format(string(Words), "the table under the ~w", [P]).
+node_words_(node(L, world), Words) :- !,
+    format(string(Words), "~w", [L]).
+node_words_(node(P, P), Words) :- !,
+    format(string(Words), "the ~w", [P]).
+node_words_(node(F, P), Words) :-
+    format(string(Words), "the ~w of the ~w", [F, P]).
+
+relation_words_(Label, F1, F2, W1, W2, Line) :-
+    flag_words_(F1, F2, How),
+    (   memberchk(Label, [on, in, at])
+    ->  format(string(Line), "~s is ~w ~s (~w)", [W1, Label, W2, How])
+    ;   format(string(Line), "~s and ~s: ~w (~w)", [W1, W2, Label, How])
+    ).
+
+flag_words_(fixed, fixed, 'fixed both ways').
+flag_words_(fixed, unfixed, 'the second moves with the first').
+flag_words_(unfixed, fixed, 'the first moves with the second').
+flag_words_(unfixed, unfixed, 'not fixed').

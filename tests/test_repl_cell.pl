@@ -1,0 +1,99 @@
+/*  The session on the real world model, kinematics, links and
+    simulated cell (prolog/repl/cell.pl).  The language is stood in for
+    by a reader of templates written as Prolog terms, so these tests see
+    the wiring alone; test_repl_dialogue.pl runs English.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(memfile)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(process)).
+:- use_module('../prolog/paths').
+:- use_module('../prolog/repl/dialogue').
+:- use_module('../prolog/repl/session').
+:- use_module('../prolog/repl/cell').
+:- use_module('../prolog/world/world').
+:- use_module('../prolog/kinematics').
+:- use_module('../prolog/sim/sim_cell').
+:- use_module('../prolog/tasks/primitives').
+
+:- multifile user:message_hook/3.
+user:message_hook(tskmstr(robot_event(_, _)), warning, _).
+
+% A line is a Prolog list of templates.
+terms_parser(Text, C, Templates, C) :-
+    term_string(Templates, Text),
+    is_list(Templates).
+
+% session(+Script, -Out, -Session, -Handles): a whole session.
+session(Script, Out, Session, Handles) :-
+    new_memory_file(M),
+    setup_call_cleanup(
+        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
+        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
+          cell_open(D, [parse(terms_parser), time_scale(0)], Sv, S0,
+                    Handles),
+          session_new(D, Sv, [state(S0)], Se0),
+          session_run(Se0, Session)
+        ),
+        ( close(In), close(OutS) )),
+    memory_file_to_string(M, Out),
+    free_memory_file(M).
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+sim_gone(handles(sim(Pid, _, _), _, _, _)) :-
+    catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
+    Status \== timeout.
+
+:- begin_tests(repl_cell).
+
+test(world_keyword_in_words) :-
+    session("world\n", Out, _, H),
+    assertion(sim_gone(H)),
+    assertion(has(Out, "plate, a plate at X = 17.72in Y = -11.81in")),
+    assertion(has(Out, "the bolt1 is on the slot1 of the pallet")).
+
+test(find_through_the_session) :-
+    session("[com(v(find,[]),nil,f(plate,[]),tskpln([],[],[]))].\n",
+            Out, _, _),
+    assertion(has(Out, "The plate is at :\nX = 17.72in Y = -11.81in")),
+    assertion(has(Out, "\nOk\n")).
+
+test(end_of_input_stops_the_simulator) :-
+    session("", _, _, H),
+    assertion(sim_gone(H)).
+
+test(exit_stops_the_simulator) :-
+    session("exit\n", Out, _, H),
+    assertion(has(Out, "Shutting down")),
+    assertion(sim_gone(H)).
+
+test(bad_robot_device_is_an_error_and_starts_nothing,
+     [error(_)]) :-
+    open_string("", In),
+    open_null_stream(Null),
+    dialogue_open([in(In), out(Null), mode(batch)], D),
+    call_cleanup(
+        cell_open(D, [parse(terms_parser), robot('/dev/no_such_tty')], _, _),
+        close(Null)).
+
+test(failure_mid_compound_world_true_to_robot) :-
+    % move onto bolt1's head, then to a frame that is nowhere, then onto
+    % bolt2's head: the first runs, the rest does not.
+    Script = "[com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt1,[])])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(to,nowhere,[])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt2,[])])]))].\nexit\n",
+    session(Script, Out, Session, _),
+    assertion(has(Out, "Cannot find the nowhere")),
+    assertion(has(Out, "\nFailed\n")),
+    findall(x, sub_string(Out, _, _, _, "<move command>"), Moves),
+    assertion(length(Moves, 1)),
+    session_state(Session, S),
+    cell_state(S, W, _, _),
+    world_location(W, node(gripper, gripper), G),
+    world_location(W, node(head, bolt1), H),
+    ht_apply(G, v(0, 0, 0), v(Xg, Yg, Zg)),
+    ht_apply(H, v(0, 0, 0), v(Xh, Yh, Zh)),
+    Dist is sqrt((Xg-Xh)**2 + (Yg-Yh)**2 + (Zg-Zh)**2),
+    assertion(Dist < 0.5).
+
+:- end_tests(repl_cell).
