@@ -4,6 +4,7 @@
 :- use_module(library(lists)).
 :- use_module('../prolog/language/semantics').
 :- use_module('../prolog/language/parser').
+:- use_module('../prolog/language/dictionary').
 :- use_module(language/chapter5).
 :- use_module(language/chapter5_templates).
 
@@ -169,9 +170,22 @@ test(pronoun_error_message, Msg == "'it' does not refer to anything: name the ob
     with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
     split_string(Msg0, "", "\n", [Msg]).
 
-test(context_must_be_a_list, error(type_error(list, none), _)) :-
+test(context_must_be_a_list, error(type_error(list, nothing), _)) :-
     parse_command("open the gripper.", T),
-    tree_templates(T, none, _, _).
+    tree_templates(T, nothing, _, _).
+
+test(repl_parse_service_threads_the_context,
+     [T1, T2, C] == [[com(v(grasp, []), nil, f(box, []), nil)],
+                     [com(v(open, []), nil, f(box, []), nil)],
+                     [f(box, [])]]) :-
+    command_templates([], "grasp the box.", none, T1, C1),
+    command_templates([], "open it", C1, T2, C).
+
+test(repl_parse_service_uses_the_dictionary,
+     T == [com(v(grasp, []), nil, f(bracket, []), nil)]) :-
+    default_dictionary(D0),
+    dictionary_add_words(noun, [bracket], D0, D),
+    command_templates([dictionary(D)], "grasp the bracket", none, T, _).
 
 test(long_compound_sentence, N == 20) :-
     numlist(1, 20, Ns),

@@ -10,7 +10,9 @@
 :- module(semantics,
           [ sentence_templates/2,      % +Text, -Templates
             sentence_templates/3,      % +Text, -Templates, +Options
-            tree_templates/4           % +Tree, +Context0, -Templates, -Context
+            tree_templates/4,          % +Tree, +Context0, -Templates, -Context
+            command_templates/5        % +Options, +Text, +Context0,
+                                       % -Templates, -Context
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
@@ -35,7 +37,8 @@ Templates (figure 5.17; doc/templates.md):
     Check     s(Subject, is | not, Adjs)
 
 A Context is the list of frames f(Object, Adjs) most recently named as
-objects (the referents of `it` and `them`); [] when there is none.
+objects (the referents of `it` and `them`); [] when there is none (`none`
+is accepted for [] as input).
 */
 
 %!  sentence_templates(+Text, -Templates) is det.
@@ -66,9 +69,23 @@ sentence_templates(Text, Templates, Options) :-
 %          no meaning here (a condition with a transitive verb, a
 %          predicate nominative); tskmstr(unattached(What)) for a
 %          locative or adjective with no noun to modify.
-tree_templates(Tree, C0, Templates, C) :-
-    must_be(list, C0),
+tree_templates(Tree, C00, Templates, C) :-
+    (   C00 == none
+    ->  C0 = []
+    ;   must_be(list, C00),
+        C0 = C00
+    ),
     stream_templates_(Tree, C0, C, Templates, []).
+
+%!  command_templates(+Options, +Text, +Context0, -Templates, -Context) is det.
+%
+%   Parse Text and give its templates, pronouns resolved against Context0
+%   (a list of frames, or `none`).  Options as parse_command/3.  This is
+%   the REPL's parse service: parse(command_templates(Options)).
+%   @error as parse_command/3 and tree_templates/4.
+command_templates(Options, Text, C0, Templates, C) :-
+    parse_command(Text, Tree, Options),
+    tree_templates(Tree, C0, Templates, C).
 
 stream_templates_(commandstream1(Cmd, _, Rest), C0, C, Ts0, Ts) :-
     command_templates_(Cmd, C0, C1, Ts0, Ts1),
