@@ -194,4 +194,13 @@ test(long_compound_sentence, N == 20) :-
     sentence_templates(S, Ts),
     length(Ts, N).
 
+test(unattached_adjective, error(tskmstr(unattached(adj2(5))), _)) :-
+    sentence_templates("close 5.", _).
+
+test(unattached_message, Msg == "Meaning unclear: no noun for 'on pallet' to describe") :-
+    catch(sentence_templates("on the pallet, wait.", _), E, true),
+    once(phrase(prolog:message(E), Lines)),
+    with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
+    split_string(Msg0, "", "\n", [Msg]).
+
 :- end_tests(language_semantics).

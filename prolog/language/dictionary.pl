@@ -107,9 +107,15 @@ words_(pronoun, [ it, them ]).
 
 %!  default_dictionary(-Dict) is det.
 %
-%   The built-in dictionary.
+%   The built-in dictionary.  (The constant is cached in a global
+%   variable per thread: fetching it from its clause would copy it on
+%   every call.)
 default_dictionary(Dict) :-
-    default_dictionary_(Dict).
+    (   nb_current(tskmstr_default_dictionary, Dict0)
+    ->  Dict = Dict0
+    ;   default_dictionary_(Dict),
+        nb_setval(tskmstr_default_dictionary, Dict)
+    ).
 
 %!  dictionary_add_words(+Class, +Words, +Dict0, -Dict) is det.
 %

@@ -8,6 +8,9 @@
 :- use_module(library(error)).
 :- use_module(dictionary).
 
+% Compile the arithmetic of the character tests inline.
+:- set_prolog_flag(optimise, true).
+
 /** <module> Scanner
 
 A token is t(Kind, Column), Column the 0-based character offset of its
@@ -68,14 +71,19 @@ scan_([], _, _, []).
 scan_([C|Cs], Col, Dict, Tokens) :-
     scan_code_(C, Cs, Col, Dict, Tokens).
 
+% The character tests are inline arithmetic (no calls): the scanner is
+% half of the time of a scan and parse.
 scan_code_(C, Cs, Col, Dict, Tokens) :-
-    (   space_(C)
+    (   ( C =:= 0' ; C =:= 0'\t ; C =:= 0'\n ; C =:= 0'\r )
     ->  Col1 is Col+1,
         scan_(Cs, Col1, Dict, Tokens)
-    ;   word_start_(C)
+    ;   (   C >= 0'a, C =< 0'z
+        ->  C1 = C
+        ;   C >= 0'A, C =< 0'Z
+        ->  C1 is C+32
+        )
     ->  word_codes_(Cs, WCs, Rest, 1, Len),
-        atom_codes(A0, [C|WCs]),
-        downcase_atom(A0, Word),
+        atom_codes(Word, [C1|WCs]),
         Tokens = [t(Kind, Col)|Tokens1],
         word_kind_(Dict, Word, Col, Kind),
         Col1 is Col+Len,
@@ -94,21 +102,18 @@ scan_code_(C, Cs, Col, Dict, Tokens) :-
         throw(error(syntax_error(illegal_character(Ch, Col)), _))
     ).
 
-space_(0' ).
-space_(0'\t).
-space_(0'\n).
-space_(0'\r).
-
-word_start_(C) :- C >= 0'a, C =< 0'z, !.
-word_start_(C) :- C >= 0'A, C =< 0'Z.
-
-word_code_(C) :- C >= 0'a, C =< 0'z, !.
-word_code_(C) :- C >= 0'A, C =< 0'Z, !.
-word_code_(C) :- C >= 0'0, C =< 0'9, !.
-word_code_(0'_).
-
-word_codes_([C|Cs], [C|Ws], Rest, L0, L) :-
-    word_code_(C),
+% word_codes_(+Codes, -WordCodes, -Rest, +Len0, -Len): the rest of a word,
+% folded to lower case.
+word_codes_([C|Cs], [C1|Ws], Rest, L0, L) :-
+    (   C >= 0'a, C =< 0'z
+    ->  C1 = C
+    ;   C >= 0'A, C =< 0'Z
+    ->  C1 is C+32
+    ;   C >= 0'0, C =< 0'9
+    ->  C1 = C
+    ;   C =:= 0'_
+    ->  C1 = C
+    ),
     !,
     L1 is L0+1,
     word_codes_(Cs, Ws, Rest, L1, L).

@@ -648,7 +648,7 @@ decl_adverb_(A, _, _) :-
 prolog:message(error(tskmstr(unresolved_pronoun(P)), _)) -->
     [ '\'~w\' does not refer to anything: name the object first'-[P] ].
 prolog:message(error(tskmstr(unattached(What)), _)) -->
-    [ 'No noun for ~q to modify'-[What] ].
+    [ 'Meaning unclear: no noun for ' ], modifier_(What), [ ' to describe' ].
 prolog:message(error(tskmstr(unsupported(What)), _)) -->
     [ 'Meaning unclear: ' ], unsupported_(What).
 
@@ -660,4 +660,14 @@ unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
+unsupported_(vector_with_modifiers(V)) -->
+    !, [ 'a vector such as ~q takes no adjectives or locatives'-[V] ].
+unsupported_(in_condition(adv(A))) -->
+    !, [ 'the adverb \'~w\' has no meaning in a condition'-[A] ].
+unsupported_(in_condition(_)) -->
+    !, [ 'a condition may only say where or what its subject is' ].
 unsupported_(What) --> [ '~q is not supported'-[What] ].
+
+modifier_(adj1(W)) --> [ '\'~w\''-[W] ].
+modifier_(adj2(N)) --> [ '\'~w\''-[N] ].
+modifier_(loc(P, O, _)) --> [ '\'~w ~w\''-[P, O] ].

@@ -70,7 +70,13 @@ one_(Text, r(T0, S0, M0, B0, X0), r(T, S, M, B, X)) :-
     ).
 
 outcome_(Text, O) :-
-    catch(( sentence_templates(Text, Ts), is_list(Ts), O = templates ),
+    catch(( sentence_templates(Text, Ts)
+          ->  (   is_list(Ts)
+              ->  O = templates
+              ;   O = not_a_list(Ts)
+              )
+          ;   O = failed
+          ),
           E,
           classify_(E, O)).
 
