@@ -11,6 +11,9 @@
 :- use_module('../prolog/links/vision_link').
 :- use_module('../prolog/sim/sim_cell').
 
+:- multifile user:message_hook/3.
+user:message_hook(tskmstr(robot_event(_, _)), warning, _).
+
 start(Sim, R, V, Robot, Dir) :-
     tmp_file(simframes, Dir),
     sim_start([time_scale(0), frames(Dir), station(true)], Sim),
@@ -86,3 +89,40 @@ test(station_sees_no_disk_after_it_left_the_view,
     vision_picture(V, 2, 100, Objects).
 
 :- end_tests(sim_cell).
+
+:- begin_tests(sim_control).
+
+start_bare(Sim) :-
+    sim_start([cell(none), time_scale(0)], Sim).
+
+test(unknown_control_request,
+     [ setup(start_bare(Sim)), cleanup(sim_stop(Sim)),
+       error(domain_error(sim_control_request, jump), _) ]) :-
+    sim_control(Sim, jump, _).
+
+test(disconnect_is_for_tcp_clients_only,
+     [ setup(start_bare(Sim)), cleanup(sim_stop(Sim)),
+       error(domain_error(tcp_client, _), _) ]) :-
+    sim_fault(Sim, disconnect).
+
+test(log_of_the_lines_on_the_wire,
+     [ setup(start_bare(Sim)), cleanup(sim_stop(Sim)),
+       Log == [host("OPEN 30"), dropped("OK")] ]) :-
+    sim_robot_spec(Sim, Spec),
+    robot_link_open(Spec, none, R, [move_timeout(0.3), quiet(0.05)]),
+    sim_control(Sim, clear_log, ok),
+    sim_fault(Sim, drop_reply),
+    catch(robot_request(R, open(30), _), _, true),
+    robot_link_close(R),
+    sim_log(Sim, Log0),
+    % the log goes on with the MANIP of the resynchronisation
+    once(append(Log, [host("MANIP")|_], Log0)).
+
+test(station_needs_frames, error(domain_error(station_needs_frames, _), _)) :-
+    sim_start([cell(none), station(true)], _).
+
+test(bad_option_is_the_simulators_error,
+     error(type_error(boolean, maybe), _)) :-
+    sim_start([cell(none), wire_speed(maybe)], _).
+
+:- end_tests(sim_control).

@@ -43,8 +43,19 @@ main(Argv) :-
     argv_config_(Argv, Options),
     catch(run_(Options), E,
           ( print_message(error, E),
+            failure_term_(E, F),
+            format("~q.~n", [sim_failed(F)]),
             halt(2)
           )).
+
+%   What sim_start/2 rethrows: the error without its context, which
+%   may hold streams that cannot be read back.
+failure_term_(E, F) :-
+    (   E = error(Formal, _),
+        ground(Formal)
+    ->  F = error(Formal, _)
+    ;   F = E
+    ).
 
 argv_config_([], []) :-
     !.
@@ -117,7 +128,17 @@ handle_(robot_line(Line, Link), State0, State) :-
     robot_request_(Line, Link, State0, State).
 handle_(robot_client(Link), State0, State0.put(client, Link)).
 handle_(control(Request, Reply), State0, State) :-
-    control_(Request, Answer, State0, State),
+    (   catch(control_(Request, Answer0, State0, State1), E, true)
+    ->  (   var(E)
+        ->  Answer = Answer0,
+            State = State1
+        ;   Answer = failed(E),
+            State = State0
+        )
+    ;   Answer = failed(error(domain_error(sim_control_request, Request),
+                              _)),
+        State = State0
+    ),
     thread_send_message(Reply, answer(Answer)).
 
 %   One request from the host.  Faults on requests act first; then
@@ -267,7 +288,11 @@ control_(fault(F), ok, State0, State) :-
         send_codes_(State0.client, State0, Line),
         State = State0
     ;   F == disconnect
-    ->  catch(link_close(State0.client), _, true),
+    ->  link_spec(State0.client, Spec),
+        (   Spec == tcp_client
+        ->  catch(link_close(State0.client), _, true)
+        ;   domain_error(tcp_client, Spec)
+        ),
         State = State0
     ;   State = State0.put(faults, [F|State0.faults])
     ).

@@ -38,7 +38,8 @@ sim_stop/1 closes its standard input, and also when this process dies
 %   Start a simulator with Options (see prolog/sim/sim_config.pl).
 %   Waits at most 30 seconds for it to be ready.
 %
-%   @error tskmstr(sim_failed(Why)) when it does not start
+%   @error the error that stopped the simulator starting (e.g. a bad
+%   option), or tskmstr(sim_failed(Why)) when it died without one
 sim_start(Options, Sim) :-
     must_be(list, Options),
     absolute_file_name(tskmstr(sim/sim), File,
@@ -61,6 +62,8 @@ ready_(FromChild, Info) :-
                  close(FromChild, [force(true)])),
     (   Term = sim_ready(Info)
     ->  true
+    ;   Term = sim_failed(Error)
+    ->  throw(Error)
     ;   throw(error(tskmstr(sim_failed(Term)), _))
     ).
 
@@ -149,7 +152,10 @@ sim_log(Sim, Entries) :-
 
 %!  sim_control(+Sim, +Request, -Answer) is det.
 %
-%   One request on the control side channel.
+%   One request on the control side channel (doc/protocols.md).
+%
+%   @error domain_error(sim_control_request, Request) for an unknown
+%   request, and whatever error the simulator met doing it
 sim_control(sim(_, _, Info), Request, Answer) :-
     memberchk(control(Port), Info),
     setup_call_cleanup(
@@ -159,7 +165,10 @@ sim_control(sim(_, _, Info), Request, Answer) :-
           read_term(Pair, Answer0, [])
         ),
         close(Pair, [force(true)])),
-    Answer = Answer0.
+    (   Answer0 = failed(Error)
+    ->  throw(Error)
+    ;   Answer = Answer0
+    ).
 
 :- multifile prolog:error_message//1.
 prolog:error_message(tskmstr(sim_failed(Why))) -->

@@ -3,7 +3,8 @@
         swipl prolog/sim/sim_driver.pl [-- --time-scale=1 --wire-speed]
 
     starts the simulated controller, scene and vision station, connects
-    the robot and vision links to them and reads commands from standard input, one per line:
+    the robot and vision links to them and reads commands from standard
+    input, one per line:
 
         MOVETO j1 .. j6 g | MANIP | OPEN n | CLOSE n
                               a controller request (doc/protocols.md),
@@ -63,7 +64,8 @@ run_(Sim) :-
     sim_frames_dir(Sim, Dir),
     format("Simulated cell: controller on ~w, vision station on ~w, \c
             camera frames in ~w~n", [Spec, VSpec, Dir]),
-    robot_link_open(Spec, none, R, [transcript(user_output), move_timeout(5)]),
+    robot_link_open(Spec, none, R,
+                    [transcript(user_output), move_timeout(5)]),
     vision_link_open(VSpec, V, [transcript(user_output)]),
     format("Type a controller command (MANIP, MOVETO ..., OPEN n, \c
             CLOSE n), picture C E, truth, fault F, events or quit.~n"),
