@@ -1,5 +1,5 @@
 # c_ext/serial.mk: the links (issue 6): the termios / pty foreign helper,
-# the simulated cell's command-line driver and the link bench.
+# the simulated cell's command-line driver, the link bench and fuzz.
 # socat and ser2net: the link tests serve a pty over TCP with ser2net;
 # socat makes pty pairs by hand (doc/protocols.md).
 
@@ -7,8 +7,9 @@ DEB_PACKAGES += socat ser2net
 SERIAL_LIB := $(LIBDIR)/serial4pl.so
 ALL += $(SERIAL_LIB)
 BENCH += bench-links
+FUZZ += fuzz-links
 
-.PHONY: sim bench-links
+.PHONY: sim bench-links fuzz-links
 
 $(SERIAL_LIB): c_ext/serial4pl.c | deps $(LIBDIR)
 	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
@@ -21,3 +22,6 @@ sim: deps all
 
 bench-links: deps all
 	@$(SWIPL) tests/bench/bench_links.pl
+
+fuzz-links: deps all
+	@$(SWIPL) tests/fuzz/fuzz_links.pl 300
