@@ -1,7 +1,7 @@
 # c_ext/serial.mk: the links (issue 6): the termios / pty foreign helper,
 # the simulated cell's command-line driver, the link bench and fuzz.
-# socat and ser2net: the link tests serve a pty over TCP with ser2net;
-# socat makes pty pairs by hand (doc/protocols.md).
+# socat and ser2net: the link tests use both (a socat pty pair, and
+# ser2net serving the simulator's pty over TCP).
 
 DEB_PACKAGES += socat ser2net
 SERIAL_LIB := $(LIBDIR)/serial4pl.so

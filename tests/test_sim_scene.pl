@@ -165,6 +165,32 @@ test(frame_follows_the_carried_disk) :-
     B1.centroid = [X1, _],
     assertion(abs(BX - X1 - 200) < 1).
 
+test(camera_noise_flips_pixels) :-
+    tmp_file(simframes, Dir),
+    setup_call_cleanup(
+        sim_start([time_scale(0), frames(Dir), camera_noise(0.01)], Sim),
+        ( directory_file_path(Dir, 'cam1.pgm', File),
+          setup_call_cleanup(vision_image_read(File, Img),
+                             vision_blobs(Img, Blobs, [clean(0)]),
+                             vision_image_close(Img)) ),
+        ( sim_stop(Sim),
+          delete_directory_and_contents(Dir) )),
+    % camera 1 sees the pallet with its parts: one blob without noise
+    length(Blobs, N),
+    assertion(N > 10).
+
+test(camera_without_noise, N == 1) :-
+    tmp_file(simframes, Dir),
+    setup_call_cleanup(
+        sim_start([time_scale(0), frames(Dir)], Sim),
+        ( directory_file_path(Dir, 'cam1.pgm', File),
+          setup_call_cleanup(vision_image_read(File, Img),
+                             vision_blobs(Img, Blobs, [clean(0)]),
+                             vision_image_close(Img)) ),
+        ( sim_stop(Sim),
+          delete_directory_and_contents(Dir) )),
+    length(Blobs, N).
+
 :- end_tests(sim_scene).
 
 blobs(File, Blobs) :-
