@@ -14,20 +14,31 @@
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
-start(Sim, R, V, Robot, Dir) :-
+%   One simulated cell (with its station) for the unit, reset before
+%   each test.
+start_shared :-
     tmp_file(simframes, Dir),
     sim_start([time_scale(0), frames(Dir), station(true)], Sim),
     sim_robot_spec(Sim, RSpec),
     sim_vision_spec(Sim, VSpec),
     robot_load(tskmstr(robots/excalibur), Robot),
     robot_link_open(RSpec, Robot, R, []),
-    vision_link_open(VSpec, V, []).
+    vision_link_open(VSpec, V, []),
+    nb_setval(cell_shared, s(Sim, R, V, Robot, Dir)).
 
-stop(Sim, R, V, Dir) :-
+stop_shared :-
+    nb_getval(cell_shared, s(Sim, R, V, _, Dir)),
     catch(vision_link_close(V), _, true),
     catch(robot_link_close(R), _, true),
     sim_stop(Sim),
-    catch(delete_directory_and_contents(Dir), _, true).
+    catch(delete_directory_and_contents(Dir), _, true),
+    nb_setval(cell_shared, none).
+
+start(Sim, R, V, Robot, Dir) :-
+    nb_getval(cell_shared, s(Sim, R, V, Robot, Dir)),
+    sim_reset(Sim).
+
+stop(_, _, _, _).
 
 gripper_to(R, Robot, G, Gripper) :-
     robot_tool_t6(Robot, G, T6),
@@ -61,7 +72,7 @@ camera2(X, Y, A, CX, CY, CA) :-
     CY is -(Y + 56.22) + 80,
     CA is -A.
 
-:- begin_tests(sim_cell).
+:- begin_tests(sim_cell, [ setup(start_shared), cleanup(stop_shared) ]).
 
 test(station_acknowledges, [ setup(start(Sim, R, V, _, Dir)),
                              cleanup(stop(Sim, R, V, Dir)) ]) :-
@@ -126,3 +137,23 @@ test(bad_option_is_the_simulators_error,
     sim_start([cell(none), wire_speed(maybe)], _).
 
 :- end_tests(sim_control).
+
+:- begin_tests(sim_reset).
+
+test(reset_returns_to_the_start,
+     [ setup(sim_start([cell(none), time_scale(0)], Sim)),
+       cleanup(sim_stop(Sim)),
+       [J, G, N] == [J0, 0, 0] ]) :-
+    sim_truth(Sim, T0),
+    J0 = T0.joints,
+    sim_robot_spec(Sim, Spec),
+    robot_link_open(Spec, none, R, []),
+    robot_request(R, moveto([100, 200, -9000, 0, -9000, 0], 40), ok),
+    robot_link_close(R),
+    sim_reset(Sim),
+    sim_truth(Sim, T),
+    J = T.joints,
+    G = T.gripper,
+    N = T.executed.
+
+:- end_tests(sim_reset).

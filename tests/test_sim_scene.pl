@@ -14,17 +14,28 @@
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
-start(Sim, R, Robot, Dir) :-
+%   One simulator for the unit, reset to the cell file's state before
+%   each test (sim_reset/1).
+start_shared :-
     tmp_file(simframes, Dir),
     sim_start([time_scale(0), frames(Dir)], Sim),
     sim_robot_spec(Sim, Spec),
     robot_load(tskmstr(robots/excalibur), Robot),
-    robot_link_open(Spec, Robot, R, []).
+    robot_link_open(Spec, Robot, R, []),
+    nb_setval(scene_shared, s(Sim, R, Robot, Dir)).
 
-stop(Sim, R, Dir) :-
+stop_shared :-
+    nb_getval(scene_shared, s(Sim, R, _, Dir)),
     catch(robot_link_close(R), _, true),
     sim_stop(Sim),
-    delete_directory_and_contents(Dir).
+    delete_directory_and_contents(Dir),
+    nb_setval(scene_shared, none).
+
+start(Sim, R, Robot, Dir) :-
+    nb_getval(scene_shared, s(Sim, R, Robot, Dir)),
+    sim_reset(Sim).
+
+stop(_, _, _).
 
 part_pose(Sim, Part, HT) :-
     sim_truth(Sim, T),
@@ -61,7 +72,7 @@ pick_disk(Sim, R, Robot) :-
 near(A, B) :-
     abs(A - B) < 0.5.
 
-:- begin_tests(sim_scene).
+:- begin_tests(sim_scene, [ setup(start_shared), cleanup(stop_shared) ]).
 
 test(true_poses_from_the_cell, Z == 0.0) :-
     setup_call_cleanup(start(Sim, R, _, Dir),

@@ -94,7 +94,8 @@ run_(Options) :-
                   client: Pty,
                   requests: 0,
                   executed: 0,
-                  log: []
+                  log: [],
+                  initial: start(Controller, Scene)
                 },
     format("~q.~n", [sim_ready(Info)]),
     flush_output,
@@ -301,6 +302,11 @@ control_(log, Log, State, State) :-
 control_(clear_log, ok, State, State.put(log, [])).
 control_(frames, ok, State, State) :-
     sim_render_frames(State.scene, State.config).
+control_(reset, ok, State0, State) :-
+    State0.initial = start(Controller, Scene),
+    State = State0.put(_{controller: Controller, scene: Scene,
+                         faults: [], requests: 0, executed: 0, log: []}),
+    sim_render_frames(Scene, State.config).
 
 %   ----------------------------------------------------------------
 %   Reader threads: they only forward

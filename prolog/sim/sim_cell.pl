@@ -11,6 +11,7 @@
             sim_truth/2,              % +Sim, -State
             sim_fault/2,              % +Sim, +Fault
             sim_log/2,                % +Sim, -Entries
+            sim_reset/1,              % +Sim
             sim_control/3             % +Sim, +Request, -Answer
           ]).
 :- use_module(library(error)).
@@ -142,6 +143,14 @@ sim_truth(Sim, State) :-
 sim_fault(Sim, Fault) :-
     must_be(ground, Fault),
     sim_control(Sim, fault(Fault), ok).
+
+%!  sim_reset(+Sim) is det.
+%
+%   Back to the state the simulator started in: the arm at home, the
+%   parts where the cell file puts them, no faults armed, counters and
+%   log cleared (so tests can share one simulator).
+sim_reset(Sim) :-
+    sim_control(Sim, reset, ok).
 
 %!  sim_log(+Sim, -Entries) is det.
 %
