@@ -102,7 +102,7 @@ test(vision_adds_the_features, Fs == [grasp_point, top]) :-
 
 test(vision_image_centre_is_below_the_camera) :-
     blocks_(W0),
-    world_insert_seen(W0, 1, object(1, block, 319.375, 79.375, 0), seen, W),
+    world_insert_seen(W0, 1, object(1, block, 320, 80, 0), seen, W),
     world_location(W, node(seen, seen), HT),
     % camera 1 of the block cell: xyzrpy(500, 100, 1000, 10, 0, 180)
     xyzrpy_ht(xyzrpy(500, 100, 0, 10, 0, 180), Expected),
@@ -110,7 +110,7 @@ test(vision_image_centre_is_below_the_camera) :-
 
 test(vision_angle_turns_about_the_camera_z) :-
     blocks_(W0),
-    world_insert_seen(W0, 1, object(1, block, 319.375, 79.375, 30), seen, W),
+    world_insert_seen(W0, 1, object(1, block, 320, 80, 30), seen, W),
     world_location(W, node(seen, seen), HT),
     xyzrpy_ht(xyzrpy(500, 100, 1000, 10, 0, 180), Cam),
     ht_trans(0, 0, 1000, Down),
@@ -120,12 +120,39 @@ test(vision_angle_turns_about_the_camera_z) :-
 
 test(vision_offset_along_camera_x) :-
     blocks_(W0),
-    world_insert_seen(W0, 1, object(1, block, 419.375, 79.375, 0), seen, W),
+    world_insert_seen(W0, 1, object(1, block, 420, 80, 0), seen, W),
     xyz_(W, node(seen, seen), X, Y, Z),
     % camera x is world x turned 10 degrees
     close_(X, 500 + 100 * cos(10 * pi / 180)),
     close_(Y, 100 + 100 * sin(10 * pi / 180)),
     close_(Z, 0).
+
+% What camera 2 would report for the true disk of the simulated scene
+% (doc/world.md's camera model), put back through world_insert_seen/5,
+% is the true disk.
+test(vision_round_trip_from_the_scene) :-
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_scene_world(Cell, Scene),
+    world_location(Scene, node(disk, disk), True),
+    cell_camera(Cell, 2, Props),
+    memberchk(pose(CX), Props),
+    memberchk(image(IW, IH), Props),
+    memberchk(scale(S), Props),
+    xyzrpy_ht(CX, Cam),
+    ht_inverse(Cam, CamInv),
+    ht_compose(CamInv, True, InCam),
+    InCam = ht(v(Nx, Ny, _), _, _, v(A, B, _)),
+    U is A / S + IW / 2,
+    V is B / S + IH / 2,
+    X is U * S,
+    Y is V * S,
+    Angle is atan2(Ny, Nx) * 180 / pi,
+    cell_world(Cell, W0),
+    world_insert_seen(W0, 2, object(1, 'DISK', X, Y, Angle), disk, W),
+    world_location(W, node(disk, disk), Seen),
+    near_(Seen, True),
+    abs(X - 167.7) < 1.0e-6, abs(Y - 23.78) < 1.0e-6,
+    abs(Angle + 57.89) < 1.0e-6.
 
 test(vision_part_already_known, error(tskmstr(part_exists(block_a)), _)) :-
     blocks_(W0),
@@ -170,6 +197,43 @@ disk_dialogue_(W1, W2, W3, W4, W5, W6, W7) :-
                _, W5),
     world_unfix(W5, G, node(grasp_point, disk), W6),
     world_move(W6, translate(G, v(0, 0, 100)), _, W7).
+
+% `find` after every step of the dialogue, the safe place at 17 in as in
+% figure 5.5: disk and gripper positions (x, y, z in mm).
+test(find_after_every_step) :-
+    seen_disk_(W0),
+    gripper_(G),
+    D = node(disk, disk),
+    Steps = [ move(move(G, to, node(grasp_point, disk))),
+              affix(G, node(grasp_point, disk)),
+              move(translate(D, v(0, 0, 254))),
+              assign(safe_place, xyzrpy(431.8, 0, 0, 0, 0, 0)),
+              move(move(D, onto, node(safe_place, world))),
+              unfix(G, node(grasp_point, disk)),
+              move(translate(G, v(0, 0, 100)))
+            ],
+    Expected = [ 431.8-0-0    / 431.8-0-15,
+                 431.8-0-0    / 431.8-0-15,
+                 431.8-0-254  / 431.8-0-269,
+                 431.8-0-254  / 431.8-0-269,
+                 431.8-0-0    / 431.8-0-15,
+                 431.8-0-0    / 431.8-0-15,
+                 431.8-0-0    / 431.8-0-115
+               ],
+    foldl(step_finds_(G, D), Steps, Expected, W0, _).
+
+step_finds_(G, D, Step, DX-DY-DZ / GX-GY-GZ, W0, W) :-
+    dialogue_step_(Step, W0, W),
+    xyz_(W, D, X, Y, Z),
+    close_(X, DX), close_(Y, DY), close_(Z, DZ),
+    xyz_(W, G, X1, Y1, Z1),
+    close_(X1, GX), close_(Y1, GY), close_(Z1, GZ),
+    arm_agrees_(W).
+
+dialogue_step_(move(P), W0, W) :- world_move(W0, P, _, W).
+dialogue_step_(affix(A, B), W0, W) :- world_affix(W0, A, B, W).
+dialogue_step_(unfix(A, B), W0, W) :- world_unfix(W0, A, B, W).
+dialogue_step_(assign(L, X), W0, W) :- world_assign(W0, L, X, W).
 
 test(disk_up_10_inches) :-
     disk_dialogue_(W1, _, W3, _, _, _, _),
@@ -235,7 +299,8 @@ test(rolled_on_the_safe_place_and_left_there) :-
     near_(D6, D).
 
 test(figure_5_6_roll_equation,
-     S == "T6 = T6old . TOOL . (disk.grasp_point)^ . roll(90) . disk.grasp_point . TOOL^") :-
+     S == "T6 = T6old . TOOL . (disk.grasp_point)^ . roll(90) . \c
+           disk.grasp_point . TOOL^") :-
     disk_dialogue_(_, _, W3, _, _, _, _),
     eq_string_(W3, roll(node(disk, disk), 90), S).
 
@@ -299,6 +364,19 @@ test(move_robot_to_joint_position) :-
     world_move(W0, joints(J), move([position(J)], _, J1), W),
     J1 == J,
     arm_agrees_(W).
+
+test(affix_and_unfix_name_the_part_not_the_grasp_point) :-
+    seen_disk_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, disk)), _, W1),
+    world_affix(W1, G, node(disk, disk), W2),
+    \+ world_arc_between(W2, G, node(disk, disk), _),
+    world_arc_between(W2, G, node(grasp_point, disk),
+                      arc(G, fixed, _, _, _)),
+    world_move(W2, translate(node(top, disk), v(0, 0, 50)), _, W3),
+    world_unfix(W3, G, node(disk, disk), W4),
+    world_arc_between(W4, G, node(grasp_point, disk),
+                      arc(G, unfixed, _, _, _)).
 
 % ----------------------------------------------------------------------
 % Figure 5.18 and carried assemblies
@@ -375,7 +453,8 @@ test(insert_the_shaft_of_bolt1_into_hole1) :-
     world_move(W2, move(node(shaft, bolt1), into, node(hole1, plate)),
                move(Factors, _, _), W3),
     task_equation_string(Factors, S),
-    S == "T6 = E^ . W.plate . plate.hole1 . in^ . (bolt1.shaft)^ . bolt1.head . on^ . TOOL^",
+    S == "T6 = E^ . W.plate . plate.hole1 . in^ . (bolt1.shaft)^ . \c
+          bolt1.head . on^ . TOOL^",
     world_affix(W3, node(shaft, bolt1), node(hole1, plate), W4),
     world_unfix(W4, G, node(head, bolt1), W5),
     world_move(W5, translate(G, v(0, 0, 100)), _, W),
@@ -407,7 +486,8 @@ unchanged_(W0, Goal, E) :-
     findall(A, world_arc(W0, A), After),
     Before == After.
 
-test(unknown_frame, E = error(tskmstr(unknown_frame(node(hole9, plate))), _)) :-
+test(unknown_frame,
+     E = error(tskmstr(unknown_frame(node(hole9, plate))), _)) :-
     demo_(W0),
     unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
                                        node(hole9, plate)), _, _), E).
@@ -432,7 +512,8 @@ test(frame_not_carried,
     unchanged_(W0, world_move(W0, translate(node(head, bolt1), v(0, 0, 10)),
                               _, _), E).
 
-test(target_carried, E = error(tskmstr(target_carried(node(palm, gripper))), _)) :-
+test(target_carried,
+     E = error(tskmstr(target_carried(node(palm, gripper))), _)) :-
     demo_(W0),
     unchanged_(W0, world_move(W0, move(node(gripper, gripper), to,
                                        node(palm, gripper)), _, _), E).
@@ -443,11 +524,13 @@ test(out_of_reach, E = error(tskmstr(out_of_reach(_)), _)) :-
                                        xyzrpy(3000, 0, 0, 0, 0, 180)), _, _),
                E).
 
-test(out_of_joint_range, E = error(tskmstr(out_of_joint_range(6, _, _, _)), _)) :-
+test(out_of_joint_range,
+     E = error(tskmstr(out_of_joint_range(6, _, _, _)), _)) :-
     demo_(W0),
     unchanged_(W0, world_move(W0, joints([0, 0, -90, 0, -90, 400]), _, _), E).
 
-test(clamped_part, E = error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
+test(clamped_part,
+     E = error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
     demo_(W1),
     gripper_(G),
     world_move(W1, move(G, onto, node(top, plate)), _, W2),
