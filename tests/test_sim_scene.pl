@@ -180,10 +180,7 @@ test(camera_noise_flips_pixels) :-
     tmp_file(simframes, Dir),
     setup_call_cleanup(
         sim_start([time_scale(0), frames(Dir), camera_noise(0.01)], Sim),
-        ( directory_file_path(Dir, 'cam1.pgm', File),
-          setup_call_cleanup(vision_image_read(File, Img),
-                             vision_blobs(Img, Blobs, [clean(0)]),
-                             vision_image_close(Img)) ),
+        raw_blobs(Dir, 'cam1.pgm', Blobs),
         ( sim_stop(Sim),
           delete_directory_and_contents(Dir) )),
     % camera 1 sees the pallet with its parts: one blob without noise
@@ -191,22 +188,25 @@ test(camera_noise_flips_pixels) :-
     assertion(N > 10).
 
 test(camera_without_noise, N == 1) :-
-    tmp_file(simframes, Dir),
-    setup_call_cleanup(
-        sim_start([time_scale(0), frames(Dir)], Sim),
-        ( directory_file_path(Dir, 'cam1.pgm', File),
-          setup_call_cleanup(vision_image_read(File, Img),
-                             vision_blobs(Img, Blobs, [clean(0)]),
-                             vision_image_close(Img)) ),
-        ( sim_stop(Sim),
-          delete_directory_and_contents(Dir) )),
+    start(_, _, _, Dir),
+    raw_blobs(Dir, 'cam1.pgm', Blobs),
     length(Blobs, N).
 
 :- end_tests(sim_scene).
 
+%   Every 8-connected blob of a frame, without noise cleaning.
+raw_blobs(Dir, Name, Blobs) :-
+    directory_file_path(Dir, Name, File),
+    setup_call_cleanup(vision_image_read(File, Img),
+                       vision_blobs(Img, Blobs, [clean(0)]),
+                       vision_image_close(Img)).
+
+%   The blobs in camera coordinates: 1.25 mm a pixel, pixel centres at
+%   integers so the image corner is at pixel (-0.5, -0.5), as the
+%   station's default calibration of the demo cameras.
 blobs(File, Blobs) :-
     setup_call_cleanup(vision_image_read(File, Img),
                        vision_blobs(Img, Blobs,
                                     [calibration(calibration(1.25, 1.25,
-                                                             0, 0))]),
+                                                             -0.5, -0.5))]),
                        vision_image_close(Img)).
