@@ -21,8 +21,8 @@ sim_options(Extra, Options) :-
 link_options([quiet(0.05), move_timeout(0.4), reply_timeout(0.4),
               resync_timeout(0.6)]).
 
-% Warnings about resynchronising are what the faults should cause;
-% keep them out of the test log.
+% Warnings about resynchronising are what the faults should cause: keep
+% them out of the test log.
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
@@ -101,7 +101,8 @@ test(round_trip_at_wire_speed,
     robot_request(R, manip, S).
 
 test(moveto_over_tcp, [ setup(sim_start_tcp(Sim)), cleanup(sim_stop(Sim)),
-                        S == state([4500, 1000, -2000, 0, 900, -3000], 40) ]) :-
+                        S == state([4500, 1000, -2000, 0, 900, -3000],
+                                   40) ]) :-
     sim_robot_tcp_spec(Sim, Spec),
     link_options(LO),
     robot_link_open(Spec, none, R, LO),
@@ -222,6 +223,17 @@ test(lost_request_is_sent_again_once,
     N is N1 - N0,
     robot_events(R, Es).
 
+test(corrupted_request_is_sent_again_once,
+     [ [N, Es] == [1, [resync(garbled_request(unknown_command), M),
+                       resent(M)]] ]) :-
+    shared(Sim, R, N0),
+    fresh_target(Sim, M),
+    sim_fault(Sim, corrupt_request),
+    robot_request(R, M, ok),
+    executed(Sim, N1),
+    N is N1 - N0,
+    robot_events(R, Es).
+
 test(lost_gripper_command_is_sent_again, [N, G] == [1, 61]) :-
     shared(Sim, R, N0),
     sim_fault(Sim, lose_request),
@@ -263,7 +275,8 @@ test(stalled_reply_arrives_late_and_is_skipped, [N, S] == [1, S1]) :-
     robot_request(R, manip, S).
 
 test(controller_that_never_answers,
-     [ setup(start(Sim, R0)), cleanup(( catch(robot_link_close(R), _, true), stop(Sim, R0) )),
+     [ setup(start(Sim, R0)),
+       cleanup(( catch(robot_link_close(R), _, true), stop(Sim, R0) )),
        error(tskmstr(robot_no_reply(_)), _) ]) :-
     robot_link_close(R0),
     sim_robot_spec(Sim, Spec),

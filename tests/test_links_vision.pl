@@ -95,7 +95,8 @@ test(disengage, [ setup(open_station(["-1"-["Ok"]], S, V)),
 
 test(garbled_count_resynchronises_and_asks_again,
      [ setup(open_station(["1"-[], "2 100"-["#?"], "0"-["Ok"],
-                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]], S, V)),
+                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
+                          S, V)),
        cleanup(close_station(S, V)),
        [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
                     [resync(garbled("#?")), retried(picture)]] ]) :-
@@ -106,7 +107,8 @@ test(late_reply_is_drained_not_taken_for_the_next,
      [ setup(open_station(["1"-[], "2 100"-[sleep(0.7), "1",
                                             "1 DISK 9 9 9", "Ok"],
                            "0"-["Ok"],
-                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]], S, V)),
+                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
+                          S, V)),
        cleanup(close_station(S, V)),
        Os == [object(1, disk, 1.0, 2.0, 3.0)] ]) :-
     vision_picture(V, 2, 100, Os).

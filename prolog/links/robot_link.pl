@@ -50,7 +50,10 @@ Options of robot_link_open/4 (besides those of link_open/3):
     (`< `) to Stream
 
 Events (robot_events/2): alarm(Code, Text), noise(Codes),
-resync(Why, Request), resent(Request), reply_lost(Request).
+resync(Why, Request), resent(Request), reply_lost(Request).  Why is
+timeout, garbled(Line), noise(Codes), unexpected(Reply) or
+garbled_request(E): the controller answered `ERROR 1` or `ERROR 2` to a
+request that was well formed when sent, so the line corrupted it.
 
 Errors:
 
@@ -176,6 +179,13 @@ request_(R, Request, Retries, Reply) :-
     await_(R, Request, Outcome),
     outcome_(Outcome, R, Request, Retries, Reply).
 
+outcome_(reply(error(Code, Text)), R, Request, Retries, Reply) :-
+    controller_error(E, Code, Text),
+    memberchk(E, [unknown_command, bad_arguments]),
+    !,
+    % The request was well formed when it left (request_line/2 made
+    % it): the controller read other bytes, so the line corrupted it.
+    outcome_(out_of_step(garbled_request(E)), R, Request, Retries, Reply).
 outcome_(reply(error(Code, Text)), R, _, _, _) :-
     !,
     R = robot_link(Spec, _, _, _),

@@ -154,6 +154,10 @@ robot_request_(Line, Link, State0, State) :-
     ->  State = State3
     ;   take_fault_(exit, State2, _)
     ->  halt(3)
+    ;   take_fault_(corrupt_request, State2, State3)
+    ->  corrupt_(Line, Bad),
+        controller_request(State3.controller, Bad, Reply, _, _),
+        send_reply_(Reply, Link, State3, State)
     ;   controller_request(State2.controller, Line, Reply, Seconds, C),
         motion_(Reply, Seconds, State2, C, State3),
         send_reply_(Reply, Link, State3, State)

@@ -137,9 +137,10 @@ sim_truth(Sim, State) :-
 
 %!  sim_fault(+Sim, +Fault) is det.
 %
-%   Arm a fault (see prolog/sim/sim.pl): drop_reply, corrupt_reply,
+%   Arm a fault (doc/protocols.md): drop_reply, corrupt_reply,
 %   noise_reply, partial_reply, alarm, stall(Seconds), lose_request,
-%   exit act on the next request; alarm_now and disconnect at once.
+%   corrupt_request, exit act on the next request; alarm_now and
+%   disconnect at once.
 sim_fault(Sim, Fault) :-
     must_be(ground, Fault),
     sim_control(Sim, fault(Fault), ok).

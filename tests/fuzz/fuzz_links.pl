@@ -19,7 +19,8 @@ limits([-13500-13500, -4500-13500, -13500-13500,
         -18000-18000, -9000-9000, -18000-18000]).
 
 faults([none, none, none, drop_reply, corrupt_reply, noise_reply,
-        partial_reply, alarm, alarm_now, stall(0.3), lose_request]).
+        partial_reply, alarm, alarm_now, stall(0.3), lose_request,
+        corrupt_request]).
 
 main(Argv) :-
     (   Argv = [A]
