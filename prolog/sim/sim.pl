@@ -43,8 +43,19 @@ main(Argv) :-
     argv_config_(Argv, Options),
     catch(run_(Options), E,
           ( print_message(error, E),
+            failure_term_(E, F),
+            format("~q.~n", [sim_failed(F)]),
             halt(2)
           )).
+
+%   What sim_start/2 rethrows: the error without its context, which
+%   may hold streams that cannot be read back.
+failure_term_(E, F) :-
+    (   E = error(Formal, _),
+        ground(Formal)
+    ->  F = error(Formal, _)
+    ;   F = E
+    ).
 
 argv_config_([], []) :-
     !.
@@ -83,7 +94,8 @@ run_(Options) :-
                   client: Pty,
                   requests: 0,
                   executed: 0,
-                  log: []
+                  log: [],
+                  initial: start(Controller, Scene)
                 },
     format("~q.~n", [sim_ready(Info)]),
     flush_output,
@@ -117,7 +129,17 @@ handle_(robot_line(Line, Link), State0, State) :-
     robot_request_(Line, Link, State0, State).
 handle_(robot_client(Link), State0, State0.put(client, Link)).
 handle_(control(Request, Reply), State0, State) :-
-    control_(Request, Answer, State0, State),
+    (   catch(control_(Request, Answer0, State0, State1), E, true)
+    ->  (   var(E)
+        ->  Answer = Answer0,
+            State = State1
+        ;   Answer = failed(E),
+            State = State0
+        )
+    ;   Answer = failed(error(domain_error(sim_control_request, Request),
+                              _)),
+        State = State0
+    ),
     thread_send_message(Reply, answer(Answer)).
 
 %   One request from the host.  Faults on requests act first; then
@@ -132,6 +154,10 @@ robot_request_(Line, Link, State0, State) :-
     ->  State = State3
     ;   take_fault_(exit, State2, _)
     ->  halt(3)
+    ;   take_fault_(corrupt_request, State2, State3)
+    ->  corrupt_(Line, Bad),
+        controller_request(State3.controller, Bad, Reply, _, _),
+        send_reply_(Reply, Link, State3, State)
     ;   controller_request(State2.controller, Line, Reply, Seconds, C),
         motion_(Reply, Seconds, State2, C, State3),
         send_reply_(Reply, Link, State3, State)
@@ -267,7 +293,11 @@ control_(fault(F), ok, State0, State) :-
         send_codes_(State0.client, State0, Line),
         State = State0
     ;   F == disconnect
-    ->  catch(link_close(State0.client), _, true),
+    ->  link_spec(State0.client, Spec),
+        (   Spec == tcp_client
+        ->  catch(link_close(State0.client), _, true)
+        ;   domain_error(tcp_client, Spec)
+        ),
         State = State0
     ;   State = State0.put(faults, [F|State0.faults])
     ).
@@ -276,6 +306,11 @@ control_(log, Log, State, State) :-
 control_(clear_log, ok, State, State.put(log, [])).
 control_(frames, ok, State, State) :-
     sim_render_frames(State.scene, State.config).
+control_(reset, ok, State0, State) :-
+    State0.initial = start(Controller, Scene),
+    State = State0.put(_{controller: Controller, scene: Scene,
+                         faults: [], requests: 0, executed: 0, log: []}),
+    sim_render_frames(Scene, State.config).
 
 %   ----------------------------------------------------------------
 %   Reader threads: they only forward
