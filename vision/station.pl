@@ -158,7 +158,12 @@ serve_(Link, Config, State0) :-
     ;   station_line(Line, Config, State0, Replies, State),
         forall(member(R, Replies), link_send_line(Link, R)),
         (   State == stopped
-        ->  true
+        ->  linger_(Link)
         ;   serve_(Link, Config, State)
         )
     ).
+
+% After the last `Ok`, give the host a moment to read it before the
+% line goes: closing a pty's master discards what its slave has not read.
+linger_(Link) :-
+    catch(link_drain(Link, _, [quiet(0.3), max_time(1)]), _, true).
