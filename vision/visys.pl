@@ -240,7 +240,8 @@ teach_record_(Images, Options, Record) :-
     ->  true
     ;   throw(error(existence_error(option, name), _))
     ),
-    analysis_options_(Options, AOpts0),
+    exclude([O]>>functor(O, library, 1), Options, NoLib),
+    analysis_options_(NoLib, AOpts0),    % --library is the output here
     teach_options_(Options, TOpts),
     option(method(Method), TOpts),
     (   Method = symm(K, MinSeg)
@@ -253,7 +254,7 @@ teach_record_(Images, Options, Record) :-
 % The largest blob that does not touch the edge.
 shot_blob_(AOpts, File, Blob) :-
     image_blobs_(File, AOpts, Blobs),
-    include([B]>>(B.touches_border == false), Blobs, Inside),
+    include([B]>>get_dict(touches_border, B, false), Blobs, Inside),
     (   Inside == []
     ->  throw(error(tskmstr(no_object_in(File)), _))
     ;   map_list_to_pairs([B, A]>>(get_dict(area, B, A0), A is -A0),
