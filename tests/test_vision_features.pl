@@ -269,3 +269,48 @@ test(unreadable_file, [error(tskmstr(unreadable_image(F)))]) :-
     call_cleanup(vision_image_read(F, _), delete_file(F)).
 
 :- end_tests(vision_features).
+
+:- begin_tests(vision_calibration).
+
+% Three disks at known camera positions (the demo camera's 1.25 mm a
+% pixel, origin at the image corner): the fit recovers the calibration.
+test(calibrate_from_targets) :-
+    Targets = [100.0-50.0, 400.0-100.0, 250.0-140.0],
+    maplist([X-Y, circle(U, V, 8)]>>( U is X/1.25 - 0.5, V is Y/1.25 - 0.5 ),
+            Targets, Shapes),
+    setup_call_cleanup(
+        vision_render_image(512, 128, Shapes, I, []),
+        ( vision_blobs(I, Blobs, []),
+          maplist([B, T]>>( get_dict(pixel_centroid, B, [U, V]),
+                            once(( member(T, Targets), T = X-Y,
+                                   abs(X/1.25 - 0.5 - U) < 1,
+                                   abs(Y/1.25 - 0.5 - V) < 1 )) ),
+                  Blobs, Ordered),
+          vision_calibrate(I, Ordered, calibration(Sx, Sy, U0, V0), []) ),
+        vision_image_close(I)),
+    assertion(abs(Sx - 1.25) < 0.005),
+    assertion(abs(Sy - 1.25) < 0.005),
+    assertion(abs(U0 + 0.5) < 0.2),
+    assertion(abs(V0 + 0.5) < 0.2).
+
+test(calibrate_needs_a_blob_per_target,
+     [error(domain_error(vision_targets, [1-1, 2-2]))]) :-
+    setup_call_cleanup(
+        vision_render_image(100, 100, [circle(50, 50, 5)], I, []),
+        vision_calibrate(I, [1-1, 2-2], _, []),
+        vision_image_close(I)).
+
+test(grab_from_missing_device, [error(tskmstr(camera_failed(device(97), 1)))]) :-
+    vision_grab(device(97), 1, 100, _).
+
+test(grab_from_dir_without_frame,
+     [error(tskmstr(camera_failed(dir('/nonexistent'), 2)))]) :-
+    vision_grab(dir('/nonexistent'), 2, 100, _).
+
+test(grab_bad_source, [error(domain_error(vision_source, camera))]) :-
+    vision_grab(camera, 1, 100, _).
+
+test(image_too_big, [error(domain_error(vision_image_size, _))]) :-
+    vision_render_image(100000, 100000, [], _, []).
+
+:- end_tests(vision_calibration).

@@ -19,6 +19,7 @@
             vision_blobs/3,             % +Image, -Blobs, +Options
             vision_identify/4,          % +Image, +Library, -Objects, +Options
             vision_reference/3,         % +Image, -Refs, +Options
+            vision_calibrate/4,         % +Image, +Targets, -Cal, +Options
             vision_teach/4,             % +Name, +Blobs, -Record, +Options
             vision_teach_silhouette/4,  % +Name, +Silhouette, -Record, +Opts
             vision_library_load/2,      % +File, -Library
@@ -96,6 +97,10 @@ vision_render(Width, Height, Shapes, File, Options) :-
 vision_render_image(Width, Height, Shapes, Image, Options) :-
     must_be(positive_integer, Width),
     must_be(positive_integer, Height),
+    (   Width * Height =< 1 << 28
+    ->  true
+    ;   domain_error(vision_image_size, Width-Height)
+    ),
     must_be(list, Shapes),
     maplist(must_be_shape_, Shapes),
     option(noise(Noise), Options, 0.0),
@@ -239,9 +244,14 @@ vision_grab(Source, Camera, Exposure, Image) :-
     ;   throw(error(tskmstr(camera_failed(Source, Camera)), _))
     ).
 
-grab_error_(error(type_error(T, V), C), _, _) :-
+grab_error_(E, _, _) :-
+    E = error(Formal, _),
+    (   Formal = type_error(_, _)
+    ;   Formal = instantiation_error
+    ;   Formal = domain_error(vision_source, _)
+    ),
     !,
-    throw(error(type_error(T, V), C)).
+    throw(E).
 grab_error_(_, Source, Camera) :-
     throw(error(tskmstr(camera_failed(Source, Camera)), _)).
 
@@ -428,6 +438,52 @@ vision_reference(Image, Refs, Options) :-
     must_be(list, Options),
     options_params_(Options, Params),
     vision_reference_(Image, Params, Refs).
+
+%!  vision_calibrate(+Image, +Targets, -Calibration, +Options) is det.
+%
+%   Camera calibration from a frame of N >= 2 targets (blobs, in scan
+%   order) whose camera coordinates Targets = [X-Y, ...] (mm) are known:
+%   the least-squares fit of X = (x - U0) Sx and Y = (y - V0) Sy to the
+%   blobs' pixel centroids, as calibration(Sx, Sy, U0, V0).  The camera
+%   axes are taken along the image axes (the demo cameras look straight
+%   down); the camera's pose in the world is the cell's (doc/world.md).
+%   Options as vision_blobs/3 (calibration is ignored).
+%
+%   @error domain_error(vision_targets, Targets) when the frame has not
+%          one blob per target or the targets do not span both axes
+
+vision_calibrate(Image, Targets, calibration(Sx, Sy, U0, V0), Options0) :-
+    must_be(list, Targets),
+    exclude([O]>>functor(O, calibration, 1), Options0, Options),
+    vision_blobs(Image, Blobs, Options),
+    length(Targets, N),
+    (   N >= 2,
+        length(Blobs, N)
+    ->  true
+    ;   domain_error(vision_targets, Targets)
+    ),
+    maplist([B, U-V]>>get_dict(pixel_centroid, B, [U, V]), Blobs, UVs),
+    pairs_keys_values(UVs, Us, Vs),
+    pairs_keys_values(Targets, Xs, Ys),
+    (   line_fit_(Us, Xs, Sx, Bx),
+        line_fit_(Vs, Ys, Sy, By),
+        Sx > 0, Sy > 0
+    ->  U0 is -Bx / Sx,
+        V0 is -By / Sy
+    ;   domain_error(vision_targets, Targets)
+    ).
+
+% Least squares Y = A X + B; fails when the X do not vary.
+line_fit_(Xs, Ys, A, B) :-
+    length(Xs, N),
+    sum_list(Xs, Sx),
+    sum_list(Ys, Sy),
+    foldl([X, Y, P0, P]>>(P is P0 + X*Y), Xs, Ys, 0, Sxy),
+    foldl([X, Q0, Q]>>(Q is Q0 + X*X), Xs, 0, Sxx),
+    D is N*Sxx - Sx*Sx,
+    abs(D) > 1e-9,
+    A is (N*Sxy - Sx*Sy) / D,
+    B is (Sy - A*Sx) / N.
 
                  /*******************************
                  *         SHAPE LIBRARY        *

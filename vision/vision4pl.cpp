@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include <cmath>
 #include <exception>
@@ -455,7 +456,12 @@ foreign_t pl_capture(term_t tdev, term_t texp, term_t timg)
     double exposure;
     if (!PL_get_integer_ex(tdev, &dev) || !PL_get_float_ex(texp, &exposure))
         return FALSE;
+    // a missing camera is an ordinary failure here: keep OpenCV's
+    // backend warnings off the terminal while opening it
+    auto level = cv::utils::logging::setLogLevel(
+        cv::utils::logging::LOG_LEVEL_SILENT);
     cv::VideoCapture cap(dev);
+    cv::utils::logging::setLogLevel(level);
     if (!cap.isOpened()) return FALSE;
     cap.set(cv::CAP_PROP_EXPOSURE, exposure);
     cv::Mat frame;
