@@ -628,9 +628,9 @@ bool orient_symm(const Features &f, Scales s, const MethodParams &mp,
     bool in = false;
     auto close_segment = [&]() {
         const double len = std::hypot(vx, vy);
-        if (in && std::fabs(tau) > mp.min_segment && len > 0) {     // 4.11
-            Vx += vx / len * std::fabs(tau);
-            Vy += vy / len * std::fabs(tau);
+        if (in && tau > mp.min_segment && len > 0) {                // 4.11
+            Vx += vx / len * tau;
+            Vy += vy / len * tau;
         }
         tau = vx = vy = 0;
         in = false;
@@ -644,11 +644,9 @@ bool orient_symm(const Features &f, Scales s, const MethodParams &mp,
                 a = p[i] + (p[j] - p[i]) * ((reff - r[i]) / (r[j] - r[i]));
             else if (r[j] < reff && r[i] > r[j])
                 b = p[j] + (p[i] - p[j]) * ((reff - r[j]) / (r[i] - r[j]));
-            // 4.5-4.6, but the signed angle between the radii: where the
-            // outline turns back (concave parts) its slices subtract, so
-            // tau_j is the angle between the segment's two intersection
-            // points however rough the perimeter is between them.
-            const double dth = std::atan2(a.x * b.y - a.y * b.x,
+            // 4.5-4.6: the angle between the radii, exactly (atan2)
+            // rather than by the small-angle approximation
+            const double dth = std::atan2(std::fabs(a.x * b.y - a.y * b.x),
                                           a.x * b.x + a.y * b.y);
             const double mth = std::atan2(a.y + b.y, a.x + b.x);     // 4.8
             tau += dth;                                              // 4.7
