@@ -212,9 +212,14 @@ robot_from_facts_(Facts, Path, robot(Blob, Props)) :-
 known_fact_(F) :-
     (   var(F)
     ->  throw(robot_file_(bad(F)))
-    ;   memberchk(F, [name(_), length_unit(_), dh(_, _, _, _, _, _),
-                      limit(_, _, _), units(_, _, _), home(_), base(_),
-                      tool(_), gripper(_, _)])
+    ;   memberchk(F, [dh(J, _, _, _, _, _), limit(J, _, _), units(J, _, _)])
+    ->  (   integer(J),
+            between(1, 6, J)
+        ->  true
+        ;   throw(robot_file_(bad(F)))
+        )
+    ;   memberchk(F, [name(_), length_unit(_), home(_), base(_), tool(_),
+                      gripper(_, _)])
     ->  true
     ;   throw(robot_file_(unknown_fact(F)))
     ).
@@ -355,6 +360,8 @@ robot_prop_(Robot, Property) :-
     robot_props_(Robot, Props),
     memberchk(Property, Props).
 
+% The foreign predicates check joint vectors themselves, raising the same
+% errors.
 joints_check_(Joints) :-
     must_be(list(number), Joints),
     (   length(Joints, 6)
@@ -372,8 +379,7 @@ joints_check_(Joints) :-
 
 robot_fk(Robot, Joints, T6) :-
     robot_blob_(Robot, Blob),
-    joints_check_(Joints),
-    robot_fk_(Blob, Joints, T6).
+    robot_fk_(Blob, Joints, T6).      % checks Joints as joints_check_/1
 
 %!  robot_fk_tool(+Robot, +Joints, -G) is det.
 %
@@ -445,14 +451,15 @@ robot_ik_all(Robot, T6, Solutions) :-
 %   @error as robot_ik/3, and the errors of a bad joint vector Current
 
 robot_ik_nearest(Robot, T6, Current, Joints) :-
-    robot_ik_nearest(Robot, T6, Current, _, Joints).
+    ik_nearest_(Robot, T6, Current, _, Joints, robot_ik_nearest/4).
 
 robot_ik_nearest(Robot, T6, Current, Config, Joints) :-
+    ik_nearest_(Robot, T6, Current, Config, Joints, robot_ik_nearest/5).
+
+ik_nearest_(Robot, T6, Current, Config, Joints, PI) :-
     robot_blob_(Robot, Blob),
-    joints_check_(Current),
-    robot_ik_(Blob, T6, Current, nearest, Result),
-    ik_result_(Result, Robot, T6, robot_ik_nearest/4,
-               nearest(Config, Joints)).
+    robot_ik_(Blob, T6, Current, nearest, Result),  % checks Current
+    ik_result_(Result, Robot, T6, PI, nearest(Config, Joints)).
 
 ik_result_(Result, Robot, T6, PI, Expected) :-
     (   Result = Expected
