@@ -12,8 +12,10 @@ VISION_CV_LIBS   := -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc \
                     -lopencv_core
 VISION_BIN       := $(BUILD)/bin
 
-ALL   += $(LIBDIR)/vision4pl.so $(VISION_BIN)/vision_bench
+ALL   += $(LIBDIR)/vision4pl.so $(VISION_BIN)/vision_bench \
+         $(VISION_BIN)/vision_fuzz
 BENCH += vision-bench
+FUZZ  += vision-fuzz
 
 $(OBJDIR)/visys_core.o: vision/visys_core.cpp vision/visys_core.hpp \
                         | deps $(OBJDIR)
@@ -35,6 +37,18 @@ $(VISION_BIN)/vision_bench: vision/vision_bench.cpp vision/visys_core.hpp \
 .PHONY: vision-bench
 vision-bench: $(VISION_BIN)/vision_bench
 	@$(VISION_BIN)/vision_bench
+
+$(VISION_BIN)/vision_fuzz: vision/vision_fuzz.cpp vision/visys_core.hpp \
+                           $(OBJDIR)/visys_core.o | deps $(VISION_BIN)
+	$(CXX) $(CXXFLAGS) $(VISION_CV_CFLAGS) -o $@ vision/vision_fuzz.cpp \
+	    $(OBJDIR)/visys_core.o $(VISION_CV_LIBS)
+
+# Random frames: labelling cross-checked against OpenCV, garbage through
+# the whole pipeline.  VISION_FUZZ_FRAMES=N, VISION_FUZZ_SEED=S.
+.PHONY: vision-fuzz
+vision-fuzz: $(VISION_BIN)/vision_fuzz
+	@$(VISION_BIN)/vision_fuzz $(or $(VISION_FUZZ_FRAMES),2000) \
+	    $(or $(VISION_FUZZ_SEED),1)
 
 # Regenerate the demo shape library from the demo cell's silhouettes
 # (committed; run after a change to prolog/cells/demo.pl).
