@@ -1,8 +1,142 @@
-/*  TSKMSTR launcher (placeholder until the REPL lands, issue 8).
+/*  TSKMSTR launcher: `make run ARGS="..."` or `swipl prolog/tskmstr.pl ...`
+
+    Starts the simulated cell (controller, scene and vision station)
+    unless real devices are given, connects to both, and runs the
+    session on the terminal or on a --batch script.
 */
+:- module(tskmstr_main, []).
+:- use_module(library(main)).
+:- use_module(library(option)).
+:- use_module(library(error)).
+:- use_module(library(apply)).
+:- use_module(paths).
+:- use_module(repl/dialogue).
+:- use_module(repl/session).
+:- use_module(repl/cell).
+:- use_module(repl/language).
+:- use_module(world/cell).
+:- use_module(library(readutil)).
+:- use_module(library(lists)).
+
 :- initialization(main, main).
 
-main(_) :-
-    format("TSKMSTR: a natural-language interface to a robotic work cell.~n"),
-    format("The REPL on the simulated cell is not built yet.~n"),
-    format("What is here: see README.md; `make test` runs the suite.~n").
+opt_type(help,      help,      boolean).
+opt_type(h,         help,      boolean).
+opt_type(batch,     batch,     file(read)).
+opt_type(cell,      cell,      file(read)).
+opt_type(robot,     robot,     atom).
+opt_type(vision,    vision,    atom).
+opt_type(tasks,     tasks,     file(read)).
+opt_type(templates, templates, boolean).
+
+opt_help(help(header),
+         "TSKMSTR: English commands for a robotic work cell (after the \c
+          1989 thesis).").
+opt_help(help(usage), " [option ...]").
+opt_help(help,      "Show this help and exit").
+opt_help(batch,     "Read commands and answers from FILE instead of the \c
+                     terminal (same output; for tests and demos)").
+opt_help(cell,      "The cell file (default prolog/cells/demo.pl)").
+opt_help(robot,     "The robot controller link: a serial device \c
+                     (/dev/ttyS0), pty:/dev/pts/N or tcp:HOST:PORT \c
+                     (default: the simulated controller)").
+opt_help(vision,    "The vision station link, as --robot (default: the \c
+                     simulated station)").
+opt_help(tasks,     "A task file to consult at start").
+opt_help(templates, "Do not run anything: read sentences (standard input \c
+                     or --batch FILE) and print each one's command \c
+                     templates, one per line (syntax errors, with their \c
+                     column, on standard error)").
+opt_help(help(footer),
+         "Keywords at the prompt: world log list save consult end \c
+          exit help.").
+
+opt_meta(batch, 'FILE').
+opt_meta(cell,  'FILE').
+opt_meta(tasks, 'FILE').
+opt_meta(robot, 'DEV').
+opt_meta(vision, 'DEV').
+
+main(Argv) :-
+    argv_options(Argv, Positional, Options),
+    (   option(help(true), Options)
+    ->  argv_usage(debug)
+    ;   Positional \== []
+    ->  format(user_error, "tskmstr: unexpected arguments ~w (try --help)~n",
+               [Positional]),
+        halt(2)
+    ;   option(templates(true), Options)
+    ->  templates_(Options)
+    ;   run_(Options)
+    ).
+
+% --templates: the language tool of the semantics issue.
+templates_(Options) :-
+    option(cell(CellFile), Options, tskmstr(cells/demo)),
+    cell_load(CellFile, Cell),
+    language_parser(Cell, Parser),
+    (   option(batch(File), Options)
+    ->  open(File, read, In, [encoding(utf8)])
+    ;   In = user_input
+    ),
+    templates_loop_(In, Parser, none),
+    halt(0).
+
+templates_loop_(In, Parser, C0) :-
+    read_line_to_string(In, Line0),
+    (   Line0 == end_of_file
+    ->  true
+    ;   normalize_space(string(Line), Line0),
+        (   ( Line == "" ; sub_string(Line, 0, 1, _, "%") )
+        ->  C = C0
+        ;   catch(call(Parser, Line, C0, Templates, C), E, true)
+        ->  (   var(E)
+            ->  forall(member(T, Templates), format("~q~n", [T]))
+            ;   C = C0,
+                print_message(error, E)
+            )
+        ;   C = C0,
+            format(user_error, "no templates for: ~s~n", [Line])
+        ),
+        templates_loop_(In, Parser, C)
+    ).
+
+run_(Options) :-
+    (   option(batch(File), Options)
+    ->  open(File, read, In, [encoding(utf8)]),
+        Mode = batch
+    ;   In = user_input,
+        (   stream_property(user_input, tty(true))
+        ->  Mode = terminal,
+            use_editline_
+        ;   Mode = batch
+        )
+    ),
+    dialogue_open([in(In), out(user_output), mode(Mode)], D),
+    on_signal(int, _, tskmstr_main:interrupt_),
+    catch(cell_open(D, Options, Services, State), E, true),
+    (   nonvar(E)
+    ->  dialogue_message(D, error, E),
+        dialogue_note(D, "The cell could not be started.", []),
+        halt(1)
+    ;   session_options_(Options, State, SOpts),
+        catch(session_new(D, Services, SOpts, S0), E2, true),
+        (   nonvar(E2)
+        ->  dialogue_message(D, error, E2),
+            session_new(D, Services, [state(State)], S0)
+        ;   true
+        ),
+        session_run(S0, _),
+        halt(0)
+    ).
+
+session_options_(Options, State, [state(State)|More]) :-
+    findall(O, ( member(O, Options), session_option_(O) ), More).
+
+session_option_(tasks(_)).
+
+interrupt_(_Signal) :-
+    throw(interrupted).
+
+use_editline_ :-
+    catch(use_module(library(editline)), _, true).

@@ -42,7 +42,14 @@ session(Script, Out, Session, Handles) :-
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
-sim_gone(handles(sim(Pid, _, _), _, _, _)) :-
+sim_gone(handles(sim(sim(Pid, _, _), Station), _, _, _)) :-
+    gone_(Pid),
+    (   Station = station(SPid)
+    ->  gone_(SPid)
+    ;   true
+    ).
+
+gone_(Pid) :-
     catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
     Status \== timeout.
 
@@ -60,8 +67,10 @@ test(find_through_the_session) :-
     assertion(has(Out, "The plate is at :\nX = 17.72in Y = -11.81in")),
     assertion(has(Out, "\nOk\n")).
 
-test(end_of_input_stops_the_simulator) :-
-    session("", _, _, H),
+test(end_of_input_stops_the_simulator_and_station) :-
+    session("", Out, _, H),
+    assertion(H = handles(sim(_, station(_)), _, _, _)),
+    assertion(has(Out, "vision station on pty:")),
     assertion(sim_gone(H)).
 
 test(exit_stops_the_simulator) :-

@@ -19,9 +19,12 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(filesex)).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
 :- use_module('../paths').
 :- use_module(dialogue).
 :- use_module(session).
+:- use_module(language).
 :- use_module('../world/cell').
 :- use_module('../world/world').
 :- use_module('../kinematics').
@@ -35,16 +38,18 @@
 /** <module> Wiring the session to the cell
 
 Handles is `handles(Sim, Robot, Vision, TmpDir)`: the simulator
-(sim_cell.pl) or `none`, the robot link, the vision link or `none`, and
-the folder of the simulated camera frames or `none`.
+(sim_cell.pl) with the vision station it feeds, `sim(Sim, Station)`, or
+`none`; the robot link; the vision link or `none`; and the folder of the
+simulated camera frames or `none`.  Station is `station(Pid)` or `none`.
 */
 
 %!  cell_open(+Dialogue, +Options, -Services, -State) is det.
 %
-%   Options (those of the launcher): parse(Parser) (the language's
-%   parse service, see session.pl; required), cell(File), robot(Spec),
+%   Options (those of the launcher): cell(File), robot(Spec),
 %   vision(Spec); also time_scale(S) for the simulated arm (default
-%   0.1) and sim(Options) passed on to the simulator.
+%   0.1), sim(Options) passed on to the simulator, and parse(Parser)
+%   to replace the language (repl/language.pl) by another parse service
+%   (session.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
 %
@@ -61,10 +66,6 @@ cell_open(D, Options, Services, State) :-
 
 cell_open(D, Options, Services, State, Handles) :-
     must_be(list, Options),
-    (   option(parse(_), Options)
-    ->  true
-    ;   existence_error(option, parse)
-    ),
     option(cell(CellFile), Options, tskmstr(cells/demo)),
     cell_load(CellFile, Cell),
     cell_world(Cell, W0),
@@ -75,7 +76,10 @@ cell_open(D, Options, Services, State, Handles) :-
     frames_empty(Fr0),
     cell_state(State, W, Fr0, G),
     devices_(Cell, Handles, Devices),
-    option(parse(Parser), Options),
+    (   option(parse(Parser), Options)
+    ->  true
+    ;   language_parser(Cell, Parser)
+    ),
     findall(V, primitive_verb(V), Verbs),
     services(Services,
              [ parse(Parser),
@@ -97,30 +101,88 @@ open_devices_(D, Options, CellFile, Robot, Handles) :-
         append(SimOpts0, [cell(CellFile), frames(Frames), time_scale(TS)],
                SimOpts),
         dialogue_note(D, "starting the simulated cell ...", []),
-        sim_start(SimOpts, Sim),
-        sim_robot_spec(Sim, RSpec)
+        sim_start(SimOpts, Sim0),
+        Sim = sim(Sim0, none),
+        sim_robot_spec(Sim0, RSpec)
     ),
     catch(robot_link_open(RSpec, Robot, R, []), E,
           ( stop_sim_(Sim, Frames), throw(E) )),
     dialogue_note(D, "robot controller on ~w", [RSpec]),
+    catch(open_vision_(D, Options, CellFile, Frames, Sim, Sim1, V), E2,
+          ( robot_link_close(R), stop_sim_(Sim, Frames), throw(E2) )),
+    Handles = handles(Sim1, R, V, Frames).
+
+% The vision station: the given link, or for the simulated cell a
+% `visys station` reading the simulator's camera frames.
+open_vision_(D, Options, CellFile, Frames, Sim0, Sim, V) :-
     (   option(vision(VSpec), Options)
-    ->  catch(vision_link_open(VSpec, V, []), E2,
-              ( robot_link_close(R), stop_sim_(Sim, Frames), throw(E2) )),
+    ->  Sim = Sim0,
+        vision_link_open(VSpec, V, []),
         dialogue_note(D, "vision station on ~w", [VSpec])
-    ;   V = none,
+    ;   Sim0 = sim(S, none),
+        Frames \== none
+    ->  start_station_(CellFile, Frames, Pid, VSpec),
+        Sim = sim(S, station(Pid)),
+        catch(vision_link_open(VSpec, V, []), E,
+              ( stop_station_(station(Pid)), throw(E) )),
+        dialogue_note(D, "vision station on ~w", [VSpec])
+    ;   Sim = Sim0,
+        V = none,
         dialogue_note(D, "no vision station (--vision DEV): parts not in \c
                           the world model cannot be found", [])
-    ),
-    Handles = handles(Sim, R, V, Frames).
+    ).
+
+start_station_(CellFile, Frames, Pid, Spec) :-
+    absolute_file_name(tskmstr_root('vision/visys.pl'), Visys,
+                       [access(read)]),
+    absolute_file_name(tskmstr_root('vision/shapes/demo.shapes'), Shapes,
+                       [access(read)]),
+    absolute_file_name(CellFile, Cell, [file_type(prolog), access(read)]),
+    format(atom(Source), '--source=dir:~w', [Frames]),
+    format(atom(Lib), '--library=~w', [Shapes]),
+    format(atom(CellOpt), '--cell=~w', [Cell]),
+    process_create(path(swipl),
+                   [Visys, station, Source, Lib, CellOpt, '--pty=true'],
+                   [stdout(pipe(Out)), process(Pid)]),
+    call_cleanup(station_pty_(Out, Line), close(Out, [force(true)])),
+    (   split_string(Line, " ", "", ["pty", Path])
+    ->  atom_concat('pty:', Path, Spec)
+    ;   stop_station_(station(Pid)),
+        throw(error(tskmstr(station_failed(Line)), _))
+    ).
+
+station_pty_(Out, Line) :-
+    wait_for_input([Out], Ready, 30),
+    (   Ready == []
+    ->  Line = timeout
+    ;   read_line_to_string(Out, Line)
+    ).
+
+stop_station_(none).
+stop_station_(station(Pid)) :-
+    wait_exit_(Pid, 20).
+
+wait_exit_(Pid, N) :-
+    catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
+    (   Status \== timeout
+    ->  true
+    ;   N =< 0
+    ->  catch(process_kill(Pid, kill), _, true),
+        catch(process_wait(Pid, _), _, true)
+    ;   sleep(0.1),
+        N1 is N - 1,
+        wait_exit_(Pid, N1)
+    ).
 
 tmp_dir_(Dir) :-
     tmp_file(tskmstr_frames, Dir),
     make_directory(Dir).
 
 stop_sim_(Sim, Frames) :-
-    (   Sim == none
-    ->  true
-    ;   catch(sim_stop(Sim), _, true)
+    (   Sim = sim(S, Station)
+    ->  catch(stop_station_(Station), _, true),
+        catch(sim_stop(S), _, true)
+    ;   true
     ),
     (   Frames == none
     ->  true
@@ -244,3 +306,8 @@ flag_words_(fixed, fixed, 'fixed both ways').
 flag_words_(fixed, unfixed, 'the second moves with the first').
 flag_words_(unfixed, fixed, 'the first moves with the second').
 flag_words_(unfixed, unfixed, 'not fixed').
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(station_failed(Line)), _)) -->
+    [ 'The vision station did not start: ~w'-[Line] ].
