@@ -165,7 +165,8 @@ test(check_joints_first_offender,
     robot_check_joints(R, [0, -101, 170, 0, 0, 0]).
 
 test(out_of_joint_range_message, Msg ==
-     "Out of joint range: joint 3 would be at 170.00, its limits are -160 to 160") :-
+     "Out of joint range: joint 3 would be at 170.00, \
+its limits are -160 to 160") :-
     excalibur_(R),
     catch(robot_check_joints(R, [0, 0, 170, 0, 0, 0]), E, true),
     message_to_codes(E, Msg).
@@ -177,7 +178,8 @@ message_to_codes(E, Msg) :-
 
 message_to_codes_(E, Codes) :-
     phrase(prolog:message(E), Lines),
-    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)),
+    with_output_to(codes(Codes),
+                   print_message_lines(current_output, '', Lines)),
     !.
 
 % ---- controller units
@@ -309,6 +311,9 @@ test(file_non_orthonormal_tool, P = bad(tool(_))) :-
                       [tool(ht(v(2, 0, 0), v(0, 1, 0), v(0, 0, 1),
                                v(0, 0, 120)))], P).
 
+test(file_joint_seven, P == bad(limit(7, -10, 10))) :-
+    bad_file_problem_([], [limit(7, -10, 10)], P).
+
 test(file_bad_units_sign, P == bad(units(4, 100, 2))) :-
     bad_file_problem_([units(4, 100, 1)], [units(4, 100, 2)], P).
 
@@ -330,6 +335,28 @@ test(non_puma_geometry_has_no_closed_form) :-
     robot_fk(R, [0, 0, 0, 0, 0, 0], T),
     catch(robot_ik(R, T, _), error(tskmstr(E), _), true),
     E == no_closed_form(excalibur).
+
+test(robots_are_freed_by_atom_gc) :-
+    % Each robot's native part is a blob, collected with the atoms: 2000
+    % loads leave no 2000 atoms behind.
+    puma_(R),
+    garbage_collect_atoms,
+    statistics(atoms, Before),
+    forall(between(1, 2000, _), puma_(_)),
+    garbage_collect_atoms,
+    statistics(atoms, After),
+    After - Before < 100,
+    robot_fk(R, [0, 0, 0, 0, 0, 0], _).
+
+test(failed_blob_unification_keeps_robot_valid) :-
+    % The blob belongs to atom GC once created, even when it does not
+    % unify (a double free here would corrupt the heap).
+    puma_(R),
+    robot_property(R, dh(Rows)),
+    robot_property(R, limits(Limits)),
+    \+ kinematics:robot_new_(Rows, Limits, not_a_blob),
+    garbage_collect_atoms,
+    robot_fk(R, [0, 0, 0, 0, 0, 0], _).
 
 test(prismatic_joint_fk) :-
     % A prismatic joint adds its value to d.
