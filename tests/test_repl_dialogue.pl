@@ -1,0 +1,199 @@
+/*  The executable dialogue of thesis figures 5.2 to 5.10, in English,
+    replayed from tests/dialogues/executable.txt against the simulated
+    cell and its vision station: the bytes the controller received, the
+    world model against the simulator's truth, when vision was asked.
+
+    The cell is tests/dialogues/cell_executable.pl: the demo cell with
+    camera 2 over the disk (in prolog/cells/demo.pl the disk lies across
+    the edge of camera 2's image and the station cannot identify it; see
+    notes/repl.md).
+*/
+:- use_module(library(plunit)).
+:- use_module(library(memfile)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module('../prolog/paths').
+:- use_module('../prolog/repl/dialogue').
+:- use_module('../prolog/repl/session').
+:- use_module('../prolog/repl/cell').
+:- use_module('../prolog/world/world').
+:- use_module('../prolog/kinematics').
+:- use_module('../prolog/sim/sim_cell').
+:- use_module('../prolog/tasks/primitives').
+
+:- multifile user:message_hook/3.
+user:message_hook(tskmstr(robot_event(_, _)), warning, _).
+
+:- dynamic result_/4.
+
+% Run the whole script once; the tests look at what it left.  Before
+% `exit` the script is cut, so the simulator can be asked for its truth.
+run_dialogue :-
+    read_file_to_string('tests/dialogues/executable.txt', Script0, []),
+    (   sub_string(Script0, B, _, _, "exit\n")
+    ->  sub_string(Script0, 0, B, _, Script)
+    ;   Script = Script0
+    ),
+    new_memory_file(M),
+    setup_call_cleanup(
+        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
+        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
+          cell_open(D, [cell('tests/dialogues/cell_executable.pl'),
+                        time_scale(0)], Sv, S0, Handles),
+          session_new(D, Sv, [state(S0)], Se0),
+          run_lines_(Se0, Session)
+        ),
+        ( close(In), close(OutS) )),
+    memory_file_to_string(M, Out),
+    free_memory_file(M),
+    Handles = handles(sim(Sim, _), _, _, _),
+    sim_truth(Sim, Truth),
+    sim_log(Sim, Log),
+    cell_close(Handles),
+    session_state(Session, State),
+    assertz(result_(Out, Truth, Log, State)).
+
+% The session loop without its end-of-input shutdown.
+run_lines_(S0, S) :-
+    session_dialogue_(S0, D),
+    dialogue_read_command(D, "> ", Line),
+    (   Line == end_of_file
+    ->  S = S0
+    ;   session_line(Line, S0, S1, _),
+        run_lines_(S1, S)
+    ).
+
+session_dialogue_(S, D) :-
+    S = session(D, _, _, _, _, _, _).
+
+done :-
+    retractall(result_(_, _, _, _)).
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+count(Out, Sub, N) :-
+    aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
+
+sent(Log, Lines) :-
+    findall(L, ( member(host(L), Log), L \== "MANIP" ), Lines).
+
+words(Line, Word) :-
+    split_string(Line, " ", "", [Word|_]).
+
+% The controller command lines the REPL printed, in order: the text
+% after "<Label> " on each device line of a motion or the gripper.
+shown(Out, Lines) :-
+    split_string(Out, "\n", "", All),
+    findall(L, ( member(A, All),
+                 sub_string(A, 0, _, _, "      - <"),
+                 sub_string(A, B, 2, _, "> "),
+                 sub_string(A, 0, B, _, Label),
+                 ( sub_string(Label, _, _, _, "move command")
+                 ; sub_string(Label, _, _, _, "gripper")
+                 ),
+                 B2 is B + 2,
+                 sub_string(A, B2, _, 0, L) ),
+            Lines).
+
+% The numbers of the find report "The Part is at :\nX = ..in Y = ..in
+% Z = ..in".
+reported(Out, Part, X, Y, Z) :-
+    format(string(Head), "The ~w is at :\n", [Part]),
+    once(sub_string(Out, B, L, _, Head)),
+    P is B + L,
+    sub_string(Out, P, _, 0, Rest),
+    split_string(Rest, "\n", "", [Line|_]),
+    split_string(Line, " ", "", ["X", "=", XS, "Y", "=", YS, "Z", "=", ZS]),
+    maplist([S, N]>>( sub_string(S, 0, _, 2, NS), number_string(N, NS) ),
+            [XS, YS, ZS], [X, Y, Z]).
+
+close_to(A, B, Tol) :- abs(A - B) =< Tol.
+
+:- begin_tests(repl_dialogue, [setup(run_dialogue), cleanup(done)]).
+
+test(every_command_said_ok) :-
+    result_(Out, _, _, _),
+    assertion(\+ has(Out, "Failed")),
+    assertion(\+ has(Out, "Error")),
+    count(Out, "\nOk\n", N),
+    assertion(N == 14).
+
+test(controller_received_the_commands_in_order) :-
+    result_(Out, _, Log, _),
+    sent(Log, Sent),
+    maplist(words, Sent, Kinds),
+    assertion(Kinds == ["OPEN", "MOVETO", "CLOSE", "MOVETO", "MOVETO",
+                        "MOVETO", "MOVETO", "MOVETO", "MOVETO", "MOVETO",
+                        "MOVETO", "MOVETO", "OPEN", "CLOSE", "OPEN",
+                        "CLOSE"]),
+    shown(Out, Shown),
+    assertion(Shown == Sent).
+
+test(compound_gripper_command_in_the_order_of_figure_5_9) :-
+    result_(_, _, Log, _),
+    sent(Log, Sent),
+    once(append(_, ["OPEN 10", "CLOSE 10", "OPEN 20", "CLOSE 20"], Sent)).
+
+test(vision_consulted_once_when_the_disk_was_unknown) :-
+    result_(Out, _, _, _),
+    count(Out, "consulting Vision System", N),
+    assertion(N == 1),
+    once(sub_string(Out, V, _, _, "consulting Vision System")),
+    once(sub_string(Out, C, _, _,
+                    "> move the gripper to the grasp_point on the disk.")),
+    once(sub_string(Out, C2, _, _, "> close the gripper.")),
+    assertion((C < V, V < C2)),
+    assertion(has(Out, "<object> 1 DISK ")),
+    assertion(has(Out, "disk added to the world model")).
+
+test(task_equations_printed) :-
+    result_(Out, _, _, _),
+    assertion(has(Out, "T6 = E^ . W.disk . disk.grasp_point . at^ . TOOL^")),
+    assertion(has(Out, "T6 = E^ . U.safe_place . on^ . disk.grasp_point . TOOL^")),
+    assertion(has(Out, "roll(90)")),
+    assertion(has(Out, "yaw(12)")),
+    assertion(has(Out, "pitch(12)")).
+
+% The world model knows the disk where vision saw it; the simulator has
+% it where it truly is, so they differ by the station's error (well under
+% a millimetre), not more.
+test(find_agrees_with_the_truth) :-
+    result_(Out, Truth, _, State),
+    memberchk(part(disk, _, xyzrpy(X, Y, Z, _, _, _)), Truth.parts),
+    cell_state(State, W, _, _),
+    world_location(W, node(disk, disk), HT),
+    ht_apply(HT, v(0, 0, 0), v(Xw, Yw, Zw)),
+    assertion(close_to(Xw, X, 1.0)),
+    assertion(close_to(Yw, Y, 1.0)),
+    assertion(close_to(Zw, Z, 1.0)),
+    reported(Out, disk, Xi, Yi, Zi),
+    assertion(close_to(Xi * 25.4, Xw, 0.13)),
+    assertion(close_to(Yi * 25.4, Yw, 0.13)),
+    assertion(close_to(Zi * 25.4, Zw, 0.13)).
+
+test(gripper_find_agrees_with_the_controllers_joints) :-
+    result_(Out, Truth, _, State),
+    cell_state(State, W, _, _),
+    world_robot(W, Robot),
+    robot_units_joints(Robot, Truth.joints, TJ),
+    robot_fk(Robot, TJ, T6r),
+    robot_ht_mm(Robot, T6r, T6),
+    world_base(W, E),
+    world_locate(W, node(t6, robot), node(gripper, gripper), Tool),
+    ht_compose_list([E, T6, Tool], G),
+    ht_apply(G, v(0, 0, 0), v(X, Y, Z)),
+    reported(Out, gripper, Xi, Yi, Zi),
+    assertion(close_to(Xi * 25.4, X, 0.13)),
+    assertion(close_to(Yi * 25.4, Y, 0.13)),
+    assertion(close_to(Zi * 25.4, Z, 0.13)).
+
+test(world_joints_are_the_controllers) :-
+    result_(_, Truth, _, State),
+    cell_state(State, W, _, _),
+    world_robot(W, Robot),
+    robot_units_joints(Robot, Truth.joints, TJ),
+    world_joints(W, J),
+    maplist([A, B]>>close_to(A, B, 0.011), J, TJ).
+
+:- end_tests(repl_dialogue).
