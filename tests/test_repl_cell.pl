@@ -105,4 +105,26 @@ test(failure_mid_compound_world_true_to_robot) :-
     Dist is sqrt((Xg-Xh)**2 + (Yg-Yh)**2 + (Zg-Zh)**2),
     assertion(Dist < 0.5).
 
+test(condition_that_holds_runs_the_command) :-
+    session("[cond(if,[s(bolt1,is,[loc(on,pallet,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(has(Out, "The bolt1 is at :")).
+
+test(condition_that_fails_does_nothing) :-
+    session("[cond(if,[s(bolt1,is,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(\+ has(Out, "The bolt1 is at :")),
+    assertion(has(Out, "the condition does not hold")).
+
+test(negated_condition) :-
+    session("[cond(if,[s(bolt1,not,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(has(Out, "The bolt1 is at :")).
+
+test(condition_on_an_adjective_is_not_supported) :-
+    session("[cond(if,[s(box,is,[adj1(open)])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(has(Out, "Conditions with adj1(open) are not supported")),
+    assertion(has(Out, "Failed")).
+
 :- end_tests(repl_cell).

@@ -110,7 +110,8 @@ test(printed_command_is_the_one_sent) :-
     assertion(has(Out, Shown)).
 
 test(out_of_reach_sends_nothing_and_keeps_world,
-     [Outcome-Sent = failed(error(tskmstr(out_of_reach(_)), _))-[]]) :-
+     [Outcome-Sent = failed(error(tskmstr(cannot("move the gripper to the far",
+                                                 out_of_reach(_))), _))-[]]) :-
     A = com(v(assign, []), nil, f(far, []),
             tskpln([], [], [gl1(to, dim6(400, 0, 0, 0, 0, 0))])),
     move_to(to, far, [], M),
@@ -131,6 +132,21 @@ test(first_failure_stops_compound_world_true_to_robot) :-
     world_joints(W, J),
     truth_joints(TJ),
     assertion(close_joints(J, TJ)).
+
+test(joint_out_of_range_sends_nothing_and_names_the_joint) :-
+    run([com(v(move, []), nil, f(robot, []),
+             tskpln(nil, nil, [gl1(to, dim7(30000, 0, 0, 3000, 0, 0, 0))]))],
+        Outcome, _, _, Sent),
+    assertion(Sent == []),
+    assertion(Outcome = failed(error(tskmstr(cannot(_,
+                                 out_of_joint_range(1, _, _, _))), _))),
+    Outcome = failed(E),
+    message_to_codes_(E, Text),
+    assertion(sub_string(Text, _, _, _, "joint 1")).
+
+message_to_codes_(E, Text) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(string(Text), print_message_lines(current_output, '', Lines)).
 
 test(open_and_close_units_in_order, [Sent == ["OPEN 10", "CLOSE 20"]]) :-
     gripper(G),

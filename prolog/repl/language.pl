@@ -19,7 +19,9 @@
 %
 %   Parser is the session's parse service (session.pl):
 %   `call(Parser, Text, Context0, Templates, Context)`, Context the
-%   referents of pronouns (`none` at the start of a session).
+%   words assigned as labels and the referents of pronouns (`none` at
+%   the start of a session).  An unknown word in an `assign` command is
+%   taken as the name of the new label.
 %
 %   @error the syntax errors of parse_command/3 and the errors of
 %   tree_templates/4.
@@ -27,13 +29,35 @@
 language_parser(Cell, repl_language:parse_(Dict)) :-
     cell_dictionary(Cell, Dict).
 
-parse_(Dict, Text, C0, Templates, C) :-
-    (   C0 == none
-    ->  Ctx0 = []
-    ;   Ctx0 = C0
+% The session's context is lctx(Labels, Referents): the words the user
+% made nouns by assigning them, and the referents of pronouns.
+parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs)) :-
+    (   C0 = lctx(Labels0, Refs0)
+    ->  true
+    ;   Labels0 = [],
+        Refs0 = []
     ),
-    parse_command(Text, Tree, [dictionary(Dict)]),
-    tree_templates(Tree, Ctx0, Templates, C).
+    dictionary_add_words(noun, Labels0, Dict0, Dict),
+    catch(parse_command(Text, Tree, [dictionary(Dict)]), E,
+          new_label_(E, Text, Dict, Labels0, Labels, Tree)),
+    (   var(Labels)
+    ->  Labels = Labels0
+    ;   true
+    ),
+    tree_templates(Tree, Refs0, Templates, Refs).
+
+% `assign NAME to ...` names a new frame: an unknown word there becomes
+% a noun (once), and stays one for the rest of the session.
+new_label_(E, Text, Dict, Labels0, Labels, Tree) :-
+    (   E = error(syntax_error(unknown_word(Word, _, _)), _),
+        split_string(Text, " \t", " \t", [First|_]),
+        string_lower(First, "assign"),
+        \+ memberchk(Word, Labels0)
+    ->  dictionary_add_words(noun, [Word], Dict, Dict1),
+        parse_command(Text, Tree, [dictionary(Dict1)]),
+        Labels = [Word|Labels0]
+    ;   throw(E)
+    ).
 
 %!  cell_dictionary(+Cell, -Dictionary) is det.
 %

@@ -334,6 +334,25 @@ command_(Line, S0, S) :-
 
 run_templates_([], S, S, Trace, Trace, ok).
 run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
+    (   T0 = cond(SubConj, Checks, CondTs)
+    ->  condition_(SubConj, Checks, S0, S1, Holds, Outcome1),
+        (   Outcome1 \== ok
+        ->  S = S1, Trace = Trace0, Outcome = Outcome1
+        ;   Holds == true
+        ->  append(CondTs, Ts, Ts1),
+            run_templates_(Ts1, S1, S, Trace0, Trace, Outcome)
+        ;   run_templates_(Ts, S1, S, Trace0, Trace, Outcome)
+        )
+    ;   run_template_(T0, S0, S1, Trace0, Trace1, Outcome1),
+        (   Outcome1 == ok
+        ->  run_templates_(Ts, S1, S, Trace1, Trace, Outcome)
+        ;   S = S1,
+            Trace = Trace1,
+            Outcome = Outcome1
+        )
+    ).
+
+run_template_(T0, S0, S, Trace0, Trace, Outcome) :-
     S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
     Sv = services(_, Resolve, Prims, _, _, _, _),
     (   catch(call(Resolve, D, T0, State0, State1, T), E, true)
@@ -346,16 +365,58 @@ run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
         Outcome = failed(E)
     ;   interpreter_options_(Opts, IOpts),
         interpreter_env(Lib, call(Prims, D), IOpts, Env),
-        interpret(T, Env, State1, State2, Outcome1, Trace1),
-        append(Trace0, Trace1, Trace2),
-        S1 = session(D, Sv, Lib, State2, Log, Opts, LC),
-        (   Outcome1 == ok
-        ->  run_templates_(Ts, S1, S, Trace2, Trace, Outcome)
-        ;   S = S1,
-            Trace = Trace2,
-            Outcome = Outcome1
+        interpret(T, Env, State1, State2, Outcome, Trace1),
+        append(Trace0, Trace1, Trace),
+        S = session(D, Sv, Lib, State2, Log, Opts, LC)
+    ).
+
+% 5.5.2: "If the box is on the pallet, grasp the box." is treated as
+% "grasp the box on the pallet": each check s(Subject, is|not, Adjs) is
+% whether the frame Subject with those locatives agrees with the world
+% model.  Conditions on other adjectives, and other conjunctions than
+% `if`, are not supported.
+condition_(SubConj, Checks, S0, S, Holds, Outcome) :-
+    (   SubConj \== if
+    ->  S = S0, Outcome = failed(error(tskmstr(unsupported_condition(SubConj)), _))
+    ;   catch(foldl(check_, Checks, S0-true, S-Holds), E, true)
+    ->  (   var(E)
+        ->  Outcome = ok,
+            (   Holds == true
+            ->  true
+            ;   session_dialogue_(S0, D),
+                dialogue_note(D, "the condition does not hold: nothing done", [])
+            )
+        ;   S = S0,
+            Outcome = failed(E)
         )
     ).
+
+check_(s(Subject, Decl, Adjs), S0-H0, S-H) :-
+    (   member(A, Adjs), A \= loc(_, _, _)
+    ->  throw(error(tskmstr(unsupported_condition(A)), _))
+    ;   true
+    ),
+    S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
+    Sv = services(_, Resolve, _, _, _, _, _),
+    T = com(v(check, []), nil, f(Subject, Adjs), nil),
+    (   catch(call(Resolve, D, T, State0, State1, _), error(tskmstr(frame_disagrees(_)), _),
+              fail)
+    ->  True = true,
+        S = session(D, Sv, Lib, State1, Log, Opts, LC)
+    ;   True = false,
+        S = S0
+    ),
+    (   Decl == not
+    ->  negate_(True, Value)
+    ;   Value = True
+    ),
+    (   H0 == true, Value == true
+    ->  H = true
+    ;   H = false
+    ).
+
+negate_(true, false).
+negate_(false, true).
 
 interpreter_options_(Opts, IOpts) :-
     (   option(max_depth(M), Opts)
@@ -385,5 +446,8 @@ outcome_(unknown_task(Verb, T), S0, S) :-
 
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].
+prolog:message(error(tskmstr(unsupported_condition(What)), _)) -->
+    [ 'Conditions with ~p are not supported (thesis 5.5.2): only "if" \c
+       and where a frame is'-[What] ].
 prolog:message(error(tskmstr(unresolved(T)), _)) -->
     [ 'The frames of ~p could not be resolved'-[T] ].

@@ -90,6 +90,9 @@ frame_node(f(F, [loc(of, P, _)|_]), node(F, P)).
 frame_words(f(P, [loc(of, P, _)|_]), Words) :-
     !,
     format(string(Words), "the ~w", [P]).
+frame_words(f(F, [loc(of, world, _)|_]), Words) :-
+    !,
+    format(string(Words), "the ~w", [F]).
 frame_words(f(F, [loc(of, P, _)|_]), Words) :-
     !,
     format(string(Words), "the ~w of the ~w", [F, P]).

@@ -197,20 +197,29 @@ run_(move_to(F, Conj, G), Ctx, S0, S) :-
     conj_word_(Conj, Word),
     frame_node(F, FN),
     frame_node(G, GN),
-    motion_(move(FN, Word, GN), keep, Ctx, S0, S).
+    frame_words(F, FW),
+    frame_words(G, GW),
+    format(string(What), "move ~s ~w ~s", [FW, Word, GW]),
+    motion_(What, move(FN, Word, GN), keep, Ctx, S0, S).
 run_(move_pose(F, Pose, Grip), Ctx, S0, S) :-
     frame_node(F, FN),
-    motion_(move(FN, to, Pose), Grip, Ctx, S0, S).
+    frame_words(F, FW),
+    format(string(What), "move ~s to ~p", [FW, Pose]),
+    motion_(What, move(FN, to, Pose), Grip, Ctx, S0, S).
 run_(move_by(F, V), Ctx, S0, S) :-
     frame_node(F, FN),
-    motion_(translate(FN, V), keep, Ctx, S0, S).
+    frame_words(F, FW),
+    format(string(What), "move ~s", [FW]),
+    motion_(What, translate(FN, V), keep, Ctx, S0, S).
 run_(turn(Axis, F, Deg), Ctx, S0, S) :-
     frame_node(F, FN),
     turn_name_(Axis, Name),
     P =.. [Name, FN, Deg],
-    motion_(P, keep, Ctx, S0, S).
+    frame_words(F, FW),
+    format(string(What), "~w ~s", [Name, FW]),
+    motion_(What, P, keep, Ctx, S0, S).
 run_(move_joints(Joints, Grip), Ctx, S0, S) :-
-    motion_(joints(Joints), Grip, Ctx, S0, S).
+    motion_("move the robot", joints(Joints), Grip, Ctx, S0, S).
 run_(affix(F, G), pctx(D, _, _), cell_state(W0, Fr, Gr),
      cell_state(W, Fr, Gr)) :-
     frame_node(F, FN),
@@ -274,12 +283,15 @@ must_have_robot_(R) :-
 
 % One motion: equation and joints first (nothing sent if they fail),
 % then the equation printed, then the command, then the new state.
-motion_(Primitive, Grip0, pctx(D, devices(R, _, _), _),
+motion_(What, Primitive, Grip0, pctx(D, devices(R, _, _), _),
         cell_state(W0, Fr, G0), S) :-
     must_have_robot_(R),
-    world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
     world_robot(W0, Robot),
-    robot_check_joints(Robot, Joints),
+    catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
+            robot_check_joints(Robot, Joints)
+          ),
+          error(tskmstr(Why), _),
+          throw(error(tskmstr(cannot(What, Why)), _))),
     task_equation_string(Factors, Eq),
     dialogue_say(D, "~s", [Eq]),
     (   Grip0 == keep
@@ -348,6 +360,9 @@ capitalise_(Words, Cap) :-
 
 :- multifile prolog:message//1.
 
+prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
+    [ 'Cannot ~s: '-[What] ],
+    '$messages':translate_message(error(tskmstr(Why), _)).
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
 prolog:message(error(tskmstr(no_vision), _)) -->
