@@ -29,16 +29,24 @@ parse(Text, C0, [T], C) :-
 parse(Text, _, _, _) :-
     throw(error(syntax_error(not_a_sentence), string(Text, 0))).
 
-% Stand-in primitives: `do X` records X; `fail X` raises.
+% Stand-in primitives: `do X` records X; `fail X` raises; `wait X`
+% tells the test it started and then waits to be interrupted.
 prims(_, form, com(v(V, _), _, _, _)) :-
-    memberchk(V, [do, fail]).
+    memberchk(V, [do, fail, wait]).
+prims(_, run, com(v(wait, _), _, _, _), S, S) :-
+    thread_send_message(main, waiting),
+    sleep(30).
 prims(D, run, com(v(do, _), _, f(X, _), _), S0, [X|S0]) :-
     dialogue_io(D, done, X).
 prims(_, run, com(v(fail, _), _, f(X, _), _), _, _) :-
     throw(error(tskmstr(test_failure(X)), _)).
 
 shutdown(S) :-
-    nb_setval(test_shutdown, S).
+    nb_setval(test_shutdown, S),
+    (   thread_self(main)
+    ->  true
+    ;   thread_send_message(main, shutdown(S))
+    ).
 
 run_script(Script, Out, Session) :-
     run_script(Script, [], Out, Session).
@@ -159,6 +167,18 @@ test(failure_stops_rest_of_compound, [S == [a]]) :-
     session_state(Session, S),
     assertion(has(Out, "test_failure")),
     assertion(has(Out, "\nFailed\n")).
+
+% An interrupt (the launcher's SIGINT handler throws `interrupted` in
+% the session's thread) stops the command, not the session.
+test(interrupt_stops_the_command_not_the_session, [S == [b, a]]) :-
+    thread_create(run_script("do a.\nwait x.\ndo b.\n", Out, Session), T,
+                  []),
+    thread_get_message(main, waiting, [timeout(20)]),
+    thread_signal(T, throw(interrupted)),
+    thread_get_message(main, shutdown(S), [timeout(20)]),
+    thread_join(T, Status),
+    assertion(Status == true),
+    _ = Out, _ = Session.
 
 test(log_shows_history_templates_trace) :-
     run_script("do a.\nlog\n", Out, _),

@@ -1,0 +1,90 @@
+/*  English sessions on the demo cell, through the launcher's own path
+    (language, resolution, interpreter, primitives, simulated cell):
+    ambiguous features, the dialogue stack, Assuming you mean, unknown
+    tasks, and every error path with the session going on.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(memfile)).
+:- use_module(library(lists)).
+:- use_module('../prolog/paths').
+:- use_module('../prolog/repl/dialogue').
+:- use_module('../prolog/repl/session').
+:- use_module('../prolog/repl/cell').
+
+:- multifile user:message_hook/3.
+user:message_hook(tskmstr(robot_event(_, _)), warning, _).
+
+session(Script, Out) :-
+    new_memory_file(M),
+    setup_call_cleanup(
+        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
+        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
+          cell_open(D, [time_scale(0)], Sv, S0),
+          session_new(D, Sv, [state(S0)], Se0),
+          session_run(Se0, _)
+        ),
+        ( close(In), close(OutS) )),
+    memory_file_to_string(M, Out),
+    free_memory_file(M).
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+before(Out, A, B) :-
+    once(sub_string(Out, I, _, _, A)),
+    once(sub_string(Out, J, _, _, B)),
+    I < J.
+
+:- begin_tests(repl_english).
+
+test(ambiguous_feature_then_assuming_you_mean) :-
+    session("move the gripper onto the head.\nn\ny\n\c
+             move the gripper onto the head of bolt1.\n\c
+             find the head.\ny\n", Out),
+    assertion(has(Out, "* Meaning Unclear: Do you mean the head of the bolt1?(y/n)n")),
+    assertion(has(Out, "* Meaning Unclear: Do you mean the head of the bolt2?(y/n)y")),
+    assertion(has(Out, "* Assuming you mean the head of the bolt2?(y/n)y")),
+    assertion(has(Out, "The head of the bolt2 is at :")).
+
+test(dialogue_stack_picks_the_recent_part) :-
+    session("find the plate.\nfind the top.\n", Out),
+    assertion(\+ has(Out, "Meaning Unclear")),
+    assertion(has(Out, "The top of the plate is at :")).
+
+test(unknown_task_offers_teach_mode) :-
+    session("grasp the head of bolt1.\nmaybe\nY\nfind the plate.\n", Out),
+    assertion(has(Out, "* Unknown Task: grasp Do you wish to enter Teach mode?(y/n)maybe")),
+    assertion(has(Out, "* Please answer y or n.")),
+    assertion(has(Out, "Teach mode is not yet available")),
+    assertion(has(Out, "The plate is at :")).
+
+test(error_paths_each_reported_session_goes_on) :-
+    session("@#$%\n\nmoov the box.\nthe the the.\n\c
+             move the gripper to the box.\n\c
+             move the robot to position(30000,0,0,3000,0,0,0).\n\c
+             move the plate up 1 inches.\n\c
+             move the gripper up 5 degrees.\n\c
+             find the plate.\n", Out),
+    assertion(has(Out, "Error: Unknown word 'moov' at column 0")),
+    assertion(has(Out, "Syntax error at column 0")),
+    assertion(has(Out, "Cannot find the box in the world model")),
+    assertion(has(Out, "joint 1")),
+    assertion(has(Out, "does not move with the gripper")),
+    assertion(has(Out, "is not a distance")),
+    assertion(has(Out, "The plate is at :")),
+    assertion(before(Out, "joint 1", "The plate is at :")).
+
+test(compound_stops_at_first_failure) :-
+    session("open the gripper and move the gripper to the box and close the gripper.\n",
+            Out),
+    assertion(has(Out, "<open gripper 100> OPEN 100")),
+    assertion(\+ has(Out, "CLOSE")),
+    assertion(has(Out, "Cannot find the box")),
+    assertion(has(Out, "Failed")).
+
+test(log_after_commands) :-
+    session("find the plate.\nlog\n", Out),
+    assertion(has(Out, "1: find the plate.")),
+    assertion(has(Out, "template com(v(find,[]),nil,f(plate,[]),nil)")),
+    assertion(has(Out, "primitive com(v(find,[])")).
+
+:- end_tests(repl_english).
