@@ -207,3 +207,62 @@ test(unknown_part_without_vision_says_so,
     assertion(has(Out, "* No vision station is connected")).
 
 :- end_tests(tasks_primitives).
+
+% Faults on the link, each with a simulator of its own (short deadlines).
+start_faulty(Sim, R, W0, G0) :-
+    sim_start([time_scale(0)], Sim),
+    sim_robot_spec(Sim, Spec),
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_world(Cell, W0),
+    world_robot(W0, Robot),
+    robot_link_open(Spec, Robot, R, [quiet(0.05), move_timeout(0.5),
+                                     reply_timeout(0.5), retries(1),
+                                     resync_timeout(0.6)]),
+    robot_manip(R, _, G0).
+
+stop_faulty(Sim, R) :-
+    catch(robot_link_close(R), _, true),
+    sim_stop(Sim).
+
+run_on(R, W0, G0, T, Outcome, S) :-
+    frames_empty(Fr0),
+    cell_state(S0, W0, Fr0, G0),
+    open_string("", In),
+    open_null_stream(Null),
+    dialogue_open([in(In), out(Null), mode(batch)], D),
+    primitives_context(D, devices(R, none, []), [], Ctx),
+    task_library_empty(L),
+    interpreter_env(L, primitive(Ctx), [], Env),
+    call_cleanup(interpret(T, Env, S0, S, Outcome), close(Null)).
+
+:- begin_tests(tasks_primitives_faults).
+
+test(dropped_reply_resynchronised_sent_once,
+     [ setup(start_faulty(Sim, R, W0, G0)), cleanup(stop_faulty(Sim, R)) ]) :-
+    sim_fault(Sim, drop_reply),
+    move_to(onto, head, [loc(of, bolt1, [])], T),
+    run_on(R, W0, G0, T, Outcome, S),
+    assertion(Outcome == ok),
+    sim_log(Sim, Log),
+    aggregate_all(count, ( member(host(L), Log),
+                           sub_string(L, 0, _, _, "MOVETO") ), N),
+    assertion(N == 1),
+    cell_state(S, W, _, _),
+    world_joints(W, J),
+    sim_truth(Sim, Truth),
+    world_robot(W, Robot),
+    robot_units_joints(Robot, Truth.joints, TJ),
+    assertion(close_joints(J, TJ)).
+
+test(controller_gone_reported_world_unchanged,
+     [ setup(start_faulty(Sim, R, W0, G0)), cleanup(stop_faulty(Sim, R)) ]) :-
+    sim_fault(Sim, exit),
+    move_to(onto, head, [loc(of, bolt1, [])], T),
+    run_on(R, W0, G0, T, Outcome, S),
+    assertion(Outcome = failed(_)),
+    cell_state(S, W, _, _),
+    world_joints(W, J),
+    world_joints(W0, J0),
+    assertion(J == J0).
+
+:- end_tests(tasks_primitives_faults).
