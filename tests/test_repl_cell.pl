@@ -42,7 +42,14 @@ session(Script, Out, Session, Handles) :-
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
-sim_gone(handles(sim(Pid, _, _), _, _, _)) :-
+sim_gone(handles(sim(sim(Pid, _, _), Station), _, _, _)) :-
+    gone_(Pid),
+    (   Station = station(SPid)
+    ->  gone_(SPid)
+    ;   true
+    ).
+
+gone_(Pid) :-
     catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
     Status \== timeout.
 
@@ -60,8 +67,10 @@ test(find_through_the_session) :-
     assertion(has(Out, "The plate is at :\nX = 17.72in Y = -11.81in")),
     assertion(has(Out, "\nOk\n")).
 
-test(end_of_input_stops_the_simulator) :-
-    session("", _, _, H),
+test(end_of_input_stops_the_simulator_and_station) :-
+    session("", Out, _, H),
+    assertion(H = handles(sim(_, station(_)), _, _, _)),
+    assertion(has(Out, "vision station on pty:")),
     assertion(sim_gone(H)).
 
 test(exit_stops_the_simulator) :-
@@ -95,5 +104,27 @@ test(failure_mid_compound_world_true_to_robot) :-
     ht_apply(H, v(0, 0, 0), v(Xh, Yh, Zh)),
     Dist is sqrt((Xg-Xh)**2 + (Yg-Yh)**2 + (Zg-Zh)**2),
     assertion(Dist < 0.5).
+
+test(condition_that_holds_runs_the_command) :-
+    session("[cond(if,[s(bolt1,is,[loc(on,pallet,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(has(Out, "The bolt1 is at :")).
+
+test(condition_that_fails_does_nothing) :-
+    session("[cond(if,[s(bolt1,is,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(\+ has(Out, "The bolt1 is at :")),
+    assertion(has(Out, "the condition does not hold")).
+
+test(negated_condition) :-
+    session("[cond(if,[s(bolt1,not,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(has(Out, "The bolt1 is at :")).
+
+test(condition_on_an_adjective_is_not_supported) :-
+    session("[cond(if,[s(box,is,[adj1(open)])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _, _),
+    assertion(has(Out, "Conditions with adj1(open) are not supported")),
+    assertion(has(Out, "Failed")).
 
 :- end_tests(repl_cell).
