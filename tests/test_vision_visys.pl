@@ -57,7 +57,7 @@ test(features_invert_and_threshold,
     directory_file_path(D, 'dark.png', F),
     vision_render(200, 100, [circle(60, 50, 20), circle(140, 50, 20)], F,
                   [foreground(40), background(200)]),
-    visys_([features, F, '--invert', '--threshold=120'], Out, exit(0)),
+    visys_([features, F, '--invert', '--threshold', '120'], Out, exit(0)),
     split_string(Out, "\n", "", Lines0),
     exclude(==(""), Lines0, Lines),
     assertion(length(Lines, 2)).
@@ -144,5 +144,12 @@ test(teach_needs_an_object,
     directory_file_path(D, 'x.shapes', Lib),
     atom_concat('--library=', Lib, LibOpt),
     visys_([teach, LibOpt, '--name=x', F, F], _, Status).
+
+
+test(unknown_option_fails, [Status == exit(1)]) :-
+    visys_([features, '--colour=red', 'x.pgm'], _, Status).
+
+test(bad_option_value_fails, [Status == exit(1)]) :-
+    visys_([features, '--clean=many', 'x.pgm'], _, Status).
 
 :- end_tests(vision_visys).

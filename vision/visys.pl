@@ -25,18 +25,69 @@
 :- initialization(main, main).
 
 main(Argv) :-
-    argv_options(Argv, Positional, Options),
+    catch(argv_options(Argv, Positional, Options), E,
+          ( print_message(error, E), halt(2) )),
     (   Positional = [Command|Args]
     ->  catch(command_(Command, Args, Options), E,
               ( print_message(error, E), halt(1) ))
-    ;   usage_,
+    ;   argv_usage(debug),
         halt(2)
     ).
 
-usage_ :-
-    format(user_error,
-           "usage: visys features|orient|teach|edit|station [--opt=value] \c
-            [ARG...]~nsee doc/vision.md~n", []).
+% Options, as `--name=value` or `--name value` (argv_options/3).
+opt_type(threshold, threshold, integer|oneof([otsu])).
+opt_type(invert,    invert,    boolean).
+opt_type(clean,     clean,     nonneg).
+opt_type(scale,     scale,     number).
+opt_type(perimeter, perimeter, oneof([raw, corrected])).
+opt_type(min_area,  min_area,  number).
+opt_type(k,         k,         number).
+opt_type(min_segment, min_segment, number).
+opt_type(library,   library,   atom).
+opt_type(name,      name,      atom).
+opt_type(method,    method,    atom).
+opt_type(sigmas,    sigmas,    number).
+opt_type(margin,    margin,    number).
+opt_type(cell,      cell,      atom).
+opt_type(type,      type,      atom).
+opt_type(camera,    camera,    natural).
+opt_type(shots,     shots,     natural).
+opt_type(noise,     noise,     number).
+opt_type(seed,      seed,      nonneg).
+opt_type(turn,      turn,      atom).
+opt_type(link,      link,      atom).
+opt_type(pty,       pty,       boolean).
+opt_type(source,    source,    atom).
+opt_type(cameras,   cameras,   atom).
+
+opt_help(help(usage),
+         " features|orient|teach|edit|station [option ...] [arg ...]").
+opt_help(help(footer), "See doc/vision.md.").
+opt_help(threshold, "Grey level from which a pixel is on, or otsu (128)").
+opt_help(invert,    "Dark objects on a light background").
+opt_help(clean,     "Shrink/grow iterations (1)").
+opt_help(scale,     "mm per pixel: camera coordinates from the corner").
+opt_help(perimeter, "Chain count weighting (raw)").
+opt_help(min_area,  "Ignore blobs under this many pixels").
+opt_help(k,         "SYMM circle constant K").
+opt_help(min_segment, "SYMM lower bound on a segment (radians, 0.05)").
+opt_help(library,   "Shape library file").
+opt_help(name,      "teach: the record's name").
+opt_help(method,    "teach: hole, prax, max, min or symm").
+opt_help(sigmas,    "teach: ranges of mean +- this many deviations").
+opt_help(margin,    "teach: least half-width, a fraction of the mean").
+opt_help(cell,      "A cell file: teach from its silhouettes; station \c
+                     scales").
+opt_help(type,      "teach: the cell's part type").
+opt_help(camera,    "teach: the cell's camera (2)").
+opt_help(shots,     "teach: rendered shots (12)").
+opt_help(noise,     "teach: pixel flip probability of the shots").
+opt_help(seed,      "teach: random seed").
+opt_help(turn,      "teach: range of angles LO:HI (0:360)").
+opt_help(link,      "station: tty path, pty:PATH or tcp:HOST:PORT").
+opt_help(pty,       "station: make a pty and print its path").
+opt_help(source,    "station: dir:D, file:F or device:N").
+opt_help(cameras,   "station: camera numbers served (1,2)").
 
 command_(features, Images, Options) :-
     !,
@@ -362,7 +413,7 @@ station_(Options) :-
     ->  source_(SourceA, Source)
     ;   throw(error(existence_error(option, source), _))
     ),
-    option(cameras(CamsA), Options, '1,2'),
+    option(cameras(CamsA), Options, '1,2'),     % an atom, or a number
     cameras_(CamsA, Cameras),
     calibrations_(Options, Cameras, Cals),
     analysis_options_(Options, AOpts0),
