@@ -109,6 +109,8 @@ int get_image(term_t t, cv::Mat **m)
 
 // ---- term reading helpers -------------------------------------------
 
+functor_t FUNCTOR_minus2, FUNCTOR_params11, FUNCTOR_rec15;
+
 int arg_double(term_t t, int i, double *d)
 {
     term_t a = PL_new_term_ref();
@@ -158,7 +160,7 @@ int get_shape(term_t t, Shape &s, bool hole)
         std::vector<cv::Point2d> pts;
         while (PL_get_list(l, h, l)) {
             double x, y;
-            if (!PL_is_functor(h, PL_new_functor(PL_new_atom("-"), 2)))
+            if (!PL_is_functor(h, FUNCTOR_minus2))
                 return PL_type_error("pair", h);
             if (!PL_get_arg(1, h, a) || !get_num(a, &x) ||
                 !PL_get_arg(2, h, a) || !get_num(a, &y))
@@ -188,7 +190,7 @@ int get_params(term_t t, PrepareOptions &prep, DescribeOptions &desc,
                MethodParams &mp)
 {
     int inv, corr;
-    if (!PL_is_functor(t, PL_new_functor(PL_new_atom("params"), 11)))
+    if (!PL_is_functor(t, FUNCTOR_params11))
         return PL_type_error("vision_params", t);
     if (!arg_int(t, 1, &prep.threshold) || !arg_int(t, 2, &inv) ||
         !arg_int(t, 3, &prep.clean) || !arg_double(t, 4, &desc.cal.sx) ||
@@ -213,7 +215,7 @@ int get_library(term_t l, std::vector<ShapeRecord> &lib,
         ShapeRecord r;
         atom_t name, meth;
         Range *rs[5] = {&r.area, &r.perimeter, &r.i1, &r.s1, &r.density};
-        if (!PL_is_functor(h, PL_new_functor(PL_new_atom("rec"), 15)))
+        if (!PL_is_functor(h, FUNCTOR_rec15))
             return PL_type_error("vision_record", h);
         if (!PL_get_arg(1, h, a) || !PL_get_atom_ex(a, &name) ||
             !arg_int(h, 2, &r.holes))
@@ -487,16 +489,14 @@ foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
     if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp) ||
         !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have))
         return FALSE;
-    cv::Mat bin = prepare(*m, prep);
-    Labelling lab = label(bin, true);
+    Result res = analyse(*m, prep, desc, lib);
     if (PL_handle_signals() < 0) return FALSE;
-    std::vector<Features> fs = describe(bin, lab, desc);
     ListBuilder out(tblobs);
-    for (const Features &f : fs) {
-        if ((f.index & 255) == 0 && PL_handle_signals() < 0) return FALSE;
-        Identification id = identify(f, lib);
+    for (size_t i = 0; i < res.features.size(); ++i) {
+        if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
         if (!out.next() ||
-            !unify_blob_features(out.head, f, id, mp, have != 0, names))
+            !unify_blob_features(out.head, res.features[i], res.ids[i], mp,
+                                 have != 0, names))
             return FALSE;
     }
     return out.close();
@@ -546,6 +546,9 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
 
 extern "C" void install_vision4pl()
 {
+    FUNCTOR_minus2 = PL_new_functor(PL_new_atom("-"), 2);
+    FUNCTOR_params11 = PL_new_functor(PL_new_atom("params"), 11);
+    FUNCTOR_rec15 = PL_new_functor(PL_new_atom("rec"), 15);
     PL_register_foreign("vision_render_", 8, (pl_function_t)pl_render, 0);
     PL_register_foreign("vision_image_read_", 2, (pl_function_t)pl_image_read,
                         0);
