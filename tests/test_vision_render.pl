@@ -64,6 +64,27 @@ test(shapes_drawn_in_order_object_inside_hole, [N == 2]) :-
                           circle(40, 30, 5)], Blobs),
     length(Blobs, N).
 
+% A part on a pallet: the nut's bore shows the pallet below, so the
+% group's hole cuts only the group.
+test(group_holes_cut_only_the_group, [Holes-Area == 0-1200.0]) :-
+    frame_blobs_(80, 60, [rect(40.5, 30.5, 40, 30, 0),
+                          group([rect(40.5, 30.5, 10, 10, 0),
+                                 hole(rect(40.5, 30.5, 4, 4, 0))])],
+                 [B]),
+    Holes = B.holes,
+    Area = B.area.
+
+test(group_alone_has_its_hole, [Holes-Area == 1-84.0]) :-
+    frame_blobs_(80, 60, [group([rect(40.5, 30.5, 10, 10, 0),
+                                 hole(rect(40.5, 30.5, 4, 4, 0))])],
+                 [B]),
+    Holes = B.holes,
+    Area = B.area.
+
+test(hole_of_a_group_is_an_error,
+     [error(type_error(vision_shape, hole(group([]))))]) :-
+    vision_render_image(10, 10, [hole(group([]))], _, []).
+
 test(noise_flips_pixels_reproducibly, [A1 == A2]) :-
     Opts = [noise(0.01), seed(7)],
     vision_render_image(100, 50, [], I1, Opts),

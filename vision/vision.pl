@@ -72,6 +72,9 @@ options (all optional):
 %                                    from +x towards +y
 %       polygon([X-Y, ...])
 %       hole(Shape)                  cut Shape out of what is drawn so far
+%       group(Shapes)                Shapes drawn on their own (their
+%                                    holes cut only them), then laid
+%                                    over the frame: one part of a scene
 %
 %   Options: noise(P) flips each pixel with probability P (0.0),
 %   seed(S) for the noise (1), foreground(V) (255), background(V) (0).
@@ -130,7 +133,11 @@ shape_(polygon(Points)) :-
     must_be(list, Points),
     maplist(point_, Points).
 shape_(hole(Shape)) :-
+    Shape \= group(_),
     must_be_shape_(Shape).
+shape_(group(Shapes)) :-
+    must_be(list, Shapes),
+    maplist(must_be_shape_, Shapes).
 
 %!  vision_silhouette_shapes(+Silhouette, +Place, +Scale, -Shapes) is det.
 %
@@ -166,6 +173,8 @@ place_shape_(rect(X0, Y0, W0, H0, D0), P, S, rect(X, Y, W, H, D)) :-
     D is D0 + Deg.
 place_shape_(polygon(Ps0), P, S, polygon(Ps)) :-
     maplist(place_point_(P, S), Ps0, Ps).
+place_shape_(group(Shapes0), P, S, group(Shapes)) :-
+    maplist([S0, S1]>>place_shape_(S0, P, S, S1), Shapes0, Shapes).
 
 place_point_(place(X, Y, Deg), S, X0-Y0, U-V) :-
     A is Deg * pi / 180,

@@ -125,7 +125,10 @@ int arg_int(term_t t, int i, int *v)
 
 int get_num(term_t t, double *d) { return PL_get_float_ex(t, d); }
 
+int get_shapes(term_t list, std::vector<Shape> &shapes);
+
 // circle(X,Y,R) | rect(Cx,Cy,W,H,Deg) | polygon([X-Y,...]) | hole(Shape)
+// | group(Shapes)
 int get_shape(term_t t, Shape &s, bool hole)
 {
     atom_t name;
@@ -152,6 +155,14 @@ int get_shape(term_t t, Shape &s, bool hole)
         s = rect_shape(v[0], v[1], v[2], v[3], v[4], hole);
         return TRUE;
     }
+    if (arity == 1 && std::string(n) == "group") {
+        term_t a = PL_new_term_ref();
+        std::vector<Shape> members;
+        if (!PL_get_arg(1, t, a) || !get_shapes(a, members)) return FALSE;
+        s = group_shape(members);
+        if (hole) return PL_domain_error("vision_shape", t);
+        return TRUE;
+    }
     if (arity == 1 && std::string(n) == "polygon") {
         term_t l = PL_new_term_ref(), h = PL_new_term_ref();
         term_t a = PL_new_term_ref();
@@ -172,6 +183,17 @@ int get_shape(term_t t, Shape &s, bool hole)
         return TRUE;
     }
     return PL_domain_error("vision_shape", t);
+}
+
+int get_shapes(term_t list, std::vector<Shape> &shapes)
+{
+    term_t l = PL_copy_term_ref(list), hd = PL_new_term_ref();
+    while (PL_get_list(l, hd, l)) {
+        Shape s;
+        if (!get_shape(hd, s, false)) return FALSE;
+        shapes.push_back(s);
+    }
+    return PL_get_nil_ex(l);
 }
 
 Method method_of(const char *m)
@@ -394,13 +416,7 @@ foreign_t pl_render(term_t tw, term_t th, term_t tshapes, term_t tfg,
         return FALSE;
     opt.seed = uint32_t(seed);
     std::vector<Shape> shapes;
-    term_t l = PL_copy_term_ref(tshapes), hd = PL_new_term_ref();
-    while (PL_get_list(l, hd, l)) {
-        Shape s;
-        if (!get_shape(hd, s, false)) return FALSE;
-        shapes.push_back(s);
-    }
-    if (!PL_get_nil_ex(l)) return FALSE;
+    if (!get_shapes(tshapes, shapes)) return FALSE;
     return unify_image(timg, render(w, h, shapes, opt));
     GUARD_END
 }

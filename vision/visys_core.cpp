@@ -98,21 +98,41 @@ void fill_polygon(cv::Mat &img, const Shape &s, uchar v)
     }
 }
 
+// Draw shapes on a 0/255 mask.
+void draw_shapes(cv::Mat &mask, const std::vector<Shape> &shapes)
+{
+    for (const Shape &s : shapes) {
+        uchar v = s.hole ? 0 : 255;
+        if (s.kind == Shape::Circle) {
+            if (s.r > 0) fill_circle(mask, s, v);
+        } else if (s.kind == Shape::Group) {
+            cv::Mat own(mask.size(), CV_8UC1, cv::Scalar(0));
+            draw_shapes(own, s.members);
+            cv::bitwise_or(mask, own, mask);
+        } else if (s.pts.size() >= 3) {
+            fill_polygon(mask, s, v);
+        }
+    }
+}
+
 } // namespace
+
+Shape group_shape(const std::vector<Shape> &members)
+{
+    Shape s;
+    s.kind = Shape::Group;
+    s.members = members;
+    return s;
+}
 
 cv::Mat render(int width, int height, const std::vector<Shape> &shapes,
                const RenderOptions &opt)
 {
     CV_Assert(width > 0 && height > 0);
+    cv::Mat mask(height, width, CV_8UC1, cv::Scalar(0));
+    draw_shapes(mask, shapes);
     cv::Mat img(height, width, CV_8UC1, cv::Scalar(opt.background));
-    for (const Shape &s : shapes) {
-        uchar v = uchar(s.hole ? opt.background : opt.foreground);
-        if (s.kind == Shape::Circle) {
-            if (s.r > 0) fill_circle(img, s, v);
-        } else if (s.pts.size() >= 3) {
-            fill_polygon(img, s, v);
-        }
-    }
+    img.setTo(cv::Scalar(opt.foreground), mask);
     if (opt.noise > 0) {
         std::mt19937 gen(opt.seed);
         std::bernoulli_distribution flip(std::min(1.0, opt.noise));

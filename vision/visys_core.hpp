@@ -17,9 +17,10 @@ namespace visys {
 // ---- rendering (test frames and the simulated camera) ----------------
 
 struct Shape {
-    enum Kind { Circle, Polygon } kind = Circle;
+    enum Kind { Circle, Polygon, Group } kind = Circle;
     double cx = 0, cy = 0, r = 0;            // circle
     std::vector<cv::Point2d> pts;            // polygon
+    std::vector<Shape> members;              // group
     bool hole = false;                       // cut out (drawn as background)
 };
 
@@ -27,6 +28,9 @@ Shape circle_shape(double cx, double cy, double r, bool hole = false);
 Shape rect_shape(double cx, double cy, double w, double h, double deg,
                  bool hole = false);
 Shape polygon_shape(const std::vector<cv::Point2d> &pts, bool hole = false);
+// A group is drawn on its own, its holes cutting only its own members,
+// and then laid over what was drawn before (one part in a scene).
+Shape group_shape(const std::vector<Shape> &members);
 
 struct RenderOptions {
     int foreground = 255, background = 0;
