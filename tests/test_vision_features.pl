@@ -86,9 +86,11 @@ test(holes_inside_holes_counted_per_object, [Holes == [1, 1]]) :-
     maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
 
 test(three_levels_of_nesting, [Holes == [1, 2, 0, 0]]) :-
-    blobs_(200, 200, [rect(100, 100, 180, 180, 0), hole(rect(100, 100, 160, 160, 0)),
+    blobs_(200, 200, [rect(100, 100, 180, 180, 0),
+                      hole(rect(100, 100, 160, 160, 0)),
                       rect(100, 100, 140, 140, 0),
-                      hole(rect(65, 100, 50, 50, 0)), hole(rect(135, 100, 50, 50, 0)),
+                      hole(rect(65, 100, 50, 50, 0)),
+                      hole(rect(135, 100, 50, 50, 0)),
                       circle(65, 100, 10), circle(135, 100, 10)],
            [clean(0)], Blobs),
     maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
@@ -202,7 +204,8 @@ test(compactness_raw_biased_corrected_near_one) :-
     assertion(abs(C.'S1' - 1) < 0.02),
     assertion(abs(C.groover - 4*pi) < 0.02*4*pi).
 
-test(perimeter_of_square_from_chain_counts, [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
+test(perimeter_of_square_from_chain_counts,
+     [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [clean(0)], [B]),
     P = B.perimeter,
     Chain = B.chain.
@@ -300,7 +303,8 @@ test(calibrate_needs_a_blob_per_target,
         vision_calibrate(I, [1-1, 2-2], _, []),
         vision_image_close(I)).
 
-test(grab_from_missing_device, [error(tskmstr(camera_failed(device(97), 1)))]) :-
+test(grab_from_missing_device,
+     [error(tskmstr(camera_failed(device(97), 1)))]) :-
     vision_grab(device(97), 1, 100, _).
 
 test(grab_from_dir_without_frame,

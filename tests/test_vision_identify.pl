@@ -96,7 +96,8 @@ test(four_parts_in_one_frame, [Names == [bolt, disk, nut, t_section]]) :-
             Shapess),
     append(Shapess, Shapes),
     frame_objects_(Shapes, 0.0, 1, Lib, Objects),
-    assertion(maplist([object(I, _, _, _, _), I]>>true, Objects, [1, 2, 3, 4])),
+    assertion(maplist([object(I, _, _, _, _), I]>>true, Objects,
+                      [1, 2, 3, 4])),
     maplist([object(_, N, _, _, _), N]>>true, Objects, Names0),
     msort(Names0, Names).
 
@@ -120,15 +121,16 @@ test(border_object_refused, [[Name, Border] == ['UNKNOWN', true]]) :-
     vision_silhouette_shapes(S, place(20, 80, 0), 1.25, Shapes),
     setup_call_cleanup(
         vision_render_image(512, 128, Shapes, I, []),
-        vision_blobs(I, [B], [library(Lib),
-                              calibration(calibration(1.25, 1.25, -0.5, -0.5))]),
+        ( cal_(Cal),
+          vision_blobs(I, [B], [library(Lib), calibration(Cal)]) ),
         vision_image_close(I)),
     Name = B.name,
     Border = B.touches_border.
 
 % Two records whose ranges both hold: both are candidates, the closer
 % one (normalised distance) is the name.
-test(ambiguity_reported_closest_chosen, [[Name, Cands] == [wide, [narrow, wide]]]) :-
+test(ambiguity_reported_closest_chosen,
+     [[Name, Cands] == [wide, [narrow, wide]]]) :-
     setup_call_cleanup(
         vision_render_image(200, 100, [circle(100, 50, 20)], I, []),
         ( vision_blobs(I, [B0], []),
@@ -186,7 +188,8 @@ test(library_delete_missing, [error(existence_error(vision_shape, gear))]) :-
     demo_library_(Lib0),
     vision_library_delete(gear, Lib0, _).
 
-test(bad_record, [error(type_error(vision_shape_record, shape(x, [holes(1)])))]) :-
+test(bad_record,
+     [error(type_error(vision_shape_record, shape(x, [holes(1)])))]) :-
     vision_library_put(shape(x, [holes(1)]), [], _).
 
 test(teach_needs_two_shots, [error(domain_error(vision_teach_shots, [_]))]) :-

@@ -42,8 +42,8 @@ replies_(Dir, Lines, Replies) :-
                              append(R0, Rs, R) ),
           Lines, idle-[], _-Replies).
 
-test(acknowledge, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
-                   R == ["Ok"]]) :-
+test(acknowledge, [setup(frames_(D)),
+                   cleanup(delete_directory_and_contents(D)), R == ["Ok"]]) :-
     replies_(D, ["0"], R).
 
 test(disengage_stops, [setup(frames_(D)),
@@ -69,7 +69,8 @@ test(picture_one_line, [setup(frames_(D)),
                         cleanup(delete_directory_and_contents(D))]) :-
     replies_(D, ["1 2 100"], ["2", _, _, "Ok"]).
 
-test(numbers_in_figure_5_3_form, [L == "1 DISK 1.677E+02 2.378E+01 -5.789E+01"]) :-
+test(numbers_in_figure_5_3_form,
+     [L == "1 DISK 1.677E+02 2.378E+01 -5.789E+01"]) :-
     vision_station:object_line_(object(1, disk, 167.7, 23.78, -57.89), L).
 
 test(no_objects, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
@@ -88,7 +89,8 @@ test(camera_not_a_number, [setup(frames_(D)),
                            R == ["Error camera x"]]) :-
     replies_(D, ["1", "x 100"], R).
 
-test(bad_exposure, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
+test(bad_exposure, [setup(frames_(D)),
+                    cleanup(delete_directory_and_contents(D)),
                     R == ["Error exposure", "Error exposure"]]) :-
     replies_(D, ["1", "2 fast", "1", "2 -5"], R).
 
@@ -100,7 +102,8 @@ test(failing_camera_error_reply,
        R == ["Error capture", "Ok"] ]) :-
     replies_(D, ["1", "1 100", "0"], R).
 
-test(unknown_request, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
+test(unknown_request, [setup(frames_(D)),
+                       cleanup(delete_directory_and_contents(D)),
                        R == ["Error command", "Error command", "Ok"]]) :-
     replies_(D, ["7", "hello world", "0"], R).
 

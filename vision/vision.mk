@@ -54,7 +54,8 @@ vision-fuzz: $(VISION_BIN)/vision_fuzz
 # (committed; run after a change to prolog/cells/demo.pl).
 VISYS := $(SWIPL) vision/visys.pl
 VISION_DEMO_TEACH := --library=vision/shapes/demo.shapes \
-                     --cell=prolog/cells/demo.pl --camera=2 --shots=60 --sigmas=4
+                     --cell=prolog/cells/demo.pl --camera=2 \
+                     --shots=60 --sigmas=4
 .PHONY: vision-demo-shapes
 vision-demo-shapes: $(LIBDIR)/vision4pl.so
 	rm -f vision/shapes/demo.shapes

@@ -8,7 +8,7 @@
 */
 :- module(vision,
           [ vision_render/4,            % +Width, +Height, +Shapes, +File
-            vision_render/5,            % +Width, +Height, +Shapes, +File, +Opts
+            vision_render/5,            % +Width, +Height, +Shapes, +File, +O
             vision_render_image/5,      % +Width, +Height, +Shapes, -Img, +Opts
             vision_silhouette_shapes/4, % +Silhouette, +Place, +Scale, -Shapes
             vision_image_read/2,        % +File, -Image

@@ -56,7 +56,8 @@ void demo_part(int type, double cx, double cy, double deg,
     const double k = 1.25;
     auto poly = [&](std::vector<std::pair<double, double>> pts, bool hole) {
         std::vector<cv::Point2d> p;
-        for (auto &q : pts) p.push_back(turn(q.first, q.second, deg, cx, cy, k));
+        for (auto &q : pts)
+            p.push_back(turn(q.first, q.second, deg, cx, cy, k));
         out.push_back(polygon_shape(p, hole));
     };
     switch (type) {
@@ -151,7 +152,8 @@ int main()
         known += id.record >= 0;
         found += id.record >= 0 ? lib[id.record].name : "UNKNOWN";
         if (id.angle_ok)
-            found += "@" + std::to_string(int(std::lround(id.angle * 180 / M_PI)));
+            found += "@" + std::to_string(
+                               int(std::lround(id.angle * 180 / M_PI)));
         found += " ";
     }
     double t_pipe = time_ms([&] { analyse(img, prep, desc, lib); }, 2000, 5);

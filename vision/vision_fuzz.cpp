@@ -129,7 +129,8 @@ int main(int argc, char **argv)
             ro.seed = g();
             cv::Mat img = render(w, h, random_scene(g, w, h), ro);
             std::vector<Key> a = mine(img), b = theirs(img);
-            std::vector<Key> only_a = unmatched(a, b), only_b = unmatched(b, a);
+            std::vector<Key> only_a = unmatched(a, b),
+                             only_b = unmatched(b, a);
             if (!only_a.empty() || !only_b.empty()) {
                 ++mismatches;
                 std::printf("mismatch: frame %d (%dx%d), written to "
@@ -141,7 +142,8 @@ int main(int argc, char **argv)
             // grey garbage through the whole pipeline
             cv::Mat grey(h, w, CV_8UC1);
             for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) grey.at<uchar>(y, x) = uchar(bytes(g));
+                for (int x = 0; x < w; ++x)
+                    grey.at<uchar>(y, x) = uchar(bytes(g));
             PrepareOptions po;
             po.threshold = thr(g);
             po.clean = clean(g);
@@ -155,7 +157,8 @@ int main(int argc, char **argv)
             }
         } catch (const std::exception &e) {
             ++exceptions;
-            std::printf("exception: frame %d (%dx%d): %s\n", f, w, h, e.what());
+            std::printf("exception: frame %d (%dx%d): %s\n", f, w, h,
+                        e.what());
         }
     }
     std::printf("vision fuzz: %d frames, %ld blobs analysed, %d labelling "

@@ -81,7 +81,10 @@ void fill_polygon(cv::Mat &img, const Shape &s, uchar v)
     const auto &p = s.pts;
     const size_t n = p.size();
     double ymin = p[0].y, ymax = p[0].y;
-    for (auto &q : p) { ymin = std::min(ymin, q.y); ymax = std::max(ymax, q.y); }
+    for (auto &q : p) {
+        ymin = std::min(ymin, q.y);
+        ymax = std::max(ymax, q.y);
+    }
     int y0 = std::max(0, int(std::ceil(ymin)));
     int y1 = std::min(img.rows - 1, int(std::floor(ymax)));
     std::vector<double> xs;
@@ -436,7 +439,10 @@ void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
         int d = -1;
         for (int t = 0; t < 8; ++t) {
             int dd = (search + t) & 7;
-            if (on(binary, cur.x + kDx[dd], cur.y + kDy[dd])) { d = dd; break; }
+            if (on(binary, cur.x + kDx[dd], cur.y + kDy[dd])) {
+                d = dd;
+                break;
+            }
         }
         if (d < 0) return;                      // an isolated pixel
         cv::Point nxt(cur.x + kDx[d], cur.y + kDy[d]);
