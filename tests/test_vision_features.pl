@@ -185,6 +185,17 @@ test(disk_invariant_and_density) :-
     assertion(abs(B.'I1' - 1/(2*pi)) < 0.002),
     assertion(abs(B.density - 1) < 0.01).
 
+% A W x H rectangle of pixels: mu20 = A (W^2 - 1)/12, mu02 = A (H^2 - 1)/12,
+% mu11 and the third moments 0.
+test(central_moments_of_a_rectangle,
+     [M == moments{mu20:106600.0, mu02:26600.0, mu11:0.0, mu30:0.0,
+                   mu21:0.0, mu12:0.0, mu03:0.0}]) :-
+    blobs_(200, 200, [rect(100.5, 100.5, 40, 20, 0)], [clean(0)], [B]),
+    M0 = B.moments,
+    dict_pairs(M0, T, P0),
+    maplist([K-V0, K-V]>>(V is round(V0*1000)/1000.0), P0, P),
+    dict_pairs(M, T, P).
+
 test(square_density) :-
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [], [B]),
     assertion(abs(B.density - sqrt(3/pi)) < 0.01).

@@ -297,7 +297,9 @@ grab_(Source, _, _, _) :-
 %
 %       index, area, centroid ([X,Y], camera coordinates),
 %       pixel_centroid, holes (count), hole_list ([hole{area, centroid}]),
-%       perimeter, chain ([Nx,Ny,Nd] boundary counts), 'I1', 'I2', 'I3',
+%       moments (moments{mu20, mu02, mu11, mu30, mu21, mu12, mu03}:
+%       central moments, pixels), perimeter, chain ([Nx,Ny,Nd] boundary
+%       counts), 'I1', 'I2', 'I3',
 %       'S1' (P^2/(4 pi A)), groover (P^2/A), density, bbox
 %       ([Xmin,Ymin,Xmax,Ymax] pixels), touches_border (true/false),
 %       orientations (orient{hole, prax, max, min, symm}: degrees or none),
@@ -403,7 +405,11 @@ blob_dict_(Pairs0, Blob) :-
     maplist(hole_dict_, Holes0, Holes),
     selectchk(orientations-methods(H, P, Mx, Mn, S), Pairs1,
            orientations-orient{hole:H, prax:P, max:Mx, min:Mn, symm:S},
-           Pairs),
+           Pairs2),
+    selectchk(moments-[M20, M02, M11, M30, M21, M12, M03], Pairs2,
+              moments-moments{mu20:M20, mu02:M02, mu11:M11, mu30:M30,
+                              mu21:M21, mu12:M12, mu03:M03},
+              Pairs),
     dict_pairs(Blob, blob, Pairs).
 
 hole_dict_(hole(A, X, Y), hole{area:A, centroid:[X, Y]}).

@@ -337,6 +337,11 @@ int unify_blob_features(term_t t, const Features &f, const Identification &id,
         }
         if (!hb.close() || !pair_term(b, "hole_list", v)) return FALSE;
     }
+    v = PL_new_term_ref();
+    if (!float_list(v, {f.mu20, f.mu02, f.mu11, f.mu30, f.mu21, f.mu12,
+                        f.mu03}) ||
+        !pair_term(b, "moments", v))
+        return FALSE;
     if (!pair_float(b, "perimeter", f.perimeter)) return FALSE;
     v = PL_new_term_ref();
     if (!float_list(v, {double(f.nx), double(f.ny), double(f.nd)}) ||
