@@ -62,6 +62,16 @@ test(features_invert_and_threshold,
     exclude(==(""), Lines0, Lines),
     assertion(length(Lines, 2)).
 
+test(features_with_calibration,
+     [ setup(tmp_dir_(D)), cleanup(delete_directory_and_contents(D)),
+       [A, C] == [200.0, [25.25, 10.0]] ]) :-
+    frame_(D, 'c.pgm', [rect(50.5, 20.5, 20, 20, 0)], F),
+    visys_([features, F, '--calibration=0.5,1,0,10.5'], Out, exit(0)),
+    open_string(Out, S),
+    json_read_dict(S, J),
+    A = J.area,
+    C = J.centroid.
+
 test(features_missing_image_fails, [Status == exit(1)]) :-
     visys_([features, '/no/such/image.pgm'], _, Status).
 

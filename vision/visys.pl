@@ -39,6 +39,7 @@ opt_type(threshold, threshold, integer|oneof([otsu])).
 opt_type(invert,    invert,    boolean).
 opt_type(clean,     clean,     nonneg).
 opt_type(scale,     scale,     number).
+opt_type(calibration, calibration, atom).
 opt_type(perimeter, perimeter, oneof([raw, corrected])).
 opt_type(min_area,  min_area,  number).
 opt_type(k,         k,         number).
@@ -67,6 +68,7 @@ opt_help(threshold, "Grey level from which a pixel is on, or otsu (128)").
 opt_help(invert,    "Dark objects on a light background").
 opt_help(clean,     "Shrink/grow iterations (1)").
 opt_help(scale,     "mm per pixel: camera coordinates from the corner").
+opt_help(calibration, "SX,SY,U0,V0: X = (x - U0) SX, Y = (y - V0) SY").
 opt_help(perimeter, "Chain count weighting (raw)").
 opt_help(min_area,  "Ignore blobs under this many pixels").
 opt_help(k,         "SYMM circle constant K").
@@ -137,12 +139,16 @@ must_have_args_(Args) :-
                  *     FEATURES AND ORIENT      *
                  *******************************/
 
-% --threshold=N|otsu --invert --clean=N --scale=S --perimeter=corrected
+% --threshold=N|otsu --invert --clean=N --scale=S or
+% --calibration=SX,SY,U0,V0 --perimeter=corrected
 % --min_area=A --k=K --min_segment=R --library=F
 analysis_options_(Options, AOpts) :-
     foldl(analysis_option_(Options),
           [threshold, invert, clean, perimeter, min_area], [], A0),
-    (   option(scale(S), Options)
+    (   option(calibration(C), Options)
+    ->  calibration_option_(C, Cal),
+        A1 = [calibration(Cal)|A0]
+    ;   option(scale(S), Options)
     ->  A1 = [calibration(calibration(S, S, -0.5, -0.5))|A0]
     ;   A1 = A0
     ),
@@ -155,6 +161,14 @@ analysis_options_(Options, AOpts) :-
     ->  vision_library_load(File, Lib),
         AOpts = [library(Lib)|A2]
     ;   AOpts = A2
+    ).
+
+% --calibration=SX,SY,U0,V0
+calibration_option_(A, calibration(Sx, Sy, U0, V0)) :-
+    (   atomic_list_concat(Parts, ',', A),
+        maplist([P, N]>>atom_number(P, N), Parts, [Sx, Sy, U0, V0])
+    ->  true
+    ;   domain_error(visys_calibration, A)
     ).
 
 analysis_option_(Options, Name, A0, A) :-
