@@ -220,4 +220,33 @@ test(host_side_vision_link_round_trip,
     vision_link_close(V),
     process_wait(Pid, Status, [timeout(20)]).
 
+% A TCP server station: a host that goes away makes room for the next;
+% `-1` ends it.
+station_tcp_process_(Dir, Port, Pid, Out) :-
+    atom_concat('--source=dir:', Dir, SourceOpt),
+    process_create(path(swipl),
+                   [ 'vision/visys.pl', station, '--listen=0', SourceOpt,
+                     '--library=vision/shapes/demo.shapes',
+                     '--cell=prolog/cells/demo.pl' ],
+                   [ process(Pid), stdout(pipe(Out)), stderr(null) ]),
+    read_line_to_string(Out, Line),
+    split_string(Line, " ", "", ["tcp", P]),
+    number_string(Port, P).
+
+test(tcp_server_hosts_in_turn,
+     [ setup(( frames_(D), station_tcp_process_(D, Port, Pid, Out) )),
+       cleanup(stop_pty_(D, Pid, Out)),
+       [N1, N2, Status] == [2, 2, exit(0)] ]) :-
+    format(atom(Spec), 'tcp:localhost:~w', [Port]),
+    vision_link_open(Spec, V1, [ack_timeout(20)]),
+    vision_picture(V1, 2, 100, O1),
+    length(O1, N1),
+    vision_link_close(V1),                    % goes away without -1
+    vision_link_open(Spec, V2, [ack_timeout(20)]),
+    vision_picture(V2, 2, 100, O2),
+    length(O2, N2),
+    vision_disengage(V2),
+    vision_link_close(V2),
+    process_wait(Pid, Status, [timeout(20)]).
+
 :- end_tests(vision_station).

@@ -6,7 +6,8 @@
           [ station_config/2,           % +Options, -Config
             station_line/5,             % +Line, +Config, +State0, -Replies,
                                         % -State
-            station_serve/2             % +Link, +Config
+            station_serve/2,            % +Link, +Config
+            station_serve/3             % +Link, +Config, -End
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -140,26 +141,36 @@ sci_(V, S) :-
     string_upper(S0, S).
 
 %!  station_serve(+Link, +Config) is det.
+%!  station_serve(+Link, +Config, -End) is det.
 %
-%   Serve requests from Link until `-1` or until the host goes away
-%   (tskmstr(link_closed(_))).  Noise bytes in a request are dropped by
-%   the link layer; a line is read without a deadline.
+%   Serve requests from Link until `-1` (End = disengaged) or until the
+%   host goes away (End = closed: tskmstr(link_closed(_)), or a write
+%   to a peer that left).  Noise bytes in a request are dropped by the
+%   link layer; a line is read without a deadline.
 
 station_serve(Link, Config) :-
-    serve_(Link, Config, idle).
+    station_serve(Link, Config, _).
 
-serve_(Link, Config, State0) :-
+station_serve(Link, Config, End) :-
+    serve_(Link, Config, idle, End).
+
+serve_(Link, Config, State0, End) :-
     catch(link_read_line(Link, Line, [timeout(infinite)]), E, true),
     (   nonvar(E)
     ->  (   E = error(tskmstr(link_closed(_)), _)
-        ->  true
+        ->  End = closed
         ;   throw(E)
         )
     ;   station_line(Line, Config, State0, Replies, State),
-        forall(member(R, Replies), link_send_line(Link, R)),
-        (   State == stopped
-        ->  linger_(Link)
-        ;   serve_(Link, Config, State)
+        catch(forall(member(R, Replies), link_send_line(Link, R)),
+              error(io_error(write, _), _),
+              Gone = true),
+        (   Gone == true
+        ->  End = closed
+        ;   State == stopped
+        ->  linger_(Link),
+            End = disengaged
+        ;   serve_(Link, Config, State, End)
         )
     ).
 

@@ -17,6 +17,7 @@
 :- use_module(library(apply)).
 :- use_module(library(option)).
 :- use_module(library(http/json)).
+:- use_module(library(socket)).
 :- use_module(vision).
 :- use_module(station).
 :- use_module('../prolog/links/link').
@@ -58,6 +59,7 @@ opt_type(seed,      seed,      nonneg).
 opt_type(turn,      turn,      atom).
 opt_type(link,      link,      atom).
 opt_type(pty,       pty,       boolean).
+opt_type(listen,    listen,    nonneg).
 opt_type(source,    source,    atom).
 opt_type(cameras,   cameras,   atom).
 
@@ -88,6 +90,7 @@ opt_help(seed,      "teach: random seed").
 opt_help(turn,      "teach: range of angles LO:HI (0:360)").
 opt_help(link,      "station: tty path, pty:PATH or tcp:HOST:PORT").
 opt_help(pty,       "station: make a pty and print its path").
+opt_help(listen,    "station: serve TCP on this port (0: any), print it").
 opt_help(source,    "station: dir:D, file:F or device:N").
 opt_help(cameras,   "station: camera numbers served (1,2)").
 
@@ -417,7 +420,8 @@ field_term_(Field, _, _) :-
                  *           STATION            *
                  *******************************/
 
-% --link=SPEC (or --pty: make a pty and print its slave path)
+% --link=SPEC (or --pty: make a pty and print its slave path, or
+% --listen=PORT: a TCP server)
 % --source=dir:D|file:F|device:N  --library=F  --cameras=1,2
 % --cell=F (each camera's scale) or --scale=S, analysis options
 station_(Options) :-
@@ -434,8 +438,41 @@ station_(Options) :-
     exclude([O]>>functor(O, calibration, _), AOpts0, AOpts),
     station_config([source(Source), library(Lib), cameras(Cameras),
                     analysis(AOpts)|Cals], Config),
-    station_link_(Options, Link),
-    call_cleanup(station_serve(Link, Config), link_close(Link)).
+    (   option(listen(Port), Options)
+    ->  station_listen_(Port, Config)
+    ;   station_link_(Options, Link),
+        call_cleanup(station_serve(Link, Config), link_close(Link))
+    ).
+
+% A TCP server: one host at a time; a host that goes away makes room
+% for the next, `-1` ends the program.  Port 0 picks a free port; the
+% port is printed as "tcp PORT".
+station_listen_(Port0, Config) :-
+    tcp_socket(Socket),
+    call_cleanup(( tcp_setopt(Socket, reuseaddr),
+                   Port = Port0,
+                   (   Port == 0
+                   ->  tcp_bind(Socket, Bound)
+                   ;   tcp_bind(Socket, Port),
+                       Bound = Port
+                   ),
+                   tcp_listen(Socket, 1),
+                   format("tcp ~w~n", [Bound]),
+                   flush_output,
+                   accept_loop_(Socket, Config) ),
+                 tcp_close_socket(Socket)).
+
+accept_loop_(Socket, Config) :-
+    tcp_accept(Socket, Client, Peer),
+    tcp_open_socket(Client, Pair),
+    stream_pair(Pair, In, Out),
+    format(atom(Spec), 'tcp-client:~w', [Peer]),
+    link_from_streams(Spec, In, Out, Link, []),
+    call_cleanup(station_serve(Link, Config, End), link_close(Link)),
+    (   End == disengaged
+    ->  true
+    ;   accept_loop_(Socket, Config)
+    ).
 
 station_link_(Options, Link) :-
     (   option(pty(true), Options)
