@@ -300,18 +300,70 @@ test(calibrate_from_targets) :-
                                    abs(X/1.25 - 0.5 - U) < 1,
                                    abs(Y/1.25 - 0.5 - V) < 1 )) ),
                   Blobs, Ordered),
-          vision_calibrate(I, Ordered, calibration(Sx, Sy, U0, V0), []) ),
+          vision_calibrate(I, Ordered, calibration(Sx, Sy, U0, V0, D), []) ),
         vision_image_close(I)),
     assertion(abs(Sx - 1.25) < 0.005),
     assertion(abs(Sy - 1.25) < 0.005),
     assertion(abs(U0 + 0.5) < 0.2),
-    assertion(abs(V0 + 0.5) < 0.2).
+    assertion(abs(V0 + 0.5) < 0.2),
+    assertion(abs(D) < 0.2).
+
+% A camera turned 10 degrees in the image plane, 0.8 x 1.1 mm pixels,
+% its origin at pixel (40, 20): the fit finds all five, and with that
+% calibration a part's position and angle come out in camera terms.
+test(calibrate_turned_camera) :-
+    Cal = calibration(0.8, 1.1, 40, 20, 10),
+    Targets = [20.0-10.0, 200.0-30.0, 90.0-100.0, 250.0-120.0],
+    maplist(camera_pixel_(Cal), Targets, Pixels),
+    maplist([U-V, circle(U, V, 6)]>>true, Pixels, Shapes),
+    setup_call_cleanup(
+        vision_render_image(512, 200, Shapes, I, []),
+        ( vision_blobs(I, Blobs, []),
+          maplist([B, T]>>( get_dict(pixel_centroid, B, [U, V]),
+                            once(( nth1(K, Pixels, PU-PV),
+                                   abs(PU - U) < 1, abs(PV - V) < 1,
+                                   nth1(K, Targets, T) )) ),
+                  Blobs, Ordered),
+          vision_calibrate(I, Ordered, Fit, []) ),
+        vision_image_close(I)),
+    Fit = calibration(Sx, Sy, U0, V0, Deg),
+    assertion(abs(Sx - 0.8) < 0.01),
+    assertion(abs(Sy - 1.1) < 0.01),
+    assertion(abs(U0 - 40) < 0.5),
+    assertion(abs(V0 - 20) < 0.5),
+    assertion(abs(Deg - 10) < 0.2).
+
+test(turned_calibration_turns_positions_and_angles) :-
+    Cal = calibration(1.0, 1.0, 0, 0, 30),
+    setup_call_cleanup(
+        vision_render_image(200, 100, [rect(100, 50, 60, 20, 0)], I, []),
+        vision_blobs(I, [B], [calibration(Cal)]),
+        vision_image_close(I)),
+    [X, Y] = B.centroid,
+    [U, V] = B.pixel_centroid,
+    assertion(abs(X - (U*cos(pi/6) - V*sin(pi/6))) < 1e-9),
+    assertion(abs(Y - (U*sin(pi/6) + V*cos(pi/6))) < 1e-9),
+    assertion(abs(B.orientations.prax - 30) < 0.5).
+
+% pixel of camera point X-Y: (x, y) = (U0, V0) + S^-1 Rot(-Deg) (X, Y)
+camera_pixel_(calibration(Sx, Sy, U0, V0, Deg), X-Y, U-V) :-
+    A is -Deg * pi / 180,
+    U is U0 + (X*cos(A) - Y*sin(A)) / Sx,
+    V is V0 + (X*sin(A) + Y*cos(A)) / Sy.
 
 test(calibrate_needs_a_blob_per_target,
-     [error(domain_error(vision_targets, [1-1, 2-2]))]) :-
+     [error(domain_error(vision_targets, [1-1, 2-2, 3-1]))]) :-
     setup_call_cleanup(
         vision_render_image(100, 100, [circle(50, 50, 5)], I, []),
-        vision_calibrate(I, [1-1, 2-2], _, []),
+        vision_calibrate(I, [1-1, 2-2, 3-1], _, []),
+        vision_image_close(I)).
+
+test(calibrate_targets_on_a_line,
+     [error(domain_error(vision_targets, _))]) :-
+    setup_call_cleanup(
+        vision_render_image(100, 100, [circle(20, 20, 5), circle(50, 50, 5),
+                                       circle(80, 80, 5)], I, []),
+        vision_calibrate(I, [1-1, 2-2, 3-3], _, []),
         vision_image_close(I)).
 
 test(grab_from_missing_device,

@@ -49,7 +49,7 @@ options (all optional):
     threshold(N)     grey >= N is 'on' (default 128); threshold(otsu)
     invert(Bool)     dark objects on a light background (false)
     clean(N)         shrink/grow iterations for noise removal (1)
-    calibration(calibration(Sx, Sy, U0, V0))   (calibration(1,1,0,0))
+    calibration(calibration(Sx, Sy, U0, V0[, Deg]))   (calibration(1,1,0,0))
     perimeter(W)     raw (appendix B counts, default) | corrected
     min_area(A)      ignore blobs under A pixels (1)
     symm(K, MinSeg)  SYMM parameters for the orientation listing
@@ -351,7 +351,7 @@ angle_norm_(A0, A) :-
     ).
 
 options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
-                                K, MinSeg)) :-
+                                K, MinSeg, Theta)) :-
     option(threshold(T0), Options, 128),
     (   T0 == otsu
     ->  T = -1
@@ -364,7 +364,7 @@ options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
     option(clean(Clean), Options, 1),
     must_be(nonneg, Clean),
     option(calibration(Cal), Options, calibration(1, 1, 0, 0)),
-    calibration_(Cal, Sx, Sy, U0, V0),
+    calibration_(Cal, Sx, Sy, U0, V0, Theta),
     option(perimeter(W), Options, raw),
     must_be(oneof([raw, corrected]), W),
     (   W == corrected
@@ -391,12 +391,17 @@ must_be_positive_(X) :-
 bool_int_(true, 1).
 bool_int_(false, 0).
 
-calibration_(Cal, Sx, Sy, U0, V0) :-
-    (   Cal = calibration(Sx, Sy, U0, V0)
+% calibration(Sx, Sy, U0, V0) is calibration(Sx, Sy, U0, V0, 0)
+calibration_(Cal, Sx, Sy, U0, V0, Theta) :-
+    (   (   Cal = calibration(Sx, Sy, U0, V0)
+        ->  Theta = 0
+        ;   Cal = calibration(Sx, Sy, U0, V0, Theta)
+        )
     ->  must_be_positive_(Sx),
         must_be_positive_(Sy),
         must_be(number, U0),
-        must_be(number, V0)
+        must_be(number, V0),
+        must_be(number, Theta)
     ;   type_error(vision_calibration, Cal)
     ).
 
@@ -456,49 +461,75 @@ vision_reference(Image, Refs, Options) :-
 
 %!  vision_calibrate(+Image, +Targets, -Calibration, +Options) is det.
 %
-%   Camera calibration from a frame of N >= 2 targets (blobs, in scan
-%   order) whose camera coordinates Targets = [X-Y, ...] (mm) are known:
-%   the least-squares fit of X = (x - U0) Sx and Y = (y - V0) Sy to the
-%   blobs' pixel centroids, as calibration(Sx, Sy, U0, V0).  The camera
-%   axes are taken along the image axes (the demo cameras look straight
-%   down); the camera's pose in the world is the cell's (doc/world.md).
-%   Options as vision_blobs/3 (calibration is ignored).
+%   Camera calibration from a frame of N >= 3 targets (blobs, in scan
+%   order, not all on a line) whose camera coordinates Targets =
+%   [X-Y, ...] (mm) are known: the least-squares affine fit of camera to
+%   pixel coordinates, read as Calibration = calibration(Sx, Sy, U0, V0,
+%   Deg), camera = Rot(Deg) ((x - U0) Sx, (y - V0) Sy): the pixel scale,
+%   the pixel position of the camera origin and the turn of the camera's
+%   x axis from the image's, the camera's pose in the image plane.  (Its
+%   pose in the world is the cell's, doc/world.md.)  Options as
+%   vision_blobs/3 (calibration is ignored).
 %
 %   @error domain_error(vision_targets, Targets) when the frame has not
-%          one blob per target or the targets do not span both axes
+%          one blob per target, the targets are on a line, or the fit
+%          mirrors the image
 
-vision_calibrate(Image, Targets, calibration(Sx, Sy, U0, V0), Options0) :-
+vision_calibrate(Image, Targets, calibration(Sx, Sy, U0, V0, Deg),
+                 Options0) :-
     must_be(list, Targets),
     exclude([O]>>functor(O, calibration, 1), Options0, Options),
     vision_blobs(Image, Blobs, Options),
     length(Targets, N),
-    (   N >= 2,
+    (   N >= 3,
         length(Blobs, N)
     ->  true
     ;   domain_error(vision_targets, Targets)
     ),
     maplist([B, U-V]>>get_dict(pixel_centroid, B, [U, V]), Blobs, UVs),
-    pairs_keys_values(UVs, Us, Vs),
     pairs_keys_values(Targets, Xs, Ys),
-    (   line_fit_(Us, Xs, Sx, Bx),
-        line_fit_(Vs, Ys, Sy, By),
-        Sx > 0, Sy > 0
-    ->  U0 is -Bx / Sx,
-        V0 is -By / Sy
+    (   plane_fit_(UVs, Xs, A, B, C),
+        plane_fit_(UVs, Ys, D, E, F),
+        Det is A*E - B*D,
+        Det > 1e-12
+    ->  Sx is sqrt(A*A + D*D),
+        Sy is sqrt(B*B + E*E),
+        Theta is atan2(D, A),
+        Deg is Theta * 180 / pi,
+        % (U0, V0) = -M^-1 (C, F), M = [A B; D E]
+        U0 is -( E*C - B*F) / Det,
+        V0 is -(-D*C + A*F) / Det
     ;   domain_error(vision_targets, Targets)
     ).
 
-% Least squares Y = A X + B; fails when the X do not vary.
-line_fit_(Xs, Ys, A, B) :-
-    length(Xs, N),
-    sum_list(Xs, Sx),
-    sum_list(Ys, Sy),
-    foldl([X, Y, P0, P]>>(P is P0 + X*Y), Xs, Ys, 0, Sxy),
-    foldl([X, Q0, Q]>>(Q is Q0 + X*X), Xs, 0, Sxx),
-    D is N*Sxx - Sx*Sx,
+% Least squares Z = A u + B v + C over the points U-V; fails when the
+% points are on a line.
+plane_fit_(UVs, Zs, A, B, C) :-
+    foldl(normal_sums_, UVs, Zs, s(0,0,0,0,0,0,0,0,0), S),
+    S = s(N, Su, Sv, Suu, Suv, Svv, Sz, Suz, Svz),
+    cramer3_([[Suu, Suv, Su], [Suv, Svv, Sv], [Su, Sv, N]],
+             [Suz, Svz, Sz], [A, B, C]).
+
+normal_sums_(U-V, Z, s(N0, Su0, Sv0, Suu0, Suv0, Svv0, Sz0, Suz0, Svz0),
+             s(N, Su, Sv, Suu, Suv, Svv, Sz, Suz, Svz)) :-
+    N is N0 + 1, Su is Su0 + U, Sv is Sv0 + V,
+    Suu is Suu0 + U*U, Suv is Suv0 + U*V, Svv is Svv0 + V*V,
+    Sz is Sz0 + Z, Suz is Suz0 + U*Z, Svz is Svz0 + V*Z.
+
+cramer3_(M, R, [X, Y, Z]) :-
+    det3_(M, D),
     abs(D) > 1e-9,
-    A is (N*Sxy - Sx*Sy) / D,
-    B is (Sy - A*Sx) / N.
+    M = [[A, B, C], [D1, E, F], [G, H, I]],
+    R = [R1, R2, R3],
+    det3_([[R1, B, C], [R2, E, F], [R3, H, I]], Dx),
+    det3_([[A, R1, C], [D1, R2, F], [G, R3, I]], Dy),
+    det3_([[A, B, R1], [D1, E, R2], [G, H, R3]], Dz),
+    X is Dx / D,
+    Y is Dy / D,
+    Z is Dz / D.
+
+det3_([[A, B, C], [D, E, F], [G, H, I]], Det) :-
+    Det is A*(E*I - F*H) - B*(D*I - F*G) + C*(D*H - E*G).
 
                  /*******************************
                  *         SHAPE LIBRARY        *

@@ -109,7 +109,7 @@ int get_image(term_t t, cv::Mat **m)
 
 // ---- term reading helpers -------------------------------------------
 
-functor_t FUNCTOR_minus2, FUNCTOR_params11, FUNCTOR_rec15;
+functor_t FUNCTOR_minus2, FUNCTOR_params12, FUNCTOR_rec15;
 
 int arg_double(term_t t, int i, double *d)
 {
@@ -207,20 +207,22 @@ Method method_of(const char *m)
 }
 
 // params(Threshold, Invert, Clean, Sx, Sy, U0, V0, Corrected, MinArea,
-//        K, MinSegment)
+//        K, MinSegment, ThetaDeg)
 int get_params(term_t t, PrepareOptions &prep, DescribeOptions &desc,
                MethodParams &mp)
 {
     int inv, corr;
-    if (!PL_is_functor(t, FUNCTOR_params11))
+    double theta_deg;
+    if (!PL_is_functor(t, FUNCTOR_params12))
         return PL_type_error("vision_params", t);
     if (!arg_int(t, 1, &prep.threshold) || !arg_int(t, 2, &inv) ||
         !arg_int(t, 3, &prep.clean) || !arg_double(t, 4, &desc.cal.sx) ||
         !arg_double(t, 5, &desc.cal.sy) || !arg_double(t, 6, &desc.cal.u0) ||
         !arg_double(t, 7, &desc.cal.v0) || !arg_int(t, 8, &corr) ||
         !arg_double(t, 9, &desc.min_area) || !arg_double(t, 10, &mp.k) ||
-        !arg_double(t, 11, &mp.min_segment))
+        !arg_double(t, 11, &mp.min_segment) || !arg_double(t, 12, &theta_deg))
         return FALSE;
+    desc.cal.theta = theta_deg * M_PI / 180.0;
     prep.invert = inv != 0;
     desc.weights = corr ? PerimeterWeights::Corrected : PerimeterWeights::Raw;
     return TRUE;
@@ -328,11 +330,10 @@ int unify_blob_features(term_t t, const Features &f, const Identification &id,
         v = PL_new_term_ref();
         ListBuilder hb(v);
         for (const HoleInfo &h : f.holes) {
-            double hx = (h.cx - (f.cx - f.x / f.sx)) * f.sx;
-            double hy = (h.cy - (f.cy - f.y / f.sy)) * f.sy;
             if (!hb.next() ||
                 !PL_unify_term(hb.head, PL_FUNCTOR_CHARS, "hole", 3,
-                               PL_FLOAT, h.area, PL_FLOAT, hx, PL_FLOAT, hy))
+                               PL_FLOAT, h.area, PL_FLOAT, h.x, PL_FLOAT,
+                               h.y))
                 return FALSE;
         }
         if (!hb.close() || !pair_term(b, "hole_list", v)) return FALSE;
@@ -568,7 +569,7 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
 extern "C" void install_vision4pl()
 {
     FUNCTOR_minus2 = PL_new_functor(PL_new_atom("-"), 2);
-    FUNCTOR_params11 = PL_new_functor(PL_new_atom("params"), 11);
+    FUNCTOR_params12 = PL_new_functor(PL_new_atom("params"), 12);
     FUNCTOR_rec15 = PL_new_functor(PL_new_atom("rec"), 15);
     PL_register_foreign("vision_render_", 8, (pl_function_t)pl_render, 0);
     PL_register_foreign("vision_image_read_", 2, (pl_function_t)pl_image_read,

@@ -70,7 +70,8 @@ opt_help(threshold, "Grey level from which a pixel is on, or otsu (128)").
 opt_help(invert,    "Dark objects on a light background").
 opt_help(clean,     "Shrink/grow iterations (1)").
 opt_help(scale,     "mm per pixel: camera coordinates from the corner").
-opt_help(calibration, "SX,SY,U0,V0: X = (x - U0) SX, Y = (y - V0) SY").
+opt_help(calibration, "SX,SY,U0,V0[,DEG]: camera = Rot(DEG) ((x - U0) SX, \c
+                       (y - V0) SY)").
 opt_help(perimeter, "Chain count weighting (raw)").
 opt_help(min_area,  "Ignore blobs under this many pixels").
 opt_help(k,         "SYMM circle constant K").
@@ -166,10 +167,15 @@ analysis_options_(Options, AOpts) :-
     ;   AOpts = A2
     ).
 
-% --calibration=SX,SY,U0,V0
-calibration_option_(A, calibration(Sx, Sy, U0, V0)) :-
+% --calibration=SX,SY,U0,V0[,DEG]
+calibration_option_(A, Cal) :-
     (   atomic_list_concat(Parts, ',', A),
-        maplist([P, N]>>atom_number(P, N), Parts, [Sx, Sy, U0, V0])
+        maplist([P, N]>>atom_number(P, N), Parts, Ns),
+        (   Ns = [Sx, Sy, U0, V0]
+        ->  Cal = calibration(Sx, Sy, U0, V0)
+        ;   Ns = [Sx, Sy, U0, V0, Deg],
+            Cal = calibration(Sx, Sy, U0, V0, Deg)
+        )
     ->  true
     ;   domain_error(visys_calibration, A)
     ).

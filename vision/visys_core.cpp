@@ -463,6 +463,13 @@ void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
 // ---------------------------------------------------------------------
 // Descriptors
 
+cv::Point2d Calibration::camera(double x, double y) const
+{
+    const double dx = (x - u0) * sx, dy = (y - v0) * sy;
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {c * dx - s * dy, s * dx + c * dy};
+}
+
 std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
                                const DescribeOptions &opt)
 {
@@ -480,8 +487,10 @@ std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
         const double A = m.m00, xb = m.m10 / A, yb = m.m01 / A;
         f.cx = b.refx + xb;
         f.cy = b.refy + yb;
-        f.x = (f.cx - opt.cal.u0) * sx;
-        f.y = (f.cy - opt.cal.v0) * sy;
+        f.theta = opt.cal.theta;
+        const cv::Point2d cam = opt.cal.camera(f.cx, f.cy);
+        f.x = cam.x;
+        f.y = cam.y;
         f.mu20 = m.m20 - m.m10 * xb;
         f.mu02 = m.m02 - m.m01 * yb;
         f.mu11 = m.m11 - m.m10 * yb;
@@ -521,6 +530,9 @@ std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
                            f.nd, nullptr);
             HoleInfo hc = h;
             hc.area = h.area * sx * sy;
+            const cv::Point2d hcam = opt.cal.camera(h.cx, h.cy);
+            hc.x = hcam.x;
+            hc.y = hcam.y;
             f.holes.push_back(hc);
         }
         double p = f.nx * sx + f.ny * sy + f.nd * sd;
@@ -697,14 +709,21 @@ bool orient(const Features &f, Method m, const MethodParams &p,
             double &angle)
 {
     Scales s = scales_of(f);
+    bool ok = false;
+    double a = 0;
     switch (m) {
-    case Method::Hole: return orient_hole(f, s, angle);
-    case Method::Prax: return orient_prax(f, s, angle);
-    case Method::Max: return orient_radius(f, s, true, angle);
-    case Method::Min: return orient_radius(f, s, false, angle);
-    case Method::Symm: return orient_symm(f, s, p, angle);
+    case Method::Hole: ok = orient_hole(f, s, a); break;
+    case Method::Prax: ok = orient_prax(f, s, a); break;
+    case Method::Max: ok = orient_radius(f, s, true, a); break;
+    case Method::Min: ok = orient_radius(f, s, false, a); break;
+    case Method::Symm: ok = orient_symm(f, s, p, a); break;
     }
-    return false;
+    if (ok) {
+        // from the scaled image frame to the camera frame
+        a += f.theta;
+        angle = std::atan2(std::sin(a), std::cos(a));
+    }
+    return ok;
 }
 
 Orientations orient_all(const Features &f, const MethodParams &p)

@@ -69,6 +69,7 @@ struct Moments {                 // raw sums about a reference point
 
 struct HoleInfo {
     double area = 0, cx = 0, cy = 0;        // pixels
+    double x = 0, y = 0;                    // camera coordinates
     int start_x = 0, start_y = 0;           // topmost-leftmost hole pixel
 };
 
@@ -105,9 +106,13 @@ void label(const cv::Mat &binary, bool with_holes, Labelling &lab);
 
 // ---- descriptors (appendix B) ---------------------------------------
 
+// Camera coordinates: Rot(theta) ((x - u0) sx, (y - v0) sy); angles
+// in the camera frame are the image's plus theta.
 struct Calibration {
     double sx = 1.0, sy = 1.0;   // mm (or any unit) per pixel
     double u0 = 0.0, v0 = 0.0;   // pixel position of the camera origin
+    double theta = 0.0;          // camera x from image x, radians
+    cv::Point2d camera(double x, double y) const;
 };
 
 enum class PerimeterWeights { Raw, Corrected };
@@ -124,6 +129,7 @@ struct Features {
     double cx = 0, cy = 0;       // pixels
     double x = 0, y = 0;         // calibrated, camera coordinates
     double sx = 1, sy = 1;       // the calibration's scale
+    double theta = 0;            // and its turn
     double mu20 = 0, mu02 = 0, mu11 = 0, mu30 = 0, mu21 = 0, mu12 = 0,
            mu03 = 0;             // central moments, pixels
     double i1 = 0, i2 = 0, i3 = 0;
@@ -132,7 +138,7 @@ struct Features {
     double s1 = 0, groover = 0, density = 0;
     int xmin, ymin, xmax, ymax;
     bool touches_border = false;
-    std::vector<HoleInfo> holes; // area in calibrated units, centre pixels
+    std::vector<HoleInfo> holes; // area calibrated; centre pixels and x, y
     std::vector<cv::Point> outline;   // outer boundary, pixel centres
 };
 
