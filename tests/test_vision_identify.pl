@@ -58,6 +58,9 @@ unseen_(Type, Lib, N, Seed, Results) :-
 all_named_(Type, Results) :-
     forall(member(Name-_, Results), assertion(Name == Type)).
 
+% The committed vision/shapes/demo.shapes against the cell's current
+% silhouettes: when this fails after a change to prolog/cells/demo.pl,
+% run `make vision-demo-shapes` and commit the library.
 test(demo_library_identifies_each_type,
      [forall(member(T, [disk, bolt, nut, t_section, plate, pallet]))]) :-
     demo_library_(Lib),

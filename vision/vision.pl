@@ -766,7 +766,9 @@ offset_sum_(Key, Blob, True, X0-Y0, X-Y) :-
 %   turn(Lo, Hi) the range of the random angles (0, 360),
 %   clean(I) (1), perimeter(W) (raw), and those of vision_teach/4
 %   (method, margin).  The record has the offset that makes the
-%   reported angle the part's x axis.
+%   reported angle the part's x axis.  The placements come from the
+%   random generator seeded with seed(S) (set_random/1), so a teach is
+%   reproducible.
 
 vision_teach_silhouette(Name, Silhouette, Record, Options) :-
     must_be(atom, Name),
