@@ -159,6 +159,18 @@ test(receive_reports_instead_of_raising,
     raw_send(M, `\r\n`),
     link_receive(H, 1, G2).
 
+test(a_flood_without_newline_comes_back_in_lines_of_4096,
+     [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
+       [L1, L2] == [4096, 4] ]) :-
+    length(Xs, 4100),
+    maplist(=(0'x), Xs),
+    raw_send(M, Xs),
+    raw_send(M, `\n`),
+    link_read_line(H, A, [timeout(2)]),
+    link_read_line(H, B, [timeout(2)]),
+    string_length(A, L1),
+    string_length(B, L2).
+
 test(bytes_must_be_bytes, [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
                             error(type_error(between(0, 255), 256), _) ]) :-
     link_send_bytes(H, [256]).

@@ -58,8 +58,10 @@ Every link_open/3, link_create_pty/3 and link_from_streams/5 takes the
 option transcript(+Stream).
 
 Lines on the wire end in CR LF; a reader accepts LF alone and ignores
-every CR.  Bytes other than printable ASCII, TAB, CR and LF are noise:
-they are removed from the line and returned through noise(-Codes).
+every CR.  4096 bytes without a LF are returned as a line, so a flood
+cannot grow the pending buffer without end.  Bytes other than printable
+ASCII, TAB, CR and LF are noise: they are removed from the line and
+returned through noise(-Codes).
 
 Errors (all error(Formal, Context)):
 
@@ -292,8 +294,20 @@ deadline_(Timeout, Deadline) :-
 read_line_until_(Link, Deadline, Got) :-
     Link = link(_, _, _, Buf, _, _),
     arg(1, Buf, Pending),
-    (   append(Line, [0'\n|Rest], Pending)
-    ->  nb_setarg(1, Buf, Rest),
+    max_line_(Max),
+    (   append(Line0, [0'\n|Rest0], Pending)
+    ->  (   length(Line0, Len),
+            Len > Max
+        ->  cut_line_(Max, Pending, Line, Rest)
+        ;   Line = Line0,
+            Rest = Rest0
+        ),
+        nb_setarg(1, Buf, Rest),
+        Got = raw(Line)
+    ;   length(Pending, Len),
+        Len >= Max
+    ->  cut_line_(Max, Pending, Line, Rest),
+        nb_setarg(1, Buf, Rest),
         Got = raw(Line)
     ;   remaining_(Deadline, Remaining),
         (   Remaining \== infinite,
@@ -309,6 +323,14 @@ read_line_until_(Link, Deadline, Got) :-
             )
         )
     ).
+
+cut_line_(Max, Pending, Line, Rest) :-
+    length(Line, Max),
+    append(Line, Rest, Pending).
+
+%   No protocol line is longer; a peer that sends more without a LF is
+%   broken or noise, and its bytes come back as lines of this length.
+max_line_(4096).
 
 remaining_(infinite, infinite) :-
     !.
