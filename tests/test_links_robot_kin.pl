@@ -7,21 +7,32 @@
 :- use_module('../prolog/links/robot_link').
 :- use_module('../prolog/sim/sim_cell').
 
-start(Sim, R) :-
+%   One simulator for the unit, reset before each test.
+start_shared :-
     sim_start([cell(none), time_scale(0)], Sim),
     sim_robot_spec(Sim, Spec),
     robot_load(tskmstr(robots/excalibur), Robot),
-    robot_link_open(Spec, Robot, R, []).
+    robot_link_open(Spec, Robot, R, []),
+    nb_setval(kin_shared, s(Sim, R)).
 
-stop(Sim, R) :-
+stop_shared :-
+    nb_getval(kin_shared, s(Sim, R)),
     catch(robot_link_close(R), _, true),
-    sim_stop(Sim).
+    sim_stop(Sim),
+    nb_setval(kin_shared, none).
+
+start(Sim, R) :-
+    nb_getval(kin_shared, s(Sim, R)),
+    sim_reset(Sim).
+
+stop(_, _).
 
 requests(Sim, N) :-
     sim_truth(Sim, T),
     N = T.requests.
 
-:- begin_tests(robot_link_kin).
+:- begin_tests(robot_link_kin, [ setup(start_shared),
+                                  cleanup(stop_shared) ]).
 
 test(moveto_in_degrees_reaches_the_controller_in_hundredths,
      [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
@@ -63,5 +74,17 @@ test(simulator_limits_are_the_robot_descriptions,
     % 100.01 degrees, past joint 2's limit of 100: only the unit-level
     % request can send it
     robot_request(R, moveto([0, 10001, 0, 0, 0, 0], 0), _).
+
+test(gripper_outside_its_range_is_never_sent,
+     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
+       [E, N1] == [domain_error(gripper_units(0, 100), 101), N0] ]) :-
+    requests(Sim, N0),
+    catch(robot_gripper_open(R, 101), error(E, _), true),
+    requests(Sim, N1).
+
+test(moveto_gripper_checked_too,
+     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
+       error(domain_error(gripper_units(0, 100), -5), _) ]) :-
+    robot_moveto(R, [0, 0, -90, 0, -90, 0], -5).
 
 :- end_tests(robot_link_kin).

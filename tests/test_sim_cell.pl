@@ -101,24 +101,34 @@ test(station_sees_no_disk_after_it_left_the_view,
 
 :- end_tests(sim_cell).
 
-:- begin_tests(sim_control).
+start_bare :-
+    sim_start([cell(none), time_scale(0)], Sim),
+    nb_setval(bare_shared, Sim).
 
-start_bare(Sim) :-
-    sim_start([cell(none), time_scale(0)], Sim).
+stop_bare :-
+    nb_getval(bare_shared, Sim),
+    sim_stop(Sim),
+    nb_setval(bare_shared, none).
+
+bare(Sim) :-
+    nb_getval(bare_shared, Sim),
+    sim_reset(Sim).
+
+:- begin_tests(sim_control, [ setup(start_bare), cleanup(stop_bare) ]).
 
 test(unknown_control_request,
-     [ setup(start_bare(Sim)), cleanup(sim_stop(Sim)),
-       error(domain_error(sim_control_request, jump), _) ]) :-
+     [ error(domain_error(sim_control_request, jump), _) ]) :-
+    bare(Sim),
     sim_control(Sim, jump, _).
 
 test(disconnect_is_for_tcp_clients_only,
-     [ setup(start_bare(Sim)), cleanup(sim_stop(Sim)),
-       error(domain_error(tcp_client, _), _) ]) :-
+     [ error(domain_error(tcp_client, _), _) ]) :-
+    bare(Sim),
     sim_fault(Sim, disconnect).
 
 test(log_of_the_lines_on_the_wire,
-     [ setup(start_bare(Sim)), cleanup(sim_stop(Sim)),
-       Log == [host("OPEN 30"), dropped("OK")] ]) :-
+     [ Log == [host("OPEN 30"), dropped("OK")] ]) :-
+    bare(Sim),
     sim_robot_spec(Sim, Spec),
     robot_link_open(Spec, none, R, [move_timeout(0.3), quiet(0.05)]),
     sim_control(Sim, clear_log, ok),
@@ -138,12 +148,10 @@ test(bad_option_is_the_simulators_error,
 
 :- end_tests(sim_control).
 
-:- begin_tests(sim_reset).
+:- begin_tests(sim_reset, [ setup(start_bare), cleanup(stop_bare) ]).
 
-test(reset_returns_to_the_start,
-     [ setup(sim_start([cell(none), time_scale(0)], Sim)),
-       cleanup(sim_stop(Sim)),
-       [J, G, N] == [J0, 0, 0] ]) :-
+test(reset_returns_to_the_start, [ [J, G, N] == [J0, 0, 0] ]) :-
+    bare(Sim),
     sim_truth(Sim, T0),
     J0 = T0.joints,
     sim_robot_spec(Sim, Spec),

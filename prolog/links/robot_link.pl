@@ -73,6 +73,7 @@ Errors:
 %
 %   Open the link to a controller and check it answers MANIP.
 %
+%   @error the errors of link_open/3 (no such device, TCP refused)
 %   @error tskmstr(robot_link_down(Spec)), tskmstr(robot_no_reply(Spec))
 robot_link_open(Spec, Robot, R, Options) :-
     must_be(list, Options),
@@ -126,14 +127,16 @@ event_(R, Event) :-
 %
 %   Move to Joints (six angles in degrees, the robot description's
 %   convention) with the gripper set point Gripper (integer units).
-%   The joints are checked against the robot's limits first.
+%   The joints are checked against the robot's limits first, and the
+%   gripper against its range when the robot describes a gripper.
 %
 %   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
+%   @error domain_error(gripper_units(U0, U1), Gripper) nothing is sent
 robot_moveto(R, Joints, Gripper) :-
     must_be_robot_link_(R),
     must_be(list(number), Joints),
-    must_be(integer, Gripper),
     R = robot_link(_, Robot, _, _),
+    check_gripper_(Robot, Gripper),
     robot_check_joints(Robot, Joints),
     robot_joints_units(Robot, Joints, Units),
     robot_request(R, moveto(Units, Gripper), ok).
@@ -150,14 +153,33 @@ robot_manip(R, Joints, Gripper) :-
 %!  robot_gripper_open(+R, +Size) is det.
 %!  robot_gripper_close(+R, +Size) is det.
 %
-%   OPEN Size / CLOSE Size: move the gripper to opening Size (units).
+%   OPEN Size / CLOSE Size: move the gripper to opening Size (units),
+%   checked against the robot's gripper range when it has one.
+%
+%   @error domain_error(gripper_units(U0, U1), Size) nothing is sent
 robot_gripper_open(R, Size) :-
-    must_be(integer, Size),
+    must_be_robot_link_(R),
+    R = robot_link(_, Robot, _, _),
+    check_gripper_(Robot, Size),
     robot_request(R, open(Size), ok).
 
 robot_gripper_close(R, Size) :-
-    must_be(integer, Size),
+    must_be_robot_link_(R),
+    R = robot_link(_, Robot, _, _),
+    check_gripper_(Robot, Size),
     robot_request(R, close(Size), ok).
+
+check_gripper_(Robot, G) :-
+    must_be(integer, G),
+    (   Robot \== none,
+        robot_property(Robot, gripper(_, units(U0, U1)))
+    ->  (   G >= min(U0, U1),
+            G =< max(U0, U1)
+        ->  true
+        ;   domain_error(gripper_units(U0, U1), G)
+        )
+    ;   true
+    ).
 
 %!  robot_request(+R, +Request, -Reply) is det.
 %
