@@ -266,9 +266,16 @@ station_start_(Config, Info) :-
                        [Visys, station, '--pty', Source, Lib, CellOpt],
                        [stdout(pipe(Out)), process(Pid)]),
         at_halt(catch(( process_kill(Pid), process_wait(Pid, _) ), _, true)),
-        call_cleanup(station_pty_(Out, Path), close(Out, [force(true)])),
+        station_pty_(Out, Path),
+        % whatever else it prints goes to our standard error, so that
+        % a write of the station never meets a closed pipe
+        thread_create(copy_lines_(Out, user_error), _, [detached(true)]),
         Info = [vision_pty(Path)]
     ).
+
+copy_lines_(In, Out) :-
+    catch(copy_stream_data(In, Out), _, true),
+    close(In, [force(true)]).
 
 station_pty_(Out, Path) :-
     wait_for_input([Out], Ready, 30),
