@@ -3,10 +3,8 @@
     cell and its vision station: the bytes the controller received, the
     world model against the simulator's truth, when vision was asked.
 
-    The cell is tests/dialogues/cell_executable.pl: the demo cell with
-    camera 2 over the disk (in prolog/cells/demo.pl the disk lies across
-    the edge of camera 2's image and the station cannot identify it; see
-    notes/repl.md).
+    The cell is the demo cell with camera 2 over the disk
+    (tests/dialogues/executable_cell.pl says why).
 */
 :- use_module(library(plunit)).
 :- use_module(library(memfile)).
@@ -21,11 +19,12 @@
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/primitives').
+:- use_module(dialogues/executable_cell).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
-:- dynamic result_/4.
+:- dynamic result_ran_/4.
 
 % Run the whole script once; the tests look at what it left.  Before
 % `exit` the script is cut, so the simulator can be asked for its truth.
@@ -39,8 +38,8 @@ run_dialogue :-
     setup_call_cleanup(
         ( open_string(Script, In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [cell('tests/dialogues/cell_executable.pl'),
-                        time_scale(0)], Sv, S0, Handles),
+          executable_cell_file(CellFile),
+          cell_open(D, [cell(CellFile), time_scale(0)], Sv, S0, Handles),
           session_new(D, Sv, [state(S0)], Se0),
           run_lines_(Se0, Session)
         ),
@@ -51,8 +50,9 @@ run_dialogue :-
     sim_truth(Sim, Truth),
     sim_log(Sim, Log),
     cell_close(Handles),
+    delete_file(CellFile),
     session_state(Session, State),
-    assertz(result_(Out, Truth, Log, State)).
+    assertz(result_ran_(Out, Truth, Log, State)).
 
 % The session loop without its end-of-input shutdown.
 run_lines_(S0, S) :-
@@ -68,7 +68,7 @@ session_dialogue_(S, D) :-
     S = session(D, _, _, _, _, _, _).
 
 done :-
-    retractall(result_(_, _, _, _)).
+    retractall(result_ran_(_, _, _, _)).
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
@@ -110,7 +110,23 @@ reported(Out, Part, X, Y, Z) :-
 
 close_to(A, B, Tol) :- abs(A - B) =< Tol.
 
-:- begin_tests(repl_dialogue, [setup(run_dialogue), cleanup(done)]).
+% The find report of Part shows X, Y, Z (mm) to its 0.01 inch.
+reported_at(Out, Part, X, Y, Z) :-
+    reported(Out, Part, Xi, Yi, Zi),
+    assertion(close_to(Xi * 25.4, X, 0.13)),
+    assertion(close_to(Yi * 25.4, Y, 0.13)),
+    assertion(close_to(Zi * 25.4, Z, 0.13)).
+
+% The dialogue runs once, on first use, inside a test: a failure to run
+% it is then a failing test, not a silently skipped unit.
+result_(Out, Truth, Log, State) :-
+    (   result_ran_(_, _, _, _)
+    ->  true
+    ;   run_dialogue
+    ),
+    result_ran_(Out, Truth, Log, State).
+
+:- begin_tests(repl_dialogue, [cleanup(done)]).
 
 test(every_command_said_ok) :-
     result_(Out, _, _, _),
@@ -167,10 +183,7 @@ test(find_agrees_with_the_truth) :-
     assertion(close_to(Xw, X, 1.0)),
     assertion(close_to(Yw, Y, 1.0)),
     assertion(close_to(Zw, Z, 1.0)),
-    reported(Out, disk, Xi, Yi, Zi),
-    assertion(close_to(Xi * 25.4, Xw, 0.13)),
-    assertion(close_to(Yi * 25.4, Yw, 0.13)),
-    assertion(close_to(Zi * 25.4, Zw, 0.13)).
+    reported_at(Out, disk, Xw, Yw, Zw).
 
 test(gripper_find_agrees_with_the_controllers_joints) :-
     result_(Out, Truth, _, State),
@@ -183,10 +196,7 @@ test(gripper_find_agrees_with_the_controllers_joints) :-
     world_locate(W, node(t6, robot), node(gripper, gripper), Tool),
     ht_compose_list([E, T6, Tool], G),
     ht_apply(G, v(0, 0, 0), v(X, Y, Z)),
-    reported(Out, gripper, Xi, Yi, Zi),
-    assertion(close_to(Xi * 25.4, X, 0.13)),
-    assertion(close_to(Yi * 25.4, Y, 0.13)),
-    assertion(close_to(Zi * 25.4, Z, 0.13)).
+    reported_at(Out, gripper, X, Y, Z).
 
 test(world_joints_are_the_controllers) :-
     result_(_, Truth, _, State),

@@ -23,6 +23,15 @@
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
+% The simulator starts on first use, inside a test, so that a failure to
+% start fails that test instead of skipping the unit unnoticed.
+env_(Env) :-
+    (   nb_current(prim_test, Env0), Env0 \== none
+    ->  Env = Env0
+    ;   start,
+        nb_getval(prim_test, Env)
+    ).
+
 start :-
     sim_start([time_scale(0)], Sim),
     sim_robot_spec(Sim, Spec),
@@ -34,16 +43,19 @@ start :-
     nb_setval(prim_test, env(Sim, R, W0, G0)).
 
 stop :-
-    nb_getval(prim_test, env(Sim, R, _, _)),
-    catch(robot_link_close(R), _, true),
-    sim_stop(Sim).
+    (   nb_current(prim_test, env(Sim, R, _, _))
+    ->  catch(robot_link_close(R), _, true),
+        sim_stop(Sim),
+        nb_setval(prim_test, none)
+    ;   true
+    ).
 
 % run(+Templates, -Outcome, -State, -Out, -SentLines)
 % Run each template through the interpreter from the start state (the
 % simulator is reset to the home joints first), collecting the output
 % and the lines the controller received.
 run(Ts, Outcome, S, Out, Sent) :-
-    nb_getval(prim_test, env(Sim, R, W0, G0)),
+    env_(env(Sim, R, W0, G0)),
     home_(R, W0, G0),
     sim_control(Sim, clear_log, ok),
     frames_empty(Fr0),
@@ -81,7 +93,7 @@ move_to(Prep, F, Adjs, com(v(move, []), nil, G, tskpln([], [], [gl(Prep, F, Adjs
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
 truth_joints(Joints) :-
-    nb_getval(prim_test, env(Sim, R, _, _)),
+    env_(env(Sim, R, _, _)),
     sim_truth(Sim, T),
     R = robot_link(_, Robot, _, _),
     robot_units_joints(Robot, T.joints, Joints).
@@ -89,7 +101,7 @@ truth_joints(Joints) :-
 close_joints(A, B) :-
     maplist([X, Y]>>(abs(X - Y) < 0.02), A, B).
 
-:- begin_tests(tasks_primitives, [setup(start), cleanup(stop)]).
+:- begin_tests(tasks_primitives, [cleanup(stop)]).
 
 test(move_gripper_onto_head_sends_moveto_and_world_follows) :-
     move_to(onto, head, [loc(of, bolt1, [])], T),
@@ -117,7 +129,7 @@ test(out_of_reach_sends_nothing_and_keeps_world,
     move_to(to, far, [], M),
     run([A, M], Outcome, S, _, Sent),
     cell_state(S, W, _, _),
-    nb_getval(prim_test, env(_, _, W0, _)),
+    env_(env(_, _, W0, _)),
     world_joints(W, J), world_joints(W0, J0),
     assertion(J == J0).
 
@@ -181,13 +193,13 @@ test(affix_then_move_up_carries_the_part) :-
     world_location(W, node(t_section, t_section), HT),
     ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)),
     assertion(abs(Z - 50.8) < 0.5),
-    nb_getval(prim_test, env(Sim, _, _, _)),
+    env_(env(Sim, _, _, _)),
     sim_truth(Sim, Truth),
     assertion(Truth.held == t_section).
 
 test(no_robot_refuses_motion,
      [O = failed(error(tskmstr(no_robot), _))]) :-
-    nb_getval(prim_test, env(_, _, W0, G0)),
+    env_(env(_, _, W0, G0)),
     frames_empty(Fr0),
     cell_state(S0, W0, Fr0, G0),
     open_string("", In),

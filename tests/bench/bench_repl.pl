@@ -19,6 +19,7 @@
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/session').
 :- use_module('../../prolog/repl/cell').
+:- use_module('../dialogues/executable_cell').
 
 :- initialization(main, main).
 
@@ -62,8 +63,8 @@ main(_) :-
     set_stream(Out, buffer(line)),
     open_string("", In),
     dialogue_open([in(In), out(Out), mode(batch)], D),
-    cell_open(D, [cell('tests/dialogues/cell_executable.pl'),
-                  time_scale(0)], Sv, S0, Handles),
+    executable_cell_file(CellFile),
+    cell_open(D, [cell(CellFile), time_scale(0)], Sv, S0, Handles),
     session_new(D, Sv, [state(S0)], Se0),
     nb_setval(bench_t1, done),
     script_lines(Lines),
@@ -74,6 +75,7 @@ main(_) :-
     length(Rs, Runs),
     append(Rs, All),
     cell_close(Handles),
+    delete_file(CellFile),
     length(All, N),
     msort(All, Sorted),
     nth1_median_(Sorted, Median),
