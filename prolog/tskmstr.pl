@@ -40,8 +40,8 @@ opt_help(cell,      "The cell file (default prolog/cells/demo.pl)").
 opt_help(robot,     "The robot controller link: a serial device \c
                      (/dev/ttyS0), pty:/dev/pts/N or tcp:HOST:PORT \c
                      (default: the simulated controller)").
-opt_help(vision,    "The vision station link, as --robot (default: the \c
-                     simulated station)").
+opt_help(vision,    "The vision station link, as --robot, or none \c
+                     (default: a station on the simulated cell's cameras)").
 opt_help(tasks,     "A task file to consult at start").
 opt_help(templates, "Do not run anything: read sentences (standard input \c
                      or --batch FILE) and print each one's command \c

@@ -27,11 +27,14 @@ terms_parser(Text, C, Templates, C) :-
 
 % session(+Script, -Out, -Session, -Handles): a whole session.
 session(Script, Out, Session, Handles) :-
+    session(Script, [vision(none)], Out, Session, Handles).
+
+session(Script, Options, Out, Session, Handles) :-
     new_memory_file(M),
     setup_call_cleanup(
         ( open_string(Script, In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [parse(terms_parser), time_scale(0)], Sv, S0,
+          cell_open(D, [parse(terms_parser), time_scale(0)|Options], Sv, S0,
                     Handles),
           session_new(D, Sv, [state(S0)], Se0),
           session_run(Se0, Session)
@@ -68,7 +71,7 @@ test(find_through_the_session) :-
     assertion(has(Out, "\nOk\n")).
 
 test(end_of_input_stops_the_simulator_and_station) :-
-    session("", Out, _, H),
+    session("", [], Out, _, H),
     assertion(H = handles(sim(_, station(_)), _, _, _)),
     assertion(has(Out, "vision station on pty:")),
     assertion(sim_gone(H)).
@@ -76,6 +79,7 @@ test(end_of_input_stops_the_simulator_and_station) :-
 test(exit_stops_the_simulator) :-
     session("exit\n", Out, _, H),
     assertion(has(Out, "Shutting down")),
+    assertion(has(Out, "no vision station")),
     assertion(sim_gone(H)).
 
 test(bad_robot_device_is_an_error_and_starts_nothing,

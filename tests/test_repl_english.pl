@@ -19,7 +19,7 @@ session(Script, Out) :-
     setup_call_cleanup(
         ( open_string(Script, In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [time_scale(0)], Sv, S0),
+          cell_open(D, [time_scale(0), vision(none)], Sv, S0),
           session_new(D, Sv, [state(S0)], Se0),
           session_run(Se0, _)
         ),

@@ -46,7 +46,7 @@ simulated camera frames or `none`.  Station is `station(Pid)` or `none`.
 %!  cell_open(+Dialogue, +Options, -Services, -State) is det.
 %
 %   Options (those of the launcher): cell(File), robot(Spec),
-%   vision(Spec); also time_scale(S) for the simulated arm (default
+%   vision(Spec) (`none`: no station); also time_scale(S) for the simulated arm (default
 %   0.1), sim(Options) passed on to the simulator, and parse(Parser)
 %   to replace the language (repl/language.pl) by another parse service
 %   (session.pl).
@@ -115,7 +115,11 @@ open_devices_(D, Options, CellFile, Robot, Handles) :-
 % The vision station: the given link, or for the simulated cell a
 % `visys station` reading the simulator's camera frames.
 open_vision_(D, Options, CellFile, Frames, Sim0, Sim, V) :-
-    (   option(vision(VSpec), Options)
+    (   option(vision(none), Options)
+    ->  Sim = Sim0,
+        V = none,
+        dialogue_note(D, "no vision station", [])
+    ;   option(vision(VSpec), Options)
     ->  Sim = Sim0,
         vision_link_open(VSpec, V, []),
         dialogue_note(D, "vision station on ~w", [VSpec])
