@@ -20,7 +20,8 @@
             session_state/2,           % +Session, -State
             session_library/2,         % +Session, -Library
             session_log/2,             % +Session, -Log
-            services/2                 % -Services, +Parts
+            services/2,                % -Services, +Parts
+            session_service/3          % +Session, +Name, -Closure
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -64,18 +65,33 @@ of `entry(N, Text, Templates, Trace, Outcome)`, newest first.
 %   @error existence_error(service, Name) when parse or primitives is
 %   missing.
 
-services(services(P, R, Pr, W, T, X, Vs), Parts) :-
+services(services(All), Parts) :-
     must_be(list, Parts),
+    required_(parse(_), Parts),
+    required_(primitives(_), Parts),
     (   option(primitive_verbs(Vs), Parts)
     ->  must_be(list(atom), Vs)
     ;   task_file_primitive_verbs(Vs)
     ),
-    required_(parse(P), Parts),
-    required_(primitives(Pr), Parts),
-    option(resolve(R), Parts, session:no_resolution_),
-    option(describe(W), Parts, session:no_world_),
-    option(teach(T), Parts, session:no_teach_),
-    option(shutdown(X), Parts, session:no_shutdown_).
+    Defaults = [ resolve(session:no_resolution_),
+                 describe(session:no_world_),
+                 teach(session:no_teach_),
+                 shutdown(session:no_shutdown_),
+                 dry_primitives(none),
+                 primitive_verbs(Vs)
+               ],
+    merge_options(Parts, Defaults, All).
+
+%!  session_service(+Session, +Name, -Closure) is det.
+%
+%   The service Name of the session (see services/2).
+
+session_service(session(_, Sv, _, _, _, _, _), Name, Closure) :-
+    service_(Sv, Name, Closure).
+
+service_(services(All), Name, Closure) :-
+    Opt =.. [Name, Closure],
+    option(Opt, All).
 
 required_(Opt, Parts) :-
     (   option(Opt, Parts)
@@ -150,7 +166,9 @@ session_run(S0, S) :-
         )
     ).
 
-shutdown_(session(D, services(_, _, _, _, _, X, _), _, State, _, _, _)) :-
+shutdown_(S) :-
+    S = session(D, Sv, _, State, _, _, _),
+    service_(Sv, shutdown, X),
     catch(call(X, State), E, dialogue_message(D, error, E)).
 
 %!  session_line(+Line, +Session0, -Session, -Go) is det.
@@ -207,7 +225,8 @@ keyword_run_(end, [], S, S, continue) :-
     dialogue_note(D, "end: finishes a task explanation in teach mode; \c
                       there is no teach session open.", []).
 keyword_run_(world, [], S, S, continue) :-
-    S = session(D, services(_, _, _, W, _, _, _), _, State, _, _, _),
+    S = session(D, Sv, _, State, _, _, _),
+    service_(Sv, describe, W),
     call(W, D, State).
 keyword_run_(log, [], S, S, continue) :-
     session_dialogue_(S, D),
@@ -285,7 +304,7 @@ list_file_(D, File0) :-
 
 consult_file_(File, S0, S) :-
     S0 = session(D, Sv, Lib0, State, Log, Opts, LC),
-    Sv = services(_, _, _, _, _, _, Verbs),
+    service_(Sv, primitive_verbs, Verbs),
     task_file_consult(File, Verbs, Lib0, Lib, N),
     dialogue_note(D, "consulted ~w: ~d task clause(s)", [File, N]),
     S = session(D, Sv, Lib, State, Log, Opts, LC).
@@ -307,7 +326,7 @@ log_trace_(D, primitive(Depth, T)) :-
 % in order, stopping at the first that does not succeed.
 command_(Line, S0, S) :-
     S0 = session(D, Sv, Lib, State0, Log0, Opts, LC0),
-    Sv = services(Parse, _, _, _, _, _, _),
+    service_(Sv, parse, Parse),
     dialogue_note(D, "Imperative Command: ~s", [Line]),
     (   catch(call(Parse, Line, LC0, Templates, LC1), E, true)
     ->  true
@@ -354,7 +373,8 @@ run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
 
 run_template_(T0, S0, S, Trace0, Trace, Outcome) :-
     S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
-    Sv = services(_, Resolve, Prims, _, _, _, _),
+    service_(Sv, resolve, Resolve),
+    service_(Sv, primitives, Prims),
     (   catch(call(Resolve, D, T0, State0, State1, T), E, true)
     ->  true
     ;   E = error(tskmstr(unresolved(T0)), _)
@@ -397,7 +417,7 @@ check_(s(Subject, Decl, Adjs), S0-H0, S-H) :-
     ;   true
     ),
     S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
-    Sv = services(_, Resolve, _, _, _, _, _),
+    service_(Sv, resolve, Resolve),
     T = com(v(check, []), nil, f(Subject, Adjs), nil),
     (   catch(call(Resolve, D, T, State0, State1, _), error(tskmstr(frame_disagrees(_)), _),
               fail)
@@ -437,7 +457,7 @@ outcome_(unknown_task(Verb, T), S0, S) :-
            [Verb]),
     dialogue_ask_yn(D, Q, Answer),
     (   Answer == yes
-    ->  S0 = session(_, services(_, _, _, _, Teach, _, _), _, _, _, _, _),
+    ->  session_service(S0, teach, Teach),
         call(Teach, S0, Verb, T, S)
     ;   S = S0
     ).
