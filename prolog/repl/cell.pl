@@ -25,6 +25,7 @@
 :- use_module(dialogue).
 :- use_module(session).
 :- use_module(language).
+:- use_module(teach).
 :- use_module('../world/cell').
 :- use_module('../world/world').
 :- use_module('../kinematics').
@@ -76,15 +77,19 @@ cell_open(D, Options, Services, State, Handles) :-
     frames_empty(Fr0),
     cell_state(State, W, Fr0, G),
     devices_(Cell, Handles, Devices),
+    Devices = devices(_, Vision, Cams),
+    Dry = devices(dry, Vision, Cams),
     (   option(parse(Parser), Options)
     ->  true
     ;   language_parser(Cell, Parser)
     ),
-    findall(V, primitive_verb(V), Verbs),
+    findall(Verb, primitive_verb(Verb), Verbs),
     services(Services,
              [ parse(Parser),
                resolve(repl_cell:resolve_(Devices)),
                primitives(repl_cell:primitive_(Devices)),
+               dry_primitives(repl_cell:primitive_(Dry)),
+               teach(repl_teach:teach_unknown),
                describe(repl_cell:describe_),
                shutdown(repl_cell:shutdown_(Handles)),
                primitive_verbs(Verbs)

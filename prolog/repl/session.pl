@@ -21,7 +21,11 @@
             session_library/2,         % +Session, -Library
             session_log/2,             % +Session, -Log
             services/2,                % -Services, +Parts
-            session_service/3          % +Session, +Name, -Closure
+            session_service/3,         % +Session, +Name, -Closure
+            session_dialogue/2,        % +Session, -Dialogue
+            session_lang/2,            % +Session, -LangCtx
+            session_update/3,          % +Session0, +Changes, -Session
+            session_execute/3          % +Template, +Session0, -Session
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -140,6 +144,39 @@ session_log(session(_, _, _, _, Log, _, _), Entries) :-
     reverse(Log, Entries).
 
 session_dialogue_(session(D, _, _, _, _, _, _), D).
+
+%!  session_dialogue(+Session, -Dialogue) is det.
+%!  session_lang(+Session, -LangCtx) is det.
+
+session_dialogue(S, D) :-
+    session_dialogue_(S, D).
+
+session_lang(session(_, _, _, _, _, _, LC), LC).
+
+%!  session_update(+Session0, +Changes, -Session) is det.
+%
+%   Changes is a list of library(L), state(S), lang(LC).
+
+session_update(S0, Changes, S) :-
+    must_be(list, Changes),
+    foldl(change_, Changes, S0, S).
+
+change_(library(L), session(D, Sv, _, St, Log, O, LC),
+        session(D, Sv, L, St, Log, O, LC)).
+change_(state(St), session(D, Sv, L, _, Log, O, LC),
+        session(D, Sv, L, St, Log, O, LC)).
+change_(lang(LC), session(D, Sv, L, St, Log, O, _),
+        session(D, Sv, L, St, Log, O, LC)).
+
+%!  session_execute(+Template, +Session0, -Session) is det.
+%
+%   Run one command template (frames resolved again, interpreter,
+%   outcome reported as for a typed command).  Used by teach mode's
+%   `Execute?`.
+
+session_execute(T, S0, S) :-
+    run_templates_([T], S0, S1, [], _, Outcome),
+    outcome_(Outcome, S1, S).
 
 %!  session_run(+Session0, -Session) is det.
 %

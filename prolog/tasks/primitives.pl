@@ -50,9 +50,10 @@ confirmed readings (frames.pl), Gripper the gripper set point (units),
 which every MOVETO repeats.
 
 Devices is `devices(Robot, Vision, Cameras)`: Robot a robot link
-(robot_link.pl) or `none` (motions are then refused), Vision a vision
-link or `none`, Cameras the camera numbers to consult with their
-exposure, `[Camera-ExposureMs, ...]`.
+(robot_link.pl), `none` (motions are then refused) or `dry` (teach mode:
+every motion is solved and checked on the world model, and nothing is
+sent), Vision a vision link or `none`, Cameras the camera numbers to
+consult with their exposure, `[Camera-ExposureMs, ...]`.
 
 The context is `pctx(Dialogue, Devices, Options)`; the interpreter calls
 `primitive(Ctx, form, T)` and `primitive(Ctx, run, T, S0, S)`.
@@ -257,10 +258,13 @@ run_(gripper(Verb, Units0), pctx(D, devices(R, _, _), _),
     ),
     request_line(Request, Line),
     format(atom(Label), "~w gripper ~w", [Verb, Units]),
-    dialogue_io(D, Label, Line),
-    (   Verb == open
-    ->  robot_gripper_open(R, Units)
-    ;   robot_gripper_close(R, Units)
+    (   R == dry
+    ->  dialogue_note(D, "not sent (teach): ~w", [Line])
+    ;   dialogue_io(D, Label, Line),
+        (   Verb == open
+        ->  robot_gripper_open(R, Units)
+        ;   robot_gripper_close(R, Units)
+        )
     ).
 
 conj_word_(at, to).
@@ -300,10 +304,14 @@ motion_(What, Primitive, Grip0, pctx(D, devices(R, _, _), _),
     ),
     robot_joints_units(Robot, Joints, Units),
     request_line(moveto(Units, G), Line),
-    dialogue_io(D, 'move command', Line),
-    world_joints(W0, Joints0),
-    catch(robot_moveto(R, Joints, G), E,
-          after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G)),
+    (   R == dry
+    ->  dialogue_note(D, "not sent (teach): ~w", [Line])
+    ;   dialogue_io(D, 'move command', Line),
+        world_joints(W0, Joints0),
+        catch(robot_moveto(R, Joints, G), E,
+              after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                                 G0, G))
+    ),
     S = cell_state(W1, Fr, G).
 
 % The link failed after the command may have gone out: believe the

@@ -1,0 +1,330 @@
+/*  Teach mode (thesis 5.5.1, 6.1.3; issue 9): explaining an unknown
+    command in English.
+
+    The unknown command stays in view; yes/no questions decide which of
+    its terms are general (each becomes a variable throughout the taught
+    task); then the user types the explanation, command by command, each
+    parsed, resolved and run against a copy of the world model with the
+    dry-run primitives (solved and checked, never sent), so that a frame
+    that does not exist or a target out of reach is reported while
+    teaching (the thesis's 6.1.4 names the lack of this its serious
+    failing).  An unknown command inside an explanation opens a teach
+    session on it (descent); `end` finishes the innermost one (ascent).
+    When the outermost session ends, the task joins the library and the
+    system asks `Execute?(y/n)`.
+*/
+:- module(repl_teach,
+          [ teach_unknown/4,           % +Session0, +Verb, +Template, -Session
+            generalise/4               % +Map, +Term0, -Term, -VarNames
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module(dialogue).
+:- use_module(session).
+:- use_module('../tasks/interpreter').
+:- use_module('../tasks/task_library').
+:- use_module('../tasks/task_file').
+:- use_module('../tasks/frames', [unit_noun/2]).
+
+/** <module> Teach mode
+
+The teach context, threaded through nested sessions, is
+
+    teach(Library, World, LangCtx)
+
+the task library (which grows as inner sessions end), the world model
+copy the explanation runs on (a cell_state), and the language context.
+*/
+
+%!  teach_unknown(+Session0, +Verb, +Template, -Session) is det.
+%
+%   The session's teach service: teach the unknown command Template
+%   (resolved), add the task, and offer to execute it.  End of input
+%   abandons the teaching; nothing is added.
+
+teach_unknown(S0, _Verb, T, S) :-
+    session_dialogue(S0, D),
+    session_library(S0, Lib0),
+    session_state(S0, W0),
+    session_lang(S0, LC0),
+    last_command_text_(S0, Text),
+    catch(teach_(S0, 0, T, Text, teach(Lib0, W0, LC0), teach(Lib, _, LC)),
+          teach_abandoned,
+          ( dialogue_note(D, "teaching abandoned: nothing was added", []),
+            Lib = Lib0, LC = LC0
+          )),
+    session_update(S0, [library(Lib), lang(LC)], S1),
+    (   Lib == Lib0
+    ->  S = S1
+    ;   dialogue_ask_yn(D, "Execute?(y/n)", Answer),
+        (   Answer == yes
+        ->  session_execute(T, S1, S)
+        ;   S = S1
+        )
+    ).
+
+last_command_text_(S, Text) :-
+    session_log(S, Entries),
+    (   last(Entries, entry(_, Text, _, _, _))
+    ->  true
+    ;   Text = ""
+    ).
+
+% teach_(+Session, +Depth, +Template, +Text, +Teach0, -Teach)
+teach_(S, Depth, T, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
+    session_dialogue(S, D),
+    T = com(v(Verb, _), _, _, _),
+    dialogue_say(D, "----- Teach Interface ~w -----", [Depth]),
+    dialogue_say(D, "? ~s", [Text]),
+    questions_(D, T, Map),
+    dialogue_say(D, "ACTION: ~w", [Verb]),
+    dialogue_say(D, "  type English commands; 'list': the tasks; \c
+                     'end': finish", []),
+    dialogue_say(D, "PATH:", []),
+    explain_(S, Depth, Map, teach(Lib0, W0, LC0), teach(Lib1, W, LC),
+             [], RevBody),
+    reverse(RevBody, Body0),
+    generalise(Map, T-Body0, Head-Body, Names),
+    Task = task(Head, Body, Names),
+    task_library_add(Task, Lib1, Lib),
+    length(Body, N),
+    dialogue_note(D, "task ~w taught: ~d step(s)", [Verb, N]),
+    dialogue_say(D, "----- end of ~w (level ~w) -----", [Verb, Depth]).
+
+% 5.5.1: whether the command generalises at all; then each noun; then
+% each locative modifier.  Map is a list w(Word, Var, LocVar).
+questions_(D, T, Map) :-
+    dialogue_ask_yn(D, "Is this command meant generally, not just for \c
+                        these objects?(y/n)", General),
+    (   General == no
+    ->  Map = []
+    ;   template_words_(T, Nouns, Locs),
+        foldl(ask_noun_(D), Nouns, [], Map1),
+        foldl(ask_loc_(D), Locs, Map1, Map)
+    ).
+
+ask_noun_(D, W, Map0, Map) :-
+    (   memberchk(w(W, _, _), Map0)
+    ->  Map = Map0
+    ;   format(string(Q), "Is the ~w meant for anything, not just the \c
+                           ~w?(y/n)", [W, W]),
+        dialogue_ask_yn(D, Q, A),
+        add_word_(A, W, Map0, Map)
+    ).
+
+ask_loc_(D, P-W, Map0, Map) :-
+    (   memberchk(w(W, _, _), Map0)
+    ->  Map = Map0
+    ;   format(string(Q), "Is '~w ~w' meant for any object, not just \c
+                           the ~w?(y/n)", [P, W, W]),
+        dialogue_ask_yn(D, Q, A),
+        add_word_(A, W, Map0, Map)
+    ).
+
+add_word_(yes, W, Map, [w(W, _, _)|Map]).
+add_word_(no, _, Map, Map).
+
+% The nouns of a template (frame heads and task-plan objects) and its
+% locative modifiers (Prep-Object), in order, without repeats, without
+% units and the world.
+template_words_(com(_, IO, DO, Plan), Nouns, Locs) :-
+    plan_frames_(Plan, PFs),
+    include(is_frame_, [IO, DO|PFs], Frames),
+    findall(N, ( member(f(N, _), Frames), atom(N), \+ unit_noun(N, _) ),
+            Nouns0),
+    list_to_set(Nouns0, Nouns),
+    findall(P-X, ( member(f(_, Adjs), Frames), adj_loc_(Adjs, P, X),
+                   atom(X), X \== world, \+ memberchk(X, Nouns) ),
+            Locs0),
+    list_to_set(Locs0, Locs).
+
+is_frame_(F) :-
+    nonvar(F),
+    F = f(_, _).
+
+plan_frames_(tskpln(S, P, G), Fs) :-
+    !,
+    findall(f(N, A), ( member(L, [S, P, G]), is_list(L), member(I, L),
+                       compound(I),
+                       compound_name_arguments(I, _, [_, N, A]) ),
+            Fs).
+plan_frames_(_, []).
+
+adj_loc_(Adjs, P, X) :-
+    is_list(Adjs),
+    member(loc(P0, X0, A0), Adjs),
+    (   P = P0, X = X0
+    ;   adj_loc_(A0, P, X)
+    ).
+
+%!  generalise(+Map, +Term0, -Term, -VarNames) is det.
+%
+%   5.5.1: every generalised word of Map becomes its variable throughout
+%   Term0: a noun f(Word, Adjs) becomes f(WORD, Adjs') (f(WORD, WORD_LOC)
+%   when it has no adjectives), a locative loc(P, Word, Adjs) becomes
+%   loc(P, WORD, WORD_LOC), and so for task-plan items.  VarNames names
+%   the variables used: 'BOLT1' = V, 'BOLT1_LOC' = L.
+
+generalise(Map, T0, T, Names) :-
+    gen_(Map, T0, T),
+    term_variables(T, Vars),
+    foldl(word_names_(Vars), Map, Names, []).
+
+% Names of the variables of one word that the term uses (no findall: it
+% would copy the variables).
+word_names_(Vars, w(W, WV, LV), Names0, Names) :-
+    upcase_atom(W, Up),
+    atom_concat(Up, '_LOC', UpLoc),
+    used_name_(Vars, Up, WV, Names0, Names1),
+    used_name_(Vars, UpLoc, LV, Names1, Names).
+
+used_name_(Vars, Name, V, Names0, Names) :-
+    (   member(V1, Vars),
+        V1 == V
+    ->  Names0 = [Name = V|Names]
+    ;   Names0 = Names
+    ).
+
+gen_(_, X, X) :-
+    var(X),
+    !.
+gen_(Map, f(N, Adjs), f(N1, Adjs1)) :-
+    atom(N),
+    !,
+    (   memberchk(w(N, V, LV), Map)
+    ->  N1 = V,
+        (   Adjs == []
+        ->  Adjs1 = LV
+        ;   gen_(Map, Adjs, Adjs1)
+        )
+    ;   N1 = N,
+        gen_(Map, Adjs, Adjs1)
+    ).
+gen_(Map, loc(P, X, XA), loc(P, X1, XA1)) :-
+    atom(X),
+    !,
+    (   memberchk(w(X, V, LV), Map)
+    ->  X1 = V,
+        XA1 = LV
+    ;   X1 = X,
+        gen_(Map, XA, XA1)
+    ).
+gen_(Map, Item, Item1) :-
+    compound(Item),
+    compound_name_arguments(Item, Name, [Prep, N, Adjs]),
+    memberchk(Name, [gl, src, pth]),
+    atom(N),
+    !,
+    gen_(Map, f(N, Adjs), f(N1, Adjs1)),
+    compound_name_arguments(Item1, Name, [Prep, N1, Adjs1]).
+gen_(Map, T0, T) :-
+    compound(T0),
+    !,
+    compound_name_arguments(T0, Name, Args0),
+    maplist(gen_(Map), Args0, Args),
+    compound_name_arguments(T, Name, Args).
+gen_(_, X, X).
+
+% The explanation: read commands until `end`.
+explain_(S, Depth, Map, Teach0, Teach, Body0, Body) :-
+    session_dialogue(S, D),
+    format(string(Prompt), "teach ~w> ", [Depth]),
+    dialogue_read_command(D, Prompt, Line),
+    (   Line == end_of_file
+    ->  throw(teach_abandoned)
+    ;   Line == ""
+    ->  explain_(S, Depth, Map, Teach0, Teach, Body0, Body)
+    ;   string_lower(Line, "end")
+    ->  Teach = Teach0,
+        Body = Body0
+    ;   string_lower(Line, "list")
+    ->  list_tasks_(D, Teach0),
+        explain_(S, Depth, Map, Teach0, Teach, Body0, Body)
+    ;   explain_line_(S, Depth, Line, Teach0, Teach1, Body0, Body1),
+        explain_(S, Depth, Map, Teach1, Teach, Body1, Body)
+    ).
+
+list_tasks_(D, teach(Lib, _, _)) :-
+    task_library_tasks(Lib, Tasks),
+    (   Tasks == []
+    ->  dialogue_say(D, "No tasks have been taught.", [])
+    ;   with_output_to(string(Text), task_file_write_tasks(current_output, Tasks)),
+        split_string(Text, "\n", "", Lines),
+        forall(( member(L, Lines), L \== "" ), dialogue_say(D, "~s", [L]))
+    ).
+
+explain_line_(S, Depth, Line, teach(Lib, W0, LC0), Teach, Body0, Body) :-
+    session_dialogue(S, D),
+    session_service(S, parse, Parse),
+    (   catch(call(Parse, Line, LC0, Templates, LC1), E, true)
+    ->  true
+    ;   E = error(tskmstr(no_meaning(Line)), _)
+    ),
+    (   nonvar(E)
+    ->  dialogue_message(D, error, E),
+        Teach = teach(Lib, W0, LC0),
+        Body = Body0
+    ;   dialogue_note(D, "Syntax : ok", []),
+        foldl(explain_template_(S, Depth, Line), Templates,
+              ok-(teach(Lib, W0, LC1)-Body0), _-(Teach-Body))
+    ).
+
+% One template of the explanation; after a failure the rest of the line
+% is skipped.
+explain_template_(_, _, _, _, failed-TB, failed-TB) :-
+    !.
+explain_template_(S, Depth, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
+                  Status-(Teach-Body)) :-
+    session_dialogue(S, D),
+    session_service(S, resolve, Resolve),
+    (   T0 = cond(_, _, _)
+    ->  E = error(tskmstr(unsupported_condition(teach)), _)
+    ;   catch(call(Resolve, D, T0, W0, W1, T), E, true)
+    ->  true
+    ;   E = error(tskmstr(unresolved(T0)), _)
+    ),
+    (   nonvar(E)
+    ->  not_added_(D, E),
+        Status = failed, Teach = teach(Lib, W0, LC), Body = Body0
+    ;   dry_run_(S, Lib, T, W1, W2, Outcome),
+        (   Outcome == ok
+        ->  Status = ok, Teach = teach(Lib, W2, LC), Body = [T|Body0]
+        ;   Outcome = unknown_task(Verb, _)
+        ->  format(string(Q), "Unknown Task: ~w Do you wish to enter Teach \c
+                               mode?(y/n)", [Verb]),
+            dialogue_ask_yn(D, Q, Answer),
+            (   Answer == yes
+            ->  Depth1 is Depth + 1,
+                teach_(S, Depth1, T, Line, teach(Lib, W1, LC),
+                       teach(Lib1, W3, LC3)),
+                Status = ok, Teach = teach(Lib1, W3, LC3), Body = [T|Body0]
+            ;   dialogue_note(D, "not added to the task", []),
+                Status = failed, Teach = teach(Lib, W0, LC), Body = Body0
+            )
+        ;   Outcome = failed(E2),
+            not_added_(D, E2),
+            Status = failed, Teach = teach(Lib, W0, LC), Body = Body0
+        )
+    ).
+
+not_added_(D, E) :-
+    dialogue_message(D, error, E),
+    dialogue_note(D, "not added to the task; type it again or go on", []).
+
+dry_run_(S, Lib, T, W0, W, Outcome) :-
+    session_dialogue(S, D),
+    session_service(S, dry_primitives, Dry),
+    (   Dry == none
+    ->  session_service(S, primitives, Prims),
+        interpreter_env(Lib, forms_only_(Prims, D), [], Env)
+    ;   interpreter_env(Lib, call(Dry, D), [], Env)
+    ),
+    interpret(T, Env, W0, W, Outcome).
+
+% Without dry-run primitives (a session on stand-ins), an explanation
+% is only checked for being known, not run.
+forms_only_(Prims, D, form, T) :-
+    call(Prims, D, form, T).
+forms_only_(_, _, run, _, S, S).

@@ -1,0 +1,157 @@
+/*  Teach mode (thesis 5.5.1, figures 5.11-5.15): the teach dialogue of
+    tests/dialogues/teach.txt on the simulated cell, generalisation, a
+    task taught without generalising, explanations checked against a
+    copy of the world model, save and consult, abandoning at the end of
+    input.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(memfile)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module('../prolog/paths').
+:- use_module('../prolog/repl/dialogue').
+:- use_module('../prolog/repl/session').
+:- use_module('../prolog/repl/cell').
+:- use_module('../prolog/repl/teach').
+:- use_module('../prolog/tasks/task_library').
+:- use_module('../prolog/sim/sim_cell').
+
+:- multifile user:message_hook/3.
+user:message_hook(tskmstr(robot_event(_, _)), warning, _).
+
+% session(+Script, +Options, -Out, -Session, -SentLines)
+session(Script, Options, Out, Session, Sent) :-
+    new_memory_file(M),
+    setup_call_cleanup(
+        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
+        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
+          cell_open(D, [time_scale(0), vision(none)], Sv, S0, Handles),
+          session_new(D, Sv, [state(S0)|Options], Se0),
+          call_cleanup(lines_(Se0, Session),
+                       ( Handles = handles(sim(Sim, _), _, _, _),
+                         sim_log(Sim, Log),
+                         cell_close(Handles) ))
+        ),
+        ( close(In), close(OutS) )),
+    memory_file_to_string(M, Out),
+    free_memory_file(M),
+    findall(L, ( member(host(L), Log), L \== "MANIP" ), Sent).
+
+lines_(S0, S) :-
+    session_dialogue(S0, D),
+    dialogue_read_command(D, "> ", Line),
+    (   Line == end_of_file
+    ->  S = S0
+    ;   session_line(Line, S0, S1, _),
+        lines_(S1, S)
+    ).
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+count(Out, Sub, N) :-
+    aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
+
+script(Script) :-
+    read_file_to_string('tests/dialogues/teach.txt', Script, []).
+
+kinds(Sent, Kinds) :-
+    maplist([L, K]>>split_string(L, " ", "", [K|_]), Sent, Kinds).
+
+:- begin_tests(repl_teach).
+
+test(teach_dialogue_of_figures_5_11_to_5_15) :-
+    script(Script),
+    session(Script, [], Out, Session, Sent),
+    assertion(\+ has(Out, "Error")),
+    assertion(has(Out, "* Unknown Task: insert Do you wish to enter Teach mode?(y/n)y")),
+    assertion(has(Out, "* Unknown Task: grasp Do you wish to enter Teach mode?(y/n)y")),
+    assertion(has(Out, "----- Teach Interface 1 -----\n? grasp the head of bolt1.")),
+    assertion(has(Out, "task grasp taught: 4 step(s)")),
+    assertion(has(Out, "task insert taught: 5 step(s)")),
+    % nothing was sent while teaching: the first command sent is the
+    % executed insert's OPEN
+    once(sub_string(Out, E, _, _, "* Execute?(y/n)y")),
+    once(sub_string(Out, F, _, _, "<open gripper 100> OPEN 100")),
+    assertion(E < F),
+    % insert for bolt1/hole1, a move up, insert for bolt2/hole2
+    kinds(Sent, Kinds),
+    assertion(Kinds == ["OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN",
+                        "MOVETO",
+                        "OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN"]),
+    count(Out, "\nOk\n", Oks),
+    assertion(Oks == 3),
+    session_library(Session, Lib),
+    task_library_verbs(Lib, Verbs),
+    assertion(Verbs == [grasp, insert]).
+
+test(taught_task_is_generalised_with_named_variables) :-
+    script(Script),
+    once(sub_string(Script, B, _, _, "% Execute?")),
+    sub_string(Script, 0, B, _, Teach),
+    string_concat(Teach, "n\nlist\n", Script1),
+    session(Script1, [], Out, _, Sent),
+    assertion(Sent == []),
+    assertion(has(Out, "com(v(insert, []), nil, f(SHAFT, [loc(of, BOLT1, BOLT1_LOC)])")),
+    assertion(has(Out, "com(v(grasp, []), nil, f(HEAD, [loc(of, BOLT1, BOLT1_LOC)]), nil)")).
+
+test(task_taught_without_generalising_is_for_its_own_nouns) :-
+    session("find it.\n\c
+             check the plate.\ny\nn\nfind the plate.\nend\nn\n\c
+             check the plate.\ncheck the t_section.\nn\n", [], Out, _, _),
+    % once while teaching (the dry run), once when executed
+    count(Out, "The plate is at :", N),
+    assertion(N == 2),
+    assertion(has(Out, "* Unknown Task: check Do you wish to enter Teach mode?(y/n)n")).
+
+test(explanation_checked_against_the_world_copy) :-
+    session("lift the plate.\ny\nn\n\c
+             move the gripper to the nowhere.\n\c
+             assign far to xyzrpyg(60,0,0,0,0,0).\n\c
+             move the gripper to the far.\n\c
+             open the gripper.\nend\nn\n", [], Out, Session, Sent),
+    assertion(has(Out, "Unknown word 'nowhere'")),
+    assertion(has(Out, "Cannot move the gripper to the far: Out of reach")),
+    assertion(has(Out, "not added to the task")),
+    assertion(has(Out, "task lift taught: 2 step(s)")),
+    assertion(Sent == []),
+    session_library(Session, Lib),
+    task_library_verb_tasks(Lib, lift, [task(_, Body, _)]),
+    assertion(length(Body, 2)).
+
+test(end_of_input_abandons_teaching) :-
+    session("lift the plate.\ny\nn\nopen the gripper.\n", [], Out, Session, _),
+    assertion(has(Out, "teaching abandoned: nothing was added")),
+    session_library(Session, Lib),
+    task_library_verbs(Lib, Vs),
+    assertion(Vs == []).
+
+test(save_restart_consult_execute_same_commands,
+     [setup(tmp_file(tasks, F)), cleanup(delete_file(F))]) :-
+    script(Script),
+    once(sub_string(Script, B, _, _, "% Execute?")),
+    sub_string(Script, 0, B, _, Teach),
+    format(string(Script1), "~sn\nsave ~w\n\c
+                            insert the shaft of bolt1 into hole1 on the plate.\n",
+           [Teach, F]),
+    session(Script1, [], _, _, Sent1),
+    format(string(Script2), "consult ~w\n\c
+                            insert the shaft of bolt1 into hole1 on the plate.\n",
+           [F]),
+    session(Script2, [], Out2, _, Sent2),
+    assertion(has(Out2, "consulted")),
+    assertion(Sent1 \== []),
+    assertion(Sent1 == Sent2).
+
+test(generalise_noun_and_locatives,
+     [T =@= f(SHAFT, [loc(of, BOLT, BOLT_LOC)])-gl(into, hole1, [loc(of, P, PL)])]) :-
+    generalise([w(shaft, SHAFT, _), w(bolt1, BOLT, BOLT_LOC), w(plate, P, PL)],
+               f(shaft, [loc(of, bolt1, [])])-gl(into, hole1, [loc(of, plate, [])]),
+               T, _).
+
+test(generalise_unmodified_noun_gets_a_loc_variable,
+     [T-Names =@= f(B, BL)-['BOX' = B, 'BOX_LOC' = BL]]) :-
+    generalise([w(box, B0, L0)], f(box, []), T, Names),
+    B = B0, BL = L0.
+
+:- end_tests(repl_teach).
