@@ -51,10 +51,11 @@ test(dialogue_stack_picks_the_recent_part) :-
     assertion(has(Out, "The top of the plate is at :")).
 
 test(unknown_task_offers_teach_mode) :-
-    session("grasp the head of bolt1.\nmaybe\nY\nfind the plate.\n", Out),
+    session("grasp the head of bolt1.\nmaybe\nN\nfind the plate.\n", Out),
     assertion(has(Out, "* Unknown Task: grasp Do you wish to enter Teach mode?(y/n)maybe")),
     assertion(has(Out, "* Please answer y or n.")),
-    assertion(has(Out, "Teach mode is not yet available")),
+    assertion(has(Out, "(y/n)N\n> find the plate.")),
+    assertion(\+ has(Out, "Teach Interface")),
     assertion(has(Out, "The plate is at :")).
 
 test(error_paths_each_reported_session_goes_on) :-
