@@ -65,11 +65,11 @@ move_disk(Sim, R, Robot, X, Y, A) :-
     robot_gripper_open(R, 60).
 
 %   Camera 2 of the demo cell (doc/world.md): X = x - 584.1 + 320,
-%   Y = -(y + 56.22) + 80; camera y is world -y, so a heading A in the
+%   Y = -y + 80; camera y is world -y, so a heading A in the
 %   world is -A in the image.
 camera2(X, Y, A, CX, CY, CA) :-
     CX is X - 584.1 + 320,
-    CY is -(Y + 56.22) + 80,
+    CY is -Y + 80,
     CA is -A.
 
 :- begin_tests(sim_cell, [ setup(start_shared), cleanup(stop_shared) ]).
@@ -81,7 +81,7 @@ test(station_acknowledges, [ setup(start(Sim, R, V, _, Dir)),
 test(station_reports_the_disk_where_the_simulator_put_it,
      [ setup(start(Sim, R, V, Robot, Dir)),
        cleanup(stop(Sim, R, V, Dir)) ]) :-
-    move_disk(Sim, R, Robot, 500, -60, 30),
+    move_disk(Sim, R, Robot, 500, -30, 30),
     sim_truth(Sim, T),
     memberchk(part(disk, _, xyzrpy(X, Y, _, A, _, _)), T.parts),
     vision_picture(V, 2, 100, Objects),

@@ -127,12 +127,12 @@ test(put_down_on_the_plate_rests_on_its_top, Z =:= 10) :-
                                    T.parts) ),
                        stop(Sim, R, Dir)).
 
-%   Camera 2 of the demo cell: pose xyzrpy(584.1, -56.22, 1200, 0, 0,
+%   Camera 2 of the demo cell: pose xyzrpy(584.1, 0, 1200, 0, 0,
 %   180), 512 x 128 pixels of 1.25 mm: camera coordinates (doc/world.md)
-%   X = (x - 584.1) + 320, Y = -(y + 56.22) + 80 for a world point x, y.
+%   X = (x - 584.1) + 320, Y = -y + 80 for a world point x, y.
 camera2_coordinates(X, Y, CX, CY) :-
     CX is X - 584.1 + 320,
-    CY is -(Y + 56.22) + 80.
+    CY is -Y + 80.
 
 %   Carry the disk to X, Y and set it down there.
 put_disk_at(R, Robot, X, Y) :-
@@ -143,7 +143,7 @@ put_disk_at(R, Robot, X, Y) :-
 test(frame_shows_the_disk_where_the_simulator_says) :-
     setup_call_cleanup(start(Sim, R, Robot, Dir),
                        ( pick_disk(Sim, R, Robot),
-                         put_disk_at(R, Robot, 500, -60),
+                         put_disk_at(R, Robot, 500, -30),
                          sim_truth(Sim, T),
                          memberchk(part(disk, _, xyzrpy(X, Y, _, _, _, _)),
                                    T.parts),
@@ -160,11 +160,11 @@ test(frame_shows_the_disk_where_the_simulator_says) :-
 test(frame_follows_the_carried_disk) :-
     setup_call_cleanup(start(Sim, R, Robot, Dir),
                        ( pick_disk(Sim, R, Robot),
-                         put_disk_at(R, Robot, 500, -60),
+                         put_disk_at(R, Robot, 500, -30),
                          directory_file_path(Dir, 'cam2.pgm', File),
                          blobs(File, [B1]),
                          pick_disk(Sim, R, Robot),
-                         put_disk_at(R, Robot, 700, -80),
+                         put_disk_at(R, Robot, 700, -20),
                          sim_truth(Sim, T),
                          memberchk(part(disk, _, xyzrpy(X, Y, _, _, _, _)),
                                    T.parts),

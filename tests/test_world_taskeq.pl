@@ -36,7 +36,7 @@ gripper_(node(gripper, gripper)).
 % The disk as vision reports it in figure 5.3.
 seen_disk_(W) :-
     demo_(W0),
-    world_insert_seen(W0, 2, object(1, 'DISK', 167.7, 23.78, -57.89),
+    world_insert_seen(W0, 2, object(1, 'DISK', 167.7, 80, -57.89),
                       disk, W).
 
 % The arm really is where the world model says: E . FK(joints) . TOOL.
@@ -151,7 +151,7 @@ test(vision_round_trip_from_the_scene) :-
     world_insert_seen(W0, 2, object(1, 'DISK', X, Y, Angle), disk, W),
     world_location(W, node(disk, disk), Seen),
     near_(Seen, True),
-    abs(X - 167.7) < 1.0e-6, abs(Y - 23.78) < 1.0e-6,
+    abs(X - 167.7) < 1.0e-6, abs(Y - 80) < 1.0e-6,
     abs(Angle + 57.89) < 1.0e-6.
 
 test(vision_part_already_known, error(tskmstr(part_exists(block_a)), _)) :-

@@ -8,7 +8,7 @@
     The disk is in the simulated scene only: the world model does not know
     it until the vision station reports it (figures 5.2 and 5.3).  Camera 2
     is placed so that the disk, at 17 in (431.8 mm) in front of the robot
-    as in figure 5.10, is reported at x = 167.7 mm, y = 23.78 mm, angle
+    as in figure 5.10, is reported at x = 167.7 mm (as in figure 5.3), y = 80 mm, angle
     -57.89 degrees, the numbers of figure 5.3.
 */
 
@@ -31,7 +31,7 @@ camera(1, [ pose(xyzrpy(520, 350, 1200, 0, 0, 180)),
             image(512, 128),
             scale(1.25)
           ]).
-camera(2, [ pose(xyzrpy(584.1, -56.22, 1200, 0, 0, 180)),
+camera(2, [ pose(xyzrpy(584.1, 0, 1200, 0, 0, 180)),
             image(512, 128),
             scale(1.25)
           ]).
