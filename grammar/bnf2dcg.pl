@@ -12,12 +12,18 @@
                           (the thesis's `expect` look-ahead).
       plain               one clause per alternative, for measuring what
                           factoring buys.
+      tabled              the plain clauses, each rule tabled keeping the
+                          first parse per span (SWI moded tabling), every
+                          terminal a call that records the furthest token
+                          it failed on: a polynomial parser used for
+                          syntax errors and as the fallback for sentences
+                          whose depth-first search explodes.
 
     Both build the same parse tree: alternative K of rule NAME gives
     name_K(A1, ..., An), one argument per symbol (see doc/language.md).
 
     Command line:
-        swipl grammar/bnf2dcg.pl -- [--plain] [--module M] IN.bnf OUT.pl
+        swipl grammar/bnf2dcg.pl [--plain|--tabled] [--module=M] IN.bnf OUT.pl
     exits 1, printing FILE:LINE: message for each problem, when the grammar
     has errors.
 */
@@ -292,12 +298,21 @@ productive_fix_(Rules, Prod0, Prod) :-
 %!  bnf_clauses(+Grammar, +Options, -Clauses) is det.
 %
 %   The DCG clauses of the parser, (Head --> Body) terms.  Options:
-%   factored(Bool) (default true).  Rule NAME becomes nonterminal
-%   s_name//1 (s_com_verb_phr//1), its argument the parse tree.
+%   factored(Bool) (default true), tabled(Bool) (default false; implies
+%   plain clauses whose terminals are calls tok_//2 and dual_tok_//2).
+%   Rule NAME becomes nonterminal s_name//1 (s_com_verb_phr//1), its
+%   argument the parse tree.
 bnf_clauses(grammar(Rules), Options, Clauses) :-
-    option(factored(Factored), Options, true),
-    must_be(boolean, Factored),
-    foldl(rule_clauses_(Factored), Rules, Clauses0, []),
+    option(tabled(Tabled), Options, false),
+    must_be(boolean, Tabled),
+    (   Tabled == true
+    ->  Factored = false,
+        Mode = calls
+    ;   option(factored(Factored), Options, true),
+        must_be(boolean, Factored),
+        Mode = inline
+    ),
+    foldl(rule_clauses_(Factored, Mode), Rules, Clauses0, []),
     contiguous_(Clauses0, Clauses).
 
 % Order the clauses by predicate (sub-rules are made depth first, so their
@@ -311,13 +326,13 @@ contiguous_(Clauses0, Clauses) :-
 clause_key_((Head --> _), Name/Arity) :-
     functor(Head, Name, Arity).
 
-rule_clauses_(Factored, rule(Name, _, Alts), Cs0, Cs) :-
+rule_clauses_(Factored, Mode, rule(Name, _, Alts), Cs0, Cs) :-
     rule_pred_(Name, Pred),
     rule_functor_base_(Name, Base),
     numbered_alts_(Alts, 1, Numbered),
     (   Factored == true
     ->  factor_(Numbered, Pred, Base, [], Pred, 0, _, Cs0, Cs)
-    ;   foldl(plain_clause_(Pred, Base), Numbered, Cs0, Cs)
+    ;   foldl(plain_clause_(Mode, Pred, Base), Numbered, Cs0, Cs)
     ).
 
 numbered_alts_([], _, []).
@@ -334,8 +349,8 @@ rule_functor_base_(Name, Base) :-
     atomic_list_concat(Parts, '-', Lower),
     atomic_list_concat(Parts, '_', Base).
 
-plain_clause_(Pred, Base, K-Syms, [(Head --> Body)|Cs], Cs) :-
-    symbols_body_(Syms, Vals, Body),
+plain_clause_(Mode, Pred, Base, K-Syms, [(Head --> Body)|Cs], Cs) :-
+    symbols_body_(Mode, Syms, Vals, Body),
     tree_(Base, K, Vals, Tree),
     Head =.. [Pred, Tree].
 
@@ -353,7 +368,7 @@ factor_([], _, _, _, _, N, N, Cs, Cs).
 factor_([K-Syms|Alts0], Pred, Base, Prefix, Root, N0, N, Cs0, Cs) :-
     same_first_(Syms, Alts0, Group, Alts1),
     (   Group == []
-    ->  symbols_body_(Syms, Vals, Body),
+    ->  symbols_body_(inline, Syms, Vals, Body),
         append(Prefix, Vals, All),
         tree_(Base, K, All, Tree),
         append(Prefix, [Tree], Args),
@@ -366,7 +381,7 @@ factor_([K-Syms|Alts0], Pred, Base, Prefix, Root, N0, N, Cs0, Cs) :-
         strip_prefix_(Members, Len, Rests),
         N2 is N0+1,
         format(atom(Sub), '~w__~d', [Root, N2]),
-        symbols_body_(Common, Vals, Body0),
+        symbols_body_(inline, Common, Vals, Body0),
         append(Prefix, Vals, Prefix1),
         append(Prefix, [Tree], Args),
         Head =.. [Pred|Args],
@@ -409,22 +424,33 @@ strip_prefix_([K-Syms|Ms], Len, [K-Rest|Rs]) :-
     append(Pre, Rest, Syms),
     strip_prefix_(Ms, Len, Rs).
 
-% symbols_body_(+Symbols, -TreeValues, -Body): consecutive terminals are
-% matched by one list (look-ahead), dual checks follow the list.
-symbols_body_([], [], []) :- !.
-symbols_body_([nt(N, _)|Ss], [V|Vs], Body) :-
+% symbols_body_(+Mode, +Symbols, -TreeValues, -Body): in mode inline,
+% consecutive terminals are matched by one list (look-ahead), dual checks
+% follow the list; in mode calls every terminal is a call of tok_//2 or
+% dual_tok_//2 (the tabled parser records its failures).
+symbols_body_(_, [], [], []) :- !.
+symbols_body_(Mode, [nt(N, _)|Ss], [V|Vs], Body) :-
     !,
     rule_pred_(N, P),
     Call =.. [P, V],
-    symbols_body_(Ss, Vs, Body1),
+    symbols_body_(Mode, Ss, Vs, Body1),
     conj_(Call, Body1, Body).
-symbols_body_(Ss0, Vs, Body) :-
+symbols_body_(calls, [S|Ss], [V|Vs], Body) :-
+    !,
+    terminal_call_(S, Call, V),
+    symbols_body_(calls, Ss, Vs, Body1),
+    conj_(Call, Body1, Body).
+symbols_body_(inline, Ss0, Vs, Body) :-
     terminal_run_(Ss0, Items, Checks, Vs0, Ss),
     Items = [_|_],
     append(Vs0, Vs1, Vs),
     checks_goal_(Checks, Items, Tail),
-    symbols_body_(Ss, Vs1, Body1),
+    symbols_body_(inline, Ss, Vs1, Body1),
     conj_(Tail, Body1, Body).
+
+terminal_call_(t(C, _), tok_(C, t(V, _)), V) :- V =.. [C, _].
+terminal_call_(dual(C, _), dual_tok_(C, W), V) :- V =.. [C, W].
+terminal_call_(lit(T, _), tok_(T, t(T, _)), T).
 
 terminal_run_([S|Ss0], [Item|Items], Checks, [V|Vs], Ss) :-
     terminal_item_(S, Item, Check, V),
@@ -470,12 +496,17 @@ bnf_write_parser(In, Out, Options) :-
     ),
     option(module(Module), Options, tskmstr_parser),
     bnf_clauses(Grammar, Options, Clauses),
-    Grammar = grammar([rule(Start, _, _)|_]),
+    Grammar = grammar(Rules),
+    Rules = [rule(Start, _, _)|_],
     rule_pred_(Start, StartPred),
     StartCall =.. [StartPred, Tree],
     setup_call_cleanup(
         open(Out, write, S),
-        write_module_(S, Module, In, Options, StartCall, Tree, Clauses),
+        (   option(tabled(true), Options)
+        ->  write_tabled_module_(S, Module, In, Rules, StartCall, Tree,
+                                 Clauses)
+        ;   write_module_(S, Module, In, Options, StartCall, Tree, Clauses)
+        ),
         close(S)).
 
 write_module_(S, Module, In, Options, StartCall, Tree, Clauses) :-
@@ -487,6 +518,74 @@ write_module_(S, Module, In, Options, StartCall, Tree, Clauses) :-
     nl(S),
     portray_clause(S, (tokens_tree(Tokens, Tree) :-
                           phrase(StartCall, Tokens))),
+    nl(S),
+    forall(member(C, Clauses), portray_clause(S, C)).
+
+% The tabled parser: tokens_parse_tabled(+Tokens, -Result), Result
+% tree(Tree) or failure(Suffix, Expected): Suffix the tokens from the
+% furthest one any derivation failed on, Expected the classes tried there.
+% The furthest failure is the module's only mutable state, a global
+% variable that lives for one call.
+write_tabled_module_(S, Module, In, Rules, StartCall, Tree, Clauses) :-
+    format(S, "/*  Generated by grammar/bnf2dcg.pl from ~w~n", [In]),
+    format(S, "    (tabled).  Do not edit: run make.~n*/~n", []),
+    portray_clause(S, (:- module(Module, [tokens_parse_tabled/2]))),
+    portray_clause(S, (:- use_module(library(lists), [memberchk/2]))),
+    nl(S),
+    forall(member(rule(N, _, _), Rules),
+           ( rule_pred_(N, P),
+             Spec =.. [P, first, _, _],
+             portray_clause(S, (:- table Spec)) )),
+    nl(S),
+    StartCall =.. [SP, Tree],
+    Call =.. [SP, Tree, Tokens, Rest],
+    Key = '$tskmstr_furthest',
+    forall(member(C,
+                  [ (tokens_parse_tabled(Tokens, Result) :-
+                        length(Tokens, N0),
+                        N1 is N0+1,
+                        setup_call_cleanup(
+                            nb_setval(Key, f(N1, [], [])),
+                            tabled_result_(Tokens, Result),
+                            ( abolish_module_tables(Module),
+                              nb_delete(Key) ))),
+                    (tabled_result_(Tokens, Result) :-
+                        (   Call,
+                            (   Rest == []
+                            ->  true
+                            ;   note_fail_(Rest, end_of_sentence),
+                                fail
+                            )
+                        ->  Result = tree(Tree)
+                        ;   nb_getval(Key, f(_, Suffix, Cs)),
+                            sort(Cs, Expected),
+                            Result = failure(Suffix, Expected)
+                        )),
+                    (tok_(Class, P, S0, S1) :-
+                        (   S0 = [P|S1]
+                        ->  true
+                        ;   note_fail_(S0, Class),
+                            fail
+                        )),
+                    (dual_tok_(Class, W, S0, S1) :-
+                        (   S0 = [t(dual(W, Cs), _)|S1],
+                            memberchk(Class, Cs)
+                        ->  true
+                        ;   note_fail_(S0, Class),
+                            fail
+                        )),
+                    (note_fail_(S0, Class) :-
+                        length(S0, L),
+                        nb_getval(Key, f(L0, Suffix0, Cs0)),
+                        (   L < L0
+                        ->  nb_setval(Key, f(L, S0, [Class]))
+                        ;   L =:= L0,
+                            \+ memberchk(Class, Cs0)
+                        ->  nb_setval(Key, f(L0, Suffix0, [Class|Cs0]))
+                        ;   true
+                        ))
+                  ]),
+           portray_clause(S, C)),
     nl(S),
     forall(member(C, Clauses), portray_clause(S, C)).
 
@@ -530,13 +629,14 @@ main(Argv) :-
     (   Positional = [In, Out]
     ->  true
     ;   format(user_error,
-               "usage: bnf2dcg [--plain] [--module=M] IN.bnf OUT.pl~n", []),
+               "usage: bnf2dcg [--plain|--tabled] [--module=M] IN.bnf OUT.pl~n", []),
         halt(2)
     ),
     (   option(plain(true), Opts)
     ->  F = false
     ;   F = true
     ),
+    option(tabled(T), Opts, false),
     option(module(M), Opts, tskmstr_parser),
-    catch(bnf_write_parser(In, Out, [factored(F), module(M)]), E,
+    catch(bnf_write_parser(In, Out, [factored(F), tabled(T), module(M)]), E,
           ( print_message(error, E), halt(1) )).

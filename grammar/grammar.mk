@@ -2,7 +2,8 @@
 # grammar/tskmstr.bnf, factored and plain, into $(GENDIR); the language
 # benches and the fuzz target.
 
-LANG_PARSERS := $(GENDIR)/tskmstr_parser.pl $(GENDIR)/tskmstr_parser_plain.pl
+LANG_PARSERS := $(GENDIR)/tskmstr_parser.pl $(GENDIR)/tskmstr_parser_plain.pl \
+                $(GENDIR)/tskmstr_parser_tabled.pl
 LANG_GEN_DEPS := grammar/tskmstr.bnf grammar/bnf2dcg.pl \
                  prolog/language/dictionary.pl
 
@@ -15,6 +16,10 @@ $(GENDIR)/tskmstr_parser.pl: $(LANG_GEN_DEPS) | deps $(GENDIR)
 
 $(GENDIR)/tskmstr_parser_plain.pl: $(LANG_GEN_DEPS) | deps $(GENDIR)
 	$(SWIPL) grammar/bnf2dcg.pl --plain --module=tskmstr_parser_plain \
+	    grammar/tskmstr.bnf $@
+
+$(GENDIR)/tskmstr_parser_tabled.pl: $(LANG_GEN_DEPS) | deps $(GENDIR)
+	$(SWIPL) grammar/bnf2dcg.pl --tabled --module=tskmstr_parser_tabled \
 	    grammar/tskmstr.bnf $@
 
 .PHONY: bench-language fuzz-language

@@ -92,4 +92,11 @@ test(command_line_reports_file_and_line, Status-Found-Written == 1-true-false) :
     ;   Written = false
     ).
 
+test(tabled_form_calls_its_terminals,
+     Cs =@= [ (s_v(v1(real(A), comma, verb(B))) -->
+                  tok_(real, t(real(A), _)), tok_(comma, t(comma, _)),
+                  dual_tok_(verb, B)) ]) :-
+    bnf_parse("V ::= real \",\" dual:verb\n", G),
+    bnf_clauses(G, [tabled(true)], Cs).
+
 :- end_tests(language_generator).

@@ -103,6 +103,44 @@ test(parse_errors_leave_no_state, T1 == T2) :-
 test(unknown_parser_option, error(domain_error(oneof([factored, plain]), lalr), _)) :-
     parse_command("open the gripper.", _, [parser(lalr)]).
 
+test(text_after_the_final_period,
+     error(syntax_error(unexpected(close, 18, [end_of_sentence])), _)) :-
+    parse_command("open the gripper. close it.", _).
+
+% The tabled parser (polynomial) answers when depth-first search would
+% take too long; with a tiny search limit every sentence goes through it.
+test(tabled_fallback_gives_one_of_the_parses, Bad == []) :-
+    findall(S, ( ch5_sentence(_, S),
+                 parse_command(S, T, [search_limit(10)]),
+                 tokenize(S, Ts),
+                 \+ ( tskmstr_parser:tokens_tree(Ts, T0), T0 == T ) ),
+            Bad).
+
+test(tabled_fallback_reports_the_same_error,
+     error(syntax_error(unexpected(the, 9, _)), _)) :-
+    parse_command("move the the gripper.", _, [search_limit(10)]).
+
+% Twenty prepositional phrases and a mistake: depth-first search would
+% try about 2^20 ways to group the phrases before giving up.
+test(long_sentence_with_a_mistake_ends_in_a_syntax_error,
+     error(syntax_error(unexpected(the, Col, Expected)), _)) :-
+    length(L, 20),
+    maplist(=(" via the door"), L),
+    atomic_list_concat(["move the box"|L], S0),
+    string_length(S0, Len),
+    Col is Len+1,
+    atom_concat(S0, ' the.', S),
+    parse_command(S, _),
+    memberchk(path, Expected).
+
+test(search_limit_must_be_a_count, error(type_error(positive_integer, lots), _)) :-
+    parse_command("open the gripper.", _, [search_limit(lots)]).
+
+test(token_list_without_period,
+     error(syntax_error(unexpected(end_of_sentence, 9, _)), _)) :-
+    tokenize("open the gripper", Ts),
+    tokens_parse(Ts, _, []).
+
 :- end_tests(language_parser).
 
 message_string_(E, Msg) :-

@@ -15,6 +15,7 @@
 :- use_module(dictionary).
 :- use_module(tskmstr_gen(tskmstr_parser), []).
 :- use_module(tskmstr_gen(tskmstr_parser_plain), []).
+:- use_module(tskmstr_gen(tskmstr_parser_tabled), []).
 
 /** <module> Command parser
 
@@ -34,19 +35,29 @@ parse_command(Text, Tree) :-
 
 %!  parse_command(+Text, -Tree, +Options) is det.
 %
-%   Scan and parse one command line.  The first parse is taken (5.3.4:
-%   the thesis's parser also gave only the first).  A missing final period
-%   is accepted.  Options:
+%   Scan and parse one command line.  The first parse of the depth-first
+%   parser is taken (5.3.4: the thesis's parser also gave only the
+%   first).  A missing final period is accepted.  Options:
 %     dictionary(Dict)   the dictionary (default: default_dictionary/1)
 %     parser(Which)      factored (default) or plain (unfactored)
+%     search_limit(N)    inferences the depth-first parser may use
+%                        (default 200000, about 10 ms; or infinite)
+%
+%   Depth-first search is exponential on some long sentences (a dozen
+%   prepositional phrases followed by a mistake: 6.1 notes the same of
+%   the thesis's parser).  When the search limit is reached, and to find
+%   the column of a syntax error, the tabled parser generated from the
+%   same grammar is used: polynomial, it gives a parse (not necessarily
+%   the depth-first one) or the furthest token any derivation failed on.
 %
 %   @error syntax_error(unknown_word(Word, Column, Suggestion)),
 %          syntax_error(illegal_character(Char, Column)) from the scanner
 %   @error syntax_error(unexpected(Found, Column, Expected)) when the
 %          sentence is not in the grammar: Found is the word (or
 %          punctuation token, or `end_of_sentence`) at Column, the first
-%          token the parser could not consume, and Expected the ordered
-%          set of token classes it could have consumed there.
+%          token no derivation could consume, and Expected the ordered
+%          set of token classes (and punctuation tokens, and
+%          end_of_sentence) that could have stood there.
 parse_command(Text, Tree, Options) :-
     must_be(list, Options),
     (   option(dictionary(Dict), Options)
@@ -83,57 +94,82 @@ tokens_parse(Tokens, Tree, Options) :-
     ->  true
     ;   domain_error(oneof([factored, plain]), Which)
     ),
-    (   M:tokens_tree(Tokens, Tree0)
-    ->  Tree = Tree0
-    ;   syntax_error_(M, Tokens)
+    option(search_limit(Limit), Options, 200000),
+    (   Limit == infinite
+    ->  (   M:tokens_tree(Tokens, Tree0)
+        ->  Result = tree(Tree0)
+        ;   Result = failed
+        )
+    ;   must_be(positive_integer, Limit),
+        call_with_inference_limit(
+            (   M:tokens_tree(Tokens, Tree0)
+            ->  Result = tree(Tree0)
+            ;   Result = failed
+            ),
+            Limit, Outcome),
+        (   Outcome == inference_limit_exceeded
+        ->  Result = exceeded
+        ;   true
+        )
+    ),
+    (   Result = tree(Tree1)
+    ->  Tree = Tree1
+    ;   tabled_parse_(Tokens, Tabled),
+        (   Tabled = tree(Tree1)
+        ->  Tree = Tree1
+        ;   Tabled = failure(Suffix, Expected),
+            failure_found_(Suffix, Tokens, Found, Col),
+            throw(error(syntax_error(unexpected(Found, Col, Expected)), _))
+        )
+    ).
+
+% The token where the furthest derivation failed; `end_of_sentence` at the
+% column of the last token when it failed after it (only for a token list
+% given without its final period).
+failure_found_([Bad|_], _, Found, Col) :-
+    token_found_(Bad, Found, Col).
+failure_found_([], Tokens, end_of_sentence, Col) :-
+    (   last(Tokens, t(_, Col0))
+    ->  column_(Col0, Col)
+    ;   Col = 0
     ).
 
 parser_module_(factored, tskmstr_parser).
 parser_module_(plain, tskmstr_parser_plain).
 
-% The error: the first token I such that Tokens[0..I] is not a prefix of
-% any sentence of the grammar; what could have stood there instead.
-syntax_error_(M, Tokens) :-
-    first_unviable_(Tokens, M, [], Prefix, Bad),
-    expected_(M, Prefix, Bad, Expected),
-    token_found_(Bad, Found, Col),
-    throw(error(syntax_error(unexpected(Found, Col, Expected)), _)).
-
-first_unviable_([T|Ts], M, Rev, Prefix, Bad) :-
-    reverse([T|Rev], Prefix1),
-    (   viable_prefix_(M, Prefix1)
-    ->  first_unviable_(Ts, M, [T|Rev], Prefix, Bad)
-    ;   reverse(Rev, Prefix),
-        Bad = T
+% The tabled parser runs in a thread of its own: its tables and its record
+% of the furthest failure are that thread's, and go with it (SWI-Prolog
+% 9.0's abolish_module_tables/1 does not give all their memory back, so
+% tables kept in the caller's thread would slow every later call).
+tabled_parse_(Tokens, Result) :-
+    message_queue_create(Q),
+    thread_create(tabled_post_(Tokens, Q), Id, []),
+    call_cleanup(
+        thread_get_message(Q, Msg),
+        ( stop_thread_(Id),
+          message_queue_destroy(Q) )),
+    (   Msg = result(Result0)
+    ->  Result = Result0
+    ;   Msg = exception(E)
+    ->  throw(E)
     ).
 
-% viable_prefix_(+M, +Prefix): some sentence starts with Prefix.  The list
-% handed to the parser ends in a variable that throws when the parser
-% tries to read it: reaching it means the whole prefix was consumed.
-viable_prefix_(M, Prefix) :-
-    append(Prefix, Tail, Tokens),
-    freeze(Tail, throw(reached_end_of_prefix_)),
-    catch(M:tokens_tree(Tokens, _), reached_end_of_prefix_, true),
-    !.
+tabled_post_(Tokens, Q) :-
+    catch(( tskmstr_parser_tabled:tokens_parse_tabled(Tokens, R),
+            Msg = result(R)
+          ),
+          E,
+          Msg = exception(E)),
+    thread_send_message(Q, Msg).
 
-expected_(M, Prefix, t(_, Col0), Expected) :-
-    column_(Col0, Col),
-    findall(Name,
-            ( probe_token_(Kind, Name),
-              append(Prefix, [t(Kind, Col)], P),
-              viable_prefix_(M, P) ),
-            Names),
-    sort(Names, Expected).
-
-% One token of each kind the grammar can ask for.
-probe_token_(Kind, Class) :-
-    dictionary_class(Class),
-    (   Class == real
-    ->  Kind = real(0)
-    ;   Kind =.. [Class, '$probe']
-    ).
-probe_token_(P, P) :-
-    member(P, [comma, period, '<', '(', '{', '>', ')', '}']).
+% Joined when done; aborted first when the caller gave up waiting (a time
+% limit or an interrupt while it ran).
+stop_thread_(Id) :-
+    (   catch(thread_property(Id, status(running)), _, fail)
+    ->  catch(thread_signal(Id, abort), _, true)
+    ;   true
+    ),
+    thread_join(Id, _).
 
 token_found_(t(Kind, Col0), Found, Col) :-
     column_(Col0, Col),
@@ -205,3 +241,4 @@ class_words_(pronoun, 'a pronoun').
 class_words_(comma, '","').
 class_words_(period, '"."').
 class_words_(vector, 'a vector such as (1,2,3)').
+class_words_(end_of_sentence, 'the end of the sentence').

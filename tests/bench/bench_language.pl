@@ -56,7 +56,7 @@ main :-
     length(Ss, N),
     format("language bench: ~d chapter 5 sentences, CPU time per sentence~n", [N]),
     maplist([S, F]>>time_us_(parse_command(S, _, [parser(factored)]), F), Ss, Fs),
-    maplist([S, P]>>time_us_(parse_command(S, _, [parser(plain)]), P), Ss, Ps),
+    maplist([S, P]>>time_us_(parse_command(S, _, [parser(plain), search_limit(infinite)]), P), Ss, Ps),
     maplist([S, T]>>time_us_(sentence_templates(S, _), T), Ss, Ts),
     median_(Fs, MF), median_(Ps, MP), median_(Ts, MT),
     max_list(Fs, XF), max_list(Ps, XP), max_list(Ts, XT),
@@ -82,9 +82,27 @@ growth_ :-
     format("  plain parser, conjoined verbs:"),
     forall(member(K, [2, 4, 6, 8]),
            ( compound_(verbs, K, S),
-             time_us_(parse_command(S, _, [parser(plain)]), Us),
+             time_us_(parse_command(S, _, [parser(plain), search_limit(infinite)]), Us),
+             format("  ~d: ~0f", [K, Us]) )),
+    nl,
+    format("a mistake after K prepositional phrases (syntax error), us:~n"),
+    format("  depth-first only:"),
+    forall(member(K, [4, 8, 12]),
+           ( mistake_(K, S),
+             time_us_(catch(parse_command(S, _, [search_limit(infinite)]), _, true), Us),
+             format("  ~d: ~0f", [K, Us]) )),
+    nl,
+    format("  with the tabled fallback (default):"),
+    forall(member(K, [4, 8, 12, 20, 40]),
+           ( mistake_(K, S),
+             time_us_(catch(parse_command(S, _), _, true), Us),
              format("  ~d: ~0f", [K, Us]) )),
     nl.
+
+mistake_(K, S) :-
+    length(L, K), maplist(=(" via the door"), L),
+    atomic_list_concat(["move the box"|L], S0),
+    atom_concat(S0, ' the.', S).
 
 compound_(clauses, K, S) :-
     length(L, K), maplist(=("move the disk up 5 inches"), L),

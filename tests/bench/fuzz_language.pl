@@ -2,7 +2,15 @@
     dictionary (words, numbers, punctuation, 1 to 20 tokens).  Every one
     must end, within a time bound, in templates, a syntax error, or a
     documented semantic error (tskmstr(...)); anything else, or a
-    timeout, is a failure.  Exit status 1 on any failure.
+    timeout, is a failure.
+
+    Then 20,000 random sentences derived from grammar/tskmstr.bnf itself
+    (each word drawn from the dictionary by its class): every one must
+    parse (a syntax error there means the parser misses part of its own
+    grammar) and end in templates or a documented semantic error.
+
+    Exit status 1 on any failure.  An optional argument sets the first
+    count (the second is a fifth of it).
 */
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -11,6 +19,8 @@
 :- use_module('../../prolog/language/parser').
 :- use_module('../../prolog/language/semantics').
 :- use_module('../../prolog/language/dictionary').
+:- use_module('../../grammar/bnf2dcg').
+:- use_module(library(pairs)).
 
 :- initialization(main, main).
 
@@ -29,12 +39,95 @@ main :-
     fuzz_(Count, Pool, PN, r(0, 0, 0, 0, 0.0), r(Trees, Syn, Sem, Bad, Max)),
     statistics(cputime, T1),
     Secs is T1-T0,
-    format("language fuzz: ~d random sequences in ~1f s: ~d templates, ~d syntax errors, ~d semantic errors, ~d failures; slowest ~3f s (bound ~w s)~n",
+    format("language fuzz: ~d random token sequences in ~1f s: ~d templates, ~d syntax errors, ~d semantic errors, ~d failures; slowest ~3f s (bound ~w s)~n",
            [Count, Secs, Trees, Syn, Sem, Bad, Max, 2.0]),
-    (   Bad =:= 0
+    Count2 is max(1, Count // 5),
+    derived_(Count2, D, Bad2),
+    (   Bad =:= 0, Bad2 =:= 0
     ->  halt(0)
     ;   halt(1)
     ).
+
+% ---------------------------------------------------------------- derived
+
+derived_(Count, Dict, Bad) :-
+    bnf_read_file('grammar/tskmstr.bnf', grammar(Rules)),
+    Rules = [rule(Start, _, _)|_],
+    class_words_(Dict, ClassWords),
+    statistics(cputime, T0),
+    derived_loop_(Count, Rules, Start, ClassWords, c(0, 0, 0), c(Ok, Sem, Bad)),
+    statistics(cputime, T1),
+    Secs is T1-T0,
+    format("language fuzz: ~d sentences derived from the grammar in ~1f s: ~d templates, ~d semantic errors, ~d failures~n",
+           [Count, Secs, Ok, Sem, Bad]).
+
+class_words_(Dict, ClassWords) :-
+    dictionary_words(Dict, Words),
+    findall(C-W, ( member(W, Words),
+                   dictionary_word_classes(Dict, W, Cs),
+                   member(C0, Cs),
+                   (   Cs = [_]
+                   ->  C = C0
+                   ;   C = dual(C0)
+                   ) ),
+            Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    findall(C-Arr, ( member(C-Ws, Groups), Arr =.. [w|Ws] ), ClassWords).
+
+derived_loop_(0, _, _, _, C, C) :- !.
+derived_loop_(N, Rules, Start, CW, c(O0, S0, B0), C) :-
+    derive_(nt(Start, _), Rules, CW, 0, Toks, []),
+    atomic_list_concat(Toks, ' ', Text),
+    bound_seconds_(Bound),
+    catch(call_with_time_limit(Bound, outcome_(Text, O)), E, O = exception(E)),
+    (   O == templates
+    ->  O1 is O0+1, S1 = S0, B1 = B0
+    ;   O == semantic
+    ->  O1 = O0, S1 is S0+1, B1 = B0
+    ;   O1 = O0, S1 = S0, B1 is B0+1,
+        format(user_error, "FAIL (derived): ~q -> ~q~n", [Text, O])
+    ),
+    N1 is N-1,
+    derived_loop_(N1, Rules, Start, CW, c(O1, S1, B1), C).
+
+% Random derivation; beyond depth 6 the last alternative (in this grammar
+% the shortest, not recursive) is taken, so every derivation ends.
+derive_(nt(Name, _), Rules, CW, Depth, T0, T) :-
+    memberchk(rule(Name, _, Alts), Rules),
+    length(Alts, NA),
+    (   Depth > 6
+    ->  last(Alts, alt(_, Syms))
+    ;   random_between(1, NA, I),
+        nth1(I, Alts, alt(_, Syms))
+    ),
+    D1 is Depth+1,
+    foldl(derive_sym_(Rules, CW, D1), Syms, T0, T).
+derive_(t(real, _), _, _, _, [N|T], T) :-
+    !,
+    random_member(N, ['5', '-1.5', '.5', '90', '17', '0']).
+derive_(t(Class, _), _, CW, _, [W|T], T) :-
+    random_word_(Class, CW, W).
+derive_(dual(Class, _), _, CW, _, [W|T], T) :-
+    (   random_word_(dual(Class), CW, W0)
+    ->  W = W0
+    ;   random_word_(Class, CW, W)
+    ).
+derive_(lit(Tok, _), _, _, _, [C|T], T) :-
+    lit_text_(Tok, C).
+
+derive_sym_(Rules, CW, D, Sym, T0, T) :-
+    derive_(Sym, Rules, CW, D, T0, T).
+
+random_word_(Class, CW, W) :-
+    memberchk(Class-Arr, CW),
+    functor(Arr, _, N),
+    random_between(1, N, I),
+    arg(I, Arr, W).
+
+lit_text_(comma, ',') :- !.
+lit_text_(period, '.') :- !.
+lit_text_(C, C).
 
 argv_count_(Count) :-
     current_prolog_flag(argv, Argv),
