@@ -86,9 +86,11 @@ test(holes_inside_holes_counted_per_object, [Holes == [1, 1]]) :-
     maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
 
 test(three_levels_of_nesting, [Holes == [1, 2, 0, 0]]) :-
-    blobs_(200, 200, [rect(100, 100, 180, 180, 0), hole(rect(100, 100, 160, 160, 0)),
+    blobs_(200, 200, [rect(100, 100, 180, 180, 0),
+                      hole(rect(100, 100, 160, 160, 0)),
                       rect(100, 100, 140, 140, 0),
-                      hole(rect(65, 100, 50, 50, 0)), hole(rect(135, 100, 50, 50, 0)),
+                      hole(rect(65, 100, 50, 50, 0)),
+                      hole(rect(135, 100, 50, 50, 0)),
                       circle(65, 100, 10), circle(135, 100, 10)],
            [clean(0)], Blobs),
     maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
@@ -183,6 +185,17 @@ test(disk_invariant_and_density) :-
     assertion(abs(B.'I1' - 1/(2*pi)) < 0.002),
     assertion(abs(B.density - 1) < 0.01).
 
+% A W x H rectangle of pixels: mu20 = A (W^2 - 1)/12, mu02 = A (H^2 - 1)/12,
+% mu11 and the third moments 0.
+test(central_moments_of_a_rectangle,
+     [M == moments{mu20:106600.0, mu02:26600.0, mu11:0.0, mu30:0.0,
+                   mu21:0.0, mu12:0.0, mu03:0.0}]) :-
+    blobs_(200, 200, [rect(100.5, 100.5, 40, 20, 0)], [clean(0)], [B]),
+    M0 = B.moments,
+    dict_pairs(M0, T, P0),
+    maplist([K-V0, K-V]>>(V is round(V0*1000)/1000.0), P0, P),
+    dict_pairs(M, T, P).
+
 test(square_density) :-
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [], [B]),
     assertion(abs(B.density - sqrt(3/pi)) < 0.01).
@@ -202,7 +215,8 @@ test(compactness_raw_biased_corrected_near_one) :-
     assertion(abs(C.'S1' - 1) < 0.02),
     assertion(abs(C.groover - 4*pi) < 0.02*4*pi).
 
-test(perimeter_of_square_from_chain_counts, [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
+test(perimeter_of_square_from_chain_counts,
+     [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [clean(0)], [B]),
     P = B.perimeter,
     Chain = B.chain.
@@ -300,7 +314,8 @@ test(calibrate_needs_a_blob_per_target,
         vision_calibrate(I, [1-1, 2-2], _, []),
         vision_image_close(I)).
 
-test(grab_from_missing_device, [error(tskmstr(camera_failed(device(97), 1)))]) :-
+test(grab_from_missing_device,
+     [error(tskmstr(camera_failed(device(97), 1)))]) :-
     vision_grab(device(97), 1, 100, _).
 
 test(grab_from_dir_without_frame,

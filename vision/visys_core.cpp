@@ -81,7 +81,10 @@ void fill_polygon(cv::Mat &img, const Shape &s, uchar v)
     const auto &p = s.pts;
     const size_t n = p.size();
     double ymin = p[0].y, ymax = p[0].y;
-    for (auto &q : p) { ymin = std::min(ymin, q.y); ymax = std::max(ymax, q.y); }
+    for (auto &q : p) {
+        ymin = std::min(ymin, q.y);
+        ymax = std::max(ymax, q.y);
+    }
     int y0 = std::max(0, int(std::ceil(ymin)));
     int y1 = std::min(img.rows - 1, int(std::floor(ymax)));
     std::vector<double> xs;
@@ -98,21 +101,41 @@ void fill_polygon(cv::Mat &img, const Shape &s, uchar v)
     }
 }
 
+// Draw shapes on a 0/255 mask.
+void draw_shapes(cv::Mat &mask, const std::vector<Shape> &shapes)
+{
+    for (const Shape &s : shapes) {
+        uchar v = s.hole ? 0 : 255;
+        if (s.kind == Shape::Circle) {
+            if (s.r > 0) fill_circle(mask, s, v);
+        } else if (s.kind == Shape::Group) {
+            cv::Mat own(mask.size(), CV_8UC1, cv::Scalar(0));
+            draw_shapes(own, s.members);
+            cv::bitwise_or(mask, own, mask);
+        } else if (s.pts.size() >= 3) {
+            fill_polygon(mask, s, v);
+        }
+    }
+}
+
 } // namespace
+
+Shape group_shape(const std::vector<Shape> &members)
+{
+    Shape s;
+    s.kind = Shape::Group;
+    s.members = members;
+    return s;
+}
 
 cv::Mat render(int width, int height, const std::vector<Shape> &shapes,
                const RenderOptions &opt)
 {
     CV_Assert(width > 0 && height > 0);
+    cv::Mat mask(height, width, CV_8UC1, cv::Scalar(0));
+    draw_shapes(mask, shapes);
     cv::Mat img(height, width, CV_8UC1, cv::Scalar(opt.background));
-    for (const Shape &s : shapes) {
-        uchar v = uchar(s.hole ? opt.background : opt.foreground);
-        if (s.kind == Shape::Circle) {
-            if (s.r > 0) fill_circle(img, s, v);
-        } else if (s.pts.size() >= 3) {
-            fill_polygon(img, s, v);
-        }
-    }
+    img.setTo(cv::Scalar(opt.foreground), mask);
     if (opt.noise > 0) {
         std::mt19937 gen(opt.seed);
         std::bernoulli_distribution flip(std::min(1.0, opt.noise));
@@ -416,7 +439,10 @@ void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
         int d = -1;
         for (int t = 0; t < 8; ++t) {
             int dd = (search + t) & 7;
-            if (on(binary, cur.x + kDx[dd], cur.y + kDy[dd])) { d = dd; break; }
+            if (on(binary, cur.x + kDx[dd], cur.y + kDy[dd])) {
+                d = dd;
+                break;
+            }
         }
         if (d < 0) return;                      // an isolated pixel
         cv::Point nxt(cur.x + kDx[d], cur.y + kDy[d]);
