@@ -28,6 +28,7 @@ opt_type(robot,     robot,     atom).
 opt_type(vision,    vision,    atom).
 opt_type(tasks,     tasks,     file(read)).
 opt_type(templates, templates, boolean).
+opt_type(journal,   journal,   file(write)).
 
 opt_help(help(header),
          "TSKMSTR: English commands for a robotic work cell (after the \c
@@ -43,6 +44,8 @@ opt_help(robot,     "The robot controller link: a serial device \c
 opt_help(vision,    "The vision station link, as --robot, or none \c
                      (default: a station on the simulated cell's cameras)").
 opt_help(tasks,     "A task file to consult at start").
+opt_help(journal,   "Where each taught task is written as soon as it is \c
+                     taught, until saved (default ~/.tskmstr_journal.pl)").
 opt_help(templates, "Do not run anything: read sentences (standard input \c
                      or --batch FILE) and print each one's command \c
                      templates, one per line (syntax errors, with their \c
@@ -54,6 +57,7 @@ opt_help(help(footer),
 opt_meta(batch, 'FILE').
 opt_meta(cell,  'FILE').
 opt_meta(tasks, 'FILE').
+opt_meta(journal, 'FILE').
 opt_meta(robot, 'DEV').
 opt_meta(vision, 'DEV').
 
@@ -130,7 +134,11 @@ run_(Options) :-
         halt(0)
     ).
 
-session_options_(Options, State, [state(State)|More]) :-
+session_options_(Options, State, [state(State), journal(J)|More]) :-
+    (   option(journal(J0), Options)
+    ->  J = J0
+    ;   expand_file_name('~/.tskmstr_journal.pl', [J])
+    ),
     findall(O, ( member(O, Options), session_option_(O) ), More).
 
 session_option_(tasks(_)).

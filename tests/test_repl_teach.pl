@@ -154,4 +154,65 @@ test(generalise_unmodified_noun_gets_a_loc_variable,
     generalise([w(box, B0, L0)], f(box, []), T, Names),
     B = B0, BL = L0.
 
+test(alternative_clause_for_another_case_tried_after) :-
+    session("check the plate.\ny\nn\nfind the plate.\nend\nn\n\c
+             check the t_section.\ny\nn\nfind the t_section.\nend\nn\n\c
+             check the plate.\ncheck the t_section.\n", [], Out, Session, _),
+    session_library(Session, Lib),
+    task_library_verb_tasks(Lib, check,
+                            [task(com(_, _, f(plate, _), _), _, _),
+                             task(com(_, _, f(t_section, _), _), _, _)]),
+    count(Out, "The t_section is at :", N),
+    assertion(N == 2).
+
+% The process is killed right after `end`: the task is in the journal,
+% and the next start offers it back.
+test(task_recoverable_after_a_crash,
+     [setup(tmp_file(journal, J)), cleanup(delete_existing_(J))]) :-
+    process_create(path(swipl),
+                   ['prolog/tskmstr.pl', '--vision', none, '--journal', J],
+                   [stdin(pipe(In)), stdout(null), stderr(null),
+                    process(Pid)]),
+    format(In, "lift the plate.~ny~nn~nopen the gripper.~nend~n", []),
+    flush_output(In),
+    (   wait_journal_(J, 300)
+    ->  Found = true
+    ;   Found = false
+    ),
+    process_kill(Pid, kill),
+    process_wait(Pid, _),
+    catch(close(In), _, true),
+    assertion(Found == true),
+    tmp_file(script, Sc),
+    setup_call_cleanup(open(Sc, write, SO),
+                       format(SO, "y~nlist~nexit~n", []),
+                       close(SO)),
+    process_create(path(swipl),
+                   ['prolog/tskmstr.pl', '--vision', none, '--journal', J,
+                    '--batch', Sc],
+                   [stdout(pipe(Out)), process(Pid2)]),
+    read_string(Out, _, Text),
+    close(Out),
+    process_wait(Pid2, _),
+    delete_file(Sc),
+    assertion(has(Text, "were taught and not saved")),
+    assertion(has(Text, "com(v(lift, []), nil, f(plate, [loc(of, plate, [])]), nil) :-")).
+
+wait_journal_(J, N) :-
+    (   exists_file(J),
+        read_file_to_string(J, T, []),
+        sub_string(T, _, _, _, "lift")
+    ->  true
+    ;   N > 0,
+        sleep(0.1),
+        N1 is N - 1,
+        wait_journal_(J, N1)
+    ).
+
+delete_existing_(F) :-
+    (   exists_file(F)
+    ->  delete_file(F)
+    ;   true
+    ).
+
 :- end_tests(repl_teach).

@@ -25,7 +25,9 @@
             session_dialogue/2,        % +Session, -Dialogue
             session_lang/2,            % +Session, -LangCtx
             session_update/3,          % +Session0, +Changes, -Session
-            session_execute/3          % +Template, +Session0, -Session
+            session_execute/3,         % +Template, +Session0, -Session
+            session_option/2,          % +Session, ?Option
+            session_journal_task/2     % +Session, +Task
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -128,8 +130,56 @@ session_new(D, Services, Options, Session) :-
     ),
     Session0 = session(D, Services, Lib0, State, [], Options, none),
     (   option(tasks(File), Options)
-    ->  consult_file_(File, Session0, Session)
-    ;   Session = Session0
+    ->  consult_file_(File, Session0, Session1)
+    ;   Session1 = Session0
+    ),
+    recover_journal_(Session1, Session).
+
+%!  session_option(+Session, ?Option) is semidet.
+%
+%   An option the session was made with (session_new/4).
+
+session_option(session(_, _, _, _, _, Opts, _), Opt) :-
+    option(Opt, Opts).
+
+% Issue 9: every task is written to the journal (option journal(File))
+% as soon as its teach session ends; `save` empties it.  At the start,
+% tasks in the journal were taught and never saved: offer them.
+recover_journal_(S0, S) :-
+    (   session_option(S0, journal(J)),
+        exists_file(J)
+    ->  session_dialogue_(S0, D),
+        S0 = session(_, Sv, Lib0, _, _, _, _),
+        service_(Sv, primitive_verbs, Verbs),
+        (   catch(task_file_consult(J, Verbs, Lib0, _, N), E,
+                  ( dialogue_message(D, error, E), N = 0 )),
+            N > 0
+        ->  format(string(Q), "~d task clause(s) were taught and not saved \c
+                               (journal ~w): recover them?(y/n)", [N, J]),
+            dialogue_ask_yn(D, Q, A),
+            (   A == yes
+            ->  consult_file_(J, S0, S)
+            ;   S = S0
+            )
+        ;   S = S0
+        )
+    ;   S = S0
+    ).
+
+%!  session_journal_task(+Session, +Task) is det.
+%
+%   Append Task to the journal, if the session has one, and flush it to
+%   the disk before going on.
+
+session_journal_task(S, Task) :-
+    (   session_option(S, journal(J))
+    ->  setup_call_cleanup(
+            open(J, append, Out, [encoding(utf8)]),
+            ( task_file_write_tasks(Out, [Task]),
+              flush_output(Out)
+            ),
+            close(Out))
+    ;   true
     ).
 
 %!  session_state(+Session, -State) is det.
@@ -295,7 +345,12 @@ keyword_run_(save, Args, S, S, continue) :-
         task_file_save(File, Lib),
         task_library_tasks(Lib, Tasks),
         length(Tasks, N),
-        dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File])
+        dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File]),
+        (   session_option(S, journal(J)),
+            exists_file(J)
+        ->  delete_file(J)
+        ;   true
+        )
     ).
 keyword_run_(consult, Args, S0, S, continue) :-
     session_dialogue_(S0, D),

@@ -89,6 +89,7 @@ teach_(S, Depth, T, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
     generalise(Map, T-Body0, Head-Body, Names),
     Task = task(Head, Body, Names),
     task_library_add(Task, Lib1, Lib),
+    session_journal_task(S, Task),
     length(Body, N),
     dialogue_note(D, "task ~w taught: ~d step(s)", [Verb, N]),
     dialogue_say(D, "----- end of ~w (level ~w) -----", [Verb, Depth]).
