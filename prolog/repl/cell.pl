@@ -150,9 +150,11 @@ start_station_(CellFile, Frames, Pid, Spec) :-
     format(atom(Source), '--source=dir:~w', [Frames]),
     format(atom(Lib), '--library=~w', [Shapes]),
     format(atom(CellOpt), '--cell=~w', [Cell]),
+    % its own session: a Ctrl-C at the terminal is for the REPL, which
+    % stops a command; it must not kill the station
     process_create(path(swipl),
                    [Visys, station, Source, Lib, CellOpt, '--pty=true'],
-                   [stdout(pipe(Out)), process(Pid)]),
+                   [stdout(pipe(Out)), process(Pid), detached(true)]),
     call_cleanup(station_pty_(Out, Line), close(Out, [force(true)])),
     (   split_string(Line, " ", "", ["pty", Path])
     ->  atom_concat('pty:', Path, Spec)

@@ -199,7 +199,7 @@ read_terminal_line_(In, Out, Prompt, Line) :-
     prompt(Old, Prompt),
     setup_call_cleanup(
         true,
-        read_line_to_string(In, Line0),
+        read_line_(In, Line0),
         prompt(_, Old)),
     (   Line0 == end_of_file
     ->  Line = end_of_file,
@@ -216,8 +216,17 @@ add_history_(In, Line) :-
     ;   true
     ).
 
+% After an interrupt (a signal handler's exception) inside a read, the
+% stream keeps an error flag and the next read fails once without
+% consuming anything; the one after it reads normally.
+read_line_(In, Line) :-
+    (   read_line_to_string(In, Line0)
+    ->  Line = Line0
+    ;   read_line_to_string(In, Line)
+    ).
+
 read_batch_line_(In, Out, Prompt, Line) :-
-    read_line_to_string(In, Line0),
+    read_line_(In, Line0),
     (   Line0 == end_of_file
     ->  Line = end_of_file
     ;   normalize_space(string(Line1), Line0),
