@@ -10,7 +10,9 @@
 :- module(semantics,
           [ sentence_templates/2,      % +Text, -Templates
             sentence_templates/3,      % +Text, -Templates, +Options
-            tree_templates/4           % +Tree, +Context0, -Templates, -Context
+            tree_templates/4,          % +Tree, +Context0, -Templates, -Context
+            command_templates/5        % +Options, +Text, +Context0,
+                                       % -Templates, -Context
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
@@ -35,7 +37,8 @@ Templates (figure 5.17; doc/templates.md):
     Check     s(Subject, is | not, Adjs)
 
 A Context is the list of frames f(Object, Adjs) most recently named as
-objects (the referents of `it` and `them`); [] when there is none.
+objects (the referents of `it` and `them`); [] when there is none (`none`
+is accepted for [] as input).
 */
 
 %!  sentence_templates(+Text, -Templates) is det.
@@ -66,9 +69,23 @@ sentence_templates(Text, Templates, Options) :-
 %          no meaning here (a condition with a transitive verb, a
 %          predicate nominative); tskmstr(unattached(What)) for a
 %          locative or adjective with no noun to modify.
-tree_templates(Tree, C0, Templates, C) :-
-    must_be(list, C0),
+tree_templates(Tree, C00, Templates, C) :-
+    (   C00 == none
+    ->  C0 = []
+    ;   must_be(list, C00),
+        C0 = C00
+    ),
     stream_templates_(Tree, C0, C, Templates, []).
+
+%!  command_templates(+Options, +Text, +Context0, -Templates, -Context) is det.
+%
+%   Parse Text and give its templates, pronouns resolved against Context0
+%   (a list of frames, or `none`).  Options as parse_command/3.  This is
+%   the REPL's parse service: parse(command_templates(Options)).
+%   @error as parse_command/3 and tree_templates/4.
+command_templates(Options, Text, C0, Templates, C) :-
+    parse_command(Text, Tree, Options),
+    tree_templates(Tree, C0, Templates, C).
 
 stream_templates_(commandstream1(Cmd, _, Rest), C0, C, Ts0, Ts) :-
     command_templates_(Cmd, C0, C1, Ts0, Ts1),
@@ -631,7 +648,7 @@ decl_adverb_(A, _, _) :-
 prolog:message(error(tskmstr(unresolved_pronoun(P)), _)) -->
     [ '\'~w\' does not refer to anything: name the object first'-[P] ].
 prolog:message(error(tskmstr(unattached(What)), _)) -->
-    [ 'No noun for ~q to modify'-[What] ].
+    [ 'Meaning unclear: no noun for ' ], modifier_(What), [ ' to describe' ].
 prolog:message(error(tskmstr(unsupported(What)), _)) -->
     [ 'Meaning unclear: ' ], unsupported_(What).
 
@@ -643,4 +660,14 @@ unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
+unsupported_(vector_with_modifiers(V)) -->
+    !, [ 'a vector such as ~q takes no adjectives or locatives'-[V] ].
+unsupported_(in_condition(adv(A))) -->
+    !, [ 'the adverb \'~w\' has no meaning in a condition'-[A] ].
+unsupported_(in_condition(_)) -->
+    !, [ 'a condition may only say where or what its subject is' ].
 unsupported_(What) --> [ '~q is not supported'-[What] ].
+
+modifier_(adj1(W)) --> [ '\'~w\''-[W] ].
+modifier_(adj2(N)) --> [ '\'~w\''-[N] ].
+modifier_(loc(P, O, _)) --> [ '\'~w ~w\''-[P, O] ].

@@ -11,6 +11,7 @@
             sim_truth/2,              % +Sim, -State
             sim_fault/2,              % +Sim, +Fault
             sim_log/2,                % +Sim, -Entries
+            sim_reset/1,              % +Sim
             sim_control/3             % +Sim, +Request, -Answer
           ]).
 :- use_module(library(error)).
@@ -38,7 +39,8 @@ sim_stop/1 closes its standard input, and also when this process dies
 %   Start a simulator with Options (see prolog/sim/sim_config.pl).
 %   Waits at most 30 seconds for it to be ready.
 %
-%   @error tskmstr(sim_failed(Why)) when it does not start
+%   @error the error that stopped the simulator starting (e.g. a bad
+%   option), or tskmstr(sim_failed(Why)) when it died without one
 sim_start(Options, Sim) :-
     must_be(list, Options),
     absolute_file_name(tskmstr(sim/sim), File,
@@ -61,6 +63,8 @@ ready_(FromChild, Info) :-
                  close(FromChild, [force(true)])),
     (   Term = sim_ready(Info)
     ->  true
+    ;   Term = sim_failed(Error)
+    ->  throw(Error)
     ;   throw(error(tskmstr(sim_failed(Term)), _))
     ).
 
@@ -133,12 +137,21 @@ sim_truth(Sim, State) :-
 
 %!  sim_fault(+Sim, +Fault) is det.
 %
-%   Arm a fault (see prolog/sim/sim.pl): drop_reply, corrupt_reply,
+%   Arm a fault (doc/protocols.md): drop_reply, corrupt_reply,
 %   noise_reply, partial_reply, alarm, stall(Seconds), lose_request,
-%   exit act on the next request; alarm_now and disconnect at once.
+%   corrupt_request, exit act on the next request; alarm_now and
+%   disconnect at once.
 sim_fault(Sim, Fault) :-
     must_be(ground, Fault),
     sim_control(Sim, fault(Fault), ok).
+
+%!  sim_reset(+Sim) is det.
+%
+%   Back to the state the simulator started in: the arm at home, the
+%   parts where the cell file puts them, no faults armed, counters and
+%   log cleared (so tests can share one simulator).
+sim_reset(Sim) :-
+    sim_control(Sim, reset, ok).
 
 %!  sim_log(+Sim, -Entries) is det.
 %
@@ -149,7 +162,10 @@ sim_log(Sim, Entries) :-
 
 %!  sim_control(+Sim, +Request, -Answer) is det.
 %
-%   One request on the control side channel.
+%   One request on the control side channel (doc/protocols.md).
+%
+%   @error domain_error(sim_control_request, Request) for an unknown
+%   request, and whatever error the simulator met doing it
 sim_control(sim(_, _, Info), Request, Answer) :-
     memberchk(control(Port), Info),
     setup_call_cleanup(
@@ -159,7 +175,10 @@ sim_control(sim(_, _, Info), Request, Answer) :-
           read_term(Pair, Answer0, [])
         ),
         close(Pair, [force(true)])),
-    Answer = Answer0.
+    (   Answer0 = failed(Error)
+    ->  throw(Error)
+    ;   Answer = Answer0
+    ).
 
 :- multifile prolog:error_message//1.
 prolog:error_message(tskmstr(sim_failed(Why))) -->
