@@ -3,8 +3,7 @@
     cell and its vision station: the bytes the controller received, the
     world model against the simulator's truth, when vision was asked.
 
-    The cell is the demo cell with camera 2 over the disk
-    (tests/dialogues/executable_cell.pl says why).
+    The cell is the demo cell, prolog/cells/demo.pl.
 */
 :- use_module(library(plunit)).
 :- use_module(library(memfile)).
@@ -19,7 +18,6 @@
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/primitives').
-:- use_module(dialogues/executable_cell).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
@@ -38,8 +36,7 @@ run_dialogue :-
     setup_call_cleanup(
         ( open_string(Script, In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          executable_cell_file(CellFile),
-          cell_open(D, [cell(CellFile), time_scale(0)], Sv, S0, Handles),
+          cell_open(D, [time_scale(0)], Sv, S0, Handles),
           session_new(D, Sv, [state(S0)], Se0),
           run_lines_(Se0, Session)
         ),
@@ -50,7 +47,6 @@ run_dialogue :-
     sim_truth(Sim, Truth),
     sim_log(Sim, Log),
     cell_close(Handles),
-    delete_file(CellFile),
     session_state(Session, State),
     assertz(result_ran_(Out, Truth, Log, State)).
 

@@ -19,7 +19,6 @@
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/session').
 :- use_module('../../prolog/repl/cell').
-:- use_module('../dialogues/executable_cell').
 
 :- initialization(main, main).
 
@@ -63,8 +62,7 @@ main(_) :-
     set_stream(Out, buffer(line)),
     open_string("", In),
     dialogue_open([in(In), out(Out), mode(batch)], D),
-    executable_cell_file(CellFile),
-    cell_open(D, [cell(CellFile), time_scale(0)], Sv, S0, Handles),
+    cell_open(D, [time_scale(0)], Sv, S0, Handles),
     session_new(D, Sv, [state(S0)], Se0),
     nb_setval(bench_t1, done),
     script_lines(Lines),
@@ -75,7 +73,6 @@ main(_) :-
     length(Rs, Runs),
     append(Rs, All),
     cell_close(Handles),
-    delete_file(CellFile),
     length(All, N),
     msort(All, Sorted),
     nth1_median_(Sorted, Median),
