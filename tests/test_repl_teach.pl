@@ -165,6 +165,31 @@ test(alternative_clause_for_another_case_tried_after) :-
     count(Out, "The t_section is at :", N),
     assertion(N == 2).
 
+% Recursion with a cut: `inspect the bolt2` (cut, then find) is the base
+% case; `inspect X` finds X and then inspects the bolt2.
+test(recursion_with_a_cut) :-
+    session("inspect the bolt2.\ny\nn\ncut\nfind the bolt2.\nend\nn\n\c
+             inspect the bolt1.\ny\ny\ny\nfind the bolt1.\n\c
+             inspect the bolt2.\nend\nn\n\c
+             inspect the nut.\n", [], Out, Session, _),
+    session_library(Session, Lib),
+    task_library_verb_tasks(Lib, inspect, [task(_, [!|_], _), task(_, B2, _)]),
+    assertion(B2 = [_, com(v(inspect, _), _, _, _)]),
+    once(sub_string(Out, I, _, _, "> inspect the nut.")),
+    sub_string(Out, I, _, 0, Last),
+    assertion(has(Last, "The nut is at :")),
+    assertion(has(Last, "The bolt2 is at :")),
+    assertion(has(Last, "\nOk\n")).
+
+% A task that calls itself with nothing to stop it is taught (the call is
+% not run while teaching) and stopped by the depth limit when executed.
+test(runaway_recursion_stopped) :-
+    session("check the gripper.\ny\nn\nfind the gripper.\n\c
+             check the gripper.\nend\ny\nfind the plate.\n", [], Out, _, _),
+    assertion(has(Out, "a call of check, being taught: not run while teaching")),
+    assertion(has(Out, "runaway recursion")),
+    assertion(has(Out, "The plate is at :")).
+
 % The process is killed right after `end`: the task is in the journal,
 % and the next start offers it back.
 test(task_recoverable_after_a_crash,

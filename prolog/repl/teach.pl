@@ -50,7 +50,7 @@ teach_unknown(S0, _Verb, T, S) :-
     session_state(S0, W0),
     session_lang(S0, LC0),
     last_command_text_(S0, Text),
-    catch(teach_(S0, 0, T, Text, teach(Lib0, W0, LC0), teach(Lib, _, LC)),
+    catch(teach_(S0, 0, [], T, Text, teach(Lib0, W0, LC0), teach(Lib, _, LC)),
           teach_abandoned,
           ( dialogue_note(D, "teaching abandoned: nothing was added", []),
             Lib = Lib0, LC = LC0
@@ -72,19 +72,23 @@ last_command_text_(S, Text) :-
     ;   Text = ""
     ).
 
-% teach_(+Session, +Depth, +Template, +Text, +Teach0, -Teach)
-teach_(S, Depth, T, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
+% teach_(+Session, +Depth, +Heads, +Template, +Text, +Teach0, -Teach)
+% Heads: the generalised heads of the sessions in progress above and
+% this one, so that a command calling one of them (recursion) is taken
+% as a call, not as an unknown task.
+teach_(S, Depth, Heads0, T, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
     session_dialogue(S, D),
     T = com(v(Verb, _), _, _, _),
     dialogue_say(D, "----- Teach Interface ~w -----", [Depth]),
     dialogue_say(D, "? ~s", [Text]),
     questions_(D, T, Map),
+    generalise(Map, T, GenHead, _),
     dialogue_say(D, "ACTION: ~w", [Verb]),
     dialogue_say(D, "  type English commands; 'list': the tasks; \c
-                     'end': finish", []),
+                     'cut': commit to this task here; 'end': finish", []),
     dialogue_say(D, "PATH:", []),
-    explain_(S, Depth, Map, teach(Lib0, W0, LC0), teach(Lib1, W, LC),
-             [], RevBody),
+    explain_(S, Depth, [GenHead|Heads0], teach(Lib0, W0, LC0),
+             teach(Lib1, W, LC), [], RevBody),
     reverse(RevBody, Body0),
     generalise(Map, T-Body0, Head-Body, Names),
     Task = task(Head, Body, Names),
@@ -229,22 +233,26 @@ gen_(Map, T0, T) :-
 gen_(_, X, X).
 
 % The explanation: read commands until `end`.
-explain_(S, Depth, Map, Teach0, Teach, Body0, Body) :-
+explain_(S, Depth, Heads, Teach0, Teach, Body0, Body) :-
     session_dialogue(S, D),
     format(string(Prompt), "teach ~w> ", [Depth]),
     dialogue_read_command(D, Prompt, Line),
     (   Line == end_of_file
     ->  throw(teach_abandoned)
     ;   Line == ""
-    ->  explain_(S, Depth, Map, Teach0, Teach, Body0, Body)
+    ->  explain_(S, Depth, Heads, Teach0, Teach, Body0, Body)
     ;   string_lower(Line, "end")
     ->  Teach = Teach0,
         Body = Body0
     ;   string_lower(Line, "list")
     ->  list_tasks_(D, Teach0),
-        explain_(S, Depth, Map, Teach0, Teach, Body0, Body)
-    ;   explain_line_(S, Depth, Line, Teach0, Teach1, Body0, Body1),
-        explain_(S, Depth, Map, Teach1, Teach, Body1, Body)
+        explain_(S, Depth, Heads, Teach0, Teach, Body0, Body)
+    ;   string_lower(Line, "cut")
+    ->  dialogue_note(D, "cut: once here, no other task for this command \c
+                          is tried", []),
+        explain_(S, Depth, Heads, Teach0, Teach, [!|Body0], Body)
+    ;   explain_line_(S, Depth, Heads, Line, Teach0, Teach1, Body0, Body1),
+        explain_(S, Depth, Heads, Teach1, Teach, Body1, Body)
     ).
 
 list_tasks_(D, teach(Lib, _, _)) :-
@@ -256,7 +264,8 @@ list_tasks_(D, teach(Lib, _, _)) :-
         forall(( member(L, Lines), L \== "" ), dialogue_say(D, "~s", [L]))
     ).
 
-explain_line_(S, Depth, Line, teach(Lib, W0, LC0), Teach, Body0, Body) :-
+explain_line_(S, Depth, Heads, Line, teach(Lib, W0, LC0), Teach, Body0,
+              Body) :-
     session_dialogue(S, D),
     session_service(S, parse, Parse),
     (   catch(call(Parse, Line, LC0, Templates, LC1), E, true)
@@ -268,15 +277,15 @@ explain_line_(S, Depth, Line, teach(Lib, W0, LC0), Teach, Body0, Body) :-
         Teach = teach(Lib, W0, LC0),
         Body = Body0
     ;   dialogue_note(D, "Syntax : ok", []),
-        foldl(explain_template_(S, Depth, Line), Templates,
+        foldl(explain_template_(S, Depth, Heads, Line), Templates,
               ok-(teach(Lib, W0, LC1)-Body0), _-(Teach-Body))
     ).
 
 % One template of the explanation; after a failure the rest of the line
 % is skipped.
-explain_template_(_, _, _, _, failed-TB, failed-TB) :-
+explain_template_(_, _, _, _, _, failed-TB, failed-TB) :-
     !.
-explain_template_(S, Depth, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
+explain_template_(S, Depth, Heads, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
                   Status-(Teach-Body)) :-
     session_dialogue(S, D),
     session_service(S, resolve, Resolve),
@@ -289,6 +298,12 @@ explain_template_(S, Depth, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
     (   nonvar(E)
     ->  not_added_(D, E),
         Status = failed, Teach = teach(Lib, W0, LC), Body = Body0
+    ;   member(H, Heads),
+        \+ \+ H = T
+    ->  T = com(v(RV, _), _, _, _),
+        dialogue_note(D, "a call of ~w, being taught: not run while \c
+                          teaching", [RV]),
+        Status = ok, Teach = teach(Lib, W1, LC), Body = [T|Body0]
     ;   dry_run_(S, Lib, T, W1, W2, Outcome),
         (   Outcome == ok
         ->  Status = ok, Teach = teach(Lib, W2, LC), Body = [T|Body0]
@@ -298,7 +313,7 @@ explain_template_(S, Depth, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
             dialogue_ask_yn(D, Q, Answer),
             (   Answer == yes
             ->  Depth1 is Depth + 1,
-                teach_(S, Depth1, T, Line, teach(Lib, W1, LC),
+                teach_(S, Depth1, Heads, T, Line, teach(Lib, W1, LC),
                        teach(Lib1, W3, LC3)),
                 Status = ok, Teach = teach(Lib1, W3, LC3), Body = [T|Body0]
             ;   dialogue_note(D, "not added to the task", []),
