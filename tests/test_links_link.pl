@@ -6,6 +6,9 @@
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module('../prolog/links/link').
+:- use_module('../prolog/links/robot_link').
+:- use_module('../prolog/links/vision_link').
+:- use_module('../prolog/sim/sim_cell').
 
 %   A pty pair: Master is the serving side (as the simulator uses it),
 %   Host the client side opened through its spec.
@@ -255,6 +258,43 @@ test(negative_timeout, [ setup(pty_pair(M, H)), cleanup(close_pair(M, H)),
     link_read_line(H, _, [timeout(-1)]).
 
 :- end_tests(link_errors).
+
+%   The text an error prints (as the REPL shows it).
+error_text_(Formal, Text) :-
+    '$messages':translate_message(error(Formal, _), Lines, []),
+    with_output_to(string(Text),
+                   print_message_lines(current_output, '', Lines)).
+
+%   Each error of the links and the simulator prints as words naming
+%   what went wrong, not as SWI-Prolog's "Unknown error term".
+link_error_(link_timeout('pty:/dev/pts/9', "MA"), "\"MA\"").
+link_error_(link_closed('tcp:cell:2000'), "tcp:cell:2000").
+link_error_(robot_error(joint_limit(2)), "joint 2").
+link_error_(robot_error(gripper_limit), "gripper").
+link_error_(robot_error(unknown_command), "refused").
+link_error_(robot_error(bad_arguments), "refused").
+link_error_(robot_link_down('pty:/dev/pts/9'), "pty:/dev/pts/9").
+link_error_(robot_no_reply('pty:/dev/pts/9'), "MANIP").
+link_error_(robot_out_of_step(open(10), state([1, 2, 3, 4, 5, 6], 7)),
+            "open(10)").
+link_error_(vision_error("Error camera 3"), "Error camera 3").
+link_error_(vision_link_down('pty:/dev/pts/8'), "pty:/dev/pts/8").
+link_error_(vision_no_reply('pty:/dev/pts/8'), "pty:/dev/pts/8").
+link_error_(vision_garbled('pty:/dev/pts/8', "#?"), "#?").
+link_error_(sim_failed(no_pty), "no_pty").
+
+:- begin_tests(link_messages).
+
+test(every_error_prints_as_words, Bad == []) :-
+    findall(F-Text,
+            ( link_error_(F, Name),
+              error_text_(tskmstr(F), Text),
+              (   sub_string(Text, _, _, _, "Unknown")
+              ;   \+ sub_string(Text, _, _, _, Name)
+              ) ),
+            Bad).
+
+:- end_tests(link_messages).
 
 :- begin_tests(link_tcp).
 

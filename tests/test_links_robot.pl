@@ -100,16 +100,24 @@ test(round_trip_at_wire_speed,
        S == state([0, 0, 0, 0, 0, 0], 0) ]) :-
     robot_request(R, manip, S).
 
-test(moveto_over_tcp, [ setup(sim_start_tcp(Sim)), cleanup(sim_stop(Sim)),
-                        S == state([4500, 1000, -2000, 0, 900, -3000],
-                                   40) ]) :-
+test(every_command_over_tcp,
+     [ setup(sim_start_tcp(Sim)), cleanup(sim_stop(Sim)),
+       [S, G1, G2, N] == [state([4500, 1000, -2000, 0, 900, -3000], 40),
+                          70, 15, 3] ]) :-
     sim_robot_tcp_spec(Sim, Spec),
     link_options(LO),
     robot_link_open(Spec, none, R, LO),
     target(M),
     robot_request(R, M, ok),
     robot_request(R, manip, S),
-    robot_link_close(R).
+    robot_request(R, open(70), ok),
+    sim_truth(Sim, T1),
+    robot_request(R, close(15), ok),
+    sim_truth(Sim, T2),
+    robot_link_close(R),
+    G1 = T1.gripper,
+    G2 = T2.gripper,
+    N = T2.executed.
 
 test(moveto_through_ser2net,
      [ setup(( sim_start_options([], Sim), ser2net_start(Sim, P, Spec) )),
@@ -181,27 +189,30 @@ test(dropped_reply_is_not_resent,
     N is N1 - N0,
     robot_events(R, Es).
 
-test(corrupted_reply_resynchronises, [N, Why] == [1, garbled]) :-
+test(corrupted_reply_resynchronises,
+     [ [N, Why, Es] == [1, garbled, [reply_lost(M)]] ]) :-
     shared(Sim, R, N0),
     fresh_target(Sim, M),
     sim_fault(Sim, corrupt_reply),
     robot_request(R, M, ok),
     executed(Sim, N1),
     N is N1 - N0,
-    robot_events(R, [resync(W, M)|_]),
+    robot_events(R, [resync(W, M)|Es]),
     functor(W, Why, _).
 
-test(noise_in_a_reply_is_reported, [N, Noise] == [1, [0, 4, 19]]) :-
+test(noise_in_a_reply_is_reported,
+     [ [N, Es] == [1, [noise([0, 4, 19]), resync(noise([0, 4, 19]), M),
+                       reply_lost(M)]] ]) :-
     shared(Sim, R, N0),
     fresh_target(Sim, M),
     sim_fault(Sim, noise_reply),
     robot_request(R, M, ok),
     executed(Sim, N1),
     N is N1 - N0,
-    robot_events(R, Es),
-    memberchk(noise(Noise), Es).
+    robot_events(R, Es).
 
-test(partial_reply_times_out_and_resynchronises, [N, S] == [1, S1]) :-
+test(partial_reply_times_out_and_resynchronises,
+     [ [N, Es, S] == [1, [resync(timeout, M), reply_lost(M)], S1] ]) :-
     shared(Sim, R, N0),
     fresh_target(Sim, M),
     M = moveto(U, G),
@@ -210,6 +221,7 @@ test(partial_reply_times_out_and_resynchronises, [N, S] == [1, S1]) :-
     robot_request(R, M, ok),
     executed(Sim, N1),
     N is N1 - N0,
+    robot_events(R, Es),
     % the half line left no trace: the next reply is read cleanly
     robot_request(R, manip, S).
 
@@ -263,7 +275,9 @@ test(unsolicited_alarm_between_commands,
     robot_request(R, manip, S),
     robot_events(R, Es).
 
-test(stalled_reply_arrives_late_and_is_skipped, [N, S] == [1, S1]) :-
+test(stalled_reply_arrives_late_and_is_skipped,
+     [ [N, Es, S, Es2] ==
+       [1, [resync(timeout, M), reply_lost(M)], S1, []] ]) :-
     shared(Sim, R, N0),
     fresh_target(Sim, M),
     M = moveto(U, G),
@@ -272,7 +286,10 @@ test(stalled_reply_arrives_late_and_is_skipped, [N, S] == [1, S1]) :-
     robot_request(R, M, ok),
     executed(Sim, N1),
     N is N1 - N0,
-    robot_request(R, manip, S).
+    robot_events(R, Es),
+    % the late OK is not taken for the answer to the next request
+    robot_request(R, manip, S),
+    robot_events(R, Es2).
 
 test(controller_that_never_answers,
      [ setup(start(Sim, R0)),

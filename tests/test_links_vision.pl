@@ -110,17 +110,19 @@ test(late_reply_is_drained_not_taken_for_the_next,
                            "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
                           S, V)),
        cleanup(close_station(S, V)),
-       Os == [object(1, disk, 1.0, 2.0, 3.0)] ]) :-
-    vision_picture(V, 2, 100, Os).
+       [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
+                    [resync(timeout), retried(picture)]] ]) :-
+    vision_picture(V, 2, 100, Os),
+    vision_events(V, Es).
 
 test(noise_is_reported, [ setup(open_station(["1"-[], "2 100"-[raw([0, 0'0,
                                   0'\r, 0'\n])], "0"-["Ok"],
                                   "1"-[], "2 100"-["0", "Ok"]], S, V)),
                           cleanup(close_station(S, V)),
-                          Os-Noise == []-[0] ]) :-
+                          [Os, Es] == [[], [noise([0]), resync(noise([0])),
+                                            retried(picture)]] ]) :-
     vision_picture(V, 2, 100, Os),
-    vision_events(V, Es),
-    memberchk(noise(Noise), Es).
+    vision_events(V, Es).
 
 test(no_station, [ setup(station([], S)), cleanup(stop_station(S)),
                    error(tskmstr(vision_no_reply(_)), _) ]) :-

@@ -547,3 +547,39 @@ test(unknown_primitive, E = error(domain_error(primitive, spin(_)), _)) :-
     unchanged_(W0, world_move(W0, spin(node(gripper, gripper)), _, _), E).
 
 :- end_tests(world_taskeq).
+
+%   The text an error prints (as the REPL shows it).
+error_text_(Formal, Text) :-
+    '$messages':translate_message(error(Formal, _), Lines, []),
+    with_output_to(string(Text),
+                   print_message_lines(current_output, '', Lines)).
+
+%   Each error of the world model prints as words naming what went
+%   wrong, not as SWI-Prolog's "Unknown error term".
+world_error_(unknown_frame(node(hole9, plate)), "hole9").
+world_error_(no_path(node(world, world), node(y, y)), "node(y,y)").
+world_error_(fixed_to_world(node(plate, plate)), "fixed to the world").
+world_error_(not_affixed(node(gripper, gripper), node(top, nut)),
+             "node(top,nut)").
+world_error_(unknown_camera(7), "camera 7").
+world_error_(unknown_part_type('GEAR'), "GEAR").
+world_error_(part_exists(block_a), "block_a").
+world_error_(unknown_part(stray), "stray").
+world_error_(camera_parallel_to_table(3), "Camera 3").
+world_error_(not_carried(node(head, bolt1)), "node(head,bolt1)").
+world_error_(target_carried(node(palm, gripper)), "node(palm,gripper)").
+world_error_(bad_cell('demo.pl', colour(red), unknown_fact),
+             "colour(red)").
+
+:- begin_tests(world_messages).
+
+test(every_error_prints_as_words, Bad == []) :-
+    findall(F-Text,
+            ( world_error_(F, Name),
+              error_text_(tskmstr(F), Text),
+              (   sub_string(Text, _, _, _, "Unknown")
+              ;   \+ sub_string(Text, _, _, _, Name)
+              ) ),
+            Bad).
+
+:- end_tests(world_messages).

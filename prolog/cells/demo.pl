@@ -8,8 +8,10 @@
     The disk is in the simulated scene only: the world model does not know
     it until the vision station reports it (figures 5.2 and 5.3).  Camera 2
     is placed so that the disk, at 17 in (431.8 mm) in front of the robot
-    as in figure 5.10, is reported at x = 167.7 mm (as in figure 5.3), y = 80 mm, angle
-    -57.89 degrees, the numbers of figure 5.3.
+    as in figure 5.10, is reported at x = 167.7 mm and angle -57.89
+    degrees, as in figure 5.3, but y = 80 mm (figure 5.3's 23.78 mm would
+    put 16 mm of the disk outside the image), so the station sees all of
+    it.
 */
 
 cell_format(1).
