@@ -291,6 +291,15 @@ test(stalled_reply_arrives_late_and_is_skipped,
     robot_request(R, manip, S),
     robot_events(R, Es2).
 
+test(fault_armed_by_option,
+     [ setup(start([faults([drop_reply])], Sim, R)), cleanup(stop(Sim, R)),
+       [Es0, S, Es] == [[resync(timeout, manip)],
+                        state([0, 0, 0, 0, 0, 0], 0), []] ]) :-
+    % the fault takes the reply to the MANIP that opens the link
+    robot_events(R, Es0),
+    robot_request(R, manip, S),
+    robot_events(R, Es).
+
 test(controller_that_never_answers,
      [ setup(start(Sim, R0)),
        cleanup(( catch(robot_link_close(R), _, true), stop(Sim, R0) )),

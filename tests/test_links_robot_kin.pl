@@ -68,11 +68,31 @@ test(out_of_limits_vector_raises,
        error(tskmstr(out_of_joint_range(5, _, _, _)), _) ]) :-
     robot_moveto(R, [0, 0, 0, 0, 130, 0], 0).
 
-test(simulator_limits_are_the_robot_descriptions,
+test(unit_level_request_is_checked_too,
      [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
+       [E, N1] == [out_of_joint_range(2, 100.01, -100, 100), N0] ]) :-
+    % 100.01 degrees, past joint 2's limit of 100
+    requests(Sim, N0),
+    catch(robot_request(R, moveto([0, 10001, 0, 0, 0, 0], 0), _),
+          error(tskmstr(E), _), true),
+    requests(Sim, N1).
+
+test(unit_level_gripper_is_checked_too,
+     [ setup(start(Sim, R)), cleanup(stop(Sim, R)),
+       [E, N1] == [domain_error(gripper_units(0, 100), 101), N0] ]) :-
+    requests(Sim, N0),
+    catch(robot_request(R, moveto([0, 0, -9000, 0, -9000, 0], 101), _),
+          error(E, _), true),
+    requests(Sim, N1).
+
+%   Only a link without a robot description sends what the limits
+%   reject: the simulator's limits are the description's.
+test(simulator_limits_are_the_robot_descriptions,
+     [ setup(( sim_start([cell(none), time_scale(0)], Sim),
+               sim_robot_spec(Sim, Spec),
+               robot_link_open(Spec, none, R, []) )),
+       cleanup(( robot_link_close(R), sim_stop(Sim) )),
        error(tskmstr(robot_error(joint_limit(2))), _) ]) :-
-    % 100.01 degrees, past joint 2's limit of 100: only the unit-level
-    % request can send it
     robot_request(R, moveto([0, 10001, 0, 0, 0, 0], 0), _).
 
 test(gripper_outside_its_range_is_never_sent,

@@ -5,6 +5,7 @@
 :- use_module(library(plunit)).
 :- use_module('../prolog/sim/sim_controller').
 :- use_module('../prolog/links/excalibur_protocol').
+:- use_module('../prolog/sim/sim_config').
 
 limits([-13500-13500, -4500-13500, -13500-13500,
         -18000-18000, -9000-9000, -18000-18000]).
@@ -74,6 +75,16 @@ test(motion_time_from_the_largest_joint_move, S =:= 3) :-
     % 90 degrees at 30 degrees a second; the gripper's 30 units take 0.6 s
     controller_request(C0, "MOVETO 9000 100 0 0 0 0 30", ok, S, _).
 
+test(motion_time_follows_the_joint_speed, S =:= 1.5) :-
+    limits(L),
+    controller_new([limits(L), joint_speed(60), gripper_speed(50)], C0),
+    controller_request(C0, "MOVETO 9000 100 0 0 0 0 30", ok, S, _).
+
+test(gripper_motion_time, S =:= 2) :-
+    % 100 units at 50 units a second; no joint moves
+    controller(C0),
+    controller_request(C0, "OPEN 100", ok, S, _).
+
 test(joint_limit_refused_and_nothing_moves,
      [R, U] == [error(3, "JOINT 2 LIMIT"), [0, 0, 0, 0, 0, 0]]) :-
     controller(C0),
@@ -107,3 +118,28 @@ test(home_outside_limits, error(domain_error(home_within_limits, _), _)) :-
     controller_new([limits(L), home([0, 20000, 0, 0, 0, 0])], _).
 
 :- end_tests(sim_controller).
+
+:- begin_tests(sim_config).
+
+%   The simulator sleeps wire_delay before each character it sends.
+test(wire_speed_is_10_bits_a_character_at_the_baud_rate, D0 == 0) :-
+    sim_config([cell(none), wire_speed(true)], C1),
+    sim_config([cell(none), wire_speed(true), baud(1200)], C2),
+    sim_config([cell(none)], C0),
+    abs(C1.wire_delay - 10 / 9600) < 1.0e-12,
+    abs(C2.wire_delay - 10 / 1200) < 1.0e-12,
+    D0 = C0.wire_delay.
+
+test(limits_from_the_robot_description, L == [-17000-17000, -10000-10000,
+                                              -16000-16000, -18000-18000,
+                                              -12000-12000, -27000-27000]) :-
+    sim_config([cell(none)], C),
+    option(limits(L), C.controller).
+
+test(bad_time_scale, error(type_error(_, -1), _)) :-
+    sim_config([cell(none), time_scale(-1)], _).
+
+test(bad_wire_speed, error(type_error(boolean, fast), _)) :-
+    sim_config([cell(none), wire_speed(fast)], _).
+
+:- end_tests(sim_config).

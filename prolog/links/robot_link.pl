@@ -137,6 +137,7 @@ robot_moveto(R, Joints, Gripper) :-
     must_be(list(number), Joints),
     R = robot_link(_, Robot, _, _),
     check_gripper_(Robot, Gripper),
+    % in degrees, before rounding: 170.004 is out even if 17000 is not
     robot_check_joints(Robot, Joints),
     robot_joints_units(Robot, Joints, Units),
     robot_request(R, moveto(Units, Gripper), ok).
@@ -158,15 +159,9 @@ robot_manip(R, Joints, Gripper) :-
 %
 %   @error domain_error(gripper_units(U0, U1), Size) nothing is sent
 robot_gripper_open(R, Size) :-
-    must_be_robot_link_(R),
-    R = robot_link(_, Robot, _, _),
-    check_gripper_(Robot, Size),
-    robot_request(R, open(Size), ok).
+    robot_request(R, open(Size), ok).      % checks Size
 
 robot_gripper_close(R, Size) :-
-    must_be_robot_link_(R),
-    R = robot_link(_, Robot, _, _),
-    check_gripper_(Robot, Size),
     robot_request(R, close(Size), ok).
 
 check_gripper_(Robot, G) :-
@@ -185,16 +180,37 @@ check_gripper_(Robot, G) :-
 %
 %   Send Request (moveto(Units, G), manip, open(N), close(N); see
 %   excalibur_protocol) and return its Reply (ok or state(Units, G)),
-%   keeping host and controller in step as described above.  No joint
-%   limit check: the caller speaks controller units.
+%   keeping host and controller in step as described above.  On a link
+%   with a robot description the units of a MOVETO are checked against
+%   its joint limits, and every gripper opening against its gripper
+%   range, before anything is sent; on a link opened with `none` the
+%   controller is the only judge.
 %
 %   @error tskmstr(robot_error(E)) when the controller refuses it
+%   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
+%   @error domain_error(gripper_units(U0, U1), G) nothing is sent
 robot_request(R, Request, Reply) :-
     must_be_robot_link_(R),
     request_line(Request, _),
-    R = robot_link(_, _, Options, _),
+    R = robot_link(_, Robot, Options, _),
+    check_request_(Robot, Request),
     option(retries(Retries), Options, 2),
     request_(R, Request, Retries, Reply).
+
+check_request_(none, _) :-
+    !.
+check_request_(Robot, moveto(Units, G)) :-
+    !,
+    check_gripper_(Robot, G),
+    robot_units_joints(Robot, Units, Joints),
+    robot_check_joints(Robot, Joints).
+check_request_(Robot, open(G)) :-
+    !,
+    check_gripper_(Robot, G).
+check_request_(Robot, close(G)) :-
+    !,
+    check_gripper_(Robot, G).
+check_request_(_, manip).
 
 request_(R, Request, Retries, Reply) :-
     send_(R, Request),
