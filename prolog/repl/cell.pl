@@ -25,6 +25,7 @@
 :- use_module(dialogue).
 :- use_module(session).
 :- use_module(language).
+:- use_module(teach).
 :- use_module('../world/cell').
 :- use_module('../world/world').
 :- use_module('../kinematics').
@@ -46,7 +47,7 @@ simulated camera frames or `none`.  Station is `station(Pid)` or `none`.
 %!  cell_open(+Dialogue, +Options, -Services, -State) is det.
 %
 %   Options (those of the launcher): cell(File), robot(Spec),
-%   vision(Spec); also time_scale(S) for the simulated arm (default
+%   vision(Spec) (`none`: no station); also time_scale(S) for the simulated arm (default
 %   0.1), sim(Options) passed on to the simulator, and parse(Parser)
 %   to replace the language (repl/language.pl) by another parse service
 %   (session.pl).
@@ -76,15 +77,19 @@ cell_open(D, Options, Services, State, Handles) :-
     frames_empty(Fr0),
     cell_state(State, W, Fr0, G),
     devices_(Cell, Handles, Devices),
+    Devices = devices(_, Vision, Cams),
+    Dry = devices(dry, Vision, Cams),
     (   option(parse(Parser), Options)
     ->  true
     ;   language_parser(Cell, Parser)
     ),
-    findall(V, primitive_verb(V), Verbs),
+    findall(Verb, primitive_verb(Verb), Verbs),
     services(Services,
              [ parse(Parser),
                resolve(repl_cell:resolve_(Devices)),
                primitives(repl_cell:primitive_(Devices)),
+               dry_primitives(repl_cell:primitive_(Dry)),
+               teach(repl_teach:teach_unknown),
                describe(repl_cell:describe_),
                shutdown(repl_cell:shutdown_(Handles)),
                primitive_verbs(Verbs)
@@ -115,7 +120,11 @@ open_devices_(D, Options, CellFile, Robot, Handles) :-
 % The vision station: the given link, or for the simulated cell a
 % `visys station` reading the simulator's camera frames.
 open_vision_(D, Options, CellFile, Frames, Sim0, Sim, V) :-
-    (   option(vision(VSpec), Options)
+    (   option(vision(none), Options)
+    ->  Sim = Sim0,
+        V = none,
+        dialogue_note(D, "no vision station", [])
+    ;   option(vision(VSpec), Options)
     ->  Sim = Sim0,
         vision_link_open(VSpec, V, []),
         dialogue_note(D, "vision station on ~w", [VSpec])
@@ -141,9 +150,11 @@ start_station_(CellFile, Frames, Pid, Spec) :-
     format(atom(Source), '--source=dir:~w', [Frames]),
     format(atom(Lib), '--library=~w', [Shapes]),
     format(atom(CellOpt), '--cell=~w', [Cell]),
+    % its own session: a Ctrl-C at the terminal is for the REPL, which
+    % stops a command; it must not kill the station
     process_create(path(swipl),
                    [Visys, station, Source, Lib, CellOpt, '--pty=true'],
-                   [stdout(pipe(Out)), process(Pid)]),
+                   [stdout(pipe(Out)), process(Pid), detached(true)]),
     call_cleanup(station_pty_(Out, Line), close(Out, [force(true)])),
     (   split_string(Line, " ", "", ["pty", Path])
     ->  atom_concat('pty:', Path, Spec)
