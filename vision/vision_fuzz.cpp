@@ -1,6 +1,7 @@
 // make fuzz, vision part (issue 7): many random frames through the run-
-// length labelling, cross-checked against OpenCV, and random grey and
-// garbage frames through the whole pipeline, which must never throw.
+// length labelling, cross-checked against OpenCV; the same frames as
+// colour, grey+alpha and 16-bit images must label alike; random grey
+// garbage through the whole pipeline, which must never throw.
 //
 //     build/bin/vision_fuzz [FRAMES] [SEED]
 #include "visys_core.hpp"
@@ -150,6 +151,19 @@ int main(int argc, char **argv)
             po.invert = f & 1;
             DescribeOptions d;
             lib[0].holes = f % 3;
+            // the same frame as colour, grey+alpha and 16-bit images
+            cv::Mat colour, alpha, deep;
+            cv::cvtColor(img, colour, cv::COLOR_GRAY2BGR);
+            cv::merge(std::vector<cv::Mat>{img, img}, alpha);
+            img.convertTo(deep, CV_16U, 257);
+            for (const cv::Mat *m : {&colour, &alpha, &deep}) {
+                PrepareOptions plain;
+                if (mine(prepare(*m, plain)) != mine(prepare(img, plain))) {
+                    ++mismatches;
+                    std::printf("mismatch: frame %d as %d channels, depth "
+                                "%d\n", f, m->channels(), m->depth());
+                }
+            }
             for (const cv::Mat *m : {&img, &grey}) {
                 Result r = analyse(*m, po, d, lib);
                 blobs += long(r.features.size());

@@ -161,6 +161,8 @@ cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt)
         cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
     else if (image.channels() == 4)
         cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+    else if (image.channels() == 2)      // grey and alpha
+        cv::extractChannel(image, grey, 0);
     else
         grey = image;
     if (grey.depth() != CV_8U) {
