@@ -192,6 +192,22 @@ test(camera_without_noise, N == 1) :-
     raw_blobs(Dir, 'cam1.pgm', Blobs),
     length(Blobs, N).
 
+%   Camera 1 sees the pallet with the nut and the bolts on it: each part's
+%   holes cut only that part, so the pallet shows through the nut's bore
+%   and the station, with the demo shape library, identifies the pallet.
+test(part_holes_cut_only_their_part, [Holes, Names] == [0, [pallet]]) :-
+    start(_, _, _, Dir),
+    raw_blobs(Dir, 'cam1.pgm', [Blob]),
+    Holes = Blob.holes,
+    directory_file_path(Dir, 'cam1.pgm', File),
+    vision_library_load('vision/shapes/demo.shapes', Lib),
+    setup_call_cleanup(vision_image_read(File, Img),
+                       vision_identify(Img, Lib, Objects,
+                                       [calibration(calibration(1.25, 1.25,
+                                                                -0.5, -0.5))]),
+                       vision_image_close(Img)),
+    findall(Name, member(object(_, Name, _, _, _), Objects), Names).
+
 :- end_tests(sim_scene).
 
 %   Every 8-connected blob of a frame, without noise cleaning.

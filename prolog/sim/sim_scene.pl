@@ -192,9 +192,9 @@ sim_scene_truth(Scene, Parts, Held) :-
 %   (the shapes of vision_render/4), lowest part first.  Each part is
 %   placed by vision_silhouette_shapes/4 at its origin's camera
 %   coordinates (doc/world.md: orthographic on the table plane, mm from
-%   the image corner) and the heading of its x axis in the image.  A
-%   hole cuts through what is drawn before it, so a part seen through
-%   another's hole is not drawn there.
+%   the image corner) and the heading of its x axis in the image.  Each
+%   part is one group(Shapes), so its holes cut only itself: the pallet
+%   shows through the nut's bore, as a camera would see it.
 sim_scene_shapes(Scene, Camera, Shapes) :-
     memberchk(Camera-Props, Scene.cameras),
     option(pose(CX), Props),
@@ -217,7 +217,7 @@ part_shapes_(Scene, Cinv, corner(W, H, S), part(_, T, Pw), Shapes, Tail) :-
     Y is B + H * S / 2,
     Deg is atan2(Ny, Nx) * 180 / pi,
     vision_silhouette_shapes(Sil, place(X, Y, Deg), S, Mapped),
-    append(Mapped, Tail, Shapes).
+    Shapes = [group(Mapped)|Tail].
 
 %!  sim_render_frames(+Scene, +Config) is det.
 %
