@@ -20,6 +20,17 @@ user:message_hook(plunit(Summary), silent, _) :-
     retractall(summary_(_)),
     assertz(summary_(Summary)),
     fail.
+% plunit 9.0 counts neither a unit whose setup raises or fails (its tests
+% never run) nor a test whose own setup fails: count each as a failure.
+user:message_hook(Message, error, _) :-
+    setup_failure_message_(Message),
+    nb_getval(tskmstr_setup_failures, N0),
+    N is N0 + 1,
+    nb_setval(tskmstr_setup_failures, N),
+    fail.
+
+setup_failure_message_(plunit(error(_Where, _Context, _Exception))).
+setup_failure_message_(error(goal_failed(_Setup), _)).
 
 main([File]) :-
     !,
@@ -55,10 +66,12 @@ load_test_file_(File) :-
 
 run_tests_(Passed, Failed, Skipped) :-
     retractall(summary_(_)),
+    nb_setval(tskmstr_setup_failures, 0),
     ignore(catch(run_tests, E, (print_message(error, E)))),
+    nb_getval(tskmstr_setup_failures, SetupFailed),
     (   summary_(S)
     ->  Passed = S.passed,
-        Failed is S.failed + S.failed_assertions + S.sto,
+        Failed is S.failed + S.failed_assertions + S.sto + SetupFailed,
         Skipped = S.blocked
-    ;   Passed = 0, Failed = 1, Skipped = 0
+    ;   Passed = 0, Failed is max(1, SetupFailed), Skipped = 0
     ).

@@ -23,4 +23,8 @@ test(unloadable_file_is_a_failure,
      [Summary, Status] == ["TSKMSTR-SUMMARY passed=0 failed=1 skipped=0", 1]) :-
     runner_output_('tests/fixtures/runner_broken.pl', Summary, Status).
 
+test(failing_setups_are_failures,
+     [Summary, Status] == ["TSKMSTR-SUMMARY passed=1 failed=2 skipped=0", 1]) :-
+    runner_output_('tests/fixtures/runner_setup.pl', Summary, Status).
+
 :- end_tests(runner).
