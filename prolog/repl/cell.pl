@@ -9,8 +9,8 @@
 */
 :- module(repl_cell,
           [ cell_open/4,               % +Dialogue, +Options, -Services, -State
-            cell_open/5,               % +Dialogue, +Options, -Services, -State,
-                                       % -Handles
+            cell_open/5,               % +Dialogue, +Options, -Services,
+                                       % -State, -Handles
             cell_close/1,              % +Handles
             describe_world/2           % +Dialogue, +World
           ]).
@@ -47,10 +47,10 @@ simulated camera frames or `none`.  Station is `station(Pid)` or `none`.
 %!  cell_open(+Dialogue, +Options, -Services, -State) is det.
 %
 %   Options (those of the launcher): cell(File), robot(Spec),
-%   vision(Spec) (`none`: no station); also time_scale(S) for the simulated arm (default
-%   0.1), sim(Options) passed on to the simulator, and parse(Parser)
-%   to replace the language (repl/language.pl) by another parse service
-%   (session.pl).
+%   vision(Spec) (`none`: no station); also time_scale(S) for the
+%   simulated arm (default 0.1), sim(Options) passed on to the
+%   simulator, and parse(Parser) to replace the language
+%   (repl/language.pl) by another parse service (session.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
 %

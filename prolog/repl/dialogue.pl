@@ -22,6 +22,7 @@
             dialogue_ask_yn/3,         % +Dialogue, +Question, -Answer
             dialogue_ask_line/3,       % +Dialogue, +Question, -Line
             dialogue_say/3,            % +Dialogue, +Format, +Args
+            dialogue_say_text/2,       % +Dialogue, +Text
             dialogue_note/3,           % +Dialogue, +Format, +Args
             dialogue_io/3,             % +Dialogue, +Label, +Text
             dialogue_message/3,        % +Dialogue, +Kind, +Term
@@ -138,6 +139,19 @@ dialogue_say(dialogue(_, Out, _), Format, Args) :-
     format(Out, Format, Args),
     nl(Out),
     flush_output(Out).
+
+%!  dialogue_say_text(+Dialogue, +Text) is det.
+%
+%   Text, line by line, on the command channel (a final newline adds no
+%   empty line).
+
+dialogue_say_text(D, Text) :-
+    split_string(Text, "\n", "", Lines0),
+    (   append(Lines, [""], Lines0)
+    ->  true
+    ;   Lines = Lines0
+    ),
+    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
 
 %!  dialogue_note(+Dialogue, +Format, +Args) is det.
 %

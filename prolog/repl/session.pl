@@ -330,10 +330,9 @@ keyword_run_(list, Args, S, S, continue) :-
         task_library_tasks(Lib, Tasks),
         (   Tasks == []
         ->  dialogue_say(D, "No tasks have been taught.", [])
-        ;   with_output_to(string(Text), task_file_write_tasks(current_output, Tasks)),
-            split_string(Text, "\n", "", Lines0),
-            drop_last_empty_(Lines0, Lines),
-            forall(member(L, Lines), dialogue_say(D, "~s", [L]))
+        ;   with_output_to(string(Text),
+                           task_file_write_tasks(current_output, Tasks)),
+            dialogue_say_text(D, Text)
         )
     ).
 keyword_run_(save, Args, S, S, continue) :-
@@ -362,19 +361,13 @@ keyword_run_(consult, Args, S0, S, continue) :-
 
 help_line_("Type an English command ending in a full stop, or a keyword:").
 help_line_("  world          the parts, features and affixments of the cell").
-help_line_("  log            the commands so far, their templates and the trace").
-help_line_("  list [FILE]    the taught tasks as Prolog clauses (or show FILE)").
+help_line_("  log            the commands so far, templates, expanded tasks").
+help_line_("  list [FILE]    the taught tasks as Prolog clauses, or FILE").
 help_line_("  save [FILE]    save the taught tasks to FILE").
 help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
 help_line_("  end            finish a task explanation in teach mode").
 help_line_("  exit           leave TSKMSTR and shut the cell down").
 help_line_("  help           this list").
-
-drop_last_empty_(Lines0, Lines) :-
-    (   append(Lines, [""], Lines0)
-    ->  true
-    ;   Lines = Lines0
-    ).
 
 file_argument_(_, [File0], _, File) :-
     !,
@@ -390,9 +383,7 @@ file_argument_(D, [], Question, File) :-
 list_file_(D, File0) :-
     atom_string(File, File0),
     read_file_to_string(File, Text, []),
-    split_string(Text, "\n", "", Lines0),
-    drop_last_empty_(Lines0, Lines),
-    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
+    dialogue_say_text(D, Text).
 
 consult_file_(File, S0, S) :-
     S0 = session(D, Sv, Lib0, State, Log, Opts, LC),
@@ -489,14 +480,16 @@ run_template_(T0, S0, S, Trace0, Trace, Outcome) :-
 % `if`, are not supported.
 condition_(SubConj, Checks, S0, S, Holds, Outcome) :-
     (   SubConj \== if
-    ->  S = S0, Outcome = failed(error(tskmstr(unsupported_condition(SubConj)), _))
+    ->  S = S0,
+        Outcome = failed(error(tskmstr(unsupported_condition(SubConj)), _))
     ;   catch(foldl(check_, Checks, S0-true, S-Holds), E, true)
     ->  (   var(E)
         ->  Outcome = ok,
             (   Holds == true
             ->  true
             ;   session_dialogue_(S0, D),
-                dialogue_note(D, "the condition does not hold: nothing done", [])
+                dialogue_note(D, "the condition does not hold: nothing \c
+                                  done", [])
             )
         ;   S = S0,
             Outcome = failed(E)
@@ -511,7 +504,8 @@ check_(s(Subject, Decl, Adjs), S0-H0, S-H) :-
     S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
     service_(Sv, resolve, Resolve),
     T = com(v(check, []), nil, f(Subject, Adjs), nil),
-    (   catch(call(Resolve, D, T, State0, State1, _), error(tskmstr(frame_disagrees(_)), _),
+    (   catch(call(Resolve, D, T, State0, State1, _),
+              error(tskmstr(frame_disagrees(_)), _),
               fail)
     ->  True = true,
         S = session(D, Sv, Lib, State1, Log, Opts, LC)

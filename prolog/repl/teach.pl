@@ -259,9 +259,9 @@ list_tasks_(D, teach(Lib, _, _)) :-
     task_library_tasks(Lib, Tasks),
     (   Tasks == []
     ->  dialogue_say(D, "No tasks have been taught.", [])
-    ;   with_output_to(string(Text), task_file_write_tasks(current_output, Tasks)),
-        split_string(Text, "\n", "", Lines),
-        forall(( member(L, Lines), L \== "" ), dialogue_say(D, "~s", [L]))
+    ;   with_output_to(string(Text),
+                       task_file_write_tasks(current_output, Tasks)),
+        dialogue_say_text(D, Text)
     ).
 
 explain_line_(S, Depth, Heads, Line, teach(Lib, W0, LC0), Teach, Body0,

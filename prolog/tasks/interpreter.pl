@@ -21,7 +21,8 @@
 */
 :- module(interpreter,
           [ interpreter_env/4,         % +Library, +Primitives, +Options, -Env
-            interpret/5,               % +Template, +Env, +State0, -State, -Outcome
+            interpret/5,               % +Template, +Env, +State0, -State,
+                                       % -Outcome
             interpret/6                % +Template, +Env, +State0, -State,
                                        % -Outcome, -Trace
           ]).

@@ -191,8 +191,10 @@ prolog:message(error(tskmstr(bad_task_file(File, Line, Reason)), _)) -->
     reason_(Reason).
 
 reason_(directive) --> [ 'a directive (task files hold task clauses only)' ].
-reason_(not_a_task_clause) --> [ 'not a task clause (head must be a command template)' ].
+reason_(not_a_task_clause) -->
+    [ 'not a task clause (head must be a command template)' ].
 reason_(variable_goal) --> [ 'a variable as a goal' ].
-reason_(unknown_verb(V)) --> [ 'the verb ~q is neither primitive nor taught'-[V] ].
+reason_(unknown_verb(V)) -->
+    [ 'the verb ~q is neither primitive nor taught'-[V] ].
 reason_(not_a_command(G)) --> [ '~q is not a command template'-[G] ].
 reason_(syntax_error(What)) --> [ 'syntax error: ~w'-[What] ].
