@@ -221,22 +221,17 @@ run_(turn(Axis, F, Deg), Ctx, S0, S) :-
     motion_(What, P, keep, Ctx, S0, S).
 run_(move_joints(Joints, Grip), Ctx, S0, S) :-
     motion_("move the robot", joints(Joints), Grip, Ctx, S0, S).
-run_(affix(F, G), pctx(D, _, _), cell_state(W0, Fr, Gr),
+run_(Action, pctx(D, _, _), cell_state(W0, Fr, Gr),
      cell_state(W, Fr, Gr)) :-
+    Action =.. [Verb, F, G],
+    affixment_(Verb, Update, Words),
+    !,
     frame_node(F, FN),
     frame_node(G, GN),
-    world_affix(W0, FN, GN, W),
+    call(Update, W0, FN, GN, W),
     frame_words(F, FW),
     frame_words(G, GW),
-    dialogue_note(D, "~s affixed to ~s", [GW, FW]).
-run_(unfix(F, G), pctx(D, _, _), cell_state(W0, Fr, Gr),
-     cell_state(W, Fr, Gr)) :-
-    frame_node(F, FN),
-    frame_node(G, GN),
-    world_unfix(W0, FN, GN, W),
-    frame_words(F, FW),
-    frame_words(G, GW),
-    dialogue_note(D, "~s unfixed from ~s", [GW, FW]).
+    dialogue_note(D, "~s ~w ~s", [GW, Words, FW]).
 run_(find(F), pctx(D, _, _), S, S) :-
     S = cell_state(W, _, _),
     frame_node(F, FN),
@@ -266,6 +261,9 @@ run_(gripper(Verb, Units0), pctx(D, devices(R, _, _), _),
         ;   robot_gripper_close(R, Units)
         )
     ).
+
+affixment_(affix, world_affix, 'affixed to').
+affixment_(unfix, world_unfix, 'unfixed from').
 
 conj_word_(at, to).
 conj_word_(on, onto).
