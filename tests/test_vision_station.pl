@@ -42,8 +42,8 @@ replies_(Dir, Lines, Replies) :-
                              append(R0, Rs, R) ),
           Lines, idle-[], _-Replies).
 
-test(acknowledge, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
-                   R == ["Ok"]]) :-
+test(acknowledge, [setup(frames_(D)),
+                   cleanup(delete_directory_and_contents(D)), R == ["Ok"]]) :-
     replies_(D, ["0"], R).
 
 test(disengage_stops, [setup(frames_(D)),
@@ -69,7 +69,8 @@ test(picture_one_line, [setup(frames_(D)),
                         cleanup(delete_directory_and_contents(D))]) :-
     replies_(D, ["1 2 100"], ["2", _, _, "Ok"]).
 
-test(numbers_in_figure_5_3_form, [L == "1 DISK 1.677E+02 2.378E+01 -5.789E+01"]) :-
+test(numbers_in_figure_5_3_form,
+     [L == "1 DISK 1.677E+02 2.378E+01 -5.789E+01"]) :-
     vision_station:object_line_(object(1, disk, 167.7, 23.78, -57.89), L).
 
 test(no_objects, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
@@ -88,7 +89,8 @@ test(camera_not_a_number, [setup(frames_(D)),
                            R == ["Error camera x"]]) :-
     replies_(D, ["1", "x 100"], R).
 
-test(bad_exposure, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
+test(bad_exposure, [setup(frames_(D)),
+                    cleanup(delete_directory_and_contents(D)),
                     R == ["Error exposure", "Error exposure"]]) :-
     replies_(D, ["1", "2 fast", "1", "2 -5"], R).
 
@@ -100,7 +102,8 @@ test(failing_camera_error_reply,
        R == ["Error capture", "Ok"] ]) :-
     replies_(D, ["1", "1 100", "0"], R).
 
-test(unknown_request, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
+test(unknown_request, [setup(frames_(D)),
+                       cleanup(delete_directory_and_contents(D)),
                        R == ["Error command", "Error command", "Ok"]]) :-
     replies_(D, ["7", "hello world", "0"], R).
 
@@ -215,6 +218,35 @@ test(host_side_vision_link_round_trip,
     maplist([object(_, N, _, _, _), N]>>true, Objects, Names),
     vision_disengage(V),
     vision_link_close(V),
+    process_wait(Pid, Status, [timeout(20)]).
+
+% A TCP server station: a host that goes away makes room for the next;
+% `-1` ends it.
+station_tcp_process_(Dir, Port, Pid, Out) :-
+    atom_concat('--source=dir:', Dir, SourceOpt),
+    process_create(path(swipl),
+                   [ 'vision/visys.pl', station, '--listen=0', SourceOpt,
+                     '--library=vision/shapes/demo.shapes',
+                     '--cell=prolog/cells/demo.pl' ],
+                   [ process(Pid), stdout(pipe(Out)), stderr(null) ]),
+    read_line_to_string(Out, Line),
+    split_string(Line, " ", "", ["tcp", P]),
+    number_string(Port, P).
+
+test(tcp_server_hosts_in_turn,
+     [ setup(( frames_(D), station_tcp_process_(D, Port, Pid, Out) )),
+       cleanup(stop_pty_(D, Pid, Out)),
+       [N1, N2, Status] == [2, 2, exit(0)] ]) :-
+    format(atom(Spec), 'tcp:localhost:~w', [Port]),
+    vision_link_open(Spec, V1, [ack_timeout(20)]),
+    vision_picture(V1, 2, 100, O1),
+    length(O1, N1),
+    vision_link_close(V1),                    % goes away without -1
+    vision_link_open(Spec, V2, [ack_timeout(20)]),
+    vision_picture(V2, 2, 100, O2),
+    length(O2, N2),
+    vision_disengage(V2),
+    vision_link_close(V2),
     process_wait(Pid, Status, [timeout(20)]).
 
 :- end_tests(vision_station).

@@ -8,7 +8,7 @@
 */
 :- module(vision,
           [ vision_render/4,            % +Width, +Height, +Shapes, +File
-            vision_render/5,            % +Width, +Height, +Shapes, +File, +Opts
+            vision_render/5,            % +Width, +Height, +Shapes, +File, +O
             vision_render_image/5,      % +Width, +Height, +Shapes, -Img, +Opts
             vision_silhouette_shapes/4, % +Silhouette, +Place, +Scale, -Shapes
             vision_image_read/2,        % +File, -Image
@@ -72,6 +72,9 @@ options (all optional):
 %                                    from +x towards +y
 %       polygon([X-Y, ...])
 %       hole(Shape)                  cut Shape out of what is drawn so far
+%       group(Shapes)                Shapes drawn on their own (their
+%                                    holes cut only them), then laid
+%                                    over the frame: one part of a scene
 %
 %   Options: noise(P) flips each pixel with probability P (0.0),
 %   seed(S) for the noise (1), foreground(V) (255), background(V) (0).
@@ -130,7 +133,11 @@ shape_(polygon(Points)) :-
     must_be(list, Points),
     maplist(point_, Points).
 shape_(hole(Shape)) :-
+    Shape \= group(_),
     must_be_shape_(Shape).
+shape_(group(Shapes)) :-
+    must_be(list, Shapes),
+    maplist(must_be_shape_, Shapes).
 
 %!  vision_silhouette_shapes(+Silhouette, +Place, +Scale, -Shapes) is det.
 %
@@ -166,6 +173,8 @@ place_shape_(rect(X0, Y0, W0, H0, D0), P, S, rect(X, Y, W, H, D)) :-
     D is D0 + Deg.
 place_shape_(polygon(Ps0), P, S, polygon(Ps)) :-
     maplist(place_point_(P, S), Ps0, Ps).
+place_shape_(group(Shapes0), P, S, group(Shapes)) :-
+    maplist([S0, S1]>>place_shape_(S0, P, S, S1), Shapes0, Shapes).
 
 place_point_(place(X, Y, Deg), S, X0-Y0, U-V) :-
     A is Deg * pi / 180,
@@ -288,7 +297,9 @@ grab_(Source, _, _, _) :-
 %
 %       index, area, centroid ([X,Y], camera coordinates),
 %       pixel_centroid, holes (count), hole_list ([hole{area, centroid}]),
-%       perimeter, chain ([Nx,Ny,Nd] boundary counts), 'I1', 'I2', 'I3',
+%       moments (moments{mu20, mu02, mu11, mu30, mu21, mu12, mu03}:
+%       central moments, pixels), perimeter, chain ([Nx,Ny,Nd] boundary
+%       counts), 'I1', 'I2', 'I3',
 %       'S1' (P^2/(4 pi A)), groover (P^2/A), density, bbox
 %       ([Xmin,Ymin,Xmax,Ymax] pixels), touches_border (true/false),
 %       orientations (orient{hole, prax, max, min, symm}: degrees or none),
@@ -394,7 +405,11 @@ blob_dict_(Pairs0, Blob) :-
     maplist(hole_dict_, Holes0, Holes),
     selectchk(orientations-methods(H, P, Mx, Mn, S), Pairs1,
            orientations-orient{hole:H, prax:P, max:Mx, min:Mn, symm:S},
-           Pairs),
+           Pairs2),
+    selectchk(moments-[M20, M02, M11, M30, M21, M12, M03], Pairs2,
+              moments-moments{mu20:M20, mu02:M02, mu11:M11, mu30:M30,
+                              mu21:M21, mu12:M12, mu03:M03},
+              Pairs),
     dict_pairs(Blob, blob, Pairs).
 
 hole_dict_(hole(A, X, Y), hole{area:A, centroid:[X, Y]}).

@@ -17,6 +17,7 @@
 :- use_module(library(apply)).
 :- use_module(library(option)).
 :- use_module(library(http/json)).
+:- use_module(library(socket)).
 :- use_module(vision).
 :- use_module(station).
 :- use_module('../prolog/links/link').
@@ -39,6 +40,7 @@ opt_type(threshold, threshold, integer|oneof([otsu])).
 opt_type(invert,    invert,    boolean).
 opt_type(clean,     clean,     nonneg).
 opt_type(scale,     scale,     number).
+opt_type(calibration, calibration, atom).
 opt_type(perimeter, perimeter, oneof([raw, corrected])).
 opt_type(min_area,  min_area,  number).
 opt_type(k,         k,         number).
@@ -57,6 +59,7 @@ opt_type(seed,      seed,      nonneg).
 opt_type(turn,      turn,      atom).
 opt_type(link,      link,      atom).
 opt_type(pty,       pty,       boolean).
+opt_type(listen,    listen,    nonneg).
 opt_type(source,    source,    atom).
 opt_type(cameras,   cameras,   atom).
 
@@ -67,6 +70,7 @@ opt_help(threshold, "Grey level from which a pixel is on, or otsu (128)").
 opt_help(invert,    "Dark objects on a light background").
 opt_help(clean,     "Shrink/grow iterations (1)").
 opt_help(scale,     "mm per pixel: camera coordinates from the corner").
+opt_help(calibration, "SX,SY,U0,V0: X = (x - U0) SX, Y = (y - V0) SY").
 opt_help(perimeter, "Chain count weighting (raw)").
 opt_help(min_area,  "Ignore blobs under this many pixels").
 opt_help(k,         "SYMM circle constant K").
@@ -86,6 +90,7 @@ opt_help(seed,      "teach: random seed").
 opt_help(turn,      "teach: range of angles LO:HI (0:360)").
 opt_help(link,      "station: tty path, pty:PATH or tcp:HOST:PORT").
 opt_help(pty,       "station: make a pty and print its path").
+opt_help(listen,    "station: serve TCP on this port (0: any), print it").
 opt_help(source,    "station: dir:D, file:F or device:N").
 opt_help(cameras,   "station: camera numbers served (1,2)").
 
@@ -137,12 +142,16 @@ must_have_args_(Args) :-
                  *     FEATURES AND ORIENT      *
                  *******************************/
 
-% --threshold=N|otsu --invert --clean=N --scale=S --perimeter=corrected
+% --threshold=N|otsu --invert --clean=N --scale=S or
+% --calibration=SX,SY,U0,V0 --perimeter=corrected
 % --min_area=A --k=K --min_segment=R --library=F
 analysis_options_(Options, AOpts) :-
     foldl(analysis_option_(Options),
           [threshold, invert, clean, perimeter, min_area], [], A0),
-    (   option(scale(S), Options)
+    (   option(calibration(C), Options)
+    ->  calibration_option_(C, Cal),
+        A1 = [calibration(Cal)|A0]
+    ;   option(scale(S), Options)
     ->  A1 = [calibration(calibration(S, S, -0.5, -0.5))|A0]
     ;   A1 = A0
     ),
@@ -155,6 +164,14 @@ analysis_options_(Options, AOpts) :-
     ->  vision_library_load(File, Lib),
         AOpts = [library(Lib)|A2]
     ;   AOpts = A2
+    ).
+
+% --calibration=SX,SY,U0,V0
+calibration_option_(A, calibration(Sx, Sy, U0, V0)) :-
+    (   atomic_list_concat(Parts, ',', A),
+        maplist([P, N]>>atom_number(P, N), Parts, [Sx, Sy, U0, V0])
+    ->  true
+    ;   domain_error(visys_calibration, A)
     ).
 
 analysis_option_(Options, Name, A0, A) :-
@@ -403,7 +420,8 @@ field_term_(Field, _, _) :-
                  *           STATION            *
                  *******************************/
 
-% --link=SPEC (or --pty: make a pty and print its slave path)
+% --link=SPEC (or --pty: make a pty and print its slave path, or
+% --listen=PORT: a TCP server)
 % --source=dir:D|file:F|device:N  --library=F  --cameras=1,2
 % --cell=F (each camera's scale) or --scale=S, analysis options
 station_(Options) :-
@@ -420,8 +438,41 @@ station_(Options) :-
     exclude([O]>>functor(O, calibration, _), AOpts0, AOpts),
     station_config([source(Source), library(Lib), cameras(Cameras),
                     analysis(AOpts)|Cals], Config),
-    station_link_(Options, Link),
-    call_cleanup(station_serve(Link, Config), link_close(Link)).
+    (   option(listen(Port), Options)
+    ->  station_listen_(Port, Config)
+    ;   station_link_(Options, Link),
+        call_cleanup(station_serve(Link, Config), link_close(Link))
+    ).
+
+% A TCP server: one host at a time; a host that goes away makes room
+% for the next, `-1` ends the program.  Port 0 picks a free port; the
+% port is printed as "tcp PORT".
+station_listen_(Port0, Config) :-
+    tcp_socket(Socket),
+    call_cleanup(( tcp_setopt(Socket, reuseaddr),
+                   Port = Port0,
+                   (   Port == 0
+                   ->  tcp_bind(Socket, Bound)
+                   ;   tcp_bind(Socket, Port),
+                       Bound = Port
+                   ),
+                   tcp_listen(Socket, 1),
+                   format("tcp ~w~n", [Bound]),
+                   flush_output,
+                   accept_loop_(Socket, Config) ),
+                 tcp_close_socket(Socket)).
+
+accept_loop_(Socket, Config) :-
+    tcp_accept(Socket, Client, Peer),
+    tcp_open_socket(Client, Pair),
+    stream_pair(Pair, In, Out),
+    format(atom(Spec), 'tcp-client:~w', [Peer]),
+    link_from_streams(Spec, In, Out, Link, []),
+    call_cleanup(station_serve(Link, Config, End), link_close(Link)),
+    (   End == disengaged
+    ->  true
+    ;   accept_loop_(Socket, Config)
+    ).
 
 station_link_(Options, Link) :-
     (   option(pty(true), Options)
