@@ -16,6 +16,7 @@
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/primitives').
+:- use_module(dialogues/run_session).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
@@ -28,6 +29,12 @@ terms_parser(Text, C, Templates, C) :-
 % session(+Script, -Out, -Session, -Handles): a whole session.
 session(Script, Out, Session, Handles) :-
     session(Script, [vision(none)], Out, Session, Handles).
+
+% A session on the cell the tests share (those that do not look at how
+% the cell starts and stops).
+shared(Script, Out, Session) :-
+    shared_cell([parse(terms_parser), vision(none)], Cell),
+    script_session(Cell, Script, Out, Session).
 
 session(Script, Options, Out, Session, Handles) :-
     new_memory_file(M),
@@ -56,7 +63,7 @@ gone_(Pid) :-
     catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
     Status \== timeout.
 
-:- begin_tests(repl_cell).
+:- begin_tests(repl_cell, [cleanup(close_shared_cells)]).
 
 test(world_keyword_in_words) :-
     session("world\n", Out, _, H),
@@ -65,8 +72,8 @@ test(world_keyword_in_words) :-
     assertion(has(Out, "the bolt1 is on the slot1 of the pallet")).
 
 test(find_through_the_session) :-
-    session("[com(v(find,[]),nil,f(plate,[]),tskpln([],[],[]))].\n",
-            Out, _, _),
+    shared("[com(v(find,[]),nil,f(plate,[]),tskpln([],[],[]))].\n",
+           Out, _),
     assertion(has(Out, "The plate is at :\nX = 17.72in Y = -11.81in")),
     assertion(has(Out, "\nOk\n")).
 
@@ -95,7 +102,7 @@ test(failure_mid_compound_world_true_to_robot) :-
     % move onto bolt1's head, then to a frame that is nowhere, then onto
     % bolt2's head: the first runs, the rest does not.
     Script = "[com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt1,[])])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(to,nowhere,[])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt2,[])])]))].\nexit\n",
-    session(Script, Out, Session, _),
+    shared(Script, Out, Session),
     assertion(has(Out, "Cannot find the nowhere")),
     assertion(has(Out, "\nFailed\n")),
     findall(x, sub_string(Out, _, _, _, "<move command>"), Moves),
@@ -110,24 +117,24 @@ test(failure_mid_compound_world_true_to_robot) :-
     assertion(Dist < 0.5).
 
 test(condition_that_holds_runs_the_command) :-
-    session("[cond(if,[s(bolt1,is,[loc(on,pallet,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
-            Out, _, _),
+    shared("[cond(if,[s(bolt1,is,[loc(on,pallet,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
     assertion(has(Out, "The bolt1 is at :")).
 
 test(condition_that_fails_does_nothing) :-
-    session("[cond(if,[s(bolt1,is,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
-            Out, _, _),
+    shared("[cond(if,[s(bolt1,is,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
     assertion(\+ has(Out, "The bolt1 is at :")),
     assertion(has(Out, "the condition does not hold")).
 
 test(negated_condition) :-
-    session("[cond(if,[s(bolt1,not,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
-            Out, _, _),
+    shared("[cond(if,[s(bolt1,not,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
     assertion(has(Out, "The bolt1 is at :")).
 
 test(condition_on_an_adjective_is_not_supported) :-
-    session("[cond(if,[s(box,is,[adj1(open)])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
-            Out, _, _),
+    shared("[cond(if,[s(box,is,[adj1(open)])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
     assertion(has(Out, "Conditions with adj1(open) are not supported")),
     assertion(has(Out, "Failed")).
 

@@ -6,7 +6,6 @@
     The cell is the demo cell, prolog/cells/demo.pl.
 */
 :- use_module(library(plunit)).
-:- use_module(library(memfile)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
@@ -18,50 +17,29 @@
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/primitives').
+:- use_module(dialogues/run_session).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 :- dynamic result_ran_/4.
 
-% Run the whole script once; the tests look at what it left.  Before
-% `exit` the script is cut, so the simulator can be asked for its truth.
+% Run the whole script once; the tests look at what it left.  The script
+% is cut before `exit`, so the simulator can be asked for its truth.
 run_dialogue :-
     read_file_to_string('tests/dialogues/executable.txt', Script0, []),
     (   sub_string(Script0, B, _, _, "exit\n")
     ->  sub_string(Script0, 0, B, _, Script)
     ;   Script = Script0
     ),
-    new_memory_file(M),
-    setup_call_cleanup(
-        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
-        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [time_scale(0)], Sv, S0, Handles),
-          session_new(D, Sv, [state(S0)], Se0),
-          run_lines_(Se0, Session)
-        ),
-        ( close(In), close(OutS) )),
-    memory_file_to_string(M, Out),
-    free_memory_file(M),
-    Handles = handles(sim(Sim, _), _, _, _),
+    shared_cell([], Cell),
+    script_session(Cell, Script, Out, Session),
+    Cell = cell(_, _, handles(sim(Sim, _), _, _, _)),
     sim_truth(Sim, Truth),
     sim_log(Sim, Log),
-    cell_close(Handles),
+    close_shared_cells,
     session_state(Session, State),
     assertz(result_ran_(Out, Truth, Log, State)).
-
-% The session loop without its end-of-input shutdown.
-run_lines_(S0, S) :-
-    session_dialogue_(S0, D),
-    dialogue_read_command(D, "> ", Line),
-    (   Line == end_of_file
-    ->  S = S0
-    ;   session_line(Line, S0, S1, _),
-        run_lines_(S1, S)
-    ).
-
-session_dialogue_(S, D) :-
-    S = session(D, _, _, _, _, _, _).
 
 done :-
     retractall(result_ran_(_, _, _, _)).

@@ -10,22 +10,14 @@
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/repl/session').
 :- use_module('../prolog/repl/cell').
+:- use_module(dialogues/run_session).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 session(Script, Out) :-
-    new_memory_file(M),
-    setup_call_cleanup(
-        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
-        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [time_scale(0), vision(none)], Sv, S0),
-          session_new(D, Sv, [state(S0)], Se0),
-          session_run(Se0, _)
-        ),
-        ( close(In), close(OutS) )),
-    memory_file_to_string(M, Out),
-    free_memory_file(M).
+    shared_cell([vision(none)], Cell),
+    script_session(Cell, Script, Out, _).
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
@@ -34,7 +26,7 @@ before(Out, A, B) :-
     once(sub_string(Out, J, _, _, B)),
     I < J.
 
-:- begin_tests(repl_english).
+:- begin_tests(repl_english, [cleanup(close_shared_cells)]).
 
 test(ambiguous_feature_then_assuming_you_mean) :-
     session("move the gripper onto the head.\nn\ny\n\c

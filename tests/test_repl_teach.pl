@@ -16,36 +16,20 @@
 :- use_module('../prolog/repl/teach').
 :- use_module('../prolog/tasks/task_library').
 :- use_module('../prolog/sim/sim_cell').
+:- use_module(dialogues/run_session).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
-% session(+Script, +Options, -Out, -Session, -SentLines)
-session(Script, Options, Out, Session, Sent) :-
-    new_memory_file(M),
-    setup_call_cleanup(
-        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
-        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [time_scale(0), vision(none)], Sv, S0, Handles),
-          session_new(D, Sv, [state(S0)|Options], Se0),
-          call_cleanup(lines_(Se0, Session),
-                       ( Handles = handles(sim(Sim, _), _, _, _),
-                         sim_log(Sim, Log),
-                         cell_close(Handles) ))
-        ),
-        ( close(In), close(OutS) )),
-    memory_file_to_string(M, Out),
-    free_memory_file(M),
+% session(+Script, +Options, -Out, -Session, -SentLines): a session on
+% the cell the tests share, with the lines the controller received.
+session(Script, [], Out, Session, Sent) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(sim(Sim, _), _, _, _)),
+    sim_control(Sim, clear_log, ok),
+    script_session(Cell, Script, Out, Session),
+    sim_log(Sim, Log),
     findall(L, ( member(host(L), Log), L \== "MANIP" ), Sent).
-
-lines_(S0, S) :-
-    session_dialogue(S0, D),
-    dialogue_read_command(D, "> ", Line),
-    (   Line == end_of_file
-    ->  S = S0
-    ;   session_line(Line, S0, S1, _),
-        lines_(S1, S)
-    ).
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
@@ -58,7 +42,7 @@ script(Script) :-
 kinds(Sent, Kinds) :-
     maplist([L, K]>>split_string(L, " ", "", [K|_]), Sent, Kinds).
 
-:- begin_tests(repl_teach).
+:- begin_tests(repl_teach, [cleanup(close_shared_cells)]).
 
 test(teach_dialogue_of_figures_5_11_to_5_15) :-
     script(Script),

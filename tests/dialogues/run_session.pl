@@ -1,0 +1,66 @@
+/*  Running scripted sessions in tests (test_repl_*.pl): one cell (the
+    simulated controller, and the station if asked) shared by the tests
+    of a file, each script a session of its own from the cell's first
+    state, its output captured.
+*/
+:- module(run_session,
+          [ shared_cell/2,             % +Options, -Cell
+            close_shared_cells/0,
+            script_session/4           % +Cell, +Script, -Out, -Session
+          ]).
+:- use_module(library(memfile)).
+:- use_module(library(lists)).
+:- use_module('../../prolog/repl/dialogue').
+:- use_module('../../prolog/repl/session').
+:- use_module('../../prolog/repl/cell').
+
+:- dynamic cell_/3.
+
+%!  shared_cell(+Options, -Cell) is det.
+%
+%   The cell opened with Options (cell_open/5 plus time_scale(0)), opened
+%   on first use.  Cell is cell(Services, State0, Handles).
+
+shared_cell(Options, cell(Sv, S0, H)) :-
+    (   cell_(Options, Sv0-S00, H0)
+    ->  Sv = Sv0, S0 = S00, H = H0
+    ;   open_null_stream(Null),
+        open_string("", In),
+        dialogue_open([in(In), out(Null), mode(batch)], D),
+        cell_open(D, [time_scale(0)|Options], Sv, S0, H),
+        assertz(cell_(Options, Sv-S0, H))
+    ).
+
+%!  close_shared_cells is det.
+
+close_shared_cells :-
+    forall(retract(cell_(_, _, H)), cell_close(H)).
+
+%!  script_session(+Cell, +Script, -Out, -Session) is det.
+%
+%   Run Script (a string of lines) as a session on Cell, without the
+%   shutdown at its end, and give its output and last session.
+
+script_session(cell(Sv, S0, _), Script, Out, Session) :-
+    new_memory_file(M),
+    setup_call_cleanup(
+        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
+        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
+          session_new(D, Sv, [state(S0)], Se0),
+          lines_(Se0, Session)
+        ),
+        ( close(In), close(OutS) )),
+    memory_file_to_string(M, Out),
+    free_memory_file(M).
+
+lines_(S0, S) :-
+    session_dialogue(S0, D),
+    dialogue_read_command(D, "> ", Line),
+    (   Line == end_of_file
+    ->  S = S0
+    ;   session_line(Line, S0, S1, Go),
+        (   Go == exit
+        ->  S = S1
+        ;   lines_(S1, S)
+        )
+    ).
