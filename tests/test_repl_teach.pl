@@ -9,6 +9,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
+:- use_module(library(filesex)).
 :- use_module('../prolog/paths').
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/repl/session').
@@ -191,6 +192,7 @@ test(task_recoverable_after_a_crash,
     process_kill(Pid, kill),
     process_wait(Pid, _),
     catch(close(In), _, true),
+    remove_frames_of_(Pid),
     assertion(Found == true),
     tmp_file(script, Sc),
     setup_call_cleanup(open(Sc, write, SO),
@@ -206,6 +208,14 @@ test(task_recoverable_after_a_crash,
     delete_file(Sc),
     assertion(has(Text, "were taught and not saved")),
     assertion(has(Text, "com(v(lift, []), nil, f(plate, [loc(of, plate, [])]), nil) :-")).
+
+% The killed launcher could not remove its simulator's frame folder.
+remove_frames_of_(Pid) :-
+    tmp_file(x, Probe),
+    file_directory_name(Probe, Tmp),
+    format(atom(Pattern), '~w/swipl_tskmstr_frames_~w_*', [Tmp, Pid]),
+    expand_file_name(Pattern, Dirs),
+    forall(member(D, Dirs), catch(delete_directory_and_contents(D), _, true)).
 
 wait_journal_(J, N) :-
     (   exists_file(J),
