@@ -1,7 +1,8 @@
 # TSKMSTR build, run and test.  See README.md.
 #
 # Each component adds itself through a NAME.mk in its own folder
-# (c_ext/kinematics.mk, grammar/grammar.mk, vision/vision.mk, ...).  It may
+# (c_ext/kinematics.mk, prolog/world/world.mk, vision/vision.mk, ...), one or
+# two levels down.  It may
 # append to:
 #   DEB_PACKAGES   Debian packages it needs (installed by `make deps`)
 #   ALL            files `make` must produce (libraries, generated code)
@@ -35,7 +36,7 @@ CLEAN :=
 .PHONY: all deps test run bench fuzz clean
 all:
 
-include $(sort $(wildcard */*.mk))
+include $(sort $(wildcard */*.mk */*/*.mk))
 
 all: $(ALL)
 
