@@ -35,11 +35,11 @@ main :-
                    '{', '}', and, the, to, on], Pool0),
     Pool =.. [pool|Pool0],
     functor(Pool, _, PN),
-    statistics(cputime, T0),
+    get_time(T0),
     fuzz_(Count, Pool, PN, r(0, 0, 0, 0, 0.0), r(Trees, Syn, Sem, Bad, Max)),
-    statistics(cputime, T1),
+    get_time(T1),
     Secs is T1-T0,
-    format("language fuzz: ~d random token sequences in ~1f s: ~d templates, ~d syntax errors, ~d semantic errors, ~d failures; slowest ~3f s (bound ~w s)~n",
+    format("language fuzz: ~d random token sequences in ~1f s (wall): ~d templates, ~d syntax errors, ~d semantic errors, ~d failures; slowest ~3f s (bound ~w s)~n",
            [Count, Secs, Trees, Syn, Sem, Bad, Max, 2.0]),
     Count2 is max(1, Count // 5),
     derived_(Count2, D, Bad2),
@@ -54,12 +54,13 @@ derived_(Count, Dict, Bad) :-
     bnf_read_file('grammar/tskmstr.bnf', grammar(Rules)),
     Rules = [rule(Start, _, _)|_],
     class_words_(Dict, ClassWords),
-    statistics(cputime, T0),
-    derived_loop_(Count, Rules, Start, ClassWords, c(0, 0, 0), c(Ok, Sem, Bad)),
-    statistics(cputime, T1),
+    get_time(T0),
+    derived_loop_(Count, Rules, Start, ClassWords, c(0, 0, 0, 0.0),
+                  c(Ok, Sem, Bad, Max)),
+    get_time(T1),
     Secs is T1-T0,
-    format("language fuzz: ~d sentences derived from the grammar in ~1f s: ~d templates, ~d semantic errors, ~d failures~n",
-           [Count, Secs, Ok, Sem, Bad]).
+    format("language fuzz: ~d sentences derived from the grammar in ~1f s (wall): ~d templates, ~d semantic errors, ~d failures; slowest ~3f s~n",
+           [Count, Secs, Ok, Sem, Bad, Max]).
 
 class_words_(Dict, ClassWords) :-
     dictionary_words(Dict, Words),
@@ -76,11 +77,14 @@ class_words_(Dict, ClassWords) :-
     findall(C-Arr, ( member(C-Ws, Groups), Arr =.. [w|Ws] ), ClassWords).
 
 derived_loop_(0, _, _, _, C, C) :- !.
-derived_loop_(N, Rules, Start, CW, c(O0, S0, B0), C) :-
+derived_loop_(N, Rules, Start, CW, c(O0, S0, B0, X0), C) :-
     derive_(nt(Start, _), Rules, CW, 0, Toks, []),
     atomic_list_concat(Toks, ' ', Text),
     bound_seconds_(Bound),
+    get_time(W0),
     catch(call_with_time_limit(Bound, outcome_(Text, O)), E, O = exception(E)),
+    get_time(W1),
+    X is max(X0, W1-W0),
     (   O == templates
     ->  O1 is O0+1, S1 = S0, B1 = B0
     ;   O == semantic
@@ -89,7 +93,7 @@ derived_loop_(N, Rules, Start, CW, c(O0, S0, B0), C) :-
         format(user_error, "FAIL (derived): ~q -> ~q~n", [Text, O])
     ),
     N1 is N-1,
-    derived_loop_(N1, Rules, Start, CW, c(O1, S1, B1), C).
+    derived_loop_(N1, Rules, Start, CW, c(O1, S1, B1, X), C).
 
 % Random derivation; beyond depth 6 the last alternative (in this grammar
 % the shortest, not recursive) is taken, so every derivation ends.
