@@ -35,6 +35,14 @@ reps_(Goal, R0, R) :-
         reps_(Goal, R1, R)
     ).
 
+% The same in wall-clock time: the tabled parser runs in a thread of its
+% own, whose CPU time the caller's cputime does not include.
+wall_us_(Goal, Us) :-
+    get_time(T0),
+    forall(between(1, 5, _), once(Goal)),
+    get_time(T1),
+    Us is (T1-T0)/5*1.0e6.
+
 median_(Xs, M) :-
     msort(Xs, S),
     length(S, N),
@@ -85,17 +93,17 @@ growth_ :-
              time_us_(parse_command(S, _, [parser(plain), search_limit(infinite)]), Us),
              format("  ~d: ~0f", [K, Us]) )),
     nl,
-    format("a mistake after K prepositional phrases (syntax error), us:~n"),
-    format("  depth-first only:"),
+    format("a mistake after K prepositional phrases (syntax error), wall us:~n"),
+    format("  full depth-first search, then the error:"),
     forall(member(K, [4, 8, 12]),
            ( mistake_(K, S),
-             time_us_(catch(parse_command(S, _, [search_limit(infinite)]), _, true), Us),
+             wall_us_(catch(parse_command(S, _, [search_limit(infinite)]), _, true), Us),
              format("  ~d: ~0f", [K, Us]) )),
     nl,
-    format("  with the tabled fallback (default):"),
+    format("  default (search limit, then the tabled parser):"),
     forall(member(K, [4, 8, 12, 20, 40]),
            ( mistake_(K, S),
-             time_us_(catch(parse_command(S, _), _, true), Us),
+             wall_us_(catch(parse_command(S, _), _, true), Us),
              format("  ~d: ~0f", [K, Us]) )),
     nl.
 
