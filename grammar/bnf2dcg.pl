@@ -639,8 +639,8 @@ main(Argv) :-
     argv_options(Argv, Positional, Opts),
     (   Positional = [In, Out]
     ->  true
-    ;   format(user_error,
-               "usage: bnf2dcg [--plain|--tabled] [--module=M] IN.bnf OUT.pl~n", []),
+    ;   format(user_error, "usage: bnf2dcg [--plain|--tabled] ~w~n",
+               ['[--module=M] IN.bnf OUT.pl']),
         halt(2)
     ),
     (   option(plain(true), Opts)
