@@ -95,7 +95,8 @@ test(disengage, [ setup(open_station(["-1"-["Ok"]], S, V)),
 
 test(garbled_count_resynchronises_and_asks_again,
      [ setup(open_station(["1"-[], "2 100"-["#?"], "0"-["Ok"],
-                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]], S, V)),
+                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
+                          S, V)),
        cleanup(close_station(S, V)),
        [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
                     [resync(garbled("#?")), retried(picture)]] ]) :-
@@ -106,19 +107,22 @@ test(late_reply_is_drained_not_taken_for_the_next,
      [ setup(open_station(["1"-[], "2 100"-[sleep(0.7), "1",
                                             "1 DISK 9 9 9", "Ok"],
                            "0"-["Ok"],
-                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]], S, V)),
+                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
+                          S, V)),
        cleanup(close_station(S, V)),
-       Os == [object(1, disk, 1.0, 2.0, 3.0)] ]) :-
-    vision_picture(V, 2, 100, Os).
+       [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
+                    [resync(timeout), retried(picture)]] ]) :-
+    vision_picture(V, 2, 100, Os),
+    vision_events(V, Es).
 
 test(noise_is_reported, [ setup(open_station(["1"-[], "2 100"-[raw([0, 0'0,
                                   0'\r, 0'\n])], "0"-["Ok"],
                                   "1"-[], "2 100"-["0", "Ok"]], S, V)),
                           cleanup(close_station(S, V)),
-                          Os-Noise == []-[0] ]) :-
+                          [Os, Es] == [[], [noise([0]), resync(noise([0])),
+                                            retried(picture)]] ]) :-
     vision_picture(V, 2, 100, Os),
-    vision_events(V, Es),
-    memberchk(noise(Noise), Es).
+    vision_events(V, Es).
 
 test(no_station, [ setup(station([], S)), cleanup(stop_station(S)),
                    error(tskmstr(vision_no_reply(_)), _) ]) :-

@@ -16,6 +16,7 @@
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/primitives').
+:- use_module(dialogues/run_session).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
@@ -27,11 +28,20 @@ terms_parser(Text, C, Templates, C) :-
 
 % session(+Script, -Out, -Session, -Handles): a whole session.
 session(Script, Out, Session, Handles) :-
+    session(Script, [vision(none)], Out, Session, Handles).
+
+% A session on the cell the tests share (those that do not look at how
+% the cell starts and stops).
+shared(Script, Out, Session) :-
+    shared_cell([parse(terms_parser), vision(none)], Cell),
+    script_session(Cell, Script, Out, Session).
+
+session(Script, Options, Out, Session, Handles) :-
     new_memory_file(M),
     setup_call_cleanup(
         ( open_string(Script, In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [parse(terms_parser), time_scale(0)], Sv, S0,
+          cell_open(D, [parse(terms_parser), time_scale(0)|Options], Sv, S0,
                     Handles),
           session_new(D, Sv, [state(S0)], Se0),
           session_run(Se0, Session)
@@ -42,11 +52,18 @@ session(Script, Out, Session, Handles) :-
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
-sim_gone(handles(sim(Pid, _, _), _, _, _)) :-
+sim_gone(handles(sim(sim(Pid, _, _), Station), _, _, _)) :-
+    gone_(Pid),
+    (   Station = station(SPid)
+    ->  gone_(SPid)
+    ;   true
+    ).
+
+gone_(Pid) :-
     catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
     Status \== timeout.
 
-:- begin_tests(repl_cell).
+:- begin_tests(repl_cell, [cleanup(close_shared_cells)]).
 
 test(world_keyword_in_words) :-
     session("world\n", Out, _, H),
@@ -55,18 +72,21 @@ test(world_keyword_in_words) :-
     assertion(has(Out, "the bolt1 is on the slot1 of the pallet")).
 
 test(find_through_the_session) :-
-    session("[com(v(find,[]),nil,f(plate,[]),tskpln([],[],[]))].\n",
-            Out, _, _),
+    shared("[com(v(find,[]),nil,f(plate,[]),tskpln([],[],[]))].\n",
+           Out, _),
     assertion(has(Out, "The plate is at :\nX = 17.72in Y = -11.81in")),
     assertion(has(Out, "\nOk\n")).
 
-test(end_of_input_stops_the_simulator) :-
-    session("", _, _, H),
+test(end_of_input_stops_the_simulator_and_station) :-
+    session("", [], Out, _, H),
+    assertion(H = handles(sim(_, station(_)), _, _, _)),
+    assertion(has(Out, "vision station on pty:")),
     assertion(sim_gone(H)).
 
 test(exit_stops_the_simulator) :-
     session("exit\n", Out, _, H),
     assertion(has(Out, "Shutting down")),
+    assertion(has(Out, "no vision station")),
     assertion(sim_gone(H)).
 
 test(bad_robot_device_is_an_error_and_starts_nothing,
@@ -82,7 +102,7 @@ test(failure_mid_compound_world_true_to_robot) :-
     % move onto bolt1's head, then to a frame that is nowhere, then onto
     % bolt2's head: the first runs, the rest does not.
     Script = "[com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt1,[])])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(to,nowhere,[])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt2,[])])]))].\nexit\n",
-    session(Script, Out, Session, _),
+    shared(Script, Out, Session),
     assertion(has(Out, "Cannot find the nowhere")),
     assertion(has(Out, "\nFailed\n")),
     findall(x, sub_string(Out, _, _, _, "<move command>"), Moves),
@@ -95,5 +115,27 @@ test(failure_mid_compound_world_true_to_robot) :-
     ht_apply(H, v(0, 0, 0), v(Xh, Yh, Zh)),
     Dist is sqrt((Xg-Xh)**2 + (Yg-Yh)**2 + (Zg-Zh)**2),
     assertion(Dist < 0.5).
+
+test(condition_that_holds_runs_the_command) :-
+    shared("[cond(if,[s(bolt1,is,[loc(on,pallet,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
+    assertion(has(Out, "The bolt1 is at :")).
+
+test(condition_that_fails_does_nothing) :-
+    shared("[cond(if,[s(bolt1,is,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
+    assertion(\+ has(Out, "The bolt1 is at :")),
+    assertion(has(Out, "the condition does not hold")).
+
+test(negated_condition) :-
+    shared("[cond(if,[s(bolt1,not,[loc(on,plate,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
+    assertion(has(Out, "The bolt1 is at :")).
+
+test(condition_on_an_adjective_is_not_supported) :-
+    shared("[cond(if,[s(box,is,[adj1(open)])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",
+            Out, _),
+    assertion(has(Out, "Conditions with adj1(open) are not supported")),
+    assertion(has(Out, "Failed")).
 
 :- end_tests(repl_cell).

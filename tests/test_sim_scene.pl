@@ -14,17 +14,28 @@
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
-start(Sim, R, Robot, Dir) :-
+%   One simulator for the unit, reset to the cell file's state before
+%   each test (sim_reset/1).
+start_shared :-
     tmp_file(simframes, Dir),
     sim_start([time_scale(0), frames(Dir)], Sim),
     sim_robot_spec(Sim, Spec),
     robot_load(tskmstr(robots/excalibur), Robot),
-    robot_link_open(Spec, Robot, R, []).
+    robot_link_open(Spec, Robot, R, []),
+    nb_setval(scene_shared, s(Sim, R, Robot, Dir)).
 
-stop(Sim, R, Dir) :-
+stop_shared :-
+    nb_getval(scene_shared, s(Sim, R, _, Dir)),
     catch(robot_link_close(R), _, true),
     sim_stop(Sim),
-    delete_directory_and_contents(Dir).
+    delete_directory_and_contents(Dir),
+    nb_setval(scene_shared, none).
+
+start(Sim, R, Robot, Dir) :-
+    nb_getval(scene_shared, s(Sim, R, Robot, Dir)),
+    sim_reset(Sim).
+
+stop(_, _, _).
 
 part_pose(Sim, Part, HT) :-
     sim_truth(Sim, T),
@@ -61,7 +72,7 @@ pick_disk(Sim, R, Robot) :-
 near(A, B) :-
     abs(A - B) < 0.5.
 
-:- begin_tests(sim_scene).
+:- begin_tests(sim_scene, [ setup(start_shared), cleanup(stop_shared) ]).
 
 test(true_poses_from_the_cell, Z == 0.0) :-
     setup_call_cleanup(start(Sim, R, _, Dir),
@@ -116,12 +127,12 @@ test(put_down_on_the_plate_rests_on_its_top, Z =:= 10) :-
                                    T.parts) ),
                        stop(Sim, R, Dir)).
 
-%   Camera 2 of the demo cell: pose xyzrpy(584.1, -56.22, 1200, 0, 0,
+%   Camera 2 of the demo cell: pose xyzrpy(584.1, 0, 1200, 0, 0,
 %   180), 512 x 128 pixels of 1.25 mm: camera coordinates (doc/world.md)
-%   X = (x - 584.1) + 320, Y = -(y + 56.22) + 80 for a world point x, y.
+%   X = (x - 584.1) + 320, Y = -y + 80 for a world point x, y.
 camera2_coordinates(X, Y, CX, CY) :-
     CX is X - 584.1 + 320,
-    CY is -(Y + 56.22) + 80.
+    CY is -Y + 80.
 
 %   Carry the disk to X, Y and set it down there.
 put_disk_at(R, Robot, X, Y) :-
@@ -132,7 +143,7 @@ put_disk_at(R, Robot, X, Y) :-
 test(frame_shows_the_disk_where_the_simulator_says) :-
     setup_call_cleanup(start(Sim, R, Robot, Dir),
                        ( pick_disk(Sim, R, Robot),
-                         put_disk_at(R, Robot, 500, -60),
+                         put_disk_at(R, Robot, 500, -30),
                          sim_truth(Sim, T),
                          memberchk(part(disk, _, xyzrpy(X, Y, _, _, _, _)),
                                    T.parts),
@@ -149,11 +160,11 @@ test(frame_shows_the_disk_where_the_simulator_says) :-
 test(frame_follows_the_carried_disk) :-
     setup_call_cleanup(start(Sim, R, Robot, Dir),
                        ( pick_disk(Sim, R, Robot),
-                         put_disk_at(R, Robot, 500, -60),
+                         put_disk_at(R, Robot, 500, -30),
                          directory_file_path(Dir, 'cam2.pgm', File),
                          blobs(File, [B1]),
                          pick_disk(Sim, R, Robot),
-                         put_disk_at(R, Robot, 700, -80),
+                         put_disk_at(R, Robot, 700, -20),
                          sim_truth(Sim, T),
                          memberchk(part(disk, _, xyzrpy(X, Y, _, _, _, _)),
                                    T.parts),
@@ -165,11 +176,53 @@ test(frame_follows_the_carried_disk) :-
     B1.centroid = [X1, _],
     assertion(abs(BX - X1 - 200) < 1).
 
+test(camera_noise_flips_pixels) :-
+    tmp_file(simframes, Dir),
+    setup_call_cleanup(
+        sim_start([time_scale(0), frames(Dir), camera_noise(0.01)], Sim),
+        raw_blobs(Dir, 'cam1.pgm', Blobs),
+        ( sim_stop(Sim),
+          delete_directory_and_contents(Dir) )),
+    % camera 1 sees the pallet with its parts: one blob without noise
+    length(Blobs, N),
+    assertion(N > 10).
+
+test(camera_without_noise, N == 1) :-
+    start(_, _, _, Dir),
+    raw_blobs(Dir, 'cam1.pgm', Blobs),
+    length(Blobs, N).
+
+%   Camera 1 sees the pallet with the nut and the bolts on it: each part's
+%   holes cut only that part, so the pallet shows through the nut's bore
+%   and the station, with the demo shape library, identifies the pallet.
+test(part_holes_cut_only_their_part, [Holes, Names] == [0, [pallet]]) :-
+    start(_, _, _, Dir),
+    raw_blobs(Dir, 'cam1.pgm', [Blob]),
+    Holes = Blob.holes,
+    directory_file_path(Dir, 'cam1.pgm', File),
+    vision_library_load('vision/shapes/demo.shapes', Lib),
+    setup_call_cleanup(vision_image_read(File, Img),
+                       vision_identify(Img, Lib, Objects,
+                                       [calibration(calibration(1.25, 1.25,
+                                                                -0.5, -0.5))]),
+                       vision_image_close(Img)),
+    findall(Name, member(object(_, Name, _, _, _), Objects), Names).
+
 :- end_tests(sim_scene).
 
+%   Every 8-connected blob of a frame, without noise cleaning.
+raw_blobs(Dir, Name, Blobs) :-
+    directory_file_path(Dir, Name, File),
+    setup_call_cleanup(vision_image_read(File, Img),
+                       vision_blobs(Img, Blobs, [clean(0)]),
+                       vision_image_close(Img)).
+
+%   The blobs in camera coordinates: 1.25 mm a pixel, pixel centres at
+%   integers so the image corner is at pixel (-0.5, -0.5), as the
+%   station's default calibration of the demo cameras.
 blobs(File, Blobs) :-
     setup_call_cleanup(vision_image_read(File, Img),
                        vision_blobs(Img, Blobs,
                                     [calibration(calibration(1.25, 1.25,
-                                                             0, 0))]),
+                                                             -0.5, -0.5))]),
                        vision_image_close(Img)).

@@ -17,6 +17,7 @@
 :- use_module(library(apply)).
 :- use_module(library(option)).
 :- use_module(library(http/json)).
+:- use_module(library(socket)).
 :- use_module(vision).
 :- use_module(station).
 :- use_module('../prolog/links/link').
@@ -25,18 +26,74 @@
 :- initialization(main, main).
 
 main(Argv) :-
-    argv_options(Argv, Positional, Options),
+    catch(argv_options(Argv, Positional, Options), E,
+          ( print_message(error, E), halt(2) )),
     (   Positional = [Command|Args]
     ->  catch(command_(Command, Args, Options), E,
               ( print_message(error, E), halt(1) ))
-    ;   usage_,
+    ;   argv_usage(debug),
         halt(2)
     ).
 
-usage_ :-
-    format(user_error,
-           "usage: visys features|orient|teach|edit|station [--opt=value] \c
-            [ARG...]~nsee doc/vision.md~n", []).
+% Options, as `--name=value` or `--name value` (argv_options/3).
+opt_type(threshold, threshold, integer|oneof([otsu])).
+opt_type(invert,    invert,    boolean).
+opt_type(clean,     clean,     nonneg).
+opt_type(scale,     scale,     number).
+opt_type(calibration, calibration, atom).
+opt_type(perimeter, perimeter, oneof([raw, corrected])).
+opt_type(min_area,  min_area,  number).
+opt_type(k,         k,         number).
+opt_type(min_segment, min_segment, number).
+opt_type(library,   library,   atom).
+opt_type(name,      name,      atom).
+opt_type(method,    method,    atom).
+opt_type(sigmas,    sigmas,    number).
+opt_type(margin,    margin,    number).
+opt_type(cell,      cell,      atom).
+opt_type(type,      type,      atom).
+opt_type(camera,    camera,    natural).
+opt_type(shots,     shots,     natural).
+opt_type(noise,     noise,     number).
+opt_type(seed,      seed,      nonneg).
+opt_type(turn,      turn,      atom).
+opt_type(link,      link,      atom).
+opt_type(pty,       pty,       boolean).
+opt_type(listen,    listen,    nonneg).
+opt_type(source,    source,    atom).
+opt_type(cameras,   cameras,   atom).
+
+opt_help(help(usage),
+         " features|orient|teach|edit|station [option ...] [arg ...]").
+opt_help(help(footer), "See doc/vision.md.").
+opt_help(threshold, "Grey level from which a pixel is on, or otsu (128)").
+opt_help(invert,    "Dark objects on a light background").
+opt_help(clean,     "Shrink/grow iterations (1)").
+opt_help(scale,     "mm per pixel: camera coordinates from the corner").
+opt_help(calibration, "SX,SY,U0,V0[,DEG]: camera = Rot(DEG) ((x - U0) SX, \c
+                       (y - V0) SY)").
+opt_help(perimeter, "Chain count weighting (raw)").
+opt_help(min_area,  "Ignore blobs under this many pixels").
+opt_help(k,         "SYMM circle constant K").
+opt_help(min_segment, "SYMM lower bound on a segment (radians, 0.05)").
+opt_help(library,   "Shape library file").
+opt_help(name,      "teach: the record's name").
+opt_help(method,    "teach: hole, prax, max, min or symm").
+opt_help(sigmas,    "teach: ranges of mean +- this many deviations").
+opt_help(margin,    "teach: least half-width, a fraction of the mean").
+opt_help(cell,      "A cell file: teach from its silhouettes; station \c
+                     scales").
+opt_help(type,      "teach: the cell's part type").
+opt_help(camera,    "teach: the cell's camera (2)").
+opt_help(shots,     "teach: rendered shots (12)").
+opt_help(noise,     "teach: pixel flip probability of the shots").
+opt_help(seed,      "teach: random seed").
+opt_help(turn,      "teach: range of angles LO:HI (0:360)").
+opt_help(link,      "station: tty path, pty:PATH or tcp:HOST:PORT").
+opt_help(pty,       "station: make a pty and print its path").
+opt_help(listen,    "station: serve TCP on this port (0: any), print it").
+opt_help(source,    "station: dir:D, file:F or device:N").
+opt_help(cameras,   "station: camera numbers served (1,2)").
 
 command_(features, Images, Options) :-
     !,
@@ -86,12 +143,16 @@ must_have_args_(Args) :-
                  *     FEATURES AND ORIENT      *
                  *******************************/
 
-% --threshold=N|otsu --invert --clean=N --scale=S --perimeter=corrected
+% --threshold=N|otsu --invert --clean=N --scale=S or
+% --calibration=SX,SY,U0,V0 --perimeter=corrected
 % --min_area=A --k=K --min_segment=R --library=F
 analysis_options_(Options, AOpts) :-
     foldl(analysis_option_(Options),
           [threshold, invert, clean, perimeter, min_area], [], A0),
-    (   option(scale(S), Options)
+    (   option(calibration(C), Options)
+    ->  calibration_option_(C, Cal),
+        A1 = [calibration(Cal)|A0]
+    ;   option(scale(S), Options)
     ->  A1 = [calibration(calibration(S, S, -0.5, -0.5))|A0]
     ;   A1 = A0
     ),
@@ -104,6 +165,19 @@ analysis_options_(Options, AOpts) :-
     ->  vision_library_load(File, Lib),
         AOpts = [library(Lib)|A2]
     ;   AOpts = A2
+    ).
+
+% --calibration=SX,SY,U0,V0[,DEG]
+calibration_option_(A, Cal) :-
+    (   atomic_list_concat(Parts, ',', A),
+        maplist([P, N]>>atom_number(P, N), Parts, Ns),
+        (   Ns = [Sx, Sy, U0, V0]
+        ->  Cal = calibration(Sx, Sy, U0, V0)
+        ;   Ns = [Sx, Sy, U0, V0, Deg],
+            Cal = calibration(Sx, Sy, U0, V0, Deg)
+        )
+    ->  true
+    ;   domain_error(visys_calibration, A)
     ).
 
 analysis_option_(Options, Name, A0, A) :-
@@ -240,7 +314,8 @@ teach_record_(Images, Options, Record) :-
     ->  true
     ;   throw(error(existence_error(option, name), _))
     ),
-    analysis_options_(Options, AOpts0),
+    exclude([O]>>functor(O, library, 1), Options, NoLib),
+    analysis_options_(NoLib, AOpts0),    % --library is the output here
     teach_options_(Options, TOpts),
     option(method(Method), TOpts),
     (   Method = symm(K, MinSeg)
@@ -253,7 +328,7 @@ teach_record_(Images, Options, Record) :-
 % The largest blob that does not touch the edge.
 shot_blob_(AOpts, File, Blob) :-
     image_blobs_(File, AOpts, Blobs),
-    include([B]>>(B.touches_border == false), Blobs, Inside),
+    include([B]>>get_dict(touches_border, B, false), Blobs, Inside),
     (   Inside == []
     ->  throw(error(tskmstr(no_object_in(File)), _))
     ;   map_list_to_pairs([B, A]>>(get_dict(area, B, A0), A is -A0),
@@ -351,7 +426,8 @@ field_term_(Field, _, _) :-
                  *           STATION            *
                  *******************************/
 
-% --link=SPEC (or --pty: make a pty and print its slave path)
+% --link=SPEC (or --pty: make a pty and print its slave path, or
+% --listen=PORT: a TCP server)
 % --source=dir:D|file:F|device:N  --library=F  --cameras=1,2
 % --cell=F (each camera's scale) or --scale=S, analysis options
 station_(Options) :-
@@ -361,15 +437,48 @@ station_(Options) :-
     ->  source_(SourceA, Source)
     ;   throw(error(existence_error(option, source), _))
     ),
-    option(cameras(CamsA), Options, '1,2'),
+    option(cameras(CamsA), Options, '1,2'),     % an atom, or a number
     cameras_(CamsA, Cameras),
     calibrations_(Options, Cameras, Cals),
     analysis_options_(Options, AOpts0),
     exclude([O]>>functor(O, calibration, _), AOpts0, AOpts),
     station_config([source(Source), library(Lib), cameras(Cameras),
                     analysis(AOpts)|Cals], Config),
-    station_link_(Options, Link),
-    call_cleanup(station_serve(Link, Config), link_close(Link)).
+    (   option(listen(Port), Options)
+    ->  station_listen_(Port, Config)
+    ;   station_link_(Options, Link),
+        call_cleanup(station_serve(Link, Config), link_close(Link))
+    ).
+
+% A TCP server: one host at a time; a host that goes away makes room
+% for the next, `-1` ends the program.  Port 0 picks a free port; the
+% port is printed as "tcp PORT".
+station_listen_(Port0, Config) :-
+    tcp_socket(Socket),
+    call_cleanup(( tcp_setopt(Socket, reuseaddr),
+                   Port = Port0,
+                   (   Port == 0
+                   ->  tcp_bind(Socket, Bound)
+                   ;   tcp_bind(Socket, Port),
+                       Bound = Port
+                   ),
+                   tcp_listen(Socket, 1),
+                   format("tcp ~w~n", [Bound]),
+                   flush_output,
+                   accept_loop_(Socket, Config) ),
+                 tcp_close_socket(Socket)).
+
+accept_loop_(Socket, Config) :-
+    tcp_accept(Socket, Client, Peer),
+    tcp_open_socket(Client, Pair),
+    stream_pair(Pair, In, Out),
+    format(atom(Spec), 'tcp-client:~w', [Peer]),
+    link_from_streams(Spec, In, Out, Link, []),
+    call_cleanup(station_serve(Link, Config, End), link_close(Link)),
+    (   End == disengaged
+    ->  true
+    ;   accept_loop_(Socket, Config)
+    ).
 
 station_link_(Options, Link) :-
     (   option(pty(true), Options)

@@ -81,7 +81,10 @@ void fill_polygon(cv::Mat &img, const Shape &s, uchar v)
     const auto &p = s.pts;
     const size_t n = p.size();
     double ymin = p[0].y, ymax = p[0].y;
-    for (auto &q : p) { ymin = std::min(ymin, q.y); ymax = std::max(ymax, q.y); }
+    for (auto &q : p) {
+        ymin = std::min(ymin, q.y);
+        ymax = std::max(ymax, q.y);
+    }
     int y0 = std::max(0, int(std::ceil(ymin)));
     int y1 = std::min(img.rows - 1, int(std::floor(ymax)));
     std::vector<double> xs;
@@ -98,21 +101,41 @@ void fill_polygon(cv::Mat &img, const Shape &s, uchar v)
     }
 }
 
+// Draw shapes on a 0/255 mask.
+void draw_shapes(cv::Mat &mask, const std::vector<Shape> &shapes)
+{
+    for (const Shape &s : shapes) {
+        uchar v = s.hole ? 0 : 255;
+        if (s.kind == Shape::Circle) {
+            if (s.r > 0) fill_circle(mask, s, v);
+        } else if (s.kind == Shape::Group) {
+            cv::Mat own(mask.size(), CV_8UC1, cv::Scalar(0));
+            draw_shapes(own, s.members);
+            cv::bitwise_or(mask, own, mask);
+        } else if (s.pts.size() >= 3) {
+            fill_polygon(mask, s, v);
+        }
+    }
+}
+
 } // namespace
+
+Shape group_shape(const std::vector<Shape> &members)
+{
+    Shape s;
+    s.kind = Shape::Group;
+    s.members = members;
+    return s;
+}
 
 cv::Mat render(int width, int height, const std::vector<Shape> &shapes,
                const RenderOptions &opt)
 {
     CV_Assert(width > 0 && height > 0);
+    cv::Mat mask(height, width, CV_8UC1, cv::Scalar(0));
+    draw_shapes(mask, shapes);
     cv::Mat img(height, width, CV_8UC1, cv::Scalar(opt.background));
-    for (const Shape &s : shapes) {
-        uchar v = uchar(s.hole ? opt.background : opt.foreground);
-        if (s.kind == Shape::Circle) {
-            if (s.r > 0) fill_circle(img, s, v);
-        } else if (s.pts.size() >= 3) {
-            fill_polygon(img, s, v);
-        }
-    }
+    img.setTo(cv::Scalar(opt.foreground), mask);
     if (opt.noise > 0) {
         std::mt19937 gen(opt.seed);
         std::bernoulli_distribution flip(std::min(1.0, opt.noise));
@@ -138,6 +161,8 @@ cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt)
         cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
     else if (image.channels() == 4)
         cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+    else if (image.channels() == 2)      // grey and alpha
+        cv::extractChannel(image, grey, 0);
     else
         grey = image;
     if (grey.depth() != CV_8U) {
@@ -416,7 +441,10 @@ void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
         int d = -1;
         for (int t = 0; t < 8; ++t) {
             int dd = (search + t) & 7;
-            if (on(binary, cur.x + kDx[dd], cur.y + kDy[dd])) { d = dd; break; }
+            if (on(binary, cur.x + kDx[dd], cur.y + kDy[dd])) {
+                d = dd;
+                break;
+            }
         }
         if (d < 0) return;                      // an isolated pixel
         cv::Point nxt(cur.x + kDx[d], cur.y + kDy[d]);
@@ -437,6 +465,13 @@ void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
 // ---------------------------------------------------------------------
 // Descriptors
 
+cv::Point2d Calibration::camera(double x, double y) const
+{
+    const double dx = (x - u0) * sx, dy = (y - v0) * sy;
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {c * dx - s * dy, s * dx + c * dy};
+}
+
 std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
                                const DescribeOptions &opt)
 {
@@ -454,8 +489,10 @@ std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
         const double A = m.m00, xb = m.m10 / A, yb = m.m01 / A;
         f.cx = b.refx + xb;
         f.cy = b.refy + yb;
-        f.x = (f.cx - opt.cal.u0) * sx;
-        f.y = (f.cy - opt.cal.v0) * sy;
+        f.theta = opt.cal.theta;
+        const cv::Point2d cam = opt.cal.camera(f.cx, f.cy);
+        f.x = cam.x;
+        f.y = cam.y;
         f.mu20 = m.m20 - m.m10 * xb;
         f.mu02 = m.m02 - m.m01 * yb;
         f.mu11 = m.m11 - m.m10 * yb;
@@ -495,6 +532,9 @@ std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
                            f.nd, nullptr);
             HoleInfo hc = h;
             hc.area = h.area * sx * sy;
+            const cv::Point2d hcam = opt.cal.camera(h.cx, h.cy);
+            hc.x = hcam.x;
+            hc.y = hcam.y;
             f.holes.push_back(hc);
         }
         double p = f.nx * sx + f.ny * sy + f.nd * sd;
@@ -628,9 +668,9 @@ bool orient_symm(const Features &f, Scales s, const MethodParams &mp,
     bool in = false;
     auto close_segment = [&]() {
         const double len = std::hypot(vx, vy);
-        if (in && std::fabs(tau) > mp.min_segment && len > 0) {     // 4.11
-            Vx += vx / len * std::fabs(tau);
-            Vy += vy / len * std::fabs(tau);
+        if (in && tau > mp.min_segment && len > 0) {                // 4.11
+            Vx += vx / len * tau;
+            Vy += vy / len * tau;
         }
         tau = vx = vy = 0;
         in = false;
@@ -644,11 +684,9 @@ bool orient_symm(const Features &f, Scales s, const MethodParams &mp,
                 a = p[i] + (p[j] - p[i]) * ((reff - r[i]) / (r[j] - r[i]));
             else if (r[j] < reff && r[i] > r[j])
                 b = p[j] + (p[i] - p[j]) * ((reff - r[j]) / (r[i] - r[j]));
-            // 4.5-4.6, but the signed angle between the radii: where the
-            // outline turns back (concave parts) its slices subtract, so
-            // tau_j is the angle between the segment's two intersection
-            // points however rough the perimeter is between them.
-            const double dth = std::atan2(a.x * b.y - a.y * b.x,
+            // 4.5-4.6: the angle between the radii, exactly (atan2)
+            // rather than by the small-angle approximation
+            const double dth = std::atan2(std::fabs(a.x * b.y - a.y * b.x),
                                           a.x * b.x + a.y * b.y);
             const double mth = std::atan2(a.y + b.y, a.x + b.x);     // 4.8
             tau += dth;                                              // 4.7
@@ -673,14 +711,21 @@ bool orient(const Features &f, Method m, const MethodParams &p,
             double &angle)
 {
     Scales s = scales_of(f);
+    bool ok = false;
+    double a = 0;
     switch (m) {
-    case Method::Hole: return orient_hole(f, s, angle);
-    case Method::Prax: return orient_prax(f, s, angle);
-    case Method::Max: return orient_radius(f, s, true, angle);
-    case Method::Min: return orient_radius(f, s, false, angle);
-    case Method::Symm: return orient_symm(f, s, p, angle);
+    case Method::Hole: ok = orient_hole(f, s, a); break;
+    case Method::Prax: ok = orient_prax(f, s, a); break;
+    case Method::Max: ok = orient_radius(f, s, true, a); break;
+    case Method::Min: ok = orient_radius(f, s, false, a); break;
+    case Method::Symm: ok = orient_symm(f, s, p, a); break;
     }
-    return false;
+    if (ok) {
+        // from the scaled image frame to the camera frame
+        a += f.theta;
+        angle = std::atan2(std::sin(a), std::cos(a));
+    }
+    return ok;
 }
 
 Orientations orient_all(const Features &f, const MethodParams &p)

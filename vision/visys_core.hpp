@@ -17,9 +17,10 @@ namespace visys {
 // ---- rendering (test frames and the simulated camera) ----------------
 
 struct Shape {
-    enum Kind { Circle, Polygon } kind = Circle;
+    enum Kind { Circle, Polygon, Group } kind = Circle;
     double cx = 0, cy = 0, r = 0;            // circle
     std::vector<cv::Point2d> pts;            // polygon
+    std::vector<Shape> members;              // group
     bool hole = false;                       // cut out (drawn as background)
 };
 
@@ -27,6 +28,9 @@ Shape circle_shape(double cx, double cy, double r, bool hole = false);
 Shape rect_shape(double cx, double cy, double w, double h, double deg,
                  bool hole = false);
 Shape polygon_shape(const std::vector<cv::Point2d> &pts, bool hole = false);
+// A group is drawn on its own, its holes cutting only its own members,
+// and then laid over what was drawn before (one part in a scene).
+Shape group_shape(const std::vector<Shape> &members);
 
 struct RenderOptions {
     int foreground = 255, background = 0;
@@ -65,6 +69,7 @@ struct Moments {                 // raw sums about a reference point
 
 struct HoleInfo {
     double area = 0, cx = 0, cy = 0;        // pixels
+    double x = 0, y = 0;                    // camera coordinates
     int start_x = 0, start_y = 0;           // topmost-leftmost hole pixel
 };
 
@@ -101,9 +106,13 @@ void label(const cv::Mat &binary, bool with_holes, Labelling &lab);
 
 // ---- descriptors (appendix B) ---------------------------------------
 
+// Camera coordinates: Rot(theta) ((x - u0) sx, (y - v0) sy); angles
+// in the camera frame are the image's plus theta.
 struct Calibration {
     double sx = 1.0, sy = 1.0;   // mm (or any unit) per pixel
     double u0 = 0.0, v0 = 0.0;   // pixel position of the camera origin
+    double theta = 0.0;          // camera x from image x, radians
+    cv::Point2d camera(double x, double y) const;
 };
 
 enum class PerimeterWeights { Raw, Corrected };
@@ -120,6 +129,7 @@ struct Features {
     double cx = 0, cy = 0;       // pixels
     double x = 0, y = 0;         // calibrated, camera coordinates
     double sx = 1, sy = 1;       // the calibration's scale
+    double theta = 0;            // and its turn
     double mu20 = 0, mu02 = 0, mu11 = 0, mu30 = 0, mu21 = 0, mu12 = 0,
            mu03 = 0;             // central moments, pixels
     double i1 = 0, i2 = 0, i3 = 0;
@@ -128,7 +138,7 @@ struct Features {
     double s1 = 0, groover = 0, density = 0;
     int xmin, ymin, xmax, ymax;
     bool touches_border = false;
-    std::vector<HoleInfo> holes; // area in calibrated units, centre pixels
+    std::vector<HoleInfo> holes; // area calibrated; centre pixels and x, y
     std::vector<cv::Point> outline;   // outer boundary, pixel centres
 };
 

@@ -50,7 +50,10 @@ Options of robot_link_open/4 (besides those of link_open/3):
     (`< `) to Stream
 
 Events (robot_events/2): alarm(Code, Text), noise(Codes),
-resync(Why, Request), resent(Request), reply_lost(Request).
+resync(Why, Request), resent(Request), reply_lost(Request).  Why is
+timeout, garbled(Line), noise(Codes), unexpected(Reply) or
+garbled_request(E): the controller answered `ERROR 1` or `ERROR 2` to a
+request that was well formed when sent, so the line corrupted it.
 
 Errors:
 
@@ -70,6 +73,7 @@ Errors:
 %
 %   Open the link to a controller and check it answers MANIP.
 %
+%   @error the errors of link_open/3 (no such device, TCP refused)
 %   @error tskmstr(robot_link_down(Spec)), tskmstr(robot_no_reply(Spec))
 robot_link_open(Spec, Robot, R, Options) :-
     must_be(list, Options),
@@ -123,14 +127,17 @@ event_(R, Event) :-
 %
 %   Move to Joints (six angles in degrees, the robot description's
 %   convention) with the gripper set point Gripper (integer units).
-%   The joints are checked against the robot's limits first.
+%   The joints are checked against the robot's limits first, and the
+%   gripper against its range when the robot describes a gripper.
 %
 %   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
+%   @error domain_error(gripper_units(U0, U1), Gripper) nothing is sent
 robot_moveto(R, Joints, Gripper) :-
     must_be_robot_link_(R),
     must_be(list(number), Joints),
-    must_be(integer, Gripper),
     R = robot_link(_, Robot, _, _),
+    check_gripper_(Robot, Gripper),
+    % in degrees, before rounding: 170.004 is out even if 17000 is not
     robot_check_joints(Robot, Joints),
     robot_joints_units(Robot, Joints, Units),
     robot_request(R, moveto(Units, Gripper), ok).
@@ -147,35 +154,76 @@ robot_manip(R, Joints, Gripper) :-
 %!  robot_gripper_open(+R, +Size) is det.
 %!  robot_gripper_close(+R, +Size) is det.
 %
-%   OPEN Size / CLOSE Size: move the gripper to opening Size (units).
+%   OPEN Size / CLOSE Size: move the gripper to opening Size (units),
+%   checked against the robot's gripper range when it has one.
+%
+%   @error domain_error(gripper_units(U0, U1), Size) nothing is sent
 robot_gripper_open(R, Size) :-
-    must_be(integer, Size),
-    robot_request(R, open(Size), ok).
+    robot_request(R, open(Size), ok).      % checks Size
 
 robot_gripper_close(R, Size) :-
-    must_be(integer, Size),
     robot_request(R, close(Size), ok).
+
+check_gripper_(Robot, G) :-
+    must_be(integer, G),
+    (   Robot \== none,
+        robot_property(Robot, gripper(_, units(U0, U1)))
+    ->  (   G >= min(U0, U1),
+            G =< max(U0, U1)
+        ->  true
+        ;   domain_error(gripper_units(U0, U1), G)
+        )
+    ;   true
+    ).
 
 %!  robot_request(+R, +Request, -Reply) is det.
 %
 %   Send Request (moveto(Units, G), manip, open(N), close(N); see
 %   excalibur_protocol) and return its Reply (ok or state(Units, G)),
-%   keeping host and controller in step as described above.  No joint
-%   limit check: the caller speaks controller units.
+%   keeping host and controller in step as described above.  On a link
+%   with a robot description the units of a MOVETO are checked against
+%   its joint limits, and every gripper opening against its gripper
+%   range, before anything is sent; on a link opened with `none` the
+%   controller is the only judge.
 %
 %   @error tskmstr(robot_error(E)) when the controller refuses it
+%   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
+%   @error domain_error(gripper_units(U0, U1), G) nothing is sent
 robot_request(R, Request, Reply) :-
     must_be_robot_link_(R),
     request_line(Request, _),
-    R = robot_link(_, _, Options, _),
+    R = robot_link(_, Robot, Options, _),
+    check_request_(Robot, Request),
     option(retries(Retries), Options, 2),
     request_(R, Request, Retries, Reply).
+
+check_request_(none, _) :-
+    !.
+check_request_(Robot, moveto(Units, G)) :-
+    !,
+    check_gripper_(Robot, G),
+    robot_units_joints(Robot, Units, Joints),
+    robot_check_joints(Robot, Joints).
+check_request_(Robot, open(G)) :-
+    !,
+    check_gripper_(Robot, G).
+check_request_(Robot, close(G)) :-
+    !,
+    check_gripper_(Robot, G).
+check_request_(_, manip).
 
 request_(R, Request, Retries, Reply) :-
     send_(R, Request),
     await_(R, Request, Outcome),
     outcome_(Outcome, R, Request, Retries, Reply).
 
+outcome_(reply(error(Code, Text)), R, Request, Retries, Reply) :-
+    controller_error(E, Code, Text),
+    memberchk(E, [unknown_command, bad_arguments]),
+    !,
+    % The request was well formed when it left (request_line/2 made
+    % it): the controller read other bytes, so the line corrupted it.
+    outcome_(out_of_step(garbled_request(E)), R, Request, Retries, Reply).
 outcome_(reply(error(Code, Text)), R, _, _, _) :-
     !,
     R = robot_link(Spec, _, _, _),

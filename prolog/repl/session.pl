@@ -20,7 +20,14 @@
             session_state/2,           % +Session, -State
             session_library/2,         % +Session, -Library
             session_log/2,             % +Session, -Log
-            services/2                 % -Services, +Parts
+            services/2,                % -Services, +Parts
+            session_service/3,         % +Session, +Name, -Closure
+            session_dialogue/2,        % +Session, -Dialogue
+            session_lang/2,            % +Session, -LangCtx
+            session_update/3,          % +Session0, +Changes, -Session
+            session_execute/3,         % +Template, +Session0, -Session
+            session_option/2,          % +Session, ?Option
+            session_journal_task/2     % +Session, +Task
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -64,18 +71,33 @@ of `entry(N, Text, Templates, Trace, Outcome)`, newest first.
 %   @error existence_error(service, Name) when parse or primitives is
 %   missing.
 
-services(services(P, R, Pr, W, T, X, Vs), Parts) :-
+services(services(All), Parts) :-
     must_be(list, Parts),
+    required_(parse(_), Parts),
+    required_(primitives(_), Parts),
     (   option(primitive_verbs(Vs), Parts)
     ->  must_be(list(atom), Vs)
     ;   task_file_primitive_verbs(Vs)
     ),
-    required_(parse(P), Parts),
-    required_(primitives(Pr), Parts),
-    option(resolve(R), Parts, session:no_resolution_),
-    option(describe(W), Parts, session:no_world_),
-    option(teach(T), Parts, session:no_teach_),
-    option(shutdown(X), Parts, session:no_shutdown_).
+    Defaults = [ resolve(session:no_resolution_),
+                 describe(session:no_world_),
+                 teach(session:no_teach_),
+                 shutdown(session:no_shutdown_),
+                 dry_primitives(none),
+                 primitive_verbs(Vs)
+               ],
+    merge_options(Parts, Defaults, All).
+
+%!  session_service(+Session, +Name, -Closure) is det.
+%
+%   The service Name of the session (see services/2).
+
+session_service(session(_, Sv, _, _, _, _, _), Name, Closure) :-
+    service_(Sv, Name, Closure).
+
+service_(services(All), Name, Closure) :-
+    Opt =.. [Name, Closure],
+    option(Opt, All).
 
 required_(Opt, Parts) :-
     (   option(Opt, Parts)
@@ -108,8 +130,56 @@ session_new(D, Services, Options, Session) :-
     ),
     Session0 = session(D, Services, Lib0, State, [], Options, none),
     (   option(tasks(File), Options)
-    ->  consult_file_(File, Session0, Session)
-    ;   Session = Session0
+    ->  consult_file_(File, Session0, Session1)
+    ;   Session1 = Session0
+    ),
+    recover_journal_(Session1, Session).
+
+%!  session_option(+Session, ?Option) is semidet.
+%
+%   An option the session was made with (session_new/4).
+
+session_option(session(_, _, _, _, _, Opts, _), Opt) :-
+    option(Opt, Opts).
+
+% Issue 9: every task is written to the journal (option journal(File))
+% as soon as its teach session ends; `save` empties it.  At the start,
+% tasks in the journal were taught and never saved: offer them.
+recover_journal_(S0, S) :-
+    (   session_option(S0, journal(J)),
+        exists_file(J)
+    ->  session_dialogue_(S0, D),
+        S0 = session(_, Sv, Lib0, _, _, _, _),
+        service_(Sv, primitive_verbs, Verbs),
+        (   catch(task_file_consult(J, Verbs, Lib0, _, N), E,
+                  ( dialogue_message(D, error, E), N = 0 )),
+            N > 0
+        ->  format(string(Q), "~d task clause(s) were taught and not saved \c
+                               (journal ~w): recover them?(y/n)", [N, J]),
+            dialogue_ask_yn(D, Q, A),
+            (   A == yes
+            ->  consult_file_(J, S0, S)
+            ;   S = S0
+            )
+        ;   S = S0
+        )
+    ;   S = S0
+    ).
+
+%!  session_journal_task(+Session, +Task) is det.
+%
+%   Append Task to the journal, if the session has one, and flush it to
+%   the disk before going on.
+
+session_journal_task(S, Task) :-
+    (   session_option(S, journal(J))
+    ->  setup_call_cleanup(
+            open(J, append, Out, [encoding(utf8)]),
+            ( task_file_write_tasks(Out, [Task]),
+              flush_output(Out)
+            ),
+            close(Out))
+    ;   true
     ).
 
 %!  session_state(+Session, -State) is det.
@@ -124,6 +194,39 @@ session_log(session(_, _, _, _, Log, _, _), Entries) :-
     reverse(Log, Entries).
 
 session_dialogue_(session(D, _, _, _, _, _, _), D).
+
+%!  session_dialogue(+Session, -Dialogue) is det.
+%!  session_lang(+Session, -LangCtx) is det.
+
+session_dialogue(S, D) :-
+    session_dialogue_(S, D).
+
+session_lang(session(_, _, _, _, _, _, LC), LC).
+
+%!  session_update(+Session0, +Changes, -Session) is det.
+%
+%   Changes is a list of library(L), state(S), lang(LC).
+
+session_update(S0, Changes, S) :-
+    must_be(list, Changes),
+    foldl(change_, Changes, S0, S).
+
+change_(library(L), session(D, Sv, _, St, Log, O, LC),
+        session(D, Sv, L, St, Log, O, LC)).
+change_(state(St), session(D, Sv, L, _, Log, O, LC),
+        session(D, Sv, L, St, Log, O, LC)).
+change_(lang(LC), session(D, Sv, L, St, Log, O, _),
+        session(D, Sv, L, St, Log, O, LC)).
+
+%!  session_execute(+Template, +Session0, -Session) is det.
+%
+%   Run one command template (frames resolved again, interpreter,
+%   outcome reported as for a typed command).  Used by teach mode's
+%   `Execute?`.
+
+session_execute(T, S0, S) :-
+    run_templates_([T], S0, S1, [], _, Outcome),
+    outcome_(Outcome, S1, S).
 
 %!  session_run(+Session0, -Session) is det.
 %
@@ -150,7 +253,9 @@ session_run(S0, S) :-
         )
     ).
 
-shutdown_(session(D, services(_, _, _, _, _, X, _), _, State, _, _, _)) :-
+shutdown_(S) :-
+    S = session(D, Sv, _, State, _, _, _),
+    service_(Sv, shutdown, X),
     catch(call(X, State), E, dialogue_message(D, error, E)).
 
 %!  session_line(+Line, +Session0, -Session, -Go) is det.
@@ -207,7 +312,8 @@ keyword_run_(end, [], S, S, continue) :-
     dialogue_note(D, "end: finishes a task explanation in teach mode; \c
                       there is no teach session open.", []).
 keyword_run_(world, [], S, S, continue) :-
-    S = session(D, services(_, _, _, W, _, _, _), _, State, _, _, _),
+    S = session(D, Sv, _, State, _, _, _),
+    service_(Sv, describe, W),
     call(W, D, State).
 keyword_run_(log, [], S, S, continue) :-
     session_dialogue_(S, D),
@@ -224,10 +330,9 @@ keyword_run_(list, Args, S, S, continue) :-
         task_library_tasks(Lib, Tasks),
         (   Tasks == []
         ->  dialogue_say(D, "No tasks have been taught.", [])
-        ;   with_output_to(string(Text), task_file_write_tasks(current_output, Tasks)),
-            split_string(Text, "\n", "", Lines0),
-            drop_last_empty_(Lines0, Lines),
-            forall(member(L, Lines), dialogue_say(D, "~s", [L]))
+        ;   with_output_to(string(Text),
+                           task_file_write_tasks(current_output, Tasks)),
+            dialogue_say_text(D, Text)
         )
     ).
 keyword_run_(save, Args, S, S, continue) :-
@@ -239,7 +344,12 @@ keyword_run_(save, Args, S, S, continue) :-
         task_file_save(File, Lib),
         task_library_tasks(Lib, Tasks),
         length(Tasks, N),
-        dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File])
+        dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File]),
+        (   session_option(S, journal(J)),
+            exists_file(J)
+        ->  delete_file(J)
+        ;   true
+        )
     ).
 keyword_run_(consult, Args, S0, S, continue) :-
     session_dialogue_(S0, D),
@@ -251,19 +361,13 @@ keyword_run_(consult, Args, S0, S, continue) :-
 
 help_line_("Type an English command ending in a full stop, or a keyword:").
 help_line_("  world          the parts, features and affixments of the cell").
-help_line_("  log            the commands so far, their templates and the trace").
-help_line_("  list [FILE]    the taught tasks as Prolog clauses (or show FILE)").
+help_line_("  log            the commands so far, templates, expanded tasks").
+help_line_("  list [FILE]    the taught tasks as Prolog clauses, or FILE").
 help_line_("  save [FILE]    save the taught tasks to FILE").
 help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
 help_line_("  end            finish a task explanation in teach mode").
 help_line_("  exit           leave TSKMSTR and shut the cell down").
 help_line_("  help           this list").
-
-drop_last_empty_(Lines0, Lines) :-
-    (   append(Lines, [""], Lines0)
-    ->  true
-    ;   Lines = Lines0
-    ).
 
 file_argument_(_, [File0], _, File) :-
     !,
@@ -279,13 +383,11 @@ file_argument_(D, [], Question, File) :-
 list_file_(D, File0) :-
     atom_string(File, File0),
     read_file_to_string(File, Text, []),
-    split_string(Text, "\n", "", Lines0),
-    drop_last_empty_(Lines0, Lines),
-    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
+    dialogue_say_text(D, Text).
 
 consult_file_(File, S0, S) :-
     S0 = session(D, Sv, Lib0, State, Log, Opts, LC),
-    Sv = services(_, _, _, _, _, _, Verbs),
+    service_(Sv, primitive_verbs, Verbs),
     task_file_consult(File, Verbs, Lib0, Lib, N),
     dialogue_note(D, "consulted ~w: ~d task clause(s)", [File, N]),
     S = session(D, Sv, Lib, State, Log, Opts, LC).
@@ -307,7 +409,7 @@ log_trace_(D, primitive(Depth, T)) :-
 % in order, stopping at the first that does not succeed.
 command_(Line, S0, S) :-
     S0 = session(D, Sv, Lib, State0, Log0, Opts, LC0),
-    Sv = services(Parse, _, _, _, _, _, _),
+    service_(Sv, parse, Parse),
     dialogue_note(D, "Imperative Command: ~s", [Line]),
     (   catch(call(Parse, Line, LC0, Templates, LC1), E, true)
     ->  true
@@ -334,8 +436,28 @@ command_(Line, S0, S) :-
 
 run_templates_([], S, S, Trace, Trace, ok).
 run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
+    (   T0 = cond(SubConj, Checks, CondTs)
+    ->  condition_(SubConj, Checks, S0, S1, Holds, Outcome1),
+        (   Outcome1 \== ok
+        ->  S = S1, Trace = Trace0, Outcome = Outcome1
+        ;   Holds == true
+        ->  append(CondTs, Ts, Ts1),
+            run_templates_(Ts1, S1, S, Trace0, Trace, Outcome)
+        ;   run_templates_(Ts, S1, S, Trace0, Trace, Outcome)
+        )
+    ;   run_template_(T0, S0, S1, Trace0, Trace1, Outcome1),
+        (   Outcome1 == ok
+        ->  run_templates_(Ts, S1, S, Trace1, Trace, Outcome)
+        ;   S = S1,
+            Trace = Trace1,
+            Outcome = Outcome1
+        )
+    ).
+
+run_template_(T0, S0, S, Trace0, Trace, Outcome) :-
     S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
-    Sv = services(_, Resolve, Prims, _, _, _, _),
+    service_(Sv, resolve, Resolve),
+    service_(Sv, primitives, Prims),
     (   catch(call(Resolve, D, T0, State0, State1, T), E, true)
     ->  true
     ;   E = error(tskmstr(unresolved(T0)), _)
@@ -346,16 +468,61 @@ run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
         Outcome = failed(E)
     ;   interpreter_options_(Opts, IOpts),
         interpreter_env(Lib, call(Prims, D), IOpts, Env),
-        interpret(T, Env, State1, State2, Outcome1, Trace1),
-        append(Trace0, Trace1, Trace2),
-        S1 = session(D, Sv, Lib, State2, Log, Opts, LC),
-        (   Outcome1 == ok
-        ->  run_templates_(Ts, S1, S, Trace2, Trace, Outcome)
-        ;   S = S1,
-            Trace = Trace2,
-            Outcome = Outcome1
+        interpret(T, Env, State1, State2, Outcome, Trace1),
+        append(Trace0, Trace1, Trace),
+        S = session(D, Sv, Lib, State2, Log, Opts, LC)
+    ).
+
+% 5.5.2: "If the box is on the pallet, grasp the box." is treated as
+% "grasp the box on the pallet": each check s(Subject, is|not, Adjs) is
+% whether the frame Subject with those locatives agrees with the world
+% model.  Conditions on other adjectives, and other conjunctions than
+% `if`, are not supported.
+condition_(SubConj, Checks, S0, S, Holds, Outcome) :-
+    (   SubConj \== if
+    ->  S = S0,
+        Outcome = failed(error(tskmstr(unsupported_condition(SubConj)), _))
+    ;   catch(foldl(check_, Checks, S0-true, S-Holds), E, true)
+    ->  (   var(E)
+        ->  Outcome = ok,
+            (   Holds == true
+            ->  true
+            ;   session_dialogue_(S0, D),
+                dialogue_note(D, "the condition does not hold: nothing \c
+                                  done", [])
+            )
+        ;   S = S0,
+            Outcome = failed(E)
         )
     ).
+
+check_(s(Subject, Decl, Adjs), S0-H0, S-H) :-
+    (   member(A, Adjs), A \= loc(_, _, _)
+    ->  throw(error(tskmstr(unsupported_condition(A)), _))
+    ;   true
+    ),
+    S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
+    service_(Sv, resolve, Resolve),
+    T = com(v(check, []), nil, f(Subject, Adjs), nil),
+    (   catch(call(Resolve, D, T, State0, State1, _),
+              error(tskmstr(frame_disagrees(_)), _),
+              fail)
+    ->  True = true,
+        S = session(D, Sv, Lib, State1, Log, Opts, LC)
+    ;   True = false,
+        S = S0
+    ),
+    (   Decl == not
+    ->  negate_(True, Value)
+    ;   Value = True
+    ),
+    (   H0 == true, Value == true
+    ->  H = true
+    ;   H = false
+    ).
+
+negate_(true, false).
+negate_(false, true).
 
 interpreter_options_(Opts, IOpts) :-
     (   option(max_depth(M), Opts)
@@ -376,7 +543,7 @@ outcome_(unknown_task(Verb, T), S0, S) :-
            [Verb]),
     dialogue_ask_yn(D, Q, Answer),
     (   Answer == yes
-    ->  S0 = session(_, services(_, _, _, _, Teach, _, _), _, _, _, _, _),
+    ->  session_service(S0, teach, Teach),
         call(Teach, S0, Verb, T, S)
     ;   S = S0
     ).
@@ -385,5 +552,8 @@ outcome_(unknown_task(Verb, T), S0, S) :-
 
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].
+prolog:message(error(tskmstr(unsupported_condition(What)), _)) -->
+    [ 'Conditions with ~p are not supported (thesis 5.5.2): only "if" \c
+       and where a frame is'-[What] ].
 prolog:message(error(tskmstr(unresolved(T)), _)) -->
     [ 'The frames of ~p could not be resolved'-[T] ].

@@ -50,9 +50,10 @@ confirmed readings (frames.pl), Gripper the gripper set point (units),
 which every MOVETO repeats.
 
 Devices is `devices(Robot, Vision, Cameras)`: Robot a robot link
-(robot_link.pl) or `none` (motions are then refused), Vision a vision
-link or `none`, Cameras the camera numbers to consult with their
-exposure, `[Camera-ExposureMs, ...]`.
+(robot_link.pl), `none` (motions are then refused) or `dry` (teach mode:
+every motion is solved and checked on the world model, and nothing is
+sent), Vision a vision link or `none`, Cameras the camera numbers to
+consult with their exposure, `[Camera-ExposureMs, ...]`.
 
 The context is `pctx(Dialogue, Devices, Options)`; the interpreter calls
 `primitive(Ctx, form, T)` and `primitive(Ctx, run, T, S0, S)`.
@@ -197,36 +198,40 @@ run_(move_to(F, Conj, G), Ctx, S0, S) :-
     conj_word_(Conj, Word),
     frame_node(F, FN),
     frame_node(G, GN),
-    motion_(move(FN, Word, GN), keep, Ctx, S0, S).
+    frame_words(F, FW),
+    frame_words(G, GW),
+    format(string(What), "move ~s ~w ~s", [FW, Word, GW]),
+    motion_(What, move(FN, Word, GN), keep, Ctx, S0, S).
 run_(move_pose(F, Pose, Grip), Ctx, S0, S) :-
     frame_node(F, FN),
-    motion_(move(FN, to, Pose), Grip, Ctx, S0, S).
+    frame_words(F, FW),
+    format(string(What), "move ~s to ~p", [FW, Pose]),
+    motion_(What, move(FN, to, Pose), Grip, Ctx, S0, S).
 run_(move_by(F, V), Ctx, S0, S) :-
     frame_node(F, FN),
-    motion_(translate(FN, V), keep, Ctx, S0, S).
+    frame_words(F, FW),
+    format(string(What), "move ~s", [FW]),
+    motion_(What, translate(FN, V), keep, Ctx, S0, S).
 run_(turn(Axis, F, Deg), Ctx, S0, S) :-
     frame_node(F, FN),
     turn_name_(Axis, Name),
     P =.. [Name, FN, Deg],
-    motion_(P, keep, Ctx, S0, S).
+    frame_words(F, FW),
+    format(string(What), "~w ~s", [Name, FW]),
+    motion_(What, P, keep, Ctx, S0, S).
 run_(move_joints(Joints, Grip), Ctx, S0, S) :-
-    motion_(joints(Joints), Grip, Ctx, S0, S).
-run_(affix(F, G), pctx(D, _, _), cell_state(W0, Fr, Gr),
+    motion_("move the robot", joints(Joints), Grip, Ctx, S0, S).
+run_(Action, pctx(D, _, _), cell_state(W0, Fr, Gr),
      cell_state(W, Fr, Gr)) :-
+    Action =.. [Verb, F, G],
+    affixment_(Verb, Update, Words),
+    !,
     frame_node(F, FN),
     frame_node(G, GN),
-    world_affix(W0, FN, GN, W),
+    call(Update, W0, FN, GN, W),
     frame_words(F, FW),
     frame_words(G, GW),
-    dialogue_note(D, "~s affixed to ~s", [GW, FW]).
-run_(unfix(F, G), pctx(D, _, _), cell_state(W0, Fr, Gr),
-     cell_state(W, Fr, Gr)) :-
-    frame_node(F, FN),
-    frame_node(G, GN),
-    world_unfix(W0, FN, GN, W),
-    frame_words(F, FW),
-    frame_words(G, GW),
-    dialogue_note(D, "~s unfixed from ~s", [GW, FW]).
+    dialogue_note(D, "~s ~w ~s", [GW, Words, FW]).
 run_(find(F), pctx(D, _, _), S, S) :-
     S = cell_state(W, _, _),
     frame_node(F, FN),
@@ -248,11 +253,17 @@ run_(gripper(Verb, Units0), pctx(D, devices(R, _, _), _),
     ),
     request_line(Request, Line),
     format(atom(Label), "~w gripper ~w", [Verb, Units]),
-    dialogue_io(D, Label, Line),
-    (   Verb == open
-    ->  robot_gripper_open(R, Units)
-    ;   robot_gripper_close(R, Units)
+    (   R == dry
+    ->  dialogue_note(D, "not sent (teach): ~w", [Line])
+    ;   dialogue_io(D, Label, Line),
+        (   Verb == open
+        ->  robot_gripper_open(R, Units)
+        ;   robot_gripper_close(R, Units)
+        )
     ).
+
+affixment_(affix, world_affix, 'affixed to').
+affixment_(unfix, world_unfix, 'unfixed from').
 
 conj_word_(at, to).
 conj_word_(on, onto).
@@ -274,12 +285,15 @@ must_have_robot_(R) :-
 
 % One motion: equation and joints first (nothing sent if they fail),
 % then the equation printed, then the command, then the new state.
-motion_(Primitive, Grip0, pctx(D, devices(R, _, _), _),
+motion_(What, Primitive, Grip0, pctx(D, devices(R, _, _), _),
         cell_state(W0, Fr, G0), S) :-
     must_have_robot_(R),
-    world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
     world_robot(W0, Robot),
-    robot_check_joints(Robot, Joints),
+    catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
+            robot_check_joints(Robot, Joints)
+          ),
+          error(tskmstr(Why), _),
+          throw(error(tskmstr(cannot(What, Why)), _))),
     task_equation_string(Factors, Eq),
     dialogue_say(D, "~s", [Eq]),
     (   Grip0 == keep
@@ -288,10 +302,14 @@ motion_(Primitive, Grip0, pctx(D, devices(R, _, _), _),
     ),
     robot_joints_units(Robot, Joints, Units),
     request_line(moveto(Units, G), Line),
-    dialogue_io(D, 'move command', Line),
-    world_joints(W0, Joints0),
-    catch(robot_moveto(R, Joints, G), E,
-          after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G)),
+    (   R == dry
+    ->  dialogue_note(D, "not sent (teach): ~w", [Line])
+    ;   dialogue_io(D, 'move command', Line),
+        world_joints(W0, Joints0),
+        catch(robot_moveto(R, Joints, G), E,
+              after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                                 G0, G))
+    ),
     S = cell_state(W1, Fr, G).
 
 % The link failed after the command may have gone out: believe the
@@ -348,6 +366,9 @@ capitalise_(Words, Cap) :-
 
 :- multifile prolog:message//1.
 
+prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
+    [ 'Cannot ~s: '-[What] ],
+    '$messages':translate_message(error(tskmstr(Why), _)).
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
 prolog:message(error(tskmstr(no_vision), _)) -->
