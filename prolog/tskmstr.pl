@@ -14,8 +14,8 @@
 :- use_module(repl/session).
 :- use_module(repl/cell).
 :- use_module(repl/language).
+:- use_module(language/templates_tool).
 :- use_module(world/cell).
-:- use_module(library(readutil)).
 :- use_module(library(lists)).
 
 :- initialization(main, main).
@@ -74,35 +74,21 @@ main(Argv) :-
     ;   run_(Options)
     ).
 
-% --templates: the language tool of the semantics issue.
+% --templates: the language tool of the semantics issue
+% (prolog/language/templates_tool.pl), with the cell's nouns.  Exit status
+% 1 when a line gave an error.
 templates_(Options) :-
     option(cell(CellFile), Options, tskmstr(cells/demo)),
     cell_load(CellFile, Cell),
-    language_parser(Cell, Parser),
+    cell_dictionary(Cell, Dict),
     (   option(batch(File), Options)
     ->  open(File, read, In, [encoding(utf8)])
     ;   In = user_input
     ),
-    templates_loop_(In, Parser, none),
-    halt(0).
-
-templates_loop_(In, Parser, C0) :-
-    read_line_to_string(In, Line0),
-    (   Line0 == end_of_file
-    ->  true
-    ;   normalize_space(string(Line), Line0),
-        (   ( Line == "" ; sub_string(Line, 0, 1, _, "%") )
-        ->  C = C0
-        ;   catch(call(Parser, Line, C0, Templates, C), E, true)
-        ->  (   var(E)
-            ->  forall(member(T, Templates), format("~q~n", [T]))
-            ;   C = C0,
-                print_message(error, E)
-            )
-        ;   C = C0,
-            format(user_error, "no templates for: ~s~n", [Line])
-        ),
-        templates_loop_(In, Parser, C)
+    templates_tool(In, user_output, user_error, [dictionary(Dict)], Errors),
+    (   Errors =:= 0
+    ->  halt(0)
+    ;   halt(1)
     ).
 
 run_(Options) :-

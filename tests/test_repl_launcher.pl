@@ -28,12 +28,18 @@ test(help_lists_every_option, [Status == exit(0)]) :-
                       "--templates", "--journal", "--help"]),
            assertion(has(Out, O))).
 
-test(templates_tool, [Status == exit(0)]) :-
+% The cell's nouns are words (plate); output reads back as Prolog terms;
+% an error names its line and the exit status says a line failed.
+test(templates_tool, [Status == exit(1)]) :-
     run(['--templates'], "move the disk up 10 inches.\nfoo bar.\nfind the plate.\n",
         Out, Status),
-    assertion(has(Out, "com(v(move,[up]),f(disk,[]),f(inches,[adj2(10)]),nil)")),
-    assertion(has(Out, "Unknown word 'foo'")),
-    assertion(has(Out, "com(v(find,[]),nil,f(plate,[]),nil)")).
+    assertion(has(Out, "com(v(move,[up]),f(disk,[]),f(inches,[adj2(10)]),nil).\n")),
+    assertion(has(Out, "Line 2: Unknown word 'foo'")),
+    assertion(has(Out, "com(v(find,[]),nil,f(plate,[]),nil).\n")).
+
+test(templates_tool_all_lines_good, [Status == exit(0)]) :-
+    run(['--templates'], "find the plate.\n", Out, Status),
+    assertion(has(Out, "com(v(find,[]),nil,f(plate,[]),nil).\n")).
 
 test(unexpected_argument, [Status == exit(2)]) :-
     run([stray], "", Out, Status),
