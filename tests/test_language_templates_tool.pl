@@ -37,7 +37,7 @@ test(syntax_error_with_column_on_stderr, Err == "Line 1: Syntax error at column 
     run_tool_("move the\n", "", Err, 1).
 
 test(command_line_exit_status, Status-Out == 1-"com(v(close,[]),nil,f(gripper,[]),nil).\n") :-
-    process_create(path(swipl), ['prolog/language/templates_tool.pl'],
+    process_create(path(swipl), ['prolog/tskmstr.pl', '--templates'],
                    [stdin(pipe(In)), stdout(pipe(O)), stderr(null),
                     process(Pid)]),
     format(In, "close the gripper.~ngrasp it zz.~n", []),

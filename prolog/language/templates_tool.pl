@@ -1,12 +1,12 @@
 /*  `tskmstr --templates`: sentences in, command templates out (issue 4).
 
-        swipl prolog/language/templates_tool.pl < sentences.txt
+        swipl prolog/tskmstr.pl --templates < sentences.txt
 
-    The launcher prolog/tskmstr.pl calls templates_main/0 for --templates.
+    The launcher prolog/tskmstr.pl calls templates_tool/5 with the cell's
+    dictionary.
 */
 :- module(templates_tool,
-          [ templates_main/0,
-            templates_tool/5,          % +In, +Out, +Err, +Options, -Errors
+          [ templates_tool/5,          % +In, +Out, +Err, +Options, -Errors
             write_templates/2,         % +Out, +Templates
             message_text/2             % +Message, -String
           ]).
@@ -15,8 +15,6 @@
 :- use_module(library(readutil)).
 :- use_module(parser).
 :- use_module(semantics).
-
-:- initialization(templates_main, main).
 
 /** <module> The templates tool
 
@@ -27,17 +25,6 @@ output can be read back with read/1), or writes the error to Err as
 back across lines, as in a session: the referents of one command are the
 context of the next (a line that fails leaves the context as it was).
 */
-
-%!  templates_main is det.
-%
-%   Run templates_tool/5 on standard input, output and error; halt with
-%   status 0 when every line gave templates, 1 otherwise.
-templates_main :-
-    templates_tool(user_input, user_output, user_error, [], Errors),
-    (   Errors =:= 0
-    ->  halt(0)
-    ;   halt(1)
-    ).
 
 %!  templates_tool(+In, +Out, +Err, +Options, -Errors) is det.
 %
