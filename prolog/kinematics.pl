@@ -361,12 +361,22 @@ robot_prop_(Robot, Property) :-
     memberchk(Property, Props).
 
 % The foreign predicates check joint vectors themselves, raising the same
-% errors.
+% errors (a NaN or an infinity is domain_error(finite_number, X) there
+% too).
 joints_check_(Joints) :-
     must_be(list(number), Joints),
     (   length(Joints, 6)
     ->  true
     ;   domain_error(joint_vector_of_length_6, Joints)
+    ),
+    maplist(finite_check_, Joints).
+
+finite_check_(X) :-
+    (   float(X),
+        float_class(X, Class),
+        memberchk(Class, [nan, infinite])
+    ->  domain_error(finite_number, X)
+    ;   true
     ).
 
 %!  robot_fk(+Robot, +Joints, -T6) is det.
@@ -375,7 +385,8 @@ joints_check_(Joints) :-
 %   six joint values (degrees; the length unit for a prismatic joint):
 %   the product A1...A6 of appendix A.4.  No E and no TOOL.
 %   @error type_error(list(number), Joints),
-%          domain_error(joint_vector_of_length_6, Joints)
+%          domain_error(joint_vector_of_length_6, Joints),
+%          domain_error(finite_number, X) for a NaN or infinite joint
 
 robot_fk(Robot, Joints, T6) :-
     robot_blob_(Robot, Blob),
@@ -482,6 +493,8 @@ ik_result_(Result, Robot, T6, PI, Expected) :-
 %   360-degree shifts).
 %   @error tskmstr(out_of_joint_range(J, Value, Lo, Hi)) for the first
 %          joint J outside its limits
+%   @error type and domain errors for a bad joint vector, as
+%          robot_fk/3 (domain_error(finite_number, X) for NaN or inf)
 
 robot_check_joints(Robot, Joints) :-
     joints_check_(Joints),
@@ -500,7 +513,8 @@ robot_check_joints(Robot, Joints) :-
 %   round(Sign * PerDegree * Q) (round/1: to nearest, halves away from
 %   zero).  For the Excalibur PerDegree is 100 (hundredths of a degree),
 %   so the round trip is exact to 0.005 degree.
-%   @error type and domain errors for a bad joint vector
+%   @error type and domain errors for a bad joint vector, as
+%          robot_fk/3 (domain_error(finite_number, X) for NaN or inf)
 
 robot_joints_units(Robot, Joints, Units) :-
     joints_check_(Joints),

@@ -267,6 +267,34 @@ test(fk_partial_list, error(instantiation_error)) :-
     puma_(R),
     robot_fk(R, [1, 2|_], _).
 
+test(fk_infinite_joint, error(domain_error(finite_number, X))) :-
+    puma_(R),
+    X is inf,
+    robot_fk(R, [0, 0, X, 0, 0, 0], _).
+
+test(fk_nan_joint, error(domain_error(finite_number, _))) :-
+    puma_(R),
+    X is nan,
+    robot_fk(R, [0, 0, 0, 0, X, 0], _).
+
+% The checks done in Prolog (limits, units) treat NaN and inf as the
+% foreign predicates do, not as an arithmetic error or a joint "out of
+% range" at NaN.
+test(units_of_infinite_joint, error(domain_error(finite_number, X))) :-
+    excalibur_(R),
+    X is -inf,
+    robot_joints_units(R, [X, 0, 0, 0, 0, 0], _).
+
+test(units_of_nan_joint, error(domain_error(finite_number, _))) :-
+    excalibur_(R),
+    X is nan,
+    robot_joints_units(R, [0, X, 0, 0, 0, 0], _).
+
+test(check_nan_joint, error(domain_error(finite_number, _))) :-
+    excalibur_(R),
+    X is nan,
+    robot_check_joints(R, [0, 0, 0, X, 0, 0]).
+
 test(fk_not_a_robot, error(type_error(robot, excalibur))) :-
     robot_fk(excalibur, [0, 0, 0, 0, 0, 0], _).
 

@@ -126,4 +126,10 @@ test(demo_nouns_include_what_vision_finds) :-
 test(part_named_gripper, Reason == domain_error(part_name, gripper)) :-
     bad_([part(gripper, box, table(0,0,0), known)], Reason).
 
+test(not_a_cell, error(type_error(cell, demo), _)) :-
+    cell_part(demo, _, _, _, _).
+
+test(unbound_cell, error(instantiation_error, _)) :-
+    cell_camera(_, 1, _).
+
 :- end_tests(world_cell).

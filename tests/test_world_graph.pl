@@ -257,6 +257,21 @@ test(snapshot_and_restore_leave_no_trace) :-
     \+ world_node(W, node(spot, world)),
     world_node(W, node(w(block_b), world)).
 
+test(restore_needs_a_snapshot, error(type_error(world, snap), _)) :-
+    blocks_(W0),
+    world_restore(W0, snap, _).
+
+% A thing that is not a world model is an error, not a failure (a failed
+% location query would read as "no such frame").
+test(location_in_a_non_world, error(type_error(world, demo), _)) :-
+    world_location(demo, node(world, world), _).
+
+test(nodes_of_an_unbound_world, error(instantiation_error, _)) :-
+    world_node(_, _).
+
+test(affix_in_a_non_world, error(type_error(world, [a]), _)) :-
+    world_affix([a], node(gripper, gripper), node(top, block_a), _).
+
 test(features_of_a_part, Fs == [top, grasp_point]) :-
     blocks_(W),
     world_part_features(W, block_a, Fs).

@@ -162,6 +162,21 @@ test(vision_unknown_type, error(tskmstr(unknown_part_type('GEAR')), _)) :-
     blocks_(W0),
     world_insert_seen(W0, 1, object(1, 'GEAR', 100, 50, 0), gear, _).
 
+test(vision_nan_coordinate, error(domain_error(finite_number, _), _)) :-
+    blocks_(W0),
+    X is nan,
+    world_insert_seen(W0, 1, object(1, block, X, 50, 0), b, _).
+
+test(vision_non_number, error(type_error(vision_report, _), _)) :-
+    blocks_(W0),
+    world_insert_seen(W0, 1, object(1, block, 100, fifty, 0), b, _).
+
+test(equation_string_of_a_non_list, error(type_error(list, foo), _)) :-
+    task_equation_string(foo, _).
+
+test(move_in_a_non_world, error(type_error(world, w), _)) :-
+    world_move(w, translate(node(gripper, gripper), v(0, 0, 10)), _, _).
+
 test(vision_unknown_camera, error(tskmstr(unknown_camera(7)), _)) :-
     blocks_(W0),
     world_insert_seen(W0, 7, object(1, block, 100, 50, 0), b, _).

@@ -35,7 +35,8 @@ The cell value is
          Labels)
 
 with each field a checked list of the facts of that kind; use the
-accessors, not the term.
+accessors, not the term.  Each accessor raises instantiation_error for
+an unbound cell and type_error(cell, C) for anything that is not one.
 */
 
 %!  cell_load(+File, -Cell) is det.
@@ -112,13 +113,17 @@ cell_from_terms(Source, Terms, Cell) :-
 
 %!  cell_source(+Cell, -Source) is det.
 %   The absolute file (or the Source given to cell_from_terms/3).
-cell_source(cell(S, _, _, _, _, _, _, _, _), S).
+cell_source(Cell, S) :-
+    must_be_cell_(Cell),
+    Cell = cell(S, _, _, _, _, _, _, _, _).
 
 %!  cell_robot(+Cell, -RobotSpec, -Base) is det.
 %   The robot description (a file spec, e.g. tskmstr(robots/excalibur))
 %   and the base transform E as xyzrpy(X,Y,Z,R,P,Yw), or `default` when
 %   the cell takes the robot description's base(E).
-cell_robot(cell(_, robot(Spec, E), _, _, _, _, _, _, _), Spec, E).
+cell_robot(Cell, Spec, E) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, robot(Spec, E), _, _, _, _, _, _, _).
 
 %!  cell_robot_file(+Cell, -File) is det.
 %   The absolute path of the robot description.
@@ -130,33 +135,44 @@ cell_robot_file(Cell, File) :-
 %!  cell_tool(+Cell, -Tool) is det.
 %   The gripper frame TOOL relative to the T6 frame, as xyzrpy/6, or
 %   `default` when the cell takes the robot description's tool(TOOL).
-cell_tool(cell(_, _, Tool, _, _, _, _, _, _), Tool).
+cell_tool(Cell, Tool) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, _, Tool, _, _, _, _, _, _).
 
 %!  cell_tool_feature(+Cell, ?Name, -Xyzrpy) is nondet.
 %   A further frame on the gripper, relative to the gripper frame.
-cell_tool_feature(cell(_, _, _, Fs, _, _, _, _, _), Name, X) :-
+cell_tool_feature(Cell, Name, X) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, _, _, Fs, _, _, _, _, _),
     key_member_(Name, X, Fs).
 
 %!  cell_table(+Cell, -Z, -Area) is det.
 %   The table surface height Z and its extent area(X0, Y0, X1, Y1).
-cell_table(cell(_, _, _, _, table(Z, Area), _, _, _, _), Z, Area).
+cell_table(Cell, Z, Area) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, _, _, _, table(Z, Area), _, _, _, _).
 
 %!  cell_camera(+Cell, ?Id, -Props) is nondet.
 %   Props holds pose(xyzrpy(...)), image(W, H) and scale(MmPerPixel).
-cell_camera(cell(_, _, _, _, _, Cs, _, _, _), Id, Props) :-
+cell_camera(Cell, Id, Props) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, _, _, _, _, Cs, _, _, _),
     key_member_(Id, Props, Cs).
 
 %!  cell_part_type(+Cell, ?Type, -Props) is nondet.
 %   Props holds height(H), silhouette(Shapes) and features([F-X, ...]).
-cell_part_type(cell(_, _, _, _, _, _, Ts, _, _), Type, Props) :-
+cell_part_type(Cell, Type, Props) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, _, _, _, _, _, Ts, _, _),
     key_member_(Type, Props, Ts).
 
 %!  cell_part(+Cell, ?Name, ?Type, ?Placement, ?Status) is nondet.
 %   A part in the cell.  Placement is table(X, Y, Angle),
 %   onto(Feature, Support, Angle) or pose(xyzrpy(...)); Status is known,
 %   unknown (only the simulated scene has it) or fixed.
-cell_part(cell(_, _, _, _, _, _, _, Ps, _), Name, Type, Placement,
-          Status) :-
+cell_part(Cell, Name, Type, Placement, Status) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, _, _, _, _, _, _, Ps, _),
     (   atom(Name)
     ->  memberchk(part(Name, Type0, Placement0, Status0), Ps),
         Type = Type0, Placement = Placement0, Status = Status0
@@ -165,8 +181,21 @@ cell_part(cell(_, _, _, _, _, _, _, Ps, _), Name, Type, Placement,
 
 %!  cell_label(+Cell, ?Label, -Xyzrpy) is nondet.
 %   A labelled world feature given in the cell (as if assigned).
-cell_label(cell(_, _, _, _, _, _, _, _, Ls), Label, X) :-
+cell_label(Cell, Label, X) :-
+    must_be_cell_(Cell),
+    Cell = cell(_, _, _, _, _, _, _, _, Ls),
     key_member_(Label, X, Ls).
+
+%   A cell is the term cell(Source, Robot, Tool, ToolFeatures, Table,
+%   Cameras, Types, Parts, Labels) that cell_from_terms/3 makes;
+%   anything else given for one is an error, never a silent failure.
+must_be_cell_(Cell) :-
+    (   compound(Cell),
+        functor(Cell, cell, 9)
+    ->  true
+    ;   must_be(nonvar, Cell),
+        type_error(cell, Cell)
+    ).
 
 %!  cell_nouns(+Cell, -Nouns) is det.
 %

@@ -235,7 +235,9 @@ invert_factor_(L, inv(L)).
 
 %!  task_equation_string(+Factors, -String) is det.
 %   String is "T6 = ..." for Factors (taskeq_text//1).
+%   @error type_error(list, Factors)
 task_equation_string(Factors, String) :-
+    must_be(list, Factors),
     phrase(taskeq_text(Factors), Codes),
     string_codes(String, Codes).
 

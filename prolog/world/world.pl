@@ -84,6 +84,9 @@ Meta is meta(Robot, Joints, Parts, Types, Cameras, TableZ): the robot
 (from robot_load/2, or `none`), the current joint angles, the parts the
 world model knows (Part-Type pairs), the object library and the cameras
 of the cell, and the table height.
+
+Every predicate that takes a world model raises instantiation_error for
+an unbound one and type_error(world, W) for anything that is not one.
 */
 
 % ----------------------------------------------------------------------
@@ -267,7 +270,9 @@ pair_key_(N1, N2, K) :-
     ).
 
 %!  world_meta(+World, -Meta) is det.
-world_meta(world(_, _, Meta), Meta).
+world_meta(World, Meta) :-
+    must_be_world_(World),
+    World = world(_, _, Meta).
 
 % The index that makes a query linear: every node and every arc gets a
 % number; Slots is a compound whose argument I is n(Node, Adjacency) for
@@ -321,7 +326,9 @@ slots_([N|Ns], I, Grouped0, [n(N, Adj)|Slots]) :-
 
 %!  world_node(+World, ?Node) is nondet.
 %   Node is a node of World (semidet when Node is given).
-world_node(world(_, index(Ids, _, _), _), Node) :-
+world_node(World, Node) :-
+    must_be_world_(World),
+    World = world(_, index(Ids, _, _), _),
     (   ground(Node)
     ->  get_assoc(Node, Ids, _)
     ;   gen_assoc(Node, Ids, _)
@@ -329,13 +336,17 @@ world_node(world(_, index(Ids, _, _), _), Node) :-
 
 %!  world_arc(+World, ?Arc) is nondet.
 %   Arc is an arc of World.
-world_arc(world(Set, _, _), Arc) :-
+world_arc(World, Arc) :-
+    must_be_world_(World),
+    World = world(Set, _, _),
     gen_assoc(_, Set, Arc).
 
 %!  world_arc_between(+World, +Node1, +Node2, -Arc) is semidet.
 %   Arc is the arc joining Node1 and Node2, in whichever direction it
 %   was made.
-world_arc_between(world(Set, _, _), N1, N2, Arc) :-
+world_arc_between(World, N1, N2, Arc) :-
+    must_be_world_(World),
+    World = world(Set, _, _),
     pair_key_(N1, N2, K),
     get_assoc(K, Set, Arc).
 
@@ -346,7 +357,9 @@ world_arc_between(world(Set, _, _), N1, N2, Arc) :-
 %   nodes).  Nodes left without arcs disappear.  The one primitive update
 %   the others are made of.
 
-world_update_arcs(world(Set0, _, Meta), Remove, Add, World) :-
+world_update_arcs(World0, Remove, Add, World) :-
+    must_be_world_(World0),
+    World0 = world(Set0, _, Meta),
     must_be(list, Remove),
     must_be(list, Add),
     maplist(check_arc_, Add),
@@ -387,6 +400,7 @@ set_meta_(world(Set, Index, _), Meta, world(Set, Index, Meta)).
 %   @error tskmstr(no_path(From, To)) if no arcs connect them.
 
 world_path(World, From, To, Steps) :-
+    must_be_world_(World),
     World = world(_, index(Ids, Slots, ArcsT), _),
     node_id_(Ids, From, S),
     node_id_(Ids, To, T),
@@ -529,6 +543,7 @@ step_factor_(Step, F0, F) :-
 %          and the arm cannot move it.
 
 world_tool_assembly(World, assembly(Ids, Marks, Members, ArcsT)) :-
+    must_be_world_(World),
     World = world(_, index(Ids, Slots, ArcsT), _),
     Flange = node(t6, robot),
     node_id_(Ids, Flange, S),
@@ -717,6 +732,7 @@ world_unfix(World0, Holder, Held, World) :-
     set_near_flag_(World0, Holder, Held, unfixed, World).
 
 set_near_flag_(World0, Holder, Held, Flag, World) :-
+    must_be_world_(World0),
     must_be(ground, Holder),
     must_be(ground, Held),
     World0 = world(_, index(Ids, _, _), _),
@@ -772,6 +788,7 @@ joining_arc_(World, Holder, Held, Arc) :-
 %          domain_error(label, world).
 
 world_assign(World0, Label, X, World) :-
+    must_be_world_(World0),
     must_be(atom, Label),
     (   Label == world
     ->  domain_error(label, Label)
@@ -802,17 +819,27 @@ world_assign(World0, Label, X, World) :-
 %   coordinates (W/2, H/2)) and c the depth of the table along the
 %   camera's z; then the part's features are added.
 %
+%   @error type_error(vision_report, Report),
+%          domain_error(finite_number, V) for a NaN or infinite number.
 %   @error tskmstr(unknown_camera(Camera)).
 %   @error tskmstr(unknown_part_type(Name)).
 %   @error tskmstr(part_exists(Part)) if World0 already has Part.
 %   @error tskmstr(camera_parallel_to_table(Camera)).
 
 world_insert_seen(World0, Camera, Report, Part, World) :-
+    must_be_world_(World0),
     must_be(atom, Part),
     (   Report = object(_, Name, X, Y, Angle),
         atomic(Name), maplist(number, [X, Y, Angle])
     ->  true
     ;   type_error(vision_report, Report)
+    ),
+    (   member(V, [X, Y, Angle]),
+        float(V),
+        float_class(V, Class),
+        memberchk(Class, [nan, infinite])
+    ->  domain_error(finite_number, V)
+    ;   true
     ),
     World0 = world(_, _, meta(Robot, Joints, Parts, Types, Cameras, TZ)),
     (   memberchk(Camera-CProps, Cameras)
@@ -859,7 +886,9 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
 
 %!  world_parts(+World, -Parts) is det.
 %   The parts the world model knows, as Part-Type pairs.
-world_parts(world(_, _, meta(_, _, Parts, _, _, _)), Parts).
+world_parts(World, Parts) :-
+    must_be_world_(World),
+    World = world(_, _, meta(_, _, Parts, _, _, _)).
 
 %!  world_part_type(+World, ?Part, ?Type) is nondet.
 world_part_type(World, Part, Type) :-
@@ -887,18 +916,24 @@ world_part_features(World, Part, Features) :-
 
 %!  world_object_type(+World, ?Type, -Props) is nondet.
 %   An entry of the object library (cell_part_type/3).
-world_object_type(world(_, _, meta(_, _, _, Types, _, _)), Type, Props) :-
+world_object_type(World, Type, Props) :-
+    must_be_world_(World),
+    World = world(_, _, meta(_, _, _, Types, _, _)),
     (   atom(Type)
     ->  memberchk(Type-Props, Types)
     ;   member(Type-Props, Types)
     ).
 
 %!  world_robot(+World, -Robot) is det.
-world_robot(world(_, _, meta(Robot, _, _, _, _, _)), Robot).
+world_robot(World, Robot) :-
+    must_be_world_(World),
+    World = world(_, _, meta(Robot, _, _, _, _, _)).
 
 %!  world_joints(+World, -Joints) is det.
 %   The joint angles the world model believes the arm is at (degrees).
-world_joints(world(_, _, meta(_, Joints, _, _, _, _)), Joints).
+world_joints(World, Joints) :-
+    must_be_world_(World),
+    World = world(_, _, meta(_, Joints, _, _, _, _)).
 
 %!  world_base(+World, -E) is det.
 %   The base transform E (the arc world --E--> base).
@@ -936,8 +971,22 @@ world_set_t6(World0, T6, Joints, World) :-
 %   restoring it is using it again: constant time, and nothing done to
 %   later worlds can reach it.  Named so that callers say what they mean.
 
-world_snapshot(World, World).
-world_restore(_, Snapshot, Snapshot).
+world_snapshot(World, World) :-
+    must_be_world_(World).
+
+world_restore(World, Snapshot, Snapshot) :-
+    must_be_world_(World),
+    must_be_world_(Snapshot).
+
+%   A world model is the term world(Arcs, Index, Meta); anything else
+%   given for one is an error, never a silent failure.
+must_be_world_(World) :-
+    (   compound(World),
+        World = world(_, _, _)
+    ->  true
+    ;   must_be(nonvar, World),
+        type_error(world, World)
+    ).
 
 %!  robot_ht_mm(+Robot, +HT, -HTmm) is det.
 %!  mm_ht_robot(+Robot, +HTmm, -HT) is det.
