@@ -250,6 +250,9 @@ test(bad_parity, error(type_error(oneof([none, even, odd]), mark), _)) :-
 test(not_a_link, error(type_error(link, foo), _)) :-
     link_send_line(foo, "x").
 
+test(spec_of_a_non_link, error(type_error(link, foo), _)) :-
+    link_spec(foo, _).
+
 test(unbound_link, error(instantiation_error, _)) :-
     link_read_line(_, _, []).
 

@@ -107,4 +107,8 @@ test(moveto_gripper_checked_too,
        error(domain_error(gripper_units(0, 100), -5), _) ]) :-
     robot_moveto(R, [0, 0, -90, 0, -90, 0], -5).
 
+test(link_with_a_non_robot, error(type_error(robot, excalibur), _)) :-
+    % refused before the device is even looked at
+    robot_link_open('/dev/tskmstr-no-such-tty', excalibur, _, []).
+
 :- end_tests(robot_link_kin).

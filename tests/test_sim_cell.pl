@@ -146,6 +146,15 @@ test(bad_option_is_the_simulators_error,
      error(type_error(boolean, maybe), _)) :-
     sim_start([cell(none), wire_speed(maybe)], _).
 
+test(not_a_simulator, error(type_error(sim, 42), _)) :-
+    sim_truth(42, _).
+
+test(stop_of_an_unbound_simulator, error(instantiation_error, _)) :-
+    sim_stop(_).
+
+test(spec_of_a_non_simulator, error(type_error(sim, pty), _)) :-
+    sim_robot_spec(pty, _).
+
 :- end_tests(sim_control).
 
 :- begin_tests(sim_reset, [ setup(start_bare), cleanup(stop_bare) ]).

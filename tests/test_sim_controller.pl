@@ -110,6 +110,16 @@ test(bad_arguments, R == error(2, "BAD ARGUMENTS")) :-
     controller(C),
     controller_request(C, "MOVETO 1 2 x", R, _, _).
 
+test(request_to_a_non_controller, error(type_error(controller, c), _)) :-
+    controller_request(c, "MANIP", _, _, _).
+
+test(request_line_must_be_a_string, error(type_error(string, 42), _)) :-
+    controller(C),
+    controller_request(C, 42, _, _, _).
+
+test(state_of_a_non_controller, error(type_error(controller, c), _)) :-
+    controller_state(c, _, _).
+
 test(limits_required, error(existence_error(option, limits), _)) :-
     controller_new([], _).
 

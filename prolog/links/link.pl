@@ -193,7 +193,9 @@ link_from_streams(Spec, In, Out, Link, Options) :-
 %!  link_spec(+Link, -Spec) is det.
 %
 %   The Spec the link was opened with (an atom).
-link_spec(link(Spec, _, _, _, _, _), Spec).
+link_spec(Link, Spec) :-
+    must_be_link_(Link),
+    Link = link(Spec, _, _, _, _, _).
 
 %!  link_send_line(+Link, +Text) is det.
 %

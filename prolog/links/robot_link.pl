@@ -73,11 +73,18 @@ Errors:
 %
 %   Open the link to a controller and check it answers MANIP.
 %
+%   Robot is a robot description (robot_load/2) or `none`.
+%
+%   @error type_error(robot, Robot) before anything is opened
 %   @error the errors of link_open/3 (no such device, TCP refused)
 %   @error tskmstr(robot_link_down(Spec)), tskmstr(robot_no_reply(Spec))
 robot_link_open(Spec, Robot, R, Options) :-
     must_be(list, Options),
     must_be(nonvar, Robot),
+    (   Robot == none
+    ->  true
+    ;   robot_property(Robot, name(_))  % type_error(robot, R) if not one
+    ),
     link_open(Spec, Link, Options),
     link_spec(Link, Spec1),
     R = robot_link(Spec1, Robot, Options, box(Link, [])),

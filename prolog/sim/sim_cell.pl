@@ -32,6 +32,9 @@ Info is the list the simulator announced (robot_pty(Path),
 robot_tcp(Port), control(Port), frames(Dir)).  The child ends when
 sim_stop/1 closes its standard input, and also when this process dies
 (its standard input closes), so no simulator outlives its user.
+
+Every predicate taking a Sim raises instantiation_error for an unbound
+one and type_error(sim, S) for anything that sim_start/2 did not make.
 */
 
 %!  sim_start(+Options, -Sim) is det.
@@ -78,7 +81,9 @@ ready_term_(In, Term) :-
 %!  sim_stop(+Sim) is det.
 %
 %   Stop the simulator and wait for it (killing it after 5 seconds).
-sim_stop(sim(Pid, ToChild, _)) :-
+sim_stop(Sim) :-
+    must_be_sim_(Sim),
+    Sim = sim(Pid, ToChild, _),
     catch(close(ToChild), _, close(ToChild, [force(true)])),
     wait_exit_(Pid, 50).
 
@@ -100,28 +105,36 @@ kill_(Pid) :-
 %!  sim_robot_spec(+Sim, -Spec) is det.
 %
 %   The link spec of the controller's pty: `pty:/dev/pts/N`.
-sim_robot_spec(sim(_, _, Info), Spec) :-
+sim_robot_spec(Sim, Spec) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(robot_pty(Path), Info),
     atom_concat('pty:', Path, Spec).
 
 %!  sim_robot_tcp_spec(+Sim, -Spec) is semidet.
 %
 %   `tcp:localhost:Port` when the simulator serves TCP (tcp(Port)).
-sim_robot_tcp_spec(sim(_, _, Info), Spec) :-
+sim_robot_tcp_spec(Sim, Spec) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(robot_tcp(Port), Info),
     format(atom(Spec), 'tcp:localhost:~w', [Port]).
 
 %!  sim_frames_dir(+Sim, -Dir) is semidet.
 %
 %   The folder where camera N's current frame is camN.pgm.
-sim_frames_dir(sim(_, _, Info), Dir) :-
+sim_frames_dir(Sim, Dir) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(frames(Dir), Info).
 
 %!  sim_vision_spec(+Sim, -Spec) is semidet.
 %
 %   `pty:/dev/pts/N` of the vision station the simulator started
 %   (station(true)).
-sim_vision_spec(sim(_, _, Info), Spec) :-
+sim_vision_spec(Sim, Spec) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(vision_pty(Path), Info),
     atom_concat('pty:', Path, Spec).
 
@@ -166,7 +179,9 @@ sim_log(Sim, Entries) :-
 %
 %   @error domain_error(sim_control_request, Request) for an unknown
 %   request, and whatever error the simulator met doing it
-sim_control(sim(_, _, Info), Request, Answer) :-
+sim_control(Sim, Request, Answer) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(control(Port), Info),
     setup_call_cleanup(
         tcp_connect(localhost:Port, Pair, []),
@@ -178,6 +193,14 @@ sim_control(sim(_, _, Info), Request, Answer) :-
     (   Answer0 = failed(Error)
     ->  throw(Error)
     ;   Answer = Answer0
+    ).
+
+must_be_sim_(Sim) :-
+    (   compound(Sim),
+        Sim = sim(_, _, _)
+    ->  true
+    ;   must_be(nonvar, Sim),
+        type_error(sim, Sim)
     ).
 
 :- multifile prolog:error_message//1.

@@ -80,7 +80,18 @@ must_be_limits_(Limits) :-
     ).
 
 %!  controller_state(+Controller, -Units, -Gripper) is det.
-controller_state(controller(Units, G, _, _), Units, G).
+%   @error type_error(controller, C) if C is not a controller
+controller_state(C, Units, G) :-
+    must_be_controller_(C),
+    C = controller(Units, G, _, _).
+
+must_be_controller_(C) :-
+    (   compound(C),
+        C = controller(_, _, _, _)
+    ->  true
+    ;   must_be(nonvar, C),
+        type_error(controller, C)
+    ).
 
 %!  controller_request(+C0, +Line, -Reply, -Seconds, -C) is det.
 %
@@ -88,7 +99,11 @@ controller_state(controller(Units, G, _, _), Units, G).
 %   answers to Line, Seconds how long the motion takes at the configured
 %   speeds (0 for MANIP and for errors), C the state afterwards.  A
 %   request that is rejected leaves the state unchanged.
+%
+%   @error type_error(controller, C0), type_error(string, Line)
 controller_request(C0, Line, Reply, Seconds, C) :-
+    must_be_controller_(C0),
+    must_be(string, Line),
     (   request_line(Request, Line)
     ->  request_(Request, C0, Reply, Seconds, C)
     ;   first_word_(Line, Word),
