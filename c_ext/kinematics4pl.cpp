@@ -55,6 +55,8 @@ bool get_num(term_t t, double &d)
     }
     if (PL_is_variable(t))
         return PL_instantiation_error(t);
+    if (PL_is_number(t))            // an integer too big for a double
+        return PL_domain_error("finite_number", t);
     return PL_type_error("number", t);
 }
 

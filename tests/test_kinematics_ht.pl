@@ -270,6 +270,11 @@ test(trans_infinite, error(domain_error(finite_number, _))) :-
     X is inf,
     ht_trans(1, X, 3, _).
 
+test(trans_huge_integer, error(domain_error(finite_number, X))) :-
+    % a number, but no double holds it
+    X is 10^400,
+    ht_trans(X, 0, 0, _).
+
 test(xyzrpy_wrong_arity, error(type_error(xyzrpy, xyzrpy(1, 2, 3)))) :-
     xyzrpy_ht(xyzrpy(1, 2, 3), _).
 
