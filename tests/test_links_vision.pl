@@ -103,6 +103,17 @@ test(garbled_count_resynchronises_and_asks_again,
     vision_picture(V, 2, 100, Os),
     vision_events(V, Es).
 
+test(huge_garbled_count_resynchronises,
+     [ setup(open_station(["1"-[], "2 100"-["99999999999999999999"],
+                           "0"-["Ok"],
+                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
+                          S, V)),
+       cleanup(close_station(S, V)),
+       [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
+                    [resync(timeout), retried(picture)]] ]) :-
+    vision_picture(V, 2, 100, Os),
+    vision_events(V, Es).
+
 test(late_reply_is_drained_not_taken_for_the_next,
      [ setup(open_station(["1"-[], "2 100"-[sleep(0.7), "1",
                                             "1 DISK 9 9 9", "Ok"],

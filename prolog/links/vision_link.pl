@@ -194,8 +194,7 @@ picture_reply_(V, Result) :-
     ).
 
 object_lines_(V, T, N, Result) :-
-    length(Lines, N),
-    lines_(Lines, V, T, Got),
+    lines_(N, V, T, Lines, Got),
     (   Got \== ok
     ->  Result = Got
     ;   maplist(object_line_or_fail_, Lines, Objects)
@@ -211,12 +210,19 @@ object_lines_(V, T, N, Result) :-
     ->  Result = garbled(Line)
     ).
 
-lines_([], _, _, ok).
-lines_([L|Ls], V, T, Got) :-
+%   Counting down rather than making a list of N first: a count garbled
+%   into a huge number then ends in a timeout and a resync, not in a
+%   resource error.
+lines_(0, _, _, [], ok) :-
+    !.
+lines_(N, V, T, Lines, Got) :-
     read_(V, T, G),
     (   G = line(L)
-    ->  lines_(Ls, V, T, Got)
-    ;   Got = G
+    ->  Lines = [L|Ls],
+        N1 is N - 1,
+        lines_(N1, V, T, Ls, Got)
+    ;   Lines = [],
+        Got = G
     ).
 
 object_line_or_fail_(Line, Object) :-
