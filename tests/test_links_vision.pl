@@ -212,4 +212,24 @@ test(format_spaces, L == "2 T SECTION 3.102E+02 4.278E+01 -1.317E+02") :-
 test(too_few_fields, fail) :-
     vision_object_line(_, "1 DISK 2 3").
 
+test(parse_figure_5_3, O == object(1, disk, 167.7, 23.78, -57.89)) :-
+    vision_object_line(O, "1 DISK 1.677E+02 2.378E+01 -5.789E+01").
+
+test(parse_plain_decimals, O == object(2, t_section, 310.2, -42.78, 0.5)) :-
+    vision_object_line(O, "2 T SECTION 310.2 -42.78 .5").
+
+%   Only decimal and E notation: Prolog's other number syntax, infinities
+%   and NaNs, and floats out of range make a garbled line (a failure, so
+%   the link resynchronises), never an arithmetic error.
+test(not_decimal_numbers_are_garbled, Parsed == []) :-
+    findall(L,
+            ( member(L, [ "1 DISK 1.0Inf 2 3", "1 DISK 1.5NaN 2 3",
+                          "1 DISK inf 2 3", "1 DISK 1e400 2 3",
+                          "1 DISK 0x10 2 3", "1 DISK 1r3 2 3",
+                          "1 DISK 0'a 2 3", "1 DISK 1_000 2 3",
+                          "0x1 DISK 1 2 3", "1 DISK 1e 2 3",
+                          "1 DISK 1.2.3 2 3" ]),
+              catch(vision_object_line(_, L), _, true) ),
+            Parsed).
+
 :- end_tests(vision_object_line).

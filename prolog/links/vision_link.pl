@@ -19,6 +19,7 @@
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(dcg/basics), [digits//1]).
 :- use_module(link).
 
 /** <module> Vision station link, host side
@@ -255,17 +256,52 @@ vision_object_line(Object, Line) :-
         exclude(==(""), Parts0, Parts),
         append([IS|NameWords], [XS, YS, AS], Parts),
         NameWords \== [],
-        number_string(I, IS),
-        integer(I),
+        string_codes(IS, ICs),
+        phrase(digits(IDs), ICs),
+        IDs \== [],
+        number_codes(I, IDs),
         maplist(float_string_, [X, Y, A], [XS, YS, AS]),
         atomic_list_concat(NameWords, '_', Name0),
         downcase_atom(Name0, Name),
         Object = object(I, Name, X, Y, A)
     ).
 
+%   A decimal or E-notation number ([+-]digits[.digits][(e|E)[+-]digits],
+%   digits on at least one side of the point), and only that: Prolog's
+%   own number syntax would also take 0x10, 1r3, 0'a and 1.0Inf, and
+%   1.5NaN would raise an evaluation error.  Too large for a float fails,
+%   so the line counts as garbled.
 float_string_(F, S) :-
-    number_string(N, S),
-    F is float(N).
+    string_codes(S, Cs),
+    phrase(decimal_(Sign, Int0, Frac0, Exp), Cs),
+    \+ ( Int0 == [], Frac0 == [] ),
+    digits_or_zero_(Int0, Int),
+    digits_or_zero_(Frac0, Frac),
+    append([Sign, Int, `.`, Frac, `e`, Exp], Norm),
+    catch(number_codes(F, Norm), error(syntax_error(_), _), fail).
+
+decimal_(Sign, Int, Frac, Exp) -->
+    sign_(Sign),
+    digits(Int),
+    (   "."
+    ->  digits(Frac)
+    ;   { Frac = [] }
+    ),
+    (   ( "e" | "E" )
+    ->  sign_(ESign),
+        digits(EDs),
+        { EDs \== [],
+          append(ESign, EDs, Exp) }
+    ;   { Exp = `0` }
+    ).
+
+sign_(`-`) --> "-", !.
+sign_([]) --> "+", !.
+sign_([]) --> [].
+
+digits_or_zero_([], `0`) :-
+    !.
+digits_or_zero_(Ds, Ds).
 
 %   %.3E as in figure 5.3: 1.677E+02
 sci_(X, S) :-
