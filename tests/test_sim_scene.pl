@@ -6,6 +6,8 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(filesex)).
+:- use_module(library(readutil)).
+:- use_module(library(dcg/basics)).
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/links/robot_link').
 :- use_module('../prolog/sim/sim_cell').
@@ -187,12 +189,38 @@ test(camera_noise_flips_pixels) :-
     length(Blobs, N),
     assertion(N > 10).
 
+%   Every camera of the demo cell gets a frame of its image size, and the
+%   frame is binary: a silhouette, 0 or 255 in every pixel.
+test(frames_are_binary_and_of_the_cameras_size,
+     Sizes-Levels == [512-128, 512-128]-[[0, 255], [0, 255]]) :-
+    start(_, _, _, Dir),
+    findall(W-H-L,
+            ( member(Name, ['cam1.pgm', 'cam2.pgm']),
+              directory_file_path(Dir, Name, File),
+              pgm_size_levels(File, W, H, L) ),
+            WHLs),
+    findall(W-H, member(W-H-_, WHLs), Sizes),
+    findall(L, member(_-_-L, WHLs), Levels).
+
 test(camera_without_noise, N == 1) :-
     start(_, _, _, Dir),
     raw_blobs(Dir, 'cam1.pgm', Blobs),
     length(Blobs, N).
 
 :- end_tests(sim_scene).
+
+%   Width, height and the sorted set of grey levels of a binary PGM (P5).
+pgm_size_levels(File, W, H, Levels) :-
+    read_file_to_codes(File, Codes, [type(binary)]),
+    phrase(pgm_(W, H, Pixels), Codes),
+    sort(Pixels, Levels).
+
+pgm_(W, H, Pixels) -->
+    "P5", blanks, integer(W), blanks, integer(H), blanks, integer(255),
+    [_],
+    remainder(Pixels),
+    { length(Pixels, N),
+      N =:= W * H }.
 
 %   Every 8-connected blob of a frame, without noise cleaning.
 raw_blobs(Dir, Name, Blobs) :-
