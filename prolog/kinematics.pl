@@ -84,6 +84,8 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %!  ht_trans(+X, +Y, +Z, -T) is det.
 %
 %   T is Trans(X, Y, Z).  Foreign.
+%   @error instantiation_error, type_error(number, X),
+%          domain_error(finite_number, X) for a bad number
 
 %!  ht_rot(+Axis, +Deg, -T) is det.
 %
@@ -100,6 +102,8 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %
 %   T is RPY(Roll, Pitch, Yaw) = Rot(z,Roll).Rot(y,Pitch).Rot(x,Yaw)
 %   (A.2).  Foreign.
+%   @error instantiation_error, type_error(number, X),
+%          domain_error(finite_number, X) for a bad number
 
 %!  xyzrpy_ht(+Pose, -T) is det.
 %
@@ -118,6 +122,7 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %
 %   T is Euler(Phi,Theta,Psi) = Rot(z,Phi).Rot(y,Theta).Rot(z,Psi) (A.2)
 %   for Euler = euler(Phi, Theta, Psi).  Foreign.
+%   @error type_error(euler, E), and as ht_trans/4 for a bad angle
 
 %!  ht_euler(+T, -Euler) is det.
 %
@@ -128,6 +133,7 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %!  ht_apply(+T, +V, -V1) is det.
 %
 %   V1 is the point V = v(X,Y,Z) transformed by T.  Foreign.
+%   @error type_error(ht, T), type_error(vector, V)
 
 %!  ht_is_rigid(+T) is semidet.
 %
@@ -139,6 +145,7 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %
 %   D is the largest absolute difference between corresponding entries
 %   of the HTs A and B (rotation and translation alike).
+%   @error type_error(ht, X) if A or B is not an HT
 
 ht_distance(ht(N1, O1, A1, P1), ht(N2, O2, A2, P2), D) :-
     !,
@@ -396,6 +403,7 @@ robot_fk(Robot, Joints, T6) :-
 %
 %   G = E.T6.TOOL, the gripper frame in the cell (thesis 2.1), with E and
 %   TOOL the robot's base and tool transforms.
+%   @error as robot_fk/3
 
 robot_fk_tool(Robot, Joints, G) :-
     robot_fk(Robot, Joints, T6),

@@ -272,6 +272,15 @@ test(nodes_of_an_unbound_world, error(instantiation_error, _)) :-
 test(affix_in_a_non_world, error(type_error(world, [a]), _)) :-
     world_affix([a], node(gripper, gripper), node(top, block_a), _).
 
+test(identity_of_a_non_ht, error(type_error(ht, at), _)) :-
+    ht_is_identity(at).
+
+test(factors_of_a_non_list, error(type_error(list, path), _)) :-
+    steps_factors(path, _).
+
+test(tool_path_in_a_non_assembly, error(type_error(tool_assembly, w), _)) :-
+    world_tool_path(w, node(gripper, gripper), _).
+
 test(features_of_a_part, Fs == [top, grasp_point]) :-
     blocks_(W),
     world_part_features(W, block_a, Fs).

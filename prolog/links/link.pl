@@ -165,6 +165,7 @@ line_options_(Options, Baud, Bits, Parity, Stop) :-
 %   peer opens SlavePath (e.g. with link_open('pty:'+SlavePath, ...)).
 %   The slave is set raw and held open by this link, so peers may come
 %   and go; link_close/1 releases it.  Options: baud(+Integer).
+%   @error domain_error(baud_rate, B); io_error(openpty, _) when no pty is free
 link_create_pty(Link, SlavePath, Options) :-
     must_be(list, Options),
     option(baud(Baud), Options, 9600),
@@ -180,6 +181,7 @@ link_create_pty(Link, SlavePath, Options) :-
 %   a TCP server (tcp_accept/3, tcp_open_socket/2).  They are set to
 %   octet encoding; link_close/1 closes them.  Spec (an atom) names the
 %   link in errors.
+%   @error type_error(atom, Spec), type_error(stream, S)
 link_from_streams(Spec, In, Out, Link, Options) :-
     must_be(atom, Spec),
     must_be(stream, In),
@@ -193,6 +195,7 @@ link_from_streams(Spec, In, Out, Link, Options) :-
 %!  link_spec(+Link, -Spec) is det.
 %
 %   The Spec the link was opened with (an atom).
+%   @error type_error(link, L) if Link is not a link
 link_spec(Link, Spec) :-
     must_be_link_(Link),
     Link = link(Spec, _, _, _, _, _).
@@ -270,6 +273,8 @@ link_read_line(Link, Line, Options) :-
 %     - timeout(Partial): no complete line within Timeout seconds (or
 %       `infinite`); Partial stays pending for the next read
 %     - closed: the peer went away
+%   @error type_error(link, L) if Link is not a link
+%   @error domain_error(nonneg_seconds, Timeout)
 link_receive(Link, Timeout, Got) :-
     must_be_link_(Link),
     deadline_(Timeout, Deadline),
@@ -390,6 +395,7 @@ line_code_(C) :-
 %   before the call that was not a complete line.  A peer that went
 %   away ends the drain (the next read reports it).  Used to
 %   resynchronise after a timeout or a garbled reply.
+%   @error type_error(link, L) if Link is not a link
 link_drain(Link, Lines, Options) :-
     must_be_link_(Link),
     must_be(list, Options),
@@ -437,6 +443,7 @@ pending_lines_(Pending, Lines) :-
 %
 %   Discard every byte received and not yet read, including what the
 %   kernel holds for a tty.
+%   @error type_error(link, L) if Link is not a link
 link_flush_input(Link) :-
     must_be_link_(Link),
     Link = link(_, In, _, Buf, _, _),
@@ -453,6 +460,7 @@ link_flush_input(Link) :-
 %   Close both streams (forcing the close when the peer has gone, so
 %   buffered output to a dead peer cannot raise) and release the pty
 %   slave of a link_create_pty/3 link.
+%   @error type_error(link, L) if Link is not a link
 link_close(Link) :-
     must_be_link_(Link),
     Link = link(_, In, Out, _, Close, _),

@@ -94,6 +94,7 @@ robot_link_open(Spec, Robot, R, Options) :-
           )).
 
 %!  robot_link_close(+R) is det.
+%   @error type_error(robot_link, R) if R is not a robot link
 robot_link_close(R) :-
     must_be_robot_link_(R),
     R = robot_link(_, _, _, Box),
@@ -104,6 +105,8 @@ robot_link_close(R) :-
 %
 %   Close the link (whatever state it is in) and open it again with the
 %   same spec and options, then resynchronise with MANIP.
+%   @error type_error(robot_link, R) if R is not a robot link
+%   @error tskmstr(robot_link_down(Spec)) if it cannot be opened again
 robot_reconnect(R) :-
     must_be_robot_link_(R),
     R = robot_link(Spec, _, Options, Box),
@@ -117,6 +120,7 @@ robot_reconnect(R) :-
 %!  robot_events(+R, -Events) is det.
 %
 %   The events since the last call, oldest first; clears them.
+%   @error type_error(robot_link, R) if R is not a robot link
 robot_events(R, Events) :-
     must_be_robot_link_(R),
     R = robot_link(_, _, _, Box),
@@ -152,6 +156,8 @@ robot_moveto(R, Joints, Gripper) :-
 %!  robot_manip(+R, -Joints, -Gripper) is det.
 %
 %   The controller's joint angles (degrees) and gripper set point.
+%   @error type_error(robot_link, R) if R is not a robot link
+%   @error the link errors of robot_request/3
 robot_manip(R, Joints, Gripper) :-
     must_be_robot_link_(R),
     R = robot_link(_, Robot, _, _),

@@ -60,6 +60,8 @@ Errors:
 %!  vision_link_open(+Spec, -V, +Options) is det.
 %
 %   Open the link to a station and acknowledge it ('0' -> "Ok").
+%   @error the errors of link_open/3
+%   @error tskmstr(vision_no_reply(Spec)), tskmstr(vision_link_down(Spec))
 vision_link_open(Spec, V, Options) :-
     must_be(list, Options),
     link_open(Spec, Link, Options),
@@ -71,6 +73,7 @@ vision_link_open(Spec, V, Options) :-
           )).
 
 %!  vision_link_close(+V) is det.
+%   @error type_error(vision_link, V) if V is not a vision link
 vision_link_close(V) :-
     must_be_vision_link_(V),
     V = vision_link(_, _, box(Link, _)),
@@ -79,6 +82,8 @@ vision_link_close(V) :-
 %!  vision_reconnect(+V) is det.
 %
 %   Open the link again (same spec and options) and acknowledge.
+%   @error type_error(vision_link, V) if V is not a vision link
+%   @error tskmstr(vision_link_down(Spec)) if it cannot be opened again
 vision_reconnect(V) :-
     must_be_vision_link_(V),
     V = vision_link(Spec, Options, Box),
@@ -92,6 +97,7 @@ vision_reconnect(V) :-
 %!  vision_events(+V, -Events) is det.
 %
 %   The events since the last call, oldest first; clears them.
+%   @error type_error(vision_link, V) if V is not a vision link
 vision_events(V, Events) :-
     must_be_vision_link_(V),
     V = vision_link(_, _, Box),
@@ -123,6 +129,8 @@ vision_acknowledge(V) :-
 %!  vision_disengage(+V) is det.
 %
 %   '-1' -> "Ok": the station leaves remote mode.
+%   @error type_error(vision_link, V) if V is not a vision link
+%   @error tskmstr(vision_no_reply(Spec)), tskmstr(vision_link_down(Spec))
 vision_disengage(V) :-
     must_be_vision_link_(V),
     send_(V, "-1"),
@@ -240,6 +248,7 @@ error_line_(Line, Text) :-
 %   field as I, the last three as X, Y, Angle and the words between as
 %   the name; formatting writes the name in upper case with spaces for
 %   `_` and the numbers as %.3E.
+%   @error type errors (must_be/2) for a malformed Object or a non-string Line
 vision_object_line(Object, Line) :-
     (   nonvar(Object)
     ->  Object = object(I, Name, X, Y, A),

@@ -81,6 +81,7 @@ ready_term_(In, Term) :-
 %!  sim_stop(+Sim) is det.
 %
 %   Stop the simulator and wait for it (killing it after 5 seconds).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_stop(Sim) :-
     must_be_sim_(Sim),
     Sim = sim(Pid, ToChild, _),
@@ -105,6 +106,7 @@ kill_(Pid) :-
 %!  sim_robot_spec(+Sim, -Spec) is det.
 %
 %   The link spec of the controller's pty: `pty:/dev/pts/N`.
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_robot_spec(Sim, Spec) :-
     must_be_sim_(Sim),
     Sim = sim(_, _, Info),
@@ -114,6 +116,7 @@ sim_robot_spec(Sim, Spec) :-
 %!  sim_robot_tcp_spec(+Sim, -Spec) is semidet.
 %
 %   `tcp:localhost:Port` when the simulator serves TCP (tcp(Port)).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_robot_tcp_spec(Sim, Spec) :-
     must_be_sim_(Sim),
     Sim = sim(_, _, Info),
@@ -123,6 +126,7 @@ sim_robot_tcp_spec(Sim, Spec) :-
 %!  sim_frames_dir(+Sim, -Dir) is semidet.
 %
 %   The folder where camera N's current frame is camN.pgm.
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_frames_dir(Sim, Dir) :-
     must_be_sim_(Sim),
     Sim = sim(_, _, Info),
@@ -132,6 +136,7 @@ sim_frames_dir(Sim, Dir) :-
 %
 %   `pty:/dev/pts/N` of the vision station the simulator started
 %   (station(true)).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_vision_spec(Sim, Spec) :-
     must_be_sim_(Sim),
     Sim = sim(_, _, Info),
@@ -145,6 +150,7 @@ sim_vision_spec(Sim, Spec) :-
 %     name or none), parts (list of part(Name, Type, xyzrpy(...)) in the
 %     world frame, mm and degrees), requests (lines received), executed
 %     (motions performed).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_truth(Sim, State) :-
     sim_control(Sim, truth, State).
 
@@ -154,6 +160,7 @@ sim_truth(Sim, State) :-
 %   noise_reply, partial_reply, alarm, stall(Seconds), lose_request,
 %   corrupt_request, exit act on the next request; alarm_now and
 %   disconnect at once.
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_fault(Sim, Fault) :-
     must_be(ground, Fault),
     sim_control(Sim, fault(Fault), ok).
@@ -163,6 +170,7 @@ sim_fault(Sim, Fault) :-
 %   Back to the state the simulator started in: the arm at home, the
 %   parts where the cell file puts them, no faults armed, counters and
 %   log cleared (so tests can share one simulator).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_reset(Sim) :-
     sim_control(Sim, reset, ok).
 
@@ -170,6 +178,7 @@ sim_reset(Sim) :-
 %
 %   The byte log, oldest first: host(Line), controller(Line),
 %   dropped(Line).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_log(Sim, Entries) :-
     sim_control(Sim, log, Entries).
 

@@ -113,6 +113,7 @@ cell_from_terms(Source, Terms, Cell) :-
 
 %!  cell_source(+Cell, -Source) is det.
 %   The absolute file (or the Source given to cell_from_terms/3).
+%   @error type_error(cell, C) if Cell is not a cell
 cell_source(Cell, S) :-
     must_be_cell_(Cell),
     Cell = cell(S, _, _, _, _, _, _, _, _).
@@ -121,6 +122,7 @@ cell_source(Cell, S) :-
 %   The robot description (a file spec, e.g. tskmstr(robots/excalibur))
 %   and the base transform E as xyzrpy(X,Y,Z,R,P,Yw), or `default` when
 %   the cell takes the robot description's base(E).
+%   @error type_error(cell, C) if Cell is not a cell
 cell_robot(Cell, Spec, E) :-
     must_be_cell_(Cell),
     Cell = cell(_, robot(Spec, E), _, _, _, _, _, _, _).
@@ -135,12 +137,14 @@ cell_robot_file(Cell, File) :-
 %!  cell_tool(+Cell, -Tool) is det.
 %   The gripper frame TOOL relative to the T6 frame, as xyzrpy/6, or
 %   `default` when the cell takes the robot description's tool(TOOL).
+%   @error type_error(cell, C) if Cell is not a cell
 cell_tool(Cell, Tool) :-
     must_be_cell_(Cell),
     Cell = cell(_, _, Tool, _, _, _, _, _, _).
 
 %!  cell_tool_feature(+Cell, ?Name, -Xyzrpy) is nondet.
 %   A further frame on the gripper, relative to the gripper frame.
+%   @error type_error(cell, C) if Cell is not a cell
 cell_tool_feature(Cell, Name, X) :-
     must_be_cell_(Cell),
     Cell = cell(_, _, _, Fs, _, _, _, _, _),
@@ -148,12 +152,14 @@ cell_tool_feature(Cell, Name, X) :-
 
 %!  cell_table(+Cell, -Z, -Area) is det.
 %   The table surface height Z and its extent area(X0, Y0, X1, Y1).
+%   @error type_error(cell, C) if Cell is not a cell
 cell_table(Cell, Z, Area) :-
     must_be_cell_(Cell),
     Cell = cell(_, _, _, _, table(Z, Area), _, _, _, _).
 
 %!  cell_camera(+Cell, ?Id, -Props) is nondet.
 %   Props holds pose(xyzrpy(...)), image(W, H) and scale(MmPerPixel).
+%   @error type_error(cell, C) if Cell is not a cell
 cell_camera(Cell, Id, Props) :-
     must_be_cell_(Cell),
     Cell = cell(_, _, _, _, _, Cs, _, _, _),
@@ -161,6 +167,7 @@ cell_camera(Cell, Id, Props) :-
 
 %!  cell_part_type(+Cell, ?Type, -Props) is nondet.
 %   Props holds height(H), silhouette(Shapes) and features([F-X, ...]).
+%   @error type_error(cell, C) if Cell is not a cell
 cell_part_type(Cell, Type, Props) :-
     must_be_cell_(Cell),
     Cell = cell(_, _, _, _, _, _, Ts, _, _),
@@ -170,6 +177,7 @@ cell_part_type(Cell, Type, Props) :-
 %   A part in the cell.  Placement is table(X, Y, Angle),
 %   onto(Feature, Support, Angle) or pose(xyzrpy(...)); Status is known,
 %   unknown (only the simulated scene has it) or fixed.
+%   @error type_error(cell, C) if Cell is not a cell
 cell_part(Cell, Name, Type, Placement, Status) :-
     must_be_cell_(Cell),
     Cell = cell(_, _, _, _, _, _, _, Ps, _),
@@ -181,6 +189,7 @@ cell_part(Cell, Name, Type, Placement, Status) :-
 
 %!  cell_label(+Cell, ?Label, -Xyzrpy) is nondet.
 %   A labelled world feature given in the cell (as if assigned).
+%   @error type_error(cell, C) if Cell is not a cell
 cell_label(Cell, Label, X) :-
     must_be_cell_(Cell),
     Cell = cell(_, _, _, _, _, _, _, _, Ls),
@@ -203,6 +212,7 @@ must_be_cell_(Cell) :-
 %   names of all parts (unknown ones too: the user names the disk before
 %   vision has found it), part types, their features, the gripper and its
 %   features, and the labels.
+%   @error type_error(cell, C) if Cell is not a cell
 
 cell_nouns(Cell, Nouns) :-
     findall(N, cell_noun_(Cell, N), Ns),

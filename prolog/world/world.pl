@@ -108,6 +108,7 @@ cell_world(Cell, World) :-
 %   As cell_world/2 but with every part of the cell, unknown ones too:
 %   the true scene, for the simulator (world_location/3 then gives each
 %   part's and feature's true pose).
+%   @error As cell_world/2.
 
 cell_scene_world(Cell, World) :-
     cell_world_(Cell, [known, fixed, unknown], World).
@@ -270,6 +271,7 @@ pair_key_(N1, N2, K) :-
     ).
 
 %!  world_meta(+World, -Meta) is det.
+%   @error type_error(world, W) if World is not a world model
 world_meta(World, Meta) :-
     must_be_world_(World),
     World = world(_, _, Meta).
@@ -326,6 +328,7 @@ slots_([N|Ns], I, Grouped0, [n(N, Adj)|Slots]) :-
 
 %!  world_node(+World, ?Node) is nondet.
 %   Node is a node of World (semidet when Node is given).
+%   @error type_error(world, W) if World is not a world model
 world_node(World, Node) :-
     must_be_world_(World),
     World = world(_, index(Ids, _, _), _),
@@ -336,6 +339,7 @@ world_node(World, Node) :-
 
 %!  world_arc(+World, ?Arc) is nondet.
 %   Arc is an arc of World.
+%   @error type_error(world, W) if World is not a world model
 world_arc(World, Arc) :-
     must_be_world_(World),
     World = world(Set, _, _),
@@ -344,6 +348,7 @@ world_arc(World, Arc) :-
 %!  world_arc_between(+World, +Node1, +Node2, -Arc) is semidet.
 %   Arc is the arc joining Node1 and Node2, in whichever direction it
 %   was made.
+%   @error type_error(world, W) if World is not a world model
 world_arc_between(World, N1, N2, Arc) :-
     must_be_world_(World),
     World = world(Set, _, _),
@@ -356,6 +361,10 @@ world_arc_between(World, N1, N2, Arc) :-
 %   nodes) and with the arcs Add (replacing an arc between the same two
 %   nodes).  Nodes left without arcs disappear.  The one primitive update
 %   the others are made of.
+%   @error type_error(world, W) if World is not a world model
+%   @error domain_error(affixment_flag, F),
+%          domain_error(arc_between_two_frames, A) for a malformed arc
+%          in Add; type_error(list, X)
 
 world_update_arcs(World0, Remove, Add, World) :-
     must_be_world_(World0),
@@ -476,7 +485,9 @@ world_location(World, Node, HT) :-
 
 %!  steps_ht(+Steps, -HT) is det.
 %   The product of the transforms of a path (world_path/4).
+%   @error type_error(list, Steps)
 steps_ht(Steps, HT) :-
+    must_be(list, Steps),
     foldl(step_ht_, Steps, none, HT0),
     (   HT0 == none
     ->  ht_identity(HT)
@@ -505,18 +516,27 @@ step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
 
 %!  ht_is_identity(+HT) is semidet.
 %   True when HT is the identity (exactly, as the conjunction `at`).
-ht_is_identity(ht(v(A, B, C), v(D, E, F), v(G, H, I), v(J, K, L))) :-
-    A =:= 1, E =:= 1, I =:= 1,
-    B =:= 0, C =:= 0, D =:= 0, F =:= 0, G =:= 0, H =:= 0,
-    J =:= 0, K =:= 0, L =:= 0.
+%   @error type_error(ht, HT) if HT is not an HT
+ht_is_identity(HT) :-
+    (   compound(HT),
+        HT = ht(v(A, B, C), v(D, E, F), v(G, H, I), v(J, K, L))
+    ->  A =:= 1, E =:= 1, I =:= 1,
+        B =:= 0, C =:= 0, D =:= 0, F =:= 0, G =:= 0, H =:= 0,
+        J =:= 0, K =:= 0, L =:= 0
+    ;   must_be(nonvar, HT),
+        type_error(ht, HT)
+    ).
 
 %!  steps_factors(+Steps, -Factors) is det.
 %
 %   The labels along a path, Label for a step along an arc and inv(Label)
 %   against it, leaving out arcs whose transform is the identity (the
 %   thesis does not multiply identities).
+%
+%   @error type_error(list, Steps)
 
 steps_factors(Steps, Factors) :-
+    must_be(list, Steps),
     foldl(step_factor_, Steps, Factors, []).
 
 step_factor_(Step, F0, F) :-
@@ -598,8 +618,17 @@ world_entry_(I, Marks, Slots, Node) :-
 %
 %   Steps is the path inside the tool assembly from the last link to
 %   Node; fails when Node is not part of the assembly (not carried).
+%
+%   @error type_error(tool_assembly, A) if Assembly is not one made by
+%          world_tool_assembly/2
 
-world_tool_path(assembly(Ids, Marks, _, ArcsT), Node, Steps) :-
+world_tool_path(Assembly, Node, Steps) :-
+    (   compound(Assembly),
+        Assembly = assembly(Ids, Marks, _, ArcsT)
+    ->  true
+    ;   must_be(nonvar, Assembly),
+        type_error(tool_assembly, Assembly)
+    ),
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M),
@@ -886,11 +915,13 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
 
 %!  world_parts(+World, -Parts) is det.
 %   The parts the world model knows, as Part-Type pairs.
+%   @error type_error(world, W) if World is not a world model
 world_parts(World, Parts) :-
     must_be_world_(World),
     World = world(_, _, meta(_, _, Parts, _, _, _)).
 
 %!  world_part_type(+World, ?Part, ?Type) is nondet.
+%   @error type_error(world, W) if World is not a world model
 world_part_type(World, Part, Type) :-
     world_parts(World, Parts),
     (   atom(Part)
@@ -916,6 +947,7 @@ world_part_features(World, Part, Features) :-
 
 %!  world_object_type(+World, ?Type, -Props) is nondet.
 %   An entry of the object library (cell_part_type/3).
+%   @error type_error(world, W) if World is not a world model
 world_object_type(World, Type, Props) :-
     must_be_world_(World),
     World = world(_, _, meta(_, _, _, Types, _, _)),
@@ -925,24 +957,28 @@ world_object_type(World, Type, Props) :-
     ).
 
 %!  world_robot(+World, -Robot) is det.
+%   @error type_error(world, W) if World is not a world model
 world_robot(World, Robot) :-
     must_be_world_(World),
     World = world(_, _, meta(Robot, _, _, _, _, _)).
 
 %!  world_joints(+World, -Joints) is det.
 %   The joint angles the world model believes the arm is at (degrees).
+%   @error type_error(world, W) if World is not a world model
 world_joints(World, Joints) :-
     must_be_world_(World),
     World = world(_, _, meta(_, Joints, _, _, _, _)).
 
 %!  world_base(+World, -E) is det.
 %   The base transform E (the arc world --E--> base).
+%   @error type_error(world, W) if World is not a world model
 world_base(World, E) :-
     world_arc_between(World, node(world, world), node(base, robot),
                       arc(_, _, t(_, E), _, _)).
 
 %!  world_t6(+World, -T6) is det.
 %   The arm's present T6 (the arc base --T6--> t6).
+%   @error type_error(world, W) if World is not a world model
 world_t6(World, T6) :-
     world_arc_between(World, node(base, robot), node(t6, robot),
                       arc(_, _, t(_, T6), _, _)).
@@ -953,6 +989,8 @@ world_t6(World, T6) :-
 %   changes: call world_isolate_tool/2 first when the arm moved (the
 %   task equations of taskeq.pl do), or use this alone to resynchronise
 %   with joint angles read from the controller.
+%   @error type_error(world, W) if World is not a world model
+%   @error type_error(list(number), Joints)
 
 world_set_t6(World0, T6, Joints, World) :-
     must_be(list(number), Joints),
@@ -970,6 +1008,7 @@ world_set_t6(World0, T6, Joints, World) :-
 %   The world model is a value, so a snapshot is the value itself and
 %   restoring it is using it again: constant time, and nothing done to
 %   later worlds can reach it.  Named so that callers say what they mean.
+%   @error type_error(world, W) if World is not a world model
 
 world_snapshot(World, World) :-
     must_be_world_(World).
@@ -994,6 +1033,7 @@ must_be_world_(World) :-
 %   Convert a transform between the robot description's length unit
 %   (robot_property(Robot, length_unit(U)), mm or m) and the world
 %   model's millimetres.
+%   @error type_error(robot, Robot)
 
 robot_ht_mm(Robot, HT, HTmm) :-
     robot_mm_per_unit_(Robot, S),
