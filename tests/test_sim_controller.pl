@@ -6,6 +6,7 @@
 :- use_module('../prolog/sim/sim_controller').
 :- use_module('../prolog/links/excalibur_protocol').
 :- use_module('../prolog/sim/sim_config').
+:- use_module('../prolog/sim/sim_scene').
 
 limits([-13500-13500, -4500-13500, -13500-13500,
         -18000-18000, -9000-9000, -18000-18000]).
@@ -151,5 +152,16 @@ test(bad_time_scale, error(type_error(_, -1), _)) :-
 
 test(bad_wire_speed, error(type_error(boolean, fast), _)) :-
     sim_config([cell(none), wire_speed(fast)], _).
+
+test(scene_shapes_of_an_unknown_camera,
+     error(existence_error(camera, 7), _)) :-
+    sim_config([], C),
+    sim_scene_new(C, Scene),
+    sim_scene_shapes(Scene, 7, _).
+
+test(scene_shapes_of_camera_2_are_pixels, true(Shapes \== [])) :-
+    sim_config([], C),
+    sim_scene_new(C, Scene),
+    sim_scene_shapes(Scene, 2, Shapes).
 
 :- end_tests(sim_config).

@@ -43,6 +43,11 @@ origin (the nearest one) is held.  Releasing: when the set point
 increases, the held part is set down: upright (its z down), at its x,
 y and heading, on the highest top surface below its bottom (the table,
 or a part whose outline's bounding circle contains the point).
+
+These predicates are the simulator's own (prolog/sim/sim.pl calls them
+with the Config of sim_config/2); a Config or Scene that is not a dict
+of that form raises type_error(dict, X) or existence_error(key, K, D)
+from the dict access.
 */
 
 grasp_tolerance_(10.0).
@@ -50,6 +55,7 @@ grasp_tolerance_(10.0).
 %!  sim_scene_new(+Config, -Scene) is det.
 %
 %   The scene of Config.cell; `none` when the cell is none.
+%   @error the errors of cell_scene_world/2 for a bad cell
 sim_scene_new(Config, Scene) :-
     Cell = Config.cell,
     (   Cell == none
@@ -76,6 +82,7 @@ sim_scene_new(Config, Scene) :-
 %
 %   The scene after the arm reached joints Units (controller units) with
 %   gripper set point G.
+%   @error the errors of robot_units_joints/3 for bad Units
 sim_scene_move(none, _, _, _, none) :-
     !.
 sim_scene_move(Scene0, _Config, Units, G, Scene) :-
@@ -195,8 +202,13 @@ sim_scene_truth(Scene, Parts, Held) :-
 %   the image corner) and the heading of its x axis in the image.  A
 %   hole cuts through what is drawn before it, so a part seen through
 %   another's hole is not drawn there.
+%
+%   @error existence_error(camera, Camera) if the cell has no such camera
 sim_scene_shapes(Scene, Camera, Shapes) :-
-    memberchk(Camera-Props, Scene.cameras),
+    (   memberchk(Camera-Props, Scene.cameras)
+    ->  true
+    ;   existence_error(camera, Camera)
+    ),
     option(pose(CX), Props),
     option(image(W, H), Props),
     option(scale(S), Props),
@@ -224,6 +236,8 @@ part_shapes_(Scene, Cinv, corner(W, H, S), part(_, T, Pw), Shapes, Tail) :-
 %   Write camera N's view to Config.frames/camN.pgm (written to a
 %   temporary file and renamed, so a reader never sees half a frame).
 %   Nothing when there is no scene or no frames folder.
+%   @error the errors of vision_render/5 and rename_file/2 (a frames
+%          folder that is not writable)
 sim_render_frames(none, _) :-
     !.
 sim_render_frames(Scene, Config) :-
