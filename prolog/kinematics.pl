@@ -334,18 +334,38 @@ between_(Lo, Hi, X) :-
 %   units([units(PerDegree,Sign), ...]), home(Joints), base(E), tool(Tool),
 %   gripper(width(Min,Max), units(U0,U1)) (when described),
 %   closed_form(Bool) and file(Path).  Semidet when Property is bound
-%   (one property of each name).
+%   (one property of each name); it fails for gripper/2 on a robot
+%   that describes no gripper.
 %   @error type_error(robot, Robot)
+%   @error domain_error(robot_property, Property) for a property that no
+%          robot has
 
 robot_property(Robot, Property) :-
     robot_props_(Robot, Props),
     (   var(Property)
     ->  member(Property, Props)
     ;   functor(Property, Name, Arity),
+        (   robot_property_name_(Name, Arity)
+        ->  true
+        ;   domain_error(robot_property, Property)
+        ),
         functor(Generic, Name, Arity),
         memberchk(Generic, Props),
         Property = Generic
     ).
+
+robot_property_name_(name, 1).
+robot_property_name_(length_unit, 1).
+robot_property_name_(joint_count, 1).
+robot_property_name_(dh, 1).
+robot_property_name_(limits, 1).
+robot_property_name_(units, 1).
+robot_property_name_(home, 1).
+robot_property_name_(base, 1).
+robot_property_name_(tool, 1).
+robot_property_name_(gripper, 2).
+robot_property_name_(closed_form, 1).
+robot_property_name_(file, 1).
 
 robot_blob_(Robot, Blob) :-
     (   compound(Robot),

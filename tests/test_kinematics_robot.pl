@@ -267,6 +267,18 @@ test(fk_partial_list, error(instantiation_error)) :-
     puma_(R),
     robot_fk(R, [1, 2|_], _).
 
+test(unknown_property, error(domain_error(robot_property, colour(_)))) :-
+    puma_(R),
+    robot_property(R, colour(_)).
+
+test(every_property_is_known) :-
+    % the names robot_property/2 enumerates are the names it accepts
+    excalibur_(R),
+    forall(robot_property(R, P),
+           ( functor(P, N, A),
+             functor(G, N, A),
+             robot_property(R, G) )).
+
 test(fk_infinite_joint, error(domain_error(finite_number, X))) :-
     puma_(R),
     X is inf,
