@@ -14,8 +14,8 @@
 :- use_module(repl/session).
 :- use_module(repl/cell).
 :- use_module(repl/language).
+:- use_module(language/templates_tool).
 :- use_module(world/cell).
-:- use_module(library(readutil)).
 :- use_module(library(lists)).
 
 :- initialization(main, main).
@@ -28,6 +28,7 @@ opt_type(robot,     robot,     atom).
 opt_type(vision,    vision,    atom).
 opt_type(tasks,     tasks,     file(read)).
 opt_type(templates, templates, boolean).
+opt_type(journal,   journal,   file(write)).
 
 opt_help(help(header),
          "TSKMSTR: English commands for a robotic work cell (after the \c
@@ -43,6 +44,8 @@ opt_help(robot,     "The robot controller link: a serial device \c
 opt_help(vision,    "The vision station link, as --robot, or none \c
                      (default: a station on the simulated cell's cameras)").
 opt_help(tasks,     "A task file to consult at start").
+opt_help(journal,   "Where each taught task is written as soon as it is \c
+                     taught, until saved (default ~/.tskmstr_journal.pl)").
 opt_help(templates, "Do not run anything: read sentences (standard input \c
                      or --batch FILE) and print each one's command \c
                      templates, one per line (syntax errors, with their \c
@@ -54,6 +57,7 @@ opt_help(help(footer),
 opt_meta(batch, 'FILE').
 opt_meta(cell,  'FILE').
 opt_meta(tasks, 'FILE').
+opt_meta(journal, 'FILE').
 opt_meta(robot, 'DEV').
 opt_meta(vision, 'DEV').
 
@@ -70,35 +74,21 @@ main(Argv) :-
     ;   run_(Options)
     ).
 
-% --templates: the language tool of the semantics issue.
+% --templates: the language tool of the semantics issue
+% (prolog/language/templates_tool.pl), with the cell's nouns.  Exit status
+% 1 when a line gave an error.
 templates_(Options) :-
     option(cell(CellFile), Options, tskmstr(cells/demo)),
     cell_load(CellFile, Cell),
-    language_parser(Cell, Parser),
+    cell_dictionary(Cell, Dict),
     (   option(batch(File), Options)
     ->  open(File, read, In, [encoding(utf8)])
     ;   In = user_input
     ),
-    templates_loop_(In, Parser, none),
-    halt(0).
-
-templates_loop_(In, Parser, C0) :-
-    read_line_to_string(In, Line0),
-    (   Line0 == end_of_file
-    ->  true
-    ;   normalize_space(string(Line), Line0),
-        (   ( Line == "" ; sub_string(Line, 0, 1, _, "%") )
-        ->  C = C0
-        ;   catch(call(Parser, Line, C0, Templates, C), E, true)
-        ->  (   var(E)
-            ->  forall(member(T, Templates), format("~q~n", [T]))
-            ;   C = C0,
-                print_message(error, E)
-            )
-        ;   C = C0,
-            format(user_error, "no templates for: ~s~n", [Line])
-        ),
-        templates_loop_(In, Parser, C)
+    templates_tool(In, user_output, user_error, [dictionary(Dict)], Errors),
+    (   Errors =:= 0
+    ->  halt(0)
+    ;   halt(1)
     ).
 
 run_(Options) :-
@@ -130,7 +120,11 @@ run_(Options) :-
         halt(0)
     ).
 
-session_options_(Options, State, [state(State)|More]) :-
+session_options_(Options, State, [state(State), journal(J)|More]) :-
+    (   option(journal(J0), Options)
+    ->  J = J0
+    ;   expand_file_name('~/.tskmstr_journal.pl', [J])
+    ),
     findall(O, ( member(O, Options), session_option_(O) ), More).
 
 session_option_(tasks(_)).

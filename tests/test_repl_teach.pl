@@ -9,6 +9,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
+:- use_module(library(filesex)).
 :- use_module('../prolog/paths').
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/repl/session').
@@ -16,36 +17,20 @@
 :- use_module('../prolog/repl/teach').
 :- use_module('../prolog/tasks/task_library').
 :- use_module('../prolog/sim/sim_cell').
+:- use_module(dialogues/run_session).
 
 :- multifile user:message_hook/3.
 user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
-% session(+Script, +Options, -Out, -Session, -SentLines)
-session(Script, Options, Out, Session, Sent) :-
-    new_memory_file(M),
-    setup_call_cleanup(
-        ( open_string(Script, In), open_memory_file(M, write, OutS) ),
-        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          cell_open(D, [time_scale(0), vision(none)], Sv, S0, Handles),
-          session_new(D, Sv, [state(S0)|Options], Se0),
-          call_cleanup(lines_(Se0, Session),
-                       ( Handles = handles(sim(Sim, _), _, _, _),
-                         sim_log(Sim, Log),
-                         cell_close(Handles) ))
-        ),
-        ( close(In), close(OutS) )),
-    memory_file_to_string(M, Out),
-    free_memory_file(M),
+% session(+Script, +Options, -Out, -Session, -SentLines): a session on
+% the cell the tests share, with the lines the controller received.
+session(Script, [], Out, Session, Sent) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(sim(Sim, _), _, _, _)),
+    sim_control(Sim, clear_log, ok),
+    script_session(Cell, Script, Out, Session),
+    sim_log(Sim, Log),
     findall(L, ( member(host(L), Log), L \== "MANIP" ), Sent).
-
-lines_(S0, S) :-
-    session_dialogue(S0, D),
-    dialogue_read_command(D, "> ", Line),
-    (   Line == end_of_file
-    ->  S = S0
-    ;   session_line(Line, S0, S1, _),
-        lines_(S1, S)
-    ).
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
@@ -58,7 +43,7 @@ script(Script) :-
 kinds(Sent, Kinds) :-
     maplist([L, K]>>split_string(L, " ", "", [K|_]), Sent, Kinds).
 
-:- begin_tests(repl_teach).
+:- begin_tests(repl_teach, [cleanup(close_shared_cells)]).
 
 test(teach_dialogue_of_figures_5_11_to_5_15) :-
     script(Script),
@@ -153,5 +138,100 @@ test(generalise_unmodified_noun_gets_a_loc_variable,
      [T-Names =@= f(B, BL)-['BOX' = B, 'BOX_LOC' = BL]]) :-
     generalise([w(box, B0, L0)], f(box, []), T, Names),
     B = B0, BL = L0.
+
+test(alternative_clause_for_another_case_tried_after) :-
+    session("check the plate.\ny\nn\nfind the plate.\nend\nn\n\c
+             check the t_section.\ny\nn\nfind the t_section.\nend\nn\n\c
+             check the plate.\ncheck the t_section.\n", [], Out, Session, _),
+    session_library(Session, Lib),
+    task_library_verb_tasks(Lib, check,
+                            [task(com(_, _, f(plate, _), _), _, _),
+                             task(com(_, _, f(t_section, _), _), _, _)]),
+    count(Out, "The t_section is at :", N),
+    assertion(N == 2).
+
+% Recursion with a cut: `inspect the bolt2` (cut, then find) is the base
+% case; `inspect X` finds X and then inspects the bolt2.
+test(recursion_with_a_cut) :-
+    session("inspect the bolt2.\ny\nn\ncut\nfind the bolt2.\nend\nn\n\c
+             inspect the bolt1.\ny\ny\ny\nfind the bolt1.\n\c
+             inspect the bolt2.\nend\nn\n\c
+             inspect the nut.\n", [], Out, Session, _),
+    session_library(Session, Lib),
+    task_library_verb_tasks(Lib, inspect, [task(_, [!|_], _), task(_, B2, _)]),
+    assertion(B2 = [_, com(v(inspect, _), _, _, _)]),
+    once(sub_string(Out, I, _, _, "> inspect the nut.")),
+    sub_string(Out, I, _, 0, Last),
+    assertion(has(Last, "The nut is at :")),
+    assertion(has(Last, "The bolt2 is at :")),
+    assertion(has(Last, "\nOk\n")).
+
+% A task that calls itself with nothing to stop it is taught (the call is
+% not run while teaching) and stopped by the depth limit when executed.
+test(runaway_recursion_stopped) :-
+    session("check the gripper.\ny\nn\nfind the gripper.\n\c
+             check the gripper.\nend\ny\nfind the plate.\n", [], Out, _, _),
+    assertion(has(Out, "a call of check, being taught: not run while teaching")),
+    assertion(has(Out, "runaway recursion")),
+    assertion(has(Out, "The plate is at :")).
+
+% The process is killed right after `end`: the task is in the journal,
+% and the next start offers it back.
+test(task_recoverable_after_a_crash,
+     [setup(tmp_file(journal, J)), cleanup(delete_existing_(J))]) :-
+    process_create(path(swipl),
+                   ['prolog/tskmstr.pl', '--vision', none, '--journal', J],
+                   [stdin(pipe(In)), stdout(null), stderr(null),
+                    process(Pid)]),
+    format(In, "lift the plate.~ny~nn~nopen the gripper.~nend~n", []),
+    flush_output(In),
+    (   wait_journal_(J, 300)
+    ->  Found = true
+    ;   Found = false
+    ),
+    process_kill(Pid, kill),
+    process_wait(Pid, _),
+    catch(close(In), _, true),
+    remove_frames_of_(Pid),
+    assertion(Found == true),
+    tmp_file(script, Sc),
+    setup_call_cleanup(open(Sc, write, SO),
+                       format(SO, "y~nlist~nexit~n", []),
+                       close(SO)),
+    process_create(path(swipl),
+                   ['prolog/tskmstr.pl', '--vision', none, '--journal', J,
+                    '--batch', Sc],
+                   [stdout(pipe(Out)), process(Pid2)]),
+    read_string(Out, _, Text),
+    close(Out),
+    process_wait(Pid2, _),
+    delete_file(Sc),
+    assertion(has(Text, "were taught and not saved")),
+    assertion(has(Text, "com(v(lift, []), nil, f(plate, [loc(of, plate, [])]), nil) :-")).
+
+% The killed launcher could not remove its simulator's frame folder.
+remove_frames_of_(Pid) :-
+    tmp_file(x, Probe),
+    file_directory_name(Probe, Tmp),
+    format(atom(Pattern), '~w/swipl_tskmstr_frames_~w_*', [Tmp, Pid]),
+    expand_file_name(Pattern, Dirs),
+    forall(member(D, Dirs), catch(delete_directory_and_contents(D), _, true)).
+
+wait_journal_(J, N) :-
+    (   exists_file(J),
+        read_file_to_string(J, T, []),
+        sub_string(T, _, _, _, "lift")
+    ->  true
+    ;   N > 0,
+        sleep(0.1),
+        N1 is N - 1,
+        wait_journal_(J, N1)
+    ).
+
+delete_existing_(F) :-
+    (   exists_file(F)
+    ->  delete_file(F)
+    ;   true
+    ).
 
 :- end_tests(repl_teach).

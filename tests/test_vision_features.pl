@@ -86,9 +86,11 @@ test(holes_inside_holes_counted_per_object, [Holes == [1, 1]]) :-
     maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
 
 test(three_levels_of_nesting, [Holes == [1, 2, 0, 0]]) :-
-    blobs_(200, 200, [rect(100, 100, 180, 180, 0), hole(rect(100, 100, 160, 160, 0)),
+    blobs_(200, 200, [rect(100, 100, 180, 180, 0),
+                      hole(rect(100, 100, 160, 160, 0)),
                       rect(100, 100, 140, 140, 0),
-                      hole(rect(65, 100, 50, 50, 0)), hole(rect(135, 100, 50, 50, 0)),
+                      hole(rect(65, 100, 50, 50, 0)),
+                      hole(rect(135, 100, 50, 50, 0)),
                       circle(65, 100, 10), circle(135, 100, 10)],
            [clean(0)], Blobs),
     maplist([B, H]>>get_dict(holes, B, H), Blobs, Holes).
@@ -183,6 +185,17 @@ test(disk_invariant_and_density) :-
     assertion(abs(B.'I1' - 1/(2*pi)) < 0.002),
     assertion(abs(B.density - 1) < 0.01).
 
+% A W x H rectangle of pixels: mu20 = A (W^2 - 1)/12, mu02 = A (H^2 - 1)/12,
+% mu11 and the third moments 0.
+test(central_moments_of_a_rectangle,
+     [M == moments{mu20:106600.0, mu02:26600.0, mu11:0.0, mu30:0.0,
+                   mu21:0.0, mu12:0.0, mu03:0.0}]) :-
+    blobs_(200, 200, [rect(100.5, 100.5, 40, 20, 0)], [clean(0)], [B]),
+    M0 = B.moments,
+    dict_pairs(M0, T, P0),
+    maplist([K-V0, K-V]>>(V is round(V0*1000)/1000.0), P0, P),
+    dict_pairs(M, T, P).
+
 test(square_density) :-
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [], [B]),
     assertion(abs(B.density - sqrt(3/pi)) < 0.01).
@@ -202,7 +215,8 @@ test(compactness_raw_biased_corrected_near_one) :-
     assertion(abs(C.'S1' - 1) < 0.02),
     assertion(abs(C.groover - 4*pi) < 0.02*4*pi).
 
-test(perimeter_of_square_from_chain_counts, [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
+test(perimeter_of_square_from_chain_counts,
+     [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [clean(0)], [B]),
     P = B.perimeter,
     Chain = B.chain.
@@ -286,21 +300,74 @@ test(calibrate_from_targets) :-
                                    abs(X/1.25 - 0.5 - U) < 1,
                                    abs(Y/1.25 - 0.5 - V) < 1 )) ),
                   Blobs, Ordered),
-          vision_calibrate(I, Ordered, calibration(Sx, Sy, U0, V0), []) ),
+          vision_calibrate(I, Ordered, calibration(Sx, Sy, U0, V0, D), []) ),
         vision_image_close(I)),
     assertion(abs(Sx - 1.25) < 0.005),
     assertion(abs(Sy - 1.25) < 0.005),
     assertion(abs(U0 + 0.5) < 0.2),
-    assertion(abs(V0 + 0.5) < 0.2).
+    assertion(abs(V0 + 0.5) < 0.2),
+    assertion(abs(D) < 0.2).
+
+% A camera turned 10 degrees in the image plane, 0.8 x 1.1 mm pixels,
+% its origin at pixel (40, 20): the fit finds all five, and with that
+% calibration a part's position and angle come out in camera terms.
+test(calibrate_turned_camera) :-
+    Cal = calibration(0.8, 1.1, 40, 20, 10),
+    Targets = [20.0-10.0, 200.0-30.0, 90.0-100.0, 250.0-120.0],
+    maplist(camera_pixel_(Cal), Targets, Pixels),
+    maplist([U-V, circle(U, V, 6)]>>true, Pixels, Shapes),
+    setup_call_cleanup(
+        vision_render_image(512, 200, Shapes, I, []),
+        ( vision_blobs(I, Blobs, []),
+          maplist([B, T]>>( get_dict(pixel_centroid, B, [U, V]),
+                            once(( nth1(K, Pixels, PU-PV),
+                                   abs(PU - U) < 1, abs(PV - V) < 1,
+                                   nth1(K, Targets, T) )) ),
+                  Blobs, Ordered),
+          vision_calibrate(I, Ordered, Fit, []) ),
+        vision_image_close(I)),
+    Fit = calibration(Sx, Sy, U0, V0, Deg),
+    assertion(abs(Sx - 0.8) < 0.01),
+    assertion(abs(Sy - 1.1) < 0.01),
+    assertion(abs(U0 - 40) < 0.5),
+    assertion(abs(V0 - 20) < 0.5),
+    assertion(abs(Deg - 10) < 0.2).
+
+test(turned_calibration_turns_positions_and_angles) :-
+    Cal = calibration(1.0, 1.0, 0, 0, 30),
+    setup_call_cleanup(
+        vision_render_image(200, 100, [rect(100, 50, 60, 20, 0)], I, []),
+        vision_blobs(I, [B], [calibration(Cal)]),
+        vision_image_close(I)),
+    [X, Y] = B.centroid,
+    [U, V] = B.pixel_centroid,
+    assertion(abs(X - (U*cos(pi/6) - V*sin(pi/6))) < 1e-9),
+    assertion(abs(Y - (U*sin(pi/6) + V*cos(pi/6))) < 1e-9),
+    assertion(abs(B.orientations.prax - 30) < 0.5).
+
+% pixel of camera point X-Y: (x, y) = (U0, V0) + S^-1 Rot(-Deg) (X, Y)
+camera_pixel_(calibration(Sx, Sy, U0, V0, Deg), X-Y, U-V) :-
+    A is -Deg * pi / 180,
+    U is U0 + (X*cos(A) - Y*sin(A)) / Sx,
+    V is V0 + (X*sin(A) + Y*cos(A)) / Sy.
 
 test(calibrate_needs_a_blob_per_target,
-     [error(domain_error(vision_targets, [1-1, 2-2]))]) :-
+     [error(domain_error(vision_targets, [1-1, 2-2, 3-1]))]) :-
     setup_call_cleanup(
         vision_render_image(100, 100, [circle(50, 50, 5)], I, []),
-        vision_calibrate(I, [1-1, 2-2], _, []),
+        vision_calibrate(I, [1-1, 2-2, 3-1], _, []),
         vision_image_close(I)).
 
-test(grab_from_missing_device, [error(tskmstr(camera_failed(device(97), 1)))]) :-
+test(calibrate_targets_on_a_line,
+     [error(domain_error(vision_targets, _))]) :-
+    setup_call_cleanup(
+        vision_render_image(100, 100, [circle(20, 20, 5), circle(50, 50, 5),
+                                       circle(80, 80, 5)], I, []),
+        vision_calibrate(I, [1-1, 2-2, 3-3], _, []),
+        vision_image_close(I)).
+
+test(grab_from_missing_device,
+     [error(tskmstr(camera_failed(device(97), 1)))]) :-
     vision_grab(device(97), 1, 100, _).
 
 test(grab_from_dir_without_frame,

@@ -1,6 +1,7 @@
 // make fuzz, vision part (issue 7): many random frames through the run-
-// length labelling, cross-checked against OpenCV, and random grey and
-// garbage frames through the whole pipeline, which must never throw.
+// length labelling, cross-checked against OpenCV; the same frames as
+// colour, grey+alpha and 16-bit images must label alike; random grey
+// garbage through the whole pipeline, which must never throw.
 //
 //     build/bin/vision_fuzz [FRAMES] [SEED]
 #include "visys_core.hpp"
@@ -129,7 +130,8 @@ int main(int argc, char **argv)
             ro.seed = g();
             cv::Mat img = render(w, h, random_scene(g, w, h), ro);
             std::vector<Key> a = mine(img), b = theirs(img);
-            std::vector<Key> only_a = unmatched(a, b), only_b = unmatched(b, a);
+            std::vector<Key> only_a = unmatched(a, b),
+                             only_b = unmatched(b, a);
             if (!only_a.empty() || !only_b.empty()) {
                 ++mismatches;
                 std::printf("mismatch: frame %d (%dx%d), written to "
@@ -141,13 +143,27 @@ int main(int argc, char **argv)
             // grey garbage through the whole pipeline
             cv::Mat grey(h, w, CV_8UC1);
             for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) grey.at<uchar>(y, x) = uchar(bytes(g));
+                for (int x = 0; x < w; ++x)
+                    grey.at<uchar>(y, x) = uchar(bytes(g));
             PrepareOptions po;
             po.threshold = thr(g);
             po.clean = clean(g);
             po.invert = f & 1;
             DescribeOptions d;
             lib[0].holes = f % 3;
+            // the same frame as colour, grey+alpha and 16-bit images
+            cv::Mat colour, alpha, deep;
+            cv::cvtColor(img, colour, cv::COLOR_GRAY2BGR);
+            cv::merge(std::vector<cv::Mat>{img, img}, alpha);
+            img.convertTo(deep, CV_16U, 257);
+            for (const cv::Mat *m : {&colour, &alpha, &deep}) {
+                PrepareOptions plain;
+                if (mine(prepare(*m, plain)) != mine(prepare(img, plain))) {
+                    ++mismatches;
+                    std::printf("mismatch: frame %d as %d channels, depth "
+                                "%d\n", f, m->channels(), m->depth());
+                }
+            }
             for (const cv::Mat *m : {&img, &grey}) {
                 Result r = analyse(*m, po, d, lib);
                 blobs += long(r.features.size());
@@ -155,7 +171,8 @@ int main(int argc, char **argv)
             }
         } catch (const std::exception &e) {
             ++exceptions;
-            std::printf("exception: frame %d (%dx%d): %s\n", f, w, h, e.what());
+            std::printf("exception: frame %d (%dx%d): %s\n", f, w, h,
+                        e.what());
         }
     }
     std::printf("vision fuzz: %d frames, %ld blobs analysed, %d labelling "

@@ -9,8 +9,8 @@
 */
 :- module(repl_cell,
           [ cell_open/4,               % +Dialogue, +Options, -Services, -State
-            cell_open/5,               % +Dialogue, +Options, -Services, -State,
-                                       % -Handles
+            cell_open/5,               % +Dialogue, +Options, -Services,
+                                       % -State, -Handles
             cell_close/1,              % +Handles
             describe_world/2           % +Dialogue, +World
           ]).
@@ -47,10 +47,10 @@ simulated camera frames or `none`.  Station is `station(Pid)` or `none`.
 %!  cell_open(+Dialogue, +Options, -Services, -State) is det.
 %
 %   Options (those of the launcher): cell(File), robot(Spec),
-%   vision(Spec) (`none`: no station); also time_scale(S) for the simulated arm (default
-%   0.1), sim(Options) passed on to the simulator, and parse(Parser)
-%   to replace the language (repl/language.pl) by another parse service
-%   (session.pl).
+%   vision(Spec) (`none`: no station); also time_scale(S) for the
+%   simulated arm (default 0.1), sim(Options) passed on to the
+%   simulator, and parse(Parser) to replace the language
+%   (repl/language.pl) by another parse service (session.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
 %
@@ -150,9 +150,11 @@ start_station_(CellFile, Frames, Pid, Spec) :-
     format(atom(Source), '--source=dir:~w', [Frames]),
     format(atom(Lib), '--library=~w', [Shapes]),
     format(atom(CellOpt), '--cell=~w', [Cell]),
+    % its own session: a Ctrl-C at the terminal is for the REPL, which
+    % stops a command; it must not kill the station
     process_create(path(swipl),
                    [Visys, station, Source, Lib, CellOpt, '--pty=true'],
-                   [stdout(pipe(Out)), process(Pid)]),
+                   [stdout(pipe(Out)), process(Pid), detached(true)]),
     call_cleanup(station_pty_(Out, Line), close(Out, [force(true)])),
     (   split_string(Line, " ", "", ["pty", Path])
     ->  atom_concat('pty:', Path, Spec)

@@ -22,6 +22,7 @@
             dialogue_ask_yn/3,         % +Dialogue, +Question, -Answer
             dialogue_ask_line/3,       % +Dialogue, +Question, -Line
             dialogue_say/3,            % +Dialogue, +Format, +Args
+            dialogue_say_text/2,       % +Dialogue, +Text
             dialogue_note/3,           % +Dialogue, +Format, +Args
             dialogue_io/3,             % +Dialogue, +Label, +Text
             dialogue_message/3,        % +Dialogue, +Kind, +Term
@@ -139,6 +140,19 @@ dialogue_say(dialogue(_, Out, _), Format, Args) :-
     nl(Out),
     flush_output(Out).
 
+%!  dialogue_say_text(+Dialogue, +Text) is det.
+%
+%   Text, line by line, on the command channel (a final newline adds no
+%   empty line).
+
+dialogue_say_text(D, Text) :-
+    split_string(Text, "\n", "", Lines0),
+    (   append(Lines, [""], Lines0)
+    ->  true
+    ;   Lines = Lines0
+    ),
+    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
+
 %!  dialogue_note(+Dialogue, +Format, +Args) is det.
 %
 %   One line on the system-messages channel, marked `*` and indented.
@@ -199,7 +213,7 @@ read_terminal_line_(In, Out, Prompt, Line) :-
     prompt(Old, Prompt),
     setup_call_cleanup(
         true,
-        read_line_to_string(In, Line0),
+        read_line_(In, Line0),
         prompt(_, Old)),
     (   Line0 == end_of_file
     ->  Line = end_of_file,
@@ -216,8 +230,17 @@ add_history_(In, Line) :-
     ;   true
     ).
 
+% After an interrupt (a signal handler's exception) inside a read, the
+% stream keeps an error flag and the next read fails once without
+% consuming anything; the one after it reads normally.
+read_line_(In, Line) :-
+    (   read_line_to_string(In, Line0)
+    ->  Line = Line0
+    ;   read_line_to_string(In, Line)
+    ).
+
 read_batch_line_(In, Out, Prompt, Line) :-
-    read_line_to_string(In, Line0),
+    read_line_(In, Line0),
     (   Line0 == end_of_file
     ->  Line = end_of_file
     ;   normalize_space(string(Line1), Line0),

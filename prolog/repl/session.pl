@@ -25,7 +25,9 @@
             session_dialogue/2,        % +Session, -Dialogue
             session_lang/2,            % +Session, -LangCtx
             session_update/3,          % +Session0, +Changes, -Session
-            session_execute/3          % +Template, +Session0, -Session
+            session_execute/3,         % +Template, +Session0, -Session
+            session_option/2,          % +Session, ?Option
+            session_journal_task/2     % +Session, +Task
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -128,8 +130,56 @@ session_new(D, Services, Options, Session) :-
     ),
     Session0 = session(D, Services, Lib0, State, [], Options, none),
     (   option(tasks(File), Options)
-    ->  consult_file_(File, Session0, Session)
-    ;   Session = Session0
+    ->  consult_file_(File, Session0, Session1)
+    ;   Session1 = Session0
+    ),
+    recover_journal_(Session1, Session).
+
+%!  session_option(+Session, ?Option) is semidet.
+%
+%   An option the session was made with (session_new/4).
+
+session_option(session(_, _, _, _, _, Opts, _), Opt) :-
+    option(Opt, Opts).
+
+% Issue 9: every task is written to the journal (option journal(File))
+% as soon as its teach session ends; `save` empties it.  At the start,
+% tasks in the journal were taught and never saved: offer them.
+recover_journal_(S0, S) :-
+    (   session_option(S0, journal(J)),
+        exists_file(J)
+    ->  session_dialogue_(S0, D),
+        S0 = session(_, Sv, Lib0, _, _, _, _),
+        service_(Sv, primitive_verbs, Verbs),
+        (   catch(task_file_consult(J, Verbs, Lib0, _, N), E,
+                  ( dialogue_message(D, error, E), N = 0 )),
+            N > 0
+        ->  format(string(Q), "~d task clause(s) were taught and not saved \c
+                               (journal ~w): recover them?(y/n)", [N, J]),
+            dialogue_ask_yn(D, Q, A),
+            (   A == yes
+            ->  consult_file_(J, S0, S)
+            ;   S = S0
+            )
+        ;   S = S0
+        )
+    ;   S = S0
+    ).
+
+%!  session_journal_task(+Session, +Task) is det.
+%
+%   Append Task to the journal, if the session has one, and flush it to
+%   the disk before going on.
+
+session_journal_task(S, Task) :-
+    (   session_option(S, journal(J))
+    ->  setup_call_cleanup(
+            open(J, append, Out, [encoding(utf8)]),
+            ( task_file_write_tasks(Out, [Task]),
+              flush_output(Out)
+            ),
+            close(Out))
+    ;   true
     ).
 
 %!  session_state(+Session, -State) is det.
@@ -280,10 +330,9 @@ keyword_run_(list, Args, S, S, continue) :-
         task_library_tasks(Lib, Tasks),
         (   Tasks == []
         ->  dialogue_say(D, "No tasks have been taught.", [])
-        ;   with_output_to(string(Text), task_file_write_tasks(current_output, Tasks)),
-            split_string(Text, "\n", "", Lines0),
-            drop_last_empty_(Lines0, Lines),
-            forall(member(L, Lines), dialogue_say(D, "~s", [L]))
+        ;   with_output_to(string(Text),
+                           task_file_write_tasks(current_output, Tasks)),
+            dialogue_say_text(D, Text)
         )
     ).
 keyword_run_(save, Args, S, S, continue) :-
@@ -295,7 +344,12 @@ keyword_run_(save, Args, S, S, continue) :-
         task_file_save(File, Lib),
         task_library_tasks(Lib, Tasks),
         length(Tasks, N),
-        dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File])
+        dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File]),
+        (   session_option(S, journal(J)),
+            exists_file(J)
+        ->  delete_file(J)
+        ;   true
+        )
     ).
 keyword_run_(consult, Args, S0, S, continue) :-
     session_dialogue_(S0, D),
@@ -307,19 +361,13 @@ keyword_run_(consult, Args, S0, S, continue) :-
 
 help_line_("Type an English command ending in a full stop, or a keyword:").
 help_line_("  world          the parts, features and affixments of the cell").
-help_line_("  log            the commands so far, their templates and the trace").
-help_line_("  list [FILE]    the taught tasks as Prolog clauses (or show FILE)").
+help_line_("  log            the commands so far, templates, expanded tasks").
+help_line_("  list [FILE]    the taught tasks as Prolog clauses, or FILE").
 help_line_("  save [FILE]    save the taught tasks to FILE").
 help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
 help_line_("  end            finish a task explanation in teach mode").
 help_line_("  exit           leave TSKMSTR and shut the cell down").
 help_line_("  help           this list").
-
-drop_last_empty_(Lines0, Lines) :-
-    (   append(Lines, [""], Lines0)
-    ->  true
-    ;   Lines = Lines0
-    ).
 
 file_argument_(_, [File0], _, File) :-
     !,
@@ -335,9 +383,7 @@ file_argument_(D, [], Question, File) :-
 list_file_(D, File0) :-
     atom_string(File, File0),
     read_file_to_string(File, Text, []),
-    split_string(Text, "\n", "", Lines0),
-    drop_last_empty_(Lines0, Lines),
-    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
+    dialogue_say_text(D, Text).
 
 consult_file_(File, S0, S) :-
     S0 = session(D, Sv, Lib0, State, Log, Opts, LC),
@@ -434,14 +480,16 @@ run_template_(T0, S0, S, Trace0, Trace, Outcome) :-
 % `if`, are not supported.
 condition_(SubConj, Checks, S0, S, Holds, Outcome) :-
     (   SubConj \== if
-    ->  S = S0, Outcome = failed(error(tskmstr(unsupported_condition(SubConj)), _))
+    ->  S = S0,
+        Outcome = failed(error(tskmstr(unsupported_condition(SubConj)), _))
     ;   catch(foldl(check_, Checks, S0-true, S-Holds), E, true)
     ->  (   var(E)
         ->  Outcome = ok,
             (   Holds == true
             ->  true
             ;   session_dialogue_(S0, D),
-                dialogue_note(D, "the condition does not hold: nothing done", [])
+                dialogue_note(D, "the condition does not hold: nothing \c
+                                  done", [])
             )
         ;   S = S0,
             Outcome = failed(E)
@@ -456,7 +504,8 @@ check_(s(Subject, Decl, Adjs), S0-H0, S-H) :-
     S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
     service_(Sv, resolve, Resolve),
     T = com(v(check, []), nil, f(Subject, Adjs), nil),
-    (   catch(call(Resolve, D, T, State0, State1, _), error(tskmstr(frame_disagrees(_)), _),
+    (   catch(call(Resolve, D, T, State0, State1, _),
+              error(tskmstr(frame_disagrees(_)), _),
               fail)
     ->  True = true,
         S = session(D, Sv, Lib, State1, Log, Opts, LC)

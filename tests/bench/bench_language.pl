@@ -35,6 +35,14 @@ reps_(Goal, R0, R) :-
         reps_(Goal, R1, R)
     ).
 
+% The same in wall-clock time: the tabled parser runs in a thread of its
+% own, whose CPU time the caller's cputime does not include.
+wall_us_(Goal, Us) :-
+    get_time(T0),
+    forall(between(1, 5, _), once(Goal)),
+    get_time(T1),
+    Us is (T1-T0)/5*1.0e6.
+
 median_(Xs, M) :-
     msort(Xs, S),
     length(S, N),
@@ -56,7 +64,7 @@ main :-
     length(Ss, N),
     format("language bench: ~d chapter 5 sentences, CPU time per sentence~n", [N]),
     maplist([S, F]>>time_us_(parse_command(S, _, [parser(factored)]), F), Ss, Fs),
-    maplist([S, P]>>time_us_(parse_command(S, _, [parser(plain)]), P), Ss, Ps),
+    maplist([S, P]>>time_us_(parse_command(S, _, [parser(plain), search_limit(infinite)]), P), Ss, Ps),
     maplist([S, T]>>time_us_(sentence_templates(S, _), T), Ss, Ts),
     median_(Fs, MF), median_(Ps, MP), median_(Ts, MT),
     max_list(Fs, XF), max_list(Ps, XP), max_list(Ts, XT),
@@ -82,9 +90,27 @@ growth_ :-
     format("  plain parser, conjoined verbs:"),
     forall(member(K, [2, 4, 6, 8]),
            ( compound_(verbs, K, S),
-             time_us_(parse_command(S, _, [parser(plain)]), Us),
+             time_us_(parse_command(S, _, [parser(plain), search_limit(infinite)]), Us),
+             format("  ~d: ~0f", [K, Us]) )),
+    nl,
+    format("a mistake after K prepositional phrases (syntax error), wall us:~n"),
+    format("  full depth-first search, then the error:"),
+    forall(member(K, [4, 8, 12]),
+           ( mistake_(K, S),
+             wall_us_(catch(parse_command(S, _, [search_limit(infinite)]), _, true), Us),
+             format("  ~d: ~0f", [K, Us]) )),
+    nl,
+    format("  default (search limit, then the tabled parser):"),
+    forall(member(K, [4, 8, 12, 20, 40]),
+           ( mistake_(K, S),
+             wall_us_(catch(parse_command(S, _), _, true), Us),
              format("  ~d: ~0f", [K, Us]) )),
     nl.
+
+mistake_(K, S) :-
+    length(L, K), maplist(=(" via the door"), L),
+    atomic_list_concat(["move the box"|L], S0),
+    atom_concat(S0, ' the.', S).
 
 compound_(clauses, K, S) :-
     length(L, K), maplist(=("move the disk up 5 inches"), L),
