@@ -93,38 +93,40 @@ test(disengage, [ setup(open_station(["-1"-["Ok"]], S, V)),
                   cleanup(close_station(S, V)) ]) :-
     vision_disengage(V).
 
-test(garbled_count_resynchronises_and_asks_again,
-     [ setup(open_station(["1"-[], "2 100"-["#?"], "0"-["Ok"],
-                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
-                          S, V)),
-       cleanup(close_station(S, V)),
-       [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
-                    [resync(garbled("#?")), retried(picture)]] ]) :-
+%   A station whose first answer to picture "2 100" is First (then the
+%   resync's "0" and a good second picture): the host must resynchronise
+%   once, for the reason Why, and return the second picture's disk.
+open_retry_station(First, S, V) :-
+    open_station(["1"-[], "2 100"-First, "0"-["Ok"],
+                  "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]], S, V).
+
+retried_picture(V, Why, Os) :-
     vision_picture(V, 2, 100, Os),
-    vision_events(V, Es).
+    vision_events(V, [resync(Why), retried(picture)]).
+
+disk_(object(1, disk, 1.0, 2.0, 3.0)).
+
+test(garbled_count_resynchronises_and_asks_again,
+     [ setup(open_retry_station(["#?"], S, V)),
+       cleanup(close_station(S, V)),
+       Why-Os =@= garbled("#?")-[D] ]) :-
+    disk_(D),
+    retried_picture(V, Why, Os).
 
 test(huge_garbled_count_resynchronises,
-     [ setup(open_station(["1"-[], "2 100"-["99999999999999999999"],
-                           "0"-["Ok"],
-                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
-                          S, V)),
+     [ setup(open_retry_station(["99999999999999999999"], S, V)),
        cleanup(close_station(S, V)),
-       [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
-                    [resync(timeout), retried(picture)]] ]) :-
-    vision_picture(V, 2, 100, Os),
-    vision_events(V, Es).
+       Why-Os =@= timeout-[D] ]) :-
+    disk_(D),
+    retried_picture(V, Why, Os).
 
 test(late_reply_is_drained_not_taken_for_the_next,
-     [ setup(open_station(["1"-[], "2 100"-[sleep(0.7), "1",
-                                            "1 DISK 9 9 9", "Ok"],
-                           "0"-["Ok"],
-                           "1"-[], "2 100"-["1", "1 DISK 1 2 3", "Ok"]],
-                          S, V)),
+     [ setup(open_retry_station([sleep(0.7), "1", "1 DISK 9 9 9", "Ok"],
+                                S, V)),
        cleanup(close_station(S, V)),
-       [Os, Es] == [[object(1, disk, 1.0, 2.0, 3.0)],
-                    [resync(timeout), retried(picture)]] ]) :-
-    vision_picture(V, 2, 100, Os),
-    vision_events(V, Es).
+       Why-Os =@= timeout-[D] ]) :-
+    disk_(D),
+    retried_picture(V, Why, Os).
 
 test(noise_is_reported, [ setup(open_station(["1"-[], "2 100"-[raw([0, 0'0,
                                   0'\r, 0'\n])], "0"-["Ok"],

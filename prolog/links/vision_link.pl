@@ -263,7 +263,7 @@ vision_object_line(Object, Line) :-
     ;   must_be(string, Line),
         split_string(Line, " ", " ", Parts0),
         exclude(==(""), Parts0, Parts),
-        append([IS|NameWords], [XS, YS, AS], Parts),
+        once(append([IS|NameWords], [XS, YS, AS], Parts)),  % one split
         NameWords \== [],
         string_codes(IS, ICs),
         phrase(digits(IDs), ICs),
