@@ -544,6 +544,17 @@ test(out_of_joint_range,
     demo_(W0),
     unchanged_(W0, world_move(W0, joints([0, 0, -90, 0, -90, 400]), _, _), E).
 
+% A gripper pose that the arm reaches only with joint 5 at 130 degrees
+% (its limits are -120..120): E.FK([0,0,-90,0,-130,0]).TOOL.
+test(pose_out_of_joint_range,
+     E = error(tskmstr(out_of_joint_range(5, _, -120, 120)), _)) :-
+    demo_(W0),
+    world_robot(W0, Robot),
+    robot_fk_tool(Robot, [0, 0, -90, 0, -130, 0], G),
+    ht_xyzrpy(G, Pose),
+    unchanged_(W0, world_move(W0, move(node(gripper, gripper), to, Pose),
+                              _, _), E).
+
 test(clamped_part,
      E = error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
     demo_(W1),
