@@ -32,6 +32,9 @@ Info is the list the simulator announced (robot_pty(Path),
 robot_tcp(Port), control(Port), frames(Dir)).  The child ends when
 sim_stop/1 closes its standard input, and also when this process dies
 (its standard input closes), so no simulator outlives its user.
+
+Every predicate taking a Sim raises instantiation_error for an unbound
+one and type_error(sim, S) for anything that sim_start/2 did not make.
 */
 
 %!  sim_start(+Options, -Sim) is det.
@@ -78,7 +81,10 @@ ready_term_(In, Term) :-
 %!  sim_stop(+Sim) is det.
 %
 %   Stop the simulator and wait for it (killing it after 5 seconds).
-sim_stop(sim(Pid, ToChild, _)) :-
+%   @error type_error(sim, S) if Sim is not a simulator
+sim_stop(Sim) :-
+    must_be_sim_(Sim),
+    Sim = sim(Pid, ToChild, _),
     catch(close(ToChild), _, close(ToChild, [force(true)])),
     wait_exit_(Pid, 50).
 
@@ -100,28 +106,40 @@ kill_(Pid) :-
 %!  sim_robot_spec(+Sim, -Spec) is det.
 %
 %   The link spec of the controller's pty: `pty:/dev/pts/N`.
-sim_robot_spec(sim(_, _, Info), Spec) :-
+%   @error type_error(sim, S) if Sim is not a simulator
+sim_robot_spec(Sim, Spec) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(robot_pty(Path), Info),
     atom_concat('pty:', Path, Spec).
 
 %!  sim_robot_tcp_spec(+Sim, -Spec) is semidet.
 %
 %   `tcp:localhost:Port` when the simulator serves TCP (tcp(Port)).
-sim_robot_tcp_spec(sim(_, _, Info), Spec) :-
+%   @error type_error(sim, S) if Sim is not a simulator
+sim_robot_tcp_spec(Sim, Spec) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(robot_tcp(Port), Info),
     format(atom(Spec), 'tcp:localhost:~w', [Port]).
 
 %!  sim_frames_dir(+Sim, -Dir) is semidet.
 %
 %   The folder where camera N's current frame is camN.pgm.
-sim_frames_dir(sim(_, _, Info), Dir) :-
+%   @error type_error(sim, S) if Sim is not a simulator
+sim_frames_dir(Sim, Dir) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(frames(Dir), Info).
 
 %!  sim_vision_spec(+Sim, -Spec) is semidet.
 %
 %   `pty:/dev/pts/N` of the vision station the simulator started
 %   (station(true)).
-sim_vision_spec(sim(_, _, Info), Spec) :-
+%   @error type_error(sim, S) if Sim is not a simulator
+sim_vision_spec(Sim, Spec) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(vision_pty(Path), Info),
     atom_concat('pty:', Path, Spec).
 
@@ -132,6 +150,7 @@ sim_vision_spec(sim(_, _, Info), Spec) :-
 %     name or none), parts (list of part(Name, Type, xyzrpy(...)) in the
 %     world frame, mm and degrees), requests (lines received), executed
 %     (motions performed).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_truth(Sim, State) :-
     sim_control(Sim, truth, State).
 
@@ -141,6 +160,7 @@ sim_truth(Sim, State) :-
 %   noise_reply, partial_reply, alarm, stall(Seconds), lose_request,
 %   corrupt_request, exit act on the next request; alarm_now and
 %   disconnect at once.
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_fault(Sim, Fault) :-
     must_be(ground, Fault),
     sim_control(Sim, fault(Fault), ok).
@@ -150,6 +170,7 @@ sim_fault(Sim, Fault) :-
 %   Back to the state the simulator started in: the arm at home, the
 %   parts where the cell file puts them, no faults armed, counters and
 %   log cleared (so tests can share one simulator).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_reset(Sim) :-
     sim_control(Sim, reset, ok).
 
@@ -157,6 +178,7 @@ sim_reset(Sim) :-
 %
 %   The byte log, oldest first: host(Line), controller(Line),
 %   dropped(Line).
+%   @error type_error(sim, S) if Sim is not a simulator
 sim_log(Sim, Entries) :-
     sim_control(Sim, log, Entries).
 
@@ -166,7 +188,9 @@ sim_log(Sim, Entries) :-
 %
 %   @error domain_error(sim_control_request, Request) for an unknown
 %   request, and whatever error the simulator met doing it
-sim_control(sim(_, _, Info), Request, Answer) :-
+sim_control(Sim, Request, Answer) :-
+    must_be_sim_(Sim),
+    Sim = sim(_, _, Info),
     memberchk(control(Port), Info),
     setup_call_cleanup(
         tcp_connect(localhost:Port, Pair, []),
@@ -178,6 +202,14 @@ sim_control(sim(_, _, Info), Request, Answer) :-
     (   Answer0 = failed(Error)
     ->  throw(Error)
     ;   Answer = Answer0
+    ).
+
+must_be_sim_(Sim) :-
+    (   compound(Sim),
+        Sim = sim(_, _, _)
+    ->  true
+    ;   must_be(nonvar, Sim),
+        type_error(sim, Sim)
     ).
 
 :- multifile prolog:error_message//1.
