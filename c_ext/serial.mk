@@ -15,8 +15,8 @@ $(SERIAL_LIB): c_ext/serial4pl.c | deps $(LIBDIR)
 	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
 	    -o $@ $< -lutil
 
-# The simulated cell with a prompt for controller commands (until the
-# REPL connects to the simulated cell itself): make sim ARGS=--wire-speed
+# The simulated cell alone, with a prompt for raw controller lines
+# (protocol work without the REPL): make sim ARGS=--wire-speed
 sim: deps all
 	@$(SWIPL) prolog/sim/sim_driver.pl -- $(ARGS)
 
