@@ -8,6 +8,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(process)).
+:- use_module(library(filesex)).
 :- use_module('../prolog/paths').
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/repl/session').
@@ -52,11 +53,24 @@ session(Script, Options, Out, Session, Handles) :-
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
-sim_gone(handles(sim(sim(Pid, _, _), Station), _, _, _)) :-
+sim_gone(handles(Sim, _, _, _)) :-
+    Sim = sim(Pid, _, Info),
     gone_(Pid),
-    (   Station = station(SPid)
-    ->  gone_(SPid)
+    (   memberchk(vision_pid(SPid), Info)
+    ->  pid_gone_(SPid, 50)
     ;   true
+    ).
+
+% The station is the simulator's child, not ours: gone when /proc no
+% longer has it (init reaps it at once if the simulator did not).
+pid_gone_(Pid, N) :-
+    format(atom(Dir), '/proc/~w', [Pid]),
+    (   \+ exists_directory(Dir)
+    ->  true
+    ;   N > 0
+    ->  sleep(0.1),
+        N1 is N - 1,
+        pid_gone_(Pid, N1)
     ).
 
 gone_(Pid) :-
@@ -79,9 +93,26 @@ test(find_through_the_session) :-
 
 test(end_of_input_stops_the_simulator_and_station) :-
     session("", [], Out, _, H),
-    assertion(H = handles(sim(_, station(_)), _, _, _)),
+    assertion(( H = handles(sim(_, _, Info), _, _, _),
+                 memberchk(vision_pid(_), Info) )),
     assertion(has(Out, "vision station on pty:")),
     assertion(sim_gone(H)).
+
+% A simulator that is killed (no at_halt, no disengage) must not leave
+% its vision station behind: the station watches its parent.
+test(station_ends_when_the_simulator_is_killed) :-
+    tmp_file(frames, Dir),
+    make_directory(Dir),
+    sim_start([time_scale(0), frames(Dir), station(true)], Sim),
+    Sim = sim(Pid, _, Info),
+    memberchk(vision_pid(SPid), Info),
+    format(atom(Proc), '/proc/~w', [SPid]),
+    assertion(exists_directory(Proc)),
+    process_kill(Pid, kill),
+    process_wait(Pid, _),
+    catch(sim_stop(Sim), _, true),
+    assertion(pid_gone_(SPid, 50)),
+    delete_directory_and_contents(Dir).
 
 test(exit_stops_the_simulator) :-
     session("exit\n", Out, _, H),

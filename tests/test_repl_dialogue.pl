@@ -34,7 +34,7 @@ run_dialogue :-
     ),
     shared_cell([], Cell),
     script_session(Cell, Script, Out, Session),
-    Cell = cell(_, _, handles(sim(Sim, _), _, _, _)),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
     sim_truth(Sim, Truth),
     sim_log(Sim, Log),
     close_shared_cells,

@@ -59,6 +59,33 @@ test(interrupt_while_waiting_keeps_the_session) :-
     assertion(Status == exit(0)),
     assertion(has(Rest, "The plate is at :")).
 
+% A Ctrl-C at the terminal goes to the terminal's foreground process
+% group.  The launcher is put in a group of its own, as a shell would,
+% and the whole group gets SIGINT: the simulated controller and its
+% vision station (in a session of their own) must still answer, so
+% the disk is found by vision and the gripper moves to it.
+test(interrupt_to_the_process_group_leaves_the_cell_running) :-
+    tmp_file(journal, J),
+    process_create(path(swipl), ['prolog/tskmstr.pl', '--journal', J],
+                   [stdin(pipe(In)), stdout(pipe(O)), process(Pid),
+                    detached(true)]),
+    wait_prompt_(O),
+    format(atom(Group), '-~w', [Pid]),
+    process_create(path(kill), ['-INT', '--', Group], [process(K)]),
+    process_wait(K, exit(0)),
+    read_line_to_string(O, L2),
+    assertion(has(L2, "Interrupted")),
+    format(In, "move the gripper to the grasp_point on the disk.~n", []),
+    close(In),
+    read_string(O, _, Rest),
+    close(O),
+    process_wait(Pid, Status),
+    catch(delete_file(J), _, true),
+    assertion(Status == exit(0)),
+    assertion(has(Rest, "disk added to the world model")),
+    assertion(has(Rest, "<move command> MOVETO")),
+    assertion(has(Rest, "\nOk\n")).
+
 % The session is waiting once the arm is in step (the last start-up line).
 wait_prompt_(O) :-
     read_line_to_string(O, L),

@@ -26,7 +26,7 @@ user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 % the cell the tests share, with the lines the controller received.
 session(Script, [], Out, Session, Sent) :-
     shared_cell([vision(none)], Cell),
-    Cell = cell(_, _, handles(sim(Sim, _), _, _, _)),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
     sim_control(Sim, clear_log, ok),
     script_session(Cell, Script, Out, Session),
     sim_log(Sim, Log),

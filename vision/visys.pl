@@ -444,6 +444,7 @@ station_(Options) :-
     exclude([O]>>functor(O, calibration, _), AOpts0, AOpts),
     station_config([source(Source), library(Lib), cameras(Cameras),
                     analysis(AOpts)|Cals], Config),
+    watch_parent_,
     (   option(listen(Port), Options)
     ->  station_listen_(Port, Config)
     ;   station_link_(Options, Link),
@@ -479,6 +480,36 @@ accept_loop_(Socket, Config) :-
     ->  true
     ;   accept_loop_(Socket, Config)
     ).
+
+% A station ends when the process that started it goes (killed, or
+% crashed without closing the link): a thread polls this process's
+% parent (Linux /proc/self/stat) and halts once it has changed, i.e.
+% the station was re-parented to init or a subreaper.  Without /proc
+% there is no watch.
+watch_parent_ :-
+    (   parent_pid_(Parent)
+    ->  thread_create(watch_parent_(Parent), _, [detached(true)])
+    ;   true
+    ).
+
+watch_parent_(Parent) :-
+    sleep(0.5),
+    (   parent_pid_(Parent)
+    ->  watch_parent_(Parent)
+    ;   halt(0)
+    ).
+
+parent_pid_(Parent) :-
+    catch(setup_call_cleanup(open('/proc/self/stat', read, In),
+                             read_string(In, _, Stat),
+                             close(In)),
+          _, fail),
+    sub_string(Stat, B, _, _, ")"),
+    \+ ( sub_string(Stat, B1, _, _, ")"), B1 > B ),
+    B2 is B + 2,
+    sub_string(Stat, B2, _, 0, Rest),
+    split_string(Rest, " ", "", [_State, PpidS|_]),
+    number_string(Parent, PpidS).
 
 station_link_(Options, Link) :-
     (   option(pty(true), Options)

@@ -19,8 +19,6 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(filesex)).
-:- use_module(library(process)).
-:- use_module(library(readutil)).
 :- use_module('../paths').
 :- use_module(dialogue).
 :- use_module(session).
@@ -39,9 +37,10 @@
 /** <module> Wiring the session to the cell
 
 Handles is `handles(Sim, Robot, Vision, TmpDir)`: the simulator
-(sim_cell.pl) with the vision station it feeds, `sim(Sim, Station)`, or
-`none`; the robot link; the vision link or `none`; and the folder of the
-simulated camera frames or `none`.  Station is `station(Pid)` or `none`.
+(sim_cell.pl's sim_start/2, which also runs the vision station on its
+frames unless `vision(_)` is given) or `none`; the robot link; the
+vision link or `none`; and the folder of the simulated camera frames or
+`none`.
 */
 
 %!  cell_open(+Dialogue, +Options, -Services, -State) is det.
@@ -103,86 +102,46 @@ open_devices_(D, Options, CellFile, Robot, Handles) :-
     ;   tmp_dir_(Frames),
         option(time_scale(TS), Options, 0.1),
         option(sim(SimOpts0), Options, []),
-        append(SimOpts0, [cell(CellFile), frames(Frames), time_scale(TS)],
+        sim_station_(Options, Station),
+        append(SimOpts0, [cell(CellFile), frames(Frames), time_scale(TS),
+                          station(Station)],
                SimOpts),
         dialogue_note(D, "starting the simulated cell ...", []),
-        sim_start(SimOpts, Sim0),
-        Sim = sim(Sim0, none),
-        sim_robot_spec(Sim0, RSpec)
+        catch(sim_start(SimOpts, Sim), E0,
+              ( stop_sim_(none, Frames), throw(E0) )),
+        sim_robot_spec(Sim, RSpec)
     ),
     catch(robot_link_open(RSpec, Robot, R, []), E,
           ( stop_sim_(Sim, Frames), throw(E) )),
     dialogue_note(D, "robot controller on ~w", [RSpec]),
-    catch(open_vision_(D, Options, CellFile, Frames, Sim, Sim1, V), E2,
+    catch(open_vision_(D, Options, Sim, V), E2,
           ( robot_link_close(R), stop_sim_(Sim, Frames), throw(E2) )),
-    Handles = handles(Sim1, R, V, Frames).
+    Handles = handles(Sim, R, V, Frames).
 
-% The vision station: the given link, or for the simulated cell a
-% `visys station` reading the simulator's camera frames.
-open_vision_(D, Options, CellFile, Frames, Sim0, Sim, V) :-
+% The simulator starts the vision station on its camera frames
+% (sim_cell.pl's station(true)) unless a station is given or refused,
+% so the station lives exactly as long as the simulator.
+sim_station_(Options, Station) :-
+    (   option(vision(_), Options)
+    ->  Station = false
+    ;   Station = true
+    ).
+
+% The vision link: the given station, the simulator's, or none.
+open_vision_(D, Options, Sim, V) :-
     (   option(vision(none), Options)
-    ->  Sim = Sim0,
-        V = none,
+    ->  V = none,
         dialogue_note(D, "no vision station", [])
-    ;   option(vision(VSpec), Options)
-    ->  Sim = Sim0,
-        vision_link_open(VSpec, V, []),
+    ;   (   option(vision(VSpec), Options)
+        ->  true
+        ;   Sim \== none
+        ->  sim_vision_spec(Sim, VSpec)
+        )
+    ->  vision_link_open(VSpec, V, []),
         dialogue_note(D, "vision station on ~w", [VSpec])
-    ;   Sim0 = sim(S, none),
-        Frames \== none
-    ->  start_station_(CellFile, Frames, Pid, VSpec),
-        Sim = sim(S, station(Pid)),
-        catch(vision_link_open(VSpec, V, []), E,
-              ( stop_station_(station(Pid)), throw(E) )),
-        dialogue_note(D, "vision station on ~w", [VSpec])
-    ;   Sim = Sim0,
-        V = none,
+    ;   V = none,
         dialogue_note(D, "no vision station (--vision DEV): parts not in \c
                           the world model cannot be found", [])
-    ).
-
-start_station_(CellFile, Frames, Pid, Spec) :-
-    absolute_file_name(tskmstr_root('vision/visys.pl'), Visys,
-                       [access(read)]),
-    absolute_file_name(tskmstr_root('vision/shapes/demo.shapes'), Shapes,
-                       [access(read)]),
-    absolute_file_name(CellFile, Cell, [file_type(prolog), access(read)]),
-    format(atom(Source), '--source=dir:~w', [Frames]),
-    format(atom(Lib), '--library=~w', [Shapes]),
-    format(atom(CellOpt), '--cell=~w', [Cell]),
-    % its own session: a Ctrl-C at the terminal is for the REPL, which
-    % stops a command; it must not kill the station
-    process_create(path(swipl),
-                   [Visys, station, Source, Lib, CellOpt, '--pty=true'],
-                   [stdout(pipe(Out)), process(Pid), detached(true)]),
-    call_cleanup(station_pty_(Out, Line), close(Out, [force(true)])),
-    (   split_string(Line, " ", "", ["pty", Path])
-    ->  atom_concat('pty:', Path, Spec)
-    ;   stop_station_(station(Pid)),
-        throw(error(tskmstr(station_failed(Line)), _))
-    ).
-
-station_pty_(Out, Line) :-
-    wait_for_input([Out], Ready, 30),
-    (   Ready == []
-    ->  Line = timeout
-    ;   read_line_to_string(Out, Line)
-    ).
-
-stop_station_(none).
-stop_station_(station(Pid)) :-
-    wait_exit_(Pid, 20).
-
-wait_exit_(Pid, N) :-
-    catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
-    (   Status \== timeout
-    ->  true
-    ;   N =< 0
-    ->  catch(process_kill(Pid, kill), _, true),
-        catch(process_wait(Pid, _), _, true)
-    ;   sleep(0.1),
-        N1 is N - 1,
-        wait_exit_(Pid, N1)
     ).
 
 tmp_dir_(Dir) :-
@@ -190,10 +149,9 @@ tmp_dir_(Dir) :-
     make_directory(Dir).
 
 stop_sim_(Sim, Frames) :-
-    (   Sim = sim(S, Station)
-    ->  catch(stop_station_(Station), _, true),
-        catch(sim_stop(S), _, true)
-    ;   true
+    (   Sim == none
+    ->  true
+    ;   catch(sim_stop(Sim), _, true)
     ),
     (   Frames == none
     ->  true
@@ -317,8 +275,3 @@ flag_words_(fixed, fixed, 'fixed both ways').
 flag_words_(fixed, unfixed, 'the second moves with the first').
 flag_words_(unfixed, fixed, 'the first moves with the second').
 flag_words_(unfixed, unfixed, 'not fixed').
-
-:- multifile prolog:message//1.
-
-prolog:message(error(tskmstr(station_failed(Line)), _)) -->
-    [ 'The vision station did not start: ~w'-[Line] ].

@@ -270,7 +270,7 @@ station_start_(Config, Info) :-
         % whatever else it prints goes to our standard error, so that
         % a write of the station never meets a closed pipe
         thread_create(copy_lines_(Out, user_error), _, [detached(true)]),
-        Info = [vision_pty(Path)]
+        Info = [vision_pty(Path), vision_pid(Pid)]
     ).
 
 copy_lines_(In, Out) :-

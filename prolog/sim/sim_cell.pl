@@ -29,9 +29,16 @@ it is ready and returns
     sim(Pid, ToChild, Info)
 
 Info is the list the simulator announced (robot_pty(Path),
-robot_tcp(Port), control(Port), frames(Dir)).  The child ends when
+robot_tcp(Port), control(Port), frames(Dir), and with station(true)
+vision_pty(Path) and vision_pid(Pid), the station's process id).  The child ends when
 sim_stop/1 closes its standard input, and also when this process dies
 (its standard input closes), so no simulator outlives its user.
+
+The child runs in a session of its own (`detached(true)`, setsid), and
+so does the vision station it starts (station(true)): a Ctrl-C at the
+terminal of the process that started it (the REPL of `make run`) goes
+to that process's foreground process group only, so it interrupts the
+REPL's command and leaves the simulated cell running.
 */
 
 %!  sim_start(+Options, -Sim) is det.
@@ -49,7 +56,8 @@ sim_start(Options, Sim) :-
     process_create(path(swipl), [File, '--', Arg],
                    [ stdin(pipe(ToChild)),
                      stdout(pipe(FromChild)),
-                     process(Pid)
+                     process(Pid),
+                     detached(true)
                    ]),
     catch(ready_(FromChild, Info), E,
           ( kill_(Pid),
