@@ -51,12 +51,14 @@ test(unknown_task_offers_teach_mode) :-
     assertion(has(Out, "The plate is at :")).
 
 test(error_paths_each_reported_session_goes_on) :-
-    session("@#$%\n\nmoov the box.\nthe the the.\n\c
+    % a misspelt verb is offered as a new verb (issue 9); n: the error
+    session("@#$%\n\nmoov the box.\nn\nthe the the.\n\c
              move the gripper to the box.\n\c
              move the robot to position(30000,0,0,3000,0,0,0).\n\c
              move the plate up 1 inches.\n\c
              move the gripper up 5 degrees.\n\c
              find the plate.\n", Out),
+    assertion(has(Out, "teach it as a new verb?(y/n)n\n")),
     assertion(has(Out, "Error: Unknown word 'moov' at column 0")),
     assertion(has(Out, "Syntax error at column 0")),
     assertion(has(Out, "Cannot find the box in the world model")),

@@ -5,6 +5,10 @@
 :- use_module(library(plunit)).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(aggregate)).
+:- use_module(library(yall)).
 
 run(Args, Input, Out, Status) :-
     process_create(path(swipl), ['prolog/tskmstr.pl'|Args],
@@ -85,6 +89,80 @@ test(interrupt_to_the_process_group_leaves_the_cell_running) :-
     assertion(has(Rest, "disk added to the world model")),
     assertion(has(Rest, "<move command> MOVETO")),
     assertion(has(Rest, "\nOk\n")).
+
+% The acceptance scripts as the issues ask for them: the launcher with
+% --batch, as a process, on the simulated cell.  The device lines
+% ("      - <label> LINE") are the lines the controller was sent.
+batch(Script, Extra, Out) :-
+    tmp_file(journal, J),
+    append(['--batch', Script, '--journal', J], Extra, Args),
+    run(Args, "", Out, Status),
+    catch(delete_file(J), _, true),
+    assertion(Status == exit(0)).
+
+device_lines(Out, Lines) :-
+    split_string(Out, "\n", "", All),
+    findall(L, ( member(A, All),
+                 string_concat("      - <", R, A),
+                 once(sub_string(R, B, _, _, "> ")),
+                 B2 is B + 2,
+                 sub_string(R, B2, _, 0, L) ),
+            Lines).
+
+count_of(Out, Sub, N) :-
+    aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
+
+test(batch_executable_dialogue_of_figures_5_2_to_5_10) :-
+    batch('tests/dialogues/executable.txt', [], Out),
+    assertion(\+ has(Out, "Failed")),
+    assertion(\+ has(Out, "Error")),
+    count_of(Out, "consulting Vision System", V),
+    assertion(V == 1),
+    assertion(has(Out, "disk added to the world model")),
+    assertion(has(Out, "The disk is at :\nX = 17.00in Y = 0.00in Z = 0.00in")),
+    device_lines(Out, Lines),
+    assertion(memberchk("OPEN 10", Lines)),
+    assertion(memberchk("CLOSE 20", Lines)).
+
+% Issue 9's first test: figures 5.11-5.15 with --batch; the executed
+% insert and the insert for bolt2/hole2 send these controller commands
+% (nothing is sent while teaching).  Then save, a new process that
+% consults the file at start (--tasks): the same commands as before.
+test(batch_teach_dialogue_then_save_restart_consult,
+     [setup(tmp_file(tasks, F)), cleanup(catch(delete_file(F), _, true))]) :-
+    batch('tests/dialogues/teach.txt', [], Out),
+    assertion(\+ has(Out, "Error")),
+    assertion(has(Out, "----- Teach Interface 1 -----")),
+    count_of(Out, "\nOk\n", Oks),
+    assertion(Oks == 3),
+    device_lines(Out, Lines),
+    maplist([L, K]>>split_string(L, " ", "", [K|_]), Lines, Kinds),
+    assertion(Kinds == ["OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN",
+                        "MOVETO",
+                        "OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN"]),
+    length(First, 5),
+    append(First, _, Lines),
+    read_file_to_string('tests/dialogues/teach.txt', Script, []),
+    once(sub_string(Script, B, _, _, "% Execute?")),
+    sub_string(Script, 0, B, _, Teach),
+    tmp_file(script, S1),
+    setup_call_cleanup(open(S1, write, O1),
+                       format(O1, "~sn~nsave ~w~n", [Teach, F]),
+                       close(O1)),
+    batch(S1, [], Out1),
+    delete_file(S1),
+    device_lines(Out1, []),
+    assertion(has(Out1, "saved 2 task clause(s)")),
+    tmp_file(script, S2),
+    setup_call_cleanup(open(S2, write, O2),
+                       format(O2, "insert the shaft of bolt1 into hole1 on \c
+                                   the plate.~n", []),
+                       close(O2)),
+    batch(S2, ['--tasks', F], Out2),
+    delete_file(S2),
+    assertion(has(Out2, "consulted")),
+    device_lines(Out2, Lines2),
+    assertion(Lines2 == First).
 
 % The session is waiting once the arm is in step (the last start-up line).
 wait_prompt_(O) :-

@@ -24,11 +24,11 @@ user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 % session(+Script, +Options, -Out, -Session, -SentLines): a session on
 % the cell the tests share, with the lines the controller received.
-session(Script, [], Out, Session, Sent) :-
+session(Script, Options, Out, Session, Sent) :-
     shared_cell([vision(none)], Cell),
     Cell = cell(_, _, handles(Sim, _, _, _)),
     sim_control(Sim, clear_log, ok),
-    script_session(Cell, Script, Out, Session),
+    script_session(Cell, Script, Options, Out, Session),
     sim_log(Sim, Log),
     findall(L, ( member(host(L), Log), L \== "MANIP" ), Sent).
 
@@ -36,6 +36,11 @@ has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
 count(Out, Sub, N) :-
     aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
+
+% count/3 with N given: an assertion (so a failing count is reported).
+count_is(Out, Sub, N) :-
+    count(Out, Sub, N0),
+    assertion(N0 == N).
 
 script(Script) :-
     read_file_to_string('tests/dialogues/teach.txt', Script, []).
@@ -233,5 +238,127 @@ delete_existing_(F) :-
     ->  delete_file(F)
     ;   true
     ).
+
+% Issue 9: a verb the dictionary does not know.  "stack" is no word of
+% the dictionary; the command fails only because of it, so the session
+% offers to make it a verb, and then to teach it.
+stack_teach("stack the bolt1 onto the plate.\ny\ny\ny\ny\nn\n\c
+             open the gripper.\n\c
+             move the gripper onto the head of bolt1.\nend\nn\n").
+
+test(unknown_verb_taught_as_a_new_verb) :-
+    stack_teach(Teach),
+    string_concat(Teach, "stack the bolt2 onto the plate.\n", Script),
+    session(Script, [], Out, Session, Sent),
+    assertion(has(Out, "* Unknown word 'stack' at column 0: teach it as a \c
+                        new verb?(y/n)y")),
+    assertion(has(Out, "* Unknown Task: stack Do you wish to enter Teach \c
+                        mode?(y/n)y")),
+    assertion(has(Out, "task stack taught: 2 step(s)")),
+    % the second command is known: no question, and it runs for bolt2
+    count_is(Out, "teach it as a new verb", 1),
+    assertion(has(Out, "pallet.slot2 . on^ . bolt2.head")),
+    kinds(Sent, Kinds),
+    assertion(Kinds == ["OPEN", "MOVETO"]),
+    session_library(Session, Lib),
+    assertion(task_library_has_verb(Lib, stack)).
+
+test(unknown_verb_declined_is_the_syntax_error) :-
+    session("stack the bolt1 onto the plate.\nn\n", [], Out, _, _),
+    assertion(has(Out, "teach it as a new verb?(y/n)n")),
+    assertion(has(Out, "Error: Unknown word 'stack' at column 0")),
+    assertion(\+ has(Out, "Unknown Task")).
+
+% A stray answer line (y, n, yes, no) is not offered as a verb.
+test(stray_answer_is_not_offered_as_a_verb) :-
+    session("lift the plate.\nn\ny\nfind the plate.\n", [], Out, _, _),
+    assertion(\+ has(Out, "teach it as a new verb")),
+    assertion(has(Out, "Unknown word 'y'")),
+    assertion(has(Out, "The plate is at :")).
+
+% Not offered when an unknown word is not the verb, or when the line has
+% another unknown word too.
+test(unknown_word_that_is_not_the_verb_is_not_offered) :-
+    session("move the gripper to the wibble.\n\c
+             stack the wibble onto the plate.\n", [], Out, _, _),
+    assertion(\+ has(Out, "teach it as a new verb")),
+    assertion(has(Out, "Unknown word 'wibble'")),
+    assertion(has(Out, "Unknown word 'stack'")).
+
+test(new_verb_inside_an_explanation) :-
+    session("lift the plate.\ny\nn\nstack the bolt1 onto the plate.\ny\ny\nn\n\c
+             open the gripper.\nend\nend\nn\nstack the bolt1 onto the plate.\n",
+            [], Out, Session, Sent),
+    assertion(has(Out, "----- Teach Interface 1 -----\n? stack the bolt1")),
+    assertion(has(Out, "task stack taught: 1 step(s)")),
+    assertion(has(Out, "task lift taught: 1 step(s)")),
+    assertion(Sent == ["OPEN 100"]),
+    session_library(Session, Lib),
+    task_library_verbs(Lib, Verbs),
+    assertion(Verbs == [stack, lift]).
+
+% A saved file of a new verb's task works in a fresh session: consulting
+% it makes the verb a word again.
+test(new_verb_saved_and_consulted_in_a_fresh_session,
+     [setup(tmp_file(tasks, F)), cleanup(delete_existing_(F))]) :-
+    stack_teach(Teach),
+    format(string(S1), "~ssave ~w\n", [Teach, F]),
+    session(S1, [], _, _, []),
+    read_file_to_string(F, Text, []),
+    assertion(has(Text, "com(v(stack, []), nil, f(BOLT1, [loc(of, BOLT1, BOLT1_LOC)])")),
+    format(string(S2), "consult ~w\nstack the bolt2 onto the plate.\n", [F]),
+    session(S2, [], Out, _, Sent),
+    assertion(\+ has(Out, "teach it as a new verb")),
+    assertion(\+ has(Out, "Unknown")),
+    kinds(Sent, Kinds),
+    assertion(Kinds == ["OPEN", "MOVETO"]).
+
+% Journal: declining the recovery and teaching the same task again puts
+% it twice in the journal; the next recovery offers and adds it once.
+% Its verb (new to the dictionary) works after the recovery.
+test(journal_recovery_does_not_duplicate_tasks,
+     [setup(tmp_file(journal, J)), cleanup(delete_existing_(J))]) :-
+    stack_teach(Teach),
+    session(Teach, [journal(J)], _, _, _),
+    format(string(S2), "n\n~s", [Teach]),
+    session(S2, [journal(J)], Out2, _, _),
+    assertion(has(Out2, "1 task clause(s) were taught and not saved")),
+    assertion(has(Out2, "task stack taught")),
+    read_file_to_string(J, JT, []),
+    count_is(JT, "com(v(stack", 2),
+    session("y\nlist\nstack the bolt2 onto the plate.\n", [journal(J)],
+            Out3, Session3, Sent3),
+    assertion(has(Out3, "1 task clause(s) were taught and not saved")),
+    count_is(Out3, "com(v(stack, [])", 1),
+    session_library(Session3, Lib),
+    task_library_verb_tasks(Lib, stack, Tasks),
+    assertion(length(Tasks, 1)),
+    kinds(Sent3, Kinds),
+    assertion(Kinds == ["OPEN", "MOVETO"]).
+
+% After a recovery, the journal's tasks are in the library: recovering
+% them again (or consulting the same file again) adds nothing.
+test(recovered_tasks_not_offered_again_once_known,
+     [setup(tmp_file(journal, J)), cleanup(delete_existing_(J))]) :-
+    stack_teach(Teach),
+    session(Teach, [journal(J)], _, _, _),
+    format(string(S2), "y\nconsult ~w\nlist\n", [J]),
+    session(S2, [journal(J)], Out, _, _),
+    assertion(has(Out, ": 0 task clause(s)")),
+    count_is(Out, "com(v(stack, [])", 1).
+
+% Conditions inside an explanation are refused with a clear message
+% and not added; the explanation goes on.
+test(condition_inside_an_explanation_is_refused) :-
+    session("lift the plate.\ny\nn\n\c
+             if the bolt1 is on the pallet, find the bolt1.\n\c
+             open the gripper.\nend\nn\n", [], Out, Session, _),
+    assertion(has(Out, "Conditions (\"if ...\") are not supported inside \c
+                        a task explanation")),
+    assertion(has(Out, "not added to the task")),
+    assertion(has(Out, "task lift taught: 1 step(s)")),
+    session_library(Session, Lib),
+    task_library_verb_tasks(Lib, lift, [task(_, [Step], _)]),
+    assertion(Step = com(v(open, _), _, _, _)).
 
 :- end_tests(repl_teach).

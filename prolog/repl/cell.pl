@@ -79,8 +79,9 @@ cell_open(D, Options, Services, State, Handles) :-
     Devices = devices(_, Vision, Cams),
     Dry = devices(dry, Vision, Cams),
     (   option(parse(Parser), Options)
-    ->  true
-    ;   language_parser(Cell, Parser)
+    ->  NewVerb = none
+    ;   language_parser(Cell, Parser),
+        NewVerb = repl_language:language_add_verb
     ),
     findall(Verb, primitive_verb(Verb), Verbs),
     services(Services,
@@ -91,6 +92,7 @@ cell_open(D, Options, Services, State, Handles) :-
                teach(repl_teach:teach_unknown),
                describe(repl_cell:describe_),
                shutdown(repl_cell:shutdown_(Handles)),
+               new_verb(NewVerb),
                primitive_verbs(Verbs)
              ]).
 

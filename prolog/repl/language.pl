@@ -4,6 +4,7 @@
 */
 :- module(repl_language,
           [ language_parser/2,         % +Cell, -Parser
+            language_add_verb/3,       % +Word, +Context0, -Context
             cell_dictionary/2          % +Cell, -Dictionary
           ]).
 :- use_module(library(error)).
@@ -29,15 +30,13 @@
 language_parser(Cell, repl_language:parse_(Dict)) :-
     cell_dictionary(Cell, Dict).
 
-% The session's context is lctx(Labels, Referents): the words the user
-% made nouns by assigning them, and the referents of pronouns.
-parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs)) :-
-    (   C0 = lctx(Labels0, Refs0)
-    ->  true
-    ;   Labels0 = [],
-        Refs0 = []
-    ),
-    dictionary_add_words(noun, Labels0, Dict0, Dict),
+% The session's context is lctx(Labels, Referents, Verbs): the words
+% the user made nouns by assigning them, the referents of pronouns, and
+% the words the user made verbs by teaching them.
+parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs, Verbs)) :-
+    context_(C0, Labels0, Refs0, Verbs),
+    dictionary_add_words(noun, Labels0, Dict0, Dict1),
+    dictionary_add_words(verb, Verbs, Dict1, Dict),
     catch(parse_command(Text, Tree, [dictionary(Dict)]), E,
           new_label_(E, Text, Dict, Labels0, Labels, Tree)),
     (   var(Labels)
@@ -45,6 +44,24 @@ parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs)) :-
     ;   true
     ),
     tree_templates(Tree, Refs0, Templates, Refs).
+
+context_(none, [], [], []).
+context_(lctx(Labels, Refs, Verbs), Labels, Refs, Verbs).
+
+%!  language_add_verb(+Word, +Context0, -Context) is det.
+%
+%   The session's new_verb service: Context is Context0 (a context of
+%   parse_/5, or `none`) where Word is also a verb, for the rest of the
+%   session (teach mode's verbs the dictionary did not have, and the
+%   verbs of consulted tasks).
+
+language_add_verb(Word, C0, lctx(Labels, Refs, Verbs)) :-
+    must_be(atom, Word),
+    context_(C0, Labels, Refs, Verbs0),
+    (   memberchk(Word, Verbs0)
+    ->  Verbs = Verbs0
+    ;   Verbs = [Word|Verbs0]
+    ).
 
 % `assign NAME to ...` names a new frame: an unknown word there becomes
 % a noun (once), and stays one for the rest of the session.

@@ -26,6 +26,8 @@
             session_lang/2,            % +Session, -LangCtx
             session_update/3,          % +Session0, +Changes, -Session
             session_execute/3,         % +Template, +Session0, -Session
+            session_parse/5,           % +Session, +Line, +LangCtx0,
+                                       % -Templates, -LangCtx
             session_option/2,          % +Session, ?Option
             session_journal_task/2     % +Session, +Task
           ]).
@@ -54,7 +56,11 @@ Services, built with services/2 from a list of `Name(Closure)`:
   - `teach(T)`: `call(T, Session0, Verb, Template, Session)`: what
     answering y to `Unknown Task` does (issue 9; until then a note
     that teaching is not available);
-  - `shutdown(X)`: `call(X, State)` at exit.
+  - `shutdown(X)`: `call(X, State)` at exit;
+  - `new_verb(V)`: `call(V, Word, Context0, Context)`, the language
+    context with Word also a verb (teaching a verb the dictionary does
+    not know; the verbs of consulted tasks); `none` (the default): no
+    new verbs.
 
 The session value is
 `session(Dialogue, Services, Library, State, Log, Options, LangCtx)`,
@@ -84,6 +90,7 @@ services(services(All), Parts) :-
                  teach(session:no_teach_),
                  shutdown(session:no_shutdown_),
                  dry_primitives(none),
+                 new_verb(none),
                  primitive_verbs(Vs)
                ],
     merge_options(Parts, Defaults, All).
@@ -390,7 +397,17 @@ consult_file_(File, S0, S) :-
     service_(Sv, primitive_verbs, Verbs),
     task_file_consult(File, Verbs, Lib0, Lib, N),
     dialogue_note(D, "consulted ~w: ~d task clause(s)", [File, N]),
-    S = session(D, Sv, Lib, State, Log, Opts, LC).
+    service_(Sv, new_verb, NewVerb),
+    task_library_verbs(Lib, Taught),
+    (   NewVerb == none
+    ->  LC1 = LC
+    ;   foldl(NewVerb, Taught, LC, LC1)
+    ),
+    S = session(D, Sv, Lib, State, Log, Opts, LC1).
+
+% (The verbs of a task file are its heads' verbs: each becomes a word
+% of the language, so a file of tasks for verbs the dictionary lacks
+% works in a fresh session.)
 
 log_entry_(D, entry(N, Text, Templates, Trace, Outcome)) :-
     dialogue_say(D, "~d: ~s", [N, Text]),
@@ -409,11 +426,11 @@ log_trace_(D, primitive(Depth, T)) :-
 % in order, stopping at the first that does not succeed.
 command_(Line, S0, S) :-
     S0 = session(D, Sv, Lib, State0, Log0, Opts, LC0),
-    service_(Sv, parse, Parse),
     dialogue_note(D, "Imperative Command: ~s", [Line]),
-    (   catch(call(Parse, Line, LC0, Templates, LC1), E, true)
-    ->  true
-    ;   E = error(tskmstr(no_meaning(Line)), _)
+    catch(session_parse(S0, Line, LC0, Templates, LC1), E, true),
+    (   E == interrupted
+    ->  throw(E)
+    ;   true
     ),
     length(Log0, N0),
     N is N0 + 1,
@@ -428,10 +445,53 @@ command_(Line, S0, S) :-
         ),
         S1 = session(D, Sv, Lib, State0, Log0, Opts, LC1),
         run_templates_(Templates, S1, S2, [], Trace, Outcome),
-        S2 = session(_, _, Lib2, State2, Log2, _, _),
+        S2 = session(_, _, Lib2, State2, Log2, _, LC2),
         Entry = entry(N, Line, Templates, Trace, Outcome),
-        S3 = session(D, Sv, Lib2, State2, [Entry|Log2], Opts, LC1),
+        S3 = session(D, Sv, Lib2, State2, [Entry|Log2], Opts, LC2),
         outcome_(Outcome, S3, S)
+    ).
+
+%!  session_parse(+Session, +Line, +LangCtx0, -Templates, -LangCtx) is det.
+%
+%   Parse Line with the session's parse service.  When the only thing
+%   wrong is that the verb is a word the dictionary does not know (the
+%   line parses once that word is a verb, and it is the verb of a
+%   template), ask `Unknown word 'stack' at column 1: teach it as a new
+%   verb?(y/n)`; yes makes it a verb for the session (service new_verb)
+%   and gives the templates, so the command goes on to `Unknown Task`
+%   and teach mode.
+%
+%   @error the parse service's error (a no, or anything else wrong);
+%   tskmstr(no_meaning(Line)) when the parse service fails
+
+session_parse(S, Line, LC0, Templates, LC) :-
+    session_service(S, parse, Parse),
+    (   catch(call(Parse, Line, LC0, Templates0, LC1), E, true)
+    ->  true
+    ;   E = error(tskmstr(no_meaning(Line)), _)
+    ),
+    (   var(E)
+    ->  Templates = Templates0,
+        LC = LC1
+    ;   E = error(syntax_error(unknown_word(W0, Col, _)), _),
+        session_service(S, new_verb, NewVerb),
+        NewVerb \== none,
+        atom_string(W, W0),
+        \+ memberchk(W, [y, yes, n, no]),     % a stray answer, not a verb
+        call(NewVerb, W, LC0, LCv),
+        catch(call(Parse, Line, LCv, Ts, LC2), _, fail),
+        sub_term(com(v(V, _), _, _, _), Ts),
+        V == W
+    ->  session_dialogue_(S, D),
+        format(string(Q), "Unknown word '~w' at column ~w: teach it as a \c
+                           new verb?(y/n)", [W, Col]),
+        dialogue_ask_yn(D, Q, Answer),
+        (   Answer == yes
+        ->  Templates = Ts,
+            LC = LC2
+        ;   throw(E)
+        )
+    ;   throw(E)
     ).
 
 run_templates_([], S, S, Trace, Trace, ok).
@@ -552,6 +612,11 @@ outcome_(unknown_task(Verb, T), S0, S) :-
 
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].
+prolog:message(error(tskmstr(unsupported_condition(teach)), _)) -->
+    !,
+    [ 'Conditions ("if ...") are not supported inside a task explanation: \c
+       a taught task is a list of commands; teach each case as an \c
+       alternative (teach the command again for the other case)' ].
 prolog:message(error(tskmstr(unsupported_condition(What)), _)) -->
     [ 'Conditions with ~p are not supported (thesis 5.5.2): only "if" \c
        and where a frame is'-[What] ].

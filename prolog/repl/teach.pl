@@ -50,13 +50,15 @@ teach_unknown(S0, _Verb, T, S) :-
     session_state(S0, W0),
     session_lang(S0, LC0),
     last_command_text_(S0, Text),
-    catch(teach_(S0, 0, [], T, Text, teach(Lib0, W0, LC0), teach(Lib, _, LC)),
+    catch(( teach_(S0, 0, [], T, Text, teach(Lib0, W0, LC0),
+                   teach(Lib, _, LC)),
+            Taught = true ),
           teach_abandoned,
           ( dialogue_note(D, "teaching abandoned: nothing was added", []),
-            Lib = Lib0, LC = LC0
+            Lib = Lib0, LC = LC0, Taught = false
           )),
     session_update(S0, [library(Lib), lang(LC)], S1),
-    (   Lib == Lib0
+    (   Taught == false
     ->  S = S1
     ;   dialogue_ask_yn(D, "Execute?(y/n)", Answer),
         (   Answer == yes
@@ -92,10 +94,14 @@ teach_(S, Depth, Heads0, T, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
     reverse(RevBody, Body0),
     generalise(Map, T-Body0, Head-Body, Names),
     Task = task(Head, Body, Names),
-    task_library_add(Task, Lib1, Lib),
-    session_journal_task(S, Task),
+    task_library_add(Task, Lib1, Lib, Added),
     length(Body, N),
-    dialogue_note(D, "task ~w taught: ~d step(s)", [Verb, N]),
+    (   Added == added
+    ->  session_journal_task(S, Task),
+        dialogue_note(D, "task ~w taught: ~d step(s)", [Verb, N])
+    ;   dialogue_note(D, "task ~w: the library already has this clause; \c
+                          not added again", [Verb])
+    ),
     dialogue_say(D, "----- end of ~w (level ~w) -----", [Verb, Depth]).
 
 % 5.5.1: whether the command generalises at all; then each noun; then
@@ -267,12 +273,10 @@ list_tasks_(D, teach(Lib, _, _)) :-
 explain_line_(S, Depth, Heads, Line, teach(Lib, W0, LC0), Teach, Body0,
               Body) :-
     session_dialogue(S, D),
-    session_service(S, parse, Parse),
-    (   catch(call(Parse, Line, LC0, Templates, LC1), E, true)
-    ->  true
-    ;   E = error(tskmstr(no_meaning(Line)), _)
-    ),
-    (   nonvar(E)
+    catch(session_parse(S, Line, LC0, Templates, LC1), E, true),
+    (   E == interrupted
+    ->  throw(E)
+    ;   nonvar(E)
     ->  dialogue_message(D, error, E),
         Teach = teach(Lib, W0, LC0),
         Body = Body0

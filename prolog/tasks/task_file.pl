@@ -71,7 +71,8 @@ body_conj_([G|Gs], (G, C)) :-
 %!  task_file_consult(+File, +KnownVerbs, +Library0, -Library, -Count) is det.
 %
 %   Library is Library0 with the Count task clauses of File after the
-%   existing ones.  A body goal must be the cut or a command template
+%   existing ones; a clause Library0 already has (a variant) is skipped
+%   and not counted.  A body goal must be the cut or a command template
 %   whose verb is in KnownVerbs, is taught in Library0 or has a clause
 %   in File.  Default KnownVerbs: the primitive verbs of table 5.5.
 %
@@ -94,8 +95,16 @@ task_file_consult(File, Known, Lib0, Lib, N) :-
     task_library_verbs(Lib0, Taught),
     append([Known, Taught, HeadVerbs], AllVerbs),
     maplist(check_clause_(File, AllVerbs), Clauses, Tasks),
-    foldl(task_library_add, Tasks, Lib0, Lib),
-    length(Tasks, N).
+    foldl(add_counting_, Tasks, Lib0-0, Lib-N).
+
+% A clause the library already has (a variant) is not added again and
+% not counted (task_library_add/4).
+add_counting_(Task, Lib0-N0, Lib-N) :-
+    task_library_add(Task, Lib0, Lib, Added),
+    (   Added == added
+    ->  N is N0 + 1
+    ;   N = N0
+    ).
 
 %!  task_file_primitive_verbs(-Verbs) is det.
 %

@@ -8,6 +8,7 @@
 :- module(task_library,
           [ task_library_empty/1,      % -Library
             task_library_add/3,        % +Task, +Library0, -Library
+            task_library_add/4,        % +Task, +Library0, -Library, -Added
             task_library_tasks/2,      % +Library, -Tasks
             task_library_verb_tasks/3, % +Library, +Verb, -Tasks
             task_library_verbs/2,      % +Library, -Verbs
@@ -45,22 +46,38 @@ task_library_empty(tasks([], Assoc)) :-
     empty_assoc(Assoc).
 
 %!  task_library_add(+Task, +Library0, -Library) is det.
+%!  task_library_add(+Task, +Library0, -Library, -Added) is det.
 %
-%   Library is Library0 with Task after the earlier tasks of its verb.
+%   Library is Library0 with Task after the earlier tasks of its verb,
+%   and Added is `added`; or, when the library already has a task whose
+%   head and body are a variant of Task's (the same clause up to the
+%   names of its variables), Library is Library0 and Added is `known`.
+%   So recovering a journal, consulting a file twice or teaching the
+%   same explanation again never makes a second copy of a clause.
 %
 %   @error type_error(task, Task) when Task is not a task term.
 
-task_library_add(Task, tasks(Verbs0, By0), tasks(Verbs, By)) :-
+task_library_add(Task, Lib0, Lib) :-
+    task_library_add(Task, Lib0, Lib, _).
+
+task_library_add(Task, tasks(Verbs0, By0), Lib, Added) :-
     must_be_task(Task),
-    Task = task(Head, _, _),
+    Task = task(Head, Body, _),
     task_head_verb(Head, Verb),
     (   get_assoc(Verb, By0, Tasks0)
     ->  Verbs = Verbs0
     ;   Tasks0 = [],
         append(Verbs0, [Verb], Verbs)
     ),
-    append(Tasks0, [Task], Tasks),
-    put_assoc(Verb, By0, Tasks, By).
+    (   member(task(H1, B1, _), Tasks0),
+        H1-B1 =@= Head-Body
+    ->  Added = known,
+        Lib = tasks(Verbs0, By0)
+    ;   Added = added,
+        append(Tasks0, [Task], Tasks),
+        put_assoc(Verb, By0, Tasks, By),
+        Lib = tasks(Verbs, By)
+    ).
 
 %!  task_library_tasks(+Library, -Tasks) is det.
 %

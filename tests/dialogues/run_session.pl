@@ -6,7 +6,9 @@
 :- module(run_session,
           [ shared_cell/2,             % +Options, -Cell
             close_shared_cells/0,
-            script_session/4           % +Cell, +Script, -Out, -Session
+            script_session/4,          % +Cell, +Script, -Out, -Session
+            script_session/5           % +Cell, +Script, +Options, -Out,
+                                       % -Session
           ]).
 :- use_module(library(memfile)).
 :- use_module(library(lists)).
@@ -41,12 +43,20 @@ close_shared_cells :-
 %   Run Script (a string of lines) as a session on Cell, without the
 %   shutdown at its end, and give its output and last session.
 
-script_session(cell(Sv, S0, _), Script, Out, Session) :-
+script_session(Cell, Script, Out, Session) :-
+    script_session(Cell, Script, [], Out, Session).
+
+%!  script_session(+Cell, +Script, +Options, -Out, -Session) is det.
+%
+%   As script_session/4, with more options of session_new/4 (such as
+%   journal(File)).
+
+script_session(cell(Sv, S0, _), Script, Options, Out, Session) :-
     new_memory_file(M),
     setup_call_cleanup(
         ( open_string(Script, In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          session_new(D, Sv, [state(S0)], Se0),
+          session_new(D, Sv, [state(S0)|Options], Se0),
           lines_(Se0, Session)
         ),
         ( close(In), close(OutS) )),
