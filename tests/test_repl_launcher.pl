@@ -44,23 +44,8 @@ test(unexpected_argument, [Status == exit(2)]) :-
     assertion(has(Out, "unexpected arguments")).
 
 test(interrupt_while_waiting_keeps_the_session) :-
-    tmp_file(journal, J),
-    process_create(path(swipl),
-                   ['prolog/tskmstr.pl', '--vision', none, '--journal', J],
-                   [stdin(pipe(In)), stdout(pipe(O)), process(Pid)]),
-    read_line_to_string(O, L1),
-    assertion(has(L1, "starting the simulated cell")),
-    wait_prompt_(O),
-    process_kill(Pid, int),
-    read_line_to_string(O, L2),
-    assertion(has(L2, "Interrupted")),
-    format(In, "find the plate.~n", []),
-    close(In),
-    read_string(O, _, Rest),
-    close(O),
-    process_wait(Pid, Status),
-    catch(delete_file(J), _, true),
-    assertion(Status == exit(0)),
+    interrupted_session(['--vision', none], process, "find the plate.",
+                        Rest),
     assertion(has(Rest, "The plate is at :")).
 
 % A Ctrl-C at the terminal goes to the terminal's foreground process
@@ -69,26 +54,42 @@ test(interrupt_while_waiting_keeps_the_session) :-
 % vision station (in a session of their own) must still answer, so
 % the disk is found by vision and the gripper moves to it.
 test(interrupt_to_the_process_group_leaves_the_cell_running) :-
+    interrupted_session([], group,
+                        "move the gripper to the grasp_point on the disk.",
+                        Rest),
+    assertion(has(Rest, "disk added to the world model")),
+    assertion(has(Rest, "<move command> MOVETO")),
+    assertion(has(Rest, "\nOk\n")).
+
+% interrupted_session(+Args, +Target, +Command, -Rest): start the
+% launcher (in a process group of its own), wait for its prompt, send
+% SIGINT to the launcher (process) or to its whole group (group), check
+% that it says Interrupted, then type Command and the end of input; Rest
+% is the output after the interrupt.  The launcher must end with 0.
+interrupted_session(Args, Target, Command, Rest) :-
     tmp_file(journal, J),
-    process_create(path(swipl), ['prolog/tskmstr.pl', '--journal', J],
+    append(['prolog/tskmstr.pl', '--journal', J], Args, All),
+    process_create(path(swipl), All,
                    [stdin(pipe(In)), stdout(pipe(O)), process(Pid),
                     detached(true)]),
+    read_line_to_string(O, L1),
+    assertion(has(L1, "starting the simulated cell")),
     wait_prompt_(O),
-    format(atom(Group), '-~w', [Pid]),
-    process_create(path(kill), ['-INT', '--', Group], [process(K)]),
-    process_wait(K, exit(0)),
+    (   Target == group
+    ->  format(atom(Group), '-~w', [Pid]),
+        process_create(path(kill), ['-INT', '--', Group], [process(K)]),
+        process_wait(K, exit(0))
+    ;   process_kill(Pid, int)
+    ),
     read_line_to_string(O, L2),
     assertion(has(L2, "Interrupted")),
-    format(In, "move the gripper to the grasp_point on the disk.~n", []),
+    format(In, "~s~n", [Command]),
     close(In),
     read_string(O, _, Rest),
     close(O),
     process_wait(Pid, Status),
     catch(delete_file(J), _, true),
-    assertion(Status == exit(0)),
-    assertion(has(Rest, "disk added to the world model")),
-    assertion(has(Rest, "<move command> MOVETO")),
-    assertion(has(Rest, "\nOk\n")).
+    assertion(Status == exit(0)).
 
 % The acceptance scripts as the issues ask for them: the launcher with
 % --batch, as a process, on the simulated cell.  The device lines
