@@ -15,10 +15,16 @@ blobs_(W, H, Shapes, Options, Blobs) :-
                        vision_blobs(I, Blobs, Options),
                        vision_image_close(I)).
 
-% Mine and OpenCV's, as sorted lists of Area-Holes-round(Cx*1000)-...
+% Mine and OpenCV's, as sorted lists of Key-Detail where Key is
+% Area-Holes-round(Cx*1000)-round(Cy*1000) and Detail is
+% Moments-HoleKeys: the central moments [Mu20, ..., Mu03] and the sorted
+% hole(Area, round(Cx*1000), round(Cy*1000)).
 both_(Shapes, Options, Mine, Theirs) :-
+    both_(Shapes, [], Options, Mine, Theirs).
+
+both_(Shapes, RenderOptions, Options, Mine, Theirs) :-
     setup_call_cleanup(
-        vision_render_image(320, 200, Shapes, I, []),
+        vision_render_image(320, 200, Shapes, I, RenderOptions),
         ( vision_blobs(I, Blobs, Options),
           vision_reference(I, Refs, Options) ),
         vision_image_close(I)),
@@ -27,16 +33,41 @@ both_(Shapes, Options, Mine, Theirs) :-
     maplist(ref_key_, Refs, T0),
     msort(T0, Theirs).
 
-mine_key_(B, A-Hs-X-Y) :-
+mine_key_(B, (A-Hs-X-Y)-(Ms-HKs)) :-
     A is round(B.area),
     Hs = B.holes,
     [X0, Y0] = B.pixel_centroid,
     X is round(X0*1000),
-    Y is round(Y0*1000).
+    Y is round(Y0*1000),
+    M = B.moments,
+    Ms = [M.mu20, M.mu02, M.mu11, M.mu30, M.mu21, M.mu12, M.mu03],
+    maplist([hole{area:HA0, centroid:[HX0, HY0]}, hole(HA, HX, HY)]>>
+                ( HA is round(HA0), HX is round(HX0*1000),
+                  HY is round(HY0*1000) ),
+            B.hole_list, HK0),
+    msort(HK0, HKs).
 
-ref_key_(ref(A, X0, Y0, Hs), A-Hs-X-Y) :-
+ref_key_(ref(A, X0, Y0, Hs, Ms, Holes), (A-Hs-X-Y)-(Ms-HKs)) :-
     X is round(X0*1000),
-    Y is round(Y0*1000).
+    Y is round(Y0*1000),
+    maplist([hole(HA0, HX0, HY0), hole(HA, HX, HY)]>>
+                ( HA is round(HA0), HX is round(HX0*1000),
+                  HY is round(HY0*1000) ),
+            Holes, HK0),
+    msort(HK0, HKs).
+
+% The same objects (area, holes, centroid), and per object the same
+% central moments to third order (sums of large numbers: to 1e-6
+% relative) and the same holes (area and centroid).
+agree_with_opencv_(Mine, Theirs) :-
+    pairs_keys_values(Mine, MK, MD),
+    pairs_keys_values(Theirs, TK, TD),
+    assertion(MK == TK),
+    maplist(details_agree_, MD, TD).
+
+details_agree_(Ms-HKs, Ts-THKs) :-
+    assertion(HKs == THKs),
+    maplist([M, T]>>assertion(abs(M - T) =< 1e-6*(1 + abs(T))), Ms, Ts).
 
 random_shape_(S) :-
     random_member(K, [circle, rect, poly, hole_circle, hole_rect]),
@@ -64,18 +95,33 @@ random_scene_(Seed, Shapes) :-
 test(random_scenes_agree_with_opencv, [forall(between(1, 12, Seed))]) :-
     random_scene_(Seed, Shapes),
     both_(Shapes, [clean(0)], Mine, Theirs),
-    assertion(Mine == Theirs).
+    agree_with_opencv_(Mine, Theirs).
 
 test(noisy_scene_after_cleaning_agrees_with_opencv) :-
     random_scene_(99, Shapes),
-    setup_call_cleanup(
-        vision_render_image(320, 200, Shapes, I, [noise(0.02), seed(3)]),
-        ( vision_blobs(I, Blobs, [clean(1)]),
-          vision_reference(I, Refs, [clean(1)]) ),
-        vision_image_close(I)),
-    maplist(mine_key_, Blobs, M0), msort(M0, Mine),
-    maplist(ref_key_, Refs, T0), msort(T0, Theirs),
-    assertion(Mine == Theirs).
+    both_(Shapes, [noise(0.02), seed(3)], [clean(1)], Mine, Theirs),
+    agree_with_opencv_(Mine, Theirs).
+
+% Nesting checked against findContours' hierarchy per object: rings in
+% the holes of rings, and objects with several holes inside a hole.
+test(nested_holes_agree_with_opencv,
+     [forall(member(Shapes,
+                    [ [ circle(160, 100, 95), hole(circle(160, 100, 80)),
+                        circle(160, 100, 60), hole(circle(160, 100, 45)),
+                        circle(160, 100, 30), hole(circle(160, 100, 15)),
+                        circle(160, 100, 6) ],
+                      [ rect(160, 100, 300, 180, 0),
+                        hole(rect(160, 100, 280, 160, 0)),
+                        rect(100, 100, 120, 120, 10),
+                        hole(circle(70, 100, 20)), hole(circle(130, 100, 20)),
+                        circle(70, 100, 8), rect(240, 100, 50, 50, 0),
+                        hole(rect(240, 100, 30, 30, 0)),
+                        circle(240, 100, 10), hole(circle(240, 100, 4)) ]
+                    ]))]) :-
+    both_(Shapes, [clean(0)], Mine, Theirs),
+    agree_with_opencv_(Mine, Theirs),
+    length(Mine, N),
+    assertion(N >= 4).
 
 % A ring inside the hole of a ring: each has one hole; the hole of the
 % outer ring is not counted again for the inner one.
@@ -228,6 +274,32 @@ test(hole_boundary_counted_in_perimeter) :-
     % the trace joins the centres of the 'on' pixels around the hole,
     % cutting each corner: 4 sides of 19 steps and 4 diagonals
     assertion(abs(B2.perimeter - B1.perimeter - (4*19 + 4*sqrt(2))) < 1e-9).
+
+% The bounding box in pixels: [Xmin, Ymin, Xmax, Ymax], pixel centres
+% 21 .. 80 and 11 .. 50 of a 60 x 40 rectangle centred at (50.5, 30.5),
+% also under a calibration.
+test(bounding_box_in_pixels, [Boxes == [Box, Box]]) :-
+    Box = [21.0, 11.0, 80.0, 50.0],
+    Shapes = [rect(50.5, 30.5, 60, 40, 0)],
+    blobs_(100, 60, Shapes, [clean(0)], [B1]),
+    blobs_(100, 60, Shapes,
+           [clean(0), calibration(calibration(0.5, 0.25, 3, 4))], [B2]),
+    Boxes = [B1.bbox, B2.bbox].
+
+% B.3.3: Perimeter = Sx Nx + Sy Ny + sqrt(Sx^2 + Sy^2) Nd, with pixels
+% of 0.5 x 0.25 mm, on a disk (all three counts non-zero).
+test(perimeter_scaled_by_pixel_size) :-
+    Shapes = [circle(50.3, 30.1, 20)],
+    blobs_(100, 60, Shapes, [], [B1]),
+    blobs_(100, 60, Shapes, [calibration(calibration(0.5, 0.25, 0, 0))],
+           [B2]),
+    assertion(B1.chain == B2.chain),
+    [Nx, Ny, Nd] = B2.chain,
+    assertion(Nx > 0), assertion(Ny > 0), assertion(Nd > 0),
+    assertion(abs(B1.perimeter - (Nx + Ny + sqrt(2)*Nd)) < 1e-9),
+    assertion(abs(B2.perimeter - (0.5*Nx + 0.25*Ny + sqrt(0.3125)*Nd))
+              < 1e-9),
+    assertion(abs(B2.area - B1.area*0.125) < 1e-9).
 
 test(calibration_scales_and_moves, [[A, X, Y] == [50.0, 25.25, 10.0]]) :-
     blobs_(100, 60, [rect(50.5, 20.5, 20, 20, 0)],

@@ -526,8 +526,14 @@ foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
 }
 
 // vision_reference_(+Image, +Params, -Objects): OpenCV's own view of the
-// prepared frame, for cross-checks: ref(Area, Cx, Cy, Holes) per
-// 8-connected component, holes from findContours' two-level hierarchy.
+// prepared frame, for cross-checks, per 8-connected component of
+// cv::connectedComponentsWithStats in label order:
+//   ref(Area, Cx, Cy, Holes, Moments, HoleList)
+// Holes counted from the two-level hierarchy of cv::findContours; Moments
+// [Mu20, Mu02, Mu11, Mu30, Mu21, Mu12, Mu03] from cv::moments of the
+// component's mask; HoleList [hole(Area, Cx, Cy)] from the 4-connected
+// background components of cv::connectedComponentsWithStats, each found
+// next to the start of its hole contour (Suzuki: the pixel east of it).
 foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
 {
     GUARD_BEGIN
@@ -541,25 +547,71 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
     cv::Mat labels, stats, cents;
     int n = cv::connectedComponentsWithStats(bin, labels, stats, cents, 8,
                                              CV_32S);
+    cv::Mat bg = 255 - bin, glabels, gstats, gcents;
+    cv::connectedComponentsWithStats(bg, glabels, gstats, gcents, 4, CV_32S);
+    auto inner = [&](int g) {           // a background part off the edge
+        return g > 0 && gstats.at<int>(g, cv::CC_STAT_LEFT) > 0 &&
+               gstats.at<int>(g, cv::CC_STAT_TOP) > 0 &&
+               gstats.at<int>(g, cv::CC_STAT_LEFT) +
+                       gstats.at<int>(g, cv::CC_STAT_WIDTH) < bin.cols &&
+               gstats.at<int>(g, cv::CC_STAT_TOP) +
+                       gstats.at<int>(g, cv::CC_STAT_HEIGHT) < bin.rows;
+    };
     std::vector<int> holes(n, 0);
+    std::vector<std::vector<int>> hole_parts(n);    // background labels
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hier;
     cv::findContours(bin.clone(), contours, hier, cv::RETR_CCOMP,
                      cv::CHAIN_APPROX_NONE);
+    const int ex[4] = {1, 0, -1, 0}, ey[4] = {0, 1, 0, -1};
     for (size_t i = 0; i < contours.size(); ++i) {
         if (hier[i][3] >= 0 || contours[i].empty()) continue;   // a hole
         cv::Point p = contours[i][0];
         int lbl = labels.at<int>(p.y, p.x);
-        for (int c = hier[i][2]; c >= 0; c = hier[c][0]) ++holes[lbl];
+        for (int c = hier[i][2]; c >= 0; c = hier[c][0]) {
+            ++holes[lbl];
+            cv::Point q = contours[c][0];
+            int g = -1;
+            for (int k = 0; k < 4 && g < 0; ++k) {
+                int x = q.x + ex[k], y = q.y + ey[k];
+                if (x >= 0 && y >= 0 && x < bin.cols && y < bin.rows &&
+                    inner(glabels.at<int>(y, x)))
+                    g = glabels.at<int>(y, x);
+            }
+            hole_parts[lbl].push_back(g);
+        }
     }
     ListBuilder out(tobjs);
-    for (int i = 1; i < n; ++i)
-        if (!out.next() ||
-            !PL_unify_term(out.head, PL_FUNCTOR_CHARS, "ref", 4, PL_INT,
+    for (int i = 1; i < n; ++i) {
+        if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
+        cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT),
+                     stats.at<int>(i, cv::CC_STAT_TOP),
+                     stats.at<int>(i, cv::CC_STAT_WIDTH),
+                     stats.at<int>(i, cv::CC_STAT_HEIGHT));
+        cv::Mat mask = labels(box) == i;
+        cv::Moments mo = cv::moments(mask, true);
+        term_t mt = PL_new_term_ref(), ht = PL_new_term_ref();
+        if (!float_list(mt, {mo.mu20, mo.mu02, mo.mu11, mo.mu30, mo.mu21,
+                             mo.mu12, mo.mu03}))
+            return FALSE;
+        ListBuilder hb(ht);
+        for (int g : hole_parts[i]) {
+            double a = g < 0 ? 0.0 : gstats.at<int>(g, cv::CC_STAT_AREA);
+            double hx = g < 0 ? -1.0 : gcents.at<double>(g, 0);
+            double hy = g < 0 ? -1.0 : gcents.at<double>(g, 1);
+            if (!hb.next() ||
+                !PL_unify_term(hb.head, PL_FUNCTOR_CHARS, "hole", 3,
+                               PL_FLOAT, a, PL_FLOAT, hx, PL_FLOAT, hy))
+                return FALSE;
+        }
+        if (!hb.close() || !out.next() ||
+            !PL_unify_term(out.head, PL_FUNCTOR_CHARS, "ref", 6, PL_INT,
                            stats.at<int>(i, cv::CC_STAT_AREA), PL_FLOAT,
                            cents.at<double>(i, 0), PL_FLOAT,
-                           cents.at<double>(i, 1), PL_INT, holes[i]))
+                           cents.at<double>(i, 1), PL_INT, holes[i],
+                           PL_TERM, mt, PL_TERM, ht))
             return FALSE;
+    }
     return out.close();
     GUARD_END
 }
