@@ -19,21 +19,21 @@ frame_blobs_(W, H, Shapes, Blobs) :-
                            vision_image_close(I)),
         delete_file(File)).
 
-test(writes_pgm_of_the_given_size, [W-H == 120-40]) :-
-    tmp_file_(pgm, File),
+test(writes_pgm_of_the_given_size,
+     [ setup(tmp_file_(pgm, File)), cleanup(delete_file(File)),
+       W-H == 120-40 ]) :-
     vision_render(120, 40, [circle(60, 20, 10)], File),
-    vision_image_read(File, I),
-    vision_image_size(I, W, H),
-    vision_image_close(I),
-    delete_file(File).
+    setup_call_cleanup(vision_image_read(File, I),
+                       vision_image_size(I, W, H),
+                       vision_image_close(I)).
 
-test(writes_png_by_extension, [W == 50]) :-
-    tmp_file_(png, File),
+test(writes_png_by_extension,
+     [ setup(tmp_file_(png, File)), cleanup(delete_file(File)),
+       W == 50 ]) :-
     vision_render(50, 30, [rect(25, 15, 10, 6, 0)], File),
-    vision_image_read(File, I),
-    vision_image_size(I, W, _),
-    vision_image_close(I),
-    delete_file(File).
+    setup_call_cleanup(vision_image_read(File, I),
+                       vision_image_size(I, W, _),
+                       vision_image_close(I)).
 
 % An axis-aligned rectangle on pixel boundaries covers exactly W*H pixels
 % centred where asked.
@@ -87,15 +87,16 @@ test(hole_of_a_group_is_an_error,
 
 test(noise_flips_pixels_reproducibly, [A1 == A2]) :-
     Opts = [noise(0.01), seed(7)],
-    vision_render_image(100, 50, [], I1, Opts),
-    vision_render_image(100, 50, [], I2, Opts),
-    vision_blobs(I1, B1, [clean(0)]),
-    vision_blobs(I2, B2, [clean(0)]),
-    vision_image_close(I1),
-    vision_image_close(I2),
+    noisy_blobs_(Opts, B1),
+    noisy_blobs_(Opts, B2),
     length(B1, A1),
     length(B2, A2),
-    A1 > 10.
+    assertion(A1 > 10).
+
+noisy_blobs_(Opts, Blobs) :-
+    setup_call_cleanup(vision_render_image(100, 50, [], I, Opts),
+                       vision_blobs(I, Blobs, [clean(0)]),
+                       vision_image_close(I)).
 
 test(bad_shape_type_error, [error(type_error(vision_shape, square(1)))]) :-
     vision_render_image(10, 10, [square(1)], _, []).
@@ -108,9 +109,19 @@ test(unwritable_file, [error(tskmstr(unwritable_image(F)))]) :-
     vision_render(10, 10, [], F).
 
 test(closed_image_existence_error,
-     [error(existence_error(vision_image, _))]) :-
-    vision_render_image(10, 10, [], I, []),
+     [ setup(vision_render_image(10, 10, [], I, [])),
+       cleanup(vision_image_close(I)),
+       error(existence_error(vision_image, _)) ]) :-
     vision_image_close(I),
     vision_image_size(I, _, _).
+
+% An OpenCV exception (cv::imwrite knows no writer for the extension)
+% comes back as a Prolog error, not a crash.
+test(opencv_exception_becomes_error,
+     [ setup(vision_render_image(10, 10, [], I, [])),
+       cleanup(vision_image_close(I)),
+       error(tskmstr(vision_failure(_))) ]) :-
+    tmp_file_(nosuchformat, File),
+    vision_image_write(I, File).
 
 :- end_tests(vision_render).

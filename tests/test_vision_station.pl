@@ -183,6 +183,14 @@ test(round_trip_over_pty,
     link_send_line(M, "1"),
     ask_(M, "9 100", CamErr),
     assertion(CamErr == "Error camera 9"),
+    link_send_line(M, "1"),
+    ask_(M, "2 fast", ExpErr),
+    assertion(ExpErr == "Error exposure"),
+    link_send_line(M, "1"),                           % no cam1.pgm
+    ask_(M, "1 100", CapErr),
+    assertion(CapErr == "Error capture"),
+    ask_(M, "1 2", Garbled),                          % `1` lost its number
+    assertion(Garbled == "Error command"),
     ask_(M, "0\u0007\u0000", Noisy),                  % noise is dropped
     assertion(Noisy == "Ok"),
     ask_(M, "-1", Bye),

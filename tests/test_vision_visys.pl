@@ -52,15 +52,31 @@ test(features_json_per_blob,
     assertion(X > 100*1.25),
     assertion(abs(Rect.orientation - 20) < 1.5).
 
+% Grey 150 on 220: with --invert the parts are darker than the
+% threshold only when it is raised above the default 128, so both
+% options must be honoured (and `--threshold N` as two words).
+% Without a calibration the centroids are pixels.
 test(features_invert_and_threshold,
      [ setup(tmp_dir_(D)), cleanup(delete_directory_and_contents(D)) ]) :-
     directory_file_path(D, 'dark.png', F),
     vision_render(200, 100, [circle(60, 50, 20), circle(140, 50, 20)], F,
-                  [foreground(40), background(200)]),
-    visys_([features, F, '--invert', '--threshold', '120'], Out, exit(0)),
+                  [foreground(150), background(220)]),
+    visys_([features, F, '--invert', '--threshold', '180'], Out, exit(0)),
     split_string(Out, "\n", "", Lines0),
     exclude(==(""), Lines0, Lines),
-    assertion(length(Lines, 2)).
+    maplist([L, J]>>( open_string(L, S), json_read_dict(S, J) ), Lines,
+            Jsons),
+    maplist([J, C]>>get_dict(centroid, J, C), Jsons, Cs),
+    assertion(Cs == [[60.0, 50.0], [140.0, 50.0]]),
+    visys_([features, F, '--invert'], Default, exit(0)),
+    assertion(Default == ""),
+    visys_([features, F, '--threshold=180'], Plain, exit(0)),
+    split_string(Plain, "\n", "", PlainLines0),
+    exclude(==(""), PlainLines0, [PlainLine]),
+    open_string(PlainLine, PS),
+    json_read_dict(PS, Background),
+    assertion(Background.holes == 2),
+    assertion(Background.touches_border == true).
 
 test(features_with_calibration,
      [ setup(tmp_dir_(D)), cleanup(delete_directory_and_contents(D)),
