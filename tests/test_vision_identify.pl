@@ -90,6 +90,24 @@ test(teach_then_identify_four_types) :-
              length(Results, 10),
              all_named_(T, Results) )).
 
+% With the thesis's own ranges (mean +- 2 sd, the default) the tails of
+% the digitisation noise leave an odd unseen shot UNKNOWN, but none is
+% ever taken for another type.
+test(teach_two_sigmas_never_misidentifies) :-
+    Types = [disk-hole, bolt-prax, nut-prax, t_section-symm(3.0, 0.05)],
+    findall(R, ( member(T-M, Types),
+                 silhouette_(T, S),
+                 vision_teach_silhouette(T, S, R,
+                                         [method(M), shots(24), seed(5)]) ),
+            Lib),
+    forall(member(T-_, Types),
+           ( unseen_(T, Lib, 20, 99, Results),
+             forall(member(Name-_, Results),
+                    assertion(memberchk(Name, [T, 'UNKNOWN']))),
+             include([N-_]>>(N == T), Results, Named),
+             length(Named, K),
+             assertion(K >= 16) )).
+
 test(four_parts_in_one_frame, [Names == [bolt, disk, nut, t_section]]) :-
     demo_library_(Lib),
     maplist([T-P, Sh]>>( silhouette_(T, S),
@@ -149,6 +167,41 @@ test(ambiguity_reported_closest_chosen,
         vision_image_close(I)),
     Name = B.name,
     msort(B.candidates, Cands).
+
+% 4.2.2: identified only when every descriptor is in range and the
+% holes agree; moving any one range off the blob's value leaves it
+% UNKNOWN.
+test(every_descriptor_must_be_in_range,
+     [forall(member(Off, [none, area, perimeter, i1, s1, density, holes]))]) :-
+    setup_call_cleanup(
+        vision_render_image(200, 100, [circle(100, 50, 20)], I, []),
+        ( vision_blobs(I, [B0], []),
+          A = B0.area, P = B0.perimeter, I1 = B0.'I1', S1 = B0.'S1',
+          D = B0.density,
+          widen_([ area(A, A), perimeter(P, P), i1(I1, I1), s1(S1, S1),
+                   density(D, D) ], 0.05, Wide),
+          maplist(move_off_(Off), Wide, Ranges),
+          (   Off == holes
+          ->  Holes = 1
+          ;   Holes = 0
+          ),
+          vision_blobs(I, [B],
+                       [library([shape(r, [holes(Holes), method(prax)
+                                          |Ranges])])]) ),
+        vision_image_close(I)),
+    (   Off == none
+    ->  assertion(B.name == r)
+    ;   assertion(B.name == 'UNKNOWN')
+    ).
+
+move_off_(Field, R0, R) :-
+    R0 =.. [N, Lo0, Hi0],
+    (   N == Field
+    ->  Lo is Hi0 + (Hi0 - Lo0),
+        Hi is Lo + (Hi0 - Lo0),
+        R =.. [N, Lo, Hi]
+    ;   R = R0
+    ).
 
 widen_(Ranges, F, Wide) :-
     maplist([R0, R]>>( R0 =.. [N, V, V], Lo is V*(1-F), Hi is V*(1+F),

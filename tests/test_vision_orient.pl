@@ -116,6 +116,18 @@ test(orientation_defaults_to_prax, [A == P]) :-
     A = B.orientation,
     P = B.orientations.prax.
 
+% 4.11: segments of tau_j at or below the lower bound are left out; a
+% bound above 2 pi leaves none, so SYMM gives no direction.
+test(symm_lower_bound_on_segment_size, [[A, None] == [number, none]]) :-
+    silhouette_(t_section, S),
+    placed_blob_(S, 320, 80, 30, [symm(3.0, 0.05)], B1),
+    placed_blob_(S, 320, 80, 30, [symm(3.0, 7.0)], B2),
+    (   number(B1.orientations.symm)
+    ->  A = number
+    ;   A = B1.orientations.symm
+    ),
+    None = B2.orientations.symm.
+
 test(symm_k_must_be_positive, [error(domain_error(positive_number, 0))]) :-
     placed_blob_([circle(0, 0, 40)], 320, 80, 0, [symm(0, 0.05)], _).
 

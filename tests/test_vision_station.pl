@@ -79,6 +79,31 @@ test(no_objects, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
     vision_render(512, 128, [], F),
     replies_(D, ["1", "2 100"], R).
 
+% An all-white frame is one object touching the border: UNKNOWN.
+test(all_white_frame, [setup(frames_(D)),
+                       cleanup(delete_directory_and_contents(D))]) :-
+    directory_file_path(D, 'cam2.pgm', F),
+    vision_render(512, 128, [rect(255.5, 63.5, 512, 128, 0)], F),
+    replies_(D, ["1", "2 100"], R),
+    assertion(R = ["1", _, "Ok"]),
+    R = [_, L, _],
+    assertion(sub_string(L, 0, _, _, "1 UNKNOWN ")).
+
+% A frame of specks (half the pixels flipped): a count, as many object
+% lines, all UNKNOWN (what survives shrink/grow and the 20-pixel
+% minimum area is a few large clumps).
+test(speck_frame, [setup(frames_(D)),
+                   cleanup(delete_directory_and_contents(D))]) :-
+    directory_file_path(D, 'cam2.pgm', F),
+    vision_render(512, 128, [], F, [noise(0.5), seed(4)]),
+    replies_(D, ["1", "2 100"], [Count|Rest]),
+    number_string(N, Count),
+    once(append(Lines, ["Ok"], Rest)),
+    assertion(N >= 1),
+    assertion(length(Lines, N)),
+    forall(member(L, Lines),
+           assertion(split_string(L, " ", "", [_, "UNKNOWN", _, _, _]))).
+
 test(camera_not_served, [setup(frames_(D)),
                          cleanup(delete_directory_and_contents(D)),
                          R == ["Error camera 3"]]) :-

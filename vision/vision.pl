@@ -816,7 +816,7 @@ vision_teach_silhouette(Name, Silhouette, Record, Options) :-
 modal_holes_(Blobs, Angles, Blobs1, Angles1) :-
     maplist(get_dict(holes), Blobs, Hs),
     msort(Hs, Sorted),
-    clumped_pairs_(Sorted, Counts),
+    clumped(Sorted, Counts),
     transpose_pairs(Counts, ByCount),
     last(ByCount, _-Mode),
     pairs_keys_values(Pairs, Blobs, Angles),
@@ -825,9 +825,6 @@ modal_holes_(Blobs, Angles, Blobs1, Angles1) :-
 
 holes_are_(Mode, Blob-_) :-
     get_dict(holes, Blob, Mode).
-
-clumped_pairs_(Sorted, Counts) :-
-    clumped(Sorted, Counts).
 
 shots_(0, _, _, _, _, _, _, _, _, [], []) :-
     !.
