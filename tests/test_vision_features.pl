@@ -17,8 +17,8 @@ blobs_(W, H, Shapes, Options, Blobs) :-
 
 % Mine and OpenCV's, as sorted lists of Key-Detail where Key is
 % Area-Holes-round(Cx*1000)-round(Cy*1000) and Detail is
-% Moments-HoleKeys: the central moments [Mu20, ..., Mu03] and the sorted
-% hole(Area, round(Cx*1000), round(Cy*1000)).
+% Moments-HoleKeys-Chain: the central moments [Mu20, ..., Mu03], the
+% sorted hole(Area, round(Cx*1000), round(Cy*1000)) and [Nx, Ny, Nd].
 both_(Shapes, Options, Mine, Theirs) :-
     both_(Shapes, [], Options, Mine, Theirs).
 
@@ -33,7 +33,7 @@ both_(Shapes, RenderOptions, Options, Mine, Theirs) :-
     maplist(ref_key_, Refs, T0),
     msort(T0, Theirs).
 
-mine_key_(B, (A-Hs-X-Y)-(Ms-HKs)) :-
+mine_key_(B, (A-Hs-X-Y)-(Ms-HKs-Chain)) :-
     A is round(B.area),
     Hs = B.holes,
     [X0, Y0] = B.pixel_centroid,
@@ -45,9 +45,10 @@ mine_key_(B, (A-Hs-X-Y)-(Ms-HKs)) :-
                 ( HA is round(HA0), HX is round(HX0*1000),
                   HY is round(HY0*1000) ),
             B.hole_list, HK0),
-    msort(HK0, HKs).
+    msort(HK0, HKs),
+    Chain = B.chain.
 
-ref_key_(ref(A, X0, Y0, Hs, Ms, Holes), (A-Hs-X-Y)-(Ms-HKs)) :-
+ref_key_(ref(A, X0, Y0, Hs, Ms, Holes, Chain), (A-Hs-X-Y)-(Ms-HKs-Chain)) :-
     X is round(X0*1000),
     Y is round(Y0*1000),
     maplist([hole(HA0, HX0, HY0), hole(HA, HX, HY)]>>
@@ -58,15 +59,17 @@ ref_key_(ref(A, X0, Y0, Hs, Ms, Holes), (A-Hs-X-Y)-(Ms-HKs)) :-
 
 % The same objects (area, holes, centroid), and per object the same
 % central moments to third order (sums of large numbers: to 1e-6
-% relative) and the same holes (area and centroid).
+% relative), the same holes (area and centroid) and the same boundary
+% step counts Nx, Ny, Nd (our Moore trace against findContours).
 agree_with_opencv_(Mine, Theirs) :-
     pairs_keys_values(Mine, MK, MD),
     pairs_keys_values(Theirs, TK, TD),
     assertion(MK == TK),
     maplist(details_agree_, MD, TD).
 
-details_agree_(Ms-HKs, Ts-THKs) :-
+details_agree_(Ms-HKs-Chain, Ts-THKs-TChain) :-
     assertion(HKs == THKs),
+    assertion(Chain == TChain),
     maplist([M, T]>>assertion(abs(M - T) =< 1e-6*(1 + abs(T))), Ms, Ts).
 
 random_shape_(S) :-

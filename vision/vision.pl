@@ -450,13 +450,15 @@ blob_object_(Blob, object(N, Name, X, Y, Angle)) :-
 %!  vision_reference(+Image, -Refs, +Options) is det.
 %
 %   OpenCV's own reading of the prepared frame, for cross-checks:
-%   ref(Area, Cx, Cy, Holes, Moments, HoleList) per 8-connected component
-%   in label order (cv::connectedComponentsWithStats); Holes counted from
-%   the two-level hierarchy of cv::findContours; Moments the central
-%   moments [Mu20, Mu02, Mu11, Mu30, Mu21, Mu12, Mu03] of cv::moments;
+%   ref(Area, Cx, Cy, Holes, Moments, HoleList, Chain) per 8-connected
+%   component in label order (cv::connectedComponentsWithStats); Holes
+%   counted from the two-level hierarchy of cv::findContours; Moments
+%   the central moments [Mu20, Mu02, Mu11, Mu30, Mu21, Mu12, Mu03] of
+%   cv::moments;
 %   HoleList a hole(Area, Cx, Cy) per hole contour, from the 4-connected
 %   background components (hole(0.0, -1.0, -1.0) if none is found next
-%   to the contour).  Pixels.
+%   to the contour); Chain [Nx, Ny, Nd] the horizontal, vertical and
+%   diagonal steps along the object's outer and hole contours.  Pixels.
 
 vision_reference(Image, Refs, Options) :-
     must_be(list, Options),

@@ -528,12 +528,13 @@ foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
 // vision_reference_(+Image, +Params, -Objects): OpenCV's own view of the
 // prepared frame, for cross-checks, per 8-connected component of
 // cv::connectedComponentsWithStats in label order:
-//   ref(Area, Cx, Cy, Holes, Moments, HoleList)
+//   ref(Area, Cx, Cy, Holes, Moments, HoleList, Chain)
 // Holes counted from the two-level hierarchy of cv::findContours; Moments
 // [Mu20, Mu02, Mu11, Mu30, Mu21, Mu12, Mu03] from cv::moments of the
 // component's mask; HoleList [hole(Area, Cx, Cy)] from the 4-connected
 // background components of cv::connectedComponentsWithStats, each found
-// next to the start of its hole contour (Suzuki: the pixel east of it).
+// next to the start of its hole contour (Suzuki: the pixel east of it);
+// Chain [Nx, Ny, Nd] the steps along the outer and hole contours.
 foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
 {
     GUARD_BEGIN
@@ -559,6 +560,16 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
     };
     std::vector<int> holes(n, 0);
     std::vector<std::vector<int>> hole_parts(n);    // background labels
+    std::vector<cv::Vec3d> chain(n, cv::Vec3d(0, 0, 0));   // Nx, Ny, Nd
+    auto count_steps = [&](const std::vector<cv::Point> &c, int lbl) {
+        if (c.size() < 2) return;
+        for (size_t k = 0; k < c.size(); ++k) {
+            cv::Point d = c[(k + 1) % c.size()] - c[k];
+            if (d.x != 0 && d.y != 0) chain[lbl][2] += 1;
+            else if (d.x != 0) chain[lbl][0] += 1;
+            else if (d.y != 0) chain[lbl][1] += 1;
+        }
+    };
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hier;
     cv::findContours(bin.clone(), contours, hier, cv::RETR_CCOMP,
@@ -568,8 +579,10 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
         if (hier[i][3] >= 0 || contours[i].empty()) continue;   // a hole
         cv::Point p = contours[i][0];
         int lbl = labels.at<int>(p.y, p.x);
+        count_steps(contours[i], lbl);
         for (int c = hier[i][2]; c >= 0; c = hier[c][0]) {
             ++holes[lbl];
+            count_steps(contours[c], lbl);
             cv::Point q = contours[c][0];
             int g = -1;
             for (int k = 0; k < 4 && g < 0; ++k) {
@@ -590,7 +603,10 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
                      stats.at<int>(i, cv::CC_STAT_HEIGHT));
         cv::Mat mask = labels(box) == i;
         cv::Moments mo = cv::moments(mask, true);
-        term_t mt = PL_new_term_ref(), ht = PL_new_term_ref();
+        term_t mt = PL_new_term_ref(), ht = PL_new_term_ref(),
+               ct = PL_new_term_ref();
+        if (!float_list(ct, {chain[i][0], chain[i][1], chain[i][2]}))
+            return FALSE;
         if (!float_list(mt, {mo.mu20, mo.mu02, mo.mu11, mo.mu30, mo.mu21,
                              mo.mu12, mo.mu03}))
             return FALSE;
@@ -605,11 +621,11 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
                 return FALSE;
         }
         if (!hb.close() || !out.next() ||
-            !PL_unify_term(out.head, PL_FUNCTOR_CHARS, "ref", 6, PL_INT,
+            !PL_unify_term(out.head, PL_FUNCTOR_CHARS, "ref", 7, PL_INT,
                            stats.at<int>(i, cv::CC_STAT_AREA), PL_FLOAT,
                            cents.at<double>(i, 0), PL_FLOAT,
                            cents.at<double>(i, 1), PL_INT, holes[i],
-                           PL_TERM, mt, PL_TERM, ht))
+                           PL_TERM, mt, PL_TERM, ht, PL_TERM, ct))
             return FALSE;
     }
     return out.close();
