@@ -264,6 +264,18 @@ test(compactness_raw_biased_corrected_near_one) :-
     assertion(abs(C.'S1' - 1) < 0.02),
     assertion(abs(C.groover - 4*pi) < 0.02*4*pi).
 
+% The corrected weighting on a ring: the hole's boundary is traced on
+% the object's pixels, half a pixel outside the hole's true edge, so it
+% takes pi off per hole; the total is within 1% of 2 pi (R + r) (it
+% would be 1.5% long without that term), the raw count 5% long.
+test(corrected_perimeter_of_a_ring) :-
+    Shapes = [circle(100.2, 100.4, 20), hole(circle(100.3, 100.1, 10))],
+    blobs_(200, 200, Shapes, [], [Raw]),
+    blobs_(200, 200, Shapes, [perimeter(corrected)], [C]),
+    Exact is 2*pi*(20 + 10),
+    assertion(Raw.perimeter > 1.04*Exact),
+    assertion(abs(C.perimeter - Exact) < 0.01*Exact).
+
 test(perimeter_of_square_from_chain_counts,
      [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [clean(0)], [B]),
