@@ -148,6 +148,24 @@ test(border_object_refused, [[Name, Border] == ['UNKNOWN', true]]) :-
     Name = B.name,
     Border = B.touches_border.
 
+% Refused for touching the border even when every range holds: the
+% record is made from the border blob's own descriptors.
+test(border_object_refused_though_in_range,
+     [[Name, Border] == ['UNKNOWN', true]]) :-
+    setup_call_cleanup(
+        vision_render_image(200, 100, [rect(10.5, 50.5, 21, 30, 0)], I, []),
+        ( vision_blobs(I, [B0], []),
+          A = B0.area, P = B0.perimeter, I1 = B0.'I1', S1 = B0.'S1',
+          D = B0.density,
+          widen_([ area(A, A), perimeter(P, P), i1(I1, I1), s1(S1, S1),
+                   density(D, D) ], 0.05, Ranges),
+          vision_blobs(I, [B],
+                       [library([shape(r, [holes(0), method(prax)
+                                          |Ranges])])]) ),
+        vision_image_close(I)),
+    Name = B.name,
+    Border = B.touches_border.
+
 % Two records whose ranges both hold: both are candidates, the closer
 % one (normalised distance) is the name.
 test(ambiguity_reported_closest_chosen,
