@@ -6,6 +6,7 @@
 :- use_module(library(random)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(filesex)).
 :- use_module('../vision/vision').
 
 :- begin_tests(vision_features).
@@ -452,6 +453,31 @@ test(calibrate_targets_on_a_line,
                                        circle(80, 80, 5)], I, []),
         vision_calibrate(I, [1-1, 2-2, 3-3], _, []),
         vision_image_close(I)).
+
+% The sources: a file for every camera, a directory of camN.pgm or
+% camN.png frames as the simulated cell writes them.
+grab_dir_(Dir) :-
+    tmp_file(grab, Dir),
+    make_directory(Dir),
+    directory_file_path(Dir, 'cam1.pgm', F1),
+    vision_render(60, 40, [circle(30, 20, 5)], F1),
+    directory_file_path(Dir, 'cam2.png', F2),
+    vision_render(80, 40, [circle(20, 20, 5), circle(60, 20, 5)], F2).
+
+grab_count_(Source, Camera, W-N) :-
+    setup_call_cleanup(vision_grab(Source, Camera, 100, I),
+                       ( vision_image_size(I, W, _),
+                         vision_blobs(I, Bs, []) ),
+                       vision_image_close(I)),
+    length(Bs, N).
+
+test(grab_from_file_and_dir,
+     [ setup(grab_dir_(D)), cleanup(delete_directory_and_contents(D)),
+       [F, C1, C2] == [60-1, 60-1, 80-2] ]) :-
+    directory_file_path(D, 'cam1.pgm', F1),
+    grab_count_(file(F1), 2, F),
+    grab_count_(dir(D), 1, C1),
+    grab_count_(dir(D), 2, C2).
 
 test(grab_from_missing_device,
      [error(tskmstr(camera_failed(device(97), 1)))]) :-
