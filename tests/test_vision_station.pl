@@ -79,6 +79,31 @@ test(no_objects, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
     vision_render(512, 128, [], F),
     replies_(D, ["1", "2 100"], R).
 
+% An all-white frame is one object touching the border: UNKNOWN.
+test(all_white_frame, [setup(frames_(D)),
+                       cleanup(delete_directory_and_contents(D))]) :-
+    directory_file_path(D, 'cam2.pgm', F),
+    vision_render(512, 128, [rect(255.5, 63.5, 512, 128, 0)], F),
+    replies_(D, ["1", "2 100"], R),
+    assertion(R = ["1", _, "Ok"]),
+    R = [_, L, _],
+    assertion(sub_string(L, 0, _, _, "1 UNKNOWN ")).
+
+% A frame of specks (half the pixels flipped): a count, as many object
+% lines, all UNKNOWN (what survives shrink/grow and the 20-pixel
+% minimum area is a few large clumps).
+test(speck_frame, [setup(frames_(D)),
+                   cleanup(delete_directory_and_contents(D))]) :-
+    directory_file_path(D, 'cam2.pgm', F),
+    vision_render(512, 128, [], F, [noise(0.5), seed(4)]),
+    replies_(D, ["1", "2 100"], [Count|Rest]),
+    number_string(N, Count),
+    once(append(Lines, ["Ok"], Rest)),
+    assertion(N >= 1),
+    assertion(length(Lines, N)),
+    forall(member(L, Lines),
+           assertion(split_string(L, " ", "", [_, "UNKNOWN", _, _, _]))).
+
 test(camera_not_served, [setup(frames_(D)),
                          cleanup(delete_directory_and_contents(D)),
                          R == ["Error camera 3"]]) :-
@@ -183,6 +208,14 @@ test(round_trip_over_pty,
     link_send_line(M, "1"),
     ask_(M, "9 100", CamErr),
     assertion(CamErr == "Error camera 9"),
+    link_send_line(M, "1"),
+    ask_(M, "2 fast", ExpErr),
+    assertion(ExpErr == "Error exposure"),
+    link_send_line(M, "1"),                           % no cam1.pgm
+    ask_(M, "1 100", CapErr),
+    assertion(CapErr == "Error capture"),
+    ask_(M, "1 2", Garbled),                          % `1` lost its number
+    assertion(Garbled == "Error command"),
     ask_(M, "0\u0007\u0000", Noisy),                  % noise is dropped
     assertion(Noisy == "Ok"),
     ask_(M, "-1", Bye),

@@ -450,9 +450,15 @@ blob_object_(Blob, object(N, Name, X, Y, Angle)) :-
 %!  vision_reference(+Image, -Refs, +Options) is det.
 %
 %   OpenCV's own reading of the prepared frame, for cross-checks:
-%   ref(Area, Cx, Cy, Holes) per 8-connected component in label order
-%   (cv::connectedComponentsWithStats), Holes counted from the two-level
-%   hierarchy of cv::findContours.  Pixels.
+%   ref(Area, Cx, Cy, Holes, Moments, HoleList, Chain) per 8-connected
+%   component in label order (cv::connectedComponentsWithStats); Holes
+%   counted from the two-level hierarchy of cv::findContours; Moments
+%   the central moments [Mu20, Mu02, Mu11, Mu30, Mu21, Mu12, Mu03] of
+%   cv::moments;
+%   HoleList a hole(Area, Cx, Cy) per hole contour, from the 4-connected
+%   background components (hole(0.0, -1.0, -1.0) if none is found next
+%   to the contour); Chain [Nx, Ny, Nd] the horizontal, vertical and
+%   diagonal steps along the object's outer and hole contours.  Pixels.
 
 vision_reference(Image, Refs, Options) :-
     must_be(list, Options),
@@ -812,7 +818,7 @@ vision_teach_silhouette(Name, Silhouette, Record, Options) :-
 modal_holes_(Blobs, Angles, Blobs1, Angles1) :-
     maplist(get_dict(holes), Blobs, Hs),
     msort(Hs, Sorted),
-    clumped_pairs_(Sorted, Counts),
+    clumped(Sorted, Counts),
     transpose_pairs(Counts, ByCount),
     last(ByCount, _-Mode),
     pairs_keys_values(Pairs, Blobs, Angles),
@@ -821,9 +827,6 @@ modal_holes_(Blobs, Angles, Blobs1, Angles1) :-
 
 holes_are_(Mode, Blob-_) :-
     get_dict(holes, Blob, Mode).
-
-clumped_pairs_(Sorted, Counts) :-
-    clumped(Sorted, Counts).
 
 shots_(0, _, _, _, _, _, _, _, _, [], []) :-
     !.
