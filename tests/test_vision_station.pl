@@ -114,6 +114,11 @@ test(camera_not_a_number, [setup(frames_(D)),
                            R == ["Error camera x"]]) :-
     replies_(D, ["1", "x 100"], R).
 
+test(camera_line_with_extra_fields, [setup(frames_(D)),
+                                     cleanup(delete_directory_and_contents(D)),
+                                     R == ["Error command", "Ok"]]) :-
+    replies_(D, ["1", "2 100 7", "0"], R).
+
 test(bad_exposure, [setup(frames_(D)),
                     cleanup(delete_directory_and_contents(D)),
                     R == ["Error exposure", "Error exposure"]]) :-

@@ -82,10 +82,7 @@ line_(picture, [C, E], Config, Replies, idle) :-
 line_(picture, [Single], Config, Replies, State) :-
     !,                          % not a camera line: a new request
     line_(idle, [Single], Config, Replies, State).
-line_(picture, [C|_], _, [Reply], idle) :-
-    !,
-    format(string(Reply), "Error camera ~w", [C]).
-line_(_, _, _, ["Error command"], idle).
+line_(_, _, _, ["Error command"], idle).     % e.g. three fields after a 1
 
 picture_(C, E, Config, Replies) :-
     Config = station(_, Cameras, _, _, _),
