@@ -137,6 +137,16 @@ test(vision_consulted_once_when_the_disk_was_unknown) :-
     assertion(has(Out, "<object> 1 DISK ")),
     assertion(has(Out, "disk added to the world model")).
 
+% Camera 1 sees the pallet the cell already has: the same part, not a
+% second one (the sighting lies on the known pallet).
+test(a_known_part_seen_again_is_not_added, Parts == [disk, pallet]) :-
+    result_(Out, _, _, State),
+    assertion(has(Out, "pallet is already in the world model")),
+    cell_state(State, W, _, _),
+    findall(P, ( member(T, [disk, pallet]), world_part_type(W, P, T) ),
+            Parts0),
+    msort(Parts0, Parts).
+
 test(task_equations_printed) :-
     result_(Out, _, _, _),
     assertion(has(Out, "T6 = E^ . W.disk . disk.grasp_point . at^ . TOOL^")),

@@ -175,15 +175,33 @@ insert_seen_(D, Camera, Report, W0, W) :-
     downcase_atom(Name, Type),
     (   world_object_type(W0, Type, _)
     ->  fresh_part_name_(W0, Type, Part),
-        world_insert_seen(W0, Camera, Report, Part, W),
-        dialogue_note(D, "~w added to the world model", [Part])
+        world_insert_seen(W0, Camera, Report, Part, W1),
+        (   known_part_seen_(W0, W1, Type, Part, Known)
+        ->  dialogue_note(D, "~w is already in the world model", [Known]),
+            W = W0
+        ;   W = W1,
+            dialogue_note(D, "~w added to the world model", [Part])
+        )
     ;   dialogue_note(D, "not a known part: ~w", [Name]),
         W = W0
     ).
 
-% A part already in the world model that is seen again is the same part
-% (its type name, or a numbered one), so a second consultation adds
-% nothing: only types with no part in the model yet are added.
+% A sighting is a part the model already has when a part of the same type
+% lies within seen_same_part_mm of where the sighting puts it on the table
+% (the station is good to about 2 mm; no two demo parts of a type are
+% closer than 50 mm).  Otherwise it is a new part, named after its type.
+known_part_seen_(W0, W1, Type, Part, Known) :-
+    world_location(W1, node(Part, Part), ht(_, _, _, v(X, Y, _))),
+    world_part_type(W0, Known, Type),
+    catch(world_location(W0, node(Known, Known),
+                         ht(_, _, _, v(Xk, Yk, _))),
+          error(tskmstr(_), _), fail),
+    seen_same_part_mm(Tolerance),
+    (X - Xk)**2 + (Y - Yk)**2 =< Tolerance**2,
+    !.
+
+seen_same_part_mm(20).
+
 fresh_part_name_(W, Type, Part) :-
     (   \+ world_query(W, part(Type))
     ->  Part = Type
