@@ -334,13 +334,8 @@ keyword_run_(list, Args, S, S, continue) :-
     (   Args = [File]
     ->  list_file_(D, File)
     ;   session_library(S, Lib),
-        task_library_tasks(Lib, Tasks),
-        (   Tasks == []
-        ->  dialogue_say(D, "No tasks have been taught.", [])
-        ;   with_output_to(string(Text),
-                           task_file_write_tasks(current_output, Tasks)),
-            dialogue_say_text(D, Text)
-        )
+        task_library_listing(Lib, Text),
+        dialogue_say_text(D, Text)
     ).
 keyword_run_(save, Args, S, S, continue) :-
     session_dialogue_(S, D),

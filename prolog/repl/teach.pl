@@ -262,13 +262,8 @@ explain_(S, Depth, Heads, Teach0, Teach, Body0, Body) :-
     ).
 
 list_tasks_(D, teach(Lib, _, _)) :-
-    task_library_tasks(Lib, Tasks),
-    (   Tasks == []
-    ->  dialogue_say(D, "No tasks have been taught.", [])
-    ;   with_output_to(string(Text),
-                       task_file_write_tasks(current_output, Tasks)),
-        dialogue_say_text(D, Text)
-    ).
+    task_library_listing(Lib, Text),
+    dialogue_say_text(D, Text).
 
 explain_line_(S, Depth, Heads, Line, teach(Lib, W0, LC0), Teach, Body0,
               Body) :-

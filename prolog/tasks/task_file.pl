@@ -18,6 +18,7 @@
 :- module(task_file,
           [ task_file_save/2,          % +File, +Library
             task_file_write_tasks/2,   % +Stream, +Tasks
+            task_library_listing/2,    % +Library, -Text
             task_file_consult/4,       % +File, +Library0, -Library, -Count
             task_file_consult/5,       % +File, +KnownVerbs, +Library0,
                                        % -Library, -Count
@@ -61,6 +62,19 @@ task_file_write_tasks(Out, Tasks) :-
              portray_clause(Out, (Head :- Conj),
                             [variable_names(Names), quoted(true)])
            )).
+
+%!  task_library_listing(+Library, -Text) is det.
+%
+%   What the `list` keyword shows: the taught tasks of Library as
+%   task_file_write_tasks/2 writes them, or a line saying there are none.
+
+task_library_listing(Lib, Text) :-
+    task_library_tasks(Lib, Tasks),
+    (   Tasks == []
+    ->  Text = "No tasks have been taught."
+    ;   with_output_to(string(Text),
+                       task_file_write_tasks(current_output, Tasks))
+    ).
 
 body_conj_([], true).
 body_conj_([G], G) :- !.
