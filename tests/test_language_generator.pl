@@ -3,11 +3,15 @@
 */
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module('../grammar/bnf2dcg').
 
 :- begin_tests(language_generator).
+
+fault_line_(File, Fmt-Line, Text) :-
+    format(string(Text), Fmt, [File, Line]).
 
 problems_(Text, Ps) :-
     bnf_parse(Text, G),
@@ -88,6 +92,33 @@ test(command_line_reports_file_and_line, Status-Found-Written == 1-true-false) :
     ;   Found = false
     ),
     (   exists_file(OutFile)
+    ->  Written = true
+    ;   Written = false
+    ).
+
+% Every kind of fault, each printed with the file and the line of its
+% rule or symbol, and no parser written.
+test(each_fault_is_reported_with_its_line, [Lines, Written] == [Want, false]) :-
+    tmp_file_stream(text, File, S),
+    format(S, "S ::= A D E \".\"~nA ::= verb | B~nC ::= noun~n\c
+               D ::= D noun | verb~nE ::= noun E~n", []),
+    close(S),
+    tmp_file(parser, Out),
+    catch(bnf_write_parser(File, Out, []), Err, true),
+    delete_file(File),
+    once(phrase(prolog:message(Err), Msg)),
+    with_output_to(string(Text),
+                   print_message_lines(current_output, '', Msg)),
+    split_string(Text, "\n", "", Lines0),
+    exclude(==(""), Lines0, Lines),
+    maplist(fault_line_(File),
+            [ "~w:~w: rule S can never match (no finite derivation)"-1,
+              "~w:~w: undefined nonterminal B"-2,
+              "~w:~w: unused nonterminal C (not reachable from the start rule)"-3,
+              "~w:~w: left recursion in D"-4,
+              "~w:~w: rule E can never match (no finite derivation)"-5 ],
+            Want),
+    (   exists_file(Out)
     ->  Written = true
     ;   Written = false
     ).

@@ -34,7 +34,7 @@ test(thesis_parse_of_the_peg,
      T == commandstream2(
               command1(mod4(modgroup3(adv_exp2(adverb1(adverb(completely))))),
                        imp_pred3(com_verb_phr2(com_verb_exp2(verb1(verb(affix)))),
-                                 d_object2(noun_phrase2(article(the),
+                                 d_object1(noun_phrase2(article(the),
                                      noun_group2(noun1(noun(peg)))))),
                        mod4(modgroup2(prep_phrase4(goals3(onegoal1(goal(to),
                            noun_phrase2(article(the),
@@ -135,6 +135,9 @@ test(long_sentence_with_a_mistake_ends_in_a_syntax_error,
 
 test(search_limit_must_be_a_count, error(type_error(positive_integer, lots), _)) :-
     parse_command("open the gripper.", _, [search_limit(lots)]).
+
+test(tokens_must_be_a_list, error(type_error(list, open), _)) :-
+    tokens_parse(open, _, []).
 
 test(token_list_without_period,
      error(syntax_error(unexpected(end_of_sentence, 9, _)), _)) :-

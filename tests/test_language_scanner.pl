@@ -40,7 +40,8 @@ test(dual_word_keeps_its_classes, Ts == [t(dual(open, [adjective, verb]), 0)]) :
 test(units_directions_and_rotations) :-
     forall(member(W-C, [inches-noun, cm-noun, mm-noun, degrees-noun,
                         radians-noun, units-noun, up-adverb, down-adverb,
-                        forward-adverb, backward-adverb, clockwise-adverb,
+                        left-adverb, right-adverb, forward-adverb,
+                        backward-adverb, clockwise-adverb,
                         anticlockwise-adverb, counterclockwise-adverb,
                         position-coord, xyzrpyg-coord, from-source,
                         via-path, through-path, into-goal, onto-goal,
@@ -51,6 +52,13 @@ test(units_directions_and_rotations) :-
              ->  memberchk(C, Cs)
              ;   K =.. [C, W]
              ) )).
+
+% Not dual: the parser would read 'left 5 inches' as an adjective.
+test(directions_are_adverbs_only,
+     Ts == [t(adverb(up), 0), t(adverb(down), 3), t(adverb(left), 8),
+            t(adverb(right), 13), t(adverb(forward), 19),
+            t(adverb(backward), 27)]) :-
+    tokenize("up down left right forward backward", Ts).
 
 test(unknown_word_with_suggestion,
      error(syntax_error(unknown_word(gripepr, 9, gripper)), _)) :-
@@ -122,6 +130,9 @@ test(user_word_file_bad_term,
     close(S),
     default_dictionary(D0),
     call_cleanup(dictionary_load_file(File, [], D0, _), delete_file(File)).
+
+test(dictionary_must_be_a_dictionary, error(type_error(dict, []), _)) :-
+    dictionary_word_classes([], open, _).
 
 test(nearest_word_by_swap, W == gripper) :-
     default_dictionary(D),

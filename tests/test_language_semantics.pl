@@ -164,11 +164,65 @@ test(pronoun_with_nothing_to_refer_to,
      error(tskmstr(unresolved_pronoun(it)), _)) :-
     sentence_templates("grasp it.", _).
 
+test(plural_pronoun_with_nothing_to_refer_to,
+     error(tskmstr(unresolved_pronoun(them)), _)) :-
+    sentence_templates("find them.", _).
+
+% A measure left by the previous command is no referent either.
+test(pronoun_after_only_a_measure,
+     error(tskmstr(unresolved_pronoun(it)), _)) :-
+    command_templates([], "open 10 units.", none, _, C),
+    command_templates([], "close it.", C, _, _).
+
+% A conjunction that can start a new command does (grammar/tskmstr.bnf,
+% D-OBJECT): 'open it' is a command, not the object 'it' with the
+% adjective open.
+test(conjunction_before_a_verb_starts_a_command,
+     T == [com(v(grasp, []), nil, f(box, []), nil),
+           com(v(open, []), nil, f(box, []), nil)]) :-
+    sentence_templates("Grasp the box and open it.", T).
+
+test(three_commands_with_pronouns,
+     T == [com(v(grasp, []), nil, f(box, []), nil),
+           com(v(place, []), nil, f(box, [loc(on, pallet, [])]), nil),
+           com(v(open, []), nil, f(box, [loc(on, pallet, [])]), nil)]) :-
+    sentence_templates("Grasp the box and place it on the pallet and open it.",
+                       T).
+
+% Robot directions and units (prolog/tasks reads the direction adverbs).
+test(direction_adverbs_go_to_the_verb,
+     Bad == []) :-
+    findall(W-T,
+            ( member(W, [up, down, left, right, forward, backward]),
+              format(string(S), "move the box ~w 5 inches.", [W]),
+              sentence_templates(S, T),
+              T \== [com(v(move, [W]), f(box, []), f(inches, [adj2(5)]), nil)]
+            ),
+            Bad).
+
+test(rotation_senses_and_units,
+     T == [com(v(roll, [clockwise]), f(disk, []), f(radians, [adj2(1.5)]), nil),
+           com(v(yaw, [counterclockwise]), f(disk, []), f(degrees, [adj2(-20)]), nil),
+           com(v(move, [left]), f(disk, []), f(mm, [adj2(3)]), nil),
+           com(v(move, [right]), f(disk, []), f(cm, [adj2(0.5)]), nil)]) :-
+    sentence_templates("roll the disk 1.5 radians clockwise and yaw the disk -20 degrees counterclockwise and move the disk 3 mm left and move the disk .5 cm right.", T).
+
+% 5.5: a feature of a part on a feature of another part.
+test(feature_of_a_part_on_a_feature,
+     T == [com(v(find, []), nil,
+               f(bottom, [loc(of, box, [loc(on, top, [loc(of, pallet, [])])])]),
+               nil)]) :-
+    sentence_templates("find the bottom of the box on the top of the pallet.", T).
+
 test(pronoun_error_message, Msg == "'it' does not refer to anything: name the object first") :-
     catch(sentence_templates("grasp it.", _), E, true),
     once(phrase(prolog:message(E), Lines)),
     with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
     split_string(Msg0, "", "\n", [Msg]).
+
+test(tree_must_be_a_parse_tree,
+     error(type_error(tskmstr_parse_tree, command(open)), _)) :-
+    tree_templates(command(open), [], _, _).
 
 test(context_must_be_a_list, error(type_error(list, nothing), _)) :-
     parse_command("open the gripper.", T),
@@ -203,4 +257,37 @@ test(unattached_message, Msg == "Meaning unclear: no noun for 'on pallet' to des
     with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
     split_string(Msg0, "", "\n", [Msg]).
 
+% Issue 4, rule 6: no registers.  No clause of the language modules
+% asserts, retracts or sets a global variable (the default dictionary's
+% constant cache in dictionary.pl aside), and none is dynamic.
+test(semantic_processor_is_pure, Impure == []) :-
+    findall(File-G,
+            ( member(File, ['prolog/language/semantics.pl',
+                            'prolog/language/scanner.pl',
+                            'prolog/language/parser.pl',
+                            'prolog/language/templates_tool.pl']),
+              file_term_(File, T),
+              sub_term(G, T),
+              callable(G),
+              functor(G, Name, _),
+              memberchk(Name, [assert, asserta, assertz, retract,
+                               retractall, abolish, nb_setval, b_setval,
+                               recorda, recordz, flag, dynamic]) ),
+            Impure).
+
 :- end_tests(language_semantics).
+
+file_term_(File, T) :-
+    setup_call_cleanup(
+        open(File, read, In),
+        file_term_stream_(In, T),
+        close(In)).
+
+file_term_stream_(In, T) :-
+    repeat,
+    read_term(In, T0, [module(semantics)]),
+    (   T0 == end_of_file
+    ->  !,
+        fail
+    ;   T = T0
+    ).

@@ -36,6 +36,9 @@ test(output_reads_back_as_terms, Ts == [com(v(move, []), nil, f(handle, []),
 test(syntax_error_with_column_on_stderr, Err == "Line 1: Syntax error at column 8: the sentence ends too early; expected an adjective, an adverb, a coordinate space (xyzrpyg, position), a noun, a pronoun, a number or a vector such as (1,2,3)\n") :-
     run_tool_("move the\n", "", Err, 1).
 
+test(streams_are_checked, error(type_error(stream, nowhere), _)) :-
+    templates_tool(user_input, nowhere, user_error, [], _).
+
 test(command_line_exit_status, Status-Out == 1-"com(v(close,[]),nil,f(gripper,[]),nil).\n") :-
     process_create(path(swipl), ['prolog/tskmstr.pl', '--templates'],
                    [stdin(pipe(In)), stdout(pipe(O)), stderr(null),

@@ -90,11 +90,16 @@ words_(noun,
          degrees, degree, radians, radian, units, unit
        ]).
 words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
+% left and right are direction adverbs only: as adjectives too they would
+% be dual words, and the parser, trying adjectives first, would read 'move
+% the box left 5 inches' as '5 left inches' and lose the direction.  A
+% left or right frame is named as one word (left_jaw), as 5.5.2 suggests
+% for adjectives.
 words_(adjective,
        [ open, closed, clean, dry, empty, full, blue, red, green, black,
          white, yellow, square, round, large, small, big, little, long,
-         short, first, second, third, last, upper, left, right, loose,
-         tight, free
+         short, first, second, third, last, upper, loose, tight,
+         free
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).
@@ -109,7 +114,8 @@ words_(pronoun, [ it, them ]).
 %
 %   The built-in dictionary.  (The constant is cached in a global
 %   variable per thread: fetching it from its clause would copy it on
-%   every call.)
+%   every call.  The cache never changes once set, so this is no state:
+%   every call gives the same value.)
 default_dictionary(Dict) :-
     (   nb_current(tskmstr_default_dictionary, Dict0)
     ->  Dict = Dict0
@@ -125,7 +131,8 @@ default_dictionary(Dict) :-
 %
 %       dictionary_add_words(noun, [bracket, slot2], D0, D)
 %
-%   @error type_error(list, Words), domain_error(tskmstr_word_class, Class),
+%   @error type_error(dict, Dict0), type_error(list, Words),
+%          domain_error(tskmstr_word_class, Class),
 %          domain_error(tskmstr_word, Word) for a word the scanner could
 %          never produce (it must be a letter followed by letters, digits
 %          or underscores).
@@ -136,6 +143,7 @@ dictionary_add_words(Class, Words, Dict0, Dict) :-
     ;   domain_error(tskmstr_word_class, Class)
     ),
     must_be(list, Words),
+    must_be(dict, Dict0),
     maplist(word_atom_, Words, Atoms),
     add_class_words_(Class-Atoms, Dict0, Dict).
 
@@ -204,13 +212,18 @@ word_term_(T, D0, D) :-
 %
 %   Classes is the ordered set of classes of Word; fails for an unknown
 %   word.
+%   @error type_error(dict, Dict), type_error(atom, Word).
 dictionary_word_classes(Dict, Word, Classes) :-
+    must_be(dict, Dict),
+    must_be(atom, Word),
     get_dict(Word, Dict, Classes).
 
 %!  dictionary_words(+Dict, -Words) is det.
 %
 %   Words is the ordered set of the words in Dict.
+%   @error type_error(dict, Dict).
 dictionary_words(Dict, Words) :-
+    must_be(dict, Dict),
     dict_keys(Dict, Words).
 
 %!  dictionary_nearest_word(+Dict, +Word, -Nearest) is semidet.
@@ -219,7 +232,9 @@ dictionary_words(Dict, Words) :-
 %   distance (edits, and swaps of neighbours: 'gripepr' -> 'gripper'),
 %   when that distance is at most 1 for words of up to 4 letters and at
 %   most 2 otherwise.  Ties go to the alphabetically first word.
+%   @error type_error(dict, Dict), type_error(atom, Word).
 dictionary_nearest_word(Dict, Word, Nearest) :-
+    must_be(dict, Dict),
     must_be(atom, Word),
     atom_codes(Word, Cs),
     length(Cs, Len),

@@ -30,6 +30,7 @@ doc/language.md.
 %!  parse_command(+Text, -Tree) is det.
 %
 %   As parse_command(Text, Tree, []).
+%   @error as parse_command/3.
 parse_command(Text, Tree) :-
     parse_command(Text, Tree, []).
 
@@ -52,6 +53,10 @@ parse_command(Text, Tree) :-
 %
 %   @error syntax_error(unknown_word(Word, Column, Suggestion)),
 %          syntax_error(illegal_character(Char, Column)) from the scanner
+%   Columns are 0-based character offsets, as in the thesis's
+%   t(verb(affix), 11).
+%
+%   @error type_error(list, Options), the errors of tokenize/3
 %   @error syntax_error(unexpected(Found, Column, Expected)) when the
 %          sentence is not in the grammar: Found is the word (or
 %          punctuation token, or `end_of_sentence`) at Column, the first
@@ -88,7 +93,10 @@ final_period_(Tokens0, Len, Tokens) :-
 %   Parse a token list (from tokenize/3, with its final period).  Options
 %   and errors as parse_command/3 (only the syntax_error(unexpected(...))
 %   error).
+%   @error type_error(list, Tokens), type_error(list, Options).
 tokens_parse(Tokens, Tree, Options) :-
+    must_be(list, Tokens),
+    must_be(list, Options),
     option(parser(Which), Options, factored),
     (   parser_module_(Which, M)
     ->  true

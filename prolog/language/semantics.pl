@@ -69,7 +69,15 @@ sentence_templates(Text, Templates, Options) :-
 %          no meaning here (a condition with a transitive verb, a
 %          predicate nominative); tskmstr(unattached(What)) for a
 %          locative or adjective with no noun to modify.
+%   @error type_error(tskmstr_parse_tree, Tree) for a term that is no
+%          parse tree of the command grammar; type_error(list, Context0).
 tree_templates(Tree, C00, Templates, C) :-
+    (   compound(Tree),
+        functor(Tree, F, _),
+        memberchk(F, [commandstream1, commandstream2])
+    ->  true
+    ;   type_error(tskmstr_parse_tree, Tree)
+    ),
     (   C00 == none
     ->  C0 = []
     ;   must_be(list, C00),
@@ -84,6 +92,7 @@ tree_templates(Tree, C00, Templates, C) :-
 %   the REPL's parse service: parse(command_templates(Options)).
 %   @error as parse_command/3 and tree_templates/4.
 command_templates(Options, Text, C0, Templates, C) :-
+    must_be(list, Options),
     parse_command(Text, Tree, Options),
     tree_templates(Tree, C0, Templates, C).
 
@@ -246,10 +255,10 @@ objects_(Tree, Tag, C0, C, Elems, Advs) :-
 
 tag_frame_(Tag, F, frame(Tag, F)).
 
-object_nps_(i_object1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(i_object2(NP), [NP]).
-object_nps_(d_object1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(d_object2(NP), [NP]).
+object_nps_(i_object1(NP), [NP]).
+object_nps_(i_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(d_object1(NP), [NP]).
+object_nps_(d_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
 object_nps_(subject1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
 object_nps_(subject2(NP), [NP]).
 

@@ -12,6 +12,7 @@
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
+:- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(parser).
 :- use_module(semantics).
@@ -30,9 +31,13 @@ context of the next (a line that fails leaves the context as it was).
 %
 %   Process the lines of In; Errors is the number of lines that gave an
 %   error.  Options: those of parse_command/3 (dictionary(D),
-%   parser(P)).
+%   parser(P)).  An error in a line is reported and counted, never
+%   raised.
+%   @error type_error(list, Options); type_error(stream, S) for a
+%          stream argument that is not a stream.
 templates_tool(In, Out, Err, Options, Errors) :-
     must_be(list, Options),
+    maplist(must_be(stream), [In, Out, Err]),
     lines_(In, Out, Err, Options, 1, [], 0, Errors).
 
 lines_(In, Out, Err, Options, N, C0, E0, E) :-
@@ -64,6 +69,7 @@ line_templates_(Line, Options, C0, Ts, C) :-
 %!  write_templates(+Out, +Templates) is det.
 %
 %   Write each template on its own line, writeq/1 and a full stop.
+%   @error type_error(list, Templates).
 write_templates(Out, Templates) :-
     must_be(list, Templates),
     forall(member(T, Templates),

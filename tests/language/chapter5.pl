@@ -30,6 +30,7 @@ ch5_sentence('5.3.3', "Start the engine.").
 ch5_sentence('5.3.4', "Completely affix the peg to the hole.").
 ch5_sentence('5.4.2', "Move the box 5 inches up.").
 ch5_sentence('5.4.2', "Move the box up 5 inches.").
+ch5_sentence('5.4.2 note', "Up move the box 5 inches.").
 ch5_sentence('5.4.2', "Clean and dry the floor and the window.").
 ch5_sentence('5.4.2', "Move the jug and pot to the glazer, to the drier and to the kiln.").
 ch5_sentence('5.4.2', "Move the box from the feeder through the washer to the drier.").

@@ -89,6 +89,9 @@ ch5_templates("Move the box 5 inches up.",
 ch5_templates("Move the box up 5 inches.",
     [ com(v(move,[up]),f(box,[]),f(inches,[adj2(5)]),nil)
     ]).
+ch5_templates("Up move the box 5 inches.",
+    [ com(v(move,[up]),f(box,[]),f(inches,[adj2(5)]),nil)
+    ]).
 ch5_templates("Clean and dry the floor and the window.",
     [ com(v(clean,[]),nil,f(floor,[]),nil),
       com(v(dry,[]),nil,f(floor,[]),nil),
