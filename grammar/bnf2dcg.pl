@@ -69,7 +69,8 @@ bnf_read_file(File, Grammar) :-
 %!  bnf_parse(+Text, -Grammar) is det.
 %
 %   Parse BNF text (string, atom or codes).
-%   @error syntax_error(bnf(Line, What)) on text that is not BNF.
+%   @error syntax_error(bnf(Line, What)) on text that is not BNF;
+%          type_error(text, Text).
 bnf_parse(Text, grammar(Rules)) :-
     text_codes_(Text, Codes),
     phrase(bnf_tokens_(Toks, 1), Codes),
@@ -192,7 +193,9 @@ sym_line_(S, L) :- arg(2, S, L).
 %     unknown_class(Class)   a terminal that is no token class
 %   Options: classes(List), the token classes (default: those of the
 %   dictionary plus comma, period and the brackets).
+%   @error type_error(list, Options).
 bnf_problems(grammar(Rules), Options, Problems) :-
+    must_be(list, Options),
     option(classes(Classes), Options, []),
     (   Classes == []
     ->  findall(C, dictionary_class(C), Known)
@@ -302,7 +305,10 @@ productive_fix_(Rules, Prod0, Prod) :-
 %   plain clauses whose terminals are calls tok_//2 and dual_tok_//2).
 %   Rule NAME becomes nonterminal s_name//1 (s_com_verb_phr//1), its
 %   argument the parse tree.
+%   @error type_error(list, Options), type_error(boolean, B) for a
+%          factored(B) or tabled(B) that is not a boolean.
 bnf_clauses(grammar(Rules), Options, Clauses) :-
+    must_be(list, Options),
     option(tabled(Tabled), Options, false),
     must_be(boolean, Tabled),
     (   Tabled == true
@@ -487,7 +493,10 @@ conj_(G, B, (G, B)).
 %   nondet, the parses of the start rule in order.
 %   @error tskmstr(grammar_errors(File, Problems)) when the grammar has
 %   problems (nothing is written).
+%   @error the errors of bnf_read_file/2; type_error(list, Options).
 bnf_write_parser(In, Out, Options) :-
+    must_be(list, Options),
+    must_be(atomic, Out),
     bnf_read_file(In, Grammar),
     bnf_problems(Grammar, Options, Problems),
     (   Problems == []

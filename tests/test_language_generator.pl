@@ -123,6 +123,10 @@ test(each_fault_is_reported_with_its_line, [Lines, Written] == [Want, false]) :-
     ;   Written = false
     ).
 
+test(factored_option_must_be_boolean, error(type_error(boolean, maybe), _)) :-
+    bnf_parse("P ::= verb\n", G),
+    bnf_clauses(G, [factored(maybe)], _).
+
 test(tabled_form_calls_its_terminals,
      Cs =@= [ (s_v(v1(real(A), comma, verb(B))) -->
                   tok_(real, t(real(A), _)), tok_(comma, t(comma, _)),

@@ -114,6 +114,11 @@ test(condition_with_not,
                 [com(v(open, []), nil, f(box, []), nil)])]) :-
     sentence_templates("If the box is not open, open the box.", T).
 
+test(condition_with_not_on_the_pallet,
+     T == [cond(if, [s(box, not, [loc(on, pallet, [])])],
+                [com(v(grasp, []), nil, f(box, []), nil)])]) :-
+    sentence_templates("If the box is not on the pallet, grasp the box.", T).
+
 test(condition_with_not_and_locative,
      T == [cond(until, [s(box, not, [loc(on, pallet, [])])],
                 [com(v(move, []), nil, f(box, []), nil)])]) :-
@@ -144,6 +149,19 @@ test(pronoun_skips_measures,
      T == [com(v(move, [up]), f(box, []), f(inches, [adj2(5)]), nil),
            com(v(move, []), nil, f(box, []), tskpln(nil, nil, [gl(to, pallet, [])]))]) :-
     sentence_templates("Move the box up 5 inches and move it to the pallet.", T).
+
+test(it_is_the_last_of_the_group,
+     T == [com(v(find, []), nil, f(jug, []), nil),
+           com(v(find, []), nil, f(pot, []), nil),
+           com(v(grasp, []), nil, f(pot, []), nil)]) :-
+    sentence_templates("find the jug and the pot and grasp it.", T).
+
+test(them_after_a_condition_on_two_clauses,
+     T == [cond(if, [s(box, is, [adj1(open)]), s(jug, is, [adj1(closed)])],
+                [com(v(close, []), nil, f(box, []), nil),
+                 com(v(close, []), nil, f(jug, []), nil)])]) :-
+    sentence_templates("If the box is open and the jug is closed, close them.",
+                       T).
 
 test(them_is_the_last_group,
      T == [com(v(find, []), nil, f(jug, []), nil),

@@ -547,10 +547,14 @@ rev_nil_(L0, L) :- reverse(L0, L).
 % ---------------------------------------------------------------- conditions
 
 % dep_clause_(+Tree, +C0, -C, -Checks): s(Subject, is|not, Adjs) for each
-% subject of each declarative clause; the subjects become the referents.
+% subject of each declarative clause; the subjects of all the clauses,
+% in order, become the referents ('If the box is open and the jug is
+% closed, close them.': them = box and jug).
 dep_clause_(dep_clause1(D, _, Rest), C0, C, Checks) :-
     dec_clause_(D, C0, C1, Ch0),
-    dep_clause_(Rest, C1, C, Ch1),
+    dep_clause_(Rest, C1, C2, Ch1),
+    append(C1, C2, C3),
+    list_to_set(C3, C),
     append(Ch0, Ch1, Checks).
 dep_clause_(dep_clause2(D), C0, C, Checks) :-
     dec_clause_(D, C0, C, Checks).
