@@ -22,7 +22,7 @@ test(plain_parser_parses_them_too, Failed == []) :-
 % Factoring must not change the language nor the trees: both parsers give
 % the same set of parse trees for every sentence.
 test(factored_and_plain_give_the_same_parses, Differ == []) :-
-    findall(S, ( ch5_sentence(_, S),
+    findall(S, ( suite_sentence_(S),
                  tokenize(S, Ts),
                  findall(T, tskmstr_parser:tokens_tree(Ts, T), F0),
                  findall(T, tskmstr_parser_plain:tokens_tree(Ts, T), P0),
@@ -145,6 +145,26 @@ test(token_list_without_period,
     tokens_parse(Ts, _, []).
 
 :- end_tests(language_parser).
+
+% The chapter 5 sentences and those of the other language tests.
+suite_sentence_(S) :-
+    ch5_sentence(_, S).
+suite_sentence_(S) :-
+    member(S, [ "find the box on the floor in the closet.",
+                "find the box on the floor and in the closet.",
+                "grasp the blue, large bolt on the plate.",
+                "lift and move the jug to the kiln and to the drier.",
+                "move the box via the door onto the pallet.",
+                "move the gripper from xyz(0,0,10) via (5,-5) to {1.5,2,.5}.",
+                "grasp the box at xyz(1,2,3).",
+                "If the box is not open, open the box.",
+                "Until the box is not on the pallet, move the box.",
+                "If the box and the jug are closed and the lid is on the jug, grasp the box.",
+                "Grasp the box and place it on the pallet and open it.",
+                "find the jug and the pot and grasp them.",
+                "move the box left 5 inches.",
+                "find the bottom of the box on the top of the pallet."
+              ]).
 
 message_string_(E, Msg) :-
     once(phrase(prolog:message(E), Lines)),

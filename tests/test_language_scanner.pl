@@ -71,6 +71,16 @@ test(unknown_word_without_suggestion,
 test(illegal_character, error(syntax_error(illegal_character('$', 5)), _)) :-
     tokenize("move $5", _).
 
+test(illegal_character_message,
+     Msg == "Illegal character '-' at column 5") :-
+    catch(tokenize("move - 5", _), E, true),
+    message_to_codes_(E, Msg).
+
+test(text_as_codes_or_chars, T1-T2 == T-T) :-
+    tokenize("move it", T),
+    tokenize(`move it`, T1),
+    tokenize([m, o, v, e, ' ', i, t], T2).
+
 test(not_text, error(type_error(text, 42), _)) :-
     tokenize(42, _).
 

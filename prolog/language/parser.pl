@@ -202,7 +202,7 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
     ;   [ '; did you mean \'~w\'?'-[Sugg] ]
     ).
 prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
-    [ 'Illegal character ~q at column ~w'-[C, Col] ].
+    [ 'Illegal character \'~w\' at column ~w'-[C, Col] ].
 prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
     [ 'Syntax error at column ~w: '-[Col] ],
     found_(Found),

@@ -60,8 +60,8 @@ text_codes_(Text, Codes) :-
     ;   atom(Text)
     ->  atom_codes(Text, Codes)
     ;   is_list(Text)
-    ->  (   catch(atom_codes(_, Text), _, fail)
-        ->  Codes = Text
+    ->  (   catch(atom_codes(A, Text), _, fail)
+        ->  atom_codes(A, Codes)           % codes or chars
         ;   type_error(text, Text)
         )
     ;   type_error(text, Text)
