@@ -21,6 +21,7 @@
 :- use_module('../../prolog/language/dictionary').
 :- use_module('../../grammar/bnf2dcg').
 :- use_module(library(pairs)).
+:- use_module(library(aggregate)).
 
 :- initialization(main, main).
 
@@ -51,7 +52,8 @@ main :-
 % ---------------------------------------------------------------- derived
 
 derived_(Count, Dict, Bad) :-
-    bnf_read_file('grammar/tskmstr.bnf', grammar(Rules)),
+    bnf_read_file('grammar/tskmstr.bnf', grammar(Rules0)),
+    base_last_(Rules0, Rules),
     Rules = [rule(Start, _, _)|_],
     class_words_(Dict, ClassWords),
     get_time(T0),
@@ -95,8 +97,54 @@ derived_loop_(N, Rules, Start, CW, c(O0, S0, B0, X0), C) :-
     N1 is N-1,
     derived_loop_(N1, Rules, Start, CW, c(O1, S1, B1, X), C).
 
-% Random derivation; beyond depth 6 the last alternative (in this grammar
-% the shortest, not recursive) is taken, so every derivation ends.
+% base_last_(+Rules0, -Rules): each rule's alternatives with the one of
+% least derivation height (then fewest symbols) moved last (the grammar's order does not say
+% which alternative ends a recursion: D-OBJECT's single noun phrase comes
+% first).  Heights: a terminal 0, an alternative 1 + the highest of its
+% nonterminals, a rule its lowest alternative; found by iterating to a
+% fixpoint from "unknown" (the grammar has no unproductive rule).
+base_last_(Rules0, Rules) :-
+    heights_(Rules0, [], Hs),
+    maplist(rule_base_last_(Hs), Rules0, Rules).
+
+heights_(Rules, Hs0, Hs) :-
+    findall(N-H,
+            ( member(rule(N, _, Alts), Rules),
+              aggregate_all(min(AH), ( member(A, Alts),
+                                       alt_height_(Hs0, A, AH) ), H) ),
+            Hs1),
+    (   Hs1 == Hs0
+    ->  Hs = Hs0
+    ;   heights_(Rules, Hs1, Hs)
+    ).
+
+alt_height_(Hs, alt(_, Syms), H) :-
+    foldl(sym_height_(Hs), Syms, 0, H0),
+    H is H0+1.
+
+sym_height_(Hs, nt(N, _), H0, H) :-
+    !,
+    memberchk(N-HN, Hs),
+    H is max(H0, HN).
+sym_height_(_, _, H, H).
+
+rule_base_last_(Hs, rule(N, L, Alts0), rule(N, L, Alts)) :-
+    map_list_to_pairs(alt_height_or_inf_(Hs), Alts0, Keyed),
+    findall(K-Len-I, ( nth1(I, Keyed, K-alt(_, Syms)),
+                       length(Syms, Len) ),
+            KIs),
+    msort(KIs, [_-_-Base|_]),           % lowest, then shortest
+    nth1(Base, Alts0, B, Rest),
+    append(Rest, [B], Alts).
+
+alt_height_or_inf_(Hs, A, H) :-
+    (   alt_height_(Hs, A, H0)
+    ->  H = H0
+    ;   H = inf
+    ).
+
+% Random derivation; beyond depth 6 the last alternative (the lowest, by
+% base_last_/2) is taken, so every derivation ends.
 derive_(nt(Name, _), Rules, CW, Depth, T0, T) :-
     memberchk(rule(Name, _, Alts), Rules),
     length(Alts, NA),
