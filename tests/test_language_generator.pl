@@ -98,7 +98,8 @@ test(command_line_reports_file_and_line, Status-Found-Written == 1-true-false) :
 
 % Every kind of fault, each printed with the file and the line of its
 % rule or symbol, and no parser written.
-test(each_fault_is_reported_with_its_line, [Lines, Written] == [Want, false]) :-
+test(each_fault_is_reported_with_its_line,
+     [Lines, Written] == [Want, false]) :-
     tmp_file_stream(text, File, S),
     format(S, "S ::= A D E \".\"~nA ::= verb | B~nC ::= noun~n\c
                D ::= D noun | verb~nE ::= noun E~n", []),
@@ -114,7 +115,8 @@ test(each_fault_is_reported_with_its_line, [Lines, Written] == [Want, false]) :-
     maplist(fault_line_(File),
             [ "~w:~w: rule S can never match (no finite derivation)"-1,
               "~w:~w: undefined nonterminal B"-2,
-              "~w:~w: unused nonterminal C (not reachable from the start rule)"-3,
+              "~w:~w: unused nonterminal C (not reachable from the \c
+               start rule)"-3,
               "~w:~w: left recursion in D"-4,
               "~w:~w: rule E can never match (no finite derivation)"-5 ],
             Want),

@@ -159,7 +159,8 @@ suite_sentence_(S) :-
                 "grasp the box at xyz(1,2,3).",
                 "If the box is not open, open the box.",
                 "Until the box is not on the pallet, move the box.",
-                "If the box and the jug are closed and the lid is on the jug, grasp the box.",
+                "If the box and the jug are closed and the lid is on \c
+                 the jug, grasp the box.",
                 "Grasp the box and place it on the pallet and open it.",
                 "find the jug and the pot and grasp them.",
                 "move the box left 5 inches.",

@@ -219,18 +219,25 @@ test(direction_adverbs_go_to_the_verb,
             Bad).
 
 test(rotation_senses_and_units,
-     T == [com(v(roll, [clockwise]), f(disk, []), f(radians, [adj2(1.5)]), nil),
-           com(v(yaw, [counterclockwise]), f(disk, []), f(degrees, [adj2(-20)]), nil),
+     T == [com(v(roll, [clockwise]), f(disk, []), f(radians, [adj2(1.5)]),
+               nil),
+           com(v(yaw, [counterclockwise]), f(disk, []),
+               f(degrees, [adj2(-20)]), nil),
            com(v(move, [left]), f(disk, []), f(mm, [adj2(3)]), nil),
            com(v(move, [right]), f(disk, []), f(cm, [adj2(0.5)]), nil)]) :-
-    sentence_templates("roll the disk 1.5 radians clockwise and yaw the disk -20 degrees counterclockwise and move the disk 3 mm left and move the disk .5 cm right.", T).
+    sentence_templates("roll the disk 1.5 radians clockwise and \c
+                        yaw the disk -20 degrees counterclockwise and \c
+                        move the disk 3 mm left and \c
+                        move the disk .5 cm right.", T).
 
 % 5.5: a feature of a part on a feature of another part.
 test(feature_of_a_part_on_a_feature,
      T == [com(v(find, []), nil,
-               f(bottom, [loc(of, box, [loc(on, top, [loc(of, pallet, [])])])]),
+               f(bottom, [loc(of, box,
+                              [loc(on, top, [loc(of, pallet, [])])])]),
                nil)]) :-
-    sentence_templates("find the bottom of the box on the top of the pallet.", T).
+    sentence_templates("find the bottom of the box on the top of the \c
+                        pallet.", T).
 
 test(pronoun_error_message, Msg == "'it' does not refer to anything: name the object first") :-
     catch(sentence_templates("grasp it.", _), E, true),

@@ -44,6 +44,7 @@ is accepted for [] as input).
 %!  sentence_templates(+Text, -Templates) is det.
 %
 %   As sentence_templates(Text, Templates, []).
+%   @error as sentence_templates/3.
 sentence_templates(Text, Templates) :-
     sentence_templates(Text, Templates, []).
 

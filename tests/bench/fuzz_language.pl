@@ -98,9 +98,9 @@ derived_loop_(N, Rules, Start, CW, c(O0, S0, B0, X0), C) :-
     derived_loop_(N1, Rules, Start, CW, c(O1, S1, B1, X), C).
 
 % base_last_(+Rules0, -Rules): each rule's alternatives with the one of
-% least derivation height (then fewest symbols) moved last (the grammar's order does not say
-% which alternative ends a recursion: D-OBJECT's single noun phrase comes
-% first).  Heights: a terminal 0, an alternative 1 + the highest of its
+% least derivation height (then fewest symbols) moved last (the grammar's
+% order does not say which alternative ends a recursion: D-OBJECT's single
+% noun phrase comes first).  Heights: a terminal 0, an alternative 1 + the highest of its
 % nonterminals, a rule its lowest alternative; found by iterating to a
 % fixpoint from "unknown" (the grammar has no unproductive rule).
 base_last_(Rules0, Rules) :-
