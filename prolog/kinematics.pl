@@ -84,6 +84,8 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %!  ht_trans(+X, +Y, +Z, -T) is det.
 %
 %   T is Trans(X, Y, Z).  Foreign.
+%   @error instantiation_error, type_error(number, X),
+%          domain_error(finite_number, X) for a bad number
 
 %!  ht_rot(+Axis, +Deg, -T) is det.
 %
@@ -100,6 +102,8 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %
 %   T is RPY(Roll, Pitch, Yaw) = Rot(z,Roll).Rot(y,Pitch).Rot(x,Yaw)
 %   (A.2).  Foreign.
+%   @error instantiation_error, type_error(number, X),
+%          domain_error(finite_number, X) for a bad number
 
 %!  xyzrpy_ht(+Pose, -T) is det.
 %
@@ -118,6 +122,7 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %
 %   T is Euler(Phi,Theta,Psi) = Rot(z,Phi).Rot(y,Theta).Rot(z,Psi) (A.2)
 %   for Euler = euler(Phi, Theta, Psi).  Foreign.
+%   @error type_error(euler, E), and as ht_trans/4 for a bad angle
 
 %!  ht_euler(+T, -Euler) is det.
 %
@@ -128,6 +133,7 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %!  ht_apply(+T, +V, -V1) is det.
 %
 %   V1 is the point V = v(X,Y,Z) transformed by T.  Foreign.
+%   @error type_error(ht, T), type_error(vector, V)
 
 %!  ht_is_rigid(+T) is semidet.
 %
@@ -139,6 +145,7 @@ ht_identity(ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
 %
 %   D is the largest absolute difference between corresponding entries
 %   of the HTs A and B (rotation and translation alike).
+%   @error type_error(ht, X) if A or B is not an HT
 
 ht_distance(ht(N1, O1, A1, P1), ht(N2, O2, A2, P2), D) :-
     !,
@@ -327,18 +334,38 @@ between_(Lo, Hi, X) :-
 %   units([units(PerDegree,Sign), ...]), home(Joints), base(E), tool(Tool),
 %   gripper(width(Min,Max), units(U0,U1)) (when described),
 %   closed_form(Bool) and file(Path).  Semidet when Property is bound
-%   (one property of each name).
+%   (one property of each name); it fails for gripper/2 on a robot
+%   that describes no gripper.
 %   @error type_error(robot, Robot)
+%   @error domain_error(robot_property, Property) for a property that no
+%          robot has
 
 robot_property(Robot, Property) :-
     robot_props_(Robot, Props),
     (   var(Property)
     ->  member(Property, Props)
     ;   functor(Property, Name, Arity),
+        (   robot_property_name_(Name, Arity)
+        ->  true
+        ;   domain_error(robot_property, Property)
+        ),
         functor(Generic, Name, Arity),
         memberchk(Generic, Props),
         Property = Generic
     ).
+
+robot_property_name_(name, 1).
+robot_property_name_(length_unit, 1).
+robot_property_name_(joint_count, 1).
+robot_property_name_(dh, 1).
+robot_property_name_(limits, 1).
+robot_property_name_(units, 1).
+robot_property_name_(home, 1).
+robot_property_name_(base, 1).
+robot_property_name_(tool, 1).
+robot_property_name_(gripper, 2).
+robot_property_name_(closed_form, 1).
+robot_property_name_(file, 1).
 
 robot_blob_(Robot, Blob) :-
     (   compound(Robot),
@@ -361,12 +388,22 @@ robot_prop_(Robot, Property) :-
     memberchk(Property, Props).
 
 % The foreign predicates check joint vectors themselves, raising the same
-% errors.
+% errors (a NaN or an infinity is domain_error(finite_number, X) there
+% too).
 joints_check_(Joints) :-
     must_be(list(number), Joints),
     (   length(Joints, 6)
     ->  true
     ;   domain_error(joint_vector_of_length_6, Joints)
+    ),
+    maplist(finite_check_, Joints).
+
+finite_check_(X) :-
+    (   float(X),
+        float_class(X, Class),
+        memberchk(Class, [nan, infinite])
+    ->  domain_error(finite_number, X)
+    ;   true
     ).
 
 %!  robot_fk(+Robot, +Joints, -T6) is det.
@@ -375,7 +412,8 @@ joints_check_(Joints) :-
 %   six joint values (degrees; the length unit for a prismatic joint):
 %   the product A1...A6 of appendix A.4.  No E and no TOOL.
 %   @error type_error(list(number), Joints),
-%          domain_error(joint_vector_of_length_6, Joints)
+%          domain_error(joint_vector_of_length_6, Joints),
+%          domain_error(finite_number, X) for a NaN or infinite joint
 
 robot_fk(Robot, Joints, T6) :-
     robot_blob_(Robot, Blob),
@@ -385,6 +423,7 @@ robot_fk(Robot, Joints, T6) :-
 %
 %   G = E.T6.TOOL, the gripper frame in the cell (thesis 2.1), with E and
 %   TOOL the robot's base and tool transforms.
+%   @error as robot_fk/3
 
 robot_fk_tool(Robot, Joints, G) :-
     robot_fk(Robot, Joints, T6),
@@ -482,6 +521,8 @@ ik_result_(Result, Robot, T6, PI, Expected) :-
 %   360-degree shifts).
 %   @error tskmstr(out_of_joint_range(J, Value, Lo, Hi)) for the first
 %          joint J outside its limits
+%   @error type and domain errors for a bad joint vector, as
+%          robot_fk/3 (domain_error(finite_number, X) for NaN or inf)
 
 robot_check_joints(Robot, Joints) :-
     joints_check_(Joints),
@@ -500,7 +541,8 @@ robot_check_joints(Robot, Joints) :-
 %   round(Sign * PerDegree * Q) (round/1: to nearest, halves away from
 %   zero).  For the Excalibur PerDegree is 100 (hundredths of a degree),
 %   so the round trip is exact to 0.005 degree.
-%   @error type and domain errors for a bad joint vector
+%   @error type and domain errors for a bad joint vector, as
+%          robot_fk/3 (domain_error(finite_number, X) for NaN or inf)
 
 robot_joints_units(Robot, Joints, Units) :-
     joints_check_(Joints),

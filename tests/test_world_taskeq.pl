@@ -162,6 +162,21 @@ test(vision_unknown_type, error(tskmstr(unknown_part_type('GEAR')), _)) :-
     blocks_(W0),
     world_insert_seen(W0, 1, object(1, 'GEAR', 100, 50, 0), gear, _).
 
+test(vision_nan_coordinate, error(domain_error(finite_number, _), _)) :-
+    blocks_(W0),
+    X is nan,
+    world_insert_seen(W0, 1, object(1, block, X, 50, 0), b, _).
+
+test(vision_non_number, error(type_error(vision_report, _), _)) :-
+    blocks_(W0),
+    world_insert_seen(W0, 1, object(1, block, 100, fifty, 0), b, _).
+
+test(equation_string_of_a_non_list, error(type_error(list, foo), _)) :-
+    task_equation_string(foo, _).
+
+test(move_in_a_non_world, error(type_error(world, w), _)) :-
+    world_move(w, translate(node(gripper, gripper), v(0, 0, 10)), _, _).
+
 test(vision_unknown_camera, error(tskmstr(unknown_camera(7)), _)) :-
     blocks_(W0),
     world_insert_seen(W0, 7, object(1, block, 100, 50, 0), b, _).
@@ -528,6 +543,17 @@ test(out_of_joint_range,
      E = error(tskmstr(out_of_joint_range(6, _, _, _)), _)) :-
     demo_(W0),
     unchanged_(W0, world_move(W0, joints([0, 0, -90, 0, -90, 400]), _, _), E).
+
+% A gripper pose that the arm reaches only with joint 5 at 130 degrees
+% (its limits are -120..120): E.FK([0,0,-90,0,-130,0]).TOOL.
+test(pose_out_of_joint_range,
+     E = error(tskmstr(out_of_joint_range(5, _, -120, 120)), _)) :-
+    demo_(W0),
+    world_robot(W0, Robot),
+    robot_fk_tool(Robot, [0, 0, -90, 0, -130, 0], G),
+    ht_xyzrpy(G, Pose),
+    unchanged_(W0, world_move(W0, move(node(gripper, gripper), to, Pose),
+                              _, _), E).
 
 test(clamped_part,
      E = error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-

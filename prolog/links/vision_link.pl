@@ -19,6 +19,7 @@
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(dcg/basics), [digits//1]).
 :- use_module(link).
 
 /** <module> Vision station link, host side
@@ -59,6 +60,8 @@ Errors:
 %!  vision_link_open(+Spec, -V, +Options) is det.
 %
 %   Open the link to a station and acknowledge it ('0' -> "Ok").
+%   @error the errors of link_open/3
+%   @error tskmstr(vision_no_reply(Spec)), tskmstr(vision_link_down(Spec))
 vision_link_open(Spec, V, Options) :-
     must_be(list, Options),
     link_open(Spec, Link, Options),
@@ -70,6 +73,7 @@ vision_link_open(Spec, V, Options) :-
           )).
 
 %!  vision_link_close(+V) is det.
+%   @error type_error(vision_link, V) if V is not a vision link
 vision_link_close(V) :-
     must_be_vision_link_(V),
     V = vision_link(_, _, box(Link, _)),
@@ -78,6 +82,8 @@ vision_link_close(V) :-
 %!  vision_reconnect(+V) is det.
 %
 %   Open the link again (same spec and options) and acknowledge.
+%   @error type_error(vision_link, V) if V is not a vision link
+%   @error tskmstr(vision_link_down(Spec)) if it cannot be opened again
 vision_reconnect(V) :-
     must_be_vision_link_(V),
     V = vision_link(Spec, Options, Box),
@@ -91,6 +97,7 @@ vision_reconnect(V) :-
 %!  vision_events(+V, -Events) is det.
 %
 %   The events since the last call, oldest first; clears them.
+%   @error type_error(vision_link, V) if V is not a vision link
 vision_events(V, Events) :-
     must_be_vision_link_(V),
     V = vision_link(_, _, Box),
@@ -122,6 +129,8 @@ vision_acknowledge(V) :-
 %!  vision_disengage(+V) is det.
 %
 %   '-1' -> "Ok": the station leaves remote mode.
+%   @error type_error(vision_link, V) if V is not a vision link
+%   @error tskmstr(vision_no_reply(Spec)), tskmstr(vision_link_down(Spec))
 vision_disengage(V) :-
     must_be_vision_link_(V),
     send_(V, "-1"),
@@ -194,8 +203,7 @@ picture_reply_(V, Result) :-
     ).
 
 object_lines_(V, T, N, Result) :-
-    length(Lines, N),
-    lines_(Lines, V, T, Got),
+    lines_(N, V, T, Lines, Got),
     (   Got \== ok
     ->  Result = Got
     ;   maplist(object_line_or_fail_, Lines, Objects)
@@ -211,12 +219,19 @@ object_lines_(V, T, N, Result) :-
     ->  Result = garbled(Line)
     ).
 
-lines_([], _, _, ok).
-lines_([L|Ls], V, T, Got) :-
+%   Counting down rather than making a list of N first: a count garbled
+%   into a huge number then ends in a timeout and a resync, not in a
+%   resource error.
+lines_(0, _, _, [], ok) :-
+    !.
+lines_(N, V, T, Lines, Got) :-
     read_(V, T, G),
     (   G = line(L)
-    ->  lines_(Ls, V, T, Got)
-    ;   Got = G
+    ->  Lines = [L|Ls],
+        N1 is N - 1,
+        lines_(N1, V, T, Ls, Got)
+    ;   Lines = [],
+        Got = G
     ).
 
 object_line_or_fail_(Line, Object) :-
@@ -233,6 +248,7 @@ error_line_(Line, Text) :-
 %   field as I, the last three as X, Y, Angle and the words between as
 %   the name; formatting writes the name in upper case with spaces for
 %   `_` and the numbers as %.3E.
+%   @error type errors (must_be/2) for a malformed Object or a non-string Line
 vision_object_line(Object, Line) :-
     (   nonvar(Object)
     ->  Object = object(I, Name, X, Y, A),
@@ -247,19 +263,54 @@ vision_object_line(Object, Line) :-
     ;   must_be(string, Line),
         split_string(Line, " ", " ", Parts0),
         exclude(==(""), Parts0, Parts),
-        append([IS|NameWords], [XS, YS, AS], Parts),
+        once(append([IS|NameWords], [XS, YS, AS], Parts)),  % one split
         NameWords \== [],
-        number_string(I, IS),
-        integer(I),
+        string_codes(IS, ICs),
+        phrase(digits(IDs), ICs),
+        IDs \== [],
+        number_codes(I, IDs),
         maplist(float_string_, [X, Y, A], [XS, YS, AS]),
         atomic_list_concat(NameWords, '_', Name0),
         downcase_atom(Name0, Name),
         Object = object(I, Name, X, Y, A)
     ).
 
+%   A decimal or E-notation number ([+-]digits[.digits][(e|E)[+-]digits],
+%   digits on at least one side of the point), and only that: Prolog's
+%   own number syntax would also take 0x10, 1r3, 0'a and 1.0Inf, and
+%   1.5NaN would raise an evaluation error.  Too large for a float fails,
+%   so the line counts as garbled.
 float_string_(F, S) :-
-    number_string(N, S),
-    F is float(N).
+    string_codes(S, Cs),
+    phrase(decimal_(Sign, Int0, Frac0, Exp), Cs),
+    \+ ( Int0 == [], Frac0 == [] ),
+    digits_or_zero_(Int0, Int),
+    digits_or_zero_(Frac0, Frac),
+    append([Sign, Int, `.`, Frac, `e`, Exp], Norm),
+    catch(number_codes(F, Norm), error(syntax_error(_), _), fail).
+
+decimal_(Sign, Int, Frac, Exp) -->
+    sign_(Sign),
+    digits(Int),
+    (   "."
+    ->  digits(Frac)
+    ;   { Frac = [] }
+    ),
+    (   ( "e" | "E" )
+    ->  sign_(ESign),
+        digits(EDs),
+        { EDs \== [],
+          append(ESign, EDs, Exp) }
+    ;   { Exp = `0` }
+    ).
+
+sign_(`-`) --> "-", !.
+sign_([]) --> "+", !.
+sign_([]) --> [].
+
+digits_or_zero_([], `0`) :-
+    !.
+digits_or_zero_(Ds, Ds).
 
 %   %.3E as in figure 5.3: 1.677E+02
 sci_(X, S) :-

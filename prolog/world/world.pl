@@ -84,6 +84,9 @@ Meta is meta(Robot, Joints, Parts, Types, Cameras, TableZ): the robot
 (from robot_load/2, or `none`), the current joint angles, the parts the
 world model knows (Part-Type pairs), the object library and the cameras
 of the cell, and the table height.
+
+Every predicate that takes a world model raises instantiation_error for
+an unbound one and type_error(world, W) for anything that is not one.
 */
 
 % ----------------------------------------------------------------------
@@ -105,6 +108,7 @@ cell_world(Cell, World) :-
 %   As cell_world/2 but with every part of the cell, unknown ones too:
 %   the true scene, for the simulator (world_location/3 then gives each
 %   part's and feature's true pose).
+%   @error As cell_world/2.
 
 cell_scene_world(Cell, World) :-
     cell_world_(Cell, [known, fixed, unknown], World).
@@ -267,7 +271,10 @@ pair_key_(N1, N2, K) :-
     ).
 
 %!  world_meta(+World, -Meta) is det.
-world_meta(world(_, _, Meta), Meta).
+%   @error type_error(world, W) if World is not a world model
+world_meta(World, Meta) :-
+    must_be_world_(World),
+    World = world(_, _, Meta).
 
 % The index that makes a query linear: every node and every arc gets a
 % number; Slots is a compound whose argument I is n(Node, Adjacency) for
@@ -321,7 +328,10 @@ slots_([N|Ns], I, Grouped0, [n(N, Adj)|Slots]) :-
 
 %!  world_node(+World, ?Node) is nondet.
 %   Node is a node of World (semidet when Node is given).
-world_node(world(_, index(Ids, _, _), _), Node) :-
+%   @error type_error(world, W) if World is not a world model
+world_node(World, Node) :-
+    must_be_world_(World),
+    World = world(_, index(Ids, _, _), _),
     (   ground(Node)
     ->  get_assoc(Node, Ids, _)
     ;   gen_assoc(Node, Ids, _)
@@ -329,13 +339,19 @@ world_node(world(_, index(Ids, _, _), _), Node) :-
 
 %!  world_arc(+World, ?Arc) is nondet.
 %   Arc is an arc of World.
-world_arc(world(Set, _, _), Arc) :-
+%   @error type_error(world, W) if World is not a world model
+world_arc(World, Arc) :-
+    must_be_world_(World),
+    World = world(Set, _, _),
     gen_assoc(_, Set, Arc).
 
 %!  world_arc_between(+World, +Node1, +Node2, -Arc) is semidet.
 %   Arc is the arc joining Node1 and Node2, in whichever direction it
 %   was made.
-world_arc_between(world(Set, _, _), N1, N2, Arc) :-
+%   @error type_error(world, W) if World is not a world model
+world_arc_between(World, N1, N2, Arc) :-
+    must_be_world_(World),
+    World = world(Set, _, _),
     pair_key_(N1, N2, K),
     get_assoc(K, Set, Arc).
 
@@ -345,8 +361,14 @@ world_arc_between(world(Set, _, _), N1, N2, Arc) :-
 %   nodes) and with the arcs Add (replacing an arc between the same two
 %   nodes).  Nodes left without arcs disappear.  The one primitive update
 %   the others are made of.
+%   @error type_error(world, W) if World is not a world model
+%   @error domain_error(affixment_flag, F),
+%          domain_error(arc_between_two_frames, A) for a malformed arc
+%          in Add; type_error(list, X)
 
-world_update_arcs(world(Set0, _, Meta), Remove, Add, World) :-
+world_update_arcs(World0, Remove, Add, World) :-
+    must_be_world_(World0),
+    World0 = world(Set0, _, Meta),
     must_be(list, Remove),
     must_be(list, Add),
     maplist(check_arc_, Add),
@@ -387,6 +409,7 @@ set_meta_(world(Set, Index, _), Meta, world(Set, Index, Meta)).
 %   @error tskmstr(no_path(From, To)) if no arcs connect them.
 
 world_path(World, From, To, Steps) :-
+    must_be_world_(World),
     World = world(_, index(Ids, Slots, ArcsT), _),
     node_id_(Ids, From, S),
     node_id_(Ids, To, T),
@@ -462,7 +485,9 @@ world_location(World, Node, HT) :-
 
 %!  steps_ht(+Steps, -HT) is det.
 %   The product of the transforms of a path (world_path/4).
+%   @error type_error(list, Steps)
 steps_ht(Steps, HT) :-
+    must_be(list, Steps),
     foldl(step_ht_, Steps, none, HT0),
     (   HT0 == none
     ->  ht_identity(HT)
@@ -491,18 +516,27 @@ step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
 
 %!  ht_is_identity(+HT) is semidet.
 %   True when HT is the identity (exactly, as the conjunction `at`).
-ht_is_identity(ht(v(A, B, C), v(D, E, F), v(G, H, I), v(J, K, L))) :-
-    A =:= 1, E =:= 1, I =:= 1,
-    B =:= 0, C =:= 0, D =:= 0, F =:= 0, G =:= 0, H =:= 0,
-    J =:= 0, K =:= 0, L =:= 0.
+%   @error type_error(ht, HT) if HT is not an HT
+ht_is_identity(HT) :-
+    (   compound(HT),
+        HT = ht(v(A, B, C), v(D, E, F), v(G, H, I), v(J, K, L))
+    ->  A =:= 1, E =:= 1, I =:= 1,
+        B =:= 0, C =:= 0, D =:= 0, F =:= 0, G =:= 0, H =:= 0,
+        J =:= 0, K =:= 0, L =:= 0
+    ;   must_be(nonvar, HT),
+        type_error(ht, HT)
+    ).
 
 %!  steps_factors(+Steps, -Factors) is det.
 %
 %   The labels along a path, Label for a step along an arc and inv(Label)
 %   against it, leaving out arcs whose transform is the identity (the
 %   thesis does not multiply identities).
+%
+%   @error type_error(list, Steps)
 
 steps_factors(Steps, Factors) :-
+    must_be(list, Steps),
     foldl(step_factor_, Steps, Factors, []).
 
 step_factor_(Step, F0, F) :-
@@ -529,6 +563,7 @@ step_factor_(Step, F0, F) :-
 %          and the arm cannot move it.
 
 world_tool_assembly(World, assembly(Ids, Marks, Members, ArcsT)) :-
+    must_be_world_(World),
     World = world(_, index(Ids, Slots, ArcsT), _),
     Flange = node(t6, robot),
     node_id_(Ids, Flange, S),
@@ -583,8 +618,17 @@ world_entry_(I, Marks, Slots, Node) :-
 %
 %   Steps is the path inside the tool assembly from the last link to
 %   Node; fails when Node is not part of the assembly (not carried).
+%
+%   @error type_error(tool_assembly, A) if Assembly is not one made by
+%          world_tool_assembly/2
 
-world_tool_path(assembly(Ids, Marks, _, ArcsT), Node, Steps) :-
+world_tool_path(Assembly, Node, Steps) :-
+    (   compound(Assembly),
+        Assembly = assembly(Ids, Marks, _, ArcsT)
+    ->  true
+    ;   must_be(nonvar, Assembly),
+        type_error(tool_assembly, Assembly)
+    ),
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M),
@@ -717,6 +761,7 @@ world_unfix(World0, Holder, Held, World) :-
     set_near_flag_(World0, Holder, Held, unfixed, World).
 
 set_near_flag_(World0, Holder, Held, Flag, World) :-
+    must_be_world_(World0),
     must_be(ground, Holder),
     must_be(ground, Held),
     World0 = world(_, index(Ids, _, _), _),
@@ -772,6 +817,7 @@ joining_arc_(World, Holder, Held, Arc) :-
 %          domain_error(label, world).
 
 world_assign(World0, Label, X, World) :-
+    must_be_world_(World0),
     must_be(atom, Label),
     (   Label == world
     ->  domain_error(label, Label)
@@ -802,17 +848,27 @@ world_assign(World0, Label, X, World) :-
 %   coordinates (W/2, H/2)) and c the depth of the table along the
 %   camera's z; then the part's features are added.
 %
+%   @error type_error(vision_report, Report),
+%          domain_error(finite_number, V) for a NaN or infinite number.
 %   @error tskmstr(unknown_camera(Camera)).
 %   @error tskmstr(unknown_part_type(Name)).
 %   @error tskmstr(part_exists(Part)) if World0 already has Part.
 %   @error tskmstr(camera_parallel_to_table(Camera)).
 
 world_insert_seen(World0, Camera, Report, Part, World) :-
+    must_be_world_(World0),
     must_be(atom, Part),
     (   Report = object(_, Name, X, Y, Angle),
         atomic(Name), maplist(number, [X, Y, Angle])
     ->  true
     ;   type_error(vision_report, Report)
+    ),
+    (   member(V, [X, Y, Angle]),
+        float(V),
+        float_class(V, Class),
+        memberchk(Class, [nan, infinite])
+    ->  domain_error(finite_number, V)
+    ;   true
     ),
     World0 = world(_, _, meta(Robot, Joints, Parts, Types, Cameras, TZ)),
     (   memberchk(Camera-CProps, Cameras)
@@ -859,9 +915,13 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
 
 %!  world_parts(+World, -Parts) is det.
 %   The parts the world model knows, as Part-Type pairs.
-world_parts(world(_, _, meta(_, _, Parts, _, _, _)), Parts).
+%   @error type_error(world, W) if World is not a world model
+world_parts(World, Parts) :-
+    must_be_world_(World),
+    World = world(_, _, meta(_, _, Parts, _, _, _)).
 
 %!  world_part_type(+World, ?Part, ?Type) is nondet.
+%   @error type_error(world, W) if World is not a world model
 world_part_type(World, Part, Type) :-
     world_parts(World, Parts),
     (   atom(Part)
@@ -887,27 +947,38 @@ world_part_features(World, Part, Features) :-
 
 %!  world_object_type(+World, ?Type, -Props) is nondet.
 %   An entry of the object library (cell_part_type/3).
-world_object_type(world(_, _, meta(_, _, _, Types, _, _)), Type, Props) :-
+%   @error type_error(world, W) if World is not a world model
+world_object_type(World, Type, Props) :-
+    must_be_world_(World),
+    World = world(_, _, meta(_, _, _, Types, _, _)),
     (   atom(Type)
     ->  memberchk(Type-Props, Types)
     ;   member(Type-Props, Types)
     ).
 
 %!  world_robot(+World, -Robot) is det.
-world_robot(world(_, _, meta(Robot, _, _, _, _, _)), Robot).
+%   @error type_error(world, W) if World is not a world model
+world_robot(World, Robot) :-
+    must_be_world_(World),
+    World = world(_, _, meta(Robot, _, _, _, _, _)).
 
 %!  world_joints(+World, -Joints) is det.
 %   The joint angles the world model believes the arm is at (degrees).
-world_joints(world(_, _, meta(_, Joints, _, _, _, _)), Joints).
+%   @error type_error(world, W) if World is not a world model
+world_joints(World, Joints) :-
+    must_be_world_(World),
+    World = world(_, _, meta(_, Joints, _, _, _, _)).
 
 %!  world_base(+World, -E) is det.
 %   The base transform E (the arc world --E--> base).
+%   @error type_error(world, W) if World is not a world model
 world_base(World, E) :-
     world_arc_between(World, node(world, world), node(base, robot),
                       arc(_, _, t(_, E), _, _)).
 
 %!  world_t6(+World, -T6) is det.
 %   The arm's present T6 (the arc base --T6--> t6).
+%   @error type_error(world, W) if World is not a world model
 world_t6(World, T6) :-
     world_arc_between(World, node(base, robot), node(t6, robot),
                       arc(_, _, t(_, T6), _, _)).
@@ -918,6 +989,8 @@ world_t6(World, T6) :-
 %   changes: call world_isolate_tool/2 first when the arm moved (the
 %   task equations of taskeq.pl do), or use this alone to resynchronise
 %   with joint angles read from the controller.
+%   @error type_error(world, W) if World is not a world model
+%   @error type_error(list(number), Joints)
 
 world_set_t6(World0, T6, Joints, World) :-
     must_be(list(number), Joints),
@@ -935,9 +1008,24 @@ world_set_t6(World0, T6, Joints, World) :-
 %   The world model is a value, so a snapshot is the value itself and
 %   restoring it is using it again: constant time, and nothing done to
 %   later worlds can reach it.  Named so that callers say what they mean.
+%   @error type_error(world, W) if World is not a world model
 
-world_snapshot(World, World).
-world_restore(_, Snapshot, Snapshot).
+world_snapshot(World, World) :-
+    must_be_world_(World).
+
+world_restore(World, Snapshot, Snapshot) :-
+    must_be_world_(World),
+    must_be_world_(Snapshot).
+
+%   A world model is the term world(Arcs, Index, Meta); anything else
+%   given for one is an error, never a silent failure.
+must_be_world_(World) :-
+    (   compound(World),
+        World = world(_, _, _)
+    ->  true
+    ;   must_be(nonvar, World),
+        type_error(world, World)
+    ).
 
 %!  robot_ht_mm(+Robot, +HT, -HTmm) is det.
 %!  mm_ht_robot(+Robot, +HTmm, -HT) is det.
@@ -945,6 +1033,7 @@ world_restore(_, Snapshot, Snapshot).
 %   Convert a transform between the robot description's length unit
 %   (robot_property(Robot, length_unit(U)), mm or m) and the world
 %   model's millimetres.
+%   @error type_error(robot, Robot)
 
 robot_ht_mm(Robot, HT, HTmm) :-
     robot_mm_per_unit_(Robot, S),
