@@ -44,6 +44,7 @@ is accepted for [] as input).
 %!  sentence_templates(+Text, -Templates) is det.
 %
 %   As sentence_templates(Text, Templates, []).
+%   @error as sentence_templates/3.
 sentence_templates(Text, Templates) :-
     sentence_templates(Text, Templates, []).
 
@@ -69,7 +70,15 @@ sentence_templates(Text, Templates, Options) :-
 %          no meaning here (a condition with a transitive verb, a
 %          predicate nominative); tskmstr(unattached(What)) for a
 %          locative or adjective with no noun to modify.
+%   @error type_error(tskmstr_parse_tree, Tree) for a term that is no
+%          parse tree of the command grammar; type_error(list, Context0).
 tree_templates(Tree, C00, Templates, C) :-
+    (   compound(Tree),
+        functor(Tree, F, _),
+        memberchk(F, [commandstream1, commandstream2])
+    ->  true
+    ;   type_error(tskmstr_parse_tree, Tree)
+    ),
     (   C00 == none
     ->  C0 = []
     ;   must_be(list, C00),
@@ -84,6 +93,7 @@ tree_templates(Tree, C00, Templates, C) :-
 %   the REPL's parse service: parse(command_templates(Options)).
 %   @error as parse_command/3 and tree_templates/4.
 command_templates(Options, Text, C0, Templates, C) :-
+    must_be(list, Options),
     parse_command(Text, Tree, Options),
     tree_templates(Tree, C0, Templates, C).
 
@@ -246,10 +256,10 @@ objects_(Tree, Tag, C0, C, Elems, Advs) :-
 
 tag_frame_(Tag, F, frame(Tag, F)).
 
-object_nps_(i_object1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(i_object2(NP), [NP]).
-object_nps_(d_object1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(d_object2(NP), [NP]).
+object_nps_(i_object1(NP), [NP]).
+object_nps_(i_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(d_object1(NP), [NP]).
+object_nps_(d_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
 object_nps_(subject1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
 object_nps_(subject2(NP), [NP]).
 
@@ -538,10 +548,14 @@ rev_nil_(L0, L) :- reverse(L0, L).
 % ---------------------------------------------------------------- conditions
 
 % dep_clause_(+Tree, +C0, -C, -Checks): s(Subject, is|not, Adjs) for each
-% subject of each declarative clause; the subjects become the referents.
+% subject of each declarative clause; the subjects of all the clauses,
+% in order, become the referents ('If the box is open and the jug is
+% closed, close them.': them = box and jug).
 dep_clause_(dep_clause1(D, _, Rest), C0, C, Checks) :-
     dec_clause_(D, C0, C1, Ch0),
-    dep_clause_(Rest, C1, C, Ch1),
+    dep_clause_(Rest, C1, C2, Ch1),
+    append(C1, C2, C3),
+    list_to_set(C3, C),
     append(Ch0, Ch1, Checks).
 dep_clause_(dep_clause2(D), C0, C, Checks) :-
     dec_clause_(D, C0, C, Checks).
