@@ -62,6 +62,7 @@ opt_meta(robot, 'DEV').
 opt_meta(vision, 'DEV').
 
 main(Argv) :-
+    utf8_terminal_,
     argv_options(Argv, Positional, Options),
     (   option(help(true), Options)
     ->  argv_usage(debug)
@@ -73,6 +74,12 @@ main(Argv) :-
     ->  templates_(Options)
     ;   run_(Options)
     ).
+
+% The REPL speaks UTF-8 (the degree sign of find reports) whatever the
+% locale says: under LANG=C SWI-Prolog would write it as an escape.
+utf8_terminal_ :-
+    forall(member(S, [user_input, user_output, user_error]),
+           set_stream(S, encoding(utf8))).
 
 % --templates: the language tool of the semantics issue
 % (prolog/language/templates_tool.pl), with the cell's nouns.  Exit status

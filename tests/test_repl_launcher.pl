@@ -45,6 +45,25 @@ test(templates_tool_all_lines_good, [Status == exit(0)]) :-
     run(['--templates'], "find the plate.\n", Out, Status),
     assertion(has(Out, "com(v(find,[]),nil,f(plate,[]),nil).\n")).
 
+% Under LANG=C the find report still shows the degree sign, as UTF-8
+% bytes (C2 B0), not an escape.
+test(degree_sign_is_utf8_whatever_the_locale) :-
+    tmp_file(journal, J),
+    process_create(path(swipl),
+                   ['prolog/tskmstr.pl', '--vision', none, '--journal', J],
+                   [stdin(pipe(In)), stdout(pipe(O)), stderr(null),
+                    environment(['LANG'='C', 'LC_ALL'='C']),
+                    process(Pid)]),
+    set_stream(O, encoding(octet)),
+    format(In, "find the plate.~nexit~n", []),
+    close(In),
+    read_string(O, _, Bytes),
+    close(O),
+    process_wait(Pid, _),
+    catch(delete_file(J), _, true),
+    assertion(sub_string(Bytes, _, _, _, "Roll = 0.00\xC2\\xB0\")),
+    assertion(\+ sub_string(Bytes, _, _, _, "\\u00B0")).
+
 test(unexpected_argument, [Status == exit(2)]) :-
     run([stray], "", Out, Status),
     assertion(has(Out, "unexpected arguments")).

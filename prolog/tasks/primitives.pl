@@ -365,7 +365,7 @@ find_report(Words, HT, [L1, L2, L3]) :-
     capitalise_(Words, Cap),
     format(string(L1), "~s is at :", [Cap]),
     format(string(L2), "X = ~2fin Y = ~2fin Z = ~2fin", [Xc, Yc, Zc]),
-    format(string(L3), "Roll = ~2f° Pitch = ~2f° Yaw = ~2f°", [Rc, Pc, Wc]).
+    format(string(L3), "Roll = ~2f\u00B0 Pitch = ~2f\u00B0 Yaw = ~2f\u00B0", [Rc, Pc, Wc]).
 
 % -0.00 reads oddly in a report.
 clean_zero_(V, C) :-
