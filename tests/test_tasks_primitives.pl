@@ -188,7 +188,7 @@ test(affix_then_move_up_carries_the_part) :-
         Outcome, S, Out, Sent),
     assertion(Outcome == ok),
     assertion(Sent = ["OPEN 100", _, "CLOSE 0", _]),
-    assertion(has(Out, "affixed to the gripper")),
+    assertion(has(Out, "the gripper affixed to the grasp_point of the t_section")),
     cell_state(S, W, _, _),
     world_location(W, node(t_section, t_section), HT),
     ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)),
@@ -196,6 +196,48 @@ test(affix_then_move_up_carries_the_part) :-
     env_(env(Sim, _, _, _)),
     sim_truth(Sim, Truth),
     assertion(Truth.held == t_section).
+
+% `affix F to G` reads as the user said it, and F goes with G: the
+% bolt with the plate, not the plate with the bolt (thesis 5.6.1).
+test(affix_a_part_to_a_hole_the_part_goes_with_the_hole) :-
+    Shaft = f(shaft, [loc(of, bolt1, [])]),
+    Hole = [loc(of, plate, [])],
+    run([com(v(affix, []), nil, Shaft,
+             tskpln([], [], [gl(to, hole1, Hole)])),
+         com(v(unfix, []), nil, Shaft,
+             tskpln([src(from, hole1, Hole)], [], []))],
+        Outcome, _, Out, Sent),
+    assertion(Outcome == ok),
+    assertion(Sent == []),
+    assertion(has(Out, "the shaft of the bolt1 affixed to the hole1 of the plate")),
+    assertion(has(Out, "the shaft of the bolt1 unfixed from the hole1 of the plate")).
+
+test(affix_makes_the_hole_hold_the_shaft) :-
+    run([com(v(affix, []), nil, f(shaft, [loc(of, bolt1, [])]),
+             tskpln([], [], [gl(to, hole1, [loc(of, plate, [])])]))],
+        ok, S, _, _),
+    cell_state(S, W, _, _),
+    world_arc_between(W, node(hole1, plate), node(shaft, bolt1), Arc),
+    assertion(Arc = arc(node(hole1, plate), fixed, t(affix, _), unfixed,
+                        node(shaft, bolt1))).
+
+test(unfix_the_gripper_from_the_head) :-
+    gripper(G),
+    move_to(onto, head, [loc(of, bolt1, [])], M),
+    Head = [loc(of, bolt1, [])],
+    run([M,
+         com(v(affix, []), nil, G, tskpln([], [], [gl(to, head, Head)])),
+         com(v(unfix, []), nil, G, tskpln([src(from, head, Head)], [], []))],
+        ok, S, Out, _),
+    assertion(has(Out, "the gripper affixed to the head of the bolt1")),
+    assertion(has(Out, "the gripper unfixed from the head of the bolt1")),
+    cell_state(S, W, _, _),
+    world_arc_between(W, node(gripper, gripper), node(head, bolt1),
+                      arc(N1, F1, _, F2, _)),
+    (   N1 == node(gripper, gripper)
+    ->  assertion(F1 == unfixed)
+    ;   assertion(F2 == unfixed)
+    ).
 
 test(no_robot_refuses_motion,
      [O = failed(error(tskmstr(no_robot), _))]) :-

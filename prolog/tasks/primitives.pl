@@ -246,10 +246,11 @@ run_(Action, pctx(D, _, _), cell_state(W0, Fr, Gr),
     !,
     frame_node(F, FN),
     frame_node(G, GN),
-    call(Update, W0, FN, GN, W),
+    holder_held_(FN, GN, Holder, Held),
+    call(Update, W0, Holder, Held, W),
     frame_words(F, FW),
     frame_words(G, GW),
-    dialogue_note(D, "~s ~w ~s", [GW, Words, FW]).
+    dialogue_note(D, "~s ~w ~s", [FW, Words, GW]).
 run_(find(F), pctx(D, _, _), S, S) :-
     S = cell_state(W, _, _),
     frame_node(F, FN),
@@ -282,6 +283,17 @@ run_(gripper(Verb, Units0), pctx(D, devices(R, _, _), _),
 
 affixment_(affix, world_affix, 'affixed to').
 affixment_(unfix, world_unfix, 'unfixed from').
+
+% holder_held_(+F, +G, -Holder, -Held): who carries whom in `affix F to G`
+% and `unfix F from G`.  In English F is attached to G, so G holds F (the
+% shaft of bolt1 affixed to hole1 goes with the plate; thesis 5.6.1: a
+% tool part is attached to the target).  The gripper is never carried
+% by the world, so `affix the gripper to X` makes X go with the gripper
+% (5.6.1: the target incorporated into the tool, toolFtarget fixed).
+holder_held_(F, G, F, G) :-
+    F = node(_, gripper),
+    !.
+holder_held_(F, G, G, F).
 
 conj_word_(at, to).
 conj_word_(on, onto).
