@@ -458,6 +458,45 @@ test(plate_carried_with_its_holes) :-
     ht_compose(P, H0, L1),
     near_(L, L1).
 
+% Moving the gripper onto or to the frame it is already on: the target
+% is found in the world, not back through the gripper's own arc (which
+% gave "T6 = E^ . T6 . TOOL . on . on^ . TOOL^"), and T6 is the one the
+% same move has from anywhere else.
+test(move_again_to_the_frame_the_gripper_is_on) :-
+    demo_(W0),
+    gripper_(G),
+    Head = node(head, bolt1),
+    world_move(W0, move(G, onto, Head), _, W1),
+    forall(member(Conj-Expected,
+                  [ onto-"T6 = E^ . W.pallet . pallet.slot1 . on^ . \c
+                          bolt1.head . on^ . TOOL^",
+                    to-"T6 = E^ . W.pallet . pallet.slot1 . on^ . \c
+                        bolt1.head . at^ . TOOL^" ]),
+           ( P = move(G, Conj, Head),
+             eq_string_(W1, P, S),
+             assertion(S == Expected),
+             task_equation(W0, P, taskeq(_, T6From)),
+             task_equation(W1, P, taskeq(_, T6Again)),
+             assertion(near_(T6Again, T6From)),
+             assertion(equation_agrees_(W1, P)) )).
+
+test(move_again_onto_the_head_changes_nothing) :-
+    demo_(W0),
+    gripper_(G),
+    Head = node(head, bolt1),
+    world_move(W0, move(G, onto, Head), move(_, T6a, Ja), W1),
+    world_move(W1, move(G, onto, Head), move(_, T6b, Jb), W2),
+    near_(T6a, T6b),
+    maplist([A, B]>>(abs(A - B) < 1.0e-6), Ja, Jb),
+    arm_agrees_(W2),
+    world_location(W2, G, LG),
+    world_location(W0, Head, LH0),
+    world_location(W2, Head, LH),
+    near_(LH0, LH),
+    ht_rot(x, 180, On),
+    ht_compose(LH, On, LG1),
+    near_(LG, LG1).
+
 % Figures 5.14 and 5.15: grasp the head of bolt1, insert its shaft into
 % hole1, affix it there, let go and move away.
 test(insert_the_shaft_of_bolt1_into_hole1) :-
@@ -470,7 +509,10 @@ test(insert_the_shaft_of_bolt1_into_hole1) :-
     task_equation_string(Factors, S),
     S == "T6 = E^ . W.plate . plate.hole1 . in^ . (bolt1.shaft)^ . \c
           bolt1.head . on^ . TOOL^",
-    world_affix(W3, node(shaft, bolt1), node(hole1, plate), W4),
+    % `affix the shaft of bolt1 to hole1`: the hole holds the shaft
+    world_affix(W3, node(hole1, plate), node(shaft, bolt1), W4),
+    world_arc_between(W4, node(shaft, bolt1), node(hole1, plate),
+                      arc(_, unfixed, t(in, _), fixed, _)),
     world_unfix(W4, G, node(head, bolt1), W5),
     world_move(W5, translate(G, v(0, 0, 100)), _, W),
     xyz_(W, node(tip, bolt1), X, Y, Z),
@@ -480,6 +522,8 @@ test(insert_the_shaft_of_bolt1_into_hole1) :-
     steps_factors(Steps, [w(plate), feat(plate, hole1), inv(in),
                           inv(feat(bolt1, shaft))]).
 
+% The shaft holding the clamped plate (world_affix/4 with the shaft as
+% Holder) cannot be moved.
 test(moving_while_bolt_is_fixed_to_the_clamped_plate,
      error(tskmstr(fixed_to_world(node(plate, plate))), _)) :-
     demo_(W0),

@@ -89,6 +89,19 @@ world_ik(Robot, T6, Current, Joints) :-
     mm_ht_robot(Robot, T6, T6r),
     robot_ik_nearest(Robot, T6r, Current, Joints).
 
+% The path from the world to Target, found with the tool isolated (as
+% the arm will be before it moves): a target the tool is on or at now is
+% located in the world, not back through the tool's own conjunction arc
+% (which gave T6 = E^ . T6 . TOOL . on . on^ . TOOL^).  A target that only
+% the tool connects to the world is located through the tool as before.
+target_steps_(World, Target, Steps) :-
+    world_isolate_tool(World, Isolated),
+    (   catch(world_path(Isolated, node(world, world), Target, Steps0),
+              error(tskmstr(no_path(_, _)), _), fail)
+    ->  Steps = Steps0
+    ;   world_path(World, node(world, world), Target, Steps)
+    ).
+
 % plan_(+World, +Primitive, -Factors, -T6, -Effect)
 plan_(World, Primitive, _, _, _) :-
     var(Primitive),
@@ -105,7 +118,7 @@ plan_(World, move(Frame, Conj, Target0), Factors, T6,
     ->  throw(error(tskmstr(target_carried(Target)), _))
     ;   true
     ),
-    world_path(WorldT, node(world, world), Target, TSteps),
+    target_steps_(WorldT, Target, TSteps),
     steps_ht(TSteps, LocT),
     steps_ht(XSteps, X),
     world_base(World, E),
