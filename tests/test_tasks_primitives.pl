@@ -188,7 +188,8 @@ test(affix_then_move_up_carries_the_part) :-
         Outcome, S, Out, Sent),
     assertion(Outcome == ok),
     assertion(Sent = ["OPEN 100", _, "CLOSE 0", _]),
-    assertion(has(Out, "the gripper affixed to the grasp_point of the t_section")),
+    assertion(has(Out, "the gripper affixed to \c
+                        the grasp_point of the t_section")),
     cell_state(S, W, _, _),
     world_location(W, node(t_section, t_section), HT),
     ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)),
@@ -209,8 +210,10 @@ test(affix_a_part_to_a_hole_the_part_goes_with_the_hole) :-
         Outcome, _, Out, Sent),
     assertion(Outcome == ok),
     assertion(Sent == []),
-    assertion(has(Out, "the shaft of the bolt1 affixed to the hole1 of the plate")),
-    assertion(has(Out, "the shaft of the bolt1 unfixed from the hole1 of the plate")).
+    assertion(has(Out, "the shaft of the bolt1 affixed \c
+                        to the hole1 of the plate")),
+    assertion(has(Out, "the shaft of the bolt1 unfixed \c
+                        from the hole1 of the plate")).
 
 test(affix_makes_the_hole_hold_the_shaft) :-
     run([com(v(affix, []), nil, f(shaft, [loc(of, bolt1, [])]),
