@@ -20,6 +20,7 @@
             ht_distance/3,          % +A, +B, -D
             robot_load/2,           % +File, -Robot
             robot_property/2,       % +Robot, ?Property
+            robot_motion_time/4,    % +Robot, +From, +To, -Seconds
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
             robot_tool_t6/3,        % +Robot, +G, -T6
@@ -204,6 +205,8 @@ robot_from_facts_(Facts, Path, robot(Blob, Props)) :-
     one_fact_(Facts, tool(ToolPose)),
     pose_ht_(tool(ToolPose), ToolPose, Tool),
     optional_gripper_(Facts, Gripper),
+    optional_speed_(Facts, joint_speed, JointSpeed),
+    optional_speed_(Facts, gripper_speed, GripperSpeed),
     robot_new_(Rows, Limits, Blob),
     (   robot_closed_form_(Blob)
     ->  Closed = true
@@ -212,7 +215,7 @@ robot_from_facts_(Facts, Path, robot(Blob, Props)) :-
     append([ [ name(Name), length_unit(Unit), joint_count(6), dh(Rows),
                limits(Limits), units(Units), home(Home), base(Base),
                tool(Tool) ],
-             Gripper,
+             Gripper, JointSpeed, GripperSpeed,
              [ closed_form(Closed), file(Path) ]
            ], Props).
 
@@ -226,7 +229,7 @@ known_fact_(F) :-
         ;   throw(robot_file_(bad(F)))
         )
     ;   memberchk(F, [name(_), length_unit(_), home(_), base(_), tool(_),
-                      gripper(_, _)])
+                      gripper(_, _), joint_speed(_), gripper_speed(_)])
     ->  true
     ;   throw(robot_file_(unknown_fact(F)))
     ).
@@ -313,6 +316,19 @@ optional_gripper_(Facts, Gripper) :-
     ;   Gripper = []
     ).
 
+%   joint_speed(DegPerSec) and gripper_speed(UnitsPerSec): optional, a
+%   positive number when given.
+optional_speed_(Facts, Name, Speed) :-
+    Fact =.. [Name, S],
+    (   one_fact_opt_(Facts, Fact)
+    ->  (   number(S),
+            S > 0
+        ->  Speed = [Fact]
+        ;   throw(robot_file_(bad(Fact)))
+        )
+    ;   Speed = []
+    ).
+
 one_fact_opt_(Facts, Template) :-
     copy_term(Template, Pattern),
     include(subsumes_term(Pattern), Facts, Matches),
@@ -333,9 +349,12 @@ between_(Lo, Hi, X) :-
 %   dh([dh(Type,ThetaOffset,D,A,Alpha), ...]), limits([Lo-Hi, ...]),
 %   units([units(PerDegree,Sign), ...]), home(Joints), base(E), tool(Tool),
 %   gripper(width(Min,Max), units(U0,U1)) (when described),
-%   closed_form(Bool) and file(Path).  Semidet when Property is bound
-%   (one property of each name); it fails for gripper/2 on a robot
-%   that describes no gripper.
+%   joint_speed(DegPerSec) and gripper_speed(UnitsPerSec) (when
+%   described: how fast the controller moves the joints and the
+%   gripper set point), closed_form(Bool) and file(Path).  Semidet when
+%   Property is bound (one property of each name); it fails for
+%   gripper/2, joint_speed/1 or gripper_speed/1 on a robot that does not
+%   describe it.
 %   @error type_error(robot, Robot)
 %   @error domain_error(robot_property, Property) for a property that no
 %          robot has
@@ -364,6 +383,8 @@ robot_property_name_(home, 1).
 robot_property_name_(base, 1).
 robot_property_name_(tool, 1).
 robot_property_name_(gripper, 2).
+robot_property_name_(joint_speed, 1).
+robot_property_name_(gripper_speed, 1).
 robot_property_name_(closed_form, 1).
 robot_property_name_(file, 1).
 
@@ -549,6 +570,42 @@ robot_joints_units(Robot, Joints, Units) :-
     robot_prop_(Robot, units(Us)),
     maplist([Q, units(Per, Sign), U]>>(U is round(Sign * Per * Q)),
             Joints, Us, Units).
+
+%!  robot_motion_time(+Robot, +From, +To, -Seconds) is det.
+%
+%   Seconds is how long the controller takes to move from From to To,
+%   each Joints-Gripper (six angles in degrees, the gripper set point in
+%   gripper units), at the robot description's joint_speed(DegPerSec)
+%   and gripper_speed(UnitsPerSec): the joints move together, so the
+%   joint time is the largest joint travel over the joint speed; the
+%   gripper moves at the same time; Seconds is the larger of the two.
+%   @error existence_error(joint_speed, Name) or
+%          existence_error(gripper_speed, Name) when the description
+%          does not give the speed
+%   @error the errors of robot_fk/3 for a bad joint vector,
+%          type_error(number, G) for a bad gripper set point
+
+robot_motion_time(Robot, From, To, Seconds) :-
+    must_be(pair, From),
+    must_be(pair, To),
+    From = Joints0-G0,
+    To = Joints-G,
+    joints_check_(Joints0),
+    joints_check_(Joints),
+    must_be(number, G0),
+    must_be(number, G),
+    robot_speed_(Robot, joint_speed, JS),
+    robot_speed_(Robot, gripper_speed, GS),
+    foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Joints0, Joints, 0, Max),
+    Seconds is max(Max / JS, abs(G - G0) / GS).
+
+robot_speed_(Robot, Name, Speed) :-
+    Property =.. [Name, Speed],
+    (   robot_prop_(Robot, Property)
+    ->  true
+    ;   robot_prop_(Robot, name(Robot1)),
+        existence_error(Name, Robot1)
+    ).
 
 %!  robot_units_joints(+Robot, +Units, -Joints) is det.
 %

@@ -66,6 +66,7 @@ test(load_by_alias) :-
 
 test(property_enumerates, Names == [name, length_unit, joint_count, dh,
                                      limits, units, home, base, tool,
+                                     joint_speed, gripper_speed,
                                      closed_form, file]) :-
     puma_(R),
     findall(N, (robot_property(R, P), functor(P, N, _)), Names).

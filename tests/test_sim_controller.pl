@@ -126,7 +126,17 @@ test(limits_required, error(existence_error(option, limits), _)) :-
 
 test(home_outside_limits, error(domain_error(home_within_limits, _), _)) :-
     limits(L),
-    controller_new([limits(L), home([0, 20000, 0, 0, 0, 0])], _).
+    controller_new([limits(L), joint_speed(30), gripper_speed(50),
+                    home([0, 20000, 0, 0, 0, 0])], _).
+
+test(joint_speed_required, error(existence_error(option, joint_speed), _)) :-
+    limits(L),
+    controller_new([limits(L), gripper_speed(50)], _).
+
+test(gripper_speed_required,
+     error(existence_error(option, gripper_speed), _)) :-
+    limits(L),
+    controller_new([limits(L), joint_speed(30)], _).
 
 :- end_tests(sim_controller).
 

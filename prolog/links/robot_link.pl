@@ -17,6 +17,7 @@
             robot_gripper_open/2,     % +R, +Size
             robot_gripper_close/2,    % +R, +Size
             robot_request/3,          % +R, +Request, -Reply
+            robot_reply_deadline/3,   % +R, +Request, -Seconds
             robot_events/2            % +R, -Events
           ]).
 :- use_module(library(error)).
@@ -32,16 +33,26 @@
 
 A robot link is the term
 
-    robot_link(Spec, Robot, Options, box(Link, Events))
+    robot_link(Spec, Robot, Options, box(Link, Events, Known))
 
 Robot is a robot description of robot_load/2 (or `none` for the
-unit-level robot_request/3 only); box/2 is mutable: the current link
-(replaced by robot_reconnect/1) and the events not yet collected.
+unit-level robot_request/3 only); box/3 is mutable: the current link
+(replaced by robot_reconnect/1), the events not yet collected, and the
+controller's last known state(Units, G) (from a MANIP answer or an
+acknowledged command; `unknown` before the first).
 
 Options of robot_link_open/4 (besides those of link_open/3):
 
   - reply_timeout(+S): deadline of a MANIP reply (default 2)
-  - move_timeout(+S): deadline of the OK of a motion (default 60)
+  - move_timeout(+S): a fixed deadline for the OK of every motion,
+    overriding the computed one (robot_reply_deadline/3).  Without it
+    the deadline follows the motion: the robot description's speeds,
+    the travel from the last known state, time_scale and move_margin;
+    60 s when it cannot be computed (no robot description, no speeds)
+  - time_scale(+S): the controller takes S times the description's
+    motion time (the simulator's time_scale; default 1)
+  - move_margin(+S): seconds added to a computed motion deadline
+    (default 2)
   - resync_timeout(+S): deadline of the MANIP of a resync (default 5)
   - quiet(+S): how long the line must be quiet when draining (0.2)
   - retries(+N): how often a lost command or a failed resync is tried
@@ -87,7 +98,7 @@ robot_link_open(Spec, Robot, R, Options) :-
     ),
     link_open(Spec, Link, Options),
     link_spec(Link, Spec1),
-    R = robot_link(Spec1, Robot, Options, box(Link, [])),
+    R = robot_link(Spec1, Robot, Options, box(Link, [], unknown)),
     catch(robot_request(R, manip, _), E,
           ( link_close(Link),
             throw(E)
@@ -245,10 +256,12 @@ outcome_(reply(error(Code, Text)), R, _, _, _) :-
     ;   throw(error(tskmstr(robot_error(code(Code, Text))),
                     context(Spec, _)))
     ).
-outcome_(reply(Reply), _, _, _, Reply).
+outcome_(reply(Reply), R, Request, _, Reply) :-
+    known_after_(R, Request, Reply).
 outcome_(out_of_step(Why), R, Request, Retries, Reply) :-
     event_(R, resync(Why, Request)),
     resync_(R, Retries, State),
+    known_(R, State),
     (   Request == manip
     ->  Reply = State
     ;   executed_(State, Request)
@@ -261,6 +274,26 @@ outcome_(out_of_step(Why), R, Request, Retries, Reply) :-
     ;   throw(error(tskmstr(robot_out_of_step(Request, State)), _))
     ).
 
+%   The controller's last known state: after a MANIP answer that state,
+%   after an acknowledged command its target.
+known_after_(R, _, state(Units, G)) :-
+    !,
+    known_(R, state(Units, G)).
+known_after_(R, moveto(Units, G), ok) :-
+    !,
+    known_(R, state(Units, G)).
+known_after_(R, Request, ok) :-
+    memberchk(Request, [open(G), close(G)]),
+    R = robot_link(_, _, _, Box),
+    arg(3, Box, state(Units, _)),
+    !,
+    known_(R, state(Units, G)).
+known_after_(_, _, _).
+
+known_(R, State) :-
+    R = robot_link(_, _, _, Box),
+    nb_setarg(3, Box, State).
+
 %   The controller's state shows the command took effect.  The joints
 %   are exact on the simulator; a real controller may be off by a unit
 %   or two.
@@ -270,7 +303,7 @@ executed_(state(_, G), open(G)).
 executed_(state(_, G), close(G)).
 
 send_(R, Request) :-
-    R = robot_link(Spec, _, _, box(Link, _)),
+    R = robot_link(Spec, _, _, box(Link, _, _)),
     request_line(Request, Line),
     catch(link_send_line(Link, Line),
           error(io_error(write, _), _),
@@ -281,11 +314,7 @@ send_(R, Request) :-
 %   out_of_step(Why): timeout, garbled(Line), noise(Codes),
 %   unexpected(Reply).  Alarms on the way are recorded.
 await_(R, Request, Outcome) :-
-    R = robot_link(_, _, Options, _),
-    (   Request == manip
-    ->  option(reply_timeout(T), Options, 2)
-    ;   option(move_timeout(T), Options, 60)
-    ),
+    robot_reply_deadline(R, Request, T),
     get_time(Now),
     Deadline is Now + T,
     await_until_(R, Request, Deadline, Outcome).
@@ -311,10 +340,64 @@ expected_(moveto(_, _), ok).
 expected_(open(_), ok).
 expected_(close(_), ok).
 
+%!  robot_reply_deadline(+R, +Request, -Seconds) is det.
+%
+%   Seconds is how long the link waits for the reply to Request when it
+%   is sent now.  For `manip` it is the reply_timeout option (default
+%   2).  For a motion (moveto(Units, G), open(G), close(G)) it is the
+%   move_timeout option when given; otherwise, on a link with a robot
+%   description that declares joint_speed/1 and gripper_speed/1 and a
+%   known controller state,
+%
+%       Motion * TimeScale * 1.25 + LineTime + Margin
+%
+%   with Motion the robot_motion_time/4 from the last known state to
+%   the target, TimeScale the time_scale option (default 1), LineTime
+%   the request line and an `OK` reply at the link's baud (10 bits a
+%   character, default 9600) and Margin the move_margin option (default
+%   2); 60 when any of these is missing.
+%
+%   @error type_error(robot_link, R), type_error(excalibur_request, Q)
+robot_reply_deadline(R, Request, Seconds) :-
+    must_be_robot_link_(R),
+    request_line(Request, Line),
+    R = robot_link(_, Robot, Options, Box),
+    (   Request == manip
+    ->  option(reply_timeout(Seconds), Options, 2)
+    ;   option(move_timeout(Seconds), Options)
+    ->  true
+    ;   arg(3, Box, Known),
+        motion_time_(Robot, Known, Request, Motion)
+    ->  option(time_scale(Scale), Options, 1),
+        option(move_margin(Margin), Options, 2),
+        option(baud(Baud), Options, 9600),
+        string_length(Line, N),
+        LineTime is (N + 2 + 4) * 10 / Baud,
+        Seconds is Motion * Scale * 1.25 + LineTime + Margin
+    ;   Seconds = 60
+    ).
+
+%   motion_time_(+Robot, +Known, +Request, -Seconds) is semidet.
+%   Fails when the motion time cannot be computed.
+motion_time_(Robot, state(Units0, G0), Request, Seconds) :-
+    Robot \== none,
+    robot_property(Robot, joint_speed(_)),
+    robot_property(Robot, gripper_speed(_)),
+    (   Request = moveto(Units, G)
+    ->  true
+    ;   Request = open(G)
+    ->  Units = Units0
+    ;   Request = close(G)
+    ->  Units = Units0
+    ),
+    robot_units_joints(Robot, Units0, Joints0),
+    robot_units_joints(Robot, Units, Joints),
+    robot_motion_time(Robot, Joints0-G0, Joints-G, Seconds).
+
 %   read_reply_(+R, +Timeout, -Got)
 %   Got is reply(Reply), timeout, garbled(Line) or noise(Codes).
 read_reply_(R, Timeout, Got) :-
-    R = robot_link(Spec, _, _, box(Link, _)),
+    R = robot_link(Spec, _, _, box(Link, _, _)),
     link_receive(Link, Timeout, Got0),
     (   Got0 == closed
     ->  throw(error(tskmstr(robot_link_down(Spec)), _))
@@ -335,7 +418,7 @@ read_reply_(R, Timeout, Got) :-
 %   Drain until quiet (recording alarms), ask MANIP, skip late replies
 %   and read the state.  Tried Retries + 1 times.
 resync_(R, Retries, State) :-
-    R = robot_link(Spec, _, Options, box(Link, _)),
+    R = robot_link(Spec, _, Options, box(Link, _, _)),
     option(quiet(Quiet), Options, 0.2),
     option(resync_timeout(T), Options, 5),
     catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
@@ -374,7 +457,7 @@ resync_state_(R, Deadline, Got) :-
 must_be_robot_link_(R) :-
     (   var(R)
     ->  instantiation_error(R)
-    ;   R = robot_link(_, _, _, box(_, _))
+    ;   R = robot_link(_, _, _, box(_, _, _))
     ->  true
     ;   type_error(robot_link, R)
     ).

@@ -60,3 +60,12 @@ tool(xyzrpy(0, 0, 100, 0, 0, 0)).
 %   Gripper: finger gap 0 to 80 mm, commanded as 0 to 100 controller units
 %   (OPEN size / CLOSE size, dimensionless in the thesis), linear.
 gripper(width(0, 80), units(0, 100)).
+
+%   Speeds of the controller's interpolated motion (a stand-in, like the
+%   geometry): all joints start and stop together, the largest travel
+%   at joint_speed degrees a second; the gripper set point moves at
+%   gripper_speed units a second at the same time.  The host's deadline
+%   for a motion's OK and the simulated controller's motion time are
+%   both computed from these (doc/protocols.md).
+joint_speed(30).
+gripper_speed(50).

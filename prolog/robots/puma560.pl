@@ -38,3 +38,10 @@ units(6, 100, 1).
 home([0, 90, -90, 0, 0, 0]).
 base(xyzrpy(0, 0, 0, 0, 0, 0)).
 tool(xyzrpy(0, 0, 0, 0, 0, 0)).
+
+%   Speeds (doc/kinematics.md): placeholders, not published figures.
+%   No controller of ours drives this arm; joint_speed is a modest
+%   figure for an interpolated motion, gripper_speed is for a gripper in
+%   0..100 units should one be described.
+joint_speed(60).
+gripper_speed(50).

@@ -25,8 +25,11 @@
                           tskmstr(cells/demo)), or none
     time_scale(+S)        motion time multiplier: 1 real time, 0 instant
                           (default 1)
-    joint_speed(+D)       degrees a second (default 30)
-    gripper_speed(+U)     gripper units a second (default 50)
+    joint_speed(+D)       degrees a second (default: the robot
+                          description's joint_speed/1; with limits(_)
+                          and no robot(_), tskmstr(robots/excalibur)'s)
+    gripper_speed(+U)     gripper units a second (default likewise from
+                          gripper_speed/1)
     baud(+B)              line speed of the pty (default 9600)
     wire_speed(+Bool)     send replies at B baud, 10 bits a character
                           (default false)
@@ -47,8 +50,6 @@
 %!  sim_option_defaults(-Defaults) is det.
 sim_option_defaults([ cell(tskmstr(cells/demo)),
                       time_scale(1),
-                      joint_speed(30),
-                      gripper_speed(50),
                       gripper(0),
                       baud(9600),
                       wire_speed(false),
@@ -77,8 +78,6 @@ sim_config(Options, Config) :-
     merge_options(Options, Defaults, All),
     option(time_scale(TS), All),
     must_be(nonneg_number_, TS),
-    option(joint_speed(JS), All),
-    option(gripper_speed(GS), All),
     option(gripper(G), All),
     option(baud(Baud), All),
     must_be(positive_integer, Baud),
@@ -113,6 +112,8 @@ sim_config(Options, Config) :-
     ;   cell_load(CellSpec, Cell)
     ),
     robot_limits_(All, Cell, Robot, Limits, Home, GMax),
+    speed_option_(All, Robot, joint_speed, JS),
+    speed_option_(All, Robot, gripper_speed, GS),
     ControllerOptions = [ limits(Limits), home(Home), gripper(G),
                           gripper_max(GMax), joint_speed(JS),
                           gripper_speed(GS) ],
@@ -159,6 +160,24 @@ robot_limits_(Options, Cell, Robot, Limits, Home, GMax) :-
     (   robot_property(Robot, gripper(_, units(U0, U1)))
     ->  GMax is max(U0, U1)
     ;   GMax = 100
+    ).
+
+%   The speed Name of the options, else of the robot description (that
+%   of tskmstr(robots/excalibur) when the simulator has limits(_)
+%   instead of a robot): the one home of the number.
+speed_option_(Options, Robot, Name, Speed) :-
+    Option =.. [Name, Speed],
+    (   option(Option, Options)
+    ->  true
+    ;   (   Robot == none
+        ->  robot_load(tskmstr(robots/excalibur), Source)
+        ;   Source = Robot
+        ),
+        (   robot_property(Source, Option)
+        ->  true
+        ;   robot_property(Source, name(RobotName)),
+            existence_error(Name, RobotName)
+        )
     ).
 
 %   Lo-Hi of joint J in units (a negative unit sign swaps them).

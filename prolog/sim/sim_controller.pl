@@ -36,10 +36,12 @@ gripper_max.
 %     - home(+Units): the start position, default all 0
 %     - gripper(+G): the start set point, default 0
 %     - gripper_max(+Max): default 100
-%     - joint_speed(+DegPerSec): default 30
-%     - gripper_speed(+UnitsPerSec): default 50
+%     - joint_speed(+DegPerSec): required (sim_config takes it from the
+%       robot description's joint_speed/1)
+%     - gripper_speed(+UnitsPerSec): required (likewise gripper_speed/1)
 %
-%   @error existence_error(option, limits) without limits
+%   @error existence_error(option, O) without limits, joint_speed or
+%          gripper_speed
 %   @error domain_error(home_within_limits, Units)
 controller_new(Options, controller(Home, G, Limits, Config)) :-
     must_be(list, Options),
@@ -51,8 +53,8 @@ controller_new(Options, controller(Home, G, Limits, Config)) :-
     option(home(Home), Options, [0, 0, 0, 0, 0, 0]),
     option(gripper(G), Options, 0),
     option(gripper_max(Max), Options, 100),
-    option(joint_speed(JS), Options, 30),
-    option(gripper_speed(GS), Options, 50),
+    required_option_(joint_speed(JS), Options),
+    required_option_(gripper_speed(GS), Options),
     must_be(list(integer), Home),
     must_be(integer, G),
     must_be(positive_integer, Max),
@@ -64,6 +66,13 @@ controller_new(Options, controller(Home, G, Limits, Config)) :-
     ;   domain_error(home_within_limits, Home)
     ),
     Config = _{joint_speed: JS, gripper_speed: GS, gripper_max: Max}.
+
+required_option_(Option, Options) :-
+    (   option(Option, Options)
+    ->  true
+    ;   functor(Option, Name, _),
+        existence_error(option, Name)
+    ).
 
 :- multifile error:has_type/2.
 error:has_type(positive_number_, X) :-
