@@ -94,6 +94,9 @@ test(simulator_speed_option_overrides, JS == 12) :-
 %   A simulator at TimeScale and a link to it with Options.
 start(TimeScale, Options, Sim, R) :-
     sim_start([cell(none), time_scale(TimeScale)], Sim),
+    link(Options, Sim, R).
+
+link(Options, Sim, R) :-
     sim_robot_spec(Sim, Spec),
     excalibur(Robot),
     robot_link_open(Spec, Robot, R, [quiet(0.05) | Options]).
@@ -102,25 +105,45 @@ stop(Sim, R) :-
     catch(robot_link_close(R), _, true),
     sim_stop(Sim).
 
+%   One instant simulator for the deadline unit, reset before each
+%   test; each test opens its own link with its own options.
+start_shared :-
+    sim_start([cell(none), time_scale(0)], Sim),
+    nb_setval(motion_sim, Sim).
+
+stop_shared :-
+    nb_getval(motion_sim, Sim),
+    sim_stop(Sim),
+    nb_setval(motion_sim, none).
+
+shared(Options, Sim, R) :-
+    nb_getval(motion_sim, Sim),
+    sim_reset(Sim),
+    link(Options, Sim, R).
+
+unlink(R) :-
+    catch(robot_link_close(R), _, true).
+
 line_time(Request, T) :-
     excalibur_protocol:request_line(Request, Line),
     string_length(Line, N),
     T is (N + 6) * 10 / 9600.
 
-:- begin_tests(motion_deadline).
+:- begin_tests(motion_deadline, [ setup(start_shared),
+                                  cleanup(stop_shared) ]).
 
 %   From home [0, 0, -90, 0, -90, 0] with the gripper at 0: joint 1 to
 %   120 degrees is 4 s at 30 deg/s.
 test(deadline_follows_the_travel,
-     [ setup(start(0, [], Sim, R)), cleanup(stop(Sim, R)),
+     [ setup(shared([], _, R)), cleanup(unlink(R)),
        D =:= 4 * 1.25 + LT + 2 ]) :-
     Q = moveto([12000, 0, -9000, 0, -9000, 0], 0),
     line_time(Q, LT),
     robot_reply_deadline(R, Q, D).
 
 test(deadline_from_the_last_acknowledged_motion,
-     [ setup(start(0, [move_margin(0.5), time_scale(2)], Sim, R)),
-       cleanup(stop(Sim, R)),
+     [ setup(shared([move_margin(0.5), time_scale(2)], _, R)),
+       cleanup(unlink(R)),
        D =:= 1 * 2 * 1.25 + LT + 0.5 ]) :-
     robot_moveto(R, [30, 0, -90, 0, -90, 0], 0),
     Q = moveto([0, 0, -9000, 0, -9000, 0], 0),
@@ -128,31 +151,31 @@ test(deadline_from_the_last_acknowledged_motion,
     robot_reply_deadline(R, Q, D).
 
 test(deadline_of_a_gripper_command,
-     [ setup(start(0, [], Sim, R)), cleanup(stop(Sim, R)),
+     [ setup(shared([], _, R)), cleanup(unlink(R)),
        D =:= 80 / 50 * 1.25 + LT + 2 ]) :-
     Q = open(80),
     line_time(Q, LT),
     robot_reply_deadline(R, Q, D).
 
 test(move_timeout_overrides,
-     [ setup(start(0, [move_timeout(7)], Sim, R)), cleanup(stop(Sim, R)),
+     [ setup(shared([move_timeout(7)], _, R)), cleanup(unlink(R)),
        D == 7 ]) :-
     robot_reply_deadline(R, moveto([12000, 0, -9000, 0, -9000, 0], 0), D).
 
 test(manip_uses_the_reply_timeout,
-     [ setup(start(0, [reply_timeout(1.5)], Sim, R)), cleanup(stop(Sim, R)),
+     [ setup(shared([reply_timeout(1.5)], _, R)), cleanup(unlink(R)),
        D == 1.5 ]) :-
     robot_reply_deadline(R, manip, D).
 
 test(no_robot_description_falls_back_to_60,
-     [ setup(( sim_start([cell(none), time_scale(0)], Sim),
+     [ setup(( nb_getval(motion_sim, Sim),
                sim_robot_spec(Sim, Spec),
                robot_link_open(Spec, none, R, []) )),
-       cleanup(stop(Sim, R)),
+       cleanup(unlink(R)),
        D == 60 ]) :-
     robot_reply_deadline(R, moveto([100, 0, 0, 0, 0, 0], 0), D).
 
-test(not_a_request, [ setup(start(0, [], Sim, R)), cleanup(stop(Sim, R)),
+test(not_a_request, [ setup(shared([], _, R)), cleanup(unlink(R)),
                       error(type_error(excalibur_request, jump), _) ]) :-
     robot_reply_deadline(R, jump, _).
 
@@ -160,7 +183,7 @@ test(not_a_request, [ setup(start(0, [], Sim, R)), cleanup(stop(Sim, R)),
 %   only the computed deadline (well under 60 s), resynchronises and
 %   finds the motion done.  The bound is generous on purpose.
 test(dropped_moveto_reply_detected_within_the_deadline,
-     [ setup(start(0, [], Sim, R)), cleanup(stop(Sim, R)),
+     [ setup(shared([], Sim, R)), cleanup(unlink(R)),
        [Es, Fast] == [[resync(timeout, Q), reply_lost(Q)], true] ]) :-
     Q = moveto([1000, 0, -9000, 0, -9000, 0], 0),
     robot_reply_deadline(R, Q, D),
@@ -175,12 +198,17 @@ test(dropped_moveto_reply_detected_within_the_deadline,
     ;   Fast = T1 - T0
     ).
 
+:- end_tests(motion_deadline).
+
+:- begin_tests(slow_motion).
+
 %   A long motion (260 degrees of joint 1, 8.7 s at 30 deg/s) at time
 %   scale 0.2 takes 1.7 s on the simulator: the link waits for it
 %   without a timeout (no resync), although 1.7 s is more than the
-%   margin alone.
+%   margin of 0.7 s alone: a deadline that ignored the motion fails.
 test(long_motion_at_a_slow_time_scale_does_not_time_out,
-     [ setup(start(0.2, [time_scale(0.2), move_margin(0.7)], Sim, R)), cleanup(stop(Sim, R)),
+     [ setup(start(0.2, [time_scale(0.2), move_margin(0.7)], Sim, R)),
+       cleanup(stop(Sim, R)),
        [Es, J1] == [[], 130.0] ]) :-
     robot_moveto(R, [-130, 0, -90, 0, -90, 0], 0),
     robot_events(R, []),
@@ -188,4 +216,4 @@ test(long_motion_at_a_slow_time_scale_does_not_time_out,
     robot_events(R, Es),
     robot_manip(R, [J1|_], _).
 
-:- end_tests(motion_deadline).
+:- end_tests(slow_motion).
