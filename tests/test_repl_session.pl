@@ -72,6 +72,18 @@ has(Out, Sub) :-
 
 :- begin_tests(repl_session).
 
+% In a terminal the prompt goes through prompt/2 (for editline); a string
+% prompt is fine there, and the old prompt is back after the read.
+test(terminal_mode_reads_after_its_prompt, [Line-P == "find the plate."-Old]) :-
+    prompt(Old, Old),
+    open_string("  find the plate.\n", In),
+    with_output_to(string(_),
+                   ( current_output(Out),
+                     dialogue_open([in(In), out(Out), mode(terminal)], D),
+                     dialogue_read_command(D, "> ", Line)
+                   )),
+    prompt(P, P).
+
 test(english_command_runs_and_says_ok, [S == [a]]) :-
     run_script("do a.\n", Out, Session),
     session_state(Session, S),

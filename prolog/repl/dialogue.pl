@@ -208,19 +208,29 @@ read_input_line_(dialogue(In, Out, Mode), Prompt, Line) :-
     ;   read_batch_line_(In, Out, Prompt, Line)
     ).
 
+% While a terminal line is read, Ctrl-C only clears it: editline takes
+% the signal itself and Prolog sees it late, after the next line has been
+% read, so an interrupt handler that throws would drop that line.  Any
+% other handler (the launcher's) is back for the command that follows.
 read_terminal_line_(In, Out, Prompt, Line) :-
     flush_output(Out),
-    prompt(Old, Prompt),
+    atom_string(PromptAtom, Prompt),        % prompt/2 takes an atom only
+    prompt(Old, PromptAtom),
+    on_signal(int, OldInt, OldInt),
     setup_call_cleanup(
-        true,
+        on_signal(int, _, dialogue:ignore_signal_),
         read_line_(In, Line0),
-        prompt(_, Old)),
+        ( on_signal(int, _, OldInt),
+          prompt(_, Old)
+        )),
     (   Line0 == end_of_file
     ->  Line = end_of_file,
         nl(Out)
     ;   normalize_space(string(Line), Line0),
         add_history_(In, Line)
     ).
+
+ignore_signal_(_Signal).
 
 add_history_(In, Line) :-
     (   Line \== "",
