@@ -216,4 +216,19 @@ test(long_motion_at_a_slow_time_scale_does_not_time_out,
     robot_events(R, Es),
     robot_manip(R, [J1|_], _).
 
+%   A motion interrupted while its OK is awaited (Ctrl-C in the REPL):
+%   the OK then comes in late, and the MANIP that finds out where the arm
+%   is must read past it (the resynchronisation drains it) and answer
+%   where the motion ended.
+test(manip_after_an_interrupted_motion,
+     [ setup(start(0.2, [time_scale(0.2)], Sim, R)),
+       cleanup(stop(Sim, R)),
+       J1 == 90.0 ]) :-
+    thread_self(Me),
+    thread_create(( sleep(0.2), thread_signal(Me, throw(interrupted)) ),
+                  T, []),
+    catch(robot_moveto(R, [90, 0, -90, 0, -90, 0], 0), interrupted, true),
+    thread_join(T, _),
+    robot_manip(R, [J1|_], _).
+
 :- end_tests(slow_motion).

@@ -425,7 +425,8 @@ resync_(R, Retries, State) :-
           error(tskmstr(link_closed(_)), _),
           throw(error(tskmstr(robot_link_down(Spec)), _))),
     forall(( member(L, Lines),
-             reply_line(alarm(C, Tx), L)
+             reply_line(Reply, L),          % parse first: alarm(C, Tx) is
+             Reply = alarm(C, Tx)           % not a reply to format
            ),
            event_(R, alarm(C, Tx))),
     send_(R, manip),
