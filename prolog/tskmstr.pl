@@ -12,7 +12,7 @@
 :- use_module(paths).
 :- use_module(repl/dialogue).
 :- use_module(repl/session).
-:- use_module(repl/cell).
+:- use_module(composition_root).
 :- use_module(repl/language).
 :- use_module(language/templates_tool).
 :- use_module(world/cell).

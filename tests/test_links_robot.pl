@@ -21,11 +21,6 @@ sim_options(Extra, Options) :-
 link_options([quiet(0.05), move_timeout(0.4), reply_timeout(0.4),
               resync_timeout(0.6)]).
 
-% Warnings about resynchronising are what the faults should cause: keep
-% them out of the test log.
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
-
 start(Extra, Sim, R) :-
     sim_options(Extra, Options),
     sim_start(Options, Sim),

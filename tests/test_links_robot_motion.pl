@@ -13,9 +13,6 @@
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/sim/sim_config').
 
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
-
 excalibur(R) :-
     robot_load(tskmstr(robots/excalibur), R).
 

@@ -12,15 +12,12 @@
 :- use_module('../prolog/paths').
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/repl/session').
-:- use_module('../prolog/repl/cell').
+:- use_module('../prolog/composition_root').
 :- use_module('../prolog/world/world').
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/sim/sim_cell').
-:- use_module('../prolog/tasks/primitives').
+:- use_module('../prolog/tasks/executor').
 :- use_module(dialogues/run_session).
-
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 :- dynamic result_ran_/4.
 

@@ -9,11 +9,8 @@
 :- use_module('../prolog/paths').
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/repl/session').
-:- use_module('../prolog/repl/cell').
+:- use_module('../prolog/composition_root').
 :- use_module(dialogues/run_session).
-
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 session(Script, Out) :-
     shared_cell([vision(none)], Cell),

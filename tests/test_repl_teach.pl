@@ -13,14 +13,11 @@
 :- use_module('../prolog/paths').
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/repl/session').
-:- use_module('../prolog/repl/cell').
+:- use_module('../prolog/composition_root').
 :- use_module('../prolog/repl/teach').
 :- use_module('../prolog/tasks/task_library').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module(dialogues/run_session).
-
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 % session(+Script, +Options, -Out, -Session, -SentLines): a session on
 % the cell the tests share, with the lines the controller received.

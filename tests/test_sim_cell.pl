@@ -11,9 +11,6 @@
 :- use_module('../prolog/links/vision_link').
 :- use_module('../prolog/sim/sim_cell').
 
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
-
 %   One simulated cell (with its station) for the unit, reset before
 %   each test.
 start_shared :-

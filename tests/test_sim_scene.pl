@@ -13,9 +13,6 @@
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../vision/vision').
 
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
-
 %   One simulator for the unit, reset to the cell file's state before
 %   each test (sim_reset/1).
 start_shared :-

@@ -1,5 +1,7 @@
 /*  The meta-interpreter over a task library value (thesis 5.5), with
-    stand-in primitives that record what they did in the state.
+    stand-in primitives that record what they did in the state: the
+    whole command is planned first (a raised error means nothing ran),
+    then executed step by step.
 */
 :- use_module(library(plunit)).
 :- use_module('../prolog/tasks/interpreter').
@@ -8,11 +10,16 @@
 % Stand-in primitives: `do X` appends X to the state (a list, newest
 % first); `boom X` raises; `stop` fails logically (which a primitive
 % must never do: the interpreter then treats it as an error path too).
-prims(form, com(v(V, _), _, _, _)) :-
+prims(form, T, T) :-
+    T = com(v(V, _), _, _, _),
     memberchk(V, [do, boom]).
-prims(run, com(v(do, _), _, f(X, _), _), S0, [X|S0]).
-prims(run, com(v(boom, _), _, f(X, _), _), _, _) :-
+prims(begin, S, S).
+prims(resolve, T, T, S, S).
+prims(plan, com(v(do, _), _, f(X, _), _), S0, [X|S0], do(X)).
+prims(plan, com(v(boom, _), _, f(X, _), _), _, _, _) :-
     throw(error(tskmstr(exploded(X)), _)).
+prims(run, do(X), S0, [X|S0]).
+prims(keep, S, _, S).
 
 t(Verb, X, com(v(Verb, []), nil, f(X, []), tskpln([], [], []))).
 
@@ -150,22 +157,27 @@ test(runaway_recursion_is_an_error,
     task(loop, x, [L], T),
     run([T], L, _, O).
 
-test(first_error_stops_the_rest_and_keeps_state,
-     [S-O = [b, a]-failed(error(tskmstr(exploded(c)), _))]) :-
+% Planned first: the error of the third step means none ran.
+test(first_error_stops_the_plan_nothing_runs,
+     [S-O = []-failed(error(tskmstr(step_failed(3, _, in(four, 3),
+                                        error(tskmstr(exploded(c)), _))),
+                            _))]) :-
     t(do, a, A), t(do, b, B), t(boom, c, C), t(do, d, D),
     task(four, x, [A, B, C, D], T),
     t(four, x, G),
     run([T], G, S, O).
 
-test(unknown_verb_inside_body_stops_with_state,
-     [S-O == [a]-unknown_task(grasp, Gr)]) :-
+test(unknown_verb_inside_body_stops_before_anything_runs,
+     [S-O == []-unknown_task(grasp, Gr)]) :-
     t(do, a, A), t(grasp, bolt, Gr), t(do, d, D),
     task(insert, x, [A, Gr, D], T),
     t(insert, x, G),
     run([T], G, S, O).
 
-test(no_alternative_after_motion,
-     [S-O = [a]-failed(error(tskmstr(backtrack_after_motion(_)), _))]) :-
+% The steps planned in a clause that then fails are dropped (nothing
+% has moved): the next clause is planned instead, as Prolog would.
+test(alternative_after_planned_step_drops_its_steps,
+     [S-O == [b]-ok]) :-
     t(do, a, A), t(never, nomatch, N), t(never, other, NT), t(do, b, B),
     task(never, other, [], TN),
     task(pick, x, [A, N], T1),
@@ -181,9 +193,13 @@ test(partial_state_from_primitive,
     t(do, a, G),
     interpret(G, Env, [], S, O).
 
-partial_prims(form, _).
+partial_prims(form, T, T).
+partial_prims(begin, S, S).
+partial_prims(resolve, T, T, S, S).
+partial_prims(plan, T, S, S, T).
 partial_prims(run, _, _, _) :-
     throw(partial(jammed, [half])).
+partial_prims(keep, S, _, S).
 
 test(trace_lists_expansions, [Trace == [call(0, G), primitive(1, A)]]) :-
     t(do, a, A),
@@ -191,24 +207,81 @@ test(trace_lists_expansions, [Trace == [call(0, G), primitive(1, A)]]) :-
     t(one, x, G),
     run([T], G, _, ok, Trace).
 
-test(interrupt_stops_command,
-     [S-O == [a]-failed(interrupted)]) :-
+test(interrupt_stops_command_and_says_what_was_done,
+     [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, interrupted,
+                                                      [_], [])), _))]) :-
     t(do, a, A), t(stop, b, B),
     lib([task(com(v(two, []), nil, nil, tskpln([], [], [])), [A, B], [])],
         Lib),
     interpreter_env(Lib, int_prims, [], Env),
     interpret(com(v(two, []), nil, nil, tskpln([], [], [])), Env, [], S, O).
 
-int_prims(form, com(v(V, _), _, _, _)) :-
+int_prims(form, T, T) :-
+    T = com(v(V, _), _, _, _),
     memberchk(V, [do, stop]).
+int_prims(begin, S, S).
+int_prims(resolve, T, T, S, S).
+int_prims(plan, T, S, S, T).
 int_prims(run, com(v(do, _), _, f(X, _), _), S0, [X|S0]).
 int_prims(run, com(v(stop, _), _, _, _), _, _) :-
     throw(interrupted).
+int_prims(keep, S, _, S).
 
 test(non_template_is_a_type_error, [error(type_error(_, _))]) :-
     task_library_empty(Lib),
     interpreter_env(Lib, prims, [], Env),
     interpret(hello, Env, [], _, _).
+
+test(unknown_verb_before_any_resolution, [O-R == unknown_task(grasp, G)-[]]) :-
+    task_library_empty(Lib),
+    nb_setval(resolved, []),
+    interpreter_env(Lib, count_prims, [], Env),
+    t(grasp, bolt, G),
+    interpret(G, Env, [], _, O),
+    nb_getval(resolved, R).
+
+count_prims(form, T, T) :-
+    T = com(v(do, _), _, _, _).
+count_prims(begin, S, S).
+count_prims(resolve, T, T, S, S) :-
+    nb_getval(resolved, R),
+    nb_setval(resolved, [T|R]).
+count_prims(plan, T, S, S, T).
+count_prims(run, _, S, S).
+count_prims(keep, S, _, S).
+
+test(plan_only_runs_nothing, [S-O == [a]-ok]) :-
+    lib([], Lib),
+    interpreter_env(Lib, prims, [plan_only(true)], Env),
+    t(do, a, G),
+    nb_setval(ran, no),
+    interpret(G, Env, [], S, O).
+
+test(compound_planned_whole_before_first_step,
+     [S-O = []-failed(error(tskmstr(step_failed(2, _, top, _)), _))]) :-
+    lib([], Lib),
+    interpreter_env(Lib, prims, [], Env),
+    t(do, a, A), t(boom, b, B),
+    interpret_command([A, B], Env, [], S, O, _).
+
+test(execution_failure_names_done_and_not_done,
+     [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, jam, [_], [_])),
+                             _))]) :-
+    lib([], Lib),
+    interpreter_env(Lib, jam_prims, [], Env),
+    t(do, a, A), t(do, jam, J), t(do, c, C),
+    interpret_command([A, J, C], Env, [], S, O, report(_, Steps, Done)),
+    assertion(length(Steps, 3)),
+    assertion(length(Done, 1)).
+
+jam_prims(form, T, T).
+jam_prims(begin, S, S).
+jam_prims(resolve, T, T, S, S).
+jam_prims(plan, com(_, _, f(X, _), _), S, S, X).
+jam_prims(run, jam, _, _) :-
+    throw(jam).
+jam_prims(run, X, S, [X|S]).
+jam_prims(keep, S, _, S).
 
 :- end_tests(tasks_interpreter).
 

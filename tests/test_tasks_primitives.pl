@@ -15,13 +15,10 @@
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/links/robot_link').
 :- use_module('../prolog/sim/sim_cell').
-:- use_module('../prolog/tasks/primitives').
+:- use_module('../prolog/tasks/executor').
 :- use_module('../prolog/tasks/frames').
 :- use_module('../prolog/tasks/interpreter').
 :- use_module('../prolog/tasks/task_library').
-
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 % The simulator starts on first use, inside a test, so that a failure to
 % start fails that test instead of skipping the unit unnoticed.

@@ -13,10 +13,12 @@
             robot_link_close/1,       % +R
             robot_reconnect/1,        % +R
             robot_moveto/3,           % +R, +Joints, +Gripper
+            robot_moveto/4,           % +R, +Joints, +Gripper, +Options
             robot_manip/3,            % +R, -Joints, -Gripper
             robot_gripper_open/2,     % +R, +Size
             robot_gripper_close/2,    % +R, +Size
             robot_request/3,          % +R, +Request, -Reply
+            robot_request/4,          % +R, +Request, -Reply, +Options
             robot_reply_deadline/3,   % +R, +Request, -Seconds
             robot_events/2            % +R, -Events
           ]).
@@ -28,18 +30,27 @@
 :- use_module(excalibur_protocol).
 :- use_module('../paths').
 :- use_module('../kinematics').
+:- use_module('../tasks/port', [port_emit/2]).
 
 /** <module> Robot controller link, host side
 
 A robot link is the term
 
-    robot_link(Spec, Robot, Options, box(Link, Events, Known))
+    robot_link(Spec, Robot, Options, box(Link, Events, Known, Port))
 
 Robot is a robot description of robot_load/2 (or `none` for the
 unit-level robot_request/3 only); box/3 is mutable: the current link
-(replaced by robot_reconnect/1), the events not yet collected, and the
+(replaced by robot_reconnect/1), the events not yet collected, the
 controller's last known state(Units, G) (from a MANIP answer or an
-acknowledged command; `unknown` before the first).
+acknowledged command; `unknown` before the first), and the event port
+of the request in progress (tasks/port.pl; `none` between requests).
+
+A request made with the option port(Port) (robot_request/4,
+robot_moveto/4) reports to Port every event as it happens,
+`link_event(Spec, Event)`, and every line as it is written,
+`link_event(Spec, sent(Request, Line))`: the line formatted once and
+sent as is.  Without a port nothing is printed; the events are still
+kept for robot_events/2.
 
 Options of robot_link_open/4 (besides those of link_open/3):
 
@@ -98,7 +109,7 @@ robot_link_open(Spec, Robot, R, Options) :-
     ),
     link_open(Spec, Link, Options),
     link_spec(Link, Spec1),
-    R = robot_link(Spec1, Robot, Options, box(Link, [], unknown)),
+    R = robot_link(Spec1, Robot, Options, box(Link, [], unknown, none)),
     catch(robot_request(R, manip, _), E,
           ( link_close(Link),
             throw(E)
@@ -143,7 +154,9 @@ event_(R, Event) :-
     R = robot_link(Spec, _, _, Box),
     arg(2, Box, Es),
     nb_setarg(2, Box, [Event|Es]),
-    print_message(warning, tskmstr(robot_event(Spec, Event))).
+    arg(4, Box, Port),
+    port_emit(Port, link_event(Spec, Event)).
+
 
 %!  robot_moveto(+R, +Joints, +Gripper) is det.
 %
@@ -155,6 +168,14 @@ event_(R, Event) :-
 %   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
 %   @error domain_error(gripper_units(U0, U1), Gripper) nothing is sent
 robot_moveto(R, Joints, Gripper) :-
+    robot_moveto(R, Joints, Gripper, []).
+
+%!  robot_moveto(+R, +Joints, +Gripper, +Options) is det.
+%
+%   As robot_moveto/3; Options: port(Port), where the request reports
+%   (see above).
+
+robot_moveto(R, Joints, Gripper, Options) :-
     must_be_robot_link_(R),
     must_be(list(number), Joints),
     R = robot_link(_, Robot, _, _),
@@ -162,7 +183,7 @@ robot_moveto(R, Joints, Gripper) :-
     % in degrees, before rounding: 170.004 is out even if 17000 is not
     robot_check_joints(Robot, Joints),
     robot_joints_units(Robot, Joints, Units),
-    robot_request(R, moveto(Units, Gripper), ok).
+    robot_request(R, moveto(Units, Gripper), ok, Options).
 
 %!  robot_manip(+R, -Joints, -Gripper) is det.
 %
@@ -214,12 +235,27 @@ check_gripper_(Robot, G) :-
 %   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
 %   @error domain_error(gripper_units(U0, U1), G) nothing is sent
 robot_request(R, Request, Reply) :-
+    robot_request(R, Request, Reply, []).
+
+%!  robot_request(+R, +Request, -Reply, +Options) is det.
+%
+%   As robot_request/3; Options: port(Port), where the request reports
+%   its events and the line it sends.
+
+robot_request(R, Request, Reply, ReqOptions) :-
     must_be_robot_link_(R),
-    request_line(Request, _),
-    R = robot_link(_, Robot, Options, _),
+    must_be(list, ReqOptions),
+    request_line(Request, Line),
+    R = robot_link(_, Robot, Options, Box),
     check_request_(Robot, Request),
     option(retries(Retries), Options, 2),
-    request_(R, Request, Retries, Reply).
+    option(port(Port), ReqOptions, none),
+    arg(4, Box, Port0),
+    setup_call_cleanup(
+        nb_setarg(4, Box, Port),
+        request_(R, Request, Line, Retries, Reply),
+        nb_setarg(4, Box, Port0)).
+
 
 check_request_(none, _) :-
     !.
@@ -236,19 +272,20 @@ check_request_(Robot, close(G)) :-
     check_gripper_(Robot, G).
 check_request_(_, manip).
 
-request_(R, Request, Retries, Reply) :-
-    send_(R, Request),
-    await_(R, Request, Outcome),
-    outcome_(Outcome, R, Request, Retries, Reply).
+request_(R, Request, Line, Retries, Reply) :-
+    send_(R, Request, Line),
+    await_(R, Request, Line, Outcome),
+    outcome_(Outcome, R, Request, Line, Retries, Reply).
 
-outcome_(reply(error(Code, Text)), R, Request, Retries, Reply) :-
+outcome_(reply(error(Code, Text)), R, Request, Line, Retries, Reply) :-
     controller_error(E, Code, Text),
     memberchk(E, [unknown_command, bad_arguments]),
     !,
     % The request was well formed when it left (request_line/2 made
     % it): the controller read other bytes, so the line corrupted it.
-    outcome_(out_of_step(garbled_request(E)), R, Request, Retries, Reply).
-outcome_(reply(error(Code, Text)), R, _, _, _) :-
+    outcome_(out_of_step(garbled_request(E)), R, Request, Line, Retries,
+             Reply).
+outcome_(reply(error(Code, Text)), R, _, _, _, _) :-
     !,
     R = robot_link(Spec, _, _, _),
     (   controller_error(E, Code, Text)
@@ -256,9 +293,9 @@ outcome_(reply(error(Code, Text)), R, _, _, _) :-
     ;   throw(error(tskmstr(robot_error(code(Code, Text))),
                     context(Spec, _)))
     ).
-outcome_(reply(Reply), R, Request, _, Reply) :-
+outcome_(reply(Reply), R, Request, _, _, Reply) :-
     known_after_(R, Request, Reply).
-outcome_(out_of_step(Why), R, Request, Retries, Reply) :-
+outcome_(out_of_step(Why), R, Request, Line, Retries, Reply) :-
     event_(R, resync(Why, Request)),
     resync_(R, Retries, State),
     known_(R, State),
@@ -270,7 +307,7 @@ outcome_(out_of_step(Why), R, Request, Retries, Reply) :-
     ;   Retries > 0
     ->  event_(R, resent(Request)),
         Retries1 is Retries - 1,
-        request_(R, Request, Retries1, Reply)
+        request_(R, Request, Line, Retries1, Reply)
     ;   throw(error(tskmstr(robot_out_of_step(Request, State)), _))
     ).
 
@@ -302,9 +339,10 @@ executed_(state(Units, G), moveto(Target, G)) :-
 executed_(state(_, G), open(G)).
 executed_(state(_, G), close(G)).
 
-send_(R, Request) :-
-    R = robot_link(Spec, _, _, box(Link, _, _)),
-    request_line(Request, Line),
+send_(R, Request, Line) :-
+    R = robot_link(Spec, _, _, Box),
+    Box = box(Link, _, _, Port),
+    port_emit(Port, link_event(Spec, sent(Request, Line))),
     catch(link_send_line(Link, Line),
           error(io_error(write, _), _),
           throw(error(tskmstr(robot_link_down(Spec)), _))).
@@ -313,8 +351,8 @@ send_(R, Request) :-
 %   Outcome is reply(Reply) for the reply the request expects, or
 %   out_of_step(Why): timeout, garbled(Line), noise(Codes),
 %   unexpected(Reply).  Alarms on the way are recorded.
-await_(R, Request, Outcome) :-
-    robot_reply_deadline(R, Request, T),
+await_(R, Request, Line, Outcome) :-
+    reply_deadline_(R, Request, Line, T),
     get_time(Now),
     Deadline is Now + T,
     await_until_(R, Request, Deadline, Outcome).
@@ -361,6 +399,9 @@ expected_(close(_), ok).
 robot_reply_deadline(R, Request, Seconds) :-
     must_be_robot_link_(R),
     request_line(Request, Line),
+    reply_deadline_(R, Request, Line, Seconds).
+
+reply_deadline_(R, Request, Line, Seconds) :-
     R = robot_link(_, Robot, Options, Box),
     (   Request == manip
     ->  option(reply_timeout(Seconds), Options, 2)
@@ -397,7 +438,7 @@ motion_time_(Robot, state(Units0, G0), Request, Seconds) :-
 %   read_reply_(+R, +Timeout, -Got)
 %   Got is reply(Reply), timeout, garbled(Line) or noise(Codes).
 read_reply_(R, Timeout, Got) :-
-    R = robot_link(Spec, _, _, box(Link, _, _)),
+    R = robot_link(Spec, _, _, box(Link, _, _, _)),
     link_receive(Link, Timeout, Got0),
     (   Got0 == closed
     ->  throw(error(tskmstr(robot_link_down(Spec)), _))
@@ -418,7 +459,7 @@ read_reply_(R, Timeout, Got) :-
 %   Drain until quiet (recording alarms), ask MANIP, skip late replies
 %   and read the state.  Tried Retries + 1 times.
 resync_(R, Retries, State) :-
-    R = robot_link(Spec, _, Options, box(Link, _, _)),
+    R = robot_link(Spec, _, Options, box(Link, _, _, _)),
     option(quiet(Quiet), Options, 0.2),
     option(resync_timeout(T), Options, 5),
     catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
@@ -429,7 +470,8 @@ resync_(R, Retries, State) :-
              Reply = alarm(C, Tx)           % not a reply to format
            ),
            event_(R, alarm(C, Tx))),
-    send_(R, manip),
+    request_line(manip, ManipLine),
+    send_(R, manip, ManipLine),
     get_time(Now),
     Deadline is Now + T,
     resync_state_(R, Deadline, Got),
@@ -458,7 +500,7 @@ resync_state_(R, Deadline, Got) :-
 must_be_robot_link_(R) :-
     (   var(R)
     ->  instantiation_error(R)
-    ;   R = robot_link(_, _, _, box(_, _, _))
+    ;   R = robot_link(_, _, _, box(_, _, _, _))
     ->  true
     ;   type_error(robot_link, R)
     ).

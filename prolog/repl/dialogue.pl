@@ -27,16 +27,19 @@
             dialogue_io/3,             % +Dialogue, +Label, +Text
             dialogue_message/3,        % +Dialogue, +Kind, +Term
             dialogue_output/2,         % +Dialogue, -Stream
+            dialogue_port/2,           % +Dialogue, -Port
+            dialogue_event/2,          % +Dialogue, +Event
             yes_no_answer/2            % +Text, -Answer
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
 :- use_module(library(readutil)).
 :- use_module(library(lists)).
+:- use_module(wording, [find_report/3]).
 
 /** <module> The one dialogue interface of a session
 
-A dialogue is the term `dialogue(In, Out, Mode)`:
+A dialogue is the term `dialogue(In, Out, Mode, Pending)`:
 
   - `In`: the stream the session reads (user_input, a --batch file, a
     string stream in tests);
@@ -55,7 +58,7 @@ A dialogue is the term `dialogue(In, Out, Mode)`:
 %
 %   @error type_error(stream, S) when a stream option is not a stream.
 
-dialogue_open(Options, dialogue(In, Out, Mode)) :-
+dialogue_open(Options, dialogue(In, Out, Mode, pending([]))) :-
     must_be(list, Options),
     option(in(In), Options, user_input),
     option(out(Out), Options, user_output),
@@ -68,11 +71,59 @@ dialogue_open(Options, dialogue(In, Out, Mode)) :-
     ;   Mode = batch
     ).
 
+%!  dialogue_port(+Dialogue, -Port) is det.
+%
+%   The event port (tasks/port.pl) that renders every event on this
+%   dialogue and answers its questions from the dialogue's input.
+
+dialogue_port(D, dialogue:dialogue_event(D)).
+
+%!  dialogue_event(+Dialogue, +Event) is det.
+%
+%   Render one event of the port (tasks/port.pl) on the dialogue.
+
+dialogue_event(D, note(Fmt, Args)) :-
+    dialogue_note(D, Fmt, Args).
+dialogue_event(D, say(Fmt, Args)) :-
+    dialogue_say(D, Fmt, Args).
+dialogue_event(D, equation(Eq)) :-
+    dialogue_say(D, "~s", [Eq]).
+dialogue_event(D, io(Label, Text)) :-
+    dialogue_io(D, Label, Text).
+dialogue_event(D, message(Kind, Term)) :-
+    dialogue_message(D, Kind, Term).
+dialogue_event(D, question(yn(Q), Answer)) :-
+    dialogue_ask_yn(D, Q, Answer).
+dialogue_event(_, outcome(_)).
+dialogue_event(D, link_event(_, sent(Request, Line))) :-
+    !,
+    (   request_label_(Request, Label)
+    ->  dialogue_io(D, Label, Line)
+    ;   true
+    ).
+dialogue_event(D, link_event(Spec, Event)) :-
+    dialogue_message(D, warning, tskmstr(robot_event(Spec, Event))).
+dialogue_event(_, step(_, _)).
+dialogue_event(D, found(Words, HT)) :-
+    find_report(Words, HT, Lines),
+    forall(member(L, Lines), dialogue_say(D, "~s", [L])).
+dialogue_event(D, unverified(Words)) :-
+    dialogue_note(D, "unverified: no ~s in the cell; checked against the \c
+                      object library only", [Words]).
+
+% The device I/O label of a controller line (thesis figure 5.2); MANIP
+% is the link's own business and not shown.
+request_label_(moveto(_, _), 'move command').
+request_label_(open(N), Label) :-
+    format(atom(Label), "open gripper ~w", [N]).
+request_label_(close(N), Label) :-
+    format(atom(Label), "close gripper ~w", [N]).
+
 %!  dialogue_output(+Dialogue, -Stream) is det.
 %
 %   The stream both channels are written to.
 
-dialogue_output(dialogue(_, Out, _), Out).
+dialogue_output(dialogue(_, Out, _, _), Out).
 
 %!  dialogue_read_command(+Dialogue, +Prompt, -Line) is det.
 %
@@ -88,10 +139,13 @@ dialogue_read_command(D, Prompt, Line) :-
 %!  dialogue_ask_yn(+Dialogue, +Question, -Answer) is det.
 %
 %   Ask Question (text, on the system-messages channel) until the user
-%   answers y, yes, n or no in any case; Answer is `yes` or `no`.  Any
-%   other answer is told so and the question is asked again.  End of
-%   input answers `no` (and says so): a script that ends cannot say yes
-%   to anything.
+%   answers y, yes, n or no in any case; Answer is `yes` or `no`.  End
+%   of input answers `no` (and says so): a script that ends cannot say
+%   yes to anything.  `cancel` abandons the command: the ball
+%   `cancelled` is thrown.  Any other answer: in a terminal the user is
+%   told so and asked again; in batch mode the question is abandoned
+%   (`cancelled`) with a message, and the line is read again as the
+%   next command.
 
 dialogue_ask_yn(D, Question, Answer) :-
     must_be(text, Question),
@@ -102,9 +156,24 @@ dialogue_ask_yn(D, Question, Answer) :-
         Answer = no
     ;   yes_no_answer(Line, Answer0)
     ->  Answer = Answer0
+    ;   cancel_answer_(Line)
+    ->  dialogue_note(D, "cancel: the question is abandoned", []),
+        throw(cancelled)
+    ;   D = dialogue(_, _, batch, Pending)
+    ->  dialogue_note(D, "'~s' is not an answer (y/n): the question is \c
+                         abandoned and the line is read as a command",
+                      [Line]),
+        arg(1, Pending, P0),
+        nb_setarg(1, Pending, [Line|P0]),
+        throw(cancelled)
     ;   dialogue_note(D, "Please answer y or n.", []),
         dialogue_ask_yn(D, Question, Answer)
     ).
+
+cancel_answer_(Line) :-
+    normalize_space(atom(A0), Line),
+    downcase_atom(A0, A),
+    memberchk(A, [cancel, 'cancel.', 'cancel that', 'cancel that.']).
 
 %!  yes_no_answer(+Text, -Answer) is semidet.
 %
@@ -135,7 +204,7 @@ dialogue_ask_line(D, Question, Line) :-
 %
 %   One line on the command channel (reports, task equations, Ok).
 
-dialogue_say(dialogue(_, Out, _), Format, Args) :-
+dialogue_say(dialogue(_, Out, _, _), Format, Args) :-
     format(Out, Format, Args),
     nl(Out),
     flush_output(Out).
@@ -157,7 +226,7 @@ dialogue_say_text(D, Text) :-
 %
 %   One line on the system-messages channel, marked `*` and indented.
 
-dialogue_note(dialogue(_, Out, _), Format, Args) :-
+dialogue_note(dialogue(_, Out, _, _), Format, Args) :-
     format(string(Text), Format, Args),
     split_string(Text, "\n", "", Lines),
     forall(member(L, Lines), format(Out, "    * ~s~n", [L])),
@@ -169,7 +238,7 @@ dialogue_note(dialogue(_, Out, _), Format, Args) :-
 %   deeper than a note, as `<Label> Text` (thesis figure 5.2:
 %   `<move command> MOVE0 8552 ...`).
 
-dialogue_io(dialogue(_, Out, _), Label, Text) :-
+dialogue_io(dialogue(_, Out, _, _), Label, Text) :-
     format(Out, "      - <~w> ~w~n", [Label, Text]),
     flush_output(Out).
 
@@ -202,7 +271,14 @@ message_to_codes(Term, _, Codes) :-
 % Reading.  In a terminal the prompt goes through prompt/2 so that
 % editline shows it and keeps the cursor after it; elsewhere it is
 % written to the output and, in batch mode, followed by the echoed line.
-read_input_line_(dialogue(In, Out, Mode), Prompt, Line) :-
+read_input_line_(dialogue(_, Out, _, Pending), Prompt, Line) :-
+    arg(1, Pending, [Line0|Rest]),
+    !,
+    nb_setarg(1, Pending, Rest),
+    format(Out, "~w~s~n", [Prompt, Line0]),
+    flush_output(Out),
+    Line = Line0.
+read_input_line_(dialogue(In, Out, Mode, _), Prompt, Line) :-
     (   Mode == terminal
     ->  read_terminal_line_(In, Out, Prompt, Line)
     ;   read_batch_line_(In, Out, Prompt, Line)

@@ -29,17 +29,22 @@
             session_parse/5,           % +Session, +Line, +LangCtx0,
                                        % -Templates, -LangCtx
             session_option/2,          % +Session, ?Option
-            session_journal_task/2     % +Session, +Task
+            session_port/2,            % +Session, -Port
+            session_interpreter/4,     % +Session, +Which, +Options, -Env
+            session_journal_task/2,    % +Session, +Task
+            session_keyword_phrase/2   % ?Words, ?Keyword
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
+:- use_module(library(record)).
 :- use_module(dialogue).
 :- use_module('../tasks/interpreter').
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
+:- use_module('../tasks/frames', [template_words/2]).
 
 /** <module> The session: keywords, English commands, outcomes
 
@@ -48,10 +53,11 @@ Services, built with services/2 from a list of `Name(Closure)`:
   - `parse(P)`: `call(P, Text, Context0, Templates, Context)`, raising
     a syntax error; Context is the language's memory of what pronouns
     refer to (`none` at the start);
-  - `resolve(R)`: `call(R, Dialogue, Template0, State0, State, Template)`,
-    frame resolution (5.5), may ask questions and consult vision;
-  - `primitives(Pr)`: `call(Pr, Dialogue, Op, ...)`, the primitives for
-    the interpreter, given the dialogue to report through;
+  - `primitives(Pr)`: `call(Pr, Port, Op, ...)`, the primitives closure
+    of the interpreter (interpreter.pl) given the event port to report
+    through; the interpreter resolves, plans and executes with it;
+  - `dry_primitives(Pr)`: the same for teach mode's dry run (nothing
+    sent; frames in the abstract), or `none`;
   - `describe(W)`: `call(W, Dialogue, State)`, the `world` keyword;
   - `teach(T)`: `call(T, Session0, Verb, Template, Session)`: what
     answering y to `Unknown Task` does (issue 9; until then a note
@@ -62,17 +68,33 @@ Services, built with services/2 from a list of `Name(Closure)`:
     not know; the verbs of consulted tasks); `none` (the default): no
     new verbs.
 
-The session value is
-`session(Dialogue, Services, Library, State, Log, Options, LangCtx)`,
-LangCtx the language's context (what pronouns refer to), Log a list
-of `entry(N, Text, Templates, Trace, Outcome)`, newest first.
+The session value is `session(Config, State)`, two records
+(library(record)): the fixed configuration
+
+    session_config(dialogue, services, options)
+
+and the state that changes from line to line
+
+    session_state(library, cell, log, lang, undo, last)
+
+`cell` the interpreter's state of the cell (executor.pl's cell_state),
+`log` a list of `entry(N, Text, Templates, Trace, Outcome)`, newest
+first, `lang` the language's context (what pronouns refer to), `undo`
+the stack of `undo(Text, StateBefore, Done, Affixes)` (newest first;
+Done the steps the command executed, Affixes the affix/unfix goals it
+planned) and `last` the last English command as `last(Text, Templates)`
+or `none` (the `again` keyword).
 */
+
+:- record session_config(dialogue, services, options = []).
+:- record session_state(library, cell = none, log = [], lang = none,
+                        undo = [], last = none).
 
 %!  services(-Services, +Parts) is det.
 %
-%   Services from a list of parse(P), resolve(R), primitives(Pr),
-%   describe(W), teach(T), shutdown(X), primitive_verbs(Verbs); all
-%   but parse and primitives have defaults.
+%   Services from a list of parse(P), primitives(Pr), dry_primitives(D),
+%   describe(W), teach(T), shutdown(X), new_verb(V),
+%   primitive_verbs(Verbs); all but parse and primitives have defaults.
 %
 %   @error existence_error(service, Name) when parse or primitives is
 %   missing.
@@ -85,8 +107,7 @@ services(services(All), Parts) :-
     ->  must_be(list(atom), Vs)
     ;   task_file_primitive_verbs(Vs)
     ),
-    Defaults = [ resolve(session:no_resolution_),
-                 describe(session:no_world_),
+    Defaults = [ describe(session:no_world_),
                  teach(session:no_teach_),
                  shutdown(session:no_shutdown_),
                  dry_primitives(none),
@@ -99,7 +120,8 @@ services(services(All), Parts) :-
 %
 %   The service Name of the session (see services/2).
 
-session_service(session(_, Sv, _, _, _, _, _), Name, Closure) :-
+session_service(session(C, _), Name, Closure) :-
+    session_config_services(C, Sv),
     service_(Sv, Name, Closure).
 
 service_(services(All), Name, Closure) :-
@@ -113,11 +135,10 @@ required_(Opt, Parts) :-
         existence_error(service, Name)
     ).
 
-no_resolution_(_, T, S, S, T).
 no_world_(D, _) :-
     dialogue_note(D, "No world model is loaded.", []).
 no_teach_(S, _, _, S) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     dialogue_note(D, "Teach mode is not yet available in this version.", []).
 no_shutdown_(_).
 
@@ -126,7 +147,7 @@ no_shutdown_(_).
 %   Options: state(State) (the cell's state, default `none`),
 %   library(Library) (default empty), tasks(File) (consulted at start),
 %   templates(Bool) (show each command's templates in the system
-%   messages), max_depth(N) for the interpreter.
+%   messages), max_depth(N) for the interpreter, journal(File).
 
 session_new(D, Services, Options, Session) :-
     must_be(list, Options),
@@ -135,7 +156,10 @@ session_new(D, Services, Options, Session) :-
     ->  true
     ;   task_library_empty(Lib0)
     ),
-    Session0 = session(D, Services, Lib0, State, [], Options, none),
+    make_session_config([dialogue(D), services(Services), options(Options)],
+                        C),
+    make_session_state([library(Lib0), cell(State)], St),
+    Session0 = session(C, St),
     (   option(tasks(File), Options)
     ->  consult_file_(File, Session0, Session1)
     ;   Session1 = Session0
@@ -146,7 +170,8 @@ session_new(D, Services, Options, Session) :-
 %
 %   An option the session was made with (session_new/4).
 
-session_option(session(_, _, _, _, _, Opts, _), Opt) :-
+session_option(session(C, _), Opt) :-
+    session_config_options(C, Opts),
     option(Opt, Opts).
 
 % Issue 9: every task is written to the journal (option journal(File))
@@ -155,9 +180,9 @@ session_option(session(_, _, _, _, _, Opts, _), Opt) :-
 recover_journal_(S0, S) :-
     (   session_option(S0, journal(J)),
         exists_file(J)
-    ->  session_dialogue_(S0, D),
-        S0 = session(_, Sv, Lib0, _, _, _, _),
-        service_(Sv, primitive_verbs, Verbs),
+    ->  session_dialogue(S0, D),
+        session_library(S0, Lib0),
+        session_service(S0, primitive_verbs, Verbs),
         (   catch(task_file_consult(J, Verbs, Lib0, _, N), E,
                   ( dialogue_message(D, error, E), N = 0 )),
             N > 0
@@ -193,22 +218,31 @@ session_journal_task(S, Task) :-
 %!  session_library(+Session, -Library) is det.
 %!  session_log(+Session, -Log) is det.
 %
-%   Log is oldest first.
+%   State is the cell's state (the interpreter's); Log is oldest first.
 
-session_state(session(_, _, _, State, _, _, _), State).
-session_library(session(_, _, Lib, _, _, _, _), Lib).
-session_log(session(_, _, _, _, Log, _, _), Entries) :-
+session_state(session(_, St), State) :-
+    session_state_cell(St, State).
+session_library(session(_, St), Lib) :-
+    session_state_library(St, Lib).
+session_log(session(_, St), Entries) :-
+    session_state_log(St, Log),
     reverse(Log, Entries).
-
-session_dialogue_(session(D, _, _, _, _, _, _), D).
 
 %!  session_dialogue(+Session, -Dialogue) is det.
 %!  session_lang(+Session, -LangCtx) is det.
+%!  session_port(+Session, -Port) is det.
+%
+%   Port: the event port (tasks/port.pl) rendering on the dialogue.
 
-session_dialogue(S, D) :-
-    session_dialogue_(S, D).
+session_dialogue(session(C, _), D) :-
+    session_config_dialogue(C, D).
 
-session_lang(session(_, _, _, _, _, _, LC), LC).
+session_lang(session(_, St), LC) :-
+    session_state_lang(St, LC).
+
+session_port(S, Port) :-
+    session_dialogue(S, D),
+    dialogue_port(D, Port).
 
 %!  session_update(+Session0, +Changes, -Session) is det.
 %
@@ -218,21 +252,74 @@ session_update(S0, Changes, S) :-
     must_be(list, Changes),
     foldl(change_, Changes, S0, S).
 
-change_(library(L), session(D, Sv, _, St, Log, O, LC),
-        session(D, Sv, L, St, Log, O, LC)).
-change_(state(St), session(D, Sv, L, _, Log, O, LC),
-        session(D, Sv, L, St, Log, O, LC)).
-change_(lang(LC), session(D, Sv, L, St, Log, O, _),
-        session(D, Sv, L, St, Log, O, LC)).
+change_(library(L), session(C, St0), session(C, St)) :-
+    set_library_of_session_state(L, St0, St).
+change_(state(X), session(C, St0), session(C, St)) :-
+    set_cell_of_session_state(X, St0, St).
+change_(lang(LC), session(C, St0), session(C, St)) :-
+    set_lang_of_session_state(LC, St0, St).
+change_(log(L), session(C, St0), session(C, St)) :-
+    set_log_of_session_state(L, St0, St).
+change_(undo(U), session(C, St0), session(C, St)) :-
+    set_undo_of_session_state(U, St0, St).
+change_(last(L), session(C, St0), session(C, St)) :-
+    set_last_of_session_state(L, St0, St).
+
+%!  session_interpreter(+Session, +Which, +Options, -Env) is det.
+%
+%   The interpreter's environment over the session's task library and
+%   primitives, reporting through the session's port.  Which is `run`
+%   (the primitives service) or `dry` (dry_primitives: teach mode's
+%   plan-only dry run; the primitives' forms only when there is none).
+
+session_interpreter(S, Which, Options, Env) :-
+    session_library(S, Lib),
+    session_port(S, Port),
+    interpreter_options_(S, IOpts0),
+    (   Which == dry
+    ->  session_service(S, dry_primitives, Dry),
+        (   Dry == none
+        ->  session_service(S, primitives, Prims),
+            Closure = session:forms_only_(call(Prims, Port))
+        ;   Closure = call(Dry, Port)
+        ),
+        IOpts1 = [plan_only(true)|IOpts0]
+    ;   session_service(S, primitives, Prims),
+        Closure = call(Prims, Port),
+        IOpts1 = IOpts0
+    ),
+    append(Options, IOpts1, IOpts),
+    interpreter_env(Lib, Closure, IOpts, Env).
+
+% Without dry-run primitives (a session on stand-ins), an explanation
+% is only checked for being known, not planned.
+forms_only_(Prims, form, T, A) :-
+    call(Prims, form, T, A).
+forms_only_(Prims, begin, S0, S) :-
+    call(Prims, begin, S0, S).
+forms_only_(_, resolve, T, T, S, S).
+forms_only_(_, plan, _, S, S, step([], none, S)).
+forms_only_(_, run, _, S, S).
+forms_only_(_, keep, S, _, S).
+
+interpreter_options_(S, IOpts) :-
+    (   session_option(S, max_depth(M))
+    ->  IOpts = [max_depth(M)]
+    ;   IOpts = []
+    ).
 
 %!  session_execute(+Template, +Session0, -Session) is det.
 %
-%   Run one command template (frames resolved again, interpreter,
-%   outcome reported as for a typed command).  Used by teach mode's
-%   `Execute?`.
+%   Run one command template (planned, executed, the outcome reported
+%   as for a typed command).  Used by teach mode's `Execute?`.
 
 session_execute(T, S0, S) :-
-    run_templates_([T], S0, S1, [], _, Outcome),
+    session_log(S0, Entries),
+    (   last(Entries, entry(_, Text, _, _, _))
+    ->  true
+    ;   Text = ""
+    ),
+    run_command_(Text, [T], [], S0, S1, _, Outcome),
     outcome_(Outcome, S1, S).
 
 %!  session_run(+Session0, -Session) is det.
@@ -242,7 +329,7 @@ session_execute(T, S0, S) :-
 %   command only.
 
 session_run(S0, S) :-
-    session_dialogue_(S0, D),
+    session_dialogue(S0, D),
     catch(dialogue_read_command(D, "> ", Line), interrupted,
           Line = interrupted_),
     (   Line == end_of_file
@@ -261,8 +348,9 @@ session_run(S0, S) :-
     ).
 
 shutdown_(S) :-
-    S = session(D, Sv, _, State, _, _, _),
-    service_(Sv, shutdown, X),
+    session_dialogue(S, D),
+    session_service(S, shutdown, X),
+    session_state(S, State),
     catch(call(X, State), E, dialogue_message(D, error, E)).
 
 %!  session_line(+Line, +Session0, -Session, -Go) is det.
@@ -271,12 +359,15 @@ shutdown_(S) :-
 
 session_line(Line, S0, S, Go) :-
     must_be(string, Line),
-    session_dialogue_(S0, D),
+    session_dialogue(S0, D),
     split_string(Line, " \t", " \t", Words0),
     exclude(==(""), Words0, Words),
     (   Words == []
     ->  S = S0,
         Go = continue
+    ;   phrase_keyword_(Words, Keyword)
+    ->  catch(keyword_run_(Keyword, [], S0, S, Go), Ball,
+              ( keyword_failed_(D, Ball), S = S0, Go = continue ))
     ;   Words = [W0|Args],
         string_lower(W0, W1),
         atom_string(Keyword, W1),
@@ -293,6 +384,9 @@ session_line(Line, S0, S, Go) :-
 keyword_failed_(D, interrupted) :-
     !,
     dialogue_note(D, "Interrupted", []).
+keyword_failed_(D, cancelled) :-
+    !,
+    dialogue_note(D, "cancelled", []).
 keyword_failed_(D, E) :-
     dialogue_message(D, error, E).
 
@@ -308,29 +402,71 @@ keyword_(end, 0).
 keyword_(exit, 0).
 keyword_(help, 0).
 
+%!  session_keyword_phrase(?Words, ?Keyword) is nondet.
+%
+%   The English forms of the session keywords undo, again, stop and
+%   cancel (lower case, without the full stop): `undo`, `undo that`,
+%   `again`, `do it again`, `repeat that` ...  They are keywords, never
+%   offered as new verbs.
+
+session_keyword_phrase([undo], undo).
+session_keyword_phrase([undo, that], undo).
+session_keyword_phrase([undo, it], undo).
+session_keyword_phrase([again], again).
+session_keyword_phrase([do, it, again], again).
+session_keyword_phrase([do, that, again], again).
+session_keyword_phrase([repeat], again).
+session_keyword_phrase([repeat, that], again).
+session_keyword_phrase([repeat, it], again).
+session_keyword_phrase([stop], stop).
+session_keyword_phrase([stop, the, robot], stop).
+session_keyword_phrase([stop, it], stop).
+session_keyword_phrase([cancel], cancel).
+session_keyword_phrase([cancel, that], cancel).
+
+phrase_keyword_(Words, Keyword) :-
+    maplist([W, A]>>( string_lower(W, L0),
+                      split_string(L0, "", ".!", [L]),
+                      atom_string(A, L) ), Words, As0),
+    exclude(==(''), As0, As),
+    session_keyword_phrase(As, Keyword).
+
+keyword_run_(undo, [], S0, S, continue) :-
+    undo_(S0, S).
+keyword_run_(again, [], S0, S, continue) :-
+    again_(S0, S).
+keyword_run_(stop, [], S, S, continue) :-
+    session_dialogue(S, D),
+    dialogue_note(D, "stop: nothing is moving (during a motion, Ctrl-C \c
+                      stops the arm)", []).
+keyword_run_(cancel, [], S, S, continue) :-
+    session_dialogue(S, D),
+    dialogue_note(D, "cancel: there is no question or explanation to \c
+                      cancel", []).
 keyword_run_(exit, [], S, S, exit) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     dialogue_note(D, "Shutting down the cell.", []).
 keyword_run_(help, [], S, S, continue) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     forall(help_line_(L), dialogue_say(D, "~w", [L])).
 keyword_run_(end, [], S, S, continue) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     dialogue_note(D, "end: finishes a task explanation in teach mode; \c
                       there is no teach session open.", []).
 keyword_run_(world, [], S, S, continue) :-
-    S = session(D, Sv, _, State, _, _, _),
-    service_(Sv, describe, W),
+    session_dialogue(S, D),
+    session_service(S, describe, W),
+    session_state(S, State),
     call(W, D, State).
 keyword_run_(log, [], S, S, continue) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     session_log(S, Entries),
     (   Entries == []
     ->  dialogue_say(D, "The log is empty.", [])
     ;   forall(member(E, Entries), log_entry_(D, E))
     ).
 keyword_run_(list, Args, S, S, continue) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     (   Args = [File]
     ->  list_file_(D, File)
     ;   session_library(S, Lib),
@@ -338,7 +474,7 @@ keyword_run_(list, Args, S, S, continue) :-
         dialogue_say_text(D, Text)
     ).
 keyword_run_(save, Args, S, S, continue) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     file_argument_(D, Args, "Save the tasks to which file?", File),
     (   File == none
     ->  true
@@ -354,7 +490,7 @@ keyword_run_(save, Args, S, S, continue) :-
         )
     ).
 keyword_run_(consult, Args, S0, S, continue) :-
-    session_dialogue_(S0, D),
+    session_dialogue(S0, D),
     file_argument_(D, Args, "Consult which task file?", File),
     (   File == none
     ->  S = S0
@@ -367,6 +503,10 @@ help_line_("  log            the commands so far, templates, expanded tasks").
 help_line_("  list [FILE]    the taught tasks as Prolog clauses, or FILE").
 help_line_("  save [FILE]    save the taught tasks to FILE").
 help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
+help_line_("  undo           undo the last command (world model and arm)").
+help_line_("  again          do the last command again (same frames)").
+help_line_("  stop           stop the robot (Ctrl-C during a motion)").
+help_line_("  cancel         at a question: abandon the command").
 help_line_("  end            finish a task explanation in teach mode").
 help_line_("  exit           leave TSKMSTR and shut the cell down").
 help_line_("  help           this list").
@@ -388,17 +528,19 @@ list_file_(D, File0) :-
     dialogue_say_text(D, Text).
 
 consult_file_(File, S0, S) :-
-    S0 = session(D, Sv, Lib0, State, Log, Opts, LC),
-    service_(Sv, primitive_verbs, Verbs),
+    session_dialogue(S0, D),
+    session_library(S0, Lib0),
+    session_service(S0, primitive_verbs, Verbs),
     task_file_consult(File, Verbs, Lib0, Lib, N),
     dialogue_note(D, "consulted ~w: ~d task clause(s)", [File, N]),
-    service_(Sv, new_verb, NewVerb),
+    session_service(S0, new_verb, NewVerb),
     task_library_verbs(Lib, Taught),
+    session_lang(S0, LC),
     (   NewVerb == none
     ->  LC1 = LC
     ;   foldl(NewVerb, Taught, LC, LC1)
     ),
-    S = session(D, Sv, Lib, State, Log, Opts, LC1).
+    session_update(S0, [library(Lib), lang(LC1)], S).
 
 % (The verbs of a task file are its heads' verbs: each becomes a word
 % of the language, so a file of tasks for verbs the dictionary lacks
@@ -417,33 +559,64 @@ log_trace_(D, primitive(Depth, T)) :-
     Indent is 4 + 2 * Depth,
     dialogue_say(D, "~t~*|primitive ~q", [Indent, T]).
 
-% An English command: parse, then resolve and interpret each template
-% in order, stopping at the first that does not succeed.
+% An English command: parse, then plan the templates together and
+% execute them (interpreter.pl), stopping at the first that does not
+% succeed.
 command_(Line, S0, S) :-
-    S0 = session(D, Sv, Lib, State0, Log0, Opts, LC0),
+    session_dialogue(S0, D),
     dialogue_note(D, "Imperative Command: ~s", [Line]),
+    session_lang(S0, LC0),
     catch(session_parse(S0, Line, LC0, Templates, LC1), E, true),
     (   E == interrupted
     ->  throw(E)
-    ;   true
-    ),
-    length(Log0, N0),
-    N is N0 + 1,
-    (   nonvar(E)
+    ;   E == cancelled
+    ->  dialogue_note(D, "cancelled: the command was abandoned", []),
+        add_log_(S0, Line, [], [], failed(cancelled), S1),
+        dialogue_say(D, "Not done", []),
+        S = S1
+    ;   nonvar(E)
     ->  dialogue_message(D, error, E),
-        Entry = entry(N, Line, [], [], failed(E)),
-        S = session(D, Sv, Lib, State0, [Entry|Log0], Opts, LC0)
+        add_log_(S0, Line, [], [], failed(E), S)
     ;   dialogue_note(D, "Syntax : ok", []),
-        (   option(templates(true), Opts)
+        (   session_option(S0, templates(true))
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        S1 = session(D, Sv, Lib, State0, Log0, Opts, LC1),
-        run_templates_(Templates, S1, S2, [], Trace, Outcome),
-        S2 = session(_, _, Lib2, State2, Log2, _, LC2),
-        Entry = entry(N, Line, Templates, Trace, Outcome),
-        S3 = session(D, Sv, Lib2, State2, [Entry|Log2], Opts, LC2),
-        outcome_(Outcome, S3, S)
+        session_update(S0, [lang(LC1), last(last(Line, Templates))], S1),
+        run_command_(Line, Templates, [], S1, S2, _, Outcome),
+        outcome_(Outcome, S2, S)
+    ).
+
+add_log_(S0, Line, Templates, Trace, Outcome, S) :-
+    S0 = session(_, St),
+    session_state_log(St, Log0),
+    length(Log0, N0),
+    N is N0 + 1,
+    session_update(S0, [log([entry(N, Line, Templates, Trace, Outcome)|Log0])],
+                   S).
+
+% Plan and execute the templates of one command; log it and push what
+% undo needs.
+run_command_(Line, Templates, IOpts, S0, S, Report, Outcome) :-
+    session_state(S0, State0),
+    session_interpreter(S0, run, IOpts, Env),
+    catch(interpret_command(Templates, Env, State0, State, Outcome0, Report),
+          cancelled,
+          ( State = State0, Outcome0 = failed(cancelled),
+            Report = report([], [], []) )),
+    Outcome = Outcome0,
+    Report = report(Trace, Steps, Done),
+    add_log_(S0, Line, Templates, Trace, Outcome, S1),
+    session_update(S1, [state(State)], S2),
+    (   Steps == [], Done == []
+    ->  S = S2
+    ;   findall(T, ( member(planned(_, T, _, _), Steps),
+                     T = com(v(V, _), _, _, _),
+                     memberchk(V, [affix, unfix]) ), Affixes0),
+        ( Done == [] -> Affixes = [] ; Affixes = Affixes0 ),
+        S2 = session(_, St2),
+        session_state_undo(St2, U0),
+        session_update(S2, [undo([undo(Line, State0, Done, Affixes)|U0])], S)
     ).
 
 %!  session_parse(+Session, +Line, +LangCtx0, -Templates, -LangCtx) is det.
@@ -454,7 +627,8 @@ command_(Line, S0, S) :-
 %   template), ask `Unknown word 'stack' at column 1: teach it as a new
 %   verb?(y/n)`; yes makes it a verb for the session (service new_verb)
 %   and gives the templates, so the command goes on to `Unknown Task`
-%   and teach mode.
+%   and teach mode.  The session's keywords (undo, again, stop, cancel,
+%   exit, save, world, log, help ...) are never offered as verbs.
 %
 %   @error the parse service's error (a no, or anything else wrong);
 %   tskmstr(no_meaning(Line)) when the parse service fails
@@ -473,11 +647,12 @@ session_parse(S, Line, LC0, Templates, LC) :-
         NewVerb \== none,
         atom_string(W, W0),
         \+ memberchk(W, [y, yes, n, no]),     % a stray answer, not a verb
+        \+ reserved_word_(W),
         call(NewVerb, W, LC0, LCv),
         catch(call(Parse, Line, LCv, Ts, LC2), _, fail),
         sub_term(com(v(V, _), _, _, _), Ts),
         V == W
-    ->  session_dialogue_(S, D),
+    ->  session_dialogue(S, D),
         format(string(Q), "Unknown word '~w' at column ~w: teach it as a \c
                            new verb?(y/n)", [W, Col]),
         dialogue_ask_yn(D, Q, Answer),
@@ -489,131 +664,119 @@ session_parse(S, Line, LC0, Templates, LC) :-
     ;   throw(E)
     ).
 
-run_templates_([], S, S, Trace, Trace, ok).
-run_templates_([T0|Ts], S0, S, Trace0, Trace, Outcome) :-
-    (   T0 = cond(SubConj, Checks, CondTs)
-    ->  condition_(SubConj, Checks, S0, S1, Holds, Outcome1),
-        (   Outcome1 \== ok
-        ->  S = S1, Trace = Trace0, Outcome = Outcome1
-        ;   Holds == true
-        ->  append(CondTs, Ts, Ts1),
-            run_templates_(Ts1, S1, S, Trace0, Trace, Outcome)
-        ;   run_templates_(Ts, S1, S, Trace0, Trace, Outcome)
-        )
-    ;   run_template_(T0, S0, S1, Trace0, Trace1, Outcome1),
-        (   Outcome1 == ok
-        ->  run_templates_(Ts, S1, S, Trace1, Trace, Outcome)
-        ;   S = S1,
-            Trace = Trace1,
-            Outcome = Outcome1
+reserved_word_(W) :-
+    downcase_atom(W, L),
+    (   session_keyword_phrase([L|_], _)
+    ;   keyword_(L, _)
+    ;   memberchk(L, [repeat, cut])
+    ),
+    !.
+
+% undo: the newest command on the stack, its world model restored and
+% its motions reversed (planned and checked before anything is sent).
+undo_(S0, S) :-
+    session_dialogue(S0, D),
+    S0 = session(_, St0),
+    session_state_undo(St0, U0),
+    (   U0 == []
+    ->  dialogue_note(D, "Nothing to undo.", []),
+        S = S0
+    ;   U0 = [undo(Line, Before, Done, Affixes)|U1],
+        (   Affixes == []
+        ->  Go = yes
+        ;   maplist(template_words, Affixes, Ws),
+            atomic_list_concat(Ws, '; ', WT),
+            format(string(Q), "Undo \"~s\": it did ~w; the world model will \c
+                               say it was not done: go on?(y/n)", [Line, WT]),
+            dialogue_ask_yn(D, Q, Go)
+        ),
+        (   Go == no
+        ->  dialogue_note(D, "not undone", []),
+            S = S0
+        ;   undo_command_(Line, Before, Done, S0, U1, S)
         )
     ).
 
-run_template_(T0, S0, S, Trace0, Trace, Outcome) :-
-    S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
-    service_(Sv, resolve, Resolve),
-    service_(Sv, primitives, Prims),
-    (   catch(call(Resolve, D, T0, State0, State1, T), E, true)
-    ->  true
-    ;   E = error(tskmstr(unresolved(T0)), _)
+undo_command_(Line, Before, Done, S0, U1, S) :-
+    session_dialogue(S0, D),
+    session_state(S0, Now),
+    session_service(S0, primitives, Prims),
+    session_port(S0, Port),
+    (   Done == []
+    ->  Steps = []
+    ;   catch(call(Prims, Port, reverse, Done, Now, Steps), E, true)
     ),
     (   nonvar(E)
-    ->  S = S0,
-        Trace = Trace0,
-        Outcome = failed(E)
-    ;   interpreter_options_(Opts, IOpts),
-        interpreter_env(Lib, call(Prims, D), IOpts, Env),
-        interpret(T, Env, State1, State2, Outcome, Trace1),
-        append(Trace0, Trace1, Trace),
-        S = session(D, Sv, Lib, State2, Log, Opts, LC)
-    ).
-
-% 5.5.2: "If the box is on the pallet, grasp the box." is treated as
-% "grasp the box on the pallet": each check s(Subject, is|not, Adjs) is
-% whether the frame Subject with those locatives agrees with the world
-% model.  Conditions on other adjectives, and other conjunctions than
-% `if`, are not supported.
-condition_(SubConj, Checks, S0, S, Holds, Outcome) :-
-    (   SubConj \== if
-    ->  S = S0,
-        Outcome = failed(error(tskmstr(unsupported_condition(SubConj)), _))
-    ;   catch(foldl(check_, Checks, S0-true, S-Holds), E, true)
-    ->  (   var(E)
-        ->  Outcome = ok,
-            (   Holds == true
-            ->  true
-            ;   session_dialogue_(S0, D),
-                dialogue_note(D, "the condition does not hold: nothing \c
-                                  done", [])
-            )
-        ;   S = S0,
-            Outcome = failed(E)
+    ->  dialogue_message(D, error, E),
+        dialogue_note(D, "cannot undo \"~s\": nothing was sent", [Line]),
+        dialogue_say(D, "Failed", []),
+        S = S0
+    ;   session_interpreter(S0, run, [], Env),
+        interpret_steps(Steps, Env, Now, State1, Outcome),
+        (   Outcome == ok
+        ->  call(Prims, Port, keep, Before, State1, State),
+            dialogue_note(D, "undone: ~s", [Line]),
+            session_update(S0, [state(State), undo(U1)], S),
+            dialogue_say(D, "Ok", [])
+        ;   Outcome = failed(E2),
+            dialogue_message(D, error, E2),
+            dialogue_note(D, "undo of \"~s\" did not finish", [Line]),
+            session_update(S0, [state(State1)], S),
+            dialogue_say(D, "Failed", [])
         )
     ).
 
-check_(s(Subject, Decl, Adjs), S0-H0, S-H) :-
-    (   member(A, Adjs), A \= loc(_, _, _)
-    ->  throw(error(tskmstr(unsupported_condition(A)), _))
-    ;   true
-    ),
-    S0 = session(D, Sv, Lib, State0, Log, Opts, LC),
-    service_(Sv, resolve, Resolve),
-    T = com(v(check, []), nil, f(Subject, Adjs), nil),
-    (   catch(call(Resolve, D, T, State0, State1, _),
-              error(tskmstr(frame_disagrees(_)), _),
-              fail)
-    ->  True = true,
-        S = session(D, Sv, Lib, State1, Log, Opts, LC)
-    ;   True = false,
+% again: the last English command, planned again on the world as it is
+% now, with the frames it was resolved to (the same answers).
+again_(S0, S) :-
+    session_dialogue(S0, D),
+    S0 = session(_, St0),
+    session_state_last(St0, Last),
+    (   Last = last(Line, Templates)
+    ->  dialogue_note(D, "again: ~s", [Line]),
+        run_command_(Line, Templates, [fresh(false)], S0, S1, _, Outcome),
+        outcome_(Outcome, S1, S)
+    ;   dialogue_note(D, "Nothing to do again: no command yet.", []),
         S = S0
-    ),
-    (   Decl == not
-    ->  negate_(True, Value)
-    ;   Value = True
-    ),
-    (   H0 == true, Value == true
-    ->  H = true
-    ;   H = false
-    ).
-
-negate_(true, false).
-negate_(false, true).
-
-interpreter_options_(Opts, IOpts) :-
-    (   option(max_depth(M), Opts)
-    ->  IOpts = [max_depth(M)]
-    ;   IOpts = []
     ).
 
 outcome_(ok, S, S) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     dialogue_say(D, "Ok", []).
+outcome_(failed(cancelled), S, S) :-
+    !,
+    session_dialogue(S, D),
+    dialogue_note(D, "cancelled: the command was abandoned, nothing sent", []),
+    dialogue_say(D, "Not done", []).
 outcome_(failed(E), S, S) :-
-    session_dialogue_(S, D),
+    session_dialogue(S, D),
     dialogue_message(D, error, E),
+    (   undo_offer_(S)
+    ->  dialogue_note(D, "type undo to take back what was done", [])
+    ;   true
+    ),
     dialogue_say(D, "Failed", []).
 outcome_(unknown_task(Verb, T), S0, S) :-
-    session_dialogue_(S0, D),
+    session_dialogue(S0, D),
     format(string(Q), "Unknown Task: ~w Do you wish to enter Teach mode?(y/n)",
            [Verb]),
-    dialogue_ask_yn(D, Q, Answer),
+    catch(dialogue_ask_yn(D, Q, Answer), cancelled, Answer = no),
     (   Answer == yes
     ->  session_service(S0, teach, Teach),
         call(Teach, S0, Verb, T, S)
-    ;   S = S0
+    ;   S = S0,
+        dialogue_say(D, "Not done", [])
     ).
+
+% A command that failed after it had sent something is on the undo stack
+% with the steps it did.
+undo_offer_(session(_, St)) :-
+    session_state_undo(St, [undo(_, _, Done, _)|_]),
+    Done \== [],
+    session_state_log(St, [entry(_, Line, _, _, _)|_]),
+    session_state_undo(St, [undo(Line, _, _, _)|_]).
 
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].
-prolog:message(error(tskmstr(unsupported_condition(teach)), _)) -->
-    !,
-    [ 'Conditions ("if ...") are not supported inside a task explanation: \c
-       a taught task is a list of commands; teach each case as an \c
-       alternative (teach the command again for the other case)' ].
-prolog:message(error(tskmstr(unsupported_condition(What)), _)) -->
-    [ 'Conditions with ~p are not supported (thesis 5.5.2): only "if" \c
-       and where a frame is'-[What] ].
-prolog:message(error(tskmstr(unresolved(T)), _)) -->
-    [ 'The frames of ~p could not be resolved'-[T] ].

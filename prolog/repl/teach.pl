@@ -13,7 +13,7 @@
     When the outermost session ends, the task joins the library and the
     system asks `Execute?(y/n)`.
 */
-:- module(repl_teach,
+:- module(teach,
           [ teach_unknown/4,           % +Session0, +Verb, +Template, -Session
             generalise/4               % +Map, +Term0, -Term, -VarNames
           ]).
@@ -26,7 +26,7 @@
 :- use_module('../tasks/interpreter').
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
-:- use_module('../tasks/frames', [unit_noun/2]).
+:- use_module('../tasks/frames', [unit_noun/2, template_words/2]).
 
 /** <module> Teach mode
 
@@ -53,18 +53,26 @@ teach_unknown(S0, _Verb, T, S) :-
     catch(( teach_(S0, 0, [], T, Text, teach(Lib0, W0, LC0),
                    teach(Lib, _, LC)),
             Taught = true ),
-          teach_abandoned,
-          ( dialogue_note(D, "teaching abandoned: nothing was added", []),
+          Ball,
+          ( abandon_ball_(Ball),
+            dialogue_note(D, "teaching abandoned: nothing was added", []),
             Lib = Lib0, LC = LC0, Taught = false
           )),
     session_update(S0, [library(Lib), lang(LC)], S1),
     (   Taught == false
-    ->  S = S1
+    ->  S = S1,
+        dialogue_say(D, "Not done", [])
     ;   dialogue_ask_yn(D, "Execute?(y/n)", Answer),
         (   Answer == yes
         ->  session_execute(T, S1, S)
         ;   S = S1
         )
+    ).
+
+abandon_ball_(Ball) :-
+    (   memberchk(Ball, [teach_abandoned, teach_cancelled, cancelled])
+    ->  true
+    ;   throw(Ball)
     ).
 
 last_command_text_(S, Text) :-
@@ -257,9 +265,68 @@ explain_(S, Depth, Heads, Teach0, Teach, Body0, Body) :-
     ->  dialogue_note(D, "cut: once here, no other task for this command \c
                           is tried", []),
         explain_(S, Depth, Heads, Teach0, Teach, [!|Body0], Body)
+    ;   teach_keyword_(Line, K)
+    ->  teach_keyword_run_(K, S, Teach0, Body0),
+        explain_(S, Depth, Heads, Teach0, Teach, Body0, Body)
     ;   explain_line_(S, Depth, Heads, Line, Teach0, Teach1, Body0, Body1),
         explain_(S, Depth, Heads, Teach1, Teach, Body1, Body)
     ).
+
+% Teach mode's keywords (not new verbs): world (the teach copy of the
+% world model), log, help, save (the library so far), cancel (abandon
+% this explanation), exit (abandon teaching; the session goes on).
+teach_keyword_(Line, K) :-
+    split_string(Line, " ", " .", [W0]),
+    string_lower(W0, W),
+    atom_string(K, W),
+    memberchk(K, [world, log, help, save, cancel, exit, stop, undo,
+                  again]).
+
+teach_keyword_run_(world, S, teach(_, W, _), _) :-
+    session_dialogue(S, D),
+    session_service(S, describe, Describe),
+    call(Describe, D, W).
+teach_keyword_run_(log, S, _, Body) :-
+    session_dialogue(S, D),
+    length(Body, N),
+    dialogue_say(D, "~d step(s) explained so far:", [N]),
+    reverse(Body, Steps),
+    forall(member(T, Steps),
+           ( T == ! -> dialogue_say(D, "  cut", [])
+           ; template_words(T, Ws), dialogue_say(D, "  ~s", [Ws]) )).
+teach_keyword_run_(help, S, _, _) :-
+    session_dialogue(S, D),
+    forall(teach_help_(L), dialogue_say(D, "~w", [L])).
+teach_keyword_run_(save, S, teach(Lib, _, _), _) :-
+    session_dialogue(S, D),
+    (   session_option(S, journal(_))
+    ->  dialogue_note(D, "the task is saved when its explanation ends \c
+                          (end); the finished tasks are in the journal", [])
+    ;   dialogue_note(D, "save: finish the explanation first (end), \c
+                          then save at the prompt", [])
+    ),
+    _ = Lib.
+teach_keyword_run_(cancel, _, _, _) :-
+    throw(teach_cancelled).
+teach_keyword_run_(exit, S, _, _) :-
+    session_dialogue(S, D),
+    dialogue_note(D, "exit: teaching abandoned; type exit again at the \c
+                      prompt to leave", []),
+    throw(teach_abandoned).
+teach_keyword_run_(K, S, _, _) :-
+    memberchk(K, [stop, undo, again]),
+    session_dialogue(S, D),
+    dialogue_note(D, "~w: not while teaching (nothing moves in teach \c
+                      mode); end or cancel the explanation first", [K]).
+
+teach_help_("Teach mode: type the explanation, one English command a line.").
+teach_help_("  end     finish this explanation (the task is added)").
+teach_help_("  cut     commit to this task at this point").
+teach_help_("  list    the tasks taught so far").
+teach_help_("  world   the world model the explanation is tried on").
+teach_help_("  log     the steps explained so far").
+teach_help_("  cancel  abandon this explanation").
+teach_help_("  exit    abandon teaching").
 
 list_tasks_(D, teach(Lib, _, _)) :-
     task_library_listing(Lib, Text),
@@ -281,40 +348,41 @@ explain_line_(S, Depth, Heads, Line, teach(Lib, W0, LC0), Teach, Body0,
     ).
 
 % One template of the explanation; after a failure the rest of the line
-% is skipped.
+% is skipped.  The template is planned on the teach copy of the world
+% (plan only, nothing sent; a part type with no instance in the cell is
+% checked against the object library and the step marked unverified).
 explain_template_(_, _, _, _, _, failed-TB, failed-TB) :-
     !.
 explain_template_(S, Depth, Heads, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
                   Status-(Teach-Body)) :-
     session_dialogue(S, D),
-    session_service(S, resolve, Resolve),
     (   T0 = cond(_, _, _)
-    ->  E = error(tskmstr(unsupported_condition(teach)), _)
-    ;   catch(call(Resolve, D, T0, W0, W1, T), E, true)
-    ->  true
-    ;   E = error(tskmstr(unresolved(T0)), _)
-    ),
-    (   nonvar(E)
-    ->  not_added_(D, E),
+    ->  not_added_(D, error(tskmstr(unsupported_condition(teach)), _)),
         Status = failed, Teach = teach(Lib, W0, LC), Body = Body0
     ;   member(H, Heads),
-        \+ \+ H = T
-    ->  T = com(v(RV, _), _, _, _),
+        \+ \+ H = T0
+    ->  T0 = com(v(RV, _), _, _, _),
         dialogue_note(D, "a call of ~w, being taught: not run while \c
                           teaching", [RV]),
-        Status = ok, Teach = teach(Lib, W1, LC), Body = [T|Body0]
-    ;   dry_run_(S, Lib, T, W1, W2, Outcome),
+        Status = ok, Teach = teach(Lib, W0, LC), Body = [T0|Body0]
+    ;   dry_run_(S, Lib, T0, W0, W2, Outcome, T),
         (   Outcome == ok
         ->  Status = ok, Teach = teach(Lib, W2, LC), Body = [T|Body0]
-        ;   Outcome = unknown_task(Verb, _)
+        ;   Outcome = unknown_task(Verb, TU)
         ->  format(string(Q), "Unknown Task: ~w Do you wish to enter Teach \c
                                mode?(y/n)", [Verb]),
             dialogue_ask_yn(D, Q, Answer),
             (   Answer == yes
             ->  Depth1 is Depth + 1,
-                teach_(S, Depth1, Heads, T, Line, teach(Lib, W1, LC),
-                       teach(Lib1, W3, LC3)),
-                Status = ok, Teach = teach(Lib1, W3, LC3), Body = [T|Body0]
+                catch(( teach_(S, Depth1, Heads, TU, Line, teach(Lib, W0, LC),
+                               teach(Lib1, W3, LC3)),
+                        Status = ok, Teach = teach(Lib1, W3, LC3),
+                        Body = [TU|Body0] ),
+                      teach_cancelled,
+                      ( dialogue_note(D, "explanation of ~w cancelled: not \c
+                                          added to the task", [Verb]),
+                        Status = failed, Teach = teach(Lib, W0, LC),
+                        Body = Body0 ))
             ;   dialogue_note(D, "not added to the task", []),
                 Status = failed, Teach = teach(Lib, W0, LC), Body = Body0
             )
@@ -328,18 +396,15 @@ not_added_(D, E) :-
     dialogue_message(D, error, E),
     dialogue_note(D, "not added to the task; type it again or go on", []).
 
-dry_run_(S, Lib, T, W0, W, Outcome) :-
-    session_dialogue(S, D),
-    session_service(S, dry_primitives, Dry),
-    (   Dry == none
-    ->  session_service(S, primitives, Prims),
-        interpreter_env(Lib, forms_only_(Prims, D), [], Env)
-    ;   interpreter_env(Lib, call(Dry, D), [], Env)
-    ),
-    interpret(T, Env, W0, W, Outcome).
-
-% Without dry-run primitives (a session on stand-ins), an explanation
-% is only checked for being known, not run.
-forms_only_(Prims, D, form, T) :-
-    call(Prims, D, form, T).
-forms_only_(_, _, run, _, S, S).
+% The dry run: the interpreter plans T0 on the teach copy W0 (every
+% check of a real command: frames, task equation, limits, gripper range,
+% geometry) and executes nothing.  T is T0 with its frames as resolved.
+dry_run_(S, Lib, T0, W0, W, Outcome, T) :-
+    session_update(S, [library(Lib)], S1),
+    session_interpreter(S1, dry, [], Env),
+    interpret_command([T0], Env, W0, W, Outcome, report(Trace, _, _)),
+    (   member(E, Trace),
+        ( E = primitive(0, T1) ; E = call(0, T1) )
+    ->  T = T1
+    ;   T = T0
+    ).

@@ -27,6 +27,11 @@
 :- module(frames,
           [ frames_empty/1,            % -Frames
             frames_stack/2,            % +Frames, -Stack
+            frames_begin/2,            % +Frames0, -Frames
+            frames_seen/2,             % +Frames, -Sightings
+            frames_add_seen/3,         % +Frames0, +Sighting, -Frames
+            frames_clear_seen/2,       % +Frames0, -Frames
+            frames_resolutions/2,      % +Frames, -Count
             resolve_frame/6,           % +Cell, +F0, -F, +Frames0, -Frames,
                                        % +World0-World
             resolve_template/6,        % +Cell, +T0, -T, +Frames0, -Frames,
@@ -34,18 +39,21 @@
             frame_part/2,              % +F, -Part
             frame_node/2,              % +F, -node(Feature, Part)
             frame_words/2,             % +F, -Words
+            template_words/2,          % +Template, -Words
             unit_noun/2                % ?Noun, ?Unit
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module('../repl/dialogue').
+:- use_module(port).
 
 /** <module> Frame resolution with a dialogue stack and questions
 
-Cell is `frame_cell(Dialogue, Query, Vision)`:
+The first argument is a resolver, `resolver(Port, Query, Vision, Mode)`
+(the older `frame_cell(Port, Query, Vision)` is the same with Mode
+`instances`):
 
-  - `Dialogue`, the session's dialogue, for the questions;
+  - `Port`, the event port (port.pl), for the questions and notes;
   - `Query`, a closure over the world model, called as
       - `call(Query, World, part(P))` semidet: P is a part of the world;
       - `call(Query, World, feature(F, P))` nondet: P has a feature F
@@ -53,12 +61,30 @@ Cell is `frame_cell(Dialogue, Query, Vision)`:
       - `call(Query, World, related(Part, Prep, node(F, P)))` semidet:
         Part rests Prep (on/in/at) node(F, P) in the world model, i.e.
         an arc joins a feature of Part and that node;
+      - `call(Query, World, type(T))` semidet: T is a part type of the
+        object library;
+      - `call(Query, World, type_feature(F, T))` nondet: parts of type T
+        have a feature F;
   - `Vision`, a closure `call(Vision, World0, World)` that consults the
-    vision station and adds what it reports (or raises).
+    vision station and adds what it reports (or raises);
+  - `Mode`: `instances` (run time: every frame names a part of the
+    world model, or vision finds it) or `abstract` (teach time: a frame
+    about a part type no instance of which is in the cell is resolved
+    against the object library, as f(Feature, [loc(of, Type, [])]), and
+    reported as `unverified(Words)`; vision is not consulted).
 
-Frames is `frames(Stack, Readings)`: Stack the resolved frames most
-recently discussed first (at most 10), Readings a list `Noun-Part` of
-the readings the user confirmed.
+Frames is `frames(Stack, Readings, Seen, Memo)`:
+
+  - Stack: the resolved frames most recently discussed first (at most
+    10);
+  - Readings: a list `Noun-Part` of the readings the user confirmed;
+  - Seen: the sightings of vision consulted while planning, newest
+    first, `seen(Camera, Report, Part)`, kept whatever the plan's
+    outcome (frames_seen/2);
+  - Memo: `Count-Pairs`, the frames resolved during the command in
+    progress (`F0-F`, so each is resolved once per command and the
+    user asked once) and how many resolutions ran (frames_begin/2
+    clears it at the start of a command).
 
 Frames that are not resolved: nouns of units (inches, degrees, units,
 ...), `robot`, numbers, vectors.
@@ -68,11 +94,37 @@ stack_depth_(10).
 
 %!  frames_empty(-Frames) is det.
 
-frames_empty(frames([], [])).
+frames_empty(frames([], [], [], 0-[])).
 
 %!  frames_stack(+Frames, -Stack) is det.
 
-frames_stack(frames(Stack, _), Stack).
+frames_stack(frames(Stack, _, _, _), Stack).
+
+%!  frames_begin(+Frames0, -Frames) is det.
+%
+%   A new command: its frames are resolved afresh.
+
+frames_begin(frames(S, R, Seen, _), frames(S, R, Seen, 0-[])).
+
+%!  frames_seen(+Frames, -Sightings) is det.
+%!  frames_add_seen(+Frames0, +Sighting, -Frames) is det.
+%!  frames_clear_seen(+Frames0, -Frames) is det.
+%
+%   The sightings of vision, `seen(Camera, Report, Part)`, oldest first.
+
+frames_seen(frames(_, _, Seen, _), Sightings) :-
+    reverse(Seen, Sightings).
+
+frames_add_seen(frames(S, R, Seen, M), Sighting, frames(S, R, [Sighting|Seen], M)).
+
+frames_clear_seen(frames(S, R, _, M), frames(S, R, [], M)).
+
+%!  frames_resolutions(+Frames, -Count) is det.
+%
+%   How many frames were resolved (not taken from the memo) since the
+%   command began (make bench).
+
+frames_resolutions(frames(_, _, _, N-_), N).
 
 %!  frame_part(+F, -Part) is det.
 %!  frame_node(+F, -Node) is det.
@@ -100,6 +152,63 @@ frame_words(f(N, Adjs), Words) :-
     locatives_(Adjs, Locs),
     phrase(noun_words_(N, Locs), Codes),
     string_codes(Words, Codes).
+
+%!  template_words(+Template, -Words) is det.
+%
+%   A command template in words, for messages: "move the gripper to the
+%   head of the bolt1", "open the gripper 50 units".
+
+template_words(com(v(V, Advs), IO, DO, Plan), Words) :-
+    !,
+    include(atom, Advs, As),
+    findall(W, ( member(X, [IO, DO]), slot_words_(X, W) ), SWs),
+    plan_words_(Plan, PWs),
+    (   IO \== nil, DO \== nil
+    ->  SWs = [IOW|Rest],
+        append([[V, IOW], As, Rest, PWs], All)
+    ;   append([[V], SWs, As, PWs], All)
+    ),
+    atomic_list_concat(All, ' ', Words0),
+    atom_string(Words0, Words).
+template_words(T, Words) :-
+    format(string(Words), "~p", [T]).
+
+slot_words_(X, W) :-
+    nonvar(X),
+    X = f(N, Adjs),
+    (   unit_noun(N, _),
+        is_list(Adjs),
+        member(adj2(Q), Adjs)
+    ->  format(string(W), "~w ~w", [Q, N])
+    ;   atom(N)
+    ->  frame_words(f(N, Adjs), W)
+    ;   format(string(W), "~p", [X])
+    ).
+
+plan_words_(tskpln(S, P, G), Ws) :-
+    !,
+    findall(W, ( member(L, [S, P, G]), is_list(L), member(I, L),
+                 item_words_(I, W) ), Ws).
+plan_words_(_, []).
+
+item_words_(I, W) :-
+    compound(I),
+    (   compound_name_arguments(I, _, [Prep, N, Adjs]),
+        atom(N)
+    ->  (   memberchk(N, [xyzrpy, xyzrpyg, position]),
+            member(V, Adjs), compound(V)
+        ->  V =.. [_|Ns],
+            atomic_list_concat(Ns, ',', NT),
+            format(string(W), "~w ~w(~w)", [Prep, N, NT])
+        ;   frame_words(f(N, Adjs), FW),
+            format(string(W), "~w ~s", [Prep, FW])
+        )
+    ;   I = gl1(Prep, V)
+    ->  V =.. [_|Ns],
+        atomic_list_concat(Ns, ',', NT),
+        format(string(W), "~w (~w)", [Prep, NT])
+    ;   format(string(W), "~p", [I])
+    ).
 
 noun_words_(N, Locs) -->
     format_("the ~w", [N]),
@@ -177,8 +286,9 @@ resolve_slot_(Cell, F0, F, Fr0, Fr, W0-W) :-
         W = W0
     ).
 
-resolve_label_(Cell, F0, F, Fr0, Fr, W0-W) :-
-    Cell = frame_cell(_, Query, _),
+resolve_label_(Cell0, F0, F, Fr0, Fr, W0-W) :-
+    resolver_(Cell0, Cell),
+    Cell = resolver(_, Query, _, _),
     (   F0 = f(N, []),
         atom(N),
         \+ call(Query, W0, feature(N, _)),
@@ -225,7 +335,7 @@ resolve_item_(Cell, I0, I, Fr0-W0, Fr-W) :-
 %   Resolve one frame f(Noun, Adjectives) to a feature/part pair and
 %   push it on the dialogue stack.  See resolve_template/6 for errors.
 
-resolve_frame(Cell, F0, F, Fr0, Fr, W0-W) :-
+resolve_frame(Cell0, F0, F, Fr0, Fr, W0-W) :-
     must_be(compound, F0),
     (   F0 = f(N, Adjs),
         atom(N),
@@ -233,25 +343,72 @@ resolve_frame(Cell, F0, F, Fr0, Fr, W0-W) :-
     ->  true
     ;   type_error(frame, F0)
     ),
-    locatives_(Adjs, Locs),
-    (   known_(Cell, W0, f(N, Locs))
-    ->  W1 = W0
-    ;   consult_vision_(Cell, W0, W1)
-    ),
-    (   tests_(Cell, W1, N, Locs, F1, Fr0, Fr1)
-    ->  F = F1
-    ;   frame_words(f(N, Locs), Words),
-        (   known_(Cell, W1, f(N, Locs))
-        ->  throw(error(tskmstr(frame_disagrees(Words)), _))
-        ;   throw(error(tskmstr(no_frame(Words)), _))
+    resolver_(Cell0, Cell),
+    Fr0 = frames(S0, R0, Seen0, Count0-Memo0),
+    (   ground(F0),
+        memberchk(F0-F1, Memo0)
+    ->  F = F1,
+        push_(F, Fr0, Fr),
+        W = W0
+    ;   Count is Count0 + 1,
+        resolve_frame_(Cell, F0, N, Adjs, F, frames(S0, R0, Seen0, Count-Memo0),
+                       Fr1, W0-W),
+        Fr1 = frames(S1, R1, Seen1, C1-Memo1),
+        (   ground(F0)
+        ->  Fr = frames(S1, R1, Seen1, C1-[F0-F|Memo1])
+        ;   Fr = Fr1
         )
+    ).
+
+resolver_(frame_cell(P, Q, V), resolver(P, Q, V, instances)) :- !.
+resolver_(R, R) :-
+    R = resolver(_, _, _, Mode),
+    !,
+    must_be(oneof([instances, abstract]), Mode).
+resolver_(R, _) :-
+    type_error(resolver, R).
+
+resolve_frame_(Cell, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
+    locatives_(Adjs, Locs),
+    Cell = resolver(Port, _, _, Mode),
+    (   known_(Cell, W0, f(N, Locs))
+    ->  W1 = W0,
+        Fr0a = Fr0
+    ;   Mode == abstract
+    ->  W1 = W0,
+        Fr0a = Fr0
+    ;   consult_vision_(Cell, W0, W1, Fr0, Fr0a)
     ),
+    (   tests_(Cell, W1, N, Locs, F1, Fr0a, Fr1)
+    ->  F = F1
+    ;   Mode == abstract,
+        abstract_tests_(Cell, W1, N, Locs, F1, Fr0a, Fr1)
+    ->  F = F1,
+        frame_words(F, Words),
+        port_emit(Port, unverified(Words))
+    ;   known_(Cell, W1, f(N, Locs))
+    ->  frame_words(f(N, Locs), Words),
+        throw(error(tskmstr(frame_disagrees(Words)), _))
+    ;   missing_noun_(Cell, W1, f(N, Locs), Missing),
+        frame_words(f(Missing, []), Words),
+        throw(error(tskmstr(no_frame(Words)), _))
+    ),
+    _ = F0,
     push_(F, Fr1, Fr),
     W = W1.
 
+% The noun of a frame (itself or in a locative) that names nothing in
+% the world model: the part the user will be told is not there.
+missing_noun_(Cell, W, f(N, Locs), Missing) :-
+    (   member(loc(_, X, XLocs), Locs),
+        \+ known_(Cell, W, f(X, XLocs))
+    ->  missing_noun_(Cell, W, f(X, XLocs), Missing)
+    ;   Missing = N
+    ).
+
 % Every noun of the frame names a part or a feature of the world.
 known_(Cell, W, f(N, Locs)) :-
-    Cell = frame_cell(_, Query, _),
+    Cell = resolver(_, Query, _, _),
     (   call(Query, W, part(N))
     ->  true
     ;   call(Query, W, feature(N, _))
@@ -260,9 +417,10 @@ known_(Cell, W, f(N, Locs)) :-
     forall(member(loc(_, X, XLocs), Locs),
            known_(Cell, W, f(X, XLocs))).
 
-consult_vision_(frame_cell(D, _, Vision), W0, W) :-
-    dialogue_note(D, "consulting Vision System ...", []),
-    call(Vision, W0, W).
+consult_vision_(resolver(Port, _, Vision, _), W0, W, Fr0, Fr) :-
+    port_note(Port, "consulting Vision System ...", []),
+    call(Vision, W0, W, Seen),
+    foldl([Si, F0, F1]>>frames_add_seen(F0, Si, F1), Seen, Fr0, Fr).
 
 locatives_(Adjs, Locs) :-
     include([A]>>(nonvar(A), A = loc(_, _, _)), Adjs, Locs0),
@@ -273,7 +431,7 @@ loc_locatives_(loc(P, X, Adjs), loc(P, X, Locs)) :-
 
 % tests_(+Cell, +World, +Noun, +Locs, -F, +Frames0, -Frames)
 tests_(Cell, W, N, Locs, F, Fr0, Fr) :-
-    Cell = frame_cell(_, Query, _),
+    Cell = resolver(_, Query, _, _),
     (   call(Query, W, part(N))
     ->  part_tests_(Cell, W, N, Locs, F, Fr0, Fr)
     ;   feature_tests_(Cell, W, N, Locs, F, Fr0, Fr)
@@ -286,7 +444,7 @@ part_tests_(Cell, W, N, [loc(of, N, Locs)], F, Fr0, Fr) :-
     part_tests_(Cell, W, N, Locs, F, Fr0, Fr).
 part_tests_(Cell, W, N, [loc(Prep, X, XLocs)], F, Fr0, Fr) :-
     Prep \== of,
-    Cell = frame_cell(_, Query, _),
+    Cell = resolver(_, Query, _, _),
     tests_(Cell, W, X, XLocs, FX, Fr0, Fr),
     frame_node(FX, Node),
     call(Query, W, related(N, Prep, Node)),
@@ -297,25 +455,25 @@ part_tests_(Cell, W, N, [loc(Prep, X, XLocs)], F, Fr0, Fr) :-
 % part itself described by the locatives that follow).
 feature_tests_(Cell, W, N, [loc(Prep, P, PLocs)], F, Fr0, Fr) :-
     memberchk(Prep, [of, on, in, at]),
-    Cell = frame_cell(_, Query, _),
+    Cell = resolver(_, Query, _, _),
     call(Query, W, part(P)),
     call(Query, W, feature(N, P)),
     !,
     part_tests_(Cell, W, P, PLocs, f(P, [loc(of, P, PDesc)]), Fr0, Fr),
     F = f(N, [loc(of, P, PDesc)]).
 feature_tests_(Cell, W, N, [], f(N, [loc(of, P, [])]), Fr0, Fr) :-
-    Cell = frame_cell(D, Query, _),
+    Cell = resolver(D, Query, _, _),
     findall(P0, call(Query, W, feature(N, P0)), Ps0),
     list_to_set(Ps0, Ps),
     Ps \== [],
     (   Ps = [P]
     ->  Fr = Fr0
-    ;   Fr0 = frames(_, Readings),
+    ;   Fr0 = frames(_, Readings, _, _),
         memberchk(N-PR, Readings),
         memberchk(PR, Ps)
     ->  frame_words(f(N, [loc(of, PR, [])]), Words),
         format(string(Q), "Assuming you mean ~s?(y/n)", [Words]),
-        dialogue_ask_yn(D, Q, Answer),
+        port_ask_yn(D, Q, Answer),
         (   Answer == yes
         ->  P = PR,
             Fr = Fr0
@@ -338,7 +496,7 @@ choose_part_(D, N, Ps, P, Fr0, Fr) :-
     ).
 
 % The most recently discussed frame on a candidate part.
-stack_part_(frames(Stack, _), _N, Ps, P) :-
+stack_part_(frames(Stack, _, _, _), _N, Ps, P) :-
     member(F, Stack),
     frame_part(F, P),
     memberchk(P, Ps),
@@ -348,13 +506,45 @@ ask_candidates_(D, N, Ps, P) :-
     member(P, Ps),
     frame_words(f(N, [loc(of, P, [])]), Words),
     format(string(Q), "Meaning Unclear: Do you mean ~s?(y/n)", [Words]),
-    dialogue_ask_yn(D, Q, yes),
+    port_ask_yn(D, Q, yes),
     !.
 
-confirm_(N, P, frames(S, R0), frames(S, [N-P|R])) :-
+confirm_(N, P, frames(S, R0, Sn, M), frames(S, [N-P|R], Sn, M)) :-
     exclude([N1-_]>>(N1 == N), R0, R).
 
-push_(F, frames(S0, R), frames(S, R)) :-
+% Teach time, no instance in the cell: the part types of the object
+% library stand for their parts (tests 1 and 3; a feature without a
+% locative is asked about among the types that have it).
+abstract_tests_(Cell, W, N, Locs, F, Fr0, Fr) :-
+    Cell = resolver(D, Query, _, _),
+    (   call(Query, W, type(N))
+    ->  Locs == [],
+        F = f(N, [loc(of, N, [])]),
+        Fr = Fr0
+    ;   Locs = [loc(Prep, T, [])],
+        memberchk(Prep, [of, on, in, at]),
+        call(Query, W, type(T))
+    ->  call(Query, W, type_feature(N, T)),
+        !,
+        F = f(N, [loc(of, T, [])]),
+        Fr = Fr0
+    ;   Locs == []
+    ->  findall(T, call(Query, W, type_feature(N, T)), Ts0),
+        list_to_set(Ts0, Ts),
+        Ts \== [],
+        (   Ts = [T]
+        ->  Fr = Fr0
+        ;   stack_part_(Fr0, N, Ts, T)
+        ->  Fr = Fr0
+        ;   ask_candidates_(D, N, Ts, T)
+        ->  confirm_(N, T, Fr0, Fr)
+        ;   frame_words(f(N, []), Words),
+            throw(error(tskmstr(frame_unclear(Words)), _))
+        ),
+        F = f(N, [loc(of, T, [])])
+    ).
+
+push_(F, frames(S0, R, Sn, M), frames(S, R, Sn, M)) :-
     exclude(==(F), S0, S1),
     stack_depth_(Max),
     length(S1, L),
@@ -369,7 +559,8 @@ push_(F, frames(S0, R), frames(S, R)) :-
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(no_frame(Words)), _)) -->
-    [ 'Cannot find ~s in the world model or in view of the camera'-[Words] ].
+    [ 'target not found: ~s (not in the world model, nor in view of \c
+       the camera)'-[Words] ].
 prolog:message(error(tskmstr(frame_disagrees(Words)), _)) -->
     [ 'The world model does not agree with ~s'-[Words] ].
 prolog:message(error(tskmstr(frame_unclear(Words)), _)) -->

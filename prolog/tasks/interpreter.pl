@@ -1,128 +1,205 @@
 /*  The command interpreter (thesis 5.5): a meta-interpreter over the
-    task library value.
+    task library value, and the one place where a command is resolved,
+    planned and executed.
 
-    A command template is matched by unification against the heads of
-    the primitives and then of the taught tasks, and executed top-down,
-    depth-first, clauses in order, with recursion and cut, exactly as
-    Prolog would run the same clauses.  The thesis used a meta-Prolog
-    because its compiler could not add clauses at run time; we keep the
-    meta-interpreter because it keeps the library a value and because it
-    is where the safety rules of a robot live:
+    A command (the templates of one sentence) is handled in two passes:
 
-      - a primitive either succeeds or raises; the first error stops the
-        whole command, and the state handed back is the one after the
-        last primitive that did run, so the world model stays true to
-        what the robot actually did;
-      - backtracking into an alternative clause after a primitive has
-        run (the robot cannot be un-moved) is refused with an error
-        rather than silently forgetting what was done;
-      - an unknown verb is a result for the REPL to act on (teach mode),
-        not a question the interpreter asks.
+      1. Planning, on a copy of the cell's state.  Each goal is selected
+         top-down, depth-first, clauses in order, with recursion and cut,
+         exactly as Prolog would run the same clauses.  A goal is looked
+         up among the primitives and the taught tasks first: an unknown
+         verb is a result (`unknown_task`) before any frame is resolved
+         or vision consulted.  Only then are the goal's frames resolved
+         (the goal is about to run), and a primitive is planned: its
+         task equation solved, its joints checked, its geometry checked.
+         A raised error stops the plan, naming the step.  A goal with no
+         matching clause fails as in Prolog, and the next clause is
+         tried: the steps planned on the way are values, dropped on
+         backtracking, since nothing has moved.
+      2. Execution, only when the whole plan succeeded: each planned step
+         in turn, the state following each acknowledged step.  When a
+         step fails, the rest is not executed and the outcome says which
+         steps were done and which were not.
 */
 :- module(interpreter,
           [ interpreter_env/4,         % +Library, +Primitives, +Options, -Env
             interpret/5,               % +Template, +Env, +State0, -State,
                                        % -Outcome
-            interpret/6                % +Template, +Env, +State0, -State,
+            interpret/6,               % +Template, +Env, +State0, -State,
                                        % -Outcome, -Trace
+            interpret_command/6,       % +Templates, +Env, +State0, -State,
+                                       % -Outcome, -Report
+            interpret_steps/5          % +Steps, +Env, +State0, -State,
+                                       % -Outcome
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(task_library, [task_library_verb_tasks/3, task_head_verb/2]).
+:- use_module(frames, [template_words/2]).
 
 :- meta_predicate
     interpreter_env(+, :, +, -).
 
-/** <module> Meta-interpreter over the task library
+/** <module> Meta-interpreter, planner and executor loop
 
-The environment is `env(Library, Primitives, MaxDepth)`:
+The environment is `env(Library, Primitives, MaxDepth, Flags)`:
 
   - `Library`, a task library value (task_library.pl);
-  - `Primitives`, a module-qualified closure called as
-    `call(Primitives, form, Template)` (semidet: Template has the form
-    of a primitive, table 5.5; no side effect) and
-    `call(Primitives, run, Template, State0, State)` (det: execute it;
-    raise on failure).  A primitive that fails after it has changed the
-    cell raises `partial(Error, State1)`, State1 telling what it did.
-  - `MaxDepth`, the deepest nesting of tasks allowed (runaway recursion
-    is an error, not a crash).
+  - `Primitives`, a module-qualified closure over the state, called as
+      - `call(Primitives, form, Template, Action)` semidet, pure:
+        Template has the form of a primitive (table 5.5), asking for
+        Action (unresolved frames);
+      - `call(Primitives, begin, S0, S)`: a new command begins;
+      - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
+        the template T0 (a task goal about to be matched);
+      - `call(Primitives, plan, Action, S0, S, Step)`: plan Action on
+        S0 (the copy; its frames were resolved by `resolve` on its
+        template just before), giving the state after it and the Step
+        to execute; raises when it cannot be done;
+      - `call(Primitives, run, Step, S0, S)`: execute a planned step
+        (raises; `partial(Error, S1)` when it failed after it changed
+        the cell, S1 telling what it did);
+      - `call(Primitives, keep, SReal, SPlan, S)`: the state after a
+        plan that is not executed in full: SReal with what planning
+        learnt that stays true (what vision saw, the dialogue stack);
+  - `MaxDepth`, the deepest nesting of tasks allowed;
+  - `Flags`, `flags(PlanOnly, Fresh)`: PlanOnly `true` plans and
+    returns the planned state without executing anything (teach mode's
+    dry run); Fresh `false` does not call `begin` (the `again` keyword:
+    the frames resolved for the last command are used again).
 
-The outcome of interpret/5,6 is one of
+The outcome is one of
 
   - `ok`
   - `unknown_task(Verb, Template)`: no primitive and no taught task
     head unifies with Template (at the top), or a task body calls a verb
     that has neither;
-  - `failed(Error)`: a primitive raised Error, an alternative was needed
-    after the robot moved, the depth limit was reached, or
-    `no_solution(Template)`: the tasks exist but none succeeded.
+  - `failed(Error)`: the plan failed (Error names the step when the
+    command has more than one: tskmstr(step_failed(...))), a step
+    failed during execution (tskmstr(execution_failed(...)) when there
+    were several), the depth limit was reached, or `no_solution(T)`:
+    the tasks exist but none succeeded.
 
-The trace is a list of `call(Depth, Template)` and
-`primitive(Depth, Template)` in the order the tasks were expanded
-(the `log` keyword shows it).
+The report of interpret_command/6 is
+`report(Trace, Steps, Done)`: the trace (`call(Depth, Template)` and
+`primitive(Depth, Template)` in the order the tasks were expanded), the
+planned steps `planned(N, Goal, Where, Step)` (Where the task clauses
+it came from, innermost first, `Verb-Index`), and the steps executed
+`done(N, Step, StateBefore)` in order.
 */
 
 %!  interpreter_env(+Library, :Primitives, +Options, -Env) is det.
 %
-%   Options: max_depth(N) (default 200).
+%   Options: max_depth(N) (default 200), plan_only(Bool) (default
+%   false), fresh(Bool) (default true).
 
-interpreter_env(Library, Primitives, Options, env(Library, Primitives, Max)) :-
+interpreter_env(Library, Primitives, Options,
+                env(Library, Primitives, Max, flags(PlanOnly, Fresh))) :-
     must_be(list, Options),
     option(max_depth(Max), Options, 200),
-    must_be(positive_integer, Max).
+    must_be(positive_integer, Max),
+    option(plan_only(PlanOnly), Options, false),
+    must_be(boolean, PlanOnly),
+    option(fresh(Fresh), Options, true),
+    must_be(boolean, Fresh).
 
 %!  interpret(+Template, +Env, +State0, -State, -Outcome) is det.
 %!  interpret(+Template, +Env, +State0, -State, -Outcome, -Trace) is det.
 %
-%   Execute one command template.  State is State0 advanced by every
-%   primitive that ran (also when Outcome is not `ok`).
-%
-%   An interrupt (the ball `interrupted`, thrown by the REPL's signal
-%   handler) stops the command like an error: Outcome is
-%   `failed(interrupted)`.
+%   Plan and execute one command template.
 
 interpret(Template, Env, S0, S, Outcome) :-
     interpret(Template, Env, S0, S, Outcome, _).
 
 interpret(Template, Env, S0, S, Outcome, Trace) :-
     must_be(compound, Template),
-    Env = env(_, _, _),
-    Run = run(0, S0, []),          % effects so far, last state, trace
-    catch(top_(Template, Env, Run, S0, Outcome0),
-          Ball,
-          ball_outcome_(Ball, Run, Outcome0)),
-    arg(2, Run, S),
-    arg(3, Run, RevTrace),
-    reverse(RevTrace, Trace),
-    Outcome = Outcome0.
+    (   Template = cond(_, _, _)
+    ->  true
+    ;   template_verb_(Template, _)
+    ),
+    interpret_command([Template], Env, S0, S, Outcome, report(Trace, _, _)).
 
-top_(T, Env, Run, S0, Outcome) :-
-    Env = env(Lib, Prims, _),
-    (   call(Prims, form, T)
-    ->  solve_(T, 0, Env, Run, S0, _),
-        Outcome = ok
-    ;   template_verb_(T, Verb),
-        task_library_verb_tasks(Lib, Verb, Tasks),
-        \+ some_head_unifies_(Tasks, T)
-    ->  Outcome = unknown_task(Verb, T)
-    ;   solve_(T, 0, Env, Run, S0, _)
-    ->  Outcome = ok
-    ;   Outcome = failed(no_solution(T))
+%!  interpret_command(+Templates, +Env, +S0, -S, -Outcome, -Report) is det.
+%
+%   Plan the whole command Templates (the templates of one sentence,
+%   `cond/3` among them) on a copy of S0, then execute it.  S is S0 when
+%   nothing was executed (with what planning learnt, see `keep`), else
+%   the state after the last step that ran.
+%
+%   An interrupt (the ball `interrupted`) stops the command like an
+%   error.
+
+interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
+    must_be(list, Templates),
+    Env = env(_, Prims, _, flags(PlanOnly, Fresh)),
+    (   Fresh == true
+    ->  call(Prims, begin, S0, S1)
+    ;   S1 = S0
+    ),
+    length(Templates, NT),
+    Run = run(0, []),                     % steps so far, trace
+    catch(( plan_templates_(Templates, NT, Env, Run, S1, SP, [], RevSteps)
+          ->  Planned = planned(SP, RevSteps)
+          ;   Planned = no_solution
+          ),
+          Ball,
+          Planned = ball(Ball)),
+    arg(2, Run, RevTrace),
+    reverse(RevTrace, Trace),
+    (   Planned = planned(SP1, Rev)
+    ->  reverse(Rev, Steps),
+        (   PlanOnly == true
+        ->  S = SP1, Done = [], Outcome = ok
+        ;   execute_(Steps, Prims, S1, SP1, S, Done, Outcome)
+        )
+    ;   Steps = [], Done = [],
+        planning_outcome_(Planned, Templates, Outcome, SPlan),
+        (   var(SPlan)
+        ->  S = S1
+        ;   call(Prims, keep, S1, SPlan, S)
+        )
     ).
 
-some_head_unifies_(Tasks, T) :-
-    member(task(H, _, _), Tasks),
-    unifiable(H, T, _),
-    !.
+planning_outcome_(no_solution, [T|_], failed(no_solution(T)), _).
+planning_outcome_(ball(B), _, Outcome, SPlan) :-
+    ball_outcome_(B, Outcome, SPlan).
 
-ball_outcome_(partial(E, S1), Run, failed(E)) :-
-    !,
-    nb_setarg(2, Run, S1).
-ball_outcome_(unknown_task_(Verb, T), _, unknown_task(Verb, T)) :-
+ball_outcome_(unknown_task_(Verb, T), unknown_task(Verb, T), _) :- !.
+ball_outcome_(plan_failed(E, SPlan), failed(E), SPlan) :- !.
+ball_outcome_(E, failed(E), _).
+
+% plan_templates_(+Ts, +NT, +Env, +Run, +S0, -S, +Steps0, -Steps)
+plan_templates_([], _, _, _, S, S, Steps, Steps).
+plan_templates_([T|Ts], NT, Env, Run, S0, S, Steps0, Steps) :-
+    (   T = cond(SubConj, Checks, CondTs)
+    ->  condition_(SubConj, Checks, Env, S0, S1, Holds),
+        (   Holds == true
+        ->  append(CondTs, Ts, Ts1),
+            plan_templates_(Ts1, NT, Env, Run, S1, S, Steps0, Steps)
+        ;   plan_templates_(Ts, NT, Env, Run, S1, S, Steps0, Steps)
+        )
+    ;   top_(T, NT, Env, Run, S0, S1, Steps0, Steps1),
+        plan_templates_(Ts, NT, Env, Run, S1, S, Steps1, Steps)
+    ).
+
+% The goal at the top: a primitive, else a taught task; a verb with
+% neither is unknown before anything of the world is looked at.
+top_(T0, NT, Env, Run, S0, S, Steps0, Steps) :-
+    Env = env(Lib, Prims, _, _),
+    template_verb_(T0, Verb),
+    (   call(Prims, form, T0, _)
+    ->  true
+    ;   task_library_verb_tasks(Lib, Verb, Tasks),
+        Tasks == []
+    ->  throw(unknown_task_(Verb, T0))
+    ;   true
+    ),
+    solve_(T0, 0, top(NT), Env, Run, S0, S, Steps0, Steps),
     !.
-ball_outcome_(E, _, failed(E)).
+top_(T0, _, _, _, S0, _, _, _) :-
+    throw(plan_failed(no_solution(T0), S0)).
 
 template_verb_(T, Verb) :-
     (   catch(task_head_verb(T, Verb), error(type_error(_, _), _), fail)
@@ -130,76 +207,236 @@ template_verb_(T, Verb) :-
     ;   type_error(command_template, T)
     ).
 
-% solve_(+Goal, +Depth, +Env, +Run, +S0, -S)
-solve_(T, D, Env, Run, S0, S) :-
-    Env = env(Lib, Prims, Max),
+% solve_(+Goal, +Depth, +Where, +Env, +Run, +S0, -S, +Steps0, -Steps)
+% Where: top(NTemplates) or in(Verb, Index, Outer) for a body goal.
+solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
+    Env = env(Lib, Prims, Max, _),
     (   D > Max
-    ->  throw(error(tskmstr(task_depth_exceeded(Max, T)), _))
+    ->  throw(error(tskmstr(task_depth_exceeded(Max, T0)), _))
     ;   true
     ),
-    (   call(Prims, form, T)
-    ->  trace_(Run, primitive(D, T)),
-        call(Prims, run, T, S0, S),
-        !,
-        commit_effect_(Run, S)
-    ;   template_verb_(T, Verb),
-        (   task_library_verb_tasks(Lib, Verb, Tasks),
-            Tasks \== []
-        ->  solve_user_(T, Tasks, D, Env, Run, S0, S)
-        ;   throw(unknown_task_(Verb, T))
+    (   call(Prims, form, T0, Action)
+    ->  resolve_goal_(Prims, T0, Where, Steps0, T, S0, S1),
+        trace_(Run, primitive(D, T)),
+        length(Steps0, N0),
+        N is N0 + 1,
+        plan_step_(Prims, N, T, Where, Action, S1, S, Step),
+        Steps = [planned(N, T, Where, Step)|Steps0]
+    ;   template_verb_(T0, Verb),
+        task_library_verb_tasks(Lib, Verb, Tasks),
+        (   Tasks == []
+        ->  throw(unknown_task_(Verb, T0))
+        ;   resolve_goal_(Prims, T0, Where, Steps0, T, S0, S1),
+            (   D =:= 0,
+                \+ some_head_unifies_(Tasks, T)
+            ->  throw(unknown_task_(Verb, T))
+            ;   true
+            ),
+            solve_user_(T, Tasks, D, Where, Env, Run, S1, S, Steps0, Steps)
         )
     ).
+
+plan_step_(Prims, N, T0, Where, Action, S0, S, Step) :-
+    catch(call(Prims, plan, Action, S0, S, Step), E,
+          plan_error_(E, N, T0, Where, S0)).
+
+resolve_goal_(Prims, T0, Where, Steps0, T, S0, S) :-
+    length(Steps0, N0),
+    N is N0 + 1,
+    catch(call(Prims, resolve, T0, T, S0, S), E,
+          plan_error_(E, N, T0, Where, S0)).
+
+% A step that cannot be planned: nothing moves.  The error names the
+% step when there is more than one goal (a task, or a compound
+% sentence); the planned state so far is kept for `keep`.
+plan_error_(E, _, _, _, _) :-
+    (   E == interrupted
+    ;   E == cancelled
+    ;   E = unknown_task_(_, _)
+    ),
+    !,
+    throw(E).
+plan_error_(E, N, T0, Where, S0) :-
+    (   Where == top(1)
+    ->  E1 = E
+    ;   E = error(tskmstr(step_failed(_, _, _, _)), _)
+    ->  E1 = E
+    ;   where_words_(Where, WW),
+        E1 = error(tskmstr(step_failed(N, T0, WW, E)), _)
+    ),
+    throw(plan_failed(E1, S0)).
+
+where_words_(top(_), top).
+where_words_(in(Verb, I, _), in(Verb, I)).
+
+some_head_unifies_(Tasks, T) :-
+    member(task(H, _, _), Tasks),
+    unifiable(H, T, _),
+    !.
 
 % 5.5: top-down, depth-first, clauses in order.  The cut of a clause
 % body prunes back to the choice point taken before its clause was
 % selected (prolog_cut_to/1), which is Prolog's own cut.
-solve_user_(T, Tasks, D, Env, Run, S0, S) :-
-    arg(1, Run, Effects0),
+solve_user_(T, Tasks, D, _Where, Env, Run, S0, S, Steps0, Steps) :-
     D1 is D + 1,
     prolog_current_choice(Choice),
     member(Task, Tasks),
-    no_effect_since_(Run, Effects0, T),
     copy_term(Task, task(T, Body, _)),
     trace_(Run, call(D, T)),
-    solve_body_(Body, Choice, D1, Env, Run, S0, S).
+    T = com(v(Verb, _), _, _, _),
+    solve_body_(Body, 1, Verb, Choice, D1, Env, Run, S0, S, Steps0, Steps).
 
-solve_body_([], _, _, _, _, S, S).
-solve_body_([G|Gs], Choice, D, Env, Run, S0, S) :-
+solve_body_([], _, _, _, _, _, _, S, S, Steps, Steps).
+solve_body_([G|Gs], I, Verb, Choice, D, Env, Run, S0, S, Steps0, Steps) :-
     (   G == !
     ->  prolog_cut_to(Choice),
-        solve_body_(Gs, Choice, D, Env, Run, S0, S)
-    ;   solve_(G, D, Env, Run, S0, S1),
-        solve_body_(Gs, Choice, D, Env, Run, S1, S)
+        solve_body_(Gs, I, Verb, Choice, D, Env, Run, S0, S, Steps0, Steps)
+    ;   solve_(G, D, in(Verb, I, _), Env, Run, S0, S1, Steps0, Steps1),
+        I1 is I + 1,
+        solve_body_(Gs, I1, Verb, Choice, D, Env, Run, S1, S, Steps1, Steps)
     ).
-
-% Trying another clause once a primitive has run since the call began
-% would replay the cell from a state it is no longer in.
-no_effect_since_(Run, Effects0, T) :-
-    arg(1, Run, Effects),
-    (   Effects =:= Effects0
-    ->  true
-    ;   throw(error(tskmstr(backtrack_after_motion(T)), _))
-    ).
-
-commit_effect_(Run, S) :-
-    arg(1, Run, N0),
-    N is N0 + 1,
-    nb_setarg(1, Run, N),
-    nb_setarg(2, Run, S).
 
 trace_(Run, Entry) :-
-    arg(3, Run, Trace0),
-    nb_setarg(3, Run, [Entry|Trace0]).
+    arg(2, Run, Trace0),
+    nb_setarg(2, Run, [Entry|Trace0]).
+
+% 5.5.2: "If the box is on the pallet, grasp the box." is treated as
+% "grasp the box on the pallet": each check s(Subject, is|not, Adjs) is
+% whether the frame Subject with those locatives agrees with the world
+% model as planned so far.  Conditions on other adjectives, and other
+% conjunctions than `if`, are not supported.
+condition_(SubConj, Checks, Env, S0, S, Holds) :-
+    (   SubConj \== if
+    ->  throw(plan_failed(error(tskmstr(unsupported_condition(SubConj)), _),
+                          S0))
+    ;   true
+    ),
+    Env = env(_, Prims, _, _),
+    foldl(check_(Prims), Checks, S0-true, S-Holds).
+
+check_(Prims, s(Subject, Decl, Adjs), S0-H0, S-H) :-
+    (   member(A, Adjs), A \= loc(_, _, _)
+    ->  throw(plan_failed(error(tskmstr(unsupported_condition(A)), _), S0))
+    ;   true
+    ),
+    T = com(v(check, []), nil, f(Subject, Adjs), nil),
+    (   catch(call(Prims, resolve, T, _, S0, S1),
+              error(tskmstr(frame_disagrees(_)), _),
+              fail)
+    ->  True = true,
+        S = S1
+    ;   True = false,
+        S = S0
+    ),
+    (   Decl == not
+    ->  negate_(True, Value)
+    ;   Value = True
+    ),
+    (   H0 == true, Value == true
+    ->  H = true
+    ;   H = false
+    ).
+
+negate_(true, false).
+negate_(false, true).
+
+%!  interpret_steps(+Steps, +Env, +S0, -S, -Outcome) is det.
+%
+%   Execute steps that were planned elsewhere (the reverse motions of
+%   `undo`): Steps is a list of steps of the primitives' plan op.
+
+interpret_steps(Steps0, Env, S0, S, Outcome) :-
+    must_be(list, Steps0),
+    Env = env(_, Prims, _, _),
+    findall(planned(I, com(v(undo, []), nil, nil, nil), top(1), St),
+            nth1(I, Steps0, St), Steps),
+    exec_steps_(Steps, Prims, S0, S, [], _, Result),
+    (   Result == ok
+    ->  Outcome = ok
+    ;   Result = failed_at(_, E),
+        Outcome = failed(E)
+    ).
+
+% Execution: every planned step in turn.
+execute_(Steps, Prims, S0, SPlan, S, Done, Outcome) :-
+    length(Steps, NS),
+    exec_steps_(Steps, Prims, S0, S1, [], RevDone, Result),
+    reverse(RevDone, Done),
+    (   Result == ok
+    ->  call(Prims, keep, S1, SPlan, S),
+        Outcome = ok
+    ;   Result = failed_at(K, E),
+        call(Prims, keep, S1, SPlan, S),
+        (   NS =:= 1
+        ->  Outcome = failed(E)
+        ;   exec_words_(Steps, K, E, Outcome)
+        )
+    ).
+
+exec_steps_([], _, S, S, Done, Done, ok).
+exec_steps_([planned(N, _, _, Step)|Ps], Prims, S0, S, Done0, Done, Result) :-
+    catch(( call(Prims, run, Step, S0, S1)
+          ->  true
+          ;   throw(error(tskmstr(step_not_run(N)), _))
+          ),
+          Ball, true),
+    (   var(Ball)
+    ->  exec_steps_(Ps, Prims, S1, S, [done(N, Step, S0)|Done0], Done,
+                    Result)
+    ;   Ball = partial(E, S2)
+    ->  S = S2, Done = [done(N, Step, S0)|Done0],
+        Result = failed_at(N, E)
+    ;   S = S0, Done = Done0,
+        Result = failed_at(N, Ball)
+    ).
+
+exec_words_(Steps, K, E, failed(error(tskmstr(execution_failed(K, T, E,
+                                                            DoneTs,
+                                                            NotTs)), _))) :-
+    memberchk(planned(K, T, _, _), Steps),
+    findall(Tk, ( member(planned(I, Tk, _, _), Steps), I < K ), DoneTs),
+    findall(Tk, ( member(planned(I, Tk, _, _), Steps), I > K ), NotTs).
 
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(task_depth_exceeded(Max, T)), _)) -->
     [ 'Task nesting deeper than ~d levels (runaway recursion?) at ~p'-
       [Max, T] ].
-prolog:message(error(tskmstr(backtrack_after_motion(T)), _)) -->
-    [ 'Task ~p failed after the robot had moved; not trying an '-[T],
-      'alternative from a state the cell is no longer in' ].
+prolog:message(error(tskmstr(step_failed(N, T, Where, E)), _)) -->
+    { template_words(T, Words) },
+    (   { Where = in(Verb, I) }
+    ->  [ 'step ~d of ~w (~s), step ~d of the plan: '-[I, Verb, Words, N] ]
+    ;   [ 'step ~d (~s): '-[N, Words] ]
+    ),
+    '$messages':translate_message(E),
+    [ nl, 'Nothing was sent: the command was planned first' ].
+prolog:message(error(tskmstr(execution_failed(K, T, E, DoneTs, NotTs)), _)) -->
+    { template_words(T, Words) },
+    [ 'step ~d (~s) failed: '-[K, Words] ],
+    '$messages':translate_message(E),
+    [ nl ],
+    steps_words_('Done', DoneTs),
+    [ nl ],
+    steps_words_('Not done', NotTs).
+prolog:message(error(tskmstr(step_not_run(N)), _)) -->
+    [ 'step ~d could not be run'-[N] ].
 prolog:message(no_solution(T)) -->
     [ 'No taught task for ~p succeeded'-[T] ].
 prolog:message(interrupted) -->
     [ 'Interrupted: the rest of the command was not executed' ].
+prolog:message(error(tskmstr(unsupported_condition(teach)), _)) -->
+    !,
+    [ 'Conditions ("if ...") are not supported inside a task explanation: \c
+       a taught task is a list of commands; teach each case as an \c
+       alternative (teach the command again for the other case)' ].
+prolog:message(error(tskmstr(unsupported_condition(What)), _)) -->
+    [ 'Conditions with ~p are not supported (thesis 5.5.2): only "if" \c
+       and where a frame is'-[What] ].
+
+steps_words_(Label, []) -->
+    !,
+    [ '~w: nothing'-[Label] ].
+steps_words_(Label, Ts) -->
+    { maplist(template_words, Ts, Ws),
+      atomic_list_concat(Ws, '; ', Text) },
+    [ '~w: ~w'-[Label, Text] ].

@@ -24,6 +24,7 @@
             length_mm/3,               % +Number, +Unit, -Mm
             angle_degrees/3,           % +Number, +Unit, -Degrees
             direction_vector/2,        % ?Word, ?v(X,Y,Z)
+            conjunction/3,             % ?Preposition, ?Relation, ?EqWord
             template_quantity/3        % +Frame, -Number, -Unit
           ]).
 :- use_module(library(error)).
@@ -250,12 +251,23 @@ item_frame_(Item, Prep, f(N, Adjs)) :-
     \+ unit_noun(N, _),
     \+ vector_noun_(N).
 
-conj_(to, at).
-conj_(onto, on).
-conj_(into, in).
-conj_(on, on).
-conj_(in, in).
-conj_(at, at).
+conj_(Prep, Rel) :-
+    conjunction(Prep, Rel, _),
+    !.
+
+%!  conjunction(?Preposition, ?Relation, ?EqWord) is nondet.
+%
+%   The one table of conjunctions: a goal's preposition, the relation
+%   of the goal frame it asks for (at | on | in: move_to/3's Conj, the
+%   world model's arc labels) and the word of the task equation
+%   (taskeq.pl's move(Frame, to|onto|into, Target)).
+
+conjunction(to, at, to).
+conjunction(onto, on, onto).
+conjunction(into, in, into).
+conjunction(at, at, to).
+conjunction(on, on, onto).
+conjunction(in, in, into).
 
 vector_noun_(xyzrpy).
 vector_noun_(xyzrpyg).

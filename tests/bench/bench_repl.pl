@@ -18,12 +18,9 @@
 :- use_module('../../prolog/paths').
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/session').
-:- use_module('../../prolog/repl/cell').
+:- use_module('../../prolog/composition_root').
 
 :- initialization(main, main).
-
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 
 runs(20).
 target_ms(2.0).

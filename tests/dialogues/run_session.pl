@@ -14,7 +14,7 @@
 :- use_module(library(lists)).
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/session').
-:- use_module('../../prolog/repl/cell').
+:- use_module('../../prolog/composition_root').
 
 :- dynamic cell_/3.
 

@@ -12,9 +12,6 @@
 
 :- initialization(main, main).
 
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
-
 limits([-13500-13500, -4500-13500, -13500-13500,
         -18000-18000, -9000-9000, -18000-18000]).
 

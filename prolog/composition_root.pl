@@ -1,5 +1,7 @@
-/*  The cell a session works on: the real components wired into the
-    session's services (session.pl).
+/*  The composition root: the application wired together.  The cell a
+    session works on, its real components (cell file, world model,
+    simulated cell, vision station, links, executor) wired into the
+    session's services (repl/session.pl).
 
     cell_open/4 loads the cell file and builds the world model, starts
     the simulated cell unless a controller link is given, opens the
@@ -7,7 +9,7 @@
     where the controller says the arm is.  cell_close/1 undoes all of it;
     the services' shutdown calls it at exit.
 */
-:- module(repl_cell,
+:- module(composition_root,
           [ cell_open/4,               % +Dialogue, +Options, -Services, -State
             cell_open/5,               % +Dialogue, +Options, -Services,
                                        % -State, -Handles
@@ -19,20 +21,20 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(filesex)).
-:- use_module('../paths').
-:- use_module(dialogue).
-:- use_module(session).
-:- use_module(language).
-:- use_module(teach).
-:- use_module('../world/cell').
-:- use_module('../world/world').
-:- use_module('../kinematics').
-:- use_module('../links/robot_link').
-:- use_module('../links/vision_link').
-:- use_module('../sim/sim_cell').
-:- use_module('../tasks/primitives').
-:- use_module('../tasks/frames').
-:- use_module('../tasks/primitive_forms', [primitive_verb/1]).
+:- use_module(paths).
+:- use_module(repl/dialogue).
+:- use_module(repl/session).
+:- use_module(repl/language).
+:- use_module(repl/teach).
+:- use_module(world/cell).
+:- use_module(world/world).
+:- use_module(kinematics).
+:- use_module(links/robot_link).
+:- use_module(links/vision_link).
+:- use_module(sim/sim_cell).
+:- use_module(tasks/executor).
+:- use_module(tasks/frames).
+:- use_module(tasks/primitive_forms, [primitive_verb/1]).
 
 /** <module> Wiring the session to the cell
 
@@ -81,17 +83,16 @@ cell_open(D, Options, Services, State, Handles) :-
     (   option(parse(Parser), Options)
     ->  NewVerb = none
     ;   language_parser(Cell, Parser),
-        NewVerb = repl_language:language_add_verb
+        NewVerb = language:language_add_verb
     ),
     findall(Verb, primitive_verb(Verb), Verbs),
     services(Services,
              [ parse(Parser),
-               resolve(repl_cell:resolve_(Devices)),
-               primitives(repl_cell:primitive_(Devices)),
-               dry_primitives(repl_cell:primitive_(Dry)),
-               teach(repl_teach:teach_unknown),
-               describe(repl_cell:describe_),
-               shutdown(repl_cell:shutdown_(Handles)),
+               primitives(composition_root:primitive_(Devices)),
+               dry_primitives(composition_root:primitive_(Dry)),
+               teach(teach:teach_unknown),
+               describe(composition_root:describe_),
+               shutdown(composition_root:shutdown_(Handles)),
                new_verb(NewVerb),
                primitive_verbs(Verbs)
              ]).
@@ -185,20 +186,17 @@ cell_close(handles(Sim, R, V, Frames)) :-
     catch(robot_link_close(R), _, true),
     stop_sim_(Sim, Frames).
 
-% Services.
-resolve_(Devices, D, T0, S0, S, T) :-
-    cell_state(S0, W0, Fr0, G),
-    primitives_context(D, Devices, [], Ctx),
-    primitive_frame_cell(Ctx, FC),
-    resolve_template(FC, T0, T, Fr0, Fr, W0-W),
-    cell_state(S, W, Fr, G).
-
-primitive_(Devices, D, form, T) :-
-    primitives_context(D, Devices, [], Ctx),
-    primitive(Ctx, form, T).
-primitive_(Devices, D, run, T, S0, S) :-
-    primitives_context(D, Devices, [], Ctx),
-    primitive(Ctx, run, T, S0, S).
+% Services: the interpreter's primitives closure, the executor's
+% primitive/4,5,6 in a context made with the session's event port.
+primitive_(Devices, Port, Op, A1, A2) :-
+    executor_context(Port, Devices, [], Ctx),
+    primitive(Ctx, Op, A1, A2).
+primitive_(Devices, Port, Op, A1, A2, A3) :-
+    executor_context(Port, Devices, [], Ctx),
+    primitive(Ctx, Op, A1, A2, A3).
+primitive_(Devices, Port, Op, A1, A2, A3, A4) :-
+    executor_context(Port, Devices, [], Ctx),
+    primitive(Ctx, Op, A1, A2, A3, A4).
 
 describe_(D, S) :-
     cell_state(S, W, _, _),

@@ -1,0 +1,531 @@
+/*  The task primitives of table 5.5 (thesis 5.6.2): planned on a copy of
+    the world model, then executed on the robot link.
+
+    Planning a primitive (plan op, interpreter.pl) resolves its frames,
+    solves its task equation and finds its joints (world_move/4: IK
+    nearest the joints the plan has reached), checks them against the
+    limits, checks the gripper value against the robot's range and the
+    geometry (safety.pl, when present), and gives a step: the events to
+    report when it runs (the task equation), the device request and the
+    world model after it.  Nothing is sent while planning.
+
+    Executing a step (run op) reports its events, sends its request (the
+    robot link formats the line once and reports the line it sent) and,
+    when the controller acknowledged it, makes the planned world model
+    the state.  When the link fails after the command went out, the
+    controller is asked where the arm is (MANIP) and the state tells the
+    truth: moved, not moved, or somewhere else.
+*/
+:- module(executor,
+          [ executor_context/4,        % +Port, +Devices, +Options, -Ctx
+            primitive/4,               % +Ctx, +Op, ?A1, ?A2
+            primitive/5,               % +Ctx, +Op, ?A1, ?A2, ?A3
+            primitive/6,               % +Ctx, +Op, ?A1, ?A2, ?A3, ?A4
+            cell_state/4,              % ?State, ?World, ?Frames, ?Gripper
+            world_query/2,             % +World, +Query
+            executor_resolver/2,       % +Ctx, -Resolver
+            reverse_steps/4            % +Ctx, +Done, +SNow, -Steps
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module(port).
+:- use_module('../world/world').
+:- use_module('../world/taskeq').
+:- use_module('../world/world_vision').
+:- use_module('../kinematics').
+:- use_module('../links/robot_link').
+:- use_module(primitive_forms).
+:- use_module(frames).
+
+% The geometric checks of prolog/world/safety.pl, when that module is
+% part of the build (it is called through safety:..., guarded).
+:- prolog_load_context(directory, Dir),
+   atom_concat(Dir, '/../world/safety.pl', F),
+   (   exists_file(F)
+   ->  use_module(F, [])
+   ;   true
+   ).
+
+/** <module> Planning and executing the primitives
+
+The state the interpreter threads is
+
+    cell_state(World, Frames, Gripper)
+
+World the world model (world.pl), Frames the dialogue stack, confirmed
+readings, sightings and the command's resolved frames (frames.pl),
+Gripper the gripper set point (units), which every MOVETO repeats.
+
+Devices is `devices(Robot, Vision, Cameras)`: Robot a robot link
+(robot_link.pl), `none` (motions are then refused) or `dry` (teach mode:
+frames are resolved in the abstract, against the object library, when
+no part of a kind is in the cell; plans are never executed), Vision a
+vision link or `none`, Cameras the camera numbers to consult with their
+exposure, `[Camera-ExposureMs, ...]`.
+
+The context is `pctx(Port, Devices, Options)`, Port the event port
+(port.pl).  The interpreter's primitives closure is `primitive(Ctx)`:
+
+    primitive(Ctx, form, Template, Action)        semidet, pure
+    primitive(Ctx, begin, S0, S)                  a command begins
+    primitive(Ctx, resolve, T0, T, S0, S)         a task goal's frames
+    primitive(Ctx, plan, Action, S0, S, Step)     plan one primitive
+    primitive(Ctx, run, Step, S0, S)              execute a planned step
+    primitive(Ctx, keep, SReal, SPlan, S)         what planning learnt
+
+A step is `step(Events, Device, StateAfter)`: Device `none`,
+`moveto(Joints, Gripper)`, `gripper(open|close, Units)` or `unverified`
+(teach mode: a step about a part type no instance of which is in the
+cell; checked against the object library only).
+*/
+
+%!  executor_context(+Port, +Devices, +Options, -Ctx) is det.
+
+executor_context(Port, Devices, Options, pctx(Port, Devices, Options)) :-
+    must_be(list, Options),
+    (   Devices = devices(_, _, Cams),
+        is_list(Cams)
+    ->  true
+    ;   type_error(devices, Devices)
+    ).
+
+%!  cell_state(?State, ?World, ?Frames, ?Gripper) is det.
+
+cell_state(cell_state(W, Fr, G), W, Fr, G).
+
+%!  primitive(+Ctx, +Op, ?A1, ?A2) is semidet.
+%!  primitive(+Ctx, +Op, ?A1, ?A2, ?A3) is det.
+%!  primitive(+Ctx, +Op, ?A1, ?A2, ?A3, ?A4) is det.
+%
+%   The operations of the interpreter's primitives closure (see above).
+%   Errors are those of world_move/4, the links, frames.pl and the
+%   safety checks, and tskmstr(no_robot) when no controller is
+%   connected.
+
+primitive(_, form, T, Action) :-
+    primitive_action(T, Action).
+primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
+    frames_begin(Fr0, Fr).
+
+primitive(Ctx, run, Step, S0, S) :-
+    run_(Step, Ctx, S0, S).
+primitive(Ctx, reverse, Done, SNow, Steps) :-
+    reverse_steps(Ctx, Done, SNow, Steps).
+primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
+          cell_state(W, Fr, G0)) :-
+    frames_seen(FrP, Seen),
+    world_apply_sightings(Seen, W0, W),
+    frames_clear_seen(FrP, Fr).
+
+primitive(Ctx, resolve, T0, T, cell_state(W0, Fr0, G), cell_state(W, Fr, G)) :-
+    executor_resolver(Ctx, Resolver),
+    resolve_template(Resolver, T0, T, Fr0, Fr, W0-W).
+primitive(Ctx, plan, Action0, S0, S, Step) :-
+    resolve_action_(Ctx, Action0, Action, S0, S1),
+    (   abstract_action_(Ctx, Action, S1)
+    ->  S = S1,
+        Step = step([], unverified, S1)
+    ;   plan_(Action, Ctx, S1, S, Step)
+    ).
+
+%!  executor_resolver(+Ctx, -Resolver) is det.
+%
+%   The resolver of frames.pl for this context: questions through the
+%   port, the world queried by world_query/2, unknown nouns looked for
+%   by the vision station; abstract (the object library) in teach mode.
+
+executor_resolver(pctx(Port, Devices, _),
+                  resolver(Port, executor:world_query,
+                           executor:vision_(Port, Devices), Mode)) :-
+    (   Devices = devices(dry, _, _)
+    ->  Mode = abstract
+    ;   Mode = instances
+    ).
+
+vision_(Port, devices(_, V, Cams), W0, W, Seen) :-
+    world_consult_vision(Port, V, Cams, W0, W, Seen).
+
+%!  world_query(+World, +Query) is semidet.
+%
+%   The questions frames.pl asks of the world model: part(P),
+%   feature(F, P), related(Part, Prep, node(F, P)), type(T),
+%   type_feature(F, T).  The gripper and the world are parts; labels
+%   are features of the world.
+
+world_query(W, part(P)) :-
+    (   memberchk(P, [gripper, world])
+    ->  true
+    ;   world_part_type(W, P, _)
+    ).
+world_query(W, feature(F, P)) :-
+    (   atom(P)
+    ->  part_feature_(W, P, F)
+    ;   ( P = gripper ; P = world ; world_part_type(W, P, _) ),
+        part_feature_(W, P, F)
+    ).
+world_query(W, related(Part, Prep, node(F, P))) :-
+    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    locative_label_(Prep, Label),
+    (   N1 = node(_, Part), N2 = node(F2, P)
+    ;   N2 = node(_, Part), N1 = node(F2, P)
+    ),
+    (   F == P
+    ->  true
+    ;   F2 == F
+    ),
+    !.
+world_query(W, type(T)) :-
+    atom(T),
+    world_object_type(W, T, _).
+world_query(W, type_feature(F, T)) :-
+    world_object_type(W, T, Props),
+    option(features(Fs), Props),
+    member(F-_, Fs).
+
+% A locative Prep of a frame and the arc labels that make it true: the
+% relations of the conjunction table, and `on` for a part standing at a
+% place on the table.
+locative_label_(Prep, Label) :-
+    (   conjunction(Prep, Label, _)
+    ;   Prep == on, Label = at
+    ).
+
+part_feature_(W, world, F) :-
+    !,
+    world_node(W, node(F, world)),
+    atom(F),
+    F \== world.
+part_feature_(W, P, F) :-
+    catch(world_part_features(W, P, Fs), error(tskmstr(_), _), fail),
+    member(F, Fs).
+
+% The frames of an action, resolved (once per command: frames.pl's memo).
+resolve_action_(Ctx, A0, A, cell_state(W0, Fr0, G), cell_state(W, Fr, G)) :-
+    A0 =.. [Name|Args0],
+    executor_resolver(Ctx, Resolver),
+    foldl(resolve_arg_(Resolver), Args0, Args, Fr0-W0, Fr-W),
+    A =.. [Name|Args].
+
+resolve_arg_(Resolver, X0, X, Fr0-W0, Fr-W) :-
+    (   compound(X0),
+        X0 = f(N, _),
+        atom(N),
+        \+ unit_noun(N, _),
+        \+ memberchk(N, [robot, position])
+    ->  resolve_frame(Resolver, X0, X, Fr0, Fr, W0-W)
+    ;   X = X0, Fr = Fr0, W = W0
+    ).
+
+% Teach mode: a frame on a part type that has no instance in the cell.
+abstract_action_(pctx(_, devices(dry, _, _), _), Action, cell_state(W, _, _)) :-
+    Action =.. [_|Args],
+    member(F, Args),
+    compound(F),
+    F = f(_, [loc(of, P, _)|_]),
+    \+ world_query(W, part(P)),
+    !.
+
+% plan_(+Action, +Ctx, +S0, -S, -Step)
+plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
+    once(conjunction(_, Conj, Word)),
+    frame_node(F, FN),
+    frame_node(G, GN),
+    frame_words(F, FW),
+    frame_words(G, GW),
+    format(string(What), "move ~s ~w ~s", [FW, Word, GW]),
+    goal_free_(S0, F, Conj, G),
+    motion_(What, move(FN, Word, GN), keep, grasp(G), Ctx, S0, S, Step).
+plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
+    frame_node(F, FN),
+    frame_words(F, FW),
+    format(string(What), "move ~s to ~p", [FW, Pose]),
+    motion_(What, move(FN, to, Pose), Grip, none, Ctx, S0, S, Step).
+plan_(move_by(F, V), Ctx, S0, S, Step) :-
+    frame_node(F, FN),
+    frame_words(F, FW),
+    format(string(What), "move ~s", [FW]),
+    motion_(What, translate(FN, V), keep, none, Ctx, S0, S, Step).
+plan_(turn(Axis, F, Deg), Ctx, S0, S, Step) :-
+    frame_node(F, FN),
+    turn_name_(Axis, Name),
+    P =.. [Name, FN, Deg],
+    frame_words(F, FW),
+    format(string(What), "~w ~s", [Name, FW]),
+    motion_(What, P, keep, none, Ctx, S0, S, Step).
+plan_(move_joints(Joints, Grip), Ctx, S0, S, Step) :-
+    motion_("move the robot", joints(Joints), Grip, none, Ctx, S0, S, Step).
+plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
+    Action =.. [Verb, F, G],
+    affixment_(Verb, Update, Words),
+    !,
+    frame_node(F, FN),
+    frame_node(G, GN),
+    holder_held_(FN, GN, Holder, Held),
+    (   Verb == affix,
+        Holder = node(_, gripper)
+    ->  grasp_free_(W0)
+    ;   true
+    ),
+    call(Update, W0, Holder, Held, W),
+    frame_words(F, FW),
+    frame_words(G, GW),
+    Note = note("~s ~w ~s", [FW, Words, GW]),
+    S = cell_state(W, Fr, Gr).
+plan_(find(F), _, S, S, step([found(Words, HT)], none, S)) :-
+    S = cell_state(W, _, _),
+    frame_node(F, FN),
+    world_location(W, FN, HT),
+    frame_words(F, Words).
+plan_(assign(Label, Pose), _, cell_state(W0, Fr, G), S,
+      step([note("~w assigned", [Label])], none, S)) :-
+    world_assign(W0, Label, Pose, W),
+    S = cell_state(W, Fr, G).
+plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
+      cell_state(W, Fr, _), S, step([], gripper(Verb, Units), S)) :-
+    must_have_robot_(R),
+    gripper_units_(Verb, Units0, Units),
+    world_robot(W, Robot),
+    gripper_range_(Robot, Units),
+    S = cell_state(W, Fr, Units).
+
+% run_(+Step, +Ctx, +S0, -S)
+run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, S) :-
+    forall(member(E, Events), port_emit(Port, E)),
+    device_(Device, Port, R, S0, S1, S).
+
+device_(none, _, _, _, S, S).
+device_(unverified, _, _, _, S, S).
+device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, S) :-
+    must_send_(R),
+    S1 = cell_state(W1, _, _),
+    world_robot(W0, Robot),
+    world_joints(W0, Joints0),
+    catch(robot_moveto(R, Joints, G, [port(Port)]), E,
+          after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                             G0, G)),
+    S = S1.
+device_(gripper(Verb, Units), Port, R, _, S, S) :-
+    must_send_(R),
+    (   Verb == open
+    ->  Request = open(Units)
+    ;   Request = close(Units)
+    ),
+    robot_request(R, Request, ok, [port(Port)]).
+
+must_send_(R) :-
+    must_have_robot_(R),
+    (   R == dry
+    ->  throw(error(tskmstr(dry_run_executed), _))
+    ;   true
+    ).
+
+affixment_(affix, world_affix, 'affixed to').
+affixment_(unfix, world_unfix, 'unfixed from').
+
+% holder_held_(+F, +G, -Holder, -Held): who carries whom in `affix F to G`
+% and `unfix F from G`.  In English F is attached to G, so G holds F (the
+% shaft of bolt1 affixed to hole1 goes with the plate; thesis 5.6.1: a
+% tool part is attached to the target).  The gripper is never carried
+% by the world, so `affix the gripper to X` makes X go with the gripper
+% (5.6.1: the target incorporated into the tool, toolFtarget fixed).
+holder_held_(F, G, F, G) :-
+    F = node(_, gripper),
+    !.
+holder_held_(F, G, G, F).
+
+turn_name_(z, roll).
+turn_name_(y, pitch).
+turn_name_(x, yaw).
+
+gripper_units_(open, full, 100) :- !.
+gripper_units_(close, full, 0) :- !.
+gripper_units_(_, N, N).
+
+must_have_robot_(R) :-
+    (   R == none
+    ->  throw(error(tskmstr(no_robot), _))
+    ;   true
+    ).
+
+% The gripper value against the robot's range, before anything is
+% reported as device I/O.
+gripper_range_(Robot, Units) :-
+    (   current_predicate(safety:safety_gripper_value/3)
+    ->  safety:safety_gripper_value(Robot, Units, Verdict),
+        verdict_(Verdict)
+    ;   robot_property(Robot, gripper(_, units(U0, U1))),
+        integer(Units)
+    ->  (   Units >= min(U0, U1),
+            Units =< max(U0, U1)
+        ->  true
+        ;   throw(error(tskmstr(gripper_out_of_range(Units, U0, U1)), _))
+        )
+    ;   true
+    ).
+
+% The gripper holds nothing, or a grasp is refused naming what it holds.
+grasp_free_(W) :-
+    (   current_predicate(safety:safety_grasp/2)
+    ->  safety:safety_grasp(W, Verdict),
+        verdict_(Verdict)
+    ;   held_part_(W, Part)
+    ->  throw(error(tskmstr(grasp_while_holding(Part)), _))
+    ;   true
+    ).
+
+% The part carried by the gripper in W, if any.
+held_part_(W, Part) :-
+    world_arc(W, arc(N1, _, _, _, N2)),
+    (   N1 = node(_, gripper), N2 = node(_, Part)
+    ;   N2 = node(_, gripper), N1 = node(_, Part)
+    ),
+    Part \== gripper,
+    Part \== robot,
+    world_part_type(W, Part, _),
+    !.
+
+% A goal frame another part already occupies: refused before planning.
+goal_free_(cell_state(W, _, _), F, Conj, G) :-
+    (   memberchk(Conj, [on, in]),
+        current_predicate(safety:safety_goal_free/4)
+    ->  frame_node(G, GN),
+        frame_part(F, Moving),
+        safety:safety_goal_free(W, GN, Moving, Verdict),
+        verdict_(Verdict)
+    ;   true
+    ).
+
+verdict_(ok) :- !.
+verdict_(refused(Reason)) :-
+    throw(error(tskmstr(refused(Reason)), _)).
+
+% One motion: equation and joints solved, checked (limits, gripper,
+% geometry); the step carries the equation to report when it runs.
+motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
+        cell_state(W0, Fr, G0), S, step([equation(Eq)], moveto(Joints, G), S)) :-
+    must_have_robot_(R),
+    world_robot(W0, Robot),
+    catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
+            robot_check_joints(Robot, Joints)
+          ),
+          error(tskmstr(Why), _),
+          throw(error(tskmstr(cannot(What, Why)), _))),
+    (   Grip0 == keep
+    ->  G = G0
+    ;   G = Grip0,
+        gripper_range_(Robot, G)
+    ),
+    safe_pose_(W1, Grasp, What),
+    task_equation_string(Factors, Eq),
+    S = cell_state(W1, Fr, G).
+
+safe_pose_(W1, Grasp, What) :-
+    (   current_predicate(safety:safety_pose/4)
+    ->  world_location(W1, node(gripper, gripper), GHT),
+        (   held_part_(W1, Held)
+        ->  true
+        ;   Held = none
+        ),
+        (   Grasp = grasp(GF),
+            frame_part(GF, GP),
+            GP \== world,
+            GP \== Held
+        ->  GraspPart = GP
+        ;   GraspPart = none
+        ),
+        safety:safety_pose(W1, GHT, [held(Held), grasp(GraspPart)], Verdict),
+        (   Verdict = refused(Reason)
+        ->  throw(error(tskmstr(cannot(What, refused(Reason))), _))
+        ;   true
+        )
+    ;   true
+    ).
+
+% The link failed after the command may have gone out: believe the
+% controller.  Nothing was sent when the joints were refused.
+after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G) :-
+    (   E = error(tskmstr(out_of_joint_range(_, _, _, _)), _)
+    ->  throw(E)
+    ;   catch(robot_manip(R, Now, GNow), _, fail)
+    ->  (   joints_close_(Now, Joints), GNow =:= G
+        ->  throw(partial(E, cell_state(W1, Fr, G)))
+        ;   joints_close_(Now, Joints0), GNow =:= G0
+        ->  throw(E)
+        ;   world_isolate_tool(W0, Wi),
+            robot_fk(Robot, Now, T6r),
+            robot_ht_mm(Robot, T6r, T6),
+            world_set_t6(Wi, T6, Now, Ws),
+            throw(partial(E, cell_state(Ws, Fr, GNow)))
+        )
+    ;   throw(partial(error(tskmstr(robot_state_unknown(E)), _),
+                      cell_state(W0, Fr, G0)))
+    ).
+
+joints_close_(A, B) :-
+    maplist([X, Y]>>(abs(X - Y) =< 0.05), A, B).
+
+%!  reverse_steps(+Ctx, +Done, +SNow, -Steps) is det.
+%
+%   The steps that take the arm back along the reverse of the executed
+%   steps Done (`done(N, Step, StateBefore)`, in the order they ran),
+%   from the state SNow: each motion back to the joints and gripper
+%   before it, each gripper request back to the opening before it,
+%   each checked against the limits and the gripper range.  The last
+%   step's state is the state before the first step.
+%
+%   @error tskmstr(cannot_undo(...)) when a way back is refused.
+
+reverse_steps(pctx(_, devices(R, _, _), _), Done, _SNow, Steps) :-
+    must_have_robot_(R),
+    reverse(Done, Rev),
+    foldl(reverse_step_, Rev, Steps0, []),
+    exclude(==(skip), Steps0, Steps).
+
+reverse_step_(done(_, step(_, Device, _), SBefore), [Step|T], T) :-
+    SBefore = cell_state(W, _, G),
+    world_robot(W, Robot),
+    (   Device = moveto(_, _)
+    ->  world_joints(W, J),
+        robot_check_joints(Robot, J),
+        gripper_range_(Robot, G),
+        world_t6(W, T6),
+        world_base(W, E),
+        ht_compose(E, T6, ET6),
+        ht_xyzrpy(ET6, Pose),
+        format(string(Eq), "back to ~p", [Pose]),
+        Step = step([note("undo: ~s", [Eq])], moveto(J, G), SBefore)
+    ;   Device = gripper(_, _)
+    ->  gripper_range_(Robot, G),
+        (   G >= 50
+        ->  V = open
+        ;   V = close
+        ),
+        Step = step([], gripper(V, G), SBefore)
+    ;   Step = step([], none, SBefore)
+    ).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
+    [ 'Cannot ~s: '-[What] ],
+    '$messages':translate_message(error(tskmstr(Why), _)).
+prolog:message(error(tskmstr(no_robot), _)) -->
+    [ 'No robot controller is connected' ].
+prolog:message(error(tskmstr(dry_run_executed), _)) -->
+    [ 'A teach-time plan cannot be executed' ].
+prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
+    [ 'The gripper opens from ~w to ~w units: ~w is out of range \c
+       (nothing sent)'-[U0, U1, U] ].
+prolog:message(error(tskmstr(grasp_while_holding(Part)), _)) -->
+    [ 'The gripper already holds the ~w: a grasp is refused'-[Part] ].
+prolog:message(error(tskmstr(refused(Reason)), _)) -->
+    (   { catch('$messages':translate_message(Reason, L, []), _, fail) }
+    ->  L
+    ;   [ 'refused: ~p'-[Reason] ]
+    ).
+prolog:message(error(tskmstr(robot_state_unknown(E)), _)) -->
+    [ 'The robot did not answer after a motion command; where it is \c
+       is not known.  The cause: ' ],
+    '$messages':translate_message(E).

@@ -1,0 +1,129 @@
+/*  The event port: the one way the stages below the REPL report.
+
+    The interpreter, the planner, the executor, frame resolution, vision
+    consultation and the robot link never write to the user and never
+    read the terminal.  They are handed a port in their context and send
+    it events; a question is an event that the port answers.  The REPL
+    renders the events of a port it makes from its dialogue
+    (repl/dialogue.pl: dialogue_port/2); a test collects them with
+    port_collector/2 and asserts on them, with no REPL present.
+*/
+:- module(port,
+          [ port_emit/2,               % +Port, +Event
+            port_note/3,               % +Port, +Format, +Args
+            port_ask_yn/3,             % +Port, +Question, -Answer
+            port_null/1,               % -Port
+            port_collector/2,          % +Answers, -Port
+            port_events/2,             % +Port, -Events
+            port_event/1               % ?Event (documentation: the forms)
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+
+/** <module> The event port
+
+A port is a closure called as `call(Port, Event)`, or `none` (events are
+dropped; a question is answered `no`).  Events:
+
+  - note(Format, Args): a system message (`    * ...`);
+  - say(Format, Args): a line on the command channel (reports, `Ok`);
+  - equation(String): a task equation `T6 = ...`;
+  - io(Label, Text): a line of device I/O (`      - <Label> Text`);
+  - message(Kind, Term): Term rendered through prolog:message//1, Kind
+    error, warning or informational;
+  - question(yn(Text), Answer): a yes/no question; the port binds Answer
+    to `yes` or `no` (`cancel` abandons the command: the port raises
+    `cancelled`);
+  - outcome(Outcome): the outcome of a command;
+  - link_event(Spec, Event): an event of the robot link on Spec
+    (robot_link.pl's events, and sent(Request, Line): the line that was
+    just written to the controller);
+  - found(Words, HT): the frame Words is at HT (world coordinates,
+    mm; the `find` primitive);
+  - step(N, Words): step N of a plan (its words) was executed;
+  - unverified(Words): a teach-time step checked against the object
+    library only (no part of that kind is in the cell).
+*/
+
+%!  port_event(?Event) is nondet.
+%
+%   The forms of the events, for documentation and checks.
+
+port_event(note(_, _)).
+port_event(say(_, _)).
+port_event(equation(_)).
+port_event(io(_, _)).
+port_event(message(_, _)).
+port_event(question(_, _)).
+port_event(outcome(_)).
+port_event(link_event(_, _)).
+port_event(step(_, _)).
+port_event(found(_, _)).
+port_event(unverified(_)).
+
+%!  port_emit(+Port, +Event) is det.
+
+port_emit(none, Event) :-
+    !,
+    (   Event = question(_, Answer)
+    ->  Answer = no
+    ;   true
+    ).
+port_emit(Port, Event) :-
+    (   call(Port, Event)
+    ->  true
+    ;   true
+    ).
+
+%!  port_note(+Port, +Format, +Args) is det.
+
+port_note(Port, Format, Args) :-
+    port_emit(Port, note(Format, Args)).
+
+%!  port_ask_yn(+Port, +Question, -Answer) is det.
+%
+%   Answer is `yes` or `no`.
+
+port_ask_yn(Port, Question, Answer) :-
+    must_be(text, Question),
+    port_emit(Port, question(yn(Question), A0)),
+    (   A0 == yes
+    ->  Answer = yes
+    ;   Answer = no
+    ).
+
+%!  port_null(-Port) is det.
+
+port_null(none).
+
+%!  port_collector(+Answers, -Port) is det.
+%
+%   A port that keeps every event and answers the questions from
+%   Answers in turn (then `no`).  port_events/2 gives what it kept.
+
+port_collector(Answers, port:collect_(Box)) :-
+    must_be(list, Answers),
+    Box = box([], Answers).
+
+%!  port_events(+Port, -Events) is det.
+%
+%   The events a collector port kept, oldest first.
+
+port_events(port:collect_(Box), Events) :-
+    arg(1, Box, Rev),
+    reverse(Rev, Events).
+
+collect_(Box, Event) :-
+    (   Event = question(Q, Answer)
+    ->  arg(2, Box, As),
+        (   As = [A|Rest]
+        ->  nb_setarg(2, Box, Rest)
+        ;   A = no
+        ),
+        Answer = A,
+        Kept = question(Q, A)
+    ;   Kept = Event
+    ),
+    arg(1, Box, Es),
+    duplicate_term(Kept, Copy),
+    nb_setarg(1, Box, [Copy|Es]).
