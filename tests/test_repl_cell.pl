@@ -126,23 +126,23 @@ test(bad_robot_device_is_an_error_and_starts_nothing,
         cell_open(D, [parse(terms_parser), robot('/dev/no_such_tty')], _, _),
         close(Null)).
 
-test(failure_mid_compound_world_true_to_robot) :-
-    % move onto bolt1's head, then to a frame that is nowhere, then onto
-    % bolt2's head: the first runs, the rest does not.
+% Planned first: the second goal names a frame that is nowhere, so not
+% even the first is sent, and the world model still has the arm where it
+% was.
+test(failure_in_compound_plan_sends_nothing) :-
     Script = "[com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt1,[])])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(to,nowhere,[])])), com(v(move,[]),nil,f(gripper,[]),tskpln([],[],[gl(onto,head,[loc(of,bolt2,[])])]))].\nexit\n",
     shared(Script, Out, Session),
-    assertion(has(Out, "Cannot find the nowhere")),
+    assertion(has(Out, "step 2 (move the gripper to the nowhere): target \c
+                        not found: the nowhere")),
     assertion(has(Out, "\nFailed\n")),
-    findall(x, sub_string(Out, _, _, _, "<move command>"), Moves),
-    assertion(length(Moves, 1)),
+    assertion(\+ has(Out, "<move command>")),
     session_state(Session, S),
     cell_state(S, W, _, _),
-    world_location(W, node(gripper, gripper), G),
-    world_location(W, node(head, bolt1), H),
-    ht_apply(G, v(0, 0, 0), v(Xg, Yg, Zg)),
-    ht_apply(H, v(0, 0, 0), v(Xh, Yh, Zh)),
-    Dist is sqrt((Xg-Xh)**2 + (Yg-Yh)**2 + (Zg-Zh)**2),
-    assertion(Dist < 0.5).
+    shared_cell([vision(none)], cell(_, S0, _)),
+    cell_state(S0, W0, _, _),
+    world_joints(W, J),
+    world_joints(W0, J0),
+    assertion(J == J0).
 
 test(condition_that_holds_runs_the_command) :-
     shared("[cond(if,[s(bolt1,is,[loc(on,pallet,[])])],[com(v(find,[]),nil,f(bolt1,[]),nil)])].\n",

@@ -40,10 +40,11 @@ test(dialogue_stack_picks_the_recent_part) :-
     assertion(has(Out, "The top of the plate is at :")).
 
 test(unknown_task_offers_teach_mode) :-
-    session("grasp the head of bolt1.\nmaybe\nN\nfind the plate.\n", Out),
-    assertion(has(Out, "* Unknown Task: grasp Do you wish to enter Teach mode?(y/n)maybe")),
-    assertion(has(Out, "* Please answer y or n.")),
-    assertion(has(Out, "(y/n)N\n> find the plate.")),
+    session("grasp the head of bolt1.\nN\nfind the plate.\n", Out),
+    assertion(has(Out, "* Unknown Task: grasp Do you wish to enter Teach mode?(y/n)N")),
+    assertion(has(Out, "(y/n)N\nNot done\n> find the plate.")),
+    % before any world lookup: no vision, no frame question
+    assertion(\+ has(Out, "consulting Vision")),
     assertion(\+ has(Out, "Teach Interface")),
     assertion(has(Out, "The plate is at :")).
 
@@ -58,7 +59,7 @@ test(error_paths_each_reported_session_goes_on) :-
     assertion(has(Out, "teach it as a new verb?(y/n)n\n")),
     assertion(has(Out, "Error: Unknown word 'moov' at column 0")),
     assertion(has(Out, "Syntax error at column 0")),
-    assertion(has(Out, "Cannot find the box in the world model")),
+    assertion(has(Out, "target not found: the box (not in the world model")),
     assertion(has(Out, "joint 1")),
     assertion(has(Out, "does not move with the gripper")),
     assertion(has(Out, "is not a distance")),
@@ -68,10 +69,18 @@ test(error_paths_each_reported_session_goes_on) :-
 test(compound_stops_at_first_failure) :-
     session("open the gripper and move the gripper to the box and close the gripper.\n",
             Out),
-    assertion(has(Out, "<open gripper 100> OPEN 100")),
+    % planned first: the open is not sent either
+    assertion(\+ has(Out, "<open gripper 100> OPEN 100")),
     assertion(\+ has(Out, "CLOSE")),
-    assertion(has(Out, "Cannot find the box")),
+    assertion(has(Out, "step 2 (move the gripper to the box): target not \c
+                        found: the box")),
+    assertion(has(Out, "Nothing was sent")),
     assertion(has(Out, "Failed")).
+
+test(batch_non_answer_runs_as_the_next_command) :-
+    session("grasp the head of bolt1.\nfind the plate.\n", Out),
+    assertion(has(Out, "'find the plate.' is not an answer (y/n)")),
+    assertion(has(Out, "The plate is at :")).
 
 test(log_after_commands) :-
     session("find the plate.\nlog\n", Out),

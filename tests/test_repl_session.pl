@@ -10,6 +10,7 @@
 :- use_module('../prolog/repl/session').
 :- use_module('../prolog/tasks/task_library').
 :- use_module('../prolog/tasks/task_file').
+:- use_module('../prolog/tasks/port').
 
 % Stand-in language: "VERB WORD." is com(v(VERB,[]),nil,f(WORD,[]),...);
 % anything else is a syntax error.
@@ -29,17 +30,29 @@ parse(Text, C0, [T], C) :-
 parse(Text, _, _, _) :-
     throw(error(syntax_error(not_a_sentence), string(Text, 0))).
 
-% Stand-in primitives: `do X` records X; `fail X` raises; `wait X`
-% tells the test it started and then waits to be interrupted.
-prims(_, form, com(v(V, _), _, _, _)) :-
+% Stand-in primitives (the interpreter's closure, given the port): `do X`
+% records X; `fail X` raises when planned; `wait X` tells the test it
+% started and then waits to be interrupted.
+prims(_, form, T, T) :-
+    T = com(v(V, _), _, _, _),
     memberchk(V, [do, fail, wait]).
-prims(_, run, com(v(wait, _), _, _, _), S, S) :-
+prims(_, begin, S, S).
+prims(_, resolve, T, T, S, S).
+prims(_, plan, com(v(do, _), _, f(X, _), _), S0, [X|S0], do(X)).
+prims(_, plan, com(v(wait, _), _, _, _), S, S, wait).
+prims(_, plan, com(v(fail, _), _, f(X, _), _), _, _, _) :-
+    throw(error(tskmstr(test_failure(X)), _)).
+prims(_, run, wait, S, S) :-
     thread_send_message(main, waiting),
     sleep(30).
-prims(D, run, com(v(do, _), _, f(X, _), _), S0, [X|S0]) :-
-    dialogue_io(D, done, X).
-prims(_, run, com(v(fail, _), _, f(X, _), _), _, _) :-
-    throw(error(tskmstr(test_failure(X)), _)).
+prims(P, run, do(X), S0, [X|S0]) :-
+    port_emit(P, io(done, X)).
+prims(_, keep, S, _, S).
+prims(_, reverse, Done, _, Steps) :-
+    reverse(Done, Rev),
+    findall(undo_to(S), member(done(_, _, S), Rev), Steps).
+prims(P, run, undo_to(S), _, S) :-
+    port_emit(P, io(undone, S)).
 
 shutdown(S) :-
     nb_setval(test_shutdown, S),
@@ -147,12 +160,66 @@ test(teach_not_available_yet) :-
     run_script("grasp bolt.\ny\n", Out, _),
     assertion(has(Out, "Teach mode is not yet available")).
 
-test(yes_no_asks_again_on_anything_else) :-
-    run_script("grasp bolt.\nmaybe\n\nYES\n", Out, _),
-    assertion(has(Out, "(y/n)maybe")),
-    assertion(has(Out, "Please answer y or n.")),
-    assertion(has(Out, "(y/n)YES")),
-    assertion(has(Out, "Teach mode is not yet available")).
+% Batch: an answer that is not y/n abandons the question with a message,
+% and the line is a command.
+test(batch_non_answer_abandons_question_line_is_a_command, [S == [b]]) :-
+    run_script("grasp bolt.\ndo b.\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "(y/n)do b.")),
+    assertion(has(Out, "'do b.' is not an answer (y/n): the question is \c
+                        abandoned")),
+    assertion(has(Out, "\n> do b.\n")),
+    assertion(\+ has(Out, "Please answer y or n.")),
+    assertion(\+ has(Out, "Teach mode is not yet available")).
+
+test(cancel_at_a_question_abandons_the_command, [S == [c]]) :-
+    run_script("grasp bolt.\ncancel\ndo c.\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "cancel: the question is abandoned")),
+    assertion(has(Out, "Not done")).
+
+test(terminal_non_answer_asks_again, [A == yes]) :-
+    open_string("maybe\nYES\n", In),
+    with_output_to(string(Out),
+                   ( current_output(O),
+                     dialogue_open([in(In), out(O), mode(terminal)], D),
+                     dialogue_ask_yn(D, "Go?(y/n)", A)
+                   )),
+    assertion(has(Out, "Please answer y or n.")).
+
+test(declining_teach_prints_an_outcome) :-
+    run_script("grasp bolt.\nn\n", Out, _),
+    assertion(has(Out, "(y/n)n\nNot done\n")).
+
+test(undo_walks_back_the_stack, [S == []]) :-
+    run_script("do a.\ndo b.\nundo\nundo that\nundo\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "undone: do b.")),
+    assertion(has(Out, "undone: do a.")),
+    assertion(has(Out, "Nothing to undo.")).
+
+test(again_repeats_the_last_command, [S == [a, a, a]]) :-
+    run_script("do a.\nagain\ndo it again\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "again: do a.")).
+
+test(keywords_never_offered_as_verbs) :-
+    forall(member(W, ["undo", "again", "stop", "cancel", "repeat that",
+                      "stop the robot", "undo that", "do it again"]),
+           ( run_script(W, Out, _),
+             assertion(\+ has(Out, "new verb")),
+             assertion(\+ has(Out, "Imperative Command")) )).
+
+test(stop_at_the_prompt_says_nothing_moves) :-
+    run_script("stop\n", Out, _),
+    assertion(has(Out, "nothing is moving")).
+
+test(failed_plan_is_not_on_the_undo_stack, [S == []]) :-
+    run_script("do a.\nfail x.\nundo\nundo\n", Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "undone: do a.")),
+    assertion(\+ has(Out, "undone: fail x.")),
+    assertion(has(Out, "Nothing to undo.")).
 
 test(yes_no_eof_is_no) :-
     run_script("grasp bolt.\n", Out, _),
@@ -176,7 +243,8 @@ test(failure_stops_rest_of_compound, [S == [a]]) :-
     task_library_add(task(com(v(three, []), nil, f(x, []), tskpln([], [], [])),
                           [A, B, C], []), L0, L),
     run_script("three x.\n", [library(L)], Out, Session),
-    session_state(Session, S),
+    session_state(Session, S0),
+    S = [a|S0],
     assertion(has(Out, "test_failure")),
     assertion(has(Out, "\nFailed\n")).
 

@@ -61,7 +61,8 @@ run(Ts, Outcome, S, Out, Sent) :-
     setup_call_cleanup(
         ( open_string("", In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          primitives_context(D, devices(R, none, []), [], Ctx),
+          dialogue_port(D, P),
+          executor_context(P, devices(R, none, []), [], Ctx),
           task_library_empty(L0),
           lib_(Ts, L0, Lib, Goal),
           interpreter_env(Lib, primitive(Ctx), [], Env),
@@ -119,8 +120,9 @@ test(printed_command_is_the_one_sent) :-
     assertion(has(Out, Shown)).
 
 test(out_of_reach_sends_nothing_and_keeps_world,
-     [Outcome-Sent = failed(error(tskmstr(cannot("move the gripper to the far",
-                                                 out_of_reach(_))), _))-[]]) :-
+     [Outcome-Sent = failed(error(tskmstr(step_failed(2, _, in(seq, 2),
+                      error(tskmstr(cannot("move the gripper to the far",
+                                           out_of_reach(_))), _))), _))-[]]) :-
     A = com(v(assign, []), nil, f(far, []),
             tskpln([], [], [gl1(to, dim6(400, 0, 0, 0, 0, 0))])),
     move_to(to, far, [], M),
@@ -130,13 +132,17 @@ test(out_of_reach_sends_nothing_and_keeps_world,
     world_joints(W, J), world_joints(W0, J0),
     assertion(J == J0).
 
-test(first_failure_stops_compound_world_true_to_robot) :-
+% Planned first: the second step cannot be planned, so nothing is sent
+% (not even the first step) and the error names the step.
+test(failure_in_plan_sends_nothing_world_true_to_robot) :-
     move_to(onto, head, [loc(of, bolt1, [])], M1),
     move_to(to, nowhere_at_all, [], M2),
     move_to(onto, head, [loc(of, bolt2, [])], M3),
-    run([M1, M2, M3], Outcome, S, _, Sent),
-    assertion(Outcome = failed(error(tskmstr(no_frame(_)), _))),
-    assertion(length(Sent, 1)),
+    run([M1, M2, M3], Outcome, S, Out, Sent),
+    assertion(Outcome = failed(error(tskmstr(step_failed(2, _, in(seq, 2),
+                                  error(tskmstr(no_frame(_)), _))), _))),
+    assertion(Sent == []),
+    assertion(\+ has(Out, "T6 = ")),
     cell_state(S, W, _, _),
     world_joints(W, J),
     truth_joints(TJ),
@@ -247,7 +253,8 @@ test(no_robot_refuses_motion,
     open_string("", In),
     open_null_stream(Null),
     dialogue_open([in(In), out(Null), mode(batch)], D),
-    primitives_context(D, devices(none, none, []), [], Ctx),
+    dialogue_port(D, P),
+    executor_context(P, devices(none, none, []), [], Ctx),
     task_library_empty(L),
     interpreter_env(L, primitive(Ctx), [], Env),
     move_to(onto, head, [loc(of, bolt1, [])], T),
@@ -255,7 +262,7 @@ test(no_robot_refuses_motion,
     close(Null).
 
 test(unknown_part_without_vision_says_so,
-     [O = failed(error(tskmstr(no_frame("the grasp_point on the disk")), _))]) :-
+     [O = failed(error(tskmstr(no_frame("the disk")), _))]) :-
     move_to(to, grasp_point, [loc(on, disk, [])], T),
     run([T], O, _, Out, []),
     assertion(has(Out, "* No vision station is connected")).
@@ -284,7 +291,8 @@ run_on(R, W0, G0, T, Outcome, S) :-
     open_string("", In),
     open_null_stream(Null),
     dialogue_open([in(In), out(Null), mode(batch)], D),
-    primitives_context(D, devices(R, none, []), [], Ctx),
+    dialogue_port(D, P),
+    executor_context(P, devices(R, none, []), [], Ctx),
     task_library_empty(L),
     interpreter_env(L, primitive(Ctx), [], Env),
     call_cleanup(interpret(T, Env, S0, S, Outcome), close(Null)).

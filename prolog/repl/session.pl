@@ -188,7 +188,7 @@ recover_journal_(S0, S) :-
             N > 0
         ->  format(string(Q), "~d task clause(s) were taught and not saved \c
                                (journal ~w): recover them?(y/n)", [N, J]),
-            dialogue_ask_yn(D, Q, A),
+            catch(dialogue_ask_yn(D, Q, A), cancelled, A = no),
             (   A == yes
             ->  consult_file_(J, S0, S)
             ;   S = S0
@@ -288,7 +288,7 @@ session_interpreter(S, Which, Options, Env) :-
         Closure = call(Prims, Port),
         IOpts1 = IOpts0
     ),
-    append(Options, IOpts1, IOpts),
+    append([Options, [port(Port)], IOpts1], IOpts),
     interpreter_env(Lib, Closure, IOpts, Env).
 
 % Without dry-run primitives (a session on stand-ins), an explanation
@@ -704,7 +704,7 @@ undo_command_(Line, Before, Done, S0, U1, S) :-
     session_port(S0, Port),
     (   Done == []
     ->  Steps = []
-    ;   catch(call(Prims, Port, reverse, Done, Now, Steps), E, true)
+    ;   catch(once(call(Prims, Port, reverse, Done, Now, Steps)), E, true)
     ),
     (   nonvar(E)
     ->  dialogue_message(D, error, E),
@@ -714,7 +714,7 @@ undo_command_(Line, Before, Done, S0, U1, S) :-
     ;   session_interpreter(S0, run, [], Env),
         interpret_steps(Steps, Env, Now, State1, Outcome),
         (   Outcome == ok
-        ->  call(Prims, Port, keep, Before, State1, State),
+        ->  once(call(Prims, Port, keep, Before, State1, State)),
             dialogue_note(D, "undone: ~s", [Line]),
             session_update(S0, [state(State), undo(U1)], S),
             dialogue_say(D, "Ok", [])

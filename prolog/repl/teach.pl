@@ -86,8 +86,9 @@ last_command_text_(S, Text) :-
 % Heads: the generalised heads of the sessions in progress above and
 % this one, so that a command calling one of them (recursion) is taken
 % as a call, not as an unknown task.
-teach_(S, Depth, Heads0, T, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
+teach_(S, Depth, Heads0, T0, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
     session_dialogue(S, D),
+    resolve_taught_(S, T0, W0, T),
     T = com(v(Verb, _), _, _, _),
     dialogue_say(D, "----- Teach Interface ~w -----", [Depth]),
     dialogue_say(D, "? ~s", [Text]),
@@ -111,6 +112,28 @@ teach_(S, Depth, Heads0, T, Text, teach(Lib0, W0, LC0), teach(Lib, W, LC)) :-
                           not added again", [Verb])
     ),
     dialogue_say(D, "----- end of ~w (level ~w) -----", [Verb, Depth]).
+
+% The command being taught, its frames resolved as the explanation's
+% will be (in the abstract when no such part is in the cell), so that
+% its head matches the command when it is run.  A frame that cannot be
+% resolved is reported and left as the user typed it.
+resolve_taught_(S, T0, W0, T) :-
+    session_service(S, dry_primitives, Dry),
+    (   Dry \== none
+    ->  session_port(S, Port),
+        catch(( once(call(Dry, Port, begin, W0, W1)),
+                once(call(Dry, Port, resolve, T0, T1, W1, _)) ),
+              E, true),
+        (   var(E)
+        ->  T = T1
+        ;   E == cancelled
+        ->  throw(E)
+        ;   session_dialogue(S, D),
+            dialogue_message(D, warning, E),
+            T = T0
+        )
+    ;   T = T0
+    ).
 
 % 5.5.1: whether the command generalises at all; then each noun; then
 % each locative modifier.  Map is a list w(Word, Var, LocVar).

@@ -377,9 +377,9 @@ grasp_free_(W) :-
 
 % The part carried by the gripper in W, if any.
 held_part_(W, Part) :-
-    world_arc(W, arc(N1, _, _, _, N2)),
-    (   N1 = node(_, gripper), N2 = node(_, Part)
-    ;   N2 = node(_, gripper), N1 = node(_, Part)
+    world_arc(W, arc(N1, F1, _, F2, N2)),
+    (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
+    ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
     ),
     Part \== gripper,
     Part \== robot,

@@ -38,13 +38,16 @@
 :- use_module(library(apply)).
 :- use_module(task_library, [task_library_verb_tasks/3, task_head_verb/2]).
 :- use_module(frames, [template_words/2]).
+:- use_module(port, [port_note/3]).
 
 :- meta_predicate
     interpreter_env(+, :, +, -).
 
 /** <module> Meta-interpreter, planner and executor loop
 
-The environment is `env(Library, Primitives, MaxDepth, Flags)`:
+The environment is `env(Library, Primitives, MaxDepth, Flags)`
+(interpreter_env/4's options: max_depth(N), plan_only(B), fresh(B),
+port(Port), the event port for the interpreter's own notes):
 
   - `Library`, a task library value (task_library.pl);
   - `Primitives`, a module-qualified closure over the state, called as
@@ -65,7 +68,7 @@ The environment is `env(Library, Primitives, MaxDepth, Flags)`:
         plan that is not executed in full: SReal with what planning
         learnt that stays true (what vision saw, the dialogue stack);
   - `MaxDepth`, the deepest nesting of tasks allowed;
-  - `Flags`, `flags(PlanOnly, Fresh)`: PlanOnly `true` plans and
+  - `Flags`, `flags(PlanOnly, Fresh, Port)`: PlanOnly `true` plans and
     returns the planned state without executing anything (teach mode's
     dry run); Fresh `false` does not call `begin` (the `again` keyword:
     the frames resolved for the last command are used again).
@@ -96,14 +99,15 @@ it came from, innermost first, `Verb-Index`), and the steps executed
 %   false), fresh(Bool) (default true).
 
 interpreter_env(Library, Primitives, Options,
-                env(Library, Primitives, Max, flags(PlanOnly, Fresh))) :-
+                env(Library, Primitives, Max, flags(PlanOnly, Fresh, Port))) :-
     must_be(list, Options),
     option(max_depth(Max), Options, 200),
     must_be(positive_integer, Max),
     option(plan_only(PlanOnly), Options, false),
     must_be(boolean, PlanOnly),
     option(fresh(Fresh), Options, true),
-    must_be(boolean, Fresh).
+    must_be(boolean, Fresh),
+    option(port(Port), Options, none).
 
 %!  interpret(+Template, +Env, +State0, -State, -Outcome) is det.
 %!  interpret(+Template, +Env, +State0, -State, -Outcome, -Trace) is det.
@@ -133,9 +137,9 @@ interpret(Template, Env, S0, S, Outcome, Trace) :-
 
 interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
     must_be(list, Templates),
-    Env = env(_, Prims, _, flags(PlanOnly, Fresh)),
+    Env = env(_, Prims, _, flags(PlanOnly, Fresh, _)),
     (   Fresh == true
-    ->  call(Prims, begin, S0, S1)
+    ->  once(call(Prims, begin, S0, S1))
     ;   S1 = S0
     ),
     length(Templates, NT),
@@ -158,7 +162,7 @@ interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
         planning_outcome_(Planned, Templates, Outcome, SPlan),
         (   var(SPlan)
         ->  S = S1
-        ;   call(Prims, keep, S1, SPlan, S)
+        ;   once(call(Prims, keep, S1, SPlan, S))
         )
     ).
 
@@ -237,13 +241,13 @@ solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
     ).
 
 plan_step_(Prims, N, T0, Where, Action, S0, S, Step) :-
-    catch(call(Prims, plan, Action, S0, S, Step), E,
+    catch(once(call(Prims, plan, Action, S0, S, Step)), E,
           plan_error_(E, N, T0, Where, S0)).
 
 resolve_goal_(Prims, T0, Where, Steps0, T, S0, S) :-
     length(Steps0, N0),
     N is N0 + 1,
-    catch(call(Prims, resolve, T0, T, S0, S), E,
+    catch(once(call(Prims, resolve, T0, T, S0, S)), E,
           plan_error_(E, N, T0, Where, S0)).
 
 % A step that cannot be planned: nothing moves.  The error names the
@@ -311,8 +315,12 @@ condition_(SubConj, Checks, Env, S0, S, Holds) :-
                           S0))
     ;   true
     ),
-    Env = env(_, Prims, _, _),
-    foldl(check_(Prims), Checks, S0-true, S-Holds).
+    Env = env(_, Prims, _, flags(_, _, Port)),
+    foldl(check_(Prims), Checks, S0-true, S-Holds),
+    (   Holds == true
+    ->  true
+    ;   port_note(Port, "the condition does not hold: nothing done", [])
+    ).
 
 check_(Prims, s(Subject, Decl, Adjs), S0-H0, S-H) :-
     (   member(A, Adjs), A \= loc(_, _, _)
@@ -320,7 +328,7 @@ check_(Prims, s(Subject, Decl, Adjs), S0-H0, S-H) :-
     ;   true
     ),
     T = com(v(check, []), nil, f(Subject, Adjs), nil),
-    (   catch(call(Prims, resolve, T, _, S0, S1),
+    (   catch(once(call(Prims, resolve, T, _, S0, S1)),
               error(tskmstr(frame_disagrees(_)), _),
               fail)
     ->  True = true,
@@ -363,10 +371,10 @@ execute_(Steps, Prims, S0, SPlan, S, Done, Outcome) :-
     exec_steps_(Steps, Prims, S0, S1, [], RevDone, Result),
     reverse(RevDone, Done),
     (   Result == ok
-    ->  call(Prims, keep, S1, SPlan, S),
+    ->  once(call(Prims, keep, S1, SPlan, S)),
         Outcome = ok
     ;   Result = failed_at(K, E),
-        call(Prims, keep, S1, SPlan, S),
+        once(call(Prims, keep, S1, SPlan, S)),
         (   NS =:= 1
         ->  Outcome = failed(E)
         ;   exec_words_(Steps, K, E, Outcome)
