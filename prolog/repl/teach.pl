@@ -135,6 +135,15 @@ resolve_taught_(S, T0, W0, T) :-
     ;   T = T0
     ).
 
+% The same without a word to the user (no questions: none is asked,
+% every one taken as no): is this a call of a task being taught?
+quiet_resolution_(S, T0, W0, T) :-
+    session_service(S, dry_primitives, Dry),
+    Dry \== none,
+    catch(( once(call(Dry, none, begin, W0, W1)),
+            once(call(Dry, none, resolve, T0, T, W1, _)) ),
+          _, fail).
+
 % 5.5.1: whether the command generalises at all; then each noun; then
 % each locative modifier.  Map is a list w(Word, Var, LocVar).
 questions_(D, T, Map) :-
@@ -383,7 +392,13 @@ explain_template_(S, Depth, Heads, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
     ->  not_added_(D, error(tskmstr(unsupported_condition(teach)), _)),
         Status = failed, Teach = teach(Lib, W0, LC), Body = Body0
     ;   member(H, Heads),
-        \+ \+ H = T0
+        H = com(v(HV, _), _, _, _),
+        T0 = com(v(HV, _), _, _, _),
+        (   \+ \+ H = T0
+        ->  true
+        ;   quiet_resolution_(S, T0, W0, TR),
+            \+ \+ H = TR
+        )
     ->  T0 = com(v(RV, _), _, _, _),
         dialogue_note(D, "a call of ~w, being taught: not run while \c
                           teaching", [RV]),

@@ -297,6 +297,8 @@ run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, S) :-
 
 device_(none, _, _, _, S, S).
 device_(unverified, _, _, _, S, S).
+device_(_, _, dry, _, S, S) :-              % teach: reported, not sent
+    !.
 device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, S) :-
     must_send_(R),
     S1 = cell_state(W1, _, _),

@@ -68,9 +68,10 @@ port(Port), the event port for the interpreter's own notes):
         plan that is not executed in full: SReal with what planning
         learnt that stays true (what vision saw, the dialogue stack);
   - `MaxDepth`, the deepest nesting of tasks allowed;
-  - `Flags`, `flags(PlanOnly, Fresh, Port)`: PlanOnly `true` plans and
-    returns the planned state without executing anything (teach mode's
-    dry run); Fresh `false` does not call `begin` (the `again` keyword:
+  - `Flags`, `flags(PlanOnly, Fresh, Port)`: PlanOnly `true`: teach
+    mode's dry run, where the primitives' run op reports each step and
+    sends nothing (executor.pl's dry devices); nothing is recorded as
+    done; Fresh `false` does not call `begin` (the `again` keyword:
     the frames resolved for the last command are used again).
 
 The outcome is one of
@@ -154,9 +155,10 @@ interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
     reverse(RevTrace, Trace),
     (   Planned = planned(SP1, Rev)
     ->  reverse(Rev, Steps),
+        execute_(Steps, Prims, S1, SP1, S, Done0, Outcome),
         (   PlanOnly == true
-        ->  S = SP1, Done = [], Outcome = ok
-        ;   execute_(Steps, Prims, S1, SP1, S, Done, Outcome)
+        ->  Done = []
+        ;   Done = Done0
         )
     ;   Steps = [], Done = [],
         planning_outcome_(Planned, Templates, Outcome, SPlan),
