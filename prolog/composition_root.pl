@@ -50,7 +50,8 @@ vision link or `none`; and the folder of the simulated camera frames or
 %   Options (those of the launcher): cell(File), robot(Spec),
 %   vision(Spec) (`none`: no station); also time_scale(S) for the
 %   simulated arm (default 0.1), sim(Options) passed on to the
-%   simulator, and parse(Parser) to replace the language
+%   simulator, robot_link(Options) passed on to robot_link_open/4
+%   (deadlines, retries), and parse(Parser) to replace the language
 %   (repl/language.pl) by another parse service (session.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
@@ -114,7 +115,8 @@ open_devices_(D, Options, CellFile, Robot, Handles) :-
               ( stop_sim_(none, Frames), throw(E0) )),
         sim_robot_spec(Sim, RSpec)
     ),
-    catch(robot_link_open(RSpec, Robot, R, []), E,
+    option(robot_link(LinkOpts), Options, []),
+    catch(robot_link_open(RSpec, Robot, R, LinkOpts), E,
           ( stop_sim_(Sim, Frames), throw(E) )),
     dialogue_note(D, "robot controller on ~w", [RSpec]),
     catch(open_vision_(D, Options, Sim, V), E2,

@@ -108,8 +108,8 @@ dialogue_event(D, found(Words, HT)) :-
     find_report(Words, HT, Lines),
     forall(member(L, Lines), dialogue_say(D, "~s", [L])).
 dialogue_event(D, unverified(Words)) :-
-    dialogue_note(D, "unverified: no ~s in the cell; checked against the \c
-                      object library only", [Words]).
+    dialogue_note(D, "unverified: ~s (no such part in the cell; checked \c
+                      against the object library only)", [Words]).
 
 % The device I/O label of a controller line (thesis figure 5.2); MANIP
 % is the link's own business and not shown.

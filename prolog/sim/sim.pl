@@ -154,6 +154,8 @@ robot_request_(Line, Link, State0, State) :-
     ->  State = State3
     ;   take_fault_(exit, State2, _)
     ->  halt(3)
+    ;   take_fault_(refuse, State2, State3)
+    ->  send_reply_(error(3, "JOINT 1 LIMIT"), Link, State3, State)
     ;   take_fault_(corrupt_request, State2, State3)
     ->  corrupt_(Line, Bad),
         controller_request(State3.controller, Bad, Reply, _, _),

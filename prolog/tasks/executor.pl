@@ -119,15 +119,32 @@ primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
     world_apply_sightings(Seen, W0, W),
     frames_clear_seen(FrP, Fr).
 
-primitive(Ctx, resolve, T0, T, cell_state(W0, Fr0, G), cell_state(W, Fr, G)) :-
+primitive(Ctx, resolve, T0, T, S0, S) :-
+    S0 = cell_state(W0, Fr0, G),
     executor_resolver(Ctx, Resolver),
-    resolve_template(Resolver, T0, T, Fr0, Fr, W0-W).
+    keeping_sightings_(resolve_template(Resolver, T0, T, Fr0, Fr, W0-W), S0),
+    S = cell_state(W, Fr, G).
 primitive(Ctx, plan, Action0, S0, S, Step) :-
-    resolve_action_(Ctx, Action0, Action, S0, S1),
+    keeping_sightings_(resolve_action_(Ctx, Action0, Action, S0, S1), S0),
     (   abstract_action_(Ctx, Action, S1)
     ->  S = S1,
         Step = step([], unverified, S1)
     ;   plan_(Action, Ctx, S1, S, Step)
+    ).
+
+% A resolution that fails after vision saw something: the ball
+% plan_state(Error, State) gives the interpreter the state to keep (the
+% sightings, which keep adds to the world model).
+keeping_sightings_(Goal, S0) :-
+    catch(Goal, E, true),
+    (   var(E)
+    ->  true
+    ;   E = error(Formal, seen(Seen)),
+        Seen \== []
+    ->  S0 = cell_state(W0, Fr0, G),
+        foldl([Si, F0, F1]>>frames_add_seen(F0, Si, F1), Seen, Fr0, Fr),
+        throw(plan_state(error(Formal, _), cell_state(W0, Fr, G)))
+    ;   throw(E)
     ).
 
 %!  executor_resolver(+Ctx, -Resolver) is det.

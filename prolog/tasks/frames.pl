@@ -262,7 +262,9 @@ not_a_frame_(N) :-
 %   and is resolved only when it already exists.
 %
 %   @error tskmstr(no_frame(Words)) when a noun is in neither the world
-%   model nor what the vision station reports.
+%   model nor what the vision station reports; Words names that noun
+%   ("the bolt").  The error's context is seen(Sightings), what vision
+%   saw (frames_seen/2), so that a plan that fails keeps it.
 %   @error tskmstr(frame_unclear(Words)) when the user declined every
 %   reading of an ambiguous feature.
 
@@ -386,12 +388,14 @@ resolve_frame_(Cell, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
     ->  F = F1,
         frame_words(F, Words),
         port_emit(Port, unverified(Words))
-    ;   known_(Cell, W1, f(N, Locs))
+    ;   frames_seen(Fr0a, Seen),
+        known_(Cell, W1, f(N, Locs))
     ->  frame_words(f(N, Locs), Words),
-        throw(error(tskmstr(frame_disagrees(Words)), _))
-    ;   missing_noun_(Cell, W1, f(N, Locs), Missing),
+        throw(error(tskmstr(frame_disagrees(Words)), seen(Seen)))
+    ;   frames_seen(Fr0a, Seen),
+        missing_noun_(Cell, W1, f(N, Locs), Missing),
         frame_words(f(Missing, []), Words),
-        throw(error(tskmstr(no_frame(Words)), _))
+        throw(error(tskmstr(no_frame(Words)), seen(Seen)))
     ),
     _ = F0,
     push_(F, Fr1, Fr),

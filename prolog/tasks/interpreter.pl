@@ -57,6 +57,8 @@ port(Port), the event port for the interpreter's own notes):
       - `call(Primitives, begin, S0, S)`: a new command begins;
       - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
         the template T0 (a task goal about to be matched);
+      - (resolve and plan may raise `plan_state(Error, S1)`: Error,
+        with S1 the state to keep, such as what vision saw);
       - `call(Primitives, plan, Action, S0, S, Step)`: plan Action on
         S0 (the copy; its frames were resolved by `resolve` on its
         template just before), giving the state after it and the Step
@@ -262,6 +264,9 @@ plan_error_(E, _, _, _, _) :-
     ),
     !,
     throw(E).
+plan_error_(plan_state(E, SK), N, T0, Where, _) :-
+    !,
+    plan_error_(E, N, T0, Where, SK).
 plan_error_(E, N, T0, Where, S0) :-
     (   Where == top(1)
     ->  E1 = E
