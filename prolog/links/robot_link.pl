@@ -251,10 +251,10 @@ robot_request(R, Request, Reply, ReqOptions) :-
     option(retries(Retries), Options, 2),
     option(port(Port), ReqOptions, none),
     arg(4, Box, Port0),
-    setup_call_cleanup(
-        nb_setarg(4, Box, Port),
-        request_(R, Request, Line, Retries, Reply),
-        nb_setarg(4, Box, Port0)).
+    setup_call_cleanup(                 % setarg: the port itself, not
+        setarg(4, Box, Port),           % a copy (a collector keeps its
+        request_(R, Request, Line, Retries, Reply),   % events in it)
+        setarg(4, Box, Port0)).
 
 
 check_request_(none, _) :-

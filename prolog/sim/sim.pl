@@ -149,7 +149,8 @@ handle_(control(Request, Reply), State0, State) :-
 robot_request_(Line, Link, State0, State) :-
     N is State0.requests + 1,
     State1 = State0.put(_{requests: N, client: Link}),
-    log_(State1, host(Line), State2),
+    log_(State1, host(Line), State2a),
+    refusal_count_down_(State2a, State2),
     (   take_fault_(lose_request, State2, State3)
     ->  State = State3
     ;   take_fault_(exit, State2, _)
@@ -236,6 +237,17 @@ send_bytes_(Link, Delay, Codes) :-
     ->  forall(member(C, Codes),
                ( sleep(Delay), link_send_bytes(Link, [C]) ))
     ;   link_send_bytes(Link, Codes)
+    ).
+
+% refuse_after(K): K more requests are served, then one is refused.
+refusal_count_down_(State0, State) :-
+    (   selectchk(refuse_after(K), State0.faults, Faults),
+        K > 0
+    ->  K1 is K - 1,
+        State = State0.put(faults, [refuse_after(K1)|Faults])
+    ;   selectchk(refuse_after(0), State0.faults, Faults)
+    ->  State = State0.put(faults, [refuse|Faults])
+    ;   State = State0
     ).
 
 take_fault_(F, State0, State) :-

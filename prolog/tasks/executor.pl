@@ -253,7 +253,8 @@ plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
     frame_words(G, GW),
     format(string(What), "move ~s ~w ~s", [FW, Word, GW]),
     goal_free_(S0, F, Conj, G),
-    motion_(What, move(FN, Word, GN), keep, grasp(G), Ctx, S0, S, Step).
+    motion_(What, move(FN, Word, GN), keep, target(Conj, G), Ctx, S0, S,
+            Step).
 plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
     frame_node(F, FN),
     frame_words(F, FW),
@@ -418,7 +419,7 @@ goal_free_(cell_state(W, _, _), F, Conj, G) :-
 
 verdict_(ok) :- !.
 verdict_(refused(Reason)) :-
-    throw(error(tskmstr(refused(Reason)), _)).
+    throw(error(tskmstr(unsafe(Reason)), _)).
 
 % One motion: equation and joints solved, checked (limits, gripper,
 % geometry); the step carries the equation to report when it runs.
@@ -440,27 +441,34 @@ motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
     task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
 
-safe_pose_(W1, Grasp, What) :-
+% The geometry of the target (safety.pl): the gripper and what it
+% holds above the table and outside every other part, except the part
+% being grasped (a move of the gripper to a part's frame) or the part a
+% held part goes into.
+safe_pose_(W1, Target, What) :-
     (   current_predicate(safety:safety_pose/4)
     ->  world_location(W1, node(gripper, gripper), GHT),
-        (   held_part_(W1, Held)
-        ->  true
-        ;   Held = none
-        ),
-        (   Grasp = grasp(GF),
-            frame_part(GF, GP),
-            GP \== world,
-            GP \== Held
-        ->  GraspPart = GP
-        ;   GraspPart = none
-        ),
-        safety:safety_pose(W1, GHT, [held(Held), grasp(GraspPart)], Verdict),
+        target_options_(W1, Target, Opts),
+        safety:safety_pose(W1, GHT, Opts, Verdict),
         (   Verdict = refused(Reason)
-        ->  throw(error(tskmstr(cannot(What, refused(Reason))), _))
+        ->  throw(error(tskmstr(cannot(What, unsafe(Reason))), _))
         ;   true
         )
     ;   true
     ).
+
+target_options_(W, target(Conj, G), Opts) :-
+    frame_part(G, P),
+    \+ memberchk(P, [world, gripper]),
+    world_part_type(W, P, _),
+    !,
+    (   Conj == in
+    ->  Opts = [insert(P)]
+    ;   held_part_(W, P)
+    ->  Opts = []
+    ;   Opts = [grasp(P)]
+    ).
+target_options_(_, _, []).
 
 % The link failed after the command may have gone out: believe the
 % controller.  Nothing was sent when the joints were refused.
@@ -515,9 +523,9 @@ reverse_step_(done(_, step(_, Device, _), SBefore), [Step|T], T) :-
         ht_xyzrpy(ET6, Pose),
         format(string(Eq), "back to ~p", [Pose]),
         Step = step([note("undo: ~s", [Eq])], moveto(J, G), SBefore)
-    ;   Device = gripper(_, _)
+    ;   Device = gripper(_, After)
     ->  gripper_range_(Robot, G),
-        (   G >= 50
+        (   G > After
         ->  V = open
         ;   V = close
         ),
@@ -538,12 +546,10 @@ prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
     [ 'The gripper opens from ~w to ~w units: ~w is out of range \c
        (nothing sent)'-[U0, U1, U] ].
 prolog:message(error(tskmstr(grasp_while_holding(Part)), _)) -->
-    [ 'The gripper already holds the ~w: a grasp is refused'-[Part] ].
-prolog:message(error(tskmstr(refused(Reason)), _)) -->
-    (   { catch('$messages':translate_message(Reason, L, []), _, fail) }
-    ->  L
-    ;   [ 'refused: ~p'-[Reason] ]
-    ).
+    [ 'the gripper already holds the ~w: a grasp is refused'-[Part] ].
+prolog:message(error(tskmstr(unsafe(Reason)), _)) -->
+    { \+ current_predicate(safety:safety_message//1) },
+    [ 'refused: ~p'-[Reason] ].
 prolog:message(error(tskmstr(robot_state_unknown(E)), _)) -->
     [ 'The robot did not answer after a motion command; where it is \c
        is not known.  The cause: ' ],
