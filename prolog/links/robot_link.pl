@@ -173,17 +173,22 @@ robot_moveto(R, Joints, Gripper) :-
 %!  robot_moveto(+R, +Joints, +Gripper, +Options) is det.
 %
 %   As robot_moveto/3; Options: port(Port), where the request reports
-%   (see above).
+%   (see above), and checked(true): the caller has checked Joints and
+%   Gripper against this robot description already (the planner of
+%   tasks/executor.pl), so they are not checked again.
 
 robot_moveto(R, Joints, Gripper, Options) :-
     must_be_robot_link_(R),
     must_be(list(number), Joints),
     R = robot_link(_, Robot, _, _),
-    check_gripper_(Robot, Gripper),
-    % in degrees, before rounding: 170.004 is out even if 17000 is not
-    robot_check_joints(Robot, Joints),
+    (   option(checked(true), Options)
+    ->  true
+    ;   check_gripper_(Robot, Gripper),
+        % in degrees, before rounding: 170.004 is out even if 17000 is not
+        robot_check_joints(Robot, Joints)
+    ),
     robot_joints_units(Robot, Joints, Units),
-    robot_request(R, moveto(Units, Gripper), ok, Options).
+    robot_request(R, moveto(Units, Gripper), ok, [checked(true)|Options]).
 
 %!  robot_manip(+R, -Joints, -Gripper) is det.
 %
@@ -240,14 +245,18 @@ robot_request(R, Request, Reply) :-
 %!  robot_request(+R, +Request, -Reply, +Options) is det.
 %
 %   As robot_request/3; Options: port(Port), where the request reports
-%   its events and the line it sends.
+%   its events and the line it sends; checked(true): the request was
+%   checked against the robot description already (not again).
 
 robot_request(R, Request, Reply, ReqOptions) :-
     must_be_robot_link_(R),
     must_be(list, ReqOptions),
     request_line(Request, Line),
     R = robot_link(_, Robot, Options, Box),
-    check_request_(Robot, Request),
+    (   option(checked(true), ReqOptions)
+    ->  true
+    ;   check_request_(Robot, Request)
+    ),
     option(retries(Retries), Options, 2),
     option(port(Port), ReqOptions, none),
     arg(4, Box, Port0),

@@ -1,5 +1,6 @@
-# The REPL, interpreter and primitives (issue 8): nothing to build; a
-# bench of the time from the Enter key to the first controller byte.
+# The REPL, interpreter and executor (issues 8, 12): nothing to build; a
+# bench of the time from the Enter key to the first controller byte
+# (before issue 12 and now, in the same run) and of the work per sentence.
 BENCH += bench-repl
 
 .PHONY: bench-repl

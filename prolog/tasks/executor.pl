@@ -322,7 +322,7 @@ device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, S) :-
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    catch(robot_moveto(R, Joints, G, [port(Port)]), E,
+    catch(robot_moveto(R, Joints, G, [port(Port), checked(true)]), E,
           after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
                              G0, G)),
     S = S1.
@@ -332,7 +332,7 @@ device_(gripper(Verb, Units), Port, R, _, S, S) :-
     ->  Request = open(Units)
     ;   Request = close(Units)
     ),
-    robot_request(R, Request, ok, [port(Port)]).
+    robot_request(R, Request, ok, [port(Port), checked(true)]).
 
 must_send_(R) :-
     must_have_robot_(R),
