@@ -293,12 +293,12 @@ test(executor_plan_then_run_events) :-
     executor_context(P, devices(R, none, []), [], Ctx),
     T = com(v(move, []), nil, f(gripper, []),
             tskpln([], [], [gl(onto, head, [loc(of, bolt1, [])])])),
-    primitive(Ctx, form, T, A),
-    primitive(Ctx, resolve, T, _, S0, S1),
-    primitive(Ctx, plan, A, S1, S2, Step),
+    once(primitive(Ctx, form, T, A)),
+    once(primitive(Ctx, resolve, T, _, S0, S1)),
+    once(primitive(Ctx, plan, A, S1, S2, Step)),
     port_events(P, Planned),
     assertion(Planned == []),
-    primitive(Ctx, run, Step, S1, S3),
+    once(primitive(Ctx, run, Step, S1, S3)),
     assertion(S3 == S2),
     port_events(P, Es),
     Es = [equation(_), link_event(_, sent(moveto(_, _), Line))],
@@ -345,3 +345,19 @@ test(vision_sightings_and_device_io_are_events) :-
     assertion(world_part_type(W1, disk, disk)).
 
 :- end_tests(event_port).
+
+:- begin_tests(typed_stop, [cleanup(close_shared_cells)]).
+
+% `stop` typed ahead in a batch file stops a command between two steps,
+% as Ctrl-C does: the report says what was done, and undo is offered.
+test(stop_typed_ahead_stops_between_steps) :-
+    scripted([vision(none)],
+             "open the gripper and close the gripper and open the gripper.\n\c
+              stop\nfind the plate.\n", Out, _, Sent, _),
+    assertion(Sent == ["OPEN 100"]),
+    assertion(has(Out, "stop: the robot is stopped after this step")),
+    assertion(has(Out, "step 2 (close the gripper) failed: stopped")),
+    assertion(has(Out, "Done: open the gripper")),
+    assertion(has(Out, "The plate is at :")).
+
+:- end_tests(typed_stop).

@@ -104,12 +104,43 @@ dialogue_event(D, link_event(_, sent(Request, Line))) :-
 dialogue_event(D, link_event(Spec, Event)) :-
     dialogue_message(D, warning, tskmstr(robot_event(Spec, Event))).
 dialogue_event(_, step(_, _)).
+dialogue_event(D, poll(Answer)) :-
+    (   typed_stop_(D)
+    ->  Answer = stop
+    ;   Answer = go
+    ).
+
 dialogue_event(D, found(Words, HT)) :-
     find_report(Words, HT, Lines),
     forall(member(L, Lines), dialogue_say(D, "~s", [L])).
 dialogue_event(D, unverified(Words)) :-
     dialogue_note(D, "unverified: ~s (no such part in the cell; checked \c
                       against the object library only)", [Words]).
+
+% Between the steps of a command: in batch mode, is the next line, if it
+% is already there, `stop` (typed ahead)?  It is then read (and echoed);
+% any other line waits, unread, for the prompt.
+typed_stop_(dialogue(In, Out, batch, Pending)) :-
+    arg(1, Pending, []),
+    input_ready_(In),
+    read_ahead_line_(In, Line),
+    (   Line \== end_of_file,
+        split_string(Line, " ", " .!", Ws0),
+        exclude(==(""), Ws0, Ws),
+        maplist([W, A]>>(string_lower(W, L), atom_string(A, L)), Ws, As),
+        memberchk(As, [[stop], [stop, the, robot], [stop, it]])
+    ->  format(Out, "> ~s~n", [Line]),
+        dialogue_note(dialogue(In, Out, batch, Pending),
+                      "stop: the robot is stopped after this step", [])
+    ;   Line \== end_of_file
+    ->  nb_setarg(1, Pending, [Line]),
+        fail
+    ;   fail
+    ).
+
+input_ready_(In) :-
+    catch(wait_for_input([In], Ready, 0), _, Ready = [In]),
+    Ready \== [].
 
 % The device I/O label of a controller line (thesis figure 5.2); MANIP
 % is the link's own business and not shown.
@@ -323,6 +354,17 @@ read_line_(In, Line) :-
     (   read_line_to_string(In, Line0)
     ->  Line = Line0
     ;   read_line_to_string(In, Line)
+    ).
+
+read_ahead_line_(In, Line) :-
+    read_line_(In, Line0),
+    (   Line0 == end_of_file
+    ->  Line = end_of_file
+    ;   normalize_space(string(Line1), Line0),
+        (   sub_string(Line1, 0, 1, _, "%")
+        ->  read_ahead_line_(In, Line)
+        ;   Line = Line1
+        )
     ).
 
 read_batch_line_(In, Out, Prompt, Line) :-

@@ -38,7 +38,7 @@
 :- use_module(library(apply)).
 :- use_module(task_library, [task_library_verb_tasks/3, task_head_verb/2]).
 :- use_module(frames, [template_words/2]).
-:- use_module(port, [port_note/3]).
+:- use_module(port, [port_note/3, port_emit/2]).
 
 :- meta_predicate
     interpreter_env(+, :, +, -).
@@ -157,7 +157,7 @@ interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
     reverse(RevTrace, Trace),
     (   Planned = planned(SP1, Rev)
     ->  reverse(Rev, Steps),
-        execute_(Steps, Prims, S1, SP1, S, Done0, Outcome),
+        execute_(Steps, Env, S1, SP1, S, Done0, Outcome),
         (   PlanOnly == true
         ->  Done = []
         ;   Done = Done0
@@ -362,10 +362,9 @@ negate_(false, true).
 
 interpret_steps(Steps0, Env, S0, S, Outcome) :-
     must_be(list, Steps0),
-    Env = env(_, Prims, _, _),
     findall(planned(I, com(v(undo, []), nil, nil, nil), top(1), St),
             nth1(I, Steps0, St), Steps),
-    exec_steps_(Steps, Prims, S0, S, [], _, Result),
+    exec_steps_(Steps, Env, S0, S, [], _, Result),
     (   Result == ok
     ->  Outcome = ok
     ;   Result = failed_at(_, E),
@@ -373,9 +372,10 @@ interpret_steps(Steps0, Env, S0, S, Outcome) :-
     ).
 
 % Execution: every planned step in turn.
-execute_(Steps, Prims, S0, SPlan, S, Done, Outcome) :-
+execute_(Steps, Env, S0, SPlan, S, Done, Outcome) :-
+    Env = env(_, Prims, _, _),
     length(Steps, NS),
-    exec_steps_(Steps, Prims, S0, S1, [], RevDone, Result),
+    exec_steps_(Steps, Env, S0, S1, [], RevDone, Result),
     reverse(RevDone, Done),
     (   Result == ok
     ->  once(call(Prims, keep, S1, SPlan, S)),
@@ -388,15 +388,23 @@ execute_(Steps, Prims, S0, SPlan, S, Done, Outcome) :-
         )
     ).
 
+% Between two steps the port is polled: `stop` typed ahead (a batch
+% file's next line) stops the command there, as Ctrl-C does.
 exec_steps_([], _, S, S, Done, Done, ok).
-exec_steps_([planned(N, _, _, Step)|Ps], Prims, S0, S, Done0, Done, Result) :-
-    catch(( call(Prims, run, Step, S0, S1)
-          ->  true
-          ;   throw(error(tskmstr(step_not_run(N)), _))
-          ),
-          Ball, true),
+exec_steps_([planned(N, _, _, Step)|Ps], Env, S0, S, Done0, Done, Result) :-
+    Env = env(_, Prims, _, flags(_, _, Port)),
+    (   Done0 \== [],
+        port_emit(Port, poll(Poll)),
+        Poll == stop
+    ->  Ball = stopped
+    ;   catch(( call(Prims, run, Step, S0, S1)
+              ->  true
+              ;   throw(error(tskmstr(step_not_run(N)), _))
+              ),
+              Ball, true)
+    ),
     (   var(Ball)
-    ->  exec_steps_(Ps, Prims, S1, S, [done(N, Step, S0)|Done0], Done,
+    ->  exec_steps_(Ps, Env, S1, S, [done(N, Step, S0)|Done0], Done,
                     Result)
     ;   Ball = partial(E, S2)
     ->  S = S2, Done = [done(N, Step, S0)|Done0],
@@ -439,6 +447,8 @@ prolog:message(no_solution(T)) -->
     [ 'No taught task for ~p succeeded'-[T] ].
 prolog:message(interrupted) -->
     [ 'Interrupted: the rest of the command was not executed' ].
+prolog:message(stopped) -->
+    [ 'stopped (stop was typed): the rest of the command was not executed' ].
 prolog:message(error(tskmstr(unsupported_condition(teach)), _)) -->
     !,
     [ 'Conditions ("if ...") are not supported inside a task explanation: \c

@@ -40,6 +40,9 @@ dropped; a question is answered `no`).  Events:
     just written to the controller);
   - found(Words, HT): the frame Words is at HT (world coordinates,
     mm; the `find` primitive);
+  - poll(Answer): asked between two executed steps; the port binds
+    Answer to `stop` when the user has typed `stop` (ahead, in a batch
+    file), else leaves it or binds `go`;
   - step(N, Words): step N of a plan (its words) was executed;
   - unverified(Words): a teach-time step checked against the object
     library only (no part of that kind is in the cell).
@@ -59,6 +62,7 @@ port_event(outcome(_)).
 port_event(link_event(_, _)).
 port_event(step(_, _)).
 port_event(found(_, _)).
+port_event(poll(_)).
 port_event(unverified(_)).
 
 %!  port_emit(+Port, +Event) is det.
