@@ -205,6 +205,7 @@ robot_from_facts_(Facts, Path, robot(Blob, Props)) :-
     one_fact_(Facts, tool(ToolPose)),
     pose_ht_(tool(ToolPose), ToolPose, Tool),
     optional_gripper_(Facts, Gripper),
+    optional_gripper_box_(Facts, GripperBox),
     optional_speed_(Facts, joint_speed, JointSpeed),
     optional_speed_(Facts, gripper_speed, GripperSpeed),
     robot_new_(Rows, Limits, Blob),
@@ -215,7 +216,7 @@ robot_from_facts_(Facts, Path, robot(Blob, Props)) :-
     append([ [ name(Name), length_unit(Unit), joint_count(6), dh(Rows),
                limits(Limits), units(Units), home(Home), base(Base),
                tool(Tool) ],
-             Gripper, JointSpeed, GripperSpeed,
+             Gripper, GripperBox, JointSpeed, GripperSpeed,
              [ closed_form(Closed), file(Path) ]
            ], Props).
 
@@ -229,7 +230,8 @@ known_fact_(F) :-
         ;   throw(robot_file_(bad(F)))
         )
     ;   memberchk(F, [name(_), length_unit(_), home(_), base(_), tool(_),
-                      gripper(_, _), joint_speed(_), gripper_speed(_)])
+                      gripper(_, _), gripper_box(_, _), joint_speed(_),
+                      gripper_speed(_)])
     ->  true
     ;   throw(robot_file_(unknown_fact(F)))
     ).
@@ -316,6 +318,22 @@ optional_gripper_(Facts, Gripper) :-
     ;   Gripper = []
     ).
 
+%   gripper_box(box(X0, Y0, Z0, X1, Y1, Z1), fingers(L)): optional, the
+%   gripper's volume in the tool frame (the length unit), X0 < X1,
+%   Y0 < Y1, Z0 < Z1, its last L (0 =< L =< Z1 - Z0) towards Z1 the
+%   fingers.
+optional_gripper_box_(Facts, GripperBox) :-
+    (   one_fact_opt_(Facts, gripper_box(B, F))
+    ->  (   B = box(X0, Y0, Z0, X1, Y1, Z1), F = fingers(L),
+            maplist(number, [X0, Y0, Z0, X1, Y1, Z1, L]),
+            X0 < X1, Y0 < Y1, Z0 < Z1,
+            L >= 0, L =< Z1 - Z0
+        ->  GripperBox = [gripper_box(B, F)]
+        ;   throw(robot_file_(bad(gripper_box(B, F))))
+        )
+    ;   GripperBox = []
+    ).
+
 %   joint_speed(DegPerSec) and gripper_speed(UnitsPerSec): optional, a
 %   positive number when given.
 optional_speed_(Facts, Name, Speed) :-
@@ -348,13 +366,14 @@ between_(Lo, Hi, X) :-
 %   Property is one of name(Atom), length_unit(mm|m), joint_count(6),
 %   dh([dh(Type,ThetaOffset,D,A,Alpha), ...]), limits([Lo-Hi, ...]),
 %   units([units(PerDegree,Sign), ...]), home(Joints), base(E), tool(Tool),
-%   gripper(width(Min,Max), units(U0,U1)) (when described),
+%   gripper(width(Min,Max), units(U0,U1)) and
+%   gripper_box(box(X0,Y0,Z0,X1,Y1,Z1), fingers(L)) (when described),
 %   joint_speed(DegPerSec) and gripper_speed(UnitsPerSec) (when
 %   described: how fast the controller moves the joints and the
 %   gripper set point), closed_form(Bool) and file(Path).  Semidet when
 %   Property is bound (one property of each name); it fails for
-%   gripper/2, joint_speed/1 or gripper_speed/1 on a robot that does not
-%   describe it.
+%   gripper/2, gripper_box/2, joint_speed/1 or gripper_speed/1 on a robot
+%   that does not describe it.
 %   @error type_error(robot, Robot)
 %   @error domain_error(robot_property, Property) for a property that no
 %          robot has
@@ -383,6 +402,7 @@ robot_property_name_(home, 1).
 robot_property_name_(base, 1).
 robot_property_name_(tool, 1).
 robot_property_name_(gripper, 2).
+robot_property_name_(gripper_box, 2).
 robot_property_name_(joint_speed, 1).
 robot_property_name_(gripper_speed, 1).
 robot_property_name_(closed_form, 1).

@@ -66,7 +66,7 @@ test(load_by_alias) :-
 
 test(property_enumerates, Names == [name, length_unit, joint_count, dh,
                                      limits, units, home, base, tool,
-                                     joint_speed, gripper_speed,
+                                     gripper_box, joint_speed, gripper_speed,
                                      closed_form, file]) :-
     puma_(R),
     findall(N, (robot_property(R, P), functor(P, N, _)), Names).
@@ -225,6 +225,30 @@ test(units_sign_and_scale, [U, Q] == [[100, 200, -30, 400, 500, 600],
 test(units_need_integers, error(type_error(integer, 1.5))) :-
     excalibur_(R),
     robot_units_joints(R, [1, 2, 1.5, 4, 5, 6], _).
+
+% The gripper's volume for the safety checks (doc/kinematics.md).
+test(gripper_box) :-
+    excalibur_(R),
+    robot_property(R, gripper_box(box(-50, -15, -100, 50, 15, 0),
+                                  fingers(40))).
+
+test(gripper_box_is_optional, fail) :-
+    load_variant_([gripper_box(box(-50, -15, -100, 50, 15, 0),
+                               fingers(40))], [], R),
+    robot_property(R, gripper_box(_, _)).
+
+test(gripper_box_empty, P == bad(gripper_box(box(0, 0, 0, 0, 1, 1),
+                                             fingers(0)))) :-
+    bad_file_problem_([gripper_box(box(-50, -15, -100, 50, 15, 0),
+                                   fingers(40))],
+                      [gripper_box(box(0, 0, 0, 0, 1, 1), fingers(0))], P).
+
+test(gripper_box_fingers_longer_than_the_box,
+     P == bad(gripper_box(box(-50, -15, -100, 50, 15, 0), fingers(101)))) :-
+    bad_file_problem_([gripper_box(box(-50, -15, -100, 50, 15, 0),
+                                   fingers(40))],
+                      [gripper_box(box(-50, -15, -100, 50, 15, 0),
+                                   fingers(101))], P).
 
 test(gripper_units, [U0, U1, U2] == [0, 50, 100]) :-
     excalibur_(R),

@@ -61,6 +61,15 @@ tool(xyzrpy(0, 0, 100, 0, 0, 0)).
 %   (OPEN size / CLOSE size, dimensionless in the thesis), linear.
 gripper(width(0, 80), units(0, 100)).
 
+%   The gripper's volume for the safety checks (prolog/world/safety.pl):
+%   a box in the gripper frame (origin between the fingertips, z out of
+%   the gripper), box(X0, Y0, Z0, X1, Y1, Z1), from the flange (z -100)
+%   to the fingertips (z 0), wide enough for the fingers fully open
+%   (80 mm gap and two 10 mm fingers along x, 30 mm deep along y).  Its
+%   last 40 mm towards the fingertips are the fingers, which may enclose
+%   the part being grasped; the rest (the palm) may not.
+gripper_box(box(-50, -15, -100, 50, 15, 0), fingers(40)).
+
 %   Speeds of the controller's interpolated motion (a stand-in, like the
 %   geometry): all joints start and stop together, the largest travel
 %   at joint_speed degrees a second; the gripper set point moves at

@@ -45,3 +45,9 @@ tool(xyzrpy(0, 0, 0, 0, 0, 0)).
 %   0..100 units should one be described.
 joint_speed(60).
 gripper_speed(50).
+
+%   The gripper's volume for the safety checks (doc/kinematics.md), in
+%   metres and in the tool frame, which is the flange here (TOOL is the
+%   identity): a placeholder for a parallel gripper 120 mm long ahead of
+%   the flange, its last 40 mm the fingers.
+gripper_box(box(-0.05, -0.015, 0, 0.05, 0.015, 0.12), fingers(0.04)).

@@ -1,0 +1,738 @@
+/*  Geometric safety: would a target put the gripper, or a part it holds,
+    below the table or inside another part?  Is a goal frame already
+    taken?  Is a grasp or a gripper value allowed?  (Issue 12, section 3.)
+
+    Pure and data-driven: the geometry is the cell's (the table plane,
+    every part type's silhouette extruded to its height) and the robot
+    description's (gripper_box/2); the tolerances are settings.  Nothing
+    here moves anything or keeps any state: each check takes a world
+    model value and answers a verdict, ok or refused(Reason).
+*/
+:- module(safety,
+          [ safety_pose/4,              % +World, +GripperHT, +Options, -V
+            safety_scene/3,             % +World, +Options, -Scene
+            safety_scene_pose/3,        % +Scene, +GripperHT, -Verdict
+            safety_goal_free/4,         % +World, +Target, +Moving, -V
+            safety_grasp/2,             % +World, -Verdict
+            safety_gripper_value/3,     % +Robot, +Units, -Verdict
+            safety_gripper_ht/3,        % +World, +T6, -GripperHT
+            safety_held_parts/2,        % +World, -Parts
+            safety_message//1,          % +Reason
+            safety_reason_text/2        % +Reason, -String
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module(library(pairs)).
+:- use_module(library(settings)).
+:- use_module(world).
+:- use_module('../kinematics').
+
+/** <module> Geometric safety checks of targets, goals, grasps and gripper values
+
+Lengths are millimetres, poses HTs in world coordinates (as
+world_location/3 gives them).  A Verdict is `ok` or `refused(Reason)`,
+Reason one of
+
+    below_table(What, Depth)     What (gripper or part(P)) would reach
+                                 Depth mm below the table surface
+    inside(What, Part, Depth)    What would be Depth mm inside Part
+    occupied(Node, Part)         Part already stands on the frame Node
+    holding(Part)                the gripper already holds Part
+    gripper_range(U, Lo, Hi)     gripper value U outside Lo..Hi units
+    gripper_not_whole(U)         gripper value U is not an integer
+
+each rendered in words by safety_message//1 (and by prolog:message//1
+for safety_refused(Reason) and error(tskmstr(unsafe(Reason)), _)).
+
+The volumes (doc/world.md, "Safety"):
+
+  - a part is its silhouette extruded over its height, z in [-H, 0] of
+    its reference frame; each shape is a convex piece (a circle the
+    regular polygon circumscribing it, a concave polygon its convex
+    hull); holes are not cut out;
+  - the gripper is the robot description's gripper_box(Box, fingers(L)),
+    a box in the gripper frame; its last L mm towards the fingertips are
+    the fingers, which may enclose the part being grasped;
+  - two volumes collide when they overlap by more than the clearance
+    along every separating axis (the separating-axis test on convex
+    prisms); the depth reported is the least overlap, how far one would
+    have to move to clear the other.
+*/
+
+:- setting(clearance, number, 1.0,
+           'Overlap (mm) below which two volumes, or a volume and the \c
+            table, only touch: a part set down on another, or on the \c
+            table, is not inside it').
+:- setting(circle_sides, positive_integer, 16,
+           'Sides of the regular polygon that stands for a circle of a \c
+            silhouette (it circumscribes the circle)').
+
+% ----------------------------------------------------------------------
+% Poses
+
+%!  safety_pose(+World, +GripperHT, +Options, -Verdict) is det.
+%
+%   Would the gripper frame at GripperHT (world coordinates), and the
+%   parts it holds, be safe?  Refused when the gripper box, a gripper
+%   frame or a held part would be below the table surface (the deepest
+%   point is reported), or else when the gripper box or a held part
+%   would be inside another part (the deepest overlap is reported).
+%   Options:
+%
+%     - held(Parts)  a part, a list of parts or `none`: what moves with
+%       the gripper, at its present location relative to the gripper.
+%       Default: the parts of World's tool assembly (world_held_parts/2).
+%     - grasp(Part)  the part being grasped at this target (`none` by
+%       default): the fingers may enclose it, the rest of the box not.
+%     - insert(Part) the part a held part is inserted into at this
+%       target (the target of an `into` move; `none` by default): the
+%       held parts may enter it, the gripper not.
+%     - clearance(Mm) instead of the setting safety:clearance.
+%
+%   @error type_error(world, W), type_error(ht, HT), type_error(list, O)
+%   @error domain_error(safety_option, O) for an unknown option
+%   @error tskmstr(unknown_part(P)) for a held, grasped or inserted
+%          part the world model does not know
+%   @error tskmstr(fixed_to_world(Node)) when the arm holds a part
+%          clamped to the world
+
+safety_pose(World, GripperHT, Options, Verdict) :-
+    safety_scene(World, Options, Scene),
+    safety_scene_pose(Scene, GripperHT, Verdict).
+
+%!  safety_scene(+World, +Options, -Scene) is det.
+%
+%   Everything of safety_pose/4 that does not depend on the target: the
+%   obstacles in world coordinates, the gripper box and the held parts
+%   relative to the gripper.  For many targets in one world (the
+%   waypoints of a path), make the scene once and check each target
+%   with safety_scene_pose/3.  Options and errors as safety_pose/4.
+
+safety_scene(World, Options, Scene) :-
+    world_meta(World, meta(Robot, _, Parts, _, _, TableZ)),
+    must_be(list, Options),
+    maplist(check_option_, Options),
+    (   option(clearance(Tol), Options)
+    ->  true
+    ;   setting(clearance, Tol)
+    ),
+    setting(circle_sides, Sides),
+    (   option(held(Held0), Options)
+    ->  held_list_(Held0, Held)
+    ;   safety_held_parts(World, Held)
+    ),
+    option(grasp(Grasp), Options, none),
+    option(insert(Insert), Options, none),
+    maplist(known_part_(Parts), Held),
+    exclude(==(none), [Grasp, Insert], Named),
+    maplist(known_part_(Parts), Named),
+    gripper_volume_(Robot, Sides, Box, Palm),
+    gripper_frames_(World, Frames),
+    maplist(held_part_(World, Sides), Held, HeldParts),
+    findall(obstacle(P, HT, Pieces),
+            ( member(P-Type, Parts),
+              \+ memberchk(P, Held),
+              world_location(World, node(P, P), HT),
+              part_pieces_(World, Type, Sides, Local),
+              maplist(obstacle_piece_(HT), Local, Pieces)
+            ),
+            Obstacles),
+    Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, HeldParts,
+                         Obstacles, Grasp, Insert).
+
+check_option_(O) :-
+    (   var(O)
+    ->  instantiation_error(O)
+    ;   O = held(P), ( atom(P) ; is_list(P) )
+    ->  true
+    ;   O = grasp(P), atom(P)
+    ->  true
+    ;   O = insert(P), atom(P)
+    ->  true
+    ;   O = clearance(C), number(C), C >= 0
+    ->  true
+    ;   domain_error(safety_option, O)
+    ).
+
+held_list_(none, []) :- !.
+held_list_(Ps, Ps) :- is_list(Ps), !, must_be(list(atom), Ps).
+held_list_(P, [P]).
+
+known_part_(Parts, P) :-
+    (   memberchk(P-_, Parts)
+    ->  true
+    ;   throw(error(tskmstr(unknown_part(P)), _))
+    ).
+
+%!  safety_held_parts(+World, -Parts) is det.
+%
+%   The parts of World's tool assembly (what moves with the arm), the
+%   one nearest the gripper first (fewest arcs from the last link), so
+%   that a pallet carried with its bolts on it comes before them.
+%   @error tskmstr(fixed_to_world(Node)) as world_tool_assembly/2
+
+safety_held_parts(World, Parts) :-
+    world_tool_assembly(World, Assembly),
+    world_parts(World, All),
+    findall(N-P, ( member(P-_, All),
+                   world_tool_path(Assembly, node(P, P), Steps),
+                   length(Steps, N) ),
+            Pairs),
+    keysort(Pairs, Sorted),
+    pairs_values(Sorted, Parts).
+
+% The gripper box and its palm (the box without the fingers), pieces in
+% the gripper frame, or none for a robot without a gripper_box.
+gripper_volume_(Robot, _, none, none) :-
+    Robot == none,
+    !.
+gripper_volume_(Robot, _, Box, Palm) :-
+    (   robot_property(Robot, gripper_box(B0, fingers(L0))),
+        robot_property(Robot, length_unit(U))
+    ->  unit_mm_(U, S),
+        box_pieces_(B0, L0, S, Box, Palm)
+    ;   Box = none,
+        Palm = none
+    ).
+
+% Tabled: a pure function of the robot description's numbers.
+:- table box_pieces_/5.
+
+box_pieces_(box(X0a, Y0a, Z0a, X1a, Y1a, Z1a), L0, S, Box, Palm) :-
+    maplist(scaled_(S), [X0a, Y0a, Z0a, X1a, Y1a, Z1a, L0],
+            [X0, Y0, Z0, X1, Y1, Z1, L]),
+    Rect = [X0-Y0, X1-Y0, X1-Y1, X0-Y1],
+    poly_piece_(Rect, Z0, Z1, Box),
+    Zp is Z1 - L,
+    (   Zp > Z0
+    ->  poly_piece_(Rect, Z0, Zp, Palm)
+    ;   Palm = none
+    ).
+
+scaled_(S, A, B) :-
+    B is A * S.
+
+unit_mm_(m, 1000) :- !.
+unit_mm_(_, 1).
+
+% The origins of the gripper's frames (gripper and tool features), in
+% the gripper frame: they must stay above the table too.
+gripper_frames_(World, Frames) :-
+    findall(V,
+            ( world_node(World, node(F, gripper)),
+              (   F == gripper
+              ->  V = v(0.0, 0.0, 0.0)
+              ;   world_locate(World, node(gripper, gripper),
+                               node(F, gripper), HT),
+                  HT = ht(_, _, _, V)
+              )
+            ),
+            Frames).
+
+% A held part: its pieces in the gripper frame.
+% An obstacle's piece: the local piece and its bounding sphere's centre
+% in the world; the piece itself is placed only when something comes
+% near it.
+obstacle_piece_(HT, Local, op(Local, C)) :-
+    Local = lpiece(_, _, _, _, C0, _),
+    C0 = c(X, Y, Z),
+    point_world_(HT, v(X, Y, Z), C).
+
+held_part_(World, Sides, P, held(P, Pieces)) :-
+    world_part_type(World, P, Type),
+    world_locate(World, node(gripper, gripper), node(P, P), Rel),
+    part_pieces_(World, Type, Sides, Local0),
+    maplist(piece_moved_(Rel), Local0, Pieces).
+
+%!  safety_scene_pose(+Scene, +GripperHT, -Verdict) is det.
+%
+%   safety_pose/4 for a scene made by safety_scene/3.
+%   @error type_error(safety_scene, S), type_error(ht, HT)
+
+safety_scene_pose(Scene, G, Verdict) :-
+    (   compound(Scene),
+        Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, Held,
+                             Obstacles, Grasp, Insert)
+    ->  true
+    ;   must_be(nonvar, Scene),
+        type_error(safety_scene, Scene)
+    ),
+    must_be_ht_(G),
+    gripper_world_(G, Box, Frames, GPoints, GPiece),
+    maplist(held_world_(G), Held, HeldW),
+    (   table_violation_(TableZ, Tol, GPoints, HeldW, Reason)
+    ->  Verdict = refused(Reason)
+    ;   piece_world_opt_(G, Palm, PalmW),
+        findall(D-inside(What, O, D),
+                collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp,
+                           Insert, What, O, D),
+                Hits),
+        Hits \== []
+    ->  max_member(_-Reason, Hits),
+        Verdict = refused(Reason)
+    ;   Verdict = ok
+    ).
+
+must_be_ht_(G) :-
+    (   compound(G),
+        G = ht(v(A, B, C), v(D, E, F), v(H, I, J), v(K, L, M)),
+        maplist(number, [A, B, C, D, E, F, H, I, J, K, L, M])
+    ->  true
+    ;   must_be(nonvar, G),
+        type_error(ht, G)
+    ).
+
+gripper_world_(G, Box, Frames, Points, Piece) :-
+    maplist(point_world_(G), Frames, FramePoints),
+    (   Box == none
+    ->  Piece = none,
+        Points = FramePoints
+    ;   piece_world_(G, Box, Piece),
+        Piece = wpiece(Verts, _, _, _, _),
+        append(FramePoints, Verts, Points)
+    ).
+
+piece_world_opt_(_, none, none) :- !.
+piece_world_opt_(G, Local, W) :- piece_world_(G, Local, W).
+
+held_world_(G, held(P, Pieces), held(P, W)) :-
+    maplist(piece_world_(G), Pieces, W).
+
+% The deepest point below the table: the gripper's (box corners and
+% frame origins) or a held part's.
+table_violation_(TableZ, Tol, GPoints, HeldW, below_table(What, Depth)) :-
+    findall(D-W,
+            ( (   W = gripper,
+                  lowest_z_(GPoints, Z)
+              ;   member(held(P, Pieces), HeldW),
+                  W = part(P),
+                  findall(V, ( member(wpiece(Vs, _, _, _, _), Pieces),
+                               member(V, Vs) ), Vs1),
+                  lowest_z_(Vs1, Z)
+              ),
+              D is TableZ - Z,
+              D > Tol
+            ),
+            Below),
+    Below \== [],
+    max_member(Depth-What, Below).
+
+lowest_z_([v(_, _, Z0)|Vs], Z) :-
+    lowest_z_(Vs, Z0, Z).
+
+lowest_z_([], Z, Z).
+lowest_z_([v(_, _, Zi)|Vs], Z0, Z) :-
+    Z1 is min(Z0, Zi),
+    lowest_z_(Vs, Z1, Z).
+
+% What collides with obstacle O, Depth mm deep.  The fingers may
+% enclose the part being grasped (only the palm is tested against it);
+% held parts may enter the part they are inserted into.
+collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
+           What, O, Depth) :-
+    member(obstacle(O, HT, OPieces), Obstacles),
+    (   What = gripper,
+        (   O == Grasp
+        ->  Piece = PalmW
+        ;   Piece = GPiece
+        ),
+        Piece \== none,
+        pieces_depth_(Tol, [Piece], HT, OPieces, Depth)
+    ;   O \== Insert,
+        member(held(P, Pieces), HeldW),
+        What = part(P),
+        pieces_depth_(Tol, Pieces, HT, OPieces, Depth)
+    ).
+
+pieces_depth_(Tol, As, HT, Bs, Depth) :-
+    findall(D, ( member(A, As),
+                 member(op(Local, C), Bs),
+                 A = wpiece(_, _, _, CA, RA),
+                 Local = lpiece(_, _, _, _, _, RB),
+                 spheres_meet_(CA, RA, C, RB, Tol),
+                 axis_meets_(A, HT, Local, Tol),
+                 piece_world_(HT, Local, B),
+                 sat_depth_(Tol, A, B, D) ),
+            Ds),
+    max_list(Ds, Depth).
+
+% The obstacle's own axis, tested before it is placed: along the z axis
+% of its frame it spans [Z0, Z1] from its origin, whatever its outline.
+axis_meets_(wpiece(Vs, _, _, _, _), HT, lpiece(_, _, Z0, Z1, _, _), Tol) :-
+    HT = ht(_, _, v(Ax, Ay, Az), v(Px, Py, Pz)),
+    O is Px * Ax + Py * Ay + Pz * Az,
+    project_(Vs, v(Ax, Ay, Az), Min, Max),
+    min(Max - (O + Z0), (O + Z1) - Min) > Tol.
+
+spheres_meet_(v(Ax, Ay, Az), RA, v(Bx, By, Bz), RB, Tol) :-
+    Dist is sqrt((Ax - Bx) ** 2 + (Ay - By) ** 2 + (Az - Bz) ** 2),
+    Dist < RA + RB - Tol.
+
+% ----------------------------------------------------------------------
+% Volumes: convex prisms
+%
+% A local piece is lpiece(Polygon, Dirs, Z0, Z1, Centre, Radius): a
+% convex polygon (X-Y corners, counterclockwise) extruded over z in
+% [Z0, Z1] of some frame, the unit directions of its edges (one of each
+% parallel pair) and a bounding sphere.  In world coordinates it is
+% wpiece(Corners, Normals, Edges, Centre, Radius): the corners, the face
+% normals and edge directions (the prism's axis among both), and the
+% sphere.
+
+part_pieces_(World, Type, Sides, Pieces) :-
+    world_object_type(World, Type, Props),
+    option(height(H), Props),
+    option(silhouette(Shapes), Props),
+    silhouette_pieces_(H, Shapes, Sides, Pieces).
+
+% A pure function of the object library's data, tabled so that each
+% silhouette is made into pieces once per process, not once per check.
+:- table silhouette_pieces_/4.
+
+silhouette_pieces_(H, Shapes, Sides, Pieces) :-
+    Z0 is -H,
+    foldl(shape_piece_(Sides, Z0), Shapes, Pieces, []).
+
+shape_piece_(_, _, hole(_), Ps, Ps) :- !.
+shape_piece_(Sides, Z0, Shape, [P|Ps], Ps) :-
+    shape_polygon_(Shape, Sides, Poly),
+    poly_piece_(Poly, Z0, 0, P).
+
+shape_polygon_(circle(X, Y, R), N, Poly) :-
+    Rc is R / cos(pi / N),
+    N1 is N - 1,
+    findall(Px-Py, ( between(0, N1, I),
+                     T is 2 * pi * I / N,
+                     Px is X + Rc * cos(T),
+                     Py is Y + Rc * sin(T) ),
+            Poly).
+shape_polygon_(rect(Cx, Cy, W, H, Deg), _, Poly) :-
+    C is cos(Deg * pi / 180), S is sin(Deg * pi / 180),
+    Hw is W / 2, Hh is H / 2,
+    findall(Px-Py, ( member(A-B, [(-Hw)-(-Hh), Hw-(-Hh), Hw-Hh, (-Hw)-Hh]),
+                     Px is Cx + A * C - B * S,
+                     Py is Cy + A * S + B * C ),
+            Poly).
+shape_polygon_(polygon(Ps), _, Hull) :-
+    convex_hull_(Ps, Hull).
+
+% Andrew's monotone chain: the hull, counterclockwise, no collinear
+% corners.
+convex_hull_(Ps, Hull) :-
+    maplist(float_point_, Ps, Fs),
+    sort(Fs, Sorted),
+    half_hull_(Sorted, Lower),
+    reverse(Sorted, Rev),
+    half_hull_(Rev, Upper),
+    append(L1, [_], Lower),
+    append(U1, [_], Upper),
+    append(L1, U1, Hull).
+
+float_point_(X-Y, Xf-Yf) :-
+    Xf is float(X),
+    Yf is float(Y).
+
+half_hull_(Ps, Hull) :-
+    foldl(hull_push_, Ps, [], RevHull),
+    reverse(RevHull, Hull).
+
+hull_push_(P, Stack0, Stack) :-
+    (   Stack0 = [B, A|Rest],
+        cross2_(A, B, P, Z),
+        Z =< 0
+    ->  hull_push_(P, [A|Rest], Stack)
+    ;   Stack = [P|Stack0]
+    ).
+
+cross2_(Ax-Ay, Bx-By, Cx-Cy, Z) :-
+    Z is (Bx - Ax) * (Cy - Ay) - (By - Ay) * (Cx - Ax).
+
+poly_piece_(Poly, Z0, Z1, lpiece(Poly, Dirs, Z0, Z1, c(Cx, Cy, Cz), R)) :-
+    Poly = [First|_],
+    append(Poly, [First], Closed),
+    edge_dirs_(Closed, [], Dirs),
+    pairs_keys_values(Poly, Xs, Ys),
+    min_list(Xs, X0), max_list(Xs, X1),
+    min_list(Ys, Y0), max_list(Ys, Y1),
+    Cx is (X0 + X1) / 2, Cy is (Y0 + Y1) / 2, Cz is (Z0 + Z1) / 2,
+    R is sqrt((X1 - X0) ** 2 + (Y1 - Y0) ** 2 + (Z1 - Z0) ** 2) / 2.
+
+edge_dirs_([_], Dirs0, Dirs) :-
+    !,
+    reverse(Dirs0, Dirs).
+edge_dirs_([Ax-Ay, Bx-By|Ps], Dirs0, Dirs) :-
+    Dx is Bx - Ax, Dy is By - Ay,
+    L is sqrt(Dx * Dx + Dy * Dy),
+    (   L > 1.0e-9,
+        Ux is Dx / L, Uy is Dy / L,
+        \+ ( member(Vx-Vy, Dirs0), abs(Ux * Vy - Uy * Vx) < 1.0e-9 )
+    ->  edge_dirs_([Bx-By|Ps], [Ux-Uy|Dirs0], Dirs)
+    ;   edge_dirs_([Bx-By|Ps], Dirs0, Dirs)
+    ).
+
+% A local piece given in frame F, expressed in the frame in which F is
+% at Rel: the corners are moved, so the prism is kept as a general
+% convex polyhedron given by its corners, normals and edges in the
+% gripper frame, wrapped as moved(...) and placed by piece_world_/3.
+piece_moved_(Rel, Local, moved(W)) :-
+    piece_world_(Rel, Local, W).
+
+%!  piece_world_(+HT, +Piece, -WPiece) is det.
+%   Piece (lpiece/6 in a frame at HT, or moved(WPiece0) already in
+%   that frame) in the coordinates HT is given in.
+piece_world_(HT, moved(wpiece(Vs0, Ns0, Es0, C0, R)),
+             wpiece(Vs, Ns, Es, C, R)) :-
+    !,
+    maplist(point_world_(HT), Vs0, Vs),
+    maplist(dir_world_(HT), Ns0, Ns),
+    maplist(dir_world_(HT), Es0, Es),
+    point_world_(HT, C0, C).
+piece_world_(HT, lpiece(Poly, Dirs, Z0, Z1, c(X, Y, Z), R),
+             wpiece(Vs, [Az|Ns], [Az|Es], C, R)) :-
+    findall(V, ( member(Zi, [Z0, Z1]),
+                 member(Px-Py, Poly),
+                 point_world_(HT, v(Px, Py, Zi), V) ),
+            Vs),
+    dir_world_(HT, v(0, 0, 1), Az),
+    maplist(normal_world_(HT), Dirs, Ns),
+    maplist(edge_world_(HT), Dirs, Es),
+    point_world_(HT, v(X, Y, Z), C).
+
+normal_world_(HT, Dx-Dy, N) :-
+    Ny is -Dx,
+    dir_world_(HT, v(Dy, Ny, 0), N).
+
+edge_world_(HT, Dx-Dy, E) :-
+    dir_world_(HT, v(Dx, Dy, 0), E).
+
+point_world_(ht(v(Nx, Ny, Nz), v(Ox, Oy, Oz), v(Ax, Ay, Az),
+                v(Px, Py, Pz)),
+             v(X, Y, Z), v(Wx, Wy, Wz)) :-
+    Wx is Px + X * Nx + Y * Ox + Z * Ax,
+    Wy is Py + X * Ny + Y * Oy + Z * Ay,
+    Wz is Pz + X * Nz + Y * Oz + Z * Az.
+
+dir_world_(ht(v(Nx, Ny, Nz), v(Ox, Oy, Oz), v(Ax, Ay, Az), _),
+           v(X, Y, Z), v(Wx, Wy, Wz)) :-
+    Wx is X * Nx + Y * Ox + Z * Ax,
+    Wy is X * Ny + Y * Oy + Z * Ay,
+    Wz is X * Nz + Y * Oz + Z * Az.
+
+% sat_depth_(+Tol, +A, +B, -Depth) is semidet: the convex prisms A and
+% B overlap by Depth > Tol along every axis that could separate them
+% (the face normals of both and the cross products of their edges);
+% fails as soon as one axis shows at most Tol (the caller has tested
+% the bounding spheres first).
+sat_depth_(Tol, wpiece(VA, NA, EA, _, _), wpiece(VB, NB, EB, _, _),
+           Depth) :-
+    axes_overlap_(NA, VA, VB, Tol, inf, D1),
+    axes_overlap_(NB, VA, VB, Tol, D1, D2),
+    cross_overlap_(EA, EB, VA, VB, Tol, D2, Depth).
+
+axes_overlap_([], _, _, _, D, D).
+axes_overlap_([U|Us], VA, VB, Tol, D0, D) :-
+    overlap_(U, VA, VB, Ov),
+    Ov > Tol,
+    D1 is min(D0, Ov),
+    axes_overlap_(Us, VA, VB, Tol, D1, D).
+
+cross_overlap_([], _, _, _, _, D, D).
+cross_overlap_([E|Es], EB, VA, VB, Tol, D0, D) :-
+    crosses_(EB, E, Axes),
+    axes_overlap_(Axes, VA, VB, Tol, D0, D1),
+    cross_overlap_(Es, EB, VA, VB, Tol, D1, D).
+
+crosses_([], _, []).
+crosses_([v(X2, Y2, Z2)|Es], E1, Axes) :-
+    E1 = v(X1, Y1, Z1),
+    Cx is Y1 * Z2 - Z1 * Y2,
+    Cy is Z1 * X2 - X1 * Z2,
+    Cz is X1 * Y2 - Y1 * X2,
+    L is sqrt(Cx * Cx + Cy * Cy + Cz * Cz),
+    (   L > 1.0e-6
+    ->  Ux is Cx / L, Uy is Cy / L, Uz is Cz / L,
+        Axes = [v(Ux, Uy, Uz)|Axes1]
+    ;   Axes = Axes1
+    ),
+    crosses_(Es, E1, Axes1).
+
+overlap_(U, VA, VB, Ov) :-
+    project_(VA, U, MinA, MaxA),
+    project_(VB, U, MinB, MaxB),
+    Ov is min(MaxA - MinB, MaxB - MinA).
+
+project_([v(X, Y, Z)|Vs], v(Ux, Uy, Uz), Min, Max) :-
+    P is X * Ux + Y * Uy + Z * Uz,
+    project_(Vs, Ux, Uy, Uz, P, P, Min, Max).
+
+project_([], _, _, _, Min, Max, Min, Max).
+project_([v(X, Y, Z)|Vs], Ux, Uy, Uz, Min0, Max0, Min, Max) :-
+    P is X * Ux + Y * Uy + Z * Uz,
+    (   P < Min0
+    ->  project_(Vs, Ux, Uy, Uz, P, Max0, Min, Max)
+    ;   P > Max0
+    ->  project_(Vs, Ux, Uy, Uz, Min0, P, Min, Max)
+    ;   project_(Vs, Ux, Uy, Uz, Min0, Max0, Min, Max)
+    ).
+
+%!  safety_gripper_ht(+World, +T6, -GripperHT) is det.
+%
+%   Where the gripper frame is in the world when the arm is at T6 (the
+%   world model's T6, mm, as a task equation gives it): E . T6 . TOOL.
+%   The GripperHT to check for a motion to T6.
+%   @error type_error(world, W), type_error(ht, T6)
+
+safety_gripper_ht(World, T6, G) :-
+    must_be_ht_(T6),
+    world_base(World, E),
+    world_arc_between(World, node(t6, robot), node(gripper, gripper),
+                      arc(_, _, t(_, Tool), _, _)),
+    ht_compose_list([E, T6, Tool], G).
+
+% ----------------------------------------------------------------------
+% Goals, grasps and gripper values
+
+%!  safety_goal_free(+World, +Target, +Moving, -Verdict) is det.
+%
+%   Is the frame Target (a node) free for Moving (a part, or gripper)
+%   to be set on it?  Refused with occupied(Target, Part) when another
+%   part stands on it: a frame of Part is joined to Target by a
+%   conjunction arc (on, in or at: a part placed onto, into or to it, in
+%   the cell file or by a move).  Parts that move with the arm do not
+%   count (the motion takes them away), nor does the gripper, nor
+%   Target's own part.  A target node(xyzrpy(...), world) is always free
+%   (a move to an xyzrpy makes a fresh one).
+%
+%   @error type_error(world, W), instantiation_error
+%   @error tskmstr(unknown_frame(Target)) for a frame World lacks
+%   @error tskmstr(fixed_to_world(Node)) as world_tool_assembly/2
+
+safety_goal_free(World, Target, Moving, Verdict) :-
+    must_be(ground, Target),
+    must_be(atom, Moving),
+    (   Target = node(xyzrpy(_, _, _, _, _, _), world)
+    ->  Verdict = ok
+    ;   \+ world_node(World, Target)
+    ->  throw(error(tskmstr(unknown_frame(Target)), _))
+    ;   Target = node(_, TargetPart),
+        safety_held_parts(World, Carried),
+        findall(By,
+                ( world_arc(World, arc(N1, _, t(Label, _), _, N2)),
+                  memberchk(Label, [on, in, at]),
+                  (   N1 == Target
+                  ->  N2 = node(_, By)
+                  ;   N2 == Target
+                  ->  N1 = node(_, By)
+                  ),
+                  \+ memberchk(By, [Moving, TargetPart, gripper, world,
+                                    robot]),
+                  \+ memberchk(By, Carried)
+                ),
+                Bys),
+        (   Bys = [By|_]
+        ->  Verdict = refused(occupied(Target, By))
+        ;   Verdict = ok
+        )
+    ).
+
+%!  safety_grasp(+World, -Verdict) is det.
+%
+%   May the gripper grasp (close onto a part, or be affixed to one)?
+%   Refused with holding(Part) when it already holds a part: Part is the
+%   one nearest the gripper in the tool assembly (or the clamped part,
+%   when the arm is affixed to one).
+%   @error type_error(world, W)
+
+safety_grasp(World, Verdict) :-
+    catch(safety_held_parts(World, Held),
+          error(tskmstr(fixed_to_world(node(_, P))), _),
+          Held = [P]),
+    (   Held = [Part|_]
+    ->  Verdict = refused(holding(Part))
+    ;   Verdict = ok
+    ).
+
+%!  safety_gripper_value(+Robot, +Units, -Verdict) is det.
+%
+%   May the gripper be sent to opening Units (OPEN Units / CLOSE
+%   Units)?  Refused with gripper_range(Units, Lo, Hi) outside the robot
+%   description's gripper(_, units(U0, U1)) and with
+%   gripper_not_whole(Units) for a number that is not an integer (the
+%   controller takes integers).  A robot that describes no gripper, or
+%   `none`, leaves the range to the controller (as robot_link does).
+%   @error type_error(number, Units), type_error(robot, Robot)
+
+safety_gripper_value(Robot, Units, Verdict) :-
+    must_be(number, Units),
+    (   \+ integer(Units)
+    ->  Verdict = refused(gripper_not_whole(Units))
+    ;   Robot \== none,
+        robot_property(Robot, gripper(_, units(U0, U1)))
+    ->  Lo is min(U0, U1),
+        Hi is max(U0, U1),
+        (   between(Lo, Hi, Units)
+        ->  Verdict = ok
+        ;   Verdict = refused(gripper_range(Units, Lo, Hi))
+        )
+    ;   Robot \== none
+    ->  must_be_robot_(Robot),
+        Verdict = ok
+    ;   Verdict = ok
+    ).
+
+must_be_robot_(Robot) :-
+    robot_property(Robot, name(_)).
+
+% ----------------------------------------------------------------------
+% Messages
+
+%!  safety_message(+Reason)// is det.
+%
+%   The words of a refusal, as prolog:message//1 lines (Format-Args):
+%   "the gripper would be 12.3 mm below the table", "the held nut would
+%   be 4.0 mm inside the bolt2", "the head of the bolt2 is occupied by
+%   the nut", "the gripper already holds the nut", "gripper value 150 is
+%   outside 0..100 units".
+
+safety_message(below_table(What, D)) -->
+    what_(What),
+    [ ' would be ~1f mm below the table'-[D] ].
+safety_message(inside(What, Part, D)) -->
+    what_(What),
+    [ ' would be ~1f mm inside the ~w'-[D, Part] ].
+safety_message(occupied(Node, By)) -->
+    frame_(Node),
+    [ ' is occupied by the ~w'-[By] ].
+safety_message(holding(P)) -->
+    [ 'the gripper already holds the ~w'-[P] ].
+safety_message(gripper_range(U, Lo, Hi)) -->
+    [ 'gripper value ~w is outside ~w..~w units'-[U, Lo, Hi] ].
+safety_message(gripper_not_whole(U)) -->
+    [ 'gripper value ~w is not a whole number of units'-[U] ].
+
+what_(gripper) --> [ 'the gripper' ].
+what_(part(P)) --> [ 'the held ~w'-[P] ].
+
+frame_(node(F, world)) --> !, [ 'the ~w'-[F] ].
+frame_(node(P, P)) --> !, [ 'the ~w'-[P] ].
+frame_(node(F, P)) --> [ 'the ~w of the ~w'-[F, P] ].
+
+%!  safety_reason_text(+Reason, -String) is det.
+%   The words of safety_message//1 as one string.
+safety_reason_text(Reason, String) :-
+    phrase(safety_message(Reason), Lines),
+    foldl([L, S0, S]>>( (   L = Fmt-Args
+                        ->  format(string(S1), Fmt, Args)
+                        ;   format(string(S1), L, [])
+                        ),
+                        string_concat(S0, S1, S) ),
+          Lines, "", String).
+
+:- multifile prolog:message//1.
+
+prolog:message(safety_refused(Reason)) -->
+    safety_message(Reason).
+prolog:message(error(tskmstr(unsafe(Reason)), _)) -->
+    safety_message(Reason).
