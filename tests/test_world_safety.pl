@@ -181,6 +181,16 @@ test(into_a_part_from_the_side, [true(about_(D, 5.0))]) :-
     xyzrpy_pose_(xyzrpy(450, -240, 2, 0, 180, 0), G),
     safety_pose(W, G, [], refused(inside(gripper, plate, D))).
 
+% Tilted, the gripper box passes the post's top edge: only a cross
+% product of two edges separates them (the face normals alone would see
+% 4 mm of overlap); 12 mm nearer it is inside.
+test(tilted_edges_need_the_cross_axes, [true(about_(D, 5.0))]) :-
+    own_(W),
+    xyzrpy_pose_(xyzrpy(302, -226, 89, 129, 19, 82), G0),
+    safety_pose(W, G0, [], ok),
+    xyzrpy_pose_(xyzrpy(302, -214, 89, 129, 19, 82), G),
+    safety_pose(W, G, [], refused(inside(gripper, post, D))).
+
 % The clearance tolerance is data: 0.8 mm into the bolt's head is
 % contact at the default 1 mm, inside at 0.5 mm.
 test(clearance_is_an_option, V0 == ok) :-

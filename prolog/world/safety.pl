@@ -264,7 +264,10 @@ safety_scene_pose(Scene, G, Verdict) :-
     maplist(held_world_(G), Held, HeldW),
     (   table_violation_(TableZ, Tol, GPoints, HeldW, Reason)
     ->  Verdict = refused(Reason)
-    ;   piece_world_opt_(G, Palm, PalmW),
+    ;   (   Grasp == none
+        ->  PalmW = none
+        ;   piece_world_opt_(G, Palm, PalmW)
+        ),
         findall(D-inside(What, O, D),
                 collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp,
                            Insert, What, O, D),
@@ -290,7 +293,7 @@ gripper_world_(G, Box, Frames, Points, Piece) :-
     ->  Piece = none,
         Points = FramePoints
     ;   piece_world_(G, Box, Piece),
-        Piece = wpiece(Verts, _, _, _, _),
+        Piece = wpiece(Verts, _, _, _),
         append(FramePoints, Verts, Points)
     ).
 
@@ -308,7 +311,7 @@ table_violation_(TableZ, Tol, GPoints, HeldW, below_table(What, Depth)) :-
                   lowest_z_(GPoints, Z)
               ;   member(held(P, Pieces), HeldW),
                   W = part(P),
-                  findall(V, ( member(wpiece(Vs, _, _, _, _), Pieces),
+                  findall(V, ( member(wpiece(Vs, _, _, _), Pieces),
                                member(V, Vs) ), Vs1),
                   lowest_z_(Vs1, Z)
               ),
@@ -346,21 +349,32 @@ collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
         pieces_depth_(Tol, Pieces, HT, OPieces, Depth)
     ).
 
+% The deepest overlap of a moving piece in As with an obstacle piece in
+% Bs (at HT); fails when none overlaps by more than Tol.
 pieces_depth_(Tol, As, HT, Bs, Depth) :-
-    findall(D, ( member(A, As),
-                 member(op(Local, C), Bs),
-                 A = wpiece(_, _, _, CA, RA),
-                 Local = lpiece(_, _, _, _, _, RB),
-                 spheres_meet_(CA, RA, C, RB, Tol),
-                 axis_meets_(A, HT, Local, Tol),
-                 piece_world_(HT, Local, B),
-                 sat_depth_(Tol, A, B, D) ),
-            Ds),
-    max_list(Ds, Depth).
+    foldl(piece_depth_(Tol, HT, Bs), As, none, Depth),
+    Depth \== none.
+
+piece_depth_(Tol, HT, Bs, A, D0, D) :-
+    foldl(pair_depth_(Tol, HT, A), Bs, D0, D).
+
+pair_depth_(Tol, HT, A, op(Local, C), D0, D) :-
+    A = wpiece(_, _, CA, RA),
+    Local = lpiece(_, _, _, _, _, RB),
+    (   spheres_meet_(CA, RA, C, RB, Tol),
+        axis_meets_(A, HT, Local, Tol),
+        piece_world_(HT, Local, B),
+        sat_depth_(Tol, A, B, D1)
+    ->  (   D0 == none
+        ->  D = D1
+        ;   D is max(D0, D1)
+        )
+    ;   D = D0
+    ).
 
 % The obstacle's own axis, tested before it is placed: along the z axis
 % of its frame it spans [Z0, Z1] from its origin, whatever its outline.
-axis_meets_(wpiece(Vs, _, _, _, _), HT, lpiece(_, _, Z0, Z1, _, _), Tol) :-
+axis_meets_(wpiece(Vs, _, _, _), HT, lpiece(_, _, Z0, Z1, _, _), Tol) :-
     HT = ht(_, _, v(Ax, Ay, Az), v(Px, Py, Pz)),
     O is Px * Ax + Py * Ay + Pz * Az,
     project_(Vs, v(Ax, Ay, Az), Min, Max),
@@ -377,9 +391,11 @@ spheres_meet_(v(Ax, Ay, Az), RA, v(Bx, By, Bz), RB, Tol) :-
 % convex polygon (X-Y corners, counterclockwise) extruded over z in
 % [Z0, Z1] of some frame, the unit directions of its edges (one of each
 % parallel pair) and a bounding sphere.  In world coordinates it is
-% wpiece(Corners, Normals, Edges, Centre, Radius): the corners, the face
-% normals and edge directions (the prism's axis among both), and the
-% sphere.
+% wpiece(Corners, Axes, Centre, Radius): the corners, the face normals
+% and edge directions (the prism's axis among both) and the sphere.
+% Axes are made only when two pieces come near each other (most never
+% do): local(HT, Dirs) for a local piece placed by HT, moved(HT, Ns, Es)
+% for normals and edges given in the frame HT places, axes(Ns, Es).
 
 part_pieces_(World, Type, Sides, Pieces) :-
     world_object_type(World, Type, Props),
@@ -473,32 +489,43 @@ edge_dirs_([Ax-Ay, Bx-By|Ps], Dirs0, Dirs) :-
     ).
 
 % A local piece given in frame F, expressed in the frame in which F is
-% at Rel: the corners are moved, so the prism is kept as a general
-% convex polyhedron given by its corners, normals and edges in the
-% gripper frame, wrapped as moved(...) and placed by piece_world_/3.
-piece_moved_(Rel, Local, moved(W)) :-
-    piece_world_(Rel, Local, W).
+% at Rel (a held part in the gripper frame): the corners are moved, so
+% the prism is kept as a general convex polyhedron, its corners, normals
+% and edges in the gripper frame, wrapped as moved(...) and placed by
+% piece_world_/3.
+piece_moved_(Rel, Local, moved(wpiece(Vs, axes(Ns, Es), C, R))) :-
+    piece_world_(Rel, Local, wpiece(Vs, Axes, C, R)),
+    piece_axes_(Axes, Ns, Es).
 
 %!  piece_world_(+HT, +Piece, -WPiece) is det.
 %   Piece (lpiece/6 in a frame at HT, or moved(WPiece0) already in
 %   that frame) in the coordinates HT is given in.
-piece_world_(HT, moved(wpiece(Vs0, Ns0, Es0, C0, R)),
-             wpiece(Vs, Ns, Es, C, R)) :-
+piece_world_(HT, moved(wpiece(Vs0, axes(Ns0, Es0), C0, R)),
+             wpiece(Vs, moved(HT, Ns0, Es0), C, R)) :-
     !,
     maplist(point_world_(HT), Vs0, Vs),
-    maplist(dir_world_(HT), Ns0, Ns),
-    maplist(dir_world_(HT), Es0, Es),
     point_world_(HT, C0, C).
 piece_world_(HT, lpiece(Poly, Dirs, Z0, Z1, c(X, Y, Z), R),
-             wpiece(Vs, [Az|Ns], [Az|Es], C, R)) :-
-    findall(V, ( member(Zi, [Z0, Z1]),
-                 member(Px-Py, Poly),
-                 point_world_(HT, v(Px, Py, Zi), V) ),
-            Vs),
+             wpiece(Vs, local(HT, Dirs), C, R)) :-
+    corners_world_(Poly, HT, Z0, Vs, Vs1),
+    corners_world_(Poly, HT, Z1, Vs1, []),
+    point_world_(HT, v(X, Y, Z), C).
+
+corners_world_([], _, _, Vs, Vs).
+corners_world_([Px-Py|Ps], HT, Z, [V|Vs0], Vs) :-
+    point_world_(HT, v(Px, Py, Z), V),
+    corners_world_(Ps, HT, Z, Vs0, Vs).
+
+% The face normals and edge directions of a placed piece, the prism's
+% axis first.
+piece_axes_(axes(Ns, Es), Ns, Es).
+piece_axes_(moved(HT, Ns0, Es0), Ns, Es) :-
+    maplist(dir_world_(HT), Ns0, Ns),
+    maplist(dir_world_(HT), Es0, Es).
+piece_axes_(local(HT, Dirs), [Az|Ns], [Az|Es]) :-
     dir_world_(HT, v(0, 0, 1), Az),
     maplist(normal_world_(HT), Dirs, Ns),
-    maplist(edge_world_(HT), Dirs, Es),
-    point_world_(HT, v(X, Y, Z), C).
+    maplist(edge_world_(HT), Dirs, Es).
 
 normal_world_(HT, Dx-Dy, N) :-
     Ny is -Dx,
@@ -524,12 +551,20 @@ dir_world_(ht(v(Nx, Ny, Nz), v(Ox, Oy, Oz), v(Ax, Ay, Az), _),
 % B overlap by Depth > Tol along every axis that could separate them
 % (the face normals of both and the cross products of their edges);
 % fails as soon as one axis shows at most Tol (the caller has tested
-% the bounding spheres first).
-sat_depth_(Tol, wpiece(VA, NA, EA, _, _), wpiece(VB, NB, EB, _, _),
-           Depth) :-
+% the bounding spheres first).  When the prisms' axes are parallel (all
+% parts upright, the gripper vertical) the cross products are among the
+% face normals already, and are left out.
+sat_depth_(Tol, wpiece(VA, AA, _, _), wpiece(VB, AB, _, _), Depth) :-
+    piece_axes_(AA, NA, EA),
+    piece_axes_(AB, NB, EB),
     axes_overlap_(NA, VA, VB, Tol, inf, D1),
     axes_overlap_(NB, VA, VB, Tol, D1, D2),
-    cross_overlap_(EA, EB, VA, VB, Tol, D2, Depth).
+    NA = [v(X1, Y1, Z1)|_],
+    NB = [v(X2, Y2, Z2)|_],
+    (   abs(X1 * X2 + Y1 * Y2 + Z1 * Z2) > 1 - 1.0e-9
+    ->  Depth = D2
+    ;   cross_overlap_(EA, EB, VA, VB, Tol, D2, Depth)
+    ).
 
 axes_overlap_([], _, _, _, D, D).
 axes_overlap_([U|Us], VA, VB, Tol, D0, D) :-

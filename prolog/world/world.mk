@@ -7,3 +7,11 @@ BENCH += bench-world
 .PHONY: bench-world
 bench-world: $(KIN_LIB)
 	@$(SWIPL) tests/bench/bench_world.pl
+
+# Geometric safety (issue 12, section 3): one check of a target on the
+# demo cell beside a location query and a task equation.
+BENCH += bench-safety
+
+.PHONY: bench-safety
+bench-safety: $(KIN_LIB)
+	@$(SWIPL) tests/bench/bench_safety.pl
