@@ -29,7 +29,7 @@
 :- use_module(world).
 :- use_module('../kinematics').
 
-/** <module> Geometric safety checks of targets, goals, grasps and gripper values
+/** <module> Safety of targets, goals, grasps and gripper values
 
 Lengths are millimetres, poses HTs in world coordinates (as
 world_location/3 gives them).  A Verdict is `ok` or `refused(Reason)`,
@@ -65,7 +65,7 @@ The volumes (doc/world.md, "Safety"):
            'Overlap (mm) below which two volumes, or a volume and the \c
             table, only touch: a part set down on another, or on the \c
             table, is not inside it').
-:- setting(circle_sides, positive_integer, 16,
+:- setting(circle_sides, between(3, 360), 16,
            'Sides of the regular polygon that stands for a circle of a \c
             silhouette (it circumscribes the circle)').
 
@@ -83,7 +83,7 @@ The volumes (doc/world.md, "Safety"):
 %
 %     - held(Parts)  a part, a list of parts or `none`: what moves with
 %       the gripper, at its present location relative to the gripper.
-%       Default: the parts of World's tool assembly (world_held_parts/2).
+%       Default: the parts of World's tool assembly (safety_held_parts/2).
 %     - grasp(Part)  the part being grasped at this target (`none` by
 %       default): the fingers may enclose it, the rest of the box not.
 %     - insert(Part) the part a held part is inserted into at this
@@ -128,7 +128,7 @@ safety_scene(World, Options, Scene) :-
     maplist(known_part_(Parts), Held),
     exclude(==(none), [Grasp, Insert], Named),
     maplist(known_part_(Parts), Named),
-    gripper_volume_(Robot, Sides, Box, Palm),
+    gripper_volume_(Robot, Box, Palm),
     gripper_frames_(World, Frames),
     maplist(held_part_(World, Sides), Held, HeldParts),
     findall(obstacle(P, HT, Pieces),
@@ -185,10 +185,10 @@ safety_held_parts(World, Parts) :-
 
 % The gripper box and its palm (the box without the fingers), pieces in
 % the gripper frame, or none for a robot without a gripper_box.
-gripper_volume_(Robot, _, none, none) :-
+gripper_volume_(Robot, none, none) :-
     Robot == none,
     !.
-gripper_volume_(Robot, _, Box, Palm) :-
+gripper_volume_(Robot, Box, Palm) :-
     (   robot_property(Robot, gripper_box(B0, fingers(L0))),
         robot_property(Robot, length_unit(U))
     ->  unit_mm_(U, S),
@@ -231,7 +231,6 @@ gripper_frames_(World, Frames) :-
             ),
             Frames).
 
-% A held part: its pieces in the gripper frame.
 % An obstacle's piece: the local piece and its bounding sphere's centre
 % in the world; the piece itself is placed only when something comes
 % near it.
@@ -240,6 +239,7 @@ obstacle_piece_(HT, Local, op(Local, C)) :-
     C0 = c(X, Y, Z),
     point_world_(HT, v(X, Y, Z), C).
 
+% A held part: its pieces in the gripper frame.
 held_part_(World, Sides, P, held(P, Pieces)) :-
     world_part_type(World, P, Type),
     world_locate(World, node(gripper, gripper), node(P, P), Rel),
