@@ -701,24 +701,23 @@ safety_grasp(World, Verdict) :-
 
 safety_gripper_value(Robot, Units, Verdict) :-
     must_be(number, Units),
+    (   Robot == none
+    ->  Range = none
+    ;   robot_property(Robot, gripper(_, units(U0, U1)))
+    ->  Range = U0-U1
+    ;   Range = none
+    ),
     (   \+ integer(Units)
     ->  Verdict = refused(gripper_not_whole(Units))
-    ;   Robot \== none,
-        robot_property(Robot, gripper(_, units(U0, U1)))
-    ->  Lo is min(U0, U1),
-        Hi is max(U0, U1),
+    ;   Range = A-B
+    ->  Lo is min(A, B),
+        Hi is max(A, B),
         (   between(Lo, Hi, Units)
         ->  Verdict = ok
         ;   Verdict = refused(gripper_range(Units, Lo, Hi))
         )
-    ;   Robot \== none
-    ->  must_be_robot_(Robot),
-        Verdict = ok
     ;   Verdict = ok
     ).
-
-must_be_robot_(Robot) :-
-    robot_property(Robot, name(_)).
 
 % ----------------------------------------------------------------------
 % Messages
