@@ -752,7 +752,12 @@ outcome_(failed(E), S, S) :-
     session_dialogue(S, D),
     dialogue_message(D, error, E),
     (   undo_offer_(S)
-    ->  dialogue_note(D, "type undo to take back what was done", [])
+    ->  session_service(S, primitives, Prims),
+        session_port(S, Port),
+        session_state(S, State),
+        catch(once(call(Prims, Port, report, State, _)),
+              error(existence_error(procedure, _), _), true),
+        dialogue_note(D, "type undo to take back what was done", [])
     ;   true
     ),
     dialogue_say(D, "Failed", []).

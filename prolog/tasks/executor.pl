@@ -70,6 +70,7 @@ The context is `pctx(Port, Devices, Options)`, Port the event port
 
     primitive(Ctx, form, Template, Action)        semidet, pure
     primitive(Ctx, begin, S0, S)                  a command begins
+    primitive(Ctx, report, S, _)                  what is held, where
     primitive(Ctx, resolve, T0, T, S0, S)         a task goal's frames
     primitive(Ctx, plan, Action, S0, S, Step)     plan one primitive
     primitive(Ctx, run, Step, S0, S)              execute a planned step
@@ -108,6 +109,13 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
+primitive(pctx(Port, _, _), report, cell_state(W, _, G), _) :-
+    (   held_part_(W, Part)
+    ->  port_note(Port, "the gripper holds the ~w (opening ~w)", [Part, G])
+    ;   port_note(Port, "the gripper holds no part (opening ~w)", [G])
+    ),
+    world_location(W, node(gripper, gripper), HT),
+    port_emit(Port, found("the gripper", HT)).
 
 primitive(Ctx, run, Step, S0, S) :-
     run_(Step, Ctx, S0, S).
@@ -258,7 +266,9 @@ plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
 plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
     frame_node(F, FN),
     frame_words(F, FW),
-    format(string(What), "move ~s to ~p", [FW, Pose]),
+    Pose = xyzrpy(X, Y, Z, R, P, Yw),
+    format(string(What), "move ~s to xyzrpy(~1f, ~1f, ~1f, ~w, ~w, ~w) mm",
+           [FW, X, Y, Z, R, P, Yw]),
     motion_(What, move(FN, to, Pose), Grip, none, Ctx, S0, S, Step).
 plan_(move_by(F, V), Ctx, S0, S, Step) :-
     frame_node(F, FN),

@@ -66,6 +66,8 @@ port(Port), the event port for the interpreter's own notes):
       - `call(Primitives, run, Step, S0, S)`: execute a planned step
         (raises; `partial(Error, S1)` when it failed after it changed
         the cell, S1 telling what it did);
+      - `call(Primitives, report, S, _)` (optional; the session calls
+        it after a failure during execution): what is held, where;
       - `call(Primitives, keep, SReal, SPlan, S)`: the state after a
         plan that is not executed in full: SReal with what planning
         learnt that stays true (what vision saw, the dialogue stack);
