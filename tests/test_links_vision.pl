@@ -8,9 +8,7 @@
 :- use_module(library(readutil)).
 :- use_module('../prolog/links/link').
 :- use_module('../prolog/links/vision_link').
-
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(vision_event(_, _)), warning, _).
+:- use_module('../prolog/tasks/port').
 
 %   A scripted station: for each request line it reads, it sends the
 %   lines the script gives (a list of replies per request, in order).
@@ -105,6 +103,20 @@ retried_picture(V, Why, Os) :-
     vision_events(V, [resync(Why), retried(picture)]).
 
 disk_(object(1, disk, 1.0, 2.0, 3.0)).
+
+% The link's warnings go to the event port of the request, not to
+% print_message: a collector sees them, and they are still kept.
+test(warnings_are_events_of_the_port,
+     [ setup(open_retry_station(["#?"], S, V)),
+       cleanup(close_station(S, V)) ]) :-
+    port_collector([], P),
+    vision_picture(V, 2, 100, Os, [port(P)]),
+    assertion(Os = [_]),
+    port_events(P, Es),
+    V = vision_link(Spec, _, _),
+    assertion(Es == [vision_event(Spec, resync(garbled("#?"))),
+                     vision_event(Spec, retried(picture))]),
+    vision_events(V, [resync(_), retried(picture)]).
 
 test(garbled_count_resynchronises_and_asks_again,
      [ setup(open_retry_station(["#?"], S, V)),

@@ -11,6 +11,8 @@
             vision_reconnect/1,       % +V
             vision_acknowledge/1,     % +V
             vision_picture/4,         % +V, +Camera, +ExposureMs, -Objects
+            vision_picture/5,         % +V, +Camera, +ExposureMs, -Objects,
+                                      % +Options
             vision_disengage/1,       % +V
             vision_events/2,          % +V, -Events
             vision_object_line/2      % ?Object, ?Line
@@ -21,15 +23,20 @@
 :- use_module(library(apply)).
 :- use_module(library(dcg/basics), [digits//1]).
 :- use_module(link).
+:- use_module('../tasks/port', [port_emit/2]).
 
 /** <module> Vision station link, host side
 
 A vision link is the term
 
-    vision_link(Spec, Options, box(Link, Events))
+    vision_link(Spec, Options, box(Link, Events, Port))
 
-box/2 is mutable (the link, replaced by vision_reconnect/1, and the
-events not yet collected).  Options (besides those of link_open/3):
+box/3 is mutable (the link, replaced by vision_reconnect/1, the events
+not yet collected, and the event port of the picture in progress,
+tasks/port.pl, `none` between pictures).  A picture asked with the
+option port(Port) (vision_picture/5) reports each event to Port as
+`vision_event(Spec, Event)` as it happens; without a port nothing is
+printed and the events are kept for vision_events/2.  Options (besides those of link_open/3):
 
   - ack_timeout(+S): deadline of an `Ok` (default 5)
   - picture_timeout(+S): deadline of each line of a picture reply
@@ -66,7 +73,7 @@ vision_link_open(Spec, V, Options) :-
     must_be(list, Options),
     link_open(Spec, Link, Options),
     link_spec(Link, Spec1),
-    V = vision_link(Spec1, Options, box(Link, [])),
+    V = vision_link(Spec1, Options, box(Link, [], none)),
     catch(vision_acknowledge(V), E,
           ( link_close(Link),
             throw(E)
@@ -76,7 +83,7 @@ vision_link_open(Spec, V, Options) :-
 %   @error type_error(vision_link, V) if V is not a vision link
 vision_link_close(V) :-
     must_be_vision_link_(V),
-    V = vision_link(_, _, box(Link, _)),
+    V = vision_link(_, _, box(Link, _, _)),
     link_close(Link).
 
 %!  vision_reconnect(+V) is det.
@@ -109,7 +116,8 @@ event_(V, Event) :-
     V = vision_link(Spec, _, Box),
     arg(2, Box, Es),
     nb_setarg(2, Box, [Event|Es]),
-    print_message(warning, tskmstr(vision_event(Spec, Event))).
+    arg(3, Box, Port),
+    port_emit(Port, vision_event(Spec, Event)).
 
 %!  vision_acknowledge(+V) is det.
 %
@@ -150,12 +158,26 @@ vision_disengage(V) :-
 %
 %   @error tskmstr(vision_error(Text)) when the station refuses
 vision_picture(V, Camera, Exposure, Objects) :-
+    vision_picture(V, Camera, Exposure, Objects, []).
+
+%!  vision_picture(+V, +Camera, +ExposureMs, -Objects, +Options) is det.
+%
+%   As vision_picture/4; Options: port(Port), where the picture reports
+%   its events (see above).
+
+vision_picture(V, Camera, Exposure, Objects, PicOptions) :-
     must_be_vision_link_(V),
     must_be(positive_integer, Camera),
     must_be(positive_integer, Exposure),
-    V = vision_link(_, Options, _),
+    must_be(list, PicOptions),
+    V = vision_link(_, Options, Box),
     option(retries(Retries), Options, 1),
-    picture_(V, Camera, Exposure, Retries, Objects).
+    option(port(Port), PicOptions, none),
+    arg(3, Box, Port0),
+    setup_call_cleanup(
+        setarg(3, Box, Port),
+        picture_(V, Camera, Exposure, Retries, Objects),
+        setarg(3, Box, Port0)).
 
 picture_(V, Camera, Exposure, Retries, Objects) :-
     send_(V, "1"),
@@ -319,7 +341,7 @@ sci_(X, S) :-
 
 %   read_(+V, +Timeout, -Got): line(String), timeout or noise(Codes)
 read_(V, Timeout, Got) :-
-    V = vision_link(Spec, _, box(Link, _)),
+    V = vision_link(Spec, _, box(Link, _, _)),
     link_receive(Link, Timeout, Got0),
     (   Got0 == closed
     ->  throw(error(tskmstr(vision_link_down(Spec)), _))
@@ -356,7 +378,7 @@ resync_(V) :-
     throw(error(tskmstr(vision_no_reply(Spec)), _)).
 
 drain_(V) :-
-    V = vision_link(Spec, Options, box(Link, _)),
+    V = vision_link(Spec, Options, box(Link, _, _)),
     option(quiet(Quiet), Options, 0.2),
     ack_timeout_(V, T),
     catch(link_drain(Link, _, [quiet(Quiet), max_time(T)]),
@@ -379,7 +401,7 @@ ack_timeout_(vision_link(_, Options, _), T) :-
     option(ack_timeout(T), Options, 5).
 
 send_(V, Line) :-
-    V = vision_link(Spec, _, box(Link, _)),
+    V = vision_link(Spec, _, box(Link, _, _)),
     catch(link_send_line(Link, Line),
           error(io_error(write, _), _),
           throw(error(tskmstr(vision_link_down(Spec)), _))).
@@ -387,7 +409,7 @@ send_(V, Line) :-
 must_be_vision_link_(V) :-
     (   var(V)
     ->  instantiation_error(V)
-    ;   V = vision_link(_, _, box(_, _))
+    ;   V = vision_link(_, _, box(_, _, _))
     ->  true
     ;   type_error(vision_link, V)
     ).

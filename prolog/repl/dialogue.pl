@@ -103,6 +103,8 @@ dialogue_event(D, link_event(_, sent(Request, Line))) :-
     ).
 dialogue_event(D, link_event(Spec, Event)) :-
     dialogue_message(D, warning, tskmstr(robot_event(Spec, Event))).
+dialogue_event(D, vision_event(Spec, Event)) :-
+    dialogue_message(D, warning, tskmstr(vision_event(Spec, Event))).
 dialogue_event(_, step(_, _)).
 dialogue_event(D, poll(Answer)) :-
     (   typed_stop_(D)

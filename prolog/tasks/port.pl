@@ -38,6 +38,8 @@ dropped; a question is answered `no`).  Events:
   - link_event(Spec, Event): an event of the robot link on Spec
     (robot_link.pl's events, and sent(Request, Line): the line that was
     just written to the controller);
+  - vision_event(Spec, Event): an event of the vision link on Spec
+    (vision_link.pl's events);
   - found(Words, HT): the frame Words is at HT (world coordinates,
     mm; the `find` primitive);
   - poll(Answer): asked between two executed steps; the port binds
@@ -63,6 +65,7 @@ port_event(link_event(_, _)).
 port_event(step(_, _)).
 port_event(found(_, _)).
 port_event(poll(_)).
+port_event(vision_event(_, _)).
 port_event(unverified(_)).
 
 %!  port_emit(+Port, +Event) is det.

@@ -43,7 +43,7 @@ camera_picture_(Port, V, Camera-Exposure, W0-S0, W-S) :-
     format(string(CE), "~w ~w", [Camera, Exposure]),
     format(atom(Label), "camera ~w : exposure ~w ms", [Camera, Exposure]),
     port_emit(Port, io(Label, CE)),
-    vision_picture(V, Camera, Exposure, Objects),
+    vision_picture(V, Camera, Exposure, Objects, [port(Port)]),
     length(Objects, N),
     port_emit(Port, io('number of objects', N)),
     (   Objects == []
