@@ -42,16 +42,16 @@ prims(_, plan, com(v(do, _), _, f(X, _), _), S0, [X|S0], do(X)).
 prims(_, plan, com(v(wait, _), _, _, _), S, S, wait).
 prims(_, plan, com(v(fail, _), _, f(X, _), _), _, _, _) :-
     throw(error(tskmstr(test_failure(X)), _)).
-prims(_, run, wait, S, S) :-
+prims(_, run, wait, S, done(S)) :-
     thread_send_message(main, waiting),
     sleep(30).
-prims(P, run, do(X), S0, [X|S0]) :-
+prims(P, run, do(X), S0, done([X|S0])) :-
     port_emit(P, io(done, X)).
 prims(_, keep, S, _, S).
 prims(_, reverse, Done, _, Steps) :-
     reverse(Done, Rev),
     findall(undo_to(S), member(done(_, _, S), Rev), Steps).
-prims(P, run, undo_to(S), _, S) :-
+prims(P, run, undo_to(S), _, done(S)) :-
     port_emit(P, io(undone, S)).
 
 shutdown(S) :-

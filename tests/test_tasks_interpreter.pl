@@ -18,7 +18,7 @@ prims(resolve, T, T, S, S).
 prims(plan, com(v(do, _), _, f(X, _), _), S0, [X|S0], do(X)).
 prims(plan, com(v(boom, _), _, f(X, _), _), _, _, _) :-
     throw(error(tskmstr(exploded(X)), _)).
-prims(run, do(X), S0, [X|S0]).
+prims(run, do(X), S0, done([X|S0])).
 prims(keep, S, _, S).
 
 t(Verb, X, com(v(Verb, []), nil, f(X, []), tskpln([], [], []))).
@@ -197,8 +197,7 @@ partial_prims(form, T, T).
 partial_prims(begin, S, S).
 partial_prims(resolve, T, T, S, S).
 partial_prims(plan, T, S, S, T).
-partial_prims(run, _, _, _) :-
-    throw(partial(jammed, [half])).
+partial_prims(run, _, _, partial(jammed, [half])).
 partial_prims(keep, S, _, S).
 
 test(trace_lists_expansions, [Trace == [call(0, G), primitive(1, A)]]) :-
@@ -222,7 +221,7 @@ int_prims(form, T, T) :-
 int_prims(begin, S, S).
 int_prims(resolve, T, T, S, S).
 int_prims(plan, T, S, S, T).
-int_prims(run, com(v(do, _), _, f(X, _), _), S0, [X|S0]).
+int_prims(run, com(v(do, _), _, f(X, _), _), S0, done([X|S0])).
 int_prims(run, com(v(stop, _), _, _, _), _, _) :-
     throw(interrupted).
 int_prims(keep, S, _, S).
@@ -247,7 +246,7 @@ count_prims(resolve, T, T, S, S) :-
     nb_getval(resolved, R),
     nb_setval(resolved, [T|R]).
 count_prims(plan, T, S, S, T).
-count_prims(run, _, S, S).
+count_prims(run, _, S, done(S)).
 count_prims(keep, S, _, S).
 
 test(plan_only_runs_nothing, [S-O == [a]-ok]) :-
@@ -280,7 +279,7 @@ jam_prims(resolve, T, T, S, S).
 jam_prims(plan, com(_, _, f(X, _), _), S, S, X).
 jam_prims(run, jam, _, _) :-
     throw(jam).
-jam_prims(run, X, S, [X|S]).
+jam_prims(run, X, S, done([X|S])).
 jam_prims(keep, S, _, S).
 
 :- end_tests(tasks_interpreter).

@@ -298,7 +298,7 @@ test(executor_plan_then_run_events) :-
     once(primitive(Ctx, plan, A, S1, S2, Step)),
     port_events(P, Planned),
     assertion(Planned == []),
-    once(primitive(Ctx, run, Step, S1, S3)),
+    once(primitive(Ctx, run, Step, S1, done(S3))),
     assertion(S3 == S2),
     port_events(P, Es),
     Es = [equation(_), link_event(_, sent(moveto(_, _), Line))],
@@ -320,7 +320,7 @@ cond_prims(begin, S, S).
 cond_prims(resolve, _, _, _, _) :-
     throw(error(tskmstr(frame_disagrees("the box")), _)).
 cond_prims(plan, T, S, [T|S], T).
-cond_prims(run, T, S, [T|S]).
+cond_prims(run, T, S, done([T|S])).
 cond_prims(keep, S, _, S).
 
 test(vision_without_a_station_is_an_event, [Seen == []]) :-

@@ -299,7 +299,7 @@ forms_only_(Prims, begin, S0, S) :-
     call(Prims, begin, S0, S).
 forms_only_(_, resolve, T, T, S, S).
 forms_only_(_, plan, _, S, S, step([], none, S)).
-forms_only_(_, run, _, S, S).
+forms_only_(_, run, _, S, done(S)).
 forms_only_(_, keep, S, _, S).
 
 interpreter_options_(S, IOpts) :-

@@ -73,7 +73,9 @@ The context is `pctx(Port, Devices, Options)`, Port the event port
     primitive(Ctx, report, S, _)                  what is held, where
     primitive(Ctx, resolve, T0, T, S0, S)         a task goal's frames
     primitive(Ctx, plan, Action, S0, S, Step)     plan one primitive
-    primitive(Ctx, run, Step, S0, S)              execute a planned step
+    primitive(Ctx, run, Step, S0, Result)         execute a planned step:
+                                                  done(S) | failed(E) |
+                                                  partial(E, S)
     primitive(Ctx, keep, SReal, SPlan, S)         what planning learnt
 
 A step is `step(Events, Device, StateAfter)`: Device `none`,
@@ -117,8 +119,8 @@ primitive(pctx(Port, _, _), report, cell_state(W, _, G), _) :-
     world_location(W, node(gripper, gripper), HT),
     port_emit(Port, found("the gripper", HT)).
 
-primitive(Ctx, run, Step, S0, S) :-
-    run_(Step, Ctx, S0, S).
+primitive(Ctx, run, Step, S0, Result) :-
+    run_(Step, Ctx, S0, Result).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
@@ -318,37 +320,37 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
     gripper_range_(Robot, Units),
     S = cell_state(W, Fr, Units).
 
-% run_(+Step, +Ctx, +S0, -S)
-run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, S) :-
+% run_(+Step, +Ctx, +S0, -Result): done(S), failed(E) or partial(E, S)
+run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, Result) :-
     forall(member(E, Events), port_emit(Port, E)),
-    device_(Device, Port, R, S0, S1, S).
+    device_(Device, Port, R, S0, S1, Result).
 
-device_(none, _, _, _, S, S).
-device_(unverified, _, _, _, S, S).
-device_(_, _, dry, _, S, S) :-              % teach: reported, not sent
+device_(none, _, _, _, S, done(S)).
+device_(unverified, _, _, _, S, done(S)).
+device_(_, _, dry, _, S, done(S)) :-        % teach: reported, not sent
     !.
-device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, S) :-
-    must_send_(R),
+device_(_, _, none, _, _, failed(error(tskmstr(no_robot), _))) :-
+    !.
+device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    catch(robot_moveto(R, Joints, G, [port(Port), checked(true)]), E,
-          after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
-                             G0, G)),
-    S = S1.
-device_(gripper(Verb, Units), Port, R, _, S, S) :-
-    must_send_(R),
+    catch(robot_moveto(R, Joints, G, [port(Port), checked(true)]), E, true),
+    (   var(E)
+    ->  Result = done(S1)
+    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                           G0, G, Result)
+    ).
+device_(gripper(Verb, Units), Port, R, _, S1, Result) :-
     (   Verb == open
     ->  Request = open(Units)
     ;   Request = close(Units)
     ),
-    robot_request(R, Request, ok, [port(Port), checked(true)]).
-
-must_send_(R) :-
-    must_have_robot_(R),
-    (   R == dry
-    ->  throw(error(tskmstr(dry_run_executed), _))
-    ;   true
+    catch(robot_request(R, Request, ok, [port(Port), checked(true)]), E,
+          true),
+    (   var(E)
+    ->  Result = done(S1)
+    ;   Result = failed(E)
     ).
 
 affixment_(affix, world_affix, 'affixed to').
@@ -481,23 +483,24 @@ target_options_(W, target(Conj, G), Opts) :-
 target_options_(_, _, []).
 
 % The link failed after the command may have gone out: believe the
-% controller.  Nothing was sent when the joints were refused.
-after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G) :-
+% controller (the recovery gives a result term, it does not throw).
+% Nothing was sent when the joints were refused.
+after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G, Result) :-
     (   E = error(tskmstr(out_of_joint_range(_, _, _, _)), _)
-    ->  throw(E)
+    ->  Result = failed(E)
     ;   catch(robot_manip(R, Now, GNow), _, fail)
     ->  (   joints_close_(Now, Joints), GNow =:= G
-        ->  throw(partial(E, cell_state(W1, Fr, G)))
+        ->  Result = partial(E, cell_state(W1, Fr, G))
         ;   joints_close_(Now, Joints0), GNow =:= G0
-        ->  throw(E)
+        ->  Result = failed(E)
         ;   world_isolate_tool(W0, Wi),
             robot_fk(Robot, Now, T6r),
             robot_ht_mm(Robot, T6r, T6),
             world_set_t6(Wi, T6, Now, Ws),
-            throw(partial(E, cell_state(Ws, Fr, GNow)))
+            Result = partial(E, cell_state(Ws, Fr, GNow))
         )
-    ;   throw(partial(error(tskmstr(robot_state_unknown(E)), _),
-                      cell_state(W0, Fr, G0)))
+    ;   Result = partial(error(tskmstr(robot_state_unknown(E)), _),
+                         cell_state(W0, Fr, G0))
     ).
 
 joints_close_(A, B) :-
@@ -550,8 +553,6 @@ prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
     '$messages':translate_message(error(tskmstr(Why), _)).
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
-prolog:message(error(tskmstr(dry_run_executed), _)) -->
-    [ 'A teach-time plan cannot be executed' ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
     [ 'The gripper opens from ~w to ~w units: ~w is out of range \c
        (nothing sent)'-[U0, U1, U] ].

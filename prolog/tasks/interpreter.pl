@@ -63,9 +63,10 @@ port(Port), the event port for the interpreter's own notes):
         S0 (the copy; its frames were resolved by `resolve` on its
         template just before), giving the state after it and the Step
         to execute; raises when it cannot be done;
-      - `call(Primitives, run, Step, S0, S)`: execute a planned step
-        (raises; `partial(Error, S1)` when it failed after it changed
-        the cell, S1 telling what it did);
+      - `call(Primitives, run, Step, S0, Result)`: execute a planned
+        step; Result `done(S)`, `failed(Error)` (nothing changed) or
+        `partial(Error, S1)` (it failed after it changed the cell, S1
+        telling what it did); an exception counts as `failed`;
       - `call(Primitives, report, S, _)` (optional; the session calls
         it after a failure during execution): what is held, where;
       - `call(Primitives, keep, SReal, SPlan, S)`: the state after a
@@ -197,15 +198,6 @@ plan_templates_([T|Ts], NT, Env, Run, S0, S, Steps0, Steps) :-
 % The goal at the top: a primitive, else a taught task; a verb with
 % neither is unknown before anything of the world is looked at.
 top_(T0, NT, Env, Run, S0, S, Steps0, Steps) :-
-    Env = env(Lib, Prims, _, _),
-    template_verb_(T0, Verb),
-    (   call(Prims, form, T0, _)
-    ->  true
-    ;   task_library_verb_tasks(Lib, Verb, Tasks),
-        Tasks == []
-    ->  throw(unknown_task_(Verb, T0))
-    ;   true
-    ),
     solve_(T0, 0, top(NT), Env, Run, S0, S, Steps0, Steps),
     !.
 top_(T0, _, _, _, S0, _, _, _) :-
@@ -399,20 +391,25 @@ exec_steps_([planned(N, _, _, Step)|Ps], Env, S0, S, Done0, Done, Result) :-
         port_emit(Port, poll(Poll)),
         Poll == stop
     ->  Ball = stopped
-    ;   catch(( call(Prims, run, Step, S0, S1)
+    ;   catch(( once(call(Prims, run, Step, S0, R))
               ->  true
-              ;   throw(error(tskmstr(step_not_run(N)), _))
+              ;   R = failed(error(tskmstr(step_not_run(N)), _))
               ),
-              Ball, true)
+              Ball, R = failed(Ball))
     ),
-    (   var(Ball)
+    (   nonvar(Ball)
+    ->  S = S0, Done = Done0,
+        Result = failed_at(N, Ball)
+    ;   R = done(S1)
     ->  exec_steps_(Ps, Env, S1, S, [done(N, Step, S0)|Done0], Done,
                     Result)
-    ;   Ball = partial(E, S2)
+    ;   R = partial(E, S2)
     ->  S = S2, Done = [done(N, Step, S0)|Done0],
         Result = failed_at(N, E)
-    ;   S = S0, Done = Done0,
-        Result = failed_at(N, Ball)
+    ;   R = failed(E)
+    ->  S = S0, Done = Done0,
+        Result = failed_at(N, E)
+    ;   type_error(step_result, R)
     ).
 
 exec_words_(Steps, K, E, failed(error(tskmstr(execution_failed(K, T, E,
