@@ -207,8 +207,9 @@ test(trace_lists_expansions, [Trace == [call(0, G), primitive(1, A)]]) :-
     run([T], G, _, ok, Trace).
 
 test(interrupt_stops_command_and_says_what_was_done,
-     [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, interrupted,
-                                                      [_], [])), _))]) :-
+     [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, in(two, 2),
+                                                      interrupted, [_], [])),
+                             _))]) :-
     t(do, a, A), t(stop, b, B),
     lib([task(com(v(two, []), nil, nil, tskpln([], [], [])), [A, B], [])],
         Lib),
@@ -264,8 +265,8 @@ test(compound_planned_whole_before_first_step,
     interpret_command([A, B], Env, [], S, O, _).
 
 test(execution_failure_names_done_and_not_done,
-     [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, jam, [_], [_])),
-                             _))]) :-
+     [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, top, jam, [_],
+                                                      [_])), _))]) :-
     lib([], Lib),
     interpreter_env(Lib, jam_prims, [], Env),
     t(do, a, A), t(do, jam, J), t(do, c, C),

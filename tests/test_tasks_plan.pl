@@ -132,6 +132,22 @@ test(occupied_goal_sends_nothing, [condition(safety_present), Sent == []]) :-
     assertion(has(Out, "step 4 (move the nut onto the slot1 of the pallet)")),
     assertion(has(Out, "is occupied by the bolt1")).
 
+% Taught for a free slot, run for one a bolt stands in.
+test(taught_task_onto_an_occupied_goal_sends_nothing,
+     [condition(safety_present), Sent == []]) :-
+    demo("put the nut onto the slot4 of the pallet.\ny\ny\ny\ny\ny\n\c
+          move the gripper onto the top of the nut.\n\c
+          close the gripper.\n\c
+          affix the gripper to the top of the nut.\n\c
+          move the nut onto the slot4 of the pallet.\n\c
+          end\nn\n\c
+          put the nut onto the slot1 of the pallet.\n", Out, _, Sent),
+    assertion(has(Out, "task put taught: 4 step(s)")),
+    assertion(has(Out, "step 4 of put (move the nut onto the slot1 of the \c
+                        pallet), step 4 of the plan: ")),
+    assertion(has(Out, "the slot1 of the pallet is occupied by the bolt1")),
+    assertion(has(Out, "Nothing was sent")).
+
 test(grasp_while_holding_sends_nothing, [Sent == []]) :-
     demo("move the gripper onto the head of bolt1 and close the gripper \c
           and affix the gripper to the head of bolt1 and affix the gripper \c
@@ -210,6 +226,32 @@ test(controller_error_mid_task_then_undo) :-
     world_joints(W, J), world_joints(W0, J0),
     assertion(J == J0),
     assertion(G == G0).
+
+% The same in a taught task of three steps: its clause is named.
+test(controller_error_mid_taught_task_then_undo) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    sim_truth(Sim, T0),
+    sim_fault(Sim, refuse_after(1)),
+    script_session(Cell,
+                   "prepare the bolt1.\ny\ny\nn\n\c
+                    open the gripper.\n\c
+                    move the gripper onto the head of bolt1.\n\c
+                    close the gripper.\n\c
+                    end\nn\n\c
+                    prepare the bolt1.\nundo\n", Out, _),
+    sim_log(Sim, Log),
+    findall(L, member(host(L), Log), Sent),
+    sim_truth(Sim, T1),
+    assertion(has(Out, "task prepare taught: 3 step(s)")),
+    assertion(has(Out, "step 2 of prepare (move the gripper onto the head \c
+                        of the bolt1), step 2 of the plan, failed: ")),
+    assertion(has(Out, "Not done: close the gripper")),
+    assertion(has(Out, "the gripper holds no part (opening 100)")),
+    assertion(Sent = ["OPEN 100", _, "MANIP", "CLOSE 0"]),
+    assertion(T1.joints == T0.joints),
+    assertion(T1.gripper == T0.gripper).
 
 % ----------------------------------------------------------------------
 % again and repeated undo over five commands, against the true state.

@@ -412,10 +412,11 @@ exec_steps_([planned(N, _, _, Step)|Ps], Env, S0, S, Done0, Done, Result) :-
     ;   type_error(step_result, R)
     ).
 
-exec_words_(Steps, K, E, failed(error(tskmstr(execution_failed(K, T, E,
+exec_words_(Steps, K, E, failed(error(tskmstr(execution_failed(K, T, WW, E,
                                                             DoneTs,
                                                             NotTs)), _))) :-
-    memberchk(planned(K, T, _, _), Steps),
+    memberchk(planned(K, T, Where, _), Steps),
+    where_words_(Where, WW),
     findall(Tk, ( member(planned(I, Tk, _, _), Steps), I < K ), DoneTs),
     findall(Tk, ( member(planned(I, Tk, _, _), Steps), I > K ), NotTs).
 
@@ -432,9 +433,14 @@ prolog:message(error(tskmstr(step_failed(N, T, Where, E)), _)) -->
     ),
     '$messages':translate_message(E),
     [ nl, 'Nothing was sent: the command was planned first' ].
-prolog:message(error(tskmstr(execution_failed(K, T, E, DoneTs, NotTs)), _)) -->
+prolog:message(error(tskmstr(execution_failed(K, T, Where, E, DoneTs,
+                                              NotTs)), _)) -->
     { template_words(T, Words) },
-    [ 'step ~d (~s) failed: '-[K, Words] ],
+    (   { Where = in(Verb, I) }
+    ->  [ 'step ~d of ~w (~s), step ~d of the plan, failed: '-
+          [I, Verb, Words, K] ]
+    ;   [ 'step ~d (~s) failed: '-[K, Words] ]
+    ),
     '$messages':translate_message(E),
     [ nl ],
     steps_words_('Done', DoneTs),
