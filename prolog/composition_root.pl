@@ -21,6 +21,9 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(filesex)).
+:- use_module(library(record)).
+
+:- record handles(sim, robot, vision, frames).
 :- use_module(paths).
 :- use_module(repl/dialogue).
 :- use_module(repl/session).
@@ -38,7 +41,9 @@
 
 /** <module> Wiring the session to the cell
 
-Handles is `handles(Sim, Robot, Vision, TmpDir)`: the simulator
+Handles is the record (library(record))
+`handles(sim, robot, vision, frames)`, the term
+`handles(Sim, Robot, Vision, TmpDir)`: the simulator
 (sim_cell.pl's sim_start/2, which also runs the vision station on its
 frames unless `vision(_)` is given) or `none`; the robot link; the
 vision link or `none`; and the folder of the simulated camera frames or
@@ -121,7 +126,7 @@ open_devices_(D, Options, CellFile, Robot, Handles) :-
     dialogue_note(D, "robot controller on ~w", [RSpec]),
     catch(open_vision_(D, Options, Sim, V), E2,
           ( robot_link_close(R), stop_sim_(Sim, Frames), throw(E2) )),
-    Handles = handles(Sim, R, V, Frames).
+    make_handles([sim(Sim), robot(R), vision(V), frames(Frames)], Handles).
 
 % The simulator starts the vision station on its camera frames
 % (sim_cell.pl's station(true)) unless a station is given or refused,
@@ -164,14 +169,17 @@ stop_sim_(Sim, Frames) :-
     ).
 
 % The controller is the truth about the arm: start from its joints.
-in_step_(D, handles(_, R, _, _), Robot, W0, W, G) :-
+in_step_(D, Handles, Robot, W0, W, G) :-
+    handles_robot(Handles, R),
     robot_manip(R, Joints, G),
     robot_fk(Robot, Joints, T6r),
     robot_ht_mm(Robot, T6r, T6),
     world_set_t6(W0, T6, Joints, W),
     dialogue_note(D, "arm at the controller's joints, gripper ~w", [G]).
 
-devices_(Cell, handles(_, R, V, _), devices(R, V, Cams)) :-
+devices_(Cell, Handles, devices(R, V, Cams)) :-
+    handles_robot(Handles, R),
+    handles_vision(Handles, V),
     findall(Id-100, cell_camera(Cell, Id, _), Cams).
 
 %!  cell_close(+Handles) is det.
@@ -179,7 +187,11 @@ devices_(Cell, handles(_, R, V, _), devices(R, V, Cams)) :-
 %   Close the links and stop the simulator, ignoring what is already
 %   gone.
 
-cell_close(handles(Sim, R, V, Frames)) :-
+cell_close(Handles) :-
+    handles_data(sim, Handles, Sim),
+    handles_data(robot, Handles, R),
+    handles_data(vision, Handles, V),
+    handles_data(frames, Handles, Frames),
     (   V == none
     ->  true
     ;   catch(vision_disengage(V), _, true),

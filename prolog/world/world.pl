@@ -50,6 +50,7 @@
             mm_ht_robot/3           % +Robot, +HTmm, -HT
           ]).
 :- use_module(library(error)).
+:- use_module(library(record)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(assoc)).
@@ -80,10 +81,18 @@ Labels of arcs (used by the task equations, taskeq.pl): 'E', 'T6',
 in, affix (an arc made by affixing two frames with no arc between them),
 and xyzrpy(...) for a world feature made by a move to an xyzrpy.
 
-Meta is meta(Robot, Joints, Parts, Types, Cameras, TableZ): the robot
-(from robot_load/2, or `none`), the current joint angles, the parts the
-world model knows (Part-Type pairs), the object library and the cameras
-of the cell, and the table height.
+The world's meta data are two records (library(record)), the fixed
+configuration apart from the state that changes:
+
+    world_config(robot, types, cameras, table_z)   % fixed for a cell
+    world_vary(joints, parts)                      % changes with moves
+                                                   % and sightings
+
+the robot (from robot_load/2, or `none`), the object library and the
+cameras of the cell and the table height; the current joint angles and
+the parts the world model knows (Part-Type pairs).  world_from_arcs/3
+and world_meta/2 give them in one term, the view
+meta(Robot, Joints, Parts, Types, Cameras, TableZ).
 
 Every predicate that takes a world model raises instantiation_error for
 an unbound one and type_error(world, W) for anything that is not one.
@@ -236,7 +245,25 @@ world_from_arcs(Meta, Arcs, World) :-
     must_be(list, Arcs),
     maplist(check_arc_, Arcs),
     foldl(put_arc_, Arcs, t, ArcSet),
-    make_world_(ArcSet, Meta, World).
+    meta_view_(WMeta, Meta),
+    make_world_(ArcSet, WMeta, World).
+
+:- record world_config(robot = none, types = [], cameras = [], table_z = 0).
+:- record world_vary(joints = [], parts = []).
+
+% meta_view_(?WMeta, ?Meta): the records and the one-term view.
+meta_view_(wmeta(C, V), meta(Robot, Joints, Parts, Types, Cameras, TZ)) :-
+    (   nonvar(C)
+    ->  world_config_data(robot, C, Robot),
+        world_config_data(types, C, Types),
+        world_config_data(cameras, C, Cameras),
+        world_config_data(table_z, C, TZ),
+        world_vary_data(joints, V, Joints),
+        world_vary_data(parts, V, Parts)
+    ;   make_world_config([robot(Robot), types(Types), cameras(Cameras),
+                           table_z(TZ)], C),
+        make_world_vary([joints(Joints), parts(Parts)], V)
+    ).
 
 check_arc_(Arc) :-
     (   Arc = arc(N1, F1, t(_, HT), F2, N2),
@@ -274,7 +301,8 @@ pair_key_(N1, N2, K) :-
 %   @error type_error(world, W) if World is not a world model
 world_meta(World, Meta) :-
     must_be_world_(World),
-    World = world(_, _, Meta).
+    World = world(_, _, WMeta),
+    meta_view_(WMeta, Meta).
 
 % The index that makes a query linear: every node and every arc gets a
 % number; Slots is a compound whose argument I is n(Node, Adjacency) for
@@ -870,7 +898,11 @@ world_insert_seen(World0, Camera, Report, Part, World) :-
     ->  domain_error(finite_number, V)
     ;   true
     ),
-    World0 = world(_, _, meta(Robot, Joints, Parts, Types, Cameras, TZ)),
+    World0 = world(_, _, wmeta(Config, Vary)),
+    world_config_types(Config, Types),
+    world_config_cameras(Config, Cameras),
+    world_config_table_z(Config, TZ),
+    world_vary_parts(Vary, Parts),
     (   memberchk(Camera-CProps, Cameras)
     ->  true
     ;   throw(error(tskmstr(unknown_camera(Camera)), _))
@@ -890,8 +922,8 @@ world_insert_seen(World0, Camera, Report, Part, World) :-
     append(SupportArcs, FeatureArcs, Arcs),
     world_update_arcs(World0, [], Arcs, World1),
     append(Parts, [Part-Type], Parts1),
-    set_meta_(World1, meta(Robot, Joints, Parts1, Types, Cameras, TZ),
-              World).
+    set_parts_of_world_vary(Parts1, Vary, Vary1),
+    set_meta_(World1, wmeta(Config, Vary1), World).
 
 camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
     option(pose(PoseX), CProps),
@@ -918,7 +950,8 @@ camera_table_ht_(Camera, CProps, TZ, X, Y, Angle, W) :-
 %   @error type_error(world, W) if World is not a world model
 world_parts(World, Parts) :-
     must_be_world_(World),
-    World = world(_, _, meta(_, _, Parts, _, _, _)).
+    World = world(_, _, wmeta(_, Vary)),
+    world_vary_parts(Vary, Parts).
 
 %!  world_part_type(+World, ?Part, ?Type) is nondet.
 %   @error type_error(world, W) if World is not a world model
@@ -950,7 +983,8 @@ world_part_features(World, Part, Features) :-
 %   @error type_error(world, W) if World is not a world model
 world_object_type(World, Type, Props) :-
     must_be_world_(World),
-    World = world(_, _, meta(_, _, _, Types, _, _)),
+    World = world(_, _, wmeta(Config, _)),
+    world_config_types(Config, Types),
     (   atom(Type)
     ->  memberchk(Type-Props, Types)
     ;   member(Type-Props, Types)
@@ -960,14 +994,16 @@ world_object_type(World, Type, Props) :-
 %   @error type_error(world, W) if World is not a world model
 world_robot(World, Robot) :-
     must_be_world_(World),
-    World = world(_, _, meta(Robot, _, _, _, _, _)).
+    World = world(_, _, wmeta(Config, _)),
+    world_config_robot(Config, Robot).
 
 %!  world_joints(+World, -Joints) is det.
 %   The joint angles the world model believes the arm is at (degrees).
 %   @error type_error(world, W) if World is not a world model
 world_joints(World, Joints) :-
     must_be_world_(World),
-    World = world(_, _, meta(_, Joints, _, _, _, _)).
+    World = world(_, _, wmeta(_, Vary)),
+    world_vary_joints(Vary, Joints).
 
 %!  world_base(+World, -E) is det.
 %   The base transform E (the arc world --E--> base).
@@ -998,9 +1034,9 @@ world_set_t6(World0, T6, Joints, World) :-
                       [arc(node(base, robot), fixed, t('T6', T6), fixed,
                            node(t6, robot))],
                       World1),
-    World1 = world(_, _, meta(Robot, _, Parts, Types, Cameras, TZ)),
-    set_meta_(World1, meta(Robot, Joints, Parts, Types, Cameras, TZ),
-              World).
+    World1 = world(_, _, wmeta(Config, Vary)),
+    set_joints_of_world_vary(Joints, Vary, Vary1),
+    set_meta_(World1, wmeta(Config, Vary1), World).
 
 %!  world_snapshot(+World, -Snapshot) is det.
 %!  world_restore(+World, +Snapshot, -Restored) is det.
