@@ -4,7 +4,7 @@
     unless real devices are given, connects to both, and runs the
     session on the terminal or on a --batch script.
 */
-:- module(tskmstr_main, []).
+:- module(tskmstr, []).
 :- use_module(library(main)).
 :- use_module(library(option)).
 :- use_module(library(error)).
@@ -51,8 +51,8 @@ opt_help(templates, "Do not run anything: read sentences (standard input \c
                      templates, one per line (syntax errors, with their \c
                      column, on standard error)").
 opt_help(help(footer),
-         "Keywords at the prompt: world log list save consult end \c
-          exit help.").
+         "Keywords at the prompt: world log list save consult undo \c
+          again stop cancel end exit help.").
 
 opt_meta(batch, 'FILE').
 opt_meta(cell,  'FILE').
@@ -110,7 +110,7 @@ run_(Options) :-
         )
     ),
     dialogue_open([in(In), out(user_output), mode(Mode)], D),
-    on_signal(int, _, tskmstr_main:interrupt_),
+    on_signal(int, _, tskmstr:interrupt_),
     catch(cell_open(D, Options, Services, State), E, true),
     (   nonvar(E)
     ->  dialogue_message(D, error, E),
