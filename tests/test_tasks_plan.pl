@@ -14,6 +14,7 @@
 :- use_module('../prolog/world/cell').
 :- use_module('../prolog/world/world').
 :- use_module('../prolog/world/world_vision').
+:- use_module('../prolog/world/taskeq').
 :- use_module('../prolog/kinematics').
 :- use_module('../prolog/links/robot_link').
 :- use_module('../prolog/sim/sim_cell').
@@ -307,6 +308,31 @@ test(undo_asks_before_undoing_an_affixment) :-
 demo_world(W) :-
     cell_load(tskmstr(cells/demo), Cell),
     cell_world(Cell, W).
+
+% A close at another part while the gripper holds one is a grasp too:
+% refused while planning, naming the part held.
+test(close_on_another_part_while_holding_is_refused,
+     [error(tskmstr(unsafe(holding(bolt1))))]) :-
+    demo_world(W0),
+    world_move(W0, move(node(gripper, gripper), onto, node(head, bolt1)), _,
+               W1),
+    world_affix(W1, node(gripper, gripper), node(head, bolt1), W2),
+    world_move(W2, move(node(gripper, gripper), onto, node(top, nut)), _, W3),
+    frames_empty(Fr),
+    executor_context(none, devices(dry, none, []), [], Ctx),
+    T = com(v(close, []), nil, f(gripper, []), nil),
+    once(primitive(Ctx, form, T, A)),
+    once(primitive(Ctx, plan, A, cell_state(W3, Fr, 100), _, _)).
+
+test(close_with_nothing_held_is_planned) :-
+    demo_world(W0),
+    frames_empty(Fr),
+    executor_context(none, devices(dry, none, []), [], Ctx),
+    T = com(v(close, []), nil, f(gripper, []), nil),
+    once(primitive(Ctx, form, T, A)),
+    once(primitive(Ctx, plan, A, cell_state(W0, Fr, 100), S, Step)),
+    assertion(Step = step([], gripper(close, 0), _)),
+    assertion(S = cell_state(_, _, 0)).
 
 test(robot_link_reports_the_line_it_sent) :-
     shared_cell([vision(none)], cell(_, _, handles(Sim, R, _, _))),

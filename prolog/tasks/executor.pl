@@ -318,7 +318,25 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
     gripper_units_(Verb, Units0, Units),
     world_robot(W, Robot),
     gripper_range_(Robot, Units),
+    (   Verb == close,
+        closes_on_another_part_(W)
+    ->  grasp_free_(W)
+    ;   true
+    ),
     S = cell_state(W, Fr, Units).
+
+% A close at a frame of a part the gripper does not hold is a grasp.
+closes_on_another_part_(W) :-
+    held_part_(W, Held),
+    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    memberchk(Label, [at, on, in]),
+    (   N1 = node(_, gripper), N2 = node(_, P)
+    ;   N2 = node(_, gripper), N1 = node(_, P)
+    ),
+    P \== gripper,
+    P \== Held,
+    world_part_type(W, P, _),
+    !.
 
 % run_(+Step, +Ctx, +S0, -Result): done(S), failed(E) or partial(E, S)
 run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, Result) :-
