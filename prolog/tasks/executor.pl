@@ -255,37 +255,31 @@ abstract_action_(pctx(_, devices(dry, _, _), _), Action, cell_state(W, _, _)) :-
     !.
 
 % plan_(+Action, +Ctx, +S0, -S, -Step)
+% What the motion is, for a message, is made only when one is needed
+% (what_words_/2).
 plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
     once(conjunction(_, Conj, Word)),
     frame_node(F, FN),
     frame_node(G, GN),
-    frame_words(F, FW),
-    frame_words(G, GW),
-    format(string(What), "move ~s ~w ~s", [FW, Word, GW]),
     goal_free_(S0, F, Conj, G),
-    motion_(What, move(FN, Word, GN), keep, target(Conj, G), Ctx, S0, S,
-            Step).
+    motion_(what(move_to(F, Word, G)), move(FN, Word, GN), keep,
+            target(Conj, G), Ctx, S0, S, Step).
 plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
     frame_node(F, FN),
-    frame_words(F, FW),
-    Pose = xyzrpy(X, Y, Z, R, P, Yw),
-    format(string(What), "move ~s to xyzrpy(~1f, ~1f, ~1f, ~w, ~w, ~w) mm",
-           [FW, X, Y, Z, R, P, Yw]),
-    motion_(What, move(FN, to, Pose), Grip, none, Ctx, S0, S, Step).
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), Grip, none, Ctx,
+            S0, S, Step).
 plan_(move_by(F, V), Ctx, S0, S, Step) :-
     frame_node(F, FN),
-    frame_words(F, FW),
-    format(string(What), "move ~s", [FW]),
-    motion_(What, translate(FN, V), keep, none, Ctx, S0, S, Step).
+    motion_(what(move_by(F)), translate(FN, V), keep, none, Ctx, S0, S,
+            Step).
 plan_(turn(Axis, F, Deg), Ctx, S0, S, Step) :-
     frame_node(F, FN),
     turn_name_(Axis, Name),
     P =.. [Name, FN, Deg],
-    frame_words(F, FW),
-    format(string(What), "~w ~s", [Name, FW]),
-    motion_(What, P, keep, none, Ctx, S0, S, Step).
+    motion_(what(turn(Name, F)), P, keep, none, Ctx, S0, S, Step).
 plan_(move_joints(Joints, Grip), Ctx, S0, S, Step) :-
-    motion_("move the robot", joints(Joints), Grip, none, Ctx, S0, S, Step).
+    motion_(what(robot), joints(Joints), Grip, none, Ctx, S0, S, Step).
+
 plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     Action =.. [Verb, F, G],
     affixment_(Verb, Update, Words),
@@ -337,6 +331,23 @@ closes_on_another_part_(W) :-
     P \== Held,
     world_part_type(W, P, _),
     !.
+
+% what_words_(+What, -Words): the motion in words, for its error.
+what_words_(what(move_to(F, Word, G)), What) :-
+    frame_words(F, FW),
+    frame_words(G, GW),
+    format(string(What), "move ~s ~w ~s", [FW, Word, GW]).
+what_words_(what(move_pose(F, xyzrpy(X, Y, Z, R, P, Yw))), What) :-
+    frame_words(F, FW),
+    format(string(What), "move ~s to xyzrpy(~1f, ~1f, ~1f, ~w, ~w, ~w) mm",
+           [FW, X, Y, Z, R, P, Yw]).
+what_words_(what(move_by(F)), What) :-
+    frame_words(F, FW),
+    format(string(What), "move ~s", [FW]).
+what_words_(what(turn(Name, F)), What) :-
+    frame_words(F, FW),
+    format(string(What), "~w ~s", [Name, FW]).
+what_words_(what(robot), "move the robot").
 
 % run_(+Step, +Ctx, +S0, -Result): done(S), failed(E) or partial(E, S)
 run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, Result) :-
@@ -461,7 +472,8 @@ motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
             robot_check_joints(Robot, Joints)
           ),
           error(tskmstr(Why), _),
-          throw(error(tskmstr(cannot(What, Why)), _))),
+          ( what_words_(What, Words),
+            throw(error(tskmstr(cannot(Words, Why)), _)) )),
     (   Grip0 == keep
     ->  G = G0
     ;   G = Grip0,
@@ -481,7 +493,8 @@ safe_pose_(W1, Target, What) :-
         target_options_(W1, Target, Opts),
         safety:safety_pose(W1, GHT, Opts, Verdict),
         (   Verdict = refused(Reason)
-        ->  throw(error(tskmstr(cannot(What, unsafe(Reason))), _))
+        ->  what_words_(What, Words),
+            throw(error(tskmstr(cannot(Words, unsafe(Reason))), _))
         ;   true
         )
     ;   true

@@ -388,7 +388,7 @@ exec_steps_([], _, S, S, Done, Done, ok).
 exec_steps_([planned(N, _, _, Step)|Ps], Env, S0, S, Done0, Done, Result) :-
     Env = env(_, Prims, _, flags(_, _, Port)),
     (   Done0 \== [],
-        port_emit(Port, poll(Poll)),
+        catch(port_emit(Port, poll(Poll)), interrupted, Poll = stop),
         Poll == stop
     ->  Ball = stopped
     ;   catch(( once(call(Prims, run, Step, S0, R))

@@ -82,8 +82,9 @@ report(C, Before, After) :-
     line_("before issue 12", C, Before),
     line_("after", 'this checkout', After),
     format("repl: for each sentence that sends: frames resolved, \c
-            joint-limit checks, requests formatted, world index builds \c
-            (target: once per frame, motion and request)~n"),
+            joint-limit checks, requests formatted, world index builds, \c
+            primitive_action/2 calls (target: once per frame, motion, \c
+            request and goal)~n"),
     counts_("before issue 12", Before),
     counts_("after", After).
 
@@ -97,9 +98,9 @@ line_(Label, Where, _) :-
 counts_(Label, result(_, _, _, Counts)) :-
     !,
     format("  ~w:~n", [Label]),
-    forall(member(c(Line, Fr, Lim, Fmt, Idx), Counts),
-           format("    ~w~t~60|frames ~d  limits ~d  formats ~d  \c
-                   index ~d~n", [Line, Fr, Lim, Fmt, Idx])).
+    forall(member(c(Line, Fr, Lim, Fmt, Idx, Ac), Counts),
+           format("    ~w~t~56|frames ~d  limits ~d  formats ~d  \c
+                   index ~d  actions ~d~n", [Line, Fr, Lim, Fmt, Idx, Ac])).
 counts_(Label, _) :-
     format("  ~w: not measured~n", [Label]).
 
@@ -199,6 +200,7 @@ counted_run_(Lines, S0, Counts) :-
     wrap_counter_(limits, kinematics:robot_check_joints(_, _)),
     wrap_counter_(formats, excalibur_protocol:request_line(_, _)),
     wrap_counter_(index, world:make_world_(_, _, _)),
+    wrap_counter_(actions, primitive_forms:primitive_action(_, _)),
     nb_setval(bench_t1, done),
     foldl(counted_line_, Lines, Counts0, S0, _),
     exclude(==(none), Counts0, Counts).
@@ -213,12 +215,12 @@ wrap_counter_(Name, Head) :-
     wrap_predicate(Head, bench_count, W, ( flag(Name, C, C + 1), W )).
 
 counted_line_(Line, C, S0, S) :-
-    forall(member(F, [frames, limits, formats, index]), flag(F, _, 0)),
+    Flags = [frames, limits, formats, index, actions],
+    forall(member(F, Flags), flag(F, _, 0)),
     session_line(Line, S0, S, _),
     (   sends(Line)
-    ->  maplist([F, V]>>flag(F, V, V), [frames, limits, formats, index],
-                [Fr, Li, Fo, Ix]),
-        C = c(Line, Fr, Li, Fo, Ix)
+    ->  maplist([F, V]>>flag(F, V, V), Flags, [Fr, Li, Fo, Ix, Ac]),
+        C = c(Line, Fr, Li, Fo, Ix, Ac)
     ;   C = none
     ).
 
