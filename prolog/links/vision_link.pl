@@ -36,7 +36,9 @@ not yet collected, and the event port of the picture in progress,
 tasks/port.pl, `none` between pictures).  A picture asked with the
 option port(Port) (vision_picture/5) reports each event to Port as
 `vision_event(Spec, Event)` as it happens; without a port nothing is
-printed and the events are kept for vision_events/2.  Options (besides those of link_open/3):
+printed and the events are kept for vision_events/2.
+
+Options (besides those of link_open/3):
 
   - ack_timeout(+S): deadline of an `Ok` (default 5)
   - picture_timeout(+S): deadline of each line of a picture reply

@@ -246,7 +246,8 @@ resolve_arg_(Resolver, X0, X, Fr0-W0, Fr-W) :-
     ).
 
 % Teach mode: a frame on a part type that has no instance in the cell.
-abstract_action_(pctx(_, devices(dry, _, _), _), Action, cell_state(W, _, _)) :-
+abstract_action_(pctx(_, devices(dry, _, _), _), Action,
+                 cell_state(W, _, _)) :-
     Action =.. [_|Args],
     member(F, Args),
     compound(F),
@@ -465,7 +466,8 @@ verdict_(refused(Reason)) :-
 % One motion: equation and joints solved, checked (limits, gripper,
 % geometry); the step carries the equation to report when it runs.
 motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
-        cell_state(W0, Fr, G0), S, step([equation(Eq)], moveto(Joints, G), S)) :-
+        cell_state(W0, Fr, G0), S,
+        step([equation(Eq)], moveto(Joints, G), S)) :-
     must_have_robot_(R),
     world_robot(W0, Robot),
     catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),

@@ -115,7 +115,8 @@ frames_begin(frames(S, R, Seen, _), frames(S, R, Seen, 0-[])).
 frames_seen(frames(_, _, Seen, _), Sightings) :-
     reverse(Seen, Sightings).
 
-frames_add_seen(frames(S, R, Seen, M), Sighting, frames(S, R, [Sighting|Seen], M)).
+frames_add_seen(frames(S, R, Seen, M), Sighting,
+                frames(S, R, [Sighting|Seen], M)).
 
 frames_clear_seen(frames(S, R, _, M), frames(S, R, [], M)).
 
@@ -353,8 +354,8 @@ resolve_frame(Cell0, F0, F, Fr0, Fr, W0-W) :-
         push_(F, Fr0, Fr),
         W = W0
     ;   Count is Count0 + 1,
-        resolve_frame_(Cell, F0, N, Adjs, F, frames(S0, R0, Seen0, Count-Memo0),
-                       Fr1, W0-W),
+        Fr0c = frames(S0, R0, Seen0, Count-Memo0),
+        resolve_frame_(Cell, F0, N, Adjs, F, Fr0c, Fr1, W0-W),
         Fr1 = frames(S1, R1, Seen1, C1-Memo1),
         (   ground(F0)
         ->  Fr = frames(S1, R1, Seen1, C1-[F0-F|Memo1])

@@ -141,7 +141,8 @@ interpret(Template, Env, S0, S, Outcome, Trace) :-
 %   An interrupt (the ball `interrupted`) stops the command like an
 %   error.
 
-interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
+interpret_command(Templates, Env, S0, S, Outcome,
+                  report(Trace, Steps, Done)) :-
     must_be(list, Templates),
     Env = env(_, Prims, _, flags(PlanOnly, Fresh, _)),
     (   Fresh == true
