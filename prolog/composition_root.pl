@@ -27,7 +27,7 @@
 :- use_module(paths).
 :- use_module(repl/dialogue).
 :- use_module(repl/session).
-:- use_module(repl/language).
+:- use_module(repl/parse_service).
 :- use_module(repl/teach).
 :- use_module(world/cell).
 :- use_module(world/world).
@@ -57,7 +57,7 @@ vision link or `none`; and the folder of the simulated camera frames or
 %   simulated arm (default 0.1), sim(Options) passed on to the
 %   simulator, robot_link(Options) passed on to robot_link_open/4
 %   (deadlines, retries), and parse(Parser) to replace the language
-%   (repl/language.pl) by another parse service (session.pl).
+%   (repl/parse_service.pl) by another parse service (session.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
 %
@@ -89,7 +89,7 @@ cell_open(D, Options, Services, State, Handles) :-
     (   option(parse(Parser), Options)
     ->  NewVerb = none
     ;   language_parser(Cell, Parser),
-        NewVerb = language:language_add_verb
+        NewVerb = parse_service:language_add_verb
     ),
     findall(Verb, primitive_verb(Verb), Verbs),
     services(Services,

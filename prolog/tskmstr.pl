@@ -13,7 +13,7 @@
 :- use_module(repl/dialogue).
 :- use_module(repl/session).
 :- use_module(composition_root).
-:- use_module(repl/language).
+:- use_module(repl/parse_service).
 :- use_module(language/templates_tool).
 :- use_module(world/cell).
 :- use_module(library(lists)).

@@ -1,10 +1,10 @@
-/*  The language as the session's parse service (prolog/repl/language.pl):
+/*  The language as the session's parse service (prolog/repl/parse_service.pl):
     the cell's nouns, labels named by assign, pronouns across commands.
 */
 :- use_module(library(plunit)).
 :- use_module('../prolog/paths').
 :- use_module('../prolog/world/cell').
-:- use_module('../prolog/repl/language').
+:- use_module('../prolog/repl/parse_service').
 
 parser(P) :-
     cell_load(tskmstr(cells/demo), Cell),

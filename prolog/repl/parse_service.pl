@@ -2,7 +2,7 @@
     semantic processor of prolog/language/, with a dictionary that knows
     the cell's words (its parts, part types, features and labels).
 */
-:- module(language,
+:- module(parse_service,
           [ language_parser/2,         % +Cell, -Parser
             language_add_verb/3,       % +Word, +Context0, -Context
             cell_dictionary/2          % +Cell, -Dictionary
@@ -27,7 +27,7 @@
 %   @error the syntax errors of parse_command/3 and the errors of
 %   tree_templates/4.
 
-language_parser(Cell, language:parse_(Dict)) :-
+language_parser(Cell, parse_service:parse_(Dict)) :-
     cell_dictionary(Cell, Dict).
 
 % The session's context is lctx(Labels, Referents, Verbs): the words
