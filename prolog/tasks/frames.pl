@@ -32,9 +32,9 @@
             frames_add_seen/3,         % +Frames0, +Sighting, -Frames
             frames_clear_seen/2,       % +Frames0, -Frames
             frames_resolutions/2,      % +Frames, -Count
-            resolve_frame/6,           % +Cell, +F0, -F, +Frames0, -Frames,
+            resolve_frame/6,           % +Resolver, +F0, -F, +Frames0, -Frames,
                                        % +World0-World
-            resolve_template/6,        % +Cell, +T0, -T, +Frames0, -Frames,
+            resolve_template/6,        % +Resolver, +T0, -T, +Frames0, -Frames,
                                        % +World0-World
             frame_part/2,              % +F, -Part
             frame_node/2,              % +F, -node(Feature, Part)
@@ -255,7 +255,7 @@ not_a_frame_(N) :-
     ;   memberchk(N, [robot, position])
     ).
 
-%!  resolve_template(+Cell, +T0, -T, +Frames0, -Frames, +W0-W) is det.
+%!  resolve_template(+Resolver, +T0, -T, +Frames0, -Frames, +W0-W) is det.
 %
 %   Resolve every frame of the command template T0: the indirect and
 %   direct objects and the objects of the task plan's sources, paths
@@ -269,52 +269,52 @@ not_a_frame_(N) :-
 %   @error tskmstr(frame_unclear(Words)) when the user declined every
 %   reading of an ambiguous feature.
 
-resolve_template(Cell, com(V, IO0, DO0, Plan0), com(V, IO, DO, Plan),
+resolve_template(Resolver, com(V, IO0, DO0, Plan0), com(V, IO, DO, Plan),
                  Fr0, Fr, W0-W) :-
-    resolve_slot_(Cell, IO0, IO, Fr0, Fr1, W0-W1),
+    resolve_slot_(Resolver, IO0, IO, Fr0, Fr1, W0-W1),
     (   V = v(assign, _)
-    ->  resolve_label_(Cell, DO0, DO, Fr1, Fr2, W1-W2)
-    ;   resolve_slot_(Cell, DO0, DO, Fr1, Fr2, W1-W2)
+    ->  resolve_label_(Resolver, DO0, DO, Fr1, Fr2, W1-W2)
+    ;   resolve_slot_(Resolver, DO0, DO, Fr1, Fr2, W1-W2)
     ),
-    resolve_plan_(Cell, Plan0, Plan, Fr2, Fr, W2-W).
+    resolve_plan_(Resolver, Plan0, Plan, Fr2, Fr, W2-W).
 
-resolve_slot_(Cell, F0, F, Fr0, Fr, W0-W) :-
+resolve_slot_(Resolver, F0, F, Fr0, Fr, W0-W) :-
     (   nonvar(F0),
         F0 = f(N, _),
         atom(N),
         \+ not_a_frame_(N)
-    ->  resolve_frame(Cell, F0, F, Fr0, Fr, W0-W)
+    ->  resolve_frame(Resolver, F0, F, Fr0, Fr, W0-W)
     ;   F = F0,
         Fr = Fr0,
         W = W0
     ).
 
 resolve_label_(Cell0, F0, F, Fr0, Fr, W0-W) :-
-    resolver_(Cell0, Cell),
-    Cell = resolver(_, Query, _, _),
+    resolver_(Cell0, Resolver),
+    Resolver = resolver(_, Query, _, _),
     (   F0 = f(N, []),
         atom(N),
         \+ call(Query, W0, feature(N, _)),
         \+ call(Query, W0, part(N))
     ->  F = F0, Fr = Fr0, W = W0
-    ;   resolve_slot_(Cell, F0, F, Fr0, Fr, W0-W)
+    ;   resolve_slot_(Resolver, F0, F, Fr0, Fr, W0-W)
     ).
 
-resolve_plan_(Cell, Plan0, Plan, Fr0, Fr, W0-W) :-
+resolve_plan_(Resolver, Plan0, Plan, Fr0, Fr, W0-W) :-
     (   nonvar(Plan0),
         Plan0 = tskpln(S0, P0, G0)
     ->  Plan = tskpln(S, P, G),
-        resolve_items_(Cell, S0, S, Fr0, Fr1, W0-W1),
-        resolve_items_(Cell, P0, P, Fr1, Fr2, W1-W2),
-        resolve_items_(Cell, G0, G, Fr2, Fr, W2-W)
+        resolve_items_(Resolver, S0, S, Fr0, Fr1, W0-W1),
+        resolve_items_(Resolver, P0, P, Fr1, Fr2, W1-W2),
+        resolve_items_(Resolver, G0, G, Fr2, Fr, W2-W)
     ;   Plan = Plan0,
         Fr = Fr0,
         W = W0
     ).
 
-resolve_items_(Cell, Items0, Items, Fr0, Fr, W0-W) :-
+resolve_items_(Resolver, Items0, Items, Fr0, Fr, W0-W) :-
     (   is_list(Items0)
-    ->  foldl(resolve_item_(Cell), Items0, Items, Fr0-W0, Fr-W)
+    ->  foldl(resolve_item_(Resolver), Items0, Items, Fr0-W0, Fr-W)
     ;   Items = Items0,
         Fr = Fr0,
         W = W0
@@ -322,18 +322,18 @@ resolve_items_(Cell, Items0, Items, Fr0, Fr, W0-W) :-
 
 % A plan item Prep(Noun, Adjs) of figure 5.17 (src/pth/gl, or
 % plan/3 of 5.4.3) names a frame; anything else (a vector) is kept.
-resolve_item_(Cell, I0, I, Fr0-W0, Fr-W) :-
+resolve_item_(Resolver, I0, I, Fr0-W0, Fr-W) :-
     (   compound(I0),
         compound_name_arguments(I0, Name, [Prep, N, Adjs]),
         atom(N)
-    ->  resolve_slot_(Cell, f(N, Adjs), f(N1, Adjs1), Fr0, Fr, W0-W),
+    ->  resolve_slot_(Resolver, f(N, Adjs), f(N1, Adjs1), Fr0, Fr, W0-W),
         compound_name_arguments(I, Name, [Prep, N1, Adjs1])
     ;   I = I0,
         Fr = Fr0,
         W = W0
     ).
 
-%!  resolve_frame(+Cell, +F0, -F, +Frames0, -Frames, +W0-W) is det.
+%!  resolve_frame(+Resolver, +F0, -F, +Frames0, -Frames, +W0-W) is det.
 %
 %   Resolve one frame f(Noun, Adjectives) to a feature/part pair and
 %   push it on the dialogue stack.  See resolve_template/6 for errors.
@@ -346,7 +346,7 @@ resolve_frame(Cell0, F0, F, Fr0, Fr, W0-W) :-
     ->  true
     ;   type_error(frame, F0)
     ),
-    resolver_(Cell0, Cell),
+    resolver_(Cell0, Resolver),
     Fr0 = frames(S0, R0, Seen0, Count0-Memo0),
     (   ground(F0),
         memberchk(F0-F1, Memo0)
@@ -355,7 +355,7 @@ resolve_frame(Cell0, F0, F, Fr0, Fr, W0-W) :-
         W = W0
     ;   Count is Count0 + 1,
         Fr0c = frames(S0, R0, Seen0, Count-Memo0),
-        resolve_frame_(Cell, F0, N, Adjs, F, Fr0c, Fr1, W0-W),
+        resolve_frame_(Resolver, F0, N, Adjs, F, Fr0c, Fr1, W0-W),
         Fr1 = frames(S1, R1, Seen1, C1-Memo1),
         (   ground(F0)
         ->  Fr = frames(S1, R1, Seen1, C1-[F0-F|Memo1])
@@ -371,30 +371,30 @@ resolver_(R, R) :-
 resolver_(R, _) :-
     type_error(resolver, R).
 
-resolve_frame_(Cell, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
+resolve_frame_(Resolver, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
     locatives_(Adjs, Locs),
-    Cell = resolver(Port, _, _, Mode),
-    (   known_(Cell, W0, f(N, Locs))
+    Resolver = resolver(Port, _, _, Mode),
+    (   known_(Resolver, W0, f(N, Locs))
     ->  W1 = W0,
         Fr0a = Fr0
     ;   Mode == abstract
     ->  W1 = W0,
         Fr0a = Fr0
-    ;   consult_vision_(Cell, W0, W1, Fr0, Fr0a)
+    ;   consult_vision_(Resolver, W0, W1, Fr0, Fr0a)
     ),
-    (   tests_(Cell, W1, N, Locs, F1, Fr0a, Fr1)
+    (   tests_(Resolver, W1, N, Locs, F1, Fr0a, Fr1)
     ->  F = F1
     ;   Mode == abstract,
-        abstract_tests_(Cell, W1, N, Locs, F1, Fr0a, Fr1)
+        abstract_tests_(Resolver, W1, N, Locs, F1, Fr0a, Fr1)
     ->  F = F1,
         frame_words(F, Words),
         port_emit(Port, unverified(Words))
     ;   frames_seen(Fr0a, Seen),
-        known_(Cell, W1, f(N, Locs))
+        known_(Resolver, W1, f(N, Locs))
     ->  frame_words(f(N, Locs), Words),
         throw(error(tskmstr(frame_disagrees(Words)), seen(Seen)))
     ;   frames_seen(Fr0a, Seen),
-        missing_noun_(Cell, W1, f(N, Locs), Missing),
+        missing_noun_(Resolver, W1, f(N, Locs), Missing),
         frame_words(f(Missing, []), Words),
         throw(error(tskmstr(no_frame(Words)), seen(Seen)))
     ),
@@ -404,23 +404,23 @@ resolve_frame_(Cell, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
 
 % The noun of a frame (itself or in a locative) that names nothing in
 % the world model: the part the user will be told is not there.
-missing_noun_(Cell, W, f(N, Locs), Missing) :-
+missing_noun_(Resolver, W, f(N, Locs), Missing) :-
     (   member(loc(_, X, XLocs), Locs),
-        \+ known_(Cell, W, f(X, XLocs))
-    ->  missing_noun_(Cell, W, f(X, XLocs), Missing)
+        \+ known_(Resolver, W, f(X, XLocs))
+    ->  missing_noun_(Resolver, W, f(X, XLocs), Missing)
     ;   Missing = N
     ).
 
 % Every noun of the frame names a part or a feature of the world.
-known_(Cell, W, f(N, Locs)) :-
-    Cell = resolver(_, Query, _, _),
+known_(Resolver, W, f(N, Locs)) :-
+    Resolver = resolver(_, Query, _, _),
     (   call(Query, W, part(N))
     ->  true
     ;   call(Query, W, feature(N, _))
     ->  true
     ),
     forall(member(loc(_, X, XLocs), Locs),
-           known_(Cell, W, f(X, XLocs))).
+           known_(Resolver, W, f(X, XLocs))).
 
 consult_vision_(resolver(Port, _, Vision, _), W0, W, Fr0, Fr) :-
     port_note(Port, "consulting Vision System ...", []),
@@ -434,23 +434,23 @@ locatives_(Adjs, Locs) :-
 loc_locatives_(loc(P, X, Adjs), loc(P, X, Locs)) :-
     locatives_(Adjs, Locs).
 
-% tests_(+Cell, +World, +Noun, +Locs, -F, +Frames0, -Frames)
-tests_(Cell, W, N, Locs, F, Fr0, Fr) :-
-    Cell = resolver(_, Query, _, _),
+% tests_(+Resolver, +World, +Noun, +Locs, -F, +Frames0, -Frames)
+tests_(Resolver, W, N, Locs, F, Fr0, Fr) :-
+    Resolver = resolver(_, Query, _, _),
     (   call(Query, W, part(N))
-    ->  part_tests_(Cell, W, N, Locs, F, Fr0, Fr)
-    ;   feature_tests_(Cell, W, N, Locs, F, Fr0, Fr)
+    ->  part_tests_(Resolver, W, N, Locs, F, Fr0, Fr)
+    ;   feature_tests_(Resolver, W, N, Locs, F, Fr0, Fr)
     ).
 
 % Tests 1 and 2: a part, alone or where the locatives say it is.
 part_tests_(_, _, N, [], f(N, [loc(of, N, [])]), Fr, Fr).
-part_tests_(Cell, W, N, [loc(of, N, Locs)], F, Fr0, Fr) :-
+part_tests_(Resolver, W, N, [loc(of, N, Locs)], F, Fr0, Fr) :-
     % already resolved: f(box, [loc(of, box, Description)])
-    part_tests_(Cell, W, N, Locs, F, Fr0, Fr).
-part_tests_(Cell, W, N, [loc(Prep, X, XLocs)], F, Fr0, Fr) :-
+    part_tests_(Resolver, W, N, Locs, F, Fr0, Fr).
+part_tests_(Resolver, W, N, [loc(Prep, X, XLocs)], F, Fr0, Fr) :-
     Prep \== of,
-    Cell = resolver(_, Query, _, _),
-    tests_(Cell, W, X, XLocs, FX, Fr0, Fr),
+    Resolver = resolver(_, Query, _, _),
+    tests_(Resolver, W, X, XLocs, FX, Fr0, Fr),
     frame_node(FX, Node),
     call(Query, W, related(N, Prep, Node)),
     FX = f(XF, XA),
@@ -458,16 +458,16 @@ part_tests_(Cell, W, N, [loc(Prep, X, XLocs)], F, Fr0, Fr) :-
 
 % Tests 3 and 4: a feature of the part its first locative names (that
 % part itself described by the locatives that follow).
-feature_tests_(Cell, W, N, [loc(Prep, P, PLocs)], F, Fr0, Fr) :-
+feature_tests_(Resolver, W, N, [loc(Prep, P, PLocs)], F, Fr0, Fr) :-
     memberchk(Prep, [of, on, in, at]),
-    Cell = resolver(_, Query, _, _),
+    Resolver = resolver(_, Query, _, _),
     call(Query, W, part(P)),
     call(Query, W, feature(N, P)),
     !,
-    part_tests_(Cell, W, P, PLocs, f(P, [loc(of, P, PDesc)]), Fr0, Fr),
+    part_tests_(Resolver, W, P, PLocs, f(P, [loc(of, P, PDesc)]), Fr0, Fr),
     F = f(N, [loc(of, P, PDesc)]).
-feature_tests_(Cell, W, N, [], f(N, [loc(of, P, [])]), Fr0, Fr) :-
-    Cell = resolver(D, Query, _, _),
+feature_tests_(Resolver, W, N, [], f(N, [loc(of, P, [])]), Fr0, Fr) :-
+    Resolver = resolver(D, Query, _, _),
     findall(P0, call(Query, W, feature(N, P0)), Ps0),
     list_to_set(Ps0, Ps),
     Ps \== [],
@@ -520,8 +520,8 @@ confirm_(N, P, frames(S, R0, Sn, M), frames(S, [N-P|R], Sn, M)) :-
 % Teach time, no instance in the cell: the part types of the object
 % library stand for their parts (tests 1 and 3; a feature without a
 % locative is asked about among the types that have it).
-abstract_tests_(Cell, W, N, Locs, F, Fr0, Fr) :-
-    Cell = resolver(D, Query, _, _),
+abstract_tests_(Resolver, W, N, Locs, F, Fr0, Fr) :-
+    Resolver = resolver(D, Query, _, _),
     (   call(Query, W, type(N))
     ->  Locs == [],
         F = f(N, [loc(of, N, [])]),
