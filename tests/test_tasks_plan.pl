@@ -149,6 +149,14 @@ test(taught_task_onto_an_occupied_goal_sends_nothing,
     assertion(has(Out, "the slot1 of the pallet is occupied by the bolt1")),
     assertion(has(Out, "Nothing was sent")).
 
+% A part moved `to` a frame another part stands on is refused too.
+test(part_moved_to_an_occupied_frame_sends_nothing,
+     [condition(safety_present), Sent == []]) :-
+    demo("move the gripper onto the top of the nut and close the gripper \c
+          and affix the gripper to the top of the nut and move the nut \c
+          to the slot2 of the pallet.\n", Out, _, Sent),
+    assertion(has(Out, "the slot2 of the pallet is occupied by the bolt2")).
+
 test(grasp_while_holding_sends_nothing, [Sent == []]) :-
     demo("move the gripper onto the head of bolt1 and close the gripper \c
           and affix the gripper to the head of bolt1 and affix the gripper \c

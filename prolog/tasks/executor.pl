@@ -448,12 +448,14 @@ held_part_(W, Part) :-
     world_part_type(W, Part, _),
     !.
 
-% A goal frame another part already occupies: refused before planning.
-goal_free_(cell_state(W, _, _), F, Conj, G) :-
-    (   memberchk(Conj, [on, in]),
+% A goal frame another part already occupies, for a part set on it (to,
+% onto, into; the gripper goes to what stands on a frame to grasp it):
+% refused before planning.
+goal_free_(cell_state(W, _, _), F, _Conj, G) :-
+    frame_part(F, Moving),
+    (   Moving \== gripper,
         current_predicate(safety:safety_goal_free/4)
     ->  frame_node(G, GN),
-        frame_part(F, Moving),
         safety:safety_goal_free(W, GN, Moving, Verdict),
         verdict_(Verdict)
     ;   true
