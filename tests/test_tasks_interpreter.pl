@@ -208,7 +208,7 @@ test(trace_lists_expansions, [Trace == [call(0, G), primitive(1, A)]]) :-
 
 test(interrupt_stops_command_and_says_what_was_done,
      [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, in(two, 2),
-                                                      interrupted, [_], [])),
+                                                      interrupted, [_], [_])),
                              _))]) :-
     t(do, a, A), t(stop, b, B),
     lib([task(com(v(two, []), nil, nil, tskpln([], [], [])), [A, B], [])],
@@ -266,13 +266,31 @@ test(compound_planned_whole_before_first_step,
 
 test(execution_failure_names_done_and_not_done,
      [S-O = [a]-failed(error(tskmstr(execution_failed(2, _, top, jam, [_],
-                                                      [_])), _))]) :-
+                                                      [_, _])), _))]) :-
     lib([], Lib),
     interpreter_env(Lib, jam_prims, [], Env),
     t(do, a, A), t(do, jam, J), t(do, c, C),
     interpret_command([A, J, C], Env, [], S, O, report(_, Steps, Done)),
     assertion(length(Steps, 3)),
     assertion(length(Done, 1)).
+
+% A step that moved the arm before it failed counts as done.
+test(partial_step_counts_as_done,
+     [S-O = [half, a]-failed(error(tskmstr(execution_failed(2, _, top, jam,
+                                                          [_, _], [_])),
+                                   _))]) :-
+    lib([], Lib),
+    interpreter_env(Lib, half_prims, [], Env),
+    t(do, a, A), t(do, half, H), t(do, c, C),
+    interpret_command([A, H, C], Env, [], S, O, _).
+
+half_prims(form, T, T).
+half_prims(begin, S, S).
+half_prims(resolve, T, T, S, S).
+half_prims(plan, com(_, _, f(X, _), _), S, S, X).
+half_prims(run, half, S, partial(jam, [half|S])) :- !.
+half_prims(run, X, S, done([X|S])).
+half_prims(keep, S, _, S).
 
 jam_prims(form, T, T).
 jam_prims(begin, S, S).

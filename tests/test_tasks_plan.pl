@@ -220,7 +220,8 @@ test(controller_error_mid_task_then_undo) :-
     assertion(has(Out, "step 2 (move the gripper onto the head of the \c
                         bolt1) failed")),
     assertion(has(Out, "Done: open the gripper")),
-    assertion(has(Out, "Not done: close the gripper")),
+    assertion(has(Out, "Not done: move the gripper onto the head of the \c
+                        bolt1; close the gripper")),
     assertion(has(Out, "type undo to take back what was done")),
     assertion(has(Out, "undone: open the gripper and move")),
     moves(Sent, Kinds),
@@ -256,7 +257,8 @@ test(controller_error_mid_taught_task_then_undo) :-
     assertion(has(Out, "task prepare taught: 3 step(s)")),
     assertion(has(Out, "step 2 of prepare (move the gripper onto the head \c
                         of the bolt1), step 2 of the plan, failed: ")),
-    assertion(has(Out, "Not done: close the gripper")),
+    assertion(has(Out, "Not done: move the gripper onto the head of the \c
+                        bolt1; close the gripper")),
     assertion(has(Out, "the gripper holds no part (opening 100)")),
     assertion(Sent = ["OPEN 100", _, "MANIP", "CLOSE 0"]),
     assertion(T1.joints == T0.joints),

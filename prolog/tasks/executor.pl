@@ -558,19 +558,15 @@ reverse_steps(pctx(_, devices(R, _, _), _), Done, _SNow, Steps) :-
     foldl(reverse_step_, Rev, Steps0, []),
     exclude(==(skip), Steps0, Steps).
 
-reverse_step_(done(_, step(_, Device, _), SBefore), [Step|T], T) :-
+reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     SBefore = cell_state(W, _, G),
     world_robot(W, Robot),
     (   Device = moveto(_, _)
     ->  world_joints(W, J),
         robot_check_joints(Robot, J),
         gripper_range_(Robot, G),
-        world_t6(W, T6),
-        world_base(W, E),
-        ht_compose(E, T6, ET6),
-        ht_xyzrpy(ET6, Pose),
-        format(string(Eq), "back to ~p", [Pose]),
-        Step = step([note("undo: ~s", [Eq])], moveto(J, G), SBefore)
+        Step = step([note("undo: the arm back to where it was before \c
+                           step ~d", [N])], moveto(J, G), SBefore)
     ;   Device = gripper(_, After)
     ->  gripper_range_(Robot, G),
         (   G > After

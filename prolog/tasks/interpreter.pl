@@ -379,7 +379,7 @@ execute_(Steps, Env, S0, SPlan, S, Done, Outcome) :-
         once(call(Prims, keep, S1, SPlan, S)),
         (   NS =:= 1
         ->  Outcome = failed(E)
-        ;   exec_words_(Steps, K, E, Outcome)
+        ;   exec_words_(Steps, Done, K, E, Outcome)
         )
     ).
 
@@ -413,13 +413,18 @@ exec_steps_([planned(N, _, _, Step)|Ps], Env, S0, S, Done0, Done, Result) :-
     ;   type_error(step_result, R)
     ).
 
-exec_words_(Steps, K, E, failed(error(tskmstr(execution_failed(K, T, WW, E,
-                                                            DoneTs,
-                                                            NotTs)), _))) :-
+% Done: the steps executed, the failed one among them when it moved the
+% arm before it failed (partial); Not done: the others.
+exec_words_(Steps, Done, K, E,
+            failed(error(tskmstr(execution_failed(K, T, WW, E, DoneTs,
+                                                  NotTs)), _))) :-
     memberchk(planned(K, T, Where, _), Steps),
     where_words_(Where, WW),
-    findall(Tk, ( member(planned(I, Tk, _, _), Steps), I < K ), DoneTs),
-    findall(Tk, ( member(planned(I, Tk, _, _), Steps), I > K ), NotTs).
+    findall(Tk, ( member(done(I, _, _), Done),
+                  memberchk(planned(I, Tk, _, _), Steps) ), DoneTs),
+    findall(Tk, ( member(planned(I, Tk, _, _), Steps),
+                  I >= K,
+                  \+ memberchk(done(I, _, _), Done) ), NotTs).
 
 :- multifile prolog:message//1.
 
