@@ -21,6 +21,7 @@
             robot_load/2,           % +File, -Robot
             robot_property/2,       % +Robot, ?Property
             robot_motion_time/4,    % +Robot, +From, +To, -Seconds
+            robot_motion_time/5,    % +Robot, +From, +To, +Options, -Secs
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
             robot_tool_t6/3,        % +Robot, +G, -T6
@@ -598,6 +599,23 @@ robot_motion_time(Robot, From, To, Seconds) :-
     robot_speed_(Robot, gripper_speed, GS),
     foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Joints0, Joints, 0, Max),
     Seconds is max(Max / JS, abs(G - G0) / GS).
+
+%!  robot_motion_time(+Robot, +From, +To, +Options, -Seconds) is det.
+%
+%   As robot_motion_time/4 at speed(Percent) of the description's speeds
+%   (an option; default 100): the controller's `SPEED Percent`
+%   (doc/protocols.md).
+%   @error type_error(between(1, 100), Percent), and those of
+%          robot_motion_time/4
+
+robot_motion_time(Robot, From, To, Options, Seconds) :-
+    must_be(list, Options),
+    (   memberchk(speed(P), Options)
+    ->  must_be(between(1, 100), P)
+    ;   P = 100
+    ),
+    robot_motion_time(Robot, From, To, Full),
+    Seconds is Full * 100 / P.
 
 robot_speed_(Robot, Name, Speed) :-
     Property =.. [Name, Speed],

@@ -6,6 +6,8 @@
 */
 :- module(excalibur_protocol,
           [ request_line/2,           % ?Request, ?Line
+            request_lines/2,          % +Request, -Lines
+            waypoint_line/2,          % ?Waypoint, ?Line
             reply_line/2,             % ?Reply, ?Line
             controller_error/3        % ?Error, ?Code, ?Text
           ]).
@@ -21,13 +23,23 @@ Requests (host to controller):
     manip                 MANIP
     open(N)               OPEN n
     close(N)              CLOSE n
+    stop                  STOP                   (HALT parses too)
+    status(Ms)            STATUS ms
+    speed(Percent)        SPEED p
+    movel(Waypoints)      MOVEL n, then n lines j1 .. j6 g
+                          (request_lines/2; parsed line by line:
+                          movel_header(N), then waypoint_line/2)
 
 Replies (controller to host):
 
     ok                    OK
     state(Units, G)       j1 .. j6 g             (the MANIP reply)
+    stopped(Units, G)     STOPPED j1 .. j6 g     (a motion cut short)
+    at(Units, G)          AT j1 .. j6 g          (the status stream)
     error(Code, Text)     ERROR code text
     alarm(Code, Text)     ALARM code text        (unsolicited)
+
+A waypoint is point(Units, G).
 
 Units is a list of six integers (hundredths of a degree), G and N
 integers (gripper units), Text a string of upper-case words.
@@ -39,6 +51,11 @@ integers (gripper units), Text a string of upper-case words.
 %   Line (a string, no CR LF) is the wire form of Request.  Parsing
 %   accepts lower case and runs of spaces, and fails on anything that is
 %   not a well-formed request.
+%
+%   movel(Waypoints) takes more than one line: request_line/2 formats
+%   them as one text, the lines separated by CR LF (request_lines/2
+%   gives them as a list); parsing takes one line, the first parses as
+%   movel_header(N) and the waypoint lines with waypoint_line/2.
 %
 %   @error type_error(excalibur_request, Request) when formatting a term
 %   that is not a request
@@ -65,6 +82,18 @@ valid_request_(open(N)) :-
     integer(N).
 valid_request_(close(N)) :-
     integer(N).
+valid_request_(stop).
+valid_request_(status(Ms)) :-
+    integer(Ms).
+valid_request_(speed(P)) :-
+    integer(P).
+valid_request_(movel(Points)) :-
+    is_list(Points),
+    Points \== [],
+    maplist(valid_waypoint_, Points).
+
+valid_waypoint_(point(Units, G)) :-
+    valid_request_(moveto(Units, G)).
 
 request_out_(moveto(Units, G)) -->
     "MOVETO", ints_out_(Units), " ", integer(G).
@@ -74,6 +103,24 @@ request_out_(open(N)) -->
     "OPEN ", integer(N).
 request_out_(close(N)) -->
     "CLOSE ", integer(N).
+request_out_(stop) -->
+    "STOP".
+request_out_(status(Ms)) -->
+    "STATUS ", integer(Ms).
+request_out_(speed(P)) -->
+    "SPEED ", integer(P).
+request_out_(movel(Points)) -->
+    { length(Points, N) },
+    "MOVEL ", integer(N),
+    waypoints_out_(Points).
+
+%   The waypoint lines follow the MOVEL line, each after a CR LF, so the
+%   whole command is one text to send (the last CR LF is the sender's).
+waypoints_out_([]) -->
+    [].
+waypoints_out_([point([J|Js], G)|Ps]) -->
+    "\r\n", integer(J), ints_out_(Js), " ", integer(G),
+    waypoints_out_(Ps).
 
 request_in_(Request) -->
     blanks,
@@ -92,9 +139,48 @@ request_body_(open(N)) -->
     "OPEN", spaces_, integer(N).
 request_body_(close(N)) -->
     "CLOSE", spaces_, integer(N).
+request_body_(stop) -->
+    "STOP".
+request_body_(stop) -->
+    "HALT".
+request_body_(status(Ms)) -->
+    "STATUS", spaces_, integer(Ms).
+request_body_(speed(P)) -->
+    "SPEED", spaces_, integer(P).
+request_body_(movel_header(N)) -->
+    "MOVEL", spaces_, integer(N).
 
 move_word_ --> "MOVETO".
 move_word_ --> "MOVEFO".
+
+%!  request_lines(+Request, -Lines) is det.
+%
+%   Lines (strings, no CR LF) are the wire form of Request: one line,
+%   or for movel(Waypoints) the `MOVEL n` line and one waypoint line
+%   each.
+%
+%   @error type_error(excalibur_request, Request)
+request_lines(Request, Lines) :-
+    request_line(Request, Text),
+    split_string(Text, "\n", "\r", Lines).
+
+%!  waypoint_line(+Waypoint, -Line) is det.
+%!  waypoint_line(-Waypoint, +Line) is semidet.
+%
+%   Line is a waypoint line of MOVEL: point(Units, G) as `j1 .. j6 g`,
+%   the form of the MANIP reply.
+%
+%   @error type_error(excalibur_waypoint, W) when formatting a term
+%   that is not a waypoint
+waypoint_line(point(Units, G), Line) :-
+    (   nonvar(Units)
+    ->  (   valid_waypoint_(point(Units, G))
+        ->  reply_line(state(Units, G), Line)
+        ;   type_error(excalibur_waypoint, point(Units, G))
+        )
+    ;   reply_line(Reply, Line),
+        Reply = state(Units, G)
+    ).
 
 %!  reply_line(+Reply, -Line) is det.
 %!  reply_line(-Reply, +Line) is semidet.
@@ -118,6 +204,10 @@ reply_line(Reply, Line) :-
 valid_reply_(ok).
 valid_reply_(state(Units, G)) :-
     valid_request_(moveto(Units, G)).
+valid_reply_(stopped(Units, G)) :-
+    valid_request_(moveto(Units, G)).
+valid_reply_(at(Units, G)) :-
+    valid_request_(moveto(Units, G)).
 valid_reply_(error(Code, Text)) :-
     integer(Code),
     string(Text).
@@ -129,6 +219,10 @@ reply_out_(ok) -->
     "OK".
 reply_out_(state([J|Js], G)) -->
     integer(J), ints_out_(Js), " ", integer(G).
+reply_out_(stopped(Units, G)) -->
+    "STOPPED ", reply_out_(state(Units, G)).
+reply_out_(at(Units, G)) -->
+    "AT ", reply_out_(state(Units, G)).
 reply_out_(error(Code, Text)) -->
     "ERROR ", integer(Code), " ", string_out_(Text).
 reply_out_(alarm(Code, Text)) -->
@@ -147,6 +241,10 @@ reply_body_(state([J|Js], G)) -->
     ints_in_(5, Js),
     spaces_,
     integer(G).
+reply_body_(stopped(Units, G)) -->
+    "STOPPED", spaces_, reply_body_(state(Units, G)).
+reply_body_(at(Units, G)) -->
+    "AT", spaces_, reply_body_(state(Units, G)).
 reply_body_(error(Code, Text)) -->
     "ERROR", spaces_, integer(Code), spaces_, words_(Text).
 reply_body_(alarm(Code, Text)) -->

@@ -18,7 +18,17 @@
             robot_gripper_close/2,    % +R, +Size
             robot_request/3,          % +R, +Request, -Reply
             robot_reply_deadline/3,   % +R, +Request, -Seconds
-            robot_events/2            % +R, -Events
+            robot_events/2,           % +R, -Events
+            robot_stop/1,             % +R
+            robot_stop_settle/3,      % +R, -Joints, -Gripper
+            robot_live_state/2,       % +R, -State
+            robot_link_pose_known/1,  % +R
+            robot_joint_hook/2,       % +R, +Closure
+            robot_features/2,         % +R, -Features
+            robot_speed/2,            % +R, +Percent
+            robot_current_speed/2,    % +R, -Percent
+            robot_send_path/4,        % +R, +JointsList, +Gripper, +Options
+            robot_move_checked/4      % +R, +Joints, +Gripper, +Options
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -28,6 +38,7 @@
 :- use_module(excalibur_protocol).
 :- use_module('../paths').
 :- use_module('../kinematics').
+:- use_module('../kinematics_path').
 
 /** <module> Robot controller link, host side
 
@@ -102,7 +113,8 @@ robot_link_open(Spec, Robot, R, Options) :-
     catch(robot_request(R, manip, _), E,
           ( link_close(Link),
             throw(E)
-          )).
+          )),
+    live_open_(R).
 
 %!  robot_link_close(+R) is det.
 %   @error type_error(robot_link, R) if R is not a robot link
@@ -110,7 +122,8 @@ robot_link_close(R) :-
     must_be_robot_link_(R),
     R = robot_link(_, _, _, Box),
     arg(1, Box, Link),
-    link_close(Link).
+    link_close(Link),
+    live_close_(R).
 
 %!  robot_reconnect(+R) is det.
 %
@@ -126,6 +139,7 @@ robot_reconnect(R) :-
     catch(link_open(Spec, Link, Options), _,
           throw(error(tskmstr(robot_link_down(Spec)), _))),
     nb_setarg(1, Box, Link),
+    live_set_(Spec, link, Link),
     robot_request(R, manip, _).
 
 %!  robot_events(+R, -Events) is det.
@@ -234,6 +248,14 @@ check_request_(Robot, open(G)) :-
 check_request_(Robot, close(G)) :-
     !,
     check_gripper_(Robot, G).
+check_request_(Robot, movel(Points)) :-
+    !,
+    forall(member(point(Units, G), Points),
+           check_request_(Robot, moveto(Units, G))).
+check_request_(_, status(_)) :-
+    !.
+check_request_(_, speed(_)) :-
+    !.
 check_request_(_, manip).
 
 request_(R, Request, Retries, Reply) :-
@@ -258,6 +280,10 @@ outcome_(reply(error(Code, Text)), R, _, _, _) :-
     ).
 outcome_(reply(Reply), R, Request, _, Reply) :-
     known_after_(R, Request, Reply).
+outcome_(stopped(Units, G), R, Request, _, _) :-
+    R = robot_link(Spec, _, _, _),
+    throw(error(tskmstr(robot_stopped(Request, state(Units, G))),
+                context(Spec, _))).
 outcome_(out_of_step(Why), R, Request, Retries, Reply) :-
     event_(R, resync(Why, Request)),
     resync_(R, Retries, State),
@@ -282,6 +308,10 @@ known_after_(R, _, state(Units, G)) :-
 known_after_(R, moveto(Units, G), ok) :-
     !,
     known_(R, state(Units, G)).
+known_after_(R, movel(Points), ok) :-
+    !,
+    last(Points, point(Units, G)),
+    known_(R, state(Units, G)).
 known_after_(R, Request, ok) :-
     memberchk(Request, [open(G), close(G)]),
     R = robot_link(_, _, _, Box),
@@ -292,7 +322,8 @@ known_after_(_, _, _).
 
 known_(R, State) :-
     R = robot_link(_, _, _, Box),
-    nb_setarg(3, Box, State).
+    nb_setarg(3, Box, State),
+    live_known_(R, State).
 
 %   The controller's state shows the command took effect.  The joints
 %   are exact on the simulator; a real controller may be off by a unit
@@ -301,6 +332,9 @@ executed_(state(Units, G), moveto(Target, G)) :-
     maplist([A, B]>>(abs(A - B) =< 2), Units, Target).
 executed_(state(_, G), open(G)).
 executed_(state(_, G), close(G)).
+executed_(State, movel(Points)) :-
+    last(Points, point(Units, G)),
+    executed_(State, moveto(Units, G)).
 
 send_(R, Request) :-
     R = robot_link(Spec, _, _, box(Link, _, _)),
@@ -320,15 +354,24 @@ await_(R, Request, Outcome) :-
     await_until_(R, Request, Deadline, Outcome).
 
 await_until_(R, Request, Deadline, Outcome) :-
+    live_moving_(R, Request),
     get_time(Now),
     Left is max(0, Deadline - Now),
     read_reply_(R, Left, Got),
     (   Got = reply(alarm(Code, Text))
     ->  event_(R, alarm(Code, Text)),
+        live_set_(R, alarm, true),
         await_until_(R, Request, Deadline, Outcome)
+    ;   Got = reply(Line),
+        live_line_(R, Request, Line, Then)
+    ->  (   Then == wait
+        ->  await_until_(R, Request, Deadline, Outcome)
+        ;   Outcome = Then
+        )
     ;   Got = reply(Reply)
     ->  (   expected_(Request, Reply)
-        ->  Outcome = reply(Reply)
+        ->  alarm_check_(R, Request, Reply),
+            Outcome = reply(Reply)
         ;   Outcome = out_of_step(unexpected(Reply))
         )
     ;   Outcome = out_of_step(Got)
@@ -339,6 +382,9 @@ expected_(_, error(_, _)).
 expected_(moveto(_, _), ok).
 expected_(open(_), ok).
 expected_(close(_), ok).
+expected_(status(_), ok).
+expected_(speed(_), ok).
+expected_(movel(_), ok).
 
 %!  robot_reply_deadline(+R, +Request, -Seconds) is det.
 %
@@ -373,7 +419,8 @@ robot_reply_deadline(R, Request, Seconds) :-
         option(baud(Baud), Options, 9600),
         string_length(Line, N),
         LineTime is (N + 2 + 4) * 10 / Baud,
-        Seconds is Motion * Scale * 1.25 + LineTime + Margin
+        robot_current_speed(R, Percent),
+        Seconds is Motion * 100 / Percent * Scale * 1.25 + LineTime + Margin
     ;   Seconds = 60
     ).
 
@@ -383,16 +430,25 @@ motion_time_(Robot, state(Units0, G0), Request, Seconds) :-
     Robot \== none,
     robot_property(Robot, joint_speed(_)),
     robot_property(Robot, gripper_speed(_)),
-    (   Request = moveto(Units, G)
-    ->  true
+    (   Request = movel(Points)
+    ->  Path = Points
+    ;   Request = moveto(Units, G)
+    ->  Path = [point(Units, G)]
     ;   Request = open(G)
-    ->  Units = Units0
+    ->  Path = [point(Units0, G)]
     ;   Request = close(G)
-    ->  Units = Units0
+    ->  Path = [point(Units0, G)]
     ),
+    path_motion_time_(Robot, Units0-G0, Path, Seconds).
+
+path_motion_time_(Robot, Units0-G0, Points, Seconds) :-
+    foldl(point_time_(Robot), Points, Units0-G0-0, _-_-Seconds).
+
+point_time_(Robot, point(Units, G), Units0-G0-T0, Units-G-T) :-
     robot_units_joints(Robot, Units0, Joints0),
     robot_units_joints(Robot, Units, Joints),
-    robot_motion_time(Robot, Joints0-G0, Joints-G, Seconds).
+    robot_motion_time(Robot, Joints0-G0, Joints-G, T1),
+    T is T0 + T1.
 
 %   read_reply_(+R, +Timeout, -Got)
 %   Got is reply(Reply), timeout, garbled(Line) or noise(Codes).
@@ -429,6 +485,7 @@ resync_(R, Retries, State) :-
              Reply = alarm(C, Tx)           % not a reply to format
            ),
            event_(R, alarm(C, Tx))),
+    live_drained_(R, Lines),
     send_(R, manip),
     get_time(Now),
     Deadline is Now + T,
@@ -498,5 +555,503 @@ robot_event_(reply_lost(Request)) -->
 robot_event_(resent(Request)) -->
     !,
     [ '~p was lost; sent again'-[Request] ].
+robot_event_(note(no_stop)) -->
+    !,
+    [ 'the controller has no STOP: the motion ran to its end' ].
+robot_event_(note(no_stream)) -->
+    !,
+    [ 'the controller does not stream its joints (STATUS): the arm\'s \c
+       pose is known after each motion, by MANIP when in doubt' ].
+robot_event_(note(no_speed)) -->
+    !,
+    [ 'the controller has no SPEED: it moves at its one speed' ].
 robot_event_(E) -->
     [ '~p'-[E] ].
+
+                 /*******************************
+                 *   LIVE STATE, STOP, SPEED    *
+                 *******************************/
+
+%   The link's live state is shared with other threads (a STOP from
+%   the REPL's signal handler or the cell view, the world model
+%   following the joints), so it lives in one place owned by this
+%   module, keyed by the link's spec (one link to a controller at a
+%   time), and changed only under the mutex robot_link_live:
+%
+%     live_(Spec, link, Link)          the link STOP is written on
+%     live_(Spec, joints, live(Units, G, Time, Source))
+%     live_(Spec, pose, known | moving(Request, Since) | unknown)
+%     live_(Spec, stops, N)            STOPs sent and not yet answered
+%     live_(Spec, stop_sent, Time)
+%     live_(Spec, features, List)      what the STATUS probe found
+%     live_(Spec, speed, Percent)
+%     live_(Spec, hook, Closure)
+%     live_(Spec, alarm, true)         an ALARM came: check with MANIP
+
+:- dynamic live_/3.
+
+live_spec_(robot_link(Spec, _, _, _), Spec) :-
+    !.
+live_spec_(Spec, Spec).
+
+live_set_(R, Key, Value) :-
+    live_spec_(R, Spec),
+    with_mutex(robot_link_live,
+               ( retractall(live_(Spec, Key, _)),
+                 assertz(live_(Spec, Key, Value)) )).
+
+live_get_(R, Key, Value) :-
+    live_spec_(R, Spec),
+    with_mutex(robot_link_live, live_(Spec, Key, Value0)),
+    Value = Value0.
+
+live_del_(R, Key) :-
+    live_spec_(R, Spec),
+    with_mutex(robot_link_live, retractall(live_(Spec, Key, _))).
+
+%   At open: a fresh live state, the joints of the first MANIP, the
+%   hook of the joint_hook option, the stream of the status option.
+live_open_(R) :-
+    R = robot_link(Spec, _, Options, box(Link, _, Known)),
+    with_mutex(robot_link_live, retractall(live_(Spec, _, _))),
+    live_set_(Spec, link, Link),
+    live_set_(Spec, stops, 0),
+    live_set_(Spec, speed, 100),
+    (   option(joint_hook(Hook), Options)
+    ->  live_set_(Spec, hook, Hook)
+    ;   true
+    ),
+    live_known_(R, Known),
+    (   option(status(Ms), Options)
+    ->  must_be(nonneg, Ms),
+        features_probe_(R, status(Ms), _)
+    ;   true
+    ).
+
+live_close_(R) :-
+    R = robot_link(Spec, _, _, _),
+    with_mutex(robot_link_live, retractall(live_(Spec, _, _))).
+
+%   The controller's state is known (a MANIP answer, an acknowledged or
+%   stopped motion).
+live_known_(_, unknown) :-
+    !.
+live_known_(R, state(Units, G)) :-
+    live_set_(R, pose, known),
+    live_joints_(R, Units, G, state).
+
+live_joints_(R, Units, G, Source) :-
+    get_time(Now),
+    live_set_(R, joints, live(Units, G, Now, Source)),
+    (   live_get_(R, hook, Hook)
+    ->  R = robot_link(Spec, Robot, _, _),
+        units_joints_(Robot, Units, Joints),
+        catch(ignore(call(Hook, Joints, G, Source)), E,
+              print_message(warning, tskmstr(robot_hook_failed(Spec, E))))
+    ;   true
+    ).
+
+units_joints_(none, Units, Units) :-
+    !.
+units_joints_(Robot, Units, Joints) :-
+    robot_units_joints(Robot, Units, Joints).
+
+motion_request_(moveto(_, _)).
+motion_request_(open(_)).
+motion_request_(close(_)).
+motion_request_(movel(_)).
+
+%   While a motion is awaited the arm's pose is not known: if the reply
+%   never comes it stays unknown until a MANIP answers.
+live_moving_(R, Request) :-
+    (   motion_request_(Request),
+        \+ ( live_get_(R, pose, moving(Q, _)), Q == Request )
+    ->  get_time(Now),
+        live_set_(R, pose, moving(Request, Now))
+    ;   true
+    ).
+
+%   live_line_(+R, +Request, +Reply, -Then) is semidet.
+%   A line of the live layer: an AT line (the stream), a STOPPED line,
+%   or the ERROR 1 a controller without STOP answers it with.  Then is
+%   wait (go on waiting for Request's reply) or stopped(Units, G) (the
+%   reply: Request, a motion, was cut short).
+live_line_(R, _, at(Units, G), wait) :-
+    !,
+    live_joints_(R, Units, G, stream).
+live_line_(R, Request, stopped(Units, G), Then) :-
+    !,
+    live_stop_answered_(R),
+    live_set_(R, features_stop, yes),
+    (   motion_request_(Request),
+        live_get_(R, pose, moving(_, Since)),
+        live_get_(R, stop_sent, Sent),
+        Sent >= Since
+    ->  known_(R, state(Units, G)),
+        live_joints_(R, Units, G, stopped),
+        Then = stopped(Units, G)
+    ;   % the answer to a STOP sent before this request: stale
+        Then = wait
+    ).
+live_line_(R, _, error(1, _), wait) :-
+    live_get_(R, stops, N),
+    N > 0,
+    \+ live_get_(R, features_stop, yes),
+    live_stop_answered_(R),
+    live_set_(R, features_stop, no),
+    event_(R, note(no_stop)).
+
+live_stop_answered_(R) :-
+    live_spec_(R, Spec),
+    with_mutex(robot_link_live,
+               (   retract(live_(Spec, stops, N0))
+               ->  N is max(0, N0 - 1),
+                   assertz(live_(Spec, stops, N))
+               ;   true
+               )).
+
+%   Lines a resync drained: the last AT or STOPPED is where the arm was.
+live_drained_(R, Lines) :-
+    forall(( member(L, Lines),
+             reply_line(Reply, L),
+             memberchk(Reply, [at(U, G), stopped(U, G)])
+           ),
+           live_joints_(R, U, G, stream)).
+
+%   6.2.1 and doc/protocols.md: after an ALARM the host checks the
+%   robot's state with MANIP before it goes on.
+alarm_check_(R, Request, Reply) :-
+    (   live_get_(R, alarm, true)
+    ->  live_del_(R, alarm),
+        (   Request == manip
+        ->  true                        % this MANIP is the check
+        ;   Reply == ok
+        ->  robot_request(R, manip, State),
+            (   executed_(State, Request)
+            ->  true
+            ;   Request = status(_)
+            ->  true
+            ;   Request = speed(_)
+            ->  true
+            ;   throw(error(tskmstr(robot_out_of_step(Request, State)), _))
+            )
+        ;   true
+        )
+    ;   true
+    ).
+
+%!  robot_stop(+R) is det.
+%
+%   Send `STOP` at once, ahead of anything else: the motion running is
+%   braked and answered `STOPPED j1 .. j6 g`.  Safe to call from any
+%   thread and from a signal handler (it only writes the one line);
+%   the thread that waits for the motion's reply gets
+%   tskmstr(robot_stopped(Request, state(Units, G))) and the link's
+%   state is the STOPPED pose.  When the thread was interrupted instead,
+%   it calls robot_stop_settle/3.  On a controller known to have no
+%   STOP (robot_features/2) nothing is sent and the note no_stop is
+%   recorded: the motion runs to its end, as it always did.
+%   @error tskmstr(robot_link_down(Spec)) when the line is gone
+robot_stop(R) :-
+    must_be_robot_link_(R),
+    R = robot_link(Spec, _, _, box(Link0, _, _)),
+    (   (   live_get_(Spec, features, Fs),
+            \+ memberchk(stop, Fs)
+        ;   live_get_(Spec, features_stop, no)
+        )
+    ->  true
+    ;   (   live_get_(Spec, link, Link)
+        ->  true
+        ;   Link = Link0
+        ),
+        request_line(stop, Line),
+        get_time(Now),
+        live_set_(Spec, stop_sent, Now),
+        with_mutex(robot_link_live,
+                   (   retract(live_(Spec, stops, N0))
+                   ->  N is N0 + 1,
+                       assertz(live_(Spec, stops, N))
+                   ;   assertz(live_(Spec, stops, 1))
+                   )),
+        catch(link_send_line(Link, Line),
+              error(io_error(write, _), _),
+              throw(error(tskmstr(robot_link_down(Spec)), _)))
+    ).
+
+%!  robot_stop_settle(+R, -Joints, -Gripper) is det.
+%
+%   After a STOP whose motion's reply was not read (the waiting thread
+%   was interrupted): wait until the STOP is answered (`STOPPED`, or
+%   the ERROR 1 of a controller without STOP after the motion ended;
+%   at most the settle_timeout option, default 30 s), let the line go
+%   quiet, and ask MANIP: Joints (degrees; units on a link without a
+%   robot description) and Gripper are where the arm really is, and
+%   the next command plans from there.
+%   @error the link errors of robot_request/3
+robot_stop_settle(R, Joints, G) :-
+    must_be_robot_link_(R),
+    R = robot_link(_, Robot, Options, box(Link, _, _)),
+    option(settle_timeout(T), Options, 30),
+    option(quiet(Quiet0), Options, 0.2),
+    Quiet is max(Quiet0, 0.3),
+    get_time(Now),
+    Deadline is Now + T,
+    (   live_get_(R, stops, N),
+        N > 0
+    ->  settle_read_(R, Deadline)
+    ;   true
+    ),
+    live_set_(R, stops, 0),
+    catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
+          error(tskmstr(link_closed(_)), _),
+          ( R = robot_link(Spec, _, _, _),
+            throw(error(tskmstr(robot_link_down(Spec)), _)) )),
+    live_drained_(R, Lines),
+    robot_request(R, manip, state(Units, G)),
+    units_joints_(Robot, Units, Joints).
+
+settle_read_(R, Deadline) :-
+    get_time(Now),
+    Left is Deadline - Now,
+    (   Left =< 0
+    ->  true
+    ;   read_reply_(R, Left, Got),
+        (   Got = reply(stopped(U, G))
+        ->  live_joints_(R, U, G, stopped)
+        ;   Got = reply(error(1, _)),
+            \+ live_get_(R, features_stop, yes)
+        ->  live_set_(R, features_stop, no),
+            event_(R, note(no_stop))
+        ;   Got = reply(alarm(C, Tx))
+        ->  event_(R, alarm(C, Tx)),
+            settle_read_(R, Deadline)
+        ;   Got = reply(at(U, G))
+        ->  live_joints_(R, U, G, stream),
+            settle_read_(R, Deadline)
+        ;   Got == timeout
+        ->  true
+        ;   settle_read_(R, Deadline)
+        )
+    ).
+
+%!  robot_live_state(+R, -State) is det.
+%
+%   The latest joints the link has seen, from any thread: State is
+%   live(Joints, Gripper, Time, Source), Joints in degrees (controller
+%   units on a link without a robot description), Time when they came
+%   (get_time/1), Source one of stream (an AT line of the status
+%   stream during a motion), stopped (a STOPPED reply) or state (a
+%   MANIP answer or an acknowledged command); `unknown` before any.
+robot_live_state(R, State) :-
+    must_be_robot_link_(R),
+    R = robot_link(_, Robot, _, _),
+    (   live_get_(R, joints, live(Units, G, Time, Source))
+    ->  units_joints_(Robot, Units, Joints),
+        State = live(Joints, G, Time, Source)
+    ;   State = unknown
+    ).
+
+%!  robot_link_pose_known(+R) is semidet.
+%
+%   True when the link knows where the arm is: the last motion was
+%   acknowledged (or stopped) or a MANIP answered since.  False while a
+%   motion runs and after a motion whose reply was lost and not
+%   recovered (the link went down, the resync failed, the waiting was
+%   interrupted), until a MANIP succeeds.
+robot_link_pose_known(R) :-
+    must_be_robot_link_(R),
+    live_get_(R, pose, known).
+
+%!  robot_joint_hook(+R, +Closure) is det.
+%
+%   Call Closure as call(Closure, Joints, Gripper, Source) each time
+%   the link learns the arm's joints (robot_live_state/2 describes the
+%   arguments), in the thread that reads the link.  `none` removes it.
+%   The option joint_hook(Closure) of robot_link_open/4 sets it too.
+%   An exception in Closure is printed and otherwise ignored.
+robot_joint_hook(R, Closure) :-
+    must_be_robot_link_(R),
+    must_be(callable, Closure),
+    (   Closure == none
+    ->  live_del_(R, hook)
+    ;   live_set_(R, hook, Closure)
+    ).
+
+%!  robot_features(+R, -Features) is det.
+%
+%   The commands beyond the thesis's that the controller knows: [stop,
+%   status, speed, movel], or [] for a controller that answers `STATUS`
+%   with ERROR 1 (twice, so that one corrupted line is not taken for
+%   it).  Learned once per link, by the status(Ms) option's `STATUS Ms`
+%   at open or else by `STATUS 0` on the first call.
+%   @error tskmstr(robot_no_reply(Spec)) when STATUS gets no answer
+robot_features(R, Features) :-
+    must_be_robot_link_(R),
+    (   live_get_(R, features, Features0)
+    ->  Features = Features0
+    ;   features_probe_(R, status(0), Features)
+    ).
+
+features_probe_(R, Request, Features) :-
+    probe_(R, Request, 2, Result),
+    (   Result == ok
+    ->  Features = [stop, status, speed, movel]
+    ;   Result == unknown_command
+    ->  Features = [],
+        (   Request = status(Ms),
+            Ms > 0
+        ->  event_(R, note(no_stream))
+        ;   true
+        )
+    ;   R = robot_link(Spec, _, _, _),
+        throw(error(tskmstr(robot_no_reply(Spec)), _))
+    ),
+    live_set_(R, features, Features).
+
+%   probe_(+R, +Request, +Tries, -Result): Result is ok,
+%   unknown_command or no_answer.  Not the resynchronising request_/4:
+%   ERROR 1 here is an answer, not a sign of a corrupted line.
+probe_(R, Request, Tries, Result) :-
+    R = robot_link(Spec, _, Options, box(Link, _, _)),
+    request_line(Request, Line),
+    catch(link_send_line(Link, Line),
+          error(io_error(write, _), _),
+          throw(error(tskmstr(robot_link_down(Spec)), _))),
+    option(reply_timeout(T), Options, 2),
+    get_time(Now),
+    Deadline is Now + T,
+    probe_reply_(R, Deadline, Result0),
+    (   Result0 == unknown_command,
+        Tries > 1
+    ->  Tries1 is Tries - 1,
+        probe_(R, Request, Tries1, Result)
+    ;   Result = Result0
+    ).
+
+probe_reply_(R, Deadline, Result) :-
+    get_time(Now),
+    Left is max(0, Deadline - Now),
+    read_reply_(R, Left, Got),
+    (   Got = reply(ok)
+    ->  Result = ok
+    ;   Got = reply(error(1, _))
+    ->  Result = unknown_command
+    ;   Got = reply(alarm(C, Tx))
+    ->  event_(R, alarm(C, Tx)),
+        probe_reply_(R, Deadline, Result)
+    ;   Got = reply(at(U, G))
+    ->  live_joints_(R, U, G, stream),
+        probe_reply_(R, Deadline, Result)
+    ;   Got = reply(_)
+    ->  probe_reply_(R, Deadline, Result)
+    ;   Result = no_answer
+    ).
+
+%!  robot_speed(+R, +Percent) is det.
+%
+%   `SPEED Percent`: the controller moves the joints and the gripper at
+%   Percent (1..100) of its full speeds from the next motion on, and
+%   the link's deadlines follow (robot_reply_deadline/3).  On a
+%   controller without SPEED nothing is sent, the note no_speed is
+%   recorded, and the arm keeps its one speed.
+%   @error type_error(between(1, 100), Percent)
+robot_speed(R, Percent) :-
+    must_be_robot_link_(R),
+    must_be(between(1, 100), Percent),
+    robot_features(R, Features),
+    (   memberchk(speed, Features)
+    ->  (   robot_current_speed(R, Percent)
+        ->  true
+        ;   robot_request(R, speed(Percent), ok),
+            live_set_(R, speed, Percent)
+        )
+    ;   event_(R, note(no_speed))
+    ).
+
+%!  robot_current_speed(+R, -Percent) is det.
+%
+%   The speed the controller was last set to (100 until robot_speed/2).
+robot_current_speed(R, Percent) :-
+    (   live_get_(R, speed, P)
+    ->  Percent = P
+    ;   Percent = 100
+    ).
+
+%!  robot_send_path(+R, +JointsList, +Gripper, +Options) is det.
+%
+%   Move through the joint vectors of JointsList in turn (degrees; a
+%   path of kinematics_path, its waypoints' joints), the gripper held
+%   at Gripper.  Every vector is checked against the limits before
+%   anything is sent.  Options: command(C), C one of auto (default:
+%   MOVEL when the controller knows it, robot_features/2), movel
+%   (`MOVEL n` and n waypoint lines, at most 100 a command: the arm
+%   does not stop at the waypoints) or moveto (one MOVETO each, for a
+%   controller of the thesis).
+%   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
+%   @error tskmstr(robot_stopped(Request, State)) after robot_stop/1
+robot_send_path(R, JointsList, G, Options) :-
+    must_be_robot_link_(R),
+    must_be(list(list(number)), JointsList),
+    must_be(list, Options),
+    option(command(Command), Options, auto),
+    must_be(oneof([auto, movel, moveto]), Command),
+    R = robot_link(_, Robot, _, _),
+    check_gripper_(Robot, G),
+    maplist(robot_check_joints(Robot), JointsList),
+    maplist([J, point(U, G)]>>robot_joints_units(Robot, J, U),
+            JointsList, Points),
+    (   Command == auto
+    ->  robot_features(R, Fs),
+        (   memberchk(movel, Fs)
+        ->  How = movel
+        ;   How = moveto
+        )
+    ;   How = Command
+    ),
+    (   How == movel
+    ->  path_chunks_(Points, 100, Chunks),
+        forall(member(C, Chunks), robot_request(R, movel(C), ok))
+    ;   forall(member(point(U, G), Points),
+               robot_request(R, moveto(U, G), ok))
+    ).
+
+path_chunks_([], _, []) :-
+    !.
+path_chunks_(Points, Max, [Chunk|Chunks]) :-
+    length(Points, N),
+    (   N =< Max
+    ->  Chunk = Points,
+        Chunks = []
+    ;   length(Chunk, Max),
+        append(Chunk, Rest, Points),
+        path_chunks_(Rest, Max, Chunks)
+    ).
+
+%!  robot_move_checked(+R, +Joints, +Gripper, +Options) is det.
+%
+%   robot_moveto/3 after checking the sweep: the joint-interpolated
+%   path from where the link knows the arm is to Joints, sampled as the
+%   controller executes it (joint_sweep/5 of kinematics_path, which
+%   takes Options, among them check(Closure)).  A refused sweep raises
+%   before anything is sent.
+%   @error tskmstr(path_refused(sweep, At, Reason)) nothing is sent
+%   @error tskmstr(robot_pose_unknown(Spec)) when the link does not
+%          know where the arm is (robot_link_pose_known/1)
+robot_move_checked(R, Joints, G, Options) :-
+    must_be_robot_link_(R),
+    R = robot_link(Spec, Robot, _, box(_, _, Known)),
+    (   Known = state(Units0, _),
+        robot_link_pose_known(R)
+    ->  robot_units_joints(Robot, Units0, Joints0),
+        joint_sweep(Robot, Joints0, Joints, Options, _),
+        robot_moveto(R, Joints, G)
+    ;   throw(error(tskmstr(robot_pose_unknown(Spec)), _))
+    ).
+
+prolog:error_message(tskmstr(robot_stopped(_Request, State))) -->
+    [ 'The motion was stopped; the arm is at ~p'-[State] ].
+prolog:error_message(tskmstr(robot_pose_unknown(Spec))) -->
+    [ 'Where the arm of ~w is is not known (a motion was lost); \c
+       ask MANIP first'-[Spec] ].
+prolog:message(tskmstr(robot_hook_failed(Spec, E))) -->
+    [ 'Robot link ~w: the joint hook failed: ~p'-[Spec, E] ].

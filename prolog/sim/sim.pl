@@ -95,6 +95,10 @@ run_(Options) :-
                   requests: 0,
                   executed: 0,
                   log: [],
+                  motion: none,
+                  pending: [],
+                  collecting: none,
+                  last_stop: 0,
                   initial: start(Controller, Scene)
                 },
     format("~q.~n", [sim_ready(Info)]),
@@ -111,7 +115,28 @@ frames_info_(Config, Info) :-
 %   The loop that owns the state
 
 cell_loop(Queue, State0) :-
-    thread_get_message(Queue, Msg),
+    (   State0.motion == none,
+        State0.collecting == none,
+        State0.pending = [Msg|Pending]
+    ->  % a request that came in while the arm moved, in turn
+        dispatch_(Msg, State0.put(pending, Pending), State),
+        cell_loop(Queue, State)
+    ;   State0.motion == none
+    ->  thread_get_message(Queue, Msg),
+        dispatch_(Msg, State0, State),
+        cell_loop(Queue, State)
+    ;   motion_wait_(State0, Wait),
+        (   thread_get_message(Queue, Msg, [timeout(Wait)])
+        ->  moving_message_(Msg, State0, State)
+        ;   catch(motion_tick_(State0, State), E,
+                  ( print_message(error, E),
+                    State = State0.put(motion, none)
+                  ))
+        ),
+        cell_loop(Queue, State)
+    ).
+
+dispatch_(Msg, State0, State) :-
     (   Msg == stop
     ->  halt(0)
     ;   Msg = control(stop, Reply)
@@ -121,8 +146,29 @@ cell_loop(Queue, State0) :-
     ;   catch(handle_(Msg, State0, State), E,
               ( print_message(error, E),
                 State = State0
-              )),
-        cell_loop(Queue, State)
+              ))
+    ).
+
+%   While the arm moves the controller reads only STOP (when it knows
+%   it): every other request waits in the line, answered in turn when
+%   the motion has ended.  The control side channel is answered at once.
+moving_message_(Msg, State0, State) :-
+    (   Msg = robot_line(Line, Link),
+        controller_feature(State0.controller, stop),
+        catch(request_line(Request, Line), _, fail),
+        Request == stop
+    ->  N is State0.requests + 1,
+        get_time(Now),
+        State1 = State0.put(_{requests: N, client: Link, last_stop: Now}),
+        log_(State1, host(Line), State2),
+        catch(motion_brake_(State2, State), E,
+              ( print_message(error, E),
+                State = State2
+              ))
+    ;   Msg = robot_line(_, _)
+    ->  append(State0.pending, [Msg], Pending),
+        State = State0.put(pending, Pending)
+    ;   dispatch_(Msg, State0, State)
     ).
 
 handle_(robot_line(Line, Link), State0, State) :-
@@ -143,9 +189,10 @@ handle_(control(Request, Reply), State0, State) :-
     thread_send_message(Reply, answer(Answer)).
 
 %   One request from the host.  Faults on requests act first; then
-%   the controller answers, the arm and gripper move (the loop sleeps
-%   the motion time scaled by time_scale), the scene follows, and the
-%   reply goes out through the faults on replies.
+%   the controller answers.  A motion is played in time by the loop
+%   (motion_tick_/2: the AT stream, the end), then the scene follows,
+%   and the reply goes out through the faults on replies.  The
+%   waypoint lines of a MOVEL are collected first.
 robot_request_(Line, Link, State0, State) :-
     N is State0.requests + 1,
     State1 = State0.put(_{requests: N, client: Link}),
@@ -154,33 +201,148 @@ robot_request_(Line, Link, State0, State) :-
     ->  State = State3
     ;   take_fault_(exit, State2, _)
     ->  halt(3)
+    ;   State2.collecting = movel(K, Lines0)
+    ->  append(Lines0, [Line], Lines),
+        (   length(Lines, K)
+        ->  State3 = State2.put(collecting, none),
+            controller_path(State3.controller, Lines, Reply, Segs, C),
+            (   Reply == ok
+            ->  motion_start_(Segs, C, Link, State3, State)
+            ;   send_reply_(Reply, Link, State3, State)
+            )
+        ;   State = State2.put(collecting, movel(K, Lines))
+        )
     ;   take_fault_(corrupt_request, State2, State3)
     ->  corrupt_(Line, Bad),
         controller_request(State3.controller, Bad, Reply, _, _),
         send_reply_(Reply, Link, State3, State)
-    ;   controller_request(State2.controller, Line, Reply, Seconds, C),
-        motion_(Reply, Seconds, State2, C, State3),
-        send_reply_(Reply, Link, State3, State)
+    ;   controller_request(State2.controller, Line, Reply, _, C),
+        (   Reply = stopped(_, _)
+        ->  get_time(Now),
+            send_reply_(Reply, Link, State2.put(last_stop, Now), State)
+        ;   Reply = collect(K)
+        ->  State = State2.put(collecting, movel(K, []))
+        ;   Reply == ok,
+            request_line(Request, Line),
+            motion_request_(Request)
+        ->  controller_segments(State2.controller, C, Segs),
+            motion_start_(Segs, C, Link, State2, State)
+        ;   send_reply_(Reply, Link, State2.put(controller, C), State)
+        )
     ).
 
-motion_(error(_, _), _, State, _, State) :-
-    !.
-motion_(state(_, _), _, State, _, State) :-
-    !.
-motion_(ok, Seconds, State0, C, State) :-
-    Delay is Seconds * State0.config.time_scale,
-    (   Delay > 0
-    ->  sleep(Delay)
-    ;   true
-    ),
-    controller_state(C, Units, G),
+%   ----------------------------------------------------------------
+%   A motion in time
+
+motion_request_(moveto(_, _)).
+motion_request_(open(_)).
+motion_request_(close(_)).
+
+%   The motion takes the segments' time scaled by time_scale; with 0 (or
+%   a motion of no length) it is over at once.
+motion_start_(Segs, C, Link, State0, State) :-
+    foldl([Sg, T0, T]>>(segment_duration(Sg, D), T is T0 + D), Segs, 0,
+          Model),
+    Real is Model * State0.config.time_scale,
+    (   Real =< 0
+    ->  controller_state(C, Units, G),
+        motion_end_(Units, G, C, ok, Link, State0, State)
+    ;   get_time(Now),
+        controller_status(C, Ms),
+        Next is Now + Ms / 1000,
+        State = State0.put(motion, motion{ segs: Segs, start: Now,
+                                           final: C, link: Link,
+                                           reply: ok, next_status: Next })
+    ).
+
+%   The arm's state at the end: the scene follows, the reply goes out.
+motion_end_(Units, G, C, Reply, Link, State0, State) :-
     sim_scene_move(State0.scene, State0.config, Units, G, Scene),
     (   Scene == State0.scene
     ->  true
     ;   sim_render_frames(Scene, State0.config)
     ),
     N is State0.executed + 1,
-    State = State0.put(_{controller: C, scene: Scene, executed: N}).
+    State1 = State0.put(_{controller: C, scene: Scene, executed: N,
+                          motion: none}),
+    (   Reply == ok
+    ->  Out = ok
+    ;   Out = stopped(Units, G)
+    ),
+    send_reply_(Out, Link, State1, State).
+
+%   Where the motion has the arm now: Units and G (numbers), Seg the
+%   segment it is on and T the seconds into it (model time), Done when
+%   it is over.
+motion_now_(M, Scale, Now, Units, G, Seg, T, Done) :-
+    Model is (Now - M.start) / Scale,
+    segs_at_(M.segs, Model, Units, G, Seg, T, Done).
+
+segs_at_([Seg|Segs], T0, Units, G, S, T, Done) :-
+    segment_duration(Seg, D),
+    (   ( T0 < D ; Segs == [] )
+    ->  S = Seg,
+        T = T0,
+        segment_at(Seg, T0, Units, G),
+        (   T0 >= D
+        ->  Done = true
+        ;   Done = false
+        )
+    ;   T1 is T0 - D,
+        segs_at_(Segs, T1, Units, G, S, T, Done)
+    ).
+
+%   Seconds until the next thing the motion does: an AT line or its end.
+motion_wait_(State, Wait) :-
+    M = State.motion,
+    get_time(Now),
+    foldl([Sg, T0, T]>>(segment_duration(Sg, D), T is T0 + D), M.segs, 0,
+          Model),
+    End is M.start + Model * State.config.time_scale,
+    controller_status(M.final, Ms),
+    (   Ms > 0
+    ->  Next is min(End, M.next_status)
+    ;   Next = End
+    ),
+    Wait is max(0, Next - Now).
+
+motion_tick_(State0, State) :-
+    M = State0.motion,
+    get_time(Now),
+    motion_now_(M, State0.config.time_scale, Now, Units0, G0, _, _, Done),
+    (   Done == true
+    ->  (   M.reply == ok
+        ->  C = M.final,
+            controller_state(C, Units, G)
+        ;   round_units_(Units0, G0, Units, G),
+            controller_set_state(M.final, Units, G, C)
+        ),
+        motion_end_(Units, G, C, M.reply, M.link, State0, State)
+    ;   Now >= M.next_status
+    ->  round_units_(Units0, G0, Units, G),
+        reply_line(at(Units, G), Line),
+        send_codes_(M.link, State0, Line),
+        log_(State0, status(Line), State1),
+        controller_status(M.final, Ms),
+        Next is max(M.next_status + Ms / 1000, Now),
+        State = State1.put(motion, M.put(next_status, Next))
+    ;   State = State0
+    ).
+
+round_units_(Units0, G0, Units, G) :-
+    maplist([X, U]>>(U is round(X)), Units0, Units),
+    G is round(G0).
+
+%   STOP: the arm brakes on the segment it is on and the motion's reply
+%   becomes STOPPED.
+motion_brake_(State0, State) :-
+    M = State0.motion,
+    get_time(Now),
+    motion_now_(M, State0.config.time_scale, Now, _, _, Seg, T, _),
+    controller_stop_decel(M.final, Decel),
+    segment_brake(Seg, T, Decel, Brake, _),
+    State = State0.put(motion, M.put(_{segs: [Brake], start: Now,
+                                       reply: stopped})).
 
 send_reply_(Reply, Link, State0, State) :-
     (   take_fault_(alarm, State0, State1)
@@ -290,10 +452,19 @@ station_pty_(Out, Path) :-
 %   The control side channel
 
 control_(truth, Truth, State, State) :-
-    controller_state(State.controller, Units, G),
+    (   State.motion == none
+    ->  controller_state(State.controller, Units, G),
+        Moving = false
+    ;   get_time(Now),
+        motion_now_(State.motion, State.config.time_scale, Now, U0, G0,
+                    _, _, _),
+        round_units_(U0, G0, Units, G),
+        Moving = true
+    ),
     sim_scene_truth(State.scene, Parts, Held),
     Truth = truth{ joints: Units, gripper: G, held: Held, parts: Parts,
-                   requests: State.requests, executed: State.executed }.
+                   requests: State.requests, executed: State.executed,
+                   moving: Moving, last_stop: State.last_stop }.
 control_(fault(F), ok, State0, State) :-
     (   F == alarm_now
     ->  reply_line(alarm(11, "SERVO"), Line),
@@ -316,7 +487,8 @@ control_(frames, ok, State, State) :-
 control_(reset, ok, State0, State) :-
     State0.initial = start(Controller, Scene),
     State = State0.put(_{controller: Controller, scene: Scene,
-                         faults: [], requests: 0, executed: 0, log: []}),
+                         faults: [], requests: 0, executed: 0, log: [],
+                         motion: none, pending: [], collecting: none}),
     sim_render_frames(Scene, State.config).
 
 %   ----------------------------------------------------------------

@@ -45,6 +45,13 @@
     faults(+List)         faults armed from the start (see sim.pl)
     keep_log(+Bool)       keep the byte log for the control request
                           `log` (default true)
+    features(+List)       the commands beyond the thesis's that the
+                          controller knows, of stop, status, speed and
+                          movel (default all); [] is a controller of
+                          the thesis: no STOP, no AT stream, no SPEED,
+                          no MOVEL (each answered ERROR 1)
+    stop_decel(+D)        how hard STOP brakes the leading joint,
+                          degrees a second squared (default 300)
 */
 
 %!  sim_option_defaults(-Defaults) is det.
@@ -60,7 +67,9 @@ sim_option_defaults([ cell(tskmstr(cells/demo)),
                                                    'demo.shapes')),
                       camera_noise(0),
                       faults([]),
-                      keep_log(true)
+                      keep_log(true),
+                      features([stop, status, speed, movel]),
+                      stop_decel(300)
                     ]).
 
 %!  sim_config(+Options, -Config) is det.
@@ -114,9 +123,18 @@ sim_config(Options, Config) :-
     robot_limits_(All, Cell, Robot, Limits, Home, GMax),
     speed_option_(All, Robot, joint_speed, JS),
     speed_option_(All, Robot, gripper_speed, GS),
+    option(features(Features), All),
+    must_be(list(oneof([stop, status, speed, movel])), Features),
+    option(stop_decel(Decel), All),
+    must_be(nonneg_number_, Decel),
+    (   Decel > 0
+    ->  true
+    ;   domain_error(positive_number, Decel)
+    ),
     ControllerOptions = [ limits(Limits), home(Home), gripper(G),
                           gripper_max(GMax), joint_speed(JS),
-                          gripper_speed(GS) ],
+                          gripper_speed(GS), features(Features),
+                          stop_decel(Decel) ],
     Config = config{ controller: ControllerOptions,
                      robot: Robot,
                      cell: Cell,
