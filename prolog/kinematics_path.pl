@@ -19,6 +19,10 @@
 :- use_module(library(option)).
 :- use_module(kinematics).
 
+:- meta_predicate
+    cartesian_path(+, +, +, :, -),
+    joint_sweep(+, +, +, :, -).
+
 /** <module> Straight-line and swept paths of the gripper
 
 A straight line from the arm's joints Joints0 (its gripper pose G0 =
@@ -90,8 +94,9 @@ opt_(Name, Options, Value) :-
 %
 %   @error tskmstr(path_refused(line, At, Reason)) as described above
 %   @error the errors of robot_fk/3 for bad Joints0, type_error(ht, G1)
-cartesian_path(Robot, Joints0, G1, Options, Waypoints) :-
-    must_be(list, Options),
+cartesian_path(Robot, Joints0, G1, Module:Options0, Waypoints) :-
+    must_be(list, Options0),
+    qualify_check_(Module, Options0, Options),
     robot_check_joints(Robot, Joints0),
     ht_inverse(G1, _),                          % rigid, else an error
     robot_fk_tool(Robot, Joints0, G0),
@@ -262,6 +267,14 @@ check_waypoints_([waypoint(S, Q, G)|Ws], Ctx, I) :-
     I1 is I + 1,
     check_waypoints_(Ws, Ctx, I1).
 
+%   The check closure is called in the caller's module.
+qualify_check_(M, Options0, Options) :-
+    (   select(check(C), Options0, Rest),
+        C \== none
+    ->  Options = [check(M:C)|Rest]
+    ;   Options = Options0
+    ).
+
 user_check_(Options, G, Kind, I, S) :-
     opt_(check, Options, Check),
     (   Check == none
@@ -320,8 +333,9 @@ segment_param_(v(X0, Y0, Z0), v(X1, Y1, Z1), v(X, Y, Z), T) :-
 %
 %   @error tskmstr(path_refused(sweep, At, Reason))
 %   @error the errors of robot_fk/3 for a bad joint vector
-joint_sweep(Robot, Joints0, Joints1, Options, Samples) :-
-    must_be(list, Options),
+joint_sweep(Robot, Joints0, Joints1, Module:Options0, Samples) :-
+    must_be(list, Options0),
+    qualify_check_(Module, Options0, Options),
     robot_check_joints(Robot, Joints0),
     catch(robot_check_joints(Robot, Joints1),
           error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
@@ -512,9 +526,10 @@ path_reason_(singularity(Which, Mm)) -->
     { R is round(Mm) },
     [ 'passes within ~d mm of the ~w singularity'-[R, Which] ].
 path_reason_(out_of_reach) -->
-    [ 'leaves the workspace' ].
+    [ 'leaves the workspace (beyond the arm\'s reach)' ].
 path_reason_(joint_limit(J, Q, Lo, Hi)) -->
-    [ 'needs joint ~w at ~1f, beyond its limits ~w to ~w'-[J, Q, Lo, Hi] ].
+    [ 'leaves the workspace (joint ~w would be at ~1f, its limits are \c
+       ~w to ~w)'-[J, Q, Lo, Hi] ].
 path_reason_(config_flip(C0, C)) -->
     [ 'would change the arm\'s configuration from ~p to ~p'-[C0, C] ].
 path_reason_(joint_jump(J, D)) -->

@@ -1027,6 +1027,9 @@ path_chunks_(Points, Max, [Chunk|Chunks]) :-
         path_chunks_(Rest, Max, Chunks)
     ).
 
+:- meta_predicate
+    robot_move_checked(+, +, +, :).
+
 %!  robot_move_checked(+R, +Joints, +Gripper, +Options) is det.
 %
 %   robot_moveto/3 after checking the sweep: the joint-interpolated
@@ -1037,13 +1040,13 @@ path_chunks_(Points, Max, [Chunk|Chunks]) :-
 %   @error tskmstr(path_refused(sweep, At, Reason)) nothing is sent
 %   @error tskmstr(robot_pose_unknown(Spec)) when the link does not
 %          know where the arm is (robot_link_pose_known/1)
-robot_move_checked(R, Joints, G, Options) :-
+robot_move_checked(R, Joints, G, Module:Options) :-
     must_be_robot_link_(R),
     R = robot_link(Spec, Robot, _, box(_, _, Known)),
     (   Known = state(Units0, _),
         robot_link_pose_known(R)
     ->  robot_units_joints(Robot, Units0, Joints0),
-        joint_sweep(Robot, Joints0, Joints, Options, _),
+        joint_sweep(Robot, Joints0, Joints, Module:Options, _),
         robot_moveto(R, Joints, G)
     ;   throw(error(tskmstr(robot_pose_unknown(Spec)), _))
     ).
