@@ -67,7 +67,7 @@ test(stream_lines_are_status_not_replies,
     robot_moveto(R, [10, 0, -90, 0, -90, 0], 0),
     robot_events(R, Events),
     sim_log(Sim, Log),
-    once(member(status(Line), Log)),
+    once(member(status(Line, _), Log)),
     split_string(Line, " ", "", [First|_]).
 
 test(without_the_status_option_nothing_changes_on_the_wire,

@@ -61,6 +61,21 @@ test(base_override, Base == xyzrpy(0,0,0,0,0,0)) :-
 test(duplicate_tool, Reason = duplicate(tool(_))) :-
     bad_([tool(xyzrpy(0,0,1,0,0,0)), tool(xyzrpy(0,0,2,0,0,0))], Reason).
 
+test(demo_straight_within_50_mm_of_a_grasp,
+     Paths == [approach-straight(50), depart-straight(50)]) :-
+    demo_(Cell),
+    findall(P-X, cell_motion_default(Cell, grasp, P, X), Paths).
+
+test(demo_travel_is_joint_interpolated, X == joint) :-
+    demo_(Cell),
+    once(cell_motion_default(Cell, move, travel, X)).
+
+test(bad_motion_default, Reason = domain_error(motion_path, curved)) :-
+    bad_([motion_default(grasp, approach, curved)], Reason).
+
+test(bad_motion_phase, Reason = type_error(oneof(_), sideways)) :-
+    bad_([motion_default(grasp, sideways, joint)], Reason).
+
 test(minimal_cell_loads) :-
     minimal_([], Terms),
     cell_from_terms(test, Terms, Cell),

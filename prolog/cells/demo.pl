@@ -24,6 +24,16 @@ robot(tskmstr(robots/excalibur)).
 % More frames on the gripper, relative to the gripper frame.
 tool_feature(palm, xyzrpy(0, 0, -40, 0, 0, 0)).
 
+% How the gripper moves when a command does not say (the planner reads
+% these; doc/world.md): within 50 mm of a grasp, and of the place a part
+% is released, in a straight line, approaching and departing; the rest of
+% a motion joint-interpolated (its sweep checked).
+motion_default(grasp,   approach, straight(50)).
+motion_default(grasp,   depart,   straight(50)).
+motion_default(release, approach, straight(50)).
+motion_default(release, depart,   straight(50)).
+motion_default(move,    travel,   joint).
+
 % The table top: its height in the world and its extent x0, y0, x1, y1.
 table(z(0), area(-300, -700, 1000, 700)).
 

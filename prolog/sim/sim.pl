@@ -322,7 +322,7 @@ motion_tick_(State0, State) :-
     ->  round_units_(Units0, G0, Units, G),
         reply_line(at(Units, G), Line),
         send_codes_(M.link, State0, Line),
-        log_(State0, status(Line), State1),
+        log_(State0, status(Line, Now), State1),
         controller_status(M.final, Ms),
         Next is max(M.next_status + Ms / 1000, Now),
         State = State1.put(motion, M.put(next_status, Next))

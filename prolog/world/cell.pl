@@ -19,9 +19,11 @@
             cell_part_type/3,       % +Cell, ?Type, -Props
             cell_part/5,            % +Cell, ?Name, ?Type, ?Placement, ?Status
             cell_label/3,           % +Cell, ?Label, -Xyzrpy
-            cell_nouns/2            % +Cell, -Nouns
+            cell_nouns/2,           % +Cell, -Nouns
+            cell_motion_default/4   % +Cell, ?Verb, ?Phase, -Path
           ]).
 :- use_module(library(error)).
+:- use_module(library(readutil)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(option)).
@@ -286,7 +288,7 @@ check_fact_(Source, Term) :-
               memberchk(Name/Arity, [cell_format/1, units/2, robot/1,
                                      base/1, tool/1, tool_feature/2, (table)/2,
                                      camera/2, part_type/2, part/4,
-                                     label/2]) )
+                                     label/2, motion_default/3]) )
     ->  bad_(Source, Term, unknown_fact)
     ;   catch(valid_fact_(Term), error(Formal, _),
               bad_(Source, Term, Formal))
@@ -333,6 +335,19 @@ valid_fact_(part(N, T, Placement, Status)) :-
     (   memberchk(Status, [known, unknown, fixed])
     ->  true
     ;   domain_error(part_status, Status)
+    ).
+valid_fact_(motion_default(Verb, Phase, Path)) :-
+    must_be(atom, Verb),
+    must_be(oneof([approach, travel, depart]), Phase),
+    (   Path == joint
+    ->  true
+    ;   Path = straight(Mm),
+        (   Mm == all
+        ->  true
+        ;   must_be(positive_number_mm_, Mm)
+        )
+    ->  true
+    ;   domain_error(motion_path, Path)
     ).
 valid_fact_(label(L, X)) :-
     must_be(atom, L),
@@ -430,3 +445,29 @@ bad_cell_reason_(unknown_feature(F, P)) --> !,
 bad_cell_reason_(support_cycle(P)) --> !,
     [ 'part ~w rests on itself through its supports'-[P] ].
 bad_cell_reason_(Reason) --> [ '~p'-[Reason] ].
+
+%!  cell_motion_default(+Cell, ?Verb, ?Phase, -Path) is nondet.
+%
+%   The cell file's motion_default(Verb, Phase, Path) facts
+%   (doc/world.md): how the planner moves the gripper in Phase
+%   (approach: the end of a motion onto a grasp or a goal; travel: the
+%   rest; depart: the start of the motion after a grasp or a release)
+%   of a command with Verb when the command says nothing: Path is
+%   joint (one joint-interpolated MOVETO, its sweep checked) or
+%   straight(Mm) (a straight line over the last, or first, Mm mm;
+%   straight(all) for the whole motion).  The facts are read from the
+%   cell's source file again: they are few and asked once a command.
+%   @error type_error(cell, C) if Cell is not a cell
+cell_motion_default(Cell, Verb, Phase, Path) :-
+    cell_source(Cell, Source),
+    (   atom(Source),
+        exists_file(Source)
+    ->  read_file_to_terms(Source, Terms, []),
+        member(motion_default(Verb, Phase, Path), Terms)
+    ;   fail
+    ).
+
+:- multifile error:has_type/2.
+error:has_type(positive_number_mm_, X) :-
+    number(X),
+    X > 0.

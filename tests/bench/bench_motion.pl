@@ -1,0 +1,108 @@
+/*  make bench: motion below the planner (issue 18).  Each figure beside
+    its target.
+
+      - planning a 300 mm straight line at the default tolerance, IK
+        included (target: at most 5 ms), and its waypoints;
+      - the status stream's latency: the simulator sends an AT line ->
+        the link's live state has it (target: median at most 20 ms);
+      - robot_stop/1 called -> the simulator has read the STOP
+        (target: at most 50 ms).
+
+    The simulator's pty carries bytes at once (no wire_speed): the 9600
+    baud line alone adds 36 to 52 ms to every AT line (doc/protocols.md)
+    and 6 ms to a STOP, printed beside.
+*/
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(aggregate)).
+:- use_module('../../prolog/kinematics').
+:- use_module('../../prolog/kinematics_path').
+:- use_module('../../prolog/links/robot_link').
+:- use_module('../../prolog/links/excalibur_protocol').
+:- use_module('../../prolog/sim/sim_cell').
+
+:- initialization(main, main).
+
+:- dynamic got_/2.
+
+main :-
+    robot_load(tskmstr(robots/excalibur), Robot),
+    line_bench(Robot),
+    sim_start([cell(none)], Sim),
+    sim_robot_spec(Sim, Spec),
+    robot_link_open(Spec, Robot, R, [status(100), joint_hook(got)]),
+    stream_bench(Robot, Sim, R),
+    stop_bench(Sim, R),
+    robot_link_close(R),
+    sim_stop(Sim).
+
+line_bench(Robot) :-
+    J0 = [10, 20, -60, 0, -50, 0],
+    robot_fk_tool(Robot, J0, ht(N, O, A, v(X, Y, Z))),
+    Y1 is Y + 300,
+    G1 = ht(N, O, A, v(X, Y1, Z)),
+    cartesian_path(Robot, J0, G1, [], Ws),
+    length(Ws, K),
+    findall(Ms, ( between(1, 50, _),
+                  get_time(T0),
+                  cartesian_path(Robot, J0, G1, [], _),
+                  get_time(T1),
+                  Ms is (T1 - T0) * 1000 ),
+            Mss),
+    median(Mss, Med),
+    max_list(Mss, Max),
+    format("300 mm straight line, default tolerance (0.5 mm, 0.5 deg): \c
+            ~3f ms median, ~3f ms worst of 50 (target <= 5 ms), \c
+            ~d waypoints a line~n", [Med, Max, K]).
+
+got(Joints, _G, stream) :-
+    !,
+    get_time(T),
+    assertz(got_(T, Joints)).
+got(_, _, _).
+
+stream_bench(Robot, Sim, R) :-
+    retractall(got_(_, _)),
+    sim_control(Sim, clear_log, ok),
+    robot_moveto(R, [60, 0, -90, 0, -90, 0], 0),
+    sim_log(Sim, Log),
+    findall(L, ( member(status(Line, Ts), Log),
+                 reply_line(Reply, Line),
+                 Reply = at(Units, _),
+                 robot_units_joints(Robot, Units, Joints),
+                 got_(Th, Joints),
+                 L is (Th - Ts) * 1000 ), Ls),
+    length(Ls, N),
+    median(Ls, Med),
+    max_list(Ls, Max),
+    format("status stream, simulator AT line -> link state: ~3f ms median, \c
+            ~3f ms worst of ~d lines in a 2 s motion (target <= 20 ms; \c
+            the 9600 baud wire adds 36-52 ms a line)~n", [Med, Max, N]).
+
+stop_bench(Sim, R) :-
+    findall(Ms, ( between(1, 5, _),
+                  robot_moveto(R, [0, 0, -90, 0, -90, 0], 0),
+                  thread_create(( sleep(0.3),
+                                  get_time(T0),
+                                  robot_stop(R),
+                                  thread_exit(T0) ), Th, []),
+                  catch(robot_moveto(R, [40, 0, -90, 0, -90, 0], 0),
+                        error(tskmstr(robot_stopped(_, _)), _), true),
+                  thread_join(Th, exited(T0)),
+                  sim_truth(Sim, Truth),
+                  Ms is (Truth.last_stop - T0) * 1000 ),
+            Mss),
+    median(Mss, Med),
+    max_list(Mss, Max),
+    format("robot_stop/1 called -> STOP read by the controller: ~3f ms \c
+            median, ~3f ms worst of 5 (target <= 50 ms; the 9600 baud \c
+            wire adds 6 ms)~n", [Med, Max]).
+
+median(Xs, M) :-
+    msort(Xs, S),
+    length(S, N),
+    (   N =:= 0
+    ->  M = 0
+    ;   I is N // 2,
+        nth0(I, S, M)
+    ).
