@@ -168,7 +168,8 @@ test(out_of_workspace_reads_as_words,
     sub_string(Text, 0, 47, _, Head).
 
 test(callers_check_refuses_a_waypoint,
-     [ error(tskmstr(path_refused(line, at(I, _), check(too_high(_)))), _) ]) :-
+     [ error(tskmstr(path_refused(line, at(I, _), check(too_high(_)))),
+             _) ]) :-
     line_300(R, J0, G0, _),
     shifted(G0, 0, 0, -300, G1),
     G0 = ht(_, _, _, v(_, _, Z0)),

@@ -66,6 +66,17 @@ test(motion_time_gripper_slower, S =:= 2) :-
     excalibur(R),
     robot_motion_time(R, [0, 0, 0, 0, 0, 0]-0, [0, 0, 0, 0, 3, 0]-100, S).
 
+test(motion_time_at_a_speed, S =:= 12) :-
+    excalibur(R),
+    robot_motion_time(R, [0, 0, -90, 0, -90, 0]-0,
+                      [90, 10, -90, 0, -60, 0]-50, [speed(25)], S).
+
+test(motion_time_speed_out_of_range,
+     error(type_error(between(1, 100), 0), _)) :-
+    excalibur(R),
+    robot_motion_time(R, [0, 0, 0, 0, 0, 0]-0, [1, 0, 0, 0, 0, 0]-0,
+                      [speed(0)], _).
+
 test(motion_time_without_speed,
      error(existence_error(joint_speed, excalibur), _)) :-
     variant([joint_speed(30)], [], R),

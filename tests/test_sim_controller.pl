@@ -175,3 +175,119 @@ test(scene_shapes_of_camera_2_are_pixels, true(Shapes \== [])) :-
     sim_scene_shapes(Scene, 2, Shapes).
 
 :- end_tests(sim_config).
+
+:- begin_tests(motion_commands).
+
+%   The lines of issue 18's motion commands (doc/protocols.md).
+
+test(stop_line, L == "STOP") :-
+    request_line(stop, L).
+
+test(halt_parses_as_stop, R == stop) :-
+    request_line(R, "halt").
+
+test(status_and_speed_lines, Ls == ["STATUS 100", "SPEED 40"]) :-
+    request_line(status(100), L1),
+    request_line(speed(40), L2),
+    Ls = [L1, L2].
+
+test(movel_is_one_text_of_lines,
+     Ls == ["MOVEL 2", "1 2 3 4 5 6 7", "0 0 0 0 0 -1 3"]) :-
+    request_lines(movel([point([1, 2, 3, 4, 5, 6], 7),
+                         point([0, 0, 0, 0, 0, -1], 3)]), Ls).
+
+test(movel_header_parses, R == movel_header(3)) :-
+    request_line(R, "MOVEL 3").
+
+test(empty_movel_is_no_request, error(type_error(excalibur_request, _), _)) :-
+    request_line(movel([]), _).
+
+test(waypoint_line_round_trip, P == point([1, -2, 3, -4, 5, -6], 7)) :-
+    waypoint_line(point([1, -2, 3, -4, 5, -6], 7), L),
+    waypoint_line(P, L).
+
+test(stopped_and_at_replies, Rs == [stopped([1, 2, 3, 4, 5, 6], 7),
+                                    at([1, 2, 3, 4, 5, 6], 7)]) :-
+    reply_line(R1, "STOPPED 1 2 3 4 5 6 7"),
+    reply_line(R2, "AT 1 2 3 4 5 6 7"),
+    Rs = [R1, R2].
+
+test(stop_when_idle_answers_the_state, R == stopped([0, 0, 0, 0, 0, 0], 0)) :-
+    controller(C),
+    controller_request(C, "STOP", R, _, _).
+
+test(speed_scales_the_motion_time, S =:= 6) :-
+    controller(C0),
+    controller_request(C0, "SPEED 50", ok, _, C1),
+    % 90 degrees at 15 degrees a second
+    controller_request(C1, "MOVETO 9000 0 0 0 0 0 0", ok, S, _).
+
+test(speed_out_of_range, R == error(2, "BAD ARGUMENTS")) :-
+    controller(C),
+    controller_request(C, "SPEED 0", R, _, _).
+
+test(status_sets_the_period, Ms == 100) :-
+    controller(C0),
+    controller_request(C0, "STATUS 100", ok, _, C),
+    controller_status(C, Ms).
+
+test(status_too_fast, R == error(2, "BAD ARGUMENTS")) :-
+    controller(C),
+    controller_request(C, "STATUS 5", R, _, _).
+
+test(movel_header_collects, R == collect(2)) :-
+    controller(C),
+    controller_request(C, "MOVEL 2", R, _, _).
+
+test(movel_path_segments, [R, N, U] == [ok, 2, [200, 0, 0, 0, 0, 0]]) :-
+    controller(C0),
+    controller_path(C0, ["100 0 0 0 0 0 0", "200 0 0 0 0 0 0"], R, Segs, C),
+    length(Segs, N),
+    controller_state(C, U, _).
+
+test(movel_waypoint_off_limits_moves_nothing,
+     [R, Segs, U] == [error(3, "JOINT 5 LIMIT"), [], [0, 0, 0, 0, 0, 0]]) :-
+    controller(C0),
+    controller_path(C0, ["100 0 0 0 0 0 0", "0 0 0 0 9001 0 0"], R, Segs,
+                    C),
+    controller_state(C, U, _).
+
+test(movel_bad_waypoint_line, R == error(2, "BAD ARGUMENTS")) :-
+    controller(C0),
+    controller_path(C0, ["100 0 0 0 0 0"], R, _, _).
+
+test(thesis_controller_knows_none,
+     Rs == [error(1, "UNKNOWN COMMAND"), error(1, "UNKNOWN COMMAND"),
+            error(1, "UNKNOWN COMMAND"), error(1, "UNKNOWN COMMAND")]) :-
+    limits(L),
+    controller_new([limits(L), joint_speed(30), gripper_speed(50),
+                    features([])], C),
+    findall(R, ( member(Line, ["STOP", "STATUS 100", "SPEED 50",
+                               "MOVEL 2"]),
+                 controller_request(C, Line, R, _, _) ), Rs).
+
+%   At 30 deg/s joint 1 is at 30 degrees after 1 s; braking at 300
+%   deg/s^2 takes 0.1 s and 1.5 degrees more.
+test(brake_from_full_speed, [Secs, U1] =@= [0.1, 3150]) :-
+    controller(C0),
+    controller_request(C0, "MOVETO 9000 0 0 0 0 0 0", ok, _, C),
+    controller_segments(C0, C, [Seg]),
+    segment_brake(Seg, 1.0, 300, Brake, Secs0),
+    Secs is round(Secs0 * 1000) / 1000,
+    segment_at(Brake, Secs0, [U|_], _),
+    U1 is round(U).
+
+test(brake_stops_at_the_segment_end, U1 == 9000) :-
+    controller(C0),
+    controller_request(C0, "MOVETO 9000 0 0 0 0 0 0", ok, _, C),
+    controller_segments(C0, C, [Seg]),
+    segment_brake(Seg, 2.99, 300, Brake, Secs),
+    segment_at(Brake, Secs, [U|_], _),
+    U1 is round(U).
+
+test(bad_feature, error(type_error(_, fly), _)) :-
+    limits(L),
+    controller_new([limits(L), joint_speed(30), gripper_speed(50),
+                    features([fly])], _).
+
+:- end_tests(motion_commands).
