@@ -11,6 +11,8 @@
                                       % +Options, -Samples
             ht_interpolate/4,         % +A, +B, +S, -T
             line_deviation/5,         % +G0, +G1, +G, -Mm, -Deg
+            path_speed_percent/5,     % +Robot, +Joints0, +JointsList,
+                                      % +MmPerSec, -Percent
             path_default_options/1    % -Options
           ]).
 :- use_module(library(error)).
@@ -102,8 +104,10 @@ cartesian_path(Robot, Joints0, G1, Module:Options0, Waypoints) :-
     robot_fk_tool(Robot, Joints0, G0),
     robot_tool_t6(Robot, G0, T60),
     robot_ik_nearest(Robot, T60, Joints0, Config0, _),
-    line_steps_(G0, G1, Options, N),
-    Ctx = ctx(Robot, G0, G1, Config0, Options),
+    line_new_(G0, G1, Line),
+    line_steps_(Line, Options, N),
+    limits_(Options, Lim),
+    Ctx = ctx(Robot, Line, Lim, Config0, Options),
     numlist(1, N, Is),
     foldl(first_pass_(Ctx, N), Is, Coarse, 0-Joints0, _),
     refine_all_(Coarse, Ctx, 0-Joints0, Fine),
@@ -111,14 +115,18 @@ cartesian_path(Robot, Joints0, G1, Module:Options0, Waypoints) :-
     Waypoints = Fine.
 
 %   The first waypoints: max_step and max_angle_step apart.
-line_steps_(G0, G1, Options, N) :-
-    G0 = ht(_, _, _, P0),
-    G1 = ht(_, _, _, P1),
-    v_dist_(P0, P1, Len),
-    rot_angle_(G0, G1, Ang),
+line_steps_(line(_, _, _, _, Theta, Len), Options, N) :-
+    Ang is 2 * Theta * 180 / pi,
     opt_(max_step, Options, MaxStep),
     opt_(max_angle_step, Options, MaxAng),
     N is max(1, ceiling(max(Len / MaxStep, Ang / MaxAng))).
+
+%   The tolerances, looked up once.
+limits_(Options, lim(Tol, ATol, MaxJ, Min)) :-
+    opt_(tolerance, Options, Tol),
+    opt_(angle_tolerance, Options, ATol),
+    opt_(max_joint_step, Options, MaxJ),
+    opt_(min_step, Options, Min).
 
 first_pass_(Ctx, N, I, wp(S, Q), S0-Q0, S-Q) :-
     S is I / N,
@@ -145,8 +153,8 @@ solve_(Ctx, S0, S, Prev, I, Q) :-
         ik_refusal_(E, line, I, S)
     ).
 
-pose_ik_(ctx(Robot, G0, G1, _, _), S, Prev, Result) :-
-    ht_interpolate(G0, G1, S, G),
+pose_ik_(ctx(Robot, Line, _, _, _), S, Prev, Result) :-
+    line_pose_(Line, S, G),
     robot_tool_t6(Robot, G, T6),
     catch(( robot_ik_nearest(Robot, T6, Prev, Config, Q),
             Result = ok(Config, Q)
@@ -213,12 +221,11 @@ refine_all_([wp(S, Q)|Rest], Ctx, S0-Q0, Fine) :-
     refine_all_(Rest, Ctx, S-Q, Fine1).
 
 refine_(Ctx, Sa, Qa, Sb, Qb, Fine, Tail) :-
-    Ctx = ctx(Robot, G0, G1, _, Options),
+    Ctx = ctx(Robot, Line, lim(_, _, _, Min), _, _),
     (   step_ok_(Ctx, Sa, Qa, Sb, Qb)
     ->  robot_fk_tool(Robot, Qb, Gb),
         Fine = [waypoint(Sb, Qb, Gb)|Tail]
-    ;   span_(G0, G1, Sa, Sb, Span),
-        opt_(min_step, Options, Min),
+    ;   span_(Line, Sa, Sb, Span),
         Span =< Min
     ->  Sm is (Sa + Sb) / 2,
         singular_reason_(Robot, Qa, Qb, Reason),
@@ -231,31 +238,36 @@ refine_(Ctx, Sa, Qa, Sb, Qb, Fine, Tail) :-
 
 %   The step from Qa to Qb: no joint beyond max_joint_step, and the
 %   joint-interpolated gripper at 1/4, 1/2, 3/4 on the line.
-step_ok_(ctx(Robot, G0, G1, _, Options), Sa, Qa, Sb, Qb) :-
-    opt_(max_joint_step, Options, MaxJ),
-    foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Qa, Qb, 0, Jump),
+step_ok_(ctx(Robot, Line, lim(Tol, ATol, MaxJ, _), _, _), Sa, Qa, Sb, Qb) :-
+    max_abs_diff_(Qa, Qb, 0, Jump),
     Jump =< MaxJ,
-    opt_(tolerance, Options, Tol),
-    opt_(angle_tolerance, Options, ATol),
-    forall(member(U, [0.25, 0.5, 0.75]),
-           ( maplist([A, B, X]>>(X is A + U * (B - A)), Qa, Qb, Q),
-             robot_fk_tool(Robot, Q, G),
-             S is Sa + U * (Sb - Sa),
-             deviation_at_(G0, G1, S, G, Mm, Deg),
-             Mm =< Tol,
-             Deg =< ATol
-           )).
+    near_line_(0.5, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb),
+    near_line_(0.25, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb),
+    near_line_(0.75, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb).
+
+near_line_(U, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb) :-
+    lerp_list_(Qa, Qb, U, Q),
+    robot_fk_tool(Robot, Q, G),
+    S is Sa + U * (Sb - Sa),
+    line_dev_(Line, S, G, Mm, Deg),
+    Mm =< Tol,
+    Deg =< ATol.
+
+max_abs_diff_([], [], M, M).
+max_abs_diff_([A|As], [B|Bs], M0, M) :-
+    M1 is max(M0, abs(A - B)),
+    max_abs_diff_(As, Bs, M1, M).
+
+lerp_list_([], [], _, []).
+lerp_list_([A|As], [B|Bs], U, [X|Xs]) :-
+    X is A + U * (B - A),
+    lerp_list_(As, Bs, U, Xs).
 
 %   How far the gripper moves from Sa to Sb: mm, or the turn's degrees
 %   over ten (a turn on the spot has no length).
-span_(G0, G1, Sa, Sb, Span) :-
-    ht_interpolate(G0, G1, Sa, A),
-    ht_interpolate(G0, G1, Sb, B),
-    A = ht(_, _, _, Pa),
-    B = ht(_, _, _, Pb),
-    v_dist_(Pa, Pb, D),
-    rot_angle_(A, B, Ang),
-    Span is max(D, Ang * 10).
+span_(line(_, _, _, _, Theta, Len), Sa, Sb, Span) :-
+    F is abs(Sb - Sa),
+    Span is F * max(Len, 2 * Theta * 180 / pi * 10).
 
 check_waypoints_([], _, _).
 check_waypoints_([waypoint(S, Q, G)|Ws], Ctx, I) :-
@@ -292,25 +304,26 @@ user_check_(Options, G, Kind, I, S) :-
 %   How far the gripper pose G is from the straight line G0 -> G1: Mm
 %   the distance of its origin from the segment, Deg the angle between
 %   its orientation and the slerp at the nearest point of the segment.
+%   The planner measures the same way (the controller keeps the line's
+%   place, not its timing).
+%   @error type_error(ht, X) if G0, G1 or G is not an HT
 line_deviation(G0, G1, G, Mm, Deg) :-
-    G0 = ht(_, _, _, P0),
-    G1 = ht(_, _, _, P1),
-    G = ht(_, _, _, P),
-    segment_param_(P0, P1, P, S),
-    deviation_at_(G0, G1, S, G, Mm, Deg).
+    line_new_(G0, G1, Line),
+    line_dev_(Line, 0.0, G, Mm, Deg).
 
-%   Distance from the segment (not from the point at S: the controller
-%   does not keep the line's timing, only its place), orientation
-%   against the slerp at S.
-deviation_at_(G0, G1, S, G, Mm, Deg) :-
-    G0 = ht(_, _, _, P0),
-    G1 = ht(_, _, _, P1),
-    G = ht(_, _, _, P),
-    segment_param_(P0, P1, P, T),
+%   line_dev_(+Line, +S, +G, -Mm, -Deg): S is the parameter to compare
+%   the orientation at when the line has no length (a turn on the spot).
+line_dev_(line(P0, P1, Qa, Qb, Theta, Len), S, G, Mm, Deg) :-
+    ht_quat_(G, Q, P),
+    (   Len < 1.0e-9
+    ->  T = S
+    ;   segment_param_(P0, P1, P, T)
+    ),
     v_lerp_(P0, P1, T, Pl),
     v_dist_(P, Pl, Mm),
-    ht_interpolate(G0, G1, S, Gs),
-    rot_angle_(Gs, G, Deg).
+    slerp_(Qa, Qb, Theta, T, Ql),
+    quat_dot_(Ql, Q, Dot),
+    Deg is 2 * acos(min(1.0, abs(Dot))) * 180 / pi.
 
 segment_param_(v(X0, Y0, Z0), v(X1, Y1, Z1), v(X, Y, Z), T) :-
     Dx is X1 - X0, Dy is Y1 - Y0, Dz is Z1 - Z0,
@@ -400,6 +413,40 @@ singular_distances_(Robot, Q, [Wrist-wrist, Shoulder-shoulder,
     Dz is Wz - D1,
     Elbow is Reach - sqrt(Wx * Wx + Wy * Wy + Dz * Dz).
 
+%!  path_speed_percent(+Robot, +Joints0, +JointsList, +MmPerSec,
+%!                     -Percent) is det.
+%
+%   Percent (1..100, the controller's SPEED) that moves the gripper
+%   along the path from Joints0 through JointsList (the joints of
+%   waypoints or samples) at MmPerSec on average: the path's length
+%   (the gripper's origin, waypoint to waypoint) over its time at full
+%   speed (robot_motion_time/4, step by step) gives the full speed;
+%   Percent is MmPerSec over that, rounded up, at most 100 (the arm
+%   can go no faster) and at least 1.  `at N mm/s` maps to it.
+%   @error domain_error(positive_speed, MmPerSec)
+%   @error existence_error(joint_speed, Name) for a robot without speeds
+path_speed_percent(Robot, Joints0, JointsList, V, Percent) :-
+    must_be(number, V),
+    (   V > 0
+    ->  true
+    ;   domain_error(positive_speed, V)
+    ),
+    must_be(list, JointsList),
+    foldl(path_step_(Robot), JointsList, Joints0-0-0, _-Len-Time),
+    (   Time =< 0
+    ->  Percent = 100
+    ;   Full is Len / Time,
+        Percent is max(1, min(100, ceiling(100 * V / Full)))
+    ).
+
+path_step_(Robot, Q, Q0-L0-T0, Q-L-T) :-
+    robot_motion_time(Robot, Q0-0, Q-0, DT),
+    robot_fk_tool(Robot, Q0, ht(_, _, _, P0)),
+    robot_fk_tool(Robot, Q, ht(_, _, _, P)),
+    v_dist_(P0, P, D),
+    L is L0 + D,
+    T is T0 + DT.
+
                  /*******************************
                  *    POSES: LERP AND SLERP     *
                  *******************************/
@@ -411,6 +458,14 @@ singular_distances_(Robot, Q, [Wrist-wrist, Shoulder-shoulder,
 %   @error type_error(ht, X) if A or B is not an HT
 ht_interpolate(A, B, S, T) :-
     must_be(number, S),
+    line_new_(A, B, Line),
+    line_pose_(Line, S, T).
+
+%   line(P0, P1, Q0, Q1, Theta, Len): the line from A to B with its
+%   orientations as unit quaternions, Q1 on Q0's side (the shorter way
+%   round), Theta half the angle between them (radians), Len the
+%   distance of the origins.
+line_new_(A, B, line(Pa, Pb, Qa, Qb, Theta, Len)) :-
     ht_quat_(A, Qa, Pa),
     ht_quat_(B, Qb0, Pb),
     quat_dot_(Qa, Qb0, Dot0),
@@ -420,11 +475,19 @@ ht_interpolate(A, B, S, T) :-
     ;   Qb = Qb0,
         Dot = Dot0
     ),
-    (   Dot > 0.9995
+    Theta is acos(min(1.0, Dot)),
+    v_dist_(Pa, Pb, Len).
+
+line_pose_(line(Pa, Pb, Qa, Qb, Theta, _), S, T) :-
+    slerp_(Qa, Qb, Theta, S, Q),
+    v_lerp_(Pa, Pb, S, P),
+    quat_ht_(Q, P, T).
+
+slerp_(Qa, Qb, Theta, S, Q) :-
+    (   Theta < 1.0e-4
     ->  quat_lerp_(Qa, Qb, S, Q0),
         quat_normalise_(Q0, Q)
-    ;   Theta is acos(min(1.0, Dot)),
-        Sin is sin(Theta),
+    ;   Sin is sin(Theta),
         Ka is sin((1 - S) * Theta) / Sin,
         Kb is sin(S * Theta) / Sin,
         Qa = q(W1, X1, Y1, Z1),
@@ -432,9 +495,7 @@ ht_interpolate(A, B, S, T) :-
         W is Ka * W1 + Kb * W2, X is Ka * X1 + Kb * X2,
         Y is Ka * Y1 + Kb * Y2, Z is Ka * Z1 + Kb * Z2,
         Q = q(W, X, Y, Z)
-    ),
-    v_lerp_(Pa, Pb, S, P),
-    quat_ht_(Q, P, T).
+    ).
 
 ht_quat_(T, Q, P) :-
     (   compound(T),
@@ -487,13 +548,6 @@ quat_lerp_(q(A1, B1, C1, D1), q(A2, B2, C2, D2), S, q(A, B, C, D)) :-
 quat_normalise_(q(A, B, C, D), q(A1, B1, C1, D1)) :-
     N is sqrt(A * A + B * B + C * C + D * D),
     A1 is A / N, B1 is B / N, C1 is C / N, D1 is D / N.
-
-%   The angle (degrees) of the rotation taking A's orientation to B's.
-rot_angle_(A, B, Deg) :-
-    ht_quat_(A, Qa, _),
-    ht_quat_(B, Qb, _),
-    quat_dot_(Qa, Qb, Dot),
-    Deg is 2 * acos(min(1.0, abs(Dot))) * 180 / pi.
 
 v_dist_(v(X1, Y1, Z1), v(X2, Y2, Z2), D) :-
     D is sqrt((X1 - X2) ** 2 + (Y1 - Y2) ** 2 + (Z1 - Z2) ** 2).

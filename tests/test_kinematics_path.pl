@@ -51,7 +51,7 @@ message_text(E, Text) :-
     message_to_codes(E, Text).
 
 message_to_codes(E, Text) :-
-    phrase(prolog:message(E), Lines),
+    once(phrase(prolog:message(E), Lines)),
     with_output_to(string(Text0), print_message_lines(current_output, '',
                                                       Lines)),
     split_string(Text0, "", "\n", [Text]).
@@ -191,6 +191,27 @@ test(goal_must_be_a_transform, [ error(type_error(ht, nowhere), _) ]) :-
     excalibur(R),
     start_joints(J0),
     cartesian_path(R, J0, nowhere, [], _).
+
+%   At the percent given for 50 mm/s the 300 mm line takes 6 s (a
+%   little less: the percent is rounded up).
+test(speed_for_mm_per_second, true(abs(T - 6) < 0.3)) :-
+    line_300(R, J0, _, G1),
+    cartesian_path(R, J0, G1, [], Ws),
+    maplist([waypoint(_, Q, _), Q]>>true, Ws, Qs),
+    path_speed_percent(R, J0, Qs, 50, P),
+    foldl([Q, Qa-T0, Q-T1]>>( robot_motion_time(R, Qa-0, Q-0, [speed(P)],
+                                                DT),
+                              T1 is T0 + DT ), Qs, J0-0, _-T).
+
+test(speed_beyond_the_arm_is_full_speed, P == 100) :-
+    line_300(R, J0, _, G1),
+    cartesian_path(R, J0, G1, [], Ws),
+    maplist([waypoint(_, Q, _), Q]>>true, Ws, Qs),
+    path_speed_percent(R, J0, Qs, 100000, P).
+
+test(speed_must_be_positive, error(domain_error(positive_speed, 0), _)) :-
+    line_300(R, J0, _, _),
+    path_speed_percent(R, J0, [J0], 0, _).
 
 :- end_tests(straight_line).
 

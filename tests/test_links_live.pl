@@ -389,3 +389,12 @@ test(pose_unknown_after_a_lost_motion,
     ( robot_link_pose_known(R) -> Known2 = true ; Known2 = false ).
 
 :- end_tests(live_alarms).
+
+:- begin_tests(live_requests).
+
+test(stop_as_a_request_when_idle,
+     [ setup(start([time_scale(0)], [], Sim, R)), cleanup(stop(Sim, R)),
+       Reply == stopped([0, 0, -9000, 0, -9000, 0], 0) ]) :-
+    robot_request(R, stop, Reply).
+
+:- end_tests(live_requests).

@@ -254,6 +254,8 @@ check_request_(Robot, movel(Points)) :-
            check_request_(Robot, moveto(Units, G))).
 check_request_(_, status(_)) :-
     !.
+check_request_(_, stop) :-
+    !.
 check_request_(_, speed(_)) :-
     !.
 check_request_(_, manip).
@@ -306,6 +308,9 @@ known_after_(R, _, state(Units, G)) :-
     !,
     known_(R, state(Units, G)).
 known_after_(R, moveto(Units, G), ok) :-
+    !,
+    known_(R, state(Units, G)).
+known_after_(R, stop, stopped(Units, G)) :-
     !,
     known_(R, state(Units, G)).
 known_after_(R, movel(Points), ok) :-
@@ -385,6 +390,7 @@ expected_(close(_), ok).
 expected_(status(_), ok).
 expected_(speed(_), ok).
 expected_(movel(_), ok).
+expected_(stop, stopped(_, _)).
 
 %!  robot_reply_deadline(+R, +Request, -Seconds) is det.
 %
@@ -680,6 +686,7 @@ live_line_(R, _, at(Units, G), wait) :-
     !,
     live_joints_(R, Units, G, stream).
 live_line_(R, Request, stopped(Units, G), Then) :-
+    Request \== stop,              % robot_request(R, stop, Reply)
     !,
     live_stop_answered_(R),
     live_set_(R, features_stop, yes),

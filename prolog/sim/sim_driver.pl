@@ -68,7 +68,8 @@ run_(Sim) :-
                     [transcript(user_output), move_timeout(5)]),
     vision_link_open(VSpec, V, [transcript(user_output)]),
     format("Type a controller command (MANIP, MOVETO ..., OPEN n, \c
-            CLOSE n), picture C E, truth, fault F, events or quit.~n"),
+            CLOSE n, STOP, STATUS ms, SPEED p), picture C E, truth, \c
+            fault F, events or quit.~n"),
     call_cleanup(loop_(Sim, R-V),
                  ( vision_link_close(V), robot_link_close(R) )).
 

@@ -34,7 +34,15 @@ main :-
     stream_bench(Robot, Sim, R),
     stop_bench(Sim, R),
     robot_link_close(R),
-    sim_stop(Sim).
+    sim_stop(Sim),
+    % the same at 9600 baud: the simulator sends at wire speed
+    sim_start([cell(none), wire_speed(true)], Slow),
+    sim_robot_spec(Slow, SlowSpec),
+    robot_link_open(SlowSpec, Robot, RS, [status(100), joint_hook(got)]),
+    format("at 9600 baud (simulator wire_speed(true)):~n"),
+    stream_bench(Robot, Slow, RS),
+    robot_link_close(RS),
+    sim_stop(Slow).
 
 line_bench(Robot) :-
     J0 = [10, 20, -60, 0, -50, 0],
@@ -77,7 +85,10 @@ stream_bench(Robot, Sim, R) :-
     max_list(Ls, Max),
     format("status stream, simulator AT line -> link state: ~3f ms median, \c
             ~3f ms worst of ~d lines in a 2 s motion (target <= 20 ms; \c
-            the 9600 baud wire adds 36-52 ms a line)~n", [Med, Max, N]).
+            the 9600 baud wire adds 36-52 ms a line)~n", [Med, Max, N]),
+    aggregate_all(count, got_(_, _), Got),
+    format("  link state updates during the motion: ~d (target >= 10)~n",
+           [Got]).
 
 stop_bench(Sim, R) :-
     findall(Ms, ( between(1, 5, _),
