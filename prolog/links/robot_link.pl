@@ -34,11 +34,11 @@
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module('../kinematics_path').
 :- use_module(link).
 :- use_module(excalibur_protocol).
 :- use_module('../paths').
 :- use_module('../kinematics').
-:- use_module('../kinematics_path').
 
 /** <module> Robot controller link, host side
 
@@ -282,10 +282,6 @@ outcome_(reply(error(Code, Text)), R, _, _, _) :-
     ).
 outcome_(reply(Reply), R, Request, _, Reply) :-
     known_after_(R, Request, Reply).
-outcome_(stopped(Units, G), R, Request, _, _) :-
-    R = robot_link(Spec, _, _, _),
-    throw(error(tskmstr(robot_stopped(Request, state(Units, G))),
-                context(Spec, _))).
 outcome_(out_of_step(Why), R, Request, Retries, Reply) :-
     event_(R, resync(Why, Request)),
     resync_(R, Retries, State),
@@ -368,11 +364,8 @@ await_until_(R, Request, Deadline, Outcome) :-
         live_set_(R, alarm, true),
         await_until_(R, Request, Deadline, Outcome)
     ;   Got = reply(Line),
-        live_line_(R, Request, Line, Then)
-    ->  (   Then == wait
-        ->  await_until_(R, Request, Deadline, Outcome)
-        ;   Outcome = Then
-        )
+        live_line_(R, Request, Line)
+    ->  await_until_(R, Request, Deadline, Outcome)
     ;   Got = reply(Reply)
     ->  (   expected_(Request, Reply)
         ->  alarm_check_(R, Request, Reply),
@@ -486,12 +479,12 @@ resync_(R, Retries, State) :-
     catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
           error(tskmstr(link_closed(_)), _),
           throw(error(tskmstr(robot_link_down(Spec)), _))),
+    live_drained_(R, Lines),
     forall(( member(L, Lines),
              reply_line(Reply, L),          % parse first: alarm(C, Tx) is
              Reply = alarm(C, Tx)           % not a reply to format
            ),
            event_(R, alarm(C, Tx))),
-    live_drained_(R, Lines),
     send_(R, manip),
     get_time(Now),
     Deadline is Now + T,
@@ -618,7 +611,9 @@ live_del_(R, Key) :-
 %   At open: a fresh live state, the joints of the first MANIP, the
 %   hook of the joint_hook option, the stream of the status option.
 live_open_(R) :-
-    R = robot_link(Spec, _, Options, box(Link, _, Known)),
+    R = robot_link(Spec, _, Options, Box),
+    arg(1, Box, Link),                  % by position: the box may grow
+    arg(3, Box, Known),
     with_mutex(robot_link_live, retractall(live_(Spec, _, _))),
     live_set_(Spec, link, Link),
     live_set_(Spec, stops, 0),
@@ -677,15 +672,15 @@ live_moving_(R, Request) :-
     ;   true
     ).
 
-%   live_line_(+R, +Request, +Reply, -Then) is semidet.
+%   live_line_(+R, +Request, +Reply) is semidet.
 %   A line of the live layer: an AT line (the stream), a STOPPED line,
-%   or the ERROR 1 a controller without STOP answers it with.  Then is
-%   wait (go on waiting for Request's reply) or stopped(Units, G) (the
-%   reply: Request, a motion, was cut short).
-live_line_(R, _, at(Units, G), wait) :-
+%   or the ERROR 1 a controller without STOP answers it with: the
+%   caller goes on waiting for Request's reply.  A STOPPED reply to the
+%   motion awaited raises tskmstr(robot_stopped(Request, State)).
+live_line_(R, _, at(Units, G)) :-
     !,
     live_joints_(R, Units, G, stream).
-live_line_(R, Request, stopped(Units, G), Then) :-
+live_line_(R, Request, stopped(Units, G)) :-
     Request \== stop,              % robot_request(R, stop, Reply)
     !,
     live_stop_answered_(R),
@@ -696,11 +691,12 @@ live_line_(R, Request, stopped(Units, G), Then) :-
         Sent >= Since
     ->  known_(R, state(Units, G)),
         live_joints_(R, Units, G, stopped),
-        Then = stopped(Units, G)
-    ;   % the answer to a STOP sent before this request: stale
-        Then = wait
+        R = robot_link(Spec, _, _, _),
+        throw(error(tskmstr(robot_stopped(Request, state(Units, G))),
+                    context(Spec, _)))
+    ;   true        % the answer to a STOP sent before this request
     ).
-live_line_(R, _, error(1, _), wait) :-
+live_line_(R, _, error(1, _)) :-
     live_get_(R, stops, N),
     N > 0,
     \+ live_get_(R, features_stop, yes),
@@ -761,7 +757,8 @@ alarm_check_(R, Request, Reply) :-
 %   @error tskmstr(robot_link_down(Spec)) when the line is gone
 robot_stop(R) :-
     must_be_robot_link_(R),
-    R = robot_link(Spec, _, _, box(Link0, _, _)),
+    R = robot_link(Spec, _, _, Box),
+    arg(1, Box, Link0),
     (   (   live_get_(Spec, features, Fs),
             \+ memberchk(stop, Fs)
         ;   live_get_(Spec, features_stop, no)
@@ -797,7 +794,8 @@ robot_stop(R) :-
 %   @error the link errors of robot_request/3
 robot_stop_settle(R, Joints, G) :-
     must_be_robot_link_(R),
-    R = robot_link(_, Robot, Options, box(Link, _, _)),
+    R = robot_link(_, Robot, Options, Box),
+    arg(1, Box, Link),
     option(settle_timeout(T), Options, 30),
     option(quiet(Quiet0), Options, 0.2),
     Quiet is max(Quiet0, 0.3),
@@ -919,7 +917,8 @@ features_probe_(R, Request, Features) :-
 %   unknown_command or no_answer.  Not the resynchronising request_/4:
 %   ERROR 1 here is an answer, not a sign of a corrupted line.
 probe_(R, Request, Tries, Result) :-
-    R = robot_link(Spec, _, Options, box(Link, _, _)),
+    R = robot_link(Spec, _, Options, Box),
+    arg(1, Box, Link),
     request_line(Request, Line),
     catch(link_send_line(Link, Line),
           error(io_error(write, _), _),
@@ -1049,7 +1048,8 @@ path_chunks_(Points, Max, [Chunk|Chunks]) :-
 %          know where the arm is (robot_link_pose_known/1)
 robot_move_checked(R, Joints, G, Module:Options) :-
     must_be_robot_link_(R),
-    R = robot_link(Spec, Robot, _, box(_, _, Known)),
+    R = robot_link(Spec, Robot, _, Box),
+    arg(3, Box, Known),
     (   Known = state(Units0, _),
         robot_link_pose_known(R)
     ->  robot_units_joints(Robot, Units0, Joints0),
