@@ -1058,8 +1058,10 @@ robot_move_checked(R, Joints, G, Module:Options) :-
     ;   throw(error(tskmstr(robot_pose_unknown(Spec)), _))
     ).
 
-prolog:error_message(tskmstr(robot_stopped(_Request, State))) -->
-    [ 'The motion was stopped; the arm is at ~p'-[State] ].
+prolog:error_message(tskmstr(robot_stopped(_Request, state(Units, G)))) -->
+    { atomic_list_concat(Units, ' ', Joints) },
+    [ 'The motion was stopped: the arm is at ~w (controller units), \c
+       the gripper at ~w'-[Joints, G] ].
 prolog:error_message(tskmstr(robot_pose_unknown(Spec))) -->
     [ 'Where the arm of ~w is is not known (a motion was lost); \c
        ask MANIP first'-[Spec] ].
