@@ -70,9 +70,16 @@ Options of robot_link_open/4 (besides those of link_open/3):
     again (default 2)
   - transcript(+Stream): write every line sent (`> `) and received
     (`< `) to Stream
+  - status(+Ms): after the first MANIP send `STATUS Ms`, so the
+    controller streams `AT` lines every Ms ms during a motion
+    (robot_live_state/2); a controller without it: the note no_stream
+  - joint_hook(+Closure): robot_joint_hook/2
+  - settle_timeout(+S): robot_stop_settle/3's longest wait (default 30)
 
 Events (robot_events/2): alarm(Code, Text), noise(Codes),
-resync(Why, Request), resent(Request), reply_lost(Request).  Why is
+resync(Why, Request), resent(Request), reply_lost(Request),
+note(Note) (Note no_stream, no_stop or no_speed: a controller without
+the motion commands, doc/protocols.md).  Why is
 timeout, garbled(Line), noise(Codes), unexpected(Reply) or
 garbled_request(E): the controller answered `ERROR 1` or `ERROR 2` to a
 request that was well formed when sent, so the line corrupted it.
