@@ -64,7 +64,8 @@ A refusal is the error
     error(tskmstr(path_refused(Kind, at(Waypoint, Fraction), Reason)), _)
 
 Kind line or sweep, Waypoint the number of the waypoint (1 is the first
-after the start), Fraction how far along (0..1), Reason one of
+after the start; for a line, the one that could not be placed),
+Fraction how far along (0..1), Reason one of
 out_of_reach, joint_limit(J, Deg, Lo, Hi), singularity(Which, Mm)
 (Which wrist, shoulder or elbow; Mm how near the gripper passes it),
 config_flip(Config0, Config), joint_jump(J, Deg) and check(Verdict).
@@ -106,13 +107,9 @@ cartesian_path(Robot, Joints0, G1, Module:Options0, Waypoints) :-
     robot_ik_nearest(Robot, T60, Joints0, Config0, _),
     line_new_(G0, G1, Line),
     line_steps_(Line, Options, N),
-    limits_(Options, Lim),
+    limits_(Robot, Options, Lim),
     Ctx = ctx(Robot, Line, Lim, Config0, Options),
-    numlist(1, N, Is),
-    foldl(first_pass_(Ctx, N), Is, Coarse, 0-Joints0, _),
-    refine_all_(Coarse, Ctx, 0-Joints0, Fine),
-    check_waypoints_(Fine, Ctx, 1),
-    Waypoints = Fine.
+    steps_(1, N, Ctx, 0, Joints0, 0, Waypoints).
 
 %   The first waypoints: max_step and max_angle_step apart.
 line_steps_(line(_, _, _, _, Theta, Len), Options, N) :-
@@ -121,16 +118,28 @@ line_steps_(line(_, _, _, _, Theta, Len), Options, N) :-
     opt_(max_angle_step, Options, MaxAng),
     N is max(1, ceiling(max(Len / MaxStep, Ang / MaxAng))).
 
-%   The tolerances, looked up once.
-limits_(Options, lim(Tol, ATol, MaxJ, Min)) :-
+%   The tolerances and the robot's E and TOOL, looked up once.
+limits_(Robot, Options, lim(Tol, ATol, MaxJ, Min, E, Tool)) :-
+    robot_property(Robot, base(E)),
+    robot_property(Robot, tool(Tool)),
     opt_(tolerance, Options, Tol),
     opt_(angle_tolerance, Options, ATol),
     opt_(max_joint_step, Options, MaxJ),
     opt_(min_step, Options, Min).
 
-first_pass_(Ctx, N, I, wp(S, Q), S0-Q0, S-Q) :-
-    S is I / N,
-    solve_(Ctx, S0, S, Q0, I, Q).
+%   steps_(+I, +N, +Ctx, +S0, +Q0, +K0, -Waypoints): the I-th to N-th
+%   of the first steps, max_step and max_angle_step long, from S0 (its
+%   joints Q0; K0 waypoints so far), each halved as it needs to be.
+steps_(I, N, Ctx, S0, Q0, K0, Ws) :-
+    (   I > N
+    ->  Ws = []
+    ;   S is I / N,
+        K1 is K0 + 1,
+        solve_(Ctx, S0, S, Q0, K1, Q),
+        refine_(Ctx, S0, Q0, S, Q, K0, K, Ws, Rest),
+        I1 is I + 1,
+        steps_(I1, N, Ctx, S, Q, K, Rest)
+    ).
 
 %   solve_(+Ctx, +S0, +S, +Prev, +Index, -Joints): the waypoint at S by
 %   IK nearest Prev (the joints at S0), in the path's configuration; a
@@ -213,41 +222,42 @@ ik_refusal_(E, _, _, _) :-
 refuse_(Kind, I, S, Reason) :-
     throw(error(tskmstr(path_refused(Kind, at(I, S), Reason)), _)).
 
-%   Halve every step until the deviation between its waypoints is
-%   within the tolerances and no joint jumps.
-refine_all_([], _, _, []).
-refine_all_([wp(S, Q)|Rest], Ctx, S0-Q0, Fine) :-
-    refine_(Ctx, S0, Q0, S, Q, Fine, Fine1),
-    refine_all_(Rest, Ctx, S-Q, Fine1).
-
-refine_(Ctx, Sa, Qa, Sb, Qb, Fine, Tail) :-
-    Ctx = ctx(Robot, Line, lim(_, _, _, Min), _, _),
+%   Halve the step from Sa to Sb until the deviation between its
+%   waypoints is within the tolerances and no joint jumps; K0 waypoints
+%   before it, K after.  Each waypoint is checked as it is made.
+refine_(Ctx, Sa, Qa, Sb, Qb, K0, K, Fine, Tail) :-
+    Ctx = ctx(Robot, Line, lim(_, _, _, Min, _, _), _, _),
+    K1 is K0 + 1,
     (   step_ok_(Ctx, Sa, Qa, Sb, Qb)
     ->  robot_fk_tool(Robot, Qb, Gb),
+        check_waypoint_(Ctx, K1, Sb, Qb, Gb),
+        K = K1,
         Fine = [waypoint(Sb, Qb, Gb)|Tail]
     ;   span_(Line, Sa, Sb, Span),
         Span =< Min
     ->  Sm is (Sa + Sb) / 2,
         singular_reason_(Robot, Qa, Qb, Reason),
-        refuse_(line, 0, Sm, Reason)
+        refuse_(line, K1, Sm, Reason)
     ;   Sm is (Sa + Sb) / 2,
-        solve_(Ctx, Sa, Sm, Qa, 0, Qm),
-        refine_(Ctx, Sa, Qa, Sm, Qm, Fine, Mid),
-        refine_(Ctx, Sm, Qm, Sb, Qb, Mid, Tail)
+        solve_(Ctx, Sa, Sm, Qa, K1, Qm),
+        refine_(Ctx, Sa, Qa, Sm, Qm, K0, Km, Fine, Mid),
+        refine_(Ctx, Sm, Qm, Sb, Qb, Km, K, Mid, Tail)
     ).
 
 %   The step from Qa to Qb: no joint beyond max_joint_step, and the
 %   joint-interpolated gripper at 1/4, 1/2, 3/4 on the line.
-step_ok_(ctx(Robot, Line, lim(Tol, ATol, MaxJ, _), _, _), Sa, Qa, Sb, Qb) :-
+step_ok_(ctx(Robot, Line, Lim, _, _), Sa, Qa, Sb, Qb) :-
+    Lim = lim(_, _, MaxJ, _, _, _),
     max_abs_diff_(Qa, Qb, 0, Jump),
     Jump =< MaxJ,
-    near_line_(0.5, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb),
-    near_line_(0.25, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb),
-    near_line_(0.75, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb).
+    near_line_(0.5, Robot, Line, Lim, Sa, Qa, Sb, Qb),
+    near_line_(0.25, Robot, Line, Lim, Sa, Qa, Sb, Qb),
+    near_line_(0.75, Robot, Line, Lim, Sa, Qa, Sb, Qb).
 
-near_line_(U, Robot, Line, Tol, ATol, Sa, Qa, Sb, Qb) :-
+near_line_(U, Robot, Line, lim(Tol, ATol, _, _, E, Tool), Sa, Qa, Sb, Qb) :-
     lerp_list_(Qa, Qb, U, Q),
-    robot_fk_tool(Robot, Q, G),
+    robot_fk(Robot, Q, T6),                 % robot_fk_tool/3, E and TOOL
+    ht_compose_list([E, T6, Tool], G),      % at hand
     S is Sa + U * (Sb - Sa),
     line_dev_(Line, S, G, Mm, Deg),
     Mm =< Tol,
@@ -269,15 +279,12 @@ span_(line(_, _, _, _, Theta, Len), Sa, Sb, Span) :-
     F is abs(Sb - Sa),
     Span is F * max(Len, 2 * Theta * 180 / pi * 10).
 
-check_waypoints_([], _, _).
-check_waypoints_([waypoint(S, Q, G)|Ws], Ctx, I) :-
+check_waypoint_(Ctx, I, S, Q, G) :-
     Ctx = ctx(Robot, _, _, _, Options),
     catch(robot_check_joints(Robot, Q),
           error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
           refuse_(line, I, S, joint_limit(J, V, Lo, Hi))),
-    user_check_(Options, G, line, I, S),
-    I1 is I + 1,
-    check_waypoints_(Ws, Ctx, I1).
+    user_check_(Options, G, line, I, S).
 
 %   The check closure is called in the caller's module.
 qualify_check_(M, Options0, Options) :-
