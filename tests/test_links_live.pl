@@ -61,6 +61,31 @@ test(stream_updates_the_link_during_a_2_s_motion,
     robot_live_state(R, live(J1, 0, _, state)),
     assertion(J1 == [60.0, 0.0, -90.0, 0.0, -90.0, 0.0]).
 
+%   Another thread (the cell view) reads the live joints while the
+%   motion runs: it sees them change.
+test(live_state_read_from_another_thread,
+     [ setup(start([], [status(100)], Sim, R)), cleanup(stop(Sim, R)),
+       true(N >= 10) ]) :-
+    two_second_move(J),
+    thread_create(poll_(R, 40, [], States), T, []),
+    robot_moveto(R, J, 0),
+    thread_join(T, exited(States)),
+    sort(States, Distinct),
+    length(Distinct, N).
+
+poll_(R, K, Acc, States) :-
+    (   K =:= 0
+    ->  thread_exit(Acc)
+    ;   sleep(0.05),
+        robot_live_state(R, S),
+        (   S = live([Q1|_], _, _, stream)
+        ->  Acc1 = [Q1|Acc]
+        ;   Acc1 = Acc
+        ),
+        K1 is K - 1,
+        poll_(R, K1, Acc1, States)
+    ).
+
 test(stream_lines_are_status_not_replies,
      [ setup(start([], [status(100)], Sim, R)), cleanup(stop(Sim, R)),
        [First, Events] == ["AT", []] ]) :-
