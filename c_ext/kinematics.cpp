@@ -50,99 +50,81 @@ inline Eigen::Matrix3d rot_z_sc(double s, double c)
     return r;
 }
 
-}  // namespace
-
-void sincosd(double deg, double &s, double &c)
+// Rot(axis, deg) as a 3x3 matrix, exact at multiples of 90 degrees.
+Eigen::Matrix3d rot_matrix(char axis, double deg)
 {
-    // remainder() is exact, and skipped in the common case.
-    double w = std::fabs(deg) <= 180.0 ? deg : std::remainder(deg, 360.0);
-    if (w == 0.0) {
-        s = 0.0; c = 1.0;
-    } else if (w == 90.0) {
-        s = 1.0; c = 0.0;
-    } else if (w == -90.0) {
-        s = -1.0; c = 0.0;
-    } else if (w == 180.0 || w == -180.0) {
-        s = 0.0; c = -1.0;
-    } else {
-        s = std::sin(w * kDeg);
-        c = std::cos(w * kDeg);
+    const SinCos sc = sincosd(deg);
+    const double s = sc.s, c = sc.c;
+    Eigen::Matrix3d r;
+    switch (axis) {
+    case 'x':
+        r << 1, 0, 0,
+             0, c, -s,
+             0, s, c;
+        return r;
+    case 'y':
+        r << c, 0, s,
+             0, 1, 0,
+            -s, 0, c;
+        return r;
+    default:
+        return rot_z_sc(s, c);
     }
 }
 
-Ht ht_compose(const Ht &a, const Ht &b)
-{
-    Ht t;
-    t.R.noalias() = a.R * b.R;
-    t.p.noalias() = a.R * b.p;
-    t.p += a.p;
-    return t;
-}
+}  // namespace
 
-Ht ht_inverse(const Ht &t)
+SinCos sincosd(double deg)
 {
-    Ht inv;
-    inv.R = t.R.transpose();
-    inv.p.noalias() = -(inv.R * t.p);  // (-p.n, -p.o, -p.a)
-    return inv;
+    // remainder() is exact, and skipped in the common case.
+    double w = std::fabs(deg) <= 180.0 ? deg : std::remainder(deg, 360.0);
+    if (w == 0.0)
+        return {0.0, 1.0};
+    if (w == 90.0)
+        return {1.0, 0.0};
+    if (w == -90.0)
+        return {-1.0, 0.0};
+    if (w == 180.0 || w == -180.0)
+        return {0.0, -1.0};
+    return {std::sin(w * kDeg), std::cos(w * kDeg)};
 }
 
 Ht ht_trans(double x, double y, double z)
 {
-    Ht t;
-    t.p << x, y, z;
+    Ht t = Ht::Identity();
+    t.translation() << x, y, z;
     return t;
 }
 
 Ht ht_rot(char axis, double deg)
 {
-    double s, c;
-    sincosd(deg, s, c);
-    Ht t;
-    switch (axis) {
-    case 'x':
-        t.R << 1, 0, 0,
-               0, c, -s,
-               0, s, c;
-        break;
-    case 'y':
-        t.R << c, 0, s,
-               0, 1, 0,
-              -s, 0, c;
-        break;
-    default:
-        t.R = rot_z_sc(s, c);
-        break;
-    }
-    return t;
+    return Ht(rot_matrix(axis, deg));
 }
 
 Ht ht_rot_axis(const Eigen::Vector3d &k, double deg)
 {
-    Ht t;
+    Ht t = Ht::Identity();
     double n = k.norm();
     if (n > 0.0)
-        t.R = Eigen::AngleAxisd(deg * kDeg, k / n).toRotationMatrix();
+        t.linear() = Eigen::AngleAxisd(deg * kDeg, k / n).toRotationMatrix();
     return t;
 }
 
 Ht ht_rpy(double roll, double pitch, double yaw)
 {
-    Ht t;
-    t.R = ht_rot('z', roll).R * ht_rot('y', pitch).R * ht_rot('x', yaw).R;
-    return t;
+    return Ht(rot_matrix('z', roll) * rot_matrix('y', pitch)
+              * rot_matrix('x', yaw));
 }
 
 Ht ht_euler(double phi, double theta, double psi)
 {
-    Ht t;
-    t.R = ht_rot('z', phi).R * ht_rot('y', theta).R * ht_rot('z', psi).R;
-    return t;
+    return Ht(rot_matrix('z', phi) * rot_matrix('y', theta)
+              * rot_matrix('z', psi));
 }
 
 Eigen::Vector3d ht_apply(const Ht &t, const Eigen::Vector3d &v)
 {
-    return t.R * v + t.p;
+    return t.linear() * v + t.translation();
 }
 
 double ortho_error(const Eigen::Matrix3d &r)
@@ -157,9 +139,9 @@ bool is_rotation(const Eigen::Matrix3d &r)
         && std::fabs(r.determinant() - 1.0) <= kOrthoTol;
 }
 
-void rpy_of(const Eigen::Matrix3d &r, double &roll, double &pitch,
-            double &yaw)
+Rpy rpy_of(const Eigen::Matrix3d &r)
 {
+    double roll, pitch, yaw;
     // R = Rz(f) Ry(t) Rx(p): n = (cf ct, sf ct, -st), o_z = ct sp,
     // a_z = ct cp.
     double cp = std::hypot(r(0, 0), r(1, 0));
@@ -173,11 +155,12 @@ void rpy_of(const Eigen::Matrix3d &r, double &roll, double &pitch,
         roll = deg_of(std::atan2(r(1, 0), r(0, 0)));
         yaw = deg_of(std::atan2(r(2, 1), r(2, 2)));
     }
+    return {roll, pitch, yaw};
 }
 
-void euler_of(const Eigen::Matrix3d &r, double &phi, double &theta,
-              double &psi)
+Euler euler_of(const Eigen::Matrix3d &r)
 {
+    double phi, theta, psi;
     // R = Rz(f) Ry(t) Rz(p): a = (cf st, sf st, ct),
     // third row = (-st cp, st sp, ct).
     double st = std::hypot(r(0, 2), r(1, 2));
@@ -195,6 +178,7 @@ void euler_of(const Eigen::Matrix3d &r, double &phi, double &theta,
         phi = deg_of(std::atan2(r(1, 2), r(0, 2)));
         psi = deg_of(std::atan2(r(2, 1), -r(2, 0)));
     }
+    return {phi, theta, psi};
 }
 
 // ---------------------------------------------------------------- robots
@@ -212,8 +196,11 @@ std::string Robot::set_joints(const std::array<DhJoint, kJoints> &joints)
                  + ": lower limit above upper";
     }
     j_ = joints;
-    for (DhJoint &jt : j_)
-        sincosd(jt.alpha, jt.salpha, jt.calpha);
+    for (DhJoint &jt : j_) {
+        const SinCos sc = sincosd(jt.alpha);
+        jt.salpha = sc.s;
+        jt.calpha = sc.c;
+    }
 
     // The closed form below is for the PUMA-like class: six revolute
     // joints, alpha = 90 0 -90 90 -90 0, a4 = a5 = a6 = 0, d5 = 0 (a
@@ -254,8 +241,8 @@ Ht Robot::fk(const Joints &q) const
             theta += q[i];
         else
             d += q[i];
-        double st, ct;
-        sincosd(theta, st, ct);
+        const SinCos sc = sincosd(theta);
+        const double st = sc.s, ct = sc.c;
         Eigen::Vector3d c0 = ct * R.col(0) + st * R.col(1);
         Eigen::Vector3d c1 = ct * R.col(1) - st * R.col(0);
         p += jt.a * c0 + d * R.col(2);
@@ -264,21 +251,25 @@ Ht Robot::fk(const Joints &q) const
         R.col(1) = jt.calpha * c1 + jt.salpha * c2;
         R.col(2) = jt.calpha * c2 - jt.salpha * c1;
     }
-    Ht t;
-    t.R = R;
-    t.p = p;
+    Ht t = Ht::Identity();
+    t.linear() = R;
+    t.translation() = p;
     return t;
 }
 
-IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
-                   int &count) const
+IkResult Robot::ik(const Ht &t6, const Joints &hint) const
 {
     // Mostly algebraic: sines and cosines are carried as vector components
     // and atan2 is called once per joint angle reported (about 20 calls
     // for 8 solutions), which keeps all 8 solutions near a microsecond.
-    count = 0;
-    if (!closed_form_)
-        return IkStatus::no_closed_form;
+    IkResult res;
+    int &count = res.count;
+    if (!closed_form_) {
+        res.status = IkStatus::no_closed_form;
+        return res;
+    }
+    const Eigen::Matrix3d t6r = t6.linear();
+    const Eigen::Vector3d t6p = t6.translation();
 
     const double scale = std::fabs(a1_) + std::fabs(d1_) + std::fabs(off_)
                        + a2_ + l3_ + std::fabs(d6_);
@@ -288,10 +279,10 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
     const double tol = 1e-13 * scale;
 
     // Wrist centre: the flange origin moved back along a by d6.
-    const Eigen::Vector3d pw = t6.p - d6_ * t6.R.col(2);
+    const Eigen::Vector3d pw = t6p - d6_ * t6r.col(2);
     const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
     if (rho < std::fabs(off_) - tol)
-        return IkStatus::out_of_reach;   // inside the shoulder cylinder
+        return res;                      // inside the shoulder cylinder
 
     // Joint 1: pw_x s1 - pw_y c1 = off (the shoulder offset d2 + d3), so
     // theta1 = phi + asin(off/rho) (right) or phi + pi - asin(off/rho)
@@ -379,7 +370,7 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
             r03 << c1 * c23, -s1, -c1 * s23,
                    s1 * c23,  c1, -s1 * s23,
                    s23,       0,   c23;
-            const Eigen::Matrix3d m = r03.transpose() * t6.R;
+            const Eigen::Matrix3d m = r03.transpose() * t6r;
             // M = Rz(t4) Ry(-t5) Rz(t6): third column (-c4 s5, -s4 s5, c5).
             const double s5 = std::sqrt(m(0, 2) * m(0, 2) + m(1, 2) * m(1, 2));
             const double c5 = m(2, 2);
@@ -408,7 +399,7 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
             const double th6 = std::atan2(u1, n0);
             const double th[kJoints] = {th1, th2, th3, th4, th5, th6};
             for (int iw = 0; iw < nw; iw++) {
-                IkSolution &sol = out[count];
+                IkSolution &sol = res.solutions[count];
                 bool finite = true;
                 for (int j = 0; j < kJoints; j++) {
                     double t = th[j];
@@ -425,14 +416,17 @@ IkStatus Robot::ik(const Ht &t6, const Joints &hint, IkSolution out[8],
             }
         }
     }
-    return count > 0 ? IkStatus::ok : IkStatus::out_of_reach;
+    res.status = count > 0 ? IkStatus::ok : IkStatus::out_of_reach;
+    return res;
 }
 
-int Robot::fit_limits(const Joints &q, const Joints &near, Joints &out,
-                      int *bad) const
+LimitFit Robot::fit_limits(const Joints &q, const Joints &near,
+                           bool count_all) const
 {
     constexpr double eps = 1e-9;
-    int first = 0, n_bad = 0;
+    LimitFit fit;
+    int &first = fit.first_bad, &n_bad = fit.n_bad;
+    Joints &out = fit.q;
     for (int i = 0; i < kJoints; i++) {
         const DhJoint &jt = j_[i];
         double v = q[i];
@@ -458,14 +452,12 @@ int Robot::fit_limits(const Joints &q, const Joints &near, Joints &out,
             if (first == 0)
                 first = i + 1;
             n_bad++;
-            if (!bad)
-                return first;
+            if (!count_all)
+                return fit;
         }
         out[i] = std::clamp(v, jt.lo, jt.hi);
     }
-    if (bad)
-        *bad = n_bad;
-    return first;
+    return fit;
 }
 
 }  // namespace kin

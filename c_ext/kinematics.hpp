@@ -4,29 +4,38 @@
 //
 // Ordinary C++17 over Eigen, usable without Prolog (see kinematics_bench.cpp).
 // Angles are degrees at this interface (the Prolog API's unit), radians
-// inside.  Nothing here throws; failures are return values.
+// inside.  Failures are return values; the only exception is Eigen's
+// tskmstr::native::assertion_failure on a failed size or index check (a
+// bug; eigen_checked.hpp), which the Prolog wrapper's guard reports.
 #ifndef TSKMSTR_KINEMATICS_HPP
 #define TSKMSTR_KINEMATICS_HPP
 
+#include "eigen_checked.hpp"   // before Eigen
+
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 
 namespace tskmstr {
 namespace kin {
 
-// An HT [n o a p; 0 0 0 1]: R holds the columns n, o, a.
-struct Ht {
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-};
+// An HT [n o a p; 0 0 0 1]: linear() holds the columns n, o, a and
+// translation() is p.  Eigen's product (a * b) and inverse(Eigen::Isometry)
+// are the A.3 compose and inverse.  A default-constructed Ht is not
+// initialised: start from Ht::Identity().
+using Ht = Eigen::Isometry3d;
 
 // sin and cos of an angle in degrees, exact at multiples of 90 degrees so
 // that Rot(z,90) has true zeros.
-void sincosd(double deg, double &s, double &c);
+struct SinCos {
+    double s, c;
+};
+SinCos sincosd(double deg);
 
-Ht ht_compose(const Ht &a, const Ht &b);        // a.b
-Ht ht_inverse(const Ht &t);                     // A.3, R orthonormal
+inline Ht ht_compose(const Ht &a, const Ht &b) { return a * b; }   // a.b
+// A.3: R' and -R'p; R must be orthonormal.
+inline Ht ht_inverse(const Ht &t) { return t.inverse(Eigen::Isometry); }
 Ht ht_trans(double x, double y, double z);
 Ht ht_rot(char axis, double deg);               // axis 'x', 'y' or 'z'
 Ht ht_rot_axis(const Eigen::Vector3d &k, double deg);  // Rot(k, theta)
@@ -43,11 +52,15 @@ bool is_rotation(const Eigen::Matrix3d &r);
 
 // RPY angles (degrees) of R.  At pitch = +-90 (cos(pitch) below 1e-12)
 // yaw is set to 0 and roll carries the whole rotation about z.
-void rpy_of(const Eigen::Matrix3d &r, double &roll, double &pitch,
-            double &yaw);
+struct Rpy {
+    double roll, pitch, yaw;
+};
+Rpy rpy_of(const Eigen::Matrix3d &r);
 // ZYZ Euler angles, theta in [0,180].  At theta = 0 or 180 psi is set to 0.
-void euler_of(const Eigen::Matrix3d &r, double &phi, double &theta,
-              double &psi);
+struct Euler {
+    double phi, theta, psi;
+};
+Euler euler_of(const Eigen::Matrix3d &r);
 
 // ---------------------------------------------------------------- robots
 
@@ -75,11 +88,26 @@ constexpr unsigned kDown = 2;  // else up: elbow above shoulder-wrist line
 constexpr unsigned kFlip = 4;  // else noflip: sin(theta5) >= 0
 
 struct IkSolution {
-    unsigned config = 0;
-    Joints q{};           // joint variables, degrees, in (-180,180]
+    unsigned config;      // kLeft | kDown | kFlip
+    Joints q;             // joint variables, degrees, in (-180,180]
 };
 
 enum class IkStatus { ok, out_of_reach, no_closed_form };
+
+// What Robot::ik() found: solutions[0 .. count) (the rest is not
+// initialised; count is 0 unless status is ok).
+struct IkResult {
+    IkStatus status = IkStatus::out_of_reach;
+    int count = 0;
+    std::array<IkSolution, 8> solutions;
+};
+
+// What Robot::fit_limits() made of a joint vector.
+struct LimitFit {
+    Joints q;             // in the limits (clamped where it could not be)
+    int first_bad = 0;    // 1-based joint that could not be, 0 if none
+    int n_bad = 0;        // how many could not be (when counted)
+};
 
 class Robot {
 public:
@@ -98,15 +126,15 @@ public:
     // shoulder axis, q5 = 0 or 180); pass zeros when there is no current
     // joint vector.  Coinciding branches (stretched elbow, wrist centre on
     // the shoulder cylinder, singular wrist) are returned once.
-    IkStatus ik(const Ht &t6, const Joints &hint, IkSolution out[8],
-                int &count) const;
+    IkResult ik(const Ht &t6, const Joints &hint) const;
 
     // Bring q into the limits by 360-degree shifts of revolute joints,
-    // choosing per joint the in-limit value nearest near[i].  Returns the
-    // number (1-based) of the first joint that cannot be brought into its
-    // limits, 0 when all are in; *bad (if given) counts such joints.
-    int fit_limits(const Joints &q, const Joints &near, Joints &out,
-                   int *bad = nullptr) const;
+    // choosing per joint the in-limit value nearest near[i].  first_bad
+    // names the first joint that cannot be brought into its limits.  With
+    // count_all, n_bad counts all such joints; without, the fit stops at
+    // the first (q is then complete only when first_bad is 0).
+    LimitFit fit_limits(const Joints &q, const Joints &near,
+                        bool count_all = false) const;
 
 private:
     std::array<DhJoint, kJoints> j_{};

@@ -1,17 +1,24 @@
 # Kinematics foreign library (issue 2): C++17 core + SWI-Prolog wrapper,
 # and its bench (a C++ program and a Prolog script).
 
+include c_ext/native.mk
+
 DEB_PACKAGES += libeigen3-dev
 
-KIN_CXXFLAGS := -I/usr/include/eigen3 -DEIGEN_NO_DEBUG
-KIN_CORE     := c_ext/kinematics.cpp c_ext/kinematics.hpp
+# Eigen's run-time checks stay on (c_ext/eigen_checked.hpp makes them
+# throw, for the guard to report); with fixed-size matrices they cost
+# nothing.
+KIN_CXXFLAGS := -I/usr/include/eigen3
+KIN_CORE     := c_ext/kinematics.cpp c_ext/kinematics.hpp \
+                c_ext/eigen_checked.hpp c_ext/native_failure.hpp
 KIN_LIB      := $(LIBDIR)/kinematics4pl.so
 KIN_BENCH    := $(OBJDIR)/kinematics_bench
 
 ALL   += $(KIN_LIB)
 BENCH += bench-kinematics
 
-$(KIN_LIB): c_ext/kinematics4pl.cpp $(KIN_CORE) c_ext/kinematics.mk \
+$(KIN_LIB): c_ext/kinematics4pl.cpp $(KIN_CORE) $(NATIVE_GUARD) \
+            c_ext/kinematics.mk \
             | deps $(LIBDIR)
 	$(CXX) $(CXXFLAGS) $(KIN_CXXFLAGS) $(SWI_CXXFLAGS) $(LDSHARED) \
 	    -o $@ c_ext/kinematics4pl.cpp c_ext/kinematics.cpp

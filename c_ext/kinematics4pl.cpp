@@ -6,16 +6,15 @@
 // public predicates of module kinematics.  The robot predicates are private
 // (trailing _) behind Prolog wrappers in prolog/kinematics.pl.
 //
-// Nothing escapes: every predicate body runs inside guard(), which turns a
-// C++ exception into a Prolog resource or system error.
-#include <SWI-Prolog.h>
-#include <SWI-Stream.h>
+// Nothing escapes: every predicate body runs inside the shared guard
+// (native_guard.hpp), which turns anything thrown (std::bad_alloc, a
+// failed Eigen check, any other exception) into
+// error(tskmstr(native(kinematics4pl, What, Detail)), _).
+#include "kinematics.hpp"      // first: eigen_checked.hpp before Eigen
+#include "native_guard.hpp"
 
 #include <cmath>
-#include <exception>
-#include <new>
-
-#include "kinematics.hpp"
+#include <memory>
 
 using namespace tskmstr::kin;
 
@@ -28,21 +27,9 @@ atom_t A_left, A_right, A_up, A_down, A_flip, A_noflip;
 atom_t A_all, A_limits, A_nearest, A_out_of_reach, A_no_closed_form;
 
 template <class F>
-foreign_t guard(F body)
+foreign_t guard(F &&body)
 {
-    try {
-        return body();
-    } catch (const std::bad_alloc &) {
-        return PL_resource_error("memory");
-    } catch (const std::exception &e) {
-        term_t ex = PL_new_term_ref();
-        return PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2,
-                             PL_FUNCTOR_CHARS, "system_error", 1,
-                             PL_UTF8_CHARS, e.what(), PL_VARIABLE)
-            && PL_raise_exception(ex);
-    } catch (...) {
-        return PL_resource_error("unknown_cxx_exception");
-    }
+    return tskmstr::native::guard("kinematics4pl", body);
 }
 
 // A finite number (integers and rationals are converted).
@@ -95,14 +82,15 @@ bool get_ht(term_t t, Ht &ht)
     }
     term_t v = PL_new_term_ref();
     double c[3];
+    ht = Ht::Identity();
     for (int i = 0; i < 4; i++) {
         _PL_get_arg(i + 1, t, v);
         if (!get_v3(v, c, t, "ht"))
             return false;
         if (i < 3)
-            ht.R.col(i) << c[0], c[1], c[2];
+            ht.linear().col(i) << c[0], c[1], c[2];
         else
-            ht.p << c[0], c[1], c[2];
+            ht.translation() << c[0], c[1], c[2];
     }
     return true;
 }
@@ -112,7 +100,7 @@ bool get_rigid_ht(term_t t, Ht &ht)
 {
     if (!get_ht(t, ht))
         return false;
-    if (!is_rotation(ht.R))
+    if (!is_rotation(ht.linear()))
         return PL_domain_error("orthonormal_ht", t);
     return true;
 }
@@ -123,8 +111,8 @@ inline double nz(double x) { return x + 0.0; }
 
 bool unify_ht(term_t t, const Ht &h)
 {
-    const Eigen::Matrix3d r = h.R.unaryExpr(&nz);
-    const Eigen::Vector3d p = h.p.unaryExpr(&nz);
+    const Eigen::Matrix3d r = h.linear().unaryExpr(&nz);
+    const Eigen::Vector3d p = h.translation().unaryExpr(&nz);
     return PL_unify_term(t, PL_FUNCTOR, F_ht4,
         PL_FUNCTOR, F_v3, PL_FLOAT, r(0, 0), PL_FLOAT, r(1, 0),
                           PL_FLOAT, r(2, 0),
@@ -191,7 +179,7 @@ foreign_t pl_ht_compose_list(term_t list, term_t out)
             return (foreign_t)PL_type_error("list", list);
         }
         term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
-        Ht acc, h;
+        Ht acc = Ht::Identity(), h;
         for (size_t i = 1; PL_get_list(tail, head, tail); i++) {
             if (!get_ht(head, h))
                 return (foreign_t)FALSE;
@@ -266,7 +254,7 @@ foreign_t pl_xyzrpy_ht(term_t xyzrpy, term_t t)
         if (!get_num_args(xyzrpy, F_xyzrpy6, v, xyzrpy, "xyzrpy"))
             return false;
         Ht h = ht_rpy(v[3], v[4], v[5]);
-        h.p << v[0], v[1], v[2];
+        h.translation() << v[0], v[1], v[2];
         return unify_ht(t, h);
     });
 }
@@ -275,14 +263,14 @@ foreign_t pl_ht_xyzrpy(term_t t, term_t xyzrpy)
 {
     return guard([&] {
         Ht h;
-        double r, p, y;
         if (!get_rigid_ht(t, h))
             return false;
-        rpy_of(h.R, r, p, y);
+        const Rpy a = rpy_of(h.linear());
+        const Eigen::Vector3d p = h.translation();
         return (bool)PL_unify_term(xyzrpy, PL_FUNCTOR, F_xyzrpy6,
-            PL_FLOAT, nz(h.p.x()), PL_FLOAT, nz(h.p.y()),
-            PL_FLOAT, nz(h.p.z()),
-            PL_FLOAT, nz(r), PL_FLOAT, nz(p), PL_FLOAT, nz(y));
+            PL_FLOAT, nz(p.x()), PL_FLOAT, nz(p.y()), PL_FLOAT, nz(p.z()),
+            PL_FLOAT, nz(a.roll), PL_FLOAT, nz(a.pitch),
+            PL_FLOAT, nz(a.yaw));
     });
 }
 
@@ -299,12 +287,11 @@ foreign_t pl_ht_euler(term_t t, term_t euler)
 {
     return guard([&] {
         Ht h;
-        double f, th, p;
         if (!get_rigid_ht(t, h))
             return false;
-        euler_of(h.R, f, th, p);
+        const Euler e = euler_of(h.linear());
         return (bool)PL_unify_term(euler, PL_FUNCTOR, F_euler3,
-            PL_FLOAT, nz(f), PL_FLOAT, nz(th), PL_FLOAT, nz(p));
+            PL_FLOAT, nz(e.phi), PL_FLOAT, nz(e.theta), PL_FLOAT, nz(e.psi));
     });
 }
 
@@ -325,40 +312,19 @@ foreign_t pl_ht_is_rigid(term_t t)
 {
     return guard([&] {
         Ht h;
-        return get_ht(t, h) && is_rotation(h.R);
+        return get_ht(t, h) && is_rotation(h.linear());
     });
 }
 
 // ------------------------------------------------------------ robot blobs
 
-int release_robot(atom_t a)
-{
-    Robot **r = static_cast<Robot **>(PL_blob_data(a, nullptr, nullptr));
-    delete *r;
-    return TRUE;
-}
-
-int write_robot(IOSTREAM *s, atom_t a, int)
-{
-    Robot **r = static_cast<Robot **>(PL_blob_data(a, nullptr, nullptr));
-    Sfprintf(s, "<kinematics_robot>(%p)", static_cast<void *>(*r));
-    return TRUE;
-}
-
-PL_blob_t robot_blob = {
-    PL_BLOB_MAGIC, PL_BLOB_UNIQUE, "kinematics_robot",
-    release_robot, nullptr, write_robot, nullptr, nullptr, nullptr,
-    0, {nullptr}, 0, 0, nullptr, 0
-};
+// Each <kinematics_robot>(Address) atom owns its Robot.
+tskmstr::native::OwnedBlob<Robot> robot_blob("kinematics_robot");
 
 bool get_robot(term_t t, const Robot *&r)
 {
-    void *data;
-    PL_blob_t *type;
-    if (PL_get_blob(t, &data, nullptr, &type) && type == &robot_blob) {
-        r = *static_cast<Robot **>(data);
+    if ((r = robot_blob.get(t)))
         return true;
-    }
     if (PL_is_variable(t))
         return PL_instantiation_error(t);
     return PL_type_error("kinematics_robot", t);
@@ -409,21 +375,10 @@ foreign_t pl_robot_new(term_t dh, term_t limits, term_t blob)
             if (!get_num(a, js[i].hi))
                 return (foreign_t)FALSE;
         }
-        Robot *r = new Robot;
-        std::string err = r->set_joints(js);
-        if (!err.empty()) {
-            delete r;
+        auto r = std::make_unique<Robot>();
+        if (!r->set_joints(js).empty())
             return (foreign_t)PL_domain_error("dh_table", dh);
-        }
-        // Once the blob atom exists, atom garbage collection owns r (and
-        // release_robot deletes it), whether or not the unification below
-        // succeeds; before that, r is ours to free.
-        term_t b = PL_new_term_ref();
-        if (!PL_put_blob(b, &r, sizeof(r), &robot_blob)) {
-            delete r;
-            return (foreign_t)FALSE;
-        }
-        return (foreign_t)PL_unify(blob, b);
+        return (foreign_t)robot_blob.unify(blob, std::move(r));
     });
 }
 
@@ -489,13 +444,13 @@ foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
             || (m != A_all && m != A_limits && m != A_nearest))
             return (bool)PL_domain_error("ik_mode", mode);
 
-        IkSolution sols[8];
-        int n;
-        IkStatus st = r->ik(h, hint, sols, n);
-        if (st == IkStatus::no_closed_form)
+        const IkResult ik = r->ik(h, hint);
+        if (ik.status == IkStatus::no_closed_form)
             return (bool)PL_unify_atom(result, A_no_closed_form);
-        if (st == IkStatus::out_of_reach)
+        if (ik.status == IkStatus::out_of_reach)
             return (bool)PL_unify_atom(result, A_out_of_reach);
+        const auto &sols = ik.solutions;
+        const int n = ik.count;
 
         Joints fitted[8];
         bool in[8];
@@ -503,8 +458,12 @@ foreign_t pl_robot_ik(term_t blob, term_t t6, term_t near, term_t mode,
         double worst_value = 0;
         for (int i = 0; i < n; i++) {
             int bad = 0, first = 0;
-            if (m != A_all)
-                first = r->fit_limits(sols[i].q, hint, fitted[i], &bad);
+            if (m != A_all) {
+                const LimitFit fit = r->fit_limits(sols[i].q, hint, true);
+                fitted[i] = fit.q;
+                first = fit.first_bad;
+                bad = fit.n_bad;
+            }
             in[i] = first == 0;
             if (in[i]) {
                 n_in++;

@@ -108,7 +108,7 @@ int main(int argc, char **argv)
             return 1;
         std::mt19937_64 rng(20261213);
         std::vector<Joints> qs(n);
-        std::vector<Ht> ts(n);
+        std::vector<Ht> ts(n, Ht::Identity());
         for (int i = 0; i < n; i++) {
             for (int j = 0; j < kJoints; j++) {
                 std::uniform_real_distribution<double> u(robot.joint(j).lo,
@@ -121,28 +121,25 @@ int main(int argc, char **argv)
         std::printf("%s (%d seeded joint vectors, best of %d passes)\n",
                     name.c_str(), n, rounds);
         double fk = time_per_call(n, rounds, [&](int i) {
-            sink = sink + robot.fk(qs[i]).p.x();
+            sink = sink + robot.fk(qs[i]).translation().x();
         });
         report("FK (T6 from joints)", fk,
                "target <= 0.300 us; Pinocchio ~0.35 us");
         const Joints zero{};
-        IkSolution sols[8];
         long total = 0;
         double ik = time_per_call(n, rounds, [&](int i) {
-            int count;
-            robot.ik(ts[i], zero, sols, count);
-            total += count;
-            sink = sink + sols[0].q[0];
+            const IkResult res = robot.ik(ts[i], zero);
+            total += res.count;
+            sink = sink + res.solutions[0].q[0];
         });
         report("IK (all solutions, no limits)", ik,
                "target <= 1.000 us; opw_kinematics ~1-1.5 us");
         double ikl = time_per_call(n, rounds, [&](int i) {
-            int count;
-            Joints out;
-            robot.ik(ts[i], zero, sols, count);
-            for (int k = 0; k < count; k++)
-                robot.fit_limits(sols[k].q, zero, out);
-            sink = sink + out[0];
+            const IkResult res = robot.ik(ts[i], zero);
+            double first = 0;
+            for (int k = 0; k < res.count; k++)
+                first = robot.fit_limits(res.solutions[k].q, zero).q[0];
+            sink = sink + first;
         });
         report("IK + limits (robot_ik's work)", ikl, "");
         std::printf("  mean solutions per pose: %.2f\n",

@@ -3,6 +3,8 @@
 # socat and ser2net: the link tests use both (a socat pty pair, and
 # ser2net serving the simulator's pty over TCP).
 
+include c_ext/native.mk
+
 DEB_PACKAGES += socat ser2net
 SERIAL_LIB := $(LIBDIR)/serial4pl.so
 ALL += $(SERIAL_LIB)
@@ -11,7 +13,8 @@ FUZZ += fuzz-links
 
 .PHONY: sim bench-links fuzz-links
 
-$(SERIAL_LIB): c_ext/serial4pl.c | deps $(LIBDIR)
+$(SERIAL_LIB): c_ext/serial4pl.c c_ext/native_error.h c_ext/serial.mk \
+               | deps $(LIBDIR)
 	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
 	    -o $@ $< -lutil
 

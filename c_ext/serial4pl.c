@@ -13,6 +13,11 @@
         pty_open_(+Baud, -In, -Out, -SlaveName, -SlaveFd)
         fd_close_(+Fd)
         serial_flush_input_(+Stream)
+
+    A failed system call raises error(tskmstr(native(serial4pl, Call,
+    Detail)), _) (native_error.h), Call the call (open, tcsetattr, openpty,
+    close) and Detail "Culprit: strerror(errno)"; a missing device and a
+    refused permission stay ISO errors (existence_error, permission_error).
 */
 #define _GNU_SOURCE
 #include <SWI-Stream.h>
@@ -23,6 +28,10 @@
 #include <string.h>
 #include <termios.h>
 #include <unistd.h>
+
+#include "native_error.h"
+
+#define LIBRARY "serial4pl"
 
 static int
 speed_of(int baud, speed_t *sp)
@@ -40,20 +49,8 @@ speed_of(int baud, speed_t *sp)
 }
 
 static int
-errno_error(const char *action, term_t culprit, int err)
-{ term_t ex;
-  atom_t msg = PL_new_atom(strerror(err));
-  int rc = ( (ex = PL_new_term_ref()) &&
-             PL_unify_term(ex,
-                           PL_FUNCTOR_CHARS, "error", 2,
-                             PL_FUNCTOR_CHARS, "io_error", 2,
-                               PL_CHARS, action,
-                               PL_TERM, culprit,
-                             PL_FUNCTOR_CHARS, "context", 2,
-                               PL_VARIABLE,
-                               PL_ATOM, msg) );
-  PL_unregister_atom(msg);
-  return rc ? PL_raise_exception(ex) : FALSE;
+errno_error(const char *call, const char *culprit, int err)
+{ return tskmstr_native_errno(LIBRARY, call, culprit, err);
 }
 
 /* Raw mode: the full set that stty ... raw -echo clocal cread -crtscts
@@ -150,13 +147,13 @@ serial_open(term_t path, term_t baud, term_t bits, term_t parity,
       return PL_existence_error("serial_device", path);
     if ( err == EACCES )
       return PL_permission_error("open", "serial_device", path);
-    return errno_error("open", path, err);
+    return errno_error("open", p, err);
   }
   if ( isatty(fd) )
   { if ( set_raw(fd, sp, nb, par, ns) != 0 )
     { int err = errno;
       close(fd);
-      return errno_error("tcsetattr", path, err);
+      return errno_error("tcsetattr", p, err);
     }
     tcflush(fd, TCIOFLUSH);             /* stale bytes from before the open */
   }
@@ -180,13 +177,13 @@ pty_open(term_t baud, term_t in, term_t out, term_t name, term_t slavefd)
   if ( !speed_of(b, &sp) )
     return PL_domain_error("baud_rate", baud);
   if ( openpty(&master, &slave, sname, NULL, NULL) != 0 )
-    return errno_error("openpty", baud, errno);
+    return errno_error("openpty", NULL, errno);
   fcntl(master, F_SETFD, FD_CLOEXEC);
   fcntl(slave, F_SETFD, FD_CLOEXEC);
   if ( set_raw(slave, sp, 8, 'n', 1) != 0 )
   { int err = errno;
     close(master); close(slave);
-    return errno_error("tcsetattr", baud, err);
+    return errno_error("tcsetattr", sname, err);
   }
   if ( !PL_unify_chars(name, PL_ATOM|REP_MB, (size_t)-1, sname) ||
        !PL_unify_integer(slavefd, slave) )
@@ -203,7 +200,11 @@ fd_close(term_t fdt)
   if ( !PL_get_integer_ex(fdt, &fd) )
     return FALSE;
   if ( close(fd) != 0 )
-    return errno_error("close", fdt, errno);
+  { int err = errno;
+    char culprit[32];
+    snprintf(culprit, sizeof culprit, "fd %d", fd);
+    return errno_error("close", culprit, err);
+  }
   return TRUE;
 }
 

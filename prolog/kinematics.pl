@@ -39,6 +39,7 @@
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(paths).
+:- use_module(native).
 :- use_foreign_library(tskmstr_foreign(kinematics4pl)).
 
 /** <module> Homogeneous transforms and robot kinematics
@@ -57,6 +58,9 @@ instantiation or type error, a non-finite float a domain error.  They are
 det.  Predicates that rely on R being a rotation (ht_inverse/2,
 ht_xyzrpy/2, ht_euler/2, the IK) raise domain_error(orthonormal_ht, T)
 when R'R differs from I by more than 1e-5 in any entry or det R is not 1.
+Nothing thrown in C++ escapes: a failure below the foreign predicates
+(memory, a failed Eigen check) is error(tskmstr(native(kinematics4pl,
+What, Detail)), _) (prolog/native.pl, doc/interfaces.md).
 */
 
 %!  ht_identity(-T) is det.

@@ -241,6 +241,12 @@ test(relative_path_is_not_a_spec, error(domain_error(link_spec, ttyS0), _)) :-
 test(missing_device, error(existence_error(serial_device, _), _)) :-
     link_open('/dev/tskmstr-no-such-tty', _, []).
 
+% A failed system call is the native error form (c_ext/native_error.h):
+% open(2) of a directory read-write gives EISDIR.
+test(open_failure_is_native_error,
+     [ error(tskmstr(native(serial4pl, open, "/tmp: Is a directory")), _) ]) :-
+    link_open('/tmp', _, []).
+
 test(unknown_baud, error(domain_error(baud_rate, 12345), _)) :-
     link_open('/dev/null', _, [baud(12345)]).
 
@@ -285,6 +291,8 @@ link_error_(vision_link_down('pty:/dev/pts/8'), "pty:/dev/pts/8").
 link_error_(vision_no_reply('pty:/dev/pts/8'), "pty:/dev/pts/8").
 link_error_(vision_garbled('pty:/dev/pts/8', "#?"), "#?").
 link_error_(sim_failed(no_pty), "no_pty").
+link_error_(native(serial4pl, open, "/tmp: Is a directory"),
+            "open failed: /tmp: Is a directory").
 
 :- begin_tests(link_messages).
 

@@ -38,6 +38,7 @@
 :- use_module(library(lists)).
 :- use_module(library(socket)).
 :- use_module('../paths').
+:- use_module('../native').
 
 :- use_foreign_library(tskmstr_foreign(serial4pl)).
 
@@ -72,6 +73,9 @@ Errors (all error(Formal, Context)):
     I/O error on a pty whose other side closed).
   - io_error(write, Spec): a write to a peer that went away.
   - existence_error(serial_device, Path), domain_error(link_spec, Spec).
+  - tskmstr(native(serial4pl, Call, Detail)): a system call of the
+    foreign helper failed (Call is open, tcsetattr, openpty or close;
+    Detail says on what and why).  See doc/interfaces.md.
 */
 
 :- multifile prolog:error_message//1.
@@ -90,6 +94,8 @@ Errors (all error(Formal, Context)):
 %
 %   @error domain_error(link_spec, Spec) for a malformed Spec
 %   @error existence_error(serial_device, Path) when there is no device
+%   @error tskmstr(native(serial4pl, Call, Detail)) when open(2) or
+%          tcsetattr(3) fails otherwise
 %   @error socket_error(...) when a TCP connect fails
 link_open(Spec0, Link, Options) :-
     must_be(list, Options),
@@ -165,7 +171,8 @@ line_options_(Options, Baud, Bits, Parity, Stop) :-
 %   peer opens SlavePath (e.g. with link_open('pty:'+SlavePath, ...)).
 %   The slave is set raw and held open by this link, so peers may come
 %   and go; link_close/1 releases it.  Options: baud(+Integer).
-%   @error domain_error(baud_rate, B); io_error(openpty, _) when no pty is free
+%   @error domain_error(baud_rate, B)
+%   @error tskmstr(native(serial4pl, openpty, Detail)) when no pty is free
 link_create_pty(Link, SlavePath, Options) :-
     must_be(list, Options),
     option(baud(Baud), Options, 9600),
