@@ -34,6 +34,15 @@ namespace native {
 }  // namespace native
 }  // namespace tskmstr
 
+// Eigen declares ~CommaInitializer() (whose finished() checks that a
+// `m << a, b, ...` gave every coefficient) noexcept(false) only when
+// VERIFY_RAISES_ASSERT is defined, as its own test suite does; without
+// it a short comma initializer would throw from a noexcept destructor,
+// which is std::terminate.  Eigen tests only whether it is defined.
+#ifndef VERIFY_RAISES_ASSERT
+#define VERIFY_RAISES_ASSERT(a) a
+#endif
+
 #define eigen_assert(x)                                                 \
     do {                                                                \
         if (!static_cast<bool>(x))                                      \

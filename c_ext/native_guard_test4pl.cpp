@@ -47,7 +47,7 @@ const char *classify_domain(const std::exception &e)
 
 // native_test_raise(+Kind): Kind is one of
 //   ok, fail, exception, memory, assertion_size, assertion_index,
-//   failure, unknown, classified, errno
+//   assertion_comma, failure, unknown, errno
 foreign_t pl_raise(term_t kind)
 {
     char *k;
@@ -75,6 +75,11 @@ foreign_t pl_raise(term_t kind)
             v.setZero();
             volatile long i = 7;
             return v(i) == 0;
+        }
+        if (s == "assertion_comma") {
+            Eigen::MatrixXd m(2, 2);
+            m << 1, 2, 3;                      // one coefficient short
+            return m(0, 0) > 0;
         }
         if (s == "failure")
             throw tskmstr::native::failure("camera", "no frame in 2 s");

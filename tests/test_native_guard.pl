@@ -42,6 +42,11 @@ test(eigen_index_check_is_assertion, [W == assertion]) :-
     native_error_(native_test_raise(assertion_index), W, D),
     assertion(string(D)).
 
+% A short comma initializer is checked in a destructor: still caught.
+test(eigen_comma_initializer_check_is_assertion, [W == assertion]) :-
+    native_error_(native_test_raise(assertion_comma), W, D),
+    assertion(sub_string(D, _, _, _, "Too few coefficients")).
+
 test(failure_carries_its_what, [W-D == camera-"no frame in 2 s"]) :-
     native_error_(native_test_raise(failure), W, D).
 
