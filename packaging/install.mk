@@ -55,13 +55,20 @@ states: $(STATES)
 $(STATE_DIR):
 	@mkdir -p $@
 
+# --autoload=false: by default qsave_program/2 loads every library
+# predicate it can see and saves the state with autoloading off, so that
+# one reached only through call/N (or the message system) would be an
+# existence error in the state where the sources autoload it.  Without
+# it the state autoloads at run time, as the sources do.
+STATE_SAVE := $(SWIPL) --autoload=false -q
+
 $(STATE_DIR)/tskmstr: $(STATE_SRCS) $(STATE_BUILT) packaging/install.mk \
                       | deps $(STATE_DIR)
-	$(SWIPL) -q -o $@ -c prolog/tskmstr.pl
+	$(STATE_SAVE) -o $@ -c prolog/tskmstr.pl
 
 $(STATE_DIR)/visys: $(STATE_SRCS) $(STATE_BUILT) packaging/install.mk \
                     | deps $(STATE_DIR)
-	$(SWIPL) -q -o $@ -c vision/visys.pl
+	$(STATE_SAVE) -o $@ -c vision/visys.pl
 
 install: $(STATES) $(STATE_BUILT)
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(PKGDIR)/lib \

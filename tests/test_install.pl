@@ -169,6 +169,18 @@ test(foreign_libraries_from_the_prefix) :-
     assertion(has_(Err, Kin)),
     assertion(\+ has_(Err, "build/lib/kinematics4pl.so")).
 
+% A library predicate reached only through call/N is autoloaded in the
+% state as it is from the sources (qsave_program/2 would otherwise save
+% the state with autoloading off).
+test(state_autoloads_like_the_sources, [Status == exit(0)]) :-
+    installed_('bin/tskmstr', Bin),
+    run_(path(swipl),
+         ['-x', Bin, '-g',
+          'current_prolog_flag(autoload, true), \c
+           call(partition, [X]>>(X > 1), [1, 2], I, _), I == [2], halt(0)',
+          '--'],
+         '/', [], "", _, _, Status).
+
 test(templates_as_from_source) :-
     installed_('bin/tskmstr', Bin),
     root_(Root),
