@@ -55,20 +55,22 @@ states: $(STATES)
 $(STATE_DIR):
 	@mkdir -p $@
 
-# --autoload=false: by default qsave_program/2 loads every library
-# predicate it can see and saves the state with autoloading off, so that
-# one reached only through call/N (or the message system) would be an
-# existence error in the state where the sources autoload it.  Without
-# it the state autoloads at run time, as the sources do.
+# By default qsave_program/2 loads every library predicate it can see and
+# saves the state with autoloading off, so that one reached only through
+# call/N (or the message system) would be an existence error in the state
+# where the sources autoload it.  --autoload=false leaves the flag alone;
+# packaging/preload.pl, loaded last, loads those libraries itself (so the
+# state need not load them from source when it runs) and keeps
+# autoloading on.
 STATE_SAVE := $(SWIPL) --autoload=false -q
+STATE_DEPS := $(STATE_SRCS) $(STATE_BUILT) packaging/preload.pl \
+              packaging/install.mk
 
-$(STATE_DIR)/tskmstr: $(STATE_SRCS) $(STATE_BUILT) packaging/install.mk \
-                      | deps $(STATE_DIR)
-	$(STATE_SAVE) -o $@ -c prolog/tskmstr.pl
+$(STATE_DIR)/tskmstr: $(STATE_DEPS) | deps $(STATE_DIR)
+	$(STATE_SAVE) -o $@ -c prolog/tskmstr.pl packaging/preload.pl
 
-$(STATE_DIR)/visys: $(STATE_SRCS) $(STATE_BUILT) packaging/install.mk \
-                    | deps $(STATE_DIR)
-	$(STATE_SAVE) -o $@ -c vision/visys.pl
+$(STATE_DIR)/visys: $(STATE_DEPS) | deps $(STATE_DIR)
+	$(STATE_SAVE) -o $@ -c vision/visys.pl packaging/preload.pl
 
 install: $(STATES) $(STATE_BUILT)
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(PKGDIR)/lib \
