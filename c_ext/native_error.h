@@ -10,7 +10,8 @@
         Library  atom    the foreign library: kinematics4pl, serial4pl,
                          vision4pl, ...
         What     atom    what failed: the system call (open, tcsetattr,
-                         openpty, close) or, from C++, one of memory
+                         fcntl, openpty, dup, close) or, from C++, one
+                         of memory
                          (std::bad_alloc), assertion (an Eigen size or
                          index check), exception (any other
                          std::exception), unknown (anything else thrown);

@@ -15,8 +15,9 @@
         serial_flush_input_(+Stream)
 
     A failed system call raises error(tskmstr(native(serial4pl, Call,
-    Detail)), _) (native_error.h), Call the call (open, tcsetattr, openpty,
-    close) and Detail "Culprit: strerror(errno)"; a missing device and a
+    Detail)), _) (native_error.h), Call the call (open, tcsetattr, fcntl,
+    openpty, dup, close) and Detail "Culprit: strerror(errno)"; no memory
+    for a stream is native(serial4pl, memory, _).  A missing device and a
     refused permission stay ISO errors (existence_error, permission_error).
 */
 #define _GNU_SOURCE
@@ -87,16 +88,17 @@ unify_fd_streams(int fd, term_t in, term_t out)
   IOSTREAM *si, *so;
 
   if ( fd2 < 0 )
-  { close(fd);
-    return FALSE;
+  { int err = errno;
+    close(fd);
+    return errno_error("dup", NULL, err);
   }
   if ( !(si = Sfdopen(fd, "rb")) )
   { close(fd); close(fd2);
-    return FALSE;
+    return tskmstr_native_error(LIBRARY, "memory", "Sfdopen: no stream");
   }
   if ( !(so = Sfdopen(fd2, "wb")) )
   { Sclose(si); close(fd2);
-    return FALSE;
+    return tskmstr_native_error(LIBRARY, "memory", "Sfdopen: no stream");
   }
   si->encoding = ENC_OCTET;
   so->encoding = ENC_OCTET;
@@ -158,7 +160,11 @@ serial_open(term_t path, term_t baud, term_t bits, term_t parity,
     tcflush(fd, TCIOFLUSH);             /* stale bytes from before the open */
   }
   { int fl = fcntl(fd, F_GETFL);
-    fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    if ( fl < 0 || fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) < 0 )
+    { int err = errno;
+      close(fd);
+      return errno_error("fcntl", p, err);
+    }
   }
   return unify_fd_streams(fd, in, out);
 }

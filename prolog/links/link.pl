@@ -74,8 +74,8 @@ Errors (all error(Formal, Context)):
   - io_error(write, Spec): a write to a peer that went away.
   - existence_error(serial_device, Path), domain_error(link_spec, Spec).
   - tskmstr(native(serial4pl, Call, Detail)): a system call of the
-    foreign helper failed (Call is open, tcsetattr, openpty or close;
-    Detail says on what and why).  See doc/interfaces.md.
+    foreign helper failed (Call is open, tcsetattr, fcntl, openpty, dup or
+    close; Detail says on what and why).  See doc/interfaces.md.
 */
 
 :- multifile prolog:error_message//1.
