@@ -11,11 +11,11 @@
                          vision4pl, ...
         What     atom    what failed: the system call (open, tcsetattr,
                          fcntl, openpty, dup, close) or, from C++, one
-                         of memory
-                         (std::bad_alloc), assertion (an Eigen size or
-                         index check), exception (any other
-                         std::exception), unknown (anything else thrown);
-                         a library may add its own (vision4pl: opencv)
+                         of memory (std::bad_alloc), assertion (an Eigen
+                         size or index check), exception (any other
+                         std::exception), unknown (anything else
+                         thrown); a library may add its own (vision4pl:
+                         opencv)
         Detail   string  the words: strerror(errno) with the culprit, or
                          what() of the exception
 
