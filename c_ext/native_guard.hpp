@@ -27,6 +27,20 @@
 //                                                        : nullptr;
 //     }
 //     ... guard("vision4pl", [&] { ... }, cv_what);
+//
+// A library that has a guard of its own (vision/vision4pl.cpp's
+// GUARD_BEGIN/GUARD_END and raise_failure()) adopts this one so:
+//   1. its .mk does `include c_ext/native.mk`, adds $(NATIVE_GUARD) to the
+//      library's prerequisites and -Ic_ext to its flags;
+//   2. each body becomes `return guard("vision4pl", [&]() -> bool {...},
+//      cv_what);` with cv_what as above; a failure that is not an
+//      exception throws tskmstr::native::failure(Kind, Detail) or returns
+//      tskmstr_native_error("vision4pl", Kind, Detail);
+//   3. a blob holding `new`ed payloads becomes an OwnedBlob<T> with T
+//      holding its data by value (struct Image { cv::Mat mat; bool open; }:
+//      close frees the pixels with `mat = cv::Mat()`, atom GC the rest);
+//   4. its Prolog module loads prolog/native.pl, and its documents and
+//      tests name error(tskmstr(native(vision4pl, What, Detail)), _).
 #ifndef TSKMSTR_NATIVE_GUARD_HPP
 #define TSKMSTR_NATIVE_GUARD_HPP
 
