@@ -259,7 +259,7 @@ test(i1_invariant_under_rotation_and_scale) :-
 % 1.1 (8-chain lengths are biased); the corrected weighting brings it
 % within 2% of 1.
 test(compactness_raw_biased_corrected_near_one) :-
-    blobs_(200, 200, [circle(100.2, 100.4, 50)], [], [Raw]),
+    blobs_(200, 200, [circle(100.2, 100.4, 50)], [perimeter(raw)], [Raw]),
     blobs_(200, 200, [circle(100.2, 100.4, 50)], [perimeter(corrected)], [C]),
     assertion(Raw.'S1' > 1.04),
     assertion(abs(C.'S1' - 1) < 0.02),
@@ -271,7 +271,7 @@ test(compactness_raw_biased_corrected_near_one) :-
 % would be 1.5% long without that term), the raw count 5% long.
 test(corrected_perimeter_of_a_ring) :-
     Shapes = [circle(100.2, 100.4, 20), hole(circle(100.3, 100.1, 10))],
-    blobs_(200, 200, Shapes, [], [Raw]),
+    blobs_(200, 200, Shapes, [perimeter(raw)], [Raw]),
     blobs_(200, 200, Shapes, [perimeter(corrected)], [C]),
     Exact is 2*pi*(20 + 10),
     assertion(Raw.perimeter > 1.04*Exact),
@@ -279,14 +279,17 @@ test(corrected_perimeter_of_a_ring) :-
 
 test(perimeter_of_square_from_chain_counts,
      [[P, Chain] == [396.0, [198.0, 198.0, 0.0]]]) :-
-    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [clean(0)], [B]),
+    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)],
+           [clean(0), perimeter(raw)], [B]),
     P = B.perimeter,
     Chain = B.chain.
 
 test(hole_boundary_counted_in_perimeter) :-
-    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [], [B1]),
+    blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0)], [perimeter(raw)],
+           [B1]),
     blobs_(200, 200, [rect(100.5, 100.5, 100, 100, 0),
-                      hole(rect(100.5, 100.5, 20, 20, 0))], [], [B2]),
+                      hole(rect(100.5, 100.5, 20, 20, 0))],
+           [perimeter(raw)], [B2]),
     % the trace joins the centres of the 'on' pixels around the hole,
     % cutting each corner: 4 sides of 19 steps and 4 diagonals
     assertion(abs(B2.perimeter - B1.perimeter - (4*19 + 4*sqrt(2))) < 1e-9).
@@ -306,8 +309,9 @@ test(bounding_box_in_pixels, [Boxes == [Box, Box]]) :-
 % of 0.5 x 0.25 mm, on a disk (all three counts non-zero).
 test(perimeter_scaled_by_pixel_size) :-
     Shapes = [circle(50.3, 30.1, 20)],
-    blobs_(100, 60, Shapes, [], [B1]),
-    blobs_(100, 60, Shapes, [calibration(calibration(0.5, 0.25, 0, 0))],
+    blobs_(100, 60, Shapes, [perimeter(raw)], [B1]),
+    blobs_(100, 60, Shapes, [perimeter(raw),
+                             calibration(calibration(0.5, 0.25, 0, 0))],
            [B2]),
     assertion(B1.chain == B2.chain),
     [Nx, Ny, Nd] = B2.chain,

@@ -186,9 +186,9 @@ test(ambiguity_reported_closest_chosen,
     Name = B.name,
     msort(B.candidates, Cands).
 
-% 4.2.2: identified only when every descriptor is in range and the
-% holes agree; moving any one range off the blob's value leaves it
-% UNKNOWN.
+% 4.2.2 with accept(box): identified only when every descriptor is in
+% range and the holes agree; moving any one range off the blob's value
+% leaves it UNKNOWN.
 test(every_descriptor_must_be_in_range,
      [forall(member(Off, [none, area, perimeter, i1, s1, density, holes]))]) :-
     setup_call_cleanup(
@@ -204,8 +204,9 @@ test(every_descriptor_must_be_in_range,
           ;   Holes = 0
           ),
           vision_blobs(I, [B],
-                       [library([shape(r, [holes(Holes), method(prax)
-                                          |Ranges])])]) ),
+                       [ accept(box),
+                         library([shape(r, [holes(Holes), method(prax)
+                                           |Ranges])]) ]) ),
         vision_image_close(I)),
     (   Off == none
     ->  assertion(B.name == r)

@@ -22,6 +22,9 @@
             vision_calibrate/4,         % +Image, +Targets, -Cal, +Options
             vision_teach/4,             % +Name, +Blobs, -Record, +Options
             vision_teach_silhouette/4,  % +Name, +Silhouette, -Record, +Opts
+            vision_teach_images/4,      % +Name, +Images, -Record, +Options
+            vision_views/3,             % +Image, -Blobs, +Options
+            vision_blob_object/2,       % +Blob, -Object
             vision_library_load/2,      % +File, -Library
             vision_library_save/2,      % +File, +Library
             vision_library_put/3,       % +Record, +Library0, -Library
@@ -50,7 +53,14 @@ options (all optional):
     invert(Bool)     dark objects on a light background (false)
     clean(N)         shrink/grow iterations for noise removal (1)
     calibration(calibration(Sx, Sy, U0, V0[, Deg]))   (calibration(1,1,0,0))
-    perimeter(W)     raw (appendix B counts, default) | corrected
+    perimeter(W)     smooth (the boundary averaged over 8 pixels of arc,
+                     default) | corner (Vossepoel-Smeulders) | raw
+                     (appendix B counts) | corrected (Kulpa)
+    min_hole(N), min_hole_fraction(F)
+                     holes under N pixels (4) or under F of their
+                     object's area (0.001) are filled, and counted
+    accept(A)        distance (default: within reject(R) of a record,
+                     R 3.0) | box (every range of the record holds)
     min_area(A)      ignore blobs under A pixels (1)
     symm(K, MinSeg)  SYMM parameters for the orientation listing
                      (symm(1.0, 0.05), MinSeg in radians)
@@ -350,8 +360,9 @@ angle_norm_(A0, A) :-
     ;   A = A1
     ).
 
-options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
-                                K, MinSeg, Theta)) :-
+options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Weights,
+                                MinA, K, MinSeg, Theta, MinHole, MinHoleF,
+                                Box, Reject)) :-
     option(threshold(T0), Options, 128),
     (   T0 == otsu
     ->  T = -1
@@ -365,14 +376,23 @@ options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Corr, MinA,
     must_be(nonneg, Clean),
     option(calibration(Cal), Options, calibration(1, 1, 0, 0)),
     calibration_(Cal, Sx, Sy, U0, V0, Theta),
-    option(perimeter(W), Options, raw),
-    must_be(oneof([raw, corrected]), W),
-    (   W == corrected
-    ->  Corr = 1
-    ;   Corr = 0
-    ),
+    option(perimeter(W), Options, smooth),
+    must_be(oneof([raw, corrected, corner, smooth]), W),
+    nth0(Weights, [raw, corrected, corner, smooth], W),
     option(min_area(MinA), Options, 1),
     must_be(number, MinA),
+    option(min_hole(MinHole), Options, 4),
+    must_be(nonneg, MinHole),
+    option(min_hole_fraction(MinHoleF), Options, 0.001),
+    must_be(between(0.0, 1.0), MinHoleF),
+    option(accept(Accept), Options, distance),
+    must_be(oneof([distance, box]), Accept),
+    (   Accept == box
+    ->  Box = 1
+    ;   Box = 0
+    ),
+    option(reject(Reject), Options, 3.0),
+    must_be_positive_(Reject),
     (   memberchk(symm(K, MinSeg), Options)
     ->  true
     ;   K = 1.0,
@@ -436,9 +456,14 @@ vision_identify(Image, Library, Objects, Options0) :-
     ;   Options = [min_area(20)|Options1]
     ),
     vision_blobs(Image, Blobs, Options),
-    maplist(blob_object_, Blobs, Objects).
+    maplist(vision_blob_object, Blobs, Objects).
 
-blob_object_(Blob, object(N, Name, X, Y, Angle)) :-
+%!  vision_blob_object(+Blob, -Object) is det.
+%
+%   The object(N, Name, X, Y, AngleDeg) of vision_identify/4 for a blob
+%   of vision_blobs/3 with a library.
+
+vision_blob_object(Blob, object(N, Name, X, Y, Angle)) :-
     N = Blob.index,
     [X, Y] = Blob.centroid,
     Name = Blob.name,
@@ -554,7 +579,7 @@ library_records_(Library, Records) :-
     maplist(record_rec_, Library, Records).
 
 record_rec_(Record, rec(Name, Holes, A0, A1, P0, P1, I0, I1, S0, S1, D0, D1,
-                        M, K, MinSeg)) :-
+                        M, K, MinSeg, Spreads, HoleSpreads)) :-
     must_be_record_(Record),
     Record = shape(Name, Props),
     memberchk(holes(Holes), Props),
@@ -569,7 +594,17 @@ record_rec_(Record, rec(Name, Holes, A0, A1, P0, P1, I0, I1, S0, S1, D0, D1,
     ;   M = Method,
         K = 1.0,
         MinSeg = 0.0
-    ).
+    ),
+    (   memberchk(spread(Spread), Props)
+    ->  maplist([T, s(F, Mean, Sd)]>>(T =.. [F, Mean, Sd]), Spread,
+                Spreads)
+    ;   % a record without one (hand-made, or taught before spreads):
+        % the ranges' middles, a quarter of their widths
+        maplist([F-Lo-Hi, s(F, Mean, Sd)]>>( Mean is (Lo + Hi)/2,
+                                             Sd is (Hi - Lo)/4 ),
+                [area-A0-A1, i1-I0-I1, s1-S0-S1, density-D0-D1], Spreads)
+    ),
+    option(hole_fractions(HoleSpreads), Props, []).
 
 must_be_record_(Record) :-
     (   var(Record)
@@ -585,6 +620,19 @@ must_be_record_(Record) :-
         method_(M),
         (   memberchk(offset(O), Props)
         ->  number(O)
+        ;   true
+        ),
+        (   memberchk(spread(Spread), Props)
+        ->  is_list(Spread),
+            forall(member(T, Spread),
+                   ( T =.. [F, Mean, Sd],
+                     memberchk(F, [area, i1, ecc, s1, density]),
+                     number(Mean), number(Sd) ))
+        ;   true
+        ),
+        (   memberchk(hole_fractions(HF), Props)
+        ->  is_list(HF),
+            forall(member(HM-HS, HF), (number(HM), number(HS)))
         ;   true
         )
     ->  true
@@ -700,13 +748,16 @@ vision_library_record(Name, Library, Record) :-
 %   @error tskmstr(teach_holes_differ(Counts)) if the shots disagree on
 %          the number of holes
 
-vision_teach(Name, Blobs, shape(Name, Props), Options) :-
+vision_teach(Name, Shots, shape(Name, Props), Options) :-
     must_be(atom, Name),
-    must_be(list, Blobs),
+    must_be(list, Shots),
+    option(views(Views), Options, []),
+    must_be(list, Views),
+    append(Shots, Views, Blobs),
     length(Blobs, N),
     (   N >= 2
     ->  true
-    ;   domain_error(vision_teach_shots, Blobs)
+    ;   domain_error(vision_teach_shots, Shots)
     ),
     option(method(Method), Options, prax),
     (   method_(Method)
@@ -727,13 +778,51 @@ vision_teach(Name, Blobs, shape(Name, Props), Options) :-
           [area-area, perimeter-perimeter, i1-'I1', s1-'S1',
            density-density],
           Ranges, []),
+    teach_spread_(Blobs, Spread),
+    teach_hole_fractions_(Blobs, Holes, HoleFractions),
     (   option(angles(Angles), Options),
         must_be(list(number), Angles),
-        teach_offset_(Method, Blobs, Angles, Offset)
+        teach_offset_(Method, Shots, Angles, Offset)
     ->  OffsetProps = [offset(Offset)]
     ;   OffsetProps = []
     ),
-    append([[holes(Holes)], Ranges, [method(Method)], OffsetProps], Props).
+    append([[holes(Holes)], Ranges, [spread(Spread)], HoleFractions,
+            [method(Method)], OffsetProps], Props).
+
+% The mean and sample deviation of each identification feature.
+teach_spread_(Blobs, Spread) :-
+    maplist([F-Key, T]>>( maplist(blob_value_(Key), Blobs, Vs),
+                          mean_sd_(Vs, M, Sd),
+                          T =.. [F, M, Sd] ),
+            [area-area, i1-'I1', ecc-ecc, s1-'S1', density-density],
+            Spread).
+
+blob_value_(Key, Blob, V) :-
+    (   get_dict(Key, Blob, V)
+    ->  true
+    ;   Key == ecc              % a blob dict made by hand, without ecc
+    ->  V = 0.0
+    ;   existence_error(key, Key)
+    ).
+
+% Each hole's area as a fraction of the object's, largest first.
+teach_hole_fractions_(_, 0, []) :-
+    !.
+teach_hole_fractions_(Blobs, Holes, [hole_fractions(MSs)]) :-
+    (   maplist([B, Fs]>>blob_hole_fractions_(B, Fs), Blobs, Fss)
+    ->  numlist(1, Holes, Is),
+        maplist([I, M-Sd]>>( maplist(nth1(I), Fss, Vs),
+                             mean_sd_(Vs, M, Sd) ),
+                Is, MSs)
+    ;   MSs = []
+    ).
+
+blob_hole_fractions_(B, Fs) :-
+    get_dict(hole_list, B, Hs),
+    A = B.area,
+    maplist([H, F]>>(get_dict(area, H, HA), F is -HA / A), Hs, Neg),
+    msort(Neg, Sorted),
+    maplist([N, F]>>(F is -N), Sorted, Fs).
 
 % The circular mean of the method's angle less the true angle; fails
 % when the differences scatter.
@@ -762,6 +851,109 @@ offset_sum_(Key, Blob, True, X0-Y0, X-Y) :-
         Y = Y0
     ).
 
+%!  vision_views(+Image, -Blobs, +Options) is det.
+%
+%   The largest object of Image that does not touch the edge, seen
+%   turned: cut out (other objects replaced by the background grey),
+%   resampled at each angle with a random sub-pixel shift, thresholded
+%   at the image's own threshold (threshold(N) or Otsu's) plus each
+%   jitter, pixel noise added, then cleaned and described as any frame.
+%   Blobs has one blob dict (as vision_blobs/3, without a library) per
+%   angle and jitter whose object stays clear of the edge.  Options:
+%   angles(Degs) (required; image frame, +x towards +y), jitter(Levels)
+%   ([0]), interpolation(nearest|bilinear) (bilinear), noise(P) (0),
+%   blur(Bool) (a 3x3 box blur before the threshold, false), seed(S)
+%   (1), and the analysis options of vision_blobs/3.
+
+vision_views(Image, Blobs, Options) :-
+    must_be(list, Options),
+    options_params_(Options, Params),
+    (   option(angles(Angles), Options)
+    ->  must_be(list(number), Angles)
+    ;   existence_error(option, angles)
+    ),
+    option(jitter(Jitter), Options, [0]),
+    must_be(list(integer), Jitter),
+    option(interpolation(Interp), Options, bilinear),
+    must_be(oneof([nearest, bilinear]), Interp),
+    (   Interp == bilinear
+    ->  Bil = true
+    ;   Bil = false
+    ),
+    option(noise(Noise), Options, 0.0),
+    must_be(between(0.0, 1.0), Noise),
+    option(blur(Blur), Options, false),
+    must_be(boolean, Blur),
+    option(seed(Seed), Options, 1),
+    must_be(nonneg, Seed),
+    Seed32 is Seed /\ 0x7fffffff,
+    vision_views_(Image, Params, Angles, Jitter, Bil, Noise, Blur, Seed32,
+                  Raw),
+    maplist(blob_dict_, Raw, Blobs).
+
+%!  vision_teach_images(+Name, +Images, -Record, +Options) is det.
+%
+%   Teach Name from one or more images (blobs of vision_image_read/2),
+%   the largest object clear of the edge in each, at any angles.  Besides
+%   those shots it synthesises views (vision_views/3): each shot turned
+%   every view_step(D) degrees (15), with nearest and with bilinear
+%   resampling, thresholded at the image's threshold and at +- jitter(J)
+%   grey levels (10), with pixel noise(P) (0.005, the cell's cameras).
+%   The record's spread and ranges come from shots and views together;
+%   with angles(Degs) (the true angle of the part's x axis in each
+%   image) its offset comes from the shots.  Other options: those of
+%   vision_teach/4 and the analysis options of vision_blobs/3 (give the
+%   method's symm(K, MinSeg) for SYMM).
+%
+%   @error tskmstr(no_object_in(Image)) when an image has no object
+%          clear of its edge
+
+vision_teach_images(Name, Images, Record, Options) :-
+    must_be(atom, Name),
+    must_be(list, Images),
+    (   Images == []
+    ->  domain_error(vision_teach_shots, Images)
+    ;   true
+    ),
+    option(view_step(Step), Options, 15),
+    must_be_positive_(Step),
+    option(jitter(J), Options, 10),
+    must_be(nonneg, J),
+    option(noise(Noise), Options, 0.005),
+    option(seed(Seed), Options, 1),
+    exclude([O]>>( functor(O, F, _),
+                   memberchk(F, [library, angles, noise, seed, jitter]) ),
+            Options, AOpts),
+    Last is 360 - Step/2,
+    findall(A, ( between(0, 1000, I), A is I*Step, A < Last ), Angles),
+    sort([0, J, -J], Jitters),
+    maplist(image_shot_(AOpts), Images, Shots),
+    foldl(image_views_(AOpts, Angles, Jitters, Noise), Images, Viewss,
+          Seed, _),
+    append(Viewss, Views),
+    Shots = [S0|_],
+    get_dict(holes, S0, H0),
+    include([B]>>get_dict(holes, B, H0), Views, Views1),
+    vision_teach(Name, Shots, Record, [views(Views1)|Options]).
+
+image_shot_(AOpts, Image, Blob) :-
+    vision_blobs(Image, Blobs, AOpts),
+    include([B]>>get_dict(touches_border, B, false), Blobs, Inside),
+    (   Inside == []
+    ->  throw(error(tskmstr(no_object_in(Image)), _))
+    ;   map_list_to_pairs([B, A]>>(get_dict(area, B, A0), A is -A0),
+                          Inside, Pairs),
+        keysort(Pairs, [_-Blob|_])
+    ).
+
+image_views_(AOpts, Angles, Jitters, Noise, Image, Views, Seed0, Seed) :-
+    Seed1 is Seed0 + 1,
+    Seed is Seed0 + 2,
+    VOpts = [angles(Angles), jitter(Jitters), noise(Noise)|AOpts],
+    vision_views(Image, V1, [interpolation(nearest), seed(Seed0)|VOpts]),
+    vision_views(Image, V2, [interpolation(bilinear), seed(Seed1)|VOpts]),
+    append(V1, V2, Views).
+
 %!  vision_teach_silhouette(+Name, +Silhouette, -Record, +Options) is det.
 %
 %   Teach Name from N renders of a part silhouette (mm, part frame, as in
@@ -770,7 +962,7 @@ offset_sum_(Key, Blob, True, X0-Y0, X-Y) :-
 %   image edge are skipped.  Options: shots(N) (12), noise(P) (0.005),
 %   seed(S) (1), scale(MmPerPixel) (1.25), image(W, H) (512 x 128),
 %   turn(Lo, Hi) the range of the random angles (0, 360),
-%   clean(I) (1), perimeter(W) (raw), and those of vision_teach/4
+%   clean(I) (1), perimeter(W) (smooth), and those of vision_teach/4
 %   (method, margin).  The record has the offset that makes the
 %   reported angle the part's x axis.  The placements come from the
 %   random generator seeded with seed(S) (set_random/1), so a teach is
@@ -790,7 +982,7 @@ vision_teach_silhouette(Name, Silhouette, Record, Options) :-
         H = 128
     ),
     option(clean(Clean), Options, 1),
-    option(perimeter(Weights), Options, raw),
+    option(perimeter(Weights), Options, smooth),
     option(method(Method), Options, prax),
     (   Method = symm(K, MinSeg)
     ->  SymmOpt = [symm(K, MinSeg)]
@@ -889,5 +1081,7 @@ vision_message_(camera_failed(Source, Camera)) -->
     [ 'VISYS: camera ~w gave no frame (source ~q)'-[Camera, Source] ].
 vision_message_(vision_failure(Message)) -->
     [ 'VISYS: the image library failed: ~w'-[Message] ].
+vision_message_(no_object_in(Image)) -->
+    [ 'VISYS: no object clear of the edge in ~p'-[Image] ].
 vision_message_(teach_holes_differ(Counts)) -->
     [ 'VISYS: the shots disagree on the number of holes: ~w'-[Counts] ].

@@ -109,7 +109,7 @@ int get_image(term_t t, cv::Mat **m)
 
 // ---- term reading helpers -------------------------------------------
 
-functor_t FUNCTOR_minus2, FUNCTOR_params12, FUNCTOR_rec15;
+functor_t FUNCTOR_minus2, FUNCTOR_params16, FUNCTOR_rec17, FUNCTOR_s3;
 
 int arg_double(term_t t, int i, double *d)
 {
@@ -206,40 +206,61 @@ Method method_of(const char *m)
     return Method::Prax;
 }
 
-// params(Threshold, Invert, Clean, Sx, Sy, U0, V0, Corrected, MinArea,
-//        K, MinSegment, ThetaDeg)
+// params(Threshold, Invert, Clean, Sx, Sy, U0, V0, Weights, MinArea,
+//        K, MinSegment, ThetaDeg, MinHole, MinHoleFraction, Box, Reject)
+// Weights: 0 raw, 1 corrected, 2 corner, 3 smooth.
 int get_params(term_t t, PrepareOptions &prep, DescribeOptions &desc,
-               MethodParams &mp)
+               MethodParams &mp, IdentifyOptions *idopt = nullptr)
 {
-    int inv, corr;
-    double theta_deg;
-    if (!PL_is_functor(t, FUNCTOR_params12))
+    int inv, weights, box;
+    double theta_deg, reject;
+    if (!PL_is_functor(t, FUNCTOR_params16))
         return PL_type_error("vision_params", t);
     if (!arg_int(t, 1, &prep.threshold) || !arg_int(t, 2, &inv) ||
         !arg_int(t, 3, &prep.clean) || !arg_double(t, 4, &desc.cal.sx) ||
         !arg_double(t, 5, &desc.cal.sy) || !arg_double(t, 6, &desc.cal.u0) ||
-        !arg_double(t, 7, &desc.cal.v0) || !arg_int(t, 8, &corr) ||
+        !arg_double(t, 7, &desc.cal.v0) || !arg_int(t, 8, &weights) ||
         !arg_double(t, 9, &desc.min_area) || !arg_double(t, 10, &mp.k) ||
-        !arg_double(t, 11, &mp.min_segment) || !arg_double(t, 12, &theta_deg))
+        !arg_double(t, 11, &mp.min_segment) ||
+        !arg_double(t, 12, &theta_deg) ||
+        !arg_double(t, 13, &prep.min_hole) ||
+        !arg_double(t, 14, &prep.min_hole_fraction) ||
+        !arg_int(t, 15, &box) || !arg_double(t, 16, &reject))
         return FALSE;
     desc.cal.theta = theta_deg * M_PI / 180.0;
     prep.invert = inv != 0;
-    desc.weights = corr ? PerimeterWeights::Corrected : PerimeterWeights::Raw;
+    desc.weights = weights == 1 ? PerimeterWeights::Corrected
+                 : weights == 2 ? PerimeterWeights::Corner
+                 : weights == 3 ? PerimeterWeights::Smooth
+                                : PerimeterWeights::Raw;
+    if (idopt) {
+        idopt->box = box != 0;
+        idopt->reject = reject;
+    }
     return TRUE;
 }
 
+int feature_of(const char *n)
+{
+    for (int k = 0; k < NFeatures; ++k)
+        if (std::string(n) == feature_name(k)) return k;
+    return -1;
+}
+
 // rec(Name, Holes, ALo, AHi, PLo, PHi, ILo, IHi, SLo, SHi, DLo, DHi,
-//     Method, K, MinSegment)
+//     Method, K, MinSegment, Spreads, HoleSpreads): Spreads a list of
+//     s(Feature, Mean, Sd), HoleSpreads of Mean-Sd, largest hole first
 int get_library(term_t l, std::vector<ShapeRecord> &lib,
                 std::vector<atom_t> &names)
 {
     term_t h = PL_new_term_ref(), a = PL_new_term_ref();
+    term_t sl = PL_new_term_ref(), sh = PL_new_term_ref();
     l = PL_copy_term_ref(l);
     while (PL_get_list(l, h, l)) {
         ShapeRecord r;
         atom_t name, meth;
         Range *rs[5] = {&r.area, &r.perimeter, &r.i1, &r.s1, &r.density};
-        if (!PL_is_functor(h, FUNCTOR_rec15))
+        if (!PL_is_functor(h, FUNCTOR_rec17))
             return PL_type_error("vision_record", h);
         if (!PL_get_arg(1, h, a) || !PL_get_atom_ex(a, &name) ||
             !arg_int(h, 2, &r.holes))
@@ -252,6 +273,35 @@ int get_library(term_t l, std::vector<ShapeRecord> &lib,
             !arg_double(h, 14, &r.params.k) ||
             !arg_double(h, 15, &r.params.min_segment))
             return FALSE;
+        if (!PL_get_arg(16, h, sl)) return FALSE;
+        sl = PL_copy_term_ref(sl);
+        while (PL_get_list(sl, sh, sl)) {
+            atom_t fa;
+            double mean, sd;
+            if (!PL_is_functor(sh, FUNCTOR_s3))
+                return PL_type_error("vision_spread", sh);
+            if (!PL_get_arg(1, sh, a) || !PL_get_atom_ex(a, &fa) ||
+                !arg_double(sh, 2, &mean) || !arg_double(sh, 3, &sd))
+                return FALSE;
+            int k = feature_of(PL_atom_chars(fa));
+            if (k < 0) return PL_domain_error("vision_feature", sh);
+            r.spread[k].have = true;
+            r.spread[k].mean = mean;
+            r.spread[k].sd = sd;
+        }
+        if (!PL_get_nil_ex(sl)) return FALSE;
+        if (!PL_get_arg(17, h, sl)) return FALSE;
+        sl = PL_copy_term_ref(sl);
+        while (PL_get_list(sl, sh, sl)) {
+            Spread sp;
+            sp.have = true;
+            if (!PL_is_functor(sh, FUNCTOR_minus2))
+                return PL_type_error("pair", sh);
+            if (!arg_double(sh, 1, &sp.mean) || !arg_double(sh, 2, &sp.sd))
+                return FALSE;
+            r.hole_fractions.push_back(sp);
+        }
+        if (!PL_get_nil_ex(sl)) return FALSE;
         r.name = PL_atom_chars(name);
         r.method = method_of(PL_atom_chars(meth));
         lib.push_back(r);
@@ -343,7 +393,10 @@ int unify_blob_features(term_t t, const Features &f, const Identification &id,
                         f.mu03}) ||
         !pair_term(b, "moments", v))
         return FALSE;
-    if (!pair_float(b, "perimeter", f.perimeter)) return FALSE;
+    if (!pair_float(b, "perimeter", f.perimeter) ||
+        !pair_int(b, "corners", f.nc) || !pair_float(b, "ecc", f.ecc) ||
+        !pair_int(b, "dropped_holes", f.dropped_holes))
+        return FALSE;
     v = PL_new_term_ref();
     if (!float_list(v, {double(f.nx), double(f.ny), double(f.nd)}) ||
         !pair_term(b, "chain", v))
@@ -396,6 +449,22 @@ int unify_blob_features(term_t t, const Features &f, const Identification &id,
         if (!put_angle(v, id.angle_ok, id.angle) ||
             !pair_term(b, "orientation", v))
             return FALSE;
+        // the closest record with the same holes, its distance and the
+        // feature that missed most (none: no record has these holes)
+        if (id.nearest >= 0) {
+            v = PL_new_term_ref();
+            if (!PL_unify_atom(v, names[id.nearest]) ||
+                !pair_term(b, "nearest", v) ||
+                !pair_float(b, "distance", id.distance) ||
+                !pair_atom(b, "worst", feature_name(id.worst)) ||
+                !pair_float(b, "worst_z", id.worst_z))
+                return FALSE;
+        } else if (!pair_atom(b, "nearest", "none") ||
+                   !pair_atom(b, "distance", "none") ||
+                   !pair_atom(b, "worst", "none") ||
+                   !pair_atom(b, "worst_z", "none")) {
+            return FALSE;
+        }
     } else {
         v = PL_new_term_ref();
         if (!put_angle(v, o.prax_ok, o.prax) ||
@@ -507,11 +576,13 @@ foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
     MethodParams mp;
     std::vector<ShapeRecord> lib;
     std::vector<atom_t> names;
+    IdentifyOptions idopt;
     int have;
-    if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp) ||
+    if (!get_image(timg, &m) ||
+        !get_params(tparams, prep, desc, mp, &idopt) ||
         !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have))
         return FALSE;
-    Result res = analyse(*m, prep, desc, lib);
+    Result res = analyse(*m, prep, desc, lib, idopt);
     if (PL_handle_signals() < 0) return FALSE;
     ListBuilder out(tblobs);
     for (size_t i = 0; i < res.features.size(); ++i) {
@@ -521,6 +592,57 @@ foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
                                  have != 0, names))
             return FALSE;
     }
+    return out.close();
+    GUARD_END
+}
+
+// vision_views_(+Image, +Params, +Angles, +Jitters, +Bilinear, +Noise,
+//               +Blur, +Seed, -Blobs): the largest object of Image seen
+// turned by each angle (visys::views), as vision_analyse_ without a
+// library.
+foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
+                   term_t tjit, term_t tbil, term_t tnoise, term_t tblur,
+                   term_t tseed, term_t tblobs)
+{
+    GUARD_BEGIN
+    cv::Mat *m;
+    PrepareOptions prep;
+    DescribeOptions desc;
+    MethodParams mp;
+    ViewOptions vo;
+    int bil, blur, seed;
+    if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp) ||
+        !PL_get_bool_ex(tbil, &bil) || !PL_get_float_ex(tnoise, &vo.noise) ||
+        !PL_get_bool_ex(tblur, &blur) || !PL_get_integer_ex(tseed, &seed))
+        return FALSE;
+    vo.bilinear = bil != 0;
+    vo.blur = blur != 0;
+    vo.seed = uint32_t(seed);
+    term_t l = PL_copy_term_ref(tangles), h = PL_new_term_ref();
+    vo.angles.clear();
+    while (PL_get_list(l, h, l)) {
+        double d;
+        if (!PL_get_float_ex(h, &d)) return FALSE;
+        vo.angles.push_back(d);
+    }
+    if (!PL_get_nil_ex(l)) return FALSE;
+    l = PL_copy_term_ref(tjit);
+    vo.jitters.clear();
+    while (PL_get_list(l, h, l)) {
+        int j;
+        if (!PL_get_integer_ex(h, &j)) return FALSE;
+        vo.jitters.push_back(j);
+    }
+    if (!PL_get_nil_ex(l)) return FALSE;
+    std::vector<Features> fs = views(*m, prep, desc, vo);
+    if (PL_handle_signals() < 0) return FALSE;
+    std::vector<atom_t> none;
+    Identification id;
+    ListBuilder out(tblobs);
+    for (const Features &f : fs)
+        if (!out.next() ||
+            !unify_blob_features(out.head, f, id, mp, false, none))
+            return FALSE;
     return out.close();
     GUARD_END
 }
@@ -637,8 +759,9 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
 extern "C" void install_vision4pl()
 {
     FUNCTOR_minus2 = PL_new_functor(PL_new_atom("-"), 2);
-    FUNCTOR_params12 = PL_new_functor(PL_new_atom("params"), 12);
-    FUNCTOR_rec15 = PL_new_functor(PL_new_atom("rec"), 15);
+    FUNCTOR_params16 = PL_new_functor(PL_new_atom("params"), 16);
+    FUNCTOR_rec17 = PL_new_functor(PL_new_atom("rec"), 17);
+    FUNCTOR_s3 = PL_new_functor(PL_new_atom("s"), 3);
     PL_register_foreign("vision_render_", 8, (pl_function_t)pl_render, 0);
     PL_register_foreign("vision_image_read_", 2, (pl_function_t)pl_image_read,
                         0);
@@ -650,6 +773,7 @@ extern "C" void install_vision4pl()
                         0);
     PL_register_foreign("vision_capture_", 3, (pl_function_t)pl_capture, 0);
     PL_register_foreign("vision_analyse_", 5, (pl_function_t)pl_analyse, 0);
+    PL_register_foreign("vision_views_", 9, (pl_function_t)pl_views, 0);
     PL_register_foreign("vision_reference_", 3, (pl_function_t)pl_reference,
                         0);
 }

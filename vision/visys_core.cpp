@@ -153,7 +153,7 @@ cv::Mat render(int width, int height, const std::vector<Shape> &shapes,
 // ---------------------------------------------------------------------
 // Preparation: threshold, shrink and grow
 
-cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt)
+cv::Mat to_grey(const cv::Mat &image)
 {
     CV_Assert(!image.empty());
     cv::Mat grey;
@@ -173,29 +173,221 @@ cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt)
                        hi > lo ? -lo * 255.0 / (hi - lo) : 0.0);
         grey = g8;
     }
+    return grey;
+}
+
+int threshold_of(const cv::Mat &grey, const PrepareOptions &opt)
+{
+    if (opt.threshold >= 0) return opt.threshold;
+    cv::Mat tmp;
+    // Otsu's t: 'on' when grey > t, i.e. grey >= t + 1
+    double t = cv::threshold(grey, tmp, 0, 255,
+                             cv::THRESH_BINARY | cv::THRESH_OTSU);
+    return int(t) + 1;
+}
+
+namespace {
+
+cv::Mat threshold_grey(const cv::Mat &grey, int t, bool invert)
+{
     cv::Mat bin;
-    int type = opt.invert ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY;
-    if (opt.threshold < 0)
-        cv::threshold(grey, bin, 0, 255, type | cv::THRESH_OTSU);
-    else   // 'on' when grey >= threshold
-        cv::threshold(grey, bin, opt.threshold - 1, 255, type);
-    if (opt.clean > 0) {
-        cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-        cv::Mat tmp;
-        // Opening: shrink with an 'off' border so specks on the edge
-        // vanish too, then grow back.
-        cv::erode(bin, tmp, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
-                  cv::Scalar(0));
-        cv::dilate(tmp, bin, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
-                   cv::Scalar(0));
-        // Closing: grow then shrink; the shrink treats the outside as
-        // 'on' so that objects touching the edge keep touching it.
-        cv::dilate(bin, tmp, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
-                   cv::Scalar(0));
-        cv::erode(tmp, bin, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
-                  cv::Scalar(255));
-    }
+    int type = invert ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY;
+    // 'on' when grey >= t (inverted: grey < t)
+    cv::threshold(grey, bin, t - 1, 255, type);
     return bin;
+}
+
+void set_gap_pixels(cv::Mat &img, const Gap &g, uchar v)
+{
+    std::memset(img.ptr<uchar>(g.y) + g.x0, v, size_t(g.x1 - g.x0));
+}
+
+int gap_root(Labelling &lab, int g);
+
+// Per hole of a labelling, its gaps.
+std::vector<std::vector<int>> hole_gaps(Labelling &lab)
+{
+    std::vector<std::vector<int>> hg(lab.hole_root.size());
+    for (int g = 0; g < int(lab.gaps.size()); ++g) {
+        int h = lab.hole_of[gap_root(lab, g)];
+        if (h >= 0) hg[h].push_back(g);
+    }
+    return hg;
+}
+
+// The cleaning's topology repair (see prepare): F is the opened and
+// closed image, B the thresholded one.  Returns true when F changed.
+bool repair_holes(const cv::Mat &B, Labelling &lb,
+                  const std::vector<std::vector<int>> &bgaps,
+                  const std::vector<char> &is_big,
+                  const std::vector<int> &grow, cv::Mat &F,
+                  const PrepareOptions &opt, bool last)
+{
+    Labelling lf;
+    label(F, true, lf);
+    const int nbh = int(lb.hole_root.size()), nfh = int(lf.hole_root.size());
+    if (nbh == 0 && nfh == 0) return false;
+    std::vector<std::vector<int>> fgaps = hole_gaps(lf);
+    // which raw holes (or the raw outside, -1) each F hole covers
+    std::vector<int> owner(nbh, -1), owners(nbh, 0);
+    bool changed = false;
+    const int pad = 2 * std::max(1, opt.clean) + 2;
+    for (int fh = 0; fh < nfh; ++fh) {
+        bool outside = false, any_big = false, any = false;
+        int x0 = F.cols, x1 = 0, y0 = F.rows, y1 = 0;
+        std::vector<int> covers;
+        for (int g : fgaps[fh]) {
+            const Gap &fg = lf.gaps[g];
+            x0 = std::min(x0, fg.x0); x1 = std::max(x1, fg.x1);
+            y0 = std::min(y0, fg.y); y1 = std::max(y1, fg.y);
+            for (int k = grow[fg.y]; k < grow[fg.y + 1]; ++k) {
+                const Gap &rg = lb.gaps[k];
+                if (rg.x1 <= fg.x0 || rg.x0 >= fg.x1) continue;
+                int r = gap_root(lb, k);
+                any = true;
+                if (lb.gborder[r]) { outside = true; continue; }
+                int h = lb.hole_of[r];
+                if (h >= 0) {
+                    covers.push_back(h);
+                    if (is_big[h]) any_big = true;
+                }
+            }
+        }
+        std::sort(covers.begin(), covers.end());
+        covers.erase(std::unique(covers.begin(), covers.end()),
+                     covers.end());
+        if (outside) {
+            // A pocket sealed by the closing: open the fill pixels that
+            // border it again (the 8-connected parts of F and not B).
+            cv::Rect roi(std::max(0, x0 - pad), std::max(0, y0 - pad), 0, 0);
+            roi.width = std::min(F.cols, x1 + pad) - roi.x;
+            roi.height = std::min(F.rows, y1 + 1 + pad) - roi.y;
+            cv::Mat hm(roi.size(), CV_8UC1, cv::Scalar(0));
+            for (int g : fgaps[fh]) {
+                const Gap &fg = lf.gaps[g];
+                std::memset(hm.ptr<uchar>(fg.y - roi.y) + fg.x0 - roi.x, 255,
+                            size_t(fg.x1 - fg.x0));
+            }
+            cv::Mat fill = F(roi) & ~B(roi), seed, lbl;
+            cv::dilate(hm, seed, cv::getStructuringElement(cv::MORPH_RECT,
+                                                           {3, 3}));
+            seed &= fill;
+            int n = cv::connectedComponents(fill, lbl, 8, CV_32S);
+            std::vector<char> hit(n, 0);
+            for (int y = 0; y < roi.height; ++y) {
+                const uchar *sp = seed.ptr<uchar>(y);
+                const int *lp = lbl.ptr<int>(y);
+                for (int x = 0; x < roi.width; ++x)
+                    if (sp[x]) hit[lp[x]] = 1;
+            }
+            cv::Mat froi = F(roi);
+            for (int y = 0; y < roi.height; ++y) {
+                const int *lp = lbl.ptr<int>(y);
+                uchar *fp = froi.ptr<uchar>(y);
+                for (int x = 0; x < roi.width; ++x)
+                    if (lp[x] > 0 && hit[lp[x]]) fp[x] = 0;
+            }
+            changed = true;
+            if (last)       // could not reopen it: fill it
+                for (int g : fgaps[fh]) set_gap_pixels(F, lf.gaps[g], 255);
+        } else if (!any || !any_big) {
+            // only small raw holes (or none: pixels the opening removed)
+            for (int g : fgaps[fh]) set_gap_pixels(F, lf.gaps[g], 255);
+            changed = true;
+        } else {
+            for (int h : covers) {
+                ++owners[h];
+                owner[h] = fh;
+            }
+        }
+    }
+    for (int h = 0; h < nbh; ++h) {
+        if (!is_big[h]) continue;
+        if (owners[h] != 1) {
+            // lost (filled, or opened to the outside) or split: the raw
+            // hole's pixels back, and on the last round the raw pixels
+            // round it (a wall the opening broke)
+            for (int g : bgaps[h]) set_gap_pixels(F, lb.gaps[g], 0);
+            if (last || owners[h] == 0) {
+                int x0 = F.cols, x1 = 0, y0 = F.rows, y1 = 0;
+                for (int g : bgaps[h]) {
+                    const Gap &rg = lb.gaps[g];
+                    x0 = std::min(x0, rg.x0); x1 = std::max(x1, rg.x1);
+                    y0 = std::min(y0, rg.y); y1 = std::max(y1, rg.y);
+                }
+                cv::Rect roi(std::max(0, x0 - pad), std::max(0, y0 - pad),
+                             0, 0);
+                roi.width = std::min(F.cols, x1 + pad) - roi.x;
+                roi.height = std::min(F.rows, y1 + 1 + pad) - roi.y;
+                cv::Mat froi = F(roi);
+                B(roi).copyTo(froi, B(roi));
+                for (int g : bgaps[h]) set_gap_pixels(F, lb.gaps[g], 0);
+            }
+            changed = true;
+        }
+    }
+    return changed;
+}
+
+int gap_root(Labelling &lab, int g)
+{
+    int r = g;
+    while (lab.gparent[r] != r) r = lab.gparent[r];
+    return r;
+}
+
+} // namespace
+
+cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt,
+                std::vector<DroppedHole> *dropped)
+{
+    CV_Assert(!image.empty());
+    cv::Mat grey = to_grey(image);
+    cv::Mat bin = threshold_grey(grey, threshold_of(grey, opt), opt.invert);
+    if (dropped) dropped->clear();
+    Labelling lb;
+    label(bin, true, lb);
+    std::vector<std::vector<int>> bgaps = hole_gaps(lb);
+    // the raw holes under the minimum area: dropped, whatever the
+    // cleaning does
+    std::vector<char> is_big(lb.hole_root.size(), 1);
+    for (const Blob &o : lb.blobs)
+        for (const HoleInfo &hi : o.holes)
+            if (hi.area < opt.min_hole ||
+                hi.area < opt.min_hole_fraction * o.m.m00) {
+                is_big[hi.id] = 0;
+                if (dropped)
+                    dropped->push_back({hi.start_x, hi.start_y, hi.area});
+                if (opt.clean <= 0)
+                    for (int g : bgaps[hi.id])
+                        set_gap_pixels(bin, lb.gaps[g], 255);
+            }
+    if (opt.clean <= 0) return bin;
+    cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+    cv::Mat tmp, F;
+    // Opening: shrink with an 'off' border so specks on the edge
+    // vanish too, then grow back.
+    cv::erode(bin, tmp, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
+              cv::Scalar(0));
+    cv::dilate(tmp, F, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
+               cv::Scalar(0));
+    // Closing: grow then shrink; the shrink treats the outside as
+    // 'on' so that objects touching the edge keep touching it.
+    cv::dilate(F, tmp, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
+               cv::Scalar(0));
+    cv::erode(tmp, F, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
+              cv::Scalar(255));
+    // The raw gaps by row, then the repair: no hole that bin lacks, none
+    // of bin's holes lost.
+    std::vector<int> grow(bin.rows + 1, int(lb.gaps.size()));
+    for (int g = int(lb.gaps.size()) - 1; g >= 0; --g)
+        grow[lb.gaps[g].y] = g;
+    for (int y = bin.rows - 1; y >= 0; --y)
+        if (grow[y] > grow[y + 1]) grow[y] = grow[y + 1];
+    for (int round = 0; round < 4; ++round)
+        if (!repair_holes(bin, lb, bgaps, is_big, grow, F, opt, round == 3))
+            break;
+    return F;
 }
 
 // ---------------------------------------------------------------------
@@ -291,6 +483,8 @@ void label(const cv::Mat &binary, bool with_holes, Labelling &lab)
     std::vector<int> &parent = lab.parent;
     runs.clear();
     lab.blobs.clear();
+    lab.hole_blob.clear();
+    lab.hole_root.clear();
     row_start.assign(height + 1, 0);
     parent.clear();
     int prev_b = 0, prev_e = 0;
@@ -342,6 +536,7 @@ void label(const cv::Mat &binary, bool with_holes, Labelling &lab)
         if (r.y == 0 || r.y == height - 1 || r.x0 == 0 || r.x1 == width)
             bl.touches_border = true;
     }
+    lab.gaps.clear();
     if (!with_holes) return;
 
     // Background runs (gaps), 4-connected.  A gap component that never
@@ -399,9 +594,14 @@ void label(const cv::Mat &binary, bool with_holes, Labelling &lab)
         const Gap &rg = gaps[root];
         hm[hole_of[root]].add_run(gg.y - rg.y, gg.x0 - rg.x0, gg.x1 - rg.x0);
     }
+    lab.hole_blob.resize(hm.size());
+    lab.hole_root.resize(hm.size());
     for (size_t h = 0; h < hm.size(); ++h) {
         const Gap &rg = gaps[where[h].second];
+        lab.hole_blob[h] = where[h].first;
+        lab.hole_root[h] = where[h].second;
         HoleInfo hi;
+        hi.id = int(h);
         hi.area = hm[h].m00;
         hi.cx = rg.x0 + hm[h].m10 / hm[h].m00;
         hi.cy = rg.y + hm[h].m01 / hm[h].m00;
@@ -429,12 +629,23 @@ inline bool on(const cv::Mat &b, int x, int y)
 void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
                     int &nx, int &ny, int &nd, std::vector<cv::Point> *pts)
 {
+    ChainCounts c;
+    trace_boundary(binary, x, y, start_dir, c, pts);
+    nx += c.nx;
+    ny += c.ny;
+    nd += c.nd;
+}
+
+void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
+                    ChainCounts &c, std::vector<cv::Point> *pts)
+{
     // Moore neighbour tracing with the background kept on the right;
     // start_dir points at a known background neighbour of (x, y).
     const cv::Point p0(x, y);
     cv::Point cur = p0, p1(-1, -1);
     int search = start_dir;
     bool first = true;
+    int first_code = -1, prev_code = -1;
     if (pts) pts->push_back(p0);
     const long limit = 4L * binary.cols * binary.rows + 16;
     for (long step = 0; step < limit; ++step) {
@@ -452,14 +663,17 @@ void trace_boundary(const cv::Mat &binary, int x, int y, int start_dir,
             if (pts) pts->pop_back();           // p0, already the first
             break;
         }
-        if (first) { p1 = nxt; first = false; }
-        if (d & 1) ++nd;
-        else if (d == 0 || d == 4) ++nx;
-        else ++ny;
+        if (first) { p1 = nxt; first = false; first_code = d; }
+        else if (d != prev_code) ++c.nc;
+        prev_code = d;
+        if (d & 1) ++c.nd;
+        else if (d == 0 || d == 4) ++c.nx;
+        else ++c.ny;
         cur = nxt;
         if (pts) pts->push_back(cur);
         search = (d & 1) ? (d + 6) & 7 : (d + 7) & 7;
     }
+    if (prev_code >= 0 && prev_code != first_code) ++c.nc;   // closing
 }
 
 // ---------------------------------------------------------------------
@@ -472,20 +686,101 @@ cv::Point2d Calibration::camera(double x, double y) const
     return {c * dx - s * dy, s * dx + c * dy};
 }
 
+double perimeter_of(const ChainCounts &c, int holes, PerimeterWeights w,
+                    double sx, double sy)
+{
+    const double sd = std::sqrt(sx * sx + sy * sy);
+    const double half_turn = kPi * 0.5 * (sx + sy);
+    double p = c.nx * sx + c.ny * sy + c.nd * sd;
+    if (w == PerimeterWeights::Corrected) {
+        // Kulpa's 0.948 removes the bias of 8-chain lengths; the chain
+        // joins pixel centres, half a pixel inside the true edge, and
+        // offsetting a closed curve by half a pixel adds pi (outer)
+        // or removes pi (each hole).
+        p = 0.948 * p + half_turn * (1.0 - double(holes));
+    } else if (w == PerimeterWeights::Corner) {
+        // Vossepoel and Smeulders (1982): 0.980 per even code, 1.406
+        // per odd code, -0.091 per corner; the same half-pixel offset.
+        p = 0.980 * (c.nx * sx + c.ny * sy) + 1.406 * c.nd * sd / std::sqrt(2.0)
+            - 0.091 * c.nc * std::sqrt(sx * sy)
+            + half_turn * (1.0 - double(holes));
+    }
+    return p < 0 ? 0 : p;
+}
+
+double smooth_length(const std::vector<cv::Point> &chain, double window)
+{
+    const int n0 = int(chain.size());
+    if (n0 < 2) return 0;
+    // resample every half pixel of arc
+    const double step = 0.5;
+    std::vector<cv::Point2d> r;
+    r.reserve(size_t(3 * n0));
+    double t0 = 0;
+    for (int i = 0; i < n0; ++i) {
+        const cv::Point2d a = chain[i], b = chain[(i + 1) % n0];
+        const double l = std::hypot(b.x - a.x, b.y - a.y);
+        double t = t0;
+        for (; t < l; t += step) r.push_back(a + (b - a) * (t / l));
+        t0 = t - l;
+    }
+    const int n = int(r.size());
+    if (n < 3) return 0;
+    int k = int(window / step / 2 + 0.5);
+    if (2 * k + 1 > n) k = (n - 1) / 2;
+    // moving average over 2k + 1 samples (prefix sums, cyclic)
+    std::vector<double> px(n + 1, 0), py(n + 1, 0);
+    for (int i = 0; i < n; ++i) {
+        px[i + 1] = px[i] + r[i].x;
+        py[i + 1] = py[i] + r[i].y;
+    }
+    auto sum = [&](const std::vector<double> &p, int a, int b) {
+        // samples a .. b inclusive, cyclic, b - a < n
+        double s = 0;
+        if (a < 0) { s += p[n] - p[n + a]; a = 0; }
+        if (b >= n) { s += p[b - n + 1]; b = n - 1; }
+        return s + p[b + 1] - p[a];
+    };
+    const double w = 2 * k + 1;
+    double L = 0, qx0 = 0, qy0 = 0, qxp = 0, qyp = 0;
+    for (int i = 0; i < n; ++i) {
+        const double qx = sum(px, i - k, i + k) / w,
+                     qy = sum(py, i - k, i + k) / w;
+        if (i == 0) { qx0 = qx; qy0 = qy; }
+        else L += std::hypot(qx - qxp, qy - qyp);
+        qxp = qx;
+        qyp = qy;
+    }
+    return L + std::hypot(qx0 - qxp, qy0 - qyp);
+}
+
 std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
-                               const DescribeOptions &opt)
+                               const DescribeOptions &opt,
+                               const std::vector<DroppedHole> *dropped)
 {
     std::vector<Features> out;
     const double sx = opt.cal.sx, sy = opt.cal.sy;
-    const double sd = std::sqrt(sx * sx + sy * sy);
+    // dropped holes per blob: the blob of the run over the hole's pixel
+    std::vector<int> blob_dropped(lab.blobs.size(), 0);
+    if (dropped)
+        for (const DroppedHole &d : *dropped) {
+            if (d.y < 0 || d.y + 1 >= int(lab.row_start.size())) continue;
+            for (int r = lab.row_start[d.y]; r < lab.row_start[d.y + 1]; ++r)
+                if (lab.runs[r].x0 <= d.x && d.x < lab.runs[r].x1) {
+                    ++blob_dropped[lab.run_blob[r]];
+                    break;
+                }
+        }
     int index = 0;
-    for (const Blob &b : lab.blobs) {
+    for (size_t bi = 0; bi < lab.blobs.size(); ++bi) {
+        const Blob &b = lab.blobs[bi];
         const Moments &m = b.m;
         if (m.m00 < opt.min_area) continue;
         Features f;
         f.index = ++index;
         f.sx = sx;
         f.sy = sy;
+        f.dropped_holes = blob_dropped[bi];
         const double A = m.m00, xb = m.m10 / A, yb = m.m01 / A;
         f.cx = b.refx + xb;
         f.cy = b.refy + yb;
@@ -515,6 +810,7 @@ std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
         f.i2 = ((c20 - c02) * (c20 - c02) + 4 * c11 * c11) / std::pow(Ac, 4);
         f.i3 = (std::pow(c30 - 3 * c12, 2) + std::pow(3 * c21 - c03, 2)) /
                std::pow(Ac, 5);
+        f.ecc = f.i1 > 0 ? std::sqrt(std::max(0.0, f.i2)) / f.i1 : 0.0;
         // B.3.2: the ellipse of the same second moments has semi-axes
         // with (ab)^4 = (4/pi)^2 (mu20 mu02 - mu11^2); density = A/(pi ab)
         const double det = c20 * c02 - c11 * c11;
@@ -526,10 +822,16 @@ std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
         // west neighbour is off), then each hole from the pixel left of
         // the hole's topmost-leftmost pixel (its east neighbour is off).
         const Run &r0 = lab.runs[b.first_run];
-        trace_boundary(binary, r0.x0, r0.y, 4, f.nx, f.ny, f.nd, &f.outline);
+        ChainCounts cc;
+        trace_boundary(binary, r0.x0, r0.y, 4, cc, &f.outline);
+        const bool smooth = opt.weights == PerimeterWeights::Smooth;
+        double smooth_p = smooth ? smooth_length(f.outline) : 0;
+        std::vector<cv::Point> hole_pts;
         for (const HoleInfo &h : b.holes) {
-            trace_boundary(binary, h.start_x - 1, h.start_y, 0, f.nx, f.ny,
-                           f.nd, nullptr);
+            hole_pts.clear();
+            trace_boundary(binary, h.start_x - 1, h.start_y, 0, cc,
+                           smooth ? &hole_pts : nullptr);
+            if (smooth) smooth_p += smooth_length(hole_pts);
             HoleInfo hc = h;
             hc.area = h.area * sx * sy;
             const cv::Point2d hcam = opt.cal.camera(h.cx, h.cy);
@@ -537,15 +839,16 @@ std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
             hc.y = hcam.y;
             f.holes.push_back(hc);
         }
-        double p = f.nx * sx + f.ny * sy + f.nd * sd;
-        if (opt.weights == PerimeterWeights::Corrected) {
-            // Kulpa's 0.948 removes the bias of 8-chain lengths; the chain
-            // joins pixel centres, half a pixel inside the true edge, and
-            // offsetting a closed curve by half a pixel adds pi (outer)
-            // or removes pi (each hole).
-            const double half_turn = kPi * 0.5 * (sx + sy);
-            p = 0.948 * p + half_turn * (1.0 - double(b.holes.size()));
+        f.nx = cc.nx; f.ny = cc.ny; f.nd = cc.nd; f.nc = cc.nc;
+        double p;
+        if (smooth) {
+            // pixels to calibrated units (exact for square pixels), and
+            // the half-pixel offset of the chain
+            p = smooth_p * std::sqrt(sx * sy) +
+                kPi * 0.5 * (sx + sy) * (1.0 - double(b.holes.size()));
             if (p < 0) p = 0;
+        } else {
+            p = perimeter_of(cc, int(b.holes.size()), opt.weights, sx, sy);
         }
         f.perimeter = p;
         f.s1 = Ac > 0 ? p * p / (4 * kPi * Ac) : 0;
@@ -742,18 +1045,84 @@ Orientations orient_all(const Features &f, const MethodParams &p)
 // ---------------------------------------------------------------------
 // Identification
 
+const char *feature_name(int f)
+{
+    static const char *names[NFeatures] = {"area", "i1", "ecc", "s1",
+                                           "density"};
+    return f >= 0 && f < NFeatures ? names[f] : "hole_fraction";
+}
+
+double sd_floor(int feature, double mean)
+{
+    switch (feature) {
+    case FArea: return 0.01 * std::fabs(mean);
+    case FI1: return 0.004 * std::fabs(mean);
+    case FS1: return 0.01 * std::fabs(mean);
+    case FEcc: return 0.01;
+    default: return 0.004;                  // density
+    }
+}
+
+double hole_sd_floor(double mean) { return 0.002 + 0.02 * std::fabs(mean); }
+
 namespace {
 inline bool within(const Range &r, double v) { return v >= r.lo && v <= r.hi; }
-inline double ndist(const Range &r, double v)
+
+double feature_value(const Features &f, int k)
 {
-    double half = 0.5 * (r.hi - r.lo), mid = 0.5 * (r.hi + r.lo);
-    double d = (v - mid) / (half > 0 ? half : 1e-12);
-    return d * d;
+    switch (k) {
+    case FArea: return f.area;
+    case FI1: return f.i1;
+    case FEcc: return f.ecc;
+    case FS1: return f.s1;
+    default: return f.density;
+    }
+}
+
+// hole area fractions, largest first
+std::vector<double> hole_fractions(const Features &f)
+{
+    std::vector<double> v;
+    for (const HoleInfo &h : f.holes)
+        v.push_back(f.area > 0 ? h.area / f.area : 0);
+    std::sort(v.begin(), v.end(), std::greater<double>());
+    return v;
 }
 } // namespace
 
+double record_distance(const Features &f, const ShapeRecord &r, int *worst,
+                       double *worst_z)
+{
+    double ss = 0, wz = -1;
+    int n = 0, w = -1;
+    auto add = [&](double z, int k) {
+        ss += z * z;
+        ++n;
+        if (std::fabs(z) > wz) { wz = std::fabs(z); w = k; }
+    };
+    for (int k = 0; k < NFeatures; ++k) {
+        const Spread &s = r.spread[k];
+        if (!s.have) continue;
+        double sd = std::max(s.sd, sd_floor(k, s.mean));
+        if (!(sd > 0)) sd = 1e-12;
+        add((feature_value(f, k) - s.mean) / sd, k);
+    }
+    if (!r.hole_fractions.empty()) {
+        std::vector<double> hf = hole_fractions(f);
+        for (size_t i = 0; i < r.hole_fractions.size() && i < hf.size(); ++i) {
+            const Spread &s = r.hole_fractions[i];
+            double sd = std::max(s.sd, hole_sd_floor(s.mean));
+            add((hf[i] - s.mean) / sd, NFeatures + int(i));
+        }
+    }
+    if (worst) *worst = w;
+    if (worst_z) *worst_z = wz;
+    return n > 0 ? std::sqrt(ss / n) : 0.0;
+}
+
 Identification identify(const Features &f,
-                        const std::vector<ShapeRecord> &library)
+                        const std::vector<ShapeRecord> &library,
+                        const IdentifyOptions &opt)
 {
     Identification id;
     if (f.touches_border) {
@@ -764,13 +1133,24 @@ Identification identify(const Features &f,
     for (size_t i = 0; i < library.size(); ++i) {
         const ShapeRecord &s = library[i];
         if (s.holes != int(f.holes.size())) continue;
-        if (!within(s.area, f.area) || !within(s.perimeter, f.perimeter) ||
-            !within(s.i1, f.i1) || !within(s.s1, f.s1) ||
-            !within(s.density, f.density))
-            continue;
-        double d = ndist(s.area, f.area) + ndist(s.perimeter, f.perimeter) +
-                   ndist(s.i1, f.i1) + ndist(s.s1, f.s1) +
-                   ndist(s.density, f.density);
+        int w;
+        double wz;
+        const double d = record_distance(f, s, &w, &wz);
+        if (id.nearest < 0 || d < id.distance) {
+            id.nearest = int(i);
+            id.distance = d;
+            id.worst = w;
+            id.worst_z = wz;
+        }
+        bool accept;
+        if (opt.box)
+            accept = within(s.area, f.area) &&
+                     within(s.perimeter, f.perimeter) &&
+                     within(s.i1, f.i1) && within(s.s1, f.s1) &&
+                     within(s.density, f.density);
+        else
+            accept = d <= opt.reject;
+        if (!accept) continue;
         if (id.candidates.empty() || d < best) {
             best = d;
             id.record = int(i);
@@ -786,16 +1166,135 @@ Identification identify(const Features &f,
 
 Result analyse(const cv::Mat &image, const PrepareOptions &prep,
                const DescribeOptions &desc,
-               const std::vector<ShapeRecord> &library)
+               const std::vector<ShapeRecord> &library,
+               const IdentifyOptions &idopt)
 {
     Result res;
-    cv::Mat bin = prepare(image, prep);
+    std::vector<DroppedHole> dropped;
+    cv::Mat bin = prepare(image, prep, &dropped);
     Labelling lab = label(bin, true);
-    res.features = describe(bin, lab, desc);
+    res.features = describe(bin, lab, desc, &dropped);
     res.ids.reserve(res.features.size());
     for (const Features &f : res.features)
-        res.ids.push_back(identify(f, library));
+        res.ids.push_back(identify(f, library, idopt));
     return res;
+}
+
+// ---------------------------------------------------------------------
+// Views
+
+namespace {
+
+// The largest blob not touching the edge, -1 when none.
+int largest_inside(const std::vector<Features> &fs)
+{
+    int best = -1;
+    for (size_t i = 0; i < fs.size(); ++i)
+        if (!fs[i].touches_border &&
+            (best < 0 || fs[i].area > fs[best].area))
+            best = int(i);
+    return best;
+}
+
+} // namespace
+
+std::vector<Features> views(const cv::Mat &image, const PrepareOptions &prep,
+                            const DescribeOptions &desc,
+                            const ViewOptions &vo)
+{
+    std::vector<Features> out;
+    cv::Mat grey = to_grey(image);
+    const int t = threshold_of(grey, prep);
+    PrepareOptions fixed = prep;
+    fixed.threshold = t;
+    cv::Mat bin = prepare(grey, fixed);
+    Labelling lab = label(bin, true);
+    DescribeOptions pix = desc;
+    pix.min_area = std::max(desc.min_area, 1.0);
+    std::vector<Features> fs = describe(bin, lab, pix);
+    int obj = largest_inside(fs);
+    if (obj < 0) return out;
+    // the blob of that object in the labelling
+    int blob = -1;
+    {
+        int k = 0;
+        for (size_t b = 0; b < lab.blobs.size(); ++b)
+            if (lab.blobs[b].m.m00 >= pix.min_area && k++ == obj) {
+                blob = int(b);
+                break;
+            }
+    }
+    const Features &f0 = fs[obj];
+    // background grey: the mean of the 'off' pixels round the object
+    const int margin = 4;
+    cv::Rect box(f0.xmin - margin, f0.ymin - margin,
+                 f0.xmax - f0.xmin + 1 + 2 * margin,
+                 f0.ymax - f0.ymin + 1 + 2 * margin);
+    box &= cv::Rect(0, 0, grey.cols, grey.rows);
+    cv::Mat crop = grey(box).clone();
+    cv::Scalar bgv = cv::mean(crop, bin(box) == 0);
+    // other objects (grown by a pixel) become background
+    cv::Mat others(box.size(), CV_8UC1, cv::Scalar(0));
+    for (size_t r = 0; r < lab.runs.size(); ++r) {
+        const Run &run = lab.runs[r];
+        if (lab.run_blob[r] == blob || run.y < box.y ||
+            run.y >= box.y + box.height)
+            continue;
+        int x0 = std::max(run.x0, box.x), x1 = std::min(run.x1,
+                                                         box.x + box.width);
+        if (x1 > x0)
+            std::memset(others.ptr<uchar>(run.y - box.y) + x0 - box.x, 255,
+                        size_t(x1 - x0));
+    }
+    cv::dilate(others, others, cv::getStructuringElement(cv::MORPH_RECT,
+                                                         {3, 3}));
+    crop.setTo(bgv, others);
+    // a canvas that holds the crop at any angle
+    const int side = int(std::ceil(std::hypot(box.width, box.height))) +
+                     2 * margin;
+    cv::Mat canvas(side, side, CV_8UC1, bgv);
+    const int ox = (side - box.width) / 2, oy = (side - box.height) / 2;
+    crop.copyTo(canvas(cv::Rect(ox, oy, box.width, box.height)));
+    std::mt19937 gen(vo.seed);
+    std::uniform_real_distribution<double> shift(-0.5, 0.5);
+    std::bernoulli_distribution flip(std::min(1.0, std::max(0.0, vo.noise)));
+    const cv::Point2d c(ox + (f0.cx - box.x), oy + (f0.cy - box.y));
+    PrepareOptions vp = prep;
+    for (double deg : vo.angles) {
+        cv::Mat m = cv::getRotationMatrix2D(c, -deg, 1.0);   // y is down
+        m.at<double>(0, 2) += shift(gen);
+        m.at<double>(1, 2) += shift(gen);
+        cv::Mat turned;
+        cv::warpAffine(canvas, turned, m, canvas.size(),
+                       vo.bilinear ? cv::INTER_LINEAR : cv::INTER_NEAREST,
+                       cv::BORDER_CONSTANT, bgv);
+        if (vo.blur) cv::blur(turned, turned, {3, 3});
+        for (int j : vo.jitters) {
+            vp.threshold = std::max(0, std::min(256, t + j));
+            cv::Mat g = turned;
+            if (vo.noise > 0) {
+                // flip pixels of the thresholded view: a pixel is set to
+                // the other side of the threshold
+                g = turned.clone();
+                const int lo = std::max(0, vp.threshold - 1 - 40),
+                          hi = std::min(255, vp.threshold + 40);
+                for (int y = 0; y < g.rows; ++y) {
+                    uchar *row = g.ptr<uchar>(y);
+                    for (int x = 0; x < g.cols; ++x)
+                        if (flip(gen))
+                            row[x] = row[x] >= vp.threshold ? uchar(lo)
+                                                            : uchar(hi);
+                }
+            }
+            std::vector<DroppedHole> dropped;
+            cv::Mat vb = prepare(g, vp, &dropped);
+            Labelling vl = label(vb, true);
+            std::vector<Features> vf = describe(vb, vl, desc, &dropped);
+            int k = largest_inside(vf);
+            if (k >= 0) out.push_back(std::move(vf[k]));
+        }
+    }
+    return out;
 }
 
 } // namespace visys
