@@ -24,6 +24,7 @@
             vision_teach_silhouette/4,  % +Name, +Silhouette, -Record, +Opts
             vision_teach_images/4,      % +Name, +Images, -Record, +Options
             vision_views/3,             % +Image, -Blobs, +Options
+            vision_turn/4,              % +Image, +Deg, -Turned, +Options
             vision_blob_object/2,       % +Blob, -Object
             vision_library_load/2,      % +File, -Library
             vision_library_save/2,      % +File, +Library
@@ -60,7 +61,7 @@ options (all optional):
                      holes under N pixels (4) or under F of their
                      object's area (0.001) are filled, and counted
     accept(A)        distance (default: within reject(R) of a record,
-                     R 3.0) | box (every range of the record holds)
+                     R 5.0) | box (every range of the record holds)
     min_area(A)      ignore blobs under A pixels (1)
     symm(K, MinSeg)  SYMM parameters for the orientation listing
                      (symm(1.0, 0.05), MinSeg in radians)
@@ -391,7 +392,7 @@ options_params_(Options, params(T, Inv, Clean, Sx, Sy, U0, V0, Weights,
     ->  Box = 1
     ;   Box = 0
     ),
-    option(reject(Reject), Options, 3.0),
+    option(reject(Reject), Options, 5.0),
     must_be_positive_(Reject),
     (   memberchk(symm(K, MinSeg), Options)
     ->  true
@@ -851,6 +852,24 @@ offset_sum_(Key, Blob, True, X0-Y0, X-Y) :-
         Y = Y0
     ).
 
+%!  vision_turn(+Image, +Deg, -Turned, +Options) is det.
+%
+%   Image turned Deg degrees (+x towards +y, clockwise on the screen)
+%   about its centre, on a canvas that holds all of it, the edge pixels
+%   repeated outside.  Right angles are exact (pixels permuted); other
+%   angles resampled by interpolation(nearest|bilinear) (bilinear).
+
+vision_turn(Image, Deg, Turned, Options) :-
+    must_be(number, Deg),
+    must_be(list, Options),
+    option(interpolation(Interp), Options, bilinear),
+    must_be(oneof([nearest, bilinear]), Interp),
+    (   Interp == bilinear
+    ->  Bil = true
+    ;   Bil = false
+    ),
+    vision_turn_(Image, Deg, Bil, Turned).
+
 %!  vision_views(+Image, -Blobs, +Options) is det.
 %
 %   The largest object of Image that does not touch the edge, seen
@@ -863,7 +882,8 @@ offset_sum_(Key, Blob, True, X0-Y0, X-Y) :-
 %   angles(Degs) (required; image frame, +x towards +y), jitter(Levels)
 %   ([0]), interpolation(nearest|bilinear) (bilinear), noise(P) (0),
 %   blur(Bool) (a 3x3 box blur before the threshold, false), seed(S)
-%   (1), and the analysis options of vision_blobs/3.
+%   (1), and the analysis options of vision_blobs/3; with library(L)
+%   each view is identified as by vision_blobs/3.
 
 vision_views(Image, Blobs, Options) :-
     must_be(list, Options),
@@ -887,17 +907,29 @@ vision_views(Image, Blobs, Options) :-
     option(seed(Seed), Options, 1),
     must_be(nonneg, Seed),
     Seed32 is Seed /\ 0x7fffffff,
-    vision_views_(Image, Params, Angles, Jitter, Bil, Noise, Blur, Seed32,
-                  Raw),
-    maplist(blob_dict_, Raw, Blobs).
+    (   option(library(Library), Options)
+    ->  library_records_(Library, Records),
+        Have = true
+    ;   Records = [],
+        Have = false
+    ),
+    vision_views_(Image, Params, Angles,
+                  view(Jitter, Bil, Noise, Blur, Seed32), Records, Have, Raw),
+    maplist(blob_dict_, Raw, Blobs0),
+    (   Have == true
+    ->  maplist(apply_offset_(Library), Blobs0, Blobs)
+    ;   Blobs = Blobs0
+    ).
 
 %!  vision_teach_images(+Name, +Images, -Record, +Options) is det.
 %
 %   Teach Name from one or more images (blobs of vision_image_read/2),
 %   the largest object clear of the edge in each, at any angles.  Besides
 %   those shots it synthesises views (vision_views/3): each shot turned
-%   every view_step(D) degrees (15), with nearest and with bilinear
-%   resampling, thresholded at the image's threshold and at +- jitter(J)
+%   every view_step(D) degrees (15), with nearest resampling and with
+%   bilinear resampling and a 1-pixel blur (which with the threshold's
+%   jitter moves an edge along the pixel grid by a whole pixel at right
+%   angles), thresholded at the image's threshold and at +- jitter(J)
 %   grey levels (10), with pixel noise(P) (0.005, the cell's cameras).
 %   The record's spread and ranges come from shots and views together;
 %   with angles(Degs) (the true angle of the part's x axis in each
@@ -926,7 +958,8 @@ vision_teach_images(Name, Images, Record, Options) :-
             Options, AOpts),
     Last is 360 - Step/2,
     findall(A, ( between(0, 1000, I), A is I*Step, A < Last ), Angles),
-    sort([0, J, -J], Jitters),
+    NegJ is -J,
+    sort([0, J, NegJ], Jitters),
     maplist(image_shot_(AOpts), Images, Shots),
     foldl(image_views_(AOpts, Angles, Jitters, Noise), Images, Viewss,
           Seed, _),
@@ -951,7 +984,8 @@ image_views_(AOpts, Angles, Jitters, Noise, Image, Views, Seed0, Seed) :-
     Seed is Seed0 + 2,
     VOpts = [angles(Angles), jitter(Jitters), noise(Noise)|AOpts],
     vision_views(Image, V1, [interpolation(nearest), seed(Seed0)|VOpts]),
-    vision_views(Image, V2, [interpolation(bilinear), seed(Seed1)|VOpts]),
+    vision_views(Image, V2, [interpolation(bilinear), blur(true),
+                             seed(Seed1)|VOpts]),
     append(V1, V2, Views).
 
 %!  vision_teach_silhouette(+Name, +Silhouette, -Record, +Options) is det.

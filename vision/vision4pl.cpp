@@ -109,7 +109,8 @@ int get_image(term_t t, cv::Mat **m)
 
 // ---- term reading helpers -------------------------------------------
 
-functor_t FUNCTOR_minus2, FUNCTOR_params16, FUNCTOR_rec17, FUNCTOR_s3;
+functor_t FUNCTOR_minus2, FUNCTOR_params16, FUNCTOR_rec17, FUNCTOR_s3,
+    FUNCTOR_view5;
 
 int arg_double(term_t t, int i, double *d)
 {
@@ -596,22 +597,35 @@ foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
     GUARD_END
 }
 
-// vision_views_(+Image, +Params, +Angles, +Jitters, +Bilinear, +Noise,
-//               +Blur, +Seed, -Blobs): the largest object of Image seen
-// turned by each angle (visys::views), as vision_analyse_ without a
-// library.
+// vision_views_(+Image, +Params, +Angles,
+//               +view(Jitters, Bilinear, Noise, Blur, Seed), +Library,
+//               +HaveLibrary, -Blobs): the largest object of Image seen
+// turned by each angle (visys::views), as vision_analyse_.
 foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
-                   term_t tjit, term_t tbil, term_t tnoise, term_t tblur,
-                   term_t tseed, term_t tblobs)
+                   term_t tview, term_t tlib, term_t thave, term_t tblobs)
 {
     GUARD_BEGIN
     cv::Mat *m;
     PrepareOptions prep;
     DescribeOptions desc;
     MethodParams mp;
+    IdentifyOptions idopt;
+    std::vector<ShapeRecord> lib;
+    std::vector<atom_t> names;
     ViewOptions vo;
-    int bil, blur, seed;
-    if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp) ||
+    int bil, blur, seed, have;
+    term_t tjit = PL_new_term_ref(), tbil = PL_new_term_ref(),
+           tnoise = PL_new_term_ref(), tblur = PL_new_term_ref(),
+           tseed = PL_new_term_ref();
+    if (!PL_is_functor(tview, FUNCTOR_view5))
+        return PL_type_error("vision_view_options", tview);
+    if (!PL_get_arg(1, tview, tjit) || !PL_get_arg(2, tview, tbil) ||
+        !PL_get_arg(3, tview, tnoise) || !PL_get_arg(4, tview, tblur) ||
+        !PL_get_arg(5, tview, tseed))
+        return FALSE;
+    if (!get_image(timg, &m) ||
+        !get_params(tparams, prep, desc, mp, &idopt) ||
+        !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have) ||
         !PL_get_bool_ex(tbil, &bil) || !PL_get_float_ex(tnoise, &vo.noise) ||
         !PL_get_bool_ex(tblur, &blur) || !PL_get_integer_ex(tseed, &seed))
         return FALSE;
@@ -636,14 +650,56 @@ foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
     if (!PL_get_nil_ex(l)) return FALSE;
     std::vector<Features> fs = views(*m, prep, desc, vo);
     if (PL_handle_signals() < 0) return FALSE;
-    std::vector<atom_t> none;
-    Identification id;
     ListBuilder out(tblobs);
-    for (const Features &f : fs)
+    for (const Features &f : fs) {
+        Identification id = identify(f, lib, idopt);
         if (!out.next() ||
-            !unify_blob_features(out.head, f, id, mp, false, none))
+            !unify_blob_features(out.head, f, id, mp, have != 0, names))
             return FALSE;
+    }
     return out.close();
+    GUARD_END
+}
+
+// vision_turn_(+Image, +Deg, +Bilinear, -Out): Image turned Deg degrees
+// (+x towards +y) about its centre onto a canvas that holds it whole,
+// the edge pixels repeated outside; right angles exactly (cv::rotate).
+foreign_t pl_turn(term_t timg, term_t tdeg, term_t tbil, term_t tout)
+{
+    GUARD_BEGIN
+    cv::Mat *m;
+    double deg;
+    int bil;
+    if (!get_image(timg, &m) || !PL_get_float_ex(tdeg, &deg) ||
+        !PL_get_bool_ex(tbil, &bil))
+        return FALSE;
+    double q = std::fmod(std::fmod(deg, 360.0) + 360.0, 360.0);
+    cv::Mat out;
+    if (std::fabs(q) < 1e-9 || std::fabs(q - 360) < 1e-9)
+        out = m->clone();
+    else if (std::fabs(q - 90) < 1e-9)
+        cv::rotate(*m, out, cv::ROTATE_90_CLOCKWISE);
+    else if (std::fabs(q - 180) < 1e-9)
+        cv::rotate(*m, out, cv::ROTATE_180);
+    else if (std::fabs(q - 270) < 1e-9)
+        cv::rotate(*m, out, cv::ROTATE_90_COUNTERCLOCKWISE);
+    else {
+        const double a = deg * M_PI / 180.0;
+        const int w = m->cols, h = m->rows;
+        const int W = int(std::ceil(std::fabs(w * std::cos(a)) +
+                                    std::fabs(h * std::sin(a))));
+        const int H = int(std::ceil(std::fabs(w * std::sin(a)) +
+                                    std::fabs(h * std::cos(a))));
+        cv::Mat r = cv::getRotationMatrix2D(
+            cv::Point2f(float((w - 1) / 2.0), float((h - 1) / 2.0)),
+                                            -deg, 1.0);
+        r.at<double>(0, 2) += (W - w) / 2.0;
+        r.at<double>(1, 2) += (H - h) / 2.0;
+        cv::warpAffine(*m, out, r, {W, H},
+                       bil ? cv::INTER_LINEAR : cv::INTER_NEAREST,
+                       cv::BORDER_REPLICATE);
+    }
+    return unify_image(tout, std::move(out));
     GUARD_END
 }
 
@@ -762,6 +818,7 @@ extern "C" void install_vision4pl()
     FUNCTOR_params16 = PL_new_functor(PL_new_atom("params"), 16);
     FUNCTOR_rec17 = PL_new_functor(PL_new_atom("rec"), 17);
     FUNCTOR_s3 = PL_new_functor(PL_new_atom("s"), 3);
+    FUNCTOR_view5 = PL_new_functor(PL_new_atom("view"), 5);
     PL_register_foreign("vision_render_", 8, (pl_function_t)pl_render, 0);
     PL_register_foreign("vision_image_read_", 2, (pl_function_t)pl_image_read,
                         0);
@@ -773,7 +830,8 @@ extern "C" void install_vision4pl()
                         0);
     PL_register_foreign("vision_capture_", 3, (pl_function_t)pl_capture, 0);
     PL_register_foreign("vision_analyse_", 5, (pl_function_t)pl_analyse, 0);
-    PL_register_foreign("vision_views_", 9, (pl_function_t)pl_views, 0);
+    PL_register_foreign("vision_turn_", 4, (pl_function_t)pl_turn, 0);
+    PL_register_foreign("vision_views_", 7, (pl_function_t)pl_views, 0);
     PL_register_foreign("vision_reference_", 3, (pl_function_t)pl_reference,
                         0);
 }

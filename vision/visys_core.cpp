@@ -1249,11 +1249,17 @@ std::vector<Features> views(const cv::Mat &image, const PrepareOptions &prep,
     cv::dilate(others, others, cv::getStructuringElement(cv::MORPH_RECT,
                                                          {3, 3}));
     crop.setTo(bgv, others);
-    // a canvas that holds the crop at any angle
-    const int side = int(std::ceil(std::hypot(box.width, box.height))) +
-                     2 * margin;
+    // a canvas that holds the crop turned about the centroid at any
+    // angle, the centroid near its middle
+    double reach = 0;
+    for (int cx : {box.x, box.x + box.width})
+        for (int cy : {box.y, box.y + box.height})
+            reach = std::max(reach, std::hypot(cx - f0.cx, cy - f0.cy));
+    const int half = int(std::ceil(reach)) + margin;
+    const int side = 2 * half + 1;
     cv::Mat canvas(side, side, CV_8UC1, bgv);
-    const int ox = (side - box.width) / 2, oy = (side - box.height) / 2;
+    const int ox = half - int(std::lround(f0.cx - box.x)),
+              oy = half - int(std::lround(f0.cy - box.y));
     crop.copyTo(canvas(cv::Rect(ox, oy, box.width, box.height)));
     std::mt19937 gen(vo.seed);
     std::uniform_real_distribution<double> shift(-0.5, 0.5);

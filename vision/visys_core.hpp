@@ -248,7 +248,7 @@ double hole_sd_floor(double mean);
 
 struct IdentifyOptions {
     bool box = false;            // accept by the mean +- 2 sd box (ranges)
-    double reject = 3.0;         // distance (RMS z) beyond which UNKNOWN
+    double reject = 5.0;         // distance (RMS z) beyond which UNKNOWN
 };
 
 struct Identification {
