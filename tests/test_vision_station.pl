@@ -65,6 +65,34 @@ test(picture_two_lines, [setup(frames_(D)),
     assertion(abs(A - 30) < 1.5),
     assertion(sub_string(Xs, _, _, _, "E+02")).
 
+% The untaught triangle is logged: the nearest record (with no holes)
+% and its distance beyond the reject threshold.
+:- dynamic logged_/1.
+:- multifile user:message_hook/3.
+user:message_hook(vision_station(unknown(C, I, X, Y, Why)), _, _) :-
+    assertz(logged_(unknown(C, I, X, Y, Why))).
+
+test(unknown_logged_with_nearest_record,
+     [ setup((frames_(D), retractall(logged_(_)))),
+       cleanup(delete_directory_and_contents(D)) ]) :-
+    replies_(D, ["1 2 100"], ["2", _, _, "Ok"]),
+    findall(W, logged_(unknown(2, 1, _, _, W)), Ws),
+    assertion(Ws = [nearest(_, _, 5.0, _, _)]),
+    Ws = [nearest(Name, Dist, _, Worst, _)],
+    assertion(memberchk(Name, [bolt, t_section, pallet])),
+    assertion(Dist > 5.0),
+    assertion(atom(Worst)),
+    message_text_(vision_station(unknown(2, 1, 0, 0, nearest(Name, Dist,
+                                                            5.0, Worst,
+                                                            9.9))),
+                  Text),
+    assertion(sub_atom(Text, _, _, _, nearest)).
+
+message_text_(Term, Text) :-
+    phrase(prolog:message(Term), Lines),
+    with_output_to(atom(Text), print_message_lines(current_output, '',
+                                                   Lines)).
+
 test(picture_one_line, [setup(frames_(D)),
                         cleanup(delete_directory_and_contents(D))]) :-
     replies_(D, ["1 2 100"], ["2", _, _, "Ok"]).

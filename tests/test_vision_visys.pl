@@ -152,6 +152,56 @@ test(teach_from_images_then_edit,
     vision_library_load(Lib, Lib3),
     assertion(Lib3 == Lib2).
 
+% One image at 25 degrees, its true angle given: the record has the
+% spread of the synthesised views and the offset; the bar turned to 70
+% degrees is named with its angle, a disk is UNKNOWN and its JSON names
+% the nearest record and its distance.
+test(teach_one_image_any_angle_then_identify,
+     [ setup(tmp_dir_(D)), cleanup(delete_directory_and_contents(D)) ]) :-
+    frame_(D, 'shot.pgm', [rect(160.3, 64.2, 60, 20, 25)], Shot),
+    directory_file_path(D, 'lib.shapes', Lib),
+    atom_concat('--library=', Lib, LibOpt),
+    visys_([teach, LibOpt, '--name=bar', '--method=prax', '--angles=25',
+            Shot], _, S1),
+    assertion(S1 == exit(0)),
+    vision_library_load(Lib, [shape(bar, Props)]),
+    assertion(memberchk(spread(_), Props)),
+    memberchk(offset(Off), Props),
+    assertion(abs(Off) < 0.5),
+    frame_(D, 'seen.pgm', [rect(300.7, 60.4, 60, 20, 70),
+                           circle(80, 64, 25)], Seen),
+    visys_([features, LibOpt, Seen], Out, exit(0)),
+    split_string(Out, "\n", "", Lines0),
+    exclude(==(""), Lines0, Lines),
+    maplist([L, J]>>atom_json_dict(L, J, [value_string_as(atom)]),
+            Lines, Jsons),
+    once(( member(Bar, Jsons), get_dict(name, Bar, bar) )),
+    get_dict(orientation, Bar, A),
+    assertion(abs(A - 70) < 1),
+    get_dict(distance, Bar, DB),
+    assertion(DB < 5),
+    once(( member(Disk, Jsons), get_dict(name, Disk, 'UNKNOWN') )),
+    assertion(get_dict(nearest, Disk, bar)),
+    get_dict(distance, Disk, DD),
+    assertion(DD > 5).
+
+test(teach_angles_one_per_image, [ setup(tmp_dir_(D)),
+                                   cleanup(delete_directory_and_contents(D)),
+                                   Status == exit(1) ]) :-
+    frame_(D, 'shot.pgm', [rect(160, 64, 60, 20, 0)], Shot),
+    directory_file_path(D, 'x.shapes', Lib),
+    atom_concat('--library=', Lib, LibOpt),
+    visys_([teach, LibOpt, '--name=x', '--angles=0,90', Shot], _, Status).
+
+test(perimeter_estimator_option,
+     [ setup(tmp_dir_(D)), cleanup(delete_directory_and_contents(D)) ]) :-
+    frame_(D, 'p.pgm', [rect(160.3, 64.2, 60, 20, 30)], F),
+    visys_([features, '--perimeter=raw', F], Raw, exit(0)),
+    visys_([features, F], Smooth, exit(0)),
+    assertion(Raw \== Smooth),
+    visys_([features, '--perimeter=kulpa', F], _, S),
+    assertion(S \== exit(0)).
+
 test(teach_from_cell_silhouette,
      [ setup(tmp_dir_(D)), cleanup(delete_directory_and_contents(D)) ]) :-
     directory_file_path(D, 'cell.shapes', Lib),

@@ -36,7 +36,14 @@ loop over a link.
 %     - calibration(Id, calibration(Sx, Sy, U0, V0)): per camera; the
 %       default is calibration(1.25, 1.25, -0.5, -0.5), the demo cameras
 %     - analysis(Options): options for vision_identify/4 (threshold,
-%       invert, clean, perimeter, min_area)
+%       invert, clean, perimeter, min_area, min_hole, min_hole_fraction,
+%       accept, reject)
+%
+%   An object that comes back UNKNOWN is logged (print_message/2,
+%   informational, vision_station(unknown(Camera, Index, X, Y, Why))):
+%   it touches the edge, or no record has its holes, or the nearest
+%   record, its distance, the reject threshold and the feature that
+%   missed most.
 %
 %   @error existence_error(option, source) or (option, library)
 
@@ -105,17 +112,25 @@ capture_(Camera, Exposure, Config, Replies) :-
     ->  true
     ;   Cal = calibration(1.25, 1.25, -0.5, -0.5)
     ),
+    merge_options([library(Library), calibration(Cal)], Analysis, Opts0),
+    (   option(min_area(_), Opts0)
+    ->  Opts = Opts0
+    ;   Opts = [min_area(20)|Opts0]
+    ),
     catch(( setup_call_cleanup(
                 vision_grab(Source, Camera, Exposure, Image),
-                vision_identify(Image, Library, Objects,
-                                [calibration(Cal)|Analysis]),
+                vision_blobs(Image, Blobs, Opts),
                 vision_image_close(Image)),
+            maplist(vision_blob_object, Blobs, Objects),
             Outcome = objects(Objects)
           ),
           E,
           Outcome = failed(E)),
     (   Outcome = objects(Objects)
-    ->  length(Objects, N),
+    ->  option(reject(Reject), Analysis, 5.0),
+        forall(( member(B, Blobs), get_dict(name, B, 'UNKNOWN') ),
+               log_unknown_(Camera, Reject, B)),
+        length(Objects, N),
         number_string(N, Count),
         maplist(object_line_, Objects, Lines),
         append([[Count], Lines, ["Ok"]], Replies)
@@ -123,6 +138,40 @@ capture_(Camera, Exposure, Config, Replies) :-
         print_message(warning, E),
         Replies = ["Error capture"]
     ).
+
+% The station's log (user_error, through print_message/2): why an object
+% came back UNKNOWN, the nearest record and by how much it missed.
+log_unknown_(Camera, Reject, B) :-
+    get_dict(index, B, I),
+    get_dict(centroid, B, [X, Y]),
+    (   get_dict(touches_border, B, true)
+    ->  Why = border
+    ;   get_dict(nearest, B, none)
+    ->  get_dict(holes, B, H),
+        Why = no_record_with_holes(H)
+    ;   get_dict(nearest, B, Near),
+        get_dict(distance, B, D),
+        get_dict(worst, B, W),
+        get_dict(worst_z, B, Z),
+        Why = nearest(Near, D, Reject, W, Z)
+    ),
+    print_message(informational,
+                  vision_station(unknown(Camera, I, X, Y, Why))).
+
+:- multifile prolog:message//1.
+
+prolog:message(vision_station(unknown(Camera, I, X, Y, Why))) -->
+    [ 'vision station: camera ~w object ~w at (~1f, ~1f) UNKNOWN: '-
+      [Camera, I, X, Y] ],
+    unknown_why_(Why).
+
+unknown_why_(border) -->
+    [ 'it touches the edge of the image' ].
+unknown_why_(no_record_with_holes(H)) -->
+    [ 'no record has ~w holes'-[H] ].
+unknown_why_(nearest(Near, D, Reject, W, Z)) -->
+    [ 'nearest ~w at distance ~2f (reject beyond ~2f), ~w off by ~1f \c
+       deviations'-[Near, D, Reject, W, Z] ].
 
 % i NAME X Y A, NAME upper case with spaces for '_', numbers as %.3E
 object_line_(object(I, Name, X, Y, A), Line) :-

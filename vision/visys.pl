@@ -41,7 +41,14 @@ opt_type(invert,    invert,    boolean).
 opt_type(clean,     clean,     nonneg).
 opt_type(scale,     scale,     number).
 opt_type(calibration, calibration, atom).
-opt_type(perimeter, perimeter, oneof([raw, corrected])).
+opt_type(perimeter, perimeter, oneof([smooth, corner, raw, corrected])).
+opt_type(min_hole,  min_hole,  number).
+opt_type(min_hole_fraction, min_hole_fraction, number).
+opt_type(accept,    accept,    oneof([distance, box])).
+opt_type(reject,    reject,    number).
+opt_type(angles,    angles,    atom).
+opt_type(view_step, view_step, number).
+opt_type(jitter,    jitter,    nonneg).
 opt_type(min_area,  min_area,  number).
 opt_type(k,         k,         number).
 opt_type(min_segment, min_segment, number).
@@ -72,7 +79,17 @@ opt_help(clean,     "Shrink/grow iterations (1)").
 opt_help(scale,     "mm per pixel: camera coordinates from the corner").
 opt_help(calibration, "SX,SY,U0,V0[,DEG]: camera = Rot(DEG) ((x - U0) SX, \c
                        (y - V0) SY)").
-opt_help(perimeter, "Chain count weighting (raw)").
+opt_help(perimeter, "Perimeter estimator: smooth (default), corner, raw, \c
+                     corrected").
+opt_help(min_hole,  "Holes under this many pixels are filled (4)").
+opt_help(min_hole_fraction, "Holes under this fraction of the object are \c
+                             filled (0.001)").
+opt_help(accept,    "Identify by distance (default) or by the box of \c
+                     ranges").
+opt_help(reject,    "Distance beyond which an object is UNKNOWN (5)").
+opt_help(angles,    "teach: the true angle of each image, A1,A2,...").
+opt_help(view_step, "teach: synthesised views every this many degrees (15)").
+opt_help(jitter,    "teach: threshold jitter of the views, grey levels (10)").
 opt_help(min_area,  "Ignore blobs under this many pixels").
 opt_help(k,         "SYMM circle constant K").
 opt_help(min_segment, "SYMM lower bound on a segment (radians, 0.05)").
@@ -144,11 +161,13 @@ must_have_args_(Args) :-
                  *******************************/
 
 % --threshold=N|otsu --invert --clean=N --scale=S or
-% --calibration=SX,SY,U0,V0 --perimeter=corrected
-% --min_area=A --k=K --min_segment=R --library=F
+% --calibration=SX,SY,U0,V0 --perimeter=smooth|corner|raw|corrected
+% --min_area=A --min_hole=N --min_hole_fraction=F --accept=distance|box
+% --reject=R --k=K --min_segment=R --library=F
 analysis_options_(Options, AOpts) :-
     foldl(analysis_option_(Options),
-          [threshold, invert, clean, perimeter, min_area], [], A0),
+          [threshold, invert, clean, perimeter, min_area, min_hole,
+           min_hole_fraction, accept, reject], [], A0),
     (   option(calibration(C), Options)
     ->  calibration_option_(C, Cal),
         A1 = [calibration(Cal)|A0]
@@ -307,7 +326,8 @@ teach_record_([], Options, Record) :-
     teach_options_(Options, TOpts),
     vision_teach_silhouette(Name, Silhouette, Record,
                             [scale(Scale), image(W, H)|TOpts]).
-% From image files, one object in each.
+% From image files, one object in each, at any angles (--angles=A1,...
+% the true ones), with synthesised views (vision_teach_images/4).
 teach_record_(Images, Options, Record) :-
     must_have_args_(Images),
     (   option(name(Name), Options)
@@ -322,18 +342,41 @@ teach_record_(Images, Options, Record) :-
     ->  AOpts = [symm(K, MinSeg)|AOpts0]
     ;   AOpts = AOpts0
     ),
-    maplist(shot_blob_(AOpts), Images, Blobs),
-    vision_teach(Name, Blobs, Record, TOpts).
+    (   option(angles(AnglesA), Options)
+    ->  angles_option_(AnglesA, Angles, Images),
+        AngleOpts = [angles(Angles)]
+    ;   AngleOpts = []
+    ),
+    findall(O, ( member(O, Options),
+                 functor(O, N, 1),
+                 memberchk(N, [view_step, jitter]) ),
+            ViewOpts),
+    append([AngleOpts, ViewOpts, TOpts, AOpts], Opts),
+    setup_call_cleanup(
+        maplist(read_image_, Images, Imgs),
+        catch(vision_teach_images(Name, Imgs, Record, Opts),
+              error(tskmstr(no_object_in(Img)), _),
+              ( nth1(I, Imgs, Img),
+                nth1(I, Images, File),
+                throw(error(tskmstr(no_object_in(File)), _)) )),
+        maplist(vision_image_close, Imgs)).
 
-% The largest blob that does not touch the edge.
-shot_blob_(AOpts, File, Blob) :-
-    image_blobs_(File, AOpts, Blobs),
-    include([B]>>get_dict(touches_border, B, false), Blobs, Inside),
-    (   Inside == []
-    ->  throw(error(tskmstr(no_object_in(File)), _))
-    ;   map_list_to_pairs([B, A]>>(get_dict(area, B, A0), A is -A0),
-                          Inside, Pairs),
-        keysort(Pairs, [_-Blob|_])
+read_image_(File, Image) :-
+    vision_image_read(File, Image).
+
+% --angles=A1,A2,...: one number per image
+angles_option_(A, Angles, Images) :-
+    (   atom_number(A, N)
+    ->  Angles = [N]
+    ;   atomic_list_concat(Parts, ',', A),
+        maplist([P, N]>>atom_number(P, N), Parts, Angles)
+    ->  true
+    ;   domain_error(visys_angles, A)
+    ),
+    length(Images, NI),
+    (   length(Angles, NI)
+    ->  true
+    ;   domain_error(visys_angles_per_image, A)
     ).
 
                  /*******************************
