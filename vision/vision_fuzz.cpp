@@ -120,6 +120,12 @@ int main(int argc, char **argv)
     lib[0].area = {0, 1e9}; lib[0].perimeter = {0, 1e9};
     lib[0].i1 = {0, 1e9}; lib[0].s1 = {0, 1e9}; lib[0].density = {0, 1e9};
     lib[0].method = Method::Symm;
+    for (int k = 0; k < NFeatures; ++k) {
+        lib[0].spread[k].have = true;
+        lib[0].spread[k].mean = 1;
+        lib[0].spread[k].sd = 0;          // the floors must hold
+    }
+    lib[0].hole_fractions.resize(2);
     int mismatches = 0, exceptions = 0;
     long blobs = 0;
     for (int f = 0; f < frames; ++f) {
@@ -169,13 +175,27 @@ int main(int argc, char **argv)
                 blobs += long(r.features.size());
                 for (const Features &ft : r.features) orient_all(ft, {});
             }
+            // turned views of the largest object (teaching), garbage too
+            ViewOptions vo;
+            vo.angles = {0.0, 33.3, -90.0, 181.5};
+            vo.jitters = {-10, 0, 10};
+            vo.bilinear = f & 2;
+            vo.blur = f & 4;
+            vo.noise = (f % 5) * 0.002;
+            vo.seed = g();
+            for (const cv::Mat *m : {&img, &grey})
+                for (const Features &ft : views(*m, po, d, vo)) {
+                    identify(ft, lib);
+                    ++blobs;
+                }
         } catch (const std::exception &e) {
             ++exceptions;
             std::printf("exception: frame %d (%dx%d): %s\n", f, w, h,
                         e.what());
         }
     }
-    std::printf("vision fuzz: %d frames, %ld blobs analysed, %d labelling "
+    std::printf("vision fuzz: %d frames, %ld blobs analysed (and views), "
+                "%d labelling "
                 "mismatches with OpenCV, %d exceptions\n",
                 frames, blobs, mismatches, exceptions);
     return mismatches || exceptions ? 1 : 0;

@@ -188,15 +188,6 @@ int threshold_of(const cv::Mat &grey, const PrepareOptions &opt)
 
 namespace {
 
-cv::Mat threshold_grey(const cv::Mat &grey, int t, bool invert)
-{
-    cv::Mat bin;
-    int type = invert ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY;
-    // 'on' when grey >= t (inverted: grey < t)
-    cv::threshold(grey, bin, t - 1, 255, type);
-    return bin;
-}
-
 void set_gap_pixels(cv::Mat &img, const Gap &g, uchar v)
 {
     std::memset(img.ptr<uchar>(g.y) + g.x0, v, size_t(g.x1 - g.x0));
@@ -221,9 +212,8 @@ bool repair_holes(const cv::Mat &B, Labelling &lb,
                   const std::vector<std::vector<int>> &bgaps,
                   const std::vector<char> &is_big,
                   const std::vector<int> &grow, cv::Mat &F,
-                  const PrepareOptions &opt, bool last)
+                  const PrepareOptions &opt, bool last, Labelling &lf)
 {
-    Labelling lf;
     label(F, true, lf);
     const int nbh = int(lb.hole_root.size()), nfh = int(lf.hole_root.size());
     if (nbh == 0 && nfh == 0) return false;
@@ -339,13 +329,22 @@ int gap_root(Labelling &lab, int g)
 } // namespace
 
 cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt,
-                std::vector<DroppedHole> *dropped)
+                std::vector<DroppedHole> *dropped, Labelling *final_lab)
 {
     CV_Assert(!image.empty());
     cv::Mat grey = to_grey(image);
-    cv::Mat bin = threshold_grey(grey, threshold_of(grey, opt), opt.invert);
+    // kept from call to call so that a frame does not allocate (the heap
+    // would grow and shrink by them at every frame)
+    static thread_local cv::Mat bin, tmp;
+    static thread_local Labelling lb, lf_own;
+    {
+        const int type = opt.invert ? cv::THRESH_BINARY_INV
+                                    : cv::THRESH_BINARY;
+        // 'on' when grey >= t (inverted: grey < t)
+        cv::threshold(grey, bin, threshold_of(grey, opt) - 1, 255, type);
+    }
     if (dropped) dropped->clear();
-    Labelling lb;
+    Labelling &lf = final_lab ? *final_lab : lf_own;
     label(bin, true, lb);
     std::vector<std::vector<int>> bgaps = hole_gaps(lb);
     // the raw holes under the minimum area: dropped, whatever the
@@ -362,9 +361,12 @@ cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt,
                     for (int g : bgaps[hi.id])
                         set_gap_pixels(bin, lb.gaps[g], 255);
             }
-    if (opt.clean <= 0) return bin;
+    if (opt.clean <= 0) {
+        if (final_lab) label(bin, true, *final_lab);
+        return bin.clone();
+    }
     cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-    cv::Mat tmp, F;
+    cv::Mat F;
     // Opening: shrink with an 'off' border so specks on the edge
     // vanish too, then grow back.
     cv::erode(bin, tmp, k, {-1, -1}, opt.clean, cv::BORDER_CONSTANT,
@@ -384,9 +386,12 @@ cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt,
         grow[lb.gaps[g].y] = g;
     for (int y = bin.rows - 1; y >= 0; --y)
         if (grow[y] > grow[y + 1]) grow[y] = grow[y + 1];
-    for (int round = 0; round < 4; ++round)
-        if (!repair_holes(bin, lb, bgaps, is_big, grow, F, opt, round == 3))
-            break;
+    bool changed = true;
+    for (int round = 0; round < 4 && changed; ++round)
+        changed = repair_holes(bin, lb, bgaps, is_big, grow, F, opt,
+                               round == 3, lf);
+    // lf is F's labelling unless the last round changed F
+    if (final_lab && changed) label(F, true, *final_lab);
     return F;
 }
 
@@ -712,46 +717,48 @@ double smooth_length(const std::vector<cv::Point> &chain, double window)
 {
     const int n0 = int(chain.size());
     if (n0 < 2) return 0;
-    // resample every half pixel of arc
-    const double step = 0.5;
-    std::vector<cv::Point2d> r;
-    r.reserve(size_t(3 * n0));
+    // resample every pixel of arc
+    const double step = 1.0;
+    static thread_local std::vector<cv::Point2d> r;
+    r.clear();
     double t0 = 0;
     for (int i = 0; i < n0; ++i) {
         const cv::Point2d a = chain[i], b = chain[(i + 1) % n0];
-        const double l = std::hypot(b.x - a.x, b.y - a.y);
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        const double l = (dx != 0 && dy != 0) ? 1.4142135623730951
+                       : std::fabs(dx) + std::fabs(dy);
+        const double ux = dx / l, uy = dy / l;
         double t = t0;
-        for (; t < l; t += step) r.push_back(a + (b - a) * (t / l));
+        for (; t < l; t += step) r.emplace_back(a.x + ux * t, a.y + uy * t);
         t0 = t - l;
     }
     const int n = int(r.size());
     if (n < 3) return 0;
     int k = int(window / step / 2 + 0.5);
     if (2 * k + 1 > n) k = (n - 1) / 2;
-    // moving average over 2k + 1 samples (prefix sums, cyclic)
-    std::vector<double> px(n + 1, 0), py(n + 1, 0);
-    for (int i = 0; i < n; ++i) {
-        px[i + 1] = px[i] + r[i].x;
-        py[i + 1] = py[i] + r[i].y;
+    // moving average over 2k + 1 samples, a running sum round the loop;
+    // the samples are extended by the first 2k + 1 so that no index wraps
+    for (int j = 0; j <= 2 * k; ++j) r.push_back(r[j]);
+    const cv::Point2d *q = r.data();
+    double sx = 0, sy = 0;
+    for (int j = 0; j <= 2 * k; ++j) {
+        sx += q[j].x;
+        sy += q[j].y;
     }
-    auto sum = [&](const std::vector<double> &p, int a, int b) {
-        // samples a .. b inclusive, cyclic, b - a < n
-        double s = 0;
-        if (a < 0) { s += p[n] - p[n + a]; a = 0; }
-        if (b >= n) { s += p[b - n + 1]; b = n - 1; }
-        return s + p[b + 1] - p[a];
-    };
-    const double w = 2 * k + 1;
-    double L = 0, qx0 = 0, qy0 = 0, qxp = 0, qyp = 0;
-    for (int i = 0; i < n; ++i) {
-        const double qx = sum(px, i - k, i + k) / w,
-                     qy = sum(py, i - k, i + k) / w;
-        if (i == 0) { qx0 = qx; qy0 = qy; }
-        else L += std::hypot(qx - qxp, qy - qyp);
+    const double iw = 1.0 / (2 * k + 1);
+    const double qx0 = sx * iw, qy0 = sy * iw;
+    double L = 0, qxp = qx0, qyp = qy0;
+    for (int i = 1; i < n; ++i) {
+        // the window over samples i .. i + 2k
+        sx += q[i + 2 * k].x - q[i - 1].x;
+        sy += q[i + 2 * k].y - q[i - 1].y;
+        const double qx = sx * iw, qy = sy * iw;
+        const double ex = qx - qxp, ey = qy - qyp;
+        L += std::sqrt(ex * ex + ey * ey);     // not hypot: 5 times slower
         qxp = qx;
         qyp = qy;
     }
-    return L + std::hypot(qx0 - qxp, qy0 - qyp);
+    return L + std::sqrt((qx0 - qxp) * (qx0 - qxp) + (qy0 - qyp) * (qy0 - qyp));
 }
 
 std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
@@ -1090,8 +1097,9 @@ std::vector<double> hole_fractions(const Features &f)
 }
 } // namespace
 
-double record_distance(const Features &f, const ShapeRecord &r, int *worst,
-                       double *worst_z)
+namespace {
+double distance_with(const Features &f, const std::vector<double> &hf,
+                     const ShapeRecord &r, int *worst, double *worst_z)
 {
     double ss = 0, wz = -1;
     int n = 0, w = -1;
@@ -1107,17 +1115,21 @@ double record_distance(const Features &f, const ShapeRecord &r, int *worst,
         if (!(sd > 0)) sd = 1e-12;
         add((feature_value(f, k) - s.mean) / sd, k);
     }
-    if (!r.hole_fractions.empty()) {
-        std::vector<double> hf = hole_fractions(f);
-        for (size_t i = 0; i < r.hole_fractions.size() && i < hf.size(); ++i) {
-            const Spread &s = r.hole_fractions[i];
-            double sd = std::max(s.sd, hole_sd_floor(s.mean));
-            add((hf[i] - s.mean) / sd, NFeatures + int(i));
-        }
+    for (size_t i = 0; i < r.hole_fractions.size() && i < hf.size(); ++i) {
+        const Spread &s = r.hole_fractions[i];
+        const double sd = std::max(s.sd, hole_sd_floor(s.mean));
+        add((hf[i] - s.mean) / sd, NFeatures + int(i));
     }
     if (worst) *worst = w;
     if (worst_z) *worst_z = wz;
     return n > 0 ? std::sqrt(ss / n) : 0.0;
+}
+} // namespace
+
+double record_distance(const Features &f, const ShapeRecord &r, int *worst,
+                       double *worst_z)
+{
+    return distance_with(f, hole_fractions(f), r, worst, worst_z);
 }
 
 Identification identify(const Features &f,
@@ -1130,12 +1142,13 @@ Identification identify(const Features &f,
         return id;
     }
     double best = 0;
+    const std::vector<double> hf = hole_fractions(f);
     for (size_t i = 0; i < library.size(); ++i) {
         const ShapeRecord &s = library[i];
         if (s.holes != int(f.holes.size())) continue;
         int w;
         double wz;
-        const double d = record_distance(f, s, &w, &wz);
+        const double d = distance_with(f, hf, s, &w, &wz);
         if (id.nearest < 0 || d < id.distance) {
             id.nearest = int(i);
             id.distance = d;
@@ -1171,8 +1184,8 @@ Result analyse(const cv::Mat &image, const PrepareOptions &prep,
 {
     Result res;
     std::vector<DroppedHole> dropped;
-    cv::Mat bin = prepare(image, prep, &dropped);
-    Labelling lab = label(bin, true);
+    static thread_local Labelling lab;
+    cv::Mat bin = prepare(image, prep, &dropped, &lab);
     res.features = describe(bin, lab, desc, &dropped);
     res.ids.reserve(res.features.size());
     for (const Features &f : res.features)

@@ -64,8 +64,11 @@ struct DroppedHole { int x, y; double area; };
 // image lacks (a pocket sealed by the closing is opened again) and never
 // loses a hole of at least the minimum area; smaller holes are filled
 // and listed in dropped when given.
+// With final_lab, that image's labelling (with holes) is left there too.
+struct Labelling;
 cv::Mat prepare(const cv::Mat &image, const PrepareOptions &opt,
-                std::vector<DroppedHole> *dropped = nullptr);
+                std::vector<DroppedHole> *dropped = nullptr,
+                Labelling *final_lab = nullptr);
 
 // The 8-bit grey image prepare() thresholds, and the threshold it uses
 // (Otsu's when opt.threshold < 0).
