@@ -296,19 +296,13 @@ run_(Views, How, Rows) :-
                     Rs \== [] ),
             Rows).
 
-test(turned_taught_from_one_view,
-     [forall(member(How, [drawn, nearest, bilinear, noise, threshold,
-                          blur]))]) :-
-    run_(one, How, Rows),
-    format(atom(L), "taught from 0 degrees, shown ~w", [How]),
-    report_(L, Rows),
-    forall(member(S-Rs, Rows), targets_met_(S, Rs)).
-
-test(turned_taught_from_four_views,
-     [forall(member(How, [drawn, nearest, bilinear, noise, threshold,
-                          blur]))]) :-
-    run_(four, How, Rows),
-    format(atom(L), "taught from 0, 90, 180, 270 degrees, shown ~w", [How]),
+test(turned_parts_named_and_oriented,
+     [forall(( member(Views, [one, four]),
+               member(How, [drawn, nearest, bilinear, noise, threshold,
+                            blur]) ))]) :-
+    run_(Views, How, Rows),
+    angles_(Views, Taught),
+    format(atom(L), "taught from ~w degrees, shown ~w", [Taught, How]),
     report_(L, Rows),
     forall(member(S-Rs, Rows), targets_met_(S, Rs)).
 

@@ -597,6 +597,23 @@ foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
     GUARD_END
 }
 
+int get_number(term_t t, double *v) { return PL_get_float_ex(t, v); }
+int get_number(term_t t, int *v) { return PL_get_integer_ex(t, v); }
+
+// A Prolog list of numbers (floats or integers, by T).
+template <typename T>
+int get_number_list(term_t list, std::vector<T> &out)
+{
+    term_t l = PL_copy_term_ref(list), h = PL_new_term_ref();
+    out.clear();
+    while (PL_get_list(l, h, l)) {
+        T v;
+        if (!get_number(h, &v)) return FALSE;
+        out.push_back(v);
+    }
+    return PL_get_nil_ex(l);
+}
+
 // vision_views_(+Image, +Params, +Angles,
 //               +view(Jitters, Bilinear, Noise, Blur, Seed), +Library,
 //               +HaveLibrary, -Blobs): the largest object of Image seen
@@ -632,22 +649,9 @@ foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
     vo.bilinear = bil != 0;
     vo.blur = blur != 0;
     vo.seed = uint32_t(seed);
-    term_t l = PL_copy_term_ref(tangles), h = PL_new_term_ref();
-    vo.angles.clear();
-    while (PL_get_list(l, h, l)) {
-        double d;
-        if (!PL_get_float_ex(h, &d)) return FALSE;
-        vo.angles.push_back(d);
-    }
-    if (!PL_get_nil_ex(l)) return FALSE;
-    l = PL_copy_term_ref(tjit);
-    vo.jitters.clear();
-    while (PL_get_list(l, h, l)) {
-        int j;
-        if (!PL_get_integer_ex(h, &j)) return FALSE;
-        vo.jitters.push_back(j);
-    }
-    if (!PL_get_nil_ex(l)) return FALSE;
+    if (!get_number_list(tangles, vo.angles) ||
+        !get_number_list(tjit, vo.jitters))
+        return FALSE;
     std::vector<Features> fs = views(*m, prep, desc, vo);
     if (PL_handle_signals() < 0) return FALSE;
     ListBuilder out(tblobs);

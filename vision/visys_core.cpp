@@ -706,7 +706,8 @@ double perimeter_of(const ChainCounts &c, int holes, PerimeterWeights w,
     } else if (w == PerimeterWeights::Corner) {
         // Vossepoel and Smeulders (1982): 0.980 per even code, 1.406
         // per odd code, -0.091 per corner; the same half-pixel offset.
-        p = 0.980 * (c.nx * sx + c.ny * sy) + 1.406 * c.nd * sd / std::sqrt(2.0)
+        p = 0.980 * (c.nx * sx + c.ny * sy)
+            + 1.406 * c.nd * sd / std::sqrt(2.0)
             - 0.091 * c.nc * std::sqrt(sx * sy)
             + half_turn * (1.0 - double(holes));
     }
@@ -758,7 +759,8 @@ double smooth_length(const std::vector<cv::Point> &chain, double window)
         qxp = qx;
         qyp = qy;
     }
-    return L + std::sqrt((qx0 - qxp) * (qx0 - qxp) + (qy0 - qyp) * (qy0 - qyp));
+    const double ex = qx0 - qxp, ey = qy0 - qyp;
+    return L + std::sqrt(ex * ex + ey * ey);
 }
 
 std::vector<Features> describe(const cv::Mat &binary, const Labelling &lab,
