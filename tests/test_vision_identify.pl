@@ -297,4 +297,112 @@ test(teach_ranges_mean_two_sd) :-
     assertion(abs(PLo - 3.96) < 1e-9),
     assertion(abs(PHi - 4.04) < 1e-9).
 
+% Distance identification: a record taught from views of one image
+% names the object; reject(R) below its distance leaves it UNKNOWN, with
+% the nearest record and the distance still reported.
+bar_image_(Deg, I) :-
+    vision_render_image(200, 100, [rect(100.3, 50.2, 60, 20, Deg)], I, []).
+
+test(reject_threshold) :-
+    setup_call_cleanup(bar_image_(0, I0),
+                       vision_teach_images(bar, [I0], R, [view_step(30)]),
+                       vision_image_close(I0)),
+    setup_call_cleanup(
+        bar_image_(40, I),
+        ( vision_blobs(I, [B1], [library([R])]),
+          vision_blobs(I, [B2], [library([R]), reject(0.01)]) ),
+        vision_image_close(I)),
+    assertion(B1.name == bar),
+    assertion(B1.distance < 5),
+    assertion(B2.name == 'UNKNOWN'),
+    assertion(B2.nearest == bar),
+    assertion(B2.distance =:= B1.distance).
+
+% No record with the object's hole count: nothing is nearest.
+test(no_record_with_those_holes) :-
+    setup_call_cleanup(bar_image_(0, I0),
+                       vision_teach_images(bar, [I0], R, [view_step(30)]),
+                       vision_image_close(I0)),
+    setup_call_cleanup(
+        vision_render_image(200, 100, [circle(100, 50, 30),
+                                       hole(circle(100, 50, 10))], I, []),
+        vision_blobs(I, [B], [library([R])]),
+        vision_image_close(I)),
+    assertion(B.name == 'UNKNOWN'),
+    assertion(B.nearest == none),
+    assertion(B.distance == none).
+
+test(teach_images_record_has_spread) :-
+    setup_call_cleanup(bar_image_(10, I0),
+                       vision_teach_images(bar, [I0], shape(bar, Props),
+                                           [view_step(45), angles([10])]),
+                       vision_image_close(I0)),
+    memberchk(spread(Spread), Props),
+    forall(member(F, [area, i1, ecc, s1, density]),
+           ( T =.. [F, M, Sd], memberchk(T, Spread),
+             assertion(M > 0), assertion(Sd >= 0) )),
+    memberchk(area(Lo, Hi), Props),
+    assertion(Lo < Hi),
+    memberchk(offset(O), Props),
+    assertion(abs(O) < 1).
+
+test(teach_images_needs_an_image,
+     [error(domain_error(vision_teach_shots, []))]) :-
+    vision_teach_images(x, [], _, []).
+
+test(teach_images_needs_an_object,
+     [error(tskmstr(no_object_in(_)))]) :-
+    setup_call_cleanup(vision_render_image(50, 50, [], I, []),
+                       vision_teach_images(x, [I], _, []),
+                       vision_image_close(I)).
+
+test(views_need_angles, [error(existence_error(option, angles))]) :-
+    setup_call_cleanup(bar_image_(0, I),
+                       vision_views(I, _, []),
+                       vision_image_close(I)).
+
+test(views_bad_interpolation,
+     [error(type_error(oneof([nearest, bilinear]), cubic))]) :-
+    setup_call_cleanup(bar_image_(0, I),
+                       vision_views(I, _, [angles([0]),
+                                           interpolation(cubic)]),
+                       vision_image_close(I)).
+
+% A view turned by a right angle is the image turned by vision_turn/4.
+test(views_and_turn_agree) :-
+    setup_call_cleanup(bar_image_(20, I),
+                       ( vision_views(I, [V], [angles([90])]),
+                         vision_turn(I, 90, T, []),
+                         vision_blobs(T, [B], []),
+                         vision_image_close(T) ),
+                       vision_image_close(I)),
+    assertion(abs(V.area - B.area) =< 2),
+    assertion(abs(V.orientation - B.orientation) < 0.5),
+    E is B.orientation - (20 + 90),
+    assertion(abs(E - 180*round(E/180)) < 0.5).
+
+test(turn_keeps_size_at_right_angles) :-
+    setup_call_cleanup(bar_image_(0, I),
+                       ( vision_turn(I, 90, T, []),
+                         vision_image_size(T, W, H),
+                         vision_image_close(T) ),
+                       vision_image_close(I)),
+    assertion([W, H] == [100, 200]).
+
+test(box_acceptance_on_request) :-
+    setup_call_cleanup(bar_image_(0, I0),
+                       vision_teach_images(bar, [I0], R, [view_step(30)]),
+                       vision_image_close(I0)),
+    R = shape(bar, Props0),
+    % a box that misses the area but a spread that takes it
+    selectchk(area(_, _), Props0, area(1, 2), Props),
+    setup_call_cleanup(
+        bar_image_(40, I),
+        ( vision_blobs(I, [B1], [library([shape(bar, Props)])]),
+          vision_blobs(I, [B2], [library([shape(bar, Props)]),
+                                 accept(box)]) ),
+        vision_image_close(I)),
+    assertion(B1.name == bar),
+    assertion(B2.name == 'UNKNOWN').
+
 :- end_tests(vision_identify).
