@@ -405,4 +405,28 @@ test(box_acceptance_on_request) :-
     assertion(B1.name == bar),
     assertion(B2.name == 'UNKNOWN').
 
+% SYMM's parameters come from the method: the T section taught from one
+% image at 0 degrees gets its offset (-90: the stem along -y) and is
+% named at 70 degrees with its angle.
+test(teach_images_symm_method) :-
+    silhouette_(t_section, S),
+    vision_silhouette_shapes(S, place(250.3, 80.4, 0), 1.25, Sh0),
+    vision_silhouette_shapes(S, place(250.7, 80.1, 70), 1.25, Sh1),
+    cal_(Cal),
+    setup_call_cleanup(
+        vision_render_image(512, 160, Sh0, I0, []),
+        vision_teach_images(t_section, [I0], R,
+                            [ method(symm(3.0, 0.05)), angles([0]),
+                              view_step(30), calibration(Cal) ]),
+        vision_image_close(I0)),
+    R = shape(_, Props),
+    memberchk(offset(O), Props),
+    assertion(abs(O + 90) < 1),
+    setup_call_cleanup(
+        vision_render_image(512, 160, Sh1, I1, []),
+        vision_blobs(I1, [B], [library([R]), calibration(Cal)]),
+        vision_image_close(I1)),
+    assertion(B.name == t_section),
+    assertion(abs(B.orientation - 70) < 1.5).
+
 :- end_tests(vision_identify).

@@ -314,14 +314,21 @@ grab_(Source, _, _, _) :-
 %       'S1' (P^2/(4 pi A)), groover (P^2/A), density, bbox
 %       ([Xmin,Ymin,Xmax,Ymax] pixels), touches_border (true/false),
 %       orientations (orient{hole, prax, max, min, symm}: degrees or none),
-%       orientation (prax, degrees or none).
+%       orientation (prax, degrees or none), corners (the chain's corner
+%       count), ecc (sqrt(I2)/I1), dropped_holes (holes under the
+%       minimum that were filled).
 %
 %   With option library(Library) each blob also has `name` (a record's
 %   name or 'UNKNOWN'; an object touching the edge is always 'UNKNOWN':
 %   identification refuses it), `candidates` (every record that matched;
 %   more than one is an ambiguity, resolved by the closest normalised
 %   distance) and `orientation` by the record's method, less the record's
-%   offset(Deg).
+%   offset(Deg); `nearest` (the closest record with the object's hole
+%   count, or none), its `distance` (the RMS of the features' deviations
+%   in units of the record's spread; the object is that record's when it
+%   is at most reject(R), 5.0, or with accept(box) when every range of
+%   the record holds), `worst` and `worst_z` (the feature that missed
+%   most and by how many deviations).
 %
 %   @error tskmstr(vision_failure(Message)) if OpenCV fails
 
@@ -877,8 +884,9 @@ vision_turn(Image, Deg, Turned, Options) :-
 %   resampled at each angle with a random sub-pixel shift, thresholded
 %   at the image's own threshold (threshold(N) or Otsu's) plus each
 %   jitter, pixel noise added, then cleaned and described as any frame.
-%   Blobs has one blob dict (as vision_blobs/3, without a library) per
-%   angle and jitter whose object stays clear of the edge.  Options:
+%   Blobs has one blob dict (as vision_blobs/3) per angle and jitter
+%   whose object stays clear of the edge; positions are in the view's
+%   own canvas.  Options:
 %   angles(Degs) (required; image frame, +x towards +y), jitter(Levels)
 %   ([0]), interpolation(nearest|bilinear) (bilinear), noise(P) (0),
 %   blur(Bool) (a 3x3 box blur before the threshold, false), seed(S)
@@ -955,7 +963,11 @@ vision_teach_images(Name, Images, Record, Options) :-
     option(seed(Seed), Options, 1),
     exclude([O]>>( functor(O, F, _),
                    memberchk(F, [library, angles, noise, seed, jitter]) ),
-            Options, AOpts),
+            Options, AOpts0),
+    (   option(method(symm(K, MinSeg)), Options)
+    ->  AOpts = [symm(K, MinSeg)|AOpts0]
+    ;   AOpts = AOpts0
+    ),
     Last is 360 - Step/2,
     findall(A, ( between(0, 1000, I), A is I*Step, A < Last ), Angles),
     NegJ is -J,
