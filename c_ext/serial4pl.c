@@ -13,6 +13,12 @@
         pty_open_(+Baud, -In, -Out, -SlaveName, -SlaveFd)
         fd_close_(+Fd)
         serial_flush_input_(+Stream)
+
+    A failed system call raises error(tskmstr(native(serial4pl, Call,
+    Detail)), _) (native_error.h), Call the call (open, tcsetattr, fcntl,
+    openpty, dup, close) and Detail "Culprit: strerror(errno)"; no memory
+    for a stream is native(serial4pl, memory, _).  A missing device and a
+    refused permission stay ISO errors (existence_error, permission_error).
 */
 #define _GNU_SOURCE
 #include <SWI-Stream.h>
@@ -23,6 +29,10 @@
 #include <string.h>
 #include <termios.h>
 #include <unistd.h>
+
+#include "native_error.h"
+
+#define LIBRARY "serial4pl"
 
 static int
 speed_of(int baud, speed_t *sp)
@@ -40,20 +50,8 @@ speed_of(int baud, speed_t *sp)
 }
 
 static int
-errno_error(const char *action, term_t culprit, int err)
-{ term_t ex;
-  atom_t msg = PL_new_atom(strerror(err));
-  int rc = ( (ex = PL_new_term_ref()) &&
-             PL_unify_term(ex,
-                           PL_FUNCTOR_CHARS, "error", 2,
-                             PL_FUNCTOR_CHARS, "io_error", 2,
-                               PL_CHARS, action,
-                               PL_TERM, culprit,
-                             PL_FUNCTOR_CHARS, "context", 2,
-                               PL_VARIABLE,
-                               PL_ATOM, msg) );
-  PL_unregister_atom(msg);
-  return rc ? PL_raise_exception(ex) : FALSE;
+errno_error(const char *call, const char *culprit, int err)
+{ return tskmstr_native_errno(LIBRARY, call, culprit, err);
 }
 
 /* Raw mode: the full set that stty ... raw -echo clocal cread -crtscts
@@ -90,16 +88,17 @@ unify_fd_streams(int fd, term_t in, term_t out)
   IOSTREAM *si, *so;
 
   if ( fd2 < 0 )
-  { close(fd);
-    return FALSE;
+  { int err = errno;
+    close(fd);
+    return errno_error("dup", NULL, err);
   }
   if ( !(si = Sfdopen(fd, "rb")) )
   { close(fd); close(fd2);
-    return FALSE;
+    return tskmstr_native_error(LIBRARY, "memory", "Sfdopen: no stream");
   }
   if ( !(so = Sfdopen(fd2, "wb")) )
   { Sclose(si); close(fd2);
-    return FALSE;
+    return tskmstr_native_error(LIBRARY, "memory", "Sfdopen: no stream");
   }
   si->encoding = ENC_OCTET;
   so->encoding = ENC_OCTET;
@@ -150,18 +149,22 @@ serial_open(term_t path, term_t baud, term_t bits, term_t parity,
       return PL_existence_error("serial_device", path);
     if ( err == EACCES )
       return PL_permission_error("open", "serial_device", path);
-    return errno_error("open", path, err);
+    return errno_error("open", p, err);
   }
   if ( isatty(fd) )
   { if ( set_raw(fd, sp, nb, par, ns) != 0 )
     { int err = errno;
       close(fd);
-      return errno_error("tcsetattr", path, err);
+      return errno_error("tcsetattr", p, err);
     }
     tcflush(fd, TCIOFLUSH);             /* stale bytes from before the open */
   }
   { int fl = fcntl(fd, F_GETFL);
-    fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    if ( fl < 0 || fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) < 0 )
+    { int err = errno;
+      close(fd);
+      return errno_error("fcntl", p, err);
+    }
   }
   return unify_fd_streams(fd, in, out);
 }
@@ -180,13 +183,13 @@ pty_open(term_t baud, term_t in, term_t out, term_t name, term_t slavefd)
   if ( !speed_of(b, &sp) )
     return PL_domain_error("baud_rate", baud);
   if ( openpty(&master, &slave, sname, NULL, NULL) != 0 )
-    return errno_error("openpty", baud, errno);
+    return errno_error("openpty", NULL, errno);
   fcntl(master, F_SETFD, FD_CLOEXEC);
   fcntl(slave, F_SETFD, FD_CLOEXEC);
   if ( set_raw(slave, sp, 8, 'n', 1) != 0 )
   { int err = errno;
     close(master); close(slave);
-    return errno_error("tcsetattr", baud, err);
+    return errno_error("tcsetattr", sname, err);
   }
   if ( !PL_unify_chars(name, PL_ATOM|REP_MB, (size_t)-1, sname) ||
        !PL_unify_integer(slavefd, slave) )
@@ -203,7 +206,11 @@ fd_close(term_t fdt)
   if ( !PL_get_integer_ex(fdt, &fd) )
     return FALSE;
   if ( close(fd) != 0 )
-    return errno_error("close", fdt, errno);
+  { int err = errno;
+    char culprit[32];
+    snprintf(culprit, sizeof culprit, "fd %d", fd);
+    return errno_error("close", culprit, err);
+  }
   return TRUE;
 }
 

@@ -21,6 +21,7 @@
             robot_load/2,           % +File, -Robot
             robot_property/2,       % +Robot, ?Property
             robot_motion_time/4,    % +Robot, +From, +To, -Seconds
+            robot_motion_time/5,    % +Robot, +From, +To, +Options, -Secs
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
             robot_tool_t6/3,        % +Robot, +G, -T6
@@ -39,6 +40,7 @@
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(paths).
+:- use_module(native).
 :- use_foreign_library(tskmstr_foreign(kinematics4pl)).
 
 /** <module> Homogeneous transforms and robot kinematics
@@ -57,6 +59,9 @@ instantiation or type error, a non-finite float a domain error.  They are
 det.  Predicates that rely on R being a rotation (ht_inverse/2,
 ht_xyzrpy/2, ht_euler/2, the IK) raise domain_error(orthonormal_ht, T)
 when R'R differs from I by more than 1e-5 in any entry or det R is not 1.
+Nothing thrown in C++ escapes: a failure below the foreign predicates
+(memory, a failed Eigen check) is error(tskmstr(native(kinematics4pl,
+What, Detail)), _) (prolog/native.pl, doc/interfaces.md).
 */
 
 %!  ht_identity(-T) is det.
@@ -618,6 +623,23 @@ robot_motion_time(Robot, From, To, Seconds) :-
     robot_speed_(Robot, gripper_speed, GS),
     foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Joints0, Joints, 0, Max),
     Seconds is max(Max / JS, abs(G - G0) / GS).
+
+%!  robot_motion_time(+Robot, +From, +To, +Options, -Seconds) is det.
+%
+%   As robot_motion_time/4 at speed(Percent) of the description's speeds
+%   (an option; default 100): the controller's `SPEED Percent`
+%   (doc/protocols.md).
+%   @error type_error(between(1, 100), Percent), and those of
+%          robot_motion_time/4
+
+robot_motion_time(Robot, From, To, Options, Seconds) :-
+    must_be(list, Options),
+    (   memberchk(speed(P), Options)
+    ->  must_be(between(1, 100), P)
+    ;   P = 100
+    ),
+    robot_motion_time(Robot, From, To, Full),
+    Seconds is Full * 100 / P.
 
 robot_speed_(Robot, Name, Speed) :-
     Property =.. [Name, Speed],
