@@ -22,33 +22,57 @@
             task_file_consult/4,       % +File, +Library0, -Library, -Count
             task_file_consult/5,       % +File, +KnownVerbs, +Library0,
                                        % -Library, -Count
+            task_file_consult/6,       % +File, +KnownVerbs, +Options,
+                                       % +Library0, -Library, -Count
+            task_file_consult_stream/7, % +In, +Name, +KnownVerbs, +Options,
+                                       % +Library0, -Library, -Count
+            task_file_max_bytes/1,     % -Bytes
+            task_file_max_depth/1,     % -Depth
             task_file_primitive_verbs/1 % -Verbs
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(listing)).
+:- use_module(library(assoc)).
+:- use_module(library(option)).
 :- use_module(task_library).
 :- use_module(primitive_forms, [primitive_verb/1]).
 
 %!  task_file_save(+File, +Library) is det.
 %
 %   Write all tasks of Library to File, atomically: the text goes to a
-%   file beside it which is then renamed over File, so a crash leaves
-%   either the old file or the new one whole.
+%   file beside it (`File.saving`) which is then renamed over File, so a
+%   crash leaves either the old file or the new one whole.  A directory
+%   as File is refused before anything is written; on any failure (a
+%   full disk, a folder that cannot be written) `File.saving` is removed
+%   and the error raised: File is as it was.
+%
+%   @error tskmstr(save_target_is_directory(File))
+%   @error the file system's error (the rename or the write)
 
 task_file_save(File, Lib) :-
     must_be(atom, File),
+    (   exists_directory(File)
+    ->  throw(error(tskmstr(save_target_is_directory(File)), _))
+    ;   true
+    ),
     task_library_tasks(Lib, Tasks),
     atom_concat(File, '.saving', Tmp),
-    setup_call_cleanup(
-        open(Tmp, write, Out, [encoding(utf8)]),
-        ( format(Out, "% TSKMSTR task library: one clause per taught \c
-                       task.~n~n", []),
-          task_file_write_tasks(Out, Tasks)
-        ),
-        close(Out)),
-    rename_file(Tmp, File).
+    catch(( setup_call_cleanup(
+                open(Tmp, write, Out, [encoding(utf8)]),
+                ( format(Out, "% TSKMSTR task library: one clause per taught \c
+                               task.~n~n", []),
+                  task_file_write_tasks(Out, Tasks),
+                  flush_output(Out)
+                ),
+                close(Out)),
+            rename_file(Tmp, File)
+          ),
+          E,
+          ( catch(delete_file(Tmp), _, true),
+            throw(E)
+          )).
 
 %!  task_file_write_tasks(+Stream, +Tasks) is det.
 %
@@ -83,15 +107,25 @@ body_conj_([G|Gs], (G, C)) :-
 
 %!  task_file_consult(+File, +Library0, -Library, -Count) is det.
 %!  task_file_consult(+File, +KnownVerbs, +Library0, -Library, -Count) is det.
+%!  task_file_consult(+File, +KnownVerbs, +Options, +Library0, -Library,
+%!                    -Count) is det.
 %
 %   Library is Library0 with the Count task clauses of File after the
 %   existing ones; a clause Library0 already has (a variant) is skipped
 %   and not counted.  A body goal must be the cut or a command template
 %   whose verb is in KnownVerbs, is taught in Library0 or has a clause
 %   in File.  Default KnownVerbs: the primitive verbs of table 5.5.
+%   Time is linear in the size of the file.  Options:
+%
+%     - progress(G): call(G, Clauses, Bytes, Total) every 2,000
+%       clauses of a file larger than 1 MB (Bytes read of Total);
+%     - max_bytes(M): refuse a larger file (default
+%       task_file_max_bytes/1).
 %
 %   @error tskmstr(bad_task_file(File, Line, Reason)) for the first
-%   refused term; Library0 is then not changed at all.
+%   refused term; Library0 is then not changed at all.  Reason
+%   too_deep: a term nested deeper than task_file_max_depth/1.
+%   @error tskmstr(task_file_too_large(File, Bytes, Max))
 %   @error existence_error(source_sink, File)
 
 task_file_consult(File, Lib0, Lib, N) :-
@@ -99,26 +133,60 @@ task_file_consult(File, Lib0, Lib, N) :-
     task_file_consult(File, Verbs, Lib0, Lib, N).
 
 task_file_consult(File, Known, Lib0, Lib, N) :-
+    task_file_consult(File, Known, [], Lib0, Lib, N).
+
+task_file_consult(File, Known, Options, Lib0, Lib, N) :-
     must_be(atom, File),
     must_be(list(atom), Known),
+    must_be(list, Options),
+    (   exists_file(File)
+    ->  true
+    ;   existence_error(source_sink, File)
+    ),
+    size_file(File, Size),
+    task_file_max_bytes(Max0),
+    option(max_bytes(Max), Options, Max0),
+    (   Size > Max
+    ->  throw(error(tskmstr(task_file_too_large(File, Size, Max)), _))
+    ;   true
+    ),
     setup_call_cleanup(
         open(File, read, In, [encoding(utf8)]),
-        read_clauses_(In, File, Clauses),
-        close(In)),
+        task_file_consult_stream(In, File, Known, [size(Size)|Options],
+                                 Lib0, Lib, N),
+        close(In)).
+
+%!  task_file_consult_stream(+In, +Name, +KnownVerbs, +Options, +Library0,
+%!                           -Library, -Count) is det.
+%
+%   task_file_consult/6 on the text of stream In, its errors naming Name
+%   (a journal's records are consulted so).  Option size(Bytes): the
+%   size for progress reports.
+
+task_file_consult_stream(In, File, Known, Options, Lib0, Lib, N) :-
+    must_be(list(atom), Known),
+    read_clauses_(In, File, Options, 0, Clauses),
     maplist(clause_head_verb_, Clauses, HeadVerbs),
     task_library_verbs(Lib0, Taught),
-    append([Known, Taught, HeadVerbs], AllVerbs),
+    append([Known, Taught, HeadVerbs], AllVerbs0),
+    sort(AllVerbs0, AllVerbs1),
+    findall(V-true, member(V, AllVerbs1), Pairs),
+    list_to_assoc(Pairs, AllVerbs),
     maplist(check_clause_(File, AllVerbs), Clauses, Tasks),
-    foldl(add_counting_, Tasks, Lib0-0, Lib-N).
+    task_library_add_all(Tasks, Lib0, Lib, N).
 
-% A clause the library already has (a variant) is not added again and
-% not counted (task_library_add/4).
-add_counting_(Task, Lib0-N0, Lib-N) :-
-    task_library_add(Task, Lib0, Lib, Added),
-    (   Added == added
-    ->  N is N0 + 1
-    ;   N = N0
-    ).
+%!  task_file_max_bytes(-Bytes) is det.
+%
+%   The largest task file consulted: 16 MB (about 50,000 clauses).
+
+task_file_max_bytes(16777216).
+
+%!  task_file_max_depth(-Depth) is det.
+%
+%   The deepest nesting of a term in a task file: 2,000 (a body of 2,000
+%   steps is a conjunction 2,000 deep).
+
+task_file_max_depth(2000).
 
 %!  task_file_primitive_verbs(-Verbs) is det.
 %
@@ -127,18 +195,63 @@ add_counting_(Task, Lib0-N0, Lib-N) :-
 task_file_primitive_verbs(Verbs) :-
     findall(V, primitive_verb(V), Verbs).
 
-read_clauses_(In, File, Clauses) :-
+read_clauses_(In, File, Options, K, Clauses) :-
+    line_count(In, Line0),
     catch(read_term(In, T, [variable_names(Names), syntax_errors(error),
                             term_position(Pos),
                             module(task_file_data_)]),
-          error(syntax_error(What), Context),
-          syntax_bad_(File, In, What, Context)),
+          Error,
+          read_failed_(File, In, Line0, Error)),
     (   T == end_of_file
     ->  Clauses = []
     ;   stream_position_data(line_count, Pos, Line),
+        (   task_file_max_depth(MaxD),
+            depth_within_(T, MaxD)
+        ->  true
+        ;   bad_(File, Line, too_deep)
+        ),
         Clauses = [c(Line, T, Names)|Rest],
-        read_clauses_(In, File, Rest)
+        K1 is K + 1,
+        progress_(In, Options, K1),
+        read_clauses_(In, File, Options, K1, Rest)
     ).
+
+read_failed_(File, In, _, error(syntax_error(What), Context)) :-
+    !,
+    syntax_bad_(File, In, What, Context).
+read_failed_(File, _, Line0, error(resource_error(_), _)) :-
+    !,
+    Line is Line0 + 1,
+    bad_(File, Line, too_deep).
+read_failed_(_, _, _, E) :-
+    throw(E).
+
+progress_(In, Options, K) :-
+    (   K mod 2000 =:= 0,
+        option(progress(G), Options),
+        option(size(Size), Options),
+        Size > 1048576
+    ->  character_count(In, C),
+        call(G, K, C, Size)
+    ;   true
+    ).
+
+% Whether T is nested at most D deep (without recursing deeper than D).
+depth_within_(T, D) :-
+    (   \+ compound(T)
+    ->  true
+    ;   D > 0,
+        D1 is D - 1,
+        compound_name_arity(T, _, A),
+        args_within_(A, T, D1)
+    ).
+
+args_within_(0, _, _) :- !.
+args_within_(I, T, D) :-
+    arg(I, T, X),
+    depth_within_(X, D),
+    I1 is I - 1,
+    args_within_(I1, T, D).
 
 syntax_bad_(File, In, What, Context) :-
     (   Context = stream(_, Line, _, _)
@@ -197,7 +310,7 @@ goal_ok_(File, Line, Verbs, G) :-
     ;   G == !
     ->  true
     ;   catch(task_head_verb(G, Verb), error(type_error(_, _), _), fail)
-    ->  (   memberchk(Verb, Verbs)
+    ->  (   get_assoc(Verb, Verbs, _)
         ->  true
         ;   bad_(File, Line, unknown_verb(Verb))
         )
@@ -221,3 +334,13 @@ reason_(unknown_verb(V)) -->
     [ 'the verb ~q is neither primitive nor taught'-[V] ].
 reason_(not_a_command(G)) --> [ '~q is not a command template'-[G] ].
 reason_(syntax_error(What)) --> [ 'syntax error: ~w'-[What] ].
+reason_(too_deep) -->
+    { task_file_max_depth(D) },
+    [ 'a term nested deeper than ~d levels'-[D] ].
+
+prolog:message(error(tskmstr(task_file_too_large(File, Size, Max)), _)) -->
+    { MB is Size / 1048576, MaxMB is Max // 1048576 },
+    [ '~w: task file refused, nothing loaded: ~1f MB, more than the \c
+       limit of ~d MB (split it into smaller files)'-[File, MB, MaxMB] ].
+prolog:message(error(tskmstr(save_target_is_directory(File)), _)) -->
+    [ 'Cannot save to ~w: it is a folder (give a file name)'-[File] ].

@@ -9,6 +9,7 @@
           [ task_library_empty/1,      % -Library
             task_library_add/3,        % +Task, +Library0, -Library
             task_library_add/4,        % +Task, +Library0, -Library, -Added
+            task_library_add_all/4,    % +Tasks, +Library0, -Library, -Count
             task_library_tasks/2,      % +Library, -Tasks
             task_library_verb_tasks/3, % +Library, +Verb, -Tasks
             task_library_verbs/2,      % +Library, -Verbs
@@ -20,6 +21,7 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).
 
 /** <module> The task library value
 
@@ -78,6 +80,64 @@ task_library_add(Task, tasks(Verbs0, By0), Lib, Added) :-
         put_assoc(Verb, By0, Tasks, By),
         Lib = tasks(Verbs, By)
     ).
+
+%!  task_library_add_all(+Tasks, +Library0, -Library, -Count) is det.
+%
+%   task_library_add/4 for each of Tasks in order, in time linear in the
+%   number of tasks (a consulted file of 100,000 clauses): the clauses
+%   already there are known by their variant_sha1/2, and each verb's
+%   list is appended to once.  Count is the number added.
+%
+%   @error type_error(task, T) for the first T that is not a task.
+
+task_library_add_all(Tasks, tasks(Verbs0, By0), tasks(Verbs, By), N) :-
+    must_be(list, Tasks),
+    maplist(must_be_task, Tasks),
+    empty_assoc(Seen0),
+    foldl(seen_verb_(By0), Verbs0, Seen0, Seen1),
+    foldl(add_new_, Tasks, Seen1-New0, _-[]),
+    new_by_verb_(New0, Groups),
+    foldl(append_group_, Groups, Verbs0-By0, Verbs-By),
+    foldl([_-Ts, N0, N1]>>(length(Ts, L), N1 is N0 + L), Groups, 0, N).
+
+seen_verb_(By, Verb, S0, S) :-
+    get_assoc(Verb, By, Ts),
+    foldl(seen_task_, Ts, S0, S).
+
+seen_task_(task(H, B, _), S0, S) :-
+    variant_sha1(H-B, K),
+    put_assoc(K, S0, true, S).
+
+add_new_(Task, S0-New0, S-New) :-
+    Task = task(H, B, _),
+    variant_sha1(H-B, K),
+    (   get_assoc(K, S0, _)
+    ->  S = S0, New0 = New
+    ;   put_assoc(K, S0, true, S),
+        task_head_verb(H, Verb),
+        New0 = [Verb-Task|New]
+    ).
+
+% The new tasks grouped by verb, verbs in order of their first new
+% task, each group's tasks in order.
+new_by_verb_(Pairs, Groups) :-
+    findall(V, member(V-_, Pairs), Vs0),
+    list_to_set(Vs0, Vs),
+    empty_assoc(A0),
+    foldl([V-T, B0, B1]>>( (get_assoc(V, B0, L0) -> true ; L0 = []),
+                           put_assoc(V, B0, [T|L0], B1) ),
+          Pairs, A0, A),
+    findall(V-Ts, ( member(V, Vs), get_assoc(V, A, R), reverse(R, Ts) ),
+            Groups).
+
+append_group_(Verb-New, Verbs0-By0, Verbs-By) :-
+    (   get_assoc(Verb, By0, Old)
+    ->  Verbs = Verbs0
+    ;   Old = [],
+        append(Verbs0, [Verb], Verbs)
+    ),
+    append(Old, New, All),
+    put_assoc(Verb, By0, All, By).
 
 %!  task_library_tasks(+Library, -Tasks) is det.
 %
