@@ -1,0 +1,21 @@
+# prolog/tasks/journal.mk: the task journal's durable writer (issue 17)
+# and its fuzzers.  FUZZ: fuzz-journal (kill -9 at random moments, a
+# full disk at random points), fuzz-input (random hostile input lines).
+# SEED=N replays a run; without it each run draws a new seed and prints
+# it.
+
+JOURNAL_LIB := $(LIBDIR)/journal4pl.so
+ALL  += $(JOURNAL_LIB)
+FUZZ += fuzz-journal fuzz-input
+
+.PHONY: fuzz-journal fuzz-input
+
+$(JOURNAL_LIB): prolog/tasks/journal4pl.c | deps $(LIBDIR)
+	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
+	    -o $@ $<
+
+fuzz-journal: deps all
+	@$(SWIPL) tests/fuzz/fuzz_journal.pl $(SEED)
+
+fuzz-input: deps all
+	@$(SWIPL) tests/fuzz/fuzz_input.pl $(SEED)
