@@ -40,6 +40,7 @@
 :- use_module('../tasks/interpreter').
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
+:- use_module(recovery).
 
 /** <module> The session: keywords, English commands, outcomes
 
@@ -126,7 +127,10 @@ no_shutdown_(_).
 %   Options: state(State) (the cell's state, default `none`),
 %   library(Library) (default empty), tasks(File) (consulted at start),
 %   templates(Bool) (show each command's templates in the system
-%   messages), max_depth(N) for the interpreter.
+%   messages), max_depth(N) for the interpreter, journal(J) (a journal
+%   of journal_open/2: each taught task is written to it) and
+%   recover(ask|yes|no) (what to do with the journaled tasks of
+%   sessions no longer running; default no).
 
 session_new(D, Services, Options, Session) :-
     must_be(list, Options),
@@ -149,43 +153,32 @@ session_new(D, Services, Options, Session) :-
 session_option(session(_, _, _, _, _, Opts, _), Opt) :-
     option(Opt, Opts).
 
-% Issue 9: every task is written to the journal (option journal(File))
-% as soon as its teach session ends; `save` empties it.  At the start,
-% tasks in the journal were taught and never saved: offer them.
+% Issue 9, 17: every task is written to the session's journal (option
+% journal(J), a journal of prolog/tasks/journal.pl) as soon as its teach
+% session ends; `save` clears this session's entries.  At the start, the
+% tasks journaled by sessions no longer running are offered back
+% (option recover(ask|yes|no), default no: prolog/repl/recovery.pl).
 recover_journal_(S0, S) :-
-    (   session_option(S0, journal(J)),
-        exists_file(J)
-    ->  session_dialogue_(S0, D),
-        S0 = session(_, Sv, Lib0, _, _, _, _),
+    (   session_option(S0, journal(J))
+    ->  S0 = session(D, Sv, Lib0, St, Log, Opts, LC),
         service_(Sv, primitive_verbs, Verbs),
-        (   catch(task_file_consult(J, Verbs, Lib0, _, N), E,
-                  ( dialogue_message(D, error, E), N = 0 )),
-            N > 0
-        ->  format(string(Q), "~d task clause(s) were taught and not saved \c
-                               (journal ~w): recover them?(y/n)", [N, J]),
-            dialogue_ask_yn(D, Q, A),
-            (   A == yes
-            ->  consult_file_(J, S0, S)
-            ;   S = S0
-            )
-        ;   S = S0
-        )
+        option(recover(Mode), Opts, no),
+        recovery_offer(J, D, Mode, Verbs, Lib0, Lib),
+        new_verbs_(Sv, Lib, LC, LC1),
+        S = session(D, Sv, Lib, St, Log, Opts, LC1)
     ;   S = S0
     ).
 
 %!  session_journal_task(+Session, +Task) is det.
 %
-%   Append Task to the journal, if the session has one, and flush it to
-%   the disk before going on.
+%   Append Task to the journal, if the session has one, synced to the
+%   disk before going on; a write that fails is reported and the session
+%   goes on (the task stays in the library).
 
 session_journal_task(S, Task) :-
     (   session_option(S, journal(J))
-    ->  setup_call_cleanup(
-            open(J, append, Out, [encoding(utf8)]),
-            ( task_file_write_tasks(Out, [Task]),
-              flush_output(Out)
-            ),
-            close(Out))
+    ->  session_dialogue_(S, D),
+        recovery_journal_task(J, D, Task)
     ;   true
     ).
 
@@ -347,9 +340,8 @@ keyword_run_(save, Args, S, S, continue) :-
         task_library_tasks(Lib, Tasks),
         length(Tasks, N),
         dialogue_note(D, "saved ~d task clause(s) to ~w", [N, File]),
-        (   session_option(S, journal(J)),
-            exists_file(J)
-        ->  delete_file(J)
+        (   session_option(S, journal(J))
+        ->  recovery_clear(J, D)
         ;   true
         )
     ).
@@ -390,15 +382,24 @@ list_file_(D, File0) :-
 consult_file_(File, S0, S) :-
     S0 = session(D, Sv, Lib0, State, Log, Opts, LC),
     service_(Sv, primitive_verbs, Verbs),
-    task_file_consult(File, Verbs, Lib0, Lib, N),
+    task_file_consult(File, Verbs, [progress(session:consult_progress_(D))],
+                      Lib0, Lib, N),
     dialogue_note(D, "consulted ~w: ~d task clause(s)", [File, N]),
+    new_verbs_(Sv, Lib, LC, LC1),
+    S = session(D, Sv, Lib, State, Log, Opts, LC1).
+
+consult_progress_(D, K, Bytes, Total) :-
+    P is 100 * Bytes // max(1, Total),
+    dialogue_note(D, "reading: ~d clause(s), ~d%", [K, P]).
+
+% Every verb of the library a word of the language context.
+new_verbs_(Sv, Lib, LC, LC1) :-
     service_(Sv, new_verb, NewVerb),
     task_library_verbs(Lib, Taught),
     (   NewVerb == none
     ->  LC1 = LC
     ;   foldl(NewVerb, Taught, LC, LC1)
-    ),
-    S = session(D, Sv, Lib, State, Log, Opts, LC1).
+    ).
 
 % (The verbs of a task file are its heads' verbs: each becomes a word
 % of the language, so a file of tasks for verbs the dictionary lacks
