@@ -33,6 +33,8 @@
 :- use_module(library(option)).
 :- use_module(library(readutil)).
 :- use_module(library(lists)).
+:- use_module(input_guard).
+:- use_module(lifetime, [lifetime_count_error/0]).
 
 /** <module> The one dialogue interface of a session
 
@@ -183,6 +185,10 @@ dialogue_message(D, Kind, Term) :-
     must_be(oneof([error, warning, informational]), Kind),
     message_to_codes(Term, Kind, Text),
     kind_prefix_(Kind, Prefix),
+    (   Kind == error
+    ->  lifetime_count_error
+    ;   true
+    ),
     string_codes(S0, Text),
     split_string(S0, "", "\n", [S]),
     dialogue_note(D, "~w~s", [Prefix, S]).
@@ -202,10 +208,18 @@ message_to_codes(Term, _, Codes) :-
 % Reading.  In a terminal the prompt goes through prompt/2 so that
 % editline shows it and keeps the cursor after it; elsewhere it is
 % written to the output and, in batch mode, followed by the echoed line.
-read_input_line_(dialogue(In, Out, Mode), Prompt, Line) :-
+% A line the input guard refuses (prolog/repl/input_guard.pl) is
+% reported, escaped, and the next line is read in its place.
+read_input_line_(D, Prompt, Line) :-
+    D = dialogue(In, Out, Mode),
     (   Mode == terminal
-    ->  read_terminal_line_(In, Out, Prompt, Line)
-    ;   read_batch_line_(In, Out, Prompt, Line)
+    ->  read_terminal_line_(In, Out, Prompt, Line0)
+    ;   read_batch_line_(In, Out, Prompt, Line0)
+    ),
+    (   Line0 = refused(Reason, Shown)
+    ->  dialogue_message(D, error, tskmstr(input_refused(Reason, Shown))),
+        read_input_line_(D, Prompt, Line)
+    ;   Line = Line0
     ).
 
 % While a terminal line is read, Ctrl-C only clears it: editline takes
@@ -226,6 +240,8 @@ read_terminal_line_(In, Out, Prompt, Line) :-
     (   Line0 == end_of_file
     ->  Line = end_of_file,
         nl(Out)
+    ;   Line0 = refused(_, _)
+    ->  Line = Line0
     ;   normalize_space(string(Line), Line0),
         add_history_(In, Line)
     ).
@@ -243,16 +259,33 @@ add_history_(In, Line) :-
 % After an interrupt (a signal handler's exception) inside a read, the
 % stream keeps an error flag and the next read fails once without
 % consuming anything; the one after it reads normally.
+% The line goes through the input guard: Line is a string, end_of_file
+% or refused(Reason, Shown).  (read_line_to_codes/2, as a NUL ends the
+% line of read_line_to_string/2.)
 read_line_(In, Line) :-
-    (   read_line_to_string(In, Line0)
-    ->  Line = Line0
-    ;   read_line_to_string(In, Line)
+    (   read_line_to_codes(In, Codes0)
+    ->  Codes = Codes0
+    ;   read_line_to_codes(In, Codes)
+    ),
+    (   Codes == end_of_file
+    ->  Line = end_of_file
+    ;   input_guard_check(Codes, R),
+        (   R = ok(Line0)
+        ->  Line = Line0
+        ;   R = refused(Reason),
+            input_guard_shown(Codes, Shown),
+            Line = refused(Reason, Shown)
+        )
     ).
 
 read_batch_line_(In, Out, Prompt, Line) :-
     read_line_(In, Line0),
     (   Line0 == end_of_file
     ->  Line = end_of_file
+    ;   Line0 = refused(_, Shown)
+    ->  format(Out, "~w~s~n", [Prompt, Shown]),
+        flush_output(Out),
+        Line = Line0
     ;   normalize_space(string(Line1), Line0),
         (   sub_string(Line1, 0, 1, _, "%")
         ->  read_batch_line_(In, Out, Prompt, Line)
