@@ -16,6 +16,10 @@
 :- use_module(repl/language).
 :- use_module(language/templates_tool).
 :- use_module(world/cell).
+:- use_module(repl/lifetime).
+:- use_module(tasks/journal).
+:- use_module(tasks/task_file).
+:- use_module(tasks/task_library).
 :- use_module(library(lists)).
 
 :- initialization(main, main).
@@ -26,9 +30,10 @@ opt_type(batch,     batch,     file(read)).
 opt_type(cell,      cell,      file(read)).
 opt_type(robot,     robot,     atom).
 opt_type(vision,    vision,    atom).
-opt_type(tasks,     tasks,     file(read)).
+opt_type(tasks,     tasks,     atom).
 opt_type(templates, templates, boolean).
-opt_type(journal,   journal,   file(write)).
+opt_type(journal,   journal,   atom).
+opt_type(recover,   recover,   oneof([ask, yes, no])).
 
 opt_help(help(header),
          "TSKMSTR: English commands for a robotic work cell (after the \c
@@ -43,9 +48,16 @@ opt_help(robot,     "The robot controller link: a serial device \c
                      (default: the simulated controller)").
 opt_help(vision,    "The vision station link, as --robot, or none \c
                      (default: a station on the simulated cell's cameras)").
-opt_help(tasks,     "A task file to consult at start").
-opt_help(journal,   "Where each taught task is written as soon as it is \c
-                     taught, until saved (default ~/.tskmstr_journal.pl)").
+opt_help(tasks,     "A task file to consult at start (a missing or \c
+                     refused file ends the launcher with status 2 \c
+                     before the cell starts)").
+opt_help(journal,   "The journal folder: each session writes each task \c
+                     there as soon as it is taught, until saved \c
+                     (default ~/.tskmstr/journal; none: no journal)").
+opt_help(recover,   "The journaled tasks of sessions no longer running: \c
+                     ask (default on a terminal; needs one), yes (take \c
+                     them), no (default otherwise: leave them in the \c
+                     journal)").
 opt_help(templates, "Do not run anything: read sentences (standard input \c
                      or --batch FILE) and print each one's command \c
                      templates, one per line (syntax errors, with their \c
@@ -57,7 +69,8 @@ opt_help(help(footer),
 opt_meta(batch, 'FILE').
 opt_meta(cell,  'FILE').
 opt_meta(tasks, 'FILE').
-opt_meta(journal, 'FILE').
+opt_meta(journal, 'DIR').
+opt_meta(recover, 'ask|yes|no').
 opt_meta(robot, 'DEV').
 opt_meta(vision, 'DEV').
 
@@ -100,7 +113,8 @@ templates_(Options) :-
 
 run_(Options) :-
     (   option(batch(File), Options)
-    ->  open(File, read, In, [encoding(utf8)]),
+    ->  catch(open(File, read, In, [encoding(utf8)]), E0,
+              usage_error_(E0)),
         Mode = batch
     ;   In = user_input,
         (   stream_property(user_input, tty(true))
@@ -109,14 +123,20 @@ run_(Options) :-
         ;   Mode = batch
         )
     ),
+    recover_mode_(Options, Mode, Recover),
+    check_tasks_(Options),
     dialogue_open([in(In), out(user_output), mode(Mode)], D),
     on_signal(int, _, tskmstr_main:interrupt_),
+    lifetime_on_terminate,
+    at_halt(lifetime_remove_own_frames),
+    lifetime_sweep_frames(_),
     catch(cell_open(D, Options, Services, State), E, true),
     (   nonvar(E)
     ->  dialogue_message(D, error, E),
         dialogue_note(D, "The cell could not be started.", []),
         halt(1)
-    ;   session_options_(Options, State, SOpts),
+    ;   journal_(D, Options, Journal),
+        session_options_(Options, State, Journal, Recover, SOpts),
         catch(session_new(D, Services, SOpts, S0), E2, true),
         (   nonvar(E2)
         ->  dialogue_message(D, error, E2),
@@ -124,15 +144,96 @@ run_(Options) :-
         ;   true
         ),
         session_run(S0, _),
-        halt(0)
+        exit_status_(Mode, Status),
+        halt(Status)
     ).
 
-session_options_(Options, State, [state(State), journal(J)|More]) :-
-    (   option(journal(J0), Options)
-    ->  J = J0
-    ;   expand_file_name('~/.tskmstr_journal.pl', [J])
+% A --batch run (or input that is not a terminal) exits 1 when any
+% error was reported (a command failed, a line was refused, a keyword
+% failed); a terminal session exits 0.
+exit_status_(Mode, Status) :-
+    lifetime_error_count(N),
+    (   Mode == batch,
+        N > 0
+    ->  Status = 1
+    ;   Status = 0
+    ).
+
+% --recover: ask only on a terminal (in batch mode the questions would
+% take the script's lines as answers); the default there is no.
+recover_mode_(Options, Mode, Recover) :-
+    (   option(recover(R), Options)
+    ->  (   R == ask,
+            Mode \== terminal
+        ->  format(user_error, "tskmstr: --recover ask needs a terminal \c
+                                (the question would take a line of the \c
+                                input as its answer); use --recover yes \c
+                                or --recover no~n", []),
+            halt(2)
+        ;   Recover = R
+        )
+    ;   Mode == terminal
+    ->  Recover = ask
+    ;   Recover = no
+    ).
+
+% --tasks FILE: a missing file and a refused file are both fatal, before
+% the cell starts (a script run without its tasks would take its lines
+% as answers to `Unknown Task` questions).
+check_tasks_(Options) :-
+    (   option(tasks(File), Options)
+    ->  task_file_primitive_verbs(Verbs),
+        task_library_empty(L0),
+        catch(task_file_consult(File, Verbs, L0, _, _), E, true),
+        (   var(E)
+        ->  true
+        ;   message_to_codes_(E, Text),
+            format(user_error, "tskmstr: --tasks ~w: ~s~n", [File, Text]),
+            halt(2)
+        )
+    ;   true
+    ).
+
+message_to_codes_(E, Text) :-
+    (   catch('$messages':translate_message(E, Lines, []), _, fail)
+    ->  with_output_to(codes(Text),
+                       print_message_lines(current_output, '', Lines))
+    ;   format(codes(Text), "~q", [E])
+    ).
+
+usage_error_(E) :-
+    message_to_codes_(E, Text),
+    format(user_error, "tskmstr: ~s~n", [Text]),
+    halt(2).
+
+% The session's journal (a folder, prolog/tasks/journal.pl), or none
+% when it cannot be opened: the session goes on, and says so.
+journal_(D, Options, Journal) :-
+    (   option(journal(none), Options)
+    ->  Journal = none
+    ;   (   option(journal(Dir0), Options)
+        ->  true
+        ;   expand_file_name('~/.tskmstr/journal', [Dir0])
+        ),
+        catch(journal_open(Dir0, J), E, true),
+        (   var(E)
+        ->  Journal = J,
+            at_halt(journal_close(J))
+        ;   dialogue_message(D, warning, E),
+            dialogue_note(D, "no journal (~w): taught tasks are kept in \c
+                              this session only; save them with save \c
+                              FILE", [Dir0]),
+            Journal = none
+        )
+    ).
+
+session_options_(Options, State, Journal, Recover,
+                 [state(State), recover(Recover)|More]) :-
+    (   Journal == none
+    ->  More = More1
+    ;   More = [journal(Journal)|More1]
     ),
-    findall(O, ( member(O, Options), session_option_(O) ), More).
+    findall(O, ( member(O, Options), session_option_(O) ), More1).
 
 session_option_(tasks(_)).
 
