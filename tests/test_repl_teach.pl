@@ -16,6 +16,8 @@
 :- use_module('../prolog/repl/cell').
 :- use_module('../prolog/repl/teach').
 :- use_module('../prolog/tasks/task_library').
+:- use_module('../prolog/tasks/journal').
+:- use_module(library(yall)).
 :- use_module('../prolog/sim/sim_cell').
 :- use_module(dialogues/run_session).
 
@@ -181,9 +183,9 @@ test(runaway_recursion_stopped) :-
     assertion(has(Out, "The plate is at :")).
 
 % The process is killed right after `end`: the task is in the journal,
-% and the next start offers it back.
+% and the next start offers it back (in batch mode: --recover yes).
 test(task_recoverable_after_a_crash,
-     [setup(tmp_file(journal, J)), cleanup(delete_existing_(J))]) :-
+     [setup(tmp_file(journal, J)), cleanup(delete_tree_(J))]) :-
     process_create(path(swipl),
                    ['prolog/tskmstr.pl', '--vision', none, '--journal', J],
                    [stdin(pipe(In)), stdout(null), stderr(null),
@@ -201,17 +203,17 @@ test(task_recoverable_after_a_crash,
     assertion(Found == true),
     tmp_file(script, Sc),
     setup_call_cleanup(open(Sc, write, SO),
-                       format(SO, "y~nlist~nexit~n", []),
+                       format(SO, "list~nexit~n", []),
                        close(SO)),
     process_create(path(swipl),
                    ['prolog/tskmstr.pl', '--vision', none, '--journal', J,
-                    '--batch', Sc],
+                    '--batch', Sc, '--recover', yes],
                    [stdout(pipe(Out)), process(Pid2)]),
     read_string(Out, _, Text),
     close(Out),
     process_wait(Pid2, _),
     delete_file(Sc),
-    assertion(has(Text, "were taught and not saved")),
+    assertion(has(Text, "were taught in 1 session(s) no longer running")),
     assertion(has(Text, "com(v(lift, []), nil, f(plate, [loc(of, plate, [])]), nil) :-")).
 
 % The killed launcher could not remove its simulator's frame folder.
@@ -222,9 +224,9 @@ remove_frames_of_(Pid) :-
     expand_file_name(Pattern, Dirs),
     forall(member(D, Dirs), catch(delete_directory_and_contents(D), _, true)).
 
+% The journal folder J holds an entry naming `lift`.
 wait_journal_(J, N) :-
-    (   exists_file(J),
-        read_file_to_string(J, T, []),
+    (   journal_text_(J, T),
         sub_string(T, _, _, _, "lift")
     ->  true
     ;   N > 0,
@@ -232,6 +234,24 @@ wait_journal_(J, N) :-
         N1 is N - 1,
         wait_journal_(J, N1)
     ).
+
+% All entry files of the journal folder J, one text.
+journal_text_(J, Text) :-
+    exists_directory(J),
+    format(atom(P), '~w/*.jnl', [J]),
+    expand_file_name(P, Fs),
+    maplist([F, T]>>read_file_to_string(F, T, []), Fs, Ts),
+    atomics_to_string(Ts, Text).
+
+delete_tree_(D) :-
+    catch(delete_directory_and_contents(D), _, true).
+
+% A scripted session with a journal of its own in the folder Dir, which
+% ends (its lock released) with the script.
+journal_session(Dir, Script, Options, Out, Session, Sent) :-
+    journal_open(Dir, J),
+    call_cleanup(session(Script, [journal(J)|Options], Out, Session, Sent),
+                 journal_close(J)).
 
 delete_existing_(F) :-
     (   exists_file(F)
@@ -317,17 +337,17 @@ test(new_verb_saved_and_consulted_in_a_fresh_session,
 % it twice in the journal; the next recovery offers and adds it once.
 % Its verb (new to the dictionary) works after the recovery.
 test(journal_recovery_does_not_duplicate_tasks,
-     [setup(tmp_file(journal, J)), cleanup(delete_existing_(J))]) :-
+     [setup(tmp_file(journal, J)), cleanup(delete_tree_(J))]) :-
     stack_teach(Teach),
-    session(Teach, [journal(J)], _, _, _),
+    journal_session(J, Teach, [], _, _, _),
     format(string(S2), "n\n~s", [Teach]),
-    session(S2, [journal(J)], Out2, _, _),
+    journal_session(J, S2, [recover(ask)], Out2, _, _),
     assertion(has(Out2, "1 task clause(s) were taught and not saved")),
     assertion(has(Out2, "task stack taught")),
-    read_file_to_string(J, JT, []),
+    journal_text_(J, JT),
     count_is(JT, "com(v(stack", 2),
-    session("y\nlist\nstack the bolt2 onto the plate.\n", [journal(J)],
-            Out3, Session3, Sent3),
+    journal_session(J, "y\nlist\nstack the bolt2 onto the plate.\n",
+                    [recover(ask)], Out3, Session3, Sent3),
     assertion(has(Out3, "1 task clause(s) were taught and not saved")),
     count_is(Out3, "com(v(stack, [])", 1),
     session_library(Session3, Lib),
@@ -336,14 +356,18 @@ test(journal_recovery_does_not_duplicate_tasks,
     kinds(Sent3, Kinds),
     assertion(Kinds == ["OPEN", "MOVETO"]).
 
-% After a recovery, the journal's tasks are in the library: recovering
-% them again (or consulting the same file again) adds nothing.
+% After a recovery, the journal's tasks are in the library: consulting
+% a file with the same tasks adds nothing.
 test(recovered_tasks_not_offered_again_once_known,
-     [setup(tmp_file(journal, J)), cleanup(delete_existing_(J))]) :-
+     [setup(tmp_file(journal, J)), cleanup(delete_tree_(J))]) :-
     stack_teach(Teach),
-    session(Teach, [journal(J)], _, _, _),
-    format(string(S2), "y\nconsult ~w\nlist\n", [J]),
-    session(S2, [journal(J)], Out, _, _),
+    journal_session(J, Teach, [], _, _, _),
+    journal_text_(J, JT),
+    tmp_file(tasks, F),
+    setup_call_cleanup(open(F, write, FO), write(FO, JT), close(FO)),
+    format(string(S2), "y\nconsult ~w\nlist\n", [F]),
+    journal_session(J, S2, [recover(ask)], Out, _, _),
+    delete_file(F),
     assertion(has(Out, ": 0 task clause(s)")),
     count_is(Out, "com(v(stack, [])", 1).
 
