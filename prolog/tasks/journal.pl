@@ -10,7 +10,8 @@
                        when the last one has a torn tail: nothing is
                        ever appended to a broken file)
 
-    ID is `s<pid>-<milliseconds>`.  Each entry is a self-checking record
+    ID is `s<pid>-<milliseconds>-<k>` (k counts the journals this process
+    opened).  Each entry is a self-checking record
 
         %% tskmstr-journal 1 LENGTH SHA1
         PAYLOAD                   LENGTH bytes of UTF-8: one task clause
@@ -79,7 +80,8 @@ journal_open(Dir0, journal(Dir, Id)) :-
     current_prolog_flag(pid, Pid),
     get_time(T),
     Ms is round(T * 1000),
-    format(atom(Id), 's~w-~w', [Pid, Ms]),
+    flag(journal_opened_, K, K + 1),
+    format(atom(Id), 's~w-~w-~d', [Pid, Ms, K]),
     lock_file_(Dir, Id, Lock),
     open(Lock, write, S, [lock(exclusive), wait(false)]),
     format(S, "~w~n", [Pid]),
