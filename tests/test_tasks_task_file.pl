@@ -1,0 +1,194 @@
+/*  Task files under stress (issue 17): save never leaves FILE.saving
+    behind and refuses a folder before writing; consult refuses a file
+    over the size limit at once and a deeply nested term in the
+    FILE:LINE form, reports progress on long loads, and adds each
+    clause once (the linear task_library_add_all/4).
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module(library(filesex)).
+:- use_module(library(process)).
+:- use_module('../prolog/tasks/task_file').
+:- use_module('../prolog/tasks/task_library').
+
+lift(N, task(com(v(lift, []), nil, f(P, [loc(of, P, [])]), nil),
+             [com(v(open, []), nil, f(gripper, [loc(of, gripper, [])]),
+                  nil)], [])) :-
+    format(atom(P), 'part~d', [N]).
+
+library_of(Ns, Lib) :-
+    task_library_empty(L0),
+    foldl([N, A, B]>>(lift(N, T), task_library_add(T, A, B)), Ns, L0, Lib).
+
+write_file(F, Text) :-
+    setup_call_cleanup(open(F, write, S), write(S, Text), close(S)).
+
+no_saving(F) :-
+    atom_concat(F, '.saving', Tmp),
+    \+ exists_file(Tmp).
+
+mount_tmpfs(Size, Dir) :-
+    tmp_file(tfs, Dir),
+    make_directory(Dir),
+    format(atom(Opt), 'size=~w', [Size]),
+    (   catch(( process_create(path(mount),
+                               ['-t', tmpfs, '-o', Opt, tmpfs, Dir],
+                               [stdout(null), stderr(null), process(P)]),
+                process_wait(P, exit(0)) ), _, fail)
+    ->  true
+    ;   delete_directory(Dir),
+        fail
+    ).
+
+umount(Dir) :-
+    catch(( process_create(path(umount), [Dir], [process(P)]),
+            process_wait(P, _) ), _, true),
+    catch(delete_directory_and_contents(Dir), _, true).
+
+fill(Dir) :-
+    format(atom(F), '~w/filler', [Dir]),
+    length(Cs, 1024),
+    maplist(=(0'x), Cs),
+    string_codes(K, Cs),
+    catch(setup_call_cleanup(open(F, write, S, [type(binary)]),
+                             forall(between(1, 1000000, _), write(S, K)),
+                             close(S, [force(true)])),
+          _, true).
+
+:- begin_tests(tasks_task_file).
+
+test(save_to_a_folder_refused_before_writing,
+     [setup(tmp_file(d, D)), cleanup(delete_directory(D)),
+      error(tskmstr(save_target_is_directory(D)))]) :-
+    make_directory(D),
+    library_of([1], Lib),
+    call_cleanup(task_file_save(D, Lib), assertion(no_saving(D))).
+
+test(save_to_a_folder_message) :-
+    message_to_codes(error(tskmstr(save_target_is_directory(x)), _), C),
+    assertion(sub_string(C, _, _, _, "it is a folder")).
+
+test(save_into_a_missing_folder_leaves_nothing,
+     [error(existence_error(_, _))]) :-
+    library_of([1], Lib),
+    F = '/nonexistent-tskmstr/tasks.pl',
+    call_cleanup(task_file_save(F, Lib), assertion(no_saving(F))).
+
+% A full disk while saving (a real tmpfs): the error is raised,
+% FILE.saving is gone and FILE is as it was.
+test(save_on_a_full_disk_keeps_the_old_file,
+     [condition(mount_tmpfs('32k', M)), cleanup(umount(M))]) :-
+    format(atom(F), '~w/tasks.pl', [M]),
+    library_of([1], Lib1),
+    task_file_save(F, Lib1),
+    read_file_to_string(F, Before, []),
+    numlist(1, 400, Ns),
+    library_of(Ns, Big),
+    fill(M),
+    catch(task_file_save(F, Big), E, true),
+    assertion(nonvar(E)),
+    assertion(no_saving(F)),
+    read_file_to_string(F, After, []),
+    assertion(After == Before).
+
+test(too_large_file_refused_at_once,
+     [setup(tmp_file(big, F)), cleanup(delete_file(F))]) :-
+    % a sparse file of 20 MB: refused on its size, without reading it
+    process_create(path(truncate), ['-s', '20M', F], [process(P)]),
+    process_wait(P, exit(0)),
+    task_library_empty(L0),
+    catch(task_file_consult(F, [open], L0, _, _), E, true),
+    assertion(E = error(tskmstr(task_file_too_large(F, 20971520, _)), _)),
+    message_to_codes(E, C),
+    assertion(sub_string(C, _, _, _, "task file refused, nothing loaded")).
+
+test(size_limit_option,
+     [setup(tmp_file(t, F)), cleanup(delete_file(F)),
+      error(tskmstr(task_file_too_large(F, _, 10)))]) :-
+    write_file(F, "com(v(lift, []), nil, f(plate, []), nil).\n"),
+    task_library_empty(L0),
+    task_file_consult(F, [open], [max_bytes(10)], L0, _, _).
+
+% Nested beyond the limit (but readable): the FILE:LINE form.
+test(deep_term_refused_in_the_file_line_form,
+     [setup(tmp_file(t, F)), cleanup(delete_file(F))]) :-
+    nested_(5000, Text),
+    format(string(All), "com(v(lift, []), nil, f(plate, []), nil).~n~n~s.~n",
+           [Text]),
+    write_file(F, All),
+    task_library_empty(L0),
+    catch(task_file_consult(F, [open], L0, _, _), E, true),
+    assertion(E = error(tskmstr(bad_task_file(F, 3, too_deep)), _)),
+    message_to_codes(E, C),
+    format(string(Want), "~w:3: task file refused, nothing loaded: a term \c
+                          nested deeper than", [F]),
+    assertion(sub_string(C, 0, _, _, Want)).
+
+% So deep that the reader itself runs out of C stack: still the
+% FILE:LINE form, not a raw resource error.
+test(c_stack_deep_term_refused_in_the_file_line_form,
+     [setup(tmp_file(t, F)), cleanup(delete_file(F))]) :-
+    nested_(400000, Text),
+    format(string(All), "~n~s.~n", [Text]),
+    write_file(F, All),
+    task_library_empty(L0),
+    catch(task_file_consult(F, [open], L0, _, _), E, true),
+    assertion(E = error(tskmstr(bad_task_file(F, _, too_deep)), _)).
+
+test(progress_reported_on_long_loads,
+     [setup(tmp_file(t, F)), cleanup(delete_file(F))]) :-
+    numlist(1, 8000, Ns),
+    library_of(Ns, Lib),
+    task_file_save(F, Lib),
+    size_file(F, Size),
+    assertion(Size > 1048576),
+    task_library_empty(L0),
+    task_file_consult(F, [open], [progress(user:note_)], L0, L, N),
+    assertion(N == 8000),
+    task_library_tasks(L, Ts),
+    assertion(length(Ts, 8000)),
+    findall(K, retract(user:progress_(K)), Ks),
+    assertion(Ks == [2000, 4000, 6000, 8000]).
+
+% Duplicates within a file and clauses the library has: each once, and
+% the count is of the new ones; the order is kept.
+test(add_all_adds_each_clause_once) :-
+    library_of([1, 2], L0),
+    lift(2, T2), lift(3, T3), lift(1, T1),
+    task_library_add_all([T3, T2, T3, T1], L0, L, N),
+    assertion(N == 1),
+    task_library_tasks(L, Ts),
+    findall(P, member(task(com(_, _, f(P, _), _), _, _), Ts), Ps),
+    assertion(Ps == [part1, part2, part3]).
+
+test(add_all_same_as_add_one_by_one) :-
+    numlist(1, 50, Ns),
+    library_of(Ns, L1),
+    task_library_empty(E),
+    findall(T, ( member(N, Ns), lift(N, T) ), Ts),
+    task_library_add_all(Ts, E, L2, 50),
+    task_library_tasks(L1, A), task_library_tasks(L2, B),
+    assertion(A =@= B).
+
+:- end_tests(tasks_task_file).
+
+:- dynamic user:progress_/1.
+
+user:note_(K, Bytes, Total) :-
+    assertion(Bytes =< Total),
+    assertz(user:progress_(K)).
+
+nested_(N, Text) :-
+    length(Os, N),
+    maplist(=("f("), Os),
+    length(Cs, N),
+    maplist(=(")"), Cs),
+    atomics_to_string(Os, O),
+    atomics_to_string(Cs, C),
+    atomics_to_string([O, "x", C], Text).
+
+message_to_codes(E, S) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(string(S), print_message_lines(current_output, '', Lines)).
