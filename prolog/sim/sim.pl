@@ -335,9 +335,12 @@ tcp_robot_server_(Config, Queue, Info) :-
     ->  Info = []
     ;   tcp_socket(S),
         tcp_setopt(S, reuseaddr),
+        (   Config.tcp =:= 0
+        ->  true                            % any free port
+        ;   Port = Config.tcp
+        ),
         tcp_bind(S, localhost:Port),
         tcp_listen(S, 1),
-        ignore(Port = Config.tcp),
         thread_create(tcp_accept_loop_(S, Queue), _, [detached(true)]),
         Info = [robot_tcp(Port)]
     ).
