@@ -1,5 +1,7 @@
 # c_ext/serial.mk: the links (issue 6): the termios / pty foreign helper,
 # the simulated cell's command-line driver, the link bench and fuzz.
+# make fuzz-links [SEED=N]: 1,000 commands under every fault kind; a new
+# seed each run unless SEED is given (it is printed).
 # socat and ser2net: the link tests use both (a socat pty pair, and
 # ser2net serving the simulator's pty over TCP).
 
@@ -24,4 +26,4 @@ bench-links: deps all
 	@$(SWIPL) tests/bench/bench_links.pl
 
 fuzz-links: deps all
-	@$(SWIPL) tests/fuzz/fuzz_links.pl 300
+	@$(SWIPL) tests/fuzz/fuzz_links.pl $(SEED)
