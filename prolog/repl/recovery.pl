@@ -34,7 +34,12 @@
 recovery_offer(J, D, Mode, Known, Lib0, Lib) :-
     must_be(oneof([ask, yes, no]), Mode),
     catch(offer_(J, D, Mode, Known, Lib0, Lib), E,
-          ( dialogue_message(D, warning, E),
+          ( (   E == interrupted
+            ->  journal_dir(J, Dir),
+                dialogue_note(D, "not recovered: left in the journal ~w",
+                              [Dir])
+            ;   dialogue_message(D, warning, E)
+            ),
             Lib = Lib0
           )).
 
