@@ -34,6 +34,7 @@
 :- use_module(library(readutil)).
 :- use_module(library(lists)).
 :- use_module(input_guard).
+:- use_module(terminal_input).
 :- use_module(lifetime, [lifetime_count_error/0]).
 
 /** <module> The one dialogue interface of a session
@@ -85,7 +86,7 @@ dialogue_output(dialogue(_, Out, _), Out).
 
 dialogue_read_command(D, Prompt, Line) :-
     must_be(text, Prompt),
-    read_input_line_(D, Prompt, Line).
+    read_input_line_(D, Prompt, command, Line).
 
 %!  dialogue_ask_yn(+Dialogue, +Question, -Answer) is det.
 %
@@ -98,8 +99,10 @@ dialogue_read_command(D, Prompt, Line) :-
 dialogue_ask_yn(D, Question, Answer) :-
     must_be(text, Question),
     format(string(Prompt), "    * ~w", [Question]),
-    read_input_line_(D, Prompt, Line),
-    (   Line == end_of_file
+    read_input_line_(D, Prompt, question, Line),
+    (   Line == interrupted
+    ->  throw(interrupted)
+    ;   Line == end_of_file
     ->  dialogue_note(D, "end of input: taken as no", []),
         Answer = no
     ;   yes_no_answer(Line, Answer0)
@@ -131,7 +134,11 @@ yes_no_(no, no).
 dialogue_ask_line(D, Question, Line) :-
     must_be(text, Question),
     format(string(Prompt), "    * ~w ", [Question]),
-    read_input_line_(D, Prompt, Line).
+    read_input_line_(D, Prompt, question, Line),
+    (   Line == interrupted
+    ->  throw(interrupted)
+    ;   true
+    ).
 
 %!  dialogue_say(+Dialogue, +Format, +Args) is det.
 %
@@ -209,59 +216,35 @@ message_to_codes(Term, _, Codes) :-
 % editline shows it and keeps the cursor after it; elsewhere it is
 % written to the output and, in batch mode, followed by the echoed line.
 % A line the input guard refuses (prolog/repl/input_guard.pl) is
-% reported, escaped, and the next line is read in its place.
-read_input_line_(D, Prompt, Line) :-
+% reported, escaped, and the next line is read in its place.  Kind is
+% command or question (prolog/repl/terminal_input.pl: Ctrl-C, history).
+read_input_line_(D, Prompt, Kind, Line) :-
     D = dialogue(In, Out, Mode),
     (   Mode == terminal
-    ->  read_terminal_line_(In, Out, Prompt, Line0)
+    ->  read_terminal_line_(In, Out, Prompt, Kind, Line0)
     ;   read_batch_line_(In, Out, Prompt, Line0)
     ),
     (   Line0 = refused(Reason, Shown)
     ->  dialogue_message(D, error, tskmstr(input_refused(Reason, Shown))),
-        read_input_line_(D, Prompt, Line)
+        read_input_line_(D, Prompt, Kind, Line)
     ;   Line = Line0
     ).
 
-% While a terminal line is read, Ctrl-C only clears it: editline takes
-% the signal itself and Prolog sees it late, after the next line has been
-% read, so an interrupt handler that throws would drop that line.  Any
-% other handler (the launcher's) is back for the command that follows.
-read_terminal_line_(In, Out, Prompt, Line) :-
-    flush_output(Out),
-    atom_string(PromptAtom, Prompt),        % prompt/2 takes an atom only
-    prompt(Old, PromptAtom),
-    on_signal(int, OldInt, OldInt),
-    setup_call_cleanup(
-        on_signal(int, _, dialogue:ignore_signal_),
-        read_line_(In, Line0),
-        ( on_signal(int, _, OldInt),
-          prompt(_, Old)
-        )),
-    (   Line0 == end_of_file
-    ->  Line = end_of_file,
-        nl(Out)
-    ;   Line0 = refused(_, _)
-    ->  Line = Line0
-    ;   normalize_space(string(Line), Line0),
-        add_history_(In, Line)
+read_terminal_line_(In, Out, Prompt, Kind, Line) :-
+    terminal_read_line(In, Out, Prompt, Kind, Codes),
+    (   ( Codes == end_of_file ; Codes == interrupted )
+    ->  Line = Codes
+    ;   guard_(Codes, Line0),
+        (   string(Line0)
+        ->  normalize_space(string(Line), Line0)
+        ;   Line = Line0
+        )
     ).
 
-ignore_signal_(_Signal).
-
-add_history_(In, Line) :-
-    (   Line \== "",
-        current_predicate(editline:el_wrapped/1),
-        editline:el_wrapped(In)
-    ->  editline:el_add_history(In, Line)
-    ;   true
-    ).
-
-% After an interrupt (a signal handler's exception) inside a read, the
-% stream keeps an error flag and the next read fails once without
-% consuming anything; the one after it reads normally.
 % The line goes through the input guard: Line is a string, end_of_file
 % or refused(Reason, Shown).  (read_line_to_codes/2, as a NUL ends the
-% line of read_line_to_string/2.)
+% line of read_line_to_string/2.)  After an interrupt inside a read the
+% stream may keep an error flag and the next read fails once.
 read_line_(In, Line) :-
     (   read_line_to_codes(In, Codes0)
     ->  Codes = Codes0
@@ -269,13 +252,16 @@ read_line_(In, Line) :-
     ),
     (   Codes == end_of_file
     ->  Line = end_of_file
-    ;   input_guard_check(Codes, R),
-        (   R = ok(Line0)
-        ->  Line = Line0
-        ;   R = refused(Reason),
-            input_guard_shown(Codes, Shown),
-            Line = refused(Reason, Shown)
-        )
+    ;   guard_(Codes, Line)
+    ).
+
+guard_(Codes, Line) :-
+    input_guard_check(Codes, R),
+    (   R = ok(Line0)
+    ->  Line = Line0
+    ;   R = refused(Reason),
+        input_guard_shown(Codes, Shown),
+        Line = refused(Reason, Shown)
     ).
 
 read_batch_line_(In, Out, Prompt, Line) :-
