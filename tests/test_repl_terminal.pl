@@ -25,7 +25,9 @@ close_terminal(term(_, Out, Pid, L)) :-
     catch(process_kill(Pid, kill), _, true),
     catch(link_close(L), _, true).
 
+% (A pause first: the REPL is reading, not only showing its prompt.)
 type(term(_, Out, _, _), Text) :-
+    sleep(0.3),
     format(Out, "~s", [Text]),
     flush_output(Out).
 

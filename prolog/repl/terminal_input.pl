@@ -41,7 +41,9 @@ terminal_read_line(In, Out, Prompt, Kind, Line) :-
     nb_setval(terminal_input_sigint, false),
     setup_call_cleanup(
         on_signal(int, _, terminal_input:sigint_),
-        read_codes_(In, Line0),
+        ( read_codes_(In, Line0),
+          signals_seen_
+        ),
         ( on_signal(int, _, OldInt),
           prompt(_, Old)
         )),
@@ -58,6 +60,11 @@ terminal_read_line(In, Out, Prompt, Kind, Line) :-
         ;   true
         )
     ).
+
+% A SIGINT that editline passed on only when the line was done is handled
+% at this call, while sigint_/1 is still the handler (after the cleanup
+% the launcher's handler would throw into the next command).
+signals_seen_.
 
 % After an interrupt inside a read the stream may keep an error flag and
 % the next read fails once without consuming anything.
