@@ -13,6 +13,7 @@
 :- use_module(library(filesex)).
 :- use_module('../prolog/tasks/journal').
 :- use_module('../prolog/repl/lifetime').
+:- use_module(tmpfs).
 
 % run(+Args, +Input, -Out, -Status): the launcher with Args, Input on
 % its standard input, its output and error streams together.
@@ -219,7 +220,7 @@ test(journal_write_failure_keeps_the_session,
     tmp_file(out, O), tmp_file(saved, Saved),
     start_env(['--vision', none, '--journal', D], Env, O, In, Pid),
     assertion(wait_for(file_has(O, "arm at the controller's joints"), 600)),
-    fill_(M),
+    tmpfs_fill(M),
     lift_teach(Teach),
     format(In, "~slist~nsave ~w~nexit~n", [Teach, Saved]),
     close(In),
@@ -372,24 +373,13 @@ subsequence_([S|Ss], [R|Rs]) :-
 % A journal folder on a small tmpfs (M the mount point), or, without
 % mount, on a normal folder with the hook making every write fail.
 journal_mount(M, D, Env) :-
-    tmp_file(tfs, M),
-    make_directory(M),
-    format(atom(D), '~w/journal', [M]),
-    (   catch(( process_create(path(mount),
-                               ['-t', tmpfs, '-o', 'size=64k', tmpfs, M],
-                               [stdout(null), stderr(null), process(P)]),
-                process_wait(P, exit(0)) ), _, fail)
+    (   tmpfs_mount('64k', M)
     ->  Env = []
-    ;   Env = ['TSKMSTR_JOURNAL_FAIL_AFTER'='0']
-    ).
-
-fill_(M) :-
-    format(atom(Fill), '~w/filler', [M]),
-    catch(setup_call_cleanup(open(Fill, write, S, [type(binary)]),
-                             forall(between(1, 100000, _),
-                                    format(S, "~a", ['xxxxxxxxxxxxxxxx'])),
-                             close(S, [force(true)])),
-          _, true).
+    ;   tmp_file(tfs, M),
+        make_directory(M),
+        Env = ['TSKMSTR_JOURNAL_FAIL_AFTER'='0']
+    ),
+    format(atom(D), '~w/journal', [M]).
 
 start_env(Args, Env, Out, In, Pid) :-
     (   Env == []
@@ -403,7 +393,4 @@ start_env(Args, Env, Out, In, Pid) :-
     process_create(path(sh), ['-c', Cmd, sh|Args], Opts).
 
 unmount_(M) :-
-    catch(( process_create(path(umount), [M], [stdout(null), stderr(null),
-                                               process(P)]),
-            process_wait(P, _) ), _, true),
-    rm(M).
+    tmpfs_unmount(M).

@@ -14,6 +14,7 @@
 :- use_module('../prolog/tasks/journal').
 :- use_module('../prolog/tasks/task_file').
 :- use_module('../prolog/tasks/task_library').
+:- use_module(tmpfs).
 
 task(N, task(com(v(lift, []), nil, f(P, [loc(of, P, [])]), nil),
              [com(v(open, []), nil, f(gripper, [loc(of, gripper, [])]),
@@ -36,46 +37,6 @@ rm(Dir) :-
 payload(N, Text) :-
     task(N, T),
     with_output_to(string(Text), task_file_write_tasks(current_output, [T])).
-
-% A tmpfs of Size at a fresh mount point, or fail (not root, no mount).
-mount_tmpfs(Size, Dir) :-
-    fresh_dir(Dir),
-    format(atom(Opt), 'size=~w', [Size]),
-    catch(( process_create(path(mount), ['-t', tmpfs, '-o', Opt, tmpfs, Dir],
-                           [stdout(null), stderr(null), process(P)]),
-            process_wait(P, exit(0)) ),
-          _, fail),
-    !.
-mount_tmpfs(_, Dir) :-
-    rm(Dir),
-    fail.
-
-umount(Dir) :-
-    catch(( process_create(path(umount), [Dir],
-                           [stdout(null), stderr(null), process(P)]),
-            process_wait(P, _) ), _, true),
-    rm(Dir).
-
-% Fill the file system of Dir up to its last few bytes.
-fill(Dir) :-
-    format(atom(F), '~w/filler', [Dir]),
-    length(Cs, 1024),
-    maplist(=(0'x), Cs),
-    string_codes(K, Cs),
-    catch(setup_call_cleanup(open(F, write, S, [type(binary)]),
-                             forall(between(1, 1000000, _),
-                                    write(S, K)),
-                             close(S, [force(true)])),
-          _, true),
-    fill_bytes_(F).
-
-% The last bytes, one at a time.
-fill_bytes_(F) :-
-    ignore(catch(setup_call_cleanup(open(F, append, S, [type(binary),
-                                                 buffer(false)]),
-                             forall(between(1, 4096, _), put_byte(S, 0'x)),
-                             close(S, [force(true)])),
-          _, true)).
 
 :- begin_tests(tasks_journal).
 
@@ -202,14 +163,14 @@ test(nothing_appended_to_a_torn_file, [setup(fresh_dir(D)), cleanup(rm(D))]) :-
 % enospc, the file is exactly as it was, the entries before are whole,
 % and once space is free the next entry is written.
 test(full_disk_tmpfs_keeps_the_file_whole,
-     [condition(mount_tmpfs('64k', M)), cleanup(umount(M))]) :-
+     [condition(tmpfs_mount('64k', M)), cleanup(tmpfs_unmount(M))]) :-
     format(atom(D), '~w/journal', [M]),
     journal_open(D, J),
     task(1, T1), big_task(T2), task(3, T3),
     journal_append(J, T1, ok),
     journal_own_files(J, [F]),
     read_file_to_string(F, Before, [encoding(octet)]),
-    fill(M),
+    tmpfs_fill(M),
     journal_append(J, T2, R),
     assertion(R = error(tskmstr(journal_write(_, enospc, restored)), _)),
     read_file_to_string(F, After, [encoding(octet)]),
@@ -227,7 +188,7 @@ test(full_disk_tmpfs_keeps_the_file_whole,
 % A read-only file system: no journal can be opened there (the launcher
 % then runs without one and says so, test_repl_journal.pl).
 test(read_only_file_system_refuses_the_journal,
-     [condition(mount_tmpfs('64k', M)), cleanup(umount(M)),
+     [condition(tmpfs_mount('64k', M)), cleanup(tmpfs_unmount(M)),
       error(_)]) :-
     process_create(path(mount), ['-o', 'remount,ro', M], [process(P)]),
     process_wait(P, exit(0)),

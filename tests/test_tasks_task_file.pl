@@ -12,6 +12,7 @@
 :- use_module(library(process)).
 :- use_module('../prolog/tasks/task_file').
 :- use_module('../prolog/tasks/task_library').
+:- use_module(tmpfs).
 
 lift(N, task(com(v(lift, []), nil, f(P, [loc(of, P, [])]), nil),
              [com(v(open, []), nil, f(gripper, [loc(of, gripper, [])]),
@@ -28,34 +29,6 @@ write_file(F, Text) :-
 no_saving(F) :-
     atom_concat(F, '.saving', Tmp),
     \+ exists_file(Tmp).
-
-mount_tmpfs(Size, Dir) :-
-    tmp_file(tfs, Dir),
-    make_directory(Dir),
-    format(atom(Opt), 'size=~w', [Size]),
-    (   catch(( process_create(path(mount),
-                               ['-t', tmpfs, '-o', Opt, tmpfs, Dir],
-                               [stdout(null), stderr(null), process(P)]),
-                process_wait(P, exit(0)) ), _, fail)
-    ->  true
-    ;   delete_directory(Dir),
-        fail
-    ).
-
-umount(Dir) :-
-    catch(( process_create(path(umount), [Dir], [process(P)]),
-            process_wait(P, _) ), _, true),
-    catch(delete_directory_and_contents(Dir), _, true).
-
-fill(Dir) :-
-    format(atom(F), '~w/filler', [Dir]),
-    length(Cs, 1024),
-    maplist(=(0'x), Cs),
-    string_codes(K, Cs),
-    catch(setup_call_cleanup(open(F, write, S, [type(binary)]),
-                             forall(between(1, 1000000, _), write(S, K)),
-                             close(S, [force(true)])),
-          _, true).
 
 :- begin_tests(tasks_task_file).
 
@@ -79,14 +52,14 @@ test(save_into_a_missing_folder_leaves_nothing,
 % A full disk while saving (a real tmpfs): the error is raised,
 % FILE.saving is gone and FILE is as it was.
 test(save_on_a_full_disk_keeps_the_old_file,
-     [condition(mount_tmpfs('32k', M)), cleanup(umount(M))]) :-
+     [condition(tmpfs_mount('32k', M)), cleanup(tmpfs_unmount(M))]) :-
     format(atom(F), '~w/tasks.pl', [M]),
     library_of([1], Lib1),
     task_file_save(F, Lib1),
     read_file_to_string(F, Before, []),
     numlist(1, 400, Ns),
     library_of(Ns, Big),
-    fill(M),
+    tmpfs_fill(M),
     catch(task_file_save(F, Big), E, true),
     assertion(nonvar(E)),
     assertion(no_saving(F)),

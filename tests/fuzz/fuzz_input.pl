@@ -28,23 +28,12 @@
 :- use_module('../../prolog/world/cell').
 :- use_module('../../prolog/language/dictionary').
 :- use_module('../../prolog/tasks/primitive_forms').
+:- use_module(fuzz_args).
 
 :- initialization(main, main).
 
 main(Argv) :-
-    (   Argv = [S|Rest], S \== ''
-    ->  atom_number(S, Seed)
-    ;   Rest = [],
-        set_random(seed(random)),
-        random_between(1, 1000000000, Seed)
-    ),
-    (   Rest = [NA|_]
-    ->  atom_number(NA, N)
-    ;   N = 100000
-    ),
-    format("fuzz_input: seed ~d (SEED=~d replays this run)~n", [Seed, Seed]),
-    flush_output,
-    set_random(seed(Seed)),
+    fuzz_args(fuzz_input, Argv, [100000], Seed-[N]),
     cell_load(tskmstr(cells/demo), Cell),
     language_parser(Cell, Parser),
     cell_dictionary(Cell, Dict),

@@ -40,6 +40,8 @@
 :- use_module('../../prolog/tasks/task_library').
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/recovery').
+:- use_module(fuzz_args).
+:- use_module('../tmpfs').
 
 :- initialization(main, main).
 
@@ -49,10 +51,7 @@ user:message_hook(tskmstr(robot_event(_, _)), warning, _).
 tasks(30).
 
 main(Argv) :-
-    args_(Argv, Seed, Kills, Disks),
-    format("fuzz_journal: seed ~d (SEED=~d replays this run)~n", [Seed, Seed]),
-    flush_output,
-    set_random(seed(Seed)),
+    fuzz_args(fuzz_journal, Argv, [200, 50], _-[Kills, Disks]),
     sim_start([time_scale(0), tcp(0)], Sim),
     sim_robot_tcp_spec(Sim, Spec),
     tmp_file(fuzzj, Root),
@@ -65,22 +64,6 @@ main(Argv) :-
     ;   halt(1)
     ).
 
-args_(Argv, Seed, Kills, Disks) :-
-    (   Argv = [S|Rest], S \== ''
-    ->  atom_number(S, Seed)
-    ;   Rest = [],
-        set_random(seed(random)),
-        random_between(1, 1000000000, Seed)
-    ),
-    (   Rest = [K|Rest2]
-    ->  atom_number(K, Kills)
-    ;   Kills = 200, Rest2 = []
-    ),
-    (   Rest2 = [D|_]
-    ->  atom_number(D, Disks)
-    ;   Disks = 50
-    ).
-
 run_all_(Spec, Root, Kills, Disks, Bad) :-
     calibrate_(Spec, Root, T),
     format("fuzz_journal: teaching 30 tasks takes ~3f s; kills and full \c
@@ -89,13 +72,11 @@ run_all_(Spec, Root, Kills, Disks, Bad) :-
     foldl(kill_trial_(Spec, Root, T), Ks, r(0, 0, 0), r(KE, KL, KT)),
     format("fuzz_journal: ~d kill -9 trials: ~d complete entries, ~d lost, \c
             ~d torn loaded (targets 0, 0)~n", [Kills, KE, KL, KT]),
-    format(atom(Mnt), '~w/tmpfs', [Root]),
-    make_directory(Mnt),
-    (   mount_(Mnt)
+    (   tmpfs_mount('1m', Mnt)
     ->  numlist(1, Disks, Ds),
         call_cleanup(foldl(disk_trial_(Spec, Mnt, T), Ds, d(0, 0, 0, 0),
                            d(DE, DL, DT, DR)),
-                     umount_(Mnt)),
+                     tmpfs_unmount(Mnt)),
         format("fuzz_journal: ~d full-disk points (tmpfs): ~d complete \c
                 entries, ~d writes refused with the session going on, ~d \c
                 lost, ~d torn loaded (targets 0, 0)~n",
@@ -174,7 +155,7 @@ disk_trial_(Spec, Mnt, T, K, d(E0, L0, X0, R0), d(E, L, X, R)) :-
     format(In, "~s", [S]),
     flush_output(In),
     sleep(Delay),
-    fill_(Filler),
+    tmpfs_fill(Mnt),
     format(In, "exit~n", []),
     close(In),
     process_wait(Pid, _),
@@ -213,21 +194,6 @@ ready_(Out, N) :-
 report_(_, 0, 0) :- !.
 report_(Trial, Lost, Torn) :-
     format("WRONG: ~p: ~d lost, ~d torn loaded~n", [Trial, Lost, Torn]).
-
-fill_(F) :-
-    length(Cs, 4096),
-    maplist(=(0'x), Cs),
-    string_codes(Block, Cs),
-    catch(setup_call_cleanup(open(F, write, S, [type(binary)]),
-                             forall(between(1, 1000000, _), write(S, Block)),
-                             close(S, [force(true)])),
-          _, true),
-    ignore(catch(setup_call_cleanup(open(F, append, S2, [type(binary)]),
-                                    forall(between(1, 4096, _),
-                                           ( put_byte(S2, 0'x),
-                                             flush_output(S2) )),
-                                    close(S2, [force(true)])),
-                 _, true)).
 
 % check_(+Dir, +Out, -Complete, -Lost, -Torn, -Refused)
 check_(Dir, Out, Complete, Lost, Torn, Refused) :-
@@ -319,13 +285,3 @@ recovered_(Dir, Units) :-
         sort(Units0, Units)
     ;   Units = []
     ).
-
-mount_(Dir) :-
-    catch(( process_create(path(mount),
-                           ['-t', tmpfs, '-o', 'size=1m', tmpfs, Dir],
-                           [stdout(null), stderr(null), process(P)]),
-            process_wait(P, exit(0)) ), _, fail).
-
-umount_(Dir) :-
-    catch(( process_create(path(umount), [Dir], [process(P)]),
-            process_wait(P, _) ), _, true).

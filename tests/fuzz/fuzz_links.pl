@@ -19,6 +19,7 @@
 :- use_module(library(socket)).
 :- use_module('../../prolog/links/robot_link').
 :- use_module('../../prolog/sim/sim_cell').
+:- use_module(fuzz_args).
 
 :- initialization(main, main).
 
@@ -34,10 +35,7 @@ faults([none, none, none, drop_reply, corrupt_reply, noise_reply,
         corrupt_request, exit, disconnect]).
 
 main(Argv) :-
-    seed_and_count_(Argv, Seed, N),
-    format("fuzz_links: seed ~d (SEED=~d replays this run)~n", [Seed, Seed]),
-    flush_output,
-    set_random(seed(Seed)),
+    fuzz_args(fuzz_links, Argv, [1000], Seed-[N]),
     free_port_(Port),
     start_sim_(Port, Sim0),
     format(atom(Spec), 'tcp:localhost:~d', [Port]),
@@ -56,18 +54,6 @@ main(Argv) :-
     (   Counts.wrong =:= 0
     ->  halt(0)
     ;   halt(1)
-    ).
-
-seed_and_count_(Argv, Seed, N) :-
-    (   Argv = [S|Rest], S \== ''
-    ->  atom_number(S, Seed)
-    ;   Rest = [],
-        set_random(seed(random)),
-        random_between(1, 1000000000, Seed)
-    ),
-    (   Rest = [NA|_]
-    ->  atom_number(NA, N)
-    ;   N = 1000
     ).
 
 free_port_(Port) :-
