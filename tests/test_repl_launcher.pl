@@ -9,6 +9,8 @@
 :- use_module(library(apply)).
 :- use_module(library(aggregate)).
 :- use_module(library(yall)).
+:- use_module(library(filesex)).
+
 
 run(Args, Input, Out, Status) :-
     process_create(path(swipl), ['prolog/tskmstr.pl'|Args],
@@ -60,7 +62,7 @@ test(degree_sign_is_utf8_whatever_the_locale) :-
     read_string(O, _, Bytes),
     close(O),
     process_wait(Pid, _),
-    catch(delete_file(J), _, true),
+    catch(delete_directory_and_contents(J), _, true),
     assertion(sub_string(Bytes, _, _, _, "Roll = 0.00\xC2\\xB0\")),
     assertion(\+ sub_string(Bytes, _, _, _, "\\u00B0")).
 
@@ -113,7 +115,7 @@ interrupted_session(Args, Target, Command, Rest) :-
     read_string(O, _, Rest),
     close(O),
     process_wait(Pid, Status),
-    catch(delete_file(J), _, true),
+    catch(delete_directory_and_contents(J), _, true),
     assertion(Status == exit(0)).
 
 % The acceptance scripts as the issues ask for them: the launcher with
@@ -123,7 +125,7 @@ batch(Script, Extra, Out) :-
     tmp_file(journal, J),
     append(['--batch', Script, '--journal', J], Extra, Args),
     run(Args, "", Out, Status),
-    catch(delete_file(J), _, true),
+    catch(delete_directory_and_contents(J), _, true),
     assertion(Status == exit(0)).
 
 device_lines(Out, Lines) :-
