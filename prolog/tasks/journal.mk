@@ -1,5 +1,5 @@
-# prolog/tasks/journal.mk: the task journal's durable writer (issue 17)
-# and its fuzzers.  FUZZ: fuzz-journal (kill -9 at random moments, a
+# prolog/tasks/journal.mk: the task journal's durable writer (issue 17),
+# its fuzzers and the bench of large task files (bench-task-file).  FUZZ: fuzz-journal (kill -9 at random moments, a
 # full disk at random points), fuzz-input (random hostile input lines).
 # SEED=N replays a run; without it each run draws a new seed and prints
 # it.
@@ -7,8 +7,9 @@
 JOURNAL_LIB := $(LIBDIR)/journal4pl.so
 ALL  += $(JOURNAL_LIB)
 FUZZ += fuzz-journal fuzz-input
+BENCH += bench-task-file
 
-.PHONY: fuzz-journal fuzz-input
+.PHONY: fuzz-journal fuzz-input bench-task-file
 
 $(JOURNAL_LIB): prolog/tasks/journal4pl.c | deps $(LIBDIR)
 	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
@@ -19,3 +20,6 @@ fuzz-journal: deps all
 
 fuzz-input: deps all
 	@$(SWIPL) tests/fuzz/fuzz_input.pl $(SEED)
+
+bench-task-file: deps all
+	@$(SWIPL) tests/bench/bench_task_file.pl
