@@ -214,7 +214,8 @@ test(task_recoverable_after_a_crash,
     process_wait(Pid2, _),
     delete_file(Sc),
     assertion(has(Text, "were taught in 1 session(s) no longer running")),
-    assertion(has(Text, "com(v(lift, []), nil, f(plate, [loc(of, plate, [])]), nil) :-")).
+    assertion(has(Text, "com(v(lift, []), nil, f(plate, [loc(of, plate, \c
+                         [])]), nil) :-")).
 
 % The killed launcher could not remove its simulator's frame folder.
 remove_frames_of_(Pid) :-

@@ -198,7 +198,8 @@ test(read_only_file_system_refuses_the_journal,
 % The hook of journal4pl.c: a write that fails after 10 bytes (EIO) is
 % truncated back.
 test(failing_write_hook_truncates_back,
-     [setup(fresh_dir(D)), cleanup((rm(D), unsetenv('TSKMSTR_JOURNAL_FAIL_AFTER')))]) :-
+     [setup(fresh_dir(D)),
+      cleanup((rm(D), unsetenv('TSKMSTR_JOURNAL_FAIL_AFTER')))]) :-
     journal_open(D, J),
     task(1, T1), task(2, T2),
     journal_append(J, T1, ok),

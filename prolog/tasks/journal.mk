@@ -1,5 +1,6 @@
 # prolog/tasks/journal.mk: the task journal's durable writer (issue 17),
-# its fuzzers and the bench of large task files (bench-task-file).  FUZZ: fuzz-journal (kill -9 at random moments, a
+# its fuzzers and the bench of large task files (bench-task-file).
+# FUZZ: fuzz-journal (kill -9 at random moments, a
 # full disk at random points), fuzz-input (random hostile input lines).
 # SEED=N replays a run; without it each run draws a new seed and prints
 # it.

@@ -121,7 +121,8 @@ journal_append(J, Task, Result) :-
     catch(append_(J, Task, Result), E, Result = E).
 
 append_(J, Task, Result) :-
-    with_output_to(string(Text), task_file_write_tasks(current_output, [Task])),
+    with_output_to(string(Text),
+                   task_file_write_tasks(current_output, [Task])),
     journal_record(Text, Bytes),
     writable_segment_(J, File),
     journal_append_bytes(File, Bytes, R),

@@ -43,7 +43,9 @@ main(Argv) :-
                                     reply_timeout(0.2), resync_timeout(0.5)]),
     Counts0 = counts{wrong: 0, failed: 0, exits: 0, disconnects: 0},
     catch(run_(Port, R, N, Sim0, Sim, Counts0, Counts), E,
-          ( print_message(error, E), Sim = Sim0, Counts = Counts0.put(wrong, -1) )),
+          ( print_message(error, E),
+            Sim = Sim0,
+            Counts = Counts0.put(wrong, -1) )),
     catch(robot_link_close(R), _, true),
     catch(sim_stop(Sim), _, true),
     format("fuzz_links: ~d controller commands under all fault kinds \c
