@@ -213,7 +213,8 @@ journal_(D, Options, Journal) :-
     ->  Journal = none
     ;   (   option(journal(Dir0), Options)
         ->  true
-        ;   expand_file_name('~/.tskmstr/journal', [Dir0])
+        ;   expand_file_name('~/.tskmstr/journal', [Dir0]),
+            old_journal_(D)
         ),
         catch(journal_open(Dir0, J), E, true),
         (   var(E)
@@ -225,6 +226,19 @@ journal_(D, Options, Journal) :-
                               FILE", [Dir0]),
             Journal = none
         )
+    ).
+
+% The single journal file of before issue 17 is not read any more; its
+% tasks are not lost: say where they are.
+old_journal_(D) :-
+    expand_file_name('~/.tskmstr_journal.pl', [Old]),
+    (   exists_file(Old),
+        size_file(Old, Size),
+        Size > 0
+    ->  dialogue_note(D, "~w, the journal of an older version, may hold \c
+                          tasks taught and not saved: `consult ~w`, then \c
+                          `save FILE`, then remove it", [Old, Old])
+    ;   true
     ).
 
 session_options_(Options, State, Journal, Recover,

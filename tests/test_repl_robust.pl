@@ -234,6 +234,17 @@ test(journal_write_failure_keeps_the_session,
     delete_file(O),
     catch(delete_file(Saved), _, true).
 
+% The single-file journal of older versions is pointed out, not lost.
+test(old_journal_file_pointed_out, [setup(fresh_dir(H)), cleanup(rm(H))]) :-
+    format(atom(Old), '~w/.tskmstr_journal.pl', [H]),
+    setup_call_cleanup(open(Old, write, S),
+                       format(S, "com(v(lift, []), nil, f(plate, []), \c
+                                  nil).~n", []),
+                       close(S)),
+    run(['--vision', none], "exit\n", ['HOME'=H], Out, _),
+    assertion(has(Out, "the journal of an older version")),
+    assertion(has(Out, "`consult ")).
+
 % A journal folder that cannot be made: the session runs without one.
 test(journal_that_cannot_be_opened_is_not_fatal) :-
     batch_file("find the plate.\n", F),
