@@ -123,9 +123,9 @@ calibrate_(Spec, Root, T) :-
     get_time(T1),
     T is T1 - T0.
 
-kill_trial_(Spec, Root, T, K, r(E0, L0, X0), r(E, L, X)) :-
-    format(atom(Dir), '~w/k~d', [Root, K]),
-    format(atom(Out), '~w/k~d.out', [Root, K]),
+% A REPL on journal Dir is given the 30 tasks to teach, and Delay (at
+% random in [0, T]) seconds pass after it was ready.
+teach_for_(Spec, Dir, Out, T, In, Pid, Delay) :-
     script_(S),
     random(R),
     Delay is R * T,
@@ -133,7 +133,12 @@ kill_trial_(Spec, Root, T, K, r(E0, L0, X0), r(E, L, X)) :-
     ready_(Out, 300),
     format(In, "~s", [S]),
     flush_output(In),
-    sleep(Delay),
+    sleep(Delay).
+
+kill_trial_(Spec, Root, T, K, r(E0, L0, X0), r(E, L, X)) :-
+    format(atom(Dir), '~w/k~d', [Root, K]),
+    format(atom(Out), '~w/k~d.out', [Root, K]),
+    teach_for_(Spec, Dir, Out, T, In, Pid, Delay),
     process_kill(Pid, kill),
     process_wait(Pid, _),
     catch(close(In), _, true),
@@ -147,14 +152,7 @@ disk_trial_(Spec, Mnt, T, K, d(E0, L0, X0, R0), d(E, L, X, R)) :-
     format(atom(Dir), '~w/journal', [Mnt]),
     format(atom(Out), '/tmp/fuzzj_disk_~d.out', [K]),
     format(atom(Filler), '~w/filler', [Mnt]),
-    script_(S),
-    random(Rnd),
-    Delay is Rnd * T,
-    repl_(Spec, Dir, Out, In, Pid),
-    ready_(Out, 300),
-    format(In, "~s", [S]),
-    flush_output(In),
-    sleep(Delay),
+    teach_for_(Spec, Dir, Out, T, In, Pid, Delay),
     tmpfs_fill(Mnt),
     format(In, "exit~n", []),
     close(In),
