@@ -36,6 +36,9 @@
 :- use_module(library(readutil)).
 :- use_module(library(lists)).
 :- use_module(wording, [find_report/3]).
+:- use_module(input_guard).
+:- use_module(terminal_input).
+:- use_module(lifetime, [lifetime_count_error/0]).
 
 /** <module> The one dialogue interface of a session
 
@@ -126,7 +129,7 @@ typed_stop_(dialogue(In, Out, batch, Pending)) :-
     arg(1, Pending, []),
     input_ready_(In),
     read_ahead_line_(In, Line),
-    (   Line \== end_of_file,
+    (   string(Line),
         split_string(Line, " ", " .!", Ws0),
         exclude(==(""), Ws0, Ws),
         maplist([W, A]>>(string_lower(W, L), atom_string(A, L)), Ws, As),
@@ -167,7 +170,7 @@ dialogue_output(dialogue(_, Out, _, _), Out).
 
 dialogue_read_command(D, Prompt, Line) :-
     must_be(text, Prompt),
-    read_input_line_(D, Prompt, Line).
+    read_input_line_(D, Prompt, command, Line).
 
 %!  dialogue_ask_yn(+Dialogue, +Question, -Answer) is det.
 %
@@ -183,8 +186,10 @@ dialogue_read_command(D, Prompt, Line) :-
 dialogue_ask_yn(D, Question, Answer) :-
     must_be(text, Question),
     format(string(Prompt), "    * ~w", [Question]),
-    read_input_line_(D, Prompt, Line),
-    (   Line == end_of_file
+    read_input_line_(D, Prompt, question, Line),
+    (   Line == interrupted
+    ->  throw(interrupted)
+    ;   Line == end_of_file
     ->  dialogue_note(D, "end of input: taken as no", []),
         Answer = no
     ;   yes_no_answer(Line, Answer0)
@@ -231,7 +236,11 @@ yes_no_(no, no).
 dialogue_ask_line(D, Question, Line) :-
     must_be(text, Question),
     format(string(Prompt), "    * ~w ", [Question]),
-    read_input_line_(D, Prompt, Line).
+    read_input_line_(D, Prompt, question, Line),
+    (   Line == interrupted
+    ->  throw(interrupted)
+    ;   true
+    ).
 
 %!  dialogue_say(+Dialogue, +Format, +Args) is det.
 %
@@ -285,6 +294,10 @@ dialogue_message(D, Kind, Term) :-
     must_be(oneof([error, warning, informational]), Kind),
     message_to_codes(Term, Kind, Text),
     kind_prefix_(Kind, Prefix),
+    (   Kind == error
+    ->  lifetime_count_error
+    ;   true
+    ),
     string_codes(S0, Text),
     split_string(S0, "", "\n", [S]),
     dialogue_note(D, "~w~s", [Prefix, S]).
@@ -304,64 +317,74 @@ message_to_codes(Term, _, Codes) :-
 % Reading.  In a terminal the prompt goes through prompt/2 so that
 % editline shows it and keeps the cursor after it; elsewhere it is
 % written to the output and, in batch mode, followed by the echoed line.
-read_input_line_(dialogue(_, Out, _, Pending), Prompt, Line) :-
-    arg(1, Pending, [Line0|Rest]),
+% A line the input guard refuses (prolog/repl/input_guard.pl) is
+% reported, escaped, and the next line is read in its place.  Kind is
+% command or question (prolog/repl/terminal_input.pl: Ctrl-C, history).
+read_input_line_(D, Prompt, Kind, Line) :-
+    D = dialogue(_, Out, _, Pending),
+    arg(1, Pending, [Line0|Rest]),         % a line read ahead (typed_stop_)
     !,
     nb_setarg(1, Pending, Rest),
-    format(Out, "~w~s~n", [Prompt, Line0]),
-    flush_output(Out),
-    Line = Line0.
-read_input_line_(dialogue(In, Out, Mode, _), Prompt, Line) :-
+    (   Line0 = refused(Reason, Shown)
+    ->  format(Out, "~w~s~n", [Prompt, Shown]),
+        dialogue_message(D, error, tskmstr(input_refused(Reason, Shown))),
+        read_input_line_(D, Prompt, Kind, Line)
+    ;   format(Out, "~w~s~n", [Prompt, Line0]),
+        flush_output(Out),
+        Line = Line0
+    ).
+read_input_line_(D, Prompt, Kind, Line) :-
+    D = dialogue(In, Out, Mode, _),
     (   Mode == terminal
-    ->  read_terminal_line_(In, Out, Prompt, Line)
-    ;   read_batch_line_(In, Out, Prompt, Line)
+    ->  read_terminal_line_(In, Out, Prompt, Kind, Line0)
+    ;   read_batch_line_(In, Out, Prompt, Line0)
+    ),
+    (   Line0 = refused(Reason, Shown)
+    ->  dialogue_message(D, error, tskmstr(input_refused(Reason, Shown))),
+        read_input_line_(D, Prompt, Kind, Line)
+    ;   Line = Line0
     ).
 
-% While a terminal line is read, Ctrl-C only clears it: editline takes
-% the signal itself and Prolog sees it late, after the next line has been
-% read, so an interrupt handler that throws would drop that line.  Any
-% other handler (the launcher's) is back for the command that follows.
-read_terminal_line_(In, Out, Prompt, Line) :-
-    flush_output(Out),
-    atom_string(PromptAtom, Prompt),        % prompt/2 takes an atom only
-    prompt(Old, PromptAtom),
-    on_signal(int, OldInt, OldInt),
-    setup_call_cleanup(
-        on_signal(int, _, dialogue:ignore_signal_),
-        read_line_(In, Line0),
-        ( on_signal(int, _, OldInt),
-          prompt(_, Old)
-        )),
-    (   Line0 == end_of_file
-    ->  Line = end_of_file,
-        nl(Out)
-    ;   normalize_space(string(Line), Line0),
-        add_history_(In, Line)
+read_terminal_line_(In, Out, Prompt, Kind, Line) :-
+    terminal_read_line(In, Out, Prompt, Kind, Codes),
+    (   ( Codes == end_of_file ; Codes == interrupted )
+    ->  Line = Codes
+    ;   guard_(Codes, Line0),
+        (   string(Line0)
+        ->  normalize_space(string(Line), Line0)
+        ;   Line = Line0
+        )
     ).
 
-ignore_signal_(_Signal).
-
-add_history_(In, Line) :-
-    (   Line \== "",
-        current_predicate(editline:el_wrapped/1),
-        editline:el_wrapped(In)
-    ->  editline:el_add_history(In, Line)
-    ;   true
-    ).
-
-% After an interrupt (a signal handler's exception) inside a read, the
-% stream keeps an error flag and the next read fails once without
-% consuming anything; the one after it reads normally.
+% The line goes through the input guard: Line is a string, end_of_file
+% or refused(Reason, Shown).  (read_line_to_codes/2, as a NUL ends the
+% line of read_line_to_string/2.)  After an interrupt inside a read the
+% stream may keep an error flag and the next read fails once.
 read_line_(In, Line) :-
-    (   read_line_to_string(In, Line0)
+    (   read_line_to_codes(In, Codes0)
+    ->  Codes = Codes0
+    ;   read_line_to_codes(In, Codes)
+    ),
+    (   Codes == end_of_file
+    ->  Line = end_of_file
+    ;   guard_(Codes, Line)
+    ).
+
+guard_(Codes, Line) :-
+    input_guard_check(Codes, R),
+    (   R = ok(Line0)
     ->  Line = Line0
-    ;   read_line_to_string(In, Line)
+    ;   R = refused(Reason),
+        input_guard_shown(Codes, Shown),
+        Line = refused(Reason, Shown)
     ).
 
 read_ahead_line_(In, Line) :-
     read_line_(In, Line0),
     (   Line0 == end_of_file
     ->  Line = end_of_file
+    ;   Line0 = refused(_, _)
+    ->  Line = Line0
     ;   normalize_space(string(Line1), Line0),
         (   sub_string(Line1, 0, 1, _, "%")
         ->  read_ahead_line_(In, Line)
@@ -373,6 +396,10 @@ read_batch_line_(In, Out, Prompt, Line) :-
     read_line_(In, Line0),
     (   Line0 == end_of_file
     ->  Line = end_of_file
+    ;   Line0 = refused(_, Shown)
+    ->  format(Out, "~w~s~n", [Prompt, Shown]),
+        flush_output(Out),
+        Line = Line0
     ;   normalize_space(string(Line1), Line0),
         (   sub_string(Line1, 0, 1, _, "%")
         ->  read_batch_line_(In, Out, Prompt, Line)
