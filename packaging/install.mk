@@ -13,7 +13,7 @@
 # the checkout is, so that prolog/paths.pl finds it from the state's own
 # place (PREFIX/bin/NAME -> PREFIX/lib/tskmstr):
 #
-#   $(PKGDIR)/lib/       kinematics4pl.so serial4pl.so vision4pl.so
+#   $(PKGDIR)/lib/       kinematics4pl.so serial4pl.so vision4pl.so journal4pl.so
 #   $(PKGDIR)/gen/       the generated parsers
 #   $(PKGDIR)/prolog/    robot descriptions, cells, and the sources of the
 #                        programs the launcher starts as processes of
@@ -36,7 +36,7 @@ STATES     := $(STATE_DIR)/tskmstr $(STATE_DIR)/visys
 # Every Prolog source a state may hold.
 STATE_SRCS := $(shell find prolog vision -name '*.pl' 2>/dev/null) \
               prolog/paths.pl
-INSTALL_LIBS := kinematics4pl.so serial4pl.so vision4pl.so
+INSTALL_LIBS := kinematics4pl.so serial4pl.so vision4pl.so journal4pl.so
 # What a state needs built before it is saved, named here rather than
 # taken from ALL (which is complete only once every fragment is read):
 # the parsers are compiled into it, the libraries are loaded while saving.

@@ -119,6 +119,7 @@ test(files_in_place) :-
                       'lib/tskmstr/lib/kinematics4pl.so',
                       'lib/tskmstr/lib/serial4pl.so',
                       'lib/tskmstr/lib/vision4pl.so',
+                      'lib/tskmstr/lib/journal4pl.so',
                       'lib/tskmstr/gen/tskmstr_parser.pl',
                       'lib/tskmstr/prolog/robots/excalibur.pl',
                       'lib/tskmstr/prolog/cells/demo.pl',
@@ -138,7 +139,9 @@ test(tskmstr_help_matches_readme_and_man) :-
     assertion(Status == exit(0)),
     string_concat(Out, Err, Help),        % argv_usage/1 prints on stderr
     help_options_(Help, Options),
-    assertion(length(Options, 8)),
+    assertion(subset(["--batch", "--cell", "--robot", "--vision",
+                      "--tasks", "--templates", "--journal", "--recover"],
+                     Options)),
     read_file_to_string('README.md', Readme, []),
     read_file_to_string('packaging/tskmstr.1', Man, []),
     forall(member(O, Options),
