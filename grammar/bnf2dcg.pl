@@ -19,8 +19,10 @@
                           syntax errors and as the fallback for sentences
                           whose depth-first search explodes.
 
-    Both build the same parse tree: alternative K of rule NAME gives
-    name_K(A1, ..., An), one argument per symbol (see doc/language.md).
+    Both build the same parse tree: an alternative labelled @label gives
+    label(A1, ..., An), one argument per symbol; in a grammar without
+    labels alternative K of rule NAME gives name_K(A1, ..., An) (see
+    doc/language.md).
 
     Command line:
         swipl grammar/bnf2dcg.pl [--plain|--tabled] [--module=M] IN.bnf OUT.pl
@@ -49,7 +51,8 @@
 
 A Grammar is grammar(Rules), Rules a list of rule(Name, Line, Alts) in file
 order, the first rule being the start symbol.  An alternative is
-alt(Line, Symbols); a symbol is one of
+alt(Line, Symbols, Label), Label the atom after `@` or `none`; a symbol is
+one of
 
     nt(Name, Line)      a nonterminal, Name an atom such as 'COM-VERB-PHR'
     t(Class, Line)      one word of the scanner's token class Class
@@ -85,7 +88,8 @@ text_codes_(Text, Codes) :-
 
 % ---------------------------------------------------------------- lexing
 % Tokens: name(Atom, Line) for NAME, word(Atom, Line) for a terminal,
-% dualw(Atom, Line), lit(Token, Line), defines(Line), bar(Line).
+% dualw(Atom, Line), lit(Token, Line), label(Atom, Line), defines(Line),
+% bar(Line).
 
 bnf_tokens_(Toks, L) --> [C], { C == 0'\n }, !, { L1 is L+1 },
     bnf_tokens_(Toks, L1).
@@ -93,6 +97,12 @@ bnf_tokens_(Toks, L) --> [C], { code_type(C, space) }, !, bnf_tokens_(Toks, L).
 bnf_tokens_(Toks, L) --> "#", !, skip_line_, bnf_tokens_(Toks, L).
 bnf_tokens_([defines(L)|Toks], L) --> "::=", !, bnf_tokens_(Toks, L).
 bnf_tokens_([bar(L)|Toks], L) --> "|", !, bnf_tokens_(Toks, L).
+bnf_tokens_([label(A, L)|Toks], L) --> "@", !,
+    (   [C], { code_type(C, lower) }, label_rest_(Cs)
+    ->  { atom_codes(A, [C|Cs]) }
+    ;   { throw(error(syntax_error(bnf(L, bad_label)), _)) }
+    ),
+    bnf_tokens_(Toks, L).
 bnf_tokens_([lit(T, L)|Toks], L) --> "\"", !,
     (   string_without_(`"\n`, Cs), "\""
     ->  { literal_token_(Cs, L, T) }
@@ -114,6 +124,9 @@ skip_line_ --> [].
 string_without_(Stop, [C|Cs]) --> [C], { \+ memberchk(C, Stop) }, !,
     string_without_(Stop, Cs).
 string_without_(_, []) --> [].
+
+label_rest_([C|Cs]) --> [C], { code_type(C, csym) }, !, label_rest_(Cs).
+label_rest_([]) --> [].
 
 name_start_(C) :- code_type(C, alpha), C \== 0'_.
 name_rest_([C|Cs]) --> [C], { code_type(C, csym) ; C == 0'- ; C == 0': },
@@ -152,11 +165,16 @@ bnf_rules_([Tok|_], _) :-
     tok_line_(Tok, L),
     throw(error(syntax_error(bnf(L, expected_rule_head)), _)).
 
-rule_alts_(Toks0, L0, [alt(L, Syms)|Alts], Toks) :-
-    alt_symbols_(Toks0, Syms, Toks1),
+rule_alts_(Toks0, L0, [alt(L, Syms, Label)|Alts], Toks) :-
+    alt_symbols_(Toks0, Syms, Toks1a),
     (   Syms = [S|_]
     ->  sym_line_(S, L)
     ;   throw(error(syntax_error(bnf(L0, empty_alternative)), _))
+    ),
+    (   Toks1a = [label(Label, _)|Toks1]
+    ->  true
+    ;   Label = none,
+        Toks1 = Toks1a
     ),
     (   Toks1 = [bar(L1)|Toks2]
     ->  rule_alts_(Toks2, L1, Alts, Toks)
@@ -191,6 +209,9 @@ sym_line_(S, L) :- arg(2, S, L).
 %     never_matches(Name)    a rule that derives no finite token sequence
 %     duplicate_rule(Name)   a second definition of Name
 %     unknown_class(Class)   a terminal that is no token class
+%     missing_label(Name)    an alternative of Name without a label in a
+%                            grammar that labels others
+%     shared_label(Label)    a label used in more than one rule
 %   Options: classes(List), the token classes (default: those of the
 %   dictionary plus comma, period and the brackets).
 %   @error type_error(list, Options).
@@ -207,7 +228,8 @@ bnf_problems(grammar(Rules), Options, Problems) :-
     unused_problems_(Rules, P4),
     left_recursion_problems_(Rules, P5),
     productive_problems_(Rules, P6),
-    append([P1, P2, P3, P4, P5, P6], Ps),
+    label_problems_(Rules, P7),
+    append([P1, P2, P3, P4, P5, P6, P7], Ps),
     sort(Ps, Problems).
 
 duplicate_problems_([], _, []).
@@ -222,7 +244,7 @@ defined_(Rules, N) :- memberchk(rule(N, _, _), Rules).
 
 rule_symbol_(Rules, N, Sym) :-
     member(rule(N, _, Alts), Rules),
-    member(alt(_, Syms), Alts),
+    member(alt(_, Syms, _), Alts),
     member(Sym, Syms).
 
 undefined_problems_(Rules, Ps) :-
@@ -243,7 +265,7 @@ rule_graph_(Rules, Leftmost, Graph) :-
     sort(Ns0, Ns),
     findall(N-M,
             ( member(rule(N, _, Alts), Rules),
-              member(alt(_, Syms), Alts),
+              member(alt(_, Syms, _), Alts),
               (   Leftmost == true
               ->  Syms = [nt(M, _)|_]
               ;   member(nt(M, _), Syms)
@@ -286,7 +308,7 @@ productive_fix_(Rules, Prod0, Prod) :-
     findall(N,
             ( member(rule(N, _, Alts), Rules),
               \+ memberchk(N, Prod0),
-              member(alt(_, Syms), Alts),
+              member(alt(_, Syms, _), Alts),
               forall(member(nt(M, _), Syms), memberchk(M, Prod0)) ),
             New0),
     sort(New0, New),
@@ -294,6 +316,37 @@ productive_fix_(Rules, Prod0, Prod) :-
     ->  Prod = Prod0
     ;   append(Prod0, New, Prod1),
         productive_fix_(Rules, Prod1, Prod)
+    ).
+
+% Labels are all or nothing, and each belongs to one rule (so that the
+% slot-filler, matching a label, knows the rule it came from).
+label_problems_(Rules, Ps) :-
+    (   \+ ( member(rule(_, _, Alts), Rules),
+              member(alt(_, _, Lab), Alts),
+              Lab \== none )
+    ->  Ps = []
+    ;   findall(problem(L, missing_label(N)),
+                ( member(rule(N, _, Alts), Rules),
+                  member(alt(L, _, none), Alts) ),
+                Ps1),
+        foldl(rule_labels_, Rules, []-[], _-Ps2r),
+        reverse(Ps2r, Ps2),
+        append(Ps1, Ps2, Ps)
+    ).
+
+% rule_labels_(+Rule, +Seen0-Ps0, -Seen-Ps): a label of Rule already
+% seen in an earlier rule is a problem at Rule's line.
+rule_labels_(rule(N, L, Alts), Seen0-Ps0, Seen-Ps) :-
+    findall(Lab, ( member(alt(_, _, Lab), Alts), Lab \== none ), Labs0),
+    sort(Labs0, Labs),
+    foldl(rule_label_(N, L), Labs, Seen0-Ps0, Seen-Ps).
+
+rule_label_(N, L, Lab, Seen0-Ps0, Seen-Ps) :-
+    (   member(Lab-N0, Seen0), N0 \== N
+    ->  Seen = Seen0,
+        Ps = [problem(L, shared_label(Lab))|Ps0]
+    ;   Seen = [Lab-N|Seen0],
+        Ps = Ps0
     ).
 
 % ---------------------------------------------------------------- codegen
@@ -335,16 +388,22 @@ clause_key_((Head --> _), Name/Arity) :-
 rule_clauses_(Factored, Mode, rule(Name, _, Alts), Cs0, Cs) :-
     rule_pred_(Name, Pred),
     rule_functor_base_(Name, Base),
-    numbered_alts_(Alts, 1, Numbered),
+    named_alts_(Alts, Base, 1, Named),
     (   Factored == true
-    ->  factor_(Numbered, Pred, Base, [], Pred, 0, _, Cs0, Cs)
-    ;   foldl(plain_clause_(Mode, Pred, Base), Numbered, Cs0, Cs)
+    ->  factor_(Named, Pred, [], Pred, 0, _, Cs0, Cs)
+    ;   foldl(plain_clause_(Mode, Pred), Named, Cs0, Cs)
     ).
 
-numbered_alts_([], _, []).
-numbered_alts_([alt(_, Syms)|As], K, [K-Syms|Ns]) :-
+% named_alts_(+Alts, +Base, +K, -Named): F-Symbols, F the constructor of
+% the alternative: its label, else Base with its number appended.
+named_alts_([], _, _, []).
+named_alts_([alt(_, Syms, Lab)|As], Base, K, [F-Syms|Ns]) :-
+    (   Lab == none
+    ->  atom_concat(Base, K, F)
+    ;   F = Lab
+    ),
     K1 is K+1,
-    numbered_alts_(As, K1, Ns).
+    named_alts_(As, Base, K1, Ns).
 
 rule_pred_(Name, Pred) :-
     rule_functor_base_(Name, Base),
@@ -355,28 +414,24 @@ rule_functor_base_(Name, Base) :-
     atomic_list_concat(Parts, '-', Lower),
     atomic_list_concat(Parts, '_', Base).
 
-plain_clause_(Mode, Pred, Base, K-Syms, [(Head --> Body)|Cs], Cs) :-
+plain_clause_(Mode, Pred, F-Syms, [(Head --> Body)|Cs], Cs) :-
     symbols_body_(Mode, Syms, Vals, Body),
-    tree_(Base, K, Vals, Tree),
+    Tree =.. [F|Vals],
     Head =.. [Pred, Tree].
 
-tree_(Base, K, Vals, Tree) :-
-    atom_concat(Base, K, F),
-    Tree =.. [F|Vals].
-
-% factor_(+Alts, +Pred, +Base, +Prefix, +Root, +N0, -N, -Cs0, ?Cs)
-% Alts are K-RestSymbols, all sharing the already parsed Prefix (tree
+% factor_(+Alts, +Pred, +Prefix, +Root, +N0, -N, -Cs0, ?Cs)
+% Alts are F-RestSymbols (F the constructor), all sharing the already parsed Prefix (tree
 % values).  Contiguous alternatives with the same first symbol are grouped
 % (order is kept, so the first parse is the plain parser's first parse for
 % a prefix-unambiguous grammar); a group of more than one alternative
 % parses its longest common prefix once, then calls a fresh sub-rule.
-factor_([], _, _, _, _, N, N, Cs, Cs).
-factor_([K-Syms|Alts0], Pred, Base, Prefix, Root, N0, N, Cs0, Cs) :-
+factor_([], _, _, _, N, N, Cs, Cs).
+factor_([K-Syms|Alts0], Pred, Prefix, Root, N0, N, Cs0, Cs) :-
     same_first_(Syms, Alts0, Group, Alts1),
     (   Group == []
     ->  symbols_body_(inline, Syms, Vals, Body),
         append(Prefix, Vals, All),
-        tree_(Base, K, All, Tree),
+        Tree =.. [K|All],
         append(Prefix, [Tree], Args),
         Head =.. [Pred|Args],
         Cs0 = [(Head --> Body)|Cs1],
@@ -394,9 +449,9 @@ factor_([K-Syms|Alts0], Pred, Base, Prefix, Root, N0, N, Cs0, Cs) :-
         append(Prefix1, [Tree], SubArgs),
         SubCall =.. [Sub|SubArgs],
         Cs0 = [(Head --> Body0, SubCall)|Cs2],
-        factor_(Rests, Sub, Base, Prefix1, Root, N2, N1, Cs2, Cs1)
+        factor_(Rests, Sub, Prefix1, Root, N2, N1, Cs2, Cs1)
     ),
-    factor_(Alts1, Pred, Base, Prefix, Root, N1, N, Cs1, Cs).
+    factor_(Alts1, Pred, Prefix, Root, N1, N, Cs1, Cs).
 
 same_first_([], Alts, [], Alts) :- !.
 same_first_([S|_], Alts0, Group, Alts) :-
@@ -635,12 +690,17 @@ problem_text_(never_matches(N)) -->
 problem_text_(duplicate_rule(N)) --> [ 'rule ~w is defined twice'-[N] ].
 problem_text_(unknown_class(C)) -->
     [ 'unknown terminal class ~w (not a token class)'-[C] ].
+problem_text_(missing_label(N)) -->
+    [ 'an alternative of ~w has no @label'-[N] ].
+problem_text_(shared_label(Lab)) -->
+    [ 'label @~w is used by more than one rule'-[Lab] ].
 
 bnf_syntax_(unterminated_literal) --> [ 'unterminated "literal"' ].
 bnf_syntax_(unknown_literal(A)) --> [ 'unknown literal token "~w"'-[A] ].
 bnf_syntax_(unexpected_character(C)) --> [ 'unexpected character ~q'-[C] ].
 bnf_syntax_(expected_rule_head) --> [ 'expected NAME ::=' ].
 bnf_syntax_(empty_alternative) --> [ 'empty alternative' ].
+bnf_syntax_(bad_label) --> [ '@ must be followed by a lower-case label' ].
 
 % ---------------------------------------------------------------- main
 

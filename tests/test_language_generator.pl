@@ -75,6 +75,32 @@ test(dual_terminal_checks_the_class,
     bnf_parse("V ::= dual:verb\n", G),
     bnf_clauses(G, [], Cs).
 
+% Labels name the constructors: a reordered alternative keeps its name.
+test(labels_name_the_constructors,
+     Cs =@= [ (s_p(A) --> s_e(B), s_p__1(B, A)),
+              (s_p__1(C, one(C)) --> []),
+              (s_p__1(D, more(D, E, F)) --> s_c(E), s_p(F)) ]) :-
+    bnf_parse("P ::= E @one | E C P @more\n", G),
+    bnf_clauses(G, [factored(true)], Cs).
+
+test(alternatives_of_one_rule_may_share_a_label,
+     Cs =@= [ (s_v(word(verb(A))) --> [t(verb(A), _)]),
+              (s_v(word(verb(B))) --> [t(dual(B, C), _)],
+                                      {memberchk(verb, C)}) ]) :-
+    bnf_parse("V ::= verb @word | dual:verb @word\n", G),
+    bnf_clauses(G, [], Cs).
+
+test(every_alternative_needs_a_label_once_one_has,
+     Ps == [problem(2, missing_label('A'))]) :-
+    problems_("S ::= A \".\" @s\nA ::= verb\n  | noun @a\n", Ps).
+
+test(a_label_belongs_to_one_rule, Ps == [problem(2, shared_label(x))]) :-
+    problems_("S ::= A \".\" @x\nA ::= verb @x\n", Ps).
+
+test(a_label_is_a_lower_case_word,
+     error(syntax_error(bnf(1, bad_label)), _)) :-
+    bnf_parse("S ::= verb @Big\n", _).
+
 test(command_line_reports_file_and_line, Status-Found-Written == 1-true-false) :-
     tmp_file_stream(text, File, S),
     format(S, "S ::= A \".\"~nA ::= B~n", []),

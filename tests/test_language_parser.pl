@@ -31,24 +31,25 @@ test(factored_and_plain_give_the_same_parses, Differ == []) :-
             Differ).
 
 test(thesis_parse_of_the_peg,
-     T == commandstream2(
-              command1(mod4(modgroup3(adv_exp2(adverb1(adverb(completely))))),
-                       imp_pred3(com_verb_phr2(com_verb_exp2(verb1(verb(affix)))),
-                                 d_object1(noun_phrase2(article(the),
-                                     noun_group2(noun1(noun(peg)))))),
-                       mod4(modgroup2(prep_phrase4(goals3(onegoal1(goal(to),
-                           noun_phrase2(article(the),
-                               noun_group2(noun1(noun(hole)))))))))),
+     T == stream_end(
+              command_pre_post(
+                  mod_one(group_adv(adv_adverb(adverb_word(
+                      adverb(completely))))),
+                  imp_do(verbs_one(verb_exp(verb_word(verb(affix)))),
+                         do_one(np_art(article(the),
+                                       ng(noun_word(noun(peg)))))),
+                  mod_one(group_pp(pp_goals(goals_one(onegoal(goal(to),
+                      np_art(article(the), ng(noun_word(noun(hole)))))))))),
               period)) :-
     parse_command("Completely affix the peg to the hole.", T).
 
 test(dual_word_parsed_as_verb) :-
     parse_command("open the gripper.", T),
-    once(sub_term(verb2(verb(open)), T)).
+    once(sub_term(verb_word(verb(open)), T)).
 
 test(dual_word_parsed_as_adjective) :-
     parse_command("If the box is open, close it.", T),
-    once(sub_term(adj2(adjective(open)), T)).
+    once(sub_term(adj_word(adjective(open)), T)).
 
 test(missing_final_period_is_accepted, T1 == T2) :-
     parse_command("open the gripper", T1),

@@ -75,7 +75,7 @@ sentence_templates(Text, Templates, Options) :-
 tree_templates(Tree, C00, Templates, C) :-
     (   compound(Tree),
         functor(Tree, F, _),
-        memberchk(F, [commandstream1, commandstream2])
+        memberchk(F, [stream_more, stream_end])
     ->  true
     ;   type_error(tskmstr_parse_tree, Tree)
     ),
@@ -97,16 +97,16 @@ command_templates(Options, Text, C0, Templates, C) :-
     parse_command(Text, Tree, Options),
     tree_templates(Tree, C0, Templates, C).
 
-stream_templates_(commandstream1(Cmd, _, Rest), C0, C, Ts0, Ts) :-
+stream_templates_(stream_more(Cmd, _, Rest), C0, C, Ts0, Ts) :-
     command_templates_(Cmd, C0, C1, Ts0, Ts1),
     stream_templates_(Rest, C1, C, Ts1, Ts).
-stream_templates_(commandstream2(Cmd, period), C0, C, Ts0, Ts) :-
+stream_templates_(stream_end(Cmd, period), C0, C, Ts0, Ts) :-
     command_templates_(Cmd, C0, C, Ts0, Ts).
 
-command_parts_(command1(M1, I, M2), some(M1), I, some(M2)).
-command_parts_(command2(M1, I), some(M1), I, none).
-command_parts_(command3(I, M2), none, I, some(M2)).
-command_parts_(command4(I), none, I, none).
+command_parts_(command_pre_post(M1, I, M2), some(M1), I, some(M2)).
+command_parts_(command_pre(M1, I), some(M1), I, none).
+command_parts_(command_post(I, M2), none, I, some(M2)).
+command_parts_(command(I), none, I, none).
 
 % One clause: collect, attach locatives, distribute (5.4.2).
 command_templates_(Cmd, C0, C, Ts0, Ts) :-
@@ -199,45 +199,42 @@ frame_add_adjs_(More, f(O, A0), f(O, A)) :-
 
 % ---------------------------------------------------------------- verbs
 
-imp_pred_(imp_pred1(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
+imp_pred_(imp_io_do(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs),
     objects_(IObj, io, C0, C1, IOs, Advs1),
     objects_(DObj, do, C1, C, DOs, Advs2),
     append(Advs1, Advs2, Advs),
     append(IOs, DOs, Elems).
-imp_pred_(imp_pred2(CVP, DObj, Adj), C0, C, Vs, VAdjs, Elems, Advs) :-
+imp_pred_(imp_do_adj(CVP, DObj, Adj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs0),
     objects_(DObj, do, C0, C, Elems, Advs),
     adj_(Adj, A),
     append(VAdjs0, [A], VAdjs).
-imp_pred_(imp_pred3(CVP, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
+imp_pred_(imp_do(CVP, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs),
     objects_(DObj, do, C0, C, Elems, Advs).
-imp_pred_(imp_pred4(CVP), C, C, Vs, VAdjs, [], []) :-
+imp_pred_(imp_verbs(CVP), C, C, Vs, VAdjs, [], []) :-
     verb_phrase_(CVP, Vs, VAdjs).
 
-verb_phrase_(com_verb_phr1(E, _, P), [V|Vs], Adjs) :-
+verb_phrase_(verbs_conn(E, _, P), [V|Vs], Adjs) :-
     verb_exp_(E, V, A0),
     verb_phrase_(P, Vs, A1),
     append(A0, A1, Adjs).
-verb_phrase_(com_verb_phr2(E), [V], Adjs) :-
+verb_phrase_(verbs_one(E), [V], Adjs) :-
     verb_exp_(E, V, Adjs).
 
-verb_exp_(com_verb_exp1(Verb, Adj), V, [A]) :-
+verb_exp_(verb_exp_adj(Verb, Adj), V, [A]) :-
     verb_(Verb, V),
     adj_(Adj, A).
-verb_exp_(com_verb_exp2(Verb), V, []) :-
+verb_exp_(verb_exp(Verb), V, []) :-
     verb_(Verb, V).
 
-verb_(verb1(verb(V)), V).
-verb_(verb2(verb(V)), V).
+verb_(verb_word(verb(V)), V).
 
-adj_(adj1(adjective(W)), adj1(W)).
-adj_(adj2(adjective(W)), adj1(W)).
-adj_(adj3(real(R)), adj2(R)).
+adj_(adj_word(adjective(W)), adj1(W)).
+adj_(adj_number(real(R)), adj2(R)).
 
-adverb_(adverb1(adverb(W)), W).
-adverb_(adverb2(adverb(W)), W).
+adverb_(adverb_word(adverb(W)), W).
 
 % ---------------------------------------------------------------- objects
 
@@ -256,12 +253,12 @@ objects_(Tree, Tag, C0, C, Elems, Advs) :-
 
 tag_frame_(Tag, F, frame(Tag, F)).
 
-object_nps_(i_object1(NP), [NP]).
-object_nps_(i_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(d_object1(NP), [NP]).
-object_nps_(d_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(subject1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(subject2(NP), [NP]).
+object_nps_(io_one(NP), [NP]).
+object_nps_(io_conn(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(do_one(NP), [NP]).
+object_nps_(do_conn(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(subj_conn(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(subj_one(NP), [NP]).
 
 np_list_frames_([], _, [], []).
 np_list_frames_([NP|NPs], C, Frames, Advs) :-
@@ -272,15 +269,15 @@ np_list_frames_([NP|NPs], C, Frames, Advs) :-
 
 % np_frames_(+NP, +Context, -Frames, -Advs): one frame, or several for
 % `them`.
-np_frames_(noun_phrase1(_, DP, NG), C, Fs, Advs) :-
+np_frames_(np_art_des(_, DP, NG), C, Fs, Advs) :-
     des_phrase_(DP, Adjs, Advs),
     noun_group_(NG, C, Adjs, Fs).
-np_frames_(noun_phrase2(_, NG), C, Fs, []) :-
+np_frames_(np_art(_, NG), C, Fs, []) :-
     noun_group_(NG, C, [], Fs).
-np_frames_(noun_phrase3(DP, NG), C, Fs, Advs) :-
+np_frames_(np_des(DP, NG), C, Fs, Advs) :-
     des_phrase_(DP, Adjs, Advs),
     noun_group_(NG, C, Adjs, Fs).
-np_frames_(noun_phrase4(NG), C, Fs, []) :-
+np_frames_(np_bare(NG), C, Fs, []) :-
     noun_group_(NG, C, [], Fs).
 
 % A single frame (the object of a preposition).
@@ -291,20 +288,19 @@ np_frame_(NP, C, F, Advs) :-
     ;   throw(error(tskmstr(unsupported(plural_pronoun_object)), _))
     ).
 
-noun_group_(noun_group1(N, Loc), C, Adjs, Fs) :-
+noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
     location_(Loc, C, Locs),
     append(Adjs, Locs, All),
     noun_frames_(N, C, All, Fs).
-noun_group_(noun_group2(N), C, Adjs, Fs) :-
+noun_group_(ng(N), C, Adjs, Fs) :-
     noun_frames_(N, C, Adjs, Fs).
 
-noun_frames_(noun1(noun(W)), _, Adjs, [f(W, Adjs)]).
-noun_frames_(noun2(noun(W)), _, Adjs, [f(W, Adjs)]).
-noun_frames_(noun3(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
+noun_frames_(noun_word(noun(W)), _, Adjs, [f(W, Adjs)]).
+noun_frames_(noun_coord(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
-noun_frames_(noun5(V), _, Adjs, [f(Vec, Adjs)]) :-
+noun_frames_(noun_vector(V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
-noun_frames_(noun4(pronoun(P)), C, Adjs, Fs) :-
+noun_frames_(noun_pronoun(pronoun(P)), C, Adjs, Fs) :-
     pronoun_frames_(P, C, Fs0),
     maplist(frame_add_adjs_(Adjs), Fs0, Fs).
 
@@ -325,33 +321,33 @@ vector_(V, Vec) :-
     format(atom(F), 'dim~d', [N]),
     Vec =.. [F|Xs].
 
-des_phrase_(des_phrase1(E, _, P), Adjs, Advs) :-
+des_phrase_(des_conn(E, _, P), Adjs, Advs) :-
     des_exp_(E, Adjs0, Advs0),
     des_phrase_(P, Adjs1, Advs1),
     append(Adjs0, Adjs1, Adjs),
     append(Advs0, Advs1, Advs).
-des_phrase_(des_phrase2(E, P), Adjs, Advs) :-
-    des_phrase_(des_phrase1(E, none, P), Adjs, Advs).
-des_phrase_(des_phrase3(E), Adjs, Advs) :-
+des_phrase_(des_more(E, P), Adjs, Advs) :-
+    des_phrase_(des_conn(E, none, P), Adjs, Advs).
+des_phrase_(des_one(E), Adjs, Advs) :-
     des_exp_(E, Adjs, Advs).
 
-des_exp_(des_exp1(Adj), [A], []) :- adj_(Adj, A).
-des_exp_(des_exp2(Adv), [], [W]) :- adverb_(Adv, W).
+des_exp_(des_adj(Adj), [A], []) :- adj_(Adj, A).
+des_exp_(des_adv(Adv), [], [W]) :- adverb_(Adv, W).
 
 % location_(+Tree, +C, -Locs): conjoined locatives are siblings;
 % successive ones nest (5.4.2: on the floor in the closet ->
 % loc(on, floor, [loc(in, closet, [])])).
-location_(location1(One, _, Rest), C, [L|Ls]) :-
+location_(loc_conn(One, _, Rest), C, [L|Ls]) :-
     one_location_(One, C, L),
     location_(Rest, C, Ls).
-location_(location2(One, Rest), C, [L]) :-
+location_(loc_more(One, Rest), C, [L]) :-
     one_location_(One, C, L0),
     location_(Rest, C, Ls),
     nest_locs_(Ls, L0, L).
-location_(location3(One), C, [L]) :-
+location_(loc_one(One), C, [L]) :-
     one_location_(One, C, L).
 
-one_location_(onelocation1(locative(P), NP), C, loc(P, O, Adjs)) :-
+one_location_(onelocation(locative(P), NP), C, loc(P, O, Adjs)) :-
     np_frame_(NP, C, f(O, Adjs), _).
 
 % nest_locs_(+Locs, +Host0, -Host): Locs go into the adjective list of the
@@ -375,53 +371,53 @@ opt_mod_items_(none, C, C, []).
 opt_mod_items_(some(M), C0, C, Items) :-
     mod_items_(M, C0, C, Items).
 
-mod_items_(mod1(G, _, M), C0, C, Items) :-
+mod_items_(mod_conn(G, _, M), C0, C, Items) :-
     modgroup_items_(G, C0, C1, I0),
     mod_items_(M, C1, C, I1),
     append(I0, [conn|I1], Items).
-mod_items_(mod2(G, M), C0, C, Items) :-
+mod_items_(mod_more(G, M), C0, C, Items) :-
     modgroup_items_(G, C0, C1, I0),
     mod_items_(M, C1, C, I1),
     append(I0, I1, Items).
-mod_items_(mod3(G, comma), C0, C, Items) :-
+mod_items_(mod_comma(G, comma), C0, C, Items) :-
     modgroup_items_(G, C0, C, I0),
     append(I0, [conn], Items).
-mod_items_(mod4(G), C0, C, Items) :-
+mod_items_(mod_one(G), C0, C, Items) :-
     modgroup_items_(G, C0, C, Items).
 
-modgroup_items_(modgroup1(PP, AE), C0, C, Items) :-
+modgroup_items_(group_pp_adv(PP, AE), C0, C, Items) :-
     prep_items_(PP, C0, I0),
     adv_exp_items_(AE, C0, C, I1),
     append(I0, I1, Items).
-modgroup_items_(modgroup2(PP), C, C, Items) :-
+modgroup_items_(group_pp(PP), C, C, Items) :-
     prep_items_(PP, C, Items).
-modgroup_items_(modgroup3(AE), C0, C, Items) :-
+modgroup_items_(group_adv(AE), C0, C, Items) :-
     adv_exp_items_(AE, C0, C, Items).
 
-adv_exp_items_(adv_exp1(subconj(S), Dep), C0, C, [cond(S, Checks)]) :-
+adv_exp_items_(adv_cond(subconj(S), Dep), C0, C, [cond(S, Checks)]) :-
     dep_clause_(Dep, C0, C, Checks).
-adv_exp_items_(adv_exp2(Adv), C, C, [adv(W)]) :-
+adv_exp_items_(adv_adverb(Adv), C, C, [adv(W)]) :-
     adverb_(Adv, W).
 
-prep_items_(prep_phrase1(S, P, G), C, Items) :-
+prep_items_(pp_src_path_goals(S, P, G), C, Items) :-
     source_items_(S, C, I0), path_items_(P, C, I1), goal_items_(G, C, I2),
     append([I0, I1, I2], Items).
-prep_items_(prep_phrase2(S, G), C, Items) :-
+prep_items_(pp_src_goals(S, G), C, Items) :-
     source_items_(S, C, I0), goal_items_(G, C, I1),
     append(I0, I1, Items).
-prep_items_(prep_phrase3(S), C, Items) :-
+prep_items_(pp_src(S), C, Items) :-
     source_items_(S, C, Items).
-prep_items_(prep_phrase4(G), C, Items) :-
+prep_items_(pp_goals(G), C, Items) :-
     goal_items_(G, C, Items).
-prep_items_(prep_phrase5(L), C, [loc(Locs)]) :-
+prep_items_(pp_loc(L), C, [loc(Locs)]) :-
     location_(L, C, Locs).
-prep_items_(prep_phrase6(P, G), C, Items) :-
+prep_items_(pp_path_goals(P, G), C, Items) :-
     path_items_(P, C, I0), goal_items_(G, C, I1),
     append(I0, I1, Items).
-prep_items_(prep_phrase7(P), C, Items) :-
+prep_items_(pp_path(P), C, Items) :-
     path_items_(P, C, Items).
 
-source_items_(source1(source(P), NP), C, [prep(src, Item)]) :-
+source_items_(source(source(P), NP), C, [prep(src, Item)]) :-
     plan_item_(src, P, NP, C, Item).
 
 % PATH and GOALS are lists of one phrase each: X1(One, CONN, Rest) (a
@@ -444,9 +440,9 @@ prep_list_items_(T, C, Items) :-
     ;   Items = [I]
     ).
 
-one_prep_(onepath1(path(P), NP), C, prep(pth, Item)) :-
+one_prep_(onepath(path(P), NP), C, prep(pth, Item)) :-
     plan_item_(pth, P, NP, C, Item).
-one_prep_(onegoal1(goal(P), NP), C, prep(gl, Item)) :-
+one_prep_(onegoal(goal(P), NP), C, prep(gl, Item)) :-
     plan_item_(gl, P, NP, C, Item).
 
 % src(from, Object, Adjs), or src1(from, Vector) for a vector.
@@ -551,20 +547,20 @@ rev_nil_(L0, L) :- reverse(L0, L).
 % subject of each declarative clause; the subjects of all the clauses,
 % in order, become the referents ('If the box is open and the jug is
 % closed, close them.': them = box and jug).
-dep_clause_(dep_clause1(D, _, Rest), C0, C, Checks) :-
+dep_clause_(dep_conn(D, _, Rest), C0, C, Checks) :-
     dec_clause_(D, C0, C1, Ch0),
     dep_clause_(Rest, C1, C2, Ch1),
     append(C1, C2, C3),
     list_to_set(C3, C),
     append(Ch0, Ch1, Checks).
-dep_clause_(dep_clause2(D), C0, C, Checks) :-
+dep_clause_(dep_one(D), C0, C, Checks) :-
     dec_clause_(D, C0, C, Checks).
 
-dec_clause_(dec_clause1(M, Subj, Pred), C0, C, Checks) :-
+dec_clause_(dec_mod(M, Subj, Pred), C0, C, Checks) :-
     mod_items_(M, C0, C1, Items),
     complements_(Items, Decl0, Comp0),
     dec_clause_parts_(Subj, Pred, C1, C, Decl0, Comp0, Checks).
-dec_clause_(dec_clause2(Subj, Pred), C0, C, Checks) :-
+dec_clause_(dec(Subj, Pred), C0, C, Checks) :-
     dec_clause_parts_(Subj, Pred, C0, C, is, [], Checks).
 
 dec_clause_parts_(Subj, Pred, C0, C, Decl0, Comp0, Checks) :-
@@ -578,34 +574,34 @@ dec_clause_parts_(Subj, Pred, C0, C, Decl0, Comp0, Checks) :-
 check_(Decl, Comp, f(S, A0), s(S, Decl, A)) :-
     append(A0, Comp, A).
 
-predicate_(predicate1(IP, M), C, D0, D, Comp) :-
+predicate_(pred_int_mod(IP, M), C, D0, D, Comp) :-
     int_pred_(IP, C, D0, D1, Comp0),
     mod_items_(M, C, _, Items),
     complements_(Items, D1, D, Comp1),
     append(Comp0, Comp1, Comp).
-predicate_(predicate2(IP), C, D0, D, Comp) :-
+predicate_(pred_int(IP), C, D0, D, Comp) :-
     int_pred_(IP, C, D0, D, Comp).
-predicate_(predicate3(TP, M), C, D0, D, Comp) :-
+predicate_(pred_t_mod(TP, M), C, D0, D, Comp) :-
     t_pred_(TP, Comp0),
     mod_items_(M, C, _, Items),
     complements_(Items, D0, D, Comp1),
     append(Comp0, Comp1, Comp).
-predicate_(predicate4(TP), _, D, D, Comp) :-
+predicate_(pred_t(TP), _, D, D, Comp) :-
     t_pred_(TP, Comp).
 
-int_pred_(int_pred1(IVP, _), _, _, _, _) :-
+int_pred_(ipred_np(IVP, _), _, _, _, _) :-
     int_verbs_(IVP),
     throw(error(tskmstr(unsupported(predicate_nominative)), _)).
-int_pred_(int_pred2(IVP, DP), _, D0, D, Adjs) :-
+int_pred_(ipred_des(IVP, DP), _, D0, D, Adjs) :-
     int_verbs_(IVP),
     des_phrase_(DP, Adjs, Advs),
     foldl(decl_adverb_, Advs, D0, D).
 
-int_verbs_(int_verb_phr1(E, _, P)) :- int_verb_exp_(E), int_verbs_(P).
-int_verbs_(int_verb_phr2(E)) :- int_verb_exp_(E).
+int_verbs_(iverbs_conn(E, _, P)) :- int_verb_exp_(E), int_verbs_(P).
+int_verbs_(iverbs_one(E)) :- int_verb_exp_(E).
 
-int_verb_exp_(int_verb_exp1(_, Verb)) :- be_verb_(Verb).
-int_verb_exp_(int_verb_exp2(Verb)) :- be_verb_(Verb).
+int_verb_exp_(iverb_aux(_, Verb)) :- be_verb_(Verb).
+int_verb_exp_(iverb(Verb)) :- be_verb_(Verb).
 
 be_verb_(Verb) :-
     verb_(Verb, V),
@@ -614,22 +610,22 @@ be_verb_(Verb) :-
     ;   throw(error(tskmstr(unsupported(condition_verb(V))), _))
     ).
 
-t_pred_(t_pred4(TVP), Adjs) :-
+t_pred_(tpred_verbs(TVP), Adjs) :-
     !,
     t_verbs_(TVP, Adjs).
 t_pred_(_, _) :-
     throw(error(tskmstr(unsupported(transitive_condition)), _)).
 
-t_verbs_(t_verb_phr1(E, _, P), Adjs) :-
+t_verbs_(tverbs_conn(E, _, P), Adjs) :-
     t_verb_exp_(E, A0), t_verbs_(P, A1), append(A0, A1, Adjs).
-t_verbs_(t_verb_phr2(E), Adjs) :-
+t_verbs_(tverbs_one(E), Adjs) :-
     t_verb_exp_(E, Adjs).
 
-t_verb_exp_(t_verb_exp1(_, CVE), Adjs) :- t_com_verb_(CVE, Adjs).
-t_verb_exp_(t_verb_exp2(CVE), Adjs) :- t_com_verb_(CVE, Adjs).
+t_verb_exp_(tverb_aux(_, CVE), Adjs) :- t_com_verb_(CVE, Adjs).
+t_verb_exp_(tverb(CVE), Adjs) :- t_com_verb_(CVE, Adjs).
 
-t_com_verb_(com_verb_exp1(Verb, Adj), [A]) :- be_verb_(Verb), adj_(Adj, A).
-t_com_verb_(com_verb_exp2(Verb), []) :- be_verb_(Verb).
+t_com_verb_(verb_exp_adj(Verb, Adj), [A]) :- be_verb_(Verb), adj_(Adj, A).
+t_com_verb_(verb_exp(Verb), []) :- be_verb_(Verb).
 
 % complements_(+Items, ...): a MOD inside a condition may say 'not' and
 % give locatives; anything else has no meaning there.

@@ -118,7 +118,7 @@ heights_(Rules, Hs0, Hs) :-
     ;   heights_(Rules, Hs1, Hs)
     ).
 
-alt_height_(Hs, alt(_, Syms), H) :-
+alt_height_(Hs, alt(_, Syms, _), H) :-
     foldl(sym_height_(Hs), Syms, 0, H0),
     H is H0+1.
 
@@ -130,7 +130,7 @@ sym_height_(_, _, H, H).
 
 rule_base_last_(Hs, rule(N, L, Alts0), rule(N, L, Alts)) :-
     map_list_to_pairs(alt_height_or_inf_(Hs), Alts0, Keyed),
-    findall(K-Len-I, ( nth1(I, Keyed, K-alt(_, Syms)),
+    findall(K-Len-I, ( nth1(I, Keyed, K-alt(_, Syms, _)),
                        length(Syms, Len) ),
             KIs),
     msort(KIs, [_-_-Base|_]),           % lowest, then shortest
@@ -149,9 +149,9 @@ derive_(nt(Name, _), Rules, CW, Depth, T0, T) :-
     memberchk(rule(Name, _, Alts), Rules),
     length(Alts, NA),
     (   Depth > 6
-    ->  last(Alts, alt(_, Syms))
+    ->  last(Alts, alt(_, Syms, _))
     ;   random_between(1, NA, I),
-        nth1(I, Alts, alt(_, Syms))
+        nth1(I, Alts, alt(_, Syms, _))
     ),
     D1 is Depth+1,
     foldl(derive_sym_(Rules, CW, D1), Syms, T0, T).
