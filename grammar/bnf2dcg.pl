@@ -153,6 +153,8 @@ literal_token_(Cs, L, T) :-
 punctuation_token_(',', comma).
 punctuation_token_('.', period).
 punctuation_token_(C, C) :- memberchk(C, ['<', '(', '{', '>', ')', '}']).
+punctuation_token_('?', question).
+punctuation_token_(';', semicolon).
 
 % ---------------------------------------------------------------- rules
 

@@ -45,8 +45,8 @@ test(duplicate_rule, Ps == [problem(3, duplicate_rule('A'))]) :-
     problems_("S ::= A \".\"\nA ::= verb\nA ::= noun\n", Ps).
 
 test(bnf_syntax_error_has_its_line,
-     error(syntax_error(bnf(2, unknown_literal(';'))), _)) :-
-    bnf_parse("S ::= A \".\"\nA ::= \";\"\n", _).
+     error(syntax_error(bnf(2, unknown_literal('!'))), _)) :-
+    bnf_parse("S ::= A \".\"\nA ::= \"!\"\n", _).
 
 % 5.3.4: COM-VERB-PHR -> COM-VERB-EXP CONN COM-VERB-PHR | COM-VERB-EXP
 % parses COM-VERB-EXP once, then a sub-rule chooses.

@@ -31,7 +31,7 @@ test(factored_and_plain_give_the_same_parses, Differ == []) :-
             Differ).
 
 test(thesis_parse_of_the_peg,
-     T == stream_end(
+     T == commands(stream_end(
               command_pre_post(
                   mod_one(group_adv(adv_adverb(adverb_word(
                       adverb(completely))))),
@@ -40,7 +40,7 @@ test(thesis_parse_of_the_peg,
                                        ng(noun_word(noun(peg)))))),
                   mod_one(group_pp(pp_goals(goals_one(onegoal(goal(to),
                       np_art(article(the), ng(noun_word(noun(hole)))))))))),
-              period)) :-
+              period))) :-
     parse_command("Completely affix the peg to the hole.", T).
 
 test(dual_word_parsed_as_verb) :-

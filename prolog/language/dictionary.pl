@@ -13,7 +13,9 @@
             dictionary_load_file/4,        % +File, +Options, +Dict0, -Dict
             dictionary_word_classes/3,     % +Dict, +Word, -Classes
             dictionary_words/2,            % +Dict, -Words
-            dictionary_nearest_word/3      % +Dict, +Word, -Nearest
+            dictionary_nearest_word/3,     % +Dict, +Word, -Nearest
+            dictionary_near_words/3,       % +Dict, +Word, -Near
+            dictionary_max_edits/2         % +Length, -Max
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
@@ -28,12 +30,18 @@ A dictionary is an SWI-Prolog dict with tag `lexicon`, mapping each word
 build it with default_dictionary/1 and extend it with
 dictionary_add_words/4 or dictionary_load_file/4.
 
-Word classes (table 5.3, plus `coord`, `auxverb` and `pronoun`):
+Word classes (table 5.3, plus `coord`, `auxverb` and `pronoun`, and the
+operator-English classes of issue 13):
 
     verb adverb noun coord adjective source path goal locative article
     subconj coordconj auxverb pronoun
+    filler modal addressee seq relpos quant wh fixed
 
-Numbers are class `real` (made by the scanner, not listed here).
+Numbers are class `real` and plural nouns class `plural` (both made by
+the scanner, not listed here).  `filler` words (please, kindly, now, just)
+are dropped by the parser; `fixed` words (after, front, number, by, there,
+many) only occur inside fixed phrases the parser rewrites (after that, in
+front of, bolt number 2, up by 2 inches, how many ... are there).
 */
 
 %!  dictionary_class(?Class) is nondet.
@@ -57,6 +65,15 @@ class_(subconj).
 class_(coordconj).
 class_(auxverb).
 class_(pronoun).
+class_(filler).
+class_(modal).
+class_(addressee).
+class_(seq).
+class_(relpos).
+class_(quant).
+class_(wh).
+class_(fixed).
+class_(plural).
 
 % words_(Class, Words): the built-in vocabulary: every word of the
 % thesis's examples and the robot's vocabulary.
@@ -67,10 +84,12 @@ words_(verb,
          hold, drop, mount, remove, fasten, attach, detach, screw, unscrew,
          tighten, loosen, slide, align, locate, set, translate, shift,
          paint, fill, empty, check, inspect, go, stop, wait, is, are, was,
-         were, be
+         were, be, holding, carrying, mean, fail, happen, know
        ]).
 words_(auxverb,
-       [ is, are, was, were, be, been, being, has, have, had, does, do ]).
+       [ is, are, was, were, be, been, being, has, have, had, does, do,
+         did
+       ]).
 words_(adverb,
        [ completely, up, down, left, right, forward, forwards, backward,
          backwards, clockwise, anticlockwise, counterclockwise, not,
@@ -87,7 +106,8 @@ words_(noun,
          part, target, site, door, conveyor, fixture, jaw, jaws, tray,
          inches, inch, cm, mm, centimetres, centimeters, centimetre,
          centimeter, millimetres, millimeters, millimetre, millimeter,
-         degrees, degree, radians, radian, units, unit
+         degrees, degree, radians, radian, units, unit, m, metre, metres,
+         meter, meters
        ]).
 words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
 % left and right are direction adverbs only: as adjectives too they would
@@ -98,8 +118,8 @@ words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
 words_(adjective,
        [ open, closed, clean, dry, empty, full, blue, red, green, black,
          white, yellow, square, round, large, small, big, little, long,
-         short, first, second, third, last, upper, loose, tight,
-         free
+         short, first, second, third, fourth, fifth, last, upper, loose,
+         tight, free, other, next
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).
@@ -108,7 +128,16 @@ words_(locative, [ at, in, on, of ]).
 words_(article, [ the, a, an, my, your, this ]).
 words_(subconj, [ if, until, when ]).
 words_(coordconj, [ and ]).
-words_(pronoun, [ it, them ]).
+words_(pronoun, [ it, them, that ]).
+% Issue 13: operator English.
+words_(filler, [ please, kindly, now, just ]).
+words_(modal, [ can, could, would, will ]).
+words_(addressee, [ you ]).
+words_(seq, [ then ]).
+words_(relpos, [ above, below, behind, over, under, beneath ]).
+words_(quant, [ all, both, every, each ]).
+words_(wh, [ where, what, how, why, which ]).
+words_(fixed, [ after, front, number, by, there, many ]).
 
 %!  default_dictionary(-Dict) is det.
 %
@@ -138,7 +167,7 @@ default_dictionary(Dict) :-
 %          or underscores).
 dictionary_add_words(Class, Words, Dict0, Dict) :-
     must_be(atom, Class),
-    (   class_(Class), Class \== real
+    (   class_(Class), Class \== real, Class \== plural
     ->  true
     ;   domain_error(tskmstr_word_class, Class)
     ),
@@ -230,35 +259,46 @@ dictionary_words(Dict, Words) :-
 %
 %   Nearest is the known word closest to Word by optimal string alignment
 %   distance (edits, and swaps of neighbours: 'gripepr' -> 'gripper'),
-%   when that distance is at most 1 for words of up to 4 letters and at
-%   most 2 otherwise.  Ties go to the alphabetically first word.
+%   within dictionary_max_edits/2 of Word's length.  Ties go to the
+%   alphabetically first word.  The first of dictionary_near_words/3.
 %   @error type_error(dict, Dict), type_error(atom, Word).
 dictionary_nearest_word(Dict, Word, Nearest) :-
+    dictionary_near_words(Dict, Word, [Nearest|_]).
+
+%!  dictionary_near_words(+Dict, +Word, -Near) is det.
+%
+%   Near is the list of the known words within dictionary_max_edits/2 of
+%   Word, nearest first (then alphabetically).  Word itself is left out.
+%   @error type_error(dict, Dict), type_error(atom, Word).
+dictionary_near_words(Dict, Word, Near) :-
     must_be(dict, Dict),
     must_be(atom, Word),
     atom_codes(Word, Cs),
     length(Cs, Len),
-    (   Len =< 4
-    ->  Max = 1
-    ;   Max = 2
-    ),
+    dictionary_max_edits(Len, Max),
     dict_keys(Dict, Words),
-    foldl(nearer_(Cs, Max), Words, none, Best),
-    Best = D-Nearest,
-    D =< Max.
+    convlist(near_(Cs, Len, Max, Word), Words, Keyed0),
+    keysort(Keyed0, Keyed),
+    pairs_values(Keyed, Near).
 
-nearer_(Cs, Max, W, Best0, Best) :-
+%!  dictionary_max_edits(+Length, -Max) is det.
+%
+%   The edits a word of Length letters may be from a suggestion: a third
+%   of its length, at most 3 (none for 1 or 2 letters, 1 for 3 to 5, 2 for
+%   6 to 8): 'mvoe' -> 'move' and 'gripepr' -> 'gripper', but not 'above'
+%   -> 'bore' (2 edits in 5 letters).
+dictionary_max_edits(Len, Max) :-
+    must_be(nonneg, Len),
+    Max is min(3, Len // 3).
+
+near_(Cs, L1, Max, Word, W, D-W) :-
+    W \== Word,
+    Max > 0,
+    atom_length(W, L2),
+    abs(L1-L2) =< Max,
     atom_codes(W, Ws),
-    length(Cs, L1),
-    length(Ws, L2),
-    (   abs(L1-L2) > Max
-    ->  Best = Best0
-    ;   osa_distance_(Cs, Ws, D),
-        (   Best0 = D0-_, D0 =< D
-        ->  Best = Best0
-        ;   Best = D-W
-        )
-    ).
+    osa_distance_(Cs, Ws, D),
+    D =< Max.
 
 dict_keys(Dict, Keys) :-
     dict_pairs(Dict, _, Pairs),

@@ -4,7 +4,12 @@
 :- module(language_parser,
           [ parse_command/2,          % +Text, -Tree
             parse_command/3,          % +Text, -Tree, +Options
-            tokens_parse/3            % +Tokens, -Tree, +Options
+            parse_command_all/3,      % +Text, -Trees, +Options
+            tokens_parse/3,           % +Tokens, -Tree, +Options
+            normalise_tokens/3,       % +Tokens0, +Dict, -Tokens
+            sentence_tokens/3,        % +Text, +Options, -Tokens
+            word_suggestion/4,        % +Text, +Options, -Word, -Suggestion
+            verbs_unit_kind/2         % +Verbs, -Kind
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -64,15 +69,43 @@ parse_command(Text, Tree) :-
 %          set of token classes (and punctuation tokens, and
 %          end_of_sentence) that could have stood there.
 parse_command(Text, Tree, Options) :-
+    sentence_tokens(Text, Options, Tokens),
+    tokens_parse(Tokens, Tree, Options).
+
+%!  sentence_tokens(+Text, +Options, -Tokens) is det.
+%
+%   The tokens the parser reads for Text: tokenize/3 with the dictionary
+%   of Options, normalise_tokens/3, and a final period when the sentence
+%   ends with neither `.` nor `?`.  An unknown word is the error of
+%   tokenize/3 with a suggestion that fits the sentence (word_suggestion/4)
+%   or `none`.
+%   @error as parse_command/3 (the scanner's errors).
+sentence_tokens(Text, Options, Tokens) :-
     must_be(list, Options),
+    options_dictionary_(Options, Dict),
+    catch(tokenize(Text, Dict, Tokens0), E,
+          unknown_word_(E, Text, Options)),
+    normalise_tokens(Tokens0, Dict, Tokens1),
+    text_length_(Text, Len),
+    final_period_(Tokens1, Len, Tokens).
+
+options_dictionary_(Options, Dict) :-
     (   option(dictionary(Dict), Options)
     ->  true
     ;   default_dictionary(Dict)
-    ),
-    tokenize(Text, Dict, Tokens0),
-    text_length_(Text, Len),
-    final_period_(Tokens0, Len, Tokens),
-    tokens_parse(Tokens, Tree, Options).
+    ).
+
+% The scanner's unknown-word error, its suggestion replaced by one that
+% fits where the word stands.
+unknown_word_(E, Text, Options) :-
+    (   E = error(syntax_error(unknown_word(W, Col, _)), Ctx)
+    ->  (   word_suggestion(Text, Options, W, S)
+        ->  true
+        ;   S = none
+        ),
+        throw(error(syntax_error(unknown_word(W, Col, S)), Ctx))
+    ;   throw(E)
+    ).
 
 text_length_(Text, Len) :-
     (   is_list(Text)
@@ -83,10 +116,133 @@ text_length_(Text, Len) :-
 % A missing final period is supplied, at the column after the text; it
 % is marked synthetic so that an error there reads "end of sentence".
 final_period_(Tokens0, Len, Tokens) :-
-    (   last(Tokens0, t(period, _))
+    (   last(Tokens0, t(P, _)),
+        ( P == period ; P == question )
     ->  Tokens = Tokens0
     ;   append(Tokens0, [t(period, end(Len))], Tokens)
     ).
+
+%!  normalise_tokens(+Tokens0, +Dict, -Tokens) is det.
+%
+%   The operator-English rewrites done before parsing (doc/language.md,
+%   "Operator English"), each keeping the column of its first word:
+%
+%     please, kindly, now, just            dropped (fillers)
+%     can/could/would/will you             dropped at the start of a clause
+%     ? after a polite request             the final period
+%     after that, ;                        then (seq)
+%     by before a number                   dropped (up by 2 inches)
+%     N in (not before a noun phrase)      N inches
+%     NOUN number N, NOUN N                the noun NOUNN (bolt number 2,
+%                                          bolt 2: bolt2; the second only
+%                                          when bolt2 is a word and no noun
+%                                          follows: 'the bolt 2 inches')
+%     left of, right of, in front of,      relpos(left_of), relpos(right_of),
+%     to the left of, to the right of      relpos(in_front_of)
+%     over, under, beneath                 relpos(above), relpos(below)
+%   @error type_error(list, Tokens0), type_error(dict, Dict).
+normalise_tokens(Tokens0, Dict, Tokens) :-
+    must_be(list, Tokens0),
+    must_be(dict, Dict),
+    norm_(Tokens0, Dict, true, false, Tokens).
+
+% norm_(+Tokens0, +Dict, +ClauseStart, +Polite, -Tokens)
+norm_([], _, _, _, []).
+norm_([T|Ts0], D, Start, Polite, Tokens) :-
+    (   T = t(filler(_), _)
+    ->  norm_(Ts0, D, Start, true, Tokens)
+    ;   Start == true,
+        T = t(modal(_), _),
+        Ts0 = [t(addressee(_), _)|Ts1]
+    ->  norm_(Ts1, D, true, true, Tokens)
+    ;   T = t(question, _),
+        Ts0 == [],
+        Polite == true
+    ->  T = t(_, Col),
+        Tokens = [t(period, Col)]
+    ;   rewrite_(T, Ts0, D, T1, Ts1)
+    ->  norm_([T1|Ts1], D, Start, Polite, Tokens)
+    ;   Tokens = [T|Tokens1],
+        clause_start_(T, Start1),
+        norm_(Ts0, D, Start1, Polite, Tokens1)
+    ).
+
+clause_start_(t(K, _), S) :-
+    (   memberchk(K, [comma, period, semicolon])
+    ->  S = true
+    ;   K = coordconj(_)
+    ->  S = true
+    ;   K = seq(_)
+    ->  S = true
+    ;   S = false
+    ).
+
+% rewrite_(+Token, +Rest0, +Dict, -Token1, -Rest): one rewrite at Token.
+rewrite_(t(fixed(after), C), [t(pronoun(that), _)|Ts], _, t(seq(then), C),
+         Ts).
+rewrite_(t(semicolon, _), [t(seq(S), C)|Ts], _, t(seq(S), C), Ts).
+rewrite_(t(semicolon, C), Ts, _, t(seq(then), C), Ts).
+rewrite_(t(fixed(by), _), [t(real(N), C)|Ts], _, t(real(N), C), Ts).
+rewrite_(t(real(N), C), [t(locative(in), C1)|Ts], _, t(real(N), C),
+         [t(noun(inches), C1)|Ts]) :-
+    \+ ( Ts = [Next|_], np_start_(Next) ).
+rewrite_(t(K, C), [t(fixed(number), _), t(real(N), _)|Ts], D, t(Kind, C),
+         Ts) :-
+    noun_kind_(K, W),
+    integer(N), N >= 0,
+    atom_concat(W, N, WN),
+    word_kind_(D, WN, Kind).
+rewrite_(t(K, C), [t(real(N), _)|Ts], D, t(Kind, C), Ts) :-
+    noun_kind_(K, W),
+    integer(N), N >= 0,
+    \+ ( Ts = [Next|_], noun_token_(Next) ),
+    atom_concat(W, N, WN),
+    get_dict(WN, D, Classes),
+    memberchk(noun, Classes),
+    word_kind_(D, WN, Kind).
+rewrite_(t(adverb(Side), C), [t(locative(of), _)|Ts], _, t(relpos(R), C),
+         Ts) :-
+    side_(Side, R).
+rewrite_(t(goal(to), C), [t(article(the), _), t(adverb(Side), _),
+                          t(locative(of), _)|Ts], _, t(relpos(R), C), Ts) :-
+    side_(Side, R).
+rewrite_(t(locative(in), C), [t(fixed(front), _), t(locative(of), _)|Ts], _,
+         t(relpos(in_front_of), C), Ts).
+rewrite_(t(relpos(W), C), Ts, _, t(relpos(R), C), Ts) :-
+    relpos_synonym_(W, R).
+
+noun_kind_(noun(W), W).
+noun_kind_(dual(W, Cs), W) :- memberchk(noun, Cs).
+
+% The token kind of a word made by a rewrite: its classes in the
+% dictionary, else a noun.
+word_kind_(D, W, Kind) :-
+    (   get_dict(W, D, Classes)
+    ->  (   Classes = [Class]
+        ->  Kind =.. [Class, W]
+        ;   Kind = dual(W, Classes)
+        )
+    ;   Kind = noun(W)
+    ).
+
+side_(left, left_of).
+side_(right, right_of).
+
+relpos_synonym_(over, above).
+relpos_synonym_(under, below).
+relpos_synonym_(beneath, below).
+
+np_start_(t(K, _)) :-
+    (   atom(K)
+    ->  memberchk(K, ['<', '(', '{'])
+    ;   functor(K, F, _),
+        memberchk(F, [article, noun, dual, pronoun, adjective, real, coord,
+                      quant, plural])
+    ).
+
+noun_token_(t(noun(_), _)).
+noun_token_(t(plural(_), _)).
+noun_token_(t(dual(_, Cs), _)) :- memberchk(noun, Cs).
 
 %!  tokens_parse(+Tokens, -Tree, +Options) is det.
 %
@@ -126,8 +282,115 @@ tokens_parse(Tokens, Tree, Options) :-
         (   Tabled = tree(Tree1)
         ->  Tree = Tree1
         ;   Tabled = failure(Suffix, Expected),
-            failure_found_(Suffix, Tokens, Found, Col),
-            throw(error(syntax_error(unexpected(Found, Col, Expected)), _))
+            failure_error_(Suffix, Expected, Tokens, Error),
+            throw(error(syntax_error(Error), _))
+        )
+    ).
+
+% A number where a measure should have followed (the failure is right
+% after a number, and a noun could have stood there): missing_unit;
+% otherwise the furthest failure.
+failure_error_(Suffix, Expected, Tokens, Error) :-
+    (   memberchk(noun, Expected),
+        append(Before, Suffix, Tokens),
+        last(Before, t(real(N), NCol))
+    ->  tokens_unit_kind_(Before, Kind),
+        Error = missing_unit(N, NCol, Kind)
+    ;   failure_found_(Suffix, Tokens, Found, Col),
+        Error = unexpected(Found, Col, Expected)
+    ).
+
+tokens_unit_kind_(Tokens, Kind) :-
+    findall(V, ( member(t(K, _), Tokens),
+                 ( K = verb(V) ; K = dual(V, Cs), memberchk(verb, Cs) ) ),
+            Vs),
+    verbs_unit_kind(Vs, Kind).
+
+%!  verbs_unit_kind(+Verbs, -Kind) is det.
+%
+%   The kind of measure a number after Verbs needs: `angle` for roll,
+%   pitch, yaw, rotate and turn, else `distance`.
+verbs_unit_kind(Vs, Kind) :-
+    (   member(V, Vs),
+        memberchk(V, [roll, pitch, yaw, rotate, turn])
+    ->  Kind = angle
+    ;   Kind = distance
+    ).
+
+%!  parse_command_all(+Text, -Trees, +Options) is det.
+%
+%   All-parses mode (thesis 6.1.1, 6.3.1): every parse tree of Text, in
+%   the factored parser's search order (the first is parse_command/3's),
+%   without duplicates.  The search stops after max_parses(N) trees
+%   (default 64) or search_limit(L) inferences (default 2,000,000); the
+%   trees found by then are given.  A sentence with no parse raises the
+%   errors of parse_command/3.
+%   @error as parse_command/3; type_error(positive_integer, N).
+parse_command_all(Text, Trees, Options) :-
+    sentence_tokens(Text, Options, Tokens),
+    option(max_parses(Max), Options, 64),
+    must_be(positive_integer, Max),
+    option(search_limit(Limit), Options, 2000000),
+    findall(T, limit_parses_(Tokens, Max, Limit, T), Trees0),
+    (   Trees0 == []
+    ->  tokens_parse(Tokens, Tree, Options),
+        Trees = [Tree]
+    ;   list_to_set(Trees0, Trees)
+    ).
+
+limit_parses_(Tokens, Max, Limit, T) :-
+    (   Limit == infinite
+    ->  limit(Max, tskmstr_parser:tokens_tree(Tokens, T))
+    ;   must_be(positive_integer, Limit),
+        call_with_inference_limit(
+            limit(Max, tskmstr_parser:tokens_tree(Tokens, T)), Limit, R),
+        R \== inference_limit_exceeded
+    ).
+
+%!  word_suggestion(+Text, +Options, -Word, -Suggestion) is semidet.
+%
+%   Word is the first word of Text the dictionary does not know, and
+%   Suggestion the nearest known word (dictionary_near_words/3: within a
+%   third of its length in edits) that the parser accepts where Word
+%   stands: with Suggestion in its place the sentence parses, or fails
+%   only after it.  So 'mvoe the gripper up' suggests 'move', and a
+%   word is never offered as a class that cannot stand there.  Fails
+%   when every word is known or nothing fits.  Options as
+%   parse_command/3.
+%   @error type_error(list, Options); the scanner's illegal_character
+%          error.
+word_suggestion(Text, Options, Word, Suggestion) :-
+    must_be(list, Options),
+    options_dictionary_(Options, Dict),
+    tokenize_lenient(Text, Dict, Toks0),
+    append(Before, [t(unknown(Word), Col)|After], Toks0),
+    !,
+    dictionary_near_words(Dict, Word, Near),
+    text_length_(Text, Len),
+    member(Suggestion, Near),
+    word_kind_(Dict, Suggestion, Kind),
+    append(Before, [t(Kind, Col)|After], Toks1),
+    normalise_tokens(Toks1, Dict, Toks2),
+    final_period_(Toks2, Len, Toks),
+    (   After = [t(_, Next0)|_]
+    ->  column_(Next0, Next)
+    ;   Next = Len
+    ),
+    accepted_past_(Toks, Next),
+    !.
+
+% The parser accepts the word and the token after it (at column Next):
+% the sentence parses, or its furthest failure is after Next.
+accepted_past_(Toks, Next) :-
+    (   catch(call_with_inference_limit(tskmstr_parser:tokens_tree(Toks, _),
+                                        200000, R), _, fail),
+        R \== inference_limit_exceeded
+    ->  true
+    ;   tabled_parse_(Toks, failure(Suffix, _)),
+        (   Suffix = [t(_, C)|_]
+        ->  column_(C, C1),
+            C1 > Next
+        ;   true
         )
     ).
 
@@ -201,6 +464,9 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
     ->  []
     ;   [ '; did you mean \'~w\'?'-[Sugg] ]
     ).
+prolog:message(error(syntax_error(missing_unit(N, Col, Kind)), _)) -->
+    [ 'At column ~w: ~w what? '-[Col, N] ],
+    unit_choices_(Kind).
 prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
     [ 'Illegal character \'~w\' at column ~w'-[C, Col] ].
 prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
@@ -212,17 +478,32 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
         [ '; expected ' ], expected_list_(Names)
     ).
 
-% The three opening brackets read as one expectation.
-expected_names_(Expected, Names) :-
+% The three opening brackets read as one expectation; a plural noun is
+% a noun.
+expected_names_(Expected0, Names) :-
+    (   memberchk(plural, Expected0)
+    ->  subtract(Expected0, [plural], E1),
+        (   memberchk(noun, E1)
+        ->  Expected = E1
+        ;   ord_add_element_(E1, noun, Expected)
+        )
+    ;   Expected = Expected0
+    ),
     (   memberchk('<', Expected)
     ->  subtract(Expected, ['<', '(', '{'], Rest),
         append(Rest, [vector], Names)
     ;   Names = Expected
     ).
 
+ord_add_element_(Set0, E, Set) :-
+    sort([E|Set0], Set).
+
 found_(end_of_sentence) --> !, [ 'the sentence ends too early' ].
 found_(F) --> { class_words_(F, W) }, !, [ 'unexpected ~w'-[W] ].
 found_(F) --> [ 'unexpected \'~w\''-[F] ].
+
+unit_choices_(angle) --> [ 'degrees or radians' ].
+unit_choices_(distance) --> [ 'mm, cm or inches' ].
 
 expected_list_([E]) --> !, class_name_(E).
 expected_list_([E1, E2]) --> !, class_name_(E1), [ ' or ' ], class_name_(E2).
@@ -246,6 +527,14 @@ class_words_(subconj, 'a subordinating conjunction (if, until)').
 class_words_(coordconj, '"and"').
 class_words_(auxverb, 'an auxiliary verb').
 class_words_(pronoun, 'a pronoun').
+class_words_(quant, 'a quantifier (all, both, every, each)').
+class_words_(relpos, 'a relative position (above, below, left of ...)').
+class_words_(seq, '"then"').
+class_words_(wh, 'a question word (where, what, how, why)').
+class_words_(modal, 'can, could or would').
+class_words_(addressee, '"you"').
+class_words_(fixed, 'many or there').
+class_words_(question, '"?"').
 class_words_(comma, '","').
 class_words_(period, '"."').
 class_words_(vector, 'a vector such as (1,2,3)').

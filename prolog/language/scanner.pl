@@ -3,7 +3,8 @@
 */
 :- module(scanner,
           [ tokenize/2,            % +Text, -Tokens
-            tokenize/3             % +Text, +Dict, -Tokens
+            tokenize/3,            % +Text, +Dict, -Tokens
+            tokenize_lenient/3     % +Text, +Dict, -Tokens
           ]).
 :- use_module(library(error)).
 :- use_module(dictionary).
@@ -20,9 +21,16 @@ first character in the line, and Kind one of
                          noun(grasp_point); Word folded to lower case
     dual(Word, Classes)  a word of several classes (ordered set), e.g.
                          dual(open, [adjective, verb]); the parser chooses
-    real(Number)         a signed integer or real: 5, -20, -1.5, .5 (0.5)
+    real(Number)         a signed integer or real: 5, -20, -1.5, .5 (0.5),
+                         1e1 (10.0), 1/2 (0.5)
+    plural(Noun)         an unknown word that is the plural of a noun
+                         (bolts, boxes, assemblies): plural(bolt)
     comma  period        , and the final .
+    question semicolon   ? and ;
     '<' '(' '{' '>' ')' '}'   vector brackets
+
+The degree sign (U+00B0) is the word `degrees`; `'s` is the word `is`
+(where's).
 
 Words are a letter followed by letters, digits and underscores
 (grasp_point, bolt1).  A `.` followed by a digit starts a number; a `-` or
@@ -52,7 +60,18 @@ tokenize(Text, Tokens) :-
 tokenize(Text, Dict, Tokens) :-
     text_codes_(Text, Codes),
     must_be(dict, Dict),
-    scan_(Codes, 0, Dict, Tokens).
+    scan_(Codes, 0, Dict-strict, Tokens).
+
+%!  tokenize_lenient(+Text, +Dict, -Tokens) is det.
+%
+%   As tokenize/3, but an unknown word is the token t(unknown(Word), Col)
+%   instead of an error (to look for corrections: parser.pl).
+%   @error syntax_error(illegal_character(Char, Column)); type_error(text,
+%          Text).
+tokenize_lenient(Text, Dict, Tokens) :-
+    text_codes_(Text, Codes),
+    must_be(dict, Dict),
+    scan_(Codes, 0, Dict-lenient, Tokens).
 
 text_codes_(Text, Codes) :-
     (   string(Text)
@@ -88,9 +107,21 @@ scan_code_(C, Cs, Col, Dict, Tokens) :-
         word_kind_(Dict, Word, Col, Kind),
         Col1 is Col+Len,
         scan_(Rest, Col1, Dict, Tokens1)
+    ;   C =:= 0'\', Cs = [S|Rest], ( S =:= 0's ; S =:= 0'S ),
+        \+ ( Rest = [C2|_], word_code_(C2) )
+    ->  Tokens = [t(Kind, Col)|Tokens1],
+        word_kind_(Dict, is, Col, Kind),
+        Col1 is Col+2,
+        scan_(Rest, Col1, Dict, Tokens1)
+    ;   C =:= 0xB0
+    ->  Tokens = [t(Kind, Col)|Tokens1],
+        word_kind_(Dict, degrees, Col, Kind),
+        Col1 is Col+1,
+        scan_(Cs, Col1, Dict, Tokens1)
     ;   number_start_(C, Cs)
-    ->  number_codes_(C, Cs, NCs, Rest, Len),
-        number_value_(NCs, N),
+    ->  number_codes_(C, Cs, NCs, Rest0, Len0),
+        number_value_(NCs, N0),
+        fraction_(Rest0, N0, Len0, N, Rest, Len),
         Tokens = [t(real(N), Col)|Tokens1],
         Col1 is Col+Len,
         scan_(Rest, Col1, Dict, Tokens1)
@@ -119,12 +150,24 @@ word_codes_([C|Cs], [C1|Ws], Rest, L0, L) :-
     word_codes_(Cs, Ws, Rest, L1, L).
 word_codes_(Rest, [], Rest, L, L).
 
-word_kind_(Dict, Word, Col, Kind) :-
+word_code_(C) :-
+    (   C >= 0'a, C =< 0'z
+    ;   C >= 0'A, C =< 0'Z
+    ;   C >= 0'0, C =< 0'9
+    ;   C =:= 0'_
+    ),
+    !.
+
+word_kind_(Dict-Mode, Word, Col, Kind) :-
     (   get_dict(Word, Dict, Classes)
     ->  (   Classes = [Class]
         ->  Kind =.. [Class, Word]
         ;   Kind = dual(Word, Classes)
         )
+    ;   plural_noun_(Dict, Word, Noun)
+    ->  Kind = plural(Noun)
+    ;   Mode == lenient
+    ->  Kind = unknown(Word)
     ;   (   dictionary_nearest_word(Dict, Word, Near)
         ->  Suggestion = Near
         ;   Suggestion = none
@@ -132,7 +175,35 @@ word_kind_(Dict, Word, Col, Kind) :-
         throw(error(syntax_error(unknown_word(Word, Col, Suggestion)), _))
     ).
 
+% plural_noun_(+Dict, +Word, -Noun): Word is a plural of the noun Noun
+% (bolts, boxes, assemblies), Word itself not being a word.
+plural_noun_(Dict, Word, Noun) :-
+    (   sub_atom(Word, B, 3, 0, ies),
+        sub_atom(Word, 0, B, _, Stem),
+        atom_concat(Stem, y, Noun)
+    ;   sub_atom(Word, B, 2, 0, es),
+        sub_atom(Word, 0, B, _, Noun)
+    ;   sub_atom(Word, B, 1, 0, s),
+        sub_atom(Word, 0, B, _, Noun)
+    ),
+    Noun \== '',
+    get_dict(Noun, Dict, Classes),
+    memberchk(noun, Classes),
+    !.
+
 digit_(C) :- C >= 0'0, C =< 0'9.
+
+% fraction_(+Rest0, +N0, +Len0, -N, -Rest, -Len): 1/2 is one number (0.5);
+% the denominator is a positive integer.
+fraction_([0'/, D|Cs], N0, Len0, N, Rest, Len) :-
+    digit_(D),
+    digits_([D|Cs], Ds, Rest, 0, DLen),
+    number_codes(Den, Ds),
+    Den > 0,
+    !,
+    N is N0/Den,
+    Len is Len0+1+DLen.
+fraction_(Rest, N, Len, N, Rest, Len).
 
 number_start_(C, _) :- digit_(C), !.
 number_start_(0'., [D|_]) :- digit_(D), !.
@@ -159,13 +230,30 @@ number_codes_(C, Cs0, [C|Ns], Rest, Len) :-
 int_frac_(Cs0, Ns, Rest, L0, L) :-
     digits_(Cs0, Ns0, Cs1, L0, L1),
     (   Cs1 = [0'., D|Cs2], digit_(D)
-    ->  append_(Ns0, [0'., D|Ns2], Ns),
-        L2 is L1+2,
-        digits_(Cs2, Ns2, Rest, L2, L)
-    ;   Ns = Ns0,
-        Rest = Cs1,
-        L = L1
-    ).
+    ->  L2 is L1+2,
+        digits_(Cs2, Fs, Cs3, L2, L3),
+        append_(Ns0, [0'., D|Fs], Ns1)
+    ;   Ns1 = Ns0,
+        Cs3 = Cs1,
+        L3 = L1
+    ),
+    exponent_(Cs3, Es, Rest, L3, L),
+    append_(Ns1, Es, Ns).
+
+% An exponent (1e1, 2.5E-3) goes on the number; without one, nothing.
+exponent_([E|Cs], Ns, Rest, L0, L) :-
+    ( E =:= 0'e ; E =:= 0'E ),
+    (   Cs = [D|_], digit_(D)
+    ->  Ns = [0'e|Ds],
+        L1 is L0+1,
+        digits_(Cs, Ds, Rest, L1, L)
+    ;   Cs = [S, D|Cs1], sign_(S), digit_(D)
+    ->  Ns = [0'e, S, D|Ds],
+        L1 is L0+3,
+        digits_(Cs1, Ds, Rest, L1, L)
+    ),
+    !.
+exponent_(Rest, [], Rest, L, L).
 
 digits_([C|Cs], [C|Ds], Rest, L0, L) :-
     digit_(C),
@@ -191,3 +279,5 @@ punct_(0'{, '{').
 punct_(0'>, '>').
 punct_(0'), ')').
 punct_(0'}, '}').
+punct_(0'?, question).
+punct_(0';, semicolon).

@@ -11,13 +11,18 @@
           [ sentence_templates/2,      % +Text, -Templates
             sentence_templates/3,      % +Text, -Templates, +Options
             tree_templates/4,          % +Tree, +Context0, -Templates, -Context
-            command_templates/5        % +Options, +Text, +Context0,
+            command_templates/5,       % +Options, +Text, +Context0,
                                        % -Templates, -Context
+            template_readings/2,       % +Templates, -Readings
+            sentence_readings/3,       % +Text, -Readings, +Options
+            placement_verb/1,          % ?Verb
+            manner_adverb/1            % ?Adverb
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 :- use_module(library(option)).
+:- use_module(library(pairs)).
 :- use_module(parser).
 
 /** <module> Semantic processor
@@ -74,8 +79,8 @@ sentence_templates(Text, Templates, Options) :-
 %          parse tree of the command grammar; type_error(list, Context0).
 tree_templates(Tree, C00, Templates, C) :-
     (   compound(Tree),
-        functor(Tree, F, _),
-        memberchk(F, [stream_more, stream_end])
+        functor(Tree, F, 1),
+        memberchk(F, [commands, question])
     ->  true
     ;   type_error(tskmstr_parse_tree, Tree)
     ),
@@ -84,7 +89,12 @@ tree_templates(Tree, C00, Templates, C) :-
     ;   must_be(list, C00),
         C0 = C00
     ),
-    stream_templates_(Tree, C0, C, Templates, []).
+    sentence_templates_(Tree, C0, C, Templates).
+
+sentence_templates_(commands(Stream), C0, C, Templates) :-
+    stream_templates_(Stream, C0, C, Templates, []).
+sentence_templates_(question(Q), C0, C, [question(Term)]) :-
+    question_(Q, C0, C, Term).
 
 %!  command_templates(+Options, +Text, +Context0, -Templates, -Context) is det.
 %
@@ -96,6 +106,85 @@ command_templates(Options, Text, C0, Templates, C) :-
     must_be(list, Options),
     parse_command(Text, Tree, Options),
     tree_templates(Tree, C0, Templates, C).
+
+%!  placement_verb(?Verb) is nondet.
+%
+%   The placement verbs: after them 'on X' may be the goal 'onto X'
+%   (template_readings/2).  Data: put, place, set, stack, lay, stand
+%   (stack, lay and stand are not in the built-in dictionary; taught, they
+%   read the same way).
+placement_verb(put).
+placement_verb(place).
+placement_verb(set).
+placement_verb(stack).
+placement_verb(lay).
+placement_verb(stand).
+
+%!  manner_adverb(?Adverb) is nondet.
+%
+%   The manner adverbs (slowly, gently, quickly, carefully, firmly): they
+%   stay in a template's adverb list, v(move, [slowly, up]); the executor
+%   maps each to a speed or refuses it naming the word.
+manner_adverb(slowly).
+manner_adverb(gently).
+manner_adverb(quickly).
+manner_adverb(carefully).
+manner_adverb(firmly).
+
+%!  template_readings(+Templates, -Readings) is det.
+%
+%   Readings is the list of readings of Templates (each a list of
+%   templates), Templates itself first.  A template of a placement verb
+%   with no task plan whose direct object's last adjective is a locative
+%   'on X' ('place the nut on the plate': the nut that is on the plate)
+%   has a second reading, the goal 'onto X':
+%
+%       com(v(place,[]),nil,f(nut,[loc(on,plate,[])]),nil)
+%       com(v(place,[]),nil,f(nut,[]),tskpln(nil,nil,[gl(onto,plate,[])])
+%
+%   (one reading per combination when several templates have two).  The
+%   resolver tries them in order and asks when more than one resolves.
+%   @error type_error(list, Templates).
+template_readings(Ts, Readings) :-
+    must_be(list, Ts),
+    findall(Rs, maplist(template_reading_, Ts, Rs), Readings0),
+    list_to_set(Readings0, Readings).
+
+template_reading_(T, T).
+template_reading_(com(v(V, A), IO, f(O, Adjs), nil),
+                  com(v(V, A), IO, f(O, Adjs1),
+                      tskpln(nil, nil, [gl(onto, X, XA)]))) :-
+    placement_verb(V),
+    append(Adjs1, [loc(on, X, XA)], Adjs).
+template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
+    maplist(template_reading_, Ts, Ts1),
+    Ts1 \== Ts.
+
+%!  sentence_readings(+Text, -Readings, +Options) is det.
+%
+%   Every reading of Text: the templates of each parse tree
+%   (parse_command_all/3, in its order), each expanded by
+%   template_readings/2, without duplicates.  The first reading is
+%   sentence_templates/3's when the first parse has templates.  Trees
+%   whose templates raise an error are left out; when all do, the first
+%   tree's error is raised.  Options: those of parse_command_all/3 and
+%   context(C0).
+%   @error as parse_command_all/3 and tree_templates/4.
+sentence_readings(Text, Readings, Options) :-
+    must_be(list, Options),
+    option(context(C0), Options, []),
+    parse_command_all(Text, Trees, Options),
+    findall(R, ( member(Tree, Trees),
+                 catch(tree_templates(Tree, C0, Ts, _), _, fail),
+                 template_readings(Ts, Rs),
+                 member(R, Rs) ),
+            Readings0),
+    (   Readings0 == []
+    ->  Trees = [Tree1|_],
+        tree_templates(Tree1, C0, _, _),
+        Readings = []
+    ;   list_to_set(Readings0, Readings)
+    ).
 
 stream_templates_(stream_more(Cmd, _, Rest), C0, C, Ts0, Ts) :-
     command_templates_(Cmd, C0, C1, Ts0, Ts1),
@@ -109,24 +198,31 @@ command_parts_(command_post(I, M2), none, I, some(M2)).
 command_parts_(command(I), none, I, none).
 
 % One clause: collect, attach locatives, distribute (5.4.2).
+% Adverbs: those of the clause's modifiers and indirect objects go to
+% every verb; a verb's particle ('pick up') to its verb; those inside a
+% direct object ('up 1 inch and down 1 inch') to the commands on that
+% object, a direct object with none taking those of the one before it
+% ('up 5 inches and 3 inches').
 command_templates_(Cmd, C0, C, Ts0, Ts) :-
     command_parts_(Cmd, Pre, Imp, Post),
     opt_mod_items_(Pre, C0, C1, PreItems),
     imp_pred_(Imp, C1, C2, Verbs, VerbAdjs, Elems, ImpAdvs),
     opt_mod_items_(Post, C2, _, PostItems),
     append([PreItems, Elems, PostItems], Seq0),
-    attach_locatives_(Seq0, Seq),
+    attach_locatives_(Seq0, Seq1),
+    measure_into_goal_(Seq1, Seq),
     include(is_frame_(io), Seq, IOEs),
     include(is_frame_(do), Seq, DOEs),
     maplist(arg(2), IOEs, IOs0),
     maplist(arg(2), DOEs, DOs0),
+    maplist(arg(3), DOEs, Owns0),
+    inherit_advs_(Owns0, [], Owns),
     add_verb_adjs_(VerbAdjs, IOs0, DOs0, IOs, DOs),
     items_advs_(PreItems, PreAdvs),
     items_advs_(PostItems, PostAdvs),
-    append([PreAdvs, ImpAdvs, PostAdvs], Advs),
-    maplist(verb_advs_(Advs), Verbs, Vs),
+    pairs_keys_values(DOOwns, DOs, Owns),
     seq_plans_(Seq, Plans),
-    distribute_(IOs, DOs, Plans, Vs, Coms),
+    distribute_(IOs, DOOwns, Plans, PreAdvs-ImpAdvs-PostAdvs, Verbs, Coms),
     conds_(PreItems, PostItems, Conds),
     wrap_conds_(Conds, Coms, Wrapped),
     append(Wrapped, Ts, Ts0),
@@ -148,19 +244,58 @@ clause_context_(IOs, DOs, C0, C) :-
 measure_frame_(f(_, Adjs)) :-
     memberchk(adj2(_), Adjs).
 
-is_frame_(Tag, frame(Tag, _)).
+is_frame_(Tag, frame(Tag, _, _)).
 
-verb_advs_(Advs, V, v(V, Advs)).
+inherit_advs_([], _, []).
+inherit_advs_([A0|As0], Prev, [A|As]) :-
+    (   A0 == []
+    ->  A = Prev
+    ;   A = A0
+    ),
+    inherit_advs_(As0, A, As).
 
 % distribute_: every IO, every DO, every plan, then every verb: all
-% operations on one object are done before the next (5.4.2).
-distribute_(IOs, DOs, Plans, Vs, Coms) :-
+% operations on one object are done before the next (5.4.2).  Verbs are
+% Verb-Particles.
+distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     or_nil_(IOs, IOs1),
-    or_nil_(DOs, DOs1),
-    findall(com(V, IO, DO, P),
-            ( member(IO, IOs1), member(DO, DOs1),
-              member(P, Plans), member(V, Vs) ),
+    (   DOOwns == []
+    ->  DOs1 = [nil-[]]
+    ;   DOs1 = DOOwns
+    ),
+    findall(com(v(V, Advs), IO, DO, P),
+            ( member(IO, IOs1), member(DO-Own, DOs1),
+              member(P, Plans), member(V-Part, Verbs),
+              append([Pre, Part, Imp, Own, Post], Advs) ),
             Coms).
+
+% measure_into_goal_(+Seq0, -Seq): '2 inches above the disk': the first
+% relative goal without a distance takes the first direct object that is
+% a bare measure (a noun with only a number) as its distance; when no
+% direct object is left, the indirect objects become the direct ones
+% ('move the gripper 2 inches above the disk': the gripper moves).
+measure_into_goal_(Seq0, Seq) :-
+    (   append(B1, [prep(gl, G0)|A1], Seq0),
+        rel_clearance_(G0, Dir, G, Dist),
+        append(B0, [frame(do, f(U, [adj2(N)]), _)|A0], B1)
+    ->  Dist = dist(N, U),
+        append([B0, A0, [prep(gl, G)|A1]], Seq1),
+        (   memberchk(frame(do, _, _), Seq1)
+        ->  Seq = Seq1
+        ;   maplist(io_to_do_, Seq1, Seq)
+        ),
+        Dir = Dir
+    ;   Seq = Seq0
+    ).
+
+rel_clearance_(gl(rel(D, clearance), O, A), D, gl(rel(D, Dist), O, A), Dist).
+rel_clearance_(gl1(rel(D, clearance), V), D, gl1(rel(D, Dist), V), Dist).
+
+io_to_do_(E0, E) :-
+    (   E0 = frame(io, F, Own)
+    ->  E = frame(do, F, Own)
+    ;   E = E0
+    ).
 
 or_nil_([], [nil]) :- !.
 or_nil_(L, L).
@@ -207,6 +342,12 @@ imp_pred_(imp_io_do(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
     append(IOs, DOs, Elems).
 imp_pred_(imp_do_adj(CVP, DObj, Adj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs0),
+    (   Adj = adj_number(real(N))
+    ->  pairs_keys(Vs, Verbs),
+        verbs_unit_kind(Verbs, Kind),
+        throw(error(tskmstr(missing_unit(N, Kind)), _))
+    ;   true
+    ),
     objects_(DObj, do, C0, C, Elems, Advs),
     adj_(Adj, A),
     append(VAdjs0, [A], VAdjs).
@@ -216,6 +357,7 @@ imp_pred_(imp_do(CVP, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
 imp_pred_(imp_verbs(CVP), C, C, Vs, VAdjs, [], []) :-
     verb_phrase_(CVP, Vs, VAdjs).
 
+% verb_phrase_(+Tree, -Verbs, -Adjs): Verbs is a list of Verb-Particles.
 verb_phrase_(verbs_conn(E, _, P), [V|Vs], Adjs) :-
     verb_exp_(E, V, A0),
     verb_phrase_(P, Vs, A1),
@@ -223,35 +365,72 @@ verb_phrase_(verbs_conn(E, _, P), [V|Vs], Adjs) :-
 verb_phrase_(verbs_one(E), [V], Adjs) :-
     verb_exp_(E, V, Adjs).
 
-verb_exp_(verb_exp_adj(Verb, Adj), V, [A]) :-
+verb_exp_(verb_exp_particle(Verb, Adv), V-[P], []) :-
+    verb_(Verb, V),
+    adverb_(Adv, P).
+verb_exp_(verb_exp_adj(Verb, Adj), V-[], [A]) :-
     verb_(Verb, V),
     adj_(Adj, A).
-verb_exp_(verb_exp(Verb), V, []) :-
+verb_exp_(verb_exp(Verb), V-[], []) :-
     verb_(Verb, V).
 
 verb_(verb_word(verb(V)), V).
 
-adj_(adj_word(adjective(W)), adj1(W)).
+% Ordinals and 'other' are reference words for the resolver (ord(2),
+% ord(last), other); other adjectives are adj1(Word).
+adj_(adj_word(adjective(W)), A) :-
+    (   ordinal_(W, N)
+    ->  A = ord(N)
+    ;   W == other
+    ->  A = other
+    ;   A = adj1(W)
+    ).
 adj_(adj_number(real(R)), adj2(R)).
+
+ordinal_(first, 1).
+ordinal_(second, 2).
+ordinal_(third, 3).
+ordinal_(fourth, 4).
+ordinal_(fifth, 5).
+ordinal_(last, last).
 
 adverb_(adverb_word(adverb(W)), W).
 
 % ---------------------------------------------------------------- objects
 
 % objects_(+Tree, +Tag, +C0, -C, -Elems, -Advs): the frames of an I-OBJECT
-% or D-OBJECT as frame(Tag, F) elements; adverbs in their descriptive
-% phrases (particles: 'up 10 inches') go to the verb.
+% or D-OBJECT as frame(Tag, F, Own) elements; adverbs in their
+% descriptive phrases (particles: 'up 10 inches') go to the verb: those
+% of an indirect object to every command of the clause (Advs), those of
+% a direct object to the commands on it (Own).
 objects_(Tree, Tag, C0, C, Elems, Advs) :-
     object_nps_(Tree, NPs),
-    np_list_frames_(NPs, C0, Frames, Advs),
-    maplist(tag_frame_(Tag), Frames, Elems),
+    np_frame_advs_(NPs, C0, FAs),
+    pairs_keys(FAs, Frames),
+    (   Tag == io
+    ->  pairs_values(FAs, Advss),
+        append(Advss, Advs),
+        maplist(io_elem_, Frames, Elems)
+    ;   Advs = [],
+        maplist(do_elem_, FAs, Elems)
+    ),
     exclude(measure_frame_, Frames, Refs),
     (   Refs == []
     ->  C = C0
     ;   C = Refs
     ).
 
-tag_frame_(Tag, F, frame(Tag, F)).
+io_elem_(F, frame(io, F, [])).
+do_elem_(F-A, frame(do, F, A)).
+
+% np_frame_advs_(+NPs, +C, -FrameAdvs): Frame-Advs for each frame, Advs
+% the adverbs of its noun phrase.
+np_frame_advs_([], _, []).
+np_frame_advs_([NP|NPs], C, FAs) :-
+    np_frames_(NP, C, Fs, A),
+    findall(F-A, member(F, Fs), FAs0),
+    np_frame_advs_(NPs, C, FAs1),
+    append(FAs0, FAs1, FAs).
 
 object_nps_(io_one(NP), [NP]).
 object_nps_(io_conn(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
@@ -269,16 +448,50 @@ np_list_frames_([NP|NPs], C, Frames, Advs) :-
 
 % np_frames_(+NP, +Context, -Frames, -Advs): one frame, or several for
 % `them`.
-np_frames_(np_art_des(_, DP, NG), C, Fs, Advs) :-
-    des_phrase_(DP, Adjs, Advs),
+np_frames_(np_art_des(article(Art), DP, NG), C, Fs, Advs) :-
+    des_phrase_(DP, Adjs0, Advs),
+    article_adjs_(Art, Adjs0, Adjs),
     noun_group_(NG, C, Adjs, Fs).
-np_frames_(np_art(_, NG), C, Fs, []) :-
-    noun_group_(NG, C, [], Fs).
+np_frames_(np_art(article(Art), NG), C, Fs, []) :-
+    article_adjs_(Art, [], Adjs),
+    noun_group_(NG, C, Adjs, Fs).
 np_frames_(np_des(DP, NG), C, Fs, Advs) :-
     des_phrase_(DP, Adjs, Advs),
     noun_group_(NG, C, Adjs, Fs).
 np_frames_(np_bare(NG), C, Fs, []) :-
     noun_group_(NG, C, [], Fs).
+np_frames_(np_quant(quant(Q), NP), C, Fs, Advs) :-
+    np_frames_(NP, C, Fs0, Advs),
+    maplist(quantify_(Q), Fs0, Fs).
+np_frames_(np_quant_of(quant(Q), locative(P), NP), C, Fs, Advs) :-
+    (   P == of
+    ->  true
+    ;   throw(error(tskmstr(unsupported(quantifier_locative(Q, P))), _))
+    ),
+    np_frames_(NP, C, Fs0, Advs),
+    maplist(quantify_(Q), Fs0, Fs).
+
+% 'a bolt', 'an insert': any one (the marker `any` first in the Adjs);
+% the, my, your, this: no marker.
+article_adjs_(Art, Adjs, [any|Adjs]) :-
+    memberchk(Art, [a, an]),
+    !.
+article_adjs_(_, Adjs, Adjs).
+
+% The quantity marker of a noun phrase, first in its Adjs: `all` (all,
+% every, each, a plural) or `both`; a quantifier replaces a plural's
+% `all` and an article's `any`.
+quantify_(Q, f(O, A0), f(O, [M|A])) :-
+    quant_marker_(Q, M),
+    (   A0 = [Q0|A], memberchk(Q0, [all, both, any])
+    ->  true
+    ;   A = A0
+    ).
+
+quant_marker_(all, all).
+quant_marker_(every, all).
+quant_marker_(each, all).
+quant_marker_(both, both).
 
 % A single frame (the object of a preposition).
 np_frame_(NP, C, F, Advs) :-
@@ -300,6 +513,12 @@ noun_frames_(noun_coord(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
 noun_frames_(noun_vector(V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
+noun_frames_(noun_plural(plural(W)), _, Adjs0, [f(W, Adjs)]) :-
+    (   Adjs0 = [any|Adjs1]
+    ->  true
+    ;   Adjs1 = Adjs0
+    ),
+    Adjs = [all|Adjs1].
 noun_frames_(noun_pronoun(pronoun(P)), C, Adjs, Fs) :-
     pronoun_frames_(P, C, Fs0),
     maplist(frame_add_adjs_(Adjs), Fs0, Fs).
@@ -308,7 +527,7 @@ noun_frames_(noun_pronoun(pronoun(P)), C, Adjs, Fs) :-
 pronoun_frames_(P, C, Fs) :-
     (   C == []
     ->  throw(error(tskmstr(unresolved_pronoun(P)), _))
-    ;   P == it
+    ;   memberchk(P, [it, that])
     ->  last(C, F),
         Fs = [F]
     ;   Fs = C
@@ -444,6 +663,8 @@ one_prep_(onepath(path(P), NP), C, prep(pth, Item)) :-
     plan_item_(pth, P, NP, C, Item).
 one_prep_(onegoal(goal(P), NP), C, prep(gl, Item)) :-
     plan_item_(gl, P, NP, C, Item).
+one_prep_(onegoal_rel(relpos(R), NP), C, prep(gl, Item)) :-
+    plan_item_(gl, rel(R, clearance), NP, C, Item).
 
 % src(from, Object, Adjs), or src1(from, Vector) for a vector.
 plan_item_(Kind, P, NP, C, Item) :-
@@ -491,7 +712,7 @@ attach_first_([E0|Es], Locs, [E|Es]) :-
 attach_first_([E|Es0], Locs, [E|Es]) :-
     attach_first_(Es0, Locs, Es).
 
-host_attach_(frame(T, f(O, A0)), Locs, frame(T, f(O, A))) :-
+host_attach_(frame(T, f(O, A0), Own), Locs, frame(T, f(O, A), Own)) :-
     nest_in_adjs_(Locs, A0, A).
 host_attach_(prep(K, Item0), Locs, prep(K, Item)) :-
     Item0 =.. [F, P, O, A0],
@@ -651,12 +872,109 @@ decl_adverb_(not, _, not) :- !.
 decl_adverb_(A, _, _) :-
     throw(error(tskmstr(unsupported(in_condition(adv(A)))), _)).
 
+% ---------------------------------------------------------------- questions
+
+% question_(+Tree, +C0, -C, -Term): the question term (doc/templates.md);
+% the frames it asks about become the referents of pronouns.
+question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
+    np_frame_(NP, C0, F, _),
+    (   W == where
+    ->  Term = where(F)
+    ;   W == what
+    ->  Term = describe(F)
+    ;   unanswerable_(W)
+    ),
+    C = [F].
+question_(q_wh_loc(wh(W), _, Loc, _), C, C, what_at(P, f(O, A))) :-
+    (   W == what
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    location_(Loc, C, Locs),
+    (   Locs = [loc(P, O, A)]
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_wh_agent_verb(wh(W), _, Agent, Verb, _), C0, C, Term) :-
+    verb_(Verb, V),
+    (   W == why, memberchk(V, [fail, happen])
+    ->  Term = why,
+        C = C0
+    ;   W == how, Agent = agent_you(_)
+    ->  Term = explain(V),
+        C = C0
+    ;   W == what, Agent = agent_you(_), V == know
+    ->  Term = abilities,
+        C = C0
+    ;   W == what, memberchk(V, [hold, holding, carrying, have])
+    ->  agent_frame_(Agent, C0, F),
+        Term = holding(F),
+        C = C0
+    ;   unanswerable_(W)
+    ).
+question_(q_wh_verb_verb(wh(W), _, Verb, Mean, _), C, C, explain(V)) :-
+    verb_(Verb, V),
+    verb_(Mean, M),
+    (   W == what, M == mean
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_wh_modal(wh(W), _, Agent, Do, _), C, C, abilities) :-
+    (   W == what, Agent = agent_you(_), Do = do_verb(auxverb(do))
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_count_there(wh(W), fixed(M), NP, _, fixed(T), _), C0, C,
+          how_many(F)) :-
+    (   W == how, M == many, T == there
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_count(wh(W), fixed(M), NP, _), C0, C, how_many(F)) :-
+    (   W == how, M == many
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_wh(wh(W), _), C, C, why) :-
+    (   W == why
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_yn_loc(_, NP, Loc, _), C0, C, check(Checks)) :-
+    np_frames_(NP, C0, Fs, _),
+    location_(Loc, C0, Locs),
+    maplist(check_(is, Locs), Fs, Checks),
+    C = Fs.
+question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
+    np_frames_(NP, C0, Fs, _),
+    des_phrase_(DP, Adjs, Advs),
+    foldl(decl_adverb_, Advs, is, Decl),
+    maplist(check_(Decl, Adjs), Fs, Checks),
+    C = Fs.
+
+agent_frame_(agent_you(_), _, f(gripper, [])).
+agent_frame_(agent_np(NP), C, F) :-
+    np_frame_(NP, C, F, _).
+
+unanswerable_(W) :-
+    throw(error(tskmstr(unsupported(question(W))), _)).
+
 % ---------------------------------------------------------------- messages
 
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(unresolved_pronoun(P)), _)) -->
     [ '\'~w\' does not refer to anything: name the object first'-[P] ].
+prolog:message(error(tskmstr(missing_unit(N, Kind)), _)) -->
+    [ '~w what? '-[N] ],
+    (   { Kind == angle }
+    ->  [ 'degrees or radians' ]
+    ;   [ 'mm, cm or inches' ]
+    ).
 prolog:message(error(tskmstr(unattached(What)), _)) -->
     [ 'Meaning unclear: no noun for ' ], modifier_(What), [ ' to describe' ].
 prolog:message(error(tskmstr(unsupported(What)), _)) -->
@@ -676,6 +994,13 @@ unsupported_(in_condition(adv(A))) -->
     !, [ 'the adverb \'~w\' has no meaning in a condition'-[A] ].
 unsupported_(in_condition(_)) -->
     !, [ 'a condition may only say where or what its subject is' ].
+unsupported_(question(W)) -->
+    !, [ 'I cannot answer that \'~w\' question.  I can answer: where is X, \c
+          what is on X, what is the gripper holding, is X on Y, \c
+          how many Xs are there, what can you do, how do you VERB, \c
+          why'-[W] ].
+unsupported_(quantifier_locative(Q, P)) -->
+    !, [ '\'~w ~w\' is not understood: say \'~w of the ...\''-[Q, P, Q] ].
 unsupported_(What) --> [ '~q is not supported'-[What] ].
 
 modifier_(adj1(W)) --> [ '\'~w\''-[W] ].
