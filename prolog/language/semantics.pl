@@ -198,6 +198,9 @@ command_parts_(command_post(I, M2), none, I, some(M2)).
 command_parts_(command(I), none, I, none).
 
 % One clause: collect, attach locatives, distribute (5.4.2).
+% A pronoun in the modifiers after the predicate refers to what was named
+% before this clause's objects ('find the nut.' 'move the gripper to it':
+% the nut, not the gripper).
 % Adverbs: those of the clause's modifiers and indirect objects go to
 % every verb; a verb's particle ('pick up') to its verb; those inside a
 % direct object ('up 1 inch and down 1 inch') to the commands on that
@@ -206,8 +209,8 @@ command_parts_(command(I), none, I, none).
 command_templates_(Cmd, C0, C, Ts0, Ts) :-
     command_parts_(Cmd, Pre, Imp, Post),
     opt_mod_items_(Pre, C0, C1, PreItems),
-    imp_pred_(Imp, C1, C2, Verbs, VerbAdjs, Elems, ImpAdvs),
-    opt_mod_items_(Post, C2, _, PostItems),
+    imp_pred_(Imp, C1, _, Verbs, VerbAdjs, Elems, ImpAdvs),
+    opt_mod_items_(Post, C1, _, PostItems),
     append([PreItems, Elems, PostItems], Seq0),
     attach_locatives_(Seq0, Seq1),
     measure_into_goal_(Seq1, Seq),
