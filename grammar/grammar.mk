@@ -28,3 +28,8 @@ bench-language: $(LANG_PARSERS)
 
 fuzz-language: $(LANG_PARSERS)
 	@$(SWIPL) tests/bench/fuzz_language.pl
+
+# The operator corpus (issue 13) at the template level.
+.PHONY: corpus
+corpus: $(LANG_PARSERS)
+	@$(SWIPL) tests/bench/corpus_language.pl

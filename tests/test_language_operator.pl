@@ -372,7 +372,7 @@ test(readings_first_is_sentence_templates) :-
 
 :- begin_tests(language_operator_scanner).
 
-test(new_tokens, Ts == [t(wh(where), 0), t(dual(is, [auxverb, verb]), 5),
+test(new_tokens, Ts == [t(wh(where), 0), t(apostrophe_s, 5),
                         t(plural(bolt), 8), t(real(0.5), 14),
                         t(noun(degrees), 17), t(semicolon, 18),
                         t(real(10.0), 20), t(question, 24)]) :-

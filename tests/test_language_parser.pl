@@ -5,6 +5,7 @@
 :- use_module(library(lists)).
 :- use_module('../prolog/language/parser').
 :- use_module('../prolog/language/scanner').
+:- use_module('../prolog/language/semantics').
 :- use_module(language/chapter5).
 
 :- begin_tests(language_parser).
@@ -104,9 +105,14 @@ test(parse_errors_leave_no_state, T1 == T2) :-
 test(unknown_parser_option, error(domain_error(oneof([factored, plain]), lalr), _)) :-
     parse_command("open the gripper.", _, [parser(lalr)]).
 
-test(text_after_the_final_period,
-     error(syntax_error(unexpected(close, 18, [end_of_sentence])), _)) :-
-    parse_command("open the gripper. close it.", _).
+% Issue 13: a period inside the line joins like 'then'.
+test(a_period_inside_the_line_sequences, T1 == T2) :-
+    sentence_templates("open the gripper. close it.", T1),
+    sentence_templates("open the gripper then close it.", T2).
+
+test(text_after_the_final_period_must_be_a_command,
+     error(syntax_error(unexpected(period, 21, _)), _)) :-
+    parse_command("open the gripper. the.", _).
 
 % The tabled parser (polynomial) answers when depth-first search would
 % take too long; with a tiny search limit every sentence goes through it.

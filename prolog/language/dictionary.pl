@@ -95,7 +95,7 @@ words_(adverb,
          backwards, clockwise, anticlockwise, counterclockwise, not,
          slowly, quickly, carefully, gently, firmly, partially, fully,
          partly, again, away, back, sideways, upward, upwards, downward,
-         downwards, outward, inward, straight, tightly, loosely
+         downwards, outward, inward, straight, tightly, loosely, off
        ]).
 words_(noun,
        [ gripper, robot, disk, box, peg, hole, hole1, hole2, hole3, bolt,
@@ -107,7 +107,8 @@ words_(noun,
          inches, inch, cm, mm, centimetres, centimeters, centimetre,
          centimeter, millimetres, millimeters, millimetre, millimeter,
          degrees, degree, radians, radian, units, unit, m, metre, metres,
-         meter, meters
+         meter, meters, deg, degs, rad, rads, slot, feature, task, command,
+         object, hand, one
        ]).
 words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
 % left and right are direction adverbs only: as adjectives too they would
@@ -119,7 +120,7 @@ words_(adjective,
        [ open, closed, clean, dry, empty, full, blue, red, green, black,
          white, yellow, square, round, large, small, big, little, long,
          short, first, second, third, fourth, fifth, last, upper, loose,
-         tight, free, other, next
+         tight, free, other, next, middle, fixed
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).
@@ -128,16 +129,17 @@ words_(locative, [ at, in, on, of ]).
 words_(article, [ the, a, an, my, your, this ]).
 words_(subconj, [ if, until, when ]).
 words_(coordconj, [ and ]).
-words_(pronoun, [ it, them, that ]).
+words_(pronoun, [ it, them, that, they ]).
 % Issue 13: operator English.
-words_(filler, [ please, kindly, now, just ]).
+words_(filler, [ please, kindly, now, just, thanks, ok, okay ]).
 words_(modal, [ can, could, would, will ]).
 words_(addressee, [ you ]).
 words_(seq, [ then ]).
-words_(relpos, [ above, below, behind, over, under, beneath ]).
+words_(relpos, [ above, below, behind, beside, over, under, beneath ]).
 words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
-words_(fixed, [ after, front, number, by, there, many ]).
+words_(fixed, [ after, front, number, by, there, many, thank, half, more,
+                 let, its, inside ]).
 
 %!  default_dictionary(-Dict) is det.
 %

@@ -83,7 +83,7 @@ parse_command(Text, Tree, Options) :-
 sentence_tokens(Text, Options, Tokens) :-
     must_be(list, Options),
     options_dictionary_(Options, Dict),
-    catch(tokenize(Text, Dict, Tokens0), E,
+    catch(tokenize_joined_(Text, Dict, Tokens0), E,
           unknown_word_(E, Text, Options)),
     normalise_tokens(Tokens0, Dict, Tokens1),
     text_length_(Text, Len),
@@ -106,6 +106,81 @@ unknown_word_(E, Text, Options) :-
         throw(error(syntax_error(unknown_word(W, Col, S)), Ctx))
     ;   throw(E)
     ).
+
+% tokenize_joined_(+Text, +Dict, -Tokens): tokenize/3, joining two words
+% written apart that are one dictionary word (grasp point, t section,
+% T-section: grasp_point, t_section) when the scanner stops at one of
+% them.  The separator becomes `_`, so columns stay.
+tokenize_joined_(Text, Dict, Tokens) :-
+    catch(tokenize(Text, Dict, Tokens), E, true),
+    (   var(E)
+    ->  true
+    ;   ( E = error(syntax_error(unknown_word(W, Col, _)), _)
+        ; E = error(syntax_error(illegal_character('-', Col)), _), W = '-'
+        ),
+        text_string_(Text, S),
+        join_at_(S, Dict, W, Col, S1)
+    ->  tokenize_joined_(S1, Dict, Tokens)
+    ;   throw(E)
+    ).
+
+text_string_(Text, S) :-
+    (   is_list(Text)
+    ->  atom_codes(A, Text),
+        atom_string(A, S)
+    ;   atom_string(Text, S)
+    ).
+
+% join_at_(+S, +Dict, +Word, +Col, -S1): the separator before or after
+% Word (at Col; for '-', the hyphen itself) replaced by `_`, when the two
+% words around it make a dictionary word.
+join_at_(S, Dict, '-', Col, S1) :-
+    !,
+    sep_join_(S, Dict, Col, S1).
+join_at_(S, Dict, W, Col, S1) :-
+    atom_length(W, L),
+    (   Sep is Col-1
+    ;   Sep is Col+L
+    ),
+    Sep >= 0,
+    sub_string(S, Sep, 1, _, " "),
+    sep_join_(S, Dict, Sep, S1),
+    !.
+
+sep_join_(S, Dict, Sep, S1) :-
+    word_before_(S, Sep, A),
+    Start is Sep+1,
+    word_after_(S, Start, B),
+    atomic_list_concat([A, '_', B], J0),
+    downcase_atom(J0, J),
+    get_dict(J, Dict, _),
+    sub_string(S, 0, Sep, _, Pre),
+    sub_string(S, Start, _, 0, Post),
+    string_concat(Pre, "_", P1),
+    string_concat(P1, Post, S1).
+
+word_before_(S, End, W) :-
+    End > 0,
+    sub_string(S, 0, End, _, Pre),
+    string_codes(Pre, Cs0),
+    reverse(Cs0, Rs),
+    word_prefix_(Rs, WRs),
+    WRs \== [],
+    reverse(WRs, WCs),
+    atom_codes(W, WCs).
+
+word_after_(S, Start, W) :-
+    sub_string(S, Start, _, 0, Post),
+    string_codes(Post, Cs),
+    word_prefix_(Cs, WCs),
+    WCs \== [],
+    atom_codes(W, WCs).
+
+word_prefix_([C|Cs], [C|Ws]) :-
+    ( code_type(C, alnum) ; C == 0'_ ),
+    !,
+    word_prefix_(Cs, Ws).
+word_prefix_(_, []).
 
 text_length_(Text, Len) :-
     (   is_list(Text)
@@ -140,26 +215,69 @@ final_period_(Tokens0, Len, Tokens) :-
 %     left of, right of, in front of,      relpos(left_of), relpos(right_of),
 %     to the left of, to the right of      relpos(in_front_of)
 %     over, under, beneath                 relpos(above), relpos(below)
+%     next to                              relpos(beside)
+%     to the left, to the right            left, right (directions)
+%     to N mm above X                      N mm above X
+%     N more inches, half an inch          N inches, 0.5 inch
+%     X's Y, its Y                         the Y of X, the Y of it
+%     's (otherwise)                       is (where's)
+%     inside, let go of                    in, release
+%     then at the end; a period inside     dropped; then
+%       the line; first before a verb
+%     a comma before the final . or ?      dropped
 %   @error type_error(list, Tokens0), type_error(dict, Dict).
 normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(list, Tokens0),
     must_be(dict, Dict),
-    norm_(Tokens0, Dict, true, false, Tokens).
+    drop_fillers_(Tokens0, false, Polite, Tokens1),
+    norm_(Tokens1, Dict, sentence, Polite, Tokens).
 
-% norm_(+Tokens0, +Dict, +ClauseStart, +Polite, -Tokens)
+% drop_fillers_(+Tokens0, +Polite0, -Polite, -Tokens): the fillers (and
+% 'thank you') go first, so that what stood around them meets.
+drop_fillers_([], P, P, []).
+drop_fillers_([T|Ts0], P0, P, Ts) :-
+    (   T = t(filler(_), _)
+    ->  drop_fillers_(Ts0, true, P, Ts)
+    ;   T = t(fixed(thank), _),
+        Ts0 = [t(addressee(_), _)|Ts1]
+    ->  drop_fillers_(Ts1, true, P, Ts)
+    ;   Ts = [T|Ts1],
+        drop_fillers_(Ts0, P0, P, Ts1)
+    ).
+
+% norm_(+Tokens0, +Dict, +Start, +Polite, -Tokens): Start is `sentence`
+% at the first word, `seq` after a then, `clause` at the start of another
+% clause, else `false`.
 norm_([], _, _, _, []).
 norm_([T|Ts0], D, Start, Polite, Tokens) :-
-    (   T = t(filler(_), _)
-    ->  norm_(Ts0, D, Start, true, Tokens)
-    ;   Start == true,
+    (   Start \== false,
         T = t(modal(_), _),
         Ts0 = [t(addressee(_), _)|Ts1]
-    ->  norm_(Ts1, D, true, true, Tokens)
+    ->  norm_(Ts1, D, Start, true, Tokens)
+    ;   T = t(seq(_), _),
+        ( Start == sentence ; Start == seq )
+    ->  norm_(Ts0, D, Start, Polite, Tokens)
+    ;   T = t(comma, _),
+        ( Start == seq ; Start == sentence )
+    ->  norm_(Ts0, D, Start, Polite, Tokens)
+    ;   Start \== false,
+        T = t(adjective(first), _),
+        Ts0 = [Next|_],
+        verb_token_(Next)
+    ->  norm_(Ts0, D, Start, Polite, Tokens)
+    ;   T = t(comma, _),
+        Ts0 = [t(P, _)],
+        ( P == period ; P == question )
+    ->  norm_(Ts0, D, Start, Polite, Tokens)
     ;   T = t(question, _),
         Ts0 == [],
         Polite == true
     ->  T = t(_, Col),
         Tokens = [t(period, Col)]
+    ;   T = t(period, Col),
+        Ts0 = [_|_]
+    ->  norm_([t(seq(then), Col)|Ts0], D, Start, Polite, Tokens)
+
     ;   rewrite_(T, Ts0, D, T1, Ts1)
     ->  norm_([T1|Ts1], D, Start, Polite, Tokens)
     ;   Tokens = [T|Tokens1],
@@ -169,13 +287,16 @@ norm_([T|Ts0], D, Start, Polite, Tokens) :-
 
 clause_start_(t(K, _), S) :-
     (   memberchk(K, [comma, period, semicolon])
-    ->  S = true
+    ->  S = clause
     ;   K = coordconj(_)
-    ->  S = true
+    ->  S = clause
     ;   K = seq(_)
-    ->  S = true
+    ->  S = seq
     ;   S = false
     ).
+
+verb_token_(t(verb(_), _)).
+verb_token_(t(dual(_, Cs), _)) :- memberchk(verb, Cs).
 
 % rewrite_(+Token, +Rest0, +Dict, -Token1, -Rest): one rewrite at Token.
 rewrite_(t(fixed(after), C), [t(pronoun(that), _)|Ts], _, t(seq(then), C),
@@ -183,6 +304,28 @@ rewrite_(t(fixed(after), C), [t(pronoun(that), _)|Ts], _, t(seq(then), C),
 rewrite_(t(semicolon, _), [t(seq(S), C)|Ts], _, t(seq(S), C), Ts).
 rewrite_(t(semicolon, C), Ts, _, t(seq(then), C), Ts).
 rewrite_(t(fixed(by), _), [t(real(N), C)|Ts], _, t(real(N), C), Ts).
+rewrite_(t(real(N), C), [t(fixed(more), _)|Ts], _, t(real(N), C), Ts).
+rewrite_(t(fixed(half), C), [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
+    memberchk(A, [a, an]).
+rewrite_(t(goal(to), _), [t(real(N), C), U, R|Ts], _, t(real(N), C),
+         [U, R|Ts]) :-
+    noun_token_(U),
+    R = t(relpos(_), _).
+rewrite_(t(seq(_), _), [t(P, C)], _, t(P, C), []) :-
+    P == period.
+rewrite_(t(fixed(inside), C), Ts, _, t(locative(in), C), Ts).
+rewrite_(t(fixed(let), C), [t(verb(go), _), t(locative(of), _)|Ts], D,
+         t(Kind, C), Ts) :-
+    word_kind_(D, release, Kind).
+rewrite_(t(fixed(its), C), [t(K, C1)|Ts], _, t(article(the), C),
+         [t(K, C1), t(locative(of), C1), t(pronoun(it), C1)|Ts]) :-
+    noun_token_(t(K, C1)).
+rewrite_(t(K, C), [t(apostrophe_s, C1), t(K2, C2)|Ts], _, t(K2, C),
+         [t(locative(of), C1), t(K, C1)|Ts]) :-
+    noun_token_(t(K, C)),
+    noun_token_(t(K2, C2)).
+rewrite_(t(apostrophe_s, C), Ts, D, t(Kind, C), Ts) :-
+    word_kind_(D, is, Kind).
 rewrite_(t(real(N), C), [t(locative(in), C1)|Ts], _, t(real(N), C),
          [t(noun(inches), C1)|Ts]) :-
     \+ ( Ts = [Next|_], np_start_(Next) ).
@@ -206,6 +349,11 @@ rewrite_(t(adverb(Side), C), [t(locative(of), _)|Ts], _, t(relpos(R), C),
 rewrite_(t(goal(to), C), [t(article(the), _), t(adverb(Side), _),
                           t(locative(of), _)|Ts], _, t(relpos(R), C), Ts) :-
     side_(Side, R).
+rewrite_(t(goal(to), C), [t(article(the), _), t(adverb(Side), _)|Ts], _,
+         t(adverb(Side), C), Ts) :-
+    side_(Side, _).
+rewrite_(t(adjective(next), C), [t(goal(to), _)|Ts], _, t(relpos(beside), C),
+         Ts).
 rewrite_(t(locative(in), C), [t(fixed(front), _), t(locative(of), _)|Ts], _,
          t(relpos(in_front_of), C), Ts).
 rewrite_(t(relpos(W), C), Ts, _, t(relpos(R), C), Ts) :-
@@ -296,9 +444,24 @@ failure_error_(Suffix, Expected, Tokens, Error) :-
         last(Before, t(real(N), NCol))
     ->  tokens_unit_kind_(Before, Kind),
         Error = missing_unit(N, NCol, Kind)
+    ;   append(Before0, Suffix, Tokens),
+        append(_, [t(article(a), ACol), t(adjective(little), _)], Before0)
+    ->  tokens_unit_kind_(Before0, Kind),
+        Error = vague_measure(ACol, Kind)
+    ;   Tokens = [t(K, Col0)|_],
+        K \== period,
+        \+ ( member(T, Tokens), sentence_head_(T) )
+    ->  column_(Col0, Col),
+        token_found_(t(K, Col0), Found, _),
+        Error = no_verb(Found, Col)
     ;   failure_found_(Suffix, Tokens, Found, Col),
         Error = unexpected(Found, Col, Expected)
     ).
+
+% A token a command or question can be built on.
+sentence_head_(T) :- verb_token_(T).
+sentence_head_(t(wh(_), _)).
+sentence_head_(t(auxverb(_), _)).
 
 tokens_unit_kind_(Tokens, Kind) :-
     findall(V, ( member(t(K, _), Tokens),
@@ -467,6 +630,14 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
 prolog:message(error(syntax_error(missing_unit(N, Col, Kind)), _)) -->
     [ 'At column ~w: ~w what? '-[Col, N] ],
     unit_choices_(Kind).
+prolog:message(error(syntax_error(vague_measure(Col, Kind)), _)) -->
+    [ 'At column ~w: \'a little\' is not a measure: say how much, in '-[Col]
+    ],
+    unit_choices_(Kind).
+prolog:message(error(syntax_error(no_verb(Found, Col)), _)) -->
+    [ 'Syntax error at column ~w: no verb in \'~w ...\'; a command starts \c
+       with a verb (move, open, grasp ...), a question with where, what, \c
+       how, why or is'-[Col, Found] ].
 prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
     [ 'Illegal character \'~w\' at column ~w'-[C, Col] ].
 prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->

@@ -29,8 +29,9 @@ first character in the line, and Kind one of
     question semicolon   ? and ;
     '<' '(' '{' '>' ')' '}'   vector brackets
 
-The degree sign (U+00B0) is the word `degrees`; `'s` is the word `is`
-(where's).
+The degree sign (U+00B0) is the word `degrees`; `'s` is the token
+`apostrophe_s` (the parser reads it as `is`, or as a possessive after a
+noun); `!` is a period.
 
 Words are a letter followed by letters, digits and underscores
 (grasp_point, bolt1).  A `.` followed by a digit starts a number; a `-` or
@@ -109,8 +110,7 @@ scan_code_(C, Cs, Col, Dict, Tokens) :-
         scan_(Rest, Col1, Dict, Tokens1)
     ;   C =:= 0'\', Cs = [S|Rest], ( S =:= 0's ; S =:= 0'S ),
         \+ ( Rest = [C2|_], word_code_(C2) )
-    ->  Tokens = [t(Kind, Col)|Tokens1],
-        word_kind_(Dict, is, Col, Kind),
+    ->  Tokens = [t(apostrophe_s, Col)|Tokens1],
         Col1 is Col+2,
         scan_(Rest, Col1, Dict, Tokens1)
     ;   C =:= 0xB0
@@ -280,4 +280,5 @@ punct_(0'>, '>').
 punct_(0'), ')').
 punct_(0'}, '}').
 punct_(0'?, question).
+punct_(0'!, period).
 punct_(0';, semicolon).

@@ -153,12 +153,16 @@ template_readings(Ts, Readings) :-
 template_reading_(T, T).
 template_reading_(com(v(V, A), IO, f(O, Adjs), nil),
                   com(v(V, A), IO, f(O, Adjs1),
-                      tskpln(nil, nil, [gl(onto, X, XA)]))) :-
+                      tskpln(nil, nil, [gl(G, X, XA)]))) :-
     placement_verb(V),
-    append(Adjs1, [loc(on, X, XA)], Adjs).
+    append(Adjs1, [loc(P, X, XA)], Adjs),
+    placement_goal_(P, G).
 template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
     maplist(template_reading_, Ts, Ts1),
     Ts1 \== Ts.
+
+placement_goal_(on, onto).
+placement_goal_(in, into).
 
 %!  sentence_readings(+Text, -Readings, +Options) is det.
 %
@@ -212,7 +216,8 @@ command_templates_(Cmd, C0, C, Ts0, Ts) :-
     imp_pred_(Imp, C1, _, Verbs, VerbAdjs, Elems, ImpAdvs),
     opt_mod_items_(Post, C1, _, PostItems),
     append([PreItems, Elems, PostItems], Seq0),
-    attach_locatives_(Seq0, Seq1),
+    placement_locatives_(Verbs, Seq0, Seq0a),
+    attach_locatives_(Seq0a, Seq1),
     measure_into_goal_(Seq1, Seq),
     include(is_frame_(io), Seq, IOEs),
     include(is_frame_(do), Seq, DOEs),
@@ -229,25 +234,71 @@ command_templates_(Cmd, C0, C, Ts0, Ts) :-
     conds_(PreItems, PostItems, Conds),
     wrap_conds_(Conds, Coms, Wrapped),
     append(Wrapped, Ts, Ts0),
-    clause_context_(IOs, DOs, C1, C).
+    clause_context_(IOs, DOs, Seq, C1, C).
 
 % The referents a clause leaves: its direct objects, else its indirect
 % objects; a measure (a frame with a number: 5 inches, 90 degrees) is
 % never a referent ('Move the box up 5 inches and move it ...': it = box).
-clause_context_(IOs, DOs, C0, C) :-
+% The gripper (robot, hand, tool) is the moving object, not a part: when
+% it is the only object, the objects of the clause's source, path and
+% goal phrases are the referents ('move the gripper to the nut': it = the
+% nut), else what was named before ('close the gripper': it stays the
+% nut); with nothing named before, the gripper ('open the gripper and
+% close it').
+clause_context_(IOs, DOs, Seq, C0, C) :-
     exclude(measure_frame_, DOs, DOs1),
     exclude(measure_frame_, IOs, IOs1),
     (   DOs1 \== []
-    ->  C = DOs1
-    ;   IOs1 \== []
-    ->  C = IOs1
+    ->  Cands = DOs1
+    ;   Cands = IOs1
+    ),
+    (   Cands \== [],
+        \+ maplist(agent_frame_, Cands)
+    ->  C = Cands
+    ;   plan_frames_(Seq, Fs),
+        Fs \== []
+    ->  C = Fs
+    ;   Cands \== [],
+        C0 == []
+    ->  C = Cands
     ;   C = C0
     ).
+
+agent_frame_(f(W, _)) :-
+    memberchk(W, [gripper, robot, hand, tool, arm, palm]).
+
+plan_frames_(Seq, Fs) :-
+    findall(f(O, A), ( member(prep(_, Item), Seq),
+                       Item =.. [_, _, O, A],
+                       atom(O) ),
+            Fs).
 
 measure_frame_(f(_, Adjs)) :-
     memberchk(adj2(_), Adjs).
 
 is_frame_(Tag, frame(Tag, _, _)).
+
+% placement_locatives_(+Verbs, +Seq0, -Seq): after a placement verb, a
+% locative after several direct objects describes each of them ('put
+% bolt1 and bolt2 back on the pallet'), so that each has the goal
+% reading (template_readings/2).
+placement_locatives_(Verbs, Seq0, Seq) :-
+    (   member(V-_, Verbs),
+        placement_verb(V),
+        append(Front, [loc(Locs)|Back], Seq0),
+        \+ memberchk(frame(_, _, _), Back),
+        include(is_frame_(do), Front, [_, _|_])
+    ->  maplist(add_locs_do_(Locs), Front, Front1),
+        append(Front1, Back, Seq)
+    ;   Seq = Seq0
+    ).
+
+add_locs_do_(Locs, E0, E) :-
+    (   E0 = frame(do, f(O, A0), Own)
+    ->  nest_in_adjs_(Locs, A0, A),
+        E = frame(do, f(O, A), Own)
+    ;   E = E0
+    ).
 
 inherit_advs_([], _, []).
 inherit_advs_([A0|As0], Prev, [A|As]) :-
@@ -511,7 +562,14 @@ noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
 noun_group_(ng(N), C, Adjs, Fs) :-
     noun_frames_(N, C, Adjs, Fs).
 
-noun_frames_(noun_word(noun(W)), _, Adjs, [f(W, Adjs)]).
+noun_frames_(noun_word(noun(W)), C, Adjs, [f(N, Adjs)]) :-
+    (   W == one
+    ->  (   last(C, f(N, _))
+        ->  true
+        ;   throw(error(tskmstr(unresolved_pronoun(one)), _))
+        )
+    ;   N = W
+    ).
 noun_frames_(noun_coord(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
 noun_frames_(noun_vector(V), _, Adjs, [f(Vec, Adjs)]) :-
@@ -533,7 +591,7 @@ pronoun_frames_(P, C, Fs) :-
     ;   memberchk(P, [it, that])
     ->  last(C, F),
         Fs = [F]
-    ;   Fs = C
+    ;   Fs = C                          % them, they
     ).
 
 vector_(V, Vec) :-
@@ -898,10 +956,17 @@ question_(q_wh_loc(wh(W), _, Loc, _), C, C, what_at(P, f(O, A))) :-
     ->  true
     ;   unanswerable_(W)
     ).
-question_(q_wh_agent_verb(wh(W), _, Agent, Verb, _), C0, C, Term) :-
-    verb_(Verb, V),
+question_(q_wh_agent_verb(wh(W), be_word(auxverb(B)), Agent, Do, _), C0, C,
+          Term) :-
+    do_verb_(Do, V),
     (   W == why, memberchk(V, [fail, happen])
     ->  Term = why,
+        C = C0
+    ;   W == what, Agent = agent_you(_), V == do
+    ->  (   B == did
+        ->  Term = last_command
+        ;   Term = abilities
+        ),
         C = C0
     ;   W == how, Agent = agent_you(_)
     ->  Term = explain(V),
@@ -915,6 +980,40 @@ question_(q_wh_agent_verb(wh(W), _, Agent, Verb, _), C0, C, Term) :-
         C = C0
     ;   unanswerable_(W)
     ).
+question_(q_wh_particle_verb(wh(W), B, Verb, _, Mean, _), C, C, T) :-
+    question_(q_wh_verb_verb(wh(W), B, Verb, Mean, x), C, C, T).
+question_(q_wh_np_agent_verb(wh(W), NP, _, Agent, Do, _), C0, C, Term) :-
+    np_frame_(NP, C0, f(N, _), _),
+    do_verb_(Do, V),
+    (   W \== what, W \== which
+    ->  unanswerable_(W)
+    ;   memberchk(N, [part, object]), V == know
+    ->  Term = parts
+    ;   memberchk(N, [task, command, verb]), V == know
+    ->  Term = abilities
+    ;   N == feature, memberchk(V, [have, has]), Agent = agent_np(ANP)
+    ->  np_frame_(ANP, C0, F, _),
+        Term = features(F)
+    ;   unanswerable_(W)
+    ),
+    C = C0.
+question_(q_wh_rel(wh(W), _, relpos(R), NP, _), C0, C0, what_at(R, F)) :-
+    (   W == what
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _).
+question_(q_count_have(wh(W), fixed(M), NP, _, NP2, Do, _), C0, C,
+          how_many(f(O, A))) :-
+    do_verb_(Do, V),
+    (   W == how, M == many, memberchk(V, [have, has])
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, f(O, A0), _),
+    np_frame_(NP2, C0, f(O2, A2), _),
+    append(A0, [loc(of, O2, A2)], A),
+    C = [f(O2, A2)].
 question_(q_wh_verb_verb(wh(W), _, Verb, Mean, _), C, C, explain(V)) :-
     verb_(Verb, V),
     verb_(Mean, M),
@@ -958,6 +1057,10 @@ question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
     foldl(decl_adverb_, Advs, is, Decl),
     maplist(check_(Decl, Adjs), Fs, Checks),
     C = Fs.
+
+do_verb_(do_verb(auxverb(V)), V).
+do_verb_(do_verb_word(Verb), V) :-
+    verb_(Verb, V).
 
 agent_frame_(agent_you(_), _, f(gripper, [])).
 agent_frame_(agent_np(NP), C, F) :-
