@@ -1034,6 +1034,16 @@ question_(q_count_there(wh(W), fixed(M), NP, _, fixed(T), _), C0, C,
     ),
     np_frame_(NP, C0, F, _),
     C = [F].
+question_(q_count_loc(wh(W), fixed(M), NP, _, Loc, _), C0, C,
+          how_many(f(O, A))) :-
+    (   W == how, M == many
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, f(O, A0), _),
+    location_(Loc, C0, Locs),
+    append(A0, Locs, A),
+    C = [f(O, A)].
 question_(q_count(wh(W), fixed(M), NP, _), C0, C, how_many(F)) :-
     (   W == how, M == many
     ->  true
@@ -1050,6 +1060,13 @@ question_(q_yn_loc(_, NP, Loc, _), C0, C, check(Checks)) :-
     np_frames_(NP, C0, Fs, _),
     location_(Loc, C0, Locs),
     maplist(check_(is, Locs), Fs, Checks),
+    C = Fs.
+question_(q_yn_adv_loc(_, NP, Adv, Loc, _), C0, C, check(Checks)) :-
+    np_frames_(NP, C0, Fs, _),
+    adverb_(Adv, A),
+    decl_adverb_(A, is, Decl),
+    location_(Loc, C0, Locs),
+    maplist(check_(Decl, Locs), Fs, Checks),
     C = Fs.
 question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
     np_frames_(NP, C0, Fs, _),

@@ -1,0 +1,679 @@
+/*  Answering questions (issue 13, section 3) from the world model, the
+    task library and the last failure, moving nothing.
+
+    A question is the term of a `question(Q)` template (doc/templates.md,
+    "Questions"); the answer is a list of lines of text for the command
+    channel.  Pure: the world and the library are values passed in.
+*/
+:- module(answers,
+          [ question_answer/3,         % +Question, +Facts, -Lines
+            question_unknown_parts/3,  % +Question, +World, -Names
+            template_english/2,        % +Template, -Text
+            task_english/2             % +Task, -Lines
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module('../world/world').
+:- use_module('../kinematics', [ht_xyzrpy/2]).
+:- use_module('../tasks/task_library').
+:- use_module('../tasks/primitive_forms', [primitive_verb/1]).
+:- use_module(templates_tool, [message_text/2]).
+
+/** <module> Answers to questions
+
+Facts is a list of options:
+
+    world(World)        the world model (required)
+    library(Library)    the task library (default: empty)
+    failure(Error)      the error term of the last failed command, or
+                        `none` (default)
+    gripper(Units)      the gripper's opening in units (0 closed), or
+                        `unknown` (default)
+    last(Text)          the last command line run, or `none` (default)
+
+A frame of a question (f(Name, Adjs)) names a part (bolt1), a part type
+(bolt: every instance), a feature of a part (the head of bolt1, the
+second hole of the plate: hole2), the gripper, the table or a label.
+*/
+
+%!  question_answer(+Question, +Facts, -Lines) is det.
+%
+%   Lines (strings) answer Question from Facts, without moving anything.
+%   A question about a part the world model does not know says so
+%   ("Cannot find the disk in the world model"): ask the vision station
+%   first for question_unknown_parts/3.
+%   @error domain_error(tskmstr_question, Q) for a term that is no
+%          question; existence_error(option, world(_), Facts).
+question_answer(Q, Facts, Lines) :-
+    must_be(list, Facts),
+    (   option(world(W), Facts)
+    ->  true
+    ;   existence_error(option, world(_), Facts)
+    ),
+    (   answer_(Q, W, Facts, Lines0)
+    ->  Lines = Lines0
+    ;   domain_error(tskmstr_question, Q)
+    ).
+
+%!  question_unknown_parts(+Question, +World, -Names) is det.
+%
+%   Names are the nouns of Question's frames that name nothing in World
+%   (the parts to look for with the vision station before answering,
+%   as `find` does).
+question_unknown_parts(Q, W, Names) :-
+    findall(N, ( question_frame_(Q, F),
+                 F = f(N, _),
+                 atom(N),
+                 resolve_(W, F, []) ),
+            Names0),
+    sort(Names0, Names).
+
+question_frame_(where(F), F).
+question_frame_(describe(F), F).
+question_frame_(what_at(_, F), F).
+question_frame_(holding(F), F).
+question_frame_(features(F), F).
+question_frame_(how_many(f(T, A)), f(T, A)) :-
+    \+ memberchk(loc(of, _, _), A).
+question_frame_(check(Cs), f(S, A)) :-
+    member(s(S, _, A0), Cs),
+    exclude(is_loc_, A0, A).
+question_frame_(check(Cs), f(O, A)) :-
+    member(s(_, _, A0), Cs),
+    member(loc(_, O, A), A0).
+
+is_loc_(loc(_, _, _)).
+
+% ---------------------------------------------------------------- answers
+
+answer_(where(F), W, _, Lines) :-
+    with_nodes_(W, F, Nodes, Lines, where_lines_(W, Nodes)).
+answer_(describe(F), W, _, Lines) :-
+    with_nodes_(W, F, Nodes, Lines, describe_lines_(W, Nodes)).
+answer_(what_at(P, F), W, _, Lines) :-
+    (   memberchk(P, [on, in, at])
+    ->  with_nodes_(W, F, Nodes, Lines, what_at_lines_(W, P, F, Nodes))
+    ;   format(string(L), "I can say what is on, in or at a part or a \c
+                           feature, not what is ~w it.", [P]),
+        Lines = [L]
+    ).
+answer_(holding(_), W, _, [Line]) :-
+    held_parts_(W, Held),
+    (   Held == []
+    ->  Line = "The gripper is holding nothing."
+    ;   words_list_(Held, Ws),
+        format(string(Line), "The gripper is holding ~s.", [Ws])
+    ).
+answer_(check(Checks), W, Facts, Lines) :-
+    foldl(check_lines_(W, Facts), Checks, Lines, []).
+answer_(how_many(F), W, _, Lines) :-
+    how_many_lines_(W, F, Lines).
+answer_(abilities, _, Facts, Lines) :-
+    option(library(Lib), Facts, none),
+    findall(V, primitive_verb(V), Ps),
+    words_list_(Ps, PWs),
+    format(string(L1), "I can ~s (the primitives).", [PWs]),
+    library_verbs_(Lib, Vs),
+    (   Vs == []
+    ->  L2 = "No task has been taught yet: a command I do not know \c
+              opens teach mode."
+    ;   words_list_(Vs, VWs),
+        format(string(L2), "Taught: ~s.", [VWs])
+    ),
+    Lines = [L1, L2].
+answer_(explain(V), _, Facts, Lines) :-
+    option(library(Lib), Facts, none),
+    library_tasks_(Lib, V, Tasks),
+    (   Tasks \== []
+    ->  foldl(task_lines_, Tasks, Lines, [])
+    ;   primitive_verb(V)
+    ->  format(string(L), "'~w' is a primitive: I do it myself, \c
+                           no task explains it.", [V]),
+        Lines = [L]
+    ;   format(string(L), "I do not know how to ~w: say it as a \c
+                           command and I will offer to learn it.", [V]),
+        Lines = [L]
+    ).
+answer_(why, _, Facts, Lines) :-
+    option(failure(E), Facts, none),
+    (   E == none
+    ->  Lines = ["Nothing has failed."]
+    ;   message_text(E, Text),
+        split_string(Text, "\n", "", Ls),
+        Lines = ["The last command failed:"|Ls]
+    ).
+answer_(parts, W, _, [Line]) :-
+    world_parts(W, PTs),
+    pairs_keys_(PTs, Ps),
+    words_list_(Ps, Ws),
+    format(string(Line), "I know these parts: ~s.", [Ws]).
+answer_(features(F), W, _, Lines) :-
+    with_nodes_(W, F, Nodes, Lines, features_lines_(W, Nodes)).
+answer_(last_command, _, Facts, [Line]) :-
+    option(last(Last), Facts, none),
+    (   Last == none
+    ->  Line = "Nothing has been done yet."
+    ;   format(string(Line), "The last command was: ~w", [Last])
+    ).
+
+% with_nodes_(+W, +F, -Nodes, -Lines, :Goal): Lines from Goal when F
+% names something, else that it is unknown.
+with_nodes_(W, F, Nodes, Lines, Goal) :-
+    resolve_(W, F, Nodes),
+    (   Nodes == []
+    ->  F = f(N, _),
+        format(string(L), "Cannot find the ~w in the world model", [N]),
+        Lines = [L]
+    ;   call(Goal, Lines)
+    ).
+
+where_lines_(W, Nodes, Lines) :-
+    foldl(where_node_(W), Nodes, Lines, []).
+
+where_node_(W, Node, Lines0, Lines) :-
+    world_location(W, Node, HT),
+    node_words_(Node, Words),
+    find_lines_(Words, HT, Ls),
+    append(Ls, Lines, Lines0).
+
+% The three lines of the find report (figure 5.10): position in inches,
+% orientation in degrees, world coordinates.
+find_lines_(Words, HT, [L1, L2, L3]) :-
+    ht_xyzrpy(HT, xyzrpy(X, Y, Z, R, P, Yw)),
+    maplist([Mm, In]>>(In is Mm / 25.4), [X, Y, Z], [Xi, Yi, Zi]),
+    maplist(clean_zero_, [Xi, Yi, Zi, R, P, Yw], [Xc, Yc, Zc, Rc, Pc, Wc]),
+    capitalise_(Words, Cap),
+    format(string(L1), "~s is at :", [Cap]),
+    format(string(L2), "X = ~2fin Y = ~2fin Z = ~2fin", [Xc, Yc, Zc]),
+    format(string(L3), "Roll = ~2f\u00B0 Pitch = ~2f\u00B0 Yaw = ~2f\u00B0",
+           [Rc, Pc, Wc]).
+
+clean_zero_(V, C) :-
+    (   abs(V) < 0.005
+    ->  C = 0.0
+    ;   C = V
+    ).
+
+capitalise_(Words, Cap) :-
+    (   sub_string(Words, 0, 1, After, First)
+    ->  string_upper(First, Up),
+        sub_string(Words, 1, After, 0, Rest),
+        string_concat(Up, Rest, Cap)
+    ;   Cap = Words
+    ).
+
+describe_lines_(W, Nodes, Lines) :-
+    foldl(describe_node_(W), Nodes, Lines, []).
+
+describe_node_(W, node(F, P), [L|Ls], Ls) :-
+    node_words_(node(F, P), Words),
+    capitalise_(Words, Cap),
+    (   F == P, world_part_type(W, P, T)
+    ->  rests_words_(W, P, Rest),
+        format(string(L), "~s is a ~w~s.", [Cap, T, Rest])
+    ;   F == P
+    ->  format(string(L), "~s is a frame of the cell.", [Cap])
+    ;   format(string(L), "~s is a feature of the ~w.", [Cap, P])
+    ).
+
+% ", on slot3 of the pallet" / ", on the table" / ", in the gripper".
+rests_words_(W, P, Words) :-
+    (   held_parts_(W, Held), memberchk(P, Held)
+    ->  Words = ", held by the gripper"
+    ;   rests_on_(W, P, Node, Label)
+    ->  place_words_(Node, PW),
+        format(string(Words), ", ~w ~s", [Label, PW])
+    ;   Words = ""
+    ).
+
+place_words_(node(w(_), world), "the table") :- !.
+place_words_(Node, Words) :-
+    node_words_(Node, Words).
+
+what_at_lines_(W, P, F, Nodes, [Line]) :-
+    findall(Q, ( member(N, Nodes),
+                 resting_on_(W, N, Q) ),
+            Qs0),
+    sort(Qs0, Qs),
+    (   F = f(T, _), memberchk(T, [table, world])
+    ->  Where = "the table"
+    ;   Nodes = [N1],
+        node_words_(N1, Where)
+    ->  true
+    ;   F = f(T, _),
+        format(string(Where), "the ~w", [T])
+    ),
+    (   Qs == []
+    ->  format(string(Line), "Nothing is ~w ~s.", [P, Where])
+    ;   maplist(part_place_(W, Nodes), Qs, Ws),
+        words_list_(Ws, All),
+        capitalise_(P, CP),
+        format(string(Line), "~s ~s: ~s.", [CP, Where, All])
+    ).
+
+% "the bolt1 (at slot1)" when the question named the part, not the
+% feature.
+part_place_(W, Nodes, Q, Text) :-
+    (   rests_on_(W, Q, node(F, P), _), F \== P, P \== world,
+        \+ memberchk(node(F, P), Nodes)
+    ->  format(atom(Text), "the ~w (at ~w)", [Q, F])
+    ;   format(atom(Text), "the ~w", [Q])
+    ).
+
+% resting_on_(+W, +Node, -Part): Part rests on Node (a feature node:
+% that feature; a part's own node: any of its features; the table:
+% every part standing on it).
+resting_on_(W, node(world, world), Q) :-
+    !,
+    world_part_type(W, Q, _),
+    rests_on_(W, Q, node(w(_), world), _).
+resting_on_(W, node(F, P), Q) :-
+    world_part_type(W, Q, _),
+    Q \== P,
+    rests_on_(W, Q, node(F1, P), _),
+    (   F == P
+    ->  true
+    ;   F1 == F
+    ).
+
+% rests_on_(+W, +Part, -Node, -Label): an arc on/in/at joins Part's own
+% node and Node of another part or of the world.
+rests_on_(W, Q, Node, Label) :-
+    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    memberchk(Label, [on, in, at]),
+    (   N1 = node(Q, Q), Node = N2
+    ;   N2 = node(Q, Q), Node = N1
+    ),
+    Node = node(_, O),
+    O \== Q,
+    !.
+
+% held_parts_(+W, -Parts): the parts joined to a gripper node by an arc
+% that is not one of the gripper's own.
+held_parts_(W, Parts) :-
+    findall(Q, ( world_arc(W, arc(N1, _, t(L, _), _, N2)),
+                 \+ L = feat(_, _),
+                 L \== 'TOOL',
+                 (   N1 = node(_, gripper), N2 = node(_, Q)
+                 ;   N2 = node(_, gripper), N1 = node(_, Q)
+                 ),
+                 Q \== gripper,
+                 world_part_type(W, Q, _) ),
+            Ps0),
+    sort(Ps0, Parts).
+
+features_lines_(W, Nodes, Lines) :-
+    findall(L, ( member(node(_, P), Nodes),
+                 catch(world_part_features(W, P, Fs), _, fail),
+                 words_list_(Fs, FWs),
+                 format(string(L), "The ~w has the features ~s.", [P, FWs])
+               ),
+            Lines0),
+    (   Lines0 == []
+    ->  Lines = ["It has no features."]
+    ;   Lines = Lines0
+    ).
+
+% ---------------------------------------------------------------- checks
+
+check_lines_(W, Facts, s(S, Decl, Adjs), Lines0, Lines) :-
+    exclude(is_loc_, Adjs, Own),
+    include(is_loc_, Adjs, Locs),
+    resolve_(W, f(S, Own), Nodes),
+    (   Nodes == []
+    ->  format(string(L), "Cannot find the ~w in the world model", [S]),
+        Lines0 = [L|Lines]
+    ;   exclude([A]>>memberchk(A, [all, both, any]), Own, Props),
+        foldl(node_check_(W, Facts, Decl, Locs, Props), Nodes, Lines0, Lines)
+    ).
+
+node_check_(W, Facts, Decl, Locs, Props, node(_, Q), [L|Ls], Ls) :-
+    (   Locs = [loc(_, O, OA)|_]
+    ->  loc_holds_(W, Q, f(O, OA), Holds),
+        relation_words_(W, Q, Found)
+    ;   Props = [adj1(A)|_]
+    ->  prop_holds_(W, Facts, Q, A, Holds, Found)
+    ;   Holds = unknown,
+        Found = ""
+    ),
+    yes_no_(Holds, Decl, YN),
+    format(string(L), "~w~s", [YN, Found]).
+
+yes_no_(unknown, _, 'I do not know').
+yes_no_(true, is, 'Yes').
+yes_no_(false, is, 'No').
+yes_no_(true, not, 'No').
+yes_no_(false, not, 'Yes').
+
+loc_holds_(W, Q, G, Holds) :-
+    resolve_(W, G, GNodes),
+    (   member(N, GNodes),
+        resting_on_(W, N, Q)
+    ->  Holds = true
+    ;   Holds = false
+    ).
+
+relation_words_(W, Q, Words) :-
+    (   held_parts_(W, Held), memberchk(Q, Held)
+    ->  format(string(Words), ": the ~w is held by the gripper.", [Q])
+    ;   rests_on_(W, Q, Node, Label)
+    ->  place_words_(Node, PW),
+        format(string(Words), ": the ~w is ~w ~s.", [Q, Label, PW])
+    ;   Words = "."
+    ).
+
+prop_holds_(W, Facts, Q, A, Holds, Found) :-
+    (   Q == gripper, memberchk(A, [open, closed])
+    ->  option(gripper(U), Facts, unknown),
+        (   U == unknown
+        ->  Holds = unknown,
+            Found = ": the gripper's opening is not known yet."
+        ;   (   U > 0
+            ->  IsOpen = true
+            ;   IsOpen = false
+            ),
+            (   A == open
+            ->  Holds = IsOpen
+            ;   negate_(IsOpen, Holds)
+            ),
+            format(string(Found), ": the gripper is open ~w units.", [U])
+        )
+    ;   A == fixed
+    ->  (   world_arc(W, arc(node(w(Q), world), F1, t(at, _), _, _)),
+            F1 == fixed
+        ->  Holds = true,
+            format(string(Found), ": the ~w is fixed to the table.", [Q])
+        ;   Holds = false,
+            Found = "."
+        )
+    ;   Holds = unknown,
+        format(string(Found), ": I cannot tell whether it is ~w.", [A])
+    ).
+
+negate_(true, false).
+negate_(false, true).
+
+% ---------------------------------------------------------------- counting
+
+how_many_lines_(W, f(T, Adjs), [Line]) :-
+    (   memberchk(loc(of, P, _), Adjs)
+    ->  (   catch(world_part_features(W, P, Fs), _, fail)
+        ->  include([Fe]>>sub_atom(Fe, 0, _, _, T), Fs, Ms),
+            count_words_(Ms, T, Head, List),
+            format(string(Line), "The ~w has ~s~s.", [P, Head, List])
+        ;   format(string(Line), "Cannot find the ~w in the world model",
+                   [P])
+        )
+    ;   findall(Q, world_part_type(W, Q, T), Qs0),
+        (   memberchk(loc(Prep, O, OA), Adjs)
+        ->  resolve_(W, f(O, OA), ONodes),
+            include([Q]>>( member(N0, ONodes), resting_on_(W, N0, Q) ),
+                    Qs0, Qs),
+            format(string(Where), " ~w the ~w", [Prep, O])
+        ;   Qs = Qs0,
+            Where = ""
+        ),
+        length(Qs, N),
+        is_are_(N, IsAre),
+        count_words_(Qs, T, Head, List),
+        format(string(Line), "There ~w ~s~s~s.", [IsAre, Head, Where, List])
+    ).
+
+% count_words_(+Items, +Noun, -Head, -List): "2 bolts", ": bolt1 and
+% bolt2"; "no bolt", "".
+count_words_([], T, Head, "") :-
+    !,
+    format(string(Head), "no ~ws", [T]).
+count_words_(Items, T, Head, List) :-
+    length(Items, N),
+    (   N =:= 1
+    ->  format(string(Head), "1 ~w", [T])
+    ;   format(string(Head), "~d ~ws", [N, T])
+    ),
+    words_list_(Items, Ws),
+    format(string(List), ": ~s", [Ws]).
+
+is_are_(N, W) :-
+    (   N =:= 1
+    ->  W = is
+    ;   W = are
+    ).
+
+% ---------------------------------------------------------------- resolution
+
+% resolve_(+W, +F, -Nodes): the nodes F names in W (see the module
+% comment); [] when none.
+resolve_(W, f(N, Adjs), Nodes) :-
+    (   \+ atom(N)
+    ->  Nodes = []
+    ;   N == gripper
+    ->  Nodes = [node(gripper, gripper)]
+    ;   memberchk(N, [table, world])
+    ->  Nodes = [node(world, world)]
+    ;   memberchk(loc(of, P0, PA), Adjs)
+    ->  resolve_(W, f(P0, PA), PNodes),
+        findall(node(Fe, P), ( member(node(P, P), PNodes),
+                               feature_named_(W, P, N, Adjs, Fe) ),
+                Nodes)
+    ;   world_part_type(W, N, _)
+    ->  Nodes = [node(N, N)]
+    ;   findall(node(Q, Q), world_part_type(W, Q, N), Ns),
+        Ns \== []
+    ->  Nodes = Ns
+    ;   world_node(W, node(N, world))
+    ->  Nodes = [node(N, world)]
+    ;   findall(node(N, P), ( world_part_type(W, P, _),
+                              catch(world_part_features(W, P, Fs), _, fail),
+                              memberchk(N, Fs) ),
+                Nodes)
+    ).
+
+% A feature of P named N, or N with an ordinal (the second hole: hole2).
+feature_named_(W, P, N, Adjs, Fe) :-
+    catch(world_part_features(W, P, Fs), _, fail),
+    (   memberchk(ord(K), Adjs)
+    ->  include([F]>>sub_atom(F, 0, _, _, N), Fs, Ms),
+        (   integer(K)
+        ->  nth1(K, Ms, Fe)
+        ;   K == last
+        ->  last(Ms, Fe)
+        )
+    ;   memberchk(N, Fs),
+        Fe = N
+    ).
+
+node_words_(node(F, P), Words) :-
+    (   F == P
+    ->  format(string(Words), "the ~w", [P])
+    ;   P == world
+    ->  format(string(Words), "the ~w", [F])
+    ;   format(string(Words), "the ~w of the ~w", [F, P])
+    ).
+
+pairs_keys_([], []).
+pairs_keys_([K-_|Ps], [K|Ks]) :-
+    pairs_keys_(Ps, Ks).
+
+% "a, b and c"
+words_list_([], "nothing").
+words_list_([W], S) :-
+    !,
+    format(string(S), "~w", [W]).
+words_list_(Ws, S) :-
+    append(Front, [Last], Ws),
+    atomic_list_concat(Front, ', ', F),
+    format(string(S), "~w and ~w", [F, Last]).
+
+% ---------------------------------------------------------------- tasks
+
+library_verbs_(none, []) :- !.
+library_verbs_(Lib, Vs) :-
+    task_library_verbs(Lib, Vs).
+
+library_tasks_(none, _, []) :- !.
+library_tasks_(Lib, V, Ts) :-
+    task_library_verb_tasks(Lib, V, Ts).
+
+task_lines_(Task, Lines0, Lines) :-
+    task_english(Task, Ls),
+    append(Ls, Lines, Lines0).
+
+%!  task_english(+Task, -Lines) is det.
+%
+%   A taught task (task(Head, Body, VarNames), task_library.pl) in
+%   English: "To insert the X into the Y:" and one line per step, each
+%   variable named after the word it came from.
+task_english(task(Head0, Body0, Names), [L1|Ls]) :-
+    copy_term(Head0-Body0-Names, Head-Body-Names1),
+    bind_names_(Names1),
+    template_english(Head, H),
+    format(string(L1), "To ~s:", [H]),
+    exclude(==(!), Body, Steps),
+    maplist([T, L]>>( template_english(T, E),
+                      format(string(L), "  ~s.", [E]) ),
+            Steps, Ls).
+
+bind_names_([]).
+bind_names_([N = V|Ns]) :-
+    (   var(V)
+    ->  atom_string(N, S),
+        string_upper(S, U),
+        atom_string(A, U),
+        V = A
+    ;   true
+    ),
+    bind_names_(Ns).
+
+%!  template_english(+Template, -Text) is det.
+%
+%   A command template (doc/templates.md) as an English command:
+%   com(v(move,[up]),f(disk,[]),f(inches,[adj2(10)]),nil) -> "move up the
+%   disk 10 inches".  Unbound parts read as "something".
+template_english(cond(S, Checks, Ts), Text) :-
+    !,
+    maplist(check_english_, Checks, Cs),
+    atomic_list_concat(Cs, ' and ', C),
+    maplist(template_english, Ts, Es),
+    atomic_list_concat(Es, ', then ', E),
+    format(string(Text), "~w ~w, ~w", [S, C, E]).
+template_english(com(v(V, Advs), IO, DO, Plan), Text) :-
+    !,
+    words_(V, VW),
+    maplist(words_, Advs, AWs),
+    frame_english_(IO, IOW),
+    frame_english_(DO, DOW),
+    plan_english_(Plan, PW),
+    exclude(==(''), [VW|AWs], Vs),
+    exclude(==(''), [IOW, DOW, PW], Os),
+    append(Vs, Os, All),
+    atomic_list_concat(All, ' ', A),
+    atom_string(A, Text).
+template_english(T, Text) :-
+    format(string(Text), "~q", [T]).
+
+words_(W, A) :-
+    (   var(W)
+    ->  A = something
+    ;   format(atom(A), "~w", [W])
+    ).
+
+check_english_(s(S, D, Adjs), A) :-
+    (   D == not
+    ->  Is = 'is not'
+    ;   Is = is
+    ),
+    maplist(adj_english_, Adjs, Ws),
+    atomic_list_concat(Ws, ' ', AW),
+    format(atom(A), "the ~w ~w ~w", [S, Is, AW]).
+
+frame_english_(nil, '') :- !.
+frame_english_(F, '') :- var(F), !.
+frame_english_(f(O, Adjs), A) :-
+    !,
+    partition(pre_adj_, Adjs, Pre, Post),
+    maplist(adj_english_, Pre, PreWs),
+    maplist(adj_english_, Post, PostWs),
+    (   compound(O), \+ is_list(O)
+    ->  vector_english_(O, OW),
+        Det = ''
+    ;   memberchk(adj2(_), Adjs)
+    ->  words_(O, OW),
+        Det = ''
+    ;   words_(O, OW),
+        (   Pre = [Q|_], memberchk(Q, [any, all, both])
+        ->  Det = ''
+        ;   Det = the
+        )
+    ),
+    exclude(==(''), [Det|PreWs], Ws0),
+    append(Ws0, [OW|PostWs], Ws),
+    atomic_list_concat(Ws, ' ', A).
+frame_english_(T, A) :-
+    format(atom(A), "~q", [T]).
+
+pre_adj_(A) :-
+    \+ A = loc(_, _, _).
+
+adj_english_(A, W) :-
+    (   var(A)
+    ->  W = something
+    ;   adj_word_(A, W)
+    ->  true
+    ;   format(atom(W), "~q", [A])
+    ).
+
+adj_word_(adj1(W), W).
+adj_word_(adj2(N), A) :- format(atom(A), "~w", [N]).
+adj_word_(ord(last), last).
+adj_word_(ord(N), A) :- integer(N), format(atom(A), "number ~d", [N]).
+adj_word_(any, a).
+adj_word_(all, all).
+adj_word_(both, both).
+adj_word_(other, other).
+adj_word_(loc(P, O, A), W) :-
+    frame_english_(f(O, A), FW),
+    format(atom(W), "~w ~w", [P, FW]).
+
+vector_english_(V, A) :-
+    V =.. [_|Xs],
+    atomic_list_concat(Xs, ',', X),
+    format(atom(A), "(~w)", [X]).
+
+plan_english_(nil, '') :- !.
+plan_english_(P, '') :- var(P), !.
+plan_english_(tskpln(S, P, G), A) :-
+    maplist(items_english_, [S, P, G], Ws0),
+    exclude(==(''), Ws0, Ws),
+    atomic_list_concat(Ws, ' ', A).
+
+items_english_(nil, '') :- !.
+items_english_(L, '') :- var(L), !.
+items_english_(Items, A) :-
+    maplist(item_english_, Items, Ws),
+    atomic_list_concat(Ws, ' ', A).
+
+item_english_(Item, A) :-
+    Item =.. [_, P, O|Rest],
+    (   Rest = [Adjs]
+    ->  frame_english_(f(O, Adjs), OW)
+    ;   vector_english_(O, OW)
+    ),
+    prep_english_(P, PW),
+    format(atom(A), "~w ~w", [PW, OW]).
+
+prep_english_(rel(D, clearance), A) :-
+    !,
+    rel_words_(D, A).
+prep_english_(rel(D, dist(N, U)), A) :-
+    !,
+    rel_words_(D, DW),
+    format(atom(A), "~w ~w ~w", [N, U, DW]).
+prep_english_(P, A) :-
+    words_(P, A).
+
+rel_words_(left_of, 'left of') :- !.
+rel_words_(right_of, 'right of') :- !.
+rel_words_(in_front_of, 'in front of') :- !.
+rel_words_(D, D).
