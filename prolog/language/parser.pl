@@ -229,138 +229,181 @@ final_period_(Tokens0, Len, Tokens) :-
 normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(list, Tokens0),
     must_be(dict, Dict),
-    drop_fillers_(Tokens0, false, Polite, Tokens1),
-    norm_(Tokens1, Dict, sentence, Polite, Tokens).
-
-% drop_fillers_(+Tokens0, +Polite0, -Polite, -Tokens): the fillers (and
-% 'thank you') go first, so that what stood around them meets.
-drop_fillers_([], P, P, []).
-drop_fillers_([T|Ts0], P0, P, Ts) :-
-    (   T = t(filler(_), _)
-    ->  drop_fillers_(Ts0, true, P, Ts)
-    ;   T = t(fixed(thank), _),
-        Ts0 = [t(addressee(_), _)|Ts1]
-    ->  drop_fillers_(Ts1, true, P, Ts)
-    ;   Ts = [T|Ts1],
-        drop_fillers_(Ts0, P0, P, Ts1)
-    ).
+    norm_(Tokens0, Dict, sentence, false, Tokens).
 
 % norm_(+Tokens0, +Dict, +Start, +Polite, -Tokens): Start is `sentence`
 % at the first word, `seq` after a then, `clause` at the start of another
 % clause, else `false`.
 norm_([], _, _, _, []).
 norm_([T|Ts0], D, Start, Polite, Tokens) :-
-    (   Start \== false,
-        T = t(modal(_), _),
-        Ts0 = [t(addressee(_), _)|Ts1]
-    ->  norm_(Ts1, D, Start, true, Tokens)
-    ;   T = t(seq(_), _),
-        ( Start == sentence ; Start == seq )
-    ->  norm_(Ts0, D, Start, Polite, Tokens)
-    ;   T = t(comma, _),
-        ( Start == seq ; Start == sentence )
-    ->  norm_(Ts0, D, Start, Polite, Tokens)
-    ;   Start \== false,
-        T = t(adjective(first), _),
-        Ts0 = [Next|_],
-        verb_token_(Next)
-    ->  norm_(Ts0, D, Start, Polite, Tokens)
-    ;   T = t(comma, _),
-        Ts0 = [t(P, _)],
-        ( P == period ; P == question )
-    ->  norm_(Ts0, D, Start, Polite, Tokens)
-    ;   T = t(question, _),
-        Ts0 == [],
-        Polite == true
-    ->  T = t(_, Col),
-        Tokens = [t(period, Col)]
-    ;   T = t(period, Col),
-        Ts0 = [_|_]
-    ->  norm_([t(seq(then), Col)|Ts0], D, Start, Polite, Tokens)
-
-    ;   rewrite_(T, Ts0, D, T1, Ts1)
-    ->  norm_([T1|Ts1], D, Start, Polite, Tokens)
+    T = t(K, C),
+    (   Ts0 = [t(NK, _)|_]
+    ->  true
+    ;   NK = none
+    ),
+    (   (   special_(K, NK)
+        ->  true
+        ;   K == comma,
+            ( Start == seq ; Start == sentence )
+        ),
+        norm_step_(K, C, Ts0, D, Start, Polite, Ts1, Polite1)
+    ->  norm_(Ts1, D, Start, Polite1, Tokens)
     ;   Tokens = [T|Tokens1],
         clause_start_(T, Start1),
         norm_(Ts0, D, Start1, Polite, Tokens1)
     ).
 
+% special_(?Kind, ?NextKind): a rewrite may start at a token of Kind
+% followed by one of NextKind (`none` at the end).  Indexed, so the
+% other tokens pass at once.
+special_(filler(_), _).
+special_(modal(_), addressee(_)).
+special_(seq(_), _).
+special_(comma, period).
+special_(comma, question).
+special_(comma, filler(_)).
+special_(adjective(first), _).
+special_(adjective(next), goal(to)).
+special_(question, none).
+special_(period, NK) :- NK \== none.
+special_(fixed(_), _).
+special_(semicolon, _).
+special_(apostrophe_s, _).
+special_(relpos(_), _).
+special_(adverb(left), _).
+special_(adverb(right), _).
+special_(goal(to), article(the)).
+special_(goal(to), real(_)).
+special_(real(_), locative(in)).
+special_(real(_), fixed(_)).
+special_(noun(_), NK) :- noun_next_(NK).
+special_(dual(_, _), NK) :- noun_next_(NK).
+special_(locative(in), fixed(front)).
+
+noun_next_(apostrophe_s).
+noun_next_(real(_)).
+noun_next_(fixed(number)).
+
+% norm_step_(+Kind, +Col, +Rest0, +Dict, +Start, +Polite0, -Rest,
+% -Polite): the tokens to go on with, from this one.
+norm_step_(filler(_), _, Ts, _, _, _, Ts, true) :-
+    !.
+norm_step_(fixed(thank), _, [t(addressee(_), _)|Ts], _, _, _, Ts, true) :-
+    !.
+norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
+    Start \== false,
+    !.
+norm_step_(seq(_), _, Ts, _, Start, P, Ts, P) :-
+    ( Start == sentence ; Start == seq ),
+    !.
+norm_step_(comma, _, Ts, _, Start, P, Ts, P) :-
+    (   ( Start == seq ; Start == sentence )
+    ->  true
+    ;   skip_fillers_(Ts, [t(F, _)]),
+        ( F == period ; F == question )
+    ),
+    !.
+norm_step_(adjective(first), _, Ts, _, Start, P, Ts, P) :-
+    Start \== false,
+    Ts = [Next|_],
+    verb_token_(Next),
+    !.
+norm_step_(question, C, [], _, _, true, [t(period, C)], true) :-
+    !.
+norm_step_(period, C, Ts, _, _, P, [t(seq(then), C)|Ts], P) :-
+    Ts = [_|_],
+    !.
+norm_step_(K, C, Ts0, D, _, P, [T1|Ts1], P) :-
+    rewrite_(K, C, Ts0, D, T1, Ts1).
+
+skip_fillers_([t(filler(_), _)|Ts0], Ts) :-
+    !,
+    skip_fillers_(Ts0, Ts).
+skip_fillers_(Ts, Ts).
+
 clause_start_(t(K, _), S) :-
-    (   memberchk(K, [comma, period, semicolon])
-    ->  S = clause
-    ;   K = coordconj(_)
-    ->  S = clause
-    ;   K = seq(_)
-    ->  S = seq
+    (   start_kind_(K, S0)
+    ->  S = S0
     ;   S = false
     ).
+
+start_kind_(comma, clause).
+start_kind_(period, clause).
+start_kind_(semicolon, clause).
+start_kind_(coordconj(_), clause).
+start_kind_(seq(_), seq).
 
 verb_token_(t(verb(_), _)).
 verb_token_(t(dual(_, Cs), _)) :- memberchk(verb, Cs).
 
-% rewrite_(+Token, +Rest0, +Dict, -Token1, -Rest): one rewrite at Token.
-rewrite_(t(fixed(after), C), [t(pronoun(that), _)|Ts], _, t(seq(then), C),
+% rewrite_(+Kind, +Col, +Rest0, +Dict, -Token1, -Rest): one rewrite at the
+% token t(Kind, Col) (clauses indexed on Kind).
+rewrite_(fixed(after), C, [t(pronoun(that), _)|Ts], _, t(seq(then), C),
          Ts).
-rewrite_(t(semicolon, _), [t(seq(S), C)|Ts], _, t(seq(S), C), Ts).
-rewrite_(t(semicolon, C), Ts, _, t(seq(then), C), Ts).
-rewrite_(t(fixed(by), _), [t(real(N), C)|Ts], _, t(real(N), C), Ts).
-rewrite_(t(real(N), C), [t(fixed(more), _)|Ts], _, t(real(N), C), Ts).
-rewrite_(t(fixed(half), C), [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
+rewrite_(semicolon, _, [t(seq(S), C)|Ts], _, t(seq(S), C), Ts).
+rewrite_(semicolon, C, Ts, _, t(seq(then), C), Ts).
+rewrite_(fixed(by), _, [t(real(N), C)|Ts], _, t(real(N), C), Ts).
+rewrite_(real(N), C, [t(fixed(more), _)|Ts], _, t(real(N), C), Ts).
+rewrite_(fixed(half), C, [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
     memberchk(A, [a, an]).
-rewrite_(t(goal(to), _), [t(real(N), C), U, R|Ts], _, t(real(N), C),
+rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
          [U, R|Ts]) :-
     noun_token_(U),
     R = t(relpos(_), _).
-rewrite_(t(seq(_), _), [t(P, C)], _, t(P, C), []) :-
+rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
-rewrite_(t(fixed(inside), C), Ts, _, t(locative(in), C), Ts).
-rewrite_(t(fixed(let), C), [t(verb(go), _), t(locative(of), _)|Ts], D,
+rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,
          t(Kind, C), Ts) :-
     word_kind_(D, release, Kind).
-rewrite_(t(fixed(its), C), [t(K, C1)|Ts], _, t(article(the), C),
+rewrite_(fixed(its), C, [t(K, C1)|Ts], _, t(article(the), C),
          [t(K, C1), t(locative(of), C1), t(pronoun(it), C1)|Ts]) :-
     noun_token_(t(K, C1)).
-rewrite_(t(K, C), [t(apostrophe_s, C1), t(K2, C2)|Ts], _, t(K2, C),
-         [t(locative(of), C1), t(K, C1)|Ts]) :-
-    noun_token_(t(K, C)),
-    noun_token_(t(K2, C2)).
-rewrite_(t(apostrophe_s, C), Ts, D, t(Kind, C), Ts) :-
+rewrite_(apostrophe_s, C, Ts, D, t(Kind, C), Ts) :-
     word_kind_(D, is, Kind).
-rewrite_(t(real(N), C), [t(locative(in), C1)|Ts], _, t(real(N), C),
+rewrite_(real(N), C, [t(locative(in), C1)|Ts], _, t(real(N), C),
          [t(noun(inches), C1)|Ts]) :-
     \+ ( Ts = [Next|_], np_start_(Next) ).
-rewrite_(t(K, C), [t(fixed(number), _), t(real(N), _)|Ts], D, t(Kind, C),
+rewrite_(noun(W), C, Ts0, D, T, Ts) :-
+    noun_rewrite_(Ts0, t(noun(W), C), W, C, D, T, Ts).
+rewrite_(dual(W, Cs), C, Ts0, D, T, Ts) :-
+    memberchk(noun, Cs),
+    noun_rewrite_(Ts0, t(dual(W, Cs), C), W, C, D, T, Ts).
+rewrite_(adverb(Side), C, [t(locative(of), _)|Ts], _, t(relpos(R), C),
          Ts) :-
-    noun_kind_(K, W),
+    side_(Side, R).
+rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _),
+                          t(locative(of), _)|Ts], _, t(relpos(R), C), Ts) :-
+    side_(Side, R).
+rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _)|Ts], _,
+         t(adverb(Side), C), Ts) :-
+    side_(Side, _).
+rewrite_(adjective(next), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
+         Ts).
+rewrite_(locative(in), C, [t(fixed(front), _), t(locative(of), _)|Ts], _,
+         t(relpos(in_front_of), C), Ts).
+rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
+    relpos_synonym_(W, R).
+
+% noun_rewrite_(+Rest0, +Token, +Word, +Col, +Dict, -Token1, -Rest): after
+% a noun: X's Y (the Y of X), bolt number 2, bolt 2 (bolt2).
+noun_rewrite_([t(apostrophe_s, C1), t(K2, C2)|Ts], Tok, _, C, _, t(K2, C),
+              [t(locative(of), C1), Tok1|Ts]) :-
+    noun_token_(t(K2, C2)),
+    Tok = t(K, _),
+    Tok1 = t(K, C1).
+noun_rewrite_([t(fixed(number), _), t(real(N), _)|Ts], _, W, C, D,
+              t(Kind, C), Ts) :-
     integer(N), N >= 0,
     atom_concat(W, N, WN),
     word_kind_(D, WN, Kind).
-rewrite_(t(K, C), [t(real(N), _)|Ts], D, t(Kind, C), Ts) :-
-    noun_kind_(K, W),
+noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, t(Kind, C), Ts) :-
     integer(N), N >= 0,
     \+ ( Ts = [Next|_], noun_token_(Next) ),
     atom_concat(W, N, WN),
     get_dict(WN, D, Classes),
     memberchk(noun, Classes),
     word_kind_(D, WN, Kind).
-rewrite_(t(adverb(Side), C), [t(locative(of), _)|Ts], _, t(relpos(R), C),
-         Ts) :-
-    side_(Side, R).
-rewrite_(t(goal(to), C), [t(article(the), _), t(adverb(Side), _),
-                          t(locative(of), _)|Ts], _, t(relpos(R), C), Ts) :-
-    side_(Side, R).
-rewrite_(t(goal(to), C), [t(article(the), _), t(adverb(Side), _)|Ts], _,
-         t(adverb(Side), C), Ts) :-
-    side_(Side, _).
-rewrite_(t(adjective(next), C), [t(goal(to), _)|Ts], _, t(relpos(beside), C),
-         Ts).
-rewrite_(t(locative(in), C), [t(fixed(front), _), t(locative(of), _)|Ts], _,
-         t(relpos(in_front_of), C), Ts).
-rewrite_(t(relpos(W), C), Ts, _, t(relpos(R), C), Ts) :-
-    relpos_synonym_(W, R).
-
-noun_kind_(noun(W), W).
-noun_kind_(dual(W, Cs), W) :- memberchk(noun, Cs).
 
 % The token kind of a word made by a rewrite: its classes in the
 % dictionary, else a noun.

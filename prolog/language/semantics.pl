@@ -265,7 +265,14 @@ clause_context_(IOs, DOs, Seq, C0, C) :-
     ).
 
 agent_frame_(f(W, _)) :-
-    memberchk(W, [gripper, robot, hand, tool, arm, palm]).
+    agent_word_(W).
+
+agent_word_(gripper).
+agent_word_(robot).
+agent_word_(hand).
+agent_word_(tool).
+agent_word_(arm).
+agent_word_(palm).
 
 plan_frames_(Seq, Fs) :-
     findall(f(O, A), ( member(prep(_, Item), Seq),
@@ -317,11 +324,27 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     ->  DOs1 = [nil-[]]
     ;   DOs1 = DOOwns
     ),
+    maplist(verb_advs_(Pre, Imp), Verbs, VAs),
+    maplist(own_advs_(Post), DOs1, DOAs),
+    (   IOs1 = [IO], DOAs = [DO-OwnPost], Plans = [P], VAs = [V-VA]
+    ->  append(VA, OwnPost, Advs),
+        Coms = [com(v(V, Advs), IO, DO, P)]
+    ;   distribute_all_(IOs1, DOAs, Plans, VAs, Coms)
+    ).
+
+distribute_all_(IOs1, DOAs, Plans, VAs, Coms) :-
     findall(com(v(V, Advs), IO, DO, P),
-            ( member(IO, IOs1), member(DO-Own, DOs1),
-              member(P, Plans), member(V-Part, Verbs),
-              append([Pre, Part, Imp, Own, Post], Advs) ),
+            ( member(IO, IOs1), member(DO-OwnPost, DOAs),
+              member(P, Plans), member(V-VA, VAs),
+              append(VA, OwnPost, Advs) ),
             Coms).
+
+verb_advs_(Pre, Imp, V-Part, V-Advs) :-
+    append(Part, Imp, A0),
+    append(Pre, A0, Advs).
+
+own_advs_(Post, DO-Own, DO-Advs) :-
+    append(Own, Post, Advs).
 
 % measure_into_goal_(+Seq0, -Seq): '2 inches above the disk': the first
 % relative goal without a distance takes the first direct object that is
@@ -329,7 +352,10 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
 % direct object is left, the indirect objects become the direct ones
 % ('move the gripper 2 inches above the disk': the gripper moves).
 measure_into_goal_(Seq0, Seq) :-
-    (   append(B1, [prep(gl, G0)|A1], Seq0),
+    (   ( memberchk(prep(gl, gl(rel(_, clearance), _, _)), Seq0)
+        ; memberchk(prep(gl, gl1(rel(_, clearance), _)), Seq0)
+        ),
+        append(B1, [prep(gl, G0)|A1], Seq0),
         rel_clearance_(G0, Dir, G, Dist),
         append(B0, [frame(do, f(U, [adj2(N)]), _)|A0], B1)
     ->  Dist = dist(N, U),
@@ -474,6 +500,10 @@ objects_(Tree, Tag, C0, C, Elems, Advs) :-
     ;   C = Refs
     ).
 
+pair_all_([], _, []).
+pair_all_([F|Fs], A, [F-A|FAs]) :-
+    pair_all_(Fs, A, FAs).
+
 io_elem_(F, frame(io, F, [])).
 do_elem_(F-A, frame(do, F, A)).
 
@@ -482,7 +512,7 @@ do_elem_(F-A, frame(do, F, A)).
 np_frame_advs_([], _, []).
 np_frame_advs_([NP|NPs], C, FAs) :-
     np_frames_(NP, C, Fs, A),
-    findall(F-A, member(F, Fs), FAs0),
+    pair_all_(Fs, A, FAs0),
     np_frame_advs_(NPs, C, FAs1),
     append(FAs0, FAs1, FAs).
 
@@ -527,9 +557,8 @@ np_frames_(np_quant_of(quant(Q), locative(P), NP), C, Fs, Advs) :-
 
 % 'a bolt', 'an insert': any one (the marker `any` first in the Adjs);
 % the, my, your, this: no marker.
-article_adjs_(Art, Adjs, [any|Adjs]) :-
-    memberchk(Art, [a, an]),
-    !.
+article_adjs_(a, Adjs, [any|Adjs]) :- !.
+article_adjs_(an, Adjs, [any|Adjs]) :- !.
 article_adjs_(_, Adjs, Adjs).
 
 % The quantity marker of a noun phrase, first in its Adjs: `all` (all,
