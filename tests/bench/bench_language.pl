@@ -13,6 +13,9 @@
 :- use_module('../../prolog/language/parser').
 :- use_module('../../prolog/language/semantics').
 :- use_module('../language/chapter5').
+:- use_module('../../prolog/world/cell').
+:- use_module('../../prolog/repl/language').
+:- use_module(library(readutil)).
 
 :- initialization(main, main).
 
@@ -74,7 +77,47 @@ main :-
     format("  plain/factored  ~1fx~n", [Ratio]),
     format("  scan+parse+templates median ~1f us (max ~1f)  target <= 100 us~n", [MT, XT]),
     format("  baseline: Earley/chart parsers 4000-5000 us; thesis < 500000 us~n"),
+    corpus_(MT),
     growth_.
+
+% The operator corpus (issue 13): scan+parse+templates of the sentences
+% that give templates, the refusals, and the all-parses mode, each
+% beside the chapter 5 figure of this run.
+corpus_(MT) :-
+    read_file_to_string('tests/dialogues/operator_corpus.txt', Text, []),
+    split_string(Text, "\n", "\r", Lines),
+    findall(S, ( member(L, Lines),
+                 L \== "",
+                 \+ sub_string(L, 0, _, _, "#"),
+                 split_string(L, "\t", "", [S|_]) ),
+            Ss0),
+    sort(Ss0, Ss),
+    cell_load('prolog/cells/demo.pl', Cell),
+    cell_dictionary(Cell, D),
+    O = [dictionary(D)],
+    partition([S]>>catch(sentence_templates(S, _, O), _, fail), Ss, Ok, Bad),
+    length(Ok, NOk),
+    length(Bad, NBad),
+    maplist([S, T]>>time_us_(sentence_templates(S, _, O), T), Ok, Ts),
+    median_(Ts, M), max_list(Ts, X),
+    format("operator corpus: ~d distinct sentences, ~d with templates, \c
+            ~d without (refused, or a pronoun with no context)~n",
+           [NOk+NBad, NOk, NBad]),
+    format("  scan+parse+templates median ~1f us (max ~1f)  target <= 100 us; \c
+            chapter 5 median ~1f us~n", [M, X, MT]),
+    maplist([S, T]>>wall_us_(catch(sentence_templates(S, _, O), _, true), T),
+            Bad, Rs),
+    median_(Rs, MR), max_list(Rs, XR),
+    format("  refusal (error message) median ~0f us (max ~0f) wall~n",
+           [MR, XR]),
+    maplist([S, T]>>time_us_(parse_command(S, _, O), T), Ok, Fs),
+    maplist([S, T]>>time_us_(parse_command_all(S, _, O), T), Ok, As),
+    maplist([S, N]>>( parse_command_all(S, Tr, O), length(Tr, N) ), Ok, Ns),
+    median_(Fs, MF), median_(As, MA), max_list(As, XA),
+    max_list(Ns, XN), sum_list(Ns, SN), Avg is SN/NOk,
+    format("  all parses: median ~1f us (worst ~1f)  beside the first \c
+            parse: median ~1f us~n", [MA, XA, MF]),
+    format("  parses per sentence: mean ~2f, most ~d~n", [Avg, XN]).
 
 % Long compound commands: K conjoined clauses, verbs, objects.
 growth_ :-
