@@ -143,9 +143,33 @@ test(units_and_numbers) :-
     assertion(T2 == [com(v(move, [up]), f(disk, []), f(mm, [adj2(10.0)]),
                          nil)]),
     forall(member(U, [m, metre, metres, meter, meters]),
-           ( format(string(S), "move the disk up 1 ~w.", [U]),
-             ts_(S, [com(v(move, [up]), f(disk, []), f(U, [adj2(1)]),
-                         nil)]) )).
+           ( format(string(S), "move the disk up 2 ~w.", [U]),
+             same_(S, "move the disk up 2000 mm.") )),
+    same_("roll the disk 30 deg.", "roll the disk 30 degrees."),
+    same_("roll the disk 1 rad.", "roll the disk 1 radians.").
+
+test(synonyms) :-
+    same_("close the hand.", "close the gripper."),
+    same_("find the disc.", "find the disk."),
+    same_("grab the nut.", "grasp the nut.").
+
+test(words_written_apart) :-
+    same_("move the gripper to the grasp point of the disk.",
+          "move the gripper to the grasp_point of the disk."),
+    same_("move the gripper to the t section.",
+          "move the gripper to the t_section."),
+    same_("move the gripper to the T-section's grasp point.",
+          "move the gripper to the grasp_point of the t_section."),
+    seq_ts_(["find the disk.", "move the gripper to its grasp point."], T1),
+    seq_ts_(["find the disk.",
+             "move the gripper to the grasp_point of the disk."], T2),
+    assertion(T1 == T2).
+
+test(suggestion_after_joined_words, S == disk) :-
+    dict_(D),
+    catch(parse_command("find the grasp point on the dsk.", _,
+                        [dictionary(D)]),
+          error(syntax_error(unknown_word(dsk, _, S)), _), true).
 
 test(in_before_a_noun_phrase_stays_a_locative,
      Ts == [com(v(find, []), nil, f(bolt1, [loc(in, pallet, [])]), nil)]) :-

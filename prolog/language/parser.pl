@@ -97,13 +97,19 @@ options_dictionary_(Options, Dict) :-
 
 % The scanner's unknown-word error, its suggestion replaced by one that
 % fits where the word stands.
-unknown_word_(E, Text, Options) :-
+unknown_word_(E, Text0, Options) :-
     (   E = error(syntax_error(unknown_word(W, Col, _)), Ctx)
-    ->  (   word_suggestion(Text, Options, W, S)
+    ->  (   Ctx = tokenized(Text)
+        ->  true
+        ;   Text = Text0
+        ),
+        (   catch(word_suggestion(Text, Options, W, S), _, fail)
         ->  true
         ;   S = none
         ),
-        throw(error(syntax_error(unknown_word(W, Col, S)), Ctx))
+        throw(error(syntax_error(unknown_word(W, Col, S)), _))
+    ;   E = error(Formal, tokenized(_))
+    ->  throw(error(Formal, _))
     ;   throw(E)
     ).
 
@@ -121,6 +127,8 @@ tokenize_joined_(Text, Dict, Tokens) :-
         text_string_(Text, S),
         join_at_(S, Dict, W, Col, S1)
     ->  tokenize_joined_(S1, Dict, Tokens)
+    ;   E = error(Formal, _)
+    ->  throw(error(Formal, tokenized(Text)))
     ;   throw(E)
     ).
 
@@ -143,7 +151,8 @@ join_at_(S, Dict, W, Col, S1) :-
     ;   Sep is Col+L
     ),
     Sep >= 0,
-    sub_string(S, Sep, 1, _, " "),
+    sub_string(S, Sep, 1, _, Sp),
+    ( Sp == " " ; Sp == "-" ),
     sep_join_(S, Dict, Sep, S1),
     !.
 
@@ -222,6 +231,9 @@ final_period_(Tokens0, Len, Tokens) :-
 %     X's Y, its Y                         the Y of X, the Y of it
 %     's (otherwise)                       is (where's)
 %     inside, let go of                    in, release
+%     hand, disc, deg, rad, grab           gripper, disk, degrees, radians,
+%                                          grasp
+%     N m (metre, metres, meter, meters)   N*1000 mm
 %     then at the end; a period inside     dropped; then
 %       the line; first before a verb
 %     a comma before the final . or ?      dropped
@@ -277,8 +289,27 @@ special_(goal(to), real(_)).
 special_(real(_), locative(in)).
 special_(real(_), fixed(_)).
 special_(noun(_), NK) :- noun_next_(NK).
+special_(noun(W), _) :- synonym_(noun(W), _).
+special_(verb(W), _) :- synonym_(verb(W), _).
+special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
+
+% Words the rest of the system knows by another name; metres are
+% millimetres (2 m: 2000 mm).
+synonym_(noun(hand), noun(gripper)).
+synonym_(noun(disc), noun(disk)).
+synonym_(noun(deg), noun(degrees)).
+synonym_(noun(degs), noun(degrees)).
+synonym_(noun(rad), noun(radians)).
+synonym_(noun(rads), noun(radians)).
+synonym_(verb(grab), verb(grasp)).
+
+metre_(m).
+metre_(metre).
+metre_(metres).
+metre_(meter).
+metre_(meters).
 
 noun_next_(apostrophe_s).
 noun_next_(real(_)).
@@ -344,6 +375,14 @@ rewrite_(semicolon, _, [t(seq(S), C)|Ts], _, t(seq(S), C), Ts).
 rewrite_(semicolon, C, Ts, _, t(seq(then), C), Ts).
 rewrite_(fixed(by), _, [t(real(N), C)|Ts], _, t(real(N), C), Ts).
 rewrite_(real(N), C, [t(fixed(more), _)|Ts], _, t(real(N), C), Ts).
+rewrite_(real(N), C, [t(noun(U), C1)|Ts], _, t(real(MM), C),
+         [t(noun(mm), C1)|Ts]) :-
+    metre_(U),
+    MM is N*1000.
+rewrite_(noun(W), C, Ts, _, t(K, C), Ts) :-
+    synonym_(noun(W), K).
+rewrite_(verb(W), C, Ts, _, t(K, C), Ts) :-
+    synonym_(verb(W), K).
 rewrite_(fixed(half), C, [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
     memberchk(A, [a, an]).
 rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),

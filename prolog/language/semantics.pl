@@ -274,10 +274,17 @@ agent_word_(tool).
 agent_word_(arm).
 agent_word_(palm).
 
+% The parts named by the clause's source, path and goal phrases (a
+% feature of a part, the part: 'to the grasp_point of the disk': it = the
+% disk).
 plan_frames_(Seq, Fs) :-
-    findall(f(O, A), ( member(prep(_, Item), Seq),
-                       Item =.. [_, _, O, A],
-                       atom(O) ),
+    findall(F, ( member(prep(_, Item), Seq),
+                 Item =.. [_, _, O, A],
+                 atom(O),
+                 (   A = [loc(of, P, PA)|_]
+                 ->  F = f(P, PA)
+                 ;   F = f(O, A)
+                 ) ),
             Fs).
 
 measure_frame_(f(_, Adjs)) :-
