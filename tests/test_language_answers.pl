@@ -206,4 +206,18 @@ test(template_english) :-
                      T2),
     assertion(T2 == "move the gripper 2 inches above the head of the bolt1").
 
+test(world_model_units_and_all_parts) :-
+    ask_("is the disk in the world model?", [], L1),
+    assertion(L1 == ["No: the disk is not in the world model yet."]),
+    ask_("is the nut in the world model?", [], L2),
+    assertion(L2 == ["Yes: the world model has the nut."]),
+    ask_("how many parts are in the cell?", [], L3),
+    assertion(L3 == ["There are 6 parts: pallet, bolt1, bolt2, nut, plate \c
+                      and t_section."]),
+    ask_("what units do you use?", [], [L4|_]),
+    assertion(sub_string(L4, 0, _, _, "Lengths in mm")),
+    world_(W),
+    question_unknown_parts(how_many(f(part, [all])), W, U),
+    assertion(U == []).
+
 :- end_tests(language_answers).

@@ -392,6 +392,30 @@ test(readings_first_is_sentence_templates) :-
     assertion(R1 == Ts),
     assertion(Rs \== []).
 
+test(turns) :-
+    same_("turn the gripper a quarter turn.", "turn the gripper 90 degrees."),
+    same_("turn the gripper 2 turn.", "turn the gripper 720 degrees.").
+
+test(an_ordinal_without_noun_is_one_of_the_last_kind,
+     Ts == [com(v(move, []), nil, f(gripper, []),
+                tskpln(nil, nil, [gl(to, bolt, [ord(1)])]))]) :-
+    seq_ts_(["pick up a bolt.", "move the gripper to the first."], Ts0),
+    last(Ts0, T),
+    Ts = [T].
+
+test(more_questions) :-
+    forall(member(S-Q,
+                  [ "is there anything on the plate?"-what_at(on, f(plate, [])),
+                    "what units do you use?"-units,
+                    "which one did you take?"-holding(f(gripper, [])),
+                    "is the disk in the world model?"-
+                        check([s(disk, is, [loc(in, world_model, [])])]),
+                    "how many parts are in the cell?"-
+                        how_many(f(part, [all, loc(in, cell, [])]))
+                  ]),
+           ( seq_ts_(["pick up a bolt.", S], [_, T]),
+             assertion(T == question(Q)) )).
+
 :- end_tests(language_operator).
 
 :- begin_tests(language_operator_scanner).

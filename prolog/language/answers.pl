@@ -66,6 +66,7 @@ question_unknown_parts(Q, W, Names) :-
     findall(N, ( question_frame_(Q, F),
                  F = f(N, _),
                  atom(N),
+                 \+ memberchk(N, [part, cell, world_model]),
                  resolve_(W, F, []) ),
             Names0),
     sort(Names0, Names).
@@ -151,6 +152,10 @@ answer_(parts, W, _, [Line]) :-
     format(string(Line), "I know these parts: ~s.", [Ws]).
 answer_(features(F), W, _, Lines) :-
     with_nodes_(W, F, Nodes, Lines, features_lines_(W, Nodes)).
+answer_(units, _, _, ["Lengths in mm, cm, inches or metres; angles in \c
+                         degrees or radians; the gripper in units \c
+                         (0 closed to 100 open).",
+                         "The cell's own units are millimetres and degrees."]).
 answer_(last_command, _, Facts, [Line]) :-
     option(last(Last), Facts, none),
     (   Last == none
@@ -318,6 +323,19 @@ features_lines_(W, Nodes, Lines) :-
 
 % ---------------------------------------------------------------- checks
 
+check_lines_(W, _, s(S, Decl, Adjs), [L|Lines], Lines) :-
+    memberchk(loc(in, world_model, _), Adjs),
+    !,
+    exclude(is_loc_, Adjs, Own),
+    resolve_(W, f(S, Own), Nodes),
+    (   Nodes == []
+    ->  Holds = false,
+        format(string(Why), ": the ~w is not in the world model yet.", [S])
+    ;   Holds = true,
+        format(string(Why), ": the world model has the ~w.", [S])
+    ),
+    yes_no_(Holds, Decl, YN),
+    format(string(L), "~w~s", [YN, Why]).
 check_lines_(W, Facts, s(S, Decl, Adjs), Lines0, Lines) :-
     exclude(is_loc_, Adjs, Own),
     include(is_loc_, Adjs, Locs),
@@ -406,8 +424,12 @@ how_many_lines_(W, f(T, Adjs), [Line]) :-
         ;   format(string(Line), "Cannot find the ~w in the world model",
                    [P])
         )
-    ;   findall(Q, world_part_type(W, Q, T), Qs0),
-        (   memberchk(loc(Prep, O, OA), Adjs)
+    ;   (   T == part
+        ->  findall(Q, world_part_type(W, Q, _), Qs0)
+        ;   findall(Q, world_part_type(W, Q, T), Qs0)
+        ),
+        (   memberchk(loc(Prep, O, OA), Adjs),
+            \+ memberchk(O, [cell, world, world_model])
         ->  resolve_(W, f(O, OA), ONodes),
             include([Q]>>( member(N0, ONodes), resting_on_(W, N0, Q) ),
                     Qs0, Qs),

@@ -84,7 +84,7 @@ words_(verb,
          hold, drop, mount, remove, fasten, attach, detach, screw, unscrew,
          tighten, loosen, slide, align, locate, set, translate, shift,
          paint, fill, empty, check, inspect, go, stop, wait, is, are, was,
-         were, be, holding, carrying, mean, fail, happen, know, grab
+         were, be, holding, carrying, mean, fail, happen, know, grab, use
        ]).
 words_(auxverb,
        [ is, are, was, were, be, been, being, has, have, had, does, do,
@@ -108,7 +108,7 @@ words_(noun,
          centimeter, millimetres, millimeters, millimetre, millimeter,
          degrees, degree, radians, radian, units, unit, m, metre, metres,
          meter, meters, deg, degs, rad, rads, slot, feature, task, command,
-         object, hand, one, disc
+         object, hand, one, disc, cell, world_model
        ]).
 words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
 % left and right are direction adverbs only: as adjectives too they would
@@ -139,7 +139,7 @@ words_(relpos, [ above, below, behind, beside, over, under, beneath ]).
 words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
 words_(fixed, [ after, front, number, by, there, many, thank, half, more,
-                 let, its, inside ]).
+                 let, its, inside, quarter, anything, something ]).
 
 %!  default_dictionary(-Dict) is det.
 %

@@ -228,6 +228,8 @@ final_period_(Tokens0, Len, Tokens) :-
 %     to the left, to the right            left, right (directions)
 %     to N mm above X                      N mm above X
 %     N more inches, half an inch          N inches, 0.5 inch
+%     a quarter turn, N turn               90 degrees, N*360 degrees
+%     the first, the other (no noun)       the first one, the other one
 %     X's Y, its Y                         the Y of X, the Y of it
 %     's (otherwise)                       is (where's)
 %     inside, let go of                    in, release
@@ -285,6 +287,9 @@ special_(relpos(_), _).
 special_(adverb(left), _).
 special_(adverb(right), _).
 special_(goal(to), article(the)).
+special_(article(a), fixed(quarter)).
+special_(article(the), adjective(_)).
+special_(real(_), verb(turn)).
 special_(goal(to), real(_)).
 special_(real(_), locative(in)).
 special_(real(_), fixed(_)).
@@ -385,6 +390,16 @@ rewrite_(verb(W), C, Ts, _, t(K, C), Ts) :-
     synonym_(verb(W), K).
 rewrite_(fixed(half), C, [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
     memberchk(A, [a, an]).
+rewrite_(article(a), C, [t(fixed(quarter), _), t(verb(turn), C2)|Ts], _,
+         t(real(90), C), [t(noun(degrees), C2)|Ts]).
+rewrite_(real(N), C, [t(verb(turn), C2)|Ts], _, t(real(D), C),
+         [t(noun(degrees), C2)|Ts]) :-
+    D is N*360.
+rewrite_(article(the), C, [t(adjective(A), C1), Next|Ts], _,
+         t(article(the), C), [t(adjective(A), C1), t(noun(one), C1), Next|Ts]) :-
+    memberchk(A, [first, second, third, fourth, fifth, last, other]),
+    \+ noun_token_(Next),
+    \+ Next = t(adjective(_), _).
 rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
          [U, R|Ts]) :-
     noun_token_(U),

@@ -1027,6 +1027,10 @@ question_(q_wh_np_agent_verb(wh(W), NP, _, Agent, Do, _), C0, C, Term) :-
     ->  Term = parts
     ;   memberchk(N, [task, command, verb]), V == know
     ->  Term = abilities
+    ;   memberchk(N, [unit, units]), V == use
+    ->  Term = units
+    ;   Agent = agent_you(_), memberchk(V, [take, hold, have, grasp])
+    ->  Term = holding(f(gripper, []))
     ;   N == feature, memberchk(V, [have, has]), Agent = agent_np(ANP)
     ->  np_frame_(ANP, C0, F, _),
         Term = features(F)
@@ -1104,6 +1108,17 @@ question_(q_yn_adv_loc(_, NP, Adv, Loc, _), C0, C, check(Checks)) :-
     location_(Loc, C0, Locs),
     maplist(check_(Decl, Locs), Fs, Checks),
     C = Fs.
+question_(q_yn_there(_, fixed(T), fixed(A), Loc, _), C, C,
+          what_at(P, f(O, OA))) :-
+    (   T == there, memberchk(A, [anything, something])
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    location_(Loc, C, Locs),
+    (   Locs = [loc(P, O, OA)]
+    ->  true
+    ;   unanswerable_(is)
+    ).
 question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
     np_frames_(NP, C0, Fs, _),
     des_phrase_(DP, Adjs, Advs),
