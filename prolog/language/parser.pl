@@ -300,6 +300,15 @@ special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
 
+% A token after which a noun phrase has ended.
+ends_noun_phrase_(period).
+ends_noun_phrase_(question).
+ends_noun_phrase_(coordconj(_)).
+ends_noun_phrase_(seq(_)).
+ends_noun_phrase_(locative(_)).
+ends_noun_phrase_(goal(_)).
+ends_noun_phrase_(relpos(_)).
+
 % Words the rest of the system knows by another name; metres are
 % millimetres (2 m: 2000 mm).
 synonym_(noun(hand), noun(gripper)).
@@ -398,8 +407,8 @@ rewrite_(real(N), C, [t(verb(turn), C2)|Ts], _, t(real(D), C),
 rewrite_(article(the), C, [t(adjective(A), C1), Next|Ts], _,
          t(article(the), C), [t(adjective(A), C1), t(noun(one), C1), Next|Ts]) :-
     memberchk(A, [first, second, third, fourth, fifth, last, other]),
-    \+ noun_token_(Next),
-    \+ Next = t(adjective(_), _).
+    Next = t(NK, _),
+    ends_noun_phrase_(NK).
 rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
          [U, R|Ts]) :-
     noun_token_(U),

@@ -67,6 +67,10 @@ derived_(Count, Dict, Bad) :-
 class_words_(Dict, ClassWords) :-
     dictionary_words(Dict, Words),
     findall(C-W, ( member(W, Words),
+                   % words some rewrite of the parser's normalisation
+                   % may take (left of, the first.): not derived
+                   \+ memberchk(W, [left, right, first, second, third,
+                                    fourth, fifth, last, other, next]),
                    dictionary_word_classes(Dict, W, Cs),
                    member(C0, Cs),
                    (   Cs = [_]
@@ -158,6 +162,13 @@ derive_(nt(Name, _), Rules, CW, Depth, T0, T) :-
 derive_(t(real, _), _, _, _, [N|T], T) :-
     !,
     random_member(N, ['5', '-1.5', '.5', '90', '17', '0']).
+derive_(t(plural, _), _, _, _, [W|T], T) :-
+    !,
+    random_member(W, [bolts, boxes, holes, plates, pegs]).
+derive_(t(fixed, _), _, _, _, [W|T], T) :-
+    !,
+    % the fixed words that no rewrite of the parser takes (doc/language.md)
+    random_member(W, [many, there, anything, something]).
 derive_(t(Class, _), _, CW, _, [W|T], T) :-
     random_word_(Class, CW, W).
 derive_(dual(Class, _), _, CW, _, [W|T], T) :-
@@ -179,6 +190,8 @@ random_word_(Class, CW, W) :-
 
 lit_text_(comma, ',') :- !.
 lit_text_(period, '.') :- !.
+lit_text_(question, '?') :- !.
+lit_text_(semicolon, ';') :- !.
 lit_text_(C, C).
 
 argv_count_(Count) :-
@@ -227,7 +240,8 @@ outcome_(Text, O) :-
 
 classify_(error(syntax_error(What), _), syntax) :-
     memberchk(What, [unknown_word(_, _, _), illegal_character(_, _),
-                     unexpected(_, _, _)]),
+                     unexpected(_, _, _), missing_unit(_, _, _),
+                     vague_measure(_, _), no_verb(_, _)]),
     !.
 classify_(error(tskmstr(_), _), semantic) :- !.
 classify_(E, exception(E)).
