@@ -9,10 +9,11 @@
     clearly, refused unhelpfully, wrong), and every line whose result
     changed since it was judged.
 
-        swipl tests/bench/corpus_language.pl [--write-seen]
+        swipl tests/bench/corpus_language.pl [--write-seen|--check]
 
     --write-seen prints, for each line, the seen/3 fact of its present
-    result (to re-judge after a change).  Pronouns refer back within a
+    result (to re-judge after a change); --check exits 1 when a line is
+    not judged or its result changed.  Pronouns refer back within a
     `# dialogue:` block; each sentence before the first block stands
     alone.  Lines the session reads before the parser (its keywords and
     y/n answers) are counted apart.
@@ -43,7 +44,23 @@ main(Argv) :-
     (   memberchk('--write-seen', Argv)
     ->  forall(member(r(N, S, _, R), Rs),
                portray_clause(seen(N, S, R)))
+    ;   memberchk('--check', Argv)
+    ->  check_(Rs)
     ;   report_(Rs)
+    ).
+
+% --check: exit 1 when a line for the parser is not judged or its result
+% is not the one judged (the corpus test, tests/test_language_corpus.pl).
+check_(Rs) :-
+    findall(N, ( member(r(N, S, _, R), Rs),
+                 R \== session,
+                 \+ ( judged(N, _, _), seen(N, S, R) ) ),
+            Off),
+    (   Off == []
+    ->  halt(0)
+    ;   format(user_error, "operator corpus lines to judge again: ~w~n",
+               [Off]),
+        halt(1)
     ).
 
 numbered_([], _, []).
