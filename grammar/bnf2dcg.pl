@@ -422,8 +422,8 @@ plain_clause_(Mode, Pred, F-Syms, [(Head --> Body)|Cs], Cs) :-
     Head =.. [Pred, Tree].
 
 % factor_(+Alts, +Pred, +Prefix, +Root, +N0, -N, -Cs0, ?Cs)
-% Alts are F-RestSymbols (F the constructor), all sharing the already parsed Prefix (tree
-% values).  Contiguous alternatives with the same first symbol are grouped
+% Alts are F-RestSymbols (F the constructor), all sharing the already
+% parsed Prefix (tree values).  Contiguous alternatives with the same first symbol are grouped
 % (order is kept, so the first parse is the plain parser's first parse for
 % a prefix-unambiguous grammar); a group of more than one alternative
 % parses its longest common prefix once, then calls a fresh sub-rule.

@@ -65,7 +65,8 @@ test(what_is_on, Lines == ["On the pallet: the bolt1 (at slot1), the bolt2 \c
                             (at slot2) and the nut (at slot3)."]) :-
     ask_("what is on the pallet?", [], Lines).
 
-test(what_is_in_a_feature, Lines == ["In the slot3 of the pallet: the nut."]) :-
+test(what_is_in_a_feature,
+     Lines == ["In the slot3 of the pallet: the nut."]) :-
     ask_("what is in slot3 of the pallet?", [], Lines).
 
 test(what_is_on_the_table,

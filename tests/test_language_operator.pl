@@ -405,7 +405,8 @@ test(an_ordinal_without_noun_is_one_of_the_last_kind,
 
 test(more_questions) :-
     forall(member(S-Q,
-                  [ "is there anything on the plate?"-what_at(on, f(plate, [])),
+                  [ "is there anything on the plate?"-
+                        what_at(on, f(plate, [])),
                     "what units do you use?"-units,
                     "which one did you take?"-holding(f(gripper, [])),
                     "is the disk in the world model?"-

@@ -405,7 +405,8 @@ rewrite_(real(N), C, [t(verb(turn), C2)|Ts], _, t(real(D), C),
          [t(noun(degrees), C2)|Ts]) :-
     D is N*360.
 rewrite_(article(the), C, [t(adjective(A), C1), Next|Ts], _,
-         t(article(the), C), [t(adjective(A), C1), t(noun(one), C1), Next|Ts]) :-
+         t(article(the), C),
+         [t(adjective(A), C1), t(noun(one), C1), Next|Ts]) :-
     memberchk(A, [first, second, third, fourth, fifth, last, other]),
     Next = t(NK, _),
     ends_noun_phrase_(NK).
