@@ -117,19 +117,30 @@ unknown_word_(E, Text0, Options) :-
 % written apart that are one dictionary word (grasp point, t section,
 % T-section: grasp_point, t_section) when the scanner stops at one of
 % them.  The separator becomes `_`, so columns stay.
+% The scanner runs leniently (an unknown word is a token), so that no
+% suggestion is looked for before the words are joined.
 tokenize_joined_(Text, Dict, Tokens) :-
-    catch(tokenize(Text, Dict, Tokens), E, true),
-    (   var(E)
+    catch(tokenize_lenient(Text, Dict, Tokens0), E, true),
+    (   var(E),
+        memberchk(t(unknown(W), Col), Tokens0)
+    ->  E1 = error(syntax_error(unknown_word(W, Col, none)), _)
+    ;   var(E)
+    ->  Tokens = Tokens0,
+        E1 = none
+    ;   E1 = E
+    ),
+    (   E1 == none
     ->  true
-    ;   ( E = error(syntax_error(unknown_word(W, Col, _)), _)
-        ; E = error(syntax_error(illegal_character('-', Col)), _), W = '-'
+    ;   ( E1 = error(syntax_error(unknown_word(W1, Col1, _)), _)
+        ; E1 = error(syntax_error(illegal_character('-', Col1)), _),
+          W1 = '-'
         ),
         text_string_(Text, S),
-        join_at_(S, Dict, W, Col, S1)
+        join_at_(S, Dict, W1, Col1, S1)
     ->  tokenize_joined_(S1, Dict, Tokens)
-    ;   E = error(Formal, _)
+    ;   E1 = error(Formal, _)
     ->  throw(error(Formal, tokenized(Text)))
-    ;   throw(E)
+    ;   throw(E1)
     ).
 
 text_string_(Text, S) :-
