@@ -219,11 +219,7 @@ command_templates_(Cmd, C0, C, Ts0, Ts) :-
     placement_locatives_(Verbs, Seq0, Seq0a),
     attach_locatives_(Seq0a, Seq1),
     measure_into_goal_(Seq1, Seq),
-    include(is_frame_(io), Seq, IOEs),
-    include(is_frame_(do), Seq, DOEs),
-    maplist(arg(2), IOEs, IOs0),
-    maplist(arg(2), DOEs, DOs0),
-    maplist(arg(3), DOEs, Owns0),
+    seq_frames_(Seq, IOs0, DOs0, Owns0),
     inherit_advs_(Owns0, [], Owns),
     add_verb_adjs_(VerbAdjs, IOs0, DOs0, IOs, DOs),
     items_advs_(PreItems, PreAdvs),
@@ -291,6 +287,20 @@ measure_frame_(f(_, Adjs)) :-
     memberchk(adj2(_), Adjs).
 
 is_frame_(Tag, frame(Tag, _, _)).
+
+% seq_frames_(+Seq, -IOs, -DOs, -Owns): the frames of the indirect and
+% direct objects, and each direct object's own adverbs.
+seq_frames_([], [], [], []).
+seq_frames_([E|Es], IOs, DOs, Owns) :-
+    (   E = frame(io, F, _)
+    ->  IOs = [F|IOs1],
+        seq_frames_(Es, IOs1, DOs, Owns)
+    ;   E = frame(do, F, Own)
+    ->  DOs = [F|DOs1],
+        Owns = [Own|Owns1],
+        seq_frames_(Es, IOs, DOs1, Owns1)
+    ;   seq_frames_(Es, IOs, DOs, Owns)
+    ).
 
 % placement_locatives_(+Verbs, +Seq0, -Seq): after a placement verb, a
 % locative after several direct objects describes each of them ('put
