@@ -127,6 +127,14 @@ tokenize_joined_(Text, Dict, Tokens) :-
     ;   var(E)
     ->  Tokens = Tokens0,
         E1 = none
+    ;   E = error(syntax_error(illegal_character(Ch, _)), _),
+        Ch \== '-'
+    ->  % the first error in the text: an unknown word may come first
+        catch(tokenize(Text, Dict, _), E2, true),
+        (   var(E2)
+        ->  E1 = E
+        ;   E1 = E2
+        )
     ;   E1 = E
     ),
     (   E1 == none
