@@ -417,6 +417,68 @@ test(more_questions) :-
            ( seq_ts_(["pick up a bolt.", S], [_, T]),
              assertion(T == question(Q)) )).
 
+test(more_everyday_forms) :-
+    same_("can you pick up the nut, please?", "pick up the nut."),
+    same_("first open the gripper, then close it.",
+          "open the gripper and close it."),
+    same_("ok, open the gripper.", "open the gripper."),
+    same_("open the gripper then.", "open the gripper."),
+    same_("then open the gripper.", "open the gripper."),
+    same_("open the gripper, thank you.", "open the gripper."),
+    same_("stop!", "stop."),
+    same_("move the gripper up 1 more inch.", "move the gripper up 1 inch."),
+    same_("move the gripper half an inch up.",
+          "move the gripper 0.5 inch up."),
+    same_("move the gripper next to bolt2.",
+          "move the gripper beside bolt2."),
+    same_("put the nut inside bolt1.", "put the nut in bolt1."),
+    same_("move the gripper to 10 mm above the nut.",
+          "move the gripper 10 mm above the nut."),
+    same_("move the gripper 1/2 inch to the right.",
+          "move the gripper right 0.5 inch."),
+    seq_ts_(["find the nut.", "let go of it."], [_, T]),
+    assertion(T == com(v(release, []), nil, f(nut, []), nil)).
+
+test(placement_in_reads_into,
+     Rs == [[com(v(put, []), nil, f(nut, [loc(in, slot4, [])]), nil)],
+            [com(v(put, []), nil, f(nut, []),
+                 tskpln(nil, nil, [gl(into, slot4, [])]))]]) :-
+    dict_(D),
+    sentence_readings("put the nut in slot4.", Rs, [dictionary(D)]).
+
+test(placement_locative_over_several_objects,
+     Ts == [com(v(put, [back]), nil, f(bolt1, [loc(on, pallet, [])]), nil),
+            com(v(put, [back]), nil, f(bolt2, [loc(on, pallet, [])]), nil)]) :-
+    ts_("put bolt1 and bolt2 back on the pallet.", Ts).
+
+test(a_little_is_not_a_measure) :-
+    err_text_("lift the gripper a little.", T),
+    assertion(T == "At column 17: 'a little' is not a measure: say how \c
+                    much, in mm, cm or inches").
+
+test(no_verb_says_so) :-
+    err_text_("again.", T),
+    assertion(sub_string(T, 0, _, _, "Syntax error at column 0: no verb")),
+    catch(parse_command("the box.", _), E, true),
+    assertion(E = error(syntax_error(no_verb(the, 0)), _)).
+
+test(a_quantifier_with_another_locative_is_refused,
+     error(tskmstr(unsupported(quantifier_locative(all, on))), _)) :-
+    ts_("find all on the pallet.", _).
+
+test(one_needs_something_before, error(tskmstr(unresolved_pronoun(one)), _)) :-
+    ts_("grasp the other one.", _).
+
+test(the_gripper_is_a_referent_only_when_nothing_else_is) :-
+    ts_("open the gripper and close it.", [_, T1]),
+    assertion(T1 == com(v(close, []), nil, f(gripper, []), nil)),
+    seq_ts_(["find the nut.", "close the gripper.", "lift it 1 inch."],
+            [_, _, T2]),
+    assertion(T2 == com(v(lift, []), f(nut, []), f(inch, [adj2(1)]), nil)),
+    seq_ts_(["move the gripper to the top of the disk.", "grasp it."],
+            [_, T3]),
+    assertion(T3 == com(v(grasp, []), nil, f(disk, []), nil)).
+
 :- end_tests(language_operator).
 
 :- begin_tests(language_operator_scanner).

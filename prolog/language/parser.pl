@@ -295,6 +295,7 @@ special_(seq(_), _).
 special_(comma, period).
 special_(comma, question).
 special_(comma, filler(_)).
+special_(comma, fixed(thank)).
 special_(adjective(first), _).
 special_(adjective(next), goal(to)).
 special_(question, none).
@@ -381,6 +382,9 @@ norm_step_(K, C, Ts0, D, _, P, [T1|Ts1], P) :-
     rewrite_(K, C, Ts0, D, T1, Ts1).
 
 skip_fillers_([t(filler(_), _)|Ts0], Ts) :-
+    !,
+    skip_fillers_(Ts0, Ts).
+skip_fillers_([t(fixed(thank), _), t(addressee(_), _)|Ts0], Ts) :-
     !,
     skip_fillers_(Ts0, Ts).
 skip_fillers_(Ts, Ts).
