@@ -85,7 +85,7 @@ sentence_tokens(Text, Options, Tokens) :-
     options_dictionary_(Options, Dict),
     catch(tokenize_joined_(Text, Dict, Tokens0), E,
           unknown_word_(E, Text, Options)),
-    normalise_tokens(Tokens0, Dict, Tokens1),
+    normalise_(Tokens0, Dict, Tokens1),
     text_length_(Text, Len),
     final_period_(Tokens1, Len, Tokens).
 
@@ -262,7 +262,56 @@ final_period_(Tokens0, Len, Tokens) :-
 normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(list, Tokens0),
     must_be(dict, Dict),
-    norm_(Tokens0, Dict, sentence, false, Tokens).
+    normalise_(Tokens0, Dict, Tokens).
+
+normalise_(Tokens0, Dict, Tokens) :-
+    (   Tokens0 = [t(comma, _)|_]
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ;   has_special_(Tokens0)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ;   Tokens = Tokens0                % nothing to rewrite: the fast path
+    ).
+
+% has_special_(+Tokens): a rewrite may start somewhere in Tokens (a
+% superset of the places norm_/5 rewrites, looking two tokens ahead).
+has_special_([t(K, _)|Ts]) :-
+    (   Ts = [t(NK, _)|Ts1]
+    ->  (   Ts1 = [t(NNK, _)|_]
+        ->  true
+        ;   NNK = none
+        )
+    ;   NK = none,
+        NNK = none
+    ),
+    (   special_(K, NK),
+        likely_(K, NK, NNK)
+    ->  true
+    ;   has_special_(Ts)
+    ).
+
+% likely_(+Kind, +Next, +NextNext): refines special_/2 for the common
+% tokens, so that most sentences take the fast path ('to the hole',
+% 'the box 5 inches', 'the blue box' rewrite nothing).
+likely_(goal(to), article(the), NNK) :-
+    !,
+    NNK = adverb(_).
+likely_(noun(_), real(_), NNK) :-
+    !,
+    \+ noun_kind_next_(NNK).
+likely_(dual(_, _), real(_), NNK) :-
+    !,
+    \+ noun_kind_next_(NNK).
+likely_(article(the), adjective(A), _) :-
+    !,
+    memberchk(A, [first, second, third, fourth, fifth, last, other]).
+likely_(relpos(W), _, _) :-
+    !,
+    relpos_synonym_(W, _).
+likely_(_, _, _).
+
+noun_kind_next_(noun(_)).
+noun_kind_next_(plural(_)).
+noun_kind_next_(dual(_, Cs)) :- memberchk(noun, Cs).
 
 % norm_(+Tokens0, +Dict, +Start, +Polite, -Tokens): Start is `sentence`
 % at the first word, `seq` after a then, `clause` at the start of another
