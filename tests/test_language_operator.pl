@@ -150,6 +150,7 @@ test(units_and_numbers) :-
 
 test(synonyms) :-
     same_("close the hand.", "close the gripper."),
+    same_("open the hand 20 units.", "open the gripper 20 units."),
     same_("find the disc.", "find the disk."),
     same_("grab the nut.", "grasp the nut.").
 

@@ -295,9 +295,12 @@ has_special_([t(K, _)|Ts]) :-
 likely_(goal(to), article(the), NNK) :-
     !,
     NNK = adverb(_).
-likely_(noun(_), real(_), NNK) :-
+likely_(noun(W), real(_), NNK) :-
     !,
-    \+ noun_kind_next_(NNK).
+    (   synonym_(noun(W), _)
+    ->  true
+    ;   \+ noun_kind_next_(NNK)
+    ).
 likely_(dual(_, _), real(_), NNK) :-
     !,
     \+ noun_kind_next_(NNK).
