@@ -480,6 +480,28 @@ test(the_gripper_is_a_referent_only_when_nothing_else_is) :-
             [_, T3]),
     assertion(T3 == com(v(grasp, []), nil, f(disk, []), nil)).
 
+% The normalisation's fast path (no rewrite can start: tokens kept) gives
+% what the full pass gives, on seeded random word sequences.
+test(fast_path_equals_the_full_pass, Bad == []) :-
+    dict_(D),
+    dictionary_words(D, Ws),
+    Pool =.. [p|Ws],
+    functor(Pool, _, PN),
+    set_random(seed(13)),
+    findall(S, ( between(1, 3000, _),
+                 random_between(2, 8, N),
+                 length(L, N),
+                 maplist([X]>>( random_between(1, PN, I), arg(I, Pool, X) ),
+                         L),
+                 atomic_list_concat(L, ' ', S) ),
+            Ss),
+    findall(S, ( member(S, Ss),
+                 catch(tokenize_lenient(S, D, T0), _, fail),
+                 language_parser:norm_(T0, D, sentence, false, X),
+                 normalise_tokens(T0, D, Y),
+                 X \== Y ),
+            Bad).
+
 :- end_tests(language_operator).
 
 :- begin_tests(language_operator_scanner).
