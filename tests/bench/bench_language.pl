@@ -75,7 +75,7 @@ main :-
     format("  scan+parse      median ~1f us (max ~1f)  factored   target <= 50 us~n", [MF, XF]),
     format("  scan+parse      median ~1f us (max ~1f)  plain      (unfactored)~n", [MP, XP]),
     format("  plain/factored  ~1fx~n", [Ratio]),
-    format("  scan+parse+templates median ~1f us (max ~1f)  target <= 100 us~n", [MT, XT]),
+    format("  scan+parse+templates median ~1f us (max ~1f)  target <= 50 us (issue 13)~n", [MT, XT]),
     format("  baseline: Earley/chart parsers 4000-5000 us; thesis < 500000 us~n"),
     corpus_(MT),
     growth_.
