@@ -457,6 +457,10 @@ test(a_little_is_not_a_measure) :-
     assertion(T == "At column 17: 'a little' is not a measure: say how \c
                     much, in mm, cm or inches").
 
+test(repeating_is_refused_clearly,
+     error(syntax_error(no_repeat(0)), _)) :-
+    parse_command("do it again.", _).
+
 test(no_verb_says_so) :-
     err_text_("again.", T),
     assertion(sub_string(T, 0, _, _, "Syntax error at column 0: no verb")),

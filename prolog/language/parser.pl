@@ -255,6 +255,7 @@ final_period_(Tokens0, Len, Tokens) :-
 %     hand, disc, deg, rad, grab           gripper, disk, degrees, radians,
 %                                          grasp
 %     N m (metre, metres, meter, meters)   N*1000 mm
+%     do it/that again                     error no_repeat(Col)
 %     then at the end; a period inside     dropped; then
 %       the line; first before a verb
 %     a comma before the final . or ?      dropped
@@ -371,6 +372,7 @@ special_(verb(W), _) :- synonym_(verb(W), _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
+special_(auxverb(do), pronoun(_)).
 
 % A token after which a noun phrase has ended.
 ends_noun_phrase_(period).
@@ -492,6 +494,8 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
+    throw(error(syntax_error(no_repeat(C)), _)).
 rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,
          t(Kind, C), Ts) :-
     word_kind_(D, release, Kind).
@@ -812,6 +816,8 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
 prolog:message(error(syntax_error(missing_unit(N, Col, Kind)), _)) -->
     [ 'At column ~w: ~w what? '-[Col, N] ],
     unit_choices_(Kind).
+prolog:message(error(syntax_error(no_repeat(Col)), _)) -->
+    [ 'At column ~w: I cannot repeat a command: type it again'-[Col] ].
 prolog:message(error(syntax_error(vague_measure(Col, Kind)), _)) -->
     [ 'At column ~w: \'a little\' is not a measure: say how much, in '-[Col]
     ],

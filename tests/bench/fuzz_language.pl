@@ -241,7 +241,7 @@ outcome_(Text, O) :-
 classify_(error(syntax_error(What), _), syntax) :-
     memberchk(What, [unknown_word(_, _, _), illegal_character(_, _),
                      unexpected(_, _, _), missing_unit(_, _, _),
-                     vague_measure(_, _), no_verb(_, _)]),
+                     vague_measure(_, _), no_verb(_, _), no_repeat(_)]),
     !.
 classify_(error(tskmstr(_), _), semantic) :- !.
 classify_(E, exception(E)).

@@ -240,7 +240,7 @@ judged(240, as_meant, "templates carry the meaning").
 judged(242, as_meant, "templates carry the meaning").
 judged(243, refused_clearly, "the message names the word or what is missing").
 judged(244, refused_clearly, "the message names the word or what is missing").
-judged(245, refused_unhelpfully, "'do it again' read as a condition: the message misleads").
+judged(245, refused_clearly, "the message names the word or what is missing").
 judged(246, as_meant, "templates carry the meaning").
 judged(248, as_meant, "templates carry the meaning").
 judged(249, as_meant, "templates carry the meaning").
@@ -452,7 +452,7 @@ seen(148, "crush the nut.", error("Unknown word 'crush' at column 0", true)).
 seen(149, "undo", error("Unknown word 'undo' at column 0", true)).
 seen(150, "undo that.", error("Unknown word 'undo' at column 0", true)).
 seen(151, "again", error("Syntax error at column 0: no verb in 'again ...'; a command starts with a verb (move, open, grasp ...), a question with where, what, how, why or is", true)).
-seen(152, "do that again.", error("'that' does not refer to anything: name the object first", true)).
+seen(152, "do that again.", error("At column 0: I cannot repeat a command: type it again", true)).
 seen(153, "stop", templates([com(v(stop, []), nil, nil, nil)])).
 seen(154, "stop!", templates([com(v(stop, []), nil, nil, nil)])).
 seen(155, "cancel", error("Unknown word 'cancel' at column 0", true)).
@@ -531,7 +531,7 @@ seen(240, "put it next to the first.", templates([com(v(put, []), nil, f(bolt, [
 seen(242, "move the gripper up 3 inches.", templates([com(v(move, [up]), f(gripper, []), f(inches, [adj2(3)]), nil)])).
 seen(243, "undo", error("Unknown word 'undo' at column 0", true)).
 seen(244, "again", error("Syntax error at column 0: no verb in 'again ...'; a command starts with a verb (move, open, grasp ...), a question with where, what, how, why or is", true)).
-seen(245, "do it again.", error("Meaning unclear: the adverb 'again' has no meaning in a condition", true)).
+seen(245, "do it again.", error("At column 0: I cannot repeat a command: type it again", true)).
 seen(246, "move it up 1 more inch.", templates([com(v(move, [up]), f(gripper, []), f(inch, [adj2(1)]), nil)])).
 seen(248, "pick up the nut.", templates([com(v(pick, [up]), nil, f(nut, []), nil)])).
 seen(249, "pick up bolt2.", templates([com(v(pick, [up]), nil, f(bolt2, []), nil)])).
