@@ -5,6 +5,7 @@
 :- use_module(library(lists)).
 :- use_module('../prolog/language/parser').
 :- use_module('../prolog/language/scanner').
+:- use_module('../prolog/language/semantics').
 :- use_module(language/chapter5).
 
 :- begin_tests(language_parser).
@@ -31,24 +32,25 @@ test(factored_and_plain_give_the_same_parses, Differ == []) :-
             Differ).
 
 test(thesis_parse_of_the_peg,
-     T == commandstream2(
-              command1(mod4(modgroup3(adv_exp2(adverb1(adverb(completely))))),
-                       imp_pred3(com_verb_phr2(com_verb_exp2(verb1(verb(affix)))),
-                                 d_object1(noun_phrase2(article(the),
-                                     noun_group2(noun1(noun(peg)))))),
-                       mod4(modgroup2(prep_phrase4(goals3(onegoal1(goal(to),
-                           noun_phrase2(article(the),
-                               noun_group2(noun1(noun(hole)))))))))),
-              period)) :-
+     T == commands(stream_end(
+              command_pre_post(
+                  mod_one(group_adv(adv_adverb(adverb_word(
+                      adverb(completely))))),
+                  imp_do(verbs_one(verb_exp(verb_word(verb(affix)))),
+                         do_one(np_art(article(the),
+                                       ng(noun_word(noun(peg)))))),
+                  mod_one(group_pp(pp_goals(goals_one(onegoal(goal(to),
+                      np_art(article(the), ng(noun_word(noun(hole)))))))))),
+              period))) :-
     parse_command("Completely affix the peg to the hole.", T).
 
 test(dual_word_parsed_as_verb) :-
     parse_command("open the gripper.", T),
-    once(sub_term(verb2(verb(open)), T)).
+    once(sub_term(verb_word(verb(open)), T)).
 
 test(dual_word_parsed_as_adjective) :-
     parse_command("If the box is open, close it.", T),
-    once(sub_term(adj2(adjective(open)), T)).
+    once(sub_term(adj_word(adjective(open)), T)).
 
 test(missing_final_period_is_accepted, T1 == T2) :-
     parse_command("open the gripper", T1),
@@ -103,9 +105,14 @@ test(parse_errors_leave_no_state, T1 == T2) :-
 test(unknown_parser_option, error(domain_error(oneof([factored, plain]), lalr), _)) :-
     parse_command("open the gripper.", _, [parser(lalr)]).
 
-test(text_after_the_final_period,
-     error(syntax_error(unexpected(close, 18, [end_of_sentence])), _)) :-
-    parse_command("open the gripper. close it.", _).
+% Issue 13: a period inside the line joins like 'then'.
+test(a_period_inside_the_line_sequences, T1 == T2) :-
+    sentence_templates("open the gripper. close it.", T1),
+    sentence_templates("open the gripper then close it.", T2).
+
+test(text_after_the_final_period_must_be_a_command,
+     error(syntax_error(unexpected(period, 21, _)), _)) :-
+    parse_command("open the gripper. the.", _).
 
 % The tabled parser (polynomial) answers when depth-first search would
 % take too long; with a tiny search limit every sentence goes through it.

@@ -4,7 +4,12 @@
 :- module(language_parser,
           [ parse_command/2,          % +Text, -Tree
             parse_command/3,          % +Text, -Tree, +Options
-            tokens_parse/3            % +Tokens, -Tree, +Options
+            parse_command_all/3,      % +Text, -Trees, +Options
+            tokens_parse/3,           % +Tokens, -Tree, +Options
+            normalise_tokens/3,       % +Tokens0, +Dict, -Tokens
+            sentence_tokens/3,        % +Text, +Options, -Tokens
+            word_suggestion/4,        % +Text, +Options, -Word, -Suggestion
+            verbs_unit_kind/2         % +Verbs, -Kind
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -64,15 +69,146 @@ parse_command(Text, Tree) :-
 %          set of token classes (and punctuation tokens, and
 %          end_of_sentence) that could have stood there.
 parse_command(Text, Tree, Options) :-
+    sentence_tokens(Text, Options, Tokens),
+    tokens_parse(Tokens, Tree, Options).
+
+%!  sentence_tokens(+Text, +Options, -Tokens) is det.
+%
+%   The tokens the parser reads for Text: tokenize/3 with the dictionary
+%   of Options, normalise_tokens/3, and a final period when the sentence
+%   ends with neither `.` nor `?`.  An unknown word is the error of
+%   tokenize/3 with a suggestion that fits the sentence (word_suggestion/4)
+%   or `none`.
+%   @error as parse_command/3 (the scanner's errors).
+sentence_tokens(Text, Options, Tokens) :-
     must_be(list, Options),
+    options_dictionary_(Options, Dict),
+    catch(tokenize_joined_(Text, Dict, Tokens0), E,
+          unknown_word_(E, Text, Options)),
+    normalise_(Tokens0, Dict, Tokens1),
+    text_length_(Text, Len),
+    final_period_(Tokens1, Len, Tokens).
+
+options_dictionary_(Options, Dict) :-
     (   option(dictionary(Dict), Options)
     ->  true
     ;   default_dictionary(Dict)
+    ).
+
+% The scanner's unknown-word error, its suggestion replaced by one that
+% fits where the word stands.
+unknown_word_(E, Text0, Options) :-
+    (   E = error(syntax_error(unknown_word(W, Col, _)), Ctx)
+    ->  (   Ctx = tokenized(Text)
+        ->  true
+        ;   Text = Text0
+        ),
+        (   catch(word_suggestion(Text, Options, W, S), _, fail)
+        ->  true
+        ;   S = none
+        ),
+        throw(error(syntax_error(unknown_word(W, Col, S)), _))
+    ;   E = error(Formal, tokenized(_))
+    ->  throw(error(Formal, _))
+    ;   throw(E)
+    ).
+
+% tokenize_joined_(+Text, +Dict, -Tokens): tokenize/3, joining two words
+% written apart that are one dictionary word (grasp point, t section,
+% T-section: grasp_point, t_section) when the scanner stops at one of
+% them.  The separator becomes `_`, so columns stay.
+% The scanner runs leniently (an unknown word is a token), so that no
+% suggestion is looked for before the words are joined.
+tokenize_joined_(Text, Dict, Tokens) :-
+    catch(tokenize_lenient(Text, Dict, Tokens0), E, true),
+    (   var(E),
+        memberchk(t(unknown(W), Col), Tokens0)
+    ->  E1 = error(syntax_error(unknown_word(W, Col, none)), _)
+    ;   var(E)
+    ->  Tokens = Tokens0,
+        E1 = none
+    ;   E = error(syntax_error(illegal_character(Ch, _)), _),
+        Ch \== '-'
+    ->  % the first error in the text: an unknown word may come first
+        catch(tokenize(Text, Dict, _), E2, true),
+        (   var(E2)
+        ->  E1 = E
+        ;   E1 = E2
+        )
+    ;   E1 = E
     ),
-    tokenize(Text, Dict, Tokens0),
-    text_length_(Text, Len),
-    final_period_(Tokens0, Len, Tokens),
-    tokens_parse(Tokens, Tree, Options).
+    (   E1 == none
+    ->  true
+    ;   ( E1 = error(syntax_error(unknown_word(W1, Col1, _)), _)
+        ; E1 = error(syntax_error(illegal_character('-', Col1)), _),
+          W1 = '-'
+        ),
+        text_string_(Text, S),
+        join_at_(S, Dict, W1, Col1, S1)
+    ->  tokenize_joined_(S1, Dict, Tokens)
+    ;   E1 = error(Formal, _)
+    ->  throw(error(Formal, tokenized(Text)))
+    ;   throw(E1)
+    ).
+
+text_string_(Text, S) :-
+    (   is_list(Text)
+    ->  atom_codes(A, Text),
+        atom_string(A, S)
+    ;   atom_string(Text, S)
+    ).
+
+% join_at_(+S, +Dict, +Word, +Col, -S1): the separator before or after
+% Word (at Col; for '-', the hyphen itself) replaced by `_`, when the two
+% words around it make a dictionary word.
+join_at_(S, Dict, '-', Col, S1) :-
+    !,
+    sep_join_(S, Dict, Col, S1).
+join_at_(S, Dict, W, Col, S1) :-
+    atom_length(W, L),
+    (   Sep is Col-1
+    ;   Sep is Col+L
+    ),
+    Sep >= 0,
+    sub_string(S, Sep, 1, _, Sp),
+    ( Sp == " " ; Sp == "-" ),
+    sep_join_(S, Dict, Sep, S1),
+    !.
+
+sep_join_(S, Dict, Sep, S1) :-
+    word_before_(S, Sep, A),
+    Start is Sep+1,
+    word_after_(S, Start, B),
+    atomic_list_concat([A, '_', B], J0),
+    downcase_atom(J0, J),
+    get_dict(J, Dict, _),
+    sub_string(S, 0, Sep, _, Pre),
+    sub_string(S, Start, _, 0, Post),
+    string_concat(Pre, "_", P1),
+    string_concat(P1, Post, S1).
+
+word_before_(S, End, W) :-
+    End > 0,
+    sub_string(S, 0, End, _, Pre),
+    string_codes(Pre, Cs0),
+    reverse(Cs0, Rs),
+    word_prefix_(Rs, WRs),
+    WRs \== [],
+    reverse(WRs, WCs),
+    atom_codes(W, WCs).
+
+word_after_(S, Start, W) :-
+    sub_string(S, Start, _, 0, Post),
+    string_codes(Post, Cs),
+    word_prefix_(Cs, WCs),
+    WCs \== [],
+    atom_codes(W, WCs).
+
+word_prefix_([C|Cs], [C|Ws]) :-
+    ( code_type(C, alnum) ; C == 0'_ ),
+    !,
+    word_prefix_(Cs, Ws).
+word_prefix_(_, []).
 
 text_length_(Text, Len) :-
     (   is_list(Text)
@@ -83,10 +219,364 @@ text_length_(Text, Len) :-
 % A missing final period is supplied, at the column after the text; it
 % is marked synthetic so that an error there reads "end of sentence".
 final_period_(Tokens0, Len, Tokens) :-
-    (   last(Tokens0, t(period, _))
+    (   last(Tokens0, t(P, _)),
+        ( P == period ; P == question )
     ->  Tokens = Tokens0
     ;   append(Tokens0, [t(period, end(Len))], Tokens)
     ).
+
+%!  normalise_tokens(+Tokens0, +Dict, -Tokens) is det.
+%
+%   The operator-English rewrites done before parsing (doc/language.md,
+%   "Operator English"), each keeping the column of its first word:
+%
+%     please, kindly, now, just            dropped (fillers)
+%     can/could/would/will you             dropped at the start of a clause
+%     ? after a polite request             the final period
+%     after that, ;                        then (seq)
+%     by before a number                   dropped (up by 2 inches)
+%     N in (not before a noun phrase)      N inches
+%     NOUN number N, NOUN N                the noun NOUNN (bolt number 2,
+%                                          bolt 2: bolt2; the second only
+%                                          when bolt2 is a word and no noun
+%                                          follows: 'the bolt 2 inches')
+%     left of, right of, in front of,      relpos(left_of), relpos(right_of),
+%     to the left of, to the right of      relpos(in_front_of)
+%     over, under, beneath                 relpos(above), relpos(below)
+%     next to                              relpos(beside)
+%     to the left, to the right            left, right (directions)
+%     to N mm above X                      N mm above X
+%     N more inches, half an inch          N inches, 0.5 inch
+%     a quarter turn, N turn               90 degrees, N*360 degrees
+%     the first, the other (no noun)       the first one, the other one
+%     X's Y, its Y                         the Y of X, the Y of it
+%     's (otherwise)                       is (where's)
+%     inside, let go of                    in, release
+%     hand, disc, deg, rad, grab           gripper, disk, degrees, radians,
+%                                          grasp
+%     N m (metre, metres, meter, meters)   N*1000 mm
+%     do it/that again                     error no_repeat(Col)
+%     then at the end; a period inside     dropped; then
+%       the line; first before a verb
+%     a comma before the final . or ?      dropped
+%   @error type_error(list, Tokens0), type_error(dict, Dict).
+normalise_tokens(Tokens0, Dict, Tokens) :-
+    must_be(list, Tokens0),
+    must_be(dict, Dict),
+    normalise_(Tokens0, Dict, Tokens).
+
+normalise_(Tokens0, Dict, Tokens) :-
+    (   Tokens0 = [t(comma, _)|_]
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ;   has_special_(Tokens0)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ;   Tokens = Tokens0                % nothing to rewrite: the fast path
+    ).
+
+% has_special_(+Tokens): a rewrite may start somewhere in Tokens (a
+% superset of the places norm_/5 rewrites, looking two tokens ahead).
+has_special_([t(K, _)|Ts]) :-
+    (   Ts = [t(NK, _)|Ts1]
+    ->  (   Ts1 = [t(NNK, _)|_]
+        ->  true
+        ;   NNK = none
+        )
+    ;   NK = none,
+        NNK = none
+    ),
+    (   special_(K, NK),
+        likely_(K, NK, NNK)
+    ->  true
+    ;   has_special_(Ts)
+    ).
+
+% likely_(+Kind, +Next, +NextNext): refines special_/2 for the common
+% tokens, so that most sentences take the fast path ('to the hole',
+% 'the box 5 inches', 'the blue box' rewrite nothing).
+likely_(goal(to), article(the), NNK) :-
+    !,
+    NNK = adverb(_).
+likely_(noun(W), real(_), NNK) :-
+    !,
+    (   synonym_(noun(W), _)
+    ->  true
+    ;   \+ noun_kind_next_(NNK)
+    ).
+likely_(dual(_, _), real(_), NNK) :-
+    !,
+    \+ noun_kind_next_(NNK).
+likely_(article(the), adjective(A), _) :-
+    !,
+    memberchk(A, [first, second, third, fourth, fifth, last, other]).
+likely_(relpos(W), _, _) :-
+    !,
+    relpos_synonym_(W, _).
+likely_(_, _, _).
+
+noun_kind_next_(noun(_)).
+noun_kind_next_(plural(_)).
+noun_kind_next_(dual(_, Cs)) :- memberchk(noun, Cs).
+
+% norm_(+Tokens0, +Dict, +Start, +Polite, -Tokens): Start is `sentence`
+% at the first word, `seq` after a then, `clause` at the start of another
+% clause, else `false`.
+norm_([], _, _, _, []).
+norm_([T|Ts0], D, Start, Polite, Tokens) :-
+    T = t(K, C),
+    (   Ts0 = [t(NK, _)|_]
+    ->  true
+    ;   NK = none
+    ),
+    (   (   special_(K, NK)
+        ->  true
+        ;   K == comma,
+            ( Start == seq ; Start == sentence )
+        ),
+        norm_step_(K, C, Ts0, D, Start, Polite, Ts1, Polite1)
+    ->  norm_(Ts1, D, Start, Polite1, Tokens)
+    ;   Tokens = [T|Tokens1],
+        clause_start_(T, Start1),
+        norm_(Ts0, D, Start1, Polite, Tokens1)
+    ).
+
+% special_(?Kind, ?NextKind): a rewrite may start at a token of Kind
+% followed by one of NextKind (`none` at the end).  Indexed, so the
+% other tokens pass at once.
+special_(filler(_), _).
+special_(modal(_), addressee(_)).
+special_(seq(_), _).
+special_(comma, period).
+special_(comma, question).
+special_(comma, filler(_)).
+special_(comma, fixed(thank)).
+special_(adjective(first), _).
+special_(adjective(next), goal(to)).
+special_(question, none).
+special_(period, NK) :- NK \== none.
+special_(fixed(_), _).
+special_(semicolon, _).
+special_(apostrophe_s, _).
+special_(relpos(_), _).
+special_(adverb(left), _).
+special_(adverb(right), _).
+special_(goal(to), article(the)).
+special_(article(a), fixed(quarter)).
+special_(article(the), adjective(_)).
+special_(real(_), verb(turn)).
+special_(goal(to), real(_)).
+special_(real(_), locative(in)).
+special_(real(_), fixed(_)).
+special_(noun(_), NK) :- noun_next_(NK).
+special_(noun(W), _) :- synonym_(noun(W), _).
+special_(verb(W), _) :- synonym_(verb(W), _).
+special_(real(_), noun(U)) :- metre_(U).
+special_(dual(_, _), NK) :- noun_next_(NK).
+special_(locative(in), fixed(front)).
+special_(auxverb(do), pronoun(_)).
+
+% A token after which a noun phrase has ended.
+ends_noun_phrase_(period).
+ends_noun_phrase_(question).
+ends_noun_phrase_(coordconj(_)).
+ends_noun_phrase_(seq(_)).
+ends_noun_phrase_(locative(_)).
+ends_noun_phrase_(goal(_)).
+ends_noun_phrase_(relpos(_)).
+
+% Words the rest of the system knows by another name; metres are
+% millimetres (2 m: 2000 mm).
+synonym_(noun(hand), noun(gripper)).
+synonym_(noun(disc), noun(disk)).
+synonym_(noun(deg), noun(degrees)).
+synonym_(noun(degs), noun(degrees)).
+synonym_(noun(rad), noun(radians)).
+synonym_(noun(rads), noun(radians)).
+synonym_(verb(grab), verb(grasp)).
+
+metre_(m).
+metre_(metre).
+metre_(metres).
+metre_(meter).
+metre_(meters).
+
+noun_next_(apostrophe_s).
+noun_next_(real(_)).
+noun_next_(fixed(number)).
+
+% norm_step_(+Kind, +Col, +Rest0, +Dict, +Start, +Polite0, -Rest,
+% -Polite): the tokens to go on with, from this one.
+norm_step_(filler(_), _, Ts, _, _, _, Ts, true) :-
+    !.
+norm_step_(fixed(thank), _, [t(addressee(_), _)|Ts], _, _, _, Ts, true) :-
+    !.
+norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
+    Start \== false,
+    !.
+norm_step_(seq(_), _, Ts, _, Start, P, Ts, P) :-
+    ( Start == sentence ; Start == seq ),
+    !.
+norm_step_(comma, _, Ts, _, Start, P, Ts, P) :-
+    (   ( Start == seq ; Start == sentence )
+    ->  true
+    ;   skip_fillers_(Ts, [t(F, _)]),
+        ( F == period ; F == question )
+    ),
+    !.
+norm_step_(adjective(first), _, Ts, _, Start, P, Ts, P) :-
+    Start \== false,
+    Ts = [Next|_],
+    verb_token_(Next),
+    !.
+norm_step_(question, C, [], _, _, true, [t(period, C)], true) :-
+    !.
+norm_step_(period, C, Ts, _, _, P, [t(seq(then), C)|Ts], P) :-
+    Ts = [_|_],
+    !.
+norm_step_(K, C, Ts0, D, _, P, [T1|Ts1], P) :-
+    rewrite_(K, C, Ts0, D, T1, Ts1).
+
+skip_fillers_([t(filler(_), _)|Ts0], Ts) :-
+    !,
+    skip_fillers_(Ts0, Ts).
+skip_fillers_([t(fixed(thank), _), t(addressee(_), _)|Ts0], Ts) :-
+    !,
+    skip_fillers_(Ts0, Ts).
+skip_fillers_(Ts, Ts).
+
+clause_start_(t(K, _), S) :-
+    (   start_kind_(K, S0)
+    ->  S = S0
+    ;   S = false
+    ).
+
+start_kind_(comma, clause).
+start_kind_(period, clause).
+start_kind_(semicolon, clause).
+start_kind_(coordconj(_), clause).
+start_kind_(seq(_), seq).
+
+verb_token_(t(verb(_), _)).
+verb_token_(t(dual(_, Cs), _)) :- memberchk(verb, Cs).
+
+% rewrite_(+Kind, +Col, +Rest0, +Dict, -Token1, -Rest): one rewrite at the
+% token t(Kind, Col) (clauses indexed on Kind).
+rewrite_(fixed(after), C, [t(pronoun(that), _)|Ts], _, t(seq(then), C),
+         Ts).
+rewrite_(semicolon, _, [t(seq(S), C)|Ts], _, t(seq(S), C), Ts).
+rewrite_(semicolon, C, Ts, _, t(seq(then), C), Ts).
+rewrite_(fixed(by), _, [t(real(N), C)|Ts], _, t(real(N), C), Ts).
+rewrite_(real(N), C, [t(fixed(more), _)|Ts], _, t(real(N), C), Ts).
+rewrite_(real(N), C, [t(noun(U), C1)|Ts], _, t(real(MM), C),
+         [t(noun(mm), C1)|Ts]) :-
+    metre_(U),
+    MM is N*1000.
+rewrite_(noun(W), C, Ts, _, t(K, C), Ts) :-
+    synonym_(noun(W), K).
+rewrite_(verb(W), C, Ts, _, t(K, C), Ts) :-
+    synonym_(verb(W), K).
+rewrite_(fixed(half), C, [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
+    memberchk(A, [a, an]).
+rewrite_(article(a), C, [t(fixed(quarter), _), t(verb(turn), C2)|Ts], _,
+         t(real(90), C), [t(noun(degrees), C2)|Ts]).
+rewrite_(real(N), C, [t(verb(turn), C2)|Ts], _, t(real(D), C),
+         [t(noun(degrees), C2)|Ts]) :-
+    D is N*360.
+rewrite_(article(the), C, [t(adjective(A), C1), Next|Ts], _,
+         t(article(the), C),
+         [t(adjective(A), C1), t(noun(one), C1), Next|Ts]) :-
+    memberchk(A, [first, second, third, fourth, fifth, last, other]),
+    Next = t(NK, _),
+    ends_noun_phrase_(NK).
+rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
+         [U, R|Ts]) :-
+    noun_token_(U),
+    R = t(relpos(_), _).
+rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
+    P == period.
+rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
+    throw(error(syntax_error(no_repeat(C)), _)).
+rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,
+         t(Kind, C), Ts) :-
+    word_kind_(D, release, Kind).
+rewrite_(fixed(its), C, [t(K, C1)|Ts], _, t(article(the), C),
+         [t(K, C1), t(locative(of), C1), t(pronoun(it), C1)|Ts]) :-
+    noun_token_(t(K, C1)).
+rewrite_(apostrophe_s, C, Ts, D, t(Kind, C), Ts) :-
+    word_kind_(D, is, Kind).
+rewrite_(real(N), C, [t(locative(in), C1)|Ts], _, t(real(N), C),
+         [t(noun(inches), C1)|Ts]) :-
+    \+ ( Ts = [Next|_], np_start_(Next) ).
+rewrite_(noun(W), C, Ts0, D, T, Ts) :-
+    noun_rewrite_(Ts0, t(noun(W), C), W, C, D, T, Ts).
+rewrite_(dual(W, Cs), C, Ts0, D, T, Ts) :-
+    memberchk(noun, Cs),
+    noun_rewrite_(Ts0, t(dual(W, Cs), C), W, C, D, T, Ts).
+rewrite_(adverb(Side), C, [t(locative(of), _)|Ts], _, t(relpos(R), C),
+         Ts) :-
+    side_(Side, R).
+rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _),
+                          t(locative(of), _)|Ts], _, t(relpos(R), C), Ts) :-
+    side_(Side, R).
+rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _)|Ts], _,
+         t(adverb(Side), C), Ts) :-
+    side_(Side, _).
+rewrite_(adjective(next), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
+         Ts).
+rewrite_(locative(in), C, [t(fixed(front), _), t(locative(of), _)|Ts], _,
+         t(relpos(in_front_of), C), Ts).
+rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
+    relpos_synonym_(W, R).
+
+% noun_rewrite_(+Rest0, +Token, +Word, +Col, +Dict, -Token1, -Rest): after
+% a noun: X's Y (the Y of X), bolt number 2, bolt 2 (bolt2).
+noun_rewrite_([t(apostrophe_s, C1), t(K2, C2)|Ts], Tok, _, C, _, t(K2, C),
+              [t(locative(of), C1), Tok1|Ts]) :-
+    noun_token_(t(K2, C2)),
+    Tok = t(K, _),
+    Tok1 = t(K, C1).
+noun_rewrite_([t(fixed(number), _), t(real(N), _)|Ts], _, W, C, D,
+              t(Kind, C), Ts) :-
+    integer(N), N >= 0,
+    atom_concat(W, N, WN),
+    word_kind_(D, WN, Kind).
+noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, t(Kind, C), Ts) :-
+    integer(N), N >= 0,
+    \+ ( Ts = [Next|_], noun_token_(Next) ),
+    atom_concat(W, N, WN),
+    get_dict(WN, D, Classes),
+    memberchk(noun, Classes),
+    word_kind_(D, WN, Kind).
+
+% The token kind of a word made by a rewrite: its classes in the
+% dictionary, else a noun.
+word_kind_(D, W, Kind) :-
+    (   get_dict(W, D, Classes)
+    ->  (   Classes = [Class]
+        ->  Kind =.. [Class, W]
+        ;   Kind = dual(W, Classes)
+        )
+    ;   Kind = noun(W)
+    ).
+
+side_(left, left_of).
+side_(right, right_of).
+
+relpos_synonym_(over, above).
+relpos_synonym_(under, below).
+relpos_synonym_(beneath, below).
+
+np_start_(t(K, _)) :-
+    (   atom(K)
+    ->  memberchk(K, ['<', '(', '{'])
+    ;   functor(K, F, _),
+        memberchk(F, [article, noun, dual, pronoun, adjective, real, coord,
+                      quant, plural])
+    ).
+
+noun_token_(t(noun(_), _)).
+noun_token_(t(plural(_), _)).
+noun_token_(t(dual(_, Cs), _)) :- memberchk(noun, Cs).
 
 %!  tokens_parse(+Tokens, -Tree, +Options) is det.
 %
@@ -126,8 +616,130 @@ tokens_parse(Tokens, Tree, Options) :-
         (   Tabled = tree(Tree1)
         ->  Tree = Tree1
         ;   Tabled = failure(Suffix, Expected),
-            failure_found_(Suffix, Tokens, Found, Col),
-            throw(error(syntax_error(unexpected(Found, Col, Expected)), _))
+            failure_error_(Suffix, Expected, Tokens, Error),
+            throw(error(syntax_error(Error), _))
+        )
+    ).
+
+% A number where a measure should have followed (the failure is right
+% after a number, and a noun could have stood there): missing_unit;
+% otherwise the furthest failure.
+failure_error_(Suffix, Expected, Tokens, Error) :-
+    (   memberchk(noun, Expected),
+        append(Before, Suffix, Tokens),
+        last(Before, t(real(N), NCol))
+    ->  tokens_unit_kind_(Before, Kind),
+        Error = missing_unit(N, NCol, Kind)
+    ;   append(Before0, Suffix, Tokens),
+        append(_, [t(article(a), ACol), t(adjective(little), _)], Before0)
+    ->  tokens_unit_kind_(Before0, Kind),
+        Error = vague_measure(ACol, Kind)
+    ;   Tokens = [t(K, Col0)|_],
+        K \== period,
+        \+ ( member(T, Tokens), sentence_head_(T) )
+    ->  column_(Col0, Col),
+        token_found_(t(K, Col0), Found, _),
+        Error = no_verb(Found, Col)
+    ;   failure_found_(Suffix, Tokens, Found, Col),
+        Error = unexpected(Found, Col, Expected)
+    ).
+
+% A token a command or question can be built on.
+sentence_head_(T) :- verb_token_(T).
+sentence_head_(t(wh(_), _)).
+sentence_head_(t(auxverb(_), _)).
+
+tokens_unit_kind_(Tokens, Kind) :-
+    findall(V, ( member(t(K, _), Tokens),
+                 ( K = verb(V) ; K = dual(V, Cs), memberchk(verb, Cs) ) ),
+            Vs),
+    verbs_unit_kind(Vs, Kind).
+
+%!  verbs_unit_kind(+Verbs, -Kind) is det.
+%
+%   The kind of measure a number after Verbs needs: `angle` for roll,
+%   pitch, yaw, rotate and turn, else `distance`.
+verbs_unit_kind(Vs, Kind) :-
+    (   member(V, Vs),
+        memberchk(V, [roll, pitch, yaw, rotate, turn])
+    ->  Kind = angle
+    ;   Kind = distance
+    ).
+
+%!  parse_command_all(+Text, -Trees, +Options) is det.
+%
+%   All-parses mode (thesis 6.1.1, 6.3.1): every parse tree of Text, in
+%   the factored parser's search order (the first is parse_command/3's),
+%   without duplicates.  The search stops after max_parses(N) trees
+%   (default 64) or search_limit(L) inferences (default 2,000,000); the
+%   trees found by then are given.  A sentence with no parse raises the
+%   errors of parse_command/3.
+%   @error as parse_command/3; type_error(positive_integer, N).
+parse_command_all(Text, Trees, Options) :-
+    sentence_tokens(Text, Options, Tokens),
+    option(max_parses(Max), Options, 64),
+    must_be(positive_integer, Max),
+    option(search_limit(Limit), Options, 2000000),
+    findall(T, limit_parses_(Tokens, Max, Limit, T), Trees0),
+    (   Trees0 == []
+    ->  tokens_parse(Tokens, Tree, Options),
+        Trees = [Tree]
+    ;   list_to_set(Trees0, Trees)
+    ).
+
+limit_parses_(Tokens, Max, Limit, T) :-
+    (   Limit == infinite
+    ->  limit(Max, tskmstr_parser:tokens_tree(Tokens, T))
+    ;   must_be(positive_integer, Limit),
+        call_with_inference_limit(
+            limit(Max, tskmstr_parser:tokens_tree(Tokens, T)), Limit, R),
+        R \== inference_limit_exceeded
+    ).
+
+%!  word_suggestion(+Text, +Options, -Word, -Suggestion) is semidet.
+%
+%   Word is the first word of Text the dictionary does not know, and
+%   Suggestion the nearest known word (dictionary_near_words/3: within a
+%   third of its length in edits) that the parser accepts where Word
+%   stands: with Suggestion in its place the sentence parses, or fails
+%   only after it.  So 'mvoe the gripper up' suggests 'move', and a
+%   word is never offered as a class that cannot stand there.  Fails
+%   when every word is known or nothing fits.  Options as
+%   parse_command/3.
+%   @error type_error(list, Options); the scanner's illegal_character
+%          error.
+word_suggestion(Text, Options, Word, Suggestion) :-
+    must_be(list, Options),
+    options_dictionary_(Options, Dict),
+    tokenize_lenient(Text, Dict, Toks0),
+    append(Before, [t(unknown(Word), Col)|After], Toks0),
+    !,
+    dictionary_near_words(Dict, Word, Near),
+    text_length_(Text, Len),
+    member(Suggestion, Near),
+    word_kind_(Dict, Suggestion, Kind),
+    append(Before, [t(Kind, Col)|After], Toks1),
+    normalise_tokens(Toks1, Dict, Toks2),
+    final_period_(Toks2, Len, Toks),
+    (   After = [t(_, Next0)|_]
+    ->  column_(Next0, Next)
+    ;   Next = Len
+    ),
+    accepted_past_(Toks, Next),
+    !.
+
+% The parser accepts the word and the token after it (at column Next):
+% the sentence parses, or its furthest failure is after Next.
+accepted_past_(Toks, Next) :-
+    (   catch(call_with_inference_limit(tskmstr_parser:tokens_tree(Toks, _),
+                                        200000, R), _, fail),
+        R \== inference_limit_exceeded
+    ->  true
+    ;   tabled_parse_(Toks, failure(Suffix, _)),
+        (   Suffix = [t(_, C)|_]
+        ->  column_(C, C1),
+            C1 > Next
+        ;   true
         )
     ).
 
@@ -201,6 +813,19 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
     ->  []
     ;   [ '; did you mean \'~w\'?'-[Sugg] ]
     ).
+prolog:message(error(syntax_error(missing_unit(N, Col, Kind)), _)) -->
+    [ 'At column ~w: ~w what? '-[Col, N] ],
+    unit_choices_(Kind).
+prolog:message(error(syntax_error(no_repeat(Col)), _)) -->
+    [ 'At column ~w: I cannot repeat a command: type it again'-[Col] ].
+prolog:message(error(syntax_error(vague_measure(Col, Kind)), _)) -->
+    [ 'At column ~w: \'a little\' is not a measure: say how much, in '-[Col]
+    ],
+    unit_choices_(Kind).
+prolog:message(error(syntax_error(no_verb(Found, Col)), _)) -->
+    [ 'Syntax error at column ~w: no verb in \'~w ...\'; a command starts \c
+       with a verb (move, open, grasp ...), a question with where, what, \c
+       how, why or is'-[Col, Found] ].
 prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
     [ 'Illegal character \'~w\' at column ~w'-[C, Col] ].
 prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
@@ -212,17 +837,32 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
         [ '; expected ' ], expected_list_(Names)
     ).
 
-% The three opening brackets read as one expectation.
-expected_names_(Expected, Names) :-
+% The three opening brackets read as one expectation; a plural noun is
+% a noun.
+expected_names_(Expected0, Names) :-
+    (   memberchk(plural, Expected0)
+    ->  subtract(Expected0, [plural], E1),
+        (   memberchk(noun, E1)
+        ->  Expected = E1
+        ;   ord_add_element_(E1, noun, Expected)
+        )
+    ;   Expected = Expected0
+    ),
     (   memberchk('<', Expected)
     ->  subtract(Expected, ['<', '(', '{'], Rest),
         append(Rest, [vector], Names)
     ;   Names = Expected
     ).
 
+ord_add_element_(Set0, E, Set) :-
+    sort([E|Set0], Set).
+
 found_(end_of_sentence) --> !, [ 'the sentence ends too early' ].
 found_(F) --> { class_words_(F, W) }, !, [ 'unexpected ~w'-[W] ].
 found_(F) --> [ 'unexpected \'~w\''-[F] ].
+
+unit_choices_(angle) --> [ 'degrees or radians' ].
+unit_choices_(distance) --> [ 'mm, cm or inches' ].
 
 expected_list_([E]) --> !, class_name_(E).
 expected_list_([E1, E2]) --> !, class_name_(E1), [ ' or ' ], class_name_(E2).
@@ -246,6 +886,14 @@ class_words_(subconj, 'a subordinating conjunction (if, until)').
 class_words_(coordconj, '"and"').
 class_words_(auxverb, 'an auxiliary verb').
 class_words_(pronoun, 'a pronoun').
+class_words_(quant, 'a quantifier (all, both, every, each)').
+class_words_(relpos, 'a relative position (above, below, left of ...)').
+class_words_(seq, '"then"').
+class_words_(wh, 'a question word (where, what, how, why)').
+class_words_(modal, 'can, could or would').
+class_words_(addressee, '"you"').
+class_words_(fixed, 'many or there').
+class_words_(question, '"?"').
 class_words_(comma, '","').
 class_words_(period, '"."').
 class_words_(vector, 'a vector such as (1,2,3)').
