@@ -368,8 +368,10 @@ test(not_an_image, [error(type_error(vision_image, foo))]) :-
 test(missing_file, [error(existence_error(file, '/no/such.pgm'))]) :-
     vision_image_read('/no/such.pgm', _).
 
-test(unreadable_file, [error(tskmstr(unreadable_image(F)))]) :-
+test(unreadable_file,
+     [error(tskmstr(native(vision4pl, imread, D)))]) :-
     tmp_file(notimage, F),
+    format(string(D), "~w: not an image OpenCV can read", [F]),
     setup_call_cleanup(
         open(F, write, S), format(S, "not an image~n", []), close(S)),
     call_cleanup(vision_image_read(F, _), delete_file(F)).

@@ -1,5 +1,13 @@
 # VISYS, the run-length binary vision library (issue 7): the OpenCV core,
 # its foreign wrapper build/lib/vision4pl.so and the bench program.
+#
+# vision4pl.so uses the shared native boundary (c_ext/native.mk) and links
+# only OpenCV's core and imgproc: it opens imgcodecs and videoio with
+# dlopen when first needed (vision/vision4pl.cpp), so that loading it
+# does not load the ~240 libraries imgcodecs brings (doc/vision.md,
+# "Start-up").
+
+include c_ext/native.mk
 
 DEB_PACKAGES += libopencv-core-dev libopencv-imgproc-dev \
                 libopencv-imgcodecs-dev libopencv-videoio-dev
@@ -10,6 +18,7 @@ VISION_CV_CFLAGS := $(shell pkg-config --cflags opencv4 2>/dev/null || \
                       echo -I/usr/include/opencv4)
 VISION_CV_LIBS   := -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc \
                     -lopencv_core
+VISION_CV_CORE   := -lopencv_imgproc -lopencv_core
 VISION_BIN       := $(BUILD)/bin
 
 ALL   += $(LIBDIR)/vision4pl.so $(VISION_BIN)/vision_bench \
@@ -22,9 +31,11 @@ $(OBJDIR)/visys_core.o: vision/visys_core.cpp vision/visys_core.hpp \
 	$(CXX) $(CXXFLAGS) $(VISION_CV_CFLAGS) -c -o $@ $<
 
 $(LIBDIR)/vision4pl.so: vision/vision4pl.cpp vision/visys_core.hpp \
-                        $(OBJDIR)/visys_core.o | deps $(LIBDIR)
-	$(CXX) $(CXXFLAGS) $(SWI_CXXFLAGS) $(VISION_CV_CFLAGS) $(LDSHARED) \
-	    -o $@ vision/vision4pl.cpp $(OBJDIR)/visys_core.o $(VISION_CV_LIBS)
+                        $(OBJDIR)/visys_core.o $(NATIVE_GUARD) \
+                        vision/vision.mk | deps $(LIBDIR)
+	$(CXX) $(CXXFLAGS) -Ic_ext $(SWI_CXXFLAGS) $(VISION_CV_CFLAGS) \
+	    $(LDSHARED) -Wl,--as-needed -o $@ \
+	    vision/vision4pl.cpp $(OBJDIR)/visys_core.o $(VISION_CV_CORE) -ldl
 
 $(VISION_BIN):
 	@mkdir -p $@

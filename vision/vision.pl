@@ -40,6 +40,7 @@
 :- use_module(library(random)).
 :- use_module(library(pairs)).
 :- use_module('../prolog/paths').
+:- use_module('../prolog/native').
 
 :- use_foreign_library(tskmstr_foreign(vision4pl)).
 
@@ -91,7 +92,9 @@ options (all optional):
 %   seed(S) for the noise (1), foreground(V) (255), background(V) (0).
 %
 %   @error type_error(vision_shape, S) or domain_error(vision_shape, S)
-%   @error tskmstr(unwritable_image(File)) if OpenCV cannot write File
+%   @error tskmstr(native(vision4pl, imwrite, Detail)) if File cannot be
+%          written; tskmstr(native(vision4pl, opencv, Detail)) if OpenCV
+%          knows no writer for its extension
 
 vision_render(Width, Height, Shapes, File) :-
     vision_render(Width, Height, Shapes, File, []).
@@ -205,8 +208,15 @@ point_(P) :-
 
 %!  vision_image_read(+File, -Image) is det.
 %
+%   An 8-bit binary PGM (the simulated cell's frames) is read by
+%   vision4pl itself; any other format by OpenCV's imgcodecs, loaded
+%   the first time one is read.
+%
 %   @error existence_error(file, File)
-%   @error tskmstr(unreadable_image(File)) when OpenCV cannot decode it
+%   @error tskmstr(native(vision4pl, imread, Detail)) when File holds no
+%          image OpenCV can decode (Detail names File)
+%   @error tskmstr(native(vision4pl, imgcodecs, Detail)) when OpenCV's
+%          imgcodecs library cannot be loaded
 
 vision_image_read(File, Image) :-
     must_be(atomic, File),
@@ -214,21 +224,22 @@ vision_image_read(File, Image) :-
     ->  true
     ;   existence_error(file, File)
     ),
-    (   vision_image_read_(File, Image)
-    ->  true
-    ;   throw(error(tskmstr(unreadable_image(File)), _))
-    ).
+    vision_image_read_(File, Image).
 
 %!  vision_image_write(+Image, +File) is det.
 %
-%   @error tskmstr(unwritable_image(File))
+%   The format is File's extension's; a one-channel 8-bit image to a
+%   .pgm is written by vision4pl itself (the bytes OpenCV writes).
+%
+%   @error existence_error(vision_image, Image) if Image is closed
+%   @error tskmstr(native(vision4pl, imwrite, Detail)) when File cannot
+%          be written (Detail names File and why)
+%   @error tskmstr(native(vision4pl, opencv, Detail)) when OpenCV
+%          refuses (no writer for the extension, ...)
 
 vision_image_write(Image, File) :-
     must_be(atomic, File),
-    (   vision_image_write_(Image, File)
-    ->  true
-    ;   throw(error(tskmstr(unwritable_image(File)), _))
-    ).
+    vision_image_write_(Image, File).
 
 %!  vision_image_close(+Image) is det.
 %
@@ -330,7 +341,8 @@ grab_(Source, _, _, _) :-
 %   the record holds), `worst` and `worst_z` (the feature that missed
 %   most and by how many deviations).
 %
-%   @error tskmstr(vision_failure(Message)) if OpenCV fails
+%   @error tskmstr(native(vision4pl, What, Detail)) if OpenCV fails
+%          (What = opencv) or memory runs out (What = memory)
 
 vision_blobs(Image, Blobs, Options) :-
     must_be(list, Options),
@@ -1119,14 +1131,8 @@ mean_sd_(Values, Mean, Sd) :-
 prolog:message(error(tskmstr(E), _)) -->
     vision_message_(E).
 
-vision_message_(unreadable_image(File)) -->
-    [ 'VISYS: cannot read an image from ~w'-[File] ].
-vision_message_(unwritable_image(File)) -->
-    [ 'VISYS: cannot write an image to ~w'-[File] ].
 vision_message_(camera_failed(Source, Camera)) -->
     [ 'VISYS: camera ~w gave no frame (source ~q)'-[Camera, Source] ].
-vision_message_(vision_failure(Message)) -->
-    [ 'VISYS: the image library failed: ~w'-[Message] ].
 vision_message_(no_object_in(Image)) -->
     [ 'VISYS: no object clear of the edge in ~p'-[Image] ].
 vision_message_(teach_holes_differ(Counts)) -->

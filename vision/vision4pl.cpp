@@ -1,110 +1,289 @@
 // Thin SWI-Prolog wrapper over the VISYS core (visys_core.hpp).
 //
-// Every predicate catches cv::Exception and std::exception and turns them
-// into error(tskmstr(vision_failure(Message)), _).  Arguments are checked
-// by vision.pl before they get here; the checks below only guard the C++.
-// Images are blobs of type vision_image with an explicit close.
+// Every predicate body runs inside tskmstr::native::guard (c_ext/
+// native_guard.hpp): whatever goes wrong below it, other than a bad
+// argument, reaches Prolog as error(tskmstr(native(vision4pl, What,
+// Detail)), _), What one of imread, imwrite (a file OpenCV cannot decode
+// or write), imgcodecs, videoio (the library cannot be loaded), opencv (a
+// cv::Exception), memory, exception, unknown.  Arguments are checked by
+// vision.pl before they get here; the checks below only guard the C++.
+// Images are blobs of type vision_image (OwnedBlob<Image>) with an
+// explicit close.
+//
+// Start-up: only OpenCV's core and imgproc are linked.  imgcodecs (which
+// pulls GDAL and some 240 libraries) and videoio are opened with dlopen
+// the first time an image file other than an 8-bit binary PGM is read or
+// written, or a camera is opened; the PGM frames of the simulated cell
+// are read and written here (the bytes OpenCV writes).
 #include "visys_core.hpp"
+
+#include "native_guard.hpp"
 
 #include <SWI-Stream.h>
 #include <SWI-Prolog.h>
-#include <opencv2/imgcodecs.hpp>
+#include <dlfcn.h>
+#include <opencv2/imgcodecs.hpp>   // declarations only: see lazy_ below
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include <opencv2/videoio.hpp>     // declarations only: see lazy_ below
 #include <opencv2/core/utils/logger.hpp>
 
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <exception>
+#include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
 using namespace visys;
+using tskmstr::native::failure;
 
 namespace {
 
 // ---- errors ----------------------------------------------------------
 
-int raise_failure(const char *msg)
+// The What of an OpenCV exception (the guard's classifier).
+const char *cv_what(const std::exception &e)
 {
-    term_t ex = PL_new_term_ref();
-    term_t what = PL_new_term_ref();
-    if (!PL_unify_term(what, PL_FUNCTOR_CHARS, "vision_failure", 1,
-                       PL_UTF8_CHARS, msg) ||
-        !PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2,
-                       PL_FUNCTOR_CHARS, "tskmstr", 1, PL_TERM, what,
-                       PL_VARIABLE))
-        return FALSE;
-    return PL_raise_exception(ex);
+    return dynamic_cast<const cv::Exception *>(&e) ? "opencv" : nullptr;
 }
-
-#define GUARD_BEGIN try {
-#define GUARD_END                                                   \
-    } catch (const cv::Exception &e) {                              \
-        return raise_failure(e.what());                             \
-    } catch (const std::bad_alloc &) {                              \
-        return PL_resource_error("memory");                         \
-    } catch (const std::exception &e) {                             \
-        return raise_failure(e.what());                             \
-    } catch (...) {                                                 \
-        return raise_failure("unknown C++ exception");              \
-    }
 
 // ---- the image blob --------------------------------------------------
 
-struct ImageRef {
-    cv::Mat *mat;
+// close frees the pixels at once (mat = cv::Mat()), the atom garbage
+// collector the rest.
+struct Image {
+    cv::Mat mat;
+    bool open = true;
 };
 
-int release_image(atom_t a)
+void describe_image(IOSTREAM *s, const Image &im)
 {
-    ImageRef *ref = *static_cast<ImageRef **>(PL_blob_data(a, nullptr,
-                                                           nullptr));
-    delete ref->mat;            // no PL_* calls here
-    delete ref;
-    return TRUE;
-}
-
-int write_image(IOSTREAM *s, atom_t a, int flags)
-{
-    (void)flags;
-    ImageRef *ref = *static_cast<ImageRef **>(PL_blob_data(a, nullptr,
-                                                           nullptr));
-    if (ref->mat)
-        Sfprintf(s, "<vision_image>(%p,%dx%d)", (void *)ref,
-                 ref->mat->cols, ref->mat->rows);
+    if (im.open)
+        Sfprintf(s, "%p,%dx%d", static_cast<const void *>(&im), im.mat.cols,
+                 im.mat.rows);
     else
-        Sfprintf(s, "<vision_image>(%p,closed)", (void *)ref);
-    return TRUE;
+        Sfprintf(s, "%p,closed", static_cast<const void *>(&im));
 }
 
-// The blob holds a copy of the ImageRef pointer; close frees the Mat at
-// once, the atom garbage collector frees the rest.
-PL_blob_t image_blob = {PL_BLOB_MAGIC, 0, "vision_image", release_image,
-                        nullptr, write_image, nullptr, nullptr, nullptr,
-                        0, {}, 0, 0, nullptr, 0};
+tskmstr::native::OwnedBlob<Image> image_blob("vision_image",
+                                             &describe_image);
 
-int unify_image(term_t t, cv::Mat &&m)
+bool unify_image(term_t t, cv::Mat &&m)
 {
-    ImageRef *ref = new ImageRef{new cv::Mat(std::move(m))};
-    if (PL_unify_blob(t, &ref, sizeof(ref), &image_blob))
-        return TRUE;
-    delete ref->mat;
-    delete ref;
-    return FALSE;
+    auto im = std::make_unique<Image>();
+    im->mat = std::move(m);
+    return image_blob.unify(t, std::move(im));
 }
 
-// The open image of t, or an error (type_error, existence_error).
-int get_image(term_t t, cv::Mat **m)
+// The pixels of the open image t, or an error (type_error,
+// existence_error).
+int get_image(term_t t, const cv::Mat **m)
 {
-    void *data;
-    PL_blob_t *type;
-    if (!PL_get_blob(t, &data, nullptr, &type) || type != &image_blob)
+    const Image *im = image_blob.get(t);
+    if (!im)
         return PL_type_error("vision_image", t);
-    ImageRef *ref = *static_cast<ImageRef **>(data);
-    if (!ref->mat)
+    if (!im->open)
         return PL_existence_error("vision_image", t);
-    *m = ref->mat;
+    *m = &im->mat;
     return TRUE;
+}
+
+// ---- OpenCV's imgcodecs and videoio, opened when first needed --------
+
+// The symbol Name of the OpenCV library Soname (What names it in a
+// failure), opened once and never closed.
+void *lazy_(const char *what, const char *soname, const char *name)
+{
+    void *h = dlopen(soname, RTLD_LAZY | RTLD_LOCAL);
+    if (!h)
+        throw failure(what, dlerror());
+    void *f = dlsym(h, name);
+    if (!f)
+        throw failure(what, dlerror());
+    return f;
+}
+
+// OpenCV's soname of module M: libopencv_M.so.406 for 4.6.x.
+std::string cv_soname(const char *m)
+{
+    char v[16];
+    std::snprintf(v, sizeof v, "%d%02d", CV_VERSION_MAJOR, CV_VERSION_MINOR);
+    return std::string("libopencv_") + m + ".so." + v;
+}
+
+// The Itanium C++ ABI names of the functions used (OpenCV 4,
+// std::__cxx11::string); a member function takes `this` first.
+const char IMREAD_[] =
+    "_ZN2cv6imreadERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEEi";
+const char IMWRITE_[] =
+    "_ZN2cv7imwriteERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE"
+    "RKNS_11_InputArrayERKSt6vectorIiSaIiEE";
+
+cv::Mat cv_imread(const std::string &file, int flags)
+{
+    static auto f = reinterpret_cast<decltype(&cv::imread)>(
+        lazy_("imgcodecs", cv_soname("imgcodecs").c_str(), IMREAD_));
+    return f(file, flags);
+}
+
+bool cv_imwrite(const std::string &file, const cv::Mat &m)
+{
+    using F = bool (*)(const std::string &, const cv::_InputArray &,
+                       const std::vector<int> &);
+    static auto f = reinterpret_cast<F>(
+        lazy_("imgcodecs", cv_soname("imgcodecs").c_str(), IMWRITE_));
+    return f(file, m, std::vector<int>());
+}
+
+// A cv::VideoCapture built and used through videoio's own functions.
+class Capture {
+public:
+    explicit Capture(int dev)
+    {
+        static auto make = sym_<void (*)(void *, int, int)>(
+            "_ZN2cv12VideoCaptureC1Eii");
+        make(store_, dev, cv::CAP_ANY);
+    }
+    ~Capture()
+    {
+        static auto drop = sym_<void (*)(void *)>(
+            "_ZN2cv12VideoCaptureD1Ev");
+        drop(store_);
+    }
+    Capture(const Capture &) = delete;
+    Capture &operator=(const Capture &) = delete;
+
+    bool is_opened()
+    {
+        static auto f = sym_<bool (*)(const void *)>(
+            "_ZNK2cv12VideoCapture8isOpenedEv");
+        return f(store_);
+    }
+    bool set(int prop, double v)
+    {
+        static auto f = sym_<bool (*)(void *, int, double)>(
+            "_ZN2cv12VideoCapture3setEid");
+        return f(store_, prop, v);
+    }
+    bool read(cv::Mat &m)
+    {
+        static auto f = sym_<bool (*)(void *, const cv::_OutputArray &)>(
+            "_ZN2cv12VideoCapture4readERKNS_12_OutputArrayE");
+        return f(store_, cv::_OutputArray(m));
+    }
+
+private:
+    template <class F>
+    static F sym_(const char *name)
+    {
+        return reinterpret_cast<F>(
+            lazy_("videoio", cv_soname("videoio").c_str(), name));
+    }
+    alignas(cv::VideoCapture) unsigned char store_[sizeof(cv::VideoCapture)];
+};
+
+// ---- 8-bit binary PGM, as OpenCV reads and writes it -----------------
+
+// The next header number of a PNM file (whitespace and # comments
+// before it), or -1.
+long pnm_number_(std::FILE *f)
+{
+    int c = std::fgetc(f);
+    for (;;) {
+        while (c != EOF && std::isspace(c))
+            c = std::fgetc(f);
+        if (c != '#')
+            break;
+        while (c != EOF && c != '\n' && c != '\r')
+            c = std::fgetc(f);
+    }
+    long n = 0;
+    int digits = 0;
+    while (c != EOF && std::isdigit(c) && digits < 9) {
+        n = n * 10 + (c - '0');
+        ++digits;
+        c = std::fgetc(f);
+    }
+    if (digits == 0 || !(c != EOF && std::isspace(c)))
+        return -1;               // the single whitespace after it is eaten
+    return n;
+}
+
+struct FileCloser {
+    void operator()(std::FILE *f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+// File's pixels when it is a well-formed P5 PGM with maxval 255 and no
+// bytes after the pixels; otherwise false (OpenCV reads it).
+bool read_pgm_(const char *file, cv::Mat &out)
+{
+    File f(std::fopen(file, "rb"));
+    if (!f || std::fgetc(f.get()) != 'P' || std::fgetc(f.get()) != '5')
+        return false;
+    long w = pnm_number_(f.get()), h = pnm_number_(f.get());
+    long maxval = pnm_number_(f.get());
+    if (w <= 0 || h <= 0 || maxval != 255 || w * h > (1L << 28))
+        return false;
+    cv::Mat m(int(h), int(w), CV_8UC1);
+    if (std::fread(m.data, 1, size_t(w * h), f.get()) != size_t(w * h) ||
+        std::fgetc(f.get()) != EOF)
+        return false;
+    out = std::move(m);
+    return true;
+}
+
+bool has_pgm_extension_(const std::string &file)
+{
+    size_t dot = file.rfind('.');
+    if (dot == std::string::npos || file.find('/', dot) != std::string::npos)
+        return false;
+    std::string ext = file.substr(dot + 1);
+    for (char &c : ext)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == "pgm";
+}
+
+// Write m as OpenCV's PxM encoder does (P5, no comment).
+void write_pgm_(const std::string &file, const cv::Mat &m)
+{
+    File f(std::fopen(file.c_str(), "wb"));
+    if (!f)
+        throw failure("imwrite", file + ": " + std::strerror(errno));
+    bool ok = std::fprintf(f.get(), "P5\n%d %d\n255\n", m.cols, m.rows) > 0;
+    for (int y = 0; ok && y < m.rows; ++y)
+        ok = std::fwrite(m.ptr(y), 1, size_t(m.cols), f.get()) ==
+             size_t(m.cols);
+    int err = errno;
+    if (std::fclose(f.release()) != 0 && ok) {
+        ok = false;
+        err = errno;
+    }
+    if (!ok)
+        throw failure("imwrite", file + ": " + std::strerror(err));
+}
+
+cv::Mat read_image(const char *file)
+{
+    cv::Mat m;
+    if (!read_pgm_(file, m))
+        m = cv_imread(file, cv::IMREAD_UNCHANGED);
+    if (m.empty())
+        throw failure("imread", std::string(file) +
+                                    ": not an image OpenCV can read");
+    return m;
+}
+
+void write_image(const std::string &file, const cv::Mat &m)
+{
+    if (has_pgm_extension_(file) && m.type() == CV_8UC1 && !m.empty())
+        write_pgm_(file, m);
+    else if (!cv_imwrite(file, m))
+        throw failure("imwrite", file + ": OpenCV could not write it");
 }
 
 // ---- term reading helpers -------------------------------------------
@@ -481,63 +660,60 @@ int unify_blob_features(term_t t, const Features &f, const Identification &id,
 foreign_t pl_render(term_t tw, term_t th, term_t tshapes, term_t tfg,
                     term_t tbg, term_t tnoise, term_t tseed, term_t timg)
 {
-    GUARD_BEGIN
-    int w, h, seed;
-    RenderOptions opt;
-    if (!PL_get_integer_ex(tw, &w) || !PL_get_integer_ex(th, &h) ||
-        !PL_get_integer_ex(tfg, &opt.foreground) ||
-        !PL_get_integer_ex(tbg, &opt.background) ||
-        !PL_get_float_ex(tnoise, &opt.noise) ||
-        !PL_get_integer_ex(tseed, &seed))
-        return FALSE;
-    opt.seed = uint32_t(seed);
-    std::vector<Shape> shapes;
-    if (!get_shapes(tshapes, shapes)) return FALSE;
-    return unify_image(timg, render(w, h, shapes, opt));
-    GUARD_END
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        int w, h, seed;
+        RenderOptions opt;
+        if (!PL_get_integer_ex(tw, &w) || !PL_get_integer_ex(th, &h) ||
+            !PL_get_integer_ex(tfg, &opt.foreground) ||
+            !PL_get_integer_ex(tbg, &opt.background) ||
+            !PL_get_float_ex(tnoise, &opt.noise) ||
+            !PL_get_integer_ex(tseed, &seed))
+            return FALSE;
+        opt.seed = uint32_t(seed);
+        std::vector<Shape> shapes;
+        if (!get_shapes(tshapes, shapes)) return FALSE;
+        return unify_image(timg, render(w, h, shapes, opt));
+    }, cv_what);
 }
 
-// vision_image_read_(+File, -Image): fails when OpenCV cannot read it
+// vision_image_read_(+File, -Image)
 foreign_t pl_image_read(term_t tfile, term_t timg)
 {
-    GUARD_BEGIN
-    char *file;
-    if (!PL_get_file_name(tfile, &file, PL_FILE_OSPATH))
-        return FALSE;
-    cv::Mat m = cv::imread(file, cv::IMREAD_UNCHANGED);
-    if (m.empty()) return FALSE;
-    return unify_image(timg, std::move(m));
-    GUARD_END
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        char *file;
+        if (!PL_get_file_name(tfile, &file, PL_FILE_OSPATH))
+            return FALSE;
+        return unify_image(timg, read_image(file));
+    }, cv_what);
 }
 
-// vision_image_write_(+Image, +File): fails when OpenCV cannot write it
+// vision_image_write_(+Image, +File)
 foreign_t pl_image_write(term_t timg, term_t tfile)
 {
-    GUARD_BEGIN
-    cv::Mat *m;
-    char *file;
-    if (!get_image(timg, &m) ||
-        !PL_get_file_name(tfile, &file, PL_FILE_OSPATH))
-        return FALSE;
-    return cv::imwrite(file, *m) ? TRUE : FALSE;
-    GUARD_END
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        const cv::Mat *m;
+        char *file;
+        if (!get_image(timg, &m) ||
+            !PL_get_file_name(tfile, &file, PL_FILE_OSPATH))
+            return FALSE;
+        write_image(file, *m);
+        return TRUE;
+    }, cv_what);
 }
 
 foreign_t pl_image_close(term_t timg)
 {
-    void *data;
-    PL_blob_t *type;
-    if (!PL_get_blob(timg, &data, nullptr, &type) || type != &image_blob)
+    Image *im = image_blob.get(timg);
+    if (!im)
         return PL_type_error("vision_image", timg);
-    ImageRef *ref = *static_cast<ImageRef **>(data);
-    delete ref->mat;
-    ref->mat = nullptr;
+    im->mat = cv::Mat();
+    im->open = false;
     return TRUE;
 }
 
 foreign_t pl_image_size(term_t timg, term_t tw, term_t th)
 {
-    cv::Mat *m;
+    const cv::Mat *m;
     if (!get_image(timg, &m)) return FALSE;
     return PL_unify_integer(tw, m->cols) && PL_unify_integer(th, m->rows);
 }
@@ -545,56 +721,63 @@ foreign_t pl_image_size(term_t timg, term_t tw, term_t th)
 // vision_capture_(+Device, +ExposureMs, -Image): fails when no frame
 foreign_t pl_capture(term_t tdev, term_t texp, term_t timg)
 {
-    GUARD_BEGIN
-    int dev;
-    double exposure;
-    if (!PL_get_integer_ex(tdev, &dev) || !PL_get_float_ex(texp, &exposure))
-        return FALSE;
-    // a missing camera is an ordinary failure here: keep OpenCV's
-    // backend warnings off the terminal while opening it
-    auto level = cv::utils::logging::setLogLevel(
-        cv::utils::logging::LOG_LEVEL_SILENT);
-    cv::VideoCapture cap(dev);
-    cv::utils::logging::setLogLevel(level);
-    if (!cap.isOpened()) return FALSE;
-    cap.set(cv::CAP_PROP_EXPOSURE, exposure);
-    cv::Mat frame;
-    bool ok = cap.read(frame);
-    cap.release();
-    if (!ok || frame.empty()) return FALSE;
-    return unify_image(timg, std::move(frame));
-    GUARD_END
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        int dev;
+        double exposure;
+        if (!PL_get_integer_ex(tdev, &dev) ||
+            !PL_get_float_ex(texp, &exposure))
+            return FALSE;
+        // a missing camera is an ordinary failure here: keep OpenCV's
+        // backend warnings off the terminal while opening it
+        auto level = cv::utils::logging::setLogLevel(
+            cv::utils::logging::LOG_LEVEL_SILENT);
+        std::unique_ptr<Capture> cap;
+        try {
+            cap = std::make_unique<Capture>(dev);
+        } catch (...) {
+            cv::utils::logging::setLogLevel(level);
+            throw;
+        }
+        cv::utils::logging::setLogLevel(level);
+        if (!cap->is_opened()) return FALSE;
+        cap->set(cv::CAP_PROP_EXPOSURE, exposure);
+        cv::Mat frame;
+        bool ok = cap->read(frame);
+        cap.reset();
+        if (!ok || frame.empty()) return FALSE;
+        return unify_image(timg, std::move(frame));
+    }, cv_what);
 }
 
 // vision_analyse_(+Image, +Params, +Library, +HaveLibrary, -Blobs)
 foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
                      term_t tblobs)
 {
-    GUARD_BEGIN
-    cv::Mat *m;
-    PrepareOptions prep;
-    DescribeOptions desc;
-    MethodParams mp;
-    std::vector<ShapeRecord> lib;
-    std::vector<atom_t> names;
-    IdentifyOptions idopt;
-    int have;
-    if (!get_image(timg, &m) ||
-        !get_params(tparams, prep, desc, mp, &idopt) ||
-        !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have))
-        return FALSE;
-    Result res = analyse(*m, prep, desc, lib, idopt);
-    if (PL_handle_signals() < 0) return FALSE;
-    ListBuilder out(tblobs);
-    for (size_t i = 0; i < res.features.size(); ++i) {
-        if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
-        if (!out.next() ||
-            !unify_blob_features(out.head, res.features[i], res.ids[i], mp,
-                                 have != 0, names))
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        const cv::Mat *m;
+        PrepareOptions prep;
+        DescribeOptions desc;
+        MethodParams mp;
+        std::vector<ShapeRecord> lib;
+        std::vector<atom_t> names;
+        IdentifyOptions idopt;
+        int have;
+        if (!get_image(timg, &m) ||
+            !get_params(tparams, prep, desc, mp, &idopt) ||
+            !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have))
             return FALSE;
-    }
-    return out.close();
-    GUARD_END
+        Result res = analyse(*m, prep, desc, lib, idopt);
+        if (PL_handle_signals() < 0) return FALSE;
+        ListBuilder out(tblobs);
+        for (size_t i = 0; i < res.features.size(); ++i) {
+            if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
+            if (!out.next() ||
+                !unify_blob_features(out.head, res.features[i], res.ids[i], mp,
+                                     have != 0, names))
+                return FALSE;
+        }
+        return out.close();
+    }, cv_what);
 }
 
 int get_number(term_t t, double *v) { return PL_get_float_ex(t, v); }
@@ -621,48 +804,48 @@ int get_number_list(term_t list, std::vector<T> &out)
 foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
                    term_t tview, term_t tlib, term_t thave, term_t tblobs)
 {
-    GUARD_BEGIN
-    cv::Mat *m;
-    PrepareOptions prep;
-    DescribeOptions desc;
-    MethodParams mp;
-    IdentifyOptions idopt;
-    std::vector<ShapeRecord> lib;
-    std::vector<atom_t> names;
-    ViewOptions vo;
-    int bil, blur, seed, have;
-    term_t tjit = PL_new_term_ref(), tbil = PL_new_term_ref(),
-           tnoise = PL_new_term_ref(), tblur = PL_new_term_ref(),
-           tseed = PL_new_term_ref();
-    if (!PL_is_functor(tview, FUNCTOR_view5))
-        return PL_type_error("vision_view_options", tview);
-    if (!PL_get_arg(1, tview, tjit) || !PL_get_arg(2, tview, tbil) ||
-        !PL_get_arg(3, tview, tnoise) || !PL_get_arg(4, tview, tblur) ||
-        !PL_get_arg(5, tview, tseed))
-        return FALSE;
-    if (!get_image(timg, &m) ||
-        !get_params(tparams, prep, desc, mp, &idopt) ||
-        !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have) ||
-        !PL_get_bool_ex(tbil, &bil) || !PL_get_float_ex(tnoise, &vo.noise) ||
-        !PL_get_bool_ex(tblur, &blur) || !PL_get_integer_ex(tseed, &seed))
-        return FALSE;
-    vo.bilinear = bil != 0;
-    vo.blur = blur != 0;
-    vo.seed = uint32_t(seed);
-    if (!get_number_list(tangles, vo.angles) ||
-        !get_number_list(tjit, vo.jitters))
-        return FALSE;
-    std::vector<Features> fs = views(*m, prep, desc, vo);
-    if (PL_handle_signals() < 0) return FALSE;
-    ListBuilder out(tblobs);
-    for (const Features &f : fs) {
-        Identification id = identify(f, lib, idopt);
-        if (!out.next() ||
-            !unify_blob_features(out.head, f, id, mp, have != 0, names))
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        const cv::Mat *m;
+        PrepareOptions prep;
+        DescribeOptions desc;
+        MethodParams mp;
+        IdentifyOptions idopt;
+        std::vector<ShapeRecord> lib;
+        std::vector<atom_t> names;
+        ViewOptions vo;
+        int bil, blur, seed, have;
+        term_t tjit = PL_new_term_ref(), tbil = PL_new_term_ref(),
+               tnoise = PL_new_term_ref(), tblur = PL_new_term_ref(),
+               tseed = PL_new_term_ref();
+        if (!PL_is_functor(tview, FUNCTOR_view5))
+            return PL_type_error("vision_view_options", tview);
+        if (!PL_get_arg(1, tview, tjit) || !PL_get_arg(2, tview, tbil) ||
+            !PL_get_arg(3, tview, tnoise) || !PL_get_arg(4, tview, tblur) ||
+            !PL_get_arg(5, tview, tseed))
             return FALSE;
-    }
-    return out.close();
-    GUARD_END
+        if (!get_image(timg, &m) ||
+            !get_params(tparams, prep, desc, mp, &idopt) ||
+            !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have) ||
+            !PL_get_bool_ex(tbil, &bil) || !PL_get_float_ex(tnoise, &vo.noise) ||
+            !PL_get_bool_ex(tblur, &blur) || !PL_get_integer_ex(tseed, &seed))
+            return FALSE;
+        vo.bilinear = bil != 0;
+        vo.blur = blur != 0;
+        vo.seed = uint32_t(seed);
+        if (!get_number_list(tangles, vo.angles) ||
+            !get_number_list(tjit, vo.jitters))
+            return FALSE;
+        std::vector<Features> fs = views(*m, prep, desc, vo);
+        if (PL_handle_signals() < 0) return FALSE;
+        ListBuilder out(tblobs);
+        for (const Features &f : fs) {
+            Identification id = identify(f, lib, idopt);
+            if (!out.next() ||
+                !unify_blob_features(out.head, f, id, mp, have != 0, names))
+                return FALSE;
+        }
+        return out.close();
+    }, cv_what);
 }
 
 // vision_turn_(+Image, +Deg, +Bilinear, -Out): Image turned Deg degrees
@@ -670,41 +853,41 @@ foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
 // the edge pixels repeated outside; right angles exactly (cv::rotate).
 foreign_t pl_turn(term_t timg, term_t tdeg, term_t tbil, term_t tout)
 {
-    GUARD_BEGIN
-    cv::Mat *m;
-    double deg;
-    int bil;
-    if (!get_image(timg, &m) || !PL_get_float_ex(tdeg, &deg) ||
-        !PL_get_bool_ex(tbil, &bil))
-        return FALSE;
-    double q = std::fmod(std::fmod(deg, 360.0) + 360.0, 360.0);
-    cv::Mat out;
-    if (std::fabs(q) < 1e-9 || std::fabs(q - 360) < 1e-9)
-        out = m->clone();
-    else if (std::fabs(q - 90) < 1e-9)
-        cv::rotate(*m, out, cv::ROTATE_90_CLOCKWISE);
-    else if (std::fabs(q - 180) < 1e-9)
-        cv::rotate(*m, out, cv::ROTATE_180);
-    else if (std::fabs(q - 270) < 1e-9)
-        cv::rotate(*m, out, cv::ROTATE_90_COUNTERCLOCKWISE);
-    else {
-        const double a = deg * M_PI / 180.0;
-        const int w = m->cols, h = m->rows;
-        const int W = int(std::ceil(std::fabs(w * std::cos(a)) +
-                                    std::fabs(h * std::sin(a))));
-        const int H = int(std::ceil(std::fabs(w * std::sin(a)) +
-                                    std::fabs(h * std::cos(a))));
-        cv::Mat r = cv::getRotationMatrix2D(
-            cv::Point2f(float((w - 1) / 2.0), float((h - 1) / 2.0)),
-                                            -deg, 1.0);
-        r.at<double>(0, 2) += (W - w) / 2.0;
-        r.at<double>(1, 2) += (H - h) / 2.0;
-        cv::warpAffine(*m, out, r, {W, H},
-                       bil ? cv::INTER_LINEAR : cv::INTER_NEAREST,
-                       cv::BORDER_REPLICATE);
-    }
-    return unify_image(tout, std::move(out));
-    GUARD_END
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        const cv::Mat *m;
+        double deg;
+        int bil;
+        if (!get_image(timg, &m) || !PL_get_float_ex(tdeg, &deg) ||
+            !PL_get_bool_ex(tbil, &bil))
+            return FALSE;
+        double q = std::fmod(std::fmod(deg, 360.0) + 360.0, 360.0);
+        cv::Mat out;
+        if (std::fabs(q) < 1e-9 || std::fabs(q - 360) < 1e-9)
+            out = m->clone();
+        else if (std::fabs(q - 90) < 1e-9)
+            cv::rotate(*m, out, cv::ROTATE_90_CLOCKWISE);
+        else if (std::fabs(q - 180) < 1e-9)
+            cv::rotate(*m, out, cv::ROTATE_180);
+        else if (std::fabs(q - 270) < 1e-9)
+            cv::rotate(*m, out, cv::ROTATE_90_COUNTERCLOCKWISE);
+        else {
+            const double a = deg * M_PI / 180.0;
+            const int w = m->cols, h = m->rows;
+            const int W = int(std::ceil(std::fabs(w * std::cos(a)) +
+                                        std::fabs(h * std::sin(a))));
+            const int H = int(std::ceil(std::fabs(w * std::sin(a)) +
+                                        std::fabs(h * std::cos(a))));
+            cv::Mat r = cv::getRotationMatrix2D(
+                cv::Point2f(float((w - 1) / 2.0), float((h - 1) / 2.0)),
+                                                -deg, 1.0);
+            r.at<double>(0, 2) += (W - w) / 2.0;
+            r.at<double>(1, 2) += (H - h) / 2.0;
+            cv::warpAffine(*m, out, r, {W, H},
+                           bil ? cv::INTER_LINEAR : cv::INTER_NEAREST,
+                           cv::BORDER_REPLICATE);
+        }
+        return unify_image(tout, std::move(out));
+    }, cv_what);
 }
 
 // vision_reference_(+Image, +Params, -Objects): OpenCV's own view of the
@@ -719,99 +902,99 @@ foreign_t pl_turn(term_t timg, term_t tdeg, term_t tbil, term_t tout)
 // Chain [Nx, Ny, Nd] the steps along the outer and hole contours.
 foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
 {
-    GUARD_BEGIN
-    cv::Mat *m;
-    PrepareOptions prep;
-    DescribeOptions desc;
-    MethodParams mp;
-    if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp))
-        return FALSE;
-    cv::Mat bin = prepare(*m, prep);
-    cv::Mat labels, stats, cents;
-    int n = cv::connectedComponentsWithStats(bin, labels, stats, cents, 8,
-                                             CV_32S);
-    cv::Mat bg = 255 - bin, glabels, gstats, gcents;
-    cv::connectedComponentsWithStats(bg, glabels, gstats, gcents, 4, CV_32S);
-    auto inner = [&](int g) {           // a background part off the edge
-        return g > 0 && gstats.at<int>(g, cv::CC_STAT_LEFT) > 0 &&
-               gstats.at<int>(g, cv::CC_STAT_TOP) > 0 &&
-               gstats.at<int>(g, cv::CC_STAT_LEFT) +
-                       gstats.at<int>(g, cv::CC_STAT_WIDTH) < bin.cols &&
-               gstats.at<int>(g, cv::CC_STAT_TOP) +
-                       gstats.at<int>(g, cv::CC_STAT_HEIGHT) < bin.rows;
-    };
-    std::vector<int> holes(n, 0);
-    std::vector<std::vector<int>> hole_parts(n);    // background labels
-    std::vector<cv::Vec3d> chain(n, cv::Vec3d(0, 0, 0));   // Nx, Ny, Nd
-    auto count_steps = [&](const std::vector<cv::Point> &c, int lbl) {
-        if (c.size() < 2) return;
-        for (size_t k = 0; k < c.size(); ++k) {
-            cv::Point d = c[(k + 1) % c.size()] - c[k];
-            if (d.x != 0 && d.y != 0) chain[lbl][2] += 1;
-            else if (d.x != 0) chain[lbl][0] += 1;
-            else if (d.y != 0) chain[lbl][1] += 1;
-        }
-    };
-    std::vector<std::vector<cv::Point>> contours;
-    std::vector<cv::Vec4i> hier;
-    cv::findContours(bin.clone(), contours, hier, cv::RETR_CCOMP,
-                     cv::CHAIN_APPROX_NONE);
-    const int ex[4] = {1, 0, -1, 0}, ey[4] = {0, 1, 0, -1};
-    for (size_t i = 0; i < contours.size(); ++i) {
-        if (hier[i][3] >= 0 || contours[i].empty()) continue;   // a hole
-        cv::Point p = contours[i][0];
-        int lbl = labels.at<int>(p.y, p.x);
-        count_steps(contours[i], lbl);
-        for (int c = hier[i][2]; c >= 0; c = hier[c][0]) {
-            ++holes[lbl];
-            count_steps(contours[c], lbl);
-            cv::Point q = contours[c][0];
-            int g = -1;
-            for (int k = 0; k < 4 && g < 0; ++k) {
-                int x = q.x + ex[k], y = q.y + ey[k];
-                if (x >= 0 && y >= 0 && x < bin.cols && y < bin.rows &&
-                    inner(glabels.at<int>(y, x)))
-                    g = glabels.at<int>(y, x);
+    return tskmstr::native::guard("vision4pl", [&]() -> bool {
+        const cv::Mat *m;
+        PrepareOptions prep;
+        DescribeOptions desc;
+        MethodParams mp;
+        if (!get_image(timg, &m) || !get_params(tparams, prep, desc, mp))
+            return FALSE;
+        cv::Mat bin = prepare(*m, prep);
+        cv::Mat labels, stats, cents;
+        int n = cv::connectedComponentsWithStats(bin, labels, stats, cents, 8,
+                                                 CV_32S);
+        cv::Mat bg = 255 - bin, glabels, gstats, gcents;
+        cv::connectedComponentsWithStats(bg, glabels, gstats, gcents, 4, CV_32S);
+        auto inner = [&](int g) {           // a background part off the edge
+            return g > 0 && gstats.at<int>(g, cv::CC_STAT_LEFT) > 0 &&
+                   gstats.at<int>(g, cv::CC_STAT_TOP) > 0 &&
+                   gstats.at<int>(g, cv::CC_STAT_LEFT) +
+                           gstats.at<int>(g, cv::CC_STAT_WIDTH) < bin.cols &&
+                   gstats.at<int>(g, cv::CC_STAT_TOP) +
+                           gstats.at<int>(g, cv::CC_STAT_HEIGHT) < bin.rows;
+        };
+        std::vector<int> holes(n, 0);
+        std::vector<std::vector<int>> hole_parts(n);    // background labels
+        std::vector<cv::Vec3d> chain(n, cv::Vec3d(0, 0, 0));   // Nx, Ny, Nd
+        auto count_steps = [&](const std::vector<cv::Point> &c, int lbl) {
+            if (c.size() < 2) return;
+            for (size_t k = 0; k < c.size(); ++k) {
+                cv::Point d = c[(k + 1) % c.size()] - c[k];
+                if (d.x != 0 && d.y != 0) chain[lbl][2] += 1;
+                else if (d.x != 0) chain[lbl][0] += 1;
+                else if (d.y != 0) chain[lbl][1] += 1;
             }
-            hole_parts[lbl].push_back(g);
+        };
+        std::vector<std::vector<cv::Point>> contours;
+        std::vector<cv::Vec4i> hier;
+        cv::findContours(bin.clone(), contours, hier, cv::RETR_CCOMP,
+                         cv::CHAIN_APPROX_NONE);
+        const int ex[4] = {1, 0, -1, 0}, ey[4] = {0, 1, 0, -1};
+        for (size_t i = 0; i < contours.size(); ++i) {
+            if (hier[i][3] >= 0 || contours[i].empty()) continue;   // a hole
+            cv::Point p = contours[i][0];
+            int lbl = labels.at<int>(p.y, p.x);
+            count_steps(contours[i], lbl);
+            for (int c = hier[i][2]; c >= 0; c = hier[c][0]) {
+                ++holes[lbl];
+                count_steps(contours[c], lbl);
+                cv::Point q = contours[c][0];
+                int g = -1;
+                for (int k = 0; k < 4 && g < 0; ++k) {
+                    int x = q.x + ex[k], y = q.y + ey[k];
+                    if (x >= 0 && y >= 0 && x < bin.cols && y < bin.rows &&
+                        inner(glabels.at<int>(y, x)))
+                        g = glabels.at<int>(y, x);
+                }
+                hole_parts[lbl].push_back(g);
+            }
         }
-    }
-    ListBuilder out(tobjs);
-    for (int i = 1; i < n; ++i) {
-        if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
-        cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT),
-                     stats.at<int>(i, cv::CC_STAT_TOP),
-                     stats.at<int>(i, cv::CC_STAT_WIDTH),
-                     stats.at<int>(i, cv::CC_STAT_HEIGHT));
-        cv::Mat mask = labels(box) == i;
-        cv::Moments mo = cv::moments(mask, true);
-        term_t mt = PL_new_term_ref(), ht = PL_new_term_ref(),
-               ct = PL_new_term_ref();
-        if (!float_list(ct, {chain[i][0], chain[i][1], chain[i][2]}))
-            return FALSE;
-        if (!float_list(mt, {mo.mu20, mo.mu02, mo.mu11, mo.mu30, mo.mu21,
-                             mo.mu12, mo.mu03}))
-            return FALSE;
-        ListBuilder hb(ht);
-        for (int g : hole_parts[i]) {
-            double a = g < 0 ? 0.0 : gstats.at<int>(g, cv::CC_STAT_AREA);
-            double hx = g < 0 ? -1.0 : gcents.at<double>(g, 0);
-            double hy = g < 0 ? -1.0 : gcents.at<double>(g, 1);
-            if (!hb.next() ||
-                !PL_unify_term(hb.head, PL_FUNCTOR_CHARS, "hole", 3,
-                               PL_FLOAT, a, PL_FLOAT, hx, PL_FLOAT, hy))
+        ListBuilder out(tobjs);
+        for (int i = 1; i < n; ++i) {
+            if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
+            cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT),
+                         stats.at<int>(i, cv::CC_STAT_TOP),
+                         stats.at<int>(i, cv::CC_STAT_WIDTH),
+                         stats.at<int>(i, cv::CC_STAT_HEIGHT));
+            cv::Mat mask = labels(box) == i;
+            cv::Moments mo = cv::moments(mask, true);
+            term_t mt = PL_new_term_ref(), ht = PL_new_term_ref(),
+                   ct = PL_new_term_ref();
+            if (!float_list(ct, {chain[i][0], chain[i][1], chain[i][2]}))
+                return FALSE;
+            if (!float_list(mt, {mo.mu20, mo.mu02, mo.mu11, mo.mu30, mo.mu21,
+                                 mo.mu12, mo.mu03}))
+                return FALSE;
+            ListBuilder hb(ht);
+            for (int g : hole_parts[i]) {
+                double a = g < 0 ? 0.0 : gstats.at<int>(g, cv::CC_STAT_AREA);
+                double hx = g < 0 ? -1.0 : gcents.at<double>(g, 0);
+                double hy = g < 0 ? -1.0 : gcents.at<double>(g, 1);
+                if (!hb.next() ||
+                    !PL_unify_term(hb.head, PL_FUNCTOR_CHARS, "hole", 3,
+                                   PL_FLOAT, a, PL_FLOAT, hx, PL_FLOAT, hy))
+                    return FALSE;
+            }
+            if (!hb.close() || !out.next() ||
+                !PL_unify_term(out.head, PL_FUNCTOR_CHARS, "ref", 7, PL_INT,
+                               stats.at<int>(i, cv::CC_STAT_AREA), PL_FLOAT,
+                               cents.at<double>(i, 0), PL_FLOAT,
+                               cents.at<double>(i, 1), PL_INT, holes[i],
+                               PL_TERM, mt, PL_TERM, ht, PL_TERM, ct))
                 return FALSE;
         }
-        if (!hb.close() || !out.next() ||
-            !PL_unify_term(out.head, PL_FUNCTOR_CHARS, "ref", 7, PL_INT,
-                           stats.at<int>(i, cv::CC_STAT_AREA), PL_FLOAT,
-                           cents.at<double>(i, 0), PL_FLOAT,
-                           cents.at<double>(i, 1), PL_INT, holes[i],
-                           PL_TERM, mt, PL_TERM, ht, PL_TERM, ct))
-            return FALSE;
-    }
-    return out.close();
-    GUARD_END
+        return out.close();
+    }, cv_what);
 }
 
 } // namespace
