@@ -831,11 +831,14 @@ teach_hole_fractions_(_, 0, []) :-
 teach_hole_fractions_(Blobs, Holes, [hole_fractions(MSs)]) :-
     (   maplist([B, Fs]>>blob_hole_fractions_(B, Fs), Blobs, Fss)
     ->  numlist(1, Holes, Is),
-        maplist([I, M-Sd]>>( maplist(nth1(I), Fss, Vs),
-                             mean_sd_(Vs, M, Sd) ),
-                Is, MSs)
+        maplist(hole_fraction_spread_(Fss), Is, MSs)
     ;   MSs = []
     ).
+
+% The mean and deviation of the I-th hole's fraction over the shots.
+hole_fraction_spread_(Fss, I, M-Sd) :-
+    maplist(nth1(I), Fss, Vs),
+    mean_sd_(Vs, M, Sd).
 
 blob_hole_fractions_(B, Fs) :-
     get_dict(hole_list, B, Hs),

@@ -749,34 +749,56 @@ foreign_t pl_capture(term_t tdev, term_t texp, term_t timg)
     }, cv_what);
 }
 
+// What vision_analyse_ and vision_views_ read: +Image, +Params,
+// +Library, +HaveLibrary.
+struct Analysis {
+    const cv::Mat *image = nullptr;
+    PrepareOptions prep;
+    DescribeOptions desc;
+    MethodParams mp;
+    IdentifyOptions idopt;
+    std::vector<ShapeRecord> lib;
+    std::vector<atom_t> names;
+    int have = 0;
+};
+
+int get_analysis(term_t timg, term_t tparams, term_t tlib, term_t thave,
+                 Analysis &a)
+{
+    return get_image(timg, &a.image) &&
+           get_params(tparams, a.prep, a.desc, a.mp, &a.idopt) &&
+           get_library(tlib, a.lib, a.names) &&
+           PL_get_bool_ex(thave, &a.have);
+}
+
+// One blob dict's pairs per object of fs, identified against a.lib.
+int unify_blobs(term_t tblobs, const Analysis &a,
+                const std::vector<Features> &fs,
+                const std::vector<Identification> *ids)
+{
+    if (PL_handle_signals() < 0) return FALSE;
+    ListBuilder out(tblobs);
+    for (size_t i = 0; i < fs.size(); ++i) {
+        if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
+        Identification id = ids ? (*ids)[i] : identify(fs[i], a.lib, a.idopt);
+        if (!out.next() ||
+            !unify_blob_features(out.head, fs[i], id, a.mp, a.have != 0,
+                                 a.names))
+            return FALSE;
+    }
+    return out.close();
+}
+
 // vision_analyse_(+Image, +Params, +Library, +HaveLibrary, -Blobs)
 foreign_t pl_analyse(term_t timg, term_t tparams, term_t tlib, term_t thave,
                      term_t tblobs)
 {
     return tskmstr::native::guard("vision4pl", [&]() -> bool {
-        const cv::Mat *m;
-        PrepareOptions prep;
-        DescribeOptions desc;
-        MethodParams mp;
-        std::vector<ShapeRecord> lib;
-        std::vector<atom_t> names;
-        IdentifyOptions idopt;
-        int have;
-        if (!get_image(timg, &m) ||
-            !get_params(tparams, prep, desc, mp, &idopt) ||
-            !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have))
+        Analysis a;
+        if (!get_analysis(timg, tparams, tlib, thave, a))
             return FALSE;
-        Result res = analyse(*m, prep, desc, lib, idopt);
-        if (PL_handle_signals() < 0) return FALSE;
-        ListBuilder out(tblobs);
-        for (size_t i = 0; i < res.features.size(); ++i) {
-            if ((i & 255) == 255 && PL_handle_signals() < 0) return FALSE;
-            if (!out.next() ||
-                !unify_blob_features(out.head, res.features[i], res.ids[i], mp,
-                                     have != 0, names))
-                return FALSE;
-        }
-        return out.close();
+        Result res = analyse(*a.image, a.prep, a.desc, a.lib, a.idopt);
+        return unify_blobs(tblobs, a, res.features, &res.ids);
     }, cv_what);
 }
 
@@ -805,15 +827,9 @@ foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
                    term_t tview, term_t tlib, term_t thave, term_t tblobs)
 {
     return tskmstr::native::guard("vision4pl", [&]() -> bool {
-        const cv::Mat *m;
-        PrepareOptions prep;
-        DescribeOptions desc;
-        MethodParams mp;
-        IdentifyOptions idopt;
-        std::vector<ShapeRecord> lib;
-        std::vector<atom_t> names;
+        Analysis a;
         ViewOptions vo;
-        int bil, blur, seed, have;
+        int bil, blur, seed;
         term_t tjit = PL_new_term_ref(), tbil = PL_new_term_ref(),
                tnoise = PL_new_term_ref(), tblur = PL_new_term_ref(),
                tseed = PL_new_term_ref();
@@ -823,10 +839,9 @@ foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
             !PL_get_arg(3, tview, tnoise) || !PL_get_arg(4, tview, tblur) ||
             !PL_get_arg(5, tview, tseed))
             return FALSE;
-        if (!get_image(timg, &m) ||
-            !get_params(tparams, prep, desc, mp, &idopt) ||
-            !get_library(tlib, lib, names) || !PL_get_bool_ex(thave, &have) ||
-            !PL_get_bool_ex(tbil, &bil) || !PL_get_float_ex(tnoise, &vo.noise) ||
+        if (!get_analysis(timg, tparams, tlib, thave, a) ||
+            !PL_get_bool_ex(tbil, &bil) ||
+            !PL_get_float_ex(tnoise, &vo.noise) ||
             !PL_get_bool_ex(tblur, &blur) || !PL_get_integer_ex(tseed, &seed))
             return FALSE;
         vo.bilinear = bil != 0;
@@ -835,16 +850,8 @@ foreign_t pl_views(term_t timg, term_t tparams, term_t tangles,
         if (!get_number_list(tangles, vo.angles) ||
             !get_number_list(tjit, vo.jitters))
             return FALSE;
-        std::vector<Features> fs = views(*m, prep, desc, vo);
-        if (PL_handle_signals() < 0) return FALSE;
-        ListBuilder out(tblobs);
-        for (const Features &f : fs) {
-            Identification id = identify(f, lib, idopt);
-            if (!out.next() ||
-                !unify_blob_features(out.head, f, id, mp, have != 0, names))
-                return FALSE;
-        }
-        return out.close();
+        std::vector<Features> fs = views(*a.image, a.prep, a.desc, vo);
+        return unify_blobs(tblobs, a, fs, nullptr);
     }, cv_what);
 }
 
@@ -914,7 +921,8 @@ foreign_t pl_reference(term_t timg, term_t tparams, term_t tobjs)
         int n = cv::connectedComponentsWithStats(bin, labels, stats, cents, 8,
                                                  CV_32S);
         cv::Mat bg = 255 - bin, glabels, gstats, gcents;
-        cv::connectedComponentsWithStats(bg, glabels, gstats, gcents, 4, CV_32S);
+        cv::connectedComponentsWithStats(bg, glabels, gstats, gcents, 4,
+                                         CV_32S);
         auto inner = [&](int g) {           // a background part off the edge
             return g > 0 && gstats.at<int>(g, cv::CC_STAT_LEFT) > 0 &&
                    gstats.at<int>(g, cv::CC_STAT_TOP) > 0 &&
