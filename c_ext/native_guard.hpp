@@ -28,8 +28,9 @@
 //     }
 //     ... guard("vision4pl", [&] { ... }, cv_what);
 //
-// A library that has a guard of its own (vision/vision4pl.cpp's
-// GUARD_BEGIN/GUARD_END and raise_failure()) adopts this one so:
+// A library that has a guard of its own adopts this one so (as
+// vision/vision4pl.cpp did, which had GUARD_BEGIN/GUARD_END and
+// raise_failure()):
 //   1. its .mk does `include c_ext/native.mk`, adds $(NATIVE_GUARD) to the
 //      library's prerequisites and -Ic_ext to its flags;
 //   2. each body becomes `return guard("vision4pl", [&]() -> bool {...},
