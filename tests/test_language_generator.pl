@@ -45,8 +45,8 @@ test(duplicate_rule, Ps == [problem(3, duplicate_rule('A'))]) :-
     problems_("S ::= A \".\"\nA ::= verb\nA ::= noun\n", Ps).
 
 test(bnf_syntax_error_has_its_line,
-     error(syntax_error(bnf(2, unknown_literal(';'))), _)) :-
-    bnf_parse("S ::= A \".\"\nA ::= \";\"\n", _).
+     error(syntax_error(bnf(2, unknown_literal('!'))), _)) :-
+    bnf_parse("S ::= A \".\"\nA ::= \"!\"\n", _).
 
 % 5.3.4: COM-VERB-PHR -> COM-VERB-EXP CONN COM-VERB-PHR | COM-VERB-EXP
 % parses COM-VERB-EXP once, then a sub-rule chooses.
@@ -74,6 +74,32 @@ test(dual_terminal_checks_the_class,
      Cs =@= [ (s_v(v1(verb(A))) --> [t(dual(A, B), _)], {memberchk(verb, B)}) ]) :-
     bnf_parse("V ::= dual:verb\n", G),
     bnf_clauses(G, [], Cs).
+
+% Labels name the constructors: a reordered alternative keeps its name.
+test(labels_name_the_constructors,
+     Cs =@= [ (s_p(A) --> s_e(B), s_p__1(B, A)),
+              (s_p__1(C, one(C)) --> []),
+              (s_p__1(D, more(D, E, F)) --> s_c(E), s_p(F)) ]) :-
+    bnf_parse("P ::= E @one | E C P @more\n", G),
+    bnf_clauses(G, [factored(true)], Cs).
+
+test(alternatives_of_one_rule_may_share_a_label,
+     Cs =@= [ (s_v(word(verb(A))) --> [t(verb(A), _)]),
+              (s_v(word(verb(B))) --> [t(dual(B, C), _)],
+                                      {memberchk(verb, C)}) ]) :-
+    bnf_parse("V ::= verb @word | dual:verb @word\n", G),
+    bnf_clauses(G, [], Cs).
+
+test(every_alternative_needs_a_label_once_one_has,
+     Ps == [problem(2, missing_label('A'))]) :-
+    problems_("S ::= A \".\" @s\nA ::= verb\n  | noun @a\n", Ps).
+
+test(a_label_belongs_to_one_rule, Ps == [problem(2, shared_label(x))]) :-
+    problems_("S ::= A \".\" @x\nA ::= verb @x\n", Ps).
+
+test(a_label_is_a_lower_case_word,
+     error(syntax_error(bnf(1, bad_label)), _)) :-
+    bnf_parse("S ::= verb @Big\n", _).
 
 test(command_line_reports_file_and_line, Status-Found-Written == 1-true-false) :-
     tmp_file_stream(text, File, S),

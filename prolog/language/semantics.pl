@@ -11,13 +11,18 @@
           [ sentence_templates/2,      % +Text, -Templates
             sentence_templates/3,      % +Text, -Templates, +Options
             tree_templates/4,          % +Tree, +Context0, -Templates, -Context
-            command_templates/5        % +Options, +Text, +Context0,
+            command_templates/5,       % +Options, +Text, +Context0,
                                        % -Templates, -Context
+            template_readings/2,       % +Templates, -Readings
+            sentence_readings/3,       % +Text, -Readings, +Options
+            placement_verb/1,          % ?Verb
+            manner_adverb/1            % ?Adverb
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 :- use_module(library(option)).
+:- use_module(library(pairs)).
 :- use_module(parser).
 
 /** <module> Semantic processor
@@ -74,8 +79,8 @@ sentence_templates(Text, Templates, Options) :-
 %          parse tree of the command grammar; type_error(list, Context0).
 tree_templates(Tree, C00, Templates, C) :-
     (   compound(Tree),
-        functor(Tree, F, _),
-        memberchk(F, [commandstream1, commandstream2])
+        functor(Tree, F, 1),
+        memberchk(F, [commands, question])
     ->  true
     ;   type_error(tskmstr_parse_tree, Tree)
     ),
@@ -84,7 +89,12 @@ tree_templates(Tree, C00, Templates, C) :-
     ;   must_be(list, C00),
         C0 = C00
     ),
-    stream_templates_(Tree, C0, C, Templates, []).
+    sentence_templates_(Tree, C0, C, Templates).
+
+sentence_templates_(commands(Stream), C0, C, Templates) :-
+    stream_templates_(Stream, C0, C, Templates, []).
+sentence_templates_(question(Q), C0, C, [question(Term)]) :-
+    question_(Q, C0, C, Term).
 
 %!  command_templates(+Options, +Text, +Context0, -Templates, -Context) is det.
 %
@@ -97,70 +107,292 @@ command_templates(Options, Text, C0, Templates, C) :-
     parse_command(Text, Tree, Options),
     tree_templates(Tree, C0, Templates, C).
 
-stream_templates_(commandstream1(Cmd, _, Rest), C0, C, Ts0, Ts) :-
+%!  placement_verb(?Verb) is nondet.
+%
+%   The placement verbs: after them 'on X' may be the goal 'onto X'
+%   (template_readings/2).  Data: put, place, set, stack, lay, stand
+%   (stack, lay and stand are not in the built-in dictionary; taught, they
+%   read the same way).
+placement_verb(put).
+placement_verb(place).
+placement_verb(set).
+placement_verb(stack).
+placement_verb(lay).
+placement_verb(stand).
+
+%!  manner_adverb(?Adverb) is nondet.
+%
+%   The manner adverbs (slowly, gently, quickly, carefully, firmly): they
+%   stay in a template's adverb list, v(move, [slowly, up]); the executor
+%   maps each to a speed or refuses it naming the word.
+manner_adverb(slowly).
+manner_adverb(gently).
+manner_adverb(quickly).
+manner_adverb(carefully).
+manner_adverb(firmly).
+
+%!  template_readings(+Templates, -Readings) is det.
+%
+%   Readings is the list of readings of Templates (each a list of
+%   templates), Templates itself first.  A template of a placement verb
+%   with no task plan whose direct object's last adjective is a locative
+%   'on X' ('place the nut on the plate': the nut that is on the plate)
+%   has a second reading, the goal 'onto X':
+%
+%       com(v(place,[]),nil,f(nut,[loc(on,plate,[])]),nil)
+%       com(v(place,[]),nil,f(nut,[]),tskpln(nil,nil,[gl(onto,plate,[])])
+%
+%   (one reading per combination when several templates have two).  The
+%   resolver tries them in order and asks when more than one resolves.
+%   @error type_error(list, Templates).
+template_readings(Ts, Readings) :-
+    must_be(list, Ts),
+    findall(Rs, maplist(template_reading_, Ts, Rs), Readings0),
+    list_to_set(Readings0, Readings).
+
+template_reading_(T, T).
+template_reading_(com(v(V, A), IO, f(O, Adjs), nil),
+                  com(v(V, A), IO, f(O, Adjs1),
+                      tskpln(nil, nil, [gl(G, X, XA)]))) :-
+    placement_verb(V),
+    append(Adjs1, [loc(P, X, XA)], Adjs),
+    placement_goal_(P, G).
+template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
+    maplist(template_reading_, Ts, Ts1),
+    Ts1 \== Ts.
+
+placement_goal_(on, onto).
+placement_goal_(in, into).
+
+%!  sentence_readings(+Text, -Readings, +Options) is det.
+%
+%   Every reading of Text: the templates of each parse tree
+%   (parse_command_all/3, in its order), each expanded by
+%   template_readings/2, without duplicates.  The first reading is
+%   sentence_templates/3's when the first parse has templates.  Trees
+%   whose templates raise an error are left out; when all do, the first
+%   tree's error is raised.  Options: those of parse_command_all/3 and
+%   context(C0).
+%   @error as parse_command_all/3 and tree_templates/4.
+sentence_readings(Text, Readings, Options) :-
+    must_be(list, Options),
+    option(context(C0), Options, []),
+    parse_command_all(Text, Trees, Options),
+    findall(R, ( member(Tree, Trees),
+                 catch(tree_templates(Tree, C0, Ts, _), _, fail),
+                 template_readings(Ts, Rs),
+                 member(R, Rs) ),
+            Readings0),
+    (   Readings0 == []
+    ->  Trees = [Tree1|_],
+        tree_templates(Tree1, C0, _, _),
+        Readings = []
+    ;   list_to_set(Readings0, Readings)
+    ).
+
+stream_templates_(stream_more(Cmd, _, Rest), C0, C, Ts0, Ts) :-
     command_templates_(Cmd, C0, C1, Ts0, Ts1),
     stream_templates_(Rest, C1, C, Ts1, Ts).
-stream_templates_(commandstream2(Cmd, period), C0, C, Ts0, Ts) :-
+stream_templates_(stream_end(Cmd, period), C0, C, Ts0, Ts) :-
     command_templates_(Cmd, C0, C, Ts0, Ts).
 
-command_parts_(command1(M1, I, M2), some(M1), I, some(M2)).
-command_parts_(command2(M1, I), some(M1), I, none).
-command_parts_(command3(I, M2), none, I, some(M2)).
-command_parts_(command4(I), none, I, none).
+command_parts_(command_pre_post(M1, I, M2), some(M1), I, some(M2)).
+command_parts_(command_pre(M1, I), some(M1), I, none).
+command_parts_(command_post(I, M2), none, I, some(M2)).
+command_parts_(command(I), none, I, none).
 
 % One clause: collect, attach locatives, distribute (5.4.2).
+% A pronoun in the modifiers after the predicate refers to what was named
+% before this clause's objects ('find the nut.' 'move the gripper to it':
+% the nut, not the gripper).
+% Adverbs: those of the clause's modifiers and indirect objects go to
+% every verb; a verb's particle ('pick up') to its verb; those inside a
+% direct object ('up 1 inch and down 1 inch') to the commands on that
+% object, a direct object with none taking those of the one before it
+% ('up 5 inches and 3 inches').
 command_templates_(Cmd, C0, C, Ts0, Ts) :-
     command_parts_(Cmd, Pre, Imp, Post),
     opt_mod_items_(Pre, C0, C1, PreItems),
-    imp_pred_(Imp, C1, C2, Verbs, VerbAdjs, Elems, ImpAdvs),
-    opt_mod_items_(Post, C2, _, PostItems),
+    imp_pred_(Imp, C1, _, Verbs, VerbAdjs, Elems, ImpAdvs),
+    opt_mod_items_(Post, C1, _, PostItems),
     append([PreItems, Elems, PostItems], Seq0),
-    attach_locatives_(Seq0, Seq),
-    include(is_frame_(io), Seq, IOEs),
-    include(is_frame_(do), Seq, DOEs),
-    maplist(arg(2), IOEs, IOs0),
-    maplist(arg(2), DOEs, DOs0),
+    placement_locatives_(Verbs, Seq0, Seq0a),
+    attach_locatives_(Seq0a, Seq1),
+    measure_into_goal_(Seq1, Seq),
+    seq_frames_(Seq, IOs0, DOs0, Owns0),
+    inherit_advs_(Owns0, [], Owns),
     add_verb_adjs_(VerbAdjs, IOs0, DOs0, IOs, DOs),
     items_advs_(PreItems, PreAdvs),
     items_advs_(PostItems, PostAdvs),
-    append([PreAdvs, ImpAdvs, PostAdvs], Advs),
-    maplist(verb_advs_(Advs), Verbs, Vs),
+    pairs_keys_values(DOOwns, DOs, Owns),
     seq_plans_(Seq, Plans),
-    distribute_(IOs, DOs, Plans, Vs, Coms),
+    distribute_(IOs, DOOwns, Plans, PreAdvs-ImpAdvs-PostAdvs, Verbs, Coms),
     conds_(PreItems, PostItems, Conds),
     wrap_conds_(Conds, Coms, Wrapped),
     append(Wrapped, Ts, Ts0),
-    clause_context_(IOs, DOs, C1, C).
+    clause_context_(IOs, DOs, Seq, C1, C).
 
 % The referents a clause leaves: its direct objects, else its indirect
 % objects; a measure (a frame with a number: 5 inches, 90 degrees) is
 % never a referent ('Move the box up 5 inches and move it ...': it = box).
-clause_context_(IOs, DOs, C0, C) :-
+% The gripper (robot, hand, tool) is the moving object, not a part: when
+% it is the only object, the objects of the clause's source, path and
+% goal phrases are the referents ('move the gripper to the nut': it = the
+% nut), else what was named before ('close the gripper': it stays the
+% nut); with nothing named before, the gripper ('open the gripper and
+% close it').
+clause_context_(IOs, DOs, Seq, C0, C) :-
     exclude(measure_frame_, DOs, DOs1),
     exclude(measure_frame_, IOs, IOs1),
     (   DOs1 \== []
-    ->  C = DOs1
-    ;   IOs1 \== []
-    ->  C = IOs1
+    ->  Cands = DOs1
+    ;   Cands = IOs1
+    ),
+    (   Cands \== [],
+        \+ maplist(agent_frame_, Cands)
+    ->  C = Cands
+    ;   plan_frames_(Seq, Fs),
+        Fs \== []
+    ->  C = Fs
+    ;   Cands \== [],
+        C0 == []
+    ->  C = Cands
     ;   C = C0
     ).
+
+agent_frame_(f(W, _)) :-
+    agent_word_(W).
+
+agent_word_(gripper).
+agent_word_(robot).
+agent_word_(hand).
+agent_word_(tool).
+agent_word_(arm).
+agent_word_(palm).
+
+% The parts named by the clause's source, path and goal phrases (a
+% feature of a part, the part: 'to the grasp_point of the disk': it = the
+% disk).
+plan_frames_(Seq, Fs) :-
+    findall(F, ( member(prep(_, Item), Seq),
+                 Item =.. [_, _, O, A],
+                 atom(O),
+                 (   A = [loc(of, P, PA)|_]
+                 ->  F = f(P, PA)
+                 ;   F = f(O, A)
+                 ) ),
+            Fs).
 
 measure_frame_(f(_, Adjs)) :-
     memberchk(adj2(_), Adjs).
 
-is_frame_(Tag, frame(Tag, _)).
+is_frame_(Tag, frame(Tag, _, _)).
 
-verb_advs_(Advs, V, v(V, Advs)).
+% seq_frames_(+Seq, -IOs, -DOs, -Owns): the frames of the indirect and
+% direct objects, and each direct object's own adverbs.
+seq_frames_([], [], [], []).
+seq_frames_([E|Es], IOs, DOs, Owns) :-
+    (   E = frame(io, F, _)
+    ->  IOs = [F|IOs1],
+        seq_frames_(Es, IOs1, DOs, Owns)
+    ;   E = frame(do, F, Own)
+    ->  DOs = [F|DOs1],
+        Owns = [Own|Owns1],
+        seq_frames_(Es, IOs, DOs1, Owns1)
+    ;   seq_frames_(Es, IOs, DOs, Owns)
+    ).
+
+% placement_locatives_(+Verbs, +Seq0, -Seq): after a placement verb, a
+% locative after several direct objects describes each of them ('put
+% bolt1 and bolt2 back on the pallet'), so that each has the goal
+% reading (template_readings/2).
+placement_locatives_(Verbs, Seq0, Seq) :-
+    (   member(V-_, Verbs),
+        placement_verb(V),
+        append(Front, [loc(Locs)|Back], Seq0),
+        \+ memberchk(frame(_, _, _), Back),
+        include(is_frame_(do), Front, [_, _|_])
+    ->  maplist(add_locs_do_(Locs), Front, Front1),
+        append(Front1, Back, Seq)
+    ;   Seq = Seq0
+    ).
+
+add_locs_do_(Locs, E0, E) :-
+    (   E0 = frame(do, f(O, A0), Own)
+    ->  nest_in_adjs_(Locs, A0, A),
+        E = frame(do, f(O, A), Own)
+    ;   E = E0
+    ).
+
+inherit_advs_([], _, []).
+inherit_advs_([A0|As0], Prev, [A|As]) :-
+    (   A0 == []
+    ->  A = Prev
+    ;   A = A0
+    ),
+    inherit_advs_(As0, A, As).
 
 % distribute_: every IO, every DO, every plan, then every verb: all
-% operations on one object are done before the next (5.4.2).
-distribute_(IOs, DOs, Plans, Vs, Coms) :-
+% operations on one object are done before the next (5.4.2).  Verbs are
+% Verb-Particles.
+distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     or_nil_(IOs, IOs1),
-    or_nil_(DOs, DOs1),
-    findall(com(V, IO, DO, P),
-            ( member(IO, IOs1), member(DO, DOs1),
-              member(P, Plans), member(V, Vs) ),
+    (   DOOwns == []
+    ->  DOs1 = [nil-[]]
+    ;   DOs1 = DOOwns
+    ),
+    maplist(verb_advs_(Pre, Imp), Verbs, VAs),
+    maplist(own_advs_(Post), DOs1, DOAs),
+    (   IOs1 = [IO], DOAs = [DO-OwnPost], Plans = [P], VAs = [V-VA]
+    ->  append(VA, OwnPost, Advs),
+        Coms = [com(v(V, Advs), IO, DO, P)]
+    ;   distribute_all_(IOs1, DOAs, Plans, VAs, Coms)
+    ).
+
+distribute_all_(IOs1, DOAs, Plans, VAs, Coms) :-
+    findall(com(v(V, Advs), IO, DO, P),
+            ( member(IO, IOs1), member(DO-OwnPost, DOAs),
+              member(P, Plans), member(V-VA, VAs),
+              append(VA, OwnPost, Advs) ),
             Coms).
+
+verb_advs_(Pre, Imp, V-Part, V-Advs) :-
+    append(Part, Imp, A0),
+    append(Pre, A0, Advs).
+
+own_advs_(Post, DO-Own, DO-Advs) :-
+    append(Own, Post, Advs).
+
+% measure_into_goal_(+Seq0, -Seq): '2 inches above the disk': the first
+% relative goal without a distance takes the first direct object that is
+% a bare measure (a noun with only a number) as its distance; when no
+% direct object is left, the indirect objects become the direct ones
+% ('move the gripper 2 inches above the disk': the gripper moves).
+measure_into_goal_(Seq0, Seq) :-
+    (   ( memberchk(prep(gl, gl(rel(_, clearance), _, _)), Seq0)
+        ; memberchk(prep(gl, gl1(rel(_, clearance), _)), Seq0)
+        ),
+        append(B1, [prep(gl, G0)|A1], Seq0),
+        rel_clearance_(G0, Dir, G, Dist),
+        append(B0, [frame(do, f(U, [adj2(N)]), _)|A0], B1)
+    ->  Dist = dist(N, U),
+        append([B0, A0, [prep(gl, G)|A1]], Seq1),
+        (   memberchk(frame(do, _, _), Seq1)
+        ->  Seq = Seq1
+        ;   maplist(io_to_do_, Seq1, Seq)
+        ),
+        Dir = Dir
+    ;   Seq = Seq0
+    ).
+
+rel_clearance_(gl(rel(D, clearance), O, A), D, gl(rel(D, Dist), O, A), Dist).
+rel_clearance_(gl1(rel(D, clearance), V), D, gl1(rel(D, Dist), V), Dist).
+
+io_to_do_(E0, E) :-
+    (   E0 = frame(io, F, Own)
+    ->  E = frame(do, F, Own)
+    ;   E = E0
+    ).
 
 or_nil_([], [nil]) :- !.
 or_nil_(L, L).
@@ -199,69 +431,114 @@ frame_add_adjs_(More, f(O, A0), f(O, A)) :-
 
 % ---------------------------------------------------------------- verbs
 
-imp_pred_(imp_pred1(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
+imp_pred_(imp_io_do(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs),
     objects_(IObj, io, C0, C1, IOs, Advs1),
     objects_(DObj, do, C1, C, DOs, Advs2),
     append(Advs1, Advs2, Advs),
     append(IOs, DOs, Elems).
-imp_pred_(imp_pred2(CVP, DObj, Adj), C0, C, Vs, VAdjs, Elems, Advs) :-
+imp_pred_(imp_do_adj(CVP, DObj, Adj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs0),
+    (   Adj = adj_number(real(N))
+    ->  pairs_keys(Vs, Verbs),
+        verbs_unit_kind(Verbs, Kind),
+        throw(error(tskmstr(missing_unit(N, Kind)), _))
+    ;   true
+    ),
     objects_(DObj, do, C0, C, Elems, Advs),
     adj_(Adj, A),
     append(VAdjs0, [A], VAdjs).
-imp_pred_(imp_pred3(CVP, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
+imp_pred_(imp_do(CVP, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs),
     objects_(DObj, do, C0, C, Elems, Advs).
-imp_pred_(imp_pred4(CVP), C, C, Vs, VAdjs, [], []) :-
+imp_pred_(imp_verbs(CVP), C, C, Vs, VAdjs, [], []) :-
     verb_phrase_(CVP, Vs, VAdjs).
 
-verb_phrase_(com_verb_phr1(E, _, P), [V|Vs], Adjs) :-
+% verb_phrase_(+Tree, -Verbs, -Adjs): Verbs is a list of Verb-Particles.
+verb_phrase_(verbs_conn(E, _, P), [V|Vs], Adjs) :-
     verb_exp_(E, V, A0),
     verb_phrase_(P, Vs, A1),
     append(A0, A1, Adjs).
-verb_phrase_(com_verb_phr2(E), [V], Adjs) :-
+verb_phrase_(verbs_one(E), [V], Adjs) :-
     verb_exp_(E, V, Adjs).
 
-verb_exp_(com_verb_exp1(Verb, Adj), V, [A]) :-
+verb_exp_(verb_exp_particle(Verb, Adv), V-[P], []) :-
+    verb_(Verb, V),
+    adverb_(Adv, P).
+verb_exp_(verb_exp_adj(Verb, Adj), V-[], [A]) :-
     verb_(Verb, V),
     adj_(Adj, A).
-verb_exp_(com_verb_exp2(Verb), V, []) :-
+verb_exp_(verb_exp(Verb), V-[], []) :-
     verb_(Verb, V).
 
-verb_(verb1(verb(V)), V).
-verb_(verb2(verb(V)), V).
+verb_(verb_word(verb(V)), V).
 
-adj_(adj1(adjective(W)), adj1(W)).
-adj_(adj2(adjective(W)), adj1(W)).
-adj_(adj3(real(R)), adj2(R)).
+% Ordinals and 'other' are reference words for the resolver (ord(2),
+% ord(last), other); other adjectives are adj1(Word).
+adj_(adj_word(adjective(W)), A) :-
+    (   ordinal_(W, N)
+    ->  A = ord(N)
+    ;   W == other
+    ->  A = other
+    ;   A = adj1(W)
+    ).
+adj_(adj_number(real(R)), adj2(R)).
 
-adverb_(adverb1(adverb(W)), W).
-adverb_(adverb2(adverb(W)), W).
+ordinal_(first, 1).
+ordinal_(second, 2).
+ordinal_(third, 3).
+ordinal_(fourth, 4).
+ordinal_(fifth, 5).
+ordinal_(last, last).
+
+adverb_(adverb_word(adverb(W)), W).
 
 % ---------------------------------------------------------------- objects
 
 % objects_(+Tree, +Tag, +C0, -C, -Elems, -Advs): the frames of an I-OBJECT
-% or D-OBJECT as frame(Tag, F) elements; adverbs in their descriptive
-% phrases (particles: 'up 10 inches') go to the verb.
+% or D-OBJECT as frame(Tag, F, Own) elements; adverbs in their
+% descriptive phrases (particles: 'up 10 inches') go to the verb: those
+% of an indirect object to every command of the clause (Advs), those of
+% a direct object to the commands on it (Own).
 objects_(Tree, Tag, C0, C, Elems, Advs) :-
     object_nps_(Tree, NPs),
-    np_list_frames_(NPs, C0, Frames, Advs),
-    maplist(tag_frame_(Tag), Frames, Elems),
+    np_frame_advs_(NPs, C0, FAs),
+    pairs_keys(FAs, Frames),
+    (   Tag == io
+    ->  pairs_values(FAs, Advss),
+        append(Advss, Advs),
+        maplist(io_elem_, Frames, Elems)
+    ;   Advs = [],
+        maplist(do_elem_, FAs, Elems)
+    ),
     exclude(measure_frame_, Frames, Refs),
     (   Refs == []
     ->  C = C0
     ;   C = Refs
     ).
 
-tag_frame_(Tag, F, frame(Tag, F)).
+pair_all_([], _, []).
+pair_all_([F|Fs], A, [F-A|FAs]) :-
+    pair_all_(Fs, A, FAs).
 
-object_nps_(i_object1(NP), [NP]).
-object_nps_(i_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(d_object1(NP), [NP]).
-object_nps_(d_object2(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(subject1(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
-object_nps_(subject2(NP), [NP]).
+io_elem_(F, frame(io, F, [])).
+do_elem_(F-A, frame(do, F, A)).
+
+% np_frame_advs_(+NPs, +C, -FrameAdvs): Frame-Advs for each frame, Advs
+% the adverbs of its noun phrase.
+np_frame_advs_([], _, []).
+np_frame_advs_([NP|NPs], C, FAs) :-
+    np_frames_(NP, C, Fs, A),
+    pair_all_(Fs, A, FAs0),
+    np_frame_advs_(NPs, C, FAs1),
+    append(FAs0, FAs1, FAs).
+
+object_nps_(io_one(NP), [NP]).
+object_nps_(io_conn(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(do_one(NP), [NP]).
+object_nps_(do_conn(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(subj_conn(NP, _, Rest), [NP|NPs]) :- object_nps_(Rest, NPs).
+object_nps_(subj_one(NP), [NP]).
 
 np_list_frames_([], _, [], []).
 np_list_frames_([NP|NPs], C, Frames, Advs) :-
@@ -272,16 +549,49 @@ np_list_frames_([NP|NPs], C, Frames, Advs) :-
 
 % np_frames_(+NP, +Context, -Frames, -Advs): one frame, or several for
 % `them`.
-np_frames_(noun_phrase1(_, DP, NG), C, Fs, Advs) :-
+np_frames_(np_art_des(article(Art), DP, NG), C, Fs, Advs) :-
+    des_phrase_(DP, Adjs0, Advs),
+    article_adjs_(Art, Adjs0, Adjs),
+    noun_group_(NG, C, Adjs, Fs).
+np_frames_(np_art(article(Art), NG), C, Fs, []) :-
+    article_adjs_(Art, [], Adjs),
+    noun_group_(NG, C, Adjs, Fs).
+np_frames_(np_des(DP, NG), C, Fs, Advs) :-
     des_phrase_(DP, Adjs, Advs),
     noun_group_(NG, C, Adjs, Fs).
-np_frames_(noun_phrase2(_, NG), C, Fs, []) :-
+np_frames_(np_bare(NG), C, Fs, []) :-
     noun_group_(NG, C, [], Fs).
-np_frames_(noun_phrase3(DP, NG), C, Fs, Advs) :-
-    des_phrase_(DP, Adjs, Advs),
-    noun_group_(NG, C, Adjs, Fs).
-np_frames_(noun_phrase4(NG), C, Fs, []) :-
-    noun_group_(NG, C, [], Fs).
+np_frames_(np_quant(quant(Q), NP), C, Fs, Advs) :-
+    np_frames_(NP, C, Fs0, Advs),
+    maplist(quantify_(Q), Fs0, Fs).
+np_frames_(np_quant_of(quant(Q), locative(P), NP), C, Fs, Advs) :-
+    (   P == of
+    ->  true
+    ;   throw(error(tskmstr(unsupported(quantifier_locative(Q, P))), _))
+    ),
+    np_frames_(NP, C, Fs0, Advs),
+    maplist(quantify_(Q), Fs0, Fs).
+
+% 'a bolt', 'an insert': any one (the marker `any` first in the Adjs);
+% the, my, your, this: no marker.
+article_adjs_(a, Adjs, [any|Adjs]) :- !.
+article_adjs_(an, Adjs, [any|Adjs]) :- !.
+article_adjs_(_, Adjs, Adjs).
+
+% The quantity marker of a noun phrase, first in its Adjs: `all` (all,
+% every, each, a plural) or `both`; a quantifier replaces a plural's
+% `all` and an article's `any`.
+quantify_(Q, f(O, A0), f(O, [M|A])) :-
+    quant_marker_(Q, M),
+    (   A0 = [Q0|A], memberchk(Q0, [all, both, any])
+    ->  true
+    ;   A = A0
+    ).
+
+quant_marker_(all, all).
+quant_marker_(every, all).
+quant_marker_(each, all).
+quant_marker_(both, both).
 
 % A single frame (the object of a preposition).
 np_frame_(NP, C, F, Advs) :-
@@ -291,20 +601,32 @@ np_frame_(NP, C, F, Advs) :-
     ;   throw(error(tskmstr(unsupported(plural_pronoun_object)), _))
     ).
 
-noun_group_(noun_group1(N, Loc), C, Adjs, Fs) :-
+noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
     location_(Loc, C, Locs),
     append(Adjs, Locs, All),
     noun_frames_(N, C, All, Fs).
-noun_group_(noun_group2(N), C, Adjs, Fs) :-
+noun_group_(ng(N), C, Adjs, Fs) :-
     noun_frames_(N, C, Adjs, Fs).
 
-noun_frames_(noun1(noun(W)), _, Adjs, [f(W, Adjs)]).
-noun_frames_(noun2(noun(W)), _, Adjs, [f(W, Adjs)]).
-noun_frames_(noun3(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
+noun_frames_(noun_word(noun(W)), C, Adjs, [f(N, Adjs)]) :-
+    (   W == one
+    ->  (   last(C, f(N, _))
+        ->  true
+        ;   throw(error(tskmstr(unresolved_pronoun(one)), _))
+        )
+    ;   N = W
+    ).
+noun_frames_(noun_coord(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
-noun_frames_(noun5(V), _, Adjs, [f(Vec, Adjs)]) :-
+noun_frames_(noun_vector(V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
-noun_frames_(noun4(pronoun(P)), C, Adjs, Fs) :-
+noun_frames_(noun_plural(plural(W)), _, Adjs0, [f(W, Adjs)]) :-
+    (   Adjs0 = [any|Adjs1]
+    ->  true
+    ;   Adjs1 = Adjs0
+    ),
+    Adjs = [all|Adjs1].
+noun_frames_(noun_pronoun(pronoun(P)), C, Adjs, Fs) :-
     pronoun_frames_(P, C, Fs0),
     maplist(frame_add_adjs_(Adjs), Fs0, Fs).
 
@@ -312,10 +634,10 @@ noun_frames_(noun4(pronoun(P)), C, Adjs, Fs) :-
 pronoun_frames_(P, C, Fs) :-
     (   C == []
     ->  throw(error(tskmstr(unresolved_pronoun(P)), _))
-    ;   P == it
+    ;   memberchk(P, [it, that])
     ->  last(C, F),
         Fs = [F]
-    ;   Fs = C
+    ;   Fs = C                          % them, they
     ).
 
 vector_(V, Vec) :-
@@ -325,33 +647,33 @@ vector_(V, Vec) :-
     format(atom(F), 'dim~d', [N]),
     Vec =.. [F|Xs].
 
-des_phrase_(des_phrase1(E, _, P), Adjs, Advs) :-
+des_phrase_(des_conn(E, _, P), Adjs, Advs) :-
     des_exp_(E, Adjs0, Advs0),
     des_phrase_(P, Adjs1, Advs1),
     append(Adjs0, Adjs1, Adjs),
     append(Advs0, Advs1, Advs).
-des_phrase_(des_phrase2(E, P), Adjs, Advs) :-
-    des_phrase_(des_phrase1(E, none, P), Adjs, Advs).
-des_phrase_(des_phrase3(E), Adjs, Advs) :-
+des_phrase_(des_more(E, P), Adjs, Advs) :-
+    des_phrase_(des_conn(E, none, P), Adjs, Advs).
+des_phrase_(des_one(E), Adjs, Advs) :-
     des_exp_(E, Adjs, Advs).
 
-des_exp_(des_exp1(Adj), [A], []) :- adj_(Adj, A).
-des_exp_(des_exp2(Adv), [], [W]) :- adverb_(Adv, W).
+des_exp_(des_adj(Adj), [A], []) :- adj_(Adj, A).
+des_exp_(des_adv(Adv), [], [W]) :- adverb_(Adv, W).
 
 % location_(+Tree, +C, -Locs): conjoined locatives are siblings;
 % successive ones nest (5.4.2: on the floor in the closet ->
 % loc(on, floor, [loc(in, closet, [])])).
-location_(location1(One, _, Rest), C, [L|Ls]) :-
+location_(loc_conn(One, _, Rest), C, [L|Ls]) :-
     one_location_(One, C, L),
     location_(Rest, C, Ls).
-location_(location2(One, Rest), C, [L]) :-
+location_(loc_more(One, Rest), C, [L]) :-
     one_location_(One, C, L0),
     location_(Rest, C, Ls),
     nest_locs_(Ls, L0, L).
-location_(location3(One), C, [L]) :-
+location_(loc_one(One), C, [L]) :-
     one_location_(One, C, L).
 
-one_location_(onelocation1(locative(P), NP), C, loc(P, O, Adjs)) :-
+one_location_(onelocation(locative(P), NP), C, loc(P, O, Adjs)) :-
     np_frame_(NP, C, f(O, Adjs), _).
 
 % nest_locs_(+Locs, +Host0, -Host): Locs go into the adjective list of the
@@ -375,53 +697,53 @@ opt_mod_items_(none, C, C, []).
 opt_mod_items_(some(M), C0, C, Items) :-
     mod_items_(M, C0, C, Items).
 
-mod_items_(mod1(G, _, M), C0, C, Items) :-
+mod_items_(mod_conn(G, _, M), C0, C, Items) :-
     modgroup_items_(G, C0, C1, I0),
     mod_items_(M, C1, C, I1),
     append(I0, [conn|I1], Items).
-mod_items_(mod2(G, M), C0, C, Items) :-
+mod_items_(mod_more(G, M), C0, C, Items) :-
     modgroup_items_(G, C0, C1, I0),
     mod_items_(M, C1, C, I1),
     append(I0, I1, Items).
-mod_items_(mod3(G, comma), C0, C, Items) :-
+mod_items_(mod_comma(G, comma), C0, C, Items) :-
     modgroup_items_(G, C0, C, I0),
     append(I0, [conn], Items).
-mod_items_(mod4(G), C0, C, Items) :-
+mod_items_(mod_one(G), C0, C, Items) :-
     modgroup_items_(G, C0, C, Items).
 
-modgroup_items_(modgroup1(PP, AE), C0, C, Items) :-
+modgroup_items_(group_pp_adv(PP, AE), C0, C, Items) :-
     prep_items_(PP, C0, I0),
     adv_exp_items_(AE, C0, C, I1),
     append(I0, I1, Items).
-modgroup_items_(modgroup2(PP), C, C, Items) :-
+modgroup_items_(group_pp(PP), C, C, Items) :-
     prep_items_(PP, C, Items).
-modgroup_items_(modgroup3(AE), C0, C, Items) :-
+modgroup_items_(group_adv(AE), C0, C, Items) :-
     adv_exp_items_(AE, C0, C, Items).
 
-adv_exp_items_(adv_exp1(subconj(S), Dep), C0, C, [cond(S, Checks)]) :-
+adv_exp_items_(adv_cond(subconj(S), Dep), C0, C, [cond(S, Checks)]) :-
     dep_clause_(Dep, C0, C, Checks).
-adv_exp_items_(adv_exp2(Adv), C, C, [adv(W)]) :-
+adv_exp_items_(adv_adverb(Adv), C, C, [adv(W)]) :-
     adverb_(Adv, W).
 
-prep_items_(prep_phrase1(S, P, G), C, Items) :-
+prep_items_(pp_src_path_goals(S, P, G), C, Items) :-
     source_items_(S, C, I0), path_items_(P, C, I1), goal_items_(G, C, I2),
     append([I0, I1, I2], Items).
-prep_items_(prep_phrase2(S, G), C, Items) :-
+prep_items_(pp_src_goals(S, G), C, Items) :-
     source_items_(S, C, I0), goal_items_(G, C, I1),
     append(I0, I1, Items).
-prep_items_(prep_phrase3(S), C, Items) :-
+prep_items_(pp_src(S), C, Items) :-
     source_items_(S, C, Items).
-prep_items_(prep_phrase4(G), C, Items) :-
+prep_items_(pp_goals(G), C, Items) :-
     goal_items_(G, C, Items).
-prep_items_(prep_phrase5(L), C, [loc(Locs)]) :-
+prep_items_(pp_loc(L), C, [loc(Locs)]) :-
     location_(L, C, Locs).
-prep_items_(prep_phrase6(P, G), C, Items) :-
+prep_items_(pp_path_goals(P, G), C, Items) :-
     path_items_(P, C, I0), goal_items_(G, C, I1),
     append(I0, I1, Items).
-prep_items_(prep_phrase7(P), C, Items) :-
+prep_items_(pp_path(P), C, Items) :-
     path_items_(P, C, Items).
 
-source_items_(source1(source(P), NP), C, [prep(src, Item)]) :-
+source_items_(source(source(P), NP), C, [prep(src, Item)]) :-
     plan_item_(src, P, NP, C, Item).
 
 % PATH and GOALS are lists of one phrase each: X1(One, CONN, Rest) (a
@@ -444,10 +766,12 @@ prep_list_items_(T, C, Items) :-
     ;   Items = [I]
     ).
 
-one_prep_(onepath1(path(P), NP), C, prep(pth, Item)) :-
+one_prep_(onepath(path(P), NP), C, prep(pth, Item)) :-
     plan_item_(pth, P, NP, C, Item).
-one_prep_(onegoal1(goal(P), NP), C, prep(gl, Item)) :-
+one_prep_(onegoal(goal(P), NP), C, prep(gl, Item)) :-
     plan_item_(gl, P, NP, C, Item).
+one_prep_(onegoal_rel(relpos(R), NP), C, prep(gl, Item)) :-
+    plan_item_(gl, rel(R, clearance), NP, C, Item).
 
 % src(from, Object, Adjs), or src1(from, Vector) for a vector.
 plan_item_(Kind, P, NP, C, Item) :-
@@ -495,7 +819,7 @@ attach_first_([E0|Es], Locs, [E|Es]) :-
 attach_first_([E|Es0], Locs, [E|Es]) :-
     attach_first_(Es0, Locs, Es).
 
-host_attach_(frame(T, f(O, A0)), Locs, frame(T, f(O, A))) :-
+host_attach_(frame(T, f(O, A0), Own), Locs, frame(T, f(O, A), Own)) :-
     nest_in_adjs_(Locs, A0, A).
 host_attach_(prep(K, Item0), Locs, prep(K, Item)) :-
     Item0 =.. [F, P, O, A0],
@@ -551,20 +875,20 @@ rev_nil_(L0, L) :- reverse(L0, L).
 % subject of each declarative clause; the subjects of all the clauses,
 % in order, become the referents ('If the box is open and the jug is
 % closed, close them.': them = box and jug).
-dep_clause_(dep_clause1(D, _, Rest), C0, C, Checks) :-
+dep_clause_(dep_conn(D, _, Rest), C0, C, Checks) :-
     dec_clause_(D, C0, C1, Ch0),
     dep_clause_(Rest, C1, C2, Ch1),
     append(C1, C2, C3),
     list_to_set(C3, C),
     append(Ch0, Ch1, Checks).
-dep_clause_(dep_clause2(D), C0, C, Checks) :-
+dep_clause_(dep_one(D), C0, C, Checks) :-
     dec_clause_(D, C0, C, Checks).
 
-dec_clause_(dec_clause1(M, Subj, Pred), C0, C, Checks) :-
+dec_clause_(dec_mod(M, Subj, Pred), C0, C, Checks) :-
     mod_items_(M, C0, C1, Items),
     complements_(Items, Decl0, Comp0),
     dec_clause_parts_(Subj, Pred, C1, C, Decl0, Comp0, Checks).
-dec_clause_(dec_clause2(Subj, Pred), C0, C, Checks) :-
+dec_clause_(dec(Subj, Pred), C0, C, Checks) :-
     dec_clause_parts_(Subj, Pred, C0, C, is, [], Checks).
 
 dec_clause_parts_(Subj, Pred, C0, C, Decl0, Comp0, Checks) :-
@@ -578,34 +902,34 @@ dec_clause_parts_(Subj, Pred, C0, C, Decl0, Comp0, Checks) :-
 check_(Decl, Comp, f(S, A0), s(S, Decl, A)) :-
     append(A0, Comp, A).
 
-predicate_(predicate1(IP, M), C, D0, D, Comp) :-
+predicate_(pred_int_mod(IP, M), C, D0, D, Comp) :-
     int_pred_(IP, C, D0, D1, Comp0),
     mod_items_(M, C, _, Items),
     complements_(Items, D1, D, Comp1),
     append(Comp0, Comp1, Comp).
-predicate_(predicate2(IP), C, D0, D, Comp) :-
+predicate_(pred_int(IP), C, D0, D, Comp) :-
     int_pred_(IP, C, D0, D, Comp).
-predicate_(predicate3(TP, M), C, D0, D, Comp) :-
+predicate_(pred_t_mod(TP, M), C, D0, D, Comp) :-
     t_pred_(TP, Comp0),
     mod_items_(M, C, _, Items),
     complements_(Items, D0, D, Comp1),
     append(Comp0, Comp1, Comp).
-predicate_(predicate4(TP), _, D, D, Comp) :-
+predicate_(pred_t(TP), _, D, D, Comp) :-
     t_pred_(TP, Comp).
 
-int_pred_(int_pred1(IVP, _), _, _, _, _) :-
+int_pred_(ipred_np(IVP, _), _, _, _, _) :-
     int_verbs_(IVP),
     throw(error(tskmstr(unsupported(predicate_nominative)), _)).
-int_pred_(int_pred2(IVP, DP), _, D0, D, Adjs) :-
+int_pred_(ipred_des(IVP, DP), _, D0, D, Adjs) :-
     int_verbs_(IVP),
     des_phrase_(DP, Adjs, Advs),
     foldl(decl_adverb_, Advs, D0, D).
 
-int_verbs_(int_verb_phr1(E, _, P)) :- int_verb_exp_(E), int_verbs_(P).
-int_verbs_(int_verb_phr2(E)) :- int_verb_exp_(E).
+int_verbs_(iverbs_conn(E, _, P)) :- int_verb_exp_(E), int_verbs_(P).
+int_verbs_(iverbs_one(E)) :- int_verb_exp_(E).
 
-int_verb_exp_(int_verb_exp1(_, Verb)) :- be_verb_(Verb).
-int_verb_exp_(int_verb_exp2(Verb)) :- be_verb_(Verb).
+int_verb_exp_(iverb_aux(_, Verb)) :- be_verb_(Verb).
+int_verb_exp_(iverb(Verb)) :- be_verb_(Verb).
 
 be_verb_(Verb) :-
     verb_(Verb, V),
@@ -614,22 +938,22 @@ be_verb_(Verb) :-
     ;   throw(error(tskmstr(unsupported(condition_verb(V))), _))
     ).
 
-t_pred_(t_pred4(TVP), Adjs) :-
+t_pred_(tpred_verbs(TVP), Adjs) :-
     !,
     t_verbs_(TVP, Adjs).
 t_pred_(_, _) :-
     throw(error(tskmstr(unsupported(transitive_condition)), _)).
 
-t_verbs_(t_verb_phr1(E, _, P), Adjs) :-
+t_verbs_(tverbs_conn(E, _, P), Adjs) :-
     t_verb_exp_(E, A0), t_verbs_(P, A1), append(A0, A1, Adjs).
-t_verbs_(t_verb_phr2(E), Adjs) :-
+t_verbs_(tverbs_one(E), Adjs) :-
     t_verb_exp_(E, Adjs).
 
-t_verb_exp_(t_verb_exp1(_, CVE), Adjs) :- t_com_verb_(CVE, Adjs).
-t_verb_exp_(t_verb_exp2(CVE), Adjs) :- t_com_verb_(CVE, Adjs).
+t_verb_exp_(tverb_aux(_, CVE), Adjs) :- t_com_verb_(CVE, Adjs).
+t_verb_exp_(tverb(CVE), Adjs) :- t_com_verb_(CVE, Adjs).
 
-t_com_verb_(com_verb_exp1(Verb, Adj), [A]) :- be_verb_(Verb), adj_(Adj, A).
-t_com_verb_(com_verb_exp2(Verb), []) :- be_verb_(Verb).
+t_com_verb_(verb_exp_adj(Verb, Adj), [A]) :- be_verb_(Verb), adj_(Adj, A).
+t_com_verb_(verb_exp(Verb), []) :- be_verb_(Verb).
 
 % complements_(+Items, ...): a MOD inside a condition may say 'not' and
 % give locatives; anything else has no meaning there.
@@ -655,12 +979,186 @@ decl_adverb_(not, _, not) :- !.
 decl_adverb_(A, _, _) :-
     throw(error(tskmstr(unsupported(in_condition(adv(A)))), _)).
 
+% ---------------------------------------------------------------- questions
+
+% question_(+Tree, +C0, -C, -Term): the question term (doc/templates.md);
+% the frames it asks about become the referents of pronouns.
+question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
+    np_frame_(NP, C0, F, _),
+    (   W == where
+    ->  Term = where(F)
+    ;   W == what
+    ->  Term = describe(F)
+    ;   unanswerable_(W)
+    ),
+    C = [F].
+question_(q_wh_loc(wh(W), _, Loc, _), C, C, what_at(P, f(O, A))) :-
+    (   W == what
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    location_(Loc, C, Locs),
+    (   Locs = [loc(P, O, A)]
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_wh_agent_verb(wh(W), be_word(auxverb(B)), Agent, Do, _), C0, C,
+          Term) :-
+    do_verb_(Do, V),
+    (   W == why, memberchk(V, [fail, happen])
+    ->  Term = why,
+        C = C0
+    ;   W == what, Agent = agent_you(_), V == do
+    ->  (   B == did
+        ->  Term = last_command
+        ;   Term = abilities
+        ),
+        C = C0
+    ;   W == how, Agent = agent_you(_)
+    ->  Term = explain(V),
+        C = C0
+    ;   W == what, Agent = agent_you(_), V == know
+    ->  Term = abilities,
+        C = C0
+    ;   W == what, memberchk(V, [hold, holding, carrying, have])
+    ->  agent_frame_(Agent, C0, F),
+        Term = holding(F),
+        C = C0
+    ;   unanswerable_(W)
+    ).
+question_(q_wh_particle_verb(wh(W), B, Verb, _, Mean, _), C, C, T) :-
+    question_(q_wh_verb_verb(wh(W), B, Verb, Mean, x), C, C, T).
+question_(q_wh_np_agent_verb(wh(W), NP, _, Agent, Do, _), C0, C, Term) :-
+    np_frame_(NP, C0, f(N, _), _),
+    do_verb_(Do, V),
+    (   W \== what, W \== which
+    ->  unanswerable_(W)
+    ;   memberchk(N, [part, object]), V == know
+    ->  Term = parts
+    ;   memberchk(N, [task, command, verb]), V == know
+    ->  Term = abilities
+    ;   memberchk(N, [unit, units]), V == use
+    ->  Term = units
+    ;   Agent = agent_you(_), memberchk(V, [take, hold, have, grasp])
+    ->  Term = holding(f(gripper, []))
+    ;   N == feature, memberchk(V, [have, has]), Agent = agent_np(ANP)
+    ->  np_frame_(ANP, C0, F, _),
+        Term = features(F)
+    ;   unanswerable_(W)
+    ),
+    C = C0.
+question_(q_wh_rel(wh(W), _, relpos(R), NP, _), C0, C0, what_at(R, F)) :-
+    (   W == what
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _).
+question_(q_count_have(wh(W), fixed(M), NP, _, NP2, Do, _), C0, C,
+          how_many(f(O, A))) :-
+    do_verb_(Do, V),
+    (   W == how, M == many, memberchk(V, [have, has])
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, f(O, A0), _),
+    np_frame_(NP2, C0, f(O2, A2), _),
+    append(A0, [loc(of, O2, A2)], A),
+    C = [f(O2, A2)].
+question_(q_wh_verb_verb(wh(W), _, Verb, Mean, _), C, C, explain(V)) :-
+    verb_(Verb, V),
+    verb_(Mean, M),
+    (   W == what, M == mean
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_wh_modal(wh(W), _, Agent, Do, _), C, C, abilities) :-
+    (   W == what, Agent = agent_you(_), Do = do_verb(auxverb(do))
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_count_there(wh(W), fixed(M), NP, _, fixed(T), _), C0, C,
+          how_many(F)) :-
+    (   W == how, M == many, T == there
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_count_loc(wh(W), fixed(M), NP, _, Loc, _), C0, C,
+          how_many(f(O, A))) :-
+    (   W == how, M == many
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, f(O, A0), _),
+    location_(Loc, C0, Locs),
+    append(A0, Locs, A),
+    C = [f(O, A)].
+question_(q_count(wh(W), fixed(M), NP, _), C0, C, how_many(F)) :-
+    (   W == how, M == many
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_wh(wh(W), _), C, C, why) :-
+    (   W == why
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_yn_loc(_, NP, Loc, _), C0, C, check(Checks)) :-
+    np_frames_(NP, C0, Fs, _),
+    location_(Loc, C0, Locs),
+    maplist(check_(is, Locs), Fs, Checks),
+    C = Fs.
+question_(q_yn_adv_loc(_, NP, Adv, Loc, _), C0, C, check(Checks)) :-
+    np_frames_(NP, C0, Fs, _),
+    adverb_(Adv, A),
+    decl_adverb_(A, is, Decl),
+    location_(Loc, C0, Locs),
+    maplist(check_(Decl, Locs), Fs, Checks),
+    C = Fs.
+question_(q_yn_there(_, fixed(T), fixed(A), Loc, _), C, C,
+          what_at(P, f(O, OA))) :-
+    (   T == there, memberchk(A, [anything, something])
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    location_(Loc, C, Locs),
+    (   Locs = [loc(P, O, OA)]
+    ->  true
+    ;   unanswerable_(is)
+    ).
+question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
+    np_frames_(NP, C0, Fs, _),
+    des_phrase_(DP, Adjs, Advs),
+    foldl(decl_adverb_, Advs, is, Decl),
+    maplist(check_(Decl, Adjs), Fs, Checks),
+    C = Fs.
+
+do_verb_(do_verb(auxverb(V)), V).
+do_verb_(do_verb_word(Verb), V) :-
+    verb_(Verb, V).
+
+agent_frame_(agent_you(_), _, f(gripper, [])).
+agent_frame_(agent_np(NP), C, F) :-
+    np_frame_(NP, C, F, _).
+
+unanswerable_(W) :-
+    throw(error(tskmstr(unsupported(question(W))), _)).
+
 % ---------------------------------------------------------------- messages
 
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(unresolved_pronoun(P)), _)) -->
     [ '\'~w\' does not refer to anything: name the object first'-[P] ].
+prolog:message(error(tskmstr(missing_unit(N, Kind)), _)) -->
+    [ '~w what? '-[N] ],
+    (   { Kind == angle }
+    ->  [ 'degrees or radians' ]
+    ;   [ 'mm, cm or inches' ]
+    ).
 prolog:message(error(tskmstr(unattached(What)), _)) -->
     [ 'Meaning unclear: no noun for ' ], modifier_(What), [ ' to describe' ].
 prolog:message(error(tskmstr(unsupported(What)), _)) -->
@@ -680,6 +1178,13 @@ unsupported_(in_condition(adv(A))) -->
     !, [ 'the adverb \'~w\' has no meaning in a condition'-[A] ].
 unsupported_(in_condition(_)) -->
     !, [ 'a condition may only say where or what its subject is' ].
+unsupported_(question(W)) -->
+    !, [ 'I cannot answer that \'~w\' question.  I can answer: where is X, \c
+          what is on X, what is the gripper holding, is X on Y, \c
+          how many Xs are there, what can you do, how do you VERB, \c
+          why'-[W] ].
+unsupported_(quantifier_locative(Q, P)) -->
+    !, [ '\'~w ~w\' is not understood: say \'~w of the ...\''-[Q, P, Q] ].
 unsupported_(What) --> [ '~q is not supported'-[What] ].
 
 modifier_(adj1(W)) --> [ '\'~w\''-[W] ].
