@@ -9,7 +9,7 @@
 :- use_module('../prolog/world/cell').
 :- use_module('../prolog/world/world').
 :- use_module('../prolog/kinematics', [ht_xyzrpy/2]).
-:- use_module('../prolog/repl/language').
+:- use_module('../prolog/repl/parse_service').
 :- use_module('../prolog/tasks/task_library').
 
 :- begin_tests(language_answers).

@@ -12,7 +12,7 @@
 :- use_module('../prolog/language/dictionary').
 :- use_module('../prolog/language/templates_tool').
 :- use_module('../prolog/world/cell').
-:- use_module('../prolog/repl/language').
+:- use_module('../prolog/repl/parse_service').
 
 :- begin_tests(language_operator).
 

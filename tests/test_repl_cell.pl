@@ -1,5 +1,5 @@
 /*  The session on the real world model, kinematics, links and
-    simulated cell (prolog/repl/cell.pl).  The language is stood in for
+    simulated cell (prolog/composition_root.pl).  The language is stood in for
     by a reader of templates written as Prolog terms, so these tests see
     the wiring alone; test_repl_dialogue.pl runs English.
 */

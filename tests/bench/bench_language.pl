@@ -14,7 +14,7 @@
 :- use_module('../../prolog/language/semantics').
 :- use_module('../language/chapter5').
 :- use_module('../../prolog/world/cell').
-:- use_module('../../prolog/repl/language').
+:- use_module('../../prolog/repl/parse_service').
 :- use_module(library(readutil)).
 
 :- initialization(main, main).

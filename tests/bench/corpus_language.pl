@@ -25,7 +25,7 @@
 :- use_module('../../prolog/language/semantics').
 :- use_module('../../prolog/language/templates_tool').
 :- use_module('../../prolog/world/cell').
-:- use_module('../../prolog/repl/language').
+:- use_module('../../prolog/repl/parse_service').
 :- use_module('../dialogues/operator_corpus_judged').
 
 :- initialization(main, main).
