@@ -6,17 +6,20 @@
 
     Two children run the same measurement in one `make bench`: on the
     code before issue 12 (the commit baseline_commit/1, extracted with
-    git archive into a temporary folder that shares this build's foreign
-    libraries) and on this checkout; the parent prints them side by side.
+    git archive into a temporary folder with its own generated parser and
+    this build's foreign libraries) and on this checkout; the parent
+    prints them side by side.  Both run on the demo cell with the disk
+    known (a copy of prolog/cells/demo.pl), no vision station: the
+    commands are timed once the parts are known, and the old code's
+    vision would not load this build's vision library.
 
     The clock starts when the session is handed the line and stops when
     the device I/O line of the controller command is written to the
     session's output, which happens immediately before the same line goes
     to the link.  The dialogue runs against the simulated cell
-    (time_scale 0) with the vision station; the disk is found once by
-    vision first (not timed), then every command runs Runs times, each
-    time from the same session state (the state is a value), and the
-    median over all timed commands is taken.  The counts come from one
+    (time_scale 0); it runs once untimed, then every command runs Runs
+    times, each time from the same session state (the state is a value),
+    and the median over all timed commands is taken.  The counts come from one
     more pass, with the predicates wrapped (library(prolog_wrap)).
 */
 :- use_module(library(lists)).
@@ -34,8 +37,8 @@ target_ms(2.0).
 baseline_commit('97d94ba').              % main before issue 12
 
 main(Argv) :-
-    (   Argv = ['--child', Root]
-    ->  child(Root)
+    (   Argv = ['--child', Root, CellFile]
+    ->  child(Root, CellFile)
     ;   parent
     ).
 
@@ -44,28 +47,66 @@ main(Argv) :-
 
 parent :-
     baseline_commit(C),
+    working_directory(Here, Here),
     tmp_file(bench_base, Dir),
     make_directory(Dir),
     format(atom(Cmd), "git archive ~w prolog tests grammar vision | \c
                        tar -x -C ~w", [C, Dir]),
     shell(Cmd, Status),
-    (   Status =:= 0
-    ->  working_directory(Here, Here),
-        atom_concat(Here, build, Build),
-        directory_file_path(Dir, build, Link),
-        link_file(Build, Link, symbolic),
-        child_result(Dir, Before)
+    (   Status =:= 0,
+        baseline_build_(Here, Dir)
+    ->  child_result(Dir, Before)
     ;   Before = none
     ),
-    child_result('.', After),
+    child_result(Here, After),
     catch(delete_directory_and_contents(Dir), _, true),
     report(C, Before, After).
 
+% The demo cell (of the code measured) with the disk known.
+bench_cell_(Root, File) :-
+    directory_file_path(Root, 'prolog/cells/demo.pl', Demo),
+    read_file_to_string(Demo, Text0, []),
+    Unknown = "table(431.8, 0, 57.89),   unknown).",
+    (   sub_string(Text0, B, _, A, Unknown)
+    ->  sub_string(Text0, 0, B, _, Pre),
+        sub_string(Text0, _, A, 0, Post),
+        atomics_to_string([Pre, "table(431.8, 0, 57.89),   known).", Post],
+                          Text)
+    ;   Text = Text0
+    ),
+    tmp_file_stream(text, File0, S),
+    close(S),
+    atom_concat(File0, '.pl', File),
+    setup_call_cleanup(open(File, write, O), write(O, Text), close(O)).
+
+% The baseline's build: this build's foreign libraries, its own parser
+% generated from its own grammar.
+baseline_build_(Here, Dir) :-
+    directory_file_path(Here, 'build/lib', Lib),
+    directory_file_path(Dir, build, B),
+    make_directory(B),
+    directory_file_path(B, lib, BLib),
+    link_file(Lib, BLib, symbolic),
+    directory_file_path(B, gen, Gen),
+    make_directory(Gen),
+    forall(member(Flag-Mod, [''-tskmstr_parser,
+                             '--plain'-tskmstr_parser_plain,
+                             '--tabled'-tskmstr_parser_tabled]),
+           ( format(atom(G), "cd ~w && swipl grammar/bnf2dcg.pl ~w \c
+                              --module=~w grammar/tskmstr.bnf \c
+                              build/gen/~w.pl", [Dir, Flag, Mod, Mod]),
+             shell(G, 0) )).
+
 child_result(Root, Result) :-
-    process_create(path(swipl), ['tests/bench/bench_repl.pl', '--child', Root],
-                   [stdout(pipe(Out)), stderr(null), cwd('.')]),
+    bench_cell_(Root, CellFile),
+    process_create(path(swipl), ['tests/bench/bench_repl.pl', '--child', Root,
+                                 CellFile],
+                   [stdout(pipe(Out)), stderr(null), cwd('.'),
+                    process(Pid)]),
     read_string(Out, _, Text),
     close(Out),
+    process_wait(Pid, _),
+    catch(delete_file(CellFile), _, true),
     (   sub_string(Text, B, _, _, "RESULT "),
         sub_string(Text, B, _, 0, R0),
         sub_string(R0, 7, _, 0, R1),
@@ -107,8 +148,9 @@ counts_(Label, _) :-
 % ----------------------------------------------------------------------
 % A child: the code of Root.
 
-child(Root) :-
+child(Root, CellFile) :-
     working_directory(_, Root),
+    nb_setval(bench_cell, CellFile),
     use_module(prolog/paths),
     use_module(prolog/repl/dialogue),
     use_module(prolog/repl/session),
@@ -154,11 +196,13 @@ measure(result(Median, Max, N, Counts)) :-
     set_stream(Out, buffer(line)),
     open_string("", In),
     dialogue_open([in(In), out(Out), mode(batch)], D),
-    cell_open(D, [time_scale(0)], Sv, S0, Handles),
+    nb_getval(bench_cell, CellFile),
+    cell_open(D, [time_scale(0), cell(CellFile), vision(none)], Sv, S0,
+              Handles),
     session_new(D, Sv, [state(S0)], Se0),
     nb_setval(bench_t1, done),
     script_lines(Lines),
-    % the first run finds the disk by vision: not timed
+    % the first run is not timed
     lines_(Lines, Se0, Se1),
     runs(Runs),
     foldl(timed_run_(Lines), Rs, Se1, _),
