@@ -178,7 +178,9 @@ vision_(Port, devices(_, V, Cams), W0, W, Seen) :-
 %
 %   The questions frames.pl asks of the world model: part(P),
 %   feature(F, P), related(Part, Prep, node(F, P)), type(T),
-%   type_feature(F, T).  The gripper and the world are parts; labels
+%   type_feature(F, T), instance(P, T) (P is a part of type T),
+%   held(P) (the gripper holds P), on_table(P) (P stands on the
+%   table).  The gripper and the world are parts; labels
 %   are features of the world.
 
 world_query(W, part(P)) :-
@@ -202,6 +204,14 @@ world_query(W, related(Part, Prep, node(F, P))) :-
     ->  true
     ;   F2 == F
     ),
+    !.
+world_query(W, instance(P, T)) :-
+    world_part_type(W, P, T).
+world_query(W, held(P)) :-
+    held_part_(W, P).
+world_query(W, on_table(P)) :-
+    atom(P),
+    world_arc(W, arc(node(w(P), world), _, t(at, _), _, node(P, P))),
     !.
 world_query(W, type(T)) :-
     atom(T),

@@ -65,6 +65,11 @@ The first argument is a resolver, `resolver(Port, Query, Vision, Mode)`
         object library;
       - `call(Query, World, type_feature(F, T))` nondet: parts of type T
         have a feature F;
+      - `call(Query, World, instance(P, T))` nondet: P is a part of type
+        T (operator English: `the bolt`, `a bolt`, `the second bolt`);
+      - `call(Query, World, held(P))` semidet: the gripper holds P;
+      - `call(Query, World, on_table(P))` semidet: P stands on the table
+        (`the nut on the table`);
   - `Vision`, a closure `call(Vision, World0, World)` that consults the
     vision station and adds what it reports (or raises);
   - `Mode`: `instances` (run time: every frame names a part of the
@@ -355,7 +360,8 @@ resolve_frame(Cell0, F0, F, Fr0, Fr, W0-W) :-
         W = W0
     ;   Count is Count0 + 1,
         Fr0c = frames(S0, R0, Seen0, Count-Memo0),
-        resolve_frame_(Resolver, F0, N, Adjs, F, Fr0c, Fr1, W0-W),
+        refer_(Resolver, f(N, Adjs), f(N1, Adjs1), Fr0c, Fr0d, W0-W0d),
+        resolve_frame_(Resolver, F0, N1, Adjs1, F, Fr0d, Fr1, W0d-W),
         Fr1 = frames(S1, R1, Seen1, C1-Memo1),
         (   ground(F0)
         ->  Fr = frames(S1, R1, Seen1, C1-[F0-F|Memo1])
@@ -402,6 +408,185 @@ resolve_frame_(Resolver, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
     push_(F, Fr1, Fr),
     W = W1.
 
+% refer_(+Resolver, +F0, -F, +Frames0, -Frames, +W0-W)
+%
+% Operator English (issue 13, doc/templates.md): the markers of a frame
+% and its locatives are replaced by what they name, so that the four
+% tests see part and feature names only:
+%   - ord(N), ord(last) on a feature noun: the Nth numbered feature of
+%     the part its locative names (hole, ord(2), of plate: hole2);
+%   - a part type noun (no part or feature has that name): one of its
+%     instances, narrowed by the locatives (the bolt in slot2), chosen
+%     by the marker: any (a free one, told in a note), ord(N) (the Nth
+%     instance by name), other (not the one mentioned last), none (the
+%     one instance, or the dialogue stack, or a question for each);
+%     none in the cell: vision is consulted once.
+%   - all, both: refused (tskmstr(plural_reference(Words))).
+% Frames without markers that name parts or features are unchanged.
+
+refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
+    foldl(refer_adj_(Resolver), Adjs0, Adjs1, Fr0-W0, Fr1-W1),
+    partition(marker_, Adjs1, Marks, Adjs),
+    Resolver = resolver(_, Query, _, Mode),
+    (   plural_mark_(Marks)
+    ->  frame_words(f(N, []), Words),
+        throw(error(tskmstr(plural_reference(Words)), _))
+    ;   Marks \== [],
+        Mode == instances,
+        call(Query, W1, type(N)),
+        \+ call(Query, W1, feature(N, _))
+    ->  instance_(Resolver, N, Marks, Adjs, P, Fr1, Fr, W1-W),
+        F = f(P, Adjs)
+    ;   call(Query, W1, part(N))
+    ->  F = f(N, Adjs), Fr = Fr1, W = W1
+    ;   call(Query, W1, feature(N, _))
+    ->  F = f(N, Adjs), Fr = Fr1, W = W1
+    ;   memberchk(ord(K), Marks),
+        ordinal_feature_(Query, W1, N, K, Adjs, NK)
+    ->  F = f(NK, Adjs), Fr = Fr1, W = W1
+    ;   Mode == instances,
+        call(Query, W1, type(N))
+    ->  instance_(Resolver, N, Marks, Adjs, P, Fr1, Fr, W1-W),
+        F = f(P, Adjs)
+    ;   F = f(N, Adjs), Fr = Fr1, W = W1
+    ).
+
+refer_adj_(Resolver, A0, A, Fr0-W0, Fr-W) :-
+    (   nonvar(A0),
+        A0 = loc(Prep, X0, XAdjs0),
+        atom(X0),
+        is_list(XAdjs0),
+        X0 \== (table)
+    ->  refer_(Resolver, f(X0, XAdjs0), f(X, XAdjs), Fr0, Fr, W0-W),
+        A = loc(Prep, X, XAdjs)
+    ;   A = A0, Fr = Fr0, W = W0
+    ).
+
+marker_(M) :-
+    nonvar(M),
+    (   memberchk(M, [any, other, all, both])
+    ->  true
+    ;   M = ord(_)
+    ).
+
+plural_mark_(Marks) :-
+    (   memberchk(all, Marks)
+    ->  true
+    ;   memberchk(both, Marks)
+    ).
+
+% The Nth numbered feature Noun<N> of the part the first locative names
+% (or the one part that has it); ord(last): the highest number.
+ordinal_feature_(Query, W, N, K, Adjs, NK) :-
+    (   member(A, Adjs), nonvar(A), A = loc(_, P, _), atom(P),
+        call(Query, W, part(P))
+    ->  Ps = [P]
+    ;   findall(P, call(Query, W, part(P)), Ps)
+    ),
+    findall(I-F, ( member(P, Ps),
+                   call(Query, W, feature(F, P)),
+                   atom_concat(N, Digits, F),
+                   Digits \== '',
+                   atom_number(Digits, I),
+                   integer(I) ), Pairs0),
+    sort(Pairs0, Pairs),
+    Pairs \== [],
+    (   K == last
+    ->  last(Pairs, _-NK)
+    ;   integer(K)
+    ->  (   memberchk(K-NK, Pairs)
+        ->  true
+        ;   ordinal_missing_(N, K, Adjs)
+        )
+    ).
+
+ordinal_missing_(N, K, Adjs) :-
+    locatives_(Adjs, Locs),
+    frame_words(f(N, Locs), Words),
+    throw(error(tskmstr(no_ordinal(K, Words)), _)).
+
+% instance_(+Resolver, +Type, +Marks, +Adjs, -Part, +Fr0, -Fr, +W0-W)
+instance_(Resolver, T, Marks, Adjs, P, Fr0, Fr, W0-W) :-
+    Resolver = resolver(Port, Query, _, _),
+    instances_(Query, W0, T, Ps0),
+    (   Ps0 == []
+    ->  consult_vision_(Resolver, W0, W, Fr0, Fr1),
+        instances_(Query, W, T, All),
+        (   All == []
+        ->  frames_seen(Fr1, Seen),
+            frame_words(f(T, []), Words),
+            throw(error(tskmstr(no_frame(Words)), seen(Seen)))
+        ;   true
+        )
+    ;   W = W0, Fr1 = Fr0, All = Ps0
+    ),
+    locatives_(Adjs, Locs),
+    include([Pi]>>narrows_(Resolver, W, Pi, Locs, Fr1), All, Ps),
+    (   Ps == []
+    ->  frame_words(f(T, Locs), Words),
+        throw(error(tskmstr(frame_disagrees(Words)), _))
+    ;   true
+    ),
+    (   memberchk(any, Marks)
+    ->  Fr1 = frames(_, _, _, _-Memo),
+        exclude([Pi]>>( call(Query, W, held(Pi))
+                      ; member(_-Fm, Memo), frame_part(Fm, Pi) ), Ps, Free),
+        (   Free = [P|_]
+        ->  port_note(Port, "~w: taking the ~w", [T, P]),
+            Fr = Fr1
+        ;   frame_words(f(T, Locs), Words),
+            throw(error(tskmstr(no_free_instance(Words)), _))
+        )
+    ;   memberchk(ord(K), Marks)
+    ->  (   K == last
+        ->  last(Ps, P)
+        ;   integer(K), nth1(K, Ps, P)
+        ->  true
+        ;   frame_words(f(T, Locs), Words),
+            throw(error(tskmstr(no_ordinal(K, Words)), _))
+        ),
+        Fr = Fr1
+    ;   memberchk(other, Marks)
+    ->  (   stack_part_(Fr1, T, Ps, Last)
+        ->  exclude(==(Last), Ps, Others)
+        ;   Others = Ps
+        ),
+        (   Others == []
+        ->  frame_words(f(T, Locs), Words),
+            throw(error(tskmstr(no_other(Words)), _))
+        ;   Others = [P]
+        ->  Fr = Fr1
+        ;   ask_instance_(Port, T, Others, P, Fr1, Fr)
+        )
+    ;   Ps = [P]
+    ->  Fr = Fr1
+    ;   stack_part_(Fr1, T, Ps, P)
+    ->  Fr = Fr1
+    ;   ask_instance_(Port, T, Ps, P, Fr1, Fr)
+    ).
+
+% The instances of a part type in the world model, in the standard
+% order of their names (the documented order of ordinals).
+instances_(Query, W, T, Ps) :-
+    findall(P, call(Query, W, instance(P, T)), Ps0),
+    sort(Ps0, Ps).
+
+narrows_(Resolver, W, P, Locs, Fr) :-
+    (   Locs == []
+    ->  true
+    ;   part_tests_(Resolver, W, P, Locs, _, Fr, _)
+    ->  true
+    ).
+
+ask_instance_(Port, T, Ps, P, Fr0, Fr) :-
+    (   member(P, Ps),
+        format(string(Q), "Meaning Unclear: Do you mean the ~w?(y/n)", [P]),
+        port_ask_yn(Port, Q, yes)
+    ->  confirm_(T, P, Fr0, Fr)
+    ;   frame_words(f(T, []), Words),
+        throw(error(tskmstr(frame_unclear(Words)), _))
+    ).
+
 % The noun of a frame (itself or in a locative) that names nothing in
 % the world model: the part the user will be told is not there.
 missing_noun_(Resolver, W, f(N, Locs), Missing) :-
@@ -420,7 +605,10 @@ known_(Resolver, W, f(N, Locs)) :-
     ->  true
     ),
     forall(member(loc(_, X, XLocs), Locs),
-           known_(Resolver, W, f(X, XLocs))).
+           (   X == (table), XLocs == []
+           ->  true
+           ;   known_(Resolver, W, f(X, XLocs))
+           )).
 
 consult_vision_(resolver(Port, _, Vision, _), W0, W, Fr0, Fr) :-
     port_note(Port, "consulting Vision System ...", []),
@@ -447,6 +635,13 @@ part_tests_(_, _, N, [], f(N, [loc(of, N, [])]), Fr, Fr).
 part_tests_(Resolver, W, N, [loc(of, N, Locs)], F, Fr0, Fr) :-
     % already resolved: f(box, [loc(of, box, Description)])
     part_tests_(Resolver, W, N, Locs, F, Fr0, Fr).
+part_tests_(Resolver, W, N, [loc(Prep, (table), [])], F, Fr, Fr) :-
+    memberchk(Prep, [on, at]),
+    Resolver = resolver(_, Query, _, _),
+    \+ call(Query, W, part((table))),
+    !,
+    call(Query, W, on_table(N)),
+    F = f(N, [loc(of, N, [loc(on, (table), [])])]).
 part_tests_(Resolver, W, N, [loc(Prep, X, XLocs)], F, Fr0, Fr) :-
     Prep \== of,
     Resolver = resolver(_, Query, _, _),
@@ -568,5 +763,14 @@ prolog:message(error(tskmstr(no_frame(Words)), _)) -->
        the camera)'-[Words] ].
 prolog:message(error(tskmstr(frame_disagrees(Words)), _)) -->
     [ 'The world model does not agree with ~s'-[Words] ].
+prolog:message(error(tskmstr(plural_reference(Words)), _)) -->
+    [ '~s: a command over several parts is not supported yet; name \c
+       each part'-[Words] ].
+prolog:message(error(tskmstr(no_ordinal(K, Words)), _)) -->
+    [ 'There is no number ~w of ~s'-[K, Words] ].
+prolog:message(error(tskmstr(no_free_instance(Words)), _)) -->
+    [ 'No free one of ~s: every one is held or already used'-[Words] ].
+prolog:message(error(tskmstr(no_other(Words)), _)) -->
+    [ 'There is no other of ~s'-[Words] ].
 prolog:message(error(tskmstr(frame_unclear(Words)), _)) -->
     [ 'Meaning unclear: no reading of ~s was accepted'-[Words] ].
