@@ -187,6 +187,10 @@ test(narrow_nut_on_pallet,
      [F == f(nut, [loc(of, nut, [loc(on, pallet, [loc(of, pallet, [])])])])]) :-
     r(f(nut, [loc(on, pallet, [])]), F).
 
+test(narrow_on_means_in,
+     [F == f(bolt2, [loc(of, bolt2, [loc(in, slot2, [loc(of, pallet, [])])])])]) :-
+    r(f(bolt, [loc(on, slot2, [])]), F).
+
 test(narrow_none, [error(tskmstr(frame_disagrees(_)))]) :-
     r(f(bolt, [loc(on, plate, [])]), _).
 

@@ -435,8 +435,8 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
         Mode == instances,
         call(Query, W1, type(N)),
         \+ call(Query, W1, feature(N, _))
-    ->  instance_(Resolver, N, Marks, Adjs, P, Fr1, Fr, W1-W),
-        F = f(P, Adjs)
+    ->  instance_(Resolver, N, Marks, Adjs, AdjsP, P, Fr1, Fr, W1-W),
+        F = f(P, AdjsP)
     ;   call(Query, W1, part(N))
     ->  F = f(N, Adjs), Fr = Fr1, W = W1
     ;   call(Query, W1, feature(N, _))
@@ -446,8 +446,8 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
     ->  F = f(NK, Adjs), Fr = Fr1, W = W1
     ;   Mode == instances,
         call(Query, W1, type(N))
-    ->  instance_(Resolver, N, Marks, Adjs, P, Fr1, Fr, W1-W),
-        F = f(P, Adjs)
+    ->  instance_(Resolver, N, Marks, Adjs, AdjsP, P, Fr1, Fr, W1-W),
+        F = f(P, AdjsP)
     ;   F = f(N, Adjs), Fr = Fr1, W = W1
     ).
 
@@ -505,8 +505,9 @@ ordinal_missing_(N, K, Adjs) :-
     frame_words(f(N, Locs), Words),
     throw(error(tskmstr(no_ordinal(K, Words)), _)).
 
-% instance_(+Resolver, +Type, +Marks, +Adjs, -Part, +Fr0, -Fr, +W0-W)
-instance_(Resolver, T, Marks, Adjs, P, Fr0, Fr, W0-W) :-
+% instance_(+Resolver, +Type, +Marks, +Adjs0, -Adjs, -Part, +Fr0, -Fr,
+%           +W0-W)
+instance_(Resolver, T, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
     Resolver = resolver(Port, Query, _, _),
     instances_(Query, W0, T, Ps0),
     (   Ps0 == []
@@ -520,13 +521,19 @@ instance_(Resolver, T, Marks, Adjs, P, Fr0, Fr, W0-W) :-
         )
     ;   W = W0, Fr1 = Fr0, All = Ps0
     ),
-    locatives_(Adjs, Locs),
-    include([Pi]>>narrows_(Resolver, W, Pi, Locs, Fr1), All, Ps),
-    (   Ps == []
-    ->  frame_words(f(T, Locs), Words),
+    locatives_(Adjs0, Locs0),
+    (   include([Pi]>>narrows_(Resolver, W, Pi, Locs0, Fr1), All, Ps),
+        Ps \== []
+    ->  Adjs = Adjs0
+    ;   place_prep_(Adjs0, Adjs),
+        locatives_(Adjs, Locs1),
+        include([Pi]>>narrows_(Resolver, W, Pi, Locs1, Fr1), All, Ps),
+        Ps \== []
+    ->  true
+    ;   frame_words(f(T, Locs0), Words),
         throw(error(tskmstr(frame_disagrees(Words)), _))
-    ;   true
     ),
+    locatives_(Adjs, Locs),
     (   memberchk(any, Marks)
     ->  Fr1 = frames(_, _, _, _-Memo),
         exclude([Pi]>>( call(Query, W, held(Pi))
@@ -564,6 +571,19 @@ instance_(Resolver, T, Marks, Adjs, P, Fr0, Fr, W0-W) :-
     ->  Fr = Fr1
     ;   ask_instance_(Port, T, Ps, P, Fr1, Fr)
     ).
+
+% Narrowing by place: a part in, on or at a place (the bolt in slot2)
+% is one that rests there whichever of the three the world model's arc
+% says (a bolt stands on a slot of the pallet).  The first locative
+% other than `of` takes the preposition that holds (place_prep_/2 gives
+% each alternative on backtracking).
+place_prep_(Adjs0, Adjs) :-
+    append(Before, [loc(P0, X, XA)|After], Adjs0),
+    memberchk(P0, [in, on, at]),
+    !,
+    member(P, [on, in, at]),
+    P \== P0,
+    append(Before, [loc(P, X, XA)|After], Adjs).
 
 % The instances of a part type in the world model, in the standard
 % order of their names (the documented order of ordinals).

@@ -1,0 +1,147 @@
+/*  Operator reference end to end on the simulated demo cell (issue 13,
+    section 1): each operator wording sends exactly the controller bytes
+    of the canonical wording naming the part, from the same joint
+    position, in one session.  The demo cell has bolt1 (slot1) and bolt2
+    (slot2) on the pallet.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../prolog/paths').
+:- use_module(dialogues/run_session).
+
+:- multifile user:message_hook/3.
+user:message_hook(tskmstr(robot_event(_, _)), warning, _).
+
+reset_("move the robot to position(0,0,-9000,0,-9000,0,0).").
+
+% The device lines (- <move command> MOVETO ..., <open gripper ...>) each
+% command of Lines sent, one list per command.
+sent_(Lines, PerCommand) :-
+    reset_(R),
+    foldl([L, S0, S]>>format(string(S), "~s~s~n~s~n", [S0, R, L]),
+          Lines, "", Script),
+    shared_cell([vision(none)], Cell),
+    script_session(Cell, Script, Out, _),
+    split_string(Out, "\n", "", Lines0),
+    commands_(Lines0, Cmds),
+    exclude([C-_]>>sub_string(C, _, _, _, "position("), Cmds, Ops),
+    maplist([_-IO, IO]>>true, Ops, PerCommand).
+
+% commands_(+Lines, -Commands): Command-IOLines for each line echoed after
+% the prompt "> ".
+commands_([], []).
+commands_([L|Ls], Cmds) :-
+    (   sub_string(L, 0, 2, _, "> ")
+    ->  device_lines_(Ls, IO, Rest),
+        Cmds = [L-IO|Cmds1],
+        commands_(Rest, Cmds1)
+    ;   commands_(Ls, Cmds)
+    ).
+
+device_lines_([], [], []).
+device_lines_([L|Ls], IO, Rest) :-
+    (   sub_string(L, 0, 2, _, "> ")
+    ->  IO = [],
+        Rest = [L|Ls]
+    ;   split_string(L, "", " ", [T]),
+        sub_string(T, 0, _, _, "- <")
+    ->  IO = [T|IO1],
+        device_lines_(Ls, IO1, Rest)
+    ;   device_lines_(Ls, IO, Rest)
+    ).
+
+same_bytes_(Canonical, Operator) :-
+    sent_([Canonical, Operator], [A, B]),
+    assertion(A \== []),
+    assertion(A == B).
+
+% script_out(+Script, -Out): the session's whole output.
+script_out(Script, Out) :-
+    shared_cell([vision(none)], Cell),
+    script_session(Cell, Script, Out, _).
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+:- begin_tests(tasks_reference_cell, [cleanup(close_shared_cells)]).
+
+test(bolt_number_2) :-
+    same_bytes_("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of bolt number 2.").
+
+test(second_bolt) :-
+    same_bytes_("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the second bolt.").
+
+test(last_bolt) :-
+    same_bytes_("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the last bolt.").
+
+test(bolt_in_slot2) :-
+    same_bytes_("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the bolt in slot2.").
+
+test(bolt_on_slot1) :-
+    same_bytes_("move the gripper to the shaft of the bolt1.",
+                "move the gripper to the shaft of the bolt on slot1.").
+
+test(a_bolt_is_free_one_and_said) :-
+    same_bytes_("move the gripper to the shaft of the bolt1.",
+                "move the gripper to the shaft of a bolt."),
+    script_out("move the gripper to the shaft of a bolt.\n", Out),
+    assertion(has(Out, "bolt: taking the bolt1")).
+
+% Asked first: once bolt2 is on the dialogue stack, `the bolt` is bolt2
+% without a question (test the_bolt_after_bolt2).
+test(the_bolt_asks) :-
+    sent_(["move the gripper to the shaft of the bolt.\nn\ny",
+           "move the gripper to the shaft of the bolt2."], [A, B]),
+    assertion(A \== []),
+    assertion(A == B),
+    script_out("move the gripper to the shaft of the bolt.\nn\ny\n", Out),
+    assertion(has(Out, "Do you mean the bolt1?(y/n)")),
+    assertion(has(Out, "Do you mean the bolt2?(y/n)")).
+
+test(the_bolt_after_bolt2) :-
+    same_bytes_("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the bolt."),
+    script_out("find the bolt2.\nfind the bolt.\n", Out),
+    assertion(\+ has(Out, "Do you mean")).
+
+test(the_other_bolt) :-
+    reset_(R),
+    format(string(S1), "~s~nfind the bolt1.~n~s~n\c
+           move the gripper to the shaft of the bolt2.~n", [R, R]),
+    format(string(S2), "~s~nfind the bolt1.~n~s~n\c
+           move the gripper to the shaft of the other bolt.~n", [R, R]),
+    maplist([S, IO]>>( script_out(S, Out),
+                       split_string(Out, "\n", "", Ls),
+                       commands_(Ls, Cmds),
+                       last(Cmds, _-IO) ), [S1, S2], [A, B]),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(the_nut_on_the_pallet) :-
+    same_bytes_("move the gripper to the nut.",
+                "move the gripper to the nut on the pallet.").
+
+test(find_second_bolt_reports_bolt2, [nondet]) :-
+    script_out("find the bolt2.\n", A),
+    script_out("find the second bolt.\n", B),
+    sub_string(A, BA, _, _, "The bolt2 is at"),
+    sub_string(A, BA, _, 0, RA),
+    sub_string(B, BB, _, _, "The bolt2 is at"),
+    sub_string(B, BB, _, 0, RB),
+    assertion(RA == RB).
+
+test(plural_refused_clearly) :-
+    script_out("find all the bolts.\n", Out),
+    assertion(has(Out, "a command over several parts is not supported")).
+
+test(declined_keeps_session) :-
+    script_out("move the gripper to the shaft of the bolt.\nn\nn\n\c
+                open the gripper 10 units.\n", Out),
+    assertion(has(Out, "no reading of the bolt was accepted")),
+    assertion(has(Out, "<open gripper")).
+
+:- end_tests(tasks_reference_cell).
