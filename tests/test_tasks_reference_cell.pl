@@ -134,6 +134,21 @@ test(find_second_bolt_reports_bolt2, [nondet]) :-
     sub_string(B, BB, _, 0, RB),
     assertion(RA == RB).
 
+test(onto_the_nut_is_onto_its_top) :-
+    same_bytes_("move the gripper onto the top of the nut.",
+                "move the gripper onto the nut.").
+
+test(onto_a_bolt_is_onto_its_head_never_joint_error) :-
+    script_out("move the gripper onto the bolt2.\n", Out),
+    assertion(\+ has(Out, "Out of joint range")),
+    same_bytes_("move the gripper onto the head of the bolt2.",
+                "move the gripper onto the bolt2.").
+
+test(to_the_nut_keeps_its_frame) :-
+    script_out("move the gripper to the nut.\n", Out),
+    assertion(\+ has(Out, "nut.top")),
+    assertion(has(Out, "pallet.slot3 . on^ . at^ . TOOL^")).
+
 test(plural_refused_clearly) :-
     script_out("find all the bolts.\n", Out),
     assertion(has(Out, "a command over several parts is not supported")).

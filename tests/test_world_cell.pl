@@ -73,6 +73,17 @@ test(demo_travel_is_joint_interpolated, X == joint) :-
 test(bad_motion_default, Reason = domain_error(motion_path, curved)) :-
     bad_([motion_default(grasp, approach, curved)], Reason).
 
+test(bad_approach_feature,
+     Reason = domain_error(approach_feature(wedge), bottom)) :-
+    bad_([part_type(wedge, [height(5), silhouette([rect(0,0,5,5,0)]),
+                            features([top-xyzrpy(0,0,-5,0,0,180)]),
+                            approach(bottom)])], Reason).
+
+test(demo_nut_approach_top) :-
+    demo_(Cell),
+    cell_part_type(Cell, nut, Props),
+    assertion(memberchk(approach(top), Props)).
+
 test(bad_motion_phase, Reason = type_error(oneof(_), sideways)) :-
     bad_([motion_default(grasp, sideways, joint)], Reason).
 

@@ -66,7 +66,8 @@ part_type(bolt,
             features([ head-xyzrpy(0, 0, -20, 0, 0, 180),
                        shaft-xyzrpy(0, 0, -10, 0, 0, 0),
                        tip-xyzrpy(0, 0, 0, 0, 0, 0)
-                     ])
+                     ]),
+            approach(head)
           ]).
 part_type(nut,
           [ height(8),
@@ -75,7 +76,8 @@ part_type(nut,
                         hole(circle(0, 0, 4))]),
             features([ top-xyzrpy(0, 0, -8, 0, 0, 180),
                        bore-xyzrpy(0, 0, -8, 0, 0, 180)
-                     ])
+                     ]),
+            approach(top)
           ]).
 part_type(plate,
           [ height(10),

@@ -179,7 +179,8 @@ vision_(Port, devices(_, V, Cams), W0, W, Seen) :-
 %   The questions frames.pl asks of the world model: part(P),
 %   feature(F, P), related(Part, Prep, node(F, P)), type(T),
 %   type_feature(F, T), instance(P, T) (P is a part of type T),
-%   held(P) (the gripper holds P), on_table(P) (P stands on the
+%   held(P) (the gripper holds P), approach(P, F) (the approach
+%   feature of P's type), on_table(P) (P stands on the
 %   table).  The gripper and the world are parts; labels
 %   are features of the world.
 
@@ -207,6 +208,10 @@ world_query(W, related(Part, Prep, node(F, P))) :-
     !.
 world_query(W, instance(P, T)) :-
     world_part_type(W, P, T).
+world_query(W, approach(P, F)) :-
+    world_part_type(W, P, T),
+    world_object_type(W, T, Props),
+    option(approach(F), Props).
 world_query(W, held(P)) :-
     held_part_(W, P).
 world_query(W, on_table(P)) :-
@@ -243,7 +248,12 @@ resolve_action_(Ctx, A0, A, cell_state(W0, Fr0, G), cell_state(W, Fr, G)) :-
     A0 =.. [Name|Args0],
     executor_resolver(Ctx, Resolver),
     foldl(resolve_arg_(Resolver), Args0, Args, Fr0-W0, Fr-W),
-    A =.. [Name|Args].
+    A1 =.. [Name|Args],
+    (   A1 = move_to(Frame, Conj, Target0)
+    ->  approach_frame(executor:world_query, W, Conj, Target0, Target),
+        A = move_to(Frame, Conj, Target)
+    ;   A = A1
+    ).
 
 resolve_arg_(Resolver, X0, X, Fr0-W0, Fr-W) :-
     (   compound(X0),

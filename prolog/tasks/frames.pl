@@ -40,7 +40,8 @@
             frame_node/2,              % +F, -node(Feature, Part)
             frame_words/2,             % +F, -Words
             template_words/2,          % +Template, -Words
-            unit_noun/2                % ?Noun, ?Unit
+            unit_noun/2,               % ?Noun, ?Unit
+            approach_frame/5           % +Query, +World, +Conj, +F0, -F
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -68,6 +69,8 @@ The first argument is a resolver, `resolver(Port, Query, Vision, Mode)`
       - `call(Query, World, instance(P, T))` nondet: P is a part of type
         T (operator English: `the bolt`, `a bolt`, `the second bolt`);
       - `call(Query, World, held(P))` semidet: the gripper holds P;
+      - `call(Query, World, approach(P, F))` semidet: a goal `onto`
+        or `into` the part P named alone means P's feature F;
       - `call(Query, World, on_table(P))` semidet: P stands on the table
         (`the nut on the table`);
   - `Vision`, a closure `call(Vision, World0, World)` that consults the
@@ -228,6 +231,24 @@ locs_words_([loc(P, X, XLocs)|Ls]) -->
 
 format_(Fmt, Args, Codes0, Codes) :-
     format(codes(Codes0, Codes), Fmt, Args).
+
+%!  approach_frame(+Query, +World, +Conj, +F0, -F) is det.
+%
+%   A goal `onto` or `into` (Conj `on` or `in`) a part named alone (its
+%   own frame, on its bottom) means the approach feature its part type
+%   declares (approach(F) in the cell file, doc/world.md): `onto the
+%   nut` is `onto the top of the nut`.  Any other goal, and `to` goals
+%   (Conj `at`), keep F0 as before.
+
+approach_frame(Query, W, Conj, F0, F) :-
+    (   memberchk(Conj, [on, in]),
+        nonvar(F0),
+        F0 = f(P, [loc(of, P, D)]),
+        atom(P),
+        call(Query, W, approach(P, A))
+    ->  F = f(A, [loc(of, P, D)])
+    ;   F = F0
+    ).
 
 %!  unit_noun(?Noun, ?Unit) is nondet.
 %

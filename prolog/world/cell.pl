@@ -168,7 +168,9 @@ cell_camera(Cell, Id, Props) :-
     key_member_(Id, Props, Cs).
 
 %!  cell_part_type(+Cell, ?Type, -Props) is nondet.
-%   Props holds height(H), silhouette(Shapes) and features([F-X, ...]).
+%   Props holds height(H), silhouette(Shapes) and features([F-X, ...]),
+%   and optionally approach(F) (the feature a goal naming the part alone
+%   means, doc/world.md).
 %   @error type_error(cell, C) if Cell is not a cell
 cell_part_type(Cell, Type, Props) :-
     must_be_cell_(Cell),
@@ -324,7 +326,15 @@ valid_fact_(part_type(T, Props)) :-
     pairs_keys(Fs, Names),
     sort(Names, Unique),
     length(Names, N), length(Unique, N),
-    \+ memberchk(T, Names).
+    \+ memberchk(T, Names),
+    (   option(approach(A), Props)
+    ->  must_be(atom, A),
+        (   memberchk(A, Names)
+        ->  true
+        ;   domain_error(approach_feature(T), A)
+        )
+    ;   true
+    ).
 valid_fact_(part(N, T, Placement, Status)) :-
     must_be(atom, N), must_be(atom, T),
     (   memberchk(N, [world, robot, gripper])
