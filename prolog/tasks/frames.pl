@@ -543,12 +543,12 @@ instance_(Resolver, T, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
     ;   W = W0, Fr1 = Fr0, All = Ps0
     ),
     locatives_(Adjs0, Locs0),
-    (   include([Pi]>>narrows_(Resolver, W, Pi, Locs0, Fr1), All, Ps),
+    (   include(narrows_(Resolver, W, Locs0, Fr1), All, Ps),
         Ps \== []
     ->  Adjs = Adjs0
     ;   place_prep_(Adjs0, Adjs),
         locatives_(Adjs, Locs1),
-        include([Pi]>>narrows_(Resolver, W, Pi, Locs1, Fr1), All, Ps),
+        include(narrows_(Resolver, W, Locs1, Fr1), All, Ps),
         Ps \== []
     ->  true
     ;   frame_words(f(T, Locs0), Words),
@@ -557,8 +557,7 @@ instance_(Resolver, T, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
     locatives_(Adjs, Locs),
     (   memberchk(any, Marks)
     ->  Fr1 = frames(_, _, _, _-Memo),
-        exclude([Pi]>>( call(Query, W, held(Pi))
-                      ; member(_-Fm, Memo), frame_part(Fm, Pi) ), Ps, Free),
+        include(free_(Query, W, Memo), Ps, Free),
         (   Free = [P|_]
         ->  port_note(Port, "~w: taking the ~w", [T, P]),
             Fr = Fr1
@@ -612,7 +611,13 @@ instances_(Query, W, T, Ps) :-
     findall(P, call(Query, W, instance(P, T)), Ps0),
     sort(Ps0, Ps).
 
-narrows_(Resolver, W, P, Locs, Fr) :-
+% A free instance: not held, not a frame already resolved in this
+% command.
+free_(Query, W, Memo, P) :-
+    \+ call(Query, W, held(P)),
+    \+ ( member(_-Fm, Memo), frame_part(Fm, P) ).
+
+narrows_(Resolver, W, Locs, Fr, P) :-
     (   Locs == []
     ->  true
     ;   part_tests_(Resolver, W, P, Locs, _, Fr, _)
