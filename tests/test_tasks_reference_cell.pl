@@ -149,6 +149,34 @@ test(to_the_nut_keeps_its_frame) :-
     assertion(\+ has(Out, "nut.top")),
     assertion(has(Out, "pallet.slot3 . on^ . at^ . TOOL^")).
 
+test(find_the_bolt_asks_and_reports) :-
+    script_out("find the bolt.\ny\n", Out),
+    assertion(has(Out, "Do you mean the bolt1?(y/n)")),
+    assertion(has(Out, "The bolt1 is at")).
+
+test(it_is_the_nut_not_the_gripper) :-
+    reset_(R),
+    format(string(S1), "~s~nfind the nut.~n~s~nmove the gripper to the nut.~n",
+           [R, R]),
+    format(string(S2), "~s~nfind the nut.~n~s~nmove the gripper to it.~n",
+           [R, R]),
+    maplist([S, IO]>>( script_out(S, Out),
+                       split_string(Out, "\n", "", Ls),
+                       commands_(Ls, Cmds),
+                       last(Cmds, _-IO) ), [S1, S2], [A, B]),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(on_the_table_holds) :-
+    same_bytes_("open the gripper 10 units.",
+                "if the plate is on the table, open the gripper 10 units.").
+
+test(on_the_table_does_not_hold) :-
+    script_out("if the nut is on the table, open the gripper 10 units.\n",
+               Out),
+    assertion(has(Out, "the condition does not hold")),
+    assertion(\+ has(Out, "<open gripper")).
+
 test(plural_refused_clearly) :-
     script_out("find all the bolts.\n", Out),
     assertion(has(Out, "a command over several parts is not supported")).
