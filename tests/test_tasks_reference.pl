@@ -208,7 +208,7 @@ test(both_refused, [error(tskmstr(plural_reference("the bolt")))]) :-
 
 test(plural_message, [nondet]) :-
     message_to_codes(error(tskmstr(plural_reference("the bolt")), _), S),
-    assertion(has(S, "the bolt: a command over several parts")).
+    assertion(has(S, "the bolt: several parts cannot be meant here")).
 
 test(named_part_unchanged, [F == f(bolt2, [loc(of, bolt2, [])])]) :-
     r(f(bolt2, []), F).
@@ -221,6 +221,38 @@ test(abstract_mode_keeps_types) :-
                     resolve_frame(resolver(P, query, vision, abstract),
                                   f(nut, []), F, Fr0, _, W0-_) )),
     assertion(F == f(nut, [loc(of, nut, [])])).
+
+test(distribute_direct_object,
+     Ts == [com(v(find, []), nil, f(bolt1, []), nil),
+            com(v(find, []), nil, f(bolt2, []), nil)]) :-
+    world0(W0),
+    distribute_template(resolver(none, query, vision, instances),
+                        com(v(find, []), nil, f(bolt, [all]), nil), Ts, W0).
+
+test(distribute_nested_goal,
+     Ts == [com(v(move, []), nil, f(gripper, []),
+                tskpln(nil, nil, [gl(to, head, [loc(of, bolt2, [])])]))]) :-
+    world0(W0),
+    distribute_template(resolver(none, query, vision, instances),
+                        com(v(move, []), nil, f(gripper, []),
+                            tskpln(nil, nil,
+                                   [gl(to, head,
+                                       [loc(of, bolt,
+                                            [all, loc(in, slot2, [])])])])),
+                        Ts0, W0),
+    % narrowed to bolt2; the locative stays for the resolver to check
+    Ts0 = [com(V, IO, DO, tskpln(nil, nil, [gl(to, head, [loc(of, P, _)])]))],
+    Ts = [com(V, IO, DO, tskpln(nil, nil, [gl(to, head, [loc(of, P, [])])]))].
+
+test(distribute_both_not_two, [error(tskmstr(not_two("the nut", 1)))]) :-
+    world0(W0),
+    distribute_template(resolver(none, query, vision, instances),
+                        com(v(find, []), nil, f(nut, [both]), nil), _, W0).
+
+test(distribute_none_is_unchanged, Ts == [T]) :-
+    world0(W0),
+    T = com(v(find, []), nil, f(bolt2, []), nil),
+    distribute_template(resolver(none, query, vision, instances), T, Ts, W0).
 
 :- end_tests(tasks_reference).
 

@@ -177,9 +177,32 @@ test(on_the_table_does_not_hold) :-
     assertion(has(Out, "the condition does not hold")),
     assertion(\+ has(Out, "<open gripper")).
 
-test(plural_refused_clearly) :-
+test(each_bolt_is_one_command_per_instance) :-
+    sent_(["move the gripper to the shaft of the bolt1 and \c
+            move the gripper to the shaft of the bolt2.",
+           "move the gripper to the shaft of each bolt."], [A, B]),
+    assertion(A = [_, _]),
+    assertion(A == B).
+
+test(plural_nothing_moves_unless_all_plan) :-
+    script_out("move the gripper to the head of all the bolts.\n", Out),
+    assertion(has(Out, "Out of joint range")),
+    sub_string(Out, Bf, _, _, "> move the gripper to the head"),
+    sub_string(Out, Bf, _, 0, After),
+    assertion(\+ has(After, "MOVETO")).
+
+test(bolts_in_slot2_narrowed) :-
+    same_bytes_("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of all the bolts in slot2.").
+
+test(find_all_the_bolts_reports_each) :-
     script_out("find all the bolts.\n", Out),
-    assertion(has(Out, "a command over several parts is not supported")).
+    assertion(has(Out, "The bolt1 is at")),
+    assertion(has(Out, "The bolt2 is at")).
+
+test(both_needs_two) :-
+    script_out("find both nuts.\n", Out),
+    assertion(has(Out, "\"both\" needs two of the nut: there are 1")).
 
 test(declined_keeps_session) :-
     script_out("move the gripper to the shaft of the bolt.\nn\nn\n\c

@@ -121,6 +121,9 @@ primitive(pctx(Port, _, _), report, cell_state(W, _, G), _) :-
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
+primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
+    executor_resolver(Ctx, Resolver),
+    distribute_template(Resolver, T0, Ts, W).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),

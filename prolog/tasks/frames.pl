@@ -41,7 +41,8 @@
             frame_words/2,             % +F, -Words
             template_words/2,          % +Template, -Words
             unit_noun/2,               % ?Noun, ?Unit
-            approach_frame/5           % +Query, +World, +Conj, +F0, -F
+            approach_frame/5,          % +Query, +World, +Conj, +F0, -F
+            distribute_template/4      % +Resolver, +T0, -Ts, +World
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -231,6 +232,96 @@ locs_words_([loc(P, X, XLocs)|Ls]) -->
 
 format_(Fmt, Args, Codes0, Codes) :-
     format(codes(Codes0, Codes), Fmt, Args).
+
+%!  distribute_template(+Resolver, +T0, -Ts, +World) is det.
+%
+%   Plurals and quantifiers (`the bolts`, `all the bolts`, `every bolt`,
+%   `both bolts`: `all` or `both` in a frame's adjectives): Ts is T0 once
+%   per instance of the part type, in the order of their names, narrowed
+%   by the frame's locatives, the frame naming that instance.  Only the
+%   first plural frame of T0 (its indirect object, direct object, then
+%   plan items) is distributed.  A template without one, or whose type
+%   has no instance: [T0].
+%   @error tskmstr(not_two(Words, N)) for `both` when N instances fit.
+
+distribute_template(Resolver0, T0, Ts, W) :-
+    resolver_(Resolver0, Resolver),
+    Resolver = resolver(_, Query, _, _),
+    (   T0 = com(_, _, _, _),
+        plural_in_(T0, N, Adjs0, Hole, THole),
+        partition(marker_, Adjs0, Marks, Adjs1),
+        plural_mark_(Marks),
+        call(Query, W, type(N)),
+        instances_(Query, W, N, All),
+        All \== [],
+        frames_empty(Fr),
+        (   Adjs = Adjs1
+        ;   place_prep_(Adjs1, Adjs)
+        ),
+        locatives_(Adjs, Locs),
+        include(narrows_(Resolver, W, Locs, Fr), All, Ps),
+        Ps \== []
+    ->  length(Ps, Count),
+        (   memberchk(both, Marks),
+            Count =\= 2
+        ->  frame_words(f(N, Locs), Words),
+            throw(error(tskmstr(not_two(Words, Count)), _))
+        ;   true
+        ),
+        findall(THole, ( member(P, Ps), Hole = f(P, Adjs) ), Ts)
+    ;   Ts = [T0]
+    ).
+
+% plural_in_(+T, -Type, -Adjs, -Hole, -THole): the first frame of T (its
+% indirect object, direct object, then plan items; a frame itself or the
+% part its `of` locative names: the shaft of each bolt) marked all or
+% both is f(Type, Adjs); THole is T with that frame the variable Hole.
+plural_in_(com(V, IO, DO, Plan), N, Adjs, Hole, T) :-
+    (   frame_plural_(IO, N, Adjs, Hole, IO1)
+    ->  T = com(V, IO1, DO, Plan)
+    ;   frame_plural_(DO, N, Adjs, Hole, DO1)
+    ->  T = com(V, IO, DO1, Plan)
+    ;   nonvar(Plan),
+        Plan = tskpln(S, P, G),
+        nth1(K, [S, P, G], Items),
+        is_list(Items),
+        nth1(I, Items, Item),
+        compound(Item),
+        compound_name_arguments(Item, Name, [Prep, N0, Adjs0]),
+        frame_plural_(f(N0, Adjs0), N, Adjs, Hole, f(N1, Adjs1)),
+        !,
+        compound_name_arguments(Item1, Name, [Prep, N1, Adjs1]),
+        replace_nth1_(I, Items, Item1, Items1),
+        replace_nth1_(K, [S, P, G], Items1, [S1, P1, G1]),
+        T = com(V, IO, DO, tskpln(S1, P1, G1))
+    ).
+
+frame_plural_(F, N, Adjs, Hole, FHole) :-
+    nonvar(F),
+    F = f(N0, Adjs0),
+    atom(N0),
+    is_list(Adjs0),
+    (   plural_adjs_(Adjs0)
+    ->  N = N0, Adjs = Adjs0, FHole = Hole
+    ;   append(Before, [loc(of, X, XAdjs)|After], Adjs0),
+        atom(X),
+        is_list(XAdjs),
+        plural_adjs_(XAdjs)
+    ->  N = X, Adjs = XAdjs,
+        Hole = f(P, PAdjs),
+        append(Before, [loc(of, P, PAdjs)|After], Adjs1),
+        FHole = f(N0, Adjs1)
+    ).
+
+plural_adjs_(Adjs) :-
+    (   memberchk(all, Adjs)
+    ->  true
+    ;   memberchk(both, Adjs)
+    ).
+
+replace_nth1_(I, L0, X, L) :-
+    nth1(I, L0, _, Rest),
+    nth1(I, L, X, Rest).
 
 %!  approach_frame(+Query, +World, +Conj, +F0, -F) is det.
 %
@@ -442,7 +533,8 @@ resolve_frame_(Resolver, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
 %     instance by name), other (not the one mentioned last), none (the
 %     one instance, or the dialogue stack, or a question for each);
 %     none in the cell: vision is consulted once.
-%   - all, both: refused (tskmstr(plural_reference(Words))).
+%   - all, both: distributed before resolution (distribute_template/4);
+%     one left here is refused (tskmstr(plural_reference(Words))).
 % Frames without markers that name parts or features are unchanged.
 
 refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
@@ -810,8 +902,11 @@ prolog:message(error(tskmstr(no_frame(Words)), _)) -->
 prolog:message(error(tskmstr(frame_disagrees(Words)), _)) -->
     [ 'The world model does not agree with ~s'-[Words] ].
 prolog:message(error(tskmstr(plural_reference(Words)), _)) -->
-    [ '~s: a command over several parts is not supported yet; name \c
+    [ '~s: several parts cannot be meant here (none in the cell, a \c
+       second plural in the command, a condition or teach mode); name \c
        each part'-[Words] ].
+prolog:message(error(tskmstr(not_two(Words, N)), _)) -->
+    [ '"both" needs two of ~s: there are ~w'-[Words, N] ].
 prolog:message(error(tskmstr(no_ordinal(K, Words)), _)) -->
     [ 'There is no number ~w of ~s'-[K, Words] ].
 prolog:message(error(tskmstr(no_free_instance(Words)), _)) -->

@@ -192,9 +192,21 @@ plan_templates_([T|Ts], NT, Env, Run, S0, S, Steps0, Steps) :-
             plan_templates_(Ts1, NT, Env, Run, S1, S, Steps0, Steps)
         ;   plan_templates_(Ts, NT, Env, Run, S1, S, Steps0, Steps)
         )
+    ;   distribute_(Env, T, S0, TsT),
+        TsT \== [T]
+    ->  append(TsT, Ts, Ts1),
+        plan_templates_(Ts1, NT, Env, Run, S0, S, Steps0, Steps)
     ;   top_(T, NT, Env, Run, S0, S1, Steps0, Steps1),
         plan_templates_(Ts, NT, Env, Run, S1, S, Steps1, Steps)
     ).
+
+% A template over several parts (`all the bolts`): once per instance,
+% all planned with the rest of the command (frames.pl,
+% distribute_template/4, through the primitives' optional `distribute`).
+distribute_(env(_, Prims, _, _), T, S0, Ts) :-
+    catch(once(call(Prims, distribute, T, S0, Ts)),
+          error(existence_error(_, _), _),
+          fail).
 
 % The goal at the top: a primitive, else a taught task; a verb with
 % neither is unknown before anything of the world is looked at.
