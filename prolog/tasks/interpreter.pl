@@ -55,6 +55,10 @@ port(Port), the event port for the interpreter's own notes):
         Template has the form of a primitive (table 5.5), asking for
         Action (unresolved frames);
       - `call(Primitives, begin, S0, S)`: a new command begins;
+      - `call(Primitives, distribute, T, S0, Ts)` (optional; semidet):
+        a top-level template over several parts (`all the bolts`) as
+        one template per part, planned in its place with the rest of
+        the command (a closure without it: T as it is);
       - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
         the template T0 (a task goal about to be matched);
       - (resolve and plan may raise `plan_state(Error, S1)`: Error,
