@@ -7,6 +7,7 @@
 :- use_module('../prolog/repl/dialogue').
 :- use_module('../prolog/tasks/frames').
 :- use_module('../prolog/tasks/port').
+:- use_module('../prolog/tasks/primitive_forms').
 
 % w(Parts-Types, Feature-Part pairs, related facts, Held, OnTable, Seen)
 world0(w([bolt1-bolt, bolt2-bolt, nut-nut, plate-plate, pallet-pallet,
@@ -253,6 +254,34 @@ test(distribute_none_is_unchanged, Ts == [T]) :-
     world0(W0),
     T = com(v(find, []), nil, f(bolt2, []), nil),
     distribute_template(resolver(none, query, vision, instances), T, Ts, W0).
+
+test(relative_goal_form,
+     A == move_rel(f(gripper, []), f(nut, []), v(0, 0, 50))) :-
+    primitive_action(com(v(move, []), nil, f(gripper, []),
+                         tskpln(nil, nil, [gl(rel(above, dist(50, mm)), nut,
+                                              [])])), A).
+
+test(relative_goal_inches_left,
+     A =@= move_rel(f(gripper, []), f(nut, []), v(0, 25.4, 0))) :-
+    primitive_action(com(v(move, []), nil, f(gripper, []),
+                         tskpln(nil, nil, [gl(rel(left_of, dist(1, inch)), nut,
+                                              [])])), A0),
+    A0 = move_rel(F, T, v(X, Y, Z)),
+    X =:= 0, Z =:= 0,
+    A = move_rel(F, T, v(0, Y, 0)),
+    assertion(abs(Y - 25.4) < 1.0e-9).
+
+test(relative_goal_default_clearance,
+     A == move_rel(f(gripper, []), f(nut, []), v(0, 0, -50))) :-
+    relative_clearance(50),
+    primitive_action(com(v(move, []), nil, f(gripper, []),
+                         tskpln(nil, nil, [gl(rel(below, clearance), nut,
+                                              [])])), A).
+
+test(relative_goal_beside_not_a_primitive, [fail]) :-
+    primitive_action(com(v(move, []), nil, f(gripper, []),
+                         tskpln(nil, nil, [gl(rel(beside, clearance), nut,
+                                              [])])), _).
 
 :- end_tests(tasks_reference).
 

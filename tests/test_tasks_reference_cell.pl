@@ -184,6 +184,34 @@ test(each_bolt_is_one_command_per_instance) :-
     assertion(A = [_, _]),
     assertion(A == B).
 
+% The last device line of the command that ends Script.
+last_move_(Script, IO) :-
+    reset_(R),
+    format(string(S), "~s~n~s~n", [R, Script]),
+    script_out(S, Out),
+    split_string(Out, "\n", "", Ls),
+    commands_(Ls, Cmds),
+    last(Cmds, _-IO).
+
+test(mm_above_the_nut_is_to_the_nut_then_up) :-
+    last_move_("move the gripper to the nut.\nmove the gripper up 50 mm.", A),
+    last_move_("move the gripper 50 mm above the nut.", B),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(above_the_nut_default_clearance_50_mm) :-
+    last_move_("move the gripper 50 mm above the nut.", A),
+    last_move_("move the gripper above the nut.", B),
+    assertion(A == B).
+
+test(left_of_the_nut_is_to_the_nut_then_left) :-
+    last_move_("move the gripper to the nut.\nmove the gripper up 50 mm.\n\c
+                move the gripper left 20 mm.", A),
+    last_move_("move the gripper to the nut.\nmove the gripper up 50 mm.\n\c
+                move the gripper 20 mm to the left of the gripper.", B),
+    assertion(A \== []),
+    assertion(A == B).
+
 test(plural_nothing_moves_unless_all_plan) :-
     script_out("move the gripper to the head of all the bolts.\n", Out),
     assertion(has(Out, "Out of joint range")),

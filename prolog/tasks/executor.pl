@@ -288,6 +288,16 @@ plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
     goal_free_(S0, F, Conj, G),
     motion_(what(move_to(F, Word, G)), move(FN, Word, GN), keep,
             target(Conj, G), Ctx, S0, S, Step).
+plan_(move_rel(F, G, v(Dx, Dy, Dz)), Ctx, S0, S, Step) :-
+    S0 = cell_state(W, _, _),
+    frame_node(F, FN),
+    frame_node(G, GN),
+    world_location(W, GN, HT),
+    ht_xyzrpy(HT, xyzrpy(X0, Y0, Z0, R, P, Yw)),
+    X is X0 + Dx, Y is Y0 + Dy, Z is Z0 + Dz,
+    Pose = xyzrpy(X, Y, Z, R, P, Yw),
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Ctx,
+            S0, S, Step).
 plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
     frame_node(F, FN),
     motion_(what(move_pose(F, Pose)), move(FN, to, Pose), Grip, none, Ctx,

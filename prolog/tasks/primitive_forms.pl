@@ -24,6 +24,7 @@
             length_mm/3,               % +Number, +Unit, -Mm
             angle_degrees/3,           % +Number, +Unit, -Degrees
             direction_vector/2,        % ?Word, ?v(X,Y,Z)
+            relative_clearance/1,      % -Mm
             conjunction/3,             % ?Preposition, ?Relation, ?EqWord
             template_quantity/3        % +Frame, -Number, -Unit
           ]).
@@ -40,6 +41,8 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
     move_pose(Frame, xyzrpy(X,Y,Z,R,P,W), Gripper)   mm, degrees; Gripper
                                         an opening or `keep`
     move_by(Frame, v(Dx,Dy,Dz))         mm, world coordinates
+    move_rel(Frame, Target, v(Dx,Dy,Dz)) Target's frame translated by
+                                        the mm offset in world axes
     move_joints(Joints, Gripper)        joints in degrees (from hundredths)
     affix(Frame, Target)
     unfix(Frame, Target)
@@ -98,6 +101,8 @@ action_(move, _, IO, DO, [], [], [Goal], Action) :-
         joints_(Vec, Action)
     ;   goal_frame_(Goal, Conj, Target)
     ->  Action = move_to(Frame, Conj, Target)
+    ;   goal_relative_(Goal, Target, V)
+    ->  Action = move_rel(Frame, Target, V)
     ;   goal_vector_(Goal, Vec)
     ->  pose_(Vec, Pose, Grip),
         Action = move_pose(Frame, Pose, Grip)
@@ -250,6 +255,38 @@ item_frame_(Item, Prep, f(N, Adjs)) :-
     atom(N),
     \+ unit_noun(N, _),
     \+ vector_noun_(N).
+
+% A relative goal (issue 13): gl(rel(Dir, Dist), Noun, Adjs), `50 mm
+% above the nut`; V the offset in mm in the world's axes (above/below:
+% z, left_of/right_of: y, in_front_of/behind: x, as up, left and
+% forward).  Dist `clearance` (`above the nut`) is relative_clearance/1.
+goal_relative_(gl(rel(Dir, Dist), N, Adjs), f(N, Adjs), v(Dx, Dy, Dz)) :-
+    atom(N),
+    relative_direction_(Dir, v(X, Y, Z)),
+    (   Dist = dist(Q, UnitNoun)
+    ->  (   unit_noun(UnitNoun, Unit)
+        ->  true
+        ;   Unit = UnitNoun
+        ),
+        must_length_(Q, Unit, Mm)
+    ;   Dist == clearance
+    ->  relative_clearance(Mm)
+    ),
+    Dx is X * Mm, Dy is Y * Mm, Dz is Z * Mm.
+
+relative_direction_(above, v(0, 0, 1)).
+relative_direction_(below, v(0, 0, -1)).
+relative_direction_(left_of, v(0, 1, 0)).
+relative_direction_(right_of, v(0, -1, 0)).
+relative_direction_(in_front_of, v(1, 0, 0)).
+relative_direction_(behind, v(-1, 0, 0)).
+
+%!  relative_clearance(-Mm) is det.
+%
+%   The default clearance of a relative goal without a distance (`above
+%   the nut`): 50 mm.
+
+relative_clearance(50).
 
 conj_(Prep, Rel) :-
     conjunction(Prep, Rel, _),
