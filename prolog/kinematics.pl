@@ -23,6 +23,7 @@
             robot_motion_time/4,    % +Robot, +From, +To, -Seconds
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
+            robot_link_frames/3,    % +Robot, +Joints, -Frames
             robot_tool_t6/3,        % +Robot, +G, -T6
             robot_ik/3,             % +Robot, +T6, -Solutions
             robot_ik_all/3,         % +Robot, +T6, -Solutions
@@ -451,6 +452,38 @@ robot_fk_tool(Robot, Joints, G) :-
     robot_prop_(Robot, base(E)),
     robot_prop_(Robot, tool(Tool)),
     ht_compose_list([E, T6, Tool], G).
+
+%!  robot_link_frames(+Robot, +Joints, -Frames) is det.
+%
+%   Frames is [T0, T1, ..., T6]: the frame of each link along the DH
+%   chain in the robot's base frame, T0 the identity and Ti = A1...Ai
+%   (appendix A.4), so T6 is robot_fk/3's flange.  The origins of
+%   successive frames are the end points of the arm's links (for
+%   drawing the arm; the cell view, prolog/view/view_svg.pl).  No E and
+%   no TOOL; lengths in the robot's length unit.
+%   @error as robot_fk/3
+
+robot_link_frames(Robot, Joints, [T0|Frames]) :-
+    robot_props_(Robot, _),
+    joints_check_(Joints),
+    robot_prop_(Robot, dh(Rows)),
+    ht_identity(T0),
+    foldl(link_frame_, Rows, Joints, Frames, T0, _).
+
+% Standard DH (A.4): A = Rot(z, theta).Trans(0, 0, d).Trans(a, 0, 0).
+% Rot(x, alpha), with theta = q + offset for a revolute joint and
+% d = q + d0 for a prismatic one.
+link_frame_(dh(Type, Theta0, D0, A, Alpha), Q, T, T0, T) :-
+    (   Type == prismatic
+    ->  Theta = Theta0,
+        D is D0 + Q
+    ;   Theta is Theta0 + Q,
+        D = D0
+    ),
+    ht_rot(z, Theta, Rz),
+    ht_trans(A, 0, D, Tr),
+    ht_rot(x, Alpha, Rx),
+    ht_compose_list([T0, Rz, Tr, Rx], T).
 
 %!  robot_tool_t6(+Robot, +G, -T6) is det.
 %
