@@ -35,6 +35,8 @@
 :- use_module(tasks/executor).
 :- use_module(tasks/frames).
 :- use_module(tasks/primitive_forms, [primitive_verb/1]).
+:- use_module(view/view_tap).
+:- use_module(view/view_picture).
 
 /** <module> Wiring the session to the cell
 
@@ -86,10 +88,16 @@ cell_open(D, Options, Services, State, Handles) :-
         NewVerb = language:language_add_verb
     ),
     findall(Verb, primitive_verb(Verb), Verbs),
+    cell_table(Cell, _, Area),
+    view_taps_(Options, State,
+               composition_root:primitive_(Devices),
+               composition_root:primitive_(Dry), Prims, DryPrims, Observe),
     services(Services,
              [ parse(Parser),
-               primitives(composition_root:primitive_(Devices)),
-               dry_primitives(composition_root:primitive_(Dry)),
+               primitives(Prims),
+               dry_primitives(DryPrims),
+               picture(composition_root:picture_(Area)),
+               observe(Observe),
                teach(teach:teach_unknown),
                describe(composition_root:describe_),
                shutdown(composition_root:shutdown_(Handles)),
@@ -197,6 +205,23 @@ primitive_(Devices, Port, Op, A1, A2, A3) :-
 primitive_(Devices, Port, Op, A1, A2, A3, A4) :-
     executor_context(Port, Devices, [], Ctx),
     primitive(Ctx, Op, A1, A2, A3, A4).
+
+% The cell view's taps (view/view_tap.pl), when there is a view.
+view_taps_(Options, State, Prims0, Dry0, Prims, Dry, Observe) :-
+    (   option(view_server(View), Options)
+    ->  view_tap_primitives(View, Prims0, Prims),
+        view_tap_dry(View, Dry0, Dry),
+        view_observer(View, Observe),
+        view_post_state(View, State)
+    ;   Prims = Prims0,
+        Dry = Dry0,
+        Observe = none
+    ).
+
+% The `picture FILE` keyword: the top and side views of State's world.
+picture_(Area, File, State) :-
+    cell_state(State, W, _, G),
+    view_picture_file(File, W, G, [table(Area)]).
 
 describe_(D, S) :-
     cell_state(S, W, _, _),

@@ -16,6 +16,7 @@
 :- use_module(repl/language).
 :- use_module(language/templates_tool).
 :- use_module(world/cell).
+:- use_module(view/view_server).
 :- use_module(library(lists)).
 
 :- initialization(main, main).
@@ -29,6 +30,8 @@ opt_type(vision,    vision,    atom).
 opt_type(tasks,     tasks,     file(read)).
 opt_type(templates, templates, boolean).
 opt_type(journal,   journal,   file(write)).
+opt_type(view,      view,      nonneg).
+opt_type(no_view,   no_view,   boolean).
 
 opt_help(help(header),
          "TSKMSTR: English commands for a robotic work cell (after the \c
@@ -50,6 +53,11 @@ opt_help(templates, "Do not run anything: read sentences (standard input \c
                      or --batch FILE) and print each one's command \c
                      templates, one per line (syntax errors, with their \c
                      column, on standard error)").
+opt_help(view,      "Serve the cell view (a live drawing of the cell) on \c
+                     http://127.0.0.1:PORT/ (0: any free port); the URL \c
+                     with its token is printed at the start.  Default: \c
+                     on, any free port, at a terminal; off with --batch").
+opt_help(no_view,   "Do not serve the cell view").
 opt_help(help(footer),
          "Keywords at the prompt: world log list save consult end \c
           exit help.").
@@ -60,6 +68,7 @@ opt_meta(tasks, 'FILE').
 opt_meta(journal, 'FILE').
 opt_meta(robot, 'DEV').
 opt_meta(vision, 'DEV').
+opt_meta(view, 'PORT').
 
 main(Argv) :-
     utf8_terminal_,
@@ -109,9 +118,20 @@ run_(Options) :-
         ;   Mode = batch
         )
     ),
-    dialogue_open([in(In), out(user_output), mode(Mode)], D),
+    view_(Options, Mode, View, ViewOpts),
+    (   View == none
+    ->  Out = user_output
+    ;   view_tee_output(View, user_output, Out)
+    ),
+    dialogue_open([in(In), out(Out), mode(Mode)], D),
     on_signal(int, _, tskmstr_main:interrupt_),
-    catch(cell_open(D, Options, Services, State), E, true),
+    append(ViewOpts, Options, CellOptions),
+    catch(cell_open(D, CellOptions, Services, State), E, true),
+    (   View == none
+    ->  true
+    ;   view_url(View, URL),
+        dialogue_note(D, "cell view: ~w", [URL])
+    ),
     (   nonvar(E)
     ->  dialogue_message(D, error, E),
         dialogue_note(D, "The cell could not be started.", []),
@@ -126,6 +146,22 @@ run_(Options) :-
         session_run(S0, _),
         halt(0)
     ).
+
+% The cell view (doc/view.md): on at a terminal unless --no-view, in
+% batch mode only with --view PORT.
+view_(Options, Mode, View, [view_server(View)]) :-
+    \+ option(no_view(true), Options),
+    (   option(view(Port), Options)
+    ->  true
+    ;   Mode == terminal
+    ->  Port = 0
+    ),
+    !,
+    option(cell(CellFile), Options, tskmstr(cells/demo)),
+    cell_load(CellFile, Cell),
+    cell_table(Cell, _, Area),
+    view_start([port(Port), table(Area)], View).
+view_(_, _, none, []).
 
 session_options_(Options, State, [state(State), journal(J)|More]) :-
     (   option(journal(J0), Options)
