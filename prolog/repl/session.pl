@@ -108,6 +108,8 @@ services(services(All), Parts) :-
     ;   task_file_primitive_verbs(Vs)
     ),
     Defaults = [ describe(session:no_world_),
+                 picture(session:no_picture_),
+                 observe(none),
                  teach(session:no_teach_),
                  shutdown(session:no_shutdown_),
                  dry_primitives(none),
@@ -141,6 +143,8 @@ no_teach_(S, _, _, S) :-
     session_dialogue(S, D),
     dialogue_note(D, "Teach mode is not yet available in this version.", []).
 no_shutdown_(_).
+no_picture_(_, _) :-
+    throw(error(tskmstr(no_picture), _)).
 
 %!  session_new(+Dialogue, +Services, +Options, -Session) is det.
 %
@@ -330,6 +334,7 @@ session_execute(T, S0, S) :-
 
 session_run(S0, S) :-
     session_dialogue(S0, D),
+    observe_(S0),
     catch(dialogue_read_command(D, "> ", Line), interrupted,
           Line = interrupted_),
     (   Line == end_of_file
@@ -345,6 +350,16 @@ session_run(S0, S) :-
             S = S1
         ;   session_run(S1, S)
         )
+    ).
+
+% The observe service (the cell view) is shown the task library before
+% each line is read.
+observe_(S) :-
+    session_service(S, observe, O),
+    (   O == none
+    ->  true
+    ;   session_library(S, Lib),
+        catch(call(O, Lib), _, true)
     ).
 
 shutdown_(S) :-
@@ -401,6 +416,7 @@ keyword_(consult, 1).
 keyword_(end, 0).
 keyword_(exit, 0).
 keyword_(help, 0).
+keyword_(picture, 1).
 
 %!  session_keyword_phrase(?Words, ?Keyword) is nondet.
 %
@@ -489,6 +505,17 @@ keyword_run_(save, Args, S, S, continue) :-
         ;   true
         )
     ).
+keyword_run_(picture, Args, S, S, continue) :-
+    session_dialogue(S, D),
+    file_argument_(D, Args, "Write the picture to which file (.svg or \c
+                             .png)?", File),
+    (   File == none
+    ->  true
+    ;   session_service(S, picture, P),
+        session_state(S, State),
+        call(P, File, State),
+        dialogue_note(D, "picture of the cell written to ~w", [File])
+    ).
 keyword_run_(consult, Args, S0, S, continue) :-
     session_dialogue(S0, D),
     file_argument_(D, Args, "Consult which task file?", File),
@@ -503,6 +530,7 @@ help_line_("  log            the commands so far, templates, expanded tasks").
 help_line_("  list [FILE]    the taught tasks as Prolog clauses, or FILE").
 help_line_("  save [FILE]    save the taught tasks to FILE").
 help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
+help_line_("  picture FILE   the top and side views to FILE (.svg, .png)").
 help_line_("  undo           undo the last command (world model and arm)").
 help_line_("  again          do the last command again (same frames)").
 help_line_("  stop           stop the robot (Ctrl-C during a motion)").
@@ -778,5 +806,7 @@ undo_offer_(session(_, St)) :-
 
 :- multifile prolog:message//1.
 
+prolog:message(error(tskmstr(no_picture), _)) -->
+    [ 'Pictures of the cell are not available in this session' ].
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].

@@ -265,6 +265,11 @@ explain_(S, Depth, Heads, Teach0, Teach, Body0, Body) :-
     ->  dialogue_note(D, "cut: once here, no other task for this command \c
                           is tried", []),
         explain_(S, Depth, Heads, Teach0, Teach, [!|Body0], Body)
+    ;   split_string(Line, " ", " ", [P0|Args]),
+        string_lower(P0, "picture"),
+        length(Args, NA), NA =< 1
+    ->  teach_picture_(S, Args, Teach0),
+        explain_(S, Depth, Heads, Teach0, Teach, Body0, Body)
     ;   teach_keyword_(Line, K)
     ->  teach_keyword_run_(K, S, Teach0, Body0),
         explain_(S, Depth, Heads, Teach0, Teach, Body0, Body)
@@ -319,11 +324,33 @@ teach_keyword_run_(K, S, _, _) :-
     dialogue_note(D, "~w: not while teaching (nothing moves in teach \c
                       mode); end or cancel the explanation first", [K]).
 
+% picture FILE: the world the explanation is dry-run on (the teach
+% copy, after the steps explained so far).
+teach_picture_(S, Args, teach(_, W, _)) :-
+    session_dialogue(S, D),
+    (   Args = [F]
+    ->  atom_string(File, F)
+    ;   dialogue_ask_line(D, "Write the picture to which file?", L),
+        (   ( L == end_of_file ; L == "" )
+        ->  File = none
+        ;   atom_string(File, L)
+        )
+    ),
+    (   File == none
+    ->  dialogue_note(D, "no file given", [])
+    ;   session_service(S, picture, P),
+        catch(( call(P, File, W),
+                dialogue_note(D, "picture of the dry-run world written to \c
+                                  ~w", [File]) ),
+              E, dialogue_message(D, error, E))
+    ).
+
 teach_help_("Teach mode: type the explanation, one English command a line.").
 teach_help_("  end     finish this explanation (the task is added)").
 teach_help_("  cut     commit to this task at this point").
 teach_help_("  list    the tasks taught so far").
 teach_help_("  world   the world model the explanation is tried on").
+teach_help_("  picture FILE  the views of that world to FILE (.svg, .png)").
 teach_help_("  log     the steps explained so far").
 teach_help_("  cancel  abandon this explanation").
 teach_help_("  exit    abandon teaching").
