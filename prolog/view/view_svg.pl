@@ -782,7 +782,7 @@ blob_svg_(World, object(N, Name, X, Y, Angle)) :-
     ),
     A is Angle * pi / 180,
     Cs is cos(A), Sn is sin(A),
-    ( Known == true -> Stroke = "#6f6", Text = Name
+    ( Known == true -> Stroke = "#6f6", upcase_atom(Name, Text)
     ; Stroke = "#f66", Text = 'UNKNOWN'
     ),
     format("<g class=\"blob\" data-n=\"~w\" data-name=\"~w\" \c

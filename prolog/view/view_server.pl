@@ -1,0 +1,464 @@
+/*  The cell view: an HTTP server inside the session that shows the cell
+    live in a browser (doc/view.md).
+
+    It binds to 127.0.0.1 only and answers only requests that carry its
+    random token (403 otherwise).  It knows the session only by the
+    events it is sent: the composition root hands it every event of the
+    event port (tasks/port.pl) and a snapshot of the world model after
+    each change, and the launcher a copy of each line of the terminal.
+    It never writes the world model.
+
+    One thread, the hub, owns what the view shows (the last world model,
+    the planned poses, the cameras' last pictures, the transcript, the
+    task library) and the connected clients; the HTTP workers and the
+    clients' threads only send it messages.
+*/
+:- module(view_server,
+          [ view_start/2,              % +Options, -View
+            view_stop/1,               % +View
+            view_url/2,                % +View, -URL
+            view_address/3,            % +View, -Host, -Port
+            view_post/2,               % +View, +Event
+            view_port/3,               % +View, +Port0, -Port
+            view_tee_output/3,         % +View, +Out0, -Out
+            view_snapshot/2,           % +View, -Snapshot
+            view_event/1               % ?Event (documentation: the forms)
+          ]).
+:- use_module(library(error)).
+:- use_module(library(option)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module(library(socket)).
+:- use_module(library(http/thread_httpd)).
+:- use_module(library(http/http_header)).
+:- use_module(library(http/websocket)).
+:- use_module(library(http/json)).
+:- use_module(library(prolog_stream)).
+:- use_module('../world/world').
+:- use_module('../links/vision_link', [vision_object_line/2]).
+:- use_module(view_svg).
+
+/** <module> The live cell view
+
+A view is `view(Host, Port, Token, Hub)`.  Its pages:
+
+    GET /?token=T            the page (view_page.html beside this file)
+    GET /state.json?token=T  what the page shows, as one JSON object
+    GET /ws?token=T          a websocket: the state at once, then each
+                             change as it happens
+
+Events a view takes (view_post/2), beside those of the event port
+(tasks/port.pl: io/2 device lines give the cameras' pictures, outcome/1
+ends a command's planned poses; the rest is ignored):
+
+  - world(World, Gripper): the world model and the gripper's set point
+    after a change the session has made (an acknowledged motion,
+    affix, unfix, a vision insertion, undo);
+  - ghosts(Poses): the poses a command has planned, `pose(Joints,
+    Gripper)`, before anything is sent; drawn as ghosts until done(Pose)
+    (that motion was made), ghosts_clear (a new command) or the
+    command's outcome;
+  - dry(World, Gripper): teach mode's dry run after one step;
+  - library(Text): the task library, in the `list` keyword's words;
+  - line(Text): one line of the terminal (both channels).
+*/
+
+%!  view_event(?Event) is nondet.
+%
+%   The forms of the view's own events, for documentation and checks.
+
+view_event(world(_, _)).
+view_event(ghosts(_)).
+view_event(done(_)).
+view_event(ghosts_clear).
+view_event(dry(_, _)).
+view_event(library(_)).
+view_event(line(_)).
+
+%!  view_start(+Options, -View) is det.
+%
+%   Start a view server.  Options: port(P) (0, the default: any free
+%   port), table(Area) (the cell's table top, for the drawing: see
+%   view_svg:view_scene/3), title(Text).
+%
+%   @error type_error(nonneg, P)
+%   @error socket errors of tcp_bind/2 (the port is taken)
+
+view_start(Options, view(Host, Port, Token, Hub)) :-
+    must_be(list, Options),
+    option(port(P0), Options, 0),
+    must_be(nonneg, P0),
+    Host = '127.0.0.1',
+    (   P0 =:= 0
+    ->  true
+    ;   Port = P0
+    ),
+    random_token_(Token),
+    option(table(Area), Options, none),
+    option(title(Title), Options, "TSKMSTR cell view"),
+    message_queue_create(Hub),
+    thread_create(hub_(Hub, Area, Title), _, [detached(true)]),
+    catch(http_server(view_server:serve_(Hub, Token),
+                      [ port(Host:Port), workers(4), silent(true),
+                        timeout(30)
+                      ]),
+          E,
+          ( thread_send_message(Hub, stop), throw(E) )).
+
+% 128 bits from the kernel's random source, in hex.
+random_token_(Token) :-
+    setup_call_cleanup(open('/dev/urandom', read, In, [type(binary)]),
+                       ( length(Bytes, 16), maplist(get_byte(In), Bytes) ),
+                       close(In)),
+    maplist([B, H]>>format(atom(H), "~|~`0t~16r~2+", [B]), Bytes, Hs),
+    atomic_list_concat(Hs, Token).
+
+%!  view_stop(+View) is det.
+%
+%   Stop the server and the hub; the clients' connections are closed.
+
+view_stop(view(_, Port, _, Hub)) :-
+    catch(http_stop_server(Port, []), _, true),
+    catch(thread_send_message(Hub, stop), _, true).
+
+%!  view_url(+View, -URL) is det.
+%
+%   The page's URL with the token: http://127.0.0.1:Port/?token=T.
+
+view_url(view(Host, Port, Token, _), URL) :-
+    format(atom(URL), "http://~w:~w/?token=~w", [Host, Port, Token]).
+
+%!  view_address(+View, -Host, -Port) is det.
+
+view_address(view(Host, Port, _, _), Host, Port).
+
+%!  view_post(+View, +Event) is det.
+%
+%   Send Event (a copy) to the view; it returns at once.
+
+view_post(view(_, _, _, Hub), Event) :-
+    get_time(T),
+    catch(thread_send_message(Hub, post(Event, T)), _, true).
+
+%!  view_port(+View, +Port0, -Port) is det.
+%
+%   Port is the event port Port0 that also sends each event to View,
+%   after Port0 has had it (a question with Port0's answer).
+
+view_port(View, Port0, view_server:tee_(View, Port0)).
+
+:- use_module('../tasks/port', [port_emit/2]).
+
+tee_(View, Port0, Event) :-
+    port_emit(Port0, Event),
+    (   Event = question(_, _)
+    ->  true                           % nothing to draw
+    ;   view_post(View, Event)
+    ).
+
+%!  view_snapshot(+View, -Snapshot) is det.
+%
+%   What the view shows now, as the dict sent to the page (for tests
+%   and benches; waits for the hub to have taken every event sent
+%   before).
+
+view_snapshot(view(_, _, _, Hub), Snapshot) :-
+    message_queue_create(Q),
+    call_cleanup(
+        ( thread_send_message(Hub, state(Q)),
+          thread_get_message(Q, state(Snapshot), [timeout(10)])
+        ),
+        message_queue_destroy(Q)).
+
+%!  view_tee_output(+View, +Out0, -Out) is det.
+%
+%   Out is a stream that writes to Out0 and sends each complete line to
+%   View as line(Text): the transcript, as on the terminal.
+
+:- dynamic tee_stream_/3.      % Stream, Out0, View: the open tees
+
+view_tee_output(View, Out0, Out) :-
+    must_be(stream, Out0),
+    open_prolog_stream(view_server, write, Out, []),
+    set_stream(Out, buffer(line)),
+    assertz(tee_stream_(Out, Out0, View)).
+
+stream_write(S, String) :-
+    (   tee_stream_(S, Out0, View)
+    ->  write(Out0, String),
+        flush_output(Out0),
+        format(atom(Key), "view_tee_~w", [S]),
+        (   nb_current(Key, P0)
+        ->  true
+        ;   P0 = ""
+        ),
+        string_concat(P0, String, All),
+        split_string(All, "\n", "", Parts),
+        append(Lines, [Rest], Parts),
+        nb_setval(Key, Rest),
+        forall(member(L, Lines), view_post(View, line(L)))
+    ;   true
+    ).
+stream_read(_, "").
+stream_close(S) :-
+    retractall(tee_stream_(S, _, _)).
+
+% ----------------------------------------------------------------------
+% The HTTP side
+
+serve_(Hub, Token, Request) :-
+    memberchk(path(Path), Request),
+    (   memberchk(search(Search), Request),
+        memberchk(token=Given, Search),
+        atom_string(Token, TS),
+        atom_string(Given, TS)
+    ->  route_(Path, Hub, Request)
+    ;   format("Status: 403~n"),
+        format("Content-type: text/plain~n~n"),
+        format("Forbidden: this view needs its token (the URL printed at \c
+                the start of the session)~n")
+    ).
+
+route_('/', _, _) :-
+    !,
+    module_property(view_server, file(F)),
+    file_directory_name(F, Dir),
+    directory_file_path(Dir, 'view_page.html', Page),
+    read_file_to_string(Page, HTML, [encoding(utf8)]),
+    format("Content-type: text/html; charset=UTF-8~n~n"),
+    format("~s", [HTML]).
+route_('/state.json', Hub, _) :-
+    !,
+    view_snapshot(view(_, _, _, Hub), Snap),
+    format("Content-type: application/json; charset=UTF-8~n~n"),
+    json_write_dict(current_output, Snap, [width(0)]).
+route_('/ws', Hub, Request) :-
+    !,
+    http_upgrade_to_websocket(view_server:client_start_(Hub),
+                              [guarded(false)], Request).
+route_(_, _, _) :-
+    format("Status: 404~n"),
+    format("Content-type: text/plain~n~n"),
+    format("Not found~n").
+
+% Each client gets its own thread (the HTTP worker is freed) and queue;
+% the hub sends it JSON texts.
+client_start_(Hub, WS) :-
+    thread_create(client_(Hub, WS), _, [detached(true)]).
+
+client_(Hub, WS) :-
+    message_queue_create(Q),
+    thread_send_message(Hub, join(Q)),
+    thread_self(Me),
+    thread_create(client_reader_(WS, Q), Reader, []),
+    catch(client_loop_(WS, Q), _, true),
+    thread_send_message(Hub, leave(Q)),
+    catch(ws_close(WS, 1000, "bye"), _, true),
+    catch(thread_join(Reader, _), _, true),
+    message_queue_destroy(Q),
+    _ = Me.
+
+client_loop_(WS, Q) :-
+    thread_get_message(Q, Msg),
+    (   Msg = send(Text)
+    ->  ws_send(WS, text(Text)),
+        client_loop_(WS, Q)
+    ;   true                            % stop or closed
+    ).
+
+% The page sends nothing; a close (or a broken connection) ends the
+% client.
+client_reader_(WS, Q) :-
+    catch(ws_receive(WS, M), _, M = _{opcode:close}),
+    (   get_dict(opcode, M, close)
+    ->  thread_send_message(Q, closed)
+    ;   client_reader_(WS, Q)
+    ).
+
+% ----------------------------------------------------------------------
+% The hub: the view's state, threaded through its loop.
+
+% model(World, Gripper, Ghosts, Dry, Shots, Library, Lines, NLines,
+%       Seq, Posted): Shots the cameras' last pictures, Camera-Objects;
+% Lines the transcript, newest first, at most max_lines_.
+hub_(Hub, Area, Title) :-
+    M0 = model(none, 0, [], none, [], "", [], 0, 0, 0),
+    hub_loop_(Hub, cfg(Area, Title), M0, [], none).
+
+max_lines_(2000).
+
+hub_loop_(Hub, Cfg, M0, Clients, Cam) :-
+    thread_get_message(Hub, Msg),
+    (   Msg == stop
+    ->  forall(member(Q, Clients), catch(thread_send_message(Q, stop), _,
+                                         true)),
+        message_queue_destroy(Hub)
+    ;   Msg = join(Q)
+    ->  full_json_(Cfg, M0, Full),
+        thread_send_message(Q, send(Full)),
+        lines_json_(M0, all, LJ),
+        thread_send_message(Q, send(LJ)),
+        hub_loop_(Hub, Cfg, M0, [Q|Clients], Cam)
+    ;   Msg = leave(Q)
+    ->  exclude(==(Q), Clients, Clients1),
+        hub_loop_(Hub, Cfg, M0, Clients1, Cam)
+    ;   Msg = state(R)
+    ->  snapshot_(Cfg, M0, Snap),
+        thread_send_message(R, state(Snap)),
+        hub_loop_(Hub, Cfg, M0, Clients, Cam)
+    ;   Msg = post(Event, T)
+    ->  catch(update_(Event, T, M0, M, Cam, Cam1, Change), E,
+              ( print_message(warning, E), M = M0, Cam1 = Cam,
+                Change = none )),
+        broadcast_(Change, Cfg, M, Clients),
+        hub_loop_(Hub, Cfg, M, Clients, Cam1)
+    ;   hub_loop_(Hub, Cfg, M0, Clients, Cam)
+    ).
+
+broadcast_(none, _, _, _) :- !.
+broadcast_(Change, Cfg, M, Clients) :-
+    (   Change == lines
+    ->  lines_json_(M, last, Text)
+    ;   full_json_(Cfg, M, Text)
+    ),
+    forall(member(Q, Clients), thread_send_message(Q, send(Text))).
+
+% update_(+Event, +Time, +M0, -M, +Cam0, -Cam, -Change)
+update_(world(W, G), T, M0, M, C, C, views) :-
+    !,
+    M0 = model(_, _, Gh, _, Sh, Lib, Ls, NL, Seq0, _),
+    Seq is Seq0 + 1,
+    M = model(W, G, Gh, none, Sh, Lib, Ls, NL, Seq, T).
+update_(ghosts(Poses), T, M0, M, C, C, views) :-
+    !,
+    M0 = model(W, G, Gh0, D, Sh, Lib, Ls, NL, Seq0, _),
+    append(Gh0, Poses, Gh),
+    Seq is Seq0 + 1,
+    M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
+update_(done(Pose), T, M0, M, C, C, views) :-
+    !,
+    M0 = model(W, G, Gh0, D, Sh, Lib, Ls, NL, Seq0, _),
+    (   selectchk(Pose, Gh0, Gh)
+    ->  true
+    ;   Gh = Gh0
+    ),
+    Seq is Seq0 + 1,
+    M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
+update_(ghosts_clear, T, M0, M, C, C, Change) :-
+    !,
+    update_(outcome(cleared), T, M0, M, C, C, Change).
+update_(outcome(_), T, M0, M, C, C, Change) :-
+    !,
+    M0 = model(W, G, Gh0, D, Sh, Lib, Ls, NL, Seq0, _),
+    (   Gh0 == []
+    ->  M = M0, Change = none
+    ;   Seq is Seq0 + 1,
+        M = model(W, G, [], D, Sh, Lib, Ls, NL, Seq, T),
+        Change = views
+    ).
+update_(dry(DW, DG), T, M0, M, C, C, views) :-
+    !,
+    M0 = model(W, G, Gh, _, Sh, Lib, Ls, NL, Seq0, _),
+    Seq is Seq0 + 1,
+    M = model(W, G, Gh, DW-DG, Sh, Lib, Ls, NL, Seq, T).
+update_(library(Text), T, M0, M, C, C, views) :-
+    !,
+    M0 = model(W, G, Gh, D, Sh, _, Ls, NL, Seq0, _),
+    Seq is Seq0 + 1,
+    M = model(W, G, Gh, D, Sh, Text, Ls, NL, Seq, T).
+update_(line(Text), T, M0, M, C, C, lines) :-
+    !,
+    M0 = model(W, G, Gh, D, Sh, Lib, Ls0, NL0, Seq, _),
+    NL1 is NL0 + 1,
+    max_lines_(Max),
+    (   NL1 > Max
+    ->  length(Ls, Max),
+        append(Ls, _, [Text|Ls0]),
+        NL = Max
+    ;   Ls = [Text|Ls0],
+        NL = NL1
+    ),
+    M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
+% The vision consultation's device lines (world_vision.pl): a camera's
+% label starts a picture, each object line is one blob of it.
+update_(io(Label, _), _, M, M, _, Cam, none) :-
+    atom(Label),
+    atom_concat('camera ', Rest, Label),
+    atomic_list_concat([CamA|_], ' ', Rest),
+    atom_number(CamA, Cam),
+    !.
+update_(io('number of objects', _), T, M0, M, Cam, Cam, views) :-
+    integer(Cam),
+    !,
+    set_shot_(Cam, [], T, M0, M).
+update_(io(object, Line), T, M0, M, Cam, Cam, views) :-
+    integer(Cam),
+    atom_string(Line, LS),
+    vision_object_line(O, LS),
+    !,
+    M0 = model(_, _, _, _, Sh, _, _, _, _, _),
+    (   memberchk(Cam-Os0, Sh) -> true ; Os0 = [] ),
+    append(Os0, [O], Os),
+    set_shot_(Cam, Os, T, M0, M).
+update_(_, _, M, M, C, C, none).
+
+set_shot_(Cam, Os, T, M0, M) :-
+    M0 = model(W, G, Gh, D, Sh0, Lib, Ls, NL, Seq0, _),
+    exclude([C-_]>>(C == Cam), Sh0, Sh1),
+    msort([Cam-Os|Sh1], Sh),
+    Seq is Seq0 + 1,
+    M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
+
+% ----------------------------------------------------------------------
+% What is sent
+
+snapshot_(cfg(Area, Title), M, Snap) :-
+    M = model(W, G, Gh, D, Sh, Lib, _, NL, Seq, Posted),
+    svg_opts_(Area, G, Gh, Opts),
+    (   W == none
+    ->  Views = "", Graph = "", Cams = []
+    ;   view_svg(W, [features(true)|Opts], Views),
+        view_graph_svg(W, Graph),
+        findall(_{camera:C, svg:S},
+                ( member(C-Os, Sh),
+                  catch(view_camera_svg(W, shot(C, Os), S), _, fail) ),
+                Cams)
+    ),
+    (   D = DW-DG
+    ->  svg_opts_(Area, DG, [], DOpts),
+        view_svg(DW, [features(true)|DOpts], DryViews)
+    ;   DryViews = ""
+    ),
+    Snap = _{kind:state, seq:Seq, posted:Posted, title:Title,
+             views:Views, graph:Graph, cameras:Cams, dry:DryViews,
+             library:Lib, lines:NL}.
+
+svg_opts_(Area, G, Ghosts, Opts) :-
+    (   Area == none
+    ->  O1 = []
+    ;   O1 = [table(Area)]
+    ),
+    (   number(G)
+    ->  O2 = [gripper(G)|O1]
+    ;   O2 = O1
+    ),
+    Opts = [ghosts(Ghosts)|O2].
+
+full_json_(Cfg, M, Text) :-
+    snapshot_(Cfg, M, Snap),
+    with_output_to(string(Text), json_write_dict(current_output, Snap,
+                                                 [width(0)])).
+
+lines_json_(model(_, _, _, _, _, _, Ls, NL, Seq, Posted), Which, Text) :-
+    (   Which == all
+    ->  reverse(Ls, Lines)
+    ;   Ls = [L|_]
+    ->  Lines = [L]
+    ;   Lines = []
+    ),
+    with_output_to(string(Text),
+                   json_write_dict(current_output,
+                                   _{kind:lines, which:Which, seq:Seq,
+                                     posted:Posted, count:NL, lines:Lines},
+                                   [width(0)])).
