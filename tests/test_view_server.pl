@@ -334,6 +334,18 @@ test(picture_of_another_kind_is_refused,
     cell_state(S0, W, _, G),
     view_picture_file('x.gif', W, G, []).
 
+test(feature_frames_on_demand) :-
+    live_(L),
+    L = live(V, _, _, _, _),
+    view_snapshot(V, S0),
+    assertion(\+ sub_string(S0.views, _, _, _, "class=\"frame\"")),
+    view_post(V, frames(true)),
+    view_snapshot(V, S1),
+    assertion(sub_string(S1.views, _, _, _, "class=\"frame\"")),
+    view_post(V, frames(false)),
+    view_snapshot(V, S2),
+    assertion(\+ sub_string(S2.views, _, _, _, "class=\"frame\"")).
+
 test(the_library_listing_is_shown) :-
     live_(L),
     L = live(V, _, _, _, _),

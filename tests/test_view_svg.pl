@@ -13,6 +13,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
+:- use_module(library(pairs)).
 
 area_(area(-300, -700, 1000, 700)).
 
@@ -115,22 +116,50 @@ test(every_part_at_its_world_pose) :-
            )).
 
 % The drawn outline is the silhouette at the pose: the first corner of
-% the bolt's hexagon (9.24, 0) and the t_section's (-50, 50), turned by
-% the part's placement, land where the world model puts them.
+% the bolt's hexagon (9.24, 0), the t_section's (-50, 50) and the
+% plate's (80, 50), in the type's path, under the part's transform,
+% land where the world model puts them.
 test(outline_corners_where_the_pose_puts_them,
      [forall(member(P-Corner, [bolt1-(9.24-0), t_section-((-50)-50),
                                plate-(80-50)]))]) :-
     scene_world_(W),
     render_(W, [], DOM),
-    atom_concat('top-part-', P, Id),
-    xpath_chk(DOM, //g(@id=Id)/polygon, Poly),
-    first_point_(Poly, SP),
-    top_world_(DOM, SP, X-Y),
-    world_location(W, node(P, P), HT),
+    world_part_type(W, P, Type),
+    atom_concat('sil-', Type, PathId),
+    xpath_chk(DOM, //path(@id=PathId, @d=D), _),
+    split_string(D, " ", " ", [M1|_]),
+    sub_string(M1, 1, _, 0, XY),
+    split_string(XY, ",", "", [XS, YS]),
+    number_string(PX, XS), number_string(PY, YS),
     Corner = CX-CY,
+    assertion(abs(PX - CX) + abs(PY - CY) < 0.01),
+    atom_concat('top-part-', P, Id),
+    xpath_chk(DOM, //g(@id=Id)/use(@transform=Tr), _),
+    atom_concat('matrix(', R0, Tr), atom_concat(R1, ')', R0),
+    split_string(R1, " ", " ", Ns),
+    maplist(number_string, [A, B, C, D1, E, F], Ns),
+    SX is A * PX + C * PY + E,
+    SY is B * PX + D1 * PY + F,
+    top_world_(DOM, SX-SY, X-Y),
+    world_location(W, node(P, P), HT),
     ht_apply(HT, v(CX, CY, 0), v(WX, WY, _)),
     near_(X, WX, 0.06),
     near_(Y, WY, 0.06).
+
+% The side view of an upright part spans its outline's extent along x
+% and its height.
+test(side_silhouette_is_extent_and_height) :-
+    scene_world_(W),
+    render_(W, [], DOM),
+    xpath_chk(DOM, //g(@id='side-part-disk')/polygon(@points=Pts), _),
+    split_string(Pts, " ", " ", Ps),
+    maplist([S, X-Y]>>( split_string(S, ",", "", [A, B]),
+                        number_string(X, A), number_string(Y, B) ), Ps, XYs),
+    pairs_keys_values(XYs, Xs, Ys),
+    max_list(Xs, X1), min_list(Xs, X0),
+    max_list(Ys, Y1), min_list(Ys, Y0),
+    near_(X1 - X0, 80, 0.3),                 % the disk is 80 mm across
+    near_(Y1 - Y0, 20, 0.1).                 % and 20 mm high
 
 test(rotation_is_the_placement_angle,
      [forall(member(P-Yaw, [t_section-90, disk-57.89, plate-0]))]) :-

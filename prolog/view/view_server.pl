@@ -61,7 +61,8 @@ ends a command's planned poses; the rest is ignored):
     command's outcome;
   - dry(World, Gripper): teach mode's dry run after one step;
   - library(Text): the task library, in the `list` keyword's words;
-  - line(Text): one line of the terminal (both channels).
+  - line(Text): one line of the terminal (both channels);
+  - frames(Bool): draw the feature frames (what the page's box sends).
 */
 
 %!  view_event(?Event) is nondet.
@@ -75,6 +76,7 @@ view_event(ghosts_clear).
 view_event(dry(_, _)).
 view_event(library(_)).
 view_event(line(_)).
+view_event(frames(_)).
 
 %!  view_start(+Options, -View) is det.
 %
@@ -152,10 +154,17 @@ view_port(View, Port0, view_server:tee_(View, Port0)).
 
 tee_(View, Port0, Event) :-
     port_emit(Port0, Event),
-    (   Event = question(_, _)
-    ->  true                           % nothing to draw
-    ;   view_post(View, Event)
+    (   drawn_event_(Event)
+    ->  view_post(View, Event)
+    ;   true                           % nothing to draw
     ).
+
+% The port's events the view draws from (the rest reach the page as the
+% terminal's lines).
+drawn_event_(io(_, _)).
+drawn_event_(outcome(_)).
+drawn_event_(link_event(_, _)).
+drawn_event_(found(_, _)).
 
 %!  view_snapshot(+View, -Snapshot) is det.
 %
@@ -251,7 +260,7 @@ client_(Hub, WS) :-
     message_queue_create(Q),
     thread_send_message(Hub, join(Q)),
     thread_self(Me),
-    thread_create(client_reader_(WS, Q), Reader, []),
+    thread_create(client_reader_(Hub, WS, Q), Reader, []),
     catch(client_loop_(WS, Q), _, true),
     thread_send_message(Hub, leave(Q)),
     catch(ws_close(WS, 1000, "bye"), _, true),
@@ -267,13 +276,21 @@ client_loop_(WS, Q) :-
     ;   true                            % stop or closed
     ).
 
-% The page sends nothing; a close (or a broken connection) ends the
-% client.
-client_reader_(WS, Q) :-
+% The page sends only {"frames": Bool} (its feature-frames box: the
+% frames are drawn on demand); a close, or a broken connection, ends
+% the client.
+client_reader_(Hub, WS, Q) :-
     catch(ws_receive(WS, M), _, M = _{opcode:close}),
     (   get_dict(opcode, M, close)
     ->  thread_send_message(Q, closed)
-    ;   client_reader_(WS, Q)
+    ;   (   get_dict(data, M, Text),
+            catch(atom_json_dict(Text, D, []), _, fail),
+            get_dict(frames, D, B),
+            memberchk(B-F, [true-true, false-false])
+        ->  thread_send_message(Hub, post(frames(F), 0))
+        ;   true
+        ),
+        client_reader_(Hub, WS, Q)
     ).
 
 % ----------------------------------------------------------------------
@@ -281,6 +298,8 @@ client_reader_(WS, Q) :-
 
 % model(World, Gripper, Ghosts, Dry, Shots, Library, Lines, NLines,
 %       Seq, Posted): Shots the cameras' last pictures, Camera-Objects;
+% Posted posted(Time, Cause, WorldTime): when the last change was sent,
+% its event's name, and when the last world model was;
 % Lines the transcript, newest first, at most max_lines_.
 hub_(Hub, Area, Title) :-
     M0 = model(none, 0, [], none, [], "", [], 0, 0, 0),
@@ -308,28 +327,73 @@ hub_loop_(Hub, Cfg, M0, Clients, Cam) :-
         thread_send_message(R, state(Snap)),
         hub_loop_(Hub, Cfg, M0, Clients, Cam)
     ;   Msg = post(Event, T)
-    ->  catch(update_(Event, T, M0, M, Cam, Cam1, Change), E,
-              ( print_message(warning, E), M = M0, Cam1 = Cam,
-                Change = none )),
-        broadcast_(Change, Cfg, M, Clients),
-        hub_loop_(Hub, Cfg, M, Clients, Cam1)
+    ->  post_(Event, T, M0, M1, Cam, Cam1, ch(false, 0), Ch1),
+        drain_posts_(Event, Hub, M1, M, Cam1, Cam2, Ch1, Ch),
+        broadcast_(Ch, Cfg, M, Clients),
+        hub_loop_(Hub, Cfg, M, Clients, Cam2)
     ;   hub_loop_(Hub, Cfg, M0, Clients, Cam)
     ).
 
-broadcast_(none, _, _, _) :- !.
-broadcast_(Change, Cfg, M, Clients) :-
-    (   Change == lines
-    ->  lines_json_(M, last, Text)
-    ;   full_json_(Cfg, M, Text)
+% Events that came while the last change was drawn are taken together
+% and drawn once (a motion's done/1 and world/2 ...), but never past a
+% ghosts/1 or a dry/2: the planned poses are drawn before the command's
+% first line can be sent.
+drain_posts_(Last, Hub, M0, M, Cam0, Cam, Ch0, Ch) :-
+    (   \+ memberchk(Last, [ghosts(_), dry(_, _)]),
+        thread_get_message(Hub, post(Event, T), [timeout(0)])
+    ->  post_(Event, T, M0, M1, Cam0, Cam1, Ch0, Ch1),
+        drain_posts_(Event, Hub, M1, M, Cam1, Cam, Ch1, Ch)
+    ;   M = M0, Cam = Cam0, Ch = Ch0
+    ).
+
+% ch(Views, NewLines): whether the drawing changed, how many lines came.
+post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0), ch(V, L)) :-
+    catch(update_(Event, T, M0, M1, Cam0, Cam, Change), E,
+          ( print_message(warning, E), M1 = M0, Cam = Cam0,
+            Change = none )),
+    (   Change == none
+    ->  M = M1, V = V0, L = L0
+    ;   functor(Event, Cause, _),          % what the page is told of
+        arg(10, M0, P0),
+        posted_(P0, _, _, WT0),
+        (   Cause == world
+        ->  WT = T
+        ;   WT = WT0
+        ),
+        M1 =.. L1,
+        append(Front, [_], L1),
+        append(Front, [posted(T, Cause, WT)], L2),
+        M =.. L2,
+        (   Change == lines
+        ->  V = V0, L is L0 + 1
+        ;   V = true, L = L0
+        )
+    ).
+
+% The drawing first (planned poses before the line that follows them),
+% then the new lines.
+broadcast_(ch(Views, NL), Cfg, M, Clients) :-
+    (   Views == true
+    ->  full_json_(Cfg, M, Text),
+        forall(member(Q, Clients), thread_send_message(Q, send(Text)))
+    ;   true
     ),
-    forall(member(Q, Clients), thread_send_message(Q, send(Text))).
+    (   NL > 0
+    ->  lines_json_(M, NL, LT),
+        forall(member(Q, Clients), thread_send_message(Q, send(LT)))
+    ;   true
+    ).
 
 % update_(+Event, +Time, +M0, -M, +Cam0, -Cam, -Change)
-update_(world(W, G), T, M0, M, C, C, views) :-
+update_(world(W, G), T, M0, M, C, C, Change) :-
     !,
-    M0 = model(_, _, Gh, _, Sh, Lib, Ls, NL, Seq0, _),
-    Seq is Seq0 + 1,
-    M = model(W, G, Gh, none, Sh, Lib, Ls, NL, Seq, T).
+    M0 = model(W0, G0, Gh, D0, Sh, Lib, Ls, NL, Seq0, _),
+    (   W0 == W, G0 == G, D0 == none
+    ->  M = M0, Change = none              % nothing new (keep after run)
+    ;   Seq is Seq0 + 1,
+        M = model(W, G, Gh, none, Sh, Lib, Ls, NL, Seq, T),
+        Change = views
+    ).
 update_(ghosts(Poses), T, M0, M, C, C, views) :-
     !,
     M0 = model(W, G, Gh0, D, Sh, Lib, Ls, NL, Seq0, _),
@@ -362,11 +426,22 @@ update_(dry(DW, DG), T, M0, M, C, C, views) :-
     M0 = model(W, G, Gh, _, Sh, Lib, Ls, NL, Seq0, _),
     Seq is Seq0 + 1,
     M = model(W, G, Gh, DW-DG, Sh, Lib, Ls, NL, Seq, T).
-update_(library(Text), T, M0, M, C, C, views) :-
+update_(frames(F), _, M, M, C, C, Change) :-
     !,
-    M0 = model(W, G, Gh, D, Sh, _, Ls, NL, Seq0, _),
-    Seq is Seq0 + 1,
-    M = model(W, G, Gh, D, Sh, Text, Ls, NL, Seq, T).
+    (   nb_current(view_frames, F)
+    ->  Change = none
+    ;   nb_setval(view_frames, F),          % the hub thread's own flag
+        Change = views
+    ).
+update_(library(Text), T, M0, M, C, C, Change) :-
+    !,
+    M0 = model(W, G, Gh, D, Sh, Lib0, Ls, NL, Seq0, _),
+    (   Lib0 == Text
+    ->  M = M0, Change = none
+    ;   Seq is Seq0 + 1,
+        M = model(W, G, Gh, D, Sh, Text, Ls, NL, Seq, T),
+        Change = views
+    ).
 update_(line(Text), T, M0, M, C, C, lines) :-
     !,
     M0 = model(W, G, Gh, D, Sh, Lib, Ls0, NL0, Seq, _),
@@ -418,7 +493,8 @@ snapshot_(cfg(Area, Title), M, Snap) :-
     svg_opts_(Area, G, Gh, Opts),
     (   W == none
     ->  Views = "", Graph = "", Cams = []
-    ;   view_svg(W, [features(true)|Opts], Views),
+    ;   frames_(Frames),
+        view_svg(W, [features(Frames)|Opts], Views),
         view_graph_svg(W, Graph),
         findall(_{camera:C, svg:S},
                 ( member(C-Os, Sh),
@@ -427,12 +503,23 @@ snapshot_(cfg(Area, Title), M, Snap) :-
     ),
     (   D = DW-DG
     ->  svg_opts_(Area, DG, [], DOpts),
-        view_svg(DW, [features(true)|DOpts], DryViews)
+        frames_(Frames2),
+        view_svg(DW, [features(Frames2)|DOpts], DryViews)
     ;   DryViews = ""
     ),
-    Snap = _{kind:state, seq:Seq, posted:Posted, title:Title,
+    posted_(Posted, PT, Cause, WT),
+    Snap = _{kind:state, seq:Seq, posted:PT, cause:Cause, world_posted:WT,
+             title:Title,
              views:Views, graph:Graph, cameras:Cams, dry:DryViews,
              library:Lib, lines:NL}.
+
+% Whether a page asked for the feature frames (hub-thread global: the
+% page's box, not session state).
+frames_(F) :-
+    (   nb_current(view_frames, F0)
+    ->  F = F0
+    ;   F = false
+    ).
 
 svg_opts_(Area, G, Ghosts, Opts) :-
     (   Area == none
@@ -445,20 +532,30 @@ svg_opts_(Area, G, Ghosts, Opts) :-
     ),
     Opts = [ghosts(Ghosts)|O2].
 
+% When the event that changed the view was sent, its name, and when the
+% last world model was sent.
+posted_(posted(T, Cause, WT), T, Cause, WT) :- !.
+posted_(T, T, none, 0).
+
 full_json_(Cfg, M, Text) :-
     snapshot_(Cfg, M, Snap),
     with_output_to(string(Text), json_write_dict(current_output, Snap,
                                                  [width(0)])).
 
-lines_json_(model(_, _, _, _, _, _, Ls, NL, Seq, Posted), Which, Text) :-
+lines_json_(model(_, _, _, _, _, _, Ls, NL, Seq, Posted0), Which, Text) :-
+    posted_(Posted0, Posted, _, _),
     (   Which == all
-    ->  reverse(Ls, Lines)
-    ;   Ls = [L|_]
-    ->  Lines = [L]
-    ;   Lines = []
+    ->  reverse(Ls, Lines),
+        Kind = all
+    ;   length(New, Which),
+        append(New, _, Ls)
+    ->  reverse(New, Lines),
+        Kind = new
+    ;   reverse(Ls, Lines),
+        Kind = new
     ),
     with_output_to(string(Text),
                    json_write_dict(current_output,
-                                   _{kind:lines, which:Which, seq:Seq,
+                                   _{kind:lines, which:Kind, seq:Seq,
                                      posted:Posted, count:NL, lines:Lines},
                                    [width(0)])).

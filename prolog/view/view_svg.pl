@@ -33,19 +33,20 @@
 The scene (view_scene/3) is the geometry that is drawn, in world
 millimetres:
 
-    scene(Table, Parts, Arm, Ghosts, Frames)
+    scene(Table, Parts, Arm, Ghosts, Frames, Shapes)
 
   - Table: table(Z, area(X0, Y0, X1, Y1));
-  - Parts: part(Name, Type, HT, Held, Faces): HT the part's reference
-    frame, Held `true` when the part moves with the gripper, Faces
-    `faces(Bottom, Top, Holes)`: lists of outlines, each a list of
-    `p(X, Y, Z)` in the world (the extruded silhouette: the outline at
-    the reference frame and H along the part's -z);
+  - Parts: part(Name, Type, HT, Held, Shape): HT the part's reference
+    frame, Held `true` when the part moves with the gripper, Shape its
+    type's `shape(H, Solids, Holes)`: the silhouette's outlines, lists
+    of X-Y corners in the part's frame (the extruded silhouette is the
+    outline at the reference frame and at H along the part's -z);
   - Arm: arm(Points, Fingers): Points the origins of the link frames
     (view_arm_points/3), Fingers two finger segments `[P1, P2]` set
     apart by the gripper's opening;
   - Ghosts: arm(...) terms of planned poses (option ghosts/1);
-  - Frames: frame(Node, HT) of each feature (option features(true)).
+  - Frames: frame(Node, HT) of each feature (option features(true));
+  - Shapes: Type-shape(H, Solids, Holes) for each type of part drawn.
 */
 
 %!  view_svg(+World, +Options, -SVG) is det.
@@ -84,7 +85,8 @@ view_svg(World, Options, SVG) :-
 %   @error type_error(list(number), J) for a bad joint vector in a ghost
 %   @error domain_error(view_option, O) for an unknown option
 
-view_scene(World, Options, scene(Table, Parts, Arm, Ghosts, Frames)) :-
+view_scene(World, Options,
+           scene(Table, Parts, Arm, Ghosts, Frames, TypeShapes)) :-
     must_be(list, Options),
     maplist(check_option_, Options),
     world_meta(World, meta(Robot, Joints, PartTypes, _, _, TZ)),
@@ -95,7 +97,10 @@ view_scene(World, Options, scene(Table, Parts, Arm, Ghosts, Frames)) :-
     must_be(list, Poses),
     maplist(ghost_(World, Robot), Poses, Ghosts),
     held_parts_(World, Held),
-    maplist(part_geometry_(World, Locs, Held), PartTypes, Parts),
+    pairs_values(PartTypes, Types0),
+    sort(Types0, Types),
+    maplist([T, T-S]>>type_shape_(World, T-S), Types, TypeShapes),
+    maplist(part_geometry_(World, Locs, Held, TypeShapes), PartTypes, Parts),
     (   option(table(Area), Options)
     ->  true
     ;   default_area_(Parts, Arm, Area)
@@ -257,8 +262,8 @@ held_parts_(World, Held) :-
     ;   Held = []
     ).
 
-part_geometry_(World, Locs, Held, P-Type,
-               part(P, Type, HT, IsHeld, faces(Bottom, Top, Holes))) :-
+part_geometry_(World, Locs, Held, TypeShapes, P-Type,
+               part(P, Type, HT, IsHeld, Shape)) :-
     (   get_assoc(node(P, P), Locs, HT)
     ->  true
     ;   world_location(World, node(P, P), HT)   % raises: not connected
@@ -267,16 +272,22 @@ part_geometry_(World, Locs, Held, P-Type,
     ->  IsHeld = true
     ;   IsHeld = false
     ),
+    memberchk(Type-Shape, TypeShapes).
+
+% The outlines of each part type in its own frame, made once:
+% shape(Height, Solids, Holes).
+type_shape_(World, Type-shape(H, Outlines, HoleOutlines)) :-
     world_object_type(World, Type, Props),
     option(height(H), Props, 0),
     option(silhouette(Shapes), Props, []),
-    partition([S]>>(S = hole(_)), Shapes, HoleShapes, Solid),
+    partition(is_hole_, Shapes, HoleShapes, Solid),
     maplist(shape_outline_, Solid, Outlines),
-    maplist([hole(S), O]>>shape_outline_(S, O), HoleShapes, HoleOutlines),
-    NH is -H,
-    maplist(outline_world_(HT, 0), Outlines, Bottom),
-    maplist(outline_world_(HT, NH), Outlines, Top),
-    maplist(outline_world_(HT, NH), HoleOutlines, Holes).
+    maplist(hole_outline_, HoleShapes, HoleOutlines).
+
+is_hole_(hole(_)).
+
+hole_outline_(hole(S), O) :-
+    shape_outline_(S, O).
 
 % An outline in the part's frame as a list of X-Y corners (circles with
 % 24 of them).
@@ -300,8 +311,12 @@ shape_outline_(S, _) :-
     type_error(silhouette_shape, S).
 
 outline_world_(HT, Z, Pts, WPts) :-
-    maplist([X-Y, p(WX, WY, WZ)]>>ht_apply_(HT, X, Y, Z, WX, WY, WZ),
-            Pts, WPts).
+    outline_world_(Pts, HT, Z, WPts, []).
+
+outline_world_([], _, _, Ws, Ws).
+outline_world_([X-Y|Pts], HT, Z, [p(WX, WY, WZ)|Ws0], Ws) :-
+    ht_apply_(HT, X, Y, Z, WX, WY, WZ),
+    outline_world_(Pts, HT, Z, Ws0, Ws).
 
 ht_apply_(ht(v(Nx, Ny, Nz), v(Ox, Oy, Oz), v(Ax, Ay, Az), v(Px, Py, Pz)),
           X, Y, Z, WX, WY, WZ) :-
@@ -310,15 +325,15 @@ ht_apply_(ht(v(Nx, Ny, Nz), v(Ox, Oy, Oz), v(Ax, Ay, Az), v(Px, Py, Pz)),
     WZ is Nz * X + Oz * Y + Az * Z + Pz.
 
 default_area_(Parts, arm(Points, _), area(X0, Y0, X1, Y1)) :-
-    findall(X-Y, ( member(part(_, _, _, _, faces(B, _, _)), Parts),
-                   member(O, B), member(p(X, Y, _), O) ), XYs0),
+    findall(X-Y, member(part(_, _, ht(_, _, _, v(X, Y, _)), _, _), Parts),
+            XYs0),
     findall(X-Y, member(p(X, Y, _), Points), XYs1),
     append([[0-0], XYs0, XYs1], XYs),
     pairs_keys_values(XYs, Xs, Ys),
     min_list(Xs, MinX), max_list(Xs, MaxX),
     min_list(Ys, MinY), max_list(Ys, MaxY),
-    X0 is MinX - 100, X1 is MaxX + 100,
-    Y0 is MinY - 100, Y1 is MaxY + 100.
+    X0 is MinX - 200, X1 is MaxX + 200,
+    Y0 is MinY - 200, Y1 is MaxY + 200.
 
 % ----------------------------------------------------------------------
 % Layout: where the views go in the SVG (user units are mm).
@@ -327,7 +342,7 @@ default_area_(Parts, arm(Points, _), area(X0, Y0, X1, Y1)) :-
 % top view on the left, the side view on its right, on the same scale.
 % The side view reaches from below the table to above the arm's highest
 % point at full stretch, so the layout does not change as the arm moves.
-layout_(scene(table(TZ, area(X0, Y0, X1, Y1)), _, _, _, _), Robot,
+layout_(scene(table(TZ, area(X0, Y0, X1, Y1)), _, _, _, _, _), Robot,
         layout(X0, Y1, ZTop, ZBot, W, TopH, SideX0, SideH, M)) :-
     robot_property(Robot, dh(Rows)),
     foldl([dh(_, _, D, A, _), S0, S]>>(S is S0 + abs(D) + abs(A)),
@@ -359,6 +374,7 @@ svg_doc_(Scene, Layout, Labels) :-
     W is 2 * W0,
     H is max(TopH, SideH),
     format("<svg xmlns=\"http://www.w3.org/2000/svg\" \c
+            xmlns:xlink=\"http://www.w3.org/1999/xlink\" \c
             viewBox=\"0 0 ~1f ~1f\" width=\"~0f\" height=\"~0f\" \c
             font-family=\"sans-serif\">~n", [W, H, W, H]),
     format("<style>.part{fill:#c9d6e8;stroke:#234;stroke-width:1.5}\c
@@ -374,11 +390,14 @@ svg_doc_(Scene, Layout, Labels) :-
             stroke-width:1.5}.flabel{font-size:9px;fill:#555}\c
             .title{font-size:20px;fill:#333}</style>~n", []),
     format("<rect width=\"100%\" height=\"100%\" fill=\"white\"/>~n", []),
+    Scene = scene(_, _, _, _, _, TypeShapes),
+    type_defs_(TypeShapes),
     top_view_(Scene, Layout, Labels),
     side_view_(Scene, Layout, Labels),
     format("</svg>~n", []).
 
-top_view_(scene(table(_, area(X0, Y0, X1, Y1)), Parts, Arm, Ghosts, Frames),
+top_view_(scene(table(_, area(X0, Y0, X1, Y1)), Parts, Arm, Ghosts, Frames,
+                _),
           L, Labels) :-
     format("<g id=\"top\" class=\"view\">~n", []),
     top_xy_(L, p(X0, Y1, 0), RX, RY),
@@ -402,23 +421,59 @@ top_view_(scene(table(_, area(X0, Y0, X1, Y1)), Parts, Arm, Ghosts, Frames),
     scale_bar_(top, L, RX, RY + RH + 25, RW),
     format("</g>~n", []).
 
-part_top_z_(part(_, _, _, _, faces(_, Top, _)), Z) :-
-    (   Top = [[p(_, _, Z)|_]|_]
-    ->  true
-    ;   Z = 0
-    ).
+part_top_z_(part(_, _, ht(_, _, v(_, _, Az), v(_, _, Pz)), _,
+                 shape(H, _, _)), Z) :-
+    Z is Pz - Az * H.
 
-top_part_(L, part(P, Type, HT, Held, faces(Bottom, Top, Holes))) :-
+% A part in the top view: each face of its extruded silhouette (the
+% outline at its reference frame and H above it) is the type's outline
+% (a path in <defs>) under the affine map that the part's pose and the
+% orthographic projection make of the outline's plane.  An upright part's
+% two faces coincide: the top one is drawn.
+top_part_(L, part(P, Type, HT, Held, shape(H, _, _))) :-
     ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
     part_yaw_(HT, Yaw),
     held_class_(Held, HC),
+    NH is -H,
+    HT = ht(_, _, v(_, _, Az), _),
+    face_matrix_(L, HT, NH, [A, B, C, D, E, F]),
+    (   abs(Az) > 0.9999
+    ->  Bottom = ""
+    ;   face_matrix_(L, HT, 0, M0),
+        format(string(Bottom), "<use href=\"#sil-~w\" \c
+               transform=\"matrix(~6f ~6f ~6f ~6f ~2f ~2f)\"/>", [Type|M0])
+    ),
     format("<g class=\"part~w\" id=\"top-part-~w\" data-part=\"~w\" \c
             data-type=\"~w\" data-x=\"~3f\" data-y=\"~3f\" data-z=\"~3f\" \c
-            data-yaw=\"~3f\">", [HC, P, P, Type, X, Y, Z, Yaw]),
-    forall(member(O, Bottom), polygon_(top_xy_(L), O, "")),
-    forall(member(O, Top), polygon_(top_xy_(L), O, "")),
-    forall(member(O, Holes), polygon_(top_xy_(L), O, "hole")),
-    format("</g>~n", []).
+            data-yaw=\"~3f\">~s<use href=\"#sil-~w\" \c
+            transform=\"matrix(~6f ~6f ~6f ~6f ~2f ~2f)\"/></g>~n",
+           [HC, P, P, Type, X, Y, Z, Yaw, Bottom, Type, A, B, C, D, E, F]).
+
+% The face of the part at height Z in its frame, as seen from above:
+% (x, y) in the part's frame goes to (SX, SY) = (Nx x + Ox y + E,
+% -Ny x - Oy y + F), an SVG matrix(A B C D E F).
+face_matrix_(L, ht(v(Nx, Ny, _), v(Ox, Oy, _), v(Ax, Ay, Az),
+                   v(Px, Py, Pz)), Z, [A, B, C, D, E, F]) :-
+    top_xy_(L, p(Px + Ax * Z, Py + Ay * Z, Pz + Az * Z), E, F),
+    A is Nx, B is -Ny, C is Ox, D is -Oy.
+
+% The outlines of each part type, in its own frame (mm), as paths: the
+% holes are cut out by the even-odd rule.
+type_defs_(TypeShapes) :-
+    format("<defs>", []),
+    forall(member(T-shape(_, Solids, Holes), TypeShapes),
+           ( format("<path id=\"sil-~w\" fill-rule=\"evenodd\" \c
+                     vector-effect=\"non-scaling-stroke\" d=\"", [T]),
+             append(Solids, Holes, All),
+             forall(member(O, All), subpath_(O)),
+             format("\"/>", [])
+           )),
+    format("</defs>~n", []).
+
+subpath_([X0-Y0|Pts]) :-
+    format("M~2f,~2f", [X0, Y0]),
+    forall(member(X-Y, Pts), format(" L~2f,~2f", [X, Y])),
+    format(" Z ", []).
 
 held_class_(true, ' held').
 held_class_(false, '').
@@ -471,7 +526,7 @@ frame_svg_(L, frame(node(F, P), HT)) :-
            [P, F, X, Y, Z, SX, SY, AX, AY, SX, SY, BX, BY, SX + 3, SY + 10,
             F]).
 
-side_view_(scene(table(TZ, area(X0, _, X1, _)), Parts, Arm, Ghosts, _),
+side_view_(scene(table(TZ, area(X0, _, X1, _)), Parts, Arm, Ghosts, _, _),
            L, Labels) :-
     format("<g id=\"side\" class=\"view\">~n", []),
     side_xy_(L, p(X0, 0, TZ), RX, RY),
@@ -499,20 +554,44 @@ side_view_(scene(table(TZ, area(X0, _, X1, _)), Parts, Arm, Ghosts, _),
     format("</g>~n", []).
 
 % The side silhouette of an extruded part: the hull of its two faces
-% seen along y.
-side_part_(L, part(P, Type, HT, Held, faces(Bottom, Top, _))) :-
+% seen along y.  An upright part's is the rectangle from the extent of
+% its outline along x to its height.
+side_part_(L, part(P, Type, HT, Held, shape(H, Solids, _))) :-
     ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
     held_class_(Held, HC),
-    append([Bottom, Top], Outlines),
-    append(Outlines, Pts),
-    maplist([p(PX, _, PZ), PX-PZ]>>true, Pts, XZ),
-    convex_hull_(XZ, Hull),
-    maplist([PX-PZ, p(PX, 0, PZ)]>>true, Hull, HullPts),
-    format("<g class=\"part~w\" id=\"side-part-~w\" data-part=\"~w\" \c
-            data-type=\"~w\" data-x=\"~3f\" data-y=\"~3f\" \c
-            data-z=\"~3f\">", [HC, P, P, Type, X, Y, Z]),
-    polygon_(side_xy_(L), HullPts, ""),
-    format("</g>~n", []).
+    HT = ht(v(Nx, _, _), v(Ox, _, _), v(_, _, Az), v(Px, _, Pz)),
+    (   abs(Az) > 0.9999
+    ->  append(Solids, Pts0),
+        foldl(x_extent_(Nx, Ox), Pts0, inf-(-inf), Lo-Hi),
+        X0 is Px + Lo, X1 is Px + Hi,
+        Z0 is Pz, Z1 is Pz - Az * H,
+        side_xy_(L, p(X0, 0, Z0), SX0, SY0),
+        side_xy_(L, p(X1, 0, Z1), SX1, SY1),
+        format("<g class=\"part~w\" id=\"side-part-~w\" data-part=\"~w\" \c
+                data-type=\"~w\" data-x=\"~3f\" data-y=\"~3f\" \c
+                data-z=\"~3f\"><polygon points=\"~1f,~1f ~1f,~1f ~1f,~1f \c
+                ~1f,~1f\"/></g>~n",
+               [HC, P, P, Type, X, Y, Z, SX0, SY0, SX1, SY0, SX1, SY1,
+                SX0, SY1])
+    ;   NH is -H,
+        maplist(outline_world_(HT, 0), Solids, Bottom),
+        maplist(outline_world_(HT, NH), Solids, Top),
+        append([Bottom, Top], Outlines),
+        append(Outlines, Pts),
+        maplist([p(PX, _, PZ), PX-PZ]>>true, Pts, XZ),
+        convex_hull_(XZ, Hull),
+        maplist([PX-PZ, p(PX, 0, PZ)]>>true, Hull, HullPts),
+        format("<g class=\"part~w\" id=\"side-part-~w\" data-part=\"~w\" \c
+                data-type=\"~w\" data-x=\"~3f\" data-y=\"~3f\" \c
+                data-z=\"~3f\">", [HC, P, P, Type, X, Y, Z]),
+        polygon_(side_xy_(L), HullPts, ""),
+        format("</g>~n", [])
+    ).
+
+x_extent_(Nx, Ox, X-Y, Lo0-Hi0, Lo-Hi) :-
+    V is Nx * X + Ox * Y,
+    Lo is min(Lo0, V),
+    Hi is max(Hi0, V).
 
 % Andrew's monotone chain.
 convex_hull_(Pts0, Hull) :-
