@@ -4,7 +4,7 @@
     unless real devices are given, connects to both, and runs the
     session on the terminal or on a --batch script.
 */
-:- module(tskmstr_main, []).
+:- module(tskmstr, []).
 :- use_module(library(main)).
 :- use_module(library(option)).
 :- use_module(library(error)).
@@ -59,8 +59,8 @@ opt_help(view,      "Serve the cell view (a live drawing of the cell) on \c
                      on, any free port, at a terminal; off with --batch").
 opt_help(no_view,   "Do not serve the cell view").
 opt_help(help(footer),
-         "Keywords at the prompt: world log list save consult end \c
-          exit help.").
+         "Keywords at the prompt: world log list save consult undo \c
+          again stop cancel end exit help.").
 
 opt_meta(batch, 'FILE').
 opt_meta(cell,  'FILE').
@@ -124,7 +124,7 @@ run_(Options) :-
     ;   view_tee_output(View, user_output, Out)
     ),
     dialogue_open([in(In), out(Out), mode(Mode)], D),
-    on_signal(int, _, tskmstr_main:interrupt_),
+    on_signal(int, _, tskmstr:interrupt_),
     append(ViewOpts, Options, CellOptions),
     catch(cell_open(D, CellOptions, Services, State), E, true),
     (   View == none

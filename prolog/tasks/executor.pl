@@ -70,9 +70,12 @@ The context is `pctx(Port, Devices, Options)`, Port the event port
 
     primitive(Ctx, form, Template, Action)        semidet, pure
     primitive(Ctx, begin, S0, S)                  a command begins
+    primitive(Ctx, report, S, _)                  what is held, where
     primitive(Ctx, resolve, T0, T, S0, S)         a task goal's frames
     primitive(Ctx, plan, Action, S0, S, Step)     plan one primitive
-    primitive(Ctx, run, Step, S0, S)              execute a planned step
+    primitive(Ctx, run, Step, S0, Result)         execute a planned step:
+                                                  done(S) | failed(E) |
+                                                  partial(E, S)
     primitive(Ctx, keep, SReal, SPlan, S)         what planning learnt
 
 A step is `step(Events, Device, StateAfter)`: Device `none`,
@@ -108,9 +111,16 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
+primitive(pctx(Port, _, _), report, cell_state(W, _, G), _) :-
+    (   held_part_(W, Part)
+    ->  port_note(Port, "the gripper holds the ~w (opening ~w)", [Part, G])
+    ;   port_note(Port, "the gripper holds no part (opening ~w)", [G])
+    ),
+    world_location(W, node(gripper, gripper), HT),
+    port_emit(Port, found("the gripper", HT)).
 
-primitive(Ctx, run, Step, S0, S) :-
-    run_(Step, Ctx, S0, S).
+primitive(Ctx, run, Step, S0, Result) :-
+    run_(Step, Ctx, S0, Result).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
@@ -119,15 +129,32 @@ primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
     world_apply_sightings(Seen, W0, W),
     frames_clear_seen(FrP, Fr).
 
-primitive(Ctx, resolve, T0, T, cell_state(W0, Fr0, G), cell_state(W, Fr, G)) :-
+primitive(Ctx, resolve, T0, T, S0, S) :-
+    S0 = cell_state(W0, Fr0, G),
     executor_resolver(Ctx, Resolver),
-    resolve_template(Resolver, T0, T, Fr0, Fr, W0-W).
+    keeping_sightings_(resolve_template(Resolver, T0, T, Fr0, Fr, W0-W), S0),
+    S = cell_state(W, Fr, G).
 primitive(Ctx, plan, Action0, S0, S, Step) :-
-    resolve_action_(Ctx, Action0, Action, S0, S1),
+    keeping_sightings_(resolve_action_(Ctx, Action0, Action, S0, S1), S0),
     (   abstract_action_(Ctx, Action, S1)
     ->  S = S1,
         Step = step([], unverified, S1)
     ;   plan_(Action, Ctx, S1, S, Step)
+    ).
+
+% A resolution that fails after vision saw something: the ball
+% plan_state(Error, State) gives the interpreter the state to keep (the
+% sightings, which keep adds to the world model).
+keeping_sightings_(Goal, S0) :-
+    catch(Goal, E, true),
+    (   var(E)
+    ->  true
+    ;   E = error(Formal, seen(Seen)),
+        Seen \== []
+    ->  S0 = cell_state(W0, Fr0, G),
+        foldl([Si, F0, F1]>>frames_add_seen(F0, Si, F1), Seen, Fr0, Fr),
+        throw(plan_state(error(Formal, _), cell_state(W0, Fr, G)))
+    ;   throw(E)
     ).
 
 %!  executor_resolver(+Ctx, -Resolver) is det.
@@ -236,11 +263,14 @@ plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
     frame_words(G, GW),
     format(string(What), "move ~s ~w ~s", [FW, Word, GW]),
     goal_free_(S0, F, Conj, G),
-    motion_(What, move(FN, Word, GN), keep, grasp(G), Ctx, S0, S, Step).
+    motion_(What, move(FN, Word, GN), keep, target(Conj, G), Ctx, S0, S,
+            Step).
 plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
     frame_node(F, FN),
     frame_words(F, FW),
-    format(string(What), "move ~s to ~p", [FW, Pose]),
+    Pose = xyzrpy(X, Y, Z, R, P, Yw),
+    format(string(What), "move ~s to xyzrpy(~1f, ~1f, ~1f, ~w, ~w, ~w) mm",
+           [FW, X, Y, Z, R, P, Yw]),
     motion_(What, move(FN, to, Pose), Grip, none, Ctx, S0, S, Step).
 plan_(move_by(F, V), Ctx, S0, S, Step) :-
     frame_node(F, FN),
@@ -288,37 +318,57 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
     gripper_units_(Verb, Units0, Units),
     world_robot(W, Robot),
     gripper_range_(Robot, Units),
+    (   Verb == close,
+        closes_on_another_part_(W)
+    ->  grasp_free_(W)
+    ;   true
+    ),
     S = cell_state(W, Fr, Units).
 
-% run_(+Step, +Ctx, +S0, -S)
-run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, S) :-
-    forall(member(E, Events), port_emit(Port, E)),
-    device_(Device, Port, R, S0, S1, S).
+% A close at a frame of a part the gripper does not hold is a grasp.
+closes_on_another_part_(W) :-
+    held_part_(W, Held),
+    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    memberchk(Label, [at, on, in]),
+    (   N1 = node(_, gripper), N2 = node(_, P)
+    ;   N2 = node(_, gripper), N1 = node(_, P)
+    ),
+    P \== gripper,
+    P \== Held,
+    world_part_type(W, P, _),
+    !.
 
-device_(none, _, _, _, S, S).
-device_(unverified, _, _, _, S, S).
-device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, S) :-
-    must_send_(R),
+% run_(+Step, +Ctx, +S0, -Result): done(S), failed(E) or partial(E, S)
+run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, Result) :-
+    forall(member(E, Events), port_emit(Port, E)),
+    device_(Device, Port, R, S0, S1, Result).
+
+device_(none, _, _, _, S, done(S)).
+device_(unverified, _, _, _, S, done(S)).
+device_(_, _, dry, _, S, done(S)) :-        % teach: reported, not sent
+    !.
+device_(_, _, none, _, _, failed(error(tskmstr(no_robot), _))) :-
+    !.
+device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    catch(robot_moveto(R, Joints, G, [port(Port)]), E,
-          after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
-                             G0, G)),
-    S = S1.
-device_(gripper(Verb, Units), Port, R, _, S, S) :-
-    must_send_(R),
+    catch(robot_moveto(R, Joints, G, [port(Port), checked(true)]), E, true),
+    (   var(E)
+    ->  Result = done(S1)
+    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                           G0, G, Result)
+    ).
+device_(gripper(Verb, Units), Port, R, _, S1, Result) :-
     (   Verb == open
     ->  Request = open(Units)
     ;   Request = close(Units)
     ),
-    robot_request(R, Request, ok, [port(Port)]).
-
-must_send_(R) :-
-    must_have_robot_(R),
-    (   R == dry
-    ->  throw(error(tskmstr(dry_run_executed), _))
-    ;   true
+    catch(robot_request(R, Request, ok, [port(Port), checked(true)]), E,
+          true),
+    (   var(E)
+    ->  Result = done(S1)
+    ;   Result = failed(E)
     ).
 
 affixment_(affix, world_affix, 'affixed to').
@@ -377,9 +427,9 @@ grasp_free_(W) :-
 
 % The part carried by the gripper in W, if any.
 held_part_(W, Part) :-
-    world_arc(W, arc(N1, _, _, _, N2)),
-    (   N1 = node(_, gripper), N2 = node(_, Part)
-    ;   N2 = node(_, gripper), N1 = node(_, Part)
+    world_arc(W, arc(N1, F1, _, F2, N2)),
+    (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
+    ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
     ),
     Part \== gripper,
     Part \== robot,
@@ -399,7 +449,7 @@ goal_free_(cell_state(W, _, _), F, Conj, G) :-
 
 verdict_(ok) :- !.
 verdict_(refused(Reason)) :-
-    throw(error(tskmstr(refused(Reason)), _)).
+    throw(error(tskmstr(unsafe(Reason)), _)).
 
 % One motion: equation and joints solved, checked (limits, gripper,
 % geometry); the step carries the equation to report when it runs.
@@ -421,46 +471,54 @@ motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
     task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
 
-safe_pose_(W1, Grasp, What) :-
+% The geometry of the target (safety.pl): the gripper and what it
+% holds above the table and outside every other part, except the part
+% being grasped (a move of the gripper to a part's frame) or the part a
+% held part goes into.
+safe_pose_(W1, Target, What) :-
     (   current_predicate(safety:safety_pose/4)
     ->  world_location(W1, node(gripper, gripper), GHT),
-        (   held_part_(W1, Held)
-        ->  true
-        ;   Held = none
-        ),
-        (   Grasp = grasp(GF),
-            frame_part(GF, GP),
-            GP \== world,
-            GP \== Held
-        ->  GraspPart = GP
-        ;   GraspPart = none
-        ),
-        safety:safety_pose(W1, GHT, [held(Held), grasp(GraspPart)], Verdict),
+        target_options_(W1, Target, Opts),
+        safety:safety_pose(W1, GHT, Opts, Verdict),
         (   Verdict = refused(Reason)
-        ->  throw(error(tskmstr(cannot(What, refused(Reason))), _))
+        ->  throw(error(tskmstr(cannot(What, unsafe(Reason))), _))
         ;   true
         )
     ;   true
     ).
 
+target_options_(W, target(Conj, G), Opts) :-
+    frame_part(G, P),
+    \+ memberchk(P, [world, gripper]),
+    world_part_type(W, P, _),
+    !,
+    (   Conj == in
+    ->  Opts = [insert(P)]
+    ;   held_part_(W, P)
+    ->  Opts = []
+    ;   Opts = [grasp(P)]
+    ).
+target_options_(_, _, []).
+
 % The link failed after the command may have gone out: believe the
-% controller.  Nothing was sent when the joints were refused.
-after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G) :-
+% controller (the recovery gives a result term, it does not throw).
+% Nothing was sent when the joints were refused.
+after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G, Result) :-
     (   E = error(tskmstr(out_of_joint_range(_, _, _, _)), _)
-    ->  throw(E)
+    ->  Result = failed(E)
     ;   catch(robot_manip(R, Now, GNow), _, fail)
     ->  (   joints_close_(Now, Joints), GNow =:= G
-        ->  throw(partial(E, cell_state(W1, Fr, G)))
+        ->  Result = partial(E, cell_state(W1, Fr, G))
         ;   joints_close_(Now, Joints0), GNow =:= G0
-        ->  throw(E)
+        ->  Result = failed(E)
         ;   world_isolate_tool(W0, Wi),
             robot_fk(Robot, Now, T6r),
             robot_ht_mm(Robot, T6r, T6),
             world_set_t6(Wi, T6, Now, Ws),
-            throw(partial(E, cell_state(Ws, Fr, GNow)))
+            Result = partial(E, cell_state(Ws, Fr, GNow))
         )
-    ;   throw(partial(error(tskmstr(robot_state_unknown(E)), _),
-                      cell_state(W0, Fr, G0)))
+    ;   Result = partial(error(tskmstr(robot_state_unknown(E)), _),
+                         cell_state(W0, Fr, G0))
     ).
 
 joints_close_(A, B) :-
@@ -496,9 +554,9 @@ reverse_step_(done(_, step(_, Device, _), SBefore), [Step|T], T) :-
         ht_xyzrpy(ET6, Pose),
         format(string(Eq), "back to ~p", [Pose]),
         Step = step([note("undo: ~s", [Eq])], moveto(J, G), SBefore)
-    ;   Device = gripper(_, _)
+    ;   Device = gripper(_, After)
     ->  gripper_range_(Robot, G),
-        (   G >= 50
+        (   G > After
         ->  V = open
         ;   V = close
         ),
@@ -513,18 +571,14 @@ prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
     '$messages':translate_message(error(tskmstr(Why), _)).
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
-prolog:message(error(tskmstr(dry_run_executed), _)) -->
-    [ 'A teach-time plan cannot be executed' ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
     [ 'The gripper opens from ~w to ~w units: ~w is out of range \c
        (nothing sent)'-[U0, U1, U] ].
 prolog:message(error(tskmstr(grasp_while_holding(Part)), _)) -->
-    [ 'The gripper already holds the ~w: a grasp is refused'-[Part] ].
-prolog:message(error(tskmstr(refused(Reason)), _)) -->
-    (   { catch('$messages':translate_message(Reason, L, []), _, fail) }
-    ->  L
-    ;   [ 'refused: ~p'-[Reason] ]
-    ).
+    [ 'the gripper already holds the ~w: a grasp is refused'-[Part] ].
+prolog:message(error(tskmstr(unsafe(Reason)), _)) -->
+    { \+ current_predicate(safety:safety_message//1) },
+    [ 'refused: ~p'-[Reason] ].
 prolog:message(error(tskmstr(robot_state_unknown(E)), _)) -->
     [ 'The robot did not answer after a motion command; where it is \c
        is not known.  The cause: ' ],

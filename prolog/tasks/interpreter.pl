@@ -38,13 +38,16 @@
 :- use_module(library(apply)).
 :- use_module(task_library, [task_library_verb_tasks/3, task_head_verb/2]).
 :- use_module(frames, [template_words/2]).
+:- use_module(port, [port_note/3, port_emit/2]).
 
 :- meta_predicate
     interpreter_env(+, :, +, -).
 
 /** <module> Meta-interpreter, planner and executor loop
 
-The environment is `env(Library, Primitives, MaxDepth, Flags)`:
+The environment is `env(Library, Primitives, MaxDepth, Flags)`
+(interpreter_env/4's options: max_depth(N), plan_only(B), fresh(B),
+port(Port), the event port for the interpreter's own notes):
 
   - `Library`, a task library value (task_library.pl);
   - `Primitives`, a module-qualified closure over the state, called as
@@ -54,20 +57,26 @@ The environment is `env(Library, Primitives, MaxDepth, Flags)`:
       - `call(Primitives, begin, S0, S)`: a new command begins;
       - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
         the template T0 (a task goal about to be matched);
+      - (resolve and plan may raise `plan_state(Error, S1)`: Error,
+        with S1 the state to keep, such as what vision saw);
       - `call(Primitives, plan, Action, S0, S, Step)`: plan Action on
         S0 (the copy; its frames were resolved by `resolve` on its
         template just before), giving the state after it and the Step
         to execute; raises when it cannot be done;
-      - `call(Primitives, run, Step, S0, S)`: execute a planned step
-        (raises; `partial(Error, S1)` when it failed after it changed
-        the cell, S1 telling what it did);
+      - `call(Primitives, run, Step, S0, Result)`: execute a planned
+        step; Result `done(S)`, `failed(Error)` (nothing changed) or
+        `partial(Error, S1)` (it failed after it changed the cell, S1
+        telling what it did); an exception counts as `failed`;
+      - `call(Primitives, report, S, _)` (optional; the session calls
+        it after a failure during execution): what is held, where;
       - `call(Primitives, keep, SReal, SPlan, S)`: the state after a
         plan that is not executed in full: SReal with what planning
         learnt that stays true (what vision saw, the dialogue stack);
   - `MaxDepth`, the deepest nesting of tasks allowed;
-  - `Flags`, `flags(PlanOnly, Fresh)`: PlanOnly `true` plans and
-    returns the planned state without executing anything (teach mode's
-    dry run); Fresh `false` does not call `begin` (the `again` keyword:
+  - `Flags`, `flags(PlanOnly, Fresh, Port)`: PlanOnly `true`: teach
+    mode's dry run, where the primitives' run op reports each step and
+    sends nothing (executor.pl's dry devices); nothing is recorded as
+    done; Fresh `false` does not call `begin` (the `again` keyword:
     the frames resolved for the last command are used again).
 
 The outcome is one of
@@ -96,14 +105,15 @@ it came from, innermost first, `Verb-Index`), and the steps executed
 %   false), fresh(Bool) (default true).
 
 interpreter_env(Library, Primitives, Options,
-                env(Library, Primitives, Max, flags(PlanOnly, Fresh))) :-
+                env(Library, Primitives, Max, flags(PlanOnly, Fresh, Port))) :-
     must_be(list, Options),
     option(max_depth(Max), Options, 200),
     must_be(positive_integer, Max),
     option(plan_only(PlanOnly), Options, false),
     must_be(boolean, PlanOnly),
     option(fresh(Fresh), Options, true),
-    must_be(boolean, Fresh).
+    must_be(boolean, Fresh),
+    option(port(Port), Options, none).
 
 %!  interpret(+Template, +Env, +State0, -State, -Outcome) is det.
 %!  interpret(+Template, +Env, +State0, -State, -Outcome, -Trace) is det.
@@ -133,9 +143,9 @@ interpret(Template, Env, S0, S, Outcome, Trace) :-
 
 interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
     must_be(list, Templates),
-    Env = env(_, Prims, _, flags(PlanOnly, Fresh)),
+    Env = env(_, Prims, _, flags(PlanOnly, Fresh, _)),
     (   Fresh == true
-    ->  call(Prims, begin, S0, S1)
+    ->  once(call(Prims, begin, S0, S1))
     ;   S1 = S0
     ),
     length(Templates, NT),
@@ -150,15 +160,16 @@ interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
     reverse(RevTrace, Trace),
     (   Planned = planned(SP1, Rev)
     ->  reverse(Rev, Steps),
+        execute_(Steps, Env, S1, SP1, S, Done0, Outcome),
         (   PlanOnly == true
-        ->  S = SP1, Done = [], Outcome = ok
-        ;   execute_(Steps, Prims, S1, SP1, S, Done, Outcome)
+        ->  Done = []
+        ;   Done = Done0
         )
     ;   Steps = [], Done = [],
         planning_outcome_(Planned, Templates, Outcome, SPlan),
         (   var(SPlan)
         ->  S = S1
-        ;   call(Prims, keep, S1, SPlan, S)
+        ;   once(call(Prims, keep, S1, SPlan, S))
         )
     ).
 
@@ -187,15 +198,6 @@ plan_templates_([T|Ts], NT, Env, Run, S0, S, Steps0, Steps) :-
 % The goal at the top: a primitive, else a taught task; a verb with
 % neither is unknown before anything of the world is looked at.
 top_(T0, NT, Env, Run, S0, S, Steps0, Steps) :-
-    Env = env(Lib, Prims, _, _),
-    template_verb_(T0, Verb),
-    (   call(Prims, form, T0, _)
-    ->  true
-    ;   task_library_verb_tasks(Lib, Verb, Tasks),
-        Tasks == []
-    ->  throw(unknown_task_(Verb, T0))
-    ;   true
-    ),
     solve_(T0, 0, top(NT), Env, Run, S0, S, Steps0, Steps),
     !.
 top_(T0, _, _, _, S0, _, _, _) :-
@@ -237,13 +239,13 @@ solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
     ).
 
 plan_step_(Prims, N, T0, Where, Action, S0, S, Step) :-
-    catch(call(Prims, plan, Action, S0, S, Step), E,
+    catch(once(call(Prims, plan, Action, S0, S, Step)), E,
           plan_error_(E, N, T0, Where, S0)).
 
 resolve_goal_(Prims, T0, Where, Steps0, T, S0, S) :-
     length(Steps0, N0),
     N is N0 + 1,
-    catch(call(Prims, resolve, T0, T, S0, S), E,
+    catch(once(call(Prims, resolve, T0, T, S0, S)), E,
           plan_error_(E, N, T0, Where, S0)).
 
 % A step that cannot be planned: nothing moves.  The error names the
@@ -256,6 +258,9 @@ plan_error_(E, _, _, _, _) :-
     ),
     !,
     throw(E).
+plan_error_(plan_state(E, SK), N, T0, Where, _) :-
+    !,
+    plan_error_(E, N, T0, Where, SK).
 plan_error_(E, N, T0, Where, S0) :-
     (   Where == top(1)
     ->  E1 = E
@@ -311,8 +316,12 @@ condition_(SubConj, Checks, Env, S0, S, Holds) :-
                           S0))
     ;   true
     ),
-    Env = env(_, Prims, _, _),
-    foldl(check_(Prims), Checks, S0-true, S-Holds).
+    Env = env(_, Prims, _, flags(_, _, Port)),
+    foldl(check_(Prims), Checks, S0-true, S-Holds),
+    (   Holds == true
+    ->  true
+    ;   port_note(Port, "the condition does not hold: nothing done", [])
+    ).
 
 check_(Prims, s(Subject, Decl, Adjs), S0-H0, S-H) :-
     (   member(A, Adjs), A \= loc(_, _, _)
@@ -320,7 +329,7 @@ check_(Prims, s(Subject, Decl, Adjs), S0-H0, S-H) :-
     ;   true
     ),
     T = com(v(check, []), nil, f(Subject, Adjs), nil),
-    (   catch(call(Prims, resolve, T, _, S0, S1),
+    (   catch(once(call(Prims, resolve, T, _, S0, S1)),
               error(tskmstr(frame_disagrees(_)), _),
               fail)
     ->  True = true,
@@ -347,10 +356,9 @@ negate_(false, true).
 
 interpret_steps(Steps0, Env, S0, S, Outcome) :-
     must_be(list, Steps0),
-    Env = env(_, Prims, _, _),
     findall(planned(I, com(v(undo, []), nil, nil, nil), top(1), St),
             nth1(I, Steps0, St), Steps),
-    exec_steps_(Steps, Prims, S0, S, [], _, Result),
+    exec_steps_(Steps, Env, S0, S, [], _, Result),
     (   Result == ok
     ->  Outcome = ok
     ;   Result = failed_at(_, E),
@@ -358,42 +366,57 @@ interpret_steps(Steps0, Env, S0, S, Outcome) :-
     ).
 
 % Execution: every planned step in turn.
-execute_(Steps, Prims, S0, SPlan, S, Done, Outcome) :-
+execute_(Steps, Env, S0, SPlan, S, Done, Outcome) :-
+    Env = env(_, Prims, _, _),
     length(Steps, NS),
-    exec_steps_(Steps, Prims, S0, S1, [], RevDone, Result),
+    exec_steps_(Steps, Env, S0, S1, [], RevDone, Result),
     reverse(RevDone, Done),
     (   Result == ok
-    ->  call(Prims, keep, S1, SPlan, S),
+    ->  once(call(Prims, keep, S1, SPlan, S)),
         Outcome = ok
     ;   Result = failed_at(K, E),
-        call(Prims, keep, S1, SPlan, S),
+        once(call(Prims, keep, S1, SPlan, S)),
         (   NS =:= 1
         ->  Outcome = failed(E)
         ;   exec_words_(Steps, K, E, Outcome)
         )
     ).
 
+% Between two steps the port is polled: `stop` typed ahead (a batch
+% file's next line) stops the command there, as Ctrl-C does.
 exec_steps_([], _, S, S, Done, Done, ok).
-exec_steps_([planned(N, _, _, Step)|Ps], Prims, S0, S, Done0, Done, Result) :-
-    catch(( call(Prims, run, Step, S0, S1)
-          ->  true
-          ;   throw(error(tskmstr(step_not_run(N)), _))
-          ),
-          Ball, true),
-    (   var(Ball)
-    ->  exec_steps_(Ps, Prims, S1, S, [done(N, Step, S0)|Done0], Done,
+exec_steps_([planned(N, _, _, Step)|Ps], Env, S0, S, Done0, Done, Result) :-
+    Env = env(_, Prims, _, flags(_, _, Port)),
+    (   Done0 \== [],
+        port_emit(Port, poll(Poll)),
+        Poll == stop
+    ->  Ball = stopped
+    ;   catch(( once(call(Prims, run, Step, S0, R))
+              ->  true
+              ;   R = failed(error(tskmstr(step_not_run(N)), _))
+              ),
+              Ball, R = failed(Ball))
+    ),
+    (   nonvar(Ball)
+    ->  S = S0, Done = Done0,
+        Result = failed_at(N, Ball)
+    ;   R = done(S1)
+    ->  exec_steps_(Ps, Env, S1, S, [done(N, Step, S0)|Done0], Done,
                     Result)
-    ;   Ball = partial(E, S2)
+    ;   R = partial(E, S2)
     ->  S = S2, Done = [done(N, Step, S0)|Done0],
         Result = failed_at(N, E)
-    ;   S = S0, Done = Done0,
-        Result = failed_at(N, Ball)
+    ;   R = failed(E)
+    ->  S = S0, Done = Done0,
+        Result = failed_at(N, E)
+    ;   type_error(step_result, R)
     ).
 
-exec_words_(Steps, K, E, failed(error(tskmstr(execution_failed(K, T, E,
+exec_words_(Steps, K, E, failed(error(tskmstr(execution_failed(K, T, WW, E,
                                                             DoneTs,
                                                             NotTs)), _))) :-
-    memberchk(planned(K, T, _, _), Steps),
+    memberchk(planned(K, T, Where, _), Steps),
+    where_words_(Where, WW),
     findall(Tk, ( member(planned(I, Tk, _, _), Steps), I < K ), DoneTs),
     findall(Tk, ( member(planned(I, Tk, _, _), Steps), I > K ), NotTs).
 
@@ -410,9 +433,14 @@ prolog:message(error(tskmstr(step_failed(N, T, Where, E)), _)) -->
     ),
     '$messages':translate_message(E),
     [ nl, 'Nothing was sent: the command was planned first' ].
-prolog:message(error(tskmstr(execution_failed(K, T, E, DoneTs, NotTs)), _)) -->
+prolog:message(error(tskmstr(execution_failed(K, T, Where, E, DoneTs,
+                                              NotTs)), _)) -->
     { template_words(T, Words) },
-    [ 'step ~d (~s) failed: '-[K, Words] ],
+    (   { Where = in(Verb, I) }
+    ->  [ 'step ~d of ~w (~s), step ~d of the plan, failed: '-
+          [I, Verb, Words, K] ]
+    ;   [ 'step ~d (~s) failed: '-[K, Words] ]
+    ),
     '$messages':translate_message(E),
     [ nl ],
     steps_words_('Done', DoneTs),
@@ -424,6 +452,8 @@ prolog:message(no_solution(T)) -->
     [ 'No taught task for ~p succeeded'-[T] ].
 prolog:message(interrupted) -->
     [ 'Interrupted: the rest of the command was not executed' ].
+prolog:message(stopped) -->
+    [ 'stopped (stop was typed): the rest of the command was not executed' ].
 prolog:message(error(tskmstr(unsupported_condition(teach)), _)) -->
     !,
     [ 'Conditions ("if ...") are not supported inside a task explanation: \c

@@ -25,8 +25,9 @@ Port, Op, ...)` (session.pl); the tapped closure calls it with Port
 teed to the view (view_port/3) and then tells the view what changed:
 
   - `run` (a step the controller acknowledged, or an affix, unfix,
-    undo step) and `keep` (what planning learnt, such as a part vision
-    found): world(World, Gripper) of the new state;
+    undo step: its result `done(S)`, or `partial(E, S)` where the arm
+    is after a failure) and `keep` (what planning learnt, such as a part
+    vision found): world(World, Gripper) of the new state;
   - `resolve`: world(...) when the frames' resolution added a part
     (a vision insertion shows before the command runs);
   - `plan` and `reverse`: ghosts([pose(Joints, Gripper)]) for each
@@ -85,13 +86,19 @@ tap_(Mode, View, Prims, Port, Op, A1, A2, A3, A4) :-
     call(Prims, TPort, Op, A1, A2, A3, A4),
     after_(Mode, View, Op, [A1, A2, A3, A4]).
 
-after_(run, View, run, [Step, _, S]) :-
+after_(run, View, run, [Step, _, Result]) :-
     !,
-    (   step_poses_([Step], [Pose])
-    ->  view_post(View, done(Pose))
-    ;   true
-    ),
-    view_post_state(View, S).
+    (   Result = done(S)
+    ->  (   step_poses_([Step], [Pose])
+        ->  view_post(View, done(Pose))
+        ;   true
+        ),
+        view_post_state(View, S)
+    ;   Result = partial(_, S)             % the truth after a failure
+    ->  view_post(View, ghosts_clear),
+        view_post_state(View, S)
+    ;   view_post(View, ghosts_clear)      % failed: nothing changed
+    ).
 after_(run, View, begin, _) :-
     !,
     view_post(View, ghosts_clear).
