@@ -346,6 +346,35 @@ test(feature_frames_on_demand) :-
     view_snapshot(V, S2),
     assertion(\+ sub_string(S2.views, _, _, _, "class=\"frame\"")).
 
+% Teach mode: each step of the dry run is shown (the page's dry-run
+% panel), and `picture` draws the dry-run world, not the real one.
+test(teach_mode_dry_run_and_its_picture) :-
+    live_(L),
+    L = live(V, Sv, S0, _, _),
+    tmp_file(picture, F0), atom_concat(F0, '.svg', F),
+    format(string(Script),
+           "y\ny\ny\ny\nopen the gripper.\n\c
+            move the gripper onto the head of bolt1.\npicture ~w\n\c
+            end\nn\n", [F]),
+    open_string(Script, In),
+    open_null_stream(Null),
+    dialogue_open([in(In), out(Null), mode(batch)], D),
+    session_new(D, Sv, [state(S0)], Se0),
+    session_line("grasp the head of bolt1.", Se0, _, _),
+    view_snapshot(V, Snap),
+    cell_state(S0, W0, _, _),
+    world_location(W0, node(head, bolt1), ht(_, _, _, v(HX, HY, HZ))),
+    assertion(Snap.dry \== ""),
+    once(arm_end_(Snap.dry, DX-DY-DZ)),
+    assertion(abs(DX - HX) + abs(DY - HY) + abs(DZ - HZ) < 0.5),
+    call_cleanup(read_file_to_string(F, Pic, []), delete_file(F)),
+    once(arm_end_(Pic, PX-PY-PZ)),
+    assertion(abs(PX - HX) + abs(PY - HY) + abs(PZ - HZ) < 0.5),
+    % the real arm has not moved
+    once(arm_end_(Snap.views, RX-RY-_)),
+    world_location(W0, node(gripper, gripper), ht(_, _, _, v(GX, GY, _))),
+    assertion(abs(RX - GX) + abs(RY - GY) < 0.5).
+
 test(the_library_listing_is_shown) :-
     live_(L),
     L = live(V, _, _, _, _),
@@ -426,7 +455,9 @@ listening_(Pid, Ports) :-
 
 :- begin_tests(view_launcher).
 
-test(view_0_prints_the_url_and_serves_it) :-
+% The launcher with --view 0: the URL printed, the page there with the
+% token, 403 without it; the port is one the launcher listens on.
+view_launch_(Pid, Ports, URL, Code, Code2) :-
     launcher_(['--view', '0'], Pid, Out, In),
     call_cleanup(
         ( wait_line_(Out, "cell view: http://127.0.0.1:", Line),
@@ -437,21 +468,35 @@ test(view_0_prints_the_url_and_serves_it) :-
           listening_(Pid, Ports)
         ),
         ( catch(close(In), _, true), process_wait(Pid, _, [timeout(30)]),
-          close(Out) )),
+          close(Out) )).
+
+url_port_(URL, Port) :-
+    atomic_list_concat([_, _, HP|_], '/', URL),
+    atomic_list_concat([_, PA], ':', HP),
+    atom_number(PA, Port).
+
+test(view_0_prints_the_url_and_serves_it) :-
+    view_launch_(_, Ports, URL, Code, Code2),
     assertion(Code == 200),
     assertion(Code2 == 403),
-    assertion(Ports = [_]).
+    url_port_(URL, Port),
+    assertion(memberchk(Port, Ports)).
 
+% The simulated cell listens too (its control port): --no-view has one
+% listening port fewer than --view 0, and prints no URL.
 test(no_view_opens_no_port) :-
+    view_launch_(_, Ports1, _, _, _),
     launcher_(['--no-view', '--view', '0'], Pid, Out, In),
     call_cleanup(
         ( wait_line_(Out, "arm at the controller", _),
           sleep(0.5),
-          listening_(Pid, Ports)
+          listening_(Pid, Ports2)
         ),
         ( catch(close(In), _, true), read_string(Out, _, Rest),
           process_wait(Pid, _, [timeout(30)]), close(Out) )),
-    assertion(Ports == []),
+    length(Ports1, N1),
+    length(Ports2, N2),
+    assertion(N2 =:= N1 - 1),
     assertion(\+ sub_string(Rest, _, _, _, "cell view")).
 
 :- end_tests(view_launcher).
