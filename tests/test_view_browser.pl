@@ -15,6 +15,7 @@
 :- use_module('../prolog/world/world').
 :- use_module('../prolog/tasks/executor', [cell_state/4]).
 :- use_module('../prolog/view/view_server').
+:- use_module(view/view_cell).
 :- use_module(library(plunit)).
 :- use_module(library(http/http_open)).
 :- use_module(library(http/websocket)).
@@ -203,18 +204,13 @@ js_until_(WS, Expr, Goal, Deadline, Value, _) :-
 % The session the page shows.
 
 setup_ :-
-    view_start([], V),
-    open_null_stream(Null),
-    view_tee_output(V, Null, Out),
-    open_string("", In),
-    dialogue_open([in(In), out(Out), mode(batch)], D),
-    cell_open(D, [view_server(V), time_scale(0)], Sv, S0, H),
+    view_cell_open(live(V, Sv, S0, H, D)),
     browser_start_(B),
     assertz(browser_(session(V, Sv, S0, H, D, B))).
 
 cleanup_ :-
-    forall(retract(browser_(session(V, _, _, H, _, B))),
-           ( browser_stop_(B), cell_close(H), view_stop(V) )).
+    forall(retract(browser_(session(V, Sv, S0, H, D, B))),
+           ( browser_stop_(B), view_cell_close(live(V, Sv, S0, H, D)) )).
 
 state_expr_("JSON.stringify({seq: window.viewSeq, \c
   arm: (document.getElementById('top-arm') || {getAttribute: () => ''})\c

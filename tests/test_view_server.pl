@@ -12,6 +12,7 @@
 :- use_module('../prolog/view/view_server').
 :- use_module('../prolog/view/view_tap').
 :- use_module('../prolog/view/view_picture').
+:- use_module(view/view_cell).
 :- use_module(library(plunit)).
 :- use_module(library(http/http_open)).
 :- use_module(library(http/websocket)).
@@ -196,23 +197,11 @@ arm_end_(SVG, X-Y-Z) :-
     split_string(L, ",", "", XYZ),
     maplist(number_string, [X, Y, Z], XYZ).
 
-% One view and one simulated cell for the unit; each test a session from
-% the cell's first state, its output teed to the view.
-live_setup_(live(V, Sv, S0, H, D)) :-
-    view_start([], V),
-    open_null_stream(Null),
-    view_tee_output(V, Null, Out),
-    open_string("", In),
-    dialogue_open([in(In), out(Out), mode(batch)], D),
-    cell_open(D, [view_server(V), time_scale(0)], Sv, S0, H).
-
-live_cleanup_(live(V, _, _, H, _)) :-
-    cell_close(H),
-    view_stop(V).
-
-:- begin_tests(view_live, [ setup(( live_setup_(L), assertz(live_(L)) )),
+% One view and one simulated cell for the unit (tests/view/view_cell.pl);
+% each test a session from the cell's first state.
+:- begin_tests(view_live, [ setup(( view_cell_open(L), assertz(live_(L)) )),
                             cleanup(forall(retract(live_(L)),
-                                           live_cleanup_(L))) ]).
+                                           view_cell_close(L))) ]).
 
 test(the_view_follows_a_motion_to_the_disk) :-
     live_(L),
@@ -272,6 +261,48 @@ first_msg_(Ms, Cond, I) :-
     call(Cond, M),
     !.
 
+% The executable dialogue of figures 5.2 to 5.10, followed live: the
+% disk held after the affix (drawn in the gripper, the graph's arc
+% fixed), carried up 10 inches, and left on the safe_place, unfixed.
+test(the_view_follows_figures_5_2_to_5_10) :-
+    live_(L),
+    L = live(V, Sv, S0, _, D),
+    read_file_to_string('tests/dialogues/executable.txt', Script, []),
+    split_string(Script, "\n", " ", Lines0),
+    exclude([Ln]>>( Ln == "" ; sub_string(Ln, 0, 1, _, "%") ; Ln == "exit" ),
+            Lines0, Lines),
+    session_new(D, Sv, [state(S0)], Se0),
+    foldl(line_view_(V), Lines, Se0-[], _-Views0),
+    reverse(Views0, Views),
+    memberchk("affix the gripper to the grasp_point."-SA, Views),
+    part_attr_(SA.views, disk, class, 'part held'),
+    assertion(sub_string(SA.graph, _, _, _,
+                         "data-from=\"gripper\" data-to=\"disk.grasp_point\" \c
+                          data-flags=\"fixed")),
+    part_attr_(SA.views, disk, 'data-z', Z0),
+    memberchk("move the disk up 10 inches."-SU, Views),
+    part_attr_(SU.views, disk, 'data-z', Z1),
+    assertion(abs(Z1 - Z0 - 254) < 0.5),
+    last(Views, _-SL),
+    part_attr_(SL.views, disk, class, part),
+    assertion(\+ sub_string(SL.graph, _, _, _,
+                            "data-from=\"gripper\" data-to=\"disk.grasp_point\" \c
+                             data-flags=\"fixed")).
+
+line_view_(V, Line, S0-Vs, S-[Line-Snap|Vs]) :-
+    session_line(Line, S0, S, _),
+    view_snapshot(V, Snap).
+
+part_attr_(SVG, Part, Attr, Value) :-
+    svg_dom_(SVG, DOM),
+    atom_concat('top-part-', Part, Id),
+    xpath_chk(DOM, //g(@id=Id), G),
+    xpath_chk(G, /self(@Attr), A),
+    (   atom_number(A, N)
+    ->  Value = N
+    ;   Value = A
+    ).
+
 test(undo_brings_the_view_back) :-
     live_(L),
     L = live(V, Sv, S0, _, D),
@@ -303,24 +334,24 @@ test(the_transcript_has_both_channels) :-
                 sub_string(S, _, _, _, "    * Imperative Command: find") )),
     assertion(( member(S2, Ls), sub_string(S2, 0, _, _, "Ok") )).
 
-test(picture_keyword_writes_the_views) :-
+% `picture FILE` typed in a session of the cell; File a new file with
+% extension Ext.
+picture_typed_(Ext, File) :-
     live_(L),
     L = live(_, Sv, S0, _, D),
     session_new(D, Sv, [state(S0)], Se0),
-    tmp_file(picture, F0), atom_concat(F0, '.svg', F),
-    format(string(Line), "picture ~w", [F]),
-    session_line(Line, Se0, _, _),
+    tmp_file(picture, F0), file_name_extension(F0, Ext, File),
+    format(string(Line), "picture ~w", [File]),
+    session_line(Line, Se0, _, _).
+
+test(picture_keyword_writes_the_views) :-
+    picture_typed_(svg, F),
     call_cleanup(load_xml(F, DOM, [space(remove)]), delete_file(F)),
     xpath_chk(DOM, //g(@id='top-part-plate'), _),
     xpath_chk(DOM, //polyline(@id='side-arm'), _).
 
 test(picture_png, [condition(view_png_converter(_))]) :-
-    live_(L),
-    L = live(_, Sv, S0, _, D),
-    session_new(D, Sv, [state(S0)], Se0),
-    tmp_file(picture, F0), atom_concat(F0, '.png', F),
-    format(string(Line), "picture ~w", [F]),
-    session_line(Line, Se0, _, _),
+    picture_typed_(png, F),
     call_cleanup(( open(F, read, In, [type(binary)]),
                    length(Magic, 4), maplist(get_byte(In), Magic),
                    close(In) ),

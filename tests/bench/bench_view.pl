@@ -29,6 +29,7 @@
 :- use_module('../../prolog/world/world').
 :- use_module('../../prolog/view/view_server').
 :- use_module('../../prolog/view/view_svg').
+:- use_module('../view/view_cell').
 
 :- initialization(main, main).
 
@@ -52,12 +53,8 @@ load_average_ :-
 latency_ :-
     format("== cell view: acknowledged motion -> event at a connected \c
             client (target: median <= 20 ms) ==~n"),
-    view_start([], V),
-    open_null_stream(Null),
-    view_tee_output(V, Null, Out),
-    open_string("", In),
-    dialogue_open([in(In), out(Out), mode(batch)], D),
-    cell_open(D, [view_server(V), time_scale(0)], Sv, S0, H),
+    view_cell_open(Cell),
+    Cell = live(V, Sv, S0, _, D),
     view_url(V, URL),
     atomic_list_concat([_, Token], '?token=', URL),
     view_address(V, Host, Port),
@@ -86,8 +83,7 @@ latency_ :-
         )
     ;   format("   no world event reached the client: FAILED~n")
     ),
-    cell_close(H),
-    view_stop(V).
+    view_cell_close(Cell).
 
 % A command every 0.3 s, as a user types them (the motions themselves
 % are instant); back to back, the view coalesces what piles up and

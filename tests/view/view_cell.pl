@@ -1,0 +1,30 @@
+/*  A session's cell with a cell view, for the view's tests and bench:
+    the simulated cell (instant motions) opened through the composition
+    root with the view's taps, the dialogue's output teed to the view.
+*/
+:- module(view_cell,
+          [ view_cell_open/1,          % -Cell
+            view_cell_close/1          % +Cell
+          ]).
+:- use_module('../../prolog/repl/dialogue').
+:- use_module('../../prolog/composition_root').
+:- use_module('../../prolog/view/view_server').
+
+%!  view_cell_open(-Cell) is det.
+%
+%   Cell is live(View, Services, State0, Handles, Dialogue); the dialogue
+%   reads nothing and writes to the view only.
+
+view_cell_open(live(V, Sv, S0, H, D)) :-
+    view_start([], V),
+    open_null_stream(Null),
+    view_tee_output(V, Null, Out),
+    open_string("", In),
+    dialogue_open([in(In), out(Out), mode(batch)], D),
+    cell_open(D, [view_server(V), time_scale(0)], Sv, S0, H).
+
+%!  view_cell_close(+Cell) is det.
+
+view_cell_close(live(V, _, _, H, _)) :-
+    cell_close(H),
+    view_stop(V).
