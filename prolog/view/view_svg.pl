@@ -90,7 +90,8 @@ view_scene(World, Options,
     must_be(list, Options),
     maplist(check_option_, Options),
     world_meta(World, meta(Robot, Joints, PartTypes, _, _, TZ)),
-    world_locations_(World, Locs),
+    option(features(All), Options, false),
+    world_locations_(World, All, Locs),
     option(gripper(G), Options, default),
     arm_(World, Robot, Joints, G, Arm),
     option(ghosts(Poses), Options, []),
@@ -218,8 +219,9 @@ fingers_(ht(_, v(Ox, Oy, Oz), v(Ax, Ay, Az), v(X, Y, Z)), Width,
 % The location of every node, in one walk of the graph from the world
 % frame (Loc(N2) = Loc(N1).HT along an arc N1 --HT--> N2, and with the
 % inverse against it): linear in the graph, where a world_location/3
-% per node would be quadratic.
-world_locations_(World, Locs) :-
+% per node would be quadratic.  Without the feature frames (All false),
+% a feature with no arc but the one it is reached by is not located.
+world_locations_(World, All, Locs) :-
     findall(N1-a(N2, HT), world_arc(World, arc(N1, _, t(_, HT), _, N2)),
             Fwd),
     findall(N2-b(N1, HT), world_arc(World, arc(N1, _, t(_, HT), _, N2)),
@@ -230,26 +232,34 @@ world_locations_(World, Locs) :-
     list_to_assoc(Adj2, Adj),
     ht_identity(I),
     list_to_assoc([node(world, world)-I], L0),
-    walk_([node(world, world)], Adj, L0, Locs).
+    walk_([node(world, world)], Adj, All, L0, Locs).
 
-walk_([], _, Locs, Locs).
-walk_([N|Queue], Adj, L0, Locs) :-
+walk_([], _, _, Locs, Locs).
+walk_([N|Queue], Adj, All, L0, Locs) :-
     get_assoc(N, L0, T),
     (   get_assoc(N, Adj, Next)
-    ->  foldl(visit_(T), Next, L0-Queue, L1-Queue1)
+    ->  foldl(visit_(T, Adj, All), Next, L0-Queue, L1-Queue1)
     ;   L1 = L0, Queue1 = Queue
     ),
-    walk_(Queue1, Adj, L1, Locs).
+    walk_(Queue1, Adj, All, L1, Locs).
 
-visit_(T, Step, L0-Q0, L-Q) :-
-    (   Step = a(M, HT)
+visit_(T, Adj, All, Step, L0-Q0, L-Q) :-
+    (   Step = a(M, _)
     ->  true
-    ;   Step = b(M, HT0),
-        ht_inverse(HT0, HT)
+    ;   Step = b(M, _)
     ),
     (   get_assoc(M, L0, _)
     ->  L = L0, Q = Q0
-    ;   ht_compose(T, HT, TM),
+    ;   All == false,
+        M = node(F, P), F \== P, P \== world,
+        get_assoc(M, Adj, [_])
+    ->  L = L0, Q = Q0                  % a leaf feature, not drawn
+    ;   (   Step = a(_, HT)
+        ->  true
+        ;   Step = b(_, HT0),
+            ht_inverse(HT0, HT)
+        ),
+        ht_compose(T, HT, TM),
         put_assoc(M, L0, TM, L),
         Q = [M|Q0]
     ).
