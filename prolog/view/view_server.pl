@@ -314,22 +314,25 @@ hub_loop_(Hub, Cfg, M0, Clients, Cam) :-
                                          true)),
         message_queue_destroy(Hub)
     ;   Msg = join(Q)
-    ->  full_json_(Cfg, M0, Full),
-        thread_send_message(Q, send(Full)),
-        lines_json_(M0, all, LJ),
-        thread_send_message(Q, send(LJ)),
+    ->  catch(( full_json_(Cfg, M0, Full),
+                thread_send_message(Q, send(Full)),
+                lines_json_(M0, all, LJ),
+                thread_send_message(Q, send(LJ)) ), E,
+              print_message(warning, E)),
         hub_loop_(Hub, Cfg, M0, [Q|Clients], Cam)
     ;   Msg = leave(Q)
     ->  exclude(==(Q), Clients, Clients1),
         hub_loop_(Hub, Cfg, M0, Clients1, Cam)
     ;   Msg = state(R)
-    ->  snapshot_(Cfg, M0, Snap),
+    ->  catch(snapshot_(Cfg, M0, Snap), E,
+              ( print_message(warning, E), Snap = _{kind:error} )),
         thread_send_message(R, state(Snap)),
         hub_loop_(Hub, Cfg, M0, Clients, Cam)
     ;   Msg = post(Event, T)
     ->  post_(Event, T, M0, M1, Cam, Cam1, ch(false, 0), Ch1),
         drain_posts_(Event, Hub, M1, M, Cam1, Cam2, Ch1, Ch),
-        broadcast_(Ch, Cfg, M, Clients),
+        catch(broadcast_(Ch, Cfg, M, Clients), E,
+              print_message(warning, E)),     % the hub goes on
         hub_loop_(Hub, Cfg, M, Clients, Cam2)
     ;   hub_loop_(Hub, Cfg, M0, Clients, Cam)
     ).

@@ -361,7 +361,7 @@ layout_(scene(table(TZ, area(X0, Y0, X1, Y1)), _, _, _, _, _), Robot,
                 ht(v(1, 0, 0), v(0, 1, 0), v(0, 0, 1), v(Reach0, 0, 0)),
                 ht(_, _, _, v(Reach, _, _))),
     ZTop is TZ + Reach + 100,
-    ZBot is TZ - 60,
+    ZBot is TZ - 140,
     M = 40,
     W is X1 - X0 + 2 * M,
     TopH is Y1 - Y0 + 2 * M,
@@ -515,12 +515,17 @@ top_label_(L, part(P, _, HT, _, _)) :-
     format("<text class=\"label\" x=\"~1f\" y=\"~1f\">~w</text>~n",
            [SX + 6, SY - 6, P]).
 
-side_label_(L, part(P, _, HT, _, _)) :-
+% Side-view labels under the table, staggered in four rows so that
+% neighbours do not overlap.
+side_label_(L, I, part(P, _, HT, _, _)) :-
     ht_point_(HT, Pt),
-    side_xy_(L, Pt, SX, SY),
+    side_xy_(L, Pt, SX, _),
+    L = layout(_, _, ZTop, _, _, _, _, _, M),
+    TableY is ZTop + M,
+    Row is I mod 4,
+    SY is TableY + 36 + Row * 16,
     format("<text class=\"label\" x=\"~1f\" y=\"~1f\" \c
-            transform=\"rotate(-60 ~1f ~1f)\">~w</text>~n",
-           [SX + 4, SY + 18, SX + 4, SY + 18, P]).
+            text-anchor=\"middle\">~w</text>~n", [SX, SY, P]).
 
 frame_svg_(L, frame(node(F, P), HT)) :-
     HT = ht(v(Nx, Ny, Nz), v(Ox, Oy, Oz), _, v(X, Y, Z)),
@@ -557,10 +562,14 @@ side_view_(scene(table(TZ, area(X0, _, X1, _)), Parts, Arm, Ghosts, _, _),
     forall(member(G, Ghosts), arm_svg_(side, L, G, ghost)),
     arm_svg_(side, L, Arm, arm),
     (   Labels == true
-    ->  forall(member(P, Parts), side_label_(L, P))
+    ->  map_list_to_pairs([part(_, _, ht(_, _, _, v(X, _, _)), _, _), X]>>true,
+                          Parts, XParts0),
+        keysort(XParts0, XParts),
+        pairs_values(XParts, ByX),
+        forall(nth0(I, ByX, P), side_label_(L, I, P))
     ;   true
     ),
-    scale_bar_(side, L, RX, RY + 45, RW),
+    scale_bar_(side, L, RX, RY + 110, RW),
     format("</g>~n", []).
 
 % The side silhouette of an extruded part: the hull of its two faces
