@@ -141,7 +141,8 @@ interpret(Template, Env, S0, S, Outcome, Trace) :-
 %   An interrupt (the ball `interrupted`) stops the command like an
 %   error.
 
-interpret_command(Templates, Env, S0, S, Outcome, report(Trace, Steps, Done)) :-
+interpret_command(Templates, Env, S0, S, Outcome,
+                  report(Trace, Steps, Done)) :-
     must_be(list, Templates),
     Env = env(_, Prims, _, flags(PlanOnly, Fresh, _)),
     (   Fresh == true
@@ -388,7 +389,7 @@ exec_steps_([], _, S, S, Done, Done, ok).
 exec_steps_([planned(N, _, _, Step)|Ps], Env, S0, S, Done0, Done, Result) :-
     Env = env(_, Prims, _, flags(_, _, Port)),
     (   Done0 \== [],
-        port_emit(Port, poll(Poll)),
+        catch(port_emit(Port, poll(Poll)), interrupted, Poll = stop),
         Poll == stop
     ->  Ball = stopped
     ;   catch(( once(call(Prims, run, Step, S0, R))
