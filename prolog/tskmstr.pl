@@ -17,6 +17,7 @@
 :- use_module(language/templates_tool).
 :- use_module(world/cell).
 :- use_module(view/view_server).
+:- use_module(view/view_input).
 :- use_module(library(lists)).
 
 :- initialization(main, main).
@@ -32,6 +33,7 @@ opt_type(templates, templates, boolean).
 opt_type(journal,   journal,   file(write)).
 opt_type(view,      view,      nonneg).
 opt_type(no_view,   no_view,   boolean).
+opt_type(view_commands, view_commands, boolean).
 
 opt_help(help(header),
          "TSKMSTR: English commands for a robotic work cell (after the \c
@@ -58,6 +60,10 @@ opt_help(view,      "Serve the cell view (a live drawing of the cell) on \c
                      with its token is printed at the start.  Default: \c
                      on, any free port, at a terminal; off with --batch").
 opt_help(no_view,   "Do not serve the cell view").
+opt_help(view_commands, "The cell view's page gets a command box feeding \c
+                     this session (as if typed; a question is answered \c
+                     by the page or the terminal, whichever is first); \c
+                     each line read is echoed after its prompt").
 opt_help(help(footer),
          "Keywords at the prompt: world log list save consult undo \c
           again stop cancel end exit help.").
@@ -118,12 +124,17 @@ run_(Options) :-
         ;   Mode = batch
         )
     ),
-    view_(Options, Mode, View, ViewOpts),
+    view_(Options, Mode, View, ViewOpts, Cmds),
     (   View == none
     ->  Out = user_output
     ;   view_tee_output(View, user_output, Out)
     ),
-    dialogue_open([in(In), out(Out), mode(Mode)], D),
+    (   Cmds == none
+    ->  DIn = In, DMode = Mode
+    ;   view_input_open(In, Cmds, DIn),   % the page's lines too
+        DMode = batch
+    ),
+    dialogue_open([in(DIn), out(Out), mode(DMode)], D),
     on_signal(int, _, tskmstr:interrupt_),
     append(ViewOpts, Options, CellOptions),
     catch(cell_open(D, CellOptions, Services, State), E, true),
@@ -148,8 +159,9 @@ run_(Options) :-
     ).
 
 % The cell view (doc/view.md): on at a terminal unless --no-view, in
-% batch mode only with --view PORT.
-view_(Options, Mode, View, [view_server(View)]) :-
+% batch mode only with --view PORT; with --view-commands, Cmds is the
+% queue of the page's command lines (else none).
+view_(Options, Mode, View, [view_server(View)], Cmds) :-
     \+ option(no_view(true), Options),
     (   option(view(Port), Options)
     ->  true
@@ -160,8 +172,17 @@ view_(Options, Mode, View, [view_server(View)]) :-
     option(cell(CellFile), Options, tskmstr(cells/demo)),
     cell_load(CellFile, Cell),
     cell_table(Cell, _, Area),
-    view_start([port(Port), table(Area)], View).
-view_(_, _, none, []).
+    (   option(view_commands(true), Options)
+    ->  message_queue_create(Cmds)
+    ;   Cmds = none
+    ),
+    view_start([port(Port), table(Area), commands(Cmds)], View).
+view_(Options, _, none, [], none) :-
+    (   option(view_commands(true), Options)
+    ->  format(user_error, "tskmstr: --view-commands needs the cell view \c
+                            (--view PORT); ignored~n", [])
+    ;   true
+    ).
 
 session_options_(Options, State, [state(State), journal(J)|More]) :-
     (   option(journal(J0), Options)

@@ -530,4 +530,45 @@ test(no_view_opens_no_port) :-
     assertion(N2 =:= N1 - 1),
     assertion(\+ sub_string(Rest, _, _, _, "cell view")).
 
+% --view-commands: a line sent from the page is run by the session, as
+% if typed; without it the page's line is ignored.
+test(page_commands_only_with_view_commands) :-
+    page_command_(['--view', '0', '--view-commands'], ["find the plate."],
+                  Out1),
+    assertion(sub_string(Out1, _, _, _, "> find the plate.")),
+    assertion(sub_string(Out1, _, _, _, "The plate is at :")),
+    page_command_(['--view', '0'], ["find the plate."], Out2),
+    assertion(\+ sub_string(Out2, _, _, _, "The plate is at :")).
+
+% A question is answered from the page too.
+test(a_question_answered_from_the_page) :-
+    page_command_(['--view', '0', '--view-commands'],
+                  ["stack the bolt1 on the plate.", "y"], Out),
+    assertion(sub_string(Out, _, _, _, "teach it as a new verb?(y/n)y")),
+    assertion(sub_string(Out, _, _, _, "Syntax : ok")).
+
+% Start the launcher with Args, send Lines from a websocket client,
+% then (1 s later: the lines are on their way to the session by then)
+% end the launcher's input; Output is all it wrote.
+page_command_(Args, Lines, Output) :-
+    launcher_(Args, Pid, Out, In),
+    call_cleanup(
+        ( wait_line_(Out, "cell view: http://127.0.0.1:", Line),
+          atomic_list_concat([_, URL], 'cell view: ', Line),
+          atomic_list_concat([_, Token], '?token=', URL),
+          url_port_(URL, Port),
+          format(atom(WSU), "ws://127.0.0.1:~w/ws?token=~w", [Port, Token]),
+          http_open_websocket(WSU, WS, []),
+          forall(member(L, Lines),
+                 ( atom_json_dict(J, _{command:L}, [as(string)]),
+                   ws_send(WS, text(J)),
+                   sleep(0.5) )),
+          sleep(1),
+          close(In),
+          read_string(Out, _, Output),
+          catch(ws_close(WS, 1000, "done"), _, true)
+        ),
+        ( catch(close(In), _, true), process_wait(Pid, _, [timeout(30)]),
+          close(Out) )).
+
 :- end_tests(view_launcher).

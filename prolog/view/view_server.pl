@@ -82,7 +82,9 @@ view_event(frames(_)).
 %
 %   Start a view server.  Options: port(P) (0, the default: any free
 %   port), table(Area) (the cell's table top, for the drawing: see
-%   view_svg:view_scene/3), title(Text).
+%   view_svg:view_scene/3), title(Text), commands(Queue): the page's
+%   command box sends each line as page(Line) to Queue (default none:
+%   the page cannot send commands).
 %
 %   @error type_error(nonneg, P)
 %   @error socket errors of tcp_bind/2 (the port is taken)
@@ -99,9 +101,10 @@ view_start(Options, view(Host, Port, Token, Hub)) :-
     random_token_(Token),
     option(table(Area), Options, none),
     option(title(Title), Options, "TSKMSTR cell view"),
+    option(commands(Cmds), Options, none),
     message_queue_create(Hub),
-    thread_create(hub_(Hub, Area, Title), _, [detached(true)]),
-    catch(http_server(view_server:serve_(Hub, Token),
+    thread_create(hub_(Hub, Area, Title, Cmds), _, [detached(true)]),
+    catch(http_server(view_server:serve_(Hub, Token, Cmds),
                       [ port(Host:Port), workers(4), silent(true),
                         timeout(30)
                       ]),
@@ -216,20 +219,20 @@ stream_close(S) :-
 % ----------------------------------------------------------------------
 % The HTTP side
 
-serve_(Hub, Token, Request) :-
+serve_(Hub, Token, Cmds, Request) :-
     memberchk(path(Path), Request),
     (   memberchk(search(Search), Request),
         memberchk(token=Given, Search),
         atom_string(Token, TS),
         atom_string(Given, TS)
-    ->  route_(Path, Hub, Request)
+    ->  route_(Path, Hub, Cmds, Request)
     ;   format("Status: 403~n"),
         format("Content-type: text/plain~n~n"),
         format("Forbidden: this view needs its token (the URL printed at \c
                 the start of the session)~n")
     ).
 
-route_('/', _, _) :-
+route_('/', _, _, _) :-
     !,
     module_property(view_server, file(F)),
     file_directory_name(F, Dir),
@@ -237,30 +240,30 @@ route_('/', _, _) :-
     read_file_to_string(Page, HTML, [encoding(utf8)]),
     format("Content-type: text/html; charset=UTF-8~n~n"),
     format("~s", [HTML]).
-route_('/state.json', Hub, _) :-
+route_('/state.json', Hub, _, _) :-
     !,
     view_snapshot(view(_, _, _, Hub), Snap),
     format("Content-type: application/json; charset=UTF-8~n~n"),
     json_write_dict(current_output, Snap, [width(0)]).
-route_('/ws', Hub, Request) :-
+route_('/ws', Hub, Cmds, Request) :-
     !,
-    http_upgrade_to_websocket(view_server:client_start_(Hub),
+    http_upgrade_to_websocket(view_server:client_start_(Hub, Cmds),
                               [guarded(false)], Request).
-route_(_, _, _) :-
+route_(_, _, _, _) :-
     format("Status: 404~n"),
     format("Content-type: text/plain~n~n"),
     format("Not found~n").
 
 % Each client gets its own thread (the HTTP worker is freed) and queue;
 % the hub sends it JSON texts.
-client_start_(Hub, WS) :-
-    thread_create(client_(Hub, WS), _, [detached(true)]).
+client_start_(Hub, Cmds, WS) :-
+    thread_create(client_(Hub, Cmds, WS), _, [detached(true)]).
 
-client_(Hub, WS) :-
+client_(Hub, Cmds, WS) :-
     message_queue_create(Q),
     thread_send_message(Hub, join(Q)),
     thread_self(Me),
-    thread_create(client_reader_(Hub, WS, Q), Reader, []),
+    thread_create(client_reader_(Hub, Cmds, WS, Q), Reader, []),
     catch(client_loop_(WS, Q), _, true),
     thread_send_message(Hub, leave(Q)),
     catch(ws_close(WS, 1000, "bye"), _, true),
@@ -276,21 +279,33 @@ client_loop_(WS, Q) :-
     ;   true                            % stop or closed
     ).
 
-% The page sends only {"frames": Bool} (its feature-frames box: the
-% frames are drawn on demand); a close, or a broken connection, ends
-% the client.
-client_reader_(Hub, WS, Q) :-
+% The page sends {"frames": Bool} (its feature-frames box: the frames
+% are drawn on demand) and, with --view-commands, {"command": Line}; a
+% close, or a broken connection, ends the client.
+client_reader_(Hub, Cmds, WS, Q) :-
     catch(ws_receive(WS, M), _, M = _{opcode:close}),
     (   get_dict(opcode, M, close)
     ->  thread_send_message(Q, closed)
     ;   (   get_dict(data, M, Text),
-            catch(atom_json_dict(Text, D, []), _, fail),
-            get_dict(frames, D, B),
-            memberchk(B-F, [true-true, false-false])
-        ->  thread_send_message(Hub, post(frames(F), 0))
+            catch(atom_json_dict(Text, D, []), _, fail)
+        ->  page_message_(D, Hub, Cmds)
         ;   true
         ),
-        client_reader_(Hub, WS, Q)
+        client_reader_(Hub, Cmds, WS, Q)
+    ).
+
+% {"frames": Bool}: the feature frames; {"command": Line}: a line for
+% the session (only with commands(Queue), --view-commands).
+page_message_(D, Hub, Cmds) :-
+    (   get_dict(frames, D, B),
+        memberchk(B-F, [true-true, false-false])
+    ->  thread_send_message(Hub, post(frames(F), 0))
+    ;   get_dict(command, D, Line0),
+        string(Line0),
+        Cmds \== none
+    ->  split_string(Line0, "\n\r", "", [Line|_]),
+        thread_send_message(Cmds, page(Line))
+    ;   true
     ).
 
 % ----------------------------------------------------------------------
@@ -301,9 +316,13 @@ client_reader_(Hub, WS, Q) :-
 % Posted posted(Time, Cause, WorldTime): when the last change was sent,
 % its event's name, and when the last world model was;
 % Lines the transcript, newest first, at most max_lines_.
-hub_(Hub, Area, Title) :-
+hub_(Hub, Area, Title, Cmds) :-
     M0 = model(none, 0, [], none, [], "", [], 0, 0, 0),
-    hub_loop_(Hub, cfg(Area, Title), M0, [], none).
+    (   Cmds == none
+    ->  On = false
+    ;   On = true
+    ),
+    hub_loop_(Hub, cfg(Area, Title, On), M0, [], none).
 
 max_lines_(2000).
 
@@ -491,7 +510,7 @@ set_shot_(Cam, Os, T, M0, M) :-
 % ----------------------------------------------------------------------
 % What is sent
 
-snapshot_(cfg(Area, Title), M, Snap) :-
+snapshot_(cfg(Area, Title, CmdsOn), M, Snap) :-
     M = model(W, G, Gh, D, Sh, Lib, _, NL, Seq, Posted),
     svg_opts_(Area, G, Gh, Opts),
     (   W == none
@@ -512,7 +531,7 @@ snapshot_(cfg(Area, Title), M, Snap) :-
     ),
     posted_(Posted, PT, Cause, WT),
     Snap = _{kind:state, seq:Seq, posted:PT, cause:Cause, world_posted:WT,
-             title:Title,
+             title:Title, commands:CmdsOn,
              views:Views, graph:Graph, cameras:Cams, dry:DryViews,
              library:Lib, lines:NL}.
 
