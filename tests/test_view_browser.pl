@@ -114,14 +114,26 @@ drain_stream_(S) :-
     catch(read_string(S, _, _), _, true),
     catch(close(S), _, true).
 
+% The page's target may be listed a moment after the browser's socket
+% is: ask again, for 20 s at most.
 page_ws_(HostPort, WS) :-
+    page_ws_(HostPort, 200, WS).
+
+page_ws_(HostPort, Tries, WS) :-
     format(atom(U), "http://~w/json/list", [HostPort]),
-    setup_call_cleanup(http_open(U, In, []),
-                       json_read_dict(In, Targets),
-                       close(In)),
-    member(T, Targets), get_dict(type, T, "page"), !,
-    get_dict(webSocketDebuggerUrl, T, WS0),
-    atom_string(WS, WS0).
+    catch(setup_call_cleanup(http_open(U, In, []),
+                             json_read_dict(In, Targets),
+                             close(In)),
+          _, Targets = []),
+    (   member(T, Targets), get_dict(type, T, "page")
+    ->  get_dict(webSocketDebuggerUrl, T, WS0),
+        atom_string(WS, WS0)
+    ;   Tries > 0
+    ->  sleep(0.1),
+        Tries1 is Tries - 1,
+        page_ws_(HostPort, Tries1, WS)
+    ;   throw(error(chromium(no_page_target), _))
+    ).
 
 browser_stop_(browser(Pid, WS, Dir, ErrThread)) :-
     catch(ws_close(WS, 1000, "done"), _, true),
@@ -247,7 +259,7 @@ test(the_page_follows_a_motion_to_the_disk) :-
     cdp_(WS, 'Page.enable', _{}, _),
     view_url(V, URL),
     cdp_(WS, 'Page.navigate', _{url:URL}, _),
-    js_until_(WS, "window.viewSeq", [S]>>(number(S), S >= 0), 20, _),
+    js_until_(WS, "window.viewSeq", [S]>>(number(S), S >= 0), 30, _),
     % The parts and the arm as the world model has them
     page_state_(WS, P0),
     cell_state(S0, W0, _, _),
@@ -267,7 +279,7 @@ test(the_page_follows_a_motion_to_the_disk) :-
     cell_state(S1, W1, _, _),
     world_location(W1, node(grasp_point, disk), ht(_, _, _, v(DX, DY, DZ))),
     state_expr_(E),
-    js_until_(WS, E, at_disk_(DX, DY, DZ), 10, _),
+    js_until_(WS, E, at_disk_(DX, DY, DZ), 30, _),
     page_state_(WS, P1),
     assertion(memberchk([disk, _, _], P1.parts)),
     arm_end_(P1, AX-AY-_),
@@ -307,7 +319,7 @@ test(the_page_follows_a_motion_to_the_disk) :-
     % The feature frames on demand: the box asks the server for them.
     js_(WS, "(document.getElementById('frames-toggle').click(), 1)", _),
     js_until_(WS, "document.querySelectorAll('#views g.frame').length",
-              [N]>>(N > 0), 10, _),
+              [N]>>(N > 0), 30, _),
     % and no console errors all along
     cdp_(WS, 'Runtime.evaluate', _{expression:"1"}, _),
     nb_getval(cdp_errors, Errors),

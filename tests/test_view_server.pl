@@ -187,6 +187,12 @@ svg_dom_(SVG, DOM) :-
                        load_structure(In, DOM, [dialect(xml), space(remove)]),
                        close(In)).
 
+arm_data_(SVG, Data) :-
+    svg_dom_(SVG, DOM),
+    xpath_chk(DOM, //polyline(@id='top-arm'), A),
+    xpath_chk(A, /self(@'data-points'), D),
+    atom_string(D, Data).
+
 arm_end_(SVG, X-Y-Z) :-
     svg_dom_(SVG, DOM),
     xpath_chk(DOM, //polyline(@id='top-arm'), A),
@@ -249,6 +255,12 @@ test(the_view_follows_a_motion_to_the_disk) :-
     get_dict(views, First, FirstViews),
     arm_end_(FirstViews, X0-Y0-_),
     assertion(abs(X - X0) + abs(Y - Y0) > 10),
+    % the arm's message came ahead of the last drawing, the same arm
+    first_msg_(Ms, [M]>>get_dict(kind, M, "arm"), _),
+    include([msg(_, M)]>>get_dict(kind, M, "arm"), Ms, Arms),
+    last(Arms, msg(_, LastArm)),
+    once(arm_data_(LastViews, LD)),
+    assertion(get_dict(data, LastArm, LD)),
     % the camera that saw the disk, its blob named
     get_dict(cameras, Last, Cams),
     member(C, Cams), get_dict(camera, C, 2), !,

@@ -201,6 +201,27 @@ test(arm_points_are_the_link_frames, [forall(between(1, 10, _))]) :-
     data_points_(Side, Points2),
     Points2 == Points.
 
+test(arm_update_is_the_drawn_arm) :-
+    scene_world_(W0),
+    world_robot(W0, R),
+    random_joints_(R, Js),
+    robot_fk(R, Js, T6r),
+    robot_ht_mm(R, T6r, T6),
+    world_set_t6(W0, T6, Js, W),
+    area_(A),
+    view_arm_update(W, [table(A)], arm(Data, Top, Side)),
+    render_(W, [], DOM),
+    xpath_chk(DOM, //polyline(@id='top-arm'), TA),
+    xpath_chk(TA, /self(@'data-points'), D1),
+    xpath_chk(TA, /self(@points), P1),
+    xpath_chk(DOM, //polyline(@id='side-arm'), SA),
+    xpath_chk(SA, /self(@points), P2),
+    maplist(atom_string, [D1, P1, P2], [Data, Top, Side]).
+
+test(arm_update_needs_the_table, [fail]) :-
+    scene_world_(W),
+    view_arm_update(W, [], _).
+
 test(the_gripper_opening_sets_the_fingers_apart) :-
     scene_world_(W),
     render_(W, [gripper(100)], D1),

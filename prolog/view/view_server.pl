@@ -348,7 +348,7 @@ hub_loop_(Hub, Cfg, M0, Clients, Cam) :-
         thread_send_message(R, state(Snap)),
         hub_loop_(Hub, Cfg, M0, Clients, Cam)
     ;   Msg = post(Event, T)
-    ->  post_(Event, T, M0, M1, Cam, Cam1, ch(false, 0), Ch1),
+    ->  post_(Event, T, M0, M1, Cam, Cam1, ch(false, 0, false), Ch1),
         drain_posts_(Event, Hub, M1, M, Cam1, Cam2, Ch1, Ch),
         catch(broadcast_(Ch, Cfg, M, Clients), E,
               print_message(warning, E)),     % the hub goes on
@@ -368,14 +368,19 @@ drain_posts_(Last, Hub, M0, M, Cam0, Cam, Ch0, Ch) :-
     ;   M = M0, Cam = Cam0, Ch = Ch0
     ).
 
-% ch(Views, NewLines): whether the drawing changed, how many lines came.
-post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0), ch(V, L)) :-
+% ch(Views, NewLines, Arm): whether the drawing changed, how many lines
+% came, whether a new world model did (the arm is sent ahead).
+post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0, A0), ch(V, L, A)) :-
     catch(update_(Event, T, M0, M1, Cam0, Cam, Change), E,
           ( print_message(warning, E), M1 = M0, Cam = Cam0,
             Change = none )),
     (   Change == none
-    ->  M = M1, V = V0, L = L0
+    ->  M = M1, V = V0, L = L0, A = A0
     ;   functor(Event, Cause, _),          % what the page is told of
+        (   Cause == world
+        ->  A = true
+        ;   A = A0
+        ),
         arg(10, M0, P0),
         posted_(P0, _, _, WT0),
         (   Cause == world
@@ -392,9 +397,15 @@ post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0), ch(V, L)) :-
         )
     ).
 
-% The drawing first (planned poses before the line that follows them),
-% then the new lines.
-broadcast_(ch(Views, NL), Cfg, M, Clients) :-
+% A new world model's arm first (a small message: the page moves the
+% arm at once), then the drawing (planned poses before the line that
+% follows them), then the new lines.
+broadcast_(ch(Views, NL, Arm), Cfg, M, Clients) :-
+    (   Arm == true,
+        arm_json_(Cfg, M, AT)
+    ->  forall(member(Q, Clients), thread_send_message(Q, send(AT)))
+    ;   true
+    ),
     (   Views == true
     ->  full_json_(Cfg, M, Text),
         forall(member(Q, Clients), thread_send_message(Q, send(Text)))
@@ -553,6 +564,19 @@ svg_opts_(Area, G, Ghosts, Opts) :-
     ;   O2 = O1
     ),
     Opts = [ghosts(Ghosts)|O2].
+
+arm_json_(cfg(Area, _, _), M, Text) :-
+    M = model(W, _, _, _, _, _, _, _, Seq, Posted),
+    W \== none,
+    Area \== none,
+    view_arm_update(W, [table(Area)], arm(Data, Top, Side)),
+    posted_(Posted, PT, _, WT),
+    with_output_to(string(Text),
+                   json_write_dict(current_output,
+                                   _{kind:arm, seq:Seq, posted:PT,
+                                     world_posted:WT, data:Data, top:Top,
+                                     side:Side},
+                                   [width(0)])).
 
 % When the event that changed the view was sent, its name, and when the
 % last world model was sent.

@@ -17,7 +17,8 @@
             view_scene/3,              % +World, +Options, -Scene
             view_graph_svg/2,          % +World, -SVG
             view_camera_svg/3,         % +World, +Shot, -SVG
-            view_arm_points/3          % +World, +Joints, -Points
+            view_arm_points/3,         % +World, +Joints, -Points
+            view_arm_update/3          % +World, +Options, -Update
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -153,6 +154,30 @@ view_arm_points(World, Joints, Points) :-
     arm_frames_(World, Robot, Joints, Frames, _),
     maplist(ht_point_, Frames, Points0),
     dedup_points_(Points0, Points).
+
+%!  view_arm_update(+World, +Options, -Update) is semidet.
+%
+%   The arm alone, as view_svg/3 with the same Options draws it (the
+%   option table(Area) is needed: without it the layout depends on the
+%   parts, and this fails): Update is arm(DataPoints, TopPoints,
+%   SidePoints), the strings of the arm polylines' data-points and
+%   points attributes in the top and side views.  The cell view sends it
+%   ahead of a whole drawing.
+
+view_arm_update(World, Options, arm(Data, Top, Side)) :-
+    option(table(Area), Options),
+    world_meta(World, meta(Robot, Joints, _, _, _, TZ)),
+    view_arm_points(World, Joints, Points),
+    layout_(scene(table(TZ, Area), [], none, [], [], []), Robot, L),
+    with_output_to(string(Data),
+                   forall(member(p(X, Y, Z), Points),
+                          format("~3f,~3f,~3f;", [X, Y, Z]))),
+    with_output_to(string(Top), points_(top_xy_(L), Points)),
+    with_output_to(string(Side), points_(side_xy_(L), Points)).
+
+points_(Proj, Points) :-
+    forall(member(P, Points),
+           ( call(Proj, P, SX, SY), format("~1f,~1f ", [SX, SY]) )).
 
 arm_frames_(World, Robot, Joints, Frames, G) :-
     robot_link_frames(Robot, Joints, Links),

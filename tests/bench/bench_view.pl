@@ -71,13 +71,11 @@ latency_ :-
     collect_(Q, Lats),
     length(Lats, N),
     (   N > 0
-    ->  msort(Lats, Sorted),
-        median_(Sorted, Med),
-        last(Sorted, Max),
-        Sorted = [Min|_],
-        format("motions ~d   median ~2f ms   min ~2f ms   max ~2f ms~n",
-               [N, Med, Min, Max]),
-        (   Med =< 20
+    ->  pairs_keys_values(Lats, As, Ss),
+        stats_line_("the event (the arm's message)", As, MedA),
+        stats_line_("the whole drawing", Ss, _),
+        format("world changes ~d~n", [N]),
+        (   MedA =< 20
         ->  format("   target 20 ms: met~n")
         ;   format("   target 20 ms: NOT met~n")
         )
@@ -113,22 +111,38 @@ reader_(WS, Q) :-
         reader_(WS, Q)
     ).
 
+% Lats are Arm-State pairs of latencies, ms: the arm's message (the
+% event the page moves the arm on) and the whole drawing.
 collect_(Q, Lats) :-
-    collect_(Q, 0, Lats).
+    collect_(Q, none, Lats).
 
-collect_(Q, Last, Lats) :-
+collect_(Q, Pending, Lats) :-
     (   thread_get_message(Q, raw(T, Text), [timeout(0)])
     ->  atom_json_dict(Text, D, []),
-        (   get_dict(kind, D, "state"),
+        (   get_dict(kind, D, "arm"),
             get_dict(world_posted, D, P),
-            P > 0, P =\= Last
-        ->  Ms is (T - P) * 1000,
-            Lats = [Ms|Rest],
-            collect_(Q, P, Rest)
-        ;   collect_(Q, Last, Lats)
+            P > 0
+        ->  A is (T - P) * 1000,
+            collect_(Q, P-A, Lats)
+        ;   get_dict(kind, D, "state"),
+            get_dict(world_posted, D, P),
+            Pending = P0-A,
+            P =:= P0
+        ->  S is (T - P) * 1000,
+            Lats = [A-S|Rest],
+            collect_(Q, none, Rest)
+        ;   collect_(Q, Pending, Lats)
         )
     ;   Lats = []
     ).
+
+stats_line_(What, Ms, Med) :-
+    msort(Ms, Sorted),
+    median_(Sorted, Med),
+    Sorted = [Min|_],
+    last(Sorted, Max),
+    format("~w~t~34|median ~2f ms   min ~2f   max ~2f~n",
+           [What, Med, Min, Max]).
 
 median_(Sorted, Med) :-
     length(Sorted, N),

@@ -6,17 +6,22 @@
           [ view_cell_open/1,          % -Cell
             view_cell_close/1          % +Cell
           ]).
+:- use_module('../../prolog/paths').
 :- use_module('../../prolog/repl/dialogue').
+:- use_module('../../prolog/world/cell').
 :- use_module('../../prolog/composition_root').
 :- use_module('../../prolog/view/view_server').
 
 %!  view_cell_open(-Cell) is det.
 %
-%   Cell is live(View, Services, State0, Handles, Dialogue); the dialogue
-%   reads nothing and writes to the view only.
+%   Cell is live(View, Services, State0, Handles, Dialogue) on the demo
+%   cell, the view drawing its table; the dialogue reads nothing and
+%   writes to the view only.
 
 view_cell_open(live(V, Sv, S0, H, D)) :-
-    view_start([], V),
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_table(Cell, _, Area),
+    view_start([table(Area)], V),
     open_null_stream(Null),
     view_tee_output(V, Null, Out),
     open_string("", In),
