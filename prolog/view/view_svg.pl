@@ -101,7 +101,7 @@ view_scene(World, Options,
     held_parts_(World, Held),
     pairs_values(PartTypes, Types0),
     sort(Types0, Types),
-    maplist([T, T-S]>>type_shape_(World, T-S), Types, TypeShapes),
+    maplist(type_shape_(World), Types, TypeShapes),
     maplist(part_geometry_(World, Locs, Held, TypeShapes), PartTypes, Parts),
     (   option(table(Area), Options)
     ->  true
@@ -311,7 +311,7 @@ part_geometry_(World, Locs, Held, TypeShapes, P-Type,
 
 % The outlines of each part type in its own frame, made once:
 % shape(Height, Solids, Holes).
-type_shape_(World, Type-shape(H, Outlines, HoleOutlines)) :-
+type_shape_(World, Type, Type-shape(H, Outlines, HoleOutlines)) :-
     world_object_type(World, Type, Props),
     option(height(H), Props, 0),
     option(silhouette(Shapes), Props, []),
@@ -578,17 +578,14 @@ side_view_(scene(table(TZ, area(X0, _, X1, _)), Parts, Arm, Ghosts, _, _),
     format("<text class=\"title\" x=\"~1f\" y=\"~1f\">side view \c
             (x right, z up)</text>~n", [RX + 4, TY + 10]),
     % Far parts first (larger y is farther from a viewer at -y).
-    map_list_to_pairs([part(_, _, ht(_, _, _, v(_, Y, _)), _, _), K]>>
-                          (K is -Y),
-                      Parts, YParts0),
+    map_list_to_pairs(part_far_key_, Parts, YParts0),
     keysort(YParts0, YParts),
     pairs_values(YParts, Sorted),
     forall(member(P, Sorted), side_part_(L, P)),
     forall(member(G, Ghosts), arm_svg_(side, L, G, ghost)),
     arm_svg_(side, L, Arm, arm),
     (   Labels == true
-    ->  map_list_to_pairs([part(_, _, ht(_, _, _, v(X, _, _)), _, _), X]>>true,
-                          Parts, XParts0),
+    ->  map_list_to_pairs(part_x_, Parts, XParts0),
         keysort(XParts0, XParts),
         pairs_values(XParts, ByX),
         forall(nth0(I, ByX, P), side_label_(L, I, P))
@@ -596,6 +593,12 @@ side_view_(scene(table(TZ, area(X0, _, X1, _)), Parts, Arm, Ghosts, _, _),
     ),
     scale_bar_(side, L, RX, RY + 110, RW),
     format("</g>~n", []).
+
+% Sort keys (plain predicates: a lambda would copy the part's shape).
+part_far_key_(part(_, _, ht(_, _, _, v(_, Y, _)), _, _), K) :-
+    K is -Y.
+
+part_x_(part(_, _, ht(_, _, _, v(X, _, _)), _, _), X).
 
 % The side silhouette of an extruded part: the hull of its two faces
 % seen along y.  An upright part's is the rectangle from the extent of
