@@ -67,6 +67,16 @@ random_joints_(R, Js) :-
                           random_between(0, 1000, K),
                           J is L + (H - L) * K / 1000 ), Ls, Js).
 
+% W is the scene's world with the arm at random joints Js (R the robot,
+% T6 the flange in mm).
+arm_somewhere_(W, R, Js, T6) :-
+    scene_world_(W0),
+    world_robot(W0, R),
+    random_joints_(R, Js),
+    robot_fk(R, Js, T6r),
+    robot_ht_mm(R, T6r, T6),
+    world_set_t6(W0, T6, Js, W).
+
 :- begin_tests(view_link_frames).
 
 test(seven_frames_the_last_is_robot_fk, [forall(between(1, 20, _))]) :-
@@ -178,12 +188,7 @@ test(labels_name_the_parts) :-
     Sorted == [bolt1, bolt2, disk, nut, pallet, plate, t_section].
 
 test(arm_points_are_the_link_frames, [forall(between(1, 10, _))]) :-
-    scene_world_(W0),
-    world_robot(W0, R),
-    random_joints_(R, Js),
-    robot_fk(R, Js, T6r),
-    robot_ht_mm(R, T6r, T6),
-    world_set_t6(W0, T6, Js, W),
+    arm_somewhere_(W, R, Js, T6),
     render_(W, [], DOM),
     xpath_chk(DOM, //polyline(@id='top-arm'), Arm),
     data_points_(Arm, Points),
@@ -202,12 +207,7 @@ test(arm_points_are_the_link_frames, [forall(between(1, 10, _))]) :-
     Points2 == Points.
 
 test(arm_update_is_the_drawn_arm) :-
-    scene_world_(W0),
-    world_robot(W0, R),
-    random_joints_(R, Js),
-    robot_fk(R, Js, T6r),
-    robot_ht_mm(R, T6r, T6),
-    world_set_t6(W0, T6, Js, W),
+    arm_somewhere_(W, _, _, _),
     area_(A),
     view_arm_update(W, [table(A)], arm(Data, Top, Side)),
     render_(W, [], DOM),
