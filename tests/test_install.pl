@@ -106,6 +106,12 @@ help_options_(Help, Options) :-
 
 has_(Text, Sub) :- sub_string(Text, _, _, _, Sub).
 
+% An option as README and the man page spell it: dashes, not underscores.
+dashed_(O, D) :-
+    split_string(O, "_", "", Parts),
+    atomic_list_concat(Parts, '-', A),
+    atom_string(A, D).
+
 % "--batch" as a man page writes it: \-\-batch
 man_form_(O, M) :-
     split_string(O, "-", "", Parts),
@@ -145,8 +151,9 @@ test(tskmstr_help_matches_readme_and_man) :-
     read_file_to_string('README.md', Readme, []),
     read_file_to_string('packaging/tskmstr.1', Man, []),
     forall(member(O, Options),
-           ( assertion(has_(Readme, O)),
-             man_form_(O, M),
+           ( dashed_(O, D),              % --no_view is typed --no-view
+             assertion(has_(Readme, D)),
+             man_form_(D, M),
              assertion(has_(Man, M)) )).
 
 test(visys_help_matches_man) :-
