@@ -38,6 +38,8 @@
 :- use_module(tasks/executor).
 :- use_module(tasks/frames).
 :- use_module(tasks/primitive_forms, [primitive_verb/1]).
+:- use_module(world/world_vision, [world_consult_vision/6]).
+:- use_module(language/answers, [question_unknown_parts/3]).
 
 /** <module> Wiring the session to the cell
 
@@ -208,9 +210,26 @@ primitive_(Devices, Port, Op, A1, A2) :-
 primitive_(Devices, Port, Op, A1, A2, A3) :-
     executor_context(Port, Devices, [], Ctx),
     primitive(Ctx, Op, A1, A2, A3).
+primitive_(Devices, Port, question, Q, S0, S, Facts) :-
+    !,
+    question_facts_(Devices, Port, Q, S0, S, Facts).
 primitive_(Devices, Port, Op, A1, A2, A3, A4) :-
     executor_context(Port, Devices, [], Ctx),
     primitive(Ctx, Op, A1, A2, A3, A4).
+
+% A question (session.pl): the parts it names that the world model does
+% not know are looked for by the vision station first, as find does;
+% Facts are what answers.pl needs of the cell.  Nothing is sent to the
+% robot.
+question_facts_(devices(_, V, Cams), Port, Q, S0, S,
+                [world(W), gripper(G)]) :-
+    cell_state(S0, W0, Fr, G),
+    question_unknown_parts(Q, W0, Names),
+    (   Names == []
+    ->  W = W0
+    ;   world_consult_vision(Port, V, Cams, W0, W, _)
+    ),
+    cell_state(S, W, Fr, G).
 
 describe_(D, S) :-
     cell_state(S, W, _, _),

@@ -41,10 +41,14 @@
 :- use_module(library(readutil)).
 :- use_module(library(record)).
 :- use_module(dialogue).
+:- use_module('../tasks/port', [port_ask_yn/3]).
 :- use_module('../tasks/interpreter').
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
 :- use_module('../tasks/frames', [template_words/2]).
+:- use_module('../language/answers', [question_answer/3]).
+:- use_module('../language/semantics', [manner_adverb/1]).
+:- use_module('../language/templates_tool', [message_text/2]).
 :- use_module(recovery).
 
 /** <module> The session: keywords, English commands, outcomes
@@ -557,7 +561,23 @@ log_entry_(D, entry(N, Text, Templates, Trace, Outcome)) :-
     dialogue_say(D, "~d: ~s", [N, Text]),
     forall(member(T, Templates), dialogue_say(D, "    template ~q", [T])),
     forall(member(E, Trace), log_trace_(D, E)),
-    dialogue_say(D, "    outcome ~q", [Outcome]).
+    outcome_words_(Outcome, Words),
+    forall(member(W, Words), dialogue_say(D, "    ~s", [W])).
+
+% The outcome in the words the session said it in (issue 17, 3): Ok,
+% Failed with the error's message, Not done.
+outcome_words_(ok, ["Ok"]) :- !.
+outcome_words_(failed(cancelled), ["Not done (cancelled)"]) :- !.
+outcome_words_(failed(E), ["Failed"|Ls]) :-
+    !,
+    message_text(E, Text),
+    split_string(Text, "\n", "", Ls0),
+    maplist([L0, L]>>format(string(L), "Error: ~s", [L0]), Ls0, Ls).
+outcome_words_(unknown_task(Verb, _), [L]) :-
+    !,
+    format(string(L), "Unknown Task: ~w (not done)", [Verb]).
+outcome_words_(O, [L]) :-
+    format(string(L), "~q", [O]).
 
 log_trace_(D, call(Depth, T)) :-
     Indent is 4 + 2 * Depth,
@@ -569,11 +589,15 @@ log_trace_(D, primitive(Depth, T)) :-
 % An English command: parse, then plan the templates together and
 % execute them (interpreter.pl), stopping at the first that does not
 % succeed.
-command_(Line, S0, S) :-
+command_(Line0, S0, S) :-
     session_dialogue(S0, D),
-    dialogue_note(D, "Imperative Command: ~s", [Line]),
+    dialogue_note(D, "Imperative Command: ~s", [Line0]),
     session_lang(S0, LC0),
-    catch(session_parse(S0, Line, LC0, Templates, LC1), E, true),
+    catch(session_parse(S0, Line0, LC0, Templates, LC1, Line), E, true),
+    (   var(Line)
+    ->  Line = Line0
+    ;   true
+    ),
     (   E == interrupted
     ->  throw(E)
     ;   E == cancelled
@@ -583,7 +607,11 @@ command_(Line, S0, S) :-
         S = S1
     ;   nonvar(E)
     ->  dialogue_message(D, error, E),
-        add_log_(S0, Line, [], [], failed(E), S)
+        add_log_(S0, Line, [], [], failed(E), S),
+        dialogue_say(D, "Failed", [])
+    ;   memberchk(question(Q), Templates)
+    ->  dialogue_note(D, "Syntax : ok", []),
+        question_(Templates, Q, LC1, S0, S)
     ;   dialogue_note(D, "Syntax : ok", []),
         (   session_option(S0, templates(true))
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
@@ -592,6 +620,51 @@ command_(Line, S0, S) :-
         session_update(S0, [lang(LC1), last(last(Line, Templates))], S1),
         run_command_(Line, Templates, [], S1, S2, _, Outcome),
         outcome_(Outcome, S2, S)
+    ).
+
+% A question (issue 13, 3): the parts it names that the world model
+% does not know are looked for by the vision station (the primitives'
+% `question` operation, as find does), then answers.pl answers it from
+% the world model, the task library, the last failure, the gripper and
+% the last command.  The answer is said on the command channel; nothing
+% moves, and the question is not logged, not the `again` command and
+% not on the undo stack (what vision saw stays in the world model).
+% A question joined to a command is refused.
+question_(Templates, Q, LC, S0, S) :-
+    session_dialogue(S0, D),
+    (   Templates \= [_]
+    ->  E = error(tskmstr(question_with_command), _)
+    ;   session_state(S0, State0),
+        session_service(S0, primitives, Prims),
+        session_port(S0, Port),
+        question_facts_(S0, Facts1),
+        catch(( once(call(Prims, Port, question, Q, State0, State, Facts0)),
+                append(Facts0, Facts1, Facts),
+                question_answer(Q, Facts, Lines) ), E, true)
+    ),
+    (   var(E)
+    ->  forall(member(L, Lines), dialogue_say(D, "~s", [L])),
+        session_update(S0, [state(State), lang(LC)], S)
+    ;   dialogue_message(D, error, E),
+        dialogue_say(D, "Failed", []),
+        S = S0
+    ).
+
+% What the session knows for answers.pl besides the cell: the task
+% library, the newest failure, the last command.
+question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
+    S = session(_, St),
+    session_state_library(St, Lib),
+    session_state_log(St, Log),
+    (   member(entry(_, _, _, _, failed(E)), Log),
+        E \== cancelled
+    ->  Failure = E
+    ;   Failure = none
+    ),
+    session_state_last(St, L),
+    (   L = last(Text, _)
+    ->  Last = Text
+    ;   Last = none
     ).
 
 add_log_(S0, Line, Templates, Trace, Outcome, S) :-
@@ -641,15 +714,63 @@ run_command_(Line, Templates, IOpts, S0, S, Report, Outcome) :-
 %   tskmstr(no_meaning(Line)) when the parse service fails
 
 session_parse(S, Line, LC0, Templates, LC) :-
+    session_parse(S, Line, LC0, Templates, LC, _).
+
+%!  session_parse(+Session, +Line, +LangCtx0, -Templates, -LangCtx,
+%!                -Used) is det.
+%
+%   As session_parse/5; Used is the line that was parsed: Line, or
+%   Line with a misspelt word replaced by the suggestion the user
+%   accepted.  An unknown word with a suggestion is offered first
+%   (`did you mean 'move'?(y/n)`, a question through the session's
+%   port; y: the corrected line, which may be offered again for another
+%   word); only when that is declined is it offered as a new verb.
+
+session_parse(S, Line, LC0, Templates, LC, Used) :-
     session_service(S, parse, Parse),
     (   catch(call(Parse, Line, LC0, Templates0, LC1), E, true)
     ->  true
     ;   E = error(tskmstr(no_meaning(Line)), _)
     ),
-    (   var(E)
-    ->  Templates = Templates0,
+    (   nonvar(E),
+        E = error(syntax_error(unknown_word(W0, Col, Sugg)), _),
+        Sugg \== none,
+        corrected_line_(Line, W0, Col, Sugg, Line1)
+    ->  session_port(S, Port),
+        format(string(Q), "Unknown word '~w' at column ~w: did you mean \c
+                           '~w'?(y/n)", [W0, Col, Sugg]),
+        port_ask_yn(Port, Q, Answer),
+        (   Answer == yes
+        ->  session_dialogue(S, D),
+            dialogue_note(D, "Imperative Command: ~s", [Line1]),
+            session_parse(S, Line1, LC0, Templates, LC, Used)
+        ;   Used = Line,
+            offer_new_verb_(S, Line, LC0, E, Templates, LC)
+        )
+    ;   nonvar(E)
+    ->  Used = Line,
+        offer_new_verb_(S, Line, LC0, E, Templates, LC)
+    ;   Used = Line,
+        Templates = Templates0,
         LC = LC1
-    ;   E = error(syntax_error(unknown_word(W0, Col, _)), _),
+    ).
+
+% corrected_line_(+Line, +Word, +Col, +Suggestion, -Line1): Word at
+% column Col of Line replaced by Suggestion.
+corrected_line_(Line, W0, Col, Sugg, Line1) :-
+    atom_length(W0, Len),
+    sub_string(Line, Col, Len, _, Typed),
+    string_lower(Typed, TL),
+    atom_string(W0, WS),
+    string_lower(WS, TL),
+    sub_string(Line, 0, Col, _, Before),
+    End is Col + Len,
+    sub_string(Line, End, _, 0, After),
+    atomics_to_string([Before, Sugg, After], Line1).
+
+offer_new_verb_(S, Line, LC0, E, Templates, LC) :-
+    session_service(S, parse, Parse),
+    (   E = error(syntax_error(unknown_word(W0, Col, _)), _),
         session_service(S, new_verb, NewVerb),
         NewVerb \== none,
         atom_string(W, W0),
@@ -792,3 +913,5 @@ undo_offer_(session(_, St)) :-
 
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].
+prolog:message(error(tskmstr(question_with_command), _)) -->
+    [ 'A question cannot be joined to a command: ask it on its own line' ].
