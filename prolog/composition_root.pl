@@ -40,6 +40,8 @@
 :- use_module(tasks/primitive_forms, [primitive_verb/1]).
 :- use_module(world/world_vision, [world_consult_vision/6]).
 :- use_module(language/answers, [question_unknown_parts/3]).
+:- use_module(kinematics_path, [path_speed_percent/5]).
+:- use_module(tasks/port, [port_note/3]).
 
 /** <module> Wiring the session to the cell
 
@@ -207,6 +209,9 @@ cell_close(Handles) :-
 primitive_(Devices, Port, Op, A1, A2) :-
     executor_context(Port, Devices, [], Ctx),
     primitive(Ctx, Op, A1, A2).
+primitive_(devices(R, _, _), Port, speed, Manner, Step, S0) :-
+    !,
+    speed_(R, Port, Manner, Step, S0).
 primitive_(Devices, Port, Op, A1, A2, A3) :-
     executor_context(Port, Devices, [], Ctx),
     primitive(Ctx, Op, A1, A2, A3).
@@ -216,6 +221,54 @@ primitive_(Devices, Port, question, Q, S0, S, Facts) :-
 primitive_(Devices, Port, Op, A1, A2, A3, A4) :-
     executor_context(Port, Devices, [], Ctx),
     primitive(Ctx, Op, A1, A2, A3, A4).
+
+% The speed of a command with a manner (session.pl, doc/repl.md
+% "Manner"): check(Word) before anything is planned (the controller must
+% have SPEED); speed(How, Word) before each step the robot does, How
+% percent(P) or mm_s(V) (the SPEED that moves the gripper along this
+% motion at V mm/s on average, kinematics_path.pl's
+% path_speed_percent/5); reset after the command (back to 100).  No
+% controller (none) or teach mode's dry run (dry): nothing to set.
+speed_(R, _, _, _, _) :-
+    ( R == none ; R == dry ),
+    !.
+speed_(R, _, check(Word), _, _) :-
+    !,
+    robot_features(R, Fs),
+    (   memberchk(speed, Fs)
+    ->  true
+    ;   throw(error(tskmstr(no_speed(Word)), _))
+    ).
+speed_(R, Port, reset, _, _) :-
+    !,
+    robot_current_speed(R, P0),
+    (   P0 =:= 100
+    ->  true
+    ;   port_note(Port, "back to full speed (SPEED 100)", []),
+        robot_speed(R, 100)
+    ).
+speed_(R, Port, speed(How, Word), step(_, Device, _), S0) :-
+    (   step_percent_(How, Device, S0, P)
+    ->  robot_current_speed(R, P0),
+        (   P0 =:= P
+        ->  (   P =:= 100
+            ->  port_note(Port, "~w: at full speed (SPEED 100)", [Word])
+            ;   true
+            )
+        ;   port_note(Port, "~w: SPEED ~d (~d% of full speed)", [Word, P, P]),
+            robot_speed(R, P)
+        )
+    ;   true
+    ).
+
+step_percent_(percent(P), Device, _, P) :-
+    ( Device = moveto(_, _) ; Device = gripper(_, _) ),
+    !.
+step_percent_(mm_s(V), moveto(Joints, _), S0, P) :-
+    cell_state(S0, W0, _, _),
+    world_robot(W0, Robot),
+    world_joints(W0, Joints0),
+    path_speed_percent(Robot, Joints0, [Joints], V, P).
 
 % A question (session.pl): the parts it names that the world model does
 % not know are looked for by the vision station first, as find does;

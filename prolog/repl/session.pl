@@ -32,7 +32,8 @@
             session_port/2,            % +Session, -Port
             session_interpreter/4,     % +Session, +Which, +Options, -Env
             session_journal_task/2,    % +Session, +Task
-            session_keyword_phrase/2   % ?Words, ?Keyword
+            session_keyword_phrase/2,  % ?Words, ?Keyword
+            manner_speed/2             % ?Word, ?Percent
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -40,6 +41,7 @@
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(library(record)).
+:- use_module(library(dcg/basics)).
 :- use_module(dialogue).
 :- use_module('../tasks/port', [port_ask_yn/3]).
 :- use_module('../tasks/interpreter').
@@ -275,7 +277,7 @@ change_(last(L), session(C, St0), session(C, St)) :-
 %   (the primitives service) or `dry` (dry_primitives: teach mode's
 %   plan-only dry run; the primitives' forms only when there is none).
 
-session_interpreter(S, Which, Options, Env) :-
+session_interpreter(S, Which, Options0, Env) :-
     session_library(S, Lib),
     session_port(S, Port),
     interpreter_options_(S, IOpts0),
@@ -291,8 +293,13 @@ session_interpreter(S, Which, Options, Env) :-
         Closure = call(Prims, Port),
         IOpts1 = IOpts0
     ),
+    (   select_option(manner(M), Options0, Options)
+    ->  Closure1 = session:manner_prims_(M, Closure)
+    ;   Options = Options0,
+        Closure1 = Closure
+    ),
     append([Options, [port(Port)], IOpts1], IOpts),
-    interpreter_env(Lib, Closure, IOpts, Env).
+    interpreter_env(Lib, Closure1, IOpts, Env).
 
 % Without dry-run primitives (a session on stand-ins), an explanation
 % is only checked for being known, not planned.
@@ -593,10 +600,11 @@ command_(Line0, S0, S) :-
     session_dialogue(S0, D),
     dialogue_note(D, "Imperative Command: ~s", [Line0]),
     session_lang(S0, LC0),
-    catch(session_parse(S0, Line0, LC0, Templates, LC1, Line), E, true),
-    (   var(Line)
+    manner_phrase_(Line0, LineP, Phrase),
+    catch(session_parse(S0, LineP, LC0, Templates, LC1, Used), E, true),
+    (   ( var(Used) ; Used == LineP )
     ->  Line = Line0
-    ;   true
+    ;   split_string(Used, "", " ", [Line])
     ),
     (   E == interrupted
     ->  throw(E)
@@ -618,7 +626,7 @@ command_(Line0, S0, S) :-
         ;   true
         ),
         session_update(S0, [lang(LC1), last(last(Line, Templates))], S1),
-        run_command_(Line, Templates, [], S1, S2, _, Outcome),
+        run_command_(Line, Templates, [phrase(Phrase)], S1, S2, _, Outcome),
         outcome_(Outcome, S2, S)
     ).
 
@@ -677,14 +685,25 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
 
 % Plan and execute the templates of one command; log it and push what
 % undo needs.
-run_command_(Line, Templates, IOpts, S0, S, Report, Outcome) :-
+run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     session_state(S0, State0),
-    session_interpreter(S0, run, IOpts, Env),
-    catch(interpret_command(Templates, Env, State0, State, Outcome0, Report),
-          cancelled,
-          ( State = State0, Outcome0 = failed(cancelled),
-            Report = report([], [], []) )),
-    Outcome = Outcome0,
+    select_option(phrase(Phrase), IOpts0, IOpts1, none),
+    catch(command_manner_(S0, Templates0, Phrase, Templates, Manner), EM,
+          true),
+    (   nonvar(EM)
+    ->  State = State0,
+        Outcome = failed(EM),
+        Templates = Templates0,
+        Report = report([], [], [])
+    ;   ( Manner == none -> IOpts = IOpts1 ; IOpts = [manner(Manner)|IOpts1] ),
+        session_interpreter(S0, run, IOpts, Env),
+        catch(interpret_command(Templates, Env, State0, State, Outcome0,
+                                Report),
+              cancelled,
+              ( State = State0, Outcome0 = failed(cancelled),
+                Report = report([], [], []) )),
+        manner_reset_(S0, Manner, State, Outcome0, Outcome)
+    ),
     Report = report(Trace, Steps, Done),
     add_log_(S0, Line, Templates, Trace, Outcome, S1),
     session_update(S1, [state(State)], S2),
@@ -697,6 +716,161 @@ run_command_(Line, Templates, IOpts, S0, S, Report, Outcome) :-
         S2 = session(_, St2),
         session_state_undo(St2, U0),
         session_update(S2, [undo([undo(Line, State0, Done, Affixes)|U0])], S)
+    ).
+
+                 /*******************************
+                 *   MANNER: SLOWLY, AT N %     *
+                 *******************************/
+
+% Issue 13, 4 and issue 18, 5: the manner of a command is the speed of
+% its motions, the controller's SPEED (doc/repl.md, "Manner").  The
+% manner adverbs stay in the templates the parser gives
+% (`v(move, [slowly, up])`) and are taken out here, so a task is
+% matched and planned as without them; `at N percent` and `at N mm/s`
+% are taken out of the line before it is parsed (blanked, so columns
+% stay).  One manner a command; it applies to every motion of it.
+
+%!  manner_speed(?Word, ?Percent) is nondet.
+%
+%   The SPEED percent each manner adverb means.
+manner_speed(slowly, 25).
+manner_speed(carefully, 40).
+manner_speed(gently, 15).
+manner_speed(quickly, 100).
+
+% manner_phrase_(+Line0, -Line, -Phrase): `at N percent` (per cent, %)
+% or `at N mm/s` (mm per second) taken out of Line0 (blanked); Phrase
+% percent(N, Text), mm_s(N, Text) or none.
+manner_phrase_(Line0, Line, Phrase) :-
+    string_lower(Line0, Low),
+    string_codes(Low, Cs),
+    (   append(Pre, Rest, Cs),
+        (   Pre == []
+        ->  true
+        ;   last(Pre, C0),
+            code_type(C0, space)
+        ),
+        Rest = [0'a, 0't|_],
+        phrase(at_speed_(Kind, N), Rest, After),
+        (   After = []
+        ->  true
+        ;   After = [C1|_],
+            \+ code_type(C1, alnum)
+        )
+    ->  length(Pre, B),
+        length(Rest, RL),
+        length(After, AL),
+        Len is RL - AL,
+        sub_string(Line0, B, Len, _, Text),
+        sub_string(Line0, 0, B, _, Before),
+        E is B + Len,
+        sub_string(Line0, E, _, 0, Tail),
+        length(Bl, Len),
+        maplist(=(0' ), Bl),
+        string_codes(Blank, Bl),
+        atomics_to_string([Before, Blank, Tail], Line),
+        Phrase =.. [Kind, N, Text]
+    ;   Line = Line0,
+        Phrase = none
+    ).
+
+at_speed_(Kind, N) -->
+    "at", blank, blanks, number(N), blanks, speed_unit_(Kind).
+
+speed_unit_(percent) --> "percent".
+speed_unit_(percent) --> "per cent".
+speed_unit_(percent) --> "%".
+speed_unit_(mm_s) --> "mm/s".
+speed_unit_(mm_s) --> "mm per second".
+speed_unit_(mm_s) --> "millimetres per second".
+speed_unit_(mm_s) --> "millimeters per second".
+
+% command_manner_(+S, +Templates0, +Phrase, -Templates, -Manner):
+% Templates0 without their manner adverbs; Manner none,
+% speed(percent(P), Word) or speed(mm_s(V), Word), checked against the
+% controller (its SPEED) before anything is planned.
+command_manner_(S, Templates0, Phrase, Templates, Manner) :-
+    foldl(template_manner_, Templates0, Templates, [], Ws0),
+    (   Phrase == none
+    ->  Ws = Ws0
+    ;   Ws = [Phrase|Ws0]
+    ),
+    sort(Ws, Ms),
+    (   Ms == []
+    ->  Manner = none
+    ;   Ms = [M]
+    ->  manner_(M, Manner),
+        session_service(S, primitives, Prims),
+        session_port(S, Port),
+        Manner = speed(_, Word),
+        (   catch(call(Prims, Port, speed, check(Word), none, none),
+                  error(existence_error(procedure, _), _), fail)
+        ->  true
+        ;   throw(error(tskmstr(no_speed(Word)), _))
+        )
+    ;   maplist(manner_word_, Ms, Words),
+        throw(error(tskmstr(manner_conflict(Words)), _))
+    ).
+
+template_manner_(T0, T, Ws0, Ws) :-
+    (   T0 = com(v(V, Advs0), O, X, P),
+        is_list(Advs0)
+    ->  partition(manner_adverb, Advs0, Ms, Advs),
+        T = com(v(V, Advs), O, X, P),
+        append(Ws0, Ms, Ws)
+    ;   T = T0,
+        Ws = Ws0
+    ).
+
+manner_(percent(N, Text), speed(percent(P), Text)) :-
+    !,
+    (   integer(N), between(1, 100, N)
+    ->  P = N
+    ;   throw(error(tskmstr(bad_speed(Text)), _))
+    ).
+manner_(mm_s(N, Text), speed(mm_s(N), Text)) :-
+    !,
+    (   N > 0
+    ->  true
+    ;   throw(error(tskmstr(bad_speed(Text)), _))
+    ).
+manner_(W, speed(percent(P), W)) :-
+    (   manner_speed(W, P)
+    ->  true
+    ;   throw(error(tskmstr(manner_unsupported(W)), _))
+    ).
+
+manner_word_(percent(_, T), T) :- !.
+manner_word_(mm_s(_, T), T) :- !.
+manner_word_(W, W).
+
+% The primitives with a manner: before each step is run, the
+% controller's speed for it (the primitives' speed operation).
+manner_prims_(M, P, run, Step, S0, R) :-
+    !,
+    call(P, speed, M, Step, S0),
+    call(P, run, Step, S0, R).
+manner_prims_(_, P, Op, A1, A2, A3) :-
+    call(P, Op, A1, A2, A3).
+manner_prims_(_, P, Op, A1, A2) :-
+    call(P, Op, A1, A2).
+manner_prims_(_, P, Op, A1, A2, A3, A4) :-
+    call(P, Op, A1, A2, A3, A4).
+
+% After a command with a manner, the controller back at full speed; a
+% reset that fails is the command's failure if it had none.
+manner_reset_(_, none, _, O, O) :- !.
+manner_reset_(S, _, State, O0, O) :-
+    session_service(S, primitives, Prims),
+    session_port(S, Port),
+    catch(once(call(Prims, Port, speed, reset, none, State)), E, true),
+    (   var(E)
+    ->  O = O0
+    ;   O0 == ok
+    ->  O = failed(E)
+    ;   session_dialogue(S, D),
+        dialogue_message(D, error, E),
+        O = O0
     ).
 
 %!  session_parse(+Session, +Line, +LangCtx0, -Templates, -LangCtx) is det.
@@ -913,5 +1087,20 @@ undo_offer_(session(_, St)) :-
 
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].
+prolog:message(error(tskmstr(manner_conflict(Ws)), _)) -->
+    { atomic_list_concat(Ws, '\' and \'', T) },
+    [ 'One speed a command: \'~w\' say different speeds; nothing was \c
+       sent'-[T] ].
+prolog:message(error(tskmstr(manner_unsupported(W)), _)) -->
+    [ '\'~w\' has no meaning for this cell (only the speed can be \c
+       set: slowly, carefully, gently, quickly, at N percent, at N mm/s); \c
+       nothing was sent'-[W] ].
+prolog:message(error(tskmstr(bad_speed(T)), _)) -->
+    [ '\'~s\': a speed is 1 to 100 percent, or more than 0 mm/s; \c
+       nothing was sent'-[T] ].
+prolog:message(error(tskmstr(no_speed(W)), _)) -->
+    [ '\'~w\': the controller has no SPEED (it moves at its one speed), \c
+       so it cannot move ~w; say it without \'~w\'; nothing was sent'-
+      [W, W, W] ].
 prolog:message(error(tskmstr(question_with_command), _)) -->
     [ 'A question cannot be joined to a command: ask it on its own line' ].
