@@ -265,7 +265,7 @@ test(log_shows_history_templates_trace) :-
     assertion(has(Out, "1: do a.")),
     assertion(has(Out, "template com(v(do,[]),nil,f(a,[])")),
     assertion(has(Out, "primitive com(v(do,[])")),
-    assertion(has(Out, "outcome ok")).
+    assertion(has(Out, "tskpln([],[],[]))\n    Ok\n")).
 
 test(templates_option_shows_templates) :-
     run_script("do a.\n", [templates(true)], Out, _),

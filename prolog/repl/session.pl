@@ -699,9 +699,13 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         session_interpreter(S0, run, IOpts, Env),
         catch(interpret_command(Templates, Env, State0, State, Outcome0,
                                 Report),
-              cancelled,
-              ( State = State0, Outcome0 = failed(cancelled),
-                Report = report([], [], []) )),
+              Ball,
+              (   Ball == cancelled
+              ->  State = State0, Outcome0 = failed(cancelled),
+                  Report = report([], [], [])
+              ;   manner_reset_(S0, Manner, State0, ok, _),
+                  throw(Ball)
+              )),
         manner_reset_(S0, Manner, State, Outcome0, Outcome)
     ),
     Report = report(Trace, Steps, Done),
