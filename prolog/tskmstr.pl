@@ -20,6 +20,8 @@
 :- use_module(tasks/journal).
 :- use_module(tasks/task_file).
 :- use_module(tasks/task_library).
+:- use_module(view/view_server).
+:- use_module(view/view_input).
 :- use_module(library(lists)).
 
 :- initialization(main, main).
@@ -34,6 +36,9 @@ opt_type(tasks,     tasks,     atom).
 opt_type(templates, templates, boolean).
 opt_type(journal,   journal,   atom).
 opt_type(recover,   recover,   oneof([ask, yes, no])).
+opt_type(view,      view,      nonneg).
+opt_type(no_view,   no_view,   boolean).
+opt_type(view_commands, view_commands, boolean).
 
 opt_help(help(header),
          "TSKMSTR: English commands for a robotic work cell (after the \c
@@ -62,6 +67,15 @@ opt_help(templates, "Do not run anything: read sentences (standard input \c
                      or --batch FILE) and print each one's command \c
                      templates, one per line (syntax errors, with their \c
                      column, on standard error)").
+opt_help(view,      "Serve the cell view (a live drawing of the cell) on \c
+                     http://127.0.0.1:PORT/ (0: any free port); the URL \c
+                     with its token is printed at the start.  Default: \c
+                     on, any free port, at a terminal; off with --batch").
+opt_help(no_view,   "Do not serve the cell view").
+opt_help(view_commands, "The cell view's page gets a command box feeding \c
+                     this session (as if typed; a question is answered \c
+                     by the page or the terminal, whichever is first); \c
+                     each line read is echoed after its prompt").
 opt_help(help(footer),
          "Keywords at the prompt: world log list save consult undo \c
           again stop cancel end exit help.").
@@ -73,6 +87,7 @@ opt_meta(journal, 'DIR').
 opt_meta(recover, 'ask|yes|no').
 opt_meta(robot, 'DEV').
 opt_meta(vision, 'DEV').
+opt_meta(view, 'PORT').
 
 main(Argv) :-
     utf8_terminal_,
@@ -125,12 +140,28 @@ run_(Options) :-
     ),
     recover_mode_(Options, Mode, Recover),
     check_tasks_(Options),
-    dialogue_open([in(In), out(user_output), mode(Mode)], D),
+    view_(Options, Mode, View, ViewOpts, Cmds),
+    (   View == none
+    ->  Out = user_output
+    ;   view_tee_output(View, user_output, Out)
+    ),
+    (   Cmds == none
+    ->  DIn = In, DMode = Mode
+    ;   view_input_open(In, Cmds, DIn),   % the page's lines too
+        DMode = batch
+    ),
+    dialogue_open([in(DIn), out(Out), mode(DMode)], D),
     on_signal(int, _, tskmstr:interrupt_),
     lifetime_on_terminate,
     at_halt(lifetime_remove_own_frames),
     lifetime_sweep_frames(_),
-    catch(cell_open(D, Options, Services, State), E, true),
+    append(ViewOpts, Options, CellOptions),
+    catch(cell_open(D, CellOptions, Services, State), E, true),
+    (   View == none
+    ->  true
+    ;   view_url(View, URL),
+        dialogue_note(D, "cell view: ~w", [URL])
+    ),
     (   nonvar(E)
     ->  dialogue_message(D, error, E),
         dialogue_note(D, "The cell could not be started.", []),
@@ -238,6 +269,32 @@ old_journal_(D) :-
     ->  dialogue_note(D, "~w, the journal of an older version, may hold \c
                           tasks taught and not saved: `consult ~w`, then \c
                           `save FILE`, then remove it", [Old, Old])
+    ;   true
+    ).
+
+% The cell view (doc/view.md): on at a terminal unless --no-view, in
+% batch mode only with --view PORT; with --view-commands, Cmds is the
+% queue of the page's command lines (else none).
+view_(Options, Mode, View, [view_server(View)], Cmds) :-
+    \+ option(no_view(true), Options),
+    (   option(view(Port), Options)
+    ->  true
+    ;   Mode == terminal
+    ->  Port = 0
+    ),
+    !,
+    option(cell(CellFile), Options, tskmstr(cells/demo)),
+    cell_load(CellFile, Cell),
+    cell_table(Cell, _, Area),
+    (   option(view_commands(true), Options)
+    ->  message_queue_create(Cmds)
+    ;   Cmds = none
+    ),
+    view_start([port(Port), table(Area), commands(Cmds)], View).
+view_(Options, _, none, [], none) :-
+    (   option(view_commands(true), Options)
+    ->  format(user_error, "tskmstr: --view-commands needs the cell view \c
+                            (--view PORT); ignored~n", [])
     ;   true
     ).
 
