@@ -128,6 +128,15 @@ test(misspelt_verb_offered_as_the_verb_first) :-
     assertion(\+ has(Out2, "teach it as a new verb")),
     assertion(Sent2 == Right).
 
+% A suggestion with which the line does not parse is not offered:
+% 'wave' is not offered as 'have'; it is offered as a new verb.
+test(suggestion_that_does_not_parse_not_offered) :-
+    run([vision(none)], "wave the gripper.\nn\n", Out, Sent),
+    assertion(Sent == []),
+    assertion(\+ has(Out, "did you mean 'have'?(y/n)")),
+    assertion(has(Out, "Unknown word 'wave' at column 0: teach it as a new \c
+                        verb?(y/n)n\n")).
+
 % Manner: the SPEED of each word around the same motion bytes as the
 % plain command, and back to 100 after.
 test(manner_words_set_the_speed) :-

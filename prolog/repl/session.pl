@@ -927,7 +927,8 @@ session_parse(S, Line, LC0, Templates, LC) :-
 %
 %   As session_parse/5; Used is the line that was parsed: Line, or
 %   Line with a misspelt word replaced by the suggestion the user
-%   accepted.  An unknown word with a suggestion is offered first
+%   accepted.  An unknown word with a suggestion that makes the line
+%   parse (but for other unknown words) is offered first
 %   (`did you mean 'move'?(y/n)`, a question through the session's
 %   port; y: the corrected line, which may be offered again for another
 %   word); only when that is declined is it offered as a new verb.
@@ -941,7 +942,8 @@ session_parse(S, Line, LC0, Templates, LC, Used) :-
     (   nonvar(E),
         E = error(syntax_error(unknown_word(W0, Col, Sugg)), _),
         Sugg \== none,
-        corrected_line_(Line, W0, Col, Sugg, Line1)
+        corrected_line_(Line, W0, Col, Sugg, Line1),
+        parses_but_for_typos_(Parse, Line1, LC0)
     ->  session_port(S, Port),
         format(string(Q), "Unknown word '~w' at column ~w: did you mean \c
                            '~w'?(y/n)", [W0, Col, Sugg]),
@@ -959,6 +961,18 @@ session_parse(S, Line, LC0, Templates, LC, Used) :-
     ;   Used = Line,
         Templates = Templates0,
         LC = LC1
+    ).
+
+% A suggestion is offered only when the corrected line parses, or
+% fails only on another unknown word (offered next): 'wave the gripper'
+% is not offered as 'have the gripper'.
+parses_but_for_typos_(Parse, Line, LC0) :-
+    (   catch(call(Parse, Line, LC0, _, _), E, true)
+    ->  (   var(E)
+        ->  true
+        ;   E = error(syntax_error(unknown_word(_, _, _)), _)
+        )
+    ;   fail
     ).
 
 % corrected_line_(+Line, +Word, +Col, +Suggestion, -Line1): Word at
