@@ -82,6 +82,21 @@ test(why_gives_the_last_failure) :-
                         Unknown word 'nowhere' at column 24\n> why?")),
     assertion(\+ has(Out, "Nothing has failed.")).
 
+% The grammar has no question joined to a command; a parse service
+% that gives one (templates written as terms) is refused, nothing sent.
+user:ask_terms_parser(Text, C, Templates, C) :-
+    term_string(Templates, Text),
+    is_list(Templates).
+
+test(question_joined_to_a_command_refused) :-
+    run([parse(user:ask_terms_parser), vision(none)],
+        "[question(why), com(v(open,[]),nil,f(gripper,[]),nil)].\n\c
+         [question(why)].\n", Out, Sent),
+    assertion(Sent == []),
+    assertion(has(Out, "Error: A question cannot be joined to a command: \c
+                        ask it on its own line\nFailed\n")),
+    assertion(has(Out, "\nNothing has failed.\n")).
+
 % A question about a part the world model does not know consults the
 % vision station as find does; the controller still gets nothing.
 test(where_is_an_unknown_part_consults_vision) :-
