@@ -32,7 +32,8 @@
             session_port/2,            % +Session, -Port
             session_interpreter/4,     % +Session, +Which, +Options, -Env
             session_journal_task/2,    % +Session, +Task
-            session_keyword_phrase/2   % ?Words, ?Keyword
+            session_keyword_phrase/2,  % ?Words, ?Keyword
+            manner_speed/2             % ?Word, ?Percent
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -40,11 +41,16 @@
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(library(record)).
+:- use_module(library(dcg/basics)).
 :- use_module(dialogue).
+:- use_module('../tasks/port', [port_ask_yn/3]).
 :- use_module('../tasks/interpreter').
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
 :- use_module('../tasks/frames', [template_words/2]).
+:- use_module('../language/answers', [question_answer/3]).
+:- use_module('../language/semantics', [manner_adverb/1]).
+:- use_module('../language/templates_tool', [message_text/2]).
 :- use_module(recovery).
 
 /** <module> The session: keywords, English commands, outcomes
@@ -275,7 +281,7 @@ change_(last(L), session(C, St0), session(C, St)) :-
 %   (the primitives service) or `dry` (dry_primitives: teach mode's
 %   plan-only dry run; the primitives' forms only when there is none).
 
-session_interpreter(S, Which, Options, Env) :-
+session_interpreter(S, Which, Options0, Env) :-
     session_library(S, Lib),
     session_port(S, Port),
     interpreter_options_(S, IOpts0),
@@ -291,8 +297,13 @@ session_interpreter(S, Which, Options, Env) :-
         Closure = call(Prims, Port),
         IOpts1 = IOpts0
     ),
+    (   select_option(manner(M), Options0, Options)
+    ->  Closure1 = session:manner_prims_(M, Closure)
+    ;   Options = Options0,
+        Closure1 = Closure
+    ),
     append([Options, [port(Port)], IOpts1], IOpts),
-    interpreter_env(Lib, Closure, IOpts, Env).
+    interpreter_env(Lib, Closure1, IOpts, Env).
 
 % Without dry-run primitives (a session on stand-ins), an explanation
 % is only checked for being known, not planned.
@@ -585,7 +596,23 @@ log_entry_(D, entry(N, Text, Templates, Trace, Outcome)) :-
     dialogue_say(D, "~d: ~s", [N, Text]),
     forall(member(T, Templates), dialogue_say(D, "    template ~q", [T])),
     forall(member(E, Trace), log_trace_(D, E)),
-    dialogue_say(D, "    outcome ~q", [Outcome]).
+    outcome_words_(Outcome, Words),
+    forall(member(W, Words), dialogue_say(D, "    ~s", [W])).
+
+% The outcome in the words the session said it in (issue 17, 3): Ok,
+% Failed with the error's message, Not done.
+outcome_words_(ok, ["Ok"]) :- !.
+outcome_words_(failed(cancelled), ["Not done (cancelled)"]) :- !.
+outcome_words_(failed(E), ["Failed"|Ls]) :-
+    !,
+    message_text(E, Text),
+    split_string(Text, "\n", "", Ls0),
+    maplist([L0, L]>>format(string(L), "Error: ~s", [L0]), Ls0, Ls).
+outcome_words_(unknown_task(Verb, _), [L]) :-
+    !,
+    format(string(L), "Unknown Task: ~w (not done)", [Verb]).
+outcome_words_(O, [L]) :-
+    format(string(L), "~q", [O]).
 
 log_trace_(D, call(Depth, T)) :-
     Indent is 4 + 2 * Depth,
@@ -597,11 +624,16 @@ log_trace_(D, primitive(Depth, T)) :-
 % An English command: parse, then plan the templates together and
 % execute them (interpreter.pl), stopping at the first that does not
 % succeed.
-command_(Line, S0, S) :-
+command_(Line0, S0, S) :-
     session_dialogue(S0, D),
-    dialogue_note(D, "Imperative Command: ~s", [Line]),
+    dialogue_note(D, "Imperative Command: ~s", [Line0]),
     session_lang(S0, LC0),
-    catch(session_parse(S0, Line, LC0, Templates, LC1), E, true),
+    manner_phrase_(Line0, LineP, Phrase),
+    catch(session_parse(S0, LineP, LC0, Templates, LC1, Used), E, true),
+    (   ( var(Used) ; Used == LineP )
+    ->  Line = Line0
+    ;   split_string(Used, "", " ", [Line])
+    ),
     (   E == interrupted
     ->  throw(E)
     ;   E == cancelled
@@ -611,15 +643,64 @@ command_(Line, S0, S) :-
         S = S1
     ;   nonvar(E)
     ->  dialogue_message(D, error, E),
-        add_log_(S0, Line, [], [], failed(E), S)
+        add_log_(S0, Line, [], [], failed(E), S),
+        dialogue_say(D, "Failed", [])
+    ;   memberchk(question(Q), Templates)
+    ->  dialogue_note(D, "Syntax : ok", []),
+        question_(Templates, Q, LC1, S0, S)
     ;   dialogue_note(D, "Syntax : ok", []),
         (   session_option(S0, templates(true))
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
         session_update(S0, [lang(LC1), last(last(Line, Templates))], S1),
-        run_command_(Line, Templates, [], S1, S2, _, Outcome),
+        run_command_(Line, Templates, [phrase(Phrase)], S1, S2, _, Outcome),
         outcome_(Outcome, S2, S)
+    ).
+
+% A question (issue 13, 3): the parts it names that the world model
+% does not know are looked for by the vision station (the primitives'
+% `question` operation, as find does), then answers.pl answers it from
+% the world model, the task library, the last failure, the gripper and
+% the last command.  The answer is said on the command channel; nothing
+% moves, and the question is not logged, not the `again` command and
+% not on the undo stack (what vision saw stays in the world model).
+% A question joined to a command is refused.
+question_(Templates, Q, LC, S0, S) :-
+    session_dialogue(S0, D),
+    (   Templates \= [_]
+    ->  E = error(tskmstr(question_with_command), _)
+    ;   session_state(S0, State0),
+        session_service(S0, primitives, Prims),
+        session_port(S0, Port),
+        question_facts_(S0, Facts1),
+        catch(( once(call(Prims, Port, question, Q, State0, State, Facts0)),
+                append(Facts0, Facts1, Facts),
+                question_answer(Q, Facts, Lines) ), E, true)
+    ),
+    (   var(E)
+    ->  forall(member(L, Lines), dialogue_say(D, "~s", [L])),
+        session_update(S0, [state(State), lang(LC)], S)
+    ;   dialogue_message(D, error, E),
+        dialogue_say(D, "Failed", []),
+        S = S0
+    ).
+
+% What the session knows for answers.pl besides the cell: the task
+% library, the newest failure, the last command.
+question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
+    S = session(_, St),
+    session_state_library(St, Lib),
+    session_state_log(St, Log),
+    (   member(entry(_, _, _, _, failed(E)), Log),
+        E \== cancelled
+    ->  Failure = E
+    ;   Failure = none
+    ),
+    session_state_last(St, L),
+    (   L = last(Text, _)
+    ->  Last = Text
+    ;   Last = none
     ).
 
 add_log_(S0, Line, Templates, Trace, Outcome, S) :-
@@ -632,14 +713,29 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
 
 % Plan and execute the templates of one command; log it and push what
 % undo needs.
-run_command_(Line, Templates, IOpts, S0, S, Report, Outcome) :-
+run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     session_state(S0, State0),
-    session_interpreter(S0, run, IOpts, Env),
-    catch(interpret_command(Templates, Env, State0, State, Outcome0, Report),
-          cancelled,
-          ( State = State0, Outcome0 = failed(cancelled),
-            Report = report([], [], []) )),
-    Outcome = Outcome0,
+    select_option(phrase(Phrase), IOpts0, IOpts1, none),
+    catch(command_manner_(S0, Templates0, Phrase, Templates, Manner), EM,
+          true),
+    (   nonvar(EM)
+    ->  State = State0,
+        Outcome = failed(EM),
+        Templates = Templates0,
+        Report = report([], [], [])
+    ;   ( Manner == none -> IOpts = IOpts1 ; IOpts = [manner(Manner)|IOpts1] ),
+        session_interpreter(S0, run, IOpts, Env),
+        catch(interpret_command(Templates, Env, State0, State, Outcome0,
+                                Report),
+              Ball,
+              (   Ball == cancelled
+              ->  State = State0, Outcome0 = failed(cancelled),
+                  Report = report([], [], [])
+              ;   manner_reset_(S0, Manner, State0, ok, _),
+                  throw(Ball)
+              )),
+        manner_reset_(S0, Manner, State, Outcome0, Outcome)
+    ),
     Report = report(Trace, Steps, Done),
     add_log_(S0, Line, Templates, Trace, Outcome, S1),
     session_update(S1, [state(State)], S2),
@@ -652,6 +748,161 @@ run_command_(Line, Templates, IOpts, S0, S, Report, Outcome) :-
         S2 = session(_, St2),
         session_state_undo(St2, U0),
         session_update(S2, [undo([undo(Line, State0, Done, Affixes)|U0])], S)
+    ).
+
+                 /*******************************
+                 *   MANNER: SLOWLY, AT N %     *
+                 *******************************/
+
+% Issue 13, 4 and issue 18, 5: the manner of a command is the speed of
+% its motions, the controller's SPEED (doc/repl.md, "Manner").  The
+% manner adverbs stay in the templates the parser gives
+% (`v(move, [slowly, up])`) and are taken out here, so a task is
+% matched and planned as without them; `at N percent` and `at N mm/s`
+% are taken out of the line before it is parsed (blanked, so columns
+% stay).  One manner a command; it applies to every motion of it.
+
+%!  manner_speed(?Word, ?Percent) is nondet.
+%
+%   The SPEED percent each manner adverb means.
+manner_speed(slowly, 25).
+manner_speed(carefully, 40).
+manner_speed(gently, 15).
+manner_speed(quickly, 100).
+
+% manner_phrase_(+Line0, -Line, -Phrase): `at N percent` (per cent, %)
+% or `at N mm/s` (mm per second) taken out of Line0 (blanked); Phrase
+% percent(N, Text), mm_s(N, Text) or none.
+manner_phrase_(Line0, Line, Phrase) :-
+    string_lower(Line0, Low),
+    string_codes(Low, Cs),
+    (   append(Pre, Rest, Cs),
+        (   Pre == []
+        ->  true
+        ;   last(Pre, C0),
+            code_type(C0, space)
+        ),
+        Rest = [0'a, 0't|_],
+        phrase(at_speed_(Kind, N), Rest, After),
+        (   After = []
+        ->  true
+        ;   After = [C1|_],
+            \+ code_type(C1, alnum)
+        )
+    ->  length(Pre, B),
+        length(Rest, RL),
+        length(After, AL),
+        Len is RL - AL,
+        sub_string(Line0, B, Len, _, Text),
+        sub_string(Line0, 0, B, _, Before),
+        E is B + Len,
+        sub_string(Line0, E, _, 0, Tail),
+        length(Bl, Len),
+        maplist(=(0' ), Bl),
+        string_codes(Blank, Bl),
+        atomics_to_string([Before, Blank, Tail], Line),
+        Phrase =.. [Kind, N, Text]
+    ;   Line = Line0,
+        Phrase = none
+    ).
+
+at_speed_(Kind, N) -->
+    "at", blank, blanks, number(N), blanks, speed_unit_(Kind).
+
+speed_unit_(percent) --> "percent".
+speed_unit_(percent) --> "per cent".
+speed_unit_(percent) --> "%".
+speed_unit_(mm_s) --> "mm/s".
+speed_unit_(mm_s) --> "mm per second".
+speed_unit_(mm_s) --> "millimetres per second".
+speed_unit_(mm_s) --> "millimeters per second".
+
+% command_manner_(+S, +Templates0, +Phrase, -Templates, -Manner):
+% Templates0 without their manner adverbs; Manner none,
+% speed(percent(P), Word) or speed(mm_s(V), Word), checked against the
+% controller (its SPEED) before anything is planned.
+command_manner_(S, Templates0, Phrase, Templates, Manner) :-
+    foldl(template_manner_, Templates0, Templates, [], Ws0),
+    (   Phrase == none
+    ->  Ws = Ws0
+    ;   Ws = [Phrase|Ws0]
+    ),
+    sort(Ws, Ms),
+    (   Ms == []
+    ->  Manner = none
+    ;   Ms = [M]
+    ->  manner_(M, Manner),
+        session_service(S, primitives, Prims),
+        session_port(S, Port),
+        Manner = speed(_, Word),
+        (   catch(call(Prims, Port, speed, check(Word), none, none),
+                  error(existence_error(procedure, _), _), fail)
+        ->  true
+        ;   throw(error(tskmstr(no_speed(Word)), _))
+        )
+    ;   maplist(manner_word_, Ms, Words),
+        throw(error(tskmstr(manner_conflict(Words)), _))
+    ).
+
+template_manner_(T0, T, Ws0, Ws) :-
+    (   T0 = com(v(V, Advs0), O, X, P),
+        is_list(Advs0)
+    ->  partition(manner_adverb, Advs0, Ms, Advs),
+        T = com(v(V, Advs), O, X, P),
+        append(Ws0, Ms, Ws)
+    ;   T = T0,
+        Ws = Ws0
+    ).
+
+manner_(percent(N, Text), speed(percent(P), Text)) :-
+    !,
+    (   integer(N), between(1, 100, N)
+    ->  P = N
+    ;   throw(error(tskmstr(bad_speed(Text)), _))
+    ).
+manner_(mm_s(N, Text), speed(mm_s(N), Text)) :-
+    !,
+    (   N > 0
+    ->  true
+    ;   throw(error(tskmstr(bad_speed(Text)), _))
+    ).
+manner_(W, speed(percent(P), W)) :-
+    (   manner_speed(W, P)
+    ->  true
+    ;   throw(error(tskmstr(manner_unsupported(W)), _))
+    ).
+
+manner_word_(percent(_, T), T) :- !.
+manner_word_(mm_s(_, T), T) :- !.
+manner_word_(W, W).
+
+% The primitives with a manner: before each step is run, the
+% controller's speed for it (the primitives' speed operation).
+manner_prims_(M, P, run, Step, S0, R) :-
+    !,
+    call(P, speed, M, Step, S0),
+    call(P, run, Step, S0, R).
+manner_prims_(_, P, Op, A1, A2, A3) :-
+    call(P, Op, A1, A2, A3).
+manner_prims_(_, P, Op, A1, A2) :-
+    call(P, Op, A1, A2).
+manner_prims_(_, P, Op, A1, A2, A3, A4) :-
+    call(P, Op, A1, A2, A3, A4).
+
+% After a command with a manner, the controller back at full speed; a
+% reset that fails is the command's failure if it had none.
+manner_reset_(_, none, _, O, O) :- !.
+manner_reset_(S, _, State, O0, O) :-
+    session_service(S, primitives, Prims),
+    session_port(S, Port),
+    catch(once(call(Prims, Port, speed, reset, none, State)), E, true),
+    (   var(E)
+    ->  O = O0
+    ;   O0 == ok
+    ->  O = failed(E)
+    ;   session_dialogue(S, D),
+        dialogue_message(D, error, E),
+        O = O0
     ).
 
 %!  session_parse(+Session, +Line, +LangCtx0, -Templates, -LangCtx) is det.
@@ -669,15 +920,77 @@ run_command_(Line, Templates, IOpts, S0, S, Report, Outcome) :-
 %   tskmstr(no_meaning(Line)) when the parse service fails
 
 session_parse(S, Line, LC0, Templates, LC) :-
+    session_parse(S, Line, LC0, Templates, LC, _).
+
+%!  session_parse(+Session, +Line, +LangCtx0, -Templates, -LangCtx,
+%!                -Used) is det.
+%
+%   As session_parse/5; Used is the line that was parsed: Line, or
+%   Line with a misspelt word replaced by the suggestion the user
+%   accepted.  An unknown word with a suggestion that makes the line
+%   parse (but for other unknown words) is offered first
+%   (`did you mean 'move'?(y/n)`, a question through the session's
+%   port; y: the corrected line, which may be offered again for another
+%   word); only when that is declined is it offered as a new verb.
+
+session_parse(S, Line, LC0, Templates, LC, Used) :-
     session_service(S, parse, Parse),
     (   catch(call(Parse, Line, LC0, Templates0, LC1), E, true)
     ->  true
     ;   E = error(tskmstr(no_meaning(Line)), _)
     ),
-    (   var(E)
-    ->  Templates = Templates0,
+    (   nonvar(E),
+        E = error(syntax_error(unknown_word(W0, Col, Sugg)), _),
+        Sugg \== none,
+        corrected_line_(Line, W0, Col, Sugg, Line1),
+        parses_but_for_typos_(Parse, Line1, LC0)
+    ->  session_port(S, Port),
+        format(string(Q), "Unknown word '~w' at column ~w: did you mean \c
+                           '~w'?(y/n)", [W0, Col, Sugg]),
+        port_ask_yn(Port, Q, Answer),
+        (   Answer == yes
+        ->  session_dialogue(S, D),
+            dialogue_note(D, "Imperative Command: ~s", [Line1]),
+            session_parse(S, Line1, LC0, Templates, LC, Used)
+        ;   Used = Line,
+            offer_new_verb_(S, Line, LC0, E, Templates, LC)
+        )
+    ;   nonvar(E)
+    ->  Used = Line,
+        offer_new_verb_(S, Line, LC0, E, Templates, LC)
+    ;   Used = Line,
+        Templates = Templates0,
         LC = LC1
-    ;   E = error(syntax_error(unknown_word(W0, Col, _)), _),
+    ).
+
+% A suggestion is offered only when the corrected line parses, or
+% fails only on another unknown word (offered next): 'wave the gripper'
+% is not offered as 'have the gripper'.
+parses_but_for_typos_(Parse, Line, LC0) :-
+    (   catch(call(Parse, Line, LC0, _, _), E, true)
+    ->  (   var(E)
+        ->  true
+        ;   E = error(syntax_error(unknown_word(_, _, _)), _)
+        )
+    ;   fail
+    ).
+
+% corrected_line_(+Line, +Word, +Col, +Suggestion, -Line1): Word at
+% column Col of Line replaced by Suggestion.
+corrected_line_(Line, W0, Col, Sugg, Line1) :-
+    atom_length(W0, Len),
+    sub_string(Line, Col, Len, _, Typed),
+    string_lower(Typed, TL),
+    atom_string(W0, WS),
+    string_lower(WS, TL),
+    sub_string(Line, 0, Col, _, Before),
+    End is Col + Len,
+    sub_string(Line, End, _, 0, After),
+    atomics_to_string([Before, Sugg, After], Line1).
+
+offer_new_verb_(S, Line, LC0, E, Templates, LC) :-
+    session_service(S, parse, Parse),
+    (   E = error(syntax_error(unknown_word(W0, Col, _)), _),
         session_service(S, new_verb, NewVerb),
         NewVerb \== none,
         atom_string(W, W0),
@@ -822,3 +1135,20 @@ prolog:message(error(tskmstr(no_picture), _)) -->
     [ 'Pictures of the cell are not available in this session' ].
 prolog:message(error(tskmstr(no_meaning(Line)), _)) -->
     [ 'No command could be understood in "~s"'-[Line] ].
+prolog:message(error(tskmstr(manner_conflict(Ws)), _)) -->
+    { atomic_list_concat(Ws, '\' and \'', T) },
+    [ 'One speed a command: \'~w\' say different speeds; nothing was \c
+       sent'-[T] ].
+prolog:message(error(tskmstr(manner_unsupported(W)), _)) -->
+    [ '\'~w\' has no meaning for this cell (only the speed can be \c
+       set: slowly, carefully, gently, quickly, at N percent, at N mm/s); \c
+       nothing was sent'-[W] ].
+prolog:message(error(tskmstr(bad_speed(T)), _)) -->
+    [ '\'~s\': a speed is 1 to 100 percent, or more than 0 mm/s; \c
+       nothing was sent'-[T] ].
+prolog:message(error(tskmstr(no_speed(W)), _)) -->
+    [ '\'~w\': the controller has no SPEED (it moves at its one speed), \c
+       so it cannot move ~w; say it without \'~w\'; nothing was sent'-
+      [W, W, W] ].
+prolog:message(error(tskmstr(question_with_command), _)) -->
+    [ 'A question cannot be joined to a command: ask it on its own line' ].
