@@ -40,8 +40,9 @@ operator-English classes of issue 13):
 Numbers are class `real` and plural nouns class `plural` (both made by
 the scanner, not listed here).  `filler` words (please, kindly, now, just)
 are dropped by the parser; `fixed` words (after, front, number, by, there,
-many) only occur inside fixed phrases the parser rewrites (after that, in
-front of, bolt number 2, up by 2 inches, how many ... are there).
+many, line) only occur inside fixed phrases the parser rewrites (after
+that, in front of, bolt number 2, up by 2 inches, how many ... are there,
+in a straight line).
 */
 
 %!  dictionary_class(?Class) is nondet.
@@ -139,7 +140,7 @@ words_(relpos, [ above, below, behind, beside, over, under, beneath ]).
 words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
 words_(fixed, [ after, front, number, by, there, many, thank, half, more,
-                 let, its, inside, quarter, anything, something ]).
+                 let, its, inside, quarter, anything, something, line ]).
 
 %!  default_dictionary(-Dict) is det.
 %

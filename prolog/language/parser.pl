@@ -252,6 +252,7 @@ final_period_(Tokens0, Len, Tokens) :-
 %     X's Y, its Y                         the Y of X, the Y of it
 %     's (otherwise)                       is (where's)
 %     inside, let go of                    in, release
+%     in a straight line                   straight (an adverb)
 %     hand, disc, deg, rad, grab           gripper, disk, degrees, radians,
 %                                          grasp
 %     N m (metre, metres, meter, meters)   N*1000 mm
@@ -296,6 +297,9 @@ has_special_([t(K, _)|Ts]) :-
 likely_(goal(to), article(the), NNK) :-
     !,
     NNK = adverb(_).
+likely_(locative(in), article(a), NNK) :-
+    !,
+    NNK = adverb(straight).
 likely_(noun(W), real(_), NNK) :-
     !,
     (   synonym_(noun(W), _)
@@ -372,6 +376,7 @@ special_(verb(W), _) :- synonym_(verb(W), _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
+special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
 
 % A token after which a noun phrase has ended.
@@ -494,6 +499,9 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
+                           t(fixed(line), _)|Ts], _,
+         t(adverb(straight), C), Ts).
 rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
     throw(error(syntax_error(no_repeat(C)), _)).
 rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,

@@ -1050,7 +1050,8 @@ robot_current_speed(R, Percent) :-
 %   MOVEL when the controller knows it, robot_features/2), movel
 %   (`MOVEL n` and n waypoint lines, at most 100 a command: the arm
 %   does not stop at the waypoints) or moveto (one MOVETO each, for a
-%   controller of the thesis).
+%   controller of the thesis); port(Port): each request reports to
+%   Port as robot_request/4's option does.
 %   @error tskmstr(out_of_joint_range(J, Deg, Lo, Hi)) nothing is sent
 %   @error tskmstr(robot_stopped(Request, State)) after robot_stop/1
 robot_send_path(R, JointsList, G, Options) :-
@@ -1072,11 +1073,15 @@ robot_send_path(R, JointsList, G, Options) :-
         )
     ;   How = Command
     ),
+    (   option(port(Port), Options)
+    ->  ROpts = [port(Port)]
+    ;   ROpts = []
+    ),
     (   How == movel
     ->  path_chunks_(Points, 100, Chunks),
-        forall(member(C, Chunks), robot_request(R, movel(C), ok))
+        forall(member(C, Chunks), robot_request(R, movel(C), ok, ROpts))
     ;   forall(member(point(U, G), Points),
-               robot_request(R, moveto(U, G), ok))
+               robot_request(R, moveto(U, G), ok, ROpts))
     ).
 
 path_chunks_([], _, []) :-

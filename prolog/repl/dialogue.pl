@@ -101,7 +101,8 @@ dialogue_event(_, outcome(_)).
 dialogue_event(D, link_event(_, sent(Request, Line))) :-
     !,
     (   request_label_(Request, Label)
-    ->  dialogue_io(D, Label, Line)
+    ->  first_line_(Line, Line1),
+        dialogue_io(D, Label, Line1)
     ;   true
     ).
 dialogue_event(D, link_event(Spec, Event)) :-
@@ -150,10 +151,20 @@ input_ready_(In) :-
 % The device I/O label of a controller line (thesis figure 5.2); MANIP
 % is the link's own business and not shown.
 request_label_(moveto(_, _), 'move command').
+request_label_(movel(Points), Label) :-
+    length(Points, N),
+    format(atom(Label), "straight line, ~d waypoints", [N]).
 request_label_(open(N), Label) :-
     format(atom(Label), "open gripper ~w", [N]).
 request_label_(close(N), Label) :-
     format(atom(Label), "close gripper ~w", [N]).
+
+% A MOVEL is shown by its first line (`MOVEL n`), the waypoints not.
+first_line_(Line, Line1) :-
+    (   sub_string(Line, B, _, _, "\n")
+    ->  sub_string(Line, 0, B, _, Line1)
+    ;   Line1 = Line
+    ).
 
 %!  dialogue_output(+Dialogue, -Stream) is det.
 %

@@ -36,6 +36,7 @@
 :- use_module('../world/world_vision').
 :- use_module('../kinematics').
 :- use_module('../links/robot_link').
+:- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
 
@@ -229,6 +230,9 @@ part_feature_(W, P, F) :-
     member(F, Fs).
 
 % The frames of an action, resolved (once per command: frames.pl's memo).
+resolve_action_(Ctx, straight(A0), straight(A), S0, S) :-
+    !,
+    resolve_action_(Ctx, A0, A, S0, S).
 resolve_action_(Ctx, A0, A, cell_state(W0, Fr0, G), cell_state(W, Fr, G)) :-
     A0 =.. [Name|Args0],
     executor_resolver(Ctx, Resolver),
@@ -246,6 +250,9 @@ resolve_arg_(Resolver, X0, X, Fr0-W0, Fr-W) :-
     ).
 
 % Teach mode: a frame on a part type that has no instance in the cell.
+abstract_action_(Ctx, straight(Action), S) :-
+    !,
+    abstract_action_(Ctx, Action, S).
 abstract_action_(pctx(_, devices(dry, _, _), _), Action,
                  cell_state(W, _, _)) :-
     Action =.. [_|Args],
@@ -255,31 +262,43 @@ abstract_action_(pctx(_, devices(dry, _, _), _), Action,
     \+ world_query(W, part(P)),
     !.
 
+:- discontiguous plan_/5.
+
 % plan_(+Action, +Ctx, +S0, -S, -Step)
 % What the motion is, for a message, is made only when one is needed
-% (what_words_/2).
-plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
+% (what_words_/2).  A motion is one checked MOVETO (its sweep checked,
+% Path `sweep`) or, for straight(Motion), a straight line (Path `line`):
+% doc/kinematics.md "Paths", issue 18.
+plan_(straight(Motion), Ctx, S0, S, Step) :-
+    !,
+    motion_plan_(Motion, line, Ctx, S0, S, Step).
+plan_(Motion, Ctx, S0, S, Step) :-
+    motion_plan_(Motion, sweep, Ctx, S0, S, Step),
+    !.
+
+motion_plan_(move_to(F, Conj, G), Path, Ctx, S0, S, Step) :-
     once(conjunction(_, Conj, Word)),
     frame_node(F, FN),
     frame_node(G, GN),
     goal_free_(S0, F, Conj, G),
     motion_(what(move_to(F, Word, G)), move(FN, Word, GN), keep,
-            target(Conj, G), Ctx, S0, S, Step).
-plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
+            target(Conj, G), Path, Ctx, S0, S, Step).
+motion_plan_(move_pose(F, Pose, Grip), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
-    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), Grip, none, Ctx,
-            S0, S, Step).
-plan_(move_by(F, V), Ctx, S0, S, Step) :-
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), Grip, none,
+            Path, Ctx, S0, S, Step).
+motion_plan_(move_by(F, V), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
-    motion_(what(move_by(F)), translate(FN, V), keep, none, Ctx, S0, S,
-            Step).
-plan_(turn(Axis, F, Deg), Ctx, S0, S, Step) :-
+    motion_(what(move_by(F)), translate(FN, V), keep, none, Path, Ctx, S0,
+            S, Step).
+motion_plan_(turn(Axis, F, Deg), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
     turn_name_(Axis, Name),
     P =.. [Name, FN, Deg],
-    motion_(what(turn(Name, F)), P, keep, none, Ctx, S0, S, Step).
-plan_(move_joints(Joints, Grip), Ctx, S0, S, Step) :-
-    motion_(what(robot), joints(Joints), Grip, none, Ctx, S0, S, Step).
+    motion_(what(turn(Name, F)), P, keep, none, Path, Ctx, S0, S, Step).
+motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
+    motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
+            Step).
 
 plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     Action =.. [Verb, F, G],
@@ -366,6 +385,18 @@ device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
     catch(robot_moveto(R, Joints, G, [port(Port), checked(true)]), E, true),
+    (   var(E)
+    ->  Result = done(S1)
+    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                           G0, G, Result)
+    ).
+device_(path(JointsList, G), Port, R, cell_state(W0, Fr, G0), S1,
+        Result) :-
+    S1 = cell_state(W1, _, _),
+    world_robot(W0, Robot),
+    world_joints(W0, Joints0),
+    last(JointsList, Joints),
+    catch(robot_send_path(R, JointsList, G, [port(Port)]), E, true),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
@@ -467,9 +498,9 @@ verdict_(refused(Reason)) :-
 
 % One motion: equation and joints solved, checked (limits, gripper,
 % geometry); the step carries the equation to report when it runs.
-motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
+motion_(What, Primitive, Grip0, Grasp, Path, pctx(_, devices(R, _, _), _),
         cell_state(W0, Fr, G0), S,
-        step([equation(Eq)], moveto(Joints, G), S)) :-
+        step([equation(Eq)], Device, S)) :-
     must_have_robot_(R),
     world_robot(W0, Robot),
     catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
@@ -484,8 +515,54 @@ motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
         gripper_range_(Robot, G)
     ),
     safe_pose_(W1, Grasp, What),
+    path_(Path, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
     task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
+
+% path_(+Path, +R, +Robot, +W0, +W1, +Joints, +G, +Target, +What,
+%       -Device): the way from the arm's joints in W0 to Joints, every
+% waypoint (line) or sample of the sweep (sweep) checked by the geometry
+% of safety.pl as the target is (the target's options: grasp or insert).
+% A line is sent as a path (MOVEL, or MOVETOs to a controller without
+% it); a sweep as one MOVETO.  Teach mode (`dry`) checks nothing here.
+path_(_, dry, _, _, _, Joints, G, _, _, moveto(Joints, G)) :-
+    !.
+path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
+    world_joints(W0, Joints0),
+    path_options_(W0, Target, Options),
+    world_location(W0, node(gripper, gripper), _),
+    catch(path_plan_(Path, Robot, Joints0, Joints, Options, Device0),
+          error(tskmstr(path_refused(K, At, Reason)), _),
+          ( what_words_(What, Words),
+            (   Reason = check(refused(Unsafe))
+            ->  Why = path_unsafe(K, At, Unsafe)
+            ;   Why = path_refused(K, At, Reason)
+            ),
+            throw(error(tskmstr(cannot(Words, Why)), _))
+          )),
+    (   Device0 = path(Js)
+    ->  Device = path(Js, G)
+    ;   Device = moveto(Joints, G)
+    ).
+
+path_plan_(sweep, Robot, Joints0, Joints, Options, moveto) :-
+    joint_sweep(Robot, Joints0, Joints, Options, _).
+path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
+    robot_fk_tool(Robot, Joints, G1),
+    cartesian_path(Robot, Joints0, G1, Options, Waypoints),
+    maplist([waypoint(_, J, _), J]>>true, Waypoints, Js).
+
+path_options_(W0, Target, [check(path_check_(Scene))]) :-
+    current_predicate(safety:safety_scene/3),
+    !,
+    target_options_(W0, Target, Opts),
+    safety:safety_scene(W0, Opts, Scene).
+path_options_(_, _, []).
+
+%   The check closure of kinematics_path: ok, or refused(Reason) of
+%   safety.pl.
+path_check_(Scene, G, Verdict) :-
+    safety:safety_scene_pose(Scene, G, Verdict).
 
 % The geometry of the target (safety.pl): the gripper and what it
 % holds above the table and outside every other part, except the part
@@ -561,7 +638,9 @@ reverse_steps(pctx(_, devices(R, _, _), _), Done, _SNow, Steps) :-
 reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     SBefore = cell_state(W, _, G),
     world_robot(W, Robot),
-    (   Device = moveto(_, _)
+    (   (   Device = moveto(_, _)
+        ;   Device = path(_, _)
+        )
     ->  world_joints(W, J),
         robot_check_joints(Robot, J),
         gripper_range_(Robot, G),
@@ -582,6 +661,13 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
 prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
     [ 'Cannot ~s: '-[What] ],
     '$messages':translate_message(error(tskmstr(Why), _)).
+prolog:message(error(tskmstr(path_unsafe(K, at(I, S), Reason)), _)) -->
+    { Pc is round(S * 100),
+      path_words_(K, Words)
+    },
+    [ '~w '-[Words] ],
+    safety:safety_message(Reason),
+    [ ' at ~d% of the way (waypoint ~d)'-[Pc, I] ].
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
@@ -596,3 +682,6 @@ prolog:message(error(tskmstr(robot_state_unknown(E)), _)) -->
     [ 'The robot did not answer after a motion command; where it is \c
        is not known.  The cause: ' ],
     '$messages':translate_message(E).
+
+path_words_(line, 'on the straight line').
+path_words_(sweep, 'on the joint-interpolated way').

@@ -46,6 +46,9 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
     find(Frame)
     assign(Label, xyzrpy(...))          Label an atom
     turn(Axis, Frame, Degrees)          Axis z (roll) | y (pitch) | x (yaw)
+    straight(Motion)                    one of the four motions above, the
+                                        gripper on a straight line (the
+                                        adverb straight; issue 18)
     gripper(open|close, Units)          Units an integer or `full`
 */
 
@@ -77,8 +80,19 @@ primitive_action(T, Action) :-
     atom(Verb),
     primitive_verb(Verb),
     plan_lists_(Plan, Srcs, Paths, Goals),
-    action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action),
-    !.
+    action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action0),
+    !,
+    straight_(Advs, Action0, Action).
+
+% 'straight' (and 'in a straight line', which the parser rewrites to it)
+% asks for a straight-line motion of the gripper (issue 18).
+straight_(Advs, Action0, Action) :-
+    (   memberchk(straight, Advs),
+        Action0 =.. [Name|_],
+        memberchk(Name, [move_to, move_pose, move_by, turn])
+    ->  Action = straight(Action0)
+    ;   Action = Action0
+    ).
 
 plan_lists_(tskpln(S0, P0, G0), S, P, G) :-
     nil_list_(S0, S),
