@@ -14,7 +14,8 @@
             cell_open/5,               % +Dialogue, +Options, -Services,
                                        % -State, -Handles
             cell_close/1,              % +Handles
-            describe_world/2           % +Dialogue, +World
+            describe_world/2,          % +Dialogue, +World
+            cell_live_pose/1           % -Pose
           ]).
 :- use_module(library(error)).
 :- use_module(library(option)).
@@ -56,7 +57,8 @@ vision link or `none`; and the folder of the simulated camera frames or
 %   vision(Spec) (`none`: no station); also time_scale(S) for the
 %   simulated arm (default 0.1), sim(Options) passed on to the
 %   simulator, robot_link(Options) passed on to robot_link_open/4
-%   (deadlines, retries), and parse(Parser) to replace the language
+%   (deadlines, retries), live(true) for the controller's joint stream
+%   (cell_live_pose/1), and parse(Parser) to replace the language
 %   (repl/parse_service.pl) by another parse service (session.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
@@ -120,13 +122,61 @@ open_devices_(D, Options, CellFile, Robot, Handles) :-
               ( stop_sim_(none, Frames), throw(E0) )),
         sim_robot_spec(Sim, RSpec)
     ),
-    option(robot_link(LinkOpts), Options, []),
+    option(robot_link(LinkOpts0), Options, []),
+    live_options_(Options, Robot, LinkOpts0, LinkOpts),
     catch(robot_link_open(RSpec, Robot, R, LinkOpts), E,
           ( stop_sim_(Sim, Frames), throw(E) )),
     dialogue_note(D, "robot controller on ~w", [RSpec]),
     catch(open_vision_(D, Options, Sim, V), E2,
           ( robot_link_close(R), stop_sim_(Sim, Frames), throw(E2) )),
     make_handles([sim(Sim), robot(R), vision(V), frames(Frames)], Handles).
+
+% live(true) (the launcher's default): the controller streams the joints
+% during a motion (`STATUS 100`: an AT line every 100 ms, about 40 bytes,
+% a third of what 9600 baud carries in that time) and the link's joint
+% hook keeps the live pose (cell_live_pose/1).  Off by default, so that
+% the traffic of the dialogue tests stays what they compare.
+live_options_(Options, Robot, LinkOpts0, LinkOpts) :-
+    (   option(live(true), Options)
+    ->  retractall(live_pose_(_)),
+        (   option(status(_), LinkOpts0)
+        ->  L1 = LinkOpts0
+        ;   L1 = [status(100)|LinkOpts0]
+        ),
+        (   option(joint_hook(_), L1)
+        ->  LinkOpts = L1
+        ;   LinkOpts = [joint_hook(composition_root:live_joints_(Robot))|L1]
+        )
+    ;   LinkOpts = LinkOpts0
+    ).
+
+:- dynamic live_pose_/1.
+
+%   The joint hook: the gripper pose of the joints the link has just
+%   seen, with a count of the updates.
+live_joints_(Robot, Joints, G, Source) :-
+    robot_fk_tool(Robot, Joints, HT),
+    get_time(Now),
+    with_mutex(composition_root_live,
+               (   retract(live_pose_(live(_, _, _, _, _, N0)))
+               ->  N is N0 + 1
+               ;   N = 1
+               )),
+    with_mutex(composition_root_live,
+               assertz(live_pose_(live(Joints, G, HT, Now, Source, N)))).
+
+%!  cell_live_pose(-Pose) is semidet.
+%
+%   The arm as the controller last reported it, from any thread, when
+%   the cell was opened with live(true): Pose is
+%   live(Joints, Gripper, GripperHT, Time, Source, N), Joints in degrees,
+%   GripperHT the gripper in the cell (mm), Source stream, stopped or
+%   state (robot_live_state/2), N the number of updates since the open.
+%   Fails before the first or without live(true).
+
+cell_live_pose(Pose) :-
+    with_mutex(composition_root_live, live_pose_(Pose0)),
+    Pose = Pose0.
 
 % The simulator starts the vision station on its camera frames
 % (sim_cell.pl's station(true)) unless a station is given or refused,

@@ -20,6 +20,7 @@
 :- use_module(tasks/journal).
 :- use_module(tasks/task_file).
 :- use_module(tasks/task_library).
+:- use_module(tasks/executor, [executor_interrupt/0]).
 :- use_module(library(lists)).
 
 :- initialization(main, main).
@@ -130,7 +131,7 @@ run_(Options) :-
     lifetime_on_terminate,
     at_halt(lifetime_remove_own_frames),
     lifetime_sweep_frames(_),
-    catch(cell_open(D, Options, Services, State), E, true),
+    catch(cell_open(D, [live(true)|Options], Services, State), E, true),
     (   nonvar(E)
     ->  dialogue_message(D, error, E),
         dialogue_note(D, "The cell could not be started.", []),
@@ -251,8 +252,9 @@ session_options_(Options, State, Journal, Recover,
 
 session_option_(tasks(_)).
 
+% Ctrl-C: during a motion STOP goes to the controller first (issue 18).
 interrupt_(_Signal) :-
-    throw(interrupted).
+    executor_interrupt.
 
 use_editline_ :-
     catch(use_module(library(editline)), _, true).

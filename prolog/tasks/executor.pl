@@ -24,7 +24,9 @@
             cell_state/4,              % ?State, ?World, ?Frames, ?Gripper
             world_query/2,             % +World, +Query
             executor_resolver/2,       % +Ctx, -Resolver
-            reverse_steps/4            % +Ctx, +Done, +SNow, -Steps
+            reverse_steps/4,           % +Ctx, +Done, +SNow, -Steps
+            executor_interrupt/0,
+            executor_last_stop/1       % -Stop
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -262,7 +264,7 @@ abstract_action_(pctx(_, devices(dry, _, _), _), Action,
     \+ world_query(W, part(P)),
     !.
 
-:- discontiguous plan_/5.
+:- discontiguous plan_/5, device_/6.
 
 % plan_(+Action, +Ctx, +S0, -S, -Step)
 % What the motion is, for a message, is made only when one is needed
@@ -317,7 +319,8 @@ plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     frame_words(G, GW),
     Note = note("~s ~w ~s", [FW, Words, GW]),
     S = cell_state(W, Fr, Gr).
-plan_(find(F), _, S, S, step([found(Words, HT)], none, S)) :-
+plan_(find(F), Ctx, S0, S, step([found(Words, HT)], none, S)) :-
+    find_state_(F, Ctx, S0, S),
     S = cell_state(W, _, _),
     frame_node(F, FN),
     world_location(W, FN, HT),
@@ -384,7 +387,8 @@ device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    catch(robot_moveto(R, Joints, G, [port(Port), checked(true)]), E, true),
+    motion_call_(R, robot_moveto(R, Joints, G, [port(Port), checked(true)]),
+                 E),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
@@ -396,12 +400,53 @@ device_(path(JointsList, G), Port, R, cell_state(W0, Fr, G0), S1,
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
     last(JointsList, Joints),
-    catch(robot_send_path(R, JointsList, G, [port(Port)]), E, true),
+    motion_call_(R, robot_send_path(R, JointsList, G, [port(Port)]), E),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
                            G0, G, Result)
     ).
+
+% motion_call_(+R, +Goal, -E): run the motion Goal, E unbound or what it
+% raised.  While it runs the link is the thread's `executor_motion`, so
+% that executor_interrupt/0 (Ctrl-C) sends STOP to it at once.
+motion_call_(R, Goal, E) :-
+    setup_call_cleanup(
+        b_setval(executor_motion, R),
+        catch(Goal, E, true),
+        b_setval(executor_motion, none)).
+
+%!  executor_interrupt is det.
+%
+%   What Ctrl-C does (the launcher's SIGINT handler calls it): when the
+%   thread runs a motion (a MOVETO or a path of a step), send `STOP` to
+%   the controller at once (robot_stop/1: one line, ahead of anything
+%   queued; nothing on a controller known to have no STOP), then raise
+%   `interrupted`.  The step then waits until the arm has stopped
+%   (robot_stop_settle/3) and the world model is set to where it is.
+%   The time the STOP took to send is kept for the tests and the bench
+%   (executor_last_stop/1).
+%   @throws interrupted always
+
+executor_interrupt :-
+    (   nb_current(executor_motion, R),
+        R = robot_link(_, _, _, _)
+    ->  get_time(T0),
+        catch(robot_stop(R), _, true),
+        get_time(T1),
+        nb_setval(executor_last_stop, stop(T0, T1))
+    ;   true
+    ),
+    throw(interrupted).
+
+%!  executor_last_stop(-Stop) is semidet.
+%
+%   stop(Asked, Sent): when executor_interrupt/0 last asked for a STOP
+%   and when its line had been written (get_time/1).
+
+executor_last_stop(Stop) :-
+    nb_current(executor_last_stop, Stop),
+    Stop = stop(_, _).
 device_(gripper(Verb, Units), Port, R, _, S1, Result) :-
     (   Verb == open
     ->  Request = open(Units)
@@ -600,20 +645,61 @@ target_options_(_, _, []).
 after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G, Result) :-
     (   E = error(tskmstr(out_of_joint_range(_, _, _, _)), _)
     ->  Result = failed(E)
+    ;   E == interrupted
+    ->  stopped_(R, Robot, W0, Fr, Result)
+    ;   E = error(tskmstr(robot_stopped(_, state(Units, GNow))), _)
+    ->  robot_units_joints(Robot, Units, Now),
+        world_at_joints_(W0, Robot, Now, Ws),
+        Result = partial(error(tskmstr(motion_stopped(Now)), _),
+                         cell_state(Ws, Fr, GNow))
     ;   catch(robot_manip(R, Now, GNow), _, fail)
     ->  (   joints_close_(Now, Joints), GNow =:= G
         ->  Result = partial(E, cell_state(W1, Fr, G))
         ;   joints_close_(Now, Joints0), GNow =:= G0
         ->  Result = failed(E)
-        ;   world_isolate_tool(W0, Wi),
-            robot_fk(Robot, Now, T6r),
-            robot_ht_mm(Robot, T6r, T6),
-            world_set_t6(Wi, T6, Now, Ws),
+        ;   world_at_joints_(W0, Robot, Now, Ws),
             Result = partial(E, cell_state(Ws, Fr, GNow))
         )
     ;   Result = partial(error(tskmstr(robot_state_unknown(E)), _),
                          cell_state(W0, Fr, G0))
     ).
+
+% The world model with the arm at Joints (what it holds stays held).
+world_at_joints_(W0, Robot, Joints, W) :-
+    world_isolate_tool(W0, Wi),
+    robot_fk(Robot, Joints, T6r),
+    robot_ht_mm(Robot, T6r, T6),
+    world_set_t6(Wi, T6, Joints, W).
+
+% Ctrl-C during a motion (executor_interrupt/0 sent STOP): wait for the
+% arm to stop and believe the controller.  The step is partial: the
+% command ends there, and the next one plans from where the arm is.
+stopped_(R, Robot, W0, Fr, Result) :-
+    catch(robot_stop_settle(R, Now, GNow), E2, true),
+    (   var(E2)
+    ->  world_at_joints_(W0, Robot, Now, Ws),
+        Result = partial(error(tskmstr(motion_stopped(Now)), _),
+                         cell_state(Ws, Fr, GNow))
+    ;   Result = partial(error(tskmstr(robot_state_unknown(E2)), _),
+                         cell_state(W0, Fr, _))
+    ).
+
+% find the gripper (or a frame on it) after a motion whose end the link
+% did not see: ask the controller (MANIP); when it does not answer, say
+% that the pose is not known rather than the planned one.
+find_state_(F, pctx(_, devices(R, _, _), _), S0, S) :-
+    R = robot_link(_, _, _, _),
+    frame_node(F, node(_, gripper)),
+    \+ robot_link_pose_known(R),
+    !,
+    S0 = cell_state(W0, Fr, _),
+    world_robot(W0, Robot),
+    (   catch(robot_manip(R, Now, GNow), _, fail)
+    ->  world_at_joints_(W0, Robot, Now, W),
+        S = cell_state(W, Fr, GNow)
+    ;   throw(error(tskmstr(gripper_pose_unknown), _))
+    ).
+find_state_(_, _, S, S).
 
 joints_close_(A, B) :-
     maplist([X, Y]>>(abs(X - Y) =< 0.05), A, B).
@@ -668,6 +754,14 @@ prolog:message(error(tskmstr(path_unsafe(K, at(I, S), Reason)), _)) -->
     [ '~w '-[Words] ],
     safety:safety_message(Reason),
     [ ' at ~d% of the way (waypoint ~d)'-[Pc, I] ].
+prolog:message(error(tskmstr(motion_stopped(Joints)), _)) -->
+    { maplist([J, T]>>format(atom(T), "~2f", [J]), Joints, Ts),
+      atomic_list_concat(Ts, ' ', Text)
+    },
+    [ 'The motion was stopped; the arm is at joints ~w (degrees)'-[Text] ].
+prolog:message(error(tskmstr(gripper_pose_unknown), _)) -->
+    [ 'Where the gripper is is not known: a motion was lost and the \c
+       controller does not answer (type `reconnect` when it is back)' ].
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
