@@ -101,6 +101,7 @@ cell_open(D, Options, Services, State, Handles) :-
                teach(teach:teach_unknown),
                describe(composition_root:describe_),
                shutdown(composition_root:shutdown_(Handles)),
+               reconnect(composition_root:reconnect_(Handles)),
                new_verb(NewVerb),
                primitive_verbs(Verbs)
              ]).
@@ -216,6 +217,22 @@ stop_sim_(Sim, Frames) :-
     (   Frames == none
     ->  true
     ;   catch(delete_directory_and_contents(Frames), _, true)
+    ).
+
+% `reconnect` (issue 17 section 3): the controller came back after the
+% link went down or a motion was lost: open the line again and start
+% from the controller's joints, as at the start of the session.
+reconnect_(Handles, D, State0, State) :-
+    handles_robot(Handles, R),
+    (   R == none
+    ->  dialogue_note(D, "reconnect: no robot controller", []),
+        State = State0
+    ;   robot_reconnect(R),
+        cell_state(State0, W0, Fr, _),
+        world_robot(W0, Robot),
+        world_isolate_tool(W0, Wi),
+        in_step_(D, Handles, Robot, Wi, W, G),
+        cell_state(State, W, Fr, G)
     ).
 
 % The controller is the truth about the arm: start from its joints.

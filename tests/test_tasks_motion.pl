@@ -189,4 +189,33 @@ test(controller_without_stream_or_stop_degrades) :-
     assertion(NM > 2),                      % the line as MOVETOs
     assertion(\+ memberchk(host("STOP"), Log)).
 
+test(alarm_is_reported_on_the_system_channel) :-
+    shared_cell([vision(none)], Cell),
+    sim_of(Cell, Sim),
+    sim_reset(Sim),
+    sim_fault(Sim, alarm),
+    script_session(Cell, "open the gripper.\n", Out, _),
+    assertion(has(Out, "    * Robot link ")),
+    assertion(has(Out, "controller alarm 11")),
+    assertion(\+ has(Out, "Warning: Robot link")).
+
+test(reconnect_takes_the_arm_from_the_controller) :-
+    shared_cell([vision(none)], Cell),
+    sim_of(Cell, Sim),
+    sim_reset(Sim),
+    script_session(Cell, "reconnect\nfind the gripper.\n", Out, _),
+    assertion(has(Out, "arm at the controller's joints")),
+    sim_log(Sim, Log),
+    assertion(memberchk(host("MANIP"), Log)).
+
+test(find_after_a_lost_motion_says_the_pose_is_unknown) :-
+    live_cell([sim([features([stop, status, speed, movel])])], Cell),
+    sim_of(Cell, Sim),
+    sim_fault(Sim, exit),
+    script_session(Cell, "move the robot to joints(0,-8000,0,0,0,0).\n\c
+                          find the gripper.\n", Out, _),
+    assertion(has(Out, "type `reconnect`")),
+    assertion(has(Out, "Where the gripper is is not known")),
+    assertion(\+ has(Out, "The gripper is at")).
+
 :- end_tests(tasks_motion).

@@ -106,7 +106,11 @@ dialogue_event(D, link_event(_, sent(Request, Line))) :-
     ;   true
     ).
 dialogue_event(D, link_event(Spec, Event)) :-
-    dialogue_message(D, warning, tskmstr(robot_event(Spec, Event))).
+    (   system_event_(Event)
+    ->  Kind = informational
+    ;   Kind = warning
+    ),
+    dialogue_message(D, Kind, tskmstr(robot_event(Spec, Event))).
 dialogue_event(D, vision_event(Spec, Event)) :-
     dialogue_message(D, warning, tskmstr(vision_event(Spec, Event))).
 dialogue_event(_, step(_, _)).
@@ -147,6 +151,12 @@ typed_stop_(dialogue(In, Out, batch, Pending)) :-
 input_ready_(In) :-
     catch(wait_for_input([In], Ready, 0), _, Ready = [In]),
     Ready \== [].
+
+% What the controller reports about itself is news on the system
+% channel, not a warning (issue 17 section 3): an ALARM line, and the
+% notes of a controller without the motion commands of issue 18.
+system_event_(alarm(_, _)).
+system_event_(note(_)).
 
 % The device I/O label of a controller line (thesis figure 5.2); MANIP
 % is the link's own business and not shown.

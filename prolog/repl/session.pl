@@ -95,6 +95,8 @@ or `none` (the `again` keyword).
 %
 %   Services from a list of parse(P), primitives(Pr), dry_primitives(D),
 %   describe(W), teach(T), shutdown(X), new_verb(V),
+%   reconnect(R) (call(R, Dialogue, State0, State): open the robot link
+%   again and take the arm's state from the controller),
 %   primitive_verbs(Verbs); all but parse and primitives have defaults.
 %
 %   @error existence_error(service, Name) when parse or primitives is
@@ -111,6 +113,7 @@ services(services(All), Parts) :-
     Defaults = [ describe(session:no_world_),
                  teach(session:no_teach_),
                  shutdown(session:no_shutdown_),
+                 reconnect(session:no_reconnect_),
                  dry_primitives(none),
                  new_verb(none),
                  primitive_verbs(Vs)
@@ -142,6 +145,10 @@ no_teach_(S, _, _, S) :-
     session_dialogue(S, D),
     dialogue_note(D, "Teach mode is not yet available in this version.", []).
 no_shutdown_(_).
+
+no_reconnect_(D, State, State) :-
+    dialogue_note(D, "reconnect: there is no robot controller to \c
+                      reconnect to", []).
 
 %!  session_new(+Dialogue, +Services, +Options, -Session) is det.
 %
@@ -400,6 +407,7 @@ keyword_(consult, 1).
 keyword_(end, 0).
 keyword_(exit, 0).
 keyword_(help, 0).
+keyword_(reconnect, 0).
 
 %!  session_keyword_phrase(?Words, ?Keyword) is nondet.
 %
@@ -452,6 +460,12 @@ keyword_run_(end, [], S, S, continue) :-
     session_dialogue(S, D),
     dialogue_note(D, "end: finishes a task explanation in teach mode; \c
                       there is no teach session open.", []).
+keyword_run_(reconnect, [], S0, S, continue) :-
+    session_dialogue(S0, D),
+    session_service(S0, reconnect, X),
+    session_state(S0, State0),
+    call(X, D, State0, State),
+    session_update(S0, [state(State)], S).
 keyword_run_(world, [], S, S, continue) :-
     session_dialogue(S, D),
     session_service(S, describe, W),
@@ -504,6 +518,8 @@ help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
 help_line_("  undo           undo the last command (world model and arm)").
 help_line_("  again          do the last command again (same frames)").
 help_line_("  stop           stop the robot (Ctrl-C during a motion)").
+help_line_("  reconnect      open the robot controller's line again and take \c
+            the arm's pose from it").
 help_line_("  cancel         at a question: abandon the command").
 help_line_("  end            finish a task explanation in teach mode").
 help_line_("  exit           leave TSKMSTR and shut the cell down").

@@ -114,13 +114,20 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
-primitive(pctx(Port, _, _), report, cell_state(W, _, G), _) :-
-    (   held_part_(W, Part)
-    ->  port_note(Port, "the gripper holds the ~w (opening ~w)", [Part, G])
-    ;   port_note(Port, "the gripper holds no part (opening ~w)", [G])
-    ),
-    world_location(W, node(gripper, gripper), HT),
-    port_emit(Port, found("the gripper", HT)).
+primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
+          _) :-
+    (   R = robot_link(_, _, _, _),
+        \+ robot_link_pose_known(R)
+    ->  port_note(Port, "where the gripper is is not known: the motion \c
+                         was lost", [])
+    ;   (   held_part_(W, Part)
+        ->  port_note(Port, "the gripper holds the ~w (opening ~w)",
+                      [Part, G])
+        ;   port_note(Port, "the gripper holds no part (opening ~w)", [G])
+        ),
+        world_location(W, node(gripper, gripper), HT),
+        port_emit(Port, found("the gripper", HT))
+    ).
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
@@ -574,7 +581,7 @@ path_(_, dry, _, _, _, Joints, G, _, _, moveto(Joints, G)) :-
     !.
 path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
     world_joints(W0, Joints0),
-    path_options_(W0, Target, Options),
+    path_options_(Path, W0, Target, Options),
     world_location(W0, node(gripper, gripper), _),
     catch(path_plan_(Path, Robot, Joints0, Joints, Options, Device0),
           error(tskmstr(path_refused(K, At, Reason)), _),
@@ -597,17 +604,46 @@ path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
     maplist([waypoint(_, J, _), J]>>true, Waypoints, Js).
 
-path_options_(W0, Target, [check(path_check_(Scene))]) :-
+path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze))]) :-
     current_predicate(safety:safety_scene/3),
     !,
     target_options_(W0, Target, Opts),
-    safety:safety_scene(W0, Opts, Scene).
-path_options_(_, _, []).
+    safety:safety_scene(W0, Opts, Scene),
+    world_location(W0, node(gripper, gripper), G0),
+    safety:safety_scene_pose(Scene, G0, Start),
+    graze_(Path, Graze).
+path_options_(_, _, _, []).
+
+%   How deep a held part may graze another part on the way: on the
+%   joint arc of an ordinary MOVETO a part lifted off its support dips
+%   into it by a millimetre or two before it rises (the bolts of the
+%   teach dialogue leaving the pallet); that is not refused, as long as
+%   no via point or straight depart replaces such arcs (doc/kinematics.md
+%   "Paths in the planner").  The gripper, and anything below the table,
+%   are checked strictly; a straight line is checked strictly.
+graze_(sweep, 3.0).
+graze_(line, 0.0).
 
 %   The check closure of kinematics_path: ok, or refused(Reason) of
-%   safety.pl.
-path_check_(Scene, G, Verdict) :-
-    safety:safety_scene_pose(Scene, G, Verdict).
+%   safety.pl.  Where the motion starts in an overlap (a held bolt
+%   still in its pallet slot, lifted out), the same overlap no deeper
+%   than at the start is the motion leaving it, not a collision.
+path_check_(Scene, Start, Graze, G, Verdict) :-
+    safety:safety_scene_pose(Scene, G, Verdict0),
+    (   Verdict0 = refused(R),
+        (   Start = refused(R0),
+            leaving_(R0, R)
+        ;   R = inside(part(_), _, D),
+            D =< Graze
+        )
+    ->  Verdict = ok
+    ;   Verdict = Verdict0
+    ).
+
+leaving_(inside(What, Part, D0), inside(What, Part, D)) :-
+    D =< D0 + 0.01.
+leaving_(below_table(What, D0), below_table(What, D)) :-
+    D =< D0 + 0.01.
 
 % The geometry of the target (safety.pl): the gripper and what it
 % holds above the table and outside every other part, except the part
@@ -775,7 +811,8 @@ prolog:message(error(tskmstr(unsafe(Reason)), _)) -->
 prolog:message(error(tskmstr(robot_state_unknown(E)), _)) -->
     [ 'The robot did not answer after a motion command; where it is \c
        is not known.  The cause: ' ],
-    '$messages':translate_message(E).
+    '$messages':translate_message(E),
+    [ nl, 'When the controller is back, type `reconnect`' ].
 
 path_words_(line, 'on the straight line').
 path_words_(sweep, 'on the joint-interpolated way').
