@@ -20,6 +20,7 @@
 :- use_module(tasks/journal).
 :- use_module(tasks/task_file).
 :- use_module(tasks/task_library).
+:- use_module(tasks/executor, [executor_interrupt/0]).
 :- use_module(view/view_server).
 :- use_module(view/view_input).
 :- use_module(library(lists)).
@@ -155,7 +156,7 @@ run_(Options) :-
     lifetime_on_terminate,
     at_halt(lifetime_remove_own_frames),
     lifetime_sweep_frames(_),
-    append(ViewOpts, Options, CellOptions),
+    append([live(true)|ViewOpts], Options, CellOptions),
     catch(cell_open(D, CellOptions, Services, State), E, true),
     (   View == none
     ->  true
@@ -308,8 +309,9 @@ session_options_(Options, State, Journal, Recover,
 
 session_option_(tasks(_)).
 
+% Ctrl-C: during a motion STOP goes to the controller first (issue 18).
 interrupt_(_Signal) :-
-    throw(interrupted).
+    executor_interrupt.
 
 use_editline_ :-
     catch(use_module(library(editline)), _, true).

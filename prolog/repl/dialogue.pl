@@ -101,11 +101,16 @@ dialogue_event(_, outcome(_)).
 dialogue_event(D, link_event(_, sent(Request, Line))) :-
     !,
     (   request_label_(Request, Label)
-    ->  dialogue_io(D, Label, Line)
+    ->  first_line_(Line, Line1),
+        dialogue_io(D, Label, Line1)
     ;   true
     ).
 dialogue_event(D, link_event(Spec, Event)) :-
-    dialogue_message(D, warning, tskmstr(robot_event(Spec, Event))).
+    (   system_event_(Event)
+    ->  Kind = informational
+    ;   Kind = warning
+    ),
+    dialogue_message(D, Kind, tskmstr(robot_event(Spec, Event))).
 dialogue_event(D, vision_event(Spec, Event)) :-
     dialogue_message(D, warning, tskmstr(vision_event(Spec, Event))).
 dialogue_event(_, step(_, _)).
@@ -147,13 +152,29 @@ input_ready_(In) :-
     catch(wait_for_input([In], Ready, 0), _, Ready = [In]),
     Ready \== [].
 
+% What the controller reports about itself is news on the system
+% channel, not a warning (issue 17 section 3): an ALARM line, and the
+% notes of a controller without the motion commands of issue 18.
+system_event_(alarm(_, _)).
+system_event_(note(_)).
+
 % The device I/O label of a controller line (thesis figure 5.2); MANIP
 % is the link's own business and not shown.
 request_label_(moveto(_, _), 'move command').
+request_label_(movel(Points), Label) :-
+    length(Points, N),
+    format(atom(Label), "straight line, ~d waypoints", [N]).
 request_label_(open(N), Label) :-
     format(atom(Label), "open gripper ~w", [N]).
 request_label_(close(N), Label) :-
     format(atom(Label), "close gripper ~w", [N]).
+
+% A MOVEL is shown by its first line (`MOVEL n`), the waypoints not.
+first_line_(Line, Line1) :-
+    (   sub_string(Line, B, _, _, "\n")
+    ->  sub_string(Line, 0, B, _, Line1)
+    ;   Line1 = Line
+    ).
 
 %!  dialogue_output(+Dialogue, -Stream) is det.
 %

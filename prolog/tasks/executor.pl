@@ -24,7 +24,9 @@
             cell_state/4,              % ?State, ?World, ?Frames, ?Gripper
             world_query/2,             % +World, +Query
             executor_resolver/2,       % +Ctx, -Resolver
-            reverse_steps/4            % +Ctx, +Done, +SNow, -Steps
+            reverse_steps/4,           % +Ctx, +Done, +SNow, -Steps
+            executor_interrupt/0,
+            executor_last_stop/1       % -Stop
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -36,6 +38,7 @@
 :- use_module('../world/world_vision').
 :- use_module('../kinematics').
 :- use_module('../links/robot_link').
+:- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
 
@@ -111,13 +114,20 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
-primitive(pctx(Port, _, _), report, cell_state(W, _, G), _) :-
-    (   held_part_(W, Part)
-    ->  port_note(Port, "the gripper holds the ~w (opening ~w)", [Part, G])
-    ;   port_note(Port, "the gripper holds no part (opening ~w)", [G])
-    ),
-    world_location(W, node(gripper, gripper), HT),
-    port_emit(Port, found("the gripper", HT)).
+primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
+          _) :-
+    (   R = robot_link(_, _, _, _),
+        \+ robot_link_pose_known(R)
+    ->  port_note(Port, "where the gripper is is not known: the motion \c
+                         was lost", [])
+    ;   (   held_part_(W, Part)
+        ->  port_note(Port, "the gripper holds the ~w (opening ~w)",
+                      [Part, G])
+        ;   port_note(Port, "the gripper holds no part (opening ~w)", [G])
+        ),
+        world_location(W, node(gripper, gripper), HT),
+        port_emit(Port, found("the gripper", HT))
+    ).
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
@@ -247,6 +257,9 @@ part_feature_(W, P, F) :-
     member(F, Fs).
 
 % The frames of an action, resolved (once per command: frames.pl's memo).
+resolve_action_(Ctx, straight(A0), straight(A), S0, S) :-
+    !,
+    resolve_action_(Ctx, A0, A, S0, S).
 resolve_action_(Ctx, A0, A, cell_state(W0, Fr0, G), cell_state(W, Fr, G)) :-
     A0 =.. [Name|Args0],
     executor_resolver(Ctx, Resolver),
@@ -269,6 +282,9 @@ resolve_arg_(Resolver, X0, X, Fr0-W0, Fr-W) :-
     ).
 
 % Teach mode: a frame on a part type that has no instance in the cell.
+abstract_action_(Ctx, straight(Action), S) :-
+    !,
+    abstract_action_(Ctx, Action, S).
 abstract_action_(pctx(_, devices(dry, _, _), _), Action,
                  cell_state(W, _, _)) :-
     Action =.. [_|Args],
@@ -278,17 +294,28 @@ abstract_action_(pctx(_, devices(dry, _, _), _), Action,
     \+ world_query(W, part(P)),
     !.
 
+:- discontiguous plan_/5, device_/6.
+
 % plan_(+Action, +Ctx, +S0, -S, -Step)
 % What the motion is, for a message, is made only when one is needed
-% (what_words_/2).
-plan_(move_to(F, Conj, G), Ctx, S0, S, Step) :-
+% (what_words_/2).  A motion is one checked MOVETO (its sweep checked,
+% Path `sweep`) or, for straight(Motion), a straight line (Path `line`):
+% doc/kinematics.md "Paths", issue 18.
+plan_(straight(Motion), Ctx, S0, S, Step) :-
+    !,
+    motion_plan_(Motion, line, Ctx, S0, S, Step).
+plan_(Motion, Ctx, S0, S, Step) :-
+    motion_plan_(Motion, sweep, Ctx, S0, S, Step),
+    !.
+
+motion_plan_(move_to(F, Conj, G), Path, Ctx, S0, S, Step) :-
     once(conjunction(_, Conj, Word)),
     frame_node(F, FN),
     frame_node(G, GN),
     goal_free_(S0, F, Conj, G),
     motion_(what(move_to(F, Word, G)), move(FN, Word, GN), keep,
-            target(Conj, G), Ctx, S0, S, Step).
-plan_(move_rel(F, G, v(Dx, Dy, Dz)), Ctx, S0, S, Step) :-
+            target(Conj, G), Path, Ctx, S0, S, Step).
+motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
     frame_node(F, FN),
     frame_node(G, GN),
@@ -296,23 +323,24 @@ plan_(move_rel(F, G, v(Dx, Dy, Dz)), Ctx, S0, S, Step) :-
     ht_xyzrpy(HT, xyzrpy(X0, Y0, Z0, R, P, Yw)),
     X is X0 + Dx, Y is Y0 + Dy, Z is Z0 + Dz,
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
-    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Ctx,
-            S0, S, Step).
-plan_(move_pose(F, Pose, Grip), Ctx, S0, S, Step) :-
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
+            Ctx, S0, S, Step).
+motion_plan_(move_pose(F, Pose, Grip), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
-    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), Grip, none, Ctx,
-            S0, S, Step).
-plan_(move_by(F, V), Ctx, S0, S, Step) :-
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), Grip, none,
+            Path, Ctx, S0, S, Step).
+motion_plan_(move_by(F, V), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
-    motion_(what(move_by(F)), translate(FN, V), keep, none, Ctx, S0, S,
-            Step).
-plan_(turn(Axis, F, Deg), Ctx, S0, S, Step) :-
+    motion_(what(move_by(F)), translate(FN, V), keep, none, Path, Ctx, S0,
+            S, Step).
+motion_plan_(turn(Axis, F, Deg), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
     turn_name_(Axis, Name),
     P =.. [Name, FN, Deg],
-    motion_(what(turn(Name, F)), P, keep, none, Ctx, S0, S, Step).
-plan_(move_joints(Joints, Grip), Ctx, S0, S, Step) :-
-    motion_(what(robot), joints(Joints), Grip, none, Ctx, S0, S, Step).
+    motion_(what(turn(Name, F)), P, keep, none, Path, Ctx, S0, S, Step).
+motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
+    motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
+            Step).
 
 plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     Action =.. [Verb, F, G],
@@ -331,7 +359,8 @@ plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     frame_words(G, GW),
     Note = note("~s ~w ~s", [FW, Words, GW]),
     S = cell_state(W, Fr, Gr).
-plan_(find(F), _, S, S, step([found(Words, HT)], none, S)) :-
+plan_(find(F), Ctx, S0, S, step([found(Words, HT)], none, S)) :-
+    find_state_(F, Ctx, S0, S),
     S = cell_state(W, _, _),
     frame_node(F, FN),
     world_location(W, FN, HT),
@@ -398,12 +427,66 @@ device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    catch(robot_moveto(R, Joints, G, [port(Port), checked(true)]), E, true),
+    motion_call_(R, robot_moveto(R, Joints, G, [port(Port), checked(true)]),
+                 E),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
                            G0, G, Result)
     ).
+device_(path(JointsList, G), Port, R, cell_state(W0, Fr, G0), S1,
+        Result) :-
+    S1 = cell_state(W1, _, _),
+    world_robot(W0, Robot),
+    world_joints(W0, Joints0),
+    last(JointsList, Joints),
+    motion_call_(R, robot_send_path(R, JointsList, G, [port(Port)]), E),
+    (   var(E)
+    ->  Result = done(S1)
+    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                           G0, G, Result)
+    ).
+
+% motion_call_(+R, +Goal, -E): run the motion Goal, E unbound or what it
+% raised.  While it runs the link is the thread's `executor_motion`, so
+% that executor_interrupt/0 (Ctrl-C) sends STOP to it at once.
+motion_call_(R, Goal, E) :-
+    setup_call_cleanup(
+        b_setval(executor_motion, R),
+        catch(Goal, E, true),
+        b_setval(executor_motion, none)).
+
+%!  executor_interrupt is det.
+%
+%   What Ctrl-C does (the launcher's SIGINT handler calls it): when the
+%   thread runs a motion (a MOVETO or a path of a step), send `STOP` to
+%   the controller at once (robot_stop/1: one line, ahead of anything
+%   queued; nothing on a controller known to have no STOP), then raise
+%   `interrupted`.  The step then waits until the arm has stopped
+%   (robot_stop_settle/3) and the world model is set to where it is.
+%   The time the STOP took to send is kept for the tests and the bench
+%   (executor_last_stop/1).
+%   @throws interrupted always
+
+executor_interrupt :-
+    (   nb_current(executor_motion, R),
+        R = robot_link(_, _, _, _)
+    ->  get_time(T0),
+        catch(robot_stop(R), _, true),
+        get_time(T1),
+        nb_setval(executor_last_stop, stop(T0, T1))
+    ;   true
+    ),
+    throw(interrupted).
+
+%!  executor_last_stop(-Stop) is semidet.
+%
+%   stop(Asked, Sent): when executor_interrupt/0 last asked for a STOP
+%   and when its line had been written (get_time/1).
+
+executor_last_stop(Stop) :-
+    nb_current(executor_last_stop, Stop),
+    Stop = stop(_, _).
 device_(gripper(Verb, Units), Port, R, _, S1, Result) :-
     (   Verb == open
     ->  Request = open(Units)
@@ -500,9 +583,9 @@ verdict_(refused(Reason)) :-
 
 % One motion: equation and joints solved, checked (limits, gripper,
 % geometry); the step carries the equation to report when it runs.
-motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
+motion_(What, Primitive, Grip0, Grasp, Path, pctx(_, devices(R, _, _), _),
         cell_state(W0, Fr, G0), S,
-        step([equation(Eq)], moveto(Joints, G), S)) :-
+        step([equation(Eq)], Device, S)) :-
     must_have_robot_(R),
     world_robot(W0, Robot),
     catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
@@ -517,8 +600,83 @@ motion_(What, Primitive, Grip0, Grasp, pctx(_, devices(R, _, _), _),
         gripper_range_(Robot, G)
     ),
     safe_pose_(W1, Grasp, What),
+    path_(Path, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
     task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
+
+% path_(+Path, +R, +Robot, +W0, +W1, +Joints, +G, +Target, +What,
+%       -Device): the way from the arm's joints in W0 to Joints, every
+% waypoint (line) or sample of the sweep (sweep) checked by the geometry
+% of safety.pl as the target is (the target's options: grasp or insert).
+% A line is sent as a path (MOVEL, or MOVETOs to a controller without
+% it); a sweep as one MOVETO.  Teach mode (`dry`) checks nothing here.
+path_(_, dry, _, _, _, Joints, G, _, _, moveto(Joints, G)) :-
+    !.
+path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
+    world_joints(W0, Joints0),
+    path_options_(Path, W0, Target, Options),
+    world_location(W0, node(gripper, gripper), _),
+    catch(path_plan_(Path, Robot, Joints0, Joints, Options, Device0),
+          error(tskmstr(path_refused(K, At, Reason)), _),
+          ( what_words_(What, Words),
+            (   Reason = check(refused(Unsafe))
+            ->  Why = path_unsafe(K, At, Unsafe)
+            ;   Why = path_refused(K, At, Reason)
+            ),
+            throw(error(tskmstr(cannot(Words, Why)), _))
+          )),
+    (   Device0 = path(Js)
+    ->  Device = path(Js, G)
+    ;   Device = moveto(Joints, G)
+    ).
+
+path_plan_(sweep, Robot, Joints0, Joints, Options, moveto) :-
+    joint_sweep(Robot, Joints0, Joints, Options, _).
+path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
+    robot_fk_tool(Robot, Joints, G1),
+    cartesian_path(Robot, Joints0, G1, Options, Waypoints),
+    maplist([waypoint(_, J, _), J]>>true, Waypoints, Js).
+
+path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze))]) :-
+    current_predicate(safety:safety_scene/3),
+    !,
+    target_options_(W0, Target, Opts),
+    safety:safety_scene(W0, Opts, Scene),
+    world_location(W0, node(gripper, gripper), G0),
+    safety:safety_scene_pose(Scene, G0, Start),
+    graze_(Path, Graze).
+path_options_(_, _, _, []).
+
+%   How deep a held part may graze another part on the way: on the
+%   joint arc of an ordinary MOVETO a part lifted off its support dips
+%   into it by a millimetre or two before it rises (the bolts of the
+%   teach dialogue leaving the pallet); that is not refused, as long as
+%   no via point or straight depart replaces such arcs (doc/kinematics.md
+%   "Paths in the planner").  The gripper, and anything below the table,
+%   are checked strictly; a straight line is checked strictly.
+graze_(sweep, 3.0).
+graze_(line, 0.0).
+
+%   The check closure of kinematics_path: ok, or refused(Reason) of
+%   safety.pl.  Where the motion starts in an overlap (a held bolt
+%   still in its pallet slot, lifted out), the same overlap no deeper
+%   than at the start is the motion leaving it, not a collision.
+path_check_(Scene, Start, Graze, G, Verdict) :-
+    safety:safety_scene_pose(Scene, G, Verdict0),
+    (   Verdict0 = refused(R),
+        (   Start = refused(R0),
+            leaving_(R0, R)
+        ;   R = inside(part(_), _, D),
+            D =< Graze
+        )
+    ->  Verdict = ok
+    ;   Verdict = Verdict0
+    ).
+
+leaving_(inside(What, Part, D0), inside(What, Part, D)) :-
+    D =< D0 + 0.01.
+leaving_(below_table(What, D0), below_table(What, D)) :-
+    D =< D0 + 0.01.
 
 % The geometry of the target (safety.pl): the gripper and what it
 % holds above the table and outside every other part, except the part
@@ -556,20 +714,61 @@ target_options_(_, _, []).
 after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr, G0, G, Result) :-
     (   E = error(tskmstr(out_of_joint_range(_, _, _, _)), _)
     ->  Result = failed(E)
+    ;   E == interrupted
+    ->  stopped_(R, Robot, W0, Fr, Result)
+    ;   E = error(tskmstr(robot_stopped(_, state(Units, GNow))), _)
+    ->  robot_units_joints(Robot, Units, Now),
+        world_at_joints_(W0, Robot, Now, Ws),
+        Result = partial(error(tskmstr(motion_stopped(Now)), _),
+                         cell_state(Ws, Fr, GNow))
     ;   catch(robot_manip(R, Now, GNow), _, fail)
     ->  (   joints_close_(Now, Joints), GNow =:= G
         ->  Result = partial(E, cell_state(W1, Fr, G))
         ;   joints_close_(Now, Joints0), GNow =:= G0
         ->  Result = failed(E)
-        ;   world_isolate_tool(W0, Wi),
-            robot_fk(Robot, Now, T6r),
-            robot_ht_mm(Robot, T6r, T6),
-            world_set_t6(Wi, T6, Now, Ws),
+        ;   world_at_joints_(W0, Robot, Now, Ws),
             Result = partial(E, cell_state(Ws, Fr, GNow))
         )
     ;   Result = partial(error(tskmstr(robot_state_unknown(E)), _),
                          cell_state(W0, Fr, G0))
     ).
+
+% The world model with the arm at Joints (what it holds stays held).
+world_at_joints_(W0, Robot, Joints, W) :-
+    world_isolate_tool(W0, Wi),
+    robot_fk(Robot, Joints, T6r),
+    robot_ht_mm(Robot, T6r, T6),
+    world_set_t6(Wi, T6, Joints, W).
+
+% Ctrl-C during a motion (executor_interrupt/0 sent STOP): wait for the
+% arm to stop and believe the controller.  The step is partial: the
+% command ends there, and the next one plans from where the arm is.
+stopped_(R, Robot, W0, Fr, Result) :-
+    catch(robot_stop_settle(R, Now, GNow), E2, true),
+    (   var(E2)
+    ->  world_at_joints_(W0, Robot, Now, Ws),
+        Result = partial(error(tskmstr(motion_stopped(Now)), _),
+                         cell_state(Ws, Fr, GNow))
+    ;   Result = partial(error(tskmstr(robot_state_unknown(E2)), _),
+                         cell_state(W0, Fr, _))
+    ).
+
+% find the gripper (or a frame on it) after a motion whose end the link
+% did not see: ask the controller (MANIP); when it does not answer, say
+% that the pose is not known rather than the planned one.
+find_state_(F, pctx(_, devices(R, _, _), _), S0, S) :-
+    R = robot_link(_, _, _, _),
+    frame_node(F, node(_, gripper)),
+    \+ robot_link_pose_known(R),
+    !,
+    S0 = cell_state(W0, Fr, _),
+    world_robot(W0, Robot),
+    (   catch(robot_manip(R, Now, GNow), _, fail)
+    ->  world_at_joints_(W0, Robot, Now, W),
+        S = cell_state(W, Fr, GNow)
+    ;   throw(error(tskmstr(gripper_pose_unknown), _))
+    ).
+find_state_(_, _, S, S).
 
 joints_close_(A, B) :-
     maplist([X, Y]>>(abs(X - Y) =< 0.05), A, B).
@@ -594,7 +793,9 @@ reverse_steps(pctx(_, devices(R, _, _), _), Done, _SNow, Steps) :-
 reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     SBefore = cell_state(W, _, G),
     world_robot(W, Robot),
-    (   Device = moveto(_, _)
+    (   (   Device = moveto(_, _)
+        ;   Device = path(_, _)
+        )
     ->  world_joints(W, J),
         robot_check_joints(Robot, J),
         gripper_range_(Robot, G),
@@ -615,6 +816,21 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
 prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
     [ 'Cannot ~s: '-[What] ],
     '$messages':translate_message(error(tskmstr(Why), _)).
+prolog:message(error(tskmstr(path_unsafe(K, at(I, S), Reason)), _)) -->
+    { Pc is round(S * 100),
+      path_words_(K, Words)
+    },
+    [ '~w '-[Words] ],
+    safety:safety_message(Reason),
+    [ ' at ~d% of the way (waypoint ~d)'-[Pc, I] ].
+prolog:message(error(tskmstr(motion_stopped(Joints)), _)) -->
+    { maplist([J, T]>>format(atom(T), "~2f", [J]), Joints, Ts),
+      atomic_list_concat(Ts, ' ', Text)
+    },
+    [ 'The motion was stopped; the arm is at joints ~w (degrees)'-[Text] ].
+prolog:message(error(tskmstr(gripper_pose_unknown), _)) -->
+    [ 'Where the gripper is is not known: a motion was lost and the \c
+       controller does not answer (type `reconnect` when it is back)' ].
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
@@ -628,4 +844,8 @@ prolog:message(error(tskmstr(unsafe(Reason)), _)) -->
 prolog:message(error(tskmstr(robot_state_unknown(E)), _)) -->
     [ 'The robot did not answer after a motion command; where it is \c
        is not known.  The cause: ' ],
-    '$messages':translate_message(E).
+    '$messages':translate_message(E),
+    [ nl, 'When the controller is back, type `reconnect`' ].
+
+path_words_(line, 'on the straight line').
+path_words_(sweep, 'on the joint-interpolated way').
