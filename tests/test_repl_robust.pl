@@ -99,6 +99,13 @@ file_has(F, Sub) :-
     read_file_to_string(F, T, []),
     sub_string(T, _, _, _, Sub).
 
+dir_has_lock(D) :-
+    exists_directory(D),
+    directory_files(D, Fs),
+    member(F, Fs),
+    file_name_extension(_, lock, F),
+    !.
+
 lift_teach("lift the plate.\ny\nn\nopen the gripper.\nend\nn\n").
 
 :- begin_tests(repl_robust).
@@ -220,6 +227,9 @@ test(journal_write_failure_keeps_the_session,
     tmp_file(out, O), tmp_file(saved, Saved),
     start_env(['--vision', none, '--journal', D], Env, O, In, Pid),
     assertion(wait_for(file_has(O, "arm at the controller's joints"), 600)),
+    % The journal is opened after the cell is up: fill the disk only
+    % once the session's lock is there (under load it came later).
+    assertion(wait_for(dir_has_lock(D), 600)),
     tmpfs_fill(M),
     lift_teach(Teach),
     format(In, "~slist~nsave ~w~nexit~n", [Teach, Saved]),
