@@ -79,10 +79,12 @@ world_move(World0, Primitive, move(Factors, T6, Joints), World) :-
         world_joints(World0, Current),
         world_ik(Robot, T6, Current, Joints)
     ),
-    world_isolate_tool(World0, World1),
-    world_set_t6(World1, T6, Joints, World2),
-    Effect = add_arcs(Arcs),
-    world_update_arcs(World2, [], Arcs, World).
+    Effect = add_arcs(Arcs, Isolated),
+    (   var(Isolated)
+    ->  world_isolate_tool(World0, World1)
+    ;   World1 = Isolated
+    ),
+    world_set_t6(World1, T6, Joints, Arcs, World).
 
 % IK in the robot's own length unit.
 world_ik(Robot, T6, Current, Joints) :-
@@ -94,7 +96,8 @@ world_ik(Robot, T6, Current, Joints) :-
 % located in the world, not back through the tool's own conjunction arc
 % (which gave T6 = E^ . T6 . TOOL . on . on^ . TOOL^).  A target that only
 % the tool connects to the world is located through the tool as before.
-target_steps_(World, Target, Steps) :-
+% Isolated is World with the tool isolated (world_move/4 uses it).
+target_steps_(World, Target, Steps, Isolated) :-
     world_isolate_tool(World, Isolated),
     (   catch(world_path(Isolated, node(world, world), Target, Steps0),
               error(tskmstr(no_path(_, _)), _), fail)
@@ -102,13 +105,15 @@ target_steps_(World, Target, Steps) :-
     ;   world_path(World, node(world, world), Target, Steps)
     ).
 
-% plan_(+World, +Primitive, -Factors, -T6, -Effect)
+% plan_(+World, +Primitive, -Factors, -T6, -Effect): Effect is
+% add_arcs(Arcs, Isolated), Isolated World with the tool isolated when
+% planning made it (a move to a frame of World), else unbound.
 plan_(World, Primitive, _, _, _) :-
     var(Primitive),
     !,
     instantiation_error(World).
 plan_(World, move(Frame, Conj, Target0), Factors, T6,
-      add_arcs(NewArcs)) :-
+      add_arcs(NewArcs, Isolated)) :-
     !,
     frame_(World, Frame),
     conjunction_(Conj, Label, C),
@@ -118,7 +123,11 @@ plan_(World, move(Frame, Conj, Target0), Factors, T6,
     ->  throw(error(tskmstr(target_carried(Target)), _))
     ;   true
     ),
-    target_steps_(WorldT, Target, TSteps),
+    target_steps_(WorldT, Target, TSteps, IsolatedT),
+    (   TargetArcs == []            % WorldT is World
+    ->  Isolated = IsolatedT
+    ;   true
+    ),
     steps_ht(TSteps, LocT),
     steps_ht(XSteps, X),
     world_base(World, E),
@@ -138,7 +147,7 @@ plan_(World, move(Frame, Conj, Target0), Factors, T6,
     append(TargetArcs,
            [arc(Frame, unfixed, t(Label, C), TargetFlag, Target)],
            NewArcs).
-plan_(World, translate(Frame, V), Factors, T6, add_arcs([])) :-
+plan_(World, translate(Frame, V), Factors, T6, add_arcs([], _)) :-
     !,
     frame_(World, Frame),
     (   V = v(X, Y, Z), maplist(number, [X, Y, Z])
@@ -152,7 +161,7 @@ plan_(World, translate(Frame, V), Factors, T6, add_arcs([])) :-
     ht_trans(X, Y, Z, Tr),
     ht_compose_list([Ei, Tr, E, T6old], T6),
     Factors = [inv('E'), trans(X, Y, Z), 'E', 'T6old'].
-plan_(World, Primitive, Factors, T6, add_arcs([])) :-
+plan_(World, Primitive, Factors, T6, add_arcs([], _)) :-
     rotation_(Primitive, Frame, Axis, Deg),
     !,
     frame_(World, Frame),
@@ -168,7 +177,7 @@ plan_(World, Primitive, Factors, T6, add_arcs([])) :-
     functor(Primitive, Name, _),
     Rot =.. [Name, Deg],
     append([['T6old'], XF, [Rot], XFi], Factors).
-plan_(World, joints(Joints), [position(Joints)], T6, add_arcs([])) :-
+plan_(World, joints(Joints), [position(Joints)], T6, add_arcs([], _)) :-
     !,
     must_be(list(number), Joints),
     world_robot(World, Robot),

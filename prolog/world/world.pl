@@ -41,6 +41,7 @@
             world_joints/2,         % +World, -Joints
             world_t6/2,             % +World, -T6
             world_set_t6/4,         % +World0, +T6, +Joints, -World
+            world_set_t6/5,         % +World0, +T6, +Joints, +Add, -World
             world_snapshot/2,       % +World, -Snapshot
             world_restore/3,        % +World, +Snapshot, -Restored
             steps_factors/2,        % +Steps, -Factors
@@ -400,9 +401,13 @@ world_update_arcs(World0, Remove, Add, World) :-
     must_be(list, Remove),
     must_be(list, Add),
     maplist(check_arc_, Add),
-    foldl(del_arc_, Remove, Set0, Set1),
-    foldl(put_arc_, Add, Set1, Set),
-    make_world_(Set, Meta, World).
+    (   Remove == [],
+        Add == []
+    ->  World = World0                  % the same arcs: the same index
+    ;   foldl(del_arc_, Remove, Set0, Set1),
+        foldl(put_arc_, Add, Set1, Set),
+        make_world_(Set, Meta, World)
+    ).
 
 del_arc_(Arc, S0, S) :-
     arc_key_(Arc, K),
@@ -1029,10 +1034,21 @@ world_t6(World, T6) :-
 %   @error type_error(list(number), Joints)
 
 world_set_t6(World0, T6, Joints, World) :-
+    world_set_t6(World0, T6, Joints, [], World).
+
+%!  world_set_t6(+World0, +T6, +Joints, +Add, -World) is det.
+%
+%   world_set_t6/4, then world_update_arcs(World, [], Add, ...), in one
+%   update of the arcs (the index is built once).
+%   @error As world_set_t6/4 and world_update_arcs/4.
+
+world_set_t6(World0, T6, Joints, Add, World) :-
     must_be(list(number), Joints),
+    must_be(list, Add),
     world_update_arcs(World0, [],
                       [arc(node(base, robot), fixed, t('T6', T6), fixed,
-                           node(t6, robot))],
+                           node(t6, robot))
+                      | Add],
                       World1),
     World1 = world(_, _, wmeta(Config, Vary)),
     set_joints_of_world_vary(Joints, Vary, Vary1),
