@@ -73,6 +73,56 @@ test(no_path_between_components,
                                    node(y,y))], W),
     world_location(W, node(y,y), _).
 
+% world_locations/4: one search, the very terms world_locate/4 gives
+% (same path, same product), from the world and from another frame.
+test(locations_are_those_of_locate) :-
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_world(Cell, W),
+    findall(N, world_node(W, N), Nodes),
+    forall(member(From, [node(world, world), node(gripper, gripper)]),
+           ( world_locations(W, From, Nodes, HTs),
+             maplist([N, HT]>>world_locate(W, From, N, HT), Nodes, HTs0),
+             HTs == HTs0 )).
+
+test(locations_of_no_nodes, HTs == []) :-
+    ring_(W),
+    world_locations(W, node(nowhere, x), [], HTs).
+
+test(locations_name_an_unknown_frame,
+     error(tskmstr(unknown_frame(node(hole9, plate))), _)) :-
+    ring_(W),
+    world_locations(W, node(world,world), [node(a,a), node(hole9, plate)],
+                    _).
+
+test(locations_name_the_node_without_a_path,
+     error(tskmstr(no_path(node(a,a), node(y,y))), _)) :-
+    ring_(W0),
+    tr_(0, 0, 1, T),
+    world_update_arcs(W0, [], [arc(node(x,x), fixed, t(xy, T), fixed,
+                                   node(y,y))], W),
+    world_locations(W, node(a,a), [node(c,c), node(y,y)], _).
+
+% world_set_t6/5: the arm's arc and more arcs in one update, the same
+% world as world_set_t6/4 and then world_update_arcs/4.
+test(set_t6_with_arcs_is_set_t6_then_update) :-
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_world(Cell, W0),
+    world_t6(W0, T6a),
+    tr_(0, 0, 5, Up),
+    ht_compose(T6a, Up, T6),
+    Arcs = [arc(node(gripper, gripper), unfixed, t(at, Up), unfixed,
+                node(xyzrpy(1,2,3,0,0,0), world))],
+    world_set_t6(W0, T6, [1, 2, 3, 4, 5, 6], Arcs, W),
+    world_set_t6(W0, T6, [1, 2, 3, 4, 5, 6], W1),
+    world_update_arcs(W1, [], Arcs, W2),
+    W == W2,
+    world_joints(W, [1, 2, 3, 4, 5, 6]).
+
+test(empty_update_is_the_same_world) :-
+    ring_(W0),
+    world_update_arcs(W0, [], [], W),
+    W == W0.
+
 % A beam resting on two posts: two paths of equal length from the world,
 % and a long way round through a chain; the search ends and takes the
 % fewest arcs.

@@ -129,12 +129,20 @@ safety_scene(World, Options, Scene) :-
     exclude(==(none), [Grasp, Insert], Named),
     maplist(known_part_(Parts), Named),
     gripper_volume_(Robot, Box, Palm),
-    gripper_frames_(World, Frames),
-    maplist(held_part_(World, Sides), Held, HeldParts),
+    % one search from the gripper and one from the world locate all
+    gripper_frame_nodes_(World, FrameNodes),
+    findall(node(P, P), member(P, Held), HeldNodes),
+    append(FrameNodes, HeldNodes, GNodes),
+    world_locations(World, node(gripper, gripper), GNodes, GHTs),
+    append(FrameHTs, HeldHTs, GHTs),
+    maplist(frame_origin_, FrameNodes, FrameHTs, Frames),
+    maplist(held_part_(World, Sides), Held, HeldHTs, HeldParts),
+    exclude(held_entry_(Held), Parts, Others),
+    findall(node(P, P), member(P-_, Others), ONodes),
+    world_locations(World, node(world, world), ONodes, OHTs),
+    pairs_keys_values(Located, Others, OHTs),
     findall(obstacle(P, HT, Pieces),
-            ( member(P-Type, Parts),
-              \+ memberchk(P, Held),
-              world_location(World, node(P, P), HT),
+            ( member(P-Type-HT, Located),
               part_pieces_(World, Type, Sides, Local),
               maplist(obstacle_piece_(HT), Local, Pieces)
             ),
@@ -217,19 +225,19 @@ scaled_(S, A, B) :-
 unit_mm_(m, 1000) :- !.
 unit_mm_(_, 1).
 
-% The origins of the gripper's frames (gripper and tool features), in
-% the gripper frame: they must stay above the table too.
-gripper_frames_(World, Frames) :-
-    findall(V,
-            ( world_node(World, node(F, gripper)),
-              (   F == gripper
-              ->  V = v(0.0, 0.0, 0.0)
-              ;   world_locate(World, node(gripper, gripper),
-                               node(F, gripper), HT),
-                  HT = ht(_, _, _, V)
-              )
-            ),
-            Frames).
+held_entry_(Held, P-_) :-
+    memberchk(P, Held).
+
+% The gripper's frames (gripper and tool features), whose origins in the
+% gripper frame must stay above the table too.
+gripper_frame_nodes_(World, Nodes) :-
+    findall(node(F, gripper), world_node(World, node(F, gripper)), Nodes).
+
+frame_origin_(node(F, _), HT, V) :-
+    (   F == gripper
+    ->  V = v(0.0, 0.0, 0.0)
+    ;   HT = ht(_, _, _, V)
+    ).
 
 % An obstacle's piece: the local piece and its bounding sphere's centre
 % in the world; the piece itself is placed only when something comes
@@ -239,10 +247,9 @@ obstacle_piece_(HT, Local, op(Local, C)) :-
     C0 = c(X, Y, Z),
     point_world_(HT, v(X, Y, Z), C).
 
-% A held part: its pieces in the gripper frame.
-held_part_(World, Sides, P, held(P, Pieces)) :-
+% A held part at Rel in the gripper frame: its pieces in that frame.
+held_part_(World, Sides, P, Rel, held(P, Pieces)) :-
     world_part_type(World, P, Type),
-    world_locate(World, node(gripper, gripper), node(P, P), Rel),
     part_pieces_(World, Type, Sides, Local0),
     maplist(piece_moved_(Rel), Local0, Pieces).
 

@@ -20,6 +20,7 @@
             world_meta/2,           % +World, -Meta
             world_locate/4,         % +World, +From, +To, -HT
             world_location/3,       % +World, +Node, -HT
+            world_locations/4,      % +World, +From, +Nodes, -HTs
             world_path/4,           % +World, +From, +To, -Steps
             world_node/2,           % +World, ?Node
             world_arc/2,            % +World, ?Arc
@@ -509,6 +510,51 @@ marks_path_(I, Marks, ArcsT, Steps0, Steps) :-
 world_locate(World, From, To, HT) :-
     world_path(World, From, To, Steps),
     steps_ht(Steps, HT).
+
+%!  world_locations(+World, +From, +Nodes, -HTs) is det.
+%
+%   HTs are the locations of Nodes in the coordinates of From, each
+%   what world_locate/4 gives (the same path, the same product), found
+%   with one search from From for all of them ([] for no nodes, From
+%   not looked at).
+%
+%   @error tskmstr(unknown_frame(Node)), tskmstr(no_path(From, Node))
+%          for the first node of Nodes that has none.
+
+world_locations(World, _, [], []) :-
+    !,
+    must_be_world_(World).
+world_locations(World, From, Nodes, HTs) :-
+    must_be_world_(World),
+    must_be(list, Nodes),
+    World = world(_, index(Ids, Slots, ArcsT), _),
+    node_id_(Ids, From, S),
+    functor(Slots, _, N),
+    functor(Marks, m, N),
+    arg(S, Marks, start),
+    bfs_all_([S|Q], Q, Slots, Marks),
+    maplist(marked_location_(Ids, Marks, ArcsT, From), Nodes, HTs).
+
+% Breadth-first from the start to every node it reaches: the marks that
+% a search stopped at a node (bfs_/5) makes are made in the same order,
+% so the path to each node is the one world_path/4 finds.
+bfs_all_(Queue, Tail, Slots, Marks) :-
+    (   Queue == Tail
+    ->  true
+    ;   Queue = [I|Queue1],
+        arg(I, Slots, n(_, Adj)),
+        expand_adj_(Adj, I, 0, Marks, Tail, Tail1, _),
+        bfs_all_(Queue1, Tail1, Slots, Marks)
+    ).
+
+marked_location_(Ids, Marks, ArcsT, From, Node, HT) :-
+    node_id_(Ids, Node, T),
+    arg(T, Marks, M),
+    (   var(M)
+    ->  throw(error(tskmstr(no_path(From, Node)), _))
+    ;   marks_path_(T, Marks, ArcsT, [], Steps),
+        steps_ht(Steps, HT)
+    ).
 
 %!  world_location(+World, +Node, -HT) is det.
 %   The location of Node in world coordinates.
