@@ -118,6 +118,33 @@ test(set_t6_with_arcs_is_set_t6_then_update) :-
     W == W2,
     world_joints(W, [1, 2, 3, 4, 5, 6]).
 
+% An arc replaced in place (the arm's T6 arc) keeps the index without
+% rebuilding it: the world is the very term a full rebuild makes (that
+% of world_from_arcs/3 on the same arcs), and replacing an arc by one in
+% the other direction is a full rebuild with the adjacency turned.
+test(arc_replaced_in_place_is_a_rebuilt_world) :-
+    ring_(W0),
+    tr_(0, 7, 0, T),
+    New = arc(node(a,a), fixed, t(b2, T), unfixed, node(b,b)),
+    world_update_arcs(W0, [], [New], W),
+    findall(A, world_arc(W, A), Arcs),
+    meta_(M),
+    world_from_arcs(M, Arcs, W1),
+    W == W1,
+    world_location(W, node(b,b), HT),
+    p_(HT, v(1.0, 7.0, 0.0)).
+
+test(arc_reversed_is_a_rebuilt_world) :-
+    ring_(W0),
+    tr_(0, -2, 0, T),
+    New = arc(node(b,b), fixed, t(b2, T), fixed, node(a,a)),
+    world_update_arcs(W0, [], [New], W),
+    findall(A, world_arc(W, A), Arcs),
+    meta_(M),
+    world_from_arcs(M, Arcs, W1),
+    W == W1,
+    world_path(W, node(world,world), node(b,b), [fwd(_), bwd(_)]).
+
 test(empty_update_is_the_same_world) :-
     ring_(W0),
     world_update_arcs(W0, [], [], W),

@@ -405,10 +405,27 @@ world_update_arcs(World0, Remove, Add, World) :-
     (   Remove == [],
         Add == []
     ->  World = World0                  % the same arcs: the same index
+    ;   Remove == [],
+        maplist(replaces_in_place_(Set0), Add)
+    ->  foldl(put_arc_, Add, Set0, Set),
+        World0 = world(_, index(Ids, Slots, _), _),
+        assoc_to_values(Set, Arcs),
+        ArcsT =.. [arcs|Arcs],
+        World = world(Set, index(Ids, Slots, ArcsT), Meta)
     ;   foldl(del_arc_, Remove, Set0, Set1),
         foldl(put_arc_, Add, Set1, Set),
         make_world_(Set, Meta, World)
     ).
+
+% Arc takes the place of an arc between the same two nodes, in the same
+% direction (the arm's T6 arc when it moves): the nodes, their numbers,
+% the arcs' numbers and the adjacency stay what make_world_/3 made, only
+% the arcs' terms are new.
+replaces_in_place_(Set, Arc) :-
+    Arc = arc(N1, _, _, _, _),
+    arc_key_(Arc, K),
+    get_assoc(K, Set, arc(M1, _, _, _, _)),
+    M1 == N1.
 
 del_arc_(Arc, S0, S) :-
     arc_key_(Arc, K),
