@@ -511,6 +511,27 @@ test(robot_without_gripper_box_checks_its_frames,
     xyzrpy_ht(xyzrpy(300, 0, -5, 0, 180, 0), G),
     safety_pose(W, G, [held(none)], refused(below_table(gripper, D))).
 
+% The held parts' pieces are memoised (the part's pieces and where it
+% is in the gripper): a part held at another place in the gripper gets
+% its own pieces, the very ones a fresh computation makes, and the
+% verdicts follow the grasp.
+test(held_pieces_follow_the_grasp) :-
+    demo_disk_(W0),
+    gripper_(G),
+    steps_(W0, [move(G, to, node(grasp_point, disk))], W1),
+    nb_delete(safety_moved_pieces),
+    safety_scene(W0, [held(disk)], Sa),
+    safety_scene(W1, [held(disk)], Sb),
+    Sa \== Sb,
+    nb_delete(safety_moved_pieces),
+    safety_scene(W1, [held(disk)], Sb1),
+    Sb1 == Sb,
+    safety_scene(W0, [held(disk)], Sa1),
+    Sa1 == Sa,
+    nb_delete(safety_moved_pieces),
+    safety_scene(W0, [held(disk)], Sa2),
+    Sa2 == Sa.
+
 :- end_tests(safety_api).
 
 % ----------------------------------------------------------------------

@@ -251,7 +251,33 @@ obstacle_piece_(HT, Local, op(Local, C)) :-
 held_part_(World, Sides, P, Rel, held(P, Pieces)) :-
     world_part_type(World, P, Type),
     part_pieces_(World, Type, Sides, Local0),
-    maplist(piece_moved_(Rel), Local0, Pieces).
+    moved_pieces_(Local0, Rel, Pieces).
+
+% Memoised: the pieces Local0 moved by Rel are a pure function of the two
+% (ground) terms, and a part stays at the same Rel in the gripper from
+% its grasp to its release, so the last few are kept (a global variable,
+% per thread) rather than moved again for every check.
+moved_pieces_(Local0, Rel, Pieces) :-
+    (   nb_current(safety_moved_pieces, Memo),
+        memberchk(m(Local0, Rel, Pieces0), Memo)
+    ->  Pieces = Pieces0
+    ;   maplist(piece_moved_(Rel), Local0, Pieces),
+        (   nb_current(safety_moved_pieces, Memo0)
+        ->  true
+        ;   Memo0 = []
+        ),
+        first_n_(3, Memo0, Kept),
+        nb_setval(safety_moved_pieces, [m(Local0, Rel, Pieces)|Kept])
+    ).
+
+first_n_(N, List, First) :-
+    (   N > 0,
+        List = [X|Xs]
+    ->  First = [X|First1],
+        N1 is N - 1,
+        first_n_(N1, Xs, First1)
+    ;   First = []
+    ).
 
 %!  safety_scene_pose(+Scene, +GripperHT, -Verdict) is det.
 %

@@ -310,7 +310,12 @@ label_(u(L)) --> !, "U.", atom_(L).
 label_(position(Js)) --> !, { Term =.. [position|Js] }, term_(Term).
 label_(L) --> term_(L).
 
-atom_(A) --> { format(codes(Cs), "~w", [A]) }, Cs.
+atom_(A) -->
+    {   atom(A)                     % what ~w writes, without format/3
+    ->  atom_codes(A, Cs)
+    ;   format(codes(Cs), "~w", [A])
+    },
+    Cs.
 term_(T) --> { format(codes(Cs), "~w", [T]) }, Cs.
 
 :- multifile prolog:message//1.
