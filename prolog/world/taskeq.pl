@@ -316,7 +316,7 @@ atom_(A) -->
     ;   format(codes(Cs), "~w", [A])
     },
     Cs.
-term_(T) --> { format(codes(Cs), "~w", [T]) }, Cs.
+term_(T) --> atom_(T).
 
 :- multifile prolog:message//1.
 
