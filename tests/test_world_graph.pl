@@ -82,7 +82,12 @@ test(locations_are_those_of_locate) :-
     forall(member(From, [node(world, world), node(gripper, gripper)]),
            ( world_locations(W, From, Nodes, HTs),
              maplist([N, HT]>>world_locate(W, From, N, HT), Nodes, HTs0),
-             HTs == HTs0 )).
+             HTs == HTs0,
+             % one node at a time: the search stops once it is found
+             forall(nth1(I, Nodes, N),
+                    ( nth1(I, HTs0, HT0),
+                      world_locations(W, From, [N], [HT1]),
+                      HT1 == HT0 )) )).
 
 test(locations_of_no_nodes, HTs == []) :-
     ring_(W),
@@ -93,6 +98,14 @@ test(locations_name_an_unknown_frame,
     ring_(W),
     world_locations(W, node(world,world), [node(a,a), node(hole9, plate)],
                     _).
+
+test(locations_name_the_first_node_without_one,
+     error(tskmstr(no_path(node(a,a), node(y,y))), _)) :-
+    ring_(W0),
+    tr_(0, 0, 1, T),
+    world_update_arcs(W0, [], [arc(node(x,x), fixed, t(xy, T), fixed,
+                                   node(y,y))], W),
+    world_locations(W, node(a,a), [node(y,y), node(hole9, plate)], _).
 
 test(locations_name_the_node_without_a_path,
      error(tskmstr(no_path(node(a,a), node(y,y))), _)) :-

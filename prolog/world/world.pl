@@ -546,27 +546,72 @@ world_locations(World, From, Nodes, HTs) :-
     must_be(list, Nodes),
     World = world(_, index(Ids, Slots, ArcsT), _),
     node_id_(Ids, From, S),
+    maplist(known_id_(Ids), Nodes, Ts),
     functor(Slots, _, N),
     functor(Marks, m, N),
     arg(S, Marks, start),
-    bfs_all_([S|Q], Q, Slots, Marks),
-    maplist(marked_location_(Ids, Marks, ArcsT, From), Nodes, HTs).
+    functor(Want, w, N),
+    sort(Ts, Targets),
+    foldl(want_(S, Want), Targets, 0, Left),
+    (   Left =:= 0
+    ->  true
+    ;   bfs_all_([S|Q], Q, Slots, Marks, Want, Left)
+    ),
+    maplist(marked_location_(Marks, ArcsT, From), Nodes, Ts, HTs).
 
-% Breadth-first from the start to every node it reaches: the marks that
-% a search stopped at a node (bfs_/5) makes are made in the same order,
-% so the path to each node is the one world_path/4 finds.
-bfs_all_(Queue, Tail, Slots, Marks) :-
+% The node's number, or none (an error once the nodes before it had a
+% location, as world_locate/4 of each in turn would give).
+known_id_(Ids, Node, I) :-
+    must_be(ground, Node),
+    (   get_assoc(Node, Ids, I0)
+    ->  I = I0
+    ;   I = none
+    ).
+
+want_(S, Want, T, L0, L) :-
+    (   ( T == none ; T =:= S )
+    ->  L = L0
+    ;   arg(T, Want, w),
+        L is L0 + 1
+    ).
+
+% Breadth-first from the start until every wanted node is marked (or
+% all it reaches are): the marks that a search stopped at one node
+% (bfs_/5) makes are made in the same order, so the path to each node
+% is the one world_path/4 finds.
+bfs_all_(Queue, Tail, Slots, Marks, Want, Left) :-
     (   Queue == Tail
     ->  true
     ;   Queue = [I|Queue1],
         arg(I, Slots, n(_, Adj)),
-        expand_adj_(Adj, I, 0, Marks, Tail, Tail1, _),
-        bfs_all_(Queue1, Tail1, Slots, Marks)
+        expand_all_(Adj, I, Marks, Want, Left, Left1, Tail, Tail1),
+        (   Left1 =:= 0
+        ->  true
+        ;   bfs_all_(Queue1, Tail1, Slots, Marks, Want, Left1)
+        )
     ).
 
-marked_location_(Ids, Marks, ArcsT, From, Node, HT) :-
-    node_id_(Ids, Node, T),
-    arg(T, Marks, M),
+expand_all_([], _, _, _, Left, Left, Tail, Tail).
+expand_all_([a(J, Dir, K)|Adj], I, Marks, Want, Left0, Left, Tail,
+            Tail1) :-
+    arg(J, Marks, M),
+    (   var(M)
+    ->  M = p(I, Dir, K),
+        Tail = [J|Tail0],
+        (   arg(J, Want, W),
+            W == w
+        ->  Left1 is Left0 - 1
+        ;   Left1 = Left0
+        ),
+        expand_all_(Adj, I, Marks, Want, Left1, Left, Tail0, Tail1)
+    ;   expand_all_(Adj, I, Marks, Want, Left0, Left, Tail, Tail1)
+    ).
+
+marked_location_(Marks, ArcsT, From, Node, T, HT) :-
+    (   T == none
+    ->  throw(error(tskmstr(unknown_frame(Node)), _))
+    ;   arg(T, Marks, M)
+    ),
     (   var(M)
     ->  throw(error(tskmstr(no_path(From, Node)), _))
     ;   marks_path_(T, Marks, ArcsT, [], Steps),
