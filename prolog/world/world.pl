@@ -20,6 +20,7 @@
             world_meta/2,           % +World, -Meta
             world_locate/4,         % +World, +From, +To, -HT
             world_location/3,       % +World, +Node, -HT
+            world_locations/4,      % +World, +From, +Nodes, -HTs
             world_path/4,           % +World, +From, +To, -Steps
             world_node/2,           % +World, ?Node
             world_arc/2,            % +World, ?Arc
@@ -41,6 +42,7 @@
             world_joints/2,         % +World, -Joints
             world_t6/2,             % +World, -T6
             world_set_t6/4,         % +World0, +T6, +Joints, -World
+            world_set_t6/5,         % +World0, +T6, +Joints, +Add, -World
             world_snapshot/2,       % +World, -Snapshot
             world_restore/3,        % +World, +Snapshot, -Restored
             steps_factors/2,        % +Steps, -Factors
@@ -400,9 +402,30 @@ world_update_arcs(World0, Remove, Add, World) :-
     must_be(list, Remove),
     must_be(list, Add),
     maplist(check_arc_, Add),
-    foldl(del_arc_, Remove, Set0, Set1),
-    foldl(put_arc_, Add, Set1, Set),
-    make_world_(Set, Meta, World).
+    (   Remove == [],
+        Add == []
+    ->  World = World0                  % the same arcs: the same index
+    ;   Remove == [],
+        maplist(replaces_in_place_(Set0), Add)
+    ->  foldl(put_arc_, Add, Set0, Set),
+        World0 = world(_, index(Ids, Slots, _), _),
+        assoc_to_values(Set, Arcs),
+        ArcsT =.. [arcs|Arcs],
+        World = world(Set, index(Ids, Slots, ArcsT), Meta)
+    ;   foldl(del_arc_, Remove, Set0, Set1),
+        foldl(put_arc_, Add, Set1, Set),
+        make_world_(Set, Meta, World)
+    ).
+
+% Arc takes the place of an arc between the same two nodes, in the same
+% direction (the arm's T6 arc when it moves): the nodes, their numbers,
+% the arcs' numbers and the adjacency stay what make_world_/3 made, only
+% the arcs' terms are new.
+replaces_in_place_(Set, Arc) :-
+    Arc = arc(N1, _, _, _, _),
+    arc_key_(Arc, K),
+    get_assoc(K, Set, arc(M1, _, _, _, _)),
+    M1 == N1.
 
 del_arc_(Arc, S0, S) :-
     arc_key_(Arc, K),
@@ -504,6 +527,96 @@ marks_path_(I, Marks, ArcsT, Steps0, Steps) :-
 world_locate(World, From, To, HT) :-
     world_path(World, From, To, Steps),
     steps_ht(Steps, HT).
+
+%!  world_locations(+World, +From, +Nodes, -HTs) is det.
+%
+%   HTs are the locations of Nodes in the coordinates of From, each
+%   what world_locate/4 gives (the same path, the same product), found
+%   with one search from From for all of them ([] for no nodes, From
+%   not looked at).
+%
+%   @error tskmstr(unknown_frame(Node)), tskmstr(no_path(From, Node))
+%          for the first node of Nodes that has none.
+
+world_locations(World, _, [], []) :-
+    !,
+    must_be_world_(World).
+world_locations(World, From, Nodes, HTs) :-
+    must_be_world_(World),
+    must_be(list, Nodes),
+    World = world(_, index(Ids, Slots, ArcsT), _),
+    node_id_(Ids, From, S),
+    maplist(known_id_(Ids), Nodes, Ts),
+    functor(Slots, _, N),
+    functor(Marks, m, N),
+    arg(S, Marks, start),
+    functor(Want, w, N),
+    sort(Ts, Targets),
+    foldl(want_(S, Want), Targets, 0, Left),
+    (   Left =:= 0
+    ->  true
+    ;   bfs_all_([S|Q], Q, Slots, Marks, Want, Left)
+    ),
+    maplist(marked_location_(Marks, ArcsT, From), Nodes, Ts, HTs).
+
+% The node's number, or none (an error once the nodes before it had a
+% location, as world_locate/4 of each in turn would give).
+known_id_(Ids, Node, I) :-
+    must_be(ground, Node),
+    (   get_assoc(Node, Ids, I0)
+    ->  I = I0
+    ;   I = none
+    ).
+
+want_(S, Want, T, L0, L) :-
+    (   ( T == none ; T =:= S )
+    ->  L = L0
+    ;   arg(T, Want, w),
+        L is L0 + 1
+    ).
+
+% Breadth-first from the start until every wanted node is marked (or
+% all it reaches are): the marks that a search stopped at one node
+% (bfs_/5) makes are made in the same order, so the path to each node
+% is the one world_path/4 finds.
+bfs_all_(Queue, Tail, Slots, Marks, Want, Left) :-
+    (   Queue == Tail
+    ->  true
+    ;   Queue = [I|Queue1],
+        arg(I, Slots, n(_, Adj)),
+        expand_all_(Adj, I, Marks, Want, Left, Left1, Tail, Tail1),
+        (   Left1 =:= 0
+        ->  true
+        ;   bfs_all_(Queue1, Tail1, Slots, Marks, Want, Left1)
+        )
+    ).
+
+expand_all_([], _, _, _, Left, Left, Tail, Tail).
+expand_all_([a(J, Dir, K)|Adj], I, Marks, Want, Left0, Left, Tail,
+            Tail1) :-
+    arg(J, Marks, M),
+    (   var(M)
+    ->  M = p(I, Dir, K),
+        Tail = [J|Tail0],
+        (   arg(J, Want, W),
+            W == w
+        ->  Left1 is Left0 - 1
+        ;   Left1 = Left0
+        ),
+        expand_all_(Adj, I, Marks, Want, Left1, Left, Tail0, Tail1)
+    ;   expand_all_(Adj, I, Marks, Want, Left0, Left, Tail, Tail1)
+    ).
+
+marked_location_(Marks, ArcsT, From, Node, T, HT) :-
+    (   T == none
+    ->  throw(error(tskmstr(unknown_frame(Node)), _))
+    ;   arg(T, Marks, M)
+    ),
+    (   var(M)
+    ->  throw(error(tskmstr(no_path(From, Node)), _))
+    ;   marks_path_(T, Marks, ArcsT, [], Steps),
+        steps_ht(Steps, HT)
+    ).
 
 %!  world_location(+World, +Node, -HT) is det.
 %   The location of Node in world coordinates.
@@ -1029,10 +1142,21 @@ world_t6(World, T6) :-
 %   @error type_error(list(number), Joints)
 
 world_set_t6(World0, T6, Joints, World) :-
+    world_set_t6(World0, T6, Joints, [], World).
+
+%!  world_set_t6(+World0, +T6, +Joints, +Add, -World) is det.
+%
+%   world_set_t6/4, then world_update_arcs(World, [], Add, ...), in one
+%   update of the arcs (the index is built once).
+%   @error As world_set_t6/4 and world_update_arcs/4.
+
+world_set_t6(World0, T6, Joints, Add, World) :-
     must_be(list(number), Joints),
+    must_be(list, Add),
     world_update_arcs(World0, [],
                       [arc(node(base, robot), fixed, t('T6', T6), fixed,
-                           node(t6, robot))],
+                           node(t6, robot))
+                      | Add],
                       World1),
     World1 = world(_, _, wmeta(Config, Vary)),
     set_joints_of_world_vary(Joints, Vary, Vary1),
