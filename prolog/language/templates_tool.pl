@@ -16,13 +16,17 @@
 :- use_module(library(readutil)).
 :- use_module(parser).
 :- use_module(semantics).
+:- use_module('../repl/input_guard').
 
 /** <module> The templates tool
 
 Reads one sentence per line; for each, writes its templates to Out one per
 line, each a Prolog term written with writeq/1 and a full stop (so the
 output can be read back with read/1), or writes the error to Err as
-`Line N: <message>` and goes on.  Blank lines are skipped.  Pronouns refer
+`Line N: <message>` and goes on.  Blank lines are skipped.  Each line
+passes the session's input guard (prolog/repl/input_guard.pl) first: a
+line with a NUL or another control character, or too long, is refused
+whole (read_line_to_string/2 used to end a line at a NUL).  Pronouns refer
 back across lines, as in a session: the referents of one command are the
 context of the next (a line that fails leaves the context as it was).
 */
@@ -41,25 +45,36 @@ templates_tool(In, Out, Err, Options, Errors) :-
     lines_(In, Out, Err, Options, 1, [], 0, Errors).
 
 lines_(In, Out, Err, Options, N, C0, E0, E) :-
-    read_line_to_string(In, Line),
-    (   Line == end_of_file
+    read_line_to_codes(In, Codes),
+    (   Codes == end_of_file
     ->  E = E0
-    ;   split_string(Line, "", " \t\r", [""])
-    ->  N1 is N+1,
-        lines_(In, Out, Err, Options, N1, C0, E0, E)
+    ;   input_guard_check(Codes, Guarded),
+        line_(Guarded, Codes, Out, Err, Options, N, C0, C, E0, E1),
+        N1 is N+1,
+        lines_(In, Out, Err, Options, N1, C, E1, E)
+    ).
+
+% line_(+Guarded, +Codes, +Out, +Err, +Options, +N, +C0, -C, +E0, -E)
+line_(refused(Reason), Codes, _, Err, _, N, C, C, E0, E) :-
+    input_guard_shown(Codes, Shown),
+    message_text(tskmstr(input_refused(Reason, Shown)), Text),
+    format(Err, "Line ~d: ~s~n", [N, Text]),
+    E is E0+1.
+line_(ok(Line), _, Out, Err, Options, N, C0, C, E0, E) :-
+    (   split_string(Line, "", " \t\r", [""])
+    ->  C = C0,
+        E = E0
     ;   catch(line_templates_(Line, Options, C0, Ts, C1), Ex, true),
         (   var(Ex)
         ->  write_templates(Out, Ts),
             C = C1,
-            E1 = E0
+            E = E0
         ;   message_text(Ex, Text),
             format(Err, "Line ~d: ~s~n", [N, Text]),
             C = C0,
-            E1 is E0+1
+            E is E0+1
         ),
-        flush_output(Out),
-        N1 is N+1,
-        lines_(In, Out, Err, Options, N1, C, E1, E)
+        flush_output(Out)
     ).
 
 line_templates_(Line, Options, C0, Ts, C) :-

@@ -14,6 +14,7 @@
 :- module(input_guard,
           [ input_guard_check/2,       % +Codes, -Result
             input_guard_shown/2,       % +Codes, -Shown
+            input_guard_text/2,        % +Text, -Shown
             input_guard_escape/2,      % +Code, -Text
             input_guard_max_line/1,    % -Chars
             input_guard_max_word/1     % -Chars
@@ -118,6 +119,30 @@ input_guard_shown(Codes, Shown) :-
         format(string(Shown), "~s... (~D characters)", [H, Len])
     ;   escaped_(Codes, Shown)
     ).
+
+%!  input_guard_text(+Text, -Shown) is det.
+%
+%   Text (a file's contents, for `list FILE`) as it may be shown on the
+%   terminal: its lines and tabs kept (a CR before a line end dropped),
+%   every other control character escaped as input_guard_escape/2 does,
+%   so that no raw control byte or escape sequence reaches the terminal.
+
+input_guard_text(Text, Shown) :-
+    must_be(text, Text),
+    string_codes(Text, Codes),
+    text_escape_(Codes, Parts),
+    atomics_to_string(Parts, Shown).
+
+text_escape_([], []).
+text_escape_([0'\r, 0'\n|Cs], ["\n"|Ts]) :-
+    !,
+    text_escape_(Cs, Ts).
+text_escape_([C|Cs], [T|Ts]) :-
+    (   memberchk(C, [0'\n, 0'\t])
+    ->  string_codes(T, [C])
+    ;   input_guard_escape(C, T)
+    ),
+    text_escape_(Cs, Ts).
 
 escaped_(Codes, S) :-
     foldl_escape_(Codes, Parts),

@@ -46,6 +46,7 @@
 :- use_module('../tasks/task_file').
 :- use_module('../tasks/frames', [template_words/2]).
 :- use_module(recovery).
+:- use_module(input_guard, [input_guard_text/2]).
 
 /** <module> The session: keywords, English commands, outcomes
 
@@ -522,7 +523,8 @@ file_argument_(D, [], Question, File) :-
 
 list_file_(D, File0) :-
     atom_string(File, File0),
-    read_file_to_string(File, Text, []),
+    read_file_to_string(File, Text0, []),
+    input_guard_text(Text0, Text),          % no raw control bytes shown
     dialogue_say_text(D, Text).
 
 consult_file_(File, S0, S) :-

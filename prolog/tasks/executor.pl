@@ -135,6 +135,7 @@ primitive(Ctx, resolve, T0, T, S0, S) :-
     keeping_sightings_(resolve_template(Resolver, T0, T, Fr0, Fr, W0-W), S0),
     S = cell_state(W, Fr, G).
 primitive(Ctx, plan, Action0, S0, S, Step) :-
+    within_extent_(Action0, S0),
     keeping_sightings_(resolve_action_(Ctx, Action0, Action, S0, S1), S0),
     (   abstract_action_(Ctx, Action, S1)
     ->  S = S1,
@@ -577,11 +578,70 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     ;   Step = step([], none, SBefore)
     ).
 
+% within_extent_(+Action, +State): the distances of a motion are within
+% the cell's extent, checked before anything else (frames, IK, device
+% I/O), in teach mode too.  The extent is twice the arm's reach: no two
+% points the arm reaches are farther apart, and none is farther from
+% its base (a moved frame is carried by the gripper, so it moves as far
+% as the gripper does).  Issue 17: `move the gripper 99999 mm up` went
+% to the IK.
+within_extent_(Action, cell_state(W, _, _)) :-
+    (   extent_distance_(Action, What, D),
+        world_robot(W, Robot),
+        Robot \== none,
+        arm_reach(Robot, Base, Reach)
+    ->  Extent is 2 * Reach,
+        distance_from_(What, Base, D, Dist),
+        (   Dist =< Extent
+        ->  true
+        ;   throw(error(tskmstr(beyond_extent(What, Dist, Extent)), _))
+        )
+    ;   true
+    ).
+
+extent_distance_(move_by(_, V), move_by(V), V).
+extent_distance_(move_pose(_, xyzrpy(X, Y, Z, _, _, _), _),
+                 pose(X, Y, Z), v(X, Y, Z)).
+
+distance_from_(move_by(_), _, v(X, Y, Z), D) :-
+    D is sqrt(X*X + Y*Y + Z*Z).
+distance_from_(pose(_, _, _), v(Bx, By, Bz), v(X, Y, Z), D) :-
+    D is sqrt((X-Bx)**2 + (Y-By)**2 + (Z-Bz)**2).
+
+%!  arm_reach(+Robot, -Base, -Reach) is det.
+%
+%   Base the robot base's origin in the world (v(X, Y, Z), mm) and Reach
+%   (mm) the farthest the tool frame can be from it: the sum of the
+%   link lengths of the DH table (each |d| + |a|) and the tool's offset.
+
+arm_reach(Robot, v(Bx, By, Bz), Reach) :-
+    robot_property(Robot, dh(DH)),
+    robot_property(Robot, base(ht(_, _, _, v(Bx, By, Bz)))),
+    robot_property(Robot, tool(ht(_, _, _, v(Tx, Ty, Tz)))),
+    foldl([dh(_, _, D, A, _), R0, R1]>>(R1 is R0 + abs(D) + abs(A)),
+          DH, 0, Links),
+    Reach is Links + sqrt(Tx*Tx + Ty*Ty + Tz*Tz).
+
 :- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(beyond_extent(What, Dist, Extent)), _)) -->
+    { extent_how_(What, How) },
+    extent_what_(What),
+    [ ' is ~1f mm ~w, beyond the cell\'s extent (~0f mm: twice the \c
+       arm\'s reach); nothing was sent'-[Dist, How, Extent] ].
 
 prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
     [ 'Cannot ~s: '-[What] ],
     '$messages':translate_message(error(tskmstr(Why), _)).
+extent_what_(move_by(v(X, Y, Z))) -->
+    [ 'A move by (~1f, ~1f, ~1f) mm'-[X, Y, Z] ].
+extent_what_(pose(X, Y, Z)) -->
+    { Xi is X / 25.4, Yi is Y / 25.4, Zi is Z / 25.4 },
+    [ 'The position x ~2f y ~2f z ~2f in'-[Xi, Yi, Zi] ].
+
+extent_how_(move_by(_), long).
+extent_how_(pose(_, _, _), 'from the robot\'s base').
+
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->

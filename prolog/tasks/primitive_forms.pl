@@ -25,7 +25,8 @@
             angle_degrees/3,           % +Number, +Unit, -Degrees
             direction_vector/2,        % ?Word, ?v(X,Y,Z)
             conjunction/3,             % ?Preposition, ?Relation, ?EqWord
-            template_quantity/3        % +Frame, -Number, -Unit
+            template_quantity/3,       % +Frame, -Number, -Unit
+            max_turn_degrees/1         % -Degrees
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -140,7 +141,7 @@ action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
         gripper_frame_(F)
     ->  template_quantity(DO, N, Unit),
         (   Unit == unit
-        ->  Units is round(N)
+        ->  whole_(gripper_units, N, Units)
         ;   throw(error(tskmstr(bad_quantity(gripper_units(N, Unit))), _))
         )
     ;   none_(IO),
@@ -233,8 +234,38 @@ angle_degrees(N, radian, D) :- D is N * 180 / pi.
 
 must_angle_(N, Unit, D) :-
     (   angle_degrees(N, Unit, D)
-    ->  true
+    ->  angle_bound_(D, N-Unit)
     ;   throw(error(tskmstr(bad_quantity(angle(N, Unit))), _))
+    ).
+
+%!  max_turn_degrees(-Degrees) is det.
+%
+%   The largest angle a command may give (a roll, pitch or yaw, or an
+%   angle of an xyzrpy position): one full turn, 360 degrees.  A larger
+%   angle is refused, not reduced (issue 17: 99999999999999999999
+%   degrees used to run as a turn of -80 degrees).
+
+max_turn_degrees(360).
+
+% angle_bound_(+Degrees, +Given): Given (Number-Unit) as the user wrote
+% it, for the message.
+angle_bound_(D, Given) :-
+    max_turn_degrees(Max),
+    (   abs(D) =< Max
+    ->  true
+    ;   throw(error(tskmstr(bad_quantity(angle_too_large(Given, Max))), _))
+    ).
+
+% whole_(+What, +N, -I): N, a count of controller units, is a whole
+% number.  A fraction is refused, not rounded (doc/repl.md).
+whole_(What, N, I) :-
+    (   integer(N)
+    ->  I = N
+    ;   float(N),
+        N =:= float_integer_part(N),
+        abs(N) < 1.0e15
+    ->  I is integer(N)
+    ;   throw(error(tskmstr(bad_quantity(fraction(What, N))), _))
     ).
 
 % A goal naming a frame: gl(Prep, Noun, Adjs), or plan(Prep, Noun, Adjs)
@@ -293,11 +324,13 @@ goal_vector_(Goal, Numbers) :-
 % gripper opening.
 pose_([X, Y, Z, R, P, W], xyzrpy(Xm, Ym, Zm, R, P, W), keep) :-
     !,
+    maplist([A]>>angle_bound_(A, A-degree), [R, P, W]),
     inches_mm_([X, Y, Z], [Xm, Ym, Zm]).
 pose_([X, Y, Z, R, P, W, G], xyzrpy(Xm, Ym, Zm, R, P, W), Gi) :-
     !,
+    maplist([A]>>angle_bound_(A, A-degree), [R, P, W]),
     inches_mm_([X, Y, Z], [Xm, Ym, Zm]),
-    Gi is round(G).
+    whole_(gripper_units, G, Gi).
 pose_(Ns, _, _) :-
     length(Ns, L),
     throw(error(tskmstr(bad_quantity(pose_numbers(L))), _)).
@@ -310,14 +343,15 @@ inches_mm_(Is, Ms) :-
 joints_(Ns, move_joints(Joints, Grip)) :-
     (   length(Ns, 7)
     ->  append(J, [G], Ns),
-        Grip is round(G)
+        whole_(gripper_units, G, Grip)
     ;   length(Ns, 6)
     ->  J = Ns,
         Grip = keep
     ;   length(Ns, L),
         throw(error(tskmstr(bad_quantity(joint_numbers(L))), _))
     ),
-    maplist([H, D]>>(D is H / 100), J, Joints).
+    maplist([H, D]>>( whole_(joint_units, H, Hi),
+                      D is Hi / 100 ), J, Joints).
 
 :- multifile prolog:message//1.
 
@@ -328,6 +362,16 @@ quantity_(length(N, U)) -->
     [ '~w ~w is not a distance (use inches, cm or mm)'-[N, U] ].
 quantity_(angle(N, U)) -->
     [ '~w ~w is not an angle (use degrees or radians)'-[N, U] ].
+quantity_(angle_too_large(N-U, Max)) -->
+    { plural_(U, Us) },
+    [ '~w ~w is more than a full turn (at most ~w degrees either way); \c
+       nothing was sent'-[N, Us, Max] ].
+quantity_(fraction(gripper_units, N)) -->
+    [ '~w gripper units: the gripper takes whole units (0 to 100); \c
+       nothing was sent'-[N] ].
+quantity_(fraction(joint_units, N)) -->
+    [ '~w: a robot position gives each joint in whole hundredths of a \c
+       degree; nothing was sent'-[N] ].
 quantity_(gripper_units(N, U)) -->
     [ 'the gripper opens and closes in units, not ~w ~w'-[N, U] ].
 quantity_(pose_numbers(L)) -->
@@ -336,3 +380,7 @@ quantity_(pose_numbers(L)) -->
 quantity_(joint_numbers(L)) -->
     [ 'a robot position has six joint values (or seven with the \c
        gripper), not ~d'-[L] ].
+
+plural_(degree, degrees) :- !.
+plural_(radian, radians) :- !.
+plural_(U, U).
