@@ -91,6 +91,13 @@ test(whole_float_gripper_units_accepted) :-
     assertion(has(Out, "Ok")),
     assertion(memberchk("OPEN 40", Lines)).
 
+% A whole number written as a float, however large, is a whole number:
+% the gripper's range refuses it, not the fraction check.
+test(huge_whole_float_gripper_units_out_of_range) :-
+    sent("open the gripper 100000000000000000000.0 units.\n", Out, Lines),
+    assertion(Lines == []),
+    assertion(has(Out, "gripper value 100000000000000000000 is outside")).
+
 % Joints in hundredths of a degree: 0.5 was divided and rounded again.
 test(fractional_joint_units_refused) :-
     sent("move the robot to position(0, 0, -9000, 0, -9000, 0.5).\n", Out,

@@ -262,8 +262,8 @@ whole_(What, N, I) :-
     (   integer(N)
     ->  I = N
     ;   float(N),
-        N =:= float_integer_part(N),
-        abs(N) < 1.0e15
+        abs(N) =< 1.0e308,                  % finite
+        N =:= float_integer_part(N)
     ->  I is integer(N)
     ;   throw(error(tskmstr(bad_quantity(fraction(What, N))), _))
     ).
