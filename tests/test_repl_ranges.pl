@@ -79,6 +79,27 @@ test(small_move_by_still_runs) :-
     assertion(\+ has(Out, "extent")),
     assertion(Lines = [_, _|_]).
 
+% make fuzz-input: the conversion to mm or degrees overflowed a float
+% (evaluation_error(float_overflow), not a documented error).
+test(number_beyond_a_float_refused) :-
+    sent("move the gripper up 1.0e+308 inches.\n\c
+          pitch the gripper 1.7976931348623157e+308 radians.\n\c
+          move the gripper to xyzrpy(1.0e307, 0, 0, 0, 0, 0).\n", Out,
+         Lines),
+    assertion(Lines == []),
+    assertion(has(Out, "1.0e+308 inches is too large a number")),
+    assertion(has(Out, "1.7976931348623157e+308 radians is too large")),
+    assertion(has(Out, "1.0e+307 inches is too large")),
+    assertion(\+ has(Out, "float_overflow")).
+
+% The squares of a large move are beyond a float: refused without them.
+test(move_too_large_to_square_refused) :-
+    sent("move the gripper up 1.0e+300 inches.\n", Out, Lines),
+    assertion(Lines == []),
+    assertion(has(Out, "A move by (0.0, 0.0, 2.540e+301) mm is longer than \c
+                        the cell's extent")),
+    assertion(\+ has(Out, "float_overflow")).
+
 % It sent OPEN 11.
 test(fractional_gripper_units_refused) :-
     sent("open the gripper 10.5 units.\n", Out, Lines),

@@ -591,8 +591,12 @@ within_extent_(Action, cell_state(W, _, _)) :-
         Robot \== none,
         arm_reach(Robot, Base, Reach)
     ->  Extent is 2 * Reach,
-        distance_from_(What, Base, D, Dist),
-        (   Dist =< Extent
+        (   squares_fit_(What, Base, D)
+        ->  distance_from_(What, Base, D, Dist)
+        ;   Dist = far
+        ),
+        (   number(Dist),
+            Dist =< Extent
         ->  true
         ;   throw(error(tskmstr(beyond_extent(What, Dist, Extent)), _))
         )
@@ -602,6 +606,15 @@ within_extent_(Action, cell_state(W, _, _)) :-
 extent_distance_(move_by(_, V), move_by(V), V).
 extent_distance_(move_pose(_, xyzrpy(X, Y, Z, _, _, _), _),
                  pose(X, Y, Z), v(X, Y, Z)).
+
+% The distance is computed only when its squares fit in a float; a
+% larger coordinate is far beyond any cell.
+squares_fit_(What, v(Bx, By, Bz), v(X, Y, Z)) :-
+    (   What = move_by(_)
+    ->  Ds = [X, Y, Z]
+    ;   Ds = [X-Bx, Y-By, Z-Bz]
+    ),
+    forall(member(E, Ds), abs(E) =< 1.0e150).
 
 distance_from_(move_by(_), _, v(X, Y, Z), D) :-
     D is sqrt(X*X + Y*Y + Z*Z).
@@ -625,22 +638,37 @@ arm_reach(Robot, v(Bx, By, Bz), Reach) :-
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(beyond_extent(What, Dist, Extent)), _)) -->
-    { extent_how_(What, How) },
     extent_what_(What),
-    [ ' is ~1f mm ~w, beyond the cell\'s extent (~0f mm: twice the \c
-       arm\'s reach); nothing was sent'-[Dist, How, Extent] ].
+    (   { Dist == far }
+    ->  { extent_how_(What, far, How) },
+        [ ' is ~w the cell\'s extent'-[How] ]
+    ;   { extent_how_(What, near, How) },
+        [ ' is ~1f mm ~w, beyond the cell\'s extent'-[Dist, How] ]
+    ),
+    [ ' (~0f mm: twice the arm\'s reach); nothing was sent'-[Extent] ].
 
-prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
-    [ 'Cannot ~s: '-[What] ],
-    '$messages':translate_message(error(tskmstr(Why), _)).
 extent_what_(move_by(v(X, Y, Z))) -->
-    [ 'A move by (~1f, ~1f, ~1f) mm'-[X, Y, Z] ].
+    { maplist(shown_number_(1), [X, Y, Z], [Xs, Ys, Zs]) },
+    [ 'A move by (~s, ~s, ~s) mm'-[Xs, Ys, Zs] ].
 extent_what_(pose(X, Y, Z)) -->
-    { Xi is X / 25.4, Yi is Y / 25.4, Zi is Z / 25.4 },
-    [ 'The position x ~2f y ~2f z ~2f in'-[Xi, Yi, Zi] ].
+    { maplist([M, I]>>(I is M / 25.4), [X, Y, Z], Is),
+      maplist(shown_number_(2), Is, [Xs, Ys, Zs]) },
+    [ 'The position x ~s y ~s z ~s in'-[Xs, Ys, Zs] ].
 
-extent_how_(move_by(_), long).
-extent_how_(pose(_, _, _), 'from the robot\'s base').
+% shown_number_(+Digits, +X, -String): fixed point, or in exponent form
+% when X is too large to be read that way.
+shown_number_(Digits, X, S) :-
+    (   abs(X) < 1.0e9
+    ->  format(string(S), "~*f", [Digits, X])
+    ;   format(string(S), "~3e", [X])
+    ).
+
+% extent_how_(+What, +Far, -Words): far when the distance was not
+% computed (a coordinate alone is beyond the extent).
+extent_how_(move_by(_), near, long).
+extent_how_(pose(_, _, _), near, 'from the robot\'s base').
+extent_how_(move_by(_), far, 'longer than').
+extent_how_(pose(_, _, _), far, 'farther from the robot\'s base than').
 
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].

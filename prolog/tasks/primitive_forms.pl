@@ -217,9 +217,20 @@ number_adj_(N, N) :- number(N).
 %
 %   Fails when Unit is not a length unit.
 
-length_mm(N, inch, Mm) :- Mm is N * 25.4.
-length_mm(N, cm, Mm) :- Mm is N * 10.
-length_mm(N, mm, Mm) :- Mm is N * 1.
+length_mm(N, inch, Mm) :- scaled_(N, 25.4, inch, Mm).
+length_mm(N, cm, Mm) :- scaled_(N, 10, cm, Mm).
+length_mm(N, mm, Mm) :- scaled_(N, 1, mm, Mm).
+
+% scaled_(+N, +Factor, +Unit, -R): R is N * Factor, or, when that is
+% beyond a float (1.0e308 inches), the number is refused as too large,
+% naming it: the bounds (the cell's extent, a full turn) refuse any
+% number that does convert.
+scaled_(N, F, Unit, R) :-
+    catch(R is N * F, error(evaluation_error(E), _), true),
+    (   var(E)
+    ->  true
+    ;   throw(error(tskmstr(bad_quantity(too_large(N, Unit))), _))
+    ).
 
 must_length_(N, Unit, Mm) :-
     (   length_mm(N, Unit, Mm)
@@ -230,7 +241,7 @@ must_length_(N, Unit, Mm) :-
 %!  angle_degrees(+Number, +Unit, -Degrees) is semidet.
 
 angle_degrees(N, degree, N).
-angle_degrees(N, radian, D) :- D is N * 180 / pi.
+angle_degrees(N, radian, D) :- scaled_(N, 180 / pi, radian, D).
 
 must_angle_(N, Unit, D) :-
     (   angle_degrees(N, Unit, D)
@@ -336,7 +347,7 @@ pose_(Ns, _, _) :-
     throw(error(tskmstr(bad_quantity(pose_numbers(L))), _)).
 
 inches_mm_(Is, Ms) :-
-    maplist([I, M]>>(M is I * 25.4), Is, Ms).
+    maplist([I, M]>>scaled_(I, 25.4, inch, M), Is, Ms).
 
 % The robot's joint position in hundredths of a degree: six numbers, or
 % seven with the gripper.
@@ -366,6 +377,9 @@ quantity_(angle_too_large(N-U, Max)) -->
     { plural_(U, Us) },
     [ '~w ~w is more than a full turn (at most ~w degrees either way); \c
        nothing was sent'-[N, Us, Max] ].
+quantity_(too_large(N, U)) -->
+    { plural_(U, Us) },
+    [ '~w ~w is too large a number for any cell; nothing was sent'-[N, Us] ].
 quantity_(fraction(gripper_units, N)) -->
     [ '~w gripper units: the gripper takes whole units (0 to 100); \c
        nothing was sent'-[N] ].
@@ -383,4 +397,5 @@ quantity_(joint_numbers(L)) -->
 
 plural_(degree, degrees) :- !.
 plural_(radian, radians) :- !.
+plural_(inch, inches) :- !.
 plural_(U, U).
