@@ -92,6 +92,13 @@ test(number_beyond_a_float_refused) :-
     assertion(has(Out, "1.0e+307 inches is too large")),
     assertion(\+ has(Out, "float_overflow")).
 
+% The parser's metres (N*1000 mm) overflowed a float too.
+test(metres_beyond_a_float_refused) :-
+    sent("move the gripper up 1.0e308 m.\n", Out, Lines),
+    assertion(Lines == []),
+    assertion(has(Out, "1.0e+308 metres is too large a number")),
+    assertion(\+ has(Out, "float_overflow")).
+
 % The squares of a large move are beyond a float: refused without them.
 test(move_too_large_to_square_refused) :-
     sent("move the gripper up 1.0e+300 inches.\n", Out, Lines),

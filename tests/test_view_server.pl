@@ -559,6 +559,33 @@ test(a_question_answered_from_the_page) :-
     assertion(sub_string(Out, _, _, _, "teach it as a new verb?(y/n)y")),
     assertion(sub_string(Out, _, _, _, "Syntax : ok")).
 
+% Issue 17 after the merge: the page's line was cut at its first line
+% break and the first half ran (OPEN 100); it is refused whole.
+test(page_line_with_a_line_break_refused_whole) :-
+    page_command_(['--view', '0', '--view-commands'],
+                  ["open the gripper\n 10 units."], Out),
+    assertion(\+ sub_string(Out, _, _, _, "OPEN")),
+    assertion(sub_string(Out, _, _, _, "Line refused, nothing was run: a \c
+                                        control character \\x85 at column 16")).
+
+% The typed lines with --view-commands were read with
+% read_line_to_string/2: a NUL split the line and OPEN 100 was sent.
+test(typed_nul_line_refused_with_view_commands) :-
+    tmp_file(nul, F),
+    setup_call_cleanup(open(F, write, S),
+                       format(S, "open the gripper\u0000 10 units.~n", []),
+                       close(S)),
+    launcher_(['--view', '0', '--view-commands', '--batch', F], Pid, Out,
+              In),
+    close(In),
+    read_string(Out, _, Output),
+    process_wait(Pid, _, [timeout(30)]),
+    close(Out),
+    delete_file(F),
+    assertion(\+ sub_string(Output, _, _, _, "OPEN")),
+    assertion(sub_string(Output, _, _, _, "a control character \\x00 at \c
+                                           column 16")).
+
 % Start the launcher with Args, send Lines from a websocket client,
 % then (1 s later: the lines are on their way to the session by then)
 % end the launcher's input; Output is all it wrote.

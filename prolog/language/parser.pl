@@ -455,6 +455,15 @@ start_kind_(semicolon, clause).
 start_kind_(coordconj(_), clause).
 start_kind_(seq(_), seq).
 
+% scaled_(+N, +Factor, +Unit, -R): R is N * Factor; a product beyond a
+% float (1.0e308 m) is refused naming the number (issue 17: it was an
+% evaluation_error(float_overflow)); the message is primitive_forms.pl's.
+scaled_(N, F, _Unit, R) :-
+    catch(R is N * F, error(evaluation_error(_), _), fail),
+    !.
+scaled_(N, _, Unit, _) :-
+    throw(error(tskmstr(bad_quantity(too_large(N, Unit))), _)).
+
 verb_token_(t(verb(_), _)).
 verb_token_(t(dual(_, Cs), _)) :- memberchk(verb, Cs).
 
@@ -469,7 +478,7 @@ rewrite_(real(N), C, [t(fixed(more), _)|Ts], _, t(real(N), C), Ts).
 rewrite_(real(N), C, [t(noun(U), C1)|Ts], _, t(real(MM), C),
          [t(noun(mm), C1)|Ts]) :-
     metre_(U),
-    MM is N*1000.
+    scaled_(N, 1000, metres, MM).
 rewrite_(noun(W), C, Ts, _, t(K, C), Ts) :-
     synonym_(noun(W), K).
 rewrite_(verb(W), C, Ts, _, t(K, C), Ts) :-
@@ -480,7 +489,7 @@ rewrite_(article(a), C, [t(fixed(quarter), _), t(verb(turn), C2)|Ts], _,
          t(real(90), C), [t(noun(degrees), C2)|Ts]).
 rewrite_(real(N), C, [t(verb(turn), C2)|Ts], _, t(real(D), C),
          [t(noun(degrees), C2)|Ts]) :-
-    D is N*360.
+    scaled_(N, 360, turns, D).
 rewrite_(article(the), C, [t(adjective(A), C1), Next|Ts], _,
          t(article(the), C),
          [t(adjective(A), C1), t(noun(one), C1), Next|Ts]) :-

@@ -9,6 +9,9 @@
 :- use_module(library(error)).
 :- use_module(library(readutil)).
 :- use_module(library(prolog_stream)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
 
 %!  view_input_open(+In0, +Queue, -In) is det.
 %
@@ -25,21 +28,45 @@ view_input_open(In0, Queue, In) :-
     assertz(input_queue_(In, Queue)),
     thread_create(read_lines_(In0, Queue), _, [detached(true)]).
 
+% Read as codes (issue 17): read_line_to_string/2 ends a line at a NUL,
+% and the first half ran (`open the gripper` NUL ` 10 units.` sent
+% OPEN 100).  The NUL is passed on, and the session's input guard
+% (prolog/repl/input_guard.pl) refuses the whole line.
 read_lines_(In0, Queue) :-
-    catch(read_line_to_string(In0, L), _, L = end_of_file),
-    (   L == end_of_file
+    catch(read_line_to_codes(In0, Cs), _, Cs = end_of_file),
+    (   Cs == end_of_file
     ->  thread_send_message(Queue, eof)
-    ;   thread_send_message(Queue, typed(L)),
+    ;   string_codes(L, Cs),
+        thread_send_message(Queue, typed(L)),
         read_lines_(In0, Queue)
     ).
+
+% page_line_(+Line0, -Line): a page's line is one line.  A line break at
+% its end is dropped; one inside it becomes NEL (U+0085, a C1 control),
+% so that the input guard refuses the whole line rather than the first
+% half running as a command of its own.
+page_line_(Line0, Line) :-
+    string_codes(Line0, Cs0),
+    (   append(Cs1, [0'\n], Cs0)
+    ->  true
+    ;   Cs1 = Cs0
+    ),
+    (   append(Cs2, [0'\r], Cs1)
+    ->  true
+    ;   Cs2 = Cs1
+    ),
+    maplist([C0, C]>>( memberchk(C0, [0'\n, 0'\r]) -> C = 0x85 ; C = C0 ),
+            Cs2, Cs),
+    string_codes(Line, Cs).
 
 stream_read(S, Text) :-
     (   input_queue_(S, Q)
     ->  thread_get_message(Q, M),
         (   M = typed(L)
         ->  string_concat(L, "\n", Text)
-        ;   M = page(L)
-        ->  string_concat(L, "\n", Text)
+        ;   M = page(L0)
+        ->  page_line_(L0, L),
+            string_concat(L, "\n", Text)
         ;   thread_send_message(Q, eof),   % stays at the end
             Text = ""
         )

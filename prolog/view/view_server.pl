@@ -303,8 +303,7 @@ page_message_(D, Hub, Cmds) :-
     ;   get_dict(command, D, Line0),
         string(Line0),
         Cmds \== none
-    ->  split_string(Line0, "\n\r", "", [Line|_]),
-        thread_send_message(Cmds, page(Line))
+    ->  thread_send_message(Cmds, page(Line0))  % whole: view_input.pl
     ;   true
     ).
 
