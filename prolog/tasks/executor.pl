@@ -647,6 +647,10 @@ prolog:message(error(tskmstr(beyond_extent(What, Dist, Extent)), _)) -->
     ),
     [ ' (~0f mm: twice the arm\'s reach); nothing was sent'-[Extent] ].
 
+prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
+    [ 'Cannot ~s: '-[What] ],
+    '$messages':translate_message(error(tskmstr(Why), _)).
+
 extent_what_(move_by(v(X, Y, Z))) -->
     { maplist(shown_number_(1), [X, Y, Z], [Xs, Ys, Zs]) },
     [ 'A move by (~s, ~s, ~s) mm'-[Xs, Ys, Zs] ].
