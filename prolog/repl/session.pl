@@ -52,6 +52,7 @@
 :- use_module('../language/semantics', [manner_adverb/1]).
 :- use_module('../language/templates_tool', [message_text/2]).
 :- use_module(recovery).
+:- use_module(input_guard, [input_guard_text/2]).
 
 /** <module> The session: keywords, English commands, outcomes
 
@@ -577,7 +578,8 @@ file_argument_(D, [], Question, File) :-
 
 list_file_(D, File0) :-
     atom_string(File, File0),
-    read_file_to_string(File, Text, []),
+    read_file_to_string(File, Text0, []),
+    input_guard_text(Text0, Text),          % no raw control bytes shown
     dialogue_say_text(D, Text).
 
 consult_file_(File, S0, S) :-

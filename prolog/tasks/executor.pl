@@ -148,6 +148,7 @@ primitive(Ctx, resolve, T0, T, S0, S) :-
     keeping_sightings_(resolve_template(Resolver, T0, T, Fr0, Fr, W0-W), S0),
     S = cell_state(W, Fr, G).
 primitive(Ctx, plan, Action0, S0, S, Step) :-
+    within_extent_(Action0, S0),
     keeping_sightings_(resolve_action_(Ctx, Action0, Action, S0, S1), S0),
     (   abstract_action_(Ctx, Action, S1)
     ->  S = S1,
@@ -811,7 +812,74 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     ;   Step = step([], none, SBefore)
     ).
 
+% within_extent_(+Action, +State): the distances of a motion are within
+% the cell's extent, checked before anything else (frames, IK, device
+% I/O), in teach mode too.  The extent is twice the arm's reach: no two
+% points the arm reaches are farther apart, and none is farther from
+% its base (a moved frame is carried by the gripper, so it moves as far
+% as the gripper does).  Issue 17: `move the gripper 99999 mm up` went
+% to the IK.
+within_extent_(Action, cell_state(W, _, _)) :-
+    (   extent_distance_(Action, What, D),
+        world_robot(W, Robot),
+        Robot \== none,
+        arm_reach(Robot, Base, Reach)
+    ->  Extent is 2 * Reach,
+        (   squares_fit_(What, Base, D)
+        ->  distance_from_(What, Base, D, Dist)
+        ;   Dist = far
+        ),
+        (   number(Dist),
+            Dist =< Extent
+        ->  true
+        ;   throw(error(tskmstr(beyond_extent(What, Dist, Extent)), _))
+        )
+    ;   true
+    ).
+
+extent_distance_(move_by(_, V), move_by(V), V).
+extent_distance_(move_pose(_, xyzrpy(X, Y, Z, _, _, _), _),
+                 pose(X, Y, Z), v(X, Y, Z)).
+
+% The distance is computed only when its squares fit in a float; a
+% larger coordinate is far beyond any cell.
+squares_fit_(What, v(Bx, By, Bz), v(X, Y, Z)) :-
+    (   What = move_by(_)
+    ->  Ds = [X, Y, Z]
+    ;   Ds = [X-Bx, Y-By, Z-Bz]
+    ),
+    forall(member(E, Ds), abs(E) =< 1.0e150).
+
+distance_from_(move_by(_), _, v(X, Y, Z), D) :-
+    D is sqrt(X*X + Y*Y + Z*Z).
+distance_from_(pose(_, _, _), v(Bx, By, Bz), v(X, Y, Z), D) :-
+    D is sqrt((X-Bx)**2 + (Y-By)**2 + (Z-Bz)**2).
+
+%!  arm_reach(+Robot, -Base, -Reach) is det.
+%
+%   Base the robot base's origin in the world (v(X, Y, Z), mm) and Reach
+%   (mm) the farthest the tool frame can be from it: the sum of the
+%   link lengths of the DH table (each |d| + |a|) and the tool's offset.
+
+arm_reach(Robot, v(Bx, By, Bz), Reach) :-
+    robot_property(Robot, dh(DH)),
+    robot_property(Robot, base(ht(_, _, _, v(Bx, By, Bz)))),
+    robot_property(Robot, tool(ht(_, _, _, v(Tx, Ty, Tz)))),
+    foldl([dh(_, _, D, A, _), R0, R1]>>(R1 is R0 + abs(D) + abs(A)),
+          DH, 0, Links),
+    Reach is Links + sqrt(Tx*Tx + Ty*Ty + Tz*Tz).
+
 :- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(beyond_extent(What, Dist, Extent)), _)) -->
+    extent_what_(What),
+    (   { Dist == far }
+    ->  { extent_how_(What, far, How) },
+        [ ' is ~w the cell\'s extent'-[How] ]
+    ;   { extent_how_(What, near, How) },
+        [ ' is ~1f mm ~w, beyond the cell\'s extent'-[Dist, How] ]
+    ),
+    [ ' (~0f mm: twice the arm\'s reach); nothing was sent'-[Extent] ].
 
 prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
     [ 'Cannot ~s: '-[What] ],
@@ -831,6 +899,30 @@ prolog:message(error(tskmstr(motion_stopped(Joints)), _)) -->
 prolog:message(error(tskmstr(gripper_pose_unknown), _)) -->
     [ 'Where the gripper is is not known: a motion was lost and the \c
        controller does not answer (type `reconnect` when it is back)' ].
+
+extent_what_(move_by(v(X, Y, Z))) -->
+    { maplist(shown_number_(1), [X, Y, Z], [Xs, Ys, Zs]) },
+    [ 'A move by (~s, ~s, ~s) mm'-[Xs, Ys, Zs] ].
+extent_what_(pose(X, Y, Z)) -->
+    { maplist([M, I]>>(I is M / 25.4), [X, Y, Z], Is),
+      maplist(shown_number_(2), Is, [Xs, Ys, Zs]) },
+    [ 'The position x ~s y ~s z ~s in'-[Xs, Ys, Zs] ].
+
+% shown_number_(+Digits, +X, -String): fixed point, or in exponent form
+% when X is too large to be read that way.
+shown_number_(Digits, X, S) :-
+    (   abs(X) < 1.0e9
+    ->  format(string(S), "~*f", [Digits, X])
+    ;   format(string(S), "~3e", [X])
+    ).
+
+% extent_how_(+What, +Far, -Words): far when the distance was not
+% computed (a coordinate alone is beyond the extent).
+extent_how_(move_by(_), near, long).
+extent_how_(pose(_, _, _), near, 'from the robot\'s base').
+extent_how_(move_by(_), far, 'longer than').
+extent_how_(pose(_, _, _), far, 'farther from the robot\'s base than').
+
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->

@@ -26,7 +26,8 @@
             direction_vector/2,        % ?Word, ?v(X,Y,Z)
             relative_clearance/1,      % -Mm
             conjunction/3,             % ?Preposition, ?Relation, ?EqWord
-            template_quantity/3        % +Frame, -Number, -Unit
+            template_quantity/3,       % +Frame, -Number, -Unit
+            max_turn_degrees/1         % -Degrees
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -159,7 +160,7 @@ action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
         gripper_frame_(F)
     ->  template_quantity(DO, N, Unit),
         (   Unit == unit
-        ->  Units is round(N)
+        ->  whole_(gripper_units, N, Units)
         ;   throw(error(tskmstr(bad_quantity(gripper_units(N, Unit))), _))
         )
     ;   none_(IO),
@@ -235,9 +236,20 @@ number_adj_(N, N) :- number(N).
 %
 %   Fails when Unit is not a length unit.
 
-length_mm(N, inch, Mm) :- Mm is N * 25.4.
-length_mm(N, cm, Mm) :- Mm is N * 10.
-length_mm(N, mm, Mm) :- Mm is N * 1.
+length_mm(N, inch, Mm) :- scaled_(N, 25.4, inch, Mm).
+length_mm(N, cm, Mm) :- scaled_(N, 10, cm, Mm).
+length_mm(N, mm, Mm) :- scaled_(N, 1, mm, Mm).
+
+% scaled_(+N, +Factor, +Unit, -R): R is N * Factor, or, when that is
+% beyond a float (1.0e308 inches), the number is refused as too large,
+% naming it: the bounds (the cell's extent, a full turn) refuse any
+% number that does convert.
+scaled_(N, F, Unit, R) :-
+    catch(R is N * F, error(evaluation_error(E), _), true),
+    (   var(E)
+    ->  true
+    ;   throw(error(tskmstr(bad_quantity(too_large(N, Unit))), _))
+    ).
 
 must_length_(N, Unit, Mm) :-
     (   length_mm(N, Unit, Mm)
@@ -248,12 +260,42 @@ must_length_(N, Unit, Mm) :-
 %!  angle_degrees(+Number, +Unit, -Degrees) is semidet.
 
 angle_degrees(N, degree, N).
-angle_degrees(N, radian, D) :- D is N * 180 / pi.
+angle_degrees(N, radian, D) :- scaled_(N, 180 / pi, radian, D).
 
 must_angle_(N, Unit, D) :-
     (   angle_degrees(N, Unit, D)
-    ->  true
+    ->  angle_bound_(D, N-Unit)
     ;   throw(error(tskmstr(bad_quantity(angle(N, Unit))), _))
+    ).
+
+%!  max_turn_degrees(-Degrees) is det.
+%
+%   The largest angle a command may give (a roll, pitch or yaw, or an
+%   angle of an xyzrpy position): one full turn, 360 degrees.  A larger
+%   angle is refused, not reduced (issue 17: 99999999999999999999
+%   degrees used to run as a turn of -80 degrees).
+
+max_turn_degrees(360).
+
+% angle_bound_(+Degrees, +Given): Given (Number-Unit) as the user wrote
+% it, for the message.
+angle_bound_(D, Given) :-
+    max_turn_degrees(Max),
+    (   abs(D) =< Max
+    ->  true
+    ;   throw(error(tskmstr(bad_quantity(angle_too_large(Given, Max))), _))
+    ).
+
+% whole_(+What, +N, -I): N, a count of controller units, is a whole
+% number.  A fraction is refused, not rounded (doc/repl.md).
+whole_(What, N, I) :-
+    (   integer(N)
+    ->  I = N
+    ;   float(N),
+        abs(N) =< 1.0e308,                  % finite
+        N =:= float_integer_part(N)
+    ->  I is integer(N)
+    ;   throw(error(tskmstr(bad_quantity(fraction(What, N))), _))
     ).
 
 % A goal naming a frame: gl(Prep, Noun, Adjs), or plan(Prep, Noun, Adjs)
@@ -344,31 +386,34 @@ goal_vector_(Goal, Numbers) :-
 % gripper opening.
 pose_([X, Y, Z, R, P, W], xyzrpy(Xm, Ym, Zm, R, P, W), keep) :-
     !,
+    maplist([A]>>angle_bound_(A, A-degree), [R, P, W]),
     inches_mm_([X, Y, Z], [Xm, Ym, Zm]).
 pose_([X, Y, Z, R, P, W, G], xyzrpy(Xm, Ym, Zm, R, P, W), Gi) :-
     !,
+    maplist([A]>>angle_bound_(A, A-degree), [R, P, W]),
     inches_mm_([X, Y, Z], [Xm, Ym, Zm]),
-    Gi is round(G).
+    whole_(gripper_units, G, Gi).
 pose_(Ns, _, _) :-
     length(Ns, L),
     throw(error(tskmstr(bad_quantity(pose_numbers(L))), _)).
 
 inches_mm_(Is, Ms) :-
-    maplist([I, M]>>(M is I * 25.4), Is, Ms).
+    maplist([I, M]>>scaled_(I, 25.4, inch, M), Is, Ms).
 
 % The robot's joint position in hundredths of a degree: six numbers, or
 % seven with the gripper.
 joints_(Ns, move_joints(Joints, Grip)) :-
     (   length(Ns, 7)
     ->  append(J, [G], Ns),
-        Grip is round(G)
+        whole_(gripper_units, G, Grip)
     ;   length(Ns, 6)
     ->  J = Ns,
         Grip = keep
     ;   length(Ns, L),
         throw(error(tskmstr(bad_quantity(joint_numbers(L))), _))
     ),
-    maplist([H, D]>>(D is H / 100), J, Joints).
+    maplist([H, D]>>( whole_(joint_units, H, Hi),
+                      D is Hi / 100 ), J, Joints).
 
 :- multifile prolog:message//1.
 
@@ -379,6 +424,19 @@ quantity_(length(N, U)) -->
     [ '~w ~w is not a distance (use inches, cm or mm)'-[N, U] ].
 quantity_(angle(N, U)) -->
     [ '~w ~w is not an angle (use degrees or radians)'-[N, U] ].
+quantity_(angle_too_large(N-U, Max)) -->
+    { plural_(U, Us) },
+    [ '~w ~w is more than a full turn (at most ~w degrees either way); \c
+       nothing was sent'-[N, Us, Max] ].
+quantity_(too_large(N, U)) -->
+    { plural_(U, Us) },
+    [ '~w ~w is too large a number for any cell; nothing was sent'-[N, Us] ].
+quantity_(fraction(gripper_units, N)) -->
+    [ '~w gripper units: the gripper takes whole units (0 to 100); \c
+       nothing was sent'-[N] ].
+quantity_(fraction(joint_units, N)) -->
+    [ '~w: a robot position gives each joint in whole hundredths of a \c
+       degree; nothing was sent'-[N] ].
 quantity_(gripper_units(N, U)) -->
     [ 'the gripper opens and closes in units, not ~w ~w'-[N, U] ].
 quantity_(pose_numbers(L)) -->
@@ -387,3 +445,8 @@ quantity_(pose_numbers(L)) -->
 quantity_(joint_numbers(L)) -->
     [ 'a robot position has six joint values (or seven with the \c
        gripper), not ~d'-[L] ].
+
+plural_(degree, degrees) :- !.
+plural_(radian, radians) :- !.
+plural_(inch, inches) :- !.
+plural_(U, U).
