@@ -16,10 +16,10 @@
 :- use_module(library(apply)).
 :- use_module(library(option)).
 :- use_module('../world/world').
-:- use_module('../kinematics', [ht_xyzrpy/2]).
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/primitive_forms', [primitive_verb/1]).
 :- use_module(templates_tool, [message_text/2]).
+:- use_module(wording, [find_report/3, capitalised/2]).
 
 /** <module> Answers to questions
 
@@ -180,41 +180,15 @@ where_lines_(W, Nodes, Lines) :-
 where_node_(W, Node, Lines0, Lines) :-
     world_location(W, Node, HT),
     node_words_(Node, Words),
-    find_lines_(Words, HT, Ls),
+    find_report(Words, HT, Ls),
     append(Ls, Lines, Lines0).
-
-% The three lines of the find report (figure 5.10): position in inches,
-% orientation in degrees, world coordinates.
-find_lines_(Words, HT, [L1, L2, L3]) :-
-    ht_xyzrpy(HT, xyzrpy(X, Y, Z, R, P, Yw)),
-    maplist([Mm, In]>>(In is Mm / 25.4), [X, Y, Z], [Xi, Yi, Zi]),
-    maplist(clean_zero_, [Xi, Yi, Zi, R, P, Yw], [Xc, Yc, Zc, Rc, Pc, Wc]),
-    capitalise_(Words, Cap),
-    format(string(L1), "~s is at :", [Cap]),
-    format(string(L2), "X = ~2fin Y = ~2fin Z = ~2fin", [Xc, Yc, Zc]),
-    format(string(L3), "Roll = ~2f\u00B0 Pitch = ~2f\u00B0 Yaw = ~2f\u00B0",
-           [Rc, Pc, Wc]).
-
-clean_zero_(V, C) :-
-    (   abs(V) < 0.005
-    ->  C = 0.0
-    ;   C = V
-    ).
-
-capitalise_(Words, Cap) :-
-    (   sub_string(Words, 0, 1, After, First)
-    ->  string_upper(First, Up),
-        sub_string(Words, 1, After, 0, Rest),
-        string_concat(Up, Rest, Cap)
-    ;   Cap = Words
-    ).
 
 describe_lines_(W, Nodes, Lines) :-
     foldl(describe_node_(W), Nodes, Lines, []).
 
 describe_node_(W, node(F, P), [L|Ls], Ls) :-
     node_words_(node(F, P), Words),
-    capitalise_(Words, Cap),
+    capitalised(Words, Cap),
     (   F == P, world_part_type(W, P, T)
     ->  rests_words_(W, P, Rest),
         format(string(L), "~s is a ~w~s.", [Cap, T, Rest])
@@ -254,7 +228,7 @@ what_at_lines_(W, P, F, Nodes, [Line]) :-
     ->  format(string(Line), "Nothing is ~w ~s.", [P, Where])
     ;   maplist(part_place_(W, Nodes), Qs, Ws),
         words_list_(Ws, All),
-        capitalise_(P, CP),
+        capitalised(P, CP),
         format(string(Line), "~s ~s: ~s.", [CP, Where, All])
     ).
 

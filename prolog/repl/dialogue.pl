@@ -35,7 +35,7 @@
 :- use_module(library(option)).
 :- use_module(library(readutil)).
 :- use_module(library(lists)).
-:- use_module(wording, [find_report/3]).
+:- use_module('../language/wording', [find_report/3]).
 :- use_module(input_guard).
 :- use_module(terminal_input).
 :- use_module(lifetime, [lifetime_count_error/0]).
