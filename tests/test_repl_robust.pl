@@ -118,6 +118,7 @@ test(nul_line_sends_nothing) :-
     controller_lines(Out, Lines),
     assertion(\+ (member(L, Lines), sub_string(L, 0, _, _, "OPEN"))),
     assertion(has(Out, "a control character \\x00 at column 16")),
+    assertion(has(Out, "units.\"\nFailed\n")),    % an error like any other
     assertion(St == exit(1)).
 
 test(batch_exit_status_one_after_a_failed_command) :-

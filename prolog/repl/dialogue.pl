@@ -348,7 +348,7 @@ read_input_line_(D, Prompt, Kind, Line) :-
     nb_setarg(1, Pending, Rest),
     (   Line0 = refused(Reason, Shown)
     ->  format(Out, "~w~s~n", [Prompt, Shown]),
-        dialogue_message(D, error, tskmstr(input_refused(Reason, Shown))),
+        refused_line_(D, Kind, Reason, Shown),
         read_input_line_(D, Prompt, Kind, Line)
     ;   format(Out, "~w~s~n", [Prompt, Line0]),
         flush_output(Out),
@@ -361,9 +361,18 @@ read_input_line_(D, Prompt, Kind, Line) :-
     ;   read_batch_line_(In, Out, Prompt, Line0)
     ),
     (   Line0 = refused(Reason, Shown)
-    ->  dialogue_message(D, error, tskmstr(input_refused(Reason, Shown))),
+    ->  refused_line_(D, Kind, Reason, Shown),
         read_input_line_(D, Prompt, Kind, Line)
     ;   Line = Line0
+    ).
+
+% A refused line is an error like any other: a command line ends with
+% Failed (doc/repl.md); a refused answer is asked again.
+refused_line_(D, Kind, Reason, Shown) :-
+    dialogue_message(D, error, tskmstr(input_refused(Reason, Shown))),
+    (   Kind == command
+    ->  dialogue_say(D, "Failed", [])
+    ;   true
     ).
 
 read_terminal_line_(In, Out, Prompt, Kind, Line) :-
