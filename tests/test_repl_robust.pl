@@ -121,6 +121,14 @@ test(nul_line_sends_nothing) :-
     assertion(has(Out, "units.\"\nFailed\n")),    % an error like any other
     assertion(St == exit(1)).
 
+% doc/repl.md: every error ends with Failed, a keyword's too.
+test(keyword_error_ends_with_failed) :-
+    batch_file("consult /nonexistent-tskmstr.pl\n", F),
+    run(['--vision', none, '--journal', none, '--batch', F], "", Out, St),
+    delete_file(F),
+    assertion(has(Out, "does not exist\nFailed\n")),
+    assertion(St == exit(1)).
+
 test(batch_exit_status_one_after_a_failed_command) :-
     batch_file("find the plate.\nmove the gripper to the wibble.\n\c
                 find the plate.\n", F),

@@ -421,7 +421,8 @@ keyword_failed_(D, cancelled) :-
     !,
     dialogue_note(D, "cancelled", []).
 keyword_failed_(D, E) :-
-    dialogue_message(D, error, E).
+    dialogue_message(D, error, E),
+    dialogue_say(D, "Failed", []).         % every error ends so (repl.md)
 
 % keyword_(Word, MaxArgs): a line is a keyword when its first word is
 % one and at most MaxArgs words follow (else it is English, such as
