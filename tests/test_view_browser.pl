@@ -243,6 +243,10 @@ arm_end_(State, X-Y-Z) :-
     split_string(L, ",", "", XYZ),
     maplist(number_string, [X, Y, Z], XYZ).
 
+has_moveto_(T) :-
+    string(T),
+    sub_string(T, _, _, _, "<move command> MOVETO").
+
 at_disk_(DX, DY, DZ, J) :-
     atom_json_dict(J, S, [value_string_as(atom)]),
     S.arm \== '',
@@ -285,8 +289,9 @@ test(the_page_follows_a_motion_to_the_disk) :-
     arm_end_(P1, AX-AY-_),
     assertion(abs(AX - AX0) + abs(AY - AY0) > 10),
     % The transcript has the controller line.
-    js_(WS, "document.getElementById('transcript').textContent", T),
-    assertion(sub_string(T, _, _, _, "<move command> MOVETO")),
+    % (its lines come by their own message, maybe after the arm's)
+    assertion(js_until_(WS, "document.getElementById('transcript').\c
+                             textContent", has_moveto_, 30, _)),
     % A screenshot: a PNG, not blank.
     cdp_(WS, 'Page.captureScreenshot', _{format:png}, Shot),
     base64(Bytes, Shot.data),
