@@ -1,4 +1,4 @@
-/*  The input guard (prolog/repl/input_guard.pl, issue 17) and the
+/*  The input guard (prolog/language/input_guard.pl, issue 17) and the
     dialogue reading through it: control characters refused whole and
     shown escaped, long lines and words refused at once, a NUL no longer
     splits a line.
@@ -7,7 +7,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(memfile)).
-:- use_module('../prolog/repl/input_guard').
+:- use_module('../prolog/language/input_guard').
 :- use_module('../prolog/repl/dialogue').
 
 % The lines a batch dialogue reads from Text, and what it wrote.

@@ -9,7 +9,7 @@
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module('../prolog/repl/session').
-:- use_module('../prolog/repl/input_guard').
+:- use_module('../prolog/language/input_guard').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module(dialogues/run_session).
 

@@ -16,7 +16,7 @@
 :- use_module(library(readutil)).
 :- use_module(parser).
 :- use_module(semantics).
-:- use_module('../repl/input_guard').
+:- use_module(input_guard).
 
 /** <module> The templates tool
 
@@ -24,7 +24,7 @@ Reads one sentence per line; for each, writes its templates to Out one per
 line, each a Prolog term written with writeq/1 and a full stop (so the
 output can be read back with read/1), or writes the error to Err as
 `Line N: <message>` and goes on.  Blank lines are skipped.  Each line
-passes the session's input guard (prolog/repl/input_guard.pl) first: a
+passes the session's input guard (prolog/language/input_guard.pl) first: a
 line with a NUL or another control character, or too long, is refused
 whole (read_line_to_string/2 used to end a line at a NUL).  Pronouns refer
 back across lines, as in a session: the referents of one command are the

@@ -36,7 +36,7 @@
 :- use_module(library(readutil)).
 :- use_module(library(lists)).
 :- use_module('../language/wording', [find_report/3]).
-:- use_module(input_guard).
+:- use_module('../language/input_guard').
 :- use_module(terminal_input).
 :- use_module(lifetime, [lifetime_count_error/0]).
 
@@ -338,7 +338,7 @@ message_to_codes(Term, _, Codes) :-
 % Reading.  In a terminal the prompt goes through prompt/2 so that
 % editline shows it and keeps the cursor after it; elsewhere it is
 % written to the output and, in batch mode, followed by the echoed line.
-% A line the input guard refuses (prolog/repl/input_guard.pl) is
+% A line the input guard refuses (prolog/language/input_guard.pl) is
 % reported, escaped, and the next line is read in its place.  Kind is
 % command or question (prolog/repl/terminal_input.pl: Ctrl-C, history).
 read_input_line_(D, Prompt, Kind, Line) :-

@@ -52,7 +52,7 @@
 :- use_module('../language/semantics', [manner_adverb/1]).
 :- use_module('../language/templates_tool', [message_text/2]).
 :- use_module(recovery).
-:- use_module(input_guard, [input_guard_text/2]).
+:- use_module('../language/input_guard', [input_guard_text/2]).
 
 /** <module> The session: keywords, English commands, outcomes
 

@@ -22,7 +22,7 @@
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
-:- use_module(input_guard).
+:- use_module('../language/input_guard').
 
 %!  terminal_read_line(+In, +Out, +Prompt, +Kind, -Line) is det.
 %

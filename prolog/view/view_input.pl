@@ -31,7 +31,7 @@ view_input_open(In0, Queue, In) :-
 % Read as codes (issue 17): read_line_to_string/2 ends a line at a NUL,
 % and the first half ran (`open the gripper` NUL ` 10 units.` sent
 % OPEN 100).  The NUL is passed on, and the session's input guard
-% (prolog/repl/input_guard.pl) refuses the whole line.
+% (prolog/language/input_guard.pl) refuses the whole line.
 read_lines_(In0, Queue) :-
     catch(read_line_to_codes(In0, Cs), _, Cs = end_of_file),
     (   Cs == end_of_file

@@ -1,6 +1,6 @@
 /*  make fuzz-input: 100,000 random input lines through what the session
     does with a line before anything moves, in process: the input guard
-    (prolog/repl/input_guard.pl), the session's parse service (scanner,
+    (prolog/language/input_guard.pl), the session's parse service (scanner,
     parser, semantics with the demo cell's words, prolog/repl/parse_service.pl)
     and the primitive forms (prolog/tasks/primitive_forms.pl: the action
     each template asks for, in mm and degrees).
@@ -23,7 +23,7 @@
 :- use_module(library(random)).
 :- use_module(library(time)).
 :- use_module('../../prolog/paths').
-:- use_module('../../prolog/repl/input_guard').
+:- use_module('../../prolog/language/input_guard').
 :- use_module('../../prolog/repl/parse_service').
 :- use_module('../../prolog/world/cell').
 :- use_module('../../prolog/language/dictionary').
