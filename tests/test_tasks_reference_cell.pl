@@ -10,51 +10,7 @@
 :- use_module('../prolog/paths').
 :- use_module(dialogues/run_session).
 
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
-
-reset_("move the robot to position(0,0,-9000,0,-9000,0,0).").
-
-% The device lines (- <move command> MOVETO ..., <open gripper ...>) each
-% command of Lines sent, one list per command.
-sent_(Lines, PerCommand) :-
-    reset_(R),
-    foldl([L, S0, S]>>format(string(S), "~s~s~n~s~n", [S0, R, L]),
-          Lines, "", Script),
-    shared_cell([vision(none)], Cell),
-    script_session(Cell, Script, Out, _),
-    split_string(Out, "\n", "", Lines0),
-    commands_(Lines0, Cmds),
-    exclude([C-_]>>sub_string(C, _, _, _, "position("), Cmds, Ops),
-    maplist([_-IO, IO]>>true, Ops, PerCommand).
-
-% commands_(+Lines, -Commands): Command-IOLines for each line echoed after
-% the prompt "> ".
-commands_([], []).
-commands_([L|Ls], Cmds) :-
-    (   sub_string(L, 0, 2, _, "> ")
-    ->  device_lines_(Ls, IO, Rest),
-        Cmds = [L-IO|Cmds1],
-        commands_(Rest, Cmds1)
-    ;   commands_(Ls, Cmds)
-    ).
-
-device_lines_([], [], []).
-device_lines_([L|Ls], IO, Rest) :-
-    (   sub_string(L, 0, 2, _, "> ")
-    ->  IO = [],
-        Rest = [L|Ls]
-    ;   split_string(L, "", " ", [T]),
-        sub_string(T, 0, _, _, "- <")
-    ->  IO = [T|IO1],
-        device_lines_(Ls, IO1, Rest)
-    ;   device_lines_(Ls, IO, Rest)
-    ).
-
-same_bytes_(Canonical, Operator) :-
-    sent_([Canonical, Operator], [A, B]),
-    assertion(A \== []),
-    assertion(A == B).
+:- use_module(dialogues/same_bytes).
 
 % script_out(+Script, -Out): the session's whole output.
 script_out(Script, Out) :-
@@ -66,27 +22,27 @@ has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 :- begin_tests(tasks_reference_cell, [cleanup(close_shared_cells)]).
 
 test(bolt_number_2) :-
-    same_bytes_("move the gripper to the shaft of the bolt2.",
+    same_bytes("move the gripper to the shaft of the bolt2.",
                 "move the gripper to the shaft of bolt number 2.").
 
 test(second_bolt) :-
-    same_bytes_("move the gripper to the shaft of the bolt2.",
+    same_bytes("move the gripper to the shaft of the bolt2.",
                 "move the gripper to the shaft of the second bolt.").
 
 test(last_bolt) :-
-    same_bytes_("move the gripper to the shaft of the bolt2.",
+    same_bytes("move the gripper to the shaft of the bolt2.",
                 "move the gripper to the shaft of the last bolt.").
 
 test(bolt_in_slot2) :-
-    same_bytes_("move the gripper to the shaft of the bolt2.",
+    same_bytes("move the gripper to the shaft of the bolt2.",
                 "move the gripper to the shaft of the bolt in slot2.").
 
 test(bolt_on_slot1) :-
-    same_bytes_("move the gripper to the shaft of the bolt1.",
+    same_bytes("move the gripper to the shaft of the bolt1.",
                 "move the gripper to the shaft of the bolt on slot1.").
 
 test(a_bolt_is_free_one_and_said) :-
-    same_bytes_("move the gripper to the shaft of the bolt1.",
+    same_bytes("move the gripper to the shaft of the bolt1.",
                 "move the gripper to the shaft of a bolt."),
     script_out("move the gripper to the shaft of a bolt.\n", Out),
     assertion(has(Out, "bolt: taking the bolt1")).
@@ -94,7 +50,7 @@ test(a_bolt_is_free_one_and_said) :-
 % Asked first: once bolt2 is on the dialogue stack, `the bolt` is bolt2
 % without a question (test the_bolt_after_bolt2).
 test(the_bolt_asks) :-
-    sent_(["move the gripper to the shaft of the bolt.\nn\ny",
+    sent_per_command(["move the gripper to the shaft of the bolt.\nn\ny",
            "move the gripper to the shaft of the bolt2."], [A, B]),
     assertion(A \== []),
     assertion(A == B),
@@ -103,26 +59,26 @@ test(the_bolt_asks) :-
     assertion(has(Out, "Do you mean the bolt2?(y/n)")).
 
 test(the_bolt_after_bolt2) :-
-    same_bytes_("move the gripper to the shaft of the bolt2.",
+    same_bytes("move the gripper to the shaft of the bolt2.",
                 "move the gripper to the shaft of the bolt."),
     script_out("find the bolt2.\nfind the bolt.\n", Out),
     assertion(\+ has(Out, "Do you mean")).
 
 test(the_other_bolt) :-
-    reset_(R),
+    reset_line(R),
     format(string(S1), "~s~nfind the bolt1.~n~s~n\c
            move the gripper to the shaft of the bolt2.~n", [R, R]),
     format(string(S2), "~s~nfind the bolt1.~n~s~n\c
            move the gripper to the shaft of the other bolt.~n", [R, R]),
     maplist([S, IO]>>( script_out(S, Out),
                        split_string(Out, "\n", "", Ls),
-                       commands_(Ls, Cmds),
+                       script_commands(Ls, Cmds),
                        last(Cmds, _-IO) ), [S1, S2], [A, B]),
     assertion(A \== []),
     assertion(A == B).
 
 test(the_nut_on_the_pallet) :-
-    same_bytes_("move the gripper to the nut.",
+    same_bytes("move the gripper to the nut.",
                 "move the gripper to the nut on the pallet.").
 
 test(find_second_bolt_reports_bolt2, [nondet]) :-
@@ -135,13 +91,13 @@ test(find_second_bolt_reports_bolt2, [nondet]) :-
     assertion(RA == RB).
 
 test(onto_the_nut_is_onto_its_top) :-
-    same_bytes_("move the gripper onto the top of the nut.",
+    same_bytes("move the gripper onto the top of the nut.",
                 "move the gripper onto the nut.").
 
 test(onto_a_bolt_is_onto_its_head_never_joint_error) :-
     script_out("move the gripper onto the bolt2.\n", Out),
     assertion(\+ has(Out, "Out of joint range")),
-    same_bytes_("move the gripper onto the head of the bolt2.",
+    same_bytes("move the gripper onto the head of the bolt2.",
                 "move the gripper onto the bolt2.").
 
 test(to_the_nut_keeps_its_frame) :-
@@ -155,20 +111,20 @@ test(find_the_bolt_asks_and_reports) :-
     assertion(has(Out, "The bolt1 is at")).
 
 test(it_is_the_nut_not_the_gripper) :-
-    reset_(R),
+    reset_line(R),
     format(string(S1), "~s~nfind the nut.~n~s~nmove the gripper to the nut.~n",
            [R, R]),
     format(string(S2), "~s~nfind the nut.~n~s~nmove the gripper to it.~n",
            [R, R]),
     maplist([S, IO]>>( script_out(S, Out),
                        split_string(Out, "\n", "", Ls),
-                       commands_(Ls, Cmds),
+                       script_commands(Ls, Cmds),
                        last(Cmds, _-IO) ), [S1, S2], [A, B]),
     assertion(A \== []),
     assertion(A == B).
 
 test(on_the_table_holds) :-
-    same_bytes_("open the gripper 10 units.",
+    same_bytes("open the gripper 10 units.",
                 "if the plate is on the table, open the gripper 10 units.").
 
 test(on_the_table_does_not_hold) :-
@@ -178,7 +134,7 @@ test(on_the_table_does_not_hold) :-
     assertion(\+ has(Out, "<open gripper")).
 
 test(each_bolt_is_one_command_per_instance) :-
-    sent_(["move the gripper to the shaft of the bolt1 and \c
+    sent_per_command(["move the gripper to the shaft of the bolt1 and \c
             move the gripper to the shaft of the bolt2.",
            "move the gripper to the shaft of each bolt."], [A, B]),
     assertion(A = [_, _]),
@@ -186,11 +142,11 @@ test(each_bolt_is_one_command_per_instance) :-
 
 % The last device line of the command that ends Script.
 last_move_(Script, IO) :-
-    reset_(R),
+    reset_line(R),
     format(string(S), "~s~n~s~n", [R, Script]),
     script_out(S, Out),
     split_string(Out, "\n", "", Ls),
-    commands_(Ls, Cmds),
+    script_commands(Ls, Cmds),
     last(Cmds, _-IO).
 
 test(mm_above_the_nut_is_to_the_nut_then_up) :-
@@ -220,7 +176,7 @@ test(plural_nothing_moves_unless_all_plan) :-
     assertion(\+ has(After, "MOVETO")).
 
 test(bolts_in_slot2_narrowed) :-
-    same_bytes_("move the gripper to the shaft of the bolt2.",
+    same_bytes("move the gripper to the shaft of the bolt2.",
                 "move the gripper to the shaft of all the bolts in slot2.").
 
 test(find_all_the_bolts_reports_each) :-
