@@ -133,18 +133,19 @@ test(occupied_goal_sends_nothing, [condition(safety_present), Sent == []]) :-
     assertion(has(Out, "step 4 (move the nut onto the slot1 of the pallet)")),
     assertion(has(Out, "is occupied by the bolt1")).
 
-% Taught for a free slot, run for one a bolt stands in.
+% Taught for a free slot, run for one a bolt stands in (mount: put is a
+% standard task, standard_tasks.pl).
 test(taught_task_onto_an_occupied_goal_sends_nothing,
      [condition(safety_present), Sent == []]) :-
-    demo("put the nut onto the slot4 of the pallet.\ny\ny\ny\ny\ny\n\c
+    demo("mount the nut onto the slot4 of the pallet.\ny\ny\ny\ny\ny\n\c
           move the gripper onto the top of the nut.\n\c
           close the gripper.\n\c
           affix the gripper to the top of the nut.\n\c
           move the nut onto the slot4 of the pallet.\n\c
           end\nn\n\c
-          put the nut onto the slot1 of the pallet.\n", Out, _, Sent),
-    assertion(has(Out, "task put taught: 4 step(s)")),
-    assertion(has(Out, "step 4 of put (move the nut onto the slot1 of the \c
+          mount the nut onto the slot1 of the pallet.\n", Out, _, Sent),
+    assertion(has(Out, "task mount taught: 4 step(s)")),
+    assertion(has(Out, "step 4 of mount (move the nut onto the slot1 of the \c
                         pallet), step 4 of the plan: ")),
     assertion(has(Out, "the slot1 of the pallet is occupied by the bolt1")),
     assertion(has(Out, "Nothing was sent")).

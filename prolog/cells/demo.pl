@@ -56,7 +56,8 @@ part_type(disk,
             silhouette([circle(0, 0, 40), hole(circle(20, 0, 6))]),
             features([ grasp_point-xyzrpy(0, 0, -15, 0, 0, 0),
                        top-xyzrpy(0, 0, -20, 0, 0, 180)
-                     ])
+                     ]),
+            approach(top)
           ]).
 % A bolt stands on its tip; its 10 mm shaft goes through a 10 mm plate.
 part_type(bolt,
@@ -89,7 +90,8 @@ part_type(plate,
                        hole1-xyzrpy(-50, 0, -10, 0, 0, 180),
                        hole2-xyzrpy(0, 0, -10, 0, 0, 180),
                        hole3-xyzrpy(50, 0, -10, 0, 0, 180)
-                     ])
+                     ]),
+            approach(top)
           ]).
 part_type(t_section,
           [ height(25),
@@ -97,7 +99,8 @@ part_type(t_section,
                                  10-(-50), -10-(-50), -10-30, -50-30])]),
             features([ top-xyzrpy(0, 40, -25, 0, 0, 180),
                        grasp_point-xyzrpy(0, 40, -20, 0, 0, 0)
-                     ])
+                     ]),
+            approach(top)
           ]).
 part_type(pallet,
           [ height(15),
@@ -108,7 +111,8 @@ part_type(pallet,
                        slot3-xyzrpy(0, -35, -15, 0, 0, 180),
                        slot4-xyzrpy(0, 35, -15, 0, 0, 180),
                        slot5-xyzrpy(80, 0, -15, 0, 0, 180)
-                     ])
+                     ]),
+            approach(top)
           ]).
 
 % The parts in the cell: name, type, where it is, and whether the world

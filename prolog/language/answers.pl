@@ -202,14 +202,27 @@ rests_words_(W, P, Words) :-
     (   held_parts_(W, Held), memberchk(P, Held)
     ->  Words = ", held by the gripper"
     ;   rests_on_(W, P, Node, Label)
-    ->  place_words_(Node, PW),
+    ->  place_words_(W, Node, PW),
         format(string(Words), ", ~w ~s", [Label, PW])
     ;   Words = ""
     ).
 
-place_words_(node(w(_), world), "the table") :- !.
-place_words_(Node, Words) :-
+place_words_(W, Node, "the table") :-
+    table_node_(W, Node),
+    !.
+place_words_(_, Node, Words) :-
     node_words_(Node, Words).
+
+% table_node_(+W, +Node): Node is the table: the world feature under a
+% part the cell file puts on the table, or a pose on the table top (a
+% part put down on the table, `put the nut on the table`).
+table_node_(_, node(w(_), world)) :-
+    !.
+table_node_(W, node(Pose, world)) :-
+    compound(Pose),
+    Pose = xyzrpy(_, _, Z, _, _, _),
+    world_meta(W, meta(_, _, _, _, _, TZ)),
+    abs(Z - TZ) < 0.5.
 
 what_at_lines_(W, P, F, Nodes, [Line]) :-
     findall(Q, ( member(N, Nodes),
@@ -247,7 +260,8 @@ part_place_(W, Nodes, Q, Text) :-
 resting_on_(W, node(world, world), Q) :-
     !,
     world_part_type(W, Q, _),
-    rests_on_(W, Q, node(w(_), world), _).
+    rests_on_(W, Q, Node, _),
+    table_node_(W, Node).
 resting_on_(W, node(F, P), Q) :-
     world_part_type(W, Q, _),
     Q \== P,
@@ -351,7 +365,7 @@ relation_words_(W, Q, Words) :-
     (   held_parts_(W, Held), memberchk(Q, Held)
     ->  format(string(Words), ": the ~w is held by the gripper.", [Q])
     ;   rests_on_(W, Q, Node, Label)
-    ->  place_words_(Node, PW),
+    ->  place_words_(W, Node, PW),
         format(string(Words), ": the ~w is ~w ~s.", [Q, Label, PW])
     ;   Words = "."
     ).

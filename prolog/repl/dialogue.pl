@@ -358,13 +358,22 @@ read_input_line_(D, Prompt, Kind, Line) :-
     D = dialogue(In, Out, Mode, _),
     (   Mode == terminal
     ->  read_terminal_line_(In, Out, Prompt, Kind, Line0)
-    ;   read_batch_line_(In, Out, Prompt, Line0)
+    ;   read_batch_line_(In, Out, Prompt, Line0),
+        batch_question_eof_(Kind, Line0, Out, Prompt)
     ),
     (   Line0 = refused(Reason, Shown)
     ->  refused_line_(D, Kind, Reason, Shown),
         read_input_line_(D, Prompt, Kind, Line)
     ;   Line = Line0
     ).
+
+% A question met by the end of a batch input is still shown (with
+% nothing after it), so the transcript says what was asked.
+batch_question_eof_(question, end_of_file, Out, Prompt) :-
+    !,
+    format(Out, "~w~n", [Prompt]),
+    flush_output(Out).
+batch_question_eof_(_, _, _, _).
 
 % A refused line is an error like any other: a command line ends with
 % Failed (doc/repl.md); a refused answer is asked again.

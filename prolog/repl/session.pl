@@ -48,8 +48,10 @@
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
 :- use_module('../tasks/frames', [template_words/2]).
-:- use_module('../language/answers', [question_answer/3]).
-:- use_module('../language/semantics', [manner_adverb/1]).
+:- use_module('../language/answers', [question_answer/3,
+                                       template_english/2]).
+:- use_module('../language/semantics', [manner_adverb/1,
+                                          template_readings/2]).
 :- use_module('../language/templates_tool', [message_text/2]).
 :- use_module(recovery).
 :- use_module('../language/input_guard', [input_guard_text/2]).
@@ -289,9 +291,13 @@ change_(last(L), session(C, St0), session(C, St)) :-
 %   (the primitives service) or `dry` (dry_primitives: teach mode's
 %   plan-only dry run; the primitives' forms only when there is none).
 
-session_interpreter(S, Which, Options0, Env) :-
+session_interpreter(S, Which, Options00, Env) :-
     session_library(S, Lib),
-    session_port(S, Port),
+    (   select_option(port(Port), Options00, Options0)
+    ->  true
+    ;   session_port(S, Port),
+        Options0 = Options00
+    ),
     interpreter_options_(S, IOpts0),
     (   Which == dry
     ->  session_service(S, dry_primitives, Dry),
@@ -672,9 +678,60 @@ command_(Line0, S0, S) :-
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        session_update(S0, [lang(LC1), last(last(Line, Templates))], S1),
-        run_command_(Line, Templates, [phrase(Phrase)], S1, S2, _, Outcome),
+        reading_(Templates, S0, Reading),
+        session_update(S0, [lang(LC1), last(last(Line, Reading))], S1),
+        run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _, Outcome),
         outcome_(Outcome, S2, S)
+    ).
+
+% Multiple readings (thesis 6.1.1, 6.3.1; doc/templates.md "Readings"):
+% the first reading is the fast path; when Templates have other
+% readings (template_readings/2: 'put the nut on the plate', the nut
+% that is on the plate, or onto the plate) and the first does not plan,
+% each other is planned on a dry run (nothing moves), and the ones that
+% plan are kept: one is taken, several are asked between (`Do you mean
+% put the nut onto the plate?(y/n)`, in order), none leaves the first
+% (whose error is then said).
+reading_(Templates, S, Reading) :-
+    template_readings(Templates, [First|Others]),
+    (   Others == []
+    ->  Reading = First
+    ;   plans_(S, First)
+    ->  Reading = First
+    ;   include(plans_(S), Others, Kept),
+        (   Kept == []
+        ->  Reading = First
+        ;   Kept = [Reading0]
+        ->  Reading = Reading0
+        ;   ask_reading_(S, Kept, First, Reading)
+        )
+    ).
+
+plans_(S, Templates) :-
+    session_state(S, State0),
+    session_interpreter(S, dry, [port(session:reading_port_)], Env),
+    catch(interpret_command(Templates, Env, State0, _, Outcome, _), _,
+          fail),
+    Outcome == ok.
+
+% The dry run of a reading says nothing; a question it would ask (which
+% bolt?) is answered yes, so the reading plans with the first choice:
+% the real run asks it.
+reading_port_(question(_, yes)) :-
+    !.
+reading_port_(_).
+
+ask_reading_(S, [R|Rs], First, Reading) :-
+    session_dialogue(S, D),
+    maplist(template_english, R, Es),
+    atomic_list_concat(Es, ', then ', E),
+    format(string(Q), "Meaning Unclear: Do you mean ~w?(y/n)", [E]),
+    dialogue_ask_yn(D, Q, Answer),
+    (   Answer == yes
+    ->  Reading = R
+    ;   Rs == []
+    ->  Reading = First
+    ;   ask_reading_(S, Rs, First, Reading)
     ).
 
 % A question (issue 13, 3): the parts it names that the world model

@@ -41,6 +41,7 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
+:- use_module(standard_tasks, [standard_task_body/3]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
 % part of the build (it is called through safety:..., guarded).
@@ -134,6 +135,8 @@ primitive(Ctx, run, Step, S0, Result) :-
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts, W).
+primitive(_, expand, T, cell_state(W, _, _), Body) :-
+    standard_task_body(T, W, Body).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
@@ -230,7 +233,16 @@ world_query(W, held(P)) :-
     held_part_(W, P).
 world_query(W, on_table(P)) :-
     atom(P),
-    world_arc(W, arc(node(w(P), world), _, t(at, _), _, node(P, P))),
+    (   world_arc(W, arc(node(w(P), world), _, t(at, _), _, node(P, P)))
+    ->  true
+    ;   % put down on the table at a pose: its bottom on the table top
+        world_part_type(W, P, _),
+        \+ held_part_(W, P),
+        world_location(W, node(P, P), HT),
+        ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)),
+        world_meta(W, meta(_, _, _, _, _, TZ)),
+        abs(Z - TZ) < 0.5
+    ),
     !.
 world_query(W, type(T)) :-
     atom(T),
@@ -326,6 +338,20 @@ motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
     motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
             Ctx, S0, S, Step).
+motion_plan_(move_table(F, At, Dz), Path, Ctx, S0, S, Step) :-
+    S0 = cell_state(W, _, _),
+    frame_node(F, FN),
+    world_location(W, FN, HT),
+    ht_xyzrpy(HT, xyzrpy(X0, Y0, _, R, P, Yw)),
+    (   At = xy(X, Y)
+    ->  true
+    ;   X = X0, Y = Y0
+    ),
+    world_meta(W, meta(_, _, _, _, _, TZ)),
+    Z is TZ + Dz,
+    Pose = xyzrpy(X, Y, Z, R, P, Yw),
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
+            Ctx, S0, S, Step).
 motion_plan_(move_pose(F, Pose, Grip), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
     motion_(what(move_pose(F, Pose)), move(FN, to, Pose), Grip, none,
@@ -360,6 +386,10 @@ plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     frame_words(G, GW),
     Note = note("~s ~w ~s", [FW, Words, GW]),
     S = cell_state(W, Fr, Gr).
+plan_(find_table, _, S, S, step([found("the table", HT)], none, S)) :-
+    S = cell_state(W, _, _),
+    world_meta(W, meta(_, _, _, _, _, TZ)),
+    xyzrpy_ht(xyzrpy(0, 0, TZ, 0, 0, 0), HT).
 plan_(find(F), Ctx, S0, S, step([found(Words, HT)], none, S)) :-
     find_state_(F, Ctx, S0, S),
     S = cell_state(W, _, _),

@@ -369,7 +369,7 @@ unit_noun(unit, unit).
 not_a_frame_(N) :-
     (   unit_noun(N, _)
     ->  true
-    ;   memberchk(N, [robot, position])
+    ;   memberchk(N, [robot, position, (table)])
     ).
 
 %!  resolve_template(+Resolver, +T0, -T, +Frames0, -Frames, +W0-W) is det.

@@ -59,6 +59,10 @@ port(Port), the event port for the interpreter's own notes):
         a top-level template over several parts (`all the bolts`) as
         one template per part, planned in its place with the rest of
         the command (a closure without it: T as it is);
+      - `call(Primitives, expand, T, S0, Body)` (optional; semidet): a
+        template of a verb the library has no task of, as the body of
+        a standard task (pick up, put, release: standard_tasks.pl);
+        asked with T unresolved, then with its frames resolved;
       - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
         the template T0 (a task goal about to be matched);
       - (resolve and plan may raise `plan_state(Error, S1)`: Error,
@@ -212,6 +216,14 @@ distribute_(env(_, Prims, _, _), T, S0, Ts) :-
           error(existence_error(_, _), _),
           fail).
 
+% A standard task (pick up, put, release: standard_tasks.pl) through
+% the primitives' optional `expand`, for a verb the library has no task
+% of; a closure without it has none.
+standard_(Prims, T, S, Body) :-
+    catch(once(call(Prims, expand, T, S, Body)),
+          error(existence_error(_, _), _),
+          fail).
+
 % The goal at the top: a primitive, else a taught task; a verb with
 % neither is unknown before anything of the world is looked at.
 top_(T0, NT, Env, Run, S0, S, Steps0, Steps) :-
@@ -243,7 +255,19 @@ solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
         Steps = [planned(N, T, Where, Step)|Steps0]
     ;   template_verb_(T0, Verb),
         task_library_verb_tasks(Lib, Verb, Tasks),
-        (   Tasks == []
+        (   Tasks == [],
+            standard_(Prims, T0, S0, _)
+        ->  resolve_goal_(Prims, T0, Where, Steps0, T, S0, S1),
+            (   standard_(Prims, T, S1, Body)
+            ->  true
+            ;   throw(unknown_task_(Verb, T))
+            ),
+            trace_(Run, call(D, T)),
+            D1 is D + 1,
+            prolog_current_choice(Choice),
+            solve_body_(Body, 1, Verb, Choice, D1, Env, Run, S1, S,
+                        Steps0, Steps)
+        ;   Tasks == []
         ->  throw(unknown_task_(Verb, T0))
         ;   resolve_goal_(Prims, T0, Where, Steps0, T, S0, S1),
             (   D =:= 0,

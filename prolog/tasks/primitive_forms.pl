@@ -20,6 +20,7 @@
 */
 :- module(primitive_forms,
           [ primitive_verb/1,          % ?Verb
+            verb_synonym/3,            % ?Verb, ?Primitive, ?Direction
             primitive_action/2,        % +Template, -Action
             length_mm/3,               % +Number, +Unit, -Mm
             angle_degrees/3,           % +Number, +Unit, -Degrees
@@ -42,12 +43,17 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
     move_pose(Frame, xyzrpy(X,Y,Z,R,P,W), Gripper)   mm, degrees; Gripper
                                         an opening or `keep`
     move_by(Frame, v(Dx,Dy,Dz))         mm, world coordinates
+    move_table(Frame, At, Dz)           Frame onto the table surface,
+                                        At `here` (straight below) or
+                                        xy(X, Y) mm, raised Dz mm
     move_rel(Frame, Target, v(Dx,Dy,Dz)) Target's frame translated by
                                         the mm offset in world axes
     move_joints(Joints, Gripper)        joints in degrees (from hundredths)
     affix(Frame, Target)
     unfix(Frame, Target)
     find(Frame)
+    find_table                          the table (its frame: the world
+                                        frame on the table top)
     assign(Label, xyzrpy(...))          Label an atom
     turn(Axis, Frame, Degrees)          Axis z (roll) | y (pitch) | x (yaw)
     straight(Motion)                    one of the four motions above, the
@@ -80,20 +86,68 @@ primitive_verb(close).
 
 primitive_action(T, Action) :-
     nonvar(T),
-    T = com(v(Verb, Advs), IO, DO, Plan),
-    atom(Verb),
+    T = com(v(Verb0, Advs0), IO0, DO, Plan),
+    atom(Verb0),
+    synonym_form_(Verb0, Advs0, IO0, DO, Plan, Verb, Advs, IO),
     primitive_verb(Verb),
     plan_lists_(Plan, Srcs, Paths, Goals),
     action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action0),
     !,
     straight_(Advs, Action0, Action).
 
+%!  verb_synonym(?Verb, ?Primitive, ?Direction) is nondet.
+%
+%   Verb with a measure (`raise the gripper 1 inch`, `turn it 90
+%   degrees`) is the primitive Primitive with the same objects, and the
+%   direction adverb Direction (`none`: no direction added) when the
+%   command has none.  Only the measure form: `lift the plate.` is
+%   still a task to teach.
+
+verb_synonym(raise, move, up).
+verb_synonym(lift, move, up).
+verb_synonym(lower, move, down).
+verb_synonym(go, move, none).
+verb_synonym(rotate, roll, none).
+verb_synonym(turn, roll, none).
+
+% synonym_form_(+Verb0, +Advs0, +IO0, +DO, +Plan, -Verb, -Advs, -IO):
+% a synonym with a measure as its primitive, and a move by a measure
+% with no object (`move up 2 inches`, `go down 10 mm`) of the gripper.
+synonym_form_(Verb0, Advs0, IO0, DO, Plan, Verb, Advs, IO) :-
+    (   Plan == nil,
+        measure_(DO),
+        verb_synonym(Verb0, Verb1, Dir)
+    ->  Verb = Verb1,
+        (   ( Dir == none ; include(direction_word_, Advs0, [_|_]) )
+        ->  Advs = Advs0
+        ;   append(Advs0, [Dir], Advs)
+        )
+    ;   Verb = Verb0,
+        Advs = Advs0
+    ),
+    (   Plan == nil,
+        none_(IO0),
+        measure_(DO),
+        memberchk(Verb, [move, roll, pitch, yaw]),
+        Verb0 \== roll, Verb0 \== pitch, Verb0 \== yaw
+    ->  IO = f(gripper, [])
+    ;   IO = IO0
+    ).
+
+measure_(DO) :-
+    nonvar(DO),
+    DO = f(N, Adjs),
+    atom(N),
+    unit_noun(N, _),
+    memberchk(adj2(_), Adjs).
+
 % 'straight' (and 'in a straight line', which the parser rewrites to it)
 % asks for a straight-line motion of the gripper (issue 18).
 straight_(Advs, Action0, Action) :-
     (   memberchk(straight, Advs),
         Action0 =.. [Name|_],
-        memberchk(Name, [move_to, move_pose, move_by, turn])
+        memberchk(Name, [move_to, move_pose, move_by, move_rel, move_table,
+                         turn])
     ->  Action = straight(Action0)
     ;   Action = Action0
     ).
@@ -114,6 +168,8 @@ action_(move, _, IO, DO, [], [], [Goal], Action) :-
     (   robot_(DO)
     ->  goal_vector_(Goal, Vec),
         joints_(Vec, Action)
+    ;   goal_table_(Goal, At, Dz)
+    ->  Action = move_table(Frame, At, Dz)
     ;   goal_frame_(Goal, Conj, Target)
     ->  Action = move_to(Frame, Conj, Target)
     ;   goal_relative_(Goal, Target, V)
@@ -139,9 +195,13 @@ action_(unfix, _, IO, DO, Srcs, [], Goals, unfix(Frame, Target)) :-
     frame_(DO, Frame),
     append(Srcs, Goals, [Item]),
     item_frame_(Item, _, Target).
-action_(find, _, IO, DO, [], [], [], find(Frame)) :-
+action_(find, _, IO, DO, [], [], [], Action) :-
     none_(IO),
-    frame_(DO, Frame).
+    frame_(DO, Frame),
+    (   Frame = f(table, [])
+    ->  Action = find_table
+    ;   Action = find(Frame)
+    ).
 action_(assign, _, IO, DO, [], [], [Goal], assign(Label, Pose)) :-
     none_(IO),
     DO = f(Label, _),
@@ -311,6 +371,27 @@ item_frame_(Item, Prep, f(N, Adjs)) :-
     atom(N),
     \+ unit_noun(N, _),
     \+ vector_noun_(N).
+
+% The table as a goal (issue 13; doc/templates.md, "The table"): to,
+% onto, at or on the table is the point of the table surface straight
+% below the moving frame (At `here`), or at the x and y of `at
+% xyz(X, Y, Z)` (inches, as every vector; At xy(Xmm, Ymm)); `N above
+% the table` is that point raised N (Dz, mm).  The orientation is kept.
+goal_table_(gl(Prep, (table), Adjs), At, 0) :-
+    memberchk(Prep, [to, onto, at, on]),
+    table_at_(Adjs, At).
+goal_table_(gl(rel(Dir, Dist), (table), Adjs), At, Dz) :-
+    memberchk(Dir, [above, below]),
+    table_at_(Adjs, At),
+    goal_relative_(gl(rel(Dir, Dist), (table), []), _, v(_, _, Dz)).
+
+table_at_([], here).
+table_at_([loc(at, Vec, [])], xy(Xm, Ym)) :-
+    compound(Vec),
+    compound_name_arguments(Vec, Dim, [X, Y|_]),
+    memberchk(Dim, [dim2, dim3]),
+    number(X), number(Y),
+    inches_mm_([X, Y], [Xm, Ym]).
 
 % A relative goal (issue 13): gl(rel(Dir, Dist), Noun, Adjs), `50 mm
 % above the nut`; V the offset in mm in the world's axes (above/below:

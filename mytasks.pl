@@ -1,0 +1,2 @@
+% TSKMSTR task library: one clause per taught task.
+
