@@ -142,7 +142,10 @@ manner_adverb(firmly).
 %       com(v(place,[]),nil,f(nut,[loc(on,plate,[])]),nil)
 %       com(v(place,[]),nil,f(nut,[]),tskpln(nil,nil,[gl(onto,plate,[])])
 %
-%   (one reading per combination when several templates have two).  The
+%   (one reading per combination when several templates have two).  A
+%   move of the gripper `to` a frame has the second reading `onto` it:
+%   to is the gripper's frame on the frame (a grasp_point), onto its
+%   approach, pointing at the frame (the top of the nut, a hole).  The
 %   resolver tries them in order and asks when more than one resolves.
 %   @error type_error(list, Templates).
 template_readings(Ts, Readings) :-
@@ -157,6 +160,13 @@ template_reading_(com(v(V, A), IO, f(O, Adjs), nil),
     placement_verb(V),
     append(Adjs1, [loc(P, X, XA)], Adjs),
     placement_goal_(P, G).
+template_reading_(com(v(move, A), nil, f(G, GA), tskpln(S, P, Goals0)),
+                  com(v(move, A), nil, f(G, GA), tskpln(S, P, Goals))) :-
+    agent_word_(G),
+    append(Before, [gl(to, X, XA)], Goals0),
+    atom(X),
+    X \== (table),
+    append(Before, [gl(onto, X, XA)], Goals).
 template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
     maplist(template_reading_, Ts, Ts1),
     Ts1 \== Ts.
@@ -490,6 +500,7 @@ ordinal_(third, 3).
 ordinal_(fourth, 4).
 ordinal_(fifth, 5).
 ordinal_(last, last).
+ordinal_(middle, middle).
 
 adverb_(adverb_word(adverb(W)), W).
 

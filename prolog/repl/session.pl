@@ -696,23 +696,35 @@ reading_(Templates, S, Reading) :-
     template_readings(Templates, [First|Others]),
     (   Others == []
     ->  Reading = First
-    ;   plans_(S, First)
+    ;   dry_outcome_(S, First, O1),
+        reading_among_(S, First, O1, Others, Reading)
+    ).
+
+reading_among_(S, First, O1, Others, Reading) :-
+    (   O1 == ok
     ->  Reading = First
-    ;   include(plans_(S), Others, Kept),
-        (   Kept == []
-        ->  Reading = First
-        ;   Kept = [Reading0]
+    ;   maplist(dry_outcome_(S), Others, Os),
+        pairs_keys_values(Pairs, Others, Os),
+        include([_-ok]>>true, Pairs, OkPairs),
+        pairs_keys(OkPairs, Kept),
+        (   Kept = [Reading0]
         ->  Reading = Reading0
-        ;   ask_reading_(S, Kept, First, Reading)
+        ;   Kept = [_, _|_]
+        ->  ask_reading_(S, Kept, First, Reading)
+        ;   O1 = unknown_task(_, _),
+            member(R-failed(_), Pairs)
+        ->  Reading = R                 % its error, not Unknown Task
+        ;   Reading = First
         )
     ).
 
-plans_(S, Templates) :-
+% The outcome of a reading planned on a dry run: ok, failed(E) or
+% unknown_task(V, T).
+dry_outcome_(S, Templates, Outcome) :-
     session_state(S, State0),
     session_interpreter(S, dry, [port(session:reading_port_)], Env),
-    catch(interpret_command(Templates, Env, State0, _, Outcome, _), _,
-          fail),
-    Outcome == ok.
+    catch(interpret_command(Templates, Env, State0, _, Outcome, _), E,
+          Outcome = failed(E)).
 
 % The dry run of a reading says nothing; a question it would ask (which
 % bolt?) is answered yes, so the reading plans with the first choice:

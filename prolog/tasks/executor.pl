@@ -41,7 +41,7 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/3]).
+:- use_module(standard_tasks, [standard_task_body/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
 % part of the build (it is called through safety:..., guarded).
@@ -135,8 +135,8 @@ primitive(Ctx, run, Step, S0, Result) :-
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts, W).
-primitive(_, expand, T, cell_state(W, _, _), Body) :-
-    standard_task_body(T, W, Body).
+primitive(_, expand, T0-T, cell_state(W, _, _), Body) :-
+    standard_task_body(T0, T, W, Body).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),

@@ -589,7 +589,8 @@ plural_mark_(Marks) :-
     ).
 
 % The Nth numbered feature Noun<N> of the part the first locative names
-% (or the one part that has it); ord(last): the highest number.
+% (or the one part that has it); ord(last): the highest number;
+% ord(middle): the middle one of an odd number (hole2 of hole1..hole3).
 ordinal_feature_(Query, W, N, K, Adjs, NK) :-
     (   member(A, Adjs), nonvar(A), A = loc(_, P, _), atom(P),
         call(Query, W, part(P))
@@ -606,6 +607,13 @@ ordinal_feature_(Query, W, N, K, Adjs, NK) :-
     Pairs \== [],
     (   K == last
     ->  last(Pairs, _-NK)
+    ;   K == middle
+    ->  length(Pairs, Len),
+        (   Len mod 2 =:= 1
+        ->  Mid is Len // 2,
+            nth0(Mid, Pairs, _-NK)
+        ;   ordinal_missing_(N, K, Adjs)
+        )
     ;   integer(K)
     ->  (   memberchk(K-NK, Pairs)
         ->  true

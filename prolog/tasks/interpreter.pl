@@ -59,10 +59,11 @@ port(Port), the event port for the interpreter's own notes):
         a top-level template over several parts (`all the bolts`) as
         one template per part, planned in its place with the rest of
         the command (a closure without it: T as it is);
-      - `call(Primitives, expand, T, S0, Body)` (optional; semidet): a
-        template of a verb the library has no task of, as the body of
-        a standard task (pick up, put, release: standard_tasks.pl);
-        asked with T unresolved, then with its frames resolved;
+      - `call(Primitives, expand, T0-T, S0, Body)` (optional;
+        semidet): a template of a verb the library has no task of, as
+        the body of a standard task (pick up, put, release:
+        standard_tasks.pl); T0 as said, T with its frames resolved
+        (asked first with T0-T0, then after resolving);
       - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
         the template T0 (a task goal about to be matched);
       - (resolve and plan may raise `plan_state(Error, S1)`: Error,
@@ -256,9 +257,9 @@ solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
     ;   template_verb_(T0, Verb),
         task_library_verb_tasks(Lib, Verb, Tasks),
         (   Tasks == [],
-            standard_(Prims, T0, S0, _)
+            standard_(Prims, T0-T0, S0, _)
         ->  resolve_goal_(Prims, T0, Where, Steps0, T, S0, S1),
-            (   standard_(Prims, T, S1, Body)
+            (   standard_(Prims, T0-T, S1, Body)
             ->  true
             ;   throw(unknown_task_(Verb, T))
             ),

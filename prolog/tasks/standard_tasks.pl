@@ -7,21 +7,30 @@
 */
 :- module(standard_tasks,
           [ standard_task_verb/1,      % ?Verb
-            standard_task_body/3,      % +Template, +World, -Body
+            standard_task_body/4,      % +Template0, +Template, +World,
+                                       % -Body
             depart_mm/1                % -Mm
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(pairs)).
 :- use_module('../world/world', [world_arc/2, world_part_type/3,
-                                  world_part_features/3]).
+                                  world_part_features/3, world_location/3]).
+:- use_module('../kinematics', [ht_xyzrpy/2]).
 
 /** <module> Standard tasks
 
 | command | body |
 |---|---|
 | pick up X, pick X up, take X, grab X, get X, lift X (no measure) | open the gripper; move the gripper onto X (X's approach feature when X is a part); close the gripper; affix the gripper to X; move the gripper up 50 mm |
-| put, place, set, stack, lay, stand, drop X onto/into/to Y | pick up X unless the gripper holds it; move X onto/into/to Y; open the gripper; unfix the gripper from X; move the gripper up 50 mm |
-| release X, drop X (no goal) | open the gripper; unfix the gripper from X |
+| put, place, set, drop X onto/into/to Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
+| release X, drop X (no goal; X held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+
+Refused before anything is planned: picking up the table, a part fixed
+to the table, a part already held, anything while another part is held;
+putting down or releasing a part not held; a part whose places are all
+taken.
 
 The goal of a placement comes from the goal phrase, or from the second
 reading of `put X on Y` (doc/templates.md, "Readings"): the session
@@ -56,35 +65,162 @@ place_verb_(drop).
 
 depart_mm(50).
 
-%!  standard_task_body(+Template, +World, -Body) is semidet.
+%!  standard_task_body(+Template0, +Template, +World, -Body) is semidet.
 %
 %   Body is the list of command templates that does Template, a
-%   command of a standard task verb in one of the forms above; World
-%   tells whether the part to put is already held.  Fails for any
-%   other template.
+%   command of a standard task verb in one of the forms above, its
+%   frames resolved (Template0 as said: its goal is taken as said, so a
+%   part named alone is still a part, not its approach feature); World
+%   tells what is held, fixed and free.  Fails for any other template.
+%
+%   @error tskmstr(not_a_part(table)), tskmstr(fixed_part(P)),
+%   tskmstr(already_held(P)), tskmstr(grasp_while_holding(P)),
+%   tskmstr(not_held(N)), tskmstr(no_free_place(Y)): refused before
+%   anything is planned.
 
-standard_task_body(com(v(Verb, Advs), nil, f(N, A0), Plan), W, Body) :-
+standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
+                   W, Body) :-
+    Plan = Plan0,
     atom(Verb),
     atom(N),
-    self_of_(N, A0, A),
     N \== gripper,
+    self_of_(N, A0, A),
     (   pick_verb_(Verb),
         pick_form_(Verb, Advs, Plan)
-    ->  pick_body_(W, f(N, A), Body)
+    ->  pick_check_(W, f(N, A)),
+        pick_body_(W, f(N, A), Body)
     ;   place_verb_(Verb),
-        Plan = tskpln(Srcs, nil, [gl(G, Y, YA)]),
-        memberchk(G, [onto, into, to]),
+        Plan = tskpln(Srcs, nil, [gl(G0, Y0, YA0)]),
+        memberchk(G0, [onto, into, to]),
         ( Srcs == nil ; Srcs == [] ),
-        atom(Y)
-    ->  (   holds_(W, f(N, A))
-        ->  Pick = []
-        ;   pick_body_(W, f(N, A), Pick)
-        ),
-        place_body_(f(N, A), gl(G, Y, YA), Place),
+        atom(Y0)
+    ->  place_goal_(W, G0, Y0, YA0, Goal),
+        holding_or_pick_(W, f(N, A), Pick),
+        place_body_(f(N, A), Goal, Place),
         append(Pick, Place, Body)
+    ;   place_verb_(Verb),
+        Plan == nil,
+        exclude(manner_or_again_, Advs, [down])
+    ->  must_hold_(W, f(N, A)),
+        down_goal_(W, f(N, A), Goal),
+        place_body_(f(N, A), Goal, Body)
     ;   ( Verb == release ; Verb == drop ),
         Plan == nil
-    ->  release_body_(f(N, A), Body)
+    ->  must_hold_(W, f(N, A)),
+        release_body_(f(N, A), Body)
+    ).
+
+% What cannot be picked up is refused before anything is planned: the
+% table, a part fixed to the table (the plate), a part the gripper
+% holds already, anything while the gripper holds another part.
+pick_check_(W, f(N, A)) :-
+    frame_part_(W, f(N, A), P),
+    (   P == (table)
+    ->  throw(error(tskmstr(not_a_part(table)), _))
+    ;   fixed_(W, P)
+    ->  throw(error(tskmstr(fixed_part(P)), _))
+    ;   held_(W, H)
+    ->  (   holds_(W, f(N, A))
+        ->  throw(error(tskmstr(already_held(H)), _))
+        ;   throw(error(tskmstr(grasp_while_holding(H)), _))
+        )
+    ;   true
+    ).
+
+holding_or_pick_(W, F, Pick) :-
+    (   holds_(W, F)
+    ->  Pick = []
+    ;   pick_check_(W, F),
+        pick_body_(W, F, Pick)
+    ).
+
+must_hold_(W, F) :-
+    (   holds_(W, F)
+    ->  true
+    ;   F = f(N, _),
+        throw(error(tskmstr(not_held(N)), _))
+    ).
+
+frame_part_(W, f(N, A), P) :-
+    (   memberchk(loc(of, P0, _), A)
+    ->  P = P0
+    ;   N == (table)
+    ->  P = (table)
+    ;   world_part_type(W, N, _)
+    ->  P = N
+    ;   P = none
+    ).
+
+% Clamped: fixed both ways to its world feature (the cell file's
+% `fixed`).
+fixed_(W, P) :-
+    atom(P),
+    world_arc(W, arc(node(w(P), world), F1, t(at, _), F2, node(P, P))),
+    F1 == fixed,
+    F2 == fixed,
+    !.
+
+% The goal of a placement: onto or into a part named alone that has
+% numbered slots (the pallet: `put the nut on the pallet`), or into one
+% that has numbered holes (`put both bolts in the plate`), is the first
+% of them that nothing stands on or in, as planned so far; else the
+% goal as said (a part alone: its approach feature, frames.pl).
+place_goal_(W, G, Y, YA, Goal) :-
+    (   YA == [],
+        memberchk(G, [onto, into]),
+        world_part_type(W, Y, _),
+        world_part_features(W, Y, Fs),
+        (   numbered_(slot, Fs, Ns)
+        ->  true
+        ;   G == into,
+            numbered_(hole, Fs, Ns)
+        )
+    ->  (   member(F, Ns),
+            \+ occupied_(W, node(F, Y))
+        ->  Goal = gl(G, F, [loc(of, Y, [])])
+        ;   throw(error(tskmstr(no_free_place(Y)), _))
+        )
+    ;   Goal = gl(G, Y, YA)
+    ).
+
+numbered_(Stem, Fs, Ns) :-
+    findall(I-F, ( member(F, Fs),
+                   atom_concat(Stem, D, F),
+                   atom_number(D, I),
+                   integer(I) ), Ps0),
+    Ps0 \== [],
+    keysort(Ps0, Ps),
+    pairs_values(Ps, Ns).
+
+occupied_(W, Node) :-
+    world_arc(W, arc(N1, _, t(L, _), _, N2)),
+    memberchk(L, [on, in, at]),
+    (   N1 == Node, N2 = node(Q, Q)
+    ;   N2 == Node, N1 = node(Q, Q)
+    ),
+    world_part_type(W, Q, _),
+    !.
+
+% put X down: onto what is straight below X (a feature of another part
+% within 20 mm of X's x and y, the highest), else onto the table.
+down_goal_(W, F, Goal) :-
+    frame_part_(W, F, P),
+    world_location(W, node(P, P), HT),
+    ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
+    findall(Zf-gl(onto, Fe, [loc(of, Q, [])]),
+            ( world_part_type(W, Q, _),
+              Q \== P,
+              \+ held_(W, Q),
+              catch(world_part_features(W, Q, Fs), _, fail),
+              member(Fe, Fs),
+              world_location(W, node(Fe, Q), HTf),
+              ht_xyzrpy(HTf, xyzrpy(Xf, Yf, Zf, _, _, _)),
+              Zf < Z,
+              (Xf-X)**2 + (Yf-Y)**2 < 400 ),
+            Cands),
+    (   Cands == []
+    ->  Goal = gl(onto, (table), [])
+    ;   max_member(_-Goal, Cands)
     ).
 
 % A resolved frame names its part again (f(nut, [loc(of, nut, [])]), or
@@ -154,8 +290,10 @@ place_body_(f(N, A), Goal,
 release_body_(f(N, A),
               [ com(v(open, []), nil, f(gripper, []), nil),
                 com(v(unfix, []), nil, f(gripper, []),
-                    tskpln([src(from, N, A)], nil, nil))
-              ]).
+                    tskpln([src(from, N, A)], nil, nil)),
+                Up
+              ]) :-
+    up_(Up).
 
 up_(com(v(move, [up]), f(gripper, []), f(mm, [adj2(Mm)]), nil)) :-
     depart_mm(Mm).
@@ -180,3 +318,16 @@ held_(W, Part) :-
     Part \== robot,
     world_part_type(W, Part, _),
     !.
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(not_a_part(table)), _)) -->
+    [ 'the table is not a part: it cannot be picked up' ].
+prolog:message(error(tskmstr(fixed_part(P)), _)) -->
+    [ 'the ~w is fixed to the table: it cannot be picked up'-[P] ].
+prolog:message(error(tskmstr(already_held(P)), _)) -->
+    [ 'the gripper already holds the ~w'-[P] ].
+prolog:message(error(tskmstr(not_held(N)), _)) -->
+    [ 'the gripper does not hold the ~w'-[N] ].
+prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
+    [ 'every place on the ~w is taken'-[Y] ].

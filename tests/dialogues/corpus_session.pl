@@ -4,9 +4,10 @@
     sent.  A line before the first `# dialogue:` block is a session of
     its own; a block is one session, its lines in order (an answer such
     as `y` is read by the question before it and printed there).  Every
-    session starts from the cell's first state, the simulated arm put
-    back at the reset position (same_bytes.pl) by a session before it,
-    so a line's bytes do not depend on the lines before its block.
+    session starts from the cell's first state, the simulator reset
+    (its parts where the cell file puts them) and the arm put at the
+    reset position (same_bytes.pl) by a session before it, so what a
+    line does does not depend on the lines before its block.
 */
 :- module(corpus_session,
           [ corpus_units/2,            % +File, -Units
@@ -20,6 +21,7 @@
 :- use_module(library(readutil)).
 :- use_module(run_session).
 :- use_module(same_bytes, [reset_line/1]).
+:- use_module('../../prolog/sim/sim_cell', [sim_reset/1]).
 
 %!  corpus_units(+File, -Units) is det.
 %
@@ -79,7 +81,10 @@ unit_printed(unit(Lines), Printed) :-
     atomic_list_concat(Ss, '\n', Script0),
     atom_concat(Script0, '\n', Script),
     shared_cell([], Cell),
-    % the reset in a session of its own: not the unit's last command
+    % the simulated parts back where the cell file puts them, then the
+    % arm's reset in a session of its own (not the unit's last command)
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
     format(string(Reset), "~s~n", [R]),
     script_session(Cell, Reset, _, _),
     script_session(Cell, Script, Out, _),
