@@ -168,10 +168,13 @@ test(left_of_the_nut_is_to_the_nut_then_left) :-
     assertion(A \== []),
     assertion(A == B).
 
+% bolt1's goal (y 455) plans, bolt2's (y 385, where bolt1 stands) does
+% not: nothing is sent.
 test(plural_nothing_moves_unless_all_plan) :-
-    script_out("move the gripper to the head of all the bolts.\n", Out),
-    assertion(has(Out, "Out of joint range")),
-    sub_string(Out, Bf, _, _, "> move the gripper to the head"),
+    script_out("move the gripper 70 mm to the left of all the bolts.\n",
+               Out),
+    assertion(has(Out, "inside the bolt1")),
+    sub_string(Out, Bf, _, _, "> move the gripper 70 mm"),
     sub_string(Out, Bf, _, 0, After),
     assertion(\+ has(After, "MOVETO")).
 

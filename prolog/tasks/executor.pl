@@ -332,7 +332,8 @@ motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
     frame_node(F, FN),
     frame_node(G, GN),
-    world_location(W, GN, HT),
+    world_location(W, GN, HT0),
+    gripper_points_down_(FN, HT0, HT),
     ht_xyzrpy(HT, xyzrpy(X0, Y0, Z0, R, P, Yw)),
     X is X0 + Dx, Y is Y0 + Dy, Z is Z0 + Dz,
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
@@ -368,6 +369,20 @@ motion_plan_(turn(Axis, F, Deg), Path, Ctx, S0, S, Step) :-
 motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
     motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
             Step).
+
+% Issue 13: the gripper brought near a frame (`1 inch above the head of
+% bolt1`) points down at it: a target frame whose z axis points up (a
+% feature on a part's top, as `onto` takes it) is turned 180 degrees
+% about its x axis, as the task equation's on^ does.
+gripper_points_down_(FN, HT0, HT) :-
+    (   FN = node(_, gripper),
+        ht_apply(HT0, v(0, 0, 0), v(_, _, Z0)),
+        ht_apply(HT0, v(0, 0, 1), v(_, _, Z1)),
+        Z1 > Z0
+    ->  ht_rot(x, 180, Flip),
+        ht_compose(HT0, Flip, HT)
+    ;   HT = HT0
+    ).
 
 plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     Action =.. [Verb, F, G],

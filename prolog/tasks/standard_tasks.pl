@@ -30,7 +30,7 @@
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
 putting down or releasing a part not held; a part whose places are all
-taken.
+taken; into a part that has no hole, slot or bore.
 
 The goal of a placement comes from the goal phrase, or from the second
 reading of `put X on Y` (doc/templates.md, "Readings"): the session
@@ -180,6 +180,14 @@ place_goal_(W, G, Y, YA, Goal) :-
         ->  Goal = gl(G, F, [loc(of, Y, [])])
         ;   throw(error(tskmstr(no_free_place(Y)), _))
         )
+    ;   G == into,
+        YA == [],
+        world_part_type(W, Y, _),
+        world_part_features(W, Y, Fs),
+        \+ ( member(F, Fs),
+              member(Stem, [hole, slot, bore]),
+              sub_atom(F, 0, _, _, Stem) )
+    ->  throw(error(tskmstr(nothing_to_put_into(Y)), _))
     ;   Goal = gl(G, Y, YA)
     ).
 
@@ -329,5 +337,7 @@ prolog:message(error(tskmstr(already_held(P)), _)) -->
     [ 'the gripper already holds the ~w'-[P] ].
 prolog:message(error(tskmstr(not_held(N)), _)) -->
     [ 'the gripper does not hold the ~w'-[N] ].
+prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
+    [ 'the ~w has no hole, slot or bore to put anything into'-[Y] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
     [ 'every place on the ~w is taken'-[Y] ].
