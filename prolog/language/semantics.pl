@@ -92,10 +92,33 @@ tree_templates(Tree, C00, Templates, C) :-
     sentence_templates_(Tree, C0, C, Templates).
 
 sentence_templates_(commands(Stream), C0, C, Templates) :-
-    stream_templates_(Stream, C0, C, Templates, []).
+    stream_templates_(Stream, C0, C, Templates0, []),
+    maplist(own_direction_, Templates0, Templates).
+
 sentence_templates_(question(Q), C0, C, [question(Term)]) :-
     question_(Q, C0, C, Term).
 
+% A clause keeps its own direction: 'move up 1 inch and down 2 inches'
+% gives the verb's particle (up) to both clauses, and the second has
+% its own (down).  Of several direction words in one template, the last
+% (the clause's own) is kept; a template cannot move two ways at once.
+own_direction_(T0, T) :-
+    (   T0 = com(v(V, Advs0), IO, DO, P),
+        is_list(Advs0),
+        include(direction_adverb_, Advs0, [_, _|_])
+    ->  last_direction_(Advs0, Advs),
+        T = com(v(V, Advs), IO, DO, P)
+    ;   T = T0
+    ).
+
+last_direction_(Advs0, Advs) :-
+    include(direction_adverb_, Advs0, Dirs),
+    last(Dirs, Keep),
+    exclude([A]>>( direction_adverb_(A), A \== Keep ), Advs0, Advs).
+
+direction_adverb_(A) :-
+    memberchk(A, [up, down, left, right, forward, forwards, backward,
+                  backwards, back]).
 %!  command_templates(+Options, +Text, +Context0, -Templates, -Context) is det.
 %
 %   Parse Text and give its templates, pronouns resolved against Context0
@@ -767,15 +790,40 @@ goal_items_(T, C, Items) :-
 
 prep_list_items_(T, C, Items) :-
     T =.. [_, One|Args],
-    one_prep_(One, C, I),
+    one_prep_items_(One, C, I),
     (   Args = [_, Rest]
-    ->  Items = [I, conn|Is],
+    ->  append(I, [conn|Is], Items),
         prep_list_items_(Rest, C, Is)
     ;   Args = [Rest]
-    ->  Items = [I|Is],
+    ->  append(I, Is, Items),
         prep_list_items_(Rest, C, Is)
-    ;   Items = [I]
+    ;   Items = I
     ).
+
+% A goal whose object is `them` naming several frames ('find bolt1 and
+% bolt2.' 'move the gripper to them.') is one goal per frame, each
+% closing its plan as a conjunction does ('to bolt1 and to bolt2'): a
+% command per frame, in order.
+one_prep_items_(One, C, Items) :-
+    (   One = onegoal(goal(P), NP)
+    ->  goal_prep_items_(P, NP, C, One, Items)
+    ;   One = onegoal_rel(relpos(R), NP)
+    ->  goal_prep_items_(rel(R, clearance), NP, C, One, Items)
+    ;   one_prep_(One, C, I),
+        Items = [I]
+    ).
+
+goal_prep_items_(P, NP, C, One, Items) :-
+    np_frames_(NP, C, Fs, _),
+    (   Fs = [_, _|_],
+        \+ ( member(f(O, _), Fs), vector_term_(O) )
+    ->  foldl(group_goal_(P), Fs, Items0, []),
+        append(Items, [conn], Items0)
+    ;   one_prep_(One, C, I),
+        Items = [I]
+    ).
+
+group_goal_(P, f(O, Adjs), [prep(gl, gl(P, O, Adjs)), conn|Is], Is).
 
 one_prep_(onepath(path(P), NP), C, prep(pth, Item)) :-
     plan_item_(pth, P, NP, C, Item).

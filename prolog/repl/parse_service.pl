@@ -22,7 +22,10 @@
 %   `call(Parser, Text, Context0, Templates, Context)`, Context the
 %   words assigned as labels and the referents of pronouns (`none` at
 %   the start of a session).  An unknown word in an `assign` command is
-%   taken as the name of the new label.
+%   taken as the name of the new label.  `call(Parser, readings(Text),
+%   Context0, Readings, Context0)` gives every reading of Text
+%   (sentence_readings/3: all parses, each with its template readings),
+%   for the session to try when the first does not resolve.
 %
 %   @error the syntax errors of parse_command/3 and the errors of
 %   tree_templates/4.
@@ -33,6 +36,12 @@ language_parser(Cell, parse_service:parse_(Dict)) :-
 % The session's context is lctx(Labels, Referents, Verbs): the words
 % the user made nouns by assigning them, the referents of pronouns, and
 % the words the user made verbs by teaching them.
+parse_(Dict0, readings(Text), C0, Readings, C0) :-
+    !,
+    context_(C0, Labels, Refs, Verbs),
+    dictionary_add_words(noun, Labels, Dict0, Dict1),
+    dictionary_add_words(verb, Verbs, Dict1, Dict),
+    sentence_readings(Text, Readings, [dictionary(Dict), context(Refs)]).
 parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs, Verbs)) :-
     context_(C0, Labels0, Refs0, Verbs),
     dictionary_add_words(noun, Labels0, Dict0, Dict1),

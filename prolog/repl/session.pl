@@ -92,7 +92,8 @@ and the state that changes from line to line
 first, `lang` the language's context (what pronouns refer to), `undo`
 the stack of `undo(Text, StateBefore, Done, Affixes)` (newest first;
 Done the steps the command executed, Affixes the affix/unfix goals it
-planned) and `last` the last English command as `last(Text, Templates)`
+planned) and `last` the last English command as `last(Text, Templates,
+Phrase)` (Phrase its `at N percent` manner, or `none`)
 or `none` (the `again` keyword).
 */
 
@@ -678,8 +679,9 @@ command_(Line0, S0, S) :-
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        reading_(Templates, S0, Reading),
-        session_update(S0, [lang(LC1), last(last(Line, Reading))], S1),
+        reading_(Templates, LineP, LC0, S0, Reading),
+        session_update(S0, [lang(LC1), last(last(Line, Reading, Phrase))],
+                       S1),
         run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _, Outcome),
         outcome_(Outcome, S2, S)
     ).
@@ -692,12 +694,29 @@ command_(Line0, S0, S) :-
 % plan are kept: one is taken, several are asked between (`Do you mean
 % put the nut onto the plate?(y/n)`, in order), none leaves the first
 % (whose error is then said).
-reading_(Templates, S, Reading) :-
-    template_readings(Templates, [First|Others]),
+reading_(Templates, Line, LC0, S, Reading) :-
+    template_readings(Templates, [First|Others0]),
+    (   Templates = [com(_, _, _, _)|_]
+    ->  parse_readings_(S, Line, LC0, PRs)
+    ;   PRs = []
+    ),
+    append(Others0, PRs, Others1),
+    exclude(==(First), Others1, Others2),
+    list_to_set(Others2, Others),
     (   Others == []
     ->  Reading = First
     ;   dry_outcome_(S, First, O1),
         reading_among_(S, First, O1, Others, Reading)
+    ).
+
+% All-parses mode (thesis 6.1.1): the readings of the other parse trees
+% (the parse service's readings(Text); none from a parser without it).
+parse_readings_(S, Line, LC0, Readings) :-
+    session_service(S, parse, Parse),
+    (   catch(call(Parse, readings(Line), LC0, Readings0, _), _, fail),
+        is_list(Readings0)
+    ->  Readings = Readings0
+    ;   Readings = []
     ).
 
 reading_among_(S, First, O1, Others, Reading) :-
@@ -786,7 +805,7 @@ question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
     ;   Failure = none
     ),
     session_state_last(St, L),
-    (   L = last(Text, _)
+    (   L = last(Text, _, _)
     ->  Last = Text
     ;   Last = none
     ).
@@ -801,6 +820,17 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
 
 % Plan and execute the templates of one command; log it and push what
 % undo needs.
+run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
+    option(phrase(none), IOpts0, none),
+    manner_groups_(Templates0, [_, _|_]),
+    !,
+    manner_groups_(Templates0, Groups),
+    maplist([T0, T]>>template_manner_(T0, T, [], _), Templates0, Plain),
+    dry_outcome_(S0, Plain, Dry),
+    (   Dry == ok
+    ->  groups_run_(Groups, Line, IOpts0, S0, S, Report, Outcome)
+    ;   run_command_(Line, Plain, IOpts0, S0, S, Report, Outcome)
+    ).
 run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     session_state(S0, State0),
     select_option(phrase(Phrase), IOpts0, IOpts1, none),
@@ -930,6 +960,39 @@ command_manner_(S, Templates0, Phrase, Templates, Manner) :-
         )
     ;   maplist(manner_word_, Ms, Words),
         throw(error(tskmstr(manner_conflict(Words)), _))
+    ).
+
+% Issue 13, per-clause manners: 'move up 1 inch slowly and then down 1
+% inch quickly' keeps each clause's speed.  The templates are grouped,
+% in order, by their manner words; a command of several groups is
+% planned whole first (a dry run, without the manners: nothing moves
+% unless all of it plans), then each group runs as a command of its
+% own at its speed, stopping at the first that does not succeed (each
+% is logged and undone on its own).
+manner_groups_(Templates, Groups) :-
+    maplist([T, Ms-T]>>( template_manner_(T, _, [], Ms0), sort(Ms0, Ms) ),
+            Templates, Keyed),
+    group_runs_(Keyed, Groups).
+
+group_runs_([], []).
+group_runs_([K-T|KTs], [[T|Ts]|Gs]) :-
+    same_key_run_(KTs, K, Ts, Rest),
+    group_runs_(Rest, Gs).
+
+same_key_run_([K1-T|KTs], K, [T|Ts], Rest) :-
+    K1 == K,
+    !,
+    same_key_run_(KTs, K, Ts, Rest).
+same_key_run_(Rest, _, [], Rest).
+
+groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
+    run_command_(Line, G, IOpts, S0, S1, Report1, Outcome1),
+    (   Outcome1 == ok,
+        Gs \== []
+    ->  groups_run_(Gs, Line, IOpts, S1, S, Report, Outcome)
+    ;   S = S1,
+        Report = Report1,
+        Outcome = Outcome1
     ).
 
 template_manner_(T0, T, Ws0, Ws) :-
@@ -1168,9 +1231,10 @@ again_(S0, S) :-
     session_dialogue(S0, D),
     S0 = session(_, St0),
     session_state_last(St0, Last),
-    (   Last = last(Line, Templates)
+    (   Last = last(Line, Templates, Phrase)
     ->  dialogue_note(D, "again: ~s", [Line]),
-        run_command_(Line, Templates, [fresh(false)], S0, S1, _, Outcome),
+        run_command_(Line, Templates, [fresh(false), phrase(Phrase)], S0,
+                     S1, _, Outcome),
         outcome_(Outcome, S1, S)
     ;   dialogue_note(D, "Nothing to do again: no command yet.", []),
         S = S0

@@ -328,6 +328,18 @@ motion_plan_(move_to(F, Conj, G), Path, Ctx, S0, S, Step) :-
     goal_free_(S0, F, Conj, G),
     motion_(what(move_to(F, Word, G)), move(FN, Word, GN), keep,
             target(Conj, G), Path, Ctx, S0, S, Step).
+motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
+    !,
+    S0 = cell_state(W, _, _),
+    frame_node(F, FN),
+    frame_node(G, GN),
+    world_location(W, FN, HTF),
+    world_location(W, GN, HTG),
+    ht_xyzrpy(HTF, xyzrpy(XF, YF, _, _, _, _)),
+    ht_xyzrpy(HTG, xyzrpy(XG, YG, _, _, _, _)),
+    beside_mm_(W, FN, GN, Mm, D),
+    beside_offset_(XF-YF, XG-YG, D, V),
+    motion_plan_(move_rel(F, G, V), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
     frame_node(F, FN),
@@ -369,6 +381,55 @@ motion_plan_(turn(Axis, F, Deg), Path, Ctx, S0, S, Step) :-
 motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
     motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
             Step).
+
+% The distance of `beside`: as said, or (clearance) the radius of X's
+% silhouette, that of what moves (the held part, else the gripper, 20
+% mm) and the relative clearance (50 mm) between them.
+beside_mm_(W, FN, node(_, GP), Mm0, D) :-
+    (   number(Mm0)
+    ->  D = Mm0
+    ;   relative_clearance(C),
+        part_radius_(W, GP, 0, RG),
+        (   held_part_(W, H)
+        ->  part_radius_(W, H, 20, RF)
+        ;   FN = node(_, FP),
+            part_radius_(W, FP, 20, RF)
+        ),
+        D is RG + RF + C
+    ).
+
+part_radius_(W, P, Default, R) :-
+    (   world_part_type(W, P, T),
+        world_object_type(W, T, Props),
+        option(silhouette(Ss), Props),
+        foldl(shape_radius_, Ss, 0, R0),
+        R0 > 0
+    ->  R = R0
+    ;   R = Default
+    ).
+
+shape_radius_(circle(X, Y, Rc), R0, R) :-
+    !,
+    R is max(R0, sqrt(X*X + Y*Y) + Rc).
+shape_radius_(rect(X, Y, Wd, H, _), R0, R) :-
+    !,
+    R is max(R0, sqrt(X*X + Y*Y) + sqrt(Wd*Wd + H*H)/2).
+shape_radius_(polygon(Ps), R0, R) :-
+    !,
+    foldl([Px-Py, A0, A]>>( A is max(A0, sqrt(Px*Px + Py*Py)) ), Ps, R0, R).
+shape_radius_(_, R, R).
+
+% beside X (issue 13): Mm from X horizontally towards the moving frame;
+% from straight above X (within 1 mm), towards the robot (-x).
+beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
+    DX is XF - XG,
+    DY is YF - YG,
+    D is sqrt(DX*DX + DY*DY),
+    (   D < 1
+    ->  Dx is -Mm, Dy = 0
+    ;   Dx is Mm * DX / D,
+        Dy is Mm * DY / D
+    ).
 
 % Issue 13: the gripper brought near a frame (`1 inch above the head of
 % bolt1`) points down at it: a target frame whose z axis points up (a

@@ -48,6 +48,8 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
                                         xy(X, Y) mm, raised Dz mm
     move_rel(Frame, Target, v(Dx,Dy,Dz)) Target's frame translated by
                                         the mm offset in world axes
+    move_rel(Frame, Target, beside(Mm)) Target's frame moved Mm mm
+                                        horizontally towards Frame
     move_joints(Joints, Gripper)        joints in degrees (from hundredths)
     affix(Frame, Target)
     unfix(Frame, Target)
@@ -397,9 +399,13 @@ table_at_([loc(at, Vec, [])], xy(Xm, Ym)) :-
 % above the nut`; V the offset in mm in the world's axes (above/below:
 % z, left_of/right_of: y, in_front_of/behind: x, as up, left and
 % forward).  Dist `clearance` (`above the nut`) is relative_clearance/1.
-goal_relative_(gl(rel(Dir, Dist), N, Adjs), f(N, Adjs), v(Dx, Dy, Dz)) :-
+% beside (`next to X`, `beside X`): V is beside(Mm), Mm from X's frame
+% horizontally towards where the moving frame is now (the executor
+% knows where that is; straight above X: towards the robot, -x);
+% without a distance beside(clearance): clear of X by the clearance
+% (the executor adds the sizes of X and of what moves).
+goal_relative_(gl(rel(Dir, Dist), N, Adjs), f(N, Adjs), V) :-
     atom(N),
-    relative_direction_(Dir, v(X, Y, Z)),
     (   Dist = dist(Q, UnitNoun)
     ->  (   unit_noun(UnitNoun, Unit)
         ->  true
@@ -409,7 +415,15 @@ goal_relative_(gl(rel(Dir, Dist), N, Adjs), f(N, Adjs), v(Dx, Dy, Dz)) :-
     ;   Dist == clearance
     ->  relative_clearance(Mm)
     ),
-    Dx is X * Mm, Dy is Y * Mm, Dz is Z * Mm.
+    (   Dir == beside
+    ->  (   Dist == clearance
+        ->  V = beside(clearance)
+        ;   V = beside(Mm)
+        )
+    ;   relative_direction_(Dir, v(X, Y, Z)),
+        Dx is X * Mm, Dy is Y * Mm, Dz is Z * Mm,
+        V = v(Dx, Dy, Dz)
+    ).
 
 relative_direction_(above, v(0, 0, 1)).
 relative_direction_(below, v(0, 0, -1)).

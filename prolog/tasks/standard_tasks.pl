@@ -23,7 +23,7 @@
 | command | body |
 |---|---|
 | pick up X, pick X up, take X, grab X, get X, lift X (no measure) | open the gripper; move the gripper onto X (X's approach feature when X is a part); close the gripper; affix the gripper to X; move the gripper up 50 mm |
-| put, place, set, drop X onto/into/to Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| put, place, set, drop X onto/into/to Y, or next to, above ... Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
 | release X, drop X (no goal; X held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 
@@ -91,7 +91,7 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
         pick_body_(W, f(N, A), Body)
     ;   place_verb_(Verb),
         Plan = tskpln(Srcs, nil, [gl(G0, Y0, YA0)]),
-        memberchk(G0, [onto, into, to]),
+        ( memberchk(G0, [onto, into, to]) ; G0 = rel(_, _) ),
         ( Srcs == nil ; Srcs == [] ),
         atom(Y0)
     ->  place_goal_(W, G0, Y0, YA0, Goal),
@@ -166,7 +166,9 @@ fixed_(W, P) :-
 % of them that nothing stands on or in, as planned so far; else the
 % goal as said (a part alone: its approach feature, frames.pl).
 place_goal_(W, G, Y, YA, Goal) :-
-    (   YA == [],
+    (   G = rel(_, _)
+    ->  Goal = gl(G, Y, YA)
+    ;   YA == [],
         memberchk(G, [onto, into]),
         world_part_type(W, Y, _),
         world_part_features(W, Y, Fs),
