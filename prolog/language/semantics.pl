@@ -398,7 +398,8 @@ own_advs_(Post, DO-Own, DO-Advs) :-
 
 % measure_into_goal_(+Seq0, -Seq): '2 inches above the disk': the first
 % relative goal without a distance takes the first direct object that is
-% a bare measure (a noun with only a number) as its distance; when no
+% a bare measure (a noun with only a number) as its distance (and so do
+% the later goals of that direction without one); when no
 % direct object is left, the indirect objects become the direct ones
 % ('move the gripper 2 inches above the disk': the gripper moves).
 measure_into_goal_(Seq0, Seq) :-
@@ -409,7 +410,8 @@ measure_into_goal_(Seq0, Seq) :-
         rel_clearance_(G0, Dir, G, Dist),
         append(B0, [frame(do, f(U, [adj2(N)]), _)|A0], B1)
     ->  Dist = dist(N, U),
-        append([B0, A0, [prep(gl, G)|A1]], Seq1),
+        maplist(same_rel_dist_(Dir, Dist), A1, A2),
+        append([B0, A0, [prep(gl, G)|A2]], Seq1),
         (   memberchk(frame(do, _, _), Seq1)
         ->  Seq = Seq1
         ;   maplist(io_to_do_, Seq1, Seq)
@@ -419,7 +421,17 @@ measure_into_goal_(Seq0, Seq) :-
     ).
 
 rel_clearance_(gl(rel(D, clearance), O, A), D, gl(rel(D, Dist), O, A), Dist).
+
 rel_clearance_(gl1(rel(D, clearance), V), D, gl1(rel(D, Dist), V), Dist).
+
+% The later goals of the same direction without a distance take it too
+% ('2 inches above them', one goal per frame of them).
+same_rel_dist_(Dir, Dist, I0, I) :-
+    (   I0 = prep(gl, gl(rel(D, clearance), O, A)),
+        D == Dir
+    ->  I = prep(gl, gl(rel(D, Dist), O, A))
+    ;   I = I0
+    ).
 
 io_to_do_(E0, E) :-
     (   E0 = frame(io, F, Own)

@@ -679,11 +679,19 @@ command_(Line0, S0, S) :-
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        reading_(Templates, LineP, LC0, S0, Reading),
-        session_update(S0, [lang(LC1), last(last(Line, Reading, Phrase))],
-                       S1),
-        run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _, Outcome),
-        outcome_(Outcome, S2, S)
+        catch(reading_(Templates, LineP, LC0, S0, Reading), Ball,
+              (   Ball == cancelled
+              ->  Reading = cancelled
+              ;   throw(Ball)
+              )),
+        (   Reading == cancelled
+        ->  outcome_(failed(cancelled), S0, S)
+        ;   session_update(S0, [lang(LC1),
+                                last(last(Line, Reading, Phrase))], S1),
+            run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _,
+                         Outcome),
+            outcome_(Outcome, S2, S)
+        )
     ).
 
 % Multiple readings (thesis 6.1.1, 6.3.1; doc/templates.md "Readings"):

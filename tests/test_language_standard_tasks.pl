@@ -1,0 +1,212 @@
+/*  Operator English end to end on the simulated cell (issue 13, second
+    round): the standard tasks (pick up, put, release), the readings the
+    session tries, the table as a goal, verb synonyms, `them` over
+    several frames, `beside`, per-clause manners and `again` with its
+    speed.  Byte equality: the operator's wording sends exactly the
+    device lines of a canonical wording (or sequence of wordings) that
+    already works, each run in a session of its own from the cell's
+    first state and the reset position.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(aggregate)).
+:- use_module(dialogues/run_session).
+:- use_module(dialogues/same_bytes).
+
+:- begin_tests(language_standard_tasks, [cleanup(close_shared_cells)]).
+
+% The device lines a script sends after the reset, in a fresh session.
+sent_(Lines, Sent) :-
+    reset_line(R),
+    shared_cell([vision(none)], Cell),
+    format(string(Reset), "~s~n", [R]),
+    script_session(Cell, Reset, _, _),
+    atomic_list_concat(Lines, '\n', S0),
+    atom_concat(S0, '\n', Script),
+    script_session(Cell, Script, Out, _),
+    split_string(Out, "\n", "", OutLines),
+    foldl(device_, OutLines, [], Sent0),
+    reverse(Sent0, Sent).
+
+device_(L, S0, S) :-
+    split_string(L, "", " ", [T]),
+    (   sub_string(T, 0, _, _, "- <")
+    ->  S = [T|S0]
+    ;   S = S0
+    ).
+
+out_(Lines, Out) :-
+    reset_line(R),
+    shared_cell([vision(none)], Cell),
+    format(string(Reset), "~s~n", [R]),
+    script_session(Cell, Reset, _, _),
+    atomic_list_concat(Lines, '\n', S0),
+    atom_concat(S0, '\n', Script),
+    script_session(Cell, Script, Out, _).
+
+same_seq_(Canonical, Operator) :-
+    sent_(Canonical, A),
+    sent_(Operator, B),
+    assertion(A \== []),
+    assertion(A == B).
+
+has(S, Sub) :-
+    sub_string(S, _, _, _, Sub).
+
+pick_nut_(["open the gripper.", "move the gripper onto the nut.",
+           "close the gripper.", "affix the gripper to the nut.",
+           "move the gripper up 50 mm."]).
+
+test(pick_up_is_grasp_and_lift) :-
+    pick_nut_(P),
+    same_seq_(P, ["pick up the nut."]).
+
+test(pick_x_up_is_pick_up_x) :-
+    same_seq_(["pick up the nut."], ["pick the nut up."]).
+
+test(grasp_point_when_the_type_has_one) :-
+    same_seq_(["open the gripper.",
+               "move the gripper to the grasp_point of the t_section.",
+               "close the gripper.", "affix the gripper to the t_section.",
+               "move the gripper up 50 mm."],
+              ["pick up the t_section."]).
+
+test(put_in_is_pick_carry_release) :-
+    pick_nut_(P),
+    append(P, ["move the nut into slot4 of the pallet.",
+               "open the gripper.", "unfix the gripper from the nut.",
+               "move the gripper up 50 mm."], C),
+    same_seq_(C, ["put the nut in slot4 of the pallet."]).
+
+test(put_held_part_does_not_pick_again) :-
+    same_seq_(["pick up the nut.", "put the nut into slot4 of the pallet."],
+              ["pick up the nut.", "put it in slot4."]).
+
+test(on_the_pallet_is_its_first_free_slot) :-
+    same_seq_(["put the nut into slot4 of the pallet."],
+              ["put the nut on the pallet."]).
+
+test(into_the_plate_is_a_free_hole_each) :-
+    same_seq_(["put bolt1 into hole1 of the plate.",
+               "put bolt2 into hole2 of the plate."],
+              ["put both bolts in the plate."]).
+
+test(put_down_onto_what_is_below) :-
+    out_(["pick up the nut.", "put it down.", "is the nut on the pallet?"],
+         Out),
+    assertion(has(Out, "Yes: the nut is on the slot3 of the pallet.")).
+
+test(pick_up_a_clamped_part_is_refused) :-
+    out_(["pick up the plate."], Out),
+    assertion(has(Out, "the plate is fixed to the table: it cannot be \c
+                        picked up")),
+    sent_(["pick up the plate."], Sent),
+    assertion(Sent == []).
+
+test(pick_up_the_table_is_refused) :-
+    out_(["pick up the table."], Out),
+    assertion(has(Out, "the table is not a part")).
+
+test(pick_while_holding_is_refused) :-
+    out_(["pick up the nut.", "pick up bolt2."], Out),
+    assertion(has(Out, "the gripper already holds the nut")).
+
+test(release_what_is_not_held_is_refused) :-
+    out_(["release the nut."], Out),
+    assertion(has(Out, "the gripper does not hold the nut")).
+
+test(into_a_part_without_a_hole_is_refused) :-
+    out_(["put the nut inside bolt1."], Out),
+    assertion(has(Out, "the bolt1 has no hole, slot or bore")).
+
+test(gripper_to_a_top_feature_reads_onto) :-
+    same_bytes("move the gripper onto the top of the nut.",
+               "move the gripper to the top of the nut.").
+
+test(gripper_near_a_feature_points_down) :-
+    out_(["move the gripper 1 inch above the head of bolt1."], Out),
+    assertion(has(Out, "\nOk\n")).
+
+test(table_goal_is_the_surface_below) :-
+    out_(["move the gripper to the table.", "where is the gripper?"], Out),
+    assertion(has(Out, "Z = 0.00in")).
+
+test(table_goal_at_xyz) :-
+    out_(["move the gripper to the table at xyz(15,-5,0).",
+          "where is the gripper?"], Out),
+    assertion(has(Out, "X = 15.00in Y = -5.00in Z = 0.00in")).
+
+test(above_the_table) :-
+    out_(["move the gripper 1 inch above the table.",
+          "where is the gripper?"], Out),
+    assertion(has(Out, "Z = 1.00in")).
+
+test(below_the_table_is_refused) :-
+    out_(["move the gripper below the table."], Out),
+    assertion(has(Out, "below the table")),
+    assertion(has(Out, "\nFailed\n")).
+
+test(find_the_table) :-
+    out_(["find the table."], Out),
+    assertion(has(Out, "The table is at :")).
+
+test(put_on_the_table_then_on_the_table) :-
+    out_(["put the nut on the table at xyz(20,10,0).",
+          "is the nut on the table?", "where is the nut?"], Out),
+    assertion(has(Out, "Yes: the nut is at the table.")),
+    assertion(has(Out, "X = 20.00in Y = 10.00in Z = 0.00in")).
+
+test(raise_is_move_up) :-
+    same_bytes("move the gripper up 1 inch.", "raise the gripper 1 inch.").
+
+test(lower_is_move_down) :-
+    same_bytes("move the gripper down 25 mm.", "lower the gripper 25 mm.").
+
+test(rotate_is_roll) :-
+    same_bytes("roll the gripper 90 degrees.",
+               "rotate the gripper 90 degrees.").
+
+test(move_by_without_object_moves_the_gripper) :-
+    same_bytes("move the gripper up 2 inches.", "move up 2 inches."),
+    same_bytes("move the gripper down 10 mm.", "go down 10 mm.").
+
+test(each_clause_keeps_its_direction) :-
+    same_seq_(["move the gripper up 1 inch.", "move the gripper down 2 inches."],
+              ["move up 1 inch and down 2 inches."]).
+
+test(them_over_several_frames_is_a_goal_each) :-
+    same_seq_(["find bolt1 and bolt2.",
+               "move the gripper 2 inches above bolt1 and move the \c
+                gripper 2 inches above bolt2."],
+              ["find bolt1 and bolt2.",
+               "move the gripper 2 inches above them."]).
+
+test(beside_is_clear_of_both) :-
+    % the bolt's silhouette radius 9.24, the gripper 20, clearance 50
+    same_bytes("move the gripper 79.24 mm beside bolt2.",
+               "move the gripper next to bolt2.").
+
+test(each_clause_keeps_its_speed) :-
+    out_(["move the gripper up 1 inch slowly, then move it down 1 inch."],
+         Out),
+    sub_string(Out, A, _, _, "SPEED 25"),
+    sub_string(Out, B, _, _, "back to full speed"),
+    sub_string(Out, C, _, _, "MOVETO 0 0 -9000"),
+    assertion(A < B),
+    assertion(B < C).
+
+test(again_keeps_at_n_percent) :-
+    out_(["move the gripper up 1 inch at 50 percent.", "again"], Out),
+    sub_string(Out, I, _, _, "again: "),
+    sub_string(Out, I, _, 0, After),
+    assertion(has(After, "SPEED 50")).
+
+test(again_sets_the_same_speed, N == 2) :-
+    out_(["move the gripper up 1 inch at 50 percent.", "again"], Out),
+    aggregate_all(count,
+                  sub_string(Out, _, _, _,
+                             "at 50 percent: SPEED 50 (50% of full speed)"),
+                  N).
+
+:- end_tests(language_standard_tasks).
