@@ -209,4 +209,22 @@ test(again_sets_the_same_speed, N == 2) :-
                              "at 50 percent: SPEED 50 (50% of full speed)"),
                   N).
 
+test(can_you_is_asked_not_done_when_impossible) :-
+    out_(["can you pick up the plate?"], Out),
+    assertion(has(Out, "No: the plate is fixed to the table")),
+    sent_(["can you pick up the plate?"], Sent),
+    assertion(Sent == []).
+
+test(can_you_asks_before_doing, Sent == []) :-
+    out_(["can you pick up the nut?", "n"], Out),
+    assertion(has(Out, "Yes: I can do that.")),
+    assertion(has(Out, "Shall I do it now?(y/n)n")),
+    sent_(["can you pick up the nut?", "n"], Sent).
+
+test(can_you_then_yes_does_it) :-
+    same_seq_(["pick up the nut."], ["can you pick up the nut?", "y"]).
+
+test(can_you_please_is_a_request) :-
+    same_seq_(["pick up the nut."], ["can you pick up the nut, please?"]).
+
 :- end_tests(language_standard_tasks).

@@ -686,6 +686,9 @@ command_(Line0, S0, S) :-
               )),
         (   Reading == cancelled
         ->  outcome_(failed(cancelled), S0, S)
+        ;   ability_question_(Line0),
+            \+ ability_go_(S0, Reading)
+        ->  S = S0
         ;   session_update(S0, [lang(LC1),
                                 last(last(Line, Reading, Phrase))], S1),
             run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _,
@@ -715,6 +718,43 @@ reading_(Templates, Line, LC0, S, Reading) :-
     ->  Reading = First
     ;   dry_outcome_(S, First, O1),
         reading_among_(S, First, O1, Others, Reading)
+    ).
+
+% 'can you pick up the plate?' (can you ... ?, without please or
+% kindly) asks whether it can be done: the command is planned on a dry
+% run and the answer said; when it can, `Shall I do it now?(y/n)`, and
+% y does it.  (could you / would you ... ? and a request with please are
+% requests, done at once.)
+ability_question_(Line) :-
+    string_lower(Line, L0),
+    normalize_space(string(L), L0),
+    sub_string(L, 0, _, _, "can you "),
+    sub_string(L, _, 1, 0, "?"),
+    \+ sub_string(L, _, _, _, "please"),
+    \+ sub_string(L, _, _, _, "kindly").
+
+% ability_go_(+S, +Templates): succeeds when the command is to be run
+% (it can be done and the user says y); else says why not, or Not done.
+ability_go_(S, Templates) :-
+    session_dialogue(S, D),
+    dry_outcome_(S, Templates, O),
+    (   O == ok
+    ->  dialogue_say(D, "Yes: I can do that.", []),
+        catch(dialogue_ask_yn(D, "Shall I do it now?(y/n)", A), cancelled,
+              A = no),
+        (   A == yes
+        ->  true
+        ;   dialogue_say(D, "Not done", []),
+            fail
+        )
+    ;   O = unknown_task(V, _)
+    ->  dialogue_say(D, "No: ~w is not a task I know (teach it: type \c
+                         the command)", [V]),
+        fail
+    ;   O = failed(E),
+        message_text(E, M),
+        dialogue_say(D, "No: ~s", [M]),
+        fail
     ).
 
 % All-parses mode (thesis 6.1.1): the readings of the other parse trees
