@@ -363,6 +363,7 @@ special_(apostrophe_s, _).
 special_(relpos(_), _).
 special_(adverb(left), _).
 special_(adverb(right), _).
+special_(adverb(back), adverb(_)).
 special_(goal(to), article(the)).
 special_(article(a), fixed(quarter)).
 special_(article(the), adjective(_)).
@@ -433,6 +434,14 @@ norm_step_(adjective(first), _, Ts, _, Start, P, Ts, P) :-
     verb_token_(Next),
     !.
 norm_step_(question, C, [], _, _, true, [t(period, C)], true) :-
+    !.
+% 'back up 25 mm', 'back off 2 inches' at the start of a clause: move
+% back (towards the robot).
+norm_step_(adverb(back), C, [t(adverb(U), _)|Ts], D, Start, P,
+           [t(Kind, C), t(adverb(back), C)|Ts], P) :-
+    Start \== false,
+    memberchk(U, [up, off]),
+    word_kind_(D, move, Kind),
     !.
 norm_step_(period, C, Ts, _, _, P, [t(seq(then), C)|Ts], P) :-
     Ts = [_|_],
@@ -515,6 +524,8 @@ rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
     throw(error(syntax_error(no_repeat(C)), _)).
 rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,
          t(Kind, C), Ts) :-
+    word_kind_(D, release, Kind).
+rewrite_(fixed(let), C, [t(verb(go), _)|Ts], D, t(Kind, C), Ts) :-
     word_kind_(D, release, Kind).
 rewrite_(fixed(its), C, [t(K, C1)|Ts], _, t(article(the), C),
          [t(K, C1), t(locative(of), C1), t(pronoun(it), C1)|Ts]) :-

@@ -183,9 +183,13 @@ template_reading_(com(v(V, A), IO, f(O, Adjs), nil),
     placement_verb(V),
     append(Adjs1, [loc(P, X, XA)], Adjs),
     placement_goal_(P, G).
-template_reading_(com(v(move, A), nil, f(G, GA), tskpln(S, P, Goals0)),
-                  com(v(move, A), nil, f(G, GA), tskpln(S, P, Goals))) :-
-    agent_word_(G),
+template_reading_(com(v(move, A), nil, DO, tskpln(S, P, Goals0)),
+                  com(v(move, A), nil, DO, tskpln(S, P, Goals))) :-
+    (   DO == nil
+    ->  true
+    ;   DO = f(G, _),
+        agent_word_(G)
+    ),
     append(Before, [gl(to, X, XA)], Goals0),
     atom(X),
     X \== (table),

@@ -595,7 +595,7 @@ ordinal_feature_(Query, W, N, K, Adjs, NK) :-
     (   member(A, Adjs), nonvar(A), A = loc(_, P, _), atom(P),
         call(Query, W, part(P))
     ->  Ps = [P]
-    ;   findall(P, call(Query, W, part(P)), Ps)
+    ;   findall(P, call(Query, W, instance(P, _)), Ps)
     ),
     findall(I-F, ( member(P, Ps),
                    call(Query, W, feature(F, P)),

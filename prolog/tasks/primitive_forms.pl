@@ -88,9 +88,10 @@ primitive_verb(close).
 
 primitive_action(T, Action) :-
     nonvar(T),
-    T = com(v(Verb0, Advs0), IO0, DO, Plan),
+    T = com(v(Verb0, Advs0), IO0, DO0, Plan0),
     atom(Verb0),
-    synonym_form_(Verb0, Advs0, IO0, DO, Plan, Verb, Advs, IO),
+    synonym_form_(Verb0, Advs0, IO0, DO0, Plan0, Verb, Advs, IO1),
+    implied_gripper_(Verb, IO1, DO0, Plan0, IO, DO, Plan),
     primitive_verb(Verb),
     plan_lists_(Plan, Srcs, Paths, Goals),
     action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action0),
@@ -130,10 +131,34 @@ synonym_form_(Verb0, Advs0, IO0, DO, Plan, Verb, Advs, IO) :-
     (   Plan == nil,
         none_(IO0),
         measure_(DO),
-        memberchk(Verb, [move, roll, pitch, yaw]),
-        Verb0 \== roll, Verb0 \== pitch, Verb0 \== yaw
+        memberchk(Verb, [move, roll, pitch, yaw])
     ->  IO = f(gripper, [])
     ;   IO = IO0
+    ).
+
+% A move to a goal with no object moves the gripper (`move to the top
+% of the pallet`, `move over the disk`); with a bare measure and a
+% relative goal without a distance, the measure is the distance (`move
+% 2 inches above bolt2`).
+implied_gripper_(Verb, IO0, DO0, Plan0, IO, DO, Plan) :-
+    (   Verb == move,
+        none_(IO0),
+        Plan0 = tskpln(S, P, [G0])
+    ->  IO = IO0,
+        (   none_(DO0)
+        ->  DO = f(gripper, []),
+            Plan = Plan0
+        ;   measure_(DO0),
+            DO0 = f(U, [adj2(N)]),
+            G0 = gl(rel(Dir, clearance), X, XA)
+        ->  DO = f(gripper, []),
+            Plan = tskpln(S, P, [gl(rel(Dir, dist(N, U)), X, XA)])
+        ;   DO = DO0,
+            Plan = Plan0
+        )
+    ;   IO = IO0,
+        DO = DO0,
+        Plan = Plan0
     ).
 
 measure_(DO) :-

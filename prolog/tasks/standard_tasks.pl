@@ -25,7 +25,7 @@
 | pick up X, pick X up, take X, grab X, get X, lift X (no measure) | open the gripper; move the gripper onto X (X's approach feature when X is a part); close the gripper; affix the gripper to X; move the gripper up 50 mm |
 | put, place, set, drop X onto/into/to Y, or next to, above ... Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
-| release X, drop X (no goal; X held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
@@ -78,6 +78,17 @@ depart_mm(50).
 %   tskmstr(not_held(N)), tskmstr(no_free_place(Y)): refused before
 %   anything is planned.
 
+standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
+                   Body) :-
+    % release, drop, let go: the part the gripper holds
+    memberchk(Verb, [release, drop]),
+    Plan0 == nil,
+    Advs == [],
+    !,
+    (   held_(W, P)
+    ->  release_body_(f(P, []), Body)
+    ;   throw(error(tskmstr(not_held(anything)), _))
+    ).
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
                    W, Body) :-
     Plan = Plan0,
@@ -337,6 +348,9 @@ prolog:message(error(tskmstr(fixed_part(P)), _)) -->
     [ 'the ~w is fixed to the table: it cannot be picked up'-[P] ].
 prolog:message(error(tskmstr(already_held(P)), _)) -->
     [ 'the gripper already holds the ~w'-[P] ].
+prolog:message(error(tskmstr(not_held(anything)), _)) -->
+    !,
+    [ 'the gripper holds nothing' ].
 prolog:message(error(tskmstr(not_held(N)), _)) -->
     [ 'the gripper does not hold the ~w'-[N] ].
 prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
