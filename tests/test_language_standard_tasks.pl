@@ -227,4 +227,18 @@ test(can_you_then_yes_does_it) :-
 test(can_you_please_is_a_request) :-
     same_seq_(["pick up the nut."], ["can you pick up the nut, please?"]).
 
+% Teach mode from a batch file written without knowing how many words
+% are asked about: a step where a word's question stands ends the
+% questions (the rest meant generally) and is the first step; a command
+% where Execute? stands is read as the next command; a step's reading
+% (to: onto the head) is the one that plans.
+test(teach_goes_on_when_a_step_answers_a_word_question) :-
+    out_(["insert bolt1 into hole1 of the plate.", "y", "y",
+          "open the gripper.", "move the gripper to the head of bolt1.",
+          "end", "move the gripper up 1 inch."], Out),
+    assertion(has(Out, "the other words taken as meant generally")),
+    assertion(has(Out, "task insert taught: 2 step(s)")),
+    assertion(has(Out, "> move the gripper up 1 inch.")),
+    assertion(\+ has(Out, "not added to the task")).
+
 :- end_tests(language_standard_tasks).

@@ -27,6 +27,7 @@
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
 :- use_module('../tasks/frames', [unit_noun/2, template_words/2]).
+:- use_module('../language/semantics', [template_readings/2]).
 
 /** <module> Teach mode
 
@@ -62,7 +63,9 @@ teach_unknown(S0, _Verb, T, S) :-
     (   Taught == false
     ->  S = S1,
         dialogue_say(D, "Not done", [])
-    ;   dialogue_ask_yn(D, "Execute?(y/n)", Answer),
+    ;   % a line that is no answer (batch) is read as the next command
+        catch(dialogue_ask_yn(D, "Execute?(y/n)", Answer), cancelled,
+              Answer = no),
         (   Answer == yes
         ->  session_execute(T, S1, S)
         ;   S = S1
@@ -152,8 +155,35 @@ questions_(D, T, Map) :-
     (   General == no
     ->  Map = []
     ;   template_words_(T, Nouns, Locs),
-        foldl(ask_noun_(D), Nouns, [], Map1),
-        foldl(ask_loc_(D), Locs, Map1, Map)
+        catch(( foldl(ask_noun_(D), Nouns, [], Map1),
+                foldl(ask_loc_(D), Locs, Map1, Map) ),
+              teach_rest_yes,
+              rest_yes_(D, Nouns, Locs, Map))
+    ).
+
+% Issue 13: after 'meant generally' was answered y, a command typed
+% where a word's question stands (a batch file written without knowing
+% how many words are asked about) is the first step: the words not yet
+% answered are taken as meant generally, and teaching goes on.
+rest_yes_(D, Nouns, Locs, Map) :-
+    dialogue_note(D, "the other words taken as meant generally: \c
+                      teaching goes on, that line is its first step", []),
+    pairs_values(Locs, LocWords),
+    append(Nouns, LocWords, Words0),
+    list_to_set(Words0, Words),
+    foldl(add_word_(yes), Words, [], Map).
+
+% A word's question; a line that is no answer (batch) ends the
+% questions (teach_rest_yes); cancel still cancels.
+word_answer_(D, Q, A) :-
+    catch(dialogue_ask_yn(D, Q, A0), cancelled, A0 = not_an_answer),
+    (   A0 == not_an_answer
+    ->  (   D = dialogue(_, _, batch, Pending),
+            arg(1, Pending, [_|_])
+        ->  throw(teach_rest_yes)
+        ;   throw(cancelled)
+        )
+    ;   A = A0
     ).
 
 ask_noun_(D, W, Map0, Map) :-
@@ -161,7 +191,7 @@ ask_noun_(D, W, Map0, Map) :-
     ->  Map = Map0
     ;   format(string(Q), "Is the ~w meant for anything, not just the \c
                            ~w?(y/n)", [W, W]),
-        dialogue_ask_yn(D, Q, A),
+        word_answer_(D, Q, A),
         add_word_(A, W, Map0, Map)
     ).
 
@@ -170,7 +200,7 @@ ask_loc_(D, P-W, Map0, Map) :-
     ->  Map = Map0
     ;   format(string(Q), "Is '~w ~w' meant for any object, not just \c
                            the ~w?(y/n)", [P, W, W]),
-        dialogue_ask_yn(D, Q, A),
+        word_answer_(D, Q, A),
         add_word_(A, W, Map0, Map)
     ).
 
@@ -430,7 +460,8 @@ explain_template_(S, Depth, Heads, Line, T0, ok-(teach(Lib, W0, LC)-Body0),
         dialogue_note(D, "a call of ~w, being taught: not run while \c
                           teaching", [RV]),
         Status = ok, Teach = teach(Lib, W0, LC), Body = [T0|Body0]
-    ;   dry_run_(S, Lib, T0, W0, W2, Outcome, T),
+    ;   teach_reading_(S, Lib, T0, W0, T0R),
+        dry_run_(S, Lib, T0R, W0, W2, Outcome, T),
         (   Outcome == ok
         ->  Status = ok, Teach = teach(Lib, W2, LC), Body = [T|Body0]
         ;   Outcome = unknown_task(Verb, TU)
@@ -464,6 +495,27 @@ not_added_(D, E) :-
 % The dry run: the interpreter plans T0 on the teach copy W0 (every
 % check of a real command: frames, task equation, limits, gripper range,
 % geometry) and executes nothing.  T is T0 with its frames as resolved.
+% The readings of a step (semantics.pl, template_readings/2: a
+% placement's goal, the gripper `onto` a frame): the first that plans
+% on a quiet dry run, else the step as it is.
+teach_reading_(S, Lib, T0, W0, T) :-
+    template_readings([T0], [[T0]|Others]),
+    (   Others == []
+    ->  T = T0
+    ;   quiet_plans_(S, Lib, W0, [T0])
+    ->  T = T0
+    ;   member([T1], Others),
+        quiet_plans_(S, Lib, W0, [T1])
+    ->  T = T1
+    ;   T = T0
+    ).
+
+quiet_plans_(S, Lib, W0, Ts) :-
+    session_update(S, [library(Lib)], S1),
+    session_interpreter(S1, dry, [port(session:reading_port_)], Env),
+    catch(interpret_command(Ts, Env, W0, _, Outcome, _), _, fail),
+    Outcome == ok.
+
 dry_run_(S, Lib, T0, W0, W, Outcome, T) :-
     session_update(S, [library(Lib)], S1),
     session_interpreter(S1, dry, [], Env),

@@ -211,7 +211,8 @@ item_words_(I, W) :-
             atomic_list_concat(Ns, ',', NT),
             format(string(W), "~w ~w(~w)", [Prep, N, NT])
         ;   frame_words(f(N, Adjs), FW),
-            format(string(W), "~w ~s", [Prep, FW])
+            prep_words_(Prep, PW),
+            format(string(W), "~w ~s", [PW, FW])
         )
     ;   I = gl1(Prep, V)
     ->  V =.. [_|Ns],
@@ -219,6 +220,21 @@ item_words_(I, W) :-
         format(string(W), "~w (~w)", [Prep, NT])
     ;   format(string(W), "~p", [I])
     ).
+
+% A relative goal's preposition in words: `2 inches above`, `beside`.
+prep_words_(rel(Dir, Dist), W) :-
+    !,
+    rel_dir_words_(Dir, DW),
+    (   Dist = dist(N, U)
+    ->  format(atom(W), "~w ~w ~w", [N, U, DW])
+    ;   W = DW
+    ).
+prep_words_(P, P).
+
+rel_dir_words_(left_of, 'to the left of') :- !.
+rel_dir_words_(right_of, 'to the right of') :- !.
+rel_dir_words_(in_front_of, 'in front of') :- !.
+rel_dir_words_(D, D).
 
 noun_words_(N, Locs) -->
     format_("the ~w", [N]),

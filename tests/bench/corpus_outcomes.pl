@@ -52,6 +52,7 @@ main(Argv) :-
     ),
     maplist(corpus_(Mode), Names, Oks),
     close_shared_cells,
+    close_corpus_scratch,
     (   Mode == check, memberchk(false, Oks)
     ->  halt(1)
     ;   true

@@ -14,11 +14,15 @@
             corpus_printed/2,          % +File, -Printed
             unit_printed/2,            % +Unit, -Printed
             printed_sent/2,            % +Text, -DeviceLines
-            line_status/2              % +Text, -Status
+            line_status/2,             % +Text, -Status
+            close_corpus_scratch/0
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
+:- use_module(library(filesex)).
+
+:- dynamic scratch_/1.
 :- use_module(run_session).
 :- use_module(same_bytes, [reset_line/1]).
 :- use_module('../../prolog/sim/sim_cell', [sim_reset/1]).
@@ -87,13 +91,33 @@ unit_printed(unit(Lines), Printed) :-
     sim_reset(Sim),
     format(string(Reset), "~s~n", [R]),
     script_session(Cell, Reset, _, _),
-    script_session(Cell, Script, Out, _),
+    % in a folder of its own: `save mytasks.pl` writes there
+    scratch_dir_(Dir),
+    setup_call_cleanup(working_directory(Old, Dir),
+                       script_session(Cell, Script, Out, _),
+                       working_directory(_, Old)),
     split_string(Out, "\n", "", OutLines),
     segments_(Lines, OutLines, Printed).
 
 % segments_(+Lines, +OutLines, -Printed): each corpus line's segment is
 % the output from its echo ("> S" or a teach prompt "? S") to the next
 % line's echo; a line with no echo was read as an answer.
+scratch_dir_(Dir) :-
+    (   scratch_(Dir0)
+    ->  Dir = Dir0
+    ;   tmp_file(corpus, Dir),
+        make_directory(Dir),
+        assertz(scratch_(Dir))
+    ).
+
+%!  close_corpus_scratch is det.
+%
+%   Remove the folder the sessions ran in (and what they saved there).
+
+close_corpus_scratch :-
+    forall(retract(scratch_(Dir)),
+           catch(delete_directory_and_contents(Dir), _, true)).
+
 segments_([], _, []).
 segments_([N-S|Ls], Out, [N-P|Ps]) :-
     (   echo_rest_(Out, S, Rest)

@@ -1,2 +1,0 @@
-% TSKMSTR task library: one clause per taught task.
-
