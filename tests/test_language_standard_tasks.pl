@@ -241,4 +241,28 @@ test(teach_goes_on_when_a_step_answers_a_word_question) :-
     assertion(has(Out, "> move the gripper up 1 inch.")),
     assertion(\+ has(Out, "not added to the task")).
 
+test(the_second_of_one_is_said_so) :-
+    out_(["where is the second nut?"], Out),
+    assertion(has(Out, "There is no second nut: the cell has one nut")).
+
+test(ordinal_feature_without_of) :-
+    same_bytes("move the gripper onto hole2 of the plate.",
+               "move the gripper to the second hole.").
+
+test(let_go_releases_what_is_held) :-
+    out_(["pick up the nut.", "let go.", "what is the gripper holding?"],
+         Out),
+    assertion(has(Out, "the gripper unfixed from the nut")),
+    assertion(has(Out, "The gripper is holding nothing.")).
+
+test(back_up_is_move_back) :-
+    same_bytes("move the gripper back 25 mm.", "back up 25 mm.").
+
+test(pitch_without_object_is_the_gripper) :-
+    same_bytes("pitch the gripper -15 degrees.", "pitch by -15 degrees.").
+
+test(move_with_no_object_to_a_goal_is_the_gripper) :-
+    same_bytes("move the gripper 2 inches above bolt2.",
+               "move 2 inches above bolt2.").
+
 :- end_tests(language_standard_tasks).

@@ -467,11 +467,24 @@ resolve_(W, f(N, Adjs), Nodes) :-
         findall(node(Fe, P), ( member(node(P, P), PNodes),
                                feature_named_(W, P, N, Adjs, Fe) ),
                 Nodes)
-    ;   world_part_type(W, N, _)
+    ;   world_part_type(W, N, _),
+        \+ ( memberchk(ord(_), Adjs), world_part_type(W, _, N) )
     ->  Nodes = [node(N, N)]
-    ;   findall(node(Q, Q), world_part_type(W, Q, N), Ns),
-        Ns \== []
-    ->  Nodes = Ns
+    ;   findall(node(Q, Q), world_part_type(W, Q, N), Ns0),
+        Ns0 \== []
+    ->  (   memberchk(ord(K), Adjs)
+        ->  sort(Ns0, Ns1),
+            (   K == last
+            ->  last(Ns1, Nd),
+                Nodes = [Nd]
+            ;   integer(K),
+                nth1(K, Ns1, Nd)
+            ->  Nodes = [Nd]
+            ;   length(Ns1, Len),
+                throw(error(tskmstr(no_such_instance(K, N, Len)), _))
+            )
+        ;   Nodes = Ns0
+        )
     ;   world_node(W, node(N, world))
     ->  Nodes = [node(N, world)]
     ;   findall(node(N, P), ( world_part_type(W, P, _),
@@ -687,3 +700,16 @@ rel_words_(left_of, 'left of') :- !.
 rel_words_(right_of, 'right of') :- !.
 rel_words_(in_front_of, 'in front of') :- !.
 rel_words_(D, D).
+
+prolog:message(error(tskmstr(no_such_instance(K, N, Len)), _)) -->
+    { ordinal_word_(K, OW) },
+    (   { Len =:= 1 }
+    ->  [ 'There is no ~w ~w: the cell has one ~w'-[OW, N, N] ]
+    ;   [ 'There is no ~w ~w: the cell has ~d'-[OW, N, Len] ]
+    ).
+
+ordinal_word_(2, second) :- !.
+ordinal_word_(3, third) :- !.
+ordinal_word_(4, fourth) :- !.
+ordinal_word_(5, fifth) :- !.
+ordinal_word_(K, K).

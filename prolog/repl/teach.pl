@@ -150,21 +150,21 @@ quiet_resolution_(S, T0, W0, T) :-
 % 5.5.1: whether the command generalises at all; then each noun; then
 % each locative modifier.  Map is a list w(Word, Var, LocVar).
 questions_(D, T, Map) :-
-    dialogue_ask_yn(D, "Is this command meant generally, not just for \c
-                        these objects?(y/n)", General),
-    (   General == no
-    ->  Map = []
-    ;   template_words_(T, Nouns, Locs),
-        catch(( foldl(ask_noun_(D), Nouns, [], Map1),
-                foldl(ask_loc_(D), Locs, Map1, Map) ),
-              teach_rest_yes,
-              rest_yes_(D, Nouns, Locs, Map))
-    ).
+    template_words_(T, Nouns, Locs),
+    catch(( word_answer_(D, "Is this command meant generally, not just \c
+                             for these objects?(y/n)", General),
+            (   General == no
+            ->  Map = []
+            ;   foldl(ask_noun_(D), Nouns, [], Map1),
+                foldl(ask_loc_(D), Locs, Map1, Map)
+            ) ),
+          teach_rest_yes,
+          rest_yes_(D, Nouns, Locs, Map)).
 
-% Issue 13: after 'meant generally' was answered y, a command typed
-% where a word's question stands (a batch file written without knowing
-% how many words are asked about) is the first step: the words not yet
-% answered are taken as meant generally, and teaching goes on.
+% Issue 13: a command typed where a generality question stands (a batch
+% file written without knowing how many words are asked about) is the
+% first step: the words not yet answered are taken as meant generally
+% (the default of 5.5.1's questions), and teaching goes on.
 rest_yes_(D, Nouns, Locs, Map) :-
     dialogue_note(D, "the other words taken as meant generally: \c
                       teaching goes on, that line is its first step", []),

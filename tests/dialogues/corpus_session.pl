@@ -135,11 +135,16 @@ echo_rest_([L|Ls], S, [L|Ls]) :-
 echo_rest_([_|Ls], S, Rest) :-
     echo_rest_(Ls, S, Rest).
 
+% The echo of a command ("> S"), of the command being taught ("? S")
+% or of a teach step ("teach 0> S").
 echo_(L, S) :-
-    (   string_concat("> ", S, L)
+    string_concat(Prompt, S, L),
+    (   memberchk(Prompt, ["> ", "? "])
     ->  true
-    ;   string_concat("? ", S, L)
-    ).
+    ;   sub_string(Prompt, 0, _, _, "teach "),
+        sub_string(Prompt, _, 2, 0, "> ")
+    ),
+    !.
 
 % The segment of the line whose echo heads Out: up to the echo of the
 % first later line that has one.
