@@ -265,4 +265,11 @@ test(move_with_no_object_to_a_goal_is_the_gripper) :-
     same_bytes("move the gripper 2 inches above bolt2.",
                "move 2 inches above bolt2.").
 
+% The first parse reads 'open it' as an adjective and a pronoun (objects
+% 'the gripper and open it'): it has no meaning, the other parse (two
+% commands) is taken.
+test(a_parse_without_meaning_gives_way_to_the_next) :-
+    same_seq_(["close the gripper.", "open the gripper 15 units."],
+              ["close the gripper and open it 15 units."]).
+
 :- end_tests(language_standard_tasks).

@@ -677,6 +677,11 @@ noun_frames_(noun_plural(plural(W)), _, Adjs0, [f(W, Adjs)]) :-
     ),
     Adjs = [all|Adjs1].
 noun_frames_(noun_pronoun(pronoun(P)), C, Adjs, Fs) :-
+    (   memberchk(adj1(A), Adjs)
+    ->  % 'open it' is a verb and its object, not an adjective of it
+        throw(error(tskmstr(unsupported(adjective_pronoun(A, P))), _))
+    ;   true
+    ),
     pronoun_frames_(P, C, Fs0),
     maplist(frame_add_adjs_(Adjs), Fs0, Fs).
 
@@ -1245,6 +1250,8 @@ unsupported_(transitive_condition) -->
     !, [ 'a condition cannot have an object' ].
 unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
+unsupported_(adjective_pronoun(A, P)) -->
+    !, [ '\'~w ~w\': a pronoun takes no adjective'-[A, P] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->

@@ -52,7 +52,20 @@ parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs, Verbs)) :-
     ->  Labels = Labels0
     ;   true
     ),
-    tree_templates(Tree, Refs0, Templates, Refs).
+    catch(tree_templates(Tree, Refs0, Templates, Refs), E2,
+          other_tree_(Text, Dict, Refs0, E2, Templates, Refs)).
+
+% The first parse has no meaning (a pronoun with nothing to refer to,
+% 'open it' read as an adjective of it): the first other parse that has
+% one (thesis 6.1.1), else the first parse's error.
+other_tree_(Text, Dict, Refs0, E, Templates, Refs) :-
+    (   catch(parse_command_all(Text, [_|Trees], [dictionary(Dict)]), _,
+              fail),
+        member(Tree, Trees),
+        catch(tree_templates(Tree, Refs0, Templates, Refs), _, fail)
+    ->  true
+    ;   throw(E)
+    ).
 
 context_(none, [], [], []).
 context_(lctx(Labels, Refs, Verbs), Labels, Refs, Verbs).
