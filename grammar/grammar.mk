@@ -29,7 +29,9 @@ bench-language: $(LANG_PARSERS)
 fuzz-language: $(LANG_PARSERS)
 	@$(SWIPL) tests/bench/fuzz_language.pl
 
-# The operator corpus (issue 13) at the template level.
+# The operator corpora (issue 13): at the template level, then end to end
+# on the simulated cell (the four counts of each corpus).
 .PHONY: corpus
-corpus: $(LANG_PARSERS)
+corpus: $(LANG_PARSERS) all
 	@$(SWIPL) tests/bench/corpus_language.pl
+	@$(SWIPL) tests/bench/corpus_outcomes.pl

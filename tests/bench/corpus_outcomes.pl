@@ -116,8 +116,9 @@ judge_all_(M, Name, Units, Printed, Lines, Mode, Ok) :-
     ;   true
     ),
     aggregate_all(count, M:canonical(_, _), NCan),
+    length(NotSame, NNot),
     format("  byte equality with a canonical wording: ~d lines, ~d differ~n",
-           [NCan, NotSame]),
+           [NCan, NNot]),
     forall(( member(N-wrong, Cur), nth1(N, Lines, L) ),
            format("  WRONG ~d: ~s~n", [N, L])),
     (   Stale == []

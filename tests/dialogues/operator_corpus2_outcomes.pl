@@ -12,5 +12,354 @@
 :- module(operator_corpus2_outcomes, [outcome/3, printed/2, canonical/2]).
 :- discontiguous outcome/3, printed/2, canonical/2.
 
-canonical(0, "") :- fail.
+canonical(2, "pick up the nut.").
+canonical(5, "pick up the t_section.").
+canonical(7, "put bolt1 into slot4 of the pallet.").
+canonical(8, "put the nut into slot5 of the pallet.").
+canonical(9, "put the nut onto bolt1.").
+canonical(11, "put bolt1 into hole3 of the plate.").
+canonical(16, "put bolt2 into slot4 of the pallet.").
+canonical(17, "put the nut into slot5 of the pallet.").
+canonical(33, "pick up the nut.").
+canonical(39, "put bolt2 into hole2 of the plate.").
+canonical(40, "pick up bolt2.").
+canonical(44, "pick up bolt2.").
+canonical(45, "put the nut into slot5 of the pallet.").
+canonical(57, "pick up bolt1.").
+canonical(86, "move the gripper up 50 mm.").
+canonical(87, "move the gripper down 50.8 mm.").
+canonical(89, "move the gripper right 40 mm.").
+canonical(91, "move the gripper back 25 mm.").
+canonical(93, "move the gripper 2 inches above bolt2.").
+canonical(97, "move the gripper straight onto the top of the pallet.").
+canonical(98, "move the gripper up 100 mm.").
+canonical(99, "move the gripper forward 50 mm.").
+canonical(102, "move the gripper left 76.2 mm.").
+canonical(103, "move the gripper above the disk.").
+canonical(105, "move the gripper up 1 inch.").
+canonical(107, "move the gripper up 20 mm and move the gripper left 30 mm.").
+canonical(122, "pitch the gripper -15 degrees.").
+canonical(123, "yaw the gripper 90 degrees.").
+canonical(128, "roll the gripper 45 degrees clockwise.").
+canonical(158, "move the gripper straight down 30 mm.").
 
+outcome(1, as_meant, "done as meant").
+printed(1, fbb5c04205b7bcf67717f310d902531cef43f3a1).
+outcome(2, as_meant, "done as meant").
+printed(2, '8d278fa8459d4c9b2689277c276901b307b1bec0').
+outcome(3, refused_clearly, "grab is read as grasp, a task to teach: the teach offer names it").
+printed(3, a5a9fd33fdc942c7ae5f3b70464a6dddd26dabcb).
+outcome(4, refused_clearly, "the message names what is wrong").
+printed(4, '425e88c6bbc6e0a7d281477ebcfa391589fb02af').
+outcome(5, as_meant, "done as meant").
+printed(5, a78d9f8d58565eacea1984373f572541101f8030).
+outcome(6, as_meant, "done as meant").
+printed(6, '7993bfd4764df36b5b31e332f4c338a633af5014').
+outcome(7, as_meant, "done as meant").
+printed(7, '9b46965fc9217da85c6f56c9937729b99c10ad61').
+outcome(8, as_meant, "done as meant").
+printed(8, '9198487848475d8a81dc1fe38397b78c1954434d').
+outcome(9, as_meant, "done as meant").
+printed(9, a99354dd9af18951b6dc48f062f143fb8e5c3172).
+outcome(10, as_meant, "done as meant").
+printed(10, '8b1c2b169b7e10a350c45d1422c585c417f9dd50').
+outcome(11, as_meant, "done as meant").
+printed(11, '4199c9d54ed2422c5ba22855854b831c5b1f2527').
+outcome(12, refused_clearly, "the message names what is wrong").
+printed(12, d90e0431bb7e26237b958fec2320a4d6de1d8ad9).
+outcome(13, as_meant, "done as meant").
+printed(13, '2b0f1ee4197c9286bc1115eed67c238d2c0057f6').
+outcome(14, refused_clearly, "the message names what is wrong").
+printed(14, '285ee02c2b4dec667ecd26f04620a88f7b393eea').
+outcome(15, refused_clearly, "the message names what is wrong").
+printed(15, abbd66e99e52148a5f38961e4bf1c306e734c453).
+outcome(16, as_meant, "done as meant").
+printed(16, e65749ef385de78525641776f6d08bd25174017d).
+outcome(17, as_meant, "done as meant").
+printed(17, cd60778cd98e8909f8d10f150bcef3a797cc7a9c).
+outcome(18, as_meant, "refused (or asked) as meant").
+printed(18, '821c568f00eba3637153c11f2daca6b41d1c15ae').
+outcome(19, as_meant, "done as meant").
+printed(19, d3ec6366e1c7b546befb1c9b29b6629caf98b3b0).
+outcome(20, as_meant, "done as meant").
+printed(20, c2c94ff1e9672e80bd171b2d6df5956505c7f663).
+outcome(21, refused_unhelpfully, "a syntax error that names no cause").
+printed(21, de4132032640a09f660ed656ce12b90cdf7d3d1c).
+outcome(22, refused_clearly, "the message names what is wrong").
+printed(22, f63c544d3517a7fa19f2bd43aa4bbff53e5a6c03).
+outcome(23, refused_clearly, "the message names what is wrong").
+printed(23, '13e207533b6633995f5ffdf87badf7ce99de9047').
+outcome(24, refused_clearly, "nothing is held in a session of its own: says the gripper does not hold the bolt").
+printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
+outcome(25, refused_clearly, "the message names what is wrong").
+printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
+outcome(26, refused_unhelpfully, "a syntax error that names no cause").
+printed(26, '2f714537b80297536c1a992dde425a898cb20ae5').
+outcome(27, as_meant, "done as meant").
+printed(27, b5b335af0de96b5a2ed174f21118cab62789a121).
+outcome(28, as_meant, "refused (or asked) as meant").
+printed(28, '35022de75a2337da5534728e7032a8e5a1ad38b6').
+outcome(29, as_meant, "the teach-mode offer, as meant").
+printed(29, cf50998dfdf6ee9708ca4ead0f97bb67d775cf11).
+outcome(30, refused_clearly, "stack is not taught in a session of its own: the new-verb offer").
+printed(30, f5e689858e466addd805f8e115cc024b30a362db).
+outcome(31, refused_clearly, "the message names what is wrong").
+printed(31, '37100f10618207a6d3591ba219a7f4a80e17bd03').
+outcome(32, refused_clearly, "the message names what is wrong").
+printed(32, '6ebfe867cede95f42d056d6e8389f1c3c71f8947').
+outcome(33, as_meant, "done as meant").
+printed(33, b60b93231deda620474d9041a2ed0a5801b9d3be).
+outcome(34, as_meant, "done as meant").
+printed(34, f2786ebf28d9e659a03d0a2e849f7120d30ae587).
+outcome(35, as_meant, "done as meant").
+printed(35, '02b47ca9987c690b18a60ee15d2dd650a5153e5d').
+outcome(36, refused_clearly, "the message names what is wrong").
+printed(36, f361d54bc1d38e3ffe59354f4c0baf0158f29410).
+outcome(37, refused_clearly, "the message names what is wrong").
+printed(37, '73aa8e59a9586d0480c5167d1363fad640014c94').
+outcome(38, refused_clearly, "the message names what is wrong").
+printed(38, '8afd7f3aad1fec21e2443c9956fcf7009c5768de').
+outcome(39, as_meant, "done as meant").
+printed(39, db47fdeea29cde096cb522af58806b09a5036165).
+outcome(40, as_meant, "done as meant").
+printed(40, '3300bbda6c1628cc2c2b96b0dcfcca77daab1952').
+outcome(41, as_meant, "done as meant").
+printed(41, '657fd81c2e91b5550a4c5d372215826c63340048').
+outcome(42, refused_clearly, "the message names what is wrong").
+printed(42, abdb451867e4700cfb7102967c76f01665cad86e).
+outcome(43, as_meant, "done as meant").
+printed(43, '6688ba41ed8ad2bec24fb28564a23511a8336762').
+outcome(44, as_meant, "done as meant").
+printed(44, b2c235c3fed1fed50d7fb2fe1ab14b4091692ca3).
+outcome(45, as_meant, "done as meant").
+printed(45, '7d4108ab592b9a1a256a994fbc5bd312b8919d68').
+outcome(46, refused_clearly, "the verb is a task to teach: the offer names it").
+printed(46, e4c0243a4f51777323a15bfec7a1da08523ada0c).
+outcome(47, refused_clearly, "the message names what is wrong").
+printed(47, '7ba4bf093386d79bf416d20471bd535aadc79100').
+outcome(48, refused_clearly, "the message names what is wrong").
+printed(48, '71fc3dcbf216de66c699b37abd23f20c465ef8b5').
+outcome(49, refused_unhelpfully, "a syntax error that names no cause").
+printed(49, '1ec4e50907bd5d53d1d9a7db96e2f8041b11ecc7').
+outcome(50, refused_clearly, "the message names what is wrong").
+printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
+outcome(51, refused_clearly, "the message names what is wrong").
+printed(51, '98b18b89774e24afc8404aa4315f61d928a219a8').
+outcome(52, refused_clearly, "the message names what is wrong").
+printed(52, cf369de4ed3bc364849d09d98cd448a42e5948c5).
+outcome(53, refused_clearly, "the message names what is wrong").
+printed(53, ea4335f159fcb98d8b3ba6e8cae777de8a250d53).
+outcome(54, refused_clearly, "the verb is a task to teach: the offer names it").
+printed(54, '0f3c44c62286d7394d92ede038c0ceba4286f8cf').
+outcome(55, refused_clearly, "the message names what is wrong").
+printed(55, '5b5d6bcee16e72e72092d2ed2b7c216c58548608').
+outcome(56, refused_clearly, "no antecedent in a session of its own: says so").
+printed(56, c8d86bab3ebcee034a23da58beb5ddc8bd1ca9e5).
+outcome(57, as_meant, "done as meant").
+printed(57, '5c6e575f76bfdea6f67af2f9d9baa1b5ead8c8a1').
+outcome(58, refused_clearly, "the message names what is wrong").
+printed(58, f57a3371a60492f72d6bc6471b41938f82c404f9).
+outcome(59, refused_clearly, "the empty slot is not resolved: target not found, said").
+printed(59, '20bf1607e0886dd9a7b592aadb4ed76bf1af744b').
+outcome(60, refused_unhelpfully, "a syntax error that names no cause").
+printed(60, dc43707d9b2e7787110e74e736e5944d30aea12d).
+outcome(61, as_meant, "answered as meant").
+printed(61, c6d4e66ad6477a810b5ab8eea1c1053f61a667f6).
+outcome(62, as_meant, "answered as meant").
+printed(62, '9be673e763e6637cf00abe6330657c6446ec3c07').
+outcome(63, as_meant, "answered as meant").
+printed(63, '8ed3fcdb950cd5b648e7c3762d11cce8bb0757d3').
+outcome(64, as_meant, "answered as meant").
+printed(64, acbb8525f0baef22eb09ba89ddeaac4ce982a76b).
+outcome(65, as_meant, "answered as meant").
+printed(65, '4f853480c7268af435156b091d42c852858a1b90').
+outcome(66, as_meant, "answered as meant").
+printed(66, '1a8e0587f2445fb30e91237dbc7c51871b7703c1').
+outcome(67, as_meant, "answered as meant").
+printed(67, c605db744152ee0fadfe55844f231f5d9062a3fd).
+outcome(68, as_meant, "answered as meant").
+printed(68, '07efe0fedf1478d8b0b93bfaba487431ba763c24').
+outcome(69, as_meant, "answered as meant").
+printed(69, f50057817fa7d7cdf20e453635197997f4259fa8).
+outcome(70, as_meant, "answered as meant").
+printed(70, '165617f51593106b91c25c99017a5cb68253c272').
+outcome(71, refused_clearly, "the message names what is wrong").
+printed(71, c9fcd01d5d4a1e38f46ca86174d0af46d95d8ef8).
+outcome(72, as_meant, "answered as meant").
+printed(72, bd03c463e21f52f38428c3bbbf6584beb8939919).
+outcome(73, as_meant, "answered as meant").
+printed(73, '906479add744102045f901a73164780116c226f0').
+outcome(74, refused_unhelpfully, "a syntax error that names no cause").
+printed(74, '38caf2eb92ea8ff01891b555fbeffd05b8d3d83e').
+outcome(75, as_meant, "answered as meant").
+printed(75, ba489459ac6826783f71aff437804f9f1ca98202).
+outcome(76, as_meant, "answered as meant").
+printed(76, '6120fbe3e0161d9885c002e06165816c4ace5fb9').
+outcome(77, as_meant, "answered as meant").
+printed(77, f3aaf1bf1c5c8580a4e87b4e00663c718cfa4ec1).
+outcome(78, as_meant, "answered as meant").
+printed(78, e3406ea6d90dd2012f7a0ab447555089d96aaa82).
+outcome(79, refused_clearly, "the message names what is wrong").
+printed(79, c7de4efa1f02102b8e6707fa948315ce1f6868a0).
+outcome(80, refused_clearly, "the message names what is wrong").
+printed(80, c696b1154daf0bcdb9045d7c678d784b9087cff4).
+outcome(81, as_meant, "answered as meant").
+printed(81, f4f8afb05942b3698f8023e3aca62e12671c432e).
+outcome(82, as_meant, "answered as meant").
+printed(82, '90eaed33ad81cf264a43474221cb16ed7d67bbe6').
+outcome(83, refused_clearly, "the message names what is wrong").
+printed(83, '15fc8338c314f258bc3a0189738c96035d201ebb').
+outcome(84, refused_clearly, "the message names what is wrong").
+printed(84, '0feae395642fe6aee6cb814b80ce01e70c633e71').
+outcome(85, refused_unhelpfully, "a syntax error that names no cause").
+printed(85, '07bea7bf08ef0ee76e1482c5a05ebf867f93ec2d').
+outcome(86, as_meant, "done as meant").
+printed(86, '45b0c180ed04169cdced4d68bcac7ecde5a25db6').
+outcome(87, as_meant, "done as meant").
+printed(87, '94e85d0a4c15aa1eac3f7711ac92b35414b59a83').
+outcome(88, refused_clearly, "the message names what is wrong").
+printed(88, '98b3d25e4eede44aa192769b683fe406a429fd96').
+outcome(89, as_meant, "done as meant").
+printed(89, '5842f2b36c355a325aa541c4b5b4e027d413e03b').
+outcome(90, refused_clearly, "the message names what is wrong").
+printed(90, '92eee352e7721b41c353a76eaced4c62bbd47aab').
+outcome(91, as_meant, "done as meant").
+printed(91, '662e857c3b0cea34809c47b465cb1f20ce6164d7').
+outcome(92, as_meant, "done as meant").
+printed(92, '3c9b47f3541b7b613f758edad2b41c6185f34d43').
+outcome(93, as_meant, "done as meant").
+printed(93, '65929950eb4bf46fd01deca0212fdb5d22e4ce28').
+outcome(94, as_meant, "done as meant").
+printed(94, '268493f9278f35c28bfc509bd37c9855ddf68994').
+outcome(95, as_meant, "done as meant").
+printed(95, b17f4f2947808bf4be8d17b3cb657cfa3ad918ab).
+outcome(96, as_meant, "done as meant").
+printed(96, f375709a1e9b2a91d83447d3dc60c7fd42a6f91f).
+outcome(97, as_meant, "done as meant").
+printed(97, '3ef26c5c0d7d72275e43e264c51fb9edeb3de902').
+outcome(98, as_meant, "done as meant").
+printed(98, '570473c6c6965dc88f2e7dfba70f64f314ff2e62').
+outcome(99, as_meant, "done as meant").
+printed(99, '47f0d0e34584f499c4f79638d8617252a53db860').
+outcome(100, refused_clearly, "the message names what is wrong").
+printed(100, '3b2dcaf3c3bc1d5f75d524743d3443db48d3ef62').
+outcome(101, as_meant, "done as meant").
+printed(101, '30619e0635f0b23a1ae4536ce6f65789ea37f231').
+outcome(102, as_meant, "done as meant").
+printed(102, '6c66c5bac6e8505ef6d14ce4d94fad52892ae9e1').
+outcome(103, as_meant, "done as meant").
+printed(103, '46f10377b24e2f5eee1523eb6b43d4ec2a34c421').
+outcome(104, as_meant, "done as meant").
+printed(104, '2f64bec5d61de1fc47a3c3bb51f4820210255d1d').
+outcome(105, as_meant, "done as meant").
+printed(105, '10a9eb6eae8f19cec8ad7749d1e65b2aee007b35').
+outcome(106, as_meant, "done as meant").
+printed(106, ba79fddd955df67b8c0f09bf22cedaa236dadbf7).
+outcome(107, as_meant, "done as meant").
+printed(107, '9e67665a93c52b6d107ceec1cccc7165cf092a47').
+outcome(108, as_meant, "done as meant").
+printed(108, '5ca0985b321378d990a1bd7866d702fa8f9d779b').
+outcome(109, as_meant, "done as meant").
+printed(109, '808e3019533ba3d95fa937d3c26ec5ffcd254b5f').
+outcome(110, refused_clearly, "the message names what is wrong").
+printed(110, '7271467611bc065005fb10c9c9f67563c0e58424').
+outcome(111, as_meant, "done as meant").
+printed(111, f3862eb7442b8c3131900784546a654ad976051c).
+outcome(112, refused_clearly, "the verb is a task to teach: the offer names it").
+printed(112, ee1d6f3fbd3796de52ed96ad378379d8ec7dd872).
+outcome(113, refused_unhelpfully, "a syntax error that names no cause").
+printed(113, '8c3d609c0e11f0acd6f54723f6b7bf32b1d18ad9').
+outcome(114, as_meant, "done as meant").
+printed(114, '155be55e2817626dfbbaccc57180bf4bbfe45283').
+outcome(115, refused_clearly, "the message names what is wrong").
+printed(115, '11c7292f2f4ca4436243f6f1058ffef748d4e8a1').
+outcome(116, as_meant, "done as meant").
+printed(116, eb3149948899bb2b4fb159f96046c0af4fe5fea2).
+outcome(117, refused_unhelpfully, "a syntax error that names no cause").
+printed(117, '3fad0034fe8bbc59a83f8a46dd89ed619988c2a9').
+outcome(118, as_meant, "done as meant").
+printed(118, '197b4ed07f1c48017d1754ce5d245135615b0823').
+outcome(119, as_meant, "done as meant").
+printed(119, '5e38d4cc11388cee95929c11b7270c155734ccd8').
+outcome(120, as_meant, "done as meant").
+printed(120, '33821c795a56c8a34e316583f91f07578d3f99e4').
+outcome(121, as_meant, "done as meant").
+printed(121, '24a0b1e1dc9eaa4a9d3e4e1f5dd520521cb7fcca').
+outcome(122, as_meant, "done as meant").
+printed(122, eb9e6bbca2500c348494d79697b986aa9b3a44d0).
+outcome(123, as_meant, "done as meant").
+printed(123, '8f9858e265d16a7abc35f6a6d1d9efc6d5b54ad7').
+outcome(124, as_meant, "done as meant").
+printed(124, '05e1bb304924ebe73152932a9520e5b98c233471').
+outcome(125, refused_clearly, "the message names what is wrong").
+printed(125, '168151fe965fb41970a89f761f9a51dab8f7f376').
+outcome(126, refused_clearly, "the message names what is wrong").
+printed(126, '152f9b68a41e7961c6368d22aa128b4836efdd71').
+outcome(127, refused_clearly, "the message names what is wrong").
+printed(127, '36b96bc00f8c9246a5dfc45e52673282d0b3882d').
+outcome(128, as_meant, "done as meant").
+printed(128, '43b7db51ab27adbc72806e10861b4e433a3cfefa').
+outcome(129, refused_clearly, "the message names what is wrong").
+printed(129, '4450bee6f822d5250bbfcf032fed61552da81250').
+outcome(130, refused_clearly, "the message names what is wrong").
+printed(130, '3deccb743d872308fead0f59be44dc59ef44ee22').
+outcome(131, as_meant, "the keyword does what it says in this state").
+printed(131, fded7bb0338936af4cd3c78f4f0957c16538ccb4).
+outcome(132, as_meant, "the keyword does what it says in this state").
+printed(132, '6ae0d0edb4b0b66a1ec8cb6a2128c971233faf8b').
+outcome(133, as_meant, "the keyword does what it says in this state").
+printed(133, d541958e918d7e726b96b50b55c5fea122857e86).
+outcome(134, as_meant, "the keyword does what it says in this state").
+printed(134, '7f747844f180fd3f18802fce14bf73dfd2bb3360').
+outcome(135, as_meant, "the keyword does what it says in this state").
+printed(135, '9fc036f6455251aae202d87cff68d4bbdfbd29d4').
+outcome(136, as_meant, "the keyword does what it says in this state").
+printed(136, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
+outcome(137, as_meant, "the keyword does what it says in this state").
+printed(137, '06b9b1395ddc6faa1deb4e830a6e58257dc07ed4').
+outcome(138, as_meant, "the keyword does what it says in this state").
+printed(138, e65979f877e365389f028e155e19fa135ecf2f3c).
+outcome(139, as_meant, "the keyword does what it says in this state").
+printed(139, '74926003edb5ae52ffcdb718973f1e63734aa5e0').
+outcome(140, refused_clearly, "the message names what is wrong").
+printed(140, '94ad6c60f39759917f9a4ab2b342ec80db452115').
+outcome(141, refused_clearly, "the message names what is wrong").
+printed(141, '8b709f2f040a37166304ce5e0c58286cf65919cd').
+outcome(142, as_meant, "refused (or asked) as meant").
+printed(142, '21e04ff4bdbf627caae0bc503925099e7f90653b').
+outcome(143, as_meant, "refused (or asked) as meant").
+printed(143, '5e1337f2dc8b5023108076007eb8ad9fa8580a3e').
+outcome(144, as_meant, "refused (or asked) as meant").
+printed(144, cc3091258386604094a7224a1712e2064d5697e7).
+outcome(145, as_meant, "refused (or asked) as meant").
+printed(145, '9b4215de7425b5a8fa436684374ed19afb3b311d').
+outcome(146, refused_unhelpfully, "slot 6 read as a measure: 6 what?, not that the pallet has no slot6").
+printed(146, be7c5ab3a02d93aab56932afd63bba5e952ea3d5).
+outcome(147, as_meant, "refused (or asked) as meant").
+printed(147, eee3ecf585b2b6049da9d2a001cdcc63ce4b007a).
+outcome(148, refused_clearly, "says there is no second nut, the cell has one, but as an error (meant: an answer, not an error)").
+printed(148, '88095a1a1a6356354a1b93e272920374a1feb28e').
+outcome(149, refused_clearly, "refused naming the word once").
+printed(149, aa0f8efafe7bcbea566116c4846ec2d3696f0ed3).
+outcome(150, as_meant, "done as meant").
+printed(150, '47e6d5ea502c2c74e5839e34bd0e539539c7adaa').
+outcome(151, refused_clearly, "a y with no question before it: unknown word y").
+printed(151, '5ed73f74dd74f8833b20037c844cb391cbad2a59').
+outcome(152, as_meant, "done as meant").
+printed(152, a7d524ce9c98970943c65dedb220a3cbfaa0ec66).
+outcome(153, refused_clearly, "the message names what is wrong").
+printed(153, '0df993a95e42bdd48a40eab6136219ad6f829376').
+outcome(154, refused_clearly, "the message names what is wrong").
+printed(154, '46c5282d181ba1a1a88409866684a81e29a39096').
+outcome(155, refused_clearly, "no teach session open (its teaching was abandoned): said so").
+printed(155, '5aae1ff0a7255ba3f481d52583c04c7d0e802ccb').
+outcome(156, as_meant, "done as meant").
+printed(156, a5533374e087cc6509cd8403970212d949abe24d).
+outcome(157, as_meant, "done as meant").
+printed(157, f48e05cc065558731cc28844bd4c9db1bea1abd4).
+outcome(158, as_meant, "done as meant").
+printed(158, '19780b2ae47af7a6f6191da66b540fae78f82ea3').
+outcome(159, as_meant, "done as meant").
+printed(159, df2edea32b1516ec043ef6d6a4ee6dedf17dcda0).
+outcome(160, as_meant, "done as meant").
+printed(160, a7e7f9c190d7f2c20e6adc0d3ba9cd2bb4aed1c6).

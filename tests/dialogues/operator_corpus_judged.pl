@@ -205,7 +205,7 @@ judged(199, as_meant, "question term").
 judged(200, as_meant, "question term").
 judged(201, as_meant, "question term").
 judged(202, refused_clearly, "the message names the word or what is missing").
-judged(203, wrong, "'can you pick up the plate?' meant as an ability question; read as a polite request (execution refuses the fixed plate)").
+judged(203, as_meant, "the request's templates; the session takes 'can you ... ?' as a question and answers it from a dry run (end to end: operator_corpus_outcomes.pl)").
 judged(205, as_meant, "templates carry the meaning").
 judged(206, as_meant, "templates carry the meaning").
 judged(207, as_meant, "templates carry the meaning").
@@ -253,7 +253,7 @@ judged(256, as_meant, "templates carry the meaning").
 judged(257, as_meant, "templates carry the meaning").
 judged(258, as_meant, "templates carry the meaning").
 judged(259, as_meant, "templates carry the meaning").
-judged(260, refused_clearly, "the message names the word or what is missing").
+judged(260, as_meant, "back off: move back (towards the robot)").
 judged(262, as_meant, "templates carry the meaning").
 judged(263, as_meant, "question term").
 judged(264, as_meant, "templates carry the meaning").
@@ -348,7 +348,7 @@ seen(44, "move the gripper to the top of the plate.", templates([com(v(move, [])
 seen(45, "move the gripper to the second hole of the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, hole, [ord(2), loc(of, plate, [])])]))])).
 seen(46, "move the gripper to hole3 of the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, hole3, [loc(of, plate, [])])]))])).
 seen(47, "move the gripper to the first hole on the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, hole, [ord(1), loc(on, plate, [])])]))])).
-seen(48, "move the gripper to the middle hole of the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, hole, [adj1(middle), loc(of, plate, [])])]))])).
+seen(48, "move the gripper to the middle hole of the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, hole, [ord(middle), loc(of, plate, [])])]))])).
 seen(49, "move the gripper to the last hole of the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, hole, [ord(last), loc(of, plate, [])])]))])).
 seen(50, "move the gripper to slot5 of the pallet.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, slot5, [loc(of, pallet, [])])]))])).
 seen(51, "move the gripper to the fifth slot on the pallet.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, slot, [ord(5), loc(on, pallet, [])])]))])).
@@ -387,7 +387,7 @@ seen(83, "take bolt2.", templates([com(v(take, []), nil, f(bolt2, []), nil)])).
 seen(84, "place the nut on the plate.", templates([com(v(place, []), nil, f(nut, [loc(on, plate, [])]), nil)])).
 seen(85, "put the disk onto the pallet.", templates([com(v(put, []), nil, f(disk, []), tskpln(nil, nil, [gl(onto, pallet, [])]))])).
 seen(86, "put the nut on bolt1.", templates([com(v(put, []), nil, f(nut, [loc(on, bolt1, [])]), nil)])).
-seen(87, "put bolt2 in the middle hole of the plate.", templates([com(v(put, []), nil, f(bolt2, [loc(in, hole, [adj1(middle), loc(of, plate, [])])]), nil)])).
+seen(87, "put bolt2 in the middle hole of the plate.", templates([com(v(put, []), nil, f(bolt2, [loc(in, hole, [ord(middle), loc(of, plate, [])])]), nil)])).
 seen(88, "place the nut in slot4 of the pallet.", templates([com(v(place, []), nil, f(nut, [loc(in, slot4, [loc(of, pallet, [])])]), nil)])).
 seen(89, "move the nut to slot 5.", templates([com(v(move, []), nil, f(nut, []), tskpln(nil, nil, [gl(to, slot5, [])]))])).
 seen(90, "move bolt1 to hole1 of the plate.", templates([com(v(move, []), nil, f(bolt1, []), tskpln(nil, nil, [gl(to, hole1, [loc(of, plate, [])])]))])).
@@ -544,7 +544,7 @@ seen(256, "put it down.", templates([com(v(put, [down]), nil, f(nut, []), nil)])
 seen(257, "pick it up again.", templates([com(v(pick, [up, again]), nil, f(nut, []), nil)])).
 seen(258, "set it down on the plate.", templates([com(v(set, [down]), nil, f(nut, [loc(on, plate, [])]), nil)])).
 seen(259, "let go of it.", templates([com(v(release, []), nil, f(nut, [loc(on, plate, [])]), nil)])).
-seen(260, "back off 2 inches.", error("Syntax error at column 0: no verb in 'back ...'; a command starts with a verb (move, open, grasp ...), a question with where, what, how, why or is", true)).
+seen(260, "back off 2 inches.", templates([com(v(move, [back]), nil, f(inches, [adj2(2)]), nil)])).
 seen(262, "move the gripper below the table.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(below, clearance), table, [])]))])).
 seen(263, "why did that fail?", templates([question(why)])).
 seen(264, "ok, move the gripper to 1 inch above the table then.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(above, dist(1, inch)), table, [])]))])).

@@ -12,5 +12,643 @@
 :- module(operator_corpus_outcomes, [outcome/3, printed/2, canonical/2]).
 :- discontiguous outcome/3, printed/2, canonical/2.
 
-canonical(0, "") :- fail.
+canonical(15, "move the gripper up 50 mm.").
+canonical(16, "move the gripper up 2 inches.").
+canonical(17, "move the gripper up 2 inches.").
+canonical(18, "move the gripper left 12.7 mm.").
+canonical(19, "move the gripper down 12.7 mm.").
+canonical(20, "move the gripper forward 12.7 mm.").
+canonical(22, "move the gripper right 76.2 mm.").
+canonical(23, "move the gripper up 10 mm.").
+canonical(24, "move the gripper up 38.1 mm.").
+canonical(25, "move the gripper up 1 inch.").
+canonical(26, "move the gripper down 25 mm.").
+canonical(28, "move the gripper up 2 inches.").
+canonical(29, "move the gripper down 10 mm.").
+canonical(30, "roll the gripper 90 degrees.").
+canonical(31, "roll the gripper 90 degrees.").
+canonical(34, "roll the gripper 90 degrees.").
+canonical(35, "move the gripper onto the top of the nut.").
+canonical(36, "move the gripper onto the head of bolt1.").
+canonical(37, "move the gripper onto the head of bolt2.").
+canonical(45, "move the gripper onto hole2 of the plate.").
+canonical(47, "move the gripper onto hole1 of the plate.").
+canonical(48, "move the gripper onto hole2 of the plate.").
+canonical(49, "move the gripper onto hole3 of the plate.").
+canonical(51, "move the gripper onto slot5 of the pallet.").
+canonical(52, "move the gripper onto slot4 of the pallet.").
+canonical(55, "move the gripper to the t_section.").
+canonical(56, "move the gripper to the grasp_point of the t_section.").
+canonical(77, "pick up the nut.").
+canonical(84, "put the nut onto the plate.").
+canonical(87, "put bolt2 into hole2 of the plate.").
+canonical(88, "put the nut into slot4 of the pallet.").
+canonical(94, "open the gripper.").
+canonical(95, "close the gripper.").
+canonical(96, "move the gripper up 1 inch.").
+canonical(97, "pick up the nut.").
+canonical(98, "move the gripper onto the top of the plate.").
+canonical(110, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
+canonical(124, "move the gripper to the grasp_point of the disk.").
+canonical(128, "move the gripper up 1 inch.").
 
+outcome(1, as_meant, "done as meant").
+printed(1, '10e1f1e645ce635220b4e7d0eda8f1317739c6ab').
+outcome(2, refused_clearly, "the message names what is wrong").
+printed(2, '9e693febca5c6d706e4651f6614ea9b749b1b2ff').
+outcome(3, as_meant, "done as meant").
+printed(3, '7c5ccd8c5432eae5741f39d3b112f9c13d45a719').
+outcome(4, as_meant, "done as meant").
+printed(4, '2d9caf3d41984d8b0969f949571b69fbf391325d').
+outcome(5, as_meant, "done as meant").
+printed(5, '163488f451df86e2f01a68356c6d4ea65b9f5840').
+outcome(6, refused_clearly, "the message names what is wrong").
+printed(6, ebb125ed5013eb766ebacd250dd6e88ca9eb7741).
+outcome(7, as_meant, "done as meant").
+printed(7, e436f3272133c0b0da5fd423b4d83d0fb0f013a4).
+outcome(8, as_meant, "done as meant").
+printed(8, '7537f67a110db1fb69a5ce79f03762bea5e5f2f5').
+outcome(9, as_meant, "done as meant").
+printed(9, '7a94de94acb87caebbc26a93cffc0b163ea19aca').
+outcome(10, as_meant, "done as meant").
+printed(10, '557b2e3e361dab98769f8e3089fddc6560a0843e').
+outcome(11, as_meant, "done as meant").
+printed(11, dadf7c1f0c6822801c8bbb58306453f515808200).
+outcome(12, as_meant, "done as meant").
+printed(12, ae82775a77da6a45cfbe5d89a65bdd436cf6bda5).
+outcome(13, as_meant, "done as meant").
+printed(13, e7ba85b1e6611a5ea69001d23124393aeb346494).
+outcome(14, as_meant, "done as meant").
+printed(14, d66c4703ea425d1a022945201ef51b39a2b3e516).
+outcome(15, as_meant, "done as meant").
+printed(15, '88a711f09daa0e16be96492b83c9a659d20aa395').
+outcome(16, as_meant, "done as meant").
+printed(16, '79ff4f57ed684a4c15cbbfc61108992b47e77176').
+outcome(17, as_meant, "done as meant").
+printed(17, ec4709fb8331c4c572dc8a8759528f260bfeaf15).
+outcome(18, as_meant, "done as meant").
+printed(18, d764f83c83408d9af85c5440221e35218a1a83aa).
+outcome(19, as_meant, "done as meant").
+printed(19, f3134b6245c1766e8c183444d2c29c6f1f87f26d).
+outcome(20, as_meant, "done as meant").
+printed(20, e76e14fd4c886319f99e1bc52044916e870e0d19).
+outcome(21, as_meant, "done as meant").
+printed(21, c5664ccfbc8a6487b347223f40c3f4dc4fdb65eb).
+outcome(22, as_meant, "done as meant").
+printed(22, a22cb139f1799f2de49e7f0a206fc3192b9eff52).
+outcome(23, as_meant, "done as meant").
+printed(23, '0074182a07e51a5fba98b457efd56186562ef379').
+outcome(24, as_meant, "done as meant").
+printed(24, '8613b9f24ed0d99ea87d29e902ce823336404175').
+outcome(25, as_meant, "done as meant").
+printed(25, '79f459644afe0db03632dbd01a828086f26898fd').
+outcome(26, as_meant, "done as meant").
+printed(26, '7dabf847653dc6f109a51fa8178ade983de30c6b').
+outcome(27, as_meant, "refused (or asked) as meant").
+printed(27, c64ef727fe357a81011dca12edf86404184a34d5).
+outcome(28, as_meant, "done as meant").
+printed(28, '6b2301d41d5d146139e353f4c03eb6bb95729b5e').
+outcome(29, as_meant, "done as meant").
+printed(29, '65a781b1d444326e1c8f90ac4c277dac08b4e1b4').
+outcome(30, as_meant, "done as meant").
+printed(30, '881d41dba52dec31065bd7ba496f3b72955693c9').
+outcome(31, as_meant, "done as meant").
+printed(31, e71acc77dd0ee1c36ba2d832afced41dd5c5baa7).
+outcome(32, as_meant, "done as meant").
+printed(32, a16544f3493243cdaf46af0b2bda0080460fd494).
+outcome(33, as_meant, "done as meant").
+printed(33, '6c0d8697274a2ab89aa9b666d77ff688807749e0').
+outcome(34, as_meant, "done as meant").
+printed(34, '05ddf498f628ca0a7874591b4e9a533e0f2298ab').
+outcome(35, as_meant, "done as meant").
+printed(35, '4f03f3d580f298225621bd1aa7e2f3a2339b8832').
+outcome(36, as_meant, "done as meant").
+printed(36, e4b0f56a697e7f53dce15d8d6349044e896c300c).
+outcome(37, as_meant, "done as meant").
+printed(37, f94dc55a86fa765d05ed7994668d1d8fab2dd3f1).
+outcome(38, as_meant, "done as meant").
+printed(38, '7e919e410b851bcd32f6b958b0bbddeebbe77d1b').
+outcome(39, as_meant, "refused (or asked) as meant").
+printed(39, '10967ec86ef58882c6b37049e2d7448de94f68fa').
+outcome(40, as_meant, "done as meant").
+printed(40, f05804077568dec606eadc59d19289ee69a918cd).
+outcome(41, as_meant, "done as meant").
+printed(41, '0d16d209f48d5cacb78bd15242706598402de97e').
+outcome(42, as_meant, "done as meant").
+printed(42, f61ee55670bcb9deac542c486c421a89b0cea7f8).
+outcome(43, as_meant, "done as meant").
+printed(43, '023a46d6c8fd4b4a85504a4911f842c8201fe7c8').
+outcome(44, as_meant, "done as meant").
+printed(44, f3a3b61eda8aa2f0ee2476e7098dbca79d0cbbe2).
+outcome(45, as_meant, "done as meant").
+printed(45, '2a133ddffc905ceda4688ce2a867a40718986437').
+outcome(46, as_meant, "done as meant").
+printed(46, e3775e4f0baaea3037f24d9266a5ef99e8f209ae).
+outcome(47, as_meant, "done as meant").
+printed(47, '21364da1e769dfe8eedea84b4f91bd0a39c38865').
+outcome(48, as_meant, "done as meant").
+printed(48, '59a7582a4f04f0f6700a376dcccf5a8f81d62567').
+outcome(49, as_meant, "done as meant").
+printed(49, d0d9ea92b7974e4a569c941b82e7e931fda3c78a).
+outcome(50, as_meant, "done as meant").
+printed(50, '8496f977296c22cd1030de8d675f01a13879115a').
+outcome(51, as_meant, "done as meant").
+printed(51, '59e293184d245d031dad4cf975617d9e9240f788').
+outcome(52, as_meant, "done as meant").
+printed(52, f395e37918c6e67ed65453f4ab4f8a12db9ea34b).
+outcome(53, as_meant, "done as meant").
+printed(53, '7d6841ae554ee5791f425552961a86fc09acd68b').
+outcome(54, as_meant, "done as meant").
+printed(54, '59fe5710649ab863115e8251001d2f3a2bdfcb15').
+outcome(55, as_meant, "done as meant").
+printed(55, d66b1c026b5e30cf99c767b950281a889b723afa).
+outcome(56, as_meant, "done as meant").
+printed(56, aae4a087539986c94c524ee57e0b80a5c7d9c2f8).
+outcome(57, refused_clearly, "the message names what is wrong").
+printed(57, '9a4f0b53e7b7669072274d62fde2ed80a6e37f0c').
+outcome(58, refused_clearly, "the message names what is wrong").
+printed(58, f5e3282d9b7f81730d38c25214a5e65b54f1fcba).
+outcome(59, as_meant, "done as meant").
+printed(59, b8891d51f01f5e48295e9d61e9a896458d808ced).
+outcome(60, as_meant, "done as meant").
+printed(60, '03a32d5bea3e5def32c347593ede9650a44ee755').
+outcome(61, as_meant, "done as meant").
+printed(61, '18c341a0333c832dc82a507d43e2dffa814331a2').
+outcome(62, as_meant, "done as meant").
+printed(62, '72e927671d94740fb8013d76ac666d1c21533029').
+outcome(63, as_meant, "done as meant").
+printed(63, '9c25d4f13ebc1d08ca0c339b8cedf7ba9d046dba').
+outcome(64, refused_clearly, "the message names what is wrong").
+printed(64, '5ca6301c8f70fa2ff8815fb0b33c5744a937c8dc').
+outcome(65, as_meant, "done as meant").
+printed(65, '3483d15f48b65b698acd0b2e1ae468ce7be0d3e0').
+outcome(66, refused_clearly, "the message names what is wrong").
+printed(66, ff4b279e49d71f9ae77e8b5520587b1111376372).
+outcome(67, as_meant, "done as meant").
+printed(67, '72cb4be6df2fb3c78defff69f9fdf09d67f8fc7b').
+outcome(68, as_meant, "done as meant").
+printed(68, '1e597a58dc6e1d1eb11a07e007bbf51b139627a2').
+outcome(69, refused_clearly, "the message names what is wrong").
+printed(69, '5c5e74c8ad05ed7871e9151ef7e77bfbffde7f0d').
+outcome(70, refused_clearly, "the message names what is wrong").
+printed(70, '77ed3bb95864c369bd4ba49d9381007488c1bf50').
+outcome(71, as_meant, "done as meant").
+printed(71, '8c1396abf653074976134be13974f1abca09d235').
+outcome(72, as_meant, "done as meant").
+printed(72, cb5892d585501524c9fede12c68b8504c2f7e57f).
+outcome(73, as_meant, "done as meant").
+printed(73, '36aa38e048f801fab205fa7e7689541af5ee45f5').
+outcome(74, as_meant, "done as meant").
+printed(74, '6fe3c746324d71dddf76f5d5507643ed8eca7d36').
+outcome(75, as_meant, "done as meant").
+printed(75, ba57bd46b3218fa119be48b5bd07a440e9cb1dff).
+outcome(76, as_meant, "done as meant").
+printed(76, be89ad75b79e9ff3256890af799042f138135e04).
+outcome(77, as_meant, "done as meant").
+printed(77, '724a1b3a6c443265ceb2829d0965350d3c16352c').
+outcome(78, as_meant, "done as meant").
+printed(78, fd0a10972c4b0c90c08a3d0bfc8857a84fb5d59e).
+outcome(79, as_meant, "done as meant").
+printed(79, e8919ab0b4474b76a560af884a6407b0600bf0bb).
+outcome(80, as_meant, "done as meant").
+printed(80, '65694f9aab5a7d07642b98398c27df59dfce94db').
+outcome(81, refused_clearly, "the verb is a task to teach: the offer names it").
+printed(81, '0ab5c0f10f560da3371b3b04f4102a829b906a5f').
+outcome(82, refused_clearly, "the verb is a task to teach: the offer names it").
+printed(82, d4c63b0e3b9a293568d462c128ab518f120b9b95).
+outcome(83, as_meant, "done as meant").
+printed(83, '8ca983d9e119a9a2b18ab822e7cc2202a1293e37').
+outcome(84, as_meant, "done as meant").
+printed(84, '7d2d83dafdd21d99c5eb3896ae50518858f034fe').
+outcome(85, as_meant, "done as meant").
+printed(85, '3d0c880c77f3731b9f196efb778bd551e5c0c622').
+outcome(86, as_meant, "done as meant").
+printed(86, a4faf2072691b732e7d49b21e2a49184ea7730d4).
+outcome(87, as_meant, "done as meant").
+printed(87, c872659d97d13fa5af365f45226e9168effa3bda).
+outcome(88, as_meant, "done as meant").
+printed(88, '1aeb48f0dee8e34b709aaf2e1eb4f52167c37ebc').
+outcome(89, refused_clearly, "the message names what is wrong").
+printed(89, c795fc27833278ea18a1fd12c18f6c76a20a7285).
+outcome(90, refused_clearly, "the message names what is wrong").
+printed(90, f1c25538d846935f30e89d9b5d99a53f3492d53e).
+outcome(91, refused_clearly, "the message names what is wrong").
+printed(91, '0d4595d4ae9e818bdde95ca2ae59a6de81aca1c5').
+outcome(92, as_meant, "done as meant").
+printed(92, '93698a3641cac90be623fbf580792a0d4bf2d4df').
+outcome(93, as_meant, "refused (or asked) as meant").
+printed(93, '73b9a2ab841db4207323fb7121c3b514ba3adf10').
+outcome(94, as_meant, "done as meant").
+printed(94, f2b431b3cc1d31e022e44483290503fcbc384b33).
+outcome(95, as_meant, "done as meant").
+printed(95, '6ebc3b862578c6d00fd0956648aef86a0692eb08').
+outcome(96, as_meant, "done as meant").
+printed(96, '8803a0387fc972a559b5e6238f7cb26fd2b12c9d').
+outcome(97, as_meant, "done as meant").
+printed(97, '1a00497005b92c59f96ad8e8cd65acc165230ff2').
+outcome(98, as_meant, "done as meant").
+printed(98, b67fecf853633d87d950edcd43ac7c6afe3a582f).
+outcome(99, refused_clearly, "the message names what is wrong").
+printed(99, '17a8c993220d2cb250321319992608127e816c6c').
+outcome(100, as_meant, "done as meant").
+printed(100, b84793ef82efefccfb1f21c191b0a28d13f2788c).
+outcome(101, as_meant, "done as meant").
+printed(101, bb2563f055eea749c5f1f39d5b4d18ace97f2a3a).
+outcome(102, as_meant, "done as meant").
+printed(102, '8f2e07621500cad1cd49d65b6220d6218bbf27b8').
+outcome(103, as_meant, "done as meant").
+printed(103, '223728cce0ded09bbb867e926706e6c2abc4dcce').
+outcome(104, as_meant, "done as meant").
+printed(104, a8794f9de0ef5414b61366732249b33ea591510a).
+outcome(105, as_meant, "done as meant").
+printed(105, d6a80adbf501d540f9e84bee168d0e9fc222f38f).
+outcome(106, as_meant, "done as meant").
+printed(106, '3f9dea6f08c79278dc85b77a14043035934baf36').
+outcome(107, as_meant, "done as meant").
+printed(107, '791ab78c2c160dd43dc22490b19aa683c17290be').
+outcome(108, as_meant, "done as meant").
+printed(108, '04f0fe1d7b8e01bfc276d7951674bb0cc66f8c64').
+outcome(109, refused_clearly, "the message names what is wrong").
+printed(109, '51d91cc3b4a0a02b3bef4fcef57236c21b8982a1').
+outcome(110, as_meant, "done as meant").
+printed(110, '56328626bd1d952be1ea3fb46fe25548257a9ff4').
+outcome(111, as_meant, "done as meant").
+printed(111, d9331c3c6fea1865f9570699e762e482bca63462).
+outcome(112, as_meant, "refused (or asked) as meant").
+printed(112, '256039bb87a3d23777e6f0c09dd80fe9602fb86a').
+outcome(113, refused_clearly, "the message names what is wrong").
+printed(113, '4f860ad39ab4919ccf720621baa71df1defbc288').
+outcome(114, refused_clearly, "the message names what is wrong").
+printed(114, f4184c90402488f819be7e0275019aeae654830a).
+outcome(115, as_meant, "done as meant").
+printed(115, '3a7524f4322d663ab9ce90100f86e04437894db1').
+outcome(116, refused_clearly, "the message names what is wrong").
+printed(116, '65b6dc78ad16eebf19cd5c7695f947f27c0cae06').
+outcome(117, refused_clearly, "the message names what is wrong").
+printed(117, b893d3ff7887de9c6fad32cc05174de56beac801).
+outcome(118, refused_clearly, "the message names what is wrong").
+printed(118, a187210ca5c3b80cec0f5508c36739384134871b).
+outcome(119, refused_clearly, "the message names what is wrong").
+printed(119, '5f4926c3b83e3ede91704f60439dbf98f8a9f6ca').
+outcome(120, refused_clearly, "the message names what is wrong").
+printed(120, '170dbe9a0fd16292874a75e3866664712935bfc5').
+outcome(121, refused_clearly, "the message names what is wrong").
+printed(121, '8042f3aca145adf41362a20556059fa30f9ae357').
+outcome(122, refused_clearly, "the message names what is wrong").
+printed(122, '338cd029fa064517c411f2d81cf8a890bc33f117').
+outcome(123, refused_clearly, "the message names what is wrong").
+printed(123, '31f7c586d513cce4acbb3790bac3276dad2fccdb').
+outcome(124, as_meant, "done as meant").
+printed(124, '019e0b562037a07d0c454cd16b0c2c498b2554b0').
+outcome(125, refused_clearly, "the message names what is wrong").
+printed(125, eb57f706d4b2de45917a88b5195f5337f249afce).
+outcome(126, as_meant, "refused (or asked) as meant").
+printed(126, '3860344861ee81ebddf856a527bf6d2fb2cf861e').
+outcome(128, as_meant, "done as meant").
+printed(128, fdcaf7e8d374d4a766c113e43dcf9d132bb4d42c).
+outcome(129, as_meant, "refused (or asked) as meant").
+printed(129, '81ccbe744514946c6bfb1471ac99c3276dea7adf').
+outcome(130, as_meant, "refused (or asked) as meant").
+printed(130, '11e0dad8cbe115e0120f21a83aae5c7be588c13f').
+outcome(131, as_meant, "refused (or asked) as meant").
+printed(131, a2ce20fd82a7bc927882d543a6ab7532c0b526bb).
+outcome(132, as_meant, "refused (or asked) as meant").
+printed(132, '42269a2513dbf9953a8d03b7516dccdf24bfd174').
+outcome(133, as_meant, "refused (or asked) as meant").
+printed(133, '9bbe2ab452428d9bb989f444cef957d863d12fef').
+outcome(134, as_meant, "refused (or asked) as meant").
+printed(134, '2b5cec91da391a938b4e5777199cd1c0eba3cbca').
+outcome(135, as_meant, "refused (or asked) as meant").
+printed(135, e71927f33a07f7aba0a99fc584c1c0d511f8b1ae).
+outcome(136, as_meant, "refused (or asked) as meant").
+printed(136, ed77746e78f07cafc0b5c3b6b1bd0cf33d389225).
+outcome(137, as_meant, "refused (or asked) as meant").
+printed(137, b141a9be635c4d4f3cf3ccbad78157806b14e0ad).
+outcome(138, as_meant, "done as meant").
+printed(138, eeb0ad22923a9402a233482d6ba9b496bf8969ce).
+outcome(139, as_meant, "done as meant").
+printed(139, fd114b8a194d5eddd2bedda36bcbd31fcc0c4469).
+outcome(140, as_meant, "refused (or asked) as meant").
+printed(140, f4221d0faf10516bfc2f7113321a14e9cf2af63e).
+outcome(141, as_meant, "refused (or asked) as meant").
+printed(141, '65859e473f84a6aae75b0c183a74a641d83682a9').
+outcome(142, as_meant, "refused (or asked) as meant").
+printed(142, b6a0d32ba2206069a58aed9ec1f8b7ed7efe9b36).
+outcome(143, as_meant, "refused (or asked) as meant").
+printed(143, c7201e0abe4206645e40110441bba6b06ff9fc61).
+outcome(144, as_meant, "refused (or asked) as meant").
+printed(144, ff91dc17f6e681d32038dffcaf2dee1689c0b91e).
+outcome(145, as_meant, "refused (or asked) as meant").
+printed(145, '799987b4470f1f55821fb5401ddddf4f03f73737').
+outcome(146, refused_clearly, "a move through a part with no goal is no primitive: the teach offer names move").
+printed(146, e63f86fdfc92d416481cc676703414cdecf09330).
+outcome(147, as_meant, "refused (or asked) as meant").
+printed(147, '7773eef18e0a46293fb7986b44971c270fd944c2').
+outcome(148, as_meant, "refused (or asked) as meant").
+printed(148, d5e3e8f35f4009fd8d6bc80a1226c7048b4e0e64).
+outcome(149, as_meant, "the keyword does what it says in this state").
+printed(149, fded7bb0338936af4cd3c78f4f0957c16538ccb4).
+outcome(150, as_meant, "the keyword does what it says in this state").
+printed(150, '3bbd27b9b69c538a153c5178e52f957488d00962').
+outcome(151, as_meant, "the keyword does what it says in this state").
+printed(151, d541958e918d7e726b96b50b55c5fea122857e86).
+outcome(152, as_meant, "the keyword does what it says in this state").
+printed(152, '73ff65a03e735b3dab48de54490df8740fc8958d').
+outcome(153, as_meant, "the keyword does what it says in this state").
+printed(153, ff790a21bf0c7eb42fd409d4f660864834ec3987).
+outcome(154, as_meant, "the keyword does what it says in this state").
+printed(154, '22eb72c861ec346f07a4420c2329fc3bb93076bd').
+outcome(155, as_meant, "the keyword does what it says in this state").
+printed(155, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
+outcome(156, refused_clearly, "the message names what is wrong").
+printed(156, '2fa383aec72b8d19b24fd588093cc5825debeb77').
+outcome(157, as_meant, "the keyword does what it says in this state").
+printed(157, '06b9b1395ddc6faa1deb4e830a6e58257dc07ed4').
+outcome(158, as_meant, "the keyword does what it says in this state").
+printed(158, e65979f877e365389f028e155e19fa135ecf2f3c).
+outcome(159, as_meant, "the keyword does what it says in this state").
+printed(159, '4616146e06fa42021a371708a06e02b93c55c3c0').
+outcome(160, as_meant, "the keyword does what it says in this state").
+printed(160, '74926003edb5ae52ffcdb718973f1e63734aa5e0').
+outcome(161, as_meant, "the keyword does what it says in this state").
+printed(161, f63c4ec2107e15ee4680c9ebe210d72c607626fd).
+outcome(162, as_meant, "the keyword does what it says in this state").
+printed(162, bc68a3e31dc1b22c965b2f4638023a95a596ae8d).
+outcome(163, as_meant, "the keyword does what it says in this state").
+printed(163, '7f7e7623179ac32010c96c98677a8cdedda9a070').
+outcome(164, refused_clearly, "the message names what is wrong").
+printed(164, '94ad6c60f39759917f9a4ab2b342ec80db452115').
+outcome(165, as_meant, "refused (or asked) as meant").
+printed(165, '53d3a25628cf299040c3efc581e67932a02ff276').
+outcome(166, as_meant, "answered as meant").
+printed(166, '906479add744102045f901a73164780116c226f0').
+outcome(167, as_meant, "answered as meant").
+printed(167, af1ca39a137fe576942529762155b1ef167be0a0).
+outcome(168, as_meant, "answered as meant").
+printed(168, '46c5776e151103b7e8fb2c1befed27feb73aa276').
+outcome(169, as_meant, "answered as meant").
+printed(169, '1ffdfa4bba68021211692913043247c94c0f8fea').
+outcome(170, as_meant, "answered as meant").
+printed(170, f3aaf1bf1c5c8580a4e87b4e00663c718cfa4ec1).
+outcome(171, as_meant, "answered as meant").
+printed(171, '3d0c42d655bdd1337f93aee90bf24c2cf39c9f79').
+outcome(172, as_meant, "answered as meant").
+printed(172, '4a6017e8faec00ab964bfbffbedf8ed412078073').
+outcome(173, as_meant, "answered as meant").
+printed(173, ac03743f81b5ff46812aa279cc695df9d562f36c).
+outcome(174, as_meant, "answered as meant").
+printed(174, '83082ba84bb27bf3a1a7dab5a594f2a54d35e782').
+outcome(175, as_meant, "answered as meant").
+printed(175, a51927895428fa71e9e196f9bc1a3251d54983c0).
+outcome(176, as_meant, "answered as meant").
+printed(176, e1b8042a86d210eda2f88c349dd340b371528b88).
+outcome(177, as_meant, "answered as meant").
+printed(177, '0b98e3dd1d29386d09f252629ed5d8ca522f023f').
+outcome(178, as_meant, "answered as meant").
+printed(178, '3bac45e2bac727c19ba13be1ae533d65a5b2482b').
+outcome(179, as_meant, "answered as meant").
+printed(179, '07efe0fedf1478d8b0b93bfaba487431ba763c24').
+outcome(180, as_meant, "answered as meant").
+printed(180, f65ae447ef455320a59e091e20e55b833daf6429).
+outcome(181, as_meant, "answered as meant").
+printed(181, b3cd8949a075bde76f28208136c5f393fb693a35).
+outcome(182, as_meant, "answered as meant").
+printed(182, '411013f6a65b859db2664bfbf6a7e2272f5cc365').
+outcome(183, refused_unhelpfully, "a syntax error that names no cause").
+printed(183, da53acbb8db912a05ddb6315450b87c9da013258).
+outcome(184, as_meant, "answered as meant").
+printed(184, '8ed3fcdb950cd5b648e7c3762d11cce8bb0757d3').
+outcome(185, as_meant, "answered as meant").
+printed(185, '935d85a978254ef3231abf11b7770b8852d76b9a').
+outcome(186, as_meant, "answered as meant").
+printed(186, effa7520072c32d59f5bc31a7223daacf1f08014).
+outcome(187, as_meant, "answered as meant").
+printed(187, '165617f51593106b91c25c99017a5cb68253c272').
+outcome(188, as_meant, "answered as meant").
+printed(188, '7c23c49f4cd885f3dbeec89416d923caade94e62').
+outcome(189, as_meant, "answered as meant").
+printed(189, bd03c463e21f52f38428c3bbbf6584beb8939919).
+outcome(190, as_meant, "answered as meant").
+printed(190, '0c5a3434fbe393825c93a63710c077546ef5b46d').
+outcome(191, as_meant, "answered as meant").
+printed(191, '4953e7a464b9cf215baa7dead82e83b76bd0519e').
+outcome(192, refused_clearly, "the message names what is wrong").
+printed(192, e8a67f821db2a32bca6952fc9c62d9dc06ec5c9a).
+outcome(193, refused_clearly, "the message names what is wrong").
+printed(193, c696b1154daf0bcdb9045d7c678d784b9087cff4).
+outcome(194, refused_clearly, "the message names what is wrong").
+printed(194, '2daa1554e7b79c8f31dc6ecac85f761b48ade520').
+outcome(195, refused_clearly, "the message names what is wrong").
+printed(195, bcf33b642d0a50fb26eae2ec8b0c8f06d57c124f).
+outcome(196, refused_clearly, "says it can tell what is on, in or at a part, not what is below it").
+printed(196, '678d7b63972532b0d9d285d9ffacc4cc7de23769').
+outcome(197, as_meant, "answered as meant").
+printed(197, b2ef3ef3d78b4d4916e1ecdeafc978a1fb80b385).
+outcome(198, as_meant, "answered as meant").
+printed(198, a14c7fd43f8f939e034212edf69ed932330ed868).
+outcome(199, as_meant, "answered as meant").
+printed(199, '78057fd4b9c277f3be29b4d56eabf635ce818332').
+outcome(200, as_meant, "answered as meant").
+printed(200, bcb6842267cd1baf44c2267a7962b6d97358c60e).
+outcome(201, as_meant, "answered as meant").
+printed(201, '5d9640dd96023b3419da1f7146aca10e4f2d68d8').
+outcome(202, refused_clearly, "the message names what is wrong").
+printed(202, '194b0a1d4ab73cff96575fd37ccd503ea6655ddd').
+outcome(203, as_meant, "an ability question: answered No, the plate is fixed; nothing tried").
+printed(203, '9e36799d0e5e6cf85de8a672029cc6fdb9c2f1fd').
+outcome(205, as_meant, "done as meant").
+printed(205, '86d99493d5dd1741a14cd37536db967c19d9169e').
+outcome(206, as_meant, "done as meant").
+printed(206, a034f2573dc16e92eff3afed6eaa4366cf13da6f).
+outcome(207, as_meant, "done as meant").
+printed(207, '3f214094e578ce55e59cdd935895c7f2b53b5d54').
+outcome(208, refused_clearly, "the message names what is wrong").
+printed(208, e3763a33f5a160eea815b412478562a6163ecaf0).
+outcome(209, refused_clearly, "the message names what is wrong").
+printed(209, '1addab1a78d08d6f492b39c92d73d698dab4264c').
+outcome(211, as_meant, "done as meant").
+printed(211, b50d0fb1d4546133f9afa80c7fb5dc3c7cfd5725).
+outcome(212, as_meant, "answered as meant").
+printed(212, '460e481fe679ae0acdd4dbe03a252bef49885dbb').
+outcome(213, as_meant, "done as meant").
+printed(213, c196b6f240b1baa5a5c4b9caee6da2cd6cec7cfd).
+outcome(214, as_meant, "done as meant").
+printed(214, ff1d99cc773abf08a7c061bb9dd071e09f7c799b).
+outcome(215, as_meant, "done as meant").
+printed(215, '163488f451df86e2f01a68356c6d4ea65b9f5840').
+outcome(216, as_meant, "answered as meant").
+printed(216, '84ee933704d760f65f76a210b1c7b320e72769da').
+outcome(217, as_meant, "done as meant").
+printed(217, '9c19d2722bc9829372c35e9b0b8e3db575a913c1').
+outcome(218, as_meant, "done as meant").
+printed(218, '2d9caf3d41984d8b0969f949571b69fbf391325d').
+outcome(219, as_meant, "done as meant").
+printed(219, '577792c1a1aa6ee19eee56802e67698b1b774662').
+outcome(221, as_meant, "refused (or asked) as meant").
+printed(221, '87e628d0eba4df986399c169f03ea07312a502a7').
+outcome(222, refused_clearly, "the message names what is wrong").
+printed(222, a87440db8a49e134c176bff7df9a32c6d055b922).
+outcome(223, refused_clearly, "the message names what is wrong").
+printed(223, a88889387e1f807efc6523dc155016aa3226a0dc).
+outcome(224, refused_clearly, "the message names what is wrong").
+printed(224, '8360348555b575d0af840039dd235be799afcae2').
+outcome(226, as_meant, "refused (or asked) as meant").
+printed(226, '4264a24c44990d888ec2f1331318e940dc1ea073').
+outcome(227, refused_clearly, "the message names what is wrong").
+printed(227, '26f5d152338cb47f2c68f2f0a9867038148f78a1').
+outcome(228, refused_clearly, "the message names what is wrong").
+printed(228, ad1c19972311dc60bd9e2cc9ba6af233f8bbd4be).
+outcome(230, as_meant, "done as meant").
+printed(230, fd0a10972c4b0c90c08a3d0bfc8857a84fb5d59e).
+outcome(231, as_meant, "done as meant").
+printed(231, '37ca1a3d1fbac4e01cde7f0ac3cf627a69c5d773').
+outcome(232, as_meant, "done as meant").
+printed(232, e54a98edc1f6238aa2cb1b1819b5f652eb1df86d).
+outcome(233, refused_clearly, "the message names what is wrong").
+printed(233, d5fac66550bd5d44c55e34dd0f023c85ce66037a).
+outcome(234, as_meant, "answered as meant").
+printed(234, da55bfcd953aed273ddd887aea3d7b57edf5de66).
+outcome(236, as_meant, "done as meant").
+printed(236, '26de1d84bf79900269a9965734a3928387c7f9e0').
+outcome(237, as_meant, "answered as meant").
+printed(237, '97c3ebd1e7ca201728e3e546c0b218af03419f90').
+outcome(238, refused_clearly, "the message names what is wrong").
+printed(238, '316d5e5d8d374e6b61e3179ef0a772d21c14c14f').
+outcome(239, refused_clearly, "the message names what is wrong").
+printed(239, '8c62aa09a4ed5f1e7256cd39de4914a80768edbe').
+outcome(240, refused_clearly, "the message names what is wrong").
+printed(240, '4e5b2357b3bbef50b506ef6a7383eb13e8a4b84c').
+outcome(242, as_meant, "done as meant").
+printed(242, eabf16ddf7d4570ccd46774ca7f3d3e131b17310).
+outcome(243, as_meant, "the keyword does what it says in this state").
+printed(243, '95bc4355bbf7c2153e1e1083659d38ca6a2d3778').
+outcome(244, as_meant, "the keyword does what it says in this state").
+printed(244, b26d5ddd3c5faa0cf2f459a75ebf0fb0a3eb4075).
+outcome(245, as_meant, "done as meant").
+printed(245, eae47dfcb7a661cfdcc3e7fb7734ebd484ef9b6b).
+outcome(246, as_meant, "done as meant").
+printed(246, '0e949f9d6694b32fbd3f1008e01d653c9b75da2c').
+outcome(248, as_meant, "done as meant").
+printed(248, be89ad75b79e9ff3256890af799042f138135e04).
+outcome(249, as_meant, "refused (or asked) as meant").
+printed(249, '51517e86767b4212aea7c04d83e06ee7db84baae').
+outcome(250, as_meant, "answered as meant").
+printed(250, '4f880b96acbd3a06e0df8e74fe6b353790807eab').
+outcome(251, as_meant, "answered as meant").
+printed(251, d03aa82ca8e89d84941d923be7a8792fd47bca01).
+outcome(252, as_meant, "done as meant").
+printed(252, '96349ab9c91bf82d40da4950a47663b414260141').
+outcome(253, as_meant, "done as meant").
+printed(253, a725220fc509c51a7005f8732bba40f90bc551c5).
+outcome(255, as_meant, "done as meant").
+printed(255, '724a1b3a6c443265ceb2829d0965350d3c16352c').
+outcome(256, as_meant, "done as meant").
+printed(256, '41cd4689d60e5fee607ea06c33433ccdffc91c6f').
+outcome(257, as_meant, "done as meant").
+printed(257, '709ef7086abcaa7e2c0c6ff0e6a8090062e50c67').
+outcome(258, as_meant, "done as meant").
+printed(258, '0369a9a270d73cc7f95971ae1af524c2d956225d').
+outcome(259, refused_clearly, "the message names what is wrong").
+printed(259, '5c54c9e8d72313c2bc09f07e22db877b3ab56b14').
+outcome(260, as_meant, "done as meant").
+printed(260, '88c6480184684e0198542cbccf26cce20b5c819d').
+outcome(262, as_meant, "refused (or asked) as meant").
+printed(262, '81ccbe744514946c6bfb1471ac99c3276dea7adf').
+outcome(263, as_meant, "answered as meant").
+printed(263, '14c8e63dae9d71975ec1d8921fb10702c003f492').
+outcome(264, as_meant, "done as meant").
+printed(264, '0a4ed1aa7948eff5ae6010f50497751ba12f73e0').
+outcome(266, as_meant, "refused (or asked) as meant").
+printed(266, cf20323033129e053d09a12f581afbcc37b5d4aa).
+outcome(267, as_meant, "answered as meant").
+printed(267, a63956464c8f92ad5175f4e12efe2e706bccfe73).
+outcome(268, refused_clearly, "the message names what is wrong").
+printed(268, e1dc39720c080d4d410c07724ad757c0bb4d6a43).
+outcome(270, as_meant, "done as meant").
+printed(270, e8919ab0b4474b76a560af884a6407b0600bf0bb).
+outcome(271, as_meant, "done as meant").
+printed(271, '9ed3a444f0a4ad916382445024658de671c122ae').
+outcome(272, refused_clearly, "the message names what is wrong").
+printed(272, a5eee468a6501a8062d726836e02b1ae090d0aab).
+outcome(273, as_meant, "done as meant").
+printed(273, d5cee0450d7c2edc5c62cad0ace0afd0d0a46d75).
+outcome(274, as_meant, "answered as meant").
+printed(274, '797b3727880a387b12e8df6024da13fceeaa2128').
+outcome(276, as_meant, "done as meant").
+printed(276, c7356e7b623074a9fdcd93b8912ff8b91603d65f).
+outcome(277, as_meant, "done as meant").
+printed(277, '8d36ff49020c7ee6ee4903063ab0deb21b122e10').
+outcome(278, as_meant, "answered as meant").
+printed(278, e69eae8f5994a880690598503a26a79bdc3326df).
+outcome(280, as_meant, "done as meant").
+printed(280, b4b366d8609a2e55ad3ad7e5042046180065de3b).
+outcome(281, as_meant, "the keyword does what it says in this state").
+printed(281, ff790a21bf0c7eb42fd409d4f660864834ec3987).
+outcome(282, as_meant, "answered as meant").
+printed(282, '13bcbc1d043d695315afb5fda2c8f3f7ceb35f56').
+outcome(283, as_meant, "the keyword does what it says in this state").
+printed(283, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
+outcome(285, as_meant, "done as meant").
+printed(285, '94ef6e93afa6e9a8e9e6f62c5b6b8c79f4cfbf47').
+outcome(286, refused_clearly, "the message names what is wrong").
+printed(286, c77048df99901db3b850571092a84169dd08bafb).
+outcome(287, as_meant, "answered as meant").
+printed(287, a416e2c03f0101ba746d3b7d9bffc16e66e33f96).
+outcome(289, as_meant, "the teach-mode offer, as meant").
+printed(289, '05cc6717aa1dcacd8d4f8598135a2c81817c11ee').
+outcome(292, as_meant, "taught as a step (dry run), as meant").
+printed(292, '1b45078a53576b81297878cc1c4600d3f35cfbae').
+outcome(293, as_meant, "taught as a step (dry run), as meant").
+printed(293, '5c84a5091d22b489c49f304871a30143d3001ce0').
+outcome(294, as_meant, "taught as a step (dry run), as meant").
+printed(294, a71c7444bfaa90c6c360bcdd39343b0201505d2e).
+outcome(295, as_meant, "taught as a step (dry run), as meant").
+printed(295, a1fe77ccd11451da29b8e54dab90e812e0e807e7).
+outcome(296, as_meant, "taught as a step (dry run), as meant").
+printed(296, da1b016622df83c1556d66340b4df2bb7bacd487).
+outcome(297, as_meant, "taught as a step (dry run), as meant").
+printed(297, '1e6cad046417012e5e3657a964a27e4d25dc37b3').
+outcome(298, as_meant, "taught as a step (dry run), as meant").
+printed(298, '1915d7efe607358e0a6842d366fd4c2d83d099fb').
+outcome(299, as_meant, "taught as a step (dry run), as meant").
+printed(299, '5c84a5091d22b489c49f304871a30143d3001ce0').
+outcome(300, as_meant, "taught as a step (dry run), as meant").
+printed(300, cd7d4ed26fe877726eebc5544c5f32f30ef5e384).
+outcome(301, as_meant, "done as meant").
+printed(301, '5869912d6289003ec73dd27a8080812ee6ee52a0').
+outcome(303, as_meant, "the teach-mode offer, as meant").
+printed(303, '48c372e626c362516563618365b77900081aa537').
+outcome(306, as_meant, "taught as a step (dry run), as meant").
+printed(306, '7da8531b51e386c1d9cca080b4fc445be7792a45').
+outcome(307, as_meant, "taught as a step (dry run), as meant").
+printed(307, '1c01dc29a72357faee772fed31fa3d53cf0b2715').
+outcome(308, as_meant, "taught as a step (dry run), as meant").
+printed(308, '186b8eaa2c53e6bd8fb549ce4b5f3aa51dab9ec4').
+outcome(309, as_meant, "taught as a step (dry run), as meant").
+printed(309, '5c84a5091d22b489c49f304871a30143d3001ce0').
+outcome(310, as_meant, "taught as a step (dry run), as meant").
+printed(310, '563e1d40a21bb7e32ab7d268caeee610246e95bb').
+outcome(311, refused_clearly, "stack was taught with the nut on the disk as a description: the world model does not agree, said so").
+printed(311, '99409446fa799e51ff1433616ce1629fb29908ae').
+outcome(313, as_meant, "the teach-mode offer, as meant").
+printed(313, '5b321c86e606a69bd7cd2d6bc1b763385dbff40c').
+outcome(315, refused_clearly, "insert is not taught in this dialogue's session (blocks are sessions of their own): the teach offer").
+printed(315, '0b2d04c6d294fe33ffce8535e2e9398365186225').
+outcome(316, refused_clearly, "insert is not taught in this session: the teach offer").
+printed(316, '9cddc8e277cf42dd6de985bf705434eff6b0fcce').
+outcome(317, as_meant, "the teach-mode offer, as meant").
+printed(317, c6997faa9eefeaa7e85bae7251bfc3b0d0b7efa4).
+outcome(319, as_meant, "taught as a step (dry run), as meant").
+printed(319, '7da8531b51e386c1d9cca080b4fc445be7792a45').
+outcome(320, as_meant, "taught as a step (dry run), as meant").
+printed(320, e1f9b8ebe72dc41380af541686436b4609a61e29).
+outcome(321, as_meant, "taught as a step (dry run), as meant").
+printed(321, '5c84a5091d22b489c49f304871a30143d3001ce0').
+outcome(322, as_meant, "taught as a step (dry run), as meant").
+printed(322, '706f0cdb727d44f4f00c0388113982f3fd7a7578').
+outcome(323, refused_clearly, "no teach session open (its teaching was abandoned): said so").
+printed(323, '5aae1ff0a7255ba3f481d52583c04c7d0e802ccb').
+outcome(324, refused_clearly, "assemble's teaching was abandoned (insert not taught here): the teach offer").
+printed(324, edd02380ce1273cf8b5e09a10491a451561cf00d).
+outcome(326, as_meant, "the teach-mode offer, as meant").
+printed(326, '8031c76dd757edafe460411c4d4393f71d9eb16b').
