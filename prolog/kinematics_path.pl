@@ -296,6 +296,9 @@ qualify_check_(M, Options0, Options) :-
 
 user_check_(Options, G, Kind, I, S) :-
     opt_(check, Options, Check),
+    check_(Check, G, Kind, I, S).
+
+check_(Check, G, Kind, I, S) :-
     (   Check == none
     ->  true
     ;   call(Check, G, Verdict)
@@ -361,18 +364,28 @@ joint_sweep(Robot, Joints0, Joints1, Module:Options0, Samples) :-
           error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
           refuse_(sweep, 1, 1.0, joint_limit(J, V, Lo, Hi))),
     opt_(sweep_step, Options, Step),
-    foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Joints0, Joints1, 0,
-          Travel),
+    foldl(travel_, Joints0, Joints1, 0, Travel),
     N is max(1, ceiling(Travel / Step)),
     numlist(1, N, Is),
-    maplist(sweep_sample_(Robot, Joints0, Joints1, N, Options), Is,
+    opt_(check, Options, Check),
+    maplist(sweep_sample_(Robot, Joints0, Joints1, N, Check), Is,
             Samples).
 
-sweep_sample_(Robot, Q0, Q1, N, Options, I, sample(S, Q, G)) :-
+travel_(A, B, M0, M) :-
+    M is max(M0, abs(A - B)).
+
+% Plain predicates, no lambdas: a sweep has tens of samples per motion,
+% each planned before the first byte.
+sweep_sample_(Robot, Q0, Q1, N, Check, I, sample(S, Q, G)) :-
     S is I / N,
-    maplist([A, B, X]>>(X is A + S * (B - A)), Q0, Q1, Q),
+    between_joints_(Q0, Q1, S, Q),
     robot_fk_tool(Robot, Q, G),
-    user_check_(Options, G, sweep, I, S).
+    check_(Check, G, sweep, I, S).
+
+between_joints_([], [], _, []).
+between_joints_([A|As], [B|Bs], S, [X|Xs]) :-
+    X is A + S * (B - A),
+    between_joints_(As, Bs, S, Xs).
 
 %   Which singularity a step from Qa to Qb passes: the one the gripper
 %   comes nearest to, in mm, when that is within 50 mm; otherwise the

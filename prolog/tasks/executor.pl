@@ -865,9 +865,11 @@ arm_reach(Robot, v(Bx, By, Bz), Reach) :-
     robot_property(Robot, dh(DH)),
     robot_property(Robot, base(ht(_, _, _, v(Bx, By, Bz)))),
     robot_property(Robot, tool(ht(_, _, _, v(Tx, Ty, Tz)))),
-    foldl([dh(_, _, D, A, _), R0, R1]>>(R1 is R0 + abs(D) + abs(A)),
-          DH, 0, Links),
+    foldl(link_length_, DH, 0, Links),
     Reach is Links + sqrt(Tx*Tx + Ty*Ty + Tz*Tz).
+
+link_length_(dh(_, _, D, A, _), R0, R) :-
+    R is R0 + abs(D) + abs(A).
 
 :- multifile prolog:message//1.
 

@@ -111,7 +111,7 @@ safety_pose(World, GripperHT, Options, Verdict) :-
 %   with safety_scene_pose/3.  Options and errors as safety_pose/4.
 
 safety_scene(World, Options, Scene) :-
-    world_meta(World, meta(Robot, _, Parts, _, _, TableZ)),
+    world_meta(World, meta(Robot, _, Parts, Types, _, TableZ)),
     must_be(list, Options),
     maplist(check_option_, Options),
     (   option(clearance(Tol), Options)
@@ -119,6 +119,85 @@ safety_scene(World, Options, Scene) :-
     ;   setting(clearance, Tol)
     ),
     setting(circle_sides, Sides),
+    scene_arcs_(World, Arcs, T6),
+    Key = key(Options, Tol, Sides, Robot, Parts, Types, TableZ, Arcs),
+    (   scene_memo_(Key, T6, Scene0)
+    ->  Scene = Scene0
+    ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
+                    Scene),
+        scene_arm_(Scene, Arcs, T6, Arm),
+        scene_remember_(Key, Arm, Scene)
+    ).
+
+% The scene's memo.  A scene is a pure function of the world model's
+% arcs, its robot, parts, types and table, the options and the settings;
+% of the arcs, the arm's T6 arc counts only when an obstacle may be
+% located through the arm (scene_arm_/4).  So the scene of a world that
+% differs from an earlier one only by where the arm is (the next motion
+% of a plan, the waypoints' worlds, the next command) is the scene made
+% then.  The last few are kept (a global variable, per thread), as the
+% held pieces are (moved_pieces_/3).
+scene_arcs_(World, Arcs, T6) :-
+    (   world_t6(World, T6)
+    ->  true
+    ;   T6 = none
+    ),
+    findall(A, ( world_arc(World, A0), arc_key_term_(A0, A) ), Arcs).
+
+arc_key_term_(arc(node(base, robot), F1, t(L, _), F2, node(t6, robot)),
+              arc(node(base, robot), F1, t(L, t6), F2, node(t6, robot))) :-
+    !.
+arc_key_term_(A, A).
+
+scene_memo_(Key, T6, Scene) :-
+    nb_current(safety_scene_memo, Memo),
+    member(m(Key0, Arm, Scene0), Memo),
+    Key0 == Key,
+    (   Arm == any
+    ->  true
+    ;   Arm == T6
+    ),
+    !,
+    Scene = Scene0.
+
+scene_remember_(Key, Arm, Scene) :-
+    (   nb_current(safety_scene_memo, Memo0)
+    ->  true
+    ;   Memo0 = []
+    ),
+    first_n_(3, Memo0, Kept),
+    nb_setval(safety_scene_memo, [m(Key, Arm, Scene)|Kept]).
+
+% any when no obstacle has a frame joined to the arm (t6 and what hangs
+% on it) by a chain of arcs that does not pass the robot's base; else
+% the T6 itself, which the memo then compares too.
+scene_arm_(Scene, Arcs, T6, Arm) :-
+    arg(7, Scene, Obstacles),
+    arm_side_([node(t6, robot)], Arcs, [node(t6, robot)], Side),
+    (   member(obstacle(P, _, _), Obstacles),
+        member(node(_, P), Side)
+    ->  Arm = T6
+    ;   Arm = any
+    ).
+
+arm_side_([], _, Side, Side).
+arm_side_([N|Ns], Arcs, Seen0, Side) :-
+    findall(M, ( member(arc(A, _, _, _, B), Arcs),
+                 (   A == N
+                 ->  M = B
+                 ;   B == N
+                 ->  M = A
+                 ),
+                 M \== node(base, robot),
+                 \+ memberchk(M, Seen0)
+               ),
+            New0),
+    sort(New0, New),
+    append(Seen0, New, Seen),
+    append(Ns, New, Queue),
+    arm_side_(Queue, Arcs, Seen, Side).
+
+make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
     (   option(held(Held0), Options)
     ->  held_list_(Held0, Held)
     ;   safety_held_parts(World, Held)
@@ -147,8 +226,9 @@ safety_scene(World, Options, Scene) :-
               maplist(obstacle_piece_(HT), Local, Pieces)
             ),
             Obstacles),
+    quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Quick),
     Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, HeldParts,
-                         Obstacles, Grasp, Insert).
+                         Obstacles, Grasp, Insert, Quick).
 
 check_option_(O) :-
     (   var(O)
@@ -287,12 +367,21 @@ first_n_(N, List, First) :-
 safety_scene_pose(Scene, G, Verdict) :-
     (   compound(Scene),
         Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, Held,
-                             Obstacles, Grasp, Insert)
+                             Obstacles, Grasp, Insert, Quick)
     ->  true
     ;   must_be(nonvar, Scene),
         type_error(safety_scene, Scene)
     ),
     must_be_ht_(G),
+    (   quick_clear_(Quick, G, TableZ, Tol)
+    ->  Verdict = ok
+    ;   exact_pose_(TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
+                    Grasp, Insert, G, Verdict)
+    ).
+
+% The whole test: every point and piece placed.
+exact_pose_(TableZ, Tol, Box, Palm, Frames, Held, Obstacles, Grasp,
+            Insert, G, Verdict) :-
     gripper_world_(G, Box, Frames, GPoints, GPiece),
     maplist(held_world_(G), Held, HeldW),
     (   table_violation_(TableZ, Tol, GPoints, HeldW, Reason)
@@ -310,6 +399,130 @@ safety_scene_pose(Scene, G, Verdict) :-
         Verdict = refused(Reason)
     ;   Verdict = ok
     ).
+
+% ----------------------------------------------------------------------
+% The quick test: bounds first
+%
+% Most targets and waypoints are far from the table and from every
+% other part.  The scene keeps, for each thing that moves with the
+% gripper (the gripper itself: its box, its palm and its frame origins;
+% each piece of a held part), in the gripper frame: a sphere that
+% encloses it (for the gripper, also the palm's bounding sphere), a box
+% along the gripper frame's axes that encloses its points, and the
+% points themselves; and, in the world, the bounding sphere of every
+% obstacle piece.  A thing is above the table when its sphere's lowest
+% point, else its box's, else each of its points (the exact test's own
+% arithmetic) is at most Tol below the surface; it is clear of the
+% obstacles when its sphere meets none of theirs by more than Tol.  When
+% every thing is above the table and clear, no point of the exact test
+% is below the table and no pair of pieces passes the exact test's
+% first gate (spheres_meet_/5: each moving piece's sphere lies inside
+% its thing's sphere), so the verdict is ok, as the exact test would
+% give, with a point or two placed per thing instead of every corner.
+% Otherwise the exact test decides.
+
+quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles,
+               quick(Moving, Fixed)) :-
+    gripper_thing_(Box, Palm, Frames, GS),
+    findall(Thing,
+            ( member(held(_, Pieces), HeldParts),
+              member(moved(wpiece(Vs, _, C, R0)), Pieces),
+              R is R0 + 1.0e-6,
+              thing_(C, R, Vs, Thing)
+            ),
+            HS),
+    (   GS == none
+    ->  Moving = HS
+    ;   Moving = [GS|HS]
+    ),
+    findall(s(X, Y, Z, R),
+            ( member(obstacle(_, _, OPieces), Obstacles),
+              member(op(lpiece(_, _, _, _, _, R), v(X, Y, Z)), OPieces)
+            ),
+            Fixed).
+
+% thing(Centre, Radius, BoxCentre, h(Hx, Hy, Hz), Points)
+thing_(C, R, Points, thing(C, R, v(Bx, By, Bz), h(Hx, Hy, Hz), Points)) :-
+    findall(X-(Y-Z), member(v(X, Y, Z), Points), XYZ),
+    pairs_keys_values(XYZ, Xs, YZ),
+    pairs_keys_values(YZ, Ys, Zs),
+    half_(Xs, Bx, Hx),
+    half_(Ys, By, Hy),
+    half_(Zs, Bz, Hz).
+
+half_(Vs, Mid, Half) :-
+    min_list(Vs, Lo),
+    max_list(Vs, Hi),
+    Mid is (Lo + Hi) / 2,
+    Half is (Hi - Lo) / 2 + 1.0e-6.
+
+gripper_thing_(none, _, [], none) :-
+    !.
+gripper_thing_(Box, Palm, Frames, Thing) :-
+    (   Box = lpiece(Poly, _, Z0, Z1, c(X, Y, Z), R0)
+    ->  C = v(X, Y, Z),
+        findall(v(Px, Py, Pz), ( member(Pz, [Z0, Z1]),
+                                 member(Px-Py, Poly) ), Corners)
+    ;   C = v(0.0, 0.0, 0.0),
+        R0 = 0.0,
+        Corners = []
+    ),
+    (   Palm = lpiece(_, _, _, _, c(Px, Py, Pz), Rp)
+    ->  distance_(C, v(Px, Py, Pz), Dp),
+        R1 is max(R0, Dp + Rp)
+    ;   R1 = R0
+    ),
+    foldl(farthest_(C), Frames, R1, R2),
+    R is R2 + 1.0e-6,
+    append(Frames, Corners, Points),
+    thing_(C, R, Points, Thing).
+
+farthest_(C, V, R0, R) :-
+    distance_(C, V, D),
+    R is max(R0, D).
+
+distance_(v(Ax, Ay, Az), v(Bx, By, Bz), D) :-
+    D is sqrt((Ax - Bx) ** 2 + (Ay - By) ** 2 + (Az - Bz) ** 2).
+
+quick_clear_(quick(Moving, Fixed), G, TableZ, Tol) :-
+    Low is TableZ - Tol,
+    quick_moving_(Moving, G, TableZ, Low, Tol, Fixed).
+
+quick_moving_([], _, _, _, _, _).
+quick_moving_([thing(C, R, B, Half, Points)|Ts], G, TableZ, Low, Tol,
+              Fixed) :-
+    point_world_(G, C, v(X, Y, Z)),
+    (   Z - R >= Low
+    ->  true
+    ;   above_table_(G, B, Half, Points, TableZ, Low, Tol)
+    ),
+    quick_apart_(Fixed, X, Y, Z, R, Tol),
+    quick_moving_(Ts, G, TableZ, Low, Tol, Fixed).
+
+% The box's lowest corner, else every point as table_violation_/5
+% computes it (point_world_/3's z, then TableZ - Z > Tol).
+above_table_(G, B, h(Hx, Hy, Hz), Points, TableZ, Low, Tol) :-
+    G = ht(v(_, _, Nz), v(_, _, Oz), v(_, _, Az), v(_, _, Pz)),
+    point_world_(G, B, v(_, _, Zb)),
+    (   Zb - (abs(Nz) * Hx + abs(Oz) * Hy + abs(Az) * Hz) - 1.0e-6 >= Low
+    ->  true
+    ;   \+ ( member(v(X, Y, Z), Points),
+              Wz is Pz + X * Nz + Y * Oz + Z * Az,
+              TableZ - Wz > Tol
+            )
+    ).
+
+% Not spheres_meet_/5: the distance at least the sum of the radii less
+% Tol, compared squared.
+quick_apart_([], _, _, _, _, _).
+quick_apart_([s(Bx, By, Bz, RB)|Ss], X, Y, Z, RA, Tol) :-
+    L is RA + RB - Tol,
+    (   L =< 0
+    ->  true
+    ;   Dx is X - Bx, Dy is Y - By, Dz is Z - Bz,
+        Dx * Dx + Dy * Dy + Dz * Dz >= L * L
+    ),
+    quick_apart_(Ss, X, Y, Z, RA, Tol).
 
 must_be_ht_(G) :-
     (   compound(G),

@@ -7,20 +7,27 @@
     Two children run the same measurement in one `make bench`: on the
     code before issue 12 (the commit baseline_commit/1, extracted with
     git archive into a temporary folder with its own generated parser and
-    this build's foreign libraries) and on this checkout; the parent
-    prints them side by side.  Both run on the demo cell with the disk
-    known (a copy of prolog/cells/demo.pl), no vision station: the
-    commands are timed once the parts are known, and the old code's
-    vision would not load this build's vision library.
+    this build's foreign libraries) and on this checkout.  Both run on
+    the demo cell with the disk known (a copy of prolog/cells/demo.pl),
+    no vision station: the commands are timed once the parts are known,
+    and the old code's vision would not load this build's vision library.
+
+    Both children are started first and stay up; the parent then asks
+    them in turn for one timed pass of the dialogue each, rounds(N)
+    times, the order swapped every round (before, after; after, before),
+    so that the load of a shared machine falls on both alike.  It prints
+    both medians, their ratio, and the median of the per-round ratios
+    (each round's two passes ran within a fraction of a second of each
+    other), and the median per command.
 
     The clock starts when the session is handed the line and stops when
     the device I/O line of the controller command is written to the
     session's output, which happens immediately before the same line goes
     to the link.  The dialogue runs against the simulated cell
-    (time_scale 0); it runs once untimed, then every command runs Runs
-    times, each time from the same session state (the state is a value),
-    and the median over all timed commands is taken.  The counts come from one
-    more pass, with the predicates wrapped (library(prolog_wrap)).
+    (time_scale 0); it runs once untimed, then each pass runs every
+    command from the same session state (the state is a value).  The
+    counts come from one more pass, with the predicates wrapped
+    (library(prolog_wrap)).
 */
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -29,10 +36,11 @@
 :- use_module(library(prolog_wrap)).
 :- use_module(library(process)).
 :- use_module(library(filesex)).
+:- use_module(library(pairs)).
 
 :- initialization(main, main).
 
-runs(20).
+rounds(30).
 target_ms(2.0).
 baseline_commit('97d94ba').              % main before issue 12
 
@@ -43,7 +51,7 @@ main(Argv) :-
     ).
 
 % ----------------------------------------------------------------------
-% The parent: both children, side by side.
+% The parent: both children, interleaved.
 
 parent :-
     baseline_commit(C),
@@ -55,12 +63,29 @@ parent :-
     shell(Cmd, Status),
     (   Status =:= 0,
         baseline_build_(Here, Dir)
-    ->  child_result(Dir, Before)
+    ->  child_start(Dir, Before)
     ;   Before = none
     ),
-    child_result(Here, After),
+    child_start(Here, After),
+    rounds(N),
+    numlist(1, N, Rounds),
+    foldl(round_(Before, After), Rounds, Pairs, [], _),
+    pairs_keys_values(Pairs, BeforePasses, AfterPasses),
+    child_counts(Before, BeforeCounts),
+    child_counts(After, AfterCounts),
+    child_stop(Before),
+    child_stop(After),
     catch(delete_directory_and_contents(Dir), _, true),
-    report(C, Before, After).
+    report(C, BeforePasses, AfterPasses, BeforeCounts, AfterCounts).
+
+% One round: a pass of each child, the first of the last round second.
+round_(Before, After, I, B-A, S, S) :-
+    (   I mod 2 =:= 1
+    ->  child_pass(Before, B),
+        child_pass(After, A)
+    ;   child_pass(After, A),
+        child_pass(Before, B)
+    ).
 
 % The demo cell (of the code measured) with the disk known.
 bench_cell_(Root, File) :-
@@ -97,46 +122,139 @@ baseline_build_(Here, Dir) :-
                               build/gen/~w.pl", [Dir, Flag, Mod, Mod]),
              shell(G, 0) )).
 
-child_result(Root, Result) :-
+% A child: a process on the code of Root, its cell file, its pipes.
+child_start(Root, child(Pid, In, Out, CellFile)) :-
     bench_cell_(Root, CellFile),
     process_create(path(swipl), ['tests/bench/bench_repl.pl', '--child', Root,
                                  CellFile],
-                   [stdout(pipe(Out)), stderr(null), cwd('.'),
-                    process(Pid)]),
-    read_string(Out, _, Text),
-    close(Out),
-    process_wait(Pid, _),
-    catch(delete_file(CellFile), _, true),
-    (   sub_string(Text, B, _, _, "RESULT "),
-        sub_string(Text, B, _, 0, R0),
-        sub_string(R0, 7, _, 0, R1),
-        term_string(Result, R1)
+                   [stdin(pipe(In)), stdout(pipe(Out)), stderr(null),
+                    cwd('.'), process(Pid)]),
+    (   child_reply_(child(Pid, In, Out, CellFile), ready)
     ->  true
-    ;   Result = none
+    ;   format(user_error, "bench child on ~w did not start~n", [Root])
     ).
 
-report(C, Before, After) :-
+child_ask_(child(_, In, Out, _), Request, Reply) :-
+    format(In, "~q.~n", [Request]),
+    flush_output(In),
+    child_reply_(child(_, In, Out, _), Reply).
+
+child_reply_(child(_, _, Out, _), Reply) :-
+    read_line_to_string(Out, Line),
+    (   Line == end_of_file
+    ->  Reply = none
+    ;   sub_string(Line, 0, _, _, "RESULT ")
+    ->  sub_string(Line, 7, _, 0, R),
+        term_string(Reply, R)
+    ;   child_reply_(child(_, _, Out, _), Reply)
+    ).
+
+% A pass: [Line-Ms, ...] for the lines that send, or none.
+child_pass(none, none) :- !.
+child_pass(Child, Pass) :-
+    (   catch(child_ask_(Child, pass, Pass0), _, fail),
+        is_list(Pass0)
+    ->  Pass = Pass0
+    ;   Pass = none
+    ).
+
+child_counts(none, none) :- !.
+child_counts(Child, Counts) :-
+    (   catch(child_ask_(Child, counts, C), _, fail)
+    ->  Counts = C
+    ;   Counts = none
+    ).
+
+child_stop(none) :- !.
+child_stop(child(Pid, In, Out, CellFile)) :-
+    catch(( format(In, "quit.~n", []), close(In) ), _, true),
+    catch(read_string(Out, _, _), _, true),
+    close(Out, [force(true)]),
+    process_wait(Pid, _),
+    catch(delete_file(CellFile), _, true).
+
+report(C, BeforePasses, AfterPasses, BeforeCounts, AfterCounts) :-
     target_ms(Target),
+    length(AfterPasses, Rounds),
     format("repl: Enter to first controller byte, figures 5.2-5.10 (parts \c
-            known), median / max ms over the timed commands \c
-            (target: median <= ~1f ms, no worse than before)~n", [Target]),
-    line_("before issue 12", C, Before),
-    line_("after", 'this checkout', After),
+            known), ~d interleaved rounds, median / 90th percentile / max \c
+            ms over the timed commands (target: median <= ~1f ms, no worse \c
+            than before)~n", [Rounds, Target]),
+    passes_ms_(BeforePasses, BMs),
+    passes_ms_(AfterPasses, AMs),
+    line_("before issue 12", C, BMs, BMed),
+    line_("after", 'this checkout', AMs, AMed),
+    (   number(BMed), number(AMed)
+    ->  Ratio is AMed / BMed,
+        round_ratios_(BeforePasses, AfterPasses, Rs),
+        median_(Rs, RMed),
+        (   AMed =< Target, RMed =< 1.0
+        ->  Met = met
+        ;   AMed =< Target
+        ->  Met = 'NOT met (slower than before)'
+        ;   Met = 'NOT met'
+        ),
+        format("  after / before: ~2f (medians), ~2f (median of the \c
+                per-round ratios); target: ~w~n", [Ratio, RMed, Met])
+    ;   true
+    ),
+    format("  median ms per command, before / after:~n"),
+    per_line_(BeforePasses, AfterPasses),
     format("repl: for each sentence that sends: frames resolved, \c
             joint-limit checks, requests formatted, world index builds, \c
             primitive_action/2 calls (target: once per frame, motion, \c
             request and goal)~n"),
-    counts_("before issue 12", Before),
-    counts_("after", After).
+    counts_("before issue 12", BeforeCounts),
+    counts_("after", AfterCounts).
 
-line_(Label, Where, result(Median, Max, N, _)) :-
+passes_ms_(Passes, Ms) :-
+    findall(M, ( member(P, Passes), is_list(P), member(_-M, P) ), Ms).
+
+line_(Label, Where, Ms, Median) :-
+    Ms \== [],
     !,
-    format("  ~w (~w): median ~3f ms, max ~3f ms over ~d commands~n",
-           [Label, Where, Median, Max, N]).
-line_(Label, Where, _) :-
+    msort(Ms, Sorted),
+    length(Sorted, N),
+    median_(Sorted, Median),
+    I90 is max(1, ceiling(N * 0.9)),
+    nth1(I90, Sorted, P90),
+    last(Sorted, Max),
+    format("  ~w (~w): median ~3f ms, 90% ~3f ms, max ~3f ms over ~d \c
+            commands~n", [Label, Where, Median, P90, Max, N]).
+line_(Label, Where, _, none) :-
     format("  ~w (~w): not measured~n", [Label, Where]).
 
-counts_(Label, result(_, _, _, Counts)) :-
+% The ratio of the two passes' medians in each round.
+round_ratios_(Bs, As, Rs) :-
+    findall(R, ( nth1(I, As, A), nth1(I, Bs, B),
+                 is_list(A), is_list(B),
+                 pairs_values(A, AM), pairs_values(B, BM),
+                 median_(AM, MA), median_(BM, MB), MB > 0,
+                 R is MA / MB ),
+            Rs0),
+    msort(Rs0, Rs).
+
+per_line_(Bs, As) :-
+    (   member(P, As), is_list(P)
+    ->  pairs_keys(P, Lines0),
+        list_to_set(Lines0, Lines),
+        forall(member(L, Lines),
+               ( line_median_(Bs, L, MB),
+                 line_median_(As, L, MA),
+                 format("    ~w~t~56|~w / ~w~n", [L, MB, MA]) ))
+    ;   true
+    ).
+
+line_median_(Passes, L, Text) :-
+    findall(M, ( member(P, Passes), is_list(P), member(L-M, P) ), Ms),
+    (   Ms == []
+    ->  Text = '-'
+    ;   median_(Ms, Med),
+        format(atom(Text), "~3f", [Med])
+    ).
+
+counts_(Label, Counts) :-
+    is_list(Counts),
     !,
     format("  ~w:~n", [Label]),
     forall(member(c(Line, Fr, Lim, Fmt, Idx, Ac), Counts),
@@ -158,8 +276,28 @@ child(Root, CellFile) :-
     ->  use_module(prolog/composition_root)
     ;   use_module(prolog/repl/cell)
     ),
-    measure(Result),
-    format("RESULT ~q~n", [Result]).
+    prompt(_, ''),
+    child_open_(Lines, Se1, Handles),
+    reply_(ready),
+    child_loop_(Lines, Se1),
+    cell_close(Handles).
+
+reply_(Term) :-
+    format("RESULT ~q~n", [Term]),
+    flush_output.
+
+child_loop_(Lines, Se1) :-
+    read_term(user_input, Request, []),
+    (   Request == pass
+    ->  timed_run_(Lines, Ms, Se1, _),
+        reply_(Ms),
+        child_loop_(Lines, Se1)
+    ;   Request == counts
+    ->  counted_run_(Lines, Se1, Counts),
+        reply_(Counts),
+        child_loop_(Lines, Se1)
+    ;   true                                % quit, end_of_file
+    ).
 
 % The script of tests/dialogues/executable.txt (the figures' commands);
 % the lines that send something to the controller are timed.
@@ -190,7 +328,7 @@ stream_write(_, String) :-
     ).
 stream_close(_).
 
-measure(result(Median, Max, N, Counts)) :-
+child_open_(Lines, Se1, Handles) :-
     nb_setval(bench_t1, done),
     open_prolog_stream(user, write, Out, []),
     set_stream(Out, buffer(line)),
@@ -202,18 +340,7 @@ measure(result(Median, Max, N, Counts)) :-
     session_new(D, Sv, [state(S0)], Se0),
     nb_setval(bench_t1, done),
     script_lines(Lines),
-    % the first run is not timed
-    lines_(Lines, Se0, Se1),
-    runs(Runs),
-    foldl(timed_run_(Lines), Rs, Se1, _),
-    length(Rs, Runs),
-    append(Rs, All),
-    counted_run_(Lines, Se1, Counts),
-    cell_close(Handles),
-    length(All, N),
-    msort(All, Sorted),
-    nth1_median_(Sorted, Median),
-    last(Sorted, Max).
+    lines_(Lines, Se0, Se1).                % the first run is not timed
 
 timed_run_(Lines, Ms, S0, S) :-
     foldl(timed_line_, Lines, Mss, S0, S),
@@ -227,7 +354,7 @@ timed_line_(Line, Ms, S0, S) :-
         nb_getval(bench_t1, T1),
         (   number(T1)
         ->  Ms0 is (T1 - T0) * 1000,
-            Ms = [Ms0]
+            Ms = [Line-Ms0]
         ;   format(user_error, "no controller command for: ~s~n", [Line]),
             Ms = []
         )
@@ -273,7 +400,8 @@ lines_([L|Ls], S0, S) :-
     session_line(L, S0, S1, _),
     lines_(Ls, S1, S).
 
-nth1_median_(Sorted, M) :-
+median_(Xs, M) :-
+    msort(Xs, Sorted),
     length(Sorted, N),
     (   N mod 2 =:= 1
     ->  I is N // 2 + 1,
