@@ -520,17 +520,96 @@ test(held_pieces_follow_the_grasp) :-
     gripper_(G),
     steps_(W0, [move(G, to, node(grasp_point, disk))], W1),
     nb_delete(safety_moved_pieces),
+    nb_delete(safety_scene_memo),
     safety_scene(W0, [held(disk)], Sa),
     safety_scene(W1, [held(disk)], Sb),
     Sa \== Sb,
     nb_delete(safety_moved_pieces),
+    nb_delete(safety_scene_memo),
     safety_scene(W1, [held(disk)], Sb1),
     Sb1 == Sb,
     safety_scene(W0, [held(disk)], Sa1),
     Sa1 == Sa,
     nb_delete(safety_moved_pieces),
+    nb_delete(safety_scene_memo),
     safety_scene(W0, [held(disk)], Sa2),
     Sa2 == Sa.
+
+% The quick test (bounds first, margins along a path) decides only
+% what the exact test would: the same verdict at every pose of a grid
+% round the nut on the bolt, the nut held, and the disk held on the
+% table, the grid walked in order as a path's waypoints are.
+test(quick_test_gives_the_exact_verdicts) :-
+    on_nut_(W1),
+    holding_nut_(W2),
+    demo_disk_(W3a),
+    gripper_(Gr),
+    steps_(W3a, [move(Gr, to, node(grasp_point, disk)),
+                 affix(Gr, node(grasp_point, disk))], W3),
+    foldl(quick_exact_, [W1-[], W2-[], W3-[], W3a-[grasp(disk)]],
+          0-0, Oks-Refusals),
+    assertion(Oks > 100),
+    assertion(Refusals > 100).
+
+quick_exact_(W-Opts, Ok0-Ref0, Ok-Ref) :-
+    gripper_(Gr),
+    world_location(W, Gr, G0),
+    safety_scene(W, Opts, Scene),
+    Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
+                         Grasp, Insert, _),
+    findall(V, ( member(Yaw, [0, 35]),
+                 between(-4, 4, I), between(-4, 4, J), between(-8, 3, K),
+                 X is I * 15, Y is J * 15, Z is K * 8,
+                 xyzrpy_ht(xyzrpy(X, Y, Z, Yaw, 0, 0), D),
+                 ht_compose(G0, D, G),
+                 safety_scene_pose(Scene, G, V),
+                 safety:exact_pose_(TableZ, Tol, Box, Palm, Frames, Held,
+                                    Obstacles, Grasp, Insert, G, V1),
+                 assertion(V == V1) ),
+            Vs),
+    include(==(ok), Vs, Oks),
+    length(Oks, NOk),
+    length(Vs, N),
+    Ok is Ok0 + NOk,
+    Ref is Ref0 + N - NOk.
+
+% The scene of a world that differs from an earlier one only by the
+% arm's T6 is the one made then (nothing is added to the memo), and it
+% is the scene a fresh computation makes.
+test(scene_kept_when_only_the_arm_moves) :-
+    demo_disk_(W),
+    nb_delete(safety_scene_memo),
+    safety_scene(W, [], S1),
+    world_robot(W, R),
+    J = [10, -5, -80, 0, -95, 20],
+    robot_fk(R, J, T6),
+    world_set_t6(W, T6, J, W2),
+    safety_scene(W2, [], S2),
+    nb_getval(safety_scene_memo, Memo),
+    assertion(length(Memo, 1)),
+    assertion(S2 == S1),
+    nb_delete(safety_scene_memo),
+    safety_scene(W2, [], S3),
+    assertion(S3 == S1).
+
+% With a part joined to the gripper and not held (the gripper set onto
+% the nut, not affixed), the part may be located through the arm: the
+% memo then keys the scene on the T6 too, and a world whose T6 differs
+% gets the scene a fresh computation makes.
+test(scene_follows_the_arm_when_a_part_hangs_on_it) :-
+    on_nut_(W),
+    nb_delete(safety_scene_memo),
+    safety_scene(W, [], _),
+    nb_getval(safety_scene_memo, [m(_, Arm, _)]),
+    assertion(Arm \== any),
+    world_robot(W, R),
+    J = [10, -5, -80, 0, -95, 20],
+    robot_fk(R, J, T6),
+    world_set_t6(W, T6, J, W2),
+    safety_scene(W2, [], S2),
+    nb_delete(safety_scene_memo),
+    safety_scene(W2, [], S3),
+    assertion(S2 == S3).
 
 :- end_tests(safety_api).
 

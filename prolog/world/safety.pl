@@ -213,6 +213,8 @@ make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
     findall(node(P, P), member(P, Held), HeldNodes),
     append(FrameNodes, HeldNodes, GNodes),
     world_locations(World, node(gripper, gripper), GNodes, GHTs),
+    length(FrameNodes, NF),
+    length(FrameHTs, NF),
     append(FrameHTs, HeldHTs, GHTs),
     maplist(frame_origin_, FrameNodes, FrameHTs, Frames),
     maplist(held_part_(World, Sides), Held, HeldHTs, HeldParts),
@@ -406,29 +408,28 @@ exact_pose_(TableZ, Tol, Box, Palm, Frames, Held, Obstacles, Grasp,
 % Most targets and waypoints are far from the table and from every
 % other part.  The scene keeps, for each thing that moves with the
 % gripper (the gripper itself: its box, its palm and its frame origins;
-% each piece of a held part), in the gripper frame: a sphere that
-% encloses it (for the gripper, also the palm's bounding sphere), a box
-% along the gripper frame's axes that encloses its points, and the
-% points themselves; and, in the world, the bounding sphere of every
-% obstacle piece.  A thing is above the table when its sphere's lowest
-% point, else its box's, else each of its points (the exact test's own
-% arithmetic) is at most Tol below the surface; it is clear of the
-% obstacles when its sphere meets none of theirs by more than Tol.  When
-% every thing is above the table and clear, no point of the exact test
-% is below the table and no pair of pieces passes the exact test's
-% first gate (spheres_meet_/5: each moving piece's sphere lies inside
-% its thing's sphere), so the verdict is ok, as the exact test would
-% give, with a point or two placed per thing instead of every corner.
-% Otherwise the exact test decides.
+% each piece of a held part), in the gripper frame: the box along the
+% gripper frame's axes round its points, the sphere about that box's
+% middle that encloses the points and the pieces' bounding spheres (for
+% the gripper the box's and the palm's), and the points themselves; and,
+% in the world, the bounding sphere of every obstacle piece.  A thing is
+% above the table when its sphere's lowest point, else its box's, else
+% each of its points (the exact test's own arithmetic) is at most Tol
+% below the surface; it is clear of the obstacles when its sphere meets
+% none of theirs by more than Tol.  When every thing is above the table
+% and clear, no point of the exact test is below the table and no pair
+% of pieces passes the exact test's first gate (spheres_meet_/5: each
+% moving piece's sphere lies inside its thing's sphere), so the verdict
+% is ok, as the exact test would give, with one point placed per thing
+% instead of every corner.  Otherwise the exact test decides.
 
 quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles,
-               quick(Moving, Fixed)) :-
+               quick(Id, Moving, Fixed)) :-
     gripper_thing_(Box, Palm, Frames, GS),
     findall(Thing,
             ( member(held(_, Pieces), HeldParts),
-              member(moved(wpiece(Vs, _, C, R0)), Pieces),
-              R is R0 + 1.0e-6,
-              thing_(C, R, Vs, Thing)
+              member(moved(wpiece(Vs, _, C, R)), Pieces),
+              thing_([C-R], Vs, Thing)
             ),
             HS),
     (   GS == none
@@ -439,16 +440,23 @@ quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles,
             ( member(obstacle(_, _, OPieces), Obstacles),
               member(op(lpiece(_, _, _, _, _, R), v(X, Y, Z)), OPieces)
             ),
-            Fixed).
+            Fixed),
+    variant_sha1(Moving-Fixed, Id).
 
-% thing(Centre, Radius, BoxCentre, h(Hx, Hy, Hz), Points)
-thing_(C, R, Points, thing(C, R, v(Bx, By, Bz), h(Hx, Hy, Hz), Points)) :-
+% thing(Centre, Radius, h(Hx, Hy, Hz), Points): Centre the middle of
+% the box round Points, half its sides Hx, Hy, Hz; the sphere of Radius
+% about it encloses the Points and the Spheres ([v(X, Y, Z)-R, ...]).
+thing_(Spheres, Points, thing(C, R, h(Hx, Hy, Hz), Points)) :-
     findall(X-(Y-Z), member(v(X, Y, Z), Points), XYZ),
     pairs_keys_values(XYZ, Xs, YZ),
     pairs_keys_values(YZ, Ys, Zs),
     half_(Xs, Bx, Hx),
     half_(Ys, By, Hy),
-    half_(Zs, Bz, Hz).
+    half_(Zs, Bz, Hz),
+    C = v(Bx, By, Bz),
+    foldl(farthest_(C), Points, 0.0, R0),
+    foldl(enclosing_(C), Spheres, R0, R1),
+    R is R1 + 1.0e-6.
 
 half_(Vs, Mid, Half) :-
     min_list(Vs, Lo),
@@ -460,74 +468,105 @@ gripper_thing_(none, _, [], none) :-
     !.
 gripper_thing_(Box, Palm, Frames, Thing) :-
     (   Box = lpiece(Poly, _, Z0, Z1, c(X, Y, Z), R0)
-    ->  C = v(X, Y, Z),
-        findall(v(Px, Py, Pz), ( member(Pz, [Z0, Z1]),
-                                 member(Px-Py, Poly) ), Corners)
-    ;   C = v(0.0, 0.0, 0.0),
-        R0 = 0.0,
-        Corners = []
+    ->  findall(v(Px, Py, Pz), ( member(Pz, [Z0, Z1]),
+                                 member(Px-Py, Poly) ), Corners),
+        S0 = [v(X, Y, Z)-R0]
+    ;   Corners = [],
+        S0 = []
     ),
-    (   Palm = lpiece(_, _, _, _, c(Px, Py, Pz), Rp)
-    ->  distance_(C, v(Px, Py, Pz), Dp),
-        R1 is max(R0, Dp + Rp)
-    ;   R1 = R0
+    (   Palm = lpiece(_, _, _, _, c(Qx, Qy, Qz), Rp)
+    ->  Spheres = [v(Qx, Qy, Qz)-Rp|S0]
+    ;   Spheres = S0
     ),
-    foldl(farthest_(C), Frames, R1, R2),
-    R is R2 + 1.0e-6,
     append(Frames, Corners, Points),
-    thing_(C, R, Points, Thing).
+    thing_(Spheres, Points, Thing).
 
 farthest_(C, V, R0, R) :-
     distance_(C, V, D),
     R is max(R0, D).
 
+enclosing_(C, V-Rv, R0, R) :-
+    distance_(C, V, D),
+    R is max(R0, D + Rv).
+
 distance_(v(Ax, Ay, Az), v(Bx, By, Bz), D) :-
     D is sqrt((Ax - Bx) ** 2 + (Ay - By) ** 2 + (Az - Bz) ** 2).
 
-quick_clear_(quick(Moving, Fixed), G, TableZ, Tol) :-
+quick_clear_(Quick, G, TableZ, Tol) :-
+    Quick = quick(Id, Moving, Fixed),
     Low is TableZ - Tol,
-    quick_moving_(Moving, G, TableZ, Low, Tol, Fixed).
+    things_above_(Moving, G, TableZ, Low, Tol, Centres),
+    (   nb_current(safety_margins, m(Id0, Centres0, Margins0)),
+        Id0 == Id,
+        still_apart_(Centres, Centres0, Margins0)
+    ->  true
+    ;   margins_(Moving, Centres, Fixed, Tol, Margins),
+        nb_setval(safety_margins, m(Id, Centres, Margins))
+    ).
 
-quick_moving_([], _, _, _, _, _).
-quick_moving_([thing(C, R, B, Half, Points)|Ts], G, TableZ, Low, Tol,
-              Fixed) :-
+% Each thing above the table; its centre in the world.
+things_above_([], _, _, _, _, []).
+things_above_([thing(C, R, Half, Points)|Ts], G, TableZ, Low, Tol,
+              [v(X, Y, Z)|Cs]) :-
     point_world_(G, C, v(X, Y, Z)),
     (   Z - R >= Low
     ->  true
-    ;   above_table_(G, B, Half, Points, TableZ, Low, Tol)
+    ;   above_table_(G, Z, Half, Points, TableZ, Low, Tol)
     ),
-    quick_apart_(Fixed, X, Y, Z, R, Tol),
-    quick_moving_(Ts, G, TableZ, Low, Tol, Fixed).
+    things_above_(Ts, G, TableZ, Low, Tol, Cs).
 
-% The box's lowest corner, else every point as table_violation_/5
-% computes it (point_world_/3's z, then TableZ - Z > Tol).
-above_table_(G, B, h(Hx, Hy, Hz), Points, TableZ, Low, Tol) :-
+% The box's lowest corner (Zb the box's middle), else every point as
+% table_violation_/5 computes it (point_world_/3's z, then TableZ - Z >
+% Tol).
+above_table_(G, Zb, h(Hx, Hy, Hz), Points, TableZ, Low, Tol) :-
     G = ht(v(_, _, Nz), v(_, _, Oz), v(_, _, Az), v(_, _, Pz)),
-    point_world_(G, B, v(_, _, Zb)),
     (   Zb - (abs(Nz) * Hx + abs(Oz) * Hy + abs(Az) * Hz) - 1.0e-6 >= Low
     ->  true
     ;   \+ ( member(v(X, Y, Z), Points),
-              Wz is Pz + X * Nz + Y * Oz + Z * Az,
-              TableZ - Wz > Tol
-            )
+             Wz is Pz + X * Nz + Y * Oz + Z * Az,
+             TableZ - Wz > Tol
+           )
     ).
 
-% Not spheres_meet_/5: the distance at least the sum of the radii less
-% Tol, compared squared.
-quick_apart_([], _, _, _, _, _).
-quick_apart_([s(Bx, By, Bz, RB)|Ss], X, Y, Z, RA, Tol) :-
+% The margins: how far each thing's sphere is from meeting the nearest
+% obstacle sphere (by more than Tol); fails when one meets.  A thing
+% that has moved less than its margin since the margins were taken (an
+% earlier pose of the same scene: the waypoints of a path come one
+% after the other) is still apart from every obstacle, so the next
+% waypoint is tested by its displacement alone (the triangle
+% inequality).  The margins are kept in a global variable, per thread,
+% with the hash of the quick scene they belong to (variant_sha1/2).
+margins_([], [], _, _, []).
+margins_([thing(_, R, _, _)|Ts], [v(X, Y, Z)|Cs], Fixed, Tol, [M|Ms]) :-
+    margin_(Fixed, X, Y, Z, R, Tol, inf, M),
+    margins_(Ts, Cs, Fixed, Tol, Ms).
+
+margin_([], _, _, _, _, _, M, M).
+margin_([s(Bx, By, Bz, RB)|Ss], X, Y, Z, RA, Tol, M0, M) :-
     L is RA + RB - Tol,
     (   L =< 0
-    ->  true
+    ->  M1 = M0
     ;   Dx is X - Bx, Dy is Y - By, Dz is Z - Bz,
-        Dx * Dx + Dy * Dy + Dz * Dz >= L * L
+        D2 is Dx * Dx + Dy * Dy + Dz * Dz,
+        D2 >= L * L,
+        M1 is min(M0, sqrt(D2) - L)
     ),
-    quick_apart_(Ss, X, Y, Z, RA, Tol).
+    margin_(Ss, X, Y, Z, RA, Tol, M1, M).
+
+still_apart_([], [], []).
+still_apart_([v(X, Y, Z)|Cs], [v(X0, Y0, Z0)|C0s], [M|Ms]) :-
+    (   M == inf
+    ->  true
+    ;   Dx is X - X0, Dy is Y - Y0, Dz is Z - Z0,
+        M - sqrt(Dx * Dx + Dy * Dy + Dz * Dz) > 1.0e-6
+    ),
+    still_apart_(Cs, C0s, Ms).
 
 must_be_ht_(G) :-
     (   compound(G),
         G = ht(v(A, B, C), v(D, E, F), v(H, I, J), v(K, L, M)),
-        maplist(number, [A, B, C, D, E, F, H, I, J, K, L, M])
+        number(A), number(B), number(C), number(D), number(E), number(F),
+        number(H), number(I), number(J), number(K), number(L), number(M)
     ->  true
     ;   must_be(nonvar, G),
         type_error(ht, G)
