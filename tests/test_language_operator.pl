@@ -501,7 +501,7 @@ test(fast_path_equals_the_full_pass, Bad == []) :-
             Ss),
     findall(S, ( member(S, Ss),
                  catch(tokenize_lenient(S, D, T0), _, fail),
-                 language_parser:norm_(T0, D, sentence, false, X),
+                 parser:norm_(T0, D, sentence, false, X),
                  normalise_tokens(T0, D, Y),
                  X \== Y ),
             Bad).

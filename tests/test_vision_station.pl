@@ -99,7 +99,7 @@ test(picture_one_line, [setup(frames_(D)),
 
 test(numbers_in_figure_5_3_form,
      [L == "1 DISK 1.677E+02 2.378E+01 -5.789E+01"]) :-
-    vision_station:object_line_(object(1, disk, 167.7, 23.78, -57.89), L).
+    station:object_line_(object(1, disk, 167.7, 23.78, -57.89), L).
 
 test(no_objects, [setup(frames_(D)), cleanup(delete_directory_and_contents(D)),
                   R == ["0", "Ok"]]) :-

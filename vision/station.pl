@@ -2,7 +2,7 @@
     host over a link (prolog/links/link.pl).  The bytes are fixed in
     doc/protocols.md, "The vision station protocol".
 */
-:- module(vision_station,
+:- module(station,
           [ station_config/2,           % +Options, -Config
             station_line/5,             % +Line, +Config, +State0, -Replies,
                                         % -State

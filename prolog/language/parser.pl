@@ -1,7 +1,7 @@
 /*  Parsing a command line: scanner + the parser generated from
     grammar/tskmstr.bnf, with syntax errors that name the column.
 */
-:- module(language_parser,
+:- module(parser,
           [ parse_command/2,          % +Text, -Tree
             parse_command/3,          % +Text, -Tree, +Options
             parse_command_all/3,      % +Text, -Trees, +Options

@@ -8,7 +8,7 @@
     killed (kill -9, a crash) cannot, so at the start the folders of
     processes that no longer run are swept.
 */
-:- module(repl_lifetime,
+:- module(lifetime,
           [ lifetime_sweep_frames/1,   % -Removed
             lifetime_remove_own_frames/0,
             lifetime_frames_of/2,      % +Pid, -Dirs
@@ -73,8 +73,8 @@ frames_pattern_(Pid, Pattern) :-
 %   lock are removed.
 
 lifetime_on_terminate :-
-    on_signal(term, _, repl_lifetime:terminate_),
-    on_signal(hup, _, repl_lifetime:terminate_).
+    on_signal(term, _, lifetime:terminate_),
+    on_signal(hup, _, lifetime:terminate_).
 
 terminate_(term) :-
     halt(143).

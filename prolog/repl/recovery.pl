@@ -4,7 +4,7 @@
 
     prolog/tasks/journal.pl keeps the files; this module talks.
 */
-:- module(repl_recovery,
+:- module(recovery,
           [ recovery_offer/6,          % +Journal, +Dialogue, +Mode,
                                        % +KnownVerbs, +Library0, -Library
             recovery_journal_task/3,   % +Journal, +Dialogue, +Task

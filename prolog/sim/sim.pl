@@ -19,7 +19,7 @@
     threads that read the pty, TCP and control connections only pass
     messages to the loop.
 */
-:- module(sim_main, []).
+:- module(sim, []).
 :- use_module(library(error)).
 :- use_module(library(option)).
 :- use_module(library(lists)).
