@@ -58,6 +58,12 @@ Options (path_default_options/1 gives the defaults):
     sweep_step(Deg)        2     joint_sweep/5: samples at most this
                                  far apart in every joint
     check(Closure)         none  call(Closure, G, Verdict) per waypoint
+    checked(Bool)          false joint_sweep/5: true when the caller has
+                                 checked both ends against the joint
+                                 limits (the planner: the target when
+                                 it solved it, the start being the
+                                 arm's pose), so they are not checked
+                                 again
 
 A refusal is the error
 
@@ -78,7 +84,8 @@ at 62% of the way (waypoint 7)".
 %!  path_default_options(-Options) is det.
 path_default_options([ tolerance(0.5), angle_tolerance(0.5), max_step(25),
                        max_angle_step(10), min_step(0.5),
-                       max_joint_step(10), sweep_step(2), check(none) ]).
+                       max_joint_step(10), sweep_step(2), check(none),
+                       checked(false) ]).
 
 opt_(Name, Options, Value) :-
     Opt =.. [Name, Value],
@@ -359,10 +366,13 @@ segment_param_(v(X0, Y0, Z0), v(X1, Y1, Z1), v(X, Y, Z), T) :-
 joint_sweep(Robot, Joints0, Joints1, Module:Options0, Samples) :-
     must_be(list, Options0),
     qualify_check_(Module, Options0, Options),
-    robot_check_joints(Robot, Joints0),
-    catch(robot_check_joints(Robot, Joints1),
-          error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
-          refuse_(sweep, 1, 1.0, joint_limit(J, V, Lo, Hi))),
+    (   opt_(checked, Options, true)
+    ->  true
+    ;   robot_check_joints(Robot, Joints0),
+        catch(robot_check_joints(Robot, Joints1),
+              error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
+              refuse_(sweep, 1, 1.0, joint_limit(J, V, Lo, Hi)))
+    ),
     opt_(sweep_step, Options, Step),
     foldl(travel_, Joints0, Joints1, 0, Travel),
     N is max(1, ceiling(Travel / Step)),

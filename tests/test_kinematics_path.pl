@@ -4,6 +4,7 @@
     out of the workspace, the caller's check), the sweep of a MOVETO.
 */
 :- use_module(library(plunit)).
+:- use_module(library(prolog_wrap)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module('../prolog/kinematics').
@@ -265,5 +266,22 @@ test(sweep_target_out_of_limits,
              _) ]) :-
     excalibur(R),
     joint_sweep(R, [0, 0, -90, 0, -90, 0], [0, 0, -90, 0, 130, 0], [], _).
+
+%   checked(true): the caller (the planner) checked both ends against
+%   the limits already; the sweep does not check them again (its
+%   samples, and the caller's check of each, are the same), so one
+%   motion checks its limits once.
+test(checked_ends_not_checked_again, [N, Samples] == [0, Samples0]) :-
+    excalibur(R),
+    J0 = [0, 0, -90, 0, -90, 0],
+    J1 = [30, 10, -80, 0, -60, 20],
+    joint_sweep(R, J0, J1, [], Samples0),
+    flag(path_test_limits, _, 0),
+    setup_call_cleanup(
+        wrap_predicate(kinematics:robot_check_joints(_, _), path_test, W,
+                       ( flag(path_test_limits, C, C + 1), W )),
+        joint_sweep(R, J0, J1, [checked(true)], Samples),
+        unwrap_predicate(kinematics:robot_check_joints(_, _), path_test)),
+    flag(path_test_limits, N, N).
 
 :- end_tests(joint_sweep).

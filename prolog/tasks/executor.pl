@@ -631,8 +631,10 @@ path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
     ;   Device = moveto(Joints, G)
     ).
 
+% The target's joints were checked against the limits when its
+% equation was solved (motion_/9), and the start is where the arm is.
 path_plan_(sweep, Robot, Joints0, Joints, Options, moveto) :-
-    joint_sweep(Robot, Joints0, Joints, Options, _).
+    joint_sweep(Robot, Joints0, Joints, [checked(true)|Options], _).
 path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     robot_fk_tool(Robot, Joints, G1),
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
