@@ -142,12 +142,17 @@ scene_arcs_(World, Arcs, T6) :-
     ->  true
     ;   T6 = none
     ),
-    findall(A, ( world_arc(World, A0), arc_key_term_(A0, A) ), Arcs).
+    world_arcs(World, Arcs0),
+    arcs_key_(Arcs0, Arcs).
 
-arc_key_term_(arc(node(base, robot), F1, t(L, _), F2, node(t6, robot)),
-              arc(node(base, robot), F1, t(L, t6), F2, node(t6, robot))) :-
-    !.
-arc_key_term_(A, A).
+arcs_key_([], []).
+arcs_key_([A|As], [K|Ks]) :-
+    (   A = arc(node(base, robot), F1, t(L, _), F2, node(t6, robot))
+    ->  K = arc(node(base, robot), F1, t(L, t6), F2, node(t6, robot)),
+        Ks = As
+    ;   K = A,
+        arcs_key_(As, Ks)
+    ).
 
 scene_memo_(Key, T6, Scene) :-
     nb_current(safety_scene_memo, Memo),

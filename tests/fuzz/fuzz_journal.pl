@@ -45,9 +45,6 @@
 
 :- initialization(main, main).
 
-:- multifile user:message_hook/3.
-user:message_hook(tskmstr(robot_event(_, _)), warning, _).
-
 tasks(30).
 
 main(Argv) :-
