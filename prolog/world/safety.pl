@@ -230,7 +230,7 @@ make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
     findall(obstacle(P, HT, Pieces),
             ( member(P-Type-HT, Located),
               part_pieces_(World, Type, Sides, Local),
-              maplist(obstacle_piece_(HT), Local, Pieces)
+              foldl(obstacle_piece_(P, HT), Local, Pieces, 1, _)
             ),
             Obstacles),
     quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Quick),
@@ -326,10 +326,11 @@ frame_origin_(node(F, _), HT, V) :-
     ;   HT = ht(_, _, _, V)
     ).
 
-% An obstacle's piece: the local piece and its bounding sphere's centre
-% in the world; the piece itself is placed only when something comes
-% near it.
-obstacle_piece_(HT, Local, op(Local, C)) :-
+% An obstacle's piece: its name (part and number), the local piece and
+% its bounding sphere's centre in the world; the piece itself is placed
+% only when something comes near it (placed_/5).
+obstacle_piece_(P, HT, Local, op(P-I, Local, C), I, I1) :-
+    I1 is I + 1,
     Local = lpiece(_, _, _, _, C0, _),
     C0 = c(X, Y, Z),
     point_world_(HT, v(X, Y, Z), C).
@@ -380,25 +381,30 @@ safety_scene_pose(Scene, G, Verdict) :-
         type_error(safety_scene, Scene)
     ),
     must_be_ht_(G),
-    (   quick_clear_(Quick, G, TableZ, Tol)
+    quick_(Quick, G, TableZ, Tol, Q),
+    (   Q == clear
     ->  Verdict = ok
-    ;   exact_pose_(TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
+    ;   Quick = quick(Id, _, _),
+        exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
                     Grasp, Insert, G, Verdict)
     ).
 
-% The whole test: every point and piece placed.
-exact_pose_(TableZ, Tol, Box, Palm, Frames, Held, Obstacles, Grasp,
-            Insert, G, Verdict) :-
+% The whole test: every point and piece placed; the table's only when
+% the quick test could not show everything above it (Q unknown, not
+% above).
+exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
+            Grasp, Insert, G, Verdict) :-
     gripper_world_(G, Box, Frames, GPoints, GPiece),
     maplist(held_world_(G), Held, HeldW),
-    (   table_violation_(TableZ, Tol, GPoints, HeldW, Reason)
+    (   Q \== above,
+        table_violation_(TableZ, Tol, GPoints, HeldW, Reason)
     ->  Verdict = refused(Reason)
     ;   (   Grasp == none
         ->  PalmW = none
         ;   piece_world_opt_(G, Palm, PalmW)
         ),
         findall(D-inside(What, O, D),
-                collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp,
+                collision_(Id, Tol, GPiece, PalmW, HeldW, Obstacles, Grasp,
                            Insert, What, O, D),
                 Hits),
         Hits \== []
@@ -443,7 +449,7 @@ quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles,
     ),
     findall(s(X, Y, Z, R),
             ( member(obstacle(_, _, OPieces), Obstacles),
-              member(op(lpiece(_, _, _, _, _, R), v(X, Y, Z)), OPieces)
+              member(op(_, lpiece(_, _, _, _, _, R), v(X, Y, Z)), OPieces)
             ),
             Fixed),
     variant_sha1(Moving-Fixed, Id).
@@ -497,16 +503,22 @@ enclosing_(C, V-Rv, R0, R) :-
 distance_(v(Ax, Ay, Az), v(Bx, By, Bz), D) :-
     D is sqrt((Ax - Bx) ** 2 + (Ay - By) ** 2 + (Az - Bz) ** 2).
 
-quick_clear_(Quick, G, TableZ, Tol) :-
+% quick_(+Quick, +G, +TableZ, +Tol, -Q): Q clear (the verdict is ok),
+% above (everything is above the table; the parts decide) or unknown.
+quick_(Quick, G, TableZ, Tol, Q) :-
     Quick = quick(Id, Moving, Fixed),
     Low is TableZ - Tol,
-    things_above_(Moving, G, TableZ, Low, Tol, Centres),
-    (   nb_current(safety_margins, m(Id0, Centres0, Margins0)),
-        Id0 == Id,
-        still_apart_(Centres, Centres0, Margins0)
-    ->  true
-    ;   margins_(Moving, Centres, Fixed, Tol, Margins),
-        nb_setval(safety_margins, m(Id, Centres, Margins))
+    (   things_above_(Moving, G, TableZ, Low, Tol, Centres)
+    ->  (   nb_current(safety_margins, m(Id0, Centres0, Margins0)),
+            Id0 == Id,
+            still_apart_(Centres, Centres0, Margins0)
+        ->  Q = clear
+        ;   margins_(Moving, Centres, Fixed, Tol, Margins)
+        ->  nb_setval(safety_margins, m(Id, Centres, Margins)),
+            Q = clear
+        ;   Q = above
+        )
+    ;   Q = unknown
     ).
 
 % Each thing above the table; its centre in the world.
@@ -623,7 +635,7 @@ lowest_z_([v(_, _, Zi)|Vs], Z0, Z) :-
 % What collides with obstacle O, Depth mm deep.  The fingers may
 % enclose the part being grasped (only the palm is tested against it);
 % held parts may enter the part they are inserted into.
-collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
+collision_(Id, Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
            What, O, Depth) :-
     member(obstacle(O, HT, OPieces), Obstacles),
     (   What = gripper,
@@ -632,34 +644,55 @@ collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
         ;   Piece = GPiece
         ),
         Piece \== none,
-        pieces_depth_(Tol, [Piece], HT, OPieces, Depth)
+        pieces_depth_(Id, Tol, [Piece], HT, OPieces, Depth)
     ;   O \== Insert,
         member(held(P, Pieces), HeldW),
         What = part(P),
-        pieces_depth_(Tol, Pieces, HT, OPieces, Depth)
+        pieces_depth_(Id, Tol, Pieces, HT, OPieces, Depth)
     ).
 
 % The deepest overlap of a moving piece in As with an obstacle piece in
 % Bs (at HT); fails when none overlaps by more than Tol.
-pieces_depth_(Tol, As, HT, Bs, Depth) :-
-    foldl(piece_depth_(Tol, HT, Bs), As, none, Depth),
+pieces_depth_(Id, Tol, As, HT, Bs, Depth) :-
+    foldl(piece_depth_(Id, Tol, HT, Bs), As, none, Depth),
     Depth \== none.
 
-piece_depth_(Tol, HT, Bs, A, D0, D) :-
-    foldl(pair_depth_(Tol, HT, A), Bs, D0, D).
+piece_depth_(Id, Tol, HT, Bs, A, D0, D) :-
+    foldl(pair_depth_(Id, Tol, HT, A), Bs, D0, D).
 
-pair_depth_(Tol, HT, A, op(Local, C), D0, D) :-
+pair_depth_(Id, Tol, HT, A, op(K, Local, C), D0, D) :-
     A = wpiece(_, _, CA, RA),
     Local = lpiece(_, _, _, _, _, RB),
     (   spheres_meet_(CA, RA, C, RB, Tol),
         axis_meets_(A, HT, Local, Tol),
-        piece_world_(HT, Local, B),
+        placed_(Id, K, HT, Local, B),
         sat_depth_(Tol, A, B, D1)
     ->  (   D0 == none
         ->  D = D1
         ;   D is max(D0, D1)
         )
     ;   D = D0
+    ).
+
+% placed_(+Id, +K, +HT, +Local, -B): the obstacle piece K of the scene
+% Id placed by HT, with its axes; the pieces placed for one scene are
+% kept (a global variable, per thread), since an obstacle stays where it
+% is for all the waypoints of a path that come near it.  The same
+% numbers as piece_world_/3 and piece_axes_/3 give at each check.
+placed_(Id, K, HT, Local, B) :-
+    (   nb_current(safety_placed, placed(Id0, Ps)),
+        Id0 == Id,
+        memberchk(K-B0, Ps)
+    ->  B = B0
+    ;   piece_world_(HT, Local, wpiece(Vs, Axes, C, R)),
+        piece_axes_(Axes, Ns, Es),
+        B = wpiece(Vs, axes(Ns, Es), C, R),
+        (   nb_current(safety_placed, placed(Id0, Ps0)),
+            Id0 == Id
+        ->  Ps = [K-B|Ps0]
+        ;   Ps = [K-B]
+        ),
+        nb_setval(safety_placed, placed(Id, Ps))
     ).
 
 % The obstacle's own axis, tested before it is placed: along the z axis
