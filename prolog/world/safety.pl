@@ -233,7 +233,8 @@ make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
               foldl(obstacle_piece_(P, HT), Local, Pieces, 1, _)
             ),
             Obstacles),
-    quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Quick),
+    quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Grasp, Insert,
+                   Quick),
     Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, HeldParts,
                          Obstacles, Grasp, Insert, Quick).
 
@@ -434,25 +435,60 @@ exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
 % is ok, as the exact test would give, with one point placed per thing
 % instead of every corner.  Otherwise the exact test decides.
 
-quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles,
-               quick(Id, Moving, Fixed)) :-
-    gripper_thing_(Box, Palm, Frames, GS),
-    findall(Thing,
-            ( member(held(_, Pieces), HeldParts),
-              member(moved(wpiece(Vs, _, C, R)), Pieces),
-              thing_([C-R], Vs, Thing)
-            ),
-            HS),
-    (   GS == none
-    ->  Moving = HS
-    ;   Moving = [GS|HS]
-    ),
-    findall(s(X, Y, Z, R),
-            ( member(obstacle(_, _, OPieces), Obstacles),
+% quick(Id, Moving, Colls): Moving [mv(Thing, Where), ...], Thing as
+% thing_/3 makes it, Where for each of its collision spheres `self` (the
+% thing's sphere) or own(Centre) (the palm's, in the gripper frame);
+% Colls [c(Radius, Obstacles), ...] those spheres in the same order, each
+% with the obstacle spheres [s(X, Y, Z, R), ...] the exact test would
+% test it against: the gripper against every part but the one grasped,
+% its palm against that one, a held part against every part but the one
+% it is inserted into.
+quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Grasp, Insert,
+               quick(Id, Moving, Colls)) :-
+    findall(P-s(X, Y, Z, R),
+            ( member(obstacle(P, _, OPieces), Obstacles),
               member(op(_, lpiece(_, _, _, _, _, R), v(X, Y, Z)), OPieces)
             ),
             Fixed),
-    variant_sha1(Moving-Fixed, Id).
+    gripper_thing_(Box, Palm, Frames, GS),
+    (   GS == none
+    ->  GMoving = [],
+        GColls = []
+    ;   Box == none
+    ->  GMoving = [mv(GS, [])],
+        GColls = []
+    ;   GS = thing(_, R, _, _),
+        spheres_except_(Fixed, Grasp, Others),
+        (   Grasp == none
+        ->  GMoving = [mv(GS, [self])],
+            GColls = [c(R, Others)]
+        ;   Palm = lpiece(_, _, _, _, c(Qx, Qy, Qz), Rp)
+        ->  spheres_of_(Fixed, Grasp, Grasped),
+            Rp1 is Rp + 1.0e-6,
+            GMoving = [mv(GS, [self, own(v(Qx, Qy, Qz))])],
+            GColls = [c(R, Others), c(Rp1, Grasped)]
+        ;   GMoving = [mv(GS, [self])],
+            GColls = [c(R, Others)]
+        )
+    ),
+    spheres_except_(Fixed, Insert, NotInserted),
+    findall(mv(Thing, [self])-c(R1, NotInserted),
+            ( member(held(_, Pieces), HeldParts),
+              member(moved(wpiece(Vs, _, C, R0)), Pieces),
+              thing_([C-R0], Vs, Thing),
+              Thing = thing(_, R1, _, _)
+            ),
+            HPairs),
+    pairs_keys_values(HPairs, HMoving, HColls),
+    append(GMoving, HMoving, Moving),
+    append(GColls, HColls, Colls),
+    variant_sha1(Moving-Colls, Id).
+
+spheres_except_(Fixed, P, Spheres) :-
+    findall(S, ( member(Q-S, Fixed), Q \== P ), Spheres).
+
+spheres_of_(Fixed, P, Spheres) :-
+    findall(S, member(P-S, Fixed), Spheres).
 
 % thing(Centre, Radius, h(Hx, Hy, Hz), Points): Centre the middle of
 % the box round Points, half its sides Hx, Hy, Hz; the sphere of Radius
@@ -505,15 +541,14 @@ distance_(v(Ax, Ay, Az), v(Bx, By, Bz), D) :-
 
 % quick_(+Quick, +G, +TableZ, +Tol, -Q): Q clear (the verdict is ok),
 % above (everything is above the table; the parts decide) or unknown.
-quick_(Quick, G, TableZ, Tol, Q) :-
-    Quick = quick(Id, Moving, Fixed),
+quick_(quick(Id, Moving, Colls), G, TableZ, Tol, Q) :-
     Low is TableZ - Tol,
-    (   things_above_(Moving, G, TableZ, Low, Tol, Centres)
+    (   moving_above_(Moving, G, TableZ, Low, Tol, Centres, [])
     ->  (   nb_current(safety_margins, m(Id0, Centres0, Margins0)),
             Id0 == Id,
             still_apart_(Centres, Centres0, Margins0)
         ->  Q = clear
-        ;   margins_(Moving, Centres, Fixed, Tol, Margins)
+        ;   margins_(Colls, Centres, Tol, Margins)
         ->  nb_setval(safety_margins, m(Id, Centres, Margins)),
             Q = clear
         ;   Q = above
@@ -521,16 +556,28 @@ quick_(Quick, G, TableZ, Tol, Q) :-
     ;   Q = unknown
     ).
 
-% Each thing above the table; its centre in the world.
-things_above_([], _, _, _, _, []).
-things_above_([thing(C, R, Half, Points)|Ts], G, TableZ, Low, Tol,
-              [v(X, Y, Z)|Cs]) :-
-    point_world_(G, C, v(X, Y, Z)),
+% Each thing above the table; the centres of its collision spheres in
+% the world.
+moving_above_([], _, _, _, _, Cs, Cs).
+moving_above_([mv(thing(C, R, Half, Points), Where)|Ms], G, TableZ, Low,
+              Tol, Cs0, Cs) :-
+    point_world_(G, C, V),
+    V = v(_, _, Z),
     (   Z - R >= Low
     ->  true
     ;   above_table_(G, Z, Half, Points, TableZ, Low, Tol)
     ),
-    things_above_(Ts, G, TableZ, Low, Tol, Cs).
+    centres_(Where, V, G, Cs0, Cs1),
+    moving_above_(Ms, G, TableZ, Low, Tol, Cs1, Cs).
+
+centres_([], _, _, Cs, Cs).
+centres_([W|Ws], V, G, [C|Cs0], Cs) :-
+    (   W == self
+    ->  C = V
+    ;   W = own(L),
+        point_world_(G, L, C)
+    ),
+    centres_(Ws, V, G, Cs0, Cs).
 
 % The box's lowest corner (Zb the box's middle), else every point as
 % table_violation_/5 computes it (point_world_/3's z, then TableZ - Z >
@@ -553,10 +600,10 @@ above_table_(G, Zb, h(Hx, Hy, Hz), Points, TableZ, Low, Tol) :-
 % waypoint is tested by its displacement alone (the triangle
 % inequality).  The margins are kept in a global variable, per thread,
 % with the hash of the quick scene they belong to (variant_sha1/2).
-margins_([], [], _, _, []).
-margins_([thing(_, R, _, _)|Ts], [v(X, Y, Z)|Cs], Fixed, Tol, [M|Ms]) :-
-    margin_(Fixed, X, Y, Z, R, Tol, inf, M),
-    margins_(Ts, Cs, Fixed, Tol, Ms).
+margins_([], [], _, []).
+margins_([c(R, Obs)|Cs], [v(X, Y, Z)|Vs], Tol, [M|Ms]) :-
+    margin_(Obs, X, Y, Z, R, Tol, inf, M),
+    margins_(Cs, Vs, Tol, Ms).
 
 margin_([], _, _, _, _, _, M, M).
 margin_([s(Bx, By, Bz, RB)|Ss], X, Y, Z, RA, Tol, M0, M) :-
