@@ -5,8 +5,13 @@
     Pure and data-driven: the geometry is the cell's (the table plane,
     every part type's silhouette extruded to its height) and the robot
     description's (gripper_box/2); the tolerances are settings.  Nothing
-    here moves anything or keeps any state: each check takes a world
-    model value and answers a verdict, ok or refused(Reason).
+    here moves anything: each check takes a world model value and
+    answers a verdict, ok or refused(Reason).  What is kept from one
+    check to the next (per thread, in global variables) are memos of
+    pure functions, so that the checks of a plan's many waypoints cost
+    little: the last few scenes, the held parts' pieces, the obstacle
+    pieces placed for a scene and the clearances (margins) at the last
+    waypoint checked; a verdict is the one the full test gives.
 */
 :- module(safety,
           [ safety_pose/4,              % +World, +GripperHT, +Options, -V
@@ -109,6 +114,9 @@ safety_pose(World, GripperHT, Options, Verdict) :-
 %   relative to the gripper.  For many targets in one world (the
 %   waypoints of a path), make the scene once and check each target
 %   with safety_scene_pose/3.  Options and errors as safety_pose/4.
+%   The scene of a world that differs from one of the last few only by
+%   the arm's T6 (the next motion of a plan, the next command) is the
+%   scene made then (scene_memo_/3).
 
 safety_scene(World, Options, Scene) :-
     world_meta(World, meta(Robot, _, Parts, Types, _, TableZ)),
@@ -428,12 +436,16 @@ exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
 % above the table when its sphere's lowest point, else its box's, else
 % each of its points (the exact test's own arithmetic) is at most Tol
 % below the surface; it is clear of the obstacles when its sphere meets
-% none of theirs by more than Tol.  When every thing is above the table
-% and clear, no point of the exact test is below the table and no pair
-% of pieces passes the exact test's first gate (spheres_meet_/5: each
-% moving piece's sphere lies inside its thing's sphere), so the verdict
-% is ok, as the exact test would give, with one point placed per thing
-% instead of every corner.  Otherwise the exact test decides.
+% none of theirs by more than Tol (the gripper's none but the grasped
+% part's, its palm's sphere not the grasped part's, a held part's none
+% but the part it goes into: the pairs the exact test tests).  When
+% every thing is above the table and clear, no point of the exact test
+% is below the table and no pair of pieces passes the exact test's first
+% gate (spheres_meet_/5: each moving piece's sphere lies inside its
+% thing's sphere), so the verdict is ok, as the exact test would give,
+% with one point placed per thing instead of every corner.  When
+% everything is above the table but a sphere meets one, the exact test
+% decides on the parts alone; otherwise the exact test decides.
 
 % quick(Id, Moving, Colls): Moving [mv(Thing, Where), ...], Thing as
 % thing_/3 makes it, Where for each of its collision spheres `self` (the
