@@ -26,6 +26,23 @@ library_of(Ns, Lib) :-
 write_file(F, Text) :-
     setup_call_cleanup(open(F, write, S), write(S, Text), close(S)).
 
+read_only_folder(D) :-
+    tmp_file(d, D),
+    make_directory(D),
+    chmod(D, -w).
+
+% (plunit runs a condition before the setup.)
+read_only_folders_refuse :-
+    read_only_folder(D),
+    format(atom(Probe), '~w/probe', [D]),
+    (   catch(( open(Probe, write, S), close(S), delete_file(Probe) ),
+              _, fail)
+    ->  Refused = false
+    ;   Refused = true
+    ),
+    delete_directory(D),
+    Refused == true.
+
 no_saving(F) :-
     atom_concat(F, '.saving', Tmp),
     \+ exists_file(Tmp).
@@ -44,9 +61,25 @@ test(save_to_a_folder_message) :-
     assertion(sub_string(C, _, _, _, "it is a folder")).
 
 test(save_into_a_missing_folder_leaves_nothing,
-     [error(existence_error(_, _))]) :-
+     [error(tskmstr(save_folder_missing(F, '/nonexistent-tskmstr')))]) :-
     library_of([1], Lib),
     F = '/nonexistent-tskmstr/tasks.pl',
+    call_cleanup(task_file_save(F, Lib), assertion(no_saving(F))).
+
+test(save_into_a_missing_folder_message) :-
+    message_to_codes(error(tskmstr(save_folder_missing('/a/b.pl', '/a')), _),
+                     C),
+    assertion(sub_string(C, _, _, _,
+                         "Cannot save to /a/b.pl: the folder /a does not")).
+
+% Root writes into a read-only folder: the test runs where the folder
+% really refuses (not as root).
+test(save_into_a_read_only_folder,
+     [setup(read_only_folder(D)), cleanup(delete_directory(D)),
+      condition(read_only_folders_refuse),
+      error(tskmstr(save_not_permitted(F, D)))]) :-
+    format(atom(F), '~w/tasks.pl', [D]),
+    library_of([1], Lib),
     call_cleanup(task_file_save(F, Lib), assertion(no_saving(F))).
 
 % A full disk while saving (a real tmpfs): the error is raised,

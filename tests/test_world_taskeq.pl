@@ -652,4 +652,17 @@ test(every_error_prints_as_words, Bad == []) :-
               ) ),
             Bad).
 
+% Floats in the printed equation are rounded to a micrometre; round
+% values print as before.
+test(equation_text_rounds_float_noise,
+     S == "T6 = E^ . trans(0.0,0.0,76.2) . E . T6old") :-
+    phrase(taskeq_text([inv('E'), trans(0.0, 0.0, 76.19999999999999), 'E',
+                        'T6old']), Cs),
+    string_codes(S, Cs).
+
+test(equation_text_keeps_round_values,
+     S == "T6 = trans(1,0.0,254.0) . roll(90)") :-
+    phrase(taskeq_text([trans(1, 0.0, 254.0), roll(90)]), Cs),
+    string_codes(S, Cs).
+
 :- end_tests(world_messages).

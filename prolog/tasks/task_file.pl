@@ -49,6 +49,10 @@
 %   and the error raised: File is as it was.
 %
 %   @error tskmstr(save_target_is_directory(File))
+%   @error tskmstr(save_folder_missing(File, Folder)) when File's folder
+%          does not exist
+%   @error tskmstr(save_not_permitted(File, Folder)) when Folder cannot
+%          be written
 %   @error the file system's error (the rename or the write)
 
 task_file_save(File, Lib) :-
@@ -69,10 +73,24 @@ task_file_save(File, Lib) :-
                 close(Out)),
             rename_file(Tmp, File)
           ),
-          E,
+          E0,
           ( catch(delete_file(Tmp), _, true),
+            save_error_(E0, File, Tmp, E),
             throw(E)
           )).
+
+% The errors of opening File.saving, said of File (the user never named
+% File.saving).
+save_error_(error(existence_error(source_sink, Tmp), _), File, Tmp, E) :-
+    !,
+    file_directory_name(File, Dir),
+    E = error(tskmstr(save_folder_missing(File, Dir)), _).
+save_error_(error(permission_error(open, source_sink, Tmp), _), File, Tmp,
+            E) :-
+    !,
+    file_directory_name(File, Dir),
+    E = error(tskmstr(save_not_permitted(File, Dir)), _).
+save_error_(E, _, _, E).
 
 %!  task_file_write_tasks(+Stream, +Tasks) is det.
 %
@@ -344,3 +362,9 @@ prolog:message(error(tskmstr(task_file_too_large(File, Size, Max)), _)) -->
        limit of ~d MB (split it into smaller files)'-[File, MB, MaxMB] ].
 prolog:message(error(tskmstr(save_target_is_directory(File)), _)) -->
     [ 'Cannot save to ~w: it is a folder (give a file name)'-[File] ].
+prolog:message(error(tskmstr(save_folder_missing(File, Dir)), _)) -->
+    [ 'Cannot save to ~w: the folder ~w does not exist (nothing was \c
+       written)'-[File, Dir] ].
+prolog:message(error(tskmstr(save_not_permitted(File, Dir)), _)) -->
+    [ 'Cannot save to ~w: no permission to write in the folder ~w \c
+       (nothing was written)'-[File, Dir] ].

@@ -316,7 +316,23 @@ atom_(A) -->
     ;   format(codes(Cs), "~w", [A])
     },
     Cs.
-term_(T) --> atom_(T).
+term_(T) -->
+    { shortest_floats_(T, T1) },
+    atom_(T1).
+
+% A float in a label is written rounded to a micrometre or a micro-degree
+% (76.19999999999999 is 76.2); integers and round floats are as they were.
+shortest_floats_(X, Y) :-
+    float(X),
+    !,
+    Y is round(X * 1.0e6) / 1.0e6.
+shortest_floats_(T, T1) :-
+    compound(T),
+    !,
+    T =.. [F|As],
+    maplist(shortest_floats_, As, Bs),
+    T1 =.. [F|Bs].
+shortest_floats_(T, T).
 
 :- multifile prolog:message//1.
 
