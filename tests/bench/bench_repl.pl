@@ -241,7 +241,7 @@ per_line_(Bs, As) :-
         forall(member(L, Lines),
                ( line_median_(Bs, L, MB),
                  line_median_(As, L, MA),
-                 format("    ~w~t~56|~w / ~w~n", [L, MB, MA]) ))
+                 format("    ~w~t~56| ~w / ~w~n", [L, MB, MA]) ))
     ;   true
     ).
 
@@ -258,7 +258,7 @@ counts_(Label, Counts) :-
     !,
     format("  ~w:~n", [Label]),
     forall(member(c(Line, Fr, Lim, Fmt, Idx, Ac), Counts),
-           format("    ~w~t~56|frames ~d  limits ~d  formats ~d  \c
+           format("    ~w~t~56| frames ~d  limits ~d  formats ~d  \c
                    index ~d  actions ~d~n", [Line, Fr, Lim, Fmt, Idx, Ac])).
 counts_(Label, _) :-
     format("  ~w: not measured~n", [Label]).
