@@ -115,6 +115,31 @@ test(end_of_input_abandons_teaching) :-
     task_library_verbs(Lib, Vs),
     assertion(Vs == []).
 
+% Issue 12, 4: in teach mode help, log, world, save, cancel and exit
+% are keywords, never new verbs or steps: cancel abandons the innermost
+% explanation (its task is not added), exit abandons teaching and the
+% session goes on with the next line.
+test(teach_mode_keywords) :-
+    session("lift the plate.\ny\nn\nhelp\nopen the gripper.\nlog\n\c
+             world\nsave\ngrasp the plate.\ny\nn\ncancel\nlog\nexit\n\c
+             find the plate.\n", [], Out, Session, Sent),
+    assertion(has(Out, "Teach mode: type the explanation")),
+    count_is(Out, "1 step(s) explained so far", 2),
+    assertion(has(Out, "The world model knows")),
+    assertion(has(Out, "save: finish the explanation first")),
+    assertion(has(Out, "explanation of grasp cancelled: not added")),
+    assertion(has(Out, "exit: teaching abandoned")),
+    assertion(has(Out, "The plate is at")),
+    forall(member(K, ["help", "log", "world", "save", "cancel", "exit"]),
+           ( format(string(U), "Unknown Task: ~s ", [K]),
+             format(string(W), "Unknown word '~s'", [K]),
+             assertion(\+ has(Out, U)),
+             assertion(\+ has(Out, W)) )),
+    assertion(Sent == []),
+    session_library(Session, Lib),
+    task_library_verbs(Lib, Vs),
+    assertion(Vs == []).
+
 test(save_restart_consult_execute_same_commands,
      [setup(tmp_file(tasks, F)), cleanup(delete_file(F))]) :-
     script(Script),
