@@ -386,7 +386,8 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
 % A close at a frame of a part the gripper does not hold is a grasp.
 closes_on_another_part_(W) :-
     held_part_(W, Held),
-    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    world_arcs(W, Arcs),
+    member(arc(N1, _, t(Label, _), _, N2), Arcs),
     memberchk(Label, [at, on, in]),
     (   N1 = node(_, gripper), N2 = node(_, P)
     ;   N2 = node(_, gripper), N1 = node(_, P)
@@ -556,7 +557,8 @@ grasp_free_(W) :-
 
 % The part carried by the gripper in W, if any.
 held_part_(W, Part) :-
-    world_arc(W, arc(N1, F1, _, F2, N2)),
+    world_arcs(W, Arcs),
+    member(arc(N1, F1, _, F2, N2), Arcs),
     (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
     ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
     ),

@@ -1035,8 +1035,9 @@ safety_goal_free(World, Target, Moving, Verdict) :-
     ->  throw(error(tskmstr(unknown_frame(Target)), _))
     ;   Target = node(_, TargetPart),
         safety_held_parts(World, Carried),
+        world_arcs(World, Arcs),
         findall(By,
-                ( world_arc(World, arc(N1, _, t(Label, _), _, N2)),
+                ( member(arc(N1, _, t(Label, _), _, N2), Arcs),
                   memberchk(Label, [on, in, at]),
                   (   N1 == Target
                   ->  N2 = node(_, By)
