@@ -104,12 +104,27 @@ view_start(Options, view(Host, Port, Token, Hub)) :-
     option(commands(Cmds), Options, none),
     message_queue_create(Hub),
     thread_create(hub_(Hub, Area, Title, Cmds), _, [detached(true)]),
-    catch(http_server(view_server:serve_(Hub, Token, Cmds),
-                      [ port(Host:Port), workers(4), silent(true),
-                        timeout(30)
-                      ]),
+    catch(( listen_socket_(Host, Port, Socket),
+            http_server(view_server:serve_(Hub, Token, Cmds),
+                        [ port(Host:Port), tcp_socket(Socket), workers(4),
+                          silent(true), timeout(30)
+                        ]) ),
           E,
           ( thread_send_message(Hub, stop), throw(E) )).
+
+% The listening socket, with TCP_NODELAY (which the connections it
+% accepts inherit on Linux).  Without it a state of 20 kB, written in
+% the stream's 4 kB pieces, waited for the browser's delayed ACK after
+% its first piece (Nagle): 40 ms more on each drawing (the bench's
+% median went from 11 to 44 ms).
+listen_socket_(Host, Port, Socket) :-
+    tcp_socket(Socket),
+    catch(( tcp_setopt(Socket, reuseaddr),
+            tcp_setopt(Socket, nodelay),
+            tcp_bind(Socket, Host:Port),
+            tcp_listen(Socket, 64) ),
+          E,
+          ( tcp_close_socket(Socket), throw(E) )).
 
 % 128 bits from the kernel's random source, in hex.
 random_token_(Token) :-
