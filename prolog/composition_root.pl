@@ -43,7 +43,8 @@
 :- use_module(language/answers, [question_unknown_parts/3]).
 :- use_module(kinematics_path, [path_speed_percent/5]).
 :- use_module(tasks/port, [port_note/3]).
-:- use_module(view/view_tap).
+:- use_module(view/state_events).
+:- use_module(view/view_server, [view_subscriber/2, view_stop_action/2]).
 :- use_module(view/view_picture).
 
 /** <module> Wiring the session to the cell
@@ -101,9 +102,9 @@ cell_open(D, Options, Services, State, Handles) :-
     ),
     findall(Verb, primitive_verb(Verb), Verbs),
     cell_table(Cell, _, Area),
-    view_taps_(Options, State,
-               composition_root:primitive_(Devices),
-               composition_root:primitive_(Dry), Prims, DryPrims, Observe),
+    view_(Options, Handles, State,
+          composition_root:primitive_(Devices),
+          composition_root:primitive_(Dry), Prims, DryPrims, Observe),
     services(Services,
              [ parse(Parser),
                primitives(Prims),
@@ -359,17 +360,26 @@ question_facts_(devices(_, V, Cams), Port, Q, S0, S,
     ),
     cell_state(S, W, Fr, G).
 
-% The cell view's taps (view/view_tap.pl), when there is a view.
-view_taps_(Options, State, Prims0, Dry0, Prims, Dry, Observe) :-
+% The cell view (doc/view.md), when there is one: a subscriber of the
+% port the primitives report to, which also carries the state
+% (view/state_events.pl); its page's Stop button sends STOP on the
+% robot link at once.
+view_(Options, Handles, State, Prims0, Dry0, Prims, Dry, Observe) :-
     (   option(view_server(View), Options)
-    ->  view_tap_primitives(View, Prims0, Prims),
-        view_tap_dry(View, Dry0, Dry),
-        view_observer(View, Observe),
-        view_post_state(View, State)
+    ->  view_subscriber(View, Sub),
+        state_primitives([Sub], Prims0, Prims),
+        state_dry_primitives([Sub], Dry0, Dry),
+        state_observer([Sub], Observe),
+        state_emit([Sub], State),
+        view_stop_action(View, composition_root:page_stop_(Handles))
     ;   Prims = Prims0,
         Dry = Dry0,
         Observe = none
     ).
+
+page_stop_(Handles) :-
+    handles_robot(Handles, R),
+    robot_stop(R).
 
 % The `picture FILE` keyword: the top and side views of State's world.
 picture_(Area, File, State) :-

@@ -10,7 +10,7 @@
 :- use_module('../prolog/world/world').
 :- use_module('../prolog/tasks/executor', [cell_state/4]).
 :- use_module('../prolog/view/view_server').
-:- use_module('../prolog/view/view_tap').
+:- use_module('../prolog/view/state_events').
 :- use_module('../prolog/view/view_picture').
 :- use_module(view/view_cell).
 :- use_module(library(plunit)).
@@ -174,6 +174,16 @@ ws_close_(WS, Q, Th) :-
     catch(ws_close(WS, 1000, "done"), _, true),
     catch(thread_join(Th, _), _, true),
     message_queue_destroy(Q).
+
+% Wait (at most 10 s) for a message that satisfies Cond.
+ws_wait_(Q, Cond) :-
+    (   thread_get_message(Q, msg(_, M), [timeout(10)])
+    ->  (   call(Cond, M)
+        ->  true
+        ;   ws_wait_(Q, Cond)
+        )
+    ;   fail
+    ).
 
 drain_(Q, Ms) :-
     (   thread_get_message(Q, M, [timeout(0.5)])
@@ -382,10 +392,20 @@ test(feature_frames_on_demand) :-
     L = live(V, _, _, _, _),
     view_snapshot(V, S0),
     assertion(\+ sub_string(S0.views, _, _, _, "class=\"frame\"")),
-    view_post(V, frames(true)),
-    view_snapshot(V, S1),
+    ws_client_(V, Q, WS, Th),
+    call_cleanup(
+        ( ws_send(WS, text("{\"frames\": true}")),
+          ws_wait_(Q, [M]>>( get_dict(kind, M, "state"),
+                             get_dict(views, M, Vs),
+                             sub_string(Vs, _, _, _, "class=\"frame\"") )),
+          view_snapshot(V, S1),
+          ws_send(WS, text("{\"frames\": false}")),
+          ws_wait_(Q, [M]>>( get_dict(kind, M, "state"),
+                             get_dict(views, M, Vs),
+                             \+ sub_string(Vs, _, _, _, "class=\"frame\"") ))
+        ),
+        ws_close_(WS, Q, Th)),
     assertion(sub_string(S1.views, _, _, _, "class=\"frame\"")),
-    view_post(V, frames(false)),
     view_snapshot(V, S2),
     assertion(\+ sub_string(S2.views, _, _, _, "class=\"frame\"")).
 
@@ -421,7 +441,8 @@ test(teach_mode_dry_run_and_its_picture) :-
 test(the_library_listing_is_shown) :-
     live_(L),
     L = live(V, _, _, _, _),
-    view_observer(V, O),
+    view_subscriber(V, Sub),
+    state_observer([Sub], O),
     task_library_empty_(Lib),
     call(O, Lib),
     view_snapshot(V, Snap),

@@ -3,10 +3,12 @@
 
     It binds to 127.0.0.1 only and answers only requests that carry its
     random token (403 otherwise).  It knows the session only by the
-    events it is sent: the composition root hands it every event of the
-    event port (tasks/port.pl) and a snapshot of the world model after
-    each change, and the launcher a copy of each line of the terminal.
-    It never writes the world model.
+    events of its port: the view is a subscriber (view_subscriber/2) of
+    the port the composition root hands the primitives, which carries
+    the state (view/state_events.pl), and the launcher's output tee
+    sends it each line of the terminal as an event of the same form.
+    It never writes the world model; the one thing it does to the cell
+    is the page's Stop (view_stop_action/2).
 
     One thread, the hub, owns what the view shows (the last world model,
     the planned poses, the cameras' last pictures, the transcript, the
@@ -18,8 +20,8 @@
             view_stop/1,               % +View
             view_url/2,                % +View, -URL
             view_address/3,            % +View, -Host, -Port
-            view_post/2,               % +View, +Event
-            view_port/3,               % +View, +Port0, -Port
+            view_subscriber/2,         % +View, -Port
+            view_stop_action/2,        % +View, :Stop
             view_tee_output/3,         % +View, +Out0, -Out
             view_snapshot/2,           % +View, -Snapshot
             view_event/1               % ?Event (documentation: the forms)
@@ -48,21 +50,29 @@ A view is `view(Host, Port, Token, Hub)`.  Its pages:
     GET /ws?token=T          a websocket: the state at once, then each
                              change as it happens
 
-Events a view takes (view_post/2), beside those of the event port
-(tasks/port.pl: io/2 device lines give the cameras' pictures, outcome/1
-ends a command's planned poses; the rest is ignored):
+    POST /stop?token=T       STOP to the controller at once (the
+                             page's Stop button)
+
+The events the view draws from, of those its port gets (the rest are
+dropped as they come):
 
   - world(World, Gripper): the world model and the gripper's set point
-    after a change the session has made (an acknowledged motion,
-    affix, unfix, a vision insertion, undo);
-  - ghosts(Poses): the poses a command has planned, `pose(Joints,
-    Gripper)`, before anything is sent; drawn as ghosts until done(Pose)
-    (that motion was made), ghosts_clear (a new command) or the
-    command's outcome;
+    after a change the session has made (state_events.pl);
+  - planned(Poses): poses a command has planned, `pose(Joints,
+    Gripper)`, before anything is sent; drawn as ghosts until the arm
+    is there (a world/2 with those joints) or planned_clear;
   - dry(World, Gripper): teach mode's dry run after one step;
   - library(Text): the task library, in the `list` keyword's words;
-  - line(Text): one line of the terminal (both channels);
-  - frames(Bool): draw the feature frames (what the page's box sends).
+  - io(Label, Text): the vision station's device lines, the cameras'
+    pictures (world_vision.pl);
+  - live_joints(Joints, Gripper, Source): a sample of the controller's
+    joint stream during a motion: the arm is redrawn, at most every
+    live_interval_/1 (50 ms: 20 updates a second), the last sample
+    kept;
+  - line(Text): one line of the terminal (both channels), from
+    view_tee_output/3.
+
+The page's feature-frames box is the hub's own frames(Bool).
 */
 
 %!  view_event(?Event) is nondet.
@@ -70,13 +80,13 @@ ends a command's planned poses; the rest is ignored):
 %   The forms of the view's own events, for documentation and checks.
 
 view_event(world(_, _)).
-view_event(ghosts(_)).
-view_event(done(_)).
-view_event(ghosts_clear).
+view_event(planned(_)).
+view_event(planned_clear).
 view_event(dry(_, _)).
 view_event(library(_)).
+view_event(io(_, _)).
+view_event(live_joints(_, _, _)).
 view_event(line(_)).
-view_event(frames(_)).
 
 %!  view_start(+Options, -View) is det.
 %
@@ -140,6 +150,7 @@ random_token_(Token) :-
 
 view_stop(view(_, Port, _, Hub)) :-
     catch(http_stop_server(Port, []), _, true),
+    with_mutex(view_server, retractall(stop_action_(Hub, _))),
     catch(thread_send_message(Hub, stop), _, true).
 
 %!  view_url(+View, -URL) is det.
@@ -153,36 +164,35 @@ view_url(view(Host, Port, Token, _), URL) :-
 
 view_address(view(Host, Port, _, _), Host, Port).
 
-%!  view_post(+View, +Event) is det.
+%!  view_subscriber(+View, -Port) is det.
 %
-%   Send Event (a copy) to the view; it returns at once.
+%   Port is an event port (tasks/port.pl) that sends View the events it
+%   draws from (view_event/1), each with the time it was sent; it
+%   returns at once and answers no question.
 
-view_post(view(_, _, _, Hub), Event) :-
-    get_time(T),
-    catch(thread_send_message(Hub, post(Event, T)), _, true).
+view_subscriber(view(_, _, _, Hub), view_server:subscriber_(Hub)).
 
-%!  view_port(+View, +Port0, -Port) is det.
-%
-%   Port is the event port Port0 that also sends each event to View,
-%   after Port0 has had it (a question with Port0's answer).
-
-view_port(View, Port0, view_server:tee_(View, Port0)).
-
-:- use_module('../tasks/port', [port_emit/2]).
-
-tee_(View, Port0, Event) :-
-    port_emit(Port0, Event),
-    (   drawn_event_(Event)
-    ->  view_post(View, Event)
-    ;   true                           % nothing to draw
+subscriber_(Hub, Event) :-
+    (   view_event(Event)
+    ->  get_time(T),
+        catch(thread_send_message(Hub, post(Event, T)), _, true)
+    ;   true                            % not drawn
     ).
 
-% The port's events the view draws from (the rest reach the page as the
-% terminal's lines).
-drawn_event_(io(_, _)).
-drawn_event_(outcome(_)).
-drawn_event_(link_event(_, _)).
-drawn_event_(found(_, _)).
+%!  view_stop_action(+View, :Stop) is det.
+%
+%   The page's Stop button (POST /stop with the token) calls Stop in the
+%   HTTP worker at once, ahead of anything the session or the view has
+%   queued: the composition root gives robot_stop/1 on the session's
+%   robot link.  Without a Stop the button is answered 503.
+
+:- meta_predicate view_stop_action(+, 0).
+:- dynamic stop_action_/2.         % Hub, Goal: set by the composition root
+
+view_stop_action(view(_, _, _, Hub), Stop) :-
+    with_mutex(view_server,
+               ( retractall(stop_action_(Hub, _)),
+                 assertz(stop_action_(Hub, Stop)) )).
 
 %!  view_snapshot(+View, -Snapshot) is det.
 %
@@ -224,7 +234,8 @@ stream_write(S, String) :-
         split_string(All, "\n", "", Parts),
         append(Lines, [Rest], Parts),
         nb_setval(Key, Rest),
-        forall(member(L, Lines), view_post(View, line(L)))
+        view_subscriber(View, Sub),
+        forall(member(L, Lines), call(Sub, line(L)))
     ;   true
     ).
 stream_read(_, "").
@@ -255,6 +266,15 @@ route_('/', _, _, _) :-
     read_file_to_string(Page, HTML, [encoding(utf8)]),
     format("Content-type: text/html; charset=UTF-8~n~n"),
     format("~s", [HTML]).
+route_('/stop', Hub, _, Request) :-
+    !,
+    (   memberchk(method(post), Request)
+    ->  page_stop_(Hub)
+    ;   format("Status: 405~n"),
+        format("Allow: POST~n"),
+        format("Content-type: text/plain~n~n"),
+        format("Stop is a POST~n")
+    ).
 route_('/state.json', Hub, _, _) :-
     !,
     view_snapshot(view(_, _, _, Hub), Snap),
@@ -268,6 +288,34 @@ route_(_, _, _, _) :-
     format("Status: 404~n"),
     format("Content-type: text/plain~n~n"),
     format("Not found~n").
+
+% The Stop button: the stop action at once, in this worker.
+page_stop_(Hub) :-
+    (   with_mutex(view_server, stop_action_(Hub, Stop))
+    ->  catch(Stop, E, true),
+        (   var(E)
+        ->  format("Content-type: text/plain~n~n"),
+            format("STOP sent~n")
+        ;   error_text_(E, Text),
+            format("Status: 503~n"),
+            format("Content-type: text/plain~n~n"),
+            format("STOP not sent: ~s~n", [Text])
+        )
+    ;   format("Status: 503~n"),
+        format("Content-type: text/plain~n~n"),
+        format("STOP not sent: this view has no robot~n")
+    ).
+
+error_text_(E, Text) :-
+    (   catch(message_codes_(E, Text0), _, fail)
+    ->  Text = Text0
+    ;   format(codes(Text), "~q", [E])
+    ).
+
+message_codes_(E, Text) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(codes(Text),
+                   print_message_lines(current_output, '', Lines)).
 
 % Each client gets its own thread (the HTTP worker is freed) and queue;
 % the hub sends it JSON texts.
@@ -336,55 +384,114 @@ hub_(Hub, Area, Title, Cmds) :-
     ->  On = false
     ;   On = true
     ),
-    hub_loop_(Hub, cfg(Area, Title, On), M0, [], none).
+    hub_loop_(Hub, cfg(Area, Title, On), M0, [], none, live(0, none)).
 
 max_lines_(2000).
 
-hub_loop_(Hub, Cfg, M0, Clients, Cam) :-
-    thread_get_message(Hub, Msg),
+% The shortest time between two arms of the joint stream, seconds.
+live_interval_(0.05).
+
+% Live is live(Sent, Pending): when the last arm of the joint stream was
+% sent, and the sample not yet drawn (none, or Joints-Gripper).  While
+% one is pending the hub waits no longer than its turn.
+hub_loop_(Hub, Cfg, M0, Clients, Cam, Live0) :-
+    next_message_(Hub, Live0, Msg),
     (   Msg == stop
     ->  forall(member(Q, Clients), catch(thread_send_message(Q, stop), _,
                                          true)),
         message_queue_destroy(Hub)
+    ;   Msg == live_due
+    ->  live_send_(Cfg, M0, Clients, Live0, Live),
+        hub_loop_(Hub, Cfg, M0, Clients, Cam, Live)
     ;   Msg = join(Q)
     ->  catch(( full_json_(Cfg, M0, Full),
                 thread_send_message(Q, send(Full)),
                 lines_json_(M0, all, LJ),
                 thread_send_message(Q, send(LJ)) ), E,
               print_message(warning, E)),
-        hub_loop_(Hub, Cfg, M0, [Q|Clients], Cam)
+        hub_loop_(Hub, Cfg, M0, [Q|Clients], Cam, Live0)
     ;   Msg = leave(Q)
     ->  exclude(==(Q), Clients, Clients1),
-        hub_loop_(Hub, Cfg, M0, Clients1, Cam)
+        hub_loop_(Hub, Cfg, M0, Clients1, Cam, Live0)
     ;   Msg = state(R)
     ->  catch(snapshot_(Cfg, M0, Snap), E,
               ( print_message(warning, E), Snap = _{kind:error} )),
         thread_send_message(R, state(Snap)),
-        hub_loop_(Hub, Cfg, M0, Clients, Cam)
+        hub_loop_(Hub, Cfg, M0, Clients, Cam, Live0)
     ;   Msg = post(Event, T)
-    ->  post_(Event, T, M0, M1, Cam, Cam1, ch(false, 0, false), Ch1),
+    ->  post_(Event, T, M0, M1, Cam, Cam1, ch(false, 0, false, none), Ch1),
         drain_posts_(Event, Hub, M1, M, Cam1, Cam2, Ch1, Ch),
         catch(broadcast_(Ch, Cfg, M, Clients), E,
               print_message(warning, E)),     % the hub goes on
-        hub_loop_(Hub, Cfg, M, Clients, Cam2)
-    ;   hub_loop_(Hub, Cfg, M0, Clients, Cam)
+        live_after_(Ch, Live0, Live1),
+        (   Live1 = live(_, P),
+            P \== none,
+            \+ live_wait_(Live1, _)            % its turn: at once
+        ->  live_send_(Cfg, M, Clients, Live1, Live)
+        ;   Live = Live1
+        ),
+        hub_loop_(Hub, Cfg, M, Clients, Cam2, Live)
+    ;   hub_loop_(Hub, Cfg, M0, Clients, Cam, Live0)
+    ).
+
+% The next message, or live_due when a pending sample's turn has come.
+next_message_(Hub, Live, Msg) :-
+    (   live_wait_(Live, Wait)
+    ->  (   thread_get_message(Hub, Msg0, [timeout(Wait)])
+        ->  Msg = Msg0
+        ;   Msg = live_due
+        )
+    ;   Live = live(_, none)
+    ->  thread_get_message(Hub, Msg)
+    ;   Msg = live_due
+    ).
+
+% Wait: how long a pending sample still has to wait (> 0), or fails.
+live_wait_(live(Sent, P), Wait) :-
+    P \== none,
+    live_interval_(I),
+    get_time(Now),
+    Wait is Sent + I - Now,
+    Wait > 0.
+
+% A new world model's arm supersedes the samples of the stream; else
+% the last sample is the one pending.
+live_after_(ch(_, _, Arm, LJ), live(Sent, P0), live(Sent, P)) :-
+    (   Arm == true
+    ->  P = none
+    ;   LJ == none
+    ->  P = P0
+    ;   P = LJ
+    ).
+
+live_send_(Cfg, M, Clients, live(Sent, P), Live) :-
+    (   P = J-_,
+        catch(arm_json_(Cfg, M, [joints(J)], AT), E,
+              ( print_message(warning, E), fail ))
+    ->  forall(member(Q, Clients), thread_send_message(Q, send(AT))),
+        get_time(Now),
+        Live = live(Now, none)
+    ;   Live = live(Sent, none)
     ).
 
 % Events that came while the last change was drawn are taken together
-% and drawn once (a motion's done/1 and world/2 ...), but never past a
-% ghosts/1 or a dry/2: the planned poses are drawn before the command's
-% first line can be sent.
+% and drawn once, but never past a planned/1 or a dry/2: the planned
+% poses are drawn before the command's first line can be sent.
 drain_posts_(Last, Hub, M0, M, Cam0, Cam, Ch0, Ch) :-
-    (   \+ memberchk(Last, [ghosts(_), dry(_, _)]),
+    (   \+ memberchk(Last, [planned(_), dry(_, _)]),
         thread_get_message(Hub, post(Event, T), [timeout(0)])
     ->  post_(Event, T, M0, M1, Cam0, Cam1, Ch0, Ch1),
         drain_posts_(Event, Hub, M1, M, Cam1, Cam, Ch1, Ch)
     ;   M = M0, Cam = Cam0, Ch = Ch0
     ).
 
-% ch(Views, NewLines, Arm): whether the drawing changed, how many lines
-% came, whether a new world model did (the arm is sent ahead).
-post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0, A0), ch(V, L, A)) :-
+% ch(Views, NewLines, Arm, Live): whether the drawing changed, how many
+% lines came, whether a new world model did (the arm is sent ahead),
+% the last sample of the joint stream (none or Joints-Gripper).
+post_(live_joints(J, G, _), _, M, M, Cam, Cam, ch(V, L, A, _),
+      ch(V, L, A, J-G)) :-
+    !.
+post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0, A0, LJ), ch(V, L, A, LJ)) :-
     catch(update_(Event, T, M0, M1, Cam0, Cam, Change), E,
           ( print_message(warning, E), M1 = M0, Cam = Cam0,
             Change = none )),
@@ -414,9 +521,9 @@ post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0, A0), ch(V, L, A)) :-
 % A new world model's arm first (a small message: the page moves the
 % arm at once), then the drawing (planned poses before the line that
 % follows them), then the new lines.
-broadcast_(ch(Views, NL, Arm), Cfg, M, Clients) :-
+broadcast_(ch(Views, NL, Arm, _), Cfg, M, Clients) :-
     (   Arm == true,
-        arm_json_(Cfg, M, AT)
+        arm_json_(Cfg, M, [], AT)
     ->  forall(member(Q, Clients), thread_send_message(Q, send(AT)))
     ;   true
     ),
@@ -432,34 +539,25 @@ broadcast_(ch(Views, NL, Arm), Cfg, M, Clients) :-
     ).
 
 % update_(+Event, +Time, +M0, -M, +Cam0, -Cam, -Change)
+% The planned poses the arm has reached are no longer ghosts.
 update_(world(W, G), T, M0, M, C, C, Change) :-
     !,
-    M0 = model(W0, G0, Gh, D0, Sh, Lib, Ls, NL, Seq0, _),
+    M0 = model(W0, G0, Gh0, D0, Sh, Lib, Ls, NL, Seq0, _),
     (   W0 == W, G0 == G, D0 == none
     ->  M = M0, Change = none              % nothing new (keep after run)
-    ;   Seq is Seq0 + 1,
+    ;   world_joints(W, J),
+        exclude([pose(J1, _)]>>(J1 == J), Gh0, Gh),
+        Seq is Seq0 + 1,
         M = model(W, G, Gh, none, Sh, Lib, Ls, NL, Seq, T),
         Change = views
     ).
-update_(ghosts(Poses), T, M0, M, C, C, views) :-
+update_(planned(Poses), T, M0, M, C, C, views) :-
     !,
     M0 = model(W, G, Gh0, D, Sh, Lib, Ls, NL, Seq0, _),
     append(Gh0, Poses, Gh),
     Seq is Seq0 + 1,
     M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
-update_(done(Pose), T, M0, M, C, C, views) :-
-    !,
-    M0 = model(W, G, Gh0, D, Sh, Lib, Ls, NL, Seq0, _),
-    (   selectchk(Pose, Gh0, Gh)
-    ->  true
-    ;   Gh = Gh0
-    ),
-    Seq is Seq0 + 1,
-    M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
-update_(ghosts_clear, T, M0, M, C, C, Change) :-
-    !,
-    update_(outcome(cleared), T, M0, M, C, C, Change).
-update_(outcome(_), T, M0, M, C, C, Change) :-
+update_(planned_clear, T, M0, M, C, C, Change) :-
     !,
     M0 = model(W, G, Gh0, D, Sh, Lib, Ls, NL, Seq0, _),
     (   Gh0 == []
@@ -579,17 +677,23 @@ svg_opts_(Area, G, Ghosts, Opts) :-
     ),
     Opts = [ghosts(Ghosts)|O2].
 
-arm_json_(cfg(Area, _, _), M, Text) :-
+% The arm of the world model drawn, or (Opts [joints(J)]) of a sample of
+% the joint stream: live true.
+arm_json_(cfg(Area, _, _), M, Opts, Text) :-
     M = model(W, _, _, _, _, _, _, _, Seq, Posted),
     W \== none,
     Area \== none,
-    view_arm_update(W, [table(Area)], arm(Data, Top, Side)),
+    view_arm_update(W, [table(Area)|Opts], arm(Data, Top, Side)),
     posted_(Posted, PT, _, WT),
+    (   Opts == []
+    ->  Live = false
+    ;   Live = true
+    ),
     with_output_to(string(Text),
                    json_write_dict(current_output,
                                    _{kind:arm, seq:Seq, posted:PT,
-                                     world_posted:WT, data:Data, top:Top,
-                                     side:Side},
+                                     world_posted:WT, live:Live, data:Data,
+                                     top:Top, side:Side},
                                    [width(0)])).
 
 % When the event that changed the view was sent, its name, and when the

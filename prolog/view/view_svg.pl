@@ -162,11 +162,19 @@ view_arm_points(World, Joints, Points) :-
 %   parts, and this fails): Update is arm(DataPoints, TopPoints,
 %   SidePoints), the strings of the arm polylines' data-points and
 %   points attributes in the top and side views.  The cell view sends it
-%   ahead of a whole drawing.
+%   ahead of a whole drawing.  The option joints(Joints) draws the arm
+%   at Joints (degrees; a sample of the controller's joint stream)
+%   instead of the world model's.
+%
+%   @error type_error(list(number), Joints)
 
 view_arm_update(World, Options, arm(Data, Top, Side)) :-
     option(table(Area), Options),
-    world_meta(World, meta(Robot, Joints, _, _, _, TZ)),
+    world_meta(World, meta(Robot, Joints0, _, _, _, TZ)),
+    (   option(joints(Joints), Options)
+    ->  must_be(list(number), Joints)
+    ;   Joints = Joints0
+    ),
     view_arm_points(World, Joints, Points),
     layout_(scene(table(TZ, Area), [], none, [], [], []), Robot, L),
     with_output_to(string(Data),
