@@ -65,8 +65,11 @@ vision link or `none`; and the folder of the simulated camera frames or
 %   simulated arm (default 0.1), sim(Options) passed on to the
 %   simulator, robot_link(Options) passed on to robot_link_open/4
 %   (deadlines, retries), live(true) for the controller's joint stream
-%   (cell_live_pose/1), and parse(Parser) to replace the language
-%   (repl/parse_service.pl) by another parse service (session.pl).
+%   (cell_live_pose/1), parse(Parser) to replace the language
+%   (repl/parse_service.pl) by another parse service (session.pl),
+%   view_server(View) (the cell view, view/view_server.pl) and
+%   subscribers(Ports): ports that get every event of the primitives'
+%   port and the state (view/state_events.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
 %
@@ -360,21 +363,27 @@ question_facts_(devices(_, V, Cams), Port, Q, S0, S,
     ),
     cell_state(S, W, Fr, G).
 
-% The cell view (doc/view.md), when there is one: a subscriber of the
-% port the primitives report to, which also carries the state
-% (view/state_events.pl); its page's Stop button sends STOP on the
-% robot link at once.
+% The subscribers of the port the primitives report to, which then also
+% carries the state (view/state_events.pl): the cell view (doc/view.md),
+% whose page's Stop button sends STOP on the robot link at once, and the
+% ports of the option subscribers(Ports).
 view_(Options, Handles, State, Prims0, Dry0, Prims, Dry, Observe) :-
+    option(subscribers(Subs0), Options, []),
+    must_be(list, Subs0),
     (   option(view_server(View), Options)
     ->  view_subscriber(View, Sub),
-        state_primitives([Sub], Prims0, Prims),
-        state_dry_primitives([Sub], Dry0, Dry),
-        state_observer([Sub], Observe),
-        state_emit([Sub], State),
+        Subs = [Sub|Subs0],
         view_stop_action(View, composition_root:page_stop_(Handles))
-    ;   Prims = Prims0,
+    ;   Subs = Subs0
+    ),
+    (   Subs == []
+    ->  Prims = Prims0,
         Dry = Dry0,
         Observe = none
+    ;   state_primitives(Subs, Prims0, Prims),
+        state_dry_primitives(Subs, Dry0, Dry),
+        state_observer(Subs, Observe),
+        state_emit(Subs, State)
     ).
 
 page_stop_(Handles) :-

@@ -4,6 +4,7 @@
 */
 :- module(view_cell,
           [ view_cell_open/1,          % -Cell
+            view_cell_open/3,          % +Options, +Out, -Cell
             view_cell_close/1          % +Cell
           ]).
 :- use_module('../../prolog/paths').
@@ -18,15 +19,23 @@
 %   cell, the view drawing its table; the dialogue reads nothing and
 %   writes to the view only.
 
-view_cell_open(live(V, Sv, S0, H, D)) :-
+view_cell_open(Cell) :-
+    open_null_stream(Null),
+    view_cell_open([time_scale(0)], Null, Cell).
+
+%!  view_cell_open(+Options, +Out, -Cell) is det.
+%
+%   The same with Options for cell_open/5 (time_scale(S), robot_link(Os)
+%   ...), the dialogue writing to Out (and the view's transcript).
+
+view_cell_open(Options, Out0, live(V, Sv, S0, H, D)) :-
     cell_load(tskmstr(cells/demo), Cell),
     cell_table(Cell, _, Area),
     view_start([table(Area)], V),
-    open_null_stream(Null),
-    view_tee_output(V, Null, Out),
+    view_tee_output(V, Out0, Out),
     open_string("", In),
     dialogue_open([in(In), out(Out), mode(batch)], D),
-    cell_open(D, [view_server(V), time_scale(0)], Sv, S0, H).
+    cell_open(D, [view_server(V)|Options], Sv, S0, H).
 
 %!  view_cell_close(+Cell) is det.
 
