@@ -136,7 +136,7 @@ page_ws_(HostPort, Tries, WS) :-
     ).
 
 browser_stop_(browser(Pid, WS, Dir, ErrThread)) :-
-    catch(ws_close(WS, 1000, "done"), _, true),
+    ignore(catch(ws_close(WS, 1000, "done"), _, true)),
     catch(process_kill(Pid), _, true),
     catch(process_wait(Pid, _, [timeout(10)]), _, true),
     catch(thread_join(ErrThread, _), _, true),

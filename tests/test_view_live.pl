@@ -135,7 +135,7 @@ ws_read_(WS, Q) :-
     ).
 
 ws_close_(WS, Q, Th) :-
-    catch(ws_close(WS, 1000, "done"), _, true),
+    ignore(catch(ws_close(WS, 1000, "done"), _, true)),
     catch(thread_join(Th, _), _, true),
     message_queue_destroy(Q).
 

@@ -171,7 +171,7 @@ ws_read_(WS, Q) :-
     ).
 
 ws_close_(WS, Q, Th) :-
-    catch(ws_close(WS, 1000, "done"), _, true),
+    ignore(catch(ws_close(WS, 1000, "done"), _, true)),
     catch(thread_join(Th, _), _, true),
     message_queue_destroy(Q).
 
@@ -626,7 +626,7 @@ page_command_(Args, Lines, Output) :-
           sleep(1),
           close(In),
           read_string(Out, _, Output),
-          catch(ws_close(WS, 1000, "done"), _, true)
+          ignore(catch(ws_close(WS, 1000, "done"), _, true))
         ),
         ( catch(close(In), _, true), process_wait(Pid, _, [timeout(30)]),
           close(Out) )).

@@ -1,13 +1,14 @@
 /*  Bench: the cell view (issue 15).
 
-    1. From an acknowledged motion to the event's arrival at a connected
-       client: a session on the simulated cell (instant motions) with a
-       view, a websocket client connected; the command "move the gripper
-       to the grasp_point on the disk." and "undo" in turn, 20 motions.
-       The tap sends the view the new world model as soon as the
-       executor's run has the controller's OK (the view's `posted`
-       time); the client notes when the state it causes arrives.
-       Target: median at most 20 ms.
+    1. From a change of the world model to its event's arrival at a
+       connected client: a session on the simulated cell (instant
+       motions) with a view, a websocket client connected; 10 cycles of
+       a motion to the disk (the disk inserted by vision first), an
+       affix, an unfix and three undos.  The port's world/2 event
+       (view/state_events.pl) is sent as soon as the executor's run has
+       the controller's OK (the view's `posted` time); the client notes
+       when the arm's message and the whole drawing arrive.  Targets:
+       a motion's median at most 20 ms; every change within 100 ms.
     2. Rendering the SVG of the top and side views: the demo cell (every
        part, the disk too), and a generated cell of 1,000 parts (the
        demo cell's parts and 993 disks on a grid), with and without the
@@ -51,8 +52,9 @@ load_average_ :-
 % ----------------------------------------------------------------------
 
 latency_ :-
-    format("== cell view: acknowledged motion -> event at a connected \c
-            client (target: median <= 20 ms) ==~n"),
+    format("== cell view: a world-model change -> its event at a connected \c
+            client (target: median <= 20 ms for a motion; every change \c
+            within 100 ms) ==~n"),
     view_cell_open(Cell),
     Cell = live(V, Sv, S0, _, D),
     view_url(V, URL),
@@ -62,46 +64,57 @@ latency_ :-
     http_open_websocket(WSU, WS, []),
     message_queue_create(Q),
     thread_create(reader_(WS, Q), Th, []),
-    session_new(D, Sv, [state(S0)], Se0),
-    motions_(10, Se0),
-    view_snapshot(V, _),
     sleep(0.3),
-    catch(ws_close(WS, 1000, "done"), _, true),
+    collect_(Q, _),                        % the state at connection
+    cycles_(10, D, Sv, S0, Q, [], Rows),
+    % ws_close/3 may fail: the reader thread reads the close's answer
+    ignore(catch(ws_close(WS, 1000, "done"), _, true)),
     thread_join(Th, _),
-    collect_(Q, Lats),
-    length(Lats, N),
-    (   N > 0
-    ->  pairs_keys_values(Lats, As, Ss),
-        stats_line_("the event (the arm's message)", As, MedA),
-        stats_line_("the whole drawing", Ss, _),
-        format("world changes ~d~n", [N]),
-        (   MedA =< 20
-        ->  format("   target 20 ms: met~n")
-        ;   format("   target 20 ms: NOT met~n")
-        )
-    ;   format("   no world event reached the client: FAILED~n")
-    ),
-    view_cell_close(Cell).
+    message_queue_destroy(Q),
+    view_cell_close(Cell),
+    report_(Rows).
 
-% A command every 0.3 s, as a user types them (the motions themselves
-% are instant); back to back, the view coalesces what piles up and
-% draws it once (view_server.pl), so a flood of instant motions would
-% time the backlog, not the way of one motion to the client.
-motions_(0, _) :- !.
-motions_(K, S0) :-
-    session_line("move the gripper to the grasp_point on the disk.",
-                 S0, S1, _),
-    sleep(0.3),
-    session_line("undo", S1, S2, _),
-    sleep(0.3),
+% One cycle from the cell's first state (the disk not yet known), a
+% line every 0.3 s as a user types them (the motions themselves are
+% instant; back to back, the view coalesces what piles up and draws it
+% once, so a flood would time the backlog, not the way of one change to
+% the client).  Each line's world changes, in order: Kinds.
+cycle_lines_([ "move the gripper to the grasp_point on the disk."-
+                   [vision_insertion, motion],
+               "affix the gripper to the grasp_point."-[affix],
+               "unfix the gripper from the grasp_point."-[unfix],
+               "undo"-[undo],                    % the unfix
+               "undo"-[undo],                    % the affix
+               "undo"-[undo]                     % the motion: back
+             ]).
+
+cycles_(0, _, _, _, _, Rows, Rows) :- !.
+cycles_(K, D0, Sv, S0, Q, Rows0, Rows) :-
+    dialogue_output(D0, Out),               % the undos of the affix and
+    open_string("y\ny\n", In),              % the unfix ask: y
+    dialogue_open([in(In), out(Out), mode(batch)], D),
+    session_new(D, Sv, [state(S0)], Se0),
+    cycle_lines_(Lines),
+    foldl(line_(Q), Lines, Se0-Rows0, _-Rows1),
     K1 is K - 1,
-    motions_(K1, S2).
+    cycles_(K1, D0, Sv, S0, Q, Rows1, Rows).
+
+line_(Q, Line-Kinds, Se0-Rows0, Se-Rows) :-
+    once(session_line(Line, Se0, Se, _)),
+    sleep(0.3),
+    collect_(Q, Lats),
+    (   length(Lats, N),
+        length(Kinds, N)
+    ->  pairs_keys_values(Pairs, Kinds, Lats)
+    ;   maplist([L, unmatched(Line)-L]>>true, Lats, Pairs)
+    ),
+    append(Rows0, Pairs, Rows).
 
 % The client notes when each message arrives and keeps its text; it is
-% read after the run (parsing JSON in the client would delay the
+% read after each line (parsing JSON in the client would delay the
 % messages behind it).  For each state that brings a new world model
-% (its `world_posted`, when the tap sent it), the latency is the time
-% from then to its arrival, ms.
+% (its `world_posted`, when the port's world/2 event was sent), the
+% latency is the time from then to its arrival, ms.
 reader_(WS, Q) :-
     catch(ws_receive(WS, M), _, M = _{opcode:close}),
     (   get_dict(opcode, M, close)
@@ -120,6 +133,7 @@ collect_(Q, Pending, Lats) :-
     (   thread_get_message(Q, raw(T, Text), [timeout(0)])
     ->  atom_json_dict(Text, D, []),
         (   get_dict(kind, D, "arm"),
+            get_dict(live, D, false),
             get_dict(world_posted, D, P),
             P > 0
         ->  A is (T - P) * 1000,
@@ -134,6 +148,52 @@ collect_(Q, Pending, Lats) :-
         ;   collect_(Q, Pending, Lats)
         )
     ;   Lats = []
+    ).
+
+report_(Rows) :-
+    (   Rows == []
+    ->  format("   no world event reached the client: FAILED~n")
+    ;   pairs_values(Rows, AS),
+        pairs_keys_values(AS, As, Ss),
+        stats_line_("every change: the arm's message", As, _),
+        stats_line_("every change: the whole drawing", Ss, _),
+        format("~w~t~22|~w~t~28|~w~n", [kind, n, 'the arm''s message, ms']),
+        forall(member(K, [motion, affix, unfix, vision_insertion, undo]),
+               kind_line_(K, Rows)),
+        forall(member(unmatched(L)-_, Rows),
+               format("   unmatched: ~s~n", [L])),
+        include([K-_]>>(K == motion), Rows, Ms),
+        pairs_values(Ms, MAS), pairs_keys(MAS, MA),
+        msort(MA, SMA), median_(SMA, MedM),
+        max_list(As, MaxA), max_list(Ss, MaxS),
+        format("baseline: 11.5 ms on the view branch before the merges; \c
+                43.8 ms on main after them (Nagle: see view_server.pl)~n"),
+        (   MedM =< 20
+        ->  format("   target 20 ms (a motion's median): met (~2f ms)~n",
+                   [MedM])
+        ;   format("   target 20 ms (a motion's median): NOT met (~2f ms)~n",
+                   [MedM])
+        ),
+        Max is max(MaxA, MaxS),
+        (   Max =< 100
+        ->  format("   target 100 ms (every change, drawn whole): met \c
+                    (max ~2f ms)~n", [Max])
+        ;   format("   target 100 ms (every change, drawn whole): NOT met \c
+                    (max ~2f ms)~n", [Max])
+        )
+    ).
+
+kind_line_(K, Rows) :-
+    include([K1-_]>>(K1 == K), Rows, KRows),
+    length(KRows, N),
+    (   N =:= 0
+    ->  format("~w~t~22|0   (none reached the client)~n", [K])
+    ;   pairs_values(KRows, AS),
+        pairs_keys_values(AS, As, Ss),
+        msort(As, SA), median_(SA, MA), max_list(As, XA),
+        msort(Ss, SS), median_(SS, MS), max_list(Ss, XS),
+        format("~w~t~22|~d~t~28|median ~2f  max ~2f   (whole drawing: \c
+                median ~2f  max ~2f)~n", [K, N, MA, XA, MS, XS])
     ).
 
 stats_line_(What, Ms, Med) :-
