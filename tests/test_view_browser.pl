@@ -325,6 +325,11 @@ test(the_page_follows_a_motion_to_the_disk) :-
     js_(WS, "(document.getElementById('frames-toggle').click(), 1)", _),
     js_until_(WS, "document.querySelectorAll('#views g.frame').length",
               [N]>>(N > 0), 30, _),
+    % The Stop button (always on the page): STOP goes to the controller
+    % and the page says so (a motion stopped: tests/test_view_live.pl).
+    js_(WS, "(document.getElementById('stop').click(), 1)", _),
+    js_until_(WS, "document.getElementById('stop-status').textContent",
+              [T]>>sub_string(T, _, _, _, "STOP sent"), 30, _),
     % and no console errors all along
     cdp_(WS, 'Runtime.evaluate', _{expression:"1"}, _),
     nb_getval(cdp_errors, Errors),

@@ -218,6 +218,25 @@ test(arm_update_is_the_drawn_arm) :-
     xpath_chk(SA, /self(@points), P2),
     maplist(atom_string, [D1, P1, P2], [Data, Top, Side]).
 
+% A sample of the joint stream: the arm at those joints, as the world
+% model at them draws it (the world model itself is not changed).
+test(arm_update_at_given_joints_is_the_arm_there,
+     [forall(between(1, 5, _))]) :-
+    arm_somewhere_(W, _, Js, _),
+    scene_world_(W0),
+    area_(A),
+    view_arm_update(W0, [table(A), joints(Js)], U1),
+    view_arm_update(W, [table(A)], U2),
+    U1 == U2,
+    view_arm_update(W0, [table(A)], U3),
+    U3 \== U1.
+
+test(arm_update_joints_must_be_numbers,
+     [error(type_error(number, a))]) :-
+    scene_world_(W),
+    area_(A),
+    view_arm_update(W, [table(A), joints([a])], _).
+
 test(arm_update_needs_the_table, [fail]) :-
     scene_world_(W),
     view_arm_update(W, [], _).

@@ -166,7 +166,7 @@ view_arm_points(World, Joints, Points) :-
 %   at Joints (degrees; a sample of the controller's joint stream)
 %   instead of the world model's.
 %
-%   @error type_error(list(number), Joints)
+%   @error type_error(number, J) for a joint that is not a number
 
 view_arm_update(World, Options, arm(Data, Top, Side)) :-
     option(table(Area), Options),
