@@ -280,6 +280,9 @@ test(sigterm_removes_the_frame_folder_and_the_lock,
     tmp_file(out, O),
     start(['--journal', D], O, In, Pid),
     assertion(wait_for(file_has(O, "arm at the controller's joints"), 600)),
+    % The journal takes its lock as the session starts, which may be just
+    % after the note.
+    assertion(wait_for(dir_has_lock(D), 600)),
     lifetime_frames_of(Pid, Dirs),
     assertion(Dirs = [_]),
     format(atom(LP), '~w/*.lock', [D]),
