@@ -492,7 +492,8 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
 % A close at a frame of a part the gripper does not hold is a grasp.
 closes_on_another_part_(W) :-
     held_part_(W, Held),
-    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    world_arcs(W, Arcs),
+    member(arc(N1, _, t(Label, _), _, N2), Arcs),
     memberchk(Label, [at, on, in]),
     (   N1 = node(_, gripper), N2 = node(_, P)
     ;   N2 = node(_, gripper), N1 = node(_, P)
@@ -662,7 +663,8 @@ grasp_free_(W) :-
 
 % The part carried by the gripper in W, if any.
 held_part_(W, Part) :-
-    world_arc(W, arc(N1, F1, _, F2, N2)),
+    world_arcs(W, Arcs),
+    member(arc(N1, F1, _, F2, N2), Arcs),
     (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
     ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
     ),
@@ -737,8 +739,10 @@ path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
     ;   Device = moveto(Joints, G)
     ).
 
+% The target's joints were checked against the limits when its
+% equation was solved (motion_/9), and the start is where the arm is.
 path_plan_(sweep, Robot, Joints0, Joints, Options, moveto) :-
-    joint_sweep(Robot, Joints0, Joints, Options, _).
+    joint_sweep(Robot, Joints0, Joints, [checked(true)|Options], _).
 path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     robot_fk_tool(Robot, Joints, G1),
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
@@ -971,9 +975,11 @@ arm_reach(Robot, v(Bx, By, Bz), Reach) :-
     robot_property(Robot, dh(DH)),
     robot_property(Robot, base(ht(_, _, _, v(Bx, By, Bz)))),
     robot_property(Robot, tool(ht(_, _, _, v(Tx, Ty, Tz)))),
-    foldl([dh(_, _, D, A, _), R0, R1]>>(R1 is R0 + abs(D) + abs(A)),
-          DH, 0, Links),
+    foldl(link_length_, DH, 0, Links),
     Reach is Links + sqrt(Tx*Tx + Ty*Ty + Tz*Tz).
+
+link_length_(dh(_, _, D, A, _), R0, R) :-
+    R is R0 + abs(D) + abs(A).
 
 :- multifile prolog:message//1.
 

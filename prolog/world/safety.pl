@@ -5,8 +5,13 @@
     Pure and data-driven: the geometry is the cell's (the table plane,
     every part type's silhouette extruded to its height) and the robot
     description's (gripper_box/2); the tolerances are settings.  Nothing
-    here moves anything or keeps any state: each check takes a world
-    model value and answers a verdict, ok or refused(Reason).
+    here moves anything: each check takes a world model value and
+    answers a verdict, ok or refused(Reason).  What is kept from one
+    check to the next (per thread, in global variables) are memos of
+    pure functions, so that the checks of a plan's many waypoints cost
+    little: the last few scenes, the held parts' pieces, the obstacle
+    pieces placed for a scene and the clearances (margins) at the last
+    waypoint checked; a verdict is the one the full test gives.
 */
 :- module(safety,
           [ safety_pose/4,              % +World, +GripperHT, +Options, -V
@@ -109,9 +114,12 @@ safety_pose(World, GripperHT, Options, Verdict) :-
 %   relative to the gripper.  For many targets in one world (the
 %   waypoints of a path), make the scene once and check each target
 %   with safety_scene_pose/3.  Options and errors as safety_pose/4.
+%   The scene of a world that differs from one of the last few only by
+%   the arm's T6 (the next motion of a plan, the next command) is the
+%   scene made then (scene_memo_/3).
 
 safety_scene(World, Options, Scene) :-
-    world_meta(World, meta(Robot, _, Parts, _, _, TableZ)),
+    world_meta(World, meta(Robot, _, Parts, Types, _, TableZ)),
     must_be(list, Options),
     maplist(check_option_, Options),
     (   option(clearance(Tol), Options)
@@ -119,6 +127,90 @@ safety_scene(World, Options, Scene) :-
     ;   setting(clearance, Tol)
     ),
     setting(circle_sides, Sides),
+    scene_arcs_(World, Arcs, T6),
+    Key = key(Options, Tol, Sides, Robot, Parts, Types, TableZ, Arcs),
+    (   scene_memo_(Key, T6, Scene0)
+    ->  Scene = Scene0
+    ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
+                    Scene),
+        scene_arm_(Scene, Arcs, T6, Arm),
+        scene_remember_(Key, Arm, Scene)
+    ).
+
+% The scene's memo.  A scene is a pure function of the world model's
+% arcs, its robot, parts, types and table, the options and the settings;
+% of the arcs, the arm's T6 arc counts only when an obstacle may be
+% located through the arm (scene_arm_/4).  So the scene of a world that
+% differs from an earlier one only by where the arm is (the next motion
+% of a plan, the waypoints' worlds, the next command) is the scene made
+% then.  The last few are kept (a global variable, per thread), as the
+% held pieces are (moved_pieces_/3).
+scene_arcs_(World, Arcs, T6) :-
+    (   world_t6(World, T6)
+    ->  true
+    ;   T6 = none
+    ),
+    world_arcs(World, Arcs0),
+    arcs_key_(Arcs0, Arcs).
+
+arcs_key_([], []).
+arcs_key_([A|As], [K|Ks]) :-
+    (   A = arc(node(base, robot), F1, t(L, _), F2, node(t6, robot))
+    ->  K = arc(node(base, robot), F1, t(L, t6), F2, node(t6, robot)),
+        Ks = As
+    ;   K = A,
+        arcs_key_(As, Ks)
+    ).
+
+scene_memo_(Key, T6, Scene) :-
+    nb_current(safety_scene_memo, Memo),
+    member(m(Key0, Arm, Scene0), Memo),
+    Key0 == Key,
+    (   Arm == any
+    ->  true
+    ;   Arm == T6
+    ),
+    !,
+    Scene = Scene0.
+
+scene_remember_(Key, Arm, Scene) :-
+    (   nb_current(safety_scene_memo, Memo0)
+    ->  true
+    ;   Memo0 = []
+    ),
+    first_n_(3, Memo0, Kept),
+    nb_setval(safety_scene_memo, [m(Key, Arm, Scene)|Kept]).
+
+% any when no obstacle has a frame joined to the arm (t6 and what hangs
+% on it) by a chain of arcs that does not pass the robot's base; else
+% the T6 itself, which the memo then compares too.
+scene_arm_(Scene, Arcs, T6, Arm) :-
+    arg(7, Scene, Obstacles),
+    arm_side_([node(t6, robot)], Arcs, [node(t6, robot)], Side),
+    (   member(obstacle(P, _, _), Obstacles),
+        member(node(_, P), Side)
+    ->  Arm = T6
+    ;   Arm = any
+    ).
+
+arm_side_([], _, Side, Side).
+arm_side_([N|Ns], Arcs, Seen0, Side) :-
+    findall(M, ( member(arc(A, _, _, _, B), Arcs),
+                 (   A == N
+                 ->  M = B
+                 ;   B == N
+                 ->  M = A
+                 ),
+                 M \== node(base, robot),
+                 \+ memberchk(M, Seen0)
+               ),
+            New0),
+    sort(New0, New),
+    append(Seen0, New, Seen),
+    append(Ns, New, Queue),
+    arm_side_(Queue, Arcs, Seen, Side).
+
+make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
     (   option(held(Held0), Options)
     ->  held_list_(Held0, Held)
     ;   safety_held_parts(World, Held)
@@ -134,6 +226,8 @@ safety_scene(World, Options, Scene) :-
     findall(node(P, P), member(P, Held), HeldNodes),
     append(FrameNodes, HeldNodes, GNodes),
     world_locations(World, node(gripper, gripper), GNodes, GHTs),
+    length(FrameNodes, NF),
+    length(FrameHTs, NF),
     append(FrameHTs, HeldHTs, GHTs),
     maplist(frame_origin_, FrameNodes, FrameHTs, Frames),
     maplist(held_part_(World, Sides), Held, HeldHTs, HeldParts),
@@ -144,11 +238,13 @@ safety_scene(World, Options, Scene) :-
     findall(obstacle(P, HT, Pieces),
             ( member(P-Type-HT, Located),
               part_pieces_(World, Type, Sides, Local),
-              maplist(obstacle_piece_(HT), Local, Pieces)
+              foldl(obstacle_piece_(P, HT), Local, Pieces, 1, _)
             ),
             Obstacles),
+    quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Grasp, Insert,
+                   Quick),
     Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, HeldParts,
-                         Obstacles, Grasp, Insert).
+                         Obstacles, Grasp, Insert, Quick).
 
 check_option_(O) :-
     (   var(O)
@@ -239,10 +335,11 @@ frame_origin_(node(F, _), HT, V) :-
     ;   HT = ht(_, _, _, V)
     ).
 
-% An obstacle's piece: the local piece and its bounding sphere's centre
-% in the world; the piece itself is placed only when something comes
-% near it.
-obstacle_piece_(HT, Local, op(Local, C)) :-
+% An obstacle's piece: its name (part and number), the local piece and
+% its bounding sphere's centre in the world; the piece itself is placed
+% only when something comes near it (placed_/5).
+obstacle_piece_(P, HT, Local, op(P-I, Local, C), I, I1) :-
+    I1 is I + 1,
     Local = lpiece(_, _, _, _, C0, _),
     C0 = c(X, Y, Z),
     point_world_(HT, v(X, Y, Z), C).
@@ -287,22 +384,36 @@ first_n_(N, List, First) :-
 safety_scene_pose(Scene, G, Verdict) :-
     (   compound(Scene),
         Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, Held,
-                             Obstacles, Grasp, Insert)
+                             Obstacles, Grasp, Insert, Quick)
     ->  true
     ;   must_be(nonvar, Scene),
         type_error(safety_scene, Scene)
     ),
     must_be_ht_(G),
+    quick_(Quick, G, TableZ, Tol, Q),
+    (   Q == clear
+    ->  Verdict = ok
+    ;   Quick = quick(Id, _, _),
+        exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
+                    Grasp, Insert, G, Verdict)
+    ).
+
+% The whole test: every point and piece placed; the table's only when
+% the quick test could not show everything above it (Q unknown, not
+% above).
+exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
+            Grasp, Insert, G, Verdict) :-
     gripper_world_(G, Box, Frames, GPoints, GPiece),
     maplist(held_world_(G), Held, HeldW),
-    (   table_violation_(TableZ, Tol, GPoints, HeldW, Reason)
+    (   Q \== above,
+        table_violation_(TableZ, Tol, GPoints, HeldW, Reason)
     ->  Verdict = refused(Reason)
     ;   (   Grasp == none
         ->  PalmW = none
         ;   piece_world_opt_(G, Palm, PalmW)
         ),
         findall(D-inside(What, O, D),
-                collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp,
+                collision_(Id, Tol, GPiece, PalmW, HeldW, Obstacles, Grasp,
                            Insert, What, O, D),
                 Hits),
         Hits \== []
@@ -311,10 +422,227 @@ safety_scene_pose(Scene, G, Verdict) :-
     ;   Verdict = ok
     ).
 
+% ----------------------------------------------------------------------
+% The quick test: bounds first
+%
+% Most targets and waypoints are far from the table and from every
+% other part.  The scene keeps, for each thing that moves with the
+% gripper (the gripper itself: its box, its palm and its frame origins;
+% each piece of a held part), in the gripper frame: the box along the
+% gripper frame's axes round its points, the sphere about that box's
+% middle that encloses the points and the pieces' bounding spheres (for
+% the gripper the box's and the palm's), and the points themselves; and,
+% in the world, the bounding sphere of every obstacle piece.  A thing is
+% above the table when its sphere's lowest point, else its box's, else
+% each of its points (the exact test's own arithmetic) is at most Tol
+% below the surface; it is clear of the obstacles when its sphere meets
+% none of theirs by more than Tol (the gripper's none but the grasped
+% part's, its palm's sphere not the grasped part's, a held part's none
+% but the part it goes into: the pairs the exact test tests).  When
+% every thing is above the table and clear, no point of the exact test
+% is below the table and no pair of pieces passes the exact test's first
+% gate (spheres_meet_/5: each moving piece's sphere lies inside its
+% thing's sphere), so the verdict is ok, as the exact test would give,
+% with one point placed per thing instead of every corner.  When
+% everything is above the table but a sphere meets one, the exact test
+% decides on the parts alone; otherwise the exact test decides.
+
+% quick(Id, Moving, Colls): Moving [mv(Thing, Where), ...], Thing as
+% thing_/3 makes it, Where for each of its collision spheres `self` (the
+% thing's sphere) or own(Centre) (the palm's, in the gripper frame);
+% Colls [c(Radius, Obstacles), ...] those spheres in the same order, each
+% with the obstacle spheres [s(X, Y, Z, R), ...] the exact test would
+% test it against: the gripper against every part but the one grasped,
+% its palm against that one, a held part against every part but the one
+% it is inserted into.
+quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Grasp, Insert,
+               quick(Id, Moving, Colls)) :-
+    findall(P-s(X, Y, Z, R),
+            ( member(obstacle(P, _, OPieces), Obstacles),
+              member(op(_, lpiece(_, _, _, _, _, R), v(X, Y, Z)), OPieces)
+            ),
+            Fixed),
+    gripper_thing_(Box, Palm, Frames, GS),
+    (   GS == none
+    ->  GMoving = [],
+        GColls = []
+    ;   Box == none
+    ->  GMoving = [mv(GS, [])],
+        GColls = []
+    ;   GS = thing(_, R, _, _),
+        spheres_except_(Fixed, Grasp, Others),
+        (   Grasp == none
+        ->  GMoving = [mv(GS, [self])],
+            GColls = [c(R, Others)]
+        ;   Palm = lpiece(_, _, _, _, c(Qx, Qy, Qz), Rp)
+        ->  spheres_of_(Fixed, Grasp, Grasped),
+            Rp1 is Rp + 1.0e-6,
+            GMoving = [mv(GS, [self, own(v(Qx, Qy, Qz))])],
+            GColls = [c(R, Others), c(Rp1, Grasped)]
+        ;   GMoving = [mv(GS, [self])],
+            GColls = [c(R, Others)]
+        )
+    ),
+    spheres_except_(Fixed, Insert, NotInserted),
+    findall(mv(Thing, [self])-c(R1, NotInserted),
+            ( member(held(_, Pieces), HeldParts),
+              member(moved(wpiece(Vs, _, C, R0)), Pieces),
+              thing_([C-R0], Vs, Thing),
+              Thing = thing(_, R1, _, _)
+            ),
+            HPairs),
+    pairs_keys_values(HPairs, HMoving, HColls),
+    append(GMoving, HMoving, Moving),
+    append(GColls, HColls, Colls),
+    variant_sha1(Moving-Colls, Id).
+
+spheres_except_(Fixed, P, Spheres) :-
+    findall(S, ( member(Q-S, Fixed), Q \== P ), Spheres).
+
+spheres_of_(Fixed, P, Spheres) :-
+    findall(S, member(P-S, Fixed), Spheres).
+
+% thing(Centre, Radius, h(Hx, Hy, Hz), Points): Centre the middle of
+% the box round Points, half its sides Hx, Hy, Hz; the sphere of Radius
+% about it encloses the Points and the Spheres ([v(X, Y, Z)-R, ...]).
+thing_(Spheres, Points, thing(C, R, h(Hx, Hy, Hz), Points)) :-
+    findall(X-(Y-Z), member(v(X, Y, Z), Points), XYZ),
+    pairs_keys_values(XYZ, Xs, YZ),
+    pairs_keys_values(YZ, Ys, Zs),
+    half_(Xs, Bx, Hx),
+    half_(Ys, By, Hy),
+    half_(Zs, Bz, Hz),
+    C = v(Bx, By, Bz),
+    foldl(farthest_(C), Points, 0.0, R0),
+    foldl(enclosing_(C), Spheres, R0, R1),
+    R is R1 + 1.0e-6.
+
+half_(Vs, Mid, Half) :-
+    min_list(Vs, Lo),
+    max_list(Vs, Hi),
+    Mid is (Lo + Hi) / 2,
+    Half is (Hi - Lo) / 2 + 1.0e-6.
+
+gripper_thing_(none, _, [], none) :-
+    !.
+gripper_thing_(Box, Palm, Frames, Thing) :-
+    (   Box = lpiece(Poly, _, Z0, Z1, c(X, Y, Z), R0)
+    ->  findall(v(Px, Py, Pz), ( member(Pz, [Z0, Z1]),
+                                 member(Px-Py, Poly) ), Corners),
+        S0 = [v(X, Y, Z)-R0]
+    ;   Corners = [],
+        S0 = []
+    ),
+    (   Palm = lpiece(_, _, _, _, c(Qx, Qy, Qz), Rp)
+    ->  Spheres = [v(Qx, Qy, Qz)-Rp|S0]
+    ;   Spheres = S0
+    ),
+    append(Frames, Corners, Points),
+    thing_(Spheres, Points, Thing).
+
+farthest_(C, V, R0, R) :-
+    distance_(C, V, D),
+    R is max(R0, D).
+
+enclosing_(C, V-Rv, R0, R) :-
+    distance_(C, V, D),
+    R is max(R0, D + Rv).
+
+distance_(v(Ax, Ay, Az), v(Bx, By, Bz), D) :-
+    D is sqrt((Ax - Bx) ** 2 + (Ay - By) ** 2 + (Az - Bz) ** 2).
+
+% quick_(+Quick, +G, +TableZ, +Tol, -Q): Q clear (the verdict is ok),
+% above (everything is above the table; the parts decide) or unknown.
+quick_(quick(Id, Moving, Colls), G, TableZ, Tol, Q) :-
+    Low is TableZ - Tol,
+    (   moving_above_(Moving, G, TableZ, Low, Tol, Centres, [])
+    ->  (   nb_current(safety_margins, m(Id0, Centres0, Margins0)),
+            Id0 == Id,
+            still_apart_(Centres, Centres0, Margins0)
+        ->  Q = clear
+        ;   margins_(Colls, Centres, Tol, Margins)
+        ->  nb_setval(safety_margins, m(Id, Centres, Margins)),
+            Q = clear
+        ;   Q = above
+        )
+    ;   Q = unknown
+    ).
+
+% Each thing above the table; the centres of its collision spheres in
+% the world.
+moving_above_([], _, _, _, _, Cs, Cs).
+moving_above_([mv(thing(C, R, Half, Points), Where)|Ms], G, TableZ, Low,
+              Tol, Cs0, Cs) :-
+    point_world_(G, C, V),
+    V = v(_, _, Z),
+    (   Z - R >= Low
+    ->  true
+    ;   above_table_(G, Z, Half, Points, TableZ, Low, Tol)
+    ),
+    centres_(Where, V, G, Cs0, Cs1),
+    moving_above_(Ms, G, TableZ, Low, Tol, Cs1, Cs).
+
+centres_([], _, _, Cs, Cs).
+centres_([W|Ws], V, G, [C|Cs0], Cs) :-
+    (   W == self
+    ->  C = V
+    ;   W = own(L),
+        point_world_(G, L, C)
+    ),
+    centres_(Ws, V, G, Cs0, Cs).
+
+% The box's lowest corner (Zb the box's middle), else every point as
+% table_violation_/5 computes it (point_world_/3's z, then TableZ - Z >
+% Tol).
+above_table_(G, Zb, h(Hx, Hy, Hz), Points, TableZ, Low, Tol) :-
+    G = ht(v(_, _, Nz), v(_, _, Oz), v(_, _, Az), v(_, _, Pz)),
+    (   Zb - (abs(Nz) * Hx + abs(Oz) * Hy + abs(Az) * Hz) - 1.0e-6 >= Low
+    ->  true
+    ;   \+ ( member(v(X, Y, Z), Points),
+             Wz is Pz + X * Nz + Y * Oz + Z * Az,
+             TableZ - Wz > Tol
+           )
+    ).
+
+% The margins: how far each thing's sphere is from meeting the nearest
+% obstacle sphere (by more than Tol); fails when one meets.  A thing
+% that has moved less than its margin since the margins were taken (an
+% earlier pose of the same scene: the waypoints of a path come one
+% after the other) is still apart from every obstacle, so the next
+% waypoint is tested by its displacement alone (the triangle
+% inequality).  The margins are kept in a global variable, per thread,
+% with the hash of the quick scene they belong to (variant_sha1/2).
+margins_([], [], _, []).
+margins_([c(R, Obs)|Cs], [v(X, Y, Z)|Vs], Tol, [M|Ms]) :-
+    margin_(Obs, X, Y, Z, R, Tol, inf, M),
+    margins_(Cs, Vs, Tol, Ms).
+
+margin_([], _, _, _, _, _, M, M).
+margin_([s(Bx, By, Bz, RB)|Ss], X, Y, Z, RA, Tol, M0, M) :-
+    L is RA + RB - Tol,
+    (   L =< 0
+    ->  M1 = M0
+    ;   Dx is X - Bx, Dy is Y - By, Dz is Z - Bz,
+        D2 is Dx * Dx + Dy * Dy + Dz * Dz,
+        D2 >= L * L,
+        M1 is min(M0, sqrt(D2) - L)
+    ),
+    margin_(Ss, X, Y, Z, RA, Tol, M1, M).
+
+still_apart_([], [], []).
+still_apart_([v(X, Y, Z)|Cs], [v(X0, Y0, Z0)|C0s], [M|Ms]) :-
+    (   M == inf
+    ->  true
+    ;   Dx is X - X0, Dy is Y - Y0, Dz is Z - Z0,
+        M - sqrt(Dx * Dx + Dy * Dy + Dz * Dz) > 1.0e-6
+    ),
+    still_apart_(Cs, C0s, Ms).
+
 must_be_ht_(G) :-
     (   compound(G),
         G = ht(v(A, B, C), v(D, E, F), v(H, I, J), v(K, L, M)),
-        maplist(number, [A, B, C, D, E, F, H, I, J, K, L, M])
+        number(A), number(B), number(C), number(D), number(E), number(F),
+        number(H), number(I), number(J), number(K), number(L), number(M)
     ->  true
     ;   must_be(nonvar, G),
         type_error(ht, G)
@@ -366,7 +694,7 @@ lowest_z_([v(_, _, Zi)|Vs], Z0, Z) :-
 % What collides with obstacle O, Depth mm deep.  The fingers may
 % enclose the part being grasped (only the palm is tested against it);
 % held parts may enter the part they are inserted into.
-collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
+collision_(Id, Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
            What, O, Depth) :-
     member(obstacle(O, HT, OPieces), Obstacles),
     (   What = gripper,
@@ -375,34 +703,55 @@ collision_(Tol, GPiece, PalmW, HeldW, Obstacles, Grasp, Insert,
         ;   Piece = GPiece
         ),
         Piece \== none,
-        pieces_depth_(Tol, [Piece], HT, OPieces, Depth)
+        pieces_depth_(Id, Tol, [Piece], HT, OPieces, Depth)
     ;   O \== Insert,
         member(held(P, Pieces), HeldW),
         What = part(P),
-        pieces_depth_(Tol, Pieces, HT, OPieces, Depth)
+        pieces_depth_(Id, Tol, Pieces, HT, OPieces, Depth)
     ).
 
 % The deepest overlap of a moving piece in As with an obstacle piece in
 % Bs (at HT); fails when none overlaps by more than Tol.
-pieces_depth_(Tol, As, HT, Bs, Depth) :-
-    foldl(piece_depth_(Tol, HT, Bs), As, none, Depth),
+pieces_depth_(Id, Tol, As, HT, Bs, Depth) :-
+    foldl(piece_depth_(Id, Tol, HT, Bs), As, none, Depth),
     Depth \== none.
 
-piece_depth_(Tol, HT, Bs, A, D0, D) :-
-    foldl(pair_depth_(Tol, HT, A), Bs, D0, D).
+piece_depth_(Id, Tol, HT, Bs, A, D0, D) :-
+    foldl(pair_depth_(Id, Tol, HT, A), Bs, D0, D).
 
-pair_depth_(Tol, HT, A, op(Local, C), D0, D) :-
+pair_depth_(Id, Tol, HT, A, op(K, Local, C), D0, D) :-
     A = wpiece(_, _, CA, RA),
     Local = lpiece(_, _, _, _, _, RB),
     (   spheres_meet_(CA, RA, C, RB, Tol),
         axis_meets_(A, HT, Local, Tol),
-        piece_world_(HT, Local, B),
+        placed_(Id, K, HT, Local, B),
         sat_depth_(Tol, A, B, D1)
     ->  (   D0 == none
         ->  D = D1
         ;   D is max(D0, D1)
         )
     ;   D = D0
+    ).
+
+% placed_(+Id, +K, +HT, +Local, -B): the obstacle piece K of the scene
+% Id placed by HT, with its axes; the pieces placed for one scene are
+% kept (a global variable, per thread), since an obstacle stays where it
+% is for all the waypoints of a path that come near it.  The same
+% numbers as piece_world_/3 and piece_axes_/3 give at each check.
+placed_(Id, K, HT, Local, B) :-
+    (   nb_current(safety_placed, placed(Id0, Ps)),
+        Id0 == Id,
+        memberchk(K-B0, Ps)
+    ->  B = B0
+    ;   piece_world_(HT, Local, wpiece(Vs, Axes, C, R)),
+        piece_axes_(Axes, Ns, Es),
+        B = wpiece(Vs, axes(Ns, Es), C, R),
+        (   nb_current(safety_placed, placed(Id0, Ps0)),
+            Id0 == Id
+        ->  Ps = [K-B|Ps0]
+        ;   Ps = [K-B]
+        ),
+        nb_setval(safety_placed, placed(Id, Ps))
     ).
 
 % The obstacle's own axis, tested before it is placed: along the z axis
@@ -686,8 +1035,9 @@ safety_goal_free(World, Target, Moving, Verdict) :-
     ->  throw(error(tskmstr(unknown_frame(Target)), _))
     ;   Target = node(_, TargetPart),
         safety_held_parts(World, Carried),
+        world_arcs(World, Arcs),
         findall(By,
-                ( world_arc(World, arc(N1, _, t(Label, _), _, N2)),
+                ( member(arc(N1, _, t(Label, _), _, N2), Arcs),
                   memberchk(Label, [on, in, at]),
                   (   N1 == Target
                   ->  N2 = node(_, By)
