@@ -278,10 +278,19 @@ test(relative_goal_default_clearance,
                          tskpln(nil, nil, [gl(rel(below, clearance), nut,
                                               [])])), A).
 
-test(relative_goal_beside_not_a_primitive, [fail]) :-
+% beside: the direction is the executor's (towards the moving frame),
+% the distance the clearance added to the sizes, or as said.
+test(relative_goal_beside_default,
+     A == move_rel(f(gripper, []), f(nut, []), beside(clearance))) :-
     primitive_action(com(v(move, []), nil, f(gripper, []),
                          tskpln(nil, nil, [gl(rel(beside, clearance), nut,
-                                              [])])), _).
+                                              [])])), A).
+
+test(relative_goal_beside_distance,
+     A == move_rel(f(gripper, []), f(nut, []), beside(80))) :-
+    primitive_action(com(v(move, []), nil, f(gripper, []),
+                         tskpln(nil, nil, [gl(rel(beside, dist(80, mm)),
+                                              nut, [])])), A).
 
 :- end_tests(tasks_reference).
 

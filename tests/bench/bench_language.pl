@@ -77,14 +77,16 @@ main :-
     format("  plain/factored  ~1fx~n", [Ratio]),
     format("  scan+parse+templates median ~1f us (max ~1f)  target <= 50 us (issue 13)~n", [MT, XT]),
     format("  baseline: Earley/chart parsers 4000-5000 us; thesis < 500000 us~n"),
-    corpus_(MT),
+    forall(member(F, ['tests/dialogues/operator_corpus.txt',
+                      'tests/dialogues/operator_corpus2.txt']),
+           corpus_(F, MT)),
     growth_.
 
 % The operator corpus (issue 13): scan+parse+templates of the sentences
 % that give templates, the refusals, and the all-parses mode, each
 % beside the chapter 5 figure of this run.
-corpus_(MT) :-
-    read_file_to_string('tests/dialogues/operator_corpus.txt', Text, []),
+corpus_(File, MT) :-
+    read_file_to_string(File, Text, []),
     split_string(Text, "\n", "\r", Lines),
     findall(S, ( member(L, Lines),
                  L \== "",
@@ -100,9 +102,10 @@ corpus_(MT) :-
     length(Bad, NBad),
     maplist([S, T]>>time_us_(sentence_templates(S, _, O), T), Ok, Ts),
     median_(Ts, M), max_list(Ts, X),
-    format("operator corpus: ~d distinct sentences, ~d with templates, \c
+    file_base_name(File, Base),
+    format("~w: ~d distinct sentences, ~d with templates, \c
             ~d without (refused, or a pronoun with no context)~n",
-           [NOk+NBad, NOk, NBad]),
+           [Base, NOk+NBad, NOk, NBad]),
     format("  scan+parse+templates median ~1f us (max ~1f)  target <= 100 us; \c
             chapter 5 median ~1f us~n", [M, X, MT]),
     maplist([S, T]>>wall_us_(catch(sentence_templates(S, _, O), _, true), T),

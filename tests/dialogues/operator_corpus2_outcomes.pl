@@ -230,7 +230,7 @@ printed(92, '3c9b47f3541b7b613f758edad2b41c6185f34d43').
 outcome(93, as_meant, "done as meant").
 printed(93, '65929950eb4bf46fd01deca0212fdb5d22e4ce28').
 outcome(94, as_meant, "done as meant").
-printed(94, '268493f9278f35c28bfc509bd37c9855ddf68994').
+printed(94, '8fcfca1f95d4897f7a2242647018cb97ec94d295').
 outcome(95, as_meant, "done as meant").
 printed(95, b17f4f2947808bf4be8d17b3cb657cfa3ad918ab).
 outcome(96, as_meant, "done as meant").
@@ -244,11 +244,11 @@ printed(99, '47f0d0e34584f499c4f79638d8617252a53db860').
 outcome(100, refused_clearly, "the message names what is wrong").
 printed(100, '3b2dcaf3c3bc1d5f75d524743d3443db48d3ef62').
 outcome(101, as_meant, "done as meant").
-printed(101, '30619e0635f0b23a1ae4536ce6f65789ea37f231').
+printed(101, '8a09ef8570e9b404ce58e711796c6767b8c45ad5').
 outcome(102, as_meant, "done as meant").
-printed(102, '6c66c5bac6e8505ef6d14ce4d94fad52892ae9e1').
+printed(102, e95a0f49d675be1ab8504f92e2e7e273d895f6af).
 outcome(103, as_meant, "done as meant").
-printed(103, '46f10377b24e2f5eee1523eb6b43d4ec2a34c421').
+printed(103, df527f9ddea5f520ab9cdb74529d31e3e927cf9a).
 outcome(104, as_meant, "done as meant").
 printed(104, '2f64bec5d61de1fc47a3c3bb51f4820210255d1d').
 outcome(105, as_meant, "done as meant").

@@ -95,11 +95,11 @@ printed(20, e76e14fd4c886319f99e1bc52044916e870e0d19).
 outcome(21, as_meant, "done as meant").
 printed(21, c5664ccfbc8a6487b347223f40c3f4dc4fdb65eb).
 outcome(22, as_meant, "done as meant").
-printed(22, a22cb139f1799f2de49e7f0a206fc3192b9eff52).
+printed(22, fc0d32c773cd0ca164a11071e319179f07f15182).
 outcome(23, as_meant, "done as meant").
 printed(23, '0074182a07e51a5fba98b457efd56186562ef379').
 outcome(24, as_meant, "done as meant").
-printed(24, '8613b9f24ed0d99ea87d29e902ce823336404175').
+printed(24, e3d509ec99d095202b8912547e5cfec39655bb4a).
 outcome(25, as_meant, "done as meant").
 printed(25, '79f459644afe0db03632dbd01a828086f26898fd').
 outcome(26, as_meant, "done as meant").
@@ -171,7 +171,7 @@ printed(58, f5e3282d9b7f81730d38c25214a5e65b54f1fcba).
 outcome(59, as_meant, "done as meant").
 printed(59, b8891d51f01f5e48295e9d61e9a896458d808ced).
 outcome(60, as_meant, "done as meant").
-printed(60, '03a32d5bea3e5def32c347593ede9650a44ee755').
+printed(60, '60333012567554f82bdacabc808eeefbd74abe1b').
 outcome(61, as_meant, "done as meant").
 printed(61, '18c341a0333c832dc82a507d43e2dffa814331a2').
 outcome(62, as_meant, "done as meant").
@@ -187,7 +187,7 @@ printed(66, ff4b279e49d71f9ae77e8b5520587b1111376372).
 outcome(67, as_meant, "done as meant").
 printed(67, '72cb4be6df2fb3c78defff69f9fdf09d67f8fc7b').
 outcome(68, as_meant, "done as meant").
-printed(68, '1e597a58dc6e1d1eb11a07e007bbf51b139627a2').
+printed(68, a3c1c1713efb24d1a25cf6a961f7c5bd51be7747).
 outcome(69, refused_clearly, "the message names what is wrong").
 printed(69, '5c5e74c8ad05ed7871e9151ef7e77bfbffde7f0d').
 outcome(70, refused_clearly, "the message names what is wrong").
@@ -235,7 +235,7 @@ printed(90, f1c25538d846935f30e89d9b5d99a53f3492d53e).
 outcome(91, refused_clearly, "the message names what is wrong").
 printed(91, '0d4595d4ae9e818bdde95ca2ae59a6de81aca1c5').
 outcome(92, as_meant, "done as meant").
-printed(92, '93698a3641cac90be623fbf580792a0d4bf2d4df').
+printed(92, '9c8beca98ab9656d25bbe8aa46b5a5ef3427197b').
 outcome(93, as_meant, "refused (or asked) as meant").
 printed(93, '73b9a2ab841db4207323fb7121c3b514ba3adf10').
 outcome(94, as_meant, "done as meant").
@@ -325,7 +325,7 @@ printed(136, ed77746e78f07cafc0b5c3b6b1bd0cf33d389225).
 outcome(137, as_meant, "refused (or asked) as meant").
 printed(137, b141a9be635c4d4f3cf3ccbad78157806b14e0ad).
 outcome(138, as_meant, "done as meant").
-printed(138, eeb0ad22923a9402a233482d6ba9b496bf8969ce).
+printed(138, '5eac7c5df189ddfe2a7aca7006153fdeb2a100a8').
 outcome(139, as_meant, "done as meant").
 printed(139, fd114b8a194d5eddd2bedda36bcbd31fcc0c4469).
 outcome(140, as_meant, "refused (or asked) as meant").
@@ -471,7 +471,7 @@ printed(211, b50d0fb1d4546133f9afa80c7fb5dc3c7cfd5725).
 outcome(212, as_meant, "answered as meant").
 printed(212, '460e481fe679ae0acdd4dbe03a252bef49885dbb').
 outcome(213, as_meant, "done as meant").
-printed(213, c196b6f240b1baa5a5c4b9caee6da2cd6cec7cfd).
+printed(213, '852011c8cc3194647660feedc92c20fce5826ad0').
 outcome(214, as_meant, "done as meant").
 printed(214, ff1d99cc773abf08a7c061bb9dd071e09f7c799b).
 outcome(215, as_meant, "done as meant").
@@ -519,13 +519,13 @@ printed(239, '8c62aa09a4ed5f1e7256cd39de4914a80768edbe').
 outcome(240, refused_clearly, "the message names what is wrong").
 printed(240, '4e5b2357b3bbef50b506ef6a7383eb13e8a4b84c').
 outcome(242, as_meant, "done as meant").
-printed(242, eabf16ddf7d4570ccd46774ca7f3d3e131b17310).
+printed(242, c08f9f8e8d10aeaa4fc970ae39e1a439bd4a2193).
 outcome(243, as_meant, "the keyword does what it says in this state").
 printed(243, '95bc4355bbf7c2153e1e1083659d38ca6a2d3778').
 outcome(244, as_meant, "the keyword does what it says in this state").
-printed(244, b26d5ddd3c5faa0cf2f459a75ebf0fb0a3eb4075).
+printed(244, '70c3704a8d354bb1bf44a0b899b0a3a5e90353a8').
 outcome(245, as_meant, "done as meant").
-printed(245, eae47dfcb7a661cfdcc3e7fb7734ebd484ef9b6b).
+printed(245, '15d4041960b8d924df29f98ef18e3e9d2d50edd8').
 outcome(246, as_meant, "done as meant").
 printed(246, '0e949f9d6694b32fbd3f1008e01d653c9b75da2c').
 outcome(248, as_meant, "done as meant").
