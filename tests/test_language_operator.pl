@@ -264,7 +264,7 @@ test(placement_on_has_a_goal_reading,
 
 test(placement_verbs_are_data) :-
     findall(V, placement_verb(V), Vs),
-    assertion(Vs == [put, place, set, stack, lay, stand]).
+    assertion(Vs == [put, place, set, stack, lay, stand, drop]).
 
 test(no_goal_reading_with_a_goal_or_elsewhere) :-
     template_readings([com(v(place, []), nil, f(nut, [loc(on, plate, [])]),

@@ -272,4 +272,12 @@ test(a_parse_without_meaning_gives_way_to_the_next) :-
     same_seq_(["close the gripper.", "open the gripper 15 units."],
               ["close the gripper and open it 15 units."]).
 
+test(move_a_part_to_a_place_carries_it) :-
+    same_seq_(["put bolt2 into slot5 of the pallet."],
+              ["move bolt2 to slot5."]).
+
+test(relative_clause_of_place) :-
+    same_seq_(["pick up the bolt on slot2."],
+              ["pick up the bolt that is on slot2."]).
+
 :- end_tests(language_standard_tasks).

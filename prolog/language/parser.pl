@@ -364,6 +364,10 @@ special_(relpos(_), _).
 special_(adverb(left), _).
 special_(adverb(right), _).
 special_(adverb(back), adverb(_)).
+special_(pronoun(that), auxverb(_)).
+special_(wh(which), auxverb(_)).
+special_(pronoun(that), dual(_, _)).
+special_(wh(which), dual(_, _)).
 special_(goal(to), article(the)).
 special_(article(a), fixed(quarter)).
 special_(article(the), adjective(_)).
@@ -434,6 +438,17 @@ norm_step_(adjective(first), _, Ts, _, Start, P, Ts, P) :-
     verb_token_(Next),
     !.
 norm_step_(question, C, [], _, _, true, [t(period, C)], true) :-
+    !.
+% A relative clause of place: 'the bolt that is in slot 2', 'the bolts
+% which are on the pallet': the locative describes the noun (that is,
+% which are ... dropped).
+norm_step_(K, _, [t(BeK, _), Next|Ts], _, Start, P, [Next|Ts], P) :-
+    Start == false,
+    ( K == pronoun(that) ; K == wh(which) ),
+    ( BeK = auxverb(Be) ; BeK = dual(Be, _) ),
+    memberchk(Be, [is, are]),
+    Next = t(NK, _),
+    ( NK = locative(_) ; NK = relpos(_) ),
     !.
 % 'back up 25 mm', 'back off 2 inches' at the start of a clause: move
 % back (towards the robot).

@@ -142,6 +142,7 @@ placement_verb(set).
 placement_verb(stack).
 placement_verb(lay).
 placement_verb(stand).
+placement_verb(drop).
 
 %!  manner_adverb(?Adverb) is nondet.
 %
@@ -166,6 +167,8 @@ manner_adverb(firmly).
 %       com(v(place,[]),nil,f(nut,[]),tskpln(nil,nil,[gl(onto,plate,[])])
 %
 %   (one reading per combination when several templates have two).  A
+%   move of a part to a goal ('move bolt2 to slot5') has the second
+%   reading put (to as onto): carried there.  A
 %   move of the gripper `to` a frame has the second reading `onto` it:
 %   to is the gripper's frame on the frame (a grasp_point), onto its
 %   approach, pointing at the frame (the top of the nut, a hole).  The
@@ -183,6 +186,16 @@ template_reading_(com(v(V, A), IO, f(O, Adjs), nil),
     placement_verb(V),
     append(Adjs1, [loc(P, X, XA)], Adjs),
     placement_goal_(P, G).
+template_reading_(com(v(move, A), nil, f(X, XA), tskpln(S, P, [gl(G0, Y, YA)])),
+                  com(v(put, A), nil, f(X, XA), tskpln(S, P, [gl(G, Y, YA)]))) :-
+    % 'move bolt2 to slot5': a part moved to a place is carried there
+    % (picked up first when it is not held: the standard put)
+    atom(X),
+    \+ agent_word_(X),
+    ( S == nil ; S == [] ),
+    ( P == nil ; P == [] ),
+    atom(Y),
+    move_put_goal_(G0, G).
 template_reading_(com(v(move, A), nil, DO, tskpln(S, P, Goals0)),
                   com(v(move, A), nil, DO, tskpln(S, P, Goals))) :-
     (   DO == nil
@@ -197,6 +210,11 @@ template_reading_(com(v(move, A), nil, DO, tskpln(S, P, Goals0)),
 template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
     maplist(template_reading_, Ts, Ts1),
     Ts1 \== Ts.
+
+move_put_goal_(to, onto).
+move_put_goal_(onto, onto).
+move_put_goal_(into, into).
+move_put_goal_(rel(D, Dist), rel(D, Dist)).
 
 placement_goal_(on, onto).
 placement_goal_(in, into).
