@@ -69,10 +69,10 @@ outcome(12, refused_clearly, "the message names what is wrong").
 printed(12, d90e0431bb7e26237b958fec2320a4d6de1d8ad9).
 outcome(13, as_meant, "done as meant").
 printed(13, '2b0f1ee4197c9286bc1115eed67c238d2c0057f6').
-outcome(14, refused_clearly, "the message names what is wrong").
-printed(14, '285ee02c2b4dec667ecd26f04620a88f7b393eea').
-outcome(15, refused_clearly, "the message names what is wrong").
-printed(15, abbd66e99e52148a5f38961e4bf1c306e734c453).
+outcome(14, as_meant, "done as meant").
+printed(14, '41bc14c628d8dfc46e527afcfe25316f8201e0f5').
+outcome(15, as_meant, "done as meant").
+printed(15, '431a743fffe0fdfe306b8f1e1e83e03c8b41c3af').
 outcome(16, as_meant, "done as meant").
 printed(16, e65749ef385de78525641776f6d08bd25174017d).
 outcome(17, as_meant, "done as meant").
@@ -139,8 +139,8 @@ outcome(47, refused_clearly, "the message names what is wrong").
 printed(47, '7ba4bf093386d79bf416d20471bd535aadc79100').
 outcome(48, refused_clearly, "the message names what is wrong").
 printed(48, '71fc3dcbf216de66c699b37abd23f20c465ef8b5').
-outcome(49, refused_unhelpfully, "a syntax error that names no cause").
-printed(49, '1ec4e50907bd5d53d1d9a7db96e2f8041b11ecc7').
+outcome(49, as_meant, "done as meant").
+printed(49, bff2dccc18b5cad26f4595ffecb6b82b20bf2ee8).
 outcome(50, refused_clearly, "the message names what is wrong").
 printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
 outcome(51, refused_clearly, "the message names what is wrong").

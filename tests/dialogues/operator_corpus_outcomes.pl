@@ -228,10 +228,10 @@ outcome(87, as_meant, "done as meant").
 printed(87, c872659d97d13fa5af365f45226e9168effa3bda).
 outcome(88, as_meant, "done as meant").
 printed(88, '1aeb48f0dee8e34b709aaf2e1eb4f52167c37ebc').
-outcome(89, refused_clearly, "the message names what is wrong").
-printed(89, c795fc27833278ea18a1fd12c18f6c76a20a7285).
-outcome(90, refused_clearly, "the message names what is wrong").
-printed(90, f1c25538d846935f30e89d9b5d99a53f3492d53e).
+outcome(89, as_meant, "done as meant").
+printed(89, '087de9be481c29502c54e3634e598e5561bcee9c').
+outcome(90, as_meant, "done as meant").
+printed(90, fb7eddc74d18a144e97b5076fadda036bca1baf1).
 outcome(91, refused_clearly, "the message names what is wrong").
 printed(91, '0d4595d4ae9e818bdde95ca2ae59a6de81aca1c5').
 outcome(92, as_meant, "done as meant").
