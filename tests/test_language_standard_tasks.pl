@@ -280,4 +280,15 @@ test(relative_clause_of_place) :-
     same_seq_(["pick up the bolt on slot2."],
               ["pick up the bolt that is on slot2."]).
 
+test(verb_and_particle_written_as_one) :-
+    same_seq_(["pick up bolt1."], ["pickup bolt1."]).
+
+test(ordinal_in_figures) :-
+    same_seq_(["put bolt2 into hole1 of the plate."],
+              ["put bolt 2 into the 1st hole."]).
+
+test(ordinal_in_figures_beyond_fifth_is_an_unknown_word) :-
+    out_(["move the gripper to the 7th hole."], Out),
+    assertion(has(Out, "Unknown word 'th'")).
+
 :- end_tests(language_standard_tasks).

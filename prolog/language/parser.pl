@@ -165,6 +165,9 @@ join_at_(S, Dict, '-', Col, S1) :-
     !,
     sep_join_(S, Dict, Col, S1).
 join_at_(S, Dict, W, Col, S1) :-
+    split_at_(S, Dict, W, Col, S1),
+    !.
+join_at_(S, Dict, W, Col, S1) :-
     atom_length(W, L),
     (   Sep is Col-1
     ;   Sep is Col+L
@@ -174,6 +177,40 @@ join_at_(S, Dict, W, Col, S1) :-
     ( Sp == " " ; Sp == "-" ),
     sep_join_(S, Dict, Sep, S1),
     !.
+
+% Two words written as one: a verb and its particle (pickup, putdown:
+% pick up, put down), and an ordinal in figures (1st ... 5th: first ...
+% fifth).  The words after move by the characters added.
+split_at_(S, Dict, W, Col, S1) :-
+    (   atom_concat(V, P, W),
+        V \== '', P \== '',
+        get_dict(V, Dict, VCs), memberchk(verb, VCs),
+        get_dict(P, Dict, PCs), memberchk(adverb, PCs)
+    ->  format(string(New), "~w ~w", [V, P]),
+        atom_length(W, L),
+        Start = Col
+    ;   memberchk(W, [st, nd, rd, th]),
+        Col > 0,
+        D is Col - 1,
+        sub_string(S, D, 1, _, Digit),
+        ordinal_figure_(Digit, Word),
+        ( D =:= 0 -> true ; D0 is D - 1, sub_string(S, D0, 1, _, Sp),
+                            \+ sub_atom('0123456789', _, _, _, Sp) ),
+        atom_length(W, L0),
+        L is L0 + 1,
+        Start = D,
+        New = Word
+    ),
+    sub_string(S, 0, Start, _, Pre),
+    End is Start + L,
+    sub_string(S, End, _, 0, Post),
+    atomics_to_string([Pre, New, Post], S1).
+
+ordinal_figure_("1", first).
+ordinal_figure_("2", second).
+ordinal_figure_("3", third).
+ordinal_figure_("4", fourth).
+ordinal_figure_("5", fifth).
 
 sep_join_(S, Dict, Sep, S1) :-
     word_before_(S, Sep, A),
