@@ -49,8 +49,8 @@ outcome(2, as_meant, "done as meant").
 printed(2, '8d278fa8459d4c9b2689277c276901b307b1bec0').
 outcome(3, refused_clearly, "grab is read as grasp, a task to teach: the teach offer names it").
 printed(3, a5a9fd33fdc942c7ae5f3b70464a6dddd26dabcb).
-outcome(4, refused_clearly, "the message names what is wrong").
-printed(4, '425e88c6bbc6e0a7d281477ebcfa391589fb02af').
+outcome(4, as_meant, "done as meant").
+printed(4, '9ab579fb104356fd4fc2687fdf379babe1f8851e').
 outcome(5, as_meant, "done as meant").
 printed(5, a78d9f8d58565eacea1984373f572541101f8030).
 outcome(6, as_meant, "done as meant").
@@ -151,8 +151,8 @@ outcome(53, refused_clearly, "the message names what is wrong").
 printed(53, ea4335f159fcb98d8b3ba6e8cae777de8a250d53).
 outcome(54, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(54, '0f3c44c62286d7394d92ede038c0ceba4286f8cf').
-outcome(55, refused_clearly, "the message names what is wrong").
-printed(55, '5b5d6bcee16e72e72092d2ed2b7c216c58548608').
+outcome(55, as_meant, "done as meant").
+printed(55, '902fc7aeea3433736667a595cdbbd1ba88ad97ea').
 outcome(56, refused_clearly, "no antecedent in a session of its own: says so").
 printed(56, c8d86bab3ebcee034a23da58beb5ddc8bd1ca9e5).
 outcome(57, as_meant, "done as meant").
