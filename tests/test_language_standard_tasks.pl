@@ -291,4 +291,15 @@ test(ordinal_in_figures_beyond_fifth_is_an_unknown_word) :-
     out_(["move the gripper to the 7th hole."], Out),
     assertion(has(Out, "Unknown word 'th'")).
 
+test(which_slots_are_free) :-
+    out_(["which slots of the pallet are empty?", "pick up the nut.",
+          "put it in slot4.", "which slots are free?"], Out),
+    assertion(has(Out, "Free on the pallet: slot4 and slot5.")),
+    assertion(has(Out, "Free on the pallet: slot3 and slot5.")).
+
+test(which_with_another_adjective_is_said) :-
+    out_(["which slots are blue?"], Out),
+    assertion(has(Out, "I can say which are free (empty) or full, not \c
+                        which are blue.")).
+
 :- end_tests(language_standard_tasks).

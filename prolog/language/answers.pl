@@ -109,6 +109,8 @@ answer_(holding(_), W, _, [Line]) :-
     ).
 answer_(check(Checks), W, Facts, Lines) :-
     foldl(check_lines_(W, Facts), Checks, Lines, []).
+answer_(which(F, Adjs), W, _, Lines) :-
+    which_lines_(W, F, Adjs, Lines).
 answer_(how_many(F), W, _, Lines) :-
     how_many_lines_(W, F, Lines).
 answer_(abilities, _, Facts, Lines) :-
@@ -713,3 +715,55 @@ ordinal_word_(3, third) :- !.
 ordinal_word_(4, fourth) :- !.
 ordinal_word_(5, fifth) :- !.
 ordinal_word_(K, K).
+
+% which slots (of the pallet) are free / empty / full: the numbered
+% features of that stem (slot1 ...) of the part named, or of every part
+% that has them, and whether a part rests on or in each.
+which_lines_(W, f(N, A), Adjs, Lines) :-
+    (   Adjs = [adj1(Adj)],
+        which_state_(Adj, State)
+    ->  (   memberchk(loc(of, P0, _), A)
+        ->  Ps = [P0]
+        ;   findall(P, world_part_type(W, P, _), Ps)
+        ),
+        findall(P-Fs, ( member(P, Ps),
+                        catch(world_part_features(W, P, Fs0), _, fail),
+                        stem_features_(N, Fs0, Fs),
+                        Fs \== [] ),
+                PFs),
+        (   PFs == []
+        ->  format(string(L), "No part has a ~w.", [N]),
+            Lines = [L]
+        ;   maplist(which_part_line_(W, State, N), PFs, Lines)
+        )
+    ;   Adjs = [adj1(Adj)|_]
+    ->  format(string(L), "I can say which are free (empty) or full, not \c
+                           which are ~w.", [Adj]),
+        Lines = [L]
+    ;   Lines = ["I can say which are free (empty) or full."]
+    ).
+
+which_state_(free, free).
+which_state_(empty, free).
+which_state_(full, taken).
+
+stem_features_(Stem, Fs0, Fs) :-
+    findall(I-F, ( member(F, Fs0),
+                   atom_concat(Stem, D, F),
+                   atom_number(D, I),
+                   integer(I) ), Ps0),
+    keysort(Ps0, Ps),
+    pairs_values(Ps, Fs).
+
+which_part_line_(W, State, N, P-Fs, Line) :-
+    partition([F]>>( resting_on_(W, node(F, P), _) ), Fs, Taken, Free),
+    (   State == free
+    ->  Sel = Free, Word = free
+    ;   Sel = Taken, Word = 'taken'
+    ),
+    (   Sel == []
+    ->  format(string(Line), "No ~w of the ~w is ~w.", [N, P, Word])
+    ;   words_list_(Sel, SW),
+        capitalised(Word, CW),
+        format(string(Line), "~s on the ~w: ~s.", [CW, P, SW])
+    ).

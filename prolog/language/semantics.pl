@@ -1090,6 +1090,14 @@ question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
     ;   unanswerable_(W)
     ),
     C = [F].
+question_(q_wh_np_des(wh(W), NP, _, DP, _), C0, C, which(F, Adjs)) :-
+    (   memberchk(W, [which, what])
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    des_phrase_(DP, Adjs, _),
+    C = [F].
 question_(q_wh_loc(wh(W), _, Loc, _), C, C, what_at(P, f(O, A))) :-
     (   W == what
     ->  true

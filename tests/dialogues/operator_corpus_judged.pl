@@ -185,7 +185,7 @@ judged(179, as_meant, "question term").
 judged(180, as_meant, "question term").
 judged(181, as_meant, "question term").
 judged(182, as_meant, "question term").
-judged(183, refused_unhelpfully, "a which-question with an adjective: a bare syntax error").
+judged(183, as_meant, "question term").
 judged(184, as_meant, "question term").
 judged(185, as_meant, "question term").
 judged(186, as_meant, "question term").
@@ -476,7 +476,7 @@ seen(179, "how many bolts are there?", templates([question(how_many(f(bolt, [all
 seen(180, "how many parts are in the cell?", templates([question(how_many(f(part, [all, loc(in, cell, [])])))])).
 seen(181, "how many holes does the plate have?", templates([question(how_many(f(hole, [all, loc(of, plate, [])])))])).
 seen(182, "what is in slot3 of the pallet?", templates([question(what_at(in, f(slot3, [loc(of, pallet, [])])))])).
-seen(183, "which slots of the pallet are empty?", error("Syntax error at column 35: unexpected \"?\"; expected an adjective, an adverb, \",\", a coordinate space (xyzrpyg, position), \"and\", a noun, a pronoun, a number, \"then\" or a vector such as (1,2,3)", false)).
+seen(183, "which slots of the pallet are empty?", templates([question(which(f(slot, [all, loc(of, pallet, [])]), [adj1(empty)]))])).
 seen(184, "what is on the pallet?", templates([question(what_at(on, f(pallet, [])))])).
 seen(185, "what parts do you know?", templates([question(parts)])).
 seen(186, "what features does the plate have?", templates([question(features(f(plate, [])))])).
