@@ -189,8 +189,8 @@ outcome(72, as_meant, "answered as meant").
 printed(72, bd03c463e21f52f38428c3bbbf6584beb8939919).
 outcome(73, as_meant, "answered as meant").
 printed(73, '906479add744102045f901a73164780116c226f0').
-outcome(74, refused_unhelpfully, "a syntax error that names no cause").
-printed(74, '38caf2eb92ea8ff01891b555fbeffd05b8d3d83e').
+outcome(74, as_meant, "answered as meant").
+printed(74, '3338205e3a097409d413b75fcf90399a513f0346').
 outcome(75, as_meant, "answered as meant").
 printed(75, ba489459ac6826783f71aff437804f9f1ca98202).
 outcome(76, as_meant, "answered as meant").

@@ -414,8 +414,8 @@ outcome(181, as_meant, "answered as meant").
 printed(181, b3cd8949a075bde76f28208136c5f393fb693a35).
 outcome(182, as_meant, "answered as meant").
 printed(182, '411013f6a65b859db2664bfbf6a7e2272f5cc365').
-outcome(183, refused_unhelpfully, "a syntax error that names no cause").
-printed(183, da53acbb8db912a05ddb6315450b87c9da013258).
+outcome(183, as_meant, "answered as meant").
+printed(183, '2b5b4e05fc5b870a51aaddcf94d8c24de936144e').
 outcome(184, as_meant, "answered as meant").
 printed(184, '8ed3fcdb950cd5b648e7c3762d11cce8bb0757d3').
 outcome(185, as_meant, "answered as meant").
