@@ -379,7 +379,9 @@ test(executor_plan_then_run_events) :-
     once(primitive(Ctx, run, Step, S1, done(S3))),
     assertion(S3 == S2),
     port_events(P, Es),
-    Es = [equation(_), link_event(_, sent(moveto(_, _), Line))],
+    % a motion is bracketed by motion/1 (the REPL watches its input)
+    Es = [equation(_), motion(started(_, _)),
+          link_event(_, sent(moveto(_, _), Line)), motion(ended)],
     assertion(sub_string(Line, 0, _, _, "MOVETO ")).
 
 test(interpreter_condition_note_is_an_event) :-

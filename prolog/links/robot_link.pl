@@ -702,11 +702,25 @@ live_known_(R, state(Units, G)) :-
 live_joints_(R, Units, G, Source) :-
     get_time(Now),
     live_set_(R, joints, live(Units, G, Now, Source)),
+    R = robot_link(Spec, Robot, _, Box),
     (   live_get_(R, hook, Hook)
-    ->  R = robot_link(Spec, Robot, _, _),
-        units_joints_(Robot, Units, Joints),
+    ->  units_joints_(Robot, Units, Joints),
         catch(ignore(call(Hook, Joints, G, Source)), E,
               print_message(warning, tskmstr(robot_hook_failed(Spec, E))))
+    ;   true
+    ),
+    live_port_(Source, Robot, Units, G, Box).
+
+%   A sample of the motion in progress (an AT line, the STOPPED pose)
+%   goes to the port of the request that awaits it (tasks/port.pl:
+%   live_joints(Joints, Gripper, Source)); the planner follows it in
+%   the world model, the cell view draws it.
+live_port_(Source, Robot, Units, G, Box) :-
+    (   memberchk(Source, [stream, stopped]),
+        arg(4, Box, Port),
+        Port \== none
+    ->  units_joints_(Robot, Units, Joints),
+        port_emit(Port, live_joints(Joints, G, Source))
     ;   true
     ).
 

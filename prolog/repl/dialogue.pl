@@ -61,7 +61,7 @@ A dialogue is the term `dialogue(In, Out, Mode, Pending)`:
 %
 %   @error type_error(stream, S) when a stream option is not a stream.
 
-dialogue_open(Options, dialogue(In, Out, Mode, pending([]))) :-
+dialogue_open(Options, dialogue(In, Out, Mode, pending([], none, go, How))) :-
     must_be(list, Options),
     option(in(In), Options, user_input),
     option(out(Out), Options, user_output),
@@ -72,7 +72,8 @@ dialogue_open(Options, dialogue(In, Out, Mode, pending([]))) :-
     ;   stream_property(In, tty(true))
     ->  Mode = terminal
     ;   Mode = batch
-    ).
+    ),
+    watch_how_(In, Mode, How).
 
 %!  dialogue_port(+Dialogue, -Port) is det.
 %
@@ -115,10 +116,17 @@ dialogue_event(D, vision_event(Spec, Event)) :-
     dialogue_message(D, warning, tskmstr(vision_event(Spec, Event))).
 dialogue_event(_, step(_, _)).
 dialogue_event(D, poll(Answer)) :-
-    (   typed_stop_(D)
+    (   stop_flag_taken_(D)
+    ->  Answer = stop
+    ;   typed_stop_(D)
     ->  Answer = stop
     ;   Answer = go
     ).
+dialogue_event(D, motion(started(Stop, Where))) :-
+    watch_start_(D, Stop, Where).
+dialogue_event(D, motion(ended)) :-
+    watch_end_(D).
+dialogue_event(_, live_joints(_, _, _)).
 
 dialogue_event(D, found(Words, HT)) :-
     find_report(Words, HT, Lines),
@@ -126,6 +134,160 @@ dialogue_event(D, found(Words, HT)) :-
 dialogue_event(D, unverified(Words)) :-
     dialogue_note(D, "unverified: ~s (no such part in the cell; checked \c
                       against the object library only)", [Words]).
+
+                 /*******************************
+                 *   INPUT DURING A MOTION      *
+                 *******************************/
+
+%   The second input channel (issue 18): while a motion runs the
+%   session's thread waits for the controller, so a watcher thread
+%   reads the lines that come meanwhile, from the terminal or a pipe.
+%   `stop` (`stop the robot`, `stop it`) calls the motion's Stop
+%   closure at once (STOP on the wire ahead of anything queued);
+%   `where is the gripper?` is answered at once from the world model
+%   as the stream moves it; every other line is kept, in order, and
+%   runs after the motion as if typed at the prompt.  A --batch file,
+%   a string (tests) or the view's merged input are not watched: their
+%   lines are all there from the start, so a `stop` in them acts
+%   between two steps (typed_stop_/1).
+%
+%   How (the 4th argument of pending/4) is how the input is watched:
+%   tty(Path), a second stream on the terminal (the session's own
+%   stream is editline's), stream (the session's stream itself: a
+%   pipe) or none.  The pending/4 term also holds the lines read ahead
+%   (1), the watcher watch(Thread, Queue) or none (2), and go or stop
+%   (3): a stop typed during a motion that was over before the STOP
+%   arrived stops the command at the next step.
+
+watch_how_(In, Mode, How) :-
+    (   stream_property(In, file_no(Fd)),
+        format(atom(Proc), '/proc/self/fd/~d', [Fd]),
+        catch(read_link(Proc, _, Target), _, fail)
+    ->  (   Mode == terminal
+        ->  (   stream_property(In, tty(true))
+            ->  How = tty(Target)
+            ;   How = none
+            )
+        ;   \+ stream_property(In, file_name(_)),
+            \+ exists_file(Target)           % a pipe, a socket, a tty
+        ->  How = stream
+        ;   How = none
+        )
+    ;   How = none
+    ).
+
+watch_start_(D, Stop, Where) :-
+    D = dialogue(In, Out, Mode, Pending),
+    arg(4, Pending, How),
+    watch_end_(D),
+    nb_setarg(3, Pending, go),
+    (   How == none
+    ->  true
+    ;   How = tty(Path)
+    ->  catch(open(Path, read, S,         % bom(false): the BOM check
+                   [ encoding(utf8),           % would wait for a line
+                     bom(false),
+                     buffer(false)
+                   ]), _, fail),
+        message_queue_create(Q),
+        thread_create(watch_(S, close, Out, Mode, Stop, Where, Q), Id, []),
+        nb_setarg(2, Pending, watch(Id, Q))
+    ;   message_queue_create(Q),
+        thread_create(watch_(In, keep, Out, Mode, Stop, Where, Q), Id, []),
+        nb_setarg(2, Pending, watch(Id, Q))
+    ),
+    !.
+watch_start_(_, _, _).
+
+% The motion is over: the watcher stops, its lines join those read
+% ahead, and a stop it saw is kept for the next poll.
+watch_end_(dialogue(_, _, _, Pending)) :-
+    (   arg(2, Pending, watch(Id, Q))
+    ->  nb_setarg(2, Pending, none),
+        thread_send_message(Q, quit),
+        thread_join(Id, Status),
+        message_queue_destroy(Q),
+        (   Status = exited(read(Lines, Stopped))
+        ->  arg(1, Pending, P0),
+            append(P0, Lines, P),
+            nb_setarg(1, Pending, P),
+            (   Stopped == true
+            ->  nb_setarg(3, Pending, stop)
+            ;   true
+            )
+        ;   true
+        )
+    ;   true
+    ).
+
+stop_flag_taken_(dialogue(_, _, _, Pending)) :-
+    arg(3, Pending, stop),
+    nb_setarg(3, Pending, go).
+
+% The watcher's loop: a line when one is there, quit when told.
+watch_(S, Close, Out, Mode, Stop, Where, Q) :-
+    call_cleanup(watch_loop_(S, Out, Mode, Stop, Where, Q, [], false,
+                             Result),
+                 (   Close == close
+                 ->  close(S, [force(true)])
+                 ;   true
+                 )),
+    thread_exit(Result).
+
+watch_loop_(S, Out, Mode, Stop, Where, Q, Acc, Stopped, Result) :-
+    (   thread_get_message(Q, quit, [timeout(0)])
+    ->  reverse(Acc, Lines),
+        Result = read(Lines, Stopped)
+    ;   \+ catch(wait_for_input([S], [_], 0.05), _, fail)
+    ->  watch_loop_(S, Out, Mode, Stop, Where, Q, Acc, Stopped, Result)
+    ;   catch(read_line_(S, Line0), _, Line0 = end_of_file),
+        (   Line0 == end_of_file
+        ->  thread_get_message(Q, quit),      % nothing more comes
+            reverse(Acc, Lines),
+            Result = read(Lines, Stopped)
+        ;   watch_line_(Line0, Out, Mode, Stop, Where, Acc, Acc1, Stopped,
+                        Stopped1),
+            watch_loop_(S, Out, Mode, Stop, Where, Q, Acc1, Stopped1, Result)
+        )
+    ).
+
+watch_line_(refused(R, Shown), _, _, _, _, Acc, [refused(R, Shown)|Acc],
+            St, St) :-
+    !.
+watch_line_(Line0, Out, Mode, Stop, Where, Acc0, Acc, St0, St) :-
+    normalize_space(string(Line), Line0),
+    (   sub_string(Line, 0, 1, _, "%")
+    ->  Acc = Acc0, St = St0
+    ;   line_words_(Line, Ws),
+        memberchk(Ws, [[stop], [stop, the, robot], [stop, it]])
+    ->  call(Stop),
+        echo_(Mode, Out, Line),
+        format(Out, "    * stop: STOP sent to the controller~n", []),
+        flush_output(Out),
+        Acc = Acc0, St = true
+    ;   line_words_(Line, Ws),
+        memberchk(Ws, [[where, is, the, gripper], [where, is, gripper]]),
+        call(Where, HT)
+    ->  echo_(Mode, Out, Line),
+        find_report("the gripper", HT, Lines),
+        forall(member(L, Lines), format(Out, "~s~n", [L])),
+        format(Out, "    * (during the motion, from the controller's \c
+                    joint stream)~n", []),
+        flush_output(Out),
+        Acc = Acc0, St = St0
+    ;   Acc = [Line|Acc0], St = St0
+    ).
+
+% A terminal has echoed the line already; a pipe's line is shown.
+echo_(terminal, _, _) :-
+    !.
+echo_(_, Out, Line) :-
+    format(Out, "> ~s~n", [Line]).
+
+line_words_(Line, As) :-
+    split_string(Line, " ", " .!?", Ws0),
+    exclude(==(""), Ws0, Ws),
+    maplist([W, A]>>(string_lower(W, L), atom_string(A, L)), Ws, As).
 
 % Between the steps of a command: in batch mode, is the next line, if it
 % is already there, `stop` (typed ahead)?  It is then read (and echoed);
@@ -135,9 +297,7 @@ typed_stop_(dialogue(In, Out, batch, Pending)) :-
     input_ready_(In),
     read_ahead_line_(In, Line),
     (   string(Line),
-        split_string(Line, " ", " .!", Ws0),
-        exclude(==(""), Ws0, Ws),
-        maplist([W, A]>>(string_lower(W, L), atom_string(A, L)), Ws, As),
+        line_words_(Line, As),
         memberchk(As, [[stop], [stop, the, robot], [stop, it]])
     ->  format(Out, "> ~s~n", [Line]),
         dialogue_note(dialogue(In, Out, batch, Pending),
@@ -191,6 +351,8 @@ dialogue_output(dialogue(_, Out, _, _), Out).
 
 dialogue_read_command(D, Prompt, Line) :-
     must_be(text, Prompt),
+    D = dialogue(_, _, _, Pending),
+    nb_setarg(3, Pending, go),             % a stop is for its command
     read_input_line_(D, Prompt, command, Line).
 
 %!  dialogue_ask_yn(+Dialogue, +Question, -Answer) is det.

@@ -26,7 +26,8 @@
             executor_resolver/2,       % +Ctx, -Resolver
             reverse_steps/4,           % +Ctx, +Done, +SNow, -Steps
             executor_interrupt/0,
-            executor_last_stop/1       % -Stop
+            executor_last_stop/1,      % -Stop
+            executor_live_pose/1       % -Pose
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -428,8 +429,7 @@ device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    motion_call_(R, robot_moveto(R, Joints, G, [port(Port), checked(true)]),
-                 E),
+    motion_call_(R, Port, W0, moveto_(R, Joints, G), E),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
@@ -441,21 +441,107 @@ device_(path(JointsList, G), Port, R, cell_state(W0, Fr, G0), S1,
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
     last(JointsList, Joints),
-    motion_call_(R, robot_send_path(R, JointsList, G, [port(Port)]), E),
+    motion_call_(R, Port, W0, path_(R, JointsList, G), E),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
                            G0, G, Result)
     ).
 
-% motion_call_(+R, +Goal, -E): run the motion Goal, E unbound or what it
-% raised.  While it runs the link is the thread's `executor_motion`, so
-% that executor_interrupt/0 (Ctrl-C) sends STOP to it at once.
-motion_call_(R, Goal, E) :-
+moveto_(R, Joints, G, Port) :-
+    robot_moveto(R, Joints, G, [port(Port), checked(true)]).
+path_(R, JointsList, G, Port) :-
+    robot_send_path(R, JointsList, G, [port(Port)]).
+
+% motion_call_(+R, +Port, +W0, +Goal, -E): run the motion call(Goal,
+% LivePort), E unbound or what it raised.  While it runs the link is
+% the thread's `executor_motion`, so that executor_interrupt/0 (Ctrl-C)
+% sends STOP to it at once; the port is told the motion started (with
+% the closures that stop it and say where the gripper is) and ended
+% (port.pl: motion(Phase)); and the link's port is LivePort, which
+% follows each sample of the stream in the world model (live_port_/3)
+% before passing it on.
+motion_call_(R, Port, W0, Goal, E) :-
+    world_robot(W0, Robot),
+    Box = live(W0, Robot, 0),
+    live_begin_(W0),
     setup_call_cleanup(
-        b_setval(executor_motion, R),
-        catch(Goal, E, true),
-        b_setval(executor_motion, none)).
+        ( b_setval(executor_motion, R),
+          port_emit(Port, motion(started(executor:stop_now_(R),
+                                         executor:live_gripper_)))
+        ),
+        catch(call(Goal, executor:live_port_(Port, Box)), E, true),
+        ( b_setval(executor_motion, none),
+          port_emit(Port, motion(ended))
+        )).
+
+%   The port of the link during a motion: each sample of the stream
+%   (live_joints/3) sets the motion's world model to the sampled joints
+%   (what the gripper holds goes with it) and publishes the gripper's
+%   pose (executor_live_pose/1) before the event goes on to Port.
+live_port_(Port, Box, Event) :-
+    (   Event = live_joints(Joints, G, Source)
+    ->  catch(live_sample_(Box, Joints, G, Source), E,
+              port_emit(Port, message(warning, E)))
+    ;   true
+    ),
+    port_emit(Port, Event).
+
+live_sample_(Box, Joints, G, Source) :-
+    arg(1, Box, W0),
+    arg(2, Box, Robot),
+    world_at_joints_(W0, Robot, Joints, W),
+    world_location(W, node(gripper, gripper), HT),
+    arg(3, Box, N0),
+    N is N0 + 1,
+    nb_setarg(3, Box, N),
+    get_time(Now),
+    with_mutex(executor_live,
+               ( retractall(live_pose_(_)),
+                 assertz(live_pose_(live(Joints, G, HT, Now, Source, N))) )).
+
+:- dynamic live_pose_/1, last_stop_/1.
+
+%   The motion starts where the world model has the arm (N = 0).
+live_begin_(W0) :-
+    world_joints(W0, Joints),
+    world_location(W0, node(gripper, gripper), HT),
+    get_time(Now),
+    with_mutex(executor_live,
+               ( retractall(live_pose_(_)),
+                 assertz(live_pose_(live(Joints, none, HT, Now, start,
+                                         0))) )).
+
+%!  executor_live_pose(-Pose) is semidet.
+%
+%   The world model's gripper as the stream of the motion running (or
+%   of the last one) moved it, from any thread: Pose is
+%   live(Joints, Gripper, GripperHT, Time, Source, N), Joints in
+%   degrees, Gripper the opening (units), GripperHT the gripper frame in
+%   the world model (mm), Time when it was set (get_time/1), Source
+%   `stream` or `stopped`, N the number of samples of this motion so
+%   far; before the first sample of a motion, where it started (Gripper
+%   `none`, Source `start`, N 0).  Fails before the first motion.
+
+executor_live_pose(Pose) :-
+    with_mutex(executor_live, live_pose_(Pose0)),
+    Pose = Pose0.
+
+live_gripper_(HT) :-
+    executor_live_pose(live(_, _, HT, _, _, _)).
+
+%   The Stop closure of motion(started(Stop, _)): STOP at once, from
+%   any thread (a typed `stop`, the cell view), the time it took kept.
+stop_now_(R) :-
+    get_time(T0),
+    catch(robot_stop(R), _, true),
+    get_time(T1),
+    last_stop_set_(stop(T0, T1)).
+
+last_stop_set_(Stop) :-
+    with_mutex(executor_live,
+               ( retractall(last_stop_(_)),
+                 assertz(last_stop_(Stop)) )).
 
 %!  executor_interrupt is det.
 %
@@ -472,22 +558,20 @@ motion_call_(R, Goal, E) :-
 executor_interrupt :-
     (   nb_current(executor_motion, R),
         R = robot_link(_, _, _, _)
-    ->  get_time(T0),
-        catch(robot_stop(R), _, true),
-        get_time(T1),
-        nb_setval(executor_last_stop, stop(T0, T1))
+    ->  stop_now_(R)
     ;   true
     ),
     throw(interrupted).
 
 %!  executor_last_stop(-Stop) is semidet.
 %
-%   stop(Asked, Sent): when executor_interrupt/0 last asked for a STOP
-%   and when its line had been written (get_time/1).
+%   stop(Asked, Sent): when a STOP was last asked for (Ctrl-C,
+%   executor_interrupt/0, or the Stop closure of a motion event: a
+%   typed `stop`) and when its line had been written (get_time/1).
 
 executor_last_stop(Stop) :-
-    nb_current(executor_last_stop, Stop),
-    Stop = stop(_, _).
+    with_mutex(executor_live, last_stop_(Stop0)),
+    Stop = Stop0.
 device_(gripper(Verb, Units), Port, R, _, S1, Result) :-
     (   Verb == open
     ->  Request = open(Units)

@@ -47,7 +47,24 @@ dropped; a question is answered `no`).  Events:
     file), else leaves it or binds `go`;
   - step(N, Words): step N of a plan (its words) was executed;
   - unverified(Words): a teach-time step checked against the object
-    library only (no part of that kind is in the cell).
+    library only (no part of that kind is in the cell);
+  - live_joints(Joints, Gripper, Source): a sample of the arm during a
+    motion (issue 18): Joints the six joint angles in degrees, Gripper
+    the gripper opening (units), Source `stream` (an AT line of the
+    controller's status stream) or `stopped` (the pose a STOP left the
+    arm in).  Sent by the robot link to the port of the motion request
+    in progress, in the thread that reads the link, as each sample
+    comes; the executor has set its world model to it before passing
+    it on (prolog/tasks/executor.pl), so a port that sees it can ask
+    executor_live_pose/1 for the gripper's pose;
+  - motion(Phase): a motion request is about to be sent (Phase
+    `started(Stop, Where)`) or has ended, whatever its outcome
+    (`ended`).  Stop is a closure that sends STOP to the controller at
+    once, callable from any thread (`call(Stop)`); Where is a closure
+    `call(Where, HT)` giving the gripper's pose in the world model as
+    the stream last moved it (semidet).  The REPL watches its input
+    while a motion runs (repl/dialogue.pl): a `stop` typed then calls
+    Stop.
 */
 
 %!  port_event(?Event) is nondet.
@@ -67,6 +84,8 @@ port_event(found(_, _)).
 port_event(poll(_)).
 port_event(vision_event(_, _)).
 port_event(unverified(_)).
+port_event(live_joints(_, _, _)).
+port_event(motion(_)).
 
 %!  port_emit(+Port, +Event) is det.
 
