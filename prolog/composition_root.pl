@@ -101,9 +101,11 @@ cell_open(D, Options, Services, State, Handles) :-
     ),
     findall(Verb, primitive_verb(Verb), Verbs),
     cell_table(Cell, _, Area),
+    motion_defaults_(Cell, XOpts),
     view_taps_(Options, State,
-               composition_root:primitive_(Devices),
-               composition_root:primitive_(Dry), Prims, DryPrims, Observe),
+               composition_root:primitive_(exec(Devices, XOpts)),
+               composition_root:primitive_(exec(Dry, XOpts)), Prims,
+               DryPrims, Observe),
     services(Services,
              [ parse(Parser),
                primitives(Prims),
@@ -279,22 +281,28 @@ cell_close(Handles) :-
     catch(robot_link_close(R), _, true),
     stop_sim_(Sim, Frames).
 
+% The cell file's motion defaults (motion_default/3, doc/world.md) as
+% the executor's option motion_defaults(List): the planner applies them
+% to every motion the sentence does not make straight.
+motion_defaults_(Cell, [motion_defaults(Ds)]) :-
+    findall(default(V, P, X), cell_motion_default(Cell, V, P, X), Ds).
+
 % Services: the interpreter's primitives closure, the executor's
 % primitive/4,5,6 in a context made with the session's event port.
-primitive_(Devices, Port, Op, A1, A2) :-
-    executor_context(Port, Devices, [], Ctx),
+primitive_(exec(Devices, XOpts), Port, Op, A1, A2) :-
+    executor_context(Port, Devices, XOpts, Ctx),
     primitive(Ctx, Op, A1, A2).
-primitive_(devices(R, _, _), Port, speed, Manner, Step, S0) :-
+primitive_(exec(devices(R, _, _), _), Port, speed, Manner, Step, S0) :-
     !,
     speed_(R, Port, Manner, Step, S0).
-primitive_(Devices, Port, Op, A1, A2, A3) :-
-    executor_context(Port, Devices, [], Ctx),
+primitive_(exec(Devices, XOpts), Port, Op, A1, A2, A3) :-
+    executor_context(Port, Devices, XOpts, Ctx),
     primitive(Ctx, Op, A1, A2, A3).
-primitive_(Devices, Port, question, Q, S0, S, Facts) :-
+primitive_(exec(Devices, _), Port, question, Q, S0, S, Facts) :-
     !,
     question_facts_(Devices, Port, Q, S0, S, Facts).
-primitive_(Devices, Port, Op, A1, A2, A3, A4) :-
-    executor_context(Port, Devices, [], Ctx),
+primitive_(exec(Devices, XOpts), Port, Op, A1, A2, A3, A4) :-
+    executor_context(Port, Devices, XOpts, Ctx),
     primitive(Ctx, Op, A1, A2, A3, A4).
 
 % The speed of a command with a manner (session.pl, doc/repl.md
@@ -337,13 +345,28 @@ speed_(R, Port, speed(How, Word), step(_, Device, _), S0) :-
     ).
 
 step_percent_(percent(P), Device, _, P) :-
-    ( Device = moveto(_, _) ; Device = gripper(_, _) ),
+    (   Device = moveto(_, _)
+    ;   Device = gripper(_, _)
+    ;   Device = path(_, _)
+    ;   Device = phases(_, _)
+    ),
     !.
-step_percent_(mm_s(V), moveto(Joints, _), S0, P) :-
+step_percent_(mm_s(V), Device, S0, P) :-
+    device_joints_(Device, JointsList),
     cell_state(S0, W0, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    path_speed_percent(Robot, Joints0, [Joints], V, P).
+    path_speed_percent(Robot, Joints0, JointsList, V, P).
+
+% The joint vectors a motion's device passes through, in order.
+device_joints_(moveto(Joints, _), [Joints]).
+device_joints_(path(Js, _), Js).
+device_joints_(phases(Phases, _), Js) :-
+    maplist(phase_joints_, Phases, Jss),
+    append(Jss, Js).
+
+phase_joints_(joint(J), [J]).
+phase_joints_(line(Js), Js).
 
 % A question (session.pl): the parts it names that the world model does
 % not know are looked for by the vision station first, as find does;

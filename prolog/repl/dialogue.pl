@@ -331,8 +331,8 @@ request_label_(close(N), Label) :-
 
 % A MOVEL is shown by its first line (`MOVEL n`), the waypoints not.
 first_line_(Line, Line1) :-
-    (   sub_string(Line, B, _, _, "\n")
-    ->  sub_string(Line, 0, B, _, Line1)
+    (   split_string(Line, "\n", "\r", [Line1|_])
+    ->  true
     ;   Line1 = Line
     ).
 

@@ -448,6 +448,34 @@ device_(path(JointsList, G), Port, R, cell_state(W0, Fr, G0), S1,
                            G0, G, Result)
     ).
 
+device_(phases(Phases, G), Port, R, cell_state(W0, Fr, G0), S1,
+        Result) :-
+    S1 = cell_state(W1, _, _),
+    world_robot(W0, Robot),
+    world_joints(W0, Joints0),
+    last(Phases, Last),
+    phase_end_(Last, Joints),
+    motion_call_(R, Port, W0, phases_(R, Phases, G), E),
+    (   var(E)
+    ->  Result = done(S1)
+    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
+                           G0, G, Result)
+    ).
+
+phase_end_(joint(J), J).
+phase_end_(line(Js), J) :-
+    last(Js, J).
+
+% The phases of a motion in turn: a straight line as a path (MOVEL, or
+% MOVETOs), a joint-interpolated travel as one MOVETO.
+phases_(R, Phases, G, Port) :-
+    forall(member(Ph, Phases), phase_(Ph, R, G, Port)).
+
+phase_(joint(J), R, G, Port) :-
+    moveto_(R, J, G, Port).
+phase_(line(Js), R, G, Port) :-
+    path_(R, Js, G, Port).
+
 moveto_(R, Joints, G, Port) :-
     robot_moveto(R, Joints, G, [port(Port), checked(true)]).
 path_(R, JointsList, G, Port) :-
@@ -668,8 +696,8 @@ verdict_(refused(Reason)) :-
 
 % One motion: equation and joints solved, checked (limits, gripper,
 % geometry); the step carries the equation to report when it runs.
-motion_(What, Primitive, Grip0, Grasp, Path, pctx(_, devices(R, _, _), _),
-        cell_state(W0, Fr, G0), S,
+motion_(What, Primitive, Grip0, Grasp, Path,
+        pctx(_, devices(R, _, _), XOpts), cell_state(W0, Fr, G0), S,
         step([equation(Eq)], Device, S)) :-
     must_have_robot_(R),
     world_robot(W0, Robot),
@@ -685,7 +713,8 @@ motion_(What, Primitive, Grip0, Grasp, Path, pctx(_, devices(R, _, _), _),
         gripper_range_(Robot, G)
     ),
     safe_pose_(W1, Grasp, What),
-    path_(Path, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
+    default_path_(Path, XOpts, W0, What, Grasp, Path1),
+    path_(Path1, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
     task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
 
@@ -712,6 +741,8 @@ path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
           )),
     (   Device0 = path(Js)
     ->  Device = path(Js, G)
+    ;   Device0 = phases(Phases)
+    ->  Device = phases(Phases, G)
     ;   Device = moveto(Joints, G)
     ).
 
@@ -721,6 +752,142 @@ path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     robot_fk_tool(Robot, Joints, G1),
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
     maplist([waypoint(_, J, _), J]>>true, Waypoints, Js).
+path_plan_(phases(Depart, Approach), Robot, Joints0, Joints, Options,
+           Device) :-
+    robot_fk_tool(Robot, Joints0, G0),
+    robot_fk_tool(Robot, Joints, G1),
+    ht_distance(G0, G1, D),
+    (   D =< Depart + Approach + 0.5    % no travel of half a mm
+    ->  path_plan_(line, Robot, Joints0, Joints, Options, Device)
+    ;   (   Depart > 0
+        ->  backed_off_(G0, Depart, GPost),
+            cartesian_path(Robot, Joints0, GPost, Options, Ws1),
+            maplist([waypoint(_, J, _), J]>>true, Ws1, Js1),
+            last(Js1, JPost),
+            Out = [line(Js1)]
+        ;   JPost = Joints0,
+            Out = []
+        ),
+        (   Approach > 0
+        ->  backed_off_(G1, Approach, GPre),
+            robot_tool_t6(Robot, GPre, T6Pre),
+            catch(robot_ik_nearest(Robot, T6Pre, Joints, JPre),
+                  error(tskmstr(_), _),
+                  throw(error(tskmstr(path_refused(sweep, at(0, 1.0),
+                                                   out_of_reach)), _))),
+            joint_sweep(Robot, JPost, JPre, Options, _),
+            cartesian_path(Robot, JPre, G1, Options, Ws2),
+            maplist([waypoint(_, J, _), J]>>true, Ws2, Js2),
+            append(Out, [joint(JPre), line(Js2)], Phases)
+        ;   joint_sweep(Robot, JPost, Joints, Options, _),
+            append(Out, [joint(Joints)], Phases)
+        ),
+        Device = phases(Phases)
+    ).
+
+% G backed off Mm along its own approach axis (the gripper's z, into
+% the part): the pose Mm before an approach ends, or after a depart
+% starts; its orientation kept.
+backed_off_(ht(N, O, v(Ax, Ay, Az), v(X, Y, Z)), Mm,
+            ht(N, O, v(Ax, Ay, Az), v(X1, Y1, Z1))) :-
+    X1 is X - Mm * Ax,
+    Y1 is Y - Mm * Ay,
+    Z1 is Z - Mm * Az.
+
+% default_path_(+Path0, +Options, +W0, +What, +Target, -Path): the cell
+% file's motion defaults (doc/world.md, motion_default/3; the executor's
+% option motion_defaults(List) of cell_motion_default/4's answers
+% default(Verb, Phase, Path)) for a motion the sentence did not make
+% straight: phases(Depart, Approach), the millimetres at its start and
+% at its end that go in a straight line (0: none), or `line` for
+% straight(all), or the sweep unchanged.
+default_path_(line, _, _, _, _, line) :-
+    !.
+default_path_(sweep, Options, W0, What, Target, Path) :-
+    option(motion_defaults(Defaults), Options),
+    Defaults \== [],
+    !,
+    (   depart_verb_(W0, What, DVerb),
+        memberchk(default(DVerb, depart, DPath), Defaults)
+    ->  true
+    ;   DPath = joint
+    ),
+    (   approach_verb_(W0, What, Target, AVerb),
+        memberchk(default(AVerb, approach, APath), Defaults)
+    ->  true
+    ;   APath = joint
+    ),
+    (   memberchk(default(move, travel, straight(_)), Defaults)
+    ->  Path = line
+    ;   ( DPath = straight(all) ; APath = straight(all) )
+    ->  Path = line
+    ;   phase_mm_(DPath, Dm),
+        phase_mm_(APath, Am),
+        (   Dm =:= 0, Am =:= 0
+        ->  Path = sweep
+        ;   Path = phases(Dm, Am)
+        )
+    ).
+default_path_(Path, _, _, _, _, Path).
+
+phase_mm_(joint, 0).
+phase_mm_(straight(Mm), Mm) :-
+    number(Mm).
+
+% The frame a motion moves away from its start: a turn, which keeps
+% the frame where it is, departs from nothing.
+what_frame_(what(move_to(F, _, _)), F).
+what_frame_(what(move_pose(F, _)), F).
+what_frame_(what(move_by(F)), F).
+
+% approach_verb_(+W0, +What, +Target, -Verb): the motion ends at a
+% grasp (the gripper to a frame of a part it does not hold) or at the
+% place a held part is released (the part moved to, onto or into a
+% frame).
+approach_verb_(W0, What, Target, Verb) :-
+    What = what(move_to(F, _, _)),
+    frame_part(F, P),
+    (   P == gripper
+    ->  target_options_(W0, Target, Opts),
+        memberchk(grasp(_), Opts),
+        Verb = grasp
+    ;   held_part_(W0, P)
+    ->  Verb = release
+    ).
+
+% depart_verb_(+W0, +What, -Verb): the motion starts where the gripper
+% grasped a part (it holds it, and the part still stands where it was:
+% an arc to something the gripper does not carry) or where it let one
+% go (nothing held, the gripper still at a frame of a part).  The first
+% motion cuts those arcs (world_isolate_tool/2), so only it departs.
+depart_verb_(W0, What, Verb) :-
+    what_frame_(What, F),
+    frame_part(F, P),
+    (   held_part_(W0, Held)
+    ->  ( P == gripper ; P == Held ),
+        catch(world_tool_assembly(W0, Assembly), error(tskmstr(_), _),
+              fail),
+        world_arc(W0, arc(N1, _, t(L, _), _, N2)),
+        memberchk(L, [at, on, in]),
+        (   N1 = node(_, Held), N2 = node(_, Q), Other = N2
+        ;   N2 = node(_, Held), N1 = node(_, Q), Other = N1
+        ),
+        Q \== Held,
+        Q \== gripper,
+        \+ world_tool_path(Assembly, Other, _),
+        !,
+        Verb = grasp
+    ;   P == gripper,
+        world_arc(W0, arc(N1, unfixed, t(L, _), unfixed, N2)),
+        memberchk(L, [at, on, in]),
+        (   N1 = node(_, gripper), N2 = node(_, Q)
+        ;   N2 = node(_, gripper), N1 = node(_, Q)
+        ),
+        Q \== gripper,
+        world_part_type(W0, Q, _),
+        !,
+        Verb = release
+    ).
 
 path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze))]) :-
     current_predicate(safety:safety_scene/3),
@@ -741,6 +908,7 @@ path_options_(_, _, _, []).
 %   are checked strictly; a straight line is checked strictly.
 graze_(sweep, 3.0).
 graze_(line, 0.0).
+graze_(phases(_, _), 3.0).
 
 %   The check closure of kinematics_path: ok, or refused(Reason) of
 %   safety.pl.  Where the motion starts in an overlap (a held bolt
@@ -880,6 +1048,7 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     world_robot(W, Robot),
     (   (   Device = moveto(_, _)
         ;   Device = path(_, _)
+        ;   Device = phases(_, _)
         )
     ->  world_joints(W, J),
         robot_check_joints(Robot, J),
