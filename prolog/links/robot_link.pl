@@ -22,6 +22,7 @@
             robot_reply_deadline/3,   % +R, +Request, -Seconds
             robot_events/2,           % +R, -Events
             robot_stop/1,             % +R
+            robot_stop/2,             % +R, -Sent
             robot_stop_settle/3,      % +R, -Joints, -Gripper
             robot_live_state/2,       % +R, -State
             robot_link_pose_known/1,  % +R
@@ -828,6 +829,14 @@ alarm_check_(R, Request, Reply) :-
 %   recorded: the motion runs to its end, as it always did.
 %   @error tskmstr(robot_link_down(Spec)) when the line is gone
 robot_stop(R) :-
+    robot_stop(R, _).
+
+%!  robot_stop(+R, -Sent) is det.
+%
+%   As robot_stop/1; Sent is `sent` when the line was written, `no_stop`
+%   when the controller is known to have no STOP (nothing was sent).
+%   @error tskmstr(robot_link_down(Spec)) when the line is gone
+robot_stop(R, Sent) :-
     must_be_robot_link_(R),
     R = robot_link(Spec, _, _, Box),
     arg(1, Box, Link0),
@@ -835,8 +844,9 @@ robot_stop(R) :-
             \+ memberchk(stop, Fs)
         ;   live_get_(Spec, features_stop, no)
         )
-    ->  true
-    ;   (   live_get_(Spec, link, Link)
+    ->  Sent = no_stop
+    ;   Sent = sent,
+        (   live_get_(Spec, link, Link)
         ->  true
         ;   Link = Link0
         ),

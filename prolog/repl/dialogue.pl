@@ -260,9 +260,10 @@ watch_line_(Line0, Out, Mode, Stop, Where, Acc0, Acc, St0, St) :-
     ->  Acc = Acc0, St = St0
     ;   line_words_(Line, Ws),
         memberchk(Ws, [[stop], [stop, the, robot], [stop, it]])
-    ->  call(Stop),
+    ->  call(Stop, Sent),
         echo_(Mode, Out, Line),
-        format(Out, "    * stop: STOP sent to the controller~n", []),
+        stop_words_(Sent, Words),
+        format(Out, "    * stop: ~w~n", [Words]),
         flush_output(Out),
         Acc = Acc0, St = true
     ;   line_words_(Line, Ws),
@@ -277,6 +278,14 @@ watch_line_(Line0, Out, Mode, Stop, Where, Acc0, Acc, St0, St) :-
         Acc = Acc0, St = St0
     ;   Acc = [Line|Acc0], St = St0
     ).
+
+stop_words_(sent, 'STOP sent to the controller') :-
+    !.
+stop_words_(no_stop, 'the controller has no STOP: the motion runs to its \c
+                      end, and the command stops there') :-
+    !.
+stop_words_(_, 'STOP could not be sent (the link is down): the command \c
+                stops after this motion').
 
 % A terminal has echoed the line already; a pipe's line is shown.
 echo_(terminal, _, _) :-

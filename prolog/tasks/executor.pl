@@ -559,12 +559,20 @@ live_gripper_(HT) :-
     executor_live_pose(live(_, _, HT, _, _, _)).
 
 %   The Stop closure of motion(started(Stop, _)): STOP at once, from
-%   any thread (a typed `stop`, the cell view), the time it took kept.
+%   any thread (a typed `stop`, the cell view), the time it took kept;
+%   Sent is sent, no_stop (a controller without STOP: nothing sent, the
+%   motion runs to its end) or failed(E).
 stop_now_(R) :-
+    stop_now_(R, _).
+
+stop_now_(R, Sent) :-
     get_time(T0),
-    catch(robot_stop(R), _, true),
+    catch(robot_stop(R, Sent), E, Sent = failed(E)),
     get_time(T1),
-    last_stop_set_(stop(T0, T1)).
+    (   Sent == sent
+    ->  last_stop_set_(stop(T0, T1))
+    ;   true
+    ).
 
 last_stop_set_(Stop) :-
     with_mutex(executor_live,

@@ -60,7 +60,9 @@ dropped; a question is answered `no`).  Events:
   - motion(Phase): a motion request is about to be sent (Phase
     `started(Stop, Where)`) or has ended, whatever its outcome
     (`ended`).  Stop is a closure that sends STOP to the controller at
-    once, callable from any thread (`call(Stop)`); Where is a closure
+    once, callable from any thread: `call(Stop, Sent)`, Sent `sent`, or
+    `no_stop` for a controller without STOP (nothing is sent; the
+    motion runs to its end), or failed(E); Where is a closure
     `call(Where, HT)` giving the gripper's pose in the world model as
     the stream last moved it (semidet).  The REPL watches its input
     while a motion runs (repl/dialogue.pl): a `stop` typed then calls
