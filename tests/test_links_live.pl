@@ -15,6 +15,7 @@
 :- use_module('../prolog/links/excalibur_protocol').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/world/cell').
+:- use_module('../prolog/tasks/port').
 
 excalibur(R) :-
     robot_load(tskmstr(robots/excalibur), R).
@@ -108,6 +109,23 @@ test(pose_unknown_while_moving_known_after,
     thread_join(T, exited(During)),
     ( robot_link_pose_known(R) -> After = true ; After = false ).
 
+%   Each AT line goes to the port of the request awaiting it, as
+%   live_joints/3 (tasks/port.pl), in degrees; a request without a
+%   port: none.
+test(stream_samples_are_live_joints_events_on_the_port,
+     [ setup(start([], [status(100)], Sim, R)), cleanup(stop(Sim, R)),
+       true(N >= 10) ]) :-
+    port_collector([], P),
+    two_second_move(J),
+    robot_moveto(R, J, 0, [port(P)]),
+    port_events(P, Es),
+    include([E]>>(E = live_joints(_, _, stream)), Es, Lives),
+    length(Lives, N),
+    last(Lives, live_joints([Q1|_], G, stream)),
+    assertion(G == 0),
+    assertion(Q1 > 50),
+    assertion(Q1 =< 60).
+
 :- end_tests(live_stream).
 
 :- begin_tests(live_stop).
@@ -166,6 +184,13 @@ test(stop_from_a_signal_handler_then_settle,
     robot_events(R, Es),
     ( Es == [] -> Next = ok ; Next = Es ).
 
+test(stop_says_it_was_sent,
+     [ setup(start([time_scale(0)], [status(100)], Sim, R)),
+       cleanup(stop(Sim, R)), Sent == sent ]) :-
+    robot_stop(R, Sent),
+    sleep(0.1),
+    robot_request(R, manip, _).
+
 test(stop_when_idle_is_answered_and_skipped,
      [ setup(start([], [status(100)], Sim, R)), cleanup(stop(Sim, R)),
        [S, Es] == [state([1000, 0, -9000, 0, -9000, 0], 0), []] ]) :-
@@ -222,6 +247,13 @@ test(no_stop_runs_to_the_end_with_a_note,
     hosts(Sim, Lines),
     ( memberchk("STOP", Lines) -> Sent = true ; Sent = false ),
     robot_events(R, Es).
+
+test(no_stop_is_said_and_nothing_sent,
+     [ setup(start([features([]), time_scale(0)], [status(100)], Sim, R)),
+       cleanup(stop(Sim, R)), [Sent, Lines] == [no_stop, false] ]) :-
+    robot_stop(R, Sent),
+    hosts(Sim, Hs),
+    ( memberchk("STOP", Hs) -> Lines = true ; Lines = false ).
 
 test(stop_unknown_then_error_1_is_a_note,
      [ setup(start([features([])], [], Sim, R)), cleanup(stop(Sim, R)),

@@ -19,8 +19,7 @@
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/executor').
 :- use_module(dialogues/run_session).
-:- use_module(library(unix), [pipe/2]).
-:- use_module(library(memfile)).
+:- use_module(dialogues/pipe_session).
 :- use_module('../prolog/tasks/port').
 :- use_module('../prolog/world/cell').
 
@@ -225,54 +224,6 @@ test(find_after_a_lost_motion_says_the_pose_is_unknown) :-
     assertion(\+ has(Out, "The gripper is at")).
 
 :- end_tests(tasks_motion).
-
-% ----------------------------------------------------------------------
-% The session's input is a pipe: Items are written to it from another
-% thread while the session runs (line(Text), sleep(S), mark(Key): the
-% time now, kept as Key-Time), then it is closed.
-
-pipe_session(Cell, Items, Out, Session, Marks) :-
-    Cell = cell(Sv, S0, _),
-    pipe(In, W),
-    set_stream(In, encoding(utf8)),
-    set_stream(W, encoding(utf8)),
-    message_queue_create(Q),
-    thread_create(feed_(Items, W, Q), Th, []),
-    new_memory_file(M),
-    open_memory_file(M, write, OutS),
-    call_cleanup(
-        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          session_new(D, Sv, [state(S0)], Se0),
-          pipe_lines_(Se0, Session)
-        ),
-        ( close(OutS), close(In), thread_join(Th) )),
-    findall(K-T, thread_get_message(Q, K-T, [timeout(0)]), Marks),
-    message_queue_destroy(Q),
-    memory_file_to_string(M, Out),
-    free_memory_file(M).
-
-feed_([], W, _) :-
-    close(W).
-feed_([I|Is], W, Q) :-
-    (   I = line(L)
-    ->  format(W, "~s~n", [L]),
-        flush_output(W)
-    ;   I = sleep(S)
-    ->  sleep(S)
-    ;   I = mark(K)
-    ->  get_time(T),
-        thread_send_message(Q, K-T)
-    ),
-    feed_(Is, W, Q).
-
-pipe_lines_(S0, S) :-
-    session_dialogue(S0, D),
-    dialogue_read_command(D, "> ", Line),
-    (   Line == end_of_file
-    ->  S = S0
-    ;   session_line(Line, S0, S1, _),
-        pipe_lines_(S1, S)
-    ).
 
 before(Out, A, B) :-
     once(sub_string(Out, IA, _, _, A)),

@@ -473,8 +473,8 @@ keyword_run_(again, [], S0, S, continue) :-
     again_(S0, S).
 keyword_run_(stop, [], S, S, continue) :-
     session_dialogue(S, D),
-    dialogue_note(D, "stop: nothing is moving (during a motion, Ctrl-C \c
-                      stops the arm)", []).
+    dialogue_note(D, "stop: nothing is moving (during a motion, stop \c
+                      or Ctrl-C stops the arm at once)", []).
 keyword_run_(cancel, [], S, S, continue) :-
     session_dialogue(S, D),
     dialogue_note(D, "cancel: there is no question or explanation to \c
@@ -558,7 +558,8 @@ help_line_("  consult [FILE] load tasks from FILE (read as data, never run)").
 help_line_("  picture FILE   the top and side views to FILE (.svg, .png)").
 help_line_("  undo           undo the last command (world model and arm)").
 help_line_("  again          do the last command again (same frames)").
-help_line_("  stop           stop the robot (Ctrl-C during a motion)").
+help_line_("  stop           stop the robot (typed or Ctrl-C during a \c
+            motion: at once)").
 help_line_("  reconnect      open the robot controller's line again and take \c
             the arm's pose from it").
 help_line_("  cancel         at a question: abandon the command").
