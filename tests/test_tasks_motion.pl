@@ -162,14 +162,11 @@ test(ctrl_c_stops_the_arm_and_find_tells_the_truth) :-
     assertion(Sent - Asked < 0.05),
     sim_log(Sim, Log),
     assertion(memberchk(host("STOP"), Log)),
-    sim_truth(Sim, Truth),
     session_state(Session, S),
     cell_state(S, W, _, _),
     world_joints(W, J),
-    world_robot(W, Robot),
-    robot_units_joints(Robot, Truth.joints, JT),
     assertion(J \== [0, -90, 0, 0, 0, 0]),        % stopped on the way
-    maplist([A, B]>>assertion(abs(A - B) =< 0.1), J, JT),
+    world_is_the_truth(Sim, Session),
     % the next command plans from there
     script_session(Cell, "move the robot to joints(0,-9000,0,0,0,0).\n",
                    Out2, _),

@@ -425,42 +425,28 @@ device_(_, _, dry, _, S, done(S)) :-        % teach: reported, not sent
     !.
 device_(_, _, none, _, _, failed(error(tskmstr(no_robot), _))) :-
     !.
-device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
+device_(Device, Port, R, cell_state(W0, Fr, G0), S1, Result) :-
+    motion_device_(Device, R, Joints, G, Goal),
+    !,
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    motion_call_(R, Port, W0, moveto_(R, Joints, G), E),
-    (   var(E)
-    ->  Result = done(S1)
-    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
-                           G0, G, Result)
-    ).
-device_(path(JointsList, G), Port, R, cell_state(W0, Fr, G0), S1,
-        Result) :-
-    S1 = cell_state(W1, _, _),
-    world_robot(W0, Robot),
-    world_joints(W0, Joints0),
-    last(JointsList, Joints),
-    motion_call_(R, Port, W0, path_(R, JointsList, G), E),
+    motion_call_(R, Port, W0, Goal, E),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
                            G0, G, Result)
     ).
 
-device_(phases(Phases, G), Port, R, cell_state(W0, Fr, G0), S1,
-        Result) :-
-    S1 = cell_state(W1, _, _),
-    world_robot(W0, Robot),
-    world_joints(W0, Joints0),
+% motion_device_(+Device, +R, -Joints, -G, -Goal): a device that moves
+% the arm, the joints it ends at, and the goal that sends it (called
+% with the link's port for the motion).
+motion_device_(moveto(Joints, G), R, Joints, G, moveto_(R, Joints, G)).
+motion_device_(path(Js, G), R, Joints, G, path_(R, Js, G)) :-
+    last(Js, Joints).
+motion_device_(phases(Phases, G), R, Joints, G, phases_(R, Phases, G)) :-
     last(Phases, Last),
-    phase_end_(Last, Joints),
-    motion_call_(R, Port, W0, phases_(R, Phases, G), E),
-    (   var(E)
-    ->  Result = done(S1)
-    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
-                           G0, G, Result)
-    ).
+    phase_end_(Last, Joints).
 
 phase_end_(joint(J), J).
 phase_end_(line(Js), J) :-

@@ -99,15 +99,7 @@ world_bench(Cell) :-
     sim_log(Sim, Log),
     cell_state(S0, W0, _, _),
     world_robot(W0, Robot),
-    findall(L, ( member(status(Line, Ts), Log),
-                 reply_line(Reply, Line),
-                 Reply = at(Units, _),
-                 robot_units_joints(Robot, Units, Joints),
-                 sample_(Tw, Joints),
-                 L is (Tw - Ts) * 1000 ), Ls),
-    length(Ls, N),
-    median(Ls, Med),
-    max_list(Ls, Max),
+    latencies_(Robot, Log, sample_, _, N, Med, Max),
     Motion is T1 - T0,
     format("status stream, simulator AT line -> world model (through the \c
             executor): ~3f ms median, ~3f ms worst of ~d samples in a \c
@@ -155,10 +147,9 @@ typed_stop_bench(Cell) :-
     findall(Ms-Left,
             ( between(1, 5, _),
               bench_reset_(Cell),
-              pipe_session(Cell,
-                           [ line("move the robot to joints(-90,-90,0,0,0,0)."),
-                             sleep(0.5), mark(stop), line("stop"),
-                             sleep(0.3) ], _, _, Marks),
+              Move = "move the robot to joints(-90,-90,0,0,0,0).",
+              pipe_session(Cell, [ line(Move), sleep(0.5), mark(stop),
+                                   line("stop"), sleep(0.3) ], _, _, Marks),
               memberchk(stop-T0, Marks),
               sim_truth(Sim, Truth),
               Ms is (Truth.last_stop - T0) * 1000,
@@ -202,15 +193,7 @@ stream_bench(Robot, Sim, R) :-
     sim_control(Sim, clear_log, ok),
     robot_moveto(R, [60, 0, -90, 0, -90, 0], 0),
     sim_log(Sim, Log),
-    findall(L, ( member(status(Line, Ts), Log),
-                 reply_line(Reply, Line),
-                 Reply = at(Units, _),
-                 robot_units_joints(Robot, Units, Joints),
-                 got_(Th, Joints),
-                 L is (Th - Ts) * 1000 ), Ls),
-    length(Ls, N),
-    median(Ls, Med),
-    max_list(Ls, Max),
+    latencies_(Robot, Log, got_, _, N, Med, Max),
     format("status stream, simulator AT line -> link state: ~3f ms median, \c
             ~3f ms worst of ~d lines in a 2 s motion (target <= 20 ms; \c
             the 9600 baud wire adds 36-52 ms a line)~n", [Med, Max, N]),
@@ -236,6 +219,20 @@ stop_bench(Sim, R) :-
     format("robot_stop/1 called -> STOP read by the controller: ~3f ms \c
             median, ~3f ms worst of 5 (target <= 50 ms; the 9600 baud \c
             wire adds 6 ms)~n", [Med, Max]).
+
+% latencies_(+Robot, +Log, +Got, -Ms, -N, -Median, -Max): for each AT
+% line of the simulator's Log, the ms from its sending to the time
+% call(Got, Time, Joints) gives for its joints.
+latencies_(Robot, Log, Got, Ls, N, Med, Max) :-
+    findall(L, ( member(status(Line, Ts), Log),
+                 reply_line(Reply, Line),
+                 Reply = at(Units, _),
+                 robot_units_joints(Robot, Units, Joints),
+                 call(Got, T, Joints),
+                 L is (T - Ts) * 1000 ), Ls),
+    length(Ls, N),
+    median(Ls, Med),
+    max_list(Ls, Max).
 
 median(Xs, M) :-
     msort(Xs, S),

@@ -9,6 +9,7 @@
 :- use_module(library(memfile)).
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/session').
+:- use_module(run_session, [session_lines/2]).
 
 %!  pipe_session(+Cell, +Items, -Out, -Session, -Marks) is det.
 %
@@ -30,7 +31,7 @@ pipe_session(Cell, Items, Out, Session, Marks) :-
     call_cleanup(
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
           session_new(D, Sv, [state(S0)], Se0),
-          pipe_lines_(Se0, Session)
+          session_lines(Se0, Session)
         ),
         ( close(OutS), close(In), thread_join(Th) )),
     findall(K-T, thread_get_message(Q, K-T, [timeout(0)]), Marks),
@@ -51,13 +52,3 @@ feed_([I|Is], W, Q) :-
         thread_send_message(Q, K-T)
     ),
     feed_(Is, W, Q).
-
-pipe_lines_(S0, S) :-
-    session_dialogue(S0, D),
-    dialogue_read_command(D, "> ", Line),
-    (   Line == end_of_file
-    ->  S = S0
-    ;   session_line(Line, S0, S1, _),
-        pipe_lines_(S1, S)
-    ).
-

@@ -7,8 +7,9 @@
           [ shared_cell/2,             % +Options, -Cell
             close_shared_cells/0,
             script_session/4,          % +Cell, +Script, -Out, -Session
-            script_session/5           % +Cell, +Script, +Options, -Out,
+            script_session/5,          % +Cell, +Script, +Options, -Out,
                                        % -Session
+            session_lines/2            % +Session0, -Session
           ]).
 :- use_module(library(memfile)).
 :- use_module(library(lists)).
@@ -57,13 +58,18 @@ script_session(cell(Sv, S0, _), Script, Options, Out, Session) :-
         ( open_string(Script, In), open_memory_file(M, write, OutS) ),
         ( dialogue_open([in(In), out(OutS), mode(batch)], D),
           session_new(D, Sv, [state(S0)|Options], Se0),
-          lines_(Se0, Session)
+          session_lines(Se0, Session)
         ),
         ( close(In), close(OutS) )),
     memory_file_to_string(M, Out),
     free_memory_file(M).
 
-lines_(S0, S) :-
+%!  session_lines(+Session0, -Session) is det.
+%
+%   Read and run the session's lines until `exit` or the end of input
+%   (no shutdown).
+
+session_lines(S0, S) :-
     session_dialogue(S0, D),
     dialogue_read_command(D, "> ", Line),
     (   Line == end_of_file
@@ -71,6 +77,6 @@ lines_(S0, S) :-
     ;   session_line(Line, S0, S1, Go),
         (   Go == exit
         ->  S = S1
-        ;   lines_(S1, S)
+        ;   session_lines(S1, S)
         )
     ).
