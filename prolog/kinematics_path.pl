@@ -58,6 +58,12 @@ Options (path_default_options/1 gives the defaults):
     sweep_step(Deg)        2     joint_sweep/5: samples at most this
                                  far apart in every joint
     check(Closure)         none  call(Closure, G, Verdict) per waypoint
+    checked(Bool)          false joint_sweep/5: true when the caller has
+                                 checked both ends against the joint
+                                 limits (the planner: the target when
+                                 it solved it, the start being the
+                                 arm's pose), so they are not checked
+                                 again
 
 A refusal is the error
 
@@ -78,7 +84,8 @@ at 62% of the way (waypoint 7)".
 %!  path_default_options(-Options) is det.
 path_default_options([ tolerance(0.5), angle_tolerance(0.5), max_step(25),
                        max_angle_step(10), min_step(0.5),
-                       max_joint_step(10), sweep_step(2), check(none) ]).
+                       max_joint_step(10), sweep_step(2), check(none),
+                       checked(false) ]).
 
 opt_(Name, Options, Value) :-
     Opt =.. [Name, Value],
@@ -296,6 +303,9 @@ qualify_check_(M, Options0, Options) :-
 
 user_check_(Options, G, Kind, I, S) :-
     opt_(check, Options, Check),
+    check_(Check, G, Kind, I, S).
+
+check_(Check, G, Kind, I, S) :-
     (   Check == none
     ->  true
     ;   call(Check, G, Verdict)
@@ -356,23 +366,36 @@ segment_param_(v(X0, Y0, Z0), v(X1, Y1, Z1), v(X, Y, Z), T) :-
 joint_sweep(Robot, Joints0, Joints1, Module:Options0, Samples) :-
     must_be(list, Options0),
     qualify_check_(Module, Options0, Options),
-    robot_check_joints(Robot, Joints0),
-    catch(robot_check_joints(Robot, Joints1),
-          error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
-          refuse_(sweep, 1, 1.0, joint_limit(J, V, Lo, Hi))),
+    (   opt_(checked, Options, true)
+    ->  true
+    ;   robot_check_joints(Robot, Joints0),
+        catch(robot_check_joints(Robot, Joints1),
+              error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
+              refuse_(sweep, 1, 1.0, joint_limit(J, V, Lo, Hi)))
+    ),
     opt_(sweep_step, Options, Step),
-    foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Joints0, Joints1, 0,
-          Travel),
+    foldl(travel_, Joints0, Joints1, 0, Travel),
     N is max(1, ceiling(Travel / Step)),
     numlist(1, N, Is),
-    maplist(sweep_sample_(Robot, Joints0, Joints1, N, Options), Is,
+    opt_(check, Options, Check),
+    maplist(sweep_sample_(Robot, Joints0, Joints1, N, Check), Is,
             Samples).
 
-sweep_sample_(Robot, Q0, Q1, N, Options, I, sample(S, Q, G)) :-
+travel_(A, B, M0, M) :-
+    M is max(M0, abs(A - B)).
+
+% Plain predicates, no lambdas: a sweep has tens of samples per motion,
+% each planned before the first byte.
+sweep_sample_(Robot, Q0, Q1, N, Check, I, sample(S, Q, G)) :-
     S is I / N,
-    maplist([A, B, X]>>(X is A + S * (B - A)), Q0, Q1, Q),
+    between_joints_(Q0, Q1, S, Q),
     robot_fk_tool(Robot, Q, G),
-    user_check_(Options, G, sweep, I, S).
+    check_(Check, G, sweep, I, S).
+
+between_joints_([], [], _, []).
+between_joints_([A|As], [B|Bs], S, [X|Xs]) :-
+    X is A + S * (B - A),
+    between_joints_(As, Bs, S, Xs).
 
 %   Which singularity a step from Qa to Qb passes: the one the gripper
 %   comes nearest to, in mm, when that is within 50 mm; otherwise the
