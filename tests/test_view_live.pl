@@ -66,8 +66,12 @@ test(a_motion_and_its_undo_on_the_port) :-
               Sv, S0, H),
     call_cleanup(
         ( session_new(D, Sv, [state(S0)], Se0),
-          disk_line_(Line),
-          session_line(Line, Se0, Se1, _),
+          % 50 mm above the grasp point: the approach to the grasp point
+          % itself ends in a straight line (the demo cell's motion
+          % defaults), a device (phases) state_events.pl gives no
+          % planned pose for yet
+          session_line("move the gripper 50 mm above the grasp_point on \c
+                        the disk.", Se0, Se1, _),
           queue_events_(Q, Es1),
           once(session_line("undo", Se1, _, _)),
           queue_events_(Q, Es2)
