@@ -44,45 +44,45 @@ canonical(128, "roll the gripper 45 degrees clockwise.").
 canonical(158, "move the gripper straight down 30 mm.").
 
 outcome(1, as_meant, "done as meant").
-printed(1, fbb5c04205b7bcf67717f310d902531cef43f3a1).
+printed(1, f67db24159f113d0293ed30221188365c31d3d7f).
 outcome(2, as_meant, "done as meant").
-printed(2, '8d278fa8459d4c9b2689277c276901b307b1bec0').
+printed(2, '040e974707f1b7b47c9cc77d87ea707e7ceb0cb1').
 outcome(3, refused_clearly, "grab is read as grasp, a task to teach: the teach offer names it").
 printed(3, a5a9fd33fdc942c7ae5f3b70464a6dddd26dabcb).
 outcome(4, as_meant, "done as meant").
-printed(4, '9ab579fb104356fd4fc2687fdf379babe1f8851e').
+printed(4, '7d13bf803e484780f531da0cc6b07a2508e80c00').
 outcome(5, as_meant, "done as meant").
-printed(5, a78d9f8d58565eacea1984373f572541101f8030).
+printed(5, '79f85cb750ef42888c1d5d6f4f642ce7fde03a57').
 outcome(6, as_meant, "done as meant").
-printed(6, '7993bfd4764df36b5b31e332f4c338a633af5014').
+printed(6, '16cbc75fc60802736f2fa88a5fb5d927ff97ba33').
 outcome(7, as_meant, "done as meant").
-printed(7, '9b46965fc9217da85c6f56c9937729b99c10ad61').
+printed(7, '6ee086bad07cec0514f9846c91b98ac76229bb02').
 outcome(8, as_meant, "done as meant").
-printed(8, '9198487848475d8a81dc1fe38397b78c1954434d').
+printed(8, d1e18a2c59e41a0d75537089e7cf2f99212b12a5).
 outcome(9, as_meant, "done as meant").
-printed(9, a99354dd9af18951b6dc48f062f143fb8e5c3172).
+printed(9, '1c84b2a60505a22e2b1cdb4958c80c6570b8d8bb').
 outcome(10, as_meant, "done as meant").
-printed(10, '8b1c2b169b7e10a350c45d1422c585c417f9dd50').
+printed(10, '417e69bf90ada29fe5b3e3a37b0b40331374cb0e').
 outcome(11, as_meant, "done as meant").
-printed(11, '4199c9d54ed2422c5ba22855854b831c5b1f2527').
+printed(11, bf319bee09021cd373468627f31e6daec37acfa8).
 outcome(12, refused_clearly, "the message names what is wrong").
 printed(12, d90e0431bb7e26237b958fec2320a4d6de1d8ad9).
 outcome(13, as_meant, "done as meant").
-printed(13, '2b0f1ee4197c9286bc1115eed67c238d2c0057f6').
+printed(13, '5a3197e67ad08de3c868a1ecff7ed162dbe23b2b').
 outcome(14, as_meant, "done as meant").
-printed(14, '41bc14c628d8dfc46e527afcfe25316f8201e0f5').
+printed(14, '14bc646209af63dbb54f303a43487ecdbc71d87e').
 outcome(15, as_meant, "done as meant").
-printed(15, '431a743fffe0fdfe306b8f1e1e83e03c8b41c3af').
+printed(15, c5dda30eb74dbc5c6ae79945e7ef9f34bce2f96a).
 outcome(16, as_meant, "done as meant").
-printed(16, e65749ef385de78525641776f6d08bd25174017d).
+printed(16, c20a851650911541acdf76c7bb28900cf1900acc).
 outcome(17, as_meant, "done as meant").
-printed(17, cd60778cd98e8909f8d10f150bcef3a797cc7a9c).
+printed(17, cea37f2951a32d84922f5bddb5f5593cf2e46bff).
 outcome(18, as_meant, "refused (or asked) as meant").
 printed(18, '821c568f00eba3637153c11f2daca6b41d1c15ae').
 outcome(19, as_meant, "done as meant").
-printed(19, d3ec6366e1c7b546befb1c9b29b6629caf98b3b0).
+printed(19, '489247df0c0d251977e2c2720f79eb8784d823fe').
 outcome(20, as_meant, "done as meant").
-printed(20, c2c94ff1e9672e80bd171b2d6df5956505c7f663).
+printed(20, '36c3fdfe199fb52e75f500845320e2a458a5d1d5').
 outcome(21, refused_unhelpfully, "a syntax error that names no cause").
 printed(21, de4132032640a09f660ed656ce12b90cdf7d3d1c).
 outcome(22, refused_clearly, "the message names what is wrong").
@@ -96,7 +96,7 @@ printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
 outcome(26, refused_unhelpfully, "a syntax error that names no cause").
 printed(26, '2f714537b80297536c1a992dde425a898cb20ae5').
 outcome(27, as_meant, "done as meant").
-printed(27, b5b335af0de96b5a2ed174f21118cab62789a121).
+printed(27, '501bde1fa26cc44dbfb7771a964eec8acf13d80b').
 outcome(28, as_meant, "refused (or asked) as meant").
 printed(28, '35022de75a2337da5534728e7032a8e5a1ad38b6').
 outcome(29, as_meant, "the teach-mode offer, as meant").
@@ -108,11 +108,11 @@ printed(31, '37100f10618207a6d3591ba219a7f4a80e17bd03').
 outcome(32, refused_clearly, "the message names what is wrong").
 printed(32, '6ebfe867cede95f42d056d6e8389f1c3c71f8947').
 outcome(33, as_meant, "done as meant").
-printed(33, b60b93231deda620474d9041a2ed0a5801b9d3be).
+printed(33, e5d8cf7a12e9bcc176b20fd0013cfc2a8af7327d).
 outcome(34, as_meant, "done as meant").
-printed(34, f2786ebf28d9e659a03d0a2e849f7120d30ae587).
+printed(34, '9d3b7b8cfc1205fb268188f07a3c037d20b59a7c').
 outcome(35, as_meant, "done as meant").
-printed(35, '02b47ca9987c690b18a60ee15d2dd650a5153e5d').
+printed(35, '2c7db3b95e510cd4ed0e0c7e17fa0600be3851ac').
 outcome(36, refused_clearly, "the message names what is wrong").
 printed(36, f361d54bc1d38e3ffe59354f4c0baf0158f29410).
 outcome(37, refused_clearly, "the message names what is wrong").
@@ -120,19 +120,19 @@ printed(37, '73aa8e59a9586d0480c5167d1363fad640014c94').
 outcome(38, refused_clearly, "the message names what is wrong").
 printed(38, '8afd7f3aad1fec21e2443c9956fcf7009c5768de').
 outcome(39, as_meant, "done as meant").
-printed(39, db47fdeea29cde096cb522af58806b09a5036165).
+printed(39, e73521a539fad39ed3f36f3948fb452c062f253a).
 outcome(40, as_meant, "done as meant").
-printed(40, '3300bbda6c1628cc2c2b96b0dcfcca77daab1952').
+printed(40, '4a61014527a482f6390c3eaf1126bcb5e61a7794').
 outcome(41, as_meant, "done as meant").
-printed(41, '657fd81c2e91b5550a4c5d372215826c63340048').
+printed(41, f56b06f26937da74c5d8f58855514184eb42cec9).
 outcome(42, refused_clearly, "the message names what is wrong").
 printed(42, abdb451867e4700cfb7102967c76f01665cad86e).
 outcome(43, as_meant, "done as meant").
-printed(43, '6688ba41ed8ad2bec24fb28564a23511a8336762').
+printed(43, '59d50890d3b4ed29105322f157ac887955a2ed5e').
 outcome(44, as_meant, "done as meant").
-printed(44, b2c235c3fed1fed50d7fb2fe1ab14b4091692ca3).
+printed(44, '011b679b6e6364b9571065e868d162dfe0bc00a7').
 outcome(45, as_meant, "done as meant").
-printed(45, '7d4108ab592b9a1a256a994fbc5bd312b8919d68').
+printed(45, de1b69ace5a29f71d2ceb64e2807076e64f704be).
 outcome(46, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(46, e4c0243a4f51777323a15bfec7a1da08523ada0c).
 outcome(47, refused_clearly, "the message names what is wrong").
@@ -140,7 +140,7 @@ printed(47, '7ba4bf093386d79bf416d20471bd535aadc79100').
 outcome(48, refused_clearly, "the message names what is wrong").
 printed(48, '71fc3dcbf216de66c699b37abd23f20c465ef8b5').
 outcome(49, as_meant, "done as meant").
-printed(49, bff2dccc18b5cad26f4595ffecb6b82b20bf2ee8).
+printed(49, c09aa36b0afc13c10da7a5812ddf4078a12bcd99).
 outcome(50, refused_clearly, "the message names what is wrong").
 printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
 outcome(51, refused_clearly, "the message names what is wrong").
@@ -152,11 +152,11 @@ printed(53, ea4335f159fcb98d8b3ba6e8cae777de8a250d53).
 outcome(54, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(54, '0f3c44c62286d7394d92ede038c0ceba4286f8cf').
 outcome(55, as_meant, "done as meant").
-printed(55, '902fc7aeea3433736667a595cdbbd1ba88ad97ea').
+printed(55, bba51bf7f13a635385819ef6c6c157303f6d64a8).
 outcome(56, refused_clearly, "no antecedent in a session of its own: says so").
 printed(56, c8d86bab3ebcee034a23da58beb5ddc8bd1ca9e5).
 outcome(57, as_meant, "done as meant").
-printed(57, '5c6e575f76bfdea6f67af2f9d9baa1b5ead8c8a1').
+printed(57, f609e70513010cd53af947fd72ac3a9955d5a6d7).
 outcome(58, refused_clearly, "the message names what is wrong").
 printed(58, f57a3371a60492f72d6bc6471b41938f82c404f9).
 outcome(59, refused_clearly, "the empty slot is not resolved: target not found, said").
@@ -230,13 +230,13 @@ printed(92, '3c9b47f3541b7b613f758edad2b41c6185f34d43').
 outcome(93, as_meant, "done as meant").
 printed(93, '65929950eb4bf46fd01deca0212fdb5d22e4ce28').
 outcome(94, as_meant, "done as meant").
-printed(94, '8fcfca1f95d4897f7a2242647018cb97ec94d295').
+printed(94, '44f9d9007ab998133984cdb003694e7885dcc5fc').
 outcome(95, as_meant, "done as meant").
 printed(95, b17f4f2947808bf4be8d17b3cb657cfa3ad918ab).
 outcome(96, as_meant, "done as meant").
-printed(96, f375709a1e9b2a91d83447d3dc60c7fd42a6f91f).
+printed(96, '5b236c030fdf0494b8f3fb95f95f937656026d95').
 outcome(97, as_meant, "done as meant").
-printed(97, '3ef26c5c0d7d72275e43e264c51fb9edeb3de902').
+printed(97, '6c23c168d363290c0fdb4cf2f0f6d9b88224b0d1').
 outcome(98, as_meant, "done as meant").
 printed(98, '570473c6c6965dc88f2e7dfba70f64f314ff2e62').
 outcome(99, as_meant, "done as meant").
@@ -244,7 +244,7 @@ printed(99, '47f0d0e34584f499c4f79638d8617252a53db860').
 outcome(100, refused_clearly, "the message names what is wrong").
 printed(100, '3b2dcaf3c3bc1d5f75d524743d3443db48d3ef62').
 outcome(101, as_meant, "done as meant").
-printed(101, '8a09ef8570e9b404ce58e711796c6767b8c45ad5').
+printed(101, '2ce8db7484df471530d665e87fac4c8af2d6fb1c').
 outcome(102, as_meant, "done as meant").
 printed(102, e95a0f49d675be1ab8504f92e2e7e273d895f6af).
 outcome(103, as_meant, "done as meant").
@@ -254,13 +254,13 @@ printed(104, '2f64bec5d61de1fc47a3c3bb51f4820210255d1d').
 outcome(105, as_meant, "done as meant").
 printed(105, '10a9eb6eae8f19cec8ad7749d1e65b2aee007b35').
 outcome(106, as_meant, "done as meant").
-printed(106, ba79fddd955df67b8c0f09bf22cedaa236dadbf7).
+printed(106, ef2c262554bd09cccaeb05c0b4ba1b9d111e58f9).
 outcome(107, as_meant, "done as meant").
 printed(107, '9e67665a93c52b6d107ceec1cccc7165cf092a47').
 outcome(108, as_meant, "done as meant").
-printed(108, '5ca0985b321378d990a1bd7866d702fa8f9d779b').
+printed(108, f24dda8a8698d6ef2f20fee3b891062cffec3c29).
 outcome(109, as_meant, "done as meant").
-printed(109, '808e3019533ba3d95fa937d3c26ec5ffcd254b5f').
+printed(109, '9847600d72b5d54ede3432a3c749589e06032b2d').
 outcome(110, refused_clearly, "the message names what is wrong").
 printed(110, '7271467611bc065005fb10c9c9f67563c0e58424').
 outcome(111, as_meant, "done as meant").
@@ -270,19 +270,19 @@ printed(112, ee1d6f3fbd3796de52ed96ad378379d8ec7dd872).
 outcome(113, refused_unhelpfully, "a syntax error that names no cause").
 printed(113, '8c3d609c0e11f0acd6f54723f6b7bf32b1d18ad9').
 outcome(114, as_meant, "done as meant").
-printed(114, '155be55e2817626dfbbaccc57180bf4bbfe45283').
+printed(114, '739eb6eab7f45c0daca1ffccca1a328629747e90').
 outcome(115, refused_clearly, "the message names what is wrong").
 printed(115, '11c7292f2f4ca4436243f6f1058ffef748d4e8a1').
 outcome(116, as_meant, "done as meant").
-printed(116, eb3149948899bb2b4fb159f96046c0af4fe5fea2).
+printed(116, '7efdb09635510f358b288180cf45001d07d8be6a').
 outcome(117, refused_unhelpfully, "a syntax error that names no cause").
 printed(117, '3fad0034fe8bbc59a83f8a46dd89ed619988c2a9').
 outcome(118, as_meant, "done as meant").
-printed(118, '197b4ed07f1c48017d1754ce5d245135615b0823').
+printed(118, '99493857b369a1806fc87218d43bce581c57d302').
 outcome(119, as_meant, "done as meant").
 printed(119, '5e38d4cc11388cee95929c11b7270c155734ccd8').
 outcome(120, as_meant, "done as meant").
-printed(120, '33821c795a56c8a34e316583f91f07578d3f99e4').
+printed(120, '732fea9ecdd8730c4997ee46f3007e29836e70cf').
 outcome(121, as_meant, "done as meant").
 printed(121, '24a0b1e1dc9eaa4a9d3e4e1f5dd520521cb7fcca').
 outcome(122, as_meant, "done as meant").
@@ -312,11 +312,11 @@ printed(133, d541958e918d7e726b96b50b55c5fea122857e86).
 outcome(134, as_meant, "the keyword does what it says in this state").
 printed(134, '7f747844f180fd3f18802fce14bf73dfd2bb3360').
 outcome(135, as_meant, "the keyword does what it says in this state").
-printed(135, '9fc036f6455251aae202d87cff68d4bbdfbd29d4').
+printed(135, '4ceb9b26928d05fc57c7ca0a83c1c4ab5510f5b9').
 outcome(136, as_meant, "the keyword does what it says in this state").
 printed(136, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
 outcome(137, as_meant, "the keyword does what it says in this state").
-printed(137, '06b9b1395ddc6faa1deb4e830a6e58257dc07ed4').
+printed(137, '6c6662279381a80a4faa8bb8dc26c0a68703fd10').
 outcome(138, as_meant, "the keyword does what it says in this state").
 printed(138, e65979f877e365389f028e155e19fa135ecf2f3c).
 outcome(139, as_meant, "the keyword does what it says in this state").
@@ -346,7 +346,7 @@ printed(150, '47e6d5ea502c2c74e5839e34bd0e539539c7adaa').
 outcome(151, refused_clearly, "a y with no question before it: unknown word y").
 printed(151, '5ed73f74dd74f8833b20037c844cb391cbad2a59').
 outcome(152, as_meant, "done as meant").
-printed(152, a7d524ce9c98970943c65dedb220a3cbfaa0ec66).
+printed(152, '59fef6130b11d64caf8c24b698bc27b721a9c995').
 outcome(153, refused_clearly, "the message names what is wrong").
 printed(153, '0df993a95e42bdd48a40eab6136219ad6f829376').
 outcome(154, refused_clearly, "the message names what is wrong").
@@ -354,11 +354,11 @@ printed(154, '46c5282d181ba1a1a88409866684a81e29a39096').
 outcome(155, refused_clearly, "no teach session open (its teaching was abandoned): said so").
 printed(155, '5aae1ff0a7255ba3f481d52583c04c7d0e802ccb').
 outcome(156, as_meant, "done as meant").
-printed(156, a5533374e087cc6509cd8403970212d949abe24d).
+printed(156, '2ebc57a923d1d796bd55e75c93d18c97d3a1e2c2').
 outcome(157, as_meant, "done as meant").
 printed(157, f48e05cc065558731cc28844bd4c9db1bea1abd4).
 outcome(158, as_meant, "done as meant").
-printed(158, '19780b2ae47af7a6f6191da66b540fae78f82ea3').
+printed(158, '4f2d773511260a66e593843ae0c8aff40a40eca5').
 outcome(159, as_meant, "done as meant").
 printed(159, df2edea32b1516ec043ef6d6a4ee6dedf17dcda0).
 outcome(160, as_meant, "done as meant").

@@ -53,7 +53,7 @@ canonical(124, "move the gripper to the grasp_point of the disk.").
 canonical(128, "move the gripper up 1 inch.").
 
 outcome(1, as_meant, "done as meant").
-printed(1, '10e1f1e645ce635220b4e7d0eda8f1317739c6ab').
+printed(1, ddabaaac3c69d3e44679a47c2e56c9aa4e9d7247).
 outcome(2, refused_clearly, "the message names what is wrong").
 printed(2, '9e693febca5c6d706e4651f6614ea9b749b1b2ff').
 outcome(3, as_meant, "done as meant").
@@ -121,49 +121,49 @@ printed(33, '6c0d8697274a2ab89aa9b666d77ff688807749e0').
 outcome(34, as_meant, "done as meant").
 printed(34, '05ddf498f628ca0a7874591b4e9a533e0f2298ab').
 outcome(35, as_meant, "done as meant").
-printed(35, '4f03f3d580f298225621bd1aa7e2f3a2339b8832').
+printed(35, '5bc6a7929b263165a227c26257138e8badfb3b10').
 outcome(36, as_meant, "done as meant").
-printed(36, e4b0f56a697e7f53dce15d8d6349044e896c300c).
+printed(36, '5d024709a97bbb2f6f76893fa21f3e9de0ee173d').
 outcome(37, as_meant, "done as meant").
-printed(37, f94dc55a86fa765d05ed7994668d1d8fab2dd3f1).
+printed(37, '79d9e83a817fe6b0ce01f29c27c06cb2b338af22').
 outcome(38, as_meant, "done as meant").
-printed(38, '7e919e410b851bcd32f6b958b0bbddeebbe77d1b').
+printed(38, a9c966ad0bb961ec388895ea064f2146ad03f7dc).
 outcome(39, as_meant, "refused (or asked) as meant").
 printed(39, '10967ec86ef58882c6b37049e2d7448de94f68fa').
 outcome(40, as_meant, "done as meant").
-printed(40, f05804077568dec606eadc59d19289ee69a918cd).
+printed(40, ff277cbe523197bafa15a0d9012e1e64fc093965).
 outcome(41, as_meant, "done as meant").
-printed(41, '0d16d209f48d5cacb78bd15242706598402de97e').
+printed(41, '0d92fdfc84060018d4dbdcbb73a966293bf6fce5').
 outcome(42, as_meant, "done as meant").
-printed(42, f61ee55670bcb9deac542c486c421a89b0cea7f8).
+printed(42, '9a25686598cee135b9b44e7b4176054c25d7097b').
 outcome(43, as_meant, "done as meant").
-printed(43, '023a46d6c8fd4b4a85504a4911f842c8201fe7c8').
+printed(43, '8155211799c4a4667ef51c525bee4f0be31b7caa').
 outcome(44, as_meant, "done as meant").
-printed(44, f3a3b61eda8aa2f0ee2476e7098dbca79d0cbbe2).
+printed(44, d77afa8282a0667a7a0de5856152c0bfb5d3eee5).
 outcome(45, as_meant, "done as meant").
-printed(45, '2a133ddffc905ceda4688ce2a867a40718986437').
+printed(45, '74b1637c65f8c1f92d28b687462d0aeae7120800').
 outcome(46, as_meant, "done as meant").
-printed(46, e3775e4f0baaea3037f24d9266a5ef99e8f209ae).
+printed(46, '27c949e8a2774558b1d7229acc891ce838a08438').
 outcome(47, as_meant, "done as meant").
-printed(47, '21364da1e769dfe8eedea84b4f91bd0a39c38865').
+printed(47, '5d875fe34ad4f0acf3cbc388bceb7d8bc20e7620').
 outcome(48, as_meant, "done as meant").
-printed(48, '59a7582a4f04f0f6700a376dcccf5a8f81d62567').
+printed(48, '495bff61f21d060f1db9acb22fce9a9caeadc28c').
 outcome(49, as_meant, "done as meant").
-printed(49, d0d9ea92b7974e4a569c941b82e7e931fda3c78a).
+printed(49, '14fea98b28c8972a10c683d3aafb6f53d0925fd1').
 outcome(50, as_meant, "done as meant").
-printed(50, '8496f977296c22cd1030de8d675f01a13879115a').
+printed(50, f9d2df6489be33677439ef938935b438485d755d).
 outcome(51, as_meant, "done as meant").
-printed(51, '59e293184d245d031dad4cf975617d9e9240f788').
+printed(51, '6767f9a7873c245e6ce09d9b663ab043f982afdf').
 outcome(52, as_meant, "done as meant").
-printed(52, f395e37918c6e67ed65453f4ab4f8a12db9ea34b).
+printed(52, '4de0b479f080b7a8060597a91c45fed0bb8c091d').
 outcome(53, as_meant, "done as meant").
-printed(53, '7d6841ae554ee5791f425552961a86fc09acd68b').
+printed(53, '2a3e35a1197bd87d872458571afc20d07ff18a20').
 outcome(54, as_meant, "done as meant").
-printed(54, '59fe5710649ab863115e8251001d2f3a2bdfcb15').
+printed(54, '0e32268b3d554e3a7812afe3ba623b55c0275da7').
 outcome(55, as_meant, "done as meant").
-printed(55, d66b1c026b5e30cf99c767b950281a889b723afa).
+printed(55, '6785beaad98fe58ac65a3202e94c2281b7cb326f').
 outcome(56, as_meant, "done as meant").
-printed(56, aae4a087539986c94c524ee57e0b80a5c7d9c2f8).
+printed(56, '92597ce5d5877459077a34e8b3cb5f8afcd5e8f2').
 outcome(57, refused_clearly, "the message names what is wrong").
 printed(57, '9a4f0b53e7b7669072274d62fde2ed80a6e37f0c').
 outcome(58, refused_clearly, "the message names what is wrong").
@@ -193,7 +193,7 @@ printed(69, '5c5e74c8ad05ed7871e9151ef7e77bfbffde7f0d').
 outcome(70, refused_clearly, "the message names what is wrong").
 printed(70, '77ed3bb95864c369bd4ba49d9381007488c1bf50').
 outcome(71, as_meant, "done as meant").
-printed(71, '8c1396abf653074976134be13974f1abca09d235').
+printed(71, '1e059d13fdae5e4815d435da8f39477bee6fd884').
 outcome(72, as_meant, "done as meant").
 printed(72, cb5892d585501524c9fede12c68b8504c2f7e57f).
 outcome(73, as_meant, "done as meant").
@@ -201,41 +201,41 @@ printed(73, '36aa38e048f801fab205fa7e7689541af5ee45f5').
 outcome(74, as_meant, "done as meant").
 printed(74, '6fe3c746324d71dddf76f5d5507643ed8eca7d36').
 outcome(75, as_meant, "done as meant").
-printed(75, ba57bd46b3218fa119be48b5bd07a440e9cb1dff).
+printed(75, '4af152ac6cb365cf2062c6541ff56e5ba010f199').
 outcome(76, as_meant, "done as meant").
-printed(76, be89ad75b79e9ff3256890af799042f138135e04).
+printed(76, '7d833cbf851a65301f46aa9c2ecf66f14418f3ee').
 outcome(77, as_meant, "done as meant").
-printed(77, '724a1b3a6c443265ceb2829d0965350d3c16352c').
+printed(77, '8527ab72e351f44385b8583e1846a4f9f92de947').
 outcome(78, as_meant, "done as meant").
-printed(78, fd0a10972c4b0c90c08a3d0bfc8857a84fb5d59e).
+printed(78, '45802d6e12660e621adfeacec47bfaec3a61da75').
 outcome(79, as_meant, "done as meant").
-printed(79, e8919ab0b4474b76a560af884a6407b0600bf0bb).
+printed(79, d6b91bfd1ef47452787de2000508a5a5f37c9bcc).
 outcome(80, as_meant, "done as meant").
-printed(80, '65694f9aab5a7d07642b98398c27df59dfce94db').
+printed(80, '2f82bc27c7e3ab7c007274946a679f160a8fe599').
 outcome(81, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(81, '0ab5c0f10f560da3371b3b04f4102a829b906a5f').
 outcome(82, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(82, d4c63b0e3b9a293568d462c128ab518f120b9b95).
 outcome(83, as_meant, "done as meant").
-printed(83, '8ca983d9e119a9a2b18ab822e7cc2202a1293e37').
+printed(83, '30660826a325901cb85bd473ad1745e9df587c74').
 outcome(84, as_meant, "done as meant").
-printed(84, '7d2d83dafdd21d99c5eb3896ae50518858f034fe').
+printed(84, '0d952e3b93181b62170994aac22591c68c603abe').
 outcome(85, as_meant, "done as meant").
-printed(85, '3d0c880c77f3731b9f196efb778bd551e5c0c622').
+printed(85, '452797c11204bacd92e6d89bb40feb5021089113').
 outcome(86, as_meant, "done as meant").
-printed(86, a4faf2072691b732e7d49b21e2a49184ea7730d4).
+printed(86, c5d11fa16b9539cc1c47d6629c5e017bb172f3ab).
 outcome(87, as_meant, "done as meant").
-printed(87, c872659d97d13fa5af365f45226e9168effa3bda).
+printed(87, '999efd8f4c5dd35c150c2130c54286ff5af156d5').
 outcome(88, as_meant, "done as meant").
-printed(88, '1aeb48f0dee8e34b709aaf2e1eb4f52167c37ebc').
+printed(88, '1493ef12ac956a98deee2443c0d3906466c23b82').
 outcome(89, as_meant, "done as meant").
-printed(89, '087de9be481c29502c54e3634e598e5561bcee9c').
+printed(89, a8aa3e7c0debb24ee01af2f000d9abcab2351a15).
 outcome(90, as_meant, "done as meant").
-printed(90, fb7eddc74d18a144e97b5076fadda036bca1baf1).
+printed(90, ca50dbd1de217710c9dbd82d6250ef961b24cfdf).
 outcome(91, refused_clearly, "the message names what is wrong").
 printed(91, '0d4595d4ae9e818bdde95ca2ae59a6de81aca1c5').
 outcome(92, as_meant, "done as meant").
-printed(92, '9c8beca98ab9656d25bbe8aa46b5a5ef3427197b').
+printed(92, fe3bdb0dd05140a9bcd3770f883a084c8ecdf45e).
 outcome(93, as_meant, "refused (or asked) as meant").
 printed(93, '73b9a2ab841db4207323fb7121c3b514ba3adf10').
 outcome(94, as_meant, "done as meant").
@@ -245,35 +245,35 @@ printed(95, '6ebc3b862578c6d00fd0956648aef86a0692eb08').
 outcome(96, as_meant, "done as meant").
 printed(96, '8803a0387fc972a559b5e6238f7cb26fd2b12c9d').
 outcome(97, as_meant, "done as meant").
-printed(97, '1a00497005b92c59f96ad8e8cd65acc165230ff2').
+printed(97, '36c7ad7a0b58fc522793702f1e5572ec4b8d6c27').
 outcome(98, as_meant, "done as meant").
-printed(98, b67fecf853633d87d950edcd43ac7c6afe3a582f).
+printed(98, '6b93235331859ee2e14947c1ad6557c7b7eb9a65').
 outcome(99, refused_clearly, "the message names what is wrong").
 printed(99, '17a8c993220d2cb250321319992608127e816c6c').
 outcome(100, as_meant, "done as meant").
-printed(100, b84793ef82efefccfb1f21c191b0a28d13f2788c).
+printed(100, '9f43a95e0d428cbde9c52c810ed35b7710049aa7').
 outcome(101, as_meant, "done as meant").
-printed(101, bb2563f055eea749c5f1f39d5b4d18ace97f2a3a).
+printed(101, '844a4d6879a186f8c6ec5b93c4cbfc3dfcf224f5').
 outcome(102, as_meant, "done as meant").
 printed(102, '8f2e07621500cad1cd49d65b6220d6218bbf27b8').
 outcome(103, as_meant, "done as meant").
-printed(103, '223728cce0ded09bbb867e926706e6c2abc4dcce').
+printed(103, '1f0ec3c3f0390fcecd6f00de2b53bd6f790c2d29').
 outcome(104, as_meant, "done as meant").
-printed(104, a8794f9de0ef5414b61366732249b33ea591510a).
+printed(104, c6068446d9188d45c56ed8aea8239b12953e9486).
 outcome(105, as_meant, "done as meant").
 printed(105, d6a80adbf501d540f9e84bee168d0e9fc222f38f).
 outcome(106, as_meant, "done as meant").
 printed(106, '3f9dea6f08c79278dc85b77a14043035934baf36').
 outcome(107, as_meant, "done as meant").
-printed(107, '791ab78c2c160dd43dc22490b19aa683c17290be').
+printed(107, '2b72dd4716a90864322a1b5c5ed633ad126a634d').
 outcome(108, as_meant, "done as meant").
 printed(108, '04f0fe1d7b8e01bfc276d7951674bb0cc66f8c64').
 outcome(109, refused_clearly, "the message names what is wrong").
 printed(109, '51d91cc3b4a0a02b3bef4fcef57236c21b8982a1').
 outcome(110, as_meant, "done as meant").
-printed(110, '56328626bd1d952be1ea3fb46fe25548257a9ff4').
+printed(110, '54fecdcc74fda5d4354ba02501130696c77a6f13').
 outcome(111, as_meant, "done as meant").
-printed(111, d9331c3c6fea1865f9570699e762e482bca63462).
+printed(111, '3067017c0d1d705b59a102870ab38e7132b84f29').
 outcome(112, as_meant, "refused (or asked) as meant").
 printed(112, '256039bb87a3d23777e6f0c09dd80fe9602fb86a').
 outcome(113, refused_clearly, "the message names what is wrong").
@@ -281,7 +281,7 @@ printed(113, '4f860ad39ab4919ccf720621baa71df1defbc288').
 outcome(114, refused_clearly, "the message names what is wrong").
 printed(114, f4184c90402488f819be7e0275019aeae654830a).
 outcome(115, as_meant, "done as meant").
-printed(115, '3a7524f4322d663ab9ce90100f86e04437894db1').
+printed(115, ed639aad5b07bb2d7e0f21e63a345d239844935e).
 outcome(116, refused_clearly, "the message names what is wrong").
 printed(116, '65b6dc78ad16eebf19cd5c7695f947f27c0cae06').
 outcome(117, refused_clearly, "the message names what is wrong").
@@ -299,7 +299,7 @@ printed(122, '338cd029fa064517c411f2d81cf8a890bc33f117').
 outcome(123, refused_clearly, "the message names what is wrong").
 printed(123, '31f7c586d513cce4acbb3790bac3276dad2fccdb').
 outcome(124, as_meant, "done as meant").
-printed(124, '019e0b562037a07d0c454cd16b0c2c498b2554b0').
+printed(124, d934af7e1967eb31e06a69849ca35ec1741e4c83).
 outcome(125, refused_clearly, "the message names what is wrong").
 printed(125, eb57f706d4b2de45917a88b5195f5337f249afce).
 outcome(126, as_meant, "refused (or asked) as meant").
@@ -355,15 +355,15 @@ printed(151, d541958e918d7e726b96b50b55c5fea122857e86).
 outcome(152, as_meant, "the keyword does what it says in this state").
 printed(152, '73ff65a03e735b3dab48de54490df8740fc8958d').
 outcome(153, as_meant, "the keyword does what it says in this state").
-printed(153, ff790a21bf0c7eb42fd409d4f660864834ec3987).
+printed(153, '356d2415936e5ef767f81d62d507913e8e03425b').
 outcome(154, as_meant, "the keyword does what it says in this state").
-printed(154, '22eb72c861ec346f07a4420c2329fc3bb93076bd').
+printed(154, '68410408187b72f33f251c5645c07a59bf499ec1').
 outcome(155, as_meant, "the keyword does what it says in this state").
 printed(155, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
 outcome(156, refused_clearly, "the message names what is wrong").
 printed(156, '2fa383aec72b8d19b24fd588093cc5825debeb77').
 outcome(157, as_meant, "the keyword does what it says in this state").
-printed(157, '06b9b1395ddc6faa1deb4e830a6e58257dc07ed4').
+printed(157, '6c6662279381a80a4faa8bb8dc26c0a68703fd10').
 outcome(158, as_meant, "the keyword does what it says in this state").
 printed(158, e65979f877e365389f028e155e19fa135ecf2f3c).
 outcome(159, as_meant, "the keyword does what it says in this state").
@@ -459,7 +459,7 @@ printed(203, '9e36799d0e5e6cf85de8a672029cc6fdb9c2f1fd').
 outcome(205, as_meant, "done as meant").
 printed(205, '86d99493d5dd1741a14cd37536db967c19d9169e').
 outcome(206, as_meant, "done as meant").
-printed(206, a034f2573dc16e92eff3afed6eaa4366cf13da6f).
+printed(206, '48c620073c324b8de84bc7ebd8b9a6acf24d7685').
 outcome(207, as_meant, "done as meant").
 printed(207, '3f214094e578ce55e59cdd935895c7f2b53b5d54').
 outcome(208, refused_clearly, "the message names what is wrong").
@@ -473,13 +473,13 @@ printed(212, '460e481fe679ae0acdd4dbe03a252bef49885dbb').
 outcome(213, as_meant, "done as meant").
 printed(213, '852011c8cc3194647660feedc92c20fce5826ad0').
 outcome(214, as_meant, "done as meant").
-printed(214, ff1d99cc773abf08a7c061bb9dd071e09f7c799b).
+printed(214, d93f9a7a6226dcc7492ef891ce6b59587f716c0d).
 outcome(215, as_meant, "done as meant").
 printed(215, '163488f451df86e2f01a68356c6d4ea65b9f5840').
 outcome(216, as_meant, "answered as meant").
 printed(216, '84ee933704d760f65f76a210b1c7b320e72769da').
 outcome(217, as_meant, "done as meant").
-printed(217, '9c19d2722bc9829372c35e9b0b8e3db575a913c1').
+printed(217, '9e11491aa24c2d113bc9b5b78bc70acb5dcb0915').
 outcome(218, as_meant, "done as meant").
 printed(218, '2d9caf3d41984d8b0969f949571b69fbf391325d').
 outcome(219, as_meant, "done as meant").
@@ -499,17 +499,17 @@ printed(227, '26f5d152338cb47f2c68f2f0a9867038148f78a1').
 outcome(228, refused_clearly, "the message names what is wrong").
 printed(228, ad1c19972311dc60bd9e2cc9ba6af233f8bbd4be).
 outcome(230, as_meant, "done as meant").
-printed(230, fd0a10972c4b0c90c08a3d0bfc8857a84fb5d59e).
+printed(230, '45802d6e12660e621adfeacec47bfaec3a61da75').
 outcome(231, as_meant, "done as meant").
-printed(231, '37ca1a3d1fbac4e01cde7f0ac3cf627a69c5d773').
+printed(231, '93f96a058ecbe7ceb7ec6dbd1d67479837ec763d').
 outcome(232, as_meant, "done as meant").
-printed(232, e54a98edc1f6238aa2cb1b1819b5f652eb1df86d).
+printed(232, d15e6eff40418ceb234eb22339cf7efba54640dd).
 outcome(233, refused_clearly, "the message names what is wrong").
 printed(233, d5fac66550bd5d44c55e34dd0f023c85ce66037a).
 outcome(234, as_meant, "answered as meant").
 printed(234, da55bfcd953aed273ddd887aea3d7b57edf5de66).
 outcome(236, as_meant, "done as meant").
-printed(236, '26de1d84bf79900269a9965734a3928387c7f9e0').
+printed(236, e092d3160df138d80953c2f21da09c15af3560a8).
 outcome(237, as_meant, "answered as meant").
 printed(237, '97c3ebd1e7ca201728e3e546c0b218af03419f90').
 outcome(238, refused_clearly, "the message names what is wrong").
@@ -529,7 +529,7 @@ printed(245, '15d4041960b8d924df29f98ef18e3e9d2d50edd8').
 outcome(246, as_meant, "done as meant").
 printed(246, '0e949f9d6694b32fbd3f1008e01d653c9b75da2c').
 outcome(248, as_meant, "done as meant").
-printed(248, be89ad75b79e9ff3256890af799042f138135e04).
+printed(248, '7d833cbf851a65301f46aa9c2ecf66f14418f3ee').
 outcome(249, as_meant, "refused (or asked) as meant").
 printed(249, '51517e86767b4212aea7c04d83e06ee7db84baae').
 outcome(250, as_meant, "answered as meant").
@@ -537,17 +537,17 @@ printed(250, '4f880b96acbd3a06e0df8e74fe6b353790807eab').
 outcome(251, as_meant, "answered as meant").
 printed(251, d03aa82ca8e89d84941d923be7a8792fd47bca01).
 outcome(252, as_meant, "done as meant").
-printed(252, '96349ab9c91bf82d40da4950a47663b414260141').
+printed(252, f49e958dbb04bef5df9972c73c7c92442f5e22f1).
 outcome(253, as_meant, "done as meant").
-printed(253, a725220fc509c51a7005f8732bba40f90bc551c5).
+printed(253, a4a58d3c1c02008e1e6378b57e4117b076d62818).
 outcome(255, as_meant, "done as meant").
-printed(255, '724a1b3a6c443265ceb2829d0965350d3c16352c').
+printed(255, '8527ab72e351f44385b8583e1846a4f9f92de947').
 outcome(256, as_meant, "done as meant").
-printed(256, '41cd4689d60e5fee607ea06c33433ccdffc91c6f').
+printed(256, e0cee81c3dfec97dc826acfa08b0b591d26c48c6).
 outcome(257, as_meant, "done as meant").
-printed(257, '709ef7086abcaa7e2c0c6ff0e6a8090062e50c67').
+printed(257, '3333c5716d2a2dcea76211f56da4237e484721f2').
 outcome(258, as_meant, "done as meant").
-printed(258, '0369a9a270d73cc7f95971ae1af524c2d956225d').
+printed(258, '520f01e0215d66052cd3024ef5bb67ae0ea1b46d').
 outcome(259, refused_clearly, "the message names what is wrong").
 printed(259, '5c54c9e8d72313c2bc09f07e22db877b3ab56b14').
 outcome(260, as_meant, "done as meant").
@@ -565,25 +565,25 @@ printed(267, a63956464c8f92ad5175f4e12efe2e706bccfe73).
 outcome(268, refused_clearly, "the message names what is wrong").
 printed(268, e1dc39720c080d4d410c07724ad757c0bb4d6a43).
 outcome(270, as_meant, "done as meant").
-printed(270, e8919ab0b4474b76a560af884a6407b0600bf0bb).
+printed(270, d6b91bfd1ef47452787de2000508a5a5f37c9bcc).
 outcome(271, as_meant, "done as meant").
 printed(271, '9ed3a444f0a4ad916382445024658de671c122ae').
 outcome(272, refused_clearly, "the message names what is wrong").
 printed(272, a5eee468a6501a8062d726836e02b1ae090d0aab).
 outcome(273, as_meant, "done as meant").
-printed(273, d5cee0450d7c2edc5c62cad0ace0afd0d0a46d75).
+printed(273, '055043ca4f42a4b3b45bb76b7d07b99c0949e971').
 outcome(274, as_meant, "answered as meant").
 printed(274, '797b3727880a387b12e8df6024da13fceeaa2128').
 outcome(276, as_meant, "done as meant").
-printed(276, c7356e7b623074a9fdcd93b8912ff8b91603d65f).
+printed(276, '672f84cae6c239ccf7e3a7e2b9b3a814a75214ce').
 outcome(277, as_meant, "done as meant").
-printed(277, '8d36ff49020c7ee6ee4903063ab0deb21b122e10').
+printed(277, '7dd1dd70927cc064a36b355692bf1f7a123a1416').
 outcome(278, as_meant, "answered as meant").
 printed(278, e69eae8f5994a880690598503a26a79bdc3326df).
 outcome(280, as_meant, "done as meant").
-printed(280, b4b366d8609a2e55ad3ad7e5042046180065de3b).
+printed(280, ad4434da8dc0cc34fc40966eebb53065c7b76f81).
 outcome(281, as_meant, "the keyword does what it says in this state").
-printed(281, ff790a21bf0c7eb42fd409d4f660864834ec3987).
+printed(281, '356d2415936e5ef767f81d62d507913e8e03425b').
 outcome(282, as_meant, "answered as meant").
 printed(282, '13bcbc1d043d695315afb5fda2c8f3f7ceb35f56').
 outcome(283, as_meant, "the keyword does what it says in this state").
@@ -615,7 +615,7 @@ printed(299, '5c84a5091d22b489c49f304871a30143d3001ce0').
 outcome(300, as_meant, "taught as a step (dry run), as meant").
 printed(300, cd7d4ed26fe877726eebc5544c5f32f30ef5e384).
 outcome(301, as_meant, "done as meant").
-printed(301, '5869912d6289003ec73dd27a8080812ee6ee52a0').
+printed(301, '11d752f45b232575724e809aef6f75d741e0c53f').
 outcome(303, as_meant, "the teach-mode offer, as meant").
 printed(303, '48c372e626c362516563618365b77900081aa537').
 outcome(306, as_meant, "taught as a step (dry run), as meant").
