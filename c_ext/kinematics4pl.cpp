@@ -400,6 +400,49 @@ foreign_t pl_robot_fk(term_t blob, term_t joints, term_t t6)
     });
 }
 
+// robot_fk_sweep_(+Blob, +E, +Tool, +Q0, +Q1, +N, -Gs): Gs is the list of
+// the N gripper poses E.T6.TOOL at the joints Q0 + (I/N)(Q1 - Q0), I = 1..N
+// (a MOVETO's joint sweep): the same arithmetic, in the same order, as
+// interpolating in Prolog and calling robot_fk_/3 and ht_compose_list/2
+// for each sample (T6 through nz() as it is when unified), so every pose
+// is bit for bit the one those calls give.
+foreign_t pl_robot_fk_sweep(term_t blob, term_t e, term_t tool, term_t q0,
+                            term_t q1, term_t n, term_t gs)
+{
+    return guard([&] {
+        const Robot *r;
+        Ht he, ht;
+        Joints a, b;
+        int count;
+        if (!get_robot(blob, r) || !get_ht(e, he) || !get_ht(tool, ht)
+            || !get_joints(q0, a) || !get_joints(q1, b))
+            return (foreign_t)FALSE;
+        if (!PL_get_integer_ex(n, &count))
+            return (foreign_t)FALSE;
+        if (count < 1)
+            return (foreign_t)PL_domain_error("positive_integer", n);
+        term_t tail = PL_copy_term_ref(gs), head = PL_new_term_ref();
+        for (int i = 1; i <= count; i++) {
+            const double s = static_cast<double>(i) / count;
+            Joints q;
+            for (int j = 0; j < kJoints; j++)
+                q[j] = a[j] + s * (b[j] - a[j]);
+            Ht t6 = r->fk(q);
+            t6.linear() = t6.linear().unaryExpr(&nz).eval();
+            t6.translation() = t6.translation().unaryExpr(&nz).eval();
+            Ht acc = Ht::Identity();
+            acc = ht_compose(acc, he);
+            acc = ht_compose(acc, t6);
+            acc = ht_compose(acc, ht);
+            if (!PL_unify_list(tail, head, tail) || !unify_ht(head, acc))
+                return (foreign_t)FALSE;
+            if (i % 256 == 0 && PL_handle_signals() < 0)
+                return (foreign_t)FALSE;
+        }
+        return (foreign_t)PL_unify_nil(tail);
+    });
+}
+
 atom_t config_atom(unsigned c, unsigned bit, atom_t set, atom_t clear)
 {
     return (c & bit) ? set : clear;
@@ -565,5 +608,7 @@ extern "C" install_t install_kinematics4pl()
     PL_register_foreign("robot_closed_form_", 1,
                         (pl_function_t)pl_robot_closed_form, 0);
     PL_register_foreign("robot_fk_", 3, (pl_function_t)pl_robot_fk, 0);
+    PL_register_foreign("robot_fk_sweep_", 7,
+                        (pl_function_t)pl_robot_fk_sweep, 0);
     PL_register_foreign("robot_ik_", 5, (pl_function_t)pl_robot_ik, 0);
 }

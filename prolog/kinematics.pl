@@ -24,6 +24,7 @@
             robot_motion_time/5,    % +Robot, +From, +To, +Options, -Secs
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
+            robot_fk_tool_sweep/5,  % +Robot, +Joints0, +Joints1, +N, -Gs
             robot_link_frames/3,    % +Robot, +Joints, -Frames
             robot_tool_t6/3,        % +Robot, +G, -T6
             robot_ik/3,             % +Robot, +T6, -Solutions
@@ -477,6 +478,22 @@ robot_fk_tool(Robot, Joints, G) :-
     robot_prop_(Robot, base(E)),
     robot_prop_(Robot, tool(Tool)),
     ht_compose_list([E, T6, Tool], G).
+
+%!  robot_fk_tool_sweep(+Robot, +Joints0, +Joints1, +N, -Gs) is det.
+%
+%   Gs is the list of the N gripper poses robot_fk_tool/3 gives at the
+%   joints Joints0 + (I / N)(Joints1 - Joints0), I = 1..N, each joint
+%   computed as `X is A + I / N * (B - A)`: the samples of a MOVETO's
+%   joint sweep (kinematics_path:joint_sweep/5) in one foreign call,
+%   every pose bit for bit the one robot_fk_tool/3 gives.
+%   @error as robot_fk/3 for Joints0 and Joints1
+%   @error type_error(integer, N), domain_error(positive_integer, N)
+
+robot_fk_tool_sweep(Robot, Joints0, Joints1, N, Gs) :-
+    robot_blob_(Robot, Blob),
+    robot_prop_(Robot, base(E)),
+    robot_prop_(Robot, tool(Tool)),
+    robot_fk_sweep_(Blob, E, Tool, Joints0, Joints1, N, Gs).
 
 %!  robot_link_frames(+Robot, +Joints, -Frames) is det.
 %

@@ -378,18 +378,19 @@ joint_sweep(Robot, Joints0, Joints1, Module:Options0, Samples) :-
     N is max(1, ceiling(Travel / Step)),
     numlist(1, N, Is),
     opt_(check, Options, Check),
-    maplist(sweep_sample_(Robot, Joints0, Joints1, N, Check), Is,
-            Samples).
+    robot_fk_tool_sweep(Robot, Joints0, Joints1, N, Gs),
+    maplist(sweep_sample_(Joints0, Joints1, N, Check), Is, Gs, Samples).
 
 travel_(A, B, M0, M) :-
     M is max(M0, abs(A - B)).
 
 % Plain predicates, no lambdas: a sweep has tens of samples per motion,
-% each planned before the first byte.
-sweep_sample_(Robot, Q0, Q1, N, Check, I, sample(S, Q, G)) :-
+% each planned before the first byte.  The poses G come from one
+% foreign call (robot_fk_tool_sweep/5: the poses robot_fk_tool/3 gives
+% at the same joints Q).
+sweep_sample_(Q0, Q1, N, Check, I, G, sample(S, Q, G)) :-
     S is I / N,
     between_joints_(Q0, Q1, S, Q),
-    robot_fk_tool(Robot, Q, G),
     check_(Check, G, sweep, I, S).
 
 between_joints_([], [], _, []).

@@ -284,4 +284,67 @@ test(checked_ends_not_checked_again, [N, Samples] == [0, Samples0]) :-
         unwrap_predicate(kinematics:robot_check_joints(_, _), path_test)),
     flag(path_test_limits, N, N).
 
+%   The sweep's poses come from one foreign call
+%   (robot_fk_tool_sweep/5): over many random sweeps, integer and float
+%   joints, every sample's pose is == the one robot_fk_tool/3 gives at
+%   the sample's joints, so every check sees the pose it saw before.
+random_joints_(Q) :-
+    length(Q, 6),
+    maplist([X]>>( random_between(0, 1, K),
+                   (   K =:= 0
+                   ->  random_between(-170, 170, X)
+                   ;   X is random_float * 340 - 170
+                   ) ), Q).
+
+test(sweep_poses_are_robot_fk_tool, Bad == []) :-
+    excalibur(R),
+    set_random(seed(1212)),
+    numlist(1, 300, Ks),
+    findall(K-I,
+            ( member(K, Ks),
+              random_joints_(J0),
+              random_joints_(J1),
+              random_between(1, 40, N),
+              robot_fk_tool_sweep(R, J0, J1, N, Gs),
+              length(Gs, Len),
+              (   Len =\= N
+              ->  I = length(Len)
+              ;   nth1(I, Gs, G),
+                  S is I / N,
+                  maplist([A, B, X]>>(X is A + S * (B - A)), J0, J1, Q),
+                  robot_fk_tool(R, Q, G1),
+                  G \== G1
+              ) ),
+            Bad).
+
+test(sweep_samples_carry_their_poses, Bad == []) :-
+    excalibur(R),
+    J0 = [0, 0, -90, 0, -90, 0],
+    J1 = [30, 10, -80, 0, -60, 20],
+    joint_sweep(R, J0, J1, [], Samples),
+    length(Samples, 15),
+    findall(S, ( member(sample(S, Q, G), Samples),
+                 robot_fk_tool(R, Q, G1),
+                 G \== G1 ),
+            Bad).
+
+test(sweep_poses_bad_count, [ error(domain_error(positive_integer, 0), _) ]) :-
+    excalibur(R),
+    robot_fk_tool_sweep(R, [0, 0, 0, 0, 0, 0], [1, 1, 1, 1, 1, 1], 0, _).
+
+test(sweep_poses_count_not_integer, [ error(type_error(integer, a), _) ]) :-
+    excalibur(R),
+    robot_fk_tool_sweep(R, [0, 0, 0, 0, 0, 0], [1, 1, 1, 1, 1, 1], a, _).
+
+test(sweep_poses_short_joints,
+     [ error(domain_error(joint_vector_of_length_6, [0, 0]), _) ]) :-
+    excalibur(R),
+    robot_fk_tool_sweep(R, [0, 0], [1, 1, 1, 1, 1, 1], 3, _).
+
+test(sweep_poses_nan_joint,
+     [ error(domain_error(finite_number, _), _) ]) :-
+    excalibur(R),
+    X is nan,
+    robot_fk_tool_sweep(R, [0, 0, 0, 0, 0, 0], [1, 1, X, 1, 1, 1], 3, _).
+
 :- end_tests(joint_sweep).
