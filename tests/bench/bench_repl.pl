@@ -21,13 +21,13 @@
     other), and the median per command.
 
     The clock starts when the session is handed the line and stops when
-    the device I/O line of the controller command is written to the
-    session's output, which happens immediately before the same line goes
-    to the link.  The dialogue runs against the simulated cell
-    (time_scale 0); it runs once untimed, then each pass runs every
-    command from the same session state (the state is a value).  The
-    counts come from one more pass, with the predicates wrapped
-    (library(prolog_wrap)).
+    the device I/O line of the first controller command (a MOVETO, a
+    MOVEL or a gripper command) is written to the session's output,
+    which happens immediately before the same line goes to the link.
+    The dialogue runs against the simulated cell (time_scale 0); it runs
+    once untimed, then each pass runs every command from the same
+    session state (the state is a value).  The counts come from one more
+    pass, with the predicates wrapped (library(prolog_wrap)).
 */
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -314,11 +314,16 @@ sends(Line) :-
     \+ sub_string(Line, 0, _, _, "find").
 
 % The output stream: lines go nowhere, but the first controller line
-% after the clock started stops it.
+% after the clock started stops it: a MOVETO (`<move command>`), a
+% MOVEL (`<straight line, N waypoints>`: the straight depart or approach
+% of the cell's motion defaults, which comes before the MOVETO of the
+% rest of the motion) or a gripper command (dialogue.pl,
+% request_label_/2).
 :- public stream_write/2, stream_close/1.
 stream_write(_, String) :-
     (   nb_getval(bench_t1, none),
         ( sub_string(String, _, _, _, "<move command> ")
+        ; sub_string(String, _, _, _, "<straight line, ")
         ; sub_string(String, _, _, _, " gripper ")
         ),
         sub_string(String, 0, _, _, "      - <")
