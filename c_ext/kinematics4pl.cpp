@@ -443,6 +443,178 @@ foreign_t pl_robot_fk_sweep(term_t blob, term_t e, term_t tool, term_t q0,
     });
 }
 
+// ---------------------------------------------- straight-line step test
+// The arithmetic of kinematics_path.pl's step test (step_ok_/5: the
+// gripper at 1/4, 1/2 and 3/4 of a step) and line_dev_/5, operation for
+// operation in the same order (Prolog's floats are these doubles; squares
+// are products there too), so that every deviation is bit for bit the
+// one the Prolog code computes: tests/test_kinematics_path.pl compares
+// them over many random steps.
+
+struct Quat { double w, x, y, z; };
+
+struct Line {
+    double p0[3], p1[3];
+    Quat qa, qb;
+    double theta, len;
+};
+
+Quat quat_normalise(const Quat &q)
+{
+    const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y
+                               + q.z * q.z);
+    return Quat{q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+// mat_quat_/10: Shepperd's method, the largest of the four first.
+Quat mat_quat(const Eigen::Matrix3d &m)
+{
+    const double m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2);
+    const double m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2);
+    const double m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
+    const double tr = m00 + m11 + m22;
+    Quat q;
+    if (tr > 0) {
+        const double s = std::sqrt(tr + 1) * 2;
+        q = Quat{0.25 * s, (m21 - m12) / s, (m02 - m20) / s,
+                 (m10 - m01) / s};
+    } else if (m00 > m11 && m00 > m22) {
+        const double s = std::sqrt(1 + m00 - m11 - m22) * 2;
+        q = Quat{(m21 - m12) / s, 0.25 * s, (m01 + m10) / s,
+                 (m02 + m20) / s};
+    } else if (m11 > m22) {
+        const double s = std::sqrt(1 + m11 - m00 - m22) * 2;
+        q = Quat{(m02 - m20) / s, (m01 + m10) / s, 0.25 * s,
+                 (m12 + m21) / s};
+    } else {
+        const double s = std::sqrt(1 + m22 - m00 - m11) * 2;
+        q = Quat{(m10 - m01) / s, (m02 + m20) / s, (m12 + m21) / s,
+                 0.25 * s};
+    }
+    return quat_normalise(q);
+}
+
+// slerp_/5
+Quat slerp(const Quat &a, const Quat &b, double theta, double s)
+{
+    if (theta < 1.0e-4) {
+        const Quat l{a.w + s * (b.w - a.w), a.x + s * (b.x - a.x),
+                     a.y + s * (b.y - a.y), a.z + s * (b.z - a.z)};
+        return quat_normalise(l);
+    }
+    const double sn = std::sin(theta);
+    const double ka = std::sin((1 - s) * theta) / sn;
+    const double kb = std::sin(s * theta) / sn;
+    return Quat{ka * a.w + kb * b.w, ka * a.x + kb * b.x,
+                ka * a.y + kb * b.y, ka * a.z + kb * b.z};
+}
+
+// line_dev_/5: Mm and Deg of the pose g (as unify_ht/2 gives it).
+void line_dev(const Line &ln, double s, const Ht &g, double &mm,
+              double &deg)
+{
+    const Quat q = mat_quat(g.linear());
+    const double p[3] = {g.translation().x(), g.translation().y(),
+                         g.translation().z()};
+    double t;
+    if (ln.len < 1.0e-9) {
+        t = s;
+    } else {                                    // segment_param_/4
+        const double dx = ln.p1[0] - ln.p0[0], dy = ln.p1[1] - ln.p0[1],
+                     dz = ln.p1[2] - ln.p0[2];
+        const double l2 = dx * dx + dy * dy + dz * dz;
+        if (l2 < 1.0e-12)
+            t = 0.0;
+        else
+            t = std::max(0.0, std::min(1.0, ((p[0] - ln.p0[0]) * dx
+                                             + (p[1] - ln.p0[1]) * dy
+                                             + (p[2] - ln.p0[2]) * dz)
+                                            / l2));
+    }
+    double pl[3];
+    for (int i = 0; i < 3; i++)
+        pl[i] = ln.p0[i] + t * (ln.p1[i] - ln.p0[i]);
+    const double ex = p[0] - pl[0], ey = p[1] - pl[1], ez = p[2] - pl[2];
+    mm = std::sqrt(ex * ex + ey * ey + ez * ez);        // v_dist_/3
+    const Quat ql = slerp(ln.qa, ln.qb, ln.theta, t);
+    const double dot = ql.w * q.w + ql.x * q.x + ql.y * q.y + ql.z * q.z;
+    deg = 2 * std::acos(std::min(1.0, std::abs(dot))) * 180 / M_PI;
+}
+
+bool get_quat(term_t t, Quat &q)
+{
+    double v[4];
+    static const functor_t f = PL_new_functor(PL_new_atom("q"), 4);
+    if (!get_num_args(t, f, v, t, "quaternion"))
+        return false;
+    q = Quat{v[0], v[1], v[2], v[3]};
+    return true;
+}
+
+// line(P0, P1, Qa, Qb, Theta, Len) of kinematics_path.pl's line_new_/3.
+bool get_line(term_t t, Line &ln)
+{
+    static const functor_t f = PL_new_functor(PL_new_atom("line"), 6);
+    if (!PL_is_functor(t, f))
+        return PL_type_error("path_line", t);
+    term_t a = PL_new_term_ref();
+    return _PL_get_arg(1, t, a), get_v3(a, ln.p0, t, "path_line")
+        && (_PL_get_arg(2, t, a), get_v3(a, ln.p1, t, "path_line"))
+        && (_PL_get_arg(3, t, a), get_quat(a, ln.qa))
+        && (_PL_get_arg(4, t, a), get_quat(a, ln.qb))
+        && (_PL_get_arg(5, t, a), get_num(a, ln.theta))
+        && (_PL_get_arg(6, t, a), get_num(a, ln.len));
+}
+
+// line_step_dev_(+Blob, +E, +Tool, +Line, +Sa, +Qa, +Sb, +Qb, +Us, -Devs):
+// for each U of Us, Mm-Deg: how far the joint-interpolated gripper at
+// Qa + U (Qb - Qa) (E.T6.TOOL) is from Line at Sa + U (Sb - Sa).
+foreign_t pl_line_step_dev(term_t blob, term_t e, term_t tool, term_t line,
+                           term_t sa, term_t qa, term_t sb, term_t qb,
+                           term_t us, term_t devs)
+{
+    return guard([&] {
+        const Robot *r;
+        Ht he, ht;
+        Line ln;
+        Joints a, b;
+        double s0, s1;
+        if (!get_robot(blob, r) || !get_ht(e, he) || !get_ht(tool, ht)
+            || !get_line(line, ln) || !get_num(sa, s0) || !get_joints(qa, a)
+            || !get_num(sb, s1) || !get_joints(qb, b))
+            return (foreign_t)FALSE;
+        term_t ut = PL_copy_term_ref(us), u = PL_new_term_ref();
+        term_t tail = PL_copy_term_ref(devs), head = PL_new_term_ref();
+        while (PL_get_list(ut, u, ut)) {
+            double uv;
+            if (!get_num(u, uv))
+                return (foreign_t)FALSE;
+            Joints q;
+            for (int j = 0; j < kJoints; j++)
+                q[j] = a[j] + uv * (b[j] - a[j]);
+            Ht t6 = r->fk(q);
+            t6.linear() = t6.linear().unaryExpr(&nz).eval();
+            t6.translation() = t6.translation().unaryExpr(&nz).eval();
+            Ht g = Ht::Identity();
+            g = ht_compose(g, he);
+            g = ht_compose(g, t6);
+            g = ht_compose(g, ht);
+            g.linear() = g.linear().unaryExpr(&nz).eval();
+            g.translation() = g.translation().unaryExpr(&nz).eval();
+            const double s = s0 + uv * (s1 - s0);
+            double mm, deg;
+            line_dev(ln, s, g, mm, deg);
+            if (!PL_unify_list(tail, head, tail)
+                || !PL_unify_term(head, PL_FUNCTOR, F_minus2, PL_FLOAT, mm,
+                                  PL_FLOAT, deg))
+                return (foreign_t)FALSE;
+        }
+        if (!PL_get_nil(ut))
+            return (foreign_t)PL_type_error("list", us);
+        return (foreign_t)PL_unify_nil(tail);
+    });
+}
+
 atom_t config_atom(unsigned c, unsigned bit, atom_t set, atom_t clear)
 {
     return (c & bit) ? set : clear;
@@ -608,6 +780,8 @@ extern "C" install_t install_kinematics4pl()
     PL_register_foreign("robot_closed_form_", 1,
                         (pl_function_t)pl_robot_closed_form, 0);
     PL_register_foreign("robot_fk_", 3, (pl_function_t)pl_robot_fk, 0);
+    PL_register_foreign("line_step_dev_", 10,
+                        (pl_function_t)pl_line_step_dev, 0);
     PL_register_foreign("robot_fk_sweep_", 7,
                         (pl_function_t)pl_robot_fk_sweep, 0);
     PL_register_foreign("robot_ik_", 5, (pl_function_t)pl_robot_ik, 0);

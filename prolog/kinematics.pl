@@ -25,6 +25,8 @@
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
             robot_fk_tool_sweep/5,  % +Robot, +Joints0, +Joints1, +N, -Gs
+            robot_line_step_devs/8, % +Robot, +Line, +Sa, +Qa, +Sb, +Qb,
+                                    % +Us, -Devs
             robot_link_frames/3,    % +Robot, +Joints, -Frames
             robot_tool_t6/3,        % +Robot, +G, -T6
             robot_ik/3,             % +Robot, +T6, -Solutions
@@ -494,6 +496,26 @@ robot_fk_tool_sweep(Robot, Joints0, Joints1, N, Gs) :-
     robot_prop_(Robot, base(E)),
     robot_prop_(Robot, tool(Tool)),
     robot_fk_sweep_(Blob, E, Tool, Joints0, Joints1, N, Gs).
+
+%!  robot_line_step_devs(+Robot, +Line, +Sa, +Qa, +Sb, +Qb, +Us, -Devs)
+%!      is det.
+%
+%   The straight-line step test of kinematics_path.pl (a step of its
+%   line from Sa, joints Qa, to Sb, joints Qb) in one foreign call:
+%   Devs is, for each U of Us, Mm-Deg, how far the gripper pose
+%   (robot_fk_tool/3) at the joints `A + U * (B - A)` is from Line at
+%   `Sa + U * (Sb - Sa)`, as kinematics_path's line_dev_/5 measures it,
+%   bit for bit.  Line is that module's line(P0, P1, Qa, Qb, Theta,
+%   Len): the two end positions v(X, Y, Z), their unit quaternions
+%   q(W, X, Y, Z) (Qb on Qa's side), the angle between them (radians)
+%   and the length (mm).
+%   @error as robot_fk/3 for Qa and Qb; type_error(path_line, Line)
+
+robot_line_step_devs(Robot, Line, Sa, Qa, Sb, Qb, Us, Devs) :-
+    robot_blob_(Robot, Blob),
+    robot_prop_(Robot, base(E)),
+    robot_prop_(Robot, tool(Tool)),
+    line_step_dev_(Blob, E, Tool, Line, Sa, Qa, Sb, Qb, Us, Devs).
 
 %!  robot_link_frames(+Robot, +Joints, -Frames) is det.
 %

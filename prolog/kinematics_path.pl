@@ -252,33 +252,27 @@ refine_(Ctx, Sa, Qa, Sb, Qb, K0, K, Fine, Tail) :-
     ).
 
 %   The step from Qa to Qb: no joint beyond max_joint_step, and the
-%   joint-interpolated gripper at 1/4, 1/2, 3/4 on the line.
+%   joint-interpolated gripper at 1/4, 1/2, 3/4 on the line, all three
+%   measured in one foreign call (robot_line_step_devs/8: the numbers
+%   line_dev_/5 gives for the poses robot_fk_tool/3 gives).
 step_ok_(ctx(Robot, Line, Lim, _, _), Sa, Qa, Sb, Qb) :-
-    Lim = lim(_, _, MaxJ, _, _, _),
+    Lim = lim(Tol, ATol, MaxJ, _, _, _),
     max_abs_diff_(Qa, Qb, 0, Jump),
     Jump =< MaxJ,
-    near_line_(0.5, Robot, Line, Lim, Sa, Qa, Sb, Qb),
-    near_line_(0.25, Robot, Line, Lim, Sa, Qa, Sb, Qb),
-    near_line_(0.75, Robot, Line, Lim, Sa, Qa, Sb, Qb).
+    robot_line_step_devs(Robot, Line, Sa, Qa, Sb, Qb, [0.5, 0.25, 0.75],
+                         Devs),
+    within_(Devs, Tol, ATol).
 
-near_line_(U, Robot, Line, lim(Tol, ATol, _, _, E, Tool), Sa, Qa, Sb, Qb) :-
-    lerp_list_(Qa, Qb, U, Q),
-    robot_fk(Robot, Q, T6),                 % robot_fk_tool/3, E and TOOL
-    ht_compose_list([E, T6, Tool], G),      % at hand
-    S is Sa + U * (Sb - Sa),
-    line_dev_(Line, S, G, Mm, Deg),
+within_([], _, _).
+within_([Mm-Deg|Ds], Tol, ATol) :-
     Mm =< Tol,
-    Deg =< ATol.
+    Deg =< ATol,
+    within_(Ds, Tol, ATol).
 
 max_abs_diff_([], [], M, M).
 max_abs_diff_([A|As], [B|Bs], M0, M) :-
     M1 is max(M0, abs(A - B)),
     max_abs_diff_(As, Bs, M1, M).
-
-lerp_list_([], [], _, []).
-lerp_list_([A|As], [B|Bs], U, [X|Xs]) :-
-    X is A + U * (B - A),
-    lerp_list_(As, Bs, U, Xs).
 
 %   How far the gripper moves from Sa to Sb: mm, or the turn's degrees
 %   over ten (a turn on the spot has no length).
@@ -580,8 +574,12 @@ quat_normalise_(q(A, B, C, D), q(A1, B1, C1, D1)) :-
     N is sqrt(A * A + B * B + C * C + D * D),
     A1 is A / N, B1 is B / N, C1 is C / N, D1 is D / N.
 
+%   Squares as products: X ** 2 is not always X * X to the last bit
+%   (SWI-Prolog's float power), and the foreign step test
+%   (robot_line_step_devs/8) computes X * X.
 v_dist_(v(X1, Y1, Z1), v(X2, Y2, Z2), D) :-
-    D is sqrt((X1 - X2) ** 2 + (Y1 - Y2) ** 2 + (Z1 - Z2) ** 2).
+    Dx is X1 - X2, Dy is Y1 - Y2, Dz is Z1 - Z2,
+    D is sqrt(Dx * Dx + Dy * Dy + Dz * Dz).
 
 v_lerp_(v(X1, Y1, Z1), v(X2, Y2, Z2), S, v(X, Y, Z)) :-
     X is X1 + S * (X2 - X1),

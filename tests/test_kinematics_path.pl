@@ -57,6 +57,14 @@ message_to_codes(E, Text) :-
                                                       Lines)),
     split_string(Text0, "", "\n", [Text]).
 
+random_joints_(Q) :-
+    length(Q, 6),
+    maplist([X]>>( random_between(0, 1, K),
+                   (   K =:= 0
+                   ->  random_between(-170, 170, X)
+                   ;   X is random_float * 340 - 170
+                   ) ), Q).
+
 :- begin_tests(straight_line).
 
 test(line_ends_at_the_goal, true(D < 1.0e-6)) :-
@@ -214,6 +222,79 @@ test(speed_must_be_positive, error(domain_error(positive_speed, 0), _)) :-
     line_300(R, J0, _, _),
     path_speed_percent(R, J0, [J0], 0, _).
 
+%   The step test's deviations come from one foreign call
+%   (robot_line_step_devs/8): over many random lines (some turns on the
+%   spot, some with no turn) and steps, every Mm and Deg is == the one
+%   kinematics_path's own line_dev_/5 gives for the gripper pose
+%   robot_fk_tool/3 gives at the interpolated joints, so every step is
+%   refined as before.
+random_line_(R, Line, Q0) :-
+    random_joints_(Q0),
+    robot_fk_tool(R, Q0, G0),
+    random_between(0, 2, K),
+    (   K =:= 0
+    ->  G0 = ht(N, O, A, v(X, Y, Z)),           % a straight move
+        X1 is X + random_float * 100, Y1 is Y - random_float * 50,
+        G1 = ht(N, O, A, v(X1, Y1, Z))
+    ;   random_joints_(Q1),
+        robot_fk_tool(R, Q1, G1a),
+        (   K =:= 1
+        ->  G1 = G1a                            % both
+        ;   G0 = ht(_, _, _, P0),               % a turn on the spot
+            G1a = ht(N1, O1, A1, _),
+            G1 = ht(N1, O1, A1, P0)
+        )
+    ),
+    kinematics_path:line_new_(G0, G1, Line).
+
+prolog_step_devs_(R, Line, Sa, Qa, Sb, Qb, Us, Devs) :-
+    maplist([U, Mm-Deg]>>( maplist([A, B, X]>>(X is A + U * (B - A)),
+                                   Qa, Qb, Q),
+                           robot_fk_tool(R, Q, G),
+                           S is Sa + U * (Sb - Sa),
+                           kinematics_path:line_dev_(Line, S, G, Mm, Deg) ),
+            Us, Devs).
+
+test(step_deviations_are_line_dev, [Bad, N] == [[], 600]) :-
+    excalibur(R),
+    set_random(seed(1818)),
+    findall(Devs1-Devs2,
+            ( between(1, 600, _),
+              random_line_(R, Line, Qa),
+              maplist([A, B]>>(B is A + random_float * 20 - 10), Qa, Qb),
+              random_between(0, 3, I),
+              Sa is I / 4,
+              Sb is Sa + random_float * 0.25,
+              Us = [0.5, 0.25, 0.75],
+              robot_line_step_devs(R, Line, Sa, Qa, Sb, Qb, Us, Devs1),
+              prolog_step_devs_(R, Line, Sa, Qa, Sb, Qb, Us, Devs2) ),
+            Pairs),
+    length(Pairs, N),
+    exclude([D1-D2]>>(D1 == D2), Pairs, Bad).
+
+test(step_deviations_integer_fractions, Devs1 == Devs2) :-
+    excalibur(R),
+    start_joints(Qa),
+    robot_fk_tool(R, Qa, G0),
+    shifted(G0, 0, 300, 0, G1),
+    kinematics_path:line_new_(G0, G1, Line),
+    Qb = [12, 22, -58, 1, -50, 0],
+    robot_line_step_devs(R, Line, 0, Qa, 1, Qb, [0.5, 1, 0], Devs1),
+    prolog_step_devs_(R, Line, 0, Qa, 1, Qb, [0.5, 1, 0], Devs2).
+
+test(step_deviations_bad_line, [ error(type_error(path_line, foo), _) ]) :-
+    excalibur(R),
+    start_joints(Q),
+    robot_line_step_devs(R, foo, 0, Q, 1, Q, [0.5], _).
+
+test(step_deviations_bad_fraction, [ error(type_error(number, a), _) ]) :-
+    excalibur(R),
+    start_joints(Q),
+    robot_fk_tool(R, Q, G0),
+    shifted(G0, 0, 300, 0, G1),
+    kinematics_path:line_new_(G0, G1, Line),
+    robot_line_step_devs(R, Line, 0, Q, 1, Q, [a], _).
+
 :- end_tests(straight_line).
 
 :- begin_tests(joint_sweep).
@@ -288,14 +369,6 @@ test(checked_ends_not_checked_again, [N, Samples] == [0, Samples0]) :-
 %   (robot_fk_tool_sweep/5): over many random sweeps, integer and float
 %   joints, every sample's pose is == the one robot_fk_tool/3 gives at
 %   the sample's joints, so every check sees the pose it saw before.
-random_joints_(Q) :-
-    length(Q, 6),
-    maplist([X]>>( random_between(0, 1, K),
-                   (   K =:= 0
-                   ->  random_between(-170, 170, X)
-                   ;   X is random_float * 340 - 170
-                   ) ), Q).
-
 test(sweep_poses_are_robot_fk_tool, Bad == []) :-
     excalibur(R),
     set_random(seed(1212)),
