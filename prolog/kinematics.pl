@@ -18,8 +18,11 @@
             ht_apply/3,             % +T, +v(X,Y,Z), -v(X1,Y1,Z1)
             ht_is_rigid/1,          % +T
             ht_distance/3,          % +A, +B, -D
+            ht_is_identity/1,       % +HT
             robot_load/2,           % +File, -Robot
             robot_property/2,       % +Robot, ?Property
+            robot_ht_mm/3,          % +Robot, +HT, -HTmm
+            mm_ht_robot/3,          % +Robot, +HTmm, -HT
             robot_motion_time/4,    % +Robot, +From, +To, -Seconds
             robot_motion_time/5,    % +Robot, +From, +To, +Options, -Secs
             robot_fk/3,             % +Robot, +Joints, -T6
@@ -168,6 +171,19 @@ v_distance_(v(X1, Y1, Z1), v(X2, Y2, Z2), D0, D) :-
     D is max(D0, max(abs(X1 - X2), max(abs(Y1 - Y2), abs(Z1 - Z2)))).
 v_distance_(V1, V2, _, _) :-
     type_error(ht_column, V1-V2).
+
+%!  ht_is_identity(+HT) is semidet.
+%   True when HT is the identity (exactly, as the conjunction `at`).
+%   @error type_error(ht, HT) if HT is not an HT
+ht_is_identity(HT) :-
+    (   compound(HT),
+        HT = ht(v(A, B, C), v(D, E, F), v(G, H, I), v(J, K, L))
+    ->  A =:= 1, E =:= 1, I =:= 1,
+        B =:= 0, C =:= 0, D =:= 0, F =:= 0, G =:= 0, H =:= 0,
+        J =:= 0, K =:= 0, L =:= 0
+    ;   must_be(nonvar, HT),
+        type_error(ht, HT)
+    ).
 
                  /*******************************
                  *            ROBOTS            *
@@ -451,6 +467,38 @@ finite_check_(X) :-
         memberchk(Class, [nan, infinite])
     ->  domain_error(finite_number, X)
     ;   true
+    ).
+
+%!  robot_ht_mm(+Robot, +HT, -HTmm) is det.
+%!  mm_ht_robot(+Robot, +HTmm, -HT) is det.
+%
+%   Convert a transform between the robot description's length unit
+%   (robot_property(Robot, length_unit(U)), mm or m) and the world
+%   model's millimetres.
+%   @error type_error(robot, Robot)
+
+robot_ht_mm(Robot, HT, HTmm) :-
+    robot_mm_per_unit_(Robot, S),
+    ht_scale_p_(HT, S, HTmm).
+
+mm_ht_robot(Robot, HTmm, HT) :-
+    robot_mm_per_unit_(Robot, S),
+    Inv is 1 / S,
+    ht_scale_p_(HTmm, Inv, HT).
+
+robot_mm_per_unit_(Robot, S) :-
+    once(robot_property(Robot, length_unit(U))),
+    (   U == m
+    ->  S = 1000
+    ;   S = 1
+    ).
+
+ht_scale_p_(HT, S, HTs) :-
+    (   S =:= 1
+    ->  HTs = HT
+    ;   HT = ht(N, O, A, v(X, Y, Z)),
+        X1 is X * S, Y1 is Y * S, Z1 is Z * S,
+        HTs = ht(N, O, A, v(X1, Y1, Z1))
     ).
 
 %!  robot_fk(+Robot, +Joints, -T6) is det.

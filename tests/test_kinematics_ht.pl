@@ -286,4 +286,22 @@ test(distance_non_ht, error(type_error(ht, nope))) :-
     ht_identity(I),
     ht_distance(I, nope, _).
 
+test(identity_is_identity) :-
+    ht_identity(I),
+    ht_is_identity(I).
+
+test(identity_exactly, fail) :-
+    ht_trans(0, 0, 1.0e-12, T),
+    ht_is_identity(T).
+
+test(identity_of_a_rotation, fail) :-
+    ht_rot(z, 90, T),
+    ht_is_identity(T).
+
+test(identity_of_a_non_ht, error(type_error(ht, at), _)) :-
+    ht_is_identity(at).
+
+test(identity_of_an_unbound_ht, error(instantiation_error, _)) :-
+    ht_is_identity(_).
+
 :- end_tests(kinematics_ht).

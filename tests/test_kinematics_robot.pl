@@ -433,4 +433,32 @@ test(prismatic_joint_fk) :-
     robot_fk(R, [0, 0, -90, 0, -90, 30], ht(_, _, _, v(_, _, Z1))),
     abs(Z0 - Z1 - 30) < 1e-9.
 
+% robot_ht_mm/3 and mm_ht_robot/3: the robot's length unit and the
+% world model's millimetres; rotations untouched.
+test(ht_in_metres_to_mm, P == v(1000.0, 2000.0, -500.0)) :-
+    puma_(R),
+    ht_rot(z, 30, Rz),
+    ht_trans(1.0, 2.0, -0.5, T0),
+    ht_compose(T0, Rz, T),
+    robot_ht_mm(R, T, Tmm),
+    Tmm = ht(N, O, A, P),
+    T = ht(N, O, A, _).
+
+test(ht_in_mm_stays, Tmm == T) :-
+    excalibur_(R),
+    ht_trans(1, 2, 3, T),
+    robot_ht_mm(R, T, Tmm).
+
+test(mm_back_to_metres) :-
+    puma_(R),
+    ht_trans(1.0, 2.0, -0.5, T),
+    robot_ht_mm(R, T, Tmm),
+    mm_ht_robot(R, Tmm, T1),
+    ht_distance(T, T1, D),
+    D < 1.0e-12.
+
+test(ht_mm_of_a_non_robot, error(type_error(robot, nope), _)) :-
+    ht_identity(I),
+    robot_ht_mm(nope, I, _).
+
 :- end_tests(kinematics_robot).

@@ -90,7 +90,10 @@ view_scene(World, Options,
            scene(Table, Parts, Arm, Ghosts, Frames, TypeShapes)) :-
     must_be(list, Options),
     maplist(check_option_, Options),
-    world_meta(World, meta(Robot, Joints, PartTypes, _, _, TZ)),
+    world_robot(World, Robot),
+    world_joints(World, Joints),
+    world_parts(World, PartTypes),
+    world_table_z(World, TZ),
     option(features(All), Options, false),
     world_locations_(World, All, Locs),
     option(gripper(G), Options, default),
@@ -166,7 +169,9 @@ view_arm_points(World, Joints, Points) :-
 
 view_arm_update(World, Options, arm(Data, Top, Side)) :-
     option(table(Area), Options),
-    world_meta(World, meta(Robot, Joints, _, _, _, TZ)),
+    world_robot(World, Robot),
+    world_joints(World, Joints),
+    world_table_z(World, TZ),
     view_arm_points(World, Joints, Points),
     layout_(scene(table(TZ, Area), [], none, [], [], []), Robot, L),
     with_output_to(string(Data),
@@ -870,7 +875,7 @@ graph_node_(N, X, Y) :-
 
 view_camera_svg(World, shot(Camera, Objects), SVG) :-
     must_be(list, Objects),
-    world_meta(World, meta(_, _, _, _, Cameras, _)),
+    world_cameras(World, Cameras),
     (   memberchk(Camera-Props, Cameras)
     ->  true
     ;   throw(error(tskmstr(unknown_camera(Camera)), _))

@@ -111,7 +111,9 @@ safety_pose(World, GripperHT, Options, Verdict) :-
 %   with safety_scene_pose/3.  Options and errors as safety_pose/4.
 
 safety_scene(World, Options, Scene) :-
-    world_meta(World, meta(Robot, _, Parts, _, _, TableZ)),
+    world_robot(World, Robot),
+    world_parts(World, Parts),
+    world_table_z(World, TableZ),
     must_be(list, Options),
     maplist(check_option_, Options),
     (   option(clearance(Tol), Options)

@@ -7,7 +7,8 @@
           [ task_equation/3,        % +World, +Primitive, -Equation
             world_move/4,           % +World0, +Primitive, -Move, -World
             task_equation_string/2, % +Factors, -String
-            taskeq_text//1          % +Factors
+            taskeq_text//1,         % +Factors
+            steps_factors/2         % +Steps, -Factors
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -254,6 +255,27 @@ invert_factor_(L, inv(L)).
 
 % ----------------------------------------------------------------------
 % The printed form
+
+%!  steps_factors(+Steps, -Factors) is det.
+%
+%   The labels along a path, Label for a step along an arc and inv(Label)
+%   against it, leaving out arcs whose transform is the identity (the
+%   thesis does not multiply identities).
+%
+%   @error type_error(list, Steps)
+
+steps_factors(Steps, Factors) :-
+    must_be(list, Steps),
+    foldl(step_factor_, Steps, Factors, []).
+
+step_factor_(Step, F0, F) :-
+    Step =.. [Dir, arc(_, _, t(Label, HT), _, _)],
+    (   ht_is_identity(HT)
+    ->  F0 = F
+    ;   Dir == fwd
+    ->  F0 = [Label|F]
+    ;   F0 = [inv(Label)|F]
+    ).
 
 %!  task_equation_string(+Factors, -String) is det.
 %   String is "T6 = ..." for Factors (taskeq_text//1).

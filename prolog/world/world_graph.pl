@@ -1,0 +1,593 @@
+/*  The arc graph of TSKMSTR's world model (thesis 5.6.1): the world
+    value, its index, the breadth-first search and the paths it finds.
+
+    Nodes are feature/part pairs node(Feature, Part); arcs are
+
+        arc(Node1, Flag1, t(Label, HT), Flag2, Node2)
+
+    where HT is the location of Node2 in Node1's coordinates and Flag1 is
+    the thesis's Node1 F Node2: `fixed` when Node2 moves with Node1 (Node2
+    depends on Node1), `unfixed` when a motion of Node1 leaves Node2 where
+    it is.  Flag2 is Node2 F Node1.  At most one arc joins two nodes.
+
+    The world model is a value, world(Arcs, Index, Data): every operation
+    makes a new world and leaves the old one intact.  Data is what the
+    world model keeps beside its arcs (world_state.pl); this module only
+    carries it.
+*/
+:- module(world_graph,
+          [ arcs_world/3,           % +Arcs, +Data, -World
+            world_data/2,           % +World, -Data
+            world_set_data/3,       % +World0, +Data, -World
+            must_be_world/1,        % @World
+            world_node/2,           % +World, ?Node
+            world_arc/2,            % +World, ?Arc
+            world_arc_between/4,    % +World, +Node1, +Node2, -Arc
+            world_node_arcs/3,      % +World, +Node, -Arcs
+            world_update_arcs/4,    % +World0, +Remove, +Add, -World
+            world_path/4,           % +World, +From, +To, -Steps
+            world_locate/4,         % +World, +From, +To, -HT
+            world_locations/4,      % +World, +From, +Nodes, -HTs
+            world_location/3,       % +World, +Node, -HT
+            steps_ht/2,             % +Steps, -HT
+            world_fixed_reach/4,    % +World, +Start, +Except, -Reach
+            reach_path/3,           % +Reach, +Node, -Steps
+            reach_includes/2,       % +Reach, +Node
+            reach_boundary/2        % +Reach, -Arcs
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
+:- use_module('../kinematics').
+
+/** <module> The affixment graph: arcs, index, search
+
+The graph part of the world model (doc/world.md, "The arc graph").
+world_state.pl adds what the world knows beside its arcs, world_build.pl
+makes the arcs of a cell, world_tool.pl the tool assembly and affixment,
+world_sighting.pl the arcs of a part vision saw; world.pl loads them all.
+
+Every predicate that takes a world model raises instantiation_error for
+an unbound one and type_error(world, W) for anything that is not one.
+*/
+
+%!  arcs_world(+Arcs, +Data, -World) is det.
+%
+%   A world model holding exactly Arcs (and node(world, world)), with
+%   Data beside them (carried, never looked at here).
+%
+%   @error type_error(list, Arcs)
+%   @error type_error(arc, A) for a term that is not an arc/5.
+%   @error domain_error(affixment_flag, F) for a flag other than fixed
+%          or unfixed.
+%   @error domain_error(arc_between_two_frames, A) for an arc from a
+%          node to itself.
+
+arcs_world(Arcs, Data, World) :-
+    must_be(list, Arcs),
+    maplist(check_arc_, Arcs),
+    foldl(put_arc_, Arcs, t, ArcSet),
+    make_world_(ArcSet, Data, World).
+
+%!  world_data(+World, -Data) is det.
+%!  world_set_data(+World0, +Data, -World) is det.
+%
+%   The data World carries beside its arcs, and World0 with other data
+%   (the same arcs, the same index).
+%   @error type_error(world, W) if World is not a world model
+
+world_data(World, Data) :-
+    must_be_world(World),
+    World = world(_, _, Data).
+
+world_set_data(World0, Data, world(Set, Index, Data)) :-
+    must_be_world(World0),
+    World0 = world(Set, Index, _).
+
+%!  must_be_world(@World) is det.
+%
+%   A world model is the term world(Arcs, Index, Data); anything else
+%   given for one is an error, never a silent failure.
+%   @error instantiation_error, type_error(world, World)
+
+must_be_world(World) :-
+    (   compound(World),
+        World = world(_, _, _)
+    ->  true
+    ;   must_be(nonvar, World),
+        type_error(world, World)
+    ).
+
+check_arc_(Arc) :-
+    (   Arc = arc(N1, F1, t(_, HT), F2, N2),
+        ground(N1-N2),
+        N1 = node(_, _), N2 = node(_, _), HT = ht(_, _, _, _)
+    ->  flag_(F1),
+        flag_(F2),
+        (   N1 == N2
+        ->  domain_error(arc_between_two_frames, Arc)
+        ;   true
+        )
+    ;   type_error(arc, Arc)
+    ).
+
+flag_(F) :-
+    (   ( F == fixed ; F == unfixed )
+    ->  true
+    ;   domain_error(affixment_flag, F)
+    ).
+
+put_arc_(Arc, S0, S) :-
+    arc_key_(Arc, K),
+    put_assoc(K, S0, Arc, S).
+
+arc_key_(arc(N1, _, _, _, N2), K) :-
+    pair_key_(N1, N2, K).
+
+pair_key_(N1, N2, K) :-
+    (   N1 @< N2
+    ->  K = N1-N2
+    ;   K = N2-N1
+    ).
+
+% The index that makes a query linear: every node and every arc gets a
+% number; Slots is a compound whose argument I is n(Node, Adjacency) for
+% node I, Adjacency lists a(J, Dir, K) for arc number K to node J, Dir
+% being fwd when node I is the arc's Node1, and argument K of ArcsT is
+% the arc.  arg/3 reaches a node or an arc in constant time, and the
+% search walks only the small adjacency terms (the transforms are looked
+% at only along the path found).
+% The index is rebuilt by each update (O(N log N)); updates are few and
+% queries are many.
+make_world_(ArcSet, Meta, world(ArcSet, index(Ids, Slots, ArcsT), Meta)) :-
+    assoc_to_values(ArcSet, Arcs),
+    ArcsT =.. [arcs|Arcs],
+    numbered_(Arcs, 1, KArcs),
+    findall(N, ( member(arc(N1, _, _, _, N2), Arcs),
+                 ( N = N1 ; N = N2 ) ), Ns0),
+    sort([node(world, world)|Ns0], Nodes),
+    numbered_(Nodes, 1, Numbered),
+    list_to_assoc(Numbered, Ids),
+    findall(I-a(J, Dir, K),
+            ( member(arc(N1, _, _, _, N2)-K, KArcs),
+              get_assoc(N1, Ids, I1),
+              get_assoc(N2, Ids, I2),
+              (   I = I1, J = I2, Dir = fwd
+              ;   I = I2, J = I1, Dir = bwd
+              )
+            ),
+            Adj0),
+    keysort(Adj0, Adj),
+    group_pairs_by_key(Adj, Grouped),
+    slots_(Nodes, 1, Grouped, SlotList),
+    Slots =.. [s|SlotList].
+
+numbered_([], _, []).
+numbered_([N|Ns], I, [N-I|Rest]) :-
+    I1 is I + 1,
+    numbered_(Ns, I1, Rest).
+
+slots_([], _, _, []).
+slots_([N|Ns], I, Grouped0, [n(N, Adj)|Slots]) :-
+    (   Grouped0 = [I-Adj0|Grouped]
+    ->  Adj = Adj0
+    ;   Adj = [],
+        Grouped = Grouped0
+    ),
+    I1 is I + 1,
+    slots_(Ns, I1, Grouped, Slots).
+
+% ----------------------------------------------------------------------
+% Nodes and arcs
+
+%!  world_node(+World, ?Node) is nondet.
+%   Node is a node of World (semidet when Node is given).
+%   @error type_error(world, W) if World is not a world model
+world_node(World, Node) :-
+    must_be_world(World),
+    World = world(_, index(Ids, _, _), _),
+    (   ground(Node)
+    ->  get_assoc(Node, Ids, _)
+    ;   gen_assoc(Node, Ids, _)
+    ).
+
+%!  world_arc(+World, ?Arc) is nondet.
+%   Arc is an arc of World.
+%   @error type_error(world, W) if World is not a world model
+world_arc(World, Arc) :-
+    must_be_world(World),
+    World = world(Set, _, _),
+    gen_assoc(_, Set, Arc).
+
+%!  world_arc_between(+World, +Node1, +Node2, -Arc) is semidet.
+%   Arc is the arc joining Node1 and Node2, in whichever direction it
+%   was made.
+%   @error type_error(world, W) if World is not a world model
+world_arc_between(World, N1, N2, Arc) :-
+    must_be_world(World),
+    World = world(Set, _, _),
+    pair_key_(N1, N2, K),
+    get_assoc(K, Set, Arc).
+
+%!  world_update_arcs(+World0, +Remove, +Add, -World) is det.
+%
+%   World0 without the arcs Remove (arc terms, matched by their two
+%   nodes) and with the arcs Add (replacing an arc between the same two
+%   nodes).  Nodes left without arcs disappear.  The one primitive update
+%   the others are made of.
+%   @error type_error(world, W) if World is not a world model
+%   @error domain_error(affixment_flag, F),
+%          domain_error(arc_between_two_frames, A) for a malformed arc
+%          in Add; type_error(list, X)
+
+world_update_arcs(World0, Remove, Add, World) :-
+    must_be_world(World0),
+    World0 = world(Set0, _, Meta),
+    must_be(list, Remove),
+    must_be(list, Add),
+    maplist(check_arc_, Add),
+    (   Remove == [],
+        Add == []
+    ->  World = World0                  % the same arcs: the same index
+    ;   Remove == [],
+        maplist(replaces_in_place_(Set0), Add)
+    ->  foldl(put_arc_, Add, Set0, Set),
+        World0 = world(_, index(Ids, Slots, _), _),
+        assoc_to_values(Set, Arcs),
+        ArcsT =.. [arcs|Arcs],
+        World = world(Set, index(Ids, Slots, ArcsT), Meta)
+    ;   foldl(del_arc_, Remove, Set0, Set1),
+        foldl(put_arc_, Add, Set1, Set),
+        make_world_(Set, Meta, World)
+    ).
+
+% Arc takes the place of an arc between the same two nodes, in the same
+% direction (the arm's T6 arc when it moves): the nodes, their numbers,
+% the arcs' numbers and the adjacency stay what make_world_/3 made, only
+% the arcs' terms are new.
+replaces_in_place_(Set, Arc) :-
+    Arc = arc(N1, _, _, _, _),
+    arc_key_(Arc, K),
+    get_assoc(K, Set, arc(M1, _, _, _, _)),
+    M1 == N1.
+
+del_arc_(Arc, S0, S) :-
+    arc_key_(Arc, K),
+    (   del_assoc(K, S0, _, S1)
+    ->  S = S1
+    ;   S = S0
+    ).
+
+%!  world_node_arcs(+World, +Node, -Arcs) is det.
+%   The arcs at Node, in the order of the index ([] for a node World
+%   does not have).
+%   @error type_error(world, W) if World is not a world model
+world_node_arcs(World, Node, Arcs) :-
+    must_be_world(World),
+    World = world(_, index(Ids, Slots, ArcsT), _),
+    (   get_assoc(Node, Ids, I)
+    ->  arg(I, Slots, n(_, Adj)),
+        findall(A, ( member(a(_, _, K), Adj), arg(K, ArcsT, A) ), Arcs)
+    ;   Arcs = []
+    ).
+
+% ----------------------------------------------------------------------
+% Locations: 5.6.1, the breadth-first search for the shortest acyclic
+% path.
+%
+% The thesis's search keeps a list of paths and appends the expanded
+% paths to its end: every append copies the list and every path is a
+% copy, so its cost grows with the square of the graph.  Here the queue
+% is a difference list (adding at its end is constant time) and each
+% node is marked in a fresh term of one argument per node when it is
+% first queued (arg/3, constant time), recording the arc it was reached
+% by.  Each node is queued once and each arc looked at twice, so a query
+% is linear in nodes plus arcs; the path comes from following the marks
+% back from the target.  Marked nodes are never queued again, so cycles
+% cannot loop, and breadth-first order gives a path of fewest arcs.
+
+%!  world_path(+World, +From, +To, -Steps) is det.
+%
+%   Steps is the shortest path of arcs from From to To, each step
+%   fwd(Arc) (along the arc, from its Node1 to its Node2) or bwd(Arc).
+%
+%   @error tskmstr(unknown_frame(Node)) if a node is not in World.
+%   @error tskmstr(no_path(From, To)) if no arcs connect them.
+
+world_path(World, From, To, Steps) :-
+    must_be_world(World),
+    World = world(_, index(Ids, Slots, ArcsT), _),
+    node_id_(Ids, From, S),
+    node_id_(Ids, To, T),
+    (   S =:= T
+    ->  Steps = []
+    ;   functor(Slots, _, N),
+        functor(Marks, m, N),
+        arg(S, Marks, start),
+        bfs_([S|Q], Q, T, Slots, Marks)
+    ->  marks_path_(T, Marks, ArcsT, [], Steps)
+    ;   throw(error(tskmstr(no_path(From, To)), _))
+    ).
+
+node_id_(Ids, Node, I) :-
+    must_be(ground, Node),
+    (   get_assoc(Node, Ids, I0)
+    ->  I = I0
+    ;   throw(error(tskmstr(unknown_frame(Node)), _))
+    ).
+
+% bfs_(Queue, Tail, Target, Slots, Marks): succeeds once Target is
+% marked; fails when the queue runs empty.
+bfs_(Queue, Tail, T, Slots, Marks) :-
+    Queue \== Tail,
+    Queue = [I|Queue1],
+    arg(I, Slots, n(_, Adj)),
+    expand_adj_(Adj, I, T, Marks, Tail, Tail1, Found),
+    (   Found == true
+    ->  true
+    ;   bfs_(Queue1, Tail1, T, Slots, Marks)
+    ).
+
+expand_adj_([], _, _, _, Tail, Tail, false).
+expand_adj_([a(J, Dir, K)|Adj], I, T, Marks, Tail, Tail1, Found) :-
+    arg(J, Marks, M),
+    (   var(M)
+    ->  M = p(I, Dir, K),
+        (   J =:= T
+        ->  Found = true
+        ;   Tail = [J|Tail0],
+            expand_adj_(Adj, I, T, Marks, Tail0, Tail1, Found)
+        )
+    ;   expand_adj_(Adj, I, T, Marks, Tail, Tail1, Found)
+    ).
+
+marks_path_(I, Marks, ArcsT, Steps0, Steps) :-
+    arg(I, Marks, M),
+    (   M == start
+    ->  Steps = Steps0
+    ;   M = p(Prev, Dir, K),
+        arg(K, ArcsT, Arc),
+        Step =.. [Dir, Arc],
+        marks_path_(Prev, Marks, ArcsT, [Step|Steps0], Steps)
+    ).
+
+%!  world_locate(+World, +From, +To, -HT) is det.
+%
+%   HT is the location of frame To in the coordinates of frame From: the
+%   product of the transforms along the shortest path (inverted where the
+%   path goes against an arc).  Identity transforms are not multiplied.
+%
+%   @error tskmstr(unknown_frame(Node)), tskmstr(no_path(From, To)).
+
+world_locate(World, From, To, HT) :-
+    world_path(World, From, To, Steps),
+    steps_ht(Steps, HT).
+
+%!  world_locations(+World, +From, +Nodes, -HTs) is det.
+%
+%   HTs are the locations of Nodes in the coordinates of From, each
+%   what world_locate/4 gives (the same path, the same product), found
+%   with one search from From for all of them ([] for no nodes, From
+%   not looked at).
+%
+%   @error tskmstr(unknown_frame(Node)), tskmstr(no_path(From, Node))
+%          for the first node of Nodes that has none.
+
+world_locations(World, _, [], []) :-
+    !,
+    must_be_world(World).
+world_locations(World, From, Nodes, HTs) :-
+    must_be_world(World),
+    must_be(list, Nodes),
+    World = world(_, index(Ids, Slots, ArcsT), _),
+    node_id_(Ids, From, S),
+    maplist(known_id_(Ids), Nodes, Ts),
+    functor(Slots, _, N),
+    functor(Marks, m, N),
+    arg(S, Marks, start),
+    functor(Want, w, N),
+    sort(Ts, Targets),
+    foldl(want_(S, Want), Targets, 0, Left),
+    (   Left =:= 0
+    ->  true
+    ;   bfs_all_([S|Q], Q, Slots, Marks, Want, Left)
+    ),
+    maplist(marked_location_(Marks, ArcsT, From), Nodes, Ts, HTs).
+
+% The node's number, or none (an error once the nodes before it had a
+% location, as world_locate/4 of each in turn would give).
+known_id_(Ids, Node, I) :-
+    must_be(ground, Node),
+    (   get_assoc(Node, Ids, I0)
+    ->  I = I0
+    ;   I = none
+    ).
+
+want_(S, Want, T, L0, L) :-
+    (   ( T == none ; T =:= S )
+    ->  L = L0
+    ;   arg(T, Want, w),
+        L is L0 + 1
+    ).
+
+% Breadth-first from the start until every wanted node is marked (or
+% all it reaches are): the marks that a search stopped at one node
+% (bfs_/5) makes are made in the same order, so the path to each node
+% is the one world_path/4 finds.
+bfs_all_(Queue, Tail, Slots, Marks, Want, Left) :-
+    (   Queue == Tail
+    ->  true
+    ;   Queue = [I|Queue1],
+        arg(I, Slots, n(_, Adj)),
+        expand_all_(Adj, I, Marks, Want, Left, Left1, Tail, Tail1),
+        (   Left1 =:= 0
+        ->  true
+        ;   bfs_all_(Queue1, Tail1, Slots, Marks, Want, Left1)
+        )
+    ).
+
+expand_all_([], _, _, _, Left, Left, Tail, Tail).
+expand_all_([a(J, Dir, K)|Adj], I, Marks, Want, Left0, Left, Tail,
+            Tail1) :-
+    arg(J, Marks, M),
+    (   var(M)
+    ->  M = p(I, Dir, K),
+        Tail = [J|Tail0],
+        (   arg(J, Want, W),
+            W == w
+        ->  Left1 is Left0 - 1
+        ;   Left1 = Left0
+        ),
+        expand_all_(Adj, I, Marks, Want, Left1, Left, Tail0, Tail1)
+    ;   expand_all_(Adj, I, Marks, Want, Left0, Left, Tail, Tail1)
+    ).
+
+marked_location_(Marks, ArcsT, From, Node, T, HT) :-
+    (   T == none
+    ->  throw(error(tskmstr(unknown_frame(Node)), _))
+    ;   arg(T, Marks, M)
+    ),
+    (   var(M)
+    ->  throw(error(tskmstr(no_path(From, Node)), _))
+    ;   marks_path_(T, Marks, ArcsT, [], Steps),
+        steps_ht(Steps, HT)
+    ).
+
+%!  world_location(+World, +Node, -HT) is det.
+%   The location of Node in world coordinates.
+%   @error As world_locate/4.
+world_location(World, Node, HT) :-
+    world_locate(World, node(world, world), Node, HT).
+
+%!  steps_ht(+Steps, -HT) is det.
+%   The product of the transforms of a path (world_path/4).
+%   @error type_error(list, Steps)
+steps_ht(Steps, HT) :-
+    must_be(list, Steps),
+    foldl(step_ht_, Steps, none, HT0),
+    (   HT0 == none
+    ->  ht_identity(HT)
+    ;   HT = HT0
+    ).
+
+step_ht_(Step, Acc, HT) :-
+    step_transform_(Step, T),
+    (   T == identity
+    ->  HT = Acc
+    ;   Acc == none
+    ->  HT = T
+    ;   ht_compose(Acc, T, HT)
+    ).
+
+step_transform_(fwd(arc(_, _, t(_, HT), _, _)), T) :-
+    (   ht_is_identity(HT)
+    ->  T = identity
+    ;   T = HT
+    ).
+step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
+    (   ht_is_identity(HT)
+    ->  T = identity
+    ;   ht_inverse(HT, T)
+    ).
+
+
+% ----------------------------------------------------------------------
+% What depends on a frame: the reach along fixed flags (5.6.1; the tool
+% assembly of world_tool.pl is the reach of the arm's last link).
+
+%!  world_fixed_reach(+World, +Start, +Except, -Reach) is det.
+%
+%   Reach holds the frames that move when Start moves: those reached
+%   from Start along arcs whose flag at the near end is fixed, never
+%   through an arc whose label is in the list Except.  Reach is an
+%   opaque term for reach_path/3, reach_includes/2 and reach_boundary/2;
+%   it belongs to World (an update of World makes it stale).
+%
+%   @error tskmstr(unknown_frame(Start)) if Start is not in World.
+%   @error type_error(list, Except)
+
+world_fixed_reach(World, Start, Except, reach(Ids, Slots, Marks, ArcsT)) :-
+    must_be_world(World),
+    must_be(list, Except),
+    World = world(_, index(Ids, Slots, ArcsT), _),
+    node_id_(Ids, Start, S),
+    functor(Slots, _, N),
+    functor(Marks, m, N),
+    arg(S, Marks, start),
+    reach_bfs_([S|Q], Q, Slots, ArcsT, Except, Marks).
+
+reach_bfs_(Queue, Tail, Slots, ArcsT, Except, Marks) :-
+    (   Queue == Tail
+    ->  Tail = []
+    ;   Queue = [I|Queue1],
+        arg(I, Slots, n(_, Adj)),
+        reach_expand_(Adj, I, ArcsT, Except, Marks, Tail, Tail1),
+        reach_bfs_(Queue1, Tail1, Slots, ArcsT, Except, Marks)
+    ).
+
+reach_expand_([], _, _, _, _, Tail, Tail).
+reach_expand_([a(J, Dir, K)|Adj], I, ArcsT, Except, Marks, Tail, Tail1) :-
+    arg(J, Marks, M),
+    (   var(M),
+        arg(K, ArcsT, arc(_, F1, t(Label, _), F2, _)),
+        \+ memberchk(Label, Except),
+        near_flag_(Dir, F1, F2, fixed)
+    ->  M = p(I, Dir, K),
+        Tail = [J|Tail0],
+        reach_expand_(Adj, I, ArcsT, Except, Marks, Tail0, Tail1)
+    ;   reach_expand_(Adj, I, ArcsT, Except, Marks, Tail, Tail1)
+    ).
+
+near_flag_(fwd, F1, _, F1).
+near_flag_(bwd, _, F2, F2).
+
+%!  reach_path(+Reach, +Node, -Steps) is semidet.
+%
+%   Steps is the path inside Reach from its start to Node, as
+%   world_path/4 gives them; fails when Node is not in Reach.
+
+reach_path(reach(Ids, _, Marks, ArcsT), Node, Steps) :-
+    get_assoc(Node, Ids, I),
+    arg(I, Marks, M),
+    nonvar(M),
+    marks_path_(I, Marks, ArcsT, [], Steps).
+
+%!  reach_includes(+Reach, +Node) is semidet.
+%   Node moves with the start of Reach.
+reach_includes(reach(Ids, _, Marks, _), Node) :-
+    get_assoc(Node, Ids, I),
+    arg(I, Marks, M),
+    nonvar(M).
+
+%!  reach_boundary(+Reach, -Arcs) is det.
+%
+%   The arcs joining a frame in Reach to one outside it, sorted (the
+%   arcs an isolation cuts).
+
+reach_boundary(reach(_, Slots, Marks, ArcsT), Arcs) :-
+    functor(Marks, _, N),
+    findall(Arc,
+            ( between(1, N, I),
+              arg(I, Marks, MI), nonvar(MI),
+              arg(I, Slots, n(_, Adj)),
+              member(a(J, _, K), Adj),
+              arg(J, Marks, M), var(M),
+              arg(K, ArcsT, Arc)
+            ),
+            Arcs0),
+    sort(Arcs0, Arcs).
+
+% ----------------------------------------------------------------------
+% Messages
+
+:- multifile prolog:message//1.
+
+prolog:message(error(tskmstr(E), _)) -->
+    graph_message_(E).
+
+graph_message_(unknown_frame(node(F, P))) -->
+    [ 'No frame ~p on ~p in the world model'-[F, P] ].
+graph_message_(no_path(From, To)) -->
+    [ 'Nothing connects ~p to ~p in the world model'-[From, To] ].
