@@ -11,6 +11,23 @@
 #   CLEAN          extra files or folders `make clean` removes
 # It should build into $(LIBDIR) (foreign libraries) or $(GENDIR)
 # (generated Prolog), with `| deps` as an order-only prerequisite.
+#
+# ALL holds what the programs and the tests load (foreign libraries,
+# generated code) and nothing else: a program that only a bench or a fuzz
+# target runs (build/obj/kinematics_bench, build/bin/vision_bench, ...) is
+# a prerequisite of that target, built when it runs.
+#
+# A fragment builds only its own component.  What it needs from another
+# it names explicitly: the variables a fragment offers (KIN_LIB in
+# c_ext/kinematics.mk, SERIAL_LIB in c_ext/serial.mk, VISION_LIB in
+# vision/vision.mk, JOURNAL_LIB in prolog/tasks/journal.mk, LANG_PARSERS
+# in grammar/grammar.mk, NATIVE_GUARD in c_ext/native.mk) are its
+# contract, and a fragment that uses one includes the fragment that
+# defines it (`include c_ext/kinematics.mk`), never relying on the order
+# of the wildcard include below.  Each such fragment is guarded
+# (`ifndef KINEMATICS_MK`), so that being included twice is a no-op.
+# A target that runs the whole program (the REPL, the view) depends on
+# `all`.
 
 SHELL    := /bin/bash
 BUILD    := build

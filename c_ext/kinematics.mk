@@ -1,5 +1,9 @@
 # Kinematics foreign library (issue 2): C++17 core + SWI-Prolog wrapper,
 # and its bench (a C++ program and a Prolog script).
+# Offers KIN_LIB (the library other fragments' targets load); guarded, so
+# that a fragment using it includes this one explicitly (see Makefile).
+ifndef KINEMATICS_MK
+KINEMATICS_MK := 1
 
 include c_ext/native.mk
 
@@ -34,3 +38,5 @@ bench-kinematics: $(KIN_BENCH) $(KIN_LIB)
 	@$(KIN_BENCH) prolog/robots/excalibur.pl prolog/robots/puma560.pl
 	@echo "== kinematics: through Prolog =="
 	@$(SWIPL) tests/bench/bench_kinematics.pl
+
+endif

@@ -1,11 +1,16 @@
 # c_ext/serial.mk: the links (issue 6): the termios / pty foreign helper,
-# the simulated cell's command-line driver, the link bench and fuzz.
+# the link bench and fuzz.  Offers SERIAL_LIB; guarded, so that a fragment
+# using it includes this one explicitly (see Makefile).
 # make fuzz-links [SEED=N]: 1,000 commands under every fault kind; a new
 # seed each run unless SEED is given (it is printed).
 # socat and ser2net: the link tests use both (a socat pty pair, and
 # ser2net serving the simulator's pty over TCP).
 
+ifndef SERIAL_MK
+SERIAL_MK := 1
+
 include c_ext/native.mk
+include c_ext/kinematics.mk
 
 DEB_PACKAGES += socat ser2net
 SERIAL_LIB := $(LIBDIR)/serial4pl.so
@@ -13,20 +18,19 @@ ALL += $(SERIAL_LIB)
 BENCH += bench-links
 FUZZ += fuzz-links
 
-.PHONY: sim bench-links fuzz-links
+.PHONY: bench-links fuzz-links
 
 $(SERIAL_LIB): c_ext/serial4pl.c c_ext/native_error.h c_ext/serial.mk \
                | deps $(LIBDIR)
 	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
 	    -o $@ $< -lutil
 
-# The simulated cell alone, with a prompt for raw controller lines
-# (protocol work without the REPL): make sim ARGS=--wire-speed
-sim: deps all
-	@$(SWIPL) prolog/sim/sim_driver.pl -- $(ARGS)
-
-bench-links: deps all
+# The link bench and fuzz drive the simulated controller, which loads the
+# kinematics library.
+bench-links: $(SERIAL_LIB) $(KIN_LIB)
 	@$(SWIPL) tests/bench/bench_links.pl
 
-fuzz-links: deps all
+fuzz-links: $(SERIAL_LIB) $(KIN_LIB)
 	@$(SWIPL) tests/fuzz/fuzz_links.pl $(SEED)
+
+endif

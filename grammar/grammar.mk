@@ -2,6 +2,10 @@
 # grammar/tskmstr.bnf, factored and plain, into $(GENDIR); the language
 # benches and the fuzz target.
 
+# Offers LANG_PARSERS; guarded (see Makefile).
+ifndef GRAMMAR_MK
+GRAMMAR_MK := 1
+
 LANG_PARSERS := $(GENDIR)/tskmstr_parser.pl $(GENDIR)/tskmstr_parser_plain.pl \
                 $(GENDIR)/tskmstr_parser_tabled.pl
 LANG_GEN_DEPS := grammar/tskmstr.bnf grammar/bnf2dcg.pl \
@@ -33,3 +37,5 @@ fuzz-language: $(LANG_PARSERS)
 .PHONY: corpus
 corpus: $(LANG_PARSERS)
 	@$(SWIPL) tests/bench/corpus_language.pl
+
+endif

@@ -36,13 +36,19 @@ STATES     := $(STATE_DIR)/tskmstr $(STATE_DIR)/visys
 # Every Prolog source a state may hold.
 STATE_SRCS := $(shell find prolog vision -name '*.pl' 2>/dev/null) \
               prolog/paths.pl
-INSTALL_LIBS := kinematics4pl.so serial4pl.so vision4pl.so journal4pl.so
-# What a state needs built before it is saved, named here rather than
-# taken from ALL (which is complete only once every fragment is read):
-# the parsers are compiled into it, the libraries are loaded while saving.
-STATE_BUILT := $(addprefix $(LIBDIR)/,$(INSTALL_LIBS)) \
-               $(addprefix $(GENDIR)/,tskmstr_parser.pl \
-                   tskmstr_parser_plain.pl tskmstr_parser_tabled.pl)
+# What a state needs built before it is saved, named through the
+# fragments that build it rather than taken from ALL (which is complete
+# only once every fragment is read): the parsers are compiled into it,
+# the libraries are loaded while saving.
+include c_ext/kinematics.mk
+include c_ext/serial.mk
+include vision/vision.mk
+include prolog/tasks/journal.mk
+include grammar/grammar.mk
+STATE_BUILT := $(KIN_LIB) $(SERIAL_LIB) $(VISION_LIB) $(JOURNAL_LIB) \
+               $(LANG_PARSERS)
+INSTALL_LIBS := $(notdir $(KIN_LIB) $(SERIAL_LIB) $(VISION_LIB) \
+                         $(JOURNAL_LIB))
 MAN_PAGES  := packaging/tskmstr.1 packaging/visys.1
 
 CLEAN += $(STATE_DIR)

@@ -7,6 +7,12 @@
 # does not load the ~240 libraries imgcodecs brings (doc/vision.md,
 # "Start-up").
 
+# Offers VISION_LIB; guarded, so that a fragment using it includes this
+# one explicitly (see Makefile).  The bench and fuzz programs are built by
+# their targets (vision-bench, vision-fuzz), not by `make`.
+ifndef VISION_MK
+VISION_MK := 1
+
 include c_ext/native.mk
 
 DEB_PACKAGES += libopencv-core-dev libopencv-imgproc-dev \
@@ -20,9 +26,9 @@ VISION_CV_LIBS   := -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc \
                     -lopencv_core
 VISION_CV_CORE   := -lopencv_imgproc -lopencv_core
 VISION_BIN       := $(BUILD)/bin
+VISION_LIB       := $(LIBDIR)/vision4pl.so
 
-ALL   += $(LIBDIR)/vision4pl.so $(VISION_BIN)/vision_bench \
-         $(VISION_BIN)/vision_fuzz
+ALL   += $(VISION_LIB)
 BENCH += vision-bench
 FUZZ  += vision-fuzz
 
@@ -30,7 +36,7 @@ $(OBJDIR)/visys_core.o: vision/visys_core.cpp vision/visys_core.hpp \
                         | deps $(OBJDIR)
 	$(CXX) $(CXXFLAGS) $(VISION_CV_CFLAGS) -c -o $@ $<
 
-$(LIBDIR)/vision4pl.so: vision/vision4pl.cpp vision/visys_core.hpp \
+$(VISION_LIB): vision/vision4pl.cpp vision/visys_core.hpp \
                         $(OBJDIR)/visys_core.o $(NATIVE_GUARD) \
                         vision/vision.mk | deps $(LIBDIR)
 	$(CXX) $(CXXFLAGS) -Ic_ext $(SWI_CXXFLAGS) $(VISION_CV_CFLAGS) \
@@ -68,7 +74,7 @@ VISION_DEMO_TEACH := --library=vision/shapes/demo.shapes \
                      --cell=prolog/cells/demo.pl --camera=2 \
                      --shots=60 --sigmas=4
 .PHONY: vision-demo-shapes
-vision-demo-shapes: $(LIBDIR)/vision4pl.so
+vision-demo-shapes: $(VISION_LIB)
 	rm -f vision/shapes/demo.shapes
 	$(VISYS) teach $(VISION_DEMO_TEACH) --type=disk --method=hole
 	$(VISYS) teach $(VISION_DEMO_TEACH) --type=bolt --method=prax
@@ -78,3 +84,5 @@ vision-demo-shapes: $(LIBDIR)/vision4pl.so
 	    --turn=-20:20
 	$(VISYS) teach $(VISION_DEMO_TEACH) --type=pallet --method=prax \
 	    --turn=-3:3
+
+endif

@@ -5,6 +5,10 @@
 # SEED=N replays a run; without it each run draws a new seed and prints
 # it.
 
+# Offers JOURNAL_LIB; guarded (see Makefile).
+ifndef JOURNAL_MK
+JOURNAL_MK := 1
+
 JOURNAL_LIB := $(LIBDIR)/journal4pl.so
 ALL  += $(JOURNAL_LIB)
 FUZZ += fuzz-journal fuzz-input
@@ -24,3 +28,5 @@ fuzz-input: deps all
 
 bench-task-file: deps all
 	@$(SWIPL) tests/bench/bench_task_file.pl
+
+endif

@@ -2,6 +2,8 @@
 # prolog/cells/.  Pure Prolog over the kinematics library; its bench times
 # location queries on generated assemblies of 100, 1,000 and 10,000 nodes.
 
+include c_ext/kinematics.mk
+
 BENCH += bench-world
 
 .PHONY: bench-world
