@@ -61,12 +61,20 @@ shutdown(S) :-
     ;   thread_send_message(main, shutdown(S))
     ).
 
+% Stand-in teach service: says it was called.
+teach(S, Verb, _, S) :-
+    session_dialogue(S, D),
+    dialogue_note(D, "stand-in teach: ~w", [Verb]).
+
 run_script(Script, Out, Session) :-
     run_script(Script, [], Out, Session).
 run_script(Script, Opts, Out, Session) :-
+    run_script(Script, [teach(teach)], Opts, Out, Session).
+run_script(Script, Services, Opts, Out, Session) :-
     nb_setval(test_shutdown, none),
-    services(Sv, [parse(parse), primitives(prims), shutdown(shutdown),
-                 primitive_verbs([do, fail])]),
+    append([parse(parse), primitives(prims), shutdown(shutdown),
+            primitive_verbs([do, fail])], Services, Parts),
+    services(Sv, Parts),
     new_memory_file(M),
     setup_call_cleanup(
         ( open_string(Script, In),
@@ -156,9 +164,19 @@ test(unknown_task_asks_teach_and_no_continues, [S == [b]]) :-
     assertion(has(Out,
         "* Unknown Task: grasp Do you wish to enter Teach mode?(y/n)n")).
 
-test(teach_not_available_yet) :-
+test(yes_calls_the_teach_service) :-
     run_script("grasp bolt.\ny\n", Out, _),
-    assertion(has(Out, "Teach mode is not yet available")).
+    assertion(has(Out, "stand-in teach: grasp")).
+
+% Without a teach service (teach(none), the default) there is no
+% question: the unknown task is reported, and the next line is a command.
+test(no_teach_service_no_question, [S == [b]]) :-
+    run_script("grasp bolt.\ndo b.\n", [], [], Out, Session),
+    session_state(Session, S),
+    assertion(has(Out, "Unknown Task: grasp (this session has no teach \c
+                        mode)")),
+    assertion(has(Out, "Not done")),
+    assertion(\+ has(Out, "(y/n)")).
 
 % Batch: an answer that is not y/n abandons the question with a message,
 % and the line is a command.
@@ -170,7 +188,7 @@ test(batch_non_answer_abandons_question_line_is_a_command, [S == [b]]) :-
                         abandoned")),
     assertion(has(Out, "\n> do b.\n")),
     assertion(\+ has(Out, "Please answer y or n.")),
-    assertion(\+ has(Out, "Teach mode is not yet available")).
+    assertion(\+ has(Out, "stand-in teach")).
 
 test(cancel_at_a_question_abandons_the_command, [S == [c]]) :-
     run_script("grasp bolt.\ncancel\ndo c.\n", Out, Session),
@@ -224,7 +242,7 @@ test(failed_plan_is_not_on_the_undo_stack, [S == []]) :-
 test(yes_no_eof_is_no) :-
     run_script("grasp bolt.\n", Out, _),
     assertion(has(Out, "end of input: taken as no")),
-    assertion(\+ has(Out, "Teach mode is not yet available")).
+    assertion(\+ has(Out, "stand-in teach")).
 
 test(yes_no_answers, [As == [yes, yes, yes, no, no, no]]) :-
     maplist(yes_no_answer, ["y", "Yes", " YES ", "n", "No", "nO"], As).

@@ -99,8 +99,9 @@ sentence_templates_(question(Q), C0, C, [question(Term)]) :-
 %!  command_templates(+Options, +Text, +Context0, -Templates, -Context) is det.
 %
 %   Parse Text and give its templates, pronouns resolved against Context0
-%   (a list of frames, or `none`).  Options as parse_command/3.  This is
-%   the REPL's parse service: parse(command_templates(Options)).
+%   (a list of frames, or `none`).  Options as parse_command/3.  The
+%   REPL's parse service (prolog/repl/parse_service.pl) calls it with
+%   the cell's dictionary.
 %   @error as parse_command/3 and tree_templates/4.
 command_templates(Options, Text, C0, Templates, C) :-
     must_be(list, Options),

@@ -10,10 +10,8 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(option)).
 :- use_module('../world/cell').
 :- use_module('../language/dictionary').
-:- use_module('../language/parser').
 :- use_module('../language/semantics').
 
 %!  language_parser(+Cell, -Parser) is det.
@@ -24,8 +22,8 @@
 %   the start of a session).  An unknown word in an `assign` command is
 %   taken as the name of the new label.
 %
-%   @error the syntax errors of parse_command/3 and the errors of
-%   tree_templates/4.
+%   @error as command_templates/5 (the syntax errors of the parser, the
+%   errors of tree_templates/4).
 
 language_parser(Cell, parse_service:parse_(Dict)) :-
     cell_dictionary(Cell, Dict).
@@ -37,13 +35,14 @@ parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs, Verbs)) :-
     context_(C0, Labels0, Refs0, Verbs),
     dictionary_add_words(noun, Labels0, Dict0, Dict1),
     dictionary_add_words(verb, Verbs, Dict1, Dict),
-    catch(parse_command(Text, Tree, [dictionary(Dict)]), E,
-          new_label_(E, Text, Dict, Labels0, Labels, Tree)),
+    catch(command_templates([dictionary(Dict)], Text, Refs0, Templates,
+                            Refs),
+          E,
+          new_label_(E, Text, Dict, Labels0, Labels, Refs0, Templates, Refs)),
     (   var(Labels)
     ->  Labels = Labels0
     ;   true
-    ),
-    tree_templates(Tree, Refs0, Templates, Refs).
+    ).
 
 context_(none, [], [], []).
 context_(lctx(Labels, Refs, Verbs), Labels, Refs, Verbs).
@@ -65,37 +64,24 @@ language_add_verb(Word, C0, lctx(Labels, Refs, Verbs)) :-
 
 % `assign NAME to ...` names a new frame: an unknown word there becomes
 % a noun (once), and stays one for the rest of the session.
-new_label_(E, Text, Dict, Labels0, Labels, Tree) :-
+new_label_(E, Text, Dict, Labels0, Labels, Refs0, Templates, Refs) :-
     (   E = error(syntax_error(unknown_word(Word, _, _)), _),
         split_string(Text, " \t", " \t", [First|_]),
         string_lower(First, "assign"),
         \+ memberchk(Word, Labels0)
     ->  dictionary_add_words(noun, [Word], Dict, Dict1),
-        parse_command(Text, Tree, [dictionary(Dict1)]),
+        command_templates([dictionary(Dict1)], Text, Refs0, Templates, Refs),
         Labels = [Word|Labels0]
     ;   throw(E)
     ).
 
 %!  cell_dictionary(+Cell, -Dictionary) is det.
 %
-%   The default dictionary with the nouns of Cell: part names, part
-%   types, their features, labels and the gripper's frames.
+%   The default dictionary with the nouns of Cell (cell_nouns/2: part
+%   names, part types, their features, labels and the gripper's frames).
+%   @error type_error(cell, C) if Cell is not a cell
 
 cell_dictionary(Cell, Dict) :-
     default_dictionary(D0),
-    findall(W, cell_word_(Cell, W), Ws0),
-    sort(Ws0, Ws),
+    cell_nouns(Cell, Ws),
     dictionary_add_words(noun, Ws, D0, Dict).
-
-cell_word_(Cell, W) :-
-    cell_part(Cell, W, _, _, _).
-cell_word_(Cell, W) :-
-    cell_part_type(Cell, W, _).
-cell_word_(Cell, W) :-
-    cell_part_type(Cell, _, Props),
-    option(features(Fs), Props),
-    member(W-_, Fs).
-cell_word_(Cell, W) :-
-    cell_label(Cell, W, _).
-cell_word_(Cell, W) :-
-    cell_tool_feature(Cell, W, _).

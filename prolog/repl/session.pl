@@ -68,8 +68,9 @@ Services, built with services/2 from a list of `Name(Closure)`:
     sent; frames in the abstract), or `none`;
   - `describe(W)`: `call(W, Dialogue, State)`, the `world` keyword;
   - `teach(T)`: `call(T, Session0, Verb, Template, Session)`: what
-    answering y to `Unknown Task` does (issue 9; until then a note
-    that teaching is not available);
+    answering y to `Unknown Task` does (issue 9), or `none` (the
+    default): the session has no teach mode, and an unknown task is
+    reported and not done without the question;
   - `shutdown(X)`: `call(X, State)` at exit;
   - `new_verb(V)`: `call(V, Word, Context0, Context)`, the language
     context with Word also a verb (teaching a verb the dictionary does
@@ -120,7 +121,7 @@ services(services(All), Parts) :-
     Defaults = [ describe(session:no_world_),
                  picture(session:no_picture_),
                  observe(none),
-                 teach(session:no_teach_),
+                 teach(none),
                  shutdown(session:no_shutdown_),
                  reconnect(session:no_reconnect_),
                  dry_primitives(none),
@@ -150,9 +151,6 @@ required_(Opt, Parts) :-
 
 no_world_(D, _) :-
     dialogue_note(D, "No world model is loaded.", []).
-no_teach_(S, _, _, S) :-
-    session_dialogue(S, D),
-    dialogue_note(D, "Teach mode is not yet available in this version.", []).
 no_shutdown_(_).
 no_picture_(_, _) :-
     throw(error(tskmstr(no_picture), _)).
@@ -1130,12 +1128,18 @@ outcome_(failed(E), S, S) :-
     dialogue_say(D, "Failed", []).
 outcome_(unknown_task(Verb, T), S0, S) :-
     session_dialogue(S0, D),
-    format(string(Q), "Unknown Task: ~w Do you wish to enter Teach mode?(y/n)",
-           [Verb]),
-    catch(dialogue_ask_yn(D, Q, Answer), cancelled, Answer = no),
+    session_service(S0, teach, Teach),
+    (   Teach == none
+    ->  dialogue_note(D, "Unknown Task: ~w (this session has no teach mode)",
+                      [Verb]),
+        Answer = no
+    ;   format(string(Q),
+               "Unknown Task: ~w Do you wish to enter Teach mode?(y/n)",
+               [Verb]),
+        catch(dialogue_ask_yn(D, Q, Answer), cancelled, Answer = no)
+    ),
     (   Answer == yes
-    ->  session_service(S0, teach, Teach),
-        call(Teach, S0, Verb, T, S)
+    ->  call(Teach, S0, Verb, T, S)
     ;   S = S0,
         dialogue_say(D, "Not done", [])
     ).
