@@ -38,6 +38,7 @@
 :- use_module(library(apply)).
 :- use_module('../kinematics_path').
 :- use_module(link).
+:- use_module(link_box).
 :- use_module(excalibur_protocol).
 :- use_module('../paths').
 :- use_module('../kinematics').
@@ -50,8 +51,9 @@ A robot link is the term
     robot_link(Spec, Robot, Options, box(Link, Events, Known, Port))
 
 Robot is a robot description of robot_load/2 (or `none` for the
-unit-level robot_request/3 only); box/3 is mutable: the current link
-(replaced by robot_reconnect/1), the events not yet collected, the
+unit-level robot_request/3 only); box/4 is the mutable box of
+link_box.pl: the current link (replaced by robot_reconnect/1), the
+events not yet collected, the
 controller's last known state(Units, G) (from a MANIP answer or an
 acknowledged command; `unknown` before the first), and the event port
 of the request in progress (tasks/port.pl; `none` between requests).
@@ -127,7 +129,8 @@ robot_link_open(Spec, Robot, R, Options) :-
     ),
     link_open(Spec, Link, Options),
     link_spec(Link, Spec1),
-    R = robot_link(Spec1, Robot, Options, box(Link, [], unknown, none)),
+    link_box(Link, [unknown], Box),
+    R = robot_link(Spec1, Robot, Options, Box),
     catch(robot_request(R, manip, _), E,
           ( link_close(Link),
             throw(E)
@@ -139,7 +142,7 @@ robot_link_open(Spec, Robot, R, Options) :-
 robot_link_close(R) :-
     must_be_robot_link_(R),
     R = robot_link(_, _, _, Box),
-    arg(1, Box, Link),
+    box_link(Box, Link),
     link_close(Link),
     live_close_(R).
 
@@ -152,11 +155,8 @@ robot_link_close(R) :-
 robot_reconnect(R) :-
     must_be_robot_link_(R),
     R = robot_link(Spec, _, Options, Box),
-    arg(1, Box, Old),
-    catch(link_close(Old), _, true),
-    catch(link_open(Spec, Link, Options), _,
-          throw(error(tskmstr(robot_link_down(Spec)), _))),
-    nb_setarg(1, Box, Link),
+    box_reopen(Box, Spec, Options, error(tskmstr(robot_link_down(Spec)), _)),
+    box_link(Box, Link),
     live_set_(Spec, link, Link),
     robot_request(R, manip, _).
 
@@ -167,16 +167,11 @@ robot_reconnect(R) :-
 robot_events(R, Events) :-
     must_be_robot_link_(R),
     R = robot_link(_, _, _, Box),
-    arg(2, Box, Rev),
-    reverse(Rev, Events),
-    nb_setarg(2, Box, []).
+    box_events(Box, Events).
 
 event_(R, Event) :-
     R = robot_link(Spec, _, _, Box),
-    arg(2, Box, Es),
-    nb_setarg(2, Box, [Event|Es]),
-    arg(4, Box, Port),
-    port_emit(Port, link_event(Spec, Event)).
+    box_event(Box, link_event(Spec), Event).
 
 
 %!  robot_moveto(+R, +Joints, +Gripper) is det.
@@ -280,11 +275,7 @@ robot_request(R, Request, Reply, ReqOptions) :-
     ),
     option(retries(Retries), Options, 2),
     option(port(Port), ReqOptions, none),
-    arg(4, Box, Port0),
-    setup_call_cleanup(                 % setarg: the port itself, not
-        setarg(4, Box, Port),           % a copy (a collector keeps its
-        request_(R, Request, Line, Retries, Reply),   % events in it)
-        setarg(4, Box, Port0)).
+    box_with_port(Box, Port, request_(R, Request, Line, Retries, Reply)).
 
 
 check_request_(none, _) :-
@@ -392,11 +383,9 @@ executed_(State, movel(Points)) :-
 
 send_(R, Request, Line) :-
     R = robot_link(Spec, _, _, Box),
-    Box = box(Link, _, _, Port),
+    box_port(Box, Port),
     port_emit(Port, link_event(Spec, sent(Request, Line))),
-    catch(link_send_line(Link, Line),
-          error(io_error(write, _), _),
-          throw(error(tskmstr(robot_link_down(Spec)), _))).
+    box_send_line(Box, Line, error(tskmstr(robot_link_down(Spec)), _)).
 
 %   await_(+R, +Request, -Outcome)
 %   Outcome is reply(Reply) for the reply the request expects, or
@@ -509,33 +498,26 @@ point_time_(Robot, point(Units, G), Units0-G0-T0, Units-G-T) :-
 %   read_reply_(+R, +Timeout, -Got)
 %   Got is reply(Reply), timeout, garbled(Line) or noise(Codes).
 read_reply_(R, Timeout, Got) :-
-    R = robot_link(Spec, _, _, box(Link, _, _, _)),
-    link_receive(Link, Timeout, Got0),
-    (   Got0 == closed
-    ->  throw(error(tskmstr(robot_link_down(Spec)), _))
-    ;   Got0 = timeout(_)
-    ->  Got = timeout
-    ;   Got0 = line(_, Noise),
-        Noise \== []
-    ->  event_(R, noise(Noise)),
-        Got = noise(Noise)
-    ;   Got0 = line(Line, []),
-        (   reply_line(Reply, Line)
+    R = robot_link(Spec, _, _, Box),
+    box_receive(Box, Timeout, link_event(Spec),
+                error(tskmstr(robot_link_down(Spec)), _), Got0),
+    (   Got0 = line(Line)
+    ->  (   reply_line(Reply, Line)
         ->  Got = reply(Reply)
         ;   Got = garbled(Line)
         )
+    ;   Got = Got0
     ).
 
 %   resync_(+R, +Retries, -State)
 %   Drain until quiet (recording alarms), ask MANIP, skip late replies
 %   and read the state.  Tried Retries + 1 times.
 resync_(R, Retries, State) :-
-    R = robot_link(Spec, _, Options, box(Link, _, _, _)),
+    R = robot_link(Spec, _, Options, Box),
     option(quiet(Quiet), Options, 0.2),
     option(resync_timeout(T), Options, 5),
-    catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
-          error(tskmstr(link_closed(_)), _),
-          throw(error(tskmstr(robot_link_down(Spec)), _))),
+    box_drain(Box, [quiet(Quiet), max_time(T)],
+              error(tskmstr(robot_link_down(Spec)), _), Lines),
     live_drained_(R, Lines),
     forall(( member(L, Lines),
              reply_line(Reply, L),          % parse first: alarm(C, Tx) is
@@ -670,7 +652,7 @@ live_del_(R, Key) :-
 %   hook of the joint_hook option, the stream of the status option.
 live_open_(R) :-
     R = robot_link(Spec, _, Options, Box),
-    arg(1, Box, Link),                  % by position: the box may grow
+    box_link(Box, Link),
     arg(3, Box, Known),
     with_mutex(robot_link_live, retractall(live_(Spec, _, _))),
     live_set_(Spec, link, Link),
@@ -816,7 +798,7 @@ alarm_check_(R, Request, Reply) :-
 robot_stop(R) :-
     must_be_robot_link_(R),
     R = robot_link(Spec, _, _, Box),
-    arg(1, Box, Link0),
+    box_link(Box, Link0),
     (   (   live_get_(Spec, features, Fs),
             \+ memberchk(stop, Fs)
         ;   live_get_(Spec, features_stop, no)
@@ -852,8 +834,7 @@ robot_stop(R) :-
 %   @error the link errors of robot_request/3
 robot_stop_settle(R, Joints, G) :-
     must_be_robot_link_(R),
-    R = robot_link(_, Robot, Options, Box),
-    arg(1, Box, Link),
+    R = robot_link(Spec, Robot, Options, Box),
     option(settle_timeout(T), Options, 30),
     option(quiet(Quiet0), Options, 0.2),
     Quiet is max(Quiet0, 0.3),
@@ -865,10 +846,8 @@ robot_stop_settle(R, Joints, G) :-
     ;   true
     ),
     live_set_(R, stops, 0),
-    catch(link_drain(Link, Lines, [quiet(Quiet), max_time(T)]),
-          error(tskmstr(link_closed(_)), _),
-          ( R = robot_link(Spec, _, _, _),
-            throw(error(tskmstr(robot_link_down(Spec)), _)) )),
+    box_drain(Box, [quiet(Quiet), max_time(T)],
+              error(tskmstr(robot_link_down(Spec)), _), Lines),
     live_drained_(R, Lines),
     robot_request(R, manip, state(Units, G)),
     units_joints_(Robot, Units, Joints).
@@ -976,11 +955,8 @@ features_probe_(R, Request, Features) :-
 %   ERROR 1 here is an answer, not a sign of a corrupted line.
 probe_(R, Request, Tries, Result) :-
     R = robot_link(Spec, _, Options, Box),
-    arg(1, Box, Link),
     request_line(Request, Line),
-    catch(link_send_line(Link, Line),
-          error(io_error(write, _), _),
-          throw(error(tskmstr(robot_link_down(Spec)), _))),
+    box_send_line(Box, Line, error(tskmstr(robot_link_down(Spec)), _)),
     option(reply_timeout(T), Options, 2),
     get_time(Now),
     Deadline is Now + T,

@@ -23,7 +23,7 @@
 :- use_module(library(apply)).
 :- use_module(library(dcg/basics), [digits//1]).
 :- use_module(link).
-:- use_module('../tasks/port', [port_emit/2]).
+:- use_module(link_box).
 
 /** <module> Vision station link, host side
 
@@ -31,10 +31,11 @@ A vision link is the term
 
     vision_link(Spec, Options, box(Link, Events, Port))
 
-box/3 is mutable (the link, replaced by vision_reconnect/1, the events
-not yet collected, and the event port of the picture in progress,
-tasks/port.pl, `none` between pictures).  A picture asked with the
-option port(Port) (vision_picture/5) reports each event to Port as
+box/3 is the mutable box of link_box.pl (the link, replaced by
+vision_reconnect/1, the events not yet collected, and the event port of
+the picture in progress, tasks/port.pl, `none` between pictures).  A
+picture asked with the option port(Port) (vision_picture/5) reports
+each event to Port as
 `vision_event(Spec, Event)` as it happens; without a port nothing is
 printed and the events are kept for vision_events/2.
 
@@ -75,7 +76,8 @@ vision_link_open(Spec, V, Options) :-
     must_be(list, Options),
     link_open(Spec, Link, Options),
     link_spec(Link, Spec1),
-    V = vision_link(Spec1, Options, box(Link, [], none)),
+    link_box(Link, [], Box),
+    V = vision_link(Spec1, Options, Box),
     catch(vision_acknowledge(V), E,
           ( link_close(Link),
             throw(E)
@@ -85,7 +87,8 @@ vision_link_open(Spec, V, Options) :-
 %   @error type_error(vision_link, V) if V is not a vision link
 vision_link_close(V) :-
     must_be_vision_link_(V),
-    V = vision_link(_, _, box(Link, _, _)),
+    V = vision_link(_, _, Box),
+    box_link(Box, Link),
     link_close(Link).
 
 %!  vision_reconnect(+V) is det.
@@ -96,11 +99,8 @@ vision_link_close(V) :-
 vision_reconnect(V) :-
     must_be_vision_link_(V),
     V = vision_link(Spec, Options, Box),
-    arg(1, Box, Old),
-    catch(link_close(Old), _, true),
-    catch(link_open(Spec, Link, Options), _,
-          throw(error(tskmstr(vision_link_down(Spec)), _))),
-    nb_setarg(1, Box, Link),
+    box_reopen(Box, Spec, Options,
+               error(tskmstr(vision_link_down(Spec)), _)),
     vision_acknowledge(V).
 
 %!  vision_events(+V, -Events) is det.
@@ -110,16 +110,11 @@ vision_reconnect(V) :-
 vision_events(V, Events) :-
     must_be_vision_link_(V),
     V = vision_link(_, _, Box),
-    arg(2, Box, Rev),
-    reverse(Rev, Events),
-    nb_setarg(2, Box, []).
+    box_events(Box, Events).
 
 event_(V, Event) :-
     V = vision_link(Spec, _, Box),
-    arg(2, Box, Es),
-    nb_setarg(2, Box, [Event|Es]),
-    arg(3, Box, Port),
-    port_emit(Port, vision_event(Spec, Event)).
+    box_event(Box, vision_event(Spec), Event).
 
 %!  vision_acknowledge(+V) is det.
 %
@@ -175,11 +170,8 @@ vision_picture(V, Camera, Exposure, Objects, PicOptions) :-
     V = vision_link(_, Options, Box),
     option(retries(Retries), Options, 1),
     option(port(Port), PicOptions, none),
-    arg(3, Box, Port0),
-    setup_call_cleanup(
-        setarg(3, Box, Port),
-        picture_(V, Camera, Exposure, Retries, Objects),
-        setarg(3, Box, Port0)).
+    box_with_port(Box, Port,
+                  picture_(V, Camera, Exposure, Retries, Objects)).
 
 picture_(V, Camera, Exposure, Retries, Objects) :-
     send_(V, "1"),
@@ -343,19 +335,9 @@ sci_(X, S) :-
 
 %   read_(+V, +Timeout, -Got): line(String), timeout or noise(Codes)
 read_(V, Timeout, Got) :-
-    V = vision_link(Spec, _, box(Link, _, _)),
-    link_receive(Link, Timeout, Got0),
-    (   Got0 == closed
-    ->  throw(error(tskmstr(vision_link_down(Spec)), _))
-    ;   Got0 = timeout(_)
-    ->  Got = timeout
-    ;   Got0 = line(_, Noise),
-        Noise \== []
-    ->  event_(V, noise(Noise)),
-        Got = noise(Noise)
-    ;   Got0 = line(Line, []),
-        Got = line(Line)
-    ).
+    V = vision_link(Spec, _, Box),
+    box_receive(Box, Timeout, vision_event(Spec),
+                error(tskmstr(vision_link_down(Spec)), _), Got).
 
 expect_ok_(V, T) :-
     read_(V, T, Got),
@@ -380,12 +362,11 @@ resync_(V) :-
     throw(error(tskmstr(vision_no_reply(Spec)), _)).
 
 drain_(V) :-
-    V = vision_link(Spec, Options, box(Link, _, _)),
+    V = vision_link(Spec, Options, Box),
     option(quiet(Quiet), Options, 0.2),
     ack_timeout_(V, T),
-    catch(link_drain(Link, _, [quiet(Quiet), max_time(T)]),
-          error(tskmstr(link_closed(_)), _),
-          throw(error(tskmstr(vision_link_down(Spec)), _))).
+    box_drain(Box, [quiet(Quiet), max_time(T)],
+              error(tskmstr(vision_link_down(Spec)), _), _).
 
 skip_to_ok_(V, Deadline) :-
     get_time(Now),
@@ -403,10 +384,8 @@ ack_timeout_(vision_link(_, Options, _), T) :-
     option(ack_timeout(T), Options, 5).
 
 send_(V, Line) :-
-    V = vision_link(Spec, _, box(Link, _, _)),
-    catch(link_send_line(Link, Line),
-          error(io_error(write, _), _),
-          throw(error(tskmstr(vision_link_down(Spec)), _))).
+    V = vision_link(Spec, _, Box),
+    box_send_line(Box, Line, error(tskmstr(vision_link_down(Spec)), _)).
 
 must_be_vision_link_(V) :-
     (   var(V)
