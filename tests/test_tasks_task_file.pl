@@ -1,8 +1,9 @@
-/*  Task files under stress (issue 17): save never leaves FILE.saving
-    behind and refuses a folder before writing; consult refuses a file
-    over the size limit at once and a deeply nested term in the
-    FILE:LINE form, reports progress on long loads, and adds each
-    clause once (the linear task_library_add_all/4).
+/*  Task files (prolog/tasks/task_file.pl): saved and consulted back,
+    and the reasons a file is refused; and under stress (issue 17): save
+    never leaves FILE.saving behind and refuses a folder before writing;
+    consult refuses a file over the size limit at once and a deeply
+    nested term in the FILE:LINE form, reports progress on long loads,
+    and adds each clause once (the linear task_library_add_all/4).
 */
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
@@ -198,3 +199,57 @@ nested_(N, Text) :-
 message_to_codes(E, S) :-
     '$messages':translate_message(E, Lines, []),
     with_output_to(string(S), print_message_lines(current_output, '', Lines)).
+
+% The ordinary use: a library saved and consulted back, and the reasons
+% a file is refused (each naming the file and the line).
+:- begin_tests(tasks_task_file_basics).
+
+tmp_(F) :- tmp_file_stream(text, F, S), close(S).
+
+refusal_(Text, Reason) :-
+    tmp_(F),
+    write_file(F, Text),
+    task_library_empty(L0),
+    catch(task_file_consult(F, L0, _, _),
+          error(tskmstr(bad_task_file(F, Line, Reason0)), _),
+          Reason = Line-Reason0),
+    delete_file(F).
+
+test(save_then_consult_gives_the_tasks_back,
+     [ setup(tmp_(F)), cleanup(delete_file(F)), [N, Ts] == [2, Ts0] ]) :-
+    library_of([1, 2], Lib),
+    task_file_save(F, Lib),
+    task_library_empty(L0),
+    task_file_consult(F, L0, Lib1, N),
+    task_library_tasks(Lib, Ts0),
+    task_library_tasks(Lib1, Ts).
+
+test(listing_is_prolog_text_a_person_reads) :-
+    library_of([1], Lib),
+    task_library_listing(Lib, Text),
+    once(sub_string(Text, _, _, _, "com(v(lift, [])")),
+    term_string(_, Text).
+
+test(a_directive_is_refused, R == 1-directive) :-
+    refusal_(":- halt.\n", R).
+
+test(an_unknown_verb_in_a_body_is_refused,
+     R == 2-unknown_verb(juggle)) :-
+    refusal_("\ncom(v(lift, []), nil, f(x, []), nil) :-\n    \c
+              com(v(juggle, []), nil, f(x, []), nil).\n", R).
+
+test(a_variable_goal_is_refused, R == 1-variable_goal) :-
+    refusal_("com(v(lift, []), nil, f(x, []), nil) :- G.\n", R).
+
+test(a_clause_that_is_not_a_task_is_refused, R == 1-not_a_task_clause) :-
+    refusal_("foo(bar).\n", R).
+
+test(a_syntax_error_names_its_line, Line == 2) :-
+    refusal_("\ncom(v(lift, []), nil, f(x, [], nil).\n",
+             Line-syntax_error(_)).
+
+test(a_missing_file, error(existence_error(source_sink, _), _)) :-
+    task_library_empty(L0),
+    task_file_consult('tests/no_such_tasks.pl', L0, _, _).
+
+:- end_tests(tasks_task_file_basics).
