@@ -12,29 +12,13 @@
 :- use_module('../prolog/composition_root').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module(dialogues/run_session).
+:- use_module(fixtures/repl_fixture).
 
 % run(+CellOptions, +Script, -Out, -Sent): Script on the shared cell of
 % CellOptions; Sent the lines the controller received meanwhile, but
 % for the link's read-only probes (MANIP, STATUS).
 run(Options, Script, Out, Sent) :-
-    shared_cell(Options, Cell),
-    Cell = cell(_, _, handles(Sim, _, _, _)),
-    sim_log(Sim, Log0),
-    length(Log0, N0),
-    script_session(Cell, Script, Out, _),
-    sim_log(Sim, Log),
-    length(Pre, N0),
-    append(Pre, New, Log),
-    findall(L, ( member(host(L), New),
-                 \+ sub_string(L, 0, _, _, "MANIP"),
-                 \+ sub_string(L, 0, _, _, "STATUS") ), Sent).
-
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
-
-before(Out, A, B) :-
-    once(sub_string(Out, I, _, _, A)),
-    once(sub_string(Out, J, _, _, B)),
-    I < J.
+    cell_script_sent(Options, Script, [], Out, _, Sent).
 
 speeds(Sent, Speeds) :-
     include([L]>>sub_string(L, 0, _, _, "SPEED"), Sent, Speeds).

@@ -18,6 +18,7 @@
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/executor').
 :- use_module(dialogues/run_session).
+:- use_module(fixtures/repl_fixture).
 
 % A line is a Prolog list of templates.
 terms_parser(Text, C, Templates, C) :-
@@ -47,8 +48,6 @@ session(Script, Options, Out, Session, Handles) :-
         ( close(In), close(OutS) )),
     memory_file_to_string(M, Out),
     free_memory_file(M).
-
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
 sim_gone(handles(Sim, _, _, _)) :-
     Sim = sim(Pid, _, Info),

@@ -18,6 +18,7 @@
 :- use_module('../prolog/sim/sim_cell').
 :- use_module('../prolog/tasks/executor').
 :- use_module(dialogues/run_session).
+:- use_module(fixtures/repl_fixture).
 
 :- dynamic result_ran_/4.
 
@@ -41,10 +42,6 @@ run_dialogue :-
 done :-
     retractall(result_ran_(_, _, _, _)).
 
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
-
-count(Out, Sub, N) :-
-    aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
 
 sent(Log, Lines) :-
     findall(L, ( member(host(L), Log), L \== "MANIP" ), Lines).

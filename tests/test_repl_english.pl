@@ -11,17 +11,12 @@
 :- use_module('../prolog/repl/session').
 :- use_module('../prolog/composition_root').
 :- use_module(dialogues/run_session).
+:- use_module(fixtures/repl_fixture).
 
 session(Script, Out) :-
     shared_cell([vision(none)], Cell),
     script_session(Cell, Script, Out, _).
 
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
-
-before(Out, A, B) :-
-    once(sub_string(Out, I, _, _, A)),
-    once(sub_string(Out, J, _, _, B)),
-    I < J.
 
 :- begin_tests(repl_english, [cleanup(close_shared_cells)]).
 

@@ -9,6 +9,7 @@
 :- use_module(library(memfile)).
 :- use_module('../prolog/language/input_guard').
 :- use_module('../prolog/repl/dialogue').
+:- use_module(fixtures/repl_fixture).
 
 % The lines a batch dialogue reads from Text, and what it wrote.
 dialogue_lines(Text, Lines, Out) :-
@@ -29,8 +30,6 @@ read_all_(D, Lines) :-
     ;   Lines = [L|Ls],
         read_all_(D, Ls)
     ).
-
-has(S, Sub) :- sub_string(S, _, _, _, Sub).
 
 no_raw_controls(S) :-
     string_codes(S, Cs),

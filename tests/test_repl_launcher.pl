@@ -2,6 +2,8 @@
     bad arguments, and an interrupt (SIGINT) that stops what the REPL
     is doing, not the REPL.
 */
+% (first: the modules it loads compile before library(yall) is here)
+:- use_module(fixtures/repl_fixture).
 :- use_module(library(plunit)).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
@@ -13,18 +15,7 @@
 
 
 run(Args, Input, Out, Status) :-
-    process_create(path(swipl), ['prolog/tskmstr.pl'|Args],
-                   [stdin(pipe(In)), stdout(pipe(O)), stderr(pipe(E)),
-                    process(Pid)]),
-    format(In, "~s", [Input]),
-    close(In),
-    read_string(O, _, Out0),
-    read_string(E, _, Err),
-    close(O), close(E),
-    process_wait(Pid, Status),
-    string_concat(Out0, Err, Out).
-
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+    launcher_run(Args, Input, Out, Status).
 
 :- begin_tests(repl_launcher).
 
@@ -137,14 +128,11 @@ device_lines(Out, Lines) :-
                  sub_string(R, B2, _, 0, L) ),
             Lines).
 
-count_of(Out, Sub, N) :-
-    aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
-
 test(batch_executable_dialogue_of_figures_5_2_to_5_10) :-
     batch('tests/dialogues/executable.txt', [], Out),
     assertion(\+ has(Out, "Failed")),
     assertion(\+ has(Out, "Error")),
-    count_of(Out, "consulting Vision System", V),
+    count(Out, "consulting Vision System", V),
     assertion(V == 1),
     assertion(has(Out, "disk added to the world model")),
     assertion(has(Out, "The disk is at :\nX = 17.00in Y = 0.00in Z = 0.00in")),
@@ -161,7 +149,7 @@ test(batch_teach_dialogue_then_save_restart_consult,
     batch('tests/dialogues/teach.txt', [], Out),
     assertion(\+ has(Out, "Error")),
     assertion(has(Out, "----- Teach Interface 1 -----")),
-    count_of(Out, "\nOk\n", Oks),
+    count(Out, "\nOk\n", Oks),
     assertion(Oks == 3),
     device_lines(Out, Lines),
     maplist([L, K]>>split_string(L, " ", "", [K|_]), Lines, Kinds),

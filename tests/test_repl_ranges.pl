@@ -12,20 +12,13 @@
 :- use_module('../prolog/language/input_guard').
 :- use_module('../prolog/sim/sim_cell').
 :- use_module(dialogues/run_session).
-
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+:- use_module(fixtures/repl_fixture).
 
 % sent(+Script, -Out, -Lines): Script as a session on the shared cell;
 % Lines the lines the simulated controller received meanwhile (but
 % MANIP, the host's question of where the arm is).
 sent(Script, Out, Lines) :-
-    shared_cell([vision(none)], Cell),
-    Cell = cell(_, _, handles(Sim, _, _, _)),
-    sim_log(Sim, Log0),
-    script_session(Cell, Script, Out, _),
-    sim_log(Sim, Log),
-    append(Log0, New, Log),
-    findall(L, ( member(host(L), New), L \== "MANIP" ), Lines).
+    cell_script_sent([vision(none)], Script, [], Out, _, Lines).
 
 :- begin_tests(repl_ranges, [cleanup(close_shared_cells)]).
 
@@ -171,15 +164,9 @@ test(text_escape) :-
 
 % --templates split a line at a NUL and parsed the first half.
 test(templates_tool_refuses_a_nul_line) :-
-    process_create(path(swipl), ['prolog/tskmstr.pl', '--templates'],
-                   [stdin(pipe(In)), stdout(pipe(O)), stderr(pipe(E)),
-                    process(Pid)]),
-    format(In, "open the gripper\u0000 10 units.\nclose the gripper.\n", []),
-    close(In),
-    read_string(O, _, Out),
-    read_string(E, _, Err),
-    close(O), close(E),
-    process_wait(Pid, St),
+    launcher_run_split(['--templates'],
+                       "open the gripper\u0000 10 units.\nclose the gripper.\n",
+                       Out, Err, St),
     assertion(St == exit(1)),
     assertion(has(Err, "Line 1: Line refused, nothing was run: a control \c
                         character \\x00 at column 16")),

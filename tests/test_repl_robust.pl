@@ -4,6 +4,8 @@
     killed), a journal on a full disk, the camera-frame folders at
     SIGTERM and after a kill, and README's demo lines, twice.
 */
+% (first: the modules it loads compile before library(yall) is here)
+:- use_module(fixtures/repl_fixture).
 :- use_module(library(plunit)).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
@@ -18,40 +20,15 @@
 % run(+Args, +Input, -Out, -Status): the launcher with Args, Input on
 % its standard input, its output and error streams together.
 run(Args, Input, Out, Status) :-
-    run(Args, Input, [], Out, Status).
+    launcher_run(Args, Input, Out, Status).
 
 run(Args, Input, Env, Out, Status) :-
-    (   Env == []
-    ->  EnvOpt = []
-    ;   environ_(Env, E),
-        EnvOpt = [environment(E)]
-    ),
-    append([[stdin(pipe(In)), stdout(pipe(O)), stderr(pipe(Er)),
-             process(Pid)], EnvOpt], Opts),
-    process_create(path(swipl), ['prolog/tskmstr.pl'|Args], Opts),
-    format(In, "~s", [Input]),
-    close(In),
-    read_string(O, _, Out0),
-    read_string(Er, _, Err),
-    close(O), close(Er),
-    process_wait(Pid, Status),
-    string_concat(Out0, Err, Out).
-
-% The environment with Env's variables replaced.
-environ_(Env, All) :-
-    findall(K=V, ( member(K=V, Env) ), New),
-    findall(K=V, ( member(K, ['PATH', 'LANG']), getenv(K, V),
-                   \+ memberchk(K=_, Env) ), Old),
-    append(New, Old, All).
+    launcher_run(Args, Input, Env, Out, Status).
 
 batch_file(Text, F) :-
     tmp_file(script, F),
     setup_call_cleanup(open(F, write, S), write(S, Text), close(S)).
 
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
-
-count_of(Out, Sub, N) :-
-    aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
 
 % The controller lines (the robot link's device lines: MOVETO, OPEN,
 % CLOSE ...) in order.
@@ -182,7 +159,7 @@ test(batch_leaves_the_journal_untouched_and_runs_the_script,
     assertion(St == exit(0)),
     controller_lines(Out, Lines),
     assertion(memberchk("OPEN 30", Lines)),
-    assertion(count_of(Out, "left untouched", 1)),
+    assertion(count(Out, "left untouched", 1)),
     assertion(has(Out, "No tasks have been taught.")),
     journal_text(D, After),
     assertion(After == Before).

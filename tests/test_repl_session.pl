@@ -11,6 +11,7 @@
 :- use_module('../prolog/tasks/task_library').
 :- use_module('../prolog/tasks/task_file').
 :- use_module('../prolog/tasks/port').
+:- use_module(fixtures/repl_fixture).
 
 % Stand-in language: "VERB WORD." is com(v(VERB,[]),nil,f(WORD,[]),...);
 % anything else is a syntax error.
@@ -87,9 +88,6 @@ run_script(Script, Services, Opts, Out, Session) :-
         ( close(In), close(OutS) )),
     memory_file_to_string(M, Out),
     free_memory_file(M).
-
-has(Out, Sub) :-
-    sub_string(Out, _, _, _, Sub).
 
 :- begin_tests(repl_session).
 

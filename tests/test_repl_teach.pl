@@ -20,21 +20,12 @@
 :- use_module(library(yall)).
 :- use_module('../prolog/sim/sim_cell').
 :- use_module(dialogues/run_session).
+:- use_module(fixtures/repl_fixture).
 
 % session(+Script, +Options, -Out, -Session, -SentLines): a session on
 % the cell the tests share, with the lines the controller received.
 session(Script, Options, Out, Session, Sent) :-
-    shared_cell([vision(none)], Cell),
-    Cell = cell(_, _, handles(Sim, _, _, _)),
-    sim_control(Sim, clear_log, ok),
-    script_session(Cell, Script, Options, Out, Session),
-    sim_log(Sim, Log),
-    findall(L, ( member(host(L), Log), L \== "MANIP" ), Sent).
-
-has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
-
-count(Out, Sub, N) :-
-    aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
+    cell_script_sent([vision(none)], Script, Options, Out, Session, Sent).
 
 % count/3 with N given: an assertion (so a failing count is reported).
 count_is(Out, Sub, N) :-

@@ -8,6 +8,7 @@
 :- use_module(library(process)).
 :- use_module(library(lists)).
 :- use_module('../prolog/links/link').
+:- use_module(fixtures/repl_fixture).
 
 % A REPL on a new pty: term(In, Out, Pid, Link), once its prompt is up.
 terminal(term(In, Out, Pid, L)) :-
@@ -56,8 +57,6 @@ until_(In, Sub, End, Acc, Codes) :-
         )
     ;   Codes = Acc
     ).
-
-has(S, Sub) :- sub_string(S, _, _, _, Sub).
 
 :- begin_tests(repl_terminal, [condition(tools_)]).
 
