@@ -132,7 +132,8 @@ test(empty_update_is_the_same_world) :-
 % and a long way round through a chain; the search ends and takes the
 % fewest arcs.
 test(part_resting_on_two_others, Len == 3) :-
-    ht_trans(0, 0, 10, T), ht_trans(100, 0, 0, T100), ht_trans(0, 0, -10, Tdown),
+    ht_trans(0, 0, 10, T), ht_trans(100, 0, 0, T100),
+    ht_trans(0, 0, -10, Tdown),
     empty_meta(M),
     findall(arc(node(chain, I0), fixed, t(l, T), fixed, node(chain, I1)),
             ( between(1, 20, I0), I1 is I0 + 1 ), Chain),

@@ -141,7 +141,7 @@ pair_key_(N1, N2, K) :-
 % at only along the path found).
 % The index is rebuilt by each update (O(N log N)); updates are few and
 % queries are many.
-make_world_(ArcSet, Meta, world(ArcSet, index(Ids, Slots, ArcsT), Meta)) :-
+make_world_(ArcSet, Data, world(ArcSet, index(Ids, Slots, ArcsT), Data)) :-
     assoc_to_values(ArcSet, Arcs),
     ArcsT =.. [arcs|Arcs],
     numbered_(Arcs, 1, KArcs),
@@ -224,7 +224,7 @@ world_arc_between(World, N1, N2, Arc) :-
 
 world_update_arcs(World0, Remove, Add, World) :-
     must_be_world(World0),
-    World0 = world(Set0, _, Meta),
+    World0 = world(Set0, _, Data),
     must_be(list, Remove),
     must_be(list, Add),
     maplist(check_arc_, Add),
@@ -237,10 +237,10 @@ world_update_arcs(World0, Remove, Add, World) :-
         World0 = world(_, index(Ids, Slots, _), _),
         assoc_to_values(Set, Arcs),
         ArcsT =.. [arcs|Arcs],
-        World = world(Set, index(Ids, Slots, ArcsT), Meta)
+        World = world(Set, index(Ids, Slots, ArcsT), Data)
     ;   foldl(del_arc_, Remove, Set0, Set1),
         foldl(put_arc_, Add, Set1, Set),
-        make_world_(Set, Meta, World)
+        make_world_(Set, Data, World)
     ).
 
 % Arc takes the place of an arc between the same two nodes, in the same
