@@ -9,6 +9,8 @@
 ifndef JOURNAL_MK
 JOURNAL_MK := 1
 
+include grammar/grammar.mk
+
 JOURNAL_LIB := $(LIBDIR)/journal4pl.so
 ALL  += $(JOURNAL_LIB)
 FUZZ += fuzz-journal fuzz-input
@@ -20,13 +22,16 @@ $(JOURNAL_LIB): prolog/tasks/journal4pl.c | deps $(LIBDIR)
 	$(CC) -std=c99 -O2 -Wall -Wextra -fPIC $(SWI_CXXFLAGS) $(LDSHARED) \
 	    -o $@ $<
 
+# fuzz-journal kills whole sessions (the launcher): the whole program.
 fuzz-journal: deps all
 	@$(SWIPL) tests/fuzz/fuzz_journal.pl $(SEED)
 
-fuzz-input: deps all
+# fuzz-input parses through the session's parse service.
+fuzz-input: $(LANG_PARSERS)
 	@$(SWIPL) tests/fuzz/fuzz_input.pl $(SEED)
 
-bench-task-file: deps all
+# Task files are pure Prolog.
+bench-task-file: deps
 	@$(SWIPL) tests/bench/bench_task_file.pl
 
 endif
