@@ -1,6 +1,9 @@
 /*  Vision consultation (thesis 5.6.1), kept beside world insertion: ask
     the vision station for a picture from each camera and add every part
-    it reports that the world model does not have yet.
+    it reports that the world model does not have yet.  Placing one
+    reported part through its camera's geometry is vision insertion,
+    world_insert_seen/5 of world_sighting.pl; this module talks to the
+    station and decides what to insert.
 
     What is seen is returned as sightings, `seen(Camera, Report, Part)`,
     so that a plan that fails still keeps them: world_apply_sightings/3
@@ -15,7 +18,7 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(world).
+:- use_module(world).                   % world_insert_seen/5 and queries
 :- use_module('../links/vision_link').
 :- use_module('../tasks/port').
 
