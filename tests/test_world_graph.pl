@@ -112,6 +112,16 @@ test(arc_replaced_in_place_is_a_rebuilt_world) :-
     world_location(W, node(b,b), HT),
     ht_p(HT, v(1.0, 7.0, 0.0)).
 
+% world_arcs/2: the arcs of world_arc/2, in its order, in one list.
+test(arcs_in_one_list, Arcs-N == All-4) :-
+    ring_world(W),
+    findall(A, world_arc(W, A), All),
+    world_arcs(W, Arcs),
+    length(Arcs, N).
+
+test(arcs_of_a_non_world, [error(type_error(world, foo))]) :-
+    world_arcs(foo, _).
+
 test(arc_reversed_is_a_rebuilt_world) :-
     ring_world(W0),
     ht_trans(0, -2, 0, T),

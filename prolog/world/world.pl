@@ -6,6 +6,7 @@
 :- reexport(world_graph,
             [ world_node/2,
               world_arc/2,
+              world_arcs/2,
               world_arc_between/4,
               world_update_arcs/4,
               world_path/4,

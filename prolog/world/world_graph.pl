@@ -22,6 +22,7 @@
             must_be_world/1,        % @World
             world_node/2,           % +World, ?Node
             world_arc/2,            % +World, ?Arc
+            world_arcs/2,           % +World, -Arcs
             world_arc_between/4,    % +World, +Node1, +Node2, -Arc
             world_node_arcs/3,      % +World, +Node, -Arcs
             world_update_arcs/4,    % +World0, +Remove, +Add, -World
@@ -200,6 +201,15 @@ world_arc(World, Arc) :-
     must_be_world(World),
     World = world(Set, _, _),
     gen_assoc(_, Set, Arc).
+
+%!  world_arcs(+World, -Arcs) is det.
+%   Arcs are the arcs of World, in a fixed order (by their two nodes),
+%   the solutions of world_arc/2 in one list.
+%   @error type_error(world, W) if World is not a world model
+world_arcs(World, Arcs) :-
+    must_be_world(World),
+    World = world(Set, _, _),
+    assoc_to_values(Set, Arcs).
 
 %!  world_arc_between(+World, +Node1, +Node2, -Arc) is semidet.
 %   Arc is the arc joining Node1 and Node2, in whichever direction it
