@@ -82,6 +82,15 @@ test(world_from_arcs_keeps_its_meta,
     world_cameras(W, C),
     world_table_z(W, Z).
 
+test(object_types_are_the_library, Types == Types0) :-
+    blocks_world(W),
+    world_object_types(W, Types),
+    findall(T-Ps, world_object_type(W, T, Ps), Types0),
+    Types = [block-_, plate-_].
+
+test(object_types_of_a_non_world, error(type_error(world, w), _)) :-
+    world_object_types(w, _).
+
 test(cameras_of_a_non_world, error(type_error(world, w), _)) :-
     world_cameras(w, _).
 

@@ -8,6 +8,7 @@
             world_part_type/3,      % +World, ?Part, ?Type
             world_part_features/3,  % +World, +Part, -Features
             world_object_type/3,    % +World, ?Type, -Props
+            world_object_types/2,   % +World, -Types
             world_cameras/2,        % +World, -Cameras
             world_table_z/2,        % +World, -TableZ
             world_robot/2,          % +World, -Robot
@@ -112,6 +113,13 @@ world_object_type(World, Type, Props) :-
     ->  memberchk(Type-Props, Types)
     ;   member(Type-Props, Types)
     ).
+
+%!  world_object_types(+World, -Types) is det.
+%   The object library as Type-Props pairs, in the cell's order.
+%   @error type_error(world, W) if World is not a world model
+world_object_types(World, Types) :-
+    world_data(World, wmeta(Config, _)),
+    world_config_types(Config, Types).
 
 %!  world_robot(+World, -Robot) is det.
 %   @error type_error(world, W) if World is not a world model
