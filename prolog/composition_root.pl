@@ -43,7 +43,8 @@
 :- use_module(language/answers, [question_unknown_parts/3]).
 :- use_module(kinematics_path, [path_speed_percent/5]).
 :- use_module(tasks/port, [port_note/3]).
-:- use_module(view/view_tap).
+:- use_module(view/state_events).
+:- use_module(view/view_server, [view_subscriber/2, view_stop_action/2]).
 :- use_module(view/view_picture).
 
 /** <module> Wiring the session to the cell
@@ -64,8 +65,11 @@ vision link or `none`; and the folder of the simulated camera frames or
 %   simulated arm (default 0.1), sim(Options) passed on to the
 %   simulator, robot_link(Options) passed on to robot_link_open/4
 %   (deadlines, retries), live(true) for the controller's joint stream
-%   (cell_live_pose/1), and parse(Parser) to replace the language
-%   (repl/parse_service.pl) by another parse service (session.pl).
+%   (cell_live_pose/1), parse(Parser) to replace the language
+%   (repl/parse_service.pl) by another parse service (session.pl),
+%   view_server(View) (the cell view, view/view_server.pl) and
+%   subscribers(Ports): ports that get every event of the primitives'
+%   port and the state (view/state_events.pl).
 %
 %   State is the interpreter's `cell_state(World, Frames, Gripper)`.
 %
@@ -101,9 +105,9 @@ cell_open(D, Options, Services, State, Handles) :-
     ),
     findall(Verb, primitive_verb(Verb), Verbs),
     cell_table(Cell, _, Area),
-    view_taps_(Options, State,
-               composition_root:primitive_(Devices),
-               composition_root:primitive_(Dry), Prims, DryPrims, Observe),
+    view_(Options, Handles, State,
+          composition_root:primitive_(Devices),
+          composition_root:primitive_(Dry), Prims, DryPrims, Observe),
     services(Services,
              [ parse(Parser),
                primitives(Prims),
@@ -359,17 +363,32 @@ question_facts_(devices(_, V, Cams), Port, Q, S0, S,
     ),
     cell_state(S, W, Fr, G).
 
-% The cell view's taps (view/view_tap.pl), when there is a view.
-view_taps_(Options, State, Prims0, Dry0, Prims, Dry, Observe) :-
+% The subscribers of the port the primitives report to, which then also
+% carries the state (view/state_events.pl): the cell view (doc/view.md),
+% whose page's Stop button sends STOP on the robot link at once, and the
+% ports of the option subscribers(Ports).
+view_(Options, Handles, State, Prims0, Dry0, Prims, Dry, Observe) :-
+    option(subscribers(Subs0), Options, []),
+    must_be(list, Subs0),
     (   option(view_server(View), Options)
-    ->  view_tap_primitives(View, Prims0, Prims),
-        view_tap_dry(View, Dry0, Dry),
-        view_observer(View, Observe),
-        view_post_state(View, State)
-    ;   Prims = Prims0,
+    ->  view_subscriber(View, Sub),
+        Subs = [Sub|Subs0],
+        view_stop_action(View, composition_root:page_stop_(Handles))
+    ;   Subs = Subs0
+    ),
+    (   Subs == []
+    ->  Prims = Prims0,
         Dry = Dry0,
         Observe = none
+    ;   state_primitives(Subs, Prims0, Prims),
+        state_dry_primitives(Subs, Dry0, Dry),
+        state_observer(Subs, Observe),
+        state_emit(Subs, State)
     ).
+
+page_stop_(Handles) :-
+    handles_robot(Handles, R),
+    robot_stop(R).
 
 % The `picture FILE` keyword: the top and side views of State's world.
 picture_(Area, File, State) :-
