@@ -26,7 +26,8 @@
             executor_resolver/2,       % +Ctx, -Resolver
             reverse_steps/4,           % +Ctx, +Done, +SNow, -Steps
             executor_interrupt/0,
-            executor_last_stop/1       % -Stop
+            executor_last_stop/1,      % -Stop
+            executor_live_pose/1       % -Pose
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -425,38 +426,145 @@ device_(_, _, dry, _, S, done(S)) :-        % teach: reported, not sent
     !.
 device_(_, _, none, _, _, failed(error(tskmstr(no_robot), _))) :-
     !.
-device_(moveto(Joints, G), Port, R, cell_state(W0, Fr, G0), S1, Result) :-
+device_(Device, Port, R, cell_state(W0, Fr, G0), S1, Result) :-
+    motion_device_(Device, R, Joints, G, Goal),
+    !,
     S1 = cell_state(W1, _, _),
     world_robot(W0, Robot),
     world_joints(W0, Joints0),
-    motion_call_(R, robot_moveto(R, Joints, G, [port(Port), checked(true)]),
-                 E),
-    (   var(E)
-    ->  Result = done(S1)
-    ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
-                           G0, G, Result)
-    ).
-device_(path(JointsList, G), Port, R, cell_state(W0, Fr, G0), S1,
-        Result) :-
-    S1 = cell_state(W1, _, _),
-    world_robot(W0, Robot),
-    world_joints(W0, Joints0),
-    last(JointsList, Joints),
-    motion_call_(R, robot_send_path(R, JointsList, G, [port(Port)]), E),
+    motion_call_(R, Port, W0, Goal, E),
     (   var(E)
     ->  Result = done(S1)
     ;   after_failed_move_(E, R, Robot, Joints0, Joints, W0, W1, Fr,
                            G0, G, Result)
     ).
 
-% motion_call_(+R, +Goal, -E): run the motion Goal, E unbound or what it
-% raised.  While it runs the link is the thread's `executor_motion`, so
-% that executor_interrupt/0 (Ctrl-C) sends STOP to it at once.
-motion_call_(R, Goal, E) :-
+% motion_device_(+Device, +R, -Joints, -G, -Goal): a device that moves
+% the arm, the joints it ends at, and the goal that sends it (called
+% with the link's port for the motion).
+motion_device_(moveto(Joints, G), R, Joints, G, moveto_(R, Joints, G)).
+motion_device_(path(Js, G), R, Joints, G, path_(R, Js, G)) :-
+    last(Js, Joints).
+motion_device_(phases(Phases, G), R, Joints, G, phases_(R, Phases, G)) :-
+    last(Phases, Last),
+    phase_end_(Last, Joints).
+
+phase_end_(joint(J), J).
+phase_end_(line(Js), J) :-
+    last(Js, J).
+
+% The phases of a motion in turn: a straight line as a path (MOVEL, or
+% MOVETOs), a joint-interpolated travel as one MOVETO.
+phases_(R, Phases, G, Port) :-
+    forall(member(Ph, Phases), phase_(Ph, R, G, Port)).
+
+phase_(joint(J), R, G, Port) :-
+    moveto_(R, J, G, Port).
+phase_(line(Js), R, G, Port) :-
+    path_(R, Js, G, Port).
+
+moveto_(R, Joints, G, Port) :-
+    robot_moveto(R, Joints, G, [port(Port), checked(true)]).
+path_(R, JointsList, G, Port) :-
+    robot_send_path(R, JointsList, G, [port(Port)]).
+
+% motion_call_(+R, +Port, +W0, +Goal, -E): run the motion call(Goal,
+% LivePort), E unbound or what it raised.  While it runs the link is
+% the thread's `executor_motion`, so that executor_interrupt/0 (Ctrl-C)
+% sends STOP to it at once; the port is told the motion started (with
+% the closures that stop it and say where the gripper is) and ended
+% (port.pl: motion(Phase)); and the link's port is LivePort, which
+% follows each sample of the stream in the world model (live_port_/3)
+% before passing it on.
+motion_call_(R, Port, W0, Goal, E) :-
+    world_robot(W0, Robot),
+    Box = live(W0, Robot, 0),
+    live_begin_(W0),
     setup_call_cleanup(
-        b_setval(executor_motion, R),
-        catch(Goal, E, true),
-        b_setval(executor_motion, none)).
+        ( b_setval(executor_motion, R),
+          port_emit(Port, motion(started(executor:stop_now_(R),
+                                         executor:live_gripper_)))
+        ),
+        catch(call(Goal, executor:live_port_(Port, Box)), E, true),
+        ( b_setval(executor_motion, none),
+          port_emit(Port, motion(ended))
+        )).
+
+%   The port of the link during a motion: each sample of the stream
+%   (live_joints/3) sets the motion's world model to the sampled joints
+%   (what the gripper holds goes with it) and publishes the gripper's
+%   pose (executor_live_pose/1) before the event goes on to Port.
+live_port_(Port, Box, Event) :-
+    (   Event = live_joints(Joints, G, Source)
+    ->  catch(live_sample_(Box, Joints, G, Source), E,
+              port_emit(Port, message(warning, E)))
+    ;   true
+    ),
+    port_emit(Port, Event).
+
+live_sample_(Box, Joints, G, Source) :-
+    arg(1, Box, W0),
+    arg(2, Box, Robot),
+    world_at_joints_(W0, Robot, Joints, W),
+    world_location(W, node(gripper, gripper), HT),
+    arg(3, Box, N0),
+    N is N0 + 1,
+    nb_setarg(3, Box, N),
+    get_time(Now),
+    with_mutex(executor_live,
+               ( retractall(live_pose_(_)),
+                 assertz(live_pose_(live(Joints, G, HT, Now, Source, N))) )).
+
+:- dynamic live_pose_/1, last_stop_/1.
+
+%   The motion starts where the world model has the arm (N = 0).
+live_begin_(W0) :-
+    world_joints(W0, Joints),
+    world_location(W0, node(gripper, gripper), HT),
+    get_time(Now),
+    with_mutex(executor_live,
+               ( retractall(live_pose_(_)),
+                 assertz(live_pose_(live(Joints, none, HT, Now, start,
+                                         0))) )).
+
+%!  executor_live_pose(-Pose) is semidet.
+%
+%   The world model's gripper as the stream of the motion running (or
+%   of the last one) moved it, from any thread: Pose is
+%   live(Joints, Gripper, GripperHT, Time, Source, N), Joints in
+%   degrees, Gripper the opening (units), GripperHT the gripper frame in
+%   the world model (mm), Time when it was set (get_time/1), Source
+%   `stream` or `stopped`, N the number of samples of this motion so
+%   far; before the first sample of a motion, where it started (Gripper
+%   `none`, Source `start`, N 0).  Fails before the first motion.
+
+executor_live_pose(Pose) :-
+    with_mutex(executor_live, live_pose_(Pose0)),
+    Pose = Pose0.
+
+live_gripper_(HT) :-
+    executor_live_pose(live(_, _, HT, _, _, _)).
+
+%   The Stop closure of motion(started(Stop, _)): STOP at once, from
+%   any thread (a typed `stop`, the cell view), the time it took kept;
+%   Sent is sent, no_stop (a controller without STOP: nothing sent, the
+%   motion runs to its end) or failed(E).
+stop_now_(R) :-
+    stop_now_(R, _).
+
+stop_now_(R, Sent) :-
+    get_time(T0),
+    catch(robot_stop(R, Sent), E, Sent = failed(E)),
+    get_time(T1),
+    (   Sent == sent
+    ->  last_stop_set_(stop(T0, T1))
+    ;   true
+    ).
+
+last_stop_set_(Stop) :-
+    with_mutex(executor_live,
+               ( retractall(last_stop_(_)),
+                 assertz(last_stop_(Stop)) )).
 
 %!  executor_interrupt is det.
 %
@@ -473,22 +581,20 @@ motion_call_(R, Goal, E) :-
 executor_interrupt :-
     (   nb_current(executor_motion, R),
         R = robot_link(_, _, _, _)
-    ->  get_time(T0),
-        catch(robot_stop(R), _, true),
-        get_time(T1),
-        nb_setval(executor_last_stop, stop(T0, T1))
+    ->  stop_now_(R)
     ;   true
     ),
     throw(interrupted).
 
 %!  executor_last_stop(-Stop) is semidet.
 %
-%   stop(Asked, Sent): when executor_interrupt/0 last asked for a STOP
-%   and when its line had been written (get_time/1).
+%   stop(Asked, Sent): when a STOP was last asked for (Ctrl-C,
+%   executor_interrupt/0, or the Stop closure of a motion event: a
+%   typed `stop`) and when its line had been written (get_time/1).
 
 executor_last_stop(Stop) :-
-    nb_current(executor_last_stop, Stop),
-    Stop = stop(_, _).
+    with_mutex(executor_live, last_stop_(Stop0)),
+    Stop = Stop0.
 device_(gripper(Verb, Units), Port, R, _, S1, Result) :-
     (   Verb == open
     ->  Request = open(Units)
@@ -586,8 +692,8 @@ verdict_(refused(Reason)) :-
 
 % One motion: equation and joints solved, checked (limits, gripper,
 % geometry); the step carries the equation to report when it runs.
-motion_(What, Primitive, Grip0, Grasp, Path, pctx(_, devices(R, _, _), _),
-        cell_state(W0, Fr, G0), S,
+motion_(What, Primitive, Grip0, Grasp, Path,
+        pctx(_, devices(R, _, _), XOpts), cell_state(W0, Fr, G0), S,
         step([equation(Eq)], Device, S)) :-
     must_have_robot_(R),
     world_robot(W0, Robot),
@@ -603,7 +709,8 @@ motion_(What, Primitive, Grip0, Grasp, Path, pctx(_, devices(R, _, _), _),
         gripper_range_(Robot, G)
     ),
     safe_pose_(W1, Grasp, What),
-    path_(Path, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
+    default_path_(Path, XOpts, W0, What, Grasp, Path1),
+    path_(Path1, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
     task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
 
@@ -630,6 +737,8 @@ path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
           )),
     (   Device0 = path(Js)
     ->  Device = path(Js, G)
+    ;   Device0 = phases(Phases)
+    ->  Device = phases(Phases, G)
     ;   Device = moveto(Joints, G)
     ).
 
@@ -641,6 +750,142 @@ path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     robot_fk_tool(Robot, Joints, G1),
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
     maplist([waypoint(_, J, _), J]>>true, Waypoints, Js).
+path_plan_(phases(Depart, Approach), Robot, Joints0, Joints, Options,
+           Device) :-
+    robot_fk_tool(Robot, Joints0, G0),
+    robot_fk_tool(Robot, Joints, G1),
+    ht_distance(G0, G1, D),
+    (   D =< Depart + Approach + 0.5    % no travel of half a mm
+    ->  path_plan_(line, Robot, Joints0, Joints, Options, Device)
+    ;   (   Depart > 0
+        ->  backed_off_(G0, Depart, GPost),
+            cartesian_path(Robot, Joints0, GPost, Options, Ws1),
+            maplist([waypoint(_, J, _), J]>>true, Ws1, Js1),
+            last(Js1, JPost),
+            Out = [line(Js1)]
+        ;   JPost = Joints0,
+            Out = []
+        ),
+        (   Approach > 0
+        ->  backed_off_(G1, Approach, GPre),
+            robot_tool_t6(Robot, GPre, T6Pre),
+            catch(robot_ik_nearest(Robot, T6Pre, Joints, JPre),
+                  error(tskmstr(_), _),
+                  throw(error(tskmstr(path_refused(sweep, at(0, 1.0),
+                                                   out_of_reach)), _))),
+            joint_sweep(Robot, JPost, JPre, Options, _),
+            cartesian_path(Robot, JPre, G1, Options, Ws2),
+            maplist([waypoint(_, J, _), J]>>true, Ws2, Js2),
+            append(Out, [joint(JPre), line(Js2)], Phases)
+        ;   joint_sweep(Robot, JPost, Joints, Options, _),
+            append(Out, [joint(Joints)], Phases)
+        ),
+        Device = phases(Phases)
+    ).
+
+% G backed off Mm along its own approach axis (the gripper's z, into
+% the part): the pose Mm before an approach ends, or after a depart
+% starts; its orientation kept.
+backed_off_(ht(N, O, v(Ax, Ay, Az), v(X, Y, Z)), Mm,
+            ht(N, O, v(Ax, Ay, Az), v(X1, Y1, Z1))) :-
+    X1 is X - Mm * Ax,
+    Y1 is Y - Mm * Ay,
+    Z1 is Z - Mm * Az.
+
+% default_path_(+Path0, +Options, +W0, +What, +Target, -Path): the cell
+% file's motion defaults (doc/world.md, motion_default/3; the executor's
+% option motion_defaults(List) of cell_motion_default/4's answers
+% default(Verb, Phase, Path)) for a motion the sentence did not make
+% straight: phases(Depart, Approach), the millimetres at its start and
+% at its end that go in a straight line (0: none), or `line` for
+% straight(all), or the sweep unchanged.
+default_path_(line, _, _, _, _, line) :-
+    !.
+default_path_(sweep, Options, W0, What, Target, Path) :-
+    option(motion_defaults(Defaults), Options),
+    Defaults \== [],
+    !,
+    (   depart_verb_(W0, What, DVerb),
+        memberchk(default(DVerb, depart, DPath), Defaults)
+    ->  true
+    ;   DPath = joint
+    ),
+    (   approach_verb_(W0, What, Target, AVerb),
+        memberchk(default(AVerb, approach, APath), Defaults)
+    ->  true
+    ;   APath = joint
+    ),
+    (   memberchk(default(move, travel, straight(_)), Defaults)
+    ->  Path = line
+    ;   ( DPath = straight(all) ; APath = straight(all) )
+    ->  Path = line
+    ;   phase_mm_(DPath, Dm),
+        phase_mm_(APath, Am),
+        (   Dm =:= 0, Am =:= 0
+        ->  Path = sweep
+        ;   Path = phases(Dm, Am)
+        )
+    ).
+default_path_(Path, _, _, _, _, Path).
+
+phase_mm_(joint, 0).
+phase_mm_(straight(Mm), Mm) :-
+    number(Mm).
+
+% The frame a motion moves away from its start: a turn, which keeps
+% the frame where it is, departs from nothing.
+what_frame_(what(move_to(F, _, _)), F).
+what_frame_(what(move_pose(F, _)), F).
+what_frame_(what(move_by(F)), F).
+
+% approach_verb_(+W0, +What, +Target, -Verb): the motion ends at a
+% grasp (the gripper to a frame of a part it does not hold) or at the
+% place a held part is released (the part moved to, onto or into a
+% frame).
+approach_verb_(W0, What, Target, Verb) :-
+    What = what(move_to(F, _, _)),
+    frame_part(F, P),
+    (   P == gripper
+    ->  target_options_(W0, Target, Opts),
+        memberchk(grasp(_), Opts),
+        Verb = grasp
+    ;   held_part_(W0, P)
+    ->  Verb = release
+    ).
+
+% depart_verb_(+W0, +What, -Verb): the motion starts where the gripper
+% grasped a part (it holds it, and the part still stands where it was:
+% an arc to something the gripper does not carry) or where it let one
+% go (nothing held, the gripper still at a frame of a part).  The first
+% motion cuts those arcs (world_isolate_tool/2), so only it departs.
+depart_verb_(W0, What, Verb) :-
+    what_frame_(What, F),
+    frame_part(F, P),
+    (   held_part_(W0, Held)
+    ->  ( P == gripper ; P == Held ),
+        catch(world_tool_assembly(W0, Assembly), error(tskmstr(_), _),
+              fail),
+        world_arc(W0, arc(N1, _, t(L, _), _, N2)),
+        memberchk(L, [at, on, in]),
+        (   N1 = node(_, Held), N2 = node(_, Q), Other = N2
+        ;   N2 = node(_, Held), N1 = node(_, Q), Other = N1
+        ),
+        Q \== Held,
+        Q \== gripper,
+        \+ world_tool_path(Assembly, Other, _),
+        !,
+        Verb = grasp
+    ;   P == gripper,
+        world_arc(W0, arc(N1, unfixed, t(L, _), unfixed, N2)),
+        memberchk(L, [at, on, in]),
+        (   N1 = node(_, gripper), N2 = node(_, Q)
+        ;   N2 = node(_, gripper), N1 = node(_, Q)
+        ),
+        Q \== gripper,
+        world_part_type(W0, Q, _),
+        !,
+        Verb = release
+    ).
 
 path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze))]) :-
     current_predicate(safety:safety_scene/3),
@@ -661,6 +906,7 @@ path_options_(_, _, _, []).
 %   are checked strictly; a straight line is checked strictly.
 graze_(sweep, 3.0).
 graze_(line, 0.0).
+graze_(phases(_, _), 3.0).
 
 %   The check closure of kinematics_path: ok, or refused(Reason) of
 %   safety.pl.  Where the motion starts in an overlap (a held bolt
@@ -800,6 +1046,7 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     world_robot(W, Robot),
     (   (   Device = moveto(_, _)
         ;   Device = path(_, _)
+        ;   Device = phases(_, _)
         )
     ->  world_joints(W, J),
         robot_check_joints(Robot, J),
