@@ -15,12 +15,19 @@ test(controller_bytes_as_recorded, [forall(dialogue_script(S)),
     recorded_bytes(S, Recorded),
     dialogue_sent(S, Sent).
 
+% Each recorded line is a controller command, or a waypoint line of a
+% MOVEL (six joints and the gripper).
 test(recorded_bytes_are_commands, [forall(dialogue_script(S))]) :-
     recorded_bytes(S, Lines),
     Lines = [_|_],
     forall(member(L, Lines),
-           ( split_string(L, " ", "", [K|_]),
-             memberchk(K, ["OPEN", "CLOSE", "MOVETO", "MOVEL", "SPEED",
-                           "STOP"]) )).
+           ( split_string(L, " ", "", [K|Ws]),
+             (   memberchk(K, ["OPEN", "CLOSE", "MOVETO", "MOVEL", "SPEED",
+                               "STOP"])
+             ->  true
+             ;   length(Ws, 6),
+                 forall(member(W, [K|Ws]),
+                        ( number_string(N, W), integer(N) ))
+             ) )).
 
 :- end_tests(repl_bytes).

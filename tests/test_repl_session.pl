@@ -396,3 +396,14 @@ delete_existing_(F) :-
     ->  delete_file(F)
     ;   true
     ).
+
+:- begin_tests(repl_dialogue_output).
+
+test(dialogue_output_is_its_stream, S == Out) :-
+    open_string("", In),
+    open_null_stream(Out),
+    dialogue_open([in(In), out(Out), mode(batch)], D),
+    dialogue_output(D, S),
+    close(Out).
+
+:- end_tests(repl_dialogue_output).

@@ -700,7 +700,7 @@ live_joints_(R, Units, G, Source) :-
 %   the world model, the cell view draws it.
 live_port_(Source, Robot, Units, G, Box) :-
     (   memberchk(Source, [stream, stopped]),
-        arg(4, Box, Port),
+        box_port(Box, Port),
         Port \== none
     ->  units_joints_(Robot, Units, Joints),
         port_emit(Port, live_joints(Joints, G, Source))

@@ -26,6 +26,7 @@
             dialogue_note/3,           % +Dialogue, +Format, +Args
             dialogue_io/3,             % +Dialogue, +Label, +Text
             dialogue_message/3,        % +Dialogue, +Kind, +Term
+            dialogue_output/2,         % +Dialogue, -Stream
             dialogue_port/2,           % +Dialogue, -Port
             dialogue_event/2,          % +Dialogue, +Event
             yes_no_answer/2            % +Text, -Answer
@@ -343,6 +344,13 @@ first_line_(Line, Line1) :-
     ->  true
     ;   Line1 = Line
     ).
+
+%!  dialogue_output(+Dialogue, -Stream) is det.
+%
+%   The stream both channels are written to (a new dialogue on the same
+%   output, another input: tests/bench/bench_view.pl).
+
+dialogue_output(dialogue(_, Out, _, _), Out).
 
 %!  dialogue_read_command(+Dialogue, +Prompt, -Line) is det.
 %
