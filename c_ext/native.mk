@@ -1,6 +1,6 @@
 # c_ext/native.mk: the native boundary shared by every foreign library
 # (issue 16): the guard headers, and the small foreign library the guard's
-# tests load (build/lib/native_guard_test4pl.so; tests/test_native_guard.pl).
+# tests load (build/lib/native_guard_test4pl.so; tests/native/test_guard.pl).
 #
 # A fragment whose library uses the guard includes this one explicitly
 # (`include c_ext/native.mk`) and lists $(NATIVE_GUARD) among its

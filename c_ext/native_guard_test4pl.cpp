@@ -1,4 +1,4 @@
-// The native boundary under test (tests/test_native_guard.pl): foreign
+// The native boundary under test (tests/native/test_guard.pl): foreign
 // predicates that fail in each way a core can, each inside the shared
 // guard, and an OwnedBlob whose payloads count themselves.  Built into
 // build/lib by c_ext/native.mk; loaded only by the tests.

@@ -23,7 +23,7 @@
 #
 # DESTDIR (staged installs, packaging) is honoured as usual.  The states
 # are not part of `make` (ALL): saving one takes a few seconds; install,
-# bench-startup and tests/test_install.pl build them.
+# bench-startup and tests/packaging/test_install.pl build them.
 
 PREFIX  ?= /usr/local
 DESTDIR ?=

@@ -1,5 +1,5 @@
 # The cell view (issue 15): prolog/view/.  Nothing to build.  Headless
-# Chromium runs the browser test (tests/test_view_browser.pl, skipped
+# Chromium runs the browser test (tests/view/test_browser.pl, skipped
 # with a message when it cannot start); rsvg-convert (librsvg2-bin)
 # makes the PNG pictures of the `picture` keyword.  The bench times an
 # acknowledged motion's way to a connected client and the SVG rendering.

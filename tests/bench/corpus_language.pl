@@ -50,7 +50,7 @@ main(Argv) :-
     ).
 
 % --check: exit 1 when a line for the parser is not judged or its result
-% is not the one judged (the corpus test, tests/test_language_corpus.pl).
+% is not the one judged (the corpus test, tests/language/test_corpus.pl).
 check_(Rs) :-
     findall(N, ( member(r(N, S, _, R), Rs),
                  R \== session,

@@ -1,4 +1,4 @@
-/*  The cell of thesis appendix C (tests/test_tasks_plan.pl): an object
+/*  The cell of thesis appendix C (tests/tasks/test_plan.pl): an object
     library of bolts, nails and nuts, a world model that starts empty,
     and a scene holding one nut under camera 2, which only vision can
     report.  Read as data by cell_load/2 (doc/world.md).

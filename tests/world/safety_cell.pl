@@ -1,5 +1,5 @@
 /*  A test cell for the geometric safety checks (prolog/world/safety.pl,
-    tests/test_world_safety.pl): a nut on the head of a bolt standing on
+    tests/world/test_safety.pl): a nut on the head of a bolt standing on
     the table, a second bolt, a tall post to grasp, and a plate with a
     hole.  The table top is at z = 10, not 0, so that table heights are
     not mistaken for the world's z = 0.

@@ -1,0 +1,219 @@
+/*  Operator reference end to end on the simulated demo cell (issue 13,
+    section 1): each operator wording sends exactly the controller bytes
+    of the canonical wording naming the part, from the same joint
+    position, in one session.  The demo cell has bolt1 (slot1) and bolt2
+    (slot2) on the pallet.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../../prolog/paths').
+:- use_module('../dialogues/run_session').
+:- use_module('../../prolog/repl/session', [session_state/2]).
+:- use_module('../../prolog/tasks/executor', [cell_state/4]).
+:- use_module('../../prolog/world/world', [world_joints/2]).
+
+:- use_module('../dialogues/same_bytes').
+
+% script_out(+Script, -Out): the session's whole output.
+script_out(Script, Out) :-
+    shared_cell([vision(none)], Cell),
+    script_session(Cell, Script, Out, _).
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+:- begin_tests(tasks_reference_cell, [cleanup(close_shared_cells)]).
+
+test(bolt_number_2) :-
+    same_bytes("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of bolt number 2.").
+
+test(second_bolt) :-
+    same_bytes("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the second bolt.").
+
+test(last_bolt) :-
+    same_bytes("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the last bolt.").
+
+test(bolt_in_slot2) :-
+    same_bytes("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the bolt in slot2.").
+
+test(bolt_on_slot1) :-
+    same_bytes("move the gripper to the shaft of the bolt1.",
+                "move the gripper to the shaft of the bolt on slot1.").
+
+test(a_bolt_is_free_one_and_said) :-
+    same_bytes("move the gripper to the shaft of the bolt1.",
+                "move the gripper to the shaft of a bolt."),
+    script_out("move the gripper to the shaft of a bolt.\n", Out),
+    assertion(has(Out, "bolt: taking the bolt1")).
+
+% Asked first: once bolt2 is on the dialogue stack, `the bolt` is bolt2
+% without a question (test the_bolt_after_bolt2).
+test(the_bolt_asks) :-
+    sent_per_command(["move the gripper to the shaft of the bolt.\nn\ny",
+           "move the gripper to the shaft of the bolt2."], [A, B]),
+    assertion(A \== []),
+    assertion(A == B),
+    script_out("move the gripper to the shaft of the bolt.\nn\ny\n", Out),
+    assertion(has(Out, "Do you mean the bolt1?(y/n)")),
+    assertion(has(Out, "Do you mean the bolt2?(y/n)")).
+
+test(the_bolt_after_bolt2) :-
+    same_bytes("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of the bolt."),
+    script_out("find the bolt2.\nfind the bolt.\n", Out),
+    assertion(\+ has(Out, "Do you mean")).
+
+test(the_other_bolt) :-
+    reset_line(R),
+    format(string(S1), "~s~nfind the bolt1.~n~s~n\c
+           move the gripper to the shaft of the bolt2.~n", [R, R]),
+    format(string(S2), "~s~nfind the bolt1.~n~s~n\c
+           move the gripper to the shaft of the other bolt.~n", [R, R]),
+    maplist([S, IO]>>( script_out(S, Out),
+                       split_string(Out, "\n", "", Ls),
+                       script_commands(Ls, Cmds),
+                       last(Cmds, _-IO) ), [S1, S2], [A, B]),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(the_nut_on_the_pallet) :-
+    same_bytes("move the gripper to the nut.",
+                "move the gripper to the nut on the pallet.").
+
+test(find_second_bolt_reports_bolt2, [nondet]) :-
+    script_out("find the bolt2.\n", A),
+    script_out("find the second bolt.\n", B),
+    sub_string(A, BA, _, _, "The bolt2 is at"),
+    sub_string(A, BA, _, 0, RA),
+    sub_string(B, BB, _, _, "The bolt2 is at"),
+    sub_string(B, BB, _, 0, RB),
+    assertion(RA == RB).
+
+test(onto_the_nut_is_onto_its_top) :-
+    same_bytes("move the gripper onto the top of the nut.",
+                "move the gripper onto the nut.").
+
+test(onto_a_bolt_is_onto_its_head_never_joint_error) :-
+    script_out("move the gripper onto the bolt2.\n", Out),
+    assertion(\+ has(Out, "Out of joint range")),
+    same_bytes("move the gripper onto the head of the bolt2.",
+                "move the gripper onto the bolt2.").
+
+test(to_the_nut_keeps_its_frame) :-
+    script_out("move the gripper to the nut.\n", Out),
+    assertion(\+ has(Out, "nut.top")),
+    assertion(has(Out, "pallet.slot3 . on^ . at^ . TOOL^")).
+
+test(find_the_bolt_asks_and_reports) :-
+    script_out("find the bolt.\ny\n", Out),
+    assertion(has(Out, "Do you mean the bolt1?(y/n)")),
+    assertion(has(Out, "The bolt1 is at")).
+
+test(it_is_the_nut_not_the_gripper) :-
+    reset_line(R),
+    format(string(S1), "~s~nfind the nut.~n~s~nmove the gripper to the nut.~n",
+           [R, R]),
+    format(string(S2), "~s~nfind the nut.~n~s~nmove the gripper to it.~n",
+           [R, R]),
+    maplist([S, IO]>>( script_out(S, Out),
+                       split_string(Out, "\n", "", Ls),
+                       script_commands(Ls, Cmds),
+                       last(Cmds, _-IO) ), [S1, S2], [A, B]),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(on_the_table_holds) :-
+    same_bytes("open the gripper 10 units.",
+                "if the plate is on the table, open the gripper 10 units.").
+
+test(on_the_table_does_not_hold) :-
+    script_out("if the nut is on the table, open the gripper 10 units.\n",
+               Out),
+    assertion(has(Out, "the condition does not hold")),
+    assertion(\+ has(Out, "<open gripper")).
+
+test(each_bolt_is_one_command_per_instance) :-
+    sent_per_command(["move the gripper to the shaft of the bolt1 and \c
+            move the gripper to the shaft of the bolt2.",
+           "move the gripper to the shaft of each bolt."], [A, B]),
+    % two motions: the first ends with a straight approach (MOVETO
+    % above the shaft, MOVEL down), the second, 70 mm from shaft to
+    % shaft, departs and approaches within the demo cell's 50 mm each:
+    % one straight line
+    assertion(A = [_, _, _]),
+    assertion(A == B).
+
+% The last device line of the command that ends Script.
+last_move_(Script, IO) :-
+    reset_line(R),
+    format(string(S), "~s~n~s~n", [R, Script]),
+    script_out(S, Out),
+    split_string(Out, "\n", "", Ls),
+    script_commands(Ls, Cmds),
+    last(Cmds, _-IO).
+
+% The joints the world model has the arm at after Script.
+final_joints_(Script, Joints) :-
+    reset_line(R),
+    format(string(S), "~s~n~s~n", [R, Script]),
+    shared_cell([vision(none)], Cell),
+    script_session(Cell, S, _, Session),
+    session_state(Session, State),
+    cell_state(State, W, _, _),
+    world_joints(W, Joints).
+
+% The same place; not the same bytes: the move up departs from the nut,
+% in a straight line (the demo cell's motion default), and the move
+% above the nut is one MOVETO.
+test(mm_above_the_nut_is_to_the_nut_then_up) :-
+    last_move_("move the gripper to the nut.\nmove the gripper up 50 mm.", A),
+    assertion(A = [_]),
+    final_joints_("move the gripper to the nut.\nmove the gripper up 50 mm.",
+                  JA),
+    final_joints_("move the gripper 50 mm above the nut.", JB),
+    assertion(maplist([X, Y]>>(abs(X - Y) < 0.01), JA, JB)).
+
+test(above_the_nut_default_clearance_50_mm) :-
+    last_move_("move the gripper 50 mm above the nut.", A),
+    last_move_("move the gripper above the nut.", B),
+    assertion(A == B).
+
+test(left_of_the_nut_is_to_the_nut_then_left) :-
+    last_move_("move the gripper to the nut.\nmove the gripper up 50 mm.\n\c
+                move the gripper left 20 mm.", A),
+    last_move_("move the gripper to the nut.\nmove the gripper up 50 mm.\n\c
+                move the gripper 20 mm to the left of the gripper.", B),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(plural_nothing_moves_unless_all_plan) :-
+    script_out("move the gripper to the head of all the bolts.\n", Out),
+    assertion(has(Out, "Out of joint range")),
+    sub_string(Out, Bf, _, _, "> move the gripper to the head"),
+    sub_string(Out, Bf, _, 0, After),
+    assertion(\+ has(After, "MOVETO")).
+
+test(bolts_in_slot2_narrowed) :-
+    same_bytes("move the gripper to the shaft of the bolt2.",
+                "move the gripper to the shaft of all the bolts in slot2.").
+
+test(find_all_the_bolts_reports_each) :-
+    script_out("find all the bolts.\n", Out),
+    assertion(has(Out, "The bolt1 is at")),
+    assertion(has(Out, "The bolt2 is at")).
+
+test(both_needs_two) :-
+    script_out("find both nuts.\n", Out),
+    assertion(has(Out, "\"both\" needs two of the nut: there are 1")).
+
+test(declined_keeps_session) :-
+    script_out("move the gripper to the shaft of the bolt.\nn\nn\n\c
+                open the gripper 10 units.\n", Out),
+    assertion(has(Out, "no reading of the bolt was accepted")),
+    assertion(has(Out, "<open gripper")).
+
+:- end_tests(tasks_reference_cell).
