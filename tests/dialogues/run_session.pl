@@ -1,4 +1,4 @@
-/*  Running scripted sessions in tests (test_repl_*.pl): one cell (the
+/*  Running scripted sessions in tests (tests/repl/test_*.pl): one cell (the
     simulated controller, and the station if asked) shared by the tests
     of a file, each script a session of its own from the cell's first
     state, its output captured.
