@@ -322,6 +322,15 @@ test(undo_asks_before_undoing_an_affixment) :-
                         world model will say it was not done: go on?(y/n)n")),
     assertion(has(Out, "not undone")).
 
+% A find changes nothing undo could take back: undo skips it and takes
+% back the motion before it.
+test(undo_skips_a_find) :-
+    demo("move the gripper up 1 inch.\nfind the gripper.\nundo\nundo\n",
+         Out, _, _),
+    assertion(has(Out, "undone: move the gripper up 1 inch.")),
+    assertion(\+ has(Out, "undone: find")),
+    assertion(has(Out, "Nothing to undo.")).
+
 :- end_tests(tasks_plan).
 
 % ----------------------------------------------------------------------

@@ -906,7 +906,9 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     Report = report(Trace, Steps, Done),
     add_log_(S0, Line, Templates, Trace, Outcome, S1),
     session_update(S1, [state(State)], S2),
-    (   Steps == [], Done == []
+    (   (   Steps == [], Done == []
+        ;   read_only_steps_(Steps)
+        )
     ->  S = S2
     ;   findall(T, ( member(planned(_, T, _, _), Steps),
                      T = com(v(V, _), _, _, _),
@@ -916,6 +918,13 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         session_state_undo(St2, U0),
         session_update(S2, [undo([undo(Line, State0, Done, Affixes)|U0])], S)
     ).
+
+% A command of finds only changes nothing that undo could take back
+% (what vision saw stays in the world model): it is not on the stack.
+read_only_steps_(Steps) :-
+    Steps = [_|_],
+    forall(member(planned(_, T, _, _), Steps),
+           T = com(v(find, _), _, _, _)).
 
                  /*******************************
                  *   MANNER: SLOWLY, AT N %     *
