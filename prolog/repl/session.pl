@@ -48,8 +48,10 @@
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
 :- use_module('../tasks/frames', [template_words/2]).
-:- use_module('../language/answers', [question_answer/3]).
-:- use_module('../language/semantics', [manner_adverb/1]).
+:- use_module('../language/answers', [question_answer/3,
+                                       template_english/2]).
+:- use_module('../language/semantics', [manner_adverb/1,
+                                          template_readings/2]).
 :- use_module('../language/templates_tool', [message_text/2]).
 :- use_module(recovery).
 :- use_module('../language/input_guard', [input_guard_text/2]).
@@ -91,7 +93,8 @@ and the state that changes from line to line
 first, `lang` the language's context (what pronouns refer to), `undo`
 the stack of `undo(Text, StateBefore, Done, Affixes)` (newest first;
 Done the steps the command executed, Affixes the affix/unfix goals it
-planned) and `last` the last English command as `last(Text, Templates)`
+planned) and `last` the last English command as `last(Text, Templates,
+Phrase)` (Phrase its `at N percent` manner, or `none`)
 or `none` (the `again` keyword).
 */
 
@@ -287,9 +290,13 @@ change_(last(L), session(C, St0), session(C, St)) :-
 %   (the primitives service) or `dry` (dry_primitives: teach mode's
 %   plan-only dry run; the primitives' forms only when there is none).
 
-session_interpreter(S, Which, Options0, Env) :-
+session_interpreter(S, Which, Options00, Env) :-
     session_library(S, Lib),
-    session_port(S, Port),
+    (   select_option(port(Port), Options00, Options0)
+    ->  true
+    ;   session_port(S, Port),
+        Options0 = Options00
+    ),
     interpreter_options_(S, IOpts0),
     (   Which == dry
     ->  session_service(S, dry_primitives, Dry),
@@ -671,9 +678,138 @@ command_(Line0, S0, S) :-
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        session_update(S0, [lang(LC1), last(last(Line, Templates))], S1),
-        run_command_(Line, Templates, [phrase(Phrase)], S1, S2, _, Outcome),
-        outcome_(Outcome, S2, S)
+        catch(reading_(Templates, LineP, LC0, S0, Reading), Ball,
+              (   Ball == cancelled
+              ->  Reading = cancelled
+              ;   throw(Ball)
+              )),
+        (   Reading == cancelled
+        ->  outcome_(failed(cancelled), S0, S)
+        ;   ability_question_(Line0),
+            \+ ability_go_(S0, Reading)
+        ->  S = S0
+        ;   session_update(S0, [lang(LC1),
+                                last(last(Line, Reading, Phrase))], S1),
+            run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _,
+                         Outcome),
+            outcome_(Outcome, S2, S)
+        )
+    ).
+
+% Multiple readings (thesis 6.1.1, 6.3.1; doc/templates.md "Readings"):
+% the first reading is the fast path; when Templates have other
+% readings (template_readings/2: 'put the nut on the plate', the nut
+% that is on the plate, or onto the plate) and the first does not plan,
+% each other is planned on a dry run (nothing moves), and the ones that
+% plan are kept: one is taken, several are asked between (`Do you mean
+% put the nut onto the plate?(y/n)`, in order), none leaves the first
+% (whose error is then said).
+reading_(Templates, Line, LC0, S, Reading) :-
+    template_readings(Templates, [First|Others0]),
+    (   Templates = [com(_, _, _, _)|_]
+    ->  parse_readings_(S, Line, LC0, PRs)
+    ;   PRs = []
+    ),
+    append(Others0, PRs, Others1),
+    exclude(==(First), Others1, Others2),
+    list_to_set(Others2, Others),
+    (   Others == []
+    ->  Reading = First
+    ;   dry_outcome_(S, First, O1),
+        reading_among_(S, First, O1, Others, Reading)
+    ).
+
+% 'can you pick up the plate?' (can you ... ?, without please or
+% kindly) asks whether it can be done: the command is planned on a dry
+% run and the answer said; when it can, `Shall I do it now?(y/n)`, and
+% y does it.  (could you / would you ... ? and a request with please are
+% requests, done at once.)
+ability_question_(Line) :-
+    string_lower(Line, L0),
+    normalize_space(string(L), L0),
+    sub_string(L, 0, _, _, "can you "),
+    sub_string(L, _, 1, 0, "?"),
+    \+ sub_string(L, _, _, _, "please"),
+    \+ sub_string(L, _, _, _, "kindly").
+
+% ability_go_(+S, +Templates): succeeds when the command is to be run
+% (it can be done and the user says y); else says why not, or Not done.
+ability_go_(S, Templates) :-
+    session_dialogue(S, D),
+    dry_outcome_(S, Templates, O),
+    (   O == ok
+    ->  dialogue_say(D, "Yes: I can do that.", []),
+        catch(dialogue_ask_yn(D, "Shall I do it now?(y/n)", A), cancelled,
+              A = no),
+        (   A == yes
+        ->  true
+        ;   dialogue_say(D, "Not done", []),
+            fail
+        )
+    ;   O = unknown_task(V, _)
+    ->  dialogue_say(D, "No: ~w is not a task I know (teach it: type \c
+                         the command)", [V]),
+        fail
+    ;   O = failed(E),
+        message_text(E, M),
+        dialogue_say(D, "No: ~s", [M]),
+        fail
+    ).
+
+% All-parses mode (thesis 6.1.1): the readings of the other parse trees
+% (the parse service's readings(Text); none from a parser without it).
+parse_readings_(S, Line, LC0, Readings) :-
+    session_service(S, parse, Parse),
+    (   catch(call(Parse, readings(Line), LC0, Readings0, _), _, fail),
+        is_list(Readings0)
+    ->  Readings = Readings0
+    ;   Readings = []
+    ).
+
+reading_among_(S, First, O1, Others, Reading) :-
+    (   O1 == ok
+    ->  Reading = First
+    ;   maplist(dry_outcome_(S), Others, Os),
+        pairs_keys_values(Pairs, Others, Os),
+        include([_-ok]>>true, Pairs, OkPairs),
+        pairs_keys(OkPairs, Kept),
+        (   Kept = [Reading0]
+        ->  Reading = Reading0
+        ;   Kept = [_, _|_]
+        ->  ask_reading_(S, Kept, First, Reading)
+        ;   O1 = unknown_task(_, _),
+            member(R-failed(_), Pairs)
+        ->  Reading = R                 % its error, not Unknown Task
+        ;   Reading = First
+        )
+    ).
+
+% The outcome of a reading planned on a dry run: ok, failed(E) or
+% unknown_task(V, T).
+dry_outcome_(S, Templates, Outcome) :-
+    session_state(S, State0),
+    session_interpreter(S, dry, [port(session:reading_port_)], Env),
+    catch(interpret_command(Templates, Env, State0, _, Outcome, _), E,
+          Outcome = failed(E)).
+
+% The dry run of a reading says nothing; a question it would ask (which
+% bolt?) is answered yes, so the reading plans with the first choice:
+% the real run asks it.
+reading_port_(question(_, yes)) :-
+    !.
+reading_port_(_).
+
+ask_reading_(S, [R|Rs], First, Reading) :-
+    session_dialogue(S, D),
+    maplist(template_english, R, Es),
+    atomic_list_concat(Es, ', then ', E),
+    format(string(Q), "Meaning Unclear: Do you mean ~w?(y/n)", [E]),
+    dialogue_ask_yn(D, Q, Answer),
+    (   Answer == yes
+    ->  Reading = R
+    ;   Rs == []
+    ->  Reading = First
+    ;   ask_reading_(S, Rs, First, Reading)
     ).
 
 % A question (issue 13, 3): the parts it names that the world model
@@ -716,7 +852,7 @@ question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
     ;   Failure = none
     ),
     session_state_last(St, L),
-    (   L = last(Text, _)
+    (   L = last(Text, _, _)
     ->  Last = Text
     ;   Last = none
     ).
@@ -731,6 +867,17 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
 
 % Plan and execute the templates of one command; log it and push what
 % undo needs.
+run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
+    option(phrase(none), IOpts0, none),
+    manner_groups_(Templates0, [_, _|_]),
+    !,
+    manner_groups_(Templates0, Groups),
+    maplist([T0, T]>>template_manner_(T0, T, [], _), Templates0, Plain),
+    dry_outcome_(S0, Plain, Dry),
+    (   Dry == ok
+    ->  groups_run_(Groups, Line, IOpts0, S0, S, Report, Outcome)
+    ;   run_command_(Line, Plain, IOpts0, S0, S, Report, Outcome)
+    ).
 run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     session_state(S0, State0),
     select_option(phrase(Phrase), IOpts0, IOpts1, none),
@@ -757,7 +904,9 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     Report = report(Trace, Steps, Done),
     add_log_(S0, Line, Templates, Trace, Outcome, S1),
     session_update(S1, [state(State)], S2),
-    (   Steps == [], Done == []
+    (   (   Steps == [], Done == []
+        ;   read_only_steps_(Steps)
+        )
     ->  S = S2
     ;   findall(T, ( member(planned(_, T, _, _), Steps),
                      T = com(v(V, _), _, _, _),
@@ -767,6 +916,13 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         session_state_undo(St2, U0),
         session_update(S2, [undo([undo(Line, State0, Done, Affixes)|U0])], S)
     ).
+
+% A command of finds only changes nothing that undo could take back
+% (what vision saw stays in the world model): it is not on the stack.
+read_only_steps_(Steps) :-
+    Steps = [_|_],
+    forall(member(planned(_, T, _, _), Steps),
+           T = com(v(find, _), _, _, _)).
 
                  /*******************************
                  *   MANNER: SLOWLY, AT N %     *
@@ -860,6 +1016,39 @@ command_manner_(S, Templates0, Phrase, Templates, Manner) :-
         )
     ;   maplist(manner_word_, Ms, Words),
         throw(error(tskmstr(manner_conflict(Words)), _))
+    ).
+
+% Issue 13, per-clause manners: 'move up 1 inch slowly and then down 1
+% inch quickly' keeps each clause's speed.  The templates are grouped,
+% in order, by their manner words; a command of several groups is
+% planned whole first (a dry run, without the manners: nothing moves
+% unless all of it plans), then each group runs as a command of its
+% own at its speed, stopping at the first that does not succeed (each
+% is logged and undone on its own).
+manner_groups_(Templates, Groups) :-
+    maplist([T, Ms-T]>>( template_manner_(T, _, [], Ms0), sort(Ms0, Ms) ),
+            Templates, Keyed),
+    group_runs_(Keyed, Groups).
+
+group_runs_([], []).
+group_runs_([K-T|KTs], [[T|Ts]|Gs]) :-
+    same_key_run_(KTs, K, Ts, Rest),
+    group_runs_(Rest, Gs).
+
+same_key_run_([K1-T|KTs], K, [T|Ts], Rest) :-
+    K1 == K,
+    !,
+    same_key_run_(KTs, K, Ts, Rest).
+same_key_run_(Rest, _, [], Rest).
+
+groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
+    run_command_(Line, G, IOpts, S0, S1, Report1, Outcome1),
+    (   Outcome1 == ok,
+        Gs \== []
+    ->  groups_run_(Gs, Line, IOpts, S1, S, Report, Outcome)
+    ;   S = S1,
+        Report = Report1,
+        Outcome = Outcome1
     ).
 
 template_manner_(T0, T, Ws0, Ws) :-
@@ -1098,9 +1287,10 @@ again_(S0, S) :-
     session_dialogue(S0, D),
     S0 = session(_, St0),
     session_state_last(St0, Last),
-    (   Last = last(Line, Templates)
+    (   Last = last(Line, Templates, Phrase)
     ->  dialogue_note(D, "again: ~s", [Line]),
-        run_command_(Line, Templates, [fresh(false)], S0, S1, _, Outcome),
+        run_command_(Line, Templates, [fresh(false), phrase(Phrase)], S0,
+                     S1, _, Outcome),
         outcome_(Outcome, S1, S)
     ;   dialogue_note(D, "Nothing to do again: no command yet.", []),
         S = S0

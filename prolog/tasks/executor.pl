@@ -42,6 +42,7 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
+:- use_module(standard_tasks, [standard_task_body/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
 % part of the build (it is called through safety:..., guarded).
@@ -135,6 +136,8 @@ primitive(Ctx, run, Step, S0, Result) :-
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts, W).
+primitive(_, expand, T0-T, cell_state(W, _, _), Body) :-
+    standard_task_body(T0, T, W, Body).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
@@ -231,7 +234,16 @@ world_query(W, held(P)) :-
     held_part_(W, P).
 world_query(W, on_table(P)) :-
     atom(P),
-    world_arc(W, arc(node(w(P), world), _, t(at, _), _, node(P, P))),
+    (   world_arc(W, arc(node(w(P), world), _, t(at, _), _, node(P, P)))
+    ->  true
+    ;   % put down on the table at a pose: its bottom on the table top
+        world_part_type(W, P, _),
+        \+ held_part_(W, P),
+        world_location(W, node(P, P), HT),
+        ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)),
+        world_meta(W, meta(_, _, _, _, _, TZ)),
+        abs(Z - TZ) < 0.5
+    ),
     !.
 world_query(W, type(T)) :-
     atom(T),
@@ -317,13 +329,40 @@ motion_plan_(move_to(F, Conj, G), Path, Ctx, S0, S, Step) :-
     goal_free_(S0, F, Conj, G),
     motion_(what(move_to(F, Word, G)), move(FN, Word, GN), keep,
             target(Conj, G), Path, Ctx, S0, S, Step).
+motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
+    !,
+    S0 = cell_state(W, _, _),
+    frame_node(F, FN),
+    frame_node(G, GN),
+    world_location(W, FN, HTF),
+    world_location(W, GN, HTG),
+    ht_xyzrpy(HTF, xyzrpy(XF, YF, _, _, _, _)),
+    ht_xyzrpy(HTG, xyzrpy(XG, YG, _, _, _, _)),
+    beside_mm_(W, FN, GN, Mm, D),
+    beside_offset_(XF-YF, XG-YG, D, V),
+    motion_plan_(move_rel(F, G, V), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
     frame_node(F, FN),
     frame_node(G, GN),
-    world_location(W, GN, HT),
+    world_location(W, GN, HT0),
+    gripper_points_down_(FN, HT0, HT),
     ht_xyzrpy(HT, xyzrpy(X0, Y0, Z0, R, P, Yw)),
     X is X0 + Dx, Y is Y0 + Dy, Z is Z0 + Dz,
+    Pose = xyzrpy(X, Y, Z, R, P, Yw),
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
+            Ctx, S0, S, Step).
+motion_plan_(move_table(F, At, Dz), Path, Ctx, S0, S, Step) :-
+    S0 = cell_state(W, _, _),
+    frame_node(F, FN),
+    world_location(W, FN, HT),
+    ht_xyzrpy(HT, xyzrpy(X0, Y0, _, R, P, Yw)),
+    (   At = xy(X, Y)
+    ->  true
+    ;   X = X0, Y = Y0
+    ),
+    world_meta(W, meta(_, _, _, _, _, TZ)),
+    Z is TZ + Dz,
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
     motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
             Ctx, S0, S, Step).
@@ -344,6 +383,69 @@ motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
     motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
             Step).
 
+% The distance of `beside`: as said, or (clearance) the radius of X's
+% silhouette, that of what moves (the held part, else the gripper, 20
+% mm) and the relative clearance (50 mm) between them.
+beside_mm_(W, FN, node(_, GP), Mm0, D) :-
+    (   number(Mm0)
+    ->  D = Mm0
+    ;   relative_clearance(C),
+        part_radius_(W, GP, 0, RG),
+        (   held_part_(W, H)
+        ->  part_radius_(W, H, 20, RF)
+        ;   FN = node(_, FP),
+            part_radius_(W, FP, 20, RF)
+        ),
+        D is RG + RF + C
+    ).
+
+part_radius_(W, P, Default, R) :-
+    (   world_part_type(W, P, T),
+        world_object_type(W, T, Props),
+        option(silhouette(Ss), Props),
+        foldl(shape_radius_, Ss, 0, R0),
+        R0 > 0
+    ->  R = R0
+    ;   R = Default
+    ).
+
+shape_radius_(circle(X, Y, Rc), R0, R) :-
+    !,
+    R is max(R0, sqrt(X*X + Y*Y) + Rc).
+shape_radius_(rect(X, Y, Wd, H, _), R0, R) :-
+    !,
+    R is max(R0, sqrt(X*X + Y*Y) + sqrt(Wd*Wd + H*H)/2).
+shape_radius_(polygon(Ps), R0, R) :-
+    !,
+    foldl([Px-Py, A0, A]>>( A is max(A0, sqrt(Px*Px + Py*Py)) ), Ps, R0, R).
+shape_radius_(_, R, R).
+
+% beside X (issue 13): Mm from X horizontally towards the moving frame;
+% from straight above X (within 1 mm), towards the robot (-x).
+beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
+    DX is XF - XG,
+    DY is YF - YG,
+    D is sqrt(DX*DX + DY*DY),
+    (   D < 1
+    ->  Dx is -Mm, Dy = 0
+    ;   Dx is Mm * DX / D,
+        Dy is Mm * DY / D
+    ).
+
+% Issue 13: the gripper brought near a frame (`1 inch above the head of
+% bolt1`) points down at it: a target frame whose z axis points up (a
+% feature on a part's top, as `onto` takes it) is turned 180 degrees
+% about its x axis, as the task equation's on^ does.
+gripper_points_down_(FN, HT0, HT) :-
+    (   FN = node(_, gripper),
+        ht_apply(HT0, v(0, 0, 0), v(_, _, Z0)),
+        ht_apply(HT0, v(0, 0, 1), v(_, _, Z1)),
+        Z1 > Z0
+    ->  ht_rot(x, 180, Flip),
+        ht_compose(HT0, Flip, HT)
+    ;   HT = HT0
+    ).
+
 plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     Action =.. [Verb, F, G],
     affixment_(Verb, Update, Words),
@@ -361,6 +463,10 @@ plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     frame_words(G, GW),
     Note = note("~s ~w ~s", [FW, Words, GW]),
     S = cell_state(W, Fr, Gr).
+plan_(find_table, _, S, S, step([found("the table", HT)], none, S)) :-
+    S = cell_state(W, _, _),
+    world_meta(W, meta(_, _, _, _, _, TZ)),
+    xyzrpy_ht(xyzrpy(0, 0, TZ, 0, 0, 0), HT).
 plan_(find(F), Ctx, S0, S, step([found(Words, HT)], none, S)) :-
     find_state_(F, Ctx, S0, S),
     S = cell_state(W, _, _),

@@ -211,7 +211,8 @@ item_words_(I, W) :-
             atomic_list_concat(Ns, ',', NT),
             format(string(W), "~w ~w(~w)", [Prep, N, NT])
         ;   frame_words(f(N, Adjs), FW),
-            format(string(W), "~w ~s", [Prep, FW])
+            prep_words_(Prep, PW),
+            format(string(W), "~w ~s", [PW, FW])
         )
     ;   I = gl1(Prep, V)
     ->  V =.. [_|Ns],
@@ -219,6 +220,21 @@ item_words_(I, W) :-
         format(string(W), "~w (~w)", [Prep, NT])
     ;   format(string(W), "~p", [I])
     ).
+
+% A relative goal's preposition in words: `2 inches above`, `beside`.
+prep_words_(rel(Dir, Dist), W) :-
+    !,
+    rel_dir_words_(Dir, DW),
+    (   Dist = dist(N, U)
+    ->  format(atom(W), "~w ~w ~w", [N, U, DW])
+    ;   W = DW
+    ).
+prep_words_(P, P).
+
+rel_dir_words_(left_of, 'to the left of') :- !.
+rel_dir_words_(right_of, 'to the right of') :- !.
+rel_dir_words_(in_front_of, 'in front of') :- !.
+rel_dir_words_(D, D).
 
 noun_words_(N, Locs) -->
     format_("the ~w", [N]),
@@ -369,7 +385,7 @@ unit_noun(unit, unit).
 not_a_frame_(N) :-
     (   unit_noun(N, _)
     ->  true
-    ;   memberchk(N, [robot, position])
+    ;   memberchk(N, [robot, position, (table)])
     ).
 
 %!  resolve_template(+Resolver, +T0, -T, +Frames0, -Frames, +W0-W) is det.
@@ -589,12 +605,13 @@ plural_mark_(Marks) :-
     ).
 
 % The Nth numbered feature Noun<N> of the part the first locative names
-% (or the one part that has it); ord(last): the highest number.
+% (or the one part that has it); ord(last): the highest number;
+% ord(middle): the middle one of an odd number (hole2 of hole1..hole3).
 ordinal_feature_(Query, W, N, K, Adjs, NK) :-
     (   member(A, Adjs), nonvar(A), A = loc(_, P, _), atom(P),
         call(Query, W, part(P))
     ->  Ps = [P]
-    ;   findall(P, call(Query, W, part(P)), Ps)
+    ;   findall(P, call(Query, W, instance(P, _)), Ps)
     ),
     findall(I-F, ( member(P, Ps),
                    call(Query, W, feature(F, P)),
@@ -606,6 +623,13 @@ ordinal_feature_(Query, W, N, K, Adjs, NK) :-
     Pairs \== [],
     (   K == last
     ->  last(Pairs, _-NK)
+    ;   K == middle
+    ->  length(Pairs, Len),
+        (   Len mod 2 =:= 1
+        ->  Mid is Len // 2,
+            nth0(Mid, Pairs, _-NK)
+        ;   ordinal_missing_(N, K, Adjs)
+        )
     ;   integer(K)
     ->  (   memberchk(K-NK, Pairs)
         ->  true

@@ -133,18 +133,19 @@ test(occupied_goal_sends_nothing, [condition(safety_present), Sent == []]) :-
     assertion(has(Out, "step 4 (move the nut onto the slot1 of the pallet)")),
     assertion(has(Out, "is occupied by the bolt1")).
 
-% Taught for a free slot, run for one a bolt stands in.
+% Taught for a free slot, run for one a bolt stands in (mount: put is a
+% standard task, standard_tasks.pl).
 test(taught_task_onto_an_occupied_goal_sends_nothing,
      [condition(safety_present), Sent == []]) :-
-    demo("put the nut onto the slot4 of the pallet.\ny\ny\ny\ny\ny\n\c
+    demo("mount the nut onto the slot4 of the pallet.\ny\ny\ny\ny\ny\n\c
           move the gripper onto the top of the nut.\n\c
           close the gripper.\n\c
           affix the gripper to the top of the nut.\n\c
           move the nut onto the slot4 of the pallet.\n\c
           end\nn\n\c
-          put the nut onto the slot1 of the pallet.\n", Out, _, Sent),
-    assertion(has(Out, "task put taught: 4 step(s)")),
-    assertion(has(Out, "step 4 of put (move the nut onto the slot1 of the \c
+          mount the nut onto the slot1 of the pallet.\n", Out, _, Sent),
+    assertion(has(Out, "task mount taught: 4 step(s)")),
+    assertion(has(Out, "step 4 of mount (move the nut onto the slot1 of the \c
                         pallet), step 4 of the plan: ")),
     assertion(has(Out, "the slot1 of the pallet is occupied by the bolt1")),
     assertion(has(Out, "Nothing was sent")).
@@ -320,6 +321,15 @@ test(undo_asks_before_undoing_an_affixment) :-
     assertion(has(Out, "affix the gripper to the head of the bolt1; the \c
                         world model will say it was not done: go on?(y/n)n")),
     assertion(has(Out, "not undone")).
+
+% A find changes nothing undo could take back: undo skips it and takes
+% back the motion before it.
+test(undo_skips_a_find) :-
+    demo("move the gripper up 1 inch.\nfind the gripper.\nundo\nundo\n",
+         Out, _, _),
+    assertion(has(Out, "undone: move the gripper up 1 inch.")),
+    assertion(\+ has(Out, "undone: find")),
+    assertion(has(Out, "Nothing to undo.")).
 
 :- end_tests(tasks_plan).
 
