@@ -123,8 +123,9 @@ direction_adverb_(A) :-
 %
 %   Parse Text and give its templates, pronouns resolved against Context0
 %   (a list of frames, or `none`).  Options as parse_command/3.  The
-%   REPL's parse service (prolog/repl/parse_service.pl) calls it with
-%   the cell's dictionary.
+%   templates of the first parse only: the REPL's parse service
+%   (prolog/repl/parse_service.pl) tries the other parses when the
+%   first has no meaning.
 %   @error as parse_command/3 and tree_templates/4.
 command_templates(Options, Text, C0, Templates, C) :-
     must_be(list, Options),
