@@ -223,7 +223,7 @@ table_node_(_, node(w(_), world)) :-
 table_node_(W, node(Pose, world)) :-
     compound(Pose),
     Pose = xyzrpy(_, _, Z, _, _, _),
-    world_meta(W, meta(_, _, _, _, _, TZ)),
+    world_table_z(W, TZ),
     abs(Z - TZ) < 0.5.
 
 what_at_lines_(W, P, F, Nodes, [Line]) :-

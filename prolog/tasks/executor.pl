@@ -241,7 +241,7 @@ world_query(W, on_table(P)) :-
         \+ held_part_(W, P),
         world_location(W, node(P, P), HT),
         ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)),
-        world_meta(W, meta(_, _, _, _, _, TZ)),
+        world_table_z(W, TZ),
         abs(Z - TZ) < 0.5
     ),
     !.
@@ -361,7 +361,7 @@ motion_plan_(move_table(F, At, Dz), Path, Ctx, S0, S, Step) :-
     ->  true
     ;   X = X0, Y = Y0
     ),
-    world_meta(W, meta(_, _, _, _, _, TZ)),
+    world_table_z(W, TZ),
     Z is TZ + Dz,
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
     motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
@@ -465,7 +465,7 @@ plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     S = cell_state(W, Fr, Gr).
 plan_(find_table, _, S, S, step([found("the table", HT)], none, S)) :-
     S = cell_state(W, _, _),
-    world_meta(W, meta(_, _, _, _, _, TZ)),
+    world_table_z(W, TZ),
     xyzrpy_ht(xyzrpy(0, 0, TZ, 0, 0, 0), HT).
 plan_(find(F), Ctx, S0, S, step([found(Words, HT)], none, S)) :-
     find_state_(F, Ctx, S0, S),
