@@ -403,6 +403,11 @@ prop_holds_(W, Facts, Q, A, Holds, Found) :-
 negate_(true, false).
 negate_(false, true).
 
+resting_on_one_of_(W, Nodes, Q) :-
+    member(N, Nodes),
+    resting_on_(W, N, Q),
+    !.
+
 % ---------------------------------------------------------------- counting
 
 how_many_lines_(W, f(T, Adjs), [Line]) :-
@@ -421,8 +426,7 @@ how_many_lines_(W, f(T, Adjs), [Line]) :-
         (   memberchk(loc(Prep, O, OA), Adjs),
             \+ memberchk(O, [cell, world, world_model])
         ->  resolve_(W, f(O, OA), ONodes),
-            include([Q]>>( member(N0, ONodes), resting_on_(W, N0, Q) ),
-                    Qs0, Qs),
+            include(resting_on_one_of_(W, ONodes), Qs0, Qs),
             format(string(Where), " ~w the ~w", [Prep, O])
         ;   Qs = Qs0,
             Where = ""

@@ -791,12 +791,16 @@ graph_bfs_([N|Q], Arcs, D0, D) :-
     K1 is K + 1,
     findall(M, ( member(arc(A, _, _, _, B), Arcs),
                  ( A == N -> M = B ; B == N -> M = A ) ), Ms),
-    foldl([M, S0-Q0, S-Q1]>>( get_assoc(M, S0, _)
-                            -> S = S0, Q1 = Q0
-                            ;  put_assoc(M, S0, K1, S), append(Q0, [M], Q1)
-                            ),
-          Ms, D0-Q, D1-Q2),
+    foldl(graph_visit_(K1), Ms, D0-Q, D1-Q2),
     graph_bfs_(Q2, Arcs, D1, D).
+
+% A node reached at depth K1: kept at its first depth, queued once.
+graph_visit_(K1, M, S0-Q0, S-Q1) :-
+    (   get_assoc(M, S0, _)
+    ->  S = S0, Q1 = Q0
+    ;   put_assoc(M, S0, K1, S),
+        append(Q0, [M], Q1)
+    ).
 
 layer_positions_(Depths, Pos) :-
     transpose_pairs(Depths, ByDepth0),      % Depth-Node, sorted
