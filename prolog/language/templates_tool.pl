@@ -64,7 +64,7 @@ line_(ok(Line), _, Out, Err, Options, N, C0, C, E0, E) :-
     (   split_string(Line, "", " \t\r", [""])
     ->  C = C0,
         E = E0
-    ;   catch(line_templates_(Line, Options, C0, Ts, C1), Ex, true),
+    ;   catch(command_templates(Options, Line, C0, Ts, C1), Ex, true),
         (   var(Ex)
         ->  write_templates(Out, Ts),
             C = C1,
@@ -76,10 +76,6 @@ line_(ok(Line), _, Out, Err, Options, N, C0, C, E0, E) :-
         ),
         flush_output(Out)
     ).
-
-line_templates_(Line, Options, C0, Ts, C) :-
-    parse_command(Line, Tree, Options),
-    tree_templates(Tree, C0, Ts, C).
 
 %!  write_templates(+Out, +Templates) is det.
 %
