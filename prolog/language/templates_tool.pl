@@ -14,7 +14,6 @@
 :- use_module(library(option)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
-:- use_module(parser).
 :- use_module(semantics).
 :- use_module(input_guard).
 
