@@ -347,7 +347,8 @@ first_line_(Line, Line1) :-
 
 %!  dialogue_output(+Dialogue, -Stream) is det.
 %
-%   The stream both channels are written to.
+%   The stream both channels are written to (a new dialogue on the same
+%   output, another input: tests/bench/bench_view.pl).
 
 dialogue_output(dialogue(_, Out, _, _), Out).
 

@@ -10,7 +10,6 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(option)).
 :- use_module('../world/cell').
 :- use_module('../language/dictionary').
 :- use_module('../language/parser').
@@ -100,24 +99,11 @@ new_label_(E, Text, Dict, Labels0, Labels, Tree) :-
 
 %!  cell_dictionary(+Cell, -Dictionary) is det.
 %
-%   The default dictionary with the nouns of Cell: part names, part
-%   types, their features, labels and the gripper's frames.
+%   The default dictionary with the nouns of Cell (cell_nouns/2: part
+%   names, part types, their features, labels and the gripper's frames).
+%   @error type_error(cell, C) if Cell is not a cell
 
 cell_dictionary(Cell, Dict) :-
     default_dictionary(D0),
-    findall(W, cell_word_(Cell, W), Ws0),
-    sort(Ws0, Ws),
+    cell_nouns(Cell, Ws),
     dictionary_add_words(noun, Ws, D0, Dict).
-
-cell_word_(Cell, W) :-
-    cell_part(Cell, W, _, _, _).
-cell_word_(Cell, W) :-
-    cell_part_type(Cell, W, _).
-cell_word_(Cell, W) :-
-    cell_part_type(Cell, _, Props),
-    option(features(Fs), Props),
-    member(W-_, Fs).
-cell_word_(Cell, W) :-
-    cell_label(Cell, W, _).
-cell_word_(Cell, W) :-
-    cell_tool_feature(Cell, W, _).
