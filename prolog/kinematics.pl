@@ -691,6 +691,30 @@ ik_result_(Result, Robot, T6, PI, Expected) :-
 %          robot_fk/3 (domain_error(finite_number, X) for NaN or inf)
 
 robot_check_joints(Robot, Joints) :-
+    (   within_limits_(Robot, Joints)
+    ->  true
+    ;   check_joints_(Robot, Joints)
+    ).
+
+% The common case in one pass (a plan checks every waypoint): six
+% numbers, each in its limits.  A NaN or an infinity is never in them
+% (comparisons with a NaN are false), so anything else goes the long
+% way, which raises the error.
+within_limits_(Robot, Joints) :-
+    compound(Robot),
+    Robot = robot(_, Props),
+    memberchk(limits(Limits), Props),
+    within_limits_list_(Joints, Limits),
+    length(Joints, 6).
+
+within_limits_list_([], []).
+within_limits_list_([Q|Qs], [Lo-Hi|Ls]) :-
+    number(Q),
+    Q >= Lo,
+    Q =< Hi,
+    within_limits_list_(Qs, Ls).
+
+check_joints_(Robot, Joints) :-
     joints_check_(Joints),
     robot_prop_(Robot, limits(Limits)),
     (   nth1(J, Joints, Q),

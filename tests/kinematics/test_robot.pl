@@ -155,6 +155,54 @@ test(check_joints_in_limits) :-
     robot_check_joints(R, [0, 0, -90, 0, -90, 0]),
     robot_check_joints(R, [170, -100, 160, -180, 120, 270]).
 
+%   robot_check_joints/2 takes a one-pass way for six numbers in their
+%   limits; over many vectors (in and out of the limits, at the limits,
+%   NaN, infinities, too short, too long, not numbers, partial) it
+%   succeeds or raises exactly as the full check (check_joints_/2).
+check_outcome_(G, O) :-
+    catch(( call(G) -> O = true ; O = false ), error(E, _), O = error(E)).
+
+check_vector_(J) :-
+    random_between(0, 9, K),
+    length(J0, 6),
+    maplist([X]>>( random_between(0, 2, T),
+                   (   T =:= 0
+                   ->  random_between(-200, 280, X)
+                   ;   T =:= 1
+                   ->  X is random_float * 480 - 200
+                   ;   random_member(X, [-170, 170, -100, 100, -160, 160,
+                                         -180, 180, 120, -120, 270, -270])
+                   ) ), J0),
+    (   K =:= 0
+    ->  random_between(1, 6, I),
+        nth1(I, J0, _, R0),
+        random_member(V, [nan, inf, -inf, a, 1r3, big]),
+        odd_value_(V, X1),
+        nth1(I, J, X1, R0)
+    ;   K =:= 1
+    ->  random_member(J, [[1, 2, 3], [0, 0, 0, 0, 0, 0, 0], [], _,
+                          [0, 0, 0, 0, 0|_], foo])
+    ;   J = J0
+    ).
+
+odd_value_(a, a).
+odd_value_(big, X) :-
+    X is 10 ** 400.
+odd_value_(V, X) :-
+    \+ memberchk(V, [a, big]),
+    X is V.
+
+test(check_joints_fast_way_same_verdict, Bad == []) :-
+    excalibur_(R),
+    set_random(seed(4242)),
+    findall(J-O1-O2,
+            ( between(1, 3000, _),
+              check_vector_(J),
+              check_outcome_(robot_check_joints(R, J), O1),
+              check_outcome_(kinematics:check_joints_(R, J), O2),
+              O1 \=@= O2 ),
+            Bad).
+
 test(check_joints_names_the_joint,
      error(tskmstr(out_of_joint_range(3, 170, -160, 160)), _)) :-
     excalibur_(R),
