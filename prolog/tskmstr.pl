@@ -143,15 +143,17 @@ run_(Options) :-
     check_tasks_(Options),
     view_(Options, Mode, View, ViewOpts, Cmds),
     (   View == none
-    ->  Out = user_output
-    ;   view_tee_output(View, user_output, Out)
+    ->  Subs = []
+    ;   view_subscriber(View, Sub),       % the transcript (doc/view.md)
+        Subs = [Sub]
     ),
     (   Cmds == none
     ->  DIn = In, DMode = Mode
     ;   view_input_open(In, Cmds, DIn),   % the page's lines too
         DMode = batch
     ),
-    dialogue_open([in(DIn), out(Out), mode(DMode)], D),
+    dialogue_open([in(DIn), out(user_output), mode(DMode),
+                   subscribers(Subs)], D),
     on_signal(int, _, tskmstr:interrupt_),
     lifetime_on_terminate,
     at_halt(lifetime_remove_own_frames),

@@ -380,3 +380,89 @@ delete_existing_(F) :-
     ->  delete_file(F)
     ;   true
     ).
+
+% Every line the dialogue writes is an event its subscribers get too
+% (line/2, prompt/2): rendered in order they are the output, byte for
+% byte, with each line on its channel.
+:- begin_tests(repl_dialogue_events).
+
+events_script_(Script, Out, Events) :-
+    services(Sv, [parse(parse), primitives(prims), shutdown(shutdown),
+                 primitive_verbs([do, fail])]),
+    port_collector([], Sub),
+    new_memory_file(M),
+    setup_call_cleanup(
+        ( open_string(Script, In),
+          open_memory_file(M, write, OutS)
+        ),
+        ( dialogue_open([in(In), out(OutS), mode(batch),
+                         subscribers([Sub])], D),
+          session_new(D, Sv, [state([])], S0),
+          session_run(S0, _)
+        ),
+        ( close(In), close(OutS) )),
+    memory_file_to_string(M, Out),
+    free_memory_file(M),
+    port_events(Sub, Events).
+
+rendered_(line(_, Text), S) :-
+    format(string(S), "~s~n", [Text]).
+rendered_(prompt(P, L), S) :-
+    format(string(S), "~w~s~n", [P, L]).
+
+test(the_events_are_the_output) :-
+    events_script_("do a.\nhelp\nbad.\nundo\nfoo bar baz\n", Out, Es),
+    maplist(rendered_, Es, Ss),
+    atomic_list_concat(Ss, All),
+    atom_string(All, AllS),
+    assertion(AllS == Out),
+    assertion(memberchk(prompt("> ", "do a."), Es)),
+    assertion(memberchk(line(system, "    * Syntax : ok"), Es)),
+    assertion(memberchk(line(system, "      - <done> a"), Es)),
+    assertion(memberchk(line(command, "Ok"), Es)).
+
+test(a_line_event_is_rendered_and_passed_on) :-
+    port_collector([], Sub),
+    open_string("", In),
+    with_output_to(string(Out),
+                   ( current_output(O),
+                     dialogue_open([in(In), out(O), mode(batch),
+                                    subscribers([Sub])], D),
+                     dialogue_port(D, P),
+                     port_emit(P, line(command, "T6 = up")),
+                     port_emit(P, line(system, "    * tool affixed")),
+                     port_emit(P, prompt("> ", "find the disk."))
+                   )),
+    assertion(Out == "T6 = up\n    * tool affixed\n> find the disk.\n"),
+    port_events(Sub, Es),
+    assertion(Es == [ line(command, "T6 = up"),
+                      line(system, "    * tool affixed"),
+                      prompt("> ", "find the disk.")
+                    ]).
+
+test(a_line_on_no_channel, [error(domain_error(dialogue_channel, other))]) :-
+    open_string("", In),
+    open_null_stream(O),
+    dialogue_open([in(In), out(O), mode(batch)], D),
+    dialogue_event(D, line(other, "x")).
+
+test(subscribers_must_be_a_list, [error(type_error(list, x))]) :-
+    dialogue_open([subscribers(x)], _).
+
+% In a terminal the prompt and the line are editline's and the
+% terminal's: nothing is written, the subscribers are told.
+test(a_terminal_line_is_told_not_written) :-
+    port_collector([], Sub),
+    open_string("find the plate.\n", In),
+    prompt(Old, Old),
+    with_output_to(string(Out),
+                   ( current_output(O),
+                     dialogue_open([in(In), out(O), mode(terminal),
+                                    subscribers([Sub])], D),
+                     dialogue_read_command(D, "> ", _)
+                   )),
+    assertion(Out == ""),
+    port_events(Sub, Es),
+    assertion(Es == [prompt("> ", "find the plate.")]).
+
+:- end_tests(repl_dialogue_events).

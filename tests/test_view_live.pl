@@ -66,12 +66,11 @@ test(a_motion_and_its_undo_on_the_port) :-
               Sv, S0, H),
     call_cleanup(
         ( session_new(D, Sv, [state(S0)], Se0),
-          % 50 mm above the grasp point: the approach to the grasp point
-          % itself ends in a straight line (the demo cell's motion
-          % defaults), a device (phases) state_events.pl gives no
-          % planned pose for yet
-          session_line("move the gripper 50 mm above the grasp_point on \c
-                        the disk.", Se0, Se1, _),
+          % the approach to the grasp point ends in a straight line (the
+          % demo cell's motion defaults, a phases device): the planned
+          % pose is where its last phase ends
+          session_line("move the gripper to the grasp_point on the disk.",
+                       Se0, Se1, _),
           queue_events_(Q, Es1),
           once(session_line("undo", Se1, _, _)),
           queue_events_(Q, Es2)
@@ -87,7 +86,7 @@ test(a_motion_and_its_undo_on_the_port) :-
     assertion(IIns < IPlan),
     assertion(IPlan < ISent),
     world_joints(W1, J1),
-    assertion(J1 == J),
+    assertion(maplist([A, B]>>(abs(A - B) < 1.0e-6), J1, J)),
     world_joints(W0, J0),
     nth1(UPlan, Es2, planned(Back)), !,
     assertion(memberchk(pose(J0, _), Back)),
@@ -96,6 +95,29 @@ test(a_motion_and_its_undo_on_the_port) :-
     last(Es2, world(W2, _)),
     world_joints(W2, J2),
     assertion(J2 == J0).
+
+% A straight line (a MOVEL, the executor's path device) is planned as
+% the pose of its last waypoint, before its first byte is sent.
+test(a_straight_line_is_planned_as_its_end) :-
+    message_queue_create(Q),
+    open_null_stream(Null),
+    open_string("", In),
+    dialogue_open([in(In), out(Null), mode(batch)], D),
+    cell_open(D, [time_scale(0), subscribers([test_view_live:queue_port_(Q)])],
+              Sv, S0, H),
+    call_cleanup(
+        ( session_new(D, Sv, [state(S0)], Se0),
+          session_line("move the gripper straight onto the head of bolt1.",
+                       Se0, _, _),
+          queue_events_(Q, Es)
+        ),
+        ( cell_close(H), message_queue_destroy(Q) )),
+    nth1(IPlan, Es, planned([pose(J, _)])), !,
+    nth1(ISent, Es, link_event(_, sent(movel(_), _))), !,
+    assertion(IPlan < ISent),
+    last(Es, world(W1, _)),
+    world_joints(W1, J1),
+    assertion(maplist([A, B]>>(abs(A - B) < 1.0e-6), J1, J)).
 
 % No subscribers, no view: the primitives are the composition root's
 % own, and no state event is made.

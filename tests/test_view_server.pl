@@ -136,18 +136,25 @@ test(port_taken, [error(_)]) :-
 test(bad_port, [error(type_error(nonneg, -3))]) :-
     view_start([port(-3)], _).
 
-test(the_terminal_lines_are_the_transcript) :-
+% The transcript is the dialogue's line/2 and prompt/2 events (its
+% subscribers), as on the terminal: both channels, a said text of two
+% lines as two lines.
+test(the_dialogues_lines_are_the_transcript) :-
     view_start([], V2),
+    view_subscriber(V2, Sub),
+    open_string("find the plate.\n", In),
     open_null_stream(Null),
-    view_tee_output(V2, Null, Out),
-    format(Out, "> find the plate.~n    * Syntax : ok~npartial", []),
-    flush_output(Out),
+    dialogue_open([in(In), out(Null), mode(batch), subscribers([Sub])], D),
+    dialogue_read_command(D, "> ", _),
+    dialogue_note(D, "Syntax : ok", []),
+    dialogue_say(D, "T6 = a~nOk", []),
     ws_client_(V2, Q, WS, Th),
     call_cleanup(drain_(Q, Ms),
-                 ( ws_close_(WS, Q, Th), close(Out), view_stop(V2) )),
+                 ( ws_close_(WS, Q, Th), view_stop(V2) )),
     member(msg(_, M), Ms), get_dict(kind, M, "lines"), !,
     get_dict(lines, M, Ls),
-    assertion(Ls == ["> find the plate.", "    * Syntax : ok"]).
+    assertion(Ls == ["> find the plate.", "    * Syntax : ok", "T6 = a",
+                     "Ok"]).
 
 :- end_tests(view_http).
 
@@ -225,11 +232,10 @@ test(the_view_follows_a_motion_to_the_disk) :-
     ws_client_(V, Q, WS, Th),
     call_cleanup(
         ( session_new(D, Sv, [state(S0)], Se0),
-          % 50 mm above: the approach to the grasp point itself ends in
-          % a straight line (the demo cell's motion defaults), a device
-          % view_tap.pl does not draw as a ghost yet
-          session_line("move the gripper 50 mm above the grasp_point on \c
-                        the disk.", Se0, Se1, _),
+          % the approach to the grasp point ends in a straight line (the
+          % demo cell's motion defaults): its ghost is the line's end
+          session_line("move the gripper to the grasp_point on the disk.",
+                       Se0, Se1, _),
           view_snapshot(V, _),
           drain_(Q, Ms)
         ),
@@ -264,7 +270,7 @@ test(the_view_follows_a_motion_to_the_disk) :-
     session_state(Se1, S1),
     cell_state(S1, W1, _, _),
     world_location(W1, node(grasp_point, disk), ht(_, _, _, v(GX, GY, GZ))),
-    assertion(abs(X - GX) + abs(Y - GY) + abs(Z - (GZ + 50)) < 0.5),
+    assertion(abs(X - GX) + abs(Y - GY) + abs(Z - GZ) < 0.5),
     get_dict(views, First, FirstViews),
     arm_end_(FirstViews, X0-Y0-_),
     assertion(abs(X - X0) + abs(Y - Y0) > 10),

@@ -39,6 +39,7 @@
 :- use_module('../language/input_guard').
 :- use_module(terminal_input).
 :- use_module(lifetime, [lifetime_count_error/0]).
+:- use_module('../tasks/port', [port_emit/2]).
 
 /** <module> The one dialogue interface of a session
 
@@ -51,22 +52,40 @@ A dialogue is the term `dialogue(In, Out, Mode, Pending)`:
     echoed) or `batch` (lines come from a script: each line read is
     echoed after its prompt, so the output reads like a transcript;
     lines starting with `%` are comments and are skipped).
+
+Every line the dialogue writes is first an event of the port
+(tasks/port.pl), rendered on Out and sent to the dialogue's subscribers
+(the option subscribers(Ports): the cell view's transcript):
+
+  - line(Channel, Text): one line of a channel, Channel `command` or
+    `system`, Text as the terminal shows it (a system message with its
+    `    * ` or `      - ` mark), without the newline;
+  - prompt(Prompt, Line): Prompt and the line read after it (in a
+    terminal, editline shows the prompt and the terminal echoes the
+    line: nothing is written, the subscribers get the event all the
+    same).
 */
 
 %!  dialogue_open(+Options, -Dialogue) is det.
 %
 %   Options: in(Stream) (default user_input), out(Stream) (default
 %   user_output), mode(terminal|batch) (default: batch unless In is a
-%   tty).
+%   tty), subscribers(Ports) (default []): ports that are sent each
+%   line(Channel, Text) and prompt(Prompt, Line) event the dialogue
+%   renders.
 %
 %   @error type_error(stream, S) when a stream option is not a stream.
+%   @error type_error(list, Ports)
 
-dialogue_open(Options, dialogue(In, Out, Mode, pending([], none, go, How))) :-
+dialogue_open(Options,
+              dialogue(In, Out, Mode, pending([], none, go, How, Subs))) :-
     must_be(list, Options),
     option(in(In), Options, user_input),
     option(out(Out), Options, user_output),
+    option(subscribers(Subs), Options, []),
     must_be(stream, In),
     must_be(stream, Out),
+    must_be(list, Subs),
     (   option(mode(Mode), Options)
     ->  must_be(oneof([terminal, batch]), Mode)
     ;   stream_property(In, tty(true))
@@ -85,6 +104,9 @@ dialogue_port(D, dialogue:dialogue_event(D)).
 %!  dialogue_event(+Dialogue, +Event) is det.
 %
 %   Render one event of the port (tasks/port.pl) on the dialogue.
+%
+%   @error domain_error(dialogue_channel, C) for line(C, Text) when C
+%   is not `command` or `system`.
 
 dialogue_event(D, note(Fmt, Args)) :-
     dialogue_note(D, Fmt, Args).
@@ -127,6 +149,14 @@ dialogue_event(D, motion(started(Stop, Where))) :-
 dialogue_event(D, motion(ended)) :-
     watch_end_(D).
 dialogue_event(_, live_joints(_, _, _)).
+dialogue_event(D, line(Channel, Text)) :-
+    must_be(atom, Channel),
+    (   memberchk(Channel, [command, system])
+    ->  render_(D, line(Channel, Text))
+    ;   domain_error(dialogue_channel, Channel)
+    ).
+dialogue_event(D, prompt(Prompt, Line)) :-
+    render_(D, prompt(Prompt, Line)).
 
 dialogue_event(D, found(Words, HT)) :-
     find_report(Words, HT, Lines),
@@ -177,7 +207,7 @@ watch_how_(In, Mode, How) :-
     ).
 
 watch_start_(D, Stop, Where) :-
-    D = dialogue(In, Out, Mode, Pending),
+    D = dialogue(In, _, Mode, Pending),
     arg(4, Pending, How),
     watch_end_(D),
     nb_setarg(3, Pending, go),
@@ -190,10 +220,10 @@ watch_start_(D, Stop, Where) :-
                      buffer(false)
                    ]), _, fail),
         message_queue_create(Q),
-        thread_create(watch_(S, close, Out, Mode, Stop, Where, Q), Id, []),
+        thread_create(watch_(S, close, D, Mode, Stop, Where, Q), Id, []),
         nb_setarg(2, Pending, watch(Id, Q))
     ;   message_queue_create(Q),
-        thread_create(watch_(In, keep, Out, Mode, Stop, Where, Q), Id, []),
+        thread_create(watch_(In, keep, D, Mode, Stop, Where, Q), Id, []),
         nb_setarg(2, Pending, watch(Id, Q))
     ),
     !.
@@ -224,7 +254,8 @@ stop_flag_taken_(dialogue(_, _, _, Pending)) :-
     arg(3, Pending, stop),
     nb_setarg(3, Pending, go).
 
-% The watcher's loop: a line when one is there, quit when told.
+% The watcher's loop: a line when one is there, quit when told.  Out
+% is the dialogue (a copy: its output and its subscribers).
 watch_(S, Close, Out, Mode, Stop, Where, Q) :-
     call_cleanup(watch_loop_(S, Out, Mode, Stop, Where, Q, [], false,
                              Result),
@@ -263,18 +294,17 @@ watch_line_(Line0, Out, Mode, Stop, Where, Acc0, Acc, St0, St) :-
     ->  call(Stop, Sent),
         echo_(Mode, Out, Line),
         stop_words_(Sent, Words),
-        format(Out, "    * stop: ~w~n", [Words]),
-        flush_output(Out),
+        format(string(Note), "    * stop: ~w", [Words]),
+        render_(Out, line(system, Note)),
         Acc = Acc0, St = true
     ;   line_words_(Line, Ws),
         memberchk(Ws, [[where, is, the, gripper], [where, is, gripper]]),
         call(Where, HT)
     ->  echo_(Mode, Out, Line),
         find_report("the gripper", HT, Lines),
-        forall(member(L, Lines), format(Out, "~s~n", [L])),
-        format(Out, "    * (during the motion, from the controller's \c
-                    joint stream)~n", []),
-        flush_output(Out),
+        forall(member(L, Lines), render_(Out, line(command, L))),
+        render_(Out, line(system, "    * (during the motion, from the \c
+                                   controller's joint stream)")),
         Acc = Acc0, St = St0
     ;   Acc = [Line|Acc0], St = St0
     ).
@@ -287,11 +317,13 @@ stop_words_(no_stop, 'the controller has no STOP: the motion runs to its \c
 stop_words_(_, 'STOP could not be sent (the link is down): the command \c
                 stops after this motion').
 
-% A terminal has echoed the line already; a pipe's line is shown.
-echo_(terminal, _, _) :-
-    !.
-echo_(_, Out, Line) :-
-    format(Out, "> ~s~n", [Line]).
+% A terminal has echoed the line already (the subscribers are told); a
+% pipe's line is shown.  D is the dialogue.
+echo_(terminal, D, Line) :-
+    !,
+    tell_(D, prompt("> ", Line)).
+echo_(_, D, Line) :-
+    render_(D, prompt("> ", Line)).
 
 line_words_(Line, As) :-
     split_string(Line, " ", " .!?", Ws0),
@@ -301,16 +333,16 @@ line_words_(Line, As) :-
 % Between the steps of a command: in batch mode, is the next line, if it
 % is already there, `stop` (typed ahead)?  It is then read (and echoed);
 % any other line waits, unread, for the prompt.
-typed_stop_(dialogue(In, Out, batch, Pending)) :-
+typed_stop_(D) :-
+    D = dialogue(In, _, batch, Pending),
     arg(1, Pending, []),
     input_ready_(In),
     read_ahead_line_(In, Line),
     (   string(Line),
         line_words_(Line, As),
         memberchk(As, [[stop], [stop, the, robot], [stop, it]])
-    ->  format(Out, "> ~s~n", [Line]),
-        dialogue_note(dialogue(In, Out, batch, Pending),
-                      "stop: the robot is stopped after this step", [])
+    ->  render_(D, prompt("> ", Line)),
+        dialogue_note(D, "stop: the robot is stopped after this step", [])
     ;   Line \== end_of_file
     ->  nb_setarg(1, Pending, [Line]),
         fail
@@ -438,10 +470,9 @@ dialogue_ask_line(D, Question, Line) :-
 %
 %   One line on the command channel (reports, task equations, Ok).
 
-dialogue_say(dialogue(_, Out, _, _), Format, Args) :-
-    format(Out, Format, Args),
-    nl(Out),
-    flush_output(Out).
+dialogue_say(D, Format, Args) :-
+    format(string(Text), Format, Args),
+    render_(D, line(command, Text)).
 
 %!  dialogue_say_text(+Dialogue, +Text) is det.
 %
@@ -460,11 +491,12 @@ dialogue_say_text(D, Text) :-
 %
 %   One line on the system-messages channel, marked `*` and indented.
 
-dialogue_note(dialogue(_, Out, _, _), Format, Args) :-
+dialogue_note(D, Format, Args) :-
     format(string(Text), Format, Args),
     split_string(Text, "\n", "", Lines),
-    forall(member(L, Lines), format(Out, "    * ~s~n", [L])),
-    flush_output(Out).
+    forall(member(L, Lines),
+           ( string_concat("    * ", L, Line),
+             render_(D, line(system, Line)) )).
 
 %!  dialogue_io(+Dialogue, +Label, +Text) is det.
 %
@@ -472,9 +504,26 @@ dialogue_note(dialogue(_, Out, _, _), Format, Args) :-
 %   deeper than a note, as `<Label> Text` (thesis figure 5.2:
 %   `<move command> MOVE0 8552 ...`).
 
-dialogue_io(dialogue(_, Out, _, _), Label, Text) :-
-    format(Out, "      - <~w> ~w~n", [Label, Text]),
-    flush_output(Out).
+dialogue_io(D, Label, Text) :-
+    format(string(Line), "      - <~w> ~w", [Label, Text]),
+    render_(D, line(system, Line)).
+
+% render_(+Dialogue, +Event): write a line(Channel, Text) or
+% prompt(Prompt, Line) event on the output, then send it to the
+% subscribers.  tell_/2 only sends it (a terminal has shown it).
+render_(D, Event) :-
+    D = dialogue(_, Out, _, _),
+    (   Event = line(_, Text)
+    ->  format(Out, "~s~n", [Text])
+    ;   Event = prompt(Prompt, Line)
+    ->  format(Out, "~w~s~n", [Prompt, Line])
+    ),
+    flush_output(Out),
+    tell_(D, Event).
+
+tell_(dialogue(_, _, _, Pending), Event) :-
+    arg(5, Pending, Subs),
+    forall(member(S, Subs), port_emit(S, Event)).
 
 %!  dialogue_message(+Dialogue, +Kind, +Term) is det.
 %
@@ -513,23 +562,28 @@ message_to_codes(Term, _, Codes) :-
 % reported, escaped, and the next line is read in its place.  Kind is
 % command or question (prolog/repl/terminal_input.pl: Ctrl-C, history).
 read_input_line_(D, Prompt, Kind, Line) :-
-    D = dialogue(_, Out, _, Pending),
+    D = dialogue(_, _, _, Pending),
     arg(1, Pending, [Line0|Rest]),         % a line read ahead (typed_stop_)
     !,
     nb_setarg(1, Pending, Rest),
     (   Line0 = refused(Reason, Shown)
-    ->  format(Out, "~w~s~n", [Prompt, Shown]),
+    ->  render_(D, prompt(Prompt, Shown)),
         refused_line_(D, Kind, Reason, Shown),
         read_input_line_(D, Prompt, Kind, Line)
-    ;   format(Out, "~w~s~n", [Prompt, Line0]),
-        flush_output(Out),
+    ;   render_(D, prompt(Prompt, Line0)),
         Line = Line0
     ).
 read_input_line_(D, Prompt, Kind, Line) :-
     D = dialogue(In, Out, Mode, _),
     (   Mode == terminal
-    ->  read_terminal_line_(In, Out, Prompt, Kind, Line0)
-    ;   read_batch_line_(In, Out, Prompt, Line0)
+    ->  read_terminal_line_(In, Out, Prompt, Kind, Line0),
+        (   string(Line0)
+        ->  tell_(D, prompt(Prompt, Line0))
+        ;   Line0 = refused(_, Shown)
+        ->  tell_(D, prompt(Prompt, Shown))
+        ;   true
+        )
+    ;   read_batch_line_(D, Prompt, Line0)
     ),
     (   Line0 = refused(Reason, Shown)
     ->  refused_line_(D, Kind, Reason, Shown),
@@ -593,19 +647,18 @@ read_ahead_line_(In, Line) :-
         )
     ).
 
-read_batch_line_(In, Out, Prompt, Line) :-
+read_batch_line_(D, Prompt, Line) :-
+    D = dialogue(In, _, _, _),
     read_line_(In, Line0),
     (   Line0 == end_of_file
     ->  Line = end_of_file
     ;   Line0 = refused(_, Shown)
-    ->  format(Out, "~w~s~n", [Prompt, Shown]),
-        flush_output(Out),
+    ->  render_(D, prompt(Prompt, Shown)),
         Line = Line0
     ;   normalize_space(string(Line1), Line0),
         (   sub_string(Line1, 0, 1, _, "%")
-        ->  read_batch_line_(In, Out, Prompt, Line)
+        ->  read_batch_line_(D, Prompt, Line)
         ;   Line = Line1,
-            format(Out, "~w~s~n", [Prompt, Line]),
-            flush_output(Out)
+            render_(D, prompt(Prompt, Line))
         )
     ).

@@ -66,12 +66,37 @@ dropped; a question is answered `no`).  Events:
     `call(Where, HT)` giving the gripper's pose in the world model as
     the stream last moved it (semidet).  The REPL watches its input
     while a motion runs (repl/dialogue.pl): a `stop` typed then calls
-    Stop.
+    Stop;
+  - line(Channel, Text): one line the dialogue writes (repl/dialogue.pl
+    renders every line from this event and sends it to its
+    subscribers), Channel `command` (reports, `Ok`, task equations) or
+    `system` (marked `    * ` or `      - `, the mark in Text), without
+    the newline;
+  - prompt(Prompt, Line): a prompt and the line read after it (`> `
+    and the command; a question and its answer);
+
+and the state events, which the port the composition root hands the
+primitives carries beside the others when the session has subscribers
+(the cell view; view/state_events.pl):
+
+  - world(World, Gripper): the world model and the gripper's set point
+    at the start and after each change (an acknowledged motion, an
+    affix or unfix, an undo step, a vision insertion; where the arm is
+    after a failure);
+  - planned(Poses): the poses `pose(Joints, Gripper)` a command or an
+    undo has planned (where each motion ends), before anything is sent;
+  - planned_clear: the planned poses are void (a new command, a step
+    that failed);
+  - dry(World, Gripper): teach mode's dry run after one planned step;
+  - library(Text): the task library in the `list` keyword's words,
+    before each line the session reads.
 */
 
 %!  port_event(?Event) is nondet.
 %
-%   The forms of the events, for documentation and checks.
+%   The forms of the events, for documentation and checks: those of
+%   the stages, the dialogue's lines (line/2, prompt/2) and the state
+%   events (world/2, planned/1, planned_clear, dry/2, library/1).
 
 port_event(note(_, _)).
 port_event(say(_, _)).
@@ -88,6 +113,13 @@ port_event(vision_event(_, _)).
 port_event(unverified(_)).
 port_event(live_joints(_, _, _)).
 port_event(motion(_)).
+port_event(line(_, _)).
+port_event(prompt(_, _)).
+port_event(world(_, _)).
+port_event(planned(_)).
+port_event(planned_clear).
+port_event(dry(_, _)).
+port_event(library(_)).
 
 %!  port_emit(+Port, +Event) is det.
 

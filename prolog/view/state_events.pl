@@ -37,7 +37,9 @@ to each subscriber.  Beside the events of port.pl it carries:
     insertion, shown before the command runs); and at the start
     (state_emit/2);
   - planned(Poses): the poses `pose(Joints, Gripper)` a `plan` or a
-    `reverse` (undo) has planned, before anything is sent;
+    `reverse` (undo) has planned, before anything is sent: where each
+    motion ends (a MOVETO, a straight line's last waypoint, a travel's
+    last phase);
   - planned_clear: the planned poses are void (a new command, a step
     that failed);
   - dry(World, Gripper): teach mode's dry run after one planned step;
@@ -182,8 +184,23 @@ world_(Port, S) :-
     ).
 
 planned_(Port, Steps) :-
-    findall(pose(J, G), member(step(_, moveto(J, G), _), Steps), Poses),
+    findall(Pose, ( member(step(_, Device, _), Steps),
+                    device_pose_(Device, Pose) ), Poses),
     (   Poses == []
     ->  true
     ;   port_emit(Port, planned(Poses))
+    ).
+
+% The pose a motion device ends at (the executor's devices): a MOVETO's
+% joints, the last waypoint of a straight line (MOVEL), the end of the
+% last phase of a travel with a straight depart or approach.
+device_pose_(moveto(J, G), pose(J, G)).
+device_pose_(path(Js, G), pose(J, G)) :-
+    last(Js, J).
+device_pose_(phases(Phases, G), pose(J, G)) :-
+    last(Phases, Last),
+    (   Last = joint(J)
+    ->  true
+    ;   Last = line(Js),
+        last(Js, J)
     ).

@@ -5,8 +5,8 @@
     random token (403 otherwise).  It knows the session only by the
     events of its port: the view is a subscriber (view_subscriber/2) of
     the port the composition root hands the primitives, which carries
-    the state (view/state_events.pl), and the launcher's output tee
-    sends it each line of the terminal as an event of the same form.
+    the state (view/state_events.pl), and of the session's dialogue,
+    which sends it each line it writes as an event (repl/dialogue.pl).
     It never writes the world model; the one thing it does to the cell
     is the page's Stop (view_stop_action/2).
 
@@ -22,7 +22,6 @@
             view_address/3,            % +View, -Host, -Port
             view_subscriber/2,         % +View, -Port
             view_stop_action/2,        % +View, :Stop
-            view_tee_output/3,         % +View, +Out0, -Out
             view_snapshot/2,           % +View, -Snapshot
             view_event/1               % ?Event (documentation: the forms)
           ]).
@@ -36,7 +35,6 @@
 :- use_module(library(http/http_header)).
 :- use_module(library(http/websocket)).
 :- use_module(library(http/json)).
-:- use_module(library(prolog_stream)).
 :- use_module('../world/world').
 :- use_module('../links/vision_link', [vision_object_line/2]).
 :- use_module(view_svg).
@@ -69,8 +67,10 @@ dropped as they come):
     joint stream during a motion: the arm is redrawn, at most every
     live_interval_/1 (50 ms: 20 updates a second), the last sample
     kept;
-  - line(Text): one line of the terminal (both channels), from
-    view_tee_output/3.
+  - line(Channel, Text) and prompt(Prompt, Line): the lines of both
+    channels, as the dialogue writes them on the terminal (the
+    dialogue's subscribers(Ports) option, repl/dialogue.pl): the
+    transcript.
 
 The page's feature-frames box is the hub's own frames(Bool).
 */
@@ -86,7 +86,8 @@ view_event(dry(_, _)).
 view_event(library(_)).
 view_event(io(_, _)).
 view_event(live_joints(_, _, _)).
-view_event(line(_)).
+view_event(line(_, _)).
+view_event(prompt(_, _)).
 
 %!  view_start(+Options, -View) is det.
 %
@@ -207,40 +208,6 @@ view_snapshot(view(_, _, _, Hub), Snapshot) :-
           thread_get_message(Q, state(Snapshot), [timeout(10)])
         ),
         message_queue_destroy(Q)).
-
-%!  view_tee_output(+View, +Out0, -Out) is det.
-%
-%   Out is a stream that writes to Out0 and sends each complete line to
-%   View as line(Text): the transcript, as on the terminal.
-
-:- dynamic tee_stream_/3.      % Stream, Out0, View: the open tees
-
-view_tee_output(View, Out0, Out) :-
-    must_be(stream, Out0),
-    open_prolog_stream(view_server, write, Out, []),
-    set_stream(Out, buffer(line)),
-    assertz(tee_stream_(Out, Out0, View)).
-
-stream_write(S, String) :-
-    (   tee_stream_(S, Out0, View)
-    ->  write(Out0, String),
-        flush_output(Out0),
-        format(atom(Key), "view_tee_~w", [S]),
-        (   nb_current(Key, P0)
-        ->  true
-        ;   P0 = ""
-        ),
-        string_concat(P0, String, All),
-        split_string(All, "\n", "", Parts),
-        append(Lines, [Rest], Parts),
-        nb_setval(Key, Rest),
-        view_subscriber(View, Sub),
-        forall(member(L, Lines), call(Sub, line(L)))
-    ;   true
-    ).
-stream_read(_, "").
-stream_close(S) :-
-    retractall(tee_stream_(S, _, _)).
 
 % ----------------------------------------------------------------------
 % The HTTP side
@@ -512,8 +479,8 @@ post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0, A0, LJ), ch(V, L, A, LJ)) :-
         append(Front, [_], L1),
         append(Front, [posted(T, Cause, WT)], L2),
         M =.. L2,
-        (   Change == lines
-        ->  V = V0, L is L0 + 1
+        (   Change = lines(N)
+        ->  V = V0, L is L0 + N
         ;   V = true, L = L0
         )
     ).
@@ -546,7 +513,7 @@ update_(world(W, G), T, M0, M, C, C, Change) :-
     (   W0 == W, G0 == G, D0 == none
     ->  M = M0, Change = none              % nothing new (keep after run)
     ;   world_joints(W, J),
-        exclude([pose(J1, _)]>>(J1 == J), Gh0, Gh),
+        exclude([pose(J1, _)]>>same_joints_(J1, J), Gh0, Gh),
         Seq is Seq0 + 1,
         M = model(W, G, Gh, none, Sh, Lib, Ls, NL, Seq, T),
         Change = views
@@ -587,19 +554,15 @@ update_(library(Text), T, M0, M, C, C, Change) :-
         M = model(W, G, Gh, D, Sh, Text, Ls, NL, Seq, T),
         Change = views
     ).
-update_(line(Text), T, M0, M, C, C, lines) :-
+update_(line(_, Text), T, M0, M, C, C, lines(N)) :-
     !,
-    M0 = model(W, G, Gh, D, Sh, Lib, Ls0, NL0, Seq, _),
-    NL1 is NL0 + 1,
-    max_lines_(Max),
-    (   NL1 > Max
-    ->  length(Ls, Max),
-        append(Ls, _, [Text|Ls0]),
-        NL = Max
-    ;   Ls = [Text|Ls0],
-        NL = NL1
-    ),
-    M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
+    split_string(Text, "\n", "", Lines),
+    length(Lines, N),
+    add_lines_(Lines, T, M0, M).
+update_(prompt(Prompt, Line), T, M0, M, C, C, lines(1)) :-
+    !,
+    format(string(Text), "~w~s", [Prompt, Line]),
+    add_lines_([Text], T, M0, M).
 % The vision consultation's device lines (world_vision.pl): a camera's
 % label starts a picture, each object line is one blob of it.
 update_(io(Label, _), _, M, M, _, Cam, none) :-
@@ -622,6 +585,29 @@ update_(io(object, Line), T, M0, M, Cam, Cam, views) :-
     append(Os0, [O], Os),
     set_shot_(Cam, Os, T, M0, M).
 update_(_, _, M, M, C, C, none).
+
+% The arm is at a planned pose: its joints within 1e-6 degrees of the
+% pose's (a straight line's end comes back from the controller's reply,
+% not the very floats planned).
+same_joints_(J1, J2) :-
+    maplist([A, B]>>(abs(A - B) < 1.0e-6), J1, J2).
+
+% The transcript keeps the last max_lines_/1 lines, newest first.
+add_lines_(New, T, M0, M) :-
+    M0 = model(W, G, Gh, D, Sh, Lib, Ls0, NL0, Seq, _),
+    reverse(New, Rev),
+    append(Rev, Ls0, Ls1),
+    length(New, N),
+    NL1 is NL0 + N,
+    max_lines_(Max),
+    (   NL1 > Max
+    ->  length(Ls, Max),
+        append(Ls, _, Ls1),
+        NL = Max
+    ;   Ls = Ls1,
+        NL = NL1
+    ),
+    M = model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, T).
 
 set_shot_(Cam, Os, T, M0, M) :-
     M0 = model(W, G, Gh, D, Sh0, Lib, Ls, NL, Seq0, _),

@@ -1,6 +1,6 @@
 /*  A session's cell with a cell view, for the view's tests and bench:
     the simulated cell (instant motions) opened through the composition
-    root with the view's taps, the dialogue's output teed to the view.
+    root with the view's taps, the dialogue's lines sent to the view.
 */
 :- module(view_cell,
           [ view_cell_open/1,          % -Cell
@@ -32,9 +32,9 @@ view_cell_open(Options, Out0, live(V, Sv, S0, H, D)) :-
     cell_load(tskmstr(cells/demo), Cell),
     cell_table(Cell, _, Area),
     view_start([table(Area)], V),
-    view_tee_output(V, Out0, Out),
+    view_subscriber(V, Sub),
     open_string("", In),
-    dialogue_open([in(In), out(Out), mode(batch)], D),
+    dialogue_open([in(In), out(Out0), mode(batch), subscribers([Sub])], D),
     cell_open(D, [view_server(V)|Options], Sv, S0, H).
 
 %!  view_cell_close(+Cell) is det.
