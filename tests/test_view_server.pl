@@ -8,6 +8,7 @@
 :- use_module('../prolog/repl/session').
 :- use_module('../prolog/composition_root').
 :- use_module('../prolog/world/world').
+:- use_module('../prolog/world/cell', [cell_load/2, cell_world/2]).
 :- use_module('../prolog/tasks/executor', [cell_state/4]).
 :- use_module('../prolog/view/view_server').
 :- use_module('../prolog/view/state_events').
@@ -157,6 +158,31 @@ test(the_dialogues_lines_are_the_transcript) :-
                      "Ok"]).
 
 :- end_tests(view_http).
+
+% The hub's loop runs in constant space: taking an event leaves no
+% choice point (one did, at each event, and the hub's stacks grew with
+% the session: garbage collection and stack shifts inside a drawing
+% took its 3 ms of CPU to 20-40 ms).
+:- begin_tests(view_hub).
+
+test(taking_an_event_leaves_no_choice_point) :-
+    cell_load(tskmstr(cells/demo), C),
+    cell_world(C, W),
+    M0 = model(none, 0, [], none, [], "", [], 0, 0, 0),
+    Ch0 = ch(false, 0, false, none),
+    forall(member(E, [ world(W, 0), planned([]), planned_clear,
+                       library("none"), line(command, "Ok"),
+                       prompt("> ", "help"), io(object, "x"),
+                       live_joints([0, 0, 0, 0, 0, 0], 0, stream)
+                     ]),
+           ( call_cleanup(view_server:post_(E, 1.0, M0, M, none, _, Ch0,
+                                              _),
+                          Det = true),
+             assertion(Det == true),
+             assertion(M = model(_, _, _, _, _, _, _, _, _, _))
+           )).
+
+:- end_tests(view_hub).
 
 % A websocket client of view V that puts each message it gets, with
 % its arrival time, on queue Q.

@@ -475,15 +475,22 @@ post_(Event, T, M0, M, Cam0, Cam, ch(V0, L0, A0, LJ), ch(V, L, A, LJ)) :-
         ->  WT = T
         ;   WT = WT0
         ),
-        M1 =.. L1,
-        append(Front, [_], L1),
-        append(Front, [posted(T, Cause, WT)], L2),
-        M =.. L2,
+        model_posted_(M1, posted(T, Cause, WT), M),
         (   Change = lines(N)
         ->  V = V0, L is L0 + N
         ;   V = true, L = L0
         )
     ).
+
+% The model with its 10th argument, when its change was posted, set.
+% (It was append(Front, [_], Args) on the model's arguments, which left
+% a choice point at each event: the hub's loop was no longer a loop but
+% a recursion whose stacks grew with each event and kept every model
+% before it alive, so that garbage collection and stack shifts in the
+% middle of a drawing grew with the session's age: 20-40 ms of CPU for
+% a drawing of 3 ms.)
+model_posted_(model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, _), P,
+              model(W, G, Gh, D, Sh, Lib, Ls, NL, Seq, P)).
 
 % A new world model's arm first (a small message: the page moves the
 % arm at once), then the drawing (planned poses before the line that
