@@ -27,7 +27,8 @@
 Subscribers is a list of ports (tasks/port.pl).  The port the
 primitives get (state_port/3) sends every event to the session's port
 first (it renders it and answers the questions), then a copy, answered,
-to each subscriber.  Beside the events of port.pl it carries:
+to each subscriber.  Beside the stages' events it carries (port.pl's
+port_event/1 lists them all):
 
   - world(World, Gripper): the world model and the gripper's set point
     after a change: a `run` whose result is done(S) (an acknowledged
