@@ -8,16 +8,21 @@
 :- use_module(library(process)).
 :- use_module(library(lists)).
 :- use_module('../prolog/links/link').
+:- use_module(library(http/websocket)).
 
-% A REPL on a new pty: term(In, Out, Pid, Link), once its prompt is up.
-terminal(term(In, Out, Pid, L)) :-
+% A REPL on a new pty: term(In, Out, Pid, Link), once its prompt is up
+% (Start: what it wrote until then).
+terminal(T) :-
+    terminal('--no-view', T, _).
+
+terminal(ViewArgs, term(In, Out, Pid, L), Start) :-
     link_create_pty(L, Slave, []),
     L = link(_, In, Out, _, _, _),
     format(atom(Cmd), 'exec setsid -c sh -c "stty sane; exec swipl \c
-                       prolog/tskmstr.pl --vision none --journal none" \c
-                       <~w >~w 2>&1', [Slave, Slave]),
+                       prolog/tskmstr.pl --vision none --journal none \c
+                       ~w" <~w >~w 2>&1', [ViewArgs, Slave, Slave]),
     process_create(path(sh), ['-c', Cmd], [process(Pid)]),
-    until(In, "> ", 30, _).
+    until(In, "> ", 30, Start).
 
 close_terminal(term(_, Out, Pid, L)) :-
     catch(( format(Out, "exit\r", []), flush_output(Out) ), _, true),
@@ -106,4 +111,44 @@ test(answers_are_kept_out_of_the_history,
     type(T, "\x15\"),                      % ^U: the line is not run
     until(In, "> ", 2, _).
 
+% The view's transcript of a terminal session: the prompt and the line
+% typed (editline's and the terminal's echo, not written by the
+% session) and Ctrl-C's line come as the dialogue's events all the same.
+test(the_views_transcript_of_a_terminal,
+     [setup(terminal('--view 0', T, Start)), cleanup(close_terminal(T))]) :-
+    T = term(In, _, _, _),
+    once(sub_string(Start, B, _, _, "http://")),
+    sub_string(Start, B, _, 0, Rest0),
+    split_string(Rest0, "\r\n", "", [URL|_]),
+    type(T, "lift the plate.\r"),
+    until(In, "Teach mode?(y/n)", 10, _),
+    type(T, "\x03\"),
+    until(In, "(press Enter)\r\n", 3, _),
+    type(T, "\r"),
+    until(In, "> ", 5, _),
+    view_lines_(URL, Lines),
+    assertion(memberchk("> lift the plate.", Lines)),
+    assertion(memberchk("    * question cancelled: the command is \c
+                         stopped (press Enter)", Lines)),
+    assertion(memberchk("    * Interrupted: the rest of the command was \c
+                         not executed", Lines)).
+
 :- end_tests(repl_terminal).
+
+% The transcript a websocket client of the view at URL gets on joining.
+view_lines_(URL, Lines) :-
+    atomic_list_concat([Base, Query], '/?', URL),
+    atomic_list_concat([_, HostPort], '//', Base),
+    format(atom(WSU), "ws://~w/ws?~w", [HostPort, Query]),
+    http_open_websocket(WSU, WS, []),
+    call_cleanup(ws_lines_(WS, Lines),
+                 catch(ws_close(WS, 1000, "done"), _, true)).
+
+ws_lines_(WS, Lines) :-
+    ws_receive(WS, M, [format(json)]),
+    (   get_dict(data, M, D),
+        is_dict(D),
+        get_dict(kind, D, "lines")
+    ->  get_dict(lines, D, Lines)
+    ;   ws_lines_(WS, Lines)
+    ).

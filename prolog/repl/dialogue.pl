@@ -581,6 +581,9 @@ read_input_line_(D, Prompt, Kind, Line) :-
         ->  tell_(D, prompt(Prompt, Line0))
         ;   Line0 = refused(_, Shown)
         ->  tell_(D, prompt(Prompt, Shown))
+        ;   Line0 == interrupted             % Ctrl-C wrote it
+        ->  terminal_cancelled_line(Text),
+            tell_(D, line(system, Text))
         ;   true
         )
     ;   read_batch_line_(D, Prompt, Line0)

@@ -18,7 +18,8 @@
     never do.
 */
 :- module(terminal_input,
-          [ terminal_read_line/5       % +In, +Out, +Prompt, +Kind, -Line
+          [ terminal_read_line/5,      % +In, +Out, +Prompt, +Kind, -Line
+            terminal_cancelled_line/1  % -Text
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -79,12 +80,20 @@ sigint_(_Signal) :-
     (   catch(nb_getval(terminal_input_read, read(Out, Prompt, Kind)), _, fail)
     ->  (   Kind == command
         ->  format(Out, "~w", [Prompt])
-        ;   format(Out, "    * question cancelled: the command is stopped \c
-                          (press Enter)~n", [])
+        ;   terminal_cancelled_line(Text),
+            format(Out, "~s~n", [Text])
         ),
         flush_output(Out)
     ;   true
     ).
+
+%!  terminal_cancelled_line(-Text) is det.
+%
+%   The line written when Ctrl-C cancels a question (without its
+%   newline).
+
+terminal_cancelled_line("    * question cancelled: the command is stopped \c
+                         (press Enter)").
 
 % A line the input guard refuses is not kept either.
 add_history_(In, Codes) :-
