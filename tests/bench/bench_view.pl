@@ -66,7 +66,8 @@ latency_ :-
     thread_create(reader_(WS, Q), Th, []),
     sleep(0.3),
     collect_(Q, _),                        % the state at connection
-    cycles_(10, D, Sv, S0, Q, [], Rows),
+    view_subscriber(V, Sub),               % the transcript, as the
+    cycles_(10, D-Sub, Sv, S0, Q, [], Rows),  % launcher's dialogue
     % ws_close/3 may fail: the reader thread reads the close's answer
     ignore(catch(ws_close(WS, 1000, "done"), _, true)),
     thread_join(Th, _),
@@ -89,15 +90,15 @@ cycle_lines_([ "move the gripper to the grasp_point on the disk."-
              ]).
 
 cycles_(0, _, _, _, _, Rows, Rows) :- !.
-cycles_(K, D0, Sv, S0, Q, Rows0, Rows) :-
+cycles_(K, D0-Sub, Sv, S0, Q, Rows0, Rows) :-
     dialogue_output(D0, Out),               % the undos of the affix and
     open_string("y\ny\n", In),              % the unfix ask: y
-    dialogue_open([in(In), out(Out), mode(batch)], D),
+    dialogue_open([in(In), out(Out), mode(batch), subscribers([Sub])], D),
     session_new(D, Sv, [state(S0)], Se0),
     cycle_lines_(Lines),
     foldl(line_(Q), Lines, Se0-Rows0, _-Rows1),
     K1 is K - 1,
-    cycles_(K1, D0, Sv, S0, Q, Rows1, Rows).
+    cycles_(K1, D0-Sub, Sv, S0, Q, Rows1, Rows).
 
 line_(Q, Line-Kinds, Se0-Rows0, Se-Rows) :-
     once(session_line(Line, Se0, Se, _)),
