@@ -109,6 +109,8 @@ answer_(holding(_), W, _, [Line]) :-
     ).
 answer_(check(Checks), W, Facts, Lines) :-
     foldl(check_lines_(W, Facts), Checks, Lines, []).
+answer_(which(F, Adjs), W, _, Lines) :-
+    which_lines_(W, F, Adjs, Lines).
 answer_(how_many(F), W, _, Lines) :-
     how_many_lines_(W, F, Lines).
 answer_(abilities, _, Facts, Lines) :-
@@ -202,14 +204,27 @@ rests_words_(W, P, Words) :-
     (   held_parts_(W, Held), memberchk(P, Held)
     ->  Words = ", held by the gripper"
     ;   rests_on_(W, P, Node, Label)
-    ->  place_words_(Node, PW),
+    ->  place_words_(W, Node, PW),
         format(string(Words), ", ~w ~s", [Label, PW])
     ;   Words = ""
     ).
 
-place_words_(node(w(_), world), "the table") :- !.
-place_words_(Node, Words) :-
+place_words_(W, Node, "the table") :-
+    table_node_(W, Node),
+    !.
+place_words_(_, Node, Words) :-
     node_words_(Node, Words).
+
+% table_node_(+W, +Node): Node is the table: the world feature under a
+% part the cell file puts on the table, or a pose on the table top (a
+% part put down on the table, `put the nut on the table`).
+table_node_(_, node(w(_), world)) :-
+    !.
+table_node_(W, node(Pose, world)) :-
+    compound(Pose),
+    Pose = xyzrpy(_, _, Z, _, _, _),
+    world_meta(W, meta(_, _, _, _, _, TZ)),
+    abs(Z - TZ) < 0.5.
 
 what_at_lines_(W, P, F, Nodes, [Line]) :-
     findall(Q, ( member(N, Nodes),
@@ -247,7 +262,8 @@ part_place_(W, Nodes, Q, Text) :-
 resting_on_(W, node(world, world), Q) :-
     !,
     world_part_type(W, Q, _),
-    rests_on_(W, Q, node(w(_), world), _).
+    rests_on_(W, Q, Node, _),
+    table_node_(W, Node).
 resting_on_(W, node(F, P), Q) :-
     world_part_type(W, Q, _),
     Q \== P,
@@ -351,7 +367,7 @@ relation_words_(W, Q, Words) :-
     (   held_parts_(W, Held), memberchk(Q, Held)
     ->  format(string(Words), ": the ~w is held by the gripper.", [Q])
     ;   rests_on_(W, Q, Node, Label)
-    ->  place_words_(Node, PW),
+    ->  place_words_(W, Node, PW),
         format(string(Words), ": the ~w is ~w ~s.", [Q, Label, PW])
     ;   Words = "."
     ).
@@ -453,11 +469,24 @@ resolve_(W, f(N, Adjs), Nodes) :-
         findall(node(Fe, P), ( member(node(P, P), PNodes),
                                feature_named_(W, P, N, Adjs, Fe) ),
                 Nodes)
-    ;   world_part_type(W, N, _)
+    ;   world_part_type(W, N, _),
+        \+ ( memberchk(ord(_), Adjs), world_part_type(W, _, N) )
     ->  Nodes = [node(N, N)]
-    ;   findall(node(Q, Q), world_part_type(W, Q, N), Ns),
-        Ns \== []
-    ->  Nodes = Ns
+    ;   findall(node(Q, Q), world_part_type(W, Q, N), Ns0),
+        Ns0 \== []
+    ->  (   memberchk(ord(K), Adjs)
+        ->  sort(Ns0, Ns1),
+            (   K == last
+            ->  last(Ns1, Nd),
+                Nodes = [Nd]
+            ;   integer(K),
+                nth1(K, Ns1, Nd)
+            ->  Nodes = [Nd]
+            ;   length(Ns1, Len),
+                throw(error(tskmstr(no_such_instance(K, N, Len)), _))
+            )
+        ;   Nodes = Ns0
+        )
     ;   world_node(W, node(N, world))
     ->  Nodes = [node(N, world)]
     ;   findall(node(N, P), ( world_part_type(W, P, _),
@@ -673,3 +702,68 @@ rel_words_(left_of, 'left of') :- !.
 rel_words_(right_of, 'right of') :- !.
 rel_words_(in_front_of, 'in front of') :- !.
 rel_words_(D, D).
+
+prolog:message(error(tskmstr(no_such_instance(K, N, Len)), _)) -->
+    { ordinal_word_(K, OW) },
+    (   { Len =:= 1 }
+    ->  [ 'There is no ~w ~w: the cell has one ~w'-[OW, N, N] ]
+    ;   [ 'There is no ~w ~w: the cell has ~d'-[OW, N, Len] ]
+    ).
+
+ordinal_word_(2, second) :- !.
+ordinal_word_(3, third) :- !.
+ordinal_word_(4, fourth) :- !.
+ordinal_word_(5, fifth) :- !.
+ordinal_word_(K, K).
+
+% which slots (of the pallet) are free / empty / full: the numbered
+% features of that stem (slot1 ...) of the part named, or of every part
+% that has them, and whether a part rests on or in each.
+which_lines_(W, f(N, A), Adjs, Lines) :-
+    (   Adjs = [adj1(Adj)],
+        which_state_(Adj, State)
+    ->  (   memberchk(loc(of, P0, _), A)
+        ->  Ps = [P0]
+        ;   findall(P, world_part_type(W, P, _), Ps)
+        ),
+        findall(P-Fs, ( member(P, Ps),
+                        catch(world_part_features(W, P, Fs0), _, fail),
+                        stem_features_(N, Fs0, Fs),
+                        Fs \== [] ),
+                PFs),
+        (   PFs == []
+        ->  format(string(L), "No part has a ~w.", [N]),
+            Lines = [L]
+        ;   maplist(which_part_line_(W, State, N), PFs, Lines)
+        )
+    ;   Adjs = [adj1(Adj)|_]
+    ->  format(string(L), "I can say which are free (empty) or full, not \c
+                           which are ~w.", [Adj]),
+        Lines = [L]
+    ;   Lines = ["I can say which are free (empty) or full."]
+    ).
+
+which_state_(free, free).
+which_state_(empty, free).
+which_state_(full, taken).
+
+stem_features_(Stem, Fs0, Fs) :-
+    findall(I-F, ( member(F, Fs0),
+                   atom_concat(Stem, D, F),
+                   atom_number(D, I),
+                   integer(I) ), Ps0),
+    keysort(Ps0, Ps),
+    pairs_values(Ps, Fs).
+
+which_part_line_(W, State, N, P-Fs, Line) :-
+    partition([F]>>( resting_on_(W, node(F, P), _) ), Fs, Taken, Free),
+    (   State == free
+    ->  Sel = Free, Word = free
+    ;   Sel = Taken, Word = 'taken'
+    ),
+    (   Sel == []
+    ->  format(string(Line), "No ~w of the ~w is ~w.", [N, P, Word])
+    ;   words_list_(Sel, SW),
+        capitalised(Word, CW),
+        format(string(Line), "~s on the ~w: ~s.", [CW, P, SW])
+    ).

@@ -165,6 +165,9 @@ join_at_(S, Dict, '-', Col, S1) :-
     !,
     sep_join_(S, Dict, Col, S1).
 join_at_(S, Dict, W, Col, S1) :-
+    split_at_(S, Dict, W, Col, S1),
+    !.
+join_at_(S, Dict, W, Col, S1) :-
     atom_length(W, L),
     (   Sep is Col-1
     ;   Sep is Col+L
@@ -174,6 +177,40 @@ join_at_(S, Dict, W, Col, S1) :-
     ( Sp == " " ; Sp == "-" ),
     sep_join_(S, Dict, Sep, S1),
     !.
+
+% Two words written as one: a verb and its particle (pickup, putdown:
+% pick up, put down), and an ordinal in figures (1st ... 5th: first ...
+% fifth).  The words after move by the characters added.
+split_at_(S, Dict, W, Col, S1) :-
+    (   atom_concat(V, P, W),
+        V \== '', P \== '',
+        get_dict(V, Dict, VCs), memberchk(verb, VCs),
+        get_dict(P, Dict, PCs), memberchk(adverb, PCs)
+    ->  format(string(New), "~w ~w", [V, P]),
+        atom_length(W, L),
+        Start = Col
+    ;   memberchk(W, [st, nd, rd, th]),
+        Col > 0,
+        D is Col - 1,
+        sub_string(S, D, 1, _, Digit),
+        ordinal_figure_(Digit, Word),
+        ( D =:= 0 -> true ; D0 is D - 1, sub_string(S, D0, 1, _, Sp),
+                            \+ sub_atom('0123456789', _, _, _, Sp) ),
+        atom_length(W, L0),
+        L is L0 + 1,
+        Start = D,
+        New = Word
+    ),
+    sub_string(S, 0, Start, _, Pre),
+    End is Start + L,
+    sub_string(S, End, _, 0, Post),
+    atomics_to_string([Pre, New, Post], S1).
+
+ordinal_figure_("1", first).
+ordinal_figure_("2", second).
+ordinal_figure_("3", third).
+ordinal_figure_("4", fourth).
+ordinal_figure_("5", fifth).
 
 sep_join_(S, Dict, Sep, S1) :-
     word_before_(S, Sep, A),
@@ -363,6 +400,11 @@ special_(apostrophe_s, _).
 special_(relpos(_), _).
 special_(adverb(left), _).
 special_(adverb(right), _).
+special_(adverb(back), adverb(_)).
+special_(pronoun(that), auxverb(_)).
+special_(wh(which), auxverb(_)).
+special_(pronoun(that), dual(_, _)).
+special_(wh(which), dual(_, _)).
 special_(goal(to), article(the)).
 special_(article(a), fixed(quarter)).
 special_(article(the), adjective(_)).
@@ -433,6 +475,25 @@ norm_step_(adjective(first), _, Ts, _, Start, P, Ts, P) :-
     verb_token_(Next),
     !.
 norm_step_(question, C, [], _, _, true, [t(period, C)], true) :-
+    !.
+% A relative clause of place: 'the bolt that is in slot 2', 'the bolts
+% which are on the pallet': the locative describes the noun (that is,
+% which are ... dropped).
+norm_step_(K, _, [t(BeK, _), Next|Ts], _, Start, P, [Next|Ts], P) :-
+    Start == false,
+    ( K == pronoun(that) ; K == wh(which) ),
+    ( BeK = auxverb(Be) ; BeK = dual(Be, _) ),
+    memberchk(Be, [is, are]),
+    Next = t(NK, _),
+    ( NK = locative(_) ; NK = relpos(_) ),
+    !.
+% 'back up 25 mm', 'back off 2 inches' at the start of a clause: move
+% back (towards the robot).
+norm_step_(adverb(back), C, [t(adverb(U), _)|Ts], D, Start, P,
+           [t(Kind, C), t(adverb(back), C)|Ts], P) :-
+    Start \== false,
+    memberchk(U, [up, off]),
+    word_kind_(D, move, Kind),
     !.
 norm_step_(period, C, Ts, _, _, P, [t(seq(then), C)|Ts], P) :-
     Ts = [_|_],
@@ -515,6 +576,8 @@ rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
     throw(error(syntax_error(no_repeat(C)), _)).
 rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,
          t(Kind, C), Ts) :-
+    word_kind_(D, release, Kind).
+rewrite_(fixed(let), C, [t(verb(go), _)|Ts], D, t(Kind, C), Ts) :-
     word_kind_(D, release, Kind).
 rewrite_(fixed(its), C, [t(K, C1)|Ts], _, t(article(the), C),
          [t(K, C1), t(locative(of), C1), t(pronoun(it), C1)|Ts]) :-

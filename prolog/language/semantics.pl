@@ -92,10 +92,33 @@ tree_templates(Tree, C00, Templates, C) :-
     sentence_templates_(Tree, C0, C, Templates).
 
 sentence_templates_(commands(Stream), C0, C, Templates) :-
-    stream_templates_(Stream, C0, C, Templates, []).
+    stream_templates_(Stream, C0, C, Templates0, []),
+    maplist(own_direction_, Templates0, Templates).
+
 sentence_templates_(question(Q), C0, C, [question(Term)]) :-
     question_(Q, C0, C, Term).
 
+% A clause keeps its own direction: 'move up 1 inch and down 2 inches'
+% gives the verb's particle (up) to both clauses, and the second has
+% its own (down).  Of several direction words in one template, the last
+% (the clause's own) is kept; a template cannot move two ways at once.
+own_direction_(T0, T) :-
+    (   T0 = com(v(V, Advs0), IO, DO, P),
+        is_list(Advs0),
+        include(direction_adverb_, Advs0, [_, _|_])
+    ->  last_direction_(Advs0, Advs),
+        T = com(v(V, Advs), IO, DO, P)
+    ;   T = T0
+    ).
+
+last_direction_(Advs0, Advs) :-
+    include(direction_adverb_, Advs0, Dirs),
+    last(Dirs, Keep),
+    exclude([A]>>( direction_adverb_(A), A \== Keep ), Advs0, Advs).
+
+direction_adverb_(A) :-
+    memberchk(A, [up, down, left, right, forward, forwards, backward,
+                  backwards, back]).
 %!  command_templates(+Options, +Text, +Context0, -Templates, -Context) is det.
 %
 %   Parse Text and give its templates, pronouns resolved against Context0
@@ -119,6 +142,7 @@ placement_verb(set).
 placement_verb(stack).
 placement_verb(lay).
 placement_verb(stand).
+placement_verb(drop).
 
 %!  manner_adverb(?Adverb) is nondet.
 %
@@ -142,7 +166,12 @@ manner_adverb(firmly).
 %       com(v(place,[]),nil,f(nut,[loc(on,plate,[])]),nil)
 %       com(v(place,[]),nil,f(nut,[]),tskpln(nil,nil,[gl(onto,plate,[])])
 %
-%   (one reading per combination when several templates have two).  The
+%   (one reading per combination when several templates have two).  A
+%   move of a part to a goal ('move bolt2 to slot5') has the second
+%   reading put (to as onto): carried there.  A
+%   move of the gripper `to` a frame has the second reading `onto` it:
+%   to is the gripper's frame on the frame (a grasp_point), onto its
+%   approach, pointing at the frame (the top of the nut, a hole).  The
 %   resolver tries them in order and asks when more than one resolves.
 %   @error type_error(list, Templates).
 template_readings(Ts, Readings) :-
@@ -157,9 +186,35 @@ template_reading_(com(v(V, A), IO, f(O, Adjs), nil),
     placement_verb(V),
     append(Adjs1, [loc(P, X, XA)], Adjs),
     placement_goal_(P, G).
+template_reading_(com(v(move, A), nil, f(X, XA), tskpln(S, P, [gl(G0, Y, YA)])),
+                  com(v(put, A), nil, f(X, XA), tskpln(S, P, [gl(G, Y, YA)]))) :-
+    % 'move bolt2 to slot5': a part moved to a place is carried there
+    % (picked up first when it is not held: the standard put)
+    atom(X),
+    \+ agent_word_(X),
+    ( S == nil ; S == [] ),
+    ( P == nil ; P == [] ),
+    atom(Y),
+    move_put_goal_(G0, G).
+template_reading_(com(v(move, A), nil, DO, tskpln(S, P, Goals0)),
+                  com(v(move, A), nil, DO, tskpln(S, P, Goals))) :-
+    (   DO == nil
+    ->  true
+    ;   DO = f(G, _),
+        agent_word_(G)
+    ),
+    append(Before, [gl(to, X, XA)], Goals0),
+    atom(X),
+    X \== (table),
+    append(Before, [gl(onto, X, XA)], Goals).
 template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
     maplist(template_reading_, Ts, Ts1),
     Ts1 \== Ts.
+
+move_put_goal_(to, onto).
+move_put_goal_(onto, onto).
+move_put_goal_(into, into).
+move_put_goal_(rel(D, Dist), rel(D, Dist)).
 
 placement_goal_(on, onto).
 placement_goal_(in, into).
@@ -365,7 +420,8 @@ own_advs_(Post, DO-Own, DO-Advs) :-
 
 % measure_into_goal_(+Seq0, -Seq): '2 inches above the disk': the first
 % relative goal without a distance takes the first direct object that is
-% a bare measure (a noun with only a number) as its distance; when no
+% a bare measure (a noun with only a number) as its distance (and so do
+% the later goals of that direction without one); when no
 % direct object is left, the indirect objects become the direct ones
 % ('move the gripper 2 inches above the disk': the gripper moves).
 measure_into_goal_(Seq0, Seq) :-
@@ -376,7 +432,8 @@ measure_into_goal_(Seq0, Seq) :-
         rel_clearance_(G0, Dir, G, Dist),
         append(B0, [frame(do, f(U, [adj2(N)]), _)|A0], B1)
     ->  Dist = dist(N, U),
-        append([B0, A0, [prep(gl, G)|A1]], Seq1),
+        maplist(same_rel_dist_(Dir, Dist), A1, A2),
+        append([B0, A0, [prep(gl, G)|A2]], Seq1),
         (   memberchk(frame(do, _, _), Seq1)
         ->  Seq = Seq1
         ;   maplist(io_to_do_, Seq1, Seq)
@@ -386,7 +443,17 @@ measure_into_goal_(Seq0, Seq) :-
     ).
 
 rel_clearance_(gl(rel(D, clearance), O, A), D, gl(rel(D, Dist), O, A), Dist).
+
 rel_clearance_(gl1(rel(D, clearance), V), D, gl1(rel(D, Dist), V), Dist).
+
+% The later goals of the same direction without a distance take it too
+% ('2 inches above them', one goal per frame of them).
+same_rel_dist_(Dir, Dist, I0, I) :-
+    (   I0 = prep(gl, gl(rel(D, clearance), O, A)),
+        D == Dir
+    ->  I = prep(gl, gl(rel(D, Dist), O, A))
+    ;   I = I0
+    ).
 
 io_to_do_(E0, E) :-
     (   E0 = frame(io, F, Own)
@@ -490,6 +557,7 @@ ordinal_(third, 3).
 ordinal_(fourth, 4).
 ordinal_(fifth, 5).
 ordinal_(last, last).
+ordinal_(middle, middle).
 
 adverb_(adverb_word(adverb(W)), W).
 
@@ -627,6 +695,11 @@ noun_frames_(noun_plural(plural(W)), _, Adjs0, [f(W, Adjs)]) :-
     ),
     Adjs = [all|Adjs1].
 noun_frames_(noun_pronoun(pronoun(P)), C, Adjs, Fs) :-
+    (   memberchk(adj1(A), Adjs)
+    ->  % 'open it' is a verb and its object, not an adjective of it
+        throw(error(tskmstr(unsupported(adjective_pronoun(A, P))), _))
+    ;   true
+    ),
     pronoun_frames_(P, C, Fs0),
     maplist(frame_add_adjs_(Adjs), Fs0, Fs).
 
@@ -756,15 +829,40 @@ goal_items_(T, C, Items) :-
 
 prep_list_items_(T, C, Items) :-
     T =.. [_, One|Args],
-    one_prep_(One, C, I),
+    one_prep_items_(One, C, I),
     (   Args = [_, Rest]
-    ->  Items = [I, conn|Is],
+    ->  append(I, [conn|Is], Items),
         prep_list_items_(Rest, C, Is)
     ;   Args = [Rest]
-    ->  Items = [I|Is],
+    ->  append(I, Is, Items),
         prep_list_items_(Rest, C, Is)
-    ;   Items = [I]
+    ;   Items = I
     ).
+
+% A goal whose object is `them` naming several frames ('find bolt1 and
+% bolt2.' 'move the gripper to them.') is one goal per frame, each
+% closing its plan as a conjunction does ('to bolt1 and to bolt2'): a
+% command per frame, in order.
+one_prep_items_(One, C, Items) :-
+    (   One = onegoal(goal(P), NP)
+    ->  goal_prep_items_(P, NP, C, One, Items)
+    ;   One = onegoal_rel(relpos(R), NP)
+    ->  goal_prep_items_(rel(R, clearance), NP, C, One, Items)
+    ;   one_prep_(One, C, I),
+        Items = [I]
+    ).
+
+goal_prep_items_(P, NP, C, One, Items) :-
+    np_frames_(NP, C, Fs, _),
+    (   Fs = [_, _|_],
+        \+ ( member(f(O, _), Fs), vector_term_(O) )
+    ->  foldl(group_goal_(P), Fs, Items0, []),
+        append(Items, [conn], Items0)
+    ;   one_prep_(One, C, I),
+        Items = [I]
+    ).
+
+group_goal_(P, f(O, Adjs), [prep(gl, gl(P, O, Adjs)), conn|Is], Is).
 
 one_prep_(onepath(path(P), NP), C, prep(pth, Item)) :-
     plan_item_(pth, P, NP, C, Item).
@@ -992,6 +1090,14 @@ question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
     ;   unanswerable_(W)
     ),
     C = [F].
+question_(q_wh_np_des(wh(W), NP, _, DP, _), C0, C, which(F, Adjs)) :-
+    (   memberchk(W, [which, what])
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    des_phrase_(DP, Adjs, _),
+    C = [F].
 question_(q_wh_loc(wh(W), _, Loc, _), C, C, what_at(P, f(O, A))) :-
     (   W == what
     ->  true
@@ -1170,6 +1276,8 @@ unsupported_(transitive_condition) -->
     !, [ 'a condition cannot have an object' ].
 unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
+unsupported_(adjective_pronoun(A, P)) -->
+    !, [ '\'~w ~w\': a pronoun takes no adjective'-[A, P] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->

@@ -586,13 +586,21 @@ read_input_line_(D, Prompt, Kind, Line) :-
             tell_(D, line(system, Text))
         ;   true
         )
-    ;   read_batch_line_(D, Prompt, Line0)
+    ;   read_batch_line_(D, Prompt, Line0),
+        batch_question_eof_(Kind, Line0, D, Prompt)
     ),
     (   Line0 = refused(Reason, Shown)
     ->  refused_line_(D, Kind, Reason, Shown),
         read_input_line_(D, Prompt, Kind, Line)
     ;   Line = Line0
     ).
+
+% A question met by the end of a batch input is still shown (with
+% nothing after it), so the transcript says what was asked.
+batch_question_eof_(question, end_of_file, D, Prompt) :-
+    !,
+    render_(D, prompt(Prompt, "")).
+batch_question_eof_(_, _, _, _).
 
 % A refused line is an error like any other: a command line ends with
 % Failed (doc/repl.md); a refused answer is asked again.
