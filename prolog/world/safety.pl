@@ -119,7 +119,10 @@ safety_pose(World, GripperHT, Options, Verdict) :-
 %   scene made then (scene_memo_/3).
 
 safety_scene(World, Options, Scene) :-
-    world_meta(World, meta(Robot, _, Parts, Types, _, TableZ)),
+    world_robot(World, Robot),
+    world_parts(World, Parts),
+    world_object_types(World, Types),
+    world_table_z(World, TableZ),
     must_be(list, Options),
     maplist(check_option_, Options),
     (   option(clearance(Tol), Options)
