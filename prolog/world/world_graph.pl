@@ -140,9 +140,10 @@ pair_key_(N1, N2, K) :-
 % the arc.  arg/3 reaches a node or an arc in constant time, and the
 % search walks only the small adjacency terms (the transforms are looked
 % at only along the path found).
-% The index is rebuilt by each update (O(N log N)); updates are few and
-% queries are many.
-make_world_(ArcSet, Data, world(ArcSet, index(Ids, Slots, ArcsT), Data)) :-
+% Dead counts the slots of nodes and arcs an update took out
+% (update_index_/6); make_world_/3 leaves none.
+make_world_(ArcSet, Data,
+            world(ArcSet, index(Ids, Slots, ArcsT, 0), Data)) :-
     assoc_to_values(ArcSet, Arcs),
     ArcsT =.. [arcs|Arcs],
     numbered_(Arcs, 1, KArcs),
@@ -188,7 +189,7 @@ slots_([N|Ns], I, Grouped0, [n(N, Adj)|Slots]) :-
 %   @error type_error(world, W) if World is not a world model
 world_node(World, Node) :-
     must_be_world(World),
-    World = world(_, index(Ids, _, _), _),
+    World = world(_, index(Ids, _, _, _), _),
     (   ground(Node)
     ->  get_assoc(Node, Ids, _)
     ;   gen_assoc(Node, Ids, _)
@@ -234,34 +235,196 @@ world_arc_between(World, N1, N2, Arc) :-
 
 world_update_arcs(World0, Remove, Add, World) :-
     must_be_world(World0),
-    World0 = world(Set0, _, Data),
+    World0 = world(Set0, Index0, Data),
     must_be(list, Remove),
     must_be(list, Add),
     maplist(check_arc_, Add),
     (   Remove == [],
         Add == []
     ->  World = World0                  % the same arcs: the same index
-    ;   Remove == [],
-        maplist(replaces_in_place_(Set0), Add)
-    ->  foldl(put_arc_, Add, Set0, Set),
-        World0 = world(_, index(Ids, Slots, _), _),
-        assoc_to_values(Set, Arcs),
-        ArcsT =.. [arcs|Arcs],
-        World = world(Set, index(Ids, Slots, ArcsT), Data)
     ;   foldl(del_arc_, Remove, Set0, Set1),
         foldl(put_arc_, Add, Set1, Set),
-        make_world_(Set, Data, World)
+        update_index_(Set0, Set, Remove, Add, Index0, Index),
+        (   Index = index(_, _, _, Dead),
+            Dead =< 32
+        ->  World = world(Set, Index, Data)
+        ;   make_world_(Set, Data, World)
+        )
     ).
 
-% Arc takes the place of an arc between the same two nodes, in the same
-% direction (the arm's T6 arc when it moves): the nodes, their numbers,
-% the arcs' numbers and the adjacency stay what make_world_/3 made, only
-% the arcs' terms are new.
-replaces_in_place_(Set, Arc) :-
-    Arc = arc(N1, _, _, _, _),
-    arc_key_(Arc, K),
-    get_assoc(K, Set, arc(M1, _, _, _, _)),
-    M1 == N1.
+% The index of Set made from the index of Set0 (update_index_/6): only
+% the arcs of Remove and Add are looked at.  An arc new to the world
+% gets the next arc number, a node new to the world the next node
+% number (an empty adjacency at first); an arc that replaces one
+% between the same two nodes keeps its number (its direction flipped
+% in the adjacency when it changed); a removed arc leaves the
+% adjacency of its two nodes, and a node left without arcs leaves the
+% node numbers (except the world), their slots staying behind, dead
+% (nothing leads to them).  Each node's adjacency stays in the order
+% of its arcs' keys, the order make_world_/3 gives it, so every search
+% visits the nodes in the same order, and finds the same paths, as
+% on the index make_world_/3 would make of Set.  Once more than 32
+% slots are dead the index is made anew (world_update_arcs/4).
+update_index_(Set0, Set, Remove, Add, Index0, Index) :-
+    maplist(arc_key_, Remove, KR),
+    maplist(arc_key_, Add, KA),
+    append(KR, KA, Ks0),
+    sort(Ks0, Ks),
+    Index0 = index(Ids0, Slots0, ArcsT0, Dead0),
+    functor(Slots0, _, NS0),
+    functor(ArcsT0, _, NA0),
+    IX0 = ix(Ids0, NS0, NA0, t, t, Dead0),
+    foldl(touch_key_(Set0, Set, Slots0, ArcsT0), Ks, IX0, IX),
+    IX = ix(Ids, NS, NA, SM, AM, Dead),
+    numlist_(1, NS, SIs),
+    maplist(slot_now_(Slots0, SM), SIs, SlotList),
+    Slots =.. [s|SlotList],
+    numlist_(1, NA, AIs),
+    maplist(arc_now_(ArcsT0, AM), AIs, ArcList),
+    ArcsT =.. [arcs|ArcList],
+    Index = index(Ids, Slots, ArcsT, Dead).
+
+numlist_(L, H, Is) :-
+    (   L > H
+    ->  Is = []
+    ;   numlist(L, H, Is)
+    ).
+
+% slot_now_(+Slots0, +SM, +I, -Slot), arc_now_(+ArcsT0, +AM, +K, -Arc):
+% a slot or an arc as the update left it (SM, AM: assocs of the ones it
+% made or changed).
+slot_now_(Slots0, SM, I, Slot) :-
+    (   get_assoc(I, SM, Slot0)
+    ->  Slot = Slot0
+    ;   arg(I, Slots0, Slot)
+    ).
+
+arc_now_(ArcsT0, AM, K, Arc) :-
+    (   get_assoc(K, AM, Arc0)
+    ->  Arc = Arc0
+    ;   arg(K, ArcsT0, Arc)
+    ).
+
+% touch_key_(+Set0, +Set, +Slots0, +ArcsT0, +Key, +IX0, -IX): the index
+% ix(Ids, NodeSlots, ArcSlots, SlotMods, ArcMods, Dead) after the arc
+% between the two nodes of Key went from its arc in Set0 (or none) to
+% its arc in Set (or none).
+touch_key_(Set0, Set, Slots0, ArcsT0, Key, IX0, IX) :-
+    (   get_assoc(Key, Set0, A0)
+    ->  true
+    ;   A0 = none
+    ),
+    (   get_assoc(Key, Set, A)
+    ->  true
+    ;   A = none
+    ),
+    (   A0 == A
+    ->  IX = IX0
+    ;   A0 == none
+    ->  new_arc_(A, Slots0, ArcsT0, IX0, IX)
+    ;   old_arc_number_(A0, Slots0, IX0, I1, I2, K),
+        (   A == none
+        ->  drop_arc_(I1, K, Slots0, IX0, IX1),
+            drop_arc_(I2, K, Slots0, IX1, IX2),
+            IX2 = ix(Ids, NS, NA, SM, AM, D),
+            D1 is D + 1,
+            IX = ix(Ids, NS, NA, SM, AM, D1)
+        ;   IX0 = ix(Ids, NS, NA, SM0, AM0, D),
+            put_assoc(K, AM0, A, AM),
+            arg(1, A0, M0),
+            arg(1, A, M),
+            (   M0 == M
+            ->  SM = SM0
+            ;   flip_arc_(I1, K, Slots0, SM0, SM1),
+                flip_arc_(I2, K, Slots0, SM1, SM)
+            ),
+            IX = ix(Ids, NS, NA, SM, AM, D)
+        )
+    ).
+
+% The node numbers of an arc of the index and its arc number.
+old_arc_number_(arc(N1, _, _, _, N2), Slots0, IX, I1, I2, K) :-
+    IX = ix(Ids, _, _, SM, _, _),
+    get_assoc(N1, Ids, I1),
+    get_assoc(N2, Ids, I2),
+    slot_now_(Slots0, SM, I1, n(_, Adj)),
+    memberchk(a(I2, _, K), Adj).
+
+new_arc_(A, Slots0, ArcsT0, IX0, IX) :-
+    A = arc(N1, _, _, _, N2),
+    node_number_(N1, I1, IX0, IX1),
+    node_number_(N2, I2, IX1, IX2),
+    IX2 = ix(Ids, NS, NA0, SM0, AM0, D),
+    K is NA0 + 1,
+    put_assoc(K, AM0, A, AM),
+    arc_key_(A, Key),
+    Arcs = arcs_of(ArcsT0, AM),
+    add_adj_(I1, a(I2, fwd, K), Key, Arcs, Slots0, SM0, SM1),
+    add_adj_(I2, a(I1, bwd, K), Key, Arcs, Slots0, SM1, SM),
+    IX = ix(Ids, NS, K, SM, AM, D).
+
+node_number_(N, I, IX0, IX) :-
+    IX0 = ix(Ids0, NS0, NA, SM0, AM, D),
+    (   get_assoc(N, Ids0, I0)
+    ->  I = I0,
+        IX = IX0
+    ;   I is NS0 + 1,
+        put_assoc(N, Ids0, I, Ids),
+        put_assoc(I, SM0, n(N, []), SM),
+        IX = ix(Ids, I, NA, SM, AM, D)
+    ).
+
+% The entry put into node I's adjacency before the first entry whose
+% arc's key is above Key.
+add_adj_(I, Entry, Key, Arcs, Slots0, SM0, SM) :-
+    slot_now_(Slots0, SM0, I, n(N, Adj0)),
+    insert_adj_(Adj0, Entry, Key, Arcs, Adj),
+    put_assoc(I, SM0, n(N, Adj), SM).
+
+insert_adj_([], E, _, _, [E]).
+insert_adj_([E0|Es0], E, Key, Arcs, Es) :-
+    E0 = a(_, _, K0),
+    Arcs = arcs_of(ArcsT0, AM),
+    arc_now_(ArcsT0, AM, K0, A0),
+    arc_key_(A0, Key0),
+    (   Key0 @> Key
+    ->  Es = [E, E0|Es0]
+    ;   Es = [E0|Es1],
+        insert_adj_(Es0, E, Key, Arcs, Es1)
+    ).
+
+% Arc K taken out of node I's adjacency; a node left without arcs (not
+% the world) leaves the node numbers, its slot dead.
+drop_arc_(I, K, Slots0, IX0, IX) :-
+    IX0 = ix(Ids0, NS, NA, SM0, AM, D0),
+    slot_now_(Slots0, SM0, I, n(N, Adj0)),
+    exclude(arc_entry_(K), Adj0, Adj),
+    put_assoc(I, SM0, n(N, Adj), SM),
+    (   Adj == [],
+        N \== node(world, world)
+    ->  del_assoc(N, Ids0, _, Ids),
+        D is D0 + 1
+    ;   Ids = Ids0,
+        D = D0
+    ),
+    IX = ix(Ids, NS, NA, SM, AM, D).
+
+arc_entry_(K, a(_, _, K1)) :-
+    K1 =:= K.
+
+flip_arc_(I, K, Slots0, SM0, SM) :-
+    slot_now_(Slots0, SM0, I, n(N, Adj0)),
+    maplist(flip_entry_(K), Adj0, Adj),
+    put_assoc(I, SM0, n(N, Adj), SM).
+
+flip_entry_(K, a(J, Dir0, K1), a(J, Dir, K1)) :-
+    (   K1 =:= K
+    ->  flip_dir_(Dir0, Dir)
+    ;   Dir = Dir0
+    ).
+
+flip_dir_(fwd, bwd).
+flip_dir_(bwd, fwd).
 
 del_arc_(Arc, S0, S) :-
     arc_key_(Arc, K),
@@ -276,7 +439,7 @@ del_arc_(Arc, S0, S) :-
 %   @error type_error(world, W) if World is not a world model
 world_node_arcs(World, Node, Arcs) :-
     must_be_world(World),
-    World = world(_, index(Ids, Slots, ArcsT), _),
+    World = world(_, index(Ids, Slots, ArcsT, _), _),
     (   get_assoc(Node, Ids, I)
     ->  arg(I, Slots, n(_, Adj)),
         findall(A, ( member(a(_, _, K), Adj), arg(K, ArcsT, A) ), Arcs)
@@ -308,7 +471,7 @@ world_node_arcs(World, Node, Arcs) :-
 
 world_path(World, From, To, Steps) :-
     must_be_world(World),
-    World = world(_, index(Ids, Slots, ArcsT), _),
+    World = world(_, index(Ids, Slots, ArcsT, _), _),
     node_id_(Ids, From, S),
     node_id_(Ids, To, T),
     (   S =:= T
@@ -391,7 +554,7 @@ world_locations(World, _, [], []) :-
 world_locations(World, From, Nodes, HTs) :-
     must_be_world(World),
     must_be(list, Nodes),
-    World = world(_, index(Ids, Slots, ArcsT), _),
+    World = world(_, index(Ids, Slots, ArcsT, _), _),
     node_id_(Ids, From, S),
     maplist(known_id_(Ids), Nodes, Ts),
     functor(Slots, _, N),
@@ -521,7 +684,7 @@ step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
 world_fixed_reach(World, Start, Except, reach(Ids, Slots, Marks, ArcsT)) :-
     must_be_world(World),
     must_be(list, Except),
-    World = world(_, index(Ids, Slots, ArcsT), _),
+    World = world(_, index(Ids, Slots, ArcsT, _), _),
     node_id_(Ids, Start, S),
     functor(Slots, _, N),
     functor(Marks, m, N),

@@ -258,4 +258,91 @@ test(reach_with_a_non_list_exception, error(type_error(list, 'T6'), _)) :-
     ring_world(W),
     world_fixed_reach(W, node(a, a), 'T6', _).
 
+
+% The index an update extends (world_update_arcs/4 adds and removes
+% arcs in place) answers every query as the index made anew from the
+% same arcs: 400 random steps of additions, replacements (flags,
+% transforms, direction) and removals over 8 frames, with a fixed seed.
+test(incremental_index_answers_as_a_rebuilt_one) :-
+    set_random(seed(1912)),
+    ht_identity(I),
+    arcs_world([arc(node(world,world), fixed, t(a, I), fixed, node(a,a))],
+               data, W0),
+    numlist(1, 400, Steps),
+    foldl([_, Wa, Wb]>>random_update_(Wa, Wb), Steps, W0, W),
+    world_arcs(W, Arcs),
+    arcs_world(Arcs, data, R),
+    same_answers_(W, R).
+
+test(incremental_index_after_each_step) :-
+    set_random(seed(7)),
+    ht_identity(I),
+    arcs_world([arc(node(world,world), fixed, t(a, I), fixed, node(a,a))],
+               data, W0),
+    numlist(1, 60, Steps),
+    foldl([_, Wa, Wb]>>( random_update_(Wa, Wb),
+                         world_arcs(Wb, As),
+                         arcs_world(As, data, Rb),
+                         same_answers_(Wb, Rb) ),
+          Steps, W0, _).
+
+random_update_(W0, W) :-
+    random_between(0, 2, N),
+    length(Add, N),
+    maplist(random_arc_, Add),
+    random_between(0, 2, M),
+    world_arcs(W0, Arcs0),
+    random_removals_(M, Arcs0, Remove),
+    world_update_arcs(W0, Remove, Add, W).
+
+random_removals_(M, Arcs, Remove) :-
+    (   M =:= 0
+    ->  Remove = []
+    ;   Arcs == []
+    ->  Remove = []
+    ;   random_member(A, Arcs),
+        M1 is M - 1,
+        random_removals_(M1, Arcs, Rs),
+        Remove = [A|Rs]
+    ).
+
+random_arc_(arc(N1, F1, t(L, HT), F2, N2)) :-
+    Names = [world, a, b, c, d, e, f, g],
+    random_member(X1, Names),
+    exclude(==(X1), Names, Names1),
+    random_member(X2, Names1),
+    N1 = node(X1, X1), N2 = node(X2, X2),
+    random_member(F1, [fixed, unfixed]),
+    random_member(F2, [fixed, unfixed]),
+    random_between(1, 9, L),
+    ht_trans(L, 0, 0, HT).
+
+% The same nodes, arcs, adjacency, paths, locations and reaches.
+same_answers_(W, R) :-
+    answers_(W, AW),
+    answers_(R, AR),
+    assertion(AW == AR).
+
+answers_(W, answers(Ns, As, NAs, Ps, Ls, Rs)) :-
+    findall(N, world_node(W, N), Ns),
+    world_arcs(W, As),
+    findall(NA, ( member(N, [node(h, h)|Ns]), world_node_arcs(W, N, NA) ),
+            NAs),
+    findall(P, ( member(F, Ns), member(T, Ns), path_or_error_(W, F, T, P) ),
+            Ps),
+    findall(L, ( member(F, Ns), locations_or_error_(W, F, Ns, L) ), Ls),
+    findall(RA, ( member(F, Ns), reach_answers_(W, F, Ns, RA) ), Rs).
+
+path_or_error_(W, F, T, P) :-
+    catch(world_path(W, F, T, P), error(E, _), P = error(E)).
+
+locations_or_error_(W, F, Ns, L) :-
+    catch(world_locations(W, F, Ns, L), error(E, _), L = error(E)).
+
+reach_answers_(W, F, Ns, r(B, In, Ps)) :-
+    world_fixed_reach(W, F, [3], Reach),
+    reach_boundary(Reach, B),
+    include(reach_includes(Reach), Ns, In),
+    findall(N-S, ( member(N, Ns), reach_path(Reach, N, S) ), Ps).
+
 :- end_tests(world_graph).
