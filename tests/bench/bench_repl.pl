@@ -375,11 +375,19 @@ counted_run_(Lines, S0, Counts) :-
     wrap_counter_(frames, FrameHead),
     wrap_counter_(limits, kinematics:robot_check_joints(_, _)),
     wrap_counter_(formats, excalibur_protocol:request_line(_, _)),
-    wrap_counter_(index, world:make_world_(_, _, _)),
+    index_pred_(IndexHead),
+    wrap_counter_(index, IndexHead),
     wrap_counter_(actions, primitive_forms:primitive_action(_, _)),
     nb_setval(bench_t1, done),
     foldl(counted_line_, Lines, Counts0, S0, _),
     exclude(==(none), Counts0, Counts).
+
+% The world index is made by world_graph.pl's make_world_/3 (by
+% world.pl's in the code before issue 12).
+index_pred_(world_graph:make_world_(_, _, _)) :-
+    current_predicate(world_graph:make_world_/3),
+    !.
+index_pred_(world:make_world_(_, _, _)).
 
 frame_pred_(frames:resolve_frame_(_, _, _, _, _, _, _, _)) :-
     current_predicate(frames:resolve_frame_/8),
