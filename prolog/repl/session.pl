@@ -678,7 +678,7 @@ command_(Line0, S0, S) :-
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        catch(reading_(Templates, LineP, LC0, S0, Reading), Ball,
+        catch(reading_(Templates, LineP, LC0, S0, Reading, Plan), Ball,
               (   Ball == cancelled
               ->  Reading = cancelled
               ;   throw(Ball)
@@ -690,8 +690,8 @@ command_(Line0, S0, S) :-
         ->  S = S0
         ;   session_update(S0, [lang(LC1),
                                 last(last(Line, Reading, Phrase))], S1),
-            run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _,
-                         Outcome),
+            run_command_(Line, Reading, [phrase(Phrase), plan(Plan)], S1,
+                         S2, _, Outcome),
             outcome_(Outcome, S2, S)
         )
     ).
@@ -703,8 +703,11 @@ command_(Line0, S0, S) :-
 % each other is planned on a dry run (nothing moves), and the ones that
 % plan are kept: one is taken, several are asked between (`Do you mean
 % put the nut onto the plate?(y/n)`, in order), none leaves the first
-% (whose error is then said).
-reading_(Templates, Line, LC0, S, Reading) :-
+% (whose error is then said).  The first reading is planned first as it
+% will be run (first_plan_/3); when that plans, saying and asking
+% nothing, it is the reading, and Plan (else none) is that plan, run as
+% it is (run_command_/7's option plan/1): the sentence is planned once.
+reading_(Templates, Line, LC0, S, Reading, Plan) :-
     template_readings(Templates, [First|Others0]),
     (   Templates = [com(_, _, _, _)|_]
     ->  parse_readings_(S, Line, LC0, PRs)
@@ -714,10 +717,29 @@ reading_(Templates, Line, LC0, S, Reading) :-
     exclude(==(First), Others1, Others2),
     list_to_set(Others2, Others),
     (   Others == []
-    ->  Reading = First
-    ;   dry_outcome_(S, First, O1),
+    ->  Reading = First,
+        Plan = none
+    ;   first_plan_(S, First, Plan0)
+    ->  Reading = First,
+        Plan = plan(First, Plan0)
+    ;   Plan = none,
+        dry_outcome_(S, First, O1),
         reading_among_(S, First, O1, Others, Reading)
     ).
+
+% first_plan_(+S, +Templates, -Plan): Templates planned on the session's
+% state with the primitives of the real run (interpreter.pl,
+% interpret_plan/4), nothing executed; fails when they do not plan or
+% the planning says or asks anything (a question, a note, the vision
+% station consulted): the dry runs then choose the reading, and the
+% real run plans it again, saying what it says.
+first_plan_(S, Templates, Plan) :-
+    session_state(S, State0),
+    session_interpreter(S, run, [port(session:plan_port_)], Env),
+    catch(interpret_plan(Templates, Env, State0, Plan), plan_said_, fail).
+
+plan_port_(_) :-
+    throw(plan_said_).
 
 % 'can you pick up the plate?' (can you ... ?, without please or
 % kindly) asks whether it can be done: the command is planned on a dry
@@ -866,11 +888,14 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
                    S).
 
 % Plan and execute the templates of one command; log it and push what
-% undo needs.
-run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
-    option(phrase(none), IOpts0, none),
+% undo needs.  Option plan(Templates, Plan): Templates already planned
+% (reading_/6), run as planned when they are the command's and it has
+% no manner.
+run_command_(Line, Templates0, IOpts00, S0, S, Report, Outcome) :-
+    option(phrase(none), IOpts00, none),
     manner_groups_(Templates0, [_, _|_]),
     !,
+    select_option(plan(_), IOpts00, IOpts0, none),
     manner_groups_(Templates0, Groups),
     maplist([T0, T]>>template_manner_(T0, T, [], _), Templates0, Plain),
     dry_outcome_(S0, Plain, Dry),
@@ -880,7 +905,8 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     ).
 run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     session_state(S0, State0),
-    select_option(phrase(Phrase), IOpts0, IOpts1, none),
+    select_option(phrase(Phrase), IOpts0, IOpts2, none),
+    select_option(plan(Plan), IOpts2, IOpts1, none),
     catch(command_manner_(S0, Templates0, Phrase, Templates, Manner), EM,
           true),
     (   nonvar(EM)
@@ -890,7 +916,13 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         Report = report([], [], [])
     ;   ( Manner == none -> IOpts = IOpts1 ; IOpts = [manner(Manner)|IOpts1] ),
         session_interpreter(S0, run, IOpts, Env),
-        catch(interpret_command(Templates, Env, State0, State, Outcome0,
+        (   Manner == none,
+            Plan = plan(PlannedTs, Planned),
+            PlannedTs == Templates
+        ->  Input = planned(Planned)
+        ;   Input = Templates
+        ),
+        catch(interpret_command(Input, Env, State0, State, Outcome0,
                                 Report),
               Ball,
               (   Ball == cancelled

@@ -29,6 +29,7 @@
                                        % -Outcome, -Trace
             interpret_command/6,       % +Templates, +Env, +State0, -State,
                                        % -Outcome, -Report
+            interpret_plan/4,          % +Templates, +Env, +State0, -Plan
             interpret_steps/5          % +Steps, +Env, +State0, -State,
                                        % -Outcome
           ]).
@@ -149,25 +150,24 @@ interpret(Template, Env, S0, S, Outcome, Trace) :-
 %
 %   An interrupt (the ball `interrupted`) stops the command like an
 %   error.
+%
+%   Templates may be planned(Plan), a Plan of interpret_plan/4 made on
+%   S0 itself: it is executed as planned (the command is not planned
+%   again).
+%   @error domain_error(plan_of_state, Plan) for a plan made on another
+%          state.
 
 interpret_command(Templates, Env, S0, S, Outcome,
                   report(Trace, Steps, Done)) :-
-    must_be(list, Templates),
-    Env = env(_, Prims, _, flags(PlanOnly, Fresh, _)),
-    (   Fresh == true
-    ->  once(call(Prims, begin, S0, S1))
-    ;   S1 = S0
+    (   Templates = planned(Plan)
+    ->  (   Plan = plan(PS0, S1, Planned, Trace),
+            PS0 == S0
+        ->  true
+        ;   domain_error(plan_of_state, Plan)
+        )
+    ;   plan_command_(Templates, Env, S0, S1, Planned, Trace)
     ),
-    length(Templates, NT),
-    Run = run(0, []),                     % steps so far, trace
-    catch(( plan_templates_(Templates, NT, Env, Run, S1, SP, [], RevSteps)
-          ->  Planned = planned(SP, RevSteps)
-          ;   Planned = no_solution
-          ),
-          Ball,
-          Planned = ball(Ball)),
-    arg(2, Run, RevTrace),
-    reverse(RevTrace, Trace),
+    Env = env(_, Prims, _, flags(PlanOnly, _, _)),
     (   Planned = planned(SP1, Rev)
     ->  reverse(Rev, Steps),
         execute_(Steps, Env, S1, SP1, S, Done0, Outcome),
@@ -182,6 +182,36 @@ interpret_command(Templates, Env, S0, S, Outcome,
         ;   once(call(Prims, keep, S1, SPlan, S))
         )
     ).
+
+%!  interpret_plan(+Templates, +Env, +S0, -Plan) is semidet.
+%
+%   Plan the whole command Templates as interpret_command/6 does,
+%   executing nothing; Plan is for interpret_command/6 (planned(Plan))
+%   on the same S0 with an environment of the same primitives.  Fails
+%   when the command does not plan (it has no solution, is unknown or a
+%   step cannot be planned).
+
+interpret_plan(Templates, Env, S0, plan(S0, S1, Planned, Trace)) :-
+    plan_command_(Templates, Env, S0, S1, Planned, Trace),
+    Planned = planned(_, _).
+
+plan_command_(Templates, Env, S0, S1, Planned, Trace) :-
+    must_be(list, Templates),
+    Env = env(_, Prims, _, flags(_, Fresh, _)),
+    (   Fresh == true
+    ->  once(call(Prims, begin, S0, S1))
+    ;   S1 = S0
+    ),
+    length(Templates, NT),
+    Run = run(0, []),                     % steps so far, trace
+    catch(( plan_templates_(Templates, NT, Env, Run, S1, SP, [], RevSteps)
+          ->  Planned = planned(SP, RevSteps)
+          ;   Planned = no_solution
+          ),
+          Ball,
+          Planned = ball(Ball)),
+    arg(2, Run, RevTrace),
+    reverse(RevTrace, Trace).
 
 planning_outcome_(no_solution, [T|_], failed(no_solution(T)), _).
 planning_outcome_(ball(B), _, Outcome, SPlan) :-
