@@ -29,6 +29,26 @@ test(ambiguous_feature_then_assuming_you_mean) :-
     assertion(has(Out, "* Assuming you mean the head of the bolt2?(y/n)y")),
     assertion(has(Out, "The head of the bolt2 is at :")).
 
+% A sentence with other readings (the units to each verb, or both to
+% each) is planned once when its first reading plans: each of its four
+% goals' form is taken once (twice when the first reading was planned
+% on a dry run and again for real), and it runs as before.
+test(first_reading_planned_once, [N == 4]) :-
+    shared_cell([vision(none)], Cell),
+    flag(plan_once_forms, _, 0),
+    setup_call_cleanup(
+        wrap_predicate(primitive_forms:primitive_action(_, _),
+                       plan_once_count, W,
+                       ( flag(plan_once_forms, C, C + 1), W )),
+        script_session(Cell, "open and close the gripper 10 units and \c
+                              20 units.\n", Out, _),
+        unwrap_predicate(primitive_forms:primitive_action(_, _),
+                         plan_once_count)),
+    flag(plan_once_forms, N, N),
+    assertion(has(Out, "<open gripper 10> OPEN 10\n      - <close \c
+                        gripper 10> CLOSE 10\n      - <open gripper 20> \c
+                        OPEN 20\n      - <close gripper 20> CLOSE 20\nOk")).
+
 test(dialogue_stack_picks_the_recent_part) :-
     session("find the plate.\nfind the top.\n", Out),
     assertion(\+ has(Out, "Meaning Unclear")),

@@ -301,6 +301,40 @@ jam_prims(run, jam, _, _) :-
 jam_prims(run, X, S, done([X|S])).
 jam_prims(keep, S, _, S).
 
+
+% A plan made once (interpret_plan/4) runs as the command planned and
+% run at once does, and only on the state it was made on.
+test(plan_then_run_as_planned, [true(R1-S1-O1 =@= R2-S2-O2)]) :-
+    t(do, a, A), t(do, b, B),
+    task(two, x, [A, B], T),
+    t(two, x, G),
+    lib([T], Lib),
+    interpreter_env(Lib, prims, [], Env),
+    interpret_command([G], Env, [z], S1, O1, R1),
+    interpret_plan([G], Env, [z], Plan),
+    interpret_command(planned(Plan), Env, [z], S2, O2, R2),
+    S2 == [b, a, z].
+
+test(plan_of_another_state_is_refused,
+     [error(domain_error(plan_of_state, _))]) :-
+    t(do, a, G),
+    lib([], Lib),
+    interpreter_env(Lib, prims, [], Env),
+    interpret_plan([G], Env, [z], Plan),
+    interpret_command(planned(Plan), Env, [y], _, _, _).
+
+test(plan_fails_for_what_does_not_plan, [fail]) :-
+    t(boom, a, G),
+    lib([], Lib),
+    interpreter_env(Lib, prims, [], Env),
+    interpret_plan([G], Env, [], _).
+
+test(plan_fails_for_an_unknown_verb, [fail]) :-
+    t(grasp, a, G),
+    lib([], Lib),
+    interpreter_env(Lib, prims, [], Env),
+    interpret_plan([G], Env, [], _).
+
 :- end_tests(tasks_interpreter).
 
 :- begin_tests(tasks_library).
