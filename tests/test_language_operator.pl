@@ -152,7 +152,9 @@ test(synonyms) :-
     same_("close the hand.", "close the gripper."),
     same_("open the hand 20 units.", "open the gripper 20 units."),
     same_("find the disc.", "find the disk."),
-    same_("grab the nut.", "grasp the nut.").
+    same_("grab the nut.", "pick up the nut."),
+    same_("grab bolt2 and put it into slot4.",
+          "pick up bolt2 and put it into slot4.").
 
 test(words_written_apart) :-
     same_("move the gripper to the grasp point of the disk.",
@@ -187,6 +189,39 @@ test(bare_number_says_what_is_missing) :-
 test(bare_number_error_term,
      error(syntax_error(missing_unit(10, 17, distance)), _)) :-
     parse_command("move the disk up 10.", _).
+
+test(numbered_noun_that_is_not_there) :-
+    err_text_("put the nut in slot 6.", T1),
+    assertion(T1 == "At column 15: there is no slot6; known: slot1, \c
+                     slot2, slot3, slot4, slot5"),
+    err_text_("put the nut in slot number 9.", T2),
+    assertion(sub_string(T2, _, _, _, "there is no slot9")),
+    % a noun after the number: a measure, as before
+    ts_("move the gripper 2 inches above slot 4.", _),
+    % no numbered nouns of that name: the missing unit, as before
+    err_text_("roll the disk 30.", T4),
+    assertion(T4 == "30 what? degrees or radians").
+
+test(numbered_noun_error_term,
+     error(syntax_error(no_numbered(slot6, 15, [slot1, slot2, slot3, slot4,
+                                                slot5])), _)) :-
+    dict_(D),
+    parse_command("put the nut in slot 6.", _, [dictionary(D)]).
+
+test(long_expectation_says_where_it_stops) :-
+    err_text_("grasp the disk by the top.", T1),
+    assertion(T1 == "Syntax error at column 15: unexpected 'by': the \c
+                     words before column 15 make sense, but 'by' cannot \c
+                     go on from them"),
+    % a short list of expectations is still named
+    err_text_("move the the gripper.", T2),
+    assertion(sub_string(T2, _, _, _, "; expected an adjective")).
+
+test(how_question_names_one_verb) :-
+    err_text_("how do you put a bolt in a hole?", T),
+    assertion(T == "Syntax error at column 15: unexpected 'a'; a how \c
+                    question asks about one verb or task alone, as in \c
+                    how do you insert?").
 
 test(manner_adverbs_stay_in_the_template,
      Ts == [com(v(move, [slowly, up]), f(disk, []), f(inches, [adj2(2)]),

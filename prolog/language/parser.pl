@@ -290,8 +290,8 @@ final_period_(Tokens0, Len, Tokens) :-
 %     's (otherwise)                       is (where's)
 %     inside, let go of                    in, release
 %     in a straight line                   straight (an adverb)
-%     hand, disc, deg, rad, grab           gripper, disk, degrees, radians,
-%                                          grasp
+%     hand, disc, deg, rad                 gripper, disk, degrees, radians
+%     grab                                 pick up
 %     N m (metre, metres, meter, meters)   N*1000 mm
 %     do it/that again                     error no_repeat(Col)
 %     then at the end; a period inside     dropped; then
@@ -415,6 +415,7 @@ special_(real(_), fixed(_)).
 special_(noun(_), NK) :- noun_next_(NK).
 special_(noun(W), _) :- synonym_(noun(W), _).
 special_(verb(W), _) :- synonym_(verb(W), _).
+special_(verb(W), _) :- phrasal_synonym_(W, _, _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
@@ -438,7 +439,10 @@ synonym_(noun(deg), noun(degrees)).
 synonym_(noun(degs), noun(degrees)).
 synonym_(noun(rad), noun(radians)).
 synonym_(noun(rads), noun(radians)).
-synonym_(verb(grab), verb(grasp)).
+
+% Verbs that mean a verb and its particle: grab X is pick up X (the
+% gripper takes the part and lifts it, not grasp alone).
+phrasal_synonym_(grab, pick, up).
 
 metre_(m).
 metre_(metre).
@@ -549,6 +553,9 @@ rewrite_(noun(W), C, Ts, _, t(K, C), Ts) :-
     synonym_(noun(W), K).
 rewrite_(verb(W), C, Ts, _, t(K, C), Ts) :-
     synonym_(verb(W), K).
+rewrite_(verb(W), C, Ts, D, t(Kind, C), [t(adverb(P), C)|Ts]) :-
+    phrasal_synonym_(W, V, P),
+    word_kind_(D, V, Kind).
 rewrite_(fixed(half), C, [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
     memberchk(A, [a, an]).
 rewrite_(article(a), C, [t(fixed(quarter), _), t(verb(turn), C2)|Ts], _,
@@ -619,6 +626,7 @@ noun_rewrite_([t(fixed(number), _), t(real(N), _)|Ts], _, W, C, D,
               t(Kind, C), Ts) :-
     integer(N), N >= 0,
     atom_concat(W, N, WN),
+    no_numbered_(D, W, WN, C),
     word_kind_(D, WN, Kind).
 noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, t(Kind, C), Ts) :-
     integer(N), N >= 0,
@@ -627,6 +635,38 @@ noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, t(Kind, C), Ts) :-
     get_dict(WN, D, Classes),
     memberchk(noun, Classes),
     word_kind_(D, WN, Kind).
+% NOUN N where NOUN names numbered features or parts (slot1 ... slot5)
+% but NOUNN is none of them: refused naming it, not read as a measure.
+noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, _, _) :-
+    integer(N), N >= 0,
+    \+ ( Ts = [Next|_], noun_token_(Next) ),
+    atom_concat(W, N, WN),
+    \+ no_numbered_(D, W, WN, C).
+
+% no_numbered_(+Dict, +Word, +WordN, +Col): true when WordN is a word,
+% or no WordK is; else the error naming WordN.
+no_numbered_(D, W, WN, C) :-
+    (   get_dict(WN, D, _)
+    ->  true
+    ;   numbered_words_(D, W, Known),
+        Known = [_|_]
+    ->  throw(error(syntax_error(no_numbered(WN, C, Known)), _))
+    ;   true
+    ).
+
+% numbered_words_(+Dict, +Word, -Known): the nouns WordK of Dict, K an
+% integer, in order of K.
+numbered_words_(D, W, Known) :-
+    findall(K-Key,
+            ( get_dict(Key, D, Cs),
+              memberchk(noun, Cs),
+              atom_concat(W, KA, Key),
+              atom_number(KA, K),
+              integer(K)
+            ),
+            Ps0),
+    keysort(Ps0, Ps),
+    pairs_values(Ps, Known).
 
 % The token kind of a word made by a rewrite: its classes in the
 % dictionary, else a noun.
@@ -721,7 +761,11 @@ failure_error_(Suffix, Expected, Tokens, Error) :-
         token_found_(t(K, Col0), Found, _),
         Error = no_verb(Found, Col)
     ;   failure_found_(Suffix, Tokens, Found, Col),
-        Error = unexpected(Found, Col, Expected)
+        (   Tokens = [t(wh(how), _)|_],
+            Found \== end_of_sentence
+        ->  Error = how_question(Found, Col)
+        ;   Error = unexpected(Found, Col, Expected)
+        )
     ).
 
 % A token a command or question can be built on.
@@ -896,6 +940,9 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
 prolog:message(error(syntax_error(missing_unit(N, Col, Kind)), _)) -->
     [ 'At column ~w: ~w what? '-[Col, N] ],
     unit_choices_(Kind).
+prolog:message(error(syntax_error(no_numbered(W, Col, Known)), _)) -->
+    { atomic_list_concat(Known, ', ', Ks) },
+    [ 'At column ~w: there is no ~w; known: ~w'-[Col, W, Ks] ].
 prolog:message(error(syntax_error(no_repeat(Col)), _)) -->
     [ 'At column ~w: I cannot repeat a command: type it again'-[Col] ].
 prolog:message(error(syntax_error(vague_measure(Col, Kind)), _)) -->
@@ -911,11 +958,20 @@ prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
 prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
     [ 'Syntax error at column ~w: '-[Col] ],
     found_(Found),
-    (   { Expected == [] }
+    { expected_names_(Expected, Names) },
+    (   { Names == [] }
     ->  []
-    ;   { expected_names_(Expected, Names) },
-        [ '; expected ' ], expected_list_(Names)
+    ;   { length(Names, L), L > 8, Found \== end_of_sentence }
+    ->  % almost any word could go on there: the list would name every
+        % class, so say what was read and what was not
+        [ ': the words before column ~w make sense, but \'~w\' cannot \c
+           go on from them'-[Col, Found] ]
+    ;   [ '; expected ' ], expected_list_(Names)
     ).
+prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
+    [ 'Syntax error at column ~w: unexpected \'~w\'; a how question \c
+       asks about one verb or task alone, as in how do you insert?'-
+      [Col, Found] ].
 
 % The three opening brackets read as one expectation; a plural noun is
 % a noun.

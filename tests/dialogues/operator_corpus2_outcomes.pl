@@ -13,6 +13,7 @@
 :- discontiguous outcome/3, printed/2, canonical/2.
 
 canonical(2, "pick up the nut.").
+canonical(3, "pick up bolt2.").
 canonical(5, "pick up the t_section.").
 canonical(7, "put bolt1 into slot4 of the pallet.").
 canonical(8, "put the nut into slot5 of the pallet.").
@@ -47,8 +48,8 @@ outcome(1, as_meant, "done as meant").
 printed(1, f67db24159f113d0293ed30221188365c31d3d7f).
 outcome(2, as_meant, "done as meant").
 printed(2, '040e974707f1b7b47c9cc77d87ea707e7ceb0cb1').
-outcome(3, refused_clearly, "grab is read as grasp, a task to teach: the teach offer names it").
-printed(3, a5a9fd33fdc942c7ae5f3b70464a6dddd26dabcb).
+outcome(3, as_meant, "grab is pick up: done as meant").
+printed(3, cbe19b5bdaa68f291b6639613efe3fe5d4c6f0fe).
 outcome(4, as_meant, "done as meant").
 printed(4, '7d13bf803e484780f531da0cc6b07a2508e80c00').
 outcome(5, as_meant, "done as meant").
@@ -83,8 +84,8 @@ outcome(19, as_meant, "done as meant").
 printed(19, '489247df0c0d251977e2c2720f79eb8784d823fe').
 outcome(20, as_meant, "done as meant").
 printed(20, '36c3fdfe199fb52e75f500845320e2a458a5d1d5').
-outcome(21, refused_unhelpfully, "a syntax error that names no cause").
-printed(21, de4132032640a09f660ed656ce12b90cdf7d3d1c).
+outcome(21, refused_clearly, "the message names by and its column: where the reading stops").
+printed(21, '521563901cfc547166c7adcca19bfc278fd933c0').
 outcome(22, refused_clearly, "the message names what is wrong").
 printed(22, f63c544d3517a7fa19f2bd43aa4bbff53e5a6c03).
 outcome(23, refused_clearly, "the message names what is wrong").
@@ -93,8 +94,8 @@ outcome(24, refused_clearly, "nothing is held in a session of its own: says the 
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
 outcome(25, refused_clearly, "the message names what is wrong").
 printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
-outcome(26, refused_unhelpfully, "a syntax error that names no cause").
-printed(26, '2f714537b80297536c1a992dde425a898cb20ae5').
+outcome(26, refused_clearly, "the message names the word and column where the reading stops").
+printed(26, '93e2cedc62b6c88ce8abc302ec2be9f16761038a').
 outcome(27, as_meant, "done as meant").
 printed(27, '501bde1fa26cc44dbfb7771a964eec8acf13d80b').
 outcome(28, as_meant, "refused (or asked) as meant").
@@ -133,8 +134,8 @@ outcome(44, as_meant, "done as meant").
 printed(44, '011b679b6e6364b9571065e868d162dfe0bc00a7').
 outcome(45, as_meant, "done as meant").
 printed(45, de1b69ace5a29f71d2ceb64e2807076e64f704be).
-outcome(46, refused_clearly, "the verb is a task to teach: the offer names it").
-printed(46, e4c0243a4f51777323a15bfec7a1da08523ada0c).
+outcome(46, as_meant, "grab is pick up: bolt1 grasped and lifted").
+printed(46, '61bbcdbd5bd656e6a0c425598ce885155f4ad6c8').
 outcome(47, refused_clearly, "the message names what is wrong").
 printed(47, '7ba4bf093386d79bf416d20471bd535aadc79100').
 outcome(48, refused_clearly, "the message names what is wrong").
@@ -161,8 +162,8 @@ outcome(58, refused_clearly, "the message names what is wrong").
 printed(58, f57a3371a60492f72d6bc6471b41938f82c404f9).
 outcome(59, refused_clearly, "the empty slot is not resolved: target not found, said").
 printed(59, '20bf1607e0886dd9a7b592aadb4ed76bf1af744b').
-outcome(60, refused_unhelpfully, "a syntax error that names no cause").
-printed(60, dc43707d9b2e7787110e74e736e5944d30aea12d).
+outcome(60, refused_clearly, "the message names the word and column where the reading stops").
+printed(60, '3163802e9a3d4b5e472527829b991e52905679cd').
 outcome(61, as_meant, "answered as meant").
 printed(61, c6d4e66ad6477a810b5ab8eea1c1053f61a667f6).
 outcome(62, as_meant, "answered as meant").
@@ -211,8 +212,8 @@ outcome(83, refused_clearly, "the message names what is wrong").
 printed(83, '15fc8338c314f258bc3a0189738c96035d201ebb').
 outcome(84, refused_clearly, "the message names what is wrong").
 printed(84, '0feae395642fe6aee6cb814b80ce01e70c633e71').
-outcome(85, refused_unhelpfully, "a syntax error that names no cause").
-printed(85, '07bea7bf08ef0ee76e1482c5a05ebf867f93ec2d').
+outcome(85, refused_clearly, "says a how question names one verb or task, with an example").
+printed(85, e33a59d6dda671aaadf10372e5098c23501570b7).
 outcome(86, as_meant, "done as meant").
 printed(86, '45b0c180ed04169cdced4d68bcac7ecde5a25db6').
 outcome(87, as_meant, "done as meant").
@@ -267,16 +268,16 @@ outcome(111, as_meant, "done as meant").
 printed(111, f3862eb7442b8c3131900784546a654ad976051c).
 outcome(112, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(112, ee1d6f3fbd3796de52ed96ad378379d8ec7dd872).
-outcome(113, refused_unhelpfully, "a syntax error that names no cause").
-printed(113, '8c3d609c0e11f0acd6f54723f6b7bf32b1d18ad9').
+outcome(113, refused_clearly, "the message names bolt2 and its column: where the reading stops").
+printed(113, '96ec8803b69d081d6054f9924498fdb4bc9badd3').
 outcome(114, as_meant, "done as meant").
 printed(114, '739eb6eab7f45c0daca1ffccca1a328629747e90').
 outcome(115, refused_clearly, "the message names what is wrong").
 printed(115, '11c7292f2f4ca4436243f6f1058ffef748d4e8a1').
 outcome(116, as_meant, "done as meant").
 printed(116, '7efdb09635510f358b288180cf45001d07d8be6a').
-outcome(117, refused_unhelpfully, "a syntax error that names no cause").
-printed(117, '3fad0034fe8bbc59a83f8a46dd89ed619988c2a9').
+outcome(117, refused_clearly, "the message names 15 and its column: where the reading stops").
+printed(117, '66c69e80c131b7762b5d839b1dfd9f63815830a4').
 outcome(118, as_meant, "done as meant").
 printed(118, '99493857b369a1806fc87218d43bce581c57d302').
 outcome(119, as_meant, "done as meant").
@@ -333,8 +334,8 @@ outcome(144, as_meant, "refused (or asked) as meant").
 printed(144, cc3091258386604094a7224a1712e2064d5697e7).
 outcome(145, as_meant, "refused (or asked) as meant").
 printed(145, '9b4215de7425b5a8fa436684374ed19afb3b311d').
-outcome(146, refused_unhelpfully, "slot 6 read as a measure: 6 what?, not that the pallet has no slot6").
-printed(146, be7c5ab3a02d93aab56932afd63bba5e952ea3d5).
+outcome(146, as_meant, "refused as meant: there is no slot6, the known slots named").
+printed(146, f685564afeb3975d695f5b140e83f6b43e866dd3).
 outcome(147, as_meant, "refused (or asked) as meant").
 printed(147, eee3ecf585b2b6049da9d2a001cdcc63ce4b007a).
 outcome(148, refused_clearly, "says there is no second nut, the cell has one, but as an error (meant: an answer, not an error)").

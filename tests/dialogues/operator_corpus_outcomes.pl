@@ -40,6 +40,7 @@ canonical(52, "move the gripper onto slot4 of the pallet.").
 canonical(55, "move the gripper to the t_section.").
 canonical(56, "move the gripper to the grasp_point of the t_section.").
 canonical(77, "pick up the nut.").
+canonical(82, "pick up the nut.").
 canonical(84, "put the nut onto the plate.").
 canonical(87, "put bolt2 into hole2 of the plate.").
 canonical(88, "put the nut into slot4 of the pallet.").
@@ -214,8 +215,8 @@ outcome(80, as_meant, "done as meant").
 printed(80, '2f82bc27c7e3ab7c007274946a679f160a8fe599').
 outcome(81, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(81, '0ab5c0f10f560da3371b3b04f4102a829b906a5f').
-outcome(82, refused_clearly, "the verb is a task to teach: the offer names it").
-printed(82, d4c63b0e3b9a293568d462c128ab518f120b9b95).
+outcome(82, as_meant, "grab is pick up: moved to the nut, closed on it (and lifted it 50 mm, as pick up does)").
+printed(82, '155c4ec7a7df8a0cd044811ebd884cc06a7c3ed1').
 outcome(83, as_meant, "done as meant").
 printed(83, '30660826a325901cb85bd473ad1745e9df587c74').
 outcome(84, as_meant, "done as meant").
