@@ -11,8 +11,10 @@
 :- use_module(dialogues/operator_corpus_judged).
 :- use_module(dialogues/operator_corpus_outcomes, []).
 :- use_module(dialogues/operator_corpus2_outcomes, []).
+:- use_module(dialogues/corpus_session, [corpus_units/2, unit_printed/2]).
+:- use_module(dialogues/run_session, [close_shared_cells/0]).
 
-:- begin_tests(language_corpus).
+:- begin_tests(language_corpus, [cleanup(close_shared_cells)]).
 
 test(every_line_judged_on_its_present_result, Status-Err == exit(0)-"") :-
     process_create(path(swipl), ['tests/bench/corpus_language.pl', '--check'],
@@ -55,5 +57,29 @@ test(end_to_end_outcomes_are_the_four_kinds) :-
 
 test(second_corpus_kept_whole, N == 160) :-
     aggregate_all(count, operator_corpus2_outcomes:outcome(_, _, _), N).
+
+% A standalone line whose meaning names the context it assumes runs
+% after that context (tests/dialogues/corpus_session.pl).
+test(context_a_meaning_names_runs_first) :-
+    File = 'tests/dialogues/operator_corpus2.txt',
+    corpus_units(File, Us),
+    % (Right after "pick up bolt1"): the quoted command
+    assertion(memberchk(unit([ctx(22)-"pick up bolt1", 22-"set it down"]),
+                        Us)),
+    % (Holding the nut): pick it up first
+    assertion(memberchk(unit([ctx(31)-"pick up the nut",
+                              31-"put the nut down"]), Us)),
+    % (Holding bolt2 standing in a slot or hole): no context run
+    assertion(memberchk(unit([24-"release the bolt"]), Us)),
+    % (After working with bolt1): nothing quoted, no context run
+    assertion(memberchk(unit([38-"now pick up the other bolt"]), Us)).
+
+test(context_lines_are_not_judged) :-
+    corpus_units('tests/dialogues/operator_corpus2.txt', Us),
+    memberchk(unit(Ls), Us),
+    Ls = [ctx(22)-_|_],
+    !,
+    unit_printed(unit(Ls), Printed),
+    assertion(pairs_keys(Printed, [22])).
 
 :- end_tests(language_corpus).

@@ -108,6 +108,29 @@ test(pick_up_the_table_is_refused) :-
     out_(["pick up the table."], Out),
     assertion(has(Out, "the table is not a part")).
 
+test(grab_is_pick_up) :-
+    same_seq_(["pick up the nut."], ["grab the nut."]),
+    pick_nut_(P),
+    same_seq_(P, ["grab the nut."]).
+
+% 'in slot 4' was read as the goal: it is then bolt1, not the bolt1 in
+% slot4 (whose reading would make slot4 the goal of put it back again).
+test(put_back_where_it_is_is_refused) :-
+    out_(["put bolt1 in slot 4.", "put it back."], Out),
+    assertion(has(Out, "where the bolt1 was before is not known to me")),
+    % nothing sent for it: the device lines are those of the first line
+    sent_(["put bolt1 in slot 4."], A),
+    sent_(["put bolt1 in slot 4.", "put it back."], B),
+    assertion(A == B).
+
+test(put_back_with_no_place_is_refused) :-
+    out_(["pick up bolt1.", "put bolt1 back."], Out),
+    assertion(has(Out, "where the bolt1 was before is not known to me")).
+
+test(put_back_on_a_place_said_is_done) :-
+    same_seq_(["pick up the nut.", "put the nut onto bolt1."],
+              ["pick up the nut.", "put the nut back onto bolt1."]).
+
 test(pick_while_holding_is_refused) :-
     out_(["pick up the nut.", "pick up bolt2."], Out),
     assertion(has(Out, "the gripper already holds the nut")).

@@ -690,7 +690,8 @@ command_(Line0, S0, S) :-
         ;   ability_question_(Line0),
             \+ ability_go_(S0, Reading)
         ->  S = S0
-        ;   session_update(S0, [lang(LC1),
+        ;   reading_context_(Templates, Reading, LC1, LC2),
+            session_update(S0, [lang(LC2),
                                 last(last(Line, Reading, Phrase))], S1),
             run_command_(Line, Reading, [phrase(Phrase)], S1, S2, _,
                          Outcome),
@@ -719,6 +720,25 @@ reading_(Templates, Line, LC0, S, Reading) :-
     ->  Reading = First
     ;   dry_outcome_(S, First, O1),
         reading_among_(S, First, O1, Others, Reading)
+    ).
+
+% reading_context_(+Templates, +Reading, +LC0, -LC): when a reading
+% other than the first is taken ('put bolt1 in slot 4': in slot4 read
+% as the goal), the pronouns refer to its objects (it: bolt1, not the
+% bolt1 in slot4, which it no longer is).
+reading_context_(Templates, Reading, LC0, LC) :-
+    (   template_readings(Templates, [First|_]),
+        First \== Reading,
+        same_length(First, Reading)
+    ->  foldl(reading_object_, First, Reading, LC0, LC)
+    ;   LC = LC0
+    ).
+
+reading_object_(T1, T2, LC0, LC) :-
+    (   T1 = com(_, _, F1, _),
+        T2 = com(_, _, F2, _)
+    ->  mapsubterms([X, Y]>>( X == F1, Y = F2 ), LC0, LC)
+    ;   LC = LC0
     ).
 
 % 'can you pick up the plate?' (can you ... ?, without please or

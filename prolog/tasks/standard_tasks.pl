@@ -25,6 +25,7 @@
 | pick up X, pick X up, take X, grab X, get X, lift X (no measure) | open the gripper; move the gripper onto X (X's approach feature when X is a part); close the gripper; affix the gripper to X; move the gripper up 50 mm |
 | put, place, set, drop X onto/into/to Y, or next to, above ... Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
+| put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 
 Refused before anything is planned: picking up the table, a part fixed
@@ -75,7 +76,8 @@ depart_mm(50).
 %
 %   @error tskmstr(not_a_part(table)), tskmstr(fixed_part(P)),
 %   tskmstr(already_held(P)), tskmstr(grasp_while_holding(P)),
-%   tskmstr(not_held(N)), tskmstr(no_free_place(Y)): refused before
+%   tskmstr(not_held(N)), tskmstr(no_free_place(Y)),
+%   tskmstr(no_place_back(N)) (put X back, no goal): refused before
 %   anything is planned.
 
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
@@ -96,7 +98,13 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
     atom(N),
     N \== gripper,
     self_of_(N, A0, A),
-    (   pick_verb_(Verb),
+    (   place_verb_(Verb),
+        Plan0 == nil,
+        exclude(manner_or_again_, Advs, [back])
+    ->  % put X back, no goal said (not even one read from X's place):
+        % where X was before is not kept, said, not guessed
+        throw(error(tskmstr(no_place_back(N)), _))
+    ;   pick_verb_(Verb),
         pick_form_(Verb, Advs, Plan)
     ->  pick_check_(W, f(N, A)),
         pick_body_(W, f(N, A), Body)
@@ -355,5 +363,8 @@ prolog:message(error(tskmstr(not_held(N)), _)) -->
     [ 'the gripper does not hold the ~w'-[N] ].
 prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
     [ 'the ~w has no hole, slot or bore to put anything into'-[Y] ].
+prolog:message(error(tskmstr(no_place_back(N)), _)) -->
+    [ 'where the ~w was before is not known to me: say where to put \c
+       it (put the ~w into slot1 of the pallet)'-[N, N] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
     [ 'every place on the ~w is taken'-[Y] ].

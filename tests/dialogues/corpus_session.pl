@@ -48,16 +48,69 @@ unit_line_(Line, s(N, B0, Cur0, Us0), s(N1, B, Cur, Us)) :-
     ->  B = dialogue,
         close_block_(Cur0, Us0, Us),
         Cur = []
-    ;   split_string(Line, "\t", "", [S, _|_])
+    ;   split_string(Line, "\t", "", [S, _|More])
     ->  B = B0,
         (   B0 == standalone
         ->  Cur = [],
-            Us = [unit([N-S])|Us0]
+            (   More = [Meaning|_]
+            ->  context_lines_(Meaning, N, Ctx)
+            ;   Ctx = []
+            ),
+            append(Ctx, [N-S], ULs),
+            Us = [unit(ULs)|Us0]
         ;   Cur = [N-S|Cur0],
             Us = Us0
         )
     ;   B = B0, Cur = Cur0, Us = Us0
     ).
+
+% context_lines_(+Meaning, +N, -Lines): a standalone line whose meaning
+% opens with the context it assumes runs after that context, so that it
+% is judged as its writer meant: '(After "S1" ... "S2")' and '(Right
+% after "S")' run each quoted command of two words or more first;
+% '(Holding X)', '(While holding X)' and '(Just after picking up X)'
+% run "pick up X" first (X one word, or the and one word, and nothing
+% more: '(Holding bolt2 standing in a slot)' is no context run).  Lines are
+% ctx(N)-S: their print is not judged.
+context_lines_(Meaning, N, Lines) :-
+    (   sub_string(Meaning, 0, 1, _, "("),
+        once(sub_string(Meaning, B, 1, _, ")")),
+        L is B - 1,
+        sub_string(Meaning, 1, L, _, P)
+    ->  context_commands_(P, Ss),
+        findall(ctx(N)-S, member(S, Ss), Lines)
+    ;   Lines = []
+    ).
+
+context_commands_(P, Ss) :-
+    split_string(P, " ", "", Ws0),
+    exclude(==(""), Ws0, Ws),
+    (   ( Ws = [A|_] ; Ws = [_, A|_] ),
+        memberchk(A, ["After", "after"]),
+        \+ ( Ws = [_, "after", "picking"|_] )
+    ->  split_string(P, "\"", "", Parts),
+        quoted_(Parts, Ss)
+    ;   ( Ws = ["Holding"|Rest]
+        ; Ws = ["While", "holding"|Rest]
+        ; Ws = ["Just", "after", "picking", "up"|Rest]
+        ),
+        ( Rest = ["the", _] ; Rest = [_] )
+    ->  atomic_list_concat(["pick up"|Rest], ' ', S0),
+        atom_string(S0, S),
+        Ss = [S]
+    ;   Ss = []
+    ).
+
+% The odd parts of a text split at its double quotes, of two words or
+% more.
+quoted_([_, Q|Parts], Ss) :-
+    !,
+    (   sub_string(Q, _, _, _, " ")
+    ->  Ss = [Q|Ss1]
+    ;   Ss = Ss1
+    ),
+    quoted_(Parts, Ss1).
+quoted_(_, []).
 
 close_block_([], Us, Us) :- !.
 close_block_(Cur, Us, [unit(Ls)|Us]) :-
@@ -97,7 +150,8 @@ unit_printed(unit(Lines), Printed) :-
                        script_session(Cell, Script, Out, _),
                        working_directory(_, Old)),
     split_string(Out, "\n", "", OutLines),
-    segments_(Lines, OutLines, Printed).
+    segments_(Lines, OutLines, Printed0),
+    exclude([ctx(_)-_]>>true, Printed0, Printed).
 
 % segments_(+Lines, +OutLines, -Printed): each corpus line's segment is
 % the output from its echo ("> S" or a teach prompt "? S") to the next

@@ -27,6 +27,13 @@ canonical(40, "pick up bolt2.").
 canonical(44, "pick up bolt2.").
 canonical(45, "put the nut into slot5 of the pallet.").
 canonical(57, "pick up bolt1.").
+canonical(22, "put bolt1 down.").
+canonical(31, "put the nut down.").
+canonical(36, "pick up the nut.").
+canonical(37, "put the nut into slot4 of the pallet.").
+canonical(52, "move the gripper to the top of the nut.").
+canonical(58, "move the gripper up 20 mm.").
+canonical(100, "move the gripper up 10 mm.").
 canonical(86, "move the gripper up 50 mm.").
 canonical(87, "move the gripper down 50.8 mm.").
 canonical(89, "move the gripper right 40 mm.").
@@ -86,26 +93,26 @@ outcome(20, as_meant, "done as meant").
 printed(20, '36c3fdfe199fb52e75f500845320e2a458a5d1d5').
 outcome(21, refused_clearly, "the message names by and its column: where the reading stops").
 printed(21, '521563901cfc547166c7adcca19bfc278fd933c0').
-outcome(22, refused_clearly, "the message names what is wrong").
-printed(22, f63c544d3517a7fa19f2bd43aa4bbff53e5a6c03).
-outcome(23, refused_clearly, "the message names what is wrong").
-printed(23, '13e207533b6633995f5ffdf87badf7ce99de9047').
+outcome(22, as_meant, "after its context (pick up bolt1): set down straight onto slot1, released").
+printed(22, '5ec2dc45fb9d6190f3c24c125e6114d375c19c94').
+outcome(23, refused_clearly, "after its context: where bolt1 was before is not kept, said (name the place)").
+printed(23, '8d34fb8418760692b2266b84dcaf54583f16378e').
 outcome(24, refused_clearly, "nothing is held in a session of its own: says the gripper does not hold the bolt").
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
 outcome(25, refused_clearly, "the message names what is wrong").
 printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
 outcome(26, refused_clearly, "the message names the word and column where the reading stops").
 printed(26, '93e2cedc62b6c88ce8abc302ec2be9f16761038a').
-outcome(27, as_meant, "done as meant").
-printed(27, '501bde1fa26cc44dbfb7771a964eec8acf13d80b').
+outcome(27, as_meant, "after its context: the t_section set on the table at (250, -380) yaw 90, released").
+printed(27, '89c47e2eba38f8b43625d08b72d742ee86ec11ef').
 outcome(28, as_meant, "refused (or asked) as meant").
 printed(28, '35022de75a2337da5534728e7032a8e5a1ad38b6').
 outcome(29, as_meant, "the teach-mode offer, as meant").
 printed(29, cf50998dfdf6ee9708ca4ead0f97bb67d775cf11).
 outcome(30, refused_clearly, "stack is not taught in a session of its own: the new-verb offer").
 printed(30, f5e689858e466addd805f8e115cc024b30a362db).
-outcome(31, refused_clearly, "the message names what is wrong").
-printed(31, '37100f10618207a6d3591ba219a7f4a80e17bd03').
+outcome(31, as_meant, "after its context: the nut set down onto slot3 below it, released").
+printed(31, '2f7749a232469be55afc901754f5ea666b44ddc4').
 outcome(32, refused_clearly, "the message names what is wrong").
 printed(32, '6ebfe867cede95f42d056d6e8389f1c3c71f8947').
 outcome(33, as_meant, "done as meant").
@@ -114,10 +121,10 @@ outcome(34, as_meant, "done as meant").
 printed(34, '9d3b7b8cfc1205fb268188f07a3c037d20b59a7c').
 outcome(35, as_meant, "done as meant").
 printed(35, '2c7db3b95e510cd4ed0e0c7e17fa0600be3851ac').
-outcome(36, refused_clearly, "the message names what is wrong").
-printed(36, f361d54bc1d38e3ffe59354f4c0baf0158f29410).
-outcome(37, refused_clearly, "the message names what is wrong").
-printed(37, '73aa8e59a9586d0480c5167d1363fad640014c94').
+outcome(36, as_meant, "after its context: it is the nut, picked up").
+printed(36, '6003d94f628626d9e83f3ac7b9cb56f51750b243').
+outcome(37, as_meant, "after its context: the held nut into slot4, released").
+printed(37, '12e5bf68c909eb97f2cd4368cad08c63419548fb').
 outcome(38, refused_clearly, "the message names what is wrong").
 printed(38, '8afd7f3aad1fec21e2443c9956fcf7009c5768de').
 outcome(39, as_meant, "done as meant").
@@ -144,22 +151,22 @@ outcome(49, as_meant, "done as meant").
 printed(49, c09aa36b0afc13c10da7a5812ddf4078a12bcd99).
 outcome(50, refused_clearly, "the message names what is wrong").
 printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
-outcome(51, refused_clearly, "the message names what is wrong").
-printed(51, '98b18b89774e24afc8404aa4315f61d928a219a8').
-outcome(52, refused_clearly, "the message names what is wrong").
-printed(52, cf369de4ed3bc364849d09d98cd448a42e5948c5).
+outcome(51, refused_clearly, "after its context: the gripper still holds bolt1 (its context did not release it): said").
+printed(51, '077e43bd8ce1544d28ae33fa1f021c1f19db481e').
+outcome(52, as_meant, "after its context: it is the nut, the gripper onto its top").
+printed(52, e671ac79eefc8c8b2ae78f993171bd84b3c8aa19).
 outcome(53, refused_clearly, "the message names what is wrong").
 printed(53, ea4335f159fcb98d8b3ba6e8cae777de8a250d53).
 outcome(54, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(54, '0f3c44c62286d7394d92ede038c0ceba4286f8cf').
 outcome(55, as_meant, "done as meant").
 printed(55, bba51bf7f13a635385819ef6c6c157303f6d64a8).
-outcome(56, refused_clearly, "no antecedent in a session of its own: says so").
-printed(56, c8d86bab3ebcee034a23da58beb5ddc8bd1ca9e5).
+outcome(56, as_meant, "after its context: slot2 is occupied by bolt2, said, nothing sent").
+printed(56, '7a8753b9a70fa9e4374b72f47ebb7d39f6f1de40').
 outcome(57, as_meant, "done as meant").
 printed(57, f609e70513010cd53af947fd72ac3a9955d5a6d7).
-outcome(58, refused_clearly, "the message names what is wrong").
-printed(58, f57a3371a60492f72d6bc6471b41938f82c404f9).
+outcome(58, as_meant, "after its context: the held nut raised 20 mm").
+printed(58, d08c6209bb61dc282ab2e4e3dc8f11f08ec19d58).
 outcome(59, refused_clearly, "the empty slot is not resolved: target not found, said").
 printed(59, '20bf1607e0886dd9a7b592aadb4ed76bf1af744b').
 outcome(60, refused_clearly, "the message names the word and column where the reading stops").
@@ -242,8 +249,8 @@ outcome(98, as_meant, "done as meant").
 printed(98, '570473c6c6965dc88f2e7dfba70f64f314ff2e62').
 outcome(99, as_meant, "done as meant").
 printed(99, '47f0d0e34584f499c4f79638d8617252a53db860').
-outcome(100, refused_clearly, "the message names what is wrong").
-printed(100, '3b2dcaf3c3bc1d5f75d524743d3443db48d3ef62').
+outcome(100, as_meant, "after its context: the held nut raised 10 mm").
+printed(100, '86a7eaf17489fb3a29fd61b4b382e3ff91fb1a86').
 outcome(101, as_meant, "done as meant").
 printed(101, '2ce8db7484df471530d665e87fac4c8af2d6fb1c').
 outcome(102, as_meant, "done as meant").
@@ -266,8 +273,8 @@ outcome(110, refused_clearly, "the message names what is wrong").
 printed(110, '7271467611bc065005fb10c9c9f67563c0e58424').
 outcome(111, as_meant, "done as meant").
 printed(111, f3862eb7442b8c3131900784546a654ad976051c).
-outcome(112, refused_clearly, "the verb is a task to teach: the offer names it").
-printed(112, ee1d6f3fbd3796de52ed96ad378379d8ec7dd872).
+outcome(112, refused_clearly, "where the t_section was before is not kept, said (name the place); nothing sent").
+printed(112, b8b3b047aa8ba7c61aefd68583d8bd240ecf97bf).
 outcome(113, refused_clearly, "the message names bolt2 and its column: where the reading stops").
 printed(113, '96ec8803b69d081d6054f9924498fdb4bc9badd3').
 outcome(114, as_meant, "done as meant").
@@ -292,12 +299,12 @@ outcome(123, as_meant, "done as meant").
 printed(123, '8f9858e265d16a7abc35f6a6d1d9efc6d5b54ad7').
 outcome(124, as_meant, "done as meant").
 printed(124, '05e1bb304924ebe73152932a9520e5b98c233471').
-outcome(125, refused_clearly, "the message names what is wrong").
-printed(125, '168151fe965fb41970a89f761f9a51dab8f7f376').
-outcome(126, refused_clearly, "the message names what is wrong").
-printed(126, '152f9b68a41e7961c6368d22aa128b4836efdd71').
-outcome(127, refused_clearly, "the message names what is wrong").
-printed(127, '36b96bc00f8c9246a5dfc45e52673282d0b3882d').
+outcome(125, as_meant, "after its context: the held nut turned 60 degrees about the vertical").
+printed(125, '64bd4ee1559aaa65b34dde2868af3e177701cbab').
+outcome(126, as_meant, "after its context: the held t_section turned 90 degrees about the vertical").
+printed(126, '4be01629b55ef08c9468b804074b41c57cd5a51d').
+outcome(127, as_meant, "after its context: the held disk turned -30 degrees about the vertical").
+printed(127, '13037679c650a401ca32cc4c26779ae6cac4d091').
 outcome(128, as_meant, "done as meant").
 printed(128, '43b7db51ab27adbc72806e10861b4e433a3cfefa').
 outcome(129, refused_clearly, "the message names what is wrong").
