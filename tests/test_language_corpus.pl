@@ -76,7 +76,7 @@ test(context_a_meaning_names_runs_first) :-
 
 test(context_lines_are_not_judged) :-
     corpus_units('tests/dialogues/operator_corpus2.txt', Us),
-    memberchk(unit(Ls), Us),
+    member(unit(Ls), Us),
     Ls = [ctx(22)-_|_],
     !,
     unit_printed(unit(Ls), Printed),

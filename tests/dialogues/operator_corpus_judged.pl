@@ -91,7 +91,7 @@ judged(78, as_meant, "templates carry the meaning").
 judged(79, as_meant, "templates carry the meaning").
 judged(80, as_meant, "templates carry the meaning").
 judged(81, as_meant, "templates carry the meaning").
-judged(82, as_meant, "templates carry the meaning").
+judged(82, as_meant, "templates carry the meaning (grab is pick up)").
 judged(83, as_meant, "templates carry the meaning").
 judged(84, as_meant, "templates carry the meaning").
 judged(85, as_meant, "templates carry the meaning").
@@ -382,7 +382,7 @@ seen(78, "pick up bolt1.", templates([com(v(pick, [up]), nil, f(bolt1, []), nil)
 seen(79, "pick up the t_section.", templates([com(v(pick, [up]), nil, f(t_section, []), nil)])).
 seen(80, "pick up the disk.", templates([com(v(pick, [up]), nil, f(disk, []), nil)])).
 seen(81, "grasp the disk.", templates([com(v(grasp, []), nil, f(disk, []), nil)])).
-seen(82, "grab the nut.", templates([com(v(grasp, []), nil, f(nut, []), nil)])).
+seen(82, "grab the nut.", templates([com(v(pick, [up]), nil, f(nut, []), nil)])).
 seen(83, "take bolt2.", templates([com(v(take, []), nil, f(bolt2, []), nil)])).
 seen(84, "place the nut on the plate.", templates([com(v(place, []), nil, f(nut, [loc(on, plate, [])]), nil)])).
 seen(85, "put the disk onto the pallet.", templates([com(v(put, []), nil, f(disk, []), tskpln(nil, nil, [gl(onto, pallet, [])]))])).
