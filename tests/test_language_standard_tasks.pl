@@ -131,6 +131,17 @@ test(put_back_on_a_place_said_is_done) :-
     same_seq_(["pick up the nut.", "put the nut onto bolt1."],
               ["pick up the nut.", "put the nut back onto bolt1."]).
 
+test(a_generic_noun_narrowed_by_place) :-
+    same_seq_(["pick up the nut."], ["pick up the part in slot 3."]),
+    out_(["find the object on slot1."], Out),
+    assertion(has(Out, "The bolt1 is at")).
+
+test(a_generic_noun_nowhere_is_refused) :-
+    out_(["pick up the part in slot 5."], Out),
+    assertion(has(Out, "part in the slot5")),
+    sent_(["pick up the part in slot 5."], Sent),
+    assertion(Sent == []).
+
 test(pick_while_holding_is_refused) :-
     out_(["pick up the nut.", "pick up bolt2."], Out),
     assertion(has(Out, "the gripper already holds the nut")).

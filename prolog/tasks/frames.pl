@@ -543,7 +543,8 @@ resolve_frame_(Resolver, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
 % tests see part and feature names only:
 %   - ord(N), ord(last) on a feature noun: the Nth numbered feature of
 %     the part its locative names (hole, ord(2), of plate: hole2);
-%   - a part type noun (no part or feature has that name): one of its
+%   - a part type noun (no part or feature has that name), or a generic
+%     noun (part, object, thing, item, piece: any type): one of its
 %     instances, narrowed by the locatives (the bolt in slot2), chosen
 %     by the marker: any (a free one, told in a note), ord(N) (the Nth
 %     instance by name), other (not the one mentioned last), none (the
@@ -574,11 +575,23 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
         ordinal_feature_(Query, W1, N, K, Adjs, NK)
     ->  F = f(NK, Adjs), Fr = Fr1, W = W1
     ;   Mode == instances,
-        call(Query, W1, type(N))
+        (   call(Query, W1, type(N))
+        ->  true
+        ;   generic_noun_(N)
+        )
     ->  instance_(Resolver, N, Marks, Adjs, AdjsP, P, Fr1, Fr, W1-W),
         F = f(P, AdjsP)
     ;   F = f(N, Adjs), Fr = Fr1, W = W1
     ).
+
+% Nouns that name a part of any type (no part, feature or type of that
+% name): 'the part in slot 3', 'the object on bolt1', narrowed by place
+% like a type noun.
+generic_noun_(part).
+generic_noun_(object).
+generic_noun_(thing).
+generic_noun_(item).
+generic_noun_(piece).
 
 refer_adj_(Resolver, A0, A, Fr0-W0, Fr-W) :-
     (   nonvar(A0),
@@ -724,7 +737,11 @@ place_prep_(Adjs0, Adjs) :-
 % The instances of a part type in the world model, in the standard
 % order of their names (the documented order of ordinals).
 instances_(Query, W, T, Ps) :-
-    findall(P, call(Query, W, instance(P, T)), Ps0),
+    (   generic_noun_(T),
+        \+ call(Query, W, type(T))
+    ->  findall(P, call(Query, W, instance(P, _)), Ps0)
+    ;   findall(P, call(Query, W, instance(P, T)), Ps0)
+    ),
     sort(Ps0, Ps).
 
 % A free instance: not held, not a frame already resolved in this

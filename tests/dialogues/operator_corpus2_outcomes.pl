@@ -30,6 +30,7 @@ canonical(57, "pick up bolt1.").
 canonical(22, "put bolt1 down.").
 canonical(31, "put the nut down.").
 canonical(36, "pick up the nut.").
+canonical(48, "pick up the nut.").
 canonical(37, "put the nut into slot4 of the pallet.").
 canonical(52, "move the gripper to the top of the nut.").
 canonical(58, "move the gripper up 20 mm.").
@@ -145,8 +146,8 @@ outcome(46, as_meant, "grab is pick up: bolt1 grasped and lifted").
 printed(46, '61bbcdbd5bd656e6a0c425598ce885155f4ad6c8').
 outcome(47, refused_clearly, "the message names what is wrong").
 printed(47, '7ba4bf093386d79bf416d20471bd535aadc79100').
-outcome(48, refused_clearly, "the message names what is wrong").
-printed(48, '71fc3dcbf216de66c699b37abd23f20c465ef8b5').
+outcome(48, as_meant, "the part in slot3 is the nut: picked up").
+printed(48, '21e271de179f1d5bc85654c6d517dd6d4d04f12b').
 outcome(49, as_meant, "done as meant").
 printed(49, c09aa36b0afc13c10da7a5812ddf4078a12bcd99).
 outcome(50, refused_clearly, "the message names what is wrong").
