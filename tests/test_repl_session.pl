@@ -214,6 +214,15 @@ test(stop_at_the_prompt_says_nothing_moves) :-
     run_script("stop\n", Out, _),
     assertion(has(Out, "nothing is moving")).
 
+test(quit_is_exit) :-
+    forall(member(W, ["quit\nopen the gripper.\n", "Bye.\nopen the gripper.\n",
+                      "goodbye\nopen the gripper.\n"]),
+           ( run_script(W, Out, _),
+             assertion(has(Out, "Shutting down the cell (exit).")),
+             assertion(\+ has(Out, "new verb")),
+             % the session ended there: the next line is not read
+             assertion(\+ has(Out, "open the gripper")) )).
+
 test(failed_plan_is_not_on_the_undo_stack, [S == []]) :-
     run_script("do a.\nfail x.\nundo\nundo\n", Out, Session),
     session_state(Session, S),

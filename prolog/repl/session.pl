@@ -449,7 +449,8 @@ keyword_(picture, 1).
 %
 %   The English forms of the session keywords undo, again, stop and
 %   cancel (lower case, without the full stop): `undo`, `undo that`,
-%   `again`, `do it again`, `repeat that` ...  They are keywords, never
+%   `again`, `do it again`, `repeat that` ...; and `quit`, `bye`,
+%   `goodbye` (leave: exit).  They are keywords, never
 %   offered as new verbs.
 
 session_keyword_phrase([undo], undo).
@@ -466,6 +467,9 @@ session_keyword_phrase([stop, the, robot], stop).
 session_keyword_phrase([stop, it], stop).
 session_keyword_phrase([cancel], cancel).
 session_keyword_phrase([cancel, that], cancel).
+session_keyword_phrase([quit], leave).
+session_keyword_phrase([bye], leave).
+session_keyword_phrase([goodbye], leave).
 
 phrase_keyword_(Words, Keyword) :-
     maplist([W, A]>>( string_lower(W, L0),
@@ -486,6 +490,10 @@ keyword_run_(cancel, [], S, S, continue) :-
     session_dialogue(S, D),
     dialogue_note(D, "cancel: there is no question or explanation to \c
                       cancel", []).
+keyword_run_(leave, [], S, S, exit) :-
+    % quit, bye: exit by another name
+    session_dialogue(S, D),
+    dialogue_note(D, "Shutting down the cell (exit).", []).
 keyword_run_(exit, [], S, S, exit) :-
     session_dialogue(S, D),
     dialogue_note(D, "Shutting down the cell.", []).

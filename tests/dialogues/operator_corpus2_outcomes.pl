@@ -330,8 +330,8 @@ outcome(138, as_meant, "the keyword does what it says in this state").
 printed(138, e65979f877e365389f028e155e19fa135ecf2f3c).
 outcome(139, as_meant, "the keyword does what it says in this state").
 printed(139, '74926003edb5ae52ffcdb718973f1e63734aa5e0').
-outcome(140, refused_clearly, "the message names what is wrong").
-printed(140, '94ad6c60f39759917f9a4ab2b342ec80db452115').
+outcome(140, as_meant, "quit is exit: the session ends, no teach offer").
+printed(140, '5a7f13373becd388410284669e61d101ed02b4b1').
 outcome(141, refused_clearly, "the message names what is wrong").
 printed(141, '8b709f2f040a37166304ce5e0c58286cf65919cd').
 outcome(142, as_meant, "refused (or asked) as meant").

@@ -377,8 +377,8 @@ outcome(162, as_meant, "the keyword does what it says in this state").
 printed(162, bc68a3e31dc1b22c965b2f4638023a95a596ae8d).
 outcome(163, as_meant, "the keyword does what it says in this state").
 printed(163, '7f7e7623179ac32010c96c98677a8cdedda9a070').
-outcome(164, refused_clearly, "the message names what is wrong").
-printed(164, '94ad6c60f39759917f9a4ab2b342ec80db452115').
+outcome(164, as_meant, "quit is exit: the session ends").
+printed(164, '5a7f13373becd388410284669e61d101ed02b4b1').
 outcome(165, as_meant, "refused (or asked) as meant").
 printed(165, '53d3a25628cf299040c3efc581e67932a02ff276').
 outcome(166, as_meant, "answered as meant").
