@@ -190,6 +190,17 @@ test(bare_number_error_term,
      error(syntax_error(missing_unit(10, 17, distance)), _)) :-
     parse_command("move the disk up 10.", _).
 
+test(a_clause_without_a_verb_continues_the_one_before) :-
+    same_("move above the nut then straight down 15 mm.",
+          "move above the nut then move straight down 15 mm."),
+    same_("move the gripper up 1 inch slowly and then down 1 inch quickly.",
+          "move the gripper up 1 inch slowly and then move the gripper \c
+           down 1 inch quickly."),
+    % a sentence that still does not parse keeps its first error
+    err_text_("move above the nut then straight down 15 what.", T),
+    assertion(sub_string(T, _, _, _, "Syntax error at column 38: \c
+                                      unexpected '15'")).
+
 test(numbered_noun_that_is_not_there) :-
     err_text_("put the nut in slot 6.", T1),
     assertion(T1 == "At column 15: there is no slot6; known: slot1, \c

@@ -142,6 +142,10 @@ test(a_generic_noun_nowhere_is_refused) :-
     sent_(["pick up the part in slot 5."], Sent),
     assertion(Sent == []).
 
+test(a_clause_without_a_verb_end_to_end) :-
+    same_seq_(["move above the nut.", "move straight down 15 mm."],
+              ["move above the nut then straight down 15 mm."]).
+
 test(pick_while_holding_is_refused) :-
     out_(["pick up the nut.", "pick up bolt2."], Out),
     assertion(has(Out, "the gripper already holds the nut")).

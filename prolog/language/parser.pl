@@ -735,11 +735,58 @@ tokens_parse(Tokens, Tree, Options) :-
     ;   tabled_parse_(Tokens, Tabled),
         (   Tabled = tree(Tree1)
         ->  Tree = Tree1
+        ;   continued_(Tokens, Tokens1),
+            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
+        ->  Tree = Tree1
         ;   Tabled = failure(Suffix, Expected),
             failure_error_(Suffix, Expected, Tokens, Error),
             throw(error(syntax_error(Error), _))
         )
     ).
+
+% continued_(+Tokens0, -Tokens): a clause with no verb after then or and
+% ('move above the nut then straight down 15 mm', 'up 1 inch slowly and
+% then down 1 inch'), when the sentence does not parse, gets the verb and
+% object of the clause before it (move, move the gripper), at the column
+% of its first word; the first such clause only (tokens_parse/3 repairs
+% the next one if need be).
+continued_(Tokens0, Tokens) :-
+    append(Before, [Conj|After0], Tokens0),
+    Conj = t(CK, _),
+    ( CK = seq(_) ; CK = coordconj(_) ),
+    (   After0 = [t(seq(S), SC)|After]
+    ->  Lead = [t(seq(S), SC)]
+    ;   After = After0,
+        Lead = []
+    ),
+    After = [t(K, C)|_],
+    continuation_start_(K),
+    last_verb_phrase_(Before, VerbPhrase),
+    !,
+    maplist([t(VK, _), t(VK, C)]>>true, VerbPhrase, Copied),
+    append([Before, [Conj|Lead], Copied, After], Tokens).
+
+continuation_start_(adverb(_)).
+continuation_start_(relpos(_)).
+continuation_start_(goal(_)).
+
+% The last verb of Tokens and the object noun phrase right after it.
+last_verb_phrase_(Tokens, [V|Object]) :-
+    append(_, [V|Rest], Tokens),
+    verb_token_(V),
+    \+ ( member(T, Rest), verb_token_(T) ),
+    !,
+    object_prefix_(Rest, Object).
+
+object_prefix_([T|Ts], [T|Os]) :-
+    T = t(K, _),
+    (   K = article(_) ; K = adjective(_) ; K = noun(_) ; K = plural(_)
+    ;   K = pronoun(_) ; K = quant(_) ; K = locative(of)
+    ;   K = dual(_, Cs), memberchk(noun, Cs)
+    ),
+    !,
+    object_prefix_(Ts, Os).
+object_prefix_(_, []).
 
 % A number where a measure should have followed (the failure is right
 % after a number, and a noun could have stood there): missing_unit;

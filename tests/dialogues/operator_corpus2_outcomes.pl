@@ -47,6 +47,7 @@ canonical(102, "move the gripper left 76.2 mm.").
 canonical(103, "move the gripper above the disk.").
 canonical(105, "move the gripper up 1 inch.").
 canonical(107, "move the gripper up 20 mm and move the gripper left 30 mm.").
+canonical(117, "move above the nut then move straight down 15 mm.").
 canonical(122, "pitch the gripper -15 degrees.").
 canonical(123, "yaw the gripper 90 degrees.").
 canonical(128, "roll the gripper 45 degrees clockwise.").
@@ -284,8 +285,8 @@ outcome(115, refused_clearly, "the message names what is wrong").
 printed(115, '11c7292f2f4ca4436243f6f1058ffef748d4e8a1').
 outcome(116, as_meant, "done as meant").
 printed(116, '7efdb09635510f358b288180cf45001d07d8be6a').
-outcome(117, refused_clearly, "the message names 15 and its column: where the reading stops").
-printed(117, '66c69e80c131b7762b5d839b1dfd9f63815830a4').
+outcome(117, as_meant, "then straight down continues with move: over the nut, then 15 mm straight down (MOVEL)").
+printed(117, '1f758de0602f923b8ae5fcb6f26e784e164dbf69').
 outcome(118, as_meant, "done as meant").
 printed(118, '99493857b369a1806fc87218d43bce581c57d302').
 outcome(119, as_meant, "done as meant").
