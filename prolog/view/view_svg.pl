@@ -90,7 +90,10 @@ view_scene(World, Options,
            scene(Table, Parts, Arm, Ghosts, Frames, TypeShapes)) :-
     must_be(list, Options),
     maplist(check_option_, Options),
-    world_meta(World, meta(Robot, Joints, PartTypes, _, _, TZ)),
+    world_robot(World, Robot),
+    world_joints(World, Joints),
+    world_parts(World, PartTypes),
+    world_table_z(World, TZ),
     option(features(All), Options, false),
     world_locations_(World, All, Locs),
     option(gripper(G), Options, default),
@@ -170,7 +173,9 @@ view_arm_points(World, Joints, Points) :-
 
 view_arm_update(World, Options, arm(Data, Top, Side)) :-
     option(table(Area), Options),
-    world_meta(World, meta(Robot, Joints0, _, _, _, TZ)),
+    world_robot(World, Robot),
+    world_joints(World, Joints0),
+    world_table_z(World, TZ),
     (   option(joints(Joints), Options)
     ->  must_be(list(number), Joints)
     ;   Joints = Joints0
@@ -786,12 +791,16 @@ graph_bfs_([N|Q], Arcs, D0, D) :-
     K1 is K + 1,
     findall(M, ( member(arc(A, _, _, _, B), Arcs),
                  ( A == N -> M = B ; B == N -> M = A ) ), Ms),
-    foldl([M, S0-Q0, S-Q1]>>( get_assoc(M, S0, _)
-                            -> S = S0, Q1 = Q0
-                            ;  put_assoc(M, S0, K1, S), append(Q0, [M], Q1)
-                            ),
-          Ms, D0-Q, D1-Q2),
+    foldl(graph_visit_(K1), Ms, D0-Q, D1-Q2),
     graph_bfs_(Q2, Arcs, D1, D).
+
+% A node reached at depth K1: kept at its first depth, queued once.
+graph_visit_(K1, M, S0-Q0, S-Q1) :-
+    (   get_assoc(M, S0, _)
+    ->  S = S0, Q1 = Q0
+    ;   put_assoc(M, S0, K1, S),
+        append(Q0, [M], Q1)
+    ).
 
 layer_positions_(Depths, Pos) :-
     transpose_pairs(Depths, ByDepth0),      % Depth-Node, sorted
@@ -878,7 +887,7 @@ graph_node_(N, X, Y) :-
 
 view_camera_svg(World, shot(Camera, Objects), SVG) :-
     must_be(list, Objects),
-    world_meta(World, meta(_, _, _, _, Cameras, _)),
+    world_cameras(World, Cameras),
     (   memberchk(Camera-Props, Cameras)
     ->  true
     ;   throw(error(tskmstr(unknown_camera(Camera)), _))
