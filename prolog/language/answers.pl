@@ -74,6 +74,7 @@ question_unknown_parts(Q, W, Names) :-
 question_frame_(where(F), F).
 question_frame_(describe(F), F).
 question_frame_(what_at(_, F), F).
+question_frame_(support(F, _), F).
 question_frame_(holding(F), F).
 question_frame_(features(F), F).
 question_frame_(how_many(f(T, A)), f(T, A)) :-
@@ -100,6 +101,8 @@ answer_(what_at(P, F), W, _, Lines) :-
                            feature, not what is ~w it.", [P]),
         Lines = [L]
     ).
+answer_(support(F, _), W, _, Lines) :-
+    with_nodes_(W, F, Nodes, Lines, support_lines_(W, Nodes)).
 answer_(holding(_), W, _, [Line]) :-
     held_parts_(W, Held),
     (   Held == []
@@ -197,6 +200,25 @@ describe_node_(W, node(F, P), [L|Ls], Ls) :-
     ;   F == P
     ->  format(string(L), "~s is a frame of the cell.", [Cap])
     ;   format(string(L), "~s is a feature of the ~w.", [Cap, P])
+    ).
+
+% what X is on (in, at): "The bolt1 is on the slot1 of the pallet." /
+% "The plate is at the table." / held / on nothing.
+support_lines_(W, Nodes, Lines) :-
+    foldl(support_node_(W), Nodes, Lines, []).
+
+support_node_(W, node(F, P), [L|Ls], Ls) :-
+    node_words_(node(F, P), Words),
+    capitalised(Words, Cap),
+    (   F == P,
+        rests_words_(W, P, Rest),
+        Rest \== ""
+    ->  sub_string(Rest, 2, _, 0, Place),
+        format(string(L), "~s is ~s.", [Cap, Place])
+    ;   F == P
+    ->  format(string(L), "~s rests on nothing I know of.", [Cap])
+    ;   format(string(L), "~s is a feature of the ~w: it rests where \c
+                           the ~w does.", [Cap, P, P])
     ).
 
 % ", on slot3 of the pallet" / ", on the table" / ", in the gripper".

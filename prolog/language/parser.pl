@@ -1011,8 +1011,9 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
     ;   { length(Names, L), L > 8, Found \== end_of_sentence }
     ->  % almost any word could go on there: the list would name every
         % class, so say what was read and what was not
-        [ ': the words before column ~w make sense, but \'~w\' cannot \c
-           go on from them'-[Col, Found] ]
+        { found_text_(Found, Text) },
+        [ ': the words before column ~w make sense, but ~w cannot \c
+           go on from them'-[Col, Text] ]
     ;   [ '; expected ' ], expected_list_(Names)
     ).
 prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
@@ -1039,6 +1040,12 @@ expected_names_(Expected0, Names) :-
 
 ord_add_element_(Set0, E, Set) :-
     sort([E|Set0], Set).
+
+found_text_(F, Text) :-
+    (   class_words_(F, W)
+    ->  Text = W
+    ;   format(atom(Text), '\'~w\'', [F])
+    ).
 
 found_(end_of_sentence) --> !, [ 'the sentence ends too early' ].
 found_(F) --> { class_words_(F, W) }, !, [ 'unexpected ~w'-[W] ].

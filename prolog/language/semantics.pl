@@ -1092,6 +1092,14 @@ question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
     ;   unanswerable_(W)
     ),
     C = [F].
+question_(q_wh_np_loc(wh(W), _, NP, locative(P), _), C0, C,
+          support(F, P)) :-
+    (   W == what
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
 question_(q_wh_np_des(wh(W), NP, _, DP, _), C0, C, which(F, Adjs)) :-
     (   memberchk(W, [which, what])
     ->  true

@@ -219,8 +219,8 @@ outcome(82, as_meant, "answered as meant").
 printed(82, '90eaed33ad81cf264a43474221cb16ed7d67bbe6').
 outcome(83, refused_clearly, "the message names what is wrong").
 printed(83, '15fc8338c314f258bc3a0189738c96035d201ebb').
-outcome(84, refused_clearly, "the message names what is wrong").
-printed(84, '0feae395642fe6aee6cb814b80ce01e70c633e71').
+outcome(84, as_meant, "answered from the world model: the plate rests at the table (not said: that it is clamped)").
+printed(84, '5136045c10f908b14fea72fe5b7eb9e318905f35').
 outcome(85, refused_clearly, "says a how question names one verb or task, with an example").
 printed(85, e33a59d6dda671aaadf10372e5098c23501570b7).
 outcome(86, as_meant, "done as meant").

@@ -76,6 +76,23 @@ test(what_is_on_the_table,
 test(nothing_on, Lines == ["Nothing is on the plate."]) :-
     ask_("what is on the plate?", [], Lines).
 
+test(what_a_part_is_on,
+     Lines == ["The bolt1 is on the slot1 of the pallet."]) :-
+    ask_("what is bolt1 on?", [], Lines).
+
+test(what_the_plate_sits_on, Lines == ["The plate is at the table."]) :-
+    ask_("what is the plate sitting on?", [], Lines).
+
+test(what_a_held_part_is_on, Lines == ["The nut is held by the gripper."]) :-
+    world_(W0),
+    world_affix(W0, node(gripper, gripper), node(nut, nut), W),
+    question_answer(support(f(nut, []), on), [world(W)], Lines).
+
+test(what_a_feature_is_on,
+     Lines == ["The top of the nut is a feature of the nut: it rests \c
+                where the nut does."]) :-
+    ask_("what is the top of the nut on?", [], Lines).
+
 test(holding_nothing, Lines == ["The gripper is holding nothing."]) :-
     ask_("what is the gripper holding?", [], Lines).
 

@@ -224,6 +224,8 @@ test(long_expectation_says_where_it_stops) :-
     assertion(T1 == "Syntax error at column 15: unexpected 'by': the \c
                      words before column 15 make sense, but 'by' cannot \c
                      go on from them"),
+    err_text_("move the gripper slowly ?", T3),
+    assertion(sub_string(T3, _, _, _, "make sense, but \"?\" cannot")),
     % a short list of expectations is still named
     err_text_("move the the gripper.", T2),
     assertion(sub_string(T2, _, _, _, "; expected an adjective")).
@@ -331,6 +333,10 @@ test(questions) :-
                     "what is in slot2?"-what_at(in, f(slot2, [])),
                     "what is at slot3 of the pallet?"-
                         what_at(at, f(slot3, [loc(of, pallet, [])])),
+                    "what is the plate on?"-support(f(plate, []), on),
+                    "what is the plate sitting on?"-
+                        support(f(plate, []), on),
+                    "what is bolt1 in?"-support(f(bolt1, []), in),
                     "what is the gripper holding?"-holding(f(gripper, [])),
                     "what do you hold?"-holding(f(gripper, [])),
                     "what are you holding?"-holding(f(gripper, [])),
