@@ -39,8 +39,8 @@ operator-English classes of issue 13):
 
 Numbers are class `real` and plural nouns class `plural` (both made by
 the scanner, not listed here).  `filler` words (please, kindly, now, just;
-sitting, resting, lying: 'what is the plate sitting on?') are dropped by
-the parser; `fixed` words (after, front, number, by, there,
+sitting, resting, lying, about: 'what is the plate sitting on?', 'what
+parts do you know about?') are dropped by the parser; `fixed` words (after, front, number, by, there,
 many, line) only occur inside fixed phrases the parser rewrites (after
 that, in front of, bolt number 2, up by 2 inches, how many ... are there,
 in a straight line).
@@ -134,7 +134,7 @@ words_(coordconj, [ and ]).
 words_(pronoun, [ it, them, that, they ]).
 % Issue 13: operator English.
 words_(filler, [ please, kindly, now, just, thanks, ok, okay,
-                 sitting, resting, lying ]).
+                 sitting, resting, lying, about ]).
 words_(modal, [ can, could, would, will ]).
 words_(addressee, [ you ]).
 words_(seq, [ then ]).

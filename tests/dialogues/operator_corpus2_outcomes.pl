@@ -209,8 +209,8 @@ outcome(77, as_meant, "answered as meant").
 printed(77, f3aaf1bf1c5c8580a4e87b4e00663c718cfa4ec1).
 outcome(78, as_meant, "answered as meant").
 printed(78, e3406ea6d90dd2012f7a0ab447555089d96aaa82).
-outcome(79, refused_clearly, "the message names what is wrong").
-printed(79, c7de4efa1f02102b8e6707fa948315ce1f6868a0).
+outcome(79, as_meant, "about is a filler: the parts known, answered as meant").
+printed(79, e6958f105e7599a2b727631f9acce1f270573333).
 outcome(80, refused_clearly, "the message names what is wrong").
 printed(80, c696b1154daf0bcdb9045d7c678d784b9087cff4).
 outcome(81, as_meant, "answered as meant").
