@@ -27,6 +27,9 @@
             robot_motion_time/5,    % +Robot, +From, +To, +Options, -Secs
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
+            robot_fk_tool_sweep/5,  % +Robot, +Joints0, +Joints1, +N, -Gs
+            robot_line_step_devs/8, % +Robot, +Line, +Sa, +Qa, +Sb, +Qb,
+                                    % +Us, -Devs
             robot_link_frames/3,    % +Robot, +Joints, -Frames
             robot_tool_t6/3,        % +Robot, +G, -T6
             robot_ik/3,             % +Robot, +T6, -Solutions
@@ -526,6 +529,42 @@ robot_fk_tool(Robot, Joints, G) :-
     robot_prop_(Robot, tool(Tool)),
     ht_compose_list([E, T6, Tool], G).
 
+%!  robot_fk_tool_sweep(+Robot, +Joints0, +Joints1, +N, -Gs) is det.
+%
+%   Gs is the list of the N gripper poses robot_fk_tool/3 gives at the
+%   joints Joints0 + (I / N)(Joints1 - Joints0), I = 1..N, each joint
+%   computed as `X is A + I / N * (B - A)`: the samples of a MOVETO's
+%   joint sweep (kinematics_path:joint_sweep/5) in one foreign call,
+%   every pose bit for bit the one robot_fk_tool/3 gives.
+%   @error as robot_fk/3 for Joints0 and Joints1
+%   @error type_error(integer, N), domain_error(positive_integer, N)
+
+robot_fk_tool_sweep(Robot, Joints0, Joints1, N, Gs) :-
+    robot_blob_(Robot, Blob),
+    robot_prop_(Robot, base(E)),
+    robot_prop_(Robot, tool(Tool)),
+    robot_fk_sweep_(Blob, E, Tool, Joints0, Joints1, N, Gs).
+
+%!  robot_line_step_devs(+Robot, +Line, +Sa, +Qa, +Sb, +Qb, +Us, -Devs)
+%!      is det.
+%
+%   The straight-line step test of kinematics_path.pl (a step of its
+%   line from Sa, joints Qa, to Sb, joints Qb) in one foreign call:
+%   Devs is, for each U of Us, Mm-Deg, how far the gripper pose
+%   (robot_fk_tool/3) at the joints `A + U * (B - A)` is from Line at
+%   `Sa + U * (Sb - Sa)`, as kinematics_path's line_dev_/5 measures it,
+%   bit for bit.  Line is that module's line(P0, P1, Qa, Qb, Theta,
+%   Len): the two end positions v(X, Y, Z), their unit quaternions
+%   q(W, X, Y, Z) (Qb on Qa's side), the angle between them (radians)
+%   and the length (mm).
+%   @error as robot_fk/3 for Qa and Qb; type_error(path_line, Line)
+
+robot_line_step_devs(Robot, Line, Sa, Qa, Sb, Qb, Us, Devs) :-
+    robot_blob_(Robot, Blob),
+    robot_prop_(Robot, base(E)),
+    robot_prop_(Robot, tool(Tool)),
+    line_step_dev_(Blob, E, Tool, Line, Sa, Qa, Sb, Qb, Us, Devs).
+
 %!  robot_link_frames(+Robot, +Joints, -Frames) is det.
 %
 %   Frames is [T0, T1, ..., T6]: the frame of each link along the DH
@@ -652,6 +691,30 @@ ik_result_(Result, Robot, T6, PI, Expected) :-
 %          robot_fk/3 (domain_error(finite_number, X) for NaN or inf)
 
 robot_check_joints(Robot, Joints) :-
+    (   within_limits_(Robot, Joints)
+    ->  true
+    ;   check_joints_(Robot, Joints)
+    ).
+
+% The common case in one pass (a plan checks every waypoint): six
+% numbers, each in its limits.  A NaN or an infinity is never in them
+% (comparisons with a NaN are false), so anything else goes the long
+% way, which raises the error.
+within_limits_(Robot, Joints) :-
+    compound(Robot),
+    Robot = robot(_, Props),
+    memberchk(limits(Limits), Props),
+    within_limits_list_(Joints, Limits),
+    length(Joints, 6).
+
+within_limits_list_([], []).
+within_limits_list_([Q|Qs], [Lo-Hi|Ls]) :-
+    number(Q),
+    Q >= Lo,
+    Q =< Hi,
+    within_limits_list_(Qs, Ls).
+
+check_joints_(Robot, Joints) :-
     joints_check_(Joints),
     robot_prop_(Robot, limits(Limits)),
     (   nth1(J, Joints, Q),
