@@ -290,8 +290,8 @@ final_period_(Tokens0, Len, Tokens) :-
 %     's (otherwise)                       is (where's)
 %     inside, let go of                    in, release
 %     in a straight line                   straight (an adverb)
-%     hand, disc, deg, rad, grab           gripper, disk, degrees, radians,
-%                                          grasp
+%     hand, disc, deg, rad                 gripper, disk, degrees, radians
+%     grab                                 pick up
 %     N m (metre, metres, meter, meters)   N*1000 mm
 %     do it/that again                     error no_repeat(Col)
 %     then at the end; a period inside     dropped; then
@@ -415,6 +415,7 @@ special_(real(_), fixed(_)).
 special_(noun(_), NK) :- noun_next_(NK).
 special_(noun(W), _) :- synonym_(noun(W), _).
 special_(verb(W), _) :- synonym_(verb(W), _).
+special_(verb(W), _) :- phrasal_synonym_(W, _, _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
@@ -438,7 +439,10 @@ synonym_(noun(deg), noun(degrees)).
 synonym_(noun(degs), noun(degrees)).
 synonym_(noun(rad), noun(radians)).
 synonym_(noun(rads), noun(radians)).
-synonym_(verb(grab), verb(grasp)).
+
+% Verbs that mean a verb and its particle: grab X is pick up X (the
+% gripper takes the part and lifts it, not grasp alone).
+phrasal_synonym_(grab, pick, up).
 
 metre_(m).
 metre_(metre).
@@ -549,6 +553,9 @@ rewrite_(noun(W), C, Ts, _, t(K, C), Ts) :-
     synonym_(noun(W), K).
 rewrite_(verb(W), C, Ts, _, t(K, C), Ts) :-
     synonym_(verb(W), K).
+rewrite_(verb(W), C, Ts, D, t(Kind, C), [t(adverb(P), C)|Ts]) :-
+    phrasal_synonym_(W, V, P),
+    word_kind_(D, V, Kind).
 rewrite_(fixed(half), C, [t(article(A), _)|Ts], _, t(real(0.5), C), Ts) :-
     memberchk(A, [a, an]).
 rewrite_(article(a), C, [t(fixed(quarter), _), t(verb(turn), C2)|Ts], _,
@@ -619,6 +626,7 @@ noun_rewrite_([t(fixed(number), _), t(real(N), _)|Ts], _, W, C, D,
               t(Kind, C), Ts) :-
     integer(N), N >= 0,
     atom_concat(W, N, WN),
+    no_numbered_(D, W, WN, C),
     word_kind_(D, WN, Kind).
 noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, t(Kind, C), Ts) :-
     integer(N), N >= 0,
@@ -627,6 +635,38 @@ noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, t(Kind, C), Ts) :-
     get_dict(WN, D, Classes),
     memberchk(noun, Classes),
     word_kind_(D, WN, Kind).
+% NOUN N where NOUN names numbered features or parts (slot1 ... slot5)
+% but NOUNN is none of them: refused naming it, not read as a measure.
+noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, _, _) :-
+    integer(N), N >= 0,
+    \+ ( Ts = [Next|_], noun_token_(Next) ),
+    atom_concat(W, N, WN),
+    \+ no_numbered_(D, W, WN, C).
+
+% no_numbered_(+Dict, +Word, +WordN, +Col): true when WordN is a word,
+% or no WordK is; else the error naming WordN.
+no_numbered_(D, W, WN, C) :-
+    (   get_dict(WN, D, _)
+    ->  true
+    ;   numbered_words_(D, W, Known),
+        Known = [_|_]
+    ->  throw(error(syntax_error(no_numbered(WN, C, Known)), _))
+    ;   true
+    ).
+
+% numbered_words_(+Dict, +Word, -Known): the nouns WordK of Dict, K an
+% integer, in order of K.
+numbered_words_(D, W, Known) :-
+    findall(K-Key,
+            ( get_dict(Key, D, Cs),
+              memberchk(noun, Cs),
+              atom_concat(W, KA, Key),
+              atom_number(KA, K),
+              integer(K)
+            ),
+            Ps0),
+    keysort(Ps0, Ps),
+    pairs_values(Ps, Known).
 
 % The token kind of a word made by a rewrite: its classes in the
 % dictionary, else a noun.
@@ -695,11 +735,58 @@ tokens_parse(Tokens, Tree, Options) :-
     ;   tabled_parse_(Tokens, Tabled),
         (   Tabled = tree(Tree1)
         ->  Tree = Tree1
+        ;   continued_(Tokens, Tokens1),
+            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
+        ->  Tree = Tree1
         ;   Tabled = failure(Suffix, Expected),
             failure_error_(Suffix, Expected, Tokens, Error),
             throw(error(syntax_error(Error), _))
         )
     ).
+
+% continued_(+Tokens0, -Tokens): a clause with no verb after then or and
+% ('move above the nut then straight down 15 mm', 'up 1 inch slowly and
+% then down 1 inch'), when the sentence does not parse, gets the verb and
+% object of the clause before it (move, move the gripper), at the column
+% of its first word; the first such clause only (tokens_parse/3 repairs
+% the next one if need be).
+continued_(Tokens0, Tokens) :-
+    append(Before, [Conj|After0], Tokens0),
+    Conj = t(CK, _),
+    ( CK = seq(_) ; CK = coordconj(_) ),
+    (   After0 = [t(seq(S), SC)|After]
+    ->  Lead = [t(seq(S), SC)]
+    ;   After = After0,
+        Lead = []
+    ),
+    After = [t(K, C)|_],
+    continuation_start_(K),
+    last_verb_phrase_(Before, VerbPhrase),
+    !,
+    maplist([t(VK, _), t(VK, C)]>>true, VerbPhrase, Copied),
+    append([Before, [Conj|Lead], Copied, After], Tokens).
+
+continuation_start_(adverb(_)).
+continuation_start_(relpos(_)).
+continuation_start_(goal(_)).
+
+% The last verb of Tokens and the object noun phrase right after it.
+last_verb_phrase_(Tokens, [V|Object]) :-
+    append(_, [V|Rest], Tokens),
+    verb_token_(V),
+    \+ ( member(T, Rest), verb_token_(T) ),
+    !,
+    object_prefix_(Rest, Object).
+
+object_prefix_([T|Ts], [T|Os]) :-
+    T = t(K, _),
+    (   K = article(_) ; K = adjective(_) ; K = noun(_) ; K = plural(_)
+    ;   K = pronoun(_) ; K = quant(_) ; K = locative(of)
+    ;   K = dual(_, Cs), memberchk(noun, Cs)
+    ),
+    !,
+    object_prefix_(Ts, Os).
+object_prefix_(_, []).
 
 % A number where a measure should have followed (the failure is right
 % after a number, and a noun could have stood there): missing_unit;
@@ -721,7 +808,11 @@ failure_error_(Suffix, Expected, Tokens, Error) :-
         token_found_(t(K, Col0), Found, _),
         Error = no_verb(Found, Col)
     ;   failure_found_(Suffix, Tokens, Found, Col),
-        Error = unexpected(Found, Col, Expected)
+        (   Tokens = [t(wh(how), _)|_],
+            Found \== end_of_sentence
+        ->  Error = how_question(Found, Col)
+        ;   Error = unexpected(Found, Col, Expected)
+        )
     ).
 
 % A token a command or question can be built on.
@@ -896,6 +987,9 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
 prolog:message(error(syntax_error(missing_unit(N, Col, Kind)), _)) -->
     [ 'At column ~w: ~w what? '-[Col, N] ],
     unit_choices_(Kind).
+prolog:message(error(syntax_error(no_numbered(W, Col, Known)), _)) -->
+    { atomic_list_concat(Known, ', ', Ks) },
+    [ 'At column ~w: there is no ~w; known: ~w'-[Col, W, Ks] ].
 prolog:message(error(syntax_error(no_repeat(Col)), _)) -->
     [ 'At column ~w: I cannot repeat a command: type it again'-[Col] ].
 prolog:message(error(syntax_error(vague_measure(Col, Kind)), _)) -->
@@ -911,11 +1005,21 @@ prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
 prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
     [ 'Syntax error at column ~w: '-[Col] ],
     found_(Found),
-    (   { Expected == [] }
+    { expected_names_(Expected, Names) },
+    (   { Names == [] }
     ->  []
-    ;   { expected_names_(Expected, Names) },
-        [ '; expected ' ], expected_list_(Names)
+    ;   { length(Names, L), L > 8, Found \== end_of_sentence }
+    ->  % almost any word could go on there: the list would name every
+        % class, so say what was read and what was not
+        { found_text_(Found, Text) },
+        [ ': the words before column ~w make sense, but ~w cannot \c
+           go on from them'-[Col, Text] ]
+    ;   [ '; expected ' ], expected_list_(Names)
     ).
+prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
+    [ 'Syntax error at column ~w: unexpected \'~w\'; a how question \c
+       asks about one verb or task alone, as in how do you insert?'-
+      [Col, Found] ].
 
 % The three opening brackets read as one expectation; a plural noun is
 % a noun.
@@ -936,6 +1040,12 @@ expected_names_(Expected0, Names) :-
 
 ord_add_element_(Set0, E, Set) :-
     sort([E|Set0], Set).
+
+found_text_(F, Text) :-
+    (   class_words_(F, W)
+    ->  Text = W
+    ;   format(atom(Text), '\'~w\'', [F])
+    ).
 
 found_(end_of_sentence) --> !, [ 'the sentence ends too early' ].
 found_(F) --> { class_words_(F, W) }, !, [ 'unexpected ~w'-[W] ].

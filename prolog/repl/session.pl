@@ -447,7 +447,8 @@ keyword_(picture, 1).
 %
 %   The English forms of the session keywords undo, again, stop and
 %   cancel (lower case, without the full stop): `undo`, `undo that`,
-%   `again`, `do it again`, `repeat that` ...  They are keywords, never
+%   `again`, `do it again`, `repeat that` ...; and `quit`, `bye`,
+%   `goodbye` (leave: exit).  They are keywords, never
 %   offered as new verbs.
 
 session_keyword_phrase([undo], undo).
@@ -464,6 +465,9 @@ session_keyword_phrase([stop, the, robot], stop).
 session_keyword_phrase([stop, it], stop).
 session_keyword_phrase([cancel], cancel).
 session_keyword_phrase([cancel, that], cancel).
+session_keyword_phrase([quit], leave).
+session_keyword_phrase([bye], leave).
+session_keyword_phrase([goodbye], leave).
 
 phrase_keyword_(Words, Keyword) :-
     maplist([W, A]>>( string_lower(W, L0),
@@ -484,6 +488,10 @@ keyword_run_(cancel, [], S, S, continue) :-
     session_dialogue(S, D),
     dialogue_note(D, "cancel: there is no question or explanation to \c
                       cancel", []).
+keyword_run_(leave, [], S, S, exit) :-
+    % quit, bye: exit by another name
+    session_dialogue(S, D),
+    dialogue_note(D, "Shutting down the cell (exit).", []).
 keyword_run_(exit, [], S, S, exit) :-
     session_dialogue(S, D),
     dialogue_note(D, "Shutting down the cell.", []).
@@ -688,7 +696,8 @@ command_(Line0, S0, S) :-
         ;   ability_question_(Line0),
             \+ ability_go_(S0, Reading)
         ->  S = S0
-        ;   session_update(S0, [lang(LC1),
+        ;   reading_context_(Templates, Reading, LC1, LC2),
+            session_update(S0, [lang(LC2),
                                 last(last(Line, Reading, Phrase))], S1),
             run_command_(Line, Reading, [phrase(Phrase), plan(Plan)], S1,
                          S2, _, Outcome),
@@ -706,7 +715,7 @@ command_(Line0, S0, S) :-
 % (whose error is then said).  The first reading is planned first as it
 % will be run (first_plan_/3); when that plans, saying and asking
 % nothing, it is the reading, and Plan (else none) is that plan, run as
-% it is (run_command_/7's option plan/1): the sentence is planned once.
+% it is (run_command_/7's option plan/2): the sentence is planned once.
 reading_(Templates, Line, LC0, S, Reading, Plan) :-
     template_readings(Templates, [First|Others0]),
     (   Templates = [com(_, _, _, _)|_]
@@ -740,6 +749,25 @@ first_plan_(S, Templates, Plan) :-
 
 plan_port_(_) :-
     throw(plan_said_).
+
+% reading_context_(+Templates, +Reading, +LC0, -LC): when a reading
+% other than the first is taken ('put bolt1 in slot 4': in slot4 read
+% as the goal), the pronouns refer to its objects (it: bolt1, not the
+% bolt1 in slot4, which it no longer is).
+reading_context_(Templates, Reading, LC0, LC) :-
+    (   template_readings(Templates, [First|_]),
+        First \== Reading,
+        same_length(First, Reading)
+    ->  foldl(reading_object_, First, Reading, LC0, LC)
+    ;   LC = LC0
+    ).
+
+reading_object_(T1, T2, LC0, LC) :-
+    (   T1 = com(_, _, F1, _),
+        T2 = com(_, _, F2, _)
+    ->  mapsubterms([X, Y]>>( X == F1, Y = F2 ), LC0, LC)
+    ;   LC = LC0
+    ).
 
 % 'can you pick up the plate?' (can you ... ?, without please or
 % kindly) asks whether it can be done: the command is planned on a dry

@@ -13,6 +13,7 @@
 :- discontiguous outcome/3, printed/2, canonical/2.
 
 canonical(2, "pick up the nut.").
+canonical(3, "pick up bolt2.").
 canonical(5, "pick up the t_section.").
 canonical(7, "put bolt1 into slot4 of the pallet.").
 canonical(8, "put the nut into slot5 of the pallet.").
@@ -26,6 +27,14 @@ canonical(40, "pick up bolt2.").
 canonical(44, "pick up bolt2.").
 canonical(45, "put the nut into slot5 of the pallet.").
 canonical(57, "pick up bolt1.").
+canonical(22, "put bolt1 down.").
+canonical(31, "put the nut down.").
+canonical(36, "pick up the nut.").
+canonical(48, "pick up the nut.").
+canonical(37, "put the nut into slot4 of the pallet.").
+canonical(52, "move the gripper to the top of the nut.").
+canonical(58, "move the gripper up 20 mm.").
+canonical(100, "move the gripper up 10 mm.").
 canonical(86, "move the gripper up 50 mm.").
 canonical(87, "move the gripper down 50.8 mm.").
 canonical(89, "move the gripper right 40 mm.").
@@ -38,6 +47,7 @@ canonical(102, "move the gripper left 76.2 mm.").
 canonical(103, "move the gripper above the disk.").
 canonical(105, "move the gripper up 1 inch.").
 canonical(107, "move the gripper up 20 mm and move the gripper left 30 mm.").
+canonical(117, "move above the nut then move straight down 15 mm.").
 canonical(122, "pitch the gripper -15 degrees.").
 canonical(123, "yaw the gripper 90 degrees.").
 canonical(128, "roll the gripper 45 degrees clockwise.").
@@ -47,8 +57,8 @@ outcome(1, as_meant, "done as meant").
 printed(1, f67db24159f113d0293ed30221188365c31d3d7f).
 outcome(2, as_meant, "done as meant").
 printed(2, '040e974707f1b7b47c9cc77d87ea707e7ceb0cb1').
-outcome(3, refused_clearly, "grab is read as grasp, a task to teach: the teach offer names it").
-printed(3, a5a9fd33fdc942c7ae5f3b70464a6dddd26dabcb).
+outcome(3, as_meant, "grab is pick up: done as meant").
+printed(3, cbe19b5bdaa68f291b6639613efe3fe5d4c6f0fe).
 outcome(4, as_meant, "done as meant").
 printed(4, '7d13bf803e484780f531da0cc6b07a2508e80c00').
 outcome(5, as_meant, "done as meant").
@@ -83,28 +93,28 @@ outcome(19, as_meant, "done as meant").
 printed(19, '489247df0c0d251977e2c2720f79eb8784d823fe').
 outcome(20, as_meant, "done as meant").
 printed(20, '36c3fdfe199fb52e75f500845320e2a458a5d1d5').
-outcome(21, refused_unhelpfully, "a syntax error that names no cause").
-printed(21, de4132032640a09f660ed656ce12b90cdf7d3d1c).
-outcome(22, refused_clearly, "the message names what is wrong").
-printed(22, f63c544d3517a7fa19f2bd43aa4bbff53e5a6c03).
-outcome(23, refused_clearly, "the message names what is wrong").
-printed(23, '13e207533b6633995f5ffdf87badf7ce99de9047').
+outcome(21, refused_clearly, "the message names by and its column: where the reading stops").
+printed(21, '521563901cfc547166c7adcca19bfc278fd933c0').
+outcome(22, as_meant, "after its context (pick up bolt1): set down straight onto slot1, released").
+printed(22, '5ec2dc45fb9d6190f3c24c125e6114d375c19c94').
+outcome(23, refused_clearly, "after its context: where bolt1 was before is not kept, said (name the place)").
+printed(23, '8d34fb8418760692b2266b84dcaf54583f16378e').
 outcome(24, refused_clearly, "nothing is held in a session of its own: says the gripper does not hold the bolt").
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
 outcome(25, refused_clearly, "the message names what is wrong").
 printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
-outcome(26, refused_unhelpfully, "a syntax error that names no cause").
-printed(26, '2f714537b80297536c1a992dde425a898cb20ae5').
-outcome(27, as_meant, "done as meant").
-printed(27, '501bde1fa26cc44dbfb7771a964eec8acf13d80b').
+outcome(26, refused_clearly, "the message names the word and column where the reading stops").
+printed(26, '93e2cedc62b6c88ce8abc302ec2be9f16761038a').
+outcome(27, as_meant, "after its context: the t_section set on the table at (250, -380) yaw 90, released").
+printed(27, '89c47e2eba38f8b43625d08b72d742ee86ec11ef').
 outcome(28, as_meant, "refused (or asked) as meant").
 printed(28, '35022de75a2337da5534728e7032a8e5a1ad38b6').
 outcome(29, as_meant, "the teach-mode offer, as meant").
 printed(29, cf50998dfdf6ee9708ca4ead0f97bb67d775cf11).
 outcome(30, refused_clearly, "stack is not taught in a session of its own: the new-verb offer").
 printed(30, f5e689858e466addd805f8e115cc024b30a362db).
-outcome(31, refused_clearly, "the message names what is wrong").
-printed(31, '37100f10618207a6d3591ba219a7f4a80e17bd03').
+outcome(31, as_meant, "after its context: the nut set down onto slot3 below it, released").
+printed(31, '2f7749a232469be55afc901754f5ea666b44ddc4').
 outcome(32, refused_clearly, "the message names what is wrong").
 printed(32, '6ebfe867cede95f42d056d6e8389f1c3c71f8947').
 outcome(33, as_meant, "done as meant").
@@ -113,10 +123,10 @@ outcome(34, as_meant, "done as meant").
 printed(34, '9d3b7b8cfc1205fb268188f07a3c037d20b59a7c').
 outcome(35, as_meant, "done as meant").
 printed(35, '2c7db3b95e510cd4ed0e0c7e17fa0600be3851ac').
-outcome(36, refused_clearly, "the message names what is wrong").
-printed(36, f361d54bc1d38e3ffe59354f4c0baf0158f29410).
-outcome(37, refused_clearly, "the message names what is wrong").
-printed(37, '73aa8e59a9586d0480c5167d1363fad640014c94').
+outcome(36, as_meant, "after its context: it is the nut, picked up").
+printed(36, '6003d94f628626d9e83f3ac7b9cb56f51750b243').
+outcome(37, as_meant, "after its context: the held nut into slot4, released").
+printed(37, '12e5bf68c909eb97f2cd4368cad08c63419548fb').
 outcome(38, refused_clearly, "the message names what is wrong").
 printed(38, '8afd7f3aad1fec21e2443c9956fcf7009c5768de').
 outcome(39, as_meant, "done as meant").
@@ -133,36 +143,36 @@ outcome(44, as_meant, "done as meant").
 printed(44, '011b679b6e6364b9571065e868d162dfe0bc00a7').
 outcome(45, as_meant, "done as meant").
 printed(45, de1b69ace5a29f71d2ceb64e2807076e64f704be).
-outcome(46, refused_clearly, "the verb is a task to teach: the offer names it").
-printed(46, e4c0243a4f51777323a15bfec7a1da08523ada0c).
+outcome(46, as_meant, "grab is pick up: bolt1 grasped and lifted").
+printed(46, '61bbcdbd5bd656e6a0c425598ce885155f4ad6c8').
 outcome(47, refused_clearly, "the message names what is wrong").
 printed(47, '7ba4bf093386d79bf416d20471bd535aadc79100').
-outcome(48, refused_clearly, "the message names what is wrong").
-printed(48, '71fc3dcbf216de66c699b37abd23f20c465ef8b5').
+outcome(48, as_meant, "the part in slot3 is the nut: picked up").
+printed(48, '21e271de179f1d5bc85654c6d517dd6d4d04f12b').
 outcome(49, as_meant, "done as meant").
 printed(49, c09aa36b0afc13c10da7a5812ddf4078a12bcd99).
 outcome(50, refused_clearly, "the message names what is wrong").
 printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
-outcome(51, refused_clearly, "the message names what is wrong").
-printed(51, '98b18b89774e24afc8404aa4315f61d928a219a8').
-outcome(52, refused_clearly, "the message names what is wrong").
-printed(52, cf369de4ed3bc364849d09d98cd448a42e5948c5).
+outcome(51, refused_clearly, "after its context: the gripper still holds bolt1 (its context did not release it): said").
+printed(51, '077e43bd8ce1544d28ae33fa1f021c1f19db481e').
+outcome(52, as_meant, "after its context: it is the nut, the gripper onto its top").
+printed(52, e671ac79eefc8c8b2ae78f993171bd84b3c8aa19).
 outcome(53, refused_clearly, "the message names what is wrong").
 printed(53, ea4335f159fcb98d8b3ba6e8cae777de8a250d53).
 outcome(54, refused_clearly, "the verb is a task to teach: the offer names it").
 printed(54, '0f3c44c62286d7394d92ede038c0ceba4286f8cf').
 outcome(55, as_meant, "done as meant").
 printed(55, bba51bf7f13a635385819ef6c6c157303f6d64a8).
-outcome(56, refused_clearly, "no antecedent in a session of its own: says so").
-printed(56, c8d86bab3ebcee034a23da58beb5ddc8bd1ca9e5).
+outcome(56, as_meant, "after its context: slot2 is occupied by bolt2, said, nothing sent").
+printed(56, '7a8753b9a70fa9e4374b72f47ebb7d39f6f1de40').
 outcome(57, as_meant, "done as meant").
 printed(57, f609e70513010cd53af947fd72ac3a9955d5a6d7).
-outcome(58, refused_clearly, "the message names what is wrong").
-printed(58, f57a3371a60492f72d6bc6471b41938f82c404f9).
+outcome(58, as_meant, "after its context: the held nut raised 20 mm").
+printed(58, d08c6209bb61dc282ab2e4e3dc8f11f08ec19d58).
 outcome(59, refused_clearly, "the empty slot is not resolved: target not found, said").
 printed(59, '20bf1607e0886dd9a7b592aadb4ed76bf1af744b').
-outcome(60, refused_unhelpfully, "a syntax error that names no cause").
-printed(60, dc43707d9b2e7787110e74e736e5944d30aea12d).
+outcome(60, refused_clearly, "the message names the word and column where the reading stops").
+printed(60, '3163802e9a3d4b5e472527829b991e52905679cd').
 outcome(61, as_meant, "answered as meant").
 printed(61, c6d4e66ad6477a810b5ab8eea1c1053f61a667f6).
 outcome(62, as_meant, "answered as meant").
@@ -199,8 +209,8 @@ outcome(77, as_meant, "answered as meant").
 printed(77, f3aaf1bf1c5c8580a4e87b4e00663c718cfa4ec1).
 outcome(78, as_meant, "answered as meant").
 printed(78, e3406ea6d90dd2012f7a0ab447555089d96aaa82).
-outcome(79, refused_clearly, "the message names what is wrong").
-printed(79, c7de4efa1f02102b8e6707fa948315ce1f6868a0).
+outcome(79, as_meant, "about is a filler: the parts known, answered as meant").
+printed(79, e6958f105e7599a2b727631f9acce1f270573333).
 outcome(80, refused_clearly, "the message names what is wrong").
 printed(80, c696b1154daf0bcdb9045d7c678d784b9087cff4).
 outcome(81, as_meant, "answered as meant").
@@ -209,10 +219,10 @@ outcome(82, as_meant, "answered as meant").
 printed(82, '90eaed33ad81cf264a43474221cb16ed7d67bbe6').
 outcome(83, refused_clearly, "the message names what is wrong").
 printed(83, '15fc8338c314f258bc3a0189738c96035d201ebb').
-outcome(84, refused_clearly, "the message names what is wrong").
-printed(84, '0feae395642fe6aee6cb814b80ce01e70c633e71').
-outcome(85, refused_unhelpfully, "a syntax error that names no cause").
-printed(85, '07bea7bf08ef0ee76e1482c5a05ebf867f93ec2d').
+outcome(84, as_meant, "answered from the world model: the plate rests at the table (not said: that it is clamped)").
+printed(84, '5136045c10f908b14fea72fe5b7eb9e318905f35').
+outcome(85, refused_clearly, "says a how question names one verb or task, with an example").
+printed(85, e33a59d6dda671aaadf10372e5098c23501570b7).
 outcome(86, as_meant, "done as meant").
 printed(86, '45b0c180ed04169cdced4d68bcac7ecde5a25db6').
 outcome(87, as_meant, "done as meant").
@@ -241,8 +251,8 @@ outcome(98, as_meant, "done as meant").
 printed(98, '570473c6c6965dc88f2e7dfba70f64f314ff2e62').
 outcome(99, as_meant, "done as meant").
 printed(99, '47f0d0e34584f499c4f79638d8617252a53db860').
-outcome(100, refused_clearly, "the message names what is wrong").
-printed(100, '3b2dcaf3c3bc1d5f75d524743d3443db48d3ef62').
+outcome(100, as_meant, "after its context: the held nut raised 10 mm").
+printed(100, '86a7eaf17489fb3a29fd61b4b382e3ff91fb1a86').
 outcome(101, as_meant, "done as meant").
 printed(101, '2ce8db7484df471530d665e87fac4c8af2d6fb1c').
 outcome(102, as_meant, "done as meant").
@@ -265,18 +275,18 @@ outcome(110, refused_clearly, "the message names what is wrong").
 printed(110, '7271467611bc065005fb10c9c9f67563c0e58424').
 outcome(111, as_meant, "done as meant").
 printed(111, f3862eb7442b8c3131900784546a654ad976051c).
-outcome(112, refused_clearly, "the verb is a task to teach: the offer names it").
-printed(112, ee1d6f3fbd3796de52ed96ad378379d8ec7dd872).
-outcome(113, refused_unhelpfully, "a syntax error that names no cause").
-printed(113, '8c3d609c0e11f0acd6f54723f6b7bf32b1d18ad9').
+outcome(112, refused_clearly, "where the t_section was before is not kept, said (name the place); nothing sent").
+printed(112, b8b3b047aa8ba7c61aefd68583d8bd240ecf97bf).
+outcome(113, refused_clearly, "the message names bolt2 and its column: where the reading stops").
+printed(113, '96ec8803b69d081d6054f9924498fdb4bc9badd3').
 outcome(114, as_meant, "done as meant").
 printed(114, '739eb6eab7f45c0daca1ffccca1a328629747e90').
 outcome(115, refused_clearly, "the message names what is wrong").
 printed(115, '11c7292f2f4ca4436243f6f1058ffef748d4e8a1').
 outcome(116, as_meant, "done as meant").
 printed(116, '7efdb09635510f358b288180cf45001d07d8be6a').
-outcome(117, refused_unhelpfully, "a syntax error that names no cause").
-printed(117, '3fad0034fe8bbc59a83f8a46dd89ed619988c2a9').
+outcome(117, as_meant, "then straight down continues with move: over the nut, then 15 mm straight down (MOVEL)").
+printed(117, '1f758de0602f923b8ae5fcb6f26e784e164dbf69').
 outcome(118, as_meant, "done as meant").
 printed(118, '99493857b369a1806fc87218d43bce581c57d302').
 outcome(119, as_meant, "done as meant").
@@ -291,12 +301,12 @@ outcome(123, as_meant, "done as meant").
 printed(123, '8f9858e265d16a7abc35f6a6d1d9efc6d5b54ad7').
 outcome(124, as_meant, "done as meant").
 printed(124, '05e1bb304924ebe73152932a9520e5b98c233471').
-outcome(125, refused_clearly, "the message names what is wrong").
-printed(125, '168151fe965fb41970a89f761f9a51dab8f7f376').
-outcome(126, refused_clearly, "the message names what is wrong").
-printed(126, '152f9b68a41e7961c6368d22aa128b4836efdd71').
-outcome(127, refused_clearly, "the message names what is wrong").
-printed(127, '36b96bc00f8c9246a5dfc45e52673282d0b3882d').
+outcome(125, as_meant, "after its context: the held nut turned 60 degrees about the vertical").
+printed(125, '64bd4ee1559aaa65b34dde2868af3e177701cbab').
+outcome(126, as_meant, "after its context: the held t_section turned 90 degrees about the vertical").
+printed(126, '4be01629b55ef08c9468b804074b41c57cd5a51d').
+outcome(127, as_meant, "after its context: the held disk turned -30 degrees about the vertical").
+printed(127, '13037679c650a401ca32cc4c26779ae6cac4d091').
 outcome(128, as_meant, "done as meant").
 printed(128, '43b7db51ab27adbc72806e10861b4e433a3cfefa').
 outcome(129, refused_clearly, "the message names what is wrong").
@@ -321,8 +331,8 @@ outcome(138, as_meant, "the keyword does what it says in this state").
 printed(138, e65979f877e365389f028e155e19fa135ecf2f3c).
 outcome(139, as_meant, "the keyword does what it says in this state").
 printed(139, '74926003edb5ae52ffcdb718973f1e63734aa5e0').
-outcome(140, refused_clearly, "the message names what is wrong").
-printed(140, '94ad6c60f39759917f9a4ab2b342ec80db452115').
+outcome(140, as_meant, "quit is exit: the session ends, no teach offer").
+printed(140, '5a7f13373becd388410284669e61d101ed02b4b1').
 outcome(141, refused_clearly, "the message names what is wrong").
 printed(141, '8b709f2f040a37166304ce5e0c58286cf65919cd').
 outcome(142, as_meant, "refused (or asked) as meant").
@@ -333,8 +343,8 @@ outcome(144, as_meant, "refused (or asked) as meant").
 printed(144, cc3091258386604094a7224a1712e2064d5697e7).
 outcome(145, as_meant, "refused (or asked) as meant").
 printed(145, '9b4215de7425b5a8fa436684374ed19afb3b311d').
-outcome(146, refused_unhelpfully, "slot 6 read as a measure: 6 what?, not that the pallet has no slot6").
-printed(146, be7c5ab3a02d93aab56932afd63bba5e952ea3d5).
+outcome(146, as_meant, "refused as meant: there is no slot6, the known slots named").
+printed(146, f685564afeb3975d695f5b140e83f6b43e866dd3).
 outcome(147, as_meant, "refused (or asked) as meant").
 printed(147, eee3ecf585b2b6049da9d2a001cdcc63ce4b007a).
 outcome(148, refused_clearly, "says there is no second nut, the cell has one, but as an error (meant: an answer, not an error)").

@@ -152,7 +152,9 @@ test(synonyms) :-
     same_("close the hand.", "close the gripper."),
     same_("open the hand 20 units.", "open the gripper 20 units."),
     same_("find the disc.", "find the disk."),
-    same_("grab the nut.", "grasp the nut.").
+    same_("grab the nut.", "pick up the nut."),
+    same_("grab bolt2 and put it into slot4.",
+          "pick up bolt2 and put it into slot4.").
 
 test(words_written_apart) :-
     same_("move the gripper to the grasp point of the disk.",
@@ -187,6 +189,52 @@ test(bare_number_says_what_is_missing) :-
 test(bare_number_error_term,
      error(syntax_error(missing_unit(10, 17, distance)), _)) :-
     parse_command("move the disk up 10.", _).
+
+test(a_clause_without_a_verb_continues_the_one_before) :-
+    same_("move above the nut then straight down 15 mm.",
+          "move above the nut then move straight down 15 mm."),
+    same_("move the gripper up 1 inch slowly and then down 1 inch quickly.",
+          "move the gripper up 1 inch slowly and then move the gripper \c
+           down 1 inch quickly."),
+    % a sentence that still does not parse keeps its first error
+    err_text_("move above the nut then straight down 15 what.", T),
+    assertion(sub_string(T, _, _, _, "Syntax error at column 38: \c
+                                      unexpected '15'")).
+
+test(numbered_noun_that_is_not_there) :-
+    err_text_("put the nut in slot 6.", T1),
+    assertion(T1 == "At column 15: there is no slot6; known: slot1, \c
+                     slot2, slot3, slot4, slot5"),
+    err_text_("put the nut in slot number 9.", T2),
+    assertion(sub_string(T2, _, _, _, "there is no slot9")),
+    % a noun after the number: a measure, as before
+    ts_("move the gripper 2 inches above slot 4.", _),
+    % no numbered nouns of that name: the missing unit, as before
+    err_text_("roll the disk 30.", T4),
+    assertion(T4 == "30 what? degrees or radians").
+
+test(numbered_noun_error_term,
+     error(syntax_error(no_numbered(slot6, 15, [slot1, slot2, slot3, slot4,
+                                                slot5])), _)) :-
+    dict_(D),
+    parse_command("put the nut in slot 6.", _, [dictionary(D)]).
+
+test(long_expectation_says_where_it_stops) :-
+    err_text_("grasp the disk by the top.", T1),
+    assertion(T1 == "Syntax error at column 15: unexpected 'by': the \c
+                     words before column 15 make sense, but 'by' cannot \c
+                     go on from them"),
+    err_text_("move the gripper slowly ?", T3),
+    assertion(sub_string(T3, _, _, _, "make sense, but \"?\" cannot")),
+    % a short list of expectations is still named
+    err_text_("move the the gripper.", T2),
+    assertion(sub_string(T2, _, _, _, "; expected an adjective")).
+
+test(how_question_names_one_verb) :-
+    err_text_("how do you put a bolt in a hole?", T),
+    assertion(T == "Syntax error at column 15: unexpected 'a'; a how \c
+                    question asks about one verb or task alone, as in \c
+                    how do you insert?").
 
 test(manner_adverbs_stay_in_the_template,
      Ts == [com(v(move, [slowly, up]), f(disk, []), f(inches, [adj2(2)]),
@@ -285,6 +333,11 @@ test(questions) :-
                     "what is in slot2?"-what_at(in, f(slot2, [])),
                     "what is at slot3 of the pallet?"-
                         what_at(at, f(slot3, [loc(of, pallet, [])])),
+                    "what is the plate on?"-support(f(plate, []), on),
+                    "what is the plate sitting on?"-
+                        support(f(plate, []), on),
+                    "what is bolt1 in?"-support(f(bolt1, []), in),
+                    "what parts do you know about?"-parts,
                     "what is the gripper holding?"-holding(f(gripper, [])),
                     "what do you hold?"-holding(f(gripper, [])),
                     "what are you holding?"-holding(f(gripper, [])),
