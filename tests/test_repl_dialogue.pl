@@ -46,18 +46,8 @@ has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 count(Out, Sub, N) :-
     aggregate_all(count, sub_string(Out, _, _, _, Sub), N).
 
-% The command lines the controller read: not MANIP, not the features
-% probe (STATUS), not the waypoint lines after a MOVEL n.
 sent(Log, Lines) :-
-    findall(L, ( member(host(L), Log),
-                 L \== "MANIP",
-                 \+ sub_string(L, 0, _, _, "STATUS"),
-                 \+ waypoint_line_(L) ), Lines).
-
-waypoint_line_(L) :-
-    sub_string(L, 0, 1, _, C),
-    sub_atom('-0123456789', _, 1, _, C).
-
+    findall(L, ( member(host(L), Log), L \== "MANIP" ), Lines).
 
 words(Line, Word) :-
     split_string(Line, " ", "", [Word|_]).
@@ -72,7 +62,6 @@ shown(Out, Lines) :-
                  sub_string(A, 0, B, _, Label),
                  ( sub_string(Label, _, _, _, "move command")
                  ; sub_string(Label, _, _, _, "gripper")
-                 ; sub_string(Label, _, _, _, "straight line")
                  ),
                  B2 is B + 2,
                  sub_string(A, B2, _, 0, L) ),
@@ -121,14 +110,10 @@ test(controller_received_the_commands_in_order) :-
     result_(Out, _, Log, _),
     sent(Log, Sent),
     maplist(words, Sent, Kinds),
-    % the cell file's motion defaults (prolog/cells/demo.pl): the
-    % approach to the grasp, the depart after it and the approach to
-    % the place the disk is set down (twice) are straight (MOVEL); the
-    % rest as before
-    assertion(Kinds == ["OPEN", "MOVETO", "MOVEL", "CLOSE", "MOVEL",
-                        "MOVETO", "MOVETO", "MOVEL", "MOVETO", "MOVETO",
+    assertion(Kinds == ["OPEN", "MOVETO", "CLOSE", "MOVETO", "MOVETO",
                         "MOVETO", "MOVETO", "MOVETO", "MOVETO", "MOVETO",
-                        "MOVEL", "OPEN", "CLOSE", "OPEN", "CLOSE"]),
+                        "MOVETO", "MOVETO", "OPEN", "CLOSE", "OPEN",
+                        "CLOSE"]),
     shown(Out, Shown),
     assertion(Shown == Sent).
 

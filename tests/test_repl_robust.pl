@@ -63,8 +63,7 @@ controller_lines(Out, Lines) :-
                  B2 is B + 2,
                  sub_string(R, B2, _, 0, L),
                  split_string(L, " ", "", [K|_]),
-                 memberchk(K, ["MOVETO", "MOVEL", "OPEN", "CLOSE",
-                               "MANIP"]) ),
+                 memberchk(K, ["MOVETO", "OPEN", "CLOSE", "MANIP"]) ),
             Lines).
 
 rm(D) :- catch(delete_directory_and_contents(D), _, true).
@@ -321,13 +320,9 @@ test(readme_make_run_lines_twice, [setup(fresh_dir(H)), cleanup(rm(H))]) :-
     nth1(2, First, TeachLines),
     maplist([L, K]>>split_string(L, " ", "", [K|_]), TeachLines, Kinds),
     exclude(==("MANIP"), Kinds, Kinds1),
-    % each approach to a grasp or a place ends, and each depart from
-    % one starts, with a straight MOVEL (the demo cell's motion defaults)
-    assertion(Kinds1 == ["OPEN", "MOVETO", "MOVEL", "CLOSE", "MOVEL",
-                         "MOVETO", "MOVEL", "OPEN",
-                         "MOVEL", "MOVETO",
-                         "OPEN", "MOVETO", "MOVEL", "CLOSE", "MOVEL",
-                         "MOVETO", "MOVEL", "OPEN"]),
+    assertion(Kinds1 == ["OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN",
+                         "MOVETO",
+                         "OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN"]),
     nth1(1, First, ExecLines),
     assertion(memberchk("OPEN 10", ExecLines)).
 

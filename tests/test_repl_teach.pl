@@ -44,13 +44,8 @@ count_is(Out, Sub, N) :-
 script(Script) :-
     read_file_to_string('tests/dialogues/teach.txt', Script, []).
 
-% The kinds of the commands sent: not the features probe (STATUS) that
-% comes before the first MOVEL, not the waypoint lines after MOVEL n.
 kinds(Sent, Kinds) :-
-    exclude([L]>>( sub_string(L, 0, _, _, "STATUS")
-                 ; sub_string(L, 0, 1, _, C),
-                   sub_atom('-0123456789', _, 1, _, C) ), Sent, Commands),
-    maplist([L, K]>>split_string(L, " ", "", [K|_]), Commands, Kinds).
+    maplist([L, K]>>split_string(L, " ", "", [K|_]), Sent, Kinds).
 
 :- begin_tests(repl_teach, [cleanup(close_shared_cells)]).
 
@@ -68,15 +63,11 @@ test(teach_dialogue_of_figures_5_11_to_5_15) :-
     once(sub_string(Out, E, _, _, "* Execute?(y/n)y")),
     once(sub_string(Out, F, _, _, "<open gripper 100> OPEN 100")),
     assertion(E < F),
-    % insert for bolt1/hole1, a move up, insert for bolt2/hole2; by the
-    % demo cell's motion defaults each approach to a grasp or a place
-    % ends, and each depart from one starts, with a straight MOVEL
+    % insert for bolt1/hole1, a move up, insert for bolt2/hole2
     kinds(Sent, Kinds),
-    assertion(Kinds == ["OPEN", "MOVETO", "MOVEL", "CLOSE", "MOVEL",
-                        "MOVETO", "MOVEL", "OPEN",
-                        "MOVEL", "MOVETO",
-                        "OPEN", "MOVETO", "MOVEL", "CLOSE", "MOVEL",
-                        "MOVETO", "MOVEL", "OPEN"]),
+    assertion(Kinds == ["OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN",
+                        "MOVETO",
+                        "OPEN", "MOVETO", "CLOSE", "MOVETO", "OPEN"]),
     count(Out, "\nOk\n", Oks),
     assertion(Oks == 3),
     session_library(Session, Lib),
@@ -311,7 +302,7 @@ test(unknown_verb_taught_as_a_new_verb) :-
     count_is(Out, "teach it as a new verb", 1),
     assertion(has(Out, "pallet.slot2 . on^ . bolt2.head")),
     kinds(Sent, Kinds),
-    assertion(Kinds == ["OPEN", "MOVETO", "MOVEL"]),  % a straight approach
+    assertion(Kinds == ["OPEN", "MOVETO"]),
     session_library(Session, Lib),
     assertion(task_library_has_verb(Lib, stack)).
 
@@ -363,7 +354,7 @@ test(new_verb_saved_and_consulted_in_a_fresh_session,
     assertion(\+ has(Out, "teach it as a new verb")),
     assertion(\+ has(Out, "Unknown")),
     kinds(Sent, Kinds),
-    assertion(Kinds == ["OPEN", "MOVETO", "MOVEL"]).  % a straight approach
+    assertion(Kinds == ["OPEN", "MOVETO"]).
 
 % Journal: declining the recovery and teaching the same task again puts
 % it twice in the journal; the next recovery offers and adds it once.
@@ -386,7 +377,7 @@ test(journal_recovery_does_not_duplicate_tasks,
     task_library_verb_tasks(Lib, stack, Tasks),
     assertion(length(Tasks, 1)),
     kinds(Sent3, Kinds),
-    assertion(Kinds == ["OPEN", "MOVETO", "MOVEL"]).  % a straight approach
+    assertion(Kinds == ["OPEN", "MOVETO"]).
 
 % After a recovery, the journal's tasks are in the library: consulting
 % a file with the same tasks adds nothing.

@@ -301,6 +301,33 @@ jam_prims(run, jam, _, _) :-
 jam_prims(run, X, S, done([X|S])).
 jam_prims(keep, S, _, S).
 
+
+%   The optional `within`: a primitive of a task's body is planned as
+%   within(Verbs, Action), Verbs the enclosing tasks' verbs innermost
+%   first; one typed as the command is planned as it is.
+test(body_primitive_planned_within_its_verbs,
+     [S-O == [top(a), in([inner, outer], b)]-ok]) :-
+    t(do, a, A), t(do, b, B),
+    t(inner, x, GI),
+    task(inner, x, [B], TI),
+    task(outer, x, [GI], TO),
+    t(outer, x, GO),
+    lib([TI, TO], Lib),
+    interpreter_env(Lib, within_prims, [], Env),
+    interpret(GO, Env, [], S1, O1),
+    assertion(O1 == ok),
+    interpret(A, Env, S1, S, O).
+
+within_prims(form, T, T) :-
+    T = com(v(do, _), _, _, _).
+within_prims(begin, S, S).
+within_prims(resolve, T, T, S, S).
+within_prims(plan, within(Vs, com(_, _, f(X, _), _)), S, S, in(Vs, X)).
+within_prims(plan, com(_, _, f(X, _), _), S, S, top(X)).
+within_prims(within, Vs, A, within(Vs, A)).
+within_prims(run, Step, S0, done([Step|S0])).
+within_prims(keep, S, _, S).
+
 :- end_tests(tasks_interpreter).
 
 :- begin_tests(tasks_library).

@@ -435,20 +435,22 @@ demo_robot(Robot) :-
 
 :- begin_tests(motion_defaults, [cleanup(close_plain_cells)]).
 
-%   The approach to a grasp: a MOVETO to 50 mm before the grasp along
-%   the gripper's approach axis (above it), then a straight MOVEL to
-%   it; without the defaults the one MOVETO of before, to the same
+%   The approach to a grasp of a standard task (pick up: the demo cell's
+%   motion_default(pick, approach, straight(50))): a MOVETO to 50 mm
+%   before the grasp along the gripper's approach axis (above it), then
+%   a straight MOVEL to it; without the defaults one MOVETO to the same
 %   joints.
-test(approach_to_a_grasp_ends_straight) :-
+test(pick_up_approaches_the_grasp_straight) :-
     shared_cell([vision(none)], Cell),
-    sent_on(Cell, "move the gripper onto the head of bolt1.\n", Sent),
-    Sent = [Pre, MoveL|Points],
+    sent_on(Cell, "pick up bolt1.\n", Sent),
+    Sent = ["OPEN 100", Pre, MoveL|Rest],
     assertion(sub_string(Pre, 0, _, _, "MOVETO ")),
     split_string(MoveL, " ", "", ["MOVEL", NS]),
     number_string(N, NS),
-    assertion(length(Points, N)),
+    length(Points, N),
+    append(Points, ["CLOSE 0"|_], Rest),
     plain_cell(Plain),
-    sent_on(Plain, "move the gripper onto the head of bolt1.\n", [Plain1]),
+    sent_on(Plain, "pick up bolt1.\n", ["OPEN 100", Plain1|_]),
     last(Points, Last),
     assertion(sub_string(Plain1, 7, _, 0, Last)),   % the same target
     demo_robot(Robot),
@@ -460,28 +462,64 @@ test(approach_to_a_grasp_ends_straight) :-
     G1 = ht(_, _, _, v(_, _, Z1)),
     assertion(abs(ZPre - Z1 - 50) < 0.5).         % straight down
 
-%   After the grasp, the first motion departs straight: a MOVEL of 50
-%   mm back along the approach axis, then a MOVETO to the goal.
-test(depart_after_a_grasp_starts_straight) :-
+%   After the grasp, the pick task's first motion departs straight: a
+%   MOVEL back along the approach axis, its end 50 mm from the grasp.
+test(pick_up_departs_the_grasp_straight) :-
     shared_cell([vision(none)], Cell),
-    sent_on(Cell, "move the gripper onto the head of bolt1.\n\c
-                   close the gripper.\n\c
-                   affix the gripper to the head of bolt1.\n\c
-                   move the bolt1 up 4 inches.\n", Sent),
-    once(append(_, ["CLOSE 0", MoveL|Rest], Sent)),
+    sent_on(Cell, "pick up bolt1.\n", Sent),
+    once(append(_, [Grasp, "CLOSE 0", MoveL|Rest], Sent)),
     split_string(MoveL, " ", "", ["MOVEL", NS]),
     number_string(N, NS),
     length(Points, N),
-    append(Points, [Travel], Rest),
-    assertion(sub_string(Travel, 0, _, _, "MOVETO ")),
+    append(Points, _, Rest),
     demo_robot(Robot),
     last(Points, Last),
     units_gripper(Robot, Last, GPost),
-    % the grasp: the last waypoint before CLOSE
-    once(append(_, [Grasp, "CLOSE 0"|_], Sent)),
     units_gripper(Robot, Grasp, G0),
     ht_distance(G0, GPost, D),
     assertion(abs(D - 50) < 0.5).
+
+%   put (motion_default(put, approach|depart, straight(50))): the held
+%   bolt set down on the plate, a MOVETO then a straight MOVEL down,
+%   OPEN, and a straight MOVEL up 50 mm, the put task's last motion.
+test(put_approaches_and_departs_the_place_straight) :-
+    shared_cell([vision(none)], Cell),
+    sent_on(Cell, "pick up bolt1.\nput bolt1 on the plate.\n", Sent),
+    once(append(_, ["CLOSE 0"|After], Sent)),
+    once(append(Before, ["OPEN 100"|Up], After)),
+    once(( append(_, [MoveTo, MoveL|Down], Before),
+           sub_string(MoveTo, 0, _, _, "MOVETO ") )),
+    split_string(MoveL, " ", "", ["MOVEL", NS]),
+    number_string(N, NS),
+    assertion(length(Down, N)),
+    assertion(Up = [_|_]),
+    Up = [MoveL2|Points],
+    split_string(MoveL2, " ", "", ["MOVEL", NS2]),
+    number_string(N2, NS2),
+    assertion(length(Points, N2)),
+    demo_robot(Robot),
+    last(Down, Place),
+    last(Points, Above),
+    units_gripper(Robot, Place, G0),
+    units_gripper(Robot, Above, G1),
+    ht_distance(G0, G1, D),
+    assertion(abs(D - 50) < 0.5).
+
+%   A plain move (the chapter 5 dialogues: the verb move has no approach
+%   or depart default) sends the bytes it sends without the defaults:
+%   one MOVETO onto the grasp, and one for the first motion after it.
+test(plain_move_onto_a_grasp_has_the_bytes_without_defaults) :-
+    Script = "move the gripper onto the head of bolt1.\n\c
+              close the gripper.\n\c
+              affix the gripper to the head of bolt1.\n\c
+              move the bolt1 up 4 inches.\n",
+    shared_cell([vision(none)], Cell),
+    sent_on(Cell, Script, A),
+    plain_cell(Plain),
+    sent_on(Plain, Script, B),
+    assertion(A == B),
+    assertion(\+ (member(L, A), sub_string(L, 0, _, _, "MOVEL"))),
+    assertion(A = [_, "CLOSE 0", _]).
 
 %   A motion the defaults do not cover sends the same bytes with and
 %   without them.
@@ -502,6 +540,40 @@ test(straight_in_the_sentence_is_the_whole_line) :-
     sent_on(Cell, "move the gripper straight onto the head of bolt1.\n",
             Sent),
     Sent = [MoveL|_],
-    assertion(sub_string(MoveL, 0, _, _, "MOVEL ")).
+    assertion(sub_string(MoveL, 0, _, _, "MOVEL ")),
+    assertion(\+ ( member(L, Sent), sub_string(L, 0, _, _, "MOVETO") )).
+
+%   The lookup per phase: the enclosing verbs innermost first, then the
+%   primitive's own verb; the first with a default for the phase gives
+%   it (`joint` stops the lookup).  Planned only (nothing sent).
+test(defaults_looked_up_innermost_verb_first) :-
+    shared_cell([vision(none)], cell(_, S0, handles(_, R, _, _))),
+    Ds = [default(grasp, approach, joint),
+          default(pick, approach, straight(50)),
+          default(move, approach, straight(20))],
+    executor_context(none, devices(R, none, []), [motion_defaults(Ds)], Ctx),
+    T = com(v(move, []), nil, f(gripper, []),
+            tskpln([], [], [gl(onto, head, [loc(of, bolt1, [])])])),
+    once(primitive(Ctx, form, T, A)),
+    once(primitive(Ctx, resolve, T, _, S0, S1)),
+    Device = [Vs, D]>>( once(primitive(Ctx, within, Vs, A, WA)),
+                        once(primitive(Ctx, plan, WA, S1, _,
+                                       step(_, D, _))) ),
+    call(Device, [pick], D1),
+    call(Device, [grasp, pick], D2),
+    call(Device, [pick, grasp], D3),
+    call(Device, [insert], D4),
+    once(primitive(Ctx, plan, A, S1, _, step(_, D5, _))),
+    assertion(D1 = phases([joint(_), line(_)], _)),
+    assertion(D2 = moveto(_, _)),
+    assertion(D3 = phases([joint(_), line(_)], _)),
+    assertion(D4 = phases([joint(_), line(_)], _)),   % move's 20 mm
+    assertion(D1 \=@= D4),
+    assertion(D5 = phases([joint(_), line(_)], _)),
+    assertion(D4 =@= D5).
+
+test(within_needs_a_list_of_verbs, [error(type_error(list(atom), pick))]) :-
+    executor_context(none, devices(none, none, []), [], Ctx),
+    primitive(Ctx, within, pick, find_table, _).
 
 :- end_tests(motion_defaults).

@@ -9,9 +9,6 @@
 :- use_module(library(apply)).
 :- use_module('../prolog/paths').
 :- use_module(dialogues/run_session).
-:- use_module('../prolog/repl/session', [session_state/2]).
-:- use_module('../prolog/tasks/executor', [cell_state/4]).
-:- use_module('../prolog/world/world', [world_joints/2]).
 
 :- use_module(dialogues/same_bytes).
 
@@ -140,11 +137,7 @@ test(each_bolt_is_one_command_per_instance) :-
     sent_per_command(["move the gripper to the shaft of the bolt1 and \c
             move the gripper to the shaft of the bolt2.",
            "move the gripper to the shaft of each bolt."], [A, B]),
-    % two motions: the first ends with a straight approach (MOVETO
-    % above the shaft, MOVEL down), the second, 70 mm from shaft to
-    % shaft, departs and approaches within the demo cell's 50 mm each:
-    % one straight line
-    assertion(A = [_, _, _]),
+    assertion(A = [_, _]),
     assertion(A == B).
 
 % The last device line of the command that ends Script.
@@ -156,26 +149,11 @@ last_move_(Script, IO) :-
     script_commands(Ls, Cmds),
     last(Cmds, _-IO).
 
-% The joints the world model has the arm at after Script.
-final_joints_(Script, Joints) :-
-    reset_line(R),
-    format(string(S), "~s~n~s~n", [R, Script]),
-    shared_cell([vision(none)], Cell),
-    script_session(Cell, S, _, Session),
-    session_state(Session, State),
-    cell_state(State, W, _, _),
-    world_joints(W, Joints).
-
-% The same place; not the same bytes: the move up departs from the nut,
-% in a straight line (the demo cell's motion default), and the move
-% above the nut is one MOVETO.
 test(mm_above_the_nut_is_to_the_nut_then_up) :-
     last_move_("move the gripper to the nut.\nmove the gripper up 50 mm.", A),
-    assertion(A = [_]),
-    final_joints_("move the gripper to the nut.\nmove the gripper up 50 mm.",
-                  JA),
-    final_joints_("move the gripper 50 mm above the nut.", JB),
-    assertion(maplist([X, Y]>>(abs(X - Y) < 0.01), JA, JB)).
+    last_move_("move the gripper 50 mm above the nut.", B),
+    assertion(A \== []),
+    assertion(A == B).
 
 test(above_the_nut_default_clearance_50_mm) :-
     last_move_("move the gripper 50 mm above the nut.", A),

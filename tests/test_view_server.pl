@@ -225,11 +225,8 @@ test(the_view_follows_a_motion_to_the_disk) :-
     ws_client_(V, Q, WS, Th),
     call_cleanup(
         ( session_new(D, Sv, [state(S0)], Se0),
-          % 50 mm above: the approach to the grasp point itself ends in
-          % a straight line (the demo cell's motion defaults), a device
-          % view_tap.pl does not draw as a ghost yet
-          session_line("move the gripper 50 mm above the grasp_point on \c
-                        the disk.", Se0, Se1, _),
+          session_line("move the gripper to the grasp_point on the disk.",
+                       Se0, Se1, _),
           view_snapshot(V, _),
           drain_(Q, Ms)
         ),
@@ -264,7 +261,7 @@ test(the_view_follows_a_motion_to_the_disk) :-
     session_state(Se1, S1),
     cell_state(S1, W1, _, _),
     world_location(W1, node(grasp_point, disk), ht(_, _, _, v(GX, GY, GZ))),
-    assertion(abs(X - GX) + abs(Y - GY) + abs(Z - (GZ + 50)) < 0.5),
+    assertion(abs(X - GX) + abs(Y - GY) + abs(Z - GZ) < 0.5),
     get_dict(views, First, FirstViews),
     arm_end_(FirstViews, X0-Y0-_),
     assertion(abs(X - X0) + abs(Y - Y0) > 10),

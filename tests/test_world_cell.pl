@@ -64,7 +64,17 @@ test(duplicate_tool, Reason = duplicate(tool(_))) :-
 test(demo_straight_within_50_mm_of_a_grasp,
      Paths == [approach-straight(50), depart-straight(50)]) :-
     demo_(Cell),
-    findall(P-X, cell_motion_default(Cell, grasp, P, X), Paths).
+    findall(P-X, cell_motion_default(Cell, pick, P, X), Paths).
+
+%   Per verb: every standard-task verb approaches and departs straight;
+%   the thesis's taught verbs (grasp, insert, stack) have no default.
+test(demo_defaults_per_verb) :-
+    demo_(Cell),
+    forall(member(V, [pick, take, grab, get, put, place, set, drop,
+                      release]),
+           assertion(cell_motion_default(Cell, V, approach, straight(50)))),
+    forall(member(V, [grasp, insert, stack]),
+           assertion(\+ cell_motion_default(Cell, V, _, _))).
 
 test(demo_travel_is_joint_interpolated, X == joint) :-
     demo_(Cell),

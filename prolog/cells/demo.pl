@@ -24,12 +24,29 @@ robot(tskmstr(robots/excalibur)).
 % More frames on the gripper, relative to the gripper frame.
 tool_feature(palm, xyzrpy(0, 0, -40, 0, 0, 0)).
 
-% How the gripper moves when a command does not say (the planner reads
-% these; doc/world.md): within 50 mm of a grasp, and of the place a part
-% is released, in a straight line, approaching and departing; the rest of
-% a motion joint-interpolated (its sweep checked).
-motion_default(grasp,   approach, straight(50)).
-motion_default(grasp,   depart,   straight(50)).
+% How the gripper moves when a command does not say, per verb of the
+% command or of the task a motion is in (the planner reads these;
+% doc/world.md): for the standard tasks (pick up, put, release, ...),
+% within 50 mm of a grasp, and of the place a part is released, in a
+% straight line, approaching and departing; the rest of a motion, and a
+% plain move, joint-interpolated (its sweep checked).  No defaults for
+% the taught tasks (grasp, insert, stack): the thesis's chapter 5 bytes.
+motion_default(pick,    approach, straight(50)).
+motion_default(pick,    depart,   straight(50)).
+motion_default(take,    approach, straight(50)).
+motion_default(take,    depart,   straight(50)).
+motion_default(grab,    approach, straight(50)).
+motion_default(grab,    depart,   straight(50)).
+motion_default(get,     approach, straight(50)).
+motion_default(get,     depart,   straight(50)).
+motion_default(put,     approach, straight(50)).
+motion_default(put,     depart,   straight(50)).
+motion_default(place,   approach, straight(50)).
+motion_default(place,   depart,   straight(50)).
+motion_default(set,     approach, straight(50)).
+motion_default(set,     depart,   straight(50)).
+motion_default(drop,    approach, straight(50)).
+motion_default(drop,    depart,   straight(50)).
 motion_default(release, approach, straight(50)).
 motion_default(release, depart,   straight(50)).
 motion_default(move,    travel,   joint).

@@ -78,6 +78,10 @@ The context is `pctx(Port, Devices, Options)`, Port the event port
     primitive(Ctx, report, S, _)                  what is held, where
     primitive(Ctx, resolve, T0, T, S0, S)         a task goal's frames
     primitive(Ctx, plan, Action, S0, S, Step)     plan one primitive
+    primitive(Ctx, within, Verbs, Action0, Action) a body primitive:
+                                                  within(Verbs, Action0),
+                                                  planned with the cell's
+                                                  motion defaults of Verbs
     primitive(Ctx, run, Step, S0, Result)         execute a planned step:
                                                   done(S) | failed(E) |
                                                   partial(E, S)
@@ -146,11 +150,20 @@ primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
     world_apply_sightings(Seen, W0, W),
     frames_clear_seen(FrP, Fr).
 
+primitive(_, within, Verbs, Action, within(Verbs, Action)) :-
+    must_be(list(atom), Verbs).
+
 primitive(Ctx, resolve, T0, T, S0, S) :-
     S0 = cell_state(W0, Fr0, G),
     executor_resolver(Ctx, Resolver),
     keeping_sightings_(resolve_template(Resolver, T0, T, Fr0, Fr, W0-W), S0),
     S = cell_state(W, Fr, G).
+primitive(pctx(Port, Devices, XOpts), plan, within(Verbs, Action0), S0, S,
+          Step) :-
+    !,
+    must_be(list(atom), Verbs),
+    primitive(pctx(Port, Devices, [task_verbs(Verbs)|XOpts]), plan, Action0,
+              S0, S, Step).
 primitive(Ctx, plan, Action0, S0, S, Step) :-
     within_extent_(Action0, S0),
     keeping_sightings_(resolve_action_(Ctx, Action0, Action, S0, S1), S0),
@@ -899,29 +912,38 @@ backed_off_(ht(N, O, v(Ax, Ay, Az), v(X, Y, Z)), Mm,
     Z1 is Z - Mm * Az.
 
 % default_path_(+Path0, +Options, +W0, +What, +Target, -Path): the cell
-% file's motion defaults (doc/world.md, motion_default/3; the executor's
-% option motion_defaults(List) of cell_motion_default/4's answers
-% default(Verb, Phase, Path)) for a motion the sentence did not make
-% straight: phases(Depart, Approach), the millimetres at its start and
-% at its end that go in a straight line (0: none), or `line` for
-% straight(all), or the sweep unchanged.
+% file's motion defaults per verb (doc/world.md, motion_default/3; the
+% executor's option motion_defaults(List) of cell_motion_default/4's
+% answers default(Verb, Phase, Path)) for a motion the sentence did not
+% make straight: phases(Depart, Approach), the millimetres at its start
+% and at its end that go in a straight line (0: none), or `line` for
+% straight(all), or the sweep unchanged.  Each phase is looked up for
+% the verbs of the tasks the motion is in, innermost first (the option
+% task_verbs(Verbs), from the interpreter's within(Verbs, Action)), then
+% the primitive's own verb (move, turn): the first verb with a default
+% for the phase gives it.  The approach phase applies only when the
+% motion ends at a grasp or where a held part is released, the depart
+% phase only to the first motion after a grasp or a release.
 default_path_(line, _, _, _, _, line) :-
     !.
 default_path_(sweep, Options, W0, What, Target, Path) :-
     option(motion_defaults(Defaults), Options),
     Defaults \== [],
     !,
-    (   depart_verb_(W0, What, DVerb),
-        memberchk(default(DVerb, depart, DPath), Defaults)
-    ->  true
+    option(task_verbs(Verbs0), Options, []),
+    what_verb_(What, Own),
+    append(Verbs0, [Own], Verbs),
+    (   depart_verb_(W0, What, _),
+        verb_default_(Verbs, depart, Defaults, DPath0)
+    ->  DPath = DPath0
     ;   DPath = joint
     ),
-    (   approach_verb_(W0, What, Target, AVerb),
-        memberchk(default(AVerb, approach, APath), Defaults)
-    ->  true
+    (   approach_verb_(W0, What, Target, _),
+        verb_default_(Verbs, approach, Defaults, APath0)
+    ->  APath = APath0
     ;   APath = joint
     ),
-    (   memberchk(default(move, travel, straight(_)), Defaults)
+    (   verb_default_(Verbs, travel, Defaults, straight(_))
     ->  Path = line
     ;   ( DPath = straight(all) ; APath = straight(all) )
     ->  Path = line
@@ -933,6 +955,17 @@ default_path_(sweep, Options, W0, What, Target, Path) :-
         )
     ).
 default_path_(Path, _, _, _, _, Path).
+
+% The default for Phase of the first of Verbs that has one.
+verb_default_(Verbs, Phase, Defaults, Path) :-
+    member(V, Verbs),
+    memberchk(default(V, Phase, Path), Defaults),
+    !.
+
+% The verb of the primitive a motion is: a turn, or a move.
+what_verb_(what(turn(_, _)), turn) :-
+    !.
+what_verb_(_, move).
 
 phase_mm_(joint, 0).
 phase_mm_(straight(Mm), Mm) :-

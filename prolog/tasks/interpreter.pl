@@ -72,6 +72,13 @@ port(Port), the event port for the interpreter's own notes):
         S0 (the copy; its frames were resolved by `resolve` on its
         template just before), giving the state after it and the Step
         to execute; raises when it cannot be done;
+      - `call(Primitives, within, Verbs, Action0, Action)` (optional;
+        semidet): Action0, a primitive of a task's body, as the Action
+        to plan there, Verbs the verbs of the tasks it is in, innermost
+        first (the executor's `within(Verbs, Action0)`: the cell file's
+        motion defaults per verb, doc/kinematics.md "Paths in the
+        planner"); a closure without it, and a primitive the operator
+        typed, plan Action0 as it is;
       - `call(Primitives, run, Step, S0, Result)`: execute a planned
         step; Result `done(S)`, `failed(Error)` (nothing changed) or
         `partial(Error, S1)` (it failed after it changed the cell, S1
@@ -252,7 +259,13 @@ solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
         trace_(Run, primitive(D, T)),
         length(Steps0, N0),
         N is N0 + 1,
-        plan_step_(Prims, N, T, Where, Action, S1, S, Step),
+        where_verbs_(Where, Verbs),
+        (   Verbs \== [],
+            within_(Prims, Verbs, Action, Action0)
+        ->  Action1 = Action0
+        ;   Action1 = Action
+        ),
+        plan_step_(Prims, N, T, Where, Action1, S1, S, Step),
         Steps = [planned(N, T, Where, Step)|Steps0]
     ;   template_verb_(T0, Verb),
         task_library_verb_tasks(Lib, Verb, Tasks),
@@ -266,7 +279,7 @@ solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
             trace_(Run, call(D, T)),
             D1 is D + 1,
             prolog_current_choice(Choice),
-            solve_body_(Body, 1, Verb, Choice, D1, Env, Run, S1, S,
+            solve_body_(Body, 1, Verb-Where, Choice, D1, Env, Run, S1, S,
                         Steps0, Steps)
         ;   Tasks == []
         ->  throw(unknown_task_(Verb, T0))
@@ -324,21 +337,35 @@ some_head_unifies_(Tasks, T) :-
 % 5.5: top-down, depth-first, clauses in order.  The cut of a clause
 % body prunes back to the choice point taken before its clause was
 % selected (prolog_cut_to/1), which is Prolog's own cut.
-solve_user_(T, Tasks, D, _Where, Env, Run, S0, S, Steps0, Steps) :-
+solve_user_(T, Tasks, D, Where, Env, Run, S0, S, Steps0, Steps) :-
     D1 is D + 1,
     prolog_current_choice(Choice),
     member(Task, Tasks),
     copy_term(Task, task(T, Body, _)),
     trace_(Run, call(D, T)),
     T = com(v(Verb, _), _, _, _),
-    solve_body_(Body, 1, Verb, Choice, D1, Env, Run, S0, S, Steps0, Steps).
+    solve_body_(Body, 1, Verb-Where, Choice, D1, Env, Run, S0, S, Steps0,
+                Steps).
+
+% A body primitive's action with the verbs it is in, through the
+% primitives' optional `within`.
+within_(Prims, Verbs, Action0, Action) :-
+    catch(once(call(Prims, within, Verbs, Action0, Action)),
+          error(existence_error(_, _), _),
+          fail).
+
+% The verbs of the tasks a goal is in, innermost first.
+where_verbs_(top(_), []).
+where_verbs_(in(Verb, _, Outer), [Verb|Verbs]) :-
+    where_verbs_(Outer, Verbs).
 
 solve_body_([], _, _, _, _, _, _, S, S, Steps, Steps).
 solve_body_([G|Gs], I, Verb, Choice, D, Env, Run, S0, S, Steps0, Steps) :-
     (   G == !
     ->  prolog_cut_to(Choice),
         solve_body_(Gs, I, Verb, Choice, D, Env, Run, S0, S, Steps0, Steps)
-    ;   solve_(G, D, in(Verb, I, _), Env, Run, S0, S1, Steps0, Steps1),
+    ;   Verb = V-Outer,
+        solve_(G, D, in(V, I, Outer), Env, Run, S0, S1, Steps0, Steps1),
         I1 is I + 1,
         solve_body_(Gs, I1, Verb, Choice, D, Env, Run, S1, S, Steps1, Steps)
     ).
