@@ -53,7 +53,7 @@ canonical(124, "move the gripper to the grasp_point of the disk.").
 canonical(128, "move the gripper up 1 inch.").
 
 outcome(1, as_meant, "done as meant").
-printed(1, ddabaaac3c69d3e44679a47c2e56c9aa4e9d7247).
+printed(1, '10e1f1e645ce635220b4e7d0eda8f1317739c6ab').
 outcome(2, refused_clearly, "the message names what is wrong").
 printed(2, '9e693febca5c6d706e4651f6614ea9b749b1b2ff').
 outcome(3, as_meant, "done as meant").
@@ -121,49 +121,49 @@ printed(33, '6c0d8697274a2ab89aa9b666d77ff688807749e0').
 outcome(34, as_meant, "done as meant").
 printed(34, '05ddf498f628ca0a7874591b4e9a533e0f2298ab').
 outcome(35, as_meant, "done as meant").
-printed(35, '5bc6a7929b263165a227c26257138e8badfb3b10').
+printed(35, '4f03f3d580f298225621bd1aa7e2f3a2339b8832').
 outcome(36, as_meant, "done as meant").
-printed(36, '5d024709a97bbb2f6f76893fa21f3e9de0ee173d').
+printed(36, e4b0f56a697e7f53dce15d8d6349044e896c300c).
 outcome(37, as_meant, "done as meant").
-printed(37, '79d9e83a817fe6b0ce01f29c27c06cb2b338af22').
+printed(37, f94dc55a86fa765d05ed7994668d1d8fab2dd3f1).
 outcome(38, as_meant, "done as meant").
-printed(38, a9c966ad0bb961ec388895ea064f2146ad03f7dc).
+printed(38, '7e919e410b851bcd32f6b958b0bbddeebbe77d1b').
 outcome(39, as_meant, "refused (or asked) as meant").
 printed(39, '10967ec86ef58882c6b37049e2d7448de94f68fa').
 outcome(40, as_meant, "done as meant").
-printed(40, ff277cbe523197bafa15a0d9012e1e64fc093965).
+printed(40, f05804077568dec606eadc59d19289ee69a918cd).
 outcome(41, as_meant, "done as meant").
-printed(41, '0d92fdfc84060018d4dbdcbb73a966293bf6fce5').
+printed(41, '0d16d209f48d5cacb78bd15242706598402de97e').
 outcome(42, as_meant, "done as meant").
-printed(42, '9a25686598cee135b9b44e7b4176054c25d7097b').
+printed(42, f61ee55670bcb9deac542c486c421a89b0cea7f8).
 outcome(43, as_meant, "done as meant").
-printed(43, '8155211799c4a4667ef51c525bee4f0be31b7caa').
+printed(43, '023a46d6c8fd4b4a85504a4911f842c8201fe7c8').
 outcome(44, as_meant, "done as meant").
-printed(44, d77afa8282a0667a7a0de5856152c0bfb5d3eee5).
+printed(44, f3a3b61eda8aa2f0ee2476e7098dbca79d0cbbe2).
 outcome(45, as_meant, "done as meant").
-printed(45, '74b1637c65f8c1f92d28b687462d0aeae7120800').
+printed(45, '2a133ddffc905ceda4688ce2a867a40718986437').
 outcome(46, as_meant, "done as meant").
-printed(46, '27c949e8a2774558b1d7229acc891ce838a08438').
+printed(46, e3775e4f0baaea3037f24d9266a5ef99e8f209ae).
 outcome(47, as_meant, "done as meant").
-printed(47, '5d875fe34ad4f0acf3cbc388bceb7d8bc20e7620').
+printed(47, '21364da1e769dfe8eedea84b4f91bd0a39c38865').
 outcome(48, as_meant, "done as meant").
-printed(48, '495bff61f21d060f1db9acb22fce9a9caeadc28c').
+printed(48, '59a7582a4f04f0f6700a376dcccf5a8f81d62567').
 outcome(49, as_meant, "done as meant").
-printed(49, '14fea98b28c8972a10c683d3aafb6f53d0925fd1').
+printed(49, d0d9ea92b7974e4a569c941b82e7e931fda3c78a).
 outcome(50, as_meant, "done as meant").
-printed(50, f9d2df6489be33677439ef938935b438485d755d).
+printed(50, '8496f977296c22cd1030de8d675f01a13879115a').
 outcome(51, as_meant, "done as meant").
-printed(51, '6767f9a7873c245e6ce09d9b663ab043f982afdf').
+printed(51, '59e293184d245d031dad4cf975617d9e9240f788').
 outcome(52, as_meant, "done as meant").
-printed(52, '4de0b479f080b7a8060597a91c45fed0bb8c091d').
+printed(52, f395e37918c6e67ed65453f4ab4f8a12db9ea34b).
 outcome(53, as_meant, "done as meant").
-printed(53, '2a3e35a1197bd87d872458571afc20d07ff18a20').
+printed(53, '7d6841ae554ee5791f425552961a86fc09acd68b').
 outcome(54, as_meant, "done as meant").
-printed(54, '0e32268b3d554e3a7812afe3ba623b55c0275da7').
+printed(54, '59fe5710649ab863115e8251001d2f3a2bdfcb15').
 outcome(55, as_meant, "done as meant").
-printed(55, '6785beaad98fe58ac65a3202e94c2281b7cb326f').
+printed(55, d66b1c026b5e30cf99c767b950281a889b723afa).
 outcome(56, as_meant, "done as meant").
-printed(56, '92597ce5d5877459077a34e8b3cb5f8afcd5e8f2').
+printed(56, aae4a087539986c94c524ee57e0b80a5c7d9c2f8).
 outcome(57, refused_clearly, "the message names what is wrong").
 printed(57, '9a4f0b53e7b7669072274d62fde2ed80a6e37f0c').
 outcome(58, refused_clearly, "the message names what is wrong").
@@ -193,7 +193,7 @@ printed(69, '5c5e74c8ad05ed7871e9151ef7e77bfbffde7f0d').
 outcome(70, refused_clearly, "the message names what is wrong").
 printed(70, '77ed3bb95864c369bd4ba49d9381007488c1bf50').
 outcome(71, as_meant, "done as meant").
-printed(71, '1e059d13fdae5e4815d435da8f39477bee6fd884').
+printed(71, '8c1396abf653074976134be13974f1abca09d235').
 outcome(72, as_meant, "done as meant").
 printed(72, cb5892d585501524c9fede12c68b8504c2f7e57f).
 outcome(73, as_meant, "done as meant").
@@ -247,17 +247,17 @@ printed(96, '8803a0387fc972a559b5e6238f7cb26fd2b12c9d').
 outcome(97, as_meant, "done as meant").
 printed(97, '36c7ad7a0b58fc522793702f1e5572ec4b8d6c27').
 outcome(98, as_meant, "done as meant").
-printed(98, '6b93235331859ee2e14947c1ad6557c7b7eb9a65').
+printed(98, b67fecf853633d87d950edcd43ac7c6afe3a582f).
 outcome(99, refused_clearly, "the message names what is wrong").
 printed(99, '17a8c993220d2cb250321319992608127e816c6c').
 outcome(100, as_meant, "done as meant").
 printed(100, '9f43a95e0d428cbde9c52c810ed35b7710049aa7').
 outcome(101, as_meant, "done as meant").
-printed(101, '844a4d6879a186f8c6ec5b93c4cbfc3dfcf224f5').
+printed(101, bb2563f055eea749c5f1f39d5b4d18ace97f2a3a).
 outcome(102, as_meant, "done as meant").
 printed(102, '8f2e07621500cad1cd49d65b6220d6218bbf27b8').
 outcome(103, as_meant, "done as meant").
-printed(103, '1f0ec3c3f0390fcecd6f00de2b53bd6f790c2d29').
+printed(103, '223728cce0ded09bbb867e926706e6c2abc4dcce').
 outcome(104, as_meant, "done as meant").
 printed(104, c6068446d9188d45c56ed8aea8239b12953e9486).
 outcome(105, as_meant, "done as meant").
@@ -299,7 +299,7 @@ printed(122, '338cd029fa064517c411f2d81cf8a890bc33f117').
 outcome(123, refused_clearly, "the message names what is wrong").
 printed(123, '31f7c586d513cce4acbb3790bac3276dad2fccdb').
 outcome(124, as_meant, "done as meant").
-printed(124, d934af7e1967eb31e06a69849ca35ec1741e4c83).
+printed(124, '019e0b562037a07d0c454cd16b0c2c498b2554b0').
 outcome(125, refused_clearly, "the message names what is wrong").
 printed(125, eb57f706d4b2de45917a88b5195f5337f249afce).
 outcome(126, as_meant, "refused (or asked) as meant").
@@ -459,7 +459,7 @@ printed(203, '9e36799d0e5e6cf85de8a672029cc6fdb9c2f1fd').
 outcome(205, as_meant, "done as meant").
 printed(205, '86d99493d5dd1741a14cd37536db967c19d9169e').
 outcome(206, as_meant, "done as meant").
-printed(206, '48c620073c324b8de84bc7ebd8b9a6acf24d7685').
+printed(206, a034f2573dc16e92eff3afed6eaa4366cf13da6f).
 outcome(207, as_meant, "done as meant").
 printed(207, '3f214094e578ce55e59cdd935895c7f2b53b5d54').
 outcome(208, refused_clearly, "the message names what is wrong").
@@ -473,7 +473,7 @@ printed(212, '460e481fe679ae0acdd4dbe03a252bef49885dbb').
 outcome(213, as_meant, "done as meant").
 printed(213, '852011c8cc3194647660feedc92c20fce5826ad0').
 outcome(214, as_meant, "done as meant").
-printed(214, d93f9a7a6226dcc7492ef891ce6b59587f716c0d).
+printed(214, ff1d99cc773abf08a7c061bb9dd071e09f7c799b).
 outcome(215, as_meant, "done as meant").
 printed(215, '163488f451df86e2f01a68356c6d4ea65b9f5840').
 outcome(216, as_meant, "answered as meant").
@@ -581,7 +581,7 @@ printed(277, '7dd1dd70927cc064a36b355692bf1f7a123a1416').
 outcome(278, as_meant, "answered as meant").
 printed(278, e69eae8f5994a880690598503a26a79bdc3326df).
 outcome(280, as_meant, "done as meant").
-printed(280, ad4434da8dc0cc34fc40966eebb53065c7b76f81).
+printed(280, b4b366d8609a2e55ad3ad7e5042046180065de3b).
 outcome(281, as_meant, "the keyword does what it says in this state").
 printed(281, '356d2415936e5ef767f81d62d507913e8e03425b').
 outcome(282, as_meant, "answered as meant").
@@ -615,7 +615,7 @@ printed(299, '5c84a5091d22b489c49f304871a30143d3001ce0').
 outcome(300, as_meant, "taught as a step (dry run), as meant").
 printed(300, cd7d4ed26fe877726eebc5544c5f32f30ef5e384).
 outcome(301, as_meant, "done as meant").
-printed(301, '11d752f45b232575724e809aef6f75d741e0c53f').
+printed(301, '5869912d6289003ec73dd27a8080812ee6ee52a0').
 outcome(303, as_meant, "the teach-mode offer, as meant").
 printed(303, '48c372e626c362516563618365b77900081aa537').
 outcome(306, as_meant, "taught as a step (dry run), as meant").
