@@ -21,7 +21,7 @@
     was judged.  A line the session read as the answer to the question
     of the line before it is counted apart.  --check exits 1 when a
     line is not judged, its print changed, or a canonical wording does
-    not send the same bytes (tests/test_language_corpus.pl).  --propose
+    not send the same bytes (tests/language/test_corpus.pl).  --propose
     prints, for each line not judged or changed, a proposed outcome/3
     (by the rules in propose_/5, to be read and corrected by hand), its
     printed/2 and the print itself as a comment.
