@@ -9,15 +9,34 @@
             script_session/4,          % +Cell, +Script, -Out, -Session
             script_session/5,          % +Cell, +Script, +Options, -Out,
                                        % -Session
-            session_lines/2            % +Session0, -Session
+            session_lines/2,           % +Session0, -Session
+            no_motion_defaults_cell/1  % -File
           ]).
 :- use_module(library(memfile)).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module('../../prolog/paths').
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/session').
 :- use_module('../../prolog/composition_root').
 
 :- dynamic cell_/3.
+
+%!  no_motion_defaults_cell(-File) is det.
+%
+%   The demo cell without its motion_default/3 facts, as a temporary
+%   file (every motion then joint-interpolated unless said straight).
+
+no_motion_defaults_cell(File) :-
+    absolute_file_name(tskmstr('cells/demo.pl'), Demo, [access(read)]),
+    read_file_to_string(Demo, Text, []),
+    split_string(Text, "\n", "", Lines),
+    exclude([L]>>sub_string(L, 0, _, _, "motion_default("), Lines, Kept),
+    atomic_list_concat(Kept, '\n', Text1),
+    tmp_file_stream(text, File, S),
+    write(S, Text1),
+    close(S).
 
 %!  shared_cell(+Options, -Cell) is det.
 %

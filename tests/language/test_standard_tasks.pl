@@ -14,12 +14,19 @@
 :- use_module('../dialogues/run_session').
 :- use_module('../dialogues/same_bytes').
 
-:- begin_tests(language_standard_tasks, [cleanup(close_shared_cells)]).
+:- begin_tests(language_standard_tasks, [cleanup(close_cells_)]).
 
-% The device lines a script sends after the reset, in a fresh session.
+% The device lines a script sends after the reset, in a fresh session;
+% plain_(Goal): on the demo cell without its motion defaults (a standard
+% task's primitives against the same primitives typed: the straight
+% approach and depart of pick and put, which a typed move does not get,
+% are tested in tests/tasks/test_motion.pl).
 sent_(Lines, Sent) :-
+    sent_([vision(none)], Lines, Sent).
+
+sent_(Options, Lines, Sent) :-
     reset_line(R),
-    shared_cell([vision(none)], Cell),
+    shared_cell(Options, Cell),
     format(string(Reset), "~s~n", [R]),
     script_session(Cell, Reset, _, _),
     atomic_list_concat(Lines, '\n', S0),
@@ -51,6 +58,23 @@ same_seq_(Canonical, Operator) :-
     assertion(A \== []),
     assertion(A == B).
 
+:- dynamic plain_file_/1.
+
+plain_same_seq_(Canonical, Operator) :-
+    (   plain_file_(F)
+    ->  true
+    ;   no_motion_defaults_cell(F),
+        assertz(plain_file_(F))
+    ),
+    sent_([vision(none), cell(F)], Canonical, A),
+    sent_([vision(none), cell(F)], Operator, B),
+    assertion(A \== []),
+    assertion(A == B).
+
+close_cells_ :-
+    close_shared_cells,
+    forall(retract(plain_file_(F)), delete_file(F)).
+
 has(S, Sub) :-
     sub_string(S, _, _, _, Sub).
 
@@ -60,24 +84,25 @@ pick_nut_(["open the gripper.", "move the gripper onto the nut.",
 
 test(pick_up_is_grasp_and_lift) :-
     pick_nut_(P),
-    same_seq_(P, ["pick up the nut."]).
+    plain_same_seq_(P, ["pick up the nut."]).
 
 test(pick_x_up_is_pick_up_x) :-
     same_seq_(["pick up the nut."], ["pick the nut up."]).
 
 test(grasp_point_when_the_type_has_one) :-
-    same_seq_(["open the gripper.",
-               "move the gripper to the grasp_point of the t_section.",
-               "close the gripper.", "affix the gripper to the t_section.",
-               "move the gripper up 50 mm."],
-              ["pick up the t_section."]).
+    plain_same_seq_(["open the gripper.",
+                     "move the gripper to the grasp_point of the t_section.",
+                     "close the gripper.",
+                     "affix the gripper to the t_section.",
+                     "move the gripper up 50 mm."],
+                    ["pick up the t_section."]).
 
 test(put_in_is_pick_carry_release) :-
     pick_nut_(P),
     append(P, ["move the nut into slot4 of the pallet.",
                "open the gripper.", "unfix the gripper from the nut.",
                "move the gripper up 50 mm."], C),
-    same_seq_(C, ["put the nut in slot4 of the pallet."]).
+    plain_same_seq_(C, ["put the nut in slot4 of the pallet."]).
 
 test(put_held_part_does_not_pick_again) :-
     same_seq_(["pick up the nut.", "put the nut into slot4 of the pallet."],

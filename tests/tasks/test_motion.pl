@@ -381,23 +381,12 @@ test(a_script_is_not_watched_during_a_motion) :-
 % ----------------------------------------------------------------------
 % The cell file's motion defaults (prolog/cells/demo.pl, doc/world.md).
 
-% The demo cell without its motion_default/3 facts, as a file.
-no_defaults_cell(File) :-
-    absolute_file_name(tskmstr('cells/demo.pl'), Demo, [access(read)]),
-    read_file_to_string(Demo, Text, []),
-    split_string(Text, "\n", "", Lines),
-    exclude([L]>>sub_string(L, 0, _, _, "motion_default("), Lines, Kept),
-    atomic_list_concat(Kept, '\n', Text1),
-    tmp_file_stream(text, File, S),
-    write(S, Text1),
-    close(S).
-
 :- dynamic plain_cell_/2.
 
 plain_cell(Cell) :-
     (   plain_cell_(_, Cell0)
     ->  Cell = Cell0
-    ;   no_defaults_cell(F),
+    ;   no_motion_defaults_cell(F),
         open_null_stream(Null),
         open_string("", In),
         dialogue_open([in(In), out(Null), mode(batch)], D),
