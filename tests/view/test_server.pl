@@ -8,6 +8,7 @@
 :- use_module('../../prolog/repl/session').
 :- use_module('../../prolog/composition_root').
 :- use_module('../../prolog/world/world').
+:- use_module('../../prolog/world/cell', [cell_load/2, cell_world/2]).
 :- use_module('../../prolog/tasks/executor', [cell_state/4]).
 :- use_module('../../prolog/view/view_server').
 :- use_module('../../prolog/view/state_events').
@@ -136,20 +137,52 @@ test(port_taken, [error(_)]) :-
 test(bad_port, [error(type_error(nonneg, -3))]) :-
     view_start([port(-3)], _).
 
-test(the_terminal_lines_are_the_transcript) :-
+% The transcript is the dialogue's line/2 and prompt/2 events (its
+% subscribers), as on the terminal: both channels, a said text of two
+% lines as two lines.
+test(the_dialogues_lines_are_the_transcript) :-
     view_start([], V2),
+    view_subscriber(V2, Sub),
+    open_string("find the plate.\n", In),
     open_null_stream(Null),
-    view_tee_output(V2, Null, Out),
-    format(Out, "> find the plate.~n    * Syntax : ok~npartial", []),
-    flush_output(Out),
+    dialogue_open([in(In), out(Null), mode(batch), subscribers([Sub])], D),
+    dialogue_read_command(D, "> ", _),
+    dialogue_note(D, "Syntax : ok", []),
+    dialogue_say(D, "T6 = a~nOk", []),
     ws_client_(V2, Q, WS, Th),
     call_cleanup(drain_(Q, Ms),
-                 ( ws_close_(WS, Q, Th), close(Out), view_stop(V2) )),
+                 ( ws_close_(WS, Q, Th), view_stop(V2) )),
     member(msg(_, M), Ms), get_dict(kind, M, "lines"), !,
     get_dict(lines, M, Ls),
-    assertion(Ls == ["> find the plate.", "    * Syntax : ok"]).
+    assertion(Ls == ["> find the plate.", "    * Syntax : ok", "T6 = a",
+                     "Ok"]).
 
 :- end_tests(view_http).
+
+% The hub's loop runs in constant space: taking an event leaves no
+% choice point (one did, at each event, and the hub's stacks grew with
+% the session: garbage collection and stack shifts inside a drawing
+% took its 3 ms of CPU to 20-40 ms).
+:- begin_tests(view_hub).
+
+test(taking_an_event_leaves_no_choice_point) :-
+    cell_load(tskmstr(cells/demo), C),
+    cell_world(C, W),
+    M0 = model(none, 0, [], none, [], "", [], 0, 0, 0),
+    Ch0 = ch(false, 0, false, none),
+    forall(member(E, [ world(W, 0), planned([]), planned_clear,
+                       library("none"), line(command, "Ok"),
+                       prompt("> ", "help"), io(object, "x"),
+                       live_joints([0, 0, 0, 0, 0, 0], 0, stream)
+                     ]),
+           ( call_cleanup(view_server:post_(E, 1.0, M0, M, none, _, Ch0,
+                                              _),
+                          Det = true),
+             assertion(Det == true),
+             assertion(M = model(_, _, _, _, _, _, _, _, _, _))
+           )).
+
+:- end_tests(view_hub).
 
 % A websocket client of view V that puts each message it gets, with
 % its arrival time, on queue Q.
