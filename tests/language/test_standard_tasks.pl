@@ -133,6 +133,44 @@ test(pick_up_the_table_is_refused) :-
     out_(["pick up the table."], Out),
     assertion(has(Out, "the table is not a part")).
 
+test(grab_is_pick_up) :-
+    same_seq_(["pick up the nut."], ["grab the nut."]),
+    pick_nut_(P),
+    same_seq_(P, ["grab the nut."]).
+
+% 'in slot 4' was read as the goal: it is then bolt1, not the bolt1 in
+% slot4 (whose reading would make slot4 the goal of put it back again).
+test(put_back_where_it_is_is_refused) :-
+    out_(["put bolt1 in slot 4.", "put it back."], Out),
+    assertion(has(Out, "where the bolt1 was before is not known to me")),
+    % nothing sent for it: the device lines are those of the first line
+    sent_(["put bolt1 in slot 4."], A),
+    sent_(["put bolt1 in slot 4.", "put it back."], B),
+    assertion(A == B).
+
+test(put_back_with_no_place_is_refused) :-
+    out_(["pick up bolt1.", "put bolt1 back."], Out),
+    assertion(has(Out, "where the bolt1 was before is not known to me")).
+
+test(put_back_on_a_place_said_is_done) :-
+    same_seq_(["pick up the nut.", "put the nut onto bolt1."],
+              ["pick up the nut.", "put the nut back onto bolt1."]).
+
+test(a_generic_noun_narrowed_by_place) :-
+    same_seq_(["pick up the nut."], ["pick up the part in slot 3."]),
+    out_(["find the object on slot1."], Out),
+    assertion(has(Out, "The bolt1 is at")).
+
+test(a_generic_noun_nowhere_is_refused) :-
+    out_(["pick up the part in slot 5."], Out),
+    assertion(has(Out, "part in the slot5")),
+    sent_(["pick up the part in slot 5."], Sent),
+    assertion(Sent == []).
+
+test(a_clause_without_a_verb_end_to_end) :-
+    same_seq_(["move above the nut.", "move straight down 15 mm."],
+              ["move above the nut then straight down 15 mm."]).
+
 test(pick_while_holding_is_refused) :-
     out_(["pick up the nut.", "pick up bolt2."], Out),
     assertion(has(Out, "the gripper already holds the nut")).
