@@ -156,7 +156,7 @@ printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
 outcome(51, refused_clearly, "after its context: the gripper still holds bolt1 (its context did not release it): said").
 printed(51, '077e43bd8ce1544d28ae33fa1f021c1f19db481e').
 outcome(52, as_meant, "after its context: it is the nut, the gripper onto its top").
-printed(52, e671ac79eefc8c8b2ae78f993171bd84b3c8aa19).
+printed(52, '54cfb29fe0c3f618f2173bce5b21ca35b145c8b7').
 outcome(53, refused_clearly, "the message names what is wrong").
 printed(53, ea4335f159fcb98d8b3ba6e8cae777de8a250d53).
 outcome(54, refused_clearly, "the verb is a task to teach: the offer names it").

@@ -136,7 +136,7 @@ test(pick_up_the_table_is_refused) :-
 test(grab_is_pick_up) :-
     same_seq_(["pick up the nut."], ["grab the nut."]),
     pick_nut_(P),
-    same_seq_(P, ["grab the nut."]).
+    plain_same_seq_(P, ["grab the nut."]).
 
 % 'in slot 4' was read as the goal: it is then bolt1, not the bolt1 in
 % slot4 (whose reading would make slot4 the goal of put it back again).
