@@ -258,8 +258,6 @@ test(the_view_follows_a_motion_to_the_disk) :-
     ws_client_(V, Q, WS, Th),
     call_cleanup(
         ( session_new(D, Sv, [state(S0)], Se0),
-          % the approach to the grasp point ends in a straight line (the
-          % demo cell's motion defaults): its ghost is the line's end
           session_line("move the gripper to the grasp_point on the disk.",
                        Se0, Se1, _),
           view_snapshot(V, _),
