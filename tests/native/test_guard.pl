@@ -92,8 +92,21 @@ test(blob_payloads_freed_by_atom_gc) :-
     forall(between(1, 1000, I), native_test_payload(I, _)),
     native_test_payloads_alive(N1),
     assertion(N1 >= N0 + 1000),
-    garbage_collect, garbage_collect_atoms,
-    native_test_payloads_alive(N2),
-    assertion(N2 < N0 + 10).
+    Most is N0 + 10,
+    assertion(payloads_collected_(Most, 50)).
+
+% Atom GC may be deferred (another thread, e.g. the gc thread, scanning):
+% ask again, a little later, up to Tries times.
+payloads_collected_(Most, Tries) :-
+    garbage_collect,
+    garbage_collect_atoms,
+    native_test_payloads_alive(N),
+    (   N < Most
+    ->  true
+    ;   Tries > 1
+    ->  sleep(0.02),
+        T1 is Tries - 1,
+        payloads_collected_(Most, T1)
+    ).
 
 :- end_tests(native_guard).
