@@ -272,7 +272,8 @@ command_templates_(Cmd, C0, C, Ts0, Ts) :-
     opt_mod_items_(Pre, C0, C1, PreItems),
     imp_pred_(Imp, C1, _, Verbs, VerbAdjs, Elems, ImpAdvs),
     opt_mod_items_(Post, C1, _, PostItems),
-    append([PreItems, Elems, PostItems], Seq0),
+    append([PreItems, Elems, PostItems], Seq00),
+    group_goals_check_(Seq00, Seq0),
     placement_locatives_(Verbs, Seq0, Seq0a),
     attach_locatives_(Seq0a, Seq1),
     measure_into_goal_(Seq1, Seq),
@@ -315,6 +316,23 @@ clause_context_(IOs, DOs, Seq, C0, C) :-
         C0 == []
     ->  C = Cands
     ;   C = C0
+    ).
+
+% group_goals_check_(+Seq0, -Seq): Seq0 without its group_goals markers
+% (a goal whose object is `them` naming several frames); such a goal is
+% refused when a part other than the gripper is the one moved ('put the
+% jug next to them': one jug cannot go next to each).
+group_goals_check_(Seq0, Seq) :-
+    (   selectchk(group_goals, Seq0, Seq1)
+    ->  exclude(==(group_goals), Seq1, Seq),
+        (   member(frame(do, F, _), Seq),
+            \+ measure_frame_(F),
+            \+ agent_frame_(F),
+            F = f(Part, _)
+        ->  throw(error(tskmstr(unsupported(one_part_group_goal(Part))), _))
+        ;   true
+        )
+    ;   Seq = Seq0
     ).
 
 agent_frame_(f(W, _)) :-
@@ -859,7 +877,8 @@ goal_prep_items_(P, NP, C, One, Items) :-
     (   Fs = [_, _|_],
         \+ ( member(f(O, _), Fs), vector_term_(O) )
     ->  foldl(group_goal_(P), Fs, Items0, []),
-        append(Items, [conn], Items0)
+        append(Items1, [conn], Items0),
+        Items = [group_goals|Items1]
     ;   one_prep_(One, C, I),
         Items = [I]
     ).
@@ -1288,6 +1307,9 @@ unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
 unsupported_(adjective_pronoun(A, P)) -->
     !, [ '\'~w ~w\': a pronoun takes no adjective'-[A, P] ].
+unsupported_(one_part_group_goal(Part)) -->
+    !, [ '\'them\' names several goals for the one ~w: name one of \c
+          them'-[Part] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->

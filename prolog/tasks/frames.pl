@@ -258,7 +258,12 @@ format_(Fmt, Args, Codes0, Codes) :-
 %   first plural frame of T0 (its indirect object, direct object, then
 %   plan items) is distributed.  A template without one, or whose type
 %   has no instance: [T0].
+%   A plural in the goal of one moved part ('put the nut next to
+%   them', them = the bolts) is refused: one part cannot go to several
+%   places.
 %   @error tskmstr(not_two(Words, N)) for `both` when N instances fit.
+%   @error tskmstr(one_part_many_goals(Part, Type)) for a plural goal
+%   of the one part Part.
 
 distribute_template(Resolver0, T0, Ts, W) :-
     resolver_(Resolver0, Resolver),
@@ -278,6 +283,7 @@ distribute_template(Resolver0, T0, Ts, W) :-
         include(narrows_(Resolver, W, Locs, Fr), All, Ps),
         Ps \== []
     ->  length(Ps, Count),
+        one_part_goal_check_(T0, N),
         (   memberchk(both, Marks),
             Count =\= 2
         ->  frame_words(f(N, Locs), Words),
@@ -286,6 +292,21 @@ distribute_template(Resolver0, T0, Ts, W) :-
         ),
         findall(THole, ( member(P, Ps), Hole = f(P, Adjs) ), Ts)
     ;   Ts = [T0]
+    ).
+
+% one_part_goal_check_(+T0, +Type): T0's plural is in a goal
+% while its direct object is one part (not the gripper, not plural).
+one_part_goal_check_(com(_, IO, DO, _), N) :-
+    (   \+ frame_plural_(IO, _, _, _, _),
+        \+ frame_plural_(DO, _, _, _, _),
+        nonvar(DO),
+        DO = f(Part, PAdjs),
+        atom(Part),
+        Part \== nil,
+        \+ memberchk(Part, [gripper, robot, hand, tool, arm, palm]),
+        \+ memberchk(adj2(_), PAdjs)
+    ->  throw(error(tskmstr(one_part_many_goals(Part, N)), _))
+    ;   true
     ).
 
 % plural_in_(+T, -Type, -Adjs, -Hole, -THole): the first frame of T (its
@@ -948,6 +969,9 @@ prolog:message(error(tskmstr(plural_reference(Words)), _)) -->
        each part'-[Words] ].
 prolog:message(error(tskmstr(not_two(Words, N)), _)) -->
     [ '"both" needs two of ~s: there are ~w'-[Words, N] ].
+prolog:message(error(tskmstr(one_part_many_goals(Part, Type)), _)) -->
+    [ 'The one ~w cannot go to each ~w: name one ~w as its goal'-
+      [Part, Type, Type] ].
 prolog:message(error(tskmstr(no_ordinal(K, Words)), _)) -->
     [ 'There is no number ~w of ~s'-[K, Words] ].
 prolog:message(error(tskmstr(no_free_instance(Words)), _)) -->

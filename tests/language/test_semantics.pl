@@ -170,6 +170,33 @@ test(them_is_the_last_group,
            com(v(grasp, []), nil, f(pot, []), nil)]) :-
     sentence_templates("find the jug and the pot and grasp them.", T).
 
+% 'them' in a goal: one goal per frame for the gripper; refused for one
+% part moved to each.
+test(them_in_a_relative_goal_of_the_gripper,
+     T == [com(v(find, []), nil, f(box, []), nil),
+           com(v(find, []), nil, f(disk, []), nil),
+           com(v(move, []), nil, f(gripper, []),
+               tskpln(nil, nil, [gl(rel(above, dist(2, inches)), box, [])])),
+           com(v(move, []), nil, f(gripper, []),
+               tskpln(nil, nil, [gl(rel(above, dist(2, inches)), disk, [])]))
+          ]) :-
+    sentence_templates("find the box and the disk.  \c
+                        move the gripper 2 inches above them.", T).
+
+test(them_as_the_goals_of_one_part,
+     error(tskmstr(unsupported(one_part_group_goal(jug))), _)) :-
+    sentence_templates("find the box and the disk.  \c
+                        put the jug next to them.", _).
+
+test(them_as_the_goals_of_one_part_message, M == "Meaning unclear: 'them' \c
+        names several goals for the one jug: name one of them") :-
+    catch(sentence_templates("find the box and the disk.  \c
+                              put the jug next to them.", _), E, true),
+    once(phrase(prolog:message(E), Lines)),
+    with_output_to(string(M0),
+                   print_message_lines(current_output, '', Lines)),
+    split_string(M0, "", "\n", [M]).
+
 test(pronoun_from_the_previous_command,
      [T-C == [com(v(open, []), nil, f(box, [loc(on, pallet, [])]), nil)]
              -[f(box, [loc(on, pallet, [])])]]) :-

@@ -250,6 +250,28 @@ test(distribute_both_not_two, [error(tskmstr(not_two("the nut", 1)))]) :-
     distribute_template(resolver(none, query, vision, instances),
                         com(v(find, []), nil, f(nut, [both]), nil), _, W0).
 
+% 'put the nut next to them' (them = both bolts): one nut cannot go to
+% each bolt; the gripper can ('move the gripper 2 inches above them').
+test(distribute_goal_of_one_part_refused,
+     [error(tskmstr(one_part_many_goals(nut, bolt)))]) :-
+    world0(W0),
+    distribute_template(resolver(none, query, vision, instances),
+                        com(v(put, []), nil, f(nut, []),
+                            tskpln(nil, nil, [gl(rel(beside, clearance), bolt,
+                                                 [both])])), _, W0).
+
+test(distribute_goal_of_the_gripper,
+     Ts == [com(V, nil, f(gripper, []), tskpln(nil, nil, [G1])),
+            com(V, nil, f(gripper, []), tskpln(nil, nil, [G2]))]) :-
+    world0(W0),
+    V = v(move, []),
+    G1 = gl(rel(above, dist(2, inches)), bolt1, []),
+    G2 = gl(rel(above, dist(2, inches)), bolt2, []),
+    distribute_template(resolver(none, query, vision, instances),
+                        com(V, nil, f(gripper, []),
+                            tskpln(nil, nil, [gl(rel(above, dist(2, inches)),
+                                                 bolt, [both])])), Ts, W0).
+
 test(distribute_none_is_unchanged, Ts == [T]) :-
     world0(W0),
     T = com(v(find, []), nil, f(bolt2, []), nil),

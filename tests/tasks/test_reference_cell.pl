@@ -191,6 +191,27 @@ test(both_needs_two) :-
     script_out("find both nuts.\n", Out),
     assertion(has(Out, "\"both\" needs two of the nut: there are 1")).
 
+% 'them' in a goal distributes like the plural it refers to: one
+% command per bolt, the bytes of the plural noun phrase.
+test(them_in_a_relative_goal_is_each_bolt) :-
+    sent_per_command(["move the gripper 2 inches above both bolts.",
+                      "find both bolts.",
+                      "move the gripper 2 inches above them."], [A, _, B]),
+    assertion(A = [_, _|_]),
+    assertion(A == B).
+
+test(them_in_the_goal_of_one_part_refused) :-
+    script_out("find both bolts.\nput the nut next to them.\n\c
+                open the gripper 10 units.\n", Out),
+    assertion(has(Out, "The one nut cannot go to each bolt: name one bolt \c
+                        as its goal")),
+    sub_string(Out, Bf, _, _, "> put the nut next to them."),
+    sub_string(Out, Bf, _, 0, After),
+    sub_string(After, Of, _, _, "> open the gripper"),
+    sub_string(After, 0, Of, _, Put),
+    assertion(\+ has(Put, "MOVETO")),
+    assertion(has(After, "<open gripper")).
+
 test(declined_keeps_session) :-
     script_out("move the gripper to the shaft of the bolt.\nn\nn\n\c
                 open the gripper 10 units.\n", Out),
