@@ -418,11 +418,47 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     ),
     maplist(verb_advs_(Pre, Imp), Verbs, VAs),
     maplist(own_advs_(Post), DOs1, DOAs),
+    length(DOAs, NDOs),
+    length(Plans, NPlans),
     (   IOs1 = [IO], DOAs = [DO-OwnPost], Plans = [P], VAs = [V-VA]
     ->  append(VA, OwnPost, Advs),
         Coms = [com(v(V, Advs), IO, DO, P)]
+    ;   NDOs >= 2,
+        NPlans >= 2,
+        \+ memberchk(nil-_, DOAs),
+        respectively_reading_(Verbs, Plans)
+    ->  (   NDOs =:= NPlans
+        ->  respectively_(IOs1, DOAs, Plans, VAs, Coms)
+        ;   throw(error(tskmstr(unsupported(respectively(NDOs, NPlans))),
+                        _))
+        )
     ;   distribute_all_(IOs1, DOAs, Plans, VAs, Coms)
     ).
+
+% The respectively reading: a placement verb ('put the box and the disk
+% in the pallet and in the tray'), or every plan one placing goal (onto,
+% into).  Otherwise several goals are stops on the way of every object
+% (5.4.2: 'Move the jug and pot to the glazer, to the drier and to the
+% kiln').
+respectively_reading_(Verbs, Plans) :-
+    (   member(V-_, Verbs),
+        placement_verb(V)
+    ->  true
+    ;   forall(member(P, Plans),
+               ( P = tskpln(_, _, [gl(Prep, _, _)]),
+                 memberchk(Prep, [onto, into]) ))
+    ).
+
+% respectively_: as many direct objects as plans ('move the box and the
+% disk onto the pallet and onto the tray'): the K-th object with the
+% K-th plan, in order.
+respectively_(IOs1, DOAs, Plans, VAs, Coms) :-
+    pairs_keys_values(DOPs, DOAs, Plans),
+    findall(com(v(V, Advs), IO, DO, P),
+            ( member(IO, IOs1), member((DO-OwnPost)-P, DOPs),
+              member(V-VA, VAs),
+              append(VA, OwnPost, Advs) ),
+            Coms).
 
 distribute_all_(IOs1, DOAs, Plans, VAs, Coms) :-
     findall(com(v(V, Advs), IO, DO, P),
@@ -1310,6 +1346,9 @@ unsupported_(adjective_pronoun(A, P)) -->
 unsupported_(one_part_group_goal(Part)) -->
     !, [ '\'them\' names several goals for the one ~w: name one of \c
           them'-[Part] ].
+unsupported_(respectively(NObjects, NGoals)) -->
+    !, [ '~w objects and ~w goals: name as many goals as objects, \c
+          one for each in order'-[NObjects, NGoals] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->

@@ -173,13 +173,13 @@ test(them_is_the_last_group,
 % 'them' in a goal: one goal per frame for the gripper; refused for one
 % part moved to each.
 test(them_in_a_relative_goal_of_the_gripper,
-     T == [com(v(find, []), nil, f(box, []), nil),
+     [nondet, T == [com(v(find, []), nil, f(box, []), nil),
            com(v(find, []), nil, f(disk, []), nil),
            com(v(move, []), nil, f(gripper, []),
                tskpln(nil, nil, [gl(rel(above, dist(2, inches)), box, [])])),
            com(v(move, []), nil, f(gripper, []),
                tskpln(nil, nil, [gl(rel(above, dist(2, inches)), disk, [])]))
-          ]) :-
+          ]]) :-
     sentence_templates("find the box and the disk.  \c
                         move the gripper 2 inches above them.", T).
 
@@ -196,6 +196,51 @@ test(them_as_the_goals_of_one_part_message, M == "Meaning unclear: 'them' \c
     with_output_to(string(M0),
                    print_message_lines(current_output, '', Lines)),
     split_string(M0, "", "\n", [M]).
+
+% The respectively reading: as many objects as placing goals pairs them
+% in order; a different count is refused; goals of a plain move are
+% stops for every object (chapter 5).
+test(respectively_pairs_objects_and_goals,
+     T == [com(v(move, []), nil, f(box, []),
+               tskpln(nil, nil, [gl(onto, pallet, [])])),
+           com(v(move, []), nil, f(disk, []),
+               tskpln(nil, nil, [gl(onto, tray, [])]))]) :-
+    sentence_templates("move the box and the disk onto the pallet and \c
+                        onto the tray.", T).
+
+test(respectively_after_a_placement_verb,
+     T == [com(v(put, []), nil, f(box, []),
+               tskpln(nil, nil, [gl(to, pallet, [])])),
+           com(v(put, []), nil, f(disk, []),
+               tskpln(nil, nil, [gl(to, tray, [])]))]) :-
+    sentence_templates("put the box and the disk to the pallet and \c
+                        to the tray.", T).
+
+test(respectively_counts_differ,
+     error(tskmstr(unsupported(respectively(2, 3))), _)) :-
+    sentence_templates("move the box and the disk onto the pallet, onto \c
+                        the jug and onto the tray.", _).
+
+test(respectively_counts_differ_message, M == "Meaning unclear: 3 objects \c
+        and 2 goals: name as many goals as objects, one for each in order") :-
+    catch(sentence_templates("move the box, the jug and the disk onto the \c
+                              pallet and onto the tray.", _), E, true),
+    once(phrase(prolog:message(E), Lines)),
+    with_output_to(string(M0),
+                   print_message_lines(current_output, '', Lines)),
+    split_string(M0, "", "\n", [M]).
+
+test(goals_of_a_move_are_stops_for_each_object,
+     T == [com(v(move, []), nil, f(box, []),
+               tskpln(nil, nil, [gl(to, pallet, [])])),
+           com(v(move, []), nil, f(box, []),
+               tskpln(nil, nil, [gl(to, tray, [])])),
+           com(v(move, []), nil, f(disk, []),
+               tskpln(nil, nil, [gl(to, pallet, [])])),
+           com(v(move, []), nil, f(disk, []),
+               tskpln(nil, nil, [gl(to, tray, [])]))]) :-
+    sentence_templates("move the box and the disk to the pallet and \c
+                        to the tray.", T).
 
 test(pronoun_from_the_previous_command,
      [T-C == [com(v(open, []), nil, f(box, [loc(on, pallet, [])]), nil)]
