@@ -423,6 +423,17 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     (   IOs1 = [IO], DOAs = [DO-OwnPost], Plans = [P], VAs = [V-VA]
     ->  append(VA, OwnPost, Advs),
         Coms = [com(v(V, Advs), IO, DO, P)]
+    ;   DOAs = [f(O, [M|A])-OwnPost],
+        memberchk(M, [all, both]),
+        NPlans >= 2,
+        respectively_reading_(Verbs, Plans)
+    ->  % 'put both bolts into slot4 and into slot5': the K-th instance
+        % with the K-th plan (frames.pl, distribute_template/4)
+        findall(com(v(V, Advs), IO, f(O, [M, respectively(K, NPlans)|A]),
+                    P),
+                ( member(IO, IOs1), nth1(K, Plans, P),
+                  member(V-VA, VAs), append(VA, OwnPost, Advs) ),
+                Coms)
     ;   NDOs >= 2,
         NPlans >= 2,
         \+ memberchk(nil-_, DOAs),

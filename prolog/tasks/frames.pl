@@ -261,7 +261,11 @@ format_(Fmt, Args, Codes0, Codes) :-
 %   A plural in the goal of one moved part ('put the nut next to
 %   them', them = the bolts) is refused: one part cannot go to several
 %   places.
+%   A frame marked respectively(K, NGoals) ('put both bolts into slot4
+%   and into slot5', semantics.pl) gives only the K-th instance.
 %   @error tskmstr(not_two(Words, N)) for `both` when N instances fit.
+%   @error tskmstr(not_respectively(Words, N, NGoals)) when N instances
+%   fit and there are NGoals goals.
 %   @error tskmstr(one_part_many_goals(Part, Type)) for a plural goal
 %   of the one part Part.
 
@@ -290,7 +294,17 @@ distribute_template(Resolver0, T0, Ts, W) :-
             throw(error(tskmstr(not_two(Words, Count)), _))
         ;   true
         ),
-        findall(THole, ( member(P, Ps), Hole = f(P, Adjs) ), Ts)
+        (   memberchk(respectively(K, NGoals), Marks)
+        ->  (   Count =:= NGoals
+            ->  nth1(K, Ps, P),
+                Hole = f(P, Adjs),
+                Ts = [THole]
+            ;   frame_words(f(N, Locs), Words),
+                throw(error(tskmstr(not_respectively(Words, Count, NGoals)),
+                            _))
+            )
+        ;   findall(THole, ( member(P, Ps), Hole = f(P, Adjs) ), Ts)
+        )
     ;   Ts = [T0]
     ).
 
@@ -628,6 +642,8 @@ refer_adj_(Resolver, A0, A, Fr0-W0, Fr-W) :-
 marker_(M) :-
     nonvar(M),
     (   memberchk(M, [any, other, all, both])
+    ->  true
+    ;   M = respectively(_, _)
     ->  true
     ;   M = ord(_)
     ).
@@ -972,6 +988,9 @@ prolog:message(error(tskmstr(not_two(Words, N)), _)) -->
 prolog:message(error(tskmstr(one_part_many_goals(Part, Type)), _)) -->
     [ 'The one ~w cannot go to each ~w: name one ~w as its goal'-
       [Part, Type, Type] ].
+prolog:message(error(tskmstr(not_respectively(Words, N, NGoals)), _)) -->
+    [ '~w goals for ~s, one for each in order, but there are ~w'-
+      [NGoals, Words, N] ].
 prolog:message(error(tskmstr(no_ordinal(K, Words)), _)) -->
     [ 'There is no number ~w of ~s'-[K, Words] ].
 prolog:message(error(tskmstr(no_free_instance(Words)), _)) -->

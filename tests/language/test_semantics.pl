@@ -216,6 +216,14 @@ test(respectively_after_a_placement_verb,
     sentence_templates("put the box and the disk to the pallet and \c
                         to the tray.", T).
 
+test(respectively_of_a_plural_object,
+     T == [com(v(put, []), nil, f(box, [both, respectively(1, 2)]),
+               tskpln(nil, nil, [gl(into, pallet, [])])),
+           com(v(put, []), nil, f(box, [both, respectively(2, 2)]),
+               tskpln(nil, nil, [gl(into, tray, [])]))]) :-
+    sentence_templates("put both boxes into the pallet and into the tray.",
+                       T).
+
 test(respectively_counts_differ,
      error(tskmstr(unsupported(respectively(2, 3))), _)) :-
     sentence_templates("move the box and the disk onto the pallet, onto \c

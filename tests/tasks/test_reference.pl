@@ -272,6 +272,23 @@ test(distribute_goal_of_the_gripper,
                             tskpln(nil, nil, [gl(rel(above, dist(2, inches)),
                                                  bolt, [both])])), Ts, W0).
 
+test(distribute_respectively_kth,
+     Ts == [com(v(put, []), nil, f(bolt2, []),
+                tskpln(nil, nil, [gl(into, slot2, [])]))]) :-
+    world0(W0),
+    distribute_template(resolver(none, query, vision, instances),
+                        com(v(put, []), nil,
+                            f(bolt, [both, respectively(2, 2)]),
+                            tskpln(nil, nil, [gl(into, slot2, [])])), Ts, W0).
+
+test(distribute_respectively_count_differs,
+     [error(tskmstr(not_respectively("the bolt", 2, 3)))]) :-
+    world0(W0),
+    distribute_template(resolver(none, query, vision, instances),
+                        com(v(put, []), nil,
+                            f(bolt, [all, respectively(1, 3)]),
+                            tskpln(nil, nil, [gl(into, slot2, [])])), _, W0).
+
 test(distribute_none_is_unchanged, Ts == [T]) :-
     world0(W0),
     T = com(v(find, []), nil, f(bolt2, []), nil),

@@ -205,12 +205,29 @@ test(them_in_the_goal_of_one_part_refused) :-
                 open the gripper 10 units.\n", Out),
     assertion(has(Out, "The one nut cannot go to each bolt: name one bolt \c
                         as its goal")),
-    sub_string(Out, Bf, _, _, "> put the nut next to them."),
+    once(sub_string(Out, Bf, _, _, "> put the nut next to them.")),
     sub_string(Out, Bf, _, 0, After),
-    sub_string(After, Of, _, _, "> open the gripper"),
+    once(sub_string(After, Of, _, _, "> open the gripper")),
     sub_string(After, 0, Of, _, Put),
     assertion(\+ has(Put, "MOVETO")),
     assertion(has(After, "<open gripper")).
+
+% The respectively reading of a plural object and as many goals: each
+% bolt to its slot in order, the bytes of naming each; a count that
+% differs is refused naming both.
+test(both_bolts_into_two_slots_respectively) :-
+    last_move_("put the bolt1 into the slot4 and put the bolt2 into the \c
+                slot5.", A),
+    last_move_("put both bolts into slot4 and into slot5.", B),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(all_bolts_into_three_slots_refused) :-
+    script_out("put all the bolts into slot1, into slot2 and into slot5.\n",
+               Out),
+    assertion(has(Out, "3 goals for the bolt, one for each in order, but \c
+                        there are 2")),
+    assertion(\+ has(Out, "MOVETO")).
 
 test(declined_keeps_session) :-
     script_out("move the gripper to the shaft of the bolt.\nn\nn\n\c
