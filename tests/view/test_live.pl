@@ -139,31 +139,7 @@ test(no_subscribers_no_state_events) :-
 % ----------------------------------------------------------------------
 % The arm in motion
 
-% A websocket client of view V: each message, with its arrival time,
-% on queue Q.
-ws_client_(V, Q, WS, Th) :-
-    view_url(V, U0),
-    atomic_list_concat([_, T], '?token=', U0),
-    view_address(V, H, P),
-    format(atom(U), "ws://~w:~w/ws?token=~w", [H, P, T]),
-    http_open_websocket(U, WS, []),
-    message_queue_create(Q),
-    thread_create(ws_read_(WS, Q), Th, []).
 
-ws_read_(WS, Q) :-
-    catch(ws_receive(WS, M), _, M = _{opcode:close}),
-    (   get_dict(opcode, M, close)
-    ->  true
-    ;   get_time(T),
-        atom_json_dict(M.data, D, []),
-        thread_send_message(Q, msg(T, D)),
-        ws_read_(WS, Q)
-    ).
-
-ws_close_(WS, Q, Th) :-
-    ignore(catch(ws_close(WS, 1000, "done"), _, true)),
-    catch(thread_join(Th, _), _, true),
-    message_queue_destroy(Q).
 
 drain_(Q, Ms) :-
     (   thread_get_message(Q, M, [timeout(0.5)])
@@ -219,7 +195,7 @@ test(live_joints_events_redraw_the_arm_throttled) :-
     view_cell_open(L),
     L = live(V, _, S0, _, _),
     call_cleanup(
-        ( ws_client_(V, Q, WS, Th),
+        ( view_ws_client(V, Q, WS, Th),
           call_cleanup(
               ( view_subscriber(V, Sub),
                 view_snapshot(V, _),
@@ -232,7 +208,7 @@ test(live_joints_events_redraw_the_arm_throttled) :-
                          sleep(0.01) )),
                 drain_(Q, Ms)
               ),
-              ws_close_(WS, Q, Th))
+              view_ws_close(WS, Q, Th))
         ),
         view_cell_close(L)),
     live_arms_(Ms, Arms),
@@ -248,12 +224,12 @@ test(live_joints_events_redraw_the_arm_throttled) :-
 test(live_joints_before_any_world_draws_nothing, [N == 0]) :-
     view_start([], V),
     call_cleanup(
-        ( ws_client_(V, Q, WS, Th),
+        ( view_ws_client(V, Q, WS, Th),
           call_cleanup(
               ( view_subscriber(V, Sub),
                 call(Sub, live_joints([0, 0, -90, 0, -90, 0], 0, stream)),
                 drain_(Q, Ms) ),
-              ws_close_(WS, Q, Th)) ),
+              view_ws_close(WS, Q, Th)) ),
         view_stop(V)),
     live_arms_(Ms, Arms),
     length(Arms, N).
@@ -266,7 +242,7 @@ test(the_stream_of_a_motion_moves_the_arm) :-
     live_cell_(1, Null, L),
     L = live(V, Sv, S0, _, D),
     call_cleanup(
-        ( ws_client_(V, Q, WS, Th),
+        ( view_ws_client(V, Q, WS, Th),
           call_cleanup(
               ( session_new(D, Sv, [state(S0)], Se0),
                 disk_line_(Line),
@@ -274,7 +250,7 @@ test(the_stream_of_a_motion_moves_the_arm) :-
                 session_line(Line, Se0, _, _),
                 get_time(T1),
                 drain_(Q, Ms) ),
-              ws_close_(WS, Q, Th)),
+              view_ws_close(WS, Q, Th)),
           aggregate_all(count, live_seen_(_), NSeen)
         ),
         live_cell_close_(L)),

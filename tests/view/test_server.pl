@@ -149,9 +149,9 @@ test(the_dialogues_lines_are_the_transcript) :-
     dialogue_read_command(D, "> ", _),
     dialogue_note(D, "Syntax : ok", []),
     dialogue_say(D, "T6 = a~nOk", []),
-    ws_client_(V2, Q, WS, Th),
+    view_ws_client(V2, Q, WS, Th),
     call_cleanup(drain_(Q, Ms),
-                 ( ws_close_(WS, Q, Th), view_stop(V2) )),
+                 ( view_ws_close(WS, Q, Th), view_stop(V2) )),
     member(msg(_, M), Ms), get_dict(kind, M, "lines"), !,
     get_dict(lines, M, Ls),
     assertion(Ls == ["> find the plate.", "    * Syntax : ok", "T6 = a",
@@ -184,29 +184,7 @@ test(taking_an_event_leaves_no_choice_point) :-
 
 :- end_tests(view_hub).
 
-% A websocket client of view V that puts each message it gets, with
-% its arrival time, on queue Q.
-ws_client_(V, Q, WS, Th) :-
-    view_address(V, H, P), token_(V, T),
-    format(atom(U), "ws://~w:~w/ws?token=~w", [H, P, T]),
-    http_open_websocket(U, WS, []),
-    message_queue_create(Q),
-    thread_create(ws_read_(WS, Q), Th, []).
 
-ws_read_(WS, Q) :-
-    catch(ws_receive(WS, M), _, M = _{opcode:close}),
-    (   get_dict(opcode, M, close)
-    ->  true
-    ;   get_time(T),
-        atom_json_dict(M.data, D, []),
-        thread_send_message(Q, msg(T, D)),
-        ws_read_(WS, Q)
-    ).
-
-ws_close_(WS, Q, Th) :-
-    ignore(catch(ws_close(WS, 1000, "done"), _, true)),
-    catch(thread_join(Th, _), _, true),
-    message_queue_destroy(Q).
 
 % Wait (at most 10 s) for a message that satisfies Cond.
 ws_wait_(Q, Cond) :-
@@ -255,7 +233,7 @@ arm_end_(SVG, X-Y-Z) :-
 test(the_view_follows_a_motion_to_the_disk) :-
     live_(L),
     L = live(V, Sv, S0, _, D),
-    ws_client_(V, Q, WS, Th),
+    view_ws_client(V, Q, WS, Th),
     call_cleanup(
         ( session_new(D, Sv, [state(S0)], Se0),
           session_line("move the gripper to the grasp_point on the disk.",
@@ -263,7 +241,7 @@ test(the_view_follows_a_motion_to_the_disk) :-
           view_snapshot(V, _),
           drain_(Q, Ms)
         ),
-        ws_close_(WS, Q, Th)),
+        view_ws_close(WS, Q, Th)),
     % The first message is the state at connection, then the changes.
     Ms = [msg(_, First)|_],
     assertion(get_dict(kind, First, "state")),
@@ -380,8 +358,8 @@ test(the_transcript_has_both_channels) :-
     L = live(V, Sv, S0, _, D),
     session_new(D, Sv, [state(S0)], Se0),
     session_line("find the plate.", Se0, _, _),
-    ws_client_(V, Q, WS, Th),
-    call_cleanup(drain_(Q, Ms), ws_close_(WS, Q, Th)),
+    view_ws_client(V, Q, WS, Th),
+    call_cleanup(drain_(Q, Ms), view_ws_close(WS, Q, Th)),
     member(msg(_, M), Ms),
     get_dict(kind, M, "lines"), get_dict(which, M, "all"), !,
     get_dict(lines, M, Ls),
@@ -425,7 +403,7 @@ test(feature_frames_on_demand) :-
     L = live(V, _, _, _, _),
     view_snapshot(V, S0),
     assertion(\+ sub_string(S0.views, _, _, _, "class=\"frame\"")),
-    ws_client_(V, Q, WS, Th),
+    view_ws_client(V, Q, WS, Th),
     call_cleanup(
         ( ws_send(WS, text("{\"frames\": true}")),
           ws_wait_(Q, [M]>>( get_dict(kind, M, "state"),
@@ -437,7 +415,7 @@ test(feature_frames_on_demand) :-
                              get_dict(views, M, Vs),
                              \+ sub_string(Vs, _, _, _, "class=\"frame\"") ))
         ),
-        ws_close_(WS, Q, Th)),
+        view_ws_close(WS, Q, Th)),
     assertion(sub_string(S1.views, _, _, _, "class=\"frame\"")),
     view_snapshot(V, S2),
     assertion(\+ sub_string(S2.views, _, _, _, "class=\"frame\"")).

@@ -5,8 +5,12 @@
 :- module(view_cell,
           [ view_cell_open/1,          % -Cell
             view_cell_open/3,          % +Options, +Out, -Cell
-            view_cell_close/1          % +Cell
+            view_cell_close/1,         % +Cell
+            view_ws_client/4,          % +View, -Queue, -WebSocket, -Thread
+            view_ws_close/3            % +WebSocket, +Queue, +Thread
           ]).
+:- use_module(library(http/websocket)).
+:- use_module(library(http/json)).
 :- use_module('../../prolog/paths').
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/world/cell').
@@ -42,3 +46,36 @@ view_cell_open(Options, Out0, live(V, Sv, S0, H, D)) :-
 view_cell_close(live(V, _, _, H, _)) :-
     cell_close(H),
     view_stop(V).
+
+%!  view_ws_client(+View, -Queue, -WebSocket, -Thread) is det.
+%
+%   A websocket client of View (with its token) whose reader Thread puts
+%   each message, `msg(ArrivalTime, Dict)`, on Queue.
+
+view_ws_client(V, Q, WS, Th) :-
+    view_url(V, U0),
+    atomic_list_concat([_, T], '?token=', U0),
+    view_address(V, H, P),
+    format(atom(U), "ws://~w:~w/ws?token=~w", [H, P, T]),
+    http_open_websocket(U, WS, []),
+    message_queue_create(Q),
+    thread_create(ws_read_(WS, Q), Th, []).
+
+ws_read_(WS, Q) :-
+    catch(ws_receive(WS, M), _, M = _{opcode:close}),
+    (   get_dict(opcode, M, close)
+    ->  true
+    ;   get_time(T),
+        atom_json_dict(M.data, D, []),
+        thread_send_message(Q, msg(T, D)),
+        ws_read_(WS, Q)
+    ).
+
+%!  view_ws_close(+WebSocket, +Queue, +Thread) is det.
+%
+%   Close a client of view_ws_client/4: the socket, its reader, its queue.
+
+view_ws_close(WS, Q, Th) :-
+    ignore(catch(ws_close(WS, 1000, "done"), _, true)),
+    catch(thread_join(Th, _), _, true),
+    message_queue_destroy(Q).
