@@ -3,10 +3,10 @@
     small stand-in world so each rule is seen alone.
 */
 :- use_module(library(plunit)).
-:- use_module(library(memfile)).
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/tasks/frames').
 :- use_module('../../prolog/tasks/port').
+:- use_module('../fixtures/dialogue_fixture').
 
 % w(Parts, Feature-Part pairs, related(Part, Prep, Node) facts, Seen)
 % Seen counts the vision consultations.
@@ -36,17 +36,6 @@ resolve(Answers, Fr0, F0, F, Fr, Out, W) :-
                   ( dialogue_port(D, P),
                     resolve_frame(resolver(P, query, vision, instances), F0,
                                   F, Fr0, Fr, W0-W) )).
-
-with_dialogue(Answers, Out, D, Goal) :-
-    new_memory_file(M),
-    setup_call_cleanup(
-        ( open_string(Answers, In), open_memory_file(M, write, OutS) ),
-        ( dialogue_open([in(In), out(OutS), mode(batch)], D),
-          call(Goal)
-        ),
-        ( close(In), close(OutS) )),
-    memory_file_to_string(M, Out),
-    free_memory_file(M).
 
 r(F0, F) :-
     frames_empty(Fr0),
