@@ -42,7 +42,7 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/4]).
+:- use_module(standard_tasks, [standard_task_body/4, standard_places/5]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
 % part of the build (it is called through safety:..., guarded).
@@ -139,7 +139,10 @@ primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
-    distribute_template(Resolver, T0, Ts, W).
+    distribute_template(Resolver, T0, Ts0, W),
+    standard_places(T0, Ts0, W, Ts, Left),
+    Ctx = pctx(Port, _, _),
+    forall(member(P-Why, Left), left_note_(Port, P, Why)).
 primitive(_, expand, T0-T, cell_state(W, _, _), Body) :-
     standard_task_body(T0, T, W, Body).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
@@ -187,6 +190,15 @@ keeping_sightings_(Goal, S0) :-
         throw(plan_state(error(Formal, _), cell_state(W0, Fr, G)))
     ;   throw(E)
     ).
+
+% A part a placement of several leaves where it is (standard_places/5).
+left_note_(Port, P, goal) :-
+    port_note(Port, "the ~w is the goal: left where it is", [P]).
+left_note_(Port, P, fixed) :-
+    port_note(Port, "the ~w is fixed to the table: left where it is", [P]).
+left_note_(Port, P, already_on(Y)) :-
+    port_note(Port, "the ~w is already on the ~w: left where it is",
+              [P, Y]).
 
 %!  executor_resolver(+Ctx, -Resolver) is det.
 %

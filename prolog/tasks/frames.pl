@@ -276,7 +276,10 @@ distribute_template(Resolver0, T0, Ts, W) :-
         plural_in_(T0, N, Adjs0, Hole, THole),
         partition(marker_, Adjs0, Marks, Adjs1),
         plural_mark_(Marks),
-        call(Query, W, type(N)),
+        (   call(Query, W, type(N))
+        ->  true
+        ;   generic_noun_(N)           % every part, all the objects
+        ),
         instances_(Query, W, N, All),
         All \== [],
         frames_empty(Fr),

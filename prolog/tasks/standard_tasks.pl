@@ -9,7 +9,8 @@
           [ standard_task_verb/1,      % ?Verb
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
-            depart_mm/1                % -Mm
+            depart_mm/1,               % -Mm
+            standard_places/5          % +T0, +Ts0, +World, -Ts, -Left
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -59,6 +60,123 @@ place_verb_(put).
 place_verb_(place).
 place_verb_(set).
 place_verb_(drop).
+
+%!  standard_places(+T0, +Ts0, +World, -Ts, -Left) is det.
+%
+%   Several parts to one goal part (`put both bolts on the pallet`,
+%   `put the bolts into the holes of the plate`, `put every part on
+%   the pallet`): T0 is a placement (put, place, set, drop) of a plural
+%   object to a part named alone, or to a plural feature noun of a part
+%   (`the holes of the plate`), and Ts0 its templates one per instance
+%   (frames:distribute_template/4).  Ts gives each instance, in order,
+%   the next free place of the goal part that fits it, planned as it
+%   is now: its numbered slots, then its numbered holes for a part
+%   whose type has a shaft (the stem said, for a plural feature noun).
+%   Left out (Left, Part-Why): the goal part itself (Why goal), a part
+%   fixed to the table (fixed), a part already resting on the goal part
+%   (already_on(Y)).  Any other T0: Ts = Ts0, Left = [].
+%   @error tskmstr(places_short(Words, N, Y, Places)) when only the
+%   free Places fit the N parts, tskmstr(already_on(Parts, Y)) when
+%   every part is on Y already: refused before anything is planned.
+
+standard_places(T0, Ts0, W, Ts, Left) :-
+    (   T0 = com(v(V, _), nil, f(N, A0), tskpln(Srcs, Paths, [Goal0])),
+        place_verb_(V),
+        ( memberchk(all, A0) ; memberchk(both, A0) ),
+        \+ memberchk(respectively(_, _), A0),
+        ( Paths == nil ; Paths == [] ),
+        Goal0 = gl(G, Y0, YA0),
+        memberchk(G, [to, onto, into]),
+        goal_places_(W, Y0, YA0, Y, Stems),
+        Ts0 = [_|_],
+        maplist(instance_template_, Ts0, Ps)
+    ->  partition(placeable_(W, Y), Ps, Keep, Out),
+        maplist(left_why_(W, Y), Out, Left),
+        (   Keep == [],
+            include([P-already_on(_)]>>true, Left, On),
+            pairs_keys(On, OnPs),
+            OnPs \== []
+        ->  throw(error(tskmstr(already_on(OnPs, Y)), _))
+        ;   true
+        ),
+        fitting_places_(W, Y, Stems, Keep, Places),
+        length(Keep, NK),
+        length(Places, NP),
+        (   NP < NK
+        ->  throw(error(tskmstr(places_short(f(N, A0), NK, Y, Places)), _))
+        ;   true
+        ),
+        findall(com(v(V, Advs), nil, f(P, PA),
+                    tskpln(Srcs, nil, [gl(into, F, [loc(of, Y, [])])])),
+                ( nth1(I, Keep, P),
+                  member(com(v(V, Advs), nil, f(P, PA), _), Ts0),
+                  nth1(I, Places, F) ),
+                Ts)
+    ;   Ts = Ts0,
+        Left = []
+    ).
+
+% goal_places_(+W, +Y0, +YA0, -Y, -Stems): a part named alone (its
+% slots, then its holes), or a plural feature noun of a part (that
+% stem).
+goal_places_(W, Y0, YA0, Y, Stems) :-
+    (   YA0 == [],
+        world_part_type(W, Y0, _)
+    ->  Y = Y0,
+        Stems = [slot, hole]
+    ;   ( memberchk(all, YA0) ; memberchk(both, YA0) ),
+        memberchk(loc(of, Y, _), YA0),
+        atom(Y),
+        world_part_type(W, Y, _)
+    ->  Stems = [Y0]
+    ),
+    world_part_features(W, Y, Fs),
+    once(( member(St, Stems), numbered_(St, Fs, _) )).
+
+instance_template_(com(_, nil, f(P, _), _), P) :-
+    atom(P).
+
+placeable_(W, Y, P) :-
+    P \== Y,
+    \+ fixed_(W, P),
+    \+ on_part_(W, P, Y).
+
+left_why_(W, Y, P, P-Why) :-
+    (   P == Y
+    ->  Why = goal
+    ;   fixed_(W, P)
+    ->  Why = fixed
+    ;   Why = already_on(Y)
+    ).
+
+% P rests on (or in, at) a feature of Y.
+on_part_(W, P, Y) :-
+    world_arc(W, arc(N1, _, t(L, _), _, N2)),
+    memberchk(L, [on, in, at]),
+    (   N1 = node(_, P0), N2 = node(_, Y0)
+    ;   N2 = node(_, P0), N1 = node(_, Y0)
+    ),
+    P0 == P,
+    Y0 == Y,
+    !.
+
+% The free places of Y, stem by stem in order, by number, that fit
+% every part Ps (a hole fits a part whose type has a shaft).
+fitting_places_(W, Y, Stems, Ps, Places) :-
+    world_part_features(W, Y, Fs),
+    findall(F, ( member(St, Stems),
+                 forall(member(P, Ps), fits_(W, St, P)),
+                 numbered_(St, Fs, Ns),
+                 member(F, Ns),
+                 \+ occupied_(W, node(F, Y)) ),
+            Places).
+
+fits_(W, Stem, P) :-
+    (   Stem == hole
+    ->  catch(world_part_features(W, P, PFs), _, fail),
+        memberchk(shaft, PFs)
+    ;   true
+    ).
 
 %!  depart_mm(-Mm) is det.
 %
@@ -366,5 +484,30 @@ prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].
+prolog:message(error(tskmstr(places_short(F, N, Y, Places)), _)) -->
+    { length(Places, K),
+      F = f(Noun, _),
+      atomic_list_concat(Places, ', ', PW)
+    },
+    { atom_concat(Noun, s, Nouns),
+      (   K =:= 1
+      ->  Pl = place
+      ;   Pl = places
+      )
+    },
+    (   { K =:= 0 }
+    ->  [ 'no free place of the ~w fits all ~w ~w (a hole fits a part \c
+           with a shaft): nothing was moved'-[Y, N, Nouns] ]
+    ;   [ 'only ~w of the ~w ~w fit: the ~w has ~w free ~w that fit \c
+           (~w); nothing was moved'-[K, N, Nouns, Y, K, Pl, PW] ]
+    ).
+prolog:message(error(tskmstr(already_on(Ps, Y)), _)) -->
+    { atomic_list_concat(Ps, ' and the ', PW),
+      (   Ps = [_]
+      ->  Be = is
+      ;   Be = are
+      )
+    },
+    [ 'the ~w ~w already on the ~w: nothing to move'-[PW, Be, Y] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
     [ 'every place on the ~w is taken'-[Y] ].

@@ -1,0 +1,105 @@
+/*  Plurals to places, carrying, conjoined goals, gapping and narrowing
+    by state and nearness end to end on the simulated demo cell (issue
+    13, "Plurals and quantifiers"): each operator wording sends exactly
+    the controller lines of the commands written out one by one, each
+    script a session of its own from the cell's first state and the
+    reset position; the world model afterwards is asked; every refusal
+    sends nothing.  The demo cell: bolt1 on slot1, bolt2 on slot2, the
+    nut on slot3 of the pallet; slot4 and slot5 free; the plate (hole1
+    to hole3) clamped; the t_section on the table.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../dialogues/run_session').
+:- use_module('../dialogues/same_bytes').
+
+:- begin_tests(tasks_plural_cell, [cleanup(close_shared_cells)]).
+
+% run_(+Lines, -Out, -Sent): a fresh session of Lines after the reset:
+% its output and the device lines it sent, in order.
+run_(Lines, Out, Sent) :-
+    reset_line(R),
+    shared_cell([vision(none)], Cell),
+    atomic_list_concat([R|Lines], '\n', S0),
+    atom_concat(S0, '\n', Script),
+    script_session(Cell, Script, Out, _),
+    split_string(Out, "\n", "", OutLines),
+    script_commands(OutLines, Cmds),
+    exclude([C-_]>>sub_string(C, _, _, _, "position("), Cmds, Ops),
+    pairs_values(Ops, PerCommand),
+    append(PerCommand, Sent).
+
+same_(Canonical, Operator) :-
+    run_(Canonical, _, A),
+    run_(Operator, _, B),
+    assertion(A \== []),
+    assertion(A == B).
+
+has(S, Sub) :-
+    sub_string(S, _, _, _, Sub).
+
+% The output from the line that starts with "> Line" on.
+after_(Out, Line, After) :-
+    atom_concat('> ', Line, Echo),
+    once(sub_string(Out, B, _, _, Echo)),
+    sub_string(Out, B, _, 0, After).
+
+% Nothing was sent for Line (the last line of the script).
+nothing_sent_(Out, Line) :-
+    after_(Out, Line, After),
+    assertion(\+ has(After, "- <")).
+
+% 1. Several parts to one goal part: the next free place that fits.
+
+test(both_bolts_to_the_plate_a_hole_each) :-
+    same_(["put bolt1 into hole1 of the plate.",
+           "put bolt2 into hole2 of the plate."],
+          ["move both bolts to the plate."]),
+    run_(["move both bolts to the plate.",
+          "is bolt1 in hole1 of the plate?",
+          "is bolt2 in hole2 of the plate?"], Out, _),
+    assertion(has(Out, "Yes: the bolt1 is in the hole1 of the plate.")),
+    assertion(has(Out, "Yes: the bolt2 is in the hole2 of the plate.")).
+
+test(the_bolts_into_the_holes_of_the_plate) :-
+    same_(["put bolt1 into hole1 of the plate.",
+           "put bolt2 into hole2 of the plate."],
+          ["put the bolts into the holes of the plate."]).
+
+test(them_to_the_plate) :-
+    run_(["find both bolts.", "put bolt1 into hole1 of the plate.",
+          "put bolt2 into hole2 of the plate."], _, A),
+    run_(["find both bolts.", "move them to the plate."], _, B),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(every_part_on_the_pallet_leaves_what_is_there) :-
+    same_(["put the t_section into slot4 of the pallet."],
+          ["put every part on the pallet."]),
+    run_(["put every part on the pallet."], Out, _),
+    assertion(has(Out, "the nut is already on the pallet: left where it is")),
+    assertion(has(Out, "the plate is fixed to the table: left where it is")),
+    assertion(has(Out, "the pallet is the goal: left where it is")).
+
+test(both_bolts_on_the_pallet_already_there_refused) :-
+    run_(["put both bolts on the pallet."], Out, _),
+    assertion(has(Out, "the bolt1 and the bolt2 are already on the pallet: \c
+                        nothing to move")),
+    nothing_sent_(Out, "put both bolts on the pallet.").
+
+test(not_all_fit_refused_naming_how_many) :-
+    Line = "put both bolts into the plate.",
+    run_(["put the nut into hole2 of the plate.",
+          "put the t_section into hole3 of the plate.", Line], Out, _),
+    assertion(has(Out, "only 1 of the 2 bolts fit: the plate has 1 free \c
+                        place that fit (hole1); nothing was moved")),
+    nothing_sent_(Out, Line).
+
+test(no_place_fits_refused) :-
+    Line = "put every part into the plate.",
+    run_([Line], Out, _),
+    assertion(has(Out, "no free place of the plate fits all")),
+    nothing_sent_(Out, Line).
+
+:- end_tests(tasks_plural_cell).
