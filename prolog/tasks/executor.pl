@@ -42,7 +42,8 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/4, standard_places/5]).
+:- use_module(standard_tasks, [standard_task_body/4, standard_places/5,
+                                standard_carry/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
 % part of the build (it is called through safety:..., guarded).
@@ -140,7 +141,12 @@ primitive(Ctx, run, Step, S0, Result) :-
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts0, W),
-    standard_places(T0, Ts0, W, Ts, Left),
+    standard_places(T0, Ts0, W, Ts1, Left),
+    (   Ts1 = [_, _|_]
+    ->  Plural = true
+    ;   Plural = false
+    ),
+    standard_carry(Ts1, Plural, W, Ts),
     Ctx = pctx(Port, _, _),
     forall(member(P-Why, Left), left_note_(Port, P, Why)).
 primitive(_, expand, T0-T, cell_state(W, _, _), Body) :-

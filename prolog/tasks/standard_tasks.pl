@@ -10,7 +10,8 @@
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
             depart_mm/1,               % -Mm
-            standard_places/5          % +T0, +Ts0, +World, -Ts, -Left
+            standard_places/5,         % +T0, +Ts0, +World, -Ts, -Left
+            standard_carry/4           % +Ts0, +Plural, +World, -Ts
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -18,6 +19,8 @@
 :- use_module('../world/world', [world_arc/2, world_part_type/3,
                                   world_part_features/3, world_location/3]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
+:- use_module('../world/world_state', [world_object_type/3]).
+:- use_module(primitive_forms, [verb_synonym/3]).
 
 /** <module> Standard tasks
 
@@ -176,6 +179,67 @@ fits_(W, Stem, P) :-
     ->  catch(world_part_features(W, P, PFs), _, fail),
         memberchk(shaft, PFs)
     ;   true
+    ).
+
+%!  standard_carry(+Ts0, +Plural, +World, -Ts) is det.
+%
+%   A relative move of a part the gripper does not hold (`move the
+%   t_section 2 inches to the left`, `lift the nut 1 inch`, `move each
+%   bolt up 1 inch`): the part is carried.  Each such template of Ts0
+%   becomes: pick up the part; the move, as said; then, when the move
+%   is horizontal (left, right, forward, back) or the part is one of
+%   several (Plural true: `each bolt`), put the part down (onto what is
+%   below it, else the table).  A vertical move of one part (up, down,
+%   lift, raise, lower) keeps it held.  A part held, the gripper, a
+%   feature (`the head of bolt1`) and every other template: as they
+%   are.  A part type none of whose instances is held (`the disk`
+%   before vision saw it) is carried too.
+
+standard_carry(Ts0, Plural, W, Ts) :-
+    foldl(carry_(W, Plural), Ts0, Parts, []),
+    append(Parts, Ts).
+
+carry_(W, Plural, T, [Body|Bs], Bs) :-
+    (   T = com(v(V, Advs), f(X, A), f(U, UA), nil),
+        atom(X),
+        is_list(A),
+        \+ memberchk(loc(of, _, _), A),
+        memberchk(adj2(_), UA),
+        atom(U),
+        \+ memberchk(U, [degree, degrees, radian, radians, unit, units]),
+        (   V == move
+        ->  Dir0 = none
+        ;   verb_synonym(V, move, Dir0),
+            Dir0 \== none
+        ),
+        carry_dir_(Advs, Dir0, Dir),
+        carried_part_(W, X)
+    ->  Pick = com(v(pick, [up]), nil, f(X, A), nil),
+        (   ( Plural == true ; \+ memberchk(Dir, [up, down]) )
+        ->  Body = [Pick, T, com(v(put, [down]), nil, f(X, A), nil)]
+        ;   Body = [Pick, T]
+        )
+    ;   Body = [T]
+    ).
+
+% The direction of the move: its last direction word, else the verb's.
+carry_dir_(Advs, Dir0, Dir) :-
+    include([D]>>memberchk(D, [up, down, left, right, forward, forwards,
+                               backward, backwards, back]), Advs, Ds),
+    (   last(Ds, Dir)
+    ->  true
+    ;   Dir0 \== none,
+        Dir = Dir0
+    ).
+
+% X names a part the gripper does not hold: a part of the world model,
+% or a type of the object library none of whose instances is held.
+carried_part_(W, X) :-
+    \+ memberchk(X, [gripper, robot, hand, tool, arm, palm, table, world]),
+    (   world_part_type(W, X, _)
+    ->  \+ held_(W, X)
+    ;   world_object_type(W, X, _)
+    ->  \+ ( held_(W, P), world_part_type(W, P, X) )
     ).
 
 %!  depart_mm(-Mm) is det.

@@ -76,7 +76,8 @@ test(error_paths_each_reported_session_goes_on) :-
     assertion(has(Out, "Syntax error at column 0")),
     assertion(has(Out, "target not found: the box (not in the world model")),
     assertion(has(Out, "joint 1")),
-    assertion(has(Out, "does not move with the gripper")),
+    assertion(has(Out, "the plate is fixed to the table: it cannot be \c
+                        picked up")),
     assertion(has(Out, "is not a distance")),
     assertion(has(Out, "The plate is at :")),
     assertion(before(Out, "joint 1", "The plate is at :")).

@@ -102,4 +102,61 @@ test(no_place_fits_refused) :-
     assertion(has(Out, "no free place of the plate fits all")),
     nothing_sent_(Out, Line).
 
+% 4. Carrying with a relative move: a part not held is picked up, moved
+% as said, and put down after a horizontal move (or when it is one of
+% several); a vertical move of one part keeps it held.
+
+test(shift_a_part_not_held_is_pick_move_put_down) :-
+    same_(["pick up the t_section.",
+           "move the t_section 2 inches to the left.",
+           "put the t_section down."],
+          ["move the t_section 2 inches to the left."]),
+    run_(["move the t_section 2 inches to the left.",
+          "where is the t_section?", "what is the gripper holding?"],
+         Out, _),
+    assertion(has(Out, "X = 9.84in Y = -12.96in Z = 0.00in")),
+    assertion(\+ has(Out, "The gripper is holding t_section")).
+
+test(lift_a_part_not_held_keeps_it_held) :-
+    same_(["pick up the nut.", "lift the nut 1 inch."],
+          ["lift the nut 1 inch."]),
+    run_(["lift the nut 1 inch.", "what is the gripper holding?"], Out, _),
+    assertion(has(Out, "The gripper is holding nut.")).
+
+test(each_bolt_up_is_lift_and_put_down_each) :-
+    same_(["pick up bolt1.", "move bolt1 up 1 inch.", "put bolt1 down.",
+           "pick up bolt2.", "move bolt2 up 1 inch.", "put bolt2 down."],
+          ["move each bolt up 1 inch."]),
+    run_(["move each bolt up 1 inch.", "is bolt1 on slot1 of the pallet?",
+          "is bolt2 on slot2 of the pallet?"], Out, _),
+    assertion(has(Out, "Yes: the bolt1 is on the slot1 of the pallet.")),
+    assertion(has(Out, "Yes: the bolt2 is on the slot2 of the pallet.")).
+
+test(a_held_part_moves_as_before) :-
+    run_(["pick up the nut.", "move the gripper up 1 inch."], _, A),
+    run_(["pick up the nut.", "move the nut up 1 inch."], _, B),
+    assertion(A \== []),
+    assertion(A == B).
+
+test(a_fixed_part_is_refused_before_anything_moves) :-
+    Line = "move the plate 1 inch to the left.",
+    run_([Line], Out, _),
+    assertion(has(Out, "the plate is fixed to the table: it cannot be \c
+                        picked up")),
+    nothing_sent_(Out, Line).
+
+test(another_part_held_is_refused_before_anything_moves) :-
+    Line = "move bolt1 up 1 inch.",
+    run_(["pick up the nut.", Line], Out, _),
+    assertion(has(Out, "the gripper already holds the nut")),
+    nothing_sent_(Out, Line).
+
+test(a_feature_not_carried_is_named_not_a_node_term) :-
+    Line = "move the head of bolt1 up 1 inch.",
+    run_([Line], Out, _),
+    assertion(has(Out, "the head of the bolt1 does not move with the \c
+                        gripper (affix it first)")),
+    assertion(\+ has(Out, "node(")),
+    nothing_sent_(Out, Line).
+
 :- end_tests(tasks_plural_cell).
