@@ -738,6 +738,13 @@ tokens_parse(Tokens, Tree, Options) :-
         ;   continued_(Tokens, Tokens1),
             catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
         ->  Tree = Tree1
+        ;   gapped_(Tokens, Tokens1),
+            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
+        ->  Tree = Tree1
+        ;   options_dictionary_(Options, Dict),
+            conjoined_goals_(Tokens, Dict, Tokens1),
+            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
+        ->  Tree = Tree1
         ;   Tabled = failure(Suffix, Expected),
             failure_error_(Suffix, Expected, Tokens, Error),
             throw(error(syntax_error(Error), _))
@@ -765,6 +772,140 @@ continued_(Tokens0, Tokens) :-
     !,
     maplist([t(VK, _), t(VK, C)]>>true, VerbPhrase, Copied),
     append([Before, [Conj|Lead], Copied, After], Tokens).
+
+% gapped_(+Tokens0, -Tokens): gapping, when the sentence does not
+% parse: a clause after `and` (or a comma) with no verb, an object and
+% then a goal or locative phrase ('move bolt1 to slot5 and bolt2 to
+% slot4', 'put the nut on bolt1 and bolt2 in slot4') takes the verb of
+% the clause before (which has a goal or locative phrase too), at the
+% column of its first word.
+gapped_(Tokens0, Tokens) :-
+    append(Before, [Conj|After], Tokens0),
+    Conj = t(CK, _),
+    ( CK = coordconj(and) ; CK == comma ),
+    After = [t(K1, C)|_],
+    K1 \= locative(_),
+    object_prefix_(After, Object),
+    Object \== [],
+    append(Object, [t(PK, _)|_], After),
+    ( PK = goal(_) ; PK = relpos(_) ; PK = locative(L), L \== of ),
+    \+ ( member(t(OK, _), Object), OK = pronoun(_) ),
+    append(_, [V|Rest], Before),
+    verb_token_(V),
+    \+ ( member(T, Rest), verb_token_(T) ),
+    member(t(BK, _), Rest),
+    ( BK = goal(_) ; BK = relpos(_) ; BK = locative(BL), BL \== of ),
+    !,
+    V = t(VK, _),
+    append([Before, [Conj, t(VK, C)], After], Tokens).
+
+% conjoined_goals_(+Tokens0, +Dict, -Tokens): several objects after one
+% goal preposition, when the sentence does not parse: 'onto slot4 and
+% slot5', 'into hole1 and hole3 of the plate', 'in slots 4 and 5' (a
+% bare number after a plural feature noun is that feature's number:
+% slot4 and slot5) are one goal each, the preposition said again before
+% each ('onto slot4 and onto slot5'), a trailing `of` phrase copied to
+% each; `in` and `on` after a placement verb are the goals into and
+% onto (never a locative here).  The semantic processor then pairs them
+% (respectively) or refuses naming both counts.
+conjoined_goals_(Tokens0, D, Tokens) :-
+    append(Before, [t(PK0, PC)|After], Tokens0),
+    conj_goal_prep_(PK0, Before, PK),
+    conj_items_(After, D, Items, Rest0),
+    Items = [_, _|_],
+    !,
+    (   Rest0 = [t(locative(of), OC)|Rest1],
+        object_prefix_(Rest1, OfNP),
+        OfNP \== [],
+        append(OfNP, Rest, Rest1)
+    ->  Of = [t(locative(of), OC)|OfNP]
+    ;   Of = [],
+        Rest = Rest0
+    ),
+    conj_goal_tokens_(Items, PK, PC, Of, Goals),
+    append([Before, Goals, Rest], Tokens).
+
+conj_goal_prep_(goal(G), _, goal(G)).
+conj_goal_prep_(locative(L), Before, goal(G)) :-
+    placing_locative_(L, G),
+    append(_, [V|Rest], Before),
+    verb_token_(V),
+    \+ ( member(T, Rest), verb_token_(T) ),
+    !,
+    V = t(VK, _),
+    ( VK = verb(W) ; VK = dual(W, _) ),
+    placing_verb_(W).
+
+placing_locative_(in, into).
+placing_locative_(on, onto).
+
+% The verbs after which `in`/`on` before several objects are goals (the
+% placement verbs of semantics.pl).
+placing_verb_(put).
+placing_verb_(place).
+placing_verb_(set).
+placing_verb_(drop).
+placing_verb_(stack).
+placing_verb_(lay).
+placing_verb_(stand).
+
+% conj_items_(+Tokens, +Dict, -Items, -Rest): two or more objects
+% joined by `and` or commas: plural N1 and N2 (the nouns plural<N>), or
+% noun phrases, the last followed by the end, `of` or then.
+conj_items_([t(plural(S), C), t(real(N1), C1)|Ts0], D, [[T1]|Items], Rest) :-
+    !,
+    numbered_noun_(D, S, N1, C1, T1),
+    conj_numbers_(Ts0, D, S, Items, Rest),
+    Items \== [],
+    ignore(C = C).
+conj_items_(Ts0, _, [NP|Items], Rest) :-
+    conj_np_(Ts0, NP, Ts1),
+    conj_nps_(Ts1, Items, Rest),
+    Items \== [],
+    Rest = [t(RK, _)|_],
+    memberchk(RK, [period, question, locative(of), seq(then)]).
+
+conj_numbers_([t(Sep, _), t(real(N), C)|Ts0], D, S, [[T]|Items], Rest) :-
+    ( Sep = coordconj(and) ; Sep == comma ),
+    !,
+    numbered_noun_(D, S, N, C, T),
+    conj_numbers_(Ts0, D, S, Items, Rest).
+conj_numbers_(Ts, _, _, [], Ts).
+
+numbered_noun_(D, S, N, C, t(Kind, C)) :-
+    integer(N), N >= 0,
+    atom_concat(S, N, SN),
+    get_dict(SN, D, Cs),
+    memberchk(noun, Cs),
+    word_kind_(D, SN, Kind).
+
+conj_nps_([t(Sep, _)|Ts0], [NP|Items], Rest) :-
+    ( Sep = coordconj(and) ; Sep == comma ),
+    conj_np_(Ts0, NP, Ts1),
+    !,
+    conj_nps_(Ts1, Items, Rest).
+conj_nps_(Ts, [], Ts).
+
+% One object: an optional article, then a noun (no adjectives, no
+% number: what a goal names).
+conj_np_(Ts0, NP, Ts) :-
+    (   Ts0 = [A|Ts1], A = t(article(_), _)
+    ->  NP = [A, N]
+    ;   Ts1 = Ts0,
+        NP = [N]
+    ),
+    Ts1 = [N|Ts],
+    N = t(NK, _),
+    ( NK = noun(_) ; NK = dual(_, Cs), memberchk(noun, Cs) ).
+
+conj_goal_tokens_([Item|Items], PK, PC, Of, [t(PK, PC)|Goal]) :-
+    append(Item, Of, G1),
+    (   Items == []
+    ->  Goal = G1
+    ;   Items = [[t(_, NC)|_]|_],
+        conj_goal_tokens_(Items, PK, NC, Of, More),
+        append(G1, [t(coordconj(and), NC)|More], Goal)
+    ).
 
 continuation_start_(adverb(_)).
 continuation_start_(relpos(_)).

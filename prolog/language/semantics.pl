@@ -443,6 +443,20 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
         ;   throw(error(tskmstr(unsupported(respectively(NDOs, NPlans))),
                         _))
         )
+    ;   DOAs = [f(O, A)-_],
+        atom(O),
+        \+ agent_word_(O),
+        \+ memberchk(adj2(_), A),
+        \+ memberchk(all, A),
+        \+ memberchk(both, A),
+        NPlans >= 2,
+        member(V-_, Verbs),
+        placement_verb(V),
+        forall(member(P, Plans),
+               ( P = tskpln(_, _, [gl(Prep, _, _)]),
+                 memberchk(Prep, [onto, into]) ))
+    ->  % 'put the nut into slots 4 and 5': one part, one place
+        throw(error(tskmstr(unsupported(one_part_goals(O, NPlans))), _))
     ;   distribute_all_(IOs1, DOAs, Plans, VAs, Coms)
     ).
 
@@ -1360,6 +1374,9 @@ unsupported_(one_part_group_goal(Part)) -->
 unsupported_(respectively(NObjects, NGoals)) -->
     !, [ '~w objects and ~w goals: name as many goals as objects, \c
           one for each in order'-[NObjects, NGoals] ].
+unsupported_(one_part_goals(Part, NGoals)) -->
+    !, [ 'one ~w and ~w goals: a part goes to one place; name one goal, \c
+          or as many objects as goals'-[Part, NGoals] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->

@@ -102,6 +102,50 @@ test(no_place_fits_refused) :-
     assertion(has(Out, "no free place of the plate fits all")),
     nothing_sent_(Out, Line).
 
+% 2. Conjoined goals after one preposition: respectively.
+
+test(both_bolts_in_slots_4_and_5) :-
+    same_(["put bolt1 into slot4.", "put bolt2 into slot5."],
+          ["put both bolts in slots 4 and 5."]),
+    run_(["put both bolts in slots 4 and 5.",
+          "is bolt1 in slot4 of the pallet?",
+          "is bolt2 in slot5 of the pallet?"], Out, _),
+    assertion(has(Out, "Yes: the bolt1 is in the slot4 of the pallet.")),
+    assertion(has(Out, "Yes: the bolt2 is in the slot5 of the pallet.")).
+
+test(both_bolts_into_hole1_and_hole3_of_the_plate) :-
+    same_(["put bolt1 into hole1 of the plate.",
+           "put bolt2 into hole3 of the plate."],
+          ["put both bolts into hole1 and hole3 of the plate."]).
+
+test(three_slots_for_two_bolts_refused_naming_both_counts) :-
+    Line = "put all the bolts in slots 3, 4 and 5.",
+    run_([Line], Out, _),
+    assertion(has(Out, "3 goals for the bolt, one for each in order, but \c
+                        there are 2")),
+    nothing_sent_(Out, Line).
+
+test(one_part_two_slots_refused) :-
+    Line = "put the nut in slots 4 and 5.",
+    run_([Line], Out, _),
+    assertion(has(Out, "one nut and 2 goals")),
+    nothing_sent_(Out, Line).
+
+% 3. Gapping: the verb of the clause before.
+
+test(gapping_move_each_to_its_slot) :-
+    same_(["move bolt1 to slot5.", "move bolt2 to slot4."],
+          ["move bolt1 to slot5 and bolt2 to slot4."]),
+    run_(["move bolt1 to slot5 and bolt2 to slot4.",
+          "is bolt1 on slot5 of the pallet?",
+          "is bolt2 on slot4 of the pallet?"], Out, _),
+    assertion(has(Out, "Yes: the bolt1 is on the slot5 of the pallet.")),
+    assertion(has(Out, "Yes: the bolt2 is on the slot4 of the pallet.")).
+
+test(gapping_put_on_and_in) :-
+    same_(["put the nut on bolt1.", "put bolt2 in slot4."],
+          ["put the nut on bolt1 and bolt2 in slot4."]).
+
 % 4. Carrying with a relative move: a part not held is picked up, moved
 % as said, and put down after a horizontal move (or when it is one of
 % several); a vertical move of one part keeps it held.
