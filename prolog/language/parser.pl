@@ -289,6 +289,7 @@ final_period_(Tokens0, Len, Tokens) :-
 %     X's Y, its Y                         the Y of X, the Y of it
 %     's (otherwise)                       is (where's)
 %     inside, let go of                    in, release
+%     at once                              together (an adverb)
 %     in a straight line                   straight (an adverb)
 %     hand, disc, deg, rad                 gripper, disk, degrees, radians
 %     grab                                 pick up
@@ -421,6 +422,7 @@ special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
+special_(locative(at), adverb(once)).
 
 % A token after which a noun phrase has ended.
 ends_noun_phrase_(period).
@@ -614,6 +616,8 @@ rewrite_(locative(in), C, [t(fixed(front), _), t(locative(of), _)|Ts], _,
          t(relpos(in_front_of), C), Ts).
 rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
     relpos_synonym_(W, R).
+rewrite_(locative(at), C, [t(adverb(once), _)|Ts], _, t(adverb(together), C),
+         Ts).
 
 % noun_rewrite_(+Rest0, +Token, +Word, +Col, +Dict, -Token1, -Rest): after
 % a noun: X's Y (the Y of X), bolt number 2, bolt 2 (bolt2).

@@ -420,6 +420,7 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     maplist(own_advs_(Post), DOs1, DOAs),
     length(DOAs, NDOs),
     length(Plans, NPlans),
+    together_check_(Verbs, VAs, DOAs),
     (   IOs1 = [IO], DOAs = [DO-OwnPost], Plans = [P], VAs = [V-VA]
     ->  append(VA, OwnPost, Advs),
         Coms = [com(v(V, Advs), IO, DO, P)]
@@ -459,6 +460,38 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
         throw(error(tskmstr(unsupported(one_part_goals(O, NPlans))), _))
     ;   distribute_all_(IOs1, DOAs, Plans, VAs, Coms)
     ).
+
+% together_check_(+Verbs, +VAs, +DOAs): 'pick up both bolts at once'
+% (together, simultaneously) is refused: the gripper holds one part at
+% a time.  Several direct objects, or a plural one, with such an adverb.
+together_check_(Verbs, VAs, DOAs) :-
+    (   nth1(I, VAs, V0-Advs),
+        (   member(A, Advs)
+        ;   member(_-Own, DOAs),
+            member(A, Own)
+        ),
+        together_adverb_(A)
+    ->  nth1(I, Verbs, V0-Part),
+        atomic_list_concat([V0|Part], ' ', V),
+        findall(O, ( member(f(O, Adjs)-_, DOAs),
+                     \+ memberchk(adj2(_), Adjs) ), Os0),
+        (   Os0 = [O1],
+            member(f(O1, Adjs1)-_, DOAs),
+            ( memberchk(all, Adjs1) ; memberchk(both, Adjs1) )
+        ->  atom_concat(O1, s, Os1),
+            Os = [Os1]
+        ;   Os = Os0
+        ),
+        (   ( Os0 = [_, _|_] ; Os0 \== Os )
+        ->  throw(error(tskmstr(unsupported(together(V, A, Os))), _))
+        ;   true
+        )
+    ;   true
+    ).
+
+together_adverb_(together).
+together_adverb_(simultaneously).
+together_adverb_(once).
 
 % The respectively reading: a placement verb ('put the box and the disk
 % in the pallet and in the tray'), or every plan one placing goal (onto,
@@ -1374,6 +1407,15 @@ unsupported_(one_part_group_goal(Part)) -->
 unsupported_(respectively(NObjects, NGoals)) -->
     !, [ '~w objects and ~w goals: name as many goals as objects, \c
           one for each in order'-[NObjects, NGoals] ].
+unsupported_(together(V, A, Os)) -->
+    { (   A == together
+      ->  How = 'at once'
+      ;   How = A
+      ),
+      atomic_list_concat(Os, ' and the ', OW)
+    },
+    !, [ 'the gripper holds one part at a time: it cannot ~w the ~w ~w; \c
+          nothing was moved (name one part at a time)'-[V, OW, How] ].
 unsupported_(one_part_goals(Part, NGoals)) -->
     !, [ 'one ~w and ~w goals: a part goes to one place; name one goal, \c
           or as many objects as goals'-[Part, NGoals] ].

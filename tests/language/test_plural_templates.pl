@@ -94,4 +94,27 @@ test(conjoined_objects_unchanged) :-
     assertion(Ts = [_, _]),
     assertion(\+ (member(com(v(_, _), _, f(O, _), _), Ts), O == slot5)).
 
+% 5. At once, together: the gripper holds one part.
+
+test(at_once_is_refused_naming_the_gripper) :-
+    err_text_("pick up both bolts at once.", T),
+    assertion(sub_string(T, _, _, _, "the gripper holds one part at a \c
+                                       time: it cannot pick up the bolts \c
+                                       at once")).
+
+test(together_with_two_objects_refused) :-
+    err_text_("put bolt1 and bolt2 on the pallet together.", T),
+    assertion(sub_string(T, _, _, _, "the gripper holds one part at a \c
+                                       time: it cannot put the bolt1 and \c
+                                       the bolt2 at once")).
+
+test(simultaneously_refused) :-
+    err_text_("take all the bolts simultaneously.", T),
+    assertion(sub_string(T, _, _, _, "cannot take the bolts \c
+                                       simultaneously")).
+
+test(together_with_one_object_is_no_refusal) :-
+    ts_("move the gripper up 1 inch at once.", Ts),
+    assertion(Ts = [com(v(move, [up, together]), _, _, _)]).
+
 :- end_tests(language_plural_templates).

@@ -146,6 +146,19 @@ test(gapping_put_on_and_in) :-
     same_(["put the nut on bolt1.", "put bolt2 in slot4."],
           ["put the nut on bolt1 and bolt2 in slot4."]).
 
+% 5. At once: refused before anything moves.
+
+test(pick_up_both_bolts_at_once_refused) :-
+    Line = "pick up both bolts at once.",
+    run_([Line, "open the gripper 10 units."], Out, _),
+    assertion(has(Out, "the gripper holds one part at a time: it cannot \c
+                        pick up the bolts at once")),
+    after_(Out, Line, After),
+    once(sub_string(After, Of, _, _, "> open the gripper")),
+    sub_string(After, 0, Of, _, Pick),
+    assertion(\+ has(Pick, "- <")),
+    assertion(has(After, "<open gripper")).  % the session goes on
+
 % 4. Carrying with a relative move: a part not held is picked up, moved
 % as said, and put down after a horizontal move (or when it is one of
 % several); a vertical move of one part keeps it held.
