@@ -123,7 +123,8 @@ words_(adjective,
        [ open, closed, clean, dry, empty, full, blue, red, green, black,
          white, yellow, square, round, large, small, big, little, long,
          short, first, second, third, fourth, fifth, last, upper, loose,
-         tight, free, other, next, middle, fixed
+         tight, free, other, next, middle, fixed, occupied, vacant,
+         unoccupied, nearest, closest
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).
@@ -139,7 +140,8 @@ words_(filler, [ please, kindly, now, just, thanks, ok, okay,
 words_(modal, [ can, could, would, will ]).
 words_(addressee, [ you ]).
 words_(seq, [ then ]).
-words_(relpos, [ above, below, behind, beside, over, under, beneath ]).
+words_(relpos, [ above, below, behind, beside, over, under, beneath,
+                  near ]).
 words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
 words_(fixed, [ after, front, number, by, there, many, thank, half, more,

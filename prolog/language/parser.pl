@@ -280,7 +280,8 @@ final_period_(Tokens0, Len, Tokens) :-
 %     left of, right of, in front of,      relpos(left_of), relpos(right_of),
 %     to the left of, to the right of      relpos(in_front_of)
 %     over, under, beneath                 relpos(above), relpos(below)
-%     next to                              relpos(beside)
+%     next to, nearest to, closest to,     relpos(beside)
+%       near
 %     to the left, to the right            left, right (directions)
 %     to N mm above X                      N mm above X
 %     N more inches, half an inch          N inches, 0.5 inch
@@ -393,6 +394,8 @@ special_(comma, filler(_)).
 special_(comma, fixed(thank)).
 special_(adjective(first), _).
 special_(adjective(next), goal(to)).
+special_(adjective(nearest), goal(to)).
+special_(adjective(closest), goal(to)).
 special_(question, none).
 special_(period, NK) :- NK \== none.
 special_(fixed(_), _).
@@ -612,6 +615,9 @@ rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _)|Ts], _,
     side_(Side, _).
 rewrite_(adjective(next), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
          Ts).
+rewrite_(adjective(A), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
+         Ts) :-
+    memberchk(A, [nearest, closest]).
 rewrite_(locative(in), C, [t(fixed(front), _), t(locative(of), _)|Ts], _,
          t(relpos(in_front_of), C), Ts).
 rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
@@ -689,6 +695,7 @@ side_(right, right_of).
 relpos_synonym_(over, above).
 relpos_synonym_(under, below).
 relpos_synonym_(beneath, below).
+relpos_synonym_(near, beside).
 
 np_start_(t(K, _)) :-
     (   atom(K)

@@ -209,6 +209,17 @@ template_reading_(com(v(move, A), nil, DO, tskpln(S, P, Goals0)),
     atom(X),
     X \== (table),
     append(Before, [gl(onto, X, XA)], Goals).
+template_reading_(com(v(V, A), IO, f(O, OA),
+                      tskpln(nil, nil, [gl(rel(beside, clearance), X, XA)])),
+                  com(v(V, A), IO, f(O, OA1), nil)) :-
+    % 'pick up the bolt next to the nut': the bolt nearest to the nut
+    % (a verb that takes no goal: not move, go or a placement verb)
+    atom(O),
+    \+ agent_word_(O),
+    \+ memberchk(V, [move, go]),
+    \+ placement_verb(V),
+    atom(X),
+    append(OA, [loc(near, X, XA)], OA1).
 template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
     maplist(template_reading_, Ts, Ts1),
     Ts1 \== Ts.

@@ -276,6 +276,14 @@ world_query(W, on_table(P)) :-
         abs(Z - TZ) < 0.5
     ),
     !.
+world_query(W, distance(P, X, D)) :-
+    atom(P),
+    atom(X),
+    world_location(W, node(P, P), HP),
+    world_location(W, node(X, X), HX),
+    ht_xyzrpy(HP, xyzrpy(X1, Y1, Z1, _, _, _)),
+    ht_xyzrpy(HX, xyzrpy(X2, Y2, Z2, _, _, _)),
+    D is sqrt((X1-X2)**2 + (Y1-Y2)**2 + (Z1-Z2)**2).
 world_query(W, type(T)) :-
     atom(T),
     world_object_type(W, T, _).

@@ -74,6 +74,9 @@ The first argument is a resolver, `resolver(Port, Query, Vision, Mode)`
         or `into` the part P named alone means P's feature F;
       - `call(Query, World, on_table(P))` semidet: P stands on the table
         (`the nut on the table`);
+      - `call(Query, World, distance(P, X, D))` semidet: D is the
+        distance between the frames of the parts P and X (`the bolt
+        next to the nut`);
   - `Vision`, a closure `call(Vision, World0, World)` that consults the
     vision station and adds what it reports (or raises);
   - `Mode`: `instances` (run time: every frame names a part of the
@@ -609,6 +612,14 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
     ->  F = f(N, Adjs), Fr = Fr1, W = W1
     ;   call(Query, W1, feature(N, _))
     ->  F = f(N, Adjs), Fr = Fr1, W = W1
+    ;   Mode == instances,
+        select(adj1(State), Adjs, Adjs2),
+        feature_state_(State, Want),
+        stem_features_(Query, W1, N, Adjs2, Cands),
+        Cands \== []
+    ->  state_feature_(Resolver, W1, N, State, Want, Marks, Adjs2, Cands, F,
+                       Fr1, Fr),
+        W = W1
     ;   memberchk(ord(K), Marks),
         ordinal_feature_(Query, W1, N, K, Adjs, NK)
     ->  F = f(NK, Adjs), Fr = Fr1, W = W1
@@ -621,6 +632,82 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
         F = f(P, AdjsP)
     ;   F = f(N, Adjs), Fr = Fr1, W = W1
     ).
+
+% Narrowing by state (issue 13): `the empty slot`, `a free slot`, `an
+% empty hole of the plate`, `the occupied slot`: the numbered features
+% Noun<K> (of the part the `of` locative names, else of every part)
+% that a part stands on, in or at (occupied) or that none does (free).
+% One: it; `a`/`an` (any): the first, said in a note; several: the
+% dialogue stack's most recent, else asked in turn as Meaning Unclear
+% does; none: tskmstr(no_state_feature(State, Noun, Words)).
+feature_state_(empty, free).
+feature_state_(free, free).
+feature_state_(vacant, free).
+feature_state_(unoccupied, free).
+feature_state_(occupied, occupied).
+feature_state_(full, occupied).
+feature_state_(taken, occupied).
+
+% stem_features_(+Query, +W, +Stem, +Adjs, -Cands): F-P, the features
+% Stem<K> of P, by part then number.
+stem_features_(Query, W, N, Adjs, Cands) :-
+    \+ call(Query, W, part(N)),
+    \+ call(Query, W, feature(N, _)),
+    (   member(A, Adjs), nonvar(A), A = loc(of, P0, _), atom(P0)
+    ->  Ps = [P0]
+    ;   findall(P, call(Query, W, instance(P, _)), Ps0),
+        sort(Ps0, Ps)
+    ),
+    findall(P-(I-F), ( member(P, Ps),
+                       call(Query, W, feature(F, P)),
+                       atom_concat(N, Digits, F),
+                       Digits \== '',
+                       atom_number(Digits, I),
+                       integer(I) ), Pairs0),
+    sort(Pairs0, Pairs),
+    findall(F-P, member(P-(_-F), Pairs), Cands).
+
+feature_occupied_(Query, W, F, P) :-
+    call(Query, W, instance(Q, _)),
+    Q \== P,
+    member(Prep, [on, in, at]),
+    call(Query, W, related(Q, Prep, node(F, P))),
+    !.
+
+state_feature_(Resolver, W, N, State, Want, Marks, Adjs, Cands, F, Fr0,
+               Fr) :-
+    Resolver = resolver(Port, Query, _, _),
+    (   Want == free
+    ->  exclude([Fe-P]>>feature_occupied_(Query, W, Fe, P), Cands, Fit)
+    ;   include([Fe-P]>>feature_occupied_(Query, W, Fe, P), Cands, Fit)
+    ),
+    exclude([A]>>(nonvar(A), A = loc(of, _, _)), Adjs, Rest0),
+    exclude(marker_, Rest0, Rest),
+    (   Fit == []
+    ->  locatives_(Adjs, Locs),
+        frame_words(f(N, Locs), Words),
+        throw(error(tskmstr(no_state_feature(State, N, Words)), _))
+    ;   Fit = [Fe-P]
+    ->  Fr = Fr0
+    ;   memberchk(any, Marks)
+    ->  Fit = [Fe-P|_],
+        port_note(Port, "~w ~w: taking the ~w of the ~w", [State, N, Fe, P]),
+        Fr = Fr0
+    ;   Fr0 = frames(Stack, _, _, _),
+        member(SF, Stack),
+        frame_node(SF, node(Fe, P)),
+        memberchk(Fe-P, Fit)
+    ->  Fr = Fr0
+    ;   member(Fe-P, Fit),
+        format(string(Q), "Meaning Unclear: Do you mean the ~w of the ~w?(y/n)",
+               [Fe, P]),
+        port_ask_yn(Port, Q, yes)
+    ->  Fr = Fr0
+    ;   locatives_(Adjs, Locs),
+        frame_words(f(N, Locs), Words),
+        throw(error(tskmstr(frame_unclear(Words)), _))
+    ),
+    F = f(Fe, [loc(of, P, [])|Rest]).
 
 % Nouns that name a part of any type (no part, feature or type of that
 % name): 'the part in slot 3', 'the object on bolt1', narrowed by place
@@ -697,7 +784,22 @@ ordinal_missing_(N, K, Adjs) :-
 
 % instance_(+Resolver, +Type, +Marks, +Adjs0, -Adjs, -Part, +Fr0, -Fr,
 %           +W0-W)
-instance_(Resolver, T, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
+instance_(Resolver, T, Marks, Adjs00, Adjs, P, Fr0, Fr, W0-W) :-
+    (   select(A, Adjs00, Adjs0),
+        nonvar(A),
+        A = loc(near, X, _),
+        atom(X)
+    ->  Near = X
+    ;   Adjs0 = Adjs00,
+        Near = none
+    ),
+    instance_near_(Resolver, T, Near, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W).
+
+% instance_near_(+Resolver, +Type, +Near, ...): `the bolt next to the nut`
+% (nearest to, closest to: loc(near, X, _)): of the instances the one
+% nearest to X (its frame's distance to X's, the first by name on a
+% tie), without a question.
+instance_near_(Resolver, T, Near, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
     Resolver = resolver(Port, Query, _, _),
     instances_(Query, W0, T, Ps0),
     (   Ps0 == []
@@ -724,7 +826,14 @@ instance_(Resolver, T, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
         throw(error(tskmstr(frame_disagrees(Words)), _))
     ),
     locatives_(Adjs, Locs),
-    (   memberchk(any, Marks)
+    (   Near \== none
+    ->  exclude(==(Near), Ps, PsN),
+        (   nearest_(Query, W, Near, PsN, P)
+        ->  Fr = Fr1
+        ;   frame_words(f(T, Locs), Words),
+            throw(error(tskmstr(frame_disagrees(Words)), _))
+        )
+    ;   memberchk(any, Marks)
     ->  Fr1 = frames(_, _, _, _-Memo),
         include(free_(Query, W, Memo), Ps, Free),
         (   Free = [P|_]
@@ -783,6 +892,12 @@ instances_(Query, W, T, Ps) :-
     ;   findall(P, call(Query, W, instance(P, T)), Ps0)
     ),
     sort(Ps0, Ps).
+
+nearest_(Query, W, X, Ps, P) :-
+    findall(D-Q, ( member(Q, Ps),
+                   call(Query, W, distance(Q, X, D)) ), Ds),
+    Ds \== [],
+    keysort(Ds, [_-P|_]).
 
 % A free instance: not held, not a frame already resolved in this
 % command.
@@ -982,6 +1097,18 @@ prolog:message(error(tskmstr(no_frame(Words)), _)) -->
        the camera)'-[Words] ].
 prolog:message(error(tskmstr(frame_disagrees(Words)), _)) -->
     [ 'The world model does not agree with ~s'-[Words] ].
+prolog:message(error(tskmstr(no_state_feature(State, N, Words)), _)) -->
+    { (   feature_state_(State, free)
+      ->  Other = 'taken (a part stands on or in it)'
+      ;   Other = 'free'
+      ),
+      string_codes(S0, Words),
+      (   string_concat("the ", S, S0)
+      ->  true
+      ;   S = S0
+      )
+    },
+    [ 'there is no ~w ~w: each ~s is ~w'-[State, N, S, Other] ].
 prolog:message(error(tskmstr(plural_reference(Words)), _)) -->
     [ '~s: several parts cannot be meant here (none in the cell, a \c
        second plural in the command, a condition or teach mode); name \c

@@ -117,4 +117,32 @@ test(together_with_one_object_is_no_refusal) :-
     ts_("move the gripper up 1 inch at once.", Ts),
     assertion(Ts = [com(v(move, [up, together]), _, _, _)]).
 
+% 7. Nearness: a verb that takes no goal reads `next to X` (nearest to,
+% closest to, near) as the instance nearest to X.
+
+test(next_to_has_the_nearness_reading, Rs == Expected) :-
+    cell_load('prolog/cells/demo.pl', Cell),
+    cell_dictionary(Cell, D),
+    sentence_readings("pick up the bolt nearest to the nut.", Rs,
+                      [dictionary(D)]),
+    Expected = [[com(v(pick, [up]), nil, f(bolt, []),
+                     tskpln(nil, nil, [gl(rel(beside, clearance), nut, [])]))],
+                [com(v(pick, [up]), nil, f(bolt, [loc(near, nut, [])]),
+                     nil)]].
+
+test(next_to_after_put_stays_a_goal) :-
+    cell_load('prolog/cells/demo.pl', Cell),
+    cell_dictionary(Cell, D),
+    sentence_readings("put the nut next to the bolt.", Rs, [dictionary(D)]),
+    assertion(\+ ( member(R, Rs), member(com(_, _, f(_, A), _), R),
+                   memberchk(loc(near, _, _), A) )).
+
+test(state_adjectives_are_words) :-
+    ts_("put bolt1 in the occupied slot.", [T1]),
+    assertion(T1 = com(_, _, f(bolt1, [loc(in, slot, [adj1(occupied)])]),
+                       nil)),
+    ts_("put bolt1 into a vacant slot.", [T2]),
+    assertion(T2 = com(_, _, _, tskpln(nil, nil,
+                                       [gl(into, slot, [any, adj1(vacant)])]))).
+
 :- end_tests(language_plural_templates).

@@ -216,4 +216,61 @@ test(a_feature_not_carried_is_named_not_a_node_term) :-
     assertion(\+ has(Out, "node(")),
     nothing_sent_(Out, Line).
 
+% 7. Narrowing by state and nearness.
+
+test(the_empty_slot_asks_each_free_one) :-
+    same_(["put bolt1 into slot4 of the pallet."],
+          ["put bolt1 in the empty slot.", "y"]),
+    same_(["put bolt1 into slot5 of the pallet."],
+          ["put bolt1 in the empty slot.", "n", "y"]),
+    run_(["put bolt1 in the empty slot.", "n", "y"], Out, _),
+    assertion(has(Out, "Meaning Unclear: Do you mean the slot4 of the \c
+                        pallet?(y/n)")),
+    assertion(has(Out, "Meaning Unclear: Do you mean the slot5 of the \c
+                        pallet?(y/n)")),
+    assertion(\+ has(Out, "consulting Vision")).
+
+test(a_free_slot_is_chosen_and_said) :-
+    same_(["put bolt1 into slot4 of the pallet."],
+          ["put bolt1 in a free slot."]),
+    run_(["put bolt1 in a free slot.", "is bolt1 in slot4 of the pallet?"],
+         Out, _),
+    assertion(has(Out, "free slot: taking the slot4 of the pallet")),
+    assertion(has(Out, "Yes: the bolt1 is in the slot4 of the pallet.")).
+
+test(an_empty_hole_of_the_plate) :-
+    same_(["put bolt1 into hole1 of the plate."],
+          ["put bolt1 into an empty hole of the plate."]).
+
+test(the_occupied_slot_asks_among_the_taken) :-
+    run_(["find the occupied slot.", "n", "y"], Out, _),
+    assertion(has(Out, "Do you mean the slot1 of the pallet?(y/n)")),
+    assertion(has(Out, "Do you mean the slot2 of the pallet?(y/n)")),
+    assertion(has(Out, "The slot2 of the pallet is at")).
+
+test(no_feature_in_that_state_refused) :-
+    Line = "move the gripper onto the occupied hole of the plate.",
+    run_([Line], Out, _),
+    assertion(has(Out, "there is no occupied hole: each hole of the plate \c
+                        is free")),
+    nothing_sent_(Out, Line).
+
+test(the_empty_slot_declined_refused) :-
+    Line = "put bolt1 in the empty slot.",
+    run_([Line, "n", "n"], Out, _),
+    assertion(has(Out, "no reading of the slot was accepted")),
+    nothing_sent_(Out, Line).
+
+test(the_bolt_next_to_the_nut_is_the_nearest) :-
+    same_(["pick up bolt1."], ["pick up the bolt next to the nut."]),
+    same_(["pick up bolt1."], ["pick up the bolt nearest to the nut."]),
+    same_(["pick up bolt1."], ["pick up the bolt closest to the nut."]).
+
+test(nearest_to_another_part) :-
+    run_(["move bolt1 into hole3 of the plate.",
+          "find the bolt closest to the plate."], Out, _),
+    after_(Out, "find the bolt closest to the plate.", After),
+    assertion(has(After, "The bolt1 is at")),
+    assertion(\+ has(After, "Do you mean")).
+
 :- end_tests(tasks_plural_cell).
