@@ -340,7 +340,11 @@ group_goals_check_(Seq0, Seq) :-
             \+ measure_frame_(F),
             \+ agent_frame_(F),
             F = f(Part, _)
-        ->  throw(error(tskmstr(unsupported(one_part_group_goal(Part))), _))
+        ->  findall(G, ( member(prep(gl, Item), Seq),
+                         Item =.. [_, _, G, _],
+                         atom(G) ), Gs),
+            throw(error(tskmstr(unsupported(one_part_group_goal(Part, Gs))),
+                        _))
         ;   true
         )
     ;   Seq = Seq0
@@ -791,7 +795,8 @@ np_frame_(NP, C, F, Advs) :-
     np_frames_(NP, C, Fs, Advs),
     (   Fs = [F]
     ->  true
-    ;   throw(error(tskmstr(unsupported(plural_pronoun_object)), _))
+    ;   findall(O, member(f(O, _), Fs), Os),
+        throw(error(tskmstr(unsupported(plural_pronoun_object(Os))), _))
     ).
 
 noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
@@ -1412,6 +1417,10 @@ unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
 unsupported_(adjective_pronoun(A, P)) -->
     !, [ '\'~w ~w\': a pronoun takes no adjective'-[A, P] ].
+unsupported_(one_part_group_goal(Part, Gs)) -->
+    { atomic_list_concat(Gs, ' and the ', GW) },
+    !, [ '\'them\' names the ~w, several goals for the one ~w (one part \c
+          goes to one place): name one of them'-[GW, Part] ].
 unsupported_(one_part_group_goal(Part)) -->
     !, [ '\'them\' names several goals for the one ~w: name one of \c
           them'-[Part] ].
@@ -1430,6 +1439,10 @@ unsupported_(together(V, A, Os)) -->
 unsupported_(one_part_goals(Part, NGoals)) -->
     !, [ 'one ~w and ~w goals: a part goes to one place; name one goal, \c
           or as many objects as goals'-[Part, NGoals] ].
+unsupported_(plural_pronoun_object(Os)) -->
+    { atomic_list_concat(Os, ' and the ', OW) },
+    !, [ '\'them\' names the ~w, several places where one is needed (one \c
+          part goes to one place): name one of them'-[OW] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->

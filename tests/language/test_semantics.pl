@@ -184,12 +184,14 @@ test(them_in_a_relative_goal_of_the_gripper,
                         move the gripper 2 inches above them.", T).
 
 test(them_as_the_goals_of_one_part,
-     error(tskmstr(unsupported(one_part_group_goal(jug))), _)) :-
+     error(tskmstr(unsupported(one_part_group_goal(jug, [box, disk]))),
+           _)) :-
     sentence_templates("find the box and the disk.  \c
                         put the jug next to them.", _).
 
 test(them_as_the_goals_of_one_part_message, M == "Meaning unclear: 'them' \c
-        names several goals for the one jug: name one of them") :-
+        names the box and the disk, several goals for the one jug (one part \c
+        goes to one place): name one of them") :-
     catch(sentence_templates("find the box and the disk.  \c
                               put the jug next to them.", _), E, true),
     once(phrase(prolog:message(E), Lines)),

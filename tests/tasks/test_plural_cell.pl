@@ -216,6 +216,30 @@ test(a_feature_not_carried_is_named_not_a_node_term) :-
     assertion(\+ has(Out, "node(")),
     nothing_sent_(Out, Line).
 
+% 6. them as the place of one part: refused naming the parts and why.
+
+test(the_nut_on_them_names_the_parts) :-
+    Line = "put the nut on them.",
+    run_(["find bolt1 and bolt2.", Line], Out, _),
+    assertion(has(Out, "'them' names the bolt1 and the bolt2, several \c
+                        places where one is needed (one part goes to one \c
+                        place): name one of them")),
+    nothing_sent_(Out, Line).
+
+test(the_nut_into_them_names_the_parts) :-
+    Line = "put the nut into them.",
+    run_(["find bolt1 and bolt2.", Line], Out, _),
+    assertion(has(Out, "'them' names the bolt1 and the bolt2, several goals \c
+                        for the one nut")),
+    nothing_sent_(Out, Line).
+
+test(the_nut_on_them_after_a_plural) :-
+    Line = "put the nut on them.",
+    run_(["find both bolts.", Line], Out, _),
+    assertion(has(Out, "The one nut cannot go to each bolt: name one bolt \c
+                        as its goal")),
+    nothing_sent_(Out, Line).
+
 % 7. Narrowing by state and nearness.
 
 test(the_empty_slot_asks_each_free_one) :-
