@@ -20,7 +20,8 @@
                                   world_part_features/3, world_location/3]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
 :- use_module('../world/world_state', [world_object_type/3]).
-:- use_module(primitive_forms, [verb_synonym/3]).
+:- use_module(primitive_forms, [verb_synonym/3, length_mm/3]).
+:- use_module(frames, [unit_noun/2]).
 
 /** <module> Standard tasks
 
@@ -77,7 +78,8 @@ place_verb_(drop).
 %   whose type has a shaft (the stem said, for a plural feature noun).
 %   Left out (Left, Part-Why): the goal part itself (Why goal), a part
 %   fixed to the table (fixed), a part already resting on the goal part
-%   (already_on(Y)).  Any other T0: Ts = Ts0, Left = [].
+%   (already_on(Y)).  One part kept: its template as it is (the goal
+%   as said).  Any other T0: Ts = Ts0, Left = [].
 %   @error tskmstr(places_short(Words, N, Y, Places)) when only the
 %   free Places fit the N parts, tskmstr(already_on(Parts, Y)) when
 %   every part is on Y already: refused before anything is planned.
@@ -102,22 +104,32 @@ standard_places(T0, Ts0, W, Ts, Left) :-
         ->  throw(error(tskmstr(already_on(OnPs, Y)), _))
         ;   true
         ),
-        fitting_places_(W, Y, Stems, Keep, Places),
         length(Keep, NK),
-        length(Places, NP),
-        (   NP < NK
-        ->  throw(error(tskmstr(places_short(f(N, A0), NK, Y, Places)), _))
-        ;   true
-        ),
-        findall(com(v(V, Advs), nil, f(P, PA),
-                    tskpln(Srcs, nil, [gl(into, F, [loc(of, Y, [])])])),
-                ( nth1(I, Keep, P),
-                  member(com(v(V, Advs), nil, f(P, PA), _), Ts0),
-                  nth1(I, Places, F) ),
-                Ts)
+        (   NK =:= 1
+        ->  % one part: the goal as said (a part named alone: its first
+            % free slot, else its approach feature)
+            include([com(_, _, f(P, _), _)]>>memberchk(P, Keep), Ts0, Ts)
+        ;   fitting_places_(W, Y, Stems, Keep, Places),
+            length(Places, NP),
+            (   NP < NK
+            ->  throw(error(tskmstr(places_short(f(N, A0), NK, Y, Places)),
+                            _))
+            ;   true
+            ),
+            places_templates_(Ts0, V, Srcs, Y, Keep, Places, Ts)
+        )
     ;   Ts = Ts0,
         Left = []
     ).
+
+% The I-th part kept to the I-th place.
+places_templates_(Ts0, V, Srcs, Y, Keep, Places, Ts) :-
+    findall(com(v(V, Advs), nil, f(P, PA),
+                tskpln(Srcs, nil, [gl(into, F, [loc(of, Y, [])])])),
+            ( nth1(I, Keep, P),
+              member(com(v(V, Advs), nil, f(P, PA), _), Ts0),
+              nth1(I, Places, F) ),
+            Ts).
 
 % goal_places_(+W, +Y0, +YA0, -Y, -Stems): a part named alone (its
 % slots, then its holes), or a plural feature noun of a part (that
@@ -190,7 +202,9 @@ fits_(W, Stem, P) :-
 %   is horizontal (left, right, forward, back) or the part is one of
 %   several (Plural true: `each bolt`), put the part down (onto what is
 %   below it, else the table).  A vertical move of one part (up, down,
-%   lift, raise, lower) keeps it held.  A part held, the gripper, a
+%   lift, raise, lower) keeps it held.  The pick's lift (depart_mm/1)
+%   counts in a vertical move: `lift the nut 1 inch` is pick up, then
+%   down 24.6 mm, so the part ends as far from where it stood as said.  A part held, the gripper, a
 %   feature (`the head of bolt1`) and every other template: as they
 %   are.  A part type none of whose instances is held (`the disk`
 %   before vision saw it) is carried too.
@@ -215,9 +229,33 @@ carry_(W, Plural, T, [Body|Bs], Bs) :-
         carry_dir_(Advs, Dir0, Dir),
         carried_part_(W, X)
     ->  Pick = com(v(pick, [up]), nil, f(X, A), nil),
+        (   memberchk(Dir, [up, down])
+        ->  % the pick's lift counts: the part ends as far up (down) as
+            % said from where it stood
+            UA = [adj2(N)|_],
+            unit_noun(U, Unit),
+            length_mm(N, Unit, Mm),
+            depart_mm(Up),
+            (   Dir == up
+            ->  Net is Mm - Up
+            ;   Net is -Mm - Up
+            ),
+            exclude([D]>>memberchk(D, [up, down]), Advs, Advs1),
+            (   Net =:= 0
+            ->  Moves = []
+            ;   Net > 0
+            ->  Moves = [com(v(move, [up|Advs1]), f(X, A),
+                             f(mm, [adj2(Net)]), nil)]
+            ;   NetD is -Net,
+                Moves = [com(v(move, [down|Advs1]), f(X, A),
+                             f(mm, [adj2(NetD)]), nil)]
+            )
+        ;   Moves = [T]
+        ),
         (   ( Plural == true ; \+ memberchk(Dir, [up, down]) )
-        ->  Body = [Pick, T, com(v(put, [down]), nil, f(X, A), nil)]
-        ;   Body = [Pick, T]
+        ->  append([[Pick], Moves, [com(v(put, [down]), nil, f(X, A), nil)]],
+                   Body)
+        ;   append([Pick], Moves, Body)
         )
     ;   Body = [T]
     ).

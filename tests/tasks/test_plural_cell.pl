@@ -82,6 +82,9 @@ test(every_part_on_the_pallet_leaves_what_is_there) :-
     assertion(has(Out, "the plate is fixed to the table: left where it is")),
     assertion(has(Out, "the pallet is the goal: left where it is")).
 
+test(a_plural_of_one_instance_is_the_goal_as_said) :-
+    same_(["put the nut onto the plate."], ["put all the nuts on the plate."]).
+
 test(both_bolts_on_the_pallet_already_there_refused) :-
     run_(["put both bolts on the pallet."], Out, _),
     assertion(has(Out, "the bolt1 and the bolt2 are already on the pallet: \c
@@ -174,15 +177,23 @@ test(shift_a_part_not_held_is_pick_move_put_down) :-
     assertion(has(Out, "X = 9.84in Y = -12.96in Z = 0.00in")),
     assertion(\+ has(Out, "The gripper is holding t_section")).
 
+% The pick's 50 mm lift counts: the nut ends 1 inch above its slot.
 test(lift_a_part_not_held_keeps_it_held) :-
-    same_(["pick up the nut.", "lift the nut 1 inch."],
+    same_(["pick up the nut.", "move the nut down 24.6 mm."],
           ["lift the nut 1 inch."]),
-    run_(["lift the nut 1 inch.", "what is the gripper holding?"], Out, _),
-    assertion(has(Out, "The gripper is holding nut.")).
+    run_(["lift the nut 1 inch.", "what is the gripper holding?",
+          "where is the nut?"], Out, _),
+    assertion(has(Out, "The gripper is holding nut.")),
+    assertion(has(Out, "Z = 1.59in")).
+
+test(up_more_than_the_lift) :-
+    same_(["pick up the t_section.", "move the t_section up 204 mm."],
+          ["move the t_section up 10 inches."]),
+    same_(["pick up the nut."], ["raise the nut 50 mm."]).
 
 test(each_bolt_up_is_lift_and_put_down_each) :-
-    same_(["pick up bolt1.", "move bolt1 up 1 inch.", "put bolt1 down.",
-           "pick up bolt2.", "move bolt2 up 1 inch.", "put bolt2 down."],
+    same_(["pick up bolt1.", "move bolt1 down 24.6 mm.", "put bolt1 down.",
+           "pick up bolt2.", "move bolt2 down 24.6 mm.", "put bolt2 down."],
           ["move each bolt up 1 inch."]),
     run_(["move each bolt up 1 inch.", "is bolt1 on slot1 of the pallet?",
           "is bolt2 on slot2 of the pallet?"], Out, _),
