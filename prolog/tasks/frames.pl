@@ -280,17 +280,18 @@ distribute_template(Resolver0, T0, Ts, W) :-
         partition(marker_, Adjs0, Marks, Adjs1),
         plural_mark_(Marks),
         (   call(Query, W, type(N))
-        ->  true
-        ;   generic_noun_(N)           % every part, all the objects
+        ->  WI = W
+        ;   generic_noun_(N)           % every part, all the objects:
+        ->  generic_world_(Resolver, W, WI)  % what vision sees too
         ),
-        instances_(Query, W, N, All),
+        instances_(Query, WI, N, All),
         All \== [],
         frames_empty(Fr),
         (   Adjs = Adjs1
         ;   place_prep_(Adjs1, Adjs)
         ),
         locatives_(Adjs, Locs),
-        include(narrows_(Resolver, W, Locs, Fr), All, Ps),
+        include(narrows_(Resolver, WI, Locs, Fr), All, Ps),
         Ps \== []
     ->  length(Ps, Count),
         one_part_goal_check_(T0, N),
@@ -312,6 +313,20 @@ distribute_template(Resolver0, T0, Ts, W) :-
         ;   findall(THole, ( member(P, Ps), Hole = f(P, Adjs) ), Ts)
         )
     ;   Ts = [T0]
+    ).
+
+% generic_world_(+Resolver, +W, -WI): the world with what the vision
+% station sees (`every part` means the parts vision has not reported
+% yet too), only to name the instances: each template's own resolution
+% consults vision again and keeps what it saw.  No station, or it
+% fails: W.
+generic_world_(Resolver, W, WI) :-
+    Resolver = resolver(_, _, _, Mode),
+    (   Mode == instances,
+        frames_empty(Fr),
+        catch(consult_vision_(Resolver, W, W1, Fr, _), _, fail)
+    ->  WI = W1
+    ;   WI = W
     ).
 
 % one_part_goal_check_(+T0, +Type): T0's plural is in a goal

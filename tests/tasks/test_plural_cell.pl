@@ -19,8 +19,12 @@
 % run_(+Lines, -Out, -Sent): a fresh session of Lines after the reset:
 % its output and the device lines it sent, in order.
 run_(Lines, Out, Sent) :-
+    run_([vision(none)], Lines, Out, Sent).
+
+% run_(+CellOptions, +Lines, -Out, -Sent)
+run_(Options, Lines, Out, Sent) :-
     reset_line(R),
-    shared_cell([vision(none)], Cell),
+    shared_cell(Options, Cell),
     atomic_list_concat([R|Lines], '\n', S0),
     atom_concat(S0, '\n', Script),
     script_session(Cell, Script, Out, _),
@@ -84,6 +88,19 @@ test(every_part_on_the_pallet_leaves_what_is_there) :-
 
 test(a_plural_of_one_instance_is_the_goal_as_said) :-
     same_(["put the nut onto the plate."], ["put all the nuts on the plate."]).
+
+% With the vision station: every part includes the disk vision sees;
+% disk to slot4, then the t_section to slot5 would touch the disk:
+% refused before anything moves.
+test(every_part_includes_what_vision_sees) :-
+    Line = "put every part on the pallet.",
+    run_([], [Line], Out, _),
+    assertion(has(Out, "disk added to the world model")),
+    assertion(has(Out, "Cannot move the t_section into the slot5 of the \c
+                        pallet: the held t_section would be")),
+    after_(Out, Line, After),
+    assertion(\+ has(After, "MOVETO")),
+    assertion(\+ has(After, "<open gripper")).
 
 test(both_bolts_on_the_pallet_already_there_refused) :-
     run_(["put both bolts on the pallet."], Out, _),
