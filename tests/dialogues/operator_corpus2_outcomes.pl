@@ -135,8 +135,8 @@ outcome(40, as_meant, "done as meant").
 printed(40, '4a61014527a482f6390c3eaf1126bcb5e61a7794').
 outcome(41, as_meant, "done as meant").
 printed(41, f56b06f26937da74c5d8f58855514184eb42cec9).
-outcome(42, refused_clearly, "the message names what is wrong").
-printed(42, abdb451867e4700cfb7102967c76f01665cad86e).
+outcome(42, as_meant, "respectively: bolt1 into slot4, then bolt2 into slot5, one at a time").
+printed(42, '56ad2ed29df49c429f4e8ecdd3f7ba11cc1e1f2f').
 outcome(43, as_meant, "done as meant").
 printed(43, '59d50890d3b4ed29105322f157ac887955a2ed5e').
 outcome(44, as_meant, "done as meant").
@@ -145,8 +145,8 @@ outcome(45, as_meant, "done as meant").
 printed(45, de1b69ace5a29f71d2ceb64e2807076e64f704be).
 outcome(46, as_meant, "grab is pick up: bolt1 grasped and lifted").
 printed(46, '61bbcdbd5bd656e6a0c425598ce885155f4ad6c8').
-outcome(47, refused_clearly, "the message names what is wrong").
-printed(47, '7ba4bf093386d79bf416d20471bd535aadc79100').
+outcome(47, refused_clearly, "where the bolt1 was before is not kept: the message says to name the place").
+printed(47, d564f34194b70eb75561d2e9675141732203bdb3).
 outcome(48, as_meant, "the part in slot3 is the nut: picked up").
 printed(48, '21e271de179f1d5bc85654c6d517dd6d4d04f12b').
 outcome(49, as_meant, "done as meant").
@@ -159,8 +159,8 @@ outcome(52, as_meant, "after its context: it is the nut, the gripper onto its to
 printed(52, '54cfb29fe0c3f618f2173bce5b21ca35b145c8b7').
 outcome(53, refused_clearly, "the message names what is wrong").
 printed(53, ea4335f159fcb98d8b3ba6e8cae777de8a250d53).
-outcome(54, refused_clearly, "the verb is a task to teach: the offer names it").
-printed(54, '0f3c44c62286d7394d92ede038c0ceba4286f8cf').
+outcome(54, as_meant, "the bolt nearest to the nut (bolt1) picked up").
+printed(54, '34ec87314942d8677fa786f37d37ffb8adbd8bc8').
 outcome(55, as_meant, "done as meant").
 printed(55, bba51bf7f13a635385819ef6c6c157303f6d64a8).
 outcome(56, as_meant, "after its context: slot2 is occupied by bolt2, said, nothing sent").
@@ -169,8 +169,8 @@ outcome(57, as_meant, "done as meant").
 printed(57, f609e70513010cd53af947fd72ac3a9955d5a6d7).
 outcome(58, as_meant, "after its context: the held nut raised 20 mm").
 printed(58, d08c6209bb61dc282ab2e4e3dc8f11f08ec19d58).
-outcome(59, refused_clearly, "the empty slot is not resolved: target not found, said").
-printed(59, '20bf1607e0886dd9a7b592aadb4ed76bf1af744b').
+outcome(59, as_meant, "asks which empty slot (slot4, then slot5); declined, nothing moves").
+printed(59, '4894606809340a35d9d17ea0f6a95a7964402453').
 outcome(60, refused_clearly, "the message names the word and column where the reading stops").
 printed(60, '3163802e9a3d4b5e472527829b991e52905679cd').
 outcome(61, as_meant, "answered as meant").
@@ -277,8 +277,8 @@ outcome(111, as_meant, "done as meant").
 printed(111, f3862eb7442b8c3131900784546a654ad976051c).
 outcome(112, refused_clearly, "where the t_section was before is not kept, said (name the place); nothing sent").
 printed(112, b8b3b047aa8ba7c61aefd68583d8bd240ecf97bf).
-outcome(113, refused_clearly, "the message names bolt2 and its column: where the reading stops").
-printed(113, '96ec8803b69d081d6054f9924498fdb4bc9badd3').
+outcome(113, as_meant, "gapping: bolt1 to slot5, then bolt2 to slot4").
+printed(113, f1e8667c216f5d79be115ac39b27b1a993f54d57).
 outcome(114, as_meant, "done as meant").
 printed(114, '739eb6eab7f45c0daca1ffccca1a328629747e90').
 outcome(115, refused_clearly, "the message names what is wrong").
@@ -349,8 +349,8 @@ outcome(147, as_meant, "refused (or asked) as meant").
 printed(147, eee3ecf585b2b6049da9d2a001cdcc63ce4b007a).
 outcome(148, refused_clearly, "says there is no second nut, the cell has one, but as an error (meant: an answer, not an error)").
 printed(148, '88095a1a1a6356354a1b93e272920374a1feb28e').
-outcome(149, refused_clearly, "refused naming the word once").
-printed(149, aa0f8efafe7bcbea566116c4846ec2d3696f0ed3).
+outcome(149, as_meant, "refused naming that the gripper holds one part at a time, nothing moved").
+printed(149, fe060dbe4dfb9f01d07ef524c1ff3931d4232371).
 outcome(150, as_meant, "done as meant").
 printed(150, '47e6d5ea502c2c74e5839e34bd0e539539c7adaa').
 outcome(151, refused_clearly, "a y with no question before it: unknown word y").

@@ -55,8 +55,8 @@ canonical(128, "move the gripper up 1 inch.").
 
 outcome(1, as_meant, "done as meant").
 printed(1, '10e1f1e645ce635220b4e7d0eda8f1317739c6ab').
-outcome(2, refused_clearly, "the message names what is wrong").
-printed(2, '9e693febca5c6d706e4651f6614ea9b749b1b2ff').
+outcome(2, as_meant, "not held: picked up, then raised so the disk ends 254 mm above where it stood, kept held").
+printed(2, e8c0d30191e8f999faebab5975693126a4666885).
 outcome(3, as_meant, "done as meant").
 printed(3, '7c5ccd8c5432eae5741f39d3b112f9c13d45a719').
 outcome(4, as_meant, "done as meant").
@@ -233,8 +233,8 @@ outcome(89, as_meant, "done as meant").
 printed(89, a8aa3e7c0debb24ee01af2f000d9abcab2351a15).
 outcome(90, as_meant, "done as meant").
 printed(90, ca50dbd1de217710c9dbd82d6250ef961b24cfdf).
-outcome(91, refused_clearly, "the message names what is wrong").
-printed(91, '0d4595d4ae9e818bdde95ca2ae59a6de81aca1c5').
+outcome(91, as_meant, "carried: picked up, shifted 50.8 mm to +y, put down on the table, released").
+printed(91, '139023a36a15cfea544909f5928c5bcbfb46d650').
 outcome(92, as_meant, "done as meant").
 printed(92, fe3bdb0dd05140a9bcd3770f883a084c8ecdf45e).
 outcome(93, as_meant, "refused (or asked) as meant").
@@ -269,22 +269,22 @@ outcome(107, as_meant, "done as meant").
 printed(107, '2b72dd4716a90864322a1b5c5ed633ad126a634d').
 outcome(108, as_meant, "done as meant").
 printed(108, '04f0fe1d7b8e01bfc276d7951674bb0cc66f8c64').
-outcome(109, refused_clearly, "the message names what is wrong").
-printed(109, '51d91cc3b4a0a02b3bef4fcef57236c21b8982a1').
+outcome(109, as_meant, "carried one at a time: bolt1 into hole1, bolt2 into hole2 of the plate").
+printed(109, '547882cdd8a132a961d2d584d718d1d82cf14831').
 outcome(110, as_meant, "done as meant").
 printed(110, '54fecdcc74fda5d4354ba02501130696c77a6f13').
 outcome(111, as_meant, "done as meant").
 printed(111, '3067017c0d1d705b59a102870ab38e7132b84f29').
 outcome(112, as_meant, "refused (or asked) as meant").
 printed(112, '256039bb87a3d23777e6f0c09dd80fe9602fb86a').
-outcome(113, refused_clearly, "the message names what is wrong").
-printed(113, '4f860ad39ab4919ccf720621baa71df1defbc288').
-outcome(114, refused_clearly, "the message names what is wrong").
-printed(114, f4184c90402488f819be7e0275019aeae654830a).
+outcome(113, as_meant, "each bolt picked up, raised to 1 inch above its slot, put down again, one at a time").
+printed(113, '3e387468f48587ba3f7cc4de88583318ed414ff6').
+outcome(114, as_meant, "bolt1 into hole1, bolt2 into hole2 of the plate, one at a time").
+printed(114, b78b94478535c144d9f4b7522c1cae89ee82c37a).
 outcome(115, as_meant, "done as meant").
 printed(115, ed639aad5b07bb2d7e0f21e63a345d239844935e).
-outcome(116, refused_clearly, "the message names what is wrong").
-printed(116, '65b6dc78ad16eebf19cd5c7695f947f27c0cae06').
+outcome(116, refused_clearly, "parts on the pallet and the fixed plate left with a note, the disk found by vision; t_section into slot5 would touch the disk in slot4: refused naming both, nothing sent").
+printed(116, a18c1f17126ccd46491adf09e7f84027dcfb6dcf).
 outcome(117, refused_clearly, "the message names what is wrong").
 printed(117, b893d3ff7887de9c6fad32cc05174de56beac801).
 outcome(118, refused_clearly, "the message names what is wrong").
@@ -331,8 +331,8 @@ outcome(139, as_meant, "done as meant").
 printed(139, fd114b8a194d5eddd2bedda36bcbd31fcc0c4469).
 outcome(140, as_meant, "refused (or asked) as meant").
 printed(140, f4221d0faf10516bfc2f7113321a14e9cf2af63e).
-outcome(141, as_meant, "refused (or asked) as meant").
-printed(141, '65859e473f84a6aae75b0c183a74a641d83682a9').
+outcome(141, as_meant, "refused as meant: the plate is fixed to the table").
+printed(141, '0dc44d763ba2fe54fec7e7911c6a258c25be3fcf').
 outcome(142, as_meant, "refused (or asked) as meant").
 printed(142, b6a0d32ba2206069a58aed9ec1f8b7ed7efe9b36).
 outcome(143, as_meant, "refused (or asked) as meant").
@@ -343,8 +343,8 @@ outcome(145, as_meant, "refused (or asked) as meant").
 printed(145, '799987b4470f1f55821fb5401ddddf4f03f73737').
 outcome(146, refused_clearly, "a move through a part with no goal is no primitive: the teach offer names move").
 printed(146, e63f86fdfc92d416481cc676703414cdecf09330).
-outcome(147, as_meant, "refused (or asked) as meant").
-printed(147, '7773eef18e0a46293fb7986b44971c270fd944c2').
+outcome(147, as_meant, "refused as meant: the nut is on the pallet (moves with it), nothing sent").
+printed(147, '539ce27e8d07343827ccb867c8f8283727a22a65').
 outcome(148, as_meant, "refused (or asked) as meant").
 printed(148, d5e3e8f35f4009fd8d6bc80a1226c7048b4e0e64).
 outcome(149, as_meant, "the keyword does what it says in this state").
@@ -463,10 +463,10 @@ outcome(206, as_meant, "done as meant").
 printed(206, a034f2573dc16e92eff3afed6eaa4366cf13da6f).
 outcome(207, as_meant, "done as meant").
 printed(207, '3f214094e578ce55e59cdd935895c7f2b53b5d54').
-outcome(208, refused_clearly, "the message names what is wrong").
-printed(208, e3763a33f5a160eea815b412478562a6163ecaf0).
-outcome(209, refused_clearly, "the message names what is wrong").
-printed(209, '1addab1a78d08d6f492b39c92d73d698dab4264c').
+outcome(208, as_meant, "the nut picked up and raised to 1 inch above its slot, kept held").
+printed(208, '8eaf6becae898a03389e17b03296e8b5cc537974').
+outcome(209, as_meant, "the nut put down on slot3 and released").
+printed(209, '17edb8d4dbe0737cf61a195e2a9b68cc14f81adf').
 outcome(211, as_meant, "done as meant").
 printed(211, b50d0fb1d4546133f9afa80c7fb5dc3c7cfd5725).
 outcome(212, as_meant, "answered as meant").
@@ -591,10 +591,10 @@ outcome(283, as_meant, "the keyword does what it says in this state").
 printed(283, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
 outcome(285, as_meant, "done as meant").
 printed(285, '94ef6e93afa6e9a8e9e6f62c5b6b8c79f4cfbf47').
-outcome(286, refused_clearly, "the message names what is wrong").
-printed(286, c77048df99901db3b850571092a84169dd08bafb).
-outcome(287, as_meant, "answered as meant").
-printed(287, a416e2c03f0101ba746d3b7d9bffc16e66e33f96).
+outcome(286, as_meant, "carried one at a time: bolt1 into hole1, bolt2 into hole2 of the plate").
+printed(286, '7d57a2efd2024e6f26bad3f51be8de2f6d33b368').
+outcome(287, as_meant, "answered as meant: both bolts where the line before left them").
+printed(287, a5b9cfd532f58b3c30d6e1ed95df544b3884e847).
 outcome(289, as_meant, "the teach-mode offer, as meant").
 printed(289, '05cc6717aa1dcacd8d4f8598135a2c81817c11ee').
 outcome(292, as_meant, "taught as a step (dry run), as meant").
