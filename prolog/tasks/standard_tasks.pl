@@ -32,6 +32,8 @@
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
 | put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| put several parts onto/into/to one part Y (both bolts, every part, the holes of Y) | each part into the next free place of Y that fits it (standard_places/5) |
+| move X by a measure, X not held (move the t_section 2 inches left, lift the nut 1 inch) | pick up X; the move (vertical: counting the pick's lift); put X down after a horizontal move or for one of several (standard_carry/4) |
 
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
