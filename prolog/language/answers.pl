@@ -308,13 +308,14 @@ rests_on_(W, Q, Node, Label) :-
     !.
 
 % held_parts_(+W, -Parts): the parts joined to a gripper node by an arc
-% that is not one of the gripper's own.
+% that is not one of the gripper's own, fixed at the gripper's end (an
+% opened or unfixed gripper holds nothing).
 held_parts_(W, Parts) :-
-    findall(Q, ( world_arc(W, arc(N1, _, t(L, _), _, N2)),
+    findall(Q, ( world_arc(W, arc(N1, F1, t(L, _), F2, N2)),
                  \+ L = feat(_, _),
                  L \== 'TOOL',
-                 (   N1 = node(_, gripper), N2 = node(_, Q)
-                 ;   N2 = node(_, gripper), N1 = node(_, Q)
+                 (   N1 = node(_, gripper), F1 == fixed, N2 = node(_, Q)
+                 ;   N2 = node(_, gripper), F2 == fixed, N1 = node(_, Q)
                  ),
                  Q \== gripper,
                  world_part_type(W, Q, _) ),

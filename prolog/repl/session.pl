@@ -51,7 +51,8 @@
 :- use_module('../language/answers', [question_answer/3,
                                        template_english/2]).
 :- use_module('../language/semantics', [manner_adverb/1,
-                                          template_readings/2]).
+                                          template_readings/2,
+                                          placement_verb/1]).
 :- use_module('../language/templates_tool', [message_text/2]).
 :- use_module(recovery).
 :- use_module('../language/input_guard', [input_guard_text/2]).
@@ -830,9 +831,29 @@ reading_among_(S, First, O1, Others, Reading) :-
         ;   O1 = unknown_task(_, _),
             member(R-failed(_), Pairs)
         ->  Reading = R                 % its error, not Unknown Task
+        ;   O1 = unknown_task(_, _),
+            member(R-unknown_task(_, _), Pairs),
+            placement_goal_reading_(First, R)
+        ->  Reading = R                 % taught as it is meant: a goal
         ;   Reading = First
         )
     ).
+
+% placement_goal_reading_(+First, +Reading): Reading is First with the
+% locative 'on X' of a placement verb's object read as its goal 'onto
+% X' (template_readings/2).  An unknown placement verb ('stack the nut
+% on the disk') is taught with that reading: stack X onto Y, not stack
+% the X that is on Y.
+placement_goal_reading_(First, Reading) :-
+    same_length(First, Reading),
+    First \== Reading,
+    maplist(goal_or_same_, First, Reading).
+
+goal_or_same_(T, T) :-
+    !.
+goal_or_same_(com(v(V, A), IO, f(O, _), nil),
+              com(v(V, A), IO, f(O, _), tskpln(nil, nil, [_]))) :-
+    placement_verb(V).
 
 % The outcome of a reading planned on a dry run: ok, failed(E) or
 % unknown_task(V, T).

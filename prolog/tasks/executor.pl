@@ -359,7 +359,7 @@ motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     frame_node(F, FN),
     frame_node(G, GN),
     world_location(W, GN, HT0),
-    gripper_points_down_(FN, HT0, HT),
+    keeps_vertical_sense_(W, FN, HT0, HT),
     ht_xyzrpy(HT, xyzrpy(X0, Y0, Z0, R, P, Yw)),
     X is X0 + Dx, Y is Y0 + Dy, Z is Z0 + Dz,
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
@@ -449,15 +449,36 @@ beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
 % bolt1`) points down at it: a target frame whose z axis points up (a
 % feature on a part's top, as `onto` takes it) is turned 180 degrees
 % about its x axis, as the task equation's on^ does.
-gripper_points_down_(FN, HT0, HT) :-
-    (   FN = node(_, gripper),
-        ht_apply(HT0, v(0, 0, 0), v(_, _, Z0)),
-        ht_apply(HT0, v(0, 0, 1), v(_, _, Z1)),
-        Z1 > Z0
-    ->  ht_rot(x, 180, Flip),
-        ht_compose(HT0, Flip, HT)
+% Any other frame that moves (a held part's feature: `move it 1 inch
+% above the top of the t_section`) keeps the vertical sense of its z
+% axis as it is now: the target is turned the same way when the senses
+% differ, so the part arrives the way up it is held.
+keeps_vertical_sense_(W, FN, HT0, HT) :-
+    (   FN = node(_, gripper)
+    ->  Down = true
+    ;   world_location(W, FN, HTF),
+        z_up_(HTF)
+    ->  Down = false
+    ;   Down = true
+    ),
+    (   z_up_(HT0)
+    ->  (   Down == true
+        ->  flip_(HT0, HT)
+        ;   HT = HT0
+        )
+    ;   Down == false
+    ->  flip_(HT0, HT)
     ;   HT = HT0
     ).
+
+z_up_(HT) :-
+    ht_apply(HT, v(0, 0, 0), v(_, _, Z0)),
+    ht_apply(HT, v(0, 0, 1), v(_, _, Z1)),
+    Z1 > Z0.
+
+flip_(HT0, HT) :-
+    ht_rot(x, 180, Flip),
+    ht_compose(HT0, Flip, HT).
 
 plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     Action =.. [Verb, F, G],
@@ -467,7 +488,8 @@ plan_(Action, _, cell_state(W0, Fr, Gr), S, step([Note], none, S)) :-
     frame_node(G, GN),
     holder_held_(FN, GN, Holder, Held),
     (   Verb == affix,
-        Holder = node(_, gripper)
+        Holder = node(_, gripper),
+        \+ ( Held = node(_, P), held_part_(W0, P) )
     ->  grasp_free_(W0)
     ;   true
     ),
@@ -496,26 +518,66 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
     gripper_units_(Verb, Units0, Units),
     world_robot(W, Robot),
     gripper_range_(Robot, Units),
-    (   Verb == close,
-        closes_on_another_part_(W)
-    ->  grasp_free_(W)
-    ;   true
+    (   Verb == close
+    ->  (   closes_on_another_part_(W)
+        ->  grasp_free_(W)
+        ;   true
+        ),
+        closed_grasps_(W, W1)
+    ;   Verb == open
+    ->  opened_releases_(W, W1)
+    ;   W1 = W
     ),
-    S = cell_state(W, Fr, Units).
+    S = cell_state(W1, Fr, Units).
+
+% An open lets go of what the gripper holds: the world model no longer
+% moves the held part with the gripper (as `unfix the gripper from X`
+% would; a later unfix of it changes nothing), so the part stays where
+% the opening left it.  Thesis 5.6.1 keeps affixment explicit; an
+% opened gripper that goes on carrying a part would be a world model
+% that lies about the cell.
+opened_releases_(W0, W) :-
+    world_arcs(W0, Arcs),
+    findall(G-H, ( member(arc(N1, F1, _, F2, N2), Arcs),
+                   (   N1 = node(_, gripper), F1 == fixed
+                   ->  G = N1, H = N2
+                   ;   N2 = node(_, gripper), F2 == fixed
+                   ->  G = N2, H = N1
+                   ),
+                   H = node(_, P),
+                   P \== gripper, P \== robot,
+                   world_part_type(W0, P, _) ),
+            Pairs),
+    foldl([G-H, Wa, Wb]>>world_unfix(Wa, G, H, Wb), Pairs, W0, W).
 
 % A close at a frame of a part the gripper does not hold is a grasp.
 closes_on_another_part_(W) :-
     held_part_(W, Held),
+    closed_on_(W, _, node(_, P)),
+    P \== Held,
+    !.
+
+% closed_on_(+W, -GripperNode, -PartNode): the gripper stands at (on,
+% in) a frame of a part.
+closed_on_(W, G, node(F, P)) :-
     world_arcs(W, Arcs),
     member(arc(N1, _, t(Label, _), _, N2), Arcs),
     memberchk(Label, [at, on, in]),
-    (   N1 = node(_, gripper), N2 = node(_, P)
-    ;   N2 = node(_, gripper), N1 = node(_, P)
+    (   N1 = node(_, gripper), N2 = node(F, P), G = N1
+    ;   N2 = node(_, gripper), N1 = node(F, P), G = N2
     ),
     P \== gripper,
-    P \== Held,
-    world_part_type(W, P, _),
-    !.
+    P \== robot,
+    world_part_type(W, P, _).
+
+% A close at a frame of a part grasps it: the world model then moves the
+% part with the gripper, as `affix the gripper to` it would (a later
+% affix changes nothing).  An open lets go (opened_releases_/2).
+closed_grasps_(W0, W) :-
+    (   closed_on_(W0, G, N)
+    ->  world_affix(W0, G, N, W)
+    ;   W = W0
+    ).
 
 % what_words_(+What, -Words): the motion in words, for its error.
 what_words_(what(move_to(F, Word, G)), What) :-

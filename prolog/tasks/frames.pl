@@ -558,6 +558,10 @@ resolve_frame_(Resolver, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
     ->  F = F1,
         frame_words(F, Words),
         port_emit(Port, unverified(Words))
+    ;   Locs = [loc(of, P, [])],
+        lacks_feature_(Resolver, W1, N, P, Fs)
+    ->  frame_words(f(P, []), PW),
+        throw(error(tskmstr(no_feature(PW, N, Fs)), _))
     ;   frames_seen(Fr0a, Seen),
         known_(Resolver, W1, f(N, Locs))
     ->  frame_words(f(N, Locs), Words),
@@ -812,6 +816,17 @@ missing_noun_(Resolver, W, f(N, Locs), Missing) :-
     ;   Missing = N
     ).
 
+% lacks_feature_(+Resolver, +W, +F, +P, -Fs): F is a feature of some
+% part, P a part of the world that has no feature F; Fs its features
+% ('the top of bolt1': the bolt1 has head and tip).
+lacks_feature_(resolver(_, Query, _, _), W, F, P, Fs) :-
+    atom(P),
+    call(Query, W, part(P)),
+    once(call(Query, W, feature(F, _))),
+    \+ call(Query, W, feature(F, P)),
+    findall(G, call(Query, W, feature(G, P)), Fs0),
+    sort(Fs0, Fs).
+
 % Every noun of the frame names a part or a feature of the world.
 known_(Resolver, W, f(N, Locs)) :-
     Resolver = resolver(_, Query, _, _),
@@ -977,6 +992,12 @@ push_(F, frames(S0, R, Sn, M), frames(S, R, Sn, M)) :-
 prolog:message(error(tskmstr(no_frame(Words)), _)) -->
     [ 'target not found: ~s (not in the world model, nor in view of \c
        the camera)'-[Words] ].
+prolog:message(error(tskmstr(no_feature(Part, F, Fs)), _)) -->
+    (   { Fs == [] }
+    ->  [ '~s has no ~w: it has no features'-[Part, F] ]
+    ;   { atomic_list_concat(Fs, ', ', L) },
+        [ '~s has no ~w: its features are ~w'-[Part, F, L] ]
+    ).
 prolog:message(error(tskmstr(frame_disagrees(Words)), _)) -->
     [ 'The world model does not agree with ~s'-[Words] ].
 prolog:message(error(tskmstr(plural_reference(Words)), _)) -->

@@ -94,9 +94,27 @@ primitive_action(T, Action) :-
     implied_gripper_(Verb, IO1, DO0, Plan0, IO, DO, Plan),
     primitive_verb(Verb),
     plan_lists_(Plan, Srcs, Paths, Goals),
-    action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action0),
-    !,
-    straight_(Advs, Action0, Action).
+    (   action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action0)
+    ->  straight_(Advs, Action0, Action)
+    ;   no_distance_(Verb, Advs, IO, DO, Plan)
+    ).
+
+% no_distance_(+Verb, +Advs, +IO, +DO, +Plan): a move of the gripper or
+% a part in a direction with no distance (`move the gripper up.`) has
+% the form of no primitive; it is refused saying what is missing, not
+% offered as a task to teach.
+no_distance_(move, Advs, IO, DO, Plan) :-
+    Plan == nil,
+    none_(IO),
+    (   none_(DO)
+    ->  true
+    ;   nonvar(DO),
+        DO = f(N, _),
+        atom(N),
+        \+ unit_noun(N, _)
+    ),
+    include(direction_word_, Advs, [Dir]),
+    throw(error(tskmstr(no_distance(Dir)), _)).
 
 %!  verb_synonym(?Verb, ?Primitive, ?Direction) is nondet.
 %
@@ -537,6 +555,8 @@ joints_(Ns, move_joints(Joints, Grip)) :-
 
 :- multifile prolog:message//1.
 
+prolog:message(error(tskmstr(no_distance(Dir)), _)) -->
+    [ '~w how far? say a distance (~w 1 inch, ~w 20 mm)'-[Dir, Dir, Dir] ].
 prolog:message(error(tskmstr(bad_quantity(Q)), _)) -->
     quantity_(Q).
 
