@@ -311,7 +311,7 @@ outcome(128, as_meant, "done as meant").
 printed(128, '43b7db51ab27adbc72806e10861b4e433a3cfefa').
 outcome(129, refused_clearly, "the message names what is wrong").
 printed(129, '4450bee6f822d5250bbfcf032fed61552da81250').
-outcome(130, refused_clearly, "the message names what is wrong").
+outcome(130, as_meant, "twist is no verb of the cell: Unknown word 'twist' at column 0, nothing moves, as the meaning allows (a clear message)").
 printed(130, '3deccb743d872308fead0f59be44dc59ef44ee22').
 outcome(131, as_meant, "the keyword does what it says in this state").
 printed(131, fded7bb0338936af4cd3c78f4f0957c16538ccb4).
@@ -333,7 +333,7 @@ outcome(139, as_meant, "the keyword does what it says in this state").
 printed(139, '74926003edb5ae52ffcdb718973f1e63734aa5e0').
 outcome(140, as_meant, "quit is exit: the session ends, no teach offer").
 printed(140, '5a7f13373becd388410284669e61d101ed02b4b1').
-outcome(141, refused_clearly, "the message names what is wrong").
+outcome(141, as_meant, "no screwdriver in the cell: Unknown word 'screwdriver' at column 12, nothing moves, as the meaning says").
 printed(141, '8b709f2f040a37166304ce5e0c58286cf65919cd').
 outcome(142, as_meant, "refused (or asked) as meant").
 printed(142, '21e04ff4bdbf627caae0bc503925099e7f90653b').

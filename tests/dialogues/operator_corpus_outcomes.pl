@@ -287,21 +287,21 @@ outcome(116, refused_clearly, "the message names what is wrong").
 printed(116, '65b6dc78ad16eebf19cd5c7695f947f27c0cae06').
 outcome(117, refused_clearly, "the message names what is wrong").
 printed(117, b893d3ff7887de9c6fad32cc05174de56beac801).
-outcome(118, refused_clearly, "the message names what is wrong").
+outcome(118, as_meant, "asks did you mean 'move'? (issue 13, 4: a typo is asked about); y to each question sends the bytes of the sentence typed right (tests/repl/test_ask.pl corpus_typos_answered_y_send_the_right_bytes)").
 printed(118, a187210ca5c3b80cec0f5508c36739384134871b).
-outcome(119, refused_clearly, "the message names what is wrong").
+outcome(119, as_meant, "asks did you mean 'open'? as issue 13, 4 says; y sends the bytes of 'open the gripper.' (test_ask.pl)").
 printed(119, '5f4926c3b83e3ede91704f60439dbf98f8a9f6ca').
-outcome(120, refused_clearly, "the message names what is wrong").
+outcome(120, as_meant, "asks did you mean 'close'? as issue 13, 4 says; y sends the bytes of 'close the gripper' (test_ask.pl)").
 printed(120, '170dbe9a0fd16292874a75e3866664712935bfc5').
-outcome(121, refused_clearly, "the message names what is wrong").
+outcome(121, as_meant, "asks did you mean 'the'? as issue 13, 4 says; y sends the bytes of 'move the gripper to the nut.' (test_ask.pl)").
 printed(121, '8042f3aca145adf41362a20556059fa30f9ae357').
-outcome(122, refused_clearly, "the message names what is wrong").
+outcome(122, as_meant, "asks did you mean 'nut'? as issue 13, 4 says; y sends the bytes of 'pick up the nut.' (test_ask.pl)").
 printed(122, '338cd029fa064517c411f2d81cf8a890bc33f117').
-outcome(123, refused_clearly, "the message names what is wrong").
+outcome(123, as_meant, "asks did you mean 'move'? as issue 13, 4 says; y sends the bytes of 'move the gripper down 2 inches.' (test_ask.pl)").
 printed(123, '31f7c586d513cce4acbb3790bac3276dad2fccdb').
 outcome(124, as_meant, "done as meant").
 printed(124, '019e0b562037a07d0c454cd16b0c2c498b2554b0').
-outcome(125, refused_clearly, "the message names what is wrong").
+outcome(125, as_meant, "asks did you mean 'pallet'? as issue 13, 4 says; y sends the bytes of the sentence typed right from the reset position (test_ask.pl)").
 printed(125, eb57f706d4b2de45917a88b5195f5337f249afce).
 outcome(126, as_meant, "refused (or asked) as meant").
 printed(126, '3860344861ee81ebddf856a527bf6d2fb2cf861e').
@@ -463,10 +463,10 @@ outcome(206, as_meant, "done as meant").
 printed(206, a034f2573dc16e92eff3afed6eaa4366cf13da6f).
 outcome(207, as_meant, "done as meant").
 printed(207, '3f214094e578ce55e59cdd935895c7f2b53b5d54').
-outcome(208, refused_clearly, "the message names what is wrong").
-printed(208, e3763a33f5a160eea815b412478562a6163ecaf0).
-outcome(209, refused_clearly, "the message names what is wrong").
-printed(209, '1addab1a78d08d6f492b39c92d73d698dab4264c').
+outcome(208, as_meant, "the gripper closed on the nut holds it: lifted 1 inch").
+printed(208, '38e87233567bb4efe239419848094152743347b8').
+outcome(209, as_meant, "the nut put back down where it was and released").
+printed(209, '9869baf5e37912dfe2d1f4dab3be8b36f206dd28').
 outcome(211, as_meant, "done as meant").
 printed(211, b50d0fb1d4546133f9afa80c7fb5dc3c7cfd5725).
 outcome(212, as_meant, "answered as meant").
@@ -479,8 +479,8 @@ outcome(215, as_meant, "done as meant").
 printed(215, '163488f451df86e2f01a68356c6d4ea65b9f5840').
 outcome(216, as_meant, "answered as meant").
 printed(216, '84ee933704d760f65f76a210b1c7b320e72769da').
-outcome(217, as_meant, "done as meant").
-printed(217, '9e11491aa24c2d113bc9b5b78bc70acb5dcb0915').
+outcome(217, as_meant, "the held disk carried onto the pallet and released").
+printed(217, c2d21738670c0dc6aa4458455f19617ea4e87c87).
 outcome(218, as_meant, "done as meant").
 printed(218, '2d9caf3d41984d8b0969f949571b69fbf391325d').
 outcome(219, as_meant, "done as meant").
@@ -609,16 +609,16 @@ outcome(296, as_meant, "taught as a step (dry run), as meant").
 printed(296, da1b016622df83c1556d66340b4df2bb7bacd487).
 outcome(297, as_meant, "taught as a step (dry run), as meant").
 printed(297, '1e6cad046417012e5e3657a964a27e4d25dc37b3').
-outcome(298, as_meant, "taught as a step (dry run), as meant").
-printed(298, '1915d7efe607358e0a6842d366fd4c2d83d099fb').
+outcome(298, refused_clearly, "the held bolt1 would go 10 mm below the table: the step is refused naming it and teaching goes on").
+printed(298, cbef35e832464dba052a9beccda0ed276d655dff).
 outcome(299, as_meant, "taught as a step (dry run), as meant").
 printed(299, '5c84a5091d22b489c49f304871a30143d3001ce0').
-outcome(300, as_meant, "taught as a step (dry run), as meant").
-printed(300, cd7d4ed26fe877726eebc5544c5f32f30ef5e384).
-outcome(301, as_meant, "done as meant").
-printed(301, '5869912d6289003ec73dd27a8080812ee6ee52a0').
-outcome(303, as_meant, "the teach-mode offer, as meant").
-printed(303, '48c372e626c362516563618365b77900081aa537').
+outcome(300, as_meant, "insert stored (its 7 steps accepted)").
+printed(300, '5499896514c251f88c96c774fd61d9e2b26acc1b').
+outcome(301, as_meant, "the taught insert run for bolt2 and hole3, as taught").
+printed(301, b61177028327ee4ddea94aca72ffbe8c35bd271c).
+outcome(303, as_meant, "the offers to add stack as a verb and teach it, as meant").
+printed(303, '25b97d4cd551987f5b1ab7d4c062b5ddaa84f310').
 outcome(306, as_meant, "taught as a step (dry run), as meant").
 printed(306, '7da8531b51e386c1d9cca080b4fc445be7792a45').
 outcome(307, as_meant, "taught as a step (dry run), as meant").
@@ -629,8 +629,8 @@ outcome(309, as_meant, "taught as a step (dry run), as meant").
 printed(309, '5c84a5091d22b489c49f304871a30143d3001ce0').
 outcome(310, as_meant, "taught as a step (dry run), as meant").
 printed(310, '563e1d40a21bb7e32ab7d268caeee610246e95bb').
-outcome(311, refused_clearly, "stack was taught with the nut on the disk as a description: the world model does not agree, said so").
-printed(311, '99409446fa799e51ff1433616ce1629fb29908ae').
+outcome(311, as_meant, "the taught stack (goal reading) run for the t_section: the nut set on its top and let go").
+printed(311, '693976ac6945deb55645574adf16cb0e0dd7b900').
 outcome(313, as_meant, "the teach-mode offer, as meant").
 printed(313, '5b321c86e606a69bd7cd2d6bc1b763385dbff40c').
 outcome(315, refused_clearly, "insert is not taught in this dialogue's session (blocks are sessions of their own): the teach offer").

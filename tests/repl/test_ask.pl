@@ -13,6 +13,7 @@
 :- use_module('../../prolog/sim/sim_cell').
 :- use_module('../dialogues/run_session').
 :- use_module('../fixtures/repl_fixture').
+:- use_module('../dialogues/same_bytes', [reset_line/1]).
 
 % run(+CellOptions, +Script, -Out, -Sent): Script on the shared cell of
 % CellOptions; Sent the lines the controller received meanwhile, but
@@ -234,5 +235,32 @@ test(log_in_the_sessions_words) :-
     assertion(has(Out, "\n    Ok\n")),
     assertion(\+ has(Out, "outcome")),
     assertion(\+ has(Out, "error(")).
+
+% The typos of the operator corpus (tests/dialogues/operator_corpus.txt,
+% lines 118-125), each word asked about and answered y: the bytes of
+% the sentence typed right.
+typo_fixed("mvoe the griper up 1 inch.\ny\ny", "move the gripper up 1 inch.").
+typo_fixed("opne the gripper.\ny", "open the gripper.").
+typo_fixed("clsoe the gripper\ny", "close the gripper").
+typo_fixed("move teh gripper to the nut.\ny", "move the gripper to the nut.").
+typo_fixed("pick up the nutt.\ny", "pick up the nut.").
+typo_fixed("mvoe the gripper down 2 inchs.\ny", "move the gripper down 2 inches.").
+typo_fixed("move the gripper to the top of the pallette.\ny",
+           "move the gripper to the top of the pallet.").
+
+test(corpus_typos_answered_y_send_the_right_bytes,
+     [forall(typo_fixed(Typed, Right))]) :-
+    typo_sent_(Right, A),
+    typo_sent_(Typed, B),
+    assertion(A \== []),
+    assertion(A == B).
+
+% What a script sends after the arm is put at the reset position, each
+% in a session of its own.
+typo_sent_(Script, Sent) :-
+    reset_line(R),
+    run([vision(none)], R, _, _),
+    format(string(S), "~s~n", [Script]),
+    run([vision(none)], S, _, Sent).
 
 :- end_tests(repl_ask).
