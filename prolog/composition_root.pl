@@ -38,7 +38,7 @@
 :- use_module(sim/sim_cell).
 :- use_module(tasks/executor).
 :- use_module(tasks/frames).
-:- use_module(tasks/primitive_forms, [primitive_verb/1]).
+:- use_module(tasks/task_file, [task_file_primitive_verbs/1]).
 :- use_module(world/world_vision, [world_consult_vision/6]).
 :- use_module(language/answers, [question_unknown_parts/3]).
 :- use_module(kinematics_path, [path_speed_percent/5]).
@@ -103,7 +103,7 @@ cell_open(D, Options, Services, State, Handles) :-
     ;   language_parser(Cell, Parser),
         NewVerb = parse_service:language_add_verb
     ),
-    findall(Verb, primitive_verb(Verb), Verbs),
+    task_file_primitive_verbs(Verbs),
     cell_table(Cell, _, Area),
     motion_defaults_(Cell, XOpts),
     view_(Options, Handles, State,

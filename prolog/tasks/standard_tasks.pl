@@ -7,6 +7,7 @@
 */
 :- module(standard_tasks,
           [ standard_task_verb/1,      % ?Verb
+            untaught_verb/1,           % ?Verb
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
             depart_mm/1                % -Mm
@@ -17,6 +18,7 @@
 :- use_module('../world/world', [world_arc/2, world_part_type/3,
                                   world_part_features/3, world_location/3]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
+:- use_module(primitive_forms, [primitive_verb/1, verb_synonym/3]).
 
 /** <module> Standard tasks
 
@@ -42,6 +44,24 @@ and a release.
 %!  standard_task_verb(?Verb) is nondet.
 %
 %   The verbs that have a standard task.
+
+%!  untaught_verb(?Verb) is nondet.
+%
+%   The verbs a command, and the body of a taught task, may use without
+%   their being taught: the primitives of table 5.5, their synonyms
+%   (lift, lower, raise, go, rotate, turn) and the standard tasks.  A
+%   task file or a journal whose bodies use them is consulted (a taught
+%   stack whose first step is `pick up the nut`).
+
+untaught_verb(V) :-
+    primitive_verb(V).
+untaught_verb(V) :-
+    verb_synonym(V, _, _),
+    \+ primitive_verb(V).
+untaught_verb(V) :-
+    standard_task_verb(V),
+    \+ primitive_verb(V),
+    \+ verb_synonym(V, _, _).
 
 standard_task_verb(V) :-
     pick_verb_(V).

@@ -37,7 +37,7 @@
 :- use_module(library(assoc)).
 :- use_module(library(option)).
 :- use_module(task_library).
-:- use_module(primitive_forms, [primitive_verb/1]).
+:- use_module(standard_tasks, [untaught_verb/1]).
 
 %!  task_file_save(+File, +Library) is det.
 %
@@ -208,10 +208,13 @@ task_file_max_depth(2000).
 
 %!  task_file_primitive_verbs(-Verbs) is det.
 %
-%   The verbs of the primitives of table 5.5.
+%   The verbs a task's body may use untaught (standard_tasks.pl,
+%   untaught_verb/1): the primitives of table 5.5, their synonyms and
+%   the standard tasks.
 
 task_file_primitive_verbs(Verbs) :-
-    findall(V, primitive_verb(V), Verbs).
+    findall(V, untaught_verb(V), Verbs0),
+    sort(Verbs0, Verbs).
 
 read_clauses_(In, File, Options, K, Clauses) :-
     line_count(In, Line0),

@@ -63,8 +63,7 @@ corpus_(Mode, Name, Ok) :-
     format(atom(Judged), 'tests/dialogues/~w_outcomes', [Name]),
     use_module(Judged, []),
     corpus_units(File, Units),
-    maplist(unit_printed, Units, Ps0),
-    append(Ps0, Printed),
+    corpus_printed(File, Printed),
     lines_(File, Lines),
     atom_concat(Name, '_outcomes', M),
     (   Mode == propose

@@ -7,7 +7,12 @@
     session starts from the cell's first state, the simulator reset
     (its parts where the cell file puts them) and the arm put at the
     reset position (same_bytes.pl) by a session before it, so what a
-    line does does not depend on the lines before its block.
+    line does does not depend on the lines before its block.  What a
+    session taught is in the corpus's journal (prolog/tasks/journal.pl)
+    when it ends, never saved: each later session recovers it
+    (recover(yes)), as an operator's next session would, so a block can
+    use a task an earlier block taught (the teach-nested-assemble block
+    uses the insert of teach-insert).
 */
 :- module(corpus_session,
           [ corpus_units/2,            % +File, -Units
@@ -26,6 +31,8 @@
 :- use_module(run_session).
 :- use_module(same_bytes, [reset_line/1]).
 :- use_module('../../prolog/sim/sim_cell', [sim_reset/1]).
+:- use_module('../../prolog/tasks/journal', [journal_open/2,
+                                             journal_close/1]).
 
 %!  corpus_units(+File, -Units) is det.
 %
@@ -124,7 +131,12 @@ close_block_(Cur, Us, [unit(Ls)|Us]) :-
 
 corpus_printed(File, Printed) :-
     corpus_units(File, Units),
-    maplist(unit_printed, Units, Ps),
+    scratch_dir_(Dir),
+    file_base_name(File, Base),
+    file_name_extension(Name, _, Base),
+    atom_concat('journal-', Name, JName),
+    directory_file_path(Dir, JName, JDir),
+    maplist(unit_printed_(journal(JDir)), Units, Ps),
     append(Ps, Printed).
 
 %!  unit_printed(+Unit, -Printed) is det.
@@ -132,7 +144,13 @@ corpus_printed(File, Printed) :-
 %   Run Unit as one session from the reset position; Printed as for
 %   corpus_printed/2.
 
-unit_printed(unit(Lines), Printed) :-
+unit_printed(Unit, Printed) :-
+    unit_printed_(none, Unit, Printed).
+
+% unit_printed_(+Journal, +Unit, -Printed): journal(JDir), the sessions'
+% journal folder (each session recovers what the earlier ones taught),
+% or none.
+unit_printed_(Journal, unit(Lines), Printed) :-
     reset_line(R),
     pairs_values(Lines, Ss),
     atomic_list_concat(Ss, '\n', Script0),
@@ -146,9 +164,14 @@ unit_printed(unit(Lines), Printed) :-
     script_session(Cell, Reset, _, _),
     % in a folder of its own: `save mytasks.pl` writes there
     scratch_dir_(Dir),
-    setup_call_cleanup(working_directory(Old, Dir),
-                       script_session(Cell, Script, Out, _),
-                       working_directory(_, Old)),
+    setup_call_cleanup(( working_directory(Old, Dir),
+                         unit_journal_(Journal, J, Options) ),
+                       script_session(Cell, Script, Options, Out, _),
+                       ( (   J == none
+                         ->  true
+                         ;   journal_close(J)
+                         ),
+                         working_directory(_, Old) )),
     split_string(Out, "\n", "", OutLines),
     segments_(Lines, OutLines, Printed0),
     exclude([ctx(_)-_]>>true, Printed0, Printed).
@@ -163,6 +186,10 @@ scratch_dir_(Dir) :-
         make_directory(Dir),
         assertz(scratch_(Dir))
     ).
+
+unit_journal_(none, none, []).
+unit_journal_(journal(JDir), J, [journal(J), recover(yes)]) :-
+    journal_open(JDir, J).
 
 %!  close_corpus_scratch is det.
 %

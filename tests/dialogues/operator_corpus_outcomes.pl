@@ -633,23 +633,23 @@ outcome(311, as_meant, "the taught stack (goal reading) run for the t_section: t
 printed(311, '693976ac6945deb55645574adf16cb0e0dd7b900').
 outcome(313, as_meant, "the teach-mode offer, as meant").
 printed(313, '5b321c86e606a69bd7cd2d6bc1b763385dbff40c').
-outcome(315, refused_clearly, "insert is not taught in this dialogue's session (blocks are sessions of their own): the teach offer").
-printed(315, '0b2d04c6d294fe33ffce8535e2e9398365186225').
-outcome(316, refused_clearly, "insert is not taught in this session: the teach offer").
-printed(316, '9cddc8e277cf42dd6de985bf705434eff6b0fcce').
-outcome(317, as_meant, "the teach-mode offer, as meant").
-printed(317, c6997faa9eefeaa7e85bae7251bfc3b0d0b7efa4).
-outcome(319, as_meant, "taught as a step (dry run), as meant").
-printed(319, '7da8531b51e386c1d9cca080b4fc445be7792a45').
-outcome(320, as_meant, "taught as a step (dry run), as meant").
-printed(320, e1f9b8ebe72dc41380af541686436b4609a61e29).
-outcome(321, as_meant, "taught as a step (dry run), as meant").
-printed(321, '5c84a5091d22b489c49f304871a30143d3001ce0').
-outcome(322, as_meant, "taught as a step (dry run), as meant").
-printed(322, '706f0cdb727d44f4f00c0388113982f3fd7a7578').
-outcome(323, refused_clearly, "no teach session open (its teaching was abandoned): said so").
-printed(323, '5aae1ff0a7255ba3f481d52583c04c7d0e802ccb').
-outcome(324, refused_clearly, "assemble's teaching was abandoned (insert not taught here): the teach offer").
-printed(324, edd02380ce1273cf8b5e09a10491a451561cf00d).
+outcome(315, as_meant, "insert, taught by an earlier session and recovered from the journal, taken as a step on the dry run").
+printed(315, '1c1dde9d41ff462585e5c65a1df9ecc6768250b2').
+outcome(316, as_meant, "insert taken as a step on the dry run").
+printed(316, '274b22c5c07adeae43bc84ef18a27c0751c9526b').
+outcome(317, as_meant, "the nested teach-mode offer for fasten, as meant").
+printed(317, e43340eaa88bc2394500ffe7a9eacc3e1d39ef44).
+outcome(319, as_meant, "taught as a nested step (dry run), as meant").
+printed(319, dedff4af4aa9274ae362a8638108571437e17831).
+outcome(320, as_meant, "taught as a nested step (dry run), as meant").
+printed(320, '7af24e3943b1c53f4dc7fd62a65abdc0c2520ab4').
+outcome(321, as_meant, "taught as a nested step (dry run), as meant").
+printed(321, '372469ffd50926b08260675181e663e63e2f5058').
+outcome(322, as_meant, "fasten stored (3 steps), back to assemble's teaching").
+printed(322, '42648f05e1059a569d38b088c86987a643ddef1e').
+outcome(323, as_meant, "assemble stored (3 steps: insert, insert, fasten)").
+printed(323, fa03af463e28c20555a1bd1c96841f410a120951).
+outcome(324, as_meant, "the taught assemble run: both inserts, then the nut carried onto bolt2 and let go").
+printed(324, d140ff0bbeee6c9475794964b68d81341754e2ad).
 outcome(326, as_meant, "the teach-mode offer, as meant").
 printed(326, '8031c76dd757edafe460411c4d4393f71d9eb16b').

@@ -238,6 +238,19 @@ test(an_unknown_verb_in_a_body_is_refused,
     refusal_("\ncom(v(lift, []), nil, f(x, []), nil) :-\n    \c
               com(v(juggle, []), nil, f(x, []), nil).\n", R).
 
+% A taught task may use the standard tasks and the primitives'
+% synonyms in its body (a taught stack: pick up the nut, lower it):
+% they are consulted, not refused as unknown verbs.
+test(standard_tasks_and_synonyms_in_a_body_are_consulted,
+     [ setup(tmp_(F)), cleanup(delete_file(F)), N == 1 ]) :-
+    write_file(F, "com(v(stack, []), nil, f(X, []), nil) :-\n    \c
+                   com(v(pick, [up]), nil, f(X, []), nil),\n    \c
+                   com(v(lower, []), f(X, []), f(inch, [adj2(1)]), nil),\n    \c
+                   com(v(put, [down]), nil, f(X, []), nil),\n    \c
+                   com(v(release, []), nil, nil, nil).\n"),
+    task_library_empty(L0),
+    task_file_consult(F, L0, _, N).
+
 test(a_variable_goal_is_refused, R == 1-variable_goal) :-
     refusal_("com(v(lift, []), nil, f(x, []), nil) :- G.\n", R).
 
