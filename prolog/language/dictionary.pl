@@ -97,7 +97,8 @@ words_(adverb,
          backwards, clockwise, anticlockwise, counterclockwise, not,
          slowly, quickly, carefully, gently, firmly, partially, fully,
          partly, again, away, back, sideways, upward, upwards, downward,
-         downwards, outward, inward, straight, tightly, loosely, off
+         downwards, outward, inward, straight, tightly, loosely, off,
+         home, halfway
        ]).
 words_(noun,
        [ gripper, robot, disk, box, peg, hole, hole1, hole2, hole3, bolt,

@@ -392,6 +392,11 @@ motion_plan_(turn(Axis, F, Deg), Path, Ctx, S0, S, Step) :-
     turn_name_(Axis, Name),
     P =.. [Name, FN, Deg],
     motion_(what(turn(Name, F)), P, keep, none, Path, Ctx, S0, S, Step).
+motion_plan_(move_home, Path, Ctx, S0, S, Step) :-
+    S0 = cell_state(W, _, _),
+    world_robot(W, Robot),
+    robot_property(Robot, home(Home)),
+    motion_plan_(move_joints(Home, keep), Path, Ctx, S0, S, Step).
 motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
     motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
             Step).

@@ -50,6 +50,9 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
                                         the mm offset in world axes
     move_rel(Frame, Target, beside(Mm)) Target's frame moved Mm mm
                                         horizontally towards Frame
+    move_home                           the robot description's home
+                                        joints (move the gripper home,
+                                        go home)
     move_joints(Joints, Gripper)        joints in degrees (from hundredths)
     affix(Frame, Target)
     unfix(Frame, Target)
@@ -136,6 +139,11 @@ verb_synonym(turn, roll, none).
 % with no object (`move up 2 inches`, `go down 10 mm`) of the gripper.
 synonym_form_(Verb0, Advs0, IO0, DO, Plan, Verb, Advs, IO) :-
     (   Plan == nil,
+        Verb0 == go,
+        memberchk(home, Advs0)
+    ->  Verb = move,                % go home
+        Advs = Advs0
+    ;   Plan == nil,
         measure_(DO),
         verb_synonym(Verb0, Verb1, Dir)
     ->  Verb = Verb1,
@@ -223,6 +231,15 @@ action_(move, _, IO, DO, [], [], [Goal], Action) :-
     ->  pose_(Vec, Pose, Grip),
         Action = move_pose(Frame, Pose, Grip)
     ).
+action_(move, Advs, IO, DO, [], [], [], move_home) :-
+    % move the gripper home, go home: the robot description's home
+    memberchk(home, Advs),
+    none_(IO),
+    (   none_(DO)
+    ->  true
+    ;   frame_(DO, F),
+        ( gripper_frame_(F) ; robot_(F) )
+    ).
 action_(move, Advs, IO, DO, [], [], [], move_by(Frame, V)) :-
     frame_(IO, Frame),
     template_quantity(DO, N, Unit),
@@ -259,7 +276,7 @@ action_(Verb, Advs, IO, DO, [], [], [], turn(Axis, Frame, Deg)) :-
     template_quantity(DO, N, Unit),
     must_angle_(N, Unit, Deg0),
     sense_(Advs, Deg0, Deg).
-action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
+action_(Verb, Advs, IO, DO, [], [], [], gripper(Verb, Units)) :-
     memberchk(Verb, [open, close]),
     (   frame_(IO, F),
         gripper_frame_(F)
@@ -271,7 +288,10 @@ action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
     ;   none_(IO),
         frame_(DO, F),
         gripper_frame_(F)
-    ->  Units = full
+    ->  (   memberchk(halfway, Advs)
+        ->  Units = 50              % open/close the gripper halfway
+        ;   Units = full
+        )
     ).
 
 turn_axis_(roll, z).

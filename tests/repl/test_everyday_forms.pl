@@ -1,0 +1,35 @@
+/*  Everyday forms of the primitives (issue 13): `home` (the robot
+    description's home joints) and `halfway` (the gripper at 50 units),
+    each sending exactly the bytes of the canonical wording.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module('../../prolog/paths').
+:- use_module('../dialogues/run_session').
+:- use_module('../dialogues/same_bytes').
+:- use_module('../fixtures/repl_fixture').
+
+:- begin_tests(repl_everyday_forms, [cleanup(close_shared_cells)]).
+
+home_wording("move the gripper home.").
+home_wording("go home.").
+home_wording("move home.").
+home_wording("move the robot home.").
+
+% The demo's Excalibur has home([0, 0, -90, 0, -90, 0]).
+test(home_is_the_robots_home_joints, [forall(home_wording(W))]) :-
+    same_bytes("move the robot to joints(0,0,-9000,0,-9000,0).", W).
+
+test(open_halfway) :-
+    same_bytes("open the gripper 50 units.", "open the gripper halfway.").
+
+test(close_halfway) :-
+    same_bytes("close the gripper 50 units.", "close the gripper halfway.").
+
+test(home_is_never_a_hole, [Sent == []]) :-
+    cell_script_sent([vision(none)], "move the gripper home.\nn\n", [],
+                     Out, _, Sent0),
+    assertion(\+ has(Out, "did you mean")),
+    exclude([L]>>sub_string(L, 0, _, _, "MOVETO"), Sent0, Sent).
+
+:- end_tests(repl_everyday_forms).
