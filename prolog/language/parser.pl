@@ -746,7 +746,7 @@ tokens_parse(Tokens, Tree, Options) :-
 
 % continued_(+Tokens0, -Tokens): a clause with no verb after then or and
 % ('move above the nut then straight down 15 mm', 'up 1 inch slowly and
-% then down 1 inch'), when the sentence does not parse, gets the verb and
+% then down 1 inch', '5 cm forward and 2 cm up'), when the sentence does not parse, gets the verb and
 % object of the clause before it (move, move the gripper), at the column
 % of its first word; the first such clause only (tokens_parse/3 repairs
 % the next one if need be).
@@ -769,6 +769,7 @@ continued_(Tokens0, Tokens) :-
 continuation_start_(adverb(_)).
 continuation_start_(relpos(_)).
 continuation_start_(goal(_)).
+continuation_start_(real(_)).           % and 2 cm up
 
 % The last verb of Tokens and the object noun phrase right after it.
 last_verb_phrase_(Tokens, [V|Object]) :-

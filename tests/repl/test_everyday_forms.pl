@@ -1,6 +1,7 @@
 /*  Everyday forms of the primitives (issue 13): `home` (the robot
-    description's home joints) and `halfway` (the gripper at 50 units),
-    each sending exactly the bytes of the canonical wording.
+    description's home joints), `halfway` (the gripper at 50 units) and
+    measure-first clauses after and (`5 cm forward and 2 cm up`), each
+    sending exactly the bytes of the canonical wording.
 */
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
@@ -31,5 +32,13 @@ test(home_is_never_a_hole, [Sent == []]) :-
                      Out, _, Sent0),
     assertion(\+ has(Out, "did you mean")),
     exclude([L]>>sub_string(L, 0, _, _, "MOVETO"), Sent0, Sent).
+
+% A clause with a measure before its direction after and/then takes
+% the verb and object of the clause before it.
+test(measure_first_clauses_after_and) :-
+    same_bytes("move the gripper forward 5 cm and up 2 cm.",
+               "move the gripper 5 cm forward and 2 cm up."),
+    same_bytes("move the gripper up 1 inch and then down 1 inch.",
+               "move the gripper 1 inch up and then 1 inch down.").
 
 :- end_tests(repl_everyday_forms).
