@@ -98,12 +98,24 @@ world_ik(Robot, T6, Current, Joints) :-
 % (which gave T6 = E^ . T6 . TOOL . on . on^ . TOOL^).  A target that only
 % the tool connects to the world is located through the tool as before.
 % Isolated is World with the tool isolated (world_move/4 uses it).
+% An xyzrpy target the tool is at now (a second move to the same pose)
+% goes with the tool's arc when the tool is isolated: it is located in
+% World, through its own arc from the world.
 target_steps_(World, Target, Steps, Isolated) :-
     world_isolate_tool(World, Isolated),
     (   catch(world_path(Isolated, node(world, world), Target, Steps0),
-              error(tskmstr(no_path(_, _)), _), fail)
+              error(tskmstr(E), C),
+              not_located_(E, C, Target))
     ->  Steps = Steps0
     ;   world_path(World, node(world, world), Target, Steps)
+    ).
+
+% not_located_(+E, +Context, +Target): fails for no path to Target, or
+% Target gone with the tool; rethrows any other error.
+not_located_(E, C, Target) :-
+    (   ( E = no_path(_, _) ; E = unknown_frame(Target) )
+    ->  fail
+    ;   throw(error(tskmstr(E), C))
     ).
 
 % plan_(+World, +Primitive, -Factors, -T6, -Effect): Effect is

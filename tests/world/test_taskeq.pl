@@ -115,6 +115,19 @@ test(gripper_to_grasp_point) :-
     world_arc_between(W, G, node(grasp_point, disk),
                       arc(G, unfixed, t(at, _), unfixed, _)).
 
+% A second move to the pose the gripper is at (the xyzrpy target goes
+% with the tool when it is isolated) gives the same joints, not "No
+% frame".
+test(move_to_the_same_pose_twice, J2 == J1) :-
+    demo_(W0),
+    gripper_(G),
+    P = move(G, to, xyzrpy(254.0, 254.0, 127.0, 0, 180, 0)),
+    world_move(W0, P, move(_, _, J1), W1),
+    world_move(W1, P, move(_, _, J2), W2),
+    arm_agrees_(W2),
+    world_arc_between(W2, G, node(xyzrpy(254.0, 254.0, 127.0, 0, 180, 0),
+                                  world), _).
+
 disk_dialogue_(W1, W2, W3, W4, W5, W6, W7) :-
     seen_disk_(W0),
     gripper_(G),
