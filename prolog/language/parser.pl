@@ -746,14 +746,14 @@ tokens_parse(Tokens, Tree, Options) :-
     ;   tabled_parse_(Tokens, Tabled),
         (   Tabled = tree(Tree1)
         ->  Tree = Tree1
+        ;   options_dictionary_(Options, Dict),
+            conjoined_goals_(Tokens, Dict, Tokens1),
+            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
+        ->  Tree = Tree1
         ;   continued_(Tokens, Tokens1),
             catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
         ->  Tree = Tree1
         ;   gapped_(Tokens, Tokens1),
-            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
-        ->  Tree = Tree1
-        ;   options_dictionary_(Options, Dict),
-            conjoined_goals_(Tokens, Dict, Tokens1),
             catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
         ->  Tree = Tree1
         ;   Tabled = failure(Suffix, Expected),
@@ -764,7 +764,7 @@ tokens_parse(Tokens, Tree, Options) :-
 
 % continued_(+Tokens0, -Tokens): a clause with no verb after then or and
 % ('move above the nut then straight down 15 mm', 'up 1 inch slowly and
-% then down 1 inch'), when the sentence does not parse, gets the verb and
+% then down 1 inch', '5 cm forward and 2 cm up'), when the sentence does not parse, gets the verb and
 % object of the clause before it (move, move the gripper), at the column
 % of its first word; the first such clause only (tokens_parse/3 repairs
 % the next one if need be).
@@ -811,7 +811,8 @@ gapped_(Tokens0, Tokens) :-
     append([Before, [Conj, t(VK, C)], After], Tokens).
 
 % conjoined_goals_(+Tokens0, +Dict, -Tokens): several objects after one
-% goal preposition, when the sentence does not parse: 'onto slot4 and
+% goal preposition, when the sentence does not parse (tried before the
+% continued clause, which would read 'and 5' as a measure): 'onto slot4 and
 % slot5', 'into hole1 and hole3 of the plate', 'in slots 4 and 5' (a
 % bare number after a plural feature noun is that feature's number:
 % slot4 and slot5) are one goal each, the preposition said again before
@@ -921,6 +922,7 @@ conj_goal_tokens_([Item|Items], PK, PC, Of, [t(PK, PC)|Goal]) :-
 continuation_start_(adverb(_)).
 continuation_start_(relpos(_)).
 continuation_start_(goal(_)).
+continuation_start_(real(_)).           % and 2 cm up
 
 % The last verb of Tokens and the object noun phrase right after it.
 last_verb_phrase_(Tokens, [V|Object]) :-

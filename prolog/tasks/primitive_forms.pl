@@ -50,6 +50,9 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
                                         the mm offset in world axes
     move_rel(Frame, Target, beside(Mm)) Target's frame moved Mm mm
                                         horizontally towards Frame
+    move_home                           the robot description's home
+                                        joints (move the gripper home,
+                                        go home)
     move_joints(Joints, Gripper)        joints in degrees (from hundredths)
     affix(Frame, Target)
     unfix(Frame, Target)
@@ -94,9 +97,27 @@ primitive_action(T, Action) :-
     implied_gripper_(Verb, IO1, DO0, Plan0, IO, DO, Plan),
     primitive_verb(Verb),
     plan_lists_(Plan, Srcs, Paths, Goals),
-    action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action0),
-    !,
-    straight_(Advs, Action0, Action).
+    (   action_(Verb, Advs, IO, DO, Srcs, Paths, Goals, Action0)
+    ->  straight_(Advs, Action0, Action)
+    ;   no_distance_(Verb, Advs, IO, DO, Plan)
+    ).
+
+% no_distance_(+Verb, +Advs, +IO, +DO, +Plan): a move of the gripper or
+% a part in a direction with no distance (`move the gripper up.`) has
+% the form of no primitive; it is refused saying what is missing, not
+% offered as a task to teach.
+no_distance_(move, Advs, IO, DO, Plan) :-
+    Plan == nil,
+    none_(IO),
+    (   none_(DO)
+    ->  true
+    ;   nonvar(DO),
+        DO = f(N, _),
+        atom(N),
+        \+ unit_noun(N, _)
+    ),
+    include(direction_word_, Advs, [Dir]),
+    throw(error(tskmstr(no_distance(Dir)), _)).
 
 %!  verb_synonym(?Verb, ?Primitive, ?Direction) is nondet.
 %
@@ -118,6 +139,11 @@ verb_synonym(turn, roll, none).
 % with no object (`move up 2 inches`, `go down 10 mm`) of the gripper.
 synonym_form_(Verb0, Advs0, IO0, DO, Plan, Verb, Advs, IO) :-
     (   Plan == nil,
+        Verb0 == go,
+        memberchk(home, Advs0)
+    ->  Verb = move,                % go home
+        Advs = Advs0
+    ;   Plan == nil,
         measure_(DO),
         verb_synonym(Verb0, Verb1, Dir)
     ->  Verb = Verb1,
@@ -205,6 +231,15 @@ action_(move, _, IO, DO, [], [], [Goal], Action) :-
     ->  pose_(Vec, Pose, Grip),
         Action = move_pose(Frame, Pose, Grip)
     ).
+action_(move, Advs, IO, DO, [], [], [], move_home) :-
+    % move the gripper home, go home: the robot description's home
+    memberchk(home, Advs),
+    none_(IO),
+    (   none_(DO)
+    ->  true
+    ;   frame_(DO, F),
+        ( gripper_frame_(F) ; robot_(F) )
+    ).
 action_(move, Advs, IO, DO, [], [], [], move_by(Frame, V)) :-
     frame_(IO, Frame),
     template_quantity(DO, N, Unit),
@@ -241,7 +276,7 @@ action_(Verb, Advs, IO, DO, [], [], [], turn(Axis, Frame, Deg)) :-
     template_quantity(DO, N, Unit),
     must_angle_(N, Unit, Deg0),
     sense_(Advs, Deg0, Deg).
-action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
+action_(Verb, Advs, IO, DO, [], [], [], gripper(Verb, Units)) :-
     memberchk(Verb, [open, close]),
     (   frame_(IO, F),
         gripper_frame_(F)
@@ -253,7 +288,10 @@ action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
     ;   none_(IO),
         frame_(DO, F),
         gripper_frame_(F)
-    ->  Units = full
+    ->  (   memberchk(halfway, Advs)
+        ->  Units = 50              % open/close the gripper halfway
+        ;   Units = full
+        )
     ).
 
 turn_axis_(roll, z).
@@ -537,6 +575,8 @@ joints_(Ns, move_joints(Joints, Grip)) :-
 
 :- multifile prolog:message//1.
 
+prolog:message(error(tskmstr(no_distance(Dir)), _)) -->
+    [ '~w how far? say a distance (~w 1 inch, ~w 20 mm)'-[Dir, Dir, Dir] ].
 prolog:message(error(tskmstr(bad_quantity(Q)), _)) -->
     quantity_(Q).
 

@@ -7,6 +7,7 @@
 */
 :- module(standard_tasks,
           [ standard_task_verb/1,      % ?Verb
+            untaught_verb/1,           % ?Verb
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
             depart_mm/1,               % -Mm
@@ -20,7 +21,8 @@
                                   world_part_features/3, world_location/3]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
 :- use_module('../world/world_state', [world_object_type/3]).
-:- use_module(primitive_forms, [verb_synonym/3, length_mm/3]).
+:- use_module(primitive_forms, [primitive_verb/1, verb_synonym/3,
+                                length_mm/3]).
 :- use_module(frames, [unit_noun/2]).
 
 /** <module> Standard tasks
@@ -49,6 +51,24 @@ and a release.
 %!  standard_task_verb(?Verb) is nondet.
 %
 %   The verbs that have a standard task.
+
+%!  untaught_verb(?Verb) is nondet.
+%
+%   The verbs a command, and the body of a taught task, may use without
+%   their being taught: the primitives of table 5.5, their synonyms
+%   (lift, lower, raise, go, rotate, turn) and the standard tasks.  A
+%   task file or a journal whose bodies use them is consulted (a taught
+%   stack whose first step is `pick up the nut`).
+
+untaught_verb(V) :-
+    primitive_verb(V).
+untaught_verb(V) :-
+    verb_synonym(V, _, _),
+    \+ primitive_verb(V).
+untaught_verb(V) :-
+    standard_task_verb(V),
+    \+ primitive_verb(V),
+    \+ verb_synonym(V, _, _).
 
 standard_task_verb(V) :-
     pick_verb_(V).
@@ -206,10 +226,10 @@ fits_(W, Stem, P) :-
 %   below it, else the table).  A vertical move of one part (up, down,
 %   lift, raise, lower) keeps it held.  The pick's lift (depart_mm/1)
 %   counts in a vertical move: `lift the nut 1 inch` is pick up, then
-%   down 24.6 mm, so the part ends as far from where it stood as said.  A part held, the gripper, a
-%   feature (`the head of bolt1`) and every other template: as they
-%   are.  A part type none of whose instances is held (`the disk`
-%   before vision saw it) is carried too.
+%   down 24.6 mm, so the part ends as far from where it stood as said.
+%   A part held, the gripper, a feature (`the head of bolt1`) and every
+%   other template: as they are.  A part type none of whose instances
+%   is held (`the disk` before vision saw it) is carried too.
 
 standard_carry(Ts0, Plural, W, Ts) :-
     foldl(carry_(W, Plural), Ts0, Parts, []),

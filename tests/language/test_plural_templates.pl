@@ -142,7 +142,7 @@ test(state_adjectives_are_words) :-
     assertion(T1 = com(_, _, f(bolt1, [loc(in, slot, [adj1(occupied)])]),
                        nil)),
     ts_("put bolt1 into a vacant slot.", [T2]),
-    assertion(T2 = com(_, _, _, tskpln(nil, nil,
-                                       [gl(into, slot, [any, adj1(vacant)])]))).
+    G = gl(into, slot, [any, adj1(vacant)]),
+    assertion(T2 = com(_, _, _, tskpln(nil, nil, [G]))).
 
 :- end_tests(language_plural_templates).
