@@ -563,8 +563,9 @@ world_error_(unknown_part_type('GEAR'), "GEAR").
 world_error_(part_exists(block_a), "block_a").
 world_error_(unknown_part(stray), "stray").
 world_error_(camera_parallel_to_table(3), "Camera 3").
-world_error_(not_carried(node(head, bolt1)), "node(head,bolt1)").
-world_error_(target_carried(node(palm, gripper)), "node(palm,gripper)").
+world_error_(not_carried(node(head, bolt1)), "the head of the bolt1").
+world_error_(target_carried(node(palm, gripper)),
+             "the palm of the gripper").
 world_error_(bad_cell('demo.pl', colour(red), unknown_fact),
              "colour(red)").
 
