@@ -371,19 +371,9 @@ shortest_floats_(T, T).
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(not_carried(Frame)), _)) -->
-    { node_words_(Frame, Words) },
+    { node_words(Frame, Words) },
     [ '~w does not move with the gripper (affix it first)'-[Words] ].
 prolog:message(error(tskmstr(target_carried(Frame)), _)) -->
-    { node_words_(Frame, Words) },
+    { node_words(Frame, Words) },
     [ 'The target ~w moves with the gripper itself'-[Words] ].
 
-% A frame as the operator names it, never a node(...) term: the part
-% (node(P, P)), the feature of the part, or any other term as written.
-node_words_(Frame, Words) :-
-    (   Frame = node(F, P), atom(F), atom(P)
-    ->  (   F == P
-        ->  format(atom(Words), 'the ~w', [P])
-        ;   format(atom(Words), 'the ~w of the ~w', [F, P])
-        )
-    ;   format(atom(Words), '~p', [Frame])
-    ).

@@ -13,7 +13,8 @@
               world_locate/4,
               world_locations/4,
               world_location/3,
-              steps_ht/2
+              steps_ht/2,
+              node_words/2
             ]).
 :- reexport(world_state).
 :- reexport(world_build,

@@ -34,7 +34,8 @@
             world_fixed_reach/4,    % +World, +Start, +Except, -Reach
             reach_path/3,           % +Reach, +Node, -Steps
             reach_includes/2,       % +Reach, +Node
-            reach_boundary/2        % +Reach, -Arcs
+            reach_boundary/2,       % +Reach, -Arcs
+            node_words/2            % +Node, -Words
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -763,4 +764,22 @@ prolog:message(error(tskmstr(E), _)) -->
 graph_message_(unknown_frame(node(F, P))) -->
     [ 'No frame ~p on ~p in the world model'-[F, P] ].
 graph_message_(no_path(From, To)) -->
-    [ 'Nothing connects ~p to ~p in the world model'-[From, To] ].
+    { node_words(From, FW),
+      node_words(To, TW)
+    },
+    [ 'Nothing connects ~w to ~w in the world model'-[FW, TW] ].
+
+%!  node_words(+Node, -Words) is det.
+%
+%   A frame as the operator names it in a message, never a node(...)
+%   term: `the bolt1` (node(P, P)), `the head of the bolt1`; any other
+%   term as written.
+
+node_words(Node, Words) :-
+    (   Node = node(F, P), atom(F), atom(P)
+    ->  (   F == P
+        ->  format(atom(Words), 'the ~w', [P])
+        ;   format(atom(Words), 'the ~w of the ~w', [F, P])
+        )
+    ;   format(atom(Words), '~p', [Node])
+    ).

@@ -237,6 +237,10 @@ prolog:message(error(tskmstr(E), _)) -->
     tool_message_(E).
 
 tool_message_(fixed_to_world(Node)) -->
-    [ '~p is fixed to the world: the arm cannot move it'-[Node] ].
+    { node_words(Node, W) },
+    [ '~w is fixed to the world: the arm cannot move it'-[W] ].
 tool_message_(not_affixed(Holder, Held)) -->
-    [ '~p is not attached to ~p'-[Holder, Held] ].
+    { node_words(Holder, HW),
+      node_words(Held, DW)
+    },
+    [ '~w is not attached to ~w'-[HW, DW] ].

@@ -554,10 +554,11 @@ error_text_(Formal, Text) :-
 %   Each error of the world model prints as words naming what went
 %   wrong, not as SWI-Prolog's "Unknown error term".
 world_error_(unknown_frame(node(hole9, plate)), "hole9").
-world_error_(no_path(node(world, world), node(y, y)), "node(y,y)").
-world_error_(fixed_to_world(node(plate, plate)), "fixed to the world").
+world_error_(no_path(node(world, world), node(y, y)), "the y").
+world_error_(fixed_to_world(node(plate, plate)), "the plate is fixed to the \c
+             world").
 world_error_(not_affixed(node(gripper, gripper), node(top, nut)),
-             "node(top,nut)").
+             "the top of the nut").
 world_error_(unknown_camera(7), "camera 7").
 world_error_(unknown_part_type('GEAR'), "GEAR").
 world_error_(part_exists(block_a), "block_a").
@@ -572,10 +573,12 @@ world_error_(bad_cell('demo.pl', colour(red), unknown_fact),
 :- begin_tests(world_messages).
 
 test(every_error_prints_as_words, Bad == []) :-
+    % (and never as a node(...) term)
     findall(F-Text,
             ( world_error_(F, Name),
               error_text_(tskmstr(F), Text),
               (   sub_string(Text, _, _, _, "Unknown")
+              ;   sub_string(Text, _, _, _, "node(")
               ;   \+ sub_string(Text, _, _, _, Name)
               ) ),
             Bad).
