@@ -255,8 +255,8 @@ carry_(W, Plural, T, [Body|Bs], Bs) :-
         ->  % the pick's lift counts: the part ends as far up (down) as
             % said from where it stood
             UA = [adj2(N)|_],
-            unit_noun(U, Unit),
-            length_mm(N, Unit, Mm),
+            once(unit_noun(U, Unit)),
+            once(length_mm(N, Unit, Mm)),
             depart_mm(Up),
             (   Dir == up
             ->  Net is Mm - Up

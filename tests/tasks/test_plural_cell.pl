@@ -78,6 +78,13 @@ test(them_to_the_plate) :-
     assertion(A \== []),
     assertion(A == B).
 
+test(them_on_the_pallet_to_its_free_slots) :-
+    run_(["move both bolts to the plate.", "put bolt1 into slot1.",
+          "put bolt2 into slot2."], _, A),
+    run_(["move both bolts to the plate.", "put them on the pallet."], _, B),
+    assertion(A \== []),
+    assertion(A == B).
+
 test(every_part_on_the_pallet_leaves_what_is_there) :-
     same_(["put the t_section into slot4 of the pallet."],
           ["put every part on the pallet."]),
