@@ -13,6 +13,9 @@
 :- discontiguous outcome/3, printed/2, canonical/2.
 
 canonical(2, "pick up the nut.").
+canonical(42, "put bolt1 into slot4 and put bolt2 into slot5.").
+canonical(54, "pick up bolt1.").
+canonical(113, "move bolt1 to slot5 and move bolt2 to slot4.").
 canonical(3, "pick up bolt2.").
 canonical(5, "pick up the t_section.").
 canonical(7, "put bolt1 into slot4 of the pallet.").

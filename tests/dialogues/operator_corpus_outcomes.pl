@@ -52,6 +52,10 @@ canonical(98, "move the gripper onto the top of the plate.").
 canonical(110, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
 canonical(124, "move the gripper to the grasp_point of the disk.").
 canonical(128, "move the gripper up 1 inch.").
+canonical(91, "pick up the t_section, then move the t_section 2 inches to the left, then put the t_section down.").
+canonical(109, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
+canonical(113, "pick up bolt1, then move bolt1 down 24.6 mm, then put bolt1 down, then pick up bolt2, then move bolt2 down 24.6 mm, then put bolt2 down.").
+canonical(114, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
 
 outcome(1, as_meant, "done as meant").
 printed(1, '10e1f1e645ce635220b4e7d0eda8f1317739c6ab').
