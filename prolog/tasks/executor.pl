@@ -528,7 +528,10 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
         ->  grasp_free_(W)
         ;   true
         ),
-        closed_grasps_(W, W1)
+        (   Units =:= 0
+        ->  closed_grasps_(W, W1)
+        ;   W1 = W
+        )
     ;   Verb == open
     ->  opened_releases_(W, W1)
     ;   W1 = W
@@ -575,9 +578,11 @@ closed_on_(W, G, node(F, P)) :-
     P \== robot,
     world_part_type(W, P, _).
 
-% A close at a frame of a part grasps it: the world model then moves the
-% part with the gripper, as `affix the gripper to` it would (a later
-% affix changes nothing).  An open lets go (opened_releases_/2).
+% A full close at a frame of a part grasps it: the world model then
+% moves the part with the gripper, as `affix the gripper to` it would (a
+% later affix changes nothing).  A close to a set point (`close the
+% gripper 20 units`) leaves affixment as it is.  An open lets go
+% (opened_releases_/2).
 closed_grasps_(W0, W) :-
     (   closed_on_(W0, G, N)
     ->  world_affix(W0, G, N, W)
