@@ -20,6 +20,10 @@
 :- use_module('../tasks/primitive_forms', [primitive_verb/1]).
 :- use_module(templates_tool, [message_text/2]).
 :- use_module(wording, [find_report/3, capitalised/2]).
+:- use_module(answers_measure).
+:- use_module('../tasks/standard_tasks', [standard_task_verb/1,
+                                          standard_task_body/4]).
+:- use_module(semantics, [template_readings/2]).
 
 /** <module> Answers to questions
 
@@ -52,10 +56,42 @@ question_answer(Q, Facts, Lines) :-
     ->  true
     ;   existence_error(option, world(_), Facts)
     ),
-    (   answer_(Q, W, Facts, Lines0)
+    (   catch(answer_(Q, W, Facts, Lines0),
+              error(tskmstr(no_such_instance(K, N, Len)), _),
+              only_instances_(Q, W, K, N, Len, Lines0))
     ->  Lines = Lines0
     ;   domain_error(tskmstr_question, Q)
     ).
+
+% only_instances_(+Q, +W, +K, +Noun, +Count, -Lines): a question about
+% the K-th Noun when the cell has fewer: said, with where each one is
+% (the find report for a where question).
+only_instances_(Q, W, K, N, Len, Lines) :-
+    findall(node(P, P), world_part_type(W, P, N), Nodes0),
+    sort(Nodes0, Nodes),
+    ordinal_word_(K, OW),
+    (   Len =:= 1
+    ->  Nodes = [node(P1, _)],
+        rests_words_(W, P1, Rest),
+        (   Rest == ""
+        ->  Where = ""
+        ;   sub_string(Rest, 2, _, 0, R),
+            format(string(Where), ": it is ~s", [R])
+        ),
+        format(string(L), "There is only one ~w, the ~w~s (no ~w ~w).",
+               [N, P1, Where, OW, N])
+    ;   maplist([node(P, _), T]>>( rests_words_(W, P, R0),
+                                   format(string(T), "the ~w~s", [P, R0]) ),
+                Nodes, Ts),
+        atomic_list_concat(Ts, '; ', All),
+        format(string(L), "There are only ~d ~ws (no ~w ~w): ~w.",
+               [Len, N, OW, N, All])
+    ),
+    (   Q = where(_)
+    ->  where_lines_(W, Nodes, Ls)
+    ;   Ls = []
+    ),
+    Lines = [L|Ls].
 
 %!  question_unknown_parts(+Question, +World, -Names) is det.
 %
@@ -67,7 +103,9 @@ question_unknown_parts(Q, W, Names) :-
                  F = f(N, _),
                  atom(N),
                  \+ memberchk(N, [part, cell, world_model]),
-                 resolve_(W, F, []) ),
+                 catch(resolve_(W, F, []),
+                       error(tskmstr(no_such_instance(_, _, _)), _),
+                       fail) ),
             Names0),
     sort(Names0, Names).
 
@@ -85,6 +123,15 @@ question_frame_(check(Cs), f(S, A)) :-
 question_frame_(check(Cs), f(O, A)) :-
     member(s(_, _, A0), Cs),
     member(loc(_, O, A), A0).
+question_frame_(measure(_, F), F).
+question_frame_(distance(F, _), F).
+question_frame_(distance(_, F), F).
+question_frame_(apart(F), F).
+question_frame_(nearest(_, _, F), F).
+question_frame_(nearest(_, F, _), F) :-
+    F = f(T, _),
+    \+ memberchk(T, [object, one]).
+question_frame_(reach(F), F).
 
 is_loc_(loc(_, _, _)).
 
@@ -97,10 +144,37 @@ answer_(describe(F), W, _, Lines) :-
 answer_(what_at(P, F), W, _, Lines) :-
     (   memberchk(P, [on, in, at])
     ->  with_nodes_(W, F, Nodes, Lines, what_at_lines_(W, P, F, Nodes))
-    ;   format(string(L), "I can say what is on, in or at a part or a \c
-                           feature, not what is ~w it.", [P]),
+    ;   P == above, F = f(T, _), memberchk(T, [table, world])
+    ->  answer_(what_at(on, F), W, [], Lines)
+    ;   memberchk(P, [below, above])
+    ->  with_nodes_(W, F, Nodes, Lines, straight_lines(W, P, Nodes))
+    ;   format(string(L), "I can say what is on, in, at, below or above \c
+                           a part or a feature, not what is ~w it.", [P]),
         Lines = [L]
     ).
+answer_(measure(Dim, F), W, _, Lines) :-
+    with_nodes_(W, F, Nodes, Lines, measure_lines(W, Dim, Nodes)).
+answer_(distance(F1, F2), W, _, Lines) :-
+    with_nodes_(W, F1, Ns1, Lines, distance_to_(W, F2, Ns1)).
+answer_(apart(F), W, _, Lines) :-
+    with_nodes_(W, F, Nodes, Lines, apart_lines(W, Nodes)).
+answer_(nearest(Way, f(T, A), F), W, _, Lines) :-
+    (   memberchk(T, [part, object, one])
+    ->  findall(node(P, P), world_part_type(W, P, _), Cands)
+    ;   resolve_(W, f(T, A), Cands)
+    ),
+    (   Cands == []
+    ->  format(string(L), "Cannot find the ~w in the world model", [T]),
+        Lines = [L]
+    ;   with_nodes_(W, F, Nodes, Lines, nearest_lines(W, Way, Cands, Nodes))
+    ).
+answer_(reach(F), W, _, Lines) :-
+    with_nodes_(W, F, Nodes, Lines, reach_lines(W, Nodes)).
+answer_(reach, W, _, Lines) :-
+    arm_reach_lines(W, Lines).
+answer_(explain_command(Templates), W, Facts, Lines) :-
+    option(library(Lib), Facts, none),
+    explain_command_lines_(Templates, W, Lib, Lines).
 answer_(support(F, _), W, _, Lines) :-
     with_nodes_(W, F, Nodes, Lines, support_lines_(W, Nodes)).
 answer_(holding(_), W, _, [Line]) :-
@@ -138,9 +212,7 @@ answer_(explain(V), _, Facts, Lines) :-
     ->  format(string(L), "'~w' is a primitive: I do it myself, \c
                            no task explains it.", [V]),
         Lines = [L]
-    ;   format(string(L), "I do not know how to ~w: say it as a \c
-                           command and I will offer to learn it.", [V]),
-        Lines = [L]
+    ;   unknown_verb_lines_(V, none, Lines)
     ).
 answer_(why, _, Facts, Lines) :-
     option(failure(E), Facts, none),
@@ -167,6 +239,69 @@ answer_(last_command, _, Facts, [Line]) :-
     ->  Line = "Nothing has been done yet."
     ;   format(string(Line), "The last command was: ~w", [Last])
     ).
+
+distance_to_(W, F2, Ns1, Lines) :-
+    with_nodes_(W, F2, Ns2, Lines, distance_lines(W, Ns1, Ns2)).
+
+% ---------------------------------------------------------------- how
+
+% unknown_verb_lines_(+Verb, +Example, -Lines): a verb neither taught
+% nor a primitive or a standard task: how to teach it, with Example
+% (a command with it, or none) as the way to start.
+unknown_verb_lines_(V, Example, [L1, L2]) :-
+    format(string(L1), "I do not know how to ~w yet: it is not a task I \c
+                        have been taught.", [V]),
+    (   Example == none
+    ->  format(string(Ex), "~w the nut onto the plate.", [V])
+    ;   Ex = Example
+    ),
+    format(string(L2), "To teach me, type it as a command (for example: \c
+                        ~s), answer y to enter teach mode, type the \c
+                        steps and then end.", [Ex]).
+
+% how do you put a bolt in a hole: the steps of the task each command
+% would run (a taught task of its verb, else a standard task, else a
+% primitive), in English.
+explain_command_lines_(Templates, W, Lib, Lines) :-
+    foldl(explain_template_(W, Lib), Templates, Lines, []).
+
+explain_template_(W, Lib, T, Lines0, Lines) :-
+    (   T = com(v(V, _), _, _, _)
+    ->  true
+    ;   V = none
+    ),
+    library_tasks_(Lib, V, Tasks),
+    template_english(T, TE),
+    (   Tasks \== []
+    ->  foldl(task_lines_, Tasks, Lines0, Lines)
+    ;   standard_task_verb(V),
+        standard_steps_(T, W, R, Steps)
+    ->  template_english(R, RE),
+        format(string(L), "To ~s (a standard task):", [RE]),
+        maplist([S, SL]>>( template_english(S, SE),
+                           format(string(SL), "  ~s.", [SE]) ),
+                Steps, SLs),
+        append([L|SLs], Lines, Lines0)
+    ;   primitive_verb(V)
+    ->  format(string(L), "To ~s: that is a primitive, I do it in one \c
+                           step (nothing to explain).", [TE]),
+        Lines0 = [L|Lines]
+    ;   standard_task_verb(V)
+    ->  format(string(L), "To ~s: a standard task, but I cannot say its \c
+                           steps for that command as said.", [TE]),
+        Lines0 = [L|Lines]
+    ;   format(string(Ex), "~s.", [TE]),
+        unknown_verb_lines_(V, Ex, Ls),
+        append(Ls, Lines, Lines0)
+    ).
+
+% The body of the standard task of T, in its first reading that has one
+% ('put a bolt in a hole': into a hole), the frames as said.
+standard_steps_(T, W, R, Steps) :-
+    template_readings([T], Readings),
+    member([R], Readings),
+    catch(standard_task_body(R, R, W, Steps), error(tskmstr(_), _), fail),
+    !.
 
 % with_nodes_(+W, +F, -Nodes, -Lines, :Goal): Lines from Goal when F
 % names something, else that it is unknown.

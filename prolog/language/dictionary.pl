@@ -43,7 +43,9 @@ sitting, resting, lying, about: 'what is the plate sitting on?', 'what
 parts do you know about?') are dropped by the parser; `fixed` words (after, front, number, by, there,
 many, line) only occur inside fixed phrases the parser rewrites (after
 that, in front of, bolt number 2, up by 2 inches, how many ... are there,
-in a straight line).
+in a straight line), or in the question forms that measure and compare
+(tall, high, far, apart, closer, nearest, farthest, between ...: how tall
+is the nut, which bolt is closer to the plate).
 */
 
 %!  dictionary_class(?Class) is nondet.
@@ -86,7 +88,8 @@ words_(verb,
          hold, drop, mount, remove, fasten, attach, detach, screw, unscrew,
          tighten, loosen, slide, align, locate, set, translate, shift,
          paint, fill, empty, check, inspect, go, stop, wait, is, are, was,
-         were, be, holding, carrying, mean, fail, happen, know, grab, use
+         were, be, holding, carrying, mean, fail, happen, know, grab, use,
+         reach
        ]).
 words_(auxverb,
        [ is, are, was, were, be, been, being, has, have, had, does, do,
@@ -110,7 +113,9 @@ words_(noun,
          centimeter, millimetres, millimeters, millimetre, millimeter,
          degrees, degree, radians, radian, units, unit, m, metre, metres,
          meter, meters, deg, degs, rad, rads, slot, feature, task, command,
-         object, hand, one, disc, cell, world_model
+         object, hand, one, disc, cell, world_model,
+         height, width, length, size, depth, thickness, diameter, distance,
+         reach
        ]).
 words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
 % left and right are direction adverbs only: as adjectives too they would
@@ -142,7 +147,12 @@ words_(relpos, [ above, below, behind, beside, over, under, beneath ]).
 words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
 words_(fixed, [ after, front, number, by, there, many, thank, half, more,
-                 let, its, inside, quarter, anything, something, line ]).
+                 let, its, inside, quarter, anything, something, line,
+                 % measures and comparisons in questions (how tall is X,
+                 % how far apart, which bolt is closer to X, between)
+                 tall, high, wide, deep, thick, far, apart, near, nearer,
+                 nearest, closer, closest, farther, farthest, further,
+                 furthest, between ]).
 
 %!  default_dictionary(-Dict) is det.
 %

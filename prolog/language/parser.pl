@@ -178,6 +178,9 @@ join_at_(S, Dict, W, Col, S1) :-
     sep_join_(S, Dict, Sep, S1),
     !.
 
+reach_kind_(verb(reach)).
+reach_kind_(dual(reach, _)).
+
 % Two words written as one: a verb and its particle (pickup, putdown:
 % pick up, put down), and an ordinal in figures (1st ... 5th: first ...
 % fifth).  The words after move by the characters added.
@@ -187,6 +190,13 @@ split_at_(S, Dict, W, Col, S1) :-
         get_dict(V, Dict, VCs), memberchk(verb, VCs),
         get_dict(P, Dict, PCs), memberchk(adverb, PCs)
     ->  format(string(New), "~w ~w", [V, P]),
+        atom_length(W, L),
+        Start = Col
+    ;   % wheres, whats: where is, what is (where's without the
+        % apostrophe)
+        atom_concat(Wh, s, W),
+        get_dict(Wh, Dict, WhCs), memberchk(wh, WhCs)
+    ->  format(string(New), "~w is", [Wh]),
         atom_length(W, L),
         Start = Col
     ;   memberchk(W, [st, nd, rd, th]),
@@ -460,6 +470,12 @@ norm_step_(filler(_), _, Ts, _, _, _, Ts, true) :-
     !.
 norm_step_(fixed(thank), _, [t(addressee(_), _)|Ts], _, _, _, Ts, true) :-
     !.
+% 'can you reach X?' asks whether the arm reaches X (a question, not a
+% polite command): can you is kept before reach.
+norm_step_(modal(_), _, [t(addressee(_), _), t(V, _)|_], _, _, _, _, _) :-
+    reach_kind_(V),
+    !,
+    fail.
 norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
     Start \== false,
     !.
@@ -1018,7 +1034,9 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
     ).
 prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
     [ 'Syntax error at column ~w: unexpected \'~w\'; a how question \c
-       asks about one verb or task alone, as in how do you insert?'-
+       asks about a verb or task, as in how do you insert?, or a \c
+       command, as in how do you put bolt1 into hole1 of the plate?, \c
+       or a measure, as in how tall is the nut?'-
       [Col, Found] ].
 
 % The three opening brackets read as one expectation; a plural noun is

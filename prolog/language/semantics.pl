@@ -1153,6 +1153,13 @@ question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
     np_frame_(NP, C0, F, _),
     (   W == where
     ->  Term = where(F)
+    ;   W == what,
+        F = f(Dim0, [loc(of, O, OA)]),
+        dimension_noun_(Dim0, Dim)
+    ->  Term = measure(Dim, f(O, OA))
+    ;   W == what,
+        F = f(reach, _)
+    ->  Term = reach
     ;   W == what
     ->  Term = describe(F)
     ;   unanswerable_(W)
@@ -1318,6 +1325,149 @@ question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
     maplist(check_(Decl, Adjs), Fs, Checks),
     C = Fs.
 
+% Measures, distances, comparisons and the arm's reach (questions that
+% answers.pl answers from the world model and the robot description).
+question_(q_measure(wh(W), fixed(M), _, NP, _), C0, C, Term) :-
+    np_frame_(NP, C0, F, _),
+    (   W == how, measure_word_(M, Dim)
+    ->  Term = measure(Dim, F)
+    ;   unanswerable_(W)
+    ),
+    C = [F].
+question_(q_measure_adj(wh(W), Adj, _, NP, _), C0, C, measure(Dim, F)) :-
+    adj_(Adj, A),
+    (   W == how, A = adj1(M), measure_word_(M, Dim)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_measure_from(wh(W), fixed(M), _, NP1, _, NP2, _), C0, C,
+          distance(F1, F2)) :-
+    (   W == how, M == far
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_measure_apart(wh(W), fixed(M), fixed(A), _, DO, _), C0, C,
+          Term) :-
+    (   W == how, M == far, A == apart
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    object_nps_(DO, NPs),
+    np_list_frames_(NPs, C0, Fs, _),
+    pair_question_(Fs, Term),
+    C = Fs.
+question_(q_between(wh(W), _, NP, fixed(B), DO, _), C0, C, Term) :-
+    np_frame_(NP, C0, f(N, _), _),
+    (   W == what, B == between, N == distance
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    object_nps_(DO, NPs),
+    np_list_frames_(NPs, C0, Fs, _),
+    pair_question_(Fs, Term),
+    C = Fs.
+question_(q_from_to(wh(W), _, NP, _, NP1, _, NP2, _), C0, C,
+          distance(F1, F2)) :-
+    np_frame_(NP, C0, f(N, _), _),
+    (   W == what, N == distance
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_compare_goal(wh(W), NP, _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_source(wh(W), NP, _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_np(wh(W), NP, _, fixed(M), NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_any_goal(wh(W), _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, none, NP2, C0, C, T).
+question_(q_compare_any_source(wh(W), _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, none, NP2, C0, C, T).
+question_(q_modal_measure(wh(W), fixed(M), modal(_), Agent, Do, _), C, C,
+          reach) :-
+    do_verb_(Do, V),
+    (   W == how, M == far, Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_can_verb_np(modal(Md), Agent, Verb, NP, _), C0, C, reach(F)) :-
+    verb_(Verb, V),
+    (   Md == can, Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(Md)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_can_verb(modal(Md), Agent, Verb, _), C, C, reach) :-
+    verb_(Verb, V),
+    (   Md == can, Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(Md)
+    ).
+question_(q_how_command(wh(W), _, Agent, Command, _), C0, C0,
+          explain_command(Templates)) :-
+    (   W == how, Agent = agent_you(_)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    sentence_templates_(commands(stream_end(Command, period)), C0, _,
+                        Templates).
+
+% how tall (high, ...) is X: the dimension asked for.
+measure_word_(tall, height).
+measure_word_(high, height).
+measure_word_(thick, height).
+measure_word_(deep, height).
+measure_word_(long, length).
+measure_word_(short, length).
+measure_word_(wide, width).
+measure_word_(big, size).
+measure_word_(large, size).
+measure_word_(small, size).
+measure_word_(far, far).
+
+% The distance between two frames named together (X and Y, the bolts).
+pair_question_(Fs, Term) :-
+    (   Fs = [F1, F2]
+    ->  Term = distance(F1, F2)
+    ;   Fs = [F]
+    ->  Term = apart(F)
+    ;   throw(error(tskmstr(unsupported(distance_of(Fs))), _))
+    ).
+
+% which bolt is closer to (nearest, farthest from) X: the instances of
+% the noun (any part for `which is ...`), nearest or farthest.
+compare_question_(W, M, NP, NP2, C0, C, nearest(Way, Cands, F)) :-
+    (   memberchk(W, [which, what]), compare_word_(M, Way)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    (   NP == none
+    ->  Cands = f(part, [])
+    ;   np_frame_(NP, C0, Cands, _)
+    ),
+    np_frame_(NP2, C0, F, _),
+    C = [F].
+
+compare_word_(near, min).
+compare_word_(nearer, min).
+compare_word_(nearest, min).
+compare_word_(closer, min).
+compare_word_(closest, min).
+compare_word_(far, max).
+compare_word_(farther, max).
+compare_word_(farthest, max).
+compare_word_(further, max).
+compare_word_(furthest, max).
+
 do_verb_(do_verb(auxverb(V)), V).
 do_verb_(do_verb_word(Verb), V) :-
     verb_(Verb, V).
@@ -1325,6 +1475,15 @@ do_verb_(do_verb_word(Verb), V) :-
 agent_frame_(agent_you(_), _, f(gripper, [])).
 agent_frame_(agent_np(NP), C, F) :-
     np_frame_(NP, C, F, _).
+
+% what is the height (width, size ...) of X
+dimension_noun_(height, height).
+dimension_noun_(thickness, height).
+dimension_noun_(depth, height).
+dimension_noun_(length, length).
+dimension_noun_(width, width).
+dimension_noun_(diameter, width).
+dimension_noun_(size, size).
 
 unanswerable_(W) :-
     throw(error(tskmstr(unsupported(question(W))), _)).
@@ -1373,6 +1532,9 @@ unsupported_(question(W)) -->
           what is on X, what is the gripper holding, is X on Y, \c
           how many Xs are there, what can you do, how do you VERB, \c
           why'-[W] ].
+unsupported_(distance_of(Fs)) -->
+    !, { length(Fs, N) },
+    [ 'a distance is between two things, not ~w: name two'-[N] ].
 unsupported_(quantifier_locative(Q, P)) -->
     !, [ '\'~w ~w\' is not understood: say \'~w of the ...\''-[Q, P, Q] ].
 unsupported_(What) --> [ '~q is not supported'-[What] ].

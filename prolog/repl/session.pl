@@ -1222,6 +1222,11 @@ session_parse(S, Line, LC0, Templates, LC, Used) :-
         ;   Used = Line,
             offer_new_verb_(S, Line, LC0, E, Templates, LC)
         )
+    ;   nonvar(E),
+        unknown_verb_question_(S, Line, LC0, E, Templates0)
+    ->  Used = Line,
+        Templates = Templates0,
+        LC = LC0
     ;   nonvar(E)
     ->  Used = Line,
         offer_new_verb_(S, Line, LC0, E, Templates, LC)
@@ -1254,6 +1259,27 @@ corrected_line_(Line, W0, Col, Sugg, Line1) :-
     End is Col + Len,
     sub_string(Line, End, _, 0, After),
     atomics_to_string([Before, Sugg, After], Line1).
+
+% A question about a verb the session does not know ('how do you
+% stack?', 'how do you stack the nut on the plate?'): the question, the
+% word read as a verb for it alone (the answer says it is not known yet
+% and how to teach it); nothing is offered or learnt.
+unknown_verb_question_(S, Line, LC0, E, Templates) :-
+    E = error(syntax_error(unknown_word(W0, _, _)), _),
+    session_service(S, new_verb, NewVerb),
+    NewVerb \== none,
+    session_service(S, parse, Parse),
+    atom_string(W, W0),
+    \+ reserved_word_(W),
+    call(NewVerb, W, LC0, LCv),
+    catch(call(Parse, Line, LCv, Templates, _), _, fail),
+    Templates = [question(Q)],
+    (   Q = explain(V)
+    ;   Q = explain_command(Ts),
+        sub_term(com(v(V, _), _, _, _), Ts)
+    ),
+    V == W,
+    !.
 
 offer_new_verb_(S, Line, LC0, E, Templates, LC) :-
     session_service(S, parse, Parse),

@@ -174,8 +174,11 @@ test(explain_a_primitive_and_an_unknown_verb) :-
     assertion(L1 == ["'move' is a primitive: I do it myself, no task \c
                       explains it."]),
     ask_("how do you insert?", [], L2),
-    assertion(L2 == ["I do not know how to insert: say it as a command and \c
-                      I will offer to learn it."]).
+    assertion(L2 == ["I do not know how to insert yet: it is not a task \c
+                      I have been taught.",
+                     "To teach me, type it as a command (for example: \c
+                      insert the nut onto the plate.), answer y to enter \c
+                      teach mode, type the steps and then end."]).
 
 test(why_gives_the_reason_of_the_last_failure) :-
     ask_("why?", [], L1),
@@ -203,9 +206,9 @@ test(last_command) :-
     assertion(L2 == ["The last command was: open the gripper."]).
 
 test(relative_places_are_refused_clearly,
-     Lines == ["I can say what is on, in or at a part or a feature, not \c
-                what is below it."]) :-
-    ask_("what is under the gripper?", [], Lines).
+     Lines == ["I can say what is on, in, at, below or above a part or a \c
+                feature, not what is behind it."]) :-
+    ask_("what is behind the plate?", [], Lines).
 
 test(world_is_required, error(existence_error(option, world(_), []), _)) :-
     question_answer(why, [], _).

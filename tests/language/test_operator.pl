@@ -230,11 +230,13 @@ test(long_expectation_says_where_it_stops) :-
     err_text_("move the the gripper.", T2),
     assertion(sub_string(T2, _, _, _, "; expected an adjective")).
 
-test(how_question_names_one_verb) :-
-    err_text_("how do you put a bolt in a hole?", T),
-    assertion(T == "Syntax error at column 15: unexpected 'a'; a how \c
-                    question asks about one verb or task alone, as in \c
-                    how do you insert?").
+test(how_question_names_its_forms) :-
+    err_text_("how do you the gripper?", T),
+    assertion(T == "Syntax error at column 11: unexpected 'the'; a how \c
+                    question asks about a verb or task, as in how do you \c
+                    insert?, or a command, as in how do you put bolt1 \c
+                    into hole1 of the plate?, or a measure, as in how \c
+                    tall is the nut?").
 
 test(manner_adverbs_stay_in_the_template,
      Ts == [com(v(move, [slowly, up]), f(disk, []), f(inches, [adj2(2)]),

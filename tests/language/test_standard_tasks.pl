@@ -306,7 +306,10 @@ test(teach_goes_on_when_a_step_answers_a_word_question) :-
 
 test(the_second_of_one_is_said_so) :-
     out_(["where is the second nut?"], Out),
-    assertion(has(Out, "There is no second nut: the cell has one nut")).
+    assertion(has(Out, "There is only one nut, the nut: it is on the \c
+                        slot3 of the pallet (no second nut).\n\c
+                        The nut is at :")),
+    assertion(\+ has(Out, "Failed")).
 
 test(ordinal_feature_without_of) :-
     same_bytes("move the gripper onto hole2 of the plate.",

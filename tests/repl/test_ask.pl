@@ -51,8 +51,11 @@ test(questions_answered_nothing_sent) :-
     assertion(has(Out, "\nThere are 2 bolts: bolt1 and bolt2.\n")),
     assertion(has(Out, "\nI can move, affix, unfix, find, assign, roll, \c
                         pitch, yaw, open and close (the primitives).\n")),
-    assertion(has(Out, "\nI do not know how to insert: say it as a command \c
-                        and I will offer to learn it.\n")),
+    assertion(has(Out, "\nI do not know how to insert yet: it is not a \c
+                        task I have been taught.\nTo teach me, type it as \c
+                        a command (for example: insert the nut onto the \c
+                        plate.), answer y to enter teach mode, type the \c
+                        steps and then end.\n")),
     assertion(has(Out, "\nNothing has failed.\n")).
 
 % why: the reason of the newest failure, in its message's words.
