@@ -494,8 +494,8 @@ reach_node_(W, Node0, [L|Ls], Ls) :-
                            within the joint limits.", [NW, Via, DW])
     ;   Why = no(E),
         message_text(error(tskmstr(E), _), M),
-        format(string(L), "No: not ~s~s, ~s from the robot base: ~s",
-               [NW, Via, DW, M])
+        format(string(L), "No: I cannot reach ~s~s, ~s from the robot \c
+                           base: ~s", [NW, Via, DW, M])
     ).
 
 % A part named alone is reached at its approach feature, as the

@@ -238,4 +238,89 @@ test(log_in_the_sessions_words) :-
     assertion(\+ has(Out, "outcome")),
     assertion(\+ has(Out, "error(")).
 
+% Questions that measure, compare, look below and above, ask about the
+% reach, an ordinal beyond the count and how a command is done: each
+% answered on the command channel, nothing sent to the controller, no
+% Failed, no verb offered.
+test(measuring_questions_answered_nothing_sent) :-
+    run([vision(none)],
+        "how tall is the nut?\nhow far is the nut from the plate?\n\c
+         how far apart are the bolts?\n\c
+         what is the distance between bolt1 and bolt2?\n\c
+         which bolt is closer to the plate?\n\c
+         which part is nearest the gripper?\nwhat is under the gripper?\n\c
+         what is below the nut?\nwhat is above the plate?\n\c
+         can you reach the plate?\ncan you reach the t_section?\n\c
+         how far can you reach?\nwhat is your reach?\n\c
+         where is the second nut?\nhow do you put a bolt in a hole?\n",
+        Out, Sent),
+    assertion(Sent == []),
+    assertion(\+ has(Out, "Failed")),
+    assertion(\+ has(Out, "Error")),
+    assertion(\+ has(Out, "new verb")),
+    assertion(has(Out, "\nThe nut is 0.31 in (8 mm) tall; its top is 0.91 \c
+                        in (23 mm) above the table.\n")),
+    assertion(has(Out, "\nThe nut and the plate are ")),
+    assertion(has(Out, "\nThe bolt1 and the bolt2 are 2.76 in (70 mm) \c
+                        apart")),
+    assertion(count(Out, "The bolt1 and the bolt2 are 2.76 in", 2)),
+    assertion(has(Out, "\nThe bolt2 is closer to the plate: ")),
+    assertion(has(Out, "\nNothing is straight below the gripper but the \c
+                        table, 25.59 in (650 mm) below.\n")),
+    assertion(has(Out, "\nStraight below the nut: the pallet, touching, \c
+                        then the table")),
+    assertion(has(Out, "\nNothing is straight above the plate.\n")),
+    assertion(has(Out, "\nYes: I can reach the top of the plate (the \c
+                        plate's approach feature), ")),
+    assertion(has(Out, "\nYes: I can reach the top of the t_section")),
+    assertion(count(Out, "\nThe excalibur reaches at most 43.31 in (1100 \c
+                          mm) from its shoulder", 2)),
+    assertion(has(Out, "\nThere is only one nut, the nut: it is on the \c
+                        slot3 of the pallet (no second nut).\nThe nut is \c
+                        at :\n")),
+    assertion(has(Out, "\nTo put a bolt into a hole (a standard task):\n  \c
+                        open the gripper.\n")).
+
+% 'can you VERB ...?' for a command verb is still the dry run, and
+% 'can you reach' a question: neither sends anything.
+test(can_you_a_command_stays_a_dry_run) :-
+    run([vision(none)],
+        "can you pick up the plate?\ncan you reach the plate?\n", Out, Sent),
+    assertion(Sent == []),
+    assertion(has(Out, "\nNo: the plate is fixed to the table: it cannot \c
+                        be picked up\n")),
+    assertion(has(Out, "\nYes: I can reach the top of the plate")).
+
+% how do you VERB? for a word the session does not know: answered with
+% how to teach it, nothing offered; the word is not learnt (a command
+% with it afterwards is the unknown word as before).
+test(how_do_you_an_unknown_verb) :-
+    run([vision(none)],
+        "how do you stack?\nhow do you stack the nut on the plate?\n\c
+         stack the nut on the plate.\n", Out, Sent),
+    assertion(Sent == []),
+    assertion(has(Out, "> how do you stack?\n    * Imperative Command: how \c
+                        do you stack?\n    * Syntax : ok\nI do not know how \c
+                        to stack yet: it is not a task I have been \c
+                        taught.\nTo teach me, type it as a command (for \c
+                        example: stack the nut onto the plate.), answer y \c
+                        to enter teach mode, type the steps and then \c
+                        end.\n")),
+    assertion(has(Out, "(for example: stack the nut on the plate.)")),
+    assertion(has(Out, "> stack the nut on the plate.\n    * Imperative \c
+                        Command: stack the nut on the plate.\n    * Unknown \c
+                        word 'stack' at column 0: teach it as a new \c
+                        verb?(y/n)")).
+
+% wheres (no apostrophe) is where is; a question about a part the world
+% model does not know consults the vision station first.
+test(wheres_and_a_comparison_consult_vision) :-
+    run([], "wheres the disk\nwhich part is closest to the disk?\n", Out,
+        Sent),
+    assertion(Sent == []),
+    assertion(before(Out, "<capture image>", "The disk is at :\nX = ")),
+    assertion(has(Out, "disk added to the world model")),
+    assertion(has(Out, " is nearest to the disk: ")),
+    assertion(\+ has(Out, "Failed")).
+
 :- end_tests(repl_ask).
