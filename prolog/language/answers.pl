@@ -203,11 +203,19 @@ answer_(abilities, _, Facts, Lines) :-
         format(string(L2), "Taught: ~s.", [VWs])
     ),
     Lines = [L1, L2].
-answer_(explain(V), _, Facts, Lines) :-
+answer_(explain(V), W, Facts, Lines) :-
     option(library(Lib), Facts, none),
     library_tasks_(Lib, V, Tasks),
     (   Tasks \== []
     ->  foldl(task_lines_, Tasks, Lines, [])
+    ;   standard_task_verb(V),
+        standard_any_(V, W, T, Steps)
+    ->  template_english(T, TE),
+        format(string(L), "To ~s (a standard task):", [TE]),
+        maplist([S, SL]>>( template_english(S, SE),
+                           format(string(SL), "  ~s.", [SE]) ),
+                Steps, SLs),
+        Lines = [L|SLs]
     ;   primitive_verb(V)
     ->  format(string(L), "'~w' is a primitive: I do it myself, \c
                            no task explains it.", [V]),
@@ -286,13 +294,74 @@ explain_template_(W, Lib, T, Lines0, Lines) :-
     ->  format(string(L), "To ~s: that is a primitive, I do it in one \c
                            step (nothing to explain).", [TE]),
         Lines0 = [L|Lines]
-    ;   standard_task_verb(V)
-    ->  format(string(L), "To ~s: a standard task, but I cannot say its \c
-                           steps for that command as said.", [TE]),
-        Lines0 = [L|Lines]
+    ;   standard_task_verb(V),
+        standard_any_(V, W, R, Steps)
+    ->  refused_words_(T, W, Why),
+        format(string(L0), "As said, ~s would be refused: ~s", [TE, Why]),
+        template_english(R, RE),
+        format(string(L), "To ~s (a standard task):", [RE]),
+        maplist([S, SL]>>( template_english(S, SE),
+                           format(string(SL), "  ~s.", [SE]) ),
+                Steps, SLs),
+        append([L0, L|SLs], Lines, Lines0)
     ;   format(string(Ex), "~s.", [TE]),
         unknown_verb_lines_(V, Ex, Ls),
         append(Ls, Lines, Lines0)
+    ).
+
+% standard_any_(+Verb, +W, -T, -Steps): the standard task of Verb said
+% of any part: the first of V up a part, V a part, V a part onto a place, V the
+% part the gripper holds (the held part then named 'a part') that has a
+% body.
+standard_any_(V, W, T, Steps) :-
+    Any = f(part, [any]),
+    (   T = com(v(V, [up]), nil, Any, nil),
+        W1 = W
+    ;   T = com(v(V, []), nil, Any, nil),
+        W1 = W
+    ;   T = com(v(V, []), nil, Any, tskpln(nil, nil, [gl(onto, place, [any])])),
+        W1 = W
+    ;   world_part_type(W, Q, _),
+        \+ world_query_fixed_(W, Q),
+        catch(world_affix(W, node(gripper, gripper), node(Q, Q), W1), _,
+              fail),
+        T0 = com(v(V, []), nil, f(Q, []), nil),
+        T = com(v(V, []), nil, Any, nil)
+    ),
+    (   var(T0)
+    ->  T0 = T
+    ;   true
+    ),
+    catch(standard_task_body(T0, T0, W1, Steps0), error(tskmstr(_), _),
+          fail),
+    (   var(Q)
+    ->  Steps = Steps0
+    ;   mapsubterms(any_part_(Q), Steps0, Steps)
+    ),
+    !.
+
+% any_part_(+Q, +X, -Y): a frame or a plan item of the part Q as one of
+% any part.
+any_part_(Q, f(Q1, A), f(part, [any|A])) :-
+    Q1 == Q,
+    !.
+any_part_(Q, X, Y) :-
+    compound(X),
+    X =.. [F, P, Q1, A],
+    memberchk(F, [src, pth, gl]),
+    Q1 == Q,
+    Y =.. [F, P, part, [any|A]].
+
+world_query_fixed_(W, Q) :-
+    world_arc(W, arc(node(w(Q), world), F, t(at, _), _, _)),
+    F == fixed.
+
+% Why the standard task refuses T as said (its error's message).
+refused_words_(T, W, Why) :-
+    (   catch(( standard_task_body(T, T, W, _), E = none ), E0, E = E0),
+        E \== none
+    ->  message_text(E, Why)
+    ;   Why = "its frames do not name parts of the cell"
     ).
 
 % The body of the standard task of T, in its first reading that has one

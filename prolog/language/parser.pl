@@ -824,11 +824,28 @@ failure_error_(Suffix, Expected, Tokens, Error) :-
         token_found_(t(K, Col0), Found, _),
         Error = no_verb(Found, Col)
     ;   failure_found_(Suffix, Tokens, Found, Col),
-        (   Tokens = [t(wh(how), _)|_],
+        (   Suffix = [t(fixed(Word), _)|_],
+            question_word_(Word, Example)
+        ->  Error = question_word(Word, Col, Example)
+        ;   Tokens = [t(wh(how), _)|_],
             Found \== end_of_sentence
         ->  Error = how_question(Found, Col)
         ;   Error = unexpected(Found, Col, Expected)
         )
+    ).
+
+% The words of the measuring questions (fixed words that no command
+% has), with a question that uses the word.
+question_word_(W, Ex) :-
+    (   memberchk(W, [tall, high, wide, deep, thick])
+    ->  format(string(Ex), "how ~w is the nut?", [W])
+    ;   memberchk(W, [far, apart])
+    ->  Ex = "how far is the nut from the plate?"
+    ;   W == between
+    ->  Ex = "what is the distance between the nut and the plate?"
+    ;   memberchk(W, [near, nearer, nearest, closer, closest, farther,
+                      farthest, further, furthest])
+    ->  format(string(Ex), "which bolt is ~w to the plate?", [W])
     ).
 
 % A token a command or question can be built on.
@@ -1032,6 +1049,10 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
            go on from them'-[Col, Text] ]
     ;   [ '; expected ' ], expected_list_(Names)
     ).
+prolog:message(error(syntax_error(question_word(Word, Col, Ex)), _)) -->
+    [ 'Syntax error at column ~w: \'~w\' is a word of questions that \c
+       measure or compare, as in ~s; a command cannot use it'-
+      [Col, Word, Ex] ].
 prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
     [ 'Syntax error at column ~w: unexpected \'~w\'; a how question \c
        asks about a verb or task, as in how do you insert?, or a \c

@@ -1531,7 +1531,8 @@ unsupported_(question(W)) -->
     !, [ 'I cannot answer that \'~w\' question.  I can answer: where is X, \c
           what is on X, what is the gripper holding, is X on Y, \c
           how many Xs are there, what can you do, how do you VERB, \c
-          why'-[W] ].
+          why, how tall is X, how far is X from Y, which bolt is closer \c
+          to X, what is below X, can you reach X'-[W] ].
 unsupported_(distance_of(Fs)) -->
     !, { length(Fs, N) },
     [ 'a distance is between two things, not ~w: name two'-[N] ].

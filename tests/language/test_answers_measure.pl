@@ -18,6 +18,7 @@
 :- use_module('../../prolog/kinematics', [ht_xyzrpy/2]).
 :- use_module('../../prolog/repl/parse_service').
 :- use_module('../../prolog/tasks/task_library').
+:- use_module('../../prolog/language/templates_tool', [message_text/2]).
 
 :- begin_tests(language_answers_measure).
 
@@ -416,5 +417,43 @@ test(how_do_you_a_command_of_a_taught_verb) :-
          L),
     assertion(L == ["To put the PART into the HOLE:",
                     "  move the PART into the HOLE."]).
+
+% A standard task verb asked alone: its steps said of any part.
+test(what_does_a_standard_verb_mean) :-
+    ask_("what does pick up mean?", L1),
+    assertion(L1 == ["To pick up a part (a standard task):",
+                     "  open the gripper.",
+                     "  move the gripper onto a part.",
+                     "  close the gripper.",
+                     "  affix the gripper to a part.",
+                     "  move up the gripper 50 mm."]),
+    ask_("how do you release?", L2),
+    assertion(L2 == ["To release a part (a standard task):",
+                     "  open the gripper.",
+                     "  unfix the gripper from a part.",
+                     "  move up the gripper 50 mm."]),
+    ask_("how do you put?", [L3|_]),
+    assertion(L3 == "To put a part onto a place (a standard task):").
+
+% A command its standard task refuses as said: the reason, then the
+% steps said of any part.
+test(how_do_you_a_refused_command) :-
+    ask_("how do you pick up the plate?", [L1, L2|_]),
+    assertion(L1 == "As said, pick up the plate would be refused: the \c
+                     plate is fixed to the table: it cannot be picked up"),
+    assertion(L2 == "To pick up a part (a standard task):").
+
+% The words of these questions in a command: refused naming the word and
+% a question that uses it.
+test(a_question_word_in_a_command) :-
+    cell_(C),
+    cell_dictionary(C, D),
+    catch(sentence_templates("move the gripper between the plate and the \c
+                              pallet.", _, [dictionary(D)]), E, true),
+    message_text(E, T),
+    assertion(T == "Syntax error at column 17: 'between' is a word of \c
+                    questions that measure or compare, as in what is the \c
+                    distance between the nut and the plate?; a command \c
+                    cannot use it").
 
 :- end_tests(language_answers_measure).
