@@ -78,7 +78,7 @@ judged(65, as_meant, "templates carry the meaning").
 judged(66, as_meant, "templates carry the meaning").
 judged(67, as_meant, "templates carry the meaning").
 judged(68, as_meant, "templates carry the meaning").
-judged(69, refused_clearly, "the message names the word or what is missing").
+judged(69, refused_clearly, "the message names the word between and a question that uses it").
 judged(70, as_meant, "templates carry the meaning").
 judged(71, as_meant, "templates carry the meaning").
 judged(72, as_meant, "templates carry the meaning").
@@ -194,17 +194,17 @@ judged(188, as_meant, "question term").
 judged(189, as_meant, "question term").
 judged(190, as_meant, "question term").
 judged(191, as_meant, "question term").
-judged(192, refused_clearly, "the message names the word or what is missing").
-judged(193, refused_clearly, "the message names the word or what is missing").
-judged(194, refused_clearly, "the message names the word or what is missing").
-judged(195, refused_clearly, "the message names the word or what is missing").
+judged(192, as_meant, "the question term carries the part whose reach is asked").
+judged(193, as_meant, "the question term asks the nut's height").
+judged(194, as_meant, "the question term asks the distance between the nut and the plate").
+judged(195, as_meant, "the question term asks which bolt is nearest the plate").
 judged(196, refused_clearly, "what_at(below, gripper): the answer says it can only tell on, in or at").
 judged(197, as_meant, "question term").
 judged(198, as_meant, "question term").
 judged(199, as_meant, "question term").
 judged(200, as_meant, "question term").
 judged(201, as_meant, "question term").
-judged(202, refused_clearly, "the message names the word or what is missing").
+judged(202, as_meant, "wheres read as where is: the where question").
 judged(203, as_meant, "the request's templates; the session takes 'can you ... ?' as a question and answers it from a dry run (end to end: operator_corpus_outcomes.pl)").
 judged(205, as_meant, "templates carry the meaning").
 judged(206, as_meant, "templates carry the meaning").
@@ -259,7 +259,7 @@ judged(263, as_meant, "question term").
 judged(264, as_meant, "templates carry the meaning").
 judged(266, as_meant, "templates carry the meaning").
 judged(267, as_meant, "question term").
-judged(268, refused_clearly, "the message names the word or what is missing").
+judged(268, as_meant, "the question term asks the arm's reach").
 judged(270, as_meant, "templates carry the meaning").
 judged(271, as_meant, "templates carry the meaning").
 judged(272, as_meant, "templates carry the meaning").
@@ -369,7 +369,7 @@ seen(65, "move the gripper 100 mm to the right of the pallet.", templates([com(v
 seen(66, "move the gripper in front of the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(in_front_of, clearance), plate, [])]))])).
 seen(67, "move the gripper over the t_section.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(above, clearance), t_section, [])]))])).
 seen(68, "move the gripper next to bolt2.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(beside, clearance), bolt2, [])]))])).
-seen(69, "move the gripper between the plate and the pallet.", error("Unknown word 'between' at column 17", true)).
+seen(69, "move the gripper between the plate and the pallet.", error("Syntax error at column 17: 'between' is a word of questions that measure or compare, as in what is the distance between the nut and the plate?; a command cannot use it", true)).
 seen(70, "move the gripper 3 inches behind the t_section.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(behind, dist(3, inches)), t_section, [])]))])).
 seen(71, "move the gripper slowly to the top of the pallet.", templates([com(v(move, [slowly]), nil, f(gripper, []), tskpln(nil, nil, [gl(to, top, [loc(of, pallet, [])])]))])).
 seen(72, "gently close the gripper.", templates([com(v(close, [gently]), nil, f(gripper, []), nil)])).
@@ -485,17 +485,17 @@ seen(188, "what tasks do you know?", templates([question(abilities)])).
 seen(189, "why did that fail?", templates([question(why)])).
 seen(190, "what does pick up mean?", templates([question(explain(pick))])).
 seen(191, "is the plate fixed?", templates([question(check([s(plate, is, [adj1(fixed)])]))])).
-seen(192, "can you reach the plate?", error("Unknown word 'reach' at column 8", true)).
-seen(193, "how tall is the nut?", error("Unknown word 'tall' at column 4", true)).
-seen(194, "how far is the nut from the plate?", error("Unknown word 'far' at column 4", true)).
-seen(195, "which bolt is closer to the plate?", error("Unknown word 'closer' at column 14", true)).
+seen(192, "can you reach the plate?", templates([question(reach(f(plate, [])))])).
+seen(193, "how tall is the nut?", templates([question(measure(height, f(nut, [])))])).
+seen(194, "how far is the nut from the plate?", templates([question(distance(f(nut, []), f(plate, [])))])).
+seen(195, "which bolt is closer to the plate?", templates([question(nearest(min, f(bolt, []), f(plate, [])))])).
 seen(196, "what is under the gripper?", templates([question(what_at(below, f(gripper, [])))])).
 seen(197, "what did you just do?", templates([question(last_command)])).
 seen(198, "what units do you use?", templates([question(units)])).
 seen(199, "is the disk in the world model?", templates([question(check([s(disk, is, [loc(in, world_model, [])])]))])).
 seen(200, "where is the gripper now?", templates([question(where(f(gripper, [])))])).
 seen(201, "Where is the nut", templates([question(where(f(nut, [])))])).
-seen(202, "wheres the disk", error("Unknown word 'wheres' at column 0; did you mean 'where'?", true)).
+seen(202, "wheres the disk", templates([question(where(f(disk, [])))])).
 seen(203, "can you pick up the plate?", templates([com(v(pick, [up]), nil, f(plate, []), nil)])).
 seen(205, "find the nut.", templates([com(v(find, []), nil, f(nut, []), nil)])).
 seen(206, "move the gripper to it.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, nut, [])]))])).
@@ -550,7 +550,7 @@ seen(263, "why did that fail?", templates([question(why)])).
 seen(264, "ok, move the gripper to 1 inch above the table then.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(above, dist(1, inch)), table, [])]))])).
 seen(266, "move the gripper 2 meters forward.", templates([com(v(move, [forward]), f(gripper, []), f(mm, [adj2(2000)]), nil)])).
 seen(267, "why?", templates([question(why)])).
-seen(268, "how far can you reach?", error("Unknown word 'far' at column 4", true)).
+seen(268, "how far can you reach?", templates([question(reach)])).
 seen(270, "pick up the t_section.", templates([com(v(pick, [up]), nil, f(t_section, []), nil)])).
 seen(271, "rotate it 90 degrees.", templates([com(v(rotate, []), f(t_section, []), f(degrees, [adj2(90)]), nil)])).
 seen(272, "move it 2 inches to the left of the plate.", templates([com(v(move, []), nil, f(t_section, []), tskpln(nil, nil, [gl(rel(left_of, dist(2, inches)), plate, [])]))])).

@@ -189,8 +189,8 @@ outcome(67, as_meant, "done as meant").
 printed(67, '72cb4be6df2fb3c78defff69f9fdf09d67f8fc7b').
 outcome(68, as_meant, "done as meant").
 printed(68, a3c1c1713efb24d1a25cf6a961f7c5bd51be7747).
-outcome(69, refused_clearly, "the message names what is wrong").
-printed(69, '5c5e74c8ad05ed7871e9151ef7e77bfbffde7f0d').
+outcome(69, refused_clearly, "refused naming between as a word of questions, with a question that uses it; nothing moves").
+printed(69, b1bca408679c3ef6917139261c5f92a0c363995e).
 outcome(70, refused_clearly, "the message names what is wrong").
 printed(70, '77ed3bb95864c369bd4ba49d9381007488c1bf50').
 outcome(71, as_meant, "done as meant").
@@ -429,20 +429,20 @@ outcome(188, as_meant, "answered as meant").
 printed(188, '7c23c49f4cd885f3dbeec89416d923caade94e62').
 outcome(189, as_meant, "answered as meant").
 printed(189, bd03c463e21f52f38428c3bbbf6584beb8939919).
-outcome(190, as_meant, "answered as meant").
-printed(190, '0c5a3434fbe393825c93a63710c077546ef5b46d').
+outcome(190, as_meant, "the standard pick up task's steps, said of any part").
+printed(190, '0cdcad71f20dd11b245232a1ab5ae53e7b9e220a').
 outcome(191, as_meant, "answered as meant").
 printed(191, '4953e7a464b9cf215baa7dead82e83b76bd0519e').
-outcome(192, refused_clearly, "the message names what is wrong").
-printed(192, e8a67f821db2a32bca6952fc9c62d9dc06ec5c9a).
-outcome(193, refused_clearly, "the message names what is wrong").
-printed(193, c696b1154daf0bcdb9045d7c678d784b9087cff4).
-outcome(194, refused_clearly, "the message names what is wrong").
-printed(194, '2daa1554e7b79c8f31dc6ecac85f761b48ade520').
-outcome(195, refused_clearly, "the message names what is wrong").
-printed(195, bcf33b642d0a50fb26eae2ec8b0c8f06d57c124f).
-outcome(196, refused_clearly, "says it can tell what is on, in or at a part, not what is below it").
-printed(196, '678d7b63972532b0d9d285d9ffacc4cc7de23769').
+outcome(192, as_meant, "yes: the planner's check of a move onto the plate's top (its approach feature) within reach and the joint limits").
+printed(192, '46f27ce5aeefdd214040dabe7c59929963a93640').
+outcome(193, as_meant, "8 mm (0.31 in), and its top 23 mm above the table").
+printed(193, e1f23335adaabc70ec87a54e8499acd80abfa719).
+outcome(194, as_meant, "the distance between their reference frames, across and in height").
+printed(194, '563dd28d4d79a823f47c2b848940d6124ee19009').
+outcome(195, as_meant, "names bolt2 as closer, with both distances").
+printed(195, e65396a20d047019a68090242d7326f93a2b6dab).
+outcome(196, as_meant, "nothing but the table straight below the gripper, with the height").
+printed(196, '51bb8288bcd1f28f48a5741210f8605718492e7d').
 outcome(197, as_meant, "answered as meant").
 printed(197, b2ef3ef3d78b4d4916e1ecdeafc978a1fb80b385).
 outcome(198, as_meant, "answered as meant").
@@ -453,8 +453,8 @@ outcome(200, as_meant, "answered as meant").
 printed(200, bcb6842267cd1baf44c2267a7962b6d97358c60e).
 outcome(201, as_meant, "answered as meant").
 printed(201, '5d9640dd96023b3419da1f7146aca10e4f2d68d8').
-outcome(202, refused_clearly, "the message names what is wrong").
-printed(202, '194b0a1d4ab73cff96575fd37ccd503ea6655ddd').
+outcome(202, as_meant, "wheres read as where is: vision consulted, the disk's find report").
+printed(202, '63e80236bc91977ace7c7bd6c481c2ed670ad7a5').
 outcome(203, as_meant, "an ability question: answered No, the plate is fixed; nothing tried").
 printed(203, '9e36799d0e5e6cf85de8a672029cc6fdb9c2f1fd').
 outcome(205, as_meant, "done as meant").
@@ -563,8 +563,8 @@ outcome(266, as_meant, "refused (or asked) as meant").
 printed(266, cf20323033129e053d09a12f581afbcc37b5d4aa).
 outcome(267, as_meant, "answered as meant").
 printed(267, a63956464c8f92ad5175f4e12efe2e706bccfe73).
-outcome(268, refused_clearly, "the message names what is wrong").
-printed(268, e1dc39720c080d4d410c07724ad757c0bb4d6a43).
+outcome(268, as_meant, "the arm's reach from the robot description (1100 mm stretched from the shoulder), with the joint limits").
+printed(268, '04f2fde669a2cc9790cdbb1b94b055152a6ae71a').
 outcome(270, as_meant, "done as meant").
 printed(270, d6b91bfd1ef47452787de2000508a5a5f37c9bcc).
 outcome(271, as_meant, "done as meant").
