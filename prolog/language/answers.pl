@@ -178,7 +178,7 @@ answer_(explain_command(Templates), W, Facts, Lines) :-
 answer_(support(F, _), W, _, Lines) :-
     with_nodes_(W, F, Nodes, Lines, support_lines_(W, Nodes)).
 answer_(holding(_), W, _, [Line]) :-
-    held_parts_(W, Held),
+    held_parts(W, Held),
     (   Held == []
     ->  Line = "The gripper is holding nothing."
     ;   words_list_(Held, Ws),
@@ -310,16 +310,17 @@ explain_template_(W, Lib, T, Lines0, Lines) :-
     ).
 
 % standard_any_(+Verb, +W, -T, -Steps): the standard task of Verb said
-% of any part: the first of V up a part, V a part, V a part onto a place, V the
-% part the gripper holds (the held part then named 'a part') that has a
-% body.
+% of any part: the first of V up a part, V a part, V a part onto a
+% place, V the part the gripper holds (the held part then named 'a
+% part') that has a body.
 standard_any_(V, W, T, Steps) :-
     Any = f(part, [any]),
     (   T = com(v(V, [up]), nil, Any, nil),
         W1 = W
     ;   T = com(v(V, []), nil, Any, nil),
         W1 = W
-    ;   T = com(v(V, []), nil, Any, tskpln(nil, nil, [gl(onto, place, [any])])),
+    ;   T = com(v(V, []), nil, Any,
+                tskpln(nil, nil, [gl(onto, place, [any])])),
         W1 = W
     ;   world_part_type(W, Q, _),
         \+ world_query_fixed_(W, Q),
@@ -427,7 +428,7 @@ support_node_(W, node(F, P), [L|Ls], Ls) :-
 
 % ", on slot3 of the pallet" / ", on the table" / ", in the gripper".
 rests_words_(W, P, Words) :-
-    (   held_parts_(W, Held), memberchk(P, Held)
+    (   held_parts(W, Held), memberchk(P, Held)
     ->  Words = ", held by the gripper"
     ;   rests_on_(W, P, Node, Label)
     ->  place_words_(W, Node, PW),
@@ -511,20 +512,6 @@ rests_on_(W, Q, Node, Label) :-
     O \== Q,
     !.
 
-% held_parts_(+W, -Parts): the parts joined to a gripper node by an arc
-% that is not one of the gripper's own.
-held_parts_(W, Parts) :-
-    findall(Q, ( world_arc(W, arc(N1, _, t(L, _), _, N2)),
-                 \+ L = feat(_, _),
-                 L \== 'TOOL',
-                 (   N1 = node(_, gripper), N2 = node(_, Q)
-                 ;   N2 = node(_, gripper), N1 = node(_, Q)
-                 ),
-                 Q \== gripper,
-                 world_part_type(W, Q, _) ),
-            Ps0),
-    sort(Ps0, Parts).
-
 features_lines_(W, Nodes, Lines) :-
     findall(L, ( member(node(_, P), Nodes),
                  catch(world_part_features(W, P, Fs), _, fail),
@@ -590,7 +577,7 @@ loc_holds_(W, Q, G, Holds) :-
     ).
 
 relation_words_(W, Q, Words) :-
-    (   held_parts_(W, Held), memberchk(Q, Held)
+    (   held_parts(W, Held), memberchk(Q, Held)
     ->  format(string(Words), ": the ~w is held by the gripper.", [Q])
     ;   rests_on_(W, Q, Node, Label)
     ->  place_words_(W, Node, PW),

@@ -15,7 +15,8 @@
             straight_lines/4,          % +World, +Dir, +Nodes, -Lines
             reach_lines/3,             % +World, +Nodes, -Lines
             arm_reach_lines/2,         % +World, -Lines
-            length_words/2             % +Mm, -Text
+            length_words/2,            % +Mm, -Text
+            held_parts/2               % +World, -Parts
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -336,7 +337,7 @@ straight_node_(W, Dir, Node, [L|Ls], Ls) :-
         Pt = v(X, Y, TopZ)
     ;   node_point_(W, Node, Pt)
     ),
-    held_(W, Held),
+    held_parts(W, Held),
     findall(K-Q, ( world_part_type(W, Q, _),
                    Q \== Own,
                    \+ memberchk(Q, Held),
@@ -446,7 +447,12 @@ gripper_over_(W, Node, v(_, _, Z), K) :-
     ),
     K is GZ - Z.
 
-held_(W, Held) :-
+%!  held_parts(+World, -Parts) is det.
+%
+%   Parts (ordered) are the parts joined to a gripper node by an arc
+%   that is not one of the gripper's own: what the gripper holds.
+
+held_parts(W, Parts) :-
     findall(Q, ( world_arc(W, arc(N1, _, t(L, _), _, N2)),
                  \+ L = feat(_, _),
                  L \== 'TOOL',
@@ -455,8 +461,8 @@ held_(W, Held) :-
                  ),
                  Q \== gripper,
                  world_part_type(W, Q, _) ),
-            Held0),
-    sort(Held0, Held).
+            Ps0),
+    sort(Ps0, Parts).
 
 % ---------------------------------------------------------------- reach
 

@@ -87,8 +87,14 @@ language_add_verb(Word, C0, lctx(Labels, Refs, Verbs)) :-
 % `assign NAME to ...` names a new frame: an unknown word there becomes
 % a noun (once), and stays one for the rest of the session.
 new_label_(E, Text, Dict, Labels0, Labels, Tree) :-
-    (   E = error(syntax_error(unknown_word(Word, _, _)), _),
-        split_string(Text, " \t", " \t", [First|_]),
+    (   (   E = error(syntax_error(unknown_word(Word, _, _)), _),
+            split_string(Text, " \t", " \t", [First|_])
+        ;   % a word of the measuring questions (far, high): no noun yet
+            E = error(syntax_error(question_word(Word, _, _)), _),
+            split_string(Text, " \t", " \t", [First, Second|_]),
+            string_lower(Second, S2),
+            atom_string(Word, S2)
+        ),
         string_lower(First, "assign"),
         \+ memberchk(Word, Labels0)
     ->  dictionary_add_words(noun, [Word], Dict, Dict1),
