@@ -127,7 +127,7 @@ words_(adjective,
        [ open, closed, clean, dry, empty, full, blue, red, green, black,
          white, yellow, square, round, large, small, big, little, long,
          short, first, second, third, fourth, fifth, last, upper, loose,
-         tight, free, other, next, middle, fixed
+         tight, free, other, next, middle, fixed, reachable
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).
@@ -143,7 +143,8 @@ words_(filler, [ please, kindly, now, just, thanks, ok, okay,
 words_(modal, [ can, could, would, will ]).
 words_(addressee, [ you ]).
 words_(seq, [ then ]).
-words_(relpos, [ above, below, behind, beside, over, under, beneath ]).
+words_(relpos, [ above, below, behind, beside, over, under, beneath,
+                 underneath ]).
 words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
 words_(fixed, [ after, front, number, by, there, many, thank, half, more,
@@ -152,7 +153,7 @@ words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  % how far apart, which bolt is closer to X, between)
                  tall, high, wide, deep, thick, far, apart, near, nearer,
                  nearest, closer, closest, farther, farthest, further,
-                 furthest, between ]).
+                 furthest, between, within ]).
 
 %!  default_dictionary(-Dict) is det.
 %

@@ -429,6 +429,8 @@ special_(verb(W), _) :- phrasal_synonym_(W, _, _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
+special_(wh(which), locative(of)).
+special_(article(the), fixed(_)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
 
@@ -592,6 +594,12 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+% The measuring questions: how far away (far), which of the bolts (which
+% bolts), the closest (closest).
+rewrite_(fixed(far), C, [t(adverb(away), _)|Ts], _, t(fixed(far), C), Ts).
+rewrite_(wh(which), C, [t(locative(of), _)|Ts], _, t(wh(which), C), Ts).
+rewrite_(article(the), _, [t(fixed(W), C1)|Ts], _, t(fixed(W), C1), Ts) :-
+    memberchk(W, [nearest, closest, farthest, furthest]).
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
@@ -701,6 +709,7 @@ side_(right, right_of).
 relpos_synonym_(over, above).
 relpos_synonym_(under, below).
 relpos_synonym_(beneath, below).
+relpos_synonym_(underneath, below).
 
 np_start_(t(K, _)) :-
     (   atom(K)

@@ -1318,6 +1318,11 @@ question_(q_yn_there(_, fixed(T), fixed(A), Loc, _), C, C,
     ->  true
     ;   unanswerable_(is)
     ).
+question_(q_yn_des(_, NP, DP, _), C0, C, reach(F)) :-
+    des_phrase_(DP, [adj1(reachable)], []),
+    !,
+    np_frame_(NP, C0, F, _),
+    C = [F].
 question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
     np_frames_(NP, C0, Fs, _),
     des_phrase_(DP, Adjs, Advs),
@@ -1400,7 +1405,7 @@ question_(q_modal_measure(wh(W), fixed(M), modal(_), Agent, Do, _), C, C,
     ).
 question_(q_can_verb_np(modal(Md), Agent, Verb, NP, _), C0, C, reach(F)) :-
     verb_(Verb, V),
-    (   Md == can, Agent = agent_you(_), V == reach
+    (   memberchk(Md, [can, could]), Agent = agent_you(_), V == reach
     ->  true
     ;   unanswerable_(Md)
     ),
@@ -1408,7 +1413,7 @@ question_(q_can_verb_np(modal(Md), Agent, Verb, NP, _), C0, C, reach(F)) :-
     C = [F].
 question_(q_can_verb(modal(Md), Agent, Verb, _), C, C, reach) :-
     verb_(Verb, V),
-    (   Md == can, Agent = agent_you(_), V == reach
+    (   memberchk(Md, [can, could]), Agent = agent_you(_), V == reach
     ->  true
     ;   unanswerable_(Md)
     ).
@@ -1420,6 +1425,37 @@ question_(q_how_command(wh(W), _, Agent, Command, _), C0, C0,
     ),
     sentence_templates_(commands(stream_end(Command, period)), C0, _,
                         Templates).
+
+question_(q_how_modal_command(wh(W), modal(_), Agent, Command, _), C0, C,
+          T) :-
+    question_(q_how_command(wh(W), x, Agent, Command, x), C0, C, T).
+question_(q_measure_from_to(wh(W), fixed(M), _, NP0, _, NP1, _, NP2, _), C0,
+          C, distance(F1, F2)) :-
+    (   W == how, M == far, NP0 = np_bare(ng(noun_pronoun(pronoun(it))))
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_yn_there_rel(_, fixed(T), fixed(A), relpos(R), NP, _), C0, C0,
+          what_at(R, F)) :-
+    (   T == there, memberchk(A, [anything, something])
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    np_frame_(NP, C0, F, _).
+question_(q_compare_alone(wh(W), NP, _, fixed(M), _), C0, C, T) :-
+    compare_question_(W, M, NP, np_bare(ng(noun_word(noun(gripper)))), C0,
+                      C, T).
+question_(q_yn_within(_, NP, fixed(Wi), NP2, _), C0, C, reach(F)) :-
+    np_frame_(NP2, C0, f(N, _), _),
+    (   Wi == within, N == reach
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
 
 % how tall (high, ...) is X: the dimension asked for.
 measure_word_(tall, height).

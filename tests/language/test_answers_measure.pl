@@ -119,6 +119,37 @@ test(reach_templates) :-
     q_("what is your reach?", Q3),
     assertion(Q3 == reach).
 
+% The variants an operator types give the same question terms.
+test(variants_give_the_same_terms) :-
+    forall(member(A-B,
+                  [ "how far away is the plate?"-"how far is the plate?",
+                    "how far away is the nut from the plate?"-
+                        "how far is the nut from the plate?",
+                    "how far is it from the nut to the plate?"-
+                        "how far is the nut from the plate?",
+                    "what is underneath the gripper?"-
+                        "what is under the gripper?",
+                    "is there anything under the gripper?"-
+                        "what is under the gripper?",
+                    "which of the bolts is closer to the plate?"-
+                        "which bolts are closer to the plate?",
+                    "which bolt is the closest to the plate?"-
+                        "which bolt is closest to the plate?",
+                    "which bolt is closest?"-
+                        "which bolt is closest to the gripper?",
+                    "is the plate within reach?"-"can you reach the plate?",
+                    "is the plate reachable?"-"can you reach the plate?",
+                    "could you reach the plate?"-"can you reach the plate?",
+                    "how would you put the nut onto the plate?"-
+                        "how do you put the nut onto the plate?",
+                    "how can you pick up the nut?"-
+                        "how do you pick up the nut?",
+                    "what is the reach of the robot?"-"how far can you reach?"
+                  ]),
+           ( q_(A, QA),
+             q_(B, QB),
+             assertion(QA-A == QB-A) )).
+
 % can you + a command verb stays a command (the session's dry run):
 % only 'reach' keeps can you as a question.
 test(can_you_a_command_verb_stays_a_command,
