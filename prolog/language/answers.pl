@@ -147,7 +147,8 @@ answer_(what_at(P, F), W, _, Lines) :-
     ;   P == above, F = f(T, _), memberchk(T, [table, world])
     ->  answer_(what_at(on, F), W, [], Lines)
     ;   memberchk(P, [below, above])
-    ->  with_nodes_(W, F, Nodes, Lines, straight_lines(W, P, Nodes))
+    ->  held_parts_(W, Held),
+        with_nodes_(W, F, Nodes, Lines, straight_lines(W, Held, P, Nodes))
     ;   format(string(L), "I can say what is on, in, at, below or above \c
                            a part or a feature, not what is ~w it.", [P]),
         Lines = [L]
@@ -178,7 +179,7 @@ answer_(explain_command(Templates), W, Facts, Lines) :-
 answer_(support(F, _), W, _, Lines) :-
     with_nodes_(W, F, Nodes, Lines, support_lines_(W, Nodes)).
 answer_(holding(_), W, _, [Line]) :-
-    held_parts(W, Held),
+    held_parts_(W, Held),
     (   Held == []
     ->  Line = "The gripper is holding nothing."
     ;   words_list_(Held, Ws),
@@ -428,7 +429,7 @@ support_node_(W, node(F, P), [L|Ls], Ls) :-
 
 % ", on slot3 of the pallet" / ", on the table" / ", in the gripper".
 rests_words_(W, P, Words) :-
-    (   held_parts(W, Held), memberchk(P, Held)
+    (   held_parts_(W, Held), memberchk(P, Held)
     ->  Words = ", held by the gripper"
     ;   rests_on_(W, P, Node, Label)
     ->  place_words_(W, Node, PW),
@@ -512,6 +513,21 @@ rests_on_(W, Q, Node, Label) :-
     O \== Q,
     !.
 
+% held_parts_(+W, -Parts): the parts joined to a gripper node by an arc
+% that is not one of the gripper's own, fixed at the gripper's end (an
+% opened or unfixed gripper holds nothing).
+held_parts_(W, Parts) :-
+    findall(Q, ( world_arc(W, arc(N1, F1, t(L, _), F2, N2)),
+                 \+ L = feat(_, _),
+                 L \== 'TOOL',
+                 (   N1 = node(_, gripper), F1 == fixed, N2 = node(_, Q)
+                 ;   N2 = node(_, gripper), F2 == fixed, N1 = node(_, Q)
+                 ),
+                 Q \== gripper,
+                 world_part_type(W, Q, _) ),
+            Ps0),
+    sort(Ps0, Parts).
+
 features_lines_(W, Nodes, Lines) :-
     findall(L, ( member(node(_, P), Nodes),
                  catch(world_part_features(W, P, Fs), _, fail),
@@ -577,7 +593,7 @@ loc_holds_(W, Q, G, Holds) :-
     ).
 
 relation_words_(W, Q, Words) :-
-    (   held_parts(W, Held), memberchk(Q, Held)
+    (   held_parts_(W, Held), memberchk(Q, Held)
     ->  format(string(Words), ": the ~w is held by the gripper.", [Q])
     ;   rests_on_(W, Q, Node, Label)
     ->  place_words_(W, Node, PW),

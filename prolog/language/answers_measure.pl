@@ -12,11 +12,11 @@
             distance_lines/4,          % +World, +Nodes1, +Nodes2, -Lines
             apart_lines/3,             % +World, +Nodes, -Lines
             nearest_lines/5,           % +World, +Way, +Cands, +Nodes, -Lines
-            straight_lines/4,          % +World, +Dir, +Nodes, -Lines
+            straight_lines/5,          % +World, +Held, +Dir, +Nodes,
+                                       % -Lines
             reach_lines/3,             % +World, +Nodes, -Lines
             arm_reach_lines/2,         % +World, -Lines
-            length_words/2,            % +Mm, -Text
-            held_parts/2               % +World, -Parts
+            length_words/2             % +Mm, -Text
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -313,21 +313,22 @@ way_word_(max, _, farthest).
 
 % ---------------------------------------------------------------- below, above
 
-%!  straight_lines(+World, +Dir, +Nodes, -Lines) is det.
+%!  straight_lines(+World, +Held, +Dir, +Nodes, -Lines) is det.
 %
 %   The parts straight below (Dir below) or above (above) each node:
 %   those whose silhouette, extruded over the part's height, lies under
 %   (over) the node's position, nearest first; below, the table last.
-%   A part's holes are counted as part of its silhouette; a part the
-%   gripper holds is left out (it moves with the gripper).
+%   A part's holes are counted as part of its silhouette; the parts
+%   Held (those the gripper holds) are left out (they move with the
+%   gripper).
 
-straight_lines(W, Dir, Nodes, Lines) :-
-    foldl(straight_node_(W, Dir), Nodes, Lines, []).
+straight_lines(W, Held, Dir, Nodes, Lines) :-
+    foldl(straight_node_(W, Held, Dir), Nodes, Lines, []).
 
-straight_node_(_, below, node(world, world), [L|Ls], Ls) :-
+straight_node_(_, _, below, node(world, world), [L|Ls], Ls) :-
     !,
     L = "Nothing: the table top is the bottom of the cell.".
-straight_node_(W, Dir, Node, [L|Ls], Ls) :-
+straight_node_(W, Held, Dir, Node, [L|Ls], Ls) :-
     Node = node(_, Own),
     (   Dir == above, world_part_type(W, Own, T), Node = node(Own, Own)
     ->  world_object_type(W, T, Props),
@@ -337,7 +338,6 @@ straight_node_(W, Dir, Node, [L|Ls], Ls) :-
         Pt = v(X, Y, TopZ)
     ;   node_point_(W, Node, Pt)
     ),
-    held_parts(W, Held),
     findall(K-Q, ( world_part_type(W, Q, _),
                    Q \== Own,
                    \+ memberchk(Q, Held),
@@ -446,23 +446,6 @@ gripper_over_(W, Node, v(_, _, Z), K) :-
         sqrt((GX - NX)**2 + (GY - NY)**2) =< 10
     ),
     K is GZ - Z.
-
-%!  held_parts(+World, -Parts) is det.
-%
-%   Parts (ordered) are the parts joined to a gripper node by an arc
-%   that is not one of the gripper's own: what the gripper holds.
-
-held_parts(W, Parts) :-
-    findall(Q, ( world_arc(W, arc(N1, _, t(L, _), _, N2)),
-                 \+ L = feat(_, _),
-                 L \== 'TOOL',
-                 (   N1 = node(_, gripper), N2 = node(_, Q)
-                 ;   N2 = node(_, gripper), N1 = node(_, Q)
-                 ),
-                 Q \== gripper,
-                 world_part_type(W, Q, _) ),
-            Ps0),
-    sort(Ps0, Parts).
 
 % ---------------------------------------------------------------- reach
 
