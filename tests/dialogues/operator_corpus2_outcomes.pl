@@ -193,8 +193,8 @@ outcome(69, as_meant, "answered as meant").
 printed(69, f50057817fa7d7cdf20e453635197997f4259fa8).
 outcome(70, as_meant, "answered as meant").
 printed(70, '165617f51593106b91c25c99017a5cb68253c272').
-outcome(71, refused_clearly, "the message names what is wrong").
-printed(71, c9fcd01d5d4a1e38f46ca86174d0af46d95d8ef8).
+outcome(71, as_meant, "stack not taught: says so and how to teach it, with an example command").
+printed(71, ed6490889a743cd5a3940b5f6e197ffa3c73d639).
 outcome(72, as_meant, "answered as meant").
 printed(72, bd03c463e21f52f38428c3bbbf6584beb8939919).
 outcome(73, as_meant, "answered as meant").
@@ -211,18 +211,18 @@ outcome(78, as_meant, "answered as meant").
 printed(78, e3406ea6d90dd2012f7a0ab447555089d96aaa82).
 outcome(79, as_meant, "about is a filler: the parts known, answered as meant").
 printed(79, e6958f105e7599a2b727631f9acce1f270573333).
-outcome(80, refused_clearly, "the message names what is wrong").
-printed(80, c696b1154daf0bcdb9045d7c678d784b9087cff4).
-outcome(81, as_meant, "answered as meant").
-printed(81, f4f8afb05942b3698f8023e3aca62e12671c432e).
+outcome(80, as_meant, "8 mm, its top 23 mm above the table").
+printed(80, e1f23335adaabc70ec87a54e8499acd80abfa719).
+outcome(81, as_meant, "the pallet, touching, straight below the nut, then the table").
+printed(81, '2b1baf1fce5f2444af0e8fde6d7bf7aa811c84aa').
 outcome(82, as_meant, "answered as meant").
 printed(82, '90eaed33ad81cf264a43474221cb16ed7d67bbe6').
-outcome(83, refused_clearly, "the message names what is wrong").
-printed(83, '15fc8338c314f258bc3a0189738c96035d201ebb').
+outcome(83, as_meant, "yes: the planner's check of a move onto its top within reach and the joint limits, with the distance from the base").
+printed(83, '82f9faa0714148c99177b13a30f16b756af97370').
 outcome(84, as_meant, "answered from the world model: the plate rests at the table (not said: that it is clamped)").
 printed(84, '5136045c10f908b14fea72fe5b7eb9e318905f35').
-outcome(85, refused_clearly, "says a how question names one verb or task, with an example").
-printed(85, e33a59d6dda671aaadf10372e5098c23501570b7).
+outcome(85, as_meant, "the steps of the standard put task for put a bolt into a hole").
+printed(85, '371a354173bde3c29d5f30b1ba87a895b89e7364').
 outcome(86, as_meant, "done as meant").
 printed(86, '45b0c180ed04169cdced4d68bcac7ecde5a25db6').
 outcome(87, as_meant, "done as meant").
@@ -347,8 +347,8 @@ outcome(146, as_meant, "refused as meant: there is no slot6, the known slots nam
 printed(146, f685564afeb3975d695f5b140e83f6b43e866dd3).
 outcome(147, as_meant, "refused (or asked) as meant").
 printed(147, eee3ecf585b2b6049da9d2a001cdcc63ce4b007a).
-outcome(148, refused_clearly, "says there is no second nut, the cell has one, but as an error (meant: an answer, not an error)").
-printed(148, '88095a1a1a6356354a1b93e272920374a1feb28e').
+outcome(148, as_meant, "answered: only one nut, in slot3, with its find report; no error").
+printed(148, '308752e67774da06ac7629f5548f3e8f26ab6f17').
 outcome(149, refused_clearly, "refused naming the word once").
 printed(149, aa0f8efafe7bcbea566116c4846ec2d3696f0ed3).
 outcome(150, as_meant, "done as meant").
