@@ -211,12 +211,7 @@ answer_(explain(V), W, Facts, Lines) :-
     ->  foldl(task_lines_, Tasks, Lines, [])
     ;   standard_task_verb(V),
         standard_any_(V, W, T, Steps)
-    ->  template_english(T, TE),
-        format(string(L), "To ~s (a standard task):", [TE]),
-        maplist([S, SL]>>( template_english(S, SE),
-                           format(string(SL), "  ~s.", [SE]) ),
-                Steps, SLs),
-        Lines = [L|SLs]
+    ->  standard_lines_(T, Steps, Lines)
     ;   primitive_verb(V)
     ->  format(string(L), "'~w' is a primitive: I do it myself, \c
                            no task explains it.", [V]),
@@ -285,12 +280,8 @@ explain_template_(W, Lib, T, Lines0, Lines) :-
     ->  foldl(task_lines_, Tasks, Lines0, Lines)
     ;   standard_task_verb(V),
         standard_steps_(T, W, R, Steps)
-    ->  template_english(R, RE),
-        format(string(L), "To ~s (a standard task):", [RE]),
-        maplist([S, SL]>>( template_english(S, SE),
-                           format(string(SL), "  ~s.", [SE]) ),
-                Steps, SLs),
-        append([L|SLs], Lines, Lines0)
+    ->  standard_lines_(R, Steps, Ls),
+        append(Ls, Lines, Lines0)
     ;   primitive_verb(V)
     ->  format(string(L), "To ~s: that is a primitive, I do it in one \c
                            step (nothing to explain).", [TE]),
@@ -299,16 +290,21 @@ explain_template_(W, Lib, T, Lines0, Lines) :-
         standard_any_(V, W, R, Steps)
     ->  refused_words_(T, W, Why),
         format(string(L0), "As said, ~s would be refused: ~s", [TE, Why]),
-        template_english(R, RE),
-        format(string(L), "To ~s (a standard task):", [RE]),
-        maplist([S, SL]>>( template_english(S, SE),
-                           format(string(SL), "  ~s.", [SE]) ),
-                Steps, SLs),
-        append([L0, L|SLs], Lines, Lines0)
+        standard_lines_(R, Steps, Ls),
+        append([L0|Ls], Lines, Lines0)
     ;   format(string(Ex), "~s.", [TE]),
         unknown_verb_lines_(V, Ex, Ls),
         append(Ls, Lines, Lines0)
     ).
+
+% standard_lines_(+T, +Steps, -Lines): "To T (a standard task):" and
+% each step in English.
+standard_lines_(T, Steps, [L|SLs]) :-
+    template_english(T, TE),
+    format(string(L), "To ~s (a standard task):", [TE]),
+    maplist([S, SL]>>( template_english(S, SE),
+                       format(string(SL), "  ~s.", [SE]) ),
+            Steps, SLs).
 
 % standard_any_(+Verb, +W, -T, -Steps): the standard task of Verb said
 % of any part: the first of V up a part, V a part, V a part onto a

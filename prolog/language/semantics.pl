@@ -1362,20 +1362,14 @@ question_(q_measure_apart(wh(W), fixed(M), fixed(A), _, DO, _), C0, C,
     ->  true
     ;   unanswerable_(W)
     ),
-    object_nps_(DO, NPs),
-    np_list_frames_(NPs, C0, Fs, _),
-    pair_question_(Fs, Term),
-    C = Fs.
+    pair_question_(DO, C0, C, Term).
 question_(q_between(wh(W), _, NP, fixed(B), DO, _), C0, C, Term) :-
     np_frame_(NP, C0, f(N, _), _),
     (   W == what, B == between, N == distance
     ->  true
     ;   unanswerable_(W)
     ),
-    object_nps_(DO, NPs),
-    np_list_frames_(NPs, C0, Fs, _),
-    pair_question_(Fs, Term),
-    C = Fs.
+    pair_question_(DO, C0, C, Term).
 question_(q_from_to(wh(W), _, NP, _, NP1, _, NP2, _), C0, C,
           distance(F1, F2)) :-
     np_frame_(NP, C0, f(N, _), _),
@@ -1470,8 +1464,11 @@ measure_word_(large, size).
 measure_word_(small, size).
 measure_word_(far, far).
 
-% The distance between two frames named together (X and Y, the bolts).
-pair_question_(Fs, Term) :-
+% The distance between two frames named together (X and Y, the bolts):
+% the frames of the objects DO; they become the referents.
+pair_question_(DO, C0, Fs, Term) :-
+    object_nps_(DO, NPs),
+    np_list_frames_(NPs, C0, Fs, _),
     (   Fs = [F1, F2]
     ->  Term = distance(F1, F2)
     ;   Fs = [F]
