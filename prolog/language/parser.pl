@@ -178,6 +178,9 @@ join_at_(S, Dict, W, Col, S1) :-
     sep_join_(S, Dict, Sep, S1),
     !.
 
+reach_kind_(verb(reach)).
+reach_kind_(dual(reach, _)).
+
 % Two words written as one: a verb and its particle (pickup, putdown:
 % pick up, put down), and an ordinal in figures (1st ... 5th: first ...
 % fifth).  The words after move by the characters added.
@@ -187,6 +190,13 @@ split_at_(S, Dict, W, Col, S1) :-
         get_dict(V, Dict, VCs), memberchk(verb, VCs),
         get_dict(P, Dict, PCs), memberchk(adverb, PCs)
     ->  format(string(New), "~w ~w", [V, P]),
+        atom_length(W, L),
+        Start = Col
+    ;   % wheres, whats: where is, what is (where's without the
+        % apostrophe)
+        atom_concat(Wh, s, W),
+        get_dict(Wh, Dict, WhCs), memberchk(wh, WhCs)
+    ->  format(string(New), "~w is", [Wh]),
         atom_length(W, L),
         Start = Col
     ;   memberchk(W, [st, nd, rd, th]),
@@ -305,12 +315,43 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(dict, Dict),
     normalise_(Tokens0, Dict, Tokens).
 
-normalise_(Tokens0, Dict, Tokens) :-
+normalise_(Tokens00, Dict, Tokens) :-
+    nearness_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
     ->  norm_(Tokens0, Dict, sentence, false, Tokens)
     ;   has_special_(Tokens0)
     ->  norm_(Tokens0, Dict, sentence, false, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
+    ).
+
+% nearness_(+Tokens0, -Tokens): in a command, nearest to, closest to
+% and near (the fixed words of the measuring questions: which bolt is
+% closest to the plate?) are relpos(beside): 'pick up the bolt nearest
+% to the nut' (semantics.pl reads it as the bolt nearest to the nut).
+% A question (its first word a wh word or is, are ...) keeps them.
+nearness_(Tokens0, Tokens) :-
+    (   Tokens0 = [t(K, _)|_],
+        ( K = wh(_) ; K = auxverb(_) ; K = dual(_, [auxverb|_]) )
+    ->  Tokens = Tokens0
+    ;   memberchk(t(fixed(W), _), Tokens0),
+        memberchk(W, [near, nearest, closest])
+    ->  nearness_tokens_(Tokens0, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+nearness_tokens_([], []).
+nearness_tokens_([T|Ts0], [T1|Ts]) :-
+    (   T = t(fixed(W), C),
+        memberchk(W, [nearest, closest]),
+        Ts0 = [t(goal(to), _)|Ts1]
+    ->  T1 = t(relpos(beside), C),
+        nearness_tokens_(Ts1, Ts)
+    ;   T = t(fixed(near), C),
+        \+ Ts0 = [t(goal(to), _)|_]
+    ->  T1 = t(relpos(beside), C),
+        nearness_tokens_(Ts0, Ts)
+    ;   T1 = T,
+        nearness_tokens_(Ts0, Ts)
     ).
 
 % has_special_(+Tokens): a rewrite may start somewhere in Tokens (a
@@ -394,8 +435,6 @@ special_(comma, filler(_)).
 special_(comma, fixed(thank)).
 special_(adjective(first), _).
 special_(adjective(next), goal(to)).
-special_(adjective(nearest), goal(to)).
-special_(adjective(closest), goal(to)).
 special_(question, none).
 special_(period, NK) :- NK \== none.
 special_(fixed(_), _).
@@ -423,6 +462,8 @@ special_(verb(W), _) :- phrasal_synonym_(W, _, _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
+special_(wh(which), locative(of)).
+special_(article(the), fixed(_)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
 special_(locative(at), adverb(once)).
@@ -465,6 +506,12 @@ norm_step_(filler(_), _, Ts, _, _, _, Ts, true) :-
     !.
 norm_step_(fixed(thank), _, [t(addressee(_), _)|Ts], _, _, _, Ts, true) :-
     !.
+% 'can you reach X?' asks whether the arm reaches X (a question, not a
+% polite command): can you is kept before reach.
+norm_step_(modal(_), _, [t(addressee(_), _), t(V, _)|_], _, _, _, _, _) :-
+    reach_kind_(V),
+    !,
+    fail.
 norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
     Start \== false,
     !.
@@ -581,6 +628,12 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+% The measuring questions: how far away (far), which of the bolts (which
+% bolts), the closest (closest).
+rewrite_(fixed(far), C, [t(adverb(away), _)|Ts], _, t(fixed(far), C), Ts).
+rewrite_(wh(which), C, [t(locative(of), _)|Ts], _, t(wh(which), C), Ts).
+rewrite_(article(the), _, [t(fixed(W), C1)|Ts], _, t(fixed(W), C1), Ts) :-
+    memberchk(W, [nearest, closest, farthest, furthest]).
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
@@ -615,9 +668,7 @@ rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _)|Ts], _,
     side_(Side, _).
 rewrite_(adjective(next), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
          Ts).
-rewrite_(adjective(A), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
-         Ts) :-
-    memberchk(A, [nearest, closest]).
+
 rewrite_(locative(in), C, [t(fixed(front), _), t(locative(of), _)|Ts], _,
          t(relpos(in_front_of), C), Ts).
 rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
@@ -695,7 +746,7 @@ side_(right, right_of).
 relpos_synonym_(over, above).
 relpos_synonym_(under, below).
 relpos_synonym_(beneath, below).
-relpos_synonym_(near, beside).
+relpos_synonym_(underneath, below).
 
 np_start_(t(K, _)) :-
     (   atom(K)
@@ -962,11 +1013,28 @@ failure_error_(Suffix, Expected, Tokens, Error) :-
         token_found_(t(K, Col0), Found, _),
         Error = no_verb(Found, Col)
     ;   failure_found_(Suffix, Tokens, Found, Col),
-        (   Tokens = [t(wh(how), _)|_],
+        (   Suffix = [t(fixed(Word), _)|_],
+            question_word_(Word, Example)
+        ->  Error = question_word(Word, Col, Example)
+        ;   Tokens = [t(wh(how), _)|_],
             Found \== end_of_sentence
         ->  Error = how_question(Found, Col)
         ;   Error = unexpected(Found, Col, Expected)
         )
+    ).
+
+% The words of the measuring questions (fixed words that no command
+% has), with a question that uses the word.
+question_word_(W, Ex) :-
+    (   memberchk(W, [tall, high, wide, deep, thick])
+    ->  format(string(Ex), "how ~w is the nut?", [W])
+    ;   memberchk(W, [far, apart])
+    ->  Ex = "how far is the nut from the plate?"
+    ;   W == between
+    ->  Ex = "what is the distance between the nut and the plate?"
+    ;   memberchk(W, [near, nearer, nearest, closer, closest, farther,
+                      farthest, further, furthest])
+    ->  format(string(Ex), "which bolt is ~w to the plate?", [W])
     ).
 
 % A token a command or question can be built on.
@@ -1170,9 +1238,15 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
            go on from them'-[Col, Text] ]
     ;   [ '; expected ' ], expected_list_(Names)
     ).
+prolog:message(error(syntax_error(question_word(Word, Col, Ex)), _)) -->
+    [ 'Syntax error at column ~w: \'~w\' is a word of questions that \c
+       measure or compare, as in ~s; a command cannot use it'-
+      [Col, Word, Ex] ].
 prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
     [ 'Syntax error at column ~w: unexpected \'~w\'; a how question \c
-       asks about one verb or task alone, as in how do you insert?'-
+       asks about a verb or task, as in how do you insert?, or a \c
+       command, as in how do you put bolt1 into hole1 of the plate?, \c
+       or a measure, as in how tall is the nut?'-
       [Col, Found] ].
 
 % The three opening brackets read as one expectation; a plural noun is

@@ -1216,6 +1216,13 @@ question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
     np_frame_(NP, C0, F, _),
     (   W == where
     ->  Term = where(F)
+    ;   W == what,
+        F = f(Dim0, [loc(of, O, OA)]),
+        dimension_noun_(Dim0, Dim)
+    ->  Term = measure(Dim, f(O, OA))
+    ;   W == what,
+        F = f(reach, _)
+    ->  Term = reach
     ;   W == what
     ->  Term = describe(F)
     ;   unanswerable_(W)
@@ -1374,12 +1381,188 @@ question_(q_yn_there(_, fixed(T), fixed(A), Loc, _), C, C,
     ->  true
     ;   unanswerable_(is)
     ).
+question_(q_yn_des(_, NP, DP, _), C0, C, reach(F)) :-
+    des_phrase_(DP, [adj1(reachable)], []),
+    !,
+    np_frame_(NP, C0, F, _),
+    C = [F].
 question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
     np_frames_(NP, C0, Fs, _),
     des_phrase_(DP, Adjs, Advs),
     foldl(decl_adverb_, Advs, is, Decl),
     maplist(check_(Decl, Adjs), Fs, Checks),
     C = Fs.
+
+% Measures, distances, comparisons and the arm's reach (questions that
+% answers.pl answers from the world model and the robot description).
+question_(q_measure(wh(W), fixed(M), _, NP, _), C0, C, Term) :-
+    np_frame_(NP, C0, F, _),
+    (   W == how, measure_word_(M, Dim)
+    ->  Term = measure(Dim, F)
+    ;   unanswerable_(W)
+    ),
+    C = [F].
+question_(q_measure_adj(wh(W), Adj, _, NP, _), C0, C, measure(Dim, F)) :-
+    adj_(Adj, A),
+    (   W == how, A = adj1(M), measure_word_(M, Dim)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_measure_from(wh(W), fixed(M), _, NP1, _, NP2, _), C0, C,
+          distance(F1, F2)) :-
+    (   W == how, M == far
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_measure_apart(wh(W), fixed(M), fixed(A), _, DO, _), C0, C,
+          Term) :-
+    (   W == how, M == far, A == apart
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    pair_question_(DO, C0, C, Term).
+question_(q_between(wh(W), _, NP, fixed(B), DO, _), C0, C, Term) :-
+    np_frame_(NP, C0, f(N, _), _),
+    (   W == what, B == between, N == distance
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    pair_question_(DO, C0, C, Term).
+question_(q_from_to(wh(W), _, NP, _, NP1, _, NP2, _), C0, C,
+          distance(F1, F2)) :-
+    np_frame_(NP, C0, f(N, _), _),
+    (   W == what, N == distance
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_compare_goal(wh(W), NP, _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_source(wh(W), NP, _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_np(wh(W), NP, _, fixed(M), NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_any_goal(wh(W), _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, none, NP2, C0, C, T).
+question_(q_compare_any_source(wh(W), _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, none, NP2, C0, C, T).
+question_(q_modal_measure(wh(W), fixed(M), modal(_), Agent, Do, _), C, C,
+          reach) :-
+    do_verb_(Do, V),
+    (   W == how, M == far, Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_can_verb_np(modal(Md), Agent, Verb, NP, _), C0, C, reach(F)) :-
+    verb_(Verb, V),
+    (   memberchk(Md, [can, could]), Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(Md)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_can_verb(modal(Md), Agent, Verb, _), C, C, reach) :-
+    verb_(Verb, V),
+    (   memberchk(Md, [can, could]), Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(Md)
+    ).
+question_(q_how_command(wh(W), _, Agent, Command, _), C0, C0,
+          explain_command(Templates)) :-
+    (   W == how, Agent = agent_you(_)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    sentence_templates_(commands(stream_end(Command, period)), C0, _,
+                        Templates).
+
+question_(q_how_modal_command(wh(W), modal(_), Agent, Command, _), C0, C,
+          T) :-
+    question_(q_how_command(wh(W), x, Agent, Command, x), C0, C, T).
+question_(q_measure_from_to(wh(W), fixed(M), _, NP0, _, NP1, _, NP2, _), C0,
+          C, distance(F1, F2)) :-
+    (   W == how, M == far, NP0 = np_bare(ng(noun_pronoun(pronoun(it))))
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_yn_there_rel(_, fixed(T), fixed(A), relpos(R), NP, _), C0, C0,
+          what_at(R, F)) :-
+    (   T == there, memberchk(A, [anything, something])
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    np_frame_(NP, C0, F, _).
+question_(q_compare_alone(wh(W), NP, _, fixed(M), _), C0, C, T) :-
+    compare_question_(W, M, NP, np_bare(ng(noun_word(noun(gripper)))), C0,
+                      C, T).
+question_(q_yn_within(_, NP, fixed(Wi), NP2, _), C0, C, reach(F)) :-
+    np_frame_(NP2, C0, f(N, _), _),
+    (   Wi == within, N == reach
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+
+% how tall (high, ...) is X: the dimension asked for.
+measure_word_(tall, height).
+measure_word_(high, height).
+measure_word_(thick, height).
+measure_word_(deep, height).
+measure_word_(long, length).
+measure_word_(short, length).
+measure_word_(wide, width).
+measure_word_(big, size).
+measure_word_(large, size).
+measure_word_(small, size).
+measure_word_(far, far).
+
+% The distance between two frames named together (X and Y, the bolts):
+% the frames of the objects DO; they become the referents.
+pair_question_(DO, C0, Fs, Term) :-
+    object_nps_(DO, NPs),
+    np_list_frames_(NPs, C0, Fs, _),
+    (   Fs = [F1, F2]
+    ->  Term = distance(F1, F2)
+    ;   Fs = [F]
+    ->  Term = apart(F)
+    ;   throw(error(tskmstr(unsupported(distance_of(Fs))), _))
+    ).
+
+% which bolt is closer to (nearest, farthest from) X: the instances of
+% the noun (any part for `which is ...`), nearest or farthest.
+compare_question_(W, M, NP, NP2, C0, C, nearest(Way, Cands, F)) :-
+    (   memberchk(W, [which, what]), compare_word_(M, Way)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    (   NP == none
+    ->  Cands = f(part, [])
+    ;   np_frame_(NP, C0, Cands, _)
+    ),
+    np_frame_(NP2, C0, F, _),
+    C = [F].
+
+compare_word_(near, min).
+compare_word_(nearer, min).
+compare_word_(nearest, min).
+compare_word_(closer, min).
+compare_word_(closest, min).
+compare_word_(far, max).
+compare_word_(farther, max).
+compare_word_(farthest, max).
+compare_word_(further, max).
+compare_word_(furthest, max).
 
 do_verb_(do_verb(auxverb(V)), V).
 do_verb_(do_verb_word(Verb), V) :-
@@ -1388,6 +1571,15 @@ do_verb_(do_verb_word(Verb), V) :-
 agent_frame_(agent_you(_), _, f(gripper, [])).
 agent_frame_(agent_np(NP), C, F) :-
     np_frame_(NP, C, F, _).
+
+% what is the height (width, size ...) of X
+dimension_noun_(height, height).
+dimension_noun_(thickness, height).
+dimension_noun_(depth, height).
+dimension_noun_(length, length).
+dimension_noun_(width, width).
+dimension_noun_(diameter, width).
+dimension_noun_(size, size).
 
 unanswerable_(W) :-
     throw(error(tskmstr(unsupported(question(W))), _)).
@@ -1455,7 +1647,11 @@ unsupported_(question(W)) -->
     !, [ 'I cannot answer that \'~w\' question.  I can answer: where is X, \c
           what is on X, what is the gripper holding, is X on Y, \c
           how many Xs are there, what can you do, how do you VERB, \c
-          why'-[W] ].
+          why, how tall is X, how far is X from Y, which bolt is closer \c
+          to X, what is below X, can you reach X'-[W] ].
+unsupported_(distance_of(Fs)) -->
+    !, { length(Fs, N) },
+    [ 'a distance is between two things, not ~w: name two'-[N] ].
 unsupported_(quantifier_locative(Q, P)) -->
     !, [ '\'~w ~w\' is not understood: say \'~w of the ...\''-[Q, P, Q] ].
 unsupported_(What) --> [ '~q is not supported'-[What] ].
