@@ -129,7 +129,8 @@ words_(adjective,
          white, yellow, square, round, large, small, big, little, long,
          short, first, second, third, fourth, fifth, last, upper, loose,
          tight, free, other, next, middle, fixed, occupied, vacant,
-         unoccupied, reachable
+         unoccupied, reachable, leftmost, rightmost, frontmost, backmost,
+         rearmost, rear
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).

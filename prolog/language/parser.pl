@@ -451,6 +451,7 @@ special_(wh(which), dual(_, _)).
 special_(goal(to), article(the)).
 special_(article(a), fixed(quarter)).
 special_(article(the), adjective(_)).
+special_(article(the), adverb(_)).
 special_(real(_), verb(turn)).
 special_(goal(to), real(_)).
 special_(real(_), locative(in)).
@@ -621,6 +622,20 @@ rewrite_(article(the), C, [t(adjective(A), C1), Next|Ts], _,
     memberchk(A, [first, second, third, fourth, fifth, last, other]),
     Next = t(NK, _),
     ends_noun_phrase_(NK).
+% 'the left bolt', 'the right slot', 'the front hole', 'the back hole':
+% a direction word between `the` and a noun is an adjective (spatial
+% order, frames.pl).
+rewrite_(article(the), C, [t(K, C1), Next|Ts], _, t(article(the), C),
+         [t(adjective(A), C1), Next|Ts]) :-
+    (   K = adverb(A)
+    ->  memberchk(A, [left, right, back])
+    ;   K == fixed(front)
+    ->  A = front
+    ),
+    (   noun_token_(Next)
+    ->  true
+    ;   Next = t(adjective(_), _)       % the right free slot
+    ).
 rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
          [U, R|Ts]) :-
     noun_token_(U),
@@ -665,7 +680,9 @@ rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _),
     side_(Side, R).
 rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _)|Ts], _,
          t(adverb(Side), C), Ts) :-
-    side_(Side, _).
+    side_(Side, _),
+    \+ ( Ts = [Next|_],                         % to the right slot
+         ( noun_token_(Next) ; Next = t(adjective(_), _) ) ).
 rewrite_(adjective(next), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
          Ts).
 

@@ -93,10 +93,97 @@ tree_templates(Tree, C00, Templates, C) :-
 
 sentence_templates_(commands(Stream), C0, C, Templates) :-
     stream_templates_(Stream, C0, C, Templates0, []),
-    maplist(own_direction_, Templates0, Templates).
+    maplist(own_direction_, Templates0, Templates1),
+    maplist(near_goal_, Templates1, Templates2),
+    plural_goal_pairs_(Templates2, Templates).
 
 sentence_templates_(question(Q), C0, C, [question(Term)]) :-
     question_(Q, C0, C, Term).
+
+% Nearness in a goal (issue 13): 'put the nut on the bolt nearest to
+% the plate', 'move the gripper to the slot closest to the nut', 'put
+% bolt1 in the free slot nearest to the nut': a goal (or, after a
+% placement verb with no goal, the direct object's last locative in or
+% on) followed by the goal beside X (next to, nearest to, closest to)
+% is one goal, the frame nearest to X: its adjectives get loc(near, X,
+% XA) (frames.pl).  Not the table ('set the disk down on the table next
+% to the plate' keeps beside).
+near_goal_(T0, T) :-
+    (   T0 = com(V, IO, DO, tskpln(S, P, Goals0)),
+        is_list(Goals0),
+        append(Before, [gl(G, Y, YA), gl(rel(beside, clearance), X, XA)
+                       |After], Goals0),
+        memberchk(G, [to, onto, into]),
+        near_goal_noun_(Y),
+        is_list(YA)
+    ->  append(YA, [loc(near, X, XA)], YA1),
+        append(Before, [gl(G, Y, YA1)|After], Goals),
+        T = com(V, IO, DO, tskpln(S, P, Goals))
+    ;   T0 = com(v(V, A), IO, f(O, OA0),
+                 tskpln(nil, nil, [gl(rel(beside, clearance), X, XA)])),
+        placement_verb(V),
+        is_list(OA0),
+        append(OA, [loc(Prep, Y, YA)], OA0),
+        placement_goal_(Prep, G),
+        near_goal_noun_(Y),
+        is_list(YA)
+    ->  append(YA, [loc(near, X, XA)], YA1),
+        T = com(v(V, A), IO, f(O, OA), tskpln(nil, nil, [gl(G, Y, YA1)]))
+    ;   T = T0
+    ).
+
+near_goal_noun_(Y) :-
+    atom(Y),
+    Y \== (table),
+    \+ agent_word_(Y).
+
+% A plural goal of several parts named one by one ('put the nut and
+% the t_section on them', them the bolts; 'put bolt3 and bolt4 onto both
+% bolts'): the K-th of the N parts to the K-th instance, respectively:
+% the goal's frame gets respectively(K, N) after its quantity marker
+% (frames.pl, distribute_template/4, refuses N parts and another count
+% of instances naming both).  A run of two or more templates with one
+% verb, each a part of its own and the same one-goal plan, and no other
+% template of that verb in the command.
+plural_goal_pairs_(Ts0, Ts) :-
+    (   append(Pre, [T1|Rest0], Ts0),
+        goal_pair_key_(T1, Key),
+        goal_run_(Rest0, Key, Run, Rest),
+        Run \== [],
+        Key = key(V, _, _, _, _, _, _, _),
+        \+ ( member(T, Pre), T = com(v(V, _), _, _, _) ),
+        \+ ( member(T, Rest), T = com(v(V, _), _, _, _) )
+    ->  length(Run, N0),
+        N is N0 + 1,
+        numlist(1, N, Ks),
+        maplist(goal_pair_mark_(N), Ks, [T1|Run], Marked),
+        plural_goal_pairs_(Rest, Rest1),
+        append([Pre, Marked, Rest1], Ts)
+    ;   Ts = Ts0
+    ).
+
+goal_run_([T|Ts], Key, [T|Run], Rest) :-
+    goal_pair_key_(T, K),
+    K =@= Key,
+    !,
+    goal_run_(Ts, Key, Run, Rest).
+goal_run_(Ts, _, [], Ts).
+
+goal_pair_key_(com(v(V, A), IO, f(O, OA), tskpln(S, P, [gl(G, Y, [M|YA])])),
+               key(V, A, IO, S, P, G, Y, [M|YA])) :-
+    atom(O),
+    \+ agent_word_(O),
+    is_list(OA),
+    \+ memberchk(all, OA),
+    \+ memberchk(both, OA),
+    \+ memberchk(adj2(_), OA),
+    memberchk(G, [to, onto, into]),
+    memberchk(M, [all, both]),
+    \+ memberchk(respectively(_, _), YA).
+
+goal_pair_mark_(N, K, com(V, IO, DO, tskpln(S, P, [gl(G, Y, [M|YA])])),
+                com(V, IO, DO, tskpln(S, P, [gl(G, Y, [M, respectively(K, N)
+                                                       |YA])]))).
 
 % A clause keeps its own direction: 'move up 1 inch and down 2 inches'
 % gives the verb's particle (up) to both clauses, and the second has
@@ -178,7 +265,8 @@ manner_adverb(firmly).
 %   @error type_error(list, Templates).
 template_readings(Ts, Readings) :-
     must_be(list, Ts),
-    findall(Rs, maplist(template_reading_, Ts, Rs), Readings0),
+    findall(Rs, ( maplist(template_reading_, Ts, Rs0),
+                  plural_goal_pairs_(Rs0, Rs) ), Readings0),
     list_to_set(Readings0, Readings).
 
 template_reading_(T, T).
@@ -830,8 +918,20 @@ noun_frames_(noun_pronoun(pronoun(P)), C, Adjs, Fs) :-
         throw(error(tskmstr(unsupported(adjective_pronoun(A, P))), _))
     ;   true
     ),
-    pronoun_frames_(P, C, Fs0),
+    pronoun_frames_(P, C, Fs1),
+    maplist(again_, Fs1, Fs0),
     maplist(frame_add_adjs_(Adjs), Fs0, Fs).
+
+% A pronoun for an indefinite ('pick up a bolt and put it in slot4') or
+% for `the other one`: the marker again first, so that it means the
+% part that phrase chose, not any (or another) one again (frames.pl,
+% resolve_frame/6).
+again_(F0, F) :-
+    (   F0 = f(N, [M|A]),
+        memberchk(M, [any, other])      % a bolt, the other one
+    ->  F = f(N, [again, M|A])
+    ;   F = F0
+    ).
 
 % 6.1.3: `it` is the last frame named as an object, `them` the last group.
 pronoun_frames_(P, C, Fs) :-

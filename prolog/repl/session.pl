@@ -829,7 +829,7 @@ reading_among_(S, First, O1, Others, Reading) :-
         ;   Kept = [_, _|_]
         ->  ask_reading_(S, Kept, First, Reading)
         ;   O1 = unknown_task(_, _),
-            member(R-failed(_), Pairs)
+            most_goals_failed_(Pairs, R)
         ->  Reading = R                 % its error, not Unknown Task
         ;   O1 = unknown_task(_, _),
             member(R-unknown_task(_, _), Pairs),
@@ -838,6 +838,19 @@ reading_among_(S, First, O1, Others, Reading) :-
         ;   Reading = First
         )
     ).
+
+% most_goals_failed_(+Pairs, -R): of the readings that failed, the first
+% with the most templates that have a goal (its error says most of what
+% was meant: 'put the nut, the t_section and the plate on them', them
+% two bolts, names the three parts and the two bolts).
+most_goals_failed_(Pairs, R) :-
+    findall(NG-R0, ( member(R0-failed(_), Pairs),
+                     aggregate_all(count,
+                                   ( member(com(_, _, _, P), R0),
+                                     P \== nil ), N),
+                     NG is -N ), Cands),
+    Cands \== [],
+    keysort(Cands, [_-R|_]).
 
 % placement_goal_reading_(+First, +Reading): Reading is First with the
 % locative 'on X' of a placement verb's object read as its goal 'onto

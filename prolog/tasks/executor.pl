@@ -138,10 +138,11 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
-primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
+primitive(Ctx, distribute, T0, cell_state(W, Fr, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts0, W),
-    standard_places(T0, Ts0, W, Ts1, Left),
+    standard_places(T0, Ts0, W, Ts1a, Left),
+    frames_occurrences(Fr, Ts1a, Ts1),
     (   Ts1 = [_, _|_]
     ->  Plural = true
     ;   Plural = false
@@ -228,6 +229,7 @@ vision_(Port, devices(_, V, Cams), W0, W, Seen) :-
 %   The questions frames.pl asks of the world model: part(P),
 %   feature(F, P), related(Part, Prep, node(F, P)), type(T),
 %   type_feature(F, T), instance(P, T) (P is a part of type T),
+%   location(node(F, P), xyz(X, Y, Z)) (where a frame is),
 %   held(P) (the gripper holds P), approach(P, F) (the approach
 %   feature of P's type), on_table(P) (P stands on the
 %   table).  The gripper and the world are parts; labels
@@ -284,6 +286,12 @@ world_query(W, distance(P, X, D)) :-
     ht_xyzrpy(HP, xyzrpy(X1, Y1, Z1, _, _, _)),
     ht_xyzrpy(HX, xyzrpy(X2, Y2, Z2, _, _, _)),
     D is sqrt((X1-X2)**2 + (Y1-Y2)**2 + (Z1-Z2)**2).
+world_query(W, location(Node, xyz(X, Y, Z))) :-
+    Node = node(F, P),
+    atom(F),
+    atom(P),
+    world_location(W, Node, H),
+    ht_xyzrpy(H, xyzrpy(X, Y, Z, _, _, _)).
 world_query(W, type(T)) :-
     atom(T),
     world_object_type(W, T, _).

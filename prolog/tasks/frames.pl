@@ -42,7 +42,8 @@
             template_words/2,          % +Template, -Words
             unit_noun/2,               % ?Noun, ?Unit
             approach_frame/5,          % +Query, +World, +Conj, +F0, -F
-            distribute_template/4      % +Resolver, +T0, -Ts, +World
+            distribute_template/4,     % +Resolver, +T0, -Ts, +World
+            frames_occurrences/3       % +Frames, +Ts0, -Ts
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -77,6 +78,9 @@ The first argument is a resolver, `resolver(Port, Query, Vision, Mode)`
       - `call(Query, World, distance(P, X, D))` semidet: D is the
         distance between the frames of the parts P and X (`the bolt
         next to the nut`);
+      - `call(Query, World, location(Node, xyz(X, Y, Z)))` semidet:
+        where the frame Node (node(F, P)) is in the world's axes (`the
+        slot nearest to the nut`, `the left bolt`);
   - `Vision`, a closure `call(Vision, World0, World)` that consults the
     vision station and adds what it reports (or raises);
   - `Mode`: `instances` (run time: every frame names a part of the
@@ -131,6 +135,60 @@ frames_add_seen(frames(S, R, Seen, M), Sighting,
                 frames(S, R, [Sighting|Seen], M)).
 
 frames_clear_seen(frames(S, R, _, M), frames(S, R, [], M)).
+
+%!  frames_occurrences(+Frames, +Ts0, -Ts) is det.
+%
+%   Each indefinite (`a free slot`, `a bolt`: the marker any) of the
+%   K-th template of Ts0 gets the marker occ(Id), Id one more than the
+%   highest of the command's memo plus K-1, so that each indefinite of
+%   a command is resolved on its own (not taken from the memo of an
+%   equal one earlier): `put bolt1 in a free slot and bolt2 in a free
+%   slot` gives two slots.  The templates one template is made into
+%   later (carrying: pick up a bolt, move it, put it down; a standard
+%   task's steps) keep its occ(Id), so they mean the one part.  A
+%   template that has one already is kept.  A pronoun for an
+%   indefinite (the marker again, semantics.pl) is not one.
+
+frames_occurrences(frames(_, _, _, _-Memo), Ts0, Ts) :-
+    must_be(list, Ts0),
+    findall(I, ( member(K-_, Memo), occ_id_(K, I) ), Is),
+    max_list([0|Is], Max),
+    foldl(occurrence_, Ts0, Ts, Max, _).
+
+occ_id_(T, I) :-
+    sub_term(S, T),
+    compound(S),
+    S = occ(I),
+    integer(I).
+
+occurrence_(T0, T, I0, I) :-
+    (   occ_tag_(I0, T0, _, false, true),
+        \+ occ_id_(T0, _)
+    ->  I is I0 + 1,
+        occ_tag_(I, T0, T, false, _)
+    ;   T = T0,
+        I = I0
+    ).
+
+% occ_tag_(+I, +T0, -T, +Tagged0, -Tagged): every list of T0 with the
+% marker any and without again gets occ(I) last.
+occ_tag_(I, T0, T, G0, G) :-
+    (   is_list(T0)
+    ->  foldl(occ_tag_(I), T0, T1, G0, G1),
+        (   memberchk(any, T1),
+            \+ memberchk(again, T1)
+        ->  append(T1, [occ(I)], T),
+            G = true
+        ;   T = T1,
+            G = G1
+        )
+    ;   compound(T0)
+    ->  compound_name_arguments(T0, Name, Args0),
+        foldl(occ_tag_(I), Args0, Args, G0, G),
+        compound_name_arguments(T, Name, Args)
+    ;   T = T0,
+        G = G0
+    ).
 
 %!  frames_resolutions(+Frames, -Count) is det.
 %
@@ -294,7 +352,10 @@ distribute_template(Resolver0, T0, Ts, W) :-
         include(narrows_(Resolver, WI, Locs, Fr), All, Ps),
         Ps \== []
     ->  length(Ps, Count),
-        one_part_goal_check_(T0, N),
+        (   memberchk(respectively(_, _), Marks)
+        ->  true                    % the K-th part to the K-th instance
+        ;   one_part_goal_check_(T0, N)
+        ),
         (   memberchk(both, Marks),
             Count =\= 2
         ->  frame_words(f(N, Locs), Words),
@@ -307,8 +368,15 @@ distribute_template(Resolver0, T0, Ts, W) :-
                 Hole = f(P, Adjs),
                 Ts = [THole]
             ;   frame_words(f(N, Locs), Words),
-                throw(error(tskmstr(not_respectively(Words, Count, NGoals)),
-                            _))
+                (   T0 = com(_, IO0, DO0, _),
+                    \+ frame_plural_(IO0, _, _, _, _),
+                    \+ frame_plural_(DO0, _, _, _, _)
+                ->  % the plural is the goal of NGoals parts
+                    throw(error(tskmstr(not_respectively_parts(NGoals, N,
+                                                               Count)), _))
+                ;   throw(error(tskmstr(not_respectively(Words, Count,
+                                                         NGoals)), _))
+                )
             )
         ;   findall(THole, ( member(P, Ps), Hole = f(P, Adjs) ), Ts)
         )
@@ -537,13 +605,32 @@ resolve_frame(Cell0, F0, F, Fr0, Fr, W0-W) :-
     ),
     resolver_(Cell0, Resolver),
     Fr0 = frames(S0, R0, Seen0, Count0-Memo0),
-    (   ground(F0),
+    (   F0 = f(N, [again|Adjs2])
+    ->  % a pronoun for an indefinite (or `the other`): what it named
+        % earlier in the command, else the frame named definitely (the
+        % dialogue stack)
+        (   member(K-F1, Memo0),
+            K = f(N, KA),
+            exclude([M]>>(nonvar(M), M = occ(_)), KA, KA1),
+            KA1 == Adjs2
+        ->  F = F1,
+            push_(F, Fr0, Fr),
+            W = W0
+        ;   exclude([M]>>memberchk(M, [any, other]), Adjs2, Adjs3),
+            resolve_frame(Resolver, f(N, Adjs3), F, Fr0, Fr, W0-W)
+        )
+    ;   ground(F0),
         memberchk(F0-F1, Memo0)
     ->  F = F1,
         push_(F, Fr0, Fr),
         W = W0
     ;   Count is Count0 + 1,
-        Fr0c = frames(S0, R0, Seen0, Count-Memo0),
+        (   memberchk('$start'-_, Memo0)
+        ->  Memo0a = Memo0
+        ;   % the world as the command first looks at it
+            append(Memo0, ['$start'-world(W0)], Memo0a)
+        ),
+        Fr0c = frames(S0, R0, Seen0, Count-Memo0a),
         refer_(Resolver, f(N, Adjs), f(N1, Adjs1), Fr0c, Fr0d, W0-W0d),
         resolve_frame_(Resolver, F0, N1, Adjs1, F, Fr0d, Fr1, W0d-W),
         Fr1 = frames(S1, R1, Seen1, C1-Memo1),
@@ -631,9 +718,13 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
     ->  F = f(N, Adjs), Fr = Fr1, W = W1
     ;   call(Query, W1, feature(N, _))
     ->  F = f(N, Adjs), Fr = Fr1, W = W1
-    ;   Mode == instances,
-        select(adj1(State), Adjs, Adjs2),
-        feature_state_(State, Want),
+    ;   stem_choice_(Adjs, State, Want, Adjs2),
+        (   Mode == instances
+        ->  true
+        ;   memberchk(any, Marks)       % a dry run: planned as it runs
+        ->  true
+        ;   State == none               % nearness, position: no question
+        ),
         stem_features_(Query, W1, N, Adjs2, Cands),
         Cands \== []
     ->  state_feature_(Resolver, W1, N, State, Want, Marks, Adjs2, Cands, F,
@@ -693,27 +784,124 @@ feature_occupied_(Query, W, F, P) :-
     call(Query, W, related(Q, Prep, node(F, P))),
     !.
 
-state_feature_(Resolver, W, N, State, Want, Marks, Adjs, Cands, F, Fr0,
+% stem_choice_(+Adjs, -State, -Want, -Adjs2): the features of a stem
+% are chosen among by state (State, Want free or occupied: Adjs2 without
+% it), by nearness (loc(near, X, _): `the slot closest to the nut`) or
+% by position (adj1(Side): `the left slot`, `the front hole`); State
+% none and Want any without a state word.
+stem_choice_(Adjs, State, Want, Adjs2) :-
+    (   select(adj1(State0), Adjs, Adjs1),
+        feature_state_(State0, Want0)
+    ->  State = State0,
+        Want = Want0,
+        Adjs2 = Adjs1
+    ;   (   member(A, Adjs), nonvar(A), A = loc(near, X, _), atom(X)
+        ;   member(A, Adjs), nonvar(A), A = adj1(S), side_(S, _, _)
+        )
+    ->  State = none,
+        Want = any,
+        Adjs2 = Adjs
+    ).
+
+% side_(?Word, ?Axis, ?Sense): the spatial order words in the world's
+% axes (doc/templates.md: left +y, right -y, front +x as forward, back
+% -x): the one with the largest (max) or smallest (min) coordinate.
+side_(left, 2, max).
+side_(leftmost, 2, max).
+side_(right, 2, min).
+side_(rightmost, 2, min).
+side_(front, 1, max).
+side_(frontmost, 1, max).
+side_(back, 1, min).
+side_(backmost, 1, min).
+side_(rear, 1, min).
+side_(rearmost, 1, min).
+
+state_feature_(Resolver, W, N, State, Want, Marks, Adjs0, Cands, F, Fr0,
                Fr) :-
     Resolver = resolver(Port, Query, _, _),
     (   Want == free
-    ->  exclude([Fe-P]>>feature_occupied_(Query, W, Fe, P), Cands, Fit)
-    ;   include([Fe-P]>>feature_occupied_(Query, W, Fe, P), Cands, Fit)
+    ->  exclude([Fe-P]>>feature_occupied_(Query, W, Fe, P), Cands, Fit0)
+    ;   Want == occupied
+    ->  include([Fe-P]>>feature_occupied_(Query, W, Fe, P), Cands, Fit0)
+    ;   Fit0 = Cands
     ),
-    exclude([A]>>(nonvar(A), A = loc(of, _, _)), Adjs, Rest0),
+    (   select(A, Adjs0, Adjs1), nonvar(A), A = loc(near, X, _), atom(X)
+    ->  Near = X
+    ;   Adjs1 = Adjs0,
+        Near = none
+    ),
+    (   select(adj1(S), Adjs1, Adjs), side_(S, _, _)
+    ->  Side = S
+    ;   Adjs = Adjs1,
+        Side = none
+    ),
+    exclude([A1]>>(nonvar(A1), A1 = loc(of, _, _)), Adjs, Rest0),
     exclude(marker_, Rest0, Rest),
-    (   Fit == []
-    ->  locatives_(Adjs, Locs),
-        frame_words(f(N, Locs), Words),
-        throw(error(tskmstr(no_state_feature(State, N, Words)), _))
+    Fr0 = frames(Stack, _, _, _-Memo),
+    (   memberchk(any, Marks)
+    ->  % not one an earlier indefinite of the command chose; one free
+        % when the command began first
+        exclude(chosen_(Memo), Fit0, Fit1),
+        (   memberchk('$start'-world(WS), Memo)
+        ->  partition([Fe0-P0]>>( \+ feature_occupied_(Query, WS, Fe0, P0) ),
+                      Fit1, FitS, FitL),
+            append(FitS, FitL, Fit2)
+        ;   Fit2 = Fit1
+        )
+    ;   Fit2 = Fit0
+    ),
+    (   Near \== none
+    ->  % not the place X itself is in or on
+        exclude([Fe1-P1]>>rests_on_(Query, W, Near, Fe1, P1), Fit2, Fit)
+    ;   Fit = Fit2
+    ),
+    locatives_(Adjs, Locs),
+    (   Fit0 == []
+    ->  frame_words(f(N, Locs), Words),
+        (   State == none
+        ->  throw(error(tskmstr(frame_disagrees(Words)), _))
+        ;   throw(error(tskmstr(no_state_feature(State, N, Words)), _))
+        )
+    ;   Fit == []
+    ->  frame_words(f(N, Locs), Words),
+        throw(error(tskmstr(no_other_feature(N, Words)), _))
+    ;   Near \== none
+    ->  nearest_feature_(Query, W, Near, Fit, Fe-P),
+        Fr = Fr0
+    ;   Side \== none
+    ->  side_extremes_(Query, W, Side, Fit, Best),
+        (   Best = [Fe-P]
+        ->  Fr = Fr0
+        ;   member(Fe-P, Best),
+            format(string(Q),
+                   "Meaning Unclear: Do you mean the ~w of the ~w?(y/n)",
+                   [Fe, P]),
+            port_ask_yn(Port, Q, yes)
+        ->  Fr = Fr0
+        ;   frame_words(f(N, Locs), Words),
+            throw(error(tskmstr(frame_unclear(Words)), _))
+        )
+    ;   memberchk(ord(K), Marks)
+    ->  (   K == last
+        ->  last(Fit, Fe-P)
+        ;   integer(K), nth1(K, Fit, Fe-P)
+        ->  true
+        ;   frame_words(f(N, Locs), Words),
+            throw(error(tskmstr(no_ordinal(K, Words)), _))
+        ),
+        Fr = Fr0
     ;   Fit = [Fe-P]
     ->  Fr = Fr0
     ;   memberchk(any, Marks)
     ->  Fit = [Fe-P|_],
-        port_note(Port, "~w ~w: taking the ~w of the ~w", [State, N, Fe, P]),
+        (   State == none
+        ->  port_note(Port, "~w: taking the ~w of the ~w", [N, Fe, P])
+        ;   port_note(Port, "~w ~w: taking the ~w of the ~w",
+                      [State, N, Fe, P])
+        ),
         Fr = Fr0
-    ;   Fr0 = frames(Stack, _, _, _),
-        member(SF, Stack),
+    ;   member(SF, Stack),
         frame_node(SF, node(Fe, P)),
         memberchk(Fe-P, Fit)
     ->  Fr = Fr0
@@ -723,11 +911,52 @@ state_feature_(Resolver, W, N, State, Want, Marks, Adjs, Cands, F, Fr0,
                [Fe, P]),
         port_ask_yn(Port, Q, yes)
     ->  Fr = Fr0
-    ;   locatives_(Adjs, Locs),
-        frame_words(f(N, Locs), Words),
+    ;   frame_words(f(N, Locs), Words),
         throw(error(tskmstr(frame_unclear(Words)), _))
     ),
     F = f(Fe, [loc(of, P, [])|Rest]).
+
+% X rests on, in or at the feature Fe of P.
+rests_on_(Query, W, X, Fe, P) :-
+    member(Prep, [on, in, at]),
+    call(Query, W, related(X, Prep, node(Fe, P))),
+    !.
+
+% The feature nearest to the part X (the first in order on a tie).
+nearest_feature_(Query, W, X, Fit, Fe-P) :-
+    call(Query, W, location(node(X, X), xyz(X0, Y0, Z0))),
+    findall(D-(Fe1-P1),
+            ( member(Fe1-P1, Fit),
+              call(Query, W, location(node(Fe1, P1), xyz(X1, Y1, Z1))),
+              D is sqrt((X1-X0)**2 + (Y1-Y0)**2 + (Z1-Z0)**2) ), Ds),
+    keysort(Ds, [_-(Fe-P)|_]).
+
+% side_extremes_(+Query, +W, +Side, +Items, -Best): the items (F-P
+% feature pairs or parts) whose coordinate on Side's axis is the
+% largest (max) or smallest (min), all those within 1 mm of it (a tie).
+side_extremes_(Query, W, Side, Items, Best) :-
+    side_(Side, Axis, Sense),
+    findall(V-I, ( member(I, Items),
+                   item_node_(I, Node),
+                   call(Query, W, location(Node, XYZ)),
+                   arg(Axis, XYZ, V0),
+                   (   Sense == max
+                   ->  V is -V0
+                   ;   V = V0
+                   ) ), Vs),
+    keysort(Vs, [V1-_|_]),
+    findall(I, ( member(V-I, Vs), V - V1 < 1.0 ), Best).
+
+item_node_(Fe-P, node(Fe, P)) :- !.
+item_node_(P, node(P, P)).
+
+% Fe of P is a frame resolved earlier in the command.
+chosen_(Memo, Fe-P) :-
+    member(_-Fm, Memo),
+    catch(frame_node(Fm, node(Fe1, P1)), _, fail),
+    Fe1 == Fe,
+    P1 == P,
+    !.
 
 % Nouns that name a part of any type (no part, feature or type of that
 % name): 'the part in slot 3', 'the object on bolt1', narrowed by place
@@ -751,7 +980,9 @@ refer_adj_(Resolver, A0, A, Fr0-W0, Fr-W) :-
 
 marker_(M) :-
     nonvar(M),
-    (   memberchk(M, [any, other, all, both])
+    (   memberchk(M, [any, other, all, both, again])
+    ->  true
+    ;   M = occ(_)
     ->  true
     ;   M = respectively(_, _)
     ->  true
@@ -804,16 +1035,48 @@ ordinal_missing_(N, K, Adjs) :-
 
 % instance_(+Resolver, +Type, +Marks, +Adjs0, -Adjs, -Part, +Fr0, -Fr,
 %           +W0-W)
-instance_(Resolver, T, Marks, Adjs00, Adjs, P, Fr0, Fr, W0-W) :-
-    (   select(A, Adjs00, Adjs0),
+instance_(Resolver, T, Marks, Adjs000, Adjs, P, Fr0, Fr, W0-W) :-
+    (   select(A, Adjs000, Adjs00),
         nonvar(A),
         A = loc(near, X, _),
         atom(X)
     ->  Near = X
-    ;   Adjs0 = Adjs00,
+    ;   Adjs00 = Adjs000,
         Near = none
     ),
-    instance_near_(Resolver, T, Near, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W).
+    (   select(adj1(S), Adjs00, Adjs0),
+        side_(S, _, _)
+    ->  % the left bolt, the rightmost part: by position
+        instance_side_(Resolver, T, S, Adjs0, P, Fr0, Fr, W0-W),
+        Adjs = Adjs0
+    ;   instance_near_(Resolver, T, Near, Marks, Adjs00, Adjs, P, Fr0, Fr,
+                       W0-W)
+    ).
+
+% instance_side_(+Resolver, +Type, +Side, +Adjs, -P, +Fr0, -Fr, +W0-W):
+% of the instances narrowed as said, the one furthest to Side (left,
+% right, front, back, leftmost, ...: side_/3); two within 1 mm are
+% asked between in turn.  None in the cell: vision is consulted once.
+instance_side_(Resolver, T, Side, Adjs, P, Fr00, Fr, W0-W) :-
+    Resolver = resolver(Port, Query, _, _),
+    instances_(Query, W0, T, Ps0),
+    (   Ps0 == []
+    ->  consult_vision_(Resolver, W0, W, Fr00, Fr0),
+        instances_(Query, W, T, All)
+    ;   W = W0, Fr0 = Fr00, All = Ps0
+    ),
+    locatives_(Adjs, Locs),
+    include(narrows_(Resolver, W, Locs, Fr0), All, Ps),
+    (   side_extremes_(Query, W, Side, Ps, Best),
+        Best \== []
+    ->  true
+    ;   frame_words(f(T, Locs), Words),
+        throw(error(tskmstr(frame_disagrees(Words)), _))
+    ),
+    (   Best = [P]
+    ->  Fr = Fr0
+    ;   ask_instance_(Port, T, Best, P, Fr0, Fr)
+    ).
 
 % instance_near_(+Resolver, +Type, +Near, ...): `the bolt next to the nut`
 % (nearest to, closest to: loc(near, X, _)): of the instances the one
@@ -1158,6 +1421,13 @@ prolog:message(error(tskmstr(one_part_many_goals(Part, Type)), _)) -->
 prolog:message(error(tskmstr(not_respectively(Words, N, NGoals)), _)) -->
     [ '~w goals for ~s, one for each in order, but there are ~w'-
       [NGoals, Words, N] ].
+prolog:message(error(tskmstr(no_other_feature(N, Words)), _)) -->
+    [ 'No ~w is left for ~s: each one that fits is chosen earlier in \c
+       this command or holds the part it is near'-[N, Words] ].
+prolog:message(error(tskmstr(not_respectively_parts(NParts, Type, N)),
+                     _)) -->
+    [ '~w parts, one to each ~w in order, but there are ~w of them'-
+      [NParts, Type, N] ].
 prolog:message(error(tskmstr(no_ordinal(K, Words)), _)) -->
     [ 'There is no number ~w of ~s'-[K, Words] ].
 prolog:message(error(tskmstr(no_free_instance(Words)), _)) -->

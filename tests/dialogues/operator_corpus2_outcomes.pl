@@ -156,8 +156,8 @@ outcome(49, as_meant, "done as meant").
 printed(49, c09aa36b0afc13c10da7a5812ddf4078a12bcd99).
 outcome(50, refused_clearly, "the message names what is wrong").
 printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
-outcome(51, refused_clearly, "after its context: the gripper still holds bolt1 (its context did not release it): said").
-printed(51, '077e43bd8ce1544d28ae33fa1f021c1f19db481e').
+outcome(51, as_meant, "after its context (bolt1 taken by a bolt and put in slot4 by it): the other one = bolt2, from slot2 into slot5, released").
+printed(51, '3cb6863849c65a6413dfc128e3aa38d43cd4569b').
 outcome(52, as_meant, "after its context: it is the nut, the gripper onto its top").
 printed(52, '54cfb29fe0c3f618f2173bce5b21ca35b145c8b7').
 outcome(53, refused_clearly, "the message names what is wrong").

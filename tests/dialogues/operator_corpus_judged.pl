@@ -230,13 +230,13 @@ judged(228, as_meant, "templates carry the meaning").
 judged(230, as_meant, "templates carry the meaning").
 judged(231, as_meant, "templates carry the meaning").
 judged(232, as_meant, "templates carry the meaning").
-judged(233, as_meant, "templates carry the meaning").
+judged(233, as_meant, "templates carry the meaning: it is again what the other one chose").
 judged(234, as_meant, "question term").
 judged(236, as_meant, "templates carry the meaning").
 judged(237, as_meant, "question term").
-judged(238, as_meant, "templates carry the meaning").
+judged(238, as_meant, "templates carry the meaning: it is again what a bolt chose").
 judged(239, as_meant, "templates carry the meaning").
-judged(240, as_meant, "templates carry the meaning").
+judged(240, as_meant, "templates carry the meaning: it is again what the other one chose, beside the first bolt").
 judged(242, as_meant, "templates carry the meaning").
 judged(243, refused_clearly, "the message names the word or what is missing").
 judged(244, refused_clearly, "the message names the word or what is missing").
@@ -521,13 +521,13 @@ seen(228, "put it in hole2 of the plate.", templates([com(v(put, []), nil, f(bol
 seen(230, "pick up bolt1.", templates([com(v(pick, [up]), nil, f(bolt1, []), nil)])).
 seen(231, "put it in the first hole of the plate.", templates([com(v(put, []), nil, f(bolt1, [loc(in, hole, [ord(1), loc(of, plate, [])])]), nil)])).
 seen(232, "now pick up the other bolt.", templates([com(v(pick, [up]), nil, f(bolt, [other]), nil)])).
-seen(233, "put it in the third hole.", templates([com(v(put, []), nil, f(bolt, [other, loc(in, hole, [ord(3)])]), nil)])).
+seen(233, "put it in the third hole.", templates([com(v(put, []), nil, f(bolt, [again, other, loc(in, hole, [ord(3)])]), nil)])).
 seen(234, "are both bolts in the plate?", templates([question(check([s(bolt, is, [both, loc(in, plate, [])])]))])).
 seen(236, "pick up a bolt.", templates([com(v(pick, [up]), nil, f(bolt, [any]), nil)])).
 seen(237, "which one did you take?", templates([question(holding(f(gripper, [])))])).
-seen(238, "put it on the plate.", templates([com(v(put, []), nil, f(bolt, [any, loc(on, plate, [])]), nil)])).
+seen(238, "put it on the plate.", templates([com(v(put, []), nil, f(bolt, [again, any, loc(on, plate, [])]), nil)])).
 seen(239, "pick up the other one.", templates([com(v(pick, [up]), nil, f(bolt, [other]), nil)])).
-seen(240, "put it next to the first.", templates([com(v(put, []), nil, f(bolt, [other]), tskpln(nil, nil, [gl(rel(beside, clearance), bolt, [ord(1)])]))])).
+seen(240, "put it next to the first.", templates([com(v(put, []), nil, f(bolt, [again, other]), tskpln(nil, nil, [gl(rel(beside, clearance), bolt, [ord(1)])]))])).
 seen(242, "move the gripper up 3 inches.", templates([com(v(move, [up]), f(gripper, []), f(inches, [adj2(3)]), nil)])).
 seen(243, "undo", error("Unknown word 'undo' at column 0", true)).
 seen(244, "again", error("Syntax error at column 0: no verb in 'again ...'; a command starts with a verb (move, open, grasp ...), a question with where, what, how, why or is", true)).

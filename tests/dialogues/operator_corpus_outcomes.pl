@@ -509,20 +509,20 @@ outcome(231, as_meant, "done as meant").
 printed(231, '93f96a058ecbe7ceb7ec6dbd1d67479837ec763d').
 outcome(232, as_meant, "done as meant").
 printed(232, d15e6eff40418ceb234eb22339cf7efba54640dd).
-outcome(233, refused_clearly, "the message names what is wrong").
-printed(233, d5fac66550bd5d44c55e34dd0f023c85ce66037a).
-outcome(234, as_meant, "answered as meant").
-printed(234, da55bfcd953aed273ddd887aea3d7b57edf5de66).
+outcome(233, as_meant, "it = the other bolt, bolt2 (the pronoun means what the other one chose): into hole3 of the plate, released").
+printed(233, '9287b500ff66725c72850f01346981f15bcc0f92').
+outcome(234, as_meant, "answered: bolt1 in hole1 and bolt2 in hole3 of the plate").
+printed(234, '7ceab54762cd5a5b44ef4ed56595066ada9ff589').
 outcome(236, as_meant, "done as meant").
 printed(236, e092d3160df138d80953c2f21da09c15af3560a8).
 outcome(237, as_meant, "answered as meant").
 printed(237, '97c3ebd1e7ca201728e3e546c0b218af03419f90').
-outcome(238, refused_clearly, "the message names what is wrong").
-printed(238, '316d5e5d8d374e6b61e3179ef0a772d21c14c14f').
-outcome(239, refused_clearly, "the message names what is wrong").
-printed(239, '8c62aa09a4ed5f1e7256cd39de4914a80768edbe').
-outcome(240, refused_clearly, "the message names what is wrong").
-printed(240, '4e5b2357b3bbef50b506ef6a7383eb13e8a4b84c').
+outcome(238, as_meant, "it = the bolt a bolt took (bolt1, held): put on the top of the plate and released").
+printed(238, '0ab1a682cd80bc8d614f53116e75e4158c97d2be').
+outcome(239, as_meant, "the other one = bolt2, still on the pallet: grasped and lifted").
+printed(239, '0242c2757648684e7f20d33ba319e3b78751573b').
+outcome(240, wrong, "it = bolt2, the first = bolt1 (on the plate): bolt2 released 69 mm beside bolt1 at (430.8, -234.3, 10), off the plate (its y -350..-250) and 10 mm above the table: not on the plate").
+printed(240, '9e4c047a6f497495692c33b4c52d511b339dd5c6').
 outcome(242, as_meant, "done as meant").
 printed(242, c08f9f8e8d10aeaa4fc970ae39e1a439bd4a2193).
 outcome(243, as_meant, "the keyword does what it says in this state").

@@ -10,6 +10,7 @@
 :- use_module('../../prolog/language/templates_tool').
 :- use_module('../../prolog/world/cell').
 :- use_module('../../prolog/repl/parse_service').
+:- use_module('../../prolog/tasks/frames').
 
 :- begin_tests(language_plural_templates).
 
@@ -144,5 +145,129 @@ test(state_adjectives_are_words) :-
     ts_("put bolt1 into a vacant slot.", [T2]),
     G = gl(into, slot, [any, adj1(vacant)]),
     assertion(T2 = com(_, _, _, tskpln(nil, nil, [G]))).
+
+% 8. Each indefinite afresh (issue 13, 1): a pronoun for an indefinite
+% is marked again, so that it means what the indefinite chose.
+
+test(it_for_an_indefinite_is_again, Ts == Expected) :-
+    ts_("pick up a bolt and put it into slot4.", Ts),
+    Expected = [com(v(pick, [up]), nil, f(bolt, [any]), nil),
+                com(v(put, []), nil, f(bolt, [again, any]),
+                    tskpln(nil, nil, [gl(into, slot4, [])]))].
+
+test(it_for_a_definite_is_unmarked) :-
+    ts_("pick up bolt1 and put it into slot4.", [_, T]),
+    assertion(T = com(_, _, f(bolt1, []), _)).
+
+test(occurrences_tag_each_template, Ts == Expected) :-
+    frames_empty(Fr),
+    T1 = com(v(put, []), nil, f(bolt1, []),
+             tskpln(nil, nil, [gl(into, slot, [any, adj1(free)])])),
+    T2 = com(v(put, []), nil, f(bolt2, []),
+             tskpln(nil, nil, [gl(into, slot, [any, adj1(free)])])),
+    T3 = com(v(put, []), nil, f(bolt, [again, any]), nil),
+    frames_occurrences(Fr, [T1, T2, T3], Ts),
+    Expected = [com(v(put, []), nil, f(bolt1, []),
+                    tskpln(nil, nil, [gl(into, slot, [any, adj1(free),
+                                                      occ(1)])])),
+                com(v(put, []), nil, f(bolt2, []),
+                    tskpln(nil, nil, [gl(into, slot, [any, adj1(free),
+                                                      occ(2)])])),
+                T3].
+
+test(occurrences_kept_when_tagged) :-
+    frames_empty(Fr),
+    T = com(v(pick, [up]), nil, f(bolt, [any, occ(4)]), nil),
+    frames_occurrences(Fr, [T], Ts),
+    assertion(Ts == [T]).
+
+% 9. Nearness in a goal: the goal's frame gets loc(near, X, _).
+
+test(nearest_in_a_goal, Ts == Expected) :-
+    ts_("put the nut on the bolt nearest to the plate.", Ts),
+    Expected = [com(v(put, []), nil, f(nut, []),
+                    tskpln(nil, nil, [gl(onto, bolt,
+                                         [loc(near, plate, [])])]))].
+
+test(closest_in_a_gripper_goal, Ts == Expected) :-
+    ts_("move the gripper to the slot closest to the nut.", Ts),
+    Expected = [com(v(move, []), nil, f(gripper, []),
+                    tskpln(nil, nil, [gl(to, slot, [loc(near, nut, [])])]))].
+
+test(nearest_free_slot_is_the_goal, Ts == Expected) :-
+    ts_("put bolt1 in the free slot nearest to the nut.", Ts),
+    Expected = [com(v(put, []), nil, f(bolt1, []),
+                    tskpln(nil, nil, [gl(into, slot,
+                                         [adj1(free),
+                                          loc(near, nut, [])])]))].
+
+test(next_to_on_the_table_stays_beside) :-
+    ts_("set the disk down on the table next to the plate.", [T]),
+    assertion(T = com(_, _, _, tskpln(nil, nil,
+                                      [gl(rel(beside, clearance), plate,
+                                          [])]))).
+
+% 10. Parts named one by one to a plural goal: respectively.
+
+test(two_parts_onto_both_bolts, Ts == Expected) :-
+    ts_("put the nut and the t_section onto both bolts.", Ts),
+    Expected = [com(v(put, []), nil, f(nut, []),
+                    tskpln(nil, nil, [gl(onto, bolt,
+                                         [both, respectively(1, 2)])])),
+                com(v(put, []), nil, f(t_section, []),
+                    tskpln(nil, nil, [gl(onto, bolt,
+                                         [both, respectively(2, 2)])]))].
+
+test(them_as_the_goal_of_two_parts) :-
+    cell_load('prolog/cells/demo.pl', Cell),
+    cell_dictionary(Cell, D),
+    sentence_templates("put the nut and the t_section onto them.", Ts,
+                       [dictionary(D), context([f(bolt, [both])])]),
+    assertion(Ts = [com(_, _, f(nut, []),
+                        tskpln(_, _, [gl(onto, bolt,
+                                         [both, respectively(1, 2)])])),
+                    com(_, _, f(t_section, []),
+                        tskpln(_, _, [gl(onto, bolt,
+                                         [both, respectively(2, 2)])]))]).
+
+test(one_part_onto_both_bolts_unmarked) :-
+    ts_("put the nut onto both bolts.", [T]),
+    assertion(T = com(_, _, _, tskpln(_, _, [gl(onto, bolt, [both])]))).
+
+% 11. Spatial order words are adjectives between the and a noun.
+
+test(the_left_bolt) :-
+    ts_("pick up the left bolt.", Ts),
+    assertion(Ts == [com(v(pick, [up]), nil, f(bolt, [adj1(left)]), nil)]).
+
+test(the_front_and_back_hole) :-
+    ts_("move the gripper onto the front hole of the plate.", [T1]),
+    assertion(T1 = com(_, _, _, tskpln(_, _, [gl(onto, hole,
+                                                 [adj1(front),
+                                                  loc(of, plate, [])])]))),
+    ts_("move the gripper onto the back hole of the plate.", [T2]),
+    assertion(T2 = com(_, _, _, tskpln(_, _, [gl(onto, hole,
+                                                 [adj1(back),
+                                                  loc(of, plate, [])])]))).
+
+test(to_the_right_slot_is_a_goal) :-
+    ts_("move the gripper to the right slot.", [T]),
+    assertion(T = com(v(move, []), _, _,
+                      tskpln(_, _, [gl(to, slot, [adj1(right)])]))).
+
+test(leftmost_rightmost_are_words) :-
+    ts_("pick up the leftmost bolt.", [T1]),
+    assertion(T1 = com(_, _, f(bolt, [adj1(leftmost)]), _)),
+    ts_("pick up the rightmost bolt.", [T2]),
+    assertion(T2 = com(_, _, f(bolt, [adj1(rightmost)]), _)).
+
+test(direction_words_unchanged) :-
+    same_("move the gripper to the left.", "move the gripper left."),
+    ts_("move the box left 5 inches.", [T]),
+    assertion(T = com(v(move, [left]), f(box, []), f(inches, [adj2(5)]),
+                      nil)),
+    ts_("put the nut to the right of the plate.", [T2]),
+    assertion(T2 = com(_, _, _, tskpln(_, _, [gl(rel(right_of, clearance),
+                                                 plate, [])]))).
 
 :- end_tests(language_plural_templates).

@@ -332,4 +332,156 @@ test(nearest_to_another_part) :-
     assertion(has(After, "The bolt1 is at")),
     assertion(\+ has(After, "Do you mean")).
 
+% 8. Each indefinite of one command chooses afresh (issue 13, 1): a
+% frame no earlier step of the plan chose or fills, free when the
+% command began first; a pronoun for it means what it chose.
+
+test(two_free_slots_in_one_command) :-
+    Canonical = ["put bolt1 into slot4 of the pallet.",
+                 "put bolt2 into slot5 of the pallet."],
+    same_(Canonical, ["put bolt1 in a free slot and bolt2 in a free slot."]),
+    same_(Canonical, ["put bolt1 into a free slot and put bolt2 into a \c
+                       free slot."]),
+    run_(["put bolt1 in a free slot and bolt2 in a free slot.",
+          "is bolt1 in slot4 of the pallet?",
+          "is bolt2 in slot5 of the pallet?"], Out, _),
+    assertion(has(Out, "free slot: taking the slot4 of the pallet")),
+    assertion(has(Out, "free slot: taking the slot5 of the pallet")),
+    assertion(has(Out, "Yes: the bolt1 is in the slot4 of the pallet.")),
+    assertion(has(Out, "Yes: the bolt2 is in the slot5 of the pallet.")).
+
+test(a_bolt_twice_is_two_bolts) :-
+    Line = "pick up a bolt and put it in a free slot, then pick up a \c
+            bolt and put it in a free slot.",
+    same_(["pick up bolt1.", "put bolt1 into slot4 of the pallet.",
+           "pick up bolt2.", "put bolt2 into slot5 of the pallet."],
+          [Line]),
+    run_([Line, "is bolt1 in slot4 of the pallet?",
+          "is bolt2 in slot5 of the pallet?"], Out, _),
+    assertion(has(Out, "bolt: taking the bolt1")),
+    assertion(has(Out, "bolt: taking the bolt2")),
+    assertion(has(Out, "Yes: the bolt1 is in the slot4 of the pallet.")),
+    assertion(has(Out, "Yes: the bolt2 is in the slot5 of the pallet.")).
+
+test(it_after_a_bolt_in_the_next_command) :-
+    same_(["pick up bolt1.", "put bolt1 into slot4 of the pallet."],
+          ["pick up a bolt.", "put it in slot4."]).
+
+test(both_bolts_in_a_free_slot_each) :-
+    same_(["put bolt1 into slot4 of the pallet.",
+           "put bolt2 into slot5 of the pallet."],
+          ["put both bolts in a free slot."]).
+
+test(a_third_bolt_refused) :-
+    Line = "pick up a bolt and put it in slot4, then pick up a bolt and \c
+            put it in slot5, then pick up a bolt.",
+    run_([Line], Out, _),
+    assertion(has(Out, "No free one of the bolt: every one is held or \c
+                        already used")),
+    nothing_sent_(Out, Line).
+
+test(a_fourth_free_hole_refused) :-
+    % the plate has three holes: a fourth indefinite finds none left
+    Line = "find a free hole of the plate, a free hole of the plate, a \c
+            free hole of the plate and a free hole of the plate.",
+    run_([Line], Out, _),
+    assertion(has(Out, "free hole: taking the hole2 of the plate")),
+    assertion(has(Out, "No hole is left for the hole of the plate: each \c
+                        one that fits is chosen earlier in this command")),
+    nothing_sent_(Out, Line).
+
+% 9. Nearness inside goals and locatives (issue 13, 1): the frame
+% nearest to X (a feature: not the one X stands in or on).
+
+test(onto_the_bolt_nearest_to_the_plate) :-
+    same_(["put the nut onto bolt2."],
+          ["put the nut on the bolt nearest to the plate."]),
+    run_(["put the nut on the bolt nearest to the plate.",
+          "is the nut on bolt2?"], Out, _),
+    assertion(has(Out, "Yes: the nut is on the head of the bolt2.")).
+
+test(gripper_to_the_slot_closest_to_the_nut) :-
+    same_(["move the gripper to slot4."],
+          ["move the gripper to the slot closest to the nut."]).
+
+test(the_free_slot_nearest_to_the_nut) :-
+    same_(["put bolt1 into slot4 of the pallet."],
+          ["put bolt1 in the free slot nearest to the nut."]),
+    run_(["put bolt1 in the free slot nearest to the nut.",
+          "is bolt1 in slot4 of the pallet?"], Out, _),
+    assertion(has(Out, "Yes: the bolt1 is in the slot4 of the pallet.")),
+    assertion(\+ has(Out, "Do you mean")).
+
+test(the_hole_next_to_a_part) :-
+    same_(["put bolt1 into hole1 of the plate."],
+          ["put bolt1 into the hole of the plate next to the t_section."]).
+
+% 10. Parts named one by one to them (a plural): respectively.
+
+test(two_parts_on_them_respectively) :-
+    same_(["find both bolts.", "put the nut onto bolt1.",
+           "put the t_section onto bolt2."],
+          ["find both bolts.", "put the nut and the t_section on them."]),
+    run_(["find both bolts.", "put the nut and the t_section on them.",
+          "is the nut on bolt1?", "is the t_section on bolt2?"], Out, _),
+    assertion(has(Out, "Yes: the nut is on the head of the bolt1.")),
+    assertion(has(Out, "Yes: the t_section is on the head of the bolt2.")).
+
+test(two_parts_onto_both_bolts) :-
+    same_(["put the nut onto bolt1.", "put the t_section onto bolt2."],
+          ["put the nut and the t_section onto both bolts."]).
+
+test(three_parts_on_two_refused_naming_both_counts) :-
+    Line = "put the nut, the t_section and the plate on them.",
+    run_(["find both bolts.", Line], Out, _),
+    assertion(has(Out, "3 parts, one to each bolt in order, but there are \c
+                        2 of them")),
+    nothing_sent_(Out, Line).
+
+test(three_parts_onto_both_bolts_refused) :-
+    Line = "put the nut, the t_section and the plate onto both bolts.",
+    run_([Line], Out, _),
+    assertion(has(Out, "3 parts, one to each bolt in order, but there are \c
+                        2 of them")),
+    nothing_sent_(Out, Line).
+
+% 11. Spatial order words (world axes: left +y, right -y, front +x,
+% back -x): the instance or numbered feature furthest that way; a tie
+% is asked.
+
+test(the_left_and_right_bolt) :-
+    same_(["pick up bolt1."], ["pick up the left bolt."]),
+    same_(["pick up bolt2."], ["pick up the right bolt."]),
+    same_(["pick up bolt1."], ["pick up the leftmost bolt."]),
+    same_(["pick up bolt2."], ["pick up the rightmost bolt."]).
+
+test(the_front_and_back_hole) :-
+    same_(["move the gripper onto hole3 of the plate."],
+          ["move the gripper onto the front hole of the plate."]),
+    same_(["move the gripper onto hole1 of the plate."],
+          ["move the gripper onto the back hole of the plate."]).
+
+test(the_right_free_slot_and_the_front_free_slot) :-
+    same_(["put bolt1 into slot4 of the pallet."],
+          ["put bolt1 in the right free slot."]),
+    same_(["put bolt1 into slot5 of the pallet."],
+          ["put bolt1 into the frontmost free slot."]).
+
+test(a_tie_is_asked) :-
+    same_(["pick up bolt2."], ["pick up the front bolt.", "n", "y"]),
+    run_(["pick up the front bolt.", "n", "y"], Out, _),
+    assertion(has(Out, "Do you mean the bolt1?(y/n)")),
+    assertion(has(Out, "Do you mean the bolt2?(y/n)")),
+    same_(["move the gripper onto hole2 of the plate."],
+          ["move the gripper onto the left hole of the plate.", "n", "y"]),
+    run_(["move the gripper onto the left hole of the plate.", "n", "y"],
+         Out2, _),
+    assertion(has(Out2, "Do you mean the hole1 of the plate?(y/n)")).
+
+test(a_tie_declined_refused) :-
+    Line = "move the gripper onto the left hole of the plate.",
+    run_([Line, "n", "n", "n"], Out, _),
+    assertion(has(Out, "no reading of the hole")),
+    nothing_sent_(Out, Line).
+
 :- end_tests(tasks_plural_cell).
