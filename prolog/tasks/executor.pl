@@ -386,7 +386,11 @@ motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
     ht_xyzrpy(HTF, xyzrpy(XF, YF, _, _, _, _)),
     ht_xyzrpy(HTG, xyzrpy(XG, YG, _, _, _, _)),
     beside_mm_(W, FN, GN, Mm, D),
-    beside_offset_(XF-YF, XG-YG, D, V),
+    beside_offset_(XF-YF, XG-YG, D, V0),
+    (   FN = node(_, gripper)
+    ->  V = V0                      % the gripper: beside, as it is
+    ;   on_support_(W, GN, XG-YG, V0, V)
+    ),
     motion_plan_(move_rel(F, G, V), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
@@ -471,6 +475,73 @@ shape_radius_(polygon(Ps), R0, R) :-
     !,
     foldl([Px-Py, A0, A]>>( A is max(A0, sqrt(Px*Px + Py*Py)) ), Ps, R0, R).
 shape_radius_(_, R, R).
+
+% on_support_(+W, +GN, +XG-YG, +V0, -V): a part put beside a part X
+% that stands on another part S (not the table: bolt1 on the plate) is
+% set down over S's silhouette (the point, at X's height): of the directions V0, then V0 turned by 45, 90,
+% 135 and 180 degrees either way, the first whose point is over S.
+% X on the table, S without a silhouette or no direction over it: V0.
+on_support_(W, node(_, GP), XG-YG, v(Dx0, Dy0, Dz), V) :-
+    (   support_part_(W, GP, Sp),
+        world_part_type(W, Sp, T),
+        world_object_type(W, T, Props),
+        option(silhouette(Shapes), Props),
+        world_location(W, node(Sp, Sp), HTS),
+        ht_inverse(HTS, Inv),
+        member(Deg, [0, 45, -45, 90, -90, 135, -135, 180]),
+        A is Deg * pi / 180,
+        Dx is Dx0 * cos(A) - Dy0 * sin(A),
+        Dy is Dx0 * sin(A) + Dy0 * cos(A),
+        X is XG + Dx,
+        Y is YG + Dy,
+        ht_location_z_(HTS, Z),
+        ht_apply(Inv, v(X, Y, Z), v(Xl, Yl, _)),
+        member(Sh, Shapes),
+        inside_shape_(Sh, Xl, Yl)
+    ->  V = v(Dx, Dy, Dz)
+    ;   V = v(Dx0, Dy0, Dz)
+    ).
+
+ht_location_z_(HT, Z) :-
+    ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)).
+
+% The part P stands on, in or at (not the table or the world).
+support_part_(W, P, Sp) :-
+    world_arc(W, arc(N1, _, t(L, _), _, N2)),
+    memberchk(L, [on, in, at]),
+    (   N1 = node(_, P0), N2 = node(_, Sp)
+    ;   N2 = node(_, P0), N1 = node(_, Sp)
+    ),
+    P0 == P,
+    atom(Sp),
+    Sp \== P,
+    \+ memberchk(Sp, [world, table, gripper]),
+    world_part_type(W, Sp, _),
+    !.
+
+inside_shape_(circle(Cx, Cy, R), X, Y) :-
+    (X - Cx)**2 + (Y - Cy)**2 =< R**2.
+inside_shape_(rect(Cx, Cy, Wd, H, Deg), X, Y) :-
+    A is -Deg * pi / 180,
+    U is (X - Cx) * cos(A) - (Y - Cy) * sin(A),
+    Vv is (X - Cx) * sin(A) + (Y - Cy) * cos(A),
+    abs(U) =< Wd / 2,
+    abs(Vv) =< H / 2.
+inside_shape_(polygon(Ps), X, Y) :-
+    Ps = [P0|_],
+    append(Ps, [P0], Closed),
+    crossings_(Closed, X, Y, 0, N),
+    N mod 2 =:= 1.
+
+crossings_([_], _, _, N, N) :- !.
+crossings_([X1-Y1, X2-Y2|Ps], X, Y, N0, N) :-
+    (   ( Y1 > Y, Y2 =< Y ; Y2 > Y, Y1 =< Y ),
+        Xc is X1 + (Y - Y1) * (X2 - X1) / (Y2 - Y1),
+        X < Xc
+    ->  N1 is N0 + 1
+    ;   N1 = N0
+    ),
+    crossings_([X2-Y2|Ps], X, Y, N1, N).
 
 % beside X (issue 13): Mm from X horizontally towards the moving frame;
 % from straight above X (within 1 mm), towards the robot (-x).

@@ -521,8 +521,8 @@ outcome(238, as_meant, "it = the bolt a bolt took (bolt1, held): put on the top 
 printed(238, '0ab1a682cd80bc8d614f53116e75e4158c97d2be').
 outcome(239, as_meant, "the other one = bolt2, still on the pallet: grasped and lifted").
 printed(239, '0242c2757648684e7f20d33ba319e3b78751573b').
-outcome(240, wrong, "it = bolt2, the first = bolt1 (on the plate): bolt2 released 69 mm beside bolt1 at (430.8, -234.3, 10), off the plate (its y -350..-250) and 10 mm above the table: not on the plate").
-printed(240, '9e4c047a6f497495692c33b4c52d511b339dd5c6').
+outcome(240, as_meant, "it = bolt2 (what the other one chose), the first = bolt1 on the plate's top: bolt2 set down beside bolt1 over the plate at its top height (389.9, -267.1, 10) and released (the world model keeps it at that point, not on the plate)").
+printed(240, '52418c03264cbb95d2746fdadc7abcf8f9516e58').
 outcome(242, as_meant, "done as meant").
 printed(242, c08f9f8e8d10aeaa4fc970ae39e1a439bd4a2193).
 outcome(243, as_meant, "the keyword does what it says in this state").

@@ -484,4 +484,13 @@ test(a_tie_declined_refused) :-
     assertion(has(Out, "no reading of the hole")),
     nothing_sent_(Out, Line).
 
+% 12. A part put beside a part that stands on another (bolt1 on the
+% plate) is set down over that part, the direction turned when needed.
+
+test(beside_a_part_on_the_plate_stays_over_the_plate) :-
+    run_(["pick up bolt1.", "put it on the plate.", "pick up bolt2.",
+          "put it next to bolt1.", "where is bolt2?"], Out, _),
+    after_(Out, "where is bolt2?", After),
+    assertion(has(After, "X = 15.35in Y = -10.52in Z = 0.39in")).
+
 :- end_tests(tasks_plural_cell).
