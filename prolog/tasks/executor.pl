@@ -335,12 +335,15 @@ plan_(Motion, Ctx, S0, S, Step) :-
     motion_plan_(Motion, sweep, Ctx, S0, S, Step),
     !.
 
-motion_plan_(move_to(F, Conj, G), Path, Ctx, S0, S, Step) :-
-    once(conjunction(_, Conj, Word)),
+motion_plan_(move_to(F, Conj0, G), Path, Ctx, S0, S, Step) :-
+    once(conjunction(_, Conj0, Word0)),
     frame_node(F, FN),
     frame_node(G, GN),
+    S0 = cell_state(W, _, _),
+    gripper_to_upward_(W, FN, GN, Conj0, Conj),
+    once(conjunction(_, Conj, Word)),
     goal_free_(S0, F, Conj, G),
-    motion_(what(move_to(F, Word, G)), move(FN, Word, GN), keep,
+    motion_(what(move_to(F, Word0, G)), move(FN, Word, GN), keep,
             target(Conj, G), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
     !,
@@ -360,8 +363,9 @@ motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     frame_node(G, GN),
     world_location(W, GN, HT0),
     gripper_points_down_(FN, HT0, HT),
+    clear_of_part_(W, FN, GN, HT, v(Dx, Dy, Dz), v(Dx1, Dy1, Dz1)),
     ht_xyzrpy(HT, xyzrpy(X0, Y0, Z0, R, P, Yw)),
-    X is X0 + Dx, Y is Y0 + Dy, Z is Z0 + Dz,
+    X is X0 + Dx1, Y is Y0 + Dy1, Z is Z0 + Dz1,
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
     motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
             Ctx, S0, S, Step).
@@ -395,6 +399,99 @@ motion_plan_(turn(Axis, F, Deg), Path, Ctx, S0, S, Step) :-
 motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
     motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
             Step).
+
+% clear_of_part_(+W, +FN, +GN, +HT, +V0, -V) (issue 13): a horizontal
+% offset V0 from a frame of a part X (left of, right of, in front of,
+% behind, beside X) is kept when what moves is then outside X's
+% silhouette: when |V0| >= E + M, E how far X's extruded silhouette
+% reaches from the frame along V0's direction d and M how far what moves
+% (the gripper's box and the part it holds, placed as at the target HT)
+% reaches back along -d.  Else (`to the left of the plate`: the plate's
+% frame is its middle) V0 is measured from the silhouette's edge to what
+% moves: |V| = E + M + |V0| along d.  Offsets with a vertical part
+% (above, below), from a frame that is no part's, or from the held part
+% stay as they are.
+clear_of_part_(W, FN, GN, HT, V0, V) :-
+    V0 = v(Dx, Dy, Dz),
+    L is sqrt(Dx*Dx + Dy*Dy),
+    (   Dz =:= 0,
+        L > 0,
+        GN = node(_, Part),
+        world_part_type(W, Part, Type),
+        \+ held_part_(W, Part),
+        world_object_type(W, Type, Props),
+        option(silhouette(Ss), Props),
+        world_location(W, node(Part, Part), HTP),
+        ht_apply(HT, v(0, 0, 0), O),
+        Ux is Dx / L, Uy is Dy / L,
+        foldl(shape_reach_(HTP, O, Ux-Uy), Ss, 0, E),
+        moving_reach_(W, FN, HT, O, Ux-Uy, M),
+        L < E + M
+    ->  D is E + M + L,
+        Dx1 is Ux * D, Dy1 is Uy * D,
+        V = v(Dx1, Dy1, 0)
+    ;   V = V0
+    ).
+
+% How far what moves reaches along -d from the moving frame's origin O
+% at the target HT: the gripper's box (the robot description's
+% gripper_box/2, lengths in mm here) and the held part's silhouette.
+moving_reach_(W, FN, HT, O, Ux-Uy, M) :-
+    world_location(W, FN, HTF),
+    ht_inverse(HTF, Inv),
+    Nx is -Ux, Ny is -Uy,
+    world_robot(W, Robot),
+    (   robot_property(Robot, gripper_box(box(X0, Y0, Z0, X1, Y1, Z1), _)),
+        robot_property(Robot, length_unit(LU)),
+        world_location(W, node(gripper, gripper), HTG0)
+    ->  ( LU == m -> K = 1000 ; K = 1 ),
+        ht_compose(Inv, HTG0, FG),
+        ht_compose(HT, FG, HTG),
+        findall(v(Px, Py, Pz),
+                ( member(Bx, [X0, X1]), member(By, [Y0, Y1]),
+                  member(Bz, [Z0, Z1]),
+                  Px is Bx * K, Py is By * K, Pz is Bz * K ),
+                Corners),
+        foldl(point_reach_(HTG, O, Nx-Ny), Corners, 0, MG)
+    ;   MG = 0
+    ),
+    (   held_part_(W, H),
+        world_part_type(W, H, HType),
+        world_object_type(W, HType, HProps),
+        option(silhouette(HSs), HProps)
+    ->  world_location(W, node(H, H), HTH0),
+        ht_compose(Inv, HTH0, FH),
+        ht_compose(HT, FH, HTH),
+        foldl(shape_reach_(HTH, O, Nx-Ny), HSs, MG, M)
+    ;   M = MG
+    ).
+
+% shape_reach_(+HT, +O, +Ux-Uy, +Shape, +R0, -R): R is the larger of R0
+% and how far Shape of a silhouette placed at HT reaches from O along
+% the horizontal direction Ux-Uy.  Holes do not count.
+shape_reach_(HT, O, U, circle(Cx, Cy, Rc), R0, R) :-
+    !,
+    point_reach_(HT, O, U, v(Cx, Cy, 0), -1.0e9, C),
+    R is max(R0, C + Rc).
+shape_reach_(HT, O, U, rect(Cx, Cy, Wd, H, Deg), R0, R) :-
+    !,
+    C is cos(Deg * pi / 180), S is sin(Deg * pi / 180),
+    Hw is Wd / 2, Hh is H / 2,
+    findall(v(Px, Py, 0),
+            ( member(A-B, [(-Hw)-(-Hh), Hw-(-Hh), Hw-Hh, (-Hw)-Hh]),
+              Px is Cx + A * C - B * S,
+              Py is Cy + A * S + B * C ),
+            Ps),
+    foldl(point_reach_(HT, O, U), Ps, R0, R).
+shape_reach_(HT, O, U, polygon(Ps), R0, R) :-
+    !,
+    foldl([Px-Py, A0, A]>>point_reach_(HT, O, U, v(Px, Py, 0), A0, A),
+          Ps, R0, R).
+shape_reach_(_, _, _, _, R, R).
+
+point_reach_(HT, v(Ox, Oy, _), Ux-Uy, P, R0, R) :-
+    ht_apply(HT, P, v(X, Y, _)),
+    R is max(R0, (X - Ox) * Ux + (Y - Oy) * Uy).
 
 % The distance of `beside`: as said, or (clearance) the radius of X's
 % silhouette, that of what moves (the held part, else the gripper, 20
@@ -445,6 +542,25 @@ beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
         Dy is Mm * DY / D
     ).
 
+% Issue 13: a frame of the gripper (the gripper, its palm) brought `to`
+% a frame whose z axis points up (a feature on a part's top: the top of
+% the disk) points down at it: the conjunction is on, as onto (z axes
+% opposed), not at, which would point the gripper up at the part from
+% below (out of the arm's joint range; the nut's top planned only as
+% the onto reading, which the disk, seen by vision first, did not get).
+% Frames whose z axis points down (a grasp_point) keep at.
+gripper_to_upward_(W, FN, GN, Conj0, Conj) :-
+    (   Conj0 == at,
+        FN = node(_, gripper),
+        GN \= node(_, gripper),
+        world_location(W, GN, HT),
+        ht_apply(HT, v(0, 0, 0), v(_, _, Z0)),
+        ht_apply(HT, v(0, 0, 1), v(_, _, Z1)),
+        Z1 - Z0 > 0.5
+    ->  Conj = on
+    ;   Conj = Conj0
+    ).
+
 % Issue 13: the gripper brought near a frame (`1 inch above the head of
 % bolt1`) points down at it: a target frame whose z axis points up (a
 % feature on a part's top, as `onto` takes it) is turned 180 degrees
@@ -491,10 +607,11 @@ plan_(assign(Label, Pose), _, cell_state(W0, Fr, G), S,
     world_assign(W0, Label, Pose, W),
     S = cell_state(W, Fr, G).
 plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
-      cell_state(W, Fr, _), S, step([], gripper(Verb, Units), S)) :-
+      cell_state(W, Fr, _), S, step(Notes, gripper(Verb, Units), S)) :-
     must_have_robot_(R),
-    gripper_units_(Verb, Units0, Units),
     world_robot(W, Robot),
+    gripper_width_units_(Robot, Units0, Units1, Notes),
+    gripper_units_(Verb, Units1, Units),
     gripper_range_(Robot, Units),
     (   Verb == close,
         closes_on_another_part_(W)
@@ -743,6 +860,36 @@ holder_held_(F, G, G, F).
 turn_name_(z, roll).
 turn_name_(y, pitch).
 turn_name_(x, yaw).
+
+% A finger gap in mm (open the gripper 30 mm; issue 13): the units the
+% robot description's gripper(width(W0, W1), units(U0, U1)) gives for
+% it, linear and rounded (excalibur: 0 to 80 mm is 0 to 100 units, 1.25
+% units a mm), said in a note; a gap outside W0..W1 is refused naming
+% it (doc/kinematics.md, "The gripper").
+gripper_width_units_(Robot, width(Mm), Units, [Note]) :-
+    !,
+    robot_property(Robot, length_unit(LU)),
+    (   LU == m
+    ->  Width is Mm / 1000
+    ;   Width = Mm
+    ),
+    (   catch(robot_gripper_units(Robot, Width, Units), _, fail)
+    ->  robot_units_gripper(Robot, Units, Gap0),
+        (   LU == m
+        ->  Gap is Gap0 * 1000
+        ;   Gap = Gap0
+        ),
+        Note = note("a finger gap of ~w mm: ~w gripper units (~1f mm)",
+                    [Mm, Units, Gap])
+    ;   robot_property(Robot, gripper(width(W0, W1), _))
+    ->  (   LU == m
+        ->  Lo is W0 * 1000, Hi is W1 * 1000
+        ;   Lo = W0, Hi = W1
+        ),
+        throw(error(tskmstr(gripper_width_range(Mm, Lo, Hi)), _))
+    ;   throw(error(tskmstr(bad_quantity(gripper_units(Mm, mm))), _))
+    ).
+gripper_width_units_(_, Units, Units, []).
 
 gripper_units_(open, full, 100) :- !.
 gripper_units_(close, full, 0) :- !.
@@ -1317,6 +1464,9 @@ extent_how_(pose(_, _, _), far, 'farther from the robot\'s base than').
 
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
+prolog:message(error(tskmstr(gripper_width_range(Mm, Lo, Hi)), _)) -->
+    [ 'The gripper\'s fingers open from ~w to ~w mm apart: ~w mm is out \c
+       of range (nothing sent)'-[Lo, Hi, Mm] ].
 prolog:message(error(tskmstr(gripper_out_of_range(U, U0, U1)), _)) -->
     [ 'The gripper opens from ~w to ~w units: ~w is out of range \c
        (nothing sent)'-[U0, U1, U] ].

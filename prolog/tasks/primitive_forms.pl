@@ -61,7 +61,9 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
     straight(Motion)                    one of the four motions above, the
                                         gripper on a straight line (the
                                         adverb straight; issue 18)
-    gripper(open|close, Units)          Units an integer or `full`
+    gripper(open|close, Units)          Units an integer, `full` or
+                                        width(Mm): a finger gap in mm
+                                        (open the gripper 30 mm)
 */
 
 %!  primitive_verb(?Verb) is nondet.
@@ -248,6 +250,8 @@ action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
     ->  template_quantity(DO, N, Unit),
         (   Unit == unit
         ->  whole_(gripper_units, N, Units)
+        ;   length_mm(N, Unit, Mm)
+        ->  Units = width(Mm)       % the finger gap: the executor converts
         ;   throw(error(tskmstr(bad_quantity(gripper_units(N, Unit))), _))
         )
     ;   none_(IO),
