@@ -39,6 +39,10 @@ motion_default(grab,    approach, straight(50)).
 motion_default(grab,    depart,   straight(50)).
 motion_default(get,     approach, straight(50)).
 motion_default(get,     depart,   straight(50)).
+motion_default(lift,    approach, straight(50)).
+motion_default(lift,    depart,   straight(50)).
+motion_default(remove,  approach, straight(50)).
+motion_default(remove,  depart,   straight(50)).
 motion_default(put,     approach, straight(50)).
 motion_default(put,     depart,   straight(50)).
 motion_default(place,   approach, straight(50)).

@@ -142,7 +142,8 @@ words_(relpos, [ above, below, behind, beside, over, under, beneath ]).
 words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
 words_(fixed, [ after, front, number, by, there, many, thank, half, more,
-                 let, its, inside, quarter, anything, something, line ]).
+                 let, its, inside, quarter, anything, something, line,
+                 i, like, want, need, upright, between ]).
 
 %!  default_dictionary(-Dict) is det.
 %

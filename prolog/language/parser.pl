@@ -305,10 +305,59 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
 
 normalise_(Tokens0, Dict, Tokens) :-
     (   Tokens0 = [t(comma, _)|_]
-    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
+        by_feature_(Tokens1, Tokens)
     ;   has_special_(Tokens0)
-    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
+        by_feature_(Tokens1, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
+    ).
+
+% by_feature_(+Tokens0, -Tokens): X by its F, X by the F (pick up the
+% disk by its grasp point; its F is already the F of it): the F of X,
+% the noun phrase X moved after `of` (a particle between X and by
+% stays after it: pick the disk up by its grasp point).
+by_feature_(Tokens0, Tokens) :-
+    (   append(Before, [t(fixed(by), CB), t(article(the), _), t(FK, CF)
+                        |After0], Tokens0),
+        noun_token_(t(FK, CF)),
+        (   After0 = [t(locative(of), _), t(pronoun(it), _)|After]
+        ->  true
+        ;   After = After0
+        ),
+        append(Pre0, Particles, Before),
+        forall(member(t(PK, _), Particles), PK = adverb(_)),
+        noun_phrase_end_(Pre0, Pre, NP),
+        NP = [t(_, CN)|_]
+    ->  append([Pre, [t(article(the), CN), t(FK, CN), t(locative(of), CB)],
+                NP, Particles, After1], Tokens),
+        by_feature_(After, After1)
+    ;   Tokens = Tokens0
+    ).
+
+% noun_phrase_end_(+Tokens, -Pre, -NP): Tokens end with the noun phrase
+% NP (an article or quantifier, adjectives, a noun): Pre ++ NP.
+noun_phrase_end_(Tokens, Pre, NP) :-
+    append(Pre1, [N], Tokens),
+    (   noun_token_(N)
+    ->  true
+    ;   N = t(pronoun(_), _)
+    ),
+    np_lead_(Pre1, Pre, Lead),
+    append(Lead, [N], NP).
+
+np_lead_(Tokens, Pre, Lead) :-
+    (   append(Pre1, [T], Tokens),
+        T = t(K, _),
+        ( K = adjective(_) ; K = dual(_, Cs), memberchk(adjective, Cs) )
+    ->  np_lead_(Pre1, Pre, Lead1),
+        append(Lead1, [T], Lead)
+    ;   append(Pre, [T], Tokens),
+        T = t(K, _),
+        ( K = article(_) ; K = quant(_) )
+    ->  Lead = [T]
+    ;   Pre = Tokens,
+        Lead = []
     ).
 
 % has_special_(+Tokens): a rewrite may start somewhere in Tokens (a
@@ -401,6 +450,7 @@ special_(relpos(_), _).
 special_(adverb(left), _).
 special_(adverb(right), _).
 special_(adverb(back), adverb(_)).
+special_(adverb(off), NK) :- NK \== none.
 special_(pronoun(that), auxverb(_)).
 special_(wh(which), auxverb(_)).
 special_(pronoun(that), dual(_, _)).
@@ -463,6 +513,12 @@ norm_step_(fixed(thank), _, [t(addressee(_), _)|Ts], _, _, _, Ts, true) :-
 norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
     Start \== false,
     !.
+% I'd like you to, I would like you to, I want you to, I need you to at
+% the start of a clause: dropped (a polite request, as please).
+norm_step_(fixed(i), _, Ts0, _, Start, _, Ts, true) :-
+    Start \== false,
+    polite_lead_(Ts0, Ts),
+    !.
 norm_step_(seq(_), _, Ts, _, Start, P, Ts, P) :-
     ( Start == sentence ; Start == seq ),
     !.
@@ -504,6 +560,12 @@ norm_step_(period, C, Ts, _, _, P, [t(seq(then), C)|Ts], P) :-
     !.
 norm_step_(K, C, Ts0, D, _, P, [T1|Ts1], P) :-
     rewrite_(K, C, Ts0, D, T1, Ts1).
+
+polite_lead_([t(modal(would), _), t(fixed(like), _), t(addressee(_), _),
+              t(goal(to), _)|Ts], Ts).
+polite_lead_([t(fixed(W), _), t(addressee(_), _), t(goal(to), _)|Ts],
+             Ts) :-
+    memberchk(W, [want, need]).
 
 skip_fillers_([t(filler(_), _)|Ts0], Ts) :-
     !,
@@ -576,6 +638,19 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+% X off Y (lift the t_section off the table, take bolt1 off the pallet):
+% the source from Y.
+rewrite_(adverb(off), C, [Next|Ts], _, t(source(from), C), [Next|Ts]) :-
+    Next = t(NK, _),
+    (   NK = article(_)
+    ;   noun_token_(Next)
+    ).
+% its N 1, its hole number 1: the N1 of it (as X's N 1 below).
+rewrite_(fixed(its), C, Ts0, D, t(K, C), [t(locative(of), C1),
+                                          t(pronoun(it), C1)|Ts]) :-
+    Ts0 = [t(K0, C1)|_],
+    noun_token_(t(K0, C1)),
+    numbered_noun_(Ts0, D, K, Ts).
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
@@ -617,6 +692,15 @@ rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
 
 % noun_rewrite_(+Rest0, +Token, +Word, +Col, +Dict, -Token1, -Rest): after
 % a noun: X's Y (the Y of X), bolt number 2, bolt 2 (bolt2).
+% X's N 1, X's N number 1 (the plate's hole 1): the N1 of X.
+noun_rewrite_([t(apostrophe_s, C1)|Ts0], Tok, _, C, D, t(K2, C),
+              [t(locative(of), C1), Tok1|Ts]) :-
+    Ts0 = [T2|_],
+    noun_token_(T2),
+    numbered_noun_(Ts0, D, K2, Ts),
+    !,
+    Tok = t(K, _),
+    Tok1 = t(K, C1).
 noun_rewrite_([t(apostrophe_s, C1), t(K2, C2)|Ts], Tok, _, C, _, t(K2, C),
               [t(locative(of), C1), Tok1|Ts]) :-
     noun_token_(t(K2, C2)),
@@ -642,6 +726,25 @@ noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, _, _) :-
     \+ ( Ts = [Next|_], noun_token_(Next) ),
     atom_concat(W, N, WN),
     \+ no_numbered_(D, W, WN, C).
+
+% numbered_noun_(+Tokens0, +Dict, -Kind, -Tokens): Tokens0 starts with a
+% noun N and a number K (N K, N number K) and NK is a noun of Dict (hole
+% 1: hole1): Kind is NK's token kind, Tokens the rest.
+numbered_noun_([t(K0, _)|Ts0], D, Kind, Ts) :-
+    (   K0 = noun(W)
+    ->  true
+    ;   K0 = dual(W, _)
+    ),
+    (   Ts0 = [t(fixed(number), _), t(real(N), _)|Ts]
+    ->  true
+    ;   Ts0 = [t(real(N), _)|Ts],
+        \+ ( Ts = [Next|_], noun_token_(Next) )
+    ),
+    integer(N), N >= 0,
+    atom_concat(W, N, WN),
+    get_dict(WN, D, Classes),
+    memberchk(noun, Classes),
+    word_kind_(D, WN, Kind).
 
 % no_numbered_(+Dict, +Word, +WordN, +Col): true when WordN is a word,
 % or no WordK is; else the error naming WordN.

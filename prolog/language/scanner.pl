@@ -113,6 +113,13 @@ scan_code_(C, Cs, Col, Dict, Tokens) :-
     ->  Tokens = [t(apostrophe_s, Col)|Tokens1],
         Col1 is Col+2,
         scan_(Rest, Col1, Dict, Tokens1)
+    ;   C =:= 0'\', Cs = [S|Rest], ( S =:= 0'd ; S =:= 0'D ),
+        \+ ( Rest = [C2|_], word_code_(C2) )
+    ->  % I'd: the word would (issue 13: I'd like you to ...)
+        Tokens = [t(Kind, Col)|Tokens1],
+        word_kind_(Dict, would, Col, Kind),
+        Col1 is Col+2,
+        scan_(Rest, Col1, Dict, Tokens1)
     ;   C =:= 0xB0
     ->  Tokens = [t(Kind, Col)|Tokens1],
         word_kind_(Dict, degrees, Col, Kind),

@@ -54,6 +54,8 @@ pick_verb_(pick).
 pick_verb_(take).
 pick_verb_(grab).
 pick_verb_(get).
+pick_verb_(lift).                       % lift X off/from Y (a source)
+pick_verb_(remove).                     % remove X from Y (a source)
 
 place_verb_(put).
 place_verb_(place).
@@ -91,12 +93,13 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
     ->  release_body_(f(P, []), Body)
     ;   throw(error(tskmstr(not_held(anything)), _))
     ).
-standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
+standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
                    W, Body) :-
     Plan = Plan0,
     atom(Verb),
-    atom(N),
-    N \== gripper,
+    atom(N1),
+    N1 \== gripper,
+    held_feature_part_(W, Verb, f(N1, A1), f(N, A0)),
     self_of_(N, A0, A),
     (   place_verb_(Verb),
         Plan0 == nil,
@@ -107,6 +110,7 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
     ;   pick_verb_(Verb),
         pick_form_(Verb, Advs, Plan)
     ->  pick_check_(W, f(N, A)),
+        source_check_(W, f(N, A), Plan),
         pick_body_(W, f(N, A), Body)
     ;   place_verb_(Verb),
         Plan = tskpln(Srcs, nil, [gl(G0, Y0, YA0)]),
@@ -272,12 +276,75 @@ pick_form_(Verb, Advs, Plan) :-
     ->  Rest == [up]
     ;   Rest == []
     ),
+    (   source_verb_(Verb)
+    ->  Plan = tskpln([_|_], _, _)
+    ;   true
+    ),
     (   Plan == nil
     ->  true
     ;   Plan = tskpln(Srcs, Paths, Goals),
         Srcs = [_|_],
         ( Paths == nil ; Paths == [] ),
         ( Goals == nil ; Goals == [] )
+    ).
+
+% lift and remove are pick verbs only with a source (lift the t_section
+% off the table, remove bolt1 from the pallet): lift with a measure is a
+% move, and lift or remove alone is left to teach.
+source_verb_(lift).
+source_verb_(remove).
+
+% source_check_(+World, +Frame, +Plan): the part X a source phrase
+% says X is on (take X from Y, X off Y) must be where X rests: on Y or a
+% feature of it (bolt1 from the pallet, from slot1 of the pallet), or on
+% the table; else refused before anything is planned, naming both.
+source_check_(W, F, Plan) :-
+    (   Plan = tskpln(Srcs, _, _),
+        is_list(Srcs)
+    ->  maplist(source_holds_(W, F), Srcs)
+    ;   true
+    ).
+
+source_holds_(W, f(N, A), src(_, Y, YA)) :-
+    frame_part_(W, f(N, A), P),
+    (   atom(P), P \== none, P \== (table), atom(Y),
+        support_(W, P, F2, Q)
+    ->  (   rests_on_(W, Y, YA, F2, Q)
+        ->  true
+        ;   support_words_(F2, Q, Where),
+            throw(error(tskmstr(not_on_source(P, Y, Where)), _))
+        )
+    ;   true
+    ).
+
+rests_on_(W, Y, YA, F2, Q) :-
+    (   Y == (table)
+    ->  Q == world
+    ;   frame_part_(W, f(Y, YA), Q0),
+        Q0 == Q,
+        ( Y == Q ; Y == F2 )
+    ).
+
+% support_(+W, +P, -F, -Q): P rests at F of Q (at, on or in), Q world
+% for a part on the table.
+support_(W, P, F, Q) :-
+    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    memberchk(Label, [at, on, in]),
+    (   N1 = node(F, Q), N2 = node(P, P)
+    ;   N2 = node(F, Q), N1 = node(P, P)
+    ),
+    Q \== P,
+    Q \== gripper,
+    !.
+support_(W, P, w(P), world) :-
+    world_arc(W, arc(node(w(P), world), _, _, _, node(P, P))),
+    !.
+
+support_words_(_, world, "on the table") :- !.
+support_words_(F, Q, Words) :-
+    (   F == Q
+    ->  format(string(Words), "on the ~w", [Q])
+    ;   format(string(Words), "on ~w of the ~w", [F, Q])
     ).
 
 manner_or_again_(again).
@@ -288,11 +355,12 @@ pick_body_(W, F, [ com(v(open, []), nil, f(gripper, []), nil),
                        tskpln(nil, nil, [Grasp])),
                    com(v(close, []), nil, f(gripper, []), nil),
                    com(v(affix, []), nil, f(gripper, []),
-                       tskpln(nil, nil, [gl(to, N, A)])),
+                       tskpln(nil, nil, [Held])),
                    Up
                  ]) :-
     F = f(N, A),
     grasp_goal_(W, N, A, Grasp),
+    held_goal_(W, N, A, Held),
     up_(Up).
 
 % The gripper goes to a part's grasp_point when its type has one (the
@@ -304,7 +372,33 @@ grasp_goal_(W, N, A, Goal) :-
         world_part_features(W, N, Fs),
         memberchk(grasp_point, Fs)
     ->  Goal = gl(to, grasp_point, [loc(of, N, [])])
+    ;   N == grasp_point            % by its grasp point: the frame a
+    ->  Goal = gl(to, N, A)         % grasp is made at, as above
     ;   Goal = gl(onto, N, A)
+    ).
+
+% A feature of the held part named as what to place or release (put it
+% down after pick up the t_section by its grasp point, it the grasp
+% point): the held part.
+held_feature_part_(W, Verb, f(N, A), F) :-
+    (   \+ pick_verb_(Verb),
+        A = [loc(of, P, _)|_],
+        N \== P,
+        held_(W, P)
+    ->  F = f(P, [])
+    ;   F = f(N, A)
+    ).
+
+% What the gripper is affixed to after a grasp: the part, also when a
+% feature of it was named (pick up the disk by its grasp point: the
+% disk, so that `put it down` sets the disk, not its grasp point, on
+% the table).
+held_goal_(W, N, A, Held) :-
+    frame_part_(W, f(N, A), P),
+    (   atom(P), P \== none, P \== (table), P \== N,
+        world_part_type(W, P, _)
+    ->  Held = gl(to, P, [])
+    ;   Held = gl(to, N, A)
     ).
 
 place_body_(f(N, A), Goal,
@@ -366,5 +460,7 @@ prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].
+prolog:message(error(tskmstr(not_on_source(P, Y, Where)), _)) -->
+    [ 'the ~w is not on the ~w: it is ~s (nothing was done)'-[P, Y, Where] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
     [ 'every place on the ~w is taken'-[Y] ].
