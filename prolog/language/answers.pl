@@ -727,6 +727,7 @@ prep_english_(P, A) :-
 rel_words_(left_of, 'left of') :- !.
 rel_words_(right_of, 'right of') :- !.
 rel_words_(in_front_of, 'in front of') :- !.
+rel_words_(between, 'between') :- !.
 rel_words_(D, D).
 
 prolog:message(error(tskmstr(no_such_instance(K, N, Len)), _)) -->

@@ -97,7 +97,8 @@ words_(adverb,
          backwards, clockwise, anticlockwise, counterclockwise, not,
          slowly, quickly, carefully, gently, firmly, partially, fully,
          partly, again, away, back, sideways, upward, upwards, downward,
-         downwards, outward, inward, straight, tightly, loosely, off
+         downwards, outward, inward, straight, tightly, loosely, off,
+         upright
        ]).
 words_(noun,
        [ gripper, robot, disk, box, peg, hole, hole1, hole2, hole3, bolt,
@@ -143,7 +144,7 @@ words_(quant, [ all, both, every, each ]).
 words_(wh, [ where, what, how, why, which ]).
 words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  let, its, inside, quarter, anything, something, line,
-                 i, like, want, need, upright, between ]).
+                 i, like, want, need, between ]).
 
 %!  default_dictionary(-Dict) is det.
 %

@@ -329,9 +329,9 @@ by_feature_(Tokens0, Tokens) :-
         forall(member(t(PK, _), Particles), PK = adverb(_)),
         noun_phrase_end_(Pre0, Pre, NP),
         NP = [t(_, CN)|_]
-    ->  append([Pre, [t(article(the), CN), t(FK, CN), t(locative(of), CB)],
-                NP, Particles, After1], Tokens),
-        by_feature_(After, After1)
+    ->  by_feature_(After, After1),
+        append([Pre, [t(article(the), CN), t(FK, CN), t(locative(of), CB)],
+                NP, Particles, After1], Tokens)
     ;   Tokens = Tokens0
     ).
 
@@ -638,6 +638,19 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+% between X and Y: the goals `between X` `between Y`, one after the
+% other (GOALS ::= ONEGOAL GOALS: one plan, not one command per goal);
+% the executor takes their midpoint (doc/templates.md).
+rewrite_(fixed(between), C, Ts0, _, t(relpos(between), C), Ts) :-
+    Ts0 = [First|_],
+    np_start_(First),
+    append(NP1, [t(coordconj(and), CA)|Rest], Ts0),
+    NP1 \== [],
+    \+ ( member(t(K, _), NP1), ends_noun_phrase_(K) ),
+    Rest = [Second|_],
+    np_start_(Second),
+    !,
+    append(NP1, [t(relpos(between), CA)|Rest], Ts).
 % X off Y (lift the t_section off the table, take bolt1 off the pallet):
 % the source from Y.
 rewrite_(adverb(off), C, [Next|Ts], _, t(source(from), C), [Next|Ts]) :-

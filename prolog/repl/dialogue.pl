@@ -402,7 +402,7 @@ dialogue_read_command(D, Prompt, Line) :-
 %   Ask Question (text, on the system-messages channel) until the user
 %   answers y, yes, n or no in any case; Answer is `yes` or `no`.  End
 %   of input answers `no` (and says so): a script that ends cannot say
-%   yes to anything.  `cancel` abandons the command: the ball
+%   yes to anything.  `cancel` (or `never mind`) abandons the command: the ball
 %   `cancelled` is thrown.  Any other answer: in a terminal the user is
 %   told so and asked again; in batch mode the question is abandoned
 %   (`cancelled`) with a message, and the line is read again as the
@@ -436,7 +436,8 @@ dialogue_ask_yn(D, Question, Answer) :-
 cancel_answer_(Line) :-
     normalize_space(atom(A0), Line),
     downcase_atom(A0, A),
-    memberchk(A, [cancel, 'cancel.', 'cancel that', 'cancel that.']).
+    memberchk(A, [cancel, 'cancel.', 'cancel that', 'cancel that.',
+                  'never mind', 'never mind.']).
 
 %!  yes_no_answer(+Text, -Answer) is semidet.
 %

@@ -465,6 +465,7 @@ session_keyword_phrase([stop, the, robot], stop).
 session_keyword_phrase([stop, it], stop).
 session_keyword_phrase([cancel], cancel).
 session_keyword_phrase([cancel, that], cancel).
+session_keyword_phrase([never, mind], cancel).
 session_keyword_phrase([quit], leave).
 session_keyword_phrase([bye], leave).
 session_keyword_phrase([goodbye], leave).

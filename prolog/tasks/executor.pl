@@ -117,6 +117,7 @@ cell_state(cell_state(W, Fr, G), W, Fr, G).
 %   connected.
 
 primitive(_, form, T, Action) :-
+    upright_refused_(T),
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
@@ -140,8 +141,15 @@ primitive(Ctx, run, Step, S0, Result) :-
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts, W).
-primitive(_, expand, T0-T, cell_state(W, _, _), Body) :-
-    standard_task_body(T0, T, W, Body).
+primitive(pctx(Port0, _, _), expand, T0-T, cell_state(W, _, _), Body) :-
+    (   same_term(T0, T)                % the interpreter's check, before
+    ->  Port = none                     % the frames are resolved: no note
+    ;   Port = Port0
+    ),
+    upright_note_(Port, W, T0, T01),
+    upright_note_(none, W, T, T1),
+    standard_task_body(T01, T1, W, Body).
+
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),
@@ -369,6 +377,25 @@ motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     Pose = xyzrpy(X, Y, Z, R, P, Yw),
     motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
             Ctx, S0, S, Step).
+% between A and B (issue 13): the midpoint of A's and B's origins in x
+% and y, Dz (the relative clearance) above the higher of the two,
+% orientation kept.
+motion_plan_(move_between(F, A, B, Dz), Path, Ctx, S0, S, Step) :-
+    S0 = cell_state(W, _, _),
+    frame_node(F, FN),
+    frame_node(A, AN),
+    frame_node(B, BN),
+    world_location(W, FN, HT),
+    world_location(W, AN, HTA),
+    world_location(W, BN, HTB),
+    ht_xyzrpy(HT, xyzrpy(_, _, _, R, P, Yw)),
+    ht_apply(HTA, v(0, 0, 0), v(XA, YA, ZA)),
+    ht_apply(HTB, v(0, 0, 0), v(XB, YB, ZB)),
+    X is (XA + XB) / 2, Y is (YA + YB) / 2,
+    Z is max(ZA, ZB) + Dz,
+    Pose = xyzrpy(X, Y, Z, R, P, Yw),
+    motion_(what(move_pose(F, Pose)), move(FN, to, Pose), keep, none, Path,
+            Ctx, S0, S, Step).
 motion_plan_(move_table(F, At, Dz), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
     frame_node(F, FN),
@@ -399,6 +426,48 @@ motion_plan_(turn(Axis, F, Deg), Path, Ctx, S0, S, Step) :-
 motion_plan_(move_joints(Joints, Grip), Path, Ctx, S0, S, Step) :-
     motion_(what(robot), joints(Joints), Grip, none, Path, Ctx, S0, S,
             Step).
+
+% upright (issue 13: place bolt1 upright in slot 5): every part of the
+% object library stands on the bottom its reference frame is on, its
+% only orientation, so `upright` on a part placed, picked up or put
+% asks for nothing more: taken out with a note.  On a primitive (the
+% gripper moved upright, a part moved alone) it is refused naming the
+% word: no orientation is chosen by it.
+upright_note_(Port, W, T0, T) :-
+    (   T0 = com(v(V, Advs0), IO, F, Plan),
+        selectchk(upright, Advs0, Advs)
+    ->  (   F = f(N, A),
+            upright_part_(W, f(N, A), P)
+        ->  (   Port == none
+            ->  true
+            ;   port_note(Port, "upright: the ~w always stands on its \c
+                                 bottom, its only orientation", [P])
+            ),
+            T = com(v(V, Advs), IO, F, Plan)
+        ;   throw(error(tskmstr(upright_not_part(V)), _))
+        )
+    ;   T = T0
+    ).
+
+upright_part_(W, f(N, A), P) :-
+    (   world_part_type(W, N, _)
+    ->  P = N
+    ;   memberchk(loc(of, P, _), A),
+        world_part_type(W, P, _)
+    ->  true
+    ;   world_object_type(W, N, _),     % a type: the bolt
+        P = N
+    ).
+
+upright_refused_(T) :-
+    (   T = com(v(V, Advs0), IO, F, Plan),
+        selectchk(upright, Advs0, Advs)
+    ->  (   primitive_action(com(v(V, Advs), IO, F, Plan), _)
+        ->  throw(error(tskmstr(upright_not_part(V)), _))
+        ;   fail                        % a standard or taught task
+        )
+    ;   true
+    ).
 
 % clear_of_part_(+W, +FN, +GN, +HT, +V0, -V) (issue 13): a horizontal
 % offset V0 from a frame of a part X (left of, right of, in front of,
@@ -1464,6 +1533,10 @@ extent_how_(pose(_, _, _), far, 'farther from the robot\'s base than').
 
 prolog:message(error(tskmstr(no_robot), _)) -->
     [ 'No robot controller is connected' ].
+prolog:message(error(tskmstr(upright_not_part(V)), _)) -->
+    [ '\'upright\' is said of a part placed or picked up (the parts \c
+       always stand upright); I cannot ~w anything upright otherwise: \c
+       nothing was done'-[V] ].
 prolog:message(error(tskmstr(gripper_width_range(Mm, Lo, Hi)), _)) -->
     [ 'The gripper\'s fingers open from ~w to ~w mm apart: ~w mm is out \c
        of range (nothing sent)'-[Lo, Hi, Mm] ].

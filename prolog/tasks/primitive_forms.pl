@@ -48,6 +48,10 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
                                         xy(X, Y) mm, raised Dz mm
     move_rel(Frame, Target, v(Dx,Dy,Dz)) Target's frame translated by
                                         the mm offset in world axes
+    move_between(Frame, A, B, Dz)       Frame to the midpoint of A's and
+                                        B's frames (x, y), Dz mm above the
+                                        higher of the two, orientation
+                                        kept (between A and B)
     move_rel(Frame, Target, beside(Mm)) Target's frame moved Mm mm
                                         horizontally towards Frame
     move_joints(Joints, Gripper)        joints in degrees (from hundredths)
@@ -176,7 +180,7 @@ straight_(Advs, Action0, Action) :-
     (   memberchk(straight, Advs),
         Action0 =.. [Name|_],
         memberchk(Name, [move_to, move_pose, move_by, move_rel, move_table,
-                         turn])
+                         move_between, turn])
     ->  Action = straight(Action0)
     ;   Action = Action0
     ).
@@ -191,6 +195,21 @@ nil_list_(nil, []) :- !.
 nil_list_(L, L) :- is_list(L).
 
 % action_(+Verb, +Advs, +IO, +DO, +Sources, +Paths, +Goals, -Action)
+% between X and Y (issue 13): the midpoint of the two frames.
+action_(move, _, IO, DO, [], [], [gl(rel(between, D1), X, XA),
+                                 gl(rel(between, D2), Y, YA)],
+        move_between(Frame, f(X, XA), f(Y, YA), Dz)) :-
+    none_(IO),
+    frame_(DO, Frame),
+    atom(X), atom(Y),
+    goal_relative_(gl(rel(above, D1), X, XA), _, v(_, _, Dz)),
+    D1 == D2.
+% through X (issue 13): a path into a frame is a collision, refused
+% naming it (not a new task to teach).
+action_(move, _, _, _, _, Paths, _, _) :-
+    memberchk(pth(through, X, _), Paths),
+    atom(X),
+    throw(error(tskmstr(path_through(X)), _)).
 action_(move, _, IO, DO, [], [], [Goal], Action) :-
     none_(IO),
     frame_(DO, Frame),
@@ -543,6 +562,10 @@ joints_(Ns, move_joints(Joints, Grip)) :-
 
 prolog:message(error(tskmstr(bad_quantity(Q)), _)) -->
     quantity_(Q).
+
+prolog:message(error(tskmstr(path_through(X)), _)) -->
+    [ 'Cannot move through the ~w: what moves would collide with it \c
+       (a path through a part is refused; nothing was sent)'-[X] ].
 
 quantity_(length(N, U)) -->
     [ '~w ~w is not a distance (use inches, cm or mm)'-[N, U] ].

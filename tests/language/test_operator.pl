@@ -220,7 +220,8 @@ test(numbered_noun_error_term,
     parse_command("put the nut in slot 6.", _, [dictionary(D)]).
 
 test(long_expectation_says_where_it_stops) :-
-    err_text_("grasp the disk by the top.", T1),
+    % (by the top is the top of the disk: by_feature below)
+    err_text_("grasp the disk by hand.", T1),
     assertion(T1 == "Syntax error at column 15: unexpected 'by': the \c
                      words before column 15 make sense, but 'by' cannot \c
                      go on from them"),
