@@ -402,9 +402,9 @@ dialogue_read_command(D, Prompt, Line) :-
 %   Ask Question (text, on the system-messages channel) until the user
 %   answers y, yes, n or no in any case; Answer is `yes` or `no`.  End
 %   of input answers `no` (and says so): a script that ends cannot say
-%   yes to anything.  `cancel` (or `never mind`) abandons the command: the ball
-%   `cancelled` is thrown.  Any other answer: in a terminal the user is
-%   told so and asked again; in batch mode the question is abandoned
+%   yes to anything.  `cancel` (or `never mind`) abandons the command:
+%   the ball `cancelled` is thrown.  Any other answer: in a terminal the
+%   user is told so and asked again; in batch mode the question is abandoned
 %   (`cancelled`) with a message, and the line is read again as the
 %   next command.
 
