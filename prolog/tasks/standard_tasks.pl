@@ -320,9 +320,11 @@ source_holds_(W, f(N, A), src(_, Y, YA)) :-
 rests_on_(W, Y, YA, F2, Q) :-
     (   Y == (table)
     ->  Q == world
-    ;   frame_part_(W, f(Y, YA), Q0),
-        Q0 == Q,
-        ( Y == Q ; Y == F2 )
+    ;   Y == Q
+    ->  true
+    ;   Y == F2,                        % slot1 (of the pallet)
+        frame_part_(W, f(Y, YA), Q0),
+        ( Q0 == none ; Q0 == Q )
     ).
 
 % support_(+W, +P, -F, -Q): P rests at F of Q (at, on or in), Q world

@@ -240,6 +240,12 @@ test(source_not_where_the_part_is) :-
                          table")),
     nothing_sent_after_(Out, "> take bolt1 off the plate.").
 
+test(source_feature_named_alone) :-
+    fresh_same_bytes_([vision(none)], "pick bolt1 up.",
+                      "pick bolt1 up from slot 1"),
+    out_([vision(none)], "pick bolt1 up from slot 2\n", Out),
+    assertion(has_(Out, "the bolt1 is not on the slot2")).
+
 test(remove_alone_is_still_a_task_to_teach) :-
     out_([vision(none)], "remove the nut.\n", Out),
     assertion(has_(Out, "Unknown Task: remove")),
