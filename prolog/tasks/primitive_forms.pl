@@ -445,8 +445,8 @@ table_at_([loc(at, Vec, [])], xy(Xm, Ym)) :-
 
 % A relative goal (issue 13): gl(rel(Dir, Dist), Noun, Adjs), `50 mm
 % above the nut`; V the offset in mm in the world's axes (above/below:
-% z, left_of/right_of: y, in_front_of/behind: x, as up, left and
-% forward).  Dist `clearance` (`above the nut`) is relative_clearance/1.
+% z, left_of/right_of: y, in_front_of/behind: -x/+x, as up, left and
+% back/forward).  Dist `clearance` (`above the nut`) is relative_clearance/1.
 % beside (`next to X`, `beside X`): V is beside(Mm), Mm from X's frame
 % horizontally towards where the moving frame is now (the executor
 % knows where that is; straight above X: towards the robot, -x);
@@ -477,8 +477,12 @@ relative_direction_(above, v(0, 0, 1)).
 relative_direction_(below, v(0, 0, -1)).
 relative_direction_(left_of, v(0, 1, 0)).
 relative_direction_(right_of, v(0, -1, 0)).
-relative_direction_(in_front_of, v(1, 0, 0)).
-relative_direction_(behind, v(-1, 0, 0)).
+% In front of X is X's side the robot faces, behind X the far side (the
+% robot at the world's origin looks along +x: the disk is in front of
+% the robot, the robot in front of the disk; an operator at the robot
+% sees it so).
+relative_direction_(in_front_of, v(-1, 0, 0)).
+relative_direction_(behind, v(1, 0, 0)).
 
 %!  relative_clearance(-Mm) is det.
 %

@@ -22,8 +22,9 @@
 
 | command | body |
 |---|---|
-| pick up X, pick X up, take X, grab X, get X, lift X (no measure) | open the gripper; move the gripper onto X (X's approach feature when X is a part); close the gripper; affix the gripper to X; move the gripper up 50 mm |
+| pick up X, pick X up, take X, grab X, get X; lift X off/from Y, remove X from Y (a source needed) | open the gripper; move the gripper onto X (X's approach feature when X is a part; to a grasp_point named, `by its grasp point`); close the gripper; affix the gripper to X (the part, also when a feature of it was named); move the gripper up 50 mm.  A source (from/off Y) must be where X rests (on Y, a feature of Y, or the table), else refused naming both |
 | put, place, set, drop X onto/into/to Y, or next to, above ... Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| (any of the below) | a feature of the held part named as what to place (`put it down`, it the grasp point picked up by) is the held part |
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
 | put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |

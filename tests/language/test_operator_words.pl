@@ -318,9 +318,9 @@ test(beside_a_large_part_outside_it) :-
                         "move the gripper right of the plate."
                         - "xyzrpy(450.0,-415.0,0.0,",
                         "move the gripper in front of the plate."
-                        - "xyzrpy(630.0,-300.0,0.0,",
-                        "move the gripper behind the plate."
                         - "xyzrpy(270.0,-300.0,0.0,",
+                        "move the gripper behind the plate."
+                        - "xyzrpy(630.0,-300.0,0.0,",
                         "move the gripper 2 inches to the left of the plate."
                         - "xyzrpy(450.0,-184.2,0.0,"]),
            ( string_concat(S, "\n", Script),
