@@ -52,6 +52,9 @@ canonical(122, "pitch the gripper -15 degrees.").
 canonical(123, "yaw the gripper 90 degrees.").
 canonical(128, "roll the gripper 45 degrees clockwise.").
 canonical(158, "move the gripper straight down 30 mm.").
+canonical(12, "put bolt1 into hole1 of the plate.").
+canonical(26, "pick up the t_section.").
+canonical(32, "put bolt1 into slot5 of the pallet.").
 
 outcome(1, as_meant, "done as meant").
 printed(1, f67db24159f113d0293ed30221188365c31d3d7f).
@@ -75,8 +78,8 @@ outcome(10, as_meant, "done as meant").
 printed(10, '417e69bf90ada29fe5b3e3a37b0b40331374cb0e').
 outcome(11, as_meant, "done as meant").
 printed(11, bf319bee09021cd373468627f31e6daec37acfa8).
-outcome(12, refused_clearly, "the message names what is wrong").
-printed(12, d90e0431bb7e26237b958fec2320a4d6de1d8ad9).
+outcome(12, as_meant, "the plate's hole 1 read as hole1 of the plate: bolt1 picked up and put into hole1, released; not answered as a question").
+printed(12, '36218b9de7c76d749515c67d2ac6c0e0ffc245e8').
 outcome(13, as_meant, "done as meant").
 printed(13, '5a3197e67ad08de3c868a1ecff7ed162dbe23b2b').
 outcome(14, as_meant, "done as meant").
@@ -93,8 +96,8 @@ outcome(19, as_meant, "done as meant").
 printed(19, '489247df0c0d251977e2c2720f79eb8784d823fe').
 outcome(20, as_meant, "done as meant").
 printed(20, '36c3fdfe199fb52e75f500845320e2a458a5d1d5').
-outcome(21, refused_clearly, "the message names by and its column: where the reading stops").
-printed(21, '521563901cfc547166c7adcca19bfc278fd933c0').
+outcome(21, refused_clearly, "by its grasp point now reads (the grasp_point of the disk), but grasp is a task to teach: the offer names grasp (appendix C)").
+printed(21, '262576e514659ced8b7dfc6d408215ff8b97735b').
 outcome(22, as_meant, "after its context (pick up bolt1): set down straight onto slot1, released").
 printed(22, '5ec2dc45fb9d6190f3c24c125e6114d375c19c94').
 outcome(23, refused_clearly, "after its context: where bolt1 was before is not kept, said (name the place)").
@@ -103,8 +106,8 @@ outcome(24, refused_clearly, "nothing is held in a session of its own: says the 
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
 outcome(25, refused_clearly, "the message names what is wrong").
 printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
-outcome(26, refused_clearly, "the message names the word and column where the reading stops").
-printed(26, '93e2cedc62b6c88ce8abc302ec2be9f16761038a').
+outcome(26, as_meant, "off the table read as the source: the t_section (checked on the table) grasped at its grasp_point and raised 50 mm; the bytes of pick up the t_section").
+printed(26, '7bce62e4209d74d919871a03d5e8857894aa1e3b').
 outcome(27, as_meant, "after its context: the t_section set on the table at (250, -380) yaw 90, released").
 printed(27, '89c47e2eba38f8b43625d08b72d742ee86ec11ef').
 outcome(28, as_meant, "refused (or asked) as meant").
@@ -115,8 +118,8 @@ outcome(30, refused_clearly, "stack is not taught in a session of its own: the n
 printed(30, f5e689858e466addd805f8e115cc024b30a362db).
 outcome(31, as_meant, "after its context: the nut set down onto slot3 below it, released").
 printed(31, '2f7749a232469be55afc901754f5ea666b44ddc4').
-outcome(32, refused_clearly, "the message names what is wrong").
-printed(32, '6ebfe867cede95f42d056d6e8389f1c3c71f8947').
+outcome(32, as_meant, "upright accepted with a note (the bolt1 always stands on its bottom); bolt1 put into slot5 and released").
+printed(32, d89fe60dae298f107aae694319daf43cd0041e20).
 outcome(33, as_meant, "done as meant").
 printed(33, e5d8cf7a12e9bcc176b20fd0013cfc2a8af7327d).
 outcome(34, as_meant, "done as meant").

@@ -52,6 +52,9 @@ canonical(98, "move the gripper onto the top of the plate.").
 canonical(110, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
 canonical(124, "move the gripper to the grasp_point of the disk.").
 canonical(128, "move the gripper up 1 inch.").
+canonical(57, "move the gripper onto the top of the disk.").
+canonical(99, "open the gripper.").
+canonical(6, "open the gripper 38 units.").
 
 outcome(1, as_meant, "done as meant").
 printed(1, '10e1f1e645ce635220b4e7d0eda8f1317739c6ab').
@@ -63,8 +66,8 @@ outcome(4, as_meant, "done as meant").
 printed(4, '2d9caf3d41984d8b0969f949571b69fbf391325d').
 outcome(5, as_meant, "done as meant").
 printed(5, '163488f451df86e2f01a68356c6d4ea65b9f5840').
-outcome(6, refused_clearly, "the message names what is wrong").
-printed(6, ebb125ed5013eb766ebacd250dd6e88ca9eb7741).
+outcome(6, as_meant, "a finger gap of 30 mm: 38 gripper units (30.4 mm), said in a note and sent as OPEN 38 (robot description width 0-80 mm = 0-100 units)").
+printed(6, '041d9a59800f7ced08a12e9726c728d51f8b38d1').
 outcome(7, as_meant, "done as meant").
 printed(7, e436f3272133c0b0da5fd423b4d83d0fb0f013a4).
 outcome(8, as_meant, "done as meant").
@@ -165,10 +168,10 @@ outcome(55, as_meant, "done as meant").
 printed(55, d66b1c026b5e30cf99c767b950281a889b723afa).
 outcome(56, as_meant, "done as meant").
 printed(56, aae4a087539986c94c524ee57e0b80a5c7d9c2f8).
-outcome(57, refused_clearly, "the message names what is wrong").
-printed(57, '9a4f0b53e7b7669072274d62fde2ed80a6e37f0c').
-outcome(58, refused_clearly, "the message names what is wrong").
-printed(58, f5e3282d9b7f81730d38c25214a5e65b54f1fcba).
+outcome(57, as_meant, "vision found the disk first; the gripper pointed down onto the disk's top (the bytes of onto the top of the disk)").
+printed(57, '6ef5d5f4e3d2b71e5146b90db972f2e43207fc67').
+outcome(58, refused_clearly, "the palm pointed down at the nut's top would put the fingertips 17 mm below the table: said so, nothing sent (before: an upward gripper out of joint range)").
+printed(58, fd330f4afa070c835da9308fb2dba7e2b9fa3910).
 outcome(59, as_meant, "done as meant").
 printed(59, b8891d51f01f5e48295e9d61e9a896458d808ced).
 outcome(60, as_meant, "done as meant").
@@ -179,20 +182,20 @@ outcome(62, as_meant, "done as meant").
 printed(62, '72e927671d94740fb8013d76ac666d1c21533029').
 outcome(63, as_meant, "done as meant").
 printed(63, '9c25d4f13ebc1d08ca0c339b8cedf7ba9d046dba').
-outcome(64, refused_clearly, "the message names what is wrong").
-printed(64, '5ca6301c8f70fa2ff8815fb0b33c5744a937c8dc').
+outcome(64, as_meant, "the gripper 50 mm (the clearance) clear of the plate's left (+y) edge, at y -185, sent").
+printed(64, '057b4157c73e891d93a5d48fdc12b9f7c61d1daf').
 outcome(65, as_meant, "done as meant").
 printed(65, '3483d15f48b65b698acd0b2e1ae468ce7be0d3e0').
-outcome(66, refused_clearly, "the message names what is wrong").
-printed(66, ff4b279e49d71f9ae77e8b5520587b1111376372).
+outcome(66, as_meant, "the gripper 50 mm clear of the plate's edge on the robot's side (x 270, smaller x), sent").
+printed(66, '03aa6671c264affb4ead7ad88d288f8068280bf9').
 outcome(67, as_meant, "done as meant").
 printed(67, '72cb4be6df2fb3c78defff69f9fdf09d67f8fc7b').
 outcome(68, as_meant, "done as meant").
 printed(68, a3c1c1713efb24d1a25cf6a961f7c5bd51be7747).
-outcome(69, refused_clearly, "the message names what is wrong").
-printed(69, '5c5e74c8ad05ed7871e9151ef7e77bfbffde7f0d').
-outcome(70, refused_clearly, "the message names what is wrong").
-printed(70, '77ed3bb95864c369bd4ba49d9381007488c1bf50').
+outcome(69, as_meant, "the midpoint of the plate and the pallet (400, 25), 50 mm above the table, sent").
+printed(69, d301819fa69c8ec12cabacd1f0e80095501d7018).
+outcome(70, as_meant, "the gripper 76.2 mm beyond the t_section's frame, away from the robot (+x, x 326.2), sent").
+printed(70, e01b0f379e0c5155b4a9b4874528093a5e88b3b6).
 outcome(71, as_meant, "done as meant").
 printed(71, '8c1396abf653074976134be13974f1abca09d235').
 outcome(72, as_meant, "done as meant").
@@ -249,8 +252,8 @@ outcome(97, as_meant, "done as meant").
 printed(97, '36c7ad7a0b58fc522793702f1e5572ec4b8d6c27').
 outcome(98, as_meant, "done as meant").
 printed(98, b67fecf853633d87d950edcd43ac7c6afe3a582f).
-outcome(99, refused_clearly, "the message names what is wrong").
-printed(99, '17a8c993220d2cb250321319992608127e816c6c').
+outcome(99, as_meant, "I'd like you to dropped as polite: the gripper opened, the bytes of open the gripper").
+printed(99, '60295892a70e212cdb86963fbbd2e0ee90f2174d').
 outcome(100, as_meant, "done as meant").
 printed(100, '9f43a95e0d428cbde9c52c810ed35b7710049aa7').
 outcome(101, as_meant, "done as meant").
@@ -341,8 +344,8 @@ outcome(144, as_meant, "refused (or asked) as meant").
 printed(144, ff91dc17f6e681d32038dffcaf2dee1689c0b91e).
 outcome(145, as_meant, "refused (or asked) as meant").
 printed(145, '799987b4470f1f55821fb5401ddddf4f03f73737').
-outcome(146, refused_clearly, "a move through a part with no goal is no primitive: the teach offer names move").
-printed(146, e63f86fdfc92d416481cc676703414cdecf09330).
+outcome(146, as_meant, "refused as a collision naming the pallet, nothing sent (not offered as a task to teach)").
+printed(146, b263c5f81042c584a7cc4b224b9f3fdd530fe6b7).
 outcome(147, as_meant, "refused (or asked) as meant").
 printed(147, '7773eef18e0a46293fb7986b44971c270fd944c2').
 outcome(148, as_meant, "refused (or asked) as meant").
@@ -361,8 +364,8 @@ outcome(154, as_meant, "the keyword does what it says in this state").
 printed(154, '68410408187b72f33f251c5645c07a59bf499ec1').
 outcome(155, as_meant, "the keyword does what it says in this state").
 printed(155, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
-outcome(156, refused_clearly, "the message names what is wrong").
-printed(156, '2fa383aec72b8d19b24fd588093cc5825debeb77').
+outcome(156, as_meant, "never mind is the cancel keyword: at the prompt it says there is nothing to cancel (as cancel on the line before)").
+printed(156, c3db94742943941bec1389aa1b88b24a4fafc9ff).
 outcome(157, as_meant, "the keyword does what it says in this state").
 printed(157, '6c6662279381a80a4faa8bb8dc26c0a68703fd10').
 outcome(158, as_meant, "the keyword does what it says in this state").
@@ -569,12 +572,12 @@ outcome(270, as_meant, "done as meant").
 printed(270, d6b91bfd1ef47452787de2000508a5a5f37c9bcc).
 outcome(271, as_meant, "done as meant").
 printed(271, '9ed3a444f0a4ad916382445024658de671c122ae').
-outcome(272, refused_clearly, "the message names what is wrong").
-printed(272, a5eee468a6501a8062d726836e02b1ae090d0aab).
+outcome(272, as_meant, "the held t_section carried left (+y) of the plate, 50.8 mm clear of the plate's edge (the plate's frame + 50.8 mm is inside the plate; doc/templates.md), sent").
+printed(272, '7fc1dc9cc6e935819391a6386d1f55c97cf5527d').
 outcome(273, as_meant, "done as meant").
-printed(273, '055043ca4f42a4b3b45bb76b7d07b99c0949e971').
+printed(273, f4d7d12bc8c7a747eac8a5c9d62d75c8b3ff2725).
 outcome(274, as_meant, "answered as meant").
-printed(274, '797b3727880a387b12e8df6024da13fceeaa2128').
+printed(274, '23ebe52de2f8b9adc7ebc8243b4ecce43fbcba0c').
 outcome(276, as_meant, "done as meant").
 printed(276, '672f84cae6c239ccf7e3a7e2b9b3a814a75214ce').
 outcome(277, as_meant, "done as meant").
