@@ -342,6 +342,12 @@ explain_(S, Depth, Heads, Teach0, Teach, Body0, Body) :-
 % Teach mode's keywords (not new verbs): world (the teach copy of the
 % world model), log, help, save (the library so far), cancel (abandon
 % this explanation), exit (abandon teaching; the session goes on).
+teach_keyword_(Line, cancel) :-
+    % never mind: cancel by another name (issue 13)
+    split_string(Line, " ", " .", Ws0),
+    exclude(==(""), Ws0, Ws),
+    maplist(string_lower, Ws, ["never", "mind"]),
+    !.
 teach_keyword_(Line, K) :-
     split_string(Line, " ", " .", [W0]),
     string_lower(W0, W),

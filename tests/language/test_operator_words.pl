@@ -204,6 +204,12 @@ test(never_mind_at_a_question) :-
     assertion(\+ has_(Out, "Unknown word")),
     assertion(has_(Out, "OPEN 100")).
 
+test(never_mind_in_teach_mode) :-
+    out_([vision(none)], "grasp the nut.\ny\nopen the gripper.\nnever mind\n",
+         Out),
+    assertion(has_(Out, "teaching abandoned: nothing was added")),
+    assertion(\+ has_(Out, "Unknown word 'never'")).
+
 test(possessive_numbered_feature_same_bytes) :-
     fresh_same_bytes_([vision(none)], "put bolt1 into hole1 of the plate.",
                       "Could you put bolt1 in the plate's hole 1?").

@@ -316,7 +316,9 @@ test(the_view_follows_figures_5_2_to_5_10) :-
     memberchk("move the disk up 10 inches."-SU, Views),
     part_attr_(SU.views, disk, 'data-z', Z1),
     assertion(abs(Z1 - Z0 - 254) < 0.5),
-    last(Views, _-SL),
+    % left unfixed by the unfix (the dialogue's last close, at the disk's
+    % grasp point, grasps it again: the world model follows the gripper)
+    memberchk("unfix the gripper from the grasp_point."-SL, Views),
     part_attr_(SL.views, disk, class, part),
     assertion(\+ sub_string(SL.graph, _, _, _,
                             "data-from=\"gripper\" data-to=\"disk.grasp_point\" \c
