@@ -78,7 +78,7 @@ judged(65, as_meant, "templates carry the meaning").
 judged(66, as_meant, "templates carry the meaning").
 judged(67, as_meant, "templates carry the meaning").
 judged(68, as_meant, "templates carry the meaning").
-judged(69, refused_clearly, "the message names the word or what is missing").
+judged(69, as_meant, "two between goals in one plan: the midpoint of the plate and the pallet (doc/templates.md)").
 judged(70, as_meant, "templates carry the meaning").
 judged(71, as_meant, "templates carry the meaning").
 judged(72, as_meant, "templates carry the meaning").
@@ -108,7 +108,7 @@ judged(95, as_meant, "templates carry the meaning").
 judged(96, as_meant, "templates carry the meaning").
 judged(97, as_meant, "templates carry the meaning").
 judged(98, as_meant, "templates carry the meaning").
-judged(99, refused_clearly, "the message names the word or what is missing").
+judged(99, as_meant, "I'd like you to dropped as polite: open the gripper").
 judged(100, as_meant, "templates carry the meaning").
 judged(101, as_meant, "templates carry the meaning").
 judged(102, as_meant, "templates carry the meaning").
@@ -369,7 +369,7 @@ seen(65, "move the gripper 100 mm to the right of the pallet.", templates([com(v
 seen(66, "move the gripper in front of the plate.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(in_front_of, clearance), plate, [])]))])).
 seen(67, "move the gripper over the t_section.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(above, clearance), t_section, [])]))])).
 seen(68, "move the gripper next to bolt2.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(beside, clearance), bolt2, [])]))])).
-seen(69, "move the gripper between the plate and the pallet.", error("Unknown word 'between' at column 17", true)).
+seen(69, "move the gripper between the plate and the pallet.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(between, clearance), plate, []), gl(rel(between, clearance), pallet, [])]))])).
 seen(70, "move the gripper 3 inches behind the t_section.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(rel(behind, dist(3, inches)), t_section, [])]))])).
 seen(71, "move the gripper slowly to the top of the pallet.", templates([com(v(move, [slowly]), nil, f(gripper, []), tskpln(nil, nil, [gl(to, top, [loc(of, pallet, [])])]))])).
 seen(72, "gently close the gripper.", templates([com(v(close, [gently]), nil, f(gripper, []), nil)])).
@@ -399,7 +399,7 @@ seen(95, "could you close the gripper?", templates([com(v(close, []), nil, f(gri
 seen(96, "would you please move the gripper up 1 inch?", templates([com(v(move, [up]), f(gripper, []), f(inch, [adj2(1)]), nil)])).
 seen(97, "can you pick up the nut, please?", templates([com(v(pick, [up]), nil, f(nut, []), nil)])).
 seen(98, "Please move the gripper to the top of the plate, thanks.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, top, [loc(of, plate, [])])]))])).
-seen(99, "I'd like you to open the gripper.", error("Unknown word 'i' at column 0", true)).
+seen(99, "I'd like you to open the gripper.", templates([com(v(open, []), nil, f(gripper, []), nil)])).
 seen(100, "kindly put bolt1 back in slot1.", templates([com(v(put, [back]), nil, f(bolt1, [loc(in, slot1, [])]), nil)])).
 seen(101, "open the gripper and then move the gripper to the top of the nut.", templates([com(v(open, []), nil, f(gripper, []), nil), com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, top, [loc(of, nut, [])])]))])).
 seen(102, "open the gripper; move the gripper down 1 inch; close the gripper.", templates([com(v(open, []), nil, f(gripper, []), nil), com(v(move, [down]), f(gripper, []), f(inch, [adj2(1)]), nil), com(v(close, []), nil, f(gripper, []), nil)])).
