@@ -233,9 +233,14 @@ action_(move, _, IO, DO, [], [], [gl(rel(between, D1), X, XA),
 % through X (issue 13): a path into a frame is a collision, refused
 % naming it (not a new task to teach).
 action_(move, _, _, _, _, Paths, _, _) :-
-    memberchk(pth(through, X, _), Paths),
+    memberchk(pth(through, X, XA), Paths),
     atom(X),
-    throw(error(tskmstr(path_through(X)), _)).
+    (   XA = [loc(of, P, _)|_],
+        atom(P)
+    ->  format(atom(Words), "~w of the ~w", [X, P])
+    ;   format(atom(Words), "the ~w", [X])
+    ),
+    throw(error(tskmstr(path_through(Words)), _)).
 action_(move, _, IO, DO, [], [], [Goal], Action) :-
     none_(IO),
     frame_(DO, Frame),
@@ -607,9 +612,9 @@ prolog:message(error(tskmstr(no_distance(Dir)), _)) -->
 prolog:message(error(tskmstr(bad_quantity(Q)), _)) -->
     quantity_(Q).
 
-prolog:message(error(tskmstr(path_through(X)), _)) -->
-    [ 'Cannot move through the ~w: what moves would collide with it \c
-       (a path through a part is refused; nothing was sent)'-[X] ].
+prolog:message(error(tskmstr(path_through(Words)), _)) -->
+    [ 'Cannot move through ~w: what moves would collide with it (a path \c
+       through a part is refused; nothing was sent)'-[Words] ].
 
 quantity_(length(N, U)) -->
     [ '~w ~w is not a distance (use inches, cm or mm)'-[N, U] ].

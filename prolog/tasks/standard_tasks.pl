@@ -134,6 +134,10 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
         source_check_(W, f(N, A), Plan),
         pick_body_(W, f(N, A), Body)
     ;   place_verb_(Verb),
+        Plan = tskpln(_, _, [gl(rel(between, _), _, _)|_])
+    ->  % between X and Y is a point in the air (doc/templates.md)
+        throw(error(tskmstr(place_between(N)), _))
+    ;   place_verb_(Verb),
         Plan = tskpln(Srcs, nil, [gl(G0, Y0, YA0)]),
         ( memberchk(G0, [onto, into, to]) ; G0 = rel(_, _) ),
         ( Srcs == nil ; Srcs == [] ),
@@ -483,6 +487,10 @@ prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].
+prolog:message(error(tskmstr(place_between(N)), _)) -->
+    [ 'between two frames is a point above them for the gripper to move \c
+       to: the ~w is put onto or into a frame, or down (nothing was \c
+       done)'-[N] ].
 prolog:message(error(tskmstr(not_on_source(P, Y, Where)), _)) -->
     [ 'the ~w is not on the ~w: it is ~s (nothing was done)'-[P, Y, Where] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->

@@ -121,7 +121,7 @@ test(between_action) :-
                                 f(pallet, []), 50)).
 
 test(through_refused_naming_the_frame,
-     error(tskmstr(path_through(pallet)), _)) :-
+     error(tskmstr(path_through('the pallet')), _)) :-
     ts_("move the gripper through the pallet.", [T]),
     primitive_action(T, _).
 
@@ -279,6 +279,19 @@ test(between_the_midpoint) :-
     % plate (450, -300, 0), pallet (350, 350, 0): 50 mm above the higher
     assertion(has_(Out, "xyzrpy(400.0,25.0,50.0,")),
     assertion(has_(Out, "MOVETO")).
+
+test(through_a_feature_names_its_part) :-
+    out_([vision(none)], "move the gripper through hole2 of the plate.\n",
+         Out),
+    assertion(has_(Out, "Cannot move through hole2 of the plate")),
+    nothing_sent_after_(Out, "> move the gripper through").
+
+test(put_between_refused) :-
+    out_([vision(none)], "put the nut between the plate and the pallet.\n",
+         Out),
+    assertion(has_(Out, "between two frames is a point above them")),
+    assertion(\+ has_(Out, "Unknown Task")),
+    nothing_sent_after_(Out, "> put the nut between").
 
 test(through_refused_nothing_sent) :-
     out_([vision(none)], "move the gripper through the pallet.\n", Out),
