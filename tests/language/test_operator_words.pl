@@ -341,7 +341,12 @@ test(beside_a_large_part_outside_it) :-
                         "move the gripper behind the plate."
                         - "xyzrpy(630.0,-300.0,0.0,",
                         "move the gripper 2 inches to the left of the plate."
-                        - "xyzrpy(450.0,-184.2,0.0,"]),
+                        - "xyzrpy(450.0,-184.2,0.0,",
+                        % beside: towards the gripper (at x 450, y 0: +y)
+                        "move the gripper 2 inches beside the plate."
+                        - "xyzrpy(450.0,-184.2,0.0,",
+                        "move the gripper beside the plate."
+                        - "xyzrpy(450.0,-135.66"]),
            ( string_concat(S, "\n", Script),
              out_([vision(none)], Script, Out),
              assertion(has_(Out, P)),
