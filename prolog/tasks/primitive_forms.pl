@@ -48,6 +48,10 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
                                         xy(X, Y) mm, raised Dz mm
     move_rel(Frame, Target, v(Dx,Dy,Dz)) Target's frame translated by
                                         the mm offset in world axes
+    move_between(Frame, A, B, Dz)       Frame to the midpoint of A's and
+                                        B's frames (x, y), Dz mm above the
+                                        higher of the two, orientation
+                                        kept (between A and B)
     move_rel(Frame, Target, beside(Mm)) Target's frame moved Mm mm
                                         horizontally towards Frame
     move_home                           the robot description's home
@@ -64,7 +68,9 @@ Actions (frames are resolved frames `f(Feature, [loc(of, Part, _)])`):
     straight(Motion)                    one of the four motions above, the
                                         gripper on a straight line (the
                                         adverb straight; issue 18)
-    gripper(open|close, Units)          Units an integer or `full`
+    gripper(open|close, Units)          Units an integer, `full` or
+                                        width(Mm): a finger gap in mm
+                                        (open the gripper 30 mm)
 */
 
 %!  primitive_verb(?Verb) is nondet.
@@ -200,7 +206,7 @@ straight_(Advs, Action0, Action) :-
     (   memberchk(straight, Advs),
         Action0 =.. [Name|_],
         memberchk(Name, [move_to, move_pose, move_by, move_rel, move_table,
-                         turn])
+                         move_between, turn])
     ->  Action = straight(Action0)
     ;   Action = Action0
     ).
@@ -215,6 +221,26 @@ nil_list_(nil, []) :- !.
 nil_list_(L, L) :- is_list(L).
 
 % action_(+Verb, +Advs, +IO, +DO, +Sources, +Paths, +Goals, -Action)
+% between X and Y (issue 13): the midpoint of the two frames.
+action_(move, _, IO, DO, [], [], [gl(rel(between, D1), X, XA),
+                                 gl(rel(between, D2), Y, YA)],
+        move_between(Frame, f(X, XA), f(Y, YA), Dz)) :-
+    none_(IO),
+    frame_(DO, Frame),
+    atom(X), atom(Y),
+    goal_relative_(gl(rel(above, D1), X, XA), _, v(_, _, Dz)),
+    D1 == D2.
+% through X (issue 13): a path into a frame is a collision, refused
+% naming it (not a new task to teach).
+action_(move, _, _, _, _, Paths, _, _) :-
+    memberchk(pth(through, X, XA), Paths),
+    atom(X),
+    (   XA = [loc(of, P, _)|_],
+        atom(P)
+    ->  format(atom(Words), "~w of the ~w", [X, P])
+    ;   format(atom(Words), "the ~w", [X])
+    ),
+    throw(error(tskmstr(path_through(Words)), _)).
 action_(move, _, IO, DO, [], [], [Goal], Action) :-
     none_(IO),
     frame_(DO, Frame),
@@ -283,6 +309,8 @@ action_(Verb, Advs, IO, DO, [], [], [], gripper(Verb, Units)) :-
     ->  template_quantity(DO, N, Unit),
         (   Unit == unit
         ->  whole_(gripper_units, N, Units)
+        ;   length_mm(N, Unit, Mm)
+        ->  Units = width(Mm)       % the finger gap: the executor converts
         ;   throw(error(tskmstr(bad_quantity(gripper_units(N, Unit))), _))
         )
     ;   none_(IO),
@@ -460,8 +488,8 @@ table_at_([loc(at, Vec, [])], xy(Xm, Ym)) :-
 
 % A relative goal (issue 13): gl(rel(Dir, Dist), Noun, Adjs), `50 mm
 % above the nut`; V the offset in mm in the world's axes (above/below:
-% z, left_of/right_of: y, in_front_of/behind: x, as up, left and
-% forward).  Dist `clearance` (`above the nut`) is relative_clearance/1.
+% z, left_of/right_of: y, in_front_of/behind: -x/+x, as up, left and
+% back/forward).  Dist `clearance` (`above the nut`) is relative_clearance/1.
 % beside (`next to X`, `beside X`): V is beside(Mm), Mm from X's frame
 % horizontally towards where the moving frame is now (the executor
 % knows where that is; straight above X: towards the robot, -x);
@@ -492,8 +520,12 @@ relative_direction_(above, v(0, 0, 1)).
 relative_direction_(below, v(0, 0, -1)).
 relative_direction_(left_of, v(0, 1, 0)).
 relative_direction_(right_of, v(0, -1, 0)).
-relative_direction_(in_front_of, v(1, 0, 0)).
-relative_direction_(behind, v(-1, 0, 0)).
+% In front of X is X's side the robot faces, behind X the far side (the
+% robot at the world's origin looks along +x: the disk is in front of
+% the robot, the robot in front of the disk; an operator at the robot
+% sees it so).
+relative_direction_(in_front_of, v(-1, 0, 0)).
+relative_direction_(behind, v(1, 0, 0)).
 
 %!  relative_clearance(-Mm) is det.
 %
@@ -579,6 +611,10 @@ prolog:message(error(tskmstr(no_distance(Dir)), _)) -->
     [ '~w how far? say a distance (~w 1 inch, ~w 20 mm)'-[Dir, Dir, Dir] ].
 prolog:message(error(tskmstr(bad_quantity(Q)), _)) -->
     quantity_(Q).
+
+prolog:message(error(tskmstr(path_through(Words)), _)) -->
+    [ 'Cannot move through ~w: what moves would collide with it (a path \c
+       through a part is refused; nothing was sent)'-[Words] ].
 
 quantity_(length(N, U)) -->
     [ '~w ~w is not a distance (use inches, cm or mm)'-[N, U] ].
