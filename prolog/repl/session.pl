@@ -1133,10 +1133,14 @@ groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
         Outcome = Outcome1
     ).
 
+% `again` in a command (pick it up again, wiggle the gripper again) only
+% says it is done once more: it is left out, so a taught task's head
+% (wiggle the gripper) matches.  (The keyword again is another thing.)
 template_manner_(T0, T, Ws0, Ws) :-
-    (   T0 = com(v(V, Advs0), O, X, P),
-        is_list(Advs0)
-    ->  partition(manner_adverb, Advs0, Ms, Advs),
+    (   T0 = com(v(V, Advs00), O, X, P),
+        is_list(Advs00)
+    ->  exclude(==(again), Advs00, Advs0),
+        partition(manner_adverb, Advs0, Ms, Advs),
         T = com(v(V, Advs), O, X, P),
         append(Ws0, Ms, Ws)
     ;   T = T0,

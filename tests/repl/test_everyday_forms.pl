@@ -41,4 +41,19 @@ test(measure_first_clauses_after_and) :-
     same_bytes("move the gripper up 1 inch and then down 1 inch.",
                "move the gripper 1 inch up and then 1 inch down.").
 
+% A taught task said with again, please or a manner word runs the task
+% (again only says it is done once more).
+test(taught_task_with_again_and_please) :-
+    Teach = "wiggle the gripper.\ny\ny\nn\nmove the gripper up 10 mm.\n\c
+             move the gripper down 10 mm.\nend\nn\n",
+    forall(member(W, ["wiggle the gripper again.",
+                      "wiggle the gripper again please.",
+                      "please wiggle the gripper."]),
+           ( string_concat(Teach, W, Script),
+             cell_script_sent([vision(none)], Script, [], Out, _, Sent),
+             assertion(\+ has(Out, "Unknown Task: wiggle Do you wish to enter \c
+                                   Teach mode?(y/n)\n")),
+             assertion(length(Sent, 2)),
+             assertion(has(Out, "task wiggle taught: 2 step(s)")) )).
+
 :- end_tests(repl_everyday_forms).
