@@ -36,7 +36,7 @@
 
 :- initialization(main, main).
 
-corpora([operator_corpus, operator_corpus2]).
+corpora([operator_corpus, operator_corpus2, operator_corpus3]).
 
 main(Argv) :-
     exclude([A]>>sub_atom(A, 0, _, _, '--'), Argv, Names0),

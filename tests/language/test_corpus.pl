@@ -11,6 +11,7 @@
 :- use_module('../dialogues/operator_corpus_judged').
 :- use_module('../dialogues/operator_corpus_outcomes', []).
 :- use_module('../dialogues/operator_corpus2_outcomes', []).
+:- use_module('../dialogues/operator_corpus3_outcomes', []).
 :- use_module('../dialogues/corpus_session', [corpus_units/2,
                                               unit_printed/2]).
 :- use_module('../dialogues/run_session', [close_shared_cells/0]).
@@ -33,7 +34,7 @@ test(outcomes_are_the_four_kinds) :-
            assertion(memberchk(O, [as_meant, refused_clearly,
                                    refused_unhelpfully, wrong]))).
 
-% End to end (tests/bench/corpus_outcomes.pl): every line of both
+% End to end (tests/bench/corpus_outcomes.pl): every line of the
 % corpora judged on what the session printed for it, and each canonical
 % wording's device bytes equal to its line's.
 test(every_line_judged_end_to_end_and_canonical_bytes_equal,
@@ -51,13 +52,19 @@ test(none_wrong_end_to_end) :-
 
 test(end_to_end_outcomes_are_the_four_kinds) :-
     forall(( member(M, [operator_corpus_outcomes,
-                        operator_corpus2_outcomes]),
+                        operator_corpus2_outcomes,
+                        operator_corpus3_outcomes]),
              M:outcome(_, O, _) ),
            assertion(memberchk(O, [as_meant, refused_clearly,
                                    refused_unhelpfully, wrong]))).
 
 test(second_corpus_kept_whole, N == 160) :-
     aggregate_all(count, operator_corpus2_outcomes:outcome(_, _, _), N).
+
+% The third corpus (160 lines, 8 of them answers read by the question
+% before them), written code-blind like the second.
+test(third_corpus_kept_whole, N == 152) :-
+    aggregate_all(count, operator_corpus3_outcomes:outcome(_, _, _), N).
 
 % A standalone line whose meaning names the context it assumes runs
 % after that context (tests/dialogues/corpus_session.pl).
