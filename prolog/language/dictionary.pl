@@ -155,7 +155,9 @@ words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  % how far apart, which bolt is closer to X, between)
                  tall, high, wide, deep, thick, far, apart, near, nearer,
                  nearest, closer, closest, farther, farthest, further,
-                 furthest, between, within, i, like, want, need ]).
+                 furthest, between, within, i, like, want, need,
+                 % the instrument: with (using) the gripper
+                 with, using ]).
 
 %!  default_dictionary(-Dict) is det.
 %

@@ -316,7 +316,7 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     normalise_(Tokens0, Dict, Tokens).
 
 normalise_(Tokens00, Dict, Tokens) :-
-    nearness_(Tokens00, Tokens0),
+    phrase_pass_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
     ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
         by_feature_(Tokens1, Tokens)
@@ -325,6 +325,35 @@ normalise_(Tokens00, Dict, Tokens) :-
         by_feature_(Tokens1, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
     ).
+
+% phrase_pass_(+Tokens0, -Tokens): the rewrites of whole phrases that
+% come before the token rewrites (norm_/5): the instrument, then
+% nearness and between in a command.
+phrase_pass_(Tokens0, Tokens) :-
+    instrument_(Tokens0, Tokens1),
+    nearness_(Tokens1, Tokens).
+
+% instrument_(+Tokens0, -Tokens): with (using) the gripper, its hand,
+% the robot, the arm: the gripper is the only tool, so the phrase says
+% nothing more and is left out (pick up the nut with the gripper).  With
+% anything else it stays, and the sentence does not parse at `with`.
+instrument_(Tokens0, Tokens) :-
+    (   append(Before, [t(fixed(W), _)|After0], Tokens0),
+        memberchk(W, [with, using]),
+        instrument_np_(After0, After)
+    ->  instrument_(After, After1),
+        append(Before, After1, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+instrument_np_(Ts0, Ts) :-
+    (   Ts0 = [t(article(_), _)|Ts1]
+    ->  true
+    ;   Ts1 = Ts0
+    ),
+    Ts1 = [t(K, _)|Ts],
+    (   K = noun(N) ; K = dual(N, Cs), memberchk(noun, Cs) ),
+    memberchk(N, [gripper, hand, robot, arm, tool]).
 
 % nearness_(+Tokens0, -Tokens): in a command, nearest to, closest to
 % and near (the fixed words of the measuring questions: which bolt is

@@ -557,7 +557,7 @@ test(fast_path_equals_the_full_pass, Bad == []) :-
             Ss),
     findall(S, ( member(S, Ss),
                  catch(tokenize_lenient(S, D, T0), _, fail),
-                 parser:nearness_(T0, T1),
+                 parser:phrase_pass_(T0, T1),
                  parser:norm_(T1, D, sentence, false, X),
                  normalise_tokens(T0, D, Y),
                  X \== Y ),

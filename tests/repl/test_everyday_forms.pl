@@ -56,4 +56,15 @@ test(taught_task_with_again_and_please) :-
              assertion(length(Sent, 2)),
              assertion(has(Out, "task wiggle taught: 2 step(s)")) )).
 
+% With (using) the gripper: the only tool, the phrase says nothing more.
+test(with_the_gripper) :-
+    same_bytes("move the gripper to the top of the nut.",
+               "move to the top of the nut with the gripper."),
+    same_bytes("open the gripper.", "open the gripper using the hand.").
+
+test(with_another_tool_is_refused, [Sent == []]) :-
+    cell_script_sent([vision(none)], "pick up the nut with the wrench.\n",
+                     [], Out, _, Sent),
+    assertion(has(Out, "Error: Unknown word 'wrench'")).
+
 :- end_tests(repl_everyday_forms).
