@@ -254,8 +254,8 @@ outcome(116, as_meant, "refused (or asked) as meant").
 printed(116, '600570fa2f7befde987fbcd02b22c16b66ed2a09').
 outcome(117, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
 printed(117, '88c20044cf587e5b60487394eed188c53528a6cd').
-outcome(118, as_meant, "refused (or asked) as meant").
-printed(118, ba082dae105afa2f95d1d346b4b0ce39f6eda7e7).
+outcome(118, as_meant, "smash offered as a new verb to teach, as meant; nothing moves").
+printed(118, '40974957d06774721b3f0ffd4c2370a9b67cf9c7').
 outcome(120, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
 printed(120, a687e2825b26e66e5fa7820ed661f420e06ae018).
 outcome(122, as_meant, "done as meant").
