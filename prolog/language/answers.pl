@@ -103,11 +103,21 @@ question_unknown_parts(Q, W, Names) :-
                  F = f(N, _),
                  atom(N),
                  \+ memberchk(N, [part, cell, world_model]),
+                 \+ feature_stem_(W, N),
                  catch(resolve_(W, F, []),
                        error(tskmstr(no_such_instance(_, _, _)), _),
                        fail) ),
             Names0),
     sort(Names0, Names).
+
+% feature_stem_(+W, +T): T names features of a part of W (slot: slot1
+% ... of the pallet), not a part: nothing for vision to look for.
+feature_stem_(W, T) :-
+    world_part_type(W, P, _),
+    catch(world_part_features(W, P, Fs), _, fail),
+    member(F, Fs),
+    sub_atom(F, 0, _, _, T),
+    !.
 
 question_frame_(where(F), F).
 question_frame_(describe(F), F).
@@ -117,6 +127,8 @@ question_frame_(holding(F), F).
 question_frame_(features(F), F).
 question_frame_(how_many(f(T, A)), f(T, A)) :-
     \+ memberchk(loc(of, _, _), A).
+question_frame_(how_many(f(_, A)), f(O, OA)) :-
+    member(loc(_, O, OA), A).
 question_frame_(check(Cs), f(S, A)) :-
     member(s(S, _, A0), Cs),
     exclude(is_loc_, A0, A).
@@ -562,10 +574,14 @@ check_lines_(W, Facts, s(S, Decl, Adjs), Lines0, Lines) :-
         foldl(node_check_(W, Facts, Decl, Locs, Props), Nodes, Lines0, Lines)
     ).
 
-node_check_(W, Facts, Decl, Locs, Props, node(_, Q), [L|Ls], Ls) :-
+node_check_(W, Facts, Decl, Locs, Props, Node, [L|Ls], Ls) :-
+    Node = node(_, Q),
     (   Locs = [loc(_, O, OA)|_]
     ->  loc_holds_(W, Q, f(O, OA), Holds),
         relation_words_(W, Q, Found)
+    ;   Props = [adj1(A)|_],
+        feature_state_holds_(W, Node, A, Holds, Found)
+    ->  true
     ;   Props = [adj1(A)|_]
     ->  prop_holds_(W, Facts, Q, A, Holds, Found)
     ;   Holds = unknown,
@@ -596,6 +612,33 @@ relation_words_(W, Q, Words) :-
         format(string(Words), ": the ~w is ~w ~s.", [Q, Label, PW])
     ;   Words = "."
     ).
+
+% feature_state_holds_(+W, +Node, +Adjective, -Holds, -Found): is slot4
+% free (empty, vacant, unoccupied; occupied, full, taken): whether a part
+% stands on, in or at the feature Node, and which.
+feature_state_holds_(W, node(F, P), A, Holds, Found) :-
+    F \== P,
+    feature_state_word_(A, Want),
+    (   resting_on_(W, node(F, P), R)
+    ->  Occupied = true,
+        format(string(Found), ": the ~w stands on the ~w of the ~w.",
+               [R, F, P])
+    ;   Occupied = false,
+        format(string(Found), ": nothing stands on the ~w of the ~w.",
+               [F, P])
+    ),
+    (   Want == occupied
+    ->  Holds = Occupied
+    ;   negate_(Occupied, Holds)
+    ).
+
+feature_state_word_(free, free).
+feature_state_word_(empty, free).
+feature_state_word_(vacant, free).
+feature_state_word_(unoccupied, free).
+feature_state_word_(occupied, occupied).
+feature_state_word_(full, occupied).
+feature_state_word_(taken, occupied).
 
 prop_holds_(W, Facts, Q, A, Holds, Found) :-
     (   Q == gripper, memberchk(A, [open, closed])
@@ -636,7 +679,29 @@ resting_on_one_of_(W, Nodes, Q) :-
 % ---------------------------------------------------------------- counting
 
 how_many_lines_(W, f(T, Adjs), [Line]) :-
-    (   memberchk(loc(of, P, _), Adjs)
+    (   member(loc(Prep, P, _), Adjs),
+        memberchk(Prep, [on, in, at, of]),
+        catch(world_part_features(W, P, Fs0), _, fail),
+        include([Fe]>>sub_atom(Fe, 0, _, _, T), Fs0, Ms0),
+        Ms0 \== [],
+        ( Prep \== of ; member(adj1(A), Adjs), feature_state_word_(A, _) )
+    ->  % how many free slots are on the pallet: its features, by state
+        (   member(adj1(A), Adjs),
+            feature_state_word_(A, Want)
+        ->  include([Fe]>>feature_in_state_(W, node(Fe, P), Want), Ms0, Ms),
+            format(string(TW), "~w ~w", [A, T])
+        ;   Ms = Ms0,
+            TW = T
+        ),
+        count_words_(Ms, TW, Head, List),
+        (   Prep == of
+        ->  format(string(Line), "The ~w has ~s~s.", [P, Head, List])
+        ;   length(Ms, N),
+            is_are_(N, IsAre),
+            format(string(Line), "There ~w ~s ~w the ~w~s.",
+                   [IsAre, Head, Prep, P, List])
+        )
+    ;   memberchk(loc(of, P, _), Adjs)
     ->  (   catch(world_part_features(W, P, Fs), _, fail)
         ->  include([Fe]>>sub_atom(Fe, 0, _, _, T), Fs, Ms),
             count_words_(Ms, T, Head, List),
@@ -660,6 +725,12 @@ how_many_lines_(W, f(T, Adjs), [Line]) :-
         is_are_(N, IsAre),
         count_words_(Qs, T, Head, List),
         format(string(Line), "There ~w ~s~s~s.", [IsAre, Head, Where, List])
+    ).
+
+feature_in_state_(W, Node, Want) :-
+    (   resting_on_(W, Node, _)
+    ->  Want == occupied
+    ;   Want == free
     ).
 
 % count_words_(+Items, +Noun, -Head, -List): "2 bolts", ": bolt1 and

@@ -560,6 +560,10 @@ special_(wh(which), locative(of)).
 special_(article(the), fixed(_)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
+special_(auxverb(_), fixed(anything)).
+special_(auxverb(_), fixed(something)).
+special_(dual(_, _), fixed(anything)).
+special_(dual(_, _), fixed(something)).
 special_(locative(at), adverb(once)).
 
 % A token after which a noun phrase has ended.
@@ -756,6 +760,14 @@ rewrite_(fixed(its), C, Ts0, D, t(K, C), [t(locative(of), C1),
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
+% is anything on X: is there anything on X.
+rewrite_(K, C, [t(fixed(A), C1)|Ts], _, t(K, C),
+         [t(fixed(there), C1), t(fixed(A), C1)|Ts]) :-
+    memberchk(A, [anything, something]),
+    (   K = auxverb(Be)
+    ;   K = dual(Be, Cs), memberchk(auxverb, Cs)
+    ),
+    memberchk(Be, [is, are]).
 rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
     throw(error(syntax_error(no_repeat(C)), _)).
 rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,

@@ -213,8 +213,8 @@ outcome(76, as_meant, "answered as meant").
 printed(76, '6120fbe3e0161d9885c002e06165816c4ace5fb9').
 outcome(77, as_meant, "answered as meant").
 printed(77, f3aaf1bf1c5c8580a4e87b4e00663c718cfa4ec1).
-outcome(78, as_meant, "answered as meant").
-printed(78, e3406ea6d90dd2012f7a0ab447555089d96aaa82).
+outcome(78, as_meant, "yes: nothing stands on slot5, answered from the world model").
+printed(78, d4dd6fa694784b15c4d9cfabd8ada1749fa08bc1).
 outcome(79, as_meant, "about is a filler: the parts known, answered as meant").
 printed(79, e6958f105e7599a2b727631f9acce1f270573333).
 outcome(80, as_meant, "8 mm, its top 23 mm above the table").

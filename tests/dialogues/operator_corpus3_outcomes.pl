@@ -170,8 +170,8 @@ outcome(74, as_meant, "answered as meant").
 printed(74, '39fc995f208940ab2787aee1d73fa65aadc859ab').
 outcome(75, as_meant, "answered as meant").
 printed(75, deebe28b929bf4a21a01880955515d18e4fe7663).
-outcome(76, wrong, "how many free slots are on the pallet: answered there are no slots (it has two free)").
-printed(76, '612f86b8f9c15c05f6add54f2fd067f1ea776efd').
+outcome(76, as_meant, "two free slots, slot4 and slot5, answered from the world model (vision not asked)").
+printed(76, '937621972c9e41881123f507db508f68af1aa875').
 outcome(77, as_meant, "answered as meant").
 printed(77, a2ba362b2af0c2210ea2a3962fc7119526f371d7).
 outcome(78, as_meant, "answered as meant").
@@ -186,8 +186,8 @@ outcome(82, as_meant, "answered as meant").
 printed(82, a51927895428fa71e9e196f9bc1a3251d54983c0).
 outcome(83, as_meant, "answered as meant").
 printed(83, '87da738341c81c097113c586241bc9f62518cdec').
-outcome(84, refused_unhelpfully, "is anything in X: a syntax error that names no cause").
-printed(84, '8ad1c2be903b66f8e7160e1883a5c09401c14497').
+outcome(84, as_meant, "nothing is in hole1 of the plate: no").
+printed(84, '58217c1954dec1f8dabb9d107b8a980057f4bd80').
 outcome(85, refused_unhelpfully, "is the gripper empty: I do not know").
 printed(85, '9a49b17e78ce3a8bf90c62a6229828dada43dbcc').
 outcome(86, as_meant, "answered as meant").
@@ -264,8 +264,8 @@ outcome(123, as_meant, "done as meant").
 printed(123, '1d441b1c332401f76fad6c4e9fb7beb09a8aaa23').
 outcome(124, as_meant, "undo asks first, as issue 12 says when a part was affixed or released; no answer came, so nothing was undone").
 printed(124, cda985886b8143e69b2f67290f5a3d62c257e60f).
-outcome(125, refused_unhelpfully, "is slot4 free: I do not know").
-printed(125, '1d557c6db2734c1a095228486b654ef55fc0e765').
+outcome(125, as_meant, "the true answer: the bolt1 stands on slot4 (the undo before was asked and got no y, so the put stands)").
+printed(125, '3eb6dd91e337847246995c1e91b0a0fcd6d41a09').
 outcome(127, as_meant, "the teach-mode offer, as meant").
 printed(127, cfa5e1412610c1bc3650b95c687360fd53361a71).
 outcome(130, as_meant, "taken as a teach step on the dry run, nothing sent").

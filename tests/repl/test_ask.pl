@@ -99,6 +99,28 @@ test(where_without_vision_says_it_is_unknown) :-
     assertion(has(Out, "No vision station is connected\n\c
                         Cannot find the disk in the world model\n")).
 
+% Features by state: how many free slots, is slot4 free, is anything in
+% X; answered from the world model, vision not asked (slot names
+% features, not a part).
+test(features_by_state_answered) :-
+    run([], "how many free slots are on the pallet?\n\c
+             how many empty holes does the plate have?\n\c
+             is slot4 free?\nis slot1 free?\nis slot1 occupied?\n\c
+             is anything in hole1 of the plate?\nis anything on slot1?\n",
+        Out, Sent),
+    assertion(Sent == []),
+    assertion(\+ has(Out, "consulting Vision")),
+    assertion(\+ has(Out, "<capture image>")),
+    assertion(has(Out, "There are 2 free slots on the pallet: slot4 and \c
+                        slot5.")),
+    assertion(has(Out, "The plate has 3 empty holes: hole1, hole2 and \c
+                        hole3.")),
+    assertion(has(Out, "Yes: nothing stands on the slot4 of the pallet.")),
+    assertion(has(Out, "No: the bolt1 stands on the slot1 of the pallet.")),
+    assertion(has(Out, "Yes: the bolt1 stands on the slot1 of the pallet.")),
+    assertion(has(Out, "Nothing is in the hole1 of the plate.")),
+    assertion(has(Out, "On the slot1 of the pallet: the bolt1.")).
+
 % Typos: offered, and on y the corrected sentence runs (the same bytes
 % as the sentence typed right); on n the error and Failed.
 test(typo_accepted_runs_the_corrected_sentence) :-
