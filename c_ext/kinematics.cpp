@@ -460,5 +460,84 @@ LimitFit Robot::fit_limits(const Joints &q, const Joints &near,
     return fit;
 }
 
+
+// ------------------------------------------- the sweep's bound pre-test
+
+namespace {
+
+// safety.pl's point_world_/3: P + X N + Y O + Z A, left to right.
+void point_world(const Ht &g, const double v[3], double w[3])
+{
+    const auto &m = g.matrix();
+    for (int i = 0; i < 3; i++)
+        w[i] = m(i, 3) + v[0] * m(i, 0) + v[1] * m(i, 1) + v[2] * m(i, 2);
+}
+
+// moving_above_/7's test of one thing whose middle is at height zb.
+bool thing_above(const SweepThing &t, const Ht &g, double zb, double low,
+                 double table_z, double tol)
+{
+    if (zb - t.r >= low)
+        return true;
+    const auto &m = g.matrix();
+    const double nz = m(2, 0), oz = m(2, 1), az = m(2, 2), pz = m(2, 3);
+    if (zb - (std::fabs(nz) * t.h[0] + std::fabs(oz) * t.h[1]
+              + std::fabs(az) * t.h[2]) - 1.0e-6 >= low)
+        return true;
+    for (const auto &p : t.points) {
+        const double wz = pz + p[0] * nz + p[1] * oz + p[2] * az;
+        if (table_z - wz > tol)
+            return false;
+    }
+    return true;
+}
+
+// margin_/8: fails (false) when a sphere of radius ra about x meets an
+// obstacle sphere by more than tol.
+bool sphere_clear(const double x[3], double ra,
+                  const std::vector<std::array<double, 4>> &obs, double tol)
+{
+    for (const auto &s : obs) {
+        const double l = ra + s[3] - tol;
+        if (l <= 0)
+            continue;
+        const double dx = x[0] - s[0], dy = x[1] - s[1], dz = x[2] - s[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (!(d2 >= l * l))
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool sweep_pose_clear(const SweepTest &test, const Ht &g)
+{
+    const double low = test.table_z - test.tol;
+    for (const auto &t : test.things) {
+        double v[3];
+        point_world(g, t.c, v);
+        if (!thing_above(t, g, v[2], low, test.table_z, test.tol))
+            return false;
+    }
+    for (const auto &t : test.things) {
+        double v[3];
+        point_world(g, t.c, v);
+        for (const auto &s : t.spheres) {
+            double w[3];
+            if (s.self) {
+                w[0] = v[0];
+                w[1] = v[1];
+                w[2] = v[2];
+            } else {
+                point_world(g, s.own, w);
+            }
+            if (!sphere_clear(w, s.r, s.obstacles, test.tol))
+                return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace kin
 }  // namespace tskmstr

@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
+#include <vector>
 
 namespace tskmstr {
 namespace kin {
@@ -143,6 +144,45 @@ private:
     double a1_ = 0, d1_ = 0, off_ = 0, a2_ = 0, l3_ = 0, beta_ = 0, d6_ = 0;
     double cb_ = 1, sb_ = 0;  // cos and sin of beta
 };
+
+
+// ------------------------------------------- the sweep's bound pre-test
+// The quick test of a gripper pose against the table plane and obstacle
+// spheres (safety.pl makes the data: its scene's bounds), for every
+// sample of a MOVETO's joint sweep in one call (doc/kinematics.md,
+// "The sweep's pre-test").  A thing moves with the gripper: the middle
+// c of the box (half sides h, along the gripper frame's axes) round its
+// points, a radius r about c enclosing them, its points, and its
+// collision spheres, each about c (self) or about its own centre, with
+// the obstacle spheres (world) it must stay clear of.  All lengths mm,
+// c, points and own centres in the gripper frame.
+struct SweepSphere {
+    bool self = true;
+    double own[3] = {0, 0, 0};
+    double r = 0;
+    std::vector<std::array<double, 4>> obstacles;   // x, y, z, radius
+};
+
+struct SweepThing {
+    double c[3] = {0, 0, 0};
+    double r = 0;
+    double h[3] = {0, 0, 0};
+    std::vector<std::array<double, 3>> points;
+    std::vector<SweepSphere> spheres;
+};
+
+struct SweepTest {
+    double table_z = 0, tol = 0;
+    std::vector<SweepThing> things;
+};
+
+// True when, at gripper pose g, every thing is above the table (its
+// sphere's lowest point, else its box's, else each of its points at
+// most tol below table_z) and each of its spheres is clear of every
+// obstacle sphere (they overlap by at most tol).  The arithmetic is
+// safety.pl's quick test (quick_/5 without its memo), operation for
+// operation in the same order, so that `true` here is `clear` there.
+bool sweep_pose_clear(const SweepTest &test, const Ht &g);
 
 }  // namespace kin
 }  // namespace tskmstr

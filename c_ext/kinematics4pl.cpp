@@ -443,6 +443,168 @@ foreign_t pl_robot_fk_sweep(term_t blob, term_t e, term_t tool, term_t q0,
     });
 }
 
+
+// ------------------------------------------------ the sweep's pre-test
+// robot_fk_sweep_test_(+Blob, +E, +Tool, +Q0, +Q1, +N, +Test, -Flagged):
+// the N samples of robot_fk_sweep_/7 (the same poses, bit for bit), each
+// given to sweep_pose_clear() with the test Test (kinematics.pl,
+// robot_fk_tool_sweep_test/6, documents its term); Flagged is the list
+// of I-G, I increasing, for the samples it could not show clear.
+
+// A proper list of v(X, Y, Z); of s(X, Y, Z, R) below.
+bool get_sweep_list3(term_t list, std::vector<std::array<double, 3>> &out,
+                     term_t whole)
+{
+    term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
+    while (PL_get_list(tail, head, tail)) {
+        std::array<double, 3> v;
+        if (!get_num_args(head, F_v3, v.data(), whole, "sweep_test"))
+            return false;
+        out.push_back(v);
+    }
+    return PL_get_nil(tail) || PL_type_error("sweep_test", whole);
+}
+
+bool get_sweep_obstacles(term_t list,
+                         std::vector<std::array<double, 4>> &out,
+                         term_t whole)
+{
+    static const functor_t f = PL_new_functor(PL_new_atom("s"), 4);
+    term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
+    while (PL_get_list(tail, head, tail)) {
+        std::array<double, 4> s;
+        if (!get_num_args(head, f, s.data(), whole, "sweep_test"))
+            return false;
+        out.push_back(s);
+    }
+    return PL_get_nil(tail) || PL_type_error("sweep_test", whole);
+}
+
+// sphere(Where, R, Obstacles), Where self or own(v(X, Y, Z)).
+bool get_sweep_sphere(term_t t, SweepSphere &s, term_t whole)
+{
+    static const functor_t f = PL_new_functor(PL_new_atom("sphere"), 3);
+    static const functor_t own = PL_new_functor(PL_new_atom("own"), 1);
+    static const atom_t self = PL_new_atom("self");
+    if (!PL_is_functor(t, f))
+        return PL_type_error("sweep_test", whole);
+    term_t a = PL_new_term_ref();
+    atom_t w;
+    _PL_get_arg(1, t, a);
+    if (PL_get_atom(a, &w) && w == self) {
+        s.self = true;
+    } else if (PL_is_functor(a, own)) {
+        s.self = false;
+        _PL_get_arg(1, a, a);
+        if (!get_v3(a, s.own, whole, "sweep_test"))
+            return false;
+    } else {
+        return PL_type_error("sweep_test", whole);
+    }
+    _PL_get_arg(2, t, a);
+    if (!get_num(a, s.r))
+        return false;
+    _PL_get_arg(3, t, a);
+    return get_sweep_obstacles(a, s.obstacles, whole);
+}
+
+// thing(v(X, Y, Z), R, h(Hx, Hy, Hz), Points, Spheres)
+bool get_sweep_thing(term_t t, SweepThing &th, term_t whole)
+{
+    static const functor_t f = PL_new_functor(PL_new_atom("thing"), 5);
+    static const functor_t h3 = PL_new_functor(PL_new_atom("h"), 3);
+    if (!PL_is_functor(t, f))
+        return PL_type_error("sweep_test", whole);
+    term_t a = PL_new_term_ref();
+    if (!(_PL_get_arg(1, t, a), get_v3(a, th.c, whole, "sweep_test"))
+        || !(_PL_get_arg(2, t, a), get_num(a, th.r))
+        || !(_PL_get_arg(3, t, a),
+             get_num_args(a, h3, th.h, whole, "sweep_test"))
+        || !(_PL_get_arg(4, t, a), get_sweep_list3(a, th.points, whole)))
+        return false;
+    _PL_get_arg(5, t, a);
+    term_t tail = PL_copy_term_ref(a), head = PL_new_term_ref();
+    while (PL_get_list(tail, head, tail)) {
+        th.spheres.emplace_back();
+        if (!get_sweep_sphere(head, th.spheres.back(), whole))
+            return false;
+    }
+    return PL_get_nil(tail) || PL_type_error("sweep_test", whole);
+}
+
+// sweep_test(TableZ, Tol, Things)
+bool get_sweep_test(term_t t, SweepTest &test)
+{
+    static const functor_t f = PL_new_functor(PL_new_atom("sweep_test"), 3);
+    if (!PL_is_functor(t, f)) {
+        if (PL_is_variable(t))
+            return PL_instantiation_error(t);
+        return PL_type_error("sweep_test", t);
+    }
+    term_t a = PL_new_term_ref();
+    if (!(_PL_get_arg(1, t, a), get_num(a, test.table_z))
+        || !(_PL_get_arg(2, t, a), get_num(a, test.tol)))
+        return false;
+    _PL_get_arg(3, t, a);
+    term_t tail = PL_copy_term_ref(a), head = PL_new_term_ref();
+    while (PL_get_list(tail, head, tail)) {
+        test.things.emplace_back();
+        if (!get_sweep_thing(head, test.things.back(), t))
+            return false;
+    }
+    return PL_get_nil(tail) || PL_type_error("sweep_test", t);
+}
+
+foreign_t pl_robot_fk_sweep_test(term_t blob, term_t e, term_t tool,
+                                 term_t q0, term_t q1, term_t n, term_t spec,
+                                 term_t flagged)
+{
+    return guard([&] {
+        const Robot *r;
+        Ht he, ht;
+        Joints a, b;
+        int count;
+        SweepTest test;
+        if (!get_robot(blob, r) || !get_ht(e, he) || !get_ht(tool, ht)
+            || !get_joints(q0, a) || !get_joints(q1, b))
+            return (foreign_t)FALSE;
+        if (!PL_get_integer_ex(n, &count))
+            return (foreign_t)FALSE;
+        if (count < 1)
+            return (foreign_t)PL_domain_error("positive_integer", n);
+        if (!get_sweep_test(spec, test))
+            return (foreign_t)FALSE;
+        term_t tail = PL_copy_term_ref(flagged), head = PL_new_term_ref();
+        term_t g = PL_new_term_ref();
+        for (int i = 1; i <= count; i++) {
+            const double s = static_cast<double>(i) / count;
+            Joints q;
+            for (int j = 0; j < kJoints; j++)
+                q[j] = a[j] + s * (b[j] - a[j]);
+            Ht t6 = r->fk(q);
+            t6.linear() = t6.linear().unaryExpr(&nz).eval();
+            t6.translation() = t6.translation().unaryExpr(&nz).eval();
+            Ht acc = Ht::Identity();
+            acc = ht_compose(acc, he);
+            acc = ht_compose(acc, t6);
+            acc = ht_compose(acc, ht);
+            // the pose as unify_ht() gives it to Prolog
+            acc.linear() = acc.linear().unaryExpr(&nz).eval();
+            acc.translation() = acc.translation().unaryExpr(&nz).eval();
+            if (!sweep_pose_clear(test, acc)) {
+                if (!PL_put_variable(g) || !unify_ht(g, acc)
+                    || !PL_unify_list(tail, head, tail)
+                    || !PL_unify_term(head, PL_FUNCTOR, F_minus2,
+                                      PL_INT, i, PL_TERM, g))
+                    return (foreign_t)FALSE;
+            }
+            if (i % 256 == 0 && PL_handle_signals() < 0)
+                return (foreign_t)FALSE;
+        }
+        return (foreign_t)PL_unify_nil(tail);
+    });
+}
+
 // ---------------------------------------------- straight-line step test
 // The arithmetic of kinematics_path.pl's step test (step_ok_/5: the
 // gripper at 1/4, 1/2 and 3/4 of a step) and line_dev_/5, operation for
@@ -784,5 +946,7 @@ extern "C" install_t install_kinematics4pl()
                         (pl_function_t)pl_line_step_dev, 0);
     PL_register_foreign("robot_fk_sweep_", 7,
                         (pl_function_t)pl_robot_fk_sweep, 0);
+    PL_register_foreign("robot_fk_sweep_test_", 8,
+                        (pl_function_t)pl_robot_fk_sweep_test, 0);
     PL_register_foreign("robot_ik_", 5, (pl_function_t)pl_robot_ik, 0);
 }

@@ -28,6 +28,8 @@
             robot_fk/3,             % +Robot, +Joints, -T6
             robot_fk_tool/3,        % +Robot, +Joints, -G
             robot_fk_tool_sweep/5,  % +Robot, +Joints0, +Joints1, +N, -Gs
+            robot_fk_tool_sweep_test/6, % +Robot, +Joints0, +Joints1, +N,
+                                    % +Test, -Flagged
             robot_line_step_devs/8, % +Robot, +Line, +Sa, +Qa, +Sb, +Qb,
                                     % +Us, -Devs
             robot_link_frames/3,    % +Robot, +Joints, -Frames
@@ -544,6 +546,38 @@ robot_fk_tool_sweep(Robot, Joints0, Joints1, N, Gs) :-
     robot_prop_(Robot, base(E)),
     robot_prop_(Robot, tool(Tool)),
     robot_fk_sweep_(Blob, E, Tool, Joints0, Joints1, N, Gs).
+
+%!  robot_fk_tool_sweep_test(+Robot, +Joints0, +Joints1, +N, +Test,
+%!                           -Flagged) is det.
+%
+%   The samples of robot_fk_tool_sweep/5 (the same N poses, bit for
+%   bit), each given a quick bound test in the same foreign call:
+%   Flagged is the list of I-G, I increasing, of the samples the test
+%   could not show clear, G the sample's gripper pose.  Test is
+%
+%       sweep_test(TableZ, Tol, Things)
+%
+%   Things a list of thing(C, R, h(Hx, Hy, Hz), Points, Spheres): what
+%   moves with the gripper, C = v(X, Y, Z) the middle of the box (half
+%   sides Hx, Hy, Hz along the gripper frame's axes) round its Points
+%   ([v(X, Y, Z), ...]), R the radius about C enclosing them, all in
+%   the gripper frame; Spheres a list of sphere(Where, Rs, Obstacles),
+%   Where `self` (about C) or own(v(X, Y, Z)) (about its own centre,
+%   gripper frame), Obstacles the spheres [s(X, Y, Z, R), ...] (world)
+%   it must stay clear of.  A sample is clear when every thing is above
+%   the table (C's height less R, else its box's lowest corner less
+%   1.0e-6, is at least TableZ - Tol, else no point is more than Tol
+%   below TableZ) and every sphere overlaps no obstacle sphere by more
+%   than Tol: safety.pl's quick test, which safety_scene_sweep_test/2
+%   gives in this form, computed operation for operation as safety.pl
+%   does (doc/kinematics.md, "The sweep's pre-test").
+%   @error as robot_fk_tool_sweep/5; type_error(sweep_test, Test)
+
+robot_fk_tool_sweep_test(Robot, Joints0, Joints1, N, Test, Flagged) :-
+    robot_blob_(Robot, Blob),
+    robot_prop_(Robot, base(E)),
+    robot_prop_(Robot, tool(Tool)),
+    robot_fk_sweep_test_(Blob, E, Tool, Joints0, Joints1, N, Test, Flagged).
 
 %!  robot_line_step_devs(+Robot, +Line, +Sa, +Qa, +Sb, +Qb, +Us, -Devs)
 %!      is det.

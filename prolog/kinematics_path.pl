@@ -9,6 +9,8 @@
                                       % -Waypoints
             joint_sweep/5,            % +Robot, +Joints0, +Joints1,
                                       % +Options, -Samples
+            joint_sweep_check/4,      % +Robot, +Joints0, +Joints1,
+                                      % +Options
             ht_interpolate/4,         % +A, +B, +S, -T
             line_deviation/5,         % +G0, +G1, +G, -Mm, -Deg
             path_speed_percent/5,     % +Robot, +Joints0, +JointsList,
@@ -23,7 +25,8 @@
 
 :- meta_predicate
     cartesian_path(+, +, +, :, -),
-    joint_sweep(+, +, +, :, -).
+    joint_sweep(+, +, +, :, -),
+    joint_sweep_check(+, +, +, :).
 
 /** <module> Straight-line and swept paths of the gripper
 
@@ -64,6 +67,11 @@ Options (path_default_options/1 gives the defaults):
                                  it solved it, the start being the
                                  arm's pose), so they are not checked
                                  again
+    sweep_test(Test)       none  joint_sweep_check/4: a pose that Test
+                                 (kinematics:robot_fk_tool_sweep_test/6)
+                                 shows clear is one the check gives
+                                 `ok`, so only the other samples are
+                                 given to the check
 
 A refusal is the error
 
@@ -85,7 +93,7 @@ at 62% of the way (waypoint 7)".
 path_default_options([ tolerance(0.5), angle_tolerance(0.5), max_step(25),
                        max_angle_step(10), min_step(0.5),
                        max_joint_step(10), sweep_step(2), check(none),
-                       checked(false) ]).
+                       checked(false), sweep_test(none) ]).
 
 opt_(Name, Options, Value) :-
     Opt =.. [Name, Value],
@@ -374,6 +382,46 @@ joint_sweep(Robot, Joints0, Joints1, Module:Options0, Samples) :-
     opt_(check, Options, Check),
     robot_fk_tool_sweep(Robot, Joints0, Joints1, N, Gs),
     maplist(sweep_sample_(Joints0, Joints1, N, Check), Is, Gs, Samples).
+
+%!  joint_sweep_check(+Robot, +Joints0, +Joints1, +Options) is det.
+%
+%   The checks of joint_sweep/5, without its samples: the same
+%   refusals, at the same sample.  With the option sweep_test(Test),
+%   the gripper poses of all samples and Test's bound test of each are
+%   one foreign call (robot_fk_tool_sweep_test/6), and only the samples
+%   Test could not show clear are given to the check closure, in order
+%   (the caller guarantees that a pose Test shows clear is one the
+%   check gives `ok`: safety.pl's safety_scene_sweep_test/2 for its
+%   safety_scene_pose/3).  Without it, joint_sweep/5.
+%
+%   @error as joint_sweep/5; type_error(sweep_test, Test)
+joint_sweep_check(Robot, Joints0, Joints1, Module:Options0) :-
+    must_be(list, Options0),
+    qualify_check_(Module, Options0, Options),
+    opt_(check, Options, Check),
+    opt_(sweep_test, Options, Test),
+    (   Check \== none,
+        Test \== none
+    ->  (   opt_(checked, Options, true)
+        ->  true
+        ;   robot_check_joints(Robot, Joints0),
+            catch(robot_check_joints(Robot, Joints1),
+                  error(tskmstr(out_of_joint_range(J, V, Lo, Hi)), _),
+                  refuse_(sweep, 1, 1.0, joint_limit(J, V, Lo, Hi)))
+        ),
+        opt_(sweep_step, Options, Step),
+        foldl(travel_, Joints0, Joints1, 0, Travel),
+        N is max(1, ceiling(Travel / Step)),
+        robot_fk_tool_sweep_test(Robot, Joints0, Joints1, N, Test, Flagged),
+        flagged_check_(Flagged, Check, N)
+    ;   joint_sweep(Robot, Joints0, Joints1, Module:Options0, _)
+    ).
+
+flagged_check_([], _, _).
+flagged_check_([I-G|Fs], Check, N) :-
+    S is I / N,
+    check_(Check, G, sweep, I, S),
+    flagged_check_(Fs, Check, N).
 
 travel_(A, B, M0, M) :-
     M is max(M0, abs(A - B)).

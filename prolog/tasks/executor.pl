@@ -864,7 +864,7 @@ path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
 % The target's joints were checked against the limits when its
 % equation was solved (motion_/9), and the start is where the arm is.
 path_plan_(sweep, Robot, Joints0, Joints, Options, moveto) :-
-    joint_sweep(Robot, Joints0, Joints, [checked(true)|Options], _).
+    joint_sweep_check(Robot, Joints0, Joints, [checked(true)|Options]).
 path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     robot_fk_tool(Robot, Joints, G1),
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
@@ -892,11 +892,11 @@ path_plan_(phases(Depart, Approach), Robot, Joints0, Joints, Options,
                   error(tskmstr(_), _),
                   throw(error(tskmstr(path_refused(sweep, at(0, 1.0),
                                                    out_of_reach)), _))),
-            joint_sweep(Robot, JPost, JPre, Options, _),
+            joint_sweep_check(Robot, JPost, JPre, Options),
             cartesian_path(Robot, JPre, G1, Options, Ws2),
             maplist([waypoint(_, J, _), J]>>true, Ws2, Js2),
             append(Out, [joint(JPre), line(Js2)], Phases)
-        ;   joint_sweep(Robot, JPost, Joints, Options, _),
+        ;   joint_sweep_check(Robot, JPost, Joints, Options),
             append(Out, [joint(Joints)], Phases)
         ),
         Device = phases(Phases)
@@ -1026,11 +1026,17 @@ depart_verb_(W0, What, Verb) :-
         Verb = release
     ).
 
-path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze))]) :-
+%   The sweep's samples are first given the scene's quick bound test in
+%   one foreign call (sweep_test(Test), joint_sweep_check/4): a sample
+%   it shows clear is one safety_scene_pose/3 gives `ok`, and so
+%   path_check_/5 too; the others are checked here as before.
+path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze)),
+                                 sweep_test(Test)]) :-
     current_predicate(safety:safety_scene/3),
     !,
     target_options_(W0, Target, Opts),
     safety:safety_scene(W0, Opts, Scene),
+    safety:safety_scene_sweep_test(Scene, Test),
     world_location(W0, node(gripper, gripper), G0),
     safety:safety_scene_pose(Scene, G0, Start),
     graze_(Path, Graze).

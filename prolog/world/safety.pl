@@ -17,6 +17,7 @@
           [ safety_pose/4,              % +World, +GripperHT, +Options, -V
             safety_scene/3,             % +World, +Options, -Scene
             safety_scene_pose/3,        % +Scene, +GripperHT, -Verdict
+            safety_scene_sweep_test/2,  % +Scene, -Test
             safety_goal_free/4,         % +World, +Target, +Moving, -V
             safety_grasp/2,             % +World, -Verdict
             safety_gripper_value/3,     % +Robot, +Units, -Verdict
@@ -400,6 +401,39 @@ safety_scene_pose(Scene, G, Verdict) :-
         exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
                     Grasp, Insert, G, Verdict)
     ).
+
+%!  safety_scene_sweep_test(+Scene, -Test) is det.
+%
+%   The quick test of safety_scene_pose/3 (bounds first, below) as the
+%   data of kinematics:robot_fk_tool_sweep_test/6, so that the samples
+%   of a joint sweep are tested in one foreign call: Test is
+%   sweep_test(TableZ, Tol, Things), one thing(C, R, Half, Points,
+%   Spheres) per thing that moves with the gripper, each sphere(Where,
+%   R, Obstacles) with the obstacle spheres s(X, Y, Z, R) the exact test
+%   would test it against.  A pose that test shows clear is one whose
+%   safety_scene_pose/3 verdict is `ok`; any other pose must be given
+%   to safety_scene_pose/3, which decides (doc/world.md, "Speed").
+%   @error type_error(safety_scene, S)
+
+safety_scene_sweep_test(Scene, sweep_test(TableZ, Tol, Things)) :-
+    (   compound(Scene),
+        Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _,
+                             quick(_, Moving, Colls))
+    ->  sweep_things_(Moving, Colls, Things)
+    ;   must_be(nonvar, Scene),
+        type_error(safety_scene, Scene)
+    ).
+
+% Colls are in the order of the Moving things' spheres (quick_spheres_/8).
+sweep_things_([], _, []).
+sweep_things_([mv(thing(C, R, Half, Points), Where)|Ms], Colls0,
+              [thing(C, R, Half, Points, Spheres)|Ts]) :-
+    sweep_spheres_(Where, Colls0, Spheres, Colls),
+    sweep_things_(Ms, Colls, Ts).
+
+sweep_spheres_([], Colls, [], Colls).
+sweep_spheres_([W|Ws], [c(R, Obs)|Colls0], [sphere(W, R, Obs)|Ss], Colls) :-
+    sweep_spheres_(Ws, Colls0, Ss, Colls).
 
 % The whole test: every point and piece placed; the table's only when
 % the quick test could not show everything above it (Q unknown, not

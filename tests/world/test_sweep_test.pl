@@ -1,0 +1,234 @@
+/*  The sweep's bound pre-test in one foreign call
+    (kinematics:robot_fk_tool_sweep_test/6 over
+    safety:safety_scene_sweep_test/2, used by
+    kinematics_path:joint_sweep_check/4): over many random arcs through
+    the parts of tests/world/safety_cell.pl and the demo cell, with the
+    gripper free, grasping, holding a part and inserting it, the samples
+    the C++ test flags are exactly those safety.pl's quick test (its
+    Prolog code, no memo) does not show clear, each flagged pose is the
+    one robot_fk_tool_sweep/5 gives, every sample it shows clear has the
+    verdict ok of safety_scene_pose/3, and the planner's check of a
+    sweep gives the same refusal (the same sample, reason and depth) or
+    the same success with the pre-test as without.  Then the errors.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../../prolog/kinematics').
+:- use_module('../../prolog/kinematics_path').
+:- use_module('../../prolog/world/cell').
+:- use_module('../../prolog/world/world').
+:- use_module('../../prolog/world/taskeq').
+:- use_module('../../prolog/world/safety').
+
+own_(W) :-
+    cell_load('tests/world/safety_cell.pl', Cell),
+    cell_world(Cell, W).
+
+demo_disk_(W) :-
+    cell_load(tskmstr(cells/demo), Cell),
+    cell_world(Cell, W0),
+    world_insert_seen(W0, 2, object(1, 'DISK', 167.7, 80, -57.89),
+                      disk, W).
+
+gripper_(node(gripper, gripper)).
+
+% The worlds and scene options of the test: World-Options-Name, with the
+% joints the arcs are drawn about (the gripper near the parts).
+scene_case_(W, [], Q, free) :-
+    own_(W0),
+    gripper_(G),
+    world_move(W0, move(G, onto, node(top, nut)), _, W),
+    world_joints(W, Q).
+scene_case_(W, [grasp(nut)], Q, grasp) :-
+    scene_case_(W, [], Q, free).
+scene_case_(W, [], Q, holding) :-
+    scene_case_(W0, [], _, free),
+    gripper_(G),
+    world_affix(W0, G, node(top, nut), W1),
+    world_move(W1, translate(G, v(0, 0, 30)), _, W),
+    world_joints(W, Q).
+scene_case_(W, [insert(bolt)], Q, insert) :-
+    scene_case_(W, [], Q, holding).
+scene_case_(W, [grasp(disk)], Q, demo_grasp) :-
+    demo_disk_(W0),
+    gripper_(G),
+    world_move(W0, move(G, to, node(grasp_point, disk)), _, W),
+    world_joints(W, Q).
+scene_case_(W, [clearance(0)], Q, no_clearance) :-
+    scene_case_(W, [], Q, free).
+
+% Joints about Q: each joint up to Spread degrees away.
+near_joints_(Q, Spread, J) :-
+    maplist([A, B]>>( B is A + (random_float * 2 - 1) * Spread ), Q, J).
+
+% The samples safety.pl's own quick test (quick_/5, no memo of margins)
+% does not show clear, of the N samples from J0 to J1.
+reference_flags_(R, Scene, J0, J1, N, Flags) :-
+    robot_fk_tool_sweep(R, J0, J1, N, Gs),
+    Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _, Quick),
+    findall(I-G, ( nth1(I, Gs, G),
+                   nb_delete(safety_margins),
+                   safety:quick_(Quick, G, TableZ, Tol, Q),
+                   Q \== clear ),
+            Flags).
+
+arc_(Q, J0, J1, N) :-
+    random_between(5, 60, Spread),
+    near_joints_(Q, Spread, J0),
+    near_joints_(Q, Spread, J1),
+    random_between(1, 60, N).
+
+:- begin_tests(sweep_test).
+
+test(flags_are_the_quick_tests, [Bad, Some] == [[], true]) :-
+    set_random(seed(2718)),
+    findall(Name-K,
+            ( scene_case_(W, Opts, Q, Name),
+              world_robot(W, R),
+              safety_scene(W, Opts, Scene),
+              safety_scene_sweep_test(Scene, Test),
+              between(1, 80, K),
+              arc_(Q, J0, J1, N),
+              robot_fk_tool_sweep_test(R, J0, J1, N, Test, Flags),
+              reference_flags_(R, Scene, J0, J1, N, Ref),
+              Flags \== Ref ),
+            Bad),
+    % the arcs do flag samples, and do leave some clear
+    (   scene_case_(W, [], Q, free),
+        world_robot(W, R),
+        safety_scene(W, [], Scene),
+        safety_scene_sweep_test(Scene, Test),
+        findall(L-N, ( between(1, 40, _),
+                       arc_(Q, J0, J1, N),
+                       robot_fk_tool_sweep_test(R, J0, J1, N, Test, Fs),
+                       length(Fs, L) ),
+                LNs),
+        member(L1-N1, LNs), L1 > 0, L1 < N1,
+        member(0-_, LNs)
+    ->  Some = true
+    ;   Some = false
+    ).
+
+test(clear_samples_are_ok, Bad == []) :-
+    set_random(seed(31415)),
+    findall(Name-I,
+            ( scene_case_(W, Opts, Q, Name),
+              world_robot(W, R),
+              safety_scene(W, Opts, Scene),
+              safety_scene_sweep_test(Scene, Test),
+              between(1, 40, _),
+              arc_(Q, J0, J1, N),
+              robot_fk_tool_sweep_test(R, J0, J1, N, Test, Flags),
+              robot_fk_tool_sweep(R, J0, J1, N, Gs),
+              nth1(I, Gs, G),
+              \+ memberchk(I-_, Flags),
+              safety_scene_pose(Scene, G, V),
+              V \== ok ),
+            Bad).
+
+% What the planner's sweep check gives (executor.pl's path_check_/5 is
+% the check; here safety_scene_pose/3 itself): ok or the refusal.
+sweep_outcome_(R, J0, J1, Scene, Extra, Outcome) :-
+    catch(( joint_sweep_check(R, J0, J1,
+                              [check(sweep_check_(Scene))|Extra]),
+            Outcome = ok ),
+          error(E, _),
+          Outcome = E).
+
+sweep_check_(Scene, G, V) :-
+    safety_scene_pose(Scene, G, V).
+
+test(sweep_check_same_outcomes, [Bad, Refused] == [[], true]) :-
+    set_random(seed(1618)),
+    findall(O1-O2,
+            ( scene_case_(W, Opts, Q, _),
+              world_robot(W, R),
+              safety_scene(W, Opts, Scene),
+              safety_scene_sweep_test(Scene, Test),
+              between(1, 40, _),
+              arc_(Q, J0, J1, _),
+              sweep_outcome_(R, J0, J1, Scene, [checked(true)], O1),
+              sweep_outcome_(R, J0, J1, Scene,
+                             [checked(true), sweep_test(Test)], O2) ),
+            Pairs),
+    exclude([A-B]>>(A == B), Pairs, Bad),
+    (   member(tskmstr(path_refused(sweep, _, check(refused(inside(_, _,
+                                                                   _))))) -_,
+               Pairs),
+        member(tskmstr(path_refused(sweep, _,
+                                    check(refused(below_table(_, _)))))-_,
+               Pairs),
+        member(ok-_, Pairs)
+    ->  Refused = true
+    ;   Refused = false
+    ).
+
+test(sweep_check_limits_as_joint_sweep,
+     [ error(tskmstr(path_refused(sweep, _, joint_limit(5, 130, _, _))),
+             _) ]) :-
+    scene_case_(W, [], _, free),
+    world_robot(W, R),
+    safety_scene(W, [], Scene),
+    safety_scene_sweep_test(Scene, Test),
+    joint_sweep_check(R, [0, 0, -90, 0, -90, 0], [0, 0, -90, 0, 130, 0],
+                      [check(sweep_check_(Scene)), sweep_test(Test)]).
+
+test(sweep_check_without_test_is_joint_sweep, O == ok) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    safety_scene(W, [], Scene),
+    Q = [A|Qs],
+    A1 is A + 5,
+    sweep_outcome_(R, Q, [A1|Qs], Scene, [], O).
+
+test(bad_test_term, [ error(type_error(sweep_test, nothing), _) ]) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, Q, Q, 3, nothing, _).
+
+test(bad_thing, [ error(type_error(sweep_test, sweep_test(0, 1, [x])), _) ]) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, Q, Q, 3, sweep_test(0, 1, [x]), _).
+
+test(bad_sphere_where,
+     [ error(type_error(sweep_test, _), _) ]) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, Q, Q, 3,
+                             sweep_test(0, 1, [thing(v(0, 0, 0), 1,
+                                                     h(1, 1, 1), [],
+                                                     [sphere(mine, 1, [])])]),
+                             _).
+
+test(bad_number, [ error(type_error(number, a), _) ]) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, Q, Q, 3, sweep_test(a, 1, []), _).
+
+test(unbound_test, [ error(instantiation_error, _) ]) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, Q, Q, 3, _, _).
+
+test(bad_count, [ error(domain_error(positive_integer, 0), _) ]) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, Q, Q, 0, sweep_test(0, 1, []), _).
+
+test(short_joints,
+     [ error(domain_error(joint_vector_of_length_6, [0, 0]), _) ]) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, [0, 0], Q, 3, sweep_test(0, 1, []), _).
+
+test(nothing_moving_all_clear, Flags == []) :-
+    scene_case_(W, [], Q, free),
+    world_robot(W, R),
+    robot_fk_tool_sweep_test(R, Q, Q, 5, sweep_test(0, 1, []), Flags).
+
+test(scene_not_a_scene, [ error(type_error(safety_scene, foo), _) ]) :-
+    safety_scene_sweep_test(foo, _).
+
+:- end_tests(sweep_test).
