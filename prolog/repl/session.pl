@@ -469,12 +469,23 @@ session_keyword_phrase([quit], leave).
 session_keyword_phrase([bye], leave).
 session_keyword_phrase([goodbye], leave).
 
+% (The first word first: a line whose first word begins no keyword
+% phrase is not one, and its other words are not looked at.)
 phrase_keyword_(Words, Keyword) :-
-    maplist([W, A]>>( string_lower(W, L0),
-                      split_string(L0, "", ".!", [L]),
-                      atom_string(A, L) ), Words, As0),
+    Words = [W0|_],
+    keyword_word_(W0, A0),
+    (   A0 == ''
+    ->  true
+    ;   once(session_keyword_phrase([A0|_], _))
+    ),
+    maplist(keyword_word_, Words, As0),
     exclude(==(''), As0, As),
     session_keyword_phrase(As, Keyword).
+
+keyword_word_(W, A) :-
+    string_lower(W, L0),
+    split_string(L0, "", ".!", [L]),
+    atom_string(A, L).
 
 keyword_run_(undo, [], S0, S, continue) :-
     undo_(S0, S).
@@ -686,7 +697,8 @@ command_(Line0, S0, S) :-
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        catch(reading_(Templates, LineP, LC0, S0, Reading, Plan), Ball,
+        catch(reading_(Templates, LineP, LC0, Phrase, S0, Reading, Plan),
+              Ball,
               (   Ball == cancelled
               ->  Reading = cancelled
               ;   throw(Ball)
@@ -716,24 +728,45 @@ command_(Line0, S0, S) :-
 % will be run (first_plan_/3); when that plans, saying and asking
 % nothing, it is the reading, and Plan (else none) is that plan, run as
 % it is (run_command_/7's option plan/2): the sentence is planned once.
-reading_(Templates, Line, LC0, S, Reading, Plan) :-
+%
+% A command with no manner (run_command_/7 runs its plan as it is) is
+% planned first, before its other readings are looked for: when that
+% plans, the first reading is the reading whatever the others are, so
+% the parse trees of the other readings (parse_readings_/4) are made
+% only when it does not (a refusal, a question, vision: the words and
+% bytes are those of the real run, which plans again).  The bench's
+% time to the first byte (doc/repl.md, "Speed").
+reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
     template_readings(Templates, [First|Others0]),
-    (   Templates = [com(_, _, _, _)|_]
-    ->  parse_readings_(S, Line, LC0, PRs)
-    ;   PRs = []
+    (   Phrase == none,
+        \+ ( member(T, First), template_manner_(T, _, [], [_|_]) )
+    ->  (   first_plan_(S, First, Plan1)
+        ->  Tried = planned(Plan1)
+        ;   Tried = failed
+        )
+    ;   Tried = untried
     ),
-    append(Others0, PRs, Others1),
-    exclude(==(First), Others1, Others2),
-    list_to_set(Others2, Others),
-    (   Others == []
-    ->  Reading = First,
-        Plan = none
-    ;   first_plan_(S, First, Plan0)
+    (   Tried = planned(Plan0)
     ->  Reading = First,
         Plan = plan(First, Plan0)
-    ;   Plan = none,
-        dry_outcome_(S, First, O1),
-        reading_among_(S, First, O1, Others, Reading)
+    ;   (   Templates = [com(_, _, _, _)|_]
+        ->  parse_readings_(S, Line, LC0, PRs)
+        ;   PRs = []
+        ),
+        append(Others0, PRs, Others1),
+        exclude(==(First), Others1, Others2),
+        list_to_set(Others2, Others),
+        (   Others == []
+        ->  Reading = First,
+            Plan = none
+        ;   Tried == untried,
+            first_plan_(S, First, Plan0)
+        ->  Reading = First,
+            Plan = plan(First, Plan0)
+        ;   Plan = none,
+            dry_outcome_(S, First, O1),
+            reading_among_(S, First, O1, Others, Reading)
+        )
     ).
 
 % first_plan_(+S, +Templates, -Plan): Templates planned on the session's
@@ -1009,22 +1042,23 @@ manner_speed(quickly, 100).
 % percent(N, Text), mm_s(N, Text) or none.
 manner_phrase_(Line0, Line, Phrase) :-
     string_lower(Line0, Low),
-    string_codes(Low, Cs),
-    (   append(Pre, Rest, Cs),
-        (   Pre == []
+    (   sub_string(Low, B, _, _, "at"),    % each `at`, left to right
+        (   B =:= 0
         ->  true
-        ;   last(Pre, C0),
+        ;   B0 is B - 1,
+            sub_string(Low, B0, 1, _, Before0),
+            string_code(1, Before0, C0),
             code_type(C0, space)
         ),
-        Rest = [0'a, 0't|_],
+        sub_string(Low, B, _, 0, Rest0),
+        string_codes(Rest0, Rest),
         phrase(at_speed_(Kind, N), Rest, After),
         (   After = []
         ->  true
         ;   After = [C1|_],
             \+ code_type(C1, alnum)
         )
-    ->  length(Pre, B),
-        length(Rest, RL),
+    ->  length(Rest, RL),
         length(After, AL),
         Len is RL - AL,
         sub_string(Line0, B, Len, _, Text),
