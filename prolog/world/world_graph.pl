@@ -276,18 +276,31 @@ update_index_(Set0, Set, Remove, Add, Index0, Index) :-
     IX0 = ix(Ids0, NS0, NA0, t, t, Dead0),
     foldl(touch_key_(Set0, Set, Slots0, ArcsT0), Ks, IX0, IX),
     IX = ix(Ids, NS, NA, SM, AM, Dead),
-    numlist_(1, NS, SIs),
-    maplist(slot_now_(Slots0, SM), SIs, SlotList),
-    Slots =.. [s|SlotList],
-    numlist_(1, NA, AIs),
-    maplist(arc_now_(ArcsT0, AM), AIs, ArcList),
-    ArcsT =.. [arcs|ArcList],
+    args_now_(Slots0, s, NS, SM, Slots),
+    args_now_(ArcsT0, arcs, NA, AM, ArcsT),
     Index = index(Ids, Slots, ArcsT, Dead).
 
-numlist_(L, H, Is) :-
-    (   L > H
-    ->  Is = []
-    ;   numlist(L, H, Is)
+% args_now_(+T0, +Name, +N, +Mods, -T): T is Name/N whose I-th argument
+% is Mods' value at I, else T0's I-th (slot_now_/4 and arc_now_/4 for
+% every I from 1 to N), in one walk along T0 and the sorted pairs of
+% Mods (their keys are the numbers 1..N of the slots or arcs changed).
+args_now_(T0, Name, N, Mods, T) :-
+    functor(T, Name, N),
+    assoc_to_list(Mods, Pairs),
+    args_now_(1, N, T0, Pairs, T).
+
+args_now_(I, N, T0, Pairs, T) :-
+    (   I > N
+    ->  true
+    ;   (   Pairs = [K-V|Pairs1],
+            K =:= I
+        ->  true
+        ;   arg(I, T0, V),
+            Pairs1 = Pairs
+        ),
+        arg(I, T, V),
+        I1 is I + 1,
+        args_now_(I1, N, T0, Pairs1, T)
     ).
 
 % slot_now_(+Slots0, +SM, +I, -Slot), arc_now_(+ArcsT0, +AM, +K, -Arc):
