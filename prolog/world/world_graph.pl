@@ -287,9 +287,9 @@ update_index_(Set0, Set, Remove, Add, Index0, Index) :-
 args_now_(T0, Name, N, Mods, T) :-
     functor(T, Name, N),
     assoc_to_list(Mods, Pairs),
-    args_now_(1, N, T0, Pairs, T).
+    args_walk_(1, N, T0, Pairs, T).
 
-args_now_(I, N, T0, Pairs, T) :-
+args_walk_(I, N, T0, Pairs, T) :-
     (   I > N
     ->  true
     ;   (   Pairs = [K-V|Pairs1],
@@ -300,7 +300,7 @@ args_now_(I, N, T0, Pairs, T) :-
         ),
         arg(I, T, V),
         I1 is I + 1,
-        args_now_(I1, N, T0, Pairs1, T)
+        args_walk_(I1, N, T0, Pairs1, T)
     ).
 
 % slot_now_(+Slots0, +SM, +I, -Slot), arc_now_(+ArcsT0, +AM, +K, -Arc):
