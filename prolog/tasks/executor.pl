@@ -843,8 +843,11 @@ path_(_, dry, _, _, _, Joints, G, _, _, moveto(Joints, G)) :-
     !.
 path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
     world_joints(W0, Joints0),
-    path_options_(Path, W0, Target, Options),
-    world_location(W0, node(gripper, gripper), _),
+    path_options_(Path, W0, Target, Options, G0),
+    (   var(G0)                 % (path_options_/5 located it already)
+    ->  world_location(W0, node(gripper, gripper), _)
+    ;   true
+    ),
     catch(path_plan_(Path, Robot, Joints0, Joints, Options, Device0),
           error(tskmstr(path_refused(K, At, Reason)), _),
           ( what_words_(What, Words),
@@ -1030,8 +1033,9 @@ depart_verb_(W0, What, Verb) :-
 %   one foreign call (sweep_test(Test), joint_sweep_check/4): a sample
 %   it shows clear is one safety_scene_pose/3 gives `ok`, and so
 %   path_check_/5 too; the others are checked here as before.
+%   G0 is where the gripper is in W0 (unbound without safety.pl).
 path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze)),
-                                 sweep_test(Test)]) :-
+                                 sweep_test(Test)], G0) :-
     current_predicate(safety:safety_scene/3),
     !,
     target_options_(W0, Target, Opts),
@@ -1040,7 +1044,7 @@ path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze)),
     world_location(W0, node(gripper, gripper), G0),
     safety:safety_scene_pose(Scene, G0, Start),
     graze_(Path, Graze).
-path_options_(_, _, _, []).
+path_options_(_, _, _, [], _).
 
 %   How deep a held part may graze another part on the way: on the
 %   joint arc of an ordinary MOVETO a part lifted off its support dips
