@@ -605,6 +605,20 @@ foreign_t pl_robot_fk_sweep_test(term_t blob, term_t e, term_t tool,
     });
 }
 
+
+// sweep_test_clear_(+Test, +G): sweep_pose_clear() of the one pose G (an
+// HT as unify_ht() gives it), for safety.pl's check of a single target.
+foreign_t pl_sweep_test_clear(term_t spec, term_t g)
+{
+    return guard([&] {
+        SweepTest test;
+        Ht h;
+        if (!get_sweep_test(spec, test) || !get_ht(g, h))
+            return (foreign_t)FALSE;
+        return (foreign_t)sweep_pose_clear(test, h);
+    });
+}
+
 // ---------------------------------------------- straight-line step test
 // The arithmetic of kinematics_path.pl's step test (step_ok_/5: the
 // gripper at 1/4, 1/2 and 3/4 of a step) and line_dev_/5, operation for
@@ -948,5 +962,7 @@ extern "C" install_t install_kinematics4pl()
                         (pl_function_t)pl_robot_fk_sweep, 0);
     PL_register_foreign("robot_fk_sweep_test_", 8,
                         (pl_function_t)pl_robot_fk_sweep_test, 0);
+    PL_register_foreign("sweep_test_clear", 2,
+                        (pl_function_t)pl_sweep_test_clear, 0);
     PL_register_foreign("robot_ik_", 5, (pl_function_t)pl_robot_ik, 0);
 }

@@ -30,6 +30,7 @@
             robot_fk_tool_sweep/5,  % +Robot, +Joints0, +Joints1, +N, -Gs
             robot_fk_tool_sweep_test/6, % +Robot, +Joints0, +Joints1, +N,
                                     % +Test, -Flagged
+            sweep_test_clear/2,     % +Test, +G
             robot_line_step_devs/8, % +Robot, +Line, +Sa, +Qa, +Sb, +Qb,
                                     % +Us, -Devs
             robot_link_frames/3,    % +Robot, +Joints, -Frames
@@ -578,6 +579,13 @@ robot_fk_tool_sweep_test(Robot, Joints0, Joints1, N, Test, Flagged) :-
     robot_prop_(Robot, base(E)),
     robot_prop_(Robot, tool(Tool)),
     robot_fk_sweep_test_(Blob, E, Tool, Joints0, Joints1, N, Test, Flagged).
+
+%!  sweep_test_clear(+Test, +G) is semidet.
+%
+%   True when the test Test of robot_fk_tool_sweep_test/6 shows the one
+%   gripper pose G (an HT) clear: what that predicate does for each
+%   sample, for a single pose (safety.pl's check of a target).
+%   @error type_error(sweep_test, Test), type_error(ht, G)
 
 %!  robot_line_step_devs(+Robot, +Line, +Sa, +Qa, +Sb, +Qb, +Us, -Devs)
 %!      is det.

@@ -954,6 +954,9 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
 % no manner.
 run_command_(Line, Templates0, IOpts00, S0, S, Report, Outcome) :-
     option(phrase(none), IOpts00, none),
+    % (templates without manner adverbs are one group)
+    \+ \+ ( member(T1, Templates0),
+            template_manner_(T1, _, [], [_|_]) ),
     manner_groups_(Templates0, [_, _|_]),
     !,
     select_option(plan(_), IOpts00, IOpts0, none),

@@ -394,7 +394,10 @@ safety_scene_pose(Scene, G, Verdict) :-
         type_error(safety_scene, Scene)
     ),
     must_be_ht_(G),
-    quick_(Quick, G, TableZ, Tol, Q),
+    (   quick_foreign_(Scene, G)
+    ->  Q = clear
+    ;   quick_(Quick, G, TableZ, Tol, Q)
+    ),
     (   Q == clear
     ->  Verdict = ok
     ;   Quick = quick(Id, _, _),
@@ -434,6 +437,13 @@ sweep_things_([mv(thing(C, R, Half, Points), Where)|Ms], Colls0,
 sweep_spheres_([], Colls, [], Colls).
 sweep_spheres_([W|Ws], [c(R, Obs)|Colls0], [sphere(W, R, Obs)|Ss], Colls) :-
     sweep_spheres_(Ws, Colls0, Ss, Colls).
+
+% The quick test in one foreign call (kinematics:sweep_test_clear/2: the
+% arithmetic of quick_/5, which decides when it does not show the pose
+% clear).
+quick_foreign_(Scene, G) :-
+    safety_scene_sweep_test(Scene, Test),
+    sweep_test_clear(Test, G).
 
 % The whole test: every point and piece placed; the table's only when
 % the quick test could not show everything above it (Q unknown, not

@@ -231,4 +231,48 @@ test(nothing_moving_all_clear, Flags == []) :-
 test(scene_not_a_scene, [ error(type_error(safety_scene, foo), _) ]) :-
     safety_scene_sweep_test(foo, _).
 
+% The single-pose form (sweep_test_clear/2, safety_scene_pose/3's quick
+% test): clear exactly when safety.pl's own quick test says clear.
+test(single_pose_is_the_quick_test, [Bad, Both] == [[], true]) :-
+    set_random(seed(4242)),
+    findall(Name-G,
+            ( scene_case_(W, Opts, Q, Name),
+              world_robot(W, R),
+              safety_scene(W, Opts, Scene),
+              safety_scene_sweep_test(Scene, Test),
+              Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _, Quick),
+              between(1, 60, _),
+              random_between(5, 60, Spread),
+              near_joints_(Q, Spread, J),
+              robot_fk_tool(R, J, G),
+              nb_delete(safety_margins),
+              safety:quick_(Quick, G, TableZ, Tol, QP),
+              (   sweep_test_clear(Test, G)
+              ->  QP \== clear
+              ;   QP == clear
+              ) ),
+            Bad),
+    (   scene_case_(W, [], Q, free),
+        world_robot(W, R),
+        safety_scene(W, [], Scene),
+        safety_scene_sweep_test(Scene, Test),
+        findall(C, ( between(1, 40, _),
+                     near_joints_(Q, 40, J),
+                     robot_fk_tool(R, J, G),
+                     ( sweep_test_clear(Test, G) -> C = clear ; C = not ) ),
+                Cs),
+        memberchk(clear, Cs),
+        memberchk(not, Cs)
+    ->  Both = true
+    ;   Both = false
+    ).
+
+test(single_pose_bad_ht, [ error(type_error(ht, nowhere), _) ]) :-
+    sweep_test_clear(sweep_test(0, 1, []), nowhere).
+
+test(single_pose_bad_test, [ error(type_error(sweep_test, 3), _) ]) :-
+    scene_case_(W, [], _, free),
+    world_location(W, node(gripper, gripper), G),
+    sweep_test_clear(3, G).
+
 :- end_tests(sweep_test).
