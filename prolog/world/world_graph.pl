@@ -282,25 +282,28 @@ update_index_(Set0, Set, Remove, Add, Index0, Index) :-
 
 % args_now_(+T0, +Name, +N, +Mods, -T): T is Name/N whose I-th argument
 % is Mods' value at I, else T0's I-th (slot_now_/4 and arc_now_/4 for
-% every I from 1 to N), in one walk along T0 and the sorted pairs of
-% Mods (their keys are the numbers 1..N of the slots or arcs changed).
+% every I from 1 to N).  Mods' keys are the numbers of the slots or arcs
+% changed, those above T0's arity the new ones (N0 + 1 .. N): T0's
+% arguments are walked only up to the last change, the rest shared.
 args_now_(T0, Name, N, Mods, T) :-
-    functor(T, Name, N),
+    T0 =.. [_|Args0],
     assoc_to_list(Mods, Pairs),
-    args_walk_(1, N, T0, Pairs, T).
+    args_walk_(Pairs, 1, Args0, Args),
+    T =.. [Name|Args],
+    functor(T, _, N).
 
-args_walk_(I, N, T0, Pairs, T) :-
-    (   I > N
-    ->  true
-    ;   (   Pairs = [K-V|Pairs1],
-            K =:= I
+args_walk_([], _, Args, Args).
+args_walk_([K-V|Pairs], I, Args0, [A|Args]) :-
+    I1 is I + 1,
+    (   K =:= I
+    ->  A = V,
+        (   Args0 = [_|Rest0]
         ->  true
-        ;   arg(I, T0, V),
-            Pairs1 = Pairs
+        ;   Rest0 = []                  % a new slot or arc
         ),
-        arg(I, T, V),
-        I1 is I + 1,
-        args_walk_(I1, N, T0, Pairs1, T)
+        args_walk_(Pairs, I1, Rest0, Args)
+    ;   Args0 = [A|Rest0],
+        args_walk_([K-V|Pairs], I1, Rest0, Args)
     ).
 
 % slot_now_(+Slots0, +SM, +I, -Slot), arc_now_(+ArcsT0, +AM, +K, -Arc):
