@@ -11,8 +11,10 @@ DEB_PACKAGES += libeigen3-dev
 
 # Eigen's run-time checks stay on (c_ext/eigen_checked.hpp makes them
 # throw, for the guard to report); with fixed-size matrices they cost
-# nothing.
-KIN_CXXFLAGS := -I/usr/include/eigen3
+# nothing.  No fused multiply-add (-ffp-contract=off): the sweep's
+# pre-test and the batches of the paths compute what the Prolog code
+# computes, rounding for rounding (doc/kinematics.md).
+KIN_CXXFLAGS := -I/usr/include/eigen3 -ffp-contract=off
 KIN_CORE     := c_ext/kinematics.cpp c_ext/kinematics.hpp \
                 c_ext/eigen_checked.hpp c_ext/native_failure.hpp
 KIN_LIB      := $(LIBDIR)/kinematics4pl.so

@@ -1008,13 +1008,15 @@ default_path_(sweep, Options, W0, What, Target, Path) :-
     option(task_verbs(Verbs0), Options, []),
     what_verb_(What, Own),
     append(Verbs0, [Own], Verbs),
-    (   depart_verb_(W0, What, _),
-        verb_default_(Verbs, depart, Defaults, DPath0)
+    % (the verbs' defaults first: a verb with none for a phase needs no
+    % look at the world for it)
+    (   verb_default_(Verbs, depart, Defaults, DPath0),
+        depart_verb_(W0, What, _)
     ->  DPath = DPath0
     ;   DPath = joint
     ),
-    (   approach_verb_(W0, What, Target, _),
-        verb_default_(Verbs, approach, Defaults, APath0)
+    (   verb_default_(Verbs, approach, Defaults, APath0),
+        approach_verb_(W0, What, Target, _)
     ->  APath = APath0
     ;   APath = joint
     ),
