@@ -112,4 +112,14 @@ test(keyword_phrases) :-
                        ["do", "it"], ["stop", "the", "nut"]]),
            assertion(\+ session:phrase_keyword_(Ws, _))).
 
+test(ability_questions) :-
+    forall(member(L, ["can you pick up the plate?",
+                      "Can  you open the gripper ?",
+                      "  CAN YOU\tclose the gripper?  "]),
+           assertion(session:ability_question_(L))),
+    forall(member(L, ["open the gripper.", "can you open the gripper",
+                      "can you pick up the nut, please?",
+                      "could you open it?", "you can open it?"]),
+           assertion(\+ session:ability_question_(L))).
+
 :- end_tests(session_scans).
