@@ -131,15 +131,44 @@ safety_scene(World, Options, Scene) :-
     ;   setting(clearance, Tol)
     ),
     setting(circle_sides, Sides),
-    scene_arcs_(World, Arcs, T6),
-    Key = key(Options, Tol, Sides, Robot, Parts, Types, TableZ, Arcs),
-    (   scene_memo_(Key, T6, Scene0)
+    (   scene_last_(World, Options, Tol, Sides, Scene0)
     ->  Scene = Scene0
-    ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
-                    Scene),
-        scene_arm_(Scene, Arcs, T6, Arm),
-        scene_remember_(Key, Arm, Scene)
+    ;   scene_arcs_(World, Arcs, T6),
+        Key = key(Options, Tol, Sides, Robot, Parts, Types, TableZ, Arcs),
+        (   scene_memo_(Key, T6, Scene0)
+        ->  Scene = Scene0
+        ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
+                        Scene),
+            scene_arm_(Scene, Arcs, T6, Arm),
+            scene_remember_(Key, Arm, Scene)
+        ),
+        scene_last_remember_(World, Options, Tol, Sides, Scene)
     ).
+
+% The scenes of the last three worlds asked about, by the world term itself
+% (same_term/2: this very term, so the same arcs, robot, parts, types and
+% table): the world a motion ends in is the world the next starts from,
+% and its scene was made (or found) for the target check of the one
+% before (which comes before the check of the way there, so three).  Kept in a backtrackable global variable (b_setval/2: the
+% terms are referred to, not copied, and forgotten on backtracking), so
+% only within the computation that made them; the memo above is for the
+% rest.
+scene_last_(World, Options, Tol, Sides, Scene) :-
+    nb_current(safety_scene_last, Last),
+    member(sc(W, O, T, S, Scene0), Last),
+    same_term(W, World),
+    O == Options,
+    T == Tol,
+    S == Sides,
+    !,
+    Scene = Scene0.
+
+scene_last_remember_(World, Options, Tol, Sides, Scene) :-
+    (   nb_current(safety_scene_last, Last0)
+    ->  first_n_(2, Last0, Kept)
+    ;   Kept = []
+    ),
+    b_setval(safety_scene_last, [sc(World, Options, Tol, Sides, Scene)|Kept]).
 
 % The scene's memo.  A scene is a pure function of the world model's
 % arcs, its robot, parts, types and table, the options and the settings;

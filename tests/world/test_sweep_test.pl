@@ -9,11 +9,13 @@
     one robot_fk_tool_sweep/5 gives, every sample it shows clear has the
     verdict ok of safety_scene_pose/3, and the planner's check of a
     sweep gives the same refusal (the same sample, reason and depth) or
-    the same success with the pre-test as without.  Then the errors.
+    the same success with the pre-test as without.  Then the errors,
+    and the scene of the world term asked about last (scene_last).
 */
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(settings)).
 :- use_module('../../prolog/kinematics').
 :- use_module('../../prolog/kinematics_path').
 :- use_module('../../prolog/world/cell').
@@ -276,3 +278,60 @@ test(single_pose_bad_test, [ error(type_error(sweep_test, 3), _) ]) :-
     sweep_test_clear(3, G).
 
 :- end_tests(sweep_test).
+
+% The scene of the very world term asked about last (safety.pl,
+% scene_last_/5): found again without the memo, and the same scene; an
+% equal world that is another term, or other options, go to the memo.
+:- begin_tests(scene_last).
+
+test(same_world_term_no_memo, [S2, Memo] == [S1, none]) :-
+    scene_case_(W, [], _, free),
+    nb_delete(safety_scene_memo),
+    safety_scene(W, [], S1),
+    nb_delete(safety_scene_memo),
+    safety_scene(W, [], S2),
+    (   nb_current(safety_scene_memo, _)
+    ->  Memo = made
+    ;   Memo = none
+    ).
+
+test(equal_world_other_term_uses_the_memo, [S2, Memo] == [S1, made]) :-
+    scene_case_(W, [], _, free),
+    safety_scene(W, [], S1),
+    duplicate_term(W, W2),
+    nb_delete(safety_scene_memo),
+    safety_scene(W2, [], S2),
+    (   nb_current(safety_scene_memo, _)
+    ->  Memo = made
+    ;   Memo = none
+    ).
+
+test(other_options_not_the_last_scene, Memo == made) :-
+    scene_case_(W, [], _, free),
+    safety_scene(W, [], _),
+    nb_delete(safety_scene_memo),
+    safety_scene(W, [grasp(nut)], _),
+    (   nb_current(safety_scene_memo, _)
+    ->  Memo = made
+    ;   Memo = none
+    ).
+
+test(other_setting_not_the_last_scene, [Memo, S2] == [made, S3]) :-
+    scene_case_(W, [], _, free),
+    safety_scene(W, [], _),
+    nb_delete(safety_scene_memo),
+    setting(safety:circle_sides, Old),
+    New is Old + 2,
+    setup_call_cleanup(
+        set_setting(safety:circle_sides, New),
+        ( safety_scene(W, [], S2),
+          (   nb_current(safety_scene_memo, _)
+          ->  Memo = made
+          ;   Memo = none
+          ),
+          nb_delete(safety_scene_memo),
+          duplicate_term(W, W3),
+          safety_scene(W3, [], S3) ),
+        set_setting(safety:circle_sides, Old)).
+
+:- end_tests(scene_last).
