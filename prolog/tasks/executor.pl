@@ -708,10 +708,34 @@ live_sample_(Box, Joints, G, Source) :-
 
 :- dynamic live_pose_/1, last_stop_/1.
 
+%   gripper_ht_(+W, -HT): where the gripper is in W (world_location/3),
+%   the last four worlds' kept by the world term itself (same_term/2; a
+%   backtrackable global variable, nothing copied): a motion's target
+%   check, the check of the next motion's start and the start of its
+%   execution ask it of the same world.
+gripper_ht_(W, HT) :-
+    (   nb_current(executor_gripper_at, Last),
+        member(W0-HT0, Last),
+        same_term(W0, W)
+    ->  HT = HT0
+    ;   world_location(W, node(gripper, gripper), HT),
+        (   nb_current(executor_gripper_at, Last0)
+        ->  first_three_(Last0, Kept)
+        ;   Kept = []
+        ),
+        b_setval(executor_gripper_at, [W-HT|Kept])
+    ).
+
+first_three_(L, F) :-
+    (   L = [A, B, C|_]
+    ->  F = [A, B, C]
+    ;   F = L
+    ).
+
 %   The motion starts where the world model has the arm (N = 0).
 live_begin_(W0) :-
     world_joints(W0, Joints),
-    world_location(W0, node(gripper, gripper), HT),
+    gripper_ht_(W0, HT),
     get_time(Now),
     with_mutex(executor_live,
                ( retractall(live_pose_(_)),
@@ -1115,7 +1139,7 @@ path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze)),
     target_options_(W0, Target, Opts),
     safety:safety_scene(W0, Opts, Scene),
     safety:safety_scene_sweep_test(Scene, Test),
-    world_location(W0, node(gripper, gripper), G0),
+    gripper_ht_(W0, G0),
     safety:safety_scene_pose(Scene, G0, Start),
     graze_(Path, Graze).
 path_options_(_, _, _, [], _).
@@ -1158,7 +1182,7 @@ leaving_(below_table(What, D0), below_table(What, D)) :-
 % held part goes into.
 safe_pose_(W1, Target, What) :-
     (   current_predicate(safety:safety_pose/4)
-    ->  world_location(W1, node(gripper, gripper), GHT),
+    ->  gripper_ht_(W1, GHT),
         target_options_(W1, Target, Opts),
         safety:safety_pose(W1, GHT, Opts, Verdict),
         (   Verdict = refused(Reason)

@@ -22,6 +22,8 @@
 :- use_module('../../prolog/world/world').
 :- use_module('../../prolog/world/taskeq').
 :- use_module('../../prolog/world/safety').
+:- use_module('../../prolog/tasks/executor').
+:- use_module(library(prolog_wrap)).
 
 own_(W) :-
     cell_load('tests/world/safety_cell.pl', Cell),
@@ -335,3 +337,36 @@ test(other_setting_not_the_last_scene, [Memo, S2] == [made, S3]) :-
         set_setting(safety:circle_sides, Old)).
 
 :- end_tests(scene_last).
+
+% The gripper's location of the last world terms (executor.pl,
+% gripper_ht_/2): asked of the same term again, world_location/3 is not
+% called again; an equal world that is another term is located again;
+% the answer is world_location/3's.
+:- begin_tests(gripper_ht).
+
+located_(Goal, N) :-
+    flag(gripper_ht_test, _, 0),
+    setup_call_cleanup(
+        wrap_predicate(world_graph:world_location(_, _, _), gripper_ht_test,
+                       W, ( flag(gripper_ht_test, C, C + 1), W )),
+        Goal,
+        unwrap_predicate(world_graph:world_location(_, _, _),
+                         gripper_ht_test)),
+    flag(gripper_ht_test, N, N).
+
+test(same_term_located_once, [N, G1, G2] == [1, G, G]) :-
+    scene_case_(W, [], _, free),
+    world_location(W, node(gripper, gripper), G),
+    b_setval(executor_gripper_at, []),
+    located_(( executor:gripper_ht_(W, G1),
+               executor:gripper_ht_(W, G2) ), N).
+
+test(equal_world_located_again, [N, G2] == [2, G]) :-
+    scene_case_(W, [], _, free),
+    world_location(W, node(gripper, gripper), G),
+    duplicate_term(W, W2),
+    b_setval(executor_gripper_at, []),
+    located_(( executor:gripper_ht_(W, _),
+               executor:gripper_ht_(W2, G2) ), N).
+
+:- end_tests(gripper_ht).
