@@ -149,10 +149,11 @@ safety_scene(World, Options, Scene) :-
 % (same_term/2: this very term, so the same arcs, robot, parts, types and
 % table): the world a motion ends in is the world the next starts from,
 % and its scene was made (or found) for the target check of the one
-% before (which comes before the check of the way there, so three).  Kept in a backtrackable global variable (b_setval/2: the
-% terms are referred to, not copied, and forgotten on backtracking), so
-% only within the computation that made them; the memo above is for the
-% rest.
+% before (which comes before the check of the way there, so three).
+% Kept in a backtrackable global variable (b_setval/2: the terms are
+% referred to, not copied, and forgotten on backtracking), so only
+% within the computation that made them; the memo above is for the rest.
+% (World terms are never changed in place.)
 scene_last_(World, Options, Tol, Sides, Scene) :-
     nb_current(safety_scene_last, Last),
     member(sc(W, O, T, S, Scene0), Last),
