@@ -279,6 +279,13 @@ part_feature_(W, world, F) :-
     world_node(W, node(F, world)),
     atom(F),
     F \== world.
+part_feature_(W, gripper, F) :-
+    atom(F),
+    !,
+    % (one frame looked up, not the list of the gripper's frames made:
+    % world_part_features/3's for the gripper are its frames but itself)
+    F \== gripper,
+    world_node(W, node(F, gripper)).
 part_feature_(W, P, F) :-
     catch(world_part_features(W, P, Fs), error(tskmstr(_), _), fail),
     member(F, Fs).

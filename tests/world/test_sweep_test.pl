@@ -369,4 +369,21 @@ test(equal_world_located_again, [N, G2] == [2, G]) :-
     located_(( executor:gripper_ht_(W, _),
                executor:gripper_ht_(W2, G2) ), N).
 
+% A gripper's frame asked by name (world_query(W, feature(F, gripper)),
+% F bound) is what the list of its frames says, for every frame of the
+% world and for none.
+test(gripper_feature_by_name) :-
+    scene_case_(W, _, _, demo_grasp),
+    world_part_features(W, gripper, Fs),
+    assertion(Fs \== []),
+    findall(F, world_node(W, node(F, _)), All0),
+    sort([gripper, nowhere|All0], All),
+    forall(member(F, All),
+           (   memberchk(F, Fs)
+           ->  assertion(executor:world_query(W, feature(F, gripper)))
+           ;   assertion(\+ executor:world_query(W, feature(F, gripper)))
+           )),
+    findall(F, executor:world_query(W, feature(F, gripper)), Fs2),
+    assertion(Fs2 == Fs).
+
 :- end_tests(gripper_ht).
