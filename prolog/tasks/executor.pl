@@ -553,17 +553,28 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
 % that lies about the cell.
 opened_releases_(W0, W) :-
     world_arcs(W0, Arcs),
-    findall(G-H, ( member(arc(N1, F1, _, F2, N2), Arcs),
-                   (   N1 = node(_, gripper), F1 == fixed
-                   ->  G = N1, H = N2
-                   ;   N2 = node(_, gripper), F2 == fixed
-                   ->  G = N2, H = N1
-                   ),
-                   H = node(_, P),
-                   P \== gripper, P \== robot,
-                   world_part_type(W0, P, _) ),
-            Pairs),
-    foldl([G-H, Wa, Wb]>>world_unfix(Wa, G, H, Wb), Pairs, W0, W).
+    held_arcs_(Arcs, W0, Pairs),
+    foldl(unfix_pair_, Pairs, W0, W).
+
+% The G-H of each arc whose gripper end G is fixed and whose other end H
+% is a frame of a part (one pass along the arcs, in their order).
+held_arcs_([], _, []).
+held_arcs_([arc(N1, F1, _, F2, N2)|Arcs], W0, Pairs) :-
+    (   (   N1 = node(_, gripper), F1 == fixed
+        ->  G = N1, H = N2
+        ;   N2 = node(_, gripper), F2 == fixed
+        ->  G = N2, H = N1
+        ),
+        H = node(_, P),
+        P \== gripper, P \== robot,
+        world_part_type(W0, P, _)
+    ->  Pairs = [G-H|Pairs1]
+    ;   Pairs = Pairs1
+    ),
+    held_arcs_(Arcs, W0, Pairs1).
+
+unfix_pair_(G-H, W0, W) :-
+    world_unfix(W0, G, H, W).
 
 % A close at a frame of a part the gripper does not hold is a grasp.
 closes_on_another_part_(W) :-
