@@ -178,6 +178,9 @@ join_at_(S, Dict, W, Col, S1) :-
     sep_join_(S, Dict, Sep, S1),
     !.
 
+reach_kind_(verb(reach)).
+reach_kind_(dual(reach, _)).
+
 % Two words written as one: a verb and its particle (pickup, putdown:
 % pick up, put down), and an ordinal in figures (1st ... 5th: first ...
 % fifth).  The words after move by the characters added.
@@ -187,6 +190,13 @@ split_at_(S, Dict, W, Col, S1) :-
         get_dict(V, Dict, VCs), memberchk(verb, VCs),
         get_dict(P, Dict, PCs), memberchk(adverb, PCs)
     ->  format(string(New), "~w ~w", [V, P]),
+        atom_length(W, L),
+        Start = Col
+    ;   % wheres, whats: where is, what is (where's without the
+        % apostrophe)
+        atom_concat(Wh, s, W),
+        get_dict(Wh, Dict, WhCs), memberchk(wh, WhCs)
+    ->  format(string(New), "~w is", [Wh]),
         atom_length(W, L),
         Start = Col
     ;   memberchk(W, [st, nd, rd, th]),
@@ -280,7 +290,8 @@ final_period_(Tokens0, Len, Tokens) :-
 %     left of, right of, in front of,      relpos(left_of), relpos(right_of),
 %     to the left of, to the right of      relpos(in_front_of)
 %     over, under, beneath                 relpos(above), relpos(below)
-%     next to                              relpos(beside)
+%     next to, nearest to, closest to,     relpos(beside)
+%       near
 %     to the left, to the right            left, right (directions)
 %     to N mm above X                      N mm above X
 %     N more inches, half an inch          N inches, 0.5 inch
@@ -289,6 +300,7 @@ final_period_(Tokens0, Len, Tokens) :-
 %     X's Y, its Y                         the Y of X, the Y of it
 %     's (otherwise)                       is (where's)
 %     inside, let go of                    in, release
+%     at once                              together (an adverb)
 %     in a straight line                   straight (an adverb)
 %     hand, disc, deg, rad                 gripper, disk, degrees, radians
 %     grab                                 pick up
@@ -303,12 +315,43 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(dict, Dict),
     normalise_(Tokens0, Dict, Tokens).
 
-normalise_(Tokens0, Dict, Tokens) :-
+normalise_(Tokens00, Dict, Tokens) :-
+    nearness_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
     ->  norm_(Tokens0, Dict, sentence, false, Tokens)
     ;   has_special_(Tokens0)
     ->  norm_(Tokens0, Dict, sentence, false, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
+    ).
+
+% nearness_(+Tokens0, -Tokens): in a command, nearest to, closest to
+% and near (the fixed words of the measuring questions: which bolt is
+% closest to the plate?) are relpos(beside): 'pick up the bolt nearest
+% to the nut' (semantics.pl reads it as the bolt nearest to the nut).
+% A question (its first word a wh word or is, are ...) keeps them.
+nearness_(Tokens0, Tokens) :-
+    (   Tokens0 = [t(K, _)|_],
+        ( K = wh(_) ; K = auxverb(_) ; K = dual(_, [auxverb|_]) )
+    ->  Tokens = Tokens0
+    ;   memberchk(t(fixed(W), _), Tokens0),
+        memberchk(W, [near, nearest, closest])
+    ->  nearness_tokens_(Tokens0, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+nearness_tokens_([], []).
+nearness_tokens_([T|Ts0], [T1|Ts]) :-
+    (   T = t(fixed(W), C),
+        memberchk(W, [nearest, closest]),
+        Ts0 = [t(goal(to), _)|Ts1]
+    ->  T1 = t(relpos(beside), C),
+        nearness_tokens_(Ts1, Ts)
+    ;   T = t(fixed(near), C),
+        \+ Ts0 = [t(goal(to), _)|_]
+    ->  T1 = t(relpos(beside), C),
+        nearness_tokens_(Ts0, Ts)
+    ;   T1 = T,
+        nearness_tokens_(Ts0, Ts)
     ).
 
 % has_special_(+Tokens): a rewrite may start somewhere in Tokens (a
@@ -419,8 +462,11 @@ special_(verb(W), _) :- phrasal_synonym_(W, _, _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
+special_(wh(which), locative(of)).
+special_(article(the), fixed(_)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
+special_(locative(at), adverb(once)).
 
 % A token after which a noun phrase has ended.
 ends_noun_phrase_(period).
@@ -460,6 +506,12 @@ norm_step_(filler(_), _, Ts, _, _, _, Ts, true) :-
     !.
 norm_step_(fixed(thank), _, [t(addressee(_), _)|Ts], _, _, _, Ts, true) :-
     !.
+% 'can you reach X?' asks whether the arm reaches X (a question, not a
+% polite command): can you is kept before reach.
+norm_step_(modal(_), _, [t(addressee(_), _), t(V, _)|_], _, _, _, _, _) :-
+    reach_kind_(V),
+    !,
+    fail.
 norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
     Start \== false,
     !.
@@ -576,6 +628,12 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+% The measuring questions: how far away (far), which of the bolts (which
+% bolts), the closest (closest).
+rewrite_(fixed(far), C, [t(adverb(away), _)|Ts], _, t(fixed(far), C), Ts).
+rewrite_(wh(which), C, [t(locative(of), _)|Ts], _, t(wh(which), C), Ts).
+rewrite_(article(the), _, [t(fixed(W), C1)|Ts], _, t(fixed(W), C1), Ts) :-
+    memberchk(W, [nearest, closest, farthest, furthest]).
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
@@ -610,10 +668,13 @@ rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _)|Ts], _,
     side_(Side, _).
 rewrite_(adjective(next), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
          Ts).
+
 rewrite_(locative(in), C, [t(fixed(front), _), t(locative(of), _)|Ts], _,
          t(relpos(in_front_of), C), Ts).
 rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
     relpos_synonym_(W, R).
+rewrite_(locative(at), C, [t(adverb(once), _)|Ts], _, t(adverb(together), C),
+         Ts).
 
 % noun_rewrite_(+Rest0, +Token, +Word, +Col, +Dict, -Token1, -Rest): after
 % a noun: X's Y (the Y of X), bolt number 2, bolt 2 (bolt2).
@@ -685,6 +746,7 @@ side_(right, right_of).
 relpos_synonym_(over, above).
 relpos_synonym_(under, below).
 relpos_synonym_(beneath, below).
+relpos_synonym_(underneath, below).
 
 np_start_(t(K, _)) :-
     (   atom(K)
@@ -735,7 +797,14 @@ tokens_parse(Tokens, Tree, Options) :-
     ;   tabled_parse_(Tokens, Tabled),
         (   Tabled = tree(Tree1)
         ->  Tree = Tree1
+        ;   options_dictionary_(Options, Dict),
+            conjoined_goals_(Tokens, Dict, Tokens1),
+            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
+        ->  Tree = Tree1
         ;   continued_(Tokens, Tokens1),
+            catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
+        ->  Tree = Tree1
+        ;   gapped_(Tokens, Tokens1),
             catch(tokens_parse(Tokens1, Tree1, Options), _, fail)
         ->  Tree = Tree1
         ;   Tabled = failure(Suffix, Expected),
@@ -765,6 +834,141 @@ continued_(Tokens0, Tokens) :-
     !,
     maplist([t(VK, _), t(VK, C)]>>true, VerbPhrase, Copied),
     append([Before, [Conj|Lead], Copied, After], Tokens).
+
+% gapped_(+Tokens0, -Tokens): gapping, when the sentence does not
+% parse: a clause after `and` (or a comma) with no verb, an object and
+% then a goal or locative phrase ('move bolt1 to slot5 and bolt2 to
+% slot4', 'put the nut on bolt1 and bolt2 in slot4') takes the verb of
+% the clause before (which has a goal or locative phrase too), at the
+% column of its first word.
+gapped_(Tokens0, Tokens) :-
+    append(Before, [Conj|After], Tokens0),
+    Conj = t(CK, _),
+    ( CK = coordconj(and) ; CK == comma ),
+    After = [t(K1, C)|_],
+    K1 \= locative(_),
+    object_prefix_(After, Object),
+    Object \== [],
+    append(Object, [t(PK, _)|_], After),
+    ( PK = goal(_) ; PK = relpos(_) ; PK = locative(L), L \== of ),
+    \+ ( member(t(OK, _), Object), OK = pronoun(_) ),
+    append(_, [V|Rest], Before),
+    verb_token_(V),
+    \+ ( member(T, Rest), verb_token_(T) ),
+    member(t(BK, _), Rest),
+    ( BK = goal(_) ; BK = relpos(_) ; BK = locative(BL), BL \== of ),
+    !,
+    V = t(VK, _),
+    append([Before, [Conj, t(VK, C)], After], Tokens).
+
+% conjoined_goals_(+Tokens0, +Dict, -Tokens): several objects after one
+% goal preposition, when the sentence does not parse (tried before the
+% continued clause, which would read 'and 5' as a measure): 'onto slot4 and
+% slot5', 'into hole1 and hole3 of the plate', 'in slots 4 and 5' (a
+% bare number after a plural feature noun is that feature's number:
+% slot4 and slot5) are one goal each, the preposition said again before
+% each ('onto slot4 and onto slot5'), a trailing `of` phrase copied to
+% each; `in` and `on` after a placement verb are the goals into and
+% onto (never a locative here).  The semantic processor then pairs them
+% (respectively) or refuses naming both counts.
+conjoined_goals_(Tokens0, D, Tokens) :-
+    append(Before, [t(PK0, PC)|After], Tokens0),
+    conj_goal_prep_(PK0, Before, PK),
+    conj_items_(After, D, Items, Rest0),
+    Items = [_, _|_],
+    !,
+    (   Rest0 = [t(locative(of), OC)|Rest1],
+        object_prefix_(Rest1, OfNP),
+        OfNP \== [],
+        append(OfNP, Rest, Rest1)
+    ->  Of = [t(locative(of), OC)|OfNP]
+    ;   Of = [],
+        Rest = Rest0
+    ),
+    conj_goal_tokens_(Items, PK, PC, Of, Goals),
+    append([Before, Goals, Rest], Tokens).
+
+conj_goal_prep_(goal(G), _, goal(G)).
+conj_goal_prep_(locative(L), Before, goal(G)) :-
+    placing_locative_(L, G),
+    append(_, [V|Rest], Before),
+    verb_token_(V),
+    \+ ( member(T, Rest), verb_token_(T) ),
+    !,
+    V = t(VK, _),
+    ( VK = verb(W) ; VK = dual(W, _) ),
+    placing_verb_(W).
+
+placing_locative_(in, into).
+placing_locative_(on, onto).
+
+% The verbs after which `in`/`on` before several objects are goals (the
+% placement verbs of semantics.pl).
+placing_verb_(put).
+placing_verb_(place).
+placing_verb_(set).
+placing_verb_(drop).
+placing_verb_(stack).
+placing_verb_(lay).
+placing_verb_(stand).
+
+% conj_items_(+Tokens, +Dict, -Items, -Rest): two or more objects
+% joined by `and` or commas: plural N1 and N2 (the nouns plural<N>), or
+% noun phrases, the last followed by the end, `of` or then.
+conj_items_([t(plural(S), C), t(real(N1), C1)|Ts0], D, [[T1]|Items], Rest) :-
+    !,
+    numbered_noun_(D, S, N1, C1, T1),
+    conj_numbers_(Ts0, D, S, Items, Rest),
+    Items \== [],
+    ignore(C = C).
+conj_items_(Ts0, _, [NP|Items], Rest) :-
+    conj_np_(Ts0, NP, Ts1),
+    conj_nps_(Ts1, Items, Rest),
+    Items \== [],
+    Rest = [t(RK, _)|_],
+    memberchk(RK, [period, question, locative(of), seq(then)]).
+
+conj_numbers_([t(Sep, _), t(real(N), C)|Ts0], D, S, [[T]|Items], Rest) :-
+    ( Sep = coordconj(and) ; Sep == comma ),
+    !,
+    numbered_noun_(D, S, N, C, T),
+    conj_numbers_(Ts0, D, S, Items, Rest).
+conj_numbers_(Ts, _, _, [], Ts).
+
+numbered_noun_(D, S, N, C, t(Kind, C)) :-
+    integer(N), N >= 0,
+    atom_concat(S, N, SN),
+    get_dict(SN, D, Cs),
+    memberchk(noun, Cs),
+    word_kind_(D, SN, Kind).
+
+conj_nps_([t(Sep, _)|Ts0], [NP|Items], Rest) :-
+    ( Sep = coordconj(and) ; Sep == comma ),
+    conj_np_(Ts0, NP, Ts1),
+    !,
+    conj_nps_(Ts1, Items, Rest).
+conj_nps_(Ts, [], Ts).
+
+% One object: an optional article, then a noun (no adjectives, no
+% number: what a goal names).
+conj_np_(Ts0, NP, Ts) :-
+    (   Ts0 = [A|Ts1], A = t(article(_), _)
+    ->  NP = [A, N]
+    ;   Ts1 = Ts0,
+        NP = [N]
+    ),
+    Ts1 = [N|Ts],
+    N = t(NK, _),
+    ( NK = noun(_) ; NK = dual(_, Cs), memberchk(noun, Cs) ).
+
+conj_goal_tokens_([Item|Items], PK, PC, Of, [t(PK, PC)|Goal]) :-
+    append(Item, Of, G1),
+    (   Items == []
+    ->  Goal = G1
+    ;   Items = [[t(_, NC)|_]|_],
+        conj_goal_tokens_(Items, PK, NC, Of, More),
+        append(G1, [t(coordconj(and), NC)|More], Goal)
+    ).
 
 continuation_start_(adverb(_)).
 continuation_start_(relpos(_)).
@@ -809,11 +1013,28 @@ failure_error_(Suffix, Expected, Tokens, Error) :-
         token_found_(t(K, Col0), Found, _),
         Error = no_verb(Found, Col)
     ;   failure_found_(Suffix, Tokens, Found, Col),
-        (   Tokens = [t(wh(how), _)|_],
+        (   Suffix = [t(fixed(Word), _)|_],
+            question_word_(Word, Example)
+        ->  Error = question_word(Word, Col, Example)
+        ;   Tokens = [t(wh(how), _)|_],
             Found \== end_of_sentence
         ->  Error = how_question(Found, Col)
         ;   Error = unexpected(Found, Col, Expected)
         )
+    ).
+
+% The words of the measuring questions (fixed words that no command
+% has), with a question that uses the word.
+question_word_(W, Ex) :-
+    (   memberchk(W, [tall, high, wide, deep, thick])
+    ->  format(string(Ex), "how ~w is the nut?", [W])
+    ;   memberchk(W, [far, apart])
+    ->  Ex = "how far is the nut from the plate?"
+    ;   W == between
+    ->  Ex = "what is the distance between the nut and the plate?"
+    ;   memberchk(W, [near, nearer, nearest, closer, closest, farther,
+                      farthest, further, furthest])
+    ->  format(string(Ex), "which bolt is ~w to the plate?", [W])
     ).
 
 % A token a command or question can be built on.
@@ -1017,9 +1238,15 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
            go on from them'-[Col, Text] ]
     ;   [ '; expected ' ], expected_list_(Names)
     ).
+prolog:message(error(syntax_error(question_word(Word, Col, Ex)), _)) -->
+    [ 'Syntax error at column ~w: \'~w\' is a word of questions that \c
+       measure or compare, as in ~s; a command cannot use it'-
+      [Col, Word, Ex] ].
 prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
     [ 'Syntax error at column ~w: unexpected \'~w\'; a how question \c
-       asks about one verb or task alone, as in how do you insert?'-
+       asks about a verb or task, as in how do you insert?, or a \c
+       command, as in how do you put bolt1 into hole1 of the plate?, \c
+       or a measure, as in how tall is the nut?'-
       [Col, Found] ].
 
 % The three opening brackets read as one expectation; a plural noun is

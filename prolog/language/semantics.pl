@@ -209,6 +209,17 @@ template_reading_(com(v(move, A), nil, DO, tskpln(S, P, Goals0)),
     atom(X),
     X \== (table),
     append(Before, [gl(onto, X, XA)], Goals).
+template_reading_(com(v(V, A), IO, f(O, OA),
+                      tskpln(nil, nil, [gl(rel(beside, clearance), X, XA)])),
+                  com(v(V, A), IO, f(O, OA1), nil)) :-
+    % 'pick up the bolt next to the nut': the bolt nearest to the nut
+    % (a verb that takes no goal: not move, go or a placement verb)
+    atom(O),
+    \+ agent_word_(O),
+    \+ memberchk(V, [move, go]),
+    \+ placement_verb(V),
+    atom(X),
+    append(OA, [loc(near, X, XA)], OA1).
 template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
     maplist(template_reading_, Ts, Ts1),
     Ts1 \== Ts.
@@ -329,7 +340,11 @@ group_goals_check_(Seq0, Seq) :-
             \+ measure_frame_(F),
             \+ agent_frame_(F),
             F = f(Part, _)
-        ->  throw(error(tskmstr(unsupported(one_part_group_goal(Part))), _))
+        ->  findall(G, ( member(prep(gl, Item), Seq),
+                         Item =.. [_, _, G, _],
+                         atom(G) ), Gs),
+            throw(error(tskmstr(unsupported(one_part_group_goal(Part, Gs))),
+                        _))
         ;   true
         )
     ;   Seq = Seq0
@@ -420,6 +435,7 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     maplist(own_advs_(Post), DOs1, DOAs),
     length(DOAs, NDOs),
     length(Plans, NPlans),
+    together_check_(Verbs, VAs, DOAs),
     (   IOs1 = [IO], DOAs = [DO-OwnPost], Plans = [P], VAs = [V-VA]
     ->  append(VA, OwnPost, Advs),
         Coms = [com(v(V, Advs), IO, DO, P)]
@@ -443,8 +459,54 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
         ;   throw(error(tskmstr(unsupported(respectively(NDOs, NPlans))),
                         _))
         )
+    ;   DOAs = [f(O, A)-_],
+        atom(O),
+        \+ agent_word_(O),
+        \+ memberchk(adj2(_), A),
+        \+ memberchk(all, A),
+        \+ memberchk(both, A),
+        NPlans >= 2,
+        member(V-_, Verbs),
+        placement_verb(V),
+        forall(member(P, Plans),
+               ( P = tskpln(_, _, [gl(Prep, _, _)]),
+                 memberchk(Prep, [onto, into]) ))
+    ->  % 'put the nut into slots 4 and 5': one part, one place
+        throw(error(tskmstr(unsupported(one_part_goals(O, NPlans))), _))
     ;   distribute_all_(IOs1, DOAs, Plans, VAs, Coms)
     ).
+
+% together_check_(+Verbs, +VAs, +DOAs): 'pick up both bolts at once'
+% (together, simultaneously) is refused: the gripper holds one part at
+% a time.  Several direct objects, or a plural one, with such an adverb.
+together_check_(Verbs, VAs, DOAs) :-
+    (   nth1(I, VAs, V0-Advs),
+        (   member(A, Advs)
+        ;   member(_-Own, DOAs),
+            member(A, Own)
+        ),
+        together_adverb_(A)
+    ->  nth1(I, Verbs, V0-Part),
+        atomic_list_concat([V0|Part], ' ', V),
+        findall(O, ( member(f(O, Adjs)-_, DOAs),
+                     \+ memberchk(adj2(_), Adjs) ), Os0),
+        (   Os0 = [O1],
+            member(f(O1, Adjs1)-_, DOAs),
+            ( memberchk(all, Adjs1) ; memberchk(both, Adjs1) )
+        ->  atom_concat(O1, s, Os1),
+            Os = [Os1]
+        ;   Os = Os0
+        ),
+        (   ( Os0 = [_, _|_] ; Os0 \== Os )
+        ->  throw(error(tskmstr(unsupported(together(V, A, Os))), _))
+        ;   true
+        )
+    ;   true
+    ).
+
+together_adverb_(together).
+together_adverb_(simultaneously).
+together_adverb_(once).
 
 % The respectively reading: a placement verb ('put the box and the disk
 % in the pallet and in the tray'), or every plan one placing goal (onto,
@@ -733,7 +795,8 @@ np_frame_(NP, C, F, Advs) :-
     np_frames_(NP, C, Fs, Advs),
     (   Fs = [F]
     ->  true
-    ;   throw(error(tskmstr(unsupported(plural_pronoun_object)), _))
+    ;   findall(O, member(f(O, _), Fs), Os),
+        throw(error(tskmstr(unsupported(plural_pronoun_object(Os))), _))
     ).
 
 noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
@@ -1153,6 +1216,13 @@ question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
     np_frame_(NP, C0, F, _),
     (   W == where
     ->  Term = where(F)
+    ;   W == what,
+        F = f(Dim0, [loc(of, O, OA)]),
+        dimension_noun_(Dim0, Dim)
+    ->  Term = measure(Dim, f(O, OA))
+    ;   W == what,
+        F = f(reach, _)
+    ->  Term = reach
     ;   W == what
     ->  Term = describe(F)
     ;   unanswerable_(W)
@@ -1311,12 +1381,188 @@ question_(q_yn_there(_, fixed(T), fixed(A), Loc, _), C, C,
     ->  true
     ;   unanswerable_(is)
     ).
+question_(q_yn_des(_, NP, DP, _), C0, C, reach(F)) :-
+    des_phrase_(DP, [adj1(reachable)], []),
+    !,
+    np_frame_(NP, C0, F, _),
+    C = [F].
 question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
     np_frames_(NP, C0, Fs, _),
     des_phrase_(DP, Adjs, Advs),
     foldl(decl_adverb_, Advs, is, Decl),
     maplist(check_(Decl, Adjs), Fs, Checks),
     C = Fs.
+
+% Measures, distances, comparisons and the arm's reach (questions that
+% answers.pl answers from the world model and the robot description).
+question_(q_measure(wh(W), fixed(M), _, NP, _), C0, C, Term) :-
+    np_frame_(NP, C0, F, _),
+    (   W == how, measure_word_(M, Dim)
+    ->  Term = measure(Dim, F)
+    ;   unanswerable_(W)
+    ),
+    C = [F].
+question_(q_measure_adj(wh(W), Adj, _, NP, _), C0, C, measure(Dim, F)) :-
+    adj_(Adj, A),
+    (   W == how, A = adj1(M), measure_word_(M, Dim)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_measure_from(wh(W), fixed(M), _, NP1, _, NP2, _), C0, C,
+          distance(F1, F2)) :-
+    (   W == how, M == far
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_measure_apart(wh(W), fixed(M), fixed(A), _, DO, _), C0, C,
+          Term) :-
+    (   W == how, M == far, A == apart
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    pair_question_(DO, C0, C, Term).
+question_(q_between(wh(W), _, NP, fixed(B), DO, _), C0, C, Term) :-
+    np_frame_(NP, C0, f(N, _), _),
+    (   W == what, B == between, N == distance
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    pair_question_(DO, C0, C, Term).
+question_(q_from_to(wh(W), _, NP, _, NP1, _, NP2, _), C0, C,
+          distance(F1, F2)) :-
+    np_frame_(NP, C0, f(N, _), _),
+    (   W == what, N == distance
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_compare_goal(wh(W), NP, _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_source(wh(W), NP, _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_np(wh(W), NP, _, fixed(M), NP2, _), C0, C, T) :-
+    compare_question_(W, M, NP, NP2, C0, C, T).
+question_(q_compare_any_goal(wh(W), _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, none, NP2, C0, C, T).
+question_(q_compare_any_source(wh(W), _, fixed(M), _, NP2, _), C0, C, T) :-
+    compare_question_(W, M, none, NP2, C0, C, T).
+question_(q_modal_measure(wh(W), fixed(M), modal(_), Agent, Do, _), C, C,
+          reach) :-
+    do_verb_(Do, V),
+    (   W == how, M == far, Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(W)
+    ).
+question_(q_can_verb_np(modal(Md), Agent, Verb, NP, _), C0, C, reach(F)) :-
+    verb_(Verb, V),
+    (   memberchk(Md, [can, could]), Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(Md)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+question_(q_can_verb(modal(Md), Agent, Verb, _), C, C, reach) :-
+    verb_(Verb, V),
+    (   memberchk(Md, [can, could]), Agent = agent_you(_), V == reach
+    ->  true
+    ;   unanswerable_(Md)
+    ).
+question_(q_how_command(wh(W), _, Agent, Command, _), C0, C0,
+          explain_command(Templates)) :-
+    (   W == how, Agent = agent_you(_)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    sentence_templates_(commands(stream_end(Command, period)), C0, _,
+                        Templates).
+
+question_(q_how_modal_command(wh(W), modal(_), Agent, Command, _), C0, C,
+          T) :-
+    question_(q_how_command(wh(W), x, Agent, Command, x), C0, C, T).
+question_(q_measure_from_to(wh(W), fixed(M), _, NP0, _, NP1, _, NP2, _), C0,
+          C, distance(F1, F2)) :-
+    (   W == how, M == far, NP0 = np_bare(ng(noun_pronoun(pronoun(it))))
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP1, C0, F1, _),
+    np_frame_(NP2, C0, F2, _),
+    C = [F1, F2].
+question_(q_yn_there_rel(_, fixed(T), fixed(A), relpos(R), NP, _), C0, C0,
+          what_at(R, F)) :-
+    (   T == there, memberchk(A, [anything, something])
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    np_frame_(NP, C0, F, _).
+question_(q_compare_alone(wh(W), NP, _, fixed(M), _), C0, C, T) :-
+    compare_question_(W, M, NP, np_bare(ng(noun_word(noun(gripper)))), C0,
+                      C, T).
+question_(q_yn_within(_, NP, fixed(Wi), NP2, _), C0, C, reach(F)) :-
+    np_frame_(NP2, C0, f(N, _), _),
+    (   Wi == within, N == reach
+    ->  true
+    ;   unanswerable_(is)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
+
+% how tall (high, ...) is X: the dimension asked for.
+measure_word_(tall, height).
+measure_word_(high, height).
+measure_word_(thick, height).
+measure_word_(deep, height).
+measure_word_(long, length).
+measure_word_(short, length).
+measure_word_(wide, width).
+measure_word_(big, size).
+measure_word_(large, size).
+measure_word_(small, size).
+measure_word_(far, far).
+
+% The distance between two frames named together (X and Y, the bolts):
+% the frames of the objects DO; they become the referents.
+pair_question_(DO, C0, Fs, Term) :-
+    object_nps_(DO, NPs),
+    np_list_frames_(NPs, C0, Fs, _),
+    (   Fs = [F1, F2]
+    ->  Term = distance(F1, F2)
+    ;   Fs = [F]
+    ->  Term = apart(F)
+    ;   throw(error(tskmstr(unsupported(distance_of(Fs))), _))
+    ).
+
+% which bolt is closer to (nearest, farthest from) X: the instances of
+% the noun (any part for `which is ...`), nearest or farthest.
+compare_question_(W, M, NP, NP2, C0, C, nearest(Way, Cands, F)) :-
+    (   memberchk(W, [which, what]), compare_word_(M, Way)
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    (   NP == none
+    ->  Cands = f(part, [])
+    ;   np_frame_(NP, C0, Cands, _)
+    ),
+    np_frame_(NP2, C0, F, _),
+    C = [F].
+
+compare_word_(near, min).
+compare_word_(nearer, min).
+compare_word_(nearest, min).
+compare_word_(closer, min).
+compare_word_(closest, min).
+compare_word_(far, max).
+compare_word_(farther, max).
+compare_word_(farthest, max).
+compare_word_(further, max).
+compare_word_(furthest, max).
 
 do_verb_(do_verb(auxverb(V)), V).
 do_verb_(do_verb_word(Verb), V) :-
@@ -1325,6 +1571,15 @@ do_verb_(do_verb_word(Verb), V) :-
 agent_frame_(agent_you(_), _, f(gripper, [])).
 agent_frame_(agent_np(NP), C, F) :-
     np_frame_(NP, C, F, _).
+
+% what is the height (width, size ...) of X
+dimension_noun_(height, height).
+dimension_noun_(thickness, height).
+dimension_noun_(depth, height).
+dimension_noun_(length, length).
+dimension_noun_(width, width).
+dimension_noun_(diameter, width).
+dimension_noun_(size, size).
 
 unanswerable_(W) :-
     throw(error(tskmstr(unsupported(question(W))), _)).
@@ -1354,12 +1609,32 @@ unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
 unsupported_(adjective_pronoun(A, P)) -->
     !, [ '\'~w ~w\': a pronoun takes no adjective'-[A, P] ].
+unsupported_(one_part_group_goal(Part, Gs)) -->
+    { atomic_list_concat(Gs, ' and the ', GW) },
+    !, [ '\'them\' names the ~w, several goals for the one ~w (one part \c
+          goes to one place): name one of them'-[GW, Part] ].
 unsupported_(one_part_group_goal(Part)) -->
     !, [ '\'them\' names several goals for the one ~w: name one of \c
           them'-[Part] ].
 unsupported_(respectively(NObjects, NGoals)) -->
     !, [ '~w objects and ~w goals: name as many goals as objects, \c
           one for each in order'-[NObjects, NGoals] ].
+unsupported_(together(V, A, Os)) -->
+    { (   A == together
+      ->  How = 'at once'
+      ;   How = A
+      ),
+      atomic_list_concat(Os, ' and the ', OW)
+    },
+    !, [ 'the gripper holds one part at a time: it cannot ~w the ~w ~w; \c
+          nothing was moved (name one part at a time)'-[V, OW, How] ].
+unsupported_(one_part_goals(Part, NGoals)) -->
+    !, [ 'one ~w and ~w goals: a part goes to one place; name one goal, \c
+          or as many objects as goals'-[Part, NGoals] ].
+unsupported_(plural_pronoun_object(Os)) -->
+    { atomic_list_concat(Os, ' and the ', OW) },
+    !, [ '\'them\' names the ~w, several places where one is needed (one \c
+          part goes to one place): name one of them'-[OW] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->
@@ -1372,7 +1647,11 @@ unsupported_(question(W)) -->
     !, [ 'I cannot answer that \'~w\' question.  I can answer: where is X, \c
           what is on X, what is the gripper holding, is X on Y, \c
           how many Xs are there, what can you do, how do you VERB, \c
-          why'-[W] ].
+          why, how tall is X, how far is X from Y, which bolt is closer \c
+          to X, what is below X, can you reach X'-[W] ].
+unsupported_(distance_of(Fs)) -->
+    !, { length(Fs, N) },
+    [ 'a distance is between two things, not ~w: name two'-[N] ].
 unsupported_(quantifier_locative(Q, P)) -->
     !, [ '\'~w ~w\' is not understood: say \'~w of the ...\''-[Q, P, Q] ].
 unsupported_(What) --> [ '~q is not supported'-[What] ].

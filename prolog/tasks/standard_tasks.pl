@@ -10,7 +10,9 @@
             untaught_verb/1,           % ?Verb
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
-            depart_mm/1                % -Mm
+            depart_mm/1,               % -Mm
+            standard_places/5,         % +T0, +Ts0, +World, -Ts, -Left
+            standard_carry/4           % +Ts0, +Plural, +World, -Ts
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -18,7 +20,10 @@
 :- use_module('../world/world', [world_arc/2, world_part_type/3,
                                   world_part_features/3, world_location/3]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
-:- use_module(primitive_forms, [primitive_verb/1, verb_synonym/3]).
+:- use_module('../world/world_state', [world_object_type/3]).
+:- use_module(primitive_forms, [primitive_verb/1, verb_synonym/3,
+                                length_mm/3]).
+:- use_module(frames, [unit_noun/2]).
 
 /** <module> Standard tasks
 
@@ -29,6 +34,8 @@
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
 | put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| put several parts onto/into/to one part Y (both bolts, every part, the holes of Y) | each part into the next free place of Y that fits it (standard_places/5) |
+| move X by a measure, X not held (move the t_section 2 inches left, lift the nut 1 inch) | pick up X; the move (vertical: counting the pick's lift); put X down after a horizontal move or for one of several (standard_carry/4) |
 
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
@@ -79,6 +86,221 @@ place_verb_(put).
 place_verb_(place).
 place_verb_(set).
 place_verb_(drop).
+
+%!  standard_places(+T0, +Ts0, +World, -Ts, -Left) is det.
+%
+%   Several parts to one goal part (`put both bolts on the pallet`,
+%   `put the bolts into the holes of the plate`, `put every part on
+%   the pallet`): T0 is a placement (put, place, set, drop) of a plural
+%   object to a part named alone, or to a plural feature noun of a part
+%   (`the holes of the plate`), and Ts0 its templates one per instance
+%   (frames:distribute_template/4).  Ts gives each instance, in order,
+%   the next free place of the goal part that fits it, planned as it
+%   is now: its numbered slots, then its numbered holes for a part
+%   whose type has a shaft (the stem said, for a plural feature noun).
+%   Left out (Left, Part-Why): the goal part itself (Why goal), a part
+%   fixed to the table (fixed), a part already resting on the goal part
+%   (already_on(Y)).  One part kept: its template as it is (the goal
+%   as said).  Any other T0: Ts = Ts0, Left = [].
+%   @error tskmstr(places_short(Words, N, Y, Places)) when only the
+%   free Places fit the N parts, tskmstr(already_on(Parts, Y)) when
+%   every part is on Y already: refused before anything is planned.
+
+standard_places(T0, Ts0, W, Ts, Left) :-
+    (   T0 = com(v(V, _), nil, f(N, A0), tskpln(Srcs, Paths, [Goal0])),
+        place_verb_(V),
+        ( memberchk(all, A0) ; memberchk(both, A0) ),
+        \+ memberchk(respectively(_, _), A0),
+        ( Paths == nil ; Paths == [] ),
+        Goal0 = gl(G, Y0, YA0),
+        memberchk(G, [to, onto, into]),
+        goal_places_(W, Y0, YA0, Y, Stems),
+        Ts0 = [_|_],
+        maplist(instance_template_, Ts0, Ps)
+    ->  partition(placeable_(W, Y), Ps, Keep, Out),
+        maplist(left_why_(W, Y), Out, Left),
+        (   Keep == [],
+            include([P-already_on(_)]>>true, Left, On),
+            pairs_keys(On, OnPs),
+            OnPs \== []
+        ->  throw(error(tskmstr(already_on(OnPs, Y)), _))
+        ;   true
+        ),
+        length(Keep, NK),
+        (   NK =:= 1
+        ->  % one part: the goal as said (a part named alone: its first
+            % free slot, else its approach feature)
+            include([com(_, _, f(P, _), _)]>>memberchk(P, Keep), Ts0, Ts)
+        ;   fitting_places_(W, Y, Stems, Keep, Places),
+            length(Places, NP),
+            (   NP < NK
+            ->  throw(error(tskmstr(places_short(f(N, A0), NK, Y, Places)),
+                            _))
+            ;   true
+            ),
+            places_templates_(Ts0, V, Srcs, Y, Keep, Places, Ts)
+        )
+    ;   Ts = Ts0,
+        Left = []
+    ).
+
+% The I-th part kept to the I-th place.
+places_templates_(Ts0, V, Srcs, Y, Keep, Places, Ts) :-
+    findall(com(v(V, Advs), nil, f(P, PA),
+                tskpln(Srcs, nil, [gl(into, F, [loc(of, Y, [])])])),
+            ( nth1(I, Keep, P),
+              member(com(v(V, Advs), nil, f(P, PA), _), Ts0),
+              nth1(I, Places, F) ),
+            Ts).
+
+% goal_places_(+W, +Y0, +YA0, -Y, -Stems): a part named alone (its
+% slots, then its holes), or a plural feature noun of a part (that
+% stem).
+goal_places_(W, Y0, YA0, Y, Stems) :-
+    (   YA0 == [],
+        world_part_type(W, Y0, _)
+    ->  Y = Y0,
+        Stems = [slot, hole]
+    ;   ( memberchk(all, YA0) ; memberchk(both, YA0) ),
+        memberchk(loc(of, Y, _), YA0),
+        atom(Y),
+        world_part_type(W, Y, _)
+    ->  Stems = [Y0]
+    ),
+    world_part_features(W, Y, Fs),
+    once(( member(St, Stems), numbered_(St, Fs, _) )).
+
+instance_template_(com(_, nil, f(P, _), _), P) :-
+    atom(P).
+
+placeable_(W, Y, P) :-
+    P \== Y,
+    \+ fixed_(W, P),
+    \+ on_part_(W, P, Y).
+
+left_why_(W, Y, P, P-Why) :-
+    (   P == Y
+    ->  Why = goal
+    ;   fixed_(W, P)
+    ->  Why = fixed
+    ;   Why = already_on(Y)
+    ).
+
+% P rests on (or in, at) a feature of Y.
+on_part_(W, P, Y) :-
+    world_arc(W, arc(N1, _, t(L, _), _, N2)),
+    memberchk(L, [on, in, at]),
+    (   N1 = node(_, P0), N2 = node(_, Y0)
+    ;   N2 = node(_, P0), N1 = node(_, Y0)
+    ),
+    P0 == P,
+    Y0 == Y,
+    !.
+
+% The free places of Y, stem by stem in order, by number, that fit
+% every part Ps (a hole fits a part whose type has a shaft).
+fitting_places_(W, Y, Stems, Ps, Places) :-
+    world_part_features(W, Y, Fs),
+    findall(F, ( member(St, Stems),
+                 forall(member(P, Ps), fits_(W, St, P)),
+                 numbered_(St, Fs, Ns),
+                 member(F, Ns),
+                 \+ occupied_(W, node(F, Y)) ),
+            Places).
+
+fits_(W, Stem, P) :-
+    (   Stem == hole
+    ->  catch(world_part_features(W, P, PFs), _, fail),
+        memberchk(shaft, PFs)
+    ;   true
+    ).
+
+%!  standard_carry(+Ts0, +Plural, +World, -Ts) is det.
+%
+%   A relative move of a part the gripper does not hold (`move the
+%   t_section 2 inches to the left`, `lift the nut 1 inch`, `move each
+%   bolt up 1 inch`): the part is carried.  Each such template of Ts0
+%   becomes: pick up the part; the move, as said; then, when the move
+%   is horizontal (left, right, forward, back) or the part is one of
+%   several (Plural true: `each bolt`), put the part down (onto what is
+%   below it, else the table).  A vertical move of one part (up, down,
+%   lift, raise, lower) keeps it held.  The pick's lift (depart_mm/1)
+%   counts in a vertical move: `lift the nut 1 inch` is pick up, then
+%   down 24.6 mm, so the part ends as far from where it stood as said.
+%   A part held, the gripper, a feature (`the head of bolt1`) and every
+%   other template: as they are.  A part type none of whose instances
+%   is held (`the disk` before vision saw it) is carried too.
+
+standard_carry(Ts0, Plural, W, Ts) :-
+    foldl(carry_(W, Plural), Ts0, Parts, []),
+    append(Parts, Ts).
+
+carry_(W, Plural, T, [Body|Bs], Bs) :-
+    (   T = com(v(V, Advs), f(X, A), f(U, UA), nil),
+        atom(X),
+        is_list(A),
+        \+ memberchk(loc(of, _, _), A),
+        memberchk(adj2(_), UA),
+        atom(U),
+        \+ memberchk(U, [degree, degrees, radian, radians, unit, units]),
+        (   V == move
+        ->  Dir0 = none
+        ;   verb_synonym(V, move, Dir0),
+            Dir0 \== none
+        ),
+        carry_dir_(Advs, Dir0, Dir),
+        carried_part_(W, X)
+    ->  Pick = com(v(pick, [up]), nil, f(X, A), nil),
+        (   memberchk(Dir, [up, down])
+        ->  % the pick's lift counts: the part ends as far up (down) as
+            % said from where it stood
+            UA = [adj2(N)|_],
+            once(unit_noun(U, Unit)),
+            once(length_mm(N, Unit, Mm)),
+            depart_mm(Up),
+            (   Dir == up
+            ->  Net is Mm - Up
+            ;   Net is -Mm - Up
+            ),
+            exclude([D]>>memberchk(D, [up, down]), Advs, Advs1),
+            (   Net =:= 0
+            ->  Moves = []
+            ;   Net > 0
+            ->  Moves = [com(v(move, [up|Advs1]), f(X, A),
+                             f(mm, [adj2(Net)]), nil)]
+            ;   NetD is -Net,
+                Moves = [com(v(move, [down|Advs1]), f(X, A),
+                             f(mm, [adj2(NetD)]), nil)]
+            )
+        ;   Moves = [T]
+        ),
+        (   ( Plural == true ; \+ memberchk(Dir, [up, down]) )
+        ->  append([[Pick], Moves, [com(v(put, [down]), nil, f(X, A), nil)]],
+                   Body)
+        ;   append([Pick], Moves, Body)
+        )
+    ;   Body = [T]
+    ).
+
+% The direction of the move: its last direction word, else the verb's.
+carry_dir_(Advs, Dir0, Dir) :-
+    include([D]>>memberchk(D, [up, down, left, right, forward, forwards,
+                               backward, backwards, back]), Advs, Ds),
+    (   last(Ds, Dir)
+    ->  true
+    ;   Dir0 \== none,
+        Dir = Dir0
+    ).
+
+% X names a part the gripper does not hold: a part of the world model,
+% or a type of the object library none of whose instances is held.
+carried_part_(W, X) :-
+    \+ memberchk(X, [gripper, robot, hand, tool, arm, palm, table, world]),
+    (   world_part_type(W, X, _)
+    ->  \+ held_(W, X)
+    ;   world_object_type(W, X, _)
+    ->  \+ ( held_(W, P), world_part_type(W, P, X) )
+    ).
 
 %!  depart_mm(-Mm) is det.
 %
@@ -386,5 +608,30 @@ prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].
+prolog:message(error(tskmstr(places_short(F, N, Y, Places)), _)) -->
+    { length(Places, K),
+      F = f(Noun, _),
+      atomic_list_concat(Places, ', ', PW)
+    },
+    { atom_concat(Noun, s, Nouns),
+      (   K =:= 1
+      ->  Pl = place
+      ;   Pl = places
+      )
+    },
+    (   { K =:= 0 }
+    ->  [ 'no free place of the ~w fits all ~w ~w (a hole fits a part \c
+           with a shaft): nothing was moved'-[Y, N, Nouns] ]
+    ;   [ 'only ~w of the ~w ~w fit: the ~w has ~w free ~w that fit \c
+           (~w); nothing was moved'-[K, N, Nouns, Y, K, Pl, PW] ]
+    ).
+prolog:message(error(tskmstr(already_on(Ps, Y)), _)) -->
+    { atomic_list_concat(Ps, ' and the ', PW),
+      (   Ps = [_]
+      ->  Be = is
+      ;   Be = are
+      )
+    },
+    [ 'the ~w ~w already on the ~w: nothing to move'-[PW, Be, Y] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
     [ 'every place on the ~w is taken'-[Y] ].

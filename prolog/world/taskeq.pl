@@ -371,6 +371,9 @@ shortest_floats_(T, T).
 :- multifile prolog:message//1.
 
 prolog:message(error(tskmstr(not_carried(Frame)), _)) -->
-    [ '~p does not move with the gripper (affix it first)'-[Frame] ].
+    { node_words(Frame, Words) },
+    [ '~w does not move with the gripper (affix it first)'-[Words] ].
 prolog:message(error(tskmstr(target_carried(Frame)), _)) -->
-    [ 'The target ~p moves with the gripper itself'-[Frame] ].
+    { node_words(Frame, Words) },
+    [ 'The target ~w moves with the gripper itself'-[Words] ].
+

@@ -52,11 +52,15 @@ canonical(98, "move the gripper onto the top of the plate.").
 canonical(110, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
 canonical(124, "move the gripper to the grasp_point of the disk.").
 canonical(128, "move the gripper up 1 inch.").
+canonical(91, "pick up the t_section, then move the t_section 2 inches to the left, then put the t_section down.").
+canonical(109, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
+canonical(113, "pick up bolt1, then move bolt1 down 24.6 mm, then put bolt1 down, then pick up bolt2, then move bolt2 down 24.6 mm, then put bolt2 down.").
+canonical(114, "put bolt1 into hole1 of the plate and put bolt2 into hole2 of the plate.").
 
 outcome(1, as_meant, "done as meant").
 printed(1, '10e1f1e645ce635220b4e7d0eda8f1317739c6ab').
-outcome(2, refused_clearly, "the message names what is wrong").
-printed(2, '9e693febca5c6d706e4651f6614ea9b749b1b2ff').
+outcome(2, as_meant, "not held: picked up, then raised so the disk ends 254 mm above where it stood, kept held").
+printed(2, e8c0d30191e8f999faebab5975693126a4666885).
 outcome(3, as_meant, "done as meant").
 printed(3, '7c5ccd8c5432eae5741f39d3b112f9c13d45a719').
 outcome(4, as_meant, "done as meant").
@@ -189,8 +193,8 @@ outcome(67, as_meant, "done as meant").
 printed(67, '72cb4be6df2fb3c78defff69f9fdf09d67f8fc7b').
 outcome(68, as_meant, "done as meant").
 printed(68, a3c1c1713efb24d1a25cf6a961f7c5bd51be7747).
-outcome(69, refused_clearly, "the message names what is wrong").
-printed(69, '5c5e74c8ad05ed7871e9151ef7e77bfbffde7f0d').
+outcome(69, refused_clearly, "refused naming between as a word of questions, with a question that uses it; nothing moves").
+printed(69, b1bca408679c3ef6917139261c5f92a0c363995e).
 outcome(70, refused_clearly, "the message names what is wrong").
 printed(70, '77ed3bb95864c369bd4ba49d9381007488c1bf50').
 outcome(71, as_meant, "done as meant").
@@ -233,8 +237,8 @@ outcome(89, as_meant, "done as meant").
 printed(89, a8aa3e7c0debb24ee01af2f000d9abcab2351a15).
 outcome(90, as_meant, "done as meant").
 printed(90, ca50dbd1de217710c9dbd82d6250ef961b24cfdf).
-outcome(91, refused_clearly, "the message names what is wrong").
-printed(91, '0d4595d4ae9e818bdde95ca2ae59a6de81aca1c5').
+outcome(91, as_meant, "carried: picked up, shifted 50.8 mm to +y, put down on the table, released").
+printed(91, '139023a36a15cfea544909f5928c5bcbfb46d650').
 outcome(92, as_meant, "done as meant").
 printed(92, fe3bdb0dd05140a9bcd3770f883a084c8ecdf45e).
 outcome(93, as_meant, "refused (or asked) as meant").
@@ -269,22 +273,22 @@ outcome(107, as_meant, "done as meant").
 printed(107, '2b72dd4716a90864322a1b5c5ed633ad126a634d').
 outcome(108, as_meant, "done as meant").
 printed(108, '04f0fe1d7b8e01bfc276d7951674bb0cc66f8c64').
-outcome(109, refused_clearly, "the message names what is wrong").
-printed(109, '51d91cc3b4a0a02b3bef4fcef57236c21b8982a1').
+outcome(109, as_meant, "carried one at a time: bolt1 into hole1, bolt2 into hole2 of the plate").
+printed(109, '547882cdd8a132a961d2d584d718d1d82cf14831').
 outcome(110, as_meant, "done as meant").
 printed(110, '54fecdcc74fda5d4354ba02501130696c77a6f13').
 outcome(111, as_meant, "done as meant").
 printed(111, '3067017c0d1d705b59a102870ab38e7132b84f29').
 outcome(112, as_meant, "refused (or asked) as meant").
 printed(112, '256039bb87a3d23777e6f0c09dd80fe9602fb86a').
-outcome(113, refused_clearly, "the message names what is wrong").
-printed(113, '4f860ad39ab4919ccf720621baa71df1defbc288').
-outcome(114, refused_clearly, "the message names what is wrong").
-printed(114, f4184c90402488f819be7e0275019aeae654830a).
+outcome(113, as_meant, "each bolt picked up, raised to 1 inch above its slot, put down again, one at a time").
+printed(113, '3e387468f48587ba3f7cc4de88583318ed414ff6').
+outcome(114, as_meant, "bolt1 into hole1, bolt2 into hole2 of the plate, one at a time").
+printed(114, b78b94478535c144d9f4b7522c1cae89ee82c37a).
 outcome(115, as_meant, "done as meant").
 printed(115, ed639aad5b07bb2d7e0f21e63a345d239844935e).
-outcome(116, refused_clearly, "the message names what is wrong").
-printed(116, '65b6dc78ad16eebf19cd5c7695f947f27c0cae06').
+outcome(116, refused_clearly, "parts on the pallet and the fixed plate left with a note, the disk found by vision; t_section into slot5 would touch the disk in slot4: refused naming both, nothing sent").
+printed(116, a18c1f17126ccd46491adf09e7f84027dcfb6dcf).
 outcome(117, refused_clearly, "the message names what is wrong").
 printed(117, b893d3ff7887de9c6fad32cc05174de56beac801).
 outcome(118, as_meant, "asks did you mean 'move'? (issue 13, 4: a typo is asked about); y to each question sends the bytes of the sentence typed right (tests/repl/test_ask.pl corpus_typos_answered_y_send_the_right_bytes)").
@@ -331,8 +335,8 @@ outcome(139, as_meant, "done as meant").
 printed(139, fd114b8a194d5eddd2bedda36bcbd31fcc0c4469).
 outcome(140, as_meant, "refused (or asked) as meant").
 printed(140, f4221d0faf10516bfc2f7113321a14e9cf2af63e).
-outcome(141, as_meant, "refused (or asked) as meant").
-printed(141, '65859e473f84a6aae75b0c183a74a641d83682a9').
+outcome(141, as_meant, "refused as meant: the plate is fixed to the table").
+printed(141, '0dc44d763ba2fe54fec7e7911c6a258c25be3fcf').
 outcome(142, as_meant, "refused (or asked) as meant").
 printed(142, b6a0d32ba2206069a58aed9ec1f8b7ed7efe9b36).
 outcome(143, as_meant, "refused (or asked) as meant").
@@ -343,8 +347,8 @@ outcome(145, as_meant, "refused (or asked) as meant").
 printed(145, '799987b4470f1f55821fb5401ddddf4f03f73737').
 outcome(146, refused_clearly, "a move through a part with no goal is no primitive: the teach offer names move").
 printed(146, e63f86fdfc92d416481cc676703414cdecf09330).
-outcome(147, as_meant, "refused (or asked) as meant").
-printed(147, '7773eef18e0a46293fb7986b44971c270fd944c2').
+outcome(147, as_meant, "refused as meant: the nut is on the pallet (moves with it), nothing sent").
+printed(147, '539ce27e8d07343827ccb867c8f8283727a22a65').
 outcome(148, as_meant, "refused (or asked) as meant").
 printed(148, d5e3e8f35f4009fd8d6bc80a1226c7048b4e0e64).
 outcome(149, as_meant, "the keyword does what it says in this state").
@@ -429,20 +433,20 @@ outcome(188, as_meant, "answered as meant").
 printed(188, '7c23c49f4cd885f3dbeec89416d923caade94e62').
 outcome(189, as_meant, "answered as meant").
 printed(189, bd03c463e21f52f38428c3bbbf6584beb8939919).
-outcome(190, as_meant, "answered as meant").
-printed(190, '0c5a3434fbe393825c93a63710c077546ef5b46d').
+outcome(190, as_meant, "the standard pick up task's steps, said of any part").
+printed(190, '0cdcad71f20dd11b245232a1ab5ae53e7b9e220a').
 outcome(191, as_meant, "answered as meant").
 printed(191, '4953e7a464b9cf215baa7dead82e83b76bd0519e').
-outcome(192, refused_clearly, "the message names what is wrong").
-printed(192, e8a67f821db2a32bca6952fc9c62d9dc06ec5c9a).
-outcome(193, refused_clearly, "the message names what is wrong").
-printed(193, c696b1154daf0bcdb9045d7c678d784b9087cff4).
-outcome(194, refused_clearly, "the message names what is wrong").
-printed(194, '2daa1554e7b79c8f31dc6ecac85f761b48ade520').
-outcome(195, refused_clearly, "the message names what is wrong").
-printed(195, bcf33b642d0a50fb26eae2ec8b0c8f06d57c124f).
-outcome(196, refused_clearly, "says it can tell what is on, in or at a part, not what is below it").
-printed(196, '678d7b63972532b0d9d285d9ffacc4cc7de23769').
+outcome(192, as_meant, "yes: the planner's check of a move onto the plate's top (its approach feature) within reach and the joint limits").
+printed(192, '46f27ce5aeefdd214040dabe7c59929963a93640').
+outcome(193, as_meant, "8 mm (0.31 in), and its top 23 mm above the table").
+printed(193, e1f23335adaabc70ec87a54e8499acd80abfa719).
+outcome(194, as_meant, "the distance between their reference frames, across and in height").
+printed(194, '563dd28d4d79a823f47c2b848940d6124ee19009').
+outcome(195, as_meant, "names bolt2 as closer, with both distances").
+printed(195, e65396a20d047019a68090242d7326f93a2b6dab).
+outcome(196, as_meant, "nothing but the table straight below the gripper, with the height").
+printed(196, '51bb8288bcd1f28f48a5741210f8605718492e7d').
 outcome(197, as_meant, "answered as meant").
 printed(197, b2ef3ef3d78b4d4916e1ecdeafc978a1fb80b385).
 outcome(198, as_meant, "answered as meant").
@@ -453,8 +457,8 @@ outcome(200, as_meant, "answered as meant").
 printed(200, bcb6842267cd1baf44c2267a7962b6d97358c60e).
 outcome(201, as_meant, "answered as meant").
 printed(201, '5d9640dd96023b3419da1f7146aca10e4f2d68d8').
-outcome(202, refused_clearly, "the message names what is wrong").
-printed(202, '194b0a1d4ab73cff96575fd37ccd503ea6655ddd').
+outcome(202, as_meant, "wheres read as where is: vision consulted, the disk's find report").
+printed(202, '63e80236bc91977ace7c7bd6c481c2ed670ad7a5').
 outcome(203, as_meant, "an ability question: answered No, the plate is fixed; nothing tried").
 printed(203, '9e36799d0e5e6cf85de8a672029cc6fdb9c2f1fd').
 outcome(205, as_meant, "done as meant").
@@ -563,8 +567,8 @@ outcome(266, as_meant, "refused (or asked) as meant").
 printed(266, cf20323033129e053d09a12f581afbcc37b5d4aa).
 outcome(267, as_meant, "answered as meant").
 printed(267, a63956464c8f92ad5175f4e12efe2e706bccfe73).
-outcome(268, refused_clearly, "the message names what is wrong").
-printed(268, e1dc39720c080d4d410c07724ad757c0bb4d6a43).
+outcome(268, as_meant, "the arm's reach from the robot description (1100 mm stretched from the shoulder), with the joint limits").
+printed(268, '04f2fde669a2cc9790cdbb1b94b055152a6ae71a').
 outcome(270, as_meant, "done as meant").
 printed(270, d6b91bfd1ef47452787de2000508a5a5f37c9bcc).
 outcome(271, as_meant, "done as meant").
@@ -591,10 +595,10 @@ outcome(283, as_meant, "the keyword does what it says in this state").
 printed(283, '9f5a57ab3b25632ff9b73ffbd0b3e6a097947bd9').
 outcome(285, as_meant, "done as meant").
 printed(285, '94ef6e93afa6e9a8e9e6f62c5b6b8c79f4cfbf47').
-outcome(286, refused_clearly, "the message names what is wrong").
-printed(286, c77048df99901db3b850571092a84169dd08bafb).
-outcome(287, as_meant, "answered as meant").
-printed(287, a416e2c03f0101ba746d3b7d9bffc16e66e33f96).
+outcome(286, as_meant, "carried one at a time: bolt1 into hole1, bolt2 into hole2 of the plate").
+printed(286, '7d57a2efd2024e6f26bad3f51be8de2f6d33b368').
+outcome(287, as_meant, "answered as meant: both bolts where the line before left them").
+printed(287, a5b9cfd532f58b3c30d6e1ed95df544b3884e847).
 outcome(289, as_meant, "the teach-mode offer, as meant").
 printed(289, '05cc6717aa1dcacd8d4f8598135a2c81817c11ee').
 outcome(292, as_meant, "taught as a step (dry run), as meant").
