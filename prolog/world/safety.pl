@@ -134,15 +134,21 @@ safety_scene(World, Options, Scene) :-
     (   scene_last_(World, Options, Tol, Sides, Scene0)
     ->  Scene = Scene0
     ;   scene_arcs_(World, Arcs, T6),
-        Key = key(Options, Tol, Sides, Robot, Parts, Types, TableZ, Arcs),
-        (   scene_memo_(Key, T6, Scene0)
-        ->  Scene = Scene0
+        % (what differs most, and costs least to compare, first)
+        Key = key(Options, Tol, Sides, Parts, TableZ, Arcs, Robot, Types),
+        (   scene_recent_(Key, T6, Scene0, Arm0)
+        ->  Scene = Scene0,
+            Arm = Arm0
+        ;   scene_memo_(Key, T6, Scene0, Arm0)
+        ->  Scene = Scene0,
+            Arm = Arm0
         ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
                         Scene),
             scene_arm_(Scene, Arcs, T6, Arm),
             scene_remember_(Key, Arm, Scene)
         ),
-        scene_last_remember_(World, Options, Tol, Sides, Scene)
+        scene_last_remember_(World, Options, Tol, Sides, Scene),
+        scene_recent_remember_(Key, Arm, Scene)
     ).
 
 % The scenes of the last three worlds asked about, by the world term itself
@@ -163,6 +169,32 @@ scene_last_(World, Options, Tol, Sides, Scene) :-
     S == Sides,
     !,
     Scene = Scene0.
+
+% The keys of the last four scenes found or made, by key, as the memo
+% below but in a backtrackable global variable (not copied): the robot
+% and the object library of a key are those of the cell the worlds were
+% made from, the very terms (same_term/2), so they are not compared
+% cell by cell, and the rest is compared with terms just used.
+scene_recent_(Key, T6, Scene, Arm) :-
+    nb_current(safety_scene_recent, Recent),
+    Key = key(O, T, S, P, TZ, A, R, Ty),
+    member(r(key(O0, T0, S0, P0, TZ0, A0, R0, Ty0), Arm, Scene0), Recent),
+    same_term(R0, R),
+    same_term(Ty0, Ty),
+    O0 == O, T0 == T, S0 == S, TZ0 == TZ, P0 == P, A0 == A,
+    (   Arm == any
+    ->  true
+    ;   Arm == T6
+    ),
+    !,
+    Scene = Scene0.
+
+scene_recent_remember_(Key, Arm, Scene) :-
+    (   nb_current(safety_scene_recent, Recent0)
+    ->  first_n_(3, Recent0, Kept)
+    ;   Kept = []
+    ),
+    b_setval(safety_scene_recent, [r(Key, Arm, Scene)|Kept]).
 
 scene_last_remember_(World, Options, Tol, Sides, Scene) :-
     (   nb_current(safety_scene_last, Last0)
@@ -196,16 +228,17 @@ arcs_key_([A|As], [K|Ks]) :-
         arcs_key_(As, Ks)
     ).
 
-scene_memo_(Key, T6, Scene) :-
+scene_memo_(Key, T6, Scene, Arm) :-
     nb_current(safety_scene_memo, Memo),
-    member(m(Key0, Arm, Scene0), Memo),
+    member(m(Key0, Arm0, Scene0), Memo),
     Key0 == Key,
-    (   Arm == any
+    (   Arm0 == any
     ->  true
-    ;   Arm == T6
+    ;   Arm0 == T6
     ),
     !,
-    Scene = Scene0.
+    Scene = Scene0,
+    Arm = Arm0.
 
 scene_remember_(Key, Arm, Scene) :-
     (   nb_current(safety_scene_memo, Memo0)

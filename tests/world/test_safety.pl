@@ -68,6 +68,14 @@ holding_nut_(W) :-
 
 refusal_(refused(R), R).
 
+% A fresh computation of scenes: the memo and the scenes of the last
+% world terms and keys (safety.pl, scene_last_/5, scene_recent_/4)
+% forgotten.
+forget_scenes_ :-
+    nb_delete(safety_scene_memo),
+    b_setval(safety_scene_last, []),
+    b_setval(safety_scene_recent, []).
+
 about_(A, B) :- abs(A - B) < 0.05.
 
 % ----------------------------------------------------------------------
@@ -520,18 +528,18 @@ test(held_pieces_follow_the_grasp) :-
     gripper_(G),
     steps_(W0, [move(G, to, node(grasp_point, disk))], W1),
     nb_delete(safety_moved_pieces),
-    nb_delete(safety_scene_memo),
+    forget_scenes_,
     safety_scene(W0, [held(disk)], Sa),
     safety_scene(W1, [held(disk)], Sb),
     Sa \== Sb,
     nb_delete(safety_moved_pieces),
-    nb_delete(safety_scene_memo),
+    forget_scenes_,
     safety_scene(W1, [held(disk)], Sb1),
     Sb1 == Sb,
     safety_scene(W0, [held(disk)], Sa1),
     Sa1 == Sa,
     nb_delete(safety_moved_pieces),
-    nb_delete(safety_scene_memo),
+    forget_scenes_,
     safety_scene(W0, [held(disk)], Sa2),
     Sa2 == Sa.
 
@@ -586,7 +594,7 @@ quick_exact_(W-Opts, Ok0-Ref0, Ok-Ref) :-
 % is the scene a fresh computation makes.
 test(scene_kept_when_only_the_arm_moves) :-
     demo_disk_(W),
-    nb_delete(safety_scene_memo),
+    forget_scenes_,
     safety_scene(W, [], S1),
     world_robot(W, R),
     J = [10, -5, -80, 0, -95, 20],
@@ -596,7 +604,7 @@ test(scene_kept_when_only_the_arm_moves) :-
     nb_getval(safety_scene_memo, Memo),
     assertion(length(Memo, 1)),
     assertion(S2 == S1),
-    nb_delete(safety_scene_memo),
+    forget_scenes_,
     safety_scene(W2, [], S3),
     assertion(S3 == S1).
 
@@ -606,7 +614,7 @@ test(scene_kept_when_only_the_arm_moves) :-
 % gets the scene a fresh computation makes.
 test(scene_follows_the_arm_when_a_part_hangs_on_it) :-
     on_nut_(W),
-    nb_delete(safety_scene_memo),
+    forget_scenes_,
     safety_scene(W, [], _),
     nb_getval(safety_scene_memo, [m(_, Arm, _)]),
     assertion(Arm \== any),
@@ -615,7 +623,7 @@ test(scene_follows_the_arm_when_a_part_hangs_on_it) :-
     robot_fk(R, J, T6),
     world_set_t6(W, T6, J, W2),
     safety_scene(W2, [], S2),
-    nb_delete(safety_scene_memo),
+    forget_scenes_,
     safety_scene(W2, [], S3),
     assertion(S2 == S3).
 

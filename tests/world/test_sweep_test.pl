@@ -336,6 +336,50 @@ test(other_setting_not_the_last_scene, [Memo, S2] == [made, S3]) :-
           safety_scene(W3, [], S3) ),
         set_setting(safety:circle_sides, Old)).
 
+% A world that differs from one just asked about only by the arm (a new
+% term of the same cell): its scene is that one's, found by its key
+% among the last scenes (scene_recent_/4) without the memo, and it is
+% the scene a fresh computation makes; with a part hanging on the arm
+% (the key includes the T6) it is made anew.
+forget_scenes_ :-
+    nb_delete(safety_scene_memo),
+    b_setval(safety_scene_last, []),
+    b_setval(safety_scene_recent, []).
+
+arm_moved_(W, W2) :-
+    world_robot(W, R),
+    J = [10, -5, -80, 0, -95, 20],
+    robot_fk(R, J, T6),
+    world_set_t6(W, T6, J, W2).
+
+memo_made_(Memo) :-
+    (   nb_current(safety_scene_memo, _)
+    ->  Memo = made
+    ;   Memo = none
+    ).
+
+test(arm_moved_recent_key_no_memo, [Memo, S2, S3] == [none, S1, S1]) :-
+    demo_disk_(W),
+    forget_scenes_,
+    safety_scene(W, [], S1),
+    nb_delete(safety_scene_memo),
+    arm_moved_(W, W2),
+    safety_scene(W2, [], S2),
+    memo_made_(Memo),
+    forget_scenes_,
+    safety_scene(W2, [], S3).
+
+test(arm_moved_part_on_the_arm_made_anew, [Memo, S2] == [made, S3]) :-
+    scene_case_(W, [], _, free),
+    forget_scenes_,
+    safety_scene(W, [], _),
+    nb_delete(safety_scene_memo),
+    arm_moved_(W, W2),
+    safety_scene(W2, [], S2),
+    memo_made_(Memo),
+    forget_scenes_,
+    safety_scene(W2, [], S3).
+
 :- end_tests(scene_last).
 
 % The gripper's location of the last world terms (executor.pl,
