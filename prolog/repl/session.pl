@@ -466,6 +466,7 @@ session_keyword_phrase([stop, the, robot], stop).
 session_keyword_phrase([stop, it], stop).
 session_keyword_phrase([cancel], cancel).
 session_keyword_phrase([cancel, that], cancel).
+session_keyword_phrase([never, mind], cancel).
 session_keyword_phrase([quit], leave).
 session_keyword_phrase([bye], leave).
 session_keyword_phrase([goodbye], leave).
@@ -1171,10 +1172,14 @@ groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
         Outcome = Outcome1
     ).
 
+% `again` in a command (pick it up again, wiggle the gripper again) only
+% says it is done once more: it is left out, so a taught task's head
+% (wiggle the gripper) matches.  (The keyword again is another thing.)
 template_manner_(T0, T, Ws0, Ws) :-
-    (   T0 = com(v(V, Advs0), O, X, P),
-        is_list(Advs0)
-    ->  partition(manner_adverb, Advs0, Ms, Advs),
+    (   T0 = com(v(V, Advs00), O, X, P),
+        is_list(Advs00)
+    ->  exclude(==(again), Advs00, Advs0),
+        partition(manner_adverb, Advs0, Ms, Advs),
         T = com(v(V, Advs), O, X, P),
         append(Ws0, Ms, Ws)
     ;   T = T0,
