@@ -17,6 +17,7 @@
           [ safety_pose/4,              % +World, +GripperHT, +Options, -V
             safety_scene/3,             % +World, +Options, -Scene
             safety_scene_pose/3,        % +Scene, +GripperHT, -Verdict
+            safety_scene_sweep_test/2,  % +Scene, -Test
             safety_goal_free/4,         % +World, +Target, +Moving, -V
             safety_grasp/2,             % +World, -Verdict
             safety_gripper_value/3,     % +Robot, +Units, -Verdict
@@ -130,15 +131,77 @@ safety_scene(World, Options, Scene) :-
     ;   setting(clearance, Tol)
     ),
     setting(circle_sides, Sides),
-    scene_arcs_(World, Arcs, T6),
-    Key = key(Options, Tol, Sides, Robot, Parts, Types, TableZ, Arcs),
-    (   scene_memo_(Key, T6, Scene0)
+    (   scene_last_(World, Options, Tol, Sides, Scene0)
     ->  Scene = Scene0
-    ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
-                    Scene),
-        scene_arm_(Scene, Arcs, T6, Arm),
-        scene_remember_(Key, Arm, Scene)
+    ;   scene_arcs_(World, Arcs, T6),
+        % (what differs most, and costs least to compare, first)
+        Key = key(Options, Tol, Sides, Parts, TableZ, Arcs, Robot, Types),
+        (   scene_recent_(Key, T6, Scene0, Arm0)
+        ->  Scene = Scene0,
+            Arm = Arm0
+        ;   scene_memo_(Key, T6, Scene0, Arm0)
+        ->  Scene = Scene0,
+            Arm = Arm0
+        ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
+                        Scene),
+            scene_arm_(Scene, Arcs, T6, Arm),
+            scene_remember_(Key, Arm, Scene)
+        ),
+        scene_last_remember_(World, Options, Tol, Sides, Scene),
+        scene_recent_remember_(Key, Arm, Scene)
     ).
+
+% The scenes of the last three worlds asked about, by the world term itself
+% (same_term/2: this very term, so the same arcs, robot, parts, types and
+% table): the world a motion ends in is the world the next starts from,
+% and its scene was made (or found) for the target check of the one
+% before (which comes before the check of the way there, so three).
+% Kept in a backtrackable global variable (b_setval/2: the terms are
+% referred to, not copied, and forgotten on backtracking), so only
+% within the computation that made them; the memo above is for the rest.
+% (World terms are never changed in place.)
+scene_last_(World, Options, Tol, Sides, Scene) :-
+    nb_current(safety_scene_last, Last),
+    member(sc(W, O, T, S, Scene0), Last),
+    same_term(W, World),
+    O == Options,
+    T == Tol,
+    S == Sides,
+    !,
+    Scene = Scene0.
+
+% The keys of the last four scenes found or made, by key, as the memo
+% below but in a backtrackable global variable (not copied): the robot
+% and the object library of a key are those of the cell the worlds were
+% made from, the very terms (same_term/2), so they are not compared
+% cell by cell, and the rest is compared with terms just used.
+scene_recent_(Key, T6, Scene, Arm) :-
+    nb_current(safety_scene_recent, Recent),
+    Key = key(O, T, S, P, TZ, A, R, Ty),
+    member(r(key(O0, T0, S0, P0, TZ0, A0, R0, Ty0), Arm, Scene0), Recent),
+    same_term(R0, R),
+    same_term(Ty0, Ty),
+    O0 == O, T0 == T, S0 == S, TZ0 == TZ, P0 == P, A0 == A,
+    (   Arm == any
+    ->  true
+    ;   Arm == T6
+    ),
+    !,
+    Scene = Scene0.
+
+scene_recent_remember_(Key, Arm, Scene) :-
+    (   nb_current(safety_scene_recent, Recent0)
+    ->  first_n_(3, Recent0, Kept)
+    ;   Kept = []
+    ),
+    b_setval(safety_scene_recent, [r(Key, Arm, Scene)|Kept]).
+
+scene_last_remember_(World, Options, Tol, Sides, Scene) :-
+    (   nb_current(safety_scene_last, Last0)
+    ->  first_n_(2, Last0, Kept)
+    ;   Kept = []
+    ),
+    b_setval(safety_scene_last, [sc(World, Options, Tol, Sides, Scene)|Kept]).
 
 % The scene's memo.  A scene is a pure function of the world model's
 % arcs, its robot, parts, types and table, the options and the settings;
@@ -165,16 +228,17 @@ arcs_key_([A|As], [K|Ks]) :-
         arcs_key_(As, Ks)
     ).
 
-scene_memo_(Key, T6, Scene) :-
+scene_memo_(Key, T6, Scene, Arm) :-
     nb_current(safety_scene_memo, Memo),
-    member(m(Key0, Arm, Scene0), Memo),
+    member(m(Key0, Arm0, Scene0), Memo),
     Key0 == Key,
-    (   Arm == any
+    (   Arm0 == any
     ->  true
-    ;   Arm == T6
+    ;   Arm0 == T6
     ),
     !,
-    Scene = Scene0.
+    Scene = Scene0,
+    Arm = Arm0.
 
 scene_remember_(Key, Arm, Scene) :-
     (   nb_current(safety_scene_memo, Memo0)
@@ -393,13 +457,56 @@ safety_scene_pose(Scene, G, Verdict) :-
         type_error(safety_scene, Scene)
     ),
     must_be_ht_(G),
-    quick_(Quick, G, TableZ, Tol, Q),
+    (   quick_foreign_(Scene, G)
+    ->  Q = clear
+    ;   quick_(Quick, G, TableZ, Tol, Q)
+    ),
     (   Q == clear
     ->  Verdict = ok
     ;   Quick = quick(Id, _, _),
         exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
                     Grasp, Insert, G, Verdict)
     ).
+
+%!  safety_scene_sweep_test(+Scene, -Test) is det.
+%
+%   The quick test of safety_scene_pose/3 (bounds first, below) as the
+%   data of kinematics:robot_fk_tool_sweep_test/6, so that the samples
+%   of a joint sweep are tested in one foreign call: Test is
+%   sweep_test(TableZ, Tol, Things), one thing(C, R, Half, Points,
+%   Spheres) per thing that moves with the gripper, each sphere(Where,
+%   R, Obstacles) with the obstacle spheres s(X, Y, Z, R) the exact test
+%   would test it against.  A pose that test shows clear is one whose
+%   safety_scene_pose/3 verdict is `ok`; any other pose must be given
+%   to safety_scene_pose/3, which decides (doc/world.md, "Speed").
+%   @error type_error(safety_scene, S)
+
+safety_scene_sweep_test(Scene, sweep_test(TableZ, Tol, Things)) :-
+    (   compound(Scene),
+        Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _,
+                             quick(_, Moving, Colls))
+    ->  sweep_things_(Moving, Colls, Things)
+    ;   must_be(nonvar, Scene),
+        type_error(safety_scene, Scene)
+    ).
+
+% Colls are in the order of the Moving things' spheres (quick_spheres_/8).
+sweep_things_([], _, []).
+sweep_things_([mv(thing(C, R, Half, Points), Where)|Ms], Colls0,
+              [thing(C, R, Half, Points, Spheres)|Ts]) :-
+    sweep_spheres_(Where, Colls0, Spheres, Colls),
+    sweep_things_(Ms, Colls, Ts).
+
+sweep_spheres_([], Colls, [], Colls).
+sweep_spheres_([W|Ws], [c(R, Obs)|Colls0], [sphere(W, R, Obs)|Ss], Colls) :-
+    sweep_spheres_(Ws, Colls0, Ss, Colls).
+
+% The quick test in one foreign call (kinematics:sweep_test_clear/2: the
+% arithmetic of quick_/5, which decides when it does not show the pose
+% clear).
+quick_foreign_(Scene, G) :-
+    safety_scene_sweep_test(Scene, Test),
+    sweep_test_clear(Test, G).
 
 % The whole test: every point and piece placed; the table's only when
 % the quick test could not show everything above it (Q unknown, not
