@@ -101,7 +101,7 @@ words_(adverb,
          slowly, quickly, carefully, gently, firmly, partially, fully,
          partly, again, away, back, sideways, upward, upwards, downward,
          downwards, outward, inward, straight, tightly, loosely, off,
-         home, halfway, together, simultaneously, once
+         home, halfway, together, simultaneously, once, upright
        ]).
 words_(noun,
        [ gripper, robot, disk, box, peg, hole, hole1, hole2, hole3, bolt,
@@ -156,7 +156,9 @@ words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  % how far apart, which bolt is closer to X, between)
                  tall, high, wide, deep, thick, far, apart, near, nearer,
                  nearest, closer, closest, farther, farthest, further,
-                 furthest, between, within ]).
+                 furthest, between, within, i, like, want, need,
+                 % the instrument: with (using) the gripper
+                 with, using ]).
 
 %!  default_dictionary(-Dict) is det.
 %

@@ -316,32 +316,78 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     normalise_(Tokens0, Dict, Tokens).
 
 normalise_(Tokens00, Dict, Tokens) :-
-    nearness_(Tokens00, Tokens0),
+    phrase_pass_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
-    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
+        by_feature_(Tokens1, Tokens)
     ;   has_special_(Tokens0)
-    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
+        by_feature_(Tokens1, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
     ).
+
+% phrase_pass_(+Tokens0, -Tokens): the rewrites of whole phrases that
+% come before the token rewrites (norm_/5): the instrument, then
+% nearness and between in a command.
+phrase_pass_(Tokens0, Tokens) :-
+    instrument_(Tokens0, Tokens1),
+    nearness_(Tokens1, Tokens).
+
+% instrument_(+Tokens0, -Tokens): with (using) the gripper, its hand,
+% the robot, the arm: the gripper is the only tool, so the phrase says
+% nothing more and is left out (pick up the nut with the gripper).  With
+% anything else it stays, and the sentence does not parse at `with`.
+instrument_(Tokens0, Tokens) :-
+    (   append(Before, [t(fixed(W), _)|After0], Tokens0),
+        memberchk(W, [with, using]),
+        instrument_np_(After0, After)
+    ->  instrument_(After, After1),
+        append(Before, After1, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+instrument_np_(Ts0, Ts) :-
+    (   Ts0 = [t(article(_), _)|Ts1]
+    ->  true
+    ;   Ts1 = Ts0
+    ),
+    Ts1 = [t(K, _)|Ts],
+    (   K = noun(N) ; K = dual(N, Cs), memberchk(noun, Cs) ),
+    memberchk(N, [gripper, hand, robot, arm, tool]).
 
 % nearness_(+Tokens0, -Tokens): in a command, nearest to, closest to
 % and near (the fixed words of the measuring questions: which bolt is
 % closest to the plate?) are relpos(beside): 'pick up the bolt nearest
 % to the nut' (semantics.pl reads it as the bolt nearest to the nut).
 % A question (its first word a wh word or is, are ...) keeps them.
+% Also between X and Y (what is the distance between X and Y? keeps
+% it): the goals `between X` `between Y`, one after the other (GOALS ::=
+% ONEGOAL GOALS: one plan, not one command per goal); the executor takes
+% their midpoint (doc/templates.md).
 nearness_(Tokens0, Tokens) :-
     (   Tokens0 = [t(K, _)|_],
         ( K = wh(_) ; K = auxverb(_) ; K = dual(_, [auxverb|_]) )
     ->  Tokens = Tokens0
     ;   memberchk(t(fixed(W), _), Tokens0),
-        memberchk(W, [near, nearest, closest])
+        memberchk(W, [near, nearest, closest, between])
     ->  nearness_tokens_(Tokens0, Tokens)
     ;   Tokens = Tokens0
     ).
 
 nearness_tokens_([], []).
 nearness_tokens_([T|Ts0], [T1|Ts]) :-
-    (   T = t(fixed(W), C),
+    (   T = t(fixed(between), C),
+        Ts0 = [First|_],
+        np_start_(First),
+        append(NP1, [t(coordconj(and), CA)|Rest], Ts0),
+        NP1 \== [],
+        \+ ( member(t(K, _), NP1), ends_noun_phrase_(K) ),
+        Rest = [Second|_],
+        np_start_(Second)
+    ->  T1 = t(relpos(between), C),
+        append(NP1, [t(relpos(between), CA)|Rest], Ts1),
+        nearness_tokens_(Ts1, Ts)
+    ;   T = t(fixed(W), C),
         memberchk(W, [nearest, closest]),
         Ts0 = [t(goal(to), _)|Ts1]
     ->  T1 = t(relpos(beside), C),
@@ -352,6 +398,53 @@ nearness_tokens_([T|Ts0], [T1|Ts]) :-
         nearness_tokens_(Ts0, Ts)
     ;   T1 = T,
         nearness_tokens_(Ts0, Ts)
+    ).
+
+% by_feature_(+Tokens0, -Tokens): X by its F, X by the F (pick up the
+% disk by its grasp point; its F is already the F of it): the F of X,
+% the noun phrase X moved after `of` (a particle between X and by
+% stays after it: pick the disk up by its grasp point).
+by_feature_(Tokens0, Tokens) :-
+    (   append(Before, [t(fixed(by), CB), t(article(the), _), t(FK, CF)
+                        |After0], Tokens0),
+        noun_token_(t(FK, CF)),
+        (   After0 = [t(locative(of), _), t(pronoun(it), _)|After]
+        ->  true
+        ;   After = After0
+        ),
+        append(Pre0, Particles, Before),
+        forall(member(t(PK, _), Particles), PK = adverb(_)),
+        noun_phrase_end_(Pre0, Pre, NP),
+        NP = [t(_, CN)|_]
+    ->  by_feature_(After, After1),
+        append([Pre, [t(article(the), CN), t(FK, CN), t(locative(of), CB)],
+                NP, Particles, After1], Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+% noun_phrase_end_(+Tokens, -Pre, -NP): Tokens end with the noun phrase
+% NP (an article or quantifier, adjectives, a noun): Pre ++ NP.
+noun_phrase_end_(Tokens, Pre, NP) :-
+    append(Pre1, [N], Tokens),
+    (   noun_token_(N)
+    ->  true
+    ;   N = t(pronoun(_), _)
+    ),
+    np_lead_(Pre1, Pre, Lead),
+    append(Lead, [N], NP).
+
+np_lead_(Tokens, Pre, Lead) :-
+    (   append(Pre1, [T], Tokens),
+        T = t(K, _),
+        ( K = adjective(_) ; K = dual(_, Cs), memberchk(adjective, Cs) )
+    ->  np_lead_(Pre1, Pre, Lead1),
+        append(Lead1, [T], Lead)
+    ;   append(Pre, [T], Tokens),
+        T = t(K, _),
+        ( K = article(_) ; K = quant(_) )
+    ->  Lead = [T]
+    ;   Pre = Tokens,
+        Lead = []
     ).
 
 % has_special_(+Tokens): a rewrite may start somewhere in Tokens (a
@@ -444,6 +537,7 @@ special_(relpos(_), _).
 special_(adverb(left), _).
 special_(adverb(right), _).
 special_(adverb(back), adverb(_)).
+special_(adverb(off), NK) :- NK \== none.
 special_(pronoun(that), auxverb(_)).
 special_(wh(which), auxverb(_)).
 special_(pronoun(that), dual(_, _)).
@@ -467,6 +561,10 @@ special_(wh(which), locative(of)).
 special_(article(the), fixed(_)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
+special_(auxverb(_), fixed(anything)).
+special_(auxverb(_), fixed(something)).
+special_(dual(_, _), fixed(anything)).
+special_(dual(_, _), fixed(something)).
 special_(locative(at), adverb(once)).
 
 % A token after which a noun phrase has ended.
@@ -516,6 +614,12 @@ norm_step_(modal(_), _, [t(addressee(_), _), t(V, _)|_], _, _, _, _, _) :-
 norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
     Start \== false,
     !.
+% I'd like you to, I would like you to, I want you to, I need you to at
+% the start of a clause: dropped (a polite request, as please).
+norm_step_(fixed(i), _, Ts0, _, Start, _, Ts, true) :-
+    Start \== false,
+    polite_lead_(Ts0, Ts),
+    !.
 norm_step_(seq(_), _, Ts, _, Start, P, Ts, P) :-
     ( Start == sentence ; Start == seq ),
     !.
@@ -557,6 +661,12 @@ norm_step_(period, C, Ts, _, _, P, [t(seq(then), C)|Ts], P) :-
     !.
 norm_step_(K, C, Ts0, D, _, P, [T1|Ts1], P) :-
     rewrite_(K, C, Ts0, D, T1, Ts1).
+
+polite_lead_([t(modal(would), _), t(fixed(like), _), t(addressee(_), _),
+              t(goal(to), _)|Ts], Ts).
+polite_lead_([t(fixed(W), _), t(addressee(_), _), t(goal(to), _)|Ts],
+             Ts) :-
+    memberchk(W, [want, need]).
 
 skip_fillers_([t(filler(_), _)|Ts0], Ts) :-
     !,
@@ -649,9 +759,30 @@ rewrite_(fixed(far), C, [t(adverb(away), _)|Ts], _, t(fixed(far), C), Ts).
 rewrite_(wh(which), C, [t(locative(of), _)|Ts], _, t(wh(which), C), Ts).
 rewrite_(article(the), _, [t(fixed(W), C1)|Ts], _, t(fixed(W), C1), Ts) :-
     memberchk(W, [nearest, closest, farthest, furthest]).
+% X off Y (lift the t_section off the table, take bolt1 off the pallet):
+% the source from Y.
+rewrite_(adverb(off), C, [Next|Ts], _, t(source(from), C), [Next|Ts]) :-
+    Next = t(NK, _),
+    (   NK = article(_)
+    ;   noun_token_(Next)
+    ).
+% its N 1, its hole number 1: the N1 of it (as X's N 1 below).
+rewrite_(fixed(its), C, Ts0, D, t(K, C), [t(locative(of), C1),
+                                          t(pronoun(it), C1)|Ts]) :-
+    Ts0 = [t(K0, C1)|_],
+    noun_token_(t(K0, C1)),
+    numbered_noun_(Ts0, D, K, Ts).
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
+% is anything on X: is there anything on X.
+rewrite_(K, C, [t(fixed(A), C1)|Ts], _, t(K, C),
+         [t(fixed(there), C1), t(fixed(A), C1)|Ts]) :-
+    memberchk(A, [anything, something]),
+    (   K = auxverb(Be)
+    ;   K = dual(Be, Cs), memberchk(auxverb, Cs)
+    ),
+    memberchk(Be, [is, are]).
 rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
     throw(error(syntax_error(no_repeat(C)), _)).
 rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,
@@ -695,6 +826,15 @@ rewrite_(locative(at), C, [t(adverb(once), _)|Ts], _, t(adverb(together), C),
 
 % noun_rewrite_(+Rest0, +Token, +Word, +Col, +Dict, -Token1, -Rest): after
 % a noun: X's Y (the Y of X), bolt number 2, bolt 2 (bolt2).
+% X's N 1, X's N number 1 (the plate's hole 1): the N1 of X.
+noun_rewrite_([t(apostrophe_s, C1)|Ts0], Tok, _, C, D, t(K2, C),
+              [t(locative(of), C1), Tok1|Ts]) :-
+    Ts0 = [T2|_],
+    noun_token_(T2),
+    numbered_noun_(Ts0, D, K2, Ts),
+    !,
+    Tok = t(K, _),
+    Tok1 = t(K, C1).
 noun_rewrite_([t(apostrophe_s, C1), t(K2, C2)|Ts], Tok, _, C, _, t(K2, C),
               [t(locative(of), C1), Tok1|Ts]) :-
     noun_token_(t(K2, C2)),
@@ -720,6 +860,25 @@ noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, _, _) :-
     \+ ( Ts = [Next|_], noun_token_(Next) ),
     atom_concat(W, N, WN),
     \+ no_numbered_(D, W, WN, C).
+
+% numbered_noun_(+Tokens0, +Dict, -Kind, -Tokens): Tokens0 starts with a
+% noun N and a number K (N K, N number K) and NK is a noun of Dict (hole
+% 1: hole1): Kind is NK's token kind, Tokens the rest.
+numbered_noun_([t(K0, _)|Ts0], D, Kind, Ts) :-
+    (   K0 = noun(W)
+    ->  true
+    ;   K0 = dual(W, _)
+    ),
+    (   Ts0 = [t(fixed(number), _), t(real(N), _)|Ts]
+    ->  true
+    ;   Ts0 = [t(real(N), _)|Ts],
+        \+ ( Ts = [Next|_], noun_token_(Next) )
+    ),
+    integer(N), N >= 0,
+    atom_concat(W, N, WN),
+    get_dict(WN, D, Classes),
+    memberchk(noun, Classes),
+    word_kind_(D, WN, Kind).
 
 % no_numbered_(+Dict, +Word, +WordN, +Col): true when WordN is a word,
 % or no WordK is; else the error naming WordN.

@@ -29,8 +29,9 @@
 
 | command | body |
 |---|---|
-| pick up X, pick X up, take X, grab X, get X, lift X (no measure) | open the gripper; move the gripper onto X (X's approach feature when X is a part); close the gripper; affix the gripper to X; move the gripper up 50 mm |
+| pick up X, pick X up, take X, grab X, get X; lift X off/from Y, remove X from Y (a source needed) | open the gripper; move the gripper onto X (X's approach feature when X is a part; to a grasp_point named, `by its grasp point`); close the gripper; affix the gripper to X (the part, also when a feature of it was named); move the gripper up 50 mm.  A source (from/off Y) must be where X rests (on Y, a feature of Y, or the table), else refused naming both |
 | put, place, set, drop X onto/into/to Y, or next to, above ... Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| (any of the below) | a feature of the held part named as what to place (`put it down`, it the grasp point picked up by) is the held part |
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
 | put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
@@ -81,6 +82,8 @@ pick_verb_(pick).
 pick_verb_(take).
 pick_verb_(grab).
 pick_verb_(get).
+pick_verb_(lift).                       % lift X off/from Y (a source)
+pick_verb_(remove).                     % remove X from Y (a source)
 
 place_verb_(put).
 place_verb_(place).
@@ -333,12 +336,13 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
     ->  release_body_(f(P, []), Body)
     ;   throw(error(tskmstr(not_held(anything)), _))
     ).
-standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
+standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
                    W, Body) :-
     Plan = Plan0,
     atom(Verb),
-    atom(N),
-    N \== gripper,
+    atom(N1),
+    N1 \== gripper,
+    held_feature_part_(W, Verb, f(N1, A1), f(N, A0)),
     self_of_(N, A0, A),
     (   place_verb_(Verb),
         Plan0 == nil,
@@ -349,7 +353,12 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
     ;   pick_verb_(Verb),
         pick_form_(Verb, Advs, Plan)
     ->  pick_check_(W, f(N, A)),
+        source_check_(W, f(N, A), Plan),
         pick_body_(W, f(N, A), Body)
+    ;   place_verb_(Verb),
+        Plan = tskpln(_, _, [gl(rel(between, _), _, _)|_])
+    ->  % between X and Y is a point in the air (doc/templates.md)
+        throw(error(tskmstr(place_between(N)), _))
     ;   place_verb_(Verb),
         Plan = tskpln(Srcs, nil, [gl(G0, Y0, YA0)]),
         ( memberchk(G0, [onto, into, to]) ; G0 = rel(_, _) ),
@@ -514,12 +523,77 @@ pick_form_(Verb, Advs, Plan) :-
     ->  Rest == [up]
     ;   Rest == []
     ),
+    (   source_verb_(Verb)
+    ->  Plan = tskpln([_|_], _, _)
+    ;   true
+    ),
     (   Plan == nil
     ->  true
     ;   Plan = tskpln(Srcs, Paths, Goals),
         Srcs = [_|_],
         ( Paths == nil ; Paths == [] ),
         ( Goals == nil ; Goals == [] )
+    ).
+
+% lift and remove are pick verbs only with a source (lift the t_section
+% off the table, remove bolt1 from the pallet): lift with a measure is a
+% move, and lift or remove alone is left to teach.
+source_verb_(lift).
+source_verb_(remove).
+
+% source_check_(+World, +Frame, +Plan): the part X a source phrase
+% says X is on (take X from Y, X off Y) must be where X rests: on Y or a
+% feature of it (bolt1 from the pallet, from slot1 of the pallet), or on
+% the table; else refused before anything is planned, naming both.
+source_check_(W, F, Plan) :-
+    (   Plan = tskpln(Srcs, _, _),
+        is_list(Srcs)
+    ->  maplist(source_holds_(W, F), Srcs)
+    ;   true
+    ).
+
+source_holds_(W, f(N, A), src(_, Y, YA)) :-
+    frame_part_(W, f(N, A), P),
+    (   atom(P), P \== none, P \== (table), atom(Y),
+        support_(W, P, F2, Q)
+    ->  (   rests_on_(W, Y, YA, F2, Q)
+        ->  true
+        ;   support_words_(F2, Q, Where),
+            throw(error(tskmstr(not_on_source(P, Y, Where)), _))
+        )
+    ;   true
+    ).
+
+rests_on_(W, Y, YA, F2, Q) :-
+    (   Y == (table)
+    ->  Q == world
+    ;   Y == Q
+    ->  true
+    ;   Y == F2,                        % slot1 (of the pallet)
+        frame_part_(W, f(Y, YA), Q0),
+        ( Q0 == none ; Q0 == Q )
+    ).
+
+% support_(+W, +P, -F, -Q): P rests at F of Q (at, on or in), Q world
+% for a part on the table.
+support_(W, P, F, Q) :-
+    world_arc(W, arc(N1, _, t(Label, _), _, N2)),
+    memberchk(Label, [at, on, in]),
+    (   N1 = node(F, Q), N2 = node(P, P)
+    ;   N2 = node(F, Q), N1 = node(P, P)
+    ),
+    Q \== P,
+    Q \== gripper,
+    !.
+support_(W, P, w(P), world) :-
+    world_arc(W, arc(node(w(P), world), _, _, _, node(P, P))),
+    !.
+
+support_words_(_, world, "on the table") :- !.
+support_words_(F, Q, Words) :-
+    (   F == Q
+    ->  format(string(Words), "on the ~w", [Q])
+    ;   format(string(Words), "on ~w of the ~w", [F, Q])
     ).
 
 manner_or_again_(again).
@@ -530,11 +604,12 @@ pick_body_(W, F, [ com(v(open, []), nil, f(gripper, []), nil),
                        tskpln(nil, nil, [Grasp])),
                    com(v(close, []), nil, f(gripper, []), nil),
                    com(v(affix, []), nil, f(gripper, []),
-                       tskpln(nil, nil, [gl(to, N, A)])),
+                       tskpln(nil, nil, [Held])),
                    Up
                  ]) :-
     F = f(N, A),
     grasp_goal_(W, N, A, Grasp),
+    held_goal_(W, N, A, Held),
     up_(Up).
 
 % The gripper goes to a part's grasp_point when its type has one (the
@@ -546,7 +621,33 @@ grasp_goal_(W, N, A, Goal) :-
         world_part_features(W, N, Fs),
         memberchk(grasp_point, Fs)
     ->  Goal = gl(to, grasp_point, [loc(of, N, [])])
+    ;   N == grasp_point            % by its grasp point: the frame a
+    ->  Goal = gl(to, N, A)         % grasp is made at, as above
     ;   Goal = gl(onto, N, A)
+    ).
+
+% A feature of the held part named as what to place or release (put it
+% down after pick up the t_section by its grasp point, it the grasp
+% point): the held part.
+held_feature_part_(W, Verb, f(N, A), F) :-
+    (   \+ pick_verb_(Verb),
+        A = [loc(of, P, _)|_],
+        N \== P,
+        held_(W, P)
+    ->  F = f(P, [])
+    ;   F = f(N, A)
+    ).
+
+% What the gripper is affixed to after a grasp: the part, also when a
+% feature of it was named (pick up the disk by its grasp point: the
+% disk, so that `put it down` sets the disk, not its grasp point, on
+% the table).
+held_goal_(W, N, A, Held) :-
+    frame_part_(W, f(N, A), P),
+    (   atom(P), P \== none, P \== (table), P \== N,
+        world_part_type(W, P, _)
+    ->  Held = gl(to, P, [])
+    ;   Held = gl(to, N, A)
     ).
 
 place_body_(f(N, A), Goal,
@@ -633,5 +734,11 @@ prolog:message(error(tskmstr(already_on(Ps, Y)), _)) -->
       )
     },
     [ 'the ~w ~w already on the ~w: nothing to move'-[PW, Be, Y] ].
+prolog:message(error(tskmstr(place_between(N)), _)) -->
+    [ 'between two frames is a point above them for the gripper to move \c
+       to: the ~w is put onto or into a frame, or down (nothing was \c
+       done)'-[N] ].
+prolog:message(error(tskmstr(not_on_source(P, Y, Where)), _)) -->
+    [ 'the ~w is not on the ~w: it is ~s (nothing was done)'-[P, Y, Where] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
     [ 'every place on the ~w is taken'-[Y] ].
