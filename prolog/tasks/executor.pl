@@ -651,8 +651,9 @@ shape_radius_(_, R, R).
 
 % on_support_(+W, +GN, +XG-YG, +V0, -V): a part put beside a part X
 % that stands on another part S (not the table: bolt1 on the plate) is
-% set down over S's silhouette (the point, at X's height): of the directions V0, then V0 turned by 45, 90,
-% 135 and 180 degrees either way, the first whose point is over S.
+% set down over S's silhouette (the point, at X's height): of the
+% directions V0, then V0 turned by 45, 90, 135 and 180 degrees either
+% way, the first whose point is over S.
 % X on the table, S without a silhouette or no direction over it: V0.
 on_support_(W, node(_, GP), XG-YG, v(Dx0, Dy0, Dz), V) :-
     (   support_part_(W, GP, Sp),
