@@ -485,6 +485,14 @@ occupied_(W, Node) :-
 % within 20 mm of X's x and y, the highest), else onto the table.
 down_goal_(W, F, Goal) :-
     frame_part_(W, F, P),
+    P == none,
+    !,
+    % a part type not resolved yet (put a bolt down, asked before the
+    % frames are: is it a standard task?): the body is made again
+    % from the resolved template
+    Goal = gl(onto, (table), []).
+down_goal_(W, F, Goal) :-
+    frame_part_(W, F, P),
     world_location(W, node(P, P), HT),
     ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
     findall(Zf-gl(onto, Fe, [loc(of, Q, [])]),

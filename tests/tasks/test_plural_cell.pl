@@ -380,6 +380,12 @@ test(a_third_bolt_refused) :-
                         already used")),
     nothing_sent_(Out, Line).
 
+test(a_bolt_carried_is_one_bolt) :-
+    % the pick, the move and the put down of a carry mean one bolt
+    same_(["move bolt1 2 inches left."], ["move a bolt 2 inches left."]),
+    same_(["move bolt1 2 inches left."],
+          ["pick up a bolt, move it 2 inches left and put it down."]).
+
 test(a_fourth_free_hole_refused) :-
     % the plate has three holes: a fourth indefinite finds none left
     Line = "find a free hole of the plate, a free hole of the plate, a \c
