@@ -158,7 +158,9 @@ words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  nearest, closer, closest, farther, farthest, further,
                  furthest, between, within, i, like, want, need,
                  % the instrument: with (using) the gripper
-                 with, using ]).
+                 with, using,
+                 % counts after an ordinal: the first two slots
+                 two, three, four, five ]).
 
 %!  default_dictionary(-Dict) is det.
 %

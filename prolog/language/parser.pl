@@ -546,6 +546,8 @@ special_(goal(to), article(the)).
 special_(article(a), fixed(quarter)).
 special_(article(the), adjective(_)).
 special_(article(the), adverb(_)).
+special_(adjective(first), fixed(_)).
+special_(adjective(last), fixed(_)).
 special_(real(_), verb(turn)).
 special_(goal(to), real(_)).
 special_(real(_), locative(in)).
@@ -732,6 +734,12 @@ rewrite_(article(the), C, [t(adjective(A), C1), Next|Ts], _,
     memberchk(A, [first, second, third, fourth, fifth, last, other]),
     Next = t(NK, _),
     ends_noun_phrase_(NK).
+% 'the first two slots', 'the last three free holes': a count word
+% after an ordinal is its number (the first 2 slots).
+rewrite_(adjective(O), C, [t(fixed(Nw), C1)|Ts], _, t(adjective(O), C),
+         [t(real(N), C1)|Ts]) :-
+    memberchk(O, [first, last]),
+    count_word_(Nw, N).
 % 'the left bolt', 'the right slot', 'the front hole', 'the back hole':
 % a direction word between `the` and a noun is an adjective (spatial
 % order, frames.pl).
@@ -931,6 +939,11 @@ np_start_(t(K, _)) :-
         memberchk(F, [article, noun, dual, pronoun, adjective, real, coord,
                       quant, plural])
     ).
+
+count_word_(two, 2).
+count_word_(three, 3).
+count_word_(four, 4).
+count_word_(five, 5).
 
 noun_token_(t(noun(_), _)).
 noun_token_(t(plural(_), _)).

@@ -333,7 +333,9 @@ format_(Fmt, Args, Codes0, Codes) :-
 distribute_template(Resolver0, T0, Ts, W) :-
     resolver_(Resolver0, Resolver),
     Resolver = resolver(_, Query, _, _),
-    (   T0 = com(_, _, _, _),
+    (   ordinal_goals_(Query, T0, W, Ts0)
+    ->  Ts = Ts0
+    ;   T0 = com(_, _, _, _),
         plural_in_(T0, N, Adjs0, Hole, THole),
         partition(marker_, Adjs0, Marks, Adjs1),
         plural_mark_(Marks),
@@ -382,6 +384,75 @@ distribute_template(Resolver0, T0, Ts, W) :-
         )
     ;   Ts = [T0]
     ).
+
+% ordinal_goals_(+Query, +T0, +W, -Ts): ordinals over a plural goal
+% (`put the bolts in the first 2 slots`, `put both bolts in the last two
+% free slots`, `... into the first 2 holes of the plate`): the goal
+% gl(G, Stem, [all, ord(O), adj2(K)|_]), Stem a feature stem, is the K
+% numbered features of Stem (of the part its `of` locative names, else
+% of every part, by part then number; in the state said, in the world
+% as planned now) from the O-th on, or the last K; the K-th of them is
+% the goal of the K-th instance of the plural object (its frame marked
+% respectively(K, N), as `into slot1 and into slot2` would be).
+% @error tskmstr(ordinal_short(O, K, Stem, Words, Have)) when fewer fit;
+% tskmstr(one_part_many_goals(Part, Stem)) for one part.
+ordinal_goals_(Query, com(V, IO, DO, tskpln(S, P, [gl(G, N, GA0)])), W,
+               Ts) :-
+    memberchk(G, [to, onto, into]),
+    atom(N),
+    is_list(GA0),
+    memberchk(all, GA0),
+    select(ord(O), GA0, GA1),
+    ( O == last ; integer(O) ),
+    select(adj2(K0), GA1, GA2),
+    number(K0),
+    K is integer(K0),
+    K =:= K0,
+    K >= 1,
+    \+ call(Query, W, part(N)),
+    \+ call(Query, W, feature(N, _)),
+    \+ call(Query, W, type(N)),
+    exclude(marker_, GA2, Adjs0),
+    (   select(adj1(State), Adjs0, Adjs), feature_state_(State, Want)
+    ->  true
+    ;   Adjs = Adjs0, State = none, Want = any
+    ),
+    stem_features_(Query, W, N, Adjs, Cands),
+    Cands \== [],
+    !,
+    (   Want == free
+    ->  exclude([Fe-Pa]>>feature_occupied_(Query, W, Fe, Pa), Cands, Fit)
+    ;   Want == occupied
+    ->  include([Fe-Pa]>>feature_occupied_(Query, W, Fe, Pa), Cands, Fit)
+    ;   Fit = Cands
+    ),
+    length(Fit, Have),
+    (   O == last
+    ->  Skip is Have - K
+    ;   Skip is O - 1
+    ),
+    (   Skip >= 0,
+        length(Pre, Skip),
+        append(Pre, Rest, Fit),
+        length(Chosen, K),
+        append(Chosen, _, Rest)
+    ->  true
+    ;   locatives_(Adjs, Locs),
+        frame_words(f(N, Locs), Words),
+        throw(error(tskmstr(ordinal_short(O, K, State, Words, Have)), _))
+    ),
+    (   DO = f(Ob, [M|OA]),
+        memberchk(M, [all, both])
+    ->  true
+    ;   DO = f(Part, _)
+    ->  throw(error(tskmstr(one_part_many_goals(Part, N)), _))
+    ),
+    exclude([A]>>(nonvar(A), A = loc(of, _, _)), Adjs, Rest1),
+    exclude([A]>>(nonvar(A), A = adj1(_)), Rest1, Keep),
+    findall(com(V, IO, f(Ob, [M, respectively(I, K)|OA]),
+                tskpln(S, P, [gl(G, Fe, [loc(of, Pa, [])|Keep])])),
+            nth1(I, Chosen, Fe-Pa),
+            Ts).
 
 % generic_world_(+Resolver, +W, -WI): the world with what the vision
 % station sees (`every part` means the parts vision has not reported
@@ -1421,6 +1492,21 @@ prolog:message(error(tskmstr(one_part_many_goals(Part, Type)), _)) -->
 prolog:message(error(tskmstr(not_respectively(Words, N, NGoals)), _)) -->
     [ '~w goals for ~s, one for each in order, but there are ~w'-
       [NGoals, Words, N] ].
+prolog:message(error(tskmstr(ordinal_short(O, K, State, Words, Have)),
+                     _)) -->
+    { (   O == last
+      ->  Which = 'last'
+      ;   O =:= 1
+      ->  Which = 'first'
+      ;   format(atom(Which), 'from number ~w the', [O])
+      ),
+      (   State == none
+      ->  SW = ''
+      ;   atom_concat(State, ' ', SW)
+      )
+    },
+    [ 'the ~w ~w ~wones of ~s are asked for, but there are ~w'-
+      [Which, K, SW, Words, Have] ].
 prolog:message(error(tskmstr(no_other_feature(N, Words)), _)) -->
     [ 'No ~w is left for ~s: each one that fits is chosen earlier in \c
        this command or holds the part it is near'-[N, Words] ].

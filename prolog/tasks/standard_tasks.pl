@@ -117,6 +117,7 @@ standard_places(T0, Ts0, W, Ts, Left) :-
         ( Paths == nil ; Paths == [] ),
         Goal0 = gl(G, Y0, YA0),
         memberchk(G, [to, onto, into]),
+        \+ memberchk(ord(_), YA0),     % the first 2 holes: frames.pl
         goal_places_(W, Y0, YA0, Y, Stems),
         Ts0 = [_|_],
         maplist(instance_template_, Ts0, Ps)

@@ -270,4 +270,22 @@ test(direction_words_unchanged) :-
     assertion(T2 = com(_, _, _, tskpln(_, _, [gl(rel(right_of, clearance),
                                                  plate, [])]))).
 
+% 12. Ordinals over a plural goal: a count word after first/last is
+% its number.
+
+test(the_first_two_slots_is_a_counted_ordinal) :-
+    same_("put the bolts into the first two slots.",
+          "put the bolts into the first 2 slots."),
+    ts_("put the bolts into the first two slots.", [T]),
+    assertion(T == com(v(put, []), nil, f(bolt, [all]),
+                       tskpln(nil, nil, [gl(into, slot,
+                                            [all, ord(1), adj2(2)])]))).
+
+test(the_last_three_free_holes) :-
+    ts_("put both bolts into the last three free holes of the plate.",
+        [T]),
+    T = com(_, _, f(bolt, [both]), tskpln(_, _, [gl(into, hole, GA)])),
+    assertion(GA == [all, ord(last), adj2(3), adj1(free),
+                     loc(of, plate, [])]).
+
 :- end_tests(language_plural_templates).

@@ -499,4 +499,42 @@ test(beside_a_part_on_the_plate_stays_over_the_plate) :-
     after_(Out, "where is bolt2?", After),
     assertion(has(After, "X = 15.35in Y = -10.52in Z = 0.39in")).
 
+% 13. Ordinals over a plural goal: the first (last) N features of a
+% stem, in the state said, one to each instance respectively.
+
+test(the_first_two_holes_of_the_plate) :-
+    Canonical = ["put bolt1 into hole1 of the plate.",
+                 "put bolt2 into hole2 of the plate."],
+    same_(Canonical, ["put both bolts into the first two holes of the \c
+                       plate."]),
+    same_(Canonical, ["put the bolts in the first 2 holes of the plate."]).
+
+test(the_last_two_free_slots) :-
+    same_(["put bolt1 into slot4 of the pallet.",
+           "put bolt2 into slot5 of the pallet."],
+          ["put both bolts in the last two free slots."]),
+    run_(["put both bolts in the last two free slots.",
+          "is bolt1 in slot4 of the pallet?",
+          "is bolt2 in slot5 of the pallet?"], Out, _),
+    assertion(has(Out, "Yes: the bolt1 is in the slot4 of the pallet.")),
+    assertion(has(Out, "Yes: the bolt2 is in the slot5 of the pallet.")).
+
+test(the_first_two_slots) :-
+    same_(["put bolt1 into slot1 of the pallet.",
+           "put bolt2 into slot2 of the pallet."],
+          ["put the bolts in the first two slots."]).
+
+test(too_few_refused_naming_both_counts) :-
+    Line = "put both bolts in the last three free slots.",
+    run_([Line], Out, _),
+    assertion(has(Out, "the last 3 free ones of the slot are asked for, \c
+                        but there are 2")),
+    nothing_sent_(Out, Line).
+
+test(one_part_to_the_first_two_refused) :-
+    Line = "put the nut in the first two slots.",
+    run_([Line], Out, _),
+    assertion(has(Out, "The one nut cannot go to each slot")),
+    nothing_sent_(Out, Line).
+
 :- end_tests(tasks_plural_cell).
