@@ -701,8 +701,55 @@ command_(Line0, S0, S) :-
                                 last(last(Line, Reading, Phrase))], S1),
             run_command_(Line, Reading, [phrase(Phrase), plan(Plan)], S1,
                          S2, _, Outcome),
-            outcome_(Outcome, S2, S)
+            referents_resolved_(S2, S3),
+            outcome_(Outcome, S3, S)
         )
+    ).
+
+% referents_resolved_(+S0, -S): the referents of pronouns are the
+% instances the command chose (issue 13): after `pick up a bolt` (bolt1
+% taken), `it` is bolt1, not `a bolt` chosen again; after `pick up the
+% other bolt`, `it` is the bolt taken, not the other one again.  A
+% referent is replaced by what it resolved to (the primitives'
+% `resolved` operation, frames_resolved/2) when it named a part by its
+% type, a marker (a, other, an ordinal) or the type of an `of` part; a
+% bare feature (`the head`) stays as said, so its reading is confirmed
+% again (`Assuming you mean ...`, chapter 5).
+referents_resolved_(S0, S) :-
+    session_state(S0, State),
+    session_service(S0, primitives, Prims),
+    session_port(S0, Port),
+    (   catch(once(call(Prims, Port, resolved, State, Pairs)),
+              error(existence_error(_, _), _), fail),
+        Pairs \== []
+    ->  session_lang(S0, LC0),
+        foldl(referent_pair_, Pairs, LC0, LC),
+        session_update(S0, [lang(LC)], S)
+    ;   S = S0
+    ).
+
+referent_pair_(F0-F, LC0, LC) :-
+    (   referent_chosen_(F0, F, R)
+    ->  mapsubterms([X, Y]>>( X == F0, Y = R ), LC0, LC)
+    ;   LC = LC0
+    ).
+
+referent_chosen_(F0, F, R) :-
+    F0 = f(N0, A0),
+    F = f(N, [loc(of, P, _)|_]),
+    atom(P),
+    (   N0 \== N
+    ->  true
+    ;   member(M, A0), memberchk(M, [any, other])
+    ->  true
+    ;   memberchk(ord(_), A0)
+    ->  true
+    ;   memberchk(loc(of, X, _), A0),
+        X \== P
+    ),
+    (   N == P
+    ->  R = f(P, [])
+    ;   R = f(N, [loc(of, P, [])])
     ).
 
 % Multiple readings (thesis 6.1.1, 6.3.1; doc/templates.md "Readings"):

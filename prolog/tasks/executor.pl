@@ -120,6 +120,10 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
+primitive(_, resolved, cell_state(_, Fr, _), Pairs) :-
+    % the frames the last command resolved, F0-F (session.pl: what `it`
+    % refers to next)
+    frames_resolved(Fr, Pairs).
 primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
           _) :-
     (   R = robot_link(_, _, _, _),
@@ -137,6 +141,9 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
+primitive(_, support, Part, cell_state(W, _, _), Support) :-
+    % what Part stands on (`put it back`, session.pl)
+    part_support_(W, Part, Support).
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts, W).
@@ -791,6 +798,33 @@ held_part_(W, Part) :-
     Part \== robot,
     world_part_type(W, Part, _),
     !.
+
+% part_support_(+W, +Part, -Support): where Part is, for `put it back`
+% (session.pl): `held` (the gripper holds it), rests(Label, node(F, Y))
+% (an arc on, in or at joins Part's own frame and the feature F of the
+% part Y), table(X, Y) (it stands on the table, its frame at X, Y mm) or
+% none.
+part_support_(W, P, Support) :-
+    (   held_part_(W, P)
+    ->  Support = held
+    ;   world_arc(W, arc(N1, _, t(L, _), _, N2)),
+        memberchk(L, [on, in, at]),
+        (   N1 == node(P, P)
+        ->  Node = N2
+        ;   N2 == node(P, P)
+        ->  Node = N1
+        ),
+        Node = node(F, Y),
+        Y \== P,
+        Y \== world,
+        world_part_type(W, Y, _)
+    ->  Support = rests(L, node(F, Y))
+    ;   world_query(W, on_table(P))
+    ->  world_location(W, node(P, P), HT),
+        ht_xyzrpy(HT, xyzrpy(X, Y, _, _, _, _)),
+        Support = table(X, Y)
+    ;   Support = none
+    ).
 
 % A goal frame another part already occupies, for a part set on it (to,
 % onto, into; the gripper goes to what stands on a frame to grasp it):

@@ -32,6 +32,7 @@
             frames_add_seen/3,         % +Frames0, +Sighting, -Frames
             frames_clear_seen/2,       % +Frames0, -Frames
             frames_resolutions/2,      % +Frames, -Count
+            frames_resolved/2,         % +Frames, -Pairs
             resolve_frame/6,           % +Resolver, +F0, -F, +Frames0, -Frames,
                                        % +World0-World
             resolve_template/6,        % +Resolver, +T0, -T, +Frames0, -Frames,
@@ -135,6 +136,16 @@ frames_clear_seen(frames(S, R, _, M), frames(S, R, [], M)).
 %   command began (make bench).
 
 frames_resolutions(frames(_, _, _, N-_), N).
+
+%!  frames_resolved(+Frames, -Pairs) is det.
+%
+%   The frames resolved by the command last begun, `F0-F` (F0 as the
+%   template said it, F resolved), oldest first: what `it` refers to
+%   after `pick up a bolt` is the instance chosen, not the indefinite
+%   again (session.pl).
+
+frames_resolved(frames(_, _, _, _-Memo), Pairs) :-
+    reverse(Memo, Pairs).
 
 %!  frame_part(+F, -Part) is det.
 %!  frame_node(+F, -Node) is det.
@@ -589,7 +600,9 @@ resolve_frame_(Resolver, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
 %     one left here is refused (tskmstr(plural_reference(Words))).
 % Frames without markers that name parts or features are unchanged.
 
-refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
+refer_(Resolver, f(N0, Adjs00), F, Fr0, Fr, W0-W) :-
+    Resolver = resolver(_, Query0, _, _),
+    part_as_type_(Query0, W0, N0, Adjs00, N, Adjs0),
     foldl(refer_adj_(Resolver), Adjs0, Adjs1, Fr0-W0, Fr1-W1),
     partition(marker_, Adjs1, Marks, Adjs),
     Resolver = resolver(_, Query, _, Mode),
@@ -619,6 +632,26 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
     ;   F = f(N, Adjs), Fr = Fr1, W = W1
     ).
 
+% part_as_type_(+Query, +W, +N0, +Adjs0, -N, -Adjs): a part named with
+% a reference marker stands for its type (one-anaphora: 'the other one'
+% after bolt1 is f(bolt1, [other]), 'the second one' f(bolt1, [ord(2)]):
+% of the bolts); `other` then excludes that part (other_than(P)), the
+% one mentioned last.
+part_as_type_(Query, W, N0, Adjs0, N, Adjs) :-
+    (   atom(N0),
+        member(M, Adjs0),
+        nonvar(M),
+        ( memberchk(M, [other, any]) ; M = ord(_) ),
+        call(Query, W, instance(N0, T))
+    ->  N = T,
+        (   selectchk(other, Adjs0, Rest)
+        ->  Adjs = [other, other_than(N0)|Rest]
+        ;   Adjs = Adjs0
+        )
+    ;   N = N0,
+        Adjs = Adjs0
+    ).
+
 % Nouns that name a part of any type (no part, feature or type of that
 % name): 'the part in slot 3', 'the object on bolt1', narrowed by place
 % like a type noun.
@@ -642,6 +675,8 @@ refer_adj_(Resolver, A0, A, Fr0-W0, Fr-W) :-
 marker_(M) :-
     nonvar(M),
     (   memberchk(M, [any, other, all, both])
+    ->  true
+    ;   M = other_than(_)
     ->  true
     ;   M = respectively(_, _)
     ->  true
@@ -740,7 +775,9 @@ instance_(Resolver, T, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
         ),
         Fr = Fr1
     ;   memberchk(other, Marks)
-    ->  (   stack_part_(Fr1, T, Ps, Last)
+    ->  (   memberchk(other_than(Last), Marks)
+        ->  exclude(==(Last), Ps, Others)
+        ;   stack_part_(Fr1, T, Ps, Last)
         ->  exclude(==(Last), Ps, Others)
         ;   Others = Ps
         ),
