@@ -43,11 +43,11 @@
 :- use_module(library(record)).
 :- use_module(library(dcg/basics)).
 :- use_module(dialogue).
-:- use_module('../tasks/port', [port_ask_yn/3]).
+:- use_module('../tasks/port', [port_ask_yn/3, port_note/3]).
 :- use_module('../tasks/interpreter').
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
-:- use_module('../tasks/frames', [template_words/2]).
+:- use_module('../tasks/frames', [template_words/2, frame_part/2]).
 :- use_module('../language/answers', [question_answer/3,
                                        template_english/2]).
 :- use_module('../language/semantics', [manner_adverb/1,
@@ -315,8 +315,89 @@ session_interpreter(S, Which, Options00, Env) :-
     ;   Options = Options0,
         Closure1 = Closure
     ),
+    back_history_(S, History),
+    Closure2 = session:back_prims_(History, Port, Closure1),
     append([Options, [port(Port)], IOpts1], IOpts),
-    interpreter_env(Lib, Closure1, IOpts, Env).
+    interpreter_env(Lib, Closure2, IOpts, Env).
+
+% `put X back` (issue 13): X goes back to what it stood on before it
+% was last moved.  The history is the session's own: the cell's state
+% now and the states before each command on the undo stack, newest
+% first (History).  Planning `put X back` with no goal (the standard
+% task, the primitives' `expand`), X's support (the primitives'
+% `support`: held, rests(Label, Node), table(X, Y), none) is looked up
+% in the plan's state, then in each state of History in turn: the
+% first place (not held, not none) that differs from where X is now is
+% the goal, said in a note (`back: the bolt1 onto the slot1 of the
+% pallet, where it was before`).  No such place: the standard task's
+% refusal (where X was before is not known).
+back_history_(S, [State0|Befores]) :-
+    S = session(_, St),
+    session_state_cell(St, State0),
+    session_state_undo(St, U),
+    findall(B, member(undo(_, B, _, _), U), Befores).
+
+back_prims_(H, Port, P, expand, T0-T, S, Body) :-
+    !,
+    (   back_form_(T0),
+        T == T0
+    ->  Body = []       % the interpreter's check before resolving: a task
+    ;   back_goal_(H, P, T0, T, S, Goal, Words)
+    ->  T0 = com(V, IO, DO, _),
+        port_note(Port, "back: ~s, where it was before", [Words]),
+        call(P, expand, com(V, IO, DO, tskpln(nil, nil, [Goal]))-T, S, Body)
+    ;   call(P, expand, T0-T, S, Body)
+    ).
+back_prims_(_, _, P, Op, A1, A2, A3) :-
+    call(P, Op, A1, A2, A3).
+back_prims_(_, _, P, Op, A1, A2) :-
+    call(P, Op, A1, A2).
+back_prims_(_, _, P, Op, A1, A2, A3, A4) :-
+    call(P, Op, A1, A2, A3, A4).
+
+% back_goal_(+History, +P, +T0, +T, +S, -Goal, -Words): T0 is `put X
+% back` (put, place, set; no goal), T its frames resolved; Goal the
+% place X stood on before, Words the command in words.
+back_form_(com(v(Verb, Advs), nil, F, nil)) :-
+    memberchk(Verb, [put, place, set]),
+    nonvar(F),
+    F = f(N, _),
+    N \== gripper,
+    exclude([A]>>memberchk(A, [again, straight]), Advs, [back]).
+
+back_goal_(H, P, T0, T, S, Goal, Words) :-
+    back_form_(T0),
+    T0 = com(v(Verb, _), _, _, _),
+    T = com(_, nil, F, _),
+    nonvar(F),
+    frame_part(F, Part),
+    maplist([St, Sup]>>( catch(once(call(P, support, Part, St, Sup)),
+                               error(existence_error(_, _), _), fail)
+                       ->  true
+                       ;   Sup = none ),
+            [S|H], [Now|Before]),
+    member(Sup, Before),
+    Sup \== Now,
+    \+ memberchk(Sup, [held, none]),
+    !,
+    support_goal_(Sup, Goal),
+    (   Sup = table(X, Y)
+    ->  format(string(Words), "~w the ~w onto the table at (~1f, ~1f) mm",
+               [Verb, Part, X, Y])
+    ;   template_words(com(v(Verb, []), nil, f(Part, []),
+                           tskpln(nil, nil, [Goal])), Words)
+    ).
+
+support_goal_(rests(L, node(F, Y)), gl(G, F, [loc(of, Y, [])])) :-
+    (   L == in
+    ->  G = into
+    ;   L == at
+    ->  G = to
+    ;   G = onto
+    ).
+support_goal_(table(X, Y), gl(onto, (table), [loc(at, dim3(Xi, Yi, 0), [])])) :-
+    Xi is X / 25.4,
+    Yi is Y / 25.4.
 
 % Without dry-run primitives (a session on stand-ins), an explanation
 % is only checked for being known, not planned.

@@ -252,9 +252,19 @@ action_(Verb, _, IO, DO, [], [], [], gripper(Verb, Units)) :-
         )
     ;   none_(IO),
         frame_(DO, F),
-        gripper_frame_(F)
+        gripper_frame_(F),
+        \+ close_on_(Verb, F)
     ->  Units = full
     ).
+
+% 'close the gripper on the nut' is a grasp (standard_tasks.pl), not the
+% primitive: the gripper with a locative on a part.
+close_on_(close, f(_, Adjs)) :-
+    member(A, Adjs),
+    nonvar(A),
+    A = loc(on, X, _),
+    X \== gripper,
+    !.
 
 turn_axis_(roll, z).
 turn_axis_(pitch, y).

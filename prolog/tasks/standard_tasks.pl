@@ -27,6 +27,7 @@
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
 | put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| close the gripper on X, close the gripper onto X (the gripper at X: its frame within 30 mm of X's frame or a feature of X) | close the gripper; affix the gripper to X (a grasp where the gripper is; `close the gripper` alone stays the primitive) |
 
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
@@ -49,6 +50,7 @@ standard_task_verb(V) :-
     place_verb_(V),
     \+ pick_verb_(V).
 standard_task_verb(release).
+standard_task_verb(close).
 
 pick_verb_(pick).
 pick_verb_(take).
@@ -80,6 +82,31 @@ depart_mm(50).
 %   tskmstr(no_place_back(N)) (put X back, no goal): refused before
 %   anything is planned.
 
+standard_task_body(com(v(close, Advs), nil, f(gripper, A0), Plan0), _, W,
+                   Body) :-
+    % close the gripper on X, onto X: grasp X where the gripper is
+    exclude(manner_or_again_, Advs, []),
+    (   Plan0 == nil,
+        member(loc(on, X, XA), A0)
+    ->  true
+    ;   Plan0 = tskpln(S, P, [gl(G, X, XA)]),
+        memberchk(G, [onto, to]),
+        ( S == nil ; S == [] ),
+        ( P == nil ; P == [] )
+    ),
+    atom(X),
+    X \== gripper,
+    !,
+    close_on_part_(W, f(X, XA), Part),
+    (   held_(W, H)
+    ->  throw(error(tskmstr(grasp_while_holding(H)), _))
+    ;   true
+    ),
+    gripper_near_(W, Part),
+    Body = [ com(v(close, []), nil, f(gripper, []), nil),
+             com(v(affix, []), nil, f(gripper, []),
+                 tskpln(nil, nil, [gl(to, X, XA)]))
+           ].
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
                    Body) :-
     % release, drop, let go: the part the gripper holds
@@ -127,6 +154,45 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
         Plan == nil
     ->  must_hold_(W, f(N, A)),
         release_body_(f(N, A), Body)
+    ).
+
+% close_on_part_(+W, +F, -Part): the part a `close the gripper on`
+% frame names (itself, the part of its `of` locative, or a type with
+% one instance: the command's resolution chose it first).
+close_on_part_(W, f(X, XA), Part) :-
+    (   memberchk(loc(of, P, _), XA)
+    ->  Part = P
+    ;   world_part_type(W, X, _)
+    ->  Part = X
+    ;   findall(P, world_part_type(W, P, X), [P])
+    ->  Part = P
+    ;   throw(error(tskmstr(not_a_part(X)), _))
+    ),
+    (   Part == (table)
+    ->  throw(error(tskmstr(not_a_part(table)), _))
+    ;   fixed_(W, Part)
+    ->  throw(error(tskmstr(fixed_part(Part)), _))
+    ;   true
+    ).
+
+% gripper_near_(+W, +Part): the gripper's frame is within 30 mm of
+% Part's frame or of one of its features (where a grasp can be made);
+% else refused with the distance.
+gripper_near_(W, Part) :-
+    world_location(W, node(gripper, gripper), HTG),
+    ht_xyzrpy(HTG, xyzrpy(XG, YG, ZG, _, _, _)),
+    (   catch(world_part_features(W, Part, Fs0), _, Fs0 = [])
+    ->  true
+    ;   Fs0 = []
+    ),
+    findall(D, ( member(F, [Part|Fs0]),
+                 world_location(W, node(F, Part), HT),
+                 ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
+                 D is sqrt((X-XG)**2 + (Y-YG)**2 + (Z-ZG)**2) ), Ds),
+    min_list(Ds, Min),
+    (   Min =< 30
+    ->  true
+    ;   throw(error(tskmstr(gripper_not_at(Part, Min)), _))
     ).
 
 % What cannot be picked up is refused before anything is planned: the
@@ -366,5 +432,10 @@ prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].
+prolog:message(error(tskmstr(not_a_part(X)), _)) -->
+    [ 'the ~w is not a part: the gripper cannot close on it'-[X] ].
+prolog:message(error(tskmstr(gripper_not_at(P, D)), _)) -->
+    [ 'the gripper is ~1f mm from the ~w: move it to the ~w first (or \c
+       say pick up the ~w)'-[D, P, P, P] ].
 prolog:message(error(tskmstr(no_free_place(Y)), _)) -->
     [ 'every place on the ~w is taken'-[Y] ].

@@ -139,18 +139,25 @@ test(grab_is_pick_up) :-
     plain_same_seq_(P, ["grab the nut."]).
 
 % 'in slot 4' was read as the goal: it is then bolt1, not the bolt1 in
-% slot4 (whose reading would make slot4 the goal of put it back again).
-test(put_back_where_it_is_is_refused) :-
+% slot4.  put it back: where bolt1 stood before it was last moved (the
+% session's history, issue 13), the bytes of the place said.
+test(put_back_is_where_it_was) :-
+    same_seq_(["put bolt1 in slot 4.", "put bolt1 onto slot1 of the pallet."],
+              ["put bolt1 in slot 4.", "put it back."]),
     out_(["put bolt1 in slot 4.", "put it back."], Out),
-    assertion(has(Out, "where the bolt1 was before is not known to me")),
-    % nothing sent for it: the device lines are those of the first line
-    sent_(["put bolt1 in slot 4."], A),
-    sent_(["put bolt1 in slot 4.", "put it back."], B),
-    assertion(A == B).
+    assertion(has(Out, "back: put the bolt1 onto the slot1 of the pallet, \c
+                        where it was before")).
 
-test(put_back_with_no_place_is_refused) :-
-    out_(["pick up bolt1.", "put bolt1 back."], Out),
-    assertion(has(Out, "where the bolt1 was before is not known to me")).
+test(put_back_held_goes_where_it_was_picked_up) :-
+    same_seq_(["pick up bolt1.", "put bolt1 onto slot1 of the pallet."],
+              ["pick up bolt1.", "put bolt1 back."]).
+
+% No history: the part never moved in this session.
+test(put_back_with_no_history_is_refused) :-
+    out_(["put bolt1 back."], Out),
+    assertion(has(Out, "where the bolt1 was before is not known to me")),
+    sent_(["put bolt1 back."], Sent),
+    assertion(Sent == []).
 
 test(put_back_on_a_place_said_is_done) :-
     same_seq_(["pick up the nut.", "put the nut onto bolt1."],
