@@ -20,6 +20,9 @@
           [ dialogue_open/2,           % +Options, -Dialogue
             dialogue_read_command/3,   % +Dialogue, +Prompt, -Line
             dialogue_ask_yn/3,         % +Dialogue, +Question, -Answer
+            dialogue_ask_choice/5,     % +Dialogue, +Question, +Candidates,
+                                       % +Asked, -Answer
+            choice_answer/4,           % +Text, +Candidates, +Asked, -C
             dialogue_ask_line/3,       % +Dialogue, +Question, -Line
             dialogue_say/3,            % +Dialogue, +Format, +Args
             dialogue_say_text/2,       % +Dialogue, +Text
@@ -120,6 +123,8 @@ dialogue_event(D, message(Kind, Term)) :-
     dialogue_message(D, Kind, Term).
 dialogue_event(D, question(yn(Q), Answer)) :-
     dialogue_ask_yn(D, Q, Answer).
+dialogue_event(D, question(choice(Q, Cands, Asked), Answer)) :-
+    dialogue_ask_choice(D, Q, Cands, Asked, Answer).
 dialogue_event(_, outcome(_)).
 dialogue_event(D, link_event(_, sent(Request, Line))) :-
     !,
@@ -409,6 +414,22 @@ dialogue_read_command(D, Prompt, Line) :-
 %   next command.
 
 dialogue_ask_yn(D, Question, Answer) :-
+    ask_(D, Question, yn, Answer).
+
+%!  dialogue_ask_choice(+Dialogue, +Question, +Candidates, +Asked,
+%!                      -Answer) is det.
+%
+%   As dialogue_ask_yn/3 for the question about the candidate Asked of
+%   Candidates (`Meaning Unclear: Do you mean the bolt1?(y/n)`), and an
+%   answer that names or picks one of Candidates (choice_answer/4:
+%   `bolt2`, `the bolt2`, `the first one`, `the second`, `2`, `the
+%   other one`) is pick(C).  y and n are answered exactly as there.
+
+dialogue_ask_choice(D, Question, Cands, Asked, Answer) :-
+    must_be(list(atom), Cands),
+    ask_(D, Question, choice(Cands, Asked), Answer).
+
+ask_(D, Question, Kind, Answer) :-
     must_be(text, Question),
     format(string(Prompt), "    * ~w", [Question]),
     read_input_line_(D, Prompt, question, Line),
@@ -419,6 +440,10 @@ dialogue_ask_yn(D, Question, Answer) :-
         Answer = no
     ;   yes_no_answer(Line, Answer0)
     ->  Answer = Answer0
+    ;   Kind = choice(Cands, Asked),
+        choice_answer(Line, Cands, Asked, C)
+    ->  dialogue_note(D, "answer: the ~w", [C]),
+        Answer = pick(C)
     ;   cancel_answer_(Line)
     ->  dialogue_note(D, "cancel: the question is abandoned", []),
         throw(cancelled)
@@ -429,9 +454,55 @@ dialogue_ask_yn(D, Question, Answer) :-
         arg(1, Pending, P0),
         nb_setarg(1, Pending, [Line|P0]),
         throw(cancelled)
+    ;   Kind = choice(Cands, _)
+    ->  atomic_list_concat(Cands, ', ', CT),
+        dialogue_note(D, "Please answer y or n, or name one (~w).", [CT]),
+        ask_(D, Question, Kind, Answer)
     ;   dialogue_note(D, "Please answer y or n.", []),
-        dialogue_ask_yn(D, Question, Answer)
+        ask_(D, Question, Kind, Answer)
     ).
+
+%!  choice_answer(+Text, +Candidates, +Asked, -C) is semidet.
+%
+%   Text names or picks the candidate C of Candidates (asked about:
+%   Asked): its name (`bolt2`, `the bolt2`, `bolt 2`, `bolt number 2`),
+%   an ordinal or a number over Candidates in their order (`the first
+%   one`, `the second`, `the last`, `2`, `number 2`), or, of two, `the
+%   other one` (the one not asked about).  Case, a full stop and the
+%   words the, one, number and please do not matter.
+
+choice_answer(Text, Cands, Asked, C) :-
+    must_be(text, Text),
+    string_lower(Text, L0),
+    split_string(L0, " \t", " \t.!?,", Ws0),
+    exclude([W]>>memberchk(W, ["", "the", "one", "please", "i", "mean",
+                                "meant", "number", "no"]), Ws0, Ws),
+    Ws \== [],
+    atomic_list_concat(Ws, '', Joined),
+    (   memberchk(Joined, Cands)
+    ->  C = Joined
+    ;   Ws = [W],
+        (   choice_ordinal_(W, K)
+        ->  true
+        ;   number_string(K, W)
+        ),
+        (   K == last
+        ->  last(Cands, C)
+        ;   integer(K),
+            nth1(K, Cands, C)
+        )
+    ->  true
+    ;   Ws = ["other"],
+        Cands = [_, _],
+        select(Asked, Cands, [C])
+    ).
+
+choice_ordinal_("first", 1).
+choice_ordinal_("second", 2).
+choice_ordinal_("third", 3).
+choice_ordinal_("fourth", 4).
+choice_ordinal_("fifth", 5).
+choice_ordinal_("last", last).
 
 cancel_answer_(Line) :-
     normalize_space(atom(A0), Line),

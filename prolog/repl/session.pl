@@ -755,6 +755,17 @@ command_(Line0, S0, S) :-
         add_log_(S0, Line, [], [], failed(cancelled), S1),
         dialogue_say(D, "Not done", []),
         S = S1
+    ;   E = error(syntax_error(no_verb(_, _)), _),
+        follow_up_(S0, LineP, LC0, Follow, LCF, Words)
+    ->  dialogue_note(D, "Syntax : ok", []),
+        dialogue_note(D, "~s", [Words]),
+        S0 = session(_, St0),
+        session_state_last(St0, last(_, _, Phrase0)),
+        session_update(S0, [lang(LCF), last(last(Line, Follow, Phrase0))],
+                       S1),
+        run_command_(Line, Follow, [phrase(Phrase0)], S1, S2, _, Outcome),
+        referents_resolved_(S2, S3),
+        outcome_(Outcome, S3, S)
     ;   nonvar(E)
     ->  dialogue_message(D, error, E),
         add_log_(S0, Line, [], [], failed(E), S),
@@ -786,6 +797,153 @@ command_(Line0, S0, S) :-
             outcome_(Outcome, S3, S)
         )
     ).
+
+% A verbless follow-up (issue 13): `now the other bolt.`, `and bolt2.`,
+% `now the nut` after a command is that command again (the `again`
+% command, its templates as said) with one frame replaced by the noun
+% phrase: the goal when the command moves the gripper (`move the gripper
+% to the bolt`), or when the noun is of the goal's part type and not of
+% the object's; else the object (`pick up bolt1`: `and bolt2`).  Where
+% the frame is a feature of that part (`the head of bolt1`), its part is
+% replaced (`the head of bolt2`).  Said before it runs: `now: move the
+% gripper to the other bolt`.  Fillers before it: now, and, then, also,
+% next, ok.  Fails (the syntax error stands) when the line is not a noun
+% phrase or there is no command to follow.
+follow_up_(S, Line, LC0, Templates, LC, Words) :-
+    S = session(_, St),
+    session_state_last(St, last(_, Last, _)),
+    split_string(Line, " \t", " \t", Ws0),
+    exclude(==(""), Ws0, Ws1),
+    follow_fillers_(Ws1, Ws),
+    Ws \== [],
+    atomic_list_concat(["find"|Ws], ' ', Find),
+    session_service(S, parse, Parse),
+    catch(call(Parse, Find, LC0, Fs0, LC), _, fail),
+    Fs0 = [com(v(find, []), nil, New, nil)],
+    New = f(NN, _),
+    atom(NN),
+    follow_slot_(S, Last, New, Old),
+    maplist(follow_swap_(Old, New), Last, Templates),
+    Templates \== Last,
+    maplist(follow_words_(New), Templates, Ws2),
+    atomic_list_concat(Ws2, ', then ', W0),
+    format(string(Words), "now: ~w", [W0]).
+
+follow_fillers_([W|Ws0], Ws) :-
+    string_lower(W, L),
+    memberchk(L, ["now", "and", "then", "also", "next", "ok", "okay"]),
+    !,
+    follow_fillers_(Ws0, Ws).
+follow_fillers_(Ws, Ws).
+
+% follow_slot_(+S, +Templates, +New, -Old): the frame of Templates that
+% New replaces (a part: f(P, Adjs) standing for itself and for the `of`
+% part of a feature).
+follow_slot_(S, Ts, New, Old) :-
+    (   member(com(_, _, DO, _), Ts),
+        nonvar(DO),
+        DO = f(O, _),
+        atom(O),
+        \+ agent_noun_(O),
+        \+ frames:unit_noun(O, _)
+    ->  Obj = DO
+    ;   Obj = none
+    ),
+    (   member(com(_, _, _, tskpln(_, _, Gs)), Ts),
+        is_list(Gs),
+        member(G, Gs),
+        compound(G),
+        compound_name_arguments(G, _, [_, X, XA]),
+        atom(X),
+        X \== (table)
+    ->  goal_part_frame_(S, New, f(X, XA), Goal)
+    ;   Goal = none
+    ),
+    (   Obj == none
+    ->  Goal \== none,
+        Old = Goal
+    ;   Goal == none
+    ->  Old = Obj
+    ;   New = f(NN, _),
+        Goal = f(GN, _),
+        Obj = f(ON, _),
+        follow_type_(S, NN, T),
+        follow_type_(S, GN, T),
+        \+ follow_type_(S, ON, T)
+    ->  Old = Goal
+    ;   Old = Obj
+    ).
+
+agent_noun_(N) :-
+    memberchk(N, [gripper, robot, hand, tool, arm, palm]).
+
+% A goal frame on a feature of a part (the head of bolt1) stands for
+% that part when the new noun has that feature too (and bolt2: the head
+% of bolt2); else (now the nut) the whole frame is replaced, as a part
+% or a type is.
+goal_part_frame_(S, f(NN, _), f(X, XA), F) :-
+    (   follow_type_(S, X, _)
+    ->  F = f(X, XA)
+    ;   memberchk(loc(of, P, PA), XA),
+        atom(P),
+        follow_prim_(S, feature_of, X-NN, yes)
+    ->  F = f(P, PA)
+    ;   F = f(X, XA)
+    ).
+
+follow_type_(S, N, T) :-
+    follow_prim_(S, part_type, N, T).
+
+follow_prim_(S, Op, A, R) :-
+    session_service(S, primitives, Prims),
+    session_state(S, State),
+    session_port(S, Port),
+    catch(once(call(Prims, Port, Op, A, State, R)),
+          error(existence_error(_, _), _), fail).
+
+% Old replaced by New: as a frame, as the object of a plan item or of an
+% `of` locative.
+follow_swap_(Old, New, T0, T) :-
+    Old = f(ON, OA),
+    New = f(NN, NA),
+    mapsubterms([X, Y]>>( X == Old
+                        ->  Y = New
+                        ;   compound(X),
+                            X \= f(_, _),
+                            compound_name_arguments(X, Nm, [P, ON1, OA1]),
+                            ON1 == ON, OA1 == OA,
+                            ( Nm \== loc ; P == of )
+                        ->  compound_name_arguments(Y, Nm, [P, NN, NA])
+                        ), T0, T).
+
+% The template in words, the new frame as typed (a bolt, the other bolt,
+% the second bolt).
+follow_words_(New, T, Words) :-
+    New = f(N, A),
+    (   memberchk(any, A)
+    ->  format(atom(NW), "a ~w", [N])
+    ;   memberchk(other, A)
+    ->  format(atom(NW), "other ~w", [N])
+    ;   memberchk(ord(K), A),
+        ord_word_(K, OW)
+    ->  format(atom(NW), "~w ~w", [OW, N])
+    ;   NW = N
+    ),
+    mapsubterms([X, Y]>>( X == New, Y = f(NW, []) ), T, T1),
+    mapsubterms([X, Y]>>( compound(X),
+                          compound_name_arguments(X, Nm, [P, N1, A1]),
+                          Nm \== f,
+                          N1 == N, A1 == A,
+                          compound_name_arguments(Y, Nm, [P, NW, []]) ),
+                T1, T2),
+    template_words(T2, Words).
+
+ord_word_(1, first).
+ord_word_(2, second).
+ord_word_(3, third).
+ord_word_(4, fourth).
+ord_word_(5, fifth).
+ord_word_(last, last).
 
 % referents_resolved_(+S0, -S): the referents of pronouns are the
 % instances the command chose (issue 13): after `pick up a bolt` (bolt1

@@ -144,6 +144,23 @@ primitive(Ctx, run, Step, S0, Result) :-
 primitive(_, support, Part, cell_state(W, _, _), Support) :-
     % what Part stands on (`put it back`, session.pl)
     part_support_(W, Part, Support).
+primitive(_, feature_of, F-N, cell_state(W, _, _), yes) :-
+    % the part N (or the parts of the type N) have a feature F
+    atom(N),
+    (   world_part_type(W, N, _)
+    ->  world_query(W, feature(F, N))
+    ;   world_query(W, type_feature(F, N))
+    ),
+    !.
+primitive(_, part_type, N, cell_state(W, _, _), T) :-
+    % the part type N names: its own (a part) or N (a type); fails for
+    % anything else (`now the other bolt`, session.pl)
+    atom(N),
+    (   world_part_type(W, N, T0)
+    ->  T = T0
+    ;   world_query(W, type(N))
+    ->  T = N
+    ).
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts, W).

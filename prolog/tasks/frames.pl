@@ -831,10 +831,10 @@ narrows_(Resolver, W, Locs, Fr, P) :-
     ->  true
     ).
 
+% Each candidate in turn; an answer may name or pick another one
+% (`bolt2`, `the second one`: port_ask_choice/5).
 ask_instance_(Port, T, Ps, P, Fr0, Fr) :-
-    (   member(P, Ps),
-        format(string(Q), "Meaning Unclear: Do you mean the ~w?(y/n)", [P]),
-        port_ask_yn(Port, Q, yes)
+    (   ask_each_(Port, instance, Ps, Ps, P)
     ->  confirm_(T, P, Fr0, Fr)
     ;   frame_words(f(T, []), Words),
         throw(error(tskmstr(frame_unclear(Words)), _))
@@ -956,11 +956,26 @@ stack_part_(frames(Stack, _, _, _), _N, Ps, P) :-
     !.
 
 ask_candidates_(D, N, Ps, P) :-
-    member(P, Ps),
-    frame_words(f(N, [loc(of, P, [])]), Words),
-    format(string(Q), "Meaning Unclear: Do you mean ~s?(y/n)", [Words]),
-    port_ask_yn(D, Q, yes),
-    !.
+    ask_each_(D, feature(N), Ps, Ps, P).
+
+% ask_each_(+Port, +What, +All, +Ps, -P): `Meaning Unclear: Do you mean
+% ...?(y/n)` for each of Ps in turn, until a yes or a candidate picked.
+ask_each_(Port, What, All, [C|Cs], P) :-
+    (   What = feature(N)
+    ->  frame_words(f(N, [loc(of, C, [])]), Words),
+        format(string(Q), "Meaning Unclear: Do you mean ~s?(y/n)", [Words])
+    ;   format(string(Q), "Meaning Unclear: Do you mean the ~w?(y/n)", [C])
+    ),
+    (   All = [_, _|_]
+    ->  port_ask_choice(Port, Q, All, C, A)
+    ;   port_ask_yn(Port, Q, A)
+    ),
+    (   A == yes
+    ->  P = C
+    ;   A = pick(P0)
+    ->  P = P0
+    ;   ask_each_(Port, What, All, Cs, P)
+    ).
 
 confirm_(N, P, frames(S, R0, Sn, M), frames(S, [N-P|R], Sn, M)) :-
     exclude([N1-_]>>(N1 == N), R0, R).

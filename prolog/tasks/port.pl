@@ -12,6 +12,8 @@
           [ port_emit/2,               % +Port, +Event
             port_note/3,               % +Port, +Format, +Args
             port_ask_yn/3,             % +Port, +Question, -Answer
+            port_ask_choice/5,         % +Port, +Question, +Candidates,
+                                       % +Asked, -Answer
             port_null/1,               % -Port
             port_collector/2,          % +Answers, -Port
             port_events/2,             % +Port, -Events
@@ -34,6 +36,12 @@ dropped; a question is answered `no`).  Events:
   - question(yn(Text), Answer): a yes/no question; the port binds Answer
     to `yes` or `no` (`cancel` abandons the command: the port raises
     `cancelled`);
+  - question(choice(Text, Candidates, Asked), Answer): a yes/no
+    question about the candidate Asked of Candidates (atoms, in the
+    order they are asked about: `Do you mean the bolt1?(y/n)`); the
+    port binds Answer to `yes`, `no` or pick(C), C one of Candidates
+    the user named or picked instead (`bolt2`, `the second one`, `2`);
+    a port that does not bind it is asked question(yn(Text), _);
   - outcome(Outcome): the outcome of a command;
   - link_event(Spec, Event): an event of the robot link on Spec
     (robot_link.pl's events, and sent(Request, Line): the line that was
@@ -150,6 +158,28 @@ port_ask_yn(Port, Question, Answer) :-
     (   A0 == yes
     ->  Answer = yes
     ;   Answer = no
+    ).
+
+%!  port_ask_choice(+Port, +Question, +Candidates, +Asked, -Answer) is det.
+%
+%   Question is the yes/no question about the candidate Asked; Answer
+%   is `yes`, `no` or pick(C) for a candidate C the user named instead
+%   (issue 13: `bolt2`, `the first one`).  A port that does not answer
+%   choice questions is asked Question as a yes/no question.
+
+port_ask_choice(Port, Question, Cands, Asked, Answer) :-
+    must_be(text, Question),
+    must_be(list(atom), Cands),
+    port_emit(Port, question(choice(Question, Cands, Asked), A0)),
+    (   A0 == yes
+    ->  Answer = yes
+    ;   nonvar(A0),
+        A0 = pick(C),
+        memberchk(C, Cands)
+    ->  Answer = pick(C)
+    ;   nonvar(A0)
+    ->  Answer = no
+    ;   port_ask_yn(Port, Question, Answer)
     ).
 
 %!  port_null(-Port) is det.

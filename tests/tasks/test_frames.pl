@@ -176,10 +176,14 @@ test(events_through_the_port) :-
                   Fr0, _, W0-_),
     assertion(F == f(head, [loc(of, bolt2, [])])),
     port_events(P, Es),
-    assertion(Es == [question(yn("Meaning Unclear: Do you mean the head of \c
-                                  the bolt?(y/n)"), no),
-                     question(yn("Meaning Unclear: Do you mean the head of \c
-                                  the bolt2?(y/n)"), yes)]).
+    % a question about one of several candidates: a choice (the answer
+    % may name another: port_ask_choice/5), worded as the y/n question
+    assertion(Es == [question(choice("Meaning Unclear: Do you mean the head \c
+                                      of the bolt?(y/n)", [bolt, bolt2],
+                                     bolt), no),
+                     question(choice("Meaning Unclear: Do you mean the head \c
+                                      of the bolt2?(y/n)", [bolt, bolt2],
+                                     bolt2), yes)]).
 
 % Teach time: no nail in the cell, the object library has nails.
 test(abstract_frame_against_the_object_library) :-
@@ -203,8 +207,9 @@ test(abstract_feature_asks_among_types) :-
                   Fr0, _, W1-_),
     assertion(F == f(head, [loc(of, screw, [])])),
     port_events(P, Es),
-    assertion(memberchk(question(yn("Meaning Unclear: Do you mean the head \c
-                                     of the nail?(y/n)"), no), Es)).
+    assertion(memberchk(question(choice("Meaning Unclear: Do you mean the \c
+                                         head of the nail?(y/n)",
+                                         [nail, screw], nail), no), Es)).
 
 test(instances_mode_does_not_use_the_library,
      [error(tskmstr(no_frame("the nail")))]) :-
