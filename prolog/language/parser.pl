@@ -404,6 +404,7 @@ special_(adverb(back), adverb(_)).
 special_(pronoun(that), auxverb(_)).
 special_(wh(which), auxverb(_)).
 special_(pronoun(that), dual(_, _)).
+special_(pronoun(that), noun(one)).
 special_(wh(which), dual(_, _)).
 special_(goal(to), article(the)).
 special_(article(a), fixed(quarter)).
@@ -540,6 +541,9 @@ verb_token_(t(dual(_, Cs), _)) :- memberchk(verb, Cs).
 % rewrite_(+Kind, +Col, +Rest0, +Dict, -Token1, -Rest): one rewrite at the
 % token t(Kind, Col) (clauses indexed on Kind).
 rewrite_(fixed(after), C, [t(pronoun(that), _)|Ts], _, t(seq(then), C),
+         Ts).
+% 'that one' (issue 13, one-anaphora) is the pronoun that.
+rewrite_(pronoun(that), C, [t(noun(one), _)|Ts], _, t(pronoun(that), C),
          Ts).
 rewrite_(semicolon, _, [t(seq(S), C)|Ts], _, t(seq(S), C), Ts).
 rewrite_(semicolon, C, Ts, _, t(seq(then), C), Ts).

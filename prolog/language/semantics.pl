@@ -566,12 +566,6 @@ frame_add_adjs_(More, f(O, A0), f(O, A)) :-
 % ---------------------------------------------------------------- verbs
 
 imp_pred_(imp_io_do(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
-    % 'put that one back': `that one` is one object, the pronoun (the
-    % parser reads `that` as an indirect object and `one` as the direct)
-    that_one_(IObj, DObj, DObj1),
-    !,
-    imp_pred_(imp_do(CVP, DObj1), C0, C, Vs, VAdjs, Elems, Advs).
-imp_pred_(imp_io_do(CVP, IObj, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
     verb_phrase_(CVP, Vs, VAdjs),
     objects_(IObj, io, C0, C1, IOs, Advs1),
     objects_(DObj, do, C1, C, DOs, Advs2),
@@ -593,16 +587,6 @@ imp_pred_(imp_do(CVP, DObj), C0, C, Vs, VAdjs, Elems, Advs) :-
     objects_(DObj, do, C0, C, Elems, Advs).
 imp_pred_(imp_verbs(CVP), C, C, Vs, VAdjs, [], []) :-
     verb_phrase_(CVP, Vs, VAdjs).
-
-% that_one_(+IObj, +DObj, -DObj1): `that one` (`this one` is the
-% article this and one) read as the pronoun that, then the rest of DObj.
-that_one_(io_one(np_bare(ng(noun_pronoun(pronoun(that))))), DObj0, DObj) :-
-    Pron = np_bare(ng(noun_pronoun(pronoun(that)))),
-    (   DObj0 = do_one(np_bare(ng(noun_word(noun(one)))))
-    ->  DObj = do_one(Pron)
-    ;   DObj0 = do_conn(np_bare(ng(noun_word(noun(one)))), Conn, Rest)
-    ->  DObj = do_conn(Pron, Conn, Rest)
-    ).
 
 % verb_phrase_(+Tree, -Verbs, -Adjs): Verbs is a list of Verb-Particles.
 verb_phrase_(verbs_conn(E, _, P), [V|Vs], Adjs) :-

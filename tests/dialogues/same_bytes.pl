@@ -7,7 +7,8 @@
           [ sent_per_command/2,        % +Lines, -PerCommand
             same_bytes/2,              % +Canonical, +Operator
             reset_line/1,              % -Line
-            script_commands/2          % +OutLines, -Commands
+            script_commands/2,         % +OutLines, -Commands
+            session_sent/4             % +Lines, -Sent, -Out, -Session
           ]).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
@@ -40,6 +41,26 @@ script_line_(R, L, S0, S) :-
 
 reset_command_(C-_) :-
     sub_string(C, _, _, _, "position(").
+
+%!  session_sent(+Lines, -Sent, -Out, -Session) is det.
+%
+%   Lines run in one session of their own (from the cell's first state,
+%   the arm at the reset position, put there by a session before it):
+%   Sent the device lines of all of them in order, Out the whole output,
+%   Session the session afterwards (its world model).
+
+session_sent(Lines, Sent, Out, Session) :-
+    reset_line(R),
+    shared_cell([vision(none)], Cell),
+    format(string(Reset), "~s~n", [R]),
+    script_session(Cell, Reset, _, _),
+    atomic_list_concat(Lines, '\n', S0),
+    atom_concat(S0, '\n', Script),
+    script_session(Cell, Script, Out, Session),
+    split_string(Out, "\n", "", OutLines),
+    script_commands(OutLines, Cmds),
+    pairs_values(Cmds, IOs),
+    append(IOs, Sent).
 
 %!  same_bytes(+Canonical, +Operator) is det.
 %

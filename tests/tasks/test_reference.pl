@@ -329,3 +329,81 @@ message_to_codes(E, S) :-
 message_to_codes(E, _, Codes) :-
     phrase(prolog:message(E), Lines),
     with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
+
+% Issue 13, reference across a dialogue: a part named with a reference
+% marker stands for its type (one-anaphora), and an answer to `Do you
+% mean ...?(y/n)` may name or pick a candidate.
+:- begin_tests(tasks_reference_discourse).
+
+test(other_of_a_part_is_of_its_type, [F == f(bolt2, [loc(of, bolt2, [])])]) :-
+    r(f(bolt1, [other]), F).
+
+test(other_of_a_part_excludes_it_not_the_stack,
+     [F == f(bolt1, [loc(of, bolt1, [])])]) :-
+    world0(W0),
+    frames_empty(Fr0),
+    resolve("", W0, Fr0, f(bolt1, []), _, Fr1, _, W1),
+    resolve("", W1, Fr1, f(bolt2, [other]), F, _, _, _).
+
+test(ordinal_of_a_part_is_of_its_type,
+     [F == f(bolt1, [loc(of, bolt1, [])])]) :-
+    r(f(bolt2, [ord(1)]), F).
+
+test(a_part_without_marker_stays, [F == f(bolt2, [loc(of, bolt2, [])])]) :-
+    r(f(bolt2, []), F).
+
+test(answer_picks_a_candidate,
+     [forall(member(A-P, ["bolt2\n"-bolt2, "the bolt2\n"-bolt2,
+                          "the first one.\n"-bolt1, "the second\n"-bolt2,
+                          "2\n"-bolt2, "the other one\n"-bolt2,
+                          "bolt 2\n"-bolt2, "the last one\n"-bolt2])),
+      F == f(P, [loc(of, P, [])])]) :-
+    r(A, f(bolt, []), F, Out),
+    assertion(\+ has(Out, "Do you mean the bolt2")),
+    assertion(has(Out, "answer: the ")).
+
+test(answer_picks_the_part_of_a_feature,
+     [F == f(head, [loc(of, bolt2, [])])]) :-
+    r("bolt2\n", f(head, []), F, Out),
+    assertion(has(Out, "Do you mean the head of the bolt1?(y/n)")).
+
+% The answer names a candidate but the question asked is about another:
+% the choice is remembered as a confirmed reading, as a yes is.
+test(answer_pick_is_confirmed) :-
+    world0(W0),
+    frames_empty(Fr0),
+    resolve("bolt2\n", W0, Fr0, f(head, []), _, Fr1, _, W1),
+    frames_begin(Fr1, Fr2),
+    resolve("y\n", W1, Fr2, f(head, []), F, _, Out, _),
+    assertion(F == f(head, [loc(of, bolt2, [])])),
+    assertion(\+ has(Out, "Meaning Unclear")).
+
+test(answer_not_a_candidate_abandons,
+     [error(tskmstr(frame_unclear("the bolt")))]) :-
+    % the port of a collector answers a choice it cannot read with no
+    world0(W0),
+    frames_empty(Fr0),
+    port_collector([pick(nut), no], P),
+    resolve_frame(resolver(P, query, vision, instances), f(bolt, []), _,
+                  Fr0, _, W0-_).
+
+% A port that does not answer choices is asked the y/n question.
+test(choice_falls_back_to_yn, [A == yes]) :-
+    port_ask_choice(plunit_tasks_reference_discourse:yn_only_port,
+                    "Do you mean the bolt1?(y/n)", [bolt1, bolt2], bolt1, A).
+
+yn_only_port(question(yn(_), yes)).
+
+test(choice_answer_forms) :-
+    Cs = [bolt1, bolt2],
+    assertion(choice_answer("BOLT2.", Cs, bolt1, bolt2)),
+    assertion(choice_answer("number 2", Cs, bolt1, bolt2)),
+    assertion(choice_answer("the first", Cs, bolt2, bolt1)),
+    assertion(choice_answer("the other", Cs, bolt2, bolt1)),
+    assertion(\+ choice_answer("3", Cs, bolt1, _)),
+    assertion(\+ choice_answer("the third one", Cs, bolt1, _)),
+    assertion(\+ choice_answer("find the plate.", Cs, bolt1, _)),
+    assertion(\+ choice_answer("the other", [a, b, c], a, _)),
+    assertion(\+ choice_answer("", Cs, bolt1, _)).
+
+:- end_tests(tasks_reference_discourse).
