@@ -755,7 +755,8 @@ command_(Line0, S0, S) :-
         add_log_(S0, Line, [], [], failed(cancelled), S1),
         dialogue_say(D, "Not done", []),
         S = S1
-    ;   E = error(syntax_error(no_verb(_, _)), _),
+    ;   nonvar(E),
+        E = error(syntax_error(no_verb(_, _)), _),
         follow_up_(S0, LineP, LC0, Follow, LCF, Words)
     ->  dialogue_note(D, "Syntax : ok", []),
         dialogue_note(D, "~s", [Words]),

@@ -376,7 +376,8 @@ motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
     ht_xyzrpy(HTF, xyzrpy(XF, YF, _, _, _, _)),
     ht_xyzrpy(HTG, xyzrpy(XG, YG, _, _, _, _)),
     beside_mm_(W, FN, GN, Mm, D),
-    beside_offset_(XF-YF, XG-YG, D, V),
+    beside_offset_(XF-YF, XG-YG, D, V0),
+    beside_on_support_(W, FN, GN, XG-YG, V0, V),
     motion_plan_(move_rel(F, G, V), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
@@ -459,6 +460,51 @@ shape_radius_(_, R, R).
 
 % beside X (issue 13): Mm from X horizontally towards the moving frame;
 % from straight above X (within 1 mm), towards the robot (-x).
+% beside_on_support_(+W, +FN, +GN, +XG-YG, +V0, -V): a part set beside
+% a part that stands on another (`put bolt2 next to bolt1`, bolt1 in a
+% hole of the plate) stays on that support: when V0 would put it off
+% the support's silhouette (a rect or a circle; the moving part's radius
+% inside its edge), the first of the other horizontal directions (+x,
+% -x, +y, -y, the nearest to V0 first) that keeps it on is taken; none:
+% V0.  The gripper alone, and a part beside one on the table: V0.
+beside_on_support_(W, node(_, FP), node(_, GP), XG-YG, V0, V) :-
+    (   FP \== gripper,
+        part_support_(W, GP, rests(_, node(_, Q))),
+        world_part_type(W, Q, T),
+        world_object_type(W, T, Props),
+        option(silhouette([Shape|_]), Props),
+        world_location(W, node(Q, Q), HTQ),
+        ht_inverse(HTQ, Inv),
+        part_radius_(W, FP, 20, RF),
+        \+ on_shape_(Inv, Shape, RF, XG, YG, V0)
+    ->  V0 = v(Dx0, Dy0, _),
+        Mm is sqrt(Dx0*Dx0 + Dy0*Dy0),
+        findall(Dot-v(Dx, Dy, 0),
+                ( member(Ux-Uy, [1-0, -1-0, 0-1, 0-(-1)]),
+                  Dx is Mm*Ux, Dy is Mm*Uy,
+                  Dot is -(Dx*Dx0 + Dy*Dy0) ), Cands0),
+        keysort(Cands0, Cands),
+        (   member(_-V1, Cands),
+            on_shape_(Inv, Shape, RF, XG, YG, V1)
+        ->  V = V1
+        ;   V = V0
+        )
+    ;   V = V0
+    ).
+
+% The point XG-YG moved by V is on the shape (in the support's frame,
+% Inv its inverse location), R inside its edge.
+on_shape_(Inv, Shape, R, XG, YG, v(Dx, Dy, _)) :-
+    X is XG + Dx,
+    Y is YG + Dy,
+    ht_apply(Inv, v(X, Y, 0), v(Lx, Ly, _)),
+    (   Shape = rect(Cx, Cy, Wd, H, 0)
+    ->  abs(Lx - Cx) =< Wd/2 - R,
+        abs(Ly - Cy) =< H/2 - R
+    ;   Shape = circle(Cx, Cy, Rc)
+    ->  sqrt((Lx-Cx)**2 + (Ly-Cy)**2) =< Rc - R
+    ).
+
 beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
     DX is XF - XG,
     DY is YF - YG,

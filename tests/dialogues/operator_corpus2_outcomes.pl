@@ -97,8 +97,8 @@ outcome(21, refused_clearly, "the message names by and its column: where the rea
 printed(21, '521563901cfc547166c7adcca19bfc278fd933c0').
 outcome(22, as_meant, "after its context (pick up bolt1): set down straight onto slot1, released").
 printed(22, '5ec2dc45fb9d6190f3c24c125e6114d375c19c94').
-outcome(23, refused_clearly, "after its context: where bolt1 was before is not kept, said (name the place)").
-printed(23, '8d34fb8418760692b2266b84dcaf54583f16378e').
+outcome(23, as_meant, "done as meant: bolt1 back onto slot1, where it stood before it was moved (said first); slot4 empty").
+printed(23, c2a870a47f4753e583b2001ad81cfcac924f07b4).
 outcome(24, refused_clearly, "nothing is held in a session of its own: says the gripper does not hold the bolt").
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
 outcome(25, refused_clearly, "the message names what is wrong").
@@ -153,8 +153,8 @@ outcome(49, as_meant, "done as meant").
 printed(49, c09aa36b0afc13c10da7a5812ddf4078a12bcd99).
 outcome(50, refused_clearly, "the message names what is wrong").
 printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
-outcome(51, refused_clearly, "after its context: the gripper still holds bolt1 (its context did not release it): said").
-printed(51, '077e43bd8ce1544d28ae33fa1f021c1f19db481e').
+outcome(51, as_meant, "done as meant: the other one is bolt2 (bolt1 was taken), carried from slot2 into slot5").
+printed(51, '3cb6863849c65a6413dfc128e3aa38d43cd4569b').
 outcome(52, as_meant, "after its context: it is the nut, the gripper onto its top").
 printed(52, '54cfb29fe0c3f618f2173bce5b21ca35b145c8b7').
 outcome(53, refused_clearly, "the message names what is wrong").
@@ -275,8 +275,8 @@ outcome(110, refused_clearly, "the message names what is wrong").
 printed(110, '7271467611bc065005fb10c9c9f67563c0e58424').
 outcome(111, as_meant, "done as meant").
 printed(111, f3862eb7442b8c3131900784546a654ad976051c).
-outcome(112, refused_clearly, "where the t_section was before is not kept, said (name the place); nothing sent").
-printed(112, b8b3b047aa8ba7c61aefd68583d8bd240ecf97bf).
+outcome(112, as_meant, "done as meant: grasped at its grasp_point, lifted 40 mm, put back on the table at (250, -380) yaw 90 (said first), released").
+printed(112, '7433eaab76d8c4509eb27ac432969a1d69514d9f').
 outcome(113, refused_clearly, "the message names bolt2 and its column: where the reading stops").
 printed(113, '96ec8803b69d081d6054f9924498fdb4bc9badd3').
 outcome(114, as_meant, "done as meant").

@@ -461,12 +461,12 @@ outcome(205, as_meant, "done as meant").
 printed(205, '86d99493d5dd1741a14cd37536db967c19d9169e').
 outcome(206, as_meant, "done as meant").
 printed(206, a034f2573dc16e92eff3afed6eaa4366cf13da6f).
-outcome(207, as_meant, "done as meant").
-printed(207, '3f214094e578ce55e59cdd935895c7f2b53b5d54').
-outcome(208, refused_clearly, "the message names what is wrong").
-printed(208, e3763a33f5a160eea815b412478562a6163ecaf0).
-outcome(209, refused_clearly, "the message names what is wrong").
-printed(209, '1addab1a78d08d6f492b39c92d73d698dab4264c').
+outcome(207, as_meant, "done as meant: the gripper closed at the nut and holds it").
+printed(207, '5a2f92d07672f9e92bf679a0d548e3ba4b2e5eb6').
+outcome(208, as_meant, "done as meant: the held nut raised 1 inch").
+printed(208, '38e87233567bb4efe239419848094152743347b8').
+outcome(209, as_meant, "done as meant: the nut put down onto slot3, where it was, and released").
+printed(209, '9869baf5e37912dfe2d1f4dab3be8b36f206dd28').
 outcome(211, as_meant, "done as meant").
 printed(211, b50d0fb1d4546133f9afa80c7fb5dc3c7cfd5725).
 outcome(212, as_meant, "answered as meant").
@@ -485,40 +485,36 @@ outcome(218, as_meant, "done as meant").
 printed(218, '2d9caf3d41984d8b0969f949571b69fbf391325d').
 outcome(219, as_meant, "done as meant").
 printed(219, '577792c1a1aa6ee19eee56802e67698b1b774662').
-outcome(221, as_meant, "refused (or asked) as meant").
-printed(221, '87e628d0eba4df986399c169f03ea07312a502a7').
-outcome(222, refused_clearly, "the message names what is wrong").
-printed(222, a87440db8a49e134c176bff7df9a32c6d055b922).
-outcome(223, refused_clearly, "the message names what is wrong").
-printed(223, a88889387e1f807efc6523dc155016aa3226a0dc).
-outcome(224, refused_clearly, "the message names what is wrong").
-printed(224, '8360348555b575d0af840039dd235be799afcae2').
-outcome(226, as_meant, "refused (or asked) as meant").
-printed(226, '4264a24c44990d888ec2f1331318e940dc1ea073').
-outcome(227, refused_clearly, "the message names what is wrong").
-printed(227, '26f5d152338cb47f2c68f2f0a9867038148f78a1').
-outcome(228, refused_clearly, "the message names what is wrong").
-printed(228, ad1c19972311dc60bd9e2cc9ba6af233f8bbd4be).
+outcome(221, as_meant, "asked as meant; the answer the first one took bolt1 and moved there").
+printed(221, bc0ee55444ee3b5038d961aacbc1d086a9febb1f).
+outcome(223, as_meant, "done as meant: the last command again with the other bolt (bolt2), said first").
+printed(223, '45a141ab3a4849bd81222cf0009fa9441f60b8b1').
+outcome(224, as_meant, "done as meant: bolt1, the bolt other than the last one named").
+printed(224, eef95f9ca74352d821d30959ac9594f07c923558).
+outcome(226, as_meant, "asked as meant; the answer bolt2 took bolt2 and picked it up").
+printed(226, '3afeb5b2bbc3289e3d3074472890a09c740c7768').
+outcome(228, as_meant, "done as meant: it is bolt2, carried into hole2 of the plate").
+printed(228, '12d81a275de66824a74a8a82f4abd6b41463fd1a').
 outcome(230, as_meant, "done as meant").
 printed(230, '45802d6e12660e621adfeacec47bfaec3a61da75').
 outcome(231, as_meant, "done as meant").
 printed(231, '93f96a058ecbe7ceb7ec6dbd1d67479837ec763d').
 outcome(232, as_meant, "done as meant").
 printed(232, d15e6eff40418ceb234eb22339cf7efba54640dd).
-outcome(233, refused_clearly, "the message names what is wrong").
-printed(233, d5fac66550bd5d44c55e34dd0f023c85ce66037a).
+outcome(233, as_meant, "done as meant: it is bolt2 held, carried into hole3 (no second grasp)").
+printed(233, '9287b500ff66725c72850f01346981f15bcc0f92').
 outcome(234, as_meant, "answered as meant").
-printed(234, da55bfcd953aed273ddd887aea3d7b57edf5de66).
+printed(234, '7ceab54762cd5a5b44ef4ed56595066ada9ff589').
 outcome(236, as_meant, "done as meant").
 printed(236, e092d3160df138d80953c2f21da09c15af3560a8).
 outcome(237, as_meant, "answered as meant").
 printed(237, '97c3ebd1e7ca201728e3e546c0b218af03419f90').
-outcome(238, refused_clearly, "the message names what is wrong").
-printed(238, '316d5e5d8d374e6b61e3179ef0a772d21c14c14f').
-outcome(239, refused_clearly, "the message names what is wrong").
-printed(239, '8c62aa09a4ed5f1e7256cd39de4914a80768edbe').
-outcome(240, refused_clearly, "the message names what is wrong").
-printed(240, '4e5b2357b3bbef50b506ef6a7383eb13e8a4b84c').
+outcome(238, as_meant, "done as meant: it is bolt1 (the bolt taken), put on the plate and released").
+printed(238, '0ab1a682cd80bc8d614f53116e75e4158c97d2be').
+outcome(239, as_meant, "done as meant: the other one is bolt2, picked up from the pallet").
+printed(239, '0242c2757648684e7f20d33ba319e3b78751573b').
+outcome(240, as_meant, "done as meant: bolt2 on the plate beside bolt1 (the first)").
+printed(240, '6e079958d4cefe3aa21292ee16af980b74605d6d').
 outcome(242, as_meant, "done as meant").
 printed(242, c08f9f8e8d10aeaa4fc970ae39e1a439bd4a2193).
 outcome(243, as_meant, "the keyword does what it says in this state").

@@ -200,6 +200,25 @@ test(follow_up_find) :-
     assertion(has(Out, "now: find the nut")),
     assertion(has(Out, "The nut is at")).
 
+% A command after a command is that command, never a follow-up.
+test(a_command_is_not_a_follow_up) :-
+    same_dialogue_(["put the nut in slot4.", "open the gripper."],
+                   ["put the nut in slot4.", "open the gripper."], Out, _),
+    assertion(\+ has(Out, "now:")).
+
+% Beside a part that stands on another: kept on that support.
+test(next_to_stays_on_the_support) :-
+    session_sent(["pick up bolt1.", "put it on the plate.",
+                  "pick up bolt2.", "put it next to bolt1."], _, Out, S),
+    assertion(\+ has(Out, "Error")),
+    session_state(S, State),
+    cell_state(State, W, _, _),
+    world_location(W, node(bolt2, bolt2), HT),
+    ht_xyzrpy(HT, xyzrpy(X, Y, _, _, _, _)),
+    % the plate: 160 x 100 mm about (450, -300); bolt2 inside its edge
+    assertion(abs(X - 450) =< 80 - 9.24),
+    assertion(abs(Y + 300) =< 50 - 9.24).
+
 test(follow_up_with_nothing_before_is_the_syntax_error) :-
     session_sent(["now the nut."], Sent, Out, _),
     assertion(has(Out, "no verb in")),
