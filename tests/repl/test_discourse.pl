@@ -243,9 +243,12 @@ test(close_the_gripper_on_the_nut_holds_it) :-
     session_state(S, W),
     held_(W, [nut]).
 
-test(close_the_gripper_alone_grasps_nothing) :-
-    session_sent(["move the gripper to the nut.", "close the gripper."], _,
-                 Out, S),
+% `close the gripper` alone is the primitive: CLOSE, and a grasp only
+% where the gripper stands at a frame of a part (doc/world.md); away
+% from every part it holds nothing.
+test(close_the_gripper_alone_is_the_primitive) :-
+    session_sent(["close the gripper."], Sent, Out, S),
+    assertion(Sent == ["- <close gripper 0> CLOSE 0"]),
     assertion(\+ has(Out, "affixed")),
     session_state(S, W),
     held_(W, []).
