@@ -396,7 +396,8 @@ support_goal_(rests(L, node(F, Y)), gl(G, F, [loc(of, Y, [])])) :-
     ->  G = to
     ;   G = onto
     ).
-support_goal_(table(X, Y), gl(onto, (table), [loc(at, dim3(Xi, Yi, 0), [])])) :-
+support_goal_(table(X, Y),
+              gl(onto, (table), [loc(at, dim3(Xi, Yi, 0), [])])) :-
     Xi is X / 25.4,
     Yi is Y / 25.4.
 

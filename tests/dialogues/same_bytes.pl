@@ -8,7 +8,9 @@
             same_bytes/2,              % +Canonical, +Operator
             reset_line/1,              % -Line
             script_commands/2,         % +OutLines, -Commands
-            session_sent/4             % +Lines, -Sent, -Out, -Session
+            session_sent/4,            % +Lines, -Sent, -Out, -Session
+            session_sent/5             % +Options, +Lines, -Sent, -Out,
+                                       % -Session
           ]).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
@@ -50,8 +52,15 @@ reset_command_(C-_) :-
 %   Session the session afterwards (its world model).
 
 session_sent(Lines, Sent, Out, Session) :-
+    session_sent([vision(none)], Lines, Sent, Out, Session).
+
+%!  session_sent(+Options, +Lines, -Sent, -Out, -Session) is det.
+%
+%   As session_sent/4 on the shared cell opened with Options.
+
+session_sent(Options, Lines, Sent, Out, Session) :-
     reset_line(R),
-    shared_cell([vision(none)], Cell),
+    shared_cell(Options, Cell),
     format(string(Reset), "~s~n", [R]),
     script_session(Cell, Reset, _, _),
     atomic_list_concat(Lines, '\n', S0),

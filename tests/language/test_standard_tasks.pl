@@ -25,13 +25,7 @@ sent_(Lines, Sent) :-
     sent_([vision(none)], Lines, Sent).
 
 sent_(Options, Lines, Sent) :-
-    reset_line(R),
-    shared_cell(Options, Cell),
-    format(string(Reset), "~s~n", [R]),
-    script_session(Cell, Reset, _, _),
-    atomic_list_concat(Lines, '\n', S0),
-    atom_concat(S0, '\n', Script),
-    script_session(Cell, Script, Out, _),
+    session_sent(Options, Lines, _, Out, _),
     split_string(Out, "\n", "", OutLines),
     foldl(device_, OutLines, [], Sent0),
     reverse(Sent0, Sent).
@@ -44,13 +38,7 @@ device_(L, S0, S) :-
     ).
 
 out_(Lines, Out) :-
-    reset_line(R),
-    shared_cell([vision(none)], Cell),
-    format(string(Reset), "~s~n", [R]),
-    script_session(Cell, Reset, _, _),
-    atomic_list_concat(Lines, '\n', S0),
-    atom_concat(S0, '\n', Script),
-    script_session(Cell, Script, Out, _).
+    session_sent(Lines, _, Out, _).
 
 same_seq_(Canonical, Operator) :-
     sent_(Canonical, A),
