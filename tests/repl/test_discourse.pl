@@ -14,6 +14,7 @@
 :- use_module('../dialogues/run_session').
 :- use_module('../dialogues/same_bytes').
 :- use_module('../../prolog/repl/session').
+:- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/tasks/executor', [cell_state/4, world_query/2,
                                               primitive/5]).
 :- use_module('../../prolog/world/world', [world_location/3]).
@@ -141,6 +142,22 @@ test(back_within_one_command) :-
     assertion(abs(R - 90) < 0.01),
     assertion([P, Yw] == [0.0, 180.0]).
 
+test(and_then_put_it_back) :-
+    same_dialogue_(["pick up bolt1 and then put bolt1 onto slot1 of the \c
+                     pallet."],
+                   ["pick up bolt1 and then put it back."], _, W),
+    on_(W, bolt1, rests(_, node(slot1, pallet))),
+    held_(W, []).
+
+% By type: the bolt is bolt2 (the one just moved, on the dialogue
+% stack), back where it stood.
+test(put_the_bolt_back) :-
+    same_dialogue_(["put bolt2 in slot5.", "put bolt2 onto slot2 of the \c
+                     pallet."],
+                   ["put bolt2 in slot5.", "put the bolt back."], Out, W),
+    assertion(\+ has(Out, "Do you mean")),
+    on_(W, bolt2, rests(_, node(slot2, pallet))).
+
 test(back_after_undo_forgets_the_undone_move) :-
     session_sent(["put bolt1 in slot4.", "undo", "y", "put bolt1 back."], _,
                  Out, _),
@@ -171,6 +188,27 @@ test(answer_not_a_candidate_is_a_command) :-
     session_sent(["pick up the bolt.", "the fourth one."], Sent, Out, _),
     assertion(has(Out, "'the fourth one.' is not an answer (y/n)")),
     assertion(Sent == []).
+
+% At a terminal an answer that is neither is asked again, naming the
+% candidates; y/n questions say what they always said.
+test(terminal_choice_asks_again, [A == pick(bolt2)]) :-
+    open_string("maybe\nthe second one\n", In),
+    with_output_to(string(Out),
+                   ( current_output(O),
+                     dialogue_open([in(In), out(O), mode(terminal)], D),
+                     dialogue_ask_choice(D, "Do you mean the bolt1?(y/n)",
+                                         [bolt1, bolt2], bolt1, A) )),
+    assertion(has(Out, "Please answer y or n, or name one (bolt1, bolt2).")),
+    assertion(has(Out, "answer: the bolt2")).
+
+test(terminal_choice_yes, [A == yes]) :-
+    open_string("Y\n", In),
+    with_output_to(string(Out),
+                   ( current_output(O),
+                     dialogue_open([in(In), out(O), mode(terminal)], D),
+                     dialogue_ask_choice(D, "Do you mean the bolt1?(y/n)",
+                                         [bolt1, bolt2], bolt1, A) )),
+    assertion(\+ has(Out, "answer:")).
 
 % 4: a verbless follow-up: the last command, one frame replaced.
 test(follow_up_the_other_bolt) :-
