@@ -336,7 +336,11 @@ back_history_(S, [State0|Befores]) :-
     S = session(_, St),
     session_state_cell(St, State0),
     session_state_undo(St, U),
-    findall(B, member(undo(_, B, _, _), U), Befores).
+    undo_befores_(U, Befores).          % the states themselves, not copies
+
+undo_befores_([], []).
+undo_befores_([undo(_, B, _, _)|U], [B|Bs]) :-
+    undo_befores_(U, Bs).
 
 back_prims_(H, Port, P, expand, T0-T, S, Body) :-
     !,
