@@ -1197,10 +1197,25 @@ question_(Templates, Q, LC, S0, S) :-
     ),
     (   var(E)
     ->  forall(member(L, Lines), dialogue_say(D, "~s", [L])),
-        session_update(S0, [state(State), lang(LC)], S)
+        question_mentions_(S0, Q, State, State1),
+        session_update(S0, [state(State1), lang(LC)], S)
     ;   dialogue_message(D, error, E),
         dialogue_say(D, "Failed", []),
         S = S0
+    ).
+
+% The parts a question names go on the dialogue stack (the primitives'
+% `mention`), as a command's resolved frames do: `where is the bolt2?`
+% then `move the gripper to the other bolt` is bolt1.
+question_mentions_(S, Q, State0, State) :-
+    findall(N, ( sub_term(F, Q), compound(F), F = f(N, _), atom(N) ), Ns),
+    session_service(S, primitives, Prims),
+    session_port(S, Port),
+    (   Ns \== [],
+        catch(once(call(Prims, Port, mention, Ns, State0, State1)),
+              error(existence_error(_, _), _), fail)
+    ->  State = State1
+    ;   State = State0
     ).
 
 % What the session knows for answers.pl besides the cell: the task

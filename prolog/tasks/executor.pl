@@ -141,6 +141,11 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
+primitive(_, mention, Names, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
+    % the parts a question named, on the dialogue stack in order (the
+    % last named on top); other names are left out
+    include([N]>>( atom(N), world_part_type(W, N, _) ), Names, Parts),
+    foldl([P, F0, F1]>>frames_mention(F0, P, F1), Parts, Fr0, Fr).
 primitive(_, support, Part, cell_state(W, _, _), Support) :-
     % what Part stands on (`put it back`, session.pl)
     part_support_(W, Part, Support).

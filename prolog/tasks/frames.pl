@@ -33,6 +33,7 @@
             frames_clear_seen/2,       % +Frames0, -Frames
             frames_resolutions/2,      % +Frames, -Count
             frames_resolved/2,         % +Frames, -Pairs
+            frames_mention/3,          % +Frames0, +Part, -Frames
             resolve_frame/6,           % +Resolver, +F0, -F, +Frames0, -Frames,
                                        % +World0-World
             resolve_template/6,        % +Resolver, +T0, -T, +Frames0, -Frames,
@@ -146,6 +147,16 @@ frames_resolutions(frames(_, _, _, N-_), N).
 
 frames_resolved(frames(_, _, _, _-Memo), Pairs) :-
     reverse(Memo, Pairs).
+
+%!  frames_mention(+Frames0, +Part, -Frames) is det.
+%
+%   Part was named without being resolved (a question: `where is the
+%   bolt2?`): its frame goes on the dialogue stack, so that `the other
+%   bolt` next is bolt1.
+
+frames_mention(Fr0, Part, Fr) :-
+    must_be(atom, Part),
+    push_(f(Part, [loc(of, Part, [])]), Fr0, Fr).
 
 %!  frame_part(+F, -Part) is det.
 %!  frame_node(+F, -Node) is det.

@@ -80,6 +80,13 @@ test(the_other_one_and_the_first) :-
     assertion(\+ has(Out, "Error")),
     held_(W, []).
 
+% A part a question named is the one mentioned last.
+test(the_other_bolt_after_a_question) :-
+    same_dialogue_(["move the gripper to the bolt1."],
+                   ["where is the bolt2?",
+                    "move the gripper to the other bolt."], Out, _),
+    assertion(\+ has(Out, "Do you mean")).
+
 test(that_one_is_it) :-
     same_dialogue_(["find the nut.", "move the gripper to the nut."],
                    ["find the nut.", "move the gripper to that one."], _, _),
