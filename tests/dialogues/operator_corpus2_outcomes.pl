@@ -135,8 +135,8 @@ outcome(40, as_meant, "done as meant").
 printed(40, '4a61014527a482f6390c3eaf1126bcb5e61a7794').
 outcome(41, as_meant, "done as meant").
 printed(41, f56b06f26937da74c5d8f58855514184eb42cec9).
-outcome(42, refused_clearly, "the message names what is wrong").
-printed(42, abdb451867e4700cfb7102967c76f01665cad86e).
+outcome(42, refused_clearly, "nothing done; the message names the number read as a distance (4 what?)").
+printed(42, e169f1793c1e0136e01dc36b4f4b0c122b0d9973).
 outcome(43, as_meant, "done as meant").
 printed(43, '59d50890d3b4ed29105322f157ac887955a2ed5e').
 outcome(44, as_meant, "done as meant").
