@@ -376,11 +376,7 @@ back_goal_(H, P, T0, T, S, Goal, Words) :-
     T = com(_, nil, F, _),
     nonvar(F),
     frame_part(F, Part),
-    maplist([St, Sup]>>( catch(once(call(P, support, Part, St, Sup)),
-                               error(existence_error(_, _), _), fail)
-                       ->  true
-                       ;   Sup = none ),
-            [S|H], [Now|Before]),
+    maplist(part_support_(P, Part), [S|H], [Now|Before]),
     member(Sup, Before),
     Sup \== Now,
     \+ memberchk(Sup, [held, none]),
@@ -391,6 +387,13 @@ back_goal_(H, P, T0, T, S, Goal, Words) :-
                [Verb, Part, X, Y])
     ;   template_words(com(v(Verb, []), nil, f(Part, []),
                            tskpln(nil, nil, [Goal])), Words)
+    ).
+
+part_support_(P, Part, St, Sup) :-
+    (   catch(once(call(P, support, Part, St, Sup0)),
+              error(existence_error(_, _), _), fail)
+    ->  Sup = Sup0
+    ;   Sup = none
     ).
 
 support_goal_(rests(L, node(F, Y)), gl(G, F, [loc(of, Y, [])])) :-

@@ -603,7 +603,10 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
         ->  grasp_free_(W)
         ;   true
         ),
-        closed_grasps_(W, W1)
+        (   Units0 == full
+        ->  closed_grasps_(W, W1)
+        ;   W1 = W              % close N units: the opening set, no grasp
+        )
     ;   Verb == open
     ->  opened_releases_(W, W1)
     ;   W1 = W
@@ -652,7 +655,11 @@ closed_on_(W, G, node(F, P)) :-
 
 % A close at a frame of a part grasps it: the world model then moves the
 % part with the gripper, as `affix the gripper to` it would (a later
-% affix changes nothing).  An open lets go (opened_releases_/2).
+% affix changes nothing).  An open lets go (opened_releases_/2).  Only
+% a full close grasps: `close the gripper 10 units` sets the opening
+% (figure 5.10's `open and close the gripper 10 units and 20 units`
+% after the unfix leaves the disk where it lies).
+% (`close the gripper on X` is the standard task's grasp of X.)
 closed_grasps_(W0, W) :-
     (   closed_on_(W0, G, N)
     ->  world_affix(W0, G, N, W)

@@ -299,6 +299,16 @@ test(close_the_gripper_alone_is_the_primitive) :-
     session_state(S, W),
     held_(W, []).
 
+% A close by a number of units sets the opening: at a part it grasps
+% nothing (figure 5.10 after the unfix; the cell view's test).
+test(close_some_units_at_a_part_grasps_nothing) :-
+    session_sent(["move the gripper to the nut.",
+                  "close the gripper 10 units."], Sent, Out, S),
+    assertion(memberchk("- <close gripper 10> CLOSE 10", Sent)),
+    assertion(\+ has(Out, "affixed")),
+    session_state(S, W),
+    held_(W, []).
+
 test(close_the_gripper_on_a_part_far_away_is_refused) :-
     session_sent(["close the gripper on the nut."], Sent, Out, _),
     assertion(has(Out, "mm from the nut: move it to the nut first")),
