@@ -209,6 +209,17 @@ template_reading_(com(v(move, A), nil, DO, tskpln(S, P, Goals0)),
     atom(X),
     X \== (table),
     append(Before, [gl(onto, X, XA)], Goals).
+template_reading_(com(v(V, A), IO, f(O, OA),
+                      tskpln(nil, nil, [gl(rel(beside, clearance), X, XA)])),
+                  com(v(V, A), IO, f(O, OA1), nil)) :-
+    % 'pick up the bolt next to the nut': the bolt nearest to the nut
+    % (a verb that takes no goal: not move, go or a placement verb)
+    atom(O),
+    \+ agent_word_(O),
+    \+ memberchk(V, [move, go]),
+    \+ placement_verb(V),
+    atom(X),
+    append(OA, [loc(near, X, XA)], OA1).
 template_reading_(cond(S, Cs, Ts), cond(S, Cs, Ts1)) :-
     maplist(template_reading_, Ts, Ts1),
     Ts1 \== Ts.
@@ -329,7 +340,11 @@ group_goals_check_(Seq0, Seq) :-
             \+ measure_frame_(F),
             \+ agent_frame_(F),
             F = f(Part, _)
-        ->  throw(error(tskmstr(unsupported(one_part_group_goal(Part))), _))
+        ->  findall(G, ( member(prep(gl, Item), Seq),
+                         Item =.. [_, _, G, _],
+                         atom(G) ), Gs),
+            throw(error(tskmstr(unsupported(one_part_group_goal(Part, Gs))),
+                        _))
         ;   true
         )
     ;   Seq = Seq0
@@ -420,6 +435,7 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
     maplist(own_advs_(Post), DOs1, DOAs),
     length(DOAs, NDOs),
     length(Plans, NPlans),
+    together_check_(Verbs, VAs, DOAs),
     (   IOs1 = [IO], DOAs = [DO-OwnPost], Plans = [P], VAs = [V-VA]
     ->  append(VA, OwnPost, Advs),
         Coms = [com(v(V, Advs), IO, DO, P)]
@@ -443,8 +459,54 @@ distribute_(IOs, DOOwns, Plans, Pre-Imp-Post, Verbs, Coms) :-
         ;   throw(error(tskmstr(unsupported(respectively(NDOs, NPlans))),
                         _))
         )
+    ;   DOAs = [f(O, A)-_],
+        atom(O),
+        \+ agent_word_(O),
+        \+ memberchk(adj2(_), A),
+        \+ memberchk(all, A),
+        \+ memberchk(both, A),
+        NPlans >= 2,
+        member(V-_, Verbs),
+        placement_verb(V),
+        forall(member(P, Plans),
+               ( P = tskpln(_, _, [gl(Prep, _, _)]),
+                 memberchk(Prep, [onto, into]) ))
+    ->  % 'put the nut into slots 4 and 5': one part, one place
+        throw(error(tskmstr(unsupported(one_part_goals(O, NPlans))), _))
     ;   distribute_all_(IOs1, DOAs, Plans, VAs, Coms)
     ).
+
+% together_check_(+Verbs, +VAs, +DOAs): 'pick up both bolts at once'
+% (together, simultaneously) is refused: the gripper holds one part at
+% a time.  Several direct objects, or a plural one, with such an adverb.
+together_check_(Verbs, VAs, DOAs) :-
+    (   nth1(I, VAs, V0-Advs),
+        (   member(A, Advs)
+        ;   member(_-Own, DOAs),
+            member(A, Own)
+        ),
+        together_adverb_(A)
+    ->  nth1(I, Verbs, V0-Part),
+        atomic_list_concat([V0|Part], ' ', V),
+        findall(O, ( member(f(O, Adjs)-_, DOAs),
+                     \+ memberchk(adj2(_), Adjs) ), Os0),
+        (   Os0 = [O1],
+            member(f(O1, Adjs1)-_, DOAs),
+            ( memberchk(all, Adjs1) ; memberchk(both, Adjs1) )
+        ->  atom_concat(O1, s, Os1),
+            Os = [Os1]
+        ;   Os = Os0
+        ),
+        (   ( Os0 = [_, _|_] ; Os0 \== Os )
+        ->  throw(error(tskmstr(unsupported(together(V, A, Os))), _))
+        ;   true
+        )
+    ;   true
+    ).
+
+together_adverb_(together).
+together_adverb_(simultaneously).
+together_adverb_(once).
 
 % The respectively reading: a placement verb ('put the box and the disk
 % in the pallet and in the tray'), or every plan one placing goal (onto,
@@ -733,7 +795,8 @@ np_frame_(NP, C, F, Advs) :-
     np_frames_(NP, C, Fs, Advs),
     (   Fs = [F]
     ->  true
-    ;   throw(error(tskmstr(unsupported(plural_pronoun_object)), _))
+    ;   findall(O, member(f(O, _), Fs), Os),
+        throw(error(tskmstr(unsupported(plural_pronoun_object(Os))), _))
     ).
 
 noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
@@ -1366,12 +1429,32 @@ unsupported_(condition_verb(V)) -->
     !, [ 'a condition needs the verb \'is\', not \'~w\''-[V] ].
 unsupported_(adjective_pronoun(A, P)) -->
     !, [ '\'~w ~w\': a pronoun takes no adjective'-[A, P] ].
+unsupported_(one_part_group_goal(Part, Gs)) -->
+    { atomic_list_concat(Gs, ' and the ', GW) },
+    !, [ '\'them\' names the ~w, several goals for the one ~w (one part \c
+          goes to one place): name one of them'-[GW, Part] ].
 unsupported_(one_part_group_goal(Part)) -->
     !, [ '\'them\' names several goals for the one ~w: name one of \c
           them'-[Part] ].
 unsupported_(respectively(NObjects, NGoals)) -->
     !, [ '~w objects and ~w goals: name as many goals as objects, \c
           one for each in order'-[NObjects, NGoals] ].
+unsupported_(together(V, A, Os)) -->
+    { (   A == together
+      ->  How = 'at once'
+      ;   How = A
+      ),
+      atomic_list_concat(Os, ' and the ', OW)
+    },
+    !, [ 'the gripper holds one part at a time: it cannot ~w the ~w ~w; \c
+          nothing was moved (name one part at a time)'-[V, OW, How] ].
+unsupported_(one_part_goals(Part, NGoals)) -->
+    !, [ 'one ~w and ~w goals: a part goes to one place; name one goal, \c
+          or as many objects as goals'-[Part, NGoals] ].
+unsupported_(plural_pronoun_object(Os)) -->
+    { atomic_list_concat(Os, ' and the ', OW) },
+    !, [ '\'them\' names the ~w, several places where one is needed (one \c
+          part goes to one place): name one of them'-[OW] ].
 unsupported_(plural_pronoun_object) -->
     !, [ '\'them\' names several objects where one is needed' ].
 unsupported_(vector_with_modifiers(V)) -->

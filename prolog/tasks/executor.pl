@@ -42,7 +42,8 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/4]).
+:- use_module(standard_tasks, [standard_task_body/4, standard_places/5,
+                                standard_carry/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
 % part of the build (it is called through safety:..., guarded).
@@ -168,7 +169,15 @@ primitive(_, part_type, N, cell_state(W, _, _), T) :-
     ).
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
-    distribute_template(Resolver, T0, Ts, W).
+    distribute_template(Resolver, T0, Ts0, W),
+    standard_places(T0, Ts0, W, Ts1, Left),
+    (   Ts1 = [_, _|_]
+    ->  Plural = true
+    ;   Plural = false
+    ),
+    standard_carry(Ts1, Plural, W, Ts),
+    Ctx = pctx(Port, _, _),
+    forall(member(P-Why, Left), left_note_(Port, P, Why)).
 primitive(_, expand, T0-T, cell_state(W, _, _), Body) :-
     standard_task_body(T0, T, W, Body).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
@@ -216,6 +225,15 @@ keeping_sightings_(Goal, S0) :-
         throw(plan_state(error(Formal, _), cell_state(W0, Fr, G)))
     ;   throw(E)
     ).
+
+% A part a placement of several leaves where it is (standard_places/5).
+left_note_(Port, P, goal) :-
+    port_note(Port, "the ~w is the goal: left where it is", [P]).
+left_note_(Port, P, fixed) :-
+    port_note(Port, "the ~w is fixed to the table: left where it is", [P]).
+left_note_(Port, P, already_on(Y)) :-
+    port_note(Port, "the ~w is already on the ~w: left where it is",
+              [P, Y]).
 
 %!  executor_resolver(+Ctx, -Resolver) is det.
 %
@@ -287,6 +305,14 @@ world_query(W, on_table(P)) :-
         abs(Z - TZ) < 0.5
     ),
     !.
+world_query(W, distance(P, X, D)) :-
+    atom(P),
+    atom(X),
+    world_location(W, node(P, P), HP),
+    world_location(W, node(X, X), HX),
+    ht_xyzrpy(HP, xyzrpy(X1, Y1, Z1, _, _, _)),
+    ht_xyzrpy(HX, xyzrpy(X2, Y2, Z2, _, _, _)),
+    D is sqrt((X1-X2)**2 + (Y1-Y2)**2 + (Z1-Z2)**2).
 world_query(W, type(T)) :-
     atom(T),
     world_object_type(W, T, _).
