@@ -148,8 +148,8 @@ outcome(45, as_meant, "done as meant").
 printed(45, de1b69ace5a29f71d2ceb64e2807076e64f704be).
 outcome(46, as_meant, "grab is pick up: bolt1 grasped and lifted").
 printed(46, '61bbcdbd5bd656e6a0c425598ce885155f4ad6c8').
-outcome(47, refused_clearly, "where the bolt1 was before is not kept: the message says to name the place").
-printed(47, d564f34194b70eb75561d2e9675141732203bdb3).
+outcome(47, as_meant, "done as meant: them = bolt1 and bolt2, each back where it stood before (slot1, slot2; said first), from slot4 and slot5").
+printed(47, '288f9e00dd55a48318961497137c655b7505714e').
 outcome(48, as_meant, "the part in slot3 is the nut: picked up").
 printed(48, '21e271de179f1d5bc85654c6d517dd6d4d04f12b').
 outcome(49, as_meant, "done as meant").
