@@ -198,23 +198,21 @@ test(answer_not_a_candidate_is_a_command) :-
 
 % At a terminal an answer that is neither is asked again, naming the
 % candidates; y/n questions say what they always said.
-test(terminal_choice_asks_again, [A == pick(bolt2)]) :-
-    open_string("maybe\nthe second one\n", In),
+terminal_choice_(Input, A, Out) :-
+    open_string(Input, In),
     with_output_to(string(Out),
                    ( current_output(O),
                      dialogue_open([in(In), out(O), mode(terminal)], D),
                      dialogue_ask_choice(D, "Do you mean the bolt1?(y/n)",
-                                         [bolt1, bolt2], bolt1, A) )),
+                                         [bolt1, bolt2], bolt1, A) )).
+
+test(terminal_choice_asks_again, [A == pick(bolt2)]) :-
+    terminal_choice_("maybe\nthe second one\n", A, Out),
     assertion(has(Out, "Please answer y or n, or name one (bolt1, bolt2).")),
     assertion(has(Out, "answer: the bolt2")).
 
 test(terminal_choice_yes, [A == yes]) :-
-    open_string("Y\n", In),
-    with_output_to(string(Out),
-                   ( current_output(O),
-                     dialogue_open([in(In), out(O), mode(terminal)], D),
-                     dialogue_ask_choice(D, "Do you mean the bolt1?(y/n)",
-                                         [bolt1, bolt2], bolt1, A) )),
+    terminal_choice_("Y\n", A, Out),
     assertion(\+ has(Out, "answer:")).
 
 % 4: a verbless follow-up: the last command, one frame replaced.
