@@ -178,6 +178,9 @@ join_at_(S, Dict, W, Col, S1) :-
     sep_join_(S, Dict, Sep, S1),
     !.
 
+reach_kind_(verb(reach)).
+reach_kind_(dual(reach, _)).
+
 % Two words written as one: a verb and its particle (pickup, putdown:
 % pick up, put down), and an ordinal in figures (1st ... 5th: first ...
 % fifth).  The words after move by the characters added.
@@ -187,6 +190,13 @@ split_at_(S, Dict, W, Col, S1) :-
         get_dict(V, Dict, VCs), memberchk(verb, VCs),
         get_dict(P, Dict, PCs), memberchk(adverb, PCs)
     ->  format(string(New), "~w ~w", [V, P]),
+        atom_length(W, L),
+        Start = Col
+    ;   % wheres, whats: where is, what is (where's without the
+        % apostrophe)
+        atom_concat(Wh, s, W),
+        get_dict(Wh, Dict, WhCs), memberchk(wh, WhCs)
+    ->  format(string(New), "~w is", [Wh]),
         atom_length(W, L),
         Start = Col
     ;   memberchk(W, [st, nd, rd, th]),
@@ -305,12 +315,107 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(dict, Dict),
     normalise_(Tokens0, Dict, Tokens).
 
-normalise_(Tokens0, Dict, Tokens) :-
+normalise_(Tokens00, Dict, Tokens) :-
+    nearness_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
-    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
+        by_feature_(Tokens1, Tokens)
     ;   has_special_(Tokens0)
-    ->  norm_(Tokens0, Dict, sentence, false, Tokens)
+    ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
+        by_feature_(Tokens1, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
+    ).
+
+% nearness_(+Tokens0, -Tokens): in a command, nearest to, closest to
+% and near (the fixed words of the measuring questions: which bolt is
+% closest to the plate?) are relpos(beside): 'pick up the bolt nearest
+% to the nut' (semantics.pl reads it as the bolt nearest to the nut).
+% A question (its first word a wh word or is, are ...) keeps them.
+% Also between X and Y (what is the distance between X and Y? keeps
+% it): the goals `between X` `between Y`, one after the other (GOALS ::=
+% ONEGOAL GOALS: one plan, not one command per goal); the executor takes
+% their midpoint (doc/templates.md).
+nearness_(Tokens0, Tokens) :-
+    (   Tokens0 = [t(K, _)|_],
+        ( K = wh(_) ; K = auxverb(_) ; K = dual(_, [auxverb|_]) )
+    ->  Tokens = Tokens0
+    ;   memberchk(t(fixed(W), _), Tokens0),
+        memberchk(W, [near, nearest, closest, between])
+    ->  nearness_tokens_(Tokens0, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+nearness_tokens_([], []).
+nearness_tokens_([T|Ts0], [T1|Ts]) :-
+    (   T = t(fixed(between), C),
+        Ts0 = [First|_],
+        np_start_(First),
+        append(NP1, [t(coordconj(and), CA)|Rest], Ts0),
+        NP1 \== [],
+        \+ ( member(t(K, _), NP1), ends_noun_phrase_(K) ),
+        Rest = [Second|_],
+        np_start_(Second)
+    ->  T1 = t(relpos(between), C),
+        append(NP1, [t(relpos(between), CA)|Rest], Ts1),
+        nearness_tokens_(Ts1, Ts)
+    ;   T = t(fixed(W), C),
+        memberchk(W, [nearest, closest]),
+        Ts0 = [t(goal(to), _)|Ts1]
+    ->  T1 = t(relpos(beside), C),
+        nearness_tokens_(Ts1, Ts)
+    ;   T = t(fixed(near), C),
+        \+ Ts0 = [t(goal(to), _)|_]
+    ->  T1 = t(relpos(beside), C),
+        nearness_tokens_(Ts0, Ts)
+    ;   T1 = T,
+        nearness_tokens_(Ts0, Ts)
+    ).
+
+% by_feature_(+Tokens0, -Tokens): X by its F, X by the F (pick up the
+% disk by its grasp point; its F is already the F of it): the F of X,
+% the noun phrase X moved after `of` (a particle between X and by
+% stays after it: pick the disk up by its grasp point).
+by_feature_(Tokens0, Tokens) :-
+    (   append(Before, [t(fixed(by), CB), t(article(the), _), t(FK, CF)
+                        |After0], Tokens0),
+        noun_token_(t(FK, CF)),
+        (   After0 = [t(locative(of), _), t(pronoun(it), _)|After]
+        ->  true
+        ;   After = After0
+        ),
+        append(Pre0, Particles, Before),
+        forall(member(t(PK, _), Particles), PK = adverb(_)),
+        noun_phrase_end_(Pre0, Pre, NP),
+        NP = [t(_, CN)|_]
+    ->  by_feature_(After, After1),
+        append([Pre, [t(article(the), CN), t(FK, CN), t(locative(of), CB)],
+                NP, Particles, After1], Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+% noun_phrase_end_(+Tokens, -Pre, -NP): Tokens end with the noun phrase
+% NP (an article or quantifier, adjectives, a noun): Pre ++ NP.
+noun_phrase_end_(Tokens, Pre, NP) :-
+    append(Pre1, [N], Tokens),
+    (   noun_token_(N)
+    ->  true
+    ;   N = t(pronoun(_), _)
+    ),
+    np_lead_(Pre1, Pre, Lead),
+    append(Lead, [N], NP).
+
+np_lead_(Tokens, Pre, Lead) :-
+    (   append(Pre1, [T], Tokens),
+        T = t(K, _),
+        ( K = adjective(_) ; K = dual(_, Cs), memberchk(adjective, Cs) )
+    ->  np_lead_(Pre1, Pre, Lead1),
+        append(Lead1, [T], Lead)
+    ;   append(Pre, [T], Tokens),
+        T = t(K, _),
+        ( K = article(_) ; K = quant(_) )
+    ->  Lead = [T]
+    ;   Pre = Tokens,
+        Lead = []
     ).
 
 % has_special_(+Tokens): a rewrite may start somewhere in Tokens (a
@@ -394,8 +499,6 @@ special_(comma, filler(_)).
 special_(comma, fixed(thank)).
 special_(adjective(first), _).
 special_(adjective(next), goal(to)).
-special_(adjective(nearest), goal(to)).
-special_(adjective(closest), goal(to)).
 special_(question, none).
 special_(period, NK) :- NK \== none.
 special_(fixed(_), _).
@@ -405,6 +508,7 @@ special_(relpos(_), _).
 special_(adverb(left), _).
 special_(adverb(right), _).
 special_(adverb(back), adverb(_)).
+special_(adverb(off), NK) :- NK \== none.
 special_(pronoun(that), auxverb(_)).
 special_(wh(which), auxverb(_)).
 special_(pronoun(that), dual(_, _)).
@@ -424,6 +528,8 @@ special_(verb(W), _) :- phrasal_synonym_(W, _, _).
 special_(real(_), noun(U)) :- metre_(U).
 special_(dual(_, _), NK) :- noun_next_(NK).
 special_(locative(in), fixed(front)).
+special_(wh(which), locative(of)).
+special_(article(the), fixed(_)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
 special_(locative(at), adverb(once)).
@@ -466,8 +572,20 @@ norm_step_(filler(_), _, Ts, _, _, _, Ts, true) :-
     !.
 norm_step_(fixed(thank), _, [t(addressee(_), _)|Ts], _, _, _, Ts, true) :-
     !.
+% 'can you reach X?' asks whether the arm reaches X (a question, not a
+% polite command): can you is kept before reach.
+norm_step_(modal(_), _, [t(addressee(_), _), t(V, _)|_], _, _, _, _, _) :-
+    reach_kind_(V),
+    !,
+    fail.
 norm_step_(modal(_), _, [t(addressee(_), _)|Ts], _, Start, _, Ts, true) :-
     Start \== false,
+    !.
+% I'd like you to, I would like you to, I want you to, I need you to at
+% the start of a clause: dropped (a polite request, as please).
+norm_step_(fixed(i), _, Ts0, _, Start, _, Ts, true) :-
+    Start \== false,
+    polite_lead_(Ts0, Ts),
     !.
 norm_step_(seq(_), _, Ts, _, Start, P, Ts, P) :-
     ( Start == sentence ; Start == seq ),
@@ -510,6 +628,12 @@ norm_step_(period, C, Ts, _, _, P, [t(seq(then), C)|Ts], P) :-
     !.
 norm_step_(K, C, Ts0, D, _, P, [T1|Ts1], P) :-
     rewrite_(K, C, Ts0, D, T1, Ts1).
+
+polite_lead_([t(modal(would), _), t(fixed(like), _), t(addressee(_), _),
+              t(goal(to), _)|Ts], Ts).
+polite_lead_([t(fixed(W), _), t(addressee(_), _), t(goal(to), _)|Ts],
+             Ts) :-
+    memberchk(W, [want, need]).
 
 skip_fillers_([t(filler(_), _)|Ts0], Ts) :-
     !,
@@ -585,6 +709,25 @@ rewrite_(goal(to), _, [t(real(N), C), U, R|Ts], _, t(real(N), C),
 rewrite_(seq(_), _, [t(P, C)], _, t(P, C), []) :-
     P == period.
 rewrite_(fixed(inside), C, Ts, _, t(locative(in), C), Ts).
+% The measuring questions: how far away (far), which of the bolts (which
+% bolts), the closest (closest).
+rewrite_(fixed(far), C, [t(adverb(away), _)|Ts], _, t(fixed(far), C), Ts).
+rewrite_(wh(which), C, [t(locative(of), _)|Ts], _, t(wh(which), C), Ts).
+rewrite_(article(the), _, [t(fixed(W), C1)|Ts], _, t(fixed(W), C1), Ts) :-
+    memberchk(W, [nearest, closest, farthest, furthest]).
+% X off Y (lift the t_section off the table, take bolt1 off the pallet):
+% the source from Y.
+rewrite_(adverb(off), C, [Next|Ts], _, t(source(from), C), [Next|Ts]) :-
+    Next = t(NK, _),
+    (   NK = article(_)
+    ;   noun_token_(Next)
+    ).
+% its N 1, its hole number 1: the N1 of it (as X's N 1 below).
+rewrite_(fixed(its), C, Ts0, D, t(K, C), [t(locative(of), C1),
+                                          t(pronoun(it), C1)|Ts]) :-
+    Ts0 = [t(K0, C1)|_],
+    noun_token_(t(K0, C1)),
+    numbered_noun_(Ts0, D, K, Ts).
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
@@ -619,9 +762,7 @@ rewrite_(goal(to), C, [t(article(the), _), t(adverb(Side), _)|Ts], _,
     side_(Side, _).
 rewrite_(adjective(next), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
          Ts).
-rewrite_(adjective(A), C, [t(goal(to), _)|Ts], _, t(relpos(beside), C),
-         Ts) :-
-    memberchk(A, [nearest, closest]).
+
 rewrite_(locative(in), C, [t(fixed(front), _), t(locative(of), _)|Ts], _,
          t(relpos(in_front_of), C), Ts).
 rewrite_(relpos(W), C, Ts, _, t(relpos(R), C), Ts) :-
@@ -631,6 +772,15 @@ rewrite_(locative(at), C, [t(adverb(once), _)|Ts], _, t(adverb(together), C),
 
 % noun_rewrite_(+Rest0, +Token, +Word, +Col, +Dict, -Token1, -Rest): after
 % a noun: X's Y (the Y of X), bolt number 2, bolt 2 (bolt2).
+% X's N 1, X's N number 1 (the plate's hole 1): the N1 of X.
+noun_rewrite_([t(apostrophe_s, C1)|Ts0], Tok, _, C, D, t(K2, C),
+              [t(locative(of), C1), Tok1|Ts]) :-
+    Ts0 = [T2|_],
+    noun_token_(T2),
+    numbered_noun_(Ts0, D, K2, Ts),
+    !,
+    Tok = t(K, _),
+    Tok1 = t(K, C1).
 noun_rewrite_([t(apostrophe_s, C1), t(K2, C2)|Ts], Tok, _, C, _, t(K2, C),
               [t(locative(of), C1), Tok1|Ts]) :-
     noun_token_(t(K2, C2)),
@@ -656,6 +806,25 @@ noun_rewrite_([t(real(N), _)|Ts], _, W, C, D, _, _) :-
     \+ ( Ts = [Next|_], noun_token_(Next) ),
     atom_concat(W, N, WN),
     \+ no_numbered_(D, W, WN, C).
+
+% numbered_noun_(+Tokens0, +Dict, -Kind, -Tokens): Tokens0 starts with a
+% noun N and a number K (N K, N number K) and NK is a noun of Dict (hole
+% 1: hole1): Kind is NK's token kind, Tokens the rest.
+numbered_noun_([t(K0, _)|Ts0], D, Kind, Ts) :-
+    (   K0 = noun(W)
+    ->  true
+    ;   K0 = dual(W, _)
+    ),
+    (   Ts0 = [t(fixed(number), _), t(real(N), _)|Ts]
+    ->  true
+    ;   Ts0 = [t(real(N), _)|Ts],
+        \+ ( Ts = [Next|_], noun_token_(Next) )
+    ),
+    integer(N), N >= 0,
+    atom_concat(W, N, WN),
+    get_dict(WN, D, Classes),
+    memberchk(noun, Classes),
+    word_kind_(D, WN, Kind).
 
 % no_numbered_(+Dict, +Word, +WordN, +Col): true when WordN is a word,
 % or no WordK is; else the error naming WordN.
@@ -699,7 +868,7 @@ side_(right, right_of).
 relpos_synonym_(over, above).
 relpos_synonym_(under, below).
 relpos_synonym_(beneath, below).
-relpos_synonym_(near, beside).
+relpos_synonym_(underneath, below).
 
 np_start_(t(K, _)) :-
     (   atom(K)
@@ -966,11 +1135,28 @@ failure_error_(Suffix, Expected, Tokens, Error) :-
         token_found_(t(K, Col0), Found, _),
         Error = no_verb(Found, Col)
     ;   failure_found_(Suffix, Tokens, Found, Col),
-        (   Tokens = [t(wh(how), _)|_],
+        (   Suffix = [t(fixed(Word), _)|_],
+            question_word_(Word, Example)
+        ->  Error = question_word(Word, Col, Example)
+        ;   Tokens = [t(wh(how), _)|_],
             Found \== end_of_sentence
         ->  Error = how_question(Found, Col)
         ;   Error = unexpected(Found, Col, Expected)
         )
+    ).
+
+% The words of the measuring questions (fixed words that no command
+% has), with a question that uses the word.
+question_word_(W, Ex) :-
+    (   memberchk(W, [tall, high, wide, deep, thick])
+    ->  format(string(Ex), "how ~w is the nut?", [W])
+    ;   memberchk(W, [far, apart])
+    ->  Ex = "how far is the nut from the plate?"
+    ;   W == between
+    ->  Ex = "what is the distance between the nut and the plate?"
+    ;   memberchk(W, [near, nearer, nearest, closer, closest, farther,
+                      farthest, further, furthest])
+    ->  format(string(Ex), "which bolt is ~w to the plate?", [W])
     ).
 
 % A token a command or question can be built on.
@@ -1174,9 +1360,15 @@ prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->
            go on from them'-[Col, Text] ]
     ;   [ '; expected ' ], expected_list_(Names)
     ).
+prolog:message(error(syntax_error(question_word(Word, Col, Ex)), _)) -->
+    [ 'Syntax error at column ~w: \'~w\' is a word of questions that \c
+       measure or compare, as in ~s; a command cannot use it'-
+      [Col, Word, Ex] ].
 prolog:message(error(syntax_error(how_question(Found, Col)), _)) -->
     [ 'Syntax error at column ~w: unexpected \'~w\'; a how question \c
-       asks about one verb or task alone, as in how do you insert?'-
+       asks about a verb or task, as in how do you insert?, or a \c
+       command, as in how do you put bolt1 into hole1 of the plate?, \c
+       or a measure, as in how tall is the nut?'-
       [Col, Found] ].
 
 % The three opening brackets read as one expectation; a plural noun is

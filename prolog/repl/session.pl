@@ -555,6 +555,7 @@ session_keyword_phrase([stop, the, robot], stop).
 session_keyword_phrase([stop, it], stop).
 session_keyword_phrase([cancel], cancel).
 session_keyword_phrase([cancel, that], cancel).
+session_keyword_phrase([never, mind], cancel).
 session_keyword_phrase([quit], leave).
 session_keyword_phrase([bye], leave).
 session_keyword_phrase([goodbye], leave).
@@ -1442,10 +1443,14 @@ groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
         Outcome = Outcome1
     ).
 
+% `again` in a command (pick it up again, wiggle the gripper again) only
+% says it is done once more: it is left out, so a taught task's head
+% (wiggle the gripper) matches.  (The keyword again is another thing.)
 template_manner_(T0, T, Ws0, Ws) :-
-    (   T0 = com(v(V, Advs0), O, X, P),
-        is_list(Advs0)
-    ->  partition(manner_adverb, Advs0, Ms, Advs),
+    (   T0 = com(v(V, Advs00), O, X, P),
+        is_list(Advs00)
+    ->  exclude(==(again), Advs00, Advs0),
+        partition(manner_adverb, Advs0, Ms, Advs),
         T = com(v(V, Advs), O, X, P),
         append(Ws0, Ms, Ws)
     ;   T = T0,
@@ -1553,6 +1558,11 @@ session_parse(S, Line, LC0, Templates, LC, Used) :-
         ;   Used = Line,
             offer_new_verb_(S, Line, LC0, E, Templates, LC)
         )
+    ;   nonvar(E),
+        unknown_verb_question_(S, Line, LC0, E, Templates0)
+    ->  Used = Line,
+        Templates = Templates0,
+        LC = LC0
     ;   nonvar(E)
     ->  Used = Line,
         offer_new_verb_(S, Line, LC0, E, Templates, LC)
@@ -1585,6 +1595,27 @@ corrected_line_(Line, W0, Col, Sugg, Line1) :-
     End is Col + Len,
     sub_string(Line, End, _, 0, After),
     atomics_to_string([Before, Sugg, After], Line1).
+
+% A question about a verb the session does not know ('how do you
+% stack?', 'how do you stack the nut on the plate?'): the question, the
+% word read as a verb for it alone (the answer says it is not known yet
+% and how to teach it); nothing is offered or learnt.
+unknown_verb_question_(S, Line, LC0, E, Templates) :-
+    E = error(syntax_error(unknown_word(W0, _, _)), _),
+    session_service(S, new_verb, NewVerb),
+    NewVerb \== none,
+    session_service(S, parse, Parse),
+    atom_string(W, W0),
+    \+ reserved_word_(W),
+    call(NewVerb, W, LC0, LCv),
+    catch(call(Parse, Line, LCv, Templates, _), _, fail),
+    Templates = [question(Q)],
+    (   Q = explain(V)
+    ;   Q = explain_command(Ts),
+        sub_term(com(v(V, _), _, _, _), Ts)
+    ),
+    V == W,
+    !.
 
 offer_new_verb_(S, Line, LC0, E, Templates, LC) :-
     session_service(S, parse, Parse),

@@ -55,6 +55,9 @@ canonical(122, "pitch the gripper -15 degrees.").
 canonical(123, "yaw the gripper 90 degrees.").
 canonical(128, "roll the gripper 45 degrees clockwise.").
 canonical(158, "move the gripper straight down 30 mm.").
+canonical(12, "put bolt1 into hole1 of the plate.").
+canonical(26, "pick up the t_section.").
+canonical(32, "put bolt1 into slot5 of the pallet.").
 
 outcome(1, as_meant, "done as meant").
 printed(1, f67db24159f113d0293ed30221188365c31d3d7f).
@@ -78,8 +81,8 @@ outcome(10, as_meant, "done as meant").
 printed(10, '417e69bf90ada29fe5b3e3a37b0b40331374cb0e').
 outcome(11, as_meant, "done as meant").
 printed(11, bf319bee09021cd373468627f31e6daec37acfa8).
-outcome(12, refused_clearly, "the message names what is wrong").
-printed(12, d90e0431bb7e26237b958fec2320a4d6de1d8ad9).
+outcome(12, as_meant, "the plate's hole 1 read as hole1 of the plate: bolt1 picked up and put into hole1, released; not answered as a question").
+printed(12, '36218b9de7c76d749515c67d2ac6c0e0ffc245e8').
 outcome(13, as_meant, "done as meant").
 printed(13, '5a3197e67ad08de3c868a1ecff7ed162dbe23b2b').
 outcome(14, as_meant, "done as meant").
@@ -96,8 +99,8 @@ outcome(19, as_meant, "done as meant").
 printed(19, '489247df0c0d251977e2c2720f79eb8784d823fe').
 outcome(20, as_meant, "done as meant").
 printed(20, '36c3fdfe199fb52e75f500845320e2a458a5d1d5').
-outcome(21, refused_clearly, "the message names by and its column: where the reading stops").
-printed(21, '521563901cfc547166c7adcca19bfc278fd933c0').
+outcome(21, refused_clearly, "by its grasp point now reads (the grasp_point of the disk), but grasp is a task to teach: the offer names grasp (appendix C)").
+printed(21, '262576e514659ced8b7dfc6d408215ff8b97735b').
 outcome(22, as_meant, "after its context (pick up bolt1): set down straight onto slot1, released").
 printed(22, '5ec2dc45fb9d6190f3c24c125e6114d375c19c94').
 outcome(23, as_meant, "done as meant: bolt1 back onto slot1, where it stood before it was moved (said first); slot4 empty").
@@ -106,8 +109,8 @@ outcome(24, refused_clearly, "nothing is held in a session of its own: says the 
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
 outcome(25, refused_clearly, "the message names what is wrong").
 printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
-outcome(26, refused_clearly, "the message names the word and column where the reading stops").
-printed(26, '93e2cedc62b6c88ce8abc302ec2be9f16761038a').
+outcome(26, as_meant, "off the table read as the source: the t_section (checked on the table) grasped at its grasp_point and raised 50 mm; the bytes of pick up the t_section").
+printed(26, '7bce62e4209d74d919871a03d5e8857894aa1e3b').
 outcome(27, as_meant, "after its context: the t_section set on the table at (250, -380) yaw 90, released").
 printed(27, '89c47e2eba38f8b43625d08b72d742ee86ec11ef').
 outcome(28, as_meant, "refused (or asked) as meant").
@@ -118,8 +121,8 @@ outcome(30, refused_clearly, "stack is not taught in a session of its own: the n
 printed(30, f5e689858e466addd805f8e115cc024b30a362db).
 outcome(31, as_meant, "after its context: the nut set down onto slot3 below it, released").
 printed(31, '2f7749a232469be55afc901754f5ea666b44ddc4').
-outcome(32, refused_clearly, "the message names what is wrong").
-printed(32, '6ebfe867cede95f42d056d6e8389f1c3c71f8947').
+outcome(32, as_meant, "upright accepted with a note (the bolt1 always stands on its bottom); bolt1 put into slot5 and released").
+printed(32, d89fe60dae298f107aae694319daf43cd0041e20).
 outcome(33, as_meant, "done as meant").
 printed(33, e5d8cf7a12e9bcc176b20fd0013cfc2a8af7327d).
 outcome(34, as_meant, "done as meant").
@@ -196,8 +199,8 @@ outcome(69, as_meant, "answered as meant").
 printed(69, f50057817fa7d7cdf20e453635197997f4259fa8).
 outcome(70, as_meant, "answered as meant").
 printed(70, '165617f51593106b91c25c99017a5cb68253c272').
-outcome(71, refused_clearly, "the message names what is wrong").
-printed(71, c9fcd01d5d4a1e38f46ca86174d0af46d95d8ef8).
+outcome(71, as_meant, "stack not taught: says so and how to teach it, with an example command").
+printed(71, ed6490889a743cd5a3940b5f6e197ffa3c73d639).
 outcome(72, as_meant, "answered as meant").
 printed(72, bd03c463e21f52f38428c3bbbf6584beb8939919).
 outcome(73, as_meant, "answered as meant").
@@ -214,18 +217,18 @@ outcome(78, as_meant, "answered as meant").
 printed(78, e3406ea6d90dd2012f7a0ab447555089d96aaa82).
 outcome(79, as_meant, "about is a filler: the parts known, answered as meant").
 printed(79, e6958f105e7599a2b727631f9acce1f270573333).
-outcome(80, refused_clearly, "the message names what is wrong").
-printed(80, c696b1154daf0bcdb9045d7c678d784b9087cff4).
-outcome(81, as_meant, "answered as meant").
-printed(81, f4f8afb05942b3698f8023e3aca62e12671c432e).
+outcome(80, as_meant, "8 mm, its top 23 mm above the table").
+printed(80, e1f23335adaabc70ec87a54e8499acd80abfa719).
+outcome(81, as_meant, "the pallet, touching, straight below the nut, then the table").
+printed(81, '2b1baf1fce5f2444af0e8fde6d7bf7aa811c84aa').
 outcome(82, as_meant, "answered as meant").
 printed(82, '90eaed33ad81cf264a43474221cb16ed7d67bbe6').
-outcome(83, refused_clearly, "the message names what is wrong").
-printed(83, '15fc8338c314f258bc3a0189738c96035d201ebb').
+outcome(83, as_meant, "yes: the planner's check of a move onto its top within reach and the joint limits, with the distance from the base").
+printed(83, '82f9faa0714148c99177b13a30f16b756af97370').
 outcome(84, as_meant, "answered from the world model: the plate rests at the table (not said: that it is clamped)").
 printed(84, '5136045c10f908b14fea72fe5b7eb9e318905f35').
-outcome(85, refused_clearly, "says a how question names one verb or task, with an example").
-printed(85, e33a59d6dda671aaadf10372e5098c23501570b7).
+outcome(85, as_meant, "the steps of the standard put task for put a bolt into a hole").
+printed(85, '371a354173bde3c29d5f30b1ba87a895b89e7364').
 outcome(86, as_meant, "done as meant").
 printed(86, '45b0c180ed04169cdced4d68bcac7ecde5a25db6').
 outcome(87, as_meant, "done as meant").
@@ -350,8 +353,8 @@ outcome(146, as_meant, "refused as meant: there is no slot6, the known slots nam
 printed(146, f685564afeb3975d695f5b140e83f6b43e866dd3).
 outcome(147, as_meant, "refused (or asked) as meant").
 printed(147, eee3ecf585b2b6049da9d2a001cdcc63ce4b007a).
-outcome(148, refused_clearly, "says there is no second nut, the cell has one, but as an error (meant: an answer, not an error)").
-printed(148, '88095a1a1a6356354a1b93e272920374a1feb28e').
+outcome(148, as_meant, "answered: only one nut, in slot3, with its find report; no error").
+printed(148, '308752e67774da06ac7629f5548f3e8f26ab6f17').
 outcome(149, as_meant, "refused naming that the gripper holds one part at a time, nothing moved").
 printed(149, fe060dbe4dfb9f01d07ef524c1ff3931d4232371).
 outcome(150, as_meant, "done as meant").
