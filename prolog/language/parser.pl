@@ -316,7 +316,7 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     normalise_(Tokens0, Dict, Tokens).
 
 normalise_(Tokens00, Dict, Tokens) :-
-    nearness_(Tokens00, Tokens0),
+    phrase_pass_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
     ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
         by_feature_(Tokens1, Tokens)
@@ -325,6 +325,35 @@ normalise_(Tokens00, Dict, Tokens) :-
         by_feature_(Tokens1, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
     ).
+
+% phrase_pass_(+Tokens0, -Tokens): the rewrites of whole phrases that
+% come before the token rewrites (norm_/5): the instrument, then
+% nearness and between in a command.
+phrase_pass_(Tokens0, Tokens) :-
+    instrument_(Tokens0, Tokens1),
+    nearness_(Tokens1, Tokens).
+
+% instrument_(+Tokens0, -Tokens): with (using) the gripper, its hand,
+% the robot, the arm: the gripper is the only tool, so the phrase says
+% nothing more and is left out (pick up the nut with the gripper).  With
+% anything else it stays, and the sentence does not parse at `with`.
+instrument_(Tokens0, Tokens) :-
+    (   append(Before, [t(fixed(W), _)|After0], Tokens0),
+        memberchk(W, [with, using]),
+        instrument_np_(After0, After)
+    ->  instrument_(After, After1),
+        append(Before, After1, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+instrument_np_(Ts0, Ts) :-
+    (   Ts0 = [t(article(_), _)|Ts1]
+    ->  true
+    ;   Ts1 = Ts0
+    ),
+    Ts1 = [t(K, _)|Ts],
+    (   K = noun(N) ; K = dual(N, Cs), memberchk(noun, Cs) ),
+    memberchk(N, [gripper, hand, robot, arm, tool]).
 
 % nearness_(+Tokens0, -Tokens): in a command, nearest to, closest to
 % and near (the fixed words of the measuring questions: which bolt is
@@ -532,6 +561,10 @@ special_(wh(which), locative(of)).
 special_(article(the), fixed(_)).
 special_(locative(in), article(a)).
 special_(auxverb(do), pronoun(_)).
+special_(auxverb(_), fixed(anything)).
+special_(auxverb(_), fixed(something)).
+special_(dual(_, _), fixed(anything)).
+special_(dual(_, _), fixed(something)).
 special_(locative(at), adverb(once)).
 
 % A token after which a noun phrase has ended.
@@ -731,6 +764,14 @@ rewrite_(fixed(its), C, Ts0, D, t(K, C), [t(locative(of), C1),
 rewrite_(locative(in), C, [t(article(a), _), t(adverb(straight), _),
                            t(fixed(line), _)|Ts], _,
          t(adverb(straight), C), Ts).
+% is anything on X: is there anything on X.
+rewrite_(K, C, [t(fixed(A), C1)|Ts], _, t(K, C),
+         [t(fixed(there), C1), t(fixed(A), C1)|Ts]) :-
+    memberchk(A, [anything, something]),
+    (   K = auxverb(Be)
+    ;   K = dual(Be, Cs), memberchk(auxverb, Cs)
+    ),
+    memberchk(Be, [is, are]).
 rewrite_(auxverb(do), C, [t(pronoun(_), _), t(adverb(again), _)|_], _, _, _) :-
     throw(error(syntax_error(no_repeat(C)), _)).
 rewrite_(fixed(let), C, [t(verb(go), _), t(locative(of), _)|Ts], D,
