@@ -39,7 +39,8 @@
 :- use_module(tasks/executor).
 :- use_module(tasks/frames).
 :- use_module(tasks/task_file, [task_file_primitive_verbs/1]).
-:- use_module(world/world_vision, [world_consult_vision/6]).
+:- use_module(world/world_vision, [world_consult_vision/6,
+                                      world_look/6]).
 :- use_module(language/answers, [question_unknown_parts/3]).
 :- use_module(kinematics_path, [path_speed_percent/5]).
 :- use_module(tasks/port, [port_note/3]).
@@ -376,6 +377,12 @@ phase_joints_(line(Js), Js).
 % not know are looked for by the vision station first, as find does;
 % Facts are what answers.pl needs of the cell.  Nothing is sent to the
 % robot.
+question_facts_(devices(_, V, Cams), Port, seen, S0, S,
+                [world(W), gripper(G), seen(Looked)]) :-
+    !,
+    cell_state(S0, W0, Fr, G),
+    world_look(Port, V, Cams, W0, W, Looked),
+    cell_state(S, W, Fr, G).
 question_facts_(devices(_, V, Cams), Port, Q, S0, S,
                 [world(W), gripper(G)]) :-
     cell_state(S0, W0, Fr, G),

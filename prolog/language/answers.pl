@@ -19,7 +19,8 @@
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/primitive_forms', [primitive_verb/1]).
 :- use_module(templates_tool, [message_text/2]).
-:- use_module(wording, [find_report/3, capitalised/2]).
+:- use_module(wording, [find_report/3, capitalised/2, mm_inches/2]).
+:- use_module('../kinematics', [robot_property/2, ht_xyzrpy/2]).
 :- use_module(answers_measure).
 :- use_module('../tasks/standard_tasks', [standard_task_verb/1,
                                           standard_task_body/4]).
@@ -36,6 +37,14 @@ Facts is a list of options:
     gripper(Units)      the gripper's opening in units (0 closed), or
                         `unknown` (default)
     last(Text)          the last command line run, or `none` (default)
+    seen(Looked)        what the vision station reported for `seen`
+                        (what do you see?): `none` (no station, the
+                        default) or [camera(Id, Sightings), ...], each
+                        sighting saw(Type, Part, HT, Status), Status
+                        `known` (Part already in the world model) or
+                        `added` (Part added), HT where it was seen
+                        (world, mm); or saw(Name, none, cam(X, Y),
+                        unknown) for an object the library does not know
 
 A frame of a question (f(Name, Adjs)) names a part (bolt1), a part type
 (bolt: every instance), a feature of a part (the head of bolt1, the
@@ -132,6 +141,14 @@ question_frame_(nearest(_, F, _), F) :-
     F = f(T, _),
     \+ memberchk(T, [object, one]).
 question_frame_(reach(F), F).
+question_frame_(list(f(T, A)), F) :-
+    (   T \== part,
+        exclude(is_loc_, A, Own),
+        F = f(T, Own)
+    ;   member(loc(_, O, OA), A),
+        \+ memberchk(O, [cell, world_model]),
+        F = f(O, OA)
+    ).
 
 is_loc_(loc(_, _, _)).
 
@@ -226,11 +243,24 @@ answer_(why, _, Facts, Lines) :-
         split_string(Text, "\n", "", Ls),
         Lines = ["The last command failed:"|Ls]
     ).
-answer_(parts, W, _, [Line]) :-
-    world_parts(W, PTs),
-    pairs_keys_(PTs, Ps),
-    words_list_(Ps, Ws),
-    format(string(Line), "I know these parts: ~s.", [Ws]).
+answer_(parts, W, Facts, Lines) :-
+    answer_(list(f(part, [])), W, Facts, Lines).
+answer_(list(F), W, _, Lines) :-
+    list_lines_(W, F, Lines).
+answer_(seen, _, Facts, Lines) :-
+    option(seen(Looked), Facts, none),
+    seen_lines_(Looked, Lines).
+answer_(gripper_opening, W, Facts, [Line]) :-
+    option(gripper(U), Facts, unknown),
+    gripper_words_(W, U, Words),
+    held_parts_(W, Held),
+    (   Held == []
+    ->  Holds = "it holds nothing"
+    ;   words_list_(Held, HW),
+        format(string(Holds), "it holds the ~s", [HW])
+    ),
+    capitalised(Words, Cap),
+    format(string(Line), "~s; ~s.", [Cap, Holds]).
 answer_(features(F), W, _, Lines) :-
     with_nodes_(W, F, Nodes, Lines, features_lines_(W, Nodes)).
 answer_(units, _, _, ["Lengths in mm, cm, inches or metres; angles in \c
@@ -536,6 +566,146 @@ features_lines_(W, Nodes, Lines) :-
     ;   Lines = Lines0
     ).
 
+% ---------------------------------------------------------------- the cell
+
+% list_lines_(+W, +F, -Lines): the parts F names (f(part, A): every
+% part), narrowed by F's locatives, one line each with where it rests
+% and where it is (inches, as the find report).
+list_lines_(W, f(T, A), Lines) :-
+    exclude(is_loc_, A, Own),
+    include(is_loc_, A, Locs0),
+    exclude([loc(_, O, _)]>>memberchk(O, [cell, world_model]), Locs0, Locs),
+    (   T == part
+    ->  findall(Q, world_part_type(W, Q, _), Qs0)
+    ;   resolve_(W, f(T, Own), Ns),
+        findall(Q, ( member(node(Q, Q), Ns), world_part_type(W, Q, _) ),
+                Qs0)
+    ),
+    sort(Qs0, Qs1),
+    foldl(narrow_by_loc_(W), Locs, Qs1, Qs),
+    length(Qs, N),
+    list_head_(T, Locs, N, Head),
+    maplist(part_line_(W), Qs, PLs),
+    Lines = [Head|PLs].
+
+narrow_by_loc_(W, loc(_, O, OA), Qs0, Qs) :-
+    resolve_(W, f(O, OA), ONodes),
+    include(resting_on_one_of_(W, ONodes), Qs0, Qs).
+
+% "The world model knows 7 parts:", "2 bolts are on the pallet:", "No
+% part is on the plate."
+list_head_(T, Locs, N, Head) :-
+    (   Locs = [loc(P, O, _)|_]
+    ->  place_name_(O, ON),
+        format(string(Where), " ~w ~s", [P, ON])
+    ;   Where = ""
+    ),
+    (   N =:= 0, Locs == []
+    ->  format(string(Head), "The world model has no ~w.", [T])
+    ;   N =:= 0
+    ->  format(string(Head), "No ~w is~s.", [T, Where])
+    ;   Locs == []
+    ->  plural_words_(N, T, NW),
+        format(string(Head), "The world model knows ~s:", [NW])
+    ;   plural_words_(N, T, NW),
+        is_are_(N, IsAre),
+        format(string(Head), "~s ~w~s:", [NW, IsAre, Where])
+    ).
+
+place_name_(O, "the table") :-
+    memberchk(O, [table, world]),
+    !.
+place_name_(O, S) :-
+    format(string(S), "the ~w", [O]).
+
+plural_words_(1, T, S) :-
+    !,
+    format(string(S), "1 ~w", [T]).
+plural_words_(N, T, S) :-
+    format(string(S), "~d ~ws", [N, T]).
+
+% "  bolt1 (a bolt), on the slot1 of the pallet, at X = 10.63in Y =
+% 15.16in Z = 0.59in"
+part_line_(W, Q, Line) :-
+    world_part_type(W, Q, Type),
+    (   \+ ( held_parts_(W, Held), memberchk(Q, Held) ),
+        rests_on_(W, Q, Node, _),
+        table_node_(W, Node)
+    ->  Rest = ", on the table"
+    ;   rests_words_(W, Q, Rest)
+    ),
+    world_location(W, node(Q, Q), HT),
+    xyz_words_(HT, XYZ),
+    format(string(Line), "  ~w (a ~w)~s, at ~s", [Q, Type, Rest, XYZ]).
+
+xyz_words_(HT, Words) :-
+    ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
+    maplist([Mm, C]>>( mm_inches(Mm, In),
+                       (   abs(In) < 0.005
+                       ->  C = 0.0
+                       ;   C = In
+                       ) ), [X, Y, Z], [Xi, Yi, Zi]),
+    format(string(Words), "X = ~2fin Y = ~2fin Z = ~2fin", [Xi, Yi, Zi]).
+
+% seen_lines_(+Looked, -Lines): what the vision station reported, each
+% object with its camera and where it was seen.
+seen_lines_(none, ["No vision station is connected: I cannot see; \c
+                    what parts are there? says what the world model \c
+                    knows."]).
+seen_lines_(Cams, Lines) :-
+    is_list(Cams),
+    foldl(camera_lines_, Cams, Lines, []).
+
+camera_lines_(camera(Id, []), [L|Ls], Ls) :-
+    !,
+    format(string(L), "Camera ~w sees nothing.", [Id]).
+camera_lines_(camera(Id, Saws), Lines0, Lines) :-
+    foldl(saw_line_(Id), Saws, Lines0, Lines).
+
+saw_line_(Id, saw(Name, none, cam(X, Y), unknown), [L|Ls], Ls) :-
+    !,
+    format(string(L), "Camera ~w sees an object it cannot name (~w) at \c
+                       ~1f, ~1f in its picture: not added.", [Id, Name, X, Y]).
+saw_line_(Id, saw(Type, Part, HT, Status), [L|Ls], Ls) :-
+    xyz_words_(HT, XYZ),
+    (   Status == added
+    ->  format(string(What), "added to the world model as the ~w", [Part])
+    ;   format(string(What), "the ~w, already in the world model", [Part])
+    ),
+    format(string(L), "Camera ~w sees a ~w at ~s: ~s.", [Id, Type, XYZ, What]).
+
+% gripper_words_(+W, +Units, -Words): "the gripper is fully open (100
+% units, 80.0 mm between the jaws)", "the gripper is open 40 units of 100
+% (32.0 mm ...)", "the gripper is closed (0 units, 0.0 mm ...)"; the
+% width in mm when the robot description gives the gripper's width and
+% units (robot_property/2), else units of 0 (closed) to 100.
+gripper_words_(_, unknown, "the gripper's opening is not known yet") :-
+    !.
+gripper_words_(W, U, Words) :-
+    (   world_robot(W, Robot),
+        robot_property(Robot, gripper(width(Min, Max), units(U0, U1))),
+        U1 =\= U0
+    ->  Mm is Min + (U - U0) * (Max - Min) / (U1 - U0),
+        format(string(Jaws), ", ~1f mm between the jaws", [Mm])
+    ;   U0 = 0,
+        U1 = 100,
+        Jaws = ""
+    ),
+    (   U >= U1
+    ->  format(string(Words), "the gripper is fully open (~w units~s)",
+               [U, Jaws])
+    ;   U > U0
+    ->  (   Jaws == ""
+        ->  J2 = ""
+        ;   sub_string(Jaws, 2, _, 0, J1),
+            format(string(J2), " (~s)", [J1])
+        ),
+        format(string(Words), "the gripper is open ~w units of ~w~s",
+               [U, U1, J2])
+    ;   format(string(Words), "the gripper is closed (~w units~s)",
+               [U, Jaws])
+    ).
+
 % ---------------------------------------------------------------- checks
 
 check_lines_(W, _, s(S, Decl, Adjs), [L|Lines], Lines) :-
@@ -611,7 +781,8 @@ prop_holds_(W, Facts, Q, A, Holds, Found) :-
             ->  Holds = IsOpen
             ;   negate_(IsOpen, Holds)
             ),
-            format(string(Found), ": the gripper is open ~w units.", [U])
+            gripper_words_(W, U, GW),
+            format(string(Found), ": ~s.", [GW])
         )
     ;   A == fixed
     ->  (   world_arc(W, arc(node(w(Q), world), F1, t(at, _), _, _)),

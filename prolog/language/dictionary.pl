@@ -89,11 +89,14 @@ words_(verb,
          tighten, loosen, slide, align, locate, set, translate, shift,
          paint, fill, empty, check, inspect, go, stop, wait, is, are, was,
          were, be, holding, carrying, mean, fail, happen, know, grab, use,
-         reach
+         reach,
+         % questions of the cell (issue 13, 3): what do you see, list the
+         % parts, show me the world, what is the gripper opening
+         see, list, show, display, opening
        ]).
 words_(auxverb,
        [ is, are, was, were, be, been, being, has, have, had, does, do,
-         did
+         did, am
        ]).
 words_(adverb,
        [ completely, up, down, left, right, forward, forwards, backward,
@@ -116,7 +119,7 @@ words_(noun,
          meter, meters, deg, degs, rad, rads, slot, feature, task, command,
          object, hand, one, disc, cell, world_model,
          height, width, length, size, depth, thickness, diameter, distance,
-         reach
+         reach, opening, thing
        ]).
 words_(coord, [ xyzrpyg, xyzrpy, xyz, position, joints ]).
 % left and right are direction adverbs only: as adjectives too they would
@@ -129,7 +132,7 @@ words_(adjective,
          white, yellow, square, round, large, small, big, little, long,
          short, first, second, third, fourth, fifth, last, upper, loose,
          tight, free, other, next, middle, fixed, occupied, vacant,
-         unoccupied, reachable
+         unoccupied, reachable, previous
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).
@@ -141,9 +144,9 @@ words_(coordconj, [ and ]).
 words_(pronoun, [ it, them, that, they ]).
 % Issue 13: operator English.
 words_(filler, [ please, kindly, now, just, thanks, ok, okay,
-                 sitting, resting, lying, about ]).
+                 sitting, resting, lying, about, me ]).
 words_(modal, [ can, could, would, will ]).
-words_(addressee, [ you ]).
+words_(addressee, [ you, i ]).
 words_(seq, [ then ]).
 words_(relpos, [ above, below, behind, beside, over, under, beneath,
                   underneath ]).

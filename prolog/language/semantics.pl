@@ -93,10 +93,31 @@ tree_templates(Tree, C00, Templates, C) :-
 
 sentence_templates_(commands(Stream), C0, C, Templates) :-
     stream_templates_(Stream, C0, C, Templates0, []),
-    maplist(own_direction_, Templates0, Templates).
+    maplist(own_direction_, Templates0, Templates1),
+    maplist(display_question_, Templates1, Templates).
 
 sentence_templates_(question(Q), C0, C, [question(Term)]) :-
     question_(Q, C0, C, Term).
+
+% A command of a display verb (list, show, display: 'list the parts',
+% 'show me the world') is a question: the world keyword's listing
+% (`world`) for the world, the cell or the world model, the taught tasks
+% and the primitives (`abilities`) for tasks, else the parts listed
+% (`list(F)`).  Any other template is kept.
+display_question_(T0, T) :-
+    (   T0 = com(v(V, []), IO, f(N, A), nil),
+        memberchk(V, [list, show, display]),
+        IO == nil,
+        atom(N)
+    ->  (   memberchk(N, [world, world_model, cell, scene])
+        ->  T = question(world)
+        ;   memberchk(N, [task, command, verb])
+        ->  T = question(abilities)
+        ;   list_term_(f(N, A), Q),
+            T = question(Q)
+        )
+    ;   T = T0
+    ).
 
 % A clause keeps its own direction: 'move up 1 inch and down 2 inches'
 % gives the verb's particle (up) to both clauses, and the second has
@@ -1219,7 +1240,10 @@ question_(q_wh_np(wh(W), _, NP, _), C0, C, Term) :-
     ;   W == what,
         F = f(Dim0, [loc(of, O, OA)]),
         dimension_noun_(Dim0, Dim)
-    ->  Term = measure(Dim, f(O, OA))
+    ->  measure_term_(Dim, f(O, OA), Term)
+    ;   W == what,
+        last_command_frame_(F)
+    ->  Term = last_command
     ;   W == what,
         F = f(reach, _)
     ->  Term = reach
@@ -1244,6 +1268,12 @@ question_(q_wh_np_des(wh(W), NP, _, DP, _), C0, C, which(F, Adjs)) :-
     np_frame_(NP, C0, F, _),
     des_phrase_(DP, Adjs, _),
     C = [F].
+question_(q_wh_loc(wh(what), _, Loc, _), C, C, list(f(part, []))) :-
+    location_(Loc, C, [L]),
+    (   whole_cell_loc_(L)
+    ;   L = loc(in, world, _)
+    ),
+    !.
 question_(q_wh_loc(wh(W), _, Loc, _), C, C, what_at(P, f(O, A))) :-
     (   W == what
     ->  true
@@ -1276,6 +1306,12 @@ question_(q_wh_agent_verb(wh(W), be_word(auxverb(B)), Agent, Do, _), C0, C,
     ->  agent_frame_(Agent, C0, F),
         Term = holding(F),
         C = C0
+    ;   W == what, V == see, seeing_agent_(Agent)
+    ->  Term = seen,
+        C = C0
+    ;   W == what, V == opening, agent_frame_(Agent, C0, f(gripper, _))
+    ->  Term = gripper_opening,
+        C = C0
     ;   unanswerable_(W)
     ).
 question_(q_wh_particle_verb(wh(W), B, Verb, _, Mean, _), C, C, T) :-
@@ -1285,8 +1321,10 @@ question_(q_wh_np_agent_verb(wh(W), NP, _, Agent, Do, _), C0, C, Term) :-
     do_verb_(Do, V),
     (   W \== what, W \== which
     ->  unanswerable_(W)
-    ;   memberchk(N, [part, object]), V == know
-    ->  Term = parts
+    ;   memberchk(N, [part, object, thing]), memberchk(V, [know, have])
+    ->  Term = list(f(part, []))
+    ;   V == see
+    ->  Term = seen
     ;   memberchk(N, [task, command, verb]), V == know
     ->  Term = abilities
     ;   memberchk(N, [unit, units]), V == use
@@ -1323,9 +1361,12 @@ question_(q_wh_verb_verb(wh(W), _, Verb, Mean, _), C, C, explain(V)) :-
     ->  true
     ;   unanswerable_(W)
     ).
-question_(q_wh_modal(wh(W), _, Agent, Do, _), C, C, abilities) :-
+question_(q_wh_modal(wh(W), _, Agent, Do, _), C, C, Term) :-
     (   W == what, Agent = agent_you(_), Do = do_verb(auxverb(do))
-    ->  true
+    ->  Term = abilities
+    ;   memberchk(W, [what, which]), do_verb_(Do, see),
+        seeing_agent_(Agent)
+    ->  Term = seen
     ;   unanswerable_(W)
     ).
 question_(q_count_there(wh(W), fixed(M), NP, _, fixed(T), _), C0, C,
@@ -1398,17 +1439,20 @@ question_(q_yn_des(_, NP, DP, _), C0, C, check(Checks)) :-
 question_(q_measure(wh(W), fixed(M), _, NP, _), C0, C, Term) :-
     np_frame_(NP, C0, F, _),
     (   W == how, measure_word_(M, Dim)
-    ->  Term = measure(Dim, F)
+    ->  measure_term_(Dim, F, Term)
     ;   unanswerable_(W)
     ),
     C = [F].
-question_(q_measure_adj(wh(W), Adj, _, NP, _), C0, C, measure(Dim, F)) :-
+question_(q_measure_adj(wh(W), Adj, _, NP, _), C0, C, Term) :-
     adj_(Adj, A),
+    np_frame_(NP, C0, F, _),
     (   W == how, A = adj1(M), measure_word_(M, Dim)
-    ->  true
+    ->  measure_term_(Dim, F, Term)
+    ;   W == how, memberchk(A, [adj1(open), adj1(closed)]),
+        F = f(gripper, _)
+    ->  Term = gripper_opening
     ;   unanswerable_(W)
     ),
-    np_frame_(NP, C0, F, _),
     C = [F].
 question_(q_measure_from(wh(W), fixed(M), _, NP1, _, NP2, _), C0, C,
           distance(F1, F2)) :-
@@ -1502,6 +1546,11 @@ question_(q_yn_there_rel(_, fixed(T), fixed(A), relpos(R), NP, _), C0, C0,
     ;   unanswerable_(is)
     ),
     np_frame_(NP, C0, F, _).
+question_(q_compare_alone(wh(W), NP, _, fixed(there), _), C0, C0, T) :-
+    memberchk(W, [what, which]),
+    !,
+    np_frame_(NP, C0, F, _),
+    list_term_(F, T).
 question_(q_compare_alone(wh(W), NP, _, fixed(M), _), C0, C, T) :-
     compare_question_(W, M, NP, np_bare(ng(noun_word(noun(gripper)))), C0,
                       C, T).
@@ -1513,6 +1562,80 @@ question_(q_yn_within(_, NP, fixed(Wi), NP2, _), C0, C, reach(F)) :-
     ),
     np_frame_(NP, C0, F, _),
     C = [F].
+
+% The cell's questions (issue 13, 3; doc/templates.md "Questions"):
+% where am I / where are you: the gripper.
+question_(q_wh_agent(wh(W), _, Agent, _), C, C, where(f(gripper, []))) :-
+    (   W == where, Agent = agent_you(_)
+    ->  true
+    ;   unanswerable_(W)
+    ).
+% which parts (bolts ...) are on the pallet, what parts are in the cell:
+% the parts listed, each with where it is.
+question_(q_wh_np_be_loc(wh(W), NP, _, Loc, _), C0, C, Term) :-
+    (   memberchk(W, [which, what])
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, f(N, A0), _),
+    location_(Loc, C0, Locs0),
+    exclude(whole_cell_loc_, Locs0, Locs),
+    append(A0, Locs, A),
+    list_term_(f(N, A), Term),
+    C = C0.
+% how wide (far) is the gripper open: the gripper's opening.
+question_(q_measure_des(wh(W), fixed(M), _, NP, DP, _), C0, C0,
+          gripper_opening) :-
+    np_frame_(NP, C0, F, _),
+    des_phrase_(DP, Adjs, _),
+    (   W == how, memberchk(M, [wide, far]), F = f(gripper, _),
+        memberchk(adj1(open), Adjs)
+    ->  true
+    ;   unanswerable_(W)
+    ).
+% what parts can you see (can the camera see): what the cameras see.
+question_(q_wh_np_modal(wh(W), _, _, Agent, Do, _), C, C, seen) :-
+    do_verb_(Do, V),
+    (   memberchk(W, [what, which]), V == see, seeing_agent_(Agent)
+    ->  true
+    ;   unanswerable_(W)
+    ).
+
+% measure_term_(+Dim, +F, -Term): the width (size) of the gripper is its
+% opening; anything else is measured.
+measure_term_(Dim, F, Term) :-
+    (   F = f(gripper, _), memberchk(Dim, [width, size, far])
+    ->  Term = gripper_opening
+    ;   Term = measure(Dim, F)
+    ).
+
+% The last command: the last (previous) command (task, thing, action).
+last_command_frame_(f(N, A)) :-
+    memberchk(N, [command, task, thing, sentence, action, line]),
+    (   memberchk(ord(last), A)
+    ;   memberchk(adj1(last), A)
+    ;   memberchk(adj1(previous), A)
+    ),
+    !.
+
+% list_term_(+F, -Term): the parts F names listed; a noun for any part
+% (part, object, thing) lists every part, a part type its instances.
+list_term_(f(N, A), list(f(T, A))) :-
+    (   memberchk(N, [part, object, thing])
+    ->  T = part
+    ;   T = N
+    ).
+
+% A locative that names the whole cell (in the cell, in the world model)
+% narrows nothing.
+whole_cell_loc_(loc(_, O, _)) :-
+    memberchk(O, [cell, world_model]).
+
+% Who can see: you, the camera(s), the vision station.
+seeing_agent_(agent_you(_)).
+seeing_agent_(agent_np(NP)) :-
+    np_frames_(NP, [], [f(N, _)|_], _),
+    memberchk(N, [camera, vision, station]).
 
 % how tall (high, ...) is X: the dimension asked for.
 measure_word_(tall, height).
@@ -1580,6 +1703,7 @@ dimension_noun_(length, length).
 dimension_noun_(width, width).
 dimension_noun_(diameter, width).
 dimension_noun_(size, size).
+dimension_noun_(opening, width).
 
 unanswerable_(W) :-
     throw(error(tskmstr(unsupported(question(W))), _)).

@@ -891,6 +891,11 @@ ask_reading_(S, [R|Rs], First, Reading) :-
 % moves, and the question is not logged, not the `again` command and
 % not on the undo stack (what vision saw stays in the world model).
 % A question joined to a command is refused.
+question_([question(world)], world, _, S0, S) :-
+    !,
+    % show me the world, list the world model: the world keyword's
+    % listing
+    keyword_run_(world, [], S0, S, _).
 question_(Templates, Q, LC, S0, S) :-
     session_dialogue(S0, D),
     (   Templates \= [_]

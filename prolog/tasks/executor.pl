@@ -42,7 +42,8 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/4, standard_places/5,
+:- use_module(standard_tasks, [standard_task_body/4, standard_task_note/3,
+                                standard_places/5,
                                 standard_carry/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
@@ -149,8 +150,16 @@ primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     standard_carry(Ts1, Plural, W, Ts),
     Ctx = pctx(Port, _, _),
     forall(member(P-Why, Left), left_note_(Port, P, Why)).
-primitive(_, expand, T0-T, cell_state(W, _, _), Body) :-
-    standard_task_body(T0, T, W, Body).
+primitive(_, expand, check(T0), cell_state(W, _, _), Body) :-
+    !,
+    standard_task_body(T0, T0, W, Body).
+primitive(Ctx, expand, T0-T, cell_state(W, _, _), Body) :-
+    standard_task_body(T0, T, W, Body),
+    (   standard_task_note(T, W, Note)
+    ->  Ctx = pctx(Port, _, _),
+        port_note(Port, "~s", [Note])
+    ;   true
+    ).
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
 primitive(_, keep, cell_state(W0, _, G0), cell_state(_, FrP, _),

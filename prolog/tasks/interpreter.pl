@@ -64,7 +64,8 @@ port(Port), the event port for the interpreter's own notes):
         semidet): a template of a verb the library has no task of, as
         the body of a standard task (pick up, put, release:
         standard_tasks.pl); T0 as said, T with its frames resolved
-        (asked first with T0-T0, then after resolving);
+        (asked first with check(T0), whether T0 is one: nothing is
+        said, then with T0-T after resolving);
       - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
         the template T0 (a task goal about to be matched);
       - (resolve and plan may raise `plan_state(Error, S1)`: Error,
@@ -300,7 +301,7 @@ solve_(T0, D, Where, Env, Run, S0, S, Steps0, Steps) :-
     ;   template_verb_(T0, Verb),
         task_library_verb_tasks(Lib, Verb, Tasks),
         (   Tasks == [],
-            standard_(Prims, T0-T0, S0, _)
+            standard_(Prims, check(T0), S0, _)
         ->  resolve_goal_(Prims, T0, Where, Steps0, T, S0, S1),
             (   standard_(Prims, T0-T, S1, Body)
             ->  true

@@ -10,6 +10,7 @@
             untaught_verb/1,           % ?Verb
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
+            standard_task_note/3,      % +Template, +World, -Note
             depart_mm/1,               % -Mm
             standard_places/5,         % +T0, +Ts0, +World, -Ts, -Left
             standard_carry/4           % +Ts0, +Plural, +World, -Ts
@@ -34,12 +35,13 @@
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
 | put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| release, let go, drop (no object) when the gripper holds nothing | open the gripper, with the note that it held nothing (standard_task_note/3) |
 | put several parts onto/into/to one part Y (both bolts, every part, the holes of Y) | each part into the next free place of Y that fits it (standard_places/5) |
 | move X by a measure, X not held (move the t_section 2 inches left, lift the nut 1 inch) | pick up X; the move (vertical: counting the pick's lift); put X down after a horizontal move or for one of several (standard_carry/4) |
 
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
-putting down or releasing a part not held; a part whose places are all
+putting down or releasing a named part not held; a part whose places are all
 taken; into a part that has no hole, slot or bore.
 
 The goal of a placement comes from the goal phrase, or from the second
@@ -331,7 +333,9 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
     !,
     (   held_(W, P)
     ->  release_body_(f(P, []), Body)
-    ;   throw(error(tskmstr(not_held(anything)), _))
+    ;   % nothing held: the gripper is opened anyway, and that said
+        % (standard_task_note/3)
+        Body = [com(v(open, []), nil, f(gripper, []), nil)]
     ).
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
                    W, Body) :-
@@ -370,6 +374,18 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N, A0), _),
     ->  must_hold_(W, f(N, A)),
         release_body_(f(N, A), Body)
     ).
+
+%!  standard_task_note(+Template, +World, -Note) is semidet.
+%
+%   Note (a string) is what to say before the body of Template runs:
+%   a release, drop or let go without an object when World's gripper
+%   holds nothing ("the gripper holds nothing: opening it anyway").
+%   Fails when there is nothing to say.
+
+standard_task_note(com(v(Verb, []), nil, nil, nil), W, Note) :-
+    memberchk(Verb, [release, drop]),
+    \+ held_(W, _),
+    Note = "the gripper holds nothing: opening it anyway".
 
 % What cannot be picked up is refused before anything is planned: the
 % table, a part fixed to the table (the plate), a part the gripper

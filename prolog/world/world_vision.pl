@@ -13,6 +13,8 @@
 :- module(world_vision,
           [ world_consult_vision/6,    % +Port, +Vision, +Cameras, +W0, -W,
                                        % -Sightings
+            world_look/6,              % +Port, +Vision, +Cameras, +W0, -W,
+                                       % -Looked
             world_apply_sightings/3    % +Sightings, +W0, -W
           ]).
 :- use_module(library(error)).
@@ -41,7 +43,55 @@ world_consult_vision(Port, V, Cams, W0, W, Seen) :-
         reverse(Rev, Seen)
     ).
 
+%!  world_look(+Port, +Vision, +Cameras, +W0, -W, -Looked) is det.
+%
+%   As world_consult_vision/6 (the same device I/O, the same parts
+%   added), but Looked says everything every camera reported (the
+%   answer to `what do you see?`): `none` without a station, else
+%   `[camera(Id, Sightings), ...]` in the order of Cameras, each
+%   sighting saw(Type, Part, HT, Status) with Status `added` (Part new
+%   in W) or `known` (the sighting is Part of W0), HT where the object
+%   was seen (world, mm); saw(Name, none, cam(X, Y), unknown) for an
+%   object the object library does not know (camera coordinates).
+world_look(_, none, Cams, W, W, none) :-
+    !,
+    must_be(list, Cams).
+world_look(Port, V, Cams, W0, W, Looked) :-
+    must_be(list, Cams),
+    foldl(camera_look_(Port, V), Cams, W0-[], W-Rev),
+    reverse(Rev, Looked).
+
+camera_look_(Port, V, Camera-Exposure, W0-L0,
+             W-[camera(Camera, Saws)|L0]) :-
+    camera_picture_(Port, V, Camera-Exposure, W0-[], W-Rev, Objects),
+    reverse(Rev, Seen),
+    maplist(saw_(W0, W, Camera, Seen), Objects, Saws).
+
+% saw_(+W0, +W, +Camera, +Seen, +Object, -Saw): what the camera saw of
+% Object: a part added (in Seen), a known part, or an unknown object.
+saw_(W0, W, Camera, Seen, Report, Saw) :-
+    Report = object(_, Name, X, Y, _),
+    downcase_atom(Name, Type),
+    (   memberchk(seen(Camera, Report, Part), Seen)
+    ->  world_location(W, node(Part, Part), HT),
+        Saw = saw(Type, Part, HT, added)
+    ;   world_object_type(W0, Type, _)
+    ->  fresh_part_name_(W0, Type, P1),
+        world_insert_seen(W0, Camera, Report, P1, W1),
+        world_location(W1, node(P1, P1), HT),
+        (   known_part_seen_(W0, W1, Type, P1, Known)
+        ->  true
+        ;   Known = P1
+        ),
+        Saw = saw(Type, Known, HT, known)
+    ;   Saw = saw(Name, none, cam(X, Y), unknown)
+    ).
+
 camera_picture_(Port, V, Camera-Exposure, W0-S0, W-S) :-
+    camera_picture_(Port, V, Camera-Exposure, W0-S0, W-S, _).
+
+camera_picture_(Port, V, Camera-Exposure, W0-S0, W-S, Objects) :-
+
     port_emit(Port, io('capture image', 1)),
     format(string(CE), "~w ~w", [Camera, Exposure]),
     format(atom(Label), "camera ~w : exposure ~w ms", [Camera, Exposure]),

@@ -118,9 +118,14 @@ test(both_bolts, Lines == ["Yes: the bolt1 is on the slot1 of the pallet.",
 
 test(gripper_open_from_the_facts) :-
     ask_("is the gripper open?", [gripper(40)], L1),
-    assertion(L1 == ["Yes: the gripper is open 40 units."]),
+    assertion(L1 == ["Yes: the gripper is open 40 units of 100 (32.0 mm \c
+                      between the jaws)."]),
     ask_("is the gripper open?", [gripper(0)], L2),
-    assertion(L2 == ["No: the gripper is open 0 units."]),
+    assertion(L2 == ["No: the gripper is closed (0 units, 0.0 mm between \c
+                      the jaws)."]),
+    ask_("is the gripper closed?", [gripper(100)], L4),
+    assertion(L4 == ["No: the gripper is fully open (100 units, 80.0 mm \c
+                      between the jaws)."]),
     ask_("is the gripper open?", [], L3),
     assertion(L3 == ["I do not know: the gripper's opening is not known \c
                       yet."]).
@@ -191,8 +196,11 @@ test(why_gives_the_reason_of_the_last_failure) :-
 
 test(parts_features_describe) :-
     ask_("what parts do you know?", [], L1),
-    assertion(L1 == ["I know these parts: pallet, bolt1, bolt2, nut, plate \c
-                      and t_section."]),
+    ask_("what parts are there?", [], L1),
+    assertion(L1 = ["The world model knows 6 parts:",
+                    "  bolt1 (a bolt), on the slot1 of the pallet, at \c
+                     X = 10.63in Y = 15.16in Z = 0.59in"|_]),
+    assertion(length(L1, 7)),
     ask_("what features does the plate have?", [], L2),
     assertion(L2 == ["The plate has the features top, hole1, hole2 and \c
                       hole3."]),

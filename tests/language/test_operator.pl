@@ -339,7 +339,7 @@ test(questions) :-
                     "what is the plate sitting on?"-
                         support(f(plate, []), on),
                     "what is bolt1 in?"-support(f(bolt1, []), in),
-                    "what parts do you know about?"-parts,
+                    "what parts do you know about?"-list(f(part, [])),
                     "what is the gripper holding?"-holding(f(gripper, [])),
                     "what do you hold?"-holding(f(gripper, [])),
                     "what are you holding?"-holding(f(gripper, [])),
