@@ -187,7 +187,7 @@ judged(181, as_meant, "question term").
 judged(182, as_meant, "question term").
 judged(183, as_meant, "question term").
 judged(184, as_meant, "question term").
-judged(185, as_meant, "question term").
+judged(185, as_meant, "question term: the parts listed").
 judged(186, as_meant, "question term").
 judged(187, as_meant, "question term").
 judged(188, as_meant, "question term").
@@ -399,7 +399,7 @@ seen(95, "could you close the gripper?", templates([com(v(close, []), nil, f(gri
 seen(96, "would you please move the gripper up 1 inch?", templates([com(v(move, [up]), f(gripper, []), f(inch, [adj2(1)]), nil)])).
 seen(97, "can you pick up the nut, please?", templates([com(v(pick, [up]), nil, f(nut, []), nil)])).
 seen(98, "Please move the gripper to the top of the plate, thanks.", templates([com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, top, [loc(of, plate, [])])]))])).
-seen(99, "I'd like you to open the gripper.", error("Unknown word 'i' at column 0", true)).
+seen(99, "I'd like you to open the gripper.", error("Illegal character ''' at column 1", true)).
 seen(100, "kindly put bolt1 back in slot1.", templates([com(v(put, [back]), nil, f(bolt1, [loc(in, slot1, [])]), nil)])).
 seen(101, "open the gripper and then move the gripper to the top of the nut.", templates([com(v(open, []), nil, f(gripper, []), nil), com(v(move, []), nil, f(gripper, []), tskpln(nil, nil, [gl(to, top, [loc(of, nut, [])])]))])).
 seen(102, "open the gripper; move the gripper down 1 inch; close the gripper.", templates([com(v(open, []), nil, f(gripper, []), nil), com(v(move, [down]), f(gripper, []), f(inch, [adj2(1)]), nil), com(v(close, []), nil, f(gripper, []), nil)])).
@@ -478,7 +478,7 @@ seen(181, "how many holes does the plate have?", templates([question(how_many(f(
 seen(182, "what is in slot3 of the pallet?", templates([question(what_at(in, f(slot3, [loc(of, pallet, [])])))])).
 seen(183, "which slots of the pallet are empty?", templates([question(which(f(slot, [all, loc(of, pallet, [])]), [adj1(empty)]))])).
 seen(184, "what is on the pallet?", templates([question(what_at(on, f(pallet, [])))])).
-seen(185, "what parts do you know?", templates([question(parts)])).
+seen(185, "what parts do you know?", templates([question(list(f(part, [])))])).
 seen(186, "what features does the plate have?", templates([question(features(f(plate, [])))])).
 seen(187, "what can you do?", templates([question(abilities)])).
 seen(188, "what tasks do you know?", templates([question(abilities)])).

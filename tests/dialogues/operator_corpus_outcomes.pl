@@ -253,8 +253,8 @@ outcome(97, as_meant, "done as meant").
 printed(97, '36c7ad7a0b58fc522793702f1e5572ec4b8d6c27').
 outcome(98, as_meant, "done as meant").
 printed(98, b67fecf853633d87d950edcd43ac7c6afe3a582f).
-outcome(99, refused_clearly, "the message names what is wrong").
-printed(99, '17a8c993220d2cb250321319992608127e816c6c').
+outcome(99, refused_clearly, "the message names the character and its column (I'd: the apostrophe)").
+printed(99, d939f9321eba7bd9823b2e251f15fad7071f7e12).
 outcome(100, as_meant, "done as meant").
 printed(100, '9f43a95e0d428cbde9c52c810ed35b7710049aa7').
 outcome(101, as_meant, "done as meant").
@@ -401,8 +401,8 @@ outcome(172, as_meant, "answered as meant").
 printed(172, '4a6017e8faec00ab964bfbffbedf8ed412078073').
 outcome(173, as_meant, "answered as meant").
 printed(173, ac03743f81b5ff46812aa279cc695df9d562f36c).
-outcome(174, as_meant, "answered as meant").
-printed(174, '83082ba84bb27bf3a1a7dab5a594f2a54d35e782').
+outcome(174, as_meant, "answered as meant: closed, in units and mm").
+printed(174, '042864f8324cb557bf81a6722637f25f9f67daa2').
 outcome(175, as_meant, "answered as meant").
 printed(175, a51927895428fa71e9e196f9bc1a3251d54983c0).
 outcome(176, as_meant, "answered as meant").
@@ -423,8 +423,8 @@ outcome(183, as_meant, "answered as meant").
 printed(183, '2b5b4e05fc5b870a51aaddcf94d8c24de936144e').
 outcome(184, as_meant, "answered as meant").
 printed(184, '8ed3fcdb950cd5b648e7c3762d11cce8bb0757d3').
-outcome(185, as_meant, "answered as meant").
-printed(185, '935d85a978254ef3231abf11b7770b8852d76b9a').
+outcome(185, as_meant, "answered as meant: the parts, one line each with where it is").
+printed(185, '831507bc100051962c3b5f5030b6a6e0722df624').
 outcome(186, as_meant, "answered as meant").
 printed(186, effa7520072c32d59f5bc31a7223daacf1f08014).
 outcome(187, as_meant, "answered as meant").
