@@ -412,7 +412,8 @@ session_line(Line, S0, S, Go) :-
         atom_string(Keyword, W1),
         keyword_(Keyword, Arity),
         length(Args, N),
-        N =< Arity
+        N =< Arity,
+        \+ english_argument_(Keyword, Args)
     ->  catch(keyword_run_(Keyword, Args, S0, S, Go), Ball,
               ( keyword_failed_(D, Ball), S = S0, Go = continue ))
     ;   catch(command_(Line, S0, S), interrupted,
@@ -443,6 +444,16 @@ keyword_(exit, 0).
 keyword_(help, 0).
 keyword_(reconnect, 0).
 keyword_(picture, 1).
+
+% english_argument_(+Keyword, +Args): `list parts`, `list bolts.`: the
+% argument of list is a word (no file of that name, no dot or slash
+% inside), so the line is English (the question list the parts).
+english_argument_(list, [A0]) :-
+    split_string(A0, "", ".", [A]),
+    A \== "",
+    \+ exists_file(A),
+    \+ sub_string(A, _, _, _, "."),
+    \+ sub_string(A, _, _, _, "/").
 
 %!  session_keyword_phrase(?Words, ?Keyword) is nondet.
 %
