@@ -13,6 +13,9 @@
 :- use_module(library(aggregate)).
 :- use_module('../dialogues/run_session').
 :- use_module('../dialogues/same_bytes').
+:- use_module('../../prolog/world/cell').
+:- use_module('../../prolog/world/world').
+:- use_module('../../prolog/tasks/standard_tasks').
 
 :- begin_tests(language_standard_tasks, [cleanup(close_cells_)]).
 
@@ -178,6 +181,26 @@ test(pick_while_holding_is_refused) :-
 test(release_what_is_not_held_is_refused) :-
     out_(["release the nut."], Out),
     assertion(has(Out, "the gripper does not hold the nut")).
+
+% release (drop) with no object and nothing held: the body opens the
+% gripper, and the note says it held nothing; holding a part, the
+% release body and no note.
+test(release_nothing_held_opens_with_a_note) :-
+    cell_load('prolog/cells/demo.pl', C),
+    cell_world(C, W),
+    T = com(v(release, []), nil, nil, nil),
+    standard_task_body(T, T, W, Body),
+    assertion(Body == [com(v(open, []), nil, f(gripper, []), nil)]),
+    assertion(standard_task_note(T, W, "the gripper holds nothing: \c
+                                        opening it anyway")),
+    assertion(standard_task_note(com(v(drop, []), nil, nil, nil), W, _)),
+    world_affix(W, node(gripper, gripper), node(nut, nut), W1),
+    standard_task_body(T, T, W1, Body1),
+    assertion(Body1 = [com(v(open, []), _, _, _),
+                       com(v(unfix, []), nil, f(gripper, []), _), _]),
+    assertion(\+ standard_task_note(T, W1, _)),
+    assertion(\+ standard_task_note(com(v(release, []), nil, f(nut, []),
+                                         nil), W, _)).
 
 test(into_a_part_without_a_hole_is_refused) :-
     out_(["put the nut inside bolt1."], Out),

@@ -61,6 +61,20 @@ test(the_parts_listed_nothing_sent) :-
     assertion(sub_string(A3, _, _, _, "The world model knows 6 parts:")),
     assertion(has(Out, "\n3 parts are on the pallet:\n  bolt1 (a bolt)")).
 
+% list with a word that is no file is English: the parts listed; with
+% a file name it stays the keyword.
+test(list_parts_is_english) :-
+    run([vision(none)], "list parts\nlist bolts.\nlist nofile.pl\n", Out,
+        Sent),
+    assertion(Sent == []),
+    answer_(Out, "list parts", A1),
+    said_(A1, T1),
+    assertion(sub_string(T1, 0, _, _, "The world model knows 6 parts:\n")),
+    assertion(has(Out, "> list bolts.\n    * Imperative Command: list \c
+                        bolts.\n    * Syntax : ok\nThe world model knows \c
+                        2 bolts:\n")),
+    assertion(has(Out, "> list nofile.pl\n    * Error: source_sink")).
+
 test(what_do_you_see_asks_every_camera) :-
     run([], "what do you see?\nwhat can you see?\nwhat parts are there?\n",
         Out, Sent),
