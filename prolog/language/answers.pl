@@ -768,7 +768,20 @@ relation_words_(W, Q, Words) :-
     ).
 
 prop_holds_(W, Facts, Q, A, Holds, Found) :-
-    (   Q == gripper, memberchk(A, [open, closed])
+    (   Q == gripper, memberchk(A, [empty, full])
+    ->  held_parts_(W, Held),
+        (   Held == []
+        ->  Found = ": the gripper holds nothing.",
+            Empty = true
+        ;   words_list_(Held, HW),
+            format(string(Found), ": the gripper holds the ~s.", [HW]),
+            Empty = false
+        ),
+        (   A == empty
+        ->  Holds = Empty
+        ;   negate_(Empty, Holds)
+        )
+    ;   Q == gripper, memberchk(A, [open, opened, closed])
     ->  option(gripper(U), Facts, unknown),
         (   U == unknown
         ->  Holds = unknown,
@@ -777,7 +790,7 @@ prop_holds_(W, Facts, Q, A, Holds, Found) :-
             ->  IsOpen = true
             ;   IsOpen = false
             ),
-            (   A == open
+            (   A \== closed
             ->  Holds = IsOpen
             ;   negate_(IsOpen, Holds)
             ),
@@ -860,7 +873,7 @@ is_are_(N, W) :-
 resolve_(W, f(N, Adjs), Nodes) :-
     (   \+ atom(N)
     ->  Nodes = []
-    ;   N == gripper
+    ;   memberchk(N, [gripper, robot, hand, arm, tool])
     ->  Nodes = [node(gripper, gripper)]
     ;   memberchk(N, [table, world])
     ->  Nodes = [node(world, world)]

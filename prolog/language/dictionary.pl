@@ -132,7 +132,7 @@ words_(adjective,
          white, yellow, square, round, large, small, big, little, long,
          short, first, second, third, fourth, fifth, last, upper, loose,
          tight, free, other, next, middle, fixed, occupied, vacant,
-         unoccupied, reachable, previous
+         unoccupied, reachable, previous, opened
        ]).
 words_(source, [ from ]).
 words_(path, [ via, through ]).

@@ -1570,6 +1570,12 @@ question_(q_wh_agent(wh(W), _, Agent, _), C, C, where(f(gripper, []))) :-
     ->  true
     ;   unanswerable_(W)
     ).
+% what is there: every part.
+question_(q_wh_there(wh(W), _, fixed(T), _), C, C, list(f(part, []))) :-
+    (   W == what, T == there
+    ->  true
+    ;   unanswerable_(W)
+    ).
 % which parts (bolts ...) are on the pallet, what parts are in the cell:
 % the parts listed, each with where it is.
 question_(q_wh_np_be_loc(wh(W), NP, _, Loc, _), C0, C, Term) :-
@@ -1589,7 +1595,7 @@ question_(q_measure_des(wh(W), fixed(M), _, NP, DP, _), C0, C0,
     np_frame_(NP, C0, F, _),
     des_phrase_(DP, Adjs, _),
     (   W == how, memberchk(M, [wide, far]), F = f(gripper, _),
-        memberchk(adj1(open), Adjs)
+        ( memberchk(adj1(open), Adjs) ; memberchk(adj1(opened), Adjs) )
     ->  true
     ;   unanswerable_(W)
     ).

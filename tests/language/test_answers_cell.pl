@@ -59,7 +59,10 @@ test(the_parts_in_several_wordings) :-
                     list(f(part, [all, loc(on, table, [])])),
                 "show me the bolts on the pallet."-
                     list(f(bolt, [all, loc(on, pallet, [])])),
-                "which nuts are there?"-list(f(nut, [all]))
+                "which nuts are there?"-list(f(nut, [all])),
+                "what is there?"-list(f(part, [])),
+                "what things are there?"-All,
+                "list bolts."-list(f(bolt, [all]))
               ]).
 
 test(seeing_in_several_wordings) :-
@@ -92,7 +95,9 @@ test(the_gripper_opening_in_several_wordings) :-
                 "is the gripper open?"-
                     check([s(gripper, is, [adj1(open)])]),
                 "is the gripper closed?"-
-                    check([s(gripper, is, [adj1(closed)])])
+                    check([s(gripper, is, [adj1(closed)])]),
+                "how wide is the gripper opened?"-gripper_opening,
+                "what is the gripper's opening?"-gripper_opening
               ]).
 
 test(where_am_i_and_the_last_command) :-
@@ -100,6 +105,8 @@ test(where_am_i_and_the_last_command) :-
     wordings_([ "where am I?"-G,
                 "where are you?"-G,
                 "where is the gripper?"-G,
+                "where are you now?"-G,
+                "what did I just do?"-last_command,
                 "what did you just do?"-last_command,
                 "what did you do?"-last_command,
                 "what was the last command?"-last_command,
@@ -173,6 +180,28 @@ test(the_gripper_opening_in_units_and_mm) :-
     ask_("how open is the gripper?", [], L3),
     assertion(L3 == ["The gripper's opening is not known yet; it holds \c
                       nothing."]).
+
+test(the_gripper_empty_full_opened) :-
+    ask_("is the gripper empty?", [], L1),
+    assertion(L1 == ["Yes: the gripper holds nothing."]),
+    ask_("is the gripper full?", [], L2),
+    assertion(L2 == ["No: the gripper holds nothing."]),
+    ask_("is the gripper opened?", [gripper(100)], L3),
+    assertion(L3 == ["Yes: the gripper is fully open (100 units, 80.0 mm \c
+                      between the jaws)."]),
+    world_(W0),
+    world_affix(W0, node(gripper, gripper), node(nut, nut), W),
+    ts_("is the gripper empty?", [question(Q)]),
+    question_answer(Q, [world(W)], L4),
+    assertion(L4 == ["No: the gripper holds the nut."]).
+
+test(the_robot_is_the_gripper) :-
+    ask_("where is the robot?", [], L1),
+    ask_("where is the gripper?", [], L2),
+    assertion(L1 == L2),
+    world_(W),
+    question_unknown_parts(where(f(robot, [])), W, U),
+    assertion(U == []).
 
 test(what_the_cameras_saw) :-
     xyzrpy_ht(xyzrpy(254, 0, 0, 0, 0, 0), HT),
