@@ -1570,10 +1570,12 @@ question_(q_wh_agent(wh(W), _, Agent, _), C, C, where(f(gripper, []))) :-
     ->  true
     ;   unanswerable_(W)
     ).
-% what is there: every part.
-question_(q_wh_there(wh(W), _, fixed(T), _), C, C, list(f(part, []))) :-
+% what is there: every part; where am I: the gripper.
+question_(q_wh_there(wh(W), _, fixed(T), _), C, C, Term) :-
     (   W == what, T == there
-    ->  true
+    ->  Term = list(f(part, []))
+    ;   W == where, T == i
+    ->  Term = where(f(gripper, []))
     ;   unanswerable_(W)
     ).
 % which parts (bolts ...) are on the pallet, what parts are in the cell:

@@ -55,6 +55,9 @@ canonical(122, "pitch the gripper -15 degrees.").
 canonical(123, "yaw the gripper 90 degrees.").
 canonical(128, "roll the gripper 45 degrees clockwise.").
 canonical(158, "move the gripper straight down 30 mm.").
+canonical(12, "put bolt1 into hole1 of the plate.").
+canonical(26, "pick up the t_section.").
+canonical(32, "put bolt1 into slot5 of the pallet.").
 
 outcome(1, as_meant, "done as meant").
 printed(1, f67db24159f113d0293ed30221188365c31d3d7f).
@@ -78,8 +81,8 @@ outcome(10, as_meant, "done as meant").
 printed(10, '417e69bf90ada29fe5b3e3a37b0b40331374cb0e').
 outcome(11, as_meant, "done as meant").
 printed(11, bf319bee09021cd373468627f31e6daec37acfa8).
-outcome(12, refused_clearly, "the message names what is wrong").
-printed(12, d90e0431bb7e26237b958fec2320a4d6de1d8ad9).
+outcome(12, as_meant, "the plate's hole 1 read as hole1 of the plate: bolt1 picked up and put into hole1, released; not answered as a question").
+printed(12, '36218b9de7c76d749515c67d2ac6c0e0ffc245e8').
 outcome(13, as_meant, "done as meant").
 printed(13, '5a3197e67ad08de3c868a1ecff7ed162dbe23b2b').
 outcome(14, as_meant, "done as meant").
@@ -96,18 +99,18 @@ outcome(19, as_meant, "done as meant").
 printed(19, '489247df0c0d251977e2c2720f79eb8784d823fe').
 outcome(20, as_meant, "done as meant").
 printed(20, '36c3fdfe199fb52e75f500845320e2a458a5d1d5').
-outcome(21, refused_clearly, "the message names by and its column: where the reading stops").
-printed(21, '521563901cfc547166c7adcca19bfc278fd933c0').
+outcome(21, refused_clearly, "by its grasp point now reads (the grasp_point of the disk), but grasp is a task to teach: the offer names grasp (appendix C)").
+printed(21, '262576e514659ced8b7dfc6d408215ff8b97735b').
 outcome(22, as_meant, "after its context (pick up bolt1): set down straight onto slot1, released").
 printed(22, '5ec2dc45fb9d6190f3c24c125e6114d375c19c94').
 outcome(23, refused_clearly, "after its context: where bolt1 was before is not kept, said (name the place)").
 printed(23, '8d34fb8418760692b2266b84dcaf54583f16378e').
 outcome(24, refused_clearly, "nothing is held in a session of its own: says the gripper does not hold the bolt").
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
-outcome(25, as_meant, "the gripper opened, with the note that it held nothing: nothing held afterwards, as meant").
-printed(25, '56d151432d735d441778f92959675ca6dd09d17b').
-outcome(26, refused_clearly, "the message names the word and column where the reading stops").
-printed(26, '93e2cedc62b6c88ce8abc302ec2be9f16761038a').
+outcome(25, refused_clearly, "the message names what is wrong").
+printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
+outcome(26, as_meant, "off the table read as the source: the t_section (checked on the table) grasped at its grasp_point and raised 50 mm; the bytes of pick up the t_section").
+printed(26, '7bce62e4209d74d919871a03d5e8857894aa1e3b').
 outcome(27, as_meant, "after its context: the t_section set on the table at (250, -380) yaw 90, released").
 printed(27, '89c47e2eba38f8b43625d08b72d742ee86ec11ef').
 outcome(28, as_meant, "refused (or asked) as meant").
@@ -118,8 +121,8 @@ outcome(30, refused_clearly, "stack is not taught in a session of its own: the n
 printed(30, f5e689858e466addd805f8e115cc024b30a362db).
 outcome(31, as_meant, "after its context: the nut set down onto slot3 below it, released").
 printed(31, '2f7749a232469be55afc901754f5ea666b44ddc4').
-outcome(32, refused_clearly, "the message names what is wrong").
-printed(32, '6ebfe867cede95f42d056d6e8389f1c3c71f8947').
+outcome(32, as_meant, "upright accepted with a note (the bolt1 always stands on its bottom); bolt1 put into slot5 and released").
+printed(32, d89fe60dae298f107aae694319daf43cd0041e20).
 outcome(33, as_meant, "done as meant").
 printed(33, e5d8cf7a12e9bcc176b20fd0013cfc2a8af7327d).
 outcome(34, as_meant, "done as meant").
@@ -210,10 +213,10 @@ outcome(76, as_meant, "answered as meant").
 printed(76, '6120fbe3e0161d9885c002e06165816c4ace5fb9').
 outcome(77, as_meant, "answered as meant").
 printed(77, f3aaf1bf1c5c8580a4e87b4e00663c718cfa4ec1).
-outcome(78, as_meant, "answered as meant").
-printed(78, e3406ea6d90dd2012f7a0ab447555089d96aaa82).
-outcome(79, as_meant, "about is a filler: the parts known, one line each with where it is, answered as meant").
-printed(79, '215a32660ad1e03be38f11ab5df72d12773c56cb').
+outcome(78, as_meant, "yes: nothing stands on slot5, answered from the world model").
+printed(78, d4dd6fa694784b15c4d9cfabd8ada1749fa08bc1).
+outcome(79, as_meant, "about is a filler: the parts known, answered as meant").
+printed(79, e6958f105e7599a2b727631f9acce1f270573333).
 outcome(80, as_meant, "8 mm, its top 23 mm above the table").
 printed(80, e1f23335adaabc70ec87a54e8499acd80abfa719).
 outcome(81, as_meant, "the pallet, touching, straight below the nut, then the table").

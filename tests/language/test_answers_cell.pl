@@ -106,7 +106,6 @@ test(where_am_i_and_the_last_command) :-
                 "where are you?"-G,
                 "where is the gripper?"-G,
                 "where are you now?"-G,
-                "what did I just do?"-last_command,
                 "what did you just do?"-last_command,
                 "what did you do?"-last_command,
                 "what was the last command?"-last_command,

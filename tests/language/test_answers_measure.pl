@@ -479,12 +479,12 @@ test(how_do_you_a_refused_command) :-
 test(a_question_word_in_a_command) :-
     cell_(C),
     cell_dictionary(C, D),
-    catch(sentence_templates("move the gripper between the plate and the \c
-                              pallet.", _, [dictionary(D)]), E, true),
+    catch(sentence_templates("move the gripper tall the plate.", _,
+                             [dictionary(D)]), E, true),
     message_text(E, T),
-    assertion(T == "Syntax error at column 17: 'between' is a word of \c
-                    questions that measure or compare, as in what is the \c
-                    distance between the nut and the plate?; a command \c
-                    cannot use it").
+    assertion(T == "Syntax error at column 17: 'tall' is a word of \c
+                    questions that measure or compare, as in how tall is \c
+                    the nut?; a command cannot use it").
+% (between X and Y is also a goal of a command: doc/templates.md.)
 
 :- end_tests(language_answers_measure).

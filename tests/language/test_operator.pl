@@ -220,7 +220,8 @@ test(numbered_noun_error_term,
     parse_command("put the nut in slot 6.", _, [dictionary(D)]).
 
 test(long_expectation_says_where_it_stops) :-
-    err_text_("grasp the disk by the top.", T1),
+    % (by the top is the top of the disk: by_feature below)
+    err_text_("grasp the disk by hand.", T1),
     assertion(T1 == "Syntax error at column 15: unexpected 'by': the \c
                      words before column 15 make sense, but 'by' cannot \c
                      go on from them"),
@@ -556,7 +557,7 @@ test(fast_path_equals_the_full_pass, Bad == []) :-
             Ss),
     findall(S, ( member(S, Ss),
                  catch(tokenize_lenient(S, D, T0), _, fail),
-                 parser:nearness_(T0, T1),
+                 parser:phrase_pass_(T0, T1),
                  parser:norm_(T1, D, sentence, false, X),
                  normalise_tokens(T0, D, Y),
                  X \== Y ),
