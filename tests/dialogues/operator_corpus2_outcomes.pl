@@ -107,8 +107,8 @@ outcome(23, refused_clearly, "after its context: where bolt1 was before is not k
 printed(23, '8d34fb8418760692b2266b84dcaf54583f16378e').
 outcome(24, refused_clearly, "nothing is held in a session of its own: says the gripper does not hold the bolt").
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
-outcome(25, refused_clearly, "the message names what is wrong").
-printed(25, '5425f577d8d63ee4a713bb4fc788d3dee3411a23').
+outcome(25, as_meant, "the gripper opened, with the note that it held nothing: nothing held afterwards, as meant").
+printed(25, '56d151432d735d441778f92959675ca6dd09d17b').
 outcome(26, as_meant, "off the table read as the source: the t_section (checked on the table) grasped at its grasp_point and raised 50 mm; the bytes of pick up the t_section").
 printed(26, '7bce62e4209d74d919871a03d5e8857894aa1e3b').
 outcome(27, as_meant, "after its context: the t_section set on the table at (250, -380) yaw 90, released").
@@ -215,8 +215,8 @@ outcome(77, as_meant, "answered as meant").
 printed(77, f3aaf1bf1c5c8580a4e87b4e00663c718cfa4ec1).
 outcome(78, as_meant, "yes: nothing stands on slot5, answered from the world model").
 printed(78, d4dd6fa694784b15c4d9cfabd8ada1749fa08bc1).
-outcome(79, as_meant, "about is a filler: the parts known, answered as meant").
-printed(79, e6958f105e7599a2b727631f9acce1f270573333).
+outcome(79, as_meant, "about is a filler: the parts known, one line each with where it is, answered as meant").
+printed(79, '215a32660ad1e03be38f11ab5df72d12773c56cb').
 outcome(80, as_meant, "8 mm, its top 23 mm above the table").
 printed(80, e1f23335adaabc70ec87a54e8499acd80abfa719).
 outcome(81, as_meant, "the pallet, touching, straight below the nut, then the table").
