@@ -158,8 +158,8 @@ outcome(68, as_meant, "answered as meant").
 printed(68, cf42382b3838f134e52a567d15b95a478b2f5279).
 outcome(69, as_meant, "answered as meant").
 printed(69, f2b8f617f39e741659f791f53ba1c48642e0bc56).
-outcome(70, as_meant, "answered as meant").
-printed(70, '951bd405f12d3c684dbddd262d9eb32fc155cfec').
+outcome(70, as_meant, "the parts known, one line each with where it is (the disk not yet seen), answered as meant").
+printed(70, cc2cffb01ea02775a36eee667dc343c6273918c0).
 outcome(71, as_meant, "answered as meant").
 printed(71, effa7520072c32d59f5bc31a7223daacf1f08014).
 outcome(72, as_meant, "answered as meant").
@@ -188,8 +188,8 @@ outcome(83, as_meant, "answered as meant").
 printed(83, '87da738341c81c097113c586241bc9f62518cdec').
 outcome(84, as_meant, "nothing is in hole1 of the plate: no").
 printed(84, '58217c1954dec1f8dabb9d107b8a980057f4bd80').
-outcome(85, refused_unhelpfully, "is the gripper empty: I do not know").
-printed(85, '9a49b17e78ce3a8bf90c62a6229828dada43dbcc').
+outcome(85, as_meant, "yes: the gripper holds nothing, answered from the world model").
+printed(85, '7b5f9afef31a848c2785312188346c8faea6b319').
 outcome(86, as_meant, "answered as meant").
 printed(86, '51edbb30f690885340f1a99f598f1c36e9b8d3b7').
 outcome(87, as_meant, "answered as meant").
