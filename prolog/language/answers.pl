@@ -37,6 +37,9 @@ Facts is a list of options:
     gripper(Units)      the gripper's opening in units (0 closed), or
                         `unknown` (default)
     last(Text)          the last command line run, or `none` (default)
+    last_outcome(O)     how it ended (the session log's outcome: ok,
+                        failed(Error), unknown_task(Verb, T)), or `none`
+                        (default: not said)
     seen(Looked)        what the vision station reported for `seen`
                         (what do you see?): `none` (no station, the
                         default) or [camera(Id, Sightings), ...], each
@@ -279,12 +282,29 @@ answer_(units, _, _, ["Lengths in mm, cm, inches or metres; angles in \c
                          degrees or radians; the gripper in units \c
                          (0 closed to 100 open).",
                          "The cell's own units are millimetres and degrees."]).
-answer_(last_command, _, Facts, [Line]) :-
+answer_(last_command, _, Facts, Lines) :-
     option(last(Last), Facts, none),
     (   Last == none
-    ->  Line = "Nothing has been done yet."
-    ;   format(string(Line), "The last command was: ~w", [Last])
+    ->  Lines = ["Nothing has been done yet."]
+    ;   format(string(Line), "The last command was: ~w", [Last]),
+        option(last_outcome(O), Facts, none),
+        outcome_lines_(O, OLs),
+        Lines = [Line|OLs]
     ).
+
+% outcome_lines_(+Outcome, -Lines): how the last command ended (the
+% session log's outcome), none: nothing said.
+outcome_lines_(none, []).
+outcome_lines_(ok, ["It was done (Ok)."]).
+outcome_lines_(failed(cancelled), ["It was not done: it was cancelled."]) :-
+    !.
+outcome_lines_(failed(E), [L]) :-
+    message_text(E, Text),
+    split_string(Text, "\n", "", [First|_]),
+    format(string(L), "It failed: ~s", [First]).
+outcome_lines_(unknown_task(V, _), [L]) :-
+    format(string(L), "It was not done: ~w is a task I have not been \c
+                       taught.", [V]).
 
 distance_to_(W, F2, Ns1, Lines) :-
     with_nodes_(W, F2, Ns2, Lines, distance_lines(W, Ns1, Ns2)).

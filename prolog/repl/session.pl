@@ -930,7 +930,8 @@ question_(Templates, Q, LC, S0, S) :-
 
 % What the session knows for answers.pl besides the cell: the task
 % library, the newest failure, the last command.
-question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
+question_facts_(S, [library(Lib), failure(Failure), last(Last),
+                    last_outcome(LastO)]) :-
     S = session(_, St),
     session_state_library(St, Lib),
     session_state_log(St, Log),
@@ -939,10 +940,16 @@ question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
     ->  Failure = E
     ;   Failure = none
     ),
+    % the newest command of the log (one that failed too) and how it
+    % ended
     session_state_last(St, L),
-    (   L = last(Text, _, _)
+    (   Log = [entry(_, Text, _, _, LastO)|_]
     ->  Last = Text
-    ;   Last = none
+    ;   L = last(Text, _, _)
+    ->  Last = Text,
+        LastO = none
+    ;   Last = none,
+        LastO = none
     ).
 
 add_log_(S0, Line, Templates, Trace, Outcome, S) :-

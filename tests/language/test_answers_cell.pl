@@ -228,6 +228,21 @@ test(the_last_command_answered) :-
     ask_("what was the last command?", [last("open the gripper.")], L1),
     assertion(L1 == ["The last command was: open the gripper."]),
     ask_("what did you just do?", [], L2),
-    assertion(L2 == ["Nothing has been done yet."]).
+    assertion(L2 == ["Nothing has been done yet."]),
+    ask_("what did you do?", [last("x."), last_outcome(ok)], L3),
+    assertion(L3 == ["The last command was: x.", "It was done (Ok)."]),
+    ask_("what did you do?", [last("x."), last_outcome(failed(cancelled))],
+         L4),
+    assertion(L4 == ["The last command was: x.",
+                     "It was not done: it was cancelled."]),
+    E = error(tskmstr(not_held(nut)), _),
+    ask_("what did you do?", [last("x."), last_outcome(failed(E))], L5),
+    assertion(L5 == ["The last command was: x.",
+                     "It failed: the gripper does not hold the nut"]),
+    ask_("what did you do?", [last("stack it."),
+                              last_outcome(unknown_task(stack, _))], L6),
+    assertion(L6 == ["The last command was: stack it.",
+                     "It was not done: stack is a task I have not been \c
+                      taught."]).
 
 :- end_tests(language_answers_cell).

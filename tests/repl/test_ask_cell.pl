@@ -155,10 +155,25 @@ test(the_last_command) :-
                         Nothing has been done yet.\n")),
     answer_(Out, "what did you just do?", A),
     assertion(said_(A, "The last command was: move the gripper up 1 \c
-                        inch.")),
+                        inch.\nIt was done (Ok).")),
     answer_(Out, "what was your previous command?", A2),
     assertion(said_(A2, "The last command was: move the gripper up 1 \c
-                         inch.")).
+                         inch.\nIt was done (Ok).")).
+
+% The newest command of the log, also one that failed, with how it
+% ended.
+test(the_last_command_that_failed) :-
+    run([vision(none)], "release the nut.\nwhat did you just do?\n\c
+                         move the gripper to the nowhere.\n\c
+                         what was the last command?\n", Out, Sent),
+    assertion(Sent == []),
+    answer_(Out, "what did you just do?", A1),
+    assertion(said_(A1, "The last command was: release the nut.\n\c
+                         It failed: the gripper does not hold the nut")),
+    answer_(Out, "what was the last command?", A2),
+    assertion(said_(A2, "The last command was: move the gripper to the \c
+                         nowhere.\nIt failed: Unknown word 'nowhere' at \c
+                         column 24")).
 
 % release (let go, drop) with nothing held: the gripper is opened, and
 % that said; the same bytes as open the gripper.  A named part not held
