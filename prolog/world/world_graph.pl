@@ -277,18 +277,34 @@ update_index_(Set0, Set, Remove, Add, Index0, Index) :-
     IX0 = ix(Ids0, NS0, NA0, t, t, Dead0),
     foldl(touch_key_(Set0, Set, Slots0, ArcsT0), Ks, IX0, IX),
     IX = ix(Ids, NS, NA, SM, AM, Dead),
-    numlist_(1, NS, SIs),
-    maplist(slot_now_(Slots0, SM), SIs, SlotList),
-    Slots =.. [s|SlotList],
-    numlist_(1, NA, AIs),
-    maplist(arc_now_(ArcsT0, AM), AIs, ArcList),
-    ArcsT =.. [arcs|ArcList],
+    args_now_(Slots0, s, NS, SM, Slots),
+    args_now_(ArcsT0, arcs, NA, AM, ArcsT),
     Index = index(Ids, Slots, ArcsT, Dead).
 
-numlist_(L, H, Is) :-
-    (   L > H
-    ->  Is = []
-    ;   numlist(L, H, Is)
+% args_now_(+T0, +Name, +N, +Mods, -T): T is Name/N whose I-th argument
+% is Mods' value at I, else T0's I-th (slot_now_/4 and arc_now_/4 for
+% every I from 1 to N).  Mods' keys are the numbers of the slots or arcs
+% changed, those above T0's arity the new ones (N0 + 1 .. N): T0's
+% arguments are walked only up to the last change, the rest shared.
+args_now_(T0, Name, N, Mods, T) :-
+    T0 =.. [_|Args0],
+    assoc_to_list(Mods, Pairs),
+    args_walk_(Pairs, 1, Args0, Args),
+    T =.. [Name|Args],
+    functor(T, _, N).
+
+args_walk_([], _, Args, Args).
+args_walk_([K-V|Pairs], I, Args0, [A|Args]) :-
+    I1 is I + 1,
+    (   K =:= I
+    ->  A = V,
+        (   Args0 = [_|Rest0]
+        ->  true
+        ;   Rest0 = []                  % a new slot or arc
+        ),
+        args_walk_(Pairs, I1, Rest0, Args)
+    ;   Args0 = [A|Rest0],
+        args_walk_([K-V|Pairs], I1, Rest0, Args)
     ).
 
 % slot_now_(+Slots0, +SM, +I, -Slot), arc_now_(+ArcsT0, +AM, +K, -Arc):
