@@ -342,6 +342,12 @@ undo_befores_([], []).
 undo_befores_([undo(_, B, _, _)|U], [B|Bs]) :-
     undo_befores_(U, Bs).
 
+back_prims_(_, _, P, expand, check(T0), S, Body) :-
+    !,
+    (   back_form_(T0)
+    ->  Body = []       % the interpreter's check before resolving: a task
+    ;   call(P, expand, check(T0), S, Body)
+    ).
 back_prims_(H, Port, P, expand, T0-T, S, Body) :-
     !,
     (   back_form_(T0),
@@ -501,7 +507,8 @@ session_line(Line, S0, S, Go) :-
         atom_string(Keyword, W1),
         keyword_(Keyword, Arity),
         length(Args, N),
-        N =< Arity
+        N =< Arity,
+        \+ english_argument_(Keyword, Args)
     ->  catch(keyword_run_(Keyword, Args, S0, S, Go), Ball,
               ( keyword_failed_(D, Ball), S = S0, Go = continue ))
     ;   catch(command_(Line, S0, S), interrupted,
@@ -532,6 +539,16 @@ keyword_(exit, 0).
 keyword_(help, 0).
 keyword_(reconnect, 0).
 keyword_(picture, 1).
+
+% english_argument_(+Keyword, +Args): `list parts`, `list bolts.`: the
+% argument of list is a word (no file of that name, no dot or slash
+% inside), so the line is English (the question list the parts).
+english_argument_(list, [A0]) :-
+    split_string(A0, "", ".", [A]),
+    A \== "",
+    \+ exists_file(A),
+    \+ sub_string(A, _, _, _, "."),
+    \+ sub_string(A, _, _, _, "/").
 
 %!  session_keyword_phrase(?Words, ?Keyword) is nondet.
 %
@@ -1222,6 +1239,11 @@ ask_reading_(S, [R|Rs], First, Reading) :-
 % moves, and the question is not logged, not the `again` command and
 % not on the undo stack (what vision saw stays in the world model).
 % A question joined to a command is refused.
+question_([question(world)], world, _, S0, S) :-
+    !,
+    % show me the world, list the world model: the world keyword's
+    % listing
+    keyword_run_(world, [], S0, S, _).
 question_(Templates, Q, LC, S0, S) :-
     session_dialogue(S0, D),
     (   Templates \= [_]
@@ -1259,7 +1281,8 @@ question_mentions_(S, Q, State0, State) :-
 
 % What the session knows for answers.pl besides the cell: the task
 % library, the newest failure, the last command.
-question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
+question_facts_(S, [library(Lib), failure(Failure), last(Last),
+                    last_outcome(LastO)]) :-
     S = session(_, St),
     session_state_library(St, Lib),
     session_state_log(St, Log),
@@ -1268,10 +1291,16 @@ question_facts_(S, [library(Lib), failure(Failure), last(Last)]) :-
     ->  Failure = E
     ;   Failure = none
     ),
+    % the newest command of the log (one that failed too) and how it
+    % ended
     session_state_last(St, L),
-    (   L = last(Text, _, _)
+    (   Log = [entry(_, Text, _, _, LastO)|_]
     ->  Last = Text
-    ;   Last = none
+    ;   L = last(Text, _, _)
+    ->  Last = Text,
+        LastO = none
+    ;   Last = none,
+        LastO = none
     ).
 
 add_log_(S0, Line, Templates, Trace, Outcome, S) :-

@@ -10,6 +10,7 @@
             untaught_verb/1,           % ?Verb
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
+            standard_task_note/3,      % +Template, +World, -Note
             depart_mm/1,               % -Mm
             standard_places/5,         % +T0, +Ts0, +World, -Ts, -Left
             standard_carry/4           % +Ts0, +Plural, +World, -Ts
@@ -36,12 +37,13 @@
 | put X back, set X back (no goal) | the session gives the goal: where X stood before it was last moved (session.pl, its history); with none, refused: the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 | close the gripper on X, close the gripper onto X (the gripper at X: its frame within 30 mm of X's frame or a feature of X) | close the gripper; affix the gripper to X (a grasp where the gripper is; `close the gripper` alone stays the primitive) |
+| release, let go, drop (no object) when the gripper holds nothing | open the gripper, with the note that it held nothing (standard_task_note/3) |
 | put several parts onto/into/to one part Y (both bolts, every part, the holes of Y) | each part into the next free place of Y that fits it (standard_places/5) |
 | move X by a measure, X not held (move the t_section 2 inches left, lift the nut 1 inch) | pick up X; the move (vertical: counting the pick's lift); put X down after a horizontal move or for one of several (standard_carry/4) |
 
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
-putting down or releasing a part not held; a part whose places are all
+putting down or releasing a named part not held; a part whose places are all
 taken; into a part that has no hole, slot or bore.
 
 The goal of a placement comes from the goal phrase, or from the second
@@ -361,7 +363,9 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
     !,
     (   held_(W, P)
     ->  release_body_(f(P, []), Body)
-    ;   throw(error(tskmstr(not_held(anything)), _))
+    ;   % nothing held: the gripper is opened anyway, and that said
+        % (standard_task_note/3)
+        Body = [com(v(open, []), nil, f(gripper, []), nil)]
     ).
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
                    W, Body) :-
@@ -445,6 +449,18 @@ gripper_near_(W, Part) :-
     ->  true
     ;   throw(error(tskmstr(gripper_not_at(Part, Min)), _))
     ).
+
+%!  standard_task_note(+Template, +World, -Note) is semidet.
+%
+%   Note (a string) is what to say before the body of Template runs:
+%   a release, drop or let go without an object when World's gripper
+%   holds nothing ("the gripper holds nothing: opening it anyway").
+%   Fails when there is nothing to say.
+
+standard_task_note(com(v(Verb, []), nil, nil, nil), W, Note) :-
+    memberchk(Verb, [release, drop]),
+    \+ held_(W, _),
+    Note = "the gripper holds nothing: opening it anyway".
 
 % What cannot be picked up is refused before anything is planned: the
 % table, a part fixed to the table (the plate), a part the gripper
