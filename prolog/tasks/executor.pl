@@ -42,7 +42,8 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/4, standard_places/5,
+:- use_module(standard_tasks, [standard_task_body/4, standard_task_note/3,
+                                standard_places/5,
                                 standard_carry/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
@@ -122,6 +123,10 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
+primitive(_, resolved, cell_state(_, Fr, _), Pairs) :-
+    % the frames the last command resolved, F0-F (session.pl: what `it`
+    % refers to next)
+    frames_resolved(Fr, Pairs).
 primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
           _) :-
     (   R = robot_link(_, _, _, _),
@@ -139,6 +144,31 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
+primitive(_, mention, Names, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
+    % the parts a question named, on the dialogue stack in order (the
+    % last named on top); other names are left out
+    include([N]>>( atom(N), world_part_type(W, N, _) ), Names, Parts),
+    foldl([P, F0, F1]>>frames_mention(F0, P, F1), Parts, Fr0, Fr).
+primitive(_, support, Part, cell_state(W, _, _), Support) :-
+    % what Part stands on (`put it back`, session.pl)
+    part_support_(W, Part, Support).
+primitive(_, feature_of, F-N, cell_state(W, _, _), yes) :-
+    % the part N (or the parts of the type N) have a feature F
+    atom(N),
+    (   world_part_type(W, N, _)
+    ->  world_query(W, feature(F, N))
+    ;   world_query(W, type_feature(F, N))
+    ),
+    !.
+primitive(_, part_type, N, cell_state(W, _, _), T) :-
+    % the part type N names: its own (a part) or N (a type); fails for
+    % anything else (`now the other bolt`, session.pl)
+    atom(N),
+    (   world_part_type(W, N, T0)
+    ->  T = T0
+    ;   world_query(W, type(N))
+    ->  T = N
+    ).
 primitive(Ctx, distribute, T0, cell_state(W, Fr, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts0, W),
@@ -151,14 +181,22 @@ primitive(Ctx, distribute, T0, cell_state(W, Fr, _), Ts) :-
     standard_carry(Ts1, Plural, W, Ts),
     Ctx = pctx(Port, _, _),
     forall(member(P-Why, Left), left_note_(Port, P, Why)).
+primitive(_, expand, check(T0), cell_state(W, _, _), Body) :-
+    !,                                  % the interpreter's check, before
+    upright_note_(none, W, T0, T01),    % the frames are resolved: no note
+    standard_task_body(T01, T01, W, Body).
 primitive(pctx(Port0, _, _), expand, T0-T, cell_state(W, _, _), Body) :-
-    (   same_term(T0, T)                % the interpreter's check, before
-    ->  Port = none                     % the frames are resolved: no note
+    (   same_term(T0, T)
+    ->  Port = none
     ;   Port = Port0
     ),
     upright_note_(Port, W, T0, T01),
     upright_note_(none, W, T, T1),
-    standard_task_body(T01, T1, W, Body).
+    standard_task_body(T01, T1, W, Body),
+    (   standard_task_note(T1, W, Note)
+    ->  port_note(Port0, "~s", [Note])
+    ;   true
+    ).
 
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
@@ -405,10 +443,7 @@ motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
     ht_xyzrpy(HTG, xyzrpy(XG, YG, _, _, _, _)),
     beside_mm_(W, FN, GN, Mm, D),
     beside_offset_(XF-YF, XG-YG, D, V0),
-    (   FN = node(_, gripper)
-    ->  V = V0                      % the gripper: beside, as it is
-    ;   on_support_(W, GN, XG-YG, V0, V)
-    ),
+    beside_on_support_(W, FN, GN, XG-YG, V0, V),
     motion_plan_(move_rel(F, G, V), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
@@ -649,76 +684,51 @@ shape_radius_(polygon(Ps), R0, R) :-
     foldl([Px-Py, A0, A]>>( A is max(A0, sqrt(Px*Px + Py*Py)) ), Ps, R0, R).
 shape_radius_(_, R, R).
 
-% on_support_(+W, +GN, +XG-YG, +V0, -V): a part put beside a part X
-% that stands on another part S (not the table: bolt1 on the plate) is
-% set down over S's silhouette (the point, at X's height): of the
-% directions V0, then V0 turned by 45, 90, 135 and 180 degrees either
-% way, the first whose point is over S.
-% X on the table, S without a silhouette or no direction over it: V0.
-on_support_(W, node(_, GP), XG-YG, v(Dx0, Dy0, Dz), V) :-
-    (   support_part_(W, GP, Sp),
-        world_part_type(W, Sp, T),
+% beside_on_support_(+W, +FN, +GN, +XG-YG, +V0, -V): a part set beside
+% a part that stands on another (`put bolt2 next to bolt1`, bolt1 in a
+% hole of the plate) stays on that support: when V0 would put it off
+% the support's silhouette (a rect or a circle; the moving part's radius
+% inside its edge), the first of the other horizontal directions (+x,
+% -x, +y, -y, the nearest to V0 first) that keeps it on is taken; none:
+% V0.  The gripper alone, and a part beside one on the table: V0.
+beside_on_support_(W, node(_, FP), node(_, GP), XG-YG, V0, V) :-
+    (   FP \== gripper,
+        part_support_(W, GP, rests(_, node(_, Q))),
+        world_part_type(W, Q, T),
         world_object_type(W, T, Props),
-        option(silhouette(Shapes), Props),
-        world_location(W, node(Sp, Sp), HTS),
-        ht_inverse(HTS, Inv),
-        member(Deg, [0, 45, -45, 90, -90, 135, -135, 180]),
-        A is Deg * pi / 180,
-        Dx is Dx0 * cos(A) - Dy0 * sin(A),
-        Dy is Dx0 * sin(A) + Dy0 * cos(A),
-        X is XG + Dx,
-        Y is YG + Dy,
-        ht_location_z_(HTS, Z),
-        ht_apply(Inv, v(X, Y, Z), v(Xl, Yl, _)),
-        member(Sh, Shapes),
-        inside_shape_(Sh, Xl, Yl)
-    ->  V = v(Dx, Dy, Dz)
-    ;   V = v(Dx0, Dy0, Dz)
+        option(silhouette([Shape|_]), Props),
+        world_location(W, node(Q, Q), HTQ),
+        ht_inverse(HTQ, Inv),
+        part_radius_(W, FP, 20, RF),
+        \+ on_shape_(Inv, Shape, RF, XG, YG, V0)
+    ->  V0 = v(Dx0, Dy0, _),
+        Mm is sqrt(Dx0*Dx0 + Dy0*Dy0),
+        findall(Dot-v(Dx, Dy, 0),
+                ( member(Ux-Uy, [1-0, -1-0, 0-1, 0-(-1)]),
+                  Dx is Mm*Ux, Dy is Mm*Uy,
+                  Dot is -(Dx*Dx0 + Dy*Dy0) ), Cands0),
+        keysort(Cands0, Cands),
+        (   member(_-V1, Cands),
+            on_shape_(Inv, Shape, RF, XG, YG, V1)
+        ->  V = V1
+        ;   V = V0
+        )
+    ;   V = V0
     ).
 
-ht_location_z_(HT, Z) :-
-    ht_xyzrpy(HT, xyzrpy(_, _, Z, _, _, _)).
+% The point XG-YG moved by V is on the shape (in the support's frame,
+% Inv its inverse location), R inside its edge.
+on_shape_(Inv, Shape, R, XG, YG, v(Dx, Dy, _)) :-
+    X is XG + Dx,
+    Y is YG + Dy,
+    ht_apply(Inv, v(X, Y, 0), v(Lx, Ly, _)),
+    (   Shape = rect(Cx, Cy, Wd, H, 0)
+    ->  abs(Lx - Cx) =< Wd/2 - R,
+        abs(Ly - Cy) =< H/2 - R
+    ;   Shape = circle(Cx, Cy, Rc)
+    ->  sqrt((Lx-Cx)**2 + (Ly-Cy)**2) =< Rc - R
+    ).
 
-% The part P stands on, in or at (not the table or the world).
-support_part_(W, P, Sp) :-
-    world_arc(W, arc(N1, _, t(L, _), _, N2)),
-    memberchk(L, [on, in, at]),
-    (   N1 = node(_, P0), N2 = node(_, Sp)
-    ;   N2 = node(_, P0), N1 = node(_, Sp)
-    ),
-    P0 == P,
-    atom(Sp),
-    Sp \== P,
-    \+ memberchk(Sp, [world, table, gripper]),
-    world_part_type(W, Sp, _),
-    !.
-
-inside_shape_(circle(Cx, Cy, R), X, Y) :-
-    (X - Cx)**2 + (Y - Cy)**2 =< R**2.
-inside_shape_(rect(Cx, Cy, Wd, H, Deg), X, Y) :-
-    A is -Deg * pi / 180,
-    U is (X - Cx) * cos(A) - (Y - Cy) * sin(A),
-    Vv is (X - Cx) * sin(A) + (Y - Cy) * cos(A),
-    abs(U) =< Wd / 2,
-    abs(Vv) =< H / 2.
-inside_shape_(polygon(Ps), X, Y) :-
-    Ps = [P0|_],
-    append(Ps, [P0], Closed),
-    crossings_(Closed, X, Y, 0, N),
-    N mod 2 =:= 1.
-
-crossings_([_], _, _, N, N) :- !.
-crossings_([X1-Y1, X2-Y2|Ps], X, Y, N0, N) :-
-    (   ( Y1 > Y, Y2 =< Y ; Y2 > Y, Y1 =< Y ),
-        Xc is X1 + (Y - Y1) * (X2 - X1) / (Y2 - Y1),
-        X < Xc
-    ->  N1 is N0 + 1
-    ;   N1 = N0
-    ),
-    crossings_([X2-Y2|Ps], X, Y, N1, N).
-
-% beside X (issue 13): Mm from X horizontally towards the moving frame;
-% from straight above X (within 1 mm), towards the robot (-x).
 beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
     DX is XF - XG,
     DY is YF - YG,
@@ -1227,6 +1237,33 @@ held_part_(W, Part) :-
     Part \== robot,
     world_part_type(W, Part, _),
     !.
+
+% part_support_(+W, +Part, -Support): where Part is, for `put it back`
+% (session.pl): `held` (the gripper holds it), rests(Label, node(F, Y))
+% (an arc on, in or at joins Part's own frame and the feature F of the
+% part Y), table(X, Y) (it stands on the table, its frame at X, Y mm) or
+% none.
+part_support_(W, P, Support) :-
+    (   held_part_(W, P)
+    ->  Support = held
+    ;   world_arc(W, arc(N1, _, t(L, _), _, N2)),
+        memberchk(L, [on, in, at]),
+        (   N1 == node(P, P)
+        ->  Node = N2
+        ;   N2 == node(P, P)
+        ->  Node = N1
+        ),
+        Node = node(F, Y),
+        Y \== P,
+        Y \== world,
+        world_part_type(W, Y, _)
+    ->  Support = rests(L, node(F, Y))
+    ;   world_query(W, on_table(P))
+    ->  world_location(W, node(P, P), HT),
+        ht_xyzrpy(HT, xyzrpy(X, Y, _, _, _, _)),
+        Support = table(X, Y)
+    ;   Support = none
+    ).
 
 % A goal frame another part already occupies, for a part set on it (to,
 % onto, into; the gripper goes to what stands on a frame to grasp it):

@@ -10,6 +10,7 @@
             untaught_verb/1,           % ?Verb
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
+            standard_task_note/3,      % +Template, +World, -Note
             depart_mm/1,               % -Mm
             standard_places/5,         % +T0, +Ts0, +World, -Ts, -Left
             standard_carry/4           % +Ts0, +Plural, +World, -Ts
@@ -33,14 +34,16 @@
 | put, place, set, drop X onto/into/to Y, or next to, above ... Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 | (any of the below) | a feature of the held part named as what to place (`put it down`, it the grasp point picked up by) is the held part |
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
-| put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
+| put X back, set X back (no goal) | the session gives the goal: where X stood before it was last moved (session.pl, its history); with none, refused: the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| close the gripper on X, close the gripper onto X (the gripper at X: its frame within 30 mm of X's frame or a feature of X) | close the gripper; affix the gripper to X (a grasp where the gripper is; `close the gripper` alone stays the primitive) |
+| release, let go, drop (no object) when the gripper holds nothing | open the gripper, with the note that it held nothing (standard_task_note/3) |
 | put several parts onto/into/to one part Y (both bolts, every part, the holes of Y) | each part into the next free place of Y that fits it (standard_places/5) |
 | move X by a measure, X not held (move the t_section 2 inches left, lift the nut 1 inch) | pick up X; the move (vertical: counting the pick's lift); put X down after a horizontal move or for one of several (standard_carry/4) |
 
 Refused before anything is planned: picking up the table, a part fixed
 to the table, a part already held, anything while another part is held;
-putting down or releasing a part not held; a part whose places are all
+putting down or releasing a named part not held; a part whose places are all
 taken; into a part that has no hole, slot or bore.
 
 The goal of a placement comes from the goal phrase, or from the second
@@ -77,6 +80,7 @@ standard_task_verb(V) :-
     place_verb_(V),
     \+ pick_verb_(V).
 standard_task_verb(release).
+standard_task_verb(close).
 
 pick_verb_(pick).
 pick_verb_(take).
@@ -326,6 +330,31 @@ depart_mm(50).
 %   tskmstr(no_place_back(N)) (put X back, no goal): refused before
 %   anything is planned.
 
+standard_task_body(com(v(close, Advs), nil, f(gripper, A0), Plan0), _, W,
+                   Body) :-
+    % close the gripper on X, onto X: grasp X where the gripper is
+    exclude(manner_or_again_, Advs, []),
+    (   Plan0 == nil,
+        member(loc(on, X, XA), A0)
+    ->  true
+    ;   Plan0 = tskpln(S, P, [gl(G, X, XA)]),
+        memberchk(G, [onto, to]),
+        ( S == nil ; S == [] ),
+        ( P == nil ; P == [] )
+    ),
+    atom(X),
+    X \== gripper,
+    !,
+    close_on_part_(W, f(X, XA), Part),
+    (   held_(W, H)
+    ->  throw(error(tskmstr(grasp_while_holding(H)), _))
+    ;   true
+    ),
+    gripper_near_(W, Part),
+    Body = [ com(v(close, []), nil, f(gripper, []), nil),
+             com(v(affix, []), nil, f(gripper, []),
+                 tskpln(nil, nil, [gl(to, X, XA)]))
+           ].
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
                    Body) :-
     % release, drop, let go: the part the gripper holds
@@ -335,7 +364,9 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
     !,
     (   held_(W, P)
     ->  release_body_(f(P, []), Body)
-    ;   throw(error(tskmstr(not_held(anything)), _))
+    ;   % nothing held: the gripper is opened anyway, and that said
+        % (standard_task_note/3)
+        Body = [com(v(open, []), nil, f(gripper, []), nil)]
     ).
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
                    W, Body) :-
@@ -380,6 +411,57 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
     ->  must_hold_(W, f(N, A)),
         release_body_(f(N, A), Body)
     ).
+
+% close_on_part_(+W, +F, -Part): the part a `close the gripper on`
+% frame names (itself, the part of its `of` locative, or a type with
+% one instance: the command's resolution chose it first).
+close_on_part_(W, f(X, XA), Part) :-
+    (   memberchk(loc(of, P, _), XA)
+    ->  Part = P
+    ;   world_part_type(W, X, _)
+    ->  Part = X
+    ;   findall(P, world_part_type(W, P, X), [P])
+    ->  Part = P
+    ;   throw(error(tskmstr(not_a_part(X)), _))
+    ),
+    (   Part == (table)
+    ->  throw(error(tskmstr(not_a_part(table)), _))
+    ;   fixed_(W, Part)
+    ->  throw(error(tskmstr(fixed_part(Part)), _))
+    ;   true
+    ).
+
+% gripper_near_(+W, +Part): the gripper's frame is within 30 mm of
+% Part's frame or of one of its features (where a grasp can be made);
+% else refused with the distance.
+gripper_near_(W, Part) :-
+    world_location(W, node(gripper, gripper), HTG),
+    ht_xyzrpy(HTG, xyzrpy(XG, YG, ZG, _, _, _)),
+    (   catch(world_part_features(W, Part, Fs0), _, Fs0 = [])
+    ->  true
+    ;   Fs0 = []
+    ),
+    findall(D, ( member(F, [Part|Fs0]),
+                 world_location(W, node(F, Part), HT),
+                 ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
+                 D is sqrt((X-XG)**2 + (Y-YG)**2 + (Z-ZG)**2) ), Ds),
+    min_list(Ds, Min),
+    (   Min =< 30
+    ->  true
+    ;   throw(error(tskmstr(gripper_not_at(Part, Min)), _))
+    ).
+
+%!  standard_task_note(+Template, +World, -Note) is semidet.
+%
+%   Note (a string) is what to say before the body of Template runs:
+%   a release, drop or let go without an object when World's gripper
+%   holds nothing ("the gripper holds nothing: opening it anyway").
+%   Fails when there is nothing to say.
+
+standard_task_note(com(v(Verb, []), nil, nil, nil), W, Note) :-
+    memberchk(Verb, [release, drop]),
+    \+ held_(W, _),
+    Note = "the gripper holds nothing: opening it anyway".
 
 % What cannot be picked up is refused before anything is planned: the
 % table, a part fixed to the table (the plate), a part the gripper
@@ -718,6 +800,11 @@ prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].
+prolog:message(error(tskmstr(not_a_part(X)), _)) -->
+    [ 'the ~w is not a part: the gripper cannot close on it'-[X] ].
+prolog:message(error(tskmstr(gripper_not_at(P, D)), _)) -->
+    [ 'the gripper is ~1f mm from the ~w: move it to the ~w first (or \c
+       say pick up the ~w)'-[D, P, P, P] ].
 prolog:message(error(tskmstr(places_short(F, N, Y, Places)), _)) -->
     { length(Places, K),
       F = f(Noun, _),

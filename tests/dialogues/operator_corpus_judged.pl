@@ -187,7 +187,7 @@ judged(181, as_meant, "question term").
 judged(182, as_meant, "question term").
 judged(183, as_meant, "question term").
 judged(184, as_meant, "question term").
-judged(185, as_meant, "question term").
+judged(185, as_meant, "question term: the parts listed").
 judged(186, as_meant, "question term").
 judged(187, as_meant, "question term").
 judged(188, as_meant, "question term").
@@ -478,7 +478,7 @@ seen(181, "how many holes does the plate have?", templates([question(how_many(f(
 seen(182, "what is in slot3 of the pallet?", templates([question(what_at(in, f(slot3, [loc(of, pallet, [])])))])).
 seen(183, "which slots of the pallet are empty?", templates([question(which(f(slot, [all, loc(of, pallet, [])]), [adj1(empty)]))])).
 seen(184, "what is on the pallet?", templates([question(what_at(on, f(pallet, [])))])).
-seen(185, "what parts do you know?", templates([question(parts)])).
+seen(185, "what parts do you know?", templates([question(list(f(part, [])))])).
 seen(186, "what features does the plate have?", templates([question(features(f(plate, [])))])).
 seen(187, "what can you do?", templates([question(abilities)])).
 seen(188, "what tasks do you know?", templates([question(abilities)])).
