@@ -17,7 +17,8 @@
 :- use_module(library(option)).
 :- use_module('../world/world').
 :- use_module('../tasks/task_library').
-:- use_module('../tasks/primitive_forms', [primitive_verb/1]).
+:- use_module('../tasks/primitive_forms', [primitive_verb/1,
+                                          position_pose/2]).
 :- use_module(templates_tool, [message_text/2]).
 :- use_module(wording, [find_report/3, capitalised/2]).
 :- use_module(answers_measure).
@@ -131,7 +132,8 @@ question_frame_(nearest(_, _, F), F).
 question_frame_(nearest(_, F, _), F) :-
     F = f(T, _),
     \+ memberchk(T, [object, one]).
-question_frame_(reach(F), F).
+question_frame_(reach(F), F) :-
+    \+ position_pose(F, _).
 
 is_loc_(loc(_, _, _)).
 
@@ -169,6 +171,12 @@ answer_(nearest(Way, f(T, A), F), W, _, Lines) :-
         Lines = [L]
     ;   with_nodes_(W, F, Nodes, Lines, nearest_lines(W, Way, Cands, Nodes))
     ).
+answer_(reach(F), W, _, Lines) :-
+    % can you reach x 500 y 0 z 300 mm? (issue 13): the gripper there,
+    % pointing down, as `move the gripper to` it plans
+    position_pose(F, Pose),
+    !,
+    reach_pose_lines(W, Pose, Lines).
 answer_(reach(F), W, _, Lines) :-
     with_nodes_(W, F, Nodes, Lines, reach_lines(W, Nodes)).
 answer_(reach, W, _, Lines) :-

@@ -15,6 +15,7 @@
             straight_lines/5,          % +World, +Held, +Dir, +Nodes,
                                        % -Lines
             reach_lines/3,             % +World, +Nodes, -Lines
+            reach_pose_lines/3,        % +World, +Pose, -Lines
             arm_reach_lines/2,         % +World, -Lines
             length_words/2             % +Mm, -Text
           ]).
@@ -485,6 +486,39 @@ reach_node_(W, Node0, [L|Ls], Ls) :-
         message_text(error(tskmstr(E), _), M),
         format(string(L), "No: I cannot reach ~s~s, ~s from the robot \c
                            base: ~s", [NW, Via, DW, M])
+    ).
+
+%!  reach_pose_lines(+World, +Pose, -Lines) is det.
+%
+%   Whether the gripper can be brought to Pose (xyzrpy(X, Y, Z, R, P,
+%   Yw), mm in the world's axes): the task equation solved, the safety
+%   of the target (the table, the cell's extent), the inverse kinematics
+%   and the joint limits.  Nothing moves.
+
+reach_pose_lines(W, Pose, [L]) :-
+    Pose = xyzrpy(X, Y, Z, _, _, _),
+    world_robot(W, Robot),
+    catch(( world_move(W, move(node(gripper, gripper), to, Pose),
+                       move(_, _, Joints), _),
+            robot_check_joints(Robot, Joints),
+            Why = ok ),
+          error(tskmstr(Why0), _),
+          Why = no(Why0)),
+    point_distance_(v(X, Y, Z), v(0, 0, 0), D),
+    length_words(D, DW),
+    format(string(PW), "x ~1f y ~1f z ~1f mm", [X, Y, Z]),
+    (   Why == ok
+    ->  (   Z < 0
+        ->  format(string(L), "No: ~s is below the table top, ~s from \c
+                               the robot base.", [PW, DW])
+        ;   format(string(L), "Yes: I can reach ~s, pointing down, ~s from \c
+                               the robot base, within the joint limits.",
+                   [PW, DW])
+        )
+    ;   Why = no(E),
+        message_text(error(tskmstr(E), _), M),
+        format(string(L), "No: I cannot reach ~s, ~s from the robot base: \c
+                           ~s", [PW, DW, M])
     ).
 
 % A part named alone is reached at its approach feature, as the

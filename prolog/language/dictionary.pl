@@ -141,9 +141,10 @@ words_(coordconj, [ and ]).
 words_(pronoun, [ it, them, that, they ]).
 % Issue 13: operator English.
 words_(filler, [ please, kindly, now, just, thanks, ok, okay,
-                 sitting, resting, lying, about ]).
+                 sitting, resting, lying, about,
+                 pls, plz, thx ]).          % chat spellings
 words_(modal, [ can, could, would, will ]).
-words_(addressee, [ you ]).
+words_(addressee, [ you, u ]).     % u: chat spelling
 words_(seq, [ then ]).
 words_(relpos, [ above, below, behind, beside, over, under, beneath,
                   underneath ]).
@@ -155,7 +156,9 @@ words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  % how far apart, which bolt is closer to X, between)
                  tall, high, wide, deep, thick, far, apart, near, nearer,
                  nearest, closer, closest, farther, farthest, further,
-                 furthest, between, within, i, like, want, need ]).
+                 furthest, between, within, i, like, want, need,
+                 % coordinates in words (x 400 y 0 z 300 mm)
+                 x, y, z ]).
 
 %!  default_dictionary(-Dict) is det.
 %

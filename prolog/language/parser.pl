@@ -315,7 +315,9 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(dict, Dict),
     normalise_(Tokens0, Dict, Tokens).
 
-normalise_(Tokens00, Dict, Tokens) :-
+normalise_(Tokens000, Dict, Tokens) :-
+    coordinates_(Tokens000, Tokens001),
+    gripper_units_(Tokens001, Tokens00),
     nearness_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
     ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
@@ -325,6 +327,157 @@ normalise_(Tokens00, Dict, Tokens) :-
         by_feature_(Tokens1, Tokens)
     ;   Tokens = Tokens0                % nothing to rewrite: the fast path
     ).
+
+% coordinates_(+Tokens0, -Tokens): a position in words (issue 13) is
+% the vector with its unit, `( X , Y , Z ) UNIT` (ADJ ::= VECTOR: the
+% template f(mm, [dim3(X, Y, Z)]), doc/templates.md):
+%   x X [,] y Y [,] [and] z Z UNIT    (also x X y Y: a point of the table)
+%   X, Y, Z UNIT and X Y Z UNIT       after to, into, onto, at, position
+%   position X Y Z UNIT
+%   xyz(X, Y, Z) UNIT                 the coordinate word dropped
+% UNIT a length: mm, cm, inches (metres: the numbers in mm); each
+% becomes `coord(UNIT) ( X , Y , Z )` (NOUN ::= coord VECTOR).  Without a
+% unit the words forms are refused, syntax_error(position_unit(Numbers,
+% Col)): "x 500 y 0 z 300 what? ..." (a vector in brackets without a
+% unit keeps the thesis's inches).
+coordinates_(Tokens0, Tokens) :-
+    (   member(t(K, _), Tokens0),
+        coordinate_trigger_(K)
+    ->  coords_(Tokens0, none, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+coordinate_trigger_(fixed(x)).
+coordinate_trigger_(comma).
+coordinate_trigger_(coord(_)).
+coordinate_trigger_(real(_)).
+
+coords_([], _, []).
+coords_([T|Ts0], Prev, Tokens) :-
+    (   coordinate_phrase_(T, Ts0, Prev, C, Ns, Rest0)
+    ->  (   position_unit_(Rest0, Unit, Factor, Rest)
+        ->  maplist([N, M]>>(M is N * Factor), Ns, Ms),
+            vector_tokens_(Ms, C, Vec),
+            Unit = t(noun(U), _),
+            append([t(coord(U), C)|Vec], Rest1, Tokens),
+            coords_(Rest, none, Rest1)
+        ;   throw(error(syntax_error(position_unit(Ns, C)), _))
+        )
+    ;   (   T = t(coord(_), C),
+            Ts0 = [t(LP, _)|_],
+            VTs0 = Ts0
+        ;   T = t(LP, C),
+            VTs0 = [T|Ts0]
+        ),
+        memberchk(LP, ['(', '<', '{']),
+        append(VecTs, [t(RP, _)|Rest0], VTs0),
+        memberchk(RP, [')', '>', '}']),
+        \+ ( member(t(K, _), VecTs), \+ vector_kind_(K) ),
+        position_unit_(Rest0, t(noun(U), _), Factor, Rest)
+    ->  % xyz(400, 0, 300) mm, (400, 0, 300) mm: the vector with its
+        % unit, the unit's coordinate word before it
+        include([t(real(_), _)]>>true, VecTs, NTs),
+        findall(M, (member(t(real(N), _), NTs), M is N * Factor), Ms),
+        vector_tokens_(Ms, C, Vec),
+        coords_(Rest, none, Rest1),
+        append([t(coord(U), C)|Vec], Rest1, Tokens)
+    ;   Tokens = [T|Tokens1],
+        T = t(K, _),
+        coords_(Ts0, K, Tokens1)
+    ).
+
+vector_kind_(real(_)).
+vector_kind_(comma).
+vector_kind_('(').
+vector_kind_('<').
+vector_kind_('{').
+
+% coordinate_phrase_(+Token, +Rest0, +PrevKind, -Col, -Numbers, -Rest)
+coordinate_phrase_(t(fixed(x), C), Ts0, _, C, Ns, Rest) :-
+    Ts0 = [t(real(X), _)|Ts1],
+    coord_sep_(Ts1, [t(fixed(y), _), t(real(Y), _)|Ts2]),
+    (   coord_sep_(Ts2, [t(fixed(z), _), t(real(Z), _)|Rest])
+    ->  Ns = [X, Y, Z]
+    ;   Ns = [X, Y],
+        Rest = Ts2
+    ).
+coordinate_phrase_(t(coord(position), C), [t(real(X), _)|Ts1], _, C,
+                   [X, Y, Z], Rest) :-
+    three_numbers_(Ts1, X, Y, Z, Rest, _).
+coordinate_phrase_(t(real(X), C), Ts1, Prev, C, [X, Y, Z], Rest) :-
+    ( Prev = goal(_) ; Prev == locative(at) ),
+    three_numbers_(Ts1, X, Y, Z, Rest, _).
+
+three_numbers_(Ts1, _, Y, Z, Rest, Commas) :-
+    (   Ts1 = [t(comma, _), t(real(Y), _)|Ts2]
+    ->  Ts2 = [t(comma, _), t(real(Z), _)|Rest],
+        Commas = true
+    ;   Ts1 = [t(real(Y), _), t(real(Z), _)|Rest],
+        Commas = false
+    ).
+
+coord_sep_([t(comma, _), t(coordconj(and), _)|Ts], Ts) :- !.
+coord_sep_([t(comma, _)|Ts], Ts) :- !.
+coord_sep_([t(coordconj(and), _)|Ts], Ts) :- !.
+coord_sep_(Ts, Ts).
+
+% position_unit_(+Tokens, -UnitToken, -Factor, -Rest): a length unit
+% first in Tokens (metres given in mm).
+position_unit_([t(noun(U), C)|Rest], Unit, Factor, Rest) :-
+    (   metre_(U)
+    ->  Unit = t(noun(mm), C),
+        Factor = 1000
+    ;   length_unit_word_(U)
+    ->  Unit = t(noun(U), C),
+        Factor = 1
+    ).
+
+length_unit_word_(U) :-
+    memberchk(U, [mm, millimetre, millimetres, millimeter, millimeters, cm,
+                  centimetre, centimetres, centimeter, centimeters, inch,
+                  inches]).
+
+vector_tokens_([N|Ns], C, [t('(', C), t(real(N), C)|Ts]) :-
+    foldl([M, T0, T]>>(T0 = [t(comma, C), t(real(M), C)|T]), Ns, Ts, Tail),
+    Tail = [t(')', C)].
+
+% gripper_units_(+Tokens0, -Tokens): the gripper's only unit is its
+% units (issue 13): a number with no unit after open or close (the
+% clause's verb) is that many units, `close gripper by 5`, `open the
+% gripper 30` (a distance keeps asking `10 what?`).
+gripper_units_(Tokens0, Tokens) :-
+    (   member(t(K, _), Tokens0),
+        gripper_verb_token_(K, _)
+    ->  grip_units_(Tokens0, none, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+grip_units_([], _, []).
+grip_units_([T|Ts0], Verb, [T|Ts]) :-
+    T = t(K, C),
+    (   gripper_verb_token_(K, V)
+    ->  Verb1 = V
+    ;   verb_token_(T)
+    ->  Verb1 = none
+    ;   Verb1 = Verb
+    ),
+    (   K = real(_),
+        Verb1 \== none,
+        \+ ( Ts0 = [t(NK, _)|_], unit_follows_(NK) )
+    ->  Ts = [t(noun(units), C)|Ts1]
+    ;   Ts = Ts1
+    ),
+    grip_units_(Ts0, Verb1, Ts1).
+
+gripper_verb_token_(verb(close), close).
+gripper_verb_token_(dual(open, Cs), open) :-
+    memberchk(verb, Cs).
+
+unit_follows_(noun(_)).
+unit_follows_(plural(_)).
+unit_follows_(dual(_, Cs)) :- memberchk(noun, Cs).
+unit_follows_(fixed(_)).
+unit_follows_(locative(in)).
 
 % nearness_(+Tokens0, -Tokens): in a command, nearest to, closest to
 % and near (the fixed words of the measuring questions: which bolt is
@@ -1324,6 +1477,10 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
     ->  []
     ;   [ '; did you mean \'~w\'?'-[Sugg] ]
     ).
+prolog:message(error(syntax_error(position_unit(Ns, Col)), _)) -->
+    { atomic_list_concat(Ns, ', ', Nums) },
+    [ 'At column ~w: (~w) in what unit? Say mm, cm or inches after the \c
+       numbers: x 400 y 0 z 300 mm, or (400, 0, 300) mm'-[Col, Nums] ].
 prolog:message(error(syntax_error(missing_unit(N, Col, Kind)), _)) -->
     [ 'At column ~w: ~w what? '-[Col, N] ],
     unit_choices_(Kind).

@@ -806,6 +806,11 @@ noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
 noun_group_(ng(N), C, Adjs, Fs) :-
     noun_frames_(N, C, Adjs, Fs).
 
+length_coord_(W) :-
+    memberchk(W, [mm, millimetre, millimetres, millimeter, millimeters, cm,
+                  centimetre, centimetres, centimeter, centimeters, inch,
+                  inches]).
+
 noun_frames_(noun_word(noun(W)), C, Adjs, [f(N, Adjs)]) :-
     (   W == one
     ->  (   last(C, f(N, _))
@@ -814,8 +819,15 @@ noun_frames_(noun_word(noun(W)), C, Adjs, [f(N, Adjs)]) :-
         )
     ;   N = W
     ).
-noun_frames_(noun_coord(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
-    vector_(V, Vec).
+noun_frames_(noun_coord(coord(W), V), _, Adjs, Fs) :-
+    vector_(V, Vec),
+    (   length_coord_(W)
+    ->  % a position with its unit (issue 13; the parser's coord(mm)
+        % for x 400 y 0 z 300 mm, (400, 0, 300) mm): the vector among
+        % the unit noun's adjectives
+        Fs = [f(W, [Vec|Adjs])]
+    ;   Fs = [f(Vec, Adjs)]
+    ).
 noun_frames_(noun_vector(V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
 noun_frames_(noun_plural(plural(W)), _, Adjs0, [f(W, Adjs)]) :-

@@ -28,6 +28,7 @@
             relative_clearance/1,      % -Mm
             conjunction/3,             % ?Preposition, ?Relation, ?EqWord
             template_quantity/3,       % +Frame, -Number, -Unit
+            position_pose/2,           % +Frame, -Pose
             max_turn_degrees/1         % -Degrees
           ]).
 :- use_module(library(error)).
@@ -253,6 +254,8 @@ action_(move, _, IO, DO, [], [], [Goal], Action) :-
     ->  Action = move_to(Frame, Conj, Target)
     ;   goal_relative_(Goal, Target, V)
     ->  Action = move_rel(Frame, Target, V)
+    ;   goal_position_(Goal, Pose)
+    ->  Action = move_pose(Frame, Pose, keep)
     ;   goal_vector_(Goal, Vec)
     ->  pose_(Vec, Pose, Grip),
         Action = move_pose(Frame, Pose, Grip)
@@ -485,6 +488,57 @@ table_at_([loc(at, Vec, [])], xy(Xm, Ym)) :-
     memberchk(Dim, [dim2, dim3]),
     number(X), number(Y),
     inches_mm_([X, Y], [Xm, Ym]).
+table_at_([loc(at, U, [Vec])], xy(Xm, Ym)) :-
+    % at x 600 y 100 mm (issue 13): the point in the unit said
+    atom(U),
+    compound(Vec),
+    compound_name_arguments(Vec, Dim, [X, Y|_]),
+    memberchk(Dim, [dim2, dim3]),
+    number(X), number(Y),
+    unit_noun(U, Unit),
+    must_length_(X, Unit, Xm),
+    must_length_(Y, Unit, Ym).
+
+%!  position_pose(+Frame, -Pose) is semidet.
+%
+%   Frame is a position with its unit, f(mm, [dim3(400, 0, 300)]) (`x
+%   400 y 0 z 300 mm`, issue 13), or a bare three-number vector (inches);
+%   Pose is the pose of the gripper there, pointing down, in mm (as a
+%   goal `to` it: goal_position_/2 below).
+
+position_pose(f(U, [Vec]), Pose) :-
+    atom(U),
+    goal_position_(gl(to, U, [Vec]), Pose).
+position_pose(f(Vec, []), Pose) :-
+    compound(Vec),
+    goal_position_(gl1(to, Vec), Pose).
+
+% goal_position_(+Goal, -Pose): a goal that is a point in the world's
+% axes (issue 13): `to x 500 y 0 z 300 mm`, `to (400, -100, 150) mm`
+% (gl(Prep, Unit, [dim3(X, Y, Z)]), in that unit), or `to xyz(20, 0,
+% 12)`, `to (20, 0, 12)` (gl1(Prep, dim3(X, Y, Z)): inches, as every
+% vector).  The orientation: the gripper pointing straight down, its z
+% axis along the world's -z (xyzrpy(X, Y, Z, 0, 180, 0)).
+goal_position_(gl(Prep, U, [dim6(X, Y, Z, R, P, W)]),
+               xyzrpy(Xm, Ym, Zm, R, P, W)) :-
+    % xyzrpy(400, 0, 300, 0, 180, 0) mm: the position in the unit said
+    memberchk(Prep, [to, at, onto]),
+    atom(U),
+    unit_noun(U, Unit),
+    maplist(number, [X, Y, Z, R, P, W]),
+    !,
+    maplist([A]>>angle_bound_(A, A-degree), [R, P, W]),
+    maplist([N, M]>>must_length_(N, Unit, M), [X, Y, Z], [Xm, Ym, Zm]).
+goal_position_(Goal, xyzrpy(Xm, Ym, Zm, 0, 180, 0)) :-
+    (   Goal = gl(Prep, U, [dim3(X, Y, Z)]),
+        atom(U),
+        unit_noun(U, Unit)
+    ->  maplist([N, M]>>must_length_(N, Unit, M), [X, Y, Z], [Xm, Ym, Zm])
+    ;   Goal = gl1(Prep, dim3(X, Y, Z))
+    ->  inches_mm_([X, Y, Z], [Xm, Ym, Zm])
+    ),
+    memberchk(Prep, [to, at, onto]),
+    maplist(number, [X, Y, Z]).
 
 % A relative goal (issue 13): gl(rel(Dir, Dist), Noun, Adjs), `50 mm
 % above the nut`; V the offset in mm in the world's axes (above/below:
