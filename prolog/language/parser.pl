@@ -317,7 +317,8 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
 
 normalise_(Tokens000, Dict, Tokens) :-
     coordinates_(Tokens000, Tokens001),
-    gripper_units_(Tokens001, Tokens00),
+    gripper_units_(Tokens001, Tokens002),
+    on_top_of_(Tokens002, Tokens00),
     nearness_(Tokens00, Tokens0),
     (   Tokens0 = [t(comma, _)|_]
     ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
@@ -440,6 +441,43 @@ length_unit_word_(U) :-
 vector_tokens_([N|Ns], C, [t('(', C), t(real(N), C)|Ts]) :-
     foldl([M, T0, T]>>(T0 = [t(comma, C), t(real(M), C)|T]), Ns, Ts, Tail),
     Tail = [t(')', C)].
+
+% on_top_of_(+Tokens0, -Tokens): `on top of X` (top without an article)
+% is the idiom for onto X (issue 13: put the nut on top of bolt2; X's
+% approach feature, doc/world.md, the top when X's type has one), and
+% after is, are or not (is the nut on top of bolt2?, if ... is on top
+% of X) the locative on X.  `the top of X` still names the feature.
+on_top_of_(Tokens0, Tokens) :-
+    (   memberchk(t(noun(top), _), Tokens0)
+    ->  top_of_(Tokens0, false, Tokens)
+    ;   Tokens = Tokens0
+    ).
+
+% Be: the clause so far has is, are ... or a wh word (a condition or a
+% question), until a comma, a period or then.
+top_of_([], _, []).
+top_of_([T|Ts0], Be, [T1|Ts]) :-
+    T = t(K, C),
+    (   memberchk(K, [locative(on), goal(onto), goal(to)]),
+        Ts0 = [t(noun(top), _), t(locative(of), _)|Ts1]
+    ->  (   Be == true
+        ->  T1 = t(locative(on), C)
+        ;   T1 = t(goal(onto), C)
+        ),
+        top_of_(Ts1, Be, Ts)
+    ;   T1 = T,
+        (   be_kind_(K)
+        ->  Be1 = true
+        ;   memberchk(K, [comma, period, seq(_), semicolon])
+        ->  Be1 = false
+        ;   Be1 = Be
+        ),
+        top_of_(Ts0, Be1, Ts)
+    ).
+
+be_kind_(auxverb(_)).
+be_kind_(dual(_, Cs)) :- memberchk(auxverb, Cs).
+be_kind_(wh(_)).
 
 % gripper_units_(+Tokens0, -Tokens): the gripper's only unit is its
 % units (issue 13): a number with no unit after open or close (the

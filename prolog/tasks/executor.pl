@@ -375,6 +375,7 @@ motion_plan_(move_to(F, Conj0, G), Path, Ctx, S0, S, Step) :-
     frame_node(G, GN),
     S0 = cell_state(W, _, _),
     gripper_to_upward_(W, FN, GN, Conj0, Conj),
+    gripper_into_fits_(W, FN, GN, Conj0),
     once(conjunction(_, Conj, Word)),
     goal_free_(S0, F, Conj, G),
     motion_(what(move_to(F, Word0, G)), move(FN, Word, GN), keep,
@@ -531,6 +532,47 @@ clear_of_part_(W, FN, GN, HT, V0, V) :-
         Dx1 is Ux * D, Dy1 is Uy * D,
         V = v(Dx1, Dy1, 0)
     ;   V = V0
+    ).
+
+% The gripper moved into a frame of a part (issue 13: move the gripper
+% into the plate, into hole1 of the plate): its box (the robot
+% description's gripper_box/2) must fit in the opening there, a hole of
+% the part's silhouette whose centre is the feature's (the box's
+% half-diagonal within the hole's radius).  A frame with no hole (the
+% plate's top, a slot) is solid: refused naming the part, as is an
+% opening too small; nothing is planned.
+gripper_into_fits_(W, FN, GN, Conj) :-
+    (   Conj == in,
+        FN = node(_, gripper),
+        GN = node(Feat, Part),
+        world_part_type(W, Part, Type),
+        world_object_type(W, Type, Props),
+        world_robot(W, Robot),
+        robot_property(Robot, gripper_box(box(X0, Y0, _, X1, Y1, _), _)),
+        robot_property(Robot, length_unit(LU))
+    ->  ( LU == m -> K = 1000 ; K = 1 ),
+        Wx is (X1 - X0) * K, Wy is (Y1 - Y0) * K,
+        Half is sqrt(Wx * Wx + Wy * Wy) / 2,
+        (   Feat == Part
+        ->  FX = 0, FY = 0
+        ;   option(features(Fs), Props, []),
+            memberchk(Feat-xyzrpy(FX, FY, _, _, _, _), Fs)
+        ->  true
+        ;   FX = 0, FY = 0
+        ),
+        option(silhouette(Sil), Props, []),
+        (   member(hole(circle(HX, HY, R)), Sil),
+            abs(HX - FX) < 1,
+            ( abs(HY - FY) < 1 ; abs(HY + FY) < 1 )
+        ->  (   Half =< R
+            ->  true
+            ;   D is 2 * R,
+                throw(error(tskmstr(gripper_into(Feat, Part, hole(D),
+                                                 Wx-Wy)), _))
+            )
+        ;   throw(error(tskmstr(gripper_into(Feat, Part, solid, Wx-Wy)), _))
+        )
+    ;   true
     ).
 
 % How far what moves reaches along -d from the moving frame's origin O
@@ -1635,6 +1677,19 @@ prolog:message(error(tskmstr(upright_not_part(V)), _)) -->
     [ '\'upright\' is said of a part placed or picked up (the parts \c
        always stand upright); I cannot ~w anything upright otherwise: \c
        nothing was done'-[V] ].
+prolog:message(error(tskmstr(gripper_into(F, P, What, Wx-Wy)), _)) -->
+    (   { F == P ; F == top }
+    ->  { format(string(Where), "the ~w", [P]) }
+    ;   { format(string(Where), "the ~w of the ~w", [F, P]) }
+    ),
+    (   { What = hole(D) }
+    ->  [ 'The gripper cannot go into ~s: its box, ~w by ~w mm, does not \c
+           fit the hole there (~w mm across); say onto, to or above \c
+           it'-[Where, Wx, Wy, D] ]
+    ;   [ 'The gripper cannot go into ~s: the ~w is solid there, nothing \c
+           the gripper\'s box (~w by ~w mm) fits into; say onto, to or \c
+           above it'-[Where, P, Wx, Wy] ]
+    ).
 prolog:message(error(tskmstr(gripper_width_range(Mm, Lo, Hi)), _)) -->
     [ 'The gripper\'s fingers open from ~w to ~w mm apart: ~w mm is out \c
        of range (nothing sent)'-[Lo, Hi, Mm] ].

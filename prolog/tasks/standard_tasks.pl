@@ -364,7 +364,8 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
         ( memberchk(G0, [onto, into, to]) ; G0 = rel(_, _) ),
         ( Srcs == nil ; Srcs == [] ),
         atom(Y0)
-    ->  place_goal_(W, G0, Y0, YA0, Goal),
+    ->  not_on_itself_(W, f(N, A), f(Y0, YA0)),
+        place_goal_(W, G0, Y0, YA0, Goal),
         holding_or_pick_(W, f(N, A), Pick),
         place_body_(f(N, A), Goal, Place),
         append(Pick, Place, Body)
@@ -378,6 +379,20 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
         Plan == nil
     ->  must_hold_(W, f(N, A)),
         release_body_(f(N, A), Body)
+    ).
+
+% A part put on (in, next to) itself, or on one of its own features
+% (`put bolt1 on bolt1`, `put bolt1 on the head of bolt1`), is refused
+% naming it before anything is planned (issue 13).
+not_on_itself_(W, F, G) :-
+    (   frame_part_(W, F, P),
+        atom(P),
+        P \== none,
+        P \== (table),
+        frame_part_(W, G, P1),
+        P1 == P
+    ->  throw(error(tskmstr(place_on_itself(P)), _))
+    ;   true
     ).
 
 % What cannot be picked up is refused before anything is planned: the
@@ -734,6 +749,9 @@ prolog:message(error(tskmstr(already_on(Ps, Y)), _)) -->
       )
     },
     [ 'the ~w ~w already on the ~w: nothing to move'-[PW, Be, Y] ].
+prolog:message(error(tskmstr(place_on_itself(P)), _)) -->
+    [ 'a part cannot be put on, in or next to itself: the ~w is both the \c
+       part put and its goal; name another place (nothing was done)'-[P] ].
 prolog:message(error(tskmstr(place_between(N)), _)) -->
     [ 'between two frames is a point above them for the gripper to move \c
        to: the ~w is put onto or into a frame, or down (nothing was \c
