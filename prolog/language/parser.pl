@@ -490,8 +490,13 @@ gripper_units_(Tokens0, Tokens) :-
     ;   Tokens = Tokens0
     ).
 
-grip_units_([], _, []).
-grip_units_([T|Ts0], Verb, [T|Ts]) :-
+% Verb: the clause's verb is open or close; Prev the token kind before
+% (by skipped): the number must follow the gripper (or it, them).
+grip_units_(Ts0, Verb, Ts) :-
+    grip_units_(Ts0, Verb, none, Ts).
+
+grip_units_([], _, _, []).
+grip_units_([T|Ts0], Verb, Prev, [T|Ts]) :-
     T = t(K, C),
     (   gripper_verb_token_(K, V)
     ->  Verb1 = V
@@ -501,11 +506,22 @@ grip_units_([T|Ts0], Verb, [T|Ts]) :-
     ),
     (   K = real(_),
         Verb1 \== none,
+        gripper_word_(Prev),
         \+ ( Ts0 = [t(NK, _)|_], unit_follows_(NK) )
     ->  Ts = [t(noun(units), C)|Ts1]
     ;   Ts = Ts1
     ),
-    grip_units_(Ts0, Verb1, Ts1).
+    (   K == fixed(by)
+    ->  Prev1 = Prev
+    ;   Prev1 = K
+    ),
+    grip_units_(Ts0, Verb1, Prev1, Ts1).
+
+gripper_word_(noun(W)) :- memberchk(W, [gripper, hand, jaws, jaw, tool]).
+gripper_word_(pronoun(P)) :- memberchk(P, [it, them]).
+gripper_word_(dual(W, Cs)) :-
+    memberchk(noun, Cs),
+    gripper_word_(noun(W)).
 
 gripper_verb_token_(verb(close), close).
 gripper_verb_token_(dual(open, Cs), open) :-

@@ -138,6 +138,125 @@ test(gripper_opening_not_an_angle,
     ts_("open the gripper 30 degrees.", [T]),
     primitive_action(T, _).
 
+
+% Issue 13, the third corpus: coordinates in words, on top of, chat
+% spellings, a bare number for the gripper.
+
+test(coordinates_in_words) :-
+    forall(member(T, ["move the gripper to x 400 y -100 z 150 mm",
+                      "move the gripper to x 400, y -100, z 150 mm.",
+                      "move the gripper to x 400, y -100 and z 150 mm",
+                      "move gripper to 400, -100, 150 mm",
+                      "move the gripper to 400 -100 150 mm",
+                      "move the gripper to position 400 -100 150 mm",
+                      "move the gripper to xyz(400, -100, 150) mm",
+                      "please move the gripper to (400,-100,150) mm"]),
+           same_templates_("move the gripper to (400, -100, 150) mm.", T)),
+    ts_("move the gripper to (400, -100, 150) mm.", Ts),
+    assertion(Ts == [com(v(move, []), nil, f(gripper, []),
+                         tskpln(nil, nil,
+                                [gl(to, mm, [dim3(400, -100, 150)])]))]).
+
+test(coordinates_other_units) :-
+    ts_("move the gripper to x 40 y 0 z 15 cm", Ts1),
+    assertion(Ts1 = [com(_, _, _, tskpln(nil, nil,
+                                         [gl(to, cm, [dim3(40, 0, 15)])]))]),
+    ts_("move the gripper to x 0.5 y 0 z 0.25 m", Ts2),
+    assertion(Ts2 = [com(_, _, _,
+                         tskpln(nil, nil,
+                                [gl(to, mm, [dim3(500.0, 0, 250.0)])]))]).
+
+test(coordinates_without_unit,
+     error(syntax_error(position_unit([500, 0, 300], 20)), _)) :-
+    ts_("move the gripper to x 500 y 0 z 300", _).
+
+test(coordinates_without_unit_message) :-
+    forall(member(T, ["move the gripper to 400, 0, 150",
+                      "move the gripper to position 400 0 150",
+                      "move the gripper to 400 0 150"]),
+           ( catch(ts_(T, _), E, true),
+             assertion(E = error(syntax_error(position_unit([400, 0, 150],
+                                                            _)), _)) )),
+    catch(ts_("move the gripper to x 500 y 0 z 300", _), E, true),
+    message_text(E, M),
+    assertion(M == "At column 20: (500, 0, 300) in what unit? Say mm, cm \c
+                    or inches after the numbers: x 400 y 0 z 300 mm, or \c
+                    (400, 0, 300) mm").
+
+test(bracketed_vector_keeps_inches) :-
+    ts_("move the gripper to (20, 0, 12).", Ts),
+    assertion(Ts == [com(v(move, []), nil, f(gripper, []),
+                         tskpln(nil, nil, [gl1(to, dim3(20, 0, 12))]))]),
+    Ts = [T],
+    primitive_action(T, A),
+    assertion(A = move_pose(f(gripper, []),
+                            xyzrpy(508.0, 0.0, _, 0, 180, 0), keep)),
+    A = move_pose(_, xyzrpy(_, _, Z, _, _, _), _),
+    assertion(abs(Z - 304.8) < 1.0e-9).
+
+test(coordinates_action_points_down) :-
+    ts_("move the gripper to x 500 y 0 z 300 mm", [T]),
+    primitive_action(T, A),
+    assertion(A == move_pose(f(gripper, []), xyzrpy(500, 0, 300, 0, 180, 0),
+                             keep)).
+
+test(table_at_coordinates) :-
+    ts_("put the t_section on the table at x 600 y 100 mm", Ts),
+    assertion(Ts == [com(v(put, []), nil,
+                         f(t_section, [loc(on, table,
+                                           [loc(at, mm, [dim2(600, 100)])])]),
+                         nil)]).
+
+test(reach_a_position) :-
+    ts_("can you reach x 3000 y 0 z 100 mm?", Ts),
+    assertion(Ts == [question(reach(f(mm, [dim3(3000, 0, 100)])))]).
+
+test(numbers_elsewhere_unchanged) :-
+    same_templates_("move the gripper to 10 mm above hole2.",
+                    "move the gripper to 10 mm above hole2."),
+    ts_("open and close the gripper 10 units and 20 units.", Ts),
+    assertion(length(Ts, 4)).
+
+test(gripper_bare_number_is_units) :-
+    same_templates_("close the gripper 5 units.", "close gripper by 5"),
+    same_templates_("open the gripper 30 units.", "open the gripper 30"),
+    same_templates_("open the gripper 30 units.", "open the hand 30"),
+    same_templates_("open and close the gripper 5 units.",
+                    "open and close the gripper 5"),
+    same_templates_("open the gripper 10 units and then close it 10 units.",
+                    "open the gripper 10 units and then close it 10").
+
+test(distance_bare_number_still_asks,
+     error(syntax_error(missing_unit(30, 20, distance)), _)) :-
+    ts_("move the gripper up 30", _).
+
+test(bare_number_without_the_gripper_unchanged,
+     error(tskmstr(unattached(adj2(5))), _)) :-
+    ts_("close 5.", _).
+
+test(chat_spellings) :-
+    same_templates_("put bolt2 into slot3.", "can u put bolt2 into slot3"),
+    same_templates_("open the gripper.", "pls open the gripper"),
+    same_templates_("open the gripper.", "open the gripper plz"),
+    same_templates_("open the gripper.", "open the gripper thx"),
+    same_templates_("open the gripper.", "could u open the gripper?").
+
+test(on_top_of_is_onto) :-
+    same_templates_("put the nut onto bolt2.", "put the nut on top of bolt2"),
+    same_templates_("move the gripper onto the nut.",
+                    "move the gripper on top of the nut"),
+    same_templates_("is the nut on bolt2?", "is the nut on top of bolt2?"),
+    same_templates_("what is on the pallet?",
+                    "what is on top of the pallet?"),
+    same_templates_("if the nut is on bolt1, put the nut onto bolt2.",
+                    "if the nut is on top of bolt1, put the nut on top of \c
+                     bolt2.").
+
+test(the_top_of_still_names_the_feature) :-
+    ts_("put the nut on the top of bolt2", Ts),
+    assertion(Ts == [com(v(put, []), nil,
+                         f(nut, [loc(on, top, [loc(of, bolt2, [])])]), nil)]).
+
 :- end_tests(operator_words_templates).
 
 % ----------------------------------------------------------------------
@@ -386,5 +505,109 @@ test(palm_to_the_top_of_the_nut_refused_truly) :-
     assertion(has_(Out, "17.0 mm below the table")),
     assertion(\+ has_(Out, "Out of joint range")),
     nothing_sent_after_(Out, "> move the palm").
+
+
+% Issue 13, the third corpus, end to end.
+
+test(coordinates_same_bytes) :-
+    % the thesis's xyzrpy form in inches, the gripper pointing down
+    same_bytes("move the gripper to xyzrpy(20, 0, 12, 0, 180, 0).",
+               "move the gripper to xyz(20, 0, 12)."),
+    same_bytes("move the gripper to xyzrpy(20, 0, 12, 0, 180, 0).",
+               "move the gripper to x 20 y 0 z 12 inches"),
+    same_bytes("move the gripper to xyzrpy(20, 0, 12, 0, 180, 0).",
+               "move the gripper to x 508 y 0 z 304.8 mm"),
+    same_bytes("move the gripper to xyzrpy(20, 0, 12, 0, 180, 0).",
+               "move the gripper to 50.8, 0, 30.48 cm"),
+    same_bytes("move the gripper to xyzrpy(400, -100, 150, 0, 180, 0) mm.",
+               "move gripper to 400, -100, 150 mm"),
+    same_bytes("move the gripper to (400, 0, 150) mm.",
+               "could you move the gripper to position 400 0 150 mm?").
+
+test(coordinates_pose_sent) :-
+    out_([vision(none)], "move the gripper to x 500 y 0 z 300 mm\n", Out),
+    assertion(has_(Out, "xyzrpy(500,0,300,0,180,0) . at^ . TOOL^")),
+    assertion(has_(Out, "MOVETO")).
+
+test(coordinates_below_the_table_refused) :-
+    out_([vision(none)], "move the gripper to x 400, y 0, z -50 mm\n", Out),
+    assertion(has_(Out, "50.0 mm below the table")),
+    nothing_sent_after_(Out, "> move the gripper to x 400").
+
+test(coordinates_out_of_reach_refused) :-
+    out_([vision(none)], "move the gripper to x 3000 y 0 z 100 mm\n", Out),
+    assertion(has_(Out, "beyond the cell's extent")),
+    nothing_sent_after_(Out, "> move the gripper to x 3000").
+
+test(coordinates_without_unit_refused) :-
+    out_([vision(none)], "move the gripper to x 500 y 0 z 300\n", Out),
+    assertion(has_(Out, "(500, 0, 300) in what unit?")),
+    assertion(\+ has_(Out, "Teach mode")),
+    nothing_sent_after_(Out, "> move the gripper to x 500").
+
+test(put_on_the_table_at_coordinates) :-
+    fresh_same_bytes_([vision(none)],
+                      "put the t_section on the table at (600, 100) mm.",
+                      "put the t_section on the table at x 600 y 100 mm"),
+    out_([vision(none)], "put the t_section on the table at x 60 y 10 cm\n\c
+                          world\n", Out),
+    assertion(has_(Out, "the t_section is at xyzrpy(600,100,0,")).
+
+test(reach_a_position_answered) :-
+    out_([vision(none)], "can you reach x 500 y 0 z 300 mm?\n\c
+                          can you reach x 3000 y 0 z 100 mm?\n\c
+                          can you reach x 400 y 0 z -50 mm?\n", Out),
+    assertion(has_(Out, "Yes: I can reach x 500.0 y 0.0 z 300.0 mm, \c
+                         pointing down")),
+    assertion(has_(Out, "No: I cannot reach x 3000.0 y 0.0 z 100.0 mm")),
+    assertion(has_(Out, "No: x 400.0 y 0.0 z -50.0 mm is below the table")),
+    assertion(\+ has_(Out, "vision")),
+    assertion(\+ has_(Out, "MOVE")).
+
+test(gripper_bare_number_same_bytes) :-
+    same_bytes("close the gripper 5 units.", "close gripper by 5"),
+    same_bytes("open the gripper 30 units.", "open the gripper 30").
+
+test(chat_spellings_same_bytes) :-
+    fresh_same_bytes_([vision(none)], "put bolt2 into slot4.",
+                      "can u put bolt2 into slot4 pls"),
+    out_([vision(none)], "can u put bolt2 into slot3\n", Out),
+    assertion(has_(Out, "the slot3 of the pallet is occupied by the nut")),
+    nothing_sent_after_(Out, "> can u put").
+
+test(on_top_of_same_bytes) :-
+    fresh_same_bytes_([vision(none)], "put the nut on the head of bolt2.",
+                      "put the nut on top of bolt2"),
+    fresh_same_bytes_([vision(none)], "put the nut onto bolt2.",
+                      "put the nut on top of bolt2").
+
+test(put_on_itself_refused) :-
+    out_([vision(none)], "put bolt1 on bolt1\nput bolt1 on the head of \c
+                          bolt1.\n", Out),
+    assertion(has_(Out, "a part cannot be put on, in or next to itself: \c
+                         the bolt1 is both the part put and its goal")),
+    assertion(\+ has_(Out, "moves with the gripper itself")),
+    nothing_sent_after_(Out, "> put bolt1 on bolt1").
+
+test(gripper_into_the_plate_refused) :-
+    out_([vision(none)], "move the gripper into the plate\n\c
+                          move the gripper into hole1 of the plate\n", Out),
+    assertion(has_(Out, "The gripper cannot go into the plate: its box, \c
+                         100 by 30 mm, does not fit the hole there (12 mm \c
+                         across)")),
+    assertion(has_(Out, "The gripper cannot go into the hole1 of the plate")),
+    nothing_sent_after_(Out, "> move the gripper into the plate").
+
+test(gripper_into_solid_refused) :-
+    out_([vision(none)], "move the gripper into slot4 of the pallet\n", Out),
+    assertion(has_(Out, "the pallet is solid there")),
+    nothing_sent_after_(Out, "> move the gripper into slot4").
+
+test(a_part_into_a_hole_unchanged) :-
+    out_([vision(none)], "pick up bolt1.\n\c
+                          move the shaft of bolt1 into hole1 of the plate.\n",
+         Out),
+    assertion(\+ has_(Out, "cannot go into")),
+    assertion(\+ has_(Out, "Failed")).
 
 :- end_tests(operator_words_cell).
