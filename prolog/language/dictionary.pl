@@ -157,6 +157,8 @@ words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  tall, high, wide, deep, thick, far, apart, near, nearer,
                  nearest, closer, closest, farther, farthest, further,
                  furthest, between, within, i, like, want, need,
+                 % the instrument: with (using) the gripper
+                 with, using,
                  % coordinates in words (x 400 y 0 z 300 mm)
                  x, y, z ]).
 
