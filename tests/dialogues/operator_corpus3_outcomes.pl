@@ -20,6 +20,9 @@ canonical(44, "move the gripper up 20 mm.").
 canonical(28, "move the gripper forward 50 mm.").
 canonical(52, "pick up the nut and put the nut into slot4 of the pallet.").
 canonical(56, "put bolt1 into slot4 of the pallet and put bolt2 into slot5 of the pallet.").
+canonical(17, "put the nut on the head of bolt2.").
+canonical(26, "move the gripper to xyzrpy(400, -100, 150, 0, 180, 0) mm.").
+canonical(48, "close the gripper 5 units.").
 outcome(1, as_meant, "done as meant").
 printed(1, '59fef6130b11d64caf8c24b698bc27b721a9c995').
 outcome(2, as_meant, "done as meant").
@@ -48,18 +51,18 @@ outcome(13, as_meant, "done as meant").
 printed(13, '10526e973c07d2e30d18c2617e80f33ce73c4719').
 outcome(14, as_meant, "done as meant").
 printed(14, '985bd170f844b87914fc5e2b3136cda03d267ccd').
-outcome(15, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(15, dfb4163b8d5043f6a19cb0ea37a16778c958af9d).
+outcome(15, refused_clearly, "coordinates without a unit: asked which unit (mm, cm or inches), nothing sent; not what was meant (mm assumed there)").
+printed(15, d1bef266985adc2644d8c1e262dc036a4ca3c801).
 outcome(16, as_meant, "done as meant").
 printed(16, '410f7c72428d91c5e0787074548a437d48712bb6').
-outcome(17, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(17, '3931509aa5997b3f2a0690c2037f146321a0283f').
+outcome(17, as_meant, "on top of bolt2 read as onto bolt2 (its head): the nut picked from slot3 and set on bolt2's head").
+printed(17, '56aed26cb145c1273e7941a73753cbf918b1aa3c').
 outcome(18, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
 printed(18, d9b4737868e62210f793f1e80fa39e2d5aabe5bf).
-outcome(19, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(19, '633fe735440d2615b7e705b0783c8c1c75bb2ceb').
-outcome(20, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
-printed(20, '6b74e91f73268d088c47749a66e6aa0bfb50d7de').
+outcome(19, as_meant, "u read as you: refused as the meaning says, nothing sent, names slot3 and the nut").
+printed(19, '3d9d2f6dcf7208850d7d57a580ce9b594ca24fe8').
+outcome(20, as_meant, "refused as the meaning says: a part cannot be put on itself, names bolt1, nothing sent").
+printed(20, '1133cb59b4c3d4f4789605f0b9fffd960158d27b').
 outcome(21, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
 printed(21, '672e7e64fd2d01cc7ec875fefde5283c62fc0379').
 outcome(22, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
@@ -68,10 +71,10 @@ outcome(23, as_meant, "done as meant").
 printed(23, '5c4dfbfb39f52b8af608ecfe68b4add1a7878e29').
 outcome(24, as_meant, "done as meant").
 printed(24, '2eb0309e62b2aa90ebf4e6a207d7923f63e163f4').
-outcome(25, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(25, '4a63869843ceab18603e755b4e44ace356521896').
-outcome(26, refused_unhelpfully, "coordinates without x y z: offered move as a task to teach").
-printed(26, f4213158a36408fe15ab09f20b6c3db39d833ed4).
+outcome(25, refused_clearly, "coordinates without a unit: asked which unit (mm, cm or inches), nothing sent; not what was meant (mm assumed there)").
+printed(25, '0986cc94e2ade5256d4c5d212f532d32ed72dc5c').
+outcome(26, as_meant, "one MOVETO of the gripper frame to xyzrpy(400,-100,150,0,180,0) mm, pointing down").
+printed(26, '6445eee77bad79a6bae662535814c1b725cf97b4').
 outcome(27, as_meant, "done as meant").
 printed(27, b3cc091b5065e13f6e7514535ee2a4a9b07d1ff3).
 outcome(28, as_meant, "done as meant").
@@ -94,14 +97,14 @@ outcome(36, as_meant, "done as meant").
 printed(36, ee87ad262f26ebba45d0c3caa45cb06275d1c5af).
 outcome(37, as_meant, "done as meant").
 printed(37, f8764ed5104236db952c42e1d04f7f730ada2339).
-outcome(38, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(38, '0cab03af6e526edd40205ecfcaeeda862a429aa7').
-outcome(39, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(39, cc701d45b2091fe3d6fef87ad3aac00523ebbedf).
+outcome(38, refused_clearly, "coordinates without a unit: asked which unit, nothing sent; refused, but not for the reach the meaning names").
+printed(38, '7e9e54fce9c5d2ce1ff8f695f68fb169915423e4').
+outcome(39, refused_clearly, "coordinates without a unit: asked which unit, nothing sent; refused, but not naming the table as the meaning says").
+printed(39, d8cd7b593919c417489cbfbd6f4927d663a0be33).
 outcome(40, as_meant, "done as meant").
 printed(40, '47e6d5ea502c2c74e5839e34bd0e539539c7adaa').
-outcome(41, wrong, "into the plate: the gripper sent to the plate top (in), not refused").
-printed(41, cd7b853b5f7942a3276b38bf5669d4769b0ab417).
+outcome(41, as_meant, "refused as the meaning says: the gripper cannot go into the plate (its box does not fit), names the plate, nothing sent").
+printed(41, '230475b1e5838dcda902152e21b75fafe190644b').
 outcome(42, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
 printed(42, ff1e8579f4a99778d1e0819ce077995df25ed782).
 outcome(43, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
@@ -114,8 +117,8 @@ outcome(46, as_meant, "done as meant").
 printed(46, '163488f451df86e2f01a68356c6d4ea65b9f5840').
 outcome(47, as_meant, "done as meant").
 printed(47, '8fa3c218696909a4f03881b595e7b47ae0c85b39').
-outcome(48, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(48, c48e8b0d9d5efc427ac0312e152e524852afa7de).
+outcome(48, as_meant, "a bare number for the gripper is units: CLOSE 5").
+printed(48, c801e8cd309aeceb8888c49d0704dd19602a251f).
 outcome(49, as_meant, "done as meant").
 printed(49, '6f4c366f6acd23819cd23dc9361c1efe6da084d4').
 outcome(50, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").
@@ -194,8 +197,8 @@ outcome(86, as_meant, "answered as meant").
 printed(86, '51edbb30f690885340f1a99f598f1c36e9b8d3b7').
 outcome(87, as_meant, "answered as meant").
 printed(87, '9e36799d0e5e6cf85de8a672029cc6fdb9c2f1fd').
-outcome(88, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(88, b201c11509cb19fcb0ffc6a555e0284f25c44e5a).
+outcome(88, refused_clearly, "coordinates without a unit: asked which unit, nothing moved; not the reach answer the meaning expects").
+printed(88, bb9dd0e9027cef97e3ccf67381fcf1033fcda493).
 outcome(89, as_meant, "answered as meant").
 printed(89, f3c9a571152462495d06bed2a2abdbaffccbdf43).
 outcome(90, as_meant, "the keyword does what the meaning says (or says plainly there is nothing to do)").
@@ -318,8 +321,8 @@ outcome(162, as_meant, "the teach-mode offer, as meant").
 printed(162, '330fca41cbce23357e3350c217d2a9c4b0a0adb4').
 outcome(165, as_meant, "taken as a teach step on the dry run, nothing sent").
 printed(165, f8518dd7bab8c590e86ae35a34b7186ecaef9044).
-outcome(166, refused_clearly, "refused naming the word the reading stops at, nothing sent; not what was meant").
-printed(166, a96b10a25940a411e8cd078a9ad995185340a00d).
+outcome(166, refused_clearly, "coordinates without a unit: the step refused (asked which unit), teach mode goes on; not for the reach the meaning names").
+printed(166, '607756c2151814ad97f3acecf425b7c6c0a4c04d').
 outcome(167, as_meant, "taken as a teach step on the dry run, nothing sent").
 printed(167, ff9bd2d9a8cfb1c6fc84b28399f271134726cde6).
 outcome(168, as_meant, "the task stored (journaled); its Execute? got no y in this block, so it was not run").
