@@ -1363,7 +1363,13 @@ object_prefix_(_, []).
 % after a number, and a noun could have stood there): missing_unit;
 % otherwise the furthest failure.
 failure_error_(Suffix, Expected, Tokens, Error) :-
-    (   memberchk(noun, Expected),
+    (   member(t(fixed(W), C0), Tokens),
+        memberchk(W, [x, y, z])
+    ->  % a coordinate word the coordinates pass did not read (y alone,
+        % a stray answer; x 400 y with no number)
+        column_(C0, C),
+        Error = coordinate_word(W, C)
+    ;   memberchk(noun, Expected),
         append(Before, Suffix, Tokens),
         last(Before, t(real(N), NCol))
     ->  tokens_unit_kind_(Before, Kind),
@@ -1572,6 +1578,9 @@ prolog:message(error(syntax_error(unknown_word(W, Col, Sugg)), _)) -->
     ->  []
     ;   [ '; did you mean \'~w\'?'-[Sugg] ]
     ).
+prolog:message(error(syntax_error(coordinate_word(W, Col)), _)) -->
+    [ 'At column ~w: \'~w\' is a word of coordinates, as in move the \c
+       gripper to x 400 y 0 z 300 mm; it cannot stand here'-[Col, W] ].
 prolog:message(error(syntax_error(position_unit(Ns, Col)), _)) -->
     { atomic_list_concat(Ns, ', ', Nums) },
     [ 'At column ~w: (~w) in what unit? Say mm, cm or inches after the \c

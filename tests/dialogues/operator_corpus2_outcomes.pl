@@ -359,8 +359,8 @@ outcome(149, as_meant, "refused naming that the gripper holds one part at a time
 printed(149, fe060dbe4dfb9f01d07ef524c1ff3931d4232371).
 outcome(150, as_meant, "done as meant").
 printed(150, '47e6d5ea502c2c74e5839e34bd0e539539c7adaa').
-outcome(151, refused_clearly, "a y with no question before it: no verb in 'y' (y is a word of coordinates now, x 400 y 0 z 300 mm)").
-printed(151, '3b998392654915eefd5892c8797e9b2cdbf1c3c9').
+outcome(151, refused_clearly, "a y with no question before it: refused naming y (a word of coordinates now, x 400 y 0 z 300 mm); no teach question was asked in this session").
+printed(151, '64665a7abea4acec963ee3ba9cb724afe38f8c73').
 outcome(152, as_meant, "done as meant").
 printed(152, '59fef6130b11d64caf8c24b698bc27b721a9c995').
 outcome(153, refused_clearly, "the message names what is wrong").

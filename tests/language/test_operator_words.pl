@@ -183,6 +183,16 @@ test(coordinates_without_unit_message) :-
                     or inches after the numbers: x 400 y 0 z 300 mm, or \c
                     (400, 0, 300) mm").
 
+test(coordinate_word_alone) :-
+    catch(ts_("y", _), E1, true),
+    assertion(E1 = error(syntax_error(coordinate_word(y, 0)), _)),
+    catch(ts_("move the gripper to x 500 y", _), E2, true),
+    assertion(E2 = error(syntax_error(coordinate_word(x, 20)), _)),
+    message_text(E1, M),
+    assertion(M == "At column 0: 'y' is a word of coordinates, as in move \c
+                    the gripper to x 400 y 0 z 300 mm; it cannot stand \c
+                    here").
+
 test(bracketed_vector_keeps_inches) :-
     ts_("move the gripper to (20, 0, 12).", Ts),
     assertion(Ts == [com(v(move, []), nil, f(gripper, []),

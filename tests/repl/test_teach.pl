@@ -307,7 +307,8 @@ test(unknown_verb_declined_is_the_syntax_error) :-
 test(stray_answer_is_not_offered_as_a_verb) :-
     session("lift the plate.\nn\ny\nfind the plate.\n", [], Out, _, _),
     assertion(\+ has(Out, "teach it as a new verb")),
-    assertion(has(Out, "Unknown word 'y'")),
+    % y is a word of coordinates (x 400 y 0 z 300 mm): refused as one
+    assertion(has(Out, "'y' is a word of coordinates")),
     assertion(has(Out, "The plate is at :")).
 
 % Not offered when an unknown word is not the verb, or when the line has
