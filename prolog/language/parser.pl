@@ -330,17 +330,17 @@ normalise_(Tokens000, Dict, Tokens) :-
     ).
 
 % coordinates_(+Tokens0, -Tokens): a position in words (issue 13) is
-% the vector with its unit, `( X , Y , Z ) UNIT` (ADJ ::= VECTOR: the
-% template f(mm, [dim3(X, Y, Z)]), doc/templates.md):
+% the vector with its unit (the template f(mm, [dim3(X, Y, Z)]),
+% doc/templates.md):
 %   x X [,] y Y [,] [and] z Z UNIT    (also x X y Y: a point of the table)
-%   X, Y, Z UNIT and X Y Z UNIT       after to, into, onto, at, position
+%   X, Y, Z UNIT and X Y Z UNIT       after to, into, onto, at
 %   position X Y Z UNIT
-%   xyz(X, Y, Z) UNIT                 the coordinate word dropped
+%   xyz(X, Y, Z) UNIT, (X, Y, Z) UNIT the vector with its unit
 % UNIT a length: mm, cm, inches (metres: the numbers in mm); each
 % becomes `coord(UNIT) ( X , Y , Z )` (NOUN ::= coord VECTOR).  Without a
 % unit the words forms are refused, syntax_error(position_unit(Numbers,
-% Col)): "x 500 y 0 z 300 what? ..." (a vector in brackets without a
-% unit keeps the thesis's inches).
+% Col)): "(500, 0, 300) in what unit? ..." (a vector in brackets without
+% a unit keeps the thesis's inches).
 coordinates_(Tokens0, Tokens) :-
     (   member(t(K, _), Tokens0),
         coordinate_trigger_(K)
