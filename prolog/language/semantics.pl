@@ -811,14 +811,26 @@ length_coord_(W) :-
                   centimetre, centimetres, centimeter, centimeters, inch,
                   inches]).
 
-noun_frames_(noun_word(noun(W)), C, Adjs, [f(N, Adjs)]) :-
-    (   W == one
-    ->  (   last(C, f(N, _))
-        ->  true
-        ;   throw(error(tskmstr(unresolved_pronoun(one)), _))
+noun_frames_(noun_word(noun(one)), C, Adjs0, [F]) :-
+    !,
+    % one-anaphora: an ordinal over a group of referents is that one of
+    % the group in the order named ('find bolt2 and bolt1. ... the first
+    % one': bolt2); else the noun of the last referent, its markers for
+    % the resolver ('the other one', 'the second one': of its type)
+    (   C = [_, _|_],
+        select(ord(K), Adjs0, Adjs),
+        (   K == last
+        ->  last(C, f(N, A))
+        ;   integer(K)
+        ->  nth1(K, C, f(N, A))
         )
-    ;   N = W
+    ->  append(A, Adjs, AllAdjs),
+        F = f(N, AllAdjs)
+    ;   last(C, f(N, _))
+    ->  F = f(N, Adjs0)
+    ;   throw(error(tskmstr(unresolved_pronoun(one)), _))
     ).
+noun_frames_(noun_word(noun(W)), _, Adjs, [f(W, Adjs)]).
 noun_frames_(noun_coord(coord(W), V), _, Adjs, Fs) :-
     vector_(V, Vec),
     (   length_coord_(W)

@@ -43,11 +43,11 @@
 :- use_module(library(record)).
 :- use_module(library(dcg/basics)).
 :- use_module(dialogue).
-:- use_module('../tasks/port', [port_ask_yn/3]).
+:- use_module('../tasks/port', [port_ask_yn/3, port_note/3]).
 :- use_module('../tasks/interpreter').
 :- use_module('../tasks/task_library').
 :- use_module('../tasks/task_file').
-:- use_module('../tasks/frames', [template_words/2]).
+:- use_module('../tasks/frames', [template_words/2, frame_part/2]).
 :- use_module('../language/answers', [question_answer/3,
                                        template_english/2]).
 :- use_module('../language/semantics', [manner_adverb/1,
@@ -316,8 +316,97 @@ session_interpreter(S, Which, Options00, Env) :-
     ;   Options = Options0,
         Closure1 = Closure
     ),
+    back_history_(S, History),
+    Closure2 = session:back_prims_(History, Port, Closure1),
     append([Options, [port(Port)], IOpts1], IOpts),
-    interpreter_env(Lib, Closure1, IOpts, Env).
+    interpreter_env(Lib, Closure2, IOpts, Env).
+
+% `put X back` (issue 13): X goes back to what it stood on before it
+% was last moved.  The history is the session's own: the cell's state
+% now and the states before each command on the undo stack, newest
+% first (History).  Planning `put X back` with no goal (the standard
+% task, the primitives' `expand`), X's support (the primitives'
+% `support`: held, rests(Label, Node), table(X, Y), none) is looked up
+% in the plan's state, then in each state of History in turn: the
+% first place (not held, not none) that differs from where X is now is
+% the goal, said in a note (`back: the bolt1 onto the slot1 of the
+% pallet, where it was before`).  No such place: the standard task's
+% refusal (where X was before is not known).
+back_history_(S, [State0|Befores]) :-
+    S = session(_, St),
+    session_state_cell(St, State0),
+    session_state_undo(St, U),
+    undo_befores_(U, Befores).          % the states themselves, not copies
+
+undo_befores_([], []).
+undo_befores_([undo(_, B, _, _)|U], [B|Bs]) :-
+    undo_befores_(U, Bs).
+
+back_prims_(H, Port, P, expand, T0-T, S, Body) :-
+    !,
+    (   back_form_(T0),
+        T == T0
+    ->  Body = []       % the interpreter's check before resolving: a task
+    ;   back_goal_(H, P, T0, T, S, Goal, Words)
+    ->  T0 = com(V, IO, DO, _),
+        port_note(Port, "back: ~s, where it was before", [Words]),
+        call(P, expand, com(V, IO, DO, tskpln(nil, nil, [Goal]))-T, S, Body)
+    ;   call(P, expand, T0-T, S, Body)
+    ).
+back_prims_(_, _, P, Op, A1, A2, A3) :-
+    call(P, Op, A1, A2, A3).
+back_prims_(_, _, P, Op, A1, A2) :-
+    call(P, Op, A1, A2).
+back_prims_(_, _, P, Op, A1, A2, A3, A4) :-
+    call(P, Op, A1, A2, A3, A4).
+
+% back_goal_(+History, +P, +T0, +T, +S, -Goal, -Words): T0 is `put X
+% back` (put, place, set; no goal), T its frames resolved; Goal the
+% place X stood on before, Words the command in words.
+back_form_(com(v(Verb, Advs), nil, F, nil)) :-
+    memberchk(Verb, [put, place, set]),
+    nonvar(F),
+    F = f(N, _),
+    N \== gripper,
+    exclude([A]>>memberchk(A, [again, straight]), Advs, [back]).
+
+back_goal_(H, P, T0, T, S, Goal, Words) :-
+    back_form_(T0),
+    T0 = com(v(Verb, _), _, _, _),
+    T = com(_, nil, F, _),
+    nonvar(F),
+    frame_part(F, Part),
+    maplist(part_support_(P, Part), [S|H], [Now|Before]),
+    member(Sup, Before),
+    Sup \== Now,
+    \+ memberchk(Sup, [held, none]),
+    !,
+    support_goal_(Sup, Goal),
+    (   Sup = table(X, Y)
+    ->  format(string(Words), "~w the ~w onto the table at (~1f, ~1f) mm",
+               [Verb, Part, X, Y])
+    ;   template_words(com(v(Verb, []), nil, f(Part, []),
+                           tskpln(nil, nil, [Goal])), Words)
+    ).
+
+part_support_(P, Part, St, Sup) :-
+    (   catch(once(call(P, support, Part, St, Sup0)),
+              error(existence_error(_, _), _), fail)
+    ->  Sup = Sup0
+    ;   Sup = none
+    ).
+
+support_goal_(rests(L, node(F, Y)), gl(G, F, [loc(of, Y, [])])) :-
+    (   L == in
+    ->  G = into
+    ;   L == at
+    ->  G = to
+    ;   G = onto
+    ).
+support_goal_(table(X, Y),
+              gl(onto, (table), [loc(at, dim3(Xi, Yi, 0), [])])) :-
+    Xi is X / 25.4,
+    Yi is Y / 25.4.
 
 % Without dry-run primitives (a session on stand-ins), an explanation
 % is only checked for being known, not planned.
@@ -471,12 +560,23 @@ session_keyword_phrase([quit], leave).
 session_keyword_phrase([bye], leave).
 session_keyword_phrase([goodbye], leave).
 
+% (The first word first: a line whose first word begins no keyword
+% phrase is not one, and its other words are not looked at.)
 phrase_keyword_(Words, Keyword) :-
-    maplist([W, A]>>( string_lower(W, L0),
-                      split_string(L0, "", ".!", [L]),
-                      atom_string(A, L) ), Words, As0),
+    Words = [W0|_],
+    keyword_word_(W0, A0),
+    (   A0 == ''
+    ->  true
+    ;   once(session_keyword_phrase([A0|_], _))
+    ),
+    maplist(keyword_word_, Words, As0),
     exclude(==(''), As0, As),
     session_keyword_phrase(As, Keyword).
+
+keyword_word_(W, A) :-
+    string_lower(W, L0),
+    split_string(L0, "", ".!", [L]),
+    atom_string(A, L).
 
 keyword_run_(undo, [], S0, S, continue) :-
     undo_(S0, S).
@@ -676,6 +776,18 @@ command_(Line0, S0, S) :-
         add_log_(S0, Line, [], [], failed(cancelled), S1),
         dialogue_say(D, "Not done", []),
         S = S1
+    ;   nonvar(E),
+        E = error(syntax_error(no_verb(_, _)), _),
+        follow_up_(S0, LineP, LC0, Follow, LCF, Words)
+    ->  dialogue_note(D, "Syntax : ok", []),
+        dialogue_note(D, "~s", [Words]),
+        S0 = session(_, St0),
+        session_state_last(St0, last(_, _, Phrase0)),
+        session_update(S0, [lang(LCF), last(last(Line, Follow, Phrase0))],
+                       S1),
+        run_command_(Line, Follow, [phrase(Phrase0)], S1, S2, _, Outcome),
+        referents_resolved_(S2, S3),
+        outcome_(Outcome, S3, S)
     ;   nonvar(E)
     ->  dialogue_message(D, error, E),
         add_log_(S0, Line, [], [], failed(E), S),
@@ -688,7 +800,8 @@ command_(Line0, S0, S) :-
         ->  forall(member(T, Templates), dialogue_note(D, "template ~q", [T]))
         ;   true
         ),
-        catch(reading_(Templates, LineP, LC0, S0, Reading, Plan), Ball,
+        catch(reading_(Templates, LineP, LC0, Phrase, S0, Reading, Plan),
+              Ball,
               (   Ball == cancelled
               ->  Reading = cancelled
               ;   throw(Ball)
@@ -703,8 +816,202 @@ command_(Line0, S0, S) :-
                                 last(last(Line, Reading, Phrase))], S1),
             run_command_(Line, Reading, [phrase(Phrase), plan(Plan)], S1,
                          S2, _, Outcome),
-            outcome_(Outcome, S2, S)
+            referents_resolved_(S2, S3),
+            outcome_(Outcome, S3, S)
         )
+    ).
+
+% A verbless follow-up (issue 13): `now the other bolt.`, `and bolt2.`,
+% `now the nut` after a command is that command again (the `again`
+% command, its templates as said) with one frame replaced by the noun
+% phrase: the goal when the command moves the gripper (`move the gripper
+% to the bolt`), or when the noun is of the goal's part type and not of
+% the object's; else the object (`pick up bolt1`: `and bolt2`).  Where
+% the frame is a feature of that part (`the head of bolt1`), its part is
+% replaced (`the head of bolt2`).  Said before it runs: `now: move the
+% gripper to the other bolt`.  Fillers before it: now, and, then, also,
+% next, ok.  Fails (the syntax error stands) when the line is not a noun
+% phrase or there is no command to follow.
+follow_up_(S, Line, LC0, Templates, LC, Words) :-
+    S = session(_, St),
+    session_state_last(St, last(_, Last, _)),
+    split_string(Line, " \t", " \t", Ws0),
+    exclude(==(""), Ws0, Ws1),
+    follow_fillers_(Ws1, Ws),
+    Ws \== [],
+    atomic_list_concat(["find"|Ws], ' ', Find),
+    session_service(S, parse, Parse),
+    catch(call(Parse, Find, LC0, Fs0, LC), _, fail),
+    Fs0 = [com(v(find, []), nil, New, nil)],
+    New = f(NN, _),
+    atom(NN),
+    follow_slot_(S, Last, New, Old),
+    maplist(follow_swap_(Old, New), Last, Templates),
+    Templates \== Last,
+    maplist(follow_words_(New), Templates, Ws2),
+    atomic_list_concat(Ws2, ', then ', W0),
+    format(string(Words), "now: ~w", [W0]).
+
+follow_fillers_([W|Ws0], Ws) :-
+    string_lower(W, L),
+    memberchk(L, ["now", "and", "then", "also", "next", "ok", "okay"]),
+    !,
+    follow_fillers_(Ws0, Ws).
+follow_fillers_(Ws, Ws).
+
+% follow_slot_(+S, +Templates, +New, -Old): the frame of Templates that
+% New replaces (a part: f(P, Adjs) standing for itself and for the `of`
+% part of a feature).
+follow_slot_(S, Ts, New, Old) :-
+    (   member(com(_, _, DO, _), Ts),
+        nonvar(DO),
+        DO = f(O, _),
+        atom(O),
+        \+ agent_noun_(O),
+        \+ frames:unit_noun(O, _)
+    ->  Obj = DO
+    ;   Obj = none
+    ),
+    (   member(com(_, _, _, tskpln(_, _, Gs)), Ts),
+        is_list(Gs),
+        member(G, Gs),
+        compound(G),
+        compound_name_arguments(G, _, [_, X, XA]),
+        atom(X),
+        X \== (table)
+    ->  goal_part_frame_(S, New, f(X, XA), Goal)
+    ;   Goal = none
+    ),
+    (   Obj == none
+    ->  Goal \== none,
+        Old = Goal
+    ;   Goal == none
+    ->  Old = Obj
+    ;   New = f(NN, _),
+        Goal = f(GN, _),
+        Obj = f(ON, _),
+        follow_type_(S, NN, T),
+        follow_type_(S, GN, T),
+        \+ follow_type_(S, ON, T)
+    ->  Old = Goal
+    ;   Old = Obj
+    ).
+
+agent_noun_(N) :-
+    memberchk(N, [gripper, robot, hand, tool, arm, palm]).
+
+% A goal frame on a feature of a part (the head of bolt1) stands for
+% that part when the new noun has that feature too (and bolt2: the head
+% of bolt2); else (now the nut) the whole frame is replaced, as a part
+% or a type is.
+goal_part_frame_(S, f(NN, _), f(X, XA), F) :-
+    (   follow_type_(S, X, _)
+    ->  F = f(X, XA)
+    ;   memberchk(loc(of, P, PA), XA),
+        atom(P),
+        follow_prim_(S, feature_of, X-NN, yes)
+    ->  F = f(P, PA)
+    ;   F = f(X, XA)
+    ).
+
+follow_type_(S, N, T) :-
+    follow_prim_(S, part_type, N, T).
+
+follow_prim_(S, Op, A, R) :-
+    session_service(S, primitives, Prims),
+    session_state(S, State),
+    session_port(S, Port),
+    catch(once(call(Prims, Port, Op, A, State, R)),
+          error(existence_error(_, _), _), fail).
+
+% Old replaced by New: as a frame, as the object of a plan item or of an
+% `of` locative.
+follow_swap_(Old, New, T0, T) :-
+    Old = f(ON, OA),
+    New = f(NN, NA),
+    mapsubterms([X, Y]>>( X == Old
+                        ->  Y = New
+                        ;   compound(X),
+                            X \= f(_, _),
+                            compound_name_arguments(X, Nm, [P, ON1, OA1]),
+                            ON1 == ON, OA1 == OA,
+                            ( Nm \== loc ; P == of )
+                        ->  compound_name_arguments(Y, Nm, [P, NN, NA])
+                        ), T0, T).
+
+% The template in words, the new frame as typed (a bolt, the other bolt,
+% the second bolt).
+follow_words_(New, T, Words) :-
+    New = f(N, A),
+    (   memberchk(any, A)
+    ->  format(atom(NW), "a ~w", [N])
+    ;   memberchk(other, A)
+    ->  format(atom(NW), "other ~w", [N])
+    ;   memberchk(ord(K), A),
+        ord_word_(K, OW)
+    ->  format(atom(NW), "~w ~w", [OW, N])
+    ;   NW = N
+    ),
+    mapsubterms([X, Y]>>( X == New, Y = f(NW, []) ), T, T1),
+    mapsubterms([X, Y]>>( compound(X),
+                          compound_name_arguments(X, Nm, [P, N1, A1]),
+                          Nm \== f,
+                          N1 == N, A1 == A,
+                          compound_name_arguments(Y, Nm, [P, NW, []]) ),
+                T1, T2),
+    template_words(T2, Words).
+
+ord_word_(1, first).
+ord_word_(2, second).
+ord_word_(3, third).
+ord_word_(4, fourth).
+ord_word_(5, fifth).
+ord_word_(last, last).
+
+% referents_resolved_(+S0, -S): the referents of pronouns are the
+% instances the command chose (issue 13): after `pick up a bolt` (bolt1
+% taken), `it` is bolt1, not `a bolt` chosen again; after `pick up the
+% other bolt`, `it` is the bolt taken, not the other one again.  A
+% referent is replaced by what it resolved to (the primitives'
+% `resolved` operation, frames_resolved/2) when it named a part by its
+% type, a marker (a, other, an ordinal) or the type of an `of` part; a
+% bare feature (`the head`) stays as said, so its reading is confirmed
+% again (`Assuming you mean ...`, chapter 5).
+referents_resolved_(S0, S) :-
+    session_state(S0, State),
+    session_service(S0, primitives, Prims),
+    session_port(S0, Port),
+    (   catch(once(call(Prims, Port, resolved, State, Pairs)),
+              error(existence_error(_, _), _), fail),
+        Pairs \== []
+    ->  session_lang(S0, LC0),
+        foldl(referent_pair_, Pairs, LC0, LC),
+        session_update(S0, [lang(LC)], S)
+    ;   S = S0
+    ).
+
+referent_pair_(F0-F, LC0, LC) :-
+    (   referent_chosen_(F0, F, R)
+    ->  mapsubterms([X, Y]>>( X == F0, Y = R ), LC0, LC)
+    ;   LC = LC0
+    ).
+
+referent_chosen_(F0, F, R) :-
+    F0 = f(N0, A0),
+    F = f(N, [loc(of, P, _)|_]),
+    atom(P),
+    (   N0 \== N
+    ->  true
+    ;   member(M, A0), memberchk(M, [any, other])
+    ->  true
+    ;   memberchk(ord(_), A0)
+    ->  true
+    ;   memberchk(loc(of, X, _), A0),
+        X \== P
+    ),
+    (   N == P
+    ->  R = f(P, [])
+    ;   R = f(N, [loc(of, P, [])])
     ).
 
 % Multiple readings (thesis 6.1.1, 6.3.1; doc/templates.md "Readings"):
@@ -718,24 +1025,45 @@ command_(Line0, S0, S) :-
 % will be run (first_plan_/3); when that plans, saying and asking
 % nothing, it is the reading, and Plan (else none) is that plan, run as
 % it is (run_command_/7's option plan/2): the sentence is planned once.
-reading_(Templates, Line, LC0, S, Reading, Plan) :-
+%
+% A command with no manner (run_command_/7 runs its plan as it is) is
+% planned first, before its other readings are looked for: when that
+% plans, the first reading is the reading whatever the others are, so
+% the parse trees of the other readings (parse_readings_/4) are made
+% only when it does not (a refusal, a question, vision: the words and
+% bytes are those of the real run, which plans again).  The bench's
+% time to the first byte (doc/repl.md, "Speed").
+reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
     template_readings(Templates, [First|Others0]),
-    (   Templates = [com(_, _, _, _)|_]
-    ->  parse_readings_(S, Line, LC0, PRs)
-    ;   PRs = []
+    (   Phrase == none,
+        \+ ( member(T, First), template_manner_(T, _, [], [_|_]) )
+    ->  (   first_plan_(S, First, Plan1)
+        ->  Tried = planned(Plan1)
+        ;   Tried = failed
+        )
+    ;   Tried = untried
     ),
-    append(Others0, PRs, Others1),
-    exclude(==(First), Others1, Others2),
-    list_to_set(Others2, Others),
-    (   Others == []
-    ->  Reading = First,
-        Plan = none
-    ;   first_plan_(S, First, Plan0)
+    (   Tried = planned(Plan0)
     ->  Reading = First,
         Plan = plan(First, Plan0)
-    ;   Plan = none,
-        dry_outcome_(S, First, O1),
-        reading_among_(S, First, O1, Others, Reading)
+    ;   (   Templates = [com(_, _, _, _)|_]
+        ->  parse_readings_(S, Line, LC0, PRs)
+        ;   PRs = []
+        ),
+        append(Others0, PRs, Others1),
+        exclude(==(First), Others1, Others2),
+        list_to_set(Others2, Others),
+        (   Others == []
+        ->  Reading = First,
+            Plan = none
+        ;   Tried == untried,
+            first_plan_(S, First, Plan0)
+        ->  Reading = First,
+            Plan = plan(First, Plan0)
+        ;   Plan = none,
+            dry_outcome_(S, First, O1),
+            reading_among_(S, First, O1, Others, Reading)
+        )
     ).
 
 % first_plan_(+S, +Templates, -Plan): Templates planned on the session's
@@ -778,6 +1106,8 @@ reading_object_(T1, T2, LC0, LC) :-
 % requests, done at once.)
 ability_question_(Line) :-
     string_lower(Line, L0),
+    \+ \+ sub_string(L0, _, _, _, "?"),   % (a line without them is not
+    \+ \+ sub_string(L0, _, _, _, "can"), % one: not normalised)
     normalize_space(string(L), L0),
     sub_string(L, 0, _, _, "can you "),
     sub_string(L, _, 1, 0, "?"),
@@ -906,10 +1236,25 @@ question_(Templates, Q, LC, S0, S) :-
     ),
     (   var(E)
     ->  forall(member(L, Lines), dialogue_say(D, "~s", [L])),
-        session_update(S0, [state(State), lang(LC)], S)
+        question_mentions_(S0, Q, State, State1),
+        session_update(S0, [state(State1), lang(LC)], S)
     ;   dialogue_message(D, error, E),
         dialogue_say(D, "Failed", []),
         S = S0
+    ).
+
+% The parts a question names go on the dialogue stack (the primitives'
+% `mention`), as a command's resolved frames do: `where is the bolt2?`
+% then `move the gripper to the other bolt` is bolt1.
+question_mentions_(S, Q, State0, State) :-
+    findall(N, ( sub_term(F, Q), compound(F), F = f(N, _), atom(N) ), Ns),
+    session_service(S, primitives, Prims),
+    session_port(S, Port),
+    (   Ns \== [],
+        catch(once(call(Prims, Port, mention, Ns, State0, State1)),
+              error(existence_error(_, _), _), fail)
+    ->  State = State1
+    ;   State = State0
     ).
 
 % What the session knows for answers.pl besides the cell: the task
@@ -943,6 +1288,9 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
 % no manner.
 run_command_(Line, Templates0, IOpts00, S0, S, Report, Outcome) :-
     option(phrase(none), IOpts00, none),
+    % (templates without manner adverbs are one group)
+    \+ \+ ( member(T1, Templates0),
+            template_manner_(T1, _, [], [_|_]) ),
     manner_groups_(Templates0, [_, _|_]),
     !,
     select_option(plan(_), IOpts00, IOpts0, none),
@@ -1031,22 +1379,23 @@ manner_speed(quickly, 100).
 % percent(N, Text), mm_s(N, Text) or none.
 manner_phrase_(Line0, Line, Phrase) :-
     string_lower(Line0, Low),
-    string_codes(Low, Cs),
-    (   append(Pre, Rest, Cs),
-        (   Pre == []
+    (   sub_string(Low, B, _, _, "at"),    % each `at`, left to right
+        (   B =:= 0
         ->  true
-        ;   last(Pre, C0),
+        ;   B0 is B - 1,
+            sub_string(Low, B0, 1, _, Before0),
+            string_code(1, Before0, C0),
             code_type(C0, space)
         ),
-        Rest = [0'a, 0't|_],
+        sub_string(Low, B, _, 0, Rest0),
+        string_codes(Rest0, Rest),
         phrase(at_speed_(Kind, N), Rest, After),
         (   After = []
         ->  true
         ;   After = [C1|_],
             \+ code_type(C1, alnum)
         )
-    ->  length(Pre, B),
-        length(Rest, RL),
+    ->  length(Rest, RL),
         length(After, AL),
         Len is RL - AL,
         sub_string(Line0, B, Len, _, Text),

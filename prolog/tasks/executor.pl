@@ -122,6 +122,10 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
+primitive(_, resolved, cell_state(_, Fr, _), Pairs) :-
+    % the frames the last command resolved, F0-F (session.pl: what `it`
+    % refers to next)
+    frames_resolved(Fr, Pairs).
 primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
           _) :-
     (   R = robot_link(_, _, _, _),
@@ -139,6 +143,31 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
+primitive(_, mention, Names, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
+    % the parts a question named, on the dialogue stack in order (the
+    % last named on top); other names are left out
+    include([N]>>( atom(N), world_part_type(W, N, _) ), Names, Parts),
+    foldl([P, F0, F1]>>frames_mention(F0, P, F1), Parts, Fr0, Fr).
+primitive(_, support, Part, cell_state(W, _, _), Support) :-
+    % what Part stands on (`put it back`, session.pl)
+    part_support_(W, Part, Support).
+primitive(_, feature_of, F-N, cell_state(W, _, _), yes) :-
+    % the part N (or the parts of the type N) have a feature F
+    atom(N),
+    (   world_part_type(W, N, _)
+    ->  world_query(W, feature(F, N))
+    ;   world_query(W, type_feature(F, N))
+    ),
+    !.
+primitive(_, part_type, N, cell_state(W, _, _), T) :-
+    % the part type N names: its own (a part) or N (a type); fails for
+    % anything else (`now the other bolt`, session.pl)
+    atom(N),
+    (   world_part_type(W, N, T0)
+    ->  T = T0
+    ;   world_query(W, type(N))
+    ->  T = N
+    ).
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts0, W),
@@ -313,6 +342,13 @@ part_feature_(W, world, F) :-
     world_node(W, node(F, world)),
     atom(F),
     F \== world.
+part_feature_(W, gripper, F) :-
+    atom(F),
+    !,
+    % (one frame looked up, not the list of the gripper's frames made:
+    % world_part_features/3's for the gripper are its frames but itself)
+    F \== gripper,
+    world_node(W, node(F, gripper)).
 part_feature_(W, P, F) :-
     catch(world_part_features(W, P, Fs), error(tskmstr(_), _), fail),
     member(F, Fs).
@@ -390,7 +426,8 @@ motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
     ht_xyzrpy(HTF, xyzrpy(XF, YF, _, _, _, _)),
     ht_xyzrpy(HTG, xyzrpy(XG, YG, _, _, _, _)),
     beside_mm_(W, FN, GN, Mm, D),
-    beside_offset_(XF-YF, XG-YG, D, V),
+    beside_offset_(XF-YF, XG-YG, D, V0),
+    beside_on_support_(W, FN, GN, XG-YG, V0, V),
     motion_plan_(move_rel(F, G, V), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
@@ -674,6 +711,51 @@ shape_radius_(_, R, R).
 
 % beside X (issue 13): Mm from X horizontally towards the moving frame;
 % from straight above X (within 1 mm), towards the robot (-x).
+% beside_on_support_(+W, +FN, +GN, +XG-YG, +V0, -V): a part set beside
+% a part that stands on another (`put bolt2 next to bolt1`, bolt1 in a
+% hole of the plate) stays on that support: when V0 would put it off
+% the support's silhouette (a rect or a circle; the moving part's radius
+% inside its edge), the first of the other horizontal directions (+x,
+% -x, +y, -y, the nearest to V0 first) that keeps it on is taken; none:
+% V0.  The gripper alone, and a part beside one on the table: V0.
+beside_on_support_(W, node(_, FP), node(_, GP), XG-YG, V0, V) :-
+    (   FP \== gripper,
+        part_support_(W, GP, rests(_, node(_, Q))),
+        world_part_type(W, Q, T),
+        world_object_type(W, T, Props),
+        option(silhouette([Shape|_]), Props),
+        world_location(W, node(Q, Q), HTQ),
+        ht_inverse(HTQ, Inv),
+        part_radius_(W, FP, 20, RF),
+        \+ on_shape_(Inv, Shape, RF, XG, YG, V0)
+    ->  V0 = v(Dx0, Dy0, _),
+        Mm is sqrt(Dx0*Dx0 + Dy0*Dy0),
+        findall(Dot-v(Dx, Dy, 0),
+                ( member(Ux-Uy, [1-0, -1-0, 0-1, 0-(-1)]),
+                  Dx is Mm*Ux, Dy is Mm*Uy,
+                  Dot is -(Dx*Dx0 + Dy*Dy0) ), Cands0),
+        keysort(Cands0, Cands),
+        (   member(_-V1, Cands),
+            on_shape_(Inv, Shape, RF, XG, YG, V1)
+        ->  V = V1
+        ;   V = V0
+        )
+    ;   V = V0
+    ).
+
+% The point XG-YG moved by V is on the shape (in the support's frame,
+% Inv its inverse location), R inside its edge.
+on_shape_(Inv, Shape, R, XG, YG, v(Dx, Dy, _)) :-
+    X is XG + Dx,
+    Y is YG + Dy,
+    ht_apply(Inv, v(X, Y, 0), v(Lx, Ly, _)),
+    (   Shape = rect(Cx, Cy, Wd, H, 0)
+    ->  abs(Lx - Cx) =< Wd/2 - R,
+        abs(Ly - Cy) =< H/2 - R
+    ;   Shape = circle(Cx, Cy, Rc)
+    ->  sqrt((Lx-Cx)**2 + (Ly-Cy)**2) =< Rc - R
+    ).
+
 beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
     DX is XF - XG,
     DY is YF - YG,
@@ -800,17 +882,28 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
 % that lies about the cell.
 opened_releases_(W0, W) :-
     world_arcs(W0, Arcs),
-    findall(G-H, ( member(arc(N1, F1, _, F2, N2), Arcs),
-                   (   N1 = node(_, gripper), F1 == fixed
-                   ->  G = N1, H = N2
-                   ;   N2 = node(_, gripper), F2 == fixed
-                   ->  G = N2, H = N1
-                   ),
-                   H = node(_, P),
-                   P \== gripper, P \== robot,
-                   world_part_type(W0, P, _) ),
-            Pairs),
-    foldl([G-H, Wa, Wb]>>world_unfix(Wa, G, H, Wb), Pairs, W0, W).
+    held_arcs_(Arcs, W0, Pairs),
+    foldl(unfix_pair_, Pairs, W0, W).
+
+% The G-H of each arc whose gripper end G is fixed and whose other end H
+% is a frame of a part (one pass along the arcs, in their order).
+held_arcs_([], _, []).
+held_arcs_([arc(N1, F1, _, F2, N2)|Arcs], W0, Pairs) :-
+    (   (   N1 = node(_, gripper), F1 == fixed
+        ->  G = N1, H = N2
+        ;   N2 = node(_, gripper), F2 == fixed
+        ->  G = N2, H = N1
+        ),
+        H = node(_, P),
+        P \== gripper, P \== robot,
+        world_part_type(W0, P, _)
+    ->  Pairs = [G-H|Pairs1]
+    ;   Pairs = Pairs1
+    ),
+    held_arcs_(Arcs, W0, Pairs1).
+
+unfix_pair_(G-H, W0, W) :-
+    world_unfix(W0, G, H, W).
 
 % A close at a frame of a part the gripper does not hold is a grasp.
 closes_on_another_part_(W) :-
@@ -962,10 +1055,34 @@ live_sample_(Box, Joints, G, Source) :-
 
 :- dynamic live_pose_/1, last_stop_/1.
 
+%   gripper_ht_(+W, -HT): where the gripper is in W (world_location/3),
+%   the last four worlds' kept by the world term itself (same_term/2; a
+%   backtrackable global variable, nothing copied): a motion's target
+%   check, the check of the next motion's start and the start of its
+%   execution ask it of the same world.
+gripper_ht_(W, HT) :-
+    (   nb_current(executor_gripper_at, Last),
+        member(W0-HT0, Last),
+        same_term(W0, W)
+    ->  HT = HT0
+    ;   world_location(W, node(gripper, gripper), HT),
+        (   nb_current(executor_gripper_at, Last0)
+        ->  first_three_(Last0, Kept)
+        ;   Kept = []
+        ),
+        b_setval(executor_gripper_at, [W-HT|Kept])
+    ).
+
+first_three_(L, F) :-
+    (   L = [A, B, C|_]
+    ->  F = [A, B, C]
+    ;   F = L
+    ).
+
 %   The motion starts where the world model has the arm (N = 0).
 live_begin_(W0) :-
     world_joints(W0, Joints),
-    world_location(W0, node(gripper, gripper), HT),
+    gripper_ht_(W0, HT),
     get_time(Now),
     with_mutex(executor_live,
                ( retractall(live_pose_(_)),
@@ -1148,6 +1265,33 @@ held_part_(W, Part) :-
     world_part_type(W, Part, _),
     !.
 
+% part_support_(+W, +Part, -Support): where Part is, for `put it back`
+% (session.pl): `held` (the gripper holds it), rests(Label, node(F, Y))
+% (an arc on, in or at joins Part's own frame and the feature F of the
+% part Y), table(X, Y) (it stands on the table, its frame at X, Y mm) or
+% none.
+part_support_(W, P, Support) :-
+    (   held_part_(W, P)
+    ->  Support = held
+    ;   world_arc(W, arc(N1, _, t(L, _), _, N2)),
+        memberchk(L, [on, in, at]),
+        (   N1 == node(P, P)
+        ->  Node = N2
+        ;   N2 == node(P, P)
+        ->  Node = N1
+        ),
+        Node = node(F, Y),
+        Y \== P,
+        Y \== world,
+        world_part_type(W, Y, _)
+    ->  Support = rests(L, node(F, Y))
+    ;   world_query(W, on_table(P))
+    ->  world_location(W, node(P, P), HT),
+        ht_xyzrpy(HT, xyzrpy(X, Y, _, _, _, _)),
+        Support = table(X, Y)
+    ;   Support = none
+    ).
+
 % A goal frame another part already occupies, for a part set on it (to,
 % onto, into; the gripper goes to what stands on a frame to grasp it):
 % refused before planning.
@@ -1199,8 +1343,11 @@ path_(_, dry, _, _, _, Joints, G, _, _, moveto(Joints, G)) :-
     !.
 path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
     world_joints(W0, Joints0),
-    path_options_(Path, W0, Target, Options),
-    world_location(W0, node(gripper, gripper), _),
+    path_options_(Path, W0, Target, Options, G0),
+    (   var(G0)                 % (path_options_/5 located it already)
+    ->  world_location(W0, node(gripper, gripper), _)
+    ;   true
+    ),
     catch(path_plan_(Path, Robot, Joints0, Joints, Options, Device0),
           error(tskmstr(path_refused(K, At, Reason)), _),
           ( what_words_(What, Words),
@@ -1220,7 +1367,7 @@ path_(Path, _, Robot, W0, _W1, Joints, G, Target, What, Device) :-
 % The target's joints were checked against the limits when its
 % equation was solved (motion_/9), and the start is where the arm is.
 path_plan_(sweep, Robot, Joints0, Joints, Options, moveto) :-
-    joint_sweep(Robot, Joints0, Joints, [checked(true)|Options], _).
+    joint_sweep_check(Robot, Joints0, Joints, [checked(true)|Options]).
 path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     robot_fk_tool(Robot, Joints, G1),
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
@@ -1248,11 +1395,11 @@ path_plan_(phases(Depart, Approach), Robot, Joints0, Joints, Options,
                   error(tskmstr(_), _),
                   throw(error(tskmstr(path_refused(sweep, at(0, 1.0),
                                                    out_of_reach)), _))),
-            joint_sweep(Robot, JPost, JPre, Options, _),
+            joint_sweep_check(Robot, JPost, JPre, Options),
             cartesian_path(Robot, JPre, G1, Options, Ws2),
             maplist([waypoint(_, J, _), J]>>true, Ws2, Js2),
             append(Out, [joint(JPre), line(Js2)], Phases)
-        ;   joint_sweep(Robot, JPost, Joints, Options, _),
+        ;   joint_sweep_check(Robot, JPost, Joints, Options),
             append(Out, [joint(Joints)], Phases)
         ),
         Device = phases(Phases)
@@ -1289,13 +1436,15 @@ default_path_(sweep, Options, W0, What, Target, Path) :-
     option(task_verbs(Verbs0), Options, []),
     what_verb_(What, Own),
     append(Verbs0, [Own], Verbs),
-    (   depart_verb_(W0, What, _),
-        verb_default_(Verbs, depart, Defaults, DPath0)
+    % (the verbs' defaults first: a verb with none for a phase needs no
+    % look at the world for it)
+    (   verb_default_(Verbs, depart, Defaults, DPath0),
+        depart_verb_(W0, What, _)
     ->  DPath = DPath0
     ;   DPath = joint
     ),
-    (   approach_verb_(W0, What, Target, _),
-        verb_default_(Verbs, approach, Defaults, APath0)
+    (   verb_default_(Verbs, approach, Defaults, APath0),
+        approach_verb_(W0, What, Target, _)
     ->  APath = APath0
     ;   APath = joint
     ),
@@ -1382,15 +1531,22 @@ depart_verb_(W0, What, Verb) :-
         Verb = release
     ).
 
-path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze))]) :-
+%   The sweep's samples are first given the scene's quick bound test in
+%   one foreign call (sweep_test(Test), joint_sweep_check/4): a sample
+%   it shows clear is one safety_scene_pose/3 gives `ok`, and so
+%   path_check_/5 too; the others are checked here as before.
+%   G0 is where the gripper is in W0 (unbound without safety.pl).
+path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze)),
+                                 sweep_test(Test)], G0) :-
     current_predicate(safety:safety_scene/3),
     !,
     target_options_(W0, Target, Opts),
     safety:safety_scene(W0, Opts, Scene),
-    world_location(W0, node(gripper, gripper), G0),
+    safety:safety_scene_sweep_test(Scene, Test),
+    gripper_ht_(W0, G0),
     safety:safety_scene_pose(Scene, G0, Start),
     graze_(Path, Graze).
-path_options_(_, _, _, []).
+path_options_(_, _, _, [], _).
 
 %   How deep a held part may graze another part on the way: on the
 %   joint arc of an ordinary MOVETO a part lifted off its support dips
@@ -1430,7 +1586,7 @@ leaving_(below_table(What, D0), below_table(What, D)) :-
 % held part goes into.
 safe_pose_(W1, Target, What) :-
     (   current_predicate(safety:safety_pose/4)
-    ->  world_location(W1, node(gripper, gripper), GHT),
+    ->  gripper_ht_(W1, GHT),
         target_options_(W1, Target, Opts),
         safety:safety_pose(W1, GHT, Opts, Verdict),
         (   Verdict = refused(Reason)

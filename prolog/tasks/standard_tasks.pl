@@ -33,8 +33,9 @@
 | put, place, set, drop X onto/into/to Y, or next to, above ... Y | pick up X unless the gripper holds it; move X onto/into/to Y (a part with numbered slots, or holes for into, named alone: its first free one); open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 | (any of the below) | a feature of the held part named as what to place (`put it down`, it the grasp point picked up by) is the held part |
 | put X down, set X down (X held) | the same onto what is straight below X (a feature of another part within 20 mm), else onto the table |
-| put X back, set X back (no goal) | refused: where X was before is not kept; the message says to name the place |
+| put X back, set X back (no goal) | the session gives the goal: where X stood before it was last moved (session.pl, its history); with none, refused: the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
+| close the gripper on X, close the gripper onto X (the gripper at X: its frame within 30 mm of X's frame or a feature of X) | close the gripper; affix the gripper to X (a grasp where the gripper is; `close the gripper` alone stays the primitive) |
 | put several parts onto/into/to one part Y (both bolts, every part, the holes of Y) | each part into the next free place of Y that fits it (standard_places/5) |
 | move X by a measure, X not held (move the t_section 2 inches left, lift the nut 1 inch) | pick up X; the move (vertical: counting the pick's lift); put X down after a horizontal move or for one of several (standard_carry/4) |
 
@@ -77,6 +78,7 @@ standard_task_verb(V) :-
     place_verb_(V),
     \+ pick_verb_(V).
 standard_task_verb(release).
+standard_task_verb(close).
 
 pick_verb_(pick).
 pick_verb_(take).
@@ -325,6 +327,31 @@ depart_mm(50).
 %   tskmstr(no_place_back(N)) (put X back, no goal): refused before
 %   anything is planned.
 
+standard_task_body(com(v(close, Advs), nil, f(gripper, A0), Plan0), _, W,
+                   Body) :-
+    % close the gripper on X, onto X: grasp X where the gripper is
+    exclude(manner_or_again_, Advs, []),
+    (   Plan0 == nil,
+        member(loc(on, X, XA), A0)
+    ->  true
+    ;   Plan0 = tskpln(S, P, [gl(G, X, XA)]),
+        memberchk(G, [onto, to]),
+        ( S == nil ; S == [] ),
+        ( P == nil ; P == [] )
+    ),
+    atom(X),
+    X \== gripper,
+    !,
+    close_on_part_(W, f(X, XA), Part),
+    (   held_(W, H)
+    ->  throw(error(tskmstr(grasp_while_holding(H)), _))
+    ;   true
+    ),
+    gripper_near_(W, Part),
+    Body = [ com(v(close, []), nil, f(gripper, []), nil),
+             com(v(affix, []), nil, f(gripper, []),
+                 tskpln(nil, nil, [gl(to, X, XA)]))
+           ].
 standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
                    Body) :-
     % release, drop, let go: the part the gripper holds
@@ -393,6 +420,45 @@ not_on_itself_(W, F, G) :-
         P1 == P
     ->  throw(error(tskmstr(place_on_itself(P)), _))
     ;   true
+    ).
+
+% close_on_part_(+W, +F, -Part): the part a `close the gripper on`
+% frame names (itself, the part of its `of` locative, or a type with
+% one instance: the command's resolution chose it first).
+close_on_part_(W, f(X, XA), Part) :-
+    (   memberchk(loc(of, P, _), XA)
+    ->  Part = P
+    ;   world_part_type(W, X, _)
+    ->  Part = X
+    ;   findall(P, world_part_type(W, P, X), [P])
+    ->  Part = P
+    ;   throw(error(tskmstr(not_a_part(X)), _))
+    ),
+    (   Part == (table)
+    ->  throw(error(tskmstr(not_a_part(table)), _))
+    ;   fixed_(W, Part)
+    ->  throw(error(tskmstr(fixed_part(Part)), _))
+    ;   true
+    ).
+
+% gripper_near_(+W, +Part): the gripper's frame is within 30 mm of
+% Part's frame or of one of its features (where a grasp can be made);
+% else refused with the distance.
+gripper_near_(W, Part) :-
+    world_location(W, node(gripper, gripper), HTG),
+    ht_xyzrpy(HTG, xyzrpy(XG, YG, ZG, _, _, _)),
+    (   catch(world_part_features(W, Part, Fs0), _, Fs0 = [])
+    ->  true
+    ;   Fs0 = []
+    ),
+    findall(D, ( member(F, [Part|Fs0]),
+                 world_location(W, node(F, Part), HT),
+                 ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
+                 D is sqrt((X-XG)**2 + (Y-YG)**2 + (Z-ZG)**2) ), Ds),
+    min_list(Ds, Min),
+    (   Min =< 30
+    ->  true
+    ;   throw(error(tskmstr(gripper_not_at(Part, Min)), _))
     ).
 
 % What cannot be picked up is refused before anything is planned: the
@@ -724,6 +790,11 @@ prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].
+prolog:message(error(tskmstr(not_a_part(X)), _)) -->
+    [ 'the ~w is not a part: the gripper cannot close on it'-[X] ].
+prolog:message(error(tskmstr(gripper_not_at(P, D)), _)) -->
+    [ 'the gripper is ~1f mm from the ~w: move it to the ~w first (or \c
+       say pick up the ~w)'-[D, P, P, P] ].
 prolog:message(error(tskmstr(places_short(F, N, Y, Places)), _)) -->
     { length(Places, K),
       F = f(Noun, _),

@@ -103,8 +103,8 @@ outcome(21, refused_clearly, "by its grasp point now reads (the grasp_point of t
 printed(21, '262576e514659ced8b7dfc6d408215ff8b97735b').
 outcome(22, as_meant, "after its context (pick up bolt1): set down straight onto slot1, released").
 printed(22, '5ec2dc45fb9d6190f3c24c125e6114d375c19c94').
-outcome(23, refused_clearly, "after its context: where bolt1 was before is not kept, said (name the place)").
-printed(23, '8d34fb8418760692b2266b84dcaf54583f16378e').
+outcome(23, as_meant, "done as meant: bolt1 back onto slot1, where it stood before it was moved (said first); slot4 empty").
+printed(23, c2a870a47f4753e583b2001ad81cfcac924f07b4).
 outcome(24, refused_clearly, "nothing is held in a session of its own: says the gripper does not hold the bolt").
 printed(24, '7830b40a6ad1f1ed3b4f357e9b6d560538ea312f').
 outcome(25, refused_clearly, "the message names what is wrong").
@@ -151,16 +151,16 @@ outcome(45, as_meant, "done as meant").
 printed(45, de1b69ace5a29f71d2ceb64e2807076e64f704be).
 outcome(46, as_meant, "grab is pick up: bolt1 grasped and lifted").
 printed(46, '61bbcdbd5bd656e6a0c425598ce885155f4ad6c8').
-outcome(47, refused_clearly, "where the bolt1 was before is not kept: the message says to name the place").
-printed(47, d564f34194b70eb75561d2e9675141732203bdb3).
+outcome(47, as_meant, "done as meant: them = bolt1 and bolt2, each back where it stood before (slot1, slot2; said first), from slot4 and slot5").
+printed(47, '288f9e00dd55a48318961497137c655b7505714e').
 outcome(48, as_meant, "the part in slot3 is the nut: picked up").
 printed(48, '21e271de179f1d5bc85654c6d517dd6d4d04f12b').
 outcome(49, as_meant, "done as meant").
 printed(49, c09aa36b0afc13c10da7a5812ddf4078a12bcd99).
 outcome(50, refused_clearly, "the message names what is wrong").
 printed(50, f2aac393af30c6603f1f86a3d6d2dceb9b20f57f).
-outcome(51, refused_clearly, "after its context: the gripper still holds bolt1 (its context did not release it): said").
-printed(51, '077e43bd8ce1544d28ae33fa1f021c1f19db481e').
+outcome(51, as_meant, "done as meant: the other one is bolt2 (bolt1 was taken), carried from slot2 into slot5").
+printed(51, '3cb6863849c65a6413dfc128e3aa38d43cd4569b').
 outcome(52, as_meant, "after its context: it is the nut, the gripper onto its top").
 printed(52, '54cfb29fe0c3f618f2173bce5b21ca35b145c8b7').
 outcome(53, refused_clearly, "the message names what is wrong").
@@ -281,8 +281,8 @@ outcome(110, refused_clearly, "the message names what is wrong").
 printed(110, '7271467611bc065005fb10c9c9f67563c0e58424').
 outcome(111, as_meant, "done as meant").
 printed(111, f3862eb7442b8c3131900784546a654ad976051c).
-outcome(112, refused_clearly, "where the t_section was before is not kept, said (name the place); nothing sent").
-printed(112, b8b3b047aa8ba7c61aefd68583d8bd240ecf97bf).
+outcome(112, as_meant, "done as meant: grasped at its grasp_point, lifted 40 mm, put back on the table at (250, -380) yaw 90 (said first), released").
+printed(112, '7433eaab76d8c4509eb27ac432969a1d69514d9f').
 outcome(113, as_meant, "gapping: bolt1 to slot5, then bolt2 to slot4").
 printed(113, f1e8667c216f5d79be115ac39b27b1a993f54d57).
 outcome(114, as_meant, "done as meant").
