@@ -411,8 +411,12 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
 % A part put on (in, next to) itself, or on one of its own features
 % (`put bolt1 on bolt1`, `put bolt1 on the head of bolt1`), is refused
 % naming it before anything is planned (issue 13).
+% Only frames that name their part outright: a marker (ord(1), other,
+% any: `next to the first one`) leaves the choice to the resolver.
 not_on_itself_(W, F, G) :-
-    (   frame_part_(W, F, P),
+    (   plain_frame_(F),
+        plain_frame_(G),
+        frame_part_(W, F, P),
         atom(P),
         P \== none,
         P \== (table),
@@ -421,6 +425,9 @@ not_on_itself_(W, F, G) :-
     ->  throw(error(tskmstr(place_on_itself(P)), _))
     ;   true
     ).
+
+plain_frame_(f(_, A)) :-
+    forall(member(X, A), X = loc(_, _, _)).
 
 % close_on_part_(+W, +F, -Part): the part a `close the gripper on`
 % frame names (itself, the part of its `of` locative, or a type with

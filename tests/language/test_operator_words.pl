@@ -599,6 +599,15 @@ test(put_on_itself_refused) :-
     assertion(\+ has_(Out, "moves with the gripper itself")),
     nothing_sent_after_(Out, "> put bolt1 on bolt1").
 
+% A goal the resolver chooses (an ordinal on the last referent's noun)
+% is not compared by name: 'the first' is bolt1 here, not bolt2.
+test(put_next_to_the_first_not_on_itself) :-
+    out_([vision(none)], "pick up a bolt.\nput it on the plate.\n\c
+                          pick up the other one.\n\c
+                          put it next to the first.\n", Out),
+    assertion(\+ has_(Out, "cannot be put on, in or next to itself")),
+    assertion(\+ has_(Out, "Failed")).
+
 test(gripper_into_the_plate_refused) :-
     out_([vision(none)], "move the gripper into the plate\n\c
                           move the gripper into hole1 of the plate\n", Out),
