@@ -42,7 +42,8 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/4, standard_places/5,
+:- use_module(standard_tasks, [standard_task_body/4, standard_task_note/3,
+                                standard_places/5,
                                 standard_carry/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
@@ -179,14 +180,22 @@ primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     standard_carry(Ts1, Plural, W, Ts),
     Ctx = pctx(Port, _, _),
     forall(member(P-Why, Left), left_note_(Port, P, Why)).
+primitive(_, expand, check(T0), cell_state(W, _, _), Body) :-
+    !,                                  % the interpreter's check, before
+    upright_note_(none, W, T0, T01),    % the frames are resolved: no note
+    standard_task_body(T01, T01, W, Body).
 primitive(pctx(Port0, _, _), expand, T0-T, cell_state(W, _, _), Body) :-
-    (   same_term(T0, T)                % the interpreter's check, before
-    ->  Port = none                     % the frames are resolved: no note
+    (   same_term(T0, T)
+    ->  Port = none
     ;   Port = Port0
     ),
     upright_note_(Port, W, T0, T01),
     upright_note_(none, W, T, T1),
-    standard_task_body(T01, T1, W, Body).
+    standard_task_body(T01, T1, W, Body),
+    (   standard_task_note(T1, W, Note)
+    ->  port_note(Port0, "~s", [Note])
+    ;   true
+    ).
 
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
