@@ -1378,6 +1378,18 @@ question_(q_count_have(wh(W), fixed(M), NP, _, NP2, Do, _), C0, C,
     np_frame_(NP2, C0, f(O2, A2), _),
     append(A0, [loc(of, O2, A2)], A),
     C = [f(O2, A2)].
+% how many parts do you know (have): the parts of the world model, as
+% how many parts are there; see: what the cameras see is asked with
+% what do you see.
+question_(q_count_you(wh(W), fixed(M), NP, _, _, Do, _), C0, C,
+          how_many(F)) :-
+    do_verb_(Do, V),
+    (   W == how, M == many, memberchk(V, [know, have])
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
 question_(q_wh_verb_verb(wh(W), _, Verb, Mean, _), C, C, explain(V)) :-
     verb_(Verb, V),
     verb_(Mean, M),

@@ -241,8 +241,8 @@ outcome(108, as_meant, "done as meant").
 printed(108, '8ee1344322e3b0e557954c2f50bd78bfdd118bc6').
 outcome(109, as_meant, "undo asks first, as issue 12 says when a part was affixed or released; no answer came, so nothing was undone").
 printed(109, '2cba5b41383423ec254718e91539b10cd082150b').
-outcome(110, refused_unhelpfully, "how many parts do you know: a syntax error about how questions").
-printed(110, b31406e1612ed2ad8852a359955684d232610c83).
+outcome(110, as_meant, "the parts of the world model, seven with the disk vision added when it was picked up").
+printed(110, '7cb35ec3f14481d15f0579200440a62b4653c7a0').
 outcome(111, as_meant, "done as meant").
 printed(111, '3c61f2657d36efb835eeedacd409dd1206531b57').
 outcome(112, as_meant, "refused as the meaning says, nothing sent, the message names the part, frame, word or value").

@@ -121,6 +121,13 @@ test(features_by_state_answered) :-
     assertion(has(Out, "Nothing is in the hole1 of the plate.")),
     assertion(has(Out, "On the slot1 of the pallet: the bolt1.")).
 
+test(how_many_parts_do_you_know, [Sent == []]) :-
+    run([vision(none)], "how many parts do you know?\n\c
+                         how many bolts do you have?\n", Out, Sent),
+    assertion(has(Out, "There are 6 parts: pallet, bolt1, bolt2, nut, \c
+                        plate and t_section.")),
+    assertion(has(Out, "There are 2 bolts: bolt1 and bolt2.")).
+
 % Typos: offered, and on y the corrected sentence runs (the same bytes
 % as the sentence typed right); on n the error and Failed.
 test(typo_accepted_runs_the_corrected_sentence) :-
