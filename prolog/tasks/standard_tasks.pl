@@ -396,7 +396,8 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
         ( memberchk(G0, [onto, into, to]) ; G0 = rel(_, _) ),
         ( Srcs == nil ; Srcs == [] ),
         atom(Y0)
-    ->  place_goal_(W, G0, Y0, YA0, Goal),
+    ->  not_on_itself_(W, f(N, A), f(Y0, YA0)),
+        place_goal_(W, G0, Y0, YA0, Goal),
         holding_or_pick_(W, f(N, A), Pick),
         place_body_(f(N, A), Goal, Place),
         append(Pick, Place, Body)
@@ -411,6 +412,27 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
     ->  must_hold_(W, f(N, A)),
         release_body_(f(N, A), Body)
     ).
+
+% A part put on (in, next to) itself, or on one of its own features
+% (`put bolt1 on bolt1`, `put bolt1 on the head of bolt1`), is refused
+% naming it before anything is planned (issue 13).
+% Only frames that name their part outright: a marker (ord(1), other,
+% any: `next to the first one`) leaves the choice to the resolver.
+not_on_itself_(W, F, G) :-
+    (   plain_frame_(F),
+        plain_frame_(G),
+        frame_part_(W, F, P),
+        atom(P),
+        P \== none,
+        P \== (table),
+        frame_part_(W, G, P1),
+        P1 == P
+    ->  throw(error(tskmstr(place_on_itself(P)), _))
+    ;   true
+    ).
+
+plain_frame_(f(_, A)) :-
+    forall(member(X, A), X = loc(_, _, _)).
 
 % close_on_part_(+W, +F, -Part): the part a `close the gripper on`
 % frame names (itself, the part of its `of` locative, or a type with
@@ -830,6 +852,9 @@ prolog:message(error(tskmstr(already_on(Ps, Y)), _)) -->
       )
     },
     [ 'the ~w ~w already on the ~w: nothing to move'-[PW, Be, Y] ].
+prolog:message(error(tskmstr(place_on_itself(P)), _)) -->
+    [ 'a part cannot be put on, in or next to itself: the ~w is both the \c
+       part put and its goal; name another place (nothing was done)'-[P] ].
 prolog:message(error(tskmstr(place_between(N)), _)) -->
     [ 'between two frames is a point above them for the gripper to move \c
        to: the ~w is put onto or into a frame, or down (nothing was \c
