@@ -47,7 +47,8 @@ test(every_line_judged_end_to_end_and_canonical_bytes_equal,
     process_wait(Pid, Status).
 
 test(none_wrong_end_to_end) :-
-    forall(member(M, [operator_corpus_outcomes, operator_corpus2_outcomes]),
+    forall(member(M, [operator_corpus_outcomes, operator_corpus2_outcomes,
+                      operator_corpus3_outcomes]),
            assertion(\+ M:outcome(_, wrong, _))).
 
 test(end_to_end_outcomes_are_the_four_kinds) :-
