@@ -19,7 +19,8 @@
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
 :- use_module('../world/world', [world_arc/2, world_part_type/3,
-                                  world_part_features/3, world_location/3]).
+                                  world_part_features/3, world_location/3,
+                                  world_table_z/2]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
 :- use_module('../world/world_state', [world_object_type/3]).
 :- use_module(primitive_forms, [primitive_verb/1, verb_synonym/3,
@@ -37,6 +38,7 @@
 | put X back, set X back (no goal) | the session gives the goal: where X stood before it was last moved (session.pl, its history); with none, refused: the message says to name the place |
 | release X, drop X (no goal; X held); release, let go (no object: the part held) | open the gripper; unfix the gripper from X; move the gripper up 50 mm |
 | close the gripper on X, close the gripper onto X (the gripper at X: its frame within 30 mm of X's frame or a feature of X) | close the gripper; affix the gripper to X (a grasp where the gripper is; `close the gripper` alone stays the primitive) |
+| release, let go, drop when the held part does not rest on anything (its bottom more than 2 mm above the surface below it: a feature of another part, or the table) | refused before anything moves: letting go would drop it (must_rest_/2) |
 | release, let go, drop (no object) when the gripper holds nothing | open the gripper, with the note that it held nothing (standard_task_note/3) |
 | put several parts onto/into/to one part Y (both bolts, every part, the holes of Y) | each part into the next free place of Y that fits it (standard_places/5) |
 | move X by a measure, X not held (move the t_section 2 inches left, lift the nut 1 inch) | pick up X; the move (vertical: counting the pick's lift); put X down after a horizontal move or for one of several (standard_carry/4) |
@@ -362,7 +364,8 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, nil, _), W,
     Advs == [],
     !,
     (   held_(W, P)
-    ->  release_body_(f(P, []), Body)
+    ->  must_rest_(W, P),
+        release_body_(f(P, []), Body)
     ;   % nothing held: the gripper is opened anyway, and that said
         % (standard_task_note/3)
         Body = [com(v(open, []), nil, f(gripper, []), nil)]
@@ -409,6 +412,10 @@ standard_task_body(com(_, _, _, Plan0), com(v(Verb, Advs), nil, f(N1, A1), _),
     ;   ( Verb == release ; Verb == drop ),
         Plan == nil
     ->  must_hold_(W, f(N, A)),
+        (   held_(W, P)
+        ->  must_rest_(W, P)
+        ;   true
+        ),
         release_body_(f(N, A), Body)
     ).
 
@@ -587,6 +594,39 @@ occupied_(W, Node) :-
 
 % put X down: onto what is straight below X (a feature of another part
 % within 20 mm of X's x and y, the highest), else onto the table.
+% must_rest_(+W, +P): the held part P rests on something (its bottom
+% within 2 mm of the surface straight below it: a feature of another
+% part within 20 mm across, or the table): letting go of it in the air
+% would drop it, refused naming the gap and the surface (put it down).
+must_rest_(W, P) :-
+    world_location(W, node(P, P), HT),
+    ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
+    world_table_z(W, TZ),
+    findall(Zf-Words,
+            ( world_part_type(W, Q, _),
+              Q \== P,
+              \+ held_(W, Q),
+              catch(world_part_features(W, Q, Fs), _, fail),
+              member(Fe, Fs),
+              world_location(W, node(Fe, Q), HTf),
+              ht_xyzrpy(HTf, xyzrpy(Xf, Yf, Zf, _, _, _)),
+              Zf =< Z + 1,
+              (Xf-X)**2 + (Yf-Y)**2 < 400,
+              format(string(Words), "the ~w of the ~w", [Fe, Q]) ),
+            Cands),
+    (   Cands \== [],
+        max_member(ZS-SW, Cands),
+        ZS > TZ
+    ->  true
+    ;   ZS = TZ,
+        SW = "the table"
+    ),
+    Gap is Z - ZS,
+    (   Gap =< 2
+    ->  true
+    ;   throw(error(tskmstr(would_drop(P, Gap, SW)), _))
+    ).
+
 down_goal_(W, F, Goal) :-
     frame_part_(W, F, P),
     world_location(W, node(P, P), HT),
@@ -810,6 +850,9 @@ prolog:message(error(tskmstr(not_held(N)), _)) -->
     [ 'the gripper does not hold the ~w'-[N] ].
 prolog:message(error(tskmstr(nothing_to_put_into(Y)), _)) -->
     [ 'the ~w has no hole, slot or bore to put anything into'-[Y] ].
+prolog:message(error(tskmstr(would_drop(P, Gap, SW)), _)) -->
+    [ 'the ~w is ~1f mm above ~s: letting go would drop it; put it down \c
+       first (put the ~w down) or say where it goes'-[P, Gap, SW, P] ].
 prolog:message(error(tskmstr(no_place_back(N)), _)) -->
     [ 'where the ~w was before is not known to me: say where to put \c
        it (put the ~w into slot1 of the pallet)'-[N, N] ].

@@ -334,10 +334,22 @@ test(ordinal_feature_without_of) :-
                "move the gripper to the second hole.").
 
 test(let_go_releases_what_is_held) :-
-    out_(["pick up the nut.", "let go.", "what is the gripper holding?"],
+    out_(["pick up the nut.", "move the gripper down 50 mm.", "let go.",
+          "what is the gripper holding?"],
          Out),
     assertion(has(Out, "the gripper unfixed from the nut")),
     assertion(has(Out, "The gripper is holding nothing.")).
+
+% Letting go of a part in the air would drop it: refused naming the gap
+% and the surface below; nothing is sent and the part stays held.
+test(let_go_in_the_air_is_refused) :-
+    forall(member(L, ["let go.", "release the nut.", "drop it.",
+                      "release."]),
+           ( out_(["pick up the nut.", L, "what is the gripper holding?"],
+                  Out),
+             assertion(has(Out, "Error: the nut is 50.0 mm above the slot3 \c
+                                 of the pallet: letting go would drop it")),
+             assertion(has(Out, "The gripper is holding nut.")) )).
 
 test(back_up_is_move_back) :-
     same_bytes("move the gripper back 25 mm.", "back up 25 mm.").

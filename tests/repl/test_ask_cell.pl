@@ -193,10 +193,11 @@ test(release_with_nothing_held_opens_the_gripper) :-
     assertion(has(Out2, "Error: the gripper does not hold the nut\n\c
                          Failed\n")).
 
-% Holding a part, release lets it go as before (no note).
+% Holding a part that rests on something, release lets it go as
+% before (no note).
 test(release_when_holding_releases_the_part) :-
-    run([vision(none)], "pick up the nut.\nrelease.\n\c
-                         what is the gripper holding?\n", Out, _),
+    run([vision(none)], "pick up the nut.\nmove the gripper down 50 mm.\n\c
+                         release.\nwhat is the gripper holding?\n", Out, _),
     assertion(\+ has(Out, "the gripper holds nothing: opening it anyway")),
     assertion(has(Out, "\nThe gripper is holding nothing.\n")).
 
