@@ -538,7 +538,22 @@ unit_follows_(locative(in)).
 % nearness and between in a command.
 phrase_pass_(Tokens0, Tokens) :-
     instrument_(Tokens0, Tokens1),
-    nearness_(Tokens1, Tokens).
+    in_the_middle_(Tokens1, Tokens2),
+    nearness_(Tokens2, Tokens).
+
+% in_the_middle_(+Tokens0, -Tokens): the N in the middle of X is the
+% middle N of X (the hole in the middle of the plate: the middle hole of
+% the plate, doc/templates.md "Spatial order").
+in_the_middle_(Tokens0, Tokens) :-
+    (   append(Before, [t(article(A), CA), t(NK, CN), t(locative(in), _),
+                        t(article(the), _), t(adjective(middle), CM),
+                        t(locative(of), CO)|After], Tokens0),
+        noun_token_(t(NK, CN))
+    ->  in_the_middle_(After, After1),
+        append(Before, [t(article(A), CA), t(adjective(middle), CM),
+                        t(NK, CN), t(locative(of), CO)|After1], Tokens)
+    ;   Tokens = Tokens0
+    ).
 
 % instrument_(+Tokens0, -Tokens): with (using) the gripper, its hand,
 % the robot, the arm: the gripper is the only tool, so the phrase says

@@ -177,8 +177,8 @@ outcome(58, as_meant, "after its context: the held nut raised 20 mm").
 printed(58, d08c6209bb61dc282ab2e4e3dc8f11f08ec19d58).
 outcome(59, as_meant, "asks which empty slot (slot4, then slot5); declined, nothing moves").
 printed(59, '4894606809340a35d9d17ea0f6a95a7964402453').
-outcome(60, refused_clearly, "the message names the word and column where the reading stops").
-printed(60, '3163802e9a3d4b5e472527829b991e52905679cd').
+outcome(60, as_meant, "the hole in the middle of the plate is hole2: the nut carried there and released").
+printed(60, d97b2f2fb12614df0feb720049ed149c37ee2af6).
 outcome(61, as_meant, "answered as meant").
 printed(61, c6d4e66ad6477a810b5ab8eea1c1053f61a667f6).
 outcome(62, as_meant, "answered as meant").

@@ -67,4 +67,12 @@ test(with_another_tool_is_refused, [Sent == []]) :-
                      [], Out, _, Sent),
     assertion(has(Out, "Error: Unknown word 'wrench'")).
 
+% The N in the middle of X is the middle N of X.
+test(in_the_middle_of) :-
+    same_bytes("move the gripper to the middle hole of the plate.",
+               "move the gripper to the hole in the middle of the plate."),
+    same_bytes("move the gripper 1 inch above the middle slot of the pallet.",
+               "move the gripper 1 inch above the slot in the middle of the \c
+                pallet.").
+
 :- end_tests(repl_everyday_forms).
