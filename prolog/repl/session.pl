@@ -710,7 +710,10 @@ command_(Line0, S0, S) :-
         ;   ability_question_(Line0),
             \+ ability_go_(S0, Reading)
         ->  S = S0
-        ;   reading_context_(Templates, Reading, LC1, LC2),
+        ;   (   Plan = plan(_, _)           % the first reading: the
+            ->  LC2 = LC1                   % context as the parse left it
+            ;   reading_context_(Templates, Reading, LC1, LC2)
+            ),
             session_update(S0, [lang(LC2),
                                 last(last(Line, Reading, Phrase))], S1),
             run_command_(Line, Reading, [phrase(Phrase), plan(Plan)], S1,

@@ -88,7 +88,9 @@ The context is `pctx(Port, Devices, Options)`, Port the event port
                                                   partial(E, S)
     primitive(Ctx, keep, SReal, SPlan, S)         what planning learnt
 
-A step is `step(Events, Device, StateAfter)`: Device `none`,
+A step is `step(Events, Device, StateAfter)`: Events are the port's
+events said when it runs (a motion's `equation_of(Factors)` is said as
+`equation(String)`, the string made then); Device `none`,
 `moveto(Joints, Gripper)`, `gripper(open|close, Units)` or `unverified`
 (teach mode: a step about a part type no instance of which is in the
 cell; checked against the object library only).
@@ -764,7 +766,7 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
 % opened gripper that goes on carrying a part would be a world model
 % that lies about the cell.
 opened_releases_(W0, W) :-
-    world_arcs(W0, Arcs),
+    gripper_arcs_(W0, Arcs),
     held_arcs_(Arcs, W0, Pairs),
     foldl(unfix_pair_, Pairs, W0, W).
 
@@ -798,7 +800,7 @@ closes_on_another_part_(W) :-
 % closed_on_(+W, -GripperNode, -PartNode): the gripper stands at (on,
 % in) a frame of a part.
 closed_on_(W, G, node(F, P)) :-
-    world_arcs(W, Arcs),
+    gripper_arcs_(W, Arcs),
     member(arc(N1, _, t(Label, _), _, N2), Arcs),
     memberchk(Label, [at, on, in]),
     (   N1 = node(_, gripper), N2 = node(F, P), G = N1
@@ -838,8 +840,19 @@ what_words_(what(robot), "move the robot").
 
 % run_(+Step, +Ctx, +S0, -Result): done(S), failed(E) or partial(E, S)
 run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, Result) :-
-    forall(member(E, Events), port_emit(Port, E)),
+    forall(member(E0, Events),
+           ( step_event_(E0, E),
+             port_emit(Port, E) )),
     device_(Device, Port, R, S0, S1, Result).
+
+% A motion's step carries its task equation as the factors
+% (equation_of(Factors)): the string (the port's equation(String)) is
+% made when the step runs, so the steps of a command planned before its
+% first byte do not each format theirs first (doc/repl.md, "Speed").
+step_event_(equation_of(Factors), equation(Eq)) :-
+    !,
+    task_equation_string(Factors, Eq).
+step_event_(E, E).
 
 device_(none, _, _, _, S, done(S)).
 device_(unverified, _, _, _, S, done(S)).
@@ -1138,7 +1151,7 @@ grasp_free_(W) :-
 
 % The part carried by the gripper in W, if any.
 held_part_(W, Part) :-
-    world_arcs(W, Arcs),
+    gripper_arcs_(W, Arcs),
     member(arc(N1, F1, _, F2, N2), Arcs),
     (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
     ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
@@ -1147,6 +1160,13 @@ held_part_(W, Part) :-
     Part \== robot,
     world_part_type(W, Part, _),
     !.
+
+% gripper_arcs_(+W, -Arcs): the arcs at a frame of the gripper, in the
+% order of world_arcs/2 (the only arcs held_part_/2, closed_on_/3 and
+% opened_releases_/2 look at: each wants a gripper end), found through
+% the world's index rather than by walking every arc of the world.
+gripper_arcs_(W, Arcs) :-
+    world_part_arcs(W, gripper, Arcs).
 
 % A goal frame another part already occupies, for a part set on it (to,
 % onto, into; the gripper goes to what stands on a frame to grasp it):
@@ -1169,7 +1189,7 @@ verdict_(refused(Reason)) :-
 % geometry); the step carries the equation to report when it runs.
 motion_(What, Primitive, Grip0, Grasp, Path,
         pctx(_, devices(R, _, _), XOpts), cell_state(W0, Fr, G0), S,
-        step([equation(Eq)], Device, S)) :-
+        step([equation_of(Factors)], Device, S)) :-
     must_have_robot_(R),
     world_robot(W0, Robot),
     catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
@@ -1186,7 +1206,6 @@ motion_(What, Primitive, Grip0, Grasp, Path,
     safe_pose_(W1, Grasp, What),
     default_path_(Path, XOpts, W0, What, Grasp, Path1),
     path_(Path1, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
-    task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
 
 % path_(+Path, +R, +Robot, +W0, +W1, +Joints, +G, +Target, +What,

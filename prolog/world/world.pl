@@ -8,6 +8,7 @@
               world_arc/2,
               world_arcs/2,
               world_arc_between/4,
+              world_part_arcs/3,
               world_update_arcs/4,
               world_path/4,
               world_locate/4,

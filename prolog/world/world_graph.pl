@@ -25,6 +25,7 @@
             world_arcs/2,           % +World, -Arcs
             world_arc_between/4,    % +World, +Node1, +Node2, -Arc
             world_node_arcs/3,      % +World, +Node, -Arcs
+            world_part_arcs/3,      % +World, +Part, -Arcs
             world_update_arcs/4,    % +World0, +Remove, +Add, -World
             world_path/4,           % +World, +From, +To, -Steps
             world_locate/4,         % +World, +From, +To, -HT
@@ -284,28 +285,25 @@ update_index_(Set0, Set, Remove, Add, Index0, Index) :-
 % args_now_(+T0, +Name, +N, +Mods, -T): T is Name/N whose I-th argument
 % is Mods' value at I, else T0's I-th (slot_now_/4 and arc_now_/4 for
 % every I from 1 to N).  Mods' keys are the numbers of the slots or arcs
-% changed, those above T0's arity the new ones (N0 + 1 .. N): T0's
-% arguments are walked only up to the last change, the rest shared.
+% changed, those above T0's arity the new ones (N0 + 1 .. N).  With no
+% change T is T0; else T is a copy of T0's argument vector (=../2, the
+% arguments shared) whose changed arguments are set on the copy.
 args_now_(T0, Name, N, Mods, T) :-
-    T0 =.. [_|Args0],
-    assoc_to_list(Mods, Pairs),
-    args_walk_(Pairs, 1, Args0, Args),
-    T =.. [Name|Args],
-    functor(T, _, N).
-
-args_walk_([], _, Args, Args).
-args_walk_([K-V|Pairs], I, Args0, [A|Args]) :-
-    I1 is I + 1,
-    (   K =:= I
-    ->  A = V,
-        (   Args0 = [_|Rest0]
-        ->  true
-        ;   Rest0 = []                  % a new slot or arc
-        ),
-        args_walk_(Pairs, I1, Rest0, Args)
-    ;   Args0 = [A|Rest0],
-        args_walk_([K-V|Pairs], I1, Rest0, Args)
+    functor(T0, _, N0),
+    (   Mods == t,
+        N =:= N0
+    ->  T = T0                          % nothing changed: T0 itself
+    ;   T0 =.. [_|Args0],
+        Extra is N - N0,
+        length(New, Extra),
+        append(Args0, New, Args),
+        T =.. [Name|Args],              % a new term: setarg/3 on it
+        assoc_to_list(Mods, Pairs),     % changes nothing else
+        maplist(set_mod_(T), Pairs)
     ).
+
+set_mod_(T, K-V) :-
+    setarg(K, T, V).
 
 % slot_now_(+Slots0, +SM, +I, -Slot), arc_now_(+ArcsT0, +AM, +K, -Arc):
 % a slot or an arc as the update left it (SM, AM: assocs of the ones it
@@ -462,6 +460,37 @@ world_node_arcs(World, Node, Arcs) :-
         findall(A, ( member(a(_, _, K), Adj), arg(K, ArcsT, A) ), Arcs)
     ;   Arcs = []
     ).
+
+%!  world_part_arcs(+World, +Part, -Arcs) is det.
+%   The arcs with a frame of Part (a node node(_, Part)) at one end or
+%   both, each once, in the order of world_arcs/2: the arcs of World
+%   that world_arcs/2 gives and member/2 would find there, found
+%   through the index (the adjacency of Part's nodes) without walking
+%   the others.  [] for a part World has no frame of.
+%   @error type_error(world, W) if World is not a world model
+world_part_arcs(World, Part, Arcs) :-
+    must_be_world(World),
+    World = world(_, index(_, Slots, ArcsT, _), _),
+    Slots =.. [_|Ns],
+    part_slots_arcs_(Ns, Part, ArcsT, Pairs0, []),
+    sort(Pairs0, Pairs),                % the order of the arc set's keys
+    pairs_values(Pairs, Arcs).          % (an arc inside Part once)
+
+% The Key-Arc pairs of the arcs at the slots of Part's nodes (a dead
+% slot has no arcs left).
+part_slots_arcs_([], _, _, Ps, Ps).
+part_slots_arcs_([n(node(_, P), Adj)|Ns], Part, ArcsT, Ps0, Ps) :-
+    (   P == Part
+    ->  adj_pairs_(Adj, ArcsT, Ps0, Ps1)
+    ;   Ps1 = Ps0
+    ),
+    part_slots_arcs_(Ns, Part, ArcsT, Ps1, Ps).
+
+adj_pairs_([], _, Ps, Ps).
+adj_pairs_([a(_, _, K)|Adj], ArcsT, [Key-A|Ps0], Ps) :-
+    arg(K, ArcsT, A),
+    arc_key_(A, Key),
+    adj_pairs_(Adj, ArcsT, Ps0, Ps).
 
 % ----------------------------------------------------------------------
 % Locations: 5.6.1, the breadth-first search for the shortest acyclic

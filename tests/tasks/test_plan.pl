@@ -394,6 +394,26 @@ test(executor_plan_then_run_events) :-
           link_event(_, sent(moveto(_, _), Line)), motion(ended)],
     assertion(sub_string(Line, 0, _, _, "MOVETO ")).
 
+% A motion's planned step carries its task equation as the factors
+% (equation_of/1); the string is made when the step runs, and is the
+% equation the factors give (what the REPL prints before the MOVETO).
+test(motion_step_equation_is_said_when_it_runs) :-
+    shared_cell([vision(none)], cell(_, S0, handles(Sim, R, _, _))),
+    sim_reset(Sim),
+    port_collector([], P),
+    executor_context(P, devices(R, none, []), [], Ctx),
+    T = com(v(move, []), nil, f(gripper, []),
+            tskpln([], [], [gl(onto, head, [loc(of, bolt1, [])])])),
+    once(primitive(Ctx, form, T, A)),
+    once(primitive(Ctx, resolve, T, _, S0, S1)),
+    once(primitive(Ctx, plan, A, S1, _, Step)),
+    Step = step([equation_of(Factors)], _, _),
+    task_equation_string(Factors, Expected),
+    assertion(sub_string(Expected, 0, _, _, "T6")),
+    once(primitive(Ctx, run, Step, S1, done(_))),
+    port_events(P, [Said|_]),
+    assertion(Said == equation(Expected)).
+
 test(interpreter_condition_note_is_an_event) :-
     task_library_empty(Lib),
     port_collector([], P),

@@ -286,6 +286,64 @@ test(incremental_index_after_each_step) :-
                          same_answers_(Wb, Rb) ),
           Steps, W0, _).
 
+% world_part_arcs/3 (the arcs at the frames of one part, found through
+% the index) gives the arcs world_arcs/2 gives with a frame of the part
+% at an end, in their order, each once (an arc between two frames of
+% the part too), after each of 120 random updates over parts of two
+% frames each; [] for a part with no frame.
+test(part_arcs_are_the_filtered_world_arcs) :-
+    set_random(seed(4242)),
+    ht_identity(I),
+    arcs_world([arc(node(world,world), fixed, t(a, I), fixed, node(a,a))],
+               data, W0),
+    numlist(1, 120, Steps),
+    foldl([_, Wa, Wb]>>( random_part_update_(Wa, Wb),
+                         forall(member(P, [world, a, b, c, nowhere]),
+                                part_arcs_as_filtered_(Wb, P)) ),
+          Steps, W0, W),
+    world_arcs(W, As),
+    assertion(As \== []).
+
+test(part_arcs_of_the_gripper_in_a_cell) :-
+    blocks_world(W),
+    world_part_arcs(W, gripper, Arcs),
+    assertion(Arcs \== []),
+    part_arcs_as_filtered_(W, gripper),
+    world_part_arcs(W, no_such_part, []).
+
+test(part_arcs_of_a_non_world, error(type_error(world, w), _)) :-
+    world_part_arcs(w, gripper, _).
+
+part_arcs_as_filtered_(W, P) :-
+    world_part_arcs(W, P, Arcs),
+    world_arcs(W, All),
+    include(arc_at_part_(P), All, Expected),
+    assertion(Arcs == Expected).
+
+arc_at_part_(P, arc(node(_, P1), _, _, _, node(_, P2))) :-
+    ( P1 == P ; P2 == P ),
+    !.
+
+random_part_update_(W0, W) :-
+    random_between(0, 2, N),
+    length(Add, N),
+    maplist(random_part_arc_, Add),
+    random_between(0, 2, M),
+    world_arcs(W0, Arcs0),
+    random_removals_(M, Arcs0, Remove),
+    world_update_arcs(W0, Remove, Add, W).
+
+random_part_arc_(arc(N1, F1, t(L, HT), F2, N2)) :-
+    Nodes = [node(world, world), node(a, a), node(f, a), node(b, b),
+             node(f, b), node(c, c), node(g, c)],
+    random_member(N1, Nodes),
+    exclude(==(N1), Nodes, Nodes1),
+    random_member(N2, Nodes1),
+    random_member(F1, [fixed, unfixed]),
+    random_member(F2, [fixed, unfixed]),
+    random_between(1, 9, L),
+    ht_trans(L, 0, 0, HT).
+
 random_update_(W0, W) :-
     random_between(0, 2, N),
     length(Add, N),
