@@ -120,7 +120,8 @@ not_located_(E, C, Target) :-
 
 % plan_(+World, +Primitive, -Factors, -T6, -Effect): Effect is
 % add_arcs(Arcs, Isolated), Isolated World with the tool isolated when
-% planning made it (a move to a frame of World), else unbound.
+% planning made it (a move to a frame of World; a translation or a
+% rotation, from the tool assembly it found), else unbound.
 plan_(World, Primitive, _, _, _) :-
     var(Primitive),
     !,
@@ -160,26 +161,28 @@ plan_(World, move(Frame, Conj, Target0), Factors, T6,
     append(TargetArcs,
            [arc(Frame, unfixed, t(Label, C), TargetFlag, Target)],
            NewArcs).
-plan_(World, translate(Frame, V), Factors, T6, add_arcs([], _)) :-
+plan_(World, translate(Frame, V), Factors, T6, add_arcs([], Isolated)) :-
     !,
     frame_(World, Frame),
     (   V = v(X, Y, Z), maplist(number, [X, Y, Z])
     ->  true
     ;   type_error(vector, V)
     ),
-    carried_path_(World, Frame, _, _),
+    carried_path_(World, Frame, Assembly, _),
+    world_isolate_tool(World, Assembly, Isolated),
     world_base(World, E),
     ht_inverse(E, Ei),
     world_t6(World, T6old),
     ht_trans(X, Y, Z, Tr),
     ht_compose_list([Ei, Tr, E, T6old], T6),
     Factors = [inv('E'), trans(X, Y, Z), 'E', 'T6old'].
-plan_(World, Primitive, Factors, T6, add_arcs([], _)) :-
+plan_(World, Primitive, Factors, T6, add_arcs([], Isolated)) :-
     rotation_(Primitive, Frame, Axis, Deg),
     !,
     frame_(World, Frame),
     must_be(number, Deg),
-    carried_path_(World, Frame, _, XSteps),
+    carried_path_(World, Frame, Assembly, XSteps),
+    world_isolate_tool(World, Assembly, Isolated),
     steps_ht(XSteps, X),
     ht_inverse(X, Xi),
     world_t6(World, T6old),

@@ -5,6 +5,7 @@
           [ world_tool_assembly/2,  % +World, -Assembly
             world_tool_path/3,      % +Assembly, +Node, -Steps
             world_isolate_tool/2,   % +World0, -World
+            world_isolate_tool/3,   % +World0, +Assembly, -World
             world_affix/4,          % +World0, +Holder, +Held, -World
             world_unfix/4           % +World0, +Holder, +Held, -World
           ]).
@@ -90,6 +91,22 @@ world_tool_path(Assembly, Node, Steps) :-
 world_isolate_tool(World0, World) :-
     world_tool_assembly(World0, Assembly),
     isolate_(World0, Assembly, World).
+
+%!  world_isolate_tool(+World0, +Assembly, -World) is det.
+%
+%   As world_isolate_tool/2, Assembly being World0's tool assembly
+%   (world_tool_assembly/2 of World0, made already): the assembly is
+%   not searched for again.
+%
+%   @error type_error(tool_assembly, A) if Assembly is not one made by
+%          world_tool_assembly/2
+
+world_isolate_tool(World0, Assembly, World) :-
+    (   Assembly = assembly(_)
+    ->  isolate_(World0, Assembly, World)
+    ;   must_be(nonvar, Assembly),
+        type_error(tool_assembly, Assembly)
+    ).
 
 isolate_(World0, assembly(Reach), World) :-
     reach_boundary(Reach, Cut0),

@@ -55,6 +55,26 @@ test(unfix_then_isolate_leaves_the_part_in_place) :-
     world_tool_assembly(W, Tool),
     \+ world_tool_path(Tool, node(block_a, block_a), _).
 
+% world_isolate_tool/3, given the assembly world_tool_assembly/2 made,
+% makes the world world_isolate_tool/2 makes (a translation or rotation
+% plans with it, taskeq.pl): held, released and resting parts alike.
+test(isolate_with_the_assembly_made_is_the_same) :-
+    blocks_world(W0),
+    world_affix(W0, node(gripper, gripper), node(grasp_point, block_b), W1),
+    world_affix(W0, node(gripper, gripper), node(grasp_point, block_a), W2),
+    world_unfix(W2, node(gripper, gripper), node(grasp_point, block_a), W3),
+    forall(member(W, [W0, W1, W2, W3]),
+           ( world_isolate_tool(W, Wi2),
+             world_tool_assembly(W, A),
+             world_isolate_tool(W, A, Wi3),
+             world_arcs(Wi2, Arcs2),
+             world_arcs(Wi3, Arcs3),
+             assertion(Arcs2 == Arcs3) )).
+
+test(isolate_with_no_assembly, error(type_error(tool_assembly, x), _)) :-
+    blocks_world(W0),
+    world_isolate_tool(W0, x, _).
+
 test(clamped_part_cannot_be_carried,
      error(tskmstr(fixed_to_world(node(clamp, clamp))), _)) :-
     blocks_world(W0),
