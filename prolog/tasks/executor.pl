@@ -42,7 +42,8 @@
 :- use_module('../kinematics_path').
 :- use_module(primitive_forms).
 :- use_module(frames).
-:- use_module(standard_tasks, [standard_task_body/4, standard_places/5,
+:- use_module(standard_tasks, [standard_task_body/4, standard_task_note/3,
+                                standard_places/5,
                                 standard_carry/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
@@ -124,6 +125,10 @@ primitive(_, form, T, Action) :-
     primitive_action(T, Action).
 primitive(_, begin, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     frames_begin(Fr0, Fr).
+primitive(_, resolved, cell_state(_, Fr, _), Pairs) :-
+    % the frames the last command resolved, F0-F (session.pl: what `it`
+    % refers to next)
+    frames_resolved(Fr, Pairs).
 primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
           _) :-
     (   R = robot_link(_, _, _, _),
@@ -141,6 +146,31 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
+primitive(_, mention, Names, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
+    % the parts a question named, on the dialogue stack in order (the
+    % last named on top); other names are left out
+    include([N]>>( atom(N), world_part_type(W, N, _) ), Names, Parts),
+    foldl([P, F0, F1]>>frames_mention(F0, P, F1), Parts, Fr0, Fr).
+primitive(_, support, Part, cell_state(W, _, _), Support) :-
+    % what Part stands on (`put it back`, session.pl)
+    part_support_(W, Part, Support).
+primitive(_, feature_of, F-N, cell_state(W, _, _), yes) :-
+    % the part N (or the parts of the type N) have a feature F
+    atom(N),
+    (   world_part_type(W, N, _)
+    ->  world_query(W, feature(F, N))
+    ;   world_query(W, type_feature(F, N))
+    ),
+    !.
+primitive(_, part_type, N, cell_state(W, _, _), T) :-
+    % the part type N names: its own (a part) or N (a type); fails for
+    % anything else (`now the other bolt`, session.pl)
+    atom(N),
+    (   world_part_type(W, N, T0)
+    ->  T = T0
+    ;   world_query(W, type(N))
+    ->  T = N
+    ).
 primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     executor_resolver(Ctx, Resolver),
     distribute_template(Resolver, T0, Ts0, W),
@@ -152,14 +182,22 @@ primitive(Ctx, distribute, T0, cell_state(W, _, _), Ts) :-
     standard_carry(Ts1, Plural, W, Ts),
     Ctx = pctx(Port, _, _),
     forall(member(P-Why, Left), left_note_(Port, P, Why)).
+primitive(_, expand, check(T0), cell_state(W, _, _), Body) :-
+    !,                                  % the interpreter's check, before
+    upright_note_(none, W, T0, T01),    % the frames are resolved: no note
+    standard_task_body(T01, T01, W, Body).
 primitive(pctx(Port0, _, _), expand, T0-T, cell_state(W, _, _), Body) :-
-    (   same_term(T0, T)                % the interpreter's check, before
-    ->  Port = none                     % the frames are resolved: no note
+    (   same_term(T0, T)
+    ->  Port = none
     ;   Port = Port0
     ),
     upright_note_(Port, W, T0, T01),
     upright_note_(none, W, T, T1),
-    standard_task_body(T01, T1, W, Body).
+    standard_task_body(T01, T1, W, Body),
+    (   standard_task_note(T1, W, Note)
+    ->  port_note(Port0, "~s", [Note])
+    ;   true
+    ).
 
 primitive(Ctx, reverse, Done, SNow, Steps) :-
     reverse_steps(Ctx, Done, SNow, Steps).
@@ -398,7 +436,8 @@ motion_plan_(move_rel(F, G, beside(Mm)), Path, Ctx, S0, S, Step) :-
     ht_xyzrpy(HTF, xyzrpy(XF, YF, _, _, _, _)),
     ht_xyzrpy(HTG, xyzrpy(XG, YG, _, _, _, _)),
     beside_mm_(W, FN, GN, Mm, D),
-    beside_offset_(XF-YF, XG-YG, D, V),
+    beside_offset_(XF-YF, XG-YG, D, V0),
+    beside_on_support_(W, FN, GN, XG-YG, V0, V),
     motion_plan_(move_rel(F, G, V), Path, Ctx, S0, S, Step).
 motion_plan_(move_rel(F, G, v(Dx, Dy, Dz)), Path, Ctx, S0, S, Step) :-
     S0 = cell_state(W, _, _),
@@ -641,6 +680,51 @@ shape_radius_(_, R, R).
 
 % beside X (issue 13): Mm from X horizontally towards the moving frame;
 % from straight above X (within 1 mm), towards the robot (-x).
+% beside_on_support_(+W, +FN, +GN, +XG-YG, +V0, -V): a part set beside
+% a part that stands on another (`put bolt2 next to bolt1`, bolt1 in a
+% hole of the plate) stays on that support: when V0 would put it off
+% the support's silhouette (a rect or a circle; the moving part's radius
+% inside its edge), the first of the other horizontal directions (+x,
+% -x, +y, -y, the nearest to V0 first) that keeps it on is taken; none:
+% V0.  The gripper alone, and a part beside one on the table: V0.
+beside_on_support_(W, node(_, FP), node(_, GP), XG-YG, V0, V) :-
+    (   FP \== gripper,
+        part_support_(W, GP, rests(_, node(_, Q))),
+        world_part_type(W, Q, T),
+        world_object_type(W, T, Props),
+        option(silhouette([Shape|_]), Props),
+        world_location(W, node(Q, Q), HTQ),
+        ht_inverse(HTQ, Inv),
+        part_radius_(W, FP, 20, RF),
+        \+ on_shape_(Inv, Shape, RF, XG, YG, V0)
+    ->  V0 = v(Dx0, Dy0, _),
+        Mm is sqrt(Dx0*Dx0 + Dy0*Dy0),
+        findall(Dot-v(Dx, Dy, 0),
+                ( member(Ux-Uy, [1-0, -1-0, 0-1, 0-(-1)]),
+                  Dx is Mm*Ux, Dy is Mm*Uy,
+                  Dot is -(Dx*Dx0 + Dy*Dy0) ), Cands0),
+        keysort(Cands0, Cands),
+        (   member(_-V1, Cands),
+            on_shape_(Inv, Shape, RF, XG, YG, V1)
+        ->  V = V1
+        ;   V = V0
+        )
+    ;   V = V0
+    ).
+
+% The point XG-YG moved by V is on the shape (in the support's frame,
+% Inv its inverse location), R inside its edge.
+on_shape_(Inv, Shape, R, XG, YG, v(Dx, Dy, _)) :-
+    X is XG + Dx,
+    Y is YG + Dy,
+    ht_apply(Inv, v(X, Y, 0), v(Lx, Ly, _)),
+    (   Shape = rect(Cx, Cy, Wd, H, 0)
+    ->  abs(Lx - Cx) =< Wd/2 - R,
+        abs(Ly - Cy) =< H/2 - R
+    ;   Shape = circle(Cx, Cy, Rc)
+    ->  sqrt((Lx-Cx)**2 + (Ly-Cy)**2) =< Rc - R
+    ).
+
 beside_offset_(XF-YF, XG-YG, Mm, v(Dx, Dy, 0)) :-
     DX is XF - XG,
     DY is YF - YG,
@@ -1167,6 +1251,33 @@ held_part_(W, Part) :-
 % the world's index rather than by walking every arc of the world.
 gripper_arcs_(W, Arcs) :-
     world_part_arcs(W, gripper, Arcs).
+
+% part_support_(+W, +Part, -Support): where Part is, for `put it back`
+% (session.pl): `held` (the gripper holds it), rests(Label, node(F, Y))
+% (an arc on, in or at joins Part's own frame and the feature F of the
+% part Y), table(X, Y) (it stands on the table, its frame at X, Y mm) or
+% none.
+part_support_(W, P, Support) :-
+    (   held_part_(W, P)
+    ->  Support = held
+    ;   world_arc(W, arc(N1, _, t(L, _), _, N2)),
+        memberchk(L, [on, in, at]),
+        (   N1 == node(P, P)
+        ->  Node = N2
+        ;   N2 == node(P, P)
+        ->  Node = N1
+        ),
+        Node = node(F, Y),
+        Y \== P,
+        Y \== world,
+        world_part_type(W, Y, _)
+    ->  Support = rests(L, node(F, Y))
+    ;   world_query(W, on_table(P))
+    ->  world_location(W, node(P, P), HT),
+        ht_xyzrpy(HT, xyzrpy(X, Y, _, _, _, _)),
+        Support = table(X, Y)
+    ;   Support = none
+    ).
 
 % A goal frame another part already occupies, for a part set on it (to,
 % onto, into; the gripper goes to what stands on a frame to grasp it):

@@ -32,6 +32,8 @@
             frames_add_seen/3,         % +Frames0, +Sighting, -Frames
             frames_clear_seen/2,       % +Frames0, -Frames
             frames_resolutions/2,      % +Frames, -Count
+            frames_resolved/2,         % +Frames, -Pairs
+            frames_mention/3,          % +Frames0, +Part, -Frames
             resolve_frame/6,           % +Resolver, +F0, -F, +Frames0, -Frames,
                                        % +World0-World
             resolve_template/6,        % +Resolver, +T0, -T, +Frames0, -Frames,
@@ -138,6 +140,26 @@ frames_clear_seen(frames(S, R, _, M), frames(S, R, [], M)).
 %   command began (make bench).
 
 frames_resolutions(frames(_, _, _, N-_), N).
+
+%!  frames_resolved(+Frames, -Pairs) is det.
+%
+%   The frames resolved by the command last begun, `F0-F` (F0 as the
+%   template said it, F resolved), oldest first: what `it` refers to
+%   after `pick up a bolt` is the instance chosen, not the indefinite
+%   again (session.pl).
+
+frames_resolved(frames(_, _, _, _-Memo), Pairs) :-
+    reverse(Memo, Pairs).
+
+%!  frames_mention(+Frames0, +Part, -Frames) is det.
+%
+%   Part was named without being resolved (a question: `where is the
+%   bolt2?`): its frame goes on the dialogue stack, so that `the other
+%   bolt` next is bolt1.
+
+frames_mention(Fr0, Part, Fr) :-
+    must_be(atom, Part),
+    push_(f(Part, [loc(of, Part, [])]), Fr0, Fr).
 
 %!  frame_part(+F, -Part) is det.
 %!  frame_node(+F, -Node) is det.
@@ -614,7 +636,9 @@ resolve_frame_(Resolver, F0, N, Adjs, F, Fr0, Fr, W0-W) :-
 %     one left here is refused (tskmstr(plural_reference(Words))).
 % Frames without markers that name parts or features are unchanged.
 
-refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
+refer_(Resolver, f(N0, Adjs00), F, Fr0, Fr, W0-W) :-
+    Resolver = resolver(_, Query0, _, _),
+    part_as_type_(Query0, W0, N0, Adjs00, N, Adjs0),
     foldl(refer_adj_(Resolver), Adjs0, Adjs1, Fr0-W0, Fr1-W1),
     partition(marker_, Adjs1, Marks, Adjs),
     Resolver = resolver(_, Query, _, Mode),
@@ -650,6 +674,26 @@ refer_(Resolver, f(N, Adjs0), F, Fr0, Fr, W0-W) :-
     ->  instance_(Resolver, N, Marks, Adjs, AdjsP, P, Fr1, Fr, W1-W),
         F = f(P, AdjsP)
     ;   F = f(N, Adjs), Fr = Fr1, W = W1
+    ).
+
+% part_as_type_(+Query, +W, +N0, +Adjs0, -N, -Adjs): a part named with
+% a reference marker stands for its type (one-anaphora: 'the other one'
+% after bolt1 is f(bolt1, [other]), 'the second one' f(bolt1, [ord(2)]):
+% of the bolts); `other` then excludes that part (other_than(P)), the
+% one mentioned last.
+part_as_type_(Query, W, N0, Adjs0, N, Adjs) :-
+    (   atom(N0),
+        member(M, Adjs0),
+        nonvar(M),
+        ( memberchk(M, [other, any]) ; M = ord(_) ),
+        call(Query, W, instance(N0, T))
+    ->  N = T,
+        (   selectchk(other, Adjs0, Rest)
+        ->  Adjs = [other, other_than(N0)|Rest]
+        ;   Adjs = Adjs0
+        )
+    ;   N = N0,
+        Adjs = Adjs0
     ).
 
 % Narrowing by state (issue 13): `the empty slot`, `a free slot`, `an
@@ -752,6 +796,8 @@ refer_adj_(Resolver, A0, A, Fr0-W0, Fr-W) :-
 marker_(M) :-
     nonvar(M),
     (   memberchk(M, [any, other, all, both])
+    ->  true
+    ;   M = other_than(_)
     ->  true
     ;   M = respectively(_, _)
     ->  true
@@ -872,7 +918,9 @@ instance_near_(Resolver, T, Near, Marks, Adjs0, Adjs, P, Fr0, Fr, W0-W) :-
         ),
         Fr = Fr1
     ;   memberchk(other, Marks)
-    ->  (   stack_part_(Fr1, T, Ps, Last)
+    ->  (   memberchk(other_than(Last), Marks)
+        ->  exclude(==(Last), Ps, Others)
+        ;   stack_part_(Fr1, T, Ps, Last)
         ->  exclude(==(Last), Ps, Others)
         ;   Others = Ps
         ),
@@ -932,10 +980,10 @@ narrows_(Resolver, W, Locs, Fr, P) :-
     ->  true
     ).
 
+% Each candidate in turn; an answer may name or pick another one
+% (`bolt2`, `the second one`: port_ask_choice/5).
 ask_instance_(Port, T, Ps, P, Fr0, Fr) :-
-    (   member(P, Ps),
-        format(string(Q), "Meaning Unclear: Do you mean the ~w?(y/n)", [P]),
-        port_ask_yn(Port, Q, yes)
+    (   ask_each_(Port, instance, Ps, Ps, P)
     ->  confirm_(T, P, Fr0, Fr)
     ;   frame_words(f(T, []), Words),
         throw(error(tskmstr(frame_unclear(Words)), _))
@@ -1068,11 +1116,26 @@ stack_part_(frames(Stack, _, _, _), _N, Ps, P) :-
     !.
 
 ask_candidates_(D, N, Ps, P) :-
-    member(P, Ps),
-    frame_words(f(N, [loc(of, P, [])]), Words),
-    format(string(Q), "Meaning Unclear: Do you mean ~s?(y/n)", [Words]),
-    port_ask_yn(D, Q, yes),
-    !.
+    ask_each_(D, feature(N), Ps, Ps, P).
+
+% ask_each_(+Port, +What, +All, +Ps, -P): `Meaning Unclear: Do you mean
+% ...?(y/n)` for each of Ps in turn, until a yes or a candidate picked.
+ask_each_(Port, What, All, [C|Cs], P) :-
+    (   What = feature(N)
+    ->  frame_words(f(N, [loc(of, C, [])]), Words),
+        format(string(Q), "Meaning Unclear: Do you mean ~s?(y/n)", [Words])
+    ;   format(string(Q), "Meaning Unclear: Do you mean the ~w?(y/n)", [C])
+    ),
+    (   All = [_, _|_]
+    ->  port_ask_choice(Port, Q, All, C, A)
+    ;   port_ask_yn(Port, Q, A)
+    ),
+    (   A == yes
+    ->  P = C
+    ;   A = pick(P0)
+    ->  P = P0
+    ;   ask_each_(Port, What, All, Cs, P)
+    ).
 
 confirm_(N, P, frames(S, R0, Sn, M), frames(S, [N-P|R], Sn, M)) :-
     exclude([N1-_]>>(N1 == N), R0, R).

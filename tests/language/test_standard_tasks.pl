@@ -13,6 +13,9 @@
 :- use_module(library(aggregate)).
 :- use_module('../dialogues/run_session').
 :- use_module('../dialogues/same_bytes').
+:- use_module('../../prolog/world/cell').
+:- use_module('../../prolog/world/world').
+:- use_module('../../prolog/tasks/standard_tasks').
 
 :- begin_tests(language_standard_tasks, [cleanup(close_cells_)]).
 
@@ -25,13 +28,7 @@ sent_(Lines, Sent) :-
     sent_([vision(none)], Lines, Sent).
 
 sent_(Options, Lines, Sent) :-
-    reset_line(R),
-    shared_cell(Options, Cell),
-    format(string(Reset), "~s~n", [R]),
-    script_session(Cell, Reset, _, _),
-    atomic_list_concat(Lines, '\n', S0),
-    atom_concat(S0, '\n', Script),
-    script_session(Cell, Script, Out, _),
+    session_sent(Options, Lines, _, Out, _),
     split_string(Out, "\n", "", OutLines),
     foldl(device_, OutLines, [], Sent0),
     reverse(Sent0, Sent).
@@ -44,13 +41,7 @@ device_(L, S0, S) :-
     ).
 
 out_(Lines, Out) :-
-    reset_line(R),
-    shared_cell([vision(none)], Cell),
-    format(string(Reset), "~s~n", [R]),
-    script_session(Cell, Reset, _, _),
-    atomic_list_concat(Lines, '\n', S0),
-    atom_concat(S0, '\n', Script),
-    script_session(Cell, Script, Out, _).
+    session_sent(Lines, _, Out, _).
 
 same_seq_(Canonical, Operator) :-
     sent_(Canonical, A),
@@ -139,18 +130,25 @@ test(grab_is_pick_up) :-
     plain_same_seq_(P, ["grab the nut."]).
 
 % 'in slot 4' was read as the goal: it is then bolt1, not the bolt1 in
-% slot4 (whose reading would make slot4 the goal of put it back again).
-test(put_back_where_it_is_is_refused) :-
+% slot4.  put it back: where bolt1 stood before it was last moved (the
+% session's history, issue 13), the bytes of the place said.
+test(put_back_is_where_it_was) :-
+    same_seq_(["put bolt1 in slot 4.", "put bolt1 onto slot1 of the pallet."],
+              ["put bolt1 in slot 4.", "put it back."]),
     out_(["put bolt1 in slot 4.", "put it back."], Out),
-    assertion(has(Out, "where the bolt1 was before is not known to me")),
-    % nothing sent for it: the device lines are those of the first line
-    sent_(["put bolt1 in slot 4."], A),
-    sent_(["put bolt1 in slot 4.", "put it back."], B),
-    assertion(A == B).
+    assertion(has(Out, "back: put the bolt1 onto the slot1 of the pallet, \c
+                        where it was before")).
 
-test(put_back_with_no_place_is_refused) :-
-    out_(["pick up bolt1.", "put bolt1 back."], Out),
-    assertion(has(Out, "where the bolt1 was before is not known to me")).
+test(put_back_held_goes_where_it_was_picked_up) :-
+    same_seq_(["pick up bolt1.", "put bolt1 onto slot1 of the pallet."],
+              ["pick up bolt1.", "put bolt1 back."]).
+
+% No history: the part never moved in this session.
+test(put_back_with_no_history_is_refused) :-
+    out_(["put bolt1 back."], Out),
+    assertion(has(Out, "where the bolt1 was before is not known to me")),
+    sent_(["put bolt1 back."], Sent),
+    assertion(Sent == []).
 
 test(put_back_on_a_place_said_is_done) :-
     same_seq_(["pick up the nut.", "put the nut onto bolt1."],
@@ -178,6 +176,26 @@ test(pick_while_holding_is_refused) :-
 test(release_what_is_not_held_is_refused) :-
     out_(["release the nut."], Out),
     assertion(has(Out, "the gripper does not hold the nut")).
+
+% release (drop) with no object and nothing held: the body opens the
+% gripper, and the note says it held nothing; holding a part, the
+% release body and no note.
+test(release_nothing_held_opens_with_a_note) :-
+    cell_load('prolog/cells/demo.pl', C),
+    cell_world(C, W),
+    T = com(v(release, []), nil, nil, nil),
+    standard_task_body(T, T, W, Body),
+    assertion(Body == [com(v(open, []), nil, f(gripper, []), nil)]),
+    assertion(standard_task_note(T, W, "the gripper holds nothing: \c
+                                        opening it anyway")),
+    assertion(standard_task_note(com(v(drop, []), nil, nil, nil), W, _)),
+    world_affix(W, node(gripper, gripper), node(nut, nut), W1),
+    standard_task_body(T, T, W1, Body1),
+    assertion(Body1 = [com(v(open, []), _, _, _),
+                       com(v(unfix, []), nil, f(gripper, []), _), _]),
+    assertion(\+ standard_task_note(T, W1, _)),
+    assertion(\+ standard_task_note(com(v(release, []), nil, f(nut, []),
+                                         nil), W, _)).
 
 test(into_a_part_without_a_hole_is_refused) :-
     out_(["put the nut inside bolt1."], Out),
