@@ -829,12 +829,13 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
     gripper_units_(Verb, Units1, Units),
     gripper_range_(Robot, Units),
     (   Verb == close
-    ->  (   closes_on_another_part_(W)
+    ->  gripper_arcs_(W, GArcs),         % (looked up once a close)
+        (   closes_on_another_part_(GArcs, W)
         ->  grasp_free_(W)
         ;   true
         ),
         (   Units =:= 0
-        ->  closed_grasps_(W, W1)
+        ->  closed_grasps_(GArcs, W, W1)
         ;   W1 = W
         )
     ;   Verb == open
@@ -875,16 +876,16 @@ unfix_pair_(G-H, W0, W) :-
     world_unfix(W0, G, H, W).
 
 % A close at a frame of a part the gripper does not hold is a grasp.
-closes_on_another_part_(W) :-
-    held_part_(W, Held),
-    closed_on_(W, _, node(_, P)),
+% GArcs are the gripper's arcs in W (gripper_arcs_/2).
+closes_on_another_part_(GArcs, W) :-
+    held_part_in_(GArcs, W, Held),
+    closed_on_in_(GArcs, W, _, node(_, P)),
     P \== Held,
     !.
 
-% closed_on_(+W, -GripperNode, -PartNode): the gripper stands at (on,
-% in) a frame of a part.
-closed_on_(W, G, node(F, P)) :-
-    gripper_arcs_(W, Arcs),
+% closed_on_in_(+GArcs, +W, -GripperNode, -PartNode): the gripper
+% stands at (on, in) a frame of a part; GArcs the gripper's arcs in W.
+closed_on_in_(Arcs, W, G, node(F, P)) :-
     member(arc(N1, _, t(Label, _), _, N2), Arcs),
     memberchk(Label, [at, on, in]),
     (   N1 = node(_, gripper), N2 = node(F, P), G = N1
@@ -899,8 +900,8 @@ closed_on_(W, G, node(F, P)) :-
 % later affix changes nothing).  A close to a set point (`close the
 % gripper 20 units`) leaves affixment as it is.  An open lets go
 % (opened_releases_/2).
-closed_grasps_(W0, W) :-
-    (   closed_on_(W0, G, N)
+closed_grasps_(GArcs, W0, W) :-
+    (   closed_on_in_(GArcs, W0, G, N)
     ->  world_affix(W0, G, N, W)
     ;   W = W0
     ).
@@ -1233,9 +1234,13 @@ grasp_free_(W) :-
     ;   true
     ).
 
-% The part carried by the gripper in W, if any.
+% The part carried by the gripper in W, if any (held_part_in_/3: among
+% the gripper's arcs GArcs, gripper_arcs_/2).
 held_part_(W, Part) :-
     gripper_arcs_(W, Arcs),
+    held_part_in_(Arcs, W, Part).
+
+held_part_in_(Arcs, W, Part) :-
     member(arc(N1, F1, _, F2, N2), Arcs),
     (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
     ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
@@ -1246,7 +1251,7 @@ held_part_(W, Part) :-
     !.
 
 % gripper_arcs_(+W, -Arcs): the arcs at a frame of the gripper, in the
-% order of world_arcs/2 (the only arcs held_part_/2, closed_on_/3 and
+% order of world_arcs/2 (the only arcs held_part_/2, closed_on_in_/4 and
 % opened_releases_/2 look at: each wants a gripper end), found through
 % the world's index rather than by walking every arc of the world.
 gripper_arcs_(W, Arcs) :-
