@@ -144,9 +144,10 @@ words_(coordconj, [ and ]).
 words_(pronoun, [ it, them, that, they ]).
 % Issue 13: operator English.
 words_(filler, [ please, kindly, now, just, thanks, ok, okay,
-                 sitting, resting, lying, about, me ]).
+                 sitting, resting, lying, about, me,
+                 pls, plz, thx ]).          % chat spellings
 words_(modal, [ can, could, would, will ]).
-words_(addressee, [ you ]).
+words_(addressee, [ you, u ]).     % u: chat spelling
 words_(seq, [ then ]).
 words_(relpos, [ above, below, behind, beside, over, under, beneath,
                   underneath ]).
@@ -160,7 +161,9 @@ words_(fixed, [ after, front, number, by, there, many, thank, half, more,
                  nearest, closer, closest, farther, farthest, further,
                  furthest, between, within, i, like, want, need,
                  % the instrument: with (using) the gripper
-                 with, using ]).
+                 with, using,
+                 % coordinates in words (x 400 y 0 z 300 mm)
+                 x, y, z ]).
 
 %!  default_dictionary(-Dict) is det.
 %

@@ -827,6 +827,11 @@ noun_group_(ng_loc(N, Loc), C, Adjs, Fs) :-
 noun_group_(ng(N), C, Adjs, Fs) :-
     noun_frames_(N, C, Adjs, Fs).
 
+length_coord_(W) :-
+    memberchk(W, [mm, millimetre, millimetres, millimeter, millimeters, cm,
+                  centimetre, centimetres, centimeter, centimeters, inch,
+                  inches]).
+
 noun_frames_(noun_word(noun(one)), C, Adjs0, [F]) :-
     !,
     % one-anaphora: an ordinal over a group of referents is that one of
@@ -847,8 +852,15 @@ noun_frames_(noun_word(noun(one)), C, Adjs0, [F]) :-
     ;   throw(error(tskmstr(unresolved_pronoun(one)), _))
     ).
 noun_frames_(noun_word(noun(W)), _, Adjs, [f(W, Adjs)]).
-noun_frames_(noun_coord(coord(_), V), _, Adjs, [f(Vec, Adjs)]) :-
-    vector_(V, Vec).
+noun_frames_(noun_coord(coord(W), V), _, Adjs, Fs) :-
+    vector_(V, Vec),
+    (   length_coord_(W)
+    ->  % a position with its unit (issue 13; the parser's coord(mm)
+        % for x 400 y 0 z 300 mm, (400, 0, 300) mm): the vector among
+        % the unit noun's adjectives
+        Fs = [f(W, [Vec|Adjs])]
+    ;   Fs = [f(Vec, Adjs)]
+    ).
 noun_frames_(noun_vector(V), _, Adjs, [f(Vec, Adjs)]) :-
     vector_(V, Vec).
 noun_frames_(noun_plural(plural(W)), _, Adjs0, [f(W, Adjs)]) :-
@@ -1366,6 +1378,18 @@ question_(q_count_have(wh(W), fixed(M), NP, _, NP2, Do, _), C0, C,
     np_frame_(NP2, C0, f(O2, A2), _),
     append(A0, [loc(of, O2, A2)], A),
     C = [f(O2, A2)].
+% how many parts do you know (have): the parts of the world model, as
+% how many parts are there; see: what the cameras see is asked with
+% what do you see.
+question_(q_count_you(wh(W), fixed(M), NP, _, _, Do, _), C0, C,
+          how_many(F)) :-
+    do_verb_(Do, V),
+    (   W == how, M == many, memberchk(V, [know, have])
+    ->  true
+    ;   unanswerable_(W)
+    ),
+    np_frame_(NP, C0, F, _),
+    C = [F].
 question_(q_wh_verb_verb(wh(W), _, Verb, Mean, _), C, C, explain(V)) :-
     verb_(Verb, V),
     verb_(Mean, M),
