@@ -89,7 +89,9 @@ The context is `pctx(Port, Devices, Options)`, Port the event port
                                                   partial(E, S)
     primitive(Ctx, keep, SReal, SPlan, S)         what planning learnt
 
-A step is `step(Events, Device, StateAfter)`: Device `none`,
+A step is `step(Events, Device, StateAfter)`: Events are the port's
+events said when it runs (a motion's `equation_of(Factors)` is said as
+`equation(String)`, the string made then); Device `none`,
 `moveto(Joints, Gripper)`, `gripper(open|close, Units)` or `unverified`
 (teach mode: a step about a part type no instance of which is in the
 cell; checked against the object library only).
@@ -875,12 +877,13 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
     gripper_units_(Verb, Units1, Units),
     gripper_range_(Robot, Units),
     (   Verb == close
-    ->  (   closes_on_another_part_(W)
+    ->  gripper_arcs_(W, GArcs),         % (looked up once a close)
+        (   closes_on_another_part_(GArcs, W)
         ->  grasp_free_(W)
         ;   true
         ),
         (   Units =:= 0
-        ->  closed_grasps_(W, W1)
+        ->  closed_grasps_(GArcs, W, W1)
         ;   W1 = W
         )
     ;   Verb == open
@@ -896,7 +899,7 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
 % opened gripper that goes on carrying a part would be a world model
 % that lies about the cell.
 opened_releases_(W0, W) :-
-    world_arcs(W0, Arcs),
+    gripper_arcs_(W0, Arcs),
     held_arcs_(Arcs, W0, Pairs),
     foldl(unfix_pair_, Pairs, W0, W).
 
@@ -921,16 +924,16 @@ unfix_pair_(G-H, W0, W) :-
     world_unfix(W0, G, H, W).
 
 % A close at a frame of a part the gripper does not hold is a grasp.
-closes_on_another_part_(W) :-
-    held_part_(W, Held),
-    closed_on_(W, _, node(_, P)),
+% GArcs are the gripper's arcs in W (gripper_arcs_/2).
+closes_on_another_part_(GArcs, W) :-
+    held_part_in_(GArcs, W, Held),
+    closed_on_in_(GArcs, W, _, node(_, P)),
     P \== Held,
     !.
 
-% closed_on_(+W, -GripperNode, -PartNode): the gripper stands at (on,
-% in) a frame of a part.
-closed_on_(W, G, node(F, P)) :-
-    world_arcs(W, Arcs),
+% closed_on_in_(+GArcs, +W, -GripperNode, -PartNode): the gripper
+% stands at (on, in) a frame of a part; GArcs the gripper's arcs in W.
+closed_on_in_(Arcs, W, G, node(F, P)) :-
     member(arc(N1, _, t(Label, _), _, N2), Arcs),
     memberchk(Label, [at, on, in]),
     (   N1 = node(_, gripper), N2 = node(F, P), G = N1
@@ -945,8 +948,8 @@ closed_on_(W, G, node(F, P)) :-
 % later affix changes nothing).  A close to a set point (`close the
 % gripper 20 units`) leaves affixment as it is.  An open lets go
 % (opened_releases_/2).
-closed_grasps_(W0, W) :-
-    (   closed_on_(W0, G, N)
+closed_grasps_(GArcs, W0, W) :-
+    (   closed_on_in_(GArcs, W0, G, N)
     ->  world_affix(W0, G, N, W)
     ;   W = W0
     ).
@@ -970,8 +973,19 @@ what_words_(what(robot), "move the robot").
 
 % run_(+Step, +Ctx, +S0, -Result): done(S), failed(E) or partial(E, S)
 run_(step(Events, Device, S1), pctx(Port, devices(R, _, _), _), S0, Result) :-
-    forall(member(E, Events), port_emit(Port, E)),
+    forall(member(E0, Events),
+           ( step_event_(E0, E),
+             port_emit(Port, E) )),
     device_(Device, Port, R, S0, S1, Result).
+
+% A motion's step carries its task equation as the factors
+% (equation_of(Factors)): the string (the port's equation(String)) is
+% made when the step runs, so the steps of a command planned before its
+% first byte do not each format theirs first (doc/repl.md, "Speed").
+step_event_(equation_of(Factors), equation(Eq)) :-
+    !,
+    task_equation_string(Factors, Eq).
+step_event_(E, E).
 
 device_(none, _, _, _, S, done(S)).
 device_(unverified, _, _, _, S, done(S)).
@@ -1268,9 +1282,13 @@ grasp_free_(W) :-
     ;   true
     ).
 
-% The part carried by the gripper in W, if any.
+% The part carried by the gripper in W, if any (held_part_in_/3: among
+% the gripper's arcs GArcs, gripper_arcs_/2).
 held_part_(W, Part) :-
-    world_arcs(W, Arcs),
+    gripper_arcs_(W, Arcs),
+    held_part_in_(Arcs, W, Part).
+
+held_part_in_(Arcs, W, Part) :-
     member(arc(N1, F1, _, F2, N2), Arcs),
     (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
     ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
@@ -1279,6 +1297,13 @@ held_part_(W, Part) :-
     Part \== robot,
     world_part_type(W, Part, _),
     !.
+
+% gripper_arcs_(+W, -Arcs): the arcs at a frame of the gripper, in the
+% order of world_arcs/2 (the only arcs held_part_/2, closed_on_in_/4 and
+% opened_releases_/2 look at: each wants a gripper end), found through
+% the world's index rather than by walking every arc of the world.
+gripper_arcs_(W, Arcs) :-
+    world_part_arcs(W, gripper, Arcs).
 
 % part_support_(+W, +Part, -Support): where Part is, for `put it back`
 % (session.pl): `held` (the gripper holds it), rests(Label, node(F, Y))
@@ -1328,7 +1353,7 @@ verdict_(refused(Reason)) :-
 % geometry); the step carries the equation to report when it runs.
 motion_(What, Primitive, Grip0, Grasp, Path,
         pctx(_, devices(R, _, _), XOpts), cell_state(W0, Fr, G0), S,
-        step([equation(Eq)], Device, S)) :-
+        step([equation_of(Factors)], Device, S)) :-
     must_have_robot_(R),
     world_robot(W0, Robot),
     catch(( world_move(W0, Primitive, move(Factors, _T6, Joints), W1),
@@ -1345,7 +1370,6 @@ motion_(What, Primitive, Grip0, Grasp, Path,
     safe_pose_(W1, Grasp, What),
     default_path_(Path, XOpts, W0, What, Grasp, Path1),
     path_(Path1, R, Robot, W0, W1, Joints, G, Grasp, What, Device),
-    task_equation_string(Factors, Eq),
     S = cell_state(W1, Fr, G).
 
 % path_(+Path, +R, +Robot, +W0, +W1, +Joints, +G, +Target, +What,
