@@ -342,16 +342,28 @@ normalise_(Tokens000, Dict, Tokens) :-
 % Col)): "(500, 0, 300) in what unit? ..." (a vector in brackets without
 % a unit keeps the thesis's inches).
 coordinates_(Tokens0, Tokens) :-
-    (   member(t(K, _), Tokens0),
-        coordinate_trigger_(K)
+    (   (   memberchk(t(fixed(x), _), Tokens0)
+        ;   memberchk(t(coord(_), _), Tokens0)
+        ;   memberchk(t(real(_), _), Tokens0),
+            coordinate_likely_(Tokens0)
+        )
     ->  coords_(Tokens0, none, Tokens)
     ;   Tokens = Tokens0
     ).
 
-coordinate_trigger_(fixed(x)).
-coordinate_trigger_(comma).
-coordinate_trigger_(coord(_)).
-coordinate_trigger_(real(_)).
+% coordinate_likely_(+Tokens): a coordinate phrase may start in Tokens:
+% x, a coord word (position), or a number followed by a number or by a
+% comma and a number (one scan; most sentences pass at once).
+coordinate_likely_([t(K, _)|Ts]) :-
+    (   coordinate_start_(K, Ts)
+    ->  true
+    ;   coordinate_likely_(Ts)
+    ).
+
+coordinate_start_(fixed(x), _).
+coordinate_start_(coord(_), _).
+coordinate_start_(real(_), [t(real(_), _)|_]).
+coordinate_start_(real(_), [t(comma, _), t(real(_), _)|_]).
 
 coords_([], _, []).
 coords_([T|Ts0], Prev, Tokens) :-
@@ -484,8 +496,10 @@ be_kind_(wh(_)).
 % clause's verb) is that many units, `close gripper by 5`, `open the
 % gripper 30` (a distance keeps asking `10 what?`).
 gripper_units_(Tokens0, Tokens) :-
-    (   member(t(K, _), Tokens0),
-        gripper_verb_token_(K, _)
+    (   memberchk(t(real(_), _), Tokens0),
+        (   memberchk(t(verb(close), _), Tokens0)
+        ;   memberchk(t(dual(open, _), _), Tokens0)
+        )
     ->  grip_units_(Tokens0, none, Tokens)
     ;   Tokens = Tokens0
     ).
@@ -545,7 +559,8 @@ phrase_pass_(Tokens0, Tokens) :-
 % middle N of X (the hole in the middle of the plate: the middle hole of
 % the plate, doc/templates.md "Spatial order").
 in_the_middle_(Tokens0, Tokens) :-
-    (   append(Before, [t(article(A), CA), t(NK, CN), t(locative(in), _),
+    (   memberchk(t(adjective(middle), _), Tokens0),
+        append(Before, [t(article(A), CA), t(NK, CN), t(locative(in), _),
                         t(article(the), _), t(adjective(middle), CM),
                         t(locative(of), CO)|After], Tokens0),
         noun_token_(t(NK, CN))
@@ -560,12 +575,19 @@ in_the_middle_(Tokens0, Tokens) :-
 % nothing more and is left out (pick up the nut with the gripper).  With
 % anything else it stays, and the sentence does not parse at `with`.
 instrument_(Tokens0, Tokens) :-
-    (   append(Before, [t(fixed(W), _)|After0], Tokens0),
+    (   instrument_word_(Tokens0),
+        append(Before, [t(fixed(W), _)|After0], Tokens0),
         memberchk(W, [with, using]),
         instrument_np_(After0, After)
     ->  instrument_(After, After1),
         append(Before, After1, Tokens)
     ;   Tokens = Tokens0
+    ).
+
+instrument_word_(Ts) :-
+    (   memberchk(t(fixed(with), _), Ts)
+    ->  true
+    ;   memberchk(t(fixed(using), _), Ts)
     ).
 
 instrument_np_(Ts0, Ts) :-
@@ -590,8 +612,11 @@ nearness_(Tokens0, Tokens) :-
     (   Tokens0 = [t(K, _)|_],
         ( K = wh(_) ; K = auxverb(_) ; K = dual(_, [auxverb|_]) )
     ->  Tokens = Tokens0
-    ;   memberchk(t(fixed(W), _), Tokens0),
-        memberchk(W, [near, nearest, closest, between])
+    ;   (   memberchk(t(fixed(near), _), Tokens0)
+        ;   memberchk(t(fixed(nearest), _), Tokens0)
+        ;   memberchk(t(fixed(closest), _), Tokens0)
+        ;   memberchk(t(fixed(between), _), Tokens0)
+        )
     ->  nearness_tokens_(Tokens0, Tokens)
     ;   Tokens = Tokens0
     ).
@@ -627,7 +652,8 @@ nearness_tokens_([T|Ts0], [T1|Ts]) :-
 % the noun phrase X moved after `of` (a particle between X and by
 % stays after it: pick the disk up by its grasp point).
 by_feature_(Tokens0, Tokens) :-
-    (   append(Before, [t(fixed(by), CB), t(article(the), _), t(FK, CF)
+    (   memberchk(t(fixed(by), _), Tokens0),
+        append(Before, [t(fixed(by), CB), t(article(the), _), t(FK, CF)
                         |After0], Tokens0),
         noun_token_(t(FK, CF)),
         (   After0 = [t(locative(of), _), t(pronoun(it), _)|After]
