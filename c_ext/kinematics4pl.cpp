@@ -401,6 +401,31 @@ foreign_t pl_robot_fk(term_t blob, term_t joints, term_t t6)
 }
 
 // robot_fk_sweep_(+Blob, +E, +Tool, +Q0, +Q1, +N, -Gs): Gs is the list of
+// zero_signs(H): H's -0.0 entries made 0.0, as unify_ht() gives them.
+void zero_signs(Ht &h)
+{
+    h.linear() = h.linear().unaryExpr(&nz).eval();
+    h.translation() = h.translation().unaryExpr(&nz).eval();
+}
+
+// sweep_pose(R, E, Tool, Q0, Q1, S): the gripper pose E.T6.TOOL at the
+// joints Q0 + S(Q1 - Q0), T6 as it is when unified (zero_signs); the one
+// arithmetic of every sweep below, so their poses agree bit for bit.
+Ht sweep_pose(const Robot *r, const Ht &he, const Ht &ht, const Joints &a,
+              const Joints &b, double s)
+{
+    Joints q;
+    for (int j = 0; j < kJoints; j++)
+        q[j] = a[j] + s * (b[j] - a[j]);
+    Ht t6 = r->fk(q);
+    zero_signs(t6);
+    Ht acc = Ht::Identity();
+    acc = ht_compose(acc, he);
+    acc = ht_compose(acc, t6);
+    acc = ht_compose(acc, ht);
+    return acc;
+}
+
 // the N gripper poses E.T6.TOOL at the joints Q0 + (I/N)(Q1 - Q0), I = 1..N
 // (a MOVETO's joint sweep): the same arithmetic, in the same order, as
 // interpolating in Prolog and calling robot_fk_/3 and ht_compose_list/2
@@ -424,16 +449,7 @@ foreign_t pl_robot_fk_sweep(term_t blob, term_t e, term_t tool, term_t q0,
         term_t tail = PL_copy_term_ref(gs), head = PL_new_term_ref();
         for (int i = 1; i <= count; i++) {
             const double s = static_cast<double>(i) / count;
-            Joints q;
-            for (int j = 0; j < kJoints; j++)
-                q[j] = a[j] + s * (b[j] - a[j]);
-            Ht t6 = r->fk(q);
-            t6.linear() = t6.linear().unaryExpr(&nz).eval();
-            t6.translation() = t6.translation().unaryExpr(&nz).eval();
-            Ht acc = Ht::Identity();
-            acc = ht_compose(acc, he);
-            acc = ht_compose(acc, t6);
-            acc = ht_compose(acc, ht);
+            Ht acc = sweep_pose(r, he, ht, a, b, s);
             if (!PL_unify_list(tail, head, tail) || !unify_ht(head, acc))
                 return (foreign_t)FALSE;
             if (i % 256 == 0 && PL_handle_signals() < 0)
@@ -578,19 +594,8 @@ foreign_t pl_robot_fk_sweep_test(term_t blob, term_t e, term_t tool,
         term_t g = PL_new_term_ref();
         for (int i = 1; i <= count; i++) {
             const double s = static_cast<double>(i) / count;
-            Joints q;
-            for (int j = 0; j < kJoints; j++)
-                q[j] = a[j] + s * (b[j] - a[j]);
-            Ht t6 = r->fk(q);
-            t6.linear() = t6.linear().unaryExpr(&nz).eval();
-            t6.translation() = t6.translation().unaryExpr(&nz).eval();
-            Ht acc = Ht::Identity();
-            acc = ht_compose(acc, he);
-            acc = ht_compose(acc, t6);
-            acc = ht_compose(acc, ht);
-            // the pose as unify_ht() gives it to Prolog
-            acc.linear() = acc.linear().unaryExpr(&nz).eval();
-            acc.translation() = acc.translation().unaryExpr(&nz).eval();
+            Ht acc = sweep_pose(r, he, ht, a, b, s);
+            zero_signs(acc);    // the pose as unify_ht() gives it to Prolog
             if (!sweep_pose_clear(test, acc)) {
                 if (!PL_put_variable(g) || !unify_ht(g, acc)
                     || !PL_unify_list(tail, head, tail)
@@ -765,18 +770,8 @@ foreign_t pl_line_step_dev(term_t blob, term_t e, term_t tool, term_t line,
             double uv;
             if (!get_num(u, uv))
                 return (foreign_t)FALSE;
-            Joints q;
-            for (int j = 0; j < kJoints; j++)
-                q[j] = a[j] + uv * (b[j] - a[j]);
-            Ht t6 = r->fk(q);
-            t6.linear() = t6.linear().unaryExpr(&nz).eval();
-            t6.translation() = t6.translation().unaryExpr(&nz).eval();
-            Ht g = Ht::Identity();
-            g = ht_compose(g, he);
-            g = ht_compose(g, t6);
-            g = ht_compose(g, ht);
-            g.linear() = g.linear().unaryExpr(&nz).eval();
-            g.translation() = g.translation().unaryExpr(&nz).eval();
+            Ht g = sweep_pose(r, he, ht, a, b, uv);
+            zero_signs(g);
             const double s = s0 + uv * (s1 - s0);
             double mm, deg;
             line_dev(ln, s, g, mm, deg);
