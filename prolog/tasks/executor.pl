@@ -146,6 +146,13 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
 
 primitive(Ctx, run, Step, S0, Result) :-
     run_(Step, Ctx, S0, Result).
+primitive(_, task, _, Body, cell_state(W, _, _)) :-
+    % a taught task's clause that opens the gripper while it holds a
+    % part and then grasps (affixes the gripper, or closes it fully),
+    % with no unfix of the gripper between: a grasp while holding,
+    % refused naming the part held before the open lets it go
+    opens_then_grasps_(Body),
+    grasp_free_(W).
 primitive(_, mention, Names, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
     % the parts a question named, on the dialogue stack in order (the
     % last named on top); other names are left out
@@ -1271,6 +1278,63 @@ gripper_range_(Robot, Units) :-
         )
     ;   true
     ).
+
+% opens_then_grasps_(+Body): the clause body opens the gripper before
+% it moves a part (sets the held part down) or unfixes the gripper, and
+% later grasps (affix of the gripper, a full close), with no unfix of
+% the gripper between.  A call of another task ends the look (it is
+% looked at when it is called).
+opens_then_grasps_([G|Gs]) :-
+    (   G == !
+    ->  opens_then_grasps_(Gs)
+    ;   body_action_(G, A)
+    ->  (   A = gripper(open, _)
+        ->  grasps_before_release_(Gs)
+        ;   releases_(A)
+        ->  fail
+        ;   opens_then_grasps_(Gs)
+        )
+    ).
+
+% A part moved (set down where the clause takes it), or the gripper
+% unfixed.
+releases_(A) :-
+    A =.. [Name, F|_],
+    sub_atom(Name, 0, _, _, move),
+    \+ gripper_frame_(F),
+    F \= f(robot, _),
+    !.
+releases_(unfix(F1, F2)) :-
+    ( gripper_frame_(F1) ; gripper_frame_(F2) ),
+    !.
+
+grasps_before_release_([G|Gs]) :-
+    (   G == !
+    ->  grasps_before_release_(Gs)
+    ;   body_action_(G, A)
+    ->  (   grasp_action_(A)
+        ->  true
+        ;   A = unfix(F1, F2),
+            ( gripper_frame_(F1) ; gripper_frame_(F2) )
+        ->  fail
+        ;   grasps_before_release_(Gs)
+        )
+    ).
+
+body_action_(G, A) :-
+    G \== !,
+    catch(primitive_action(G, A), _, fail).
+
+grasp_action_(affix(F1, F2)) :-
+    ( gripper_frame_(F1) ; gripper_frame_(F2) ),
+    !.
+grasp_action_(gripper(close, U)) :-
+    ( U == full ; U == 0 ),
+    !.
+
+gripper_frame_(F) :-
+    compound(F),
+    F = f(gripper, _).
 
 % The gripper holds nothing, or a grasp is refused naming what it holds.
 grasp_free_(W) :-

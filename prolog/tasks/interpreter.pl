@@ -68,6 +68,10 @@ port(Port), the event port for the interpreter's own notes):
         said, then with T0-T after resolving);
       - `call(Primitives, resolve, T0, T, S0, S)`: resolve the frames of
         the template T0 (a task goal about to be matched);
+      - `call(Primitives, task, T, Body, S0)` (optional): a taught
+        task's clause T :- Body about to be tried on S0; raises to
+        refuse it whole (a plan error naming the goal), fails or
+        succeeds to let it be tried;
       - (resolve and plan may raise `plan_state(Error, S1)`: Error,
         with S1 the state to keep, such as what vision saw);
       - `call(Primitives, plan, Action, S0, S, Step)`: plan Action on
@@ -374,9 +378,30 @@ solve_user_(T, Tasks, D, Where, Env, Run, S0, S, Steps0, Steps) :-
     member(Task, Tasks),
     copy_term(Task, task(T, Body, _)),
     trace_(Run, call(D, T)),
+    task_guard_(Env, T, Body, Where, Steps0, S0),
     T = com(v(Verb, _), _, _, _),
     solve_body_(Body, 1, Verb-Where, Choice, D1, Env, Run, S0, S, Steps0,
                 Steps).
+
+% A taught task's clause about to be tried, through the primitives'
+% optional `task` op (call(Prims, task, Goal, Body, S0)): it may refuse
+% the clause as a whole, raising an error, as a step's plan would (the
+% executor: a clause that opens the gripper on a part it holds and then
+% grasps, issue 12); it fails, or is not there, for no objection.
+task_guard_(env(_, Prims, _, _), T, Body, Where, Steps0, S0) :-
+    catch(( call(Prims, task, T, Body, S0)
+          ->  true
+          ;   true
+          ),
+          E,
+          task_guard_error_(E, T, Where, Steps0, S0)).
+
+task_guard_error_(error(existence_error(procedure, _), _), _, _, _, _) :-
+    !.
+task_guard_error_(E, T, Where, Steps0, S0) :-
+    length(Steps0, N0),
+    N is N0 + 1,
+    plan_error_(E, N, T, Where, S0).
 
 % A body primitive's action with the verbs it is in, through the
 % primitives' optional `within`.

@@ -1,0 +1,195 @@
+/*  Issue 12 as an operator tries it (the acceptance audit): the gaps
+    found by typing the issue's bullets in other words, each through the
+    launcher's own path against the simulated cell, with the exact bytes
+    the controller received.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../../prolog/sim/sim_cell').
+:- use_module('../dialogues/run_session').
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+% Script on the demo cell (no vision), the simulator reset first; Sent:
+% the lines the controller received, but for its STATUS queries (the
+% first session on the shared cell asks the controller what it has).
+demo(Script, Out, Sent) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    script_session(Cell, Script, Out, _),
+    sim_log(Sim, Log),
+    findall(L, ( member(host(L), Log),
+                 \+ sub_string(L, 0, _, _, "STATUS") ), Sent).
+
+% The output from the last occurrence of Prompt on.
+after(Out, Prompt, Rest) :-
+    aggregate_all(max(I), sub_string(Out, I, _, _, Prompt), I),
+    sub_string(Out, I, _, 0, Rest).
+
+% The sent lines after the first N.
+sent_after(Sent, N, New) :-
+    length(Old, N),
+    append(Old, New, Sent).
+
+% The thesis's grasp, taught generally (open, move onto the head,
+% close, affix the gripper to the head), then pick up the bolt1.
+taught_grasp_then_pick_up(
+    "grasp the head of bolt1.\ny\ny\ny\ny\n\c
+     open the gripper.\n\c
+     move the gripper onto the head of bolt1.\n\c
+     close the gripper.\n\c
+     affix the gripper to the head of bolt1.\n\c
+     end\nn\n\c
+     pick up the bolt1.\n").
+
+:- begin_tests(acceptance, [cleanup(close_shared_cells)]).
+
+% ----------------------------------------------------------------------
+% A taught task that affixes the gripper, run while the gripper holds a
+% part, is a grasp while holding: refused naming the part held, nothing
+% sent (its first step, OPEN, would drop the part from where it is
+% carried).
+
+test(taught_grasp_while_holding_the_same_part_sends_nothing,
+     [New == []]) :-
+    taught_grasp_then_pick_up(Script0),
+    demo(Script0, _, Sent0),
+    length(Sent0, N),
+    string_concat(Script0, "grasp the head of bolt1.\n", Script),
+    demo(Script, Out, Sent),
+    sent_after(Sent, N, New),
+    after(Out, "> grasp the head of bolt1.", Run),
+    assertion(has(Run, "the gripper already holds the bolt1")),
+    assertion(has(Run, "\nFailed\n")).
+
+test(taught_grasp_while_holding_another_part_names_the_part_held,
+     [New == []]) :-
+    taught_grasp_then_pick_up(Script0),
+    demo(Script0, _, Sent0),
+    length(Sent0, N),
+    string_concat(Script0, "grasp the head of bolt2.\n", Script),
+    demo(Script, Out, Sent),
+    sent_after(Sent, N, New),
+    after(Out, "> grasp the head of bolt2.", Run),
+    assertion(has(Run, "the gripper already holds the bolt1")),
+    assertion(\+ has(Run, "inside the bolt1")),
+    assertion(has(Run, "\nFailed\n")).
+
+% The same task with the gripper free still runs.
+test(taught_grasp_with_nothing_held_runs) :-
+    demo("grasp the head of bolt1.\ny\ny\ny\ny\n\c
+          open the gripper.\n\c
+          move the gripper onto the head of bolt1.\n\c
+          close the gripper.\n\c
+          affix the gripper to the head of bolt1.\n\c
+          end\nn\n\c
+          grasp the head of bolt2.\n", Out, Sent),
+    after(Out, "> grasp the head of bolt2.", Run),
+    assertion(has(Run, "the gripper affixed to the head of the bolt2")),
+    assertion(has(Run, "\nOk\n")),
+    assertion(last(Sent, "CLOSE 0")).
+
+% A taught task that puts the held part down (unfix) before it grasps
+% another is not a grasp while holding: it is planned as it is.
+test(taught_task_that_releases_before_it_grasps_is_not_refused) :-
+    demo("pick up the bolt1.\n\c
+          swap the bolt1 and the bolt2.\ny\ny\nn\nn\n\c
+          move the bolt1 onto the slot4 of the pallet.\n\c
+          open the gripper.\n\c
+          unfix the gripper from the bolt1.\n\c
+          move the gripper onto the head of bolt2.\n\c
+          close the gripper.\n\c
+          affix the gripper to the head of bolt2.\n\c
+          end\n", Out, _),
+    after(Out, "> swap", Run),
+    assertion(\+ has(Run, "already holds")),
+    assertion(has(Run, "task swap taught: 6 step(s)")).
+
+% Nor one that sets the held part down (open where it moved it: open
+% lets go) before it grasps another, nor one that calls put first.
+test(taught_task_that_sets_down_before_it_grasps_is_not_refused) :-
+    demo("pick up the bolt1.\n\c
+          swap the bolt1 and the bolt2.\ny\ny\nn\nn\n\c
+          move the bolt1 onto the slot4 of the pallet.\n\c
+          open the gripper.\n\c
+          move the gripper onto the head of bolt2.\n\c
+          close the gripper.\n\c
+          affix the gripper to the head of bolt2.\n\c
+          end\n", Out, _),
+    after(Out, "> swap", Run),
+    assertion(\+ has(Run, "already holds")),
+    assertion(has(Run, "task swap taught: 5 step(s)")).
+
+test(taught_task_that_puts_down_before_it_grasps_is_not_refused) :-
+    demo("pick up the bolt1.\n\c
+          swap the bolt1 and the bolt2.\ny\ny\nn\nn\n\c
+          put the bolt1 onto the slot4 of the pallet.\n\c
+          open the gripper.\n\c
+          move the gripper onto the head of bolt2.\n\c
+          close the gripper.\n\c
+          affix the gripper to the head of bolt2.\n\c
+          end\ny\n", Out, _),
+    after(Out, "> swap", Run),
+    assertion(\+ has(Run, "already holds")),
+    assertion(has(Run, "task swap taught: 5 step(s)")),
+    assertion(has(Run, "the gripper affixed to the head of the bolt2")).
+
+% In teach mode (the dry run) the same refusal: not added to the task.
+test(teach_refuses_a_taught_grasp_while_holding, [New == []]) :-
+    taught_grasp_then_pick_up(Script0),
+    demo(Script0, _, Sent0),
+    length(Sent0, N),
+    string_concat(Script0,
+                  "lift the bolt2.\ny\nn\n\c
+                   grasp the head of bolt2.\n\c
+                   cancel\n", Script),
+    demo(Script, Out, Sent),
+    sent_after(Sent, N, New),
+    after(Out, "teach 0> grasp the head of bolt2.", Run),
+    assertion(has(Run, "the gripper already holds the bolt1")),
+    assertion(has(Run, "not added to the task")).
+
+% ----------------------------------------------------------------------
+% Teach mode says a standard task's refusal, as the prompt does: `put X
+% on Y` onto an occupied frame is the occupied goal, not "Unknown Task:
+% put" (the reading `put the X that is on Y`).
+
+test(teach_says_why_a_standard_task_is_refused) :-
+    demo("lift the bolt1.\ny\nn\n\c
+          pick up the bolt1.\n\c
+          put the bolt1 on the slot3 of the pallet.\n\c
+          cancel\n", Out, _),
+    after(Out, "teach 0> put the bolt1 on the slot3", Run),
+    assertion(has(Run, "the slot3 of the pallet is occupied by the nut")),
+    assertion(has(Run, "not added to the task")),
+    assertion(\+ has(Run, "Unknown Task: put")).
+
+% ----------------------------------------------------------------------
+% save FILE in teach mode is the keyword, not English: nothing written.
+
+test(teach_save_file_is_a_keyword) :-
+    tmp_file(tskmstr_save, File),
+    format(string(Script), "lift the nut.\ny\nn\nsave ~w\ncancel\n",
+           [File]),
+    demo(Script, Out, _),
+    format(string(Note), "save ~w: not while teaching; finish the \c
+                          explanation first (end), then save ~w at the \c
+                          prompt", [File, File]),
+    assertion(has(Out, Note)),
+    assertion(\+ has(Out, "Unknown word 'save'")),
+    assertion(\+ exists_file(File)).
+
+% ----------------------------------------------------------------------
+% A teach keyword leaves no choice point: the session goes on
+% deterministically after the explanation ends (script_session/4 reads
+% its output only once the session is done; a choice point left open
+% would keep the output stream open).
+
+test(teach_keywords_leave_the_session_deterministic) :-
+    demo("lift the nut.\ny\nn\nworld\nlog\nhelp\nsave\n\c
+          open the gripper.\nend\nn\n", Out, _),
+    assertion(has(Out, "task lift taught: 1 step(s)")).
+
+:- end_tests(acceptance).
