@@ -333,7 +333,7 @@ explain_(S, Depth, Heads, Teach0, Teach, Body0, Body) :-
     ->  teach_picture_(S, Args, Teach0),
         explain_(S, Depth, Heads, Teach0, Teach, Body0, Body)
     ;   teach_keyword_(Line, K)
-    ->  teach_keyword_run_(K, S, Teach0, Body0),
+    ->  once(teach_keyword_run_(K, S, Teach0, Body0)),
         explain_(S, Depth, Heads, Teach0, Teach, Body0, Body)
     ;   explain_line_(S, Depth, Heads, Line, Teach0, Teach1, Body0, Body1),
         explain_(S, Depth, Heads, Teach1, Teach, Body1, Body)
@@ -347,6 +347,12 @@ teach_keyword_(Line, cancel) :-
     split_string(Line, " ", " .", Ws0),
     exclude(==(""), Ws0, Ws),
     maplist(string_lower, Ws, ["never", "mind"]),
+    !.
+teach_keyword_(Line, save(File)) :-
+    % save FILE, as at the prompt: a keyword here too, not a new verb
+    split_string(Line, " ", " ", Ws0),
+    exclude(==(""), Ws0, [W0, File]),
+    string_lower(W0, "save"),
     !.
 teach_keyword_(Line, K) :-
     split_string(Line, " ", " .", [W0]),
@@ -379,6 +385,11 @@ teach_keyword_run_(save, S, teach(Lib, _, _), _) :-
                           then save at the prompt", [])
     ),
     _ = Lib.
+teach_keyword_run_(save(File), S, _, _) :-
+    session_dialogue(S, D),
+    dialogue_note(D, "save ~s: not while teaching; finish the explanation \c
+                      first (end), then save ~s at the prompt",
+                  [File, File]).
 teach_keyword_run_(cancel, _, _, _) :-
     throw(teach_cancelled).
 teach_keyword_run_(exit, S, _, _) :-
@@ -503,7 +514,10 @@ not_added_(D, E) :-
 % geometry) and executes nothing.  T is T0 with its frames as resolved.
 % The readings of a step (semantics.pl, template_readings/2: a
 % placement's goal, the gripper `onto` a frame): the first that plans
-% on a quiet dry run, else the step as it is.
+% on a quiet dry run; else, when the step as it is is no task (`put X
+% on Y` read as `put the X that is on Y`), a reading that fails with an
+% error (its refusal is said, as at the prompt: session.pl,
+% reading_among_/5); else the step as it is.
 teach_reading_(S, Lib, T0, W0, T) :-
     template_readings([T0], [[T0]|Others]),
     (   Others == []
@@ -513,14 +527,22 @@ teach_reading_(S, Lib, T0, W0, T) :-
     ;   member([T1], Others),
         quiet_plans_(S, Lib, W0, [T1])
     ->  T = T1
+    ;   quiet_outcome_(S, Lib, W0, [T0], unknown_task(_, _)),
+        member([T1], Others),
+        quiet_outcome_(S, Lib, W0, [T1], failed(_))
+    ->  T = T1                          % its error, not Unknown Task
     ;   T = T0
     ).
 
 quiet_plans_(S, Lib, W0, Ts) :-
+    quiet_outcome_(S, Lib, W0, Ts, ok).
+
+% The outcome of Ts on a quiet dry run (nothing said, nothing asked).
+quiet_outcome_(S, Lib, W0, Ts, Outcome) :-
     session_update(S, [library(Lib)], S1),
     session_interpreter(S1, dry, [port(session:reading_port_)], Env),
-    catch(interpret_command(Ts, Env, W0, _, Outcome, _), _, fail),
-    Outcome == ok.
+    catch(interpret_command(Ts, Env, W0, _, Outcome0, _), _, fail),
+    Outcome0 = Outcome.
 
 dry_run_(S, Lib, T0, W0, W, Outcome, T) :-
     session_update(S, [library(Lib)], S1),
