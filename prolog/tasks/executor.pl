@@ -1789,13 +1789,24 @@ joints_close_(A, B) :-
 %
 %   @error tskmstr(cannot_undo(...)) when a way back is refused.
 
-reverse_steps(pctx(_, devices(R, _, _), _), Done, _SNow, Steps) :-
+reverse_steps(pctx(_, devices(R, _, _), _), Done, SNow, Steps) :-
     must_have_robot_(R),
-    reverse(Done, Rev),
+    done_after_(Done, SNow, Pairs),
+    reverse(Pairs, Rev),
     foldl(reverse_step_, Rev, Steps0, []),
     exclude(==(skip), Steps0, Steps).
 
-reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
+% Each executed step with the state after it: the state before the next
+% one, SNow after the last.
+done_after_([], _, []).
+done_after_([D|Ds], SNow, [D-SAfter|Ps]) :-
+    (   Ds = [done(_, _, SAfter)|_]
+    ->  true
+    ;   SAfter = SNow
+    ),
+    done_after_(Ds, SNow, Ps).
+
+reverse_step_(done(N, step(_, Device, _), SBefore)-SAfter, [Step|T], T) :-
     SBefore = cell_state(W, _, G),
     world_robot(W, Robot),
     (   (   Device = moveto(_, _)
@@ -1805,8 +1816,9 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
     ->  world_joints(W, J),
         robot_check_joints(Robot, J),
         gripper_range_(Robot, G),
+        reverse_motion_(Device, J, G, SAfter, Back),
         Step = step([note("undo: the arm back to where it was before \c
-                           step ~d", [N])], moveto(J, G), SBefore)
+                           step ~d", [N])], Back, SBefore)
     ;   Device = gripper(_, After)
     ->  gripper_range_(Robot, G),
         (   G > After
@@ -1816,6 +1828,50 @@ reverse_step_(done(N, step(_, Device, _), SBefore), [Step|T], T) :-
         Step = step([], gripper(V, G), SBefore)
     ;   Step = step([], none, SBefore)
     ).
+
+% reverse_motion_(+Device, +J, +G, +SAfter, -Back): the way back to the
+% joints J (opening G) of a motion that ended where the arm is in
+% SAfter: a straight line (a path, the lines of phases) back along its
+% own waypoints, so the way back is the way it came (checked when it was
+% planned, the same parts held); a joint-interpolated travel as one
+% MOVETO.  A motion the arm did not finish (stopped, failed: it is not
+% at the motion's end) goes back to J as one MOVETO.
+reverse_motion_(Device, J, G, cell_state(WA, _, _), Back) :-
+    (   Device = path(Js, _),
+        world_joints(WA, JA),
+        last(Js, JEnd),
+        joints_close_(JA, JEnd)
+    ->  reverse_line_(Js, J, RJs),
+        Back = path(RJs, G)
+    ;   Device = phases(Phases, _),
+        world_joints(WA, JA),
+        motion_device_(Device, none, JEnd, _, _),
+        joints_close_(JA, JEnd)
+    ->  reverse_phases_(Phases, J, [], RPhases),
+        Back = phases(RPhases, G)
+    ;   Back = moveto(J, G)
+    ).
+
+% The waypoints Js of a line that started at S, walked from its end
+% back to S.
+reverse_line_(Js, S, RJs) :-
+    append(Init, [_], Js),
+    reverse(Init, RInit),
+    append(RInit, [S], RJs).
+
+% reverse_phases_(+Phases, +Start, +Acc, -Reversed): each phase, which
+% starts where the one before ended (the first at Start), reversed, in
+% the reverse order.
+reverse_phases_([], _, Acc, Acc).
+reverse_phases_([Ph|Phs], S, Acc, R) :-
+    (   Ph = joint(JEnd)
+    ->  Back = joint(S)
+    ;   Ph = line(Js),
+        last(Js, JEnd),
+        reverse_line_(Js, S, RJs),
+        Back = line(RJs)
+    ),
+    reverse_phases_(Phs, JEnd, [Back|Acc], R).
 
 % within_extent_(+Action, +State): the distances of a motion are within
 % the cell's extent, checked before anything else (frames, IK, device

@@ -28,6 +28,14 @@ after(Out, Prompt, Rest) :-
     aggregate_all(max(I), sub_string(Out, I, _, _, Prompt), I),
     sub_string(Out, I, _, 0, Rest).
 
+% The waypoint line L with the gripper opening G (its last field).
+opening_(G, L, L1) :-
+    split_string(L, " ", "", Fs),
+    append(Js, [_], Fs),
+    append(Js, [G], Fs1),
+    atomic_list_concat(Fs1, ' ', A),
+    atom_string(A, L1).
+
 % The sent lines after the first N.
 sent_after(Sent, N, New) :-
     length(Old, N),
@@ -191,5 +199,32 @@ test(teach_keywords_leave_the_session_deterministic) :-
     demo("lift the nut.\ny\nn\nworld\nlog\nhelp\nsave\n\c
           open the gripper.\nend\nn\n", Out, _),
     assertion(has(Out, "task lift taught: 1 step(s)")).
+
+% ----------------------------------------------------------------------
+% undo moves the arm back along the reverse of what the command sent: a
+% straight line (pick up's approach and depart) back along its own
+% waypoints, not one joint-interpolated MOVETO that leaves the line the
+% command kept to near the parts.
+
+test(undo_goes_back_along_the_straight_lines_it_came) :-
+    demo("pick up the bolt1.\n", _, Fwd),
+    demo("pick up the bolt1.\nundo\ny\n", Out, Sent),
+    assertion(has(Out, "undone: pick up the bolt1.")),
+    append(Fwd, Back, Sent),
+    % forward: OPEN, MOVETO (travel), MOVEL 3 (approach), CLOSE, MOVEL 2
+    % (depart); back: the depart reversed, OPEN, the approach reversed,
+    % the travel, CLOSE
+    Fwd = ["OPEN 100", Travel, "MOVEL 3", A1, A2, A3, "CLOSE 0",
+           "MOVEL 2", D1, _D2],
+    assertion(Back = ["MOVEL 2", D1, _, "OPEN 100", "MOVEL 3", _, _, _,
+                      "MOVETO 0 0 -9000 0 -9000 0 100", "CLOSE 0"]),
+    Back = [_, _, B2, _, _, R1, R2, R3|_],
+    % the waypoints, walked backwards (the gripper's opening of each)
+    once(opening_("0", A3, Grasp)),
+    assertion(B2 == Grasp),
+    assertion([R1, R2] == [A2, A1]),
+    split_string(Travel, " ", "", ["MOVETO"|TJ]),
+    split_string(R3, " ", "", RJ),
+    assertion(RJ == TJ).
 
 :- end_tests(acceptance).
