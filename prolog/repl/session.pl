@@ -93,8 +93,8 @@ and the state that changes from line to line
 `log` a list of `entry(N, Text, Templates, Trace, Outcome)`, newest
 first, `lang` the language's context (what pronouns refer to), `undo`
 the stack of `undo(Text, StateBefore, Done, Affixes)` (newest first;
-Done the steps the command executed, Affixes the affix/unfix goals it
-planned) and `last` the last English command as `last(Text, Templates,
+Done the steps the command executed, Affixes the affix/unfix goals
+among them) and `last` the last English command as `last(Text, Templates,
 Phrase)` (Phrase its `at N percent` manner, or `none`)
 or `none` (the `again` keyword).
 */
@@ -1383,9 +1383,10 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         ;   read_only_steps_(Steps)
         )
     ->  S = S2
-    ;   findall(T, ( member(planned(_, T, _, _), Steps),
+    ;   findall(T, ( member(planned(N, T, _, _), Steps),
                      T = com(v(V, _), _, _, _),
-                     memberchk(V, [affix, unfix]) ), Affixes0),
+                     memberchk(V, [affix, unfix]),
+                     memberchk(done(N, _, _), Done) ), Affixes0),
         ( Done == [] -> Affixes = [] ; Affixes = Affixes0 ),
         S2 = session(_, St2),
         session_state_undo(St2, U0),

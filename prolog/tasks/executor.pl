@@ -1202,7 +1202,22 @@ device_(gripper(Verb, Units), Port, R, _, S1, Result) :-
           true),
     (   var(E)
     ->  Result = done(S1)
-    ;   Result = failed(E)
+    ;   refused_request_pose_(E, R),
+        Result = failed(E)
+    ).
+
+% A gripper request the controller refused (ERROR 3 or 4: nothing moves)
+% leaves the link waiting to hear where the arm is, as after any motion
+% request: a MANIP tells it, so that the report after the failure says
+% what the gripper holds and where it is, not that the motion was lost
+% (a refused motion asks MANIP too, after_failed_move_/11).  A link
+% that did not answer is not asked again.
+refused_request_pose_(E, R) :-
+    (   E = error(tskmstr(robot_error(_)), _),
+        R = robot_link(_, _, _, _),
+        \+ robot_link_pose_known(R)
+    ->  catch(robot_manip(R, _, _), _, true)
+    ;   true
     ).
 
 affixment_(affix, world_affix, 'affixed to').

@@ -227,4 +227,37 @@ test(undo_goes_back_along_the_straight_lines_it_came) :-
     split_string(R3, " ", "", RJ),
     assertion(RJ == TJ).
 
+% ----------------------------------------------------------------------
+% A controller error on a gripper request in the middle of a command
+% (CLOSE refused: ERROR 3, nothing moves): the report says what the
+% gripper holds and where it is (a MANIP asks), not that the motion was
+% lost; undo asks about no affixment, since none was done, and takes
+% the arm back.
+
+test(refused_close_mid_command_report_and_undo) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    sim_truth(Sim, T0),
+    % OPEN, MOVETO, STATUS, MOVEL (the approach) pass; CLOSE is refused
+    sim_fault(Sim, refuse_after(4)),
+    script_session(Cell, "pick up the bolt1 and put it on the slot4 of \c
+                          the pallet.\nundo\n", Out, _),
+    sim_log(Sim, Log),
+    findall(L, ( member(host(L), Log),
+                 \+ sub_string(L, 0, _, _, "STATUS") ), Sent),
+    sim_truth(Sim, T1),
+    assertion(has(Out, "step 3 of pick (close the gripper)")),
+    assertion(has(Out, "Done: open the gripper; move the gripper onto \c
+                        the bolt1")),
+    assertion(has(Out, "the gripper holds no part (opening 100)")),
+    assertion(\+ has(Out, "the motion was lost")),
+    assertion(\+ has(Out, "it did affix")),
+    assertion(has(Out, "undone: pick up the bolt1 and put it")),
+    once(append(_, ["CLOSE 0", "MANIP"|_], Sent)),
+    assertion(last(Sent, "CLOSE 0")),
+    assertion(T1.joints == T0.joints),
+    assertion(T1.gripper == T0.gripper),
+    assertion(T1.held == none).
+
 :- end_tests(acceptance).
