@@ -348,6 +348,19 @@ teach_keyword_(Line, cancel) :-
     exclude(==(""), Ws0, Ws),
     maplist(string_lower, Ws, ["never", "mind"]),
     !.
+teach_keyword_(Line, K) :-
+    % the English forms of the session keywords (stop the robot, undo
+    % that, do it again, repeat that, cancel that; quit or bye: exit),
+    % never offered as new verbs here either
+    split_string(Line, " ", " ", Ws0),
+    exclude(==(""), Ws0, Ws1),
+    maplist(teach_keyword_word_, Ws1, Ws),
+    session_keyword_phrase(Ws, K0),
+    !,
+    (   K0 == leave
+    ->  K = exit
+    ;   K = K0
+    ).
 teach_keyword_(Line, save(File)) :-
     % save FILE, as at the prompt: a keyword here too, not a new verb
     split_string(Line, " ", " ", Ws0),
@@ -360,6 +373,11 @@ teach_keyword_(Line, K) :-
     atom_string(K, W),
     memberchk(K, [world, log, help, save, cancel, exit, stop, undo,
                   again]).
+
+teach_keyword_word_(W, A) :-
+    string_lower(W, L0),
+    split_string(L0, "", ".!", [L]),
+    atom_string(A, L).
 
 teach_keyword_run_(world, S, teach(_, W, _), _) :-
     session_dialogue(S, D),

@@ -260,4 +260,31 @@ test(refused_close_mid_command_report_and_undo) :-
     assertion(T1.gripper == T0.gripper),
     assertion(T1.held == none).
 
+% ----------------------------------------------------------------------
+% In teach mode the English forms of the session keywords are keywords
+% too (stop the robot, undo that, do it again, repeat that): never read
+% as English, never offered as a new task or verb.
+
+test(teach_keyword_phrases_are_keywords) :-
+    demo("lift the nut.\ny\nn\n\c
+          stop the robot\nundo that\ndo it again\nrepeat that\nStop!\n\c
+          open the gripper.\nend\nn\n", Out, Sent),
+    assertion(Sent == []),
+    forall(member(K-P, [stop-"stop the robot", undo-"undo that",
+                        again-"do it again", again-"repeat that",
+                        stop-"Stop!"]),
+           ( format(string(Note), "teach 0> ~s\n    * ~w: not while \c
+                                   teaching", [P, K]),
+             assertion(has(Out, Note)) )),
+    assertion(\+ has(Out, "Unknown Task: stop")),
+    assertion(\+ has(Out, "Unknown word")),
+    assertion(has(Out, "task lift taught: 1 step(s)")).
+
+test(teach_cancel_that_abandons_the_explanation) :-
+    demo("lift the nut.\ny\nn\nopen the gripper.\ncancel that\n\c
+          lift the nut.\nn\n", Out, Sent),
+    assertion(Sent == []),
+    assertion(has(Out, "teach 0> cancel that\n    * teaching abandoned: \c
+                        nothing was added")).
+
 :- end_tests(acceptance).
