@@ -1802,14 +1802,27 @@ joints_close_(A, B) :-
 %   each checked against the limits and the gripper range.  The last
 %   step's state is the state before the first step.
 %
-%   @error tskmstr(cannot_undo(...)) when a way back is refused.
+%   @error tskmstr(cannot_undo(pose_unknown)) when where the arm is is
+%   not known (a lost motion, until reconnect); the errors of the limit
+%   and gripper checks when a way back is refused.
 
 reverse_steps(pctx(_, devices(R, _, _), _), Done, SNow, Steps) :-
     must_have_robot_(R),
+    must_know_pose_(R),
     done_after_(Done, SNow, Pairs),
     reverse(Pairs, Rev),
     foldl(reverse_step_, Rev, Steps0, []),
     exclude(==(skip), Steps0, Steps).
+
+% The way back starts where the arm is: after a motion whose end the
+% link did not see (a lost link, a lost reply) that is not known until
+% the controller says it (reconnect, a MANIP), and nothing is planned.
+must_know_pose_(R) :-
+    (   R = robot_link(_, _, _, _),
+        \+ robot_link_pose_known(R)
+    ->  throw(error(tskmstr(cannot_undo(pose_unknown)), _))
+    ;   true
+    ).
 
 % Each executed step with the state after it: the state before the next
 % one, SNow after the last.
@@ -1959,6 +1972,10 @@ prolog:message(error(tskmstr(beyond_extent(What, Dist, Extent)), _)) -->
     ),
     [ ' (~0f mm: twice the arm\'s reach); nothing was sent'-[Extent] ].
 
+prolog:message(error(tskmstr(cannot_undo(pose_unknown)), _)) -->
+    [ 'where the arm is is not known (the last motion was lost): \c
+       type reconnect first (the arm taken from the controller), then \c
+       undo' ].
 prolog:message(error(tskmstr(cannot(What, Why)), _)) -->
     [ 'Cannot ~s: '-[What] ],
     '$messages':translate_message(error(tskmstr(Why), _)).

@@ -8,6 +8,8 @@
 :- use_module(library(apply)).
 :- use_module('../../prolog/sim/sim_cell').
 :- use_module('../dialogues/run_session').
+:- use_module('../../prolog/repl/dialogue').
+:- use_module('../../prolog/composition_root').
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
@@ -288,3 +290,31 @@ test(teach_cancel_that_abandons_the_explanation) :-
                         nothing was added")).
 
 :- end_tests(acceptance).
+
+% ----------------------------------------------------------------------
+% undo after a motion that was lost (the controller went away: where the
+% arm is is not known) says plainly that it cannot be undone yet, and
+% sends nothing: the way back would start from a pose nobody knows.
+% (A cell of its own: its simulator exits.)
+
+:- begin_tests(acceptance_lost).
+
+test(undo_after_a_lost_motion_is_refused_nothing_sent,
+     [cleanup(catch(cell_close(H), _, true))]) :-
+    open_null_stream(Null),
+    open_string("", In),
+    dialogue_open([in(In), out(Null), mode(batch)], D),
+    cell_open(D, [vision(none)], Sv, S0, H),
+    H = handles(Sim, _, _, _),
+    sim_fault(Sim, exit),
+    script_session(cell(Sv, S0, H), "move the gripper up 1 inch.\nundo\n",
+                   Out, _),
+    assertion(has(Out, "where the gripper is is not known")),
+    after(Out, "> undo", Undo),
+    assertion(has(Undo, "where the arm is is not known (the last motion \c
+                         was lost): type reconnect first")),
+    assertion(has(Undo, "cannot undo \"move the gripper up 1 inch.\": \c
+                         nothing was sent")),
+    assertion(\+ has(Undo, "<move command>")).
+
+:- end_tests(acceptance_lost).
