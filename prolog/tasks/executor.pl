@@ -134,7 +134,8 @@ primitive(pctx(Port, devices(R, _, _), _), report, cell_state(W, _, G),
     (   R = robot_link(_, _, _, _),
         \+ robot_link_pose_known(R)
     ->  port_note(Port, "where the gripper is is not known: the motion \c
-                         was lost", [])
+                         was lost", []),
+        held_report_(Port, W)
     ;   (   held_part_(W, Part)
         ->  port_note(Port, "the gripper holds the ~w (opening ~w)",
                       [Part, G])
@@ -150,7 +151,10 @@ primitive(_, task, _, Body, cell_state(W, _, _)) :-
     % a taught task's clause that opens the gripper while it holds a
     % part and then grasps (affixes the gripper, or closes it fully),
     % with no unfix of the gripper between: a grasp while holding,
-    % refused naming the part held before the open lets it go
+    % refused naming the part held before the open lets it go (the
+    % body is looked at only when a part is held: primitive_action/2
+    % stays once a goal otherwise)
+    held_part_(W, _),
     opens_then_grasps_(Body),
     grasp_free_(W).
 primitive(_, mention, Names, cell_state(W, Fr0, G), cell_state(W, Fr, G)) :-
@@ -1291,6 +1295,15 @@ gripper_range_(Robot, Units) :-
         ->  true
         ;   throw(error(tskmstr(gripper_out_of_range(Units, U0, U1)), _))
         )
+    ;   true
+    ).
+
+% After a lost motion, what the gripper held when the motion began (it
+% was not let go: a lost motion sends no OPEN).
+held_report_(Port, W) :-
+    (   held_part_(W, Part)
+    ->  port_note(Port, "the gripper held the ~w when the motion began",
+                  [Part])
     ;   true
     ).
 

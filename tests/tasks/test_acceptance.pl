@@ -10,6 +10,7 @@
 :- use_module('../dialogues/run_session').
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/composition_root').
+:- use_module('../../prolog/repl/session').
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
@@ -316,5 +317,22 @@ test(undo_after_a_lost_motion_is_refused_nothing_sent,
     assertion(has(Undo, "cannot undo \"move the gripper up 1 inch.\": \c
                          nothing was sent")),
     assertion(\+ has(Undo, "<move command>")).
+
+% The report after a lost motion says what the gripper held.
+test(lost_motion_report_names_the_part_held,
+     [cleanup(catch(cell_close(H), _, true))]) :-
+    open_null_stream(Null),
+    open_string("", In),
+    dialogue_open([in(In), out(Null), mode(batch)], D),
+    cell_open(D, [vision(none)], Sv, S0, H),
+    H = handles(Sim, _, _, _),
+    script_session(cell(Sv, S0, H), "pick up the bolt1.\n", _, Se1),
+    session_state(Se1, S1),
+    sim_fault(Sim, exit),
+    script_session(cell(Sv, S1, H), "move the gripper up 1 inch.\n",
+                   Out, _),
+    assertion(has(Out, "where the gripper is is not known: the motion \c
+                        was lost\n    * the gripper held the bolt1 when \c
+                        the motion began")).
 
 :- end_tests(acceptance_lost).
