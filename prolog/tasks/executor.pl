@@ -1890,8 +1890,65 @@ reverse_motion_(Device, J, G, cell_state(WA, _, _), Back) :-
         joints_close_(JA, JEnd)
     ->  reverse_phases_(Phases, J, [], RPhases),
         Back = phases(RPhases, G)
+    ;   world_joints(WA, JA),
+        stopped_back_(Device, J, JA, Back0)
+    ->  Back0 =.. [Kind, Way],
+        Back =.. [Kind, Way, G]
     ;   Back = moveto(J, G)
     ).
+
+% stopped_back_(+Device, +S, +P, -Back): a motion from S the arm stopped
+% on at P (Ctrl-C, stop: the controller brakes on the segment it is on),
+% back along the part of its way it did: path(Js) or phases(Phases)
+% without the gripper.  Fails when P is on none of its segments (joint
+% space: the controller interpolates each segment in the joints).
+stopped_back_(path(Js, _), S, P, path(RJs)) :-
+    line_back_(Js, S, P, RJs).
+stopped_back_(phases(Phases, _), S, P, phases(RPhases)) :-
+    phases_back_(Phases, S, P, [], RPhases).
+stopped_back_(moveto(J1, _), S, P, moveto(S)) :-
+    on_segment_(S, J1, P).
+
+% The line Js from S, stopped at P on the segment that ends at its K-th
+% waypoint: back to the waypoints before it, in reverse, then S.
+line_back_(Js, S, P, RJs) :-
+    line_back_(Js, S, P, [S], RJs).
+
+line_back_([W|Ws], A, P, Behind, RJs) :-
+    (   on_segment_(A, W, P)
+    ->  RJs = Behind
+    ;   line_back_(Ws, W, P, [W|Behind], RJs)
+    ).
+
+% The phase P is on reversed from P, then each phase before it reversed
+% whole (each starts where the one before it ended, the first at S).
+phases_back_([Ph|Phs], S, P, Acc, R) :-
+    (   Ph = joint(JEnd)
+    ->  (   on_segment_(S, JEnd, P)
+        ->  R = [joint(S)|Acc]
+        ;   phases_back_(Phs, JEnd, P, [joint(S)|Acc], R)
+        )
+    ;   Ph = line(Js),
+        last(Js, JEnd),
+        (   line_back_(Js, S, P, RJs)
+        ->  R = [line(RJs)|Acc]
+        ;   reverse_line_(Js, S, Back),
+            phases_back_(Phs, JEnd, P, [line(Back)|Acc], R)
+        )
+    ).
+
+% P is on the joint-space segment from A to B (within 0.05 degree a
+% joint of the nearest point of it).
+on_segment_(A, B, P) :-
+    foldl([Ai, Bi, Pi, N0-D0, N-D]>>( N is N0 + (Pi - Ai) * (Bi - Ai),
+                                      D is D0 + (Bi - Ai) ** 2 ),
+          A, B, P, 0-0, Num-Den),
+    (   Den =:= 0
+    ->  T = 0
+    ;   T is max(0, min(1, Num / Den))
+    ),
+    maplist([Ai, Bi, Pi]>>( abs(Pi - (Ai + T * (Bi - Ai))) =< 0.05 ),
+            A, B, P).
 
 % The waypoints Js of a line that started at S, walked from its end
 % back to S.

@@ -8,6 +8,7 @@
 :- use_module(library(apply)).
 :- use_module('../../prolog/sim/sim_cell').
 :- use_module('../dialogues/run_session').
+:- use_module('../dialogues/pipe_session').
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/composition_root').
 :- use_module('../../prolog/repl/session').
@@ -334,5 +335,57 @@ test(lost_motion_report_names_the_part_held,
     assertion(has(Out, "where the gripper is is not known: the motion \c
                         was lost\n    * the gripper held the bolt1 when \c
                         the motion began")).
+
+% A straight line stopped half way (stop typed during it): undo goes
+% back along the part of the line the arm did, waypoint by waypoint, to
+% where it started, not one joint-interpolated MOVETO off the line.
+test(undo_of_a_stopped_straight_line_goes_back_along_it,
+     [cleanup(catch(cell_close(H), _, true))]) :-
+    open_null_stream(Null),
+    open_string("", In),
+    dialogue_open([in(In), out(Null), mode(batch)], D),
+    cell_open(D, [vision(none), time_scale(1), live(true)], Sv, S0, H),
+    H = handles(Sim, _, _, _),
+    script_session(cell(Sv, S0, H),
+                   "move the gripper to xyzrpy(17,-8,3,0,180,0).\n", _, Se1),
+    session_state(Se1, S1),
+    sim_log(Sim, Log0),
+    pipe_session(cell(Sv, S1, H),
+                 [ line("move the gripper slowly straight to \c
+                         xyzrpy(17,8,3,0,180,0)."),
+                   sleep(1.5), line("stop"), sleep(0.5), line("undo") ],
+                 Out, _, _),
+    sim_log(Sim, Log),
+    append(Log0, New, Log),
+    findall(L, member(host(L), New), Sent),
+    assertion(has(Out, "The motion was stopped")),
+    assertion(has(Out, "undone: move the gripper slowly straight")),
+    findall(L, member(host(L), Log0), Sent0),
+    last(Sent0, Start0),                % the MOVETO to the start
+    split_string(Start0, " ", "", ["MOVETO"|StartJ]),
+    atomic_list_concat(StartJ, ' ', SA),
+    atom_string(SA, Start),
+    once(( append(_, [MoveL|Rest], Sent),
+           split_string(MoveL, " ", "", ["MOVEL", NS]) )),
+    number_string(N, NS),
+    length(Fwd, N),
+    append(Fwd, ["STOP", "SPEED 100", Back0|Back], Rest),
+    split_string(Back0, " ", "", ["MOVEL", KS]),
+    number_string(K, KS),
+    assertion(length(Back, K)),
+    assertion(K < N),
+    % the waypoints the arm passed, in reverse, then the start
+    length(Passed, K),
+    append(Passed1, [_|_], Fwd),
+    K1 is K - 1,
+    length(Passed1, K1),
+    reverse(Passed1, RPassed),
+    append(RPassed, [Start], Passed),
+    assertion(Back == Passed),
+    sim_truth(Sim, T),
+    split_string(Start, " ", "", SJ),
+    append(SJs, [_], SJ),
+    maplist(number_string, SN, SJs),
+    assertion(T.joints == SN).
 
 :- end_tests(acceptance_lost).
