@@ -292,8 +292,9 @@ change_(last(L), session(C, St0), session(C, St)) :-
 %   plan-only dry run; the primitives' forms only when there is none).
 
 session_interpreter(S, Which, Options00, Env) :-
-    session_library(S, Lib),
-    (   select_option(port(Port), Options00, Options0)
+    S = session(_, St),
+    session_state_library(St, Lib),
+    (   selectchk(port(Port), Options00, Options0)
     ->  true
     ;   session_port(S, Port),
         Options0 = Options00
@@ -311,29 +312,33 @@ session_interpreter(S, Which, Options00, Env) :-
         Closure = call(Prims, Port),
         IOpts1 = IOpts0
     ),
-    (   select_option(manner(M), Options0, Options)
+    (   selectchk(manner(M), Options0, Options)
     ->  Closure1 = session:manner_prims_(M, Closure)
     ;   Options = Options0,
         Closure1 = Closure
     ),
-    back_history_(S, History),
-    Closure2 = session:back_prims_(History, Port, Closure1),
-    append([Options, [port(Port)], IOpts1], IOpts),
+    Closure2 = session:back_prims_(St, Port, Closure1),
+    append(Options, [port(Port)|IOpts1], IOpts),
     interpreter_env(Lib, Closure2, IOpts, Env).
+
+% (The options of session_interpreter/4 are the session's own terms,
+% port(P) and manner(M): selectchk/3 takes them out as select_option/3
+% would.)
 
 % `put X back` (issue 13): X goes back to what it stood on before it
 % was last moved.  The history is the session's own: the cell's state
 % now and the states before each command on the undo stack, newest
-% first (History).  Planning `put X back` with no goal (the standard
-% task, the primitives' `expand`), X's support (the primitives'
+% first (History: back_history_/2, made from the session state the
+% closure carries, only when a `put X back` is planned).  Planning `put
+% X back` with no goal (the standard task, the primitives' `expand`),
+% X's support (the primitives'
 % `support`: held, rests(Label, Node), table(X, Y), none) is looked up
 % in the plan's state, then in each state of History in turn: the
 % first place (not held, not none) that differs from where X is now is
 % the goal, said in a note (`back: the bolt1 onto the slot1 of the
 % pallet, where it was before`).  No such place: the standard task's
 % refusal (where X was before is not known).
-back_history_(S, [State0|Befores]) :-
-    S = session(_, St),
+back_history_(St, [State0|Befores]) :-
     session_state_cell(St, State0),
     session_state_undo(St, U),
     undo_befores_(U, Befores).          % the states themselves, not copies
@@ -348,12 +353,14 @@ back_prims_(_, _, P, expand, check(T0), S, Body) :-
     ->  Body = []       % the interpreter's check before resolving: a task
     ;   call(P, expand, check(T0), S, Body)
     ).
-back_prims_(H, Port, P, expand, T0-T, S, Body) :-
+back_prims_(St, Port, P, expand, T0-T, S, Body) :-
     !,
     (   back_form_(T0),
         T == T0
     ->  Body = []       % the interpreter's check before resolving: a task
-    ;   back_goal_(H, P, T0, T, S, Goal, Words)
+    ;   back_form_(T0),
+        back_history_(St, H),
+        back_goal_(H, P, T0, T, S, Goal, Words)
     ->  T0 = com(V, IO, DO, _),
         port_note(Port, "back: ~s, where it was before", [Words]),
         call(P, expand, com(V, IO, DO, tskpln(nil, nil, [Goal]))-T, S, Body)

@@ -125,13 +125,53 @@ it came from, innermost first, `Verb-Index`), and the steps executed
 interpreter_env(Library, Primitives, Options,
                 env(Library, Primitives, Max, flags(PlanOnly, Fresh, Port))) :-
     must_be(list, Options),
-    option(max_depth(Max), Options, 200),
+    env_options_(Options, MaxS, PlanOnlyS, FreshS, PortS),
+    env_option_value_(MaxS, max_depth, Options, 200, Max),
     must_be(positive_integer, Max),
-    option(plan_only(PlanOnly), Options, false),
-    must_be(boolean, PlanOnly),
-    option(fresh(Fresh), Options, true),
-    must_be(boolean, Fresh),
-    option(port(Port), Options, none).
+    env_option_value_(PlanOnlyS, plan_only, Options, false, PlanOnly),
+    must_be_boolean_(PlanOnly),
+    env_option_value_(FreshS, fresh, Options, true, Fresh),
+    must_be_boolean_(Fresh),
+    env_option_value_(PortS, port, Options, none, Port).
+
+% env_options_(+Options, ?Max, ?PlanOnly, ?Fresh, ?Port): one pass over
+% Options, each slot v(Value) of the first Name(Value) option of its
+% name (the one option/3 takes), left unbound when there is none.
+env_options_([], _, _, _, _).
+env_options_([O|Os], M, P, F, Pt) :-
+    env_option_(O, M, P, F, Pt),
+    env_options_(Os, M, P, F, Pt).
+
+env_option_(max_depth(X), M, _, _, _) :- !, env_first_(M, X).
+env_option_(plan_only(X), _, P, _, _) :- !, env_first_(P, X).
+env_option_(fresh(X), _, _, F, _) :- !, env_first_(F, X).
+env_option_(port(X), _, _, _, Pt) :- !, env_first_(Pt, X).
+env_option_(_, _, _, _, _).
+
+env_first_(Slot, X) :-
+    (   var(Slot)
+    ->  Slot = v(X)
+    ;   true
+    ).
+
+% The value of an option: its slot, else (Name = Value options, which
+% option/3 also reads) option/3, else the default.
+env_option_value_(Slot, Name, Options, Default, Value) :-
+    (   nonvar(Slot)
+    ->  Slot = v(Value)
+    ;   memberchk(_ = _, Options)
+    ->  Opt =.. [Name, Value],
+        option(Opt, Options, Default)
+    ;   Value = Default
+    ).
+
+must_be_boolean_(B) :-
+    (   B == true
+    ->  true
+    ;   B == false
+    ->  true
+    ;   must_be(boolean, B)
+    ).
 
 %!  interpret(+Template, +Env, +State0, -State, -Outcome) is det.
 %!  interpret(+Template, +Env, +State0, -State, -Outcome, -Trace) is det.
