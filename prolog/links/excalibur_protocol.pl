@@ -62,8 +62,7 @@ integers (gripper units), Text a string of upper-case words.
 request_line(Request, Line) :-
     (   nonvar(Request)
     ->  (   valid_request_(Request)
-        ->  phrase(request_out_(Request), Codes),
-            string_codes(Line, Codes)
+        ->  request_text_(Request, Line)
         ;   type_error(excalibur_request, Request)
         )
     ;   must_be(text, Line),
@@ -94,6 +93,24 @@ valid_request_(movel(Points)) :-
 
 valid_waypoint_(point(Units, G)) :-
     valid_request_(moveto(Units, G)).
+
+% request_text_(+Request, -Line): the text of request_out_//1; the
+% requests of every motion (MOVETO, OPEN, CLOSE) with one format/3, the
+% integers as integer//1 writes them (~d), on the way to the first byte
+% of a command (doc/repl.md, "Speed").
+request_text_(moveto([A, B, C, D, E, F], G), Line) :-
+    !,
+    format(string(Line), "MOVETO ~d ~d ~d ~d ~d ~d ~d",
+           [A, B, C, D, E, F, G]).
+request_text_(open(N), Line) :-
+    !,
+    format(string(Line), "OPEN ~d", [N]).
+request_text_(close(N), Line) :-
+    !,
+    format(string(Line), "CLOSE ~d", [N]).
+request_text_(Request, Line) :-
+    phrase(request_out_(Request), Codes),
+    string_codes(Line, Codes).
 
 request_out_(moveto(Units, G)) -->
     "MOVETO", ints_out_(Units), " ", integer(G).
