@@ -297,8 +297,57 @@ step_factor_(Step, F0, F) :-
 %   @error type_error(list, Factors)
 task_equation_string(Factors, String) :-
     must_be(list, Factors),
-    phrase(taskeq_text(Factors), Codes),
-    string_codes(String, Codes).
+    (   Factors = [F|Fs]
+    ->  eq_factor_(F, Ps, Ps1),
+        eq_more_factors_(Fs, Ps1, []),
+        atomics_to_string(["T6 = "|Ps], String)
+    ;   String = "T6 = i"
+    ).
+
+% The text of taskeq_text//1 as a list of pieces (atoms and strings,
+% what atom_//1 writes), joined by one atomics_to_string/2: a motion's
+% equation is said before its first byte (doc/repl.md, "Speed").
+eq_more_factors_([], Ps, Ps).
+eq_more_factors_([F|Fs], [" . "|Ps0], Ps) :-
+    eq_factor_(F, Ps0, Ps1),
+    eq_more_factors_(Fs, Ps1, Ps).
+
+eq_factor_(inv(L), Ps0, Ps) :-
+    !,
+    (   dotted_(L)
+    ->  Ps0 = ["("|Ps1],
+        eq_label_(L, Ps1, [")^"|Ps])
+    ;   eq_label_(L, Ps0, ["^"|Ps])
+    ).
+eq_factor_(L, Ps0, Ps) :-
+    eq_label_(L, Ps0, Ps).
+
+eq_label_(feat(P, F), [PT, ".", FT|Ps], Ps) :-
+    !,
+    eq_atom_(P, PT),
+    eq_atom_(F, FT).
+eq_label_(w(P), ["W.", PT|Ps], Ps) :-
+    !,
+    eq_atom_(P, PT).
+eq_label_(u(L), ["U.", LT|Ps], Ps) :-
+    !,
+    eq_atom_(L, LT).
+eq_label_(position(Js), [X|Ps], Ps) :-
+    !,
+    Term =.. [position|Js],
+    eq_term_(Term, X).
+eq_label_(L, [X|Ps], Ps) :-
+    eq_term_(L, X).
+
+eq_atom_(A, T) :-
+    (   atom(A)
+    ->  T = A
+    ;   format(string(T), "~w", [A])
+    ).
+
+eq_term_(T, X) :-
+    shortest_floats_(T, T1),
+    eq_atom_(T1, X).
 
 %!  taskeq_text(+Factors)// is det.
 %
