@@ -90,7 +90,9 @@ sentence_tokens(Text, Options, Tokens) :-
     final_period_(Tokens1, Len, Tokens).
 
 options_dictionary_(Options, Dict) :-
-    (   option(dictionary(Dict), Options)
+    (   Options = [dictionary(Dict0)]   % the parse service's options
+    ->  Dict = Dict0
+    ;   option(dictionary(Dict), Options)
     ->  true
     ;   default_dictionary(Dict)
     ).
@@ -1210,12 +1212,16 @@ noun_token_(t(dual(_, Cs), _)) :- memberchk(noun, Cs).
 tokens_parse(Tokens, Tree, Options) :-
     must_be(list, Tokens),
     must_be(list, Options),
-    option(parser(Which), Options, factored),
+    (   Options = [dictionary(_)]       % the parse service's options
+    ->  Which = factored,
+        Limit = 200000
+    ;   option(parser(Which), Options, factored),
+        option(search_limit(Limit), Options, 200000)
+    ),
     (   parser_module_(Which, M)
     ->  true
     ;   domain_error(oneof([factored, plain]), Which)
     ),
-    option(search_limit(Limit), Options, 200000),
     (   Limit == infinite
     ->  (   M:tokens_tree(Tokens, Tree0)
         ->  Result = tree(Tree0)

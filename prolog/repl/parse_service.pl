@@ -43,8 +43,7 @@ parse_(Dict0, readings(Text), C0, Readings, C0) :-
     sentence_readings(Text, Readings, [dictionary(Dict), context(Refs)]).
 parse_(Dict0, Text, C0, Templates, lctx(Labels, Refs, Verbs)) :-
     context_(C0, Labels0, Refs0, Verbs),
-    dictionary_add_words(noun, Labels0, Dict0, Dict1),
-    dictionary_add_words(verb, Verbs, Dict1, Dict),
+    context_dictionary_(Labels0, Verbs, Dict0, Dict),
     catch(parse_command(Text, Tree, [dictionary(Dict)]), E,
           new_label_(E, Text, Dict, Labels0, Labels, Tree)),
     (   var(Labels)
@@ -64,6 +63,16 @@ other_tree_(Text, Dict, Refs0, E, Templates, Refs) :-
         catch(tree_templates(Tree, Refs0, Templates, Refs), _, fail)
     ->  true
     ;   throw(E)
+    ).
+
+% The dictionary with the context's labels (nouns) and verbs: Dict0
+% itself when there are none (most sessions: nothing to add).
+context_dictionary_(Labels, Verbs, Dict0, Dict) :-
+    (   Labels == [],
+        Verbs == []
+    ->  Dict = Dict0
+    ;   dictionary_add_words(noun, Labels, Dict0, Dict1),
+        dictionary_add_words(verb, Verbs, Dict1, Dict)
     ).
 
 context_(none, [], [], []).
