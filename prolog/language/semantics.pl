@@ -14,6 +14,7 @@
             command_templates/5,       % +Options, +Text, +Context0,
                                        % -Templates, -Context
             template_readings/2,       % +Templates, -Readings
+            template_first_reading/2,  % +Templates, -Reading
             sentence_readings/3,       % +Text, -Readings, +Options
             placement_verb/1,          % ?Verb
             manner_adverb/1            % ?Adverb
@@ -290,6 +291,17 @@ template_readings(Ts, Readings) :-
     findall(Rs, ( maplist(template_reading_, Ts, Rs0),
                   plural_goal_pairs_(Rs0, Rs) ), Readings0),
     list_to_set(Readings0, Readings).
+
+%!  template_first_reading(+Templates, -Reading) is det.
+%
+%   Reading is the first of template_readings/2 (Templates as said, the
+%   plural goals paired), without the others: the session plans it
+%   first, and looks for the others only when it does not plan.
+%   @error type_error(list, Templates).
+template_first_reading(Ts, Reading) :-
+    must_be(list, Ts),
+    plural_goal_pairs_(Ts, Rs),
+    copy_term(Rs, Reading).             % a copy, as findall/3's
 
 template_reading_(T, T).
 template_reading_(com(v(V, A), IO, f(O, Adjs), nil),

@@ -51,6 +51,7 @@
 :- use_module('../language/answers', [question_answer/3,
                                        template_english/2]).
 :- use_module('../language/semantics', [manner_adverb/1,
+                                          template_first_reading/2,
                                           template_readings/2,
                                           placement_verb/1]).
 :- use_module('../language/templates_tool', [message_text/2]).
@@ -143,8 +144,9 @@ session_service(session(C, _), Name, Closure) :-
     service_(Sv, Name, Closure).
 
 service_(services(All), Name, Closure) :-
-    Opt =.. [Name, Closure],
-    option(Opt, All).
+    Opt =.. [Name, Closure0],           % (All is merge_options/3's: one
+    memberchk(Opt, All),                % Name(Value) of each name)
+    Closure = Closure0.
 
 required_(Opt, Parts) :-
     (   option(Opt, Parts)
@@ -1061,7 +1063,7 @@ referent_chosen_(F0, F, R) :-
 % bytes are those of the real run, which plans again).  The bench's
 % time to the first byte (doc/repl.md, "Speed").
 reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
-    template_readings(Templates, [First|Others0]),
+    template_first_reading(Templates, First),
     (   Phrase == none,
         \+ ( member(T, First), template_manner_(T, _, [], [_|_]) )
     ->  (   first_plan_(S, First, Plan1)
@@ -1073,7 +1075,8 @@ reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
     (   Tried = planned(Plan0)
     ->  Reading = First,
         Plan = plan(First, Plan0)
-    ;   (   Templates = [com(_, _, _, _)|_]
+    ;   template_readings(Templates, [_|Others0]),
+        (   Templates = [com(_, _, _, _)|_]
         ->  parse_readings_(S, Line, LC0, PRs)
         ;   PRs = []
         ),
@@ -1355,8 +1358,8 @@ run_command_(Line, Templates0, IOpts00, S0, S, Report, Outcome) :-
     ).
 run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     session_state(S0, State0),
-    select_option(phrase(Phrase), IOpts0, IOpts2, none),
-    select_option(plan(Plan), IOpts2, IOpts1, none),
+    select_run_option_(phrase(Phrase), IOpts0, IOpts2, none),
+    select_run_option_(plan(Plan), IOpts2, IOpts1, none),
     catch(command_manner_(S0, Templates0, Phrase, Templates, Manner), EM,
           true),
     (   nonvar(EM)
@@ -1397,6 +1400,16 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         S2 = session(_, St2),
         session_state_undo(St2, U0),
         session_update(S2, [undo([undo(Line, State0, Done, Affixes)|U0])], S)
+    ).
+
+% select_run_option_(?Opt, +Options0, -Options, +Default): as
+% select_option/4 for the options of run_command_/7 (the session's own
+% terms, Name(Value)).
+select_run_option_(Opt, Options0, Options, Default) :-
+    (   selectchk(Opt, Options0, Options1)
+    ->  Options = Options1
+    ;   arg(1, Opt, Default),
+        Options = Options0
     ).
 
 % A command of finds only changes nothing that undo could take back
@@ -1538,7 +1551,11 @@ groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
 % says it is done once more: it is left out, so a taught task's head
 % (wiggle the gripper) matches.  (The keyword again is another thing.)
 template_manner_(T0, T, Ws0, Ws) :-
-    (   T0 = com(v(V, Advs00), O, X, P),
+    (   T0 = com(v(_, Advs00), _, _, _),
+        Advs00 == []                    % no adverbs: no manner
+    ->  T = T0,
+        Ws = Ws0
+    ;   T0 = com(v(V, Advs00), O, X, P),
         is_list(Advs00)
     ->  exclude(==(again), Advs00, Advs0),
         partition(manner_adverb, Advs0, Ms, Advs),
