@@ -198,7 +198,8 @@ robot_moveto(R, Joints, Gripper, Options) :-
     must_be_robot_link_(R),
     must_be(list(number), Joints),
     R = robot_link(_, Robot, _, _),
-    (   option(checked(true), Options)
+    (   request_option_(checked(C), Options, false),
+        C == true
     ->  true
     ;   check_gripper_(Robot, Gripper),
         % in degrees, before rounding: 170.004 is out even if 17000 is not
@@ -270,13 +271,26 @@ robot_request(R, Request, Reply, ReqOptions) :-
     must_be(list, ReqOptions),
     request_line(Request, Line),
     R = robot_link(_, Robot, Options, Box),
-    (   option(checked(true), ReqOptions)
+    (   request_option_(checked(C), ReqOptions, false),
+        C == true
     ->  true
     ;   check_request_(Robot, Request)
     ),
     option(retries(Retries), Options, 2),
-    option(port(Port), ReqOptions, none),
+    request_option_(port(Port), ReqOptions, none),
     box_with_port(Box, Port, request_(R, Request, Line, Retries, Reply)).
+
+% request_option_(?Opt, +Options, +Default): option/3 for the options
+% of a request (each request of a motion reads them on the way to its
+% first byte): the first Name(Value) of Opt's name, else option/3 (a
+% Name = Value option, or the default).
+request_option_(Opt, Options, Default) :-
+    functor(Opt, Name, 1),
+    functor(Gen, Name, 1),
+    (   memberchk(Gen, Options)
+    ->  Opt = Gen
+    ;   option(Opt, Options, Default)
+    ).
 
 
 check_request_(none, _) :-

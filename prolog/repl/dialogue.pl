@@ -566,10 +566,14 @@ dialogue_say_text(D, Text) :-
 
 dialogue_note(D, Format, Args) :-
     format(string(Text), Format, Args),
-    split_string(Text, "\n", "", Lines),
-    forall(member(L, Lines),
-           ( string_concat("    * ", L, Line),
-             render_(D, line(system, Line)) )).
+    (   sub_string(Text, _, _, _, "\n")
+    ->  split_string(Text, "\n", "", Lines),
+        forall(member(L, Lines),
+               ( string_concat("    * ", L, Line),
+                 render_(D, line(system, Line)) ))
+    ;   string_concat("    * ", Text, Line),      % one line
+        render_(D, line(system, Line))
+    ).
 
 %!  dialogue_io(+Dialogue, +Label, +Text) is det.
 %
@@ -587,7 +591,11 @@ dialogue_io(D, Label, Text) :-
 render_(D, Event) :-
     D = dialogue(_, Out, _, _),
     (   Event = line(_, Text)
-    ->  format(Out, "~s~n", [Text])
+    ->  (   string(Text)
+        ->  write(Out, Text),           % the bytes of ~s~n
+            nl(Out)
+        ;   format(Out, "~s~n", [Text])
+        )
     ;   Event = prompt(Prompt, Line)
     ->  format(Out, "~w~s~n", [Prompt, Line])
     ),

@@ -100,7 +100,10 @@ cell; checked against the object library only).
 %!  executor_context(+Port, +Devices, +Options, -Ctx) is det.
 
 executor_context(Port, Devices, Options, pctx(Port, Devices, Options)) :-
-    must_be(list, Options),
+    (   is_list(Options)                % (made for each primitive call)
+    ->  true
+    ;   must_be(list, Options)
+    ),
     (   Devices = devices(_, _, Cams),
         is_list(Cams)
     ->  true
