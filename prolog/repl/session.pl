@@ -1135,9 +1135,9 @@ reading_object_(T1, T2, LC0, LC) :-
 % y does it.  (could you / would you ... ? and a request with please are
 % requests, done at once.)
 ability_question_(Line) :-
-    string_lower(Line, L0),
-    \+ \+ sub_string(L0, _, _, _, "?"),   % (a line without them is not
-    \+ \+ sub_string(L0, _, _, _, "can"), % one: not normalised)
+    \+ \+ sub_string(Line, _, _, _, "?"), % (a line without them is not
+    string_lower(Line, L0),                % one: not normalised)
+    \+ \+ sub_string(L0, _, _, _, "can"),
     normalize_space(string(L), L0),
     sub_string(L, 0, _, _, "can you "),
     sub_string(L, _, 1, 0, "?"),
