@@ -837,7 +837,7 @@ command_(Line0, S0, S) :-
         ;   ability_question_(Line0),
             \+ ability_go_(S0, Reading)
         ->  S = S0
-        ;   (   Plan = plan(_, _)           % the first reading: the
+        ;   (   Plan = plan(_, _, _)        % the first reading: the
             ->  LC2 = LC1                   % context as the parse left it
             ;   reading_context_(Templates, Reading, LC1, LC2)
             ),
@@ -1051,9 +1051,10 @@ referent_chosen_(F0, F, R) :-
 % plan are kept: one is taken, several are asked between (`Do you mean
 % put the nut onto the plate?(y/n)`, in order), none leaves the first
 % (whose error is then said).  The first reading is planned first as it
-% will be run (first_plan_/3); when that plans, saying and asking
-% nothing, it is the reading, and Plan (else none) is that plan, run as
-% it is (run_command_/7's option plan/2): the sentence is planned once.
+% will be run (first_plan_/4); when that plans, saying and asking
+% nothing, it is the reading, and Plan (else none) is that plan and its
+% environment, run as it is (run_command_/7's option plan/1 of
+% plan(Templates, Plan, Env)): the sentence is planned once.
 %
 % A command with no manner (run_command_/7 runs its plan as it is) is
 % planned first, before its other readings are looked for: when that
@@ -1066,15 +1067,15 @@ reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
     template_first_reading(Templates, First),
     (   Phrase == none,
         \+ ( member(T, First), template_manner_(T, _, [], [_|_]) )
-    ->  (   first_plan_(S, First, Plan1)
-        ->  Tried = planned(Plan1)
+    ->  (   first_plan_(S, First, Plan1, Env1)
+        ->  Tried = planned(Plan1, Env1)
         ;   Tried = failed
         )
     ;   Tried = untried
     ),
-    (   Tried = planned(Plan0)
+    (   Tried = planned(Plan0, Env)
     ->  Reading = First,
-        Plan = plan(First, Plan0)
+        Plan = plan(First, Plan0, Env)
     ;   template_readings(Templates, [_|Others0]),
         (   Templates = [com(_, _, _, _)|_]
         ->  parse_readings_(S, Line, LC0, PRs)
@@ -1087,28 +1088,39 @@ reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
         ->  Reading = First,
             Plan = none
         ;   Tried == untried,
-            first_plan_(S, First, Plan0)
+            first_plan_(S, First, Plan0, Env)
         ->  Reading = First,
-            Plan = plan(First, Plan0)
+            Plan = plan(First, Plan0, Env)
         ;   Plan = none,
             dry_outcome_(S, First, O1),
             reading_among_(S, First, O1, Others, Reading)
         )
     ).
 
-% first_plan_(+S, +Templates, -Plan): Templates planned on the session's
-% state with the primitives of the real run (interpreter.pl,
+% first_plan_(+S, +Templates, -Plan, -Env): Templates planned on the
+% session's state with the primitives of the real run (interpreter.pl,
 % interpret_plan/4), nothing executed; fails when they do not plan or
 % the planning says or asks anything (a question, a note, the vision
 % station consulted): the dry runs then choose the reading, and the
-% real run plans it again, saying what it says.
-first_plan_(S, Templates, Plan) :-
+% real run plans it again, saying what it says.  Env is the environment
+% of the run (session_interpreter/4 with no options) that runs the plan
+% (run_command_/7): its port stopped the planning at the first event
+% (plan_port_/3, Guard `planning`); once the plan is made, it is the
+% session's port (Guard `running`), so the environment is built once.
+first_plan_(S, Templates, Plan, Env) :-
     session_state(S, State0),
-    session_interpreter(S, run, [port(session:plan_port_)], Env),
-    catch(interpret_plan(Templates, Env, State0, Plan), plan_said_, fail).
+    session_port(S, Port),
+    Guard = plan_guard(planning),
+    session_interpreter(S, run, [port(session:plan_port_(Guard, Port))],
+                        Env),
+    catch(interpret_plan(Templates, Env, State0, Plan), plan_said_, fail),
+    setarg(1, Guard, running).
 
-plan_port_(_) :-
-    throw(plan_said_).
+plan_port_(Guard, Port, Event) :-
+    (   arg(1, Guard, planning)
+    ->  throw(plan_said_)
+    ;   call(Port, Event)
+    ).
 
 % reading_context_(+Templates, +Reading, +LC0, -LC): when a reading
 % other than the first is taken ('put bolt1 in slot 4': in slot4 read
@@ -1338,9 +1350,10 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
                    S).
 
 % Plan and execute the templates of one command; log it and push what
-% undo needs.  Option plan(Templates, Plan): Templates already planned
-% (reading_/6), run as planned when they are the command's and it has
-% no manner.
+% undo needs.  Option plan(plan(Templates, Plan, Env)): Templates
+% already planned (reading_/7) in the environment Env, run as planned
+% (in Env, when there are no other options) when they are the command's
+% and it has no manner.
 run_command_(Line, Templates0, IOpts00, S0, S, Report, Outcome) :-
     option(phrase(none), IOpts00, none),
     % (templates without manner adverbs are one group)
@@ -1367,13 +1380,22 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         Outcome = failed(EM),
         Templates = Templates0,
         Report = report([], [], [])
-    ;   ( Manner == none -> IOpts = IOpts1 ; IOpts = [manner(Manner)|IOpts1] ),
-        session_interpreter(S0, run, IOpts, Env),
-        (   Manner == none,
-            Plan = plan(PlannedTs, Planned),
+    ;   (   Manner == none,
+            IOpts1 == [],
+            Plan = plan(PlannedTs, Planned, Env),
             PlannedTs == Templates
-        ->  Input = planned(Planned)
-        ;   Input = Templates
+        ->  Input = planned(Planned)        % as planned, in the plan's
+        ;   (   Manner == none              % environment (first_plan_/4)
+            ->  IOpts = IOpts1
+            ;   IOpts = [manner(Manner)|IOpts1]
+            ),
+            session_interpreter(S0, run, IOpts, Env),
+            (   Manner == none,
+                Plan = plan(PlannedTs, Planned, _),
+                PlannedTs == Templates
+            ->  Input = planned(Planned)
+            ;   Input = Templates
+            )
         ),
         catch(interpret_command(Input, Env, State0, State, Outcome0,
                                 Report),

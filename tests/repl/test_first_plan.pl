@@ -52,7 +52,40 @@ run_counted_(Script, Out, R, P, Log) :-
     flag(fp_plans, P, P),
     sim_log(Sim, Log).
 
+% Envs: how often the session built an interpreter environment
+% (session_interpreter/4) for Last, the runs of Script alone subtracted.
+counted_envs(Script, Last, Out, Envs) :-
+    run_envs_(Script, _, E0),
+    atomics_to_string([Script, Last], All),
+    run_envs_(All, Out, E1),
+    Envs is E1 - E0.
+
+run_envs_(Script, Out, E) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    flag(fp_envs, _, 0),
+    setup_call_cleanup(
+        wrap_predicate(session:session_interpreter(_, _, _, _), fp_test, W,
+                       ( flag(fp_envs, C, C + 1), W )),
+        script_session(Cell, Script, Out, _),
+        unwrap_predicate(session:session_interpreter(_, _, _, _), fp_test)),
+    flag(fp_envs, E, E).
+
 :- begin_tests(first_plan, [cleanup(close_shared_cells)]).
+
+% The plan of the first reading runs in the environment it was made in
+% (first_plan_/4: its port stopped the planning at any event, and is the
+% session's once the plan is made): one environment a command.
+test(planned_command_one_environment, [Envs, Ok] == [1, true]) :-
+    counted_envs("", "open the gripper.\n", Out, Envs),
+    ( has(Out, "Ok"), has(Out, "<open gripper") -> Ok = true ; Ok = false ).
+
+test(planned_command_events_reach_the_dialogue, [N, Ok] == [1, true]) :-
+    % the run's events (the device line, Ok) go through the plan's port
+    counted("", "open the gripper 30 mm.\n", Out, _, Sent),
+    count(Out, "<open gripper", N),
+    ( has(Out, "Ok"), Sent = [_|_] -> Ok = true ; Ok = false ).
 
 test(plain_command_planned_once_no_readings,
      [Calls, Ok] == [readings(0)-plans(1), true]) :-
