@@ -371,9 +371,15 @@ request_label_(movel(Points), Label) :-
     length(Points, N),
     format(atom(Label), "straight line, ~d waypoints", [N]).
 request_label_(open(N), Label) :-
-    format(atom(Label), "open gripper ~w", [N]).
+    gripper_label_(open, N, Label).
 request_label_(close(N), Label) :-
-    format(atom(Label), "close gripper ~w", [N]).
+    gripper_label_(close, N, Label).
+
+gripper_label_(Verb, N, Label) :-
+    (   integer(N)                      % ~w's digits
+    ->  atomic_list_concat([Verb, ' gripper ', N], Label)
+    ;   format(atom(Label), "~w gripper ~w", [Verb, N])
+    ).
 
 % A MOVEL is shown by its first line (`MOVEL n`), the waypoints not.
 first_line_(Line, Line1) :-
@@ -544,7 +550,12 @@ dialogue_ask_line(D, Question, Line) :-
 %   One line on the command channel (reports, task equations, Ok).
 
 dialogue_say(D, Format, Args) :-
-    format(string(Text), Format, Args),
+    (   Format == "~s",
+        Args = [Text0],
+        string(Text0)
+    ->  Text = Text0                    % (a task equation: format/3's text)
+    ;   format(string(Text), Format, Args)
+    ),
     render_(D, line(command, Text)).
 
 %!  dialogue_say_text(+Dialogue, +Text) is det.
@@ -582,8 +593,20 @@ dialogue_note(D, Format, Args) :-
 %   `<move command> MOVE0 8552 ...`).
 
 dialogue_io(D, Label, Text) :-
-    format(string(Line), "      - <~w> ~w", [Label, Text]),
+    (   text_piece_(Label),
+        text_piece_(Text)
+    ->  atomics_to_string(["      - <", Label, "> ", Text], Line)
+    ;   format(string(Line), "      - <~w> ~w", [Label, Text])
+    ),
     render_(D, line(system, Line)).
+
+% An atom or a string: written by ~w as its text, as atomics_to_string/2
+% joins it (the device line of every request, before the first byte).
+text_piece_(X) :-
+    (   atom(X)
+    ->  true
+    ;   string(X)
+    ).
 
 % render_(+Dialogue, +Event): write a line(Channel, Text) or
 % prompt(Prompt, Line) event on the output, then send it to the
