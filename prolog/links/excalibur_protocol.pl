@@ -95,19 +95,20 @@ valid_waypoint_(point(Units, G)) :-
     valid_request_(moveto(Units, G)).
 
 % request_text_(+Request, -Line): the text of request_out_//1; the
-% requests of every motion (MOVETO, OPEN, CLOSE) with one format/3, the
-% integers as integer//1 writes them (~d), on the way to the first byte
-% of a command (doc/repl.md, "Speed").
+% requests of every motion (MOVETO, OPEN, CLOSE) joined by one
+% atomics_to_string/2, the integers in decimal as integer//1 writes them
+% (~d), on the way to the first byte of a command (doc/repl.md,
+% "Speed").
 request_text_(moveto([A, B, C, D, E, F], G), Line) :-
     !,
-    format(string(Line), "MOVETO ~d ~d ~d ~d ~d ~d ~d",
-           [A, B, C, D, E, F, G]).
+    atomics_to_string(["MOVETO ", A, " ", B, " ", C, " ", D, " ", E, " ",
+                       F, " ", G], Line).
 request_text_(open(N), Line) :-
     !,
-    format(string(Line), "OPEN ~d", [N]).
+    atomics_to_string(["OPEN ", N], Line).
 request_text_(close(N), Line) :-
     !,
-    format(string(Line), "CLOSE ~d", [N]).
+    atomics_to_string(["CLOSE ", N], Line).
 request_text_(Request, Line) :-
     phrase(request_out_(Request), Codes),
     string_codes(Line, Codes).
