@@ -576,7 +576,10 @@ dialogue_say_text(D, Text) :-
 %   One line on the system-messages channel, marked `*` and indented.
 
 dialogue_note(D, Format, Args) :-
-    format(string(Text), Format, Args),
+    (   note_text_(Format, Args, Text0)
+    ->  Text = Text0
+    ;   format(string(Text), Format, Args)
+    ),
     (   sub_string(Text, _, _, _, "\n")
     ->  split_string(Text, "\n", "", Lines),
         forall(member(L, Lines),
@@ -584,6 +587,19 @@ dialogue_note(D, Format, Args) :-
                  render_(D, line(system, Line)) ))
     ;   string_concat("    * ", Text, Line),      % one line
         render_(D, line(system, Line))
+    ).
+
+% note_text_(+Format, +Args, -Text): the text format/3 makes of a note
+% that needs no formatting (the session's `Syntax : ok`, a string said
+% with ~s: every command's first two notes), without it.
+note_text_(Format, Args, Text) :-
+    string(Format),
+    (   Args == []
+    ->  \+ sub_string(Format, _, _, _, "~"),
+        Text = Format
+    ;   Format == "~s",
+        Args = [Text],
+        string(Text)
     ).
 
 %!  dialogue_io(+Dialogue, +Label, +Text) is det.

@@ -787,7 +787,8 @@ log_trace_(D, primitive(Depth, T)) :-
 % succeed.
 command_(Line0, S0, S) :-
     session_dialogue(S0, D),
-    dialogue_note(D, "Imperative Command: ~s", [Line0]),
+    string_concat("Imperative Command: ", Line0, Said),
+    dialogue_note(D, "~s", [Said]),
     session_lang(S0, LC0),
     manner_phrase_(Line0, LineP, Phrase),
     catch(session_parse(S0, LineP, LC0, Templates, LC1, Used), E, true),
