@@ -51,6 +51,7 @@
 :- use_module('../language/answers', [question_answer/3,
                                        template_english/2]).
 :- use_module('../language/semantics', [manner_adverb/1,
+                                          template_first_reading/2,
                                           template_readings/2,
                                           placement_verb/1]).
 :- use_module('../language/templates_tool', [message_text/2]).
@@ -143,8 +144,9 @@ session_service(session(C, _), Name, Closure) :-
     service_(Sv, Name, Closure).
 
 service_(services(All), Name, Closure) :-
-    Opt =.. [Name, Closure],
-    option(Opt, All).
+    Opt =.. [Name, Closure0],           % (All is merge_options/3's: one
+    memberchk(Opt, All),                % Name(Value) of each name)
+    Closure = Closure0.
 
 required_(Opt, Parts) :-
     (   option(Opt, Parts)
@@ -292,8 +294,9 @@ change_(last(L), session(C, St0), session(C, St)) :-
 %   plan-only dry run; the primitives' forms only when there is none).
 
 session_interpreter(S, Which, Options00, Env) :-
-    session_library(S, Lib),
-    (   select_option(port(Port), Options00, Options0)
+    S = session(_, St),
+    session_state_library(St, Lib),
+    (   selectchk(port(Port), Options00, Options0)
     ->  true
     ;   session_port(S, Port),
         Options0 = Options00
@@ -311,29 +314,33 @@ session_interpreter(S, Which, Options00, Env) :-
         Closure = call(Prims, Port),
         IOpts1 = IOpts0
     ),
-    (   select_option(manner(M), Options0, Options)
+    (   selectchk(manner(M), Options0, Options)
     ->  Closure1 = session:manner_prims_(M, Closure)
     ;   Options = Options0,
         Closure1 = Closure
     ),
-    back_history_(S, History),
-    Closure2 = session:back_prims_(History, Port, Closure1),
-    append([Options, [port(Port)], IOpts1], IOpts),
+    Closure2 = session:back_prims_(St, Port, Closure1),
+    append(Options, [port(Port)|IOpts1], IOpts),
     interpreter_env(Lib, Closure2, IOpts, Env).
+
+% (The options of session_interpreter/4 are the session's own terms,
+% port(P) and manner(M): selectchk/3 takes them out as select_option/3
+% would.)
 
 % `put X back` (issue 13): X goes back to what it stood on before it
 % was last moved.  The history is the session's own: the cell's state
 % now and the states before each command on the undo stack, newest
-% first (History).  Planning `put X back` with no goal (the standard
-% task, the primitives' `expand`), X's support (the primitives'
+% first (History: back_history_/2, made from the session state the
+% closure carries, only when a `put X back` is planned).  Planning `put
+% X back` with no goal (the standard task, the primitives' `expand`),
+% X's support (the primitives'
 % `support`: held, rests(Label, Node), table(X, Y), none) is looked up
 % in the plan's state, then in each state of History in turn: the
 % first place (not held, not none) that differs from where X is now is
 % the goal, said in a note (`back: the bolt1 onto the slot1 of the
 % pallet, where it was before`).  No such place: the standard task's
 % refusal (where X was before is not known).
-back_history_(S, [State0|Befores]) :-
-    S = session(_, St),
+back_history_(St, [State0|Befores]) :-
     session_state_cell(St, State0),
     session_state_undo(St, U),
     undo_befores_(U, Befores).          % the states themselves, not copies
@@ -348,12 +355,14 @@ back_prims_(_, _, P, expand, check(T0), S, Body) :-
     ->  Body = []       % the interpreter's check before resolving: a task
     ;   call(P, expand, check(T0), S, Body)
     ).
-back_prims_(H, Port, P, expand, T0-T, S, Body) :-
+back_prims_(St, Port, P, expand, T0-T, S, Body) :-
     !,
     (   back_form_(T0),
         T == T0
     ->  Body = []       % the interpreter's check before resolving: a task
-    ;   back_goal_(H, P, T0, T, S, Goal, Words)
+    ;   back_form_(T0),
+        back_history_(St, H),
+        back_goal_(H, P, T0, T, S, Goal, Words)
     ->  T0 = com(V, IO, DO, _),
         port_note(Port, "back: ~s, where it was before", [Words]),
         call(P, expand, com(V, IO, DO, tskpln(nil, nil, [Goal]))-T, S, Body)
@@ -778,7 +787,8 @@ log_trace_(D, primitive(Depth, T)) :-
 % succeed.
 command_(Line0, S0, S) :-
     session_dialogue(S0, D),
-    dialogue_note(D, "Imperative Command: ~s", [Line0]),
+    string_concat("Imperative Command: ", Line0, Said),
+    dialogue_note(D, "~s", [Said]),
     session_lang(S0, LC0),
     manner_phrase_(Line0, LineP, Phrase),
     catch(session_parse(S0, LineP, LC0, Templates, LC1, Used), E, true),
@@ -828,7 +838,7 @@ command_(Line0, S0, S) :-
         ;   ability_question_(Line0),
             \+ ability_go_(S0, Reading)
         ->  S = S0
-        ;   (   Plan = plan(_, _)           % the first reading: the
+        ;   (   Plan = plan(_, _, _)        % the first reading: the
             ->  LC2 = LC1                   % context as the parse left it
             ;   reading_context_(Templates, Reading, LC1, LC2)
             ),
@@ -1042,9 +1052,10 @@ referent_chosen_(F0, F, R) :-
 % plan are kept: one is taken, several are asked between (`Do you mean
 % put the nut onto the plate?(y/n)`, in order), none leaves the first
 % (whose error is then said).  The first reading is planned first as it
-% will be run (first_plan_/3); when that plans, saying and asking
-% nothing, it is the reading, and Plan (else none) is that plan, run as
-% it is (run_command_/7's option plan/2): the sentence is planned once.
+% will be run (first_plan_/4); when that plans, saying and asking
+% nothing, it is the reading, and Plan (else none) is that plan and its
+% environment, run as it is (run_command_/7's option plan/1 of
+% plan(Templates, Plan, Env)): the sentence is planned once.
 %
 % A command with no manner (run_command_/7 runs its plan as it is) is
 % planned first, before its other readings are looked for: when that
@@ -1054,19 +1065,20 @@ referent_chosen_(F0, F, R) :-
 % bytes are those of the real run, which plans again).  The bench's
 % time to the first byte (doc/repl.md, "Speed").
 reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
-    template_readings(Templates, [First|Others0]),
+    template_first_reading(Templates, First),
     (   Phrase == none,
         \+ ( member(T, First), template_manner_(T, _, [], [_|_]) )
-    ->  (   first_plan_(S, First, Plan1)
-        ->  Tried = planned(Plan1)
+    ->  (   first_plan_(S, First, Plan1, Env1)
+        ->  Tried = planned(Plan1, Env1)
         ;   Tried = failed
         )
     ;   Tried = untried
     ),
-    (   Tried = planned(Plan0)
+    (   Tried = planned(Plan0, Env)
     ->  Reading = First,
-        Plan = plan(First, Plan0)
-    ;   (   Templates = [com(_, _, _, _)|_]
+        Plan = plan(First, Plan0, Env)
+    ;   template_readings(Templates, [_|Others0]),
+        (   Templates = [com(_, _, _, _)|_]
         ->  parse_readings_(S, Line, LC0, PRs)
         ;   PRs = []
         ),
@@ -1077,28 +1089,39 @@ reading_(Templates, Line, LC0, Phrase, S, Reading, Plan) :-
         ->  Reading = First,
             Plan = none
         ;   Tried == untried,
-            first_plan_(S, First, Plan0)
+            first_plan_(S, First, Plan0, Env)
         ->  Reading = First,
-            Plan = plan(First, Plan0)
+            Plan = plan(First, Plan0, Env)
         ;   Plan = none,
             dry_outcome_(S, First, O1),
             reading_among_(S, First, O1, Others, Reading)
         )
     ).
 
-% first_plan_(+S, +Templates, -Plan): Templates planned on the session's
-% state with the primitives of the real run (interpreter.pl,
+% first_plan_(+S, +Templates, -Plan, -Env): Templates planned on the
+% session's state with the primitives of the real run (interpreter.pl,
 % interpret_plan/4), nothing executed; fails when they do not plan or
 % the planning says or asks anything (a question, a note, the vision
 % station consulted): the dry runs then choose the reading, and the
-% real run plans it again, saying what it says.
-first_plan_(S, Templates, Plan) :-
+% real run plans it again, saying what it says.  Env is the environment
+% of the run (session_interpreter/4 with no options) that runs the plan
+% (run_command_/7): its port stopped the planning at the first event
+% (plan_port_/3, Guard `planning`); once the plan is made, it is the
+% session's port (Guard `running`), so the environment is built once.
+first_plan_(S, Templates, Plan, Env) :-
     session_state(S, State0),
-    session_interpreter(S, run, [port(session:plan_port_)], Env),
-    catch(interpret_plan(Templates, Env, State0, Plan), plan_said_, fail).
+    session_port(S, Port),
+    Guard = plan_guard(planning),
+    session_interpreter(S, run, [port(session:plan_port_(Guard, Port))],
+                        Env),
+    catch(interpret_plan(Templates, Env, State0, Plan), plan_said_, fail),
+    setarg(1, Guard, running).
 
-plan_port_(_) :-
-    throw(plan_said_).
+plan_port_(Guard, Port, Event) :-
+    (   arg(1, Guard, planning)
+    ->  throw(plan_said_)
+    ;   call(Port, Event)
+    ).
 
 % reading_context_(+Templates, +Reading, +LC0, -LC): when a reading
 % other than the first is taken ('put bolt1 in slot 4': in slot4 read
@@ -1125,9 +1148,9 @@ reading_object_(T1, T2, LC0, LC) :-
 % y does it.  (could you / would you ... ? and a request with please are
 % requests, done at once.)
 ability_question_(Line) :-
-    string_lower(Line, L0),
-    \+ \+ sub_string(L0, _, _, _, "?"),   % (a line without them is not
-    \+ \+ sub_string(L0, _, _, _, "can"), % one: not normalised)
+    \+ \+ sub_string(Line, _, _, _, "?"), % (a line without them is not
+    string_lower(Line, L0),                % one: not normalised)
+    \+ \+ sub_string(L0, _, _, _, "can"),
     normalize_space(string(L), L0),
     sub_string(L, 0, _, _, "can you "),
     sub_string(L, _, 1, 0, "?"),
@@ -1328,9 +1351,10 @@ add_log_(S0, Line, Templates, Trace, Outcome, S) :-
                    S).
 
 % Plan and execute the templates of one command; log it and push what
-% undo needs.  Option plan(Templates, Plan): Templates already planned
-% (reading_/6), run as planned when they are the command's and it has
-% no manner.
+% undo needs.  Option plan(plan(Templates, Plan, Env)): Templates
+% already planned (reading_/7) in the environment Env, run as planned
+% (in Env, when there are no other options) when they are the command's
+% and it has no manner.
 run_command_(Line, Templates0, IOpts00, S0, S, Report, Outcome) :-
     option(phrase(none), IOpts00, none),
     % (templates without manner adverbs are one group)
@@ -1348,8 +1372,8 @@ run_command_(Line, Templates0, IOpts00, S0, S, Report, Outcome) :-
     ).
 run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
     session_state(S0, State0),
-    select_option(phrase(Phrase), IOpts0, IOpts2, none),
-    select_option(plan(Plan), IOpts2, IOpts1, none),
+    select_run_option_(phrase(Phrase), IOpts0, IOpts2, none),
+    select_run_option_(plan(Plan), IOpts2, IOpts1, none),
     catch(command_manner_(S0, Templates0, Phrase, Templates, Manner), EM,
           true),
     (   nonvar(EM)
@@ -1357,13 +1381,22 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         Outcome = failed(EM),
         Templates = Templates0,
         Report = report([], [], [])
-    ;   ( Manner == none -> IOpts = IOpts1 ; IOpts = [manner(Manner)|IOpts1] ),
-        session_interpreter(S0, run, IOpts, Env),
-        (   Manner == none,
-            Plan = plan(PlannedTs, Planned),
+    ;   (   Manner == none,
+            IOpts1 == [],
+            Plan = plan(PlannedTs, Planned, Env),
             PlannedTs == Templates
-        ->  Input = planned(Planned)
-        ;   Input = Templates
+        ->  Input = planned(Planned)        % as planned, in the plan's
+        ;   (   Manner == none              % environment (first_plan_/4)
+            ->  IOpts = IOpts1
+            ;   IOpts = [manner(Manner)|IOpts1]
+            ),
+            session_interpreter(S0, run, IOpts, Env),
+            (   Manner == none,
+                Plan = plan(PlannedTs, Planned, _),
+                PlannedTs == Templates
+            ->  Input = planned(Planned)
+            ;   Input = Templates
+            )
         ),
         catch(interpret_command(Input, Env, State0, State, Outcome0,
                                 Report),
@@ -1391,6 +1424,16 @@ run_command_(Line, Templates0, IOpts0, S0, S, Report, Outcome) :-
         S2 = session(_, St2),
         session_state_undo(St2, U0),
         session_update(S2, [undo([undo(Line, State0, Done, Affixes)|U0])], S)
+    ).
+
+% select_run_option_(?Opt, +Options0, -Options, +Default): as
+% select_option/4 for the options of run_command_/7 (the session's own
+% terms, Name(Value)).
+select_run_option_(Opt, Options0, Options, Default) :-
+    (   selectchk(Opt, Options0, Options1)
+    ->  Options = Options1
+    ;   arg(1, Opt, Default),
+        Options = Options0
     ).
 
 % A command of finds only changes nothing that undo could take back
@@ -1532,7 +1575,11 @@ groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
 % says it is done once more: it is left out, so a taught task's head
 % (wiggle the gripper) matches.  (The keyword again is another thing.)
 template_manner_(T0, T, Ws0, Ws) :-
-    (   T0 = com(v(V, Advs00), O, X, P),
+    (   T0 = com(v(_, Advs00), _, _, _),
+        Advs00 == []                    % no adverbs: no manner
+    ->  T = T0,
+        Ws = Ws0
+    ;   T0 = com(v(V, Advs00), O, X, P),
         is_list(Advs00)
     ->  exclude(==(again), Advs00, Advs0),
         partition(manner_adverb, Advs0, Ms, Advs),
