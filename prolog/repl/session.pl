@@ -451,8 +451,8 @@ session_execute(T, S0, S) :-
     ->  true
     ;   Text = ""
     ),
-    run_command_(Text, [T], [], S0, S1, _, Outcome),
-    outcome_(Outcome, S1, S).
+    run_command_(Text, [T], [], S0, S1, Report, Outcome),
+    outcome_(Outcome, Report, S1, S).
 
 %!  session_run(+Session0, -Session) is det.
 %
@@ -812,9 +812,10 @@ command_(Line0, S0, S) :-
         session_state_last(St0, last(_, _, Phrase0)),
         session_update(S0, [lang(LCF), last(last(Line, Follow, Phrase0))],
                        S1),
-        run_command_(Line, Follow, [phrase(Phrase0)], S1, S2, _, Outcome),
+        run_command_(Line, Follow, [phrase(Phrase0)], S1, S2, Report,
+                     Outcome),
         referents_resolved_(S2, S3),
-        outcome_(Outcome, S3, S)
+        outcome_(Outcome, Report, S3, S)
     ;   nonvar(E)
     ->  dialogue_message(D, error, E),
         add_log_(S0, Line, [], [], failed(E), S),
@@ -834,7 +835,7 @@ command_(Line0, S0, S) :-
               ;   throw(Ball)
               )),
         (   Reading == cancelled
-        ->  outcome_(failed(cancelled), S0, S)
+        ->  outcome_(failed(cancelled), report([], [], []), S0, S)
         ;   ability_question_(Line0),
             \+ ability_go_(S0, Reading)
         ->  S = S0
@@ -845,9 +846,9 @@ command_(Line0, S0, S) :-
             session_update(S0, [lang(LC2),
                                 last(last(Line, Reading, Phrase))], S1),
             run_command_(Line, Reading, [phrase(Phrase), plan(Plan)], S1,
-                         S2, _, Outcome),
+                         S2, Report, Outcome),
             referents_resolved_(S2, S3),
-            outcome_(Outcome, S3, S)
+            outcome_(Outcome, Report, S3, S)
         )
     ).
 
@@ -1844,24 +1845,26 @@ again_(S0, S) :-
     (   Last = last(Line, Templates, Phrase)
     ->  dialogue_note(D, "again: ~s", [Line]),
         run_command_(Line, Templates, [fresh(false), phrase(Phrase)], S0,
-                     S1, _, Outcome),
-        outcome_(Outcome, S1, S)
+                     S1, Report, Outcome),
+        outcome_(Outcome, Report, S1, S)
     ;   dialogue_note(D, "Nothing to do again: no command yet.", []),
         S = S0
     ).
 
-outcome_(ok, S, S) :-
+% outcome_(+Outcome, +Report, +Session0, -Session): the outcome line
+% of a command; Report is its run_command_/7 report.
+outcome_(ok, _, S, S) :-
     session_dialogue(S, D),
     dialogue_say(D, "Ok", []).
-outcome_(failed(cancelled), S, S) :-
+outcome_(failed(cancelled), _, S, S) :-
     !,
     session_dialogue(S, D),
     dialogue_note(D, "cancelled: the command was abandoned, nothing sent", []),
     dialogue_say(D, "Not done", []).
-outcome_(failed(E), S, S) :-
+outcome_(failed(E), Report, S, S) :-
     session_dialogue(S, D),
     dialogue_message(D, error, E),
-    (   undo_offer_(S)
+    (   undo_offer_(Report, S)
     ->  session_service(S, primitives, Prims),
         session_port(S, Port),
         session_state(S, State),
@@ -1871,7 +1874,7 @@ outcome_(failed(E), S, S) :-
     ;   true
     ),
     dialogue_say(D, "Failed", []).
-outcome_(unknown_task(Verb, T), S0, S) :-
+outcome_(unknown_task(Verb, T), _, S0, S) :-
     session_dialogue(S0, D),
     session_service(S0, teach, Teach),
     (   Teach == none
@@ -1890,12 +1893,12 @@ outcome_(unknown_task(Verb, T), S0, S) :-
     ).
 
 % A command that failed after it had sent something is on the undo stack
-% with the steps it did.
-undo_offer_(session(_, St)) :-
-    session_state_undo(St, [undo(_, _, Done, _)|_]),
+% with the steps it did: its own report says something was done (a
+% command refused before its first byte is not, and the entry on top
+% of the stack is then an earlier command's, perhaps of the same line).
+undo_offer_(report(_, _, Done), session(_, St)) :-
     Done \== [],
-    session_state_log(St, [entry(_, Line, _, _, _)|_]),
-    session_state_undo(St, [undo(Line, _, _, _)|_]).
+    session_state_undo(St, [undo(_, _, Done, _)|_]).
 
 :- multifile prolog:message//1.
 

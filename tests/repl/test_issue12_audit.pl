@@ -1,0 +1,69 @@
+/*  Issue 12, the second acceptance audit's defects, each through the
+    launcher's own path against the simulated cell, with the bytes the
+    controller received.
+*/
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module('../../prolog/sim/sim_cell').
+:- use_module('../dialogues/run_session').
+:- use_module('../../prolog/composition_root').
+
+has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
+
+% Script on the demo cell (no vision), the simulator reset first; Sent:
+% the lines the controller received, but for its STATUS queries.
+demo(Script, Out, Sent) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    script_session(Cell, Script, Out, _),
+    sim_log(Sim, Log),
+    findall(L, ( member(host(L), Log),
+                 \+ sub_string(L, 0, _, _, "STATUS") ), Sent).
+
+% The output from the last occurrence of Prompt on, up to the next
+% prompt.
+after(Out, Prompt, Rest) :-
+    aggregate_all(max(I), sub_string(Out, I, _, _, Prompt), I),
+    sub_string(Out, I, _, 0, Rest0),
+    string_length(Prompt, PL),
+    sub_string(Rest0, PL, _, 0, Tail),
+    (   sub_string(Tail, J, _, _, "\n> ")
+    ->  K is PL + J + 1,
+        sub_string(Rest0, 0, K, _, Rest)
+    ;   Rest = Rest0
+    ).
+
+:- begin_tests(undo_offer, [cleanup(close_shared_cells)]).
+
+% A command refused before its first byte has done nothing: it offers
+% no undo, even when the command on top of the undo stack is the same
+% line (undo would take back that earlier one).
+test(refused_repeat_offers_no_undo) :-
+    demo("pick up the bolt1.\npick up the bolt1.\n", Out, Sent0),
+    demo("pick up the bolt1.\n", _, Sent1),
+    assertion(Sent0 == Sent1),
+    after(Out, "> pick up the bolt1.", Run),
+    assertion(has(Run, "the gripper already holds the bolt1")),
+    assertion(\+ has(Run, "type undo")),
+    assertion(has(Run, "\nFailed\n")).
+
+test(refused_again_offers_no_undo) :-
+    demo("pick up the bolt1.\nagain\n", Out, _),
+    after(Out, "> again", Run),
+    assertion(has(Run, "the gripper already holds the bolt1")),
+    assertion(\+ has(Run, "type undo")),
+    assertion(has(Run, "\nFailed\n")).
+
+% A command that failed half way still offers it (what it did).
+test(failed_half_way_still_offers_undo) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    sim_fault(Sim, refuse_after(1)),
+    script_session(Cell, "open the gripper and move the gripper onto the \c
+                          head of bolt1 and close the gripper.\n", Out, _),
+    assertion(has(Out, "type undo to take back what was done")).
+
+:- end_tests(undo_offer).
