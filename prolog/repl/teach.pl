@@ -468,7 +468,26 @@ explain_line_(S, Depth, Heads, Line, teach(Lib, W0, LC0), Teach, Body0,
         Body = Body0
     ;   dialogue_note(D, "Syntax : ok", []),
         foldl(explain_template_(S, Depth, Heads, Line), Templates,
-              ok-(teach(Lib, W0, LC1)-Body0), _-(Teach-Body))
+              ok-(teach(Lib, W0, LC1)-Body0), Status-(Teach1-Body1)),
+        line_kept_(Status, D, teach(Lib, W0, LC0), Body0, Teach1, Body1,
+                   Teach, Body)
+    ).
+
+% A line is one group of steps: when one of its commands is refused,
+% the commands before it on the line are not kept either (the task, and
+% the world it is dry-run on, stay as they were before the line); the
+% tasks taught on the way stay taught.
+line_kept_(ok, _, _, _, Teach, Body, Teach, Body).
+line_kept_(failed, D, teach(_, W0, _), Body0, teach(Lib, _, LC), Body1,
+           teach(Lib, W0, LC), Body0) :-
+    length(Body0, N0),
+    length(Body1, N1),
+    K is N1 - N0,
+    (   K > 0
+    ->  dialogue_note(D, "nor the ~d command(s) before it on this line: \c
+                          a line is added whole or not at all; the task \c
+                          keeps its ~d step(s)", [K, N0])
+    ;   true
     ).
 
 % One template of the explanation; after a failure the rest of the line

@@ -67,3 +67,39 @@ test(failed_half_way_still_offers_undo) :-
     assertion(has(Out, "type undo to take back what was done")).
 
 :- end_tests(undo_offer).
+
+:- begin_tests(teach_line_whole, [cleanup(close_shared_cells)]).
+
+% A line of several commands is one group of steps in teach mode: when
+% its last command is refused by the dry run (an occupied goal), the
+% commands before it are not kept either, and the world the explanation
+% is tried on is as it was (the nut is not held: the same line to a free
+% slot is then added whole).  Nothing is sent.
+test(refused_line_adds_none_of_its_commands, [Sent == []]) :-
+    demo("settle the nut.\ny\ny\nn\n\c
+          open the gripper.\n\c
+          move the gripper onto the top of the nut and close the gripper \c
+          and affix the gripper to the nut and move the nut onto the slot1 \c
+          of the pallet.\n\c
+          log\n\c
+          move the gripper onto the top of the nut and close the gripper \c
+          and affix the gripper to the nut and move the nut onto the slot4 \c
+          of the pallet.\n\c
+          end\nn\n", Out, Sent),
+    assertion(has(Out, "the slot1 of the pallet is occupied by the bolt1")),
+    assertion(has(Out, "go on\n    * nor the 3 command(s) before it on \c
+                        this line: a line is added whole or not at all; \c
+                        the task keeps its 1 step(s)\n")),
+    assertion(has(Out, "explained so far:\n  open the gripper\nteach 0>")),
+    assertion(has(Out, "task settle taught: 5 step(s)")).
+
+% A refused one-command line says only what it always said.
+test(refused_single_command_line_says_as_before) :-
+    demo("settle the nut.\ny\ny\nn\n\c
+          open the gripper 101 units.\n\c
+          end\nn\n", Out, _),
+    assertion(has(Out, "not added to the task; type it again or go on\n")),
+    assertion(\+ has(Out, "nor the")),
+    assertion(has(Out, "task settle taught: 0 step(s)")).
+
+:- end_tests(teach_line_whole).
