@@ -1263,17 +1263,28 @@ gripper_width_units_(Robot, width(Mm), Units, [Note]) :-
         ->  Gap is Gap0 * 1000
         ;   Gap = Gap0
         ),
+        mm_said_(Mm, MmS),
         Note = note("a finger gap of ~w mm: ~w gripper units (~1f mm)",
-                    [Mm, Units, Gap])
+                    [MmS, Units, Gap])
     ;   robot_property(Robot, gripper(width(W0, W1), _))
     ->  (   LU == m
         ->  Lo is W0 * 1000, Hi is W1 * 1000
         ;   Lo = W0, Hi = W1
         ),
-        throw(error(tskmstr(gripper_width_range(Mm, Lo, Hi)), _))
+        mm_said_(Mm, MmS),
+        throw(error(tskmstr(gripper_width_range(MmS, Lo, Hi)), _))
     ;   throw(error(tskmstr(bad_quantity(gripper_units(Mm, mm))), _))
     ).
 gripper_width_units_(_, Units, Units, []).
+
+% A gap converted from inches or cm, as said: rounded to a micrometre
+% (3 inches is 76.2 mm, not 76.19999999999999); integers and round
+% floats are as they were.
+mm_said_(Mm, MmS) :-
+    (   float(Mm)
+    ->  MmS is round(Mm * 1.0e6) / 1.0e6
+    ;   MmS = Mm
+    ).
 
 gripper_units_(open, full, 100) :- !.
 gripper_units_(close, full, 0) :- !.

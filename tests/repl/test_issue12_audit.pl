@@ -103,3 +103,25 @@ test(refused_single_command_line_says_as_before) :-
     assertion(has(Out, "task settle taught: 0 step(s)")).
 
 :- end_tests(teach_line_whole).
+
+:- begin_tests(finger_gap_said, [cleanup(close_shared_cells)]).
+
+% A finger gap in inches is said in mm rounded to a micrometre (3 inches
+% is 76.2 mm), in the note and in a refusal; a gap in mm as typed.
+test(gap_in_inches_said_rounded, [Sent == ["OPEN 95"]]) :-
+    demo("open the gripper 3 inches.\n", Out, Sent),
+    assertion(has(Out, "a finger gap of 76.2 mm: 95 gripper units \c
+                        (76.0 mm)\n")),
+    assertion(\+ has(Out, "76.19999")).
+
+test(gap_out_of_range_in_inches_said_rounded, [Sent == []]) :-
+    demo("open the gripper 4.1 inches.\n", Out, Sent),
+    assertion(has(Out, "The gripper's fingers open from 0 to 80 mm apart: \c
+                        104.14 mm is out of range (nothing sent)")).
+
+test(gap_in_mm_said_as_typed, [Sent == ["OPEN 38"]]) :-
+    demo("open the gripper 30 mm.\n", Out, Sent),
+    assertion(has(Out, "a finger gap of 30 mm: 38 gripper units \c
+                        (30.4 mm)\n")).
+
+:- end_tests(finger_gap_said).
