@@ -1682,6 +1682,9 @@ prolog:message(error(syntax_error(no_verb(Found, Col)), _)) -->
     [ 'Syntax error at column ~w: no verb in \'~w ...\'; a command starts \c
        with a verb (move, open, grasp ...), a question with where, what, \c
        how, why or is'-[Col, Found] ].
+prolog:message(error(syntax_error(number_too_large(N, Col)), _)) -->
+    [ 'At column ~w: the number ~w is too large to be read (a number \c
+       is at most about 1.8e308); nothing was sent'-[Col, N] ].
 prolog:message(error(syntax_error(illegal_character(C, Col)), _)) -->
     [ 'Illegal character \'~w\' at column ~w'-[C, Col] ].
 prolog:message(error(syntax_error(unexpected(Found, Col, Expected)), _)) -->

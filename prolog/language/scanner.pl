@@ -127,7 +127,7 @@ scan_code_(C, Cs, Col, Dict, Tokens) :-
         scan_(Cs, Col1, Dict, Tokens1)
     ;   number_start_(C, Cs)
     ->  number_codes_(C, Cs, NCs, Rest0, Len0),
-        number_value_(NCs, N0),
+        number_read_(NCs, Col, N0),
         fraction_(Rest0, N0, Len0, N, Rest, Len),
         Tokens = [t(real(N), Col)|Tokens1],
         Col1 is Col+Len,
@@ -271,6 +271,14 @@ digits_(Rest, [], Rest, L, L).
 
 append_([], L, L).
 append_([H|T], L, [H|R]) :- append_(T, L, R).
+
+% number_read_(+Codes, +Col, -N): the number the codes say; one beyond
+% a float (1e400) is a syntax error naming it and its column (number_
+% codes/2 says only float_overflow).
+number_read_(NCs, Col, N) :-
+    catch(number_value_(NCs, N), error(syntax_error(float_overflow), _),
+          ( atom_codes(Number, NCs),
+            throw(error(syntax_error(number_too_large(Number, Col)), _)) )).
 
 % .5 -> 0.5, -.5 -> -0.5, +5 -> 5: forms number_codes/2 reads.
 number_value_([0'+|Cs], N) :- !, number_value_(Cs, N).

@@ -8,6 +8,7 @@
 :- use_module('../../prolog/sim/sim_cell').
 :- use_module('../dialogues/run_session').
 :- use_module('../../prolog/composition_root').
+:- use_module('../../prolog/language/scanner').
 
 has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 
@@ -125,3 +126,30 @@ test(gap_in_mm_said_as_typed, [Sent == ["OPEN 38"]]) :-
                         (30.4 mm)\n")).
 
 :- end_tests(finger_gap_said).
+
+:- begin_tests(number_beyond_a_float, [cleanup(close_shared_cells)]).
+
+% A number the reader cannot hold (beyond a float) is a syntax error
+% naming the number and its column, not "Syntax error: float_overflow".
+test(number_beyond_a_float_named_with_its_column, [Sent == []]) :-
+    demo("open the gripper 1e400 units.\n\c
+          move the gripper up -2.5e999 inches.\n", Out, Sent),
+    assertion(has(Out, "Error: At column 17: the number 1e400 is too \c
+                        large to be read (a number is at most about \c
+                        1.8e308); nothing was sent\nFailed\n")),
+    assertion(has(Out, "Error: At column 20: the number -2.5e999 is too \c
+                        large")),
+    assertion(\+ has(Out, "float_overflow")).
+
+% The scanner's own error term (no session).
+test(scanner_error_term,
+     [throws(error(syntax_error(number_too_large('1e400', 17)), _))]) :-
+    tokenize("open the gripper 1e400 units.", _).
+
+% A number beyond a float the other way (1e-400) is read as 0.0, as
+% before.
+test(number_below_a_float_is_zero) :-
+    tokenize("open the gripper 1e-400 units.", Ts),
+    assertion(memberchk(t(real(0.0), 17), Ts)).
+
+:- end_tests(number_beyond_a_float).
