@@ -93,7 +93,8 @@ Options of robot_link_open/4 (besides those of link_open/3):
 Events (robot_events/2): alarm(Code, Text), noise(Codes),
 resync(Why, Request), resent(Request), reply_lost(Request),
 note(Note) (Note no_stream, no_stop or no_speed: a controller without
-the motion commands, doc/protocols.md).  Why is
+the motion commands, doc/protocols.md), hook_failed(E) (the joint hook
+raised E; robot_joint_hook/2).  Why is
 timeout, garbled(Line), noise(Codes), unexpected(Reply) or
 garbled_request(E): the controller answered `ERROR 1` or `ERROR 2` to a
 request that was well formed when sent, so the line corrupted it.
@@ -619,6 +620,9 @@ robot_event_(note(no_stream)) -->
 robot_event_(note(no_speed)) -->
     !,
     [ 'the controller has no SPEED: it moves at its one speed' ].
+robot_event_(hook_failed(E)) -->
+    !,
+    [ 'the joint hook failed: ~p'-[E] ].
 robot_event_(E) -->
     [ '~p'-[E] ].
 
@@ -699,11 +703,11 @@ live_known_(R, state(Units, G)) :-
 live_joints_(R, Units, G, Source) :-
     get_time(Now),
     live_set_(R, joints, live(Units, G, Now, Source)),
-    R = robot_link(Spec, Robot, _, Box),
+    R = robot_link(_, Robot, _, Box),
     (   live_get_(R, hook, Hook)
     ->  units_joints_(Robot, Units, Joints),
         catch(ignore(call(Hook, Joints, G, Source)), E,
-              print_message(warning, tskmstr(robot_hook_failed(Spec, E))))
+              event_(R, hook_failed(E)))
     ;   true
     ),
     live_port_(Source, Robot, Units, G, Box).
@@ -948,7 +952,9 @@ robot_link_pose_known(R) :-
 %   the link learns the arm's joints (robot_live_state/2 describes the
 %   arguments), in the thread that reads the link.  `none` removes it.
 %   The option joint_hook(Closure) of robot_link_open/4 sets it too.
-%   An exception in Closure is printed and otherwise ignored.
+%   An exception E in Closure is the link event hook_failed(E) (kept
+%   for robot_events/2, reported to the port of the request in
+%   progress) and otherwise ignored.
 robot_joint_hook(R, Closure) :-
     must_be_robot_link_(R),
     must_be(callable, Closure),
@@ -1142,5 +1148,3 @@ prolog:error_message(tskmstr(robot_stopped(_Request, state(Units, G)))) -->
 prolog:error_message(tskmstr(robot_pose_unknown(Spec))) -->
     [ 'Where the arm of ~w is is not known (a motion was lost); \c
        ask MANIP first'-[Spec] ].
-prolog:message(tskmstr(robot_hook_failed(Spec, E))) -->
-    [ 'Robot link ~w: the joint hook failed: ~p'-[Spec, E] ].

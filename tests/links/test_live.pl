@@ -46,6 +46,16 @@ count_hook(Joints, _G, Source) :-
 %   Joint 1 moves 60 degrees at 30 deg/s: 2 s.
 two_second_move([60, 0, -90, 0, -90, 0]).
 
+failing_hook(_, _, _) :-
+    throw(hook_boom).
+
+:- dynamic warned_/1.
+
+message_text_(Term, Text) :-
+    phrase(prolog:message(Term), Lines),
+    with_output_to(string(Text),
+                   print_message_lines(current_output, '', Lines)).
+
 :- begin_tests(live_stream).
 
 test(stream_updates_the_link_during_a_2_s_motion,
@@ -125,6 +135,28 @@ test(stream_samples_are_live_joints_events_on_the_port,
     assertion(G == 0),
     assertion(Q1 > 50),
     assertion(Q1 =< 60).
+
+%   A joint hook that raises: the link event hook_failed(E) on the
+%   request's port and in robot_events/2, no printed warning; the
+%   motion goes on (its OK is the reply).
+test(failing_joint_hook_is_a_link_event_not_a_warning,
+     [ setup(( start([time_scale(0)], [joint_hook(failing_hook)], Sim, R),
+               retractall(warned_(_)),
+               asserta((user:message_hook(M, warning, _) :-
+                            assertz(warned_(M)), fail), Ref) )),
+       cleanup(( erase(Ref), stop(Sim, R) )) ]) :-
+    port_collector([], P),
+    robot_moveto(R, [10, 0, -90, 0, -90, 0], 0, [port(P)]),
+    port_events(P, Es),
+    sim_robot_spec(Sim, Spec),
+    assertion(memberchk(link_event(Spec, hook_failed(hook_boom)), Es)),
+    robot_events(R, Kept),
+    assertion(memberchk(hook_failed(hook_boom), Kept)),
+    assertion(\+ warned_(_)),
+    message_text_(tskmstr(robot_event(Spec, hook_failed(hook_boom))), Text),
+    assertion(sub_string(Text, _, _, _, "the joint hook failed: hook_boom")),
+    hosts(Sim, Lines),
+    assertion(last(Lines, "MOVETO 1000 0 -9000 0 -9000 0 0")).
 
 :- end_tests(live_stream).
 
