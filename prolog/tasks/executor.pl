@@ -44,7 +44,8 @@
 :- use_module(frames).
 :- use_module(standard_tasks, [standard_task_body/4, standard_task_note/3,
                                 standard_places/5,
-                                standard_carry/4]).
+                                standard_carry/4,
+                                held_part_support/4]).
 
 % The geometric checks of prolog/world/safety.pl, when that module is
 % part of the build (it is called through safety:..., guarded).
@@ -887,7 +888,7 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
       cell_state(W, Fr, _), S, step(Notes, gripper(Verb, Units), S)) :-
     must_have_robot_(R),
     world_robot(W, Robot),
-    gripper_width_units_(Robot, Units0, Units1, Notes),
+    gripper_width_units_(Robot, Units0, Units1, Notes0),
     gripper_units_(Verb, Units1, Units),
     gripper_range_(Robot, Units),
     (   Verb == close
@@ -901,21 +902,54 @@ plan_(gripper(Verb, Units0), pctx(_, devices(R, _, _), _),
         ;   W1 = W
         )
     ;   Verb == open
-    ->  opened_releases_(W, W1)
+    ->  opened_releases_(W, W1, Falls)
     ;   W1 = W
+    ),
+    (   ( var(Falls) ; R == dry )        % (teach: its world may lag)
+    ->  Notes = Notes0
+    ;   append(Notes0, Falls, Notes)
     ),
     S = cell_state(W1, Fr, Units).
 
 % An open lets go of what the gripper holds: the world model no longer
 % moves the held part with the gripper (as `unfix the gripper from X`
-% would; a later unfix of it changes nothing), so the part stays where
-% the opening left it.  Thesis 5.6.1 keeps affixment explicit; an
-% opened gripper that goes on carrying a part would be a world model
-% that lies about the cell.
-opened_releases_(W0, W) :-
+% would; a later unfix of it changes nothing).  Thesis 5.6.1 keeps
+% affixment explicit; an opened gripper that goes on carrying a part
+% would be a world model that lies about the cell.  A part let go of
+% more than 2 mm above what is below it (held_part_support/4) falls onto
+% it, as it does in the cell: the world model moves it (and what is
+% fixed to it) straight down by the gap, and Falls says so, one note a
+% part (not on a teach dry run, whose world does not follow an
+% unverified step).
+opened_releases_(W0, W, Falls) :-
     gripper_arcs_(W0, Arcs),
     held_arcs_(Arcs, W0, Pairs),
-    foldl(unfix_pair_, Pairs, W0, W).
+    foldl(unfix_pair_, Pairs, W0, W1),
+    foldl(falls_(W0), Pairs, Falls0, W1, W),
+    exclude(==([]), Falls0, Falls).
+
+falls_(W0, G-H, Fall, W1, W) :-
+    H = node(_, P),
+    held_part_support(W0, P, Gap, SW),
+    (   Gap > 2
+    ->  world_arc_between(W1, G, H, arc(N1, F1, t(L, _), F2, N2)),
+        world_location(W1, G, WG),
+        world_location(W1, H, WH0),
+        NGap is -Gap,
+        ht_trans(0, 0, NGap, Down),
+        ht_compose(Down, WH0, WH),
+        (   N1 == G
+        ->  ht_inverse(WG, IG),
+            ht_compose(IG, WH, HT)
+        ;   ht_inverse(WH, IH),
+            ht_compose(IH, WG, HT)
+        ),
+        world_update_arcs(W1, [], [arc(N1, F1, t(L, HT), F2, N2)], W),
+        Fall = note("the ~w falls ~1f mm onto ~s as the gripper lets go",
+                    [P, Gap, SW])
+    ;   W = W1,
+        Fall = []
+    ).
 
 % The G-H of each arc whose gripper end G is fixed and whose other end H
 % is a frame of a part (one pass along the arcs, in their order).
@@ -961,7 +995,7 @@ closed_on_in_(Arcs, W, G, node(F, P)) :-
 % moves the part with the gripper, as `affix the gripper to` it would (a
 % later affix changes nothing).  A close to a set point (`close the
 % gripper 20 units`) leaves affixment as it is.  An open lets go
-% (opened_releases_/2).
+% (opened_releases_/3).
 closed_grasps_(GArcs, W0, W) :-
     (   closed_on_in_(GArcs, W0, G, N)
     ->  world_affix(W0, G, N, W)
@@ -1395,7 +1429,7 @@ held_part_in_(Arcs, W, Part) :-
 
 % gripper_arcs_(+W, -Arcs): the arcs at a frame of the gripper, in the
 % order of world_arcs/2 (the only arcs held_part_/2, closed_on_in_/4 and
-% opened_releases_/2 look at: each wants a gripper end), found through
+% opened_releases_/3 look at: each wants a gripper end), found through
 % the world's index rather than by walking every arc of the world.
 gripper_arcs_(W, Arcs) :-
     world_part_arcs(W, gripper, Arcs).
@@ -1819,7 +1853,9 @@ joints_close_(A, B) :-
 %   step's state is the state before the first step.
 %
 %   @error tskmstr(cannot_undo(pose_unknown)) when where the arm is is
-%   not known (a lost motion, until reconnect); the errors of the limit
+%   not known (a lost motion, until reconnect);
+%   tskmstr(cannot_undo(fell(Part, Gap, Surface))) for an open that let
+%   a held part fall (opened_releases_/3); the errors of the limit
 %   and gripper checks when a way back is refused.
 
 reverse_steps(pctx(_, devices(R, _, _), _), Done, SNow, Steps) :-
@@ -1867,10 +1903,22 @@ reverse_step_(done(N, step(_, Device, _), SBefore)-SAfter, [Step|T], T) :-
     ->  gripper_range_(Robot, G),
         (   G > After
         ->  V = open
-        ;   V = close
+        ;   V = close,
+            must_not_have_fallen_(W)
         ),
         Step = step([], gripper(V, G), SBefore)
     ;   Step = step([], none, SBefore)
+    ).
+
+% An open that let a held part fall onto what was below it
+% (opened_releases_/3) cannot be taken back by closing the gripper: the
+% part is no longer between the fingers.
+must_not_have_fallen_(W) :-
+    (   held_part_(W, P),
+        held_part_support(W, P, Gap, SW),
+        Gap > 2
+    ->  throw(error(tskmstr(cannot_undo(fell(P, Gap, SW))), _))
+    ;   true
     ).
 
 % reverse_motion_(+Device, +J, +G, +SAfter, -Back): the way back to the
@@ -2045,6 +2093,9 @@ prolog:message(error(tskmstr(beyond_extent(What, Dist, Extent)), _)) -->
     ),
     [ ' (~0f mm: twice the arm\'s reach); nothing was sent'-[Extent] ].
 
+prolog:message(error(tskmstr(cannot_undo(fell(P, Gap, SW))), _)) -->
+    [ 'the ~w fell ~1f mm onto ~s when the gripper let go: closing the \c
+       gripper would not take it back; pick it up again'-[P, Gap, SW] ].
 prolog:message(error(tskmstr(cannot_undo(pose_unknown)), _)) -->
     [ 'where the arm is is not known (the last motion was lost): \c
        type reconnect first (the arm taken from the controller), then \c

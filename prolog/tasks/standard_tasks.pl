@@ -11,6 +11,7 @@
             standard_task_body/4,      % +Template0, +Template, +World,
                                        % -Body
             standard_task_note/3,      % +Template, +World, -Note
+            held_part_support/4,       % +World, +Part, -Gap, -Surface
             depart_mm/1,               % -Mm
             standard_places/5,         % +T0, +Ts0, +World, -Ts, -Left
             standard_carry/4           % +Ts0, +Plural, +World, -Ts
@@ -596,10 +597,26 @@ occupied_(W, Node) :-
 % put X down: onto what is straight below X (a feature of another part
 % within 20 mm of X's x and y, the highest), else onto the table.
 % must_rest_(+W, +P): the held part P rests on something (its bottom
-% within 2 mm of the surface straight below it: a feature of another
-% part within 20 mm across, or the table): letting go of it in the air
-% would drop it, refused naming the gap and the surface (put it down).
+% within 2 mm of the surface straight below it, held_part_support/4):
+% letting go of it in the air would drop it, refused naming the gap and
+% the surface (put it down).
 must_rest_(W, P) :-
+    held_part_support(W, P, Gap, SW),
+    (   Gap =< 2
+    ->  true
+    ;   throw(error(tskmstr(would_drop(P, Gap, SW)), _))
+    ).
+
+%!  held_part_support(+World, +Part, -Gap, -Surface) is det.
+%
+%   The surface straight below Part (its frame's origin taken as its
+%   bottom): the highest feature of another part not held, within 20 mm
+%   of Part across and at most 1 mm above Part's bottom, else the table.
+%   Gap is the height in mm of Part's bottom above it, Surface its words
+%   (`the slot1 of the pallet`, `the table`).  What a release checks and
+%   an open lets a part fall onto.
+
+held_part_support(W, P, Gap, SW) :-
     world_location(W, node(P, P), HT),
     ht_xyzrpy(HT, xyzrpy(X, Y, Z, _, _, _)),
     world_table_z(W, TZ),
@@ -622,11 +639,7 @@ must_rest_(W, P) :-
     ;   ZS = TZ,
         SW = "the table"
     ),
-    Gap is Z - ZS,
-    (   Gap =< 2
-    ->  true
-    ;   throw(error(tskmstr(would_drop(P, Gap, SW)), _))
-    ).
+    Gap is Z - ZS.
 
 down_goal_(W, F, Goal) :-
     frame_part_(W, F, P),

@@ -618,8 +618,8 @@ outcome(299, as_meant, "taught as a step (dry run), as meant").
 printed(299, '5c84a5091d22b489c49f304871a30143d3001ce0').
 outcome(300, as_meant, "insert stored (its 7 steps accepted)").
 printed(300, '5499896514c251f88c96c774fd61d9e2b26acc1b').
-outcome(301, as_meant, "the taught insert run for bolt2 and hole3, as taught").
-printed(301, b61177028327ee4ddea94aca72ffbe8c35bd271c).
+outcome(301, as_meant, "the taught insert run for bolt2 and hole3, as taught; the 5.4 mm fall onto hole3 said and followed by the world model").
+printed(301, '3913c0e8ad21683b07178a10e7d2ba5d35683df8').
 outcome(303, as_meant, "the offers to add stack as a verb and teach it, as meant").
 printed(303, '25b97d4cd551987f5b1ab7d4c062b5ddaa84f310').
 outcome(306, as_meant, "taught as a step (dry run), as meant").
@@ -652,7 +652,7 @@ outcome(322, as_meant, "fasten stored (3 steps), back to assemble's teaching").
 printed(322, '42648f05e1059a569d38b088c86987a643ddef1e').
 outcome(323, as_meant, "assemble stored (3 steps: insert, insert, fasten)").
 printed(323, fa03af463e28c20555a1bd1c96841f410a120951).
-outcome(324, as_meant, "the taught assemble run: both inserts, then the nut carried onto bolt2 and let go").
-printed(324, d140ff0bbeee6c9475794964b68d81341754e2ad).
+outcome(324, as_meant, "the taught assemble run: both inserts (their 5.4 mm falls said), then the nut carried onto bolt2 and let go").
+printed(324, b8b78486df7254717f08f4582343a817713a2c7e).
 outcome(326, as_meant, "the teach-mode offer, as meant").
 printed(326, '8031c76dd757edafe460411c4d4393f71d9eb16b').
