@@ -20,7 +20,7 @@
 :- use_module(library(pairs)).
 :- use_module('../world/world', [world_arc/2, world_part_type/3,
                                   world_part_features/3, world_location/3,
-                                  world_table_z/2]).
+                                  world_table_z/2, world_part_arcs/3]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
 :- use_module('../world/world_state', [world_object_type/3]).
 :- use_module(primitive_forms, [primitive_verb/1, verb_synonym/3,
@@ -834,8 +834,11 @@ holds_(W, f(N, A)) :-
     ;   world_part_type(W, Part, N)
     ).
 
+% (the gripper's arcs through the world's index, in the order of
+% world_arc/2: each arc held_/2 takes has a gripper end)
 held_(W, Part) :-
-    world_arc(W, arc(N1, F1, _, F2, N2)),
+    world_part_arcs(W, gripper, Arcs),
+    member(arc(N1, F1, _, F2, N2), Arcs),
     (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
     ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
     ),
