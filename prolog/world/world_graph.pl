@@ -727,7 +727,8 @@ step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
 %   @error tskmstr(unknown_frame(Start)) if Start is not in World.
 %   @error type_error(list, Except)
 
-world_fixed_reach(World, Start, Except, reach(Ids, Slots, Marks, ArcsT)) :-
+world_fixed_reach(World, Start, Except,
+                  reach(Ids, Slots, Marks, ArcsT, [S|Q])) :-
     must_be_world(World),
     must_be(list, Except),
     World = world(_, index(Ids, Slots, ArcsT, _), _),
@@ -736,6 +737,9 @@ world_fixed_reach(World, Start, Except, reach(Ids, Slots, Marks, ArcsT)) :-
     functor(Marks, m, N),
     arg(S, Marks, start),
     reach_bfs_([S|Q], Q, Slots, ArcsT, Except, Marks).
+
+% (the queue of the search, closed when it runs empty, is the list of
+% the numbers of the nodes reached: reach_boundary/2 walks only them)
 
 reach_bfs_(Queue, Tail, Slots, ArcsT, Except, Marks) :-
     (   Queue == Tail
@@ -767,7 +771,7 @@ near_flag_(bwd, _, F2, F2).
 %   Steps is the path inside Reach from its start to Node, as
 %   world_path/4 gives them; fails when Node is not in Reach.
 
-reach_path(reach(Ids, _, Marks, ArcsT), Node, Steps) :-
+reach_path(reach(Ids, _, Marks, ArcsT, _), Node, Steps) :-
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M),
@@ -775,7 +779,7 @@ reach_path(reach(Ids, _, Marks, ArcsT), Node, Steps) :-
 
 %!  reach_includes(+Reach, +Node) is semidet.
 %   Node moves with the start of Reach.
-reach_includes(reach(Ids, _, Marks, _), Node) :-
+reach_includes(reach(Ids, _, Marks, _, _), Node) :-
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M).
@@ -785,11 +789,9 @@ reach_includes(reach(Ids, _, Marks, _), Node) :-
 %   The arcs joining a frame in Reach to one outside it, sorted (the
 %   arcs an isolation cuts).
 
-reach_boundary(reach(_, Slots, Marks, ArcsT), Arcs) :-
-    functor(Marks, _, N),
+reach_boundary(reach(_, Slots, Marks, ArcsT, Reached), Arcs) :-
     findall(Arc,
-            ( between(1, N, I),
-              arg(I, Marks, MI), nonvar(MI),
+            ( member(I, Reached),
               arg(I, Slots, n(_, Adj)),
               member(a(J, _, K), Adj),
               arg(J, Marks, M), var(M),
