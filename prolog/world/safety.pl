@@ -458,15 +458,31 @@ safety_scene_pose(Scene, G, Verdict) :-
     ),
     must_be_ht_(G),
     (   quick_foreign_(Scene, G)
-    ->  Q = clear
-    ;   quick_(Quick, G, TableZ, Tol, Q)
-    ),
-    (   Q == clear
     ->  Verdict = ok
-    ;   Quick = quick(Id, _, _),
-        exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
-                    Grasp, Insert, G, Verdict)
+    ;   last_exact_(Scene, G, Verdict0)
+    ->  Verdict = Verdict0
+    ;   quick_(Quick, G, TableZ, Tol, Q),
+        (   Q == clear
+        ->  Verdict = ok
+        ;   Quick = quick(Id, _, _),
+            exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held,
+                        Obstacles, Grasp, Insert, G, Verdict),
+            b_setval(safety_last_exact, e(Scene, G, Verdict))
+        )
     ).
+
+% The verdict of the last pose the exact test decided, when it is this
+% very scene (same_term/2) and the same pose (==/2): a pure function of
+% the two, kept in a backtrackable global variable (b_setval/2: the
+% terms are referred to, not copied), so only within the computation
+% that made it.  A motion that starts where it ends checks its start and
+% its one sweep sample at the same pose in the same scene (a move of the
+% gripper to the grasp point it is at).
+last_exact_(Scene, G, Verdict) :-
+    nb_current(safety_last_exact, e(Scene0, G0, Verdict0)),
+    same_term(Scene0, Scene),
+    G0 == G,
+    Verdict = Verdict0.
 
 %!  safety_scene_sweep_test(+Scene, -Test) is det.
 %

@@ -232,6 +232,21 @@ test(fingers_may_enclose_the_grasped_part, V == ok) :-
     target_(W, move(Gr, to, node(grasp_point, disk)), G),
     safety_pose(W, G, [grasp(disk)], V).
 
+% The last pose the exact test decided is kept with its scene: the same
+% pose asked again of that scene gets the same verdict, of another scene
+% that scene's own (the grasp exempts the disk in one, not the other).
+test(exact_verdict_kept_for_its_scene_only, [true(about_(D, 5.0))]) :-
+    demo_disk_(W),
+    gripper_(Gr),
+    target_(W, move(Gr, to, node(grasp_point, disk)), G),
+    safety_scene(W, [grasp(disk)], Grasp),
+    safety_scene(W, [], NoGrasp),
+    maplist([S, V]>>safety_scene_pose(S, G, V),
+            [Grasp, Grasp, NoGrasp, NoGrasp, Grasp], Vs),
+    Vs = [ok, ok, Refused, Refused1, ok],
+    assertion(Refused == Refused1),
+    Refused = refused(inside(gripper, disk, D)).
+
 % The post is 80 mm tall: grasped at 10 mm below its top the fingers
 % (40 mm) enclose it; at 60 mm below, the palm is 20 mm inside it.
 test(palm_may_not_enter_the_grasped_part, [true(about_(D, 20.0))]) :-
