@@ -164,13 +164,27 @@ occ_id_(T, I) :-
     integer(I).
 
 occurrence_(T0, T, I0, I) :-
-    (   occ_tag_(I0, T0, _, false, true),
+    (   ground(T0),
+        \+ has_any_(T0)
+    ->  T = T0,                         % (no marker any: nothing tagged)
+        I = I0
+    ;   occ_tag_(I0, T0, _, false, true),
         \+ occ_id_(T0, _)
     ->  I is I0 + 1,
         occ_tag_(I, T0, T, false, _)
     ;   T = T0,
         I = I0
     ).
+
+% has_any_(+T): the atom any is a subterm of the ground T (a template
+% without it has no list occ_tag_/5 tags).
+has_any_(any) :-
+    !.
+has_any_(T) :-
+    compound(T),
+    arg(_, T, A),
+    has_any_(A),
+    !.
 
 % occ_tag_(+I, +T0, -T, +Tagged0, -Tagged): every list of T0 with the
 % marker any and without again gets occ(I) last.
