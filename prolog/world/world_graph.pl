@@ -244,6 +244,10 @@ world_update_arcs(World0, Remove, Add, World) :-
     (   Remove == [],
         Add == []
     ->  World = World0                  % the same arcs: the same index
+    ;   Remove == [],
+        Add = [Arc],
+        replaced_arc_(Set0, Index0, Arc, Set, Index)
+    ->  World = world(Set, Index, Data)
     ;   foldl(del_arc_, Remove, Set0, Set1),
         foldl(put_arc_, Add, Set1, Set),
         update_index_(Set0, Set, Remove, Add, Index0, Index),
@@ -253,6 +257,29 @@ world_update_arcs(World0, Remove, Add, World) :-
         ;   make_world_(Set, Data, World)
         )
     ).
+
+% replaced_arc_(+Set0, +Index0, +Arc, -Set, -Index): Arc replaces the
+% arc between the same two nodes, made from the same Node1 (the arm's
+% T6 arc after a motion): the index update_index_/6 makes of it, made
+% directly (the arc keeps its number and its place in both adjacencies;
+% nothing else changes).  Fails for an arc new to the world or one
+% whose direction changes.
+replaced_arc_(Set0, Index0, Arc, Set, Index) :-
+    arc_key_(Arc, Key),
+    get_assoc(Key, Set0, A0),
+    arg(1, A0, M0),
+    arg(1, Arc, M),
+    M0 == M,
+    put_assoc(Key, Set0, Arc, Set),
+    Index0 = index(Ids, Slots, ArcsT0, Dead),
+    (   A0 == Arc
+    ->  ArcsT = ArcsT0
+    ;   old_arc_number_(A0, Slots, ix(Ids, _, _, t, _, _), _, _, K),
+        compound_name_arguments(ArcsT0, Name, Args),
+        compound_name_arguments(ArcsT, Name, Args),
+        setarg(K, ArcsT, Arc)
+    ),
+    Index = index(Ids, Slots, ArcsT, Dead).
 
 % The index of Set made from the index of Set0 (update_index_/6): only
 % the arcs of Remove and Add are looked at.  An arc new to the world
@@ -294,9 +321,12 @@ args_now_(T0, Name, N, Mods, T) :-
         N =:= N0
     ->  T = T0                          % nothing changed: T0 itself
     ;   T0 =.. [_|Args0],
-        Extra is N - N0,
-        length(New, Extra),
-        append(Args0, New, Args),
+        (   N =:= N0
+        ->  Args = Args0
+        ;   Extra is N - N0,
+            length(New, Extra),
+            append(Args0, New, Args)
+        ),
         T =.. [Name|Args],              % a new term: setarg/3 on it
         assoc_to_list(Mods, Pairs),     % changes nothing else
         maplist(set_mod_(T), Pairs)
@@ -531,7 +561,10 @@ world_path(World, From, To, Steps) :-
     ).
 
 node_id_(Ids, Node, I) :-
-    must_be(ground, Node),
+    (   ground(Node)                % (must_be(ground, Node) inline)
+    ->  true
+    ;   instantiation_error(Node)
+    ),
     (   get_assoc(Node, Ids, I0)
     ->  I = I0
     ;   throw(error(tskmstr(unknown_frame(Node)), _))
@@ -582,7 +615,7 @@ marks_path_(I, Marks, ArcsT, Steps0, Steps) :-
 
 world_locate(World, From, To, HT) :-
     world_path(World, From, To, Steps),
-    steps_ht(Steps, HT).
+    steps_ht_(Steps, HT).
 
 %!  world_locations(+World, +From, +Nodes, -HTs) is det.
 %
@@ -671,7 +704,7 @@ marked_location_(Marks, ArcsT, From, Node, T, HT) :-
     (   var(M)
     ->  throw(error(tskmstr(no_path(From, Node)), _))
     ;   marks_path_(T, Marks, ArcsT, [], Steps),
-        steps_ht(Steps, HT)
+        steps_ht_(Steps, HT)
     ).
 
 %!  world_location(+World, +Node, -HT) is det.
@@ -685,11 +718,20 @@ world_location(World, Node, HT) :-
 %   @error type_error(list, Steps)
 steps_ht(Steps, HT) :-
     must_be(list, Steps),
-    foldl(step_ht_, Steps, none, HT0),
+    steps_ht_(Steps, HT).
+
+% (a path world_path/4 made: a list already)
+steps_ht_(Steps, HT) :-
+    steps_ht_(Steps, none, HT0),
     (   HT0 == none
     ->  ht_identity(HT)
     ;   HT = HT0
     ).
+
+steps_ht_([], HT, HT).
+steps_ht_([Step|Steps], Acc, HT) :-
+    step_ht_(Step, Acc, Acc1),
+    steps_ht_(Steps, Acc1, HT).
 
 step_ht_(Step, Acc, HT) :-
     step_transform_(Step, T),
