@@ -258,8 +258,8 @@ carry_(W, Plural, T, [Body|Bs], Bs) :-
         ;   verb_synonym(V, move, Dir0),
             Dir0 \== none
         ),
-        carry_dir_(Advs, Dir0, Dir),
-        carried_part_(W, X)
+        carried_part_(W, X),
+        carry_dir_(Advs, Dir0, Dir)
     ->  Pick = com(v(pick, [up]), nil, f(X, A), nil),
         (   memberchk(Dir, [up, down])
         ->  % the pick's lift counts: the part ends as far up (down) as
@@ -294,12 +294,19 @@ carry_(W, Plural, T, [Body|Bs], Bs) :-
 
 % The direction of the move: its last direction word, else the verb's.
 carry_dir_(Advs, Dir0, Dir) :-
-    include([D]>>memberchk(D, [up, down, left, right, forward, forwards,
-                               backward, backwards, back]), Advs, Ds),
-    (   last(Ds, Dir)
-    ->  true
+    (   last_direction_(Advs, none, Dir1),
+        Dir1 \== none
+    ->  Dir = Dir1
     ;   Dir0 \== none,
         Dir = Dir0
+    ).
+
+last_direction_([], D, D).
+last_direction_([A|As], D0, D) :-
+    (   memberchk(A, [up, down, left, right, forward, forwards, backward,
+                      backwards, back])
+    ->  last_direction_(As, A, D)
+    ;   last_direction_(As, D0, D)
     ).
 
 % X names a part the gripper does not hold: a part of the world model,
