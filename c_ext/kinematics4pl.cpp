@@ -624,6 +624,131 @@ foreign_t pl_sweep_test_clear(term_t spec, term_t g)
     });
 }
 
+// ------------------------------------------------- points placed by an HT
+// safety.pl's point_world_/3, operation for operation: for the HT
+// ht(v(Nx,Ny,Nz), v(Ox,Oy,Oz), v(Ax,Ay,Az), v(Px,Py,Pz)) and a point
+// v(X,Y,Z), Wx is Px + X * Nx + Y * Ox + Z * Ax (and so for y, z), left
+// to right, no fused multiply-add (-ffp-contract=off) and no sign of
+// zero changed, so that each coordinate is the double the Prolog code
+// computes.  Only for an HT of floats (its products are then floats
+// whatever the point's numbers, as in Prolog); anything else, and a
+// result that is not finite (Prolog raises an evaluation error), fails,
+// for the caller's Prolog code to decide.
+
+struct Placer {
+    double n[3], o[3], a[3], p[3];
+};
+
+bool get_float_ht(term_t t, Placer &h)
+{
+    if (!PL_is_functor(t, F_ht4))
+        return false;
+    term_t v = PL_new_term_ref(), x = PL_new_term_ref();
+    double *cols[4] = {h.n, h.o, h.a, h.p};
+    for (int i = 0; i < 4; i++) {
+        _PL_get_arg(i + 1, t, v);
+        if (!PL_is_functor(v, F_v3))
+            return false;
+        for (int j = 0; j < 3; j++) {
+            _PL_get_arg(j + 1, v, x);
+            if (!PL_is_float(x) || !PL_get_float(x, &cols[i][j]))
+                return false;
+        }
+    }
+    return true;
+}
+
+// A coordinate: a float, or an integer a double holds exactly (Prolog
+// promotes it to that double).
+bool get_coord(term_t t, double &d)
+{
+    if (PL_is_float(t))
+        return PL_get_float(t, &d);
+    int64_t i;
+    if (PL_is_integer(t) && PL_get_int64(t, &i)
+        && i <= (int64_t(1) << 53) && i >= -(int64_t(1) << 53)) {
+        d = static_cast<double>(i);
+        return true;
+    }
+    return false;
+}
+
+bool place(const Placer &h, const double c[3], double w[3])
+{
+    for (int j = 0; j < 3; j++) {
+        const double x = c[0] * h.n[j];
+        const double y = c[1] * h.o[j];
+        const double z = c[2] * h.a[j];
+        w[j] = h.p[j] + x + y + z;
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)
+            || !std::isfinite(w[j]))
+            return false;
+    }
+    return true;
+}
+
+bool unify_v3_list(term_t tail, term_t head, const double w[3])
+{
+    return PL_unify_list(tail, head, tail)
+        && PL_unify_term(head, PL_FUNCTOR, F_v3, PL_FLOAT, w[0],
+                         PL_FLOAT, w[1], PL_FLOAT, w[2]);
+}
+
+// ht_points_world(+HT, +Points, -WPoints): each v(X,Y,Z) of Points placed.
+foreign_t pl_ht_points_world(term_t t, term_t points, term_t out)
+{
+    return guard([&] {
+        Placer h;
+        if (!get_float_ht(t, h))
+            return (foreign_t)FALSE;
+        term_t in = PL_copy_term_ref(points), p = PL_new_term_ref();
+        term_t tail = PL_copy_term_ref(out), head = PL_new_term_ref();
+        term_t x = PL_new_term_ref();
+        while (PL_get_list(in, p, in)) {
+            double c[3], w[3];
+            if (!PL_is_functor(p, F_v3))
+                return (foreign_t)FALSE;
+            for (int j = 0; j < 3; j++) {
+                _PL_get_arg(j + 1, p, x);
+                if (!get_coord(x, c[j]))
+                    return (foreign_t)FALSE;
+            }
+            if (!place(h, c, w) || !unify_v3_list(tail, head, w))
+                return (foreign_t)FALSE;
+        }
+        return (foreign_t)(PL_get_nil(in) && PL_unify_nil(tail));
+    });
+}
+
+// ht_corners_world(+HT, +Poly, +Z, -Vs, ?Tail): the corners X-Y of Poly at
+// height Z placed, in order, the difference list Vs-Tail.
+foreign_t pl_ht_corners_world(term_t t, term_t poly, term_t zt, term_t out,
+                              term_t rest)
+{
+    return guard([&] {
+        Placer h;
+        double c[3];
+        if (!get_float_ht(t, h) || !get_coord(zt, c[2]))
+            return (foreign_t)FALSE;
+        term_t in = PL_copy_term_ref(poly), p = PL_new_term_ref();
+        term_t tail = PL_copy_term_ref(out), head = PL_new_term_ref();
+        term_t x = PL_new_term_ref();
+        while (PL_get_list(in, p, in)) {
+            double w[3];
+            if (!PL_is_functor(p, F_minus2))
+                return (foreign_t)FALSE;
+            for (int j = 0; j < 2; j++) {
+                _PL_get_arg(j + 1, p, x);
+                if (!get_coord(x, c[j]))
+                    return (foreign_t)FALSE;
+            }
+            if (!place(h, c, w) || !unify_v3_list(tail, head, w))
+                return (foreign_t)FALSE;
+        }
+        return (foreign_t)(PL_get_nil(in) && PL_unify(tail, rest));
+    });
+}
+
 // ---------------------------------------------- straight-line step test
 // The arithmetic of kinematics_path.pl's step test (step_ok_/5: the
 // gripper at 1/4, 1/2 and 3/4 of a step) and line_dev_/5, operation for
@@ -959,5 +1084,9 @@ extern "C" install_t install_kinematics4pl()
                         (pl_function_t)pl_robot_fk_sweep_test, 0);
     PL_register_foreign("sweep_test_clear", 2,
                         (pl_function_t)pl_sweep_test_clear, 0);
+    PL_register_foreign("ht_points_world", 3,
+                        (pl_function_t)pl_ht_points_world, 0);
+    PL_register_foreign("ht_corners_world", 5,
+                        (pl_function_t)pl_ht_corners_world, 0);
     PL_register_foreign("robot_ik_", 5, (pl_function_t)pl_robot_ik, 0);
 }

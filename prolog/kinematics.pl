@@ -31,6 +31,8 @@
             robot_fk_tool_sweep_test/6, % +Robot, +Joints0, +Joints1, +N,
                                     % +Test, -Flagged
             sweep_test_clear/2,     % +Test, +G
+            ht_points_world/3,      % +HT, +Points, -WPoints
+            ht_corners_world/5,     % +HT, +Poly, +Z, -Vs, ?Tail
             robot_line_step_devs/8, % +Robot, +Line, +Sa, +Qa, +Sb, +Qb,
                                     % +Us, -Devs
             robot_link_frames/3,    % +Robot, +Joints, -Frames
@@ -586,6 +588,20 @@ robot_fk_tool_sweep_test(Robot, Joints0, Joints1, N, Test, Flagged) :-
 %   gripper pose G (an HT) clear: what that predicate does for each
 %   sample, for a single pose (safety.pl's check of a target).
 %   @error type_error(sweep_test, Test), type_error(ht, G)
+
+%!  ht_points_world(+HT, +Points, -WPoints) is semidet.
+%!  ht_corners_world(+HT, +Poly, +Z, -Vs, ?Tail) is semidet.
+%
+%   Points (v(X, Y, Z) terms), or the corners X-Y of Poly at height Z
+%   (the difference list Vs-Tail, in Poly's order), placed by HT: each
+%   coordinate, Wx = Px + X * Nx + Y * Ox + Z * Ax and so on, computed
+%   as Prolog's is/2 computes that sum, left to right, bit for bit (no
+%   fused multiply-add, no sign of zero changed: safety.pl's
+%   point_world_/3), in one foreign call.  Only for an HT whose twelve
+%   numbers are floats and coordinates that are floats or integers; fails
+%   for anything else, and when a coordinate would not be finite (is/2
+%   raises an evaluation error there), leaving the case to the caller's
+%   Prolog arithmetic.
 
 %!  robot_line_step_devs(+Robot, +Line, +Sa, +Qa, +Sb, +Qb, +Us, -Devs)
 %!      is det.

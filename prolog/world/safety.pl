@@ -775,7 +775,7 @@ must_be_ht_(G) :-
     ).
 
 gripper_world_(G, Box, Frames, Points, Piece) :-
-    maplist(point_world_(G), Frames, FramePoints),
+    points_world_(G, Frames, FramePoints),
     (   Box == none
     ->  Piece = none,
         Points = FramePoints
@@ -1011,7 +1011,7 @@ piece_moved_(Rel, Local, moved(wpiece(Vs, axes(Ns, Es), C, R))) :-
 piece_world_(HT, moved(wpiece(Vs0, axes(Ns0, Es0), C0, R)),
              wpiece(Vs, moved(HT, Ns0, Es0), C, R)) :-
     !,
-    maplist(point_world_(HT), Vs0, Vs),
+    points_world_(HT, Vs0, Vs),
     point_world_(HT, C0, C).
 piece_world_(HT, lpiece(Poly, Dirs, Z0, Z1, c(X, Y, Z), R),
              wpiece(Vs, local(HT, Dirs), C, R)) :-
@@ -1019,10 +1019,26 @@ piece_world_(HT, lpiece(Poly, Dirs, Z0, Z1, c(X, Y, Z), R),
     corners_world_(Poly, HT, Z1, Vs1, []),
     point_world_(HT, v(X, Y, Z), C).
 
-corners_world_([], _, _, Vs, Vs).
-corners_world_([Px-Py|Ps], HT, Z, [V|Vs0], Vs) :-
+% The points, and the corners of a polygon at a height, placed by HT:
+% in one foreign call (kinematics:ht_points_world/3, ht_corners_world/5:
+% point_world_/3's arithmetic, bit for bit) when HT is of floats, else
+% point by point here.
+points_world_(HT, Ps, Ws) :-
+    (   ht_points_world(HT, Ps, Ws0)
+    ->  Ws = Ws0
+    ;   maplist(point_world_(HT), Ps, Ws)
+    ).
+
+corners_world_(Poly, HT, Z, Vs, Vs1) :-
+    (   ht_corners_world(HT, Poly, Z, Vs0, Vs1)
+    ->  Vs = Vs0
+    ;   corners_world_prolog_(Poly, HT, Z, Vs, Vs1)
+    ).
+
+corners_world_prolog_([], _, _, Vs, Vs).
+corners_world_prolog_([Px-Py|Ps], HT, Z, [V|Vs0], Vs) :-
     point_world_(HT, v(Px, Py, Z), V),
-    corners_world_(Ps, HT, Z, Vs0, Vs).
+    corners_world_prolog_(Ps, HT, Z, Vs0, Vs).
 
 % The face normals and edge directions of a placed piece, the prism's
 % axis first.
