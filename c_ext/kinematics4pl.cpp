@@ -571,6 +571,34 @@ bool get_sweep_test(term_t t, SweepTest &test)
     return PL_get_nil(tail) || PL_type_error("sweep_test", t);
 }
 
+// A sweep test compiled once (sweep_test_compile/2): each
+// <kinematics_sweep_test>(Address) atom owns the SweepTest that
+// get_sweep_test() reads from its sweep_test(...) term, so that the
+// tests of a scene's many poses do not read the term again.
+tskmstr::native::OwnedBlob<SweepTest> sweep_test_blob("kinematics_sweep_test");
+
+// The test spec stands for: a compiled one, or one read into local.
+bool sweep_test_of(term_t spec, SweepTest &local, const SweepTest *&test)
+{
+    if ((test = sweep_test_blob.get(spec)))
+        return true;
+    if (!get_sweep_test(spec, local))
+        return false;
+    test = &local;
+    return true;
+}
+
+// sweep_test_compile(+Test, -Compiled)
+foreign_t pl_sweep_test_compile(term_t spec, term_t out)
+{
+    return guard([&] {
+        auto test = std::make_unique<SweepTest>();
+        if (!get_sweep_test(spec, *test))
+            return (foreign_t)FALSE;
+        return (foreign_t)sweep_test_blob.unify(out, std::move(test));
+    });
+}
+
 foreign_t pl_robot_fk_sweep_test(term_t blob, term_t e, term_t tool,
                                  term_t q0, term_t q1, term_t n, term_t spec,
                                  term_t flagged)
@@ -580,7 +608,8 @@ foreign_t pl_robot_fk_sweep_test(term_t blob, term_t e, term_t tool,
         Ht he, ht;
         Joints a, b;
         int count;
-        SweepTest test;
+        SweepTest local;
+        const SweepTest *tp;
         if (!get_robot(blob, r) || !get_ht(e, he) || !get_ht(tool, ht)
             || !get_joints(q0, a) || !get_joints(q1, b))
             return (foreign_t)FALSE;
@@ -588,8 +617,9 @@ foreign_t pl_robot_fk_sweep_test(term_t blob, term_t e, term_t tool,
             return (foreign_t)FALSE;
         if (count < 1)
             return (foreign_t)PL_domain_error("positive_integer", n);
-        if (!get_sweep_test(spec, test))
+        if (!sweep_test_of(spec, local, tp))
             return (foreign_t)FALSE;
+        const SweepTest &test = *tp;
         term_t tail = PL_copy_term_ref(flagged), head = PL_new_term_ref();
         term_t g = PL_new_term_ref();
         for (int i = 1; i <= count; i++) {
@@ -616,11 +646,12 @@ foreign_t pl_robot_fk_sweep_test(term_t blob, term_t e, term_t tool,
 foreign_t pl_sweep_test_clear(term_t spec, term_t g)
 {
     return guard([&] {
-        SweepTest test;
+        SweepTest local;
+        const SweepTest *test;
         Ht h;
-        if (!get_sweep_test(spec, test) || !get_ht(g, h))
+        if (!sweep_test_of(spec, local, test) || !get_ht(g, h))
             return (foreign_t)FALSE;
-        return (foreign_t)sweep_pose_clear(test, h);
+        return (foreign_t)sweep_pose_clear(*test, h);
     });
 }
 
@@ -1084,6 +1115,8 @@ extern "C" install_t install_kinematics4pl()
                         (pl_function_t)pl_robot_fk_sweep_test, 0);
     PL_register_foreign("sweep_test_clear", 2,
                         (pl_function_t)pl_sweep_test_clear, 0);
+    PL_register_foreign("sweep_test_compile", 2,
+                        (pl_function_t)pl_sweep_test_compile, 0);
     PL_register_foreign("ht_points_world", 3,
                         (pl_function_t)pl_ht_points_world, 0);
     PL_register_foreign("ht_corners_world", 5,

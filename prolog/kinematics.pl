@@ -31,6 +31,7 @@
             robot_fk_tool_sweep_test/6, % +Robot, +Joints0, +Joints1, +N,
                                     % +Test, -Flagged
             sweep_test_clear/2,     % +Test, +G
+            sweep_test_compile/2,   % +Test, -Compiled
             ht_points_world/3,      % +HT, +Points, -WPoints
             ht_corners_world/5,     % +HT, +Poly, +Z, -Vs, ?Tail
             robot_line_step_devs/8, % +Robot, +Line, +Sa, +Qa, +Sb, +Qb,
@@ -588,6 +589,14 @@ robot_fk_tool_sweep_test(Robot, Joints0, Joints1, N, Test, Flagged) :-
 %   gripper pose G (an HT) clear: what that predicate does for each
 %   sample, for a single pose (safety.pl's check of a target).
 %   @error type_error(sweep_test, Test), type_error(ht, G)
+
+%!  sweep_test_compile(+Test, -Compiled) is det.
+%
+%   Compiled is the test Test of robot_fk_tool_sweep_test/6 read once
+%   into the library (an atom, a blob): given for Test to that predicate
+%   or to sweep_test_clear/2 it tests as Test does, without reading the
+%   term at every call (safety.pl compiles each scene's test once).
+%   @error type_error(sweep_test, Test) as robot_fk_tool_sweep_test/6
 
 %!  ht_points_world(+HT, +Points, -WPoints) is semidet.
 %!  ht_corners_world(+HT, +Poly, +Z, -Vs, ?Tail) is semidet.

@@ -310,8 +310,9 @@ make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
             Obstacles),
     quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Grasp, Insert,
                    Quick),
+    scene_sweep_test_(TableZ, Tol, Quick, Test),
     Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, HeldParts,
-                         Obstacles, Grasp, Insert, Quick).
+                         Obstacles, Grasp, Insert, Quick, Test).
 
 check_option_(O) :-
     (   var(O)
@@ -451,7 +452,7 @@ first_n_(N, List, First) :-
 safety_scene_pose(Scene, G, Verdict) :-
     (   compound(Scene),
         Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, Held,
-                             Obstacles, Grasp, Insert, Quick)
+                             Obstacles, Grasp, Insert, Quick, _)
     ->  true
     ;   must_be(nonvar, Scene),
         type_error(safety_scene, Scene)
@@ -489,7 +490,8 @@ last_exact_(Scene, G, Verdict) :-
 %   The quick test of safety_scene_pose/3 (bounds first, below) as the
 %   data of kinematics:robot_fk_tool_sweep_test/6, so that the samples
 %   of a joint sweep are tested in one foreign call: Test is
-%   sweep_test(TableZ, Tol, Things), one thing(C, R, Half, Points,
+%   sweep_test(TableZ, Tol, Things) compiled when the scene was made
+%   (kinematics:sweep_test_compile/2, read once), one thing(C, R, Half, Points,
 %   Spheres) per thing that moves with the gripper, each sphere(Where,
 %   R, Obstacles) with the obstacle spheres s(X, Y, Z, R) the exact test
 %   would test it against.  A pose that test shows clear is one whose
@@ -497,14 +499,19 @@ last_exact_(Scene, G, Verdict) :-
 %   to safety_scene_pose/3, which decides (doc/world.md, "Speed").
 %   @error type_error(safety_scene, S)
 
-safety_scene_sweep_test(Scene, sweep_test(TableZ, Tol, Things)) :-
+safety_scene_sweep_test(Scene, Test) :-
     (   compound(Scene),
-        Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _,
-                             quick(_, Moving, Colls))
-    ->  sweep_things_(Moving, Colls, Things)
+        Scene = safety_scene(_, _, _, _, _, _, _, _, _, _, Test0)
+    ->  Test = Test0
     ;   must_be(nonvar, Scene),
         type_error(safety_scene, Scene)
     ).
+
+% The test as data, compiled (kinematics:sweep_test_compile/2) when the
+% scene is made.
+scene_sweep_test_(TableZ, Tol, quick(_, Moving, Colls), Compiled) :-
+    sweep_things_(Moving, Colls, Things),
+    sweep_test_compile(sweep_test(TableZ, Tol, Things), Compiled).
 
 % Colls are in the order of the Moving things' spheres (quick_spheres_/8).
 sweep_things_([], _, []).

@@ -78,6 +78,21 @@ forget_scenes_ :-
 
 about_(A, B) :- abs(A - B) < 0.05.
 
+% Two scenes are the same value: equal but for their compiled sweep
+% tests (atoms of the kinematics library, kinematics:sweep_test_compile/2,
+% one made with each scene), which stand for the quick data compared.
+same_scene_(S1, S2) :-
+    scene_value_(S1, V1),
+    scene_value_(S2, V2),
+    V1 == V2.
+
+scene_value_(S, V) :-
+    S =.. [safety_scene|Args0],
+    once(append(Args, [Compiled], Args0)),
+    blob(Compiled, kinematics_sweep_test),
+    append(Args, [compiled], Args1),
+    V =.. [safety_scene|Args1].
+
 % ----------------------------------------------------------------------
 :- begin_tests(safety_table).
 
@@ -546,17 +561,17 @@ test(held_pieces_follow_the_grasp) :-
     forget_scenes_,
     safety_scene(W0, [held(disk)], Sa),
     safety_scene(W1, [held(disk)], Sb),
-    Sa \== Sb,
+    \+ same_scene_(Sa, Sb),
     nb_delete(safety_moved_pieces),
     forget_scenes_,
     safety_scene(W1, [held(disk)], Sb1),
-    Sb1 == Sb,
+    same_scene_(Sb1, Sb),
     safety_scene(W0, [held(disk)], Sa1),
-    Sa1 == Sa,
+    same_scene_(Sa1, Sa),
     nb_delete(safety_moved_pieces),
     forget_scenes_,
     safety_scene(W0, [held(disk)], Sa2),
-    Sa2 == Sa.
+    same_scene_(Sa2, Sa).
 
 % The quick test (bounds first, margins along a path) decides only
 % what the exact test would: the same verdict at every pose of a grid
@@ -579,7 +594,7 @@ quick_exact_(W-Opts, Ok0-Ref0, Ok-Ref) :-
     world_location(W, Gr, G0),
     safety_scene(W, Opts, Scene),
     Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
-                         Grasp, Insert, quick(Id, _, _)),
+                         Grasp, Insert, quick(Id, _, _), _),
     findall(G, ( member(Yaw, [0, 35]),
                  between(-4, 4, I), between(-4, 4, J), between(-8, 3, K),
                  X is I * 15, Y is J * 15, Z is K * 8,
@@ -621,7 +636,7 @@ test(scene_kept_when_only_the_arm_moves) :-
     assertion(S2 == S1),
     forget_scenes_,
     safety_scene(W2, [], S3),
-    assertion(S3 == S1).
+    assertion(same_scene_(S3, S1)).
 
 % With a part joined to the gripper and not held (the gripper set onto
 % the nut, not affixed), the part may be located through the arm: the
@@ -640,7 +655,7 @@ test(scene_follows_the_arm_when_a_part_hangs_on_it) :-
     safety_scene(W2, [], S2),
     forget_scenes_,
     safety_scene(W2, [], S3),
-    assertion(S2 == S3).
+    assertion(same_scene_(S2, S3)).
 
 :- end_tests(safety_api).
 

@@ -70,7 +70,7 @@ near_joints_(Q, Spread, J) :-
 % does not show clear, of the N samples from J0 to J1.
 reference_flags_(R, Scene, J0, J1, N, Flags) :-
     robot_fk_tool_sweep(R, J0, J1, N, Gs),
-    Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _, Quick),
+    Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _, Quick, _),
     findall(I-G, ( nth1(I, Gs, G),
                    nb_delete(safety_margins),
                    safety:quick_(Quick, G, TableZ, Tol, Q),
@@ -186,6 +186,43 @@ test(sweep_check_without_test_is_joint_sweep, O == ok) :-
     A1 is A + 5,
     sweep_outcome_(R, Q, [A1|Qs], Scene, [], O).
 
+% The scene's compiled test (kinematics:sweep_test_compile/2) flags what
+% its data flag, read at every call.
+test(compiled_test_is_its_data, [Bad, N] == [[], 600]) :-
+    set_random(seed(1618)),
+    findall(Name-Same,
+            ( scene_case_(W, Opts, Q, Name),
+              world_robot(W, R),
+              safety_scene(W, Opts, Scene),
+              safety_scene_sweep_test(Scene, Compiled),
+              Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _,
+                                   quick(_, Moving, Colls), _),
+              safety:sweep_things_(Moving, Colls, Things),
+              Data = sweep_test(TableZ, Tol, Things),
+              between(1, 100, _),
+              arc_(Q, J0, J1, N0),
+              robot_fk_tool_sweep_test(R, J0, J1, N0, Compiled, Flags),
+              robot_fk_tool_sweep_test(R, J0, J1, N0, Data, Flags1),
+              robot_fk_tool(R, J1, G),
+              (   sweep_test_clear(Compiled, G)
+              ->  C = clear
+              ;   C = flagged
+              ),
+              (   sweep_test_clear(Data, G)
+              ->  C1 = clear
+              ;   C1 = flagged
+              ),
+              (   Flags-C == Flags1-C1
+              ->  Same = true
+              ;   Same = false
+              ) ),
+            Cases),
+    length(Cases, N),
+    include([_-S]>>( S == false ), Cases, Bad).
+
+test(compile_bad_test, [ error(type_error(sweep_test, nothing), _) ]) :-
+    sweep_test_compile(nothing, _).
+
 test(bad_test_term, [ error(type_error(sweep_test, nothing), _) ]) :-
     scene_case_(W, [], Q, free),
     world_robot(W, R),
@@ -244,7 +281,7 @@ test(single_pose_is_the_quick_test, [Bad, Both] == [[], true]) :-
               world_robot(W, R),
               safety_scene(W, Opts, Scene),
               safety_scene_sweep_test(Scene, Test),
-              Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _, Quick),
+              Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _, Quick, _),
               between(1, 60, _),
               random_between(5, 60, Spread),
               near_joints_(Q, Spread, J),
@@ -284,9 +321,20 @@ test(single_pose_bad_test, [ error(type_error(sweep_test, 3), _) ]) :-
 % The scene of the very world term asked about last (safety.pl,
 % scene_last_/5): found again without the memo, and the same scene; an
 % equal world that is another term, or other options, go to the memo.
+% A scene as a value: its compiled sweep test (an atom of the kinematics
+% library, kinematics:sweep_test_compile/2, made with the scene) stands
+% for the test data it was compiled from, the scene's quick data, which
+% are compared.
+scene_value_(S, V) :-
+    S =.. [safety_scene|Args0],
+    once(append(Args, [Compiled], Args0)),
+    assertion(blob(Compiled, kinematics_sweep_test)),
+    append(Args, [compiled], Args1),
+    V =.. [safety_scene|Args1].
+
 :- begin_tests(scene_last).
 
-test(same_world_term_no_memo, [S2, Memo] == [S1, none]) :-
+test(same_world_term_no_memo, [V2, Memo] == [V1, none]) :-
     scene_case_(W, [], _, free),
     nb_delete(safety_scene_memo),
     safety_scene(W, [], S1),
@@ -295,9 +343,10 @@ test(same_world_term_no_memo, [S2, Memo] == [S1, none]) :-
     (   nb_current(safety_scene_memo, _)
     ->  Memo = made
     ;   Memo = none
-    ).
+    ),
+    maplist(scene_value_, [S1, S2], [V1, V2]).
 
-test(equal_world_other_term_uses_the_memo, [S2, Memo] == [S1, made]) :-
+test(equal_world_other_term_uses_the_memo, [V2, Memo] == [V1, made]) :-
     scene_case_(W, [], _, free),
     safety_scene(W, [], S1),
     duplicate_term(W, W2),
@@ -306,7 +355,8 @@ test(equal_world_other_term_uses_the_memo, [S2, Memo] == [S1, made]) :-
     (   nb_current(safety_scene_memo, _)
     ->  Memo = made
     ;   Memo = none
-    ).
+    ),
+    maplist(scene_value_, [S1, S2], [V1, V2]).
 
 test(other_options_not_the_last_scene, Memo == made) :-
     scene_case_(W, [], _, free),
@@ -318,7 +368,7 @@ test(other_options_not_the_last_scene, Memo == made) :-
     ;   Memo = none
     ).
 
-test(other_setting_not_the_last_scene, [Memo, S2] == [made, S3]) :-
+test(other_setting_not_the_last_scene, [Memo, V2] == [made, V3]) :-
     scene_case_(W, [], _, free),
     safety_scene(W, [], _),
     nb_delete(safety_scene_memo),
@@ -334,7 +384,8 @@ test(other_setting_not_the_last_scene, [Memo, S2] == [made, S3]) :-
           nb_delete(safety_scene_memo),
           duplicate_term(W, W3),
           safety_scene(W3, [], S3) ),
-        set_setting(safety:circle_sides, Old)).
+        set_setting(safety:circle_sides, Old)),
+    maplist(scene_value_, [S2, S3], [V2, V3]).
 
 % A world that differs from one just asked about only by the arm (a new
 % term of the same cell): its scene is that one's, found by its key
@@ -358,7 +409,7 @@ memo_made_(Memo) :-
     ;   Memo = none
     ).
 
-test(arm_moved_recent_key_no_memo, [Memo, S2, S3] == [none, S1, S1]) :-
+test(arm_moved_recent_key_no_memo, [Memo, V2, V3] == [none, V1, V1]) :-
     demo_disk_(W),
     forget_scenes_,
     safety_scene(W, [], S1),
@@ -367,9 +418,10 @@ test(arm_moved_recent_key_no_memo, [Memo, S2, S3] == [none, S1, S1]) :-
     safety_scene(W2, [], S2),
     memo_made_(Memo),
     forget_scenes_,
-    safety_scene(W2, [], S3).
+    safety_scene(W2, [], S3),
+    maplist(scene_value_, [S1, S2, S3], [V1, V2, V3]).
 
-test(arm_moved_part_on_the_arm_made_anew, [Memo, S2] == [made, S3]) :-
+test(arm_moved_part_on_the_arm_made_anew, [Memo, V2] == [made, V3]) :-
     scene_case_(W, [], _, free),
     forget_scenes_,
     safety_scene(W, [], _),
@@ -378,7 +430,8 @@ test(arm_moved_part_on_the_arm_made_anew, [Memo, S2] == [made, S3]) :-
     safety_scene(W2, [], S2),
     memo_made_(Memo),
     forget_scenes_,
-    safety_scene(W2, [], S3).
+    safety_scene(W2, [], S3),
+    maplist(scene_value_, [S2, S3], [V2, V3]).
 
 :- end_tests(scene_last).
 
