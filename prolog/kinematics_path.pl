@@ -90,17 +90,30 @@ at 62% of the way (waypoint 7)".
 :- multifile prolog:message//1.
 
 %!  path_default_options(-Options) is det.
-path_default_options([ tolerance(0.5), angle_tolerance(0.5), max_step(25),
-                       max_angle_step(10), min_step(0.5),
-                       max_joint_step(10), sweep_step(2), check(none),
-                       checked(false), sweep_test(none) ]).
+path_default_options(Options) :-
+    findall(Opt, ( opt_default_(Name, Value),
+                   Opt =.. [Name, Value] ),
+            Options).
 
+% The defaults, in the order of path_default_options/1.
+opt_default_(tolerance, 0.5).
+opt_default_(angle_tolerance, 0.5).
+opt_default_(max_step, 25).
+opt_default_(max_angle_step, 10).
+opt_default_(min_step, 0.5).
+opt_default_(max_joint_step, 10).
+opt_default_(sweep_step, 2).
+opt_default_(check, none).
+opt_default_(checked, false).
+opt_default_(sweep_test, none).
+
+% The option Name of Options, else its default (looked up as
+% option(Opt, path_default_options) would).
 opt_(Name, Options, Value) :-
     Opt =.. [Name, Value],
     (   option(Opt, Options)
     ->  true
-    ;   path_default_options(Ds),
-        option(Opt, Ds)
+    ;   opt_default_(Name, Value)
     ).
 
 %!  cartesian_path(+Robot, +Joints0, +G1, +Options, -Waypoints) is det.

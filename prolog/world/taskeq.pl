@@ -284,13 +284,21 @@ steps_factors(Steps, Factors) :-
     foldl(step_factor_, Steps, Factors, []).
 
 step_factor_(Step, F0, F) :-
-    Step =.. [Dir, arc(_, _, t(Label, HT), _, _)],
+    step_dir_arc_(Step, Dir, arc(_, _, t(Label, HT), _, _)),
     (   ht_is_identity(HT)
     ->  F0 = F
     ;   Dir == fwd
     ->  F0 = [Label|F]
     ;   F0 = [inv(Label)|F]
     ).
+
+% (as Step =.. [Dir, Arc], for a step of a path: fwd(Arc) or bwd(Arc))
+step_dir_arc_(fwd(Arc), fwd, Arc) :-
+    !.
+step_dir_arc_(bwd(Arc), bwd, Arc) :-
+    !.
+step_dir_arc_(Step, Dir, Arc) :-
+    Step =.. [Dir, Arc].
 
 %!  task_equation_string(+Factors, -String) is det.
 %   String is "T6 = ..." for Factors (taskeq_text//1).
