@@ -111,6 +111,12 @@ world_isolate_tool(World0, Assembly, World) :-
 isolate_(World0, assembly(Reach), World) :-
     reach_boundary(Reach, Cut0),
     exclude(t6_arc_, Cut0, Cut),
+    (   Cut == []
+    ->  World = World0              % nothing to cut: no arc, no anchor
+    ;   isolate_cut_(World0, Reach, Cut, World)
+    ).
+
+isolate_cut_(World0, Reach, Cut, World) :-
     findall(Arc,
             ( member(arc(N1, _, _, _, N2), Cut),
               member(N, [N1, N2]),
