@@ -122,7 +122,7 @@ safety_pose(World, GripperHT, Options, Verdict) :-
 safety_scene(World, Options, Scene) :-
     world_robot(World, Robot),
     world_parts(World, Parts),
-    world_object_types(World, Types),
+    world_config_key(World, Config),    % (the robot and types, hashed)
     world_table_z(World, TableZ),
     must_be(list, Options),
     maplist(check_option_, Options),
@@ -135,7 +135,7 @@ safety_scene(World, Options, Scene) :-
     ->  Scene = Scene0
     ;   scene_arcs_(World, Arcs, T6),
         % (what differs most, and costs least to compare, first)
-        Key = key(Options, Tol, Sides, Parts, TableZ, Arcs, Robot, Types),
+        Key = key(Options, Tol, Sides, Parts, TableZ, Arcs, Config),
         (   scene_recent_(Key, T6, Scene0, Arm0)
         ->  Scene = Scene0,
             Arm = Arm0
@@ -172,15 +172,14 @@ scene_last_(World, Options, Tol, Sides, Scene) :-
 
 % The keys of the last four scenes found or made, by key, as the memo
 % below but in a backtrackable global variable (not copied): the robot
-% and the object library of a key are those of the cell the worlds were
-% made from, the very terms (same_term/2), so they are not compared
-% cell by cell, and the rest is compared with terms just used.
+% and the object library of a key are its world's configuration key
+% (world_config_key/2: their hash, an atom), and the rest is compared
+% with terms just used.
 scene_recent_(Key, T6, Scene, Arm) :-
     nb_current(safety_scene_recent, Recent),
-    Key = key(O, T, S, P, TZ, A, R, Ty),
-    member(r(key(O0, T0, S0, P0, TZ0, A0, R0, Ty0), Arm, Scene0), Recent),
-    same_term(R0, R),
-    same_term(Ty0, Ty),
+    Key = key(O, T, S, P, TZ, A, C),
+    member(r(key(O0, T0, S0, P0, TZ0, A0, C0), Arm, Scene0), Recent),
+    C0 == C,
     O0 == O, T0 == T, S0 == S, TZ0 == TZ, P0 == P, A0 == A,
     (   Arm == any
     ->  true
@@ -204,7 +203,8 @@ scene_last_remember_(World, Options, Tol, Sides, Scene) :-
     b_setval(safety_scene_last, [sc(World, Options, Tol, Sides, Scene)|Kept]).
 
 % The scene's memo.  A scene is a pure function of the world model's
-% arcs, its robot, parts, types and table, the options and the settings;
+% arcs, its robot, parts, types and table, the options and the settings
+% (the robot and types by the configuration's key, world_config_key/2);
 % of the arcs, the arm's T6 arc counts only when an obstacle may be
 % located through the arm (scene_arm_/4).  So the scene of a world that
 % differs from an earlier one only by where the arm is (the next motion

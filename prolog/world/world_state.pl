@@ -9,6 +9,7 @@
             world_part_features/3,  % +World, +Part, -Features
             world_object_type/3,    % +World, ?Type, -Props
             world_object_types/2,   % +World, -Types
+            world_config_key/2,     % +World, -Key
             world_cameras/2,        % +World, -Cameras
             world_table_z/2,        % +World, -TableZ
             world_robot/2,          % +World, -Robot
@@ -60,12 +61,17 @@ world_from_arcs(Meta, Arcs, World) :-
     meta_data_(Meta, Data),
     arcs_world(Arcs, Data, World).
 
-:- record world_config(robot = none, types = [], cameras = [], table_z = 0).
+:- record world_config(robot = none, types = [], cameras = [], table_z = 0,
+                        hash = none).
 :- record world_vary(joints = [], parts = []).
 
+% The configuration's key is the variant_sha1/2 of the other four
+% fields, computed once when the configuration is made (it never
+% changes after): world_config_key/2.
 meta_data_(meta(Robot, Joints, Parts, Types, Cameras, TZ), wmeta(C, V)) :-
+    variant_sha1(config(Robot, Types, Cameras, TZ), Key),
     make_world_config([robot(Robot), types(Types), cameras(Cameras),
-                       table_z(TZ)], C),
+                       table_z(TZ), hash(Key)], C),
     make_world_vary([joints(Joints), parts(Parts)], V).
 
 % ----------------------------------------------------------------------
@@ -113,6 +119,19 @@ world_object_type(World, Type, Props) :-
     ->  memberchk(Type-Props, Types)
     ;   member(Type-Props, Types)
     ).
+
+%!  world_config_key(+World, -Key) is det.
+%
+%   An atom that stands for World's fixed configuration (its robot,
+%   object library, cameras and table): the variant_sha1/2 hash of them,
+%   made with the world model, so that two worlds have the same Key when
+%   their configurations are equal (variants), however they were made,
+%   and compare by it in constant time (safety.pl's scene memo).
+%   @error type_error(world, W) if World is not a world model
+
+world_config_key(World, Key) :-
+    world_data(World, wmeta(Config, _)),
+    world_config_hash(Config, Key).
 
 %!  world_object_types(+World, -Types) is det.
 %   The object library as Type-Props pairs, in the cell's order.

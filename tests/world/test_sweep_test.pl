@@ -346,7 +346,12 @@ test(same_world_term_no_memo, [V2, Memo] == [V1, none]) :-
     ),
     maplist(scene_value_, [S1, S2], [V1, V2]).
 
-test(equal_world_other_term_uses_the_memo, [V2, Memo] == [V1, made]) :-
+% An equal world that is another term (a copy: its robot and object
+% library other terms too) is not the last world asked about, but its
+% key is a recent one (the configuration's key, world_config_key/2, is
+% the hash of the configuration, not the term): the same scene, found
+% without the memo.
+test(equal_world_other_term_is_a_recent_key, [V2, Memo] == [V1, none]) :-
     scene_case_(W, [], _, free),
     safety_scene(W, [], S1),
     duplicate_term(W, W2),
