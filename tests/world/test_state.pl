@@ -82,6 +82,29 @@ test(world_from_arcs_keeps_its_meta,
     world_cameras(W, C),
     world_table_z(W, Z).
 
+% The configuration's key: equal configurations (however made) give the
+% same atom, another robot, library, camera list or table height
+% another; the joints and parts (what changes) do not count.
+test(config_key_is_the_configurations) :-
+    world_from_arcs(meta(none, [1, 2], [p-t], [t-[]], [], 5), [], W1),
+    world_from_arcs(meta(none, [3, 4], [q-t], [t-[]], [], 5), [], W2),
+    world_from_arcs(meta(none, [1, 2], [p-t], [t-[h(1)]], [], 5), [], W3),
+    world_from_arcs(meta(none, [1, 2], [p-t], [t-[]], [], 6), [], W4),
+    world_from_arcs(meta(r, [1, 2], [p-t], [t-[]], [], 5), [], W5),
+    world_from_arcs(meta(none, [1, 2], [p-t], [t-[]], [1-[]], 5), [], W6),
+    maplist(world_config_key, [W1, W2, W3, W4, W5, W6],
+            [K1, K2, K3, K4, K5, K6]),
+    assertion(atom(K1)),
+    assertion(K1 == K2),
+    sort([K1, K3, K4, K5, K6], Distinct),
+    assertion(length(Distinct, 5)),
+    duplicate_term(W1, W1c),
+    world_config_key(W1c, K1c),
+    assertion(K1c == K1).
+
+test(config_key_of_a_non_world, error(type_error(world, w), _)) :-
+    world_config_key(w, _).
+
 test(object_types_are_the_library, Types == Types0) :-
     blocks_world(W),
     world_object_types(W, Types),
