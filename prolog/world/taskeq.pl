@@ -97,12 +97,14 @@ world_ik(Robot, T6, Current, Joints) :-
 % located in the world, not back through the tool's own conjunction arc
 % (which gave T6 = E^ . T6 . TOOL . on . on^ . TOOL^).  A target that only
 % the tool connects to the world is located through the tool as before.
-% Isolated is World with the tool isolated (world_move/4 uses it).
+% Isolated is World with the tool isolated (world_move/4 uses it);
+% Assembly is World's tool assembly (world_tool_assembly/2, found
+% already).
 % An xyzrpy target the tool is at now (a second move to the same pose)
 % goes with the tool's arc when the tool is isolated: it is located in
 % World, through its own arc from the world.
-target_steps_(World, Target, Steps, Isolated) :-
-    world_isolate_tool(World, Isolated),
+target_steps_(World, Assembly, Target, Steps, Isolated) :-
+    world_isolate_tool(World, Assembly, Isolated),
     (   catch(world_path(Isolated, node(world, world), Target, Steps0),
               error(tskmstr(E), C),
               not_located_(E, C, Target))
@@ -137,7 +139,7 @@ plan_(World, move(Frame, Conj, Target0), Factors, T6,
     ->  throw(error(tskmstr(target_carried(Target)), _))
     ;   true
     ),
-    target_steps_(WorldT, Target, TSteps, IsolatedT),
+    target_steps_(WorldT, Assembly, Target, TSteps, IsolatedT),
     (   TargetArcs == []            % WorldT is World
     ->  Isolated = IsolatedT
     ;   true
