@@ -144,7 +144,8 @@ safety_scene(World, Options, Scene) :-
             Arm = Arm0
         ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
                         Scene),
-            scene_arm_(Scene, Arcs, T6, Arm),
+            world_arcs(World, WArcs),
+            scene_arm_(Scene, WArcs, T6, Arm),
             scene_remember_(Key, Arm, Scene)
         ),
         scene_last_remember_(World, Options, Tol, Sides, Scene),
@@ -211,22 +212,15 @@ scene_last_remember_(World, Options, Tol, Sides, Scene) :-
 % of a plan, the waypoints' worlds, the next command) is the scene made
 % then.  The last few are kept (a global variable, per thread), as the
 % held pieces are (moved_pieces_/3).
+% The arcs of the key are the world's arcs with the T6 left out
+% (world_arcs_key/4: its arc set, the T6's transform masked; a world
+% whose T6 alone was replaced has the same, compared in a few steps).
 scene_arcs_(World, Arcs, T6) :-
     (   world_t6(World, T6)
     ->  true
     ;   T6 = none
     ),
-    world_arcs(World, Arcs0),
-    arcs_key_(Arcs0, Arcs).
-
-arcs_key_([], []).
-arcs_key_([A|As], [K|Ks]) :-
-    (   A = arc(node(base, robot), F1, t(L, _), F2, node(t6, robot))
-    ->  K = arc(node(base, robot), F1, t(L, t6), F2, node(t6, robot)),
-        Ks = As
-    ;   K = A,
-        arcs_key_(As, Ks)
-    ).
+    world_arcs_key(World, node(base, robot), node(t6, robot), Arcs).
 
 scene_memo_(Key, T6, Scene, Arm) :-
     nb_current(safety_scene_memo, Memo),

@@ -7,6 +7,7 @@
             [ world_node/2,
               world_arc/2,
               world_arcs/2,
+              world_arcs_key/4,
               world_arc_between/4,
               world_part_arcs/3,
               world_update_arcs/4,

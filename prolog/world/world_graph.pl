@@ -23,6 +23,7 @@
             world_node/2,           % +World, ?Node
             world_arc/2,            % +World, ?Arc
             world_arcs/2,           % +World, -Arcs
+            world_arcs_key/4,       % +World, +Node1, +Node2, -Key
             world_arc_between/4,    % +World, +Node1, +Node2, -Arc
             world_node_arcs/3,      % +World, +Node, -Arcs
             world_part_arcs/3,      % +World, +Part, -Arcs
@@ -213,6 +214,29 @@ world_arcs(World, Arcs) :-
     must_be_world(World),
     World = world(Set, _, _),
     assoc_to_values(Set, Arcs).
+
+%!  world_arcs_key(+World, +Node1, +Node2, -Key) is det.
+%
+%   A term that stands for World's arcs with the transform of the arc
+%   between Node1 and Node2 left out (the arm's T6, for a memo of what
+%   does not depend on it): two worlds with == Keys have the same arcs
+%   but for that transform.  Keys are the worlds' arc sets (their trees)
+%   with that arc's transform replaced by the atom `masked`, so a world
+%   made from another by replacing that arc alone (world_update_arcs/4)
+%   has the same Key, compared in a few steps (the rest of the trees is
+%   shared); equal arcs in a set of another shape give another Key (a
+%   memo then misses, it is never wrong).  Key is World's arc set when
+%   no arc joins the two nodes.
+%   @error type_error(world, W) if World is not a world model
+
+world_arcs_key(World, N1, N2, Key) :-
+    must_be_world(World),
+    World = world(Set, _, _),
+    pair_key_(N1, N2, K),
+    (   get_assoc(K, Set, arc(A1, F1, t(L, _), F2, A2))
+    ->  put_assoc(K, Set, arc(A1, F1, t(L, masked), F2, A2), Key)
+    ;   Key = Set
+    ).
 
 %!  world_arc_between(+World, +Node1, +Node2, -Arc) is semidet.
 %   Arc is the arc joining Node1 and Node2, in whichever direction it

@@ -119,6 +119,34 @@ test(arcs_in_one_list, Arcs-N == All-4) :-
     world_arcs(W, Arcs),
     length(Arcs, N).
 
+% world_arcs_key/4: the arcs but one arc's transform.  A world whose arc
+% a -b-> b alone was replaced (another transform, the same flags) has
+% the same key; another flag, another arc changed, or the key of another
+% pair of nodes tells the worlds apart; no arc between the nodes: the
+% arc set itself.
+test(arcs_key_leaves_one_transform_out) :-
+    ring_world(W0),
+    ht_trans(0, 7, 0, T),
+    world_update_arcs(W0, [], [arc(node(a,a), fixed, t(b, T), fixed,
+                                   node(b,b))], W1),
+    world_update_arcs(W0, [], [arc(node(a,a), unfixed, t(b, T), fixed,
+                                   node(b,b))], W2),
+    world_update_arcs(W0, [], [arc(node(b,b), fixed, t(c, T), fixed,
+                                   node(c,c))], W3),
+    maplist([W, K]>>world_arcs_key(W, node(a,a), node(b,b), K),
+            [W0, W1, W2, W3], [K0, K1, K2, K3]),
+    assertion(K1 == K0),
+    assertion(K2 \== K0),
+    assertion(K3 \== K0),
+    world_arcs_key(W0, node(b,b), node(a,a), K0r),
+    assertion(K0r == K0),
+    world_arcs_key(W0, node(c,c), node(b,b), Kc0),
+    world_arcs_key(W1, node(c,c), node(b,b), Kc1),
+    assertion(Kc0 \== Kc1),
+    world_arcs_key(W0, node(a,a), node(c,c), Knone),
+    W0 = world(Set, _, _),
+    assertion(Knone == Set).
+
 test(arcs_of_a_non_world, [error(type_error(world, foo))]) :-
     world_arcs(foo, _).
 
