@@ -33,6 +33,7 @@
 :- use_module(library(pairs)).
 :- use_module(library(settings)).
 :- use_module(world).
+:- use_module(world_graph, [world_node_arcs/3]).   % (not reexported)
 :- use_module('../kinematics').
 
 /** <module> Safety of targets, goals, grasps and gripper values
@@ -1178,7 +1179,9 @@ safety_goal_free(World, Target, Moving, Verdict) :-
     ->  throw(error(tskmstr(unknown_frame(Target)), _))
     ;   Target = node(_, TargetPart),
         safety_held_parts(World, Carried),
-        world_arcs(World, Arcs),
+        % (the arcs at Target, in the order of world_arcs/2: the only
+        % ones the test below takes)
+        world_node_arcs(World, Target, Arcs),
         findall(By,
                 ( member(arc(N1, _, t(Label, _), _, N2), Arcs),
                   memberchk(Label, [on, in, at]),
