@@ -856,15 +856,26 @@ reach_includes(reach(Ids, _, Marks, _, _), Node) :-
 %   arcs an isolation cuts).
 
 reach_boundary(reach(_, Slots, Marks, ArcsT, Reached), Arcs) :-
-    findall(Arc,
-            ( member(I, Reached),
-              arg(I, Slots, n(_, Adj)),
-              member(a(J, _, K), Adj),
-              arg(J, Marks, M), var(M),
-              arg(K, ArcsT, Arc)
-            ),
-            Arcs0),
+    boundary_(Reached, Slots, Marks, ArcsT, Arcs0, []),
     sort(Arcs0, Arcs).
+
+% The arcs from the reached nodes Is to a node not reached (a plain walk,
+% the arcs themselves rather than findall/3's copies of them).
+boundary_([], _, _, _, As, As).
+boundary_([I|Is], Slots, Marks, ArcsT, As0, As) :-
+    arg(I, Slots, n(_, Adj)),
+    boundary_adj_(Adj, Marks, ArcsT, As0, As1),
+    boundary_(Is, Slots, Marks, ArcsT, As1, As).
+
+boundary_adj_([], _, _, As, As).
+boundary_adj_([a(J, _, K)|Adj], Marks, ArcsT, As0, As) :-
+    arg(J, Marks, M),
+    (   var(M)
+    ->  arg(K, ArcsT, Arc),
+        As0 = [Arc|As1]
+    ;   As1 = As0
+    ),
+    boundary_adj_(Adj, Marks, ArcsT, As1, As).
 
 % ----------------------------------------------------------------------
 % Messages
