@@ -751,7 +751,10 @@ resolver_(frame_cell(P, Q, V), resolver(P, Q, V, instances)) :- !.
 resolver_(R, R) :-
     R = resolver(_, _, _, Mode),
     !,
-    must_be(oneof([instances, abstract]), Mode).
+    (   ( Mode == instances ; Mode == abstract )
+    ->  true                        % (the check below, its usual case)
+    ;   must_be(oneof([instances, abstract]), Mode)
+    ).
 resolver_(R, _) :-
     type_error(resolver, R).
 
