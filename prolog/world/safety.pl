@@ -145,8 +145,7 @@ safety_scene(World, Options, Scene) :-
             Arm = Arm0
         ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
                         Scene),
-            world_arcs(World, WArcs),
-            scene_arm_(Scene, WArcs, T6, Arm),
+            scene_arm_(Scene, World, T6, Arm),
             scene_remember_(Key, Arm, Scene)
         ),
         scene_last_remember_(World, Options, Tol, Sides, Scene),
@@ -246,17 +245,22 @@ scene_remember_(Key, Arm, Scene) :-
 % any when no obstacle has a frame joined to the arm (t6 and what hangs
 % on it) by a chain of arcs that does not pass the robot's base; else
 % the T6 itself, which the memo then compares too.
-scene_arm_(Scene, Arcs, T6, Arm) :-
+% The chain is followed through the world's index (the arcs at each
+% node, world_node_arcs/3), not by looking at every arc for each node,
+% and no further than the first frame of an obstacle it reaches.
+scene_arm_(Scene, World, T6, Arm) :-
     arg(7, Scene, Obstacles),
-    arm_side_([node(t6, robot)], Arcs, [node(t6, robot)], Side),
-    (   member(obstacle(P, _, _), Obstacles),
-        member(node(_, P), Side)
+    findall(P, member(obstacle(P, _, _), Obstacles), Ps),
+    (   arm_reaches_([node(t6, robot)], World, [node(t6, robot)], Ps)
     ->  Arm = T6
     ;   Arm = any
     ).
 
-arm_side_([], _, Side, Side).
-arm_side_([N|Ns], Arcs, Seen0, Side) :-
+% arm_reaches_(+Queue, +World, +Seen, +Parts): a frame of one of Parts
+% is joined to a node of Queue by a chain of arcs not through the
+% robot's base (Seen the nodes met so far).
+arm_reaches_([N|Ns], World, Seen0, Ps) :-
+    world_node_arcs(World, N, Arcs),
     findall(M, ( member(arc(A, _, _, _, B), Arcs),
                  (   A == N
                  ->  M = B
@@ -268,9 +272,13 @@ arm_side_([N|Ns], Arcs, Seen0, Side) :-
                ),
             New0),
     sort(New0, New),
-    append(Seen0, New, Seen),
-    append(Ns, New, Queue),
-    arm_side_(Queue, Arcs, Seen, Side).
+    (   member(node(_, P), New),
+        memberchk(P, Ps)
+    ->  true
+    ;   append(Seen0, New, Seen),
+        append(Ns, New, Queue),
+        arm_reaches_(Queue, World, Seen, Ps)
+    ).
 
 make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
     (   option(held(Held0), Options)
