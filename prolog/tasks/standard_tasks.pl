@@ -21,7 +21,7 @@
 :- use_module(library(pairs)).
 :- use_module('../world/world', [world_arc/2, world_part_type/3,
                                   world_part_features/3, world_location/3,
-                                  world_table_z/2]).
+                                  world_table_z/2, world_part_arcs/3]).
 :- use_module('../kinematics', [ht_xyzrpy/2]).
 :- use_module('../world/world_state', [world_object_type/3]).
 :- use_module(primitive_forms, [primitive_verb/1, verb_synonym/3,
@@ -259,8 +259,8 @@ carry_(W, Plural, T, [Body|Bs], Bs) :-
         ;   verb_synonym(V, move, Dir0),
             Dir0 \== none
         ),
-        carry_dir_(Advs, Dir0, Dir),
-        carried_part_(W, X)
+        carried_part_(W, X),
+        carry_dir_(Advs, Dir0, Dir)
     ->  Pick = com(v(pick, [up]), nil, f(X, A), nil),
         (   memberchk(Dir, [up, down])
         ->  % the pick's lift counts: the part ends as far up (down) as
@@ -295,12 +295,19 @@ carry_(W, Plural, T, [Body|Bs], Bs) :-
 
 % The direction of the move: its last direction word, else the verb's.
 carry_dir_(Advs, Dir0, Dir) :-
-    include([D]>>memberchk(D, [up, down, left, right, forward, forwards,
-                               backward, backwards, back]), Advs, Ds),
-    (   last(Ds, Dir)
-    ->  true
+    (   last_direction_(Advs, none, Dir1),
+        Dir1 \== none
+    ->  Dir = Dir1
     ;   Dir0 \== none,
         Dir = Dir0
+    ).
+
+last_direction_([], D, D).
+last_direction_([A|As], D0, D) :-
+    (   memberchk(A, [up, down, left, right, forward, forwards, backward,
+                      backwards, back])
+    ->  last_direction_(As, A, D)
+    ;   last_direction_(As, D0, D)
     ).
 
 % X names a part the gripper does not hold: a part of the world model,
@@ -847,8 +854,11 @@ holds_(W, f(N, A)) :-
     ;   world_part_type(W, Part, N)
     ).
 
+% (the gripper's arcs through the world's index, in the order of
+% world_arc/2: each arc held_/2 takes has a gripper end)
 held_(W, Part) :-
-    world_arc(W, arc(N1, F1, _, F2, N2)),
+    world_part_arcs(W, gripper, Arcs),
+    member(arc(N1, F1, _, F2, N2), Arcs),
     (   N1 = node(_, gripper), N2 = node(_, Part), F1-F2 == fixed-unfixed
     ;   N2 = node(_, gripper), N1 = node(_, Part), F1-F2 == unfixed-fixed
     ),

@@ -33,6 +33,7 @@
 :- use_module(library(pairs)).
 :- use_module(library(settings)).
 :- use_module(world).
+:- use_module(world_graph, [world_node_arcs/3]).   % (not reexported)
 :- use_module('../kinematics').
 
 /** <module> Safety of targets, goals, grasps and gripper values
@@ -122,7 +123,7 @@ safety_pose(World, GripperHT, Options, Verdict) :-
 safety_scene(World, Options, Scene) :-
     world_robot(World, Robot),
     world_parts(World, Parts),
-    world_object_types(World, Types),
+    world_config_key(World, Config),    % (the robot and types, hashed)
     world_table_z(World, TableZ),
     must_be(list, Options),
     maplist(check_option_, Options),
@@ -135,7 +136,7 @@ safety_scene(World, Options, Scene) :-
     ->  Scene = Scene0
     ;   scene_arcs_(World, Arcs, T6),
         % (what differs most, and costs least to compare, first)
-        Key = key(Options, Tol, Sides, Parts, TableZ, Arcs, Robot, Types),
+        Key = key(Options, Tol, Sides, Parts, TableZ, Arcs, Config),
         (   scene_recent_(Key, T6, Scene0, Arm0)
         ->  Scene = Scene0,
             Arm = Arm0
@@ -144,7 +145,7 @@ safety_scene(World, Options, Scene) :-
             Arm = Arm0
         ;   make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides,
                         Scene),
-            scene_arm_(Scene, Arcs, T6, Arm),
+            scene_arm_(Scene, World, T6, Arm),
             scene_remember_(Key, Arm, Scene)
         ),
         scene_last_remember_(World, Options, Tol, Sides, Scene),
@@ -172,15 +173,14 @@ scene_last_(World, Options, Tol, Sides, Scene) :-
 
 % The keys of the last four scenes found or made, by key, as the memo
 % below but in a backtrackable global variable (not copied): the robot
-% and the object library of a key are those of the cell the worlds were
-% made from, the very terms (same_term/2), so they are not compared
-% cell by cell, and the rest is compared with terms just used.
+% and the object library of a key are its world's configuration key
+% (world_config_key/2: their hash, an atom), and the rest is compared
+% with terms just used.
 scene_recent_(Key, T6, Scene, Arm) :-
     nb_current(safety_scene_recent, Recent),
-    Key = key(O, T, S, P, TZ, A, R, Ty),
-    member(r(key(O0, T0, S0, P0, TZ0, A0, R0, Ty0), Arm, Scene0), Recent),
-    same_term(R0, R),
-    same_term(Ty0, Ty),
+    Key = key(O, T, S, P, TZ, A, C),
+    member(r(key(O0, T0, S0, P0, TZ0, A0, C0), Arm, Scene0), Recent),
+    C0 == C,
     O0 == O, T0 == T, S0 == S, TZ0 == TZ, P0 == P, A0 == A,
     (   Arm == any
     ->  true
@@ -204,29 +204,23 @@ scene_last_remember_(World, Options, Tol, Sides, Scene) :-
     b_setval(safety_scene_last, [sc(World, Options, Tol, Sides, Scene)|Kept]).
 
 % The scene's memo.  A scene is a pure function of the world model's
-% arcs, its robot, parts, types and table, the options and the settings;
+% arcs, its robot, parts, types and table, the options and the settings
+% (the robot and types by the configuration's key, world_config_key/2);
 % of the arcs, the arm's T6 arc counts only when an obstacle may be
 % located through the arm (scene_arm_/4).  So the scene of a world that
 % differs from an earlier one only by where the arm is (the next motion
 % of a plan, the waypoints' worlds, the next command) is the scene made
 % then.  The last few are kept (a global variable, per thread), as the
 % held pieces are (moved_pieces_/3).
+% The arcs of the key are the world's arcs with the T6 left out
+% (world_arcs_key/4: its arc set, the T6's transform masked; a world
+% whose T6 alone was replaced has the same, compared in a few steps).
 scene_arcs_(World, Arcs, T6) :-
     (   world_t6(World, T6)
     ->  true
     ;   T6 = none
     ),
-    world_arcs(World, Arcs0),
-    arcs_key_(Arcs0, Arcs).
-
-arcs_key_([], []).
-arcs_key_([A|As], [K|Ks]) :-
-    (   A = arc(node(base, robot), F1, t(L, _), F2, node(t6, robot))
-    ->  K = arc(node(base, robot), F1, t(L, t6), F2, node(t6, robot)),
-        Ks = As
-    ;   K = A,
-        arcs_key_(As, Ks)
-    ).
+    world_arcs_key(World, node(base, robot), node(t6, robot), Arcs).
 
 scene_memo_(Key, T6, Scene, Arm) :-
     nb_current(safety_scene_memo, Memo),
@@ -251,17 +245,22 @@ scene_remember_(Key, Arm, Scene) :-
 % any when no obstacle has a frame joined to the arm (t6 and what hangs
 % on it) by a chain of arcs that does not pass the robot's base; else
 % the T6 itself, which the memo then compares too.
-scene_arm_(Scene, Arcs, T6, Arm) :-
+% The chain is followed through the world's index (the arcs at each
+% node, world_node_arcs/3), not by looking at every arc for each node,
+% and no further than the first frame of an obstacle it reaches.
+scene_arm_(Scene, World, T6, Arm) :-
     arg(7, Scene, Obstacles),
-    arm_side_([node(t6, robot)], Arcs, [node(t6, robot)], Side),
-    (   member(obstacle(P, _, _), Obstacles),
-        member(node(_, P), Side)
+    findall(P, member(obstacle(P, _, _), Obstacles), Ps),
+    (   arm_reaches_([node(t6, robot)], World, [node(t6, robot)], Ps)
     ->  Arm = T6
     ;   Arm = any
     ).
 
-arm_side_([], _, Side, Side).
-arm_side_([N|Ns], Arcs, Seen0, Side) :-
+% arm_reaches_(+Queue, +World, +Seen, +Parts): a frame of one of Parts
+% is joined to a node of Queue by a chain of arcs not through the
+% robot's base (Seen the nodes met so far).
+arm_reaches_([N|Ns], World, Seen0, Ps) :-
+    world_node_arcs(World, N, Arcs),
     findall(M, ( member(arc(A, _, _, _, B), Arcs),
                  (   A == N
                  ->  M = B
@@ -273,9 +272,13 @@ arm_side_([N|Ns], Arcs, Seen0, Side) :-
                ),
             New0),
     sort(New0, New),
-    append(Seen0, New, Seen),
-    append(Ns, New, Queue),
-    arm_side_(Queue, Arcs, Seen, Side).
+    (   member(node(_, P), New),
+        memberchk(P, Ps)
+    ->  true
+    ;   append(Seen0, New, Seen),
+        append(Ns, New, Queue),
+        arm_reaches_(Queue, World, Seen, Ps)
+    ).
 
 make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
     (   option(held(Held0), Options)
@@ -310,8 +313,9 @@ make_scene_(World, Options, Robot, Parts, TableZ, Tol, Sides, Scene) :-
             Obstacles),
     quick_spheres_(Box, Palm, Frames, HeldParts, Obstacles, Grasp, Insert,
                    Quick),
+    scene_sweep_test_(TableZ, Tol, Quick, Test),
     Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, HeldParts,
-                         Obstacles, Grasp, Insert, Quick).
+                         Obstacles, Grasp, Insert, Quick, Test).
 
 check_option_(O) :-
     (   var(O)
@@ -451,29 +455,46 @@ first_n_(N, List, First) :-
 safety_scene_pose(Scene, G, Verdict) :-
     (   compound(Scene),
         Scene = safety_scene(TableZ, Tol, Box, Palm, Frames, Held,
-                             Obstacles, Grasp, Insert, Quick)
+                             Obstacles, Grasp, Insert, Quick, _)
     ->  true
     ;   must_be(nonvar, Scene),
         type_error(safety_scene, Scene)
     ),
     must_be_ht_(G),
     (   quick_foreign_(Scene, G)
-    ->  Q = clear
-    ;   quick_(Quick, G, TableZ, Tol, Q)
-    ),
-    (   Q == clear
     ->  Verdict = ok
-    ;   Quick = quick(Id, _, _),
-        exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held, Obstacles,
-                    Grasp, Insert, G, Verdict)
+    ;   last_exact_(Scene, G, Verdict0)
+    ->  Verdict = Verdict0
+    ;   quick_(Quick, G, TableZ, Tol, Q),
+        (   Q == clear
+        ->  Verdict = ok
+        ;   Quick = quick(Id, _, _),
+            exact_pose_(Q, Id, TableZ, Tol, Box, Palm, Frames, Held,
+                        Obstacles, Grasp, Insert, G, Verdict),
+            b_setval(safety_last_exact, e(Scene, G, Verdict))
+        )
     ).
+
+% The verdict of the last pose the exact test decided, when it is this
+% very scene (same_term/2) and the same pose (==/2): a pure function of
+% the two, kept in a backtrackable global variable (b_setval/2: the
+% terms are referred to, not copied), so only within the computation
+% that made it.  A motion that starts where it ends checks its start and
+% its one sweep sample at the same pose in the same scene (a move of the
+% gripper to the grasp point it is at).
+last_exact_(Scene, G, Verdict) :-
+    nb_current(safety_last_exact, e(Scene0, G0, Verdict0)),
+    same_term(Scene0, Scene),
+    G0 == G,
+    Verdict = Verdict0.
 
 %!  safety_scene_sweep_test(+Scene, -Test) is det.
 %
 %   The quick test of safety_scene_pose/3 (bounds first, below) as the
 %   data of kinematics:robot_fk_tool_sweep_test/6, so that the samples
 %   of a joint sweep are tested in one foreign call: Test is
-%   sweep_test(TableZ, Tol, Things), one thing(C, R, Half, Points,
+%   sweep_test(TableZ, Tol, Things) compiled when the scene was made
+%   (kinematics:sweep_test_compile/2, read once), one thing(C, R, Half, Points,
 %   Spheres) per thing that moves with the gripper, each sphere(Where,
 %   R, Obstacles) with the obstacle spheres s(X, Y, Z, R) the exact test
 %   would test it against.  A pose that test shows clear is one whose
@@ -481,14 +502,19 @@ safety_scene_pose(Scene, G, Verdict) :-
 %   to safety_scene_pose/3, which decides (doc/world.md, "Speed").
 %   @error type_error(safety_scene, S)
 
-safety_scene_sweep_test(Scene, sweep_test(TableZ, Tol, Things)) :-
+safety_scene_sweep_test(Scene, Test) :-
     (   compound(Scene),
-        Scene = safety_scene(TableZ, Tol, _, _, _, _, _, _, _,
-                             quick(_, Moving, Colls))
-    ->  sweep_things_(Moving, Colls, Things)
+        Scene = safety_scene(_, _, _, _, _, _, _, _, _, _, Test0)
+    ->  Test = Test0
     ;   must_be(nonvar, Scene),
         type_error(safety_scene, Scene)
     ).
+
+% The test as data, compiled (kinematics:sweep_test_compile/2) when the
+% scene is made.
+scene_sweep_test_(TableZ, Tol, quick(_, Moving, Colls), Compiled) :-
+    sweep_things_(Moving, Colls, Things),
+    sweep_test_compile(sweep_test(TableZ, Tol, Things), Compiled).
 
 % Colls are in the order of the Moving things' spheres (quick_spheres_/8).
 sweep_things_([], _, []).
@@ -759,7 +785,7 @@ must_be_ht_(G) :-
     ).
 
 gripper_world_(G, Box, Frames, Points, Piece) :-
-    maplist(point_world_(G), Frames, FramePoints),
+    points_world_(G, Frames, FramePoints),
     (   Box == none
     ->  Piece = none,
         Points = FramePoints
@@ -995,7 +1021,7 @@ piece_moved_(Rel, Local, moved(wpiece(Vs, axes(Ns, Es), C, R))) :-
 piece_world_(HT, moved(wpiece(Vs0, axes(Ns0, Es0), C0, R)),
              wpiece(Vs, moved(HT, Ns0, Es0), C, R)) :-
     !,
-    maplist(point_world_(HT), Vs0, Vs),
+    points_world_(HT, Vs0, Vs),
     point_world_(HT, C0, C).
 piece_world_(HT, lpiece(Poly, Dirs, Z0, Z1, c(X, Y, Z), R),
              wpiece(Vs, local(HT, Dirs), C, R)) :-
@@ -1003,10 +1029,26 @@ piece_world_(HT, lpiece(Poly, Dirs, Z0, Z1, c(X, Y, Z), R),
     corners_world_(Poly, HT, Z1, Vs1, []),
     point_world_(HT, v(X, Y, Z), C).
 
-corners_world_([], _, _, Vs, Vs).
-corners_world_([Px-Py|Ps], HT, Z, [V|Vs0], Vs) :-
+% The points, and the corners of a polygon at a height, placed by HT:
+% in one foreign call (kinematics:ht_points_world/3, ht_corners_world/5:
+% point_world_/3's arithmetic, bit for bit) when HT is of floats, else
+% point by point here.
+points_world_(HT, Ps, Ws) :-
+    (   ht_points_world(HT, Ps, Ws0)
+    ->  Ws = Ws0
+    ;   maplist(point_world_(HT), Ps, Ws)
+    ).
+
+corners_world_(Poly, HT, Z, Vs, Vs1) :-
+    (   ht_corners_world(HT, Poly, Z, Vs0, Vs1)
+    ->  Vs = Vs0
+    ;   corners_world_prolog_(Poly, HT, Z, Vs, Vs1)
+    ).
+
+corners_world_prolog_([], _, _, Vs, Vs).
+corners_world_prolog_([Px-Py|Ps], HT, Z, [V|Vs0], Vs) :-
     point_world_(HT, v(Px, Py, Z), V),
-    corners_world_(Ps, HT, Z, Vs0, Vs).
+    corners_world_prolog_(Ps, HT, Z, Vs0, Vs).
 
 % The face normals and edge directions of a placed piece, the prism's
 % axis first.
@@ -1145,7 +1187,9 @@ safety_goal_free(World, Target, Moving, Verdict) :-
     ->  throw(error(tskmstr(unknown_frame(Target)), _))
     ;   Target = node(_, TargetPart),
         safety_held_parts(World, Carried),
-        world_arcs(World, Arcs),
+        % (the arcs at Target, in the order of world_arcs/2: the only
+        % ones the test below takes)
+        world_node_arcs(World, Target, Arcs),
         findall(By,
                 ( member(arc(N1, _, t(Label, _), _, N2), Arcs),
                   memberchk(Label, [on, in, at]),

@@ -23,6 +23,7 @@
             world_node/2,           % +World, ?Node
             world_arc/2,            % +World, ?Arc
             world_arcs/2,           % +World, -Arcs
+            world_arcs_key/4,       % +World, +Node1, +Node2, -Key
             world_arc_between/4,    % +World, +Node1, +Node2, -Arc
             world_node_arcs/3,      % +World, +Node, -Arcs
             world_part_arcs/3,      % +World, +Part, -Arcs
@@ -214,6 +215,29 @@ world_arcs(World, Arcs) :-
     World = world(Set, _, _),
     assoc_to_values(Set, Arcs).
 
+%!  world_arcs_key(+World, +Node1, +Node2, -Key) is det.
+%
+%   A term that stands for World's arcs with the transform of the arc
+%   between Node1 and Node2 left out (the arm's T6, for a memo of what
+%   does not depend on it): two worlds with == Keys have the same arcs
+%   but for that transform.  Keys are the worlds' arc sets (their trees)
+%   with that arc's transform replaced by the atom `masked`, so a world
+%   made from another by replacing that arc alone (world_update_arcs/4)
+%   has the same Key, compared in a few steps (the rest of the trees is
+%   shared); equal arcs in a set of another shape give another Key (a
+%   memo then misses, it is never wrong).  Key is World's arc set when
+%   no arc joins the two nodes.
+%   @error type_error(world, W) if World is not a world model
+
+world_arcs_key(World, N1, N2, Key) :-
+    must_be_world(World),
+    World = world(Set, _, _),
+    pair_key_(N1, N2, K),
+    (   get_assoc(K, Set, arc(A1, F1, t(L, _), F2, A2))
+    ->  put_assoc(K, Set, arc(A1, F1, t(L, masked), F2, A2), Key)
+    ;   Key = Set
+    ).
+
 %!  world_arc_between(+World, +Node1, +Node2, -Arc) is semidet.
 %   Arc is the arc joining Node1 and Node2, in whichever direction it
 %   was made.
@@ -244,6 +268,10 @@ world_update_arcs(World0, Remove, Add, World) :-
     (   Remove == [],
         Add == []
     ->  World = World0                  % the same arcs: the same index
+    ;   Remove == [],
+        Add = [Arc],
+        replaced_arc_(Set0, Index0, Arc, Set, Index)
+    ->  World = world(Set, Index, Data)
     ;   foldl(del_arc_, Remove, Set0, Set1),
         foldl(put_arc_, Add, Set1, Set),
         update_index_(Set0, Set, Remove, Add, Index0, Index),
@@ -253,6 +281,29 @@ world_update_arcs(World0, Remove, Add, World) :-
         ;   make_world_(Set, Data, World)
         )
     ).
+
+% replaced_arc_(+Set0, +Index0, +Arc, -Set, -Index): Arc replaces the
+% arc between the same two nodes, made from the same Node1 (the arm's
+% T6 arc after a motion): the index update_index_/6 makes of it, made
+% directly (the arc keeps its number and its place in both adjacencies;
+% nothing else changes).  Fails for an arc new to the world or one
+% whose direction changes.
+replaced_arc_(Set0, Index0, Arc, Set, Index) :-
+    arc_key_(Arc, Key),
+    get_assoc(Key, Set0, A0),
+    arg(1, A0, M0),
+    arg(1, Arc, M),
+    M0 == M,
+    put_assoc(Key, Set0, Arc, Set),
+    Index0 = index(Ids, Slots, ArcsT0, Dead),
+    (   A0 == Arc
+    ->  ArcsT = ArcsT0
+    ;   old_arc_number_(A0, Slots, ix(Ids, _, _, t, _, _), _, _, K),
+        compound_name_arguments(ArcsT0, Name, Args),
+        compound_name_arguments(ArcsT, Name, Args),
+        setarg(K, ArcsT, Arc)
+    ),
+    Index = index(Ids, Slots, ArcsT, Dead).
 
 % The index of Set made from the index of Set0 (update_index_/6): only
 % the arcs of Remove and Add are looked at.  An arc new to the world
@@ -294,9 +345,12 @@ args_now_(T0, Name, N, Mods, T) :-
         N =:= N0
     ->  T = T0                          % nothing changed: T0 itself
     ;   T0 =.. [_|Args0],
-        Extra is N - N0,
-        length(New, Extra),
-        append(Args0, New, Args),
+        (   N =:= N0
+        ->  Args = Args0
+        ;   Extra is N - N0,
+            length(New, Extra),
+            append(Args0, New, Args)
+        ),
         T =.. [Name|Args],              % a new term: setarg/3 on it
         assoc_to_list(Mods, Pairs),     % changes nothing else
         maplist(set_mod_(T), Pairs)
@@ -531,7 +585,10 @@ world_path(World, From, To, Steps) :-
     ).
 
 node_id_(Ids, Node, I) :-
-    must_be(ground, Node),
+    (   ground(Node)                % (must_be(ground, Node) inline)
+    ->  true
+    ;   instantiation_error(Node)
+    ),
     (   get_assoc(Node, Ids, I0)
     ->  I = I0
     ;   throw(error(tskmstr(unknown_frame(Node)), _))
@@ -582,7 +639,7 @@ marks_path_(I, Marks, ArcsT, Steps0, Steps) :-
 
 world_locate(World, From, To, HT) :-
     world_path(World, From, To, Steps),
-    steps_ht(Steps, HT).
+    steps_ht_(Steps, HT).
 
 %!  world_locations(+World, +From, +Nodes, -HTs) is det.
 %
@@ -671,7 +728,7 @@ marked_location_(Marks, ArcsT, From, Node, T, HT) :-
     (   var(M)
     ->  throw(error(tskmstr(no_path(From, Node)), _))
     ;   marks_path_(T, Marks, ArcsT, [], Steps),
-        steps_ht(Steps, HT)
+        steps_ht_(Steps, HT)
     ).
 
 %!  world_location(+World, +Node, -HT) is det.
@@ -685,11 +742,20 @@ world_location(World, Node, HT) :-
 %   @error type_error(list, Steps)
 steps_ht(Steps, HT) :-
     must_be(list, Steps),
-    foldl(step_ht_, Steps, none, HT0),
+    steps_ht_(Steps, HT).
+
+% (a path world_path/4 made: a list already)
+steps_ht_(Steps, HT) :-
+    steps_ht_(Steps, none, HT0),
     (   HT0 == none
     ->  ht_identity(HT)
     ;   HT = HT0
     ).
+
+steps_ht_([], HT, HT).
+steps_ht_([Step|Steps], Acc, HT) :-
+    step_ht_(Step, Acc, Acc1),
+    steps_ht_(Steps, Acc1, HT).
 
 step_ht_(Step, Acc, HT) :-
     step_transform_(Step, T),
@@ -727,7 +793,8 @@ step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
 %   @error tskmstr(unknown_frame(Start)) if Start is not in World.
 %   @error type_error(list, Except)
 
-world_fixed_reach(World, Start, Except, reach(Ids, Slots, Marks, ArcsT)) :-
+world_fixed_reach(World, Start, Except,
+                  reach(Ids, Slots, Marks, ArcsT, [S|Q])) :-
     must_be_world(World),
     must_be(list, Except),
     World = world(_, index(Ids, Slots, ArcsT, _), _),
@@ -736,6 +803,9 @@ world_fixed_reach(World, Start, Except, reach(Ids, Slots, Marks, ArcsT)) :-
     functor(Marks, m, N),
     arg(S, Marks, start),
     reach_bfs_([S|Q], Q, Slots, ArcsT, Except, Marks).
+
+% (the queue of the search, closed when it runs empty, is the list of
+% the numbers of the nodes reached: reach_boundary/2 walks only them)
 
 reach_bfs_(Queue, Tail, Slots, ArcsT, Except, Marks) :-
     (   Queue == Tail
@@ -767,7 +837,7 @@ near_flag_(bwd, _, F2, F2).
 %   Steps is the path inside Reach from its start to Node, as
 %   world_path/4 gives them; fails when Node is not in Reach.
 
-reach_path(reach(Ids, _, Marks, ArcsT), Node, Steps) :-
+reach_path(reach(Ids, _, Marks, ArcsT, _), Node, Steps) :-
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M),
@@ -775,7 +845,7 @@ reach_path(reach(Ids, _, Marks, ArcsT), Node, Steps) :-
 
 %!  reach_includes(+Reach, +Node) is semidet.
 %   Node moves with the start of Reach.
-reach_includes(reach(Ids, _, Marks, _), Node) :-
+reach_includes(reach(Ids, _, Marks, _, _), Node) :-
     get_assoc(Node, Ids, I),
     arg(I, Marks, M),
     nonvar(M).
@@ -785,18 +855,27 @@ reach_includes(reach(Ids, _, Marks, _), Node) :-
 %   The arcs joining a frame in Reach to one outside it, sorted (the
 %   arcs an isolation cuts).
 
-reach_boundary(reach(_, Slots, Marks, ArcsT), Arcs) :-
-    functor(Marks, _, N),
-    findall(Arc,
-            ( between(1, N, I),
-              arg(I, Marks, MI), nonvar(MI),
-              arg(I, Slots, n(_, Adj)),
-              member(a(J, _, K), Adj),
-              arg(J, Marks, M), var(M),
-              arg(K, ArcsT, Arc)
-            ),
-            Arcs0),
+reach_boundary(reach(_, Slots, Marks, ArcsT, Reached), Arcs) :-
+    boundary_(Reached, Slots, Marks, ArcsT, Arcs0, []),
     sort(Arcs0, Arcs).
+
+% The arcs from the reached nodes Is to a node not reached (a plain walk,
+% the arcs themselves rather than findall/3's copies of them).
+boundary_([], _, _, _, As, As).
+boundary_([I|Is], Slots, Marks, ArcsT, As0, As) :-
+    arg(I, Slots, n(_, Adj)),
+    boundary_adj_(Adj, Marks, ArcsT, As0, As1),
+    boundary_(Is, Slots, Marks, ArcsT, As1, As).
+
+boundary_adj_([], _, _, As, As).
+boundary_adj_([a(J, _, K)|Adj], Marks, ArcsT, As0, As) :-
+    arg(J, Marks, M),
+    (   var(M)
+    ->  arg(K, ArcsT, Arc),
+        As0 = [Arc|As1]
+    ;   As1 = As0
+    ),
+    boundary_adj_(Adj, Marks, ArcsT, As1, As).
 
 % ----------------------------------------------------------------------
 % Messages
