@@ -317,11 +317,14 @@ normalise_tokens(Tokens0, Dict, Tokens) :-
     must_be(dict, Dict),
     normalise_(Tokens0, Dict, Tokens).
 
-normalise_(Tokens000, Dict, Tokens) :-
-    coordinates_(Tokens000, Tokens001),
-    gripper_units_(Tokens001, Tokens002),
-    on_top_of_(Tokens002, Tokens00),
-    phrase_pass_(Tokens00, Tokens0),
+% The tokens are looked at once (pass_mask_/3) for the phrase passes
+% they trigger (phrase_pass/2).
+normalise_(Tokens00, Dict, Tokens) :-
+    pass_mask_(Tokens00, 0, Mask),
+    (   Mask == 0                       % no phrase pass triggered
+    ->  Tokens0 = Tokens00
+    ;   run_passes_(Mask, Tokens00, Tokens0)
+    ),
     (   Tokens0 = [t(comma, _)|_]
     ->  norm_(Tokens0, Dict, sentence, false, Tokens1),
         by_feature_(Tokens1, Tokens)
@@ -549,13 +552,146 @@ unit_follows_(dual(_, Cs)) :- memberchk(noun, Cs).
 unit_follows_(fixed(_)).
 unit_follows_(locative(in)).
 
-% phrase_pass_(+Tokens0, -Tokens): the rewrites of whole phrases that
-% come before the token rewrites (norm_/5): the instrument, then
-% nearness and between in a command.
+%!  phrase_pass(?Pass, ?Triggers) is nondet.
+%
+%   The table of the rewrites of whole phrases that come before the
+%   token rewrites (norm_/5), in the order they run: the position in
+%   words (coordinates_/2), the gripper's units, on top of, the
+%   instrument, in the middle of, then nearness and between in a
+%   command.  Pass names a predicate Pass(+Tokens0, -Tokens) of this
+%   module.  Triggers is a list of groups of token kinds: Pass can
+%   change the tokens only when they hold a kind of each group (its own
+%   guard tests for them, and may ask more: coordinates_/2 a number
+%   next to another).
+%
+%   normalise_/3 looks at the tokens once (pass_mask_/3: each token's
+%   kind looked up in pass_trigger_/2, the groups it is in as the bits
+%   of an integer) and runs only the passes triggered, in the table's
+%   order.  Most sentences trigger none.  No pass puts in a kind that
+%   triggers a pass after it and was not there before (coordinates_/2
+%   writes numbers only where there were numbers; the others add units,
+%   onto, on, relpos words or take tokens out), so the tokens are
+%   looked at once for all; tests/language/test_operator.pl compares
+%   the dispatch with every pass run (phrase_pass_/2).
+%
+%   pass_trigger_/2 (one clause a kind: the bits of the groups it is
+%   in) and phrase_pass_at_/3 (the bit of a pass's first group, the
+%   pass, the bits of its other groups) are compiled from this table
+%   when the module loads; two trigger kinds that unify without being
+%   variants are refused then (a token would set the bits of one only).
+
+phrase_pass(coordinates_,   [[fixed(x), coord(_), real(_)]]).
+phrase_pass(gripper_units_, [[real(_)], [verb(close), dual(open, _)]]).
+phrase_pass(on_top_of_,     [[noun(top)]]).
+phrase_pass(instrument_,    [[fixed(with), fixed(using)]]).
+phrase_pass(in_the_middle_, [[adjective(middle)]]).
+phrase_pass(nearness_,      [[fixed(near), fixed(nearest), fixed(closest),
+                              fixed(between)]]).
+
+% Bit I (0-based, the table's order) is pass I's first group; the other
+% groups take the bits after them.
+phrase_pass_clauses_(Clauses) :-
+    findall(P-Gs, phrase_pass(P, Gs), PGs),
+    length(PGs, N),
+    foldl(pass_bits_, PGs, Passes, s(0, N, []), s(_, _, KBs0)),
+    findall(phrase_pass_at_(I, P, Need), member(p(I, P, Need), Passes),
+            At),
+    reverse(KBs0, KBs),
+    trigger_clauses_(KBs, Triggers),
+    mask_clauses_(Triggers, Walk),
+    LeadMask is (1 << N) - 1,
+    append([[pass_lead_mask_(LeadMask)], At, Triggers, Walk], Clauses).
+
+mask_clauses_(Triggers, Walk) :-
+    findall((pass_mask_([t(K, _)|Ts], M0, M) :-
+                 !,
+                 M1 is M0 \/ B,
+                 pass_mask_(Ts, M1, M)),
+            member(pass_trigger_(K, B), Triggers),
+            Hits),
+    append([[pass_mask_([], M, M)], Hits,
+            [(pass_mask_([_|Ts], M0, M) :- pass_mask_(Ts, M0, M))]], Walk).
+
+% pass_bits_(+Pass-Groups, -p(I, Pass, Need), +S0, -S): S is
+% s(Index, NextBit, KindBits): the pass's first group has bit Index,
+% each other group the next free bit above the lead bits (Need, or-ed).
+pass_bits_(P-[G|Gs], p(I, P, Need), s(I, Next0, KBs0), s(I1, Next, KBs)) :-
+    I1 is I + 1,
+    B is 1 << I,
+    group_kinds_(G, B, KBs0, KBs1),
+    foldl(group_bits_, Gs, n(0, Next0, KBs1), n(Need, Next, KBs)).
+
+group_bits_(G, n(Need0, Next0, KBs0), n(Need, Next, KBs)) :-
+    B is 1 << Next0,
+    Need is Need0 \/ B,
+    Next is Next0 + 1,
+    group_kinds_(G, B, KBs0, KBs).
+
+group_kinds_([], _, KBs, KBs).
+group_kinds_([K|Ks], B, KBs0, KBs) :-
+    group_kinds_(Ks, B, [K-B|KBs0], KBs).
+
+% trigger_clauses_(+KindBits, -Clauses): one pass_trigger_(Kind, Mask)
+% a kind (variants merged, their bits or-ed); kinds that unify but are
+% not variants are an error.
+trigger_clauses_([], []).
+trigger_clauses_([K-B0|KBs0], [pass_trigger_(K, B)|Cs]) :-
+    same_kind_(KBs0, K, B0, B, KBs),
+    (   member(K2-_, KBs),
+        K2 = K
+    ->  domain_error(separate_trigger_kinds, K-K2)
+    ;   true
+    ),
+    trigger_clauses_(KBs, Cs).
+
+% same_kind_(+KindBits0, +Kind, +Bits0, -Bits, -KindBits): Bits0 or-ed
+% with the bits of Kind's variants in KindBits0, KindBits the others.
+same_kind_([], _, B, B, []).
+same_kind_([K1-B1|KBs0], K, B0, B, KBs) :-
+    (   K1 =@= K
+    ->  B2 is B0 \/ B1,
+        same_kind_(KBs0, K, B2, B, KBs)
+    ;   KBs = [K1-B1|KBs1],
+        same_kind_(KBs0, K, B0, B, KBs1)
+    ).
+
+:- phrase_pass_clauses_(Clauses),
+   compile_aux_clauses(Clauses).
+
+% pass_mask_(+Tokens, +Mask0, -Mask): Mask0 with the bits of the
+% groups the kinds of Tokens are in.  Its clauses are made from
+% pass_trigger_/2 (mask_clauses_/2): one a trigger kind, the token in
+% its head, before the one for any other token (or anything not t/2), so
+% that a token costs one call.
+
+% run_passes_(+Mask, +Tokens0, -Tokens): the passes whose groups all
+% have a bit in Mask, in the table's order (the lowest lead bit first).
+run_passes_(M, Ts0, Ts) :-
+    pass_lead_mask_(L),
+    Leads is M /\ L,
+    run_passes_(Leads, M, Ts0, Ts).
+
+run_passes_(0, _, Ts, Ts) :-
+    !.
+run_passes_(Leads, M, Ts0, Ts) :-
+    I is lsb(Leads),
+    phrase_pass_at_(I, P, Need),
+    (   M /\ Need =:= Need
+    ->  call(P, Ts0, Ts1)
+    ;   Ts1 = Ts0
+    ),
+    Leads1 is Leads /\ \ (1 << I),
+    run_passes_(Leads1, M, Ts1, Ts).
+
+% phrase_pass_(+Tokens0, -Tokens): every pass of the table, in order,
+% each whether triggered or not (what normalise_/3's dispatch must
+% equal; tests/language/test_operator.pl compares them).
 phrase_pass_(Tokens0, Tokens) :-
-    instrument_(Tokens0, Tokens1),
-    in_the_middle_(Tokens1, Tokens2),
-    nearness_(Tokens2, Tokens).
+    findall(P, phrase_pass(P, _), Ps),
+    foldl(call_pass_, Ps, Tokens0, Tokens).
+
+call_pass_(P, Tokens0, Tokens) :-
+    call(P, Tokens0, Tokens).
 
 % in_the_middle_(+Tokens0, -Tokens): the N in the middle of X is the
 % middle N of X (the hole in the middle of the plate: the middle hole of
