@@ -605,8 +605,7 @@ phrase_pass_clauses_(Clauses) :-
 mask_clauses_(Triggers, Walk) :-
     findall((pass_mask_([t(K, _)|Ts], M0, M) :-
                  !,
-                 M1 is M0 \/ B,
-                 pass_mask_(Ts, M1, M)),
+                 pass_mask_(Ts, M0 \/ B, M)),
             member(pass_trigger_(K, B), Triggers),
             Hits),
     append([[pass_mask_([], M, M)], Hits,
@@ -658,15 +657,17 @@ same_kind_([K1-B1|KBs0], K, B0, B, KBs) :-
 :- phrase_pass_clauses_(Clauses),
    compile_aux_clauses(Clauses).
 
-% pass_mask_(+Tokens, +Mask0, -Mask): Mask0 with the bits of the
-% groups the kinds of Tokens are in.  Its clauses are made from
-% pass_trigger_/2 (mask_clauses_/2): one a trigger kind, the token in
-% its head, before the one for any other token (or anything not t/2), so
-% that a token costs one call.
+% pass_mask_(+Tokens, +Mask0, -Mask): Mask0 or-ed with the bits of the
+% groups the kinds of Tokens are in, as an expression (0 when no token
+% triggers anything; evaluated once, by run_passes_/3).  Its clauses
+% are made from pass_trigger_/2 (mask_clauses_/2): one a trigger kind,
+% the token in its head, before the one for any other token (or
+% anything not t/2), so that a token costs one call.
 
 % run_passes_(+Mask, +Tokens0, -Tokens): the passes whose groups all
 % have a bit in Mask, in the table's order (the lowest lead bit first).
-run_passes_(M, Ts0, Ts) :-
+run_passes_(M0, Ts0, Ts) :-
+    M is M0,
     pass_lead_mask_(L),
     Leads is M /\ L,
     run_passes_(Leads, M, Ts0, Ts).

@@ -6,6 +6,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(readutil)).
 :- use_module('../../prolog/language/parser').
 :- use_module('../../prolog/language/scanner').
 :- use_module('../../prolog/language/semantics').
@@ -562,6 +563,51 @@ test(fast_path_equals_the_full_pass, Bad == []) :-
                  normalise_tokens(T0, D, Y),
                  X \== Y ),
             Bad).
+
+% The phrase passes' dispatch (phrase_pass/2: the tokens looked at once,
+% only the passes triggered run) gives what every pass run in the
+% table's order gives, on the corpora's lines and on sentences made to
+% trigger each pass (and two or more at once).
+test(phrase_pass_dispatch_equals_every_pass, Bad == []) :-
+    dict_(D),
+    findall(L, ( member(F, ['tests/dialogues/operator_corpus.txt',
+                            'tests/dialogues/operator_corpus2.txt',
+                            'tests/dialogues/operator_corpus3.txt']),
+                 read_file_to_string(F, Text, []),
+                 split_string(Text, "\n", " ", Ls),
+                 member(L, Ls),
+                 L \== "" ),
+            Corpus),
+    Made = ["move to x 100 y 200 z 50 mm.", "move to 100, 200, 50 mm.",
+            "open the gripper 30 and close it by 5.",
+            "put the nut on top of bolt2 with the gripper.",
+            "pick up the hole in the middle of the plate using the hand.",
+            "move the gripper near the nut.",
+            "pick up the bolt nearest to the nut.",
+            "move the disk between slot1 and slot2.",
+            "close the gripper 10 and move to position 1 2 3 inches."],
+    append(Corpus, Made, Ss),
+    findall(S-X-Y, ( member(S, Ss),
+                     catch(tokenize_lenient(S, D, T0), _, fail),
+                     catch(parser:phrase_pass_(T0, X), E1, X = E1),
+                     parser:pass_mask_(T0, 0, M),
+                     catch(parser:run_passes_(M, T0, Y), E2, Y = E2),
+                     X \=@= Y ),
+            Bad).
+
+test(phrase_pass_triggers) :-
+    dict_(D),
+    Mask = [S, M]>>( tokenize_lenient(S, D, T), parser:pass_mask_(T, 0, M) ),
+    call(Mask, "open the gripper.", M0),
+    assertion(M0 =:= 64),                   % open alone: no pass runs
+    parser:phrase_pass_at_(1, gripper_units_, Need),
+    assertion(Need =:= 64),
+    call(Mask, "move the disk up 10 inches.", M1),
+    assertion(M1 =:= 3),                    % coordinates_, gripper_units_
+    call(Mask, "pick up the nut with the gripper.", M2),
+    assertion(M2 =:= 8),                    % instrument_
+    assertion(parser:pass_trigger_(real(_), 3)),
+    assertion(\+ parser:pass_trigger_(noun(gripper), _)).
 
 :- end_tests(language_operator).
 
