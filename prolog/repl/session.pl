@@ -504,7 +504,10 @@ session_line(Line, S0, S, Go) :-
     must_be(string, Line),
     session_dialogue(S0, D),
     split_string(Line, " \t", " \t", Words0),
-    exclude(==(""), Words0, Words),
+    (   memberchk("", Words0)               % two blanks together
+    ->  exclude(==(""), Words0, Words)
+    ;   Words = Words0
+    ),
     (   Words == []
     ->  S = S0,
         Go = continue
