@@ -1569,7 +1569,19 @@ groups_run_([G|Gs], Line, IOpts, S0, S, Report, Outcome) :-
     ->  groups_run_(Gs, Line, IOpts, S1, S, Report, Outcome)
     ;   S = S1,
         Report = Report1,
-        Outcome = Outcome1
+        groups_not_done_(Outcome1, Gs, Outcome)
+    ).
+
+% A group that failed as it ran names what it did and did not do: the
+% groups after it are not done either.
+groups_not_done_(Outcome0, Gs, Outcome) :-
+    (   Gs \== [],
+        Outcome0 = failed(error(tskmstr(execution_failed(K, T, WW, E, DoneTs,
+                                                         NotTs0)), C))
+    ->  append([NotTs0|Gs], NotTs),
+        Outcome = failed(error(tskmstr(execution_failed(K, T, WW, E, DoneTs,
+                                                        NotTs)), C))
+    ;   Outcome = Outcome0
     ).
 
 % `again` in a command (pick it up again, wiggle the gripper again) only

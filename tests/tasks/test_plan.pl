@@ -238,6 +238,24 @@ test(controller_error_mid_task_then_undo) :-
     assertion(J == J0),
     assertion(G == G0).
 
+% A command of two manners runs as two groups (the first slowly): a
+% controller error in the first names the second group as not done too.
+test(controller_error_in_a_slow_group_names_the_later_group_not_done) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    sim_fault(Sim, refuse_after(3)),
+    script_session(Cell,
+                   "slowly open the gripper and slowly move the gripper \c
+                    onto the head of bolt1 and close the gripper.\n",
+                   Out, _),
+    sim_log(Sim, Log),
+    findall(L, member(host(L), Log), Sent),
+    assertion(has(Out, "Done: open the gripper")),
+    assertion(has(Out, "Not done: move the gripper onto the head of the \c
+                        bolt1; close the gripper")),
+    assertion(\+ member("CLOSE 0", Sent)).
+
 % The same in a taught task of three steps: its clause is named.
 test(controller_error_mid_taught_task_then_undo) :-
     shared_cell([vision(none)], Cell),
