@@ -1715,17 +1715,22 @@ depart_verb_(W0, What, Verb) :-
 %   it shows clear is one safety_scene_pose/3 gives `ok`, and so
 %   path_check_/5 too; the others are checked here as before.
 %   G0 is where the gripper is in W0 (unbound without safety.pl).
-path_options_(Path, W0, Target, [check(path_check_(Scene, Start, Graze)),
-                                 sweep_test(Test)], G0) :-
+path_options_(Path, W0, Target, Options, G0) :-
     current_predicate(safety:safety_scene/3),
     !,
     target_options_(W0, Target, Opts),
+    scene_path_options_(Path, W0, Opts, Options, G0).
+path_options_(_, _, _, [], _).
+
+% The check options of a way in W0 whose end is checked with the target
+% options Opts (grasp(P), insert(P) or none).
+scene_path_options_(Path, W0, Opts, [check(path_check_(Scene, Start, Graze)),
+                                     sweep_test(Test)], G0) :-
     safety:safety_scene(W0, Opts, Scene),
     safety:safety_scene_sweep_test(Scene, Test),
     gripper_ht_(W0, G0),
     safety:safety_scene_pose(Scene, G0, Start),
     graze_(Path, Graze).
-path_options_(_, _, _, [], _).
 
 %   How deep a held part may graze another part on the way: on the
 %   joint arc of an ordinary MOVETO a part lifted off its support dips
@@ -1907,7 +1912,7 @@ reverse_step_(done(N, step(_, Device, _), SBefore)-SAfter, [Step|T], T) :-
     ->  world_joints(W, J),
         robot_check_joints(Robot, J),
         gripper_range_(Robot, G),
-        reverse_motion_(Device, J, G, SAfter, Back),
+        reverse_motion_(Device, J, G, W, SAfter, Back),
         Step = step([note("undo: the arm back to where it was before \c
                            step ~d", [N])], Back, SBefore)
     ;   Device = gripper(_, After)
@@ -1932,14 +1937,14 @@ must_not_have_fallen_(W) :-
     ;   true
     ).
 
-% reverse_motion_(+Device, +J, +G, +SAfter, -Back): the way back to the
+% reverse_motion_(+Device, +J, +G, +WB, +SAfter, -Back): the way back to the
 % joints J (opening G) of a motion that ended where the arm is in
 % SAfter: a straight line (a path, the lines of phases) back along its
 % own waypoints, so the way back is the way it came (checked when it was
 % planned, the same parts held); a joint-interpolated travel as one
 % MOVETO.  A motion the arm did not finish (stopped, failed: it is not
 % at the motion's end) goes back to J as one MOVETO.
-reverse_motion_(Device, J, G, cell_state(WA, _, _), Back) :-
+reverse_motion_(Device, J, G, WB, cell_state(WA, _, _), Back) :-
     (   Device = path(Js, _),
         world_joints(WA, JA),
         last(Js, JEnd),
@@ -1956,7 +1961,35 @@ reverse_motion_(Device, J, G, cell_state(WA, _, _), Back) :-
         stopped_back_(Device, J, JA, Back0)
     ->  Back0 =.. [Kind, Way],
         Back =.. [Kind, Way, G]
-    ;   Back = moveto(J, G)
+    ;   back_sweep_checked_(WA, WB, J),
+        Back = moveto(J, G)
+    ).
+
+% A way back that is none of the ways the command went (the arm is on
+% none of its segments: moved after a stop, then reconnect) is one
+% MOVETO, its sweep checked in the world as it is now as a planned
+% MOVETO's is (the table, the parts; the part the gripper was at before,
+% in WB, may be reached at its grasp features).
+back_sweep_checked_(WA, WB, J) :-
+    (   current_predicate(safety:safety_scene/3)
+    ->  world_robot(WA, Robot),
+        world_joints(WA, JA),
+        gripper_arcs_(WB, GArcs),
+        (   closed_on_in_(GArcs, WB, _, node(_, P)),
+            \+ held_part_(WB, P)
+        ->  Opts = [grasp(P)]
+        ;   Opts = []
+        ),
+        scene_path_options_(sweep, WA, Opts, Options, _),
+        catch(path_plan_(sweep, Robot, JA, J, Options, _),
+              error(tskmstr(path_refused(K, At, Reason)), _),
+              ( (   Reason = check(refused(Unsafe))
+                ->  Why = path_unsafe(K, At, Unsafe)
+                ;   Why = path_refused(K, At, Reason)
+                ),
+                throw(error(tskmstr(cannot("move the arm back (undo)",
+                                           Why)), _)) ))
+    ;   true
     ).
 
 % stopped_back_(+Device, +S, +P, -Back): a motion from S the arm stopped
