@@ -67,6 +67,10 @@ journal_has(D, Sub) :-
     journal_text(D, T),
     sub_string(T, _, _, _, Sub).
 
+journal_is(D, Text) :-
+    journal_text(D, T),
+    T == Text.
+
 % A launcher on a pipe (its output to File), for the tests that kill it.
 start(Args, Out, In, Pid) :-
     start_env(Args, [], Out, In, Pid).
@@ -187,6 +191,8 @@ test(two_sessions_one_killed_the_other_saves,
     assertion(wait_for(journal_has(D, "com(v(check"), 300)),
     format(InB, "save ~w~n", [Saved]), flush_output(InB),
     assertion(wait_for(file_has(OB, "saved 1 task clause(s)"), 300)),
+    % (the note is said before the session clears its journal entries)
+    assertion(wait_for(journal_is(D, AfterKill), 300)),
     journal_text(D, AfterSave),
     assertion(AfterSave == AfterKill),
     assertion(\+ has(AfterSave, "com(v(check")),
