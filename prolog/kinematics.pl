@@ -804,8 +804,11 @@ check_joints_(Robot, Joints) :-
 robot_joints_units(Robot, Joints, Units) :-
     joints_check_(Joints),
     robot_prop_(Robot, units(Us)),
-    maplist([Q, units(Per, Sign), U]>>(U is round(Sign * Per * Q)),
-            Joints, Us, Units).
+    maplist(joint_units_, Joints, Us, Units).
+
+% (a named helper, not a lambda: nothing copied per call)
+joint_units_(Q, units(Per, Sign), U) :-
+    U is round(Sign * Per * Q).
 
 %!  robot_motion_time(+Robot, +From, +To, -Seconds) is det.
 %
@@ -832,7 +835,7 @@ robot_motion_time(Robot, From, To, Seconds) :-
     must_be(number, G),
     robot_speed_(Robot, joint_speed, JS),
     robot_speed_(Robot, gripper_speed, GS),
-    foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Joints0, Joints, 0, Max),
+    foldl(max_travel_, Joints0, Joints, 0, Max),
     Seconds is max(Max / JS, abs(G - G0) / GS).
 
 %!  robot_motion_time(+Robot, +From, +To, +Options, -Seconds) is det.
@@ -851,6 +854,9 @@ robot_motion_time(Robot, From, To, Options, Seconds) :-
     ),
     robot_motion_time(Robot, From, To, Full),
     Seconds is Full * 100 / P.
+
+max_travel_(A, B, M0, M) :-
+    M is max(M0, abs(A - B)).
 
 robot_speed_(Robot, Name, Speed) :-
     Property =.. [Name, Speed],
@@ -874,8 +880,10 @@ robot_units_joints(Robot, Units, Joints) :-
     ;   domain_error(joint_vector_of_length_6, Units)
     ),
     robot_prop_(Robot, units(Us)),
-    maplist([U, units(Per, Sign), Q]>>(Q is float(U) / (Sign * Per)),
-            Units, Us, Joints).
+    maplist(units_joint_, Units, Us, Joints).
+
+units_joint_(U, units(Per, Sign), Q) :-
+    Q is float(U) / (Sign * Per).
 
 %!  robot_gripper_units(+Robot, +Width, -Units) is det.
 %

@@ -1550,7 +1550,7 @@ path_plan_(sweep, Robot, Joints0, Joints, Options, moveto) :-
 path_plan_(line, Robot, Joints0, Joints, Options, path(Js)) :-
     robot_fk_tool(Robot, Joints, G1),
     cartesian_path(Robot, Joints0, G1, Options, Waypoints),
-    maplist([waypoint(_, J, _), J]>>true, Waypoints, Js).
+    maplist(waypoint_joints_, Waypoints, Js).
 path_plan_(phases(Depart, Approach), Robot, Joints0, Joints, Options,
            Device) :-
     robot_fk_tool(Robot, Joints0, G0),
@@ -1561,7 +1561,7 @@ path_plan_(phases(Depart, Approach), Robot, Joints0, Joints, Options,
     ;   (   Depart > 0
         ->  backed_off_(G0, Depart, GPost),
             cartesian_path(Robot, Joints0, GPost, Options, Ws1),
-            maplist([waypoint(_, J, _), J]>>true, Ws1, Js1),
+            maplist(waypoint_joints_, Ws1, Js1),
             last(Js1, JPost),
             Out = [line(Js1)]
         ;   JPost = Joints0,
@@ -1576,13 +1576,15 @@ path_plan_(phases(Depart, Approach), Robot, Joints0, Joints, Options,
                                                    out_of_reach)), _))),
             joint_sweep_check(Robot, JPost, JPre, Options),
             cartesian_path(Robot, JPre, G1, Options, Ws2),
-            maplist([waypoint(_, J, _), J]>>true, Ws2, Js2),
+            maplist(waypoint_joints_, Ws2, Js2),
             append(Out, [joint(JPre), line(Js2)], Phases)
         ;   joint_sweep_check(Robot, JPost, Joints, Options),
             append(Out, [joint(Joints)], Phases)
         ),
         Device = phases(Phases)
     ).
+
+waypoint_joints_(waypoint(_, J, _), J).
 
 % G backed off Mm along its own approach axis (the gripper's z, into
 % the part): the pose Mm before an approach ends, or after a depart
