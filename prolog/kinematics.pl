@@ -463,6 +463,25 @@ robot_prop_(Robot, Property) :-
 % errors (a NaN or an infinity is domain_error(finite_number, X) there
 % too).
 joints_check_(Joints) :-
+    (   is_list(Joints),                % (the usual case, in one go)
+        Joints = [Q1, Q2, Q3, Q4, Q5, Q6],
+        finite_joint_(Q1), finite_joint_(Q2), finite_joint_(Q3),
+        finite_joint_(Q4), finite_joint_(Q5), finite_joint_(Q6)
+    ->  true
+    ;   joints_check_full_(Joints)
+    ).
+
+% A number that is not a NaN or an infinity (the checks below pass it).
+finite_joint_(X) :-
+    (   integer(X)
+    ->  true
+    ;   float(X),
+        float_class(X, Class),
+        Class \== nan,
+        Class \== infinite
+    ).
+
+joints_check_full_(Joints) :-
     must_be(list(number), Joints),
     (   length(Joints, 6)
     ->  true
