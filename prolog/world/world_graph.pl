@@ -576,13 +576,45 @@ world_path(World, From, To, Steps) :-
     node_id_(Ids, To, T),
     (   S =:= T
     ->  Steps = []
+    ;   path_recent_(Slots, S, T, Marks0)
+    ->  marks_path_(T, Marks0, ArcsT, [], Steps)
     ;   functor(Slots, _, N),
         functor(Marks, m, N),
         arg(S, Marks, start),
         bfs_([S|Q], Q, T, Slots, Marks)
-    ->  marks_path_(T, Marks, ArcsT, [], Steps)
+    ->  path_remember_(Slots, S, T, Marks),
+        marks_path_(T, Marks, ArcsT, [], Steps)
     ;   throw(error(tskmstr(no_path(From, To)), _))
     ).
+
+% The search depends on the adjacency alone (Slots: the node numbers
+% and, for each node, its arcs' numbers and directions), never on the
+% arcs themselves: its marks (p(Prev, Dir, K) for each node reached)
+% are the same for any world whose index has this very Slots term
+% (same_term/2: a world made by replacing an arc in place, the arm's T6
+% after a motion, keeps it; any other change of the adjacency makes a
+% new one), and the path is followed back through that world's own
+% arcs.  The last two searches are kept in a backtrackable global
+% variable (b_setval/2: referred to, not copied, forgotten on
+% backtracking).
+path_recent_(Slots, S, T, Marks) :-
+    nb_current(world_graph_paths, Recent),
+    path_in_(Recent, Slots, S, T, Marks).
+
+path_in_([p(Slots0, S0, T0, Marks0)|Recent], Slots, S, T, Marks) :-
+    (   same_term(Slots0, Slots),
+        S0 =:= S,
+        T0 =:= T
+    ->  Marks = Marks0
+    ;   path_in_(Recent, Slots, S, T, Marks)
+    ).
+
+path_remember_(Slots, S, T, Marks) :-
+    (   nb_current(world_graph_paths, [P|_])
+    ->  Kept = [P]
+    ;   Kept = []
+    ),
+    b_setval(world_graph_paths, [p(Slots, S, T, Marks)|Kept]).
 
 node_id_(Ids, Node, I) :-
     (   ground(Node)                % (must_be(ground, Node) inline)

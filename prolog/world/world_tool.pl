@@ -139,19 +139,24 @@ t6_arc_(arc(_, _, t('T6', _), _, _)).
 % left behind by an unfixed arc) stays where it was: it is linked to the
 % world through a world feature w(Part) at its last location, as a part
 % seen on the table is.  (The thesis would lose it and ask vision.)
+% (The path is looked for in the condition of an if-then-else, not under
+% \+, so the search kept by world_path/4 is not undone: the move's own
+% search for the target in World1 finds it.)
 anchor_if_adrift_(World0, N, World1, World) :-
     (   world_node(World1, N),
         N = node(_, P),
-        P \== world,
-        \+ catch(world_path(World1, node(world, world), N, _),
-                 error(tskmstr(no_path(_, _)), _), fail)
-    ->  (   world_node(World1, node(P, P))
-        ->  Ref = node(P, P)
-        ;   Ref = N
-        ),
-        world_location(World0, Ref, W),
-        world_feature_arcs(P, Ref, W, unfixed, Arcs),
-        world_update_arcs(World1, [], Arcs, World)
+        P \== world
+    ->  (   catch(world_path(World1, node(world, world), N, _),
+                  error(tskmstr(no_path(_, _)), _), fail)
+        ->  World = World1
+        ;   (   world_node(World1, node(P, P))
+            ->  Ref = node(P, P)
+            ;   Ref = N
+            ),
+            world_location(World0, Ref, W),
+            world_feature_arcs(P, Ref, W, unfixed, Arcs),
+            world_update_arcs(World1, [], Arcs, World)
+        )
     ;   World = World1
     ).
 

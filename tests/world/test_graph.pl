@@ -147,6 +147,34 @@ test(arcs_key_leaves_one_transform_out) :-
     W0 = world(Set, _, _),
     assertion(Knone == Set).
 
+% A world made by replacing one arc in place (its index's adjacency the
+% very term of the world before) finds the path the search found there
+% (the search kept), but made of its own arcs: the new transform, the
+% new location; a world whose adjacency changed searches again.
+test(path_kept_for_an_arc_replaced_is_made_of_its_arcs) :-
+    ring_world(W0),
+    world_path(W0, node(world,world), node(b,b), Steps0),
+    ht_trans(0, 7, 0, T),
+    New = arc(node(a,a), fixed, t(b, T), fixed, node(b,b)),
+    world_update_arcs(W0, [], [New], W1),
+    W0 = world(_, index(_, Slots0, _, _), _),
+    W1 = world(_, index(_, Slots1, _, _), _),
+    assertion(same_term(Slots0, Slots1)),
+    world_path(W1, node(world,world), node(b,b), Steps1),
+    assertion(Steps0 = [fwd(_), fwd(arc(node(a,a), _, t(b, T2), _, _))]),
+    assertion(T2 \== T),
+    Steps1 = [fwd(A1), fwd(B1)],
+    assertion(Steps0 = [fwd(A1), _]),
+    assertion(B1 == New),
+    world_location(W1, node(b,b), HT),
+    ht_p(HT, v(X, Y, Z)),
+    assertion((X =:= 1, Y =:= 7, Z =:= 0)),
+    ht_trans(0, 0, 1, T3),
+    world_update_arcs(W1, [], [arc(node(world,world), fixed, t(e, T3),
+                                   fixed, node(b,b))], W2),
+    world_path(W2, node(world,world), node(b,b), Steps2),
+    assertion(Steps2 = [fwd(arc(_, _, t(e, _), _, _))]).
+
 test(arcs_of_a_non_world, [error(type_error(world, foo))]) :-
     world_arcs(foo, _).
 
