@@ -282,8 +282,17 @@ invert_factor_(L, inv(L)).
 %   @error type_error(list, Steps)
 
 steps_factors(Steps, Factors) :-
-    must_be(list, Steps),
-    foldl(step_factor_, Steps, Factors, []).
+    (   is_list(Steps)
+    ->  true
+    ;   must_be(list, Steps)
+    ),
+    steps_factors_(Steps, Factors).
+
+% (foldl(step_factor_, Steps, Factors, []) as a plain recursion)
+steps_factors_([], []).
+steps_factors_([Step|Steps], F0) :-
+    step_factor_(Step, F0, F),
+    steps_factors_(Steps, F).
 
 step_factor_(Step, F0, F) :-
     step_dir_arc_(Step, Dir, arc(_, _, t(Label, HT), _, _)),
