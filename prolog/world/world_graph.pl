@@ -262,8 +262,12 @@ world_arc_between(World, N1, N2, Arc) :-
 world_update_arcs(World0, Remove, Add, World) :-
     must_be_world(World0),
     World0 = world(Set0, Index0, Data),
-    must_be(list, Remove),
-    must_be(list, Add),
+    (   is_list(Remove),
+        is_list(Add)
+    ->  true
+    ;   must_be(list, Remove),
+        must_be(list, Add)
+    ),
     maplist(check_arc_, Add),
     (   Remove == [],
         Add == []
@@ -773,7 +777,10 @@ world_location(World, Node, HT) :-
 %   The product of the transforms of a path (world_path/4).
 %   @error type_error(list, Steps)
 steps_ht(Steps, HT) :-
-    must_be(list, Steps),
+    (   is_list(Steps)
+    ->  true
+    ;   must_be(list, Steps)
+    ),
     steps_ht_(Steps, HT).
 
 % (a path world_path/4 made: a list already)

@@ -200,8 +200,15 @@ world_set_t6(World0, T6, Joints, World) :-
 %   @error As world_set_t6/4 and world_update_arcs/4.
 
 world_set_t6(World0, T6, Joints, Add, World) :-
-    must_be(list(number), Joints),
-    must_be(list, Add),
+    (   is_list(Joints),                % (must_be/2's test, in one pass)
+        numbers_(Joints)
+    ->  true
+    ;   must_be(list(number), Joints)
+    ),
+    (   is_list(Add)
+    ->  true
+    ;   must_be(list, Add)
+    ),
     world_update_arcs(World0, [],
                       [arc(node(base, robot), fixed, t('T6', T6), fixed,
                            node(t6, robot))
@@ -210,6 +217,11 @@ world_set_t6(World0, T6, Joints, Add, World) :-
     world_data(World1, wmeta(Config, Vary)),
     set_joints_of_world_vary(Joints, Vary, Vary1),
     world_set_data(World1, wmeta(Config, Vary1), World).
+
+numbers_([]).
+numbers_([X|Xs]) :-
+    number(X),
+    numbers_(Xs).
 
 %!  world_snapshot(+World, -Snapshot) is det.
 %!  world_restore(+World, +Snapshot, -Restored) is det.
