@@ -109,11 +109,24 @@ opt_default_(sweep_test, none).
 
 % The option Name of Options, else its default (looked up as
 % option(Opt, path_default_options) would).
+% (option/2's lookup on a list written out: the first Name(V), else the
+% first Name=V; found with a V that is not Value, the default is tried)
 opt_(Name, Options, Value) :-
-    Opt =.. [Name, Value],
-    (   option(Opt, Options)
-    ->  true
-    ;   opt_default_(Name, Value)
+    (   is_list(Options)
+    ->  functor(Opt, Name, 1),
+        (   (   memberchk(Opt, Options)
+            ->  arg(1, Opt, V)
+            ;   memberchk(Name=V, Options)
+            ),
+            V = Value
+        ->  true
+        ;   opt_default_(Name, Value)
+        )
+    ;   Opt =.. [Name, Value],
+        (   option(Opt, Options)
+        ->  true
+        ;   opt_default_(Name, Value)
+        )
     ).
 
 %!  cartesian_path(+Robot, +Joints0, +G1, +Options, -Waypoints) is det.
