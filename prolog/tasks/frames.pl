@@ -153,9 +153,18 @@ frames_clear_seen(frames(S, R, _, M), frames(S, R, [], M)).
 
 frames_occurrences(frames(_, _, _, _-Memo), Ts0, Ts) :-
     must_be(list, Ts0),
-    findall(I, ( member(K-_, Memo), occ_id_(K, I) ), Is),
-    max_list([0|Is], Max),
-    foldl(occurrence_, Ts0, Ts, Max, _).
+    (   maplist(untagged_, Ts0)         % (no indefinite: the memo's ids
+    ->  Ts = Ts0                        % are not looked for)
+    ;   findall(I, ( member(K-_, Memo), occ_id_(K, I) ), Is),
+        max_list([0|Is], Max),
+        foldl(occurrence_, Ts0, Ts, Max, _)
+    ).
+
+% A template occurrence_/4 keeps as it is whatever the count: ground,
+% without the marker any.
+untagged_(T) :-
+    ground(T),
+    \+ has_any_(T).
 
 occ_id_(T, I) :-
     sub_term(S, T),
