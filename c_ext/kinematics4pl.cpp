@@ -316,6 +316,51 @@ foreign_t pl_ht_is_rigid(term_t t)
     });
 }
 
+// ht_identity_test_(+HT, -R): R is true when HT is ht/4 of four v/3 whose
+// twelve numbers (floats or integers of 64 bits) are those of the
+// identity (=:= 1 on the diagonal, =:= 0 elsewhere), false when they are
+// numbers of that kind and not, unknown for anything else (the Prolog
+// definition of ht_is_identity/1 then decides, raising its errors).
+// Never raises.
+foreign_t pl_ht_identity_test(term_t t, term_t r)
+{
+    static atom_t a_true = PL_new_atom("true");
+    static atom_t a_false = PL_new_atom("false");
+    static atom_t a_unknown = PL_new_atom("unknown");
+    atom_t answer = a_unknown;
+    if (PL_is_functor(t, F_ht4)) {
+        term_t v = PL_new_term_ref();
+        term_t x = PL_new_term_ref();
+        bool numbers = true, identity = true;
+        for (int i = 0; i < 4 && numbers; i++) {
+            _PL_get_arg(i + 1, t, v);
+            if (!PL_is_functor(v, F_v3)) {
+                numbers = false;
+                break;
+            }
+            for (int j = 0; j < 3; j++) {
+                _PL_get_arg(j + 1, v, x);
+                const bool one = (i == j);
+                double d;
+                int64_t n;
+                if (PL_is_float(x) && PL_get_float(x, &d)) {
+                    if (!(d == (one ? 1.0 : 0.0)))
+                        identity = false;
+                } else if (PL_is_integer(x) && PL_get_int64(x, &n)) {
+                    if (n != (one ? 1 : 0))
+                        identity = false;
+                } else {
+                    numbers = false;
+                    break;
+                }
+            }
+        }
+        if (numbers)
+            answer = identity ? a_true : a_false;
+    }
+    return PL_unify_atom(r, answer);
+}
+
 // ------------------------------------------------------------ robot blobs
 
 // Each <kinematics_robot>(Address) atom owns its Robot.
@@ -1103,6 +1148,8 @@ extern "C" install_t install_kinematics4pl()
     PL_register_foreign("ht_euler", 2, (pl_function_t)pl_ht_euler, 0);
     PL_register_foreign("ht_apply", 3, (pl_function_t)pl_ht_apply, 0);
     PL_register_foreign("ht_is_rigid", 1, (pl_function_t)pl_ht_is_rigid, 0);
+    PL_register_foreign("ht_identity_test_", 2,
+                        (pl_function_t)pl_ht_identity_test, 0);
     PL_register_foreign("robot_new_", 3, (pl_function_t)pl_robot_new, 0);
     PL_register_foreign("robot_closed_form_", 1,
                         (pl_function_t)pl_robot_closed_form, 0);

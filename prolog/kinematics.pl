@@ -185,9 +185,11 @@ v_distance_(V1, V2, _, _) :-
 %   True when HT is the identity (exactly, as the conjunction `at`).
 %   @error type_error(ht, HT) if HT is not an HT
 ht_is_identity(HT) :-
-    (   HT == ht(v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0),
-                 v(0.0, 0.0, 0.0))
-    ->  true                            % (the usual identity, one test)
+    ht_identity_test_(HT, R),           % (foreign: twelve numbers at once)
+    (   R == true
+    ->  true
+    ;   R == false
+    ->  fail
     ;   compound(HT),
         HT = ht(v(A, B, C), v(D, E, F), v(G, H, I), v(J, K, L))
     ->  A =:= 1, E =:= 1, I =:= 1,

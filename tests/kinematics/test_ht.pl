@@ -304,4 +304,26 @@ test(identity_of_a_non_ht, error(type_error(ht, at), _)) :-
 test(identity_of_an_unbound_ht, error(instantiation_error, _)) :-
     ht_is_identity(_).
 
+% The foreign test of twelve numbers answers as the comparisons do:
+% integers and floats, -0.0 as 0, a NaN as no identity; anything else
+% (a big integer, a non-number) as the comparisons in Prolog decide.
+test(identity_of_integers_and_negative_zeros) :-
+    ht_is_identity(ht(v(1, 0, 0), v(0, 1, 0), v(0, 0, 1), v(0, 0, 0))),
+    ht_is_identity(ht(v(1.0, -0.0, 0), v(0, 1.0, 0), v(0, 0, 1),
+                      v(-0.0, 0, 0.0))).
+
+test(identity_of_a_nan, fail) :-
+    X is nan,
+    ht_is_identity(ht(v(1, 0, 0), v(0, 1, 0), v(0, 0, 1), v(0, 0, X))).
+
+test(identity_of_a_big_integer, fail) :-
+    X is 2^100,
+    ht_is_identity(ht(v(1, 0, 0), v(0, 1, 0), v(0, 0, 1), v(0, 0, X))).
+
+test(identity_of_a_non_number, error(type_error(evaluable, foo/0), _)) :-
+    ht_is_identity(ht(v(1, 0, 0), v(0, 1, 0), v(0, 0, 1), v(0, 0, foo))).
+
+test(identity_fails_before_a_non_number, fail) :-
+    ht_is_identity(ht(v(2, 0, 0), v(0, 1, 0), v(0, 0, 1), v(0, 0, foo))).
+
 :- end_tests(kinematics_ht).
