@@ -36,7 +36,20 @@ what (doc/world.md, "The tool").
 %          them: Node is fixed both ways to the world (a clamped part)
 %          and the arm cannot move it.
 
-world_tool_assembly(World, assembly(Reach)) :-
+world_tool_assembly(World, Assembly) :-
+    (   nb_current(world_tool_last, W-A),
+        same_term(W, World)
+    ->  Assembly = A
+    ;   world_tool_assembly_(World, Assembly),
+        b_setval(world_tool_last, World-Assembly)
+    ).
+
+% The assembly of the world last asked about is kept, by the world term
+% itself (same_term/2), in a backtrackable global variable (b_setval/2:
+% referred to, not copied, forgotten on backtracking): a motion's plan
+% asks for it of its start more than once (the frame carried, the
+% depart from a grasp).  (World terms are never changed in place.)
+world_tool_assembly_(World, assembly(Reach)) :-
     world_fixed_reach(World, node(t6, robot), ['T6'], Reach),
     (   reach_path(Reach, node(world, world), Steps)
     ->  world_entry_(Steps, Node),

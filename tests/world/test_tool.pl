@@ -26,6 +26,22 @@ test(affix_makes_the_held_frame_carried) :-
     world_tool_assembly(W0, A0),
     \+ world_tool_path(A0, node(block_a, block_a), _).
 
+% The assembly kept for the world last asked about is that world's: the
+% same world again gives the very term, another world (affixed in
+% between, and back) its own.
+test(assembly_kept_is_the_worlds_own) :-
+    blocks_world(W0),
+    world_tool_assembly(W0, A0),
+    world_tool_assembly(W0, A0b),
+    assertion(same_term(A0, A0b)),
+    world_affix(W0, node(gripper, gripper), node(grasp_point, block_b), W),
+    world_tool_assembly(W, A),
+    assertion(world_tool_path(A, node(block_a, block_a), _)),
+    world_tool_assembly(W0, A1),
+    assertion(\+ world_tool_path(A1, node(block_a, block_a), _)),
+    world_tool_assembly(W, A2),
+    assertion(world_tool_path(A2, node(block_a, block_a), _)).
+
 test(isolate_keeps_what_rests_on_the_held_block) :-
     blocks_world(W0),
     world_affix(W0, node(gripper, gripper), node(grasp_point, block_b), W1),
