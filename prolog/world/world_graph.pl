@@ -305,7 +305,9 @@ replaced_arc_(Set0, Index0, Arc, Set, Index) :-
     ;   old_arc_number_(A0, Slots, ix(Ids, _, _, t, _, _), _, _, K),
         compound_name_arguments(ArcsT0, Name, Args),
         compound_name_arguments(ArcsT, Name, Args),
-        setarg(K, ArcsT, Arc)
+        setarg(K, ArcsT, Arc),
+        % (what world_fixed_reach/4 may take over: reach_kept_/7)
+        b_setval(world_graph_replaced, x(ArcsT, ArcsT0, K))
     ),
     Index = index(Ids, Slots, ArcsT, Dead).
 
@@ -832,16 +834,54 @@ step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
 %   @error tskmstr(unknown_frame(Start)) if Start is not in World.
 %   @error type_error(list, Except)
 
-world_fixed_reach(World, Start, Except,
-                  reach(Ids, Slots, Marks, ArcsT, [S|Q])) :-
+world_fixed_reach(World, Start, Except, Reach) :-
     must_be_world(World),
     must_be(list, Except),
     World = world(_, index(Ids, Slots, ArcsT, _), _),
     node_id_(Ids, Start, S),
-    functor(Slots, _, N),
-    functor(Marks, m, N),
-    arg(S, Marks, start),
-    reach_bfs_([S|Q], Q, Slots, ArcsT, Except, Marks).
+    (   reach_kept_(Ids, Slots, ArcsT, S, Except, Marks0, Reached0)
+    ->  Reach = reach(Ids, Slots, Marks0, ArcsT, Reached0)
+    ;   functor(Slots, _, N),
+        functor(Marks, m, N),
+        arg(S, Marks, start),
+        reach_bfs_([S|Q], Q, Slots, ArcsT, Except, Marks),
+        Reach = reach(Ids, Slots, Marks, ArcsT, [S|Q])
+    ),
+    b_setval(world_graph_reach, k(Ids, Slots, ArcsT, S, Except, Reach)).
+
+% The search of the last reach depends on the adjacency (Slots, the
+% node numbers Ids) and, of the arcs, only on their labels (one in
+% Except is not followed) and their flags.  So it is the search of a
+% world with the very same Ids and Slots terms (same_term/2) and the
+% very same arcs, or arcs made from those by replacing one in place
+% (replaced_arc_/5, the arm's T6 after a motion: world_graph_replaced)
+% that the search treats as before: left out both times, or with the
+% same flags and left out neither time.  The reach is then made of the
+% search's marks and the world's own arcs.  (Backtrackable global
+% variables, b_setval/2: referred to, not copied, forgotten on
+% backtracking.)
+reach_kept_(Ids, Slots, ArcsT, S, Except, Marks, Reached) :-
+    nb_current(world_graph_reach,
+               k(Ids0, Slots0, ArcsT0, S0, Except0,
+                 reach(_, _, Marks, _, Reached))),
+    same_term(Slots0, Slots),
+    same_term(Ids0, Ids),
+    S0 =:= S,
+    Except0 == Except,
+    (   same_term(ArcsT0, ArcsT)
+    ->  true
+    ;   nb_current(world_graph_replaced, x(ArcsT1, ArcsT2, K)),
+        same_term(ArcsT1, ArcsT),
+        same_term(ArcsT2, ArcsT0),
+        arg(K, ArcsT, arc(_, F1, t(L1, _), F2, _)),
+        arg(K, ArcsT0, arc(_, G1, t(L0, _), G2, _)),
+        (   memberchk(L1, Except)
+        ->  memberchk(L0, Except)
+        ;   \+ memberchk(L0, Except),
+            F1 == G1,
+            F2 == G2
+        )
+    ).
 
 % (the queue of the search, closed when it runs empty, is the list of
 % the numbers of the nodes reached: reach_boundary/2 walks only them)

@@ -175,6 +175,31 @@ test(path_kept_for_an_arc_replaced_is_made_of_its_arcs) :-
     world_path(W2, node(world,world), node(b,b), Steps2),
     assertion(Steps2 = [fwd(arc(_, _, t(e, _), _, _))]).
 
+% The reach of a world made by replacing an arc in place is that
+% world's own: the search's marks taken over when the arc replaced is
+% treated by it as before (its transform alone changed), its paths made
+% of the new world's arcs; searched again when the arc's flag changed.
+test(reach_after_an_arc_replaced_is_the_worlds_own) :-
+    ring_world(W0),
+    world_fixed_reach(W0, node(a,a), [b], R0),
+    assertion(reach_includes(R0, node(c,c))),
+    ht_trans(0, 7, 0, T),
+    world_update_arcs(W0, [], [arc(node(a,a), fixed, t(b, T), fixed,
+                                   node(b,b))], W1),
+    world_fixed_reach(W1, node(a,a), [b], R1),
+    assertion(reach_includes(R1, node(b,b))),
+    reach_path(R1, node(b,b), Steps1),
+    W1 = world(_, index(_, _, ArcsT1, _), _),
+    forall(member(St, Steps1),
+           ( arg(1, St, A), assertion(( arg(_, ArcsT1, A1), A1 == A )) )),
+    ht_trans(5, 5, 5, T4),
+    world_update_arcs(W1, [], [arc(node(c,c), fixed, t(d, T4), unfixed,
+                                   node(world,world))], W2),
+    world_fixed_reach(W2, node(a,a), [b], R2),
+    assertion(\+ reach_includes(R2, node(c,c))),
+    assertion(\+ reach_includes(R2, node(b,b))),
+    assertion(reach_includes(R2, node(world,world))).
+
 test(arcs_of_a_non_world, [error(type_error(world, foo))]) :-
     world_arcs(foo, _).
 
