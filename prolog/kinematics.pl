@@ -185,7 +185,12 @@ v_distance_(V1, V2, _, _) :-
 %   True when HT is the identity (exactly, as the conjunction `at`).
 %   @error type_error(ht, HT) if HT is not an HT
 ht_is_identity(HT) :-
-    (   compound(HT),
+    ht_identity_test_(HT, R),           % (foreign: twelve numbers at once)
+    (   R == true
+    ->  true
+    ;   R == false
+    ->  fail
+    ;   compound(HT),
         HT = ht(v(A, B, C), v(D, E, F), v(G, H, I), v(J, K, L))
     ->  A =:= 1, E =:= 1, I =:= 1,
         B =:= 0, C =:= 0, D =:= 0, F =:= 0, G =:= 0, H =:= 0,
@@ -463,6 +468,25 @@ robot_prop_(Robot, Property) :-
 % errors (a NaN or an infinity is domain_error(finite_number, X) there
 % too).
 joints_check_(Joints) :-
+    (   is_list(Joints),                % (the usual case, in one go)
+        Joints = [Q1, Q2, Q3, Q4, Q5, Q6],
+        finite_joint_(Q1), finite_joint_(Q2), finite_joint_(Q3),
+        finite_joint_(Q4), finite_joint_(Q5), finite_joint_(Q6)
+    ->  true
+    ;   joints_check_full_(Joints)
+    ).
+
+% A number that is not a NaN or an infinity (the checks below pass it).
+finite_joint_(X) :-
+    (   integer(X)
+    ->  true
+    ;   float(X),
+        float_class(X, Class),
+        Class \== nan,
+        Class \== infinite
+    ).
+
+joints_check_full_(Joints) :-
     must_be(list(number), Joints),
     (   length(Joints, 6)
     ->  true
@@ -804,8 +828,11 @@ check_joints_(Robot, Joints) :-
 robot_joints_units(Robot, Joints, Units) :-
     joints_check_(Joints),
     robot_prop_(Robot, units(Us)),
-    maplist([Q, units(Per, Sign), U]>>(U is round(Sign * Per * Q)),
-            Joints, Us, Units).
+    maplist(joint_units_, Joints, Us, Units).
+
+% (a named helper, not a lambda: nothing copied per call)
+joint_units_(Q, units(Per, Sign), U) :-
+    U is round(Sign * Per * Q).
 
 %!  robot_motion_time(+Robot, +From, +To, -Seconds) is det.
 %
@@ -832,7 +859,7 @@ robot_motion_time(Robot, From, To, Seconds) :-
     must_be(number, G),
     robot_speed_(Robot, joint_speed, JS),
     robot_speed_(Robot, gripper_speed, GS),
-    foldl([A, B, M0, M]>>(M is max(M0, abs(A - B))), Joints0, Joints, 0, Max),
+    foldl(max_travel_, Joints0, Joints, 0, Max),
     Seconds is max(Max / JS, abs(G - G0) / GS).
 
 %!  robot_motion_time(+Robot, +From, +To, +Options, -Seconds) is det.
@@ -851,6 +878,9 @@ robot_motion_time(Robot, From, To, Options, Seconds) :-
     ),
     robot_motion_time(Robot, From, To, Full),
     Seconds is Full * 100 / P.
+
+max_travel_(A, B, M0, M) :-
+    M is max(M0, abs(A - B)).
 
 robot_speed_(Robot, Name, Speed) :-
     Property =.. [Name, Speed],
@@ -874,8 +904,10 @@ robot_units_joints(Robot, Units, Joints) :-
     ;   domain_error(joint_vector_of_length_6, Units)
     ),
     robot_prop_(Robot, units(Us)),
-    maplist([U, units(Per, Sign), Q]>>(Q is float(U) / (Sign * Per)),
-            Units, Us, Joints).
+    maplist(units_joint_, Units, Us, Joints).
+
+units_joint_(U, units(Per, Sign), Q) :-
+    Q is float(U) / (Sign * Per).
 
 %!  robot_gripper_units(+Robot, +Width, -Units) is det.
 %

@@ -262,8 +262,12 @@ world_arc_between(World, N1, N2, Arc) :-
 world_update_arcs(World0, Remove, Add, World) :-
     must_be_world(World0),
     World0 = world(Set0, Index0, Data),
-    must_be(list, Remove),
-    must_be(list, Add),
+    (   is_list(Remove),
+        is_list(Add)
+    ->  true
+    ;   must_be(list, Remove),
+        must_be(list, Add)
+    ),
     maplist(check_arc_, Add),
     (   Remove == [],
         Add == []
@@ -301,7 +305,9 @@ replaced_arc_(Set0, Index0, Arc, Set, Index) :-
     ;   old_arc_number_(A0, Slots, ix(Ids, _, _, t, _, _), _, _, K),
         compound_name_arguments(ArcsT0, Name, Args),
         compound_name_arguments(ArcsT, Name, Args),
-        setarg(K, ArcsT, Arc)
+        setarg(K, ArcsT, Arc),
+        % (what world_fixed_reach/4 may take over: reach_kept_/7)
+        b_setval(world_graph_replaced, x(ArcsT, ArcsT0, K))
     ),
     Index = index(Ids, Slots, ArcsT, Dead).
 
@@ -576,13 +582,45 @@ world_path(World, From, To, Steps) :-
     node_id_(Ids, To, T),
     (   S =:= T
     ->  Steps = []
+    ;   path_recent_(Slots, S, T, Marks0)
+    ->  marks_path_(T, Marks0, ArcsT, [], Steps)
     ;   functor(Slots, _, N),
         functor(Marks, m, N),
         arg(S, Marks, start),
         bfs_([S|Q], Q, T, Slots, Marks)
-    ->  marks_path_(T, Marks, ArcsT, [], Steps)
+    ->  path_remember_(Slots, S, T, Marks),
+        marks_path_(T, Marks, ArcsT, [], Steps)
     ;   throw(error(tskmstr(no_path(From, To)), _))
     ).
+
+% The search depends on the adjacency alone (Slots: the node numbers
+% and, for each node, its arcs' numbers and directions), never on the
+% arcs themselves: its marks (p(Prev, Dir, K) for each node reached)
+% are the same for any world whose index has this very Slots term
+% (same_term/2: a world made by replacing an arc in place, the arm's T6
+% after a motion, keeps it; any other change of the adjacency makes a
+% new one), and the path is followed back through that world's own
+% arcs.  The last two searches are kept in a backtrackable global
+% variable (b_setval/2: referred to, not copied, forgotten on
+% backtracking).
+path_recent_(Slots, S, T, Marks) :-
+    nb_current(world_graph_paths, Recent),
+    path_in_(Recent, Slots, S, T, Marks).
+
+path_in_([p(Slots0, S0, T0, Marks0)|Recent], Slots, S, T, Marks) :-
+    (   same_term(Slots0, Slots),
+        S0 =:= S,
+        T0 =:= T
+    ->  Marks = Marks0
+    ;   path_in_(Recent, Slots, S, T, Marks)
+    ).
+
+path_remember_(Slots, S, T, Marks) :-
+    (   nb_current(world_graph_paths, [P|_])
+    ->  Kept = [P]
+    ;   Kept = []
+    ),
+    b_setval(world_graph_paths, [p(Slots, S, T, Marks)|Kept]).
 
 node_id_(Ids, Node, I) :-
     (   ground(Node)                % (must_be(ground, Node) inline)
@@ -741,7 +779,10 @@ world_location(World, Node, HT) :-
 %   The product of the transforms of a path (world_path/4).
 %   @error type_error(list, Steps)
 steps_ht(Steps, HT) :-
-    must_be(list, Steps),
+    (   is_list(Steps)
+    ->  true
+    ;   must_be(list, Steps)
+    ),
     steps_ht_(Steps, HT).
 
 % (a path world_path/4 made: a list already)
@@ -793,16 +834,54 @@ step_transform_(bwd(arc(_, _, t(_, HT), _, _)), T) :-
 %   @error tskmstr(unknown_frame(Start)) if Start is not in World.
 %   @error type_error(list, Except)
 
-world_fixed_reach(World, Start, Except,
-                  reach(Ids, Slots, Marks, ArcsT, [S|Q])) :-
+world_fixed_reach(World, Start, Except, Reach) :-
     must_be_world(World),
     must_be(list, Except),
     World = world(_, index(Ids, Slots, ArcsT, _), _),
     node_id_(Ids, Start, S),
-    functor(Slots, _, N),
-    functor(Marks, m, N),
-    arg(S, Marks, start),
-    reach_bfs_([S|Q], Q, Slots, ArcsT, Except, Marks).
+    (   reach_kept_(Ids, Slots, ArcsT, S, Except, Marks0, Reached0)
+    ->  Reach = reach(Ids, Slots, Marks0, ArcsT, Reached0)
+    ;   functor(Slots, _, N),
+        functor(Marks, m, N),
+        arg(S, Marks, start),
+        reach_bfs_([S|Q], Q, Slots, ArcsT, Except, Marks),
+        Reach = reach(Ids, Slots, Marks, ArcsT, [S|Q])
+    ),
+    b_setval(world_graph_reach, k(Ids, Slots, ArcsT, S, Except, Reach)).
+
+% The search of the last reach depends on the adjacency (Slots, the
+% node numbers Ids) and, of the arcs, only on their labels (one in
+% Except is not followed) and their flags.  So it is the search of a
+% world with the very same Ids and Slots terms (same_term/2) and the
+% very same arcs, or arcs made from those by replacing one in place
+% (replaced_arc_/5, the arm's T6 after a motion: world_graph_replaced)
+% that the search treats as before: left out both times, or with the
+% same flags and left out neither time.  The reach is then made of the
+% search's marks and the world's own arcs.  (Backtrackable global
+% variables, b_setval/2: referred to, not copied, forgotten on
+% backtracking.)
+reach_kept_(Ids, Slots, ArcsT, S, Except, Marks, Reached) :-
+    nb_current(world_graph_reach,
+               k(Ids0, Slots0, ArcsT0, S0, Except0,
+                 reach(_, _, Marks, _, Reached))),
+    same_term(Slots0, Slots),
+    same_term(Ids0, Ids),
+    S0 =:= S,
+    Except0 == Except,
+    (   same_term(ArcsT0, ArcsT)
+    ->  true
+    ;   nb_current(world_graph_replaced, x(ArcsT1, ArcsT2, K)),
+        same_term(ArcsT1, ArcsT),
+        same_term(ArcsT2, ArcsT0),
+        arg(K, ArcsT, arc(_, F1, t(L1, _), F2, _)),
+        arg(K, ArcsT0, arc(_, G1, t(L0, _), G2, _)),
+        (   memberchk(L1, Except)
+        ->  memberchk(L0, Except)
+        ;   \+ memberchk(L0, Except),
+            F1 == G1,
+            F2 == G2
+        )
+    ).
 
 % (the queue of the search, closed when it runs empty, is the list of
 % the numbers of the nodes reached: reach_boundary/2 walks only them)
