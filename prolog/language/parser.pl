@@ -9,7 +9,8 @@
             normalise_tokens/3,       % +Tokens0, +Dict, -Tokens
             sentence_tokens/3,        % +Text, +Options, -Tokens
             word_suggestion/4,        % +Text, +Options, -Word, -Suggestion
-            verbs_unit_kind/2         % +Verbs, -Kind
+            verbs_unit_kind/2,        % +Verbs, -Kind
+            syntax_error_kind/2       % ?Error, ?Column
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -1787,6 +1788,29 @@ token_found_(t(Kind, Col0), Found, Col) :-
 
 column_(end(C), C) :- !.
 column_(C, C).
+
+%!  syntax_error_kind(?Error, ?Column) is nondet.
+%
+%   Error is a syntax error the language front end (scanner, parser,
+%   session) raises as error(syntax_error(Error), _), Column the column
+%   it names.  The one list of them: each has its prolog:message//1
+%   below, naming the column (and the word or number where it has one);
+%   a new kind is added here with its message (tests/language/
+%   test_parser.pl checks every kind's message, make fuzz accepts
+%   exactly these).
+syntax_error_kind(unknown_word(_Word, Col, _Suggestion), Col).
+syntax_error_kind(illegal_character(_Char, Col), Col).
+syntax_error_kind(number_too_large(_Number, Col), Col).
+syntax_error_kind(unexpected(_Found, Col, _Expected), Col).
+syntax_error_kind(missing_unit(_Number, Col, _Kind), Col).
+syntax_error_kind(vague_measure(Col, _Kind), Col).
+syntax_error_kind(no_verb(_Found, Col), Col).
+syntax_error_kind(no_repeat(Col), Col).
+syntax_error_kind(coordinate_word(_Word, Col), Col).
+syntax_error_kind(position_unit(_Numbers, Col), Col).
+syntax_error_kind(no_numbered(_Word, Col, _Known), Col).
+syntax_error_kind(question_word(_Word, Col, _Example), Col).
+syntax_error_kind(how_question(_Found, Col), Col).
 
 :- multifile prolog:message//1.
 

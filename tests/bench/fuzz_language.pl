@@ -238,10 +238,10 @@ outcome_(Text, O) :-
           E,
           classify_(E, O)).
 
+% The documented syntax errors: parser:syntax_error_kind/2, their one
+% list (each with its message).
 classify_(error(syntax_error(What), _), syntax) :-
-    memberchk(What, [unknown_word(_, _, _), illegal_character(_, _),
-                     unexpected(_, _, _), missing_unit(_, _, _),
-                     vague_measure(_, _), no_verb(_, _), no_repeat(_)]),
+    syntax_error_kind(What, _),
     !.
 classify_(error(tskmstr(_), _), semantic) :- !.
 classify_(E, exception(E)).

@@ -151,7 +151,46 @@ test(token_list_without_period,
     tokenize("open the gripper", Ts),
     tokens_parse(Ts, _, []).
 
+% The one list of the documented syntax errors: every kind has a
+% message that names its column and its word (or number), and a kind
+% added without a sample here fails.
+test(every_syntax_error_kind_has_a_sample, Missing == []) :-
+    findall(K, ( syntax_error_kind(K, _),
+                 \+ ( kind_sample_(S, _), subsumes_term(K, S) ) ),
+            Missing).
+test(every_syntax_error_message_names_column_and_word, Bad == []) :-
+    findall(S-Msg,
+            ( kind_sample_(S, Word),
+              syntax_error_kind(S, Col),
+              (   catch(message_string_(error(syntax_error(S), _), Msg),
+                        _, fail)
+              ->  \+ ( sub_string(Msg, _, _, _, Col),
+                       ( Word == none -> true
+                       ; sub_string(Msg, _, _, _, Word) ) )
+              ;   Msg = no_message
+              ) ),
+            Bad).
+test(syntax_error_kind_is_only_the_documented, fail) :-
+    syntax_error_kind(float_overflow, _).
+
 :- end_tests(language_parser).
+
+% kind_sample_(?Error, ?Word): an instance of each documented syntax
+% error, and the word or number its message must name (none: only the
+% column).
+kind_sample_(unknown_word(blorp, 37, none), blorp).
+kind_sample_(illegal_character('#', 37), '#').
+kind_sample_(number_too_large('1e999', 37), '1e999').
+kind_sample_(unexpected(blorp, 37, [noun]), blorp).
+kind_sample_(missing_unit(5, 37, distance), '5').
+kind_sample_(vague_measure(37, angle), none).
+kind_sample_(no_verb(blorp, 37), blorp).
+kind_sample_(no_repeat(37), none).
+kind_sample_(coordinate_word(y, 37), ' \'y\' ').
+kind_sample_(position_unit([400, 0, 300], 37), '400, 0, 300').
+kind_sample_(no_numbered(hole5, 37, [hole1, hole2]), hole5).
+kind_sample_(question_word(tall, 37, "how tall is the nut?"), tall).
+kind_sample_(how_question(blorp, 37), blorp).
 
 % The chapter 5 sentences and those of the other language tests.
 suite_sentence_(S) :-
