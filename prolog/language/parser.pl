@@ -57,6 +57,12 @@ parse_command(Text, Tree) :-
 %   same grammar is used: polynomial, it gives a parse (not necessarily
 %   the depth-first one) or the furthest token any derivation failed on.
 %
+%   The operator-English rewrites (normalise_tokens/3) come first; when
+%   the rewritten sentence is a syntax error, the scanner's tokens as
+%   written are parsed (a sentence of the grammar a rewrite spoils, say
+%   'grab large, unfix'), and the rewritten sentence's error is raised
+%   if that fails too.
+%
 %   @error syntax_error(unknown_word(Word, Column, Suggestion)),
 %          syntax_error(illegal_character(Char, Column)) from the scanner
 %   Columns are 0-based character offsets, as in the thesis's
@@ -70,8 +76,23 @@ parse_command(Text, Tree) :-
 %          set of token classes (and punctuation tokens, and
 %          end_of_sentence) that could have stood there.
 parse_command(Text, Tree, Options) :-
-    sentence_tokens(Text, Options, Tokens),
-    tokens_parse(Tokens, Tree, Options).
+    sentence_tokens_(Text, Options, Raw, Tokens),
+    catch(tokens_parse(Tokens, Tree, Options), E,
+          grammar_tokens_parse_(E, Raw, Tokens, Tree, Options)).
+
+% grammar_tokens_parse_(+Error, +Raw, +Tokens, -Tree, +Options): the
+% operator-English rewrites (normalise_tokens/3) made a syntax error of
+% Tokens; a sentence of the grammar as written (Raw, the scanner's
+% tokens, say 'grab large, unfix ...' with grab an adjective's verb, 'roll
+% off a jug then ...' with off a particle) is parsed as the grammar says.
+% Otherwise Error, the error of the rewritten sentence, stands.
+grammar_tokens_parse_(E, Raw, Tokens, Tree, Options) :-
+    (   E = error(syntax_error(_), _),
+        Raw \== Tokens,
+        catch(tokens_parse(Raw, Tree0, Options), _, fail)
+    ->  Tree = Tree0
+    ;   throw(E)
+    ).
 
 %!  sentence_tokens(+Text, +Options, -Tokens) is det.
 %
@@ -82,13 +103,22 @@ parse_command(Text, Tree, Options) :-
 %   or `none`.
 %   @error as parse_command/3 (the scanner's errors).
 sentence_tokens(Text, Options, Tokens) :-
+    sentence_tokens_(Text, Options, _, Tokens).
+
+% sentence_tokens_(+Text, +Options, -Raw, -Tokens): Raw the tokens
+% before normalise_tokens/3 (with the final period).
+sentence_tokens_(Text, Options, Raw, Tokens) :-
     must_be(list, Options),
     options_dictionary_(Options, Dict),
     catch(tokenize_joined_(Text, Dict, Tokens0), E,
           unknown_word_(E, Text, Options)),
     normalise_(Tokens0, Dict, Tokens1),
     text_length_(Text, Len),
-    final_period_(Tokens1, Len, Tokens).
+    final_period_(Tokens1, Len, Tokens),
+    (   Tokens1 == Tokens0
+    ->  Raw = Tokens
+    ;   final_period_(Tokens0, Len, Raw)
+    ).
 
 options_dictionary_(Options, Dict) :-
     (   Options = [dictionary(Dict0)]   % the parse service's options
@@ -1660,13 +1690,14 @@ verbs_unit_kind(Vs, Kind) :-
 %   errors of parse_command/3.
 %   @error as parse_command/3; type_error(positive_integer, N).
 parse_command_all(Text, Trees, Options) :-
-    sentence_tokens(Text, Options, Tokens),
+    sentence_tokens_(Text, Options, Raw, Tokens),
     option(max_parses(Max), Options, 64),
     must_be(positive_integer, Max),
     option(search_limit(Limit), Options, 2000000),
     findall(T, limit_parses_(Tokens, Max, Limit, T), Trees0),
     (   Trees0 == []
-    ->  tokens_parse(Tokens, Tree, Options),
+    ->  catch(tokens_parse(Tokens, Tree, Options), E,
+              grammar_tokens_parse_(E, Raw, Tokens, Tree, Options)),
         Trees = [Tree]
     ;   list_to_set(Trees0, Trees)
     ).

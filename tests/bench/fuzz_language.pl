@@ -7,7 +7,8 @@
     Then 20,000 random sentences derived from grammar/tskmstr.bnf itself
     (each word drawn from the dictionary by its class): every one must
     parse (a syntax error there means the parser misses part of its own
-    grammar) and end in templates or a documented semantic error.
+    grammar) and end in templates or a documented semantic error (or
+    no_numbered: 'hole 5' is hole5, which may not exist).
 
     Exit status 1 on any failure.  An optional argument sets the first
     count (the second is a fifth of it).
@@ -88,7 +89,8 @@ derived_loop_(N, Rules, Start, CW, c(O0, S0, B0, X0), C) :-
     atomic_list_concat(Toks, ' ', Text),
     bound_seconds_(Bound),
     get_time(W0),
-    catch(call_with_time_limit(Bound, outcome_(Text, O)), E, O = exception(E)),
+    catch(call_with_time_limit(Bound, derived_outcome_(Text, O)), E,
+          O = exception(E)),
     get_time(W1),
     X is max(X0, W1-W0),
     (   O == templates
@@ -226,6 +228,24 @@ one_(Text, r(T0, S0, M0, B0, X0), r(T, S, M, B, X)) :-
     ;   T = T0, S = S0, M = M0, B is B0+1,
         format(user_error, "FAIL: ~q -> ~q~n", [Text, O])
     ).
+
+% A derived sentence: as outcome_/2, but the documented refusals of a
+% sentence the grammar derives and operator English reads otherwise count
+% as semantic: no_numbered (NOUN N is the numbered noun NOUNN, 'hole 5'
+% is hole5, and there is no hole5: doc/language.md).
+derived_outcome_(Text, O) :-
+    catch(( sentence_templates(Text, Ts)
+          ->  (   is_list(Ts)
+              ->  O = templates
+              ;   O = not_a_list(Ts)
+              )
+          ;   O = failed
+          ),
+          E,
+          (   E = error(syntax_error(no_numbered(_, _, _)), _)
+          ->  O = semantic
+          ;   classify_(E, O)
+          )).
 
 outcome_(Text, O) :-
     catch(( sentence_templates(Text, Ts)

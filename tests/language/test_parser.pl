@@ -151,6 +151,30 @@ test(token_list_without_period,
     tokenize("open the gripper", Ts),
     tokens_parse(Ts, _, []).
 
+% A sentence of the grammar that an operator-English rewrite spoils
+% (grab is pick up, X off Y is from Y, are anything is are there
+% anything, rad is radians) parses as the grammar says (found by make
+% fuzz); a rewritten sentence with a mistake keeps its error.
+test(grammar_sentences_the_rewrites_spoil_parse, Bad == []) :-
+    findall(S, ( member(S, [ "be upright then grab large, unfix through \c
+                              conveyor, through site straight.",
+                             "unscrew down and inspect round and roll off \c
+                              a jug then rad, washer each at base, m.",
+                             "why are anything.",
+                             "how an they of both radians of disc is \c
+                              anything." ]),
+                 \+ catch(parse_command(S, _), _, fail) ),
+            Bad).
+test(grammar_sentence_the_grab_rewrite_spoils_keeps_grab) :-
+    parse_command("be upright then grab large, unfix.", T),
+    sub_term(verb(grab), T),
+    \+ sub_term(verb(pick), T).
+test(grammar_sentence_parses_in_all_parses_mode, true(Trees \== [])) :-
+    parse_command_all("be upright then grab large, unfix.", Trees, []).
+test(rewritten_sentence_with_a_mistake_keeps_its_error,
+     error(syntax_error(unexpected(end_of_sentence, _, _)), _)) :-
+    parse_command("please grab the", _).
+
 % The one list of the documented syntax errors: every kind has a
 % message that names its column and its word (or number), and a kind
 % added without a sample here fails.
