@@ -86,10 +86,16 @@ parse_command(Text, Tree, Options) :-
 % tokens, say 'grab large, unfix ...' with grab an adjective's verb, 'roll
 % off a jug then ...' with off a particle) is parsed as the grammar says.
 % Otherwise Error, the error of the rewritten sentence, stands.
-grammar_tokens_parse_(E, Raw, Tokens, Tree, Options) :-
+% Only the depth-first parser, within its search limit, reads Raw (not
+% the tabled parser nor the repairs of tokens_parse/3: they are for the
+% error of the rewritten sentence).
+grammar_tokens_parse_(E, Raw, Tokens, Tree, _Options) :-
     (   E = error(syntax_error(_), _),
         Raw \== Tokens,
-        catch(tokens_parse(Raw, Tree0, Options), _, fail)
+        catch(call_with_inference_limit(
+                  tskmstr_parser:tokens_tree(Raw, Tree0), 200000, R),
+              _, fail),
+        R \== inference_limit_exceeded
     ->  Tree = Tree0
     ;   throw(E)
     ).
