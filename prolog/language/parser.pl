@@ -9,7 +9,8 @@
             normalise_tokens/3,       % +Tokens0, +Dict, -Tokens
             sentence_tokens/3,        % +Text, +Options, -Tokens
             word_suggestion/4,        % +Text, +Options, -Word, -Suggestion
-            verbs_unit_kind/2         % +Verbs, -Kind
+            verbs_unit_kind/2,        % +Verbs, -Kind
+            syntax_error_kind/2       % ?Error, ?Column
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -56,6 +57,12 @@ parse_command(Text, Tree) :-
 %   same grammar is used: polynomial, it gives a parse (not necessarily
 %   the depth-first one) or the furthest token any derivation failed on.
 %
+%   The operator-English rewrites (normalise_tokens/3) come first; when
+%   the rewritten sentence is a syntax error, the scanner's tokens as
+%   written are parsed (a sentence of the grammar a rewrite spoils, say
+%   'grab large, unfix'), and the rewritten sentence's error is raised
+%   if that fails too.
+%
 %   @error syntax_error(unknown_word(Word, Column, Suggestion)),
 %          syntax_error(illegal_character(Char, Column)) from the scanner
 %   Columns are 0-based character offsets, as in the thesis's
@@ -69,8 +76,29 @@ parse_command(Text, Tree) :-
 %          set of token classes (and punctuation tokens, and
 %          end_of_sentence) that could have stood there.
 parse_command(Text, Tree, Options) :-
-    sentence_tokens(Text, Options, Tokens),
-    tokens_parse(Tokens, Tree, Options).
+    sentence_tokens_(Text, Options, Raw, Tokens),
+    catch(tokens_parse(Tokens, Tree, Options), E,
+          grammar_tokens_parse_(E, Raw, Tokens, Tree, Options)).
+
+% grammar_tokens_parse_(+Error, +Raw, +Tokens, -Tree, +Options): the
+% operator-English rewrites (normalise_tokens/3) made a syntax error of
+% Tokens; a sentence of the grammar as written (Raw, the scanner's
+% tokens, say 'grab large, unfix ...' with grab an adjective's verb, 'roll
+% off a jug then ...' with off a particle) is parsed as the grammar says.
+% Otherwise Error, the error of the rewritten sentence, stands.
+% Only the depth-first parser, within its search limit, reads Raw (not
+% the tabled parser nor the repairs of tokens_parse/3: they are for the
+% error of the rewritten sentence).
+grammar_tokens_parse_(E, Raw, Tokens, Tree, _Options) :-
+    (   E = error(syntax_error(_), _),
+        Raw \== Tokens,
+        catch(call_with_inference_limit(
+                  tskmstr_parser:tokens_tree(Raw, Tree0), 200000, R),
+              _, fail),
+        R \== inference_limit_exceeded
+    ->  Tree = Tree0
+    ;   throw(E)
+    ).
 
 %!  sentence_tokens(+Text, +Options, -Tokens) is det.
 %
@@ -81,13 +109,22 @@ parse_command(Text, Tree, Options) :-
 %   or `none`.
 %   @error as parse_command/3 (the scanner's errors).
 sentence_tokens(Text, Options, Tokens) :-
+    sentence_tokens_(Text, Options, _, Tokens).
+
+% sentence_tokens_(+Text, +Options, -Raw, -Tokens): Raw the tokens
+% before normalise_tokens/3 (with the final period).
+sentence_tokens_(Text, Options, Raw, Tokens) :-
     must_be(list, Options),
     options_dictionary_(Options, Dict),
     catch(tokenize_joined_(Text, Dict, Tokens0), E,
           unknown_word_(E, Text, Options)),
     normalise_(Tokens0, Dict, Tokens1),
     text_length_(Text, Len),
-    final_period_(Tokens1, Len, Tokens).
+    final_period_(Tokens1, Len, Tokens),
+    (   Tokens1 == Tokens0
+    ->  Raw = Tokens
+    ;   final_period_(Tokens0, Len, Raw)
+    ).
 
 options_dictionary_(Options, Dict) :-
     (   Options = [dictionary(Dict0)]   % the parse service's options
@@ -1659,13 +1696,14 @@ verbs_unit_kind(Vs, Kind) :-
 %   errors of parse_command/3.
 %   @error as parse_command/3; type_error(positive_integer, N).
 parse_command_all(Text, Trees, Options) :-
-    sentence_tokens(Text, Options, Tokens),
+    sentence_tokens_(Text, Options, Raw, Tokens),
     option(max_parses(Max), Options, 64),
     must_be(positive_integer, Max),
     option(search_limit(Limit), Options, 2000000),
     findall(T, limit_parses_(Tokens, Max, Limit, T), Trees0),
     (   Trees0 == []
-    ->  tokens_parse(Tokens, Tree, Options),
+    ->  catch(tokens_parse(Tokens, Tree, Options), E,
+              grammar_tokens_parse_(E, Raw, Tokens, Tree, Options)),
         Trees = [Tree]
     ;   list_to_set(Trees0, Trees)
     ).
@@ -1787,6 +1825,29 @@ token_found_(t(Kind, Col0), Found, Col) :-
 
 column_(end(C), C) :- !.
 column_(C, C).
+
+%!  syntax_error_kind(?Error, ?Column) is nondet.
+%
+%   Error is a syntax error the language front end (scanner, parser,
+%   session) raises as error(syntax_error(Error), _), Column the column
+%   it names.  The one list of them: each has its prolog:message//1
+%   below, naming the column (and the word or number where it has one);
+%   a new kind is added here with its message (tests/language/
+%   test_parser.pl checks every kind's message, make fuzz accepts
+%   exactly these).
+syntax_error_kind(unknown_word(_Word, Col, _Suggestion), Col).
+syntax_error_kind(illegal_character(_Char, Col), Col).
+syntax_error_kind(number_too_large(_Number, Col), Col).
+syntax_error_kind(unexpected(_Found, Col, _Expected), Col).
+syntax_error_kind(missing_unit(_Number, Col, _Kind), Col).
+syntax_error_kind(vague_measure(Col, _Kind), Col).
+syntax_error_kind(no_verb(_Found, Col), Col).
+syntax_error_kind(no_repeat(Col), Col).
+syntax_error_kind(coordinate_word(_Word, Col), Col).
+syntax_error_kind(position_unit(_Numbers, Col), Col).
+syntax_error_kind(no_numbered(_Word, Col, _Known), Col).
+syntax_error_kind(question_word(_Word, Col, _Example), Col).
+syntax_error_kind(how_question(_Found, Col), Col).
 
 :- multifile prolog:message//1.
 
