@@ -10,6 +10,8 @@
             script_session/5,          % +Cell, +Script, +Options, -Out,
                                        % -Session
             session_lines/2,           % +Session0, -Session
+            demo_script/5,             % +Script, -Out, -Sent, -Session,
+                                       % -Sim
             no_motion_defaults_cell/1  % -File
           ]).
 :- use_module(library(memfile)).
@@ -20,6 +22,7 @@
 :- use_module('../../prolog/repl/dialogue').
 :- use_module('../../prolog/repl/session').
 :- use_module('../../prolog/composition_root').
+:- use_module('../../prolog/sim/sim_cell', [sim_reset/1, sim_log/2]).
 
 :- dynamic cell_/3.
 
@@ -57,6 +60,23 @@ shared_cell(Options, cell(Sv, S0, H)) :-
 
 close_shared_cells :-
     forall(retract(cell_(_, _, H)), cell_close(H)).
+
+%!  demo_script(+Script, -Out, -Sent, -Session, -Sim) is det.
+%
+%   Script as a session on the shared demo cell without vision, the
+%   simulator Sim reset first: Out its output, Sent the lines the
+%   controller received but its STATUS queries (the first session on a
+%   shared cell asks the controller what it has), Session the last
+%   session.
+
+demo_script(Script, Out, Sent, Session, Sim) :-
+    shared_cell([vision(none)], Cell),
+    Cell = cell(_, _, handles(Sim, _, _, _)),
+    sim_reset(Sim),
+    script_session(Cell, Script, Out, Session),
+    sim_log(Sim, Log),
+    findall(L, ( member(host(L), Log),
+                 \+ sub_string(L, 0, _, _, "STATUS") ), Sent).
 
 %!  script_session(+Cell, +Script, -Out, -Session) is det.
 %

@@ -19,13 +19,7 @@ has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 % the lines the controller received, but for its STATUS queries (the
 % first session on the shared cell asks the controller what it has).
 demo(Script, Out, Sent) :-
-    shared_cell([vision(none)], Cell),
-    Cell = cell(_, _, handles(Sim, _, _, _)),
-    sim_reset(Sim),
-    script_session(Cell, Script, Out, _),
-    sim_log(Sim, Log),
-    findall(L, ( member(host(L), Log),
-                 \+ sub_string(L, 0, _, _, "STATUS") ), Sent).
+    demo_script(Script, Out, Sent, _, _).
 
 % The output from the last occurrence of Prompt on.
 after(Out, Prompt, Rest) :-

@@ -20,13 +20,7 @@ has(Out, Sub) :- sub_string(Out, _, _, _, Sub).
 % output, the lines the controller received (but STATUS), the truth
 % afterwards and the session's world model.
 demo(Script, Out, Sent, Truth, W) :-
-    shared_cell([vision(none)], Cell),
-    Cell = cell(_, _, handles(Sim, _, _, _)),
-    sim_reset(Sim),
-    script_session(Cell, Script, Out, Session),
-    sim_log(Sim, Log),
-    findall(L, ( member(host(L), Log),
-                 \+ sub_string(L, 0, _, _, "STATUS") ), Sent),
+    demo_script(Script, Out, Sent, Session, Sim),
     sim_truth(Sim, Truth),
     session_state(Session, S),
     cell_state(S, W, _, _).
